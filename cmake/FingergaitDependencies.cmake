@@ -1,0 +1,37 @@
+# Every package of the design, found once, from the start (Debian 12 packages; see
+# scripts/install_deps.sh for the list that provides them).
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(box2d 2.4 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Freetype REQUIRED)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+
+# Exact arithmetic for the sign decisions' fallback (GMP's C++ interface).
+find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+if(NOT TARGET fingergait_gmp)
+  add_library(fingergait_gmp INTERFACE)
+  target_include_directories(fingergait_gmp SYSTEM INTERFACE ${GMP_INCLUDE_DIR})
+  target_link_libraries(fingergait_gmp INTERFACE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+endif()
+
+if(FINGERGAIT_BUILD_TESTS OR FINGERGAIT_BUILD_BENCH)
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+  find_package(Qhull REQUIRED)
+  find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+  find_library(GLPK_LIBRARY glpk REQUIRED)
+  add_library(fingergait_glpk INTERFACE)
+  target_include_directories(fingergait_glpk SYSTEM INTERFACE ${GLPK_INCLUDE_DIR})
+  target_link_libraries(fingergait_glpk INTERFACE ${GLPK_LIBRARY})
+endif()

@@ -1,0 +1,35 @@
+# Compiler settings shared by every fingergait target.
+#
+# fingergait_target_defaults(<target>) applies the warning set, -Werror when
+# FINGERGAIT_WERROR is on, and the sanitizers when FINGERGAIT_SANITIZE is on.
+# Floating-point contraction is off everywhere: a fused multiply-add changes the
+# last bit of a result, and the determinism contract promises byte-identical output.
+
+add_compile_options(-ffp-contract=off)
+if(FINGERGAIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+function(fingergait_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(FINGERGAIT_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# fingergait_add_library(<name> SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
+# A module library fingergait_<name> with the alias fingergait::<name>; its public
+# headers live in <module>/include/fingergait/<name>/.
+function(fingergait_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(fingergait_${name} ${ARG_SOURCES})
+  add_library(fingergait::${name} ALIAS fingergait_${name})
+  set_target_properties(fingergait_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(fingergait_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(fingergait_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  fingergait_target_defaults(fingergait_${name})
+endfunction()

@@ -1,0 +1,1 @@
+# fingergait::contact — filled in by its owner in this change

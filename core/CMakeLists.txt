@@ -1,0 +1,17 @@
+# fingergait::core — curves, edge wrenches, exact force closure, FC-surfaces, contact
+# modes and the C-space atlas.
+fingergait_add_library(core
+  SOURCES
+    src/curve.cpp
+    src/point_spline.cpp
+    src/object_spec.cpp
+    src/wrench.cpp
+    src/exact_sign.cpp
+    src/force_closure.cpp
+    src/epsilon.cpp
+    src/fc_surface.cpp
+    src/grasp_modes.cpp
+    src/atlas.cpp
+    src/io.cpp
+  DEPS Eigen3::Eigen
+  PRIVATE_DEPS fingergait_gmp Threads::Threads)

@@ -1,0 +1,85 @@
+// Smooth closed convex planar curves: the boundary of the grasped object.
+//
+// A curve is p(u) = [x(u), y(u)]^T in the object frame O, u ∈ S¹ = [0, 2π), periodic,
+// traversed counter-clockwise, with dp/du ≠ 0 everywhere. From it (section 2 of the paper):
+//   unit tangent   t(u) = p'(u) / |p'(u)|
+//   inward normal  n(u) = R(+90°) t(u) = [−t_y, t_x]   (the interior lies to the left of a
+//                                                        counter-clockwise curve)
+//   curvature      κ(u) = (x' y'' − y' x'') / |p'|³     (> 0 on a strictly convex arc)
+//   arc length     s(u0, u1) = ∫_{u0}^{u1} |p'(u)| du
+// Every constructor rejects non-finite or non-positive parameters and curves that are not
+// convex with InputError.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fingergait/core/types.h"
+
+namespace fingergait {
+
+inline constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+class Curve {
+ public:
+  virtual ~Curve() = default;
+
+  // p(u), p'(u), p''(u) in O. u may be any finite number; it is taken modulo 2π.
+  virtual Vec2 point(double u) const = 0;
+  virtual Vec2 d1(double u) const = 0;
+  virtual Vec2 d2(double u) const = 0;
+
+  // The canonical SPEC string of the command line, e.g. "ellipse:4,2.5".
+  const std::string& spec() const { return spec_; }
+
+  Vec2 tangent(double u) const;
+  Vec2 inward_normal(double u) const;
+  double curvature(double u) const;
+  double speed(double u) const { return d1(u).norm(); }
+
+  // Arc length from u0 to u1 along increasing u (u1 ≥ u0; more than one turn allowed).
+  double arc_length(double u0, double u1) const;
+  double perimeter() const { return perimeter_; }
+  // The u at arc length s from u0 along increasing u (the inverse of arc_length).
+  double parameter_at_arc_length(double u0, double s) const;
+
+  // ρ = max_u |p(u)|: the largest distance from O's origin to the boundary. It scales
+  // moments into force units in the quantitative margin (force_closure.h).
+  double max_radius() const { return max_radius_; }
+
+ protected:
+  explicit Curve(std::string spec) : spec_(std::move(spec)) {}
+  // Called once by every concrete constructor when the curve is fully set up: checks
+  // convexity (throws InputError naming the spec), caches the perimeter and ρ.
+  void finish_construction();
+
+ private:
+  std::string spec_;
+  double perimeter_ = 0.0;
+  double max_radius_ = 0.0;
+};
+
+// p(u) = (a cos u, b sin u), a, b > 0: u is the ellipse's angle parameter as in the
+// paper's Example 3.2.
+std::shared_ptr<const Curve> make_ellipse(double a, double b);
+// p(u) = (r cos u, r sin u), r > 0 (Example 6.1).
+std::shared_ptr<const Curve> make_circle(double r);
+// The superellipse |x/a|^p + |y/b|^p = 1 with p ≥ 2 (p < 2 has infinite curvature at the
+// axes and is refused), parametrised by the polar angle u: p(u) = r(u) (cos u, sin u),
+// r(u) = (|cos u / a|^p + |sin u / b|^p)^(−1/p).
+std::shared_ptr<const Curve> make_superellipse(double a, double b, double p);
+// The periodic cubic spline through points given counter-clockwise (at least 4, no two
+// consecutive equal), with u proportional to the cumulative chord length and scaled to
+// [0, 2π). `source` names the input (a file) in error messages and in spec().
+std::shared_ptr<const Curve> make_point_spline(const std::vector<Vec2>& points,
+                                               const std::string& source);
+// Reads whitespace-separated "x y" lines (blank lines and '#' comments allowed) and builds
+// the spline; errors name the file and the line.
+std::shared_ptr<const Curve> read_point_spline(const std::string& path);
+
+// Parses a SPEC: "ellipse:A,B", "circle:R", "superellipse:A,B,P", "points:FILE".
+std::shared_ptr<const Curve> parse_object_spec(std::string_view spec);
+
+}  // namespace fingergait

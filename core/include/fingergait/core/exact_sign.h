@@ -1,0 +1,41 @@
+// Exact signs of the triple scalar products (TSPs) that decide force closure.
+//
+//   tsp(a, b, c) = (a × b) · c = det[a b c]
+//
+// orient3d returns sign(det[a b c]) ∈ {−1, 0, +1} of the exact real number defined by the
+// double-precision inputs. A floating-point filter decides almost every call: the
+// determinant is evaluated in double together with the bound
+//   |det_fl − det| ≤ (7ε + 56ε²) · perm,   perm = Σ |a_i| |b_j c_k| over the six terms,
+//   ε = 2^−53 (Shewchuk 1997, orient3d error bound A),
+// and the sign is returned when |det_fl| exceeds it. Otherwise — a TSP within rounding of
+// zero, or magnitudes where products could underflow or overflow — the determinant is
+// recomputed exactly in GMP integers (every double is an integer times a power of two).
+// No fixed epsilon is involved anywhere. Inputs must be finite.
+#pragma once
+
+#include <cstdint>
+
+#include "fingergait/core/types.h"
+
+namespace fingergait {
+
+int orient3d(const Vec3& a, const Vec3& b, const Vec3& c);
+
+// The exact path alone, always in GMP: the reference the filter must agree with.
+int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c);
+
+// sign(c · n) where n = a × b was computed in floating point and n_abs holds the
+// matching sums |a_y b_z| + |a_z b_y|, … : the filter of orient3d split so that callers
+// sweeping many c against one (a, b) pay for the cross product once. Falls back to
+// orient3d_exact(a, b, c) when the filter cannot decide.
+struct CrossWithBound {
+  Vec3 n;      // fl(a × b)
+  Vec3 n_abs;  // |a_y b_z| + |a_z b_y|, |a_z b_x| + |a_x b_z|, |a_x b_y| + |a_y b_x|
+};
+CrossWithBound cross_with_bound(const Vec3& a, const Vec3& b);
+int tsp_sign(const CrossWithBound& ab, const Vec3& a, const Vec3& b, const Vec3& c);
+
+// How many sign decisions went to the exact path in this thread (for tests and benches).
+std::uint64_t exact_fallback_count();
+
+}  // namespace fingergait

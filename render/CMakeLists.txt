@@ -1,0 +1,1 @@
+# fingergait::render — filled in by its owner in this change

@@ -1,0 +1,1 @@
+# fingergait::sim — filled in by its owner in this change

@@ -1,0 +1,21 @@
+# One helper turns a test file into a test target: tests/<module>/<name>_test.cpp becomes
+# the executable <module>_<name>_test, registered with ctest.
+function(fingergait_add_test source)
+  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  get_filename_component(name ${source} NAME_WE)
+  get_filename_component(dir ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  set(target ${dir}_${name})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  fingergait_target_defaults(${target})
+  add_test(NAME ${target} COMMAND ${target})
+  set_tests_properties(${target} PROPERTIES LABELS "${dir};${ARG_LABELS}" TIMEOUT 600)
+endfunction()
+
+add_subdirectory(support)
+add_subdirectory(core)
+add_subdirectory(contact)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(cli)

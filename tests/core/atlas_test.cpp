@@ -1,0 +1,2 @@
+// Placeholder until the atlas tests land.
+#include <gtest/gtest.h>

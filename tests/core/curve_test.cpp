@@ -1,0 +1,2 @@
+// Placeholder until the curve tests land.
+#include <gtest/gtest.h>

@@ -1,0 +1,2 @@
+// Placeholder until the exact_sign tests land.
+#include <gtest/gtest.h>

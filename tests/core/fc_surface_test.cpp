@@ -1,0 +1,2 @@
+// Placeholder until the fc_surface tests land.
+#include <gtest/gtest.h>

@@ -1,0 +1,2 @@
+// Placeholder until the force_closure tests land.
+#include <gtest/gtest.h>

@@ -1,0 +1,2 @@
+// Placeholder until the grasp_modes tests land.
+#include <gtest/gtest.h>

@@ -1,0 +1,2 @@
+// Placeholder until the io tests land.
+#include <gtest/gtest.h>

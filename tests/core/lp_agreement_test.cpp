@@ -1,0 +1,2 @@
+// Placeholder until the lp_agreement tests land.
+#include <gtest/gtest.h>
