@@ -1,1 +1,14 @@
-# fingergait::sim — filled in by its owner in this change
+# fingergait::sim — the hand, the integrator and interference. So far: RAII owners of the
+# SUNDIALS objects with a small CVODE wrapper, and Box2D clearance queries.
+fingergait_add_library(sim
+  SOURCES
+    src/sundials.cpp
+    src/clearance.cpp
+  DEPS
+    fingergait::contact
+    fingergait::core
+    SUNDIALS::cvode_shared
+    SUNDIALS::nvecserial_shared
+    SUNDIALS::sunmatrixdense_shared
+    SUNDIALS::sunlinsoldense_shared
+  PRIVATE_DEPS box2d::box2d)

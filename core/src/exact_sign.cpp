@@ -1,1 +1,80 @@
-// placeholder: implemented in this change
+#include "fingergait/core/exact_sign.h"
+
+#include <gmpxx.h>
+
+#include <array>
+#include <climits>
+#include <cmath>
+
+#include "exact_sign_internal.h"
+
+namespace fingergait {
+namespace {
+
+thread_local std::uint64_t t_exact_calls = 0;
+
+// x = mantissa · 2^exponent with an integer mantissa of at most 53 bits.
+struct SplitDouble {
+  double mantissa = 0.0;  // an integer-valued double
+  int exponent = 0;
+};
+
+SplitDouble split(double x) {
+  if (x == 0.0) return {};
+  int e = 0;
+  const double m = std::frexp(x, &e);  // x = m · 2^e, 0.5 ≤ |m| < 1
+  return {std::ldexp(m, 53), e - 53};
+}
+
+}  // namespace
+
+int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c) {
+  ++t_exact_calls;
+  // Scale all nine entries by one power of two so they become integers; the scale is
+  // positive and common, so the determinant's sign is unchanged.
+  std::array<SplitDouble, 9> s{split(a.x()), split(a.y()), split(a.z()),
+                               split(b.x()), split(b.y()), split(b.z()),
+                               split(c.x()), split(c.y()), split(c.z())};
+  int min_exp = INT_MAX;
+  for (const auto& v : s)
+    if (v.mantissa != 0.0 && v.exponent < min_exp) min_exp = v.exponent;
+  if (min_exp == INT_MAX) return 0;
+  std::array<mpz_class, 9> z;
+  for (int i = 0; i < 9; ++i) {
+    z[i] = mpz_class(s[i].mantissa);
+    if (s[i].mantissa != 0.0)
+      mpz_mul_2exp(z[i].get_mpz_t(), z[i].get_mpz_t(),
+                   static_cast<mp_bitcnt_t>(s[i].exponent - min_exp));
+  }
+  // det[a b c] = a · (b × c)
+  const mpz_class det = z[0] * (z[4] * z[8] - z[5] * z[7]) +
+                        z[1] * (z[5] * z[6] - z[3] * z[8]) +
+                        z[2] * (z[3] * z[7] - z[4] * z[6]);
+  return sgn(det);
+}
+
+CrossWithBound cross_with_bound(const Vec3& a, const Vec3& b) {
+  return internal::cross_with_bound_unchecked(a, b);
+}
+
+int tsp_sign(const CrossWithBound& ab, const Vec3& a, const Vec3& b, const Vec3& c) {
+  if (internal::in_filter_range(a) && internal::in_filter_range(b) &&
+      internal::in_filter_range(c)) {
+    const int s = internal::tsp_sign_filtered(ab, c);
+    if (s != 2) return s;
+  }
+  return orient3d_exact(a, b, c);
+}
+
+int orient3d(const Vec3& a, const Vec3& b, const Vec3& c) {
+  if (internal::in_filter_range(a) && internal::in_filter_range(b) &&
+      internal::in_filter_range(c)) {
+    const int s = internal::tsp_sign_filtered(internal::cross_with_bound_unchecked(a, b), c);
+    if (s != 2) return s;
+  }
+  return orient3d_exact(a, b, c);
+}
+
+std::uint64_t exact_fallback_count() { return t_exact_calls; }
+
+}  // namespace fingergait

@@ -1,1 +1,94 @@
-// placeholder: implemented in this change
+#include "fingergait/core/fc_surface.h"
+
+#include <cassert>
+
+#include "fingergait/core/wrench.h"
+
+namespace fingergait {
+namespace {
+
+double tsp(const Wrench& a, const Wrench& b, const Wrench& c) { return a.cross(b).dot(c); }
+
+}  // namespace
+
+std::string_view equation_number(BaseEquation e) {
+  switch (e) {
+    case BaseEquation::k4_1: return "4.1";
+    case BaseEquation::k4_2: return "4.2";
+    case BaseEquation::k4_5: return "4.5";
+    case BaseEquation::k4_6: return "4.6";
+    case BaseEquation::k4_8: return "4.8";
+    case BaseEquation::k4_12: return "4.12";
+  }
+  return "?";
+}
+
+double base_equation(BaseEquation e, const Curve& curve, double mu, double u_i, double u_j,
+                     double u_k) {
+  const EdgeWrenches wi = edge_wrenches(curve, u_i, mu);
+  const EdgeWrenches wj = edge_wrenches(curve, u_j, mu);
+  switch (e) {
+    case BaseEquation::k4_1: return tsp(wi.plus, wi.minus, wj.plus);
+    case BaseEquation::k4_2: return tsp(wi.plus, wi.minus, wj.minus);
+    default: break;
+  }
+  const EdgeWrenches wk = edge_wrenches(curve, u_k, mu);
+  switch (e) {
+    case BaseEquation::k4_5: return tsp(wi.plus, wj.plus, wk.plus);
+    case BaseEquation::k4_6: return tsp(wi.plus, wj.plus, wk.minus);
+    case BaseEquation::k4_8: return tsp(wi.plus, wj.minus, wk.minus);
+    case BaseEquation::k4_12: return tsp(wi.minus, wj.minus, wk.minus);
+    default: break;
+  }
+  assert(false);
+  return 0.0;
+}
+
+std::vector<FcSurface> fc_surfaces(int n) {
+  std::vector<FcSurface> surfaces;
+  const int m = 2 * n;
+  for (int a = 0; a < m; ++a) {
+    for (int b = a + 1; b < m; ++b) {
+      for (int c = b + 1; c < m; ++c) {
+        FcSurface s;
+        s.columns = {a, b, c};
+        const int ca = a / 2, cb = b / 2, cc = c / 2;
+        if (ca == cb || cb == cc) {
+          // 2-contact: (w_i^+, w_i^-, w_j^±) up to a cyclic rotation.   (4.1), (4.2)
+          const int i = ca == cb ? ca : cb;
+          const int other = ca == cb ? c : a;
+          s.base = other % 2 == 0 ? BaseEquation::k4_1 : BaseEquation::k4_2;
+          s.contacts = {i, other / 2, -1};
+        } else {
+          // 3-contact: rotate the edge signs (+ first, − last) into 4.5, 4.6, 4.8, 4.12.
+          const std::array<int, 3> col{a, b, c};
+          const int minus_count = a % 2 + b % 2 + c % 2;
+          int r = 0;  // the rotation: contacts (col[r], col[r+1], col[r+2]) mod 3
+          switch (minus_count) {
+            case 0: s.base = BaseEquation::k4_5; break;
+            case 3: s.base = BaseEquation::k4_12; break;
+            case 1:  // (+, +, −): the − last
+              s.base = BaseEquation::k4_6;
+              while (col[(r + 2) % 3] % 2 == 0) ++r;
+              break;
+            case 2:  // (+, −, −): the + first
+              s.base = BaseEquation::k4_8;
+              while (col[r] % 2 == 1) ++r;
+              break;
+          }
+          s.contacts = {col[r] / 2, col[(r + 1) % 3] / 2, col[(r + 2) % 3] / 2};
+        }
+        surfaces.push_back(s);
+      }
+    }
+  }
+  return surfaces;
+}
+
+double evaluate(const FcSurface& s, const Curve& curve, double mu, std::span<const double> q) {
+  const double u_k = s.two_contact() ? 0.0 : q[static_cast<std::size_t>(s.contacts[2])];
+  return base_equation(s.base, curve, mu, q[static_cast<std::size_t>(s.contacts[0])],
+                       q[static_cast<std::size_t>(s.contacts[1])], u_k);
+}
+
+}  // namespace fingergait

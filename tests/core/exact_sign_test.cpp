@@ -1,2 +1,98 @@
-// Placeholder until the exact_sign tests land.
+// Tests core/src/exact_sign.cpp: the filtered orient3d against exact rational arithmetic.
+#include "fingergait/core/exact_sign.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "support/exact_oracle.h"
+#include "support/random_grasps.h"
+
+namespace fingergait {
+namespace {
+
+using test_support::exact_tsp_sign;
+using test_support::Rng;
+using test_support::uniform01;
+
+Vec3 random_vec(Rng& rng, double scale) {
+  return Vec3(2 * uniform01(rng) - 1, 2 * uniform01(rng) - 1, 2 * uniform01(rng) - 1) * scale;
+}
+
+TEST(ExactSign, GenericInputsAgreeWithRationals) {
+  Rng rng(1);
+  for (int k = 0; k < 20000; ++k) {
+    const Vec3 a = random_vec(rng, 1), b = random_vec(rng, 3), c = random_vec(rng, 0.5);
+    ASSERT_EQ(orient3d(a, b, c), exact_tsp_sign(a, b, c));
+    ASSERT_EQ(orient3d_exact(a, b, c), exact_tsp_sign(a, b, c));
+  }
+}
+
+TEST(ExactSign, ExactlyCoplanarIsZeroAndOneUlpDecides) {
+  Rng rng(2);
+  for (int k = 0; k < 5000; ++k) {
+    // Dyadic a, b and c = 3a − 5b: every sum is exact, so det[a b c] = 0 exactly.
+    const Vec3 a = (random_vec(rng, 1024).array().round() / 1024).matrix();
+    const Vec3 b = (random_vec(rng, 1024).array().round() / 1024).matrix();
+    const Vec3 c = 3 * a - 5 * b;
+    ASSERT_EQ(orient3d(a, b, c), 0);
+    for (int axis = 0; axis < 3; ++axis) {
+      for (const double dir : {-1.0, 1.0}) {
+        Vec3 d = c;
+        d[axis] = std::nextafter(d[axis], dir * std::numeric_limits<double>::infinity());
+        ASSERT_EQ(orient3d(a, b, d), exact_tsp_sign(a, b, d)) << "axis " << axis;
+      }
+    }
+  }
+}
+
+TEST(ExactSign, NearlyCoplanarRealValues) {
+  // c = a + b rounded: the determinant is a few ulps of rounding away from zero.
+  Rng rng(3);
+  int nonzero = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec3 a = random_vec(rng, 1), b = random_vec(rng, 1);
+    const Vec3 c = 0.37 * a + 1.91 * b;
+    const int s = orient3d(a, b, c);
+    ASSERT_EQ(s, exact_tsp_sign(a, b, c));
+    nonzero += s != 0;
+  }
+  EXPECT_GT(nonzero, 1000);  // the rounding really leaves nonzero determinants to decide
+}
+
+TEST(ExactSign, ExtremeMagnitudes) {
+  Rng rng(4);
+  const double scales[] = {1e-310, 1e-200, 1e-30, 1.0, 1e30, 1e200, 1e300};
+  for (int k = 0; k < 5000; ++k) {
+    const Vec3 a = random_vec(rng, scales[k % 7]);
+    const Vec3 b = random_vec(rng, scales[(k / 7) % 7]);
+    Vec3 c = random_vec(rng, scales[(k / 49) % 7]);
+    if (k % 3 == 0) c = a;  // exactly dependent
+    ASSERT_EQ(orient3d(a, b, c), exact_tsp_sign(a, b, c)) << k;
+  }
+  // Products that underflow in double must not fool the filter.
+  const Vec3 a(0x1p600, 0, 0), b(0, 0x1p-600, 1), c(0, 1, 0x1p-600);
+  EXPECT_EQ(orient3d(a, b, c), exact_tsp_sign(a, b, c));
+  EXPECT_EQ(orient3d(a, b, c), -1);
+}
+
+TEST(ExactSign, FilterDecidesEasyCases) {
+  Rng rng(5);
+  const std::uint64_t before = exact_fallback_count();
+  for (int k = 0; k < 1000; ++k) orient3d(random_vec(rng, 1), random_vec(rng, 1), random_vec(rng, 1));
+  EXPECT_LT(exact_fallback_count() - before, 5u);
+}
+
+TEST(ExactSign, SplitCrossProductMatches) {
+  Rng rng(6);
+  for (int k = 0; k < 10000; ++k) {
+    const Vec3 a = random_vec(rng, 1), b = random_vec(rng, 1);
+    const Vec3 c = k % 2 ? random_vec(rng, 1) : Vec3(2 * a - b);
+    const CrossWithBound ab = cross_with_bound(a, b);
+    ASSERT_EQ(tsp_sign(ab, a, b, c), exact_tsp_sign(a, b, c));
+  }
+}
+
+}  // namespace
+}  // namespace fingergait

@@ -1,2 +1,66 @@
-// Placeholder until the io tests land.
+// Tests core/src/io.cpp: the .npy image, shortest round-trip numbers, atomic writes.
+#include "fingergait/core/io.h"
+
 #include <gtest/gtest.h>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fingergait/core/error.h"
+
+namespace fingergait {
+namespace {
+
+TEST(Io, NpyHeaderIsNumpyFormat10) {
+  const std::size_t shape[] = {3, 5};
+  std::vector<std::uint8_t> data(15);
+  for (std::size_t i = 0; i < data.size(); ++i) data[i] = static_cast<std::uint8_t>(i);
+  const std::string npy = npy_uint8(shape, data);
+  ASSERT_EQ(npy.substr(0, 6), "\x93NUMPY");
+  EXPECT_EQ(npy[6], 1);
+  EXPECT_EQ(npy[7], 0);
+  const std::size_t header_len = static_cast<unsigned char>(npy[8]) |
+                                 static_cast<std::size_t>(static_cast<unsigned char>(npy[9])) << 8;
+  EXPECT_EQ((10 + header_len) % 64, 0u);
+  const std::string header = npy.substr(10, header_len);
+  EXPECT_NE(header.find("'descr': '|u1'"), std::string::npos);
+  EXPECT_NE(header.find("'fortran_order': False"), std::string::npos);
+  EXPECT_NE(header.find("'shape': (3, 5)"), std::string::npos);
+  EXPECT_EQ(header.back(), '\n');
+  EXPECT_EQ(npy.size(), 10 + header_len + 15);
+  EXPECT_EQ(static_cast<unsigned char>(npy.back()), 14);
+}
+
+TEST(Io, FormatDoubleRoundTrips) {
+  for (const double x : {0.1, 1.0 / 3.0, 2.5, -1e-300, 6.283185307179586, 1e22}) {
+    const std::string s = format_double(x);
+    double y = 0;
+    std::from_chars(s.data(), s.data() + s.size(), y);
+    EXPECT_EQ(x, y) << s;
+  }
+  EXPECT_EQ(format_double(2.5), "2.5");
+  EXPECT_EQ(format_double(4.0), "4");
+}
+
+TEST(Io, AtomicWriteReplacesAndFailsCleanly) {
+  const auto dir = std::filesystem::temp_directory_path() / "fingergait_io_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir / "a.txt", std::string("first"));
+  write_file_atomic(dir / "a.txt", std::string("second"));
+  std::ifstream in(dir / "a.txt");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(ss.str(), "second");
+  EXPECT_THROW(write_file_atomic(dir / "missing" / "b.txt", std::string("x")), InputError);
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1) << "no temporary left behind";
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fingergait

@@ -1,1 +1,5 @@
-
+# The GL test calls OpenGL itself, whose entry points come from libOSMesa; the PNG test
+# reads images back with libpng directly.
+fingergait_add_test(gl_context_test.cpp LIBS fingergait::render PkgConfig::OSMesa)
+fingergait_add_test(egl_probe_test.cpp LIBS fingergait::render)
+fingergait_add_test(png_writer_test.cpp LIBS fingergait::render PNG::PNG)

@@ -1,5 +1,25 @@
 # Independent references for tests and benchmarks: the GLPK LP test, the qhull hull test,
 # an exact rational Definition 3.1, and seeded random grasps.
-add_library(fingergait_test_support STATIC placeholder.cpp)
-target_include_directories(fingergait_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(fingergait_test_support PUBLIC fingergait::core)
+#
+# The library uses only core's public headers (types.h is header-only), never core's
+# implementation, so the oracles stay independent of the code they check.
+add_library(fingergait_test_support STATIC
+  lp_force_closure.cpp
+  qhull_force_closure.cpp
+  exact_oracle.cpp
+  random_grasps.cpp)
+target_include_directories(fingergait_test_support PUBLIC
+  ${PROJECT_SOURCE_DIR}/tests
+  ${PROJECT_SOURCE_DIR}/core/include)
+target_link_libraries(fingergait_test_support
+  PUBLIC Eigen3::Eigen
+  PRIVATE fingergait_glpk Qhull::qhull_r fingergait_gmp)
+fingergait_target_defaults(fingergait_test_support)
+
+# The oracles checked against hand cases and against each other.
+add_executable(support_test support_test.cpp)
+target_link_libraries(support_test PRIVATE fingergait_test_support GTest::gtest
+                      GTest::gtest_main)
+fingergait_target_defaults(support_test)
+add_test(NAME support_test COMMAND support_test)
+set_tests_properties(support_test PROPERTIES LABELS "support" TIMEOUT 600)

@@ -39,10 +39,15 @@ class Curve {
   double curvature(double u) const;
   double speed(double u) const { return d1(u).norm(); }
 
-  // Arc length from u0 to u1 along increasing u (u1 ≥ u0; more than one turn allowed).
+  // Arc length from u0 to u1 along increasing u (u1 ≥ u0; more than one turn allowed:
+  // whole turns count one perimeter each). u1 < u0 gives −arc_length(u1, u0). Computed by
+  // adaptive Gauss–Kronrod 7–15 quadrature of |p'|, split at breakpoints(), to ~1e-14
+  // relative.
   double arc_length(double u0, double u1) const;
   double perimeter() const { return perimeter_; }
-  // The u at arc length s from u0 along increasing u (the inverse of arc_length).
+  // The u at arc length s from u0 along increasing u (the inverse of arc_length: the
+  // result is not wrapped, arc_length(u0, result) == s). s < 0 walks backwards. Newton's
+  // method on arc_length, safeguarded by bisection.
   double parameter_at_arc_length(double u0, double s) const;
 
   // ρ = max_u |p(u)|: the largest distance from O's origin to the boundary. It scales
@@ -53,13 +58,26 @@ class Curve {
   explicit Curve(std::string spec) : spec_(std::move(spec)) {}
   // Called once by every concrete constructor when the curve is fully set up: checks
   // convexity (throws InputError naming the spec), caches the perimeter and ρ.
+  // Convexity here is sampled (4096 points): κ ≥ 0 and the tangent turns exactly once.
+  // ρ is the largest sampled |p| refined by golden-section search.
   void finish_construction();
+  // The parameters in [0, 2π), sorted, where p'' or a higher derivative may jump (a
+  // spline's knots, a superellipse's axes). Quadrature splits there. Read once, by
+  // finish_construction.
+  virtual std::vector<double> breakpoints() const { return {}; }
 
  private:
+  // ∫ |p'(u)| du over [lo, hi] ⊆ [0, 2π].
+  double integrate_speed(double lo, double hi) const;
+
   std::string spec_;
+  std::vector<double> breakpoints_;
   double perimeter_ = 0.0;
   double max_radius_ = 0.0;
 };
+
+// u modulo 2π, in [0, 2π). A non-finite u is a broken contract: std::invalid_argument.
+double wrap_parameter(double u);
 
 // p(u) = (a cos u, b sin u), a, b > 0: u is the ellipse's angle parameter as in the
 // paper's Example 3.2.
@@ -73,6 +91,11 @@ std::shared_ptr<const Curve> make_superellipse(double a, double b, double p);
 // The periodic cubic spline through points given counter-clockwise (at least 4, no two
 // consecutive equal), with u proportional to the cumulative chord length and scaled to
 // [0, 2π). `source` names the input (a file) in error messages and in spec().
+// The spline is C² and periodic: knots t_i = 2π c_i / c_n (c_i the cumulative chord
+// length), p(t_i) = P_i, one cubic per segment. Refused (InputError): non-finite or
+// repeated points, clockwise order, a polygon that does not turn left at every point or
+// winds more than once, and a spline with x'y'' − y'x'' ≤ 0 anywhere (on a cubic segment
+// that is a quadratic in u, so the check is exact).
 std::shared_ptr<const Curve> make_point_spline(const std::vector<Vec2>& points,
                                                const std::string& source);
 // Reads whitespace-separated "x y" lines (blank lines and '#' comments allowed) and builds

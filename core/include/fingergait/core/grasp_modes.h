@@ -24,9 +24,9 @@ inline constexpr int kSteinitzBound = 6;  // Proposition 5.2
 // Force closure of the contacts in `mask`, given the grasp map W (two columns a contact).
 bool subset_force_closure(std::span<const Wrench> grasp_map, ContactMask mask);
 
-// FCGRASPID: all minimal force-closure subsets, ordered by size, then by their sorted
-// contact lists. Empty when the whole grasp is not force-closure. n = grasp_map.size()/2,
-// 2 ≤ n ≤ 64.
+// FCGRASPID: all minimal force-closure subsets, sorted lexicographically as ascending
+// contact lists. Empty when the whole grasp is not force-closure.
+// n = grasp_map.size() / 2, 2 ≤ n ≤ 64.
 std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map);
 
 // The contacts of a mask, ascending, 0-based.

@@ -1,0 +1,132 @@
+// fingergait atlas: the FC contact modes of every cell of a C_2 map or a C_3 volume/slice.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "commands.h"
+#include "fingergait/core/atlas.h"
+#include "fingergait/core/curve.h"
+#include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
+#include "parse.h"
+#include "progress.h"
+
+namespace fingergait::cli {
+namespace {
+
+struct AtlasOptions {
+  std::string object, mu, out, slice;
+  int fingers = 0;
+  int res = 0;
+};
+
+nlohmann::ordered_json atlas_json(const Curve& curve, double mu, const AtlasRequest& req,
+                                  const Atlas& atlas) {
+  nlohmann::ordered_json j;
+  j["object"] = curve.spec();
+  j["mu"] = mu;
+  j["fingers"] = req.fingers;
+  j["res"] = req.res;
+  j["slice_u3"] = req.slice_u3 ? nlohmann::ordered_json(*req.slice_u3) : nullptr;
+  j["shape"] = atlas.shape;
+  j["dtype"] = "uint8";
+  j["cell_u"] = "u = (i + 0.5) * 2 * pi / res";
+  if (req.fingers == 2) {
+    j["index"] = "[i1][i2]";
+    j["values"] = {{"1", "fingers {1,2} force-closure"}, {"0", "not force-closure"}};
+  } else {
+    j["index"] = req.slice_u3 ? "[i1][i2], u3 = slice_u3" : "[i1][i2][i3]";
+    j["values"] = {{"1", "fingers {1,2} force-closure"},
+                   {"2", "fingers {1,3} force-closure"},
+                   {"4", "fingers {2,3} force-closure"},
+                   {"8", "{1,2,3} is an FC-3 mode (no pair force-closure)"},
+                   {"0", "not force-closure (or two contacts coincide)"}};
+  }
+  const AtlasCounts& c = atlas.counts;
+  j["counts"] = {{"cells", c.cells}, {"force_closure", c.force_closure}};
+  if (req.fingers == 3) {
+    j["counts"]["F12"] = c.by_bit[0];
+    j["counts"]["F13"] = c.by_bit[1];
+    j["counts"]["F23"] = c.by_bit[2];
+    j["counts"]["F123"] = c.by_bit[3];
+    j["counts"]["gait_transition"] = c.gait_transition;
+  }
+  return j;
+}
+
+// Writes both files under temporary names first, so a failure leaves neither behind.
+void write_outputs(const std::filesystem::path& dir, const std::string& npy,
+                   const std::string& json) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError("--out: cannot create directory '" + dir.string() + "'");
+  const std::filesystem::path npy_path = dir / "atlas.npy", json_path = dir / "atlas.json";
+  write_file_atomic(npy_path, npy);
+  try {
+    write_file_atomic(json_path, json);
+  } catch (...) {
+    std::filesystem::remove(npy_path, ec);
+    throw;
+  }
+}
+
+int run_atlas(const AtlasOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (opt.object.empty()) throw InputError("atlas needs --object");
+  if (opt.mu.empty()) throw InputError("atlas needs --mu");
+  if (opt.out.empty()) throw InputError("atlas needs --out");
+  const std::shared_ptr<const Curve> curve = parse_object_spec(opt.object);
+  const double mu = parse_double(opt.mu, "--mu");
+  AtlasRequest req;
+  req.fingers = opt.fingers;
+  req.res = opt.res;
+  if (!opt.slice.empty()) req.slice_u3 = parse_double(opt.slice, "--slice");
+
+  std::optional<ProgressBar> bar;
+  bar.emplace("atlas");
+  const Atlas atlas = compute_atlas(*curve, mu, req, [&](double f) { bar->update(f); });
+  bar.reset();
+  const auto t1 = std::chrono::steady_clock::now();
+
+  write_outputs(opt.out, npy_uint8(atlas.shape, atlas.cells),
+                atlas_json(*curve, mu, req, atlas).dump(2) + "\n");
+  const auto t2 = std::chrono::steady_clock::now();
+
+  const AtlasCounts& c = atlas.counts;
+  std::printf("atlas of %s, mu = %s, %d fingers, %zu cells: %.2f%% force-closure",
+              curve->spec().c_str(), format_double(mu).c_str(), req.fingers,
+              static_cast<std::size_t>(c.cells), 100.0 * c.force_closure / c.cells);
+  if (req.fingers == 3)
+    std::printf(" (F12 %llu, F13 %llu, F23 %llu, F123 %llu, gait transition %llu)",
+                static_cast<unsigned long long>(c.by_bit[0]),
+                static_cast<unsigned long long>(c.by_bit[1]),
+                static_cast<unsigned long long>(c.by_bit[2]),
+                static_cast<unsigned long long>(c.by_bit[3]),
+                static_cast<unsigned long long>(c.gait_transition));
+  const double sweep = std::chrono::duration<double>(t1 - t0).count();
+  const double write = std::chrono::duration<double>(t2 - t1).count();
+  std::printf("\nwrote %s/atlas.npy and atlas.json; sweep %.3f s (%.1f M cells/s), write %.3f s\n",
+              opt.out.c_str(), sweep, c.cells / sweep * 1e-6, write);
+  return 0;
+}
+
+}  // namespace
+
+Command add_atlas_command(CLI::App& app) {
+  auto opt = std::make_shared<AtlasOptions>();
+  CLI::App* a = app.add_subcommand("atlas", "Map the force-closure regions of C_2 or C_3");
+  a->add_option("--object", opt->object, "Object SPEC")->required();
+  a->add_option("--mu", opt->mu, "Coulomb friction coefficient (> 0)")->required();
+  a->add_option("--fingers", opt->fingers, "2 or 3")->required();
+  a->add_option("--res", opt->res, "Cells per axis N")->required();
+  a->add_option("--out", opt->out, "Output directory")->required();
+  a->add_option("--slice", opt->slice, "Fixed u3 (3 fingers): write the (N, N) slice");
+  return [a, opt] { return a->parsed() ? run_atlas(*opt) : -1; };
+}
+
+}  // namespace fingergait::cli

@@ -1,0 +1,145 @@
+// fingergait fc: the force-closure verdict, FC contact modes and margin of one grasp.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.h"
+#include "fingergait/core/curve.h"
+#include "fingergait/core/error.h"
+#include "fingergait/core/force_closure.h"
+#include "fingergait/core/grasp_modes.h"
+#include "fingergait/core/io.h"
+#include "fingergait/core/wrench.h"
+#include "parse.h"
+
+namespace fingergait::cli {
+namespace {
+
+struct FcOptions {
+  std::string object, mu, contacts, wrenches;
+  bool json = false;
+};
+
+// One "fx fy tau" triple a line; blank lines and '#' comments are skipped.
+std::vector<Wrench> read_wrenches(const std::string& path) {
+  std::ifstream file;
+  std::istream* in = &std::cin;
+  const std::string name = path == "-" ? "standard input" : "'" + path + "'";
+  if (path != "-") {
+    file.open(path);
+    if (!file) throw InputError("wrench file " + name + ": cannot be read");
+    in = &file;
+  }
+  std::vector<Wrench> w;
+  std::string line;
+  for (int number = 1; std::getline(*in, line); ++number) {
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream fields(line);
+    std::vector<std::string> tokens;
+    for (std::string t; fields >> t;) tokens.push_back(t);
+    if (tokens.empty()) continue;
+    const std::string where = "wrench file " + name + " line " + std::to_string(number);
+    if (tokens.size() != 3)
+      throw InputError(where + ": expected three numbers 'fx fy tau', got " +
+                       std::to_string(tokens.size()) + " fields");
+    Wrench v;
+    for (int k = 0; k < 3; ++k) v[k] = parse_double(tokens[static_cast<std::size_t>(k)], where);
+    w.push_back(v);
+  }
+  if (in->bad()) throw InputError("wrench file " + name + ": read error");
+  if (w.empty()) throw InputError("wrench file " + name + ": no wrenches");
+  return w;
+}
+
+double parse_mu(const std::string& text) {
+  const double mu = parse_double(text, "--mu");
+  if (!(mu > 0.0)) throw InputError("--mu: must be positive, got '" + text + "'");
+  return mu;
+}
+
+// Contacts must be finite and pairwise distinct on the circle S¹.
+std::vector<double> parse_contacts(const std::string& text) {
+  std::vector<double> q = parse_double_list(text, "--contacts");
+  if (q.size() < 2)
+    throw InputError("--contacts: need at least two contacts, got " + std::to_string(q.size()));
+  if (q.size() > static_cast<std::size_t>(kMaxContacts))
+    throw InputError("--contacts: at most " + std::to_string(kMaxContacts) + " contacts");
+  for (std::size_t i = 0; i < q.size(); ++i)
+    for (std::size_t j = i + 1; j < q.size(); ++j)
+      if (std::fabs(std::remainder(q[i] - q[j], kTwoPi)) < 1e-9)
+        throw InputError("--contacts: contacts " + std::to_string(i + 1) + " and " +
+                         std::to_string(j + 1) + " coincide (u = " + format_double(q[i]) +
+                         " and " + format_double(q[j]) + ")");
+  return q;
+}
+
+int run_fc(const FcOptions& opt) {
+  if (!opt.wrenches.empty()) {
+    if (!opt.object.empty() || !opt.contacts.empty())
+      throw InputError("--wrenches cannot be combined with --object or --contacts");
+    const std::vector<Wrench> w = read_wrenches(opt.wrenches);
+    nlohmann::ordered_json out;
+    out["force_closure"] = force_closure(w);
+    std::cout << out.dump() << '\n';
+    return 0;
+  }
+  if (opt.object.empty()) throw InputError("fc needs --object (or --wrenches)");
+  if (opt.mu.empty()) throw InputError("fc needs --mu");
+  if (opt.contacts.empty()) throw InputError("fc needs --contacts");
+  const std::shared_ptr<const Curve> curve = parse_object_spec(opt.object);
+  const double mu = parse_mu(opt.mu);
+  const std::vector<double> q = parse_contacts(opt.contacts);
+
+  const std::vector<Wrench> w = grasp_map(*curve, q, mu);
+  const bool fc = force_closure(w);
+  const std::vector<ContactMask> modes = fc ? fc_grasp_id(w) : std::vector<ContactMask>{};
+  const double eps = epsilon_l1(w, curve->max_radius());
+
+  std::vector<std::vector<int>> mode_lists;
+  for (const ContactMask m : modes) {
+    std::vector<int> c = contacts_of(m);
+    for (int& i : c) ++i;
+    mode_lists.push_back(std::move(c));
+  }
+  if (opt.json) {
+    nlohmann::ordered_json out;
+    out["force_closure"] = fc;
+    out["modes"] = mode_lists;
+    out["epsilon"] = eps;
+    std::cout << out.dump() << '\n';
+    return 0;
+  }
+  std::cout << "grasp of " << curve->spec() << " with mu = " << format_double(mu) << " at u = "
+            << opt.contacts << ": " << (fc ? "force-closure" : "not force-closure") << '\n';
+  if (fc) {
+    std::cout << "FC contact modes (minimal force-closure finger sets):";
+    for (const auto& c : mode_lists) {
+      std::cout << " {";
+      for (std::size_t k = 0; k < c.size(); ++k) std::cout << (k ? "," : "") << c[k];
+      std::cout << '}';
+    }
+    std::cout << '\n';
+  }
+  std::cout << "epsilon (Ferrari-Canny L1, moments / rho = " << format_double(curve->max_radius())
+            << "): " << format_double(eps) << '\n';
+  return 0;
+}
+
+}  // namespace
+
+Command add_fc_command(CLI::App& app) {
+  auto opt = std::make_shared<FcOptions>();
+  CLI::App* fc = app.add_subcommand("fc", "Force closure of one grasp");
+  fc->add_option("--object", opt->object, "Object SPEC: ellipse:A,B circle:R superellipse:A,B,P points:FILE");
+  fc->add_option("--mu", opt->mu, "Coulomb friction coefficient (> 0)");
+  fc->add_option("--contacts", opt->contacts, "Contact parameters U1,U2[,...,Un]");
+  fc->add_flag("--json", opt->json, "Print one JSON object");
+  fc->add_option("--wrenches", opt->wrenches, "File of 'fx fy tau' lines, or - for standard input");
+  return [fc, opt] { return fc->parsed() ? run_fc(*opt) : -1; };
+}
+
+}  // namespace fingergait::cli

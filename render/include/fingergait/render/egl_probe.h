@@ -1,0 +1,13 @@
+// Whether the EGL path (Mesa's surfaceless platform, no display) is usable on this machine.
+// The EGL rendering path itself comes later; kept apart from gl_context.cpp so that the EGL
+// and OSMesa headers never meet in one translation unit.
+#pragma once
+
+namespace fingergait {
+
+// True when the client extensions offer EGL_EXT_platform_base and
+// EGL_MESA_platform_surfaceless and a surfaceless display initialises (it is terminated
+// again before returning). Never throws.
+bool egl_surfaceless_available();
+
+}  // namespace fingergait

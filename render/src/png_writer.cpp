@@ -1,0 +1,178 @@
+#include "fingergait/render/png_writer.h"
+
+#include <png.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <system_error>
+#include <vector>
+
+namespace fingergait {
+
+namespace {
+
+// Plain data filled by the libpng callbacks; read after a longjmp.
+struct PngMessages {
+  char error[256] = {};
+  char warning[256] = {};
+};
+
+[[noreturn]] void on_error(png_structp png, png_const_charp message) {
+  auto* m = static_cast<PngMessages*>(png_get_error_ptr(png));
+  std::snprintf(m->error, sizeof m->error, "%s", message);
+  png_longjmp(png, 1);
+}
+
+void on_warning(png_structp png, png_const_charp message) {
+  auto* m = static_cast<PngMessages*>(png_get_error_ptr(png));
+  if (m->warning[0] == '\0') std::snprintf(m->warning, sizeof m->warning, "%s", message);
+}
+
+// png_create_write_struct / png_create_info_struct, freed by png_destroy_write_struct.
+class PngWriteStruct {
+ public:
+  explicit PngWriteStruct(PngMessages* messages)
+      : png_(png_create_write_struct(PNG_LIBPNG_VER_STRING, messages, on_error, on_warning)) {
+    if (png_ == nullptr) throw PngError("png_create_write_struct returned NULL");
+    info_ = png_create_info_struct(png_);
+    if (info_ == nullptr) {
+      png_destroy_write_struct(&png_, nullptr);
+      throw PngError("png_create_info_struct returned NULL");
+    }
+  }
+  ~PngWriteStruct() { png_destroy_write_struct(&png_, &info_); }
+  PngWriteStruct(const PngWriteStruct&) = delete;
+  PngWriteStruct& operator=(const PngWriteStruct&) = delete;
+  png_structp png() const { return png_; }
+  png_infop info() const { return info_; }
+
+ private:
+  png_structp png_ = nullptr;
+  png_infop info_ = nullptr;
+};
+
+// fopen / fclose; close() reports the result, the destructor closes silently.
+class File {
+ public:
+  File(const std::filesystem::path& path, const char* mode)
+      : f_(std::fopen(path.c_str(), mode)) {}
+  ~File() {
+    if (f_ != nullptr) std::fclose(f_);
+  }
+  File(const File&) = delete;
+  File& operator=(const File&) = delete;
+  std::FILE* get() const { return f_; }
+  // True when everything written reached the file.
+  bool close() {
+    const bool ok = std::ferror(f_) == 0 && std::fclose(f_) == 0;
+    f_ = nullptr;
+    return ok;
+  }
+
+ private:
+  std::FILE* f_ = nullptr;
+};
+
+// Removes the temporary file unless released.
+class TempFileGuard {
+ public:
+  explicit TempFileGuard(std::filesystem::path path) : path_(std::move(path)) {}
+  ~TempFileGuard() {
+    if (!path_.empty()) {
+      std::error_code ignored;
+      std::filesystem::remove(path_, ignored);
+    }
+  }
+  TempFileGuard(const TempFileGuard&) = delete;
+  TempFileGuard& operator=(const TempFileGuard&) = delete;
+  void release() { path_.clear(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// The setjmp region: only pointers and ints live here, so a longjmp out of libpng skips no
+// destructor. Returns false when libpng reported an error.
+bool encode(png_structp png, png_infop info, std::FILE* file, png_uint_32 width,
+            png_uint_32 height, png_bytepp rows, int level) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, file);
+  png_set_compression_level(png, level);
+  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  return true;
+}
+
+std::filesystem::path temporary_name(const std::filesystem::path& path) {
+  static std::atomic<unsigned long> counter{0};
+  std::string name = ".";
+  name += path.filename().string();
+  name += ".tmp-";
+  name += std::to_string(static_cast<long>(::getpid()));
+  name += "-";
+  name += std::to_string(counter.fetch_add(1));
+  return path.parent_path() / name;
+}
+
+}  // namespace
+
+void write_png(const std::filesystem::path& path, const ImageRgba8& image,
+               const PngOptions& options) {
+  const std::string where = "write_png " + path.string() + ": ";
+
+  // Validate the image and options.
+  if (image.width < 1 || image.height < 1) throw PngError(where + "empty image");
+  const std::size_t row = 4 * static_cast<std::size_t>(image.width);
+  if (image.pixels.size() != row * static_cast<std::size_t>(image.height)) {
+    throw PngError(where + "pixel buffer does not match " + std::to_string(image.width) + "x" +
+                   std::to_string(image.height) + " RGBA8");
+  }
+  if (options.compression_level < 0 || options.compression_level > 9) {
+    throw PngError(where + "compression level must be 0..9");
+  }
+  if (path.filename().empty()) throw PngError(where + "no file name");
+
+  // Row pointers, top row first (libpng only reads through them).
+  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+  for (std::size_t y = 0; y < rows.size(); ++y) {
+    rows[y] = const_cast<png_bytep>(image.pixels.data() + y * row);
+  }
+
+  // Create the temporary file exclusively ("x"), next to the target.
+  const std::filesystem::path tmp = temporary_name(path);
+  File file(tmp, "wbx");
+  if (file.get() == nullptr) {
+    throw PngError(where + "cannot create " + tmp.string() + ": " + std::strerror(errno));
+  }
+  TempFileGuard guard(tmp);
+
+  // Encode.
+  PngMessages messages;
+  {
+    PngWriteStruct png(&messages);
+    if (!encode(png.png(), png.info(), file.get(), static_cast<png_uint_32>(image.width),
+                static_cast<png_uint_32>(image.height), rows.data(),
+                options.compression_level)) {
+      std::string cause = std::string("libpng: ") + messages.error;
+      if (messages.warning[0] != '\0') cause += std::string(" (") + messages.warning + ")";
+      throw PngError(where + cause);
+    }
+  }
+  if (!file.close()) throw PngError(where + "writing " + tmp.string() + " failed");
+
+  // Move into place.
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw PngError(where + "rename from " + tmp.string() + " failed: " + ec.message());
+  guard.release();
+}
+
+}  // namespace fingergait

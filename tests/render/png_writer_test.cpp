@@ -1,0 +1,135 @@
+// Tests the atomic PNG writer: a round trip through libpng, and failures that leave no file.
+#include "fingergait/render/png_writer.h"
+
+#include <gtest/gtest.h>
+#include <png.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace fingergait {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh, empty directory per test, removed afterwards.
+class PngWriterTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fingergait_png_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::vector<fs::path> files() const {
+    return {fs::directory_iterator(dir_), fs::directory_iterator()};
+  }
+  fs::path dir_;
+};
+
+// A deterministic test pattern with varying alpha.
+ImageRgba8 pattern(int w, int h) {
+  ImageRgba8 image{w, h, std::vector<std::uint8_t>(4 * static_cast<std::size_t>(w * h))};
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      std::uint8_t* p = image.pixels.data() + 4 * (y * w + x);
+      p[0] = static_cast<std::uint8_t>(x * 255 / (w - 1));
+      p[1] = static_cast<std::uint8_t>(y * 255 / (h - 1));
+      p[2] = static_cast<std::uint8_t>((x * 7 + y * 13) % 256);
+      p[3] = static_cast<std::uint8_t>(255 - (x + y) % 64);
+    }
+  }
+  return image;
+}
+
+// Reads a PNG as RGBA8 with libpng's simplified API (a different code path from the
+// writer's).
+ImageRgba8 read_back(const fs::path& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) {
+    ADD_FAILURE() << "cannot read " << path << ": " << png.message;
+    return {};
+  }
+  png.format = PNG_FORMAT_RGBA;
+  ImageRgba8 image{static_cast<int>(png.width), static_cast<int>(png.height),
+                   std::vector<std::uint8_t>(PNG_IMAGE_SIZE(png))};
+  if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr)) {
+    ADD_FAILURE() << "cannot decode " << path << ": " << png.message;
+  }
+  png_image_free(&png);
+  return image;
+}
+
+std::string contents(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(PngWriterTest, RoundTrip) {
+  const ImageRgba8 image = pattern(37, 23);
+  const fs::path path = dir_ / "pattern.png";
+  write_png(path, image);
+  const ImageRgba8 back = read_back(path);
+  EXPECT_EQ(back.width, image.width);
+  EXPECT_EQ(back.height, image.height);
+  EXPECT_EQ(back.pixels, image.pixels);
+  // Only the image is left: no temporary file.
+  EXPECT_EQ(files(), std::vector<fs::path>{path});
+  // Another compression level gives the same pixels.
+  write_png(path, image, PngOptions{0});
+  EXPECT_EQ(read_back(path).pixels, image.pixels);
+  EXPECT_EQ(files().size(), 1u);
+}
+
+TEST_F(PngWriterTest, UnwritableDirectoryThrowsAndLeavesNoFile) {
+  const ImageRgba8 image = pattern(8, 8);
+  // A directory that does not exist.
+  const fs::path missing = dir_ / "no_such_dir" / "a.png";
+  EXPECT_THROW(write_png(missing, image), PngError);
+  EXPECT_FALSE(fs::exists(missing));
+  EXPECT_FALSE(fs::exists(missing.parent_path()));
+  // A "directory" that is a regular file (fails even for root, unlike a chmod).
+  const fs::path plain = dir_ / "plain";
+  std::ofstream(plain) << "x";
+  EXPECT_THROW(write_png(plain / "b.png", image), PngError);
+  EXPECT_EQ(files(), std::vector<fs::path>{plain});
+}
+
+// libpng fails during the write (a width over its default user limit of 1000000): the
+// error arrives through longjmp as PngError with libpng's message, the temporary file is
+// gone, and the image already at the path is untouched.
+TEST_F(PngWriterTest, LibpngErrorLeavesTheOldFile) {
+  const fs::path path = dir_ / "kept.png";
+  write_png(path, pattern(8, 8));
+  const std::string before = contents(path);
+  const ImageRgba8 too_wide{1000001, 1, std::vector<std::uint8_t>(4 * 1000001, 0)};
+  try {
+    write_png(path, too_wide);
+    FAIL() << "no exception";
+  } catch (const PngError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("libpng"), std::string::npos) << what;
+    EXPECT_NE(what.find("kept.png"), std::string::npos) << what;
+  }
+  EXPECT_EQ(contents(path), before);
+  EXPECT_EQ(files(), std::vector<fs::path>{path});
+}
+
+TEST_F(PngWriterTest, RejectsBadImages) {
+  const fs::path path = dir_ / "bad.png";
+  EXPECT_THROW(write_png(path, ImageRgba8{}), PngError);
+  EXPECT_THROW(write_png(path, ImageRgba8{4, 4, std::vector<std::uint8_t>(63)}), PngError);
+  EXPECT_THROW(write_png(path, pattern(4, 4), PngOptions{10}), PngError);
+  EXPECT_TRUE(files().empty());
+}
+
+}  // namespace
+}  // namespace fingergait

@@ -1,0 +1,126 @@
+// The GLPK LP force-closure test (see lp_force_closure.h for the formulation).
+#include "support/lp_force_closure.h"
+
+#include <glpk.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fingergait::test_support {
+namespace {
+
+constexpr double kRankTolerance = 1e-9;
+constexpr double kMarginTolerance = 1e-9;
+constexpr double kGlpkTolerance = 1e-11;
+
+struct ProbDeleter {
+  void operator()(glp_prob* p) const { glp_delete_prob(p); }
+};
+using ProbPtr = std::unique_ptr<glp_prob, ProbDeleter>;
+
+// Every GLPK return code goes through here: 0 is success, anything else is a failure.
+void check_glpk(int rc, const char* what) {
+  if (rc != 0) {
+    throw std::runtime_error(std::string("GLPK ") + what + " failed with code " +
+                             std::to_string(rc));
+  }
+}
+
+// The nonzero columns of W, each scaled to unit length.
+std::vector<Vec3> normalised_columns(std::span<const Wrench> w) {
+  std::vector<Vec3> cols;
+  cols.reserve(w.size());
+  for (const Wrench& wi : w) {
+    if (!wi.allFinite()) throw std::invalid_argument("lp_force_closure: non-finite wrench");
+    const double norm = wi.norm();
+    if (norm > 0.0) cols.push_back(wi / norm);
+  }
+  return cols;
+}
+
+bool full_rank(const std::vector<Vec3>& cols) {
+  if (cols.size() < 3) return false;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> m(3, static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t i = 0; i < cols.size(); ++i) m.col(static_cast<Eigen::Index>(i)) = cols[i];
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 3, Eigen::Dynamic>> svd(m);
+  const Vec3 s = svd.singularValues();
+  return s(2) > kRankTolerance * s(0);
+}
+
+// max t s.t. W c = 0, Σ c = 1, c_i − t ≥ 0, c ≥ 0; returns min_i c_i of the optimal
+// solution, or −1 when infeasible.
+double solve_margin_lp(const std::vector<Vec3>& cols) {
+  const int m = static_cast<int>(cols.size());
+  glp_term_out(GLP_OFF);
+  ProbPtr lp(glp_create_prob());
+  glp_set_obj_dir(lp.get(), GLP_MAX);
+
+  // Rows 1–3: W c = 0; row 4: Σ c = 1; rows 5 … 4+m: c_i − t ≥ 0.
+  glp_add_rows(lp.get(), 4 + m);
+  for (int r = 1; r <= 3; ++r) glp_set_row_bnds(lp.get(), r, GLP_FX, 0.0, 0.0);
+  glp_set_row_bnds(lp.get(), 4, GLP_FX, 1.0, 1.0);
+  for (int i = 0; i < m; ++i) glp_set_row_bnds(lp.get(), 5 + i, GLP_LO, 0.0, 0.0);
+
+  // Columns 1 … m: c_i ≥ 0; column m+1: t free, the objective.
+  glp_add_cols(lp.get(), m + 1);
+  for (int j = 1; j <= m; ++j) glp_set_col_bnds(lp.get(), j, GLP_LO, 0.0, 0.0);
+  glp_set_col_bnds(lp.get(), m + 1, GLP_FR, 0.0, 0.0);
+  glp_set_obj_coef(lp.get(), m + 1, 1.0);
+
+  // The constraint matrix in GLPK's 1-based triplet form.
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  const auto put = [&](int r, int c, double v) {
+    ia.push_back(r);
+    ja.push_back(c);
+    ar.push_back(v);
+  };
+  for (int j = 0; j < m; ++j) {
+    for (int r = 0; r < 3; ++r) {
+      if (cols[static_cast<std::size_t>(j)](r) != 0.0)
+        put(r + 1, j + 1, cols[static_cast<std::size_t>(j)](r));
+    }
+    put(4, j + 1, 1.0);
+    put(5 + j, j + 1, 1.0);
+    put(5 + j, m + 1, -1.0);
+  }
+  glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+
+  // Primal simplex, quiet, with tight feasibility tolerances.
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.presolve = GLP_OFF;
+  parm.tol_bnd = kGlpkTolerance;
+  parm.tol_dj = kGlpkTolerance;
+  check_glpk(glp_simplex(lp.get(), &parm), "glp_simplex");
+
+  // Infeasible: no nonnegative null vector. Optimal: the smallest c_i of the solution.
+  const int status = glp_get_status(lp.get());
+  if (status == GLP_NOFEAS) return -1.0;
+  if (status != GLP_OPT) check_glpk(status, "glp_get_status (not optimal)");
+  double t = glp_get_col_prim(lp.get(), 1);
+  for (int j = 2; j <= m; ++j) t = std::min(t, glp_get_col_prim(lp.get(), j));
+  return t;
+}
+
+}  // namespace
+
+double lp_force_closure_margin(std::span<const Wrench> w) {
+  const std::vector<Vec3> cols = normalised_columns(w);
+  if (cols.empty()) return -1.0;
+  return solve_margin_lp(cols);
+}
+
+bool lp_force_closure(std::span<const Wrench> w) {
+  const std::vector<Vec3> cols = normalised_columns(w);
+  if (cols.size() < 4 || !full_rank(cols)) return false;
+  return solve_margin_lp(cols) > kMarginTolerance;
+}
+
+}  // namespace fingergait::test_support
