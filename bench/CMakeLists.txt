@@ -1,1 +1,16 @@
+# The benchmarks: force-closure tests per second against the qhull and GLPK peers, and the
+# atlas sweep in cells per second (see bench/README.md for the measured figures).
+#
+# The peers live in fingergait_test_support (tests/support/), which tests/CMakeLists.txt
+# defines only when FINGERGAIT_BUILD_TESTS is on, so the benchmark needs the tests enabled
+# too; without them it is skipped with a message rather than failing the configure.
+if(NOT TARGET fingergait_test_support)
+  message(WARNING "fingergait_bench needs FINGERGAIT_BUILD_TESTS=ON (for the qhull and "
+                  "GLPK peers in tests/support); skipping the benchmark")
+  return()
+endif()
 
+add_executable(fingergait_bench fc_bench.cpp)
+target_link_libraries(fingergait_bench PRIVATE fingergait::core fingergait_test_support
+                      benchmark::benchmark)
+fingergait_target_defaults(fingergait_bench)

@@ -11,7 +11,8 @@
 // GL_GLEXT_PROTOTYPES and link PkgConfig::OSMesa; do not link libGL alongside it.
 //
 // Threads: OSMesa's current context is per thread; a context is used by one thread at a
-// time.
+// time. Leaks: Mesa 22's OSMesa never frees the internal framebuffer it makes for each
+// distinct size (no API releases it); LeakSanitizer runs use tests/render/lsan.supp.
 #pragma once
 
 #include <memory>

@@ -5,6 +5,8 @@
 // move-only. Free order matters: the CVODE memory, then the linear solver, the matrix and the
 // vectors, and the SUNContext last; OdeIntegrator declares its members in that order.
 //
+// SUNDIALS 6 API (SUNContext_Create takes a void* communicator; 7 changes it to SUNComm).
+//
 // Errors. Every SUNDIALS return code passes through check_flag(); a constructor whose C call
 // returns NULL throws std::runtime_error naming the call. Destructors never throw: the codes
 // of the free functions are ignored there (they can only fail on a NULL argument).
@@ -130,6 +132,8 @@ struct StepResult {
 // appended to the exceptions instead of printed. Rejects non-finite y0, tolerances and times
 // (std::invalid_argument). A right-hand side or root function that returns a non-finite
 // value stops the integration with std::runtime_error "... is not finite at t = <t>".
+// Movable (the CVODE user data points into a heap block that moves with it); a moved-from
+// integrator may only be destroyed or assigned to.
 class OdeIntegrator {
  public:
   OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0, const OdeOptions& options = {});

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package fingergait builds, tests and benchmarks with.
+# Idempotent: when everything is present it only checks, in well under a second.
+set -euo pipefail
+
+packages=(
+  cmake make g++ pkg-config git
+  libeigen3-dev libsundials-dev libbox2d-dev
+  libosmesa6-dev libegl1-mesa-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libgmp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev libglpk-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = installed ] || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install_deps: installing ${missing[*]}" >&2
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install_deps: need root (or sudo) to apt-get install ${missing[*]}" >&2; exit 1; }
+  as_root=(sudo)
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
