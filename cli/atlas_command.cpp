@@ -59,14 +59,17 @@ nlohmann::ordered_json atlas_json(const Curve& curve, double mu, const AtlasRequ
 }
 
 // Writes both files under temporary names first, so a failure leaves neither behind.
-void write_outputs(const std::filesystem::path& dir, const std::string& npy,
+void write_outputs(const std::filesystem::path& dir, const Atlas& atlas,
                    const std::string& json) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw InputError("--out: cannot create directory '" + dir.string() + "'");
   const std::filesystem::path npy_path = dir / "atlas.npy", json_path = dir / "atlas.json";
-  write_file_atomic(npy_path, npy);
+  const std::string header = npy_header_uint8(atlas.shape);
+  write_file_atomic(npy_path, {std::span<const char>(header.data(), header.size()),
+                               std::span<const char>(reinterpret_cast<const char*>(atlas.cells.data()),
+                                                     atlas.cells.size())});
   try {
     write_file_atomic(json_path, json);
   } catch (...) {
@@ -93,8 +96,7 @@ int run_atlas(const AtlasOptions& opt) {
   bar.reset();
   const auto t1 = std::chrono::steady_clock::now();
 
-  write_outputs(opt.out, npy_uint8(atlas.shape, atlas.cells),
-                atlas_json(*curve, mu, req, atlas).dump(2) + "\n");
+  write_outputs(opt.out, atlas, atlas_json(*curve, mu, req, atlas).dump(2) + "\n");
   const auto t2 = std::chrono::steady_clock::now();
 
   const AtlasCounts& c = atlas.counts;

@@ -20,13 +20,20 @@ struct FileCloser {
 }  // namespace
 
 void write_file_atomic(const std::filesystem::path& path, std::span<const char> bytes) {
+  write_file_atomic(path, {bytes});
+}
+
+void write_file_atomic(const std::filesystem::path& path,
+                       std::initializer_list<std::span<const char>> parts) {
   const std::filesystem::path tmp =
       path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
   {
     std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
     if (!f) throw InputError("cannot write '" + path.string() + "'");
-    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f.get()) == bytes.size() &&
-                    std::fflush(f.get()) == 0;
+    bool ok = true;
+    for (const std::span<const char> bytes : parts)
+      ok = ok && std::fwrite(bytes.data(), 1, bytes.size(), f.get()) == bytes.size();
+    ok = ok && std::fflush(f.get()) == 0;
     if (!ok || std::fclose(f.release()) != 0) {
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
@@ -45,9 +52,7 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
   write_file_atomic(path, std::span<const char>(text.data(), text.size()));
 }
 
-std::string npy_uint8(std::span<const std::size_t> shape, std::span<const std::uint8_t> data) {
-  // NumPy format 1.0: magic, version, little-endian header length, a Python dict literal
-  // padded with spaces and ended by '\n' so that the data starts at a multiple of 64.
+std::string npy_header_uint8(std::span<const std::size_t> shape) {
   std::string dict = "{'descr': '|u1', 'fortran_order': False, 'shape': (";
   for (std::size_t i = 0; i < shape.size(); ++i) {
     dict += std::to_string(shape[i]);
@@ -55,19 +60,21 @@ std::string npy_uint8(std::span<const std::size_t> shape, std::span<const std::u
   }
   dict += "), }";
   const std::size_t preamble = 10;
-  std::size_t total = preamble + dict.size() + 1;
+  const std::size_t total = preamble + dict.size() + 1;
   const std::size_t padded = (total + 63) / 64 * 64;
   dict.append(padded - total, ' ');
   dict += '\n';
   const auto header_len = static_cast<std::uint16_t>(dict.size());
-  std::string out;
-  out.reserve(padded + data.size());
-  out += "\x93NUMPY";
+  std::string out = "\x93NUMPY";
   out += static_cast<char>(1);
   out += static_cast<char>(0);
   out += static_cast<char>(header_len & 0xff);
   out += static_cast<char>(header_len >> 8);
-  out += dict;
+  return out + dict;
+}
+
+std::string npy_uint8(std::span<const std::size_t> shape, std::span<const std::uint8_t> data) {
+  std::string out = npy_header_uint8(shape);
   out.append(reinterpret_cast<const char*>(data.data()), data.size());
   return out;
 }

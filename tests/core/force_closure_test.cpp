@@ -102,6 +102,39 @@ TEST(ForceClosure, PositiveScalingKeepsTheVerdict) {
   }
 }
 
+TEST(ForceClosure, RealGraspsOneUlpAcrossTheBoundary) {
+  // Bisect u_2 over doubles until two adjacent doubles straddle the FC boundary of a real
+  // ellipse grasp: both verdicts must be those of exact arithmetic, and they differ.
+  const auto curve = make_ellipse(4, 2.5);
+  int boundaries = 0;
+  for (int k = 0; k < 40; ++k) {
+    const double u1 = 0.05 + 0.15 * k;
+    auto fc_at = [&](double u2) {
+      return force_closure(grasp_map(*curve, std::vector<double>{u1, u2}, 0.3));
+    };
+    // Scan for a verdict change, then bisect to adjacent doubles.
+    double lo = u1 + 0.01;
+    for (double hi = lo + 0.01; hi < u1 + kTwoPi - 0.01; lo = hi, hi += 0.01) {
+      if (fc_at(lo) == fc_at(hi)) continue;
+      double a = lo, b = hi;
+      while (std::nextafter(a, b) != b) {
+        const double mid = a + (b - a) / 2;
+        if (mid == a || mid == b) break;
+        (fc_at(mid) == fc_at(a) ? a : b) = mid;
+      }
+      for (const double u2 : {a, b}) {
+        const std::vector<Wrench> w = grasp_map(*curve, std::vector<double>{u1, u2}, 0.3);
+        ASSERT_EQ(force_closure_def31(w), exact_force_closure(w));
+        ASSERT_EQ(force_closure_fast(w), exact_force_closure(w));
+      }
+      EXPECT_NE(fc_at(a), fc_at(b));
+      EXPECT_EQ(std::nextafter(a, b), b) << "bisection reached adjacent doubles";
+      ++boundaries;
+    }
+  }
+  EXPECT_GE(boundaries, 30);
+}
+
 // Nguyen's test for two frictional contacts: force-closure iff the segment joining the
 // contact points lies strictly inside both friction cones.
 TEST(ForceClosure, NguyenTwoFingerTest) {

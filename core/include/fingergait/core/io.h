@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <vector>
@@ -14,8 +15,15 @@ namespace fingergait {
 // InputError naming the path when it cannot be written.
 void write_file_atomic(const std::filesystem::path& path, std::span<const char> bytes);
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
+// The same for a file made of several parts, written one after the other.
+void write_file_atomic(const std::filesystem::path& path,
+                       std::initializer_list<std::span<const char>> parts);
 
-// A NumPy .npy (format 1.0) image of a C-order uint8 array of the given shape.
+// The header of a NumPy .npy file (format 1.0) holding a C-order uint8 array of the given
+// shape: magic, version, header length, the dict, padded so the data starts at a multiple
+// of 64 bytes. The data follows it unchanged.
+std::string npy_header_uint8(std::span<const std::size_t> shape);
+// Header and data together.
 std::string npy_uint8(std::span<const std::size_t> shape, std::span<const std::uint8_t> data);
 
 // The shortest decimal string that reads back as the same double (std::to_chars).

@@ -1,0 +1,157 @@
+// Force-closure tests per second against the qhull and GLPK peers, and the atlas sweep in
+// cells per second (the benchmark section; results in bench/README.md).
+//
+// Force closure. For each n ∈ {3, 6, 12, 24} a fixed pool of kPoolSize grasps on the
+// ellipse (4, 2.5) with μ = 0.3: contacts from test_support::random_contacts (seeded,
+// circular separation ≥ 0.01), W = grasp_map (2n edge wrenches). Each benchmark cycles
+// through the pool, one test per iteration, and reports tests per second as
+// items_per_second. Counters: fc_fraction, the share of the pool that is force-closure
+// (exact verdict of force_closure); disagree, the pool grasps on which the method's
+// verdict differs from it (0 expected; the floating-point peers may differ on grasps
+// within their tolerance of an FC-surface).
+//
+// Atlas. compute_atlas on the same ellipse and μ, 3 fingers at N = 256 (N³ cells) and 2
+// fingers at N = 2048 (N² cells), on all hardware threads (threads = 0) and on one, timed
+// by wall clock; items_per_second is cells per second.
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "fingergait/core/atlas.h"
+#include "fingergait/core/curve.h"
+#include "fingergait/core/force_closure.h"
+#include "fingergait/core/types.h"
+#include "fingergait/core/wrench.h"
+#include "support/lp_force_closure.h"
+#include "support/qhull_force_closure.h"
+#include "support/random_grasps.h"
+
+namespace fingergait {
+namespace {
+
+constexpr double kEllipseA = 4.0;
+constexpr double kEllipseB = 2.5;
+constexpr double kMu = 0.3;
+constexpr double kMinSeparation = 0.01;
+constexpr std::size_t kPoolSize = 1024;  // a power of two: the cycle index is masked
+constexpr std::uint64_t kSeed = 20240531;
+
+const Curve& ellipse() {
+  static const std::shared_ptr<const Curve> curve = make_ellipse(kEllipseA, kEllipseB);
+  return *curve;
+}
+
+struct Pool {
+  std::vector<std::vector<Wrench>> grasps;  // grasp_map of each pool grasp
+  std::vector<bool> verdict;                // force_closure of each
+  double fc_fraction = 0.0;
+};
+
+// The pool for n contacts, built once per n from its own seed (so each n's pool does not
+// depend on which other benchmarks ran first).
+const Pool& pool(int n) {
+  static std::array<std::unique_ptr<Pool>, 64> pools;
+  std::unique_ptr<Pool>& slot = pools.at(static_cast<std::size_t>(n));
+  if (!slot) {
+    auto p = std::make_unique<Pool>();
+    test_support::Rng rng(kSeed + static_cast<std::uint64_t>(n));
+    std::size_t fc = 0;
+    for (std::size_t i = 0; i < kPoolSize; ++i) {
+      const std::vector<double> q = test_support::random_contacts(rng, n, kMinSeparation);
+      p->grasps.push_back(grasp_map(ellipse(), q, kMu));
+      const bool v = force_closure(p->grasps.back());
+      p->verdict.push_back(v);
+      fc += v ? 1 : 0;
+    }
+    p->fc_fraction = static_cast<double>(fc) / kPoolSize;
+    slot = std::move(p);
+  }
+  return *slot;
+}
+
+// The methods compared, each behind a thin wrapper so that the call is direct.
+struct Def31 {
+  static bool test(std::span<const Wrench> w) { return force_closure_def31(w); }
+};
+struct Fast {
+  static bool test(std::span<const Wrench> w) { return force_closure_fast(w); }
+};
+struct Dispatch {
+  static bool test(std::span<const Wrench> w) { return force_closure(w); }
+};
+struct Qhull {
+  static bool test(std::span<const Wrench> w) { return test_support::qhull_force_closure(w); }
+};
+struct Glpk {
+  static bool test(std::span<const Wrench> w) { return test_support::lp_force_closure(w); }
+};
+
+template <class Method>
+void BM_ForceClosure(benchmark::State& state) {
+  const Pool& p = pool(static_cast<int>(state.range(0)));
+
+  // Agreement with the exact verdict over the whole pool, outside the timed loop.
+  std::size_t disagree = 0;
+  for (std::size_t i = 0; i < kPoolSize; ++i)
+    disagree += Method::test(p.grasps[i]) != p.verdict[i] ? 1 : 0;
+
+  // One test per iteration, cycling through the pool.
+  std::size_t i = 0;
+  for (auto _ : state) {
+    bool fc = Method::test(p.grasps[i]);
+    benchmark::DoNotOptimize(fc);
+    i = (i + 1) & (kPoolSize - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["fc_fraction"] = p.fc_fraction;
+  state.counters["disagree"] = static_cast<double>(disagree);
+}
+
+void fc_args(benchmark::internal::Benchmark* b) {
+  b->ArgName("n");
+  for (int n : {3, 6, 12, 24}) b->Arg(n);
+}
+
+BENCHMARK_TEMPLATE(BM_ForceClosure, Def31)->Apply(fc_args);
+BENCHMARK_TEMPLATE(BM_ForceClosure, Fast)->Apply(fc_args);
+BENCHMARK_TEMPLATE(BM_ForceClosure, Dispatch)->Apply(fc_args);
+BENCHMARK_TEMPLATE(BM_ForceClosure, Qhull)->Apply(fc_args);
+BENCHMARK_TEMPLATE(BM_ForceClosure, Glpk)->Apply(fc_args);
+
+// Args: fingers, res, threads (0: all hardware threads).
+void BM_AtlasSweep(benchmark::State& state) {
+  AtlasRequest req;
+  req.fingers = static_cast<int>(state.range(0));
+  req.res = static_cast<int>(state.range(1));
+  req.threads = static_cast<int>(state.range(2));
+  std::uint64_t cells = 0, force_closure_cells = 0;
+  for (auto _ : state) {
+    const Atlas atlas = compute_atlas(ellipse(), kMu, req);
+    benchmark::DoNotOptimize(atlas.cells.data());
+    cells += atlas.counts.cells;
+    force_closure_cells = atlas.counts.force_closure;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(cells));
+  state.counters["fc_fraction"] =
+      static_cast<double>(force_closure_cells) /
+      static_cast<double>(cells / static_cast<std::uint64_t>(state.iterations()));
+}
+
+BENCHMARK(BM_AtlasSweep)
+    ->ArgNames({"fingers", "res", "threads"})
+    ->Args({3, 256, 0})
+    ->Args({3, 256, 1})
+    ->Args({2, 2048, 0})
+    ->Args({2, 2048, 1})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace fingergait
+
+BENCHMARK_MAIN();
