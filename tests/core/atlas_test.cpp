@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <optional>
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/force_closure.h"
@@ -16,6 +17,15 @@
 
 namespace fingergait {
 namespace {
+
+AtlasRequest request(int fingers, int res, std::optional<double> slice = {}, int threads = 0) {
+  AtlasRequest r;
+  r.fingers = fingers;
+  r.res = res;
+  r.slice_u3 = slice;
+  r.threads = threads;
+  return r;
+}
 
 // The value of one 3-finger cell from FCGRASPID directly.
 std::uint8_t direct_value(const Curve& curve, double mu, const std::vector<double>& q) {
@@ -33,7 +43,7 @@ std::uint8_t direct_value(const Curve& curve, double mu, const std::vector<doubl
 TEST(Atlas, TwoFingersMatchDirectTest) {
   for (const auto& curve : {make_ellipse(4, 2.5), make_superellipse(3, 2, 6)}) {
     const int n = 97;
-    const Atlas a = compute_atlas(*curve, 0.3, {.fingers = 2, .res = n});
+    const Atlas a = compute_atlas(*curve, 0.3, request(2, n));
     ASSERT_EQ(a.shape, (std::vector<std::size_t>{97, 97}));
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
@@ -47,7 +57,7 @@ TEST(Atlas, TwoFingersMatchDirectTest) {
 TEST(Atlas, ThreeFingersMatchFcGraspId) {
   const auto curve = make_ellipse(4, 2.5);
   const int n = 24;
-  const Atlas a = compute_atlas(*curve, 0.3, {.fingers = 3, .res = n, .threads = 2});
+  const Atlas a = compute_atlas(*curve, 0.3, request(3, n, std::nullopt, 2));
   ASSERT_EQ(a.cells.size(), static_cast<std::size_t>(n * n * n));
   std::uint64_t triple = 0;
   for (int i = 0; i < n; ++i)
@@ -74,7 +84,7 @@ TEST(Atlas, DiskFc2SetsAreTheAnalyticStrips) {
   const double mu = 0.3;
   const double crit = 2.0 * std::atan(1.0 / mu);
   const int n = 64;
-  const Atlas a = compute_atlas(*disk, mu, {.fingers = 3, .res = n});
+  const Atlas a = compute_atlas(*disk, mu, request(3, n));
   auto strip = [&](int i, int j) {
     return std::fabs(std::remainder(atlas_cell_u(i, n) - atlas_cell_u(j, n), kTwoPi)) > crit;
   };
@@ -100,9 +110,9 @@ TEST(Atlas, DiskFc2SetsAreTheAnalyticStrips) {
 TEST(Atlas, SliceEqualsVolumeAtCellCentre) {
   const auto curve = make_ellipse(4, 2.5);
   const int n = 40;
-  const Atlas vol = compute_atlas(*curve, 0.3, {.fingers = 3, .res = n});
+  const Atlas vol = compute_atlas(*curve, 0.3, request(3, n));
   for (const int k : {0, 7, 23}) {
-    const Atlas s = compute_atlas(*curve, 0.3, {.fingers = 3, .res = n, .slice_u3 = atlas_cell_u(k, n)});
+    const Atlas s = compute_atlas(*curve, 0.3, request(3, n, atlas_cell_u(k, n)));
     ASSERT_EQ(s.shape, (std::vector<std::size_t>{40, 40}));
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
@@ -113,19 +123,19 @@ TEST(Atlas, SliceEqualsVolumeAtCellCentre) {
 
 TEST(Atlas, ThreadCountDoesNotChangeTheResult) {
   const auto curve = make_superellipse(3, 2, 4);
-  const Atlas one = compute_atlas(*curve, 0.5, {.fingers = 3, .res = 48, .threads = 1});
-  const Atlas two = compute_atlas(*curve, 0.5, {.fingers = 3, .res = 48, .threads = 3});
+  const Atlas one = compute_atlas(*curve, 0.5, request(3, 48, std::nullopt, 1));
+  const Atlas two = compute_atlas(*curve, 0.5, request(3, 48, std::nullopt, 3));
   EXPECT_EQ(one.cells, two.cells);
 }
 
 TEST(Atlas, BadRequestsAreRefused) {
   const auto curve = make_ellipse(4, 2.5);
-  EXPECT_THROW(compute_atlas(*curve, 0.3, {.fingers = 4, .res = 8}), InputError);
-  EXPECT_THROW(compute_atlas(*curve, 0.3, {.fingers = 2, .res = 1}), InputError);
-  EXPECT_THROW(compute_atlas(*curve, 0.3, {.fingers = 3, .res = 5000}), InputError);
-  EXPECT_THROW(compute_atlas(*curve, -0.3, {.fingers = 2, .res = 8}), InputError);
-  EXPECT_THROW(compute_atlas(*curve, 0.3, {.fingers = 2, .res = 8, .slice_u3 = 1.0}), InputError);
-  EXPECT_THROW(compute_atlas(*curve, 0.3, {.fingers = 3, .res = 8, .slice_u3 = NAN}), InputError);
+  EXPECT_THROW(compute_atlas(*curve, 0.3, request(4, 8)), InputError);
+  EXPECT_THROW(compute_atlas(*curve, 0.3, request(2, 1)), InputError);
+  EXPECT_THROW(compute_atlas(*curve, 0.3, request(3, 5000)), InputError);
+  EXPECT_THROW(compute_atlas(*curve, -0.3, request(2, 8)), InputError);
+  EXPECT_THROW(compute_atlas(*curve, 0.3, request(2, 8, 1.0)), InputError);
+  EXPECT_THROW(compute_atlas(*curve, 0.3, request(3, 8, NAN)), InputError);
 }
 
 }  // namespace

@@ -84,7 +84,9 @@ TEST(GraspModes, ThreeContactsHaveOnlyFc2OrFc3Modes) {
     const auto q = test_support::random_contacts(rng, 3, 0.05);
     const std::vector<ContactMask> modes = fc_grasp_id(grasp_map(*curve, q, 0.3));
     const bool triple = std::find(modes.begin(), modes.end(), ContactMask{7}) != modes.end();
-    if (triple) ASSERT_EQ(modes.size(), 1u) << "an FC-3 mode excludes FC-2 modes";
+    if (triple) {
+      ASSERT_EQ(modes.size(), 1u) << "an FC-3 mode excludes FC-2 modes";
+    }
     for (const ContactMask m : modes) ASSERT_TRUE(std::popcount(m) == 2 || m == 7);
   }
 }

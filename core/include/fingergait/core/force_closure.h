@@ -28,14 +28,16 @@ namespace fingergait {
 // wrenches with an early exit. O(m³) in the worst case.
 bool force_closure_def31(std::span<const Wrench> w);
 
-// The same verdict in O(m²): a supporting plane, if there is one, can be turned about the
-// origin until it contains some w_i; it then supports W iff the projections of W onto
-// the plane w_i^⊥ lie in a closed half-plane of it, which a linear scan decides with the
-// same exact TSP signs (orient2d of projections onto w_i^⊥ is sign det[w_i, a, b]).
+// The same verdict in expected O(m): an incremental (Seidel-style) linear program for a
+// supporting normal h ≠ 0 with h · w ≥ 0 for every w, in a fixed pseudo-random order.
+// h is always kept as the cross product of two exact vectors, so every decision is an
+// exact TSP sign; when a wrench violates h, the new h is sought on its plane, a 2-D
+// half-plane problem solved by a linear scan. A prefix that admits no h positively spans
+// R³ and ends the test early, which is why force-closure sets are the cheap ones.
 bool force_closure_fast(std::span<const Wrench> w);
 
-// The test to use: Definition 3.1 for small sets, where its early exits win, the O(m²)
-// test above them. Both give the same verdict.
+// The test to use: Definition 3.1 for small sets, where its early exits win, the
+// incremental test above them. Both give the same verdict.
 bool force_closure(std::span<const Wrench> w);
 
 // The Ferrari–Canny L1 margin ε: the radius of the largest origin-centred ball inside the
