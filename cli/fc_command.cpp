@@ -79,8 +79,8 @@ std::vector<double> parse_contacts(const std::string& text) {
 
 int run_fc(const FcOptions& opt) {
   if (!opt.wrenches.empty()) {
-    if (!opt.object.empty() || !opt.contacts.empty())
-      throw InputError("--wrenches cannot be combined with --object or --contacts");
+    if (!opt.object.empty() || !opt.mu.empty() || !opt.contacts.empty())
+      throw InputError("--wrenches cannot be combined with --object, --mu or --contacts");
     const std::vector<Wrench> w = read_wrenches(opt.wrenches);
     nlohmann::ordered_json out;
     out["force_closure"] = force_closure(w);

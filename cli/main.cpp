@@ -3,15 +3,52 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "commands.h"
 #include "fingergait/core/error.h"
+
+namespace {
+
+// Prints "fingergait: MESSAGE" as one line: a newline or other control character that the
+// message quotes from the input is written as \n or \xHH.
+void print_error(const char* message) {
+  std::string line = "fingergait: ";
+  for (const char* p = message; *p; ++p) {
+    const unsigned char c = static_cast<unsigned char>(*p);
+    if (c == '\n') {
+      line += "\\n";
+    } else if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      line += hex;
+    } else {
+      line += *p;
+    }
+  }
+  line += '\n';
+  std::fputs(line.c_str(), stderr);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   namespace cli = fingergait::cli;
   CLI::App app{"fingergait: force closure, rolling manipulation and finger gaits of planar objects"};
   app.require_subcommand(1);
   const cli::Command commands[] = {cli::add_fc_command(app), cli::add_atlas_command(app)};
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      known |= sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      print_error(("unknown command '" + std::string(argv[1]) + "' (commands: " + names + ")").c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -21,17 +58,17 @@ int main(int argc, char** argv) {
     std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
     return 0;
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "fingergait: %s\n", e.what());
+    print_error(e.what());
     return 2;
   }
   try {
     for (const cli::Command& run : commands)
       if (const int rc = run(); rc >= 0) return rc;
   } catch (const fingergait::InputError& e) {
-    std::fprintf(stderr, "fingergait: %s\n", e.what());
+    print_error(e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "fingergait: internal error: %s\n", e.what());
+    print_error((std::string("internal error: ") + e.what()).c_str());
     return 1;
   }
   return 2;

@@ -1,4 +1,4 @@
-// Tests the fingergait program (cli/): the fc and atlas output formats against the core API, determinism, and each kind of bad input.
+// Tests the fingergait program (cli/): fc and atlas formats against the core API, bad input.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
@@ -113,7 +113,8 @@ void parse_npy(const std::string& bytes, Npy& npy) {
   ASSERT_EQ(bytes[6], 1) << "major version";
   ASSERT_EQ(bytes[7], 0) << "minor version";
   const std::size_t header_len = static_cast<unsigned char>(bytes[8]) |
-                                 static_cast<std::size_t>(static_cast<unsigned char>(bytes[9])) << 8;
+                                 static_cast<std::size_t>(static_cast<unsigned char>(bytes[9]))
+                                     << 8;
   const std::size_t offset = 10 + header_len;
   ASSERT_LE(offset, bytes.size());
   EXPECT_EQ(offset % 64, 0u) << "data offset " << offset;
@@ -126,7 +127,7 @@ void parse_npy(const std::string& bytes, Npy& npy) {
   EXPECT_NE(dict.find("'descr':'|u1'"), std::string::npos) << header;
   EXPECT_NE(dict.find("'fortran_order':False"), std::string::npos) << header;
   ASSERT_EQ(dict.front(), '{') << header;
-  ASSERT_TRUE(dict.ends_with("}") ) << header;
+  ASSERT_TRUE(dict.ends_with("}")) << header;
   const std::size_t s = dict.find("'shape':(");
   ASSERT_NE(s, std::string::npos) << header;
   const std::size_t open = s + 9, close = dict.find(')', open);
@@ -152,8 +153,8 @@ class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("fingergait_cli_test_" + std::to_string(::getpid()) +
-                                        "_" + info->name());
+    dir_ = fs::temp_directory_path() /
+           ("fingergait_cli_test_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -164,7 +165,8 @@ class CliTest : public ::testing::Test {
 
   // Runs fingergait with `args`, standard input from `input`, and captures both outputs.
   RunResult run(const std::vector<std::string>& args, const fs::path& input = "/dev/null") {
-    const std::string out_path = (dir_ / ".stdout").string(), err_path = (dir_ / ".stderr").string();
+    const std::string out_path = (dir_ / ".stdout").string(),
+                      err_path = (dir_ / ".stderr").string();
     const std::string in_path = input.string();
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
@@ -243,8 +245,8 @@ class CliTest : public ::testing::Test {
   // Checks one `fc --json` run against the core API on the same doubles.
   void check_fc_json(const std::string& spec, double mu, const std::vector<double>& q,
                      bool* force_closure_out = nullptr) {
-    const std::vector<std::string> args{"fc",         "--object",         spec, "--mu",
-                                        shortest(mu), "--contacts", join_doubles(q), "--json"};
+    const std::vector<std::string> args{
+        "fc", "--object", spec, "--mu", shortest(mu), "--contacts", join_doubles(q), "--json"};
     SCOPED_TRACE("fingergait " + join(args, " "));
     const RunResult r = run(args);
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -337,8 +339,8 @@ TEST_F(CliTest, FcJsonExample) {
   // Opposite fingers on the major axis are FC-2; four fingers give several modes.
   check_fc_json("ellipse:4,2.5", 0.3, {0.0, 3.141592653589793}, &fc);
   EXPECT_TRUE(fc);
-  check_fc_json("ellipse:4,2.5", 0.3, {0.0, 1.5707963267948966, 3.141592653589793, 4.71238898038469},
-                &fc);
+  check_fc_json("ellipse:4,2.5", 0.3,
+                {0.0, 1.5707963267948966, 3.141592653589793, 4.71238898038469}, &fc);
   EXPECT_TRUE(fc);
 }
 
@@ -384,14 +386,15 @@ TEST_F(CliTest, FcInWords) {
   const auto modes = api_modes(grasp_map(*curve, q, 0.3));
   ASSERT_GE(modes.size(), 2u);
   std::string text = r.out;
-  for (std::size_t at; (at = text.find(contacts)) != std::string::npos;) text.erase(at, contacts.size());
+  for (std::size_t at; (at = text.find(contacts)) != std::string::npos;)
+    text.erase(at, contacts.size());
   EXPECT_NE(text.find("force-closure"), std::string::npos) << r.out;
   EXPECT_EQ(text.find("not force-closure"), std::string::npos) << r.out;
   for (const auto& m : modes) {
     std::vector<std::string> parts;
     for (const int i : m) parts.push_back(std::to_string(i));
-    EXPECT_NE(text.find(join(parts, ",")), std::string::npos) << "mode " << join(parts, ",")
-                                                               << " missing: " << r.out;
+    EXPECT_NE(text.find(join(parts, ",")), std::string::npos)
+        << "mode " << join(parts, ",") << " missing: " << r.out;
   }
   EXPECT_NE(r.out.front(), '{') << "words, not JSON: " << r.out;
 
@@ -487,8 +490,9 @@ TEST_F(CliTest, AtlasThreeFingersVolumeAndSlice) {
   {
     const fs::path out = dir_ / "a3";
     std::string npy_bytes, json_text;
-    run_atlas(cat(cat({"atlas"}, kEllipse), {"--fingers", "3", "--res", "24", "--out", out.string()}),
-              npy_bytes, json_text);
+    run_atlas(
+        cat(cat({"atlas"}, kEllipse), {"--fingers", "3", "--res", "24", "--out", out.string()}),
+        npy_bytes, json_text);
     if (HasFatalFailure()) return;
     Npy npy;
     parse_npy(npy_bytes, npy);
@@ -546,8 +550,8 @@ TEST_F(CliTest, AtlasThreeFingersVolumeAndSlice) {
     EXPECT_EQ(j.value("shape", std::vector<int>{}), (std::vector<int>{24, 24}));
     bool slice_recorded = false;
     for (const auto& item : j.items())
-      slice_recorded |= item.key().find("slice") != std::string::npos &&
-                        item.value().is_number() && item.value().get<double>() == 1.0;
+      slice_recorded |= item.key().find("slice") != std::string::npos && item.value().is_number() &&
+                        item.value().get<double>() == 1.0;
     EXPECT_TRUE(slice_recorded) << json_text;
   }
 }
@@ -626,9 +630,9 @@ TEST_F(CliTest, BadContacts) {
       {"a,b", {"--contacts", "a"}},
   };
   for (const auto& [contacts, needles] : cases)
-    expect_bad_input({"fc", "--object", "ellipse:4,2.5", "--mu", "0.3", "--contacts", contacts,
-                      "--json"},
-                     needles);
+    expect_bad_input(
+        {"fc", "--object", "ellipse:4,2.5", "--mu", "0.3", "--contacts", contacts, "--json"},
+        needles);
 }
 
 TEST_F(CliTest, BadAtlasParameters) {
@@ -660,8 +664,8 @@ TEST_F(CliTest, BadAtlasParameters) {
 
 TEST_F(CliTest, BadWrenchFile) {
   const fs::path two = dir_ / "two.txt", word = dir_ / "word.txt", empty = dir_ / "empty.txt",
-                 comments = dir_ / "comments.txt", four = dir_ / "four.txt",
-                 nan = dir_ / "nan.txt", missing = dir_ / "missing.txt";
+                 comments = dir_ / "comments.txt", four = dir_ / "four.txt", nan = dir_ / "nan.txt",
+                 missing = dir_ / "missing.txt";
   write_file(two, "1 0 0\n0 1\n0 0 1\n");
   write_file(word, "1 0 0\nhello\n");
   write_file(empty, "");
@@ -669,14 +673,13 @@ TEST_F(CliTest, BadWrenchFile) {
   write_file(four, "1 0 0 0\n");
   write_file(nan, "1 0 nan\n");
   for (const auto& [path, needles] :
-       std::vector<std::pair<fs::path, std::vector<std::string>>>{
-           {two, {two.string(), "line 2"}},
-           {word, {word.string(), "line 2"}},
-           {empty, {empty.string()}},
-           {comments, {comments.string()}},
-           {four, {four.string(), "line 1"}},
-           {nan, {nan.string(), "nan"}},
-           {missing, {missing.string()}}}) {
+       std::vector<std::pair<fs::path, std::vector<std::string>>>{{two, {two.string(), "line 2"}},
+                                                                  {word, {word.string(), "line 2"}},
+                                                                  {empty, {empty.string()}},
+                                                                  {comments, {comments.string()}},
+                                                                  {four, {four.string(), "line 1"}},
+                                                                  {nan, {nan.string(), "nan"}},
+                                                                  {missing, {missing.string()}}}) {
     expect_bad_input({"fc", "--wrenches", path.string()}, needles);
     if (path != missing) expect_bad_input({"fc", "--wrenches", "-"}, {}, path);
   }
@@ -689,13 +692,15 @@ TEST_F(CliTest, UnwritableOut) {
   const fs::path json_is_dir = dir_ / "json_is_dir", npy_is_dir = dir_ / "npy_is_dir";
   fs::create_directories(json_is_dir / "atlas.json");
   fs::create_directories(npy_is_dir / "atlas.npy");
-  for (const fs::path& out : {file / "sub", file, fs::path("/proc/forbidden"), json_is_dir, npy_is_dir}) {
+  for (const fs::path& out :
+       {file / "sub", file, fs::path("/proc/forbidden"), json_is_dir, npy_is_dir}) {
     const std::vector<std::string> needle =
-        out == json_is_dir ? std::vector<std::string>{"atlas.json"}
+        out == json_is_dir  ? std::vector<std::string>{"atlas.json"}
         : out == npy_is_dir ? std::vector<std::string>{"atlas.npy"}
                             : std::vector<std::string>{out.string()};
-    expect_bad_input(cat(cat({"atlas"}, kEllipse), {"--fingers", "2", "--res", "8", "--out", out.string()}),
-                     needle);
+    expect_bad_input(
+        cat(cat({"atlas"}, kEllipse), {"--fingers", "2", "--res", "8", "--out", out.string()}),
+        needle);
   }
   EXPECT_EQ(read_file(file), "not a directory\n");
   EXPECT_FALSE(fs::exists(json_is_dir / "atlas.npy"));
@@ -703,18 +708,22 @@ TEST_F(CliTest, UnwritableOut) {
 
 TEST_F(CliTest, UnknownAndMissingFlags) {
   const std::string out = (dir_ / "out").string();
-  expect_bad_input({"fc", "--object", "ellipse:4,2.5", "--mu", "0.3", "--contacts", "0,2", "--bogus"},
-                   {"--bogus"});
-  expect_bad_input(cat(cat({"atlas"}, kEllipse), {"--fingers", "2", "--res", "8", "--out", out, "--bogus"}),
-                   {"--bogus"});
+  expect_bad_input(
+      {"fc", "--object", "ellipse:4,2.5", "--mu", "0.3", "--contacts", "0,2", "--bogus"},
+      {"--bogus"});
+  expect_bad_input(
+      cat(cat({"atlas"}, kEllipse), {"--fingers", "2", "--res", "8", "--out", out, "--bogus"}),
+      {"--bogus"});
   expect_bad_input({"fc", "--object", "ellipse:4,2.5", "--mu", "0.3"}, {"--contacts"});
   expect_bad_input({"fc", "--object", "ellipse:4,2.5", "--contacts", "0,2"}, {"--mu"});
   expect_bad_input({"fc", "--mu", "0.3", "--contacts", "0,2"}, {"--object"});
   expect_bad_input({"fc", "--wrenches"}, {"--wrenches"});
   expect_bad_input(cat(cat({"atlas"}, kEllipse), {"--fingers", "2", "--res", "8"}), {"--out"});
-  expect_bad_input({"atlas", "--mu", "0.3", "--fingers", "2", "--res", "8", "--out", out}, {"--object"});
-  expect_bad_input({"atlas", "--object", "ellipse:4,2.5", "--fingers", "2", "--res", "8", "--out", out},
-                   {"--mu"});
+  expect_bad_input({"atlas", "--mu", "0.3", "--fingers", "2", "--res", "8", "--out", out},
+                   {"--object"});
+  expect_bad_input(
+      {"atlas", "--object", "ellipse:4,2.5", "--fingers", "2", "--res", "8", "--out", out},
+      {"--mu"});
   expect_bad_input(cat(cat({"atlas"}, kEllipse), {"--res", "8", "--out", out}), {"--fingers"});
   expect_bad_input(cat(cat({"atlas"}, kEllipse), {"--fingers", "2", "--out", out}), {"--res"});
   expect_bad_input({}, {});
