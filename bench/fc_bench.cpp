@@ -12,7 +12,9 @@
 //
 // Atlas. compute_atlas on the same ellipse and μ, 3 fingers at N = 256 (N³ cells) and 2
 // fingers at N = 2048 (N² cells), on all hardware threads (threads = 0) and on one, timed
-// by wall clock; items_per_second is cells per second.
+// by wall clock; items_per_second is cells per second. The progress:1 rows pass a progress
+// callback (a no-op), as the CLI does, which changes how compute_atlas schedules its
+// threads.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -123,15 +125,18 @@ BENCHMARK_TEMPLATE(BM_ForceClosure, Dispatch)->Apply(fc_args);
 BENCHMARK_TEMPLATE(BM_ForceClosure, Qhull)->Apply(fc_args);
 BENCHMARK_TEMPLATE(BM_ForceClosure, Glpk)->Apply(fc_args);
 
-// Args: fingers, res, threads (0: all hardware threads).
+// Args: fingers, res, threads (0: all hardware threads), progress (1: pass a callback).
 void BM_AtlasSweep(benchmark::State& state) {
   AtlasRequest req;
   req.fingers = static_cast<int>(state.range(0));
   req.res = static_cast<int>(state.range(1));
   req.threads = static_cast<int>(state.range(2));
+  const ProgressFn progress =
+      state.range(3) != 0 ? ProgressFn([](double fraction) { benchmark::DoNotOptimize(fraction); })
+                          : ProgressFn();
   std::uint64_t cells = 0, force_closure_cells = 0;
   for (auto _ : state) {
-    const Atlas atlas = compute_atlas(ellipse(), kMu, req);
+    const Atlas atlas = compute_atlas(ellipse(), kMu, req, progress);
     benchmark::DoNotOptimize(atlas.cells.data());
     cells += atlas.counts.cells;
     force_closure_cells = atlas.counts.force_closure;
@@ -143,11 +148,12 @@ void BM_AtlasSweep(benchmark::State& state) {
 }
 
 BENCHMARK(BM_AtlasSweep)
-    ->ArgNames({"fingers", "res", "threads"})
-    ->Args({3, 256, 0})
-    ->Args({3, 256, 1})
-    ->Args({2, 2048, 0})
-    ->Args({2, 2048, 1})
+    ->ArgNames({"fingers", "res", "threads", "progress"})
+    ->Args({3, 256, 0, 0})
+    ->Args({3, 256, 1, 0})
+    ->Args({3, 256, 0, 1})
+    ->Args({2, 2048, 0, 0})
+    ->Args({2, 2048, 1, 0})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

@@ -9,4 +9,5 @@ fingergait_add_library(render
   PRIVATE_DEPS
     PkgConfig::OSMesa
     PkgConfig::EGL
-    PNG::PNG)
+    PNG::PNG
+    Freetype::Freetype)

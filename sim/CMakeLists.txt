@@ -11,4 +11,4 @@ fingergait_add_library(sim
     SUNDIALS::nvecserial_shared
     SUNDIALS::sunmatrixdense_shared
     SUNDIALS::sunlinsoldense_shared
-  PRIVATE_DEPS box2d::box2d)
+  PRIVATE_DEPS box2d::box2d yaml-cpp)

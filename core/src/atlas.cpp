@@ -3,10 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
-#include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <mutex>
 #include <string>
 #include <thread>
 
@@ -129,34 +126,24 @@ const SixFaces& six_faces() {
   return faces;
 }
 
-// Runs body(row) for row = 0 … rows−1 on `threads` threads, reporting progress from the
-// calling thread.
+// Runs body(row) for row = 0 … rows−1 on `threads` threads, the calling thread among
+// them; it reports progress between its own rows.
 template <class Body>
 void parallel_rows(int rows, int threads, const ProgressFn& progress, Body body) {
   std::atomic<int> next{0};
   std::atomic<int> done{0};
-  auto worker = [&] {
+  auto work = [&](bool report) {
     for (int r = next++; r < rows; r = next++) {
       body(r);
-      ++done;
+      const int finished = ++done;
+      if (report) progress(static_cast<double>(finished) / rows);
     }
   };
   std::vector<std::jthread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  if (!progress) {
-    worker();
-    return;
-  }
-  // The calling thread reports while the others work, then joins in.
-  if (threads > 1) {
-    while (done.load() < rows && next.load() < rows) {
-      progress(static_cast<double>(done.load()) / rows);
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-  }
-  worker();
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, false);
+  work(static_cast<bool>(progress));
   for (auto& t : pool) t.join();
-  progress(1.0);
+  if (progress) progress(1.0);
 }
 
 void check_request(double mu, const AtlasRequest& req) {

@@ -1,0 +1,34 @@
+// Kinematics of the planar 3R fingers (model.h): forward kinematics, the Jacobian of the
+// fingertip body, and inverse kinematics that puts a fingertip in contact with the object.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "fingergait/sim/model.h"
+
+namespace fingergait::sim {
+
+// Forward kinematics of one finger:
+//   φ_j = base angle + q_1 + … + q_j,
+//   p_WJ1 = base position,  p_WJ(j+1) = p_WJj + l_j (cos φ_j, sin φ_j),
+//   c = p_WJ4, the tip centre.
+// J maps q̇ to the tip body's twist (ċ_x, ċ_y, φ̇_3):
+//   ∂c/∂q_k = Σ_{j ≥ k} l_j (−sin φ_j, cos φ_j),  ∂φ_3/∂q_k = 1.
+// det J = l_1 l_2 sin(q_2): singular when links 1 and 2 are aligned.
+struct FingerKinematics {
+  std::array<Vec2, 4> joints;  // p_W of joints 1, 2, 3 and of the tip centre
+  std::array<double, 3> phi{};   // link angles φ_1, φ_2, φ_3 in W
+  Eigen::Matrix3d J;             // rows: ċ_x, ċ_y, φ̇_3
+  const Vec2& tip_centre() const { return joints[3]; }
+};
+FingerKinematics forward_kinematics(const FingerModel& finger, const std::array<double, 3>& q);
+
+// All joint solutions that put the tip centre at c_W with link 3 along φ_3: the wrist
+// w = c − l_3 (cos φ_3, sin φ_3) solved for the 2R chain of links 1, 2 (elbow +1 / −1);
+// none when w is out of reach. Angles are wrapped to (−π, π].
+std::vector<std::array<double, 3>> inverse_kinematics(const FingerModel& finger, const Vec2& c_W,
+                                                      double phi3);
+
+}  // namespace fingergait::sim

@@ -1,0 +1,73 @@
+// The fixed problem (Model) and the changing state (State) of a rolling-manipulation run.
+//
+// Frames follow fingergait/contact/pose.h: W world, O object, B_i the base of finger i,
+// L_ij link j of finger i. The object's boundary is the core curve p_O(u) (curve.h).
+//
+// A finger is a planar 3R chain: its base frame B_i sits at base = (x, y, angle) in W;
+// link 1 turns by q_1 from the base's x-axis, link j by q_j from link j − 1 (relative
+// joint angles), so link j points along φ_j = angle + q_1 + … + q_j. Joint j sits at the
+// proximal end of link j; the circular fingertip of radius tip_radius is centred at the
+// distal end of link 3 and rigidly attached to link 3.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fingergait/contact/pose.h"
+#include "fingergait/core/curve.h"
+
+namespace fingergait::sim {
+
+struct JointLimits {
+  double lower = 0.0;  // rad
+  double upper = 0.0;  // rad, lower < upper
+};
+
+struct FingerModel {
+  Pose2 X_WB;                          // base pose in the world
+  std::array<double, 3> links{};       // link lengths l_1, l_2, l_3 > 0
+  double link_width = 0.2;             // links are rectangles of this width, centred on the axis
+  double tip_radius = 0.7;             // r > 0
+  std::array<std::optional<JointLimits>, 3> limits;  // none: the joint turns freely
+};
+
+struct IntegratorSettings {
+  enum class Method { adams, bdf };
+  Method method = Method::adams;
+  double rtol = 1e-10;
+  double atol = 1e-12;
+  long max_steps = 200000;  // per phase
+};
+
+struct Model {
+  std::shared_ptr<const Curve> curve;  // the object's boundary in O
+  double mu = 0.3;
+  std::vector<FingerModel> fingers;
+  IntegratorSettings integrator;
+  // Rolling stops when a clearance between bodies that must not touch falls to this.
+  double clearance_threshold = 0.05;
+  // The largest distance between the true curve and the convex pieces that represent it
+  // in the interference checks (the pieces enclose the curve).
+  double curve_tolerance = 1e-3;
+};
+
+// One fingertip's contact: the object parameter u of the contact point p_O(u), and ψ, the
+// angle of the contact point on the tip circle measured in link 3's frame (from link 3's
+// axis, counter-clockwise), so the tip's contact point is c + r (cos(φ_3 + ψ), sin(φ_3 + ψ)).
+struct Contact {
+  bool touching = false;
+  double u = 0.0;
+  double psi = 0.0;
+};
+
+struct State {
+  double t = 0.0;
+  Pose2 X_WO;                          // the object's pose
+  std::vector<std::array<double, 3>> q;  // joint angles, finger-major
+  std::vector<Contact> contacts;         // one per finger
+};
+
+}  // namespace fingergait::sim

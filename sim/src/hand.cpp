@@ -1,0 +1,55 @@
+#include "fingergait/sim/hand.h"
+
+#include <cmath>
+
+namespace fingergait::sim {
+namespace {
+
+double wrap_angle(double a) { return std::remainder(a, kTwoPi); }
+
+}  // namespace
+
+FingerKinematics forward_kinematics(const FingerModel& finger, const std::array<double, 3>& q) {
+  FingerKinematics k;
+  k.joints[0] = finger.X_WB.p;
+  double phi = finger.X_WB.theta;
+  std::array<Vec2, 3> step;
+  for (int j = 0; j < 3; ++j) {
+    phi += q[j];
+    k.phi[j] = phi;
+    step[j] = finger.links[j] * Vec2(std::cos(phi), std::sin(phi));
+    k.joints[j + 1] = k.joints[j] + step[j];
+  }
+  // ∂c/∂q_k = Σ_{j ≥ k} J step_j, ∂φ_3/∂q_k = 1.
+  Vec2 tail = Vec2::Zero();
+  for (int col = 2; col >= 0; --col) {
+    tail += perp(step[col]);
+    k.J(0, col) = tail.x();
+    k.J(1, col) = tail.y();
+    k.J(2, col) = 1.0;
+  }
+  return k;
+}
+
+std::vector<std::array<double, 3>> inverse_kinematics(const FingerModel& finger, const Vec2& c_W,
+                                                      double phi3) {
+  const auto& [l1, l2, l3] = finger.links;
+  // The wrist (distal end of link 2) in the base frame.
+  const Vec2 w_W = c_W - l3 * Vec2(std::cos(phi3), std::sin(phi3));
+  const Vec2 w = rotate(-finger.X_WB.theta, w_W - finger.X_WB.p);
+  const double d2 = w.squaredNorm();
+  const double cos_q2 = (d2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+  std::vector<std::array<double, 3>> solutions;
+  if (!(std::fabs(cos_q2) <= 1.0)) return solutions;
+  for (const int elbow : {1, -1}) {
+    const double q2 = elbow * std::acos(cos_q2);
+    const double q1 = std::atan2(w.y(), w.x()) -
+                      std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+    const double q3 = phi3 - finger.X_WB.theta - q1 - q2;
+    solutions.push_back({wrap_angle(q1), wrap_angle(q2), wrap_angle(q3)});
+    if (cos_q2 == 1.0 || cos_q2 == -1.0) break;  // one solution at the workspace boundary
+  }
+  return solutions;
+}
+
+}  // namespace fingergait::sim
