@@ -4,6 +4,12 @@ fingergait_add_library(sim
   SOURCES
     src/sundials.cpp
     src/clearance.cpp
+    src/hand.cpp
+    src/interference.cpp
+    src/rolling.cpp
+    src/trajectory.cpp
+    src/simulator.cpp
+    src/scenario.cpp
   DEPS
     fingergait::contact
     fingergait::core

@@ -1,2 +1,6 @@
 fingergait_add_test(sundials_test.cpp LIBS fingergait::sim)
 fingergait_add_test(clearance_test.cpp LIBS fingergait::sim)
+fingergait_add_test(hand_test.cpp LIBS fingergait::sim)
+fingergait_add_test(rolling_test.cpp LIBS fingergait::sim)
+fingergait_add_test(interference_test.cpp LIBS fingergait::sim)
+fingergait_add_test(scenario_test.cpp LIBS fingergait::sim)

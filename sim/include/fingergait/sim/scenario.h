@@ -1,37 +1,59 @@
 // Scenarios: a Model, the initial state and the list of phases, read from YAML.
 //
-// The format (every key; defaults in one place, ScenarioDefaults below):
+// The format (every key; a key marked "optional" takes the default of the member
+// initialiser of the struct it fills, below and in model.h: those are the one place the
+// defaults live):
 //
-//   object: ellipse:4,2.5            # a core SPEC (curve.h)
-//   mu: 0.3
-//   hand:
-//     tip_radius: 0.7                # default for every finger
-//     link_width: 0.2                # default for every finger
-//     fingers:
-//       - base: [x, y, angle_deg]    # base pose in the world; angle in degrees
-//         links: [l1, l2, l3]
+//   object: ellipse:4,2.5            # required; a core SPEC (curve.h); a relative
+//                                    # points:FILE is relative to the scenario's directory
+//   mu: 0.3                          # required, > 0
+//   hand:                            # required
+//     tip_radius: 0.7                # optional default for every finger, > 0
+//     link_width: 0.2                # optional default for every finger, > 0
+//     fingers:                       # required, at least one
+//       - base: [x, y, angle_deg]    # required; base pose in the world; angle in degrees
+//         links: [l1, l2, l3]        # required, each > 0
 //         tip_radius: 0.7            # optional, overrides hand.tip_radius
-//         link_width: 0.2            # optional
-//         joint_limits_deg: [[lo, hi], null, [lo, hi]]   # optional, per joint
-//   initial:
-//     pose: [x, y, theta_deg]        # the object's pose X_WO
-//     fingers:                       # one entry per finger, in order
-//       - contact: {u: 1.5708, phi3_deg: -90, elbow: 1}  # in contact at u; IK with link 3
-//                                                         # along phi3 and elbow ±1
+//         link_width: 0.2            # optional, overrides hand.link_width
+//         joint_limits_deg: [[lo, hi], null, [lo, hi]]   # optional, per joint, lo < hi
+//   initial:                         # required
+//     pose: [x, y, theta_deg]        # required; the object's pose X_WO
+//     fingers:                       # required; one entry per finger, in order, each
+//                                    # with exactly one of contact and joints_deg
+//       - contact: {u: 1.5708, phi3_deg: -90, elbow: 1}  # in contact at u (radians, the
+//                                    # object parameter); IK with link 3 along phi3_deg
+//                                    # (required) and elbow ±1 (optional)
 //       - joints_deg: [q1, q2, q3]   # or: not in contact, at these joint angles
 //   integrator: {method: adams, rtol: 1e-10, atol: 1e-12, max_steps: 200000}
-//   clearance_threshold: 0.05
-//   curve_tolerance: 0.001
-//   frames: 40                       # frames rendered at fixed times (issue 4)
-//   phases:
+//                                    # optional, each key optional; method adams or bdf,
+//                                    # rtol in (0, 0.1], atol > 0, 1 ≤ max_steps ≤ 1e9
+//   clearance_threshold: 0.05        # optional, ≥ 0
+//   curve_tolerance: 0.001           # optional, > 0
+//   frames: 40                       # optional, 1..10000; frames rendered at fixed times
+//   phases:                          # required, at least one; each entry exactly one of
+//                                    # roll and gait, every key of which is optional
+//                                    # except gait.finger and gait's target
 //     - roll: {rotation_deg: 24, center: [0, 0], duration: 1.0,
-//              translation: [0, 0], rolling_weight: 0}
+//              translation: [0, 0], rolling_weight: 0}   # duration > 0, weight ≥ 0
 //     - gait: {finger: 3, u: 2.0, phi3_deg: -80, elbow: 1, duration: 0.5,
-//              lift: 0.3, samples: 30}          # u: null lifts the finger and parks it
-//                                               # at joints_deg: [..]
+//              lift: 0.3, samples: 30}   # finger counts from 1; u in radians (then
+//                                        # phi3_deg is required); lift ≥ 0; samples
+//                                        # 1..10000
+//     - gait: {finger: 3, u: null, joints_deg: [q1, q2, q3]}   # lifts the finger and
+//                                        # parks it at these joint angles
+//
+// Angles are degrees in the file wherever the key ends in _deg (and the third element of
+// hand.fingers[i].base and initial.pose); they are stored in radians, as x · (π/180)
+// rounded once. Every number must be finite and at most 1e6 in magnitude.
 //
 // Loading validates everything and throws InputError with one line naming the file, the
-// line and the field: "scenario.yaml line 12: phases[2].roll.duration: must be > 0".
+// line and the field: "scenario.yaml line 12: phases[2].roll.duration: must be > 0, got 0".
+// A map's field is reported at the line of its key, a list's item at its own line, and a
+// missing field at the line of the map that lacks it (the line of that map's key, or of
+// the list item it is). Refused outright: unknown or duplicated keys, YAML anchors,
+// aliases and tags, more than one document, empty or binary (non-UTF-8, control bytes)
+// files, files over 16 MiB, nesting deeper than the format needs, and two initial
+// contacts at the same u.
 #pragma once
 
 #include <optional>
@@ -86,7 +108,19 @@ struct Scenario {
   int frames = 40;
 };
 
+// Reads and validates the scenario file at `path` (source = path in messages).
 Scenario load_scenario(const std::string& path);
+// The same for YAML text; `source` names it in messages, and a relative points:FILE is
+// resolved against source's directory (made absolute, so the result does not depend on
+// where it is written back).
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
+
+// The fully resolved scenario as YAML: every default written out, numbers in the
+// shortest form that reads back to the same double (an angle as the shortest degree
+// value whose conversion gives back the stored radians). For every scenario s that
+// parse_scenario returned, parse_scenario(scenario_to_yaml(s), s.source) reproduces s
+// exactly. (A radian value set by hand that no double number of degrees converts to is
+// written as the nearest one.)
+std::string scenario_to_yaml(const Scenario& scenario);
 
 }  // namespace fingergait::sim

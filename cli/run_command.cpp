@@ -1,0 +1,120 @@
+// fingergait run: simulate a scenario, write trajectory.csv and summary.json.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
+#include "fingergait/sim/scenario.h"
+#include "fingergait/sim/simulator.h"
+
+namespace fingergait::cli {
+namespace {
+
+struct RunOptions {
+  std::string scenario, out;
+  bool no_frames = false;
+};
+
+nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::RunResult& result,
+                                    double wall_s) {
+  const sim::Trajectory& tr = result.trajectory;
+  nlohmann::ordered_json j;
+  j["object"] = sc.model.curve->spec();
+  j["mu"] = sc.model.mu;
+  j["fingers"] = nlohmann::ordered_json::array();
+  for (const sim::FingerModel& f : sc.model.fingers) {
+    nlohmann::ordered_json fj;
+    fj["base"] = {f.X_WB.p.x(), f.X_WB.p.y(), f.X_WB.theta};
+    fj["links"] = f.links;
+    fj["link_width"] = f.link_width;
+    fj["tip_radius"] = f.tip_radius;
+    j["fingers"].push_back(fj);
+  }
+  j["phases"] = nlohmann::ordered_json::array();
+  for (const sim::PhaseRecord& p : tr.phases) {
+    nlohmann::ordered_json pj;
+    pj["kind"] = std::string(sim::to_string(p.kind));
+    pj["t_start"] = p.t_start;
+    pj["t_end"] = p.t_end;
+    if (p.kind == sim::PhaseKind::gait) pj["finger"] = p.finger + 1;
+    j["phases"].push_back(pj);
+  }
+  j["final_theta"] = result.final_state.X_WO.theta;
+  j["steps"] = tr.steps;
+  j["rhs_evals"] = tr.rhs_evals;
+  j["events"] = nlohmann::ordered_json::array();
+  for (const sim::Event& e : tr.events) j["events"].push_back({{"t", e.t}, {"phase", e.phase}, {"cause", e.cause}});
+  j["max_residual"] = tr.max_residual;
+  j["min_clearance"] = tr.min_clearance;
+  j["wall_s"] = wall_s;
+  j["rows"] = tr.rows.size();
+  j["clearance_queries"] = tr.clearance_queries;
+  if (result.failure)
+    j["failure"] = {{"t", result.failure->t()}, {"phase", result.failure->phase()},
+                    {"cause", result.failure->what()}};
+  else
+    j["failure"] = nullptr;
+  return j;
+}
+
+int run_run(const RunOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const sim::Scenario sc = sim::load_scenario(opt.scenario);
+  const sim::RunResult result = sim::run_scenario(sc);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::error_code ec;
+  std::filesystem::create_directories(opt.out, ec);
+  if (ec || !std::filesystem::is_directory(opt.out))
+    throw InputError("--out: cannot create directory '" + opt.out + "'");
+  const std::filesystem::path dir(opt.out);
+  write_file_atomic(dir / "trajectory.csv",
+                    sim::trajectory_csv(result.trajectory, static_cast<int>(sc.model.fingers.size())));
+  write_file_atomic(dir / "summary.json", summary_json(sc, result, wall).dump(2) + "\n");
+
+  // One screen of summary.
+  const sim::Trajectory& tr = result.trajectory;
+  std::printf("%s: %s, mu = %s, %zu fingers\n", opt.scenario.c_str(), sc.model.curve->spec().c_str(),
+              format_double(sc.model.mu).c_str(), sc.model.fingers.size());
+  for (std::size_t p = 0; p < tr.phases.size(); ++p) {
+    const sim::PhaseRecord& ph = tr.phases[p];
+    std::string end;
+    for (const sim::Event& e : tr.events)
+      if (e.phase == static_cast<int>(p)) end = e.cause;
+    std::printf("  phase %zu %s%s  t = %.4f … %.4f  %s\n", p, std::string(sim::to_string(ph.kind)).c_str(),
+                ph.kind == sim::PhaseKind::gait ? (" finger " + std::to_string(ph.finger + 1)).c_str() : "",
+                ph.t_start, ph.t_end, end.c_str());
+  }
+  std::printf("final theta %.6f rad (%.3f deg); %ld steps, %ld rhs evals, %zu rows, %zu events\n",
+              result.final_state.X_WO.theta, result.final_state.X_WO.theta * 180.0 / M_PI, tr.steps,
+              tr.rhs_evals, tr.rows.size(), tr.events.size());
+  std::printf("largest residual %.3g, smallest clearance %.4g, wall %.3f s\n", tr.max_residual,
+              tr.min_clearance, wall);
+  std::printf("wrote %s/trajectory.csv and summary.json\n", opt.out.c_str());
+  if (result.failure) {
+    std::fprintf(stderr, "fingergait: run failed at t = %s in phase %d: %s\n",
+                 format_double(result.failure->t()).c_str(), result.failure->phase(),
+                 result.failure->what());
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto opt = std::make_shared<RunOptions>();
+  CLI::App* r = app.add_subcommand("run", "Simulate a scenario (rolling phases and finger gaits)");
+  r->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
+  r->add_option("--out", opt->out, "Output directory")->required();
+  r->add_flag("--no-frames", opt->no_frames, "Do not render frames");
+  return [r, opt] { return r->parsed() ? run_run(*opt) : -1; };
+}
+
+}  // namespace fingergait::cli

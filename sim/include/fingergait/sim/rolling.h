@@ -1,0 +1,63 @@
+// Rolling phases: the commanded object motion and the rolling of each fingertip on it.
+#pragma once
+
+#include <array>
+
+#include "fingergait/contact/pose.h"
+#include "fingergait/core/curve.h"
+#include "fingergait/sim/model.h"
+
+namespace fingergait::sim {
+
+// The commanded object motion of a roll phase: from X_WO(t_0) the object turns by Δθ about
+// the world point c and translates by d, with the quintic profile
+//   s(τ) = 10τ³ − 15τ⁴ + 6τ⁵,  τ = (t − t_0)/T ∈ [0, 1]   (s, ṡ, s̈ vanish at both ends):
+//   θ(t) = θ_0 + Δθ s,   p_WO(t) = c + R(Δθ s)(p_WO(t_0) − c) + d s.
+struct ObjectMotion {
+  Pose2 X_WO0;
+  double t0 = 0.0;
+  double duration = 1.0;
+  double rotation = 0.0;
+  Vec2 center = Vec2::Zero();
+  Vec2 translation = Vec2::Zero();
+
+  Pose2 pose(double t) const;
+  Twist2 twist(double t) const;
+};
+
+// One circular fingertip rolling without slipping on the object.
+//
+// The contact is at p_O(u); the tip centre must stay on the offset curve
+//   c_W = X_WO (p_O(u) − r n_O(u)),
+// whose velocity is that of the object's material point there plus the rolling term,
+//   ċ = v_O + ω_O J (c_W − p_WO) + R(θ) σ (1 + rκ_o) t_O(u) · u̇,     σ = |p_O'(u)|,
+// (dn/ds = −κ t for the inward normal) and the contact equation (C.1) with v_t = 0,
+// κ_f = 1/r, ds_o/dt = σ u̇, gives the tip's turning rate
+//   φ̇_3 = ω_O + (1/r + κ_o) σ u̇.
+// With J_q the finger Jacobian of (c, φ_3) (hand.h): J_q q̇ = [ċ; φ̇_3] = a + b u̇, so
+// q̇ = g + h u̇ with g = J_q⁻¹ a, h = J_q⁻¹ b. The one free rate per finger, u̇, is
+// resolved by minimising |q̇|² + w (σ u̇)² (w = rolling_weight ≥ 0):
+//   u̇ = −(g · h) / (h · h + w σ²).
+// The contact on the tip moves by (C.2): r ψ̇ = ds_f/dt = −σ u̇.
+// Throws std::domain_error at a kinematic singularity (|det J_q| below 1e-12 l_1 l_2).
+struct RollingRates {
+  std::array<double, 3> qdot{};
+  double udot = 0.0;
+  double psidot = 0.0;
+};
+RollingRates rolling_rates(const FingerModel& finger, const std::array<double, 3>& q,
+                           const Curve& curve, double u, const Pose2& X_WO, const Twist2& V_WO,
+                           double rolling_weight);
+
+// The constraint residual of a finger in contact: the integrated contact coordinates
+// (u, ψ) and the kinematics describe the same contact twice. The largest of
+//   |c(q) + r e(φ_3 + ψ) − X_WO p_O(u)|     the contact points' distance,
+//   r · ∠(e(φ_3 + ψ), R(θ) n_O(u))           the normals' misalignment, as a length,
+//   |s_o(u_0 → u) + r (ψ − ψ_0)|             the no-slip arc-length balance since the
+//                                            phase began at (u_0, ψ_0),
+// with e(α) = (cos α, sin α).
+double contact_residual(const FingerModel& finger, const std::array<double, 3>& q,
+                        const Curve& curve, const Pose2& X_WO, const Contact& contact,
+                        const Contact& at_phase_start);
+
+}  // namespace fingergait::sim

@@ -1,0 +1,62 @@
+// The record of a run: one row per accepted CVODE step of a roll and per checked sample of
+// a gait path, the events, and the phases (issue 3's trajectory.csv and summary.json).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fingergait/core/grasp_modes.h"
+#include "fingergait/sim/model.h"
+
+namespace fingergait::sim {
+
+enum class PhaseKind { roll, gait };
+std::string_view to_string(PhaseKind k);
+
+struct TrajectoryRow {
+  double t = 0.0;
+  int phase = 0;
+  PhaseKind kind = PhaseKind::roll;
+  Pose2 X_WO;
+  std::vector<std::array<double, 3>> q;
+  std::vector<Contact> contacts;
+  bool fc = false;                  // force closure of the contacts in touch
+  std::vector<ContactMask> modes;   // FC contact modes, over finger indices
+  double epsilon = 0.0;
+  double clearance = 0.0;           // smallest clearance between bodies that must not touch
+  double residual = 0.0;            // constraint residual of the contacts in touch
+};
+
+struct PhaseRecord {
+  PhaseKind kind = PhaseKind::roll;
+  double t_start = 0.0;
+  double t_end = 0.0;
+  int finger = -1;  // the gait's finger (0-based), −1 for a roll
+};
+
+struct Event {
+  double t = 0.0;
+  int phase = 0;
+  std::string cause;  // "end", "fc_lost", "clearance: …", "joint_limit: …", "lift", "place", …
+};
+
+struct Trajectory {
+  std::vector<TrajectoryRow> rows;
+  std::vector<PhaseRecord> phases;
+  std::vector<Event> events;
+  long steps = 0;       // accepted CVODE steps over all rolls
+  long rhs_evals = 0;   // right-hand-side evaluations over all rolls
+  long clearance_queries = 0;  // Box2D distance calls
+  double max_residual = 0.0;
+  double min_clearance = 0.0;
+};
+
+// "12 23": each mode's fingers, numbered from 1, concatenated; modes separated by spaces.
+std::string modes_string(const std::vector<ContactMask>& modes);
+
+// trajectory.csv: the header and one line per row, every number shortest round-trip.
+//   t, phase, kind, x, y, theta, q1_1 … qn_3, contact1 … contactn, u1 … un, fc, modes,
+//   epsilon, clearance, residual
+std::string trajectory_csv(const Trajectory& trajectory, int fingers);
+
+}  // namespace fingergait::sim

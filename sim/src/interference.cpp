@@ -1,0 +1,504 @@
+#include "fingergait/sim/interference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "fingergait/sim/hand.h"
+
+namespace fingergait::sim {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kInitialSamples = 16;
+constexpr double kMaxIntervalTurn = kPi / 4;  // tangent turn per interval
+constexpr double kParallel = 1e-8;            // tangents this close (rad) share a line
+constexpr double kMaxCapTurn = kPi / 2;       // tangent turn along one boundary cap
+constexpr int kMaxCapEdges = 7;               // 8 vertices, Box2D's limit
+constexpr int kMaxPieces = 4096;
+constexpr int kMaxOutline = 6 * kMaxPieces;
+constexpr int kArcSamples = 32;
+constexpr int kMaxDepth = 48;
+
+bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+// A tangent sample of the curve: the parameter, the point and the unit tangent.
+struct Tangent {
+  double u = 0.0;
+  Vec2 p = Vec2::Zero();
+  Vec2 t = Vec2::Zero();
+};
+
+Tangent tangent_at(const Curve& curve, double u) {
+  return Tangent{u, curve.point(u), curve.tangent(u)};
+}
+
+// The signed angle from direction a to direction b, in (−π, π].
+double turn(const Vec2& a, const Vec2& b) { return std::atan2(cross2(a, b), a.dot(b)); }
+
+// The intersection of the tangent lines at a and b (not parallel).
+Vec2 tangent_intersection(const Tangent& a, const Tangent& b) {
+  const double s = cross2(b.p - a.p, b.t) / cross2(a.t, b.t);
+  return a.p + s * a.t;
+}
+
+double point_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + s * ab)).norm();
+}
+
+// The Hausdorff distance between the arc [a.u, b.u] and the tangent segments a.p–v–b.p,
+// by dense sampling (see the header): dist(v, arc), refined by golden-section search about
+// the nearest sample, and the largest distance of an arc sample to the segments.
+double interval_deviation(const Curve& curve, const Tangent& a, const Tangent& b, const Vec2& v) {
+  std::array<Vec2, kArcSamples + 1> arc;
+  const double du = (b.u - a.u) / kArcSamples;
+  int nearest = 0;
+  double nearest_d2 = kInf;
+  double to_segments = 0.0;
+  for (int j = 0; j <= kArcSamples; ++j) {
+    arc[j] = j == 0 ? a.p : j == kArcSamples ? b.p : curve.point(a.u + j * du);
+    const double d2 = (arc[j] - v).squaredNorm();
+    if (d2 < nearest_d2) {
+      nearest_d2 = d2;
+      nearest = j;
+    }
+    to_segments = std::max(to_segments,
+                           std::min(point_segment(arc[j], a.p, v), point_segment(arc[j], v, b.p)));
+  }
+
+  // Refine dist(v, arc) between the nearest sample's neighbours.
+  double lo = a.u + std::max(nearest - 1, 0) * du;
+  double hi = a.u + std::min(nearest + 1, kArcSamples) * du;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  auto f = [&](double u) { return (curve.point(u) - v).squaredNorm(); };
+  double x1 = hi - g * (hi - lo);
+  double x2 = lo + g * (hi - lo);
+  double f1 = f(x1);
+  double f2 = f(x2);
+  for (int it = 0; it < 60 && hi - lo > 1e-15 * (1.0 + std::fabs(hi)); ++it) {
+    if (f1 < f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - g * (hi - lo);
+      f1 = f(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + g * (hi - lo);
+      f2 = f(x2);
+    }
+  }
+  const double to_vertex = std::sqrt(std::min({nearest_d2, f1, f2}));
+  return std::max(to_vertex, to_segments);
+}
+
+// Appends the tangent samples of [a, b) to out: a first, then those of the halves while
+// the interval turns by more than kMaxIntervalTurn or deviates by more than tol.
+void refine(const Curve& curve, const Tangent& a, const Tangent& b, double tol, int depth,
+            std::vector<Tangent>& out) {
+  const double th = turn(a.t, b.t);
+  bool split = th > kMaxIntervalTurn;
+  if (!split && th >= kParallel) {
+    split = interval_deviation(curve, a, b, tangent_intersection(a, b)) > tol;
+  }
+  if (!split) {
+    out.push_back(a);
+    if (out.size() > static_cast<std::size_t>(kMaxOutline)) {
+      throw std::invalid_argument("InterferenceChecker: curve_tolerance " + std::to_string(tol) +
+                                  " needs more than " + std::to_string(kMaxPieces) + " pieces");
+    }
+    return;
+  }
+  if (depth >= kMaxDepth) {
+    throw std::invalid_argument("InterferenceChecker: curve_tolerance " + std::to_string(tol) +
+                                " cannot be met (interval too short)");
+  }
+  const Tangent m = tangent_at(curve, 0.5 * (a.u + b.u));
+  refine(curve, a, m, tol, depth + 1, out);
+  refine(curve, m, b, tol, depth + 1, out);
+}
+
+// The centre and radius of a circle holding all of the points: the better of the vertex
+// centroid and the bounding box centre.
+void bounding_circle(const std::vector<Vec2>& pts, Vec2& c, double& r) {
+  Vec2 mean = Vec2::Zero();
+  Vec2 lo = pts[0];
+  Vec2 hi = pts[0];
+  for (const Vec2& p : pts) {
+    mean += p;
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  mean /= static_cast<double>(pts.size());
+  r = kInf;
+  for (const Vec2& cand : {mean, Vec2(0.5 * (lo + hi))}) {
+    double rc = 0.0;
+    for (const Vec2& p : pts) rc = std::max(rc, (p - cand).norm());
+    if (rc < r) {
+      r = rc;
+      c = cand;
+    }
+  }
+}
+
+// One body of a finger, expressed in O: its shape, its bounding circle, a point inside it
+// and, for the tip, its radius (so |point_a − point_b| − radius_a − radius_b bounds the
+// distance from above).
+struct Body {
+  ConvexShape shape;
+  Vec2 centre = Vec2::Zero();  // of the bounding circle; inside the body
+  double bound = 0.0;          // bounding circle radius
+  double radius = 0.0;         // disk radius, 0 for a link
+};
+
+std::string body_name(int finger, int body) {
+  std::string s = "finger " + std::to_string(finger + 1);
+  return body == 3 ? s + " tip" : s + " link " + std::to_string(body + 1);
+}
+
+}  // namespace
+
+InterferenceChecker::InterferenceChecker(const Model& model, InterferenceSettings settings)
+    : fingers_(model.fingers), settings_(settings) {
+  if (!model.curve) throw std::invalid_argument("InterferenceChecker: the model has no curve");
+  const double tol = model.curve_tolerance;
+  if (!(tol > 0.0) || !std::isfinite(tol)) {
+    throw std::invalid_argument("InterferenceChecker: curve_tolerance must be positive and finite");
+  }
+  for (std::size_t f = 0; f < fingers_.size(); ++f) {
+    const FingerModel& fm = fingers_[f];
+    const bool ok = fm.link_width > 0.0 && std::isfinite(fm.link_width) && fm.tip_radius > 0.0 &&
+                    std::isfinite(fm.tip_radius) &&
+                    std::all_of(fm.links.begin(), fm.links.end(),
+                                [](double l) { return l > 0.0 && std::isfinite(l); }) &&
+                    finite(fm.X_WB.p) && std::isfinite(fm.X_WB.theta);
+    if (!ok) {
+      throw std::invalid_argument("InterferenceChecker: finger " + std::to_string(f + 1) +
+                                  " needs positive finite links, link_width and tip_radius");
+    }
+  }
+  const Curve& curve = *model.curve;
+
+  // Tangent samples by bisection from a uniform start.
+  std::vector<Tangent> samples;
+  std::vector<Tangent> start;
+  for (int i = 0; i <= kInitialSamples; ++i) {
+    start.push_back(tangent_at(curve, kTwoPi * i / kInitialSamples));
+  }
+  for (int i = 0; i < kInitialSamples; ++i) refine(curve, start[i], start[i + 1], tol, 0, samples);
+
+  // Merge samples whose tangent lines coincide (parallel tangents of a convex curve).
+  std::vector<Tangent> kept{samples[0]};
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    if (turn(kept.back().t, samples[i].t) >= kParallel) kept.push_back(samples[i]);
+  }
+  while (kept.size() > 3 && turn(kept.back().t, kept.front().t) < kParallel) kept.pop_back();
+  const std::size_t n = kept.size();
+  if (n < 3) throw std::invalid_argument("InterferenceChecker: the curve has too few tangents");
+
+  // The circumscribed polygon and its measured deviation.
+  curve_deviation_ = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Tangent& a = kept[i];
+    Tangent b = kept[(i + 1) % n];
+    if (i + 1 == n) b.u += kTwoPi;
+    const double th = turn(a.t, b.t);
+    if (!(th > 0.0) || th > kPi / 2) {
+      throw std::invalid_argument("InterferenceChecker: the curve " + curve.spec() +
+                                  " is not convex at u = " + std::to_string(a.u));
+    }
+    outline_.push_back(tangent_intersection(a, b));
+    curve_deviation_ = std::max(curve_deviation_, interval_deviation(curve, a, b, outline_.back()));
+  }
+  if (!(curve_deviation_ <= tol)) {
+    throw std::invalid_argument("InterferenceChecker: curve_tolerance " + std::to_string(tol) +
+                                " cannot be met (deviation " + std::to_string(curve_deviation_) +
+                                ")");
+  }
+
+  // Area centroid, the polar angles about it, and the inner and outer radii.
+  double area2 = 0.0;
+  Vec2 moment = Vec2::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& p0 = outline_[i];
+    const Vec2& p1 = outline_[(i + 1) % n];
+    const double w = cross2(p0, p1);
+    area2 += w;
+    moment += w * (p0 + p1);
+  }
+  centroid_ = moment / (3.0 * area2);
+  inner_radius_ = kInf;
+  outer_radius_ = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 d = outline_[i] - centroid_;
+    const Vec2 e = outline_[(i + 1) % n] - outline_[i];
+    outer_radius_ = std::max(outer_radius_, d.norm());
+    inner_radius_ = std::min(inner_radius_, cross2(e, -d) / e.norm());
+    outline_angle_.push_back(i == 0 ? std::atan2(d.y(), d.x())
+                                    : outline_angle_.back() + turn(outline_[i - 1] - centroid_, d));
+  }
+
+  // Boundary caps, then the inner polygons, recursively.
+  std::vector<int> idx(n);
+  for (std::size_t i = 0; i < n; ++i) idx[i] = static_cast<int>(i);
+  auto add_piece = [&](const std::vector<int>& ids, bool boundary) {
+    ConvexPolygon poly;
+    for (int id : ids) poly.p_BV.push_back(outline_[id]);
+    const std::size_t m = poly.p_BV.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const Vec2& p0 = poly.p_BV[i];
+      const Vec2& p1 = poly.p_BV[(i + 1) % m];
+      const Vec2& p2 = poly.p_BV[(i + 2) % m];
+      if (!(cross2(p1 - p0, p2 - p1) > 0.0)) {
+        throw std::invalid_argument("InterferenceChecker: a piece of " + curve.spec() +
+                                    " is not strictly convex");
+      }
+    }
+    if (boundary) {
+      Circle circle;
+      bounding_circle(poly.p_BV, circle.c, circle.r);
+      Vec2 mean = Vec2::Zero();
+      for (const Vec2& p : poly.p_BV) mean += p;
+      cap_circle_.push_back(circle);
+      cap_inner_point_.push_back(mean / static_cast<double>(m));
+      caps_.emplace_back(poly);
+      ++boundary_count_;
+    }
+    pieces_.push_back(std::move(poly));
+  };
+  bool boundary = true;
+  while (true) {
+    const int m = static_cast<int>(idx.size());
+    if (m <= 8) {
+      if (m >= 3) add_piece(idx, boundary);
+      break;
+    }
+    // Runs of edges: [start, end] in positions of idx, end == m meaning idx[0].
+    auto exterior = [&](int pos) {
+      const Vec2& prev = outline_[idx[(pos - 1 + m) % m]];
+      const Vec2& here = outline_[idx[pos % m]];
+      const Vec2& next = outline_[idx[(pos + 1) % m]];
+      return turn(here - prev, next - here);
+    };
+    std::vector<std::pair<int, int>> runs;
+    for (int s = 0; s < m;) {
+      int e = s + 1;
+      double run_turn = 0.0;
+      while (e < m && e - s < kMaxCapEdges) {
+        const double extra = exterior(e);
+        if (e - s >= 2 && run_turn + extra > kMaxCapTurn) break;
+        run_turn += extra;
+        ++e;
+      }
+      runs.emplace_back(s, e);
+      s = e;
+    }
+    // A last run of one edge joins the previous run or takes an edge from it.
+    if (runs.size() >= 2 && runs.back().second - runs.back().first == 1) {
+      auto& prev = runs[runs.size() - 2];
+      if (prev.second - prev.first < kMaxCapEdges) {
+        prev.second = m;
+        runs.pop_back();
+      } else {
+        --prev.second;
+        --runs.back().first;
+      }
+    }
+    std::vector<int> inner;
+    for (const auto& [s, e] : runs) {
+      inner.push_back(idx[s]);
+      if (e - s < 2) continue;
+      std::vector<int> ids;
+      for (int p = s; p <= e; ++p) ids.push_back(idx[p % m]);
+      add_piece(ids, boundary);
+    }
+    if (boundary && static_cast<int>(caps_.size()) != static_cast<int>(runs.size())) {
+      throw std::logic_error("InterferenceChecker: a boundary edge is not in a cap");
+    }
+    idx = std::move(inner);
+    boundary = false;
+  }
+  if (pieces_.size() > static_cast<std::size_t>(kMaxPieces)) {
+    throw std::invalid_argument("InterferenceChecker: curve_tolerance " + std::to_string(tol) +
+                                " needs more than " + std::to_string(kMaxPieces) + " pieces");
+  }
+}
+
+bool InterferenceChecker::inside_outline(const Vec2& p_O) const {
+  const Vec2 d = p_O - centroid_;
+  const double r2 = d.squaredNorm();
+  if (r2 > outer_radius_ * outer_radius_) return false;
+  if (r2 < inner_radius_ * inner_radius_) return true;
+  // The wedge about the centroid that holds p, then the side of its edge.
+  double a = std::atan2(d.y(), d.x());
+  const double a0 = outline_angle_.front();
+  while (a < a0) a += kTwoPi;
+  while (a >= a0 + kTwoPi) a -= kTwoPi;
+  const auto it = std::upper_bound(outline_angle_.begin(), outline_angle_.end(), a);
+  const std::size_t k = static_cast<std::size_t>(it - outline_angle_.begin()) - 1;
+  const Vec2& v0 = outline_[k];
+  const Vec2& v1 = outline_[(k + 1) % outline_.size()];
+  return cross2(v1 - v0, p_O - v0) >= 0.0;
+}
+
+ClearanceReport InterferenceChecker::check(const Pose2& X_WO,
+                                           std::span<const std::array<double, 3>> q,
+                                           const std::vector<bool>& touching) const {
+  return run(-1, X_WO, q, touching);
+}
+
+ClearanceReport InterferenceChecker::check_finger(int finger, const Pose2& X_WO,
+                                                  std::span<const std::array<double, 3>> q,
+                                                  const std::vector<bool>& touching) const {
+  if (finger < 0 || finger >= static_cast<int>(fingers_.size())) {
+    throw std::invalid_argument("InterferenceChecker::check_finger: no finger " +
+                                std::to_string(finger));
+  }
+  return run(finger, X_WO, q, touching);
+}
+
+ClearanceReport InterferenceChecker::run(int only, const Pose2& X_WO,
+                                         std::span<const std::array<double, 3>> q,
+                                         const std::vector<bool>& touching) const {
+  const int nf = static_cast<int>(fingers_.size());
+  if (q.size() != fingers_.size() || touching.size() != fingers_.size()) {
+    throw std::invalid_argument(
+        "InterferenceChecker: need one joint triple and one touching "
+        "flag per finger (" +
+        std::to_string(nf) + ")");
+  }
+  if (!finite(X_WO.p) || !std::isfinite(X_WO.theta)) {
+    throw std::invalid_argument("InterferenceChecker: non-finite object pose");
+  }
+  for (const auto& qi : q) {
+    for (double v : qi) {
+      if (!std::isfinite(v)) throw std::invalid_argument("InterferenceChecker: non-finite joint");
+    }
+  }
+
+  // The bodies, in O.
+  const Pose2 X_OW = inverse(X_WO);
+  std::vector<Body> bodies;
+  bodies.reserve(4 * fingers_.size());
+  for (int f = 0; f < nf; ++f) {
+    const FingerModel& fm = fingers_[f];
+    const FingerKinematics k = forward_kinematics(fm, q[f]);
+    for (int j = 0; j < 3; ++j) {
+      const Vec2 mid_O = transform(X_OW, 0.5 * (k.joints[j] + k.joints[j + 1]));
+      const double hx = 0.5 * fm.links[j];
+      const double hy = 0.5 * fm.link_width;
+      bodies.push_back(Body{make_box(hx, hy, Pose2{mid_O, k.phi[j] + X_OW.theta}), mid_O,
+                            std::hypot(hx, hy), 0.0});
+    }
+    const Vec2 c_O = transform(X_OW, k.tip_centre());
+    bodies.push_back(Body{Disk{Vec2::Zero(), fm.tip_radius, Pose2{c_O, 0.0}}, c_O, fm.tip_radius,
+                          fm.tip_radius});
+  }
+  auto involved = [&](int f) { return only < 0 || f == only; };
+  auto object_pair = [&](int b) { return involved(b / 4) && !(b % 4 == 3 && touching[b / 4]); };
+  auto body_pair = [&](int a, int b) {
+    return a / 4 != b / 4 && (involved(a / 4) || involved(b / 4));
+  };
+
+  ClearanceReport report;
+  report.clearance = kInf;
+  int best_a = -1;
+  int best_b = 0;  // a body index, or −1 for the object
+  auto record = [&](double d, int a, int b) {
+    if (d < report.clearance) {
+      report.clearance = d;
+      best_a = a;
+      best_b = b;
+    }
+  };
+  const int nb = static_cast<int>(bodies.size());
+  const int ncaps = static_cast<int>(caps_.size());
+
+  // Pairs, and the bodies whose centre is inside the object (an overlap).
+  for (int b = 0; b < nb; ++b) {
+    if (!object_pair(b)) continue;
+    ++report.pairs;
+    if (inside_outline(bodies[b].centre)) record(0.0, b, -1);
+  }
+  for (int a = 0; a < nb; ++a) {
+    for (int b = a + 1; b < nb; ++b) report.pairs += body_pair(a, b) ? 1 : 0;
+  }
+
+  if (!settings_.cull) {
+    // Every body–cap and body–body query.
+    for (int b = 0; b < nb; ++b) {
+      if (!object_pair(b)) continue;
+      for (int k = 0; k < ncaps; ++k) {
+        ++report.queries;
+        record(clearance(bodies[b].shape, caps_[k]), b, -1);
+      }
+    }
+    for (int a = 0; a < nb; ++a) {
+      for (int b = a + 1; b < nb; ++b) {
+        if (!body_pair(a, b)) continue;
+        ++report.queries;
+        record(clearance(bodies[a].shape, bodies[b].shape), a, b);
+      }
+    }
+  } else if (report.clearance > 0.0) {
+    // Lower bounds from bounding circles, the least upper bound from inner points.
+    struct Candidate {
+      double lower;
+      int a;
+      int b;  // a body index, or −1 − k for cap k
+    };
+    std::vector<Candidate> cands;
+    cands.reserve(64);
+    double upper = kInf;
+    for (int b = 0; b < nb; ++b) {
+      if (!object_pair(b)) continue;
+      const Body& body = bodies[b];
+      for (int k = 0; k < ncaps; ++k) {
+        const double lower =
+            (body.centre - cap_circle_[k].c).norm() - body.bound - cap_circle_[k].r;
+        if (lower > upper) continue;
+        upper = std::min(upper,
+                         std::max(0.0, (body.centre - cap_inner_point_[k]).norm() - body.radius));
+        cands.push_back(Candidate{lower, b, -1 - k});
+      }
+    }
+    for (int a = 0; a < nb; ++a) {
+      for (int b = a + 1; b < nb; ++b) {
+        if (!body_pair(a, b)) continue;
+        const double d = (bodies[a].centre - bodies[b].centre).norm();
+        const double lower = d - bodies[a].bound - bodies[b].bound;
+        if (lower > upper) continue;
+        upper = std::min(upper, std::max(0.0, d - bodies[a].radius - bodies[b].radius));
+        cands.push_back(Candidate{lower, a, b});
+      }
+    }
+    // Query in order of the lower bound until no pair can be closer.
+    std::erase_if(cands, [&](const Candidate& c) { return c.lower > upper; });
+    std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) {
+      return x.lower != y.lower ? x.lower < y.lower : (x.a != y.a ? x.a < y.a : x.b < y.b);
+    });
+    for (const Candidate& c : cands) {
+      if (c.lower >= report.clearance || report.clearance == 0.0) break;
+      ++report.queries;
+      const ConvexShape& other = c.b >= 0 ? bodies[c.b].shape : caps_[-1 - c.b];
+      record(clearance(bodies[c.a].shape, other), c.a, c.b >= 0 ? c.b : -1);
+    }
+  }
+
+  if (best_a >= 0) {
+    report.closest = body_name(best_a / 4, best_a % 4) + " / " +
+                     (best_b < 0 ? std::string("object") : body_name(best_b / 4, best_b % 4));
+  }
+  return report;
+}
+
+}  // namespace fingergait::sim

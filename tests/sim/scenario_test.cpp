@@ -1,0 +1,718 @@
+// Tests the scenario loader: values and units, defaults, the write-back round trip, and
+// the one-line refusal (file, line, field) of every kind of bad input.
+#include "fingergait/sim/scenario.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
+
+namespace fingergait::sim {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+
+// Every field of the scenario format, none left to its default.
+const char* const kComplete = R"(# a complete scenario
+object: ellipse:4,2.5
+mu: 0.3
+hand:
+  tip_radius: 0.6
+  link_width: 0.25
+  fingers:
+    - base: [-6, 0, 90]
+      links: [3, 2.5, 1.5]
+    - base: [6, 0.5, 180]
+      links: [3, 2.5, 1.5]
+      tip_radius: 0.7
+      joint_limits_deg: [[-90, 90], null, [-45, 135]]
+    - base: [0, -6, 45]
+      links: [2, 2, 1]
+      link_width: 0.1
+initial:
+  pose: [0.5, -0.25, 30]
+  fingers:
+    - contact: {u: 3.14159, phi3_deg: 0, elbow: -1}
+    - contact: {u: 0, phi3_deg: 180}
+    - joints_deg: [10, -20, 30]
+integrator: {method: bdf, rtol: 1e-8, atol: 1e-11, max_steps: 5000}
+clearance_threshold: 0.02
+curve_tolerance: 0.0005
+frames: 12
+phases:
+  - roll: {rotation_deg: 24, center: [0.5, -0.25], translation: [1, 2], duration: 2.5,
+           rolling_weight: 0.1}
+  - gait: {finger: 3, u: 4.5, phi3_deg: -80, elbow: -1, duration: 0.75, lift: 0.4,
+           samples: 12}
+  - gait:
+      finger: 1
+      u: null
+      joints_deg: [0, 90, -90]
+  - roll: {}
+)";
+
+// The smallest valid scenario; the bad inputs below are edits of it, so its line numbers
+// matter: line 1 object, 2 mu, 5-8 fingers, 10 pose, 12-13 initial fingers, 15-16 phases.
+const char* const kMinimal = R"(object: ellipse:4,2.5
+mu: 0.3
+hand:
+  fingers:
+    - base: [-6, 0, 0]
+      links: [3, 2.5, 1.5]
+    - base: [6, 0, 180]
+      links: [3, 2.5, 1.5]
+initial:
+  pose: [0, 0, 0]
+  fingers:
+    - contact: {u: 3.14159, phi3_deg: 0}
+    - contact: {u: 0, phi3_deg: 180}
+phases:
+  - roll: {rotation_deg: 24}
+  - gait: {finger: 2, u: 0.5, phi3_deg: 170}
+)";
+
+// The message of the InputError that parsing `text` throws ("" if none).
+std::string error_of(const std::string& text, const std::string& source = "s.yaml") {
+  try {
+    parse_scenario(text, source);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// kMinimal with the first occurrence of `from` replaced by `to`.
+std::string edit(const std::string& from, const std::string& to) {
+  std::string text = kMinimal;
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// A scratch directory for files, emptied first.
+std::filesystem::path scratch(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("fingergait_scenario_test_" + std::to_string(::getpid())) /
+                                    name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+void write(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+// The points of a circle of radius r, counter-clockwise, as a points file.
+std::string circle_points(int n, double r) {
+  std::string text = "# a circle\n";
+  for (int i = 0; i < n; ++i) {
+    const double t = 2.0 * kPi * i / n;
+    text += format_double(r * std::cos(t)) + " " + format_double(r * std::sin(t)) + "\n";
+  }
+  return text;
+}
+
+void expect_same_pose(const Pose2& a, const Pose2& b) {
+  EXPECT_EQ(a.p.x(), b.p.x());
+  EXPECT_EQ(a.p.y(), b.p.y());
+  EXPECT_EQ(a.theta, b.theta);
+}
+
+void expect_same_placement(const FingerPlacement& a, const FingerPlacement& b) {
+  EXPECT_EQ(a.u, b.u);
+  EXPECT_EQ(a.phi3, b.phi3);
+  EXPECT_EQ(a.elbow, b.elbow);
+  EXPECT_EQ(a.joints, b.joints);
+}
+
+// Every field equal, bit for bit (doubles compared with ==).
+void expect_same(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.source, b.source);
+  ASSERT_TRUE(a.model.curve && b.model.curve);
+  EXPECT_EQ(a.model.curve->spec(), b.model.curve->spec());
+  EXPECT_EQ(a.model.mu, b.model.mu);
+  ASSERT_EQ(a.model.fingers.size(), b.model.fingers.size());
+  for (std::size_t i = 0; i < a.model.fingers.size(); ++i) {
+    const FingerModel& fa = a.model.fingers[i];
+    const FingerModel& fb = b.model.fingers[i];
+    expect_same_pose(fa.X_WB, fb.X_WB);
+    EXPECT_EQ(fa.links, fb.links);
+    EXPECT_EQ(fa.link_width, fb.link_width);
+    EXPECT_EQ(fa.tip_radius, fb.tip_radius);
+    for (std::size_t j = 0; j < 3; ++j) {
+      ASSERT_EQ(fa.limits[j].has_value(), fb.limits[j].has_value());
+      if (fa.limits[j]) {
+        EXPECT_EQ(fa.limits[j]->lower, fb.limits[j]->lower);
+        EXPECT_EQ(fa.limits[j]->upper, fb.limits[j]->upper);
+      }
+    }
+  }
+  EXPECT_EQ(a.model.integrator.method, b.model.integrator.method);
+  EXPECT_EQ(a.model.integrator.rtol, b.model.integrator.rtol);
+  EXPECT_EQ(a.model.integrator.atol, b.model.integrator.atol);
+  EXPECT_EQ(a.model.integrator.max_steps, b.model.integrator.max_steps);
+  EXPECT_EQ(a.model.clearance_threshold, b.model.clearance_threshold);
+  EXPECT_EQ(a.model.curve_tolerance, b.model.curve_tolerance);
+  expect_same_pose(a.initial_pose, b.initial_pose);
+  ASSERT_EQ(a.initial.size(), b.initial.size());
+  for (std::size_t i = 0; i < a.initial.size(); ++i)
+    expect_same_placement(a.initial[i], b.initial[i]);
+  EXPECT_EQ(a.frames, b.frames);
+  ASSERT_EQ(a.phases.size(), b.phases.size());
+  for (std::size_t k = 0; k < a.phases.size(); ++k) {
+    ASSERT_EQ(a.phases[k].index(), b.phases[k].index()) << "phase " << k;
+    if (const auto* ra = std::get_if<RollPhase>(&a.phases[k])) {
+      const RollPhase& rb = std::get<RollPhase>(b.phases[k]);
+      EXPECT_EQ(ra->rotation, rb.rotation) << "phase " << k;
+      EXPECT_EQ(ra->center, rb.center);
+      EXPECT_EQ(ra->translation, rb.translation);
+      EXPECT_EQ(ra->duration, rb.duration);
+      EXPECT_EQ(ra->rolling_weight, rb.rolling_weight);
+    } else {
+      const GaitPhase& ga = std::get<GaitPhase>(a.phases[k]);
+      const GaitPhase& gb = std::get<GaitPhase>(b.phases[k]);
+      EXPECT_EQ(ga.finger, gb.finger);
+      expect_same_placement(ga.target, gb.target);
+      EXPECT_EQ(ga.duration, gb.duration);
+      EXPECT_EQ(ga.lift, gb.lift);
+      EXPECT_EQ(ga.samples, gb.samples);
+    }
+  }
+}
+
+// Writes s back, reads it again, and checks that nothing changed (and that writing is
+// idempotent).
+void expect_round_trip(const Scenario& s) {
+  const std::string yaml = scenario_to_yaml(s);
+  const Scenario again = parse_scenario(yaml, s.source);
+  expect_same(s, again);
+  EXPECT_EQ(scenario_to_yaml(again), yaml);
+}
+
+TEST(Scenario, CompleteScenarioIsReadWithAnglesInRadians) {
+  const Scenario s = parse_scenario(kComplete, "complete.yaml");
+  EXPECT_EQ(s.source, "complete.yaml");
+  EXPECT_EQ(s.model.curve->spec(), "ellipse:4,2.5");
+  EXPECT_NEAR(s.model.curve->point(0.0).x(), 4.0, 1e-15);
+  EXPECT_EQ(s.model.mu, 0.3);
+
+  ASSERT_EQ(s.model.fingers.size(), 3u);
+  const FingerModel& f1 = s.model.fingers[0];
+  EXPECT_EQ(f1.X_WB.p, Vec2(-6, 0));
+  EXPECT_DOUBLE_EQ(f1.X_WB.theta, kPi / 2);
+  EXPECT_EQ(f1.X_WB.theta, 90 * kDeg);
+  EXPECT_EQ(f1.links, (std::array<double, 3>{3, 2.5, 1.5}));
+  EXPECT_EQ(f1.tip_radius, 0.6);  // hand-level values
+  EXPECT_EQ(f1.link_width, 0.25);
+  for (const auto& limit : f1.limits) EXPECT_FALSE(limit);
+
+  const FingerModel& f2 = s.model.fingers[1];
+  EXPECT_EQ(f2.X_WB.p, Vec2(6, 0.5));
+  EXPECT_DOUBLE_EQ(f2.X_WB.theta, kPi);
+  EXPECT_EQ(f2.tip_radius, 0.7);  // its own
+  EXPECT_EQ(f2.link_width, 0.25);
+  ASSERT_TRUE(f2.limits[0] && !f2.limits[1] && f2.limits[2]);
+  EXPECT_DOUBLE_EQ(f2.limits[0]->lower, -kPi / 2);
+  EXPECT_DOUBLE_EQ(f2.limits[0]->upper, kPi / 2);
+  EXPECT_DOUBLE_EQ(f2.limits[2]->lower, -kPi / 4);
+  EXPECT_DOUBLE_EQ(f2.limits[2]->upper, 3 * kPi / 4);
+
+  const FingerModel& f3 = s.model.fingers[2];
+  EXPECT_DOUBLE_EQ(f3.X_WB.theta, kPi / 4);
+  EXPECT_EQ(f3.links, (std::array<double, 3>{2, 2, 1}));
+  EXPECT_EQ(f3.tip_radius, 0.6);
+  EXPECT_EQ(f3.link_width, 0.1);
+
+  EXPECT_EQ(s.initial_pose.p, Vec2(0.5, -0.25));
+  EXPECT_DOUBLE_EQ(s.initial_pose.theta, kPi / 6);
+  ASSERT_EQ(s.initial.size(), 3u);
+  EXPECT_EQ(s.initial[0].u, 3.14159);  // u stays in radians
+  EXPECT_EQ(s.initial[0].phi3, 0.0);
+  EXPECT_EQ(s.initial[0].elbow, -1);
+  EXPECT_FALSE(s.initial[0].joints);
+  EXPECT_EQ(s.initial[1].u, 0.0);
+  EXPECT_DOUBLE_EQ(s.initial[1].phi3, kPi);
+  EXPECT_EQ(s.initial[1].elbow, 1);
+  EXPECT_FALSE(s.initial[2].u);
+  ASSERT_TRUE(s.initial[2].joints);
+  EXPECT_DOUBLE_EQ((*s.initial[2].joints)[0], kPi / 18);
+  EXPECT_DOUBLE_EQ((*s.initial[2].joints)[1], -kPi / 9);
+  EXPECT_DOUBLE_EQ((*s.initial[2].joints)[2], kPi / 6);
+
+  EXPECT_EQ(s.model.integrator.method, IntegratorSettings::Method::bdf);
+  EXPECT_EQ(s.model.integrator.rtol, 1e-8);
+  EXPECT_EQ(s.model.integrator.atol, 1e-11);
+  EXPECT_EQ(s.model.integrator.max_steps, 5000);
+  EXPECT_EQ(s.model.clearance_threshold, 0.02);
+  EXPECT_EQ(s.model.curve_tolerance, 0.0005);
+  EXPECT_EQ(s.frames, 12);
+
+  ASSERT_EQ(s.phases.size(), 4u);
+  const auto& roll = std::get<RollPhase>(s.phases[0]);
+  EXPECT_DOUBLE_EQ(roll.rotation, 24 * kPi / 180);
+  EXPECT_EQ(roll.center, Vec2(0.5, -0.25));
+  EXPECT_EQ(roll.translation, Vec2(1, 2));
+  EXPECT_EQ(roll.duration, 2.5);
+  EXPECT_EQ(roll.rolling_weight, 0.1);
+  const auto& gait = std::get<GaitPhase>(s.phases[1]);
+  EXPECT_EQ(gait.finger, 2);  // 1-based in the file
+  EXPECT_EQ(gait.target.u, 4.5);
+  EXPECT_DOUBLE_EQ(gait.target.phi3, -80 * kPi / 180);
+  EXPECT_EQ(gait.target.elbow, -1);
+  EXPECT_FALSE(gait.target.joints);
+  EXPECT_EQ(gait.duration, 0.75);
+  EXPECT_EQ(gait.lift, 0.4);
+  EXPECT_EQ(gait.samples, 12);
+  const auto& park = std::get<GaitPhase>(s.phases[2]);
+  EXPECT_EQ(park.finger, 0);
+  EXPECT_FALSE(park.target.u);
+  ASSERT_TRUE(park.target.joints);
+  EXPECT_EQ((*park.target.joints)[0], 0.0);
+  EXPECT_DOUBLE_EQ((*park.target.joints)[1], kPi / 2);
+  EXPECT_DOUBLE_EQ((*park.target.joints)[2], -kPi / 2);
+  const auto& still = std::get<RollPhase>(s.phases[3]);
+  EXPECT_EQ(still.rotation, RollPhase{}.rotation);
+  EXPECT_EQ(still.duration, RollPhase{}.duration);
+}
+
+TEST(Scenario, OmittedFieldsTakeTheStructDefaults) {
+  const Scenario s = parse_scenario(kMinimal, "minimal.yaml");
+  const Model model_defaults;
+  const FingerModel finger_defaults;
+  const IntegratorSettings integrator_defaults;
+  for (const FingerModel& f : s.model.fingers) {
+    EXPECT_EQ(f.tip_radius, finger_defaults.tip_radius);
+    EXPECT_EQ(f.link_width, finger_defaults.link_width);
+    for (const auto& limit : f.limits) EXPECT_FALSE(limit);
+  }
+  EXPECT_EQ(s.model.integrator.method, integrator_defaults.method);
+  EXPECT_EQ(s.model.integrator.rtol, integrator_defaults.rtol);
+  EXPECT_EQ(s.model.integrator.atol, integrator_defaults.atol);
+  EXPECT_EQ(s.model.integrator.max_steps, integrator_defaults.max_steps);
+  EXPECT_EQ(s.model.clearance_threshold, model_defaults.clearance_threshold);
+  EXPECT_EQ(s.model.curve_tolerance, model_defaults.curve_tolerance);
+  EXPECT_EQ(s.frames, Scenario{}.frames);
+  EXPECT_EQ(s.initial[0].elbow, FingerPlacement{}.elbow);
+  const auto& roll = std::get<RollPhase>(s.phases[0]);
+  EXPECT_EQ(roll.center, RollPhase{}.center);
+  EXPECT_EQ(roll.translation, RollPhase{}.translation);
+  EXPECT_EQ(roll.duration, RollPhase{}.duration);
+  EXPECT_EQ(roll.rolling_weight, RollPhase{}.rolling_weight);
+  const auto& gait = std::get<GaitPhase>(s.phases[1]);
+  EXPECT_EQ(gait.target.elbow, FingerPlacement{}.elbow);
+  EXPECT_EQ(gait.duration, GaitPhase{}.duration);
+  EXPECT_EQ(gait.lift, GaitPhase{}.lift);
+  EXPECT_EQ(gait.samples, GaitPhase{}.samples);
+
+  // Written back in full: the defaults are explicit in the output.
+  const std::string yaml = scenario_to_yaml(s);
+  EXPECT_NE(yaml.find("integrator: {method: adams, rtol: 1e-10, atol: 1e-12, max_steps: 200000}"),
+            std::string::npos)
+      << yaml;
+  EXPECT_NE(yaml.find("clearance_threshold: 0.05\n"), std::string::npos);
+  EXPECT_NE(yaml.find("frames: 40\n"), std::string::npos);
+  EXPECT_NE(yaml.find("tip_radius: 0.7\n"), std::string::npos);
+  EXPECT_NE(yaml.find("samples: 30}"), std::string::npos);
+}
+
+TEST(Scenario, WrittenBackScenarioReadsBackTheSame) {
+  expect_round_trip(parse_scenario(kComplete, "complete.yaml"));
+  expect_round_trip(parse_scenario(kMinimal, "minimal.yaml"));
+  // Degrees come back as written.
+  const std::string yaml = scenario_to_yaml(parse_scenario(kComplete, "complete.yaml"));
+  EXPECT_NE(yaml.find("base: [-6, 0, 90]"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("joint_limits_deg: [[-90, 90], null, [-45, 135]]"), std::string::npos);
+  EXPECT_NE(yaml.find("rotation_deg: 24,"), std::string::npos);
+  EXPECT_NE(yaml.find("u: null, joints_deg: [0, 90, -90]"), std::string::npos);
+}
+
+TEST(Scenario, AnyDegreeValueRoundTripsExactly) {
+  // Deterministic pseudo-random degree values over many magnitudes, as roll rotations.
+  std::uint64_t state = 12345;
+  auto next = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;  // [0, 1)
+  };
+  std::string text = kMinimal;
+  text.resize(text.find("phases:"));
+  text += "phases:\n";
+  for (int i = 0; i < 3000; ++i) {
+    const double magnitude = std::pow(10.0, -6.0 + 11.0 * next());  // 1e-6 .. 1e5
+    const double deg = (next() < 0.5 ? -1.0 : 1.0) * magnitude;
+    text += "  - roll: {rotation_deg: " + format_double(deg) + "}\n";
+  }
+  for (const char* deg : {"0.1", "33.333333333333336", "-0", "359.99999999999994", "1e-300",
+                          "1000000", "-1000000", "179.99999999999997"}) {
+    text += std::string("  - roll: {rotation_deg: ") + deg + "}\n";
+  }
+  const Scenario s = parse_scenario(text, "angles.yaml");
+  expect_round_trip(s);
+  // Short degree values are written back as they were read.
+  const std::string yaml = scenario_to_yaml(s);
+  for (const char* deg : {"0.1", "-0", "1e-300", "1e+06", "-1e+06"}) {
+    EXPECT_NE(yaml.find(std::string("rotation_deg: ") + deg + ","), std::string::npos) << deg;
+  }
+}
+
+TEST(Scenario, PointsFileIsFoundBesideTheScenario) {
+  const std::filesystem::path dir = scratch("points");
+  std::filesystem::create_directories(dir / "shapes");
+  write(dir / "shapes" / "circle.txt", circle_points(24, 3.0));
+  const std::string text = edit("ellipse:4,2.5", "points:shapes/circle.txt");
+  write(dir / "scene.yaml", text);
+
+  const Scenario s = load_scenario((dir / "scene.yaml").string());
+  const std::string expected =
+      "points:" +
+      std::filesystem::absolute(dir / "shapes" / "circle.txt").lexically_normal().string();
+  EXPECT_EQ(s.model.curve->spec(), expected);
+  EXPECT_NEAR(s.model.curve->point(0.0).norm(), 3.0, 1e-12);
+  expect_round_trip(s);
+
+  // A path with characters YAML would misread is quoted on the way out.
+  std::filesystem::create_directories(dir / "odd #dir");
+  write(dir / "odd #dir" / "c 1.txt", circle_points(24, 2.0));
+  const Scenario odd = parse_scenario(edit("ellipse:4,2.5", "\"points:odd #dir/c 1.txt\""),
+                                      (dir / "scene.yaml").string());
+  EXPECT_NEAR(odd.model.curve->point(0.0).norm(), 2.0, 1e-12);
+  expect_round_trip(odd);
+
+  // A bad points file is reported with the scenario's line and the file's own.
+  write(dir / "shapes" / "clockwise.txt", "0 0\n0 1\n1 1\n1 0\n");
+  write(dir / "bad.yaml", edit("ellipse:4,2.5", "points:shapes/clockwise.txt"));
+  const std::string bad = (dir / "bad.yaml").string();
+  try {
+    load_scenario(bad);
+    ADD_FAILURE() << "a clockwise points file was accepted";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(bad + " line 1: object: ", 0), 0u) << message;
+    EXPECT_NE(message.find("clockwise.txt"), std::string::npos) << message;
+  }
+  std::filesystem::remove_all(dir.parent_path());
+}
+
+TEST(Scenario, UnreadableFilesAreRefused) {
+  const std::filesystem::path dir = scratch("files");
+  const std::string missing = (dir / "missing.yaml").string();
+  try {
+    load_scenario(missing);
+    ADD_FAILURE() << "a missing file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), missing + ": cannot open the scenario file");
+  }
+  try {
+    load_scenario(dir.string());
+    ADD_FAILURE() << "a directory was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos);
+  }
+  write(dir / "empty.yaml", "");
+  try {
+    load_scenario((dir / "empty.yaml").string());
+    ADD_FAILURE() << "an empty file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "empty.yaml").string() +
+                  " line 1: (document): the file is empty (no YAML document)");
+  }
+  std::filesystem::remove_all(dir.parent_path());
+}
+
+struct BadInput {
+  std::string name;
+  std::string text;
+  int line;
+  std::string fragment;  // follows "s.yaml line L: " in the message
+};
+
+std::vector<BadInput> bad_inputs() {
+  const std::string pose = "  pose: [0, 0, 0]\n";
+  const std::string contact1 = "{u: 3.14159, phi3_deg: 0}";
+  const std::string contact2 = "    - contact: {u: 0, phi3_deg: 180}";
+  const std::string links = "      links: [3, 2.5, 1.5]";
+  const std::string gait = "{finger: 2, u: 0.5, phi3_deg: 170}";
+  std::string deep = "mu: ";
+  for (int i = 0; i < 100; ++i) deep += "[";
+  for (int i = 0; i < 100; ++i) deep += "]";
+  std::string phases_removed = kMinimal;
+  phases_removed.resize(phases_removed.find("phases:"));
+  const std::string all_fingers =
+      "  fingers:\n    - base: [-6, 0, 0]\n      links: [3, 2.5, 1.5]\n"
+      "    - base: [6, 0, 180]\n      links: [3, 2.5, 1.5]\n";
+  const std::string no_fingers = edit(all_fingers, "  fingers: []\n");
+
+  return {
+      // Files that are not scenarios at all.
+      {"empty", "", 1, "(document): the file is empty"},
+      {"only comments", "# nothing here\n\n", 1, "(document): the file is empty"},
+      {"binary",
+       std::string("\x7f"
+                   "ELF\x02\x01\x01\0\0\0",
+                   10),
+       1, "(document): binary data (byte 1)"},
+      {"binary later", std::string(kMinimal) + "\xff\xfe\x00", 17, "binary data"},
+      {"NUL byte", edit("mu: 0.3", std::string("mu: 0.3\0", 8)), 2, "binary data"},
+      {"top-level list", "- 1\n- 2\n", 1, "(document): must be a map, got a list"},
+      {"top-level scalar", "hello\n", 1, "(document): must be a map, got 'hello'"},
+      {"second document", std::string(kMinimal) + "---\nmu: 1\n", 17,
+       "(document): a second YAML document is not allowed"},
+      // YAML syntax, anchors, aliases, tags.
+      {"unclosed flow list", edit("pose: [0, 0, 0]", "pose: [0, 0, 0"), 11,
+       "YAML syntax error: end of sequence flow not found"},
+      {"bad indentation", edit("  pose: [0, 0, 0]", " pose: [0, 0, 0]"), 11,
+       "initial: YAML syntax error: end of map not found"},
+      {"anchor", edit("mu: 0.3", "mu: &m 0.3"), 2, "mu: YAML anchors (&name) are not allowed"},
+      {"alias", edit("mu: 0.3", "mu: 0.3\nfrictions: *m"), 3,
+       "YAML syntax error: the referenced anchor"},
+      {"billion laughs", "a: &a [lol, lol, lol]\nb: &b [*a, *a, *a]\nc: [*b, *b, *b]\n", 1,
+       "a: YAML anchors (&name) are not allowed"},
+      {"tag", edit("mu: 0.3", "mu: !!float 0.3"), 2, "mu: YAML tags are not allowed"},
+      {"deep nesting", edit("mu: 0.3", deep), 2, "nested deeper than 16 levels"},
+      {"key not a name", edit("mu: 0.3", "mu: 0.3\n? [a]\n: 1"), 3,
+       "(document): keys must be names"},
+      // Top level and object.
+      {"unknown key", edit("mu: 0.3", "mu: 0.3\nmuu: 1"), 3,
+       "muu: unknown key (expected one of: object, mu,"},
+      {"duplicated key", edit("mu: 0.3", "mu: 0.3\nmu: 0.4"), 3,
+       "mu: duplicated key (first given at line 2)"},
+      {"missing mu", edit("mu: 0.3\n", ""), 1, "mu: missing (required)"},
+      {"missing object", edit("object: ellipse:4,2.5\n", ""), 1, "object: missing (required)"},
+      {"missing phases", phases_removed, 1, "phases: missing (required)"},
+      {"mu negative", edit("mu: 0.3", "mu: -1"), 2, "mu: must be > 0, got -1"},
+      {"mu zero", edit("mu: 0.3", "mu: 0"), 2, "mu: must be > 0, got 0"},
+      {"mu text", edit("mu: 0.3", "mu: abc"), 2, "mu: must be a number, got 'abc'"},
+      {"mu quoted", edit("mu: 0.3", "mu: \"0.3\""), 2,
+       "mu: must be a number, got the string '0.3'"},
+      {"mu empty", edit("mu: 0.3", "mu:"), 2, "mu: must be a number, got nothing (null)"},
+      {"mu list", edit("mu: 0.3", "mu: [0.3]"), 2, "mu: must be a number, got a list"},
+      {"mu NaN", edit("mu: 0.3", "mu: .nan"), 2, "mu: must be finite"},
+      {"mu nan", edit("mu: 0.3", "mu: nan"), 2, "mu: must be finite"},
+      {"mu infinity", edit("mu: 0.3", "mu: -.inf"), 2, "mu: must be finite"},
+      {"mu overflow", edit("mu: 0.3", "mu: 1e400"), 2, "mu: magnitude above 1e6 is absurd"},
+      {"mu absurd", edit("mu: 0.3", "mu: 2e6"), 2, "mu: magnitude above 1e6 is absurd"},
+      {"object malformed", edit("ellipse:4,2.5", "ellipse:4"), 1,
+       "object: object 'ellipse:4': ellipse needs two numbers"},
+      {"object unknown shape", edit("ellipse:4,2.5", "square:1"), 1,
+       "object: object 'square:1': unknown shape"},
+      {"object negative", edit("ellipse:4,2.5", "circle:-1"), 1,
+       "object: object 'circle:-1': R = '-1' must be > 0"},
+      {"object map", edit("ellipse:4,2.5", "{ellipse: [4, 2.5]}"), 1,
+       "object: must be text, got a map"},
+      {"object points missing", edit("ellipse:4,2.5", "points:no_such_shape.txt"), 1,
+       "no_such_shape.txt"},
+      // Hand.
+      {"no fingers", no_fingers, 4, "hand.fingers: needs at least one finger"},
+      {"fingers a map", edit(all_fingers, "  fingers: {a: 1}\n"), 4,
+       "hand.fingers: must be a list, got a map"},
+      {"hand link width", edit("hand:\n", "hand:\n  link_width: -0.1\n"), 4,
+       "hand.link_width: must be > 0"},
+      {"finger unknown key", edit(links, links + "\n      linkz: 1"), 7,
+       "hand.fingers[0].linkz: unknown key"},
+      {"finger missing base", edit("    - base: [-6, 0, 0]\n      links", "    - links"), 5,
+       "hand.fingers[0].base: missing (required)"},
+      {"link negative", edit("[3, 2.5, 1.5]", "[3, -2.5, 1.5]"), 6,
+       "hand.fingers[0].links[1]: must be > 0"},
+      {"link null", edit("[3, 2.5, 1.5]", "[3, ~, 1.5]"), 6,
+       "hand.fingers[0].links[1]: must be a number, got nothing (null)"},
+      {"links too few", edit("[3, 2.5, 1.5]", "[3, 2.5]"), 6,
+       "hand.fingers[0].links: must be a list of 3 numbers, got 2"},
+      {"links a map", edit("[3, 2.5, 1.5]", "{a: 1}"), 6,
+       "hand.fingers[0].links: must be a list, got a map"},
+      {"base absurd", edit("[-6, 0, 0]", "[-6e7, 0, 0]"), 5,
+       "hand.fingers[0].base[0]: magnitude above 1e6"},
+      {"tip radius zero", edit(links, links + "\n      tip_radius: 0"), 7,
+       "hand.fingers[0].tip_radius: must be > 0"},
+      {"joint limits reversed",
+       edit(links, links + "\n      joint_limits_deg: [null, [30, 30], null]"), 7,
+       "hand.fingers[0].joint_limits_deg[1]: lower limit must be < upper limit, got [30, 30]"},
+      {"joint limits count", edit(links, links + "\n      joint_limits_deg: [null, null]"), 7,
+       "hand.fingers[0].joint_limits_deg: must be a list of 3 entries"},
+      {"second finger duplicated key",
+       edit("    - base: [6, 0, 180]", "    - base: [6, 0, 180]\n      base: [1, 1, 1]"), 8,
+       "hand.fingers[1].base: duplicated key (first given at line 7)"},
+      // Initial state.
+      {"missing pose", edit(pose, ""), 9, "initial.pose: missing (required)"},
+      {"pose a string", edit("pose: [0, 0, 0]", "pose: origin"), 10,
+       "initial.pose: must be a list, got 'origin'"},
+      {"too few initial fingers", edit(contact2 + "\n", ""), 11,
+       "initial.fingers: has 1 entry but hand.fingers has 2; give one per finger"},
+      {"too many initial fingers", edit(contact2, contact2 + "\n    - joints_deg: [0, 0, 0]"), 11,
+       "initial.fingers: has 3 entries but hand.fingers has 2"},
+      {"contact and joints",
+       edit(contact2, "    - {contact: {u: 0, phi3_deg: 180}, joints_deg: [0, 0, 0]}"), 13,
+       "initial.fingers[1]: give either contact or joints_deg, not both"},
+      {"neither contact nor joints", edit(contact2, "    - {}"), 13,
+       "initial.fingers[1]: needs contact"},
+      {"elbow zero", edit(contact1, "{u: 3.14159, phi3_deg: 0, elbow: 0}"), 12,
+       "initial.fingers[0].contact.elbow: must be 1 or -1, got 0"},
+      {"elbow two", edit(contact1, "{u: 3.14159, phi3_deg: 0, elbow: 2}"), 12,
+       "initial.fingers[0].contact.elbow: must be 1 or -1, got 2"},
+      {"elbow not whole", edit(contact1, "{u: 3.14159, phi3_deg: 0, elbow: 1.0}"), 12,
+       "initial.fingers[0].contact.elbow: must be a whole number, got '1.0'"},
+      {"missing phi3", edit(contact1, "{u: 3.14159}"), 12,
+       "initial.fingers[0].contact.phi3_deg: missing"},
+      {"contact duplicated u", edit(contact1, "{u: 3.14159, phi3_deg: 0, u: 1}"), 12,
+       "initial.fingers[0].contact.u: duplicated key"},
+      {"coinciding contacts", edit("{u: 0, phi3_deg: 180}", "{u: 3.14159, phi3_deg: 180}"), 13,
+       "initial.fingers[1].contact.u: coincides with the contact of finger 1"},
+      {"joints a string", edit(contact2, "    - joints_deg: [0, zero, 0]"), 13,
+       "initial.fingers[1].joints_deg[1]: must be a number, got 'zero'"},
+      // Integrator and other settings.
+      {"rtol too large", edit("mu: 0.3", "mu: 0.3\nintegrator: {rtol: 0.5}"), 3,
+       "integrator.rtol: must be in (0, 0.1], got 0.5"},
+      {"atol zero", edit("mu: 0.3", "mu: 0.3\nintegrator: {atol: 0}"), 3,
+       "integrator.atol: must be > 0"},
+      {"method unknown", edit("mu: 0.3", "mu: 0.3\nintegrator: {method: rk4}"), 3,
+       "integrator.method: must be adams or bdf, got 'rk4'"},
+      {"max steps zero", edit("mu: 0.3", "mu: 0.3\nintegrator:\n  max_steps: 0"), 4,
+       "integrator.max_steps: must be from 1 to 1000000000, got 0"},
+      {"integrator a list", edit("mu: 0.3", "mu: 0.3\nintegrator: [adams]"), 3,
+       "integrator: must be a map, got a list"},
+      {"frames zero", edit("mu: 0.3", "mu: 0.3\nframes: 0"), 3,
+       "frames: must be from 1 to 10000, got 0"},
+      {"frames too many", edit("mu: 0.3", "mu: 0.3\nframes: 10001"), 3,
+       "frames: must be from 1 to 10000"},
+      {"frames huge", edit("mu: 0.3", "mu: 0.3\nframes: 99999999999999999999"), 3,
+       "frames: must be from 1 to 10000, got 99999999999999999999"},
+      {"curve tolerance zero", edit("mu: 0.3", "mu: 0.3\ncurve_tolerance: 0"), 3,
+       "curve_tolerance: must be > 0"},
+      {"clearance negative", edit("mu: 0.3", "mu: 0.3\nclearance_threshold: -0.01"), 3,
+       "clearance_threshold: must be ≥ 0"},
+      // Phases.
+      {"phases empty",
+       edit("phases:\n  - roll: {rotation_deg: 24}\n  - gait: " + gait, "phases: []"), 14,
+       "phases: is empty"},
+      {"phases a map",
+       edit("phases:\n  - roll: {rotation_deg: 24}\n  - gait: " + gait, "phases: {roll: {}}"), 14,
+       "phases: must be a list, got a map"},
+      {"phase both kinds",
+       edit("  - roll: {rotation_deg: 24}", "  - {roll: {}, gait: {finger: 1, u: 1, phi3_deg: 0}}"),
+       15, "phases[0]: has both roll and gait"},
+      {"phase neither", edit("  - roll: {rotation_deg: 24}", "  - {}"), 15,
+       "phases[0]: must be one of roll"},
+      {"phase unknown kind", edit("  - roll: {rotation_deg: 24}", "  - hold: {}"), 15,
+       "phases[0].hold: unknown key (expected one of: roll, gait)"},
+      {"phase a scalar", edit("  - roll: {rotation_deg: 24}", "  - roll"), 15,
+       "phases[0]: must be a map, got 'roll'"},
+      {"roll duration zero", edit("{rotation_deg: 24}", "{rotation_deg: 24, duration: 0}"), 15,
+       "phases[0].roll.duration: must be > 0, got 0"},
+      {"roll rotation in radians", edit("{rotation_deg: 24}", "{rotation: 0.4}"), 15,
+       "phases[0].roll.rotation: unknown key"},
+      {"roll center short", edit("{rotation_deg: 24}", "{center: [1]}"), 15,
+       "phases[0].roll.center: must be a list of 2 numbers, got 1"},
+      {"roll weight negative", edit("{rotation_deg: 24}", "{rolling_weight: -1}"), 15,
+       "phases[0].roll.rolling_weight: must be ≥ 0"},
+      {"roll empty value", edit("  - roll: {rotation_deg: 24}", "  - roll:"), 15,
+       "phases[0].roll: must be a map, got nothing (null)"},
+      {"gait finger too big", edit(gait, "{finger: 3, u: 0.5, phi3_deg: 170}"), 16,
+       "phases[1].gait.finger: must be from 1 to 2, got 3"},
+      {"gait finger zero", edit(gait, "{finger: 0, u: 0.5, phi3_deg: 170}"), 16,
+       "phases[1].gait.finger: must be from 1 to 2, got 0"},
+      {"gait finger missing", edit(gait, "{u: 0.5, phi3_deg: 170}"), 16,
+       "phases[1].gait.finger: missing"},
+      {"gait finger text", edit(gait, "{finger: two, u: 0.5, phi3_deg: 170}"), 16,
+       "phases[1].gait.finger: must be a whole number, got 'two'"},
+      {"gait lift negative", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, lift: -0.1}"), 16,
+       "phases[1].gait.lift: must be ≥ 0"},
+      {"gait samples zero", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, samples: 0}"), 16,
+       "phases[1].gait.samples: must be from 1 to 10000, got 0"},
+      {"gait samples too many", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, samples: 10001}"),
+       16, "phases[1].gait.samples: must be from 1 to 10000"},
+      {"gait duration negative", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, duration: -1}"), 16,
+       "phases[1].gait.duration: must be > 0"},
+      {"gait u and joints", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, joints_deg: [0, 0, 0]}"),
+       16, "phases[1].gait.joints_deg: give either u or joints_deg, not both"},
+      {"gait without target", edit(gait, "{finger: 2}"), 16, "phases[1].gait.u: missing"},
+      {"gait park with phi3",
+       edit(gait, "{finger: 2, u: null, phi3_deg: 3, joints_deg: [0, 0, 0]}"), 16,
+       "phases[1].gait.phi3_deg: only with a contact u"},
+      {"gait missing phi3", edit(gait, "{finger: 2, u: 0.5}"), 16,
+       "phases[1].gait.phi3_deg: missing"},
+      {"gait u infinite", edit(gait, "{finger: 2, u: .inf, phi3_deg: 170}"), 16,
+       "phases[1].gait.u: must be finite"},
+      {"gait block map line",
+       edit("  - gait: " + gait,
+            "  - gait:\n      finger: 2\n      u: 0.5\n      phi3_deg: 1\n      elbow: -2"),
+       20, "phases[1].gait.elbow: must be 1 or -1, got -2"},
+  };
+}
+
+TEST(Scenario, BadInputsAreRefusedWithFileLineAndField) {
+  const std::vector<BadInput> cases = bad_inputs();
+  EXPECT_GE(cases.size(), 30u);
+  for (const BadInput& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string message = error_of(c.text);
+    const std::string prefix = "s.yaml line " + std::to_string(c.line) + ": ";
+    EXPECT_EQ(message.rfind(prefix, 0), 0u) << "message: " << message;
+    EXPECT_NE(message.find(c.fragment), std::string::npos) << "message: " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "message: " << message;
+  }
+}
+
+TEST(Scenario, MutatedScenariosAreReadOrRefusedCleanly) {
+  // Deterministic mutations of the complete scenario (bytes changed, deleted, repeated):
+  // each one parses, or is refused with one line naming the source and a line.
+  std::uint64_t state = 2024;
+  auto next = [&state](std::size_t n) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<std::size_t>((state >> 33) % n);
+  };
+  const std::string base = kComplete;
+  const std::string alphabet = "-:[]{},#&*!|>'\"?. \n\t0123456789eu";
+  int refused = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    std::string text = base;
+    for (int k = 1 + static_cast<int>(next(3)); k > 0; --k) {
+      const std::size_t at = next(text.size());
+      switch (next(3)) {
+        case 0:
+          text[at] = alphabet[next(alphabet.size())];
+          break;
+        case 1:
+          text.erase(at, 1 + next(8));
+          break;
+        default:
+          text.insert(at, text.substr(at, 1 + next(40)));
+          break;
+      }
+    }
+    const std::string message = error_of(text);
+    if (message.empty()) continue;
+    ++refused;
+    EXPECT_EQ(message.rfind("s.yaml line ", 0), 0u) << message << "\n--- input:\n" << text;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  EXPECT_GT(refused, 100);
+}
+
+TEST(Scenario, MessagesStayOnOneLine) {
+  // A key with a newline in it (quoted) is named with the newline escaped.
+  const std::string message = error_of(std::string(kMinimal) + "\"bad\\nkey\": 1\n");
+  EXPECT_EQ(message,
+            "s.yaml line 17: bad\\x0akey: unknown key (expected one of: object, mu, hand, "
+            "initial, integrator, clearance_threshold, curve_tolerance, frames, phases)");
+}
+
+TEST(Scenario, EditsOfTheMinimalScenarioAreValidWhenUnchanged) {
+  // The base of the bad inputs parses: every refusal above is due to its edit.
+  EXPECT_EQ(error_of(kMinimal), "");
+  EXPECT_EQ(error_of(kComplete), "");
+}
+
+}  // namespace
+}  // namespace fingergait::sim
