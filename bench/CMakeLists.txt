@@ -14,3 +14,10 @@ add_executable(fingergait_bench fc_bench.cpp)
 target_link_libraries(fingergait_bench PRIVATE fingergait::core fingergait_test_support
                       benchmark::benchmark)
 fingergait_target_defaults(fingergait_bench)
+
+# The simulator: the scenarios/ files that the tests and the CLI run too.
+add_executable(fingergait_sim_bench sim_bench.cpp)
+target_link_libraries(fingergait_sim_bench PRIVATE fingergait::sim benchmark::benchmark)
+target_compile_definitions(fingergait_sim_bench PRIVATE
+                           FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+fingergait_target_defaults(fingergait_sim_bench)

@@ -12,5 +12,6 @@ using Command = std::function<int()>;
 Command add_fc_command(CLI::App& app);
 Command add_atlas_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
+Command add_compare_command(CLI::App& app);
 
 }  // namespace fingergait::cli

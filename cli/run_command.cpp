@@ -55,6 +55,7 @@ nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::RunResul
   j["wall_s"] = wall_s;
   j["rows"] = tr.rows.size();
   j["clearance_queries"] = tr.clearance_queries;
+  j["curve_deviation"] = tr.curve_deviation;
   if (result.failure)
     j["failure"] = {{"t", result.failure->t()}, {"phase", result.failure->phase()},
                     {"cause", result.failure->what()}};

@@ -10,6 +10,7 @@ fingergait_add_library(sim
     src/trajectory.cpp
     src/simulator.cpp
     src/scenario.cpp
+    src/compare.cpp
   DEPS
     fingergait::contact
     fingergait::core

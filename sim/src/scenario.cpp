@@ -546,8 +546,14 @@ FingerPlacement Loader::initial_finger(const Field& f, std::optional<Field>& u_f
   const MapView c(*this, *contact, {"u", "phi3_deg", "elbow"});
   u_field = c.require("u");
   placement.u = real(*u_field);
-  placement.phi3 = degrees(c.require("phi3_deg"));
-  if (const auto e = c.get("elbow")) placement.elbow = elbow(*e);
+  if (const auto phi3 = c.get("phi3_deg"))
+    placement.phi3 = degrees(*phi3);
+  else
+    placement.choose_phi3 = true;
+  if (const auto e = c.get("elbow"))
+    placement.elbow = elbow(*e);
+  else
+    placement.choose_elbow = placement.choose_phi3;
   return placement;
 }
 
@@ -612,8 +618,14 @@ GaitPhase Loader::gait(const Field& f, std::size_t finger_count) const {
   if (to_contact && joints) fail(*joints, "give either u or joints_deg, not both");
   if (to_contact) {
     gait.target.u = real(*u);
-    gait.target.phi3 = degrees(m.require("phi3_deg"));
-    if (const auto e = m.get("elbow")) gait.target.elbow = elbow(*e);
+    if (const auto phi3 = m.get("phi3_deg"))
+      gait.target.phi3 = degrees(*phi3);
+    else
+      gait.target.choose_phi3 = true;
+    if (const auto e = m.get("elbow"))
+      gait.target.elbow = elbow(*e);
+    else
+      gait.target.choose_elbow = gait.target.choose_phi3;
   } else {
     if (!joints) {
       fail(f.line, join(f.path, "u"),
@@ -790,6 +802,18 @@ Scenario load_scenario(const std::string& path) {
   return parse_scenario(text, path);
 }
 
+namespace {
+
+// ", phi3_deg: …, elbow: …" of a contact placement, leaving out what the engine chooses.
+std::string posture(const FingerPlacement& p) {
+  std::string out;
+  if (!p.choose_phi3) out += ", phi3_deg: " + format_degrees(p.phi3);
+  if (!p.choose_elbow) out += ", elbow: " + std::to_string(p.elbow);
+  return out;
+}
+
+}  // namespace
+
 std::string scenario_to_yaml(const Scenario& s) {
   const Model& model = s.model;
   std::string out;
@@ -816,8 +840,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   out += "initial:\n  pose: " + pose(s.initial_pose) + "\n  fingers:\n";
   for (const FingerPlacement& p : s.initial) {
     if (p.u) {
-      out += "    - contact: {u: " + fmt(*p.u) + ", phi3_deg: " + format_degrees(p.phi3) +
-             ", elbow: " + std::to_string(p.elbow) + "}\n";
+      out += "    - contact: {u: " + fmt(*p.u) + posture(p) + "}\n";
     } else {
       out += "    - joints_deg: " + degrees3(p.joints.value_or(std::array<double, 3>{})) + "\n";
     }
@@ -843,8 +866,7 @@ std::string scenario_to_yaml(const Scenario& s) {
       const GaitPhase& gait = std::get<GaitPhase>(phase);
       out += "  - gait: {finger: " + std::to_string(gait.finger + 1);
       if (gait.target.u) {
-        out += ", u: " + fmt(*gait.target.u) + ", phi3_deg: " + format_degrees(gait.target.phi3) +
-               ", elbow: " + std::to_string(gait.target.elbow);
+        out += ", u: " + fmt(*gait.target.u) + posture(gait.target);
       } else {
         out += ", u: null, joints_deg: " +
                degrees3(gait.target.joints.value_or(std::array<double, 3>{}));

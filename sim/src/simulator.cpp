@@ -47,6 +47,38 @@ std::optional<std::pair<std::array<double, 3>, Contact>> place_on_object(
   return std::nullopt;
 }
 
+// The placement of finger i on p_O(u) that the scenario asks for, or, where it leaves
+// link 3's angle (and the elbow) to the engine, the reachable one with the largest
+// clearance of finger i to the object and the other fingers (at their joints in `s`):
+// link 3 within ±60° of the inward normal in 5° steps, both elbows unless one is given.
+std::optional<std::pair<std::array<double, 3>, Contact>> choose_placement(
+    const Model& model, const InterferenceChecker& checker, const State& s, int i, double u,
+    const FingerPlacement& p) {
+  if (!p.choose_phi3) return place_on_object(model, i, s.X_WO, u, p.phi3, p.elbow);
+  const Vec2 n_W = rotate(s.X_WO.theta, model.curve->inward_normal(u));
+  const double normal = std::atan2(n_W.y(), n_W.x());
+  std::optional<std::pair<std::array<double, 3>, Contact>> best;
+  double best_clearance = -1.0;
+  for (const int elbow : {1, -1}) {
+    if (!p.choose_elbow && elbow != p.elbow) continue;
+    for (int k = -12; k <= 12; ++k) {
+      const auto placed = place_on_object(model, i, s.X_WO, u, normal + k * (kTwoPi / 72.0), elbow);
+      if (!placed) continue;
+      std::vector<std::array<double, 3>> q = s.q;
+      std::vector<bool> touching;
+      for (const Contact& c : s.contacts) touching.push_back(c.touching);
+      q[static_cast<std::size_t>(i)] = placed->first;
+      touching[static_cast<std::size_t>(i)] = true;
+      const double c = checker.check_finger(i, s.X_WO, q, touching).clearance;
+      if (c > best_clearance) {
+        best_clearance = c;
+        best = placed;
+      }
+    }
+  }
+  return best;
+}
+
 // Force closure, contact modes and margin of the contacts in touch.
 struct GraspReport {
   bool fc = false;
@@ -103,8 +135,8 @@ class Runner {
     if (result.failure) {
       traj_.events.push_back({result.failure->t(), result.failure->phase(),
                               std::string("failure: ") + result.failure->what()});
-      if (!traj_.phases.empty() && traj_.phases.back().t_end < state_.t)
-        traj_.phases.back().t_end = state_.t;
+      // The failed phase ends where the run stopped.
+      if (!traj_.phases.empty()) traj_.phases.back().t_end = result.failure->t();
     }
     traj_.max_residual = 0.0;
     traj_.min_clearance = std::numeric_limits<double>::infinity();
@@ -112,6 +144,7 @@ class Runner {
       traj_.max_residual = std::max(traj_.max_residual, r.residual);
       traj_.min_clearance = std::min(traj_.min_clearance, r.clearance);
     }
+    traj_.curve_deviation = checker_.curve_deviation();
     result.trajectory = std::move(traj_);
     result.final_state = state_;
     return result;
@@ -243,7 +276,11 @@ class Runner {
     } catch (const std::exception& e) {
       throw RunError(t0, phase_, e.what());
     }
-    log_row(PhaseKind::roll, at_start, clearance_now());
+    const double clearance0 = clearance_now();
+    if (clearance0 <= model_.clearance_threshold)
+      throw RunError(t0, phase_, "roll starts with clearance " + format_double(clearance0) +
+                                     " at or below the threshold (" + last_closest_ + ")");
+    log_row(PhaseKind::roll, at_start, clearance0);
 
     std::string cause;
     while (cause.empty()) {
@@ -277,115 +314,219 @@ class Runner {
     traj_.rhs_evals += ode->num_rhs_evals();
   }
 
+  // The IK solution with the requested elbow sign, if reachable.
+  static std::optional<std::array<double, 3>> ik_elbow(const FingerModel& finger, const Vec2& c,
+                                                       double phi3, int elbow) {
+    for (const auto& q : inverse_kinematics(finger, c, phi3))
+      if ((q[1] >= 0 ? 1 : -1) == elbow) return q;
+    return std::nullopt;
+  }
+
+  // Joint-space samples from a to b (exclusive of a), each joint the short way round.
+  static void joint_segment(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                            int samples, std::vector<std::array<double, 3>>& path) {
+    for (int k = 1; k <= samples; ++k) {
+      const double s = static_cast<double>(k) / samples;
+      std::array<double, 3> q;
+      for (int j = 0; j < 3; ++j) q[j] = a[j] + s * std::remainder(b[j] - a[j], kTwoPi);
+      path.push_back(q);
+    }
+  }
+
+  // Samples of the tip centre along a straight line with link 3 at a fixed angle; false
+  // when a sample is out of reach.
+  static bool straight_segment(const FingerModel& finger, const Vec2& from, const Vec2& to,
+                               double phi3, int elbow, int samples,
+                               std::vector<std::array<double, 3>>& path) {
+    for (int k = 1; k <= samples; ++k) {
+      const Vec2 c = from + (to - from) * (static_cast<double>(k) / samples);
+      const auto q = ik_elbow(finger, c, phi3, elbow);
+      if (!q) return false;
+      path.push_back(*q);
+    }
+    return true;
+  }
+
+  // The transfer through free space from q_a (tip centre c_a) to q_b (tip centre c_b).
+  // Candidates, tried in order until one is interference-free: a straight line in joint
+  // space; then out along the ray from the object's centre, round a circle about it and
+  // in again, for circles of growing radius, with link 3's angle turning evenly.
+  std::vector<std::vector<std::array<double, 3>>> transfer_candidates(
+      const FingerModel& finger, const std::array<double, 3>& q_a,
+      const std::array<double, 3>& q_b, int samples) const {
+    std::vector<std::vector<std::array<double, 3>>> out;
+    out.emplace_back();
+    joint_segment(q_a, q_b, samples, out.back());
+    const FingerKinematics ka = forward_kinematics(finger, q_a), kb = forward_kinematics(finger, q_b);
+    const Vec2 o = state_.X_WO.p;
+    const Vec2 da = ka.tip_centre() - o, db = kb.tip_centre() - o;
+    const double a0 = std::atan2(da.y(), da.x());
+    const double sweep = std::remainder(std::atan2(db.y(), db.x()) - a0, kTwoPi);
+    const double phi_a = ka.phi[2];
+    const double dphi = std::remainder(kb.phi[2] - phi_a, kTwoPi);
+    const int elbow_a = q_a[1] >= 0 ? 1 : -1, elbow_b = q_b[1] >= 0 ? 1 : -1;
+    const double rho = model_.curve->max_radius() + finger.tip_radius;
+    for (const double margin : {0.3, 0.8, 1.5}) {
+      const double radius = std::max({rho + margin, da.norm(), db.norm()});
+      std::vector<std::array<double, 3>> path;
+      const int n = 3 * samples;
+      bool ok = true;
+      std::array<double, 3> prev = q_a;
+      for (int k = 0; k <= n && ok; ++k) {
+        // Out (first third), round (second), in (last) with link 3 turning evenly.
+        const double s = static_cast<double>(k) / n;
+        Vec2 c;
+        if (k <= samples) {
+          const double w = static_cast<double>(k) / samples;
+          c = o + da.normalized() * (da.norm() + w * (radius - da.norm()));
+        } else if (k <= 2 * samples) {
+          const double w = static_cast<double>(k - samples) / samples;
+          c = o + radius * Vec2(std::cos(a0 + w * sweep), std::sin(a0 + w * sweep));
+        } else {
+          const double w = static_cast<double>(k - 2 * samples) / samples;
+          c = o + db.normalized() * (radius + w * (db.norm() - radius));
+        }
+        const int elbow = k <= 2 * samples ? elbow_a : elbow_b;
+        const auto q = ik_elbow(finger, c, phi_a + s * dphi, elbow);
+        if (!q) {
+          ok = false;
+          break;
+        }
+        if (k == 2 * samples + 1 && elbow_a != elbow_b) joint_segment(prev, *q, samples, path);
+        if (k > 0) path.push_back(*q);
+        prev = *q;
+      }
+      if (ok) {
+        path.back() = q_b;
+        out.push_back(std::move(path));
+      }
+    }
+    return out;
+  }
+
   void run_gait(const GaitPhase& gait) {
     const double t0 = state_.t;
     const int f = gait.finger;
     const auto fi = static_cast<std::size_t>(f);
+    const std::string who = "gait of finger " + std::to_string(f + 1);
     traj_.phases.push_back({PhaseKind::gait, t0, t0 + gait.duration, f});
     const std::vector<Contact> at_start = state_.contacts;
     // The remaining contacts must hold the object alone.
     if (state_.contacts[fi].touching) {
       State without = state_;
       without.contacts[fi].touching = false;
-      if (!grasp_report(model_, without).fc) {
-        std::vector<int> rest = touching_fingers(without);
+      if (!grasp_report(model_, without).fc)
         throw RunError(t0, phase_, "cannot lift finger " + std::to_string(f + 1) +
-                                       ": the remaining contacts " + finger_list(rest) +
+                                       ": the remaining contacts " +
+                                       finger_list(touching_fingers(without)) +
                                        " are not force-closure");
-      }
     }
     const FingerModel& finger = model_.fingers[fi];
     const Pose2 X_WO = state_.X_WO;
     const double r = finger.tip_radius;
-
-    // The path: lift along the contact normal, move in joint space, approach along the
-    // new contact's normal (or end at the parking joints).
-    std::vector<std::array<double, 3>> path;
     const std::array<double, 3> q_start = state_.q[fi];
-    const int elbow_now = q_start[1] >= 0 ? 1 : -1;
-    auto straight = [&](const Vec2& from, const Vec2& to, double phi3, int elbow,
-                        const char* what) {
-      for (int k = 1; k <= gait.samples; ++k) {
-        const Vec2 c = from + (to - from) * (static_cast<double>(k) / gait.samples);
-        std::optional<std::array<double, 3>> pick;
-        for (const auto& q : inverse_kinematics(finger, c, phi3))
-          if ((q[1] >= 0 ? 1 : -1) == elbow) pick = q;
-        if (!pick)
-          throw RunError(t0, phase_, "gait of finger " + std::to_string(f + 1) + ": " + what +
-                                         " leaves the finger's workspace");
-        path.push_back(*pick);
-      }
-    };
+
+    // Lift: back off along the contact normal with link 3 fixed.
+    std::vector<std::array<double, 3>> lift;
     std::array<double, 3> q_lifted = q_start;
-    const bool was_touching = state_.contacts[fi].touching;
-    if (was_touching) {
+    if (state_.contacts[fi].touching) {
       const FingerKinematics k = forward_kinematics(finger, q_start);
       const Vec2 n_W = rotate(X_WO.theta, model_.curve->inward_normal(state_.contacts[fi].u));
-      straight(k.tip_centre(), k.tip_centre() - gait.lift * n_W, k.phi[2], elbow_now, "the lift");
-      q_lifted = path.back();
+      if (!straight_segment(finger, k.tip_centre(), k.tip_centre() - gait.lift * n_W, k.phi[2],
+                            q_start[1] >= 0 ? 1 : -1, gait.samples, lift))
+        throw RunError(t0, phase_, who + ": the lift leaves the finger's workspace");
+      q_lifted = lift.back();
     }
-    const std::size_t lift_end = path.size();
+    // Approach: from above the new contact along its normal, or straight to the parking
+    // joints.
+    std::vector<std::array<double, 3>> approach;
     std::array<double, 3> q_goal;
     std::optional<Contact> landing;
-    Vec2 approach_from, approach_to;
     if (gait.target.u) {
       const double u = *gait.target.u;
-      const auto placed = place_on_object(model_, f, X_WO, u, gait.target.phi3, gait.target.elbow);
-      if (!placed)
-        throw RunError(t0, phase_, "gait of finger " + std::to_string(f + 1) + ": u = " +
-                                       format_double(u) + " is out of reach");
+      State others = state_;
+      others.contacts[fi].touching = false;
+      const auto placed = choose_placement(model_, checker_, others, f, u, gait.target);
+      if (!placed) throw RunError(t0, phase_, who + ": u = " + format_double(u) + " is out of reach");
       landing = placed->second;
+      const double phi3 = forward_kinematics(finger, placed->first).phi[2];
+      const int elbow = placed->first[1] >= 0 ? 1 : -1;
       const Vec2 n_W = rotate(X_WO.theta, model_.curve->inward_normal(u));
-      approach_to = transform(X_WO, model_.curve->point(u)) - r * n_W;
-      approach_from = approach_to - gait.lift * n_W;
-      const auto above = inverse_kinematics(finger, approach_from, gait.target.phi3);
-      bool found = false;
-      for (const auto& q : above)
-        if ((q[1] >= 0 ? 1 : -1) == gait.target.elbow) {
-          q_goal = q;
-          found = true;
-        }
-      if (!found)
-        throw RunError(t0, phase_, "gait of finger " + std::to_string(f + 1) +
-                                       ": the approach point is out of reach");
+      const Vec2 to = transform(X_WO, model_.curve->point(u)) - r * n_W;
+      const Vec2 from = to - gait.lift * n_W;
+      const auto above = ik_elbow(finger, from, phi3, elbow);
+      if (!above) throw RunError(t0, phase_, who + ": the approach point is out of reach");
+      q_goal = *above;
+      if (!straight_segment(finger, from, to, phi3, elbow, gait.samples, approach))
+        throw RunError(t0, phase_, who + ": the approach leaves the finger's workspace");
     } else {
       q_goal = *gait.target.joints;
     }
-    // Joint-space transfer, each joint the short way round.
-    for (int k = 1; k <= gait.samples; ++k) {
-      const double s = static_cast<double>(k) / gait.samples;
-      std::array<double, 3> q;
-      for (int j = 0; j < 3; ++j)
-        q[j] = q_lifted[j] + s * std::remainder(q_goal[j] - q_lifted[j], kTwoPi);
-      path.push_back(q);
-    }
-    const std::size_t transfer_end = path.size();
-    if (landing) straight(approach_from, approach_to, gait.target.phi3, gait.target.elbow, "the approach");
 
-    // Check and log every sample: the finger is in the air until the last one. Along the
-    // lift and the approach, which run along the contact normal, the tip itself is not
-    // checked against the object.
+    // Check every sample of lift, transfer candidate and approach; the finger is in the
+    // air until the last sample. Along the lift and the approach, which run along the
+    // contact normal, the tip itself is not checked against the object.
     state_.contacts[fi].touching = false;
-    traj_.events.push_back({t0, phase_, "lift finger " + std::to_string(f + 1)});
-    for (std::size_t k = 0; k < path.size(); ++k) {
-      state_.t = t0 + gait.duration * static_cast<double>(k + 1) / static_cast<double>(path.size());
-      state_.q[fi] = path[k];
-      const bool last = k + 1 == path.size();
-      if (last && landing) state_.contacts[fi] = *landing;
-      std::vector<bool> t = touching_mask(state_);
-      t[fi] = k < lift_end || k >= transfer_end;
-      const ClearanceReport c = checker_.check(state_.X_WO, state_.q, t);
+    std::vector<bool> touching = touching_mask(state_);
+    auto clearance_at = [&](const std::array<double, 3>& q, bool near_object) {
+      std::vector<std::array<double, 3>> qs = state_.q;
+      qs[fi] = q;
+      touching[fi] = near_object;
+      const ClearanceReport c = checker_.check(X_WO, qs, touching);
       traj_.clearance_queries += c.queries;
-      if (!(c.clearance > 0.0))
-        throw RunError(state_.t, phase_, "gait of finger " + std::to_string(f + 1) +
-                                             ": the path interferes (" + c.closest + ")");
+      return c;
+    };
+    struct Sample {
+      std::array<double, 3> q;
+      double clearance;
+    };
+    std::vector<Sample> samples;
+    for (const auto& q : lift) {
+      const ClearanceReport c = clearance_at(q, true);
+      if (!(c.clearance > 0.0)) throw RunError(t0, phase_, who + ": the lift interferes (" + c.closest + ")");
+      samples.push_back({q, c.clearance});
+    }
+    std::string blocked;
+    bool transferred = false;
+    for (const auto& candidate : transfer_candidates(finger, q_lifted, q_goal, gait.samples)) {
+      std::vector<Sample> trial;
+      for (const auto& q : candidate) {
+        const ClearanceReport c = clearance_at(q, false);
+        if (!(c.clearance > 0.0)) {
+          blocked = c.closest;
+          break;
+        }
+        trial.push_back({q, c.clearance});
+      }
+      if (trial.size() == candidate.size()) {
+        samples.insert(samples.end(), trial.begin(), trial.end());
+        transferred = true;
+        break;
+      }
+    }
+    if (!transferred)
+      throw RunError(t0, phase_, who + ": no interference-free path found (" + blocked + ")");
+    for (const auto& q : approach) {
+      const ClearanceReport c = clearance_at(q, true);
+      if (!(c.clearance > 0.0)) throw RunError(t0, phase_, who + ": the approach interferes (" + c.closest + ")");
+      samples.push_back({q, c.clearance});
+    }
+
+    traj_.events.push_back(
+        {t0, phase_, (at_start[fi].touching ? "lift finger " : "move finger ") + std::to_string(f + 1)});
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      state_.t = t0 + gait.duration * static_cast<double>(k + 1) / static_cast<double>(samples.size());
+      state_.q[fi] = samples[k].q;
+      const bool last = k + 1 == samples.size();
       std::vector<Contact> start_now = at_start;
-      if (last && landing) start_now[fi] = *landing;
-      log_row(PhaseKind::gait, start_now, c.clearance);
+      if (last && landing) {
+        state_.contacts[fi] = *landing;
+        start_now[fi] = *landing;
+      }
+      log_row(PhaseKind::gait, start_now, samples[k].clearance);
     }
     traj_.events.push_back({state_.t, phase_,
-                            landing ? "place finger " + std::to_string(f + 1)
-                                    : "park finger " + std::to_string(f + 1)});
+                            (landing ? "place finger " : "park finger ") + std::to_string(f + 1)});
     traj_.phases.back().t_end = state_.t;
   }
 
@@ -410,19 +551,40 @@ State initial_state(const Scenario& sc) {
   const std::size_t n = sc.model.fingers.size();
   s.q.resize(n);
   s.contacts.resize(n);
+  auto unreachable = [&](std::size_t i) {
+    return InputError(sc.source + ": initial.fingers[" + std::to_string(i + 1) +
+                      "]: the contact at u = " + format_double(*sc.initial[i].u) +
+                      " is out of the finger's reach");
+  };
+  // Fingers with a given posture (and a first guess for the others), then the postures
+  // the engine chooses, each against the fingers placed so far.
   for (std::size_t i = 0; i < n; ++i) {
     const FingerPlacement& p = sc.initial[i];
-    if (p.u) {
-      const auto placed = place_on_object(sc.model, static_cast<int>(i), s.X_WO, *p.u, p.phi3, p.elbow);
-      if (!placed)
-        throw InputError(sc.source + ": initial.fingers[" + std::to_string(i + 1) +
-                         "]: the contact at u = " + format_double(*p.u) +
-                         " is out of the finger's reach");
+    if (!p.u) {
+      s.q[i] = *p.joints;
+      continue;
+    }
+    const Vec2 n_W = rotate(s.X_WO.theta, sc.model.curve->inward_normal(*p.u));
+    const double phi3 = p.choose_phi3 ? std::atan2(n_W.y(), n_W.x()) : p.phi3;
+    std::optional<std::pair<std::array<double, 3>, Contact>> placed;
+    for (const int elbow : {p.elbow, -p.elbow}) {
+      if (!placed && (elbow == p.elbow || p.choose_elbow))
+        placed = place_on_object(sc.model, static_cast<int>(i), s.X_WO, *p.u, phi3, elbow);
+    }
+    if (!placed && !p.choose_phi3) throw unreachable(i);
+    if (placed) {
       s.q[i] = placed->first;
       s.contacts[i] = placed->second;
-    } else {
-      s.q[i] = *p.joints;
     }
+  }
+  const InterferenceChecker checker(sc.model);
+  for (std::size_t i = 0; i < n; ++i) {
+    const FingerPlacement& p = sc.initial[i];
+    if (!p.u || !p.choose_phi3) continue;
+    const auto placed = choose_placement(sc.model, checker, s, static_cast<int>(i), *p.u, p);
+    if (!placed) throw unreachable(i);
+    s.q[i] = placed->first;
+    s.contacts[i] = placed->second;
   }
   return s;
 }

@@ -135,6 +135,8 @@ void expect_same_placement(const FingerPlacement& a, const FingerPlacement& b) {
   EXPECT_EQ(a.u, b.u);
   EXPECT_EQ(a.phi3, b.phi3);
   EXPECT_EQ(a.elbow, b.elbow);
+  EXPECT_EQ(a.choose_phi3, b.choose_phi3);
+  EXPECT_EQ(a.choose_elbow, b.choose_elbow);
   EXPECT_EQ(a.joints, b.joints);
 }
 
@@ -337,6 +339,20 @@ TEST(Scenario, WrittenBackScenarioReadsBackTheSame) {
   EXPECT_NE(yaml.find("joint_limits_deg: [[-90, 90], null, [-45, 135]]"), std::string::npos);
   EXPECT_NE(yaml.find("rotation_deg: 24,"), std::string::npos);
   EXPECT_NE(yaml.find("u: null, joints_deg: [0, 90, -90]"), std::string::npos);
+}
+
+TEST(Scenario, PostureLeftToTheEngineWhenPhi3IsAbsent) {
+  std::string text = kComplete;
+  const std::string with = "{u: 3.14159, phi3_deg: 0, elbow: -1}";
+  ASSERT_NE(text.find(with), std::string::npos);
+  text.replace(text.find(with), with.size(), "{u: 3.14159}");
+  const Scenario s = parse_scenario(text, "auto.yaml");
+  EXPECT_TRUE(s.initial[0].choose_phi3);
+  EXPECT_TRUE(s.initial[0].choose_elbow);
+  EXPECT_FALSE(s.initial[1].choose_phi3);
+  const std::string yaml = scenario_to_yaml(s);
+  EXPECT_NE(yaml.find("- contact: {u: 3.14159}"), std::string::npos) << yaml;
+  expect_round_trip(s);
 }
 
 TEST(Scenario, AnyDegreeValueRoundTripsExactly) {
@@ -563,8 +579,8 @@ std::vector<BadInput> bad_inputs() {
        "initial.fingers[0].contact.elbow: must be 1 or -1, got 2"},
       {"elbow not whole", edit(contact1, "{u: 3.14159, phi3_deg: 0, elbow: 1.0}"), 12,
        "initial.fingers[0].contact.elbow: must be a whole number, got '1.0'"},
-      {"missing phi3", edit(contact1, "{u: 3.14159}"), 12,
-       "initial.fingers[0].contact.phi3_deg: missing"},
+      {"contact missing u", edit(contact1, "{phi3_deg: 0}"), 12,
+       "initial.fingers[0].contact.u: missing"},
       {"contact duplicated u", edit(contact1, "{u: 3.14159, phi3_deg: 0, u: 1}"), 12,
        "initial.fingers[0].contact.u: duplicated key"},
       {"coinciding contacts", edit("{u: 0, phi3_deg: 180}", "{u: 3.14159, phi3_deg: 180}"), 13,
@@ -640,8 +656,8 @@ std::vector<BadInput> bad_inputs() {
       {"gait park with phi3",
        edit(gait, "{finger: 2, u: null, phi3_deg: 3, joints_deg: [0, 0, 0]}"), 16,
        "phases[1].gait.phi3_deg: only with a contact u"},
-      {"gait missing phi3", edit(gait, "{finger: 2, u: 0.5}"), 16,
-       "phases[1].gait.phi3_deg: missing"},
+      {"gait park with elbow", edit(gait, "{finger: 2, u: null, elbow: 1, joints_deg: [0, 0, 0]}"),
+       16, "phases[1].gait.elbow: only with a contact u"},
       {"gait u infinite", edit(gait, "{finger: 2, u: .inf, phi3_deg: 170}"), 16,
        "phases[1].gait.u: must be finite"},
       {"gait block map line",

@@ -22,7 +22,8 @@
 //                                    # with exactly one of contact and joints_deg
 //       - contact: {u: 1.5708, phi3_deg: -90, elbow: 1}  # in contact at u (radians, the
 //                                    # object parameter); IK with link 3 along phi3_deg
-//                                    # (required) and elbow ±1 (optional)
+//                                    # and elbow ±1 (optional: without phi3_deg the
+//                                    # engine chooses the posture, see FingerPlacement)
 //       - joints_deg: [q1, q2, q3]   # or: not in contact, at these joint angles
 //   integrator: {method: adams, rtol: 1e-10, atol: 1e-12, max_steps: 200000}
 //                                    # optional, each key optional; method adams or bdf,
@@ -36,8 +37,8 @@
 //     - roll: {rotation_deg: 24, center: [0, 0], duration: 1.0,
 //              translation: [0, 0], rolling_weight: 0}   # duration > 0, weight ≥ 0
 //     - gait: {finger: 3, u: 2.0, phi3_deg: -80, elbow: 1, duration: 0.5,
-//              lift: 0.3, samples: 30}   # finger counts from 1; u in radians (then
-//                                        # phi3_deg is required); lift ≥ 0; samples
+//              lift: 0.3, samples: 30}   # finger counts from 1; u in radians
+//                                        # (phi3_deg, elbow optional); lift ≥ 0; samples
 //                                        # 1..10000
 //     - gait: {finger: 3, u: null, joints_deg: [q1, q2, q3]}   # lifts the finger and
 //                                        # parks it at these joint angles
@@ -71,6 +72,11 @@ struct FingerPlacement {
   std::optional<double> u;               // in contact at p_O(u)
   double phi3 = 0.0;                     // rad, link 3's angle in W at the contact
   int elbow = 1;                         // +1 or −1: sign of q_2
+  // phi3_deg (and elbow) absent: the engine chooses them, among link 3 angles within ±60°
+  // of the inward normal in 5° steps and both elbows, as the reachable solution with the
+  // largest clearance to the object and the other fingers.
+  bool choose_phi3 = false;
+  bool choose_elbow = false;
   std::optional<std::array<double, 3>> joints;  // rad; when not in contact
 };
 

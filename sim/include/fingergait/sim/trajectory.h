@@ -49,6 +49,9 @@ struct Trajectory {
   long clearance_queries = 0;  // Box2D distance calls
   double max_residual = 0.0;
   double min_clearance = 0.0;
+  // The stated bound on the distance between the object's curve and the convex pieces that
+  // represent it in the clearance checks (interference.h).
+  double curve_deviation = 0.0;
 };
 
 // "12 23": each mode's fingers, numbered from 1, concatenated; modes separated by spaces.

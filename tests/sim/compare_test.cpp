@@ -1,0 +1,418 @@
+// Tests the trajectory.csv reader and the trajectory comparison (sim/compare.cpp): exact
+// round trip of trajectory_csv, first differing cell, per-kind tolerances, row counts and
+// the refusal (file, line, column) of malformed files.
+#include "fingergait/sim/compare.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
+#include "fingergait/sim/trajectory.h"
+
+namespace fingergait::sim {
+namespace {
+
+constexpr int kFingers = 3;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A three-finger trajectory whose numbers stress the round trip: 17-digit values, -0, a
+// subnormal, huge and tiny magnitudes, a finger out of contact, a gait row, inf clearance.
+Trajectory sample_trajectory() {
+  Trajectory tr;
+  for (int i = 0; i < 6; ++i) {
+    TrajectoryRow r;
+    r.t = 0.1 * i + 1e-17 * i;
+    r.phase = i < 4 ? 0 : 1;
+    r.kind = i < 4 ? PhaseKind::roll : PhaseKind::gait;
+    r.X_WO.p = Vec2(0.1 + i / 3.0, -2.0 / 7.0 * i);
+    r.X_WO.theta = i == 0 ? -0.0 : std::nextafter(2.0943951023931953, 3.0) * i / 5.0;
+    for (int f = 0; f < kFingers; ++f)
+      r.q.push_back({-0.7953988301841436 + f + i * 1e-3, 1.5907976603682872 / (i + 1),
+                     i == 2 ? 4.9406564584124654e-324 : -1e-300 * (f + 1)});
+    for (int f = 0; f < kFingers; ++f) {
+      Contact c;
+      c.touching = !(i >= 4 && f == 1);
+      c.u = 1.5707963267948966 + f * 2.0943951023931953 + i * 0.1;
+      c.psi = 0.25;
+      r.contacts.push_back(c);
+    }
+    r.fc = i != 3;
+    if (r.fc)
+      r.modes = i == 1 ? std::vector<ContactMask>{0b011, 0b110} : std::vector<ContactMask>{0b101};
+    r.epsilon = 0.20751433915982234 / (i + 1);
+    r.clearance = i == 5 ? kInf : 0.7000000476837158 - i * 0.01;
+    r.residual = 7.596885841390481e-16 * (i + 1);
+    tr.rows.push_back(r);
+  }
+  return tr;
+}
+
+TrajectoryTable table_of(const Trajectory& tr, const std::string& source = "test.csv") {
+  return parse_trajectory_csv(trajectory_csv(tr, kFingers), source);
+}
+
+std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+
+// The message of the InputError that parsing `text` throws ("" when it does not throw).
+std::string refusal(const std::string& text) {
+  try {
+    parse_trajectory_csv(text, "bad.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ReadTrajectory, RoundTripsTrajectoryCsvExactly) {
+  const Trajectory tr = sample_trajectory();
+  const std::string csv = trajectory_csv(tr, kFingers);
+  const TrajectoryTable t = parse_trajectory_csv(csv, "test.csv");
+
+  // The header is the writer's.
+  EXPECT_EQ(t.fingers, kFingers);
+  std::string header;
+  for (const std::string& c : t.columns) header += (header.empty() ? "" : ",") + c;
+  EXPECT_EQ(header + "\n", csv.substr(0, csv.find('\n') + 1));
+  ASSERT_EQ(t.rows.size(), tr.rows.size());
+
+  // Every number reads back bit for bit; the text columns as written.
+  const auto value = [&](std::size_t row, const std::string& column) {
+    const std::size_t j = t.column(column);
+    EXPECT_NE(j, TrajectoryTable::npos) << column;
+    return t.rows[row][j];
+  };
+  for (std::size_t i = 0; i < tr.rows.size(); ++i) {
+    SCOPED_TRACE("row " + std::to_string(i));
+    const TrajectoryRow& r = tr.rows[i];
+    EXPECT_EQ(bits(value(i, "t").value), bits(r.t));
+    EXPECT_EQ(value(i, "phase").value, r.phase);
+    EXPECT_EQ(value(i, "kind").text, to_string(r.kind));
+    EXPECT_EQ(bits(value(i, "x").value), bits(r.X_WO.p.x()));
+    EXPECT_EQ(bits(value(i, "y").value), bits(r.X_WO.p.y()));
+    EXPECT_EQ(bits(value(i, "theta").value), bits(r.X_WO.theta));
+    for (int f = 0; f < kFingers; ++f) {
+      const std::string n = std::to_string(f + 1);
+      for (int j = 0; j < 3; ++j)
+        EXPECT_EQ(bits(value(i, "q" + n + "_" + std::to_string(j + 1)).value), bits(r.q[f][j]));
+      EXPECT_EQ(value(i, "contact" + n).text, r.contacts[f].touching ? "1" : "0");
+      if (r.contacts[f].touching)
+        EXPECT_EQ(bits(value(i, "u" + n).value), bits(r.contacts[f].u));
+      else
+        EXPECT_EQ(value(i, "u" + n).text, "");
+    }
+    EXPECT_EQ(value(i, "fc").text, r.fc ? "1" : "0");
+    EXPECT_EQ(value(i, "modes").text, modes_string(r.modes));
+    EXPECT_EQ(bits(value(i, "epsilon").value), bits(r.epsilon));
+    EXPECT_EQ(bits(value(i, "clearance").value), bits(r.clearance));
+    EXPECT_EQ(bits(value(i, "residual").value), bits(r.residual));
+  }
+  EXPECT_EQ(value(1, "modes").text, "12 23");
+  EXPECT_TRUE(std::signbit(value(0, "theta").value));
+  EXPECT_EQ(value(5, "clearance").value, kInf);
+}
+
+TEST(ReadTrajectory, ReadsAFileAndRefusesMissingOnesByName) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("fingergait_compare_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "trajectory.csv";
+  {
+    std::ofstream out(file, std::ios::binary);
+    out << trajectory_csv(sample_trajectory(), kFingers);
+  }
+  const TrajectoryTable t = read_trajectory_csv(file);
+  EXPECT_EQ(t.source, file.string());
+  EXPECT_EQ(t.rows.size(), 6u);
+  EXPECT_TRUE(compare_trajectories(t, table_of(sample_trajectory())).identical);
+
+  for (const std::filesystem::path& bad : {dir / "missing.csv", dir}) {
+    try {
+      read_trajectory_csv(bad);
+      ADD_FAILURE() << bad << " was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(bad.string()), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CompareTrajectories, IdenticalTrajectories) {
+  const TrajectoryTable a = table_of(sample_trajectory());
+  const Comparison c = compare_trajectories(a, a);
+  EXPECT_TRUE(c.identical);
+  EXPECT_FALSE(c.first_difference);
+  EXPECT_FALSE(c.largest);
+  EXPECT_EQ(c.rows_a, 6u);
+  EXPECT_EQ(c.rows_b, 6u);
+}
+
+TEST(CompareTrajectories, FindsTheFirstDifferingRowAndColumn) {
+  const Trajectory base = sample_trajectory();
+  Trajectory other = base;
+  other.rows[4].q[0][0] += 1e-3;        // row 4, column q1_1
+  other.rows[2].contacts[1].u += 2e-6;  // row 2, column u2: the first
+  other.rows[2].contacts[2].u += 5e-6;  // row 2, column u3: after u2
+  other.rows[1].q[2][1] += 3e-8;        // within tolerance
+  const Comparison c = compare_trajectories(table_of(base), table_of(other));
+  EXPECT_FALSE(c.identical);
+  ASSERT_TRUE(c.first_difference);
+  const CellDeviation& d = *c.first_difference;
+  EXPECT_EQ(d.row, 2u);
+  EXPECT_EQ(d.column_name, "u2");
+  EXPECT_EQ(d.column, table_of(base).column("u2"));
+  EXPECT_EQ(d.a, format_double(base.rows[2].contacts[1].u));
+  EXPECT_EQ(d.b, format_double(other.rows[2].contacts[1].u));
+  EXPECT_EQ(bits(d.t), bits(base.rows[2].t));
+  EXPECT_NEAR(d.deviation, 2e-6, 1e-15);
+  EXPECT_EQ(d.tolerance, 1e-7);
+  EXPECT_FALSE(d.exact);
+  EXPECT_FALSE(d.missing_row);
+  EXPECT_FALSE(c.largest);  // not reported when they part
+
+  // Symmetric: b against a parts at the same cell.
+  const Comparison back = compare_trajectories(table_of(other), table_of(base));
+  ASSERT_TRUE(back.first_difference);
+  EXPECT_EQ(back.first_difference->row, 2u);
+  EXPECT_EQ(back.first_difference->column_name, "u2");
+  EXPECT_EQ(back.first_difference->a, d.b);
+}
+
+// A trajectory with one cell of row 3 moved by `delta` (column picked by name).
+Trajectory perturbed(const std::string& column, double delta) {
+  Trajectory tr = sample_trajectory();
+  TrajectoryRow& r = tr.rows[3];
+  if (column == "t")
+    r.t += delta;
+  else if (column == "x")
+    r.X_WO.p.x() += delta;
+  else if (column == "theta")
+    r.X_WO.theta += delta;
+  else if (column == "q2_3")
+    r.q[1][2] += delta;
+  else if (column == "u3")
+    r.contacts[2].u += delta;
+  else if (column == "epsilon")
+    r.epsilon += delta;
+  else if (column == "clearance")
+    r.clearance += delta;
+  else if (column == "residual")
+    r.residual += delta;
+  else
+    ADD_FAILURE() << column;
+  return tr;
+}
+
+TEST(CompareTrajectories, ToleranceOfEachColumnKind) {
+  struct Case {
+    const char* column;
+    double tolerance;
+  };
+  const TrajectoryTable a = table_of(sample_trajectory());
+  for (const Case& k : {Case{"t", 1e-9}, Case{"x", 1e-7}, Case{"theta", 1e-7}, Case{"q2_3", 1e-7},
+                        Case{"u3", 1e-7}, Case{"epsilon", 1e-7}, Case{"clearance", 1e-5}}) {
+    SCOPED_TRACE(k.column);
+    // Within: 0.6 of the tolerance, reported as the largest deviation.
+    const Comparison in = compare_trajectories(a, table_of(perturbed(k.column, 0.6 * k.tolerance)));
+    EXPECT_FALSE(in.identical);
+    EXPECT_FALSE(in.first_difference);
+    ASSERT_TRUE(in.largest);
+    EXPECT_EQ(in.largest->column_name, k.column);
+    EXPECT_EQ(in.largest->row, 3u);
+    EXPECT_NEAR(in.largest_ratio, 0.6, 1e-3);
+    // Beyond: 1.5 of the tolerance parts them at that cell.
+    const Comparison out =
+        compare_trajectories(a, table_of(perturbed(k.column, -1.5 * k.tolerance)));
+    ASSERT_TRUE(out.first_difference);
+    EXPECT_EQ(out.first_difference->column_name, k.column);
+    EXPECT_EQ(out.first_difference->row, 3u);
+    EXPECT_EQ(out.first_difference->tolerance, k.tolerance);
+    // A scale of 2 lets 1.5 of the tolerance through; a scale of 0 lets nothing through.
+    EXPECT_FALSE(compare_trajectories(a, table_of(perturbed(k.column, -1.5 * k.tolerance)),
+                                      CompareTolerances{}.scaled(2.0))
+                     .first_difference);
+    EXPECT_TRUE(compare_trajectories(a, table_of(perturbed(k.column, 1e-3 * k.tolerance)),
+                                     CompareTolerances{}.scaled(0.0))
+                    .first_difference);
+  }
+}
+
+TEST(CompareTrajectories, ResidualsAgreeBelowTheFloorOrWithinItsAbsoluteTolerance) {
+  Trajectory base = sample_trajectory();
+  // Both below 1e-8: any ratio agrees.
+  Trajectory small = base;
+  small.rows[3].residual = 9e-9;
+  const Comparison below = compare_trajectories(table_of(base), table_of(small));
+  EXPECT_FALSE(below.identical);
+  EXPECT_FALSE(below.first_difference);
+  EXPECT_FALSE(below.largest);
+  // One above the floor: the absolute tolerance 1e-9 decides.
+  base.rows[3].residual = 2e-8;
+  const Comparison near = compare_trajectories(table_of(base), table_of(perturbed("residual", 0)));
+  ASSERT_TRUE(near.first_difference);
+  EXPECT_EQ(near.first_difference->column_name, "residual");
+  EXPECT_EQ(near.first_difference->floor, 1e-8);
+  Trajectory close = base;
+  close.rows[3].residual = 2.05e-8;
+  EXPECT_FALSE(compare_trajectories(table_of(base), table_of(close)).first_difference);
+  close.rows[3].residual = 2.2e-8;
+  EXPECT_TRUE(compare_trajectories(table_of(base), table_of(close)).first_difference);
+}
+
+TEST(CompareTrajectories, ExactColumnsHaveNoTolerance) {
+  const Trajectory base = sample_trajectory();
+  const auto part_at = [&](const Trajectory& other) {
+    const Comparison c = compare_trajectories(table_of(base), table_of(other));
+    EXPECT_TRUE(c.first_difference);
+    if (!c.first_difference) return std::string();
+    EXPECT_TRUE(c.first_difference->exact);
+    EXPECT_EQ(c.first_difference->row, 2u);
+    return c.first_difference->column_name;
+  };
+  Trajectory o = base;
+  o.rows[2].phase = 1;
+  EXPECT_EQ(part_at(o), "phase");
+  o = base;
+  o.rows[2].kind = PhaseKind::gait;
+  EXPECT_EQ(part_at(o), "kind");
+  o = base;
+  o.rows[2].contacts[0].touching = false;  // contact1 differs before u1
+  EXPECT_EQ(part_at(o), "contact1");
+  o = base;
+  o.rows[2].fc = false;
+  EXPECT_EQ(part_at(o), "fc");
+  o = base;
+  o.rows[2].modes = {0b011};
+  EXPECT_EQ(part_at(o), "modes");
+  // Clearance inf against a finite one: beyond any tolerance.
+  o = base;
+  o.rows[5].clearance = 1e300;
+  const Comparison c = compare_trajectories(table_of(base), table_of(o));
+  ASSERT_TRUE(c.first_difference);
+  EXPECT_EQ(c.first_difference->column_name, "clearance");
+  EXPECT_EQ(c.first_difference->a, "inf");
+}
+
+TEST(CompareTrajectories, ARowCountMismatchPartsAtTheFirstMissingRow) {
+  const Trajectory base = sample_trajectory();
+  Trajectory shorter = base;
+  shorter.rows.resize(4);
+  for (const bool a_shorter : {false, true}) {
+    SCOPED_TRACE(a_shorter ? "a shorter" : "b shorter");
+    const Comparison c = a_shorter ? compare_trajectories(table_of(shorter), table_of(base))
+                                   : compare_trajectories(table_of(base), table_of(shorter));
+    EXPECT_FALSE(c.identical);
+    ASSERT_TRUE(c.first_difference);
+    const CellDeviation& d = *c.first_difference;
+    EXPECT_TRUE(d.missing_row);
+    EXPECT_EQ(d.row, 4u);
+    EXPECT_EQ(bits(d.t), bits(base.rows[4].t));
+    EXPECT_EQ(a_shorter ? d.a : d.b, "");
+    EXPECT_EQ(a_shorter ? d.b : d.a, format_double(base.rows[4].t));
+    EXPECT_EQ(c.rows_a, a_shorter ? 4u : 6u);
+    EXPECT_EQ(c.rows_b, a_shorter ? 6u : 4u);
+  }
+  // A difference in a common row comes first.
+  shorter.rows[1].X_WO.p.y() += 1.0;
+  const Comparison c = compare_trajectories(table_of(base), table_of(shorter));
+  ASSERT_TRUE(c.first_difference);
+  EXPECT_FALSE(c.first_difference->missing_row);
+  EXPECT_EQ(c.first_difference->row, 1u);
+  EXPECT_EQ(c.first_difference->column_name, "y");
+}
+
+TEST(CompareTrajectories, DifferentHandsCannotBeCompared) {
+  Trajectory two = sample_trajectory();
+  for (TrajectoryRow& r : two.rows) {
+    r.q.pop_back();
+    r.contacts.pop_back();
+    r.modes.clear();
+  }
+  const TrajectoryTable a = table_of(sample_trajectory(), "three.csv");
+  const TrajectoryTable b = parse_trajectory_csv(trajectory_csv(two, 2), "two.csv");
+  EXPECT_EQ(b.fingers, 2);
+  EXPECT_THROW(compare_trajectories(a, b), InputError);
+  EXPECT_THROW(CompareTolerances{}.scaled(-1.0), InputError);
+}
+
+// Replaces the cell in `column` of data line `line` (2 = the first row) by `cell`.
+std::string with_cell(std::string csv, int line, const std::string& column,
+                      const std::string& cell) {
+  const std::vector<std::string> columns = trajectory_columns(kFingers);
+  const std::size_t j =
+      static_cast<std::size_t>(std::find(columns.begin(), columns.end(), column) - columns.begin());
+  std::size_t start = 0;
+  for (int l = 1; l < line; ++l) start = csv.find('\n', start) + 1;
+  for (std::size_t k = 0; k < j; ++k) start = csv.find(',', start) + 1;
+  const std::size_t end = csv.find_first_of(",\n", start);
+  return csv.replace(start, end - start, cell);
+}
+
+TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
+  const std::string good = trajectory_csv(sample_trajectory(), kFingers);
+  ASSERT_EQ(refusal(good), "");
+  struct Case {
+    std::string text;
+    std::string needle;
+  };
+  const std::string header = good.substr(0, good.find('\n') + 1);
+  const std::vector<Case> cases = {
+      {"", "bad.csv line 1: empty file"},
+      {"t,phase\n", "bad.csv line 1: not a trajectory.csv header"},
+      {"x" + good, "bad.csv line 1: not a trajectory.csv header: column 1 should be 't'"},
+      {with_cell(good, 1, "u2", "v2"),
+       "bad.csv line 1: not a trajectory.csv header: column 20 should be 'u2'"},
+      {good.substr(0, good.size() - 1), "bad.csv line 7: the last line has no newline"},
+      {header + "\n", "bad.csv line 2: empty line"},
+      {with_cell(good, 3, "residual", "1\r"), "bad.csv line 3: carriage return"},
+      {with_cell(good, 3, "x", "1,2"), "bad.csv line 3: expected 26 cells, got 27"},
+      {with_cell(good, 4, "q2_1", "0.5x"),
+       "bad.csv line 4: column q2_1: expected a finite number, got '0.5x'"},
+      {with_cell(good, 4, "q2_1", " 0.5"), "bad.csv line 4: column q2_1: expected a finite number"},
+      {with_cell(good, 4, "q2_1", "+0.5"), "bad.csv line 4: column q2_1: expected a finite number"},
+      {with_cell(good, 5, "t", "nan"),
+       "bad.csv line 5: column t: expected a finite number, got 'nan'"},
+      {with_cell(good, 5, "epsilon", "inf"),
+       "bad.csv line 5: column epsilon: expected a finite number"},
+      {with_cell(good, 5, "x", ""), "bad.csv line 5: column x: expected a finite number, got ''"},
+      {with_cell(good, 5, "clearance", "-inf"),
+       "bad.csv line 5: column clearance: expected a finite number or inf"},
+      {with_cell(good, 5, "clearance", "nan"), "bad.csv line 5: column clearance"},
+      {with_cell(good, 2, "phase", "-1"), "bad.csv line 2: column phase: expected a phase number"},
+      {with_cell(good, 2, "phase", "01"), "bad.csv line 2: column phase: expected a phase number"},
+      {with_cell(good, 2, "phase", "0.0"), "bad.csv line 2: column phase"},
+      {with_cell(good, 2, "kind", "Roll"),
+       "bad.csv line 2: column kind: expected roll or gait, got 'Roll'"},
+      {with_cell(good, 2, "contact3", "2"), "bad.csv line 2: column contact3: expected 0 or 1"},
+      {with_cell(good, 2, "fc", "true"), "bad.csv line 2: column fc: expected 0 or 1"},
+      {with_cell(good, 3, "modes", "12  23"), "bad.csv line 3: column modes: expected modes"},
+      {with_cell(good, 3, "modes", "12;23"), "bad.csv line 3: column modes"},
+      {with_cell(good, 3, "modes", " 12"), "bad.csv line 3: column modes"},
+      {with_cell(good, 3, "u1", ""), "bad.csv line 3: column u1: empty although contact1 is 1"},
+      {with_cell(good, 6, "u2", "1.5"),
+       "bad.csv line 6: column u2: written although contact2 is 0"},
+      {with_cell(good, 6, "u1", "abc"),
+       "bad.csv line 6: column u1: expected a finite number or nothing"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.needle);
+    const std::string message = refusal(c.text);
+    EXPECT_NE(message.find(c.needle), std::string::npos) << "message: " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  // A header alone is a trajectory of no rows.
+  EXPECT_EQ(parse_trajectory_csv(header, "h.csv").rows.size(), 0u);
+}
+
+}  // namespace
+}  // namespace fingergait::sim
