@@ -39,3 +39,4 @@ BENCHMARK(BM_CircleRoll)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace fingergait
+BENCHMARK_MAIN();
