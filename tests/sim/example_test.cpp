@@ -1,0 +1,89 @@
+// Tests scenarios/ellipse_rotate_120.yaml against the contract of the paper's section 7.3:
+// 120° in 5 rolls and 4 gaiting stages, force closure with an FC-2 mode at every row,
+// every lift in a gait transition region, nothing interfering, residual below 1e-8.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <filesystem>
+
+#include "fingergait/core/curve.h"
+#include "fingergait/sim/scenario.h"
+#include "fingergait/sim/simulator.h"
+
+namespace fingergait::sim {
+namespace {
+
+Scenario example() {
+  const auto file = std::filesystem::path(__FILE__).parent_path() /
+                    "../../scenarios/ellipse_rotate_120.yaml";
+  return load_scenario(file.lexically_normal().string());
+}
+
+int fc2_modes(const TrajectoryRow& row) {
+  int pairs = 0;
+  for (const ContactMask m : row.modes) pairs += std::popcount(m) == 2;
+  return pairs;
+}
+
+TEST(Example, EllipseRotate120MeetsTheContract) {
+  const Scenario sc = example();
+  EXPECT_EQ(sc.model.curve->spec(), "ellipse:4,2.5");
+  EXPECT_EQ(sc.model.mu, 0.3);
+  ASSERT_EQ(sc.model.fingers.size(), 3u);
+  for (const FingerModel& f : sc.model.fingers) EXPECT_EQ(f.tip_radius, 0.7);
+
+  const RunResult res = run_scenario(sc);
+  ASSERT_FALSE(res.failure) << res.failure->what();
+  const Trajectory& tr = res.trajectory;
+
+  // 120° from the initial orientation.
+  EXPECT_NEAR(res.final_state.X_WO.theta - sc.initial_pose.theta, kTwoPi / 3, 1e-7);
+
+  // 5 rolling stages and 4 gaiting stages, alternating; every roll runs to its commanded end.
+  int rolls = 0, stages = 0;
+  PhaseKind previous = PhaseKind::gait;
+  for (const PhaseRecord& p : tr.phases) {
+    if (p.kind == PhaseKind::roll) ++rolls;
+    if (p.kind == PhaseKind::gait && previous == PhaseKind::roll) ++stages;
+    previous = p.kind;
+  }
+  EXPECT_EQ(rolls, 5);
+  EXPECT_EQ(stages, 4);
+  EXPECT_EQ(tr.phases.front().kind, PhaseKind::roll);
+  EXPECT_EQ(tr.phases.back().kind, PhaseKind::roll);
+  for (const Event& e : tr.events) {
+    if (tr.phases[static_cast<std::size_t>(e.phase)].kind == PhaseKind::roll) {
+      EXPECT_EQ(e.cause, "end") << "phase " << e.phase << " at t = " << e.t;
+    }
+  }
+
+  // Every grasp force-closure with an FC-2 mode; nothing interferes; the residual is small.
+  for (const TrajectoryRow& r : tr.rows) {
+    ASSERT_TRUE(r.fc) << "t = " << r.t;
+    ASSERT_GE(fc2_modes(r), 1) << "t = " << r.t;
+    ASSERT_GT(r.epsilon, 0.0);
+    ASSERT_GT(r.clearance, 0.0) << "t = " << r.t;
+    if (r.kind == PhaseKind::roll) {
+      ASSERT_GE(r.clearance, sc.model.clearance_threshold * (1 - 1e-6)) << "t = " << r.t;
+    }
+  }
+  EXPECT_LT(tr.max_residual, 1e-8);
+
+  // Every lift of a finger in contact happens in a gait transition region: just before
+  // it, the grasp has two FC-2 modes, so one survives the lift.
+  int lifts = 0;
+  for (std::size_t k = 1; k < tr.rows.size(); ++k) {
+    const TrajectoryRow& before = tr.rows[k - 1];
+    const TrajectoryRow& now = tr.rows[k];
+    if (now.kind != PhaseKind::gait || now.phase == before.phase) continue;
+    const auto& gait = tr.phases[static_cast<std::size_t>(now.phase)];
+    if (!before.contacts[static_cast<std::size_t>(gait.finger)].touching) continue;
+    ++lifts;
+    EXPECT_GE(fc2_modes(before), 2) << "lift of finger " << gait.finger + 1 << " at t = " << now.t;
+  }
+  EXPECT_EQ(lifts, 8);  // per stage: the repositioned finger and the helper
+}
+
+}  // namespace
+}  // namespace fingergait::sim
