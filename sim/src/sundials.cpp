@@ -107,45 +107,43 @@ struct OdeIntegrator::Impl {
       : f(std::move(rhs)), y(n, ctx.get()), A(n, n, ctx.get()), ls(y.get(), A.get(), ctx.get()),
         mem(lmm, ctx.get()) {}
 
-  // The C callbacks: no exception crosses into CVODE.
-  static int rhs(double t, N_Vector y, N_Vector ydot, void* data) {
-    auto* self = static_cast<Impl*>(data);
-    const auto n = static_cast<std::size_t>(N_VGetLength(y));
-    std::span<double> out(N_VGetArrayPointer(ydot), n);
+  // Calls a user function for CVODE: no exception crosses into C, and a non-finite output
+  // is refused; either leaves the reason in `pending` and returns −1 (unrecoverable).
+  template <class Fn>
+  int guarded(const char* what, double at, Fn&& call, std::span<const double> out) {
     try {
-      self->f(t, std::span<const double>(N_VGetArrayPointer(y), n), out);
+      call();
     } catch (...) {
-      self->pending = std::current_exception();
+      pending = std::current_exception();
       return -1;
     }
     if (!all_finite(out)) {
       std::ostringstream msg;
       msg.precision(17);
-      msg << "right-hand side is not finite at t = " << t;
-      self->pending = std::make_exception_ptr(std::runtime_error(msg.str()));
+      msg << what << " is not finite at t = " << at;
+      pending = std::make_exception_ptr(std::runtime_error(msg.str()));
       return -1;
     }
     return 0;
   }
 
+  // The C callbacks.
+  static int rhs(double t, N_Vector y, N_Vector ydot, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    const auto n = static_cast<std::size_t>(N_VGetLength(y));
+    const std::span<double> out(N_VGetArrayPointer(ydot), n);
+    return self->guarded("right-hand side", t, [&] {
+      self->f(t, std::span<const double>(N_VGetArrayPointer(y), n), out);
+    }, out);
+  }
+
   static int roots(double t, N_Vector y, double* gout, void* data) {
     auto* self = static_cast<Impl*>(data);
     const auto n = static_cast<std::size_t>(N_VGetLength(y));
-    std::span<double> out(gout, static_cast<std::size_t>(self->n_roots));
-    try {
+    const std::span<double> out(gout, static_cast<std::size_t>(self->n_roots));
+    return self->guarded("root function", t, [&] {
       self->g(t, std::span<const double>(N_VGetArrayPointer(y), n), out);
-    } catch (...) {
-      self->pending = std::current_exception();
-      return -1;
-    }
-    if (!all_finite(out)) {
-      std::ostringstream msg;
-      msg.precision(17);
-      msg << "root function is not finite at t = " << t;
-      self->pending = std::make_exception_ptr(std::runtime_error(msg.str()));
-      return -1;
-    }
-    return 0;
+    }, out);
   }
 
   static void error_handler(int, const char* module, const char* function, char* msg,

@@ -1,8 +1,5 @@
 // Tests the fingergait program (cli/): fc and atlas formats against the core API, bad input.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,6 +26,7 @@
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/wrench.h"
+#include "support/subprocess.h"
 
 extern char** environ;
 
@@ -38,18 +36,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using RunResult = test_support::ProcessResult;
+using test_support::read_file;
 
 void write_file(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -165,38 +153,7 @@ class CliTest : public ::testing::Test {
 
   // Runs fingergait with `args`, standard input from `input`, and captures both outputs.
   RunResult run(const std::vector<std::string>& args, const fs::path& input = "/dev/null") {
-    const std::string out_path = (dir_ / ".stdout").string(),
-                      err_path = (dir_ / ".stderr").string();
-    const std::string in_path = input.string();
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, in_path.c_str(), O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    std::string exe = FINGERGAIT_EXE;
-    std::vector<std::string> storage = args;
-    std::vector<char*> argv{exe.data()};
-    for (std::string& a : storage) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    RunResult r;
-    if (rc != 0) {
-      ADD_FAILURE() << "cannot start " << exe << ": " << std::strerror(rc);
-      return r;
-    }
-    int status = 0;
-    if (::waitpid(pid, &status, 0) != pid) {
-      ADD_FAILURE() << "waitpid failed";
-      return r;
-    }
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.out = read_file(out_path);
-    r.err = read_file(err_path);
-    return r;
+    return test_support::run_process(FINGERGAIT_EXE, args, dir_, input);
   }
 
   // The contract for bad input: exit code 2, one line on standard error that contains

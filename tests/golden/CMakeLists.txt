@@ -1,6 +1,6 @@
 # Golden trajectories: each scenario of goldens.txt is run twice by the built fingergait
 # (byte-identical trajectory.csv) and compared with its golden by `fingergait compare`.
-fingergait_add_test(trajectory_test.cpp)
+fingergait_add_test(trajectory_test.cpp LIBS fingergait_test_process)
 target_compile_definitions(golden_trajectory_test PRIVATE
   FINGERGAIT_EXE="$<TARGET_FILE:fingergait>"
   FINGERGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

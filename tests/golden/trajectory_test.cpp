@@ -1,11 +1,7 @@
 // Tests the scenarios of tests/golden/goldens.txt end to end: `fingergait run` twice gives
 // byte-identical trajectory.csv, and `fingergait compare` finds it within tolerance of the
 // committed golden tests/golden/NAME.csv.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -18,7 +14,7 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "support/subprocess.h"
 
 namespace fingergait {
 namespace {
@@ -28,12 +24,7 @@ namespace fs = std::filesystem;
 const fs::path kSource = FINGERGAIT_SOURCE_DIR;
 const fs::path kGoldenDir = kSource / "tests" / "golden";
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::read_file;
 
 // The scenarios of goldens.txt: one path a line, '#' comments and blank lines skipped.
 std::vector<std::string> golden_scenarios() {
@@ -50,43 +41,11 @@ std::vector<std::string> golden_scenarios() {
 
 std::string stem(const std::string& scenario) { return fs::path(scenario).stem().string(); }
 
-struct Output {
-  int exit_code = -1;
-  std::string out, err;
-};
+using Output = test_support::ProcessResult;
 
 // Runs the built fingergait with `args`, standard output and error kept in `dir`.
 Output fingergait(const std::vector<std::string>& args, const fs::path& dir) {
-  const std::string out_path = (dir / "stdout").string(), err_path = (dir / "stderr").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::string exe = FINGERGAIT_EXE;
-  std::vector<std::string> storage = args;
-  std::vector<char*> argv{exe.data()};
-  for (std::string& a : storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  Output r;
-  if (rc != 0) {
-    ADD_FAILURE() << "cannot start " << exe << ": " << std::strerror(rc);
-    return r;
-  }
-  int status = 0;
-  if (::waitpid(pid, &status, 0) != pid) {
-    ADD_FAILURE() << "waitpid failed";
-    return r;
-  }
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = read_file(out_path);
-  r.err = read_file(err_path);
-  return r;
+  return test_support::run_process(FINGERGAIT_EXE, args, dir);
 }
 
 // The first line where two texts differ, 1-based (0 when they are equal).

@@ -16,6 +16,12 @@ target_link_libraries(fingergait_test_support
   PRIVATE fingergait_glpk Qhull::qhull_r fingergait_gmp)
 fingergait_target_defaults(fingergait_test_support)
 
+# Running the fingergait program from tests (tests/cli, tests/golden).
+add_library(fingergait_test_process STATIC subprocess.cpp)
+target_include_directories(fingergait_test_process PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(fingergait_test_process PUBLIC GTest::gtest)
+fingergait_target_defaults(fingergait_test_process)
+
 # The oracles checked against hand cases and against each other.
 add_executable(support_test support_test.cpp)
 target_link_libraries(support_test PRIVATE fingergait_test_support GTest::gtest
