@@ -12,6 +12,9 @@
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/render/atlas_figure.h"
+#include "fingergait/render/png_writer.h"
+#include "fingergait/render/renderer.h"
 #include "parse.h"
 #include "progress.h"
 
@@ -58,20 +61,39 @@ nlohmann::ordered_json atlas_json(const Curve& curve, double mu, const AtlasRequ
   return j;
 }
 
-// Writes both files under temporary names first, so a failure leaves neither behind.
-void write_outputs(const std::filesystem::path& dir, const Atlas& atlas,
-                   const std::string& json) {
+// The figure of the atlas (render/atlas_figure.h: Fig. 2, 4 or 6), drawn offscreen.
+ImageRgba8 draw_figure(const Curve& curve, double mu, const AtlasRequest& req, const Atlas& atlas) {
+  const render::AtlasFigure fig = render::atlas_figure(curve, mu, req, atlas);
+  render::Renderer renderer(render::RendererOptions{fig.width, fig.height, 4});
+  return renderer.draw(fig.scene);
+}
+
+// Writes atlas.npy, atlas.json and atlas.png, each under a temporary name renamed into
+// place; when one fails, the ones written before it are removed, so a failure leaves none.
+void write_outputs(const std::filesystem::path& dir, const Atlas& atlas, const std::string& json,
+                   const ImageRgba8& image) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw InputError("--out: cannot create directory '" + dir.string() + "'");
-  const std::filesystem::path npy_path = dir / "atlas.npy", json_path = dir / "atlas.json";
+  const std::filesystem::path npy_path = dir / "atlas.npy", json_path = dir / "atlas.json",
+                              png_path = dir / "atlas.png";
   const std::string header = npy_header_uint8(atlas.shape);
   write_file_atomic(npy_path, {std::span<const char>(header.data(), header.size()),
                                std::span<const char>(reinterpret_cast<const char*>(atlas.cells.data()),
                                                      atlas.cells.size())});
   try {
     write_file_atomic(json_path, json);
+    try {
+      // zlib level 1: a flat-coloured figure compresses well anyway, and faster.
+      write_png(png_path, image, PngOptions{.compression_level = 1, .fast_filter = true});
+    } catch (const PngError& e) {
+      std::filesystem::remove(json_path, ec);
+      throw InputError(std::string("--out: ") + e.what());
+    } catch (...) {
+      std::filesystem::remove(json_path, ec);
+      throw;
+    }
   } catch (...) {
     std::filesystem::remove(npy_path, ec);
     throw;
@@ -96,8 +118,11 @@ int run_atlas(const AtlasOptions& opt) {
   bar.reset();
   const auto t1 = std::chrono::steady_clock::now();
 
-  write_outputs(opt.out, atlas, atlas_json(*curve, mu, req, atlas).dump(2) + "\n");
+  // Drawn before any file is written: a renderer failure leaves nothing behind.
+  const ImageRgba8 image = draw_figure(*curve, mu, req, atlas);
   const auto t2 = std::chrono::steady_clock::now();
+  write_outputs(opt.out, atlas, atlas_json(*curve, mu, req, atlas).dump(2) + "\n", image);
+  const auto t3 = std::chrono::steady_clock::now();
 
   const AtlasCounts& c = atlas.counts;
   std::printf("atlas of %s, mu = %s, %d fingers, %zu cells: %.2f%% force-closure",
@@ -111,9 +136,12 @@ int run_atlas(const AtlasOptions& opt) {
                 static_cast<unsigned long long>(c.by_bit[3]),
                 static_cast<unsigned long long>(c.gait_transition));
   const double sweep = std::chrono::duration<double>(t1 - t0).count();
-  const double write = std::chrono::duration<double>(t2 - t1).count();
-  std::printf("\nwrote %s/atlas.npy and atlas.json; sweep %.3f s (%.1f M cells/s), write %.3f s\n",
-              opt.out.c_str(), sweep, c.cells / sweep * 1e-6, write);
+  const double draw = std::chrono::duration<double>(t2 - t1).count();
+  const double write = std::chrono::duration<double>(t3 - t2).count();
+  std::printf(
+      "\nwrote %s/atlas.npy, atlas.json and atlas.png; sweep %.3f s (%.1f M cells/s), figure "
+      "%.3f s, write %.3f s\n",
+      opt.out.c_str(), sweep, c.cells / sweep * 1e-6, draw, write);
   return 0;
 }
 

@@ -1,4 +1,5 @@
-// fingergait run: simulate a scenario, write trajectory.csv and summary.json.
+// fingergait run: simulate a scenario, write trajectory.csv and summary.json, and (unless
+// --no-frames) the frames and the contact sheet.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,7 @@ namespace {
 struct RunOptions {
   std::string scenario, out;
   bool no_frames = false;
+  std::string size = "960x720";
 };
 
 nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::RunResult& result,
@@ -56,6 +58,7 @@ nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::RunResul
   j["rows"] = tr.rows.size();
   j["clearance_queries"] = tr.clearance_queries;
   j["curve_deviation"] = tr.curve_deviation;
+  j["frames"] = sc.frames;
   if (result.failure)
     j["failure"] = {{"t", result.failure->t()}, {"phase", result.failure->phase()},
                     {"cause", result.failure->what()}};
@@ -65,6 +68,7 @@ nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::RunResul
 }
 
 int run_run(const RunOptions& opt) {
+  const FrameSize size = parse_frame_size(opt.size);  // bad --size fails before the run
   const auto t0 = std::chrono::steady_clock::now();
   const sim::Scenario sc = sim::load_scenario(opt.scenario);
   const sim::RunResult result = sim::run_scenario(sc);
@@ -98,6 +102,8 @@ int run_run(const RunOptions& opt) {
   std::printf("largest residual %.3g, smallest clearance %.4g, wall %.3f s\n", tr.max_residual,
               tr.min_clearance, wall);
   std::printf("wrote %s/trajectory.csv and summary.json\n", opt.out.c_str());
+  if (!opt.no_frames && !tr.rows.empty())
+    write_frames(sc.model, tr.rows, opt.out, sc.frames, size);
   if (result.failure) {
     std::fprintf(stderr, "fingergait: run failed at t = %s in phase %d: %s\n",
                  format_double(result.failure->t()).c_str(), result.failure->phase(),
@@ -114,7 +120,8 @@ Command add_run_command(CLI::App& app) {
   CLI::App* r = app.add_subcommand("run", "Simulate a scenario (rolling phases and finger gaits)");
   r->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   r->add_option("--out", opt->out, "Output directory")->required();
-  r->add_flag("--no-frames", opt->no_frames, "Do not render frames");
+  r->add_flag("--no-frames", opt->no_frames, "Do not render the frames and the contact sheet");
+  r->add_option("--size", opt->size, "Frame size WxH (default 960x720)");
   return [r, opt] { return r->parsed() ? run_run(*opt) : -1; };
 }
 

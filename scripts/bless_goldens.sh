@@ -38,7 +38,7 @@ for scenario in "${scenarios[@]}"; do
   if (($# > 0)) && [[ ! " $* " == *" $name "* ]]; then continue; fi
   golden=tests/golden/$name.csv
   for run in 1 2; do
-    "$exe" run "$scenario" --out "$tmp/$name/$run" >/dev/null
+    "$exe" run "$scenario" --out "$tmp/$name/$run" --no-frames >/dev/null
   done
   if ! cmp -s "$tmp/$name/1/trajectory.csv" "$tmp/$name/2/trajectory.csv"; then
     echo "bless_goldens: $scenario is not deterministic (two runs differ); nothing blessed" >&2

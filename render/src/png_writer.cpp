@@ -99,10 +99,11 @@ class TempFileGuard {
 // The setjmp region: only pointers and ints live here, so a longjmp out of libpng skips no
 // destructor. Returns false when libpng reported an error.
 bool encode(png_structp png, png_infop info, std::FILE* file, png_uint_32 width,
-            png_uint_32 height, png_bytepp rows, int level) {
+            png_uint_32 height, png_bytepp rows, int level, bool fast_filter) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
   png_set_compression_level(png, level);
+  if (fast_filter) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
@@ -160,7 +161,7 @@ void write_png(const std::filesystem::path& path, const ImageRgba8& image,
     PngWriteStruct png(&messages);
     if (!encode(png.png(), png.info(), file.get(), static_cast<png_uint_32>(image.width),
                 static_cast<png_uint_32>(image.height), rows.data(),
-                options.compression_level)) {
+                options.compression_level, options.fast_filter)) {
       std::string cause = std::string("libpng: ") + messages.error;
       if (messages.warning[0] != '\0') cause += std::string(" (") + messages.warning + ")";
       throw PngError(where + cause);

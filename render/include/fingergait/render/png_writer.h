@@ -26,6 +26,9 @@ class PngError : public std::runtime_error {
 
 struct PngOptions {
   int compression_level = 6;  // zlib level, 0 (none, fastest) to 9 (smallest)
+  // false: libpng's adaptive choice of a row filter for every row (smaller files);
+  // true: no row filter, about twice as fast to encode (frame sequences).
+  bool fast_filter = false;
 };
 
 // Writes image (8-bit RGBA, top row first, non-interlaced) to path. Throws PngError naming

@@ -1,0 +1,198 @@
+// fingergait render: draw the frames and the contact sheet of an existing run again, from
+// RUNDIR/trajectory.csv and RUNDIR/summary.json, without simulating. Also the frame export
+// that `fingergait run` shares (commands.h).
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "commands.h"
+#include "fingergait/core/curve.h"
+#include "fingergait/core/error.h"
+#include "fingergait/render/frames.h"
+#include "fingergait/render/png_writer.h"
+#include "fingergait/sim/compare.h"
+#include "fingergait/sim/model.h"
+#include "progress.h"
+
+namespace fingergait::cli {
+
+FrameSize parse_frame_size(const std::string& text) {
+  const auto bad = [&] {
+    return InputError(
+        "--size: expected WxH with 1 <= W, H <= " + std::to_string(render::kMaxFrameSide) +
+        " (e.g. 960x720), got '" + text + "'");
+  };
+  const std::size_t x = text.find('x');
+  if (x == std::string::npos) throw bad();
+  const auto side = [&](std::string_view s) {
+    int v = 0;
+    if (s.empty() || s.front() < '0' || s.front() > '9') throw bad();
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || ptr != s.data() + s.size() || v < 1 || v > render::kMaxFrameSide)
+      throw bad();
+    return v;
+  };
+  const std::string_view all(text);
+  return FrameSize{side(all.substr(0, x)), side(all.substr(x + 1))};
+}
+
+void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                  const std::string& dir, int count, const FrameSize& size) {
+  const auto t0 = std::chrono::steady_clock::now();
+  render::ExportOptions options;
+  options.count = count;
+  options.width = size.width;
+  options.height = size.height;
+  std::optional<ProgressBar> bar;
+  bar.emplace("frames");
+  render::ExportResult result;
+  try {
+    result = render::export_frames(model, rows, dir, options, [&](double f) { bar->update(f); });
+  } catch (const PngError& e) {
+    throw InputError(e.what());
+  }
+  bar.reset();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  char last[32];
+  std::snprintf(last, sizeof last, "frame_%04d.png", count);
+  std::printf(
+      "wrote %d frame%s %s/frames/frame_0001.png … %s (%dx%d) and contact_sheet.png (%dx%d) in "
+      "%.3f s, %d threads\n",
+      result.frames, result.frames == 1 ? "" : "s", dir.c_str(), last, size.width, size.height,
+      result.sheet_width, result.sheet_height, wall, result.threads);
+}
+
+namespace {
+
+struct RenderOptions {
+  std::string rundir;
+  std::string size = "960x720";
+  std::optional<int> frames;
+};
+
+// The text of a file, or an InputError naming it.
+std::string read_text(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path.string() + ": missing");
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path))
+    throw InputError(path.string() + ": cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path.string() + ": cannot read the file");
+  return text.str();
+}
+
+// The model of a run from its summary.json (object, mu, fingers), and its frame count.
+struct RunModel {
+  sim::Model model;
+  std::optional<int> frames;
+};
+
+RunModel read_summary(const std::filesystem::path& path) {
+  const std::string where = path.string();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_text(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(where + ": not valid JSON (" + e.what() + ")");
+  }
+  const auto fail = [&](const std::string& field, const std::string& what) {
+    return InputError(where + ": " + field + ": " + what);
+  };
+  const auto number = [&](const nlohmann::json& v, const std::string& field, bool positive) {
+    if (!v.is_number()) throw fail(field, "expected a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || (positive && !(x > 0.0)))
+      throw fail(field, positive ? "expected a finite number > 0" : "expected a finite number");
+    return x;
+  };
+  if (!j.is_object()) throw fail("(top level)", "expected an object");
+
+  RunModel run;
+  if (!j.contains("object") || !j["object"].is_string())
+    throw fail("object", "expected the SPEC string");
+  try {
+    run.model.curve = parse_object_spec(j["object"].get<std::string>());
+  } catch (const InputError& e) {
+    throw fail("object", e.what());
+  }
+  if (!j.contains("mu")) throw fail("mu", "missing");
+  run.model.mu = number(j["mu"], "mu", true);
+  if (!j.contains("fingers") || !j["fingers"].is_array() || j["fingers"].empty())
+    throw fail("fingers", "expected a non-empty list");
+  for (std::size_t i = 0; i < j["fingers"].size(); ++i) {
+    const nlohmann::json& fj = j["fingers"][i];
+    const std::string name = "fingers[" + std::to_string(i) + "]";
+    if (!fj.is_object()) throw fail(name, "expected an object");
+    const auto triple = [&](const char* key, bool positive) {
+      const std::string field = name + "." + key;
+      if (!fj.contains(key) || !fj[key].is_array() || fj[key].size() != 3)
+        throw fail(field, "expected a list of 3 numbers");
+      std::array<double, 3> v{};
+      for (std::size_t k = 0; k < 3; ++k) v[k] = number(fj[key][k], field, positive);
+      return v;
+    };
+    const auto scalar = [&](const char* key) {
+      if (!fj.contains(key)) throw fail(name + "." + key, "missing");
+      return number(fj[key], name + "." + key, true);
+    };
+    sim::FingerModel f;
+    const std::array<double, 3> base = triple("base", false);
+    f.X_WB = Pose2{Vec2(base[0], base[1]), base[2]};
+    f.links = triple("links", true);
+    f.link_width = scalar("link_width");
+    f.tip_radius = scalar("tip_radius");
+    run.model.fingers.push_back(f);
+  }
+  if (j.contains("frames")) {
+    const nlohmann::json& fr = j["frames"];
+    if (!fr.is_number_integer() || fr.get<long long>() < 1 || fr.get<long long>() > 10000)
+      throw fail("frames", "expected an integer 1 … 10000");
+    run.frames = static_cast<int>(fr.get<long long>());
+  }
+  return run;
+}
+
+int run_render(const RenderOptions& opt) {
+  const FrameSize size = parse_frame_size(opt.size);
+  if (opt.frames && (*opt.frames < 1 || *opt.frames > 10000))
+    throw InputError("--frames: expected 1 … 10000, got " + std::to_string(*opt.frames));
+  const std::filesystem::path dir(opt.rundir);
+  if (!std::filesystem::is_directory(dir))
+    throw InputError("RUNDIR '" + opt.rundir + "' is not a directory");
+
+  // The model from summary.json, the rows from trajectory.csv; the two must agree.
+  const RunModel run = read_summary(dir / "summary.json");
+  const sim::TrajectoryTable table = sim::read_trajectory_csv(dir / "trajectory.csv");
+  if (table.fingers != static_cast<int>(run.model.fingers.size()))
+    throw InputError((dir / "trajectory.csv").string() + ": " + std::to_string(table.fingers) +
+                     " fingers, but summary.json has " + std::to_string(run.model.fingers.size()));
+  if (table.rows.empty()) throw InputError((dir / "trajectory.csv").string() + ": no rows");
+  const std::vector<sim::TrajectoryRow> rows = render::trajectory_rows(table);
+
+  write_frames(run.model, rows, opt.rundir, opt.frames.value_or(run.frames.value_or(40)), size);
+  return 0;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& app) {
+  auto opt = std::make_shared<RenderOptions>();
+  CLI::App* r = app.add_subcommand("render",
+                                   "Draw the frames and contact sheet of a run again from "
+                                   "RUNDIR/trajectory.csv and summary.json");
+  r->add_option("rundir", opt->rundir, "Directory of a run (fingergait run --out)")->required();
+  r->add_option("--size", opt->size, "Frame size WxH (default 960x720)");
+  r->add_option("--frames", opt->frames, "Number of frames (default: the run's, else 40)");
+  return [r, opt] { return r->parsed() ? run_render(*opt) : -1; };
+}
+
+}  // namespace fingergait::cli

@@ -1,0 +1,83 @@
+// Building the scene of one frame of a run, like the paper's Fig. 8, from a trajectory row
+// (sim/trajectory.h) and the model: plain data and forward kinematics, never the
+// integrator.
+//
+// What a frame shows, in drawing order (later items cover earlier ones):
+//   1. the object: its curve p_O(u) sampled at kObjectSamples points, mapped to the world
+//      by X_WO, filled with kObjectFill (light grey-blue, used by nothing else) and outlined
+//      in kObjectOutline;
+//   2. its orientation mark, in kObjectMark: an arrow along O's x-axis through O's origin,
+//      reaching three quarters of the way to the boundary on either side, its head (a
+//      triangle 0.08 ρ long) towards +x, and a small disk at the origin. The arrow is
+//      nearly symmetric about the origin so that the fill colour's centroid stays at the
+//      origin (the pose test measures it from the pixels);
+//   3. each finger: a base plate, the three links as rectangles of link_width centred on
+//      their axes (joint j to joint j + 1, forward_kinematics), the circular tip of
+//      tip_radius at the tip centre, the joints as small dark disks. Fingers of the FC
+//      contact modes in row.modes (their union) are drawn in kFingerActive (orange), the
+//      others in kFingerIdle (grey);
+//   4. each contact in touch: the point p_WC = X_WO p_O(u) as a small red disk, and its
+//      friction sector as the two edge forces f± = n ± μ t (core/wrench.h, eq. 2.1) drawn
+//      from p_WC into the object as short red segments of length kSectorLength · ρ
+//      (ρ = the curve's max_radius) along f± / |f±|;
+//   5. the label, in pixels at the top left:
+//      "frame k  t = 1.234  phase p (roll|gait)  force-closure|not force-closure"
+//      followed by "  modes 12 23" when the row has FC contact modes.
+#pragma once
+
+#include <vector>
+
+#include "fingergait/render/scene.h"
+#include "fingergait/sim/model.h"
+#include "fingergait/sim/trajectory.h"
+
+namespace fingergait::render {
+
+inline constexpr Color kBackground{1.0f, 1.0f, 1.0f, 1.0f};
+inline constexpr Color kObjectFill{0.72f, 0.80f, 0.90f, 1.0f};  // light grey-blue
+inline constexpr Color kObjectOutline{0.20f, 0.28f, 0.42f, 1.0f};
+inline constexpr Color kObjectMark{0.10f, 0.18f, 0.45f, 1.0f};
+inline constexpr Color kFingerIdle{0.62f, 0.62f, 0.64f, 1.0f};    // grey
+inline constexpr Color kFingerActive{0.96f, 0.58f, 0.20f, 1.0f};  // orange: in an FC mode
+inline constexpr Color kFingerOutline{0.15f, 0.15f, 0.17f, 1.0f};
+inline constexpr Color kJoint{0.12f, 0.12f, 0.14f, 1.0f};
+inline constexpr Color kContact{0.80f, 0.08f, 0.08f, 1.0f};  // points and sectors
+inline constexpr Color kText{0.0f, 0.0f, 0.0f, 1.0f};
+
+inline constexpr int kObjectSamples = 256;
+inline constexpr double kSectorLength = 0.25;  // of the curve's max_radius ρ
+
+// How a frame is annotated: its number (from 1) in the label, and the pixel scale of the
+// label and of every line width and outline (1 at 960 x 720; frames of another size scale
+// it with their height so that every size looks alike).
+struct FrameLabel {
+  int frame = 1;
+  double pixel_scale = 1.0;
+};
+
+// The label text of a row: "frame 3  t = 0.25  phase 0 (roll)  force-closure  modes 12".
+// t is printed with three decimals.
+std::string frame_label_text(const sim::TrajectoryRow& row, int frame);
+
+// The scene of `row` seen through `view`. row.q and row.contacts must hold one entry per
+// finger of the model (std::invalid_argument otherwise: a broken contract); contacts not
+// in touch are not drawn.
+Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const FrameLabel& label,
+                  const View& view);
+
+// The world points of the object's boundary at pose X_WO: kObjectSamples points of p_O(u),
+// u = 2π k / kObjectSamples, counter-clockwise.
+std::vector<Vec2> object_outline(const Curve& curve, const Pose2& X_WO);
+
+// The corners of link j (0-based) of a finger at joint angles q, counter-clockwise: the
+// rectangle of width link_width centred on the axis from joint j to joint j + 1.
+std::vector<Vec2> link_rectangle(const sim::FingerModel& finger, const std::array<double, 3>& q,
+                                 int j);
+
+// One view for a whole run, so that every frame is drawn at the same scale: the bounding
+// box of the object's outline and of every finger (base plate, link rectangles, tip
+// circle) over all rows, widened by 6% of its larger side on every side and by a further
+// 10% of its height at the top for the label. Throws std::invalid_argument for no rows.
+View fit_view(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows);
+
+}  // namespace fingergait::render

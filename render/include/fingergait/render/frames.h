@@ -1,0 +1,113 @@
+// Frame sequences of a run, like the paper's Fig. 8: the states at fixed times, their
+// images DIR/frames/frame_0001.png … and the contact sheet DIR/contact_sheet.png.
+//
+// Times. Frame k (k = 0 … count − 1, numbered k + 1 in files and labels) shows the run at
+//   t_k = t_first + (t_last − t_first) · k / (count − 1)
+// (t_0 = t_first, t_{count−1} = t_last exactly; count = 1 shows t_first alone), so the frames
+// do not depend on where the integrator happened to step. The state at t_k is interpolated
+// between row i, the last row with t_i ≤ t_k, and row i + 1: with w = (t_k − t_i)/(t_{i+1} − t_i),
+//   x, y, θ       ← (1 − w) · row_i + w · row_{i+1}
+//   q_ij          ← q_ij(row_i) + w · wrap(q_ij(row_{i+1}) − q_ij(row_i)), wrap to (−π, π]
+//   u_i           ← the same with the difference wrapped, when contact i is in touch in both
+//                   rows (and wrapped back to [0, 2π)); otherwise row i's u
+//   contacts, fc, modes, phase, kind, epsilon, clearance, residual ← row i's
+// The first and the last frame are the first and the last row, unchanged.
+//
+// Export. One Renderer (OpenGL through OSMesa) per thread draws frame_scene() of each state
+// in the one view fit_view() of the whole run; frames are handed out by an atomic counter,
+// and each frame's pixels depend on its state alone, so the files are byte-identical
+// whatever the number of threads. The contact sheet puts the frames, downscaled by an
+// integer factor with a box filter, in a grid (8 columns up to 64 frames, ⌈√count⌉ beyond)
+// with each frame's number in a caption strip under it; the same threads draw the caption
+// numbers after the frames, and the sheet is put together on the CPU. Every PNG is written
+// atomically (png_writer.h) at a low zlib level: lossless, and fast to encode.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "fingergait/render/image.h"
+#include "fingergait/render/renderer.h"
+#include "fingergait/sim/compare.h"
+#include "fingergait/sim/model.h"
+#include "fingergait/sim/trajectory.h"
+
+namespace fingergait::render {
+
+struct FrameState {
+  int frame = 1;           // its number, from 1
+  sim::TrajectoryRow row;  // the interpolated state; row.t = t_k
+};
+
+// The states of `count` frames at the fixed times above. Throws InputError for count < 1,
+// no rows, or row times that are not finite or decrease.
+std::vector<FrameState> frame_states(const std::vector<sim::TrajectoryRow>& rows, int count);
+
+// The progress of the export, fraction in [0, 1] (as core/atlas.h's ProgressFn). Called
+// under a lock from the drawing threads, with increasing fractions, 1 at the end.
+using FrameProgressFn = std::function<void(double fraction)>;
+
+struct ExportOptions {
+  int count = 40;   // frames, 1 … 10000
+  int width = 960;  // frame size in pixels, 1 … kMaxFrameSide
+  int height = 720;
+  int threads = 0;    // drawing threads; 0: std::thread::hardware_concurrency()
+  int png_level = 1;  // zlib level of every PNG
+  bool contact_sheet = true;
+};
+
+inline constexpr int kMaxFrameSide = 8192;
+
+struct ExportResult {
+  int frames = 0;
+  int threads = 0;                      // threads actually used
+  std::filesystem::path frames_dir;     // DIR/frames
+  std::filesystem::path contact_sheet;  // DIR/contact_sheet.png (empty when not written)
+  int sheet_width = 0, sheet_height = 0;
+};
+
+// Writes DIR/frames/frame_0001.png … frame_NNNN.png (four digits, more beyond 9999) and
+// DIR/contact_sheet.png; frame files of an earlier export numbered beyond count are
+// removed. DIR must exist; DIR/frames is created. Throws InputError for bad options or
+// rows (as frame_states), PngError for a file that cannot be written.
+ExportResult export_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                           const std::filesystem::path& dir, const ExportOptions& options = {},
+                           const FrameProgressFn& progress = {});
+
+// The grid of the contact sheet for `count` frames of frame_width × frame_height: the
+// downscaling factor makes each thumbnail about 240 pixels wide (larger when the sheet
+// would exceed kMaxFrameSide on a side), each cell a thumbnail, a caption strip under it
+// and a gap.
+struct SheetLayout {
+  int count = 0;
+  int columns = 0, rows = 0;
+  int factor = 1;  // the box filter's factor
+  int thumb_width = 0, thumb_height = 0;
+  int caption = 0;            // caption strip height
+  int gap = 0;                // between cells and at the sheet's edges
+  int width = 0, height = 0;  // of the sheet
+  // The top-left pixel of cell k (0-based), row-major.
+  int cell_x(int k) const { return gap + (k % columns) * (thumb_width + gap); }
+  int cell_y(int k) const { return gap + (k / columns) * (thumb_height + caption + gap); }
+};
+SheetLayout sheet_layout(int frame_width, int frame_height, int count);
+
+// The contact sheet: white, each thumbnail (thumbs[k] of layout.thumb_width ×
+// layout.thumb_height, from box_downscale) in cell k with a thin grey frame, and the number
+// k + 1 centred in the caption strip under it. The captions are drawn with `renderer` (of
+// any size that holds at least one caption strip: several numbers to a drawing, then cut
+// out), the rest on the CPU.
+ImageRgba8 contact_sheet(const SheetLayout& layout, const std::vector<ImageRgba8>& thumbs,
+                         Renderer& renderer);
+
+// An image downscaled by an integer factor ≥ 1: each output pixel the mean of a
+// factor × factor block (rounded to nearest), a last partial row or column dropped.
+ImageRgba8 box_downscale(const ImageRgba8& image, int factor);
+
+// The trajectory rows of a trajectory.csv table (sim/compare.h's reader); ψ, which the file
+// does not hold, is 0. Throws InputError naming the table's source for a modes cell that
+// names a finger the hand does not have.
+std::vector<sim::TrajectoryRow> trajectory_rows(const sim::TrajectoryTable& table);
+
+}  // namespace fingergait::render

@@ -1,0 +1,430 @@
+#include "fingergait/render/frames.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <thread>
+
+#include "fingergait/core/error.h"
+#include "fingergait/render/frame_scene.h"
+#include "fingergait/render/png_writer.h"
+
+namespace fingergait::render {
+namespace {
+
+constexpr double kPi = 3.141592653589793238462643383279502884;
+constexpr int kMaxFrames = 10000;
+constexpr double kThumbWidth = 240.0;  // the contact sheet's target thumbnail width
+
+// d wrapped to [−π, π].
+double wrap_difference(double d) { return std::remainder(d, 2.0 * kPi); }
+
+// The state between rows a and b at weight w ∈ [0, 1), as described in frames.h.
+sim::TrajectoryRow interpolate(const sim::TrajectoryRow& a, const sim::TrajectoryRow& b, double t,
+                               double w) {
+  sim::TrajectoryRow r = a;
+  r.t = t;
+  r.X_WO.p = a.X_WO.p + w * (b.X_WO.p - a.X_WO.p);
+  r.X_WO.theta = a.X_WO.theta + w * (b.X_WO.theta - a.X_WO.theta);
+  for (std::size_t i = 0; i < r.q.size() && i < b.q.size(); ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      r.q[i][j] = a.q[i][j] + w * wrap_difference(b.q[i][j] - a.q[i][j]);
+  for (std::size_t i = 0; i < r.contacts.size() && i < b.contacts.size(); ++i) {
+    if (!a.contacts[i].touching || !b.contacts[i].touching) continue;
+    double u = a.contacts[i].u + w * wrap_difference(b.contacts[i].u - a.contacts[i].u);
+    if (u < 0.0 || u >= kTwoPi) u = wrap_parameter(u);
+    r.contacts[i].u = u;
+  }
+  return r;
+}
+
+std::string frame_name(int frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04d.png", frame);
+  return name;
+}
+
+// The number of a file named frame_<digits>.png, or −1.
+long frame_number(const std::string& name) {
+  constexpr std::string_view prefix = "frame_", suffix = ".png";
+  if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) ||
+      !name.ends_with(suffix))
+    return -1;
+  const std::string digits =
+      name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  if (digits.size() > 9 ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return -1;
+  return std::stol(digits);
+}
+
+void check_options(const ExportOptions& o) {
+  if (o.count < 1 || o.count > kMaxFrames)
+    throw InputError("frames: the frame count must be 1 … " + std::to_string(kMaxFrames) +
+                     ", got " + std::to_string(o.count));
+  if (o.width < 1 || o.width > kMaxFrameSide || o.height < 1 || o.height > kMaxFrameSide)
+    throw InputError("frames: the frame size must be 1 … " + std::to_string(kMaxFrameSide) +
+                     " on each side, got " + std::to_string(o.width) + "x" +
+                     std::to_string(o.height));
+  if (o.threads < 0) throw InputError("frames: negative thread count");
+  if (o.png_level < 0 || o.png_level > 9) throw InputError("frames: zlib level must be 0 … 9");
+}
+
+// Caption numbers drawn several to a drawing: the renderer's image is cut into boxes of
+// thumb_width × caption, one number centred in each, filled row by row.
+struct CaptionGrid {
+  int per_row = 0, per_column = 0;
+  int capacity = 0;  // numbers per drawing
+  int batches = 0;   // drawings
+};
+
+CaptionGrid caption_grid(const SheetLayout& layout, int width, int height) {
+  CaptionGrid g;
+  g.per_row = width / layout.thumb_width;
+  g.per_column = height / layout.caption;
+  g.capacity = g.per_row * g.per_column;
+  g.batches = g.capacity > 0 ? (layout.count + g.capacity - 1) / g.capacity : 0;
+  return g;
+}
+
+// The top-left pixel of caption k's box in its drawing.
+int caption_box_x(const SheetLayout& l, const CaptionGrid& g, int k) {
+  return (k % g.capacity) % g.per_row * l.thumb_width;
+}
+int caption_box_y(const SheetLayout& l, const CaptionGrid& g, int k) {
+  return (k % g.capacity) / g.per_row * l.caption;
+}
+
+// Drawing `batch` of the captions: black numbers on white (world units = pixels, y up).
+Scene caption_scene(const SheetLayout& l, const CaptionGrid& g, int batch) {
+  Scene scene;
+  const int w = g.per_row * l.thumb_width, h = g.per_column * l.caption;
+  scene.view = View{0.0, static_cast<double>(w), 0.0, static_cast<double>(h)};
+  scene.background = kBackground;
+  const double size = 0.72 * l.caption;
+  for (int k = batch * g.capacity; k < std::min(l.count, (batch + 1) * g.capacity); ++k) {
+    const std::string text = std::to_string(k + 1);
+    // DejaVu Sans digits advance 0.636 em; the digits' height is about 0.73 em.
+    scene.items.push_back(Label{.x = caption_box_x(l, g, k) + 0.5 * l.thumb_width -
+                                     0.318 * size * static_cast<double>(text.size()),
+                                .y = caption_box_y(l, g, k) + 0.5 * l.caption + 0.36 * size,
+                                .text = text,
+                                .size = size,
+                                .color = kText});
+  }
+  return scene;
+}
+
+// The sheet from the thumbnails and the caption drawings.
+ImageRgba8 assemble_sheet(const SheetLayout& l, const CaptionGrid& g,
+                          const std::vector<ImageRgba8>& thumbs,
+                          const std::vector<ImageRgba8>& captions) {
+  ImageRgba8 sheet{
+      l.width, l.height,
+      std::vector<std::uint8_t>(
+          4 * static_cast<std::size_t>(l.width) * static_cast<std::size_t>(l.height), 255)};
+  const auto row_of = [](ImageRgba8& im, int x, int y) {
+    return im.pixels.data() +
+           4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) +
+                static_cast<std::size_t>(x));
+  };
+  const auto put = [&](int x, int y, const std::uint8_t* rgba) {
+    if (x >= 0 && y >= 0 && x < sheet.width && y < sheet.height)
+      std::copy_n(rgba, 4, row_of(sheet, x, y));
+  };
+  const std::uint8_t grey[4] = {150, 150, 150, 255};
+  for (int k = 0; k < l.count; ++k) {
+    const ImageRgba8& t = thumbs[static_cast<std::size_t>(k)];
+    if (t.width != l.thumb_width || t.height != l.thumb_height)
+      throw std::invalid_argument("contact_sheet: thumbnail " + std::to_string(k + 1) +
+                                  " has the wrong size");
+    // The thumbnail, with a one-pixel grey frame around it.
+    const int x0 = l.cell_x(k), y0 = l.cell_y(k);
+    for (int y = 0; y < t.height; ++y)
+      std::copy_n(
+          t.pixels.data() + 4 * static_cast<std::size_t>(y) * static_cast<std::size_t>(t.width),
+          4 * static_cast<std::size_t>(t.width), row_of(sheet, x0, y0 + y));
+    for (int x = x0 - 1; x <= x0 + t.width; ++x) {
+      put(x, y0 - 1, grey);
+      put(x, y0 + t.height, grey);
+    }
+    for (int y = y0; y < y0 + t.height; ++y) {
+      put(x0 - 1, y, grey);
+      put(x0 + t.width, y, grey);
+    }
+    // Its number, cut out of its caption drawing, in the strip under it.
+    if (g.capacity == 0) continue;
+    const ImageRgba8& c = captions[static_cast<std::size_t>(k / g.capacity)];
+    const int cx = caption_box_x(l, g, k), cy = caption_box_y(l, g, k);
+    for (int y = 0; y < l.caption; ++y)
+      std::copy_n(c.pixels.data() +
+                      4 * (static_cast<std::size_t>(cy + y) * static_cast<std::size_t>(c.width) +
+                           static_cast<std::size_t>(cx)),
+                  4 * static_cast<std::size_t>(l.thumb_width),
+                  row_of(sheet, x0, y0 + t.height + 1 + y));
+  }
+  return sheet;
+}
+
+}  // namespace
+
+std::vector<FrameState> frame_states(const std::vector<sim::TrajectoryRow>& rows, int count) {
+  if (count < 1)
+    throw InputError("frames: the frame count must be at least 1, got " + std::to_string(count));
+  if (rows.empty()) throw InputError("frames: the trajectory has no rows");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (!std::isfinite(rows[i].t))
+      throw InputError("frames: row " + std::to_string(i + 1) + " has a non-finite time");
+    if (i > 0 && rows[i].t < rows[i - 1].t)
+      throw InputError("frames: row " + std::to_string(i + 1) + "'s time goes back");
+  }
+  const double t_first = rows.front().t;
+  const double t_last = rows.back().t;
+
+  std::vector<FrameState> states;
+  states.reserve(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    FrameState s;
+    s.frame = k + 1;
+    // The first and the last instant are the first and the last row.
+    if (k == 0) {
+      s.row = rows.front();
+    } else if (k == count - 1) {
+      s.row = rows.back();
+    } else {
+      // Row i, the last at or before t_k, and row i + 1, the first after it.
+      const double t = t_first + (t_last - t_first) * k / (count - 1);
+      const auto after =
+          std::upper_bound(rows.begin(), rows.end(), t,
+                           [](double tk, const sim::TrajectoryRow& r) { return tk < r.t; });
+      const std::size_t i = static_cast<std::size_t>(after - rows.begin()) - 1;
+      if (i + 1 >= rows.size()) {
+        s.row = rows.back();
+        s.row.t = t;
+      } else {
+        const double w = (t - rows[i].t) / (rows[i + 1].t - rows[i].t);
+        s.row = interpolate(rows[i], rows[i + 1], t, w);
+      }
+    }
+    states.push_back(std::move(s));
+  }
+  return states;
+}
+
+ImageRgba8 box_downscale(const ImageRgba8& image, int factor) {
+  if (factor < 1) throw std::invalid_argument("box_downscale: factor < 1");
+  const int w = image.width / factor, h = image.height / factor;
+  const std::size_t src_row = 4 * static_cast<std::size_t>(image.width);
+  const std::size_t dst_row = 4 * static_cast<std::size_t>(w);
+  ImageRgba8 out{w, h, std::vector<std::uint8_t>(dst_row * static_cast<std::size_t>(h))};
+  const std::uint32_t n = static_cast<std::uint32_t>(factor) * static_cast<std::uint32_t>(factor);
+  std::vector<std::uint32_t> columns(4 * static_cast<std::size_t>(w) *
+                                     static_cast<std::size_t>(factor));
+  for (int y = 0; y < h; ++y) {
+    // Sum the block's rows, channel by channel (a contiguous pass), then each run of
+    // `factor` pixels of that sum, and round the mean.
+    std::fill(columns.begin(), columns.end(), 0u);
+    for (int dy = 0; dy < factor; ++dy) {
+      const std::uint8_t* src =
+          image.pixels.data() + static_cast<std::size_t>(y * factor + dy) * src_row;
+      for (std::size_t i = 0; i < columns.size(); ++i) columns[i] += src[i];
+    }
+    std::uint8_t* dst = out.pixels.data() + static_cast<std::size_t>(y) * dst_row;
+    for (std::size_t x = 0; x < static_cast<std::size_t>(w); ++x)
+      for (std::size_t c = 0; c < 4; ++c) {
+        std::uint32_t sum = 0;
+        for (std::size_t dx = 0; dx < static_cast<std::size_t>(factor); ++dx)
+          sum += columns[4 * (x * static_cast<std::size_t>(factor) + dx) + c];
+        dst[4 * x + c] = static_cast<std::uint8_t>((sum + n / 2) / n);
+      }
+  }
+  return out;
+}
+
+SheetLayout sheet_layout(int frame_width, int frame_height, int count) {
+  if (frame_width < 1 || frame_height < 1 || count < 1)
+    throw std::invalid_argument("sheet_layout: empty frames or no frames");
+  SheetLayout l;
+  l.count = count;
+  l.columns = count <= 64 ? std::min(count, 8) : static_cast<int>(std::ceil(std::sqrt(count)));
+  l.rows = (count + l.columns - 1) / l.columns;
+  l.factor = std::max(1, static_cast<int>(std::lround(frame_width / kThumbWidth)));
+  // Grow the factor until the sheet fits (or a thumbnail is down to a pixel).
+  for (;;) {
+    l.thumb_width = std::max(1, frame_width / l.factor);
+    l.thumb_height = std::max(1, frame_height / l.factor);
+    l.caption = std::max(12, static_cast<int>(std::lround(0.12 * l.thumb_height)));
+    l.gap = std::max(3, l.thumb_width / 30);
+    l.width = l.gap + l.columns * (l.thumb_width + l.gap);
+    l.height = l.gap + l.rows * (l.thumb_height + l.caption + l.gap);
+    if ((l.width <= kMaxFrameSide && l.height <= kMaxFrameSide) ||
+        (frame_width / l.factor <= 1 && frame_height / l.factor <= 1))
+      break;
+    ++l.factor;
+  }
+  return l;
+}
+
+ImageRgba8 contact_sheet(const SheetLayout& layout, const std::vector<ImageRgba8>& thumbs,
+                         Renderer& renderer) {
+  if (static_cast<int>(thumbs.size()) != layout.count)
+    throw std::invalid_argument("contact_sheet: " + std::to_string(thumbs.size()) +
+                                " thumbnails for " + std::to_string(layout.count) + " cells");
+  const CaptionGrid grid = caption_grid(layout, renderer.width(), renderer.height());
+  std::vector<ImageRgba8> captions;
+  for (int b = 0; b < grid.batches; ++b)
+    captions.push_back(renderer.draw(caption_scene(layout, grid, b)));
+  return assemble_sheet(layout, grid, thumbs, captions);
+}
+
+ExportResult export_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                           const std::filesystem::path& dir, const ExportOptions& options,
+                           const FrameProgressFn& progress) {
+  check_options(options);
+  const std::vector<FrameState> states = frame_states(rows, options.count);
+  const View view = fit_view(model, rows);
+  const double pixel_scale = options.height / 720.0;
+  const SheetLayout layout = sheet_layout(options.width, options.height, options.count);
+
+  ExportResult result;
+  result.frames = options.count;
+  result.frames_dir = dir / "frames";
+  std::error_code ec;
+  std::filesystem::create_directories(result.frames_dir, ec);
+  if (ec || !std::filesystem::is_directory(result.frames_dir))
+    throw InputError("frames: cannot create directory '" + result.frames_dir.string() + "'");
+
+  // Progress over the frames and the sheet.
+  const int units = options.count + (options.contact_sheet ? 1 : 0);
+  int done = 0;
+  std::mutex progress_mutex;
+  const auto advance = [&] {
+    const std::lock_guard lock(progress_mutex);
+    ++done;
+    if (progress) progress(static_cast<double>(done) / units);
+  };
+
+  // Tasks, handed out by an atomic counter: draw, write and downscale frame k for
+  // k < count, then draw caption batch k − count of the contact sheet.
+  const CaptionGrid grid =
+      options.contact_sheet ? caption_grid(layout, options.width, options.height) : CaptionGrid{};
+  const int tasks = options.count + grid.batches;
+  std::vector<ImageRgba8> thumbs(options.contact_sheet ? states.size() : 0);
+  std::vector<ImageRgba8> captions(static_cast<std::size_t>(grid.batches));
+  std::atomic<int> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const PngOptions png{.compression_level = options.png_level, .fast_filter = true};
+  const auto work = [&] {
+    try {
+      std::optional<Renderer> renderer;
+      for (int k = next++; k < tasks && !failed; k = next++) {
+        if (!renderer)
+          renderer.emplace(RendererOptions{.width = options.width, .height = options.height});
+        if (k >= options.count) {
+          captions[static_cast<std::size_t>(k - options.count)] =
+              renderer->draw(caption_scene(layout, grid, k - options.count));
+          continue;
+        }
+        const FrameState& s = states[static_cast<std::size_t>(k)];
+        const ImageRgba8 image = renderer->draw(frame_scene(
+            model, s.row, FrameLabel{.frame = s.frame, .pixel_scale = pixel_scale}, view));
+        write_png(result.frames_dir / frame_name(s.frame), image, png);
+        if (options.contact_sheet)
+          thumbs[static_cast<std::size_t>(k)] = box_downscale(image, layout.factor);
+        advance();
+      }
+    } catch (...) {
+      const std::lock_guard lock(error_mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  };
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = std::min(tasks, options.threads > 0 ? options.threads : static_cast<int>(hw));
+  result.threads = threads;
+  {
+    std::vector<std::jthread> pool;
+    for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+    work();
+  }
+  if (error) std::rethrow_exception(error);
+
+  // Frames of an earlier, longer export would otherwise stay behind.
+  for (const auto& entry : std::filesystem::directory_iterator(result.frames_dir, ec)) {
+    const long n = frame_number(entry.path().filename().string());
+    if (n > options.count) std::filesystem::remove(entry.path(), ec);
+  }
+
+  // The contact sheet.
+  if (options.contact_sheet) {
+    const ImageRgba8 sheet = assemble_sheet(layout, grid, thumbs, captions);
+    result.contact_sheet = dir / "contact_sheet.png";
+    result.sheet_width = sheet.width;
+    result.sheet_height = sheet.height;
+    write_png(result.contact_sheet, sheet, png);
+    advance();
+  }
+  return result;
+}
+
+std::vector<sim::TrajectoryRow> trajectory_rows(const sim::TrajectoryTable& table) {
+  const int n = table.fingers;
+  const auto col = [&](const std::string& name) {
+    const std::size_t c = table.column(name);
+    if (c == sim::TrajectoryTable::npos) throw InputError(table.source + ": no column " + name);
+    return c;
+  };
+  const std::size_t c_t = col("t"), c_phase = col("phase"), c_kind = col("kind"), c_x = col("x"),
+                    c_y = col("y"), c_theta = col("theta"), c_q = col("q1_1"),
+                    c_contact = col("contact1"), c_u = col("u1"), c_fc = col("fc"),
+                    c_modes = col("modes"), c_eps = col("epsilon"), c_clear = col("clearance"),
+                    c_res = col("residual");
+  std::vector<sim::TrajectoryRow> rows;
+  rows.reserve(table.rows.size());
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const std::vector<sim::Cell>& cells = table.rows[r];
+    sim::TrajectoryRow row;
+    row.t = cells[c_t].value;
+    row.phase = static_cast<int>(cells[c_phase].value);
+    row.kind = cells[c_kind].text == "gait" ? sim::PhaseKind::gait : sim::PhaseKind::roll;
+    row.X_WO.p = Vec2(cells[c_x].value, cells[c_y].value);
+    row.X_WO.theta = cells[c_theta].value;
+    row.q.resize(static_cast<std::size_t>(n));
+    row.contacts.resize(static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+      for (std::size_t j = 0; j < 3; ++j) row.q[i][j] = cells[c_q + 3 * i + j].value;
+      row.contacts[i].touching = cells[c_contact + i].text == "1";
+      row.contacts[i].u = cells[c_u + i].value;
+    }
+    row.fc = cells[c_fc].text == "1";
+    // "12 23": one mask per group of finger digits.
+    ContactMask mask = 0;
+    for (const char ch : cells[c_modes].text + " ") {
+      if (ch == ' ') {
+        if (mask != 0) row.modes.push_back(mask);
+        mask = 0;
+        continue;
+      }
+      const int finger = ch - '0';
+      if (finger < 1 || finger > n)
+        throw InputError(table.source + " line " + std::to_string(r + 2) + ": modes: '" +
+                         cells[c_modes].text + "' names a finger the hand does not have");
+      mask |= ContactMask{1} << (finger - 1);
+    }
+    row.epsilon = cells[c_eps].value;
+    row.clearance = cells[c_clear].value;
+    row.residual = cells[c_res].value;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace fingergait::render
