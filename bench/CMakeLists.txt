@@ -21,3 +21,12 @@ target_link_libraries(fingergait_sim_bench PRIVATE fingergait::sim benchmark::be
 target_compile_definitions(fingergait_sim_bench PRIVATE
                            FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 fingergait_target_defaults(fingergait_sim_bench)
+
+# The frame export: frames per second at 960x720 with PNG encoding, and the whole 40-frame
+# export of the 120° example (issue 4).
+add_executable(fingergait_frames_bench frames_bench.cpp)
+target_link_libraries(fingergait_frames_bench PRIVATE fingergait::render fingergait::sim
+                      benchmark::benchmark)
+target_compile_definitions(fingergait_frames_bench PRIVATE
+                           FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+fingergait_target_defaults(fingergait_frames_bench)

@@ -13,6 +13,7 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/render/atlas_figure.h"
+#include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
 #include "parse.h"
@@ -25,6 +26,7 @@ struct AtlasOptions {
   std::string object, mu, out, slice;
   int fingers = 0;
   int res = 0;
+  std::string gl;  // --gl osmesa|egl; empty: automatic
 };
 
 nlohmann::ordered_json atlas_json(const Curve& curve, double mu, const AtlasRequest& req,
@@ -101,6 +103,7 @@ void write_outputs(const std::filesystem::path& dir, const Atlas& atlas, const s
 }
 
 int run_atlas(const AtlasOptions& opt) {
+  if (!opt.gl.empty()) set_default_gl_backend(*parse_gl_backend(opt.gl));  // --gl
   const auto t0 = std::chrono::steady_clock::now();
   if (opt.object.empty()) throw InputError("atlas needs --object");
   if (opt.mu.empty()) throw InputError("atlas needs --mu");
@@ -155,6 +158,8 @@ Command add_atlas_command(CLI::App& app) {
   a->add_option("--fingers", opt->fingers, "2 or 3")->required();
   a->add_option("--res", opt->res, "Cells per axis N")->required();
   a->add_option("--out", opt->out, "Output directory")->required();
+  a->add_option("--gl", opt->gl, "OpenGL backend: osmesa (default) or egl (surfaceless)")
+      ->check(CLI::IsMember({"osmesa", "egl"}));
   a->add_option("--slice", opt->slice, "Fixed u3 (3 fingers): write the (N, N) slice");
   return [a, opt] { return a->parsed() ? run_atlas(*opt) : -1; };
 }

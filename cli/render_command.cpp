@@ -1,22 +1,34 @@
 // fingergait render: draw the frames and the contact sheet of an existing run again, from
 // RUNDIR/trajectory.csv and RUNDIR/summary.json, without simulating. Also the frame export
 // that `fingergait run` shares (commands.h).
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <vector>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "commands.h"
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
+#include "fingergait/render/atlas_figure.h"
 #include "fingergait/render/frames.h"
+#include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/sim/compare.h"
 #include "fingergait/sim/model.h"
@@ -70,12 +82,128 @@ void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>
       result.sheet_width, result.sheet_height, wall, result.threads);
 }
 
+// DIR/cspace.png (Fig. 7, render/atlas_figure.h: cspace_figure) for a model of exactly three
+// fingers, written atomically (PNG fast filter, zlib level 1); nothing for any other hand.
+// Returns the line to print ("" when skipped): run and render draw it on a thread of its own
+// while the frames are exported, and print it after them. Declared where it is used
+// (run_command.cpp) and defined here, next to write_frames.
+std::string write_cspace(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                         const std::string& dir) {
+  if (model.fingers.size() != 3 || rows.empty()) return "";
+  const auto t0 = std::chrono::steady_clock::now();
+  const render::CspaceFigure fig = render::cspace_figure(*model.curve, model.mu, rows);
+  render::Renderer renderer(render::RendererOptions{fig.figure.width, fig.figure.height, 4});
+  const ImageRgba8 image = renderer.draw(fig.figure.scene);
+  const std::filesystem::path path = std::filesystem::path(dir) / "cspace.png";
+  try {
+    write_png(path, image, PngOptions{.compression_level = 1, .fast_filter = true});
+  } catch (const PngError& e) {
+    throw InputError(e.what());
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  char line[64];
+  std::snprintf(line, sizeof line, ", %zu gait jumps) in %.3f s\n", fig.jumps.size(), wall);
+  return "wrote " + path.string() + " (Fig. 7: the contacts in C3" + line;
+}
+
+// --video (run and render): DIR/motion.mp4 and DIR/motion.gif from DIR/frames through
+// ffmpeg, 10 frames a second. ffmpeg is looked up on PATH and run without a shell
+// (posix_spawnp with an argv); each file is written under a temporary name and renamed.
+// mp4: libx264, else mpeg4, yuv420p (sides rounded down to even); gif: palettegen and
+// paletteuse. Without ffmpeg one line on standard error says so and nothing else happens.
+// Declared where it is used (run_command.cpp) and defined here, next to write_frames.
+namespace {
+
+bool ffmpeg_on_path() {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::string_view rest(path);
+  while (true) {
+    const std::size_t colon = rest.find(':');
+    const std::string_view entry = rest.substr(0, colon);
+    const std::filesystem::path file =
+        std::filesystem::path(entry.empty() ? "." : std::string(entry)) / "ffmpeg";
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(file, ec) && ::access(file.c_str(), X_OK) == 0)
+      return true;
+    if (colon == std::string_view::npos) return false;
+    rest.remove_prefix(colon + 1);
+  }
+}
+
+// Runs ffmpeg with these arguments (after "ffmpeg"), standard input and output on
+// /dev/null; true when it exits 0.
+bool run_ffmpeg(const std::vector<std::string>& args) {
+  std::vector<std::string> all{"ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-y"};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, "ffmpeg", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return false;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return false;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+}  // namespace
+
+void write_video(const std::string& dir) {
+  if (!ffmpeg_on_path()) {
+    std::fprintf(stderr, "fingergait: --video: ffmpeg is not installed; wrote the frames only\n");
+    return;
+  }
+  const std::filesystem::path d(dir);
+  const std::string input = (d / "frames" / "frame_%04d.png").string();
+  const std::string tag = std::to_string(::getpid());
+  const auto make = [&](const std::string& name,
+                        const std::vector<std::vector<std::string>>& tries) {
+    const std::filesystem::path tmp = d / ("." + name + ".tmp-" + tag);
+    for (const std::vector<std::string>& extra : tries) {
+      std::vector<std::string> args{"-framerate", "10", "-i", input};
+      args.insert(args.end(), extra.begin(), extra.end());
+      args.push_back(tmp.string());
+      if (run_ffmpeg(args)) {
+        std::error_code ec;
+        std::filesystem::rename(tmp, d / name, ec);
+        if (!ec) return true;
+      }
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+    }
+    std::fprintf(stderr, "fingergait: --video: ffmpeg could not write %s\n", (d / name).c_str());
+    return false;
+  };
+  const std::vector<std::string> even{
+      "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-pix_fmt", "yuv420p", "-f", "mp4"};
+  std::vector<std::string> x264{"-c:v", "libx264"}, mpeg4{"-c:v", "mpeg4", "-q:v", "3"};
+  x264.insert(x264.end(), even.begin(), even.end());
+  mpeg4.insert(mpeg4.end(), even.begin(), even.end());
+  const bool mp4 = make("motion.mp4", {x264, mpeg4});
+  const std::vector<std::string> palette{
+      "-filter_complex", "[0:v]split[a][b];[a]palettegen[p];[b][p]paletteuse", "-f", "gif"};
+  const std::vector<std::string> plain{"-f", "gif"};
+  const bool gif = make("motion.gif", {palette, plain});
+  if (mp4 || gif)
+    std::printf("wrote%s%s through ffmpeg\n", mp4 ? (" " + dir + "/motion.mp4").c_str() : "",
+                gif ? (" " + dir + "/motion.gif").c_str() : "");
+}
+
 namespace {
 
 struct RenderOptions {
   std::string rundir;
   std::string size = "960x720";
   std::optional<int> frames;
+  bool video = false;
+  std::string gl;  // --gl osmesa|egl; empty: automatic
 };
 
 // The text of a file, or an InputError naming it.
@@ -162,6 +290,7 @@ RunModel read_summary(const std::filesystem::path& path) {
 }
 
 int run_render(const RenderOptions& opt) {
+  if (!opt.gl.empty()) set_default_gl_backend(*parse_gl_backend(opt.gl));  // --gl
   const FrameSize size = parse_frame_size(opt.size);
   if (opt.frames && (*opt.frames < 1 || *opt.frames > 10000))
     throw InputError("--frames: expected 1 … 10000, got " + std::to_string(*opt.frames));
@@ -178,7 +307,11 @@ int run_render(const RenderOptions& opt) {
   if (table.rows.empty()) throw InputError((dir / "trajectory.csv").string() + ": no rows");
   const std::vector<sim::TrajectoryRow> rows = render::trajectory_rows(table);
 
+  std::future<std::string> cspace = std::async(
+      std::launch::async, [&] { return write_cspace(run.model, rows, opt.rundir); });
   write_frames(run.model, rows, opt.rundir, opt.frames.value_or(run.frames.value_or(40)), size);
+  std::printf("%s", cspace.get().c_str());
+  if (opt.video) write_video(opt.rundir);
   return 0;
 }
 
@@ -192,6 +325,9 @@ Command add_render_command(CLI::App& app) {
   r->add_option("rundir", opt->rundir, "Directory of a run (fingergait run --out)")->required();
   r->add_option("--size", opt->size, "Frame size WxH (default 960x720)");
   r->add_option("--frames", opt->frames, "Number of frames (default: the run's, else 40)");
+  r->add_flag("--video", opt->video, "Also write motion.mp4 and motion.gif through ffmpeg");
+  r->add_option("--gl", opt->gl, "OpenGL backend: osmesa (default) or egl (surfaceless)")
+      ->check(CLI::IsMember({"osmesa", "egl"}));
   return [r, opt] { return r->parsed() ? run_render(*opt) : -1; };
 }
 

@@ -4,23 +4,38 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/render/gl_context.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 
 namespace fingergait::cli {
+
+// --video: DIR/motion.mp4 and motion.gif through ffmpeg, or a line saying it is missing
+// (render_command.cpp).
+void write_video(const std::string& dir);
+// DIR/cspace.png (Fig. 7) for a three-finger model; the line to print, "" when skipped
+// (render_command.cpp).
+std::string write_cspace(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                         const std::string& dir);
+
 namespace {
 
 struct RunOptions {
   std::string scenario, out;
   bool no_frames = false;
+  bool video = false;
   std::string size = "960x720";
+  std::string gl;  // --gl osmesa|egl; empty: automatic
 };
 
 nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::RunResult& result,
@@ -68,6 +83,7 @@ nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::RunResul
 }
 
 int run_run(const RunOptions& opt) {
+  if (!opt.gl.empty()) set_default_gl_backend(*parse_gl_backend(opt.gl));  // --gl
   const FrameSize size = parse_frame_size(opt.size);  // bad --size fails before the run
   const auto t0 = std::chrono::steady_clock::now();
   const sim::Scenario sc = sim::load_scenario(opt.scenario);
@@ -102,8 +118,14 @@ int run_run(const RunOptions& opt) {
   std::printf("largest residual %.3g, smallest clearance %.4g, wall %.3f s\n", tr.max_residual,
               tr.min_clearance, wall);
   std::printf("wrote %s/trajectory.csv and summary.json\n", opt.out.c_str());
-  if (!opt.no_frames && !tr.rows.empty())
+  if (!opt.no_frames && !tr.rows.empty()) {
+    // Fig. 7 on a thread of its own while the frames are drawn.
+    std::future<std::string> cspace = std::async(
+        std::launch::async, [&] { return write_cspace(sc.model, tr.rows, opt.out); });
     write_frames(sc.model, tr.rows, opt.out, sc.frames, size);
+    std::printf("%s", cspace.get().c_str());
+  }
+  if (opt.video && !opt.no_frames && !tr.rows.empty()) write_video(opt.out);
   if (result.failure) {
     std::fprintf(stderr, "fingergait: run failed at t = %s in phase %d: %s\n",
                  format_double(result.failure->t()).c_str(), result.failure->phase(),
@@ -122,6 +144,9 @@ Command add_run_command(CLI::App& app) {
   r->add_option("--out", opt->out, "Output directory")->required();
   r->add_flag("--no-frames", opt->no_frames, "Do not render the frames and the contact sheet");
   r->add_option("--size", opt->size, "Frame size WxH (default 960x720)");
+  r->add_flag("--video", opt->video, "Also write motion.mp4 and motion.gif through ffmpeg");
+  r->add_option("--gl", opt->gl, "OpenGL backend: osmesa (default) or egl (surfaceless)")
+      ->check(CLI::IsMember({"osmesa", "egl"}));
   return [r, opt] { return r->parsed() ? run_run(*opt) : -1; };
 }
 

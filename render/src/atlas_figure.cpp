@@ -357,12 +357,18 @@ struct Camera {
   Vec2 project(const Vec3& p) const { return Vec2(right.dot(p), up.dot(p)); }
 };
 
-void volume_figure(AtlasFigure& fig, const Curve& curve, double mu, const Atlas& atlas,
-                   const AtlasFigureOptions& opt) {
+const Camera& c3_camera() {
+  static const Camera cam(-55.0 * kPi / 180.0, 24.0 * kPi / 180.0);
+  return cam;
+}
+
+// Fig. 6's body: fits the view to the projected cube, draws its back edges, the voxels (their
+// colours mixed with white by `lighten`, 0 for none), the front edges and the axis ticks.
+// Sets fig.cells_begin, cells_end and subsample.
+void volume_body(AtlasFigure& fig, Page& page, const SquareLayout& l, const Atlas& atlas,
+                 const AtlasFigureOptions& opt, float lighten) {
   Scene& scene = fig.scene;
-  const SquareLayout l = square_layout(opt.width, opt.height);
-  Page page(scene, opt.width, opt.height);
-  const Camera cam(-55.0 * kPi / 180.0, 24.0 * kPi / 180.0);
+  const Camera& cam = c3_camera();
   const std::size_t n = atlas.shape[0];
 
   // Fit the projected cube into the plotting area left of the legend.
@@ -473,6 +479,10 @@ void volume_figure(AtlasFigure& fig, const Curve& curve, double mu, const Atlas&
         f.points.push_back(cam.project(p));
       }
       f.fill = shaded(base, light[static_cast<std::size_t>(d)]);
+      if (lighten > 0) {
+        f.fill.r += lighten * (1.0f - f.fill.r), f.fill.g += lighten * (1.0f - f.fill.g);
+        f.fill.b += lighten * (1.0f - f.fill.b);
+      }
       add(scene, std::move(f));
     }
   }
@@ -529,8 +539,17 @@ void volume_figure(AtlasFigure& fig, const Curve& curve, double mu, const Atlas&
   vertical[0] = facing[0] > 0 ? 0 : kTwoPi;  // the left front vertical edge
   axis(vertical, 2, Vec2(-1, 0), "u" + sub(3));
 
+}
+
+void volume_figure(AtlasFigure& fig, const Curve& curve, double mu, const Atlas& atlas,
+                   const AtlasFigureOptions& opt) {
+  const SquareLayout l = square_layout(opt.width, opt.height);
+  Page page(fig.scene, opt.width, opt.height);
+  volume_body(fig, page, l, atlas, opt, 0.0f);
+  const std::size_t n = atlas.shape[0];
+  const int k = fig.subsample;
   title(page, l, opt.width, "FC-2 contact regions in C" + sub(3) + " — " + object_text(curve, mu));
-  const double row = 26 * l.s, sw = 30 * l.s;
+  const double size = 14 * l.s, row = 26 * l.s, sw = 30 * l.s;
   const std::array<std::pair<std::uint8_t, std::string>, 4> entries{
       {{kPair12, "F" + sub(1) + sub(2) + ": fingers 1, 2"},
        {kPair13, "F" + sub(1) + sub(3) + ": fingers 1, 3"},
@@ -809,6 +828,279 @@ AtlasFigure atlas_figure(const Curve& curve, double mu, const AtlasRequest& requ
     volume_figure(fig, curve, mu, atlas, options);
   }
   return fig;
+}
+
+Vec2 c3_project(const Vec3& u) { return c3_camera().project(u); }
+
+namespace {
+
+// The colour of a solid piece of the path by the fingers in touch (bit i: finger i + 1).
+Color path_color(unsigned touching) {
+  switch (touching & 7u) {
+    case 7u:
+      return {0.05f, 0.05f, 0.05f, 1.0f};
+    case 3u:
+      return {0.62f, 0.24f, 0.00f, 1.0f};
+    case 5u:
+      return {0.02f, 0.38f, 0.05f, 1.0f};
+    case 6u:
+      return {0.08f, 0.14f, 0.62f, 1.0f};
+    default:
+      return {0.50f, 0.50f, 0.50f, 1.0f};
+  }
+}
+constexpr Color kJumpColor{0.80f, 0.00f, 0.45f, 1.0f};
+
+// The pieces of the segment a → a + d inside the cube [0, 2π]³: split where a coordinate
+// crosses 0 or 2π, each piece shifted back into the cube by whole turns.
+std::vector<std::pair<Vec3, Vec3>> wrapped_pieces(const Vec3& a, const Vec3& d) {
+  std::vector<double> ts{0.0, 1.0};
+  for (int c = 0; c < 3; ++c) {
+    if (d[c] == 0) continue;
+    for (const double wall : {0.0, kTwoPi, -kTwoPi, 2 * kTwoPi}) {
+      const double t = (wall - a[c]) / d[c];
+      if (t > 0 && t < 1) ts.push_back(t);
+    }
+  }
+  std::sort(ts.begin(), ts.end());
+  std::vector<std::pair<Vec3, Vec3>> out;
+  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+    if (!(ts[k + 1] > ts[k])) continue;
+    const Vec3 mid = a + 0.5 * (ts[k] + ts[k + 1]) * d;
+    Vec3 shift;
+    for (int c = 0; c < 3; ++c) shift[c] = kTwoPi * std::floor(mid[c] / kTwoPi);
+    Vec3 p = a + ts[k] * d - shift, q = a + ts[k + 1] * d - shift;
+    for (int c = 0; c < 3; ++c) {
+      p[c] = std::clamp(p[c], 0.0, kTwoPi);
+      q[c] = std::clamp(q[c], 0.0, kTwoPi);
+    }
+    out.emplace_back(p, q);
+  }
+  return out;
+}
+
+// The difference b − a of two angles, wrapped to [−π, π).
+double angle_step(double a, double b) {
+  const double d = std::fmod(b - a + kPi, kTwoPi);
+  return (d < 0 ? d + kTwoPi : d) - kPi;
+}
+
+}  // namespace
+
+CspaceFigure cspace_figure(const Curve& curve, double mu,
+                           const std::vector<sim::TrajectoryRow>& rows,
+                           const CspaceOptions& opt) {
+  if (opt.width < 320 || opt.height < 240)
+    throw std::invalid_argument("cspace_figure: image " + std::to_string(opt.width) + "x" +
+                                std::to_string(opt.height) + " is smaller than 320x240");
+  if (rows.empty()) throw std::invalid_argument("cspace_figure: no rows");
+  for (const sim::TrajectoryRow& r : rows) {
+    if (r.contacts.size() != 3)
+      throw std::invalid_argument("cspace_figure: a row does not have 3 contacts");
+    for (const sim::Contact& c : r.contacts)
+      if (c.touching && !std::isfinite(c.u))
+        throw std::invalid_argument("cspace_figure: a touching contact's u is not finite");
+  }
+  AtlasRequest req;
+  req.fingers = 3;
+  req.res = opt.res;
+  const Atlas atlas = compute_atlas(curve, mu, req);
+
+  CspaceFigure out;
+  AtlasFigure& fig = out.figure;
+  fig.width = opt.width;
+  fig.height = opt.height;
+  fig.scene.background = kAtlasBackground;
+  Scene& scene = fig.scene;
+  const SquareLayout l = square_layout(opt.width, opt.height);
+  Page page(scene, opt.width, opt.height);
+  AtlasFigureOptions aopt;
+  aopt.width = opt.width;
+  aopt.height = opt.height;
+  aopt.max_faces = opt.max_faces;
+  volume_body(fig, page, l, atlas, aopt, std::clamp(opt.lighten, 0.0f, 1.0f));
+
+  // The points of the rows, with the held u of fingers out of touch.
+  std::array<double, 3> held{0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < 3; ++i)
+    for (const sim::TrajectoryRow& r : rows)
+      if (r.contacts[i].touching) {
+        held[i] = wrap_parameter(r.contacts[i].u);
+        break;
+      }
+  const double line_w = 3.0 * l.s, dash_w = 2.2 * l.s, marker_r = 3.2 * l.s / page.scale();
+  const double dash = 7.0 * l.s / page.scale(), gap = 5.0 * l.s / page.scale();  // world
+  CspacePiece cur;
+  bool open = false;
+  auto flush = [&] {
+    if (open && cur.points.size() >= 2) {
+      Polyline p;
+      p.points.reserve(cur.points.size());
+      for (const Vec3& q : cur.points) p.points.push_back(c3_project(q));
+      p.color = path_color(cur.touching);
+      p.width = line_w;
+      cur.item = scene.items.size();
+      add(scene, std::move(p));
+      out.pieces.push_back(std::move(cur));
+    }
+    cur = CspacePiece{};
+    open = false;
+  };
+  std::vector<CspaceJump> jumps;
+  std::vector<std::vector<std::pair<Vec3, Vec3>>> jump_pieces;
+  Vec3 prev(held[0], held[1], held[2]);
+  unsigned prev_mask = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    unsigned mask = 0;
+    Vec3 p;
+    int jumped = -1;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const sim::Contact& c = rows[r].contacts[i];
+      if (c.touching) {
+        mask |= 1u << i;
+        const double u = wrap_parameter(c.u);
+        const bool was = r > 0 && (prev_mask & (1u << i));
+        const double step = std::fabs(angle_step(held[i], u));
+        if (r > 0 && ((!was && step > 1e-9) || (was && step > opt.jump_threshold)))
+          jumped = static_cast<int>(i);
+        held[i] = u;
+      }
+      p[static_cast<int>(i)] = held[i];
+    }
+    if (r > 0) {
+      const Vec3 d(angle_step(prev[0], p[0]), angle_step(prev[1], p[1]),
+                   angle_step(prev[2], p[2]));
+      if (jumped >= 0) {
+        flush();
+        CspaceJump j;
+        j.finger = jumped;
+        j.row = r;
+        j.from = prev;
+        j.to = p;
+        jumps.push_back(j);
+        jump_pieces.push_back(wrapped_pieces(prev, d));
+      } else if (d.squaredNorm() > 0) {
+        const unsigned both = mask & prev_mask;
+        if (open && both != cur.touching) flush();
+        if (!open) {
+          cur.points.clear();
+          cur.points.push_back(prev);
+        }
+        open = true;
+        cur.touching = both;
+        const auto parts = wrapped_pieces(prev, d);
+        for (std::size_t k = 0; k < parts.size(); ++k) {
+          if (k > 0) {
+            flush();
+            open = true;
+            cur.touching = both;
+            cur.points.push_back(parts[k].first);
+          }
+          cur.points.push_back(parts[k].second);
+        }
+        // The row's own point, not its recomputation from prev + d, where they agree.
+        if ((cur.points.back() - p).norm() < 1e-9) cur.points.back() = p;
+      }
+    }
+    prev = p;
+    prev_mask = mask;
+  }
+  flush();
+
+  // The jumps over the solid path: dashes, then the markers.
+  for (std::size_t k = 0; k < jumps.size(); ++k) {
+    CspaceJump& j = jumps[k];
+    for (const auto& [a, b] : jump_pieces[k]) {
+      const Vec2 pa = c3_project(a), pb = c3_project(b);
+      const double len = (pb - pa).norm();
+      for (double s = 0; s < len; s += dash + gap) {
+        const double e = std::min(len, s + dash);
+        Polyline seg;
+        seg.points = {pa + (s / len) * (pb - pa), pa + (e / len) * (pb - pa)};
+        seg.color = kJumpColor;
+        seg.width = dash_w;
+        j.dashes.push_back(scene.items.size());
+        add(scene, std::move(seg));
+      }
+    }
+    j.markers[0] = scene.items.size();
+    add(scene, Disk{c3_project(j.from), marker_r, Color{1, 1, 1, 1}, kJumpColor, 2.0 * l.s});
+    j.markers[1] = scene.items.size();
+    add(scene, Disk{c3_project(j.to), marker_r, kJumpColor, kJumpColor, 1.0 * l.s});
+  }
+  out.jumps = std::move(jumps);
+
+  // Start and end of the run.
+  {
+    Vec3 first;
+    for (int i = 0; i < 3; ++i) first[i] = 0;
+    if (!out.pieces.empty()) first = out.pieces.front().points.front();
+    const Vec2 s0 = page.px(c3_project(first)), s1 = page.px(c3_project(prev));
+    add(scene, Disk{c3_project(first), 1.2 * marker_r, Color{1, 1, 1, 1}, kFigureInk, 2.0 * l.s});
+    add(scene, Disk{c3_project(prev), 1.2 * marker_r, kFigureInk, kFigureInk, 1.0 * l.s});
+    page.label(s0.x() + 9 * l.s, s0.y() - 6 * l.s, "start", 13 * l.s);
+    page.label(s1.x() + 9 * l.s, s1.y() - 6 * l.s, "end", 13 * l.s);
+  }
+
+  title(page, l, opt.width,
+        "Contact trajectory in C" + sub(3) + " over the FC-2 regions — " +
+            object_text(curve, mu));
+  // Legend: the path's kinds present, then the regions.
+  const double size = 14 * l.s, row = 26 * l.s, sw = 30 * l.s;
+  double y = l.top + 20 * l.s;
+  unsigned present = 0;
+  for (const CspacePiece& pc : out.pieces) present |= 1u << (pc.touching & 7u);
+  const std::array<std::pair<unsigned, std::string>, 5> kinds{
+      {{7u, "fingers 1, 2, 3 in touch"},
+       {3u, "fingers 1, 2 in touch"},
+       {5u, "fingers 1, 3 in touch"},
+       {6u, "fingers 2, 3 in touch"},
+       {0u, "fewer in touch"}}};
+  for (const auto& [m, text] : kinds) {
+    const bool has = m == 0 ? (present & ~((1u << 7) | (1u << 3) | (1u << 5) | (1u << 6))) != 0
+                            : (present & (1u << m)) != 0;
+    if (!has) continue;
+    page.line_px(Vec2(l.legend_x, y - 5 * l.s), Vec2(l.legend_x + sw, y - 5 * l.s),
+                 path_color(m), line_w);
+    page.label(l.legend_x + sw + 10 * l.s, y, text, size);
+    y += row;
+  }
+  if (!out.jumps.empty()) {
+    for (int d = 0; d < 3; ++d) {
+      const double x = l.legend_x + d * 11 * l.s;
+      page.line_px(Vec2(x, y - 5 * l.s), Vec2(x + 7 * l.s, y - 5 * l.s), kJumpColor, dash_w);
+    }
+    page.label(l.legend_x + sw + 10 * l.s, y, "gait: a finger moves", size);
+    y += row;
+    const Vec2 w0 = page.world(l.legend_x + 8 * l.s, y - 5 * l.s);
+    const Vec2 w1 = page.world(l.legend_x + 24 * l.s, y - 5 * l.s);
+    add(scene, Disk{w0, marker_r, Color{1, 1, 1, 1}, kJumpColor, 2.0 * l.s});
+    add(scene, Disk{w1, marker_r, kJumpColor, kJumpColor, 1.0 * l.s});
+    page.label(l.legend_x + sw + 10 * l.s, y, "lift ○, new contact ●", size);
+    y += row;
+  }
+  y += 0.4 * row;
+  const std::array<std::pair<std::uint8_t, std::string>, 4> entries{
+      {{kPair12, "F" + sub(1) + sub(2) + ": fingers 1, 2"},
+       {kPair13, "F" + sub(1) + sub(3) + ": fingers 1, 3"},
+       {kPair23, "F" + sub(2) + sub(3) + ": fingers 2, 3"},
+       {kPair12 | kPair13, "two FC-2 sets (gait transition)"}}};
+  const float lt = std::clamp(opt.lighten, 0.0f, 1.0f);
+  for (const auto& [value, text] : entries) {
+    Color c = atlas_cell_color(3, value);
+    c.r += lt * (1 - c.r), c.g += lt * (1 - c.g), c.b += lt * (1 - c.b);
+    page.rect_px(l.legend_x, y - 12 * l.s, l.legend_x + sw, y + 2 * l.s, c, kFigureInk);
+    page.label(l.legend_x + sw + 10 * l.s, y, text, size);
+    y += row;
+  }
+  y += 0.6 * row;
+  page.label(l.legend_x, y, "u mod 2π; the path breaks where", 0.9 * size);
+  page.label(l.legend_x, y + 0.9 * row, "it wraps round the torus", 0.9 * size);
+  page.label(l.legend_x, y + 1.8 * row,
+             "N = " + std::to_string(opt.res) +
+                 (fig.subsample == 1 ? "" : ", one cell in " + std::to_string(fig.subsample)),
+             0.9 * size);
+  return out;
 }
 
 }  // namespace fingergait::render

@@ -1,11 +1,22 @@
 #include "fingergait/render/gl_context.h"
 
 #include <GL/osmesa.h>
-// osmesa.h includes <GL/gl.h>.
+// osmesa.h includes <GL/gl.h>; glext.h adds the framebuffer-object types.
+#include <GL/glext.h>
+#define EGL_NO_X11
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <dlfcn.h>
 
+#include <atomic>
+#include <cstdio>
 #include <cstring>
+#include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 namespace fingergait {
 
@@ -13,31 +24,330 @@ namespace {
 
 constexpr int kMaxSize = 16384;
 
+// ---- OSMesa, loaded at run time so that its absence leaves EGL usable -------------------
+
+struct OsmesaLib {
+  decltype(&::OSMesaCreateContextAttribs) create_attribs = nullptr;
+  decltype(&::OSMesaCreateContextExt) create_ext = nullptr;
+  decltype(&::OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&::OSMesaGetCurrentContext) get_current = nullptr;
+  decltype(&::OSMesaDestroyContext) destroy = nullptr;
+  decltype(&::OSMesaGetProcAddress) get_proc = nullptr;
+  std::string error;  // why loading failed; empty when it worked
+};
+
+// libOSMesa's entry points, loaded once and never unloaded.
+const OsmesaLib& osmesa_lib() {
+  static const OsmesaLib lib = [] {
+    OsmesaLib l;
+    void* handle = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_GLOBAL);
+    if (handle == nullptr) {
+      const char* e = dlerror();
+      l.error = std::string("dlopen(libOSMesa.so.8) failed: ") + (e != nullptr ? e : "?");
+      return l;
+    }
+    const auto load = [&](auto& fn, const char* name) {
+      fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(dlsym(handle, name));
+      if (fn == nullptr && l.error.empty()) l.error = std::string("libOSMesa lacks ") + name;
+    };
+    load(l.create_attribs, "OSMesaCreateContextAttribs");
+    load(l.create_ext, "OSMesaCreateContextExt");
+    load(l.make_current, "OSMesaMakeCurrent");
+    load(l.get_current, "OSMesaGetCurrentContext");
+    load(l.destroy, "OSMesaDestroyContext");
+    load(l.get_proc, "OSMesaGetProcAddress");
+    return l;
+  }();
+  return lib;
+}
+
 // OSMesaDestroyContext, unbinding the context first if it is current on this thread.
-struct ContextFree {
+struct OsmesaContextFree {
   void operator()(osmesa_context* ctx) const {
-    if (OSMesaGetCurrentContext() == ctx) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(ctx);
+    const OsmesaLib& lib = osmesa_lib();
+    if (lib.get_current() == ctx) lib.make_current(nullptr, nullptr, 0, 0, 0);
+    lib.destroy(ctx);
   }
 };
 
-std::string gl_string(GLenum name) {
-  const auto* s = reinterpret_cast<const char*>(glGetString(name));
-  return s != nullptr ? std::string(s) : std::string();
+// ---- EGL ---------------------------------------------------------------------------------
+
+std::string egl_error(const char* call) {
+  char code[16];
+  std::snprintf(code, sizeof code, "0x%04X", static_cast<unsigned>(eglGetError()));
+  return std::string("GlContext: ") + call + " failed (EGL error " + code + ")";
 }
+
+bool has_extension(const char* list, const char* ext) {
+  if (list == nullptr) return false;
+  std::istringstream words(list);
+  std::string word;
+  while (words >> word) {
+    if (word == ext) return true;
+  }
+  return false;
+}
+
+// The surfaceless display, initialised; eglTerminate when the last holder lets go.
+struct EglDisplay {
+  EGLDisplay dpy = EGL_NO_DISPLAY;
+  explicit EglDisplay(EGLDisplay d) : dpy(d) {}
+  ~EglDisplay() { eglTerminate(dpy); }
+  EglDisplay(const EglDisplay&) = delete;
+  EglDisplay& operator=(const EglDisplay&) = delete;
+};
+
+// One display for the process: eglTerminate would end every context on it.
+std::shared_ptr<EglDisplay> acquire_egl_display() {
+  static std::mutex mutex;
+  static std::weak_ptr<EglDisplay> shared;
+  const std::lock_guard lock(mutex);
+  if (auto d = shared.lock()) return d;
+
+  const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!has_extension(client, "EGL_EXT_platform_base") ||
+      !has_extension(client, "EGL_MESA_platform_surfaceless")) {
+    throw std::runtime_error(
+        "GlContext: EGL offers no EGL_EXT_platform_base / EGL_MESA_platform_surfaceless");
+  }
+  const auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (get_platform_display == nullptr) {
+    throw std::runtime_error("GlContext: eglGetProcAddress(eglGetPlatformDisplayEXT) is NULL");
+  }
+  const EGLDisplay dpy =
+      get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (dpy == EGL_NO_DISPLAY) throw std::runtime_error(egl_error("eglGetPlatformDisplayEXT"));
+  EGLint major = 0;
+  EGLint minor = 0;
+  if (eglInitialize(dpy, &major, &minor) != EGL_TRUE) {
+    throw std::runtime_error(egl_error("eglInitialize"));
+  }
+  auto d = std::make_shared<EglDisplay>(dpy);
+  shared = d;
+  return d;
+}
+
+// ---- the GL functions this file calls, from the backend ------------------------------------
+
+// GL 1.0 functions have no PFN types in glext.h: decltype of gl.h's prototypes.
+struct GlFns {
+  decltype(&::glGetString) GetString = nullptr;
+  decltype(&::glGetError) GetError = nullptr;
+  decltype(&::glFinish) Finish = nullptr;
+  decltype(&::glPixelStorei) PixelStorei = nullptr;
+  decltype(&::glReadPixels) ReadPixels = nullptr;
+  PFNGLGENFRAMEBUFFERSPROC GenFramebuffers = nullptr;
+  PFNGLBINDFRAMEBUFFERPROC BindFramebuffer = nullptr;
+  PFNGLGENRENDERBUFFERSPROC GenRenderbuffers = nullptr;
+  PFNGLBINDRENDERBUFFERPROC BindRenderbuffer = nullptr;
+  PFNGLRENDERBUFFERSTORAGEPROC RenderbufferStorage = nullptr;
+  PFNGLFRAMEBUFFERRENDERBUFFERPROC FramebufferRenderbuffer = nullptr;
+  PFNGLCHECKFRAMEBUFFERSTATUSPROC CheckFramebufferStatus = nullptr;
+};
 
 }  // namespace
 
-// The buffer is declared before the context so that it outlives it.
+
+namespace {
+// The GlContext last made current on this thread. OSMesa and Mesa's EGL share libglapi's
+// current-context slot, so a backend's own "current context" query can still name a
+// context after the other backend made one current; is_current asks this too.
+thread_local const GlContext::Impl* tl_current = nullptr;
+}  // namespace
+
+namespace {
+std::atomic<GlBackend> g_default_backend{GlBackend::automatic};
+}  // namespace
+
+void set_default_gl_backend(GlBackend backend) { g_default_backend.store(backend); }
+
+GlBackend default_gl_backend() { return g_default_backend.load(); }
+
+const char* to_string(GlBackend backend) {
+  switch (backend) {
+    case GlBackend::osmesa:
+      return "osmesa";
+    case GlBackend::egl:
+      return "egl";
+    case GlBackend::automatic:
+      break;
+  }
+  return "automatic";
+}
+
+std::optional<GlBackend> parse_gl_backend(std::string_view text) {
+  if (text == "automatic") return GlBackend::automatic;
+  if (text == "osmesa") return GlBackend::osmesa;
+  if (text == "egl") return GlBackend::egl;
+  return std::nullopt;
+}
+
 struct GlContext::Impl {
+  GlBackend backend = GlBackend::osmesa;
   int width = 0;
   int height = 0;
   bool core = false;
+  GlFns gl;
+
+  // OSMesa: the buffer is declared before the context so that it outlives it.
   std::unique_ptr<unsigned char[]> buffer;
-  std::unique_ptr<osmesa_context, ContextFree> ctx;
+  std::unique_ptr<osmesa_context, OsmesaContextFree> osmesa;
+
+  // EGL: the display outlives the context (see ~Impl); the framebuffer object is made at
+  // the first make_current and freed with the context.
+  std::shared_ptr<EglDisplay> display;
+  EGLContext egl = EGL_NO_CONTEXT;
+  GLuint fbo = 0;
+  GLuint colour = 0;
+  GLuint depth_stencil = 0;
+
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl() {
+    if (tl_current == this) {
+      release();
+      tl_current = nullptr;
+    }
+    if (egl != EGL_NO_CONTEXT) {
+      if (eglGetCurrentContext() == egl) {
+        eglMakeCurrent(display->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      }
+      eglDestroyContext(display->dpy, egl);
+    }
+  }
+
+  // Unbinds this context's backend on this thread (whatever context of it is current).
+  void release() const {
+    if (backend == GlBackend::egl) {
+      eglMakeCurrent(display->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    } else {
+      osmesa_lib().make_current(nullptr, nullptr, 0, 0, 0);
+    }
+  }
+
+  Proc proc(const char* name) const {
+    if (backend == GlBackend::egl) return eglGetProcAddress(name);
+    return osmesa_lib().get_proc(name);
+  }
+
+  void load_gl() {
+    const auto load = [&](auto& fn, const char* name) {
+      fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(proc(name));
+      if (fn == nullptr) {
+        throw std::runtime_error(std::string("GlContext: no GL function ") + name + " from " +
+                                 to_string(backend));
+      }
+    };
+    load(gl.GetString, "glGetString");
+    load(gl.GetError, "glGetError");
+    load(gl.Finish, "glFinish");
+    load(gl.PixelStorei, "glPixelStorei");
+    load(gl.ReadPixels, "glReadPixels");
+    load(gl.GenFramebuffers, "glGenFramebuffers");
+    load(gl.BindFramebuffer, "glBindFramebuffer");
+    load(gl.GenRenderbuffers, "glGenRenderbuffers");
+    load(gl.BindRenderbuffer, "glBindRenderbuffer");
+    load(gl.RenderbufferStorage, "glRenderbufferStorage");
+    load(gl.FramebufferRenderbuffer, "glFramebufferRenderbuffer");
+    load(gl.CheckFramebufferStatus, "glCheckFramebufferStatus");
+  }
+
+  void create_osmesa() {
+    const OsmesaLib& lib = osmesa_lib();
+    if (!lib.error.empty()) throw std::runtime_error("GlContext: " + lib.error);
+    backend = GlBackend::osmesa;
+    buffer = std::make_unique<unsigned char[]>(4 * static_cast<std::size_t>(width) *
+                                               static_cast<std::size_t>(height));
+    // A core profile 3.3 or newer first, a compatibility context otherwise.
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_STENCIL_BITS,
+                           8,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           3,
+                           0};
+    OSMesaContext ctx = lib.create_attribs(attribs, nullptr);
+    core = ctx != nullptr;
+    if (ctx == nullptr) ctx = lib.create_ext(OSMESA_RGBA, 24, 8, 0, nullptr);
+    if (ctx == nullptr) {
+      throw std::runtime_error("GlContext: OSMesaCreateContextAttribs and "
+                               "OSMesaCreateContextExt returned NULL");
+    }
+    osmesa.reset(ctx);
+    load_gl();
+  }
+
+  void create_egl() {
+    backend = GlBackend::egl;
+    display = acquire_egl_display();
+    const EGLDisplay dpy = display->dpy;
+    if (!has_extension(eglQueryString(dpy, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context")) {
+      throw std::runtime_error("GlContext: the EGL display lacks EGL_KHR_surfaceless_context");
+    }
+    if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) throw std::runtime_error(egl_error("eglBindAPI"));
+
+    // Any surface type (none is needed), else a pbuffer-capable config.
+    EGLConfig config = nullptr;
+    EGLint count = 0;
+    for (const EGLint surface_type : {EGLint{0}, EGLint{EGL_PBUFFER_BIT}}) {
+      const EGLint attribs[] = {EGL_SURFACE_TYPE, surface_type, EGL_RENDERABLE_TYPE,
+                                EGL_OPENGL_BIT,   EGL_RED_SIZE,  8,
+                                EGL_GREEN_SIZE,   8,             EGL_BLUE_SIZE,
+                                8,                EGL_ALPHA_SIZE, 8,
+                                EGL_NONE};
+      if (eglChooseConfig(dpy, attribs, &config, 1, &count) != EGL_TRUE) {
+        throw std::runtime_error(egl_error("eglChooseConfig"));
+      }
+      if (count > 0) break;
+    }
+    if (count < 1) throw std::runtime_error("GlContext: eglChooseConfig found no RGBA8 config");
+
+    const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                  3,
+                                  EGL_CONTEXT_MINOR_VERSION,
+                                  3,
+                                  EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                  EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                  EGL_NONE};
+    egl = eglCreateContext(dpy, config, EGL_NO_CONTEXT, ctx_attribs);
+    if (egl == EGL_NO_CONTEXT) throw std::runtime_error(egl_error("eglCreateContext (3.3 core)"));
+    core = true;
+    load_gl();
+  }
+
+  // The colour (RGBA8) and depth/stencil render target of an EGL context; it is current.
+  void create_fbo() {
+    gl.GenFramebuffers(1, &fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.GenRenderbuffers(1, &colour);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, colour);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+    gl.GenRenderbuffers(1, &depth_stencil);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, depth_stencil);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                               depth_stencil);
+    const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (const GLenum err = gl.GetError(); err != GL_NO_ERROR || status != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("GlContext: the EGL context's framebuffer object failed (GL error " +
+                               std::to_string(err) + ", status " + std::to_string(status) + ")");
+    }
+  }
 };
 
-GlContext::GlContext(int width, int height) : impl_(std::make_unique<Impl>()) {
+GlContext::GlContext(int width, int height, GlBackend backend)
+    : impl_(std::make_unique<Impl>()) {
   if (width < 1 || height < 1 || width > kMaxSize || height > kMaxSize) {
     throw std::invalid_argument("GlContext: size " + std::to_string(width) + "x" +
                                 std::to_string(height) + " outside 1.." +
@@ -45,49 +355,78 @@ GlContext::GlContext(int width, int height) : impl_(std::make_unique<Impl>()) {
   }
   impl_->width = width;
   impl_->height = height;
-  impl_->buffer = std::make_unique<unsigned char[]>(4 * static_cast<std::size_t>(width) *
-                                                    static_cast<std::size_t>(height));
-
-  // A core profile 3.3 or newer first, a compatibility context otherwise.
-  const int attribs[] = {OSMESA_FORMAT,
-                         OSMESA_RGBA,
-                         OSMESA_DEPTH_BITS,
-                         24,
-                         OSMESA_STENCIL_BITS,
-                         8,
-                         OSMESA_ACCUM_BITS,
-                         0,
-                         OSMESA_PROFILE,
-                         OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION,
-                         3,
-                         OSMESA_CONTEXT_MINOR_VERSION,
-                         3,
-                         0};
-  OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-  impl_->core = ctx != nullptr;
-  if (ctx == nullptr) ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-  if (ctx == nullptr) {
-    throw std::runtime_error("GlContext: OSMesaCreateContextAttribs and "
-                             "OSMesaCreateContextExt returned NULL");
+  if (backend == GlBackend::automatic) backend = default_gl_backend();
+  switch (backend) {
+    case GlBackend::osmesa:
+      impl_->create_osmesa();
+      break;
+    case GlBackend::egl:
+      impl_->create_egl();
+      break;
+    case GlBackend::automatic:
+      try {
+        impl_->create_osmesa();
+      } catch (const std::runtime_error& osmesa_error) {
+        impl_ = std::make_unique<Impl>();
+        impl_->width = width;
+        impl_->height = height;
+        try {
+          impl_->create_egl();
+        } catch (const std::runtime_error& egl_err) {
+          throw std::runtime_error(std::string("GlContext: no backend: OSMesa: ") +
+                                   osmesa_error.what() + "; EGL: " + egl_err.what());
+        }
+      }
+      break;
   }
-  impl_->ctx.reset(ctx);
 }
 
 GlContext::~GlContext() = default;
 GlContext::GlContext(GlContext&&) noexcept = default;
 GlContext& GlContext::operator=(GlContext&&) noexcept = default;
 
+// OSMesa and Mesa's EGL share libglapi's current-context slot, and glvnd's eglMakeCurrent
+// returns early, binding nothing, when its context is already current. So a switch between
+// backends first unbinds the other backend, and an EGL context that EGL still calls current
+// after another context was made current here is unbound and bound again.
 void GlContext::make_current() {
-  if (!OSMesaMakeCurrent(impl_->ctx.get(), impl_->buffer.get(), GL_UNSIGNED_BYTE, impl_->width,
-                         impl_->height)) {
-    throw std::runtime_error("GlContext: OSMesaMakeCurrent failed");
+  Impl& s = *impl_;
+  if (tl_current != nullptr && tl_current != &s && tl_current->backend != s.backend) {
+    tl_current->release();
   }
+  if (s.backend == GlBackend::osmesa) {
+    tl_current = nullptr;
+    if (!osmesa_lib().make_current(s.osmesa.get(), s.buffer.get(), GL_UNSIGNED_BYTE, s.width,
+                                   s.height)) {
+      throw std::runtime_error("GlContext: OSMesaMakeCurrent failed");
+    }
+    tl_current = &s;
+    return;
+  }
+  if (tl_current != &s && eglGetCurrentContext() == s.egl) {
+    if (eglMakeCurrent(s.display->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT) !=
+        EGL_TRUE) {
+      throw std::runtime_error(egl_error("eglMakeCurrent (release)"));
+    }
+  }
+  tl_current = nullptr;
+  if (eglMakeCurrent(s.display->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, s.egl) != EGL_TRUE) {
+    throw std::runtime_error(egl_error("eglMakeCurrent (surfaceless)"));
+  }
+  tl_current = &s;
+  if (s.fbo == 0) s.create_fbo();
+  s.gl.BindFramebuffer(GL_FRAMEBUFFER, s.fbo);
 }
 
 bool GlContext::is_current() const {
-  return impl_ && impl_->ctx && OSMesaGetCurrentContext() == impl_->ctx.get();
+  if (!impl_ || tl_current != impl_.get()) return false;
+  if (impl_->backend == GlBackend::egl) {
+    return impl_->egl != EGL_NO_CONTEXT && eglGetCurrentContext() == impl_->egl;
+  }
+  return impl_->osmesa && osmesa_lib().get_current() == impl_->osmesa.get();
 }
+
+GlBackend GlContext::backend() const { return impl_->backend; }
 
 int GlContext::width() const { return impl_->width; }
 
@@ -95,28 +434,33 @@ int GlContext::height() const { return impl_->height; }
 
 bool GlContext::is_core_profile() const { return impl_->core; }
 
+GlContext::Proc GlContext::get_proc_address(const char* name) const { return impl_->proc(name); }
+
 std::string GlContext::renderer() const {
   if (!is_current()) throw std::logic_error("GlContext::renderer: context not current");
-  return gl_string(GL_RENDERER);
+  const auto* s = reinterpret_cast<const char*>(impl_->gl.GetString(GL_RENDERER));
+  return s != nullptr ? std::string(s) : std::string();
 }
 
 std::string GlContext::version() const {
   if (!is_current()) throw std::logic_error("GlContext::version: context not current");
-  return gl_string(GL_VERSION);
+  const auto* s = reinterpret_cast<const char*>(impl_->gl.GetString(GL_VERSION));
+  return s != nullptr ? std::string(s) : std::string();
 }
 
 ImageRgba8 GlContext::read_pixels() const {
   if (!is_current()) throw std::logic_error("GlContext::read_pixels: context not current");
+  const GlFns& gl = impl_->gl;
   const int w = impl_->width;
   const int h = impl_->height;
   const std::size_t row = 4 * static_cast<std::size_t>(w);
 
   // Read GL's bottom-up rows.
   std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(h));
-  glFinish();
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-  if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
+  gl.Finish();
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  if (const GLenum err = gl.GetError(); err != GL_NO_ERROR) {
     throw std::runtime_error("GlContext::read_pixels: glReadPixels failed with GL error " +
                              std::to_string(err));
   }

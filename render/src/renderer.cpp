@@ -20,6 +20,88 @@ namespace fingergait::render {
 
 namespace {
 
+// GL entry points come from the context's backend (GlContext::get_proc_address), never from
+// symbols linked at build time: OSMesa's and EGL's GL functions dispatch to different
+// current contexts. These thread-local pointers carry the names of the GL functions and so
+// hide gl.h's prototypes in this namespace; Impl::bind_gl fills them from the Renderer's
+// table each time it makes its context current (and before every draw).
+#define FINGERGAIT_GL_FUNCTIONS(X) \
+  X(glAttachShader) \
+  X(glBindBuffer) \
+  X(glBindFramebuffer) \
+  X(glBindRenderbuffer) \
+  X(glBindVertexArray) \
+  X(glBlendFunc) \
+  X(glBlitFramebuffer) \
+  X(glBufferData) \
+  X(glBufferSubData) \
+  X(glCheckFramebufferStatus) \
+  X(glClear) \
+  X(glClearColor) \
+  X(glClearDepth) \
+  X(glCompileShader) \
+  X(glCreateProgram) \
+  X(glCreateShader) \
+  X(glDeleteShader) \
+  X(glDepthFunc) \
+  X(glDepthMask) \
+  X(glDetachShader) \
+  X(glDisable) \
+  X(glDrawArrays) \
+  X(glEnable) \
+  X(glEnableVertexAttribArray) \
+  X(glFramebufferRenderbuffer) \
+  X(glGenBuffers) \
+  X(glGenFramebuffers) \
+  X(glGenRenderbuffers) \
+  X(glGenVertexArrays) \
+  X(glGetError) \
+  X(glGetIntegerv) \
+  X(glGetProgramInfoLog) \
+  X(glGetProgramiv) \
+  X(glGetShaderInfoLog) \
+  X(glGetShaderiv) \
+  X(glGetUniformLocation) \
+  X(glLinkProgram) \
+  X(glPixelStorei) \
+  X(glReadPixels) \
+  X(glRenderbufferStorage) \
+  X(glRenderbufferStorageMultisample) \
+  X(glShaderSource) \
+  X(glUniform2f) \
+  X(glUseProgram) \
+  X(glVertexAttribPointer) \
+  X(glViewport)
+
+#define X(name) thread_local decltype(&::name) name = nullptr;
+FINGERGAIT_GL_FUNCTIONS(X)
+#undef X
+
+struct GlFunctions {
+#define X(name) decltype(&::name) name = nullptr;
+  FINGERGAIT_GL_FUNCTIONS(X)
+#undef X
+};
+
+GlFunctions load_gl_functions(const GlContext& context) {
+  GlFunctions fns;
+#define X(name)                                                                       \
+  fns.name = reinterpret_cast<decltype(&::name)>(context.get_proc_address(#name));    \
+  if (fns.name == nullptr) {                                                          \
+    throw std::runtime_error(std::string("Renderer: no GL function " #name " from ") + \
+                             to_string(context.backend()));                           \
+  }
+  FINGERGAIT_GL_FUNCTIONS(X)
+#undef X
+  return fns;
+}
+
+void bind_gl_functions(const GlFunctions& fns) {
+#define X(name) name = fns.name;
+  FINGERGAIT_GL_FUNCTIONS(X)
+#undef X
+}
+
 // One vertex: pixel position, NDC depth of its layer, straight-alpha colour.
 struct Vertex {
   float x, y, z;
@@ -458,6 +540,7 @@ class Tessellator {
 struct Renderer::Impl {
   RendererOptions options;
   GlContext gl;
+  GlFunctions fns;
   internal::TextRasterizer text;
   bool multisampled = false;
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
@@ -479,8 +562,10 @@ struct Renderer::Impl {
   std::vector<Vec2> scratch;
   std::vector<const Label*> labels;
 
-  explicit Impl(const RendererOptions& o) : options(o), gl(o.width, o.height), text(o.font_path) {
+  explicit Impl(const RendererOptions& o)
+      : options(o), gl(o.width, o.height, o.backend), fns(load_gl_functions(gl)), text(o.font_path) {
     gl.make_current();
+    bind_gl_functions(fns);
     setup();
   }
 
@@ -680,6 +765,7 @@ ImageRgba8 Renderer::draw(const Scene& scene) {
   }
   s.tessellate(scene, map);
   if (!s.gl.is_current()) s.gl.make_current();
+  bind_gl_functions(s.fns);  // another Renderer on this thread may have bound its own
 
   // Clear both colour buffers to the (premultiplied) background; the multisampled one only
   // when something is drawn.

@@ -6,3 +6,7 @@ target_compile_definitions(golden_trajectory_test PRIVATE
   FINGERGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FINGERGAIT_GOLDEN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
 add_dependencies(golden_trajectory_test fingergait)
+if(FINGERGAIT_SANITIZE)
+  set_tests_properties(golden_trajectory_test PROPERTIES
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
+endif()

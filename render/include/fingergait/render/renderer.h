@@ -1,4 +1,5 @@
-// Drawing a Scene (scene.h) into an RGBA image offscreen, with OpenGL through OSMesa.
+// Drawing a Scene (scene.h) into an RGBA image offscreen, with OpenGL through OSMesa or EGL
+// (RendererOptions::backend, gl_context.h).
 //
 // Shapes are tessellated into triangles and drawn into a multisampled framebuffer object
 // (4 samples by default), resolved with glBlitFramebuffer into a single-sample one and read
@@ -32,6 +33,7 @@
 #include <memory>
 #include <string>
 
+#include "fingergait/render/gl_context.h"
 #include "fingergait/render/image.h"
 #include "fingergait/render/scene.h"
 
@@ -42,13 +44,16 @@ struct RendererOptions {
   int height = 720;
   int samples = 4;  // MSAA samples; 1 turns antialiasing off
   std::string font_path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";  // for labels
+  // OSMesa or EGL surfaceless (gl_context.h); automatic: OSMesa when it works, else EGL.
+  // Both give the same pixels for the same scene.
+  GlBackend backend = GlBackend::automatic;
 };
 
 class Renderer {
  public:
   // Makes the context, the framebuffers, the shader and the vertex buffer, and loads the
   // font. Throws std::invalid_argument for a size outside 1..16384 or samples outside
-  // 1..GL_MAX_SAMPLES, std::runtime_error when OSMesa, GL or FreeType fails (a missing
+  // 1..GL_MAX_SAMPLES, std::runtime_error when OSMesa/EGL, GL or FreeType fails (a missing
   // font included).
   explicit Renderer(const RendererOptions& options = {});
   ~Renderer();

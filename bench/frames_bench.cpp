@@ -1,0 +1,116 @@
+// Frame export (issue 4's speed target: the whole 40-frame export of the 120° example in
+// under 0.7 s on this machine's 2 cores, beyond the run without frames). The example is
+// simulated once, outside the timed loops. Benchmarks, wall-clock:
+//   BM_DrawFrame            one 960x720 frame drawn (Renderer::draw), no PNG, one thread
+//   BM_FramesPng/threads:T  export_frames of the 40 frames at 960x720 without the contact
+//                           sheet, T drawing threads: frames per second including PNG
+//                           encoding and the files' writes (items_per_second = frames/s)
+//   BM_ExportExample        the whole export as `fingergait run` does it: 40 frames and the
+//                           contact sheet, all hardware threads
+// Files go to a fresh directory under the system's temporary directory, removed at the end.
+// Results in bench/README.md.
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "fingergait/render/frame_scene.h"
+#include "fingergait/render/frames.h"
+#include "fingergait/render/renderer.h"
+#include "fingergait/sim/scenario.h"
+#include "fingergait/sim/simulator.h"
+
+namespace fingergait {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Example {
+  sim::Scenario scenario;
+  sim::RunResult result;
+};
+const Example& example() {
+  static const Example e = [] {
+    Example x{sim::load_scenario(std::string(FINGERGAIT_SCENARIO_DIR) + "/ellipse_rotate_120.yaml"),
+              {}};
+    x.result = sim::run_scenario(x.scenario);
+    return x;
+  }();
+  return e;
+}
+
+fs::path out_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("fingergait_frames_bench_" + std::to_string(::getpid())) / name;
+  fs::create_directories(d);
+  return d;
+}
+
+void BM_DrawFrame(benchmark::State& state) {
+  const Example& ex = example();
+  const auto& rows = ex.result.trajectory.rows;
+  const std::vector<render::FrameState> states = render::frame_states(rows, 40);
+  const render::View view = render::fit_view(ex.scenario.model, rows);
+  render::Renderer renderer(render::RendererOptions{.width = 960, .height = 720});
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const render::FrameState& s = states[k++ % states.size()];
+    const ImageRgba8 image = renderer.draw(
+        render::frame_scene(ex.scenario.model, s.row, render::FrameLabel{s.frame, 1.0}, view));
+    benchmark::DoNotOptimize(image.pixels.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_DrawFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_FramesPng(benchmark::State& state) {
+  const Example& ex = example();
+  const fs::path dir = out_dir("png" + std::to_string(state.range(0)));
+  render::ExportOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  options.contact_sheet = false;
+  render::ExportResult result;
+  for (auto _ : state) {
+    result = render::export_frames(ex.scenario.model, ex.result.trajectory.rows, dir, options);
+    benchmark::DoNotOptimize(result.frames);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * options.count);
+  state.counters["threads_used"] = result.threads;
+}
+BENCHMARK(BM_FramesPng)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_ExportExample(benchmark::State& state) {
+  const Example& ex = example();
+  const fs::path dir = out_dir("export");
+  render::ExportOptions options;  // 40 frames, 960x720, contact sheet, all threads
+  options.count = ex.scenario.frames;
+  render::ExportResult result;
+  for (auto _ : state) {
+    result = render::export_frames(ex.scenario.model, ex.result.trajectory.rows, dir, options);
+    benchmark::DoNotOptimize(result.frames);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * options.count);
+  state.counters["threads_used"] = result.threads;
+}
+BENCHMARK(BM_ExportExample)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace fingergait
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::error_code ec;
+  std::filesystem::remove_all(std::filesystem::temp_directory_path() /
+                                  ("fingergait_frames_bench_" + std::to_string(::getpid())),
+                              ec);
+  return 0;
+}
