@@ -2,6 +2,7 @@
 // standard error and exit code 2.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 
@@ -34,6 +35,9 @@ void print_error(const char* message) {
 
 int main(int argc, char** argv) {
   namespace cli = fingergait::cli;
+  // fingergait draws frames on all cores itself (one GL context per thread); llvmpipe's own
+  // rasteriser threads would only compete with them. A value the user set is kept.
+  ::setenv("LP_NUM_THREADS", "0", 0);
   CLI::App app{"fingergait: force closure, rolling manipulation and finger gaits of planar objects"};
   app.require_subcommand(1);
   const cli::Command commands[] = {cli::add_fc_command(app), cli::add_atlas_command(app),

@@ -69,7 +69,7 @@ struct AtlasFigureOptions {
   int width = 960;  // the image the scene is laid out for, in pixels
   int height = 720;
   int curve_grid = 1024;          // G: the FC-curves' contouring grid (Fig. 2), ≥ 8
-  std::size_t max_faces = 20000;  // Fig. 6: voxel faces drawn at most (cells subsampled)
+  std::size_t max_faces = 8000;   // Fig. 6: voxel faces drawn at most (cells subsampled)
 };
 
 // One FC-curve of C_2: the zero set of `surface`, as polylines in (u1, u2).
