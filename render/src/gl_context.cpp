@@ -9,6 +9,7 @@
 #include <dlfcn.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
@@ -40,10 +41,13 @@ struct OsmesaLib {
 const OsmesaLib& osmesa_lib() {
   static const OsmesaLib lib = [] {
     OsmesaLib l;
-    void* handle = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_GLOBAL);
+    // FINGERGAIT_OSMESA_LIBRARY names another OSMesa build (or, in the tests, a missing one).
+    const char* override_name = std::getenv("FINGERGAIT_OSMESA_LIBRARY");
+    const std::string library = override_name != nullptr ? override_name : "libOSMesa.so.8";
+    void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_GLOBAL);
     if (handle == nullptr) {
       const char* e = dlerror();
-      l.error = std::string("dlopen(libOSMesa.so.8) failed: ") + (e != nullptr ? e : "?");
+      l.error = "dlopen(" + library + ") failed: " + (e != nullptr ? e : "?");
       return l;
     }
     const auto load = [&](auto& fn, const char* name) {

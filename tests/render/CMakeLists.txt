@@ -9,13 +9,14 @@ fingergait_add_test(frame_scene_test.cpp LIBS fingergait::render fingergait::sim
 fingergait_add_test(frames_test.cpp LIBS fingergait::render fingergait::sim)
 # Both GL backends; GL functions come from GlContext::get_proc_address, so no GL library.
 fingergait_add_test(gl_backend_test.cpp LIBS fingergait::render)
+fingergait_add_test(gl_fallback_test.cpp LIBS fingergait::render)
 if(FINGERGAIT_SANITIZE)
   set_tests_properties(render_gl_context_test render_renderer_test render_atlas_figure_test PROPERTIES
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
   # With both backends in one process, Mesa's EGL driver keeps 224 bytes that LeakSanitizer
   # attributes to no module (so no suppression can name them); leak checking is off for
   # this one test, address and undefined-behaviour checking stay on.
-  set_tests_properties(render_gl_backend_test PROPERTIES
+  set_tests_properties(render_gl_backend_test render_gl_fallback_test PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 if(FINGERGAIT_SANITIZE)

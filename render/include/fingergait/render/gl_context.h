@@ -38,6 +38,8 @@
 
 namespace fingergait {
 
+// OSMesa is loaded at run time (libOSMesa.so.8, or the library the environment variable
+// FINGERGAIT_OSMESA_LIBRARY names), so a machine without it still draws through EGL.
 enum class GlBackend { automatic, osmesa, egl };
 
 // "automatic", "osmesa" or "egl".
