@@ -1,5 +1,7 @@
 #define EGL_NO_X11
 #include <EGL/egl.h>
+
+#include "egl_extensions.h"
 #include <EGL/eglext.h>
 
 #include <cstring>
@@ -12,16 +14,7 @@ namespace fingergait {
 
 namespace {
 
-// Whether the space-separated extension list names ext exactly.
-bool has_extension(const char* list, const char* ext) {
-  if (list == nullptr) return false;
-  std::istringstream words(list);
-  std::string word;
-  while (words >> word) {
-    if (word == ext) return true;
-  }
-  return false;
-}
+using internal::has_extension;
 
 // eglTerminate on scope exit.
 struct DisplayGuard {

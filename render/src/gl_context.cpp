@@ -1,5 +1,7 @@
 #include "fingergait/render/gl_context.h"
 
+#include "egl_extensions.h"
+
 #include <GL/osmesa.h>
 // osmesa.h includes <GL/gl.h>; glext.h adds the framebuffer-object types.
 #include <GL/glext.h>
@@ -82,15 +84,7 @@ std::string egl_error(const char* call) {
   return std::string("GlContext: ") + call + " failed (EGL error " + code + ")";
 }
 
-bool has_extension(const char* list, const char* ext) {
-  if (list == nullptr) return false;
-  std::istringstream words(list);
-  std::string word;
-  while (words >> word) {
-    if (word == ext) return true;
-  }
-  return false;
-}
+using internal::has_extension;
 
 // The surfaceless display, initialised; eglTerminate when the last holder lets go.
 struct EglDisplay {
