@@ -1,7 +1,6 @@
 #define EGL_NO_X11
 #include <EGL/egl.h>
 
-#include "egl_extensions.h"
 #include <EGL/eglext.h>
 
 #include <cstring>
@@ -9,6 +8,7 @@
 #include <string>
 
 #include "fingergait/render/egl_probe.h"
+#include "egl_extensions.h"
 
 namespace fingergait {
 

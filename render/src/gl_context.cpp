@@ -1,6 +1,6 @@
 #include "fingergait/render/gl_context.h"
-
 #include "egl_extensions.h"
+
 
 #include <GL/osmesa.h>
 // osmesa.h includes <GL/gl.h>; glext.h adds the framebuffer-object types.
