@@ -12,8 +12,16 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Freetype REQUIRED)
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# OpenGL's headers only (libgl-dev): every GL entry point is looked up through the context
+# (GlContext::get_proc_address), so nothing links libGL. OSMesa needs nothing at build time:
+# libOSMesa is opened with dlopen when a context is made, and its few declarations live in
+# render/src/osmesa_abi.h, so fingergait builds where Mesa (>= 25.1) no longer ships OSMesa.
+find_path(OPENGL_HEADERS_DIR GL/glext.h REQUIRED)
+if(NOT TARGET fingergait_gl_headers)
+  add_library(fingergait_gl_headers INTERFACE)
+  target_include_directories(fingergait_gl_headers SYSTEM INTERFACE ${OPENGL_HEADERS_DIR})
+endif()
 
 # Exact arithmetic for the sign decisions' fallback (GMP's C++ interface).
 find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)

@@ -1,8 +1,8 @@
 # fingergait::render — offscreen drawing and images: the frames of a run (frame_scene,
 # frames: built from trajectory rows, never from the integrator), scenes and their renderer (OpenGL
-# through OSMesa, labels through FreeType), the OSMesa GL context, the EGL surfaceless probe
-# and the atomic PNG writer. GL entry points come from libOSMesa, so code that calls GL
-# links PkgConfig::OSMesa (never libGL next to it).
+# through OSMesa or EGL, labels through FreeType), the GL context, the EGL surfaceless probe
+# and the atomic PNG writer. GL entry points come from the context's backend (libOSMesa,
+# opened at run time, or EGL), so nothing links libGL or needs OSMesa's headers.
 fingergait_add_library(render
   SOURCES
     src/gl_context.cpp
@@ -18,7 +18,8 @@ fingergait_add_library(render
     fingergait::core
     fingergait::sim
   PRIVATE_DEPS
-    PkgConfig::OSMesa
+    fingergait_gl_headers
+    ${CMAKE_DL_LIBS}
     PkgConfig::EGL
     PNG::PNG
     Freetype::Freetype)

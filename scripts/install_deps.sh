@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake make g++ pkg-config git
   libeigen3-dev libsundials-dev libbox2d-dev
-  libosmesa6-dev libegl1-mesa-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libosmesa6 libgl-dev libegl1-mesa-dev libpng-dev libfreetype-dev fonts-dejavu-core
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libgmp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev libglpk-dev
 )

@@ -1,9 +1,8 @@
 #include "fingergait/render/gl_context.h"
 #include "egl_extensions.h"
+#include "osmesa_abi.h"
 
-
-#include <GL/osmesa.h>
-// osmesa.h includes <GL/gl.h>; glext.h adds the framebuffer-object types.
+// glext.h adds the framebuffer-object types to osmesa_abi.h's <GL/gl.h>.
 #include <GL/glext.h>
 #define EGL_NO_X11
 #include <EGL/egl.h>
@@ -30,12 +29,12 @@ constexpr int kMaxSize = 16384;
 // ---- OSMesa, loaded at run time so that its absence leaves EGL usable -------------------
 
 struct OsmesaLib {
-  decltype(&::OSMesaCreateContextAttribs) create_attribs = nullptr;
-  decltype(&::OSMesaCreateContextExt) create_ext = nullptr;
-  decltype(&::OSMesaMakeCurrent) make_current = nullptr;
-  decltype(&::OSMesaGetCurrentContext) get_current = nullptr;
-  decltype(&::OSMesaDestroyContext) destroy = nullptr;
-  decltype(&::OSMesaGetProcAddress) get_proc = nullptr;
+  osmesa::CreateContextAttribsFn create_attribs = nullptr;
+  osmesa::CreateContextExtFn create_ext = nullptr;
+  osmesa::MakeCurrentFn make_current = nullptr;
+  osmesa::GetCurrentContextFn get_current = nullptr;
+  osmesa::DestroyContextFn destroy = nullptr;
+  osmesa::GetProcAddressFn get_proc = nullptr;
   std::string error;  // why loading failed; empty when it worked
 };
 
@@ -69,7 +68,7 @@ const OsmesaLib& osmesa_lib() {
 
 // OSMesaDestroyContext, unbinding the context first if it is current on this thread.
 struct OsmesaContextFree {
-  void operator()(osmesa_context* ctx) const {
+  void operator()(osmesa::Context* ctx) const {
     const OsmesaLib& lib = osmesa_lib();
     if (lib.get_current() == ctx) lib.make_current(nullptr, nullptr, 0, 0, 0);
     lib.destroy(ctx);
@@ -190,7 +189,7 @@ struct GlContext::Impl {
 
   // OSMesa: the buffer is declared before the context so that it outlives it.
   std::unique_ptr<unsigned char[]> buffer;
-  std::unique_ptr<osmesa_context, OsmesaContextFree> osmesa;
+  std::unique_ptr<osmesa::Context, OsmesaContextFree> osmesa_ctx;
 
   // EGL: the display outlives the context (see ~Impl); the framebuffer object is made at
   // the first make_current and freed with the context.
@@ -259,29 +258,22 @@ struct GlContext::Impl {
     buffer = std::make_unique<unsigned char[]>(4 * static_cast<std::size_t>(width) *
                                                static_cast<std::size_t>(height));
     // A core profile 3.3 or newer first, a compatibility context otherwise.
-    const int attribs[] = {OSMESA_FORMAT,
-                           OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,
-                           24,
-                           OSMESA_STENCIL_BITS,
-                           8,
-                           OSMESA_ACCUM_BITS,
-                           0,
-                           OSMESA_PROFILE,
-                           OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION,
-                           3,
-                           OSMESA_CONTEXT_MINOR_VERSION,
-                           3,
+    const int attribs[] = {osmesa::kFormat,      osmesa::kRgba,
+                           osmesa::kDepthBits,   24,
+                           osmesa::kStencilBits, 8,
+                           osmesa::kAccumBits,   0,
+                           osmesa::kProfile,     osmesa::kCoreProfile,
+                           osmesa::kContextMajorVersion, 3,
+                           osmesa::kContextMinorVersion, 3,
                            0};
-    OSMesaContext ctx = lib.create_attribs(attribs, nullptr);
+    osmesa::ContextHandle ctx = lib.create_attribs(attribs, nullptr);
     core = ctx != nullptr;
-    if (ctx == nullptr) ctx = lib.create_ext(OSMESA_RGBA, 24, 8, 0, nullptr);
+    if (ctx == nullptr) ctx = lib.create_ext(osmesa::kRgba, 24, 8, 0, nullptr);
     if (ctx == nullptr) {
       throw std::runtime_error("GlContext: OSMesaCreateContextAttribs and "
                                "OSMesaCreateContextExt returned NULL");
     }
-    osmesa.reset(ctx);
+    osmesa_ctx.reset(ctx);
     load_gl();
   }
 
@@ -394,7 +386,7 @@ void GlContext::make_current() {
   }
   if (s.backend == GlBackend::osmesa) {
     tl_current = nullptr;
-    if (!osmesa_lib().make_current(s.osmesa.get(), s.buffer.get(), GL_UNSIGNED_BYTE, s.width,
+    if (!osmesa_lib().make_current(s.osmesa_ctx.get(), s.buffer.get(), GL_UNSIGNED_BYTE, s.width,
                                    s.height)) {
       throw std::runtime_error("GlContext: OSMesaMakeCurrent failed");
     }
@@ -421,7 +413,7 @@ bool GlContext::is_current() const {
   if (impl_->backend == GlBackend::egl) {
     return impl_->egl != EGL_NO_CONTEXT && eglGetCurrentContext() == impl_->egl;
   }
-  return impl_->osmesa && osmesa_lib().get_current() == impl_->osmesa.get();
+  return impl_->osmesa_ctx && osmesa_lib().get_current() == impl_->osmesa_ctx.get();
 }
 
 GlBackend GlContext::backend() const { return impl_->backend; }

@@ -1,6 +1,12 @@
-# The GL test calls OpenGL itself, whose entry points come from libOSMesa; the PNG test
-# reads images back with libpng directly.
-fingergait_add_test(gl_context_test.cpp LIBS fingergait::render PkgConfig::OSMesa)
+# The GL test calls OpenGL itself, linking the entry points from libOSMesa, so it is built
+# only where libOSMesa is installed (the library itself never links it). The PNG test reads
+# images back with libpng directly.
+find_library(OSMESA_LIBRARY NAMES OSMesa libOSMesa.so.8)
+if(OSMESA_LIBRARY)
+  fingergait_add_test(gl_context_test.cpp LIBS fingergait::render ${OSMESA_LIBRARY})
+else()
+  message(STATUS "fingergait: no libOSMesa; render_gl_context_test is not built")
+endif()
 fingergait_add_test(egl_probe_test.cpp LIBS fingergait::render)
 fingergait_add_test(png_writer_test.cpp LIBS fingergait::render PNG::PNG)
 fingergait_add_test(atlas_figure_test.cpp LIBS fingergait::render)
@@ -32,3 +38,13 @@ if(FINGERGAIT_SANITIZE)
   set_tests_properties(render_golden_image_test PROPERTIES
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
+
+# A build-time check that render/ needs no OSMesa headers (Mesa >= 25.1 has none): the GL
+# context is compiled again with an include directory whose GL/osmesa.h is an #error.
+add_library(render_no_osmesa_headers_check OBJECT ${PROJECT_SOURCE_DIR}/render/src/gl_context.cpp)
+target_include_directories(render_no_osmesa_headers_check BEFORE PRIVATE
+                           ${CMAKE_CURRENT_SOURCE_DIR}/no_osmesa_headers)
+target_link_libraries(render_no_osmesa_headers_check PRIVATE fingergait::render fingergait_gl_headers
+                      PkgConfig::EGL)
+target_include_directories(render_no_osmesa_headers_check PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
+fingergait_target_defaults(render_no_osmesa_headers_check)
