@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package fingergait builds, tests and benchmarks with.
+# Installs every Debian 12 package fingergait builds, tests, fuzzes and benchmarks with
+# (ffmpeg for --video and its test; clang and its runtime for the libFuzzer targets).
 # Idempotent: when everything is present it only checks, in well under a second.
 set -euo pipefail
 
@@ -9,6 +10,7 @@ packages=(
   libosmesa6 libgl-dev libegl1-mesa-dev libpng-dev libfreetype-dev fonts-dejavu-core
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libgmp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev libglpk-dev
+  ffmpeg clang libclang-rt-14-dev
 )
 
 missing=()

@@ -11,8 +11,9 @@
 // the goldens instead of comparing.
 //
 // Also: `fingergait run … --video` and `fingergait render … --video` without ffmpeg on PATH
-// (exit 0 and one clear line) and with a stand-in ffmpeg script (the argv it is given,
-// and motion.mp4 / motion.gif renamed into place).
+// (exit 0 and one clear line), with a stand-in ffmpeg script (the argv it is given, and
+// motion.mp4 / motion.gif renamed into place), and with the real ffmpeg (scripts/
+// install_deps.sh installs it): both videos decoded again frame by frame match the PNGs.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <png.h>
@@ -235,10 +236,8 @@ std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// Runs the built fingergait with these arguments and PATH=path (the only variable).
-Exit fingergait(const std::vector<std::string>& args, const fs::path& path, const fs::path& tmp) {
-  std::vector<std::string> all{FINGERGAIT_EXE};
-  all.insert(all.end(), args.begin(), args.end());
+// Runs the program all[0] (a path) with arguments all[1…] and PATH=path (the only variable).
+Exit spawn(std::vector<std::string> all, const fs::path& path, const fs::path& tmp) {
   std::vector<char*> argv;
   for (std::string& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -266,6 +265,24 @@ Exit fingergait(const std::vector<std::string>& args, const fs::path& path, cons
   e.out = slurp(out);
   e.err = slurp(err);
   return e;
+}
+
+// Runs the built fingergait with these arguments and PATH=path.
+Exit fingergait(const std::vector<std::string>& args, const fs::path& path, const fs::path& tmp) {
+  std::vector<std::string> all{FINGERGAIT_EXE};
+  all.insert(all.end(), args.begin(), args.end());
+  return spawn(std::move(all), path, tmp);
+}
+
+// The program NAME on this process's PATH; empty when there is none.
+fs::path on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path != nullptr ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const fs::path candidate = fs::path(dir.empty() ? "." : dir) / name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return {};
 }
 
 fs::path fresh_dir(const std::string& name) {
@@ -343,6 +360,63 @@ TEST(Video, WithFfmpegWritesBothFilesThroughTemporaryNames) {
   for (const auto& entry : fs::directory_iterator(out))
     EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
   EXPECT_NE(e.out.find("motion.mp4"), std::string::npos) << e.out;
+  fs::remove_all(tmp);
+}
+
+// The real ffmpeg: motion.mp4 (H.264 or MPEG-4) and motion.gif hold every frame, in order,
+// at the frame size: each is decoded again into PNGs with ffmpeg, counted with ffprobe, and
+// compared with frames/frame_NNNN.png (lossy coding: a mean difference of a few levels).
+TEST(Video, RealFfmpegEncodesEveryFrameInOrder) {
+  const fs::path ffmpeg = on_path("ffmpeg"), ffprobe = on_path("ffprobe");
+  if (ffmpeg.empty() || ffprobe.empty())
+    GTEST_SKIP() << "ffmpeg/ffprobe not on PATH (scripts/install_deps.sh installs them)";
+  const fs::path tmp = fresh_dir("real");
+  const fs::path out = tmp / "run";
+  const std::string scenario = (kScenarioDir / "superellipse_four_fingers.yaml").string();
+  const fs::path bin = ffmpeg.parent_path();
+  const Exit e = fingergait(
+      {"run", scenario, "--out", out.string(), "--size", "320x240", "--video"}, bin, tmp);
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_NE(e.out.find("motion.mp4"), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("motion.gif"), std::string::npos) << e.out;
+  int frames = 0;
+  while (fs::exists(out / "frames" / ("frame_" + std::string(4 - std::to_string(frames + 1).size(), '0') +
+                                      std::to_string(frames + 1) + ".png")))
+    ++frames;
+  ASSERT_GT(frames, 1);
+
+  for (const std::string video : {"motion.mp4", "motion.gif"}) {
+    SCOPED_TRACE(video);
+    const Exit probe = spawn({ffprobe.string(), "-v", "error", "-count_frames", "-select_streams",
+                              "v:0", "-show_entries", "stream=width,height,nb_read_frames", "-of",
+                              "csv=p=0", (out / video).string()},
+                             bin, tmp);
+    ASSERT_EQ(probe.code, 0) << probe.err;
+    EXPECT_EQ(probe.out, "320,240," + std::to_string(frames) + "\n");
+
+    const fs::path decoded = tmp / ("decoded_" + video);
+    fs::create_directories(decoded);
+    const Exit dec = spawn({ffmpeg.string(), "-nostdin", "-v", "error", "-i", (out / video).string(),
+                            (decoded / "%04d.png").string()},
+                           bin, tmp);
+    ASSERT_EQ(dec.code, 0) << dec.err;
+    for (int k = 1; k <= frames; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%04d.png", k);
+      const ImageRgba8 got = read_png(decoded / name);
+      const ImageRgba8 want = read_png(out / "frames" / ("frame_" + std::string(name)));
+      const Difference d = compare(got, want);
+      ASSERT_TRUE(d.same_size) << name;
+      EXPECT_LT(d.mean_abs, 4.0) << "frame " << k;
+      // A neighbouring frame is further away: the order is kept.
+      if (k < frames) {
+        char next[32];
+        std::snprintf(next, sizeof next, "frame_%04d.png", k + 1);
+        EXPECT_LT(d.mean_abs, compare(got, read_png(out / "frames" / next)).mean_abs)
+            << "frame " << k;
+      }
+    }
+  }
   fs::remove_all(tmp);
 }
 
