@@ -1,11 +1,9 @@
 // fingergait fc: the force-closure verdict, FC contact modes and margin of one grasp.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "commands.h"
 #include "fingergait/core/curve.h"
@@ -14,6 +12,7 @@
 #include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/wrench.h"
+#include "fingergait/core/wrench_io.h"
 #include "parse.h"
 
 namespace fingergait::cli {
@@ -24,35 +23,18 @@ struct FcOptions {
   bool json = false;
 };
 
-// One "fx fy tau" triple a line; blank lines and '#' comments are skipped.
-std::vector<Wrench> read_wrenches(const std::string& path) {
-  std::ifstream file;
-  std::istream* in = &std::cin;
-  const std::string name = path == "-" ? "standard input" : "'" + path + "'";
-  if (path != "-") {
-    file.open(path);
-    if (!file) throw InputError("wrench file " + name + ": cannot be read");
-    in = &file;
+// The wrenches of --wrenches: a file, or standard input for "-" (wrench_io.h).
+std::vector<Wrench> wrenches_from(const std::string& path) {
+  if (path != "-") return read_wrenches(path);
+  std::string text;
+  char buffer[65536];
+  // At most a little over the reader's limit, which then refuses it.
+  while (text.size() <= (std::size_t{16} << 20) &&
+         (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0)) {
+    text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
   }
-  std::vector<Wrench> w;
-  std::string line;
-  for (int number = 1; std::getline(*in, line); ++number) {
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    std::istringstream fields(line);
-    std::vector<std::string> tokens;
-    for (std::string t; fields >> t;) tokens.push_back(t);
-    if (tokens.empty()) continue;
-    const std::string where = "wrench file " + name + " line " + std::to_string(number);
-    if (tokens.size() != 3)
-      throw InputError(where + ": expected three numbers 'fx fy tau', got " +
-                       std::to_string(tokens.size()) + " fields");
-    Wrench v;
-    for (int k = 0; k < 3; ++k) v[k] = parse_double(tokens[static_cast<std::size_t>(k)], where);
-    w.push_back(v);
-  }
-  if (in->bad()) throw InputError("wrench file " + name + ": read error");
-  if (w.empty()) throw InputError("wrench file " + name + ": no wrenches");
-  return w;
+  if (std::cin.bad()) throw InputError("standard input: read error");
+  return parse_wrenches(text, "standard input");
 }
 
 double parse_mu(const std::string& text) {
@@ -81,7 +63,7 @@ int run_fc(const FcOptions& opt) {
   if (!opt.wrenches.empty()) {
     if (!opt.object.empty() || !opt.mu.empty() || !opt.contacts.empty())
       throw InputError("--wrenches cannot be combined with --object, --mu or --contacts");
-    const std::vector<Wrench> w = read_wrenches(opt.wrenches);
+    const std::vector<Wrench> w = wrenches_from(opt.wrenches);
     nlohmann::ordered_json out;
     out["force_closure"] = force_closure(w);
     std::cout << out.dump() << '\n';

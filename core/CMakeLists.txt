@@ -13,5 +13,6 @@ fingergait_add_library(core
     src/grasp_modes.cpp
     src/atlas.cpp
     src/io.cpp
+    src/wrench_io.cpp
   DEPS Eigen3::Eigen
   PRIVATE_DEPS fingergait_gmp Threads::Threads)

@@ -20,6 +20,11 @@
 namespace fingergait {
 namespace {
 
+// Larger files are not point lists; refusing them bounds the work of a bad input.
+constexpr std::size_t kMaxPointsBytes = std::size_t{16} << 20;
+// Any coordinate beyond this in magnitude is a typo, not an object (as in scenarios).
+constexpr double kMaxCoordinate = 1e6;
+
 // Where an input point came from, for error messages: "points file 'f' line 12" when it
 // was read from a file, "object 'points:f' point 5" (counting from 1) otherwise.
 class PointLabels {
@@ -161,6 +166,11 @@ class PointSpline final : public Curve {
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (!points[i].allFinite()) throw InputError(labels.at(i) + ": non-finite coordinate");
+      if (points[i].cwiseAbs().maxCoeff() > kMaxCoordinate) {
+        throw InputError(labels.at(i) + ": coordinate magnitude above " +
+                         format_number(kMaxCoordinate) + " is absurd (" +
+                         format_number(points[i].x()) + ", " + format_number(points[i].y()) + ")");
+      }
     }
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t next = (i + 1) % n;
@@ -291,10 +301,23 @@ std::shared_ptr<const Curve> read_point_spline(const std::string& path) {
   if (std::filesystem::is_directory(path, ignored)) throw InputError(file + ": is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(file + ": cannot be opened");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  // At most one buffer more than the limit, so that /dev/zero and the like end.
+  std::string text;
+  char buffer[65536];
+  while (text.size() <= kMaxPointsBytes &&
+         (in.read(buffer, sizeof buffer) || in.gcount() > 0)) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw InputError(file + ": cannot be read");
-  const std::string text = buffer.str();
+  return parse_point_spline(text, path);
+}
+
+std::shared_ptr<const Curve> parse_point_spline(std::string_view text, const std::string& source) {
+  const std::string file = "points file '" + source + "'";
+  if (text.size() > kMaxPointsBytes) {
+    throw InputError(file + ": larger than " + std::to_string(kMaxPointsBytes >> 20) +
+                     " MiB; not a points file");
+  }
 
   // Parse line by line: '#' starts a comment, blank lines are skipped, every other line
   // holds exactly two finite numbers.
@@ -304,9 +327,9 @@ std::shared_ptr<const Curve> read_point_spline(const std::string& path) {
   std::size_t begin = 0;
   while (begin < text.size()) {
     std::size_t end = text.find('\n', begin);
-    if (end == std::string::npos) end = text.size();
+    if (end == std::string_view::npos) end = text.size();
     ++line_number;
-    std::string_view line(text.data() + begin, end - begin);
+    std::string_view line = text.substr(begin, end - begin);
     begin = end + 1;
     const std::string where = file + " line " + std::to_string(line_number);
 
@@ -351,7 +374,7 @@ std::shared_ptr<const Curve> read_point_spline(const std::string& path) {
     lines.push_back(line_number);
   }
   if (points.empty()) throw InputError(file + ": no points (the file is empty or holds only comments)");
-  return std::make_shared<const PointSpline>(points, PointLabels(path, std::move(lines)), path);
+  return std::make_shared<const PointSpline>(points, PointLabels(source, std::move(lines)), source);
 }
 
 }  // namespace fingergait

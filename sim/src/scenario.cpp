@@ -10,6 +10,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +24,8 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/sim/hand.h"
+#include "fingergait/sim/rolling.h"
 
 namespace fingergait::sim {
 namespace {
@@ -437,10 +440,12 @@ class Loader {
   void hand(const Field& f, Model& model) const;
   void integrator(const Field& f, IntegratorSettings& settings) const;
   FingerPlacement initial_finger(const Field& f, std::optional<Field>& u_field) const;
-  void initial(const Field& f, Scenario& s) const;
+  std::vector<std::optional<Field>> initial(const Field& f, Scenario& s) const;
   RollPhase roll(const Field& f) const;
   GaitPhase gait(const Field& f, std::size_t finger_count) const;
   Phase phase(const Field& f, std::size_t finger_count) const;
+  void check_reach(const Scenario& s, const std::vector<std::optional<Field>>& initial_u,
+                   const std::vector<Field>& phases) const;
 
   std::string source_;
 };
@@ -508,7 +513,10 @@ void Loader::hand(const Field& f, Model& model) const {
 }
 
 void Loader::integrator(const Field& f, IntegratorSettings& settings) const {
-  const MapView m(*this, f, {"method", "rtol", "atol", "max_steps"});
+  const MapView m(*this, f,
+                  {"method", "rtol", "atol", "max_steps", "min_step", "max_step",
+                   "max_error_test_failures", "max_convergence_failures",
+                   "max_nonlinear_iterations"});
   if (const auto method = m.get("method")) {
     const std::string name = text(*method);
     if (name == "adams") {
@@ -527,6 +535,19 @@ void Loader::integrator(const Field& f, IntegratorSettings& settings) const {
   if (const auto steps = m.get("max_steps")) {
     settings.max_steps = static_cast<long>(integer(*steps, 1, kMaxSteps));
   }
+  // CVODE's step bounds (0: none) and per-step limits (sundials.h: OdeOptions).
+  if (const auto h = m.get("min_step")) settings.min_step = real(*h, Sign::non_negative);
+  if (const auto h = m.get("max_step")) settings.max_step = real(*h, Sign::non_negative);
+  if (settings.max_step > 0.0 && settings.min_step > settings.max_step) {
+    fail(*m.get("min_step"), "must not exceed max_step (" + format_double(settings.max_step) +
+                                 "), got " + format_double(settings.min_step));
+  }
+  if (const auto k = m.get("max_error_test_failures"))
+    settings.max_error_test_failures = static_cast<int>(integer(*k, 1, 1000));
+  if (const auto k = m.get("max_convergence_failures"))
+    settings.max_convergence_failures = static_cast<int>(integer(*k, 1, 1000));
+  if (const auto k = m.get("max_nonlinear_iterations"))
+    settings.max_nonlinear_iterations = static_cast<int>(integer(*k, 1, 1000));
 }
 
 // One entry of initial.fingers; u_field is set to the contact's u when there is one.
@@ -557,7 +578,7 @@ FingerPlacement Loader::initial_finger(const Field& f, std::optional<Field>& u_f
   return placement;
 }
 
-void Loader::initial(const Field& f, Scenario& s) const {
+std::vector<std::optional<Field>> Loader::initial(const Field& f, Scenario& s) const {
   const MapView m(*this, f, {"pose", "fingers"});
   const std::array<double, 3> pose = reals<3>(m.require("pose"));
   s.initial_pose = Pose2{Vec2(pose[0], pose[1]), pose[2] * kDegToRad};
@@ -584,6 +605,7 @@ void Loader::initial(const Field& f, Scenario& s) const {
       }
     }
   }
+  return u_fields;
 }
 
 RollPhase Loader::roll(const Field& f) const {
@@ -663,7 +685,7 @@ Scenario Loader::read(const YNode& root) const {
   s.model.curve = object(m.require("object"));
   s.model.mu = real(m.require("mu"), Sign::positive);
   hand(m.require("hand"), s.model);
-  initial(m.require("initial"), s);
+  const std::vector<std::optional<Field>> initial_u = initial(m.require("initial"), s);
   if (const auto i = m.get("integrator")) integrator(*i, s.model.integrator);
   if (const auto c = m.get("clearance_threshold")) {
     s.model.clearance_threshold = real(*c, Sign::non_negative);
@@ -674,7 +696,94 @@ Scenario Loader::read(const YNode& root) const {
   const std::vector<Field> items = list(phases);
   if (items.empty()) fail(phases, "is empty; give at least one roll or gait");
   for (const Field& item : items) s.phases.push_back(phase(item, s.model.fingers.size()));
+  check_reach(s, initial_u, items);
   return s;
+}
+
+// Whether finger i can touch p_O(u) with the object at X_WO in the posture `p` asks for
+// (link 3 along p.phi3, or, where p leaves it to the engine, any of the link 3 angles the
+// engine tries: the inward normal ± 60° in 5° steps, FingerPlacement), and, when `lift`
+// is given, also reach the approach point `lift` above the contact along the normal with
+// the same posture. The tip centre and the joint angles are those the simulator computes:
+// c_W = X_WO (p_O(u) − r n_O(u)) and inverse_kinematics (hand.h).
+bool contact_reachable(const Model& model, std::size_t i, const Pose2& X_WO, double u,
+                       const FingerPlacement& p, std::optional<double> lift) {
+  const FingerModel& finger = model.fingers[i];
+  const Vec2 n_W = rotate(X_WO.theta, model.curve->inward_normal(u));
+  const Vec2 c_W = transform(X_WO, model.curve->point(u)) - finger.tip_radius * n_W;
+  const double normal = std::atan2(n_W.y(), n_W.x());
+  const auto reaches = [&](const Vec2& c, double phi3, int elbow) {
+    for (const auto& q : inverse_kinematics(finger, c, phi3)) {
+      if ((q[1] >= 0 ? 1 : -1) == elbow) return true;
+    }
+    return false;
+  };
+  constexpr int kSteps = 12;  // 5° steps up to ±60°
+  for (int k = -kSteps; k <= kSteps; ++k) {
+    if (!p.choose_phi3 && k != 0) continue;
+    const double phi3 = p.choose_phi3 ? normal + k * (kTwoPi / 72.0) : p.phi3;
+    for (const int elbow : {p.elbow, -p.elbow}) {
+      if (elbow != p.elbow && !p.choose_elbow) continue;
+      if (reaches(c_W, phi3, elbow) && (!lift || reaches(c_W - *lift * n_W, phi3, elbow))) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// A number for a message, to 6 significant digits.
+std::string approx(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", x);
+  return buffer;
+}
+
+// The posture of a placement in words, for messages.
+std::string posture_words(const FingerPlacement& p) {
+  if (p.choose_phi3) {
+    return p.choose_elbow ? "in any posture the engine tries"
+                          : "with elbow " + std::to_string(p.elbow) +
+                                " and any link 3 angle the engine tries";
+  }
+  return "with link 3 at " + approx(p.phi3 / kDegToRad) + "° and elbow " +
+         std::to_string(p.elbow);
+}
+
+// Pre-flight: every initial contact and every gait's target contact within its finger's
+// reach. The object's motion is prescribed (RollPhase), so its pose where each gait
+// starts is known before simulating: the initial pose carried through the rolls before
+// it (a roll that a root function ends early leaves the object short of that pose, and
+// the simulator then judges the gait where the object is).
+void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Field>>& initial_u,
+                         const std::vector<Field>& phases) const {
+  for (std::size_t i = 0; i < s.initial.size(); ++i) {
+    const FingerPlacement& p = s.initial[i];
+    if (!p.u || contact_reachable(s.model, i, s.initial_pose, *p.u, p, std::nullopt)) continue;
+    fail(*initial_u[i], "finger " + std::to_string(i + 1) + " cannot reach the contact at u = " +
+                            format_double(*p.u) + " " + posture_words(p) +
+                            " (inverse kinematics has no solution)");
+  }
+  Pose2 X_WO = s.initial_pose;
+  for (std::size_t k = 0; k < s.phases.size(); ++k) {
+    if (const auto* roll = std::get_if<RollPhase>(&s.phases[k])) {
+      const ObjectMotion motion{X_WO, 0.0, roll->duration, roll->rotation, roll->center,
+                                roll->translation};
+      X_WO = motion.pose(roll->duration);
+      continue;
+    }
+    const GaitPhase& gait = std::get<GaitPhase>(s.phases[k]);
+    if (!gait.target.u) continue;
+    const auto f = static_cast<std::size_t>(gait.finger);
+    if (contact_reachable(s.model, f, X_WO, *gait.target.u, gait.target, gait.lift)) continue;
+    const Field where{phases[k].node, phases[k].line, phases[k].path + ".gait"};
+    fail(where, "finger " + std::to_string(f + 1) + " cannot reach its target u = " +
+                    format_double(*gait.target.u) + " " + posture_words(gait.target) +
+                    ", or the approach point " + format_double(gait.lift) +
+                    " above it, with the object where the rolls before it take it (x = " +
+                    approx(X_WO.p.x()) + ", y = " + approx(X_WO.p.y()) +
+                    ", theta = " + approx(X_WO.theta / kDegToRad) + "°)");
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -850,7 +959,11 @@ std::string scenario_to_yaml(const Scenario& s) {
   out += std::string("integrator: {method: ") +
          (in.method == IntegratorSettings::Method::bdf ? "bdf" : "adams") +
          ", rtol: " + fmt(in.rtol) + ", atol: " + fmt(in.atol) +
-         ", max_steps: " + std::to_string(in.max_steps) + "}\n";
+         ", max_steps: " + std::to_string(in.max_steps) + ", min_step: " + fmt(in.min_step) +
+         ", max_step: " + fmt(in.max_step) +
+         ", max_error_test_failures: " + std::to_string(in.max_error_test_failures) +
+         ", max_convergence_failures: " + std::to_string(in.max_convergence_failures) +
+         ", max_nonlinear_iterations: " + std::to_string(in.max_nonlinear_iterations) + "}\n";
   out += "clearance_threshold: " + fmt(model.clearance_threshold) + "\n";
   out += "curve_tolerance: " + fmt(model.curve_tolerance) + "\n";
   out += "frames: " + std::to_string(s.frames) + "\n";

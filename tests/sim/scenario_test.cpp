@@ -36,7 +36,7 @@ hand:
       links: [3, 2.5, 1.5]
       tip_radius: 0.7
       joint_limits_deg: [[-90, 90], null, [-45, 135]]
-    - base: [0, -6, 45]
+    - base: [3, -3, 45]
       links: [2, 2, 1]
       link_width: 0.1
 initial:
@@ -67,9 +67,9 @@ const char* const kMinimal = R"(object: ellipse:4,2.5
 mu: 0.3
 hand:
   fingers:
-    - base: [-6, 0, 0]
+    - base: [-9, 0, 0]
       links: [3, 2.5, 1.5]
-    - base: [6, 0, 180]
+    - base: [9, 0, 180]
       links: [3, 2.5, 1.5]
 initial:
   pose: [0, 0, 0]
@@ -304,6 +304,13 @@ TEST(Scenario, OmittedFieldsTakeTheStructDefaults) {
   EXPECT_EQ(s.model.integrator.rtol, integrator_defaults.rtol);
   EXPECT_EQ(s.model.integrator.atol, integrator_defaults.atol);
   EXPECT_EQ(s.model.integrator.max_steps, integrator_defaults.max_steps);
+  EXPECT_EQ(s.model.integrator.min_step, integrator_defaults.min_step);
+  EXPECT_EQ(s.model.integrator.max_step, integrator_defaults.max_step);
+  EXPECT_EQ(s.model.integrator.max_error_test_failures, integrator_defaults.max_error_test_failures);
+  EXPECT_EQ(s.model.integrator.max_convergence_failures,
+            integrator_defaults.max_convergence_failures);
+  EXPECT_EQ(s.model.integrator.max_nonlinear_iterations,
+            integrator_defaults.max_nonlinear_iterations);
   EXPECT_EQ(s.model.clearance_threshold, model_defaults.clearance_threshold);
   EXPECT_EQ(s.model.curve_tolerance, model_defaults.curve_tolerance);
   EXPECT_EQ(s.frames, Scenario{}.frames);
@@ -321,7 +328,9 @@ TEST(Scenario, OmittedFieldsTakeTheStructDefaults) {
 
   // Written back in full: the defaults are explicit in the output.
   const std::string yaml = scenario_to_yaml(s);
-  EXPECT_NE(yaml.find("integrator: {method: adams, rtol: 1e-10, atol: 1e-12, max_steps: 200000}"),
+  EXPECT_NE(yaml.find("integrator: {method: adams, rtol: 1e-10, atol: 1e-12, max_steps: 200000, "
+                      "min_step: 0, max_step: 0, max_error_test_failures: 7, "
+                      "max_convergence_failures: 10, max_nonlinear_iterations: 3}"),
             std::string::npos)
       << yaml;
   EXPECT_NE(yaml.find("clearance_threshold: 0.05\n"), std::string::npos);
@@ -387,7 +396,9 @@ TEST(Scenario, PointsFileIsFoundBesideTheScenario) {
   const std::filesystem::path dir = scratch("points");
   std::filesystem::create_directories(dir / "shapes");
   write(dir / "shapes" / "circle.txt", circle_points(24, 3.0));
-  const std::string text = edit("ellipse:4,2.5", "points:shapes/circle.txt");
+  // (Without the gait, whose target on the ellipse finger 2 cannot reach on these circles.)
+  std::string text = edit("ellipse:4,2.5", "points:shapes/circle.txt");
+  text.erase(text.find("  - gait:"));
   write(dir / "scene.yaml", text);
 
   const Scenario s = load_scenario((dir / "scene.yaml").string());
@@ -401,8 +412,9 @@ TEST(Scenario, PointsFileIsFoundBesideTheScenario) {
   // A path with characters YAML would misread is quoted on the way out.
   std::filesystem::create_directories(dir / "odd #dir");
   write(dir / "odd #dir" / "c 1.txt", circle_points(24, 2.0));
-  const Scenario odd = parse_scenario(edit("ellipse:4,2.5", "\"points:odd #dir/c 1.txt\""),
-                                      (dir / "scene.yaml").string());
+  std::string odd_text = edit("ellipse:4,2.5", "\"points:odd #dir/c 1.txt\"");
+  odd_text.erase(odd_text.find("  - gait:"));
+  const Scenario odd = parse_scenario(odd_text, (dir / "scene.yaml").string());
   EXPECT_NEAR(odd.model.curve->point(0.0).norm(), 2.0, 1e-12);
   expect_round_trip(odd);
 
@@ -467,8 +479,8 @@ std::vector<BadInput> bad_inputs() {
   std::string phases_removed = kMinimal;
   phases_removed.resize(phases_removed.find("phases:"));
   const std::string all_fingers =
-      "  fingers:\n    - base: [-6, 0, 0]\n      links: [3, 2.5, 1.5]\n"
-      "    - base: [6, 0, 180]\n      links: [3, 2.5, 1.5]\n";
+      "  fingers:\n    - base: [-9, 0, 0]\n      links: [3, 2.5, 1.5]\n"
+      "    - base: [9, 0, 180]\n      links: [3, 2.5, 1.5]\n";
   const std::string no_fingers = edit(all_fingers, "  fingers: []\n");
 
   return {
@@ -538,7 +550,7 @@ std::vector<BadInput> bad_inputs() {
        "hand.link_width: must be > 0"},
       {"finger unknown key", edit(links, links + "\n      linkz: 1"), 7,
        "hand.fingers[0].linkz: unknown key"},
-      {"finger missing base", edit("    - base: [-6, 0, 0]\n      links", "    - links"), 5,
+      {"finger missing base", edit("    - base: [-9, 0, 0]\n      links", "    - links"), 5,
        "hand.fingers[0].base: missing (required)"},
       {"link negative", edit("[3, 2.5, 1.5]", "[3, -2.5, 1.5]"), 6,
        "hand.fingers[0].links[1]: must be > 0"},
@@ -548,7 +560,7 @@ std::vector<BadInput> bad_inputs() {
        "hand.fingers[0].links: must be a list of 3 numbers, got 2"},
       {"links a map", edit("[3, 2.5, 1.5]", "{a: 1}"), 6,
        "hand.fingers[0].links: must be a list, got a map"},
-      {"base absurd", edit("[-6, 0, 0]", "[-6e7, 0, 0]"), 5,
+      {"base absurd", edit("[-9, 0, 0]", "[-6e7, 0, 0]"), 5,
        "hand.fingers[0].base[0]: magnitude above 1e6"},
       {"tip radius zero", edit(links, links + "\n      tip_radius: 0"), 7,
        "hand.fingers[0].tip_radius: must be > 0"},
@@ -558,7 +570,7 @@ std::vector<BadInput> bad_inputs() {
       {"joint limits count", edit(links, links + "\n      joint_limits_deg: [null, null]"), 7,
        "hand.fingers[0].joint_limits_deg: must be a list of 3 entries"},
       {"second finger duplicated key",
-       edit("    - base: [6, 0, 180]", "    - base: [6, 0, 180]\n      base: [1, 1, 1]"), 8,
+       edit("    - base: [9, 0, 180]", "    - base: [9, 0, 180]\n      base: [1, 1, 1]"), 8,
        "hand.fingers[1].base: duplicated key (first given at line 7)"},
       // Initial state.
       {"missing pose", edit(pose, ""), 9, "initial.pose: missing (required)"},
@@ -722,6 +734,54 @@ TEST(Scenario, MessagesStayOnOneLine) {
   EXPECT_EQ(message,
             "s.yaml line 17: bad\\x0akey: unknown key (expected one of: object, mu, hand, "
             "initial, integrator, clearance_threshold, curve_tolerance, frames, phases)");
+}
+
+TEST(Scenario, ContactsOutOfReachAreRefusedBeforeSimulating) {
+  // An initial contact the finger cannot touch: finger 1 (base at x = -9, reach 7) and the
+  // ellipse's right vertex.
+  EXPECT_EQ(error_of(edit("{u: 3.14159, phi3_deg: 0}", "{u: 0.25, phi3_deg: 0}")),
+            "s.yaml line 12: initial.fingers[0].contact.u: finger 1 cannot reach the contact "
+            "at u = 0.25 with link 3 at 0° and elbow 1 (inverse kinematics has no solution)");
+  // Nor in any posture the engine would try.
+  EXPECT_NE(error_of(edit("{u: 3.14159, phi3_deg: 0}", "{u: 0.25}"))
+                .find("line 12: initial.fingers[0].contact.u: finger 1 cannot reach the contact "
+                      "at u = 0.25 in any posture the engine tries"),
+            std::string::npos);
+  // A gait to the far side: named by the gait's line and the object's pose after the
+  // roll before it (24°).
+  const std::string far = error_of(edit("u: 0.5, phi3_deg: 170", "u: 3.5"));
+  EXPECT_EQ(far.rfind("s.yaml line 16: phases[1].gait: finger 2 cannot reach its target "
+                      "u = 3.5 in any posture the engine tries",
+                      0),
+            0u)
+      << far;
+  EXPECT_NE(far.find("theta = 24°"), std::string::npos) << far;
+  // The pose is carried through the rolls: the target that finger 2 reaches after 24° is
+  // out of its reach after 120°.
+  const std::string turned = error_of(edit("{rotation_deg: 24}", "{rotation_deg: 120}"));
+  EXPECT_NE(turned.find("line 16: phases[1].gait: finger 2 cannot reach its target u = 0.5"),
+            std::string::npos)
+      << turned;
+  EXPECT_NE(turned.find("theta = 120°"), std::string::npos) << turned;
+  // A posture given in full is checked as given, including the approach point above.
+  EXPECT_NE(error_of(edit("u: 0.5, phi3_deg: 170", "u: 0.5, phi3_deg: 170, elbow: 1, lift: 9"))
+                .find("phases[1].gait: finger 2 cannot reach its target u = 0.5 with link 3 at "
+                      "170° and elbow 1, or the approach point 9 above it"),
+            std::string::npos);
+  // Parking needs no reach.
+  EXPECT_EQ(error_of(edit("u: 0.5, phi3_deg: 170", "u: null, joints_deg: [0, 0, 0]")), "");
+}
+
+TEST(Scenario, ShippedScenariosPassThePreFlight) {
+  const std::filesystem::path dir =
+      std::filesystem::path(__FILE__).parent_path() / "../../scenarios";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++count;
+    EXPECT_NO_THROW(load_scenario(entry.path().string())) << entry.path();
+  }
+  EXPECT_GE(count, 3);
 }
 
 TEST(Scenario, EditsOfTheMinimalScenarioAreValidWhenUnchanged) {

@@ -92,15 +92,20 @@ std::shared_ptr<const Curve> make_superellipse(double a, double b, double p);
 // consecutive equal), with u proportional to the cumulative chord length and scaled to
 // [0, 2π). `source` names the input (a file) in error messages and in spec().
 // The spline is C² and periodic: knots t_i = 2π c_i / c_n (c_i the cumulative chord
-// length), p(t_i) = P_i, one cubic per segment. Refused (InputError): non-finite or
-// repeated points, clockwise order, a polygon that does not turn left at every point or
-// winds more than once, and a spline with x'y'' − y'x'' ≤ 0 anywhere (on a cubic segment
-// that is a quadratic in u, so the check is exact).
+// length), p(t_i) = P_i, one cubic per segment. Refused (InputError): non-finite points,
+// coordinates above 1e6 in magnitude, repeated points, clockwise order, a polygon that
+// does not turn left at every point or winds more than once, and a spline with
+// x'y'' − y'x'' ≤ 0 anywhere (on a cubic segment that is a quadratic in u, so the check is
+// exact).
 std::shared_ptr<const Curve> make_point_spline(const std::vector<Vec2>& points,
                                                const std::string& source);
 // Reads whitespace-separated "x y" lines (blank lines and '#' comments allowed) and builds
-// the spline; errors name the file and the line.
+// the spline; errors name the file and the line. Refused besides: control bytes (a binary
+// file), files over 16 MiB, coordinates above 1e6 in magnitude, a file without points.
 std::shared_ptr<const Curve> read_point_spline(const std::string& path);
+// The same for the text of a points file; `source` names it in messages and in spec()
+// ("points:" + source), as the path does for read_point_spline.
+std::shared_ptr<const Curve> parse_point_spline(std::string_view text, const std::string& source);
 
 // Parses a SPEC: "ellipse:A,B", "circle:R", "superellipse:A,B,P", "points:FILE".
 std::shared_ptr<const Curve> parse_object_spec(std::string_view spec);
