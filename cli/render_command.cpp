@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "output_dir.h"
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
 #include "fingergait/render/atlas_figure.h"
@@ -57,7 +58,8 @@ FrameSize parse_frame_size(const std::string& text) {
 }
 
 void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
-                  const std::string& dir, int count, const FrameSize& size) {
+                  const std::string& dir, const std::string& shown, int count,
+                  const FrameSize& size) {
   const auto t0 = std::chrono::steady_clock::now();
   render::ExportOptions options;
   options.count = count;
@@ -78,7 +80,7 @@ void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>
   std::printf(
       "wrote %d frame%s %s/frames/frame_0001.png … %s (%dx%d) and contact_sheet.png (%dx%d) in "
       "%.3f s, %d threads\n",
-      result.frames, result.frames == 1 ? "" : "s", dir.c_str(), last, size.width, size.height,
+      result.frames, result.frames == 1 ? "" : "s", shown.c_str(), last, size.width, size.height,
       result.sheet_width, result.sheet_height, wall, result.threads);
 }
 
@@ -88,7 +90,7 @@ void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>
 // while the frames are exported, and print it after them. Declared where it is used
 // (run_command.cpp) and defined here, next to write_frames.
 std::string write_cspace(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
-                         const std::string& dir) {
+                         const std::string& dir, const std::string& shown) {
   if (model.fingers.size() != 3 || rows.empty()) return "";
   const auto t0 = std::chrono::steady_clock::now();
   const render::CspaceFigure fig = render::cspace_figure(*model.curve, model.mu, rows);
@@ -103,7 +105,8 @@ std::string write_cspace(const sim::Model& model, const std::vector<sim::Traject
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   char line[64];
   std::snprintf(line, sizeof line, ", %zu gait jumps) in %.3f s\n", fig.jumps.size(), wall);
-  return "wrote " + path.string() + " (Fig. 7: the contacts in C3" + line;
+  return "wrote " + (std::filesystem::path(shown) / "cspace.png").string() +
+         " (Fig. 7: the contacts in C3" + line;
 }
 
 // --video (run and render): DIR/motion.mp4 and DIR/motion.gif from DIR/frames through
@@ -155,7 +158,7 @@ bool run_ffmpeg(const std::vector<std::string>& args) {
 
 }  // namespace
 
-void write_video(const std::string& dir) {
+void write_video(const std::string& dir, const std::string& shown) {
   if (!ffmpeg_on_path()) {
     std::fprintf(stderr, "fingergait: --video: ffmpeg is not installed; wrote the frames only\n");
     return;
@@ -178,7 +181,8 @@ void write_video(const std::string& dir) {
       std::error_code ignored;
       std::filesystem::remove(tmp, ignored);
     }
-    std::fprintf(stderr, "fingergait: --video: ffmpeg could not write %s\n", (d / name).c_str());
+    std::fprintf(stderr, "fingergait: --video: ffmpeg could not write %s\n",
+                 (std::filesystem::path(shown) / name).c_str());
     return false;
   };
   const std::vector<std::string> even{
@@ -192,8 +196,8 @@ void write_video(const std::string& dir) {
   const std::vector<std::string> plain{"-f", "gif"};
   const bool gif = make("motion.gif", {palette, plain});
   if (mp4 || gif)
-    std::printf("wrote%s%s through ffmpeg\n", mp4 ? (" " + dir + "/motion.mp4").c_str() : "",
-                gif ? (" " + dir + "/motion.gif").c_str() : "");
+    std::printf("wrote%s%s through ffmpeg\n", mp4 ? (" " + shown + "/motion.mp4").c_str() : "",
+                gif ? (" " + shown + "/motion.gif").c_str() : "");
 }
 
 namespace {
@@ -307,11 +311,17 @@ int run_render(const RenderOptions& opt) {
   if (table.rows.empty()) throw InputError((dir / "trajectory.csv").string() + ": no rows");
   const std::vector<sim::TrajectoryRow> rows = render::trajectory_rows(table);
 
+  // Drawn beside RUNDIR and moved in at the end (output_dir.h): an interrupted or failed
+  // render leaves the run's old frames as they were.
+  OutputDir out(dir, "RUNDIR");
+  const std::string staging = out.staging().string();
   std::future<std::string> cspace = std::async(
-      std::launch::async, [&] { return write_cspace(run.model, rows, opt.rundir); });
-  write_frames(run.model, rows, opt.rundir, opt.frames.value_or(run.frames.value_or(40)), size);
+      std::launch::async, [&] { return write_cspace(run.model, rows, staging, opt.rundir); });
+  write_frames(run.model, rows, staging, opt.rundir, opt.frames.value_or(run.frames.value_or(40)),
+               size);
   std::printf("%s", cspace.get().c_str());
-  if (opt.video) write_video(opt.rundir);
+  if (opt.video) write_video(staging, opt.rundir);
+  out.commit();
   return 0;
 }
 

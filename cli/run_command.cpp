@@ -1,6 +1,11 @@
 // fingergait run: simulate a scenario, write trajectory.csv and summary.json, and (unless
 // --no-frames) the frames and the contact sheet.
+#include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <csignal>
+#include <signal.h>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "output_dir.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/render/gl_context.h"
@@ -22,13 +28,51 @@ namespace fingergait::cli {
 
 // --video: DIR/motion.mp4 and motion.gif through ffmpeg, or a line saying it is missing
 // (render_command.cpp).
-void write_video(const std::string& dir);
+void write_video(const std::string& dir, const std::string& shown);
 // DIR/cspace.png (Fig. 7) for a three-finger model; the line to print, "" when skipped
 // (render_command.cpp).
 std::string write_cspace(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
-                         const std::string& dir);
+                         const std::string& dir, const std::string& shown);
 
 namespace {
+
+// SIGINT and SIGTERM during a run: the handler only records the signal; the simulator
+// sees the flag at its next step and ends the run, which is then written out as usual
+// and the program exits with 130. The handlers are one-shot (SA_RESETHAND): a second
+// signal ends the program at once.
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_stop_signal(int signo) {
+  g_signal = signo;
+  g_stop.store(true, std::memory_order_relaxed);
+}
+
+// Installs the handlers for the lifetime of the object and restores the previous ones.
+class StopSignals {
+ public:
+  StopSignals() {
+    struct sigaction action {};
+    action.sa_handler = &on_stop_signal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND | SA_RESTART;
+    if (::sigaction(SIGINT, &action, &old_int_) != 0 || ::sigaction(SIGTERM, &action, &old_term_) != 0)
+      throw std::runtime_error(std::string("sigaction failed: ") + std::strerror(errno));
+  }
+  ~StopSignals() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+std::string signal_name(int signo) {
+  return signo == SIGINT ? "SIGINT" : signo == SIGTERM ? "SIGTERM" : "signal " + std::to_string(signo);
+}
 
 struct RunOptions {
   std::string scenario, out;
@@ -75,8 +119,10 @@ nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::RunResul
   j["curve_deviation"] = tr.curve_deviation;
   j["frames"] = sc.frames;
   if (result.failure)
-    j["failure"] = {{"t", result.failure->t()}, {"phase", result.failure->phase()},
-                    {"cause", result.failure->what()}};
+    j["failure"] = {{"t", result.failure->t()},
+                    {"phase", result.failure->phase()},
+                    {"cause", result.failure->what()},
+                    {"kind", std::string(sim::to_string(result.failure->kind()))}};
   else
     j["failure"] = nullptr;
   return j;
@@ -87,14 +133,23 @@ int run_run(const RunOptions& opt) {
   const FrameSize size = parse_frame_size(opt.size);  // bad --size fails before the run
   const auto t0 = std::chrono::steady_clock::now();
   const sim::Scenario sc = sim::load_scenario(opt.scenario);
-  const sim::RunResult result = sim::run_scenario(sc);
+  // Everything is written beside --out and moved in at the end (output_dir.h); an
+  // unwritable --out is refused before the run.
+  OutputDir out(opt.out, "--out");
+  const std::string staging = out.staging().string();
+  StopSignals signals;
+  sim::RunControl control;
+  control.stop = &g_stop;
+  sim::RunResult result = sim::run_scenario(sc, control);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const bool interrupted =
+      result.failure && result.failure->kind() == sim::FailureKind::interrupted;
+  if (interrupted)
+    result.failure = sim::RunError(result.failure->t(), result.failure->phase(),
+                                   sim::FailureKind::interrupted,
+                                   "interrupted by " + signal_name(g_signal));
 
-  std::error_code ec;
-  std::filesystem::create_directories(opt.out, ec);
-  if (ec || !std::filesystem::is_directory(opt.out))
-    throw InputError("--out: cannot create directory '" + opt.out + "'");
-  const std::filesystem::path dir(opt.out);
+  const std::filesystem::path dir(staging);
   write_file_atomic(dir / "trajectory.csv",
                     sim::trajectory_csv(result.trajectory, static_cast<int>(sc.model.fingers.size())));
   write_file_atomic(dir / "summary.json", summary_json(sc, result, wall).dump(2) + "\n");
@@ -118,19 +173,36 @@ int run_run(const RunOptions& opt) {
   std::printf("largest residual %.3g, smallest clearance %.4g, wall %.3f s\n", tr.max_residual,
               tr.min_clearance, wall);
   std::printf("wrote %s/trajectory.csv and summary.json\n", opt.out.c_str());
-  if (!opt.no_frames && !tr.rows.empty()) {
+  // An interrupted run is written out without its frames: the user asked it to stop.
+  const bool frames = !opt.no_frames && !tr.rows.empty() && !interrupted;
+  if (frames) {
     // Fig. 7 on a thread of its own while the frames are drawn.
     std::future<std::string> cspace = std::async(
-        std::launch::async, [&] { return write_cspace(sc.model, tr.rows, opt.out); });
-    write_frames(sc.model, tr.rows, opt.out, sc.frames, size);
+        std::launch::async, [&] { return write_cspace(sc.model, tr.rows, staging, opt.out); });
+    write_frames(sc.model, tr.rows, staging, opt.out, sc.frames, size);
     std::printf("%s", cspace.get().c_str());
   }
-  if (opt.video && !opt.no_frames && !tr.rows.empty()) write_video(opt.out);
+  if (opt.video && frames) write_video(staging, opt.out);
+  out.commit();
+  if (interrupted) {
+    std::fprintf(stderr,
+                 "fingergait: %s at t = %s in phase %d; the trajectory so far is in %s\n",
+                 result.failure->what(), format_double(result.failure->t()).c_str(),
+                 result.failure->phase(), opt.out.c_str());
+    return 130;
+  }
   if (result.failure) {
-    std::fprintf(stderr, "fingergait: run failed at t = %s in phase %d: %s\n",
+    std::fprintf(stderr, "fingergait: run failed at t = %s in phase %d (%s): %s\n",
                  format_double(result.failure->t()).c_str(), result.failure->phase(),
+                 std::string(sim::to_string(result.failure->kind())).c_str(),
                  result.failure->what());
     return 3;
+  }
+  if (g_stop.load()) {
+    // The signal came after the last step (while drawing): everything is written.
+    std::fprintf(stderr, "fingergait: %s after the run; all outputs are in %s\n",
+                 signal_name(g_signal).c_str(), opt.out.c_str());
+    return 130;
   }
   return 0;
 }

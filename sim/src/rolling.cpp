@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
 
 namespace fingergait::sim {
@@ -54,10 +55,17 @@ RollingRates rolling_rates(const FingerModel& finger, const std::array<double, 3
   const Vec2 b_c = sigma * (1.0 + r * kappa) * t_W;
   const Eigen::Vector3d b(b_c.x(), b_c.y(), (1.0 / r + kappa) * sigma);
 
+  const double kappa_sum = 1.0 / r + kappa;  // κ_f + κ_o
+  if (!(kappa_sum * curve.max_radius() >= kSingularKappa))
+    throw RollingSingularity(RollingSingularity::Kind::contact,
+                             "singular contact equation: kappa_f + kappa_o = " +
+                                 format_double(kappa_sum) + " at u = " + format_double(u));
   const FingerKinematics k = forward_kinematics(finger, q);
   const double det = k.J.determinant();
-  if (!(std::fabs(det) > 1e-12 * finger.links[0] * finger.links[1]))
-    throw std::domain_error("kinematic singularity (det J = " + std::to_string(det) + ")");
+  if (!(std::fabs(det) >= kSingularSin * finger.links[0] * finger.links[1]))
+    throw RollingSingularity(RollingSingularity::Kind::kinematic,
+                             "kinematic singularity: det J = " + format_double(det) +
+                                 " (q2 = " + format_double(q[1]) + ")");
   const Eigen::PartialPivLU<Eigen::Matrix3d> lu(k.J);
   const Eigen::Vector3d g = lu.solve(a);
   const Eigen::Vector3d h = lu.solve(b);

@@ -113,8 +113,8 @@ std::string finger_list(const std::vector<int>& fingers) {
 
 class Runner {
  public:
-  explicit Runner(const Scenario& scenario)
-      : sc_(scenario), model_(scenario.model), checker_(scenario.model) {}
+  Runner(const Scenario& scenario, const RunControl& control)
+      : sc_(scenario), model_(scenario.model), checker_(scenario.model), control_(control) {}
 
   RunResult run() {
     RunResult result;
@@ -122,6 +122,7 @@ class Runner {
     try {
       for (std::size_t p = 0; p < sc_.phases.size(); ++p) {
         phase_ = static_cast<int>(p);
+        check_stop();
         if (const auto* roll = std::get_if<RollPhase>(&sc_.phases[p]))
           run_roll(*roll);
         else
@@ -130,7 +131,7 @@ class Runner {
     } catch (const RunError& e) {
       result.failure = e;
     } catch (const std::exception& e) {
-      result.failure = RunError(state_.t, phase_, e.what());
+      result.failure = RunError(state_.t, phase_, FailureKind::solver, e.what());
     }
     if (result.failure) {
       traj_.events.push_back({result.failure->t(), result.failure->phase(),
@@ -187,7 +188,7 @@ class Runner {
     const std::vector<int> touching = touching_fingers(state_);
     const GraspReport g0 = grasp_report(model_, state_);
     if (!g0.fc)
-      throw RunError(t0, phase_,
+      throw RunError(t0, phase_, FailureKind::force_closure,
                      "roll starts without force closure of the fingers in touch " +
                          finger_list(touching));
     const ObjectMotion motion{state_.X_WO, t0, roll.duration, roll.rotation, roll.center,
@@ -224,8 +225,17 @@ class Runner {
       for (std::size_t k = 0; k < touching.size(); ++k) {
         const auto i = static_cast<std::size_t>(touching[k]);
         const std::array<double, 3> q{y[3 + 3 * i], y[4 + 3 * i], y[5 + 3 * i]};
-        const RollingRates r = rolling_rates(model_.fingers[i], q, curve,
-                                             y[contact_offset + 2 * k], X, V, roll.rolling_weight);
+        RollingRates r;
+        try {
+          r = rolling_rates(model_.fingers[i], q, curve, y[contact_offset + 2 * k], X, V,
+                            roll.rolling_weight);
+        } catch (const RollingSingularity& e) {
+          throw RunError(t, phase_,
+                         e.kind() == RollingSingularity::Kind::contact
+                             ? FailureKind::singular_contact
+                             : FailureKind::kinematic_singularity,
+                         "finger " + std::to_string(i + 1) + ": " + e.what());
+        }
         for (int j = 0; j < 3; ++j) ydot[3 + 3 * i + static_cast<std::size_t>(j)] = r.qdot[static_cast<std::size_t>(j)];
         ydot[contact_offset + 2 * k] = r.udot;
         ydot[contact_offset + 2 * k + 1] = r.psidot;
@@ -267,28 +277,50 @@ class Runner {
                          : OdeOptions::Method::adams;
     options.rtol = model_.integrator.rtol;
     options.atol = model_.integrator.atol;
-    options.max_steps = model_.integrator.max_steps;
     options.stop_time = t_end;
+    options.min_step = model_.integrator.min_step;
+    options.max_step = model_.integrator.max_step;
+    options.max_error_test_failures = model_.integrator.max_error_test_failures;
+    options.max_convergence_failures = model_.integrator.max_convergence_failures;
+    options.max_nonlinear_iterations = model_.integrator.max_nonlinear_iterations;
     std::optional<OdeIntegrator> ode;
     try {
       ode.emplace(rhs, t0, y0, options);
       ode->set_roots(roots, g);
     } catch (const std::exception& e) {
-      throw RunError(t0, phase_, e.what());
+      throw RunError(t0, phase_, FailureKind::solver, std::string("CVODE: ") + e.what());
     }
     const double clearance0 = clearance_now();
     if (clearance0 <= model_.clearance_threshold)
-      throw RunError(t0, phase_, "roll starts with clearance " + format_double(clearance0) +
+      throw RunError(t0, phase_, FailureKind::interference, "roll starts with clearance " + format_double(clearance0) +
                                      " at or below the threshold (" + last_closest_ + ")");
     log_row(PhaseKind::roll, at_start, clearance0);
 
     std::string cause;
+    const auto account = [&] {
+      traj_.steps += ode->num_steps();
+      traj_.rhs_evals += ode->num_rhs_evals();
+    };
     while (cause.empty()) {
+      check_stop();
+      if (ode->num_steps() >= model_.integrator.max_steps) {
+        account();
+        throw RunError(state_.t, phase_, FailureKind::solver,
+                       "CVODE: too much work: integrator.max_steps = " +
+                           std::to_string(model_.integrator.max_steps) +
+                           " steps taken in this roll before t = " + format_double(t_end));
+      }
       StepResult r;
       try {
         r = ode->step(t_end);
+      } catch (const RunError& e) {
+        // From the right-hand side at a trial time: the run ends at the last accepted step.
+        account();
+        throw RunError(state_.t, phase_, e.kind(),
+                       std::string(e.what()) + " (rates at t = " + format_double(e.t()) + ")");
       } catch (const std::exception& e) {
-        throw RunError(state_.t, phase_, std::string("CVODE: ") + e.what());
+        account();
+        throw RunError(state_.t, phase_, FailureKind::solver, std::string("CVODE: ") + e.what());
       }
       state_.t = r.t;
       unpack(ode->y(), state_);
@@ -310,8 +342,7 @@ class Runner {
     }
     traj_.events.push_back({state_.t, phase_, cause});
     traj_.phases.back().t_end = state_.t;
-    traj_.steps += ode->num_steps();
-    traj_.rhs_evals += ode->num_rhs_evals();
+    account();
   }
 
   // The IK solution with the requested elbow sign, if reachable.
@@ -416,7 +447,7 @@ class Runner {
       State without = state_;
       without.contacts[fi].touching = false;
       if (!grasp_report(model_, without).fc)
-        throw RunError(t0, phase_, "cannot lift finger " + std::to_string(f + 1) +
+        throw RunError(t0, phase_, FailureKind::force_closure, "cannot lift finger " + std::to_string(f + 1) +
                                        ": the remaining contacts " +
                                        finger_list(touching_fingers(without)) +
                                        " are not force-closure");
@@ -434,7 +465,8 @@ class Runner {
       const Vec2 n_W = rotate(X_WO.theta, model_.curve->inward_normal(state_.contacts[fi].u));
       if (!straight_segment(finger, k.tip_centre(), k.tip_centre() - gait.lift * n_W, k.phi[2],
                             q_start[1] >= 0 ? 1 : -1, gait.samples, lift))
-        throw RunError(t0, phase_, who + ": the lift leaves the finger's workspace");
+        throw RunError(t0, phase_, FailureKind::unreachable,
+                       who + ": the lift leaves the finger's workspace");
       q_lifted = lift.back();
     }
     // Approach: from above the new contact along its normal, or straight to the parking
@@ -447,7 +479,9 @@ class Runner {
       State others = state_;
       others.contacts[fi].touching = false;
       const auto placed = choose_placement(model_, checker_, others, f, u, gait.target);
-      if (!placed) throw RunError(t0, phase_, who + ": u = " + format_double(u) + " is out of reach");
+      if (!placed)
+        throw RunError(t0, phase_, FailureKind::unreachable,
+                       who + ": u = " + format_double(u) + " is out of reach");
       landing = placed->second;
       const double phi3 = forward_kinematics(finger, placed->first).phi[2];
       const int elbow = placed->first[1] >= 0 ? 1 : -1;
@@ -455,10 +489,13 @@ class Runner {
       const Vec2 to = transform(X_WO, model_.curve->point(u)) - r * n_W;
       const Vec2 from = to - gait.lift * n_W;
       const auto above = ik_elbow(finger, from, phi3, elbow);
-      if (!above) throw RunError(t0, phase_, who + ": the approach point is out of reach");
+      if (!above)
+        throw RunError(t0, phase_, FailureKind::unreachable,
+                       who + ": the approach point is out of reach");
       q_goal = *above;
       if (!straight_segment(finger, from, to, phi3, elbow, gait.samples, approach))
-        throw RunError(t0, phase_, who + ": the approach leaves the finger's workspace");
+        throw RunError(t0, phase_, FailureKind::unreachable,
+                       who + ": the approach leaves the finger's workspace");
     } else {
       q_goal = *gait.target.joints;
     }
@@ -483,7 +520,9 @@ class Runner {
     std::vector<Sample> samples;
     for (const auto& q : lift) {
       const ClearanceReport c = clearance_at(q, true);
-      if (!(c.clearance > 0.0)) throw RunError(t0, phase_, who + ": the lift interferes (" + c.closest + ")");
+      if (!(c.clearance > 0.0))
+        throw RunError(t0, phase_, FailureKind::interference,
+                       who + ": the lift interferes (" + c.closest + ")");
       samples.push_back({q, c.clearance});
     }
     std::string blocked;
@@ -505,16 +544,20 @@ class Runner {
       }
     }
     if (!transferred)
-      throw RunError(t0, phase_, who + ": no interference-free path found (" + blocked + ")");
+      throw RunError(t0, phase_, FailureKind::interference,
+                     who + ": no interference-free path found (" + blocked + ")");
     for (const auto& q : approach) {
       const ClearanceReport c = clearance_at(q, true);
-      if (!(c.clearance > 0.0)) throw RunError(t0, phase_, who + ": the approach interferes (" + c.closest + ")");
+      if (!(c.clearance > 0.0))
+        throw RunError(t0, phase_, FailureKind::interference,
+                       who + ": the approach interferes (" + c.closest + ")");
       samples.push_back({q, c.clearance});
     }
 
     traj_.events.push_back(
         {t0, phase_, (at_start[fi].touching ? "lift finger " : "move finger ") + std::to_string(f + 1)});
     for (std::size_t k = 0; k < samples.size(); ++k) {
+      check_stop();
       state_.t = t0 + gait.duration * static_cast<double>(k + 1) / static_cast<double>(samples.size());
       state_.q[fi] = samples[k].q;
       const bool last = k + 1 == samples.size();
@@ -530,9 +573,16 @@ class Runner {
     traj_.phases.back().t_end = state_.t;
   }
 
+  // Ends the run at this point when the caller asked it to stop.
+  void check_stop() const {
+    if (control_.stop != nullptr && control_.stop->load(std::memory_order_relaxed))
+      throw RunError(state_.t, phase_, FailureKind::interrupted, "interrupted");
+  }
+
   const Scenario& sc_;
   const Model& model_;
   InterferenceChecker checker_;
+  RunControl control_;
   State state_;
   int phase_ = 0;
   Trajectory traj_;
@@ -541,8 +591,28 @@ class Runner {
 
 }  // namespace
 
-RunError::RunError(double t, int phase, const std::string& cause)
-    : std::runtime_error(cause), t_(t), phase_(phase) {}
+std::string_view to_string(FailureKind kind) {
+  switch (kind) {
+    case FailureKind::solver:
+      return "solver";
+    case FailureKind::singular_contact:
+      return "singular_contact";
+    case FailureKind::kinematic_singularity:
+      return "kinematic_singularity";
+    case FailureKind::unreachable:
+      return "unreachable";
+    case FailureKind::interference:
+      return "interference";
+    case FailureKind::force_closure:
+      return "force_closure";
+    case FailureKind::interrupted:
+      return "interrupted";
+  }
+  return "?";
+}
+
+RunError::RunError(double t, int phase, FailureKind kind, const std::string& cause)
+    : std::runtime_error(cause), t_(t), phase_(phase), kind_(kind) {}
 
 State initial_state(const Scenario& sc) {
   State s;
@@ -589,6 +659,8 @@ State initial_state(const Scenario& sc) {
   return s;
 }
 
-RunResult run_scenario(const Scenario& scenario) { return Runner(scenario).run(); }
+RunResult run_scenario(const Scenario& scenario, const RunControl& control) {
+  return Runner(scenario, control).run();
+}
 
 }  // namespace fingergait::sim

@@ -187,6 +187,15 @@ OdeIntegrator::OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
     throw std::invalid_argument("OdeIntegrator: rtol and atol must be positive and finite, "
                                 "max_steps positive");
   }
+  if (!(options.min_step >= 0.0) || !(options.max_step >= 0.0) || !std::isfinite(options.min_step) ||
+      !std::isfinite(options.max_step) ||
+      (options.max_step > 0.0 && options.min_step > options.max_step) ||
+      options.max_error_test_failures < 1 || options.max_convergence_failures < 1 ||
+      options.max_nonlinear_iterations < 1) {
+    throw std::invalid_argument("OdeIntegrator: min_step and max_step must be finite and "
+                                "0 <= min_step <= max_step (0: none), the failure and iteration "
+                                "limits at least 1");
+  }
   if (!f) throw std::invalid_argument("OdeIntegrator: no right-hand side");
 
   // Create the SUNDIALS objects and copy y0 in.
@@ -203,6 +212,11 @@ OdeIntegrator::OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
   d.check(CVodeSetUserData(mem, &d), "CVodeSetUserData");
   d.check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
   d.check(CVodeSetMaxNumSteps(mem, options.max_steps), "CVodeSetMaxNumSteps");
+  if (options.min_step > 0.0) d.check(CVodeSetMinStep(mem, options.min_step), "CVodeSetMinStep");
+  if (options.max_step > 0.0) d.check(CVodeSetMaxStep(mem, options.max_step), "CVodeSetMaxStep");
+  d.check(CVodeSetMaxErrTestFails(mem, options.max_error_test_failures), "CVodeSetMaxErrTestFails");
+  d.check(CVodeSetMaxConvFails(mem, options.max_convergence_failures), "CVodeSetMaxConvFails");
+  d.check(CVodeSetMaxNonlinIters(mem, options.max_nonlinear_iterations), "CVodeSetMaxNonlinIters");
   d.check(CVodeSetLinearSolver(mem, d.ls.get(), d.A.get()), "CVodeSetLinearSolver");
   if (std::isfinite(options.stop_time)) set_stop_time(options.stop_time);
 }

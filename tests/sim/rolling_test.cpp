@@ -97,5 +97,41 @@ TEST(RollingRates, MinimisesJointSpeed) {
   }
 }
 
+// The two places where the rates are undefined throw RollingSingularity with their kind.
+TEST(RollingRates, SingularitiesAreReportedWithTheirKind) {
+  // κ_o = 0 at the flat point u = 0 of the superellipse |x/2|^4 + |y/2|^4 = 1 and a tip so
+  // large that κ_f = 1/r is negligible: κ_f + κ_o ≈ 0.
+  const auto flat = make_superellipse(2.0, 2.0, 4.0);
+  ASSERT_LT(std::fabs(flat->curvature(0.0)), 1e-12);
+  FingerModel f;
+  f.X_WB = Pose2{Vec2(0.0, 0.0), 0.0};
+  f.links = {3.0, 3.0, 2.0};
+  f.tip_radius = 1e12;
+  const std::array<double, 3> q{0.3, 1.0, -0.4};
+  const Twist2 V{0.1, Vec2(0.0, 0.0)};
+  try {
+    rolling_rates(f, q, *flat, 0.0, Pose2{}, V, 0.0);
+    ADD_FAILURE() << "no exception";
+  } catch (const RollingSingularity& e) {
+    EXPECT_EQ(e.kind(), RollingSingularity::Kind::contact);
+    EXPECT_NE(std::string(e.what()).find("kappa_f + kappa_o"), std::string::npos) << e.what();
+  }
+  // A normal tip there is fine.
+  f.tip_radius = 0.7;
+  EXPECT_NO_THROW(rolling_rates(f, q, *flat, 0.0, Pose2{}, V, 0.0));
+
+  // q_2 = 0: the arm is straight, det J_q = l_1 l_2 sin q_2 = 0.
+  const auto disk = make_circle(2.0);
+  try {
+    rolling_rates(f, {0.3, 0.0, -0.4}, *disk, 1.0, Pose2{}, V, 0.0);
+    ADD_FAILURE() << "no exception";
+  } catch (const RollingSingularity& e) {
+    EXPECT_EQ(e.kind(), RollingSingularity::Kind::kinematic);
+    EXPECT_NE(std::string(e.what()).find("kinematic singularity"), std::string::npos) << e.what();
+  }
+  // Just off the threshold it is not.
+  EXPECT_NO_THROW(rolling_rates(f, {0.3, 2.0 * kSingularSin, -0.4}, *disk, 1.0, Pose2{}, V, 0.0));
+}
+
 }  // namespace
 }  // namespace fingergait::sim

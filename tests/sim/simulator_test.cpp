@@ -471,5 +471,83 @@ TEST(Simulator, KinematicSingularityDuringARollIsReturnedAsFailure) {
   for (const TrajectoryRow& row : tr.rows) EXPECT_TRUE(std::isfinite(row.X_WO.theta));
 }
 
+// ---------------------------------------------------------------------------------------
+// 7. Faults provoked on purpose (issue 5): each ends the run with its kind, the time, the
+// phase and the cause, and the trajectory up to that instant is complete and valid.
+
+// Every row finite, times non-decreasing, the failure at the last row's time.
+void expect_valid_up_to_failure(const RunResult& res) {
+  ASSERT_TRUE(res.failure);
+  const Trajectory& tr = res.trajectory;
+  ASSERT_FALSE(tr.rows.empty());
+  double t = -1.0;
+  for (const TrajectoryRow& row : tr.rows) {
+    EXPECT_GE(row.t, t);
+    t = row.t;
+    EXPECT_TRUE(std::isfinite(row.X_WO.p.x()) && std::isfinite(row.X_WO.p.y()) &&
+                std::isfinite(row.X_WO.theta));
+    for (const auto& q : row.q)
+      for (const double v : q) EXPECT_TRUE(std::isfinite(v));
+    EXPECT_TRUE(std::isfinite(row.residual));
+    EXPECT_LT(row.residual, 1e-6);
+  }
+  EXPECT_EQ(res.failure->t(), tr.rows.back().t);
+  EXPECT_EQ(res.final_state.t, tr.rows.back().t);
+  ASSERT_FALSE(tr.events.empty());
+  EXPECT_EQ(tr.events.back().cause, std::string("failure: ") + res.failure->what());
+  EXPECT_EQ(tr.events.back().phase, res.failure->phase());
+  ASSERT_FALSE(tr.phases.empty());
+  EXPECT_EQ(tr.phases.back().t_end, res.failure->t());
+}
+
+TEST(SimulatorFaults, TooMuchWork) {
+  Scenario sc = circle_roll();
+  sc.model.integrator.max_steps = 5;
+  const RunResult res = run_scenario(sc);
+  expect_valid_up_to_failure(res);
+  EXPECT_EQ(res.failure->kind(), FailureKind::solver);
+  EXPECT_EQ(res.failure->phase(), 0);
+  EXPECT_NE(std::string(res.failure->what()).find("too much work"), std::string::npos)
+      << res.failure->what();
+  EXPECT_EQ(res.trajectory.rows.size(), 6u);  // the start and 5 steps
+  EXPECT_EQ(res.trajectory.steps, 5);
+}
+
+TEST(SimulatorFaults, RepeatedErrorTestFailures) {
+  // Steps may not shrink below 0.05 s while the tolerance asks for much smaller ones.
+  Scenario sc = circle_roll();
+  sc.model.integrator.rtol = 1e-12;
+  sc.model.integrator.atol = 1e-14;
+  sc.model.integrator.min_step = 0.05;
+  sc.model.integrator.max_nonlinear_iterations = 50;  // the corrector converges; the error test fails
+  const RunResult res = run_scenario(sc);
+  expect_valid_up_to_failure(res);
+  EXPECT_EQ(res.failure->kind(), FailureKind::solver);
+  EXPECT_NE(std::string(res.failure->what()).find("CV_ERR_FAILURE"), std::string::npos)
+      << res.failure->what();
+}
+
+TEST(SimulatorFaults, RepeatedConvergenceFailures) {
+  Scenario sc = circle_roll();
+  sc.model.integrator.method = IntegratorSettings::Method::bdf;
+  sc.model.integrator.min_step = 0.2;
+  sc.model.integrator.max_nonlinear_iterations = 1;
+  sc.model.integrator.max_convergence_failures = 1;
+  const RunResult res = run_scenario(sc);
+  expect_valid_up_to_failure(res);
+  EXPECT_EQ(res.failure->kind(), FailureKind::solver);
+  EXPECT_NE(std::string(res.failure->what()).find("CV_CONV_FAILURE"), std::string::npos)
+      << res.failure->what();
+}
+
+TEST(SimulatorFaults, KinematicSingularityHasItsKind) {
+  Scenario sc = circle_roll();
+  sc.model.curve = make_ellipse(2.4, 2.0);
+  sc.phases = {roll(90.0)};
+  const RunResult res = run_scenario(sc);
+  expect_valid_up_to_failure(res);
+  EXPECT_EQ(res.failure->kind(), FailureKind::kinematic_singularity) << res.failure->what();
+}
+
 }  // namespace
 }  // namespace fingergait::sim

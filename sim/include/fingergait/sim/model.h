@@ -39,7 +39,13 @@ struct IntegratorSettings {
   Method method = Method::adams;
   double rtol = 1e-10;
   double atol = 1e-12;
-  long max_steps = 200000;  // per phase
+  long max_steps = 200000;  // per roll phase; more ends the run ("too much work")
+  // CVODE's step-size bounds (0: none) and its per-step failure and iteration limits.
+  double min_step = 0.0;
+  double max_step = 0.0;
+  int max_error_test_failures = 7;
+  int max_convergence_failures = 10;
+  int max_nonlinear_iterations = 3;
 };
 
 struct Model {

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
+#include <string>
 
 #include "fingergait/contact/pose.h"
 #include "fingergait/core/curve.h"
@@ -39,7 +41,24 @@ struct ObjectMotion {
 // resolved by minimising |q̇|² + w (σ u̇)² (w = rolling_weight ≥ 0):
 //   u̇ = −(g · h) / (h · h + w σ²).
 // The contact on the tip moves by (C.2): r ψ̇ = ds_f/dt = −σ u̇.
-// Throws std::domain_error at a kinematic singularity (|det J_q| below 1e-12 l_1 l_2).
+// The rates are undefined where J_q is singular or where the rolling term vanishes:
+//   det J_q = l_1 l_2 sin q_2 ≈ 0   (throws RollingSingularity, kinematic), and
+//   κ_f + κ_o = 1/r + κ_o ≈ 0        (b = 0: throws RollingSingularity, contact),
+// the first when |sin q_2| < kSingularSin, the second when (κ_f + κ_o) ρ < kSingularKappa
+// with ρ the curve's largest radius.
+inline constexpr double kSingularSin = 1e-9;
+inline constexpr double kSingularKappa = 1e-9;
+
+class RollingSingularity : public std::domain_error {
+ public:
+  enum class Kind { kinematic, contact };
+  RollingSingularity(Kind kind, const std::string& what) : std::domain_error(what), kind_(kind) {}
+  Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
 struct RollingRates {
   std::array<double, 3> qdot{};
   double udot = 0.0;

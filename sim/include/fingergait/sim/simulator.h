@@ -2,26 +2,43 @@
 // test and the interference check at every step (section 7 of the paper).
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/trajectory.h"
 
 namespace fingergait::sim {
 
-// A failure during a run (numerical or geometric): the time, the phase and the cause.
+// Why a run stopped early. The names (to_string) are summary.json's "failure"."kind".
+enum class FailureKind {
+  solver,                 // CVODE: too much work, repeated error-test or convergence failures
+  singular_contact,       // κ_f + κ_o near 0: the contact equations cannot be solved for u̇
+  kinematic_singularity,  // a finger's Jacobian of (c, φ_3) is singular (det J_q ≈ 0)
+  unreachable,            // an inverse-kinematics target is out of the finger's reach
+  interference,           // bodies that must not touch come closer than allowed
+  force_closure,          // a roll or a lift without force closure of the fingers in touch
+  interrupted,            // RunControl::stop was set (SIGINT or SIGTERM in the CLI)
+};
+std::string_view to_string(FailureKind kind);
+
+// A failure during a run (numerical or geometric): the time, the phase, the kind and the
+// cause.
 class RunError : public std::runtime_error {
  public:
-  RunError(double t, int phase, const std::string& cause);
+  RunError(double t, int phase, FailureKind kind, const std::string& cause);
   double t() const { return t_; }
   int phase() const { return phase_; }
+  FailureKind kind() const { return kind_; }
 
  private:
   double t_;
   int phase_;
+  FailureKind kind_;
 };
 
 // The initial state of a scenario: the object at its initial pose, each finger in contact
@@ -35,8 +52,15 @@ struct RunResult {
   std::optional<RunError> failure;  // the run stopped early; the trajectory is kept
 };
 
+// What a caller can do to a run from outside: `stop`, when set (from a signal handler or
+// another thread), ends the run at its next step with FailureKind::interrupted.
+struct RunControl {
+  const std::atomic<bool>* stop = nullptr;
+};
+
 // Runs every phase. Never throws for a failure during the run: it is returned in
-// `failure` with the trajectory up to that instant.
-RunResult run_scenario(const Scenario& scenario);
+// `failure` with the trajectory up to that instant (every row complete; the failed phase
+// ends at the failure's time, and an event "failure: CAUSE" records it).
+RunResult run_scenario(const Scenario& scenario, const RunControl& control = {});
 
 }  // namespace fingergait::sim

@@ -118,6 +118,11 @@ struct OdeOptions {
   double atol = 1e-10;
   long max_steps = 100000;      // CVodeSetMaxNumSteps, per call of step()/advance()
   double stop_time = std::numeric_limits<double>::infinity();  // CVodeSetStopTime if finite
+  double min_step = 0.0;        // CVodeSetMinStep (0: none)
+  double max_step = 0.0;        // CVodeSetMaxStep (0: none)
+  int max_error_test_failures = 7;   // CVodeSetMaxErrTestFails, per step
+  int max_convergence_failures = 10;  // CVodeSetMaxConvFails, per step
+  int max_nonlinear_iterations = 3;   // CVodeSetMaxNonlinIters, per nonlinear solve
 };
 
 enum class StepStatus { success, stop_time, root };

@@ -1,0 +1,89 @@
+#include "output_dir.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <system_error>
+#include <vector>
+
+#include "fingergait/core/error.h"
+
+namespace fingergait::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// 'PATH' (built up in place: GCC 12's -Wrestrict misfires on "'" + string).
+std::string quoted(const fs::path& p) {
+  std::string s(1, '\'');
+  s += p.string();
+  s += '\'';
+  return s;
+}
+
+}  // namespace
+
+OutputDir::OutputDir(fs::path dir, std::string flag) : dir_(std::move(dir)), flag_(std::move(flag)) {
+  const std::string shown = quoted(dir_);
+  if (dir_.empty()) throw InputError(flag_ + ": empty directory name");
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir_, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw InputError(flag_ + ": " + shown + " exists and is not a directory");
+  // The name without a trailing separator ("out/" is "out").
+  fs::path clean = dir_.lexically_normal();
+  if (!clean.has_filename()) clean = clean.parent_path();
+  fs::path parent = clean.parent_path();
+  if (parent.empty()) parent = ".";
+  const std::string name = clean.filename().string();
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent))
+    throw InputError(flag_ + ": cannot create directory " + shown + ": cannot make '" +
+                     parent.string() + "'" + (ec ? ": " + ec.message() : ""));
+  std::string leaf(".");
+  leaf.append(name == "." || name == ".." ? std::string("out") : name);
+  leaf.append(".tmp-XXXXXX");
+  const std::string pattern = (parent / leaf).string();
+  std::vector<char> buffer(pattern.begin(), pattern.end());
+  buffer.push_back('\0');
+  if (::mkdtemp(buffer.data()) == nullptr)
+    throw InputError(flag_ + ": cannot write beside " + shown + ": " + std::strerror(errno));
+  staging_ = fs::path(buffer.data());
+}
+
+OutputDir::~OutputDir() {
+  if (committed_) return;
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+}
+
+void OutputDir::commit() {
+  const std::string shown = quoted(dir_);
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec || !fs::is_directory(dir_))
+    throw InputError(flag_ + ": cannot create directory " + shown +
+                     (ec ? ": " + ec.message() : ""));
+  std::vector<fs::directory_entry> entries;  // listed first: the loop renames into staging
+  for (const fs::directory_entry& entry : fs::directory_iterator(staging_)) entries.push_back(entry);
+  for (const fs::directory_entry& entry : entries) {
+    const fs::path target = dir_ / entry.path().filename();
+    if (entry.is_directory() && fs::is_directory(fs::symlink_status(target))) {
+      // Swap the old directory out (into staging, removed below), the new one in.
+      const fs::path old = staging_ / (".old-" + entry.path().filename().string());
+      fs::rename(target, old, ec);
+      if (!ec) fs::rename(entry.path(), target, ec);
+    } else {
+      fs::rename(entry.path(), target, ec);
+    }
+    if (ec)
+      throw InputError(flag_ + ": cannot move '" + entry.path().filename().string() + "' into " +
+                       shown + ": " + ec.message());
+  }
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+  committed_ = true;
+}
+
+}  // namespace fingergait::cli
