@@ -30,6 +30,27 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(cli)
 
+# The installed package: find_package(fingergait) gives fingergait::core, ::contact, ::sim
+# and ::render (tests/consumer builds against it; scripts/check_package.sh). The libraries
+# are static, so their private link dependencies are in the export too, as
+# $<LINK_ONLY:...>: the two interface targets of FingergaitDependencies.cmake go along as
+# fingergait::gmp and fingergait::gl_headers (system paths only), and fingergaitConfig.cmake
+# finds every package the four targets name.
+set_target_properties(fingergait_gmp PROPERTIES EXPORT_NAME gmp)
+set_target_properties(fingergait_gl_headers PROPERTIES EXPORT_NAME gl_headers)
+install(TARGETS fingergait_gmp fingergait_gl_headers EXPORT fingergaitTargets)
+set(FINGERGAIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fingergait)
+install(EXPORT fingergaitTargets NAMESPACE fingergait:: DESTINATION ${FINGERGAIT_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/fingergaitConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/fingergaitConfig.cmake INSTALL_DESTINATION ${FINGERGAIT_CMAKE_DIR})
+# 0.x: a new minor version may break the interface.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/fingergaitConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/fingergaitConfig.cmake
+              ${PROJECT_BINARY_DIR}/fingergaitConfigVersion.cmake
+        DESTINATION ${FINGERGAIT_CMAKE_DIR})
+
 if(FINGERGAIT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -21,7 +21,10 @@ endfunction()
 
 # fingergait_add_library(<name> SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
 # A module library fingergait_<name> with the alias fingergait::<name>; its public
-# headers live in <module>/include/fingergait/<name>/.
+# headers live in <module>/include/fingergait/<name>/. The library and those headers are
+# installed, the library into the export set fingergaitTargets as fingergait::<name>
+# (the package config of the top-level CMakeLists.txt).
+include(GNUInstallDirs)
 function(fingergait_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(fingergait_${name} ${ARG_SOURCES})
@@ -29,7 +32,12 @@ function(fingergait_add_library name)
   set_target_properties(fingergait_${name} PROPERTIES EXPORT_NAME ${name})
   target_include_directories(fingergait_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:include>)
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(fingergait_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   fingergait_target_defaults(fingergait_${name})
+  install(TARGETS fingergait_${name} EXPORT fingergaitTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The installed package, checked the way another project uses it: installs a configured and
+# built fingergait build directory into a fresh prefix inside it, builds tests/consumer
+# against that prefix alone (find_package(fingergait) through CMAKE_PREFIX_PATH) and runs it
+# on scenarios/circle_roll.yaml. Also checks that no installed CMake file names the source
+# or build tree, and that the installed program runs.
+#
+#   scripts/check_package.sh [BUILD]     # BUILD: default build-ci
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=$(realpath "${1:-build-ci}")
+work=$build/package
+prefix=$work/prefix
+consumer=$work/consumer
+
+rm -rf "$work"
+cmake --install "$build" --prefix "$prefix" >/dev/null
+cmake_dir=$prefix/lib/cmake/fingergait
+for f in fingergaitConfig.cmake fingergaitConfigVersion.cmake fingergaitTargets.cmake; do
+  [[ -f $cmake_dir/$f ]] || { echo "check_package: $cmake_dir/$f not installed" >&2; exit 1; }
+done
+# The prefix lives inside the build tree, so an absolute path into it would leak too.
+if leaks=$(grep -rlF -e "$PWD" -e "$build" "$cmake_dir" "$prefix/include"); then
+  echo "check_package: installed files name the source or build tree:" >&2
+  echo "$leaks" >&2
+  exit 1
+fi
+
+cmake -S tests/consumer -B "$consumer" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >/dev/null
+found=$(sed -n 's/^fingergait_DIR:PATH=//p' "$consumer/CMakeCache.txt")
+if [[ $found != "$cmake_dir" ]]; then
+  echo "check_package: the consumer found fingergait in '$found', not in $cmake_dir" >&2
+  exit 1
+fi
+cmake --build "$consumer" -j"$(nproc)" >/dev/null
+"$consumer/fingergait_consumer" scenarios/circle_roll.yaml "$consumer/out"
+"$prefix/bin/fingergait" fc --object ellipse:4,2.5 --mu 0.3 --contacts 0,3.14159,1.5 --json \
+  >/dev/null
+echo "check_package: the package installed in $prefix builds and runs tests/consumer"
