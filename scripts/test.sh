@@ -1,18 +1,28 @@
 #!/usr/bin/env bash
-# The whole test suite: a warnings-as-errors Release build and an address + undefined
-# behaviour sanitizer build, each running every ctest test.
+# The whole test suite: a warnings-as-errors Release build (-O2) and an address + undefined
+# behaviour sanitizer build, each running every ctest test; the installed package checked
+# with tests/consumer; and an -O0 build held to the determinism hashes of the -O2 build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
 jobs=$(nproc)
 
-cmake -S . -B build-ci -DCMAKE_BUILD_TYPE=Release -DFINGERGAIT_WERROR=ON >/dev/null
+cmake -S . -B build-ci -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" \
+      -DFINGERGAIT_WERROR=ON >/dev/null
 cmake --build build-ci -j"$jobs"
 ctest --test-dir build-ci --output-on-failure -j"$jobs"
+scripts/check_package.sh build-ci
+
+# The determinism contract at -O0: only the program, against the hashes the -O2 build met.
+cmake -S . -B build-O0 -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 \
+      -DFINGERGAIT_WERROR=ON -DFINGERGAIT_BUILD_BENCH=OFF >/dev/null
+cmake --build build-O0 -j"$jobs" --target fingergait
+ctest --test-dir build-O0 --output-on-failure -R '^determinism_hashes$'
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFINGERGAIT_WERROR=ON \
       -DFINGERGAIT_SANITIZE=ON -DFINGERGAIT_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
-echo "test.sh: all tests passed (Release -Werror and ASan/UBSan)"
+echo "test.sh: all tests passed (Release -O2 -Werror, the installed package, -O0 determinism," \
+     "ASan/UBSan)"
