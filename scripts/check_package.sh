@@ -2,8 +2,9 @@
 # The installed package, checked the way another project uses it: installs a configured and
 # built fingergait build directory into a fresh prefix inside it, builds tests/consumer
 # against that prefix alone (find_package(fingergait) through CMAKE_PREFIX_PATH) and runs it
-# on scenarios/circle_roll.yaml. Also checks that no installed CMake file names the source
-# or build tree, and that the installed program runs.
+# on scenarios/circle_roll.yaml. Also checks that no installed file names the source or build
+# tree, that installed headers include only installed headers, and that the installed
+# program runs.
 #
 #   scripts/check_package.sh [BUILD]     # BUILD: default build-ci
 set -euo pipefail
@@ -25,6 +26,15 @@ if leaks=$(grep -rlF -e "$PWD" -e "$build" "$cmake_dir" "$prefix/include"); then
   echo "$leaks" >&2
   exit 1
 fi
+
+# Every header an installed header includes by a quoted path is installed too (none reaches
+# into a module's src/).
+while read -r header included; do
+  if [[ ! -f $prefix/include/$included ]]; then
+    echo "check_package: ${header#"$prefix"/} includes $included, which is not installed" >&2
+    exit 1
+  fi
+done < <(grep -rHo '^#include "[^"]*"' "$prefix/include" | sed 's/:#include "\(.*\)"$/ \1/')
 
 cmake -S tests/consumer -B "$consumer" -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >/dev/null
