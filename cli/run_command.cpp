@@ -3,18 +3,20 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
-#include <csignal>
-#include <signal.h>
-#include <cstring>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <future>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
+
+#include <signal.h>
 
 #include "commands.h"
 #include "output_dir.h"
@@ -139,15 +141,14 @@ int run_run(const RunOptions& opt) {
   const std::string staging = out.staging().string();
   StopSignals signals;
   sim::RunControl control;
-  control.stop = &g_stop;
-  sim::RunResult result = sim::run_scenario(sc, control);
+  control.stop = []() -> std::optional<std::string> {
+    if (!g_stop.load(std::memory_order_relaxed)) return std::nullopt;
+    return "interrupted by " + signal_name(g_signal);
+  };
+  const sim::RunResult result = sim::run_scenario(sc, control);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool interrupted =
       result.failure && result.failure->kind() == sim::FailureKind::interrupted;
-  if (interrupted)
-    result.failure = sim::RunError(result.failure->t(), result.failure->phase(),
-                                   sim::FailureKind::interrupted,
-                                   "interrupted by " + signal_name(g_signal));
 
   const std::filesystem::path dir(staging);
   write_file_atomic(dir / "trajectory.csv",

@@ -575,8 +575,9 @@ class Runner {
 
   // Ends the run at this point when the caller asked it to stop.
   void check_stop() const {
-    if (control_.stop != nullptr && control_.stop->load(std::memory_order_relaxed))
-      throw RunError(state_.t, phase_, FailureKind::interrupted, "interrupted");
+    if (!control_.stop) return;
+    if (std::optional<std::string> cause = control_.stop())
+      throw RunError(state_.t, phase_, FailureKind::interrupted, *cause);
   }
 
   const Scenario& sc_;

@@ -9,3 +9,12 @@ if(FINGERGAIT_SANITIZE)
   set_tests_properties(cli_cli_test PROPERTIES
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
 endif()
+# Faults, signals and staged outputs of `fingergait run` (exit codes 3 and 130).
+fingergait_add_test(run_faults_test.cpp LIBS fingergait::sim nlohmann_json::nlohmann_json
+                    fingergait_test_process)
+target_compile_definitions(cli_run_faults_test PRIVATE FINGERGAIT_EXE="$<TARGET_FILE:fingergait>")
+add_dependencies(cli_run_faults_test fingergait)
+if(FINGERGAIT_SANITIZE)
+  set_tests_properties(cli_run_faults_test PROPERTIES
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
+endif()

@@ -349,9 +349,10 @@ TEST(Video, WithFfmpegWritesBothFilesThroughTemporaryNames) {
   EXPECT_EQ(slurp(out / "motion.mp4"), "video\n");
   EXPECT_EQ(slurp(out / "motion.gif"), "video\n");
   const std::string calls = slurp(log);
-  EXPECT_NE(calls.find("-framerate 10 -i " + (out / "frames" / "frame_%04d.png").string()),
-            std::string::npos)
+  // ffmpeg reads the frames in the staging directory beside --out (cli/output_dir.h).
+  EXPECT_NE(calls.find("-framerate 10 -i " + (tmp / ".run.tmp-").string()), std::string::npos)
       << calls;
+  EXPECT_NE(calls.find("/frames/frame_%04d.png "), std::string::npos) << calls;
   EXPECT_NE(calls.find("-c:v libx264"), std::string::npos) << calls;
   EXPECT_NE(calls.find("-c:v mpeg4"), std::string::npos) << calls;
   EXPECT_NE(calls.find("-pix_fmt yuv420p"), std::string::npos) << calls;

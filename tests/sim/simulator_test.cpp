@@ -549,5 +549,33 @@ TEST(SimulatorFaults, KinematicSingularityHasItsKind) {
   EXPECT_EQ(res.failure->kind(), FailureKind::kinematic_singularity) << res.failure->what();
 }
 
+TEST(SimulatorFaults, StopEndsTheRunAtTheNextStep) {
+  // Asked before every step: the 12th answer stops the run, in the middle of the roll.
+  Scenario sc = circle_roll();
+  sc.model.integrator.max_step = 0.01;
+  int asked = 0;
+  RunControl control;
+  control.stop = [&]() -> std::optional<std::string> {
+    if (++asked < 12) return std::nullopt;
+    return std::string("stopped by the test");
+  };
+  const RunResult res = run_scenario(sc, control);
+  expect_valid_up_to_failure(res);
+  EXPECT_EQ(res.failure->kind(), FailureKind::interrupted);
+  EXPECT_STREQ(res.failure->what(), "stopped by the test");
+  EXPECT_EQ(asked, 12);
+  // Phase start, then one step per question after the first: the start row and 10 steps.
+  EXPECT_EQ(res.trajectory.rows.size(), 11u);
+  EXPECT_GT(res.failure->t(), 0.0);
+  EXPECT_LT(res.failure->t(), 1.0);
+
+  // Never asked to stop: the run is the same as without a control.
+  RunControl never;
+  never.stop = [] { return std::optional<std::string>(); };
+  const RunResult a = run_scenario(sc, never), b = run_scenario(sc);
+  EXPECT_FALSE(a.failure);
+  EXPECT_EQ(trajectory_csv(a.trajectory, 2), trajectory_csv(b.trajectory, 2));
+}
+
 }  // namespace
 }  // namespace fingergait::sim

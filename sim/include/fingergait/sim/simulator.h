@@ -2,7 +2,6 @@
 // test and the interference check at every step (section 7 of the paper).
 #pragma once
 
-#include <atomic>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -52,10 +51,11 @@ struct RunResult {
   std::optional<RunError> failure;  // the run stopped early; the trajectory is kept
 };
 
-// What a caller can do to a run from outside: `stop`, when set (from a signal handler or
-// another thread), ends the run at its next step with FailureKind::interrupted.
+// What a caller can do to a run from outside: `stop` is asked before every step; when it
+// returns a cause (e.g. "interrupted by SIGINT", after a signal handler set a flag), the
+// run ends there with FailureKind::interrupted and that cause.
 struct RunControl {
-  const std::atomic<bool>* stop = nullptr;
+  std::function<std::optional<std::string>()> stop;
 };
 
 // Runs every phase. Never throws for a failure during the run: it is returned in

@@ -1,0 +1,296 @@
+// `fingergait run` when things go wrong (issue 5): numerical faults end the run with exit
+// code 3 and one line giving the time, the phase, the kind and the cause; SIGINT and
+// SIGTERM end it at the next step with exit code 130; in both cases trajectory.csv is
+// complete and valid up to that instant and summary.json records the failure. Outputs are
+// staged beside --out (cli/output_dir.h): a refused run leaves --out as it was, and
+// nothing temporary is left behind.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "fingergait/sim/compare.h"
+#include "support/subprocess.h"
+
+namespace fingergait {
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::ProcessResult;
+using test_support::read_file;
+using test_support::run_process;
+
+const fs::path kScenarios = (fs::path(__FILE__).parent_path() / "../../scenarios").lexically_normal();
+
+// A fresh scratch directory for one test.
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() /
+                     ("fingergait_faults_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// scenarios/circle_roll.yaml with text appended (YAML: later top-level keys are new keys).
+fs::path circle_with(const fs::path& dir, const std::string& extra,
+                     const std::string& object = "") {
+  std::string text = read_file(kScenarios / "circle_roll.yaml");
+  if (!object.empty()) {
+    const std::size_t at = text.find("object: circle:2");
+    EXPECT_NE(at, std::string::npos);
+    text.replace(at, std::string("object: circle:2").size(), "object: " + object);
+  }
+  const fs::path path = dir / "scenario.yaml";
+  std::ofstream(path) << text << extra;
+  return path;
+}
+
+// Entries of `dir` whose names mark a staging directory.
+std::vector<std::string> leftovers(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp-") != std::string::npos)
+      out.push_back(e.path().string());
+  return out;
+}
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (const char c : s) n += c == '\n';
+  return n;
+}
+
+// The kept outputs of a run that stopped early: trajectory.csv reads back (every row
+// complete, finite, times non-decreasing) and summary.json's failure matches its last row.
+nlohmann::json expect_kept(const fs::path& out, const std::string& kind) {
+  const sim::TrajectoryTable table = sim::read_trajectory_csv(out / "trajectory.csv");
+  EXPECT_FALSE(table.rows.empty());
+  const nlohmann::json summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_TRUE(summary["failure"].is_object()) << summary.dump();
+  if (!summary["failure"].is_object() || table.rows.empty()) return summary;
+  const nlohmann::json& f = summary["failure"];
+  EXPECT_EQ(f["kind"], kind) << f.dump();
+  EXPECT_TRUE(f["t"].is_number() && f["phase"].is_number_integer() && f["cause"].is_string());
+  EXPECT_EQ(summary["rows"].get<std::size_t>(), table.rows.size());
+  EXPECT_NEAR(f["t"].get<double>(), table.rows.back().front().value, 1e-12);
+  double t = -1.0;
+  for (const std::vector<sim::Cell>& row : table.rows) {
+    EXPECT_EQ(row.size(), table.columns.size());
+    EXPECT_GE(row.front().value, t);
+    t = row.front().value;
+    for (const sim::Cell& c : row) EXPECT_TRUE(std::isfinite(c.value)) << c.text;
+  }
+  const nlohmann::json& last = summary["events"].back();
+  EXPECT_EQ(last["cause"], "failure: " + f["cause"].get<std::string>());
+  return summary;
+}
+
+TEST(RunFaults, TooMuchWorkExits3WithTimePhaseAndCause) {
+  const fs::path dir = scratch("work");
+  const fs::path yaml = circle_with(dir, "integrator: {max_steps: 5}\n");
+  const fs::path out = dir / "run";
+  const ProcessResult r = run_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string()}, dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("fingergait: run failed at t = ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(" in phase 0 (solver): CVODE: too much work"), std::string::npos) << r.err;
+  const nlohmann::json summary = expect_kept(out, "solver");
+  EXPECT_EQ(summary["rows"], 6);  // the start and 5 steps
+  // A failed run still draws what it has.
+  EXPECT_TRUE(fs::exists(out / "frames" / "frame_0001.png"));
+  EXPECT_TRUE(leftovers(dir).empty());
+  fs::remove_all(dir);
+}
+
+TEST(RunFaults, ErrorTestAndConvergenceFailuresExit3) {
+  const fs::path dir = scratch("cvode");
+  struct Case {
+    std::string integrator, flag;
+  };
+  const Case cases[] = {
+      {"integrator: {rtol: 1.0e-12, atol: 1.0e-14, min_step: 0.05, max_nonlinear_iterations: 50}\n",
+       "CV_ERR_FAILURE"},
+      {"integrator: {method: bdf, min_step: 0.2, max_nonlinear_iterations: 1, "
+       "max_convergence_failures: 1}\n",
+       "CV_CONV_FAILURE"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.flag);
+    const fs::path yaml = circle_with(dir, c.integrator);
+    const fs::path out = dir / ("run_" + c.flag);
+    const ProcessResult r =
+        run_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string(), "--no-frames"}, dir);
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("in phase 0 (solver)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.flag), std::string::npos) << r.err;
+    const nlohmann::json summary = expect_kept(out, "solver");
+    EXPECT_NE(summary["failure"]["cause"].get<std::string>().find(c.flag), std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(RunFaults, KinematicSingularityExits3) {
+  // On the ellipse (2.4 cos u, 2 sin u) a 90° turn stretches the fingers straight.
+  const fs::path dir = scratch("singular");
+  std::string text = read_file(kScenarios / "circle_roll.yaml");
+  text.replace(text.find("object: circle:2"), std::string("object: circle:2").size(),
+               "object: ellipse:2.4,2");
+  text.replace(text.find("rotation_deg: 60"), std::string("rotation_deg: 60").size(),
+               "rotation_deg: 90");
+  const fs::path yaml = dir / "scenario.yaml";
+  std::ofstream(yaml) << text;
+  const fs::path out = dir / "run";
+  const ProcessResult r =
+      run_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string(), "--no-frames"}, dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("(kinematic_singularity): finger "), std::string::npos) << r.err;
+  expect_kept(out, "kinematic_singularity");
+  fs::remove_all(dir);
+}
+
+// Starts fingergait with stdout and stderr in files; returns its pid.
+pid_t spawn_fingergait(const std::vector<std::string>& args, const fs::path& dir) {
+  std::vector<std::string> all{FINGERGAIT_EXE};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, (dir / "stdout.txt").c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, (dir / "stderr.txt").c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  EXPECT_EQ(rc, 0);
+  return rc == 0 ? pid : -1;
+}
+
+// Waits up to `limit` for the child; kills it and returns -1 past that.
+int wait_for(pid_t pid, std::chrono::seconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  while (std::chrono::steady_clock::now() < until) {
+    int status = 0;
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid)
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  return -1;
+}
+
+TEST(RunFaults, SigintAndSigtermStopTheRunAndKeepIt) {
+  for (const int signo : {SIGINT, SIGTERM}) {
+    const std::string name = signo == SIGINT ? "SIGINT" : "SIGTERM";
+    SCOPED_TRACE(name);
+    const fs::path dir = scratch("signal_" + name);
+    // About a million steps: far longer than the test waits.
+    const fs::path yaml = circle_with(dir, "integrator: {max_step: 1.0e-6, max_steps: 10000000}\n");
+    const fs::path out = dir / "run";
+    const pid_t pid = spawn_fingergait({"run", yaml.string(), "--out", out.string()}, dir);
+    ASSERT_GT(pid, 0);
+    // The staging directory appears once the scenario is loaded and the run begins.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (leftovers(dir).empty() && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_FALSE(leftovers(dir).empty());
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    ASSERT_EQ(::kill(pid, signo), 0);
+    const int code = wait_for(pid, std::chrono::seconds(60));
+    const std::string err = read_file(dir / "stderr.txt");
+    EXPECT_EQ(code, 130) << err;
+    EXPECT_EQ(count_lines(err), 1) << err;
+    EXPECT_EQ(err.rfind("fingergait: interrupted by " + name + " at t = ", 0), 0u) << err;
+    const nlohmann::json summary = expect_kept(out, "interrupted");
+    EXPECT_EQ(summary["failure"]["cause"], "interrupted by " + name);
+    EXPECT_GT(summary["rows"].get<int>(), 1);
+    EXPECT_LT(summary["failure"]["t"].get<double>(), 1.0);
+    EXPECT_FALSE(fs::exists(out / "frames"));  // an interrupted run is not drawn
+    EXPECT_TRUE(leftovers(dir).empty());
+    fs::remove_all(dir);
+  }
+}
+
+TEST(RunFaults, ARefusedRunLeavesOutAsItWas) {
+  const fs::path dir = scratch("staging");
+  const fs::path out = dir / "run";
+  fs::create_directories(out / "frames");
+  std::ofstream(out / "keep.txt") << "mine\n";
+  std::ofstream(out / "trajectory.csv") << "old\n";
+  std::ofstream(out / "frames" / "frame_0099.png") << "old frame\n";
+
+  // Refused scenarios (exit 2): --out is untouched, no staging directory remains.
+  const fs::path bad = circle_with(dir, "integrator: {max_step: -1}\n");
+  const ProcessResult refused = run_process(FINGERGAIT_EXE, {"run", bad.string(), "--out", out.string()}, dir);
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_EQ(read_file(out / "trajectory.csv"), "old\n");
+  EXPECT_EQ(read_file(out / "keep.txt"), "mine\n");
+  EXPECT_TRUE(fs::exists(out / "frames" / "frame_0099.png"));
+  EXPECT_TRUE(leftovers(dir).empty());
+  const ProcessResult bad_size = run_process(
+      FINGERGAIT_EXE, {"run", (kScenarios / "circle_roll.yaml").string(), "--out", out.string(),
+                       "--size", "0x0"},
+      dir);
+  EXPECT_EQ(bad_size.exit_code, 2) << bad_size.err;
+  EXPECT_EQ(read_file(out / "trajectory.csv"), "old\n");
+
+  // A good run replaces what it writes (frames/ as a whole) and leaves the rest alone.
+  const ProcessResult good = run_process(
+      FINGERGAIT_EXE, {"run", (kScenarios / "circle_roll.yaml").string(), "--out", out.string(),
+                       "--size", "96x72"},
+      dir);
+  EXPECT_EQ(good.exit_code, 0) << good.err;
+  EXPECT_NE(read_file(out / "trajectory.csv"), "old\n");
+  EXPECT_EQ(read_file(out / "keep.txt"), "mine\n");
+  EXPECT_FALSE(fs::exists(out / "frames" / "frame_0099.png"));
+  EXPECT_TRUE(fs::exists(out / "frames" / "frame_0001.png"));
+  EXPECT_TRUE(fs::exists(out / "contact_sheet.png"));
+  EXPECT_NE(good.out.find("wrote " + out.string() + "/trajectory.csv"), std::string::npos) << good.out;
+  EXPECT_EQ(good.out.find(".tmp-"), std::string::npos) << good.out;
+  EXPECT_TRUE(leftovers(dir).empty());
+
+  // render redraws through a staging directory too.
+  const std::string sheet = read_file(out / "contact_sheet.png");
+  const ProcessResult again =
+      run_process(FINGERGAIT_EXE, {"render", out.string(), "--size", "64x48", "--frames", "3"}, dir);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_TRUE(fs::exists(out / "frames" / "frame_0003.png"));
+  EXPECT_FALSE(fs::exists(out / "frames" / "frame_0004.png"));
+  EXPECT_NE(read_file(out / "contact_sheet.png"), sheet);
+  EXPECT_EQ(again.out.find(".tmp-"), std::string::npos) << again.out;
+  EXPECT_TRUE(leftovers(dir).empty());
+
+  // An --out that is a file, or below one, is refused before anything runs.
+  std::ofstream(dir / "plain") << "x";
+  for (const fs::path& target : {dir / "plain", dir / "plain" / "sub"}) {
+    const ProcessResult r = run_process(
+        FINGERGAIT_EXE, {"run", (kScenarios / "circle_roll.yaml").string(), "--out", target.string()}, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--out: "), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(read_file(dir / "plain"), "x");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fingergait
