@@ -435,6 +435,7 @@ TEST(Simulator, UnreachableGaitTargetIsReturnedAsFailure) {
   ASSERT_NO_THROW(res = run_scenario(sc));
   ASSERT_TRUE(res.failure);
   EXPECT_EQ(res.failure->phase(), 1);
+  EXPECT_EQ(res.failure->kind(), FailureKind::unreachable);
   EXPECT_NE(std::string(res.failure->what()).find("out of reach"), std::string::npos)
       << res.failure->what();
   const Trajectory& tr = res.trajectory;

@@ -28,6 +28,11 @@
 //   integrator: {method: adams, rtol: 1e-10, atol: 1e-12, max_steps: 200000}
 //                                    # optional, each key optional; method adams or bdf,
 //                                    # rtol in (0, 0.1], atol > 0, 1 ≤ max_steps ≤ 1e9
+//                                    # (steps per roll; more ends the run, exit 3); also
+//                                    # CVODE's min_step, max_step (≥ 0, 0: none,
+//                                    # min_step ≤ max_step), max_error_test_failures (7),
+//                                    # max_convergence_failures (10) and
+//                                    # max_nonlinear_iterations (3), each 1 … 1000
 //   clearance_threshold: 0.05        # optional, ≥ 0
 //   curve_tolerance: 0.001           # optional, > 0
 //   frames: 40                       # optional, 1..10000; frames rendered at fixed times
