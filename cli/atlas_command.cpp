@@ -109,11 +109,11 @@ int run_atlas(const AtlasOptions& opt) {
   if (opt.mu.empty()) throw InputError("atlas needs --mu");
   if (opt.out.empty()) throw InputError("atlas needs --out");
   const std::shared_ptr<const Curve> curve = parse_object_spec(opt.object);
-  const double mu = parse_double(opt.mu, "--mu");
+  const double mu = parse_mu(opt.mu);
   AtlasRequest req;
   req.fingers = opt.fingers;
   req.res = opt.res;
-  if (!opt.slice.empty()) req.slice_u3 = parse_double(opt.slice, "--slice");
+  if (!opt.slice.empty()) req.slice_u3 = parse_bounded_double(opt.slice, "--slice");
 
   std::optional<ProgressBar> bar;
   bar.emplace("atlas");

@@ -2,8 +2,10 @@
 // Exit 0 when they do, 1 when they part (the first row and column where they do), 2 for a
 // file that cannot be read.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <system_error>
 
 #include "commands.h"
 #include "fingergait/core/error.h"
@@ -35,13 +37,25 @@ std::string where(const sim::CellDeviation& d) {
          std::to_string(d.row + 2) + ")";
 }
 
+// A trajectory file; devices and pipes are refused before reading, since a device such as
+// /dev/zero never ends.
+sim::TrajectoryTable read_table(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status)) {
+    throw InputError(path + ": not a regular file, not a trajectory.csv");
+  }
+  return sim::read_trajectory_csv(path);
+}
+
 int run_compare(const CompareOptions& opt) {
-  const double scale = parse_double(opt.scale, "--tolerance-scale");
+  const double scale = parse_bounded_double(opt.scale, "--tolerance-scale");
   if (scale < 0.0)
     throw InputError("--tolerance-scale: expected a number >= 0, got '" + opt.scale + "'");
   const sim::CompareTolerances tolerances = sim::CompareTolerances{}.scaled(scale);
-  const sim::TrajectoryTable a = sim::read_trajectory_csv(opt.a);
-  const sim::TrajectoryTable b = sim::read_trajectory_csv(opt.b);
+  const sim::TrajectoryTable a = read_table(opt.a);
+  const sim::TrajectoryTable b = read_table(opt.b);
   const sim::Comparison c = sim::compare_trajectories(a, b, tolerances);
 
   // They part: the first row and column, both values and the tolerance applied.

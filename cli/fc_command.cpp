@@ -37,13 +37,7 @@ std::vector<Wrench> wrenches_from(const std::string& path) {
   return parse_wrenches(text, "standard input");
 }
 
-double parse_mu(const std::string& text) {
-  const double mu = parse_double(text, "--mu");
-  if (!(mu > 0.0)) throw InputError("--mu: must be positive, got '" + text + "'");
-  return mu;
-}
-
-// Contacts must be finite and pairwise distinct on the circle S¹.
+// Contacts must be finite, at most 1e6 in magnitude and pairwise distinct on the circle S¹.
 std::vector<double> parse_contacts(const std::string& text) {
   std::vector<double> q = parse_double_list(text, "--contacts");
   if (q.size() < 2)

@@ -22,11 +22,25 @@ std::vector<double> parse_double_list(std::string_view text, std::string_view wh
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = text.find(',', start);
-    values.push_back(parse_double(text.substr(start, comma - start), what));
+    values.push_back(parse_bounded_double(text.substr(start, comma - start), what));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
   return values;
+}
+
+double parse_bounded_double(std::string_view text, std::string_view what) {
+  const double value = parse_double(text, what);
+  if (std::fabs(value) > kMaxMagnitude)
+    throw InputError(std::string(what) + ": magnitude above 1e6 is absurd, got '" +
+                     std::string(text) + "'");
+  return value;
+}
+
+double parse_mu(std::string_view text) {
+  const double mu = parse_bounded_double(text, "--mu");
+  if (!(mu > 0.0)) throw InputError("--mu: must be positive, got '" + std::string(text) + "'");
+  return mu;
 }
 
 }  // namespace fingergait::cli

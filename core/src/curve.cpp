@@ -41,6 +41,14 @@ constexpr double kMaxInitialPiece = std::numbers::pi / 8.0;
 // the Kronrod estimate is then far more accurate still.
 constexpr double kRelativeTolerance = 1e-14;
 constexpr int kMaxDepth = 50;
+// At most this many rule evaluations per initial piece: a smooth curve needs a few dozen,
+// and a near-corner (a superellipse with a huge exponent) would otherwise split down to
+// kMaxDepth everywhere, 2^50 pieces. Past the budget a piece's Kronrod estimate is taken.
+constexpr int kMaxRulesPerPiece = 1 << 14;
+
+// The largest superellipse exponent: at P = 1000 the corners' radius of curvature is
+// already about 1e-3 of the size.
+constexpr double kMaxSuperellipseExponent = 1000.0;
 
 // Samples for the convexity check and the search for ρ.
 constexpr int kSamples = 4096;
@@ -65,14 +73,19 @@ RulePair gauss_kronrod_15(const Curve& curve, double lo, double hi) {
   return {kronrod * half, gauss * half};
 }
 
-double adaptive_speed_integral(const Curve& curve, double lo, double hi, int depth) {
+// `budget` counts down the rule evaluations left for the initial piece.
+double adaptive_speed_integral(const Curve& curve, double lo, double hi, int depth,
+                               int& budget) {
   const RulePair rules = gauss_kronrod_15(curve, lo, hi);
+  --budget;
   const double mid = 0.5 * (lo + hi);
   const bool converged =
       std::abs(rules.kronrod - rules.gauss) <= kRelativeTolerance * std::abs(rules.kronrod);
-  if (converged || depth >= kMaxDepth || !(lo < mid && mid < hi)) return rules.kronrod;
-  return adaptive_speed_integral(curve, lo, mid, depth + 1) +
-         adaptive_speed_integral(curve, mid, hi, depth + 1);
+  if (converged || depth >= kMaxDepth || budget < 2 || !(lo < mid && mid < hi)) {
+    return rules.kronrod;
+  }
+  const double left = adaptive_speed_integral(curve, lo, mid, depth + 1, budget);
+  return left + adaptive_speed_integral(curve, mid, hi, depth + 1, budget);
 }
 
 std::string format_number(double x) {
@@ -152,6 +165,11 @@ class Superellipse final : public Curve {
       throw InputError("object '" + spec() +
                        "': superellipse exponent P must be ≥ 2 (smaller P has infinite "
                        "curvature at the axes)");
+    }
+    if (p_ > kMaxSuperellipseExponent) {
+      throw InputError("object '" + spec() + "': superellipse exponent P must be ≤ " +
+                       format_number(kMaxSuperellipseExponent) +
+                       " (a larger P is a rectangle with corners no curve model resolves)");
     }
     finish_construction();
   }
@@ -247,7 +265,8 @@ double Curve::integrate_speed(double lo, double hi) const {
     for (int k = 0; k < parts; ++k) {
       const double a = start + k * width;
       const double b = k + 1 == parts ? end : start + (k + 1) * width;
-      total += adaptive_speed_integral(*this, a, b, 0);
+      int budget = kMaxRulesPerPiece;
+      total += adaptive_speed_integral(*this, a, b, 0, budget);
     }
     start = end;
   }

@@ -19,7 +19,12 @@ struct ShapeForm {
   std::string_view kind;
   std::string_view count_words;
   std::vector<std::string_view> names;
+  std::size_t lengths;  // the first `lengths` numbers are lengths
 };
+
+// Lengths beyond these are typos, not objects (scenarios bound every number by 1e6 too).
+constexpr double kMinLength = 1e-6;
+constexpr double kMaxLength = 1e6;
 
 // Splits "a,b,c" at the commas (empty fields kept, so that "4," has two fields).
 std::vector<std::string_view> split_fields(std::string_view text) {
@@ -37,7 +42,7 @@ std::vector<std::string_view> split_fields(std::string_view text) {
 }
 
 // Parses the fields of a numeric shape strictly: each a whole std::from_chars number,
-// finite and > 0.
+// finite and > 0, and a length from 1e-6 to 1e6.
 std::vector<double> parse_numbers(std::string_view spec, std::string_view parameters,
                                   const ShapeForm& form) {
   const std::string prefix = "object '" + std::string(spec) + "': ";
@@ -69,6 +74,10 @@ std::vector<double> parse_numbers(std::string_view spec, std::string_view parame
     if (!(value > 0.0)) {
       throw InputError(prefix + name + " = '" + std::string(field) + "' must be > 0");
     }
+    if (form.lengths > i && (value < kMinLength || value > kMaxLength)) {
+      throw InputError(prefix + name + " = '" + std::string(field) +
+                       "' is absurd; a length must be from 1e-6 to 1e6");
+    }
     values.push_back(value);
   }
   return values;
@@ -87,16 +96,16 @@ std::shared_ptr<const Curve> parse_object_spec(std::string_view spec) {
   const std::string_view parameters = spec.substr(colon + 1);
 
   if (kind == "ellipse") {
-    const auto v = parse_numbers(spec, parameters, {"ellipse", "two numbers", {"A", "B"}});
+    const auto v = parse_numbers(spec, parameters, {"ellipse", "two numbers", {"A", "B"}, 2});
     return make_ellipse(v[0], v[1]);
   }
   if (kind == "circle") {
-    const auto v = parse_numbers(spec, parameters, {"circle", "one number", {"R"}});
+    const auto v = parse_numbers(spec, parameters, {"circle", "one number", {"R"}, 1});
     return make_circle(v[0]);
   }
   if (kind == "superellipse") {
     const auto v =
-        parse_numbers(spec, parameters, {"superellipse", "three numbers", {"A", "B", "P"}});
+        parse_numbers(spec, parameters, {"superellipse", "three numbers", {"A", "B", "P"}, 2});
     if (v[2] < 2.0) {
       throw InputError(prefix +
                        "superellipse exponent P must be ≥ 2 (smaller P has infinite curvature "
