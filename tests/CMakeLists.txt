@@ -1,7 +1,9 @@
 # One helper turns a test file into a test target: tests/<module>/<name>_test.cpp becomes
-# the executable <module>_<name>_test, registered with ctest.
+# the executable <module>_<name>_test, registered with ctest. PROGRAM: the test runs the
+# built fingergait, whose path it gets as FINGERGAIT_EXE; under the sanitizers the
+# program's GL allocations are suppressed as tests/render/lsan.supp says.
 function(fingergait_add_test source)
-  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "PROGRAM" "" "LIBS;LABELS" ${ARGN})
   get_filename_component(name ${source} NAME_WE)
   get_filename_component(dir ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   set(target ${dir}_${name})
@@ -11,6 +13,14 @@ function(fingergait_add_test source)
   fingergait_target_defaults(${target})
   add_test(NAME ${target} COMMAND ${target})
   set_tests_properties(${target} PROPERTIES LABELS "${dir};${ARG_LABELS}" TIMEOUT 600)
+  if(ARG_PROGRAM)
+    target_compile_definitions(${target} PRIVATE FINGERGAIT_EXE="$<TARGET_FILE:fingergait>")
+    add_dependencies(${target} fingergait)
+    if(FINGERGAIT_SANITIZE)
+      set_tests_properties(${target} PROPERTIES ENVIRONMENT
+        "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
+    endif()
+  endif()
 endfunction()
 
 add_subdirectory(support)

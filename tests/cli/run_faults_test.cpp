@@ -6,11 +6,7 @@
 // nothing temporary is left behind.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
-
-#include <fcntl.h>
 
 #include <chrono>
 #include <cmath>
@@ -162,42 +158,6 @@ TEST(RunFaults, KinematicSingularityExits3) {
   fs::remove_all(dir);
 }
 
-// Starts fingergait with stdout and stderr in files; returns its pid.
-pid_t spawn_fingergait(const std::vector<std::string>& args, const fs::path& dir) {
-  std::vector<std::string> all{FINGERGAIT_EXE};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, (dir / "stdout.txt").c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, (dir / "stderr.txt").c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  EXPECT_EQ(rc, 0);
-  return rc == 0 ? pid : -1;
-}
-
-// Waits up to `limit` for the child; kills it and returns -1 past that.
-int wait_for(pid_t pid, std::chrono::seconds limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < until) {
-    int status = 0;
-    const pid_t done = ::waitpid(pid, &status, WNOHANG);
-    if (done == pid)
-      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
-  return -1;
-}
-
 TEST(RunFaults, SigintAndSigtermStopTheRunAndKeepIt) {
   for (const int signo : {SIGINT, SIGTERM}) {
     const std::string name = signo == SIGINT ? "SIGINT" : "SIGTERM";
@@ -206,18 +166,19 @@ TEST(RunFaults, SigintAndSigtermStopTheRunAndKeepIt) {
     // About a million steps: far longer than the test waits.
     const fs::path yaml = circle_with(dir, "integrator: {max_step: 1.0e-6, max_steps: 10000000}\n");
     const fs::path out = dir / "run";
-    const pid_t pid = spawn_fingergait({"run", yaml.string(), "--out", out.string()}, dir);
-    ASSERT_GT(pid, 0);
+    const test_support::StartedProcess child =
+        test_support::start_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string()}, dir);
+    ASSERT_GT(child.pid, 0);
     // The staging directory appears once the scenario is loaded and the run begins.
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (leftovers(dir).empty() && std::chrono::steady_clock::now() < until)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     ASSERT_FALSE(leftovers(dir).empty());
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    ASSERT_EQ(::kill(pid, signo), 0);
-    const int code = wait_for(pid, std::chrono::seconds(60));
-    const std::string err = read_file(dir / "stderr.txt");
-    EXPECT_EQ(code, 130) << err;
+    ASSERT_EQ(::kill(child.pid, signo), 0);
+    const ProcessResult r = test_support::finish_process(child, 60.0);
+    const std::string& err = r.err;
+    EXPECT_EQ(r.exit_code, 130) << err;
     EXPECT_EQ(count_lines(err), 1) << err;
     EXPECT_EQ(err.rfind("fingergait: interrupted by " + name + " at t = ", 0), 0u) << err;
     const nlohmann::json summary = expect_kept(out, "interrupted");

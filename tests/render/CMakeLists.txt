@@ -31,13 +31,7 @@ if(FINGERGAIT_SANITIZE)
 endif()
 # Golden images (tests/render/golden/, re-blessed with FINGERGAIT_BLESS_IMAGES=1, see
 # tests/golden/README.md) and `--video` run through the built program.
-fingergait_add_test(golden_image_test.cpp LIBS fingergait::render fingergait::sim PNG::PNG)
-target_compile_definitions(render_golden_image_test PRIVATE FINGERGAIT_EXE="$<TARGET_FILE:fingergait>")
-add_dependencies(render_golden_image_test fingergait)
-if(FINGERGAIT_SANITIZE)
-  set_tests_properties(render_golden_image_test PROPERTIES
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
-endif()
+fingergait_add_test(golden_image_test.cpp PROGRAM LIBS fingergait::render fingergait::sim PNG::PNG)
 
 # A build-time check that render/ needs no OSMesa headers (Mesa >= 25.1 has none): the GL
 # context is compiled again with an include directory whose GL/osmesa.h is an #error.

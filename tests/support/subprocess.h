@@ -13,8 +13,23 @@ struct ProcessResult {
   std::string out, err;
 };
 
-// Runs `exe` with `args` (no shell), standard input from `input`, standard output and
-// error through files in `scratch_dir`. A failure to start or wait is a test failure.
+// A started child process and the files its standard output and error go to.
+struct StartedProcess {
+  int pid = -1;  // -1: it could not be started (already a test failure)
+  std::filesystem::path out_path, err_path;
+};
+
+// Starts `exe` with `args` (no shell), standard input from `input`, standard output and
+// error into files in `scratch_dir`. A failure to start is a test failure.
+StartedProcess start_process(const std::string& exe, const std::vector<std::string>& args,
+                             const std::filesystem::path& scratch_dir,
+                             const std::filesystem::path& input = "/dev/null");
+
+// Waits for a started process, at most `limit` seconds (0: no limit); past the limit it is
+// killed and that is a test failure.
+ProcessResult finish_process(const StartedProcess& process, double limit = 0.0);
+
+// start_process, then finish_process without a limit.
 ProcessResult run_process(const std::string& exe, const std::vector<std::string>& args,
                           const std::filesystem::path& scratch_dir,
                           const std::filesystem::path& input = "/dev/null");
