@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "output_dir.h"
 #include "fingergait/core/atlas.h"
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
@@ -70,36 +71,24 @@ ImageRgba8 draw_figure(const Curve& curve, double mu, const AtlasRequest& req, c
   return renderer.draw(fig.scene);
 }
 
-// Writes atlas.npy, atlas.json and atlas.png, each under a temporary name renamed into
-// place; when one fails, the ones written before it are removed, so a failure leaves none.
-void write_outputs(const std::filesystem::path& dir, const Atlas& atlas, const std::string& json,
+// Writes atlas.npy, atlas.json and atlas.png into the staging directory and moves them
+// into --out together (output_dir.h): a failure leaves --out as it was.
+void write_outputs(OutputDir& out, const Atlas& atlas, const std::string& json,
                    const ImageRgba8& image) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw InputError("--out: cannot create directory '" + dir.string() + "'");
-  const std::filesystem::path npy_path = dir / "atlas.npy", json_path = dir / "atlas.json",
-                              png_path = dir / "atlas.png";
+  const std::filesystem::path& dir = out.staging();
   const std::string header = npy_header_uint8(atlas.shape);
-  write_file_atomic(npy_path, {std::span<const char>(header.data(), header.size()),
-                               std::span<const char>(reinterpret_cast<const char*>(atlas.cells.data()),
-                                                     atlas.cells.size())});
+  write_file_atomic(dir / "atlas.npy",
+                    {std::span<const char>(header.data(), header.size()),
+                     std::span<const char>(reinterpret_cast<const char*>(atlas.cells.data()),
+                                           atlas.cells.size())});
+  write_file_atomic(dir / "atlas.json", json);
   try {
-    write_file_atomic(json_path, json);
-    try {
-      // zlib level 1: a flat-coloured figure compresses well anyway, and faster.
-      write_png(png_path, image, PngOptions{.compression_level = 1, .fast_filter = true});
-    } catch (const PngError& e) {
-      std::filesystem::remove(json_path, ec);
-      throw InputError(std::string("--out: ") + e.what());
-    } catch (...) {
-      std::filesystem::remove(json_path, ec);
-      throw;
-    }
-  } catch (...) {
-    std::filesystem::remove(npy_path, ec);
-    throw;
+    // zlib level 1: a flat-coloured figure compresses well anyway, and faster.
+    write_png(dir / "atlas.png", image, PngOptions{.compression_level = 1, .fast_filter = true});
+  } catch (const PngError& e) {
+    throw InputError(std::string("--out: ") + e.what());
   }
+  out.commit();
 }
 
 int run_atlas(const AtlasOptions& opt) {
@@ -114,6 +103,7 @@ int run_atlas(const AtlasOptions& opt) {
   req.fingers = opt.fingers;
   req.res = opt.res;
   if (!opt.slice.empty()) req.slice_u3 = parse_bounded_double(opt.slice, "--slice");
+  OutputDir out(opt.out, "--out");  // an unwritable --out is refused before the sweep
 
   std::optional<ProgressBar> bar;
   bar.emplace("atlas");
@@ -124,7 +114,7 @@ int run_atlas(const AtlasOptions& opt) {
   // Drawn before any file is written: a renderer failure leaves nothing behind.
   const ImageRgba8 image = draw_figure(*curve, mu, req, atlas);
   const auto t2 = std::chrono::steady_clock::now();
-  write_outputs(opt.out, atlas, atlas_json(*curve, mu, req, atlas).dump(2) + "\n", image);
+  write_outputs(out, atlas, atlas_json(*curve, mu, req, atlas).dump(2) + "\n", image);
   const auto t3 = std::chrono::steady_clock::now();
 
   const AtlasCounts& c = atlas.counts;

@@ -67,6 +67,15 @@ void OutputDir::commit() {
                      (ec ? ": " + ec.message() : ""));
   std::vector<fs::directory_entry> entries;  // listed first: the loop renames into staging
   for (const fs::directory_entry& entry : fs::directory_iterator(staging_)) entries.push_back(entry);
+  // First every entry's place: a file cannot replace a directory nor the reverse, and
+  // nothing is moved when one of them would fail so.
+  for (const fs::directory_entry& entry : entries) {
+    const fs::path target = dir_ / entry.path().filename();
+    const fs::file_status st = fs::symlink_status(target, ec);
+    if (fs::exists(st) && fs::is_directory(st) != entry.is_directory())
+      throw InputError(flag_ + ": cannot replace " + quoted(target) + " with a " +
+                       (entry.is_directory() ? "directory" : "file"));
+  }
   for (const fs::directory_entry& entry : entries) {
     const fs::path target = dir_ / entry.path().filename();
     if (entry.is_directory() && fs::is_directory(fs::symlink_status(target))) {
