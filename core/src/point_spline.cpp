@@ -167,8 +167,7 @@ class PointSpline final : public Curve {
     for (std::size_t i = 0; i < n; ++i) {
       if (!points[i].allFinite()) throw InputError(labels.at(i) + ": non-finite coordinate");
       if (points[i].cwiseAbs().maxCoeff() > kMaxCoordinate) {
-        throw InputError(labels.at(i) + ": coordinate magnitude above " +
-                         format_number(kMaxCoordinate) + " is absurd (" +
+        throw InputError(labels.at(i) + ": coordinate magnitude above 1e6 is absurd (" +
                          format_number(points[i].x()) + ", " + format_number(points[i].y()) + ")");
       }
     }
@@ -319,6 +318,21 @@ std::shared_ptr<const Curve> parse_point_spline(std::string_view text, const std
                      " MiB; not a points file");
   }
 
+  // Control bytes other than tab, newline and carriage return anywhere mean this is not a
+  // text file (checked first, so that binary data is named as such wherever it starts).
+  int control_line = 1;
+  for (const char ch : text) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '\n') {
+      ++control_line;
+    } else if ((byte < 0x20 && ch != '\t' && ch != '\r') || byte == 0x7f) {
+      constexpr std::string_view kHexDigits = "0123456789abcdef";
+      const std::string hex = {kHexDigits[byte >> 4], kHexDigits[byte & 0xf]};
+      throw InputError(file + " line " + std::to_string(control_line) +
+                       ": not a text file (control byte 0x" + hex + ")");
+    }
+  }
+
   // Parse line by line: '#' starts a comment, blank lines are skipped, every other line
   // holds exactly two finite numbers.
   std::vector<Vec2> points;
@@ -333,15 +347,6 @@ std::shared_ptr<const Curve> parse_point_spline(std::string_view text, const std
     begin = end + 1;
     const std::string where = file + " line " + std::to_string(line_number);
 
-    // Control bytes other than tab and carriage return mean this is not a text file.
-    for (const char ch : line) {
-      const auto byte = static_cast<unsigned char>(ch);
-      if ((byte < 0x20 && ch != '\t' && ch != '\r') || byte == 0x7f) {
-        constexpr std::string_view kHexDigits = "0123456789abcdef";
-        const std::string hex = {kHexDigits[byte >> 4], kHexDigits[byte & 0xf]};
-        throw InputError(where + ": not a text file (control byte 0x" + hex + ")");
-      }
-    }
     if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
       line = line.substr(0, hash);
     }

@@ -30,6 +30,21 @@ std::vector<Wrench> parse_wrenches(std::string_view text, const std::string& sou
     throw InputError(source_name + ": larger than " + std::to_string(kMaxBytes >> 20) +
                      " MiB; not a wrench file");
   }
+  // Control bytes other than tab, newline and carriage return anywhere mean this is not a
+  // text file (checked first, so that binary data is named as such wherever it starts).
+  int control_line = 1;
+  for (const char ch : text) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '\n') {
+      ++control_line;
+    } else if ((byte < 0x20 && ch != '\t' && ch != '\r') || byte == 0x7f) {
+      constexpr std::string_view kHex = "0123456789abcdef";
+      throw InputError(source_name + " line " + std::to_string(control_line) +
+                       ": not a text file (control byte 0x" + kHex[byte >> 4] +
+                       kHex[byte & 0xf] + ")");
+    }
+  }
+
   std::vector<Wrench> wrenches;
   int number = 0;
   std::size_t begin = 0;
@@ -41,15 +56,6 @@ std::vector<Wrench> parse_wrenches(std::string_view text, const std::string& sou
     begin = end + 1;
     const std::string where = source_name + " line " + std::to_string(number);
 
-    // Control bytes other than tab and carriage return mean this is not a text file.
-    for (const char ch : line) {
-      const auto byte = static_cast<unsigned char>(ch);
-      if ((byte < 0x20 && ch != '\t' && ch != '\r') || byte == 0x7f) {
-        constexpr std::string_view kHex = "0123456789abcdef";
-        throw InputError(where + ": not a text file (control byte 0x" + kHex[byte >> 4] +
-                         kHex[byte & 0xf] + ")");
-      }
-    }
     if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
       line = line.substr(0, hash);
     }
