@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "output_dir.h"
 #include "fingergait/core/atlas.h"
 #include "fingergait/core/curve.h"
@@ -104,16 +105,30 @@ int run_atlas(const AtlasOptions& opt) {
   req.res = opt.res;
   if (!opt.slice.empty()) req.slice_u3 = parse_bounded_double(opt.slice, "--slice");
   OutputDir out(opt.out, "--out");  // an unwritable --out is refused before the sweep
+  const StopSignals signals;         // a signal abandons the atlas (interrupt.h)
 
   std::optional<ProgressBar> bar;
   bar.emplace("atlas");
-  const Atlas atlas = compute_atlas(*curve, mu, req, [&](double f) { bar->update(f); });
+  struct Abandoned {};  // thrown from the progress callback on a signal
+  std::optional<Atlas> computed;
+  try {
+    computed = compute_atlas(*curve, mu, req, [&](double f) {
+      bar->update(f);
+      if (stop_requested()) throw Abandoned{};
+    });
+  } catch (const Abandoned&) {
+    bar.reset();
+    abandoned_on_signal(opt.out);
+    return kInterruptedExitCode;
+  }
+  const Atlas& atlas = *computed;
   bar.reset();
   const auto t1 = std::chrono::steady_clock::now();
 
   // Drawn before any file is written: a renderer failure leaves nothing behind.
   const ImageRgba8 image = draw_figure(*curve, mu, req, atlas);
   const auto t2 = std::chrono::steady_clock::now();
+  if (abandoned_on_signal(opt.out)) return kInterruptedExitCode;
   write_outputs(out, atlas, atlas_json(*curve, mu, req, atlas).dump(2) + "\n", image);
   const auto t3 = std::chrono::steady_clock::now();
 

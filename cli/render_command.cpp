@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "output_dir.h"
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
@@ -315,12 +316,14 @@ int run_render(const RenderOptions& opt) {
   // render leaves the run's old frames as they were.
   OutputDir out(dir, "RUNDIR");
   const std::string staging = out.staging().string();
+  const StopSignals signals;  // a signal abandons the redraw (interrupt.h)
   std::future<std::string> cspace = std::async(
       std::launch::async, [&] { return write_cspace(run.model, rows, staging, opt.rundir); });
   write_frames(run.model, rows, staging, opt.rundir, opt.frames.value_or(run.frames.value_or(40)),
                size);
   std::printf("%s", cspace.get().c_str());
   if (opt.video) write_video(staging, opt.rundir);
+  if (abandoned_on_signal(opt.rundir)) return kInterruptedExitCode;
   out.commit();
   return 0;
 }

@@ -1,11 +1,7 @@
 // fingergait run: simulate a scenario, write trajectory.csv and summary.json, and (unless
 // --no-frames) the frames and the contact sheet.
-#include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <csignal>
-#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <future>
@@ -16,9 +12,9 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include <signal.h>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "output_dir.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
@@ -37,44 +33,6 @@ std::string write_cspace(const sim::Model& model, const std::vector<sim::Traject
                          const std::string& dir, const std::string& shown);
 
 namespace {
-
-// SIGINT and SIGTERM during a run: the handler only records the signal; the simulator
-// sees the flag at its next step and ends the run, which is then written out as usual
-// and the program exits with 130. The handlers are one-shot (SA_RESETHAND): a second
-// signal ends the program at once.
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void on_stop_signal(int signo) {
-  g_signal = signo;
-  g_stop.store(true, std::memory_order_relaxed);
-}
-
-// Installs the handlers for the lifetime of the object and restores the previous ones.
-class StopSignals {
- public:
-  StopSignals() {
-    struct sigaction action {};
-    action.sa_handler = &on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND | SA_RESTART;
-    if (::sigaction(SIGINT, &action, &old_int_) != 0 || ::sigaction(SIGTERM, &action, &old_term_) != 0)
-      throw std::runtime_error(std::string("sigaction failed: ") + std::strerror(errno));
-  }
-  ~StopSignals() {
-    ::sigaction(SIGINT, &old_int_, nullptr);
-    ::sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {}, old_term_ {};
-};
-
-std::string signal_name(int signo) {
-  return signo == SIGINT ? "SIGINT" : signo == SIGTERM ? "SIGTERM" : "signal " + std::to_string(signo);
-}
 
 struct RunOptions {
   std::string scenario, out;
@@ -139,12 +97,10 @@ int run_run(const RunOptions& opt) {
   // unwritable --out is refused before the run.
   OutputDir out(opt.out, "--out");
   const std::string staging = out.staging().string();
-  StopSignals signals;
+  // SIGINT or SIGTERM ends the run at its next step (interrupt.h).
+  const StopSignals signals;
   sim::RunControl control;
-  control.stop = []() -> std::optional<std::string> {
-    if (!g_stop.load(std::memory_order_relaxed)) return std::nullopt;
-    return "interrupted by " + signal_name(g_signal);
-  };
+  control.stop = stop_requested;
   const sim::RunResult result = sim::run_scenario(sc, control);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool interrupted =
@@ -190,7 +146,7 @@ int run_run(const RunOptions& opt) {
                  "fingergait: %s at t = %s in phase %d; the trajectory so far is in %s\n",
                  result.failure->what(), format_double(result.failure->t()).c_str(),
                  result.failure->phase(), opt.out.c_str());
-    return 130;
+    return kInterruptedExitCode;
   }
   if (result.failure) {
     std::fprintf(stderr, "fingergait: run failed at t = %s in phase %d (%s): %s\n",
@@ -199,11 +155,11 @@ int run_run(const RunOptions& opt) {
                  result.failure->what());
     return 3;
   }
-  if (g_stop.load()) {
+  if (const std::optional<std::string> late = stop_requested()) {
     // The signal came after the last step (while drawing): everything is written.
-    std::fprintf(stderr, "fingergait: %s after the run; all outputs are in %s\n",
-                 signal_name(g_signal).c_str(), opt.out.c_str());
-    return 130;
+    std::fprintf(stderr, "fingergait: %s after the run; all outputs are in %s\n", late->c_str(),
+                 opt.out.c_str());
+    return kInterruptedExitCode;
   }
   return 0;
 }

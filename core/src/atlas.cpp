@@ -136,7 +136,13 @@ void parallel_rows(int rows, int threads, const ProgressFn& progress, Body body)
     for (int r = next++; r < rows; r = next++) {
       body(r);
       const int finished = ++done;
-      if (report) progress(static_cast<double>(finished) / rows);
+      if (!report) continue;
+      try {
+        progress(static_cast<double>(finished) / rows);
+      } catch (...) {
+        next = rows;  // the others stop after their current row
+        throw;
+      }
     }
   };
   std::vector<std::jthread> pool;

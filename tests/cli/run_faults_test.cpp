@@ -191,6 +191,33 @@ TEST(RunFaults, SigintAndSigtermStopTheRunAndKeepIt) {
   }
 }
 
+TEST(RunFaults, SigintAbandonsAnAtlasAndLeavesOutAsItWas) {
+  const fs::path dir = scratch("atlas_signal");
+  const fs::path out = dir / "atlas";
+  // About 1.3e8 cells: a second or more on this machine, far longer than the wait.
+  const test_support::StartedProcess child = test_support::start_process(
+      FINGERGAIT_EXE,
+      {"atlas", "--object", "ellipse:4,2.5", "--mu", "0.3", "--fingers", "3", "--res", "512",
+       "--out", out.string()},
+      dir);
+  ASSERT_GT(child.pid, 0);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (leftovers(dir).empty() && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_FALSE(leftovers(dir).empty());
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_EQ(::kill(child.pid, SIGINT), 0);
+  const ProcessResult r = test_support::finish_process(child, 120.0);
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("fingergait: interrupted by SIGINT; " + out.string() + " is left as it was"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(leftovers(dir).empty());
+  fs::remove_all(dir);
+}
+
 TEST(RunFaults, ARefusedRunLeavesOutAsItWas) {
   const fs::path dir = scratch("staging");
   const fs::path out = dir / "run";

@@ -53,7 +53,9 @@ struct Atlas {
   AtlasCounts counts;
 };
 
-// Called now and then from the calling thread with the fraction of cells done.
+// Called now and then from the calling thread with the fraction of cells done. It may
+// throw to abandon the sweep: the other threads stop after their current row and the
+// exception reaches compute_atlas's caller.
 using ProgressFn = std::function<void(double fraction)>;
 
 // Throws InputError for fingers ∉ {2, 3}, N out of range, a slice with 2 fingers or a
