@@ -29,6 +29,9 @@ add_subdirectory(contact)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(cli)
+if(FINGERGAIT_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # The installed package: find_package(fingergait) gives fingergait::core, ::contact, ::sim
 # and ::render (tests/consumer builds against it; scripts/check_package.sh). The libraries

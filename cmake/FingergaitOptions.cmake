@@ -1,7 +1,8 @@
 # Compiler settings shared by every fingergait target.
 #
 # fingergait_target_defaults(<target>) applies the warning set, -Werror when
-# FINGERGAIT_WERROR is on, and the sanitizers when FINGERGAIT_SANITIZE is on.
+# FINGERGAIT_WERROR is on, and the sanitizers when FINGERGAIT_SANITIZE or FINGERGAIT_FUZZ
+# is on.
 # Floating-point contraction is off everywhere: a fused multiply-add changes the
 # last bit of a result, and the determinism contract promises byte-identical output.
 
@@ -9,6 +10,22 @@ add_compile_options(-ffp-contract=off)
 if(FINGERGAIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# FINGERGAIT_FUZZ builds the libFuzzer targets of tests/fuzz (clang only): every target is
+# compiled with libFuzzer's coverage hooks and ASan/UBSan (undefined behaviour aborts), and
+# the fuzz executables link libFuzzer itself (tests/fuzz/CMakeLists.txt).
+option(FINGERGAIT_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(FINGERGAIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang" OR NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR
+      "FINGERGAIT_FUZZ needs clang for libFuzzer, but the compilers are ${CMAKE_C_COMPILER_ID} "
+      "and ${CMAKE_CXX_COMPILER_ID}; configure a fresh build directory with "
+      "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz.sh does)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -60,6 +60,16 @@
 // aliases and tags, more than one document, empty or binary (non-UTF-8, control bytes)
 // files, files over 16 MiB, nesting deeper than the format needs, and two initial
 // contacts at the same u.
+//
+// Reach is checked too, before anything is simulated (the pre-flight): every initial
+// contact, and every gait's target contact and the approach point `lift` above it, must
+// have an inverse-kinematics solution (hand.h) in the posture asked for, or in one of the
+// postures the engine tries when phi3_deg is left out (FingerPlacement). The object's
+// motion is prescribed, so a gait's target is checked with the object where the rolls
+// before it take it: the initial pose carried through each roll's rotation and
+// translation (ObjectMotion, rolling.h). A roll that a root function ends early leaves the
+// object short of that pose; the simulator then judges the gait where the object is.
+// Refused: "s.yaml line 18: phases[3].gait: finger 2 cannot reach its target u = 1.57 …".
 #pragma once
 
 #include <optional>

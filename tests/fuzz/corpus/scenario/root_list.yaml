@@ -1,0 +1,2 @@
+- object: circle:2
+- mu: 0.3

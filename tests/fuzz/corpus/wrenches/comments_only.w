@@ -1,0 +1,3 @@
+# no wrenches here
+
+   # nor here

@@ -1,0 +1,32 @@
+// libFuzzer target: the scenario loader (sim/scenario.h) on arbitrary text. Every input is
+// read or refused with one InputError line naming the source and a line; any other
+// exception, a crash or undefined behaviour is a finding. A scenario that is read must
+// write back to YAML that reads back to the same YAML (scenario_to_yaml's promise).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "fingergait/core/error.h"
+#include "fingergait/sim/scenario.h"
+#include "fuzz_check.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  namespace sim = fingergait::sim;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  sim::Scenario s;
+  try {
+    s = sim::parse_scenario(text, "fuzz.yaml");
+  } catch (const fingergait::InputError& e) {
+    fingergait::fuzz::check_one_line(e.what(), "fuzz.yaml line ");
+    return 0;
+  }
+  const std::string yaml = sim::scenario_to_yaml(s);
+  std::string again;
+  try {
+    again = sim::scenario_to_yaml(sim::parse_scenario(yaml, s.source));
+  } catch (const fingergait::InputError& e) {
+    fingergait::fuzz::fail("the written-back scenario is refused", e.what());
+  }
+  if (again != yaml) fingergait::fuzz::fail("writing back is not idempotent", yaml + "\n---\n" + again);
+  return 0;
+}
