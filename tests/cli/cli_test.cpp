@@ -549,6 +549,9 @@ TEST_F(CliTest, BadObject) {
       {"circle:", {"circle:"}},
       {"circle:inf", {"circle:inf"}},
       {"superellipse:3,2,1", {"superellipse:3,2,1"}},
+      {"superellipse:3,2,1e4", {"superellipse:3,2,10000", "≤ 1000"}},
+      {"ellipse:1e7,1", {"ellipse:1e7,1", "absurd"}},
+      {"circle:1e-7", {"circle:1e-7", "absurd"}},
       {"ellipse", {"ellipse"}},
       {"points:" + missing.string(), {missing.string()}},
       {"points:" + malformed.string(), {malformed.string(), "line 3"}},
@@ -565,7 +568,7 @@ TEST_F(CliTest, BadObject) {
 }
 
 TEST_F(CliTest, BadMu) {
-  for (const std::string mu : {"0", "-1", "nan", "inf", "-inf", "abc", "0.3x", "1e400"}) {
+  for (const std::string mu : {"0", "-1", "nan", "inf", "-inf", "abc", "0.3x", "1e400", "2e6"}) {
     expect_bad_input({"fc", "--object", "ellipse:4,2.5", "--mu", mu, "--contacts", "0,2,4"},
                      {"mu", mu});
     expect_bad_input({"atlas", "--object", "ellipse:4,2.5", "--mu", mu, "--fingers", "2", "--res",
@@ -585,6 +588,7 @@ TEST_F(CliTest, BadContacts) {
       {"0,,1", {"--contacts"}},
       {"0,1,", {"--contacts"}},
       {"a,b", {"--contacts", "a"}},
+      {"0,1e300", {"--contacts", "1e300", "absurd"}},
   };
   for (const auto& [contacts, needles] : cases)
     expect_bad_input(
@@ -609,6 +613,7 @@ TEST_F(CliTest, BadAtlasParameters) {
       {{"--fingers", "3", "--res", "8", "--slice", "nan"}, {"--slice", "nan"}},
       {{"--fingers", "3", "--res", "8", "--slice", "inf"}, {"--slice", "inf"}},
       {{"--fingers", "3", "--res", "8", "--slice", "abc"}, {"--slice", "abc"}},
+      {{"--fingers", "3", "--res", "8", "--slice", "1e7"}, {"--slice", "1e7", "absurd"}},
   };
   for (const auto& [extra, needles] : cases)
     expect_bad_input(cat(cat(cat({"atlas"}, kEllipse), extra), {"--out", out}), needles);
