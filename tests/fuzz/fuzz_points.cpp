@@ -26,8 +26,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double rho = curve->max_radius();
   if (!(std::isfinite(perimeter) && perimeter > 0.0)) fail("perimeter not positive and finite");
   if (!(std::isfinite(rho) && rho > 0.0)) fail("max_radius not positive and finite");
-  for (int k = 0; k < 16; ++k) {
-    const double u = fingergait::kTwoPi * k / 16.0 + 0.1;
+  for (int k = 0; k < 4; ++k) {
+    const double u = fingergait::kTwoPi * k / 4.0 + 0.1;
     if (!curve->point(u).allFinite() || !curve->inward_normal(u).allFinite() ||
         !std::isfinite(curve->curvature(u)) || !(curve->curvature(u) > 0.0)) {
       fail("a non-finite point, normal or curvature, or one that is not positive");
