@@ -23,6 +23,7 @@
 #include <system_error>
 
 #include "fingergait/core/error.h"
+#include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/rolling.h"
@@ -509,6 +510,10 @@ void Loader::hand(const Field& f, Model& model) const {
   const Field fingers = m.require("fingers");
   const std::vector<Field> items = list(fingers);
   if (items.empty()) fail(fingers, "needs at least one finger");
+  if (items.size() > static_cast<std::size_t>(kMaxContacts)) {
+    fail(fingers, "has " + std::to_string(items.size()) + " fingers; at most " +
+                      std::to_string(kMaxContacts) + " (the contact modes' bit masks)");
+  }
   for (const Field& item : items) model.fingers.push_back(finger(item, defaults));
 }
 
@@ -700,6 +705,15 @@ Scenario Loader::read(const YNode& root) const {
   return s;
 }
 
+// The entry `key` of a map that has been read already (so it is there), at its key's line.
+Field entry(const Field& map, std::string_view key) {
+  const std::vector<YNode>& items = map.node->items;
+  for (std::size_t i = 0; i + 1 < items.size(); i += 2) {
+    if (items[i].value == key) return Field{&items[i + 1], items[i].line, join(map.path, key)};
+  }
+  return map;
+}
+
 // Whether finger i can touch p_O(u) with the object at X_WO in the posture `p` asks for
 // (link 3 along p.phi3, or, where p leaves it to the engine, any of the link 3 angles the
 // engine tries: the inward normal ± 60° in 5° steps, FingerPlacement), and, when `lift`
@@ -751,7 +765,7 @@ std::string posture_words(const FingerPlacement& p) {
 }
 
 // Pre-flight: every initial contact and every gait's target contact within its finger's
-// reach. The object's motion is prescribed (RollPhase), so its pose where each gait
+// reach, and no gait's target on a contact known to be held by another finger. The object's motion is prescribed (RollPhase), so its pose where each gait
 // starts is known before simulating: the initial pose carried through the rolls before
 // it (a roll that a root function ends early leaves the object short of that pose, and
 // the simulator then judges the gait where the object is).
@@ -765,16 +779,30 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
                             " (inverse kinematics has no solution)");
   }
   Pose2 X_WO = s.initial_pose;
+  // The contacts known before simulating: the initial ones and those gaits put down,
+  // until a roll moves them.
+  std::vector<std::optional<double>> known(s.initial.size());
+  for (std::size_t i = 0; i < s.initial.size(); ++i) known[i] = s.initial[i].u;
   for (std::size_t k = 0; k < s.phases.size(); ++k) {
     if (const auto* roll = std::get_if<RollPhase>(&s.phases[k])) {
       const ObjectMotion motion{X_WO, 0.0, roll->duration, roll->rotation, roll->center,
                                 roll->translation};
       X_WO = motion.pose(roll->duration);
+      std::fill(known.begin(), known.end(), std::nullopt);
       continue;
     }
     const GaitPhase& gait = std::get<GaitPhase>(s.phases[k]);
-    if (!gait.target.u) continue;
     const auto f = static_cast<std::size_t>(gait.finger);
+    known[f] = gait.target.u;
+    if (!gait.target.u) continue;
+    for (std::size_t i = 0; i < known.size(); ++i) {
+      if (i == f || !known[i]) continue;
+      const double d = std::abs(wrap_parameter(*gait.target.u) - wrap_parameter(*known[i]));
+      if (std::min(d, kTwoPi - d) < kCoincidentU) {
+        fail(entry(entry(phases[k], "gait"), "u"), "coincides with the contact of finger " + std::to_string(i + 1) +
+                        " (u = " + format_double(*known[i]) + ")");
+      }
+    }
     if (contact_reachable(s.model, f, X_WO, *gait.target.u, gait.target, gait.lift)) continue;
     const Field where{phases[k].node, phases[k].line, phases[k].path + ".gait"};
     fail(where, "finger " + std::to_string(f + 1) + " cannot reach its target u = " +

@@ -772,6 +772,34 @@ TEST(Scenario, ContactsOutOfReachAreRefusedBeforeSimulating) {
   EXPECT_EQ(error_of(edit("u: 0.5, phi3_deg: 170", "u: null, joints_deg: [0, 0, 0]")), "");
 }
 
+TEST(Scenario, GaitTargetsOnAKnownContactAreRefused) {
+  // Finger 2 put down where finger 1 touches, before any roll has moved finger 1 ...
+  const std::string initial = edit("  - roll: {rotation_deg: 24}\n  - gait: {finger: 2, u: 0.5, phi3_deg: 170}",
+                                   "  - gait: {finger: 2, u: 3.14159}");
+  EXPECT_EQ(error_of(initial),
+            "s.yaml line 15: phases[0].gait.u: coincides with the contact of finger 1 (u = 3.14159)");
+  // ... or where an earlier gait put it, modulo 2π.
+  const std::string placed = edit(
+      "  - roll: {rotation_deg: 24}\n  - gait: {finger: 2, u: 0.5, phi3_deg: 170}",
+      "  - gait: {finger: 1, u: 3.5}\n  - gait:\n      finger: 2\n      u: 9.783185307179586");
+  EXPECT_EQ(error_of(placed),
+            "s.yaml line 18: phases[1].gait.u: coincides with the contact of finger 1 (u = 3.5)");
+  // After a roll the contacts have moved: judged by the simulator, not here.
+  EXPECT_EQ(error_of(edit("u: 0.5, phi3_deg: 170", "u: 3.14159")).find("coincides"),
+            std::string::npos);
+}
+
+TEST(Scenario, AHandOfMoreThan64FingersIsRefused) {
+  std::string hand = "hand:\n  fingers:\n";
+  std::string initial = "initial:\n  pose: [0, 0, 0]\n  fingers:\n";
+  for (int i = 0; i < 65; ++i) {
+    hand += "    - {base: [9, 0, 180], links: [3, 2.5, 1.5]}\n";
+    initial += "    - joints_deg: [0, 0, 0]\n";
+  }
+  EXPECT_EQ(error_of("object: circle:1\nmu: 0.3\n" + hand + initial + "phases:\n  - roll: {}\n"),
+            "s.yaml line 4: hand.fingers: has 65 fingers; at most 64 (the contact modes' bit masks)");
+}
+
 TEST(Scenario, ShippedScenariosPassThePreFlight) {
   const std::filesystem::path dir =
       std::filesystem::path(__FILE__).parent_path() / "../../scenarios";

@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: bad_elbow.yaml
+# Bad: valid.yaml with one thing broken (bad_elbow.yaml).
 object: circle:2
 mu: 0.3
 hand:

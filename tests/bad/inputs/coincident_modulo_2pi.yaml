@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: coincident_modulo_2pi.yaml
+# Bad: valid.yaml with one thing broken (coincident_modulo_2pi.yaml).
 object: circle:2
 mu: 0.3
 hand:

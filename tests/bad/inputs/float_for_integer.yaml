@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: float_for_integer.yaml
+# Bad: valid.yaml with one thing broken (float_for_integer.yaml).
 object: circle:2
 mu: 0.3
 frames: 2.5

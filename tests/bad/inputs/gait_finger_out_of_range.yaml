@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: gait_finger_out_of_range.yaml
+# Bad: valid.yaml with one thing broken (gait_finger_out_of_range.yaml).
 object: circle:2
 mu: 0.3
 hand:

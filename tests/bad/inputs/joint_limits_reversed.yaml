@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: joint_limits_reversed.yaml
+# Bad: valid.yaml with one thing broken (joint_limits_reversed.yaml).
 object: circle:2
 mu: 0.3
 hand:

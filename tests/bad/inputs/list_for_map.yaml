@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: list_for_map.yaml
+# Bad: valid.yaml with one thing broken (list_for_map.yaml).
 object: circle:2
 mu: 0.3
 hand:

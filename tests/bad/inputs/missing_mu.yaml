@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: missing_mu.yaml
+# Bad: valid.yaml with one thing broken (missing_mu.yaml).
 object: circle:2
 hand:
   tip_radius: 0.7

@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: negative_clearance.yaml
+# Bad: valid.yaml with one thing broken (negative_clearance.yaml).
 object: circle:2
 mu: 0.3
 clearance_threshold: -0.01

@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: negative_mu.yaml
+# Bad: valid.yaml with one thing broken (negative_mu.yaml).
 object: circle:2
 mu: -0.3
 hand:

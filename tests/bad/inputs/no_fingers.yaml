@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: no_fingers.yaml
+# Bad: valid.yaml with one thing broken (no_fingers.yaml).
 object: circle:2
 mu: 0.3
 hand:

@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: points_clockwise.yaml
+# Bad: valid.yaml with one thing broken (points_clockwise.yaml).
 object: points:clockwise.txt
 mu: 0.3
 hand:

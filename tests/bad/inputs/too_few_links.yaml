@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: too_few_links.yaml
+# Bad: valid.yaml with one thing broken (too_few_links.yaml).
 object: circle:2
 mu: 0.3
 hand:

@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: unknown_key_nested.yaml
+# Bad: valid.yaml with one thing broken (unknown_key_nested.yaml).
 object: circle:2
 mu: 0.3
 hand:

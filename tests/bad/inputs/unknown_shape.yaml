@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: unknown_shape.yaml
+# Bad: valid.yaml with one thing broken (unknown_shape.yaml).
 object: cube:2
 mu: 0.3
 hand:

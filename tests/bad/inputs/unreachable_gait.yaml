@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: unreachable_gait.yaml
+# Bad: valid.yaml with one thing broken (unreachable_gait.yaml).
 object: circle:2
 mu: 0.3
 hand:

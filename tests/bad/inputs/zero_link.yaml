@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: zero_link.yaml
+# Bad: valid.yaml with one thing broken (zero_link.yaml).
 object: circle:2
 mu: 0.3
 hand:

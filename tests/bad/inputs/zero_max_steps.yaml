@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: zero_max_steps.yaml
+# Bad: valid.yaml with one thing broken (zero_max_steps.yaml).
 object: circle:2
 mu: 0.3
 integrator: {max_steps: 0}

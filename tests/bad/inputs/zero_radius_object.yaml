@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: zero_radius_object.yaml
+# Bad: valid.yaml with one thing broken (zero_radius_object.yaml).
 object: circle:0
 mu: 0.3
 hand:

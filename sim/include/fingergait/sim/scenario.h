@@ -70,6 +70,9 @@
 // translation (ObjectMotion, rolling.h). A roll that a root function ends early leaves the
 // object short of that pose; the simulator then judges the gait where the object is.
 // Refused: "s.yaml line 18: phases[3].gait: finger 2 cannot reach its target u = 1.57 …".
+// So is a gait's target at the u of another finger's contact where that is known before
+// simulating (an initial contact or one a gait put down, with no roll since), and a hand of
+// more than kMaxContacts (64) fingers.
 #pragma once
 
 #include <optional>

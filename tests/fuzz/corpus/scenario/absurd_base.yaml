@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: absurd_base.yaml
+# Bad: valid.yaml with one thing broken (absurd_base.yaml).
 object: circle:2
 mu: 0.3
 hand:

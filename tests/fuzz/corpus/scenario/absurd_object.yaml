@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: absurd_object.yaml
+# Bad: valid.yaml with one thing broken (absurd_object.yaml).
 object: circle:2e7
 mu: 0.3
 hand:

@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: big_rtol.yaml
+# Bad: valid.yaml with one thing broken (big_rtol.yaml).
 object: circle:2
 mu: 0.3
 integrator: {rtol: 0.5}

@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: coincident_contacts.yaml
+# Bad: valid.yaml with one thing broken (coincident_contacts.yaml).
 object: circle:2
 mu: 0.3
 hand:

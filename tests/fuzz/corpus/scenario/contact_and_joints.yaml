@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: contact_and_joints.yaml
+# Bad: valid.yaml with one thing broken (contact_and_joints.yaml).
 object: circle:2
 mu: 0.3
 hand:

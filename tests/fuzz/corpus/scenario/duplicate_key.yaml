@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: duplicate_key.yaml
+# Bad: valid.yaml with one thing broken (duplicate_key.yaml).
 object: circle:2
 mu: 0.3
 mu: 0.5

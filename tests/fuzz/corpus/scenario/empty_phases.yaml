@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: empty_phases.yaml
+# Bad: valid.yaml with one thing broken (empty_phases.yaml).
 object: circle:2
 mu: 0.3
 hand:

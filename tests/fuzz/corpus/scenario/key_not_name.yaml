@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: key_not_name.yaml
+# Bad: valid.yaml with one thing broken (key_not_name.yaml).
 object: circle:2
 mu: 0.3
 [a, b]: 1

@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: map_for_list.yaml
+# Bad: valid.yaml with one thing broken (map_for_list.yaml).
 object: circle:2
 mu: 0.3
 hand:

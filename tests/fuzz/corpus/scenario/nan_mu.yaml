@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: nan_mu.yaml
+# Bad: valid.yaml with one thing broken (nan_mu.yaml).
 object: circle:2
 mu: .nan
 hand:

@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: points_missing.yaml
+# Bad: valid.yaml with one thing broken (points_missing.yaml).
 object: points:no_such_points.txt
 mu: 0.3
 hand:

@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: string_for_number.yaml
+# Bad: valid.yaml with one thing broken (string_for_number.yaml).
 object: circle:2
 mu: "0.3"
 hand:

@@ -1,4 +1,4 @@
-# The base of the bad scenarios: broken: zero_mu.yaml
+# Bad: valid.yaml with one thing broken (zero_mu.yaml).
 object: circle:2
 mu: 0
 hand:

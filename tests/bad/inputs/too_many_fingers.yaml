@@ -1,0 +1,140 @@
+# broken: too_many_fingers.yaml (65 fingers)
+object: circle:2
+mu: 0.3
+hand:
+  fingers:
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+    - {base: [0, -7, 90], links: [2, 2, 1.5]}
+initial:
+  pose: [0, 0, 0]
+  fingers:
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+    - joints_deg: [0, 0, 0]
+phases:
+  - roll: {}
