@@ -25,7 +25,8 @@ namespace fingergait::cli {
 namespace {
 
 struct AtlasOptions {
-  std::string object, mu, out, slice;
+  std::string object, mu, out;
+  std::optional<std::string> slice;  // absent unless given
   int fingers = 0;
   int res = 0;
   std::string gl;  // --gl osmesa|egl; empty: automatic
@@ -103,7 +104,7 @@ int run_atlas(const AtlasOptions& opt) {
   AtlasRequest req;
   req.fingers = opt.fingers;
   req.res = opt.res;
-  if (!opt.slice.empty()) req.slice_u3 = parse_bounded_double(opt.slice, "--slice");
+  if (opt.slice) req.slice_u3 = parse_bounded_double(*opt.slice, "--slice");
   OutputDir out(opt.out, "--out");  // an unwritable --out is refused before the sweep
   const StopSignals signals;         // a signal abandons the atlas (interrupt.h)
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -18,8 +19,9 @@
 namespace fingergait::cli {
 namespace {
 
+// Each absent unless given: a flag given an empty value is refused as that value.
 struct FcOptions {
-  std::string object, mu, contacts, wrenches;
+  std::optional<std::string> object, mu, contacts, wrenches;
   bool json = false;
 };
 
@@ -54,21 +56,23 @@ std::vector<double> parse_contacts(const std::string& text) {
 }
 
 int run_fc(const FcOptions& opt) {
-  if (!opt.wrenches.empty()) {
-    if (!opt.object.empty() || !opt.mu.empty() || !opt.contacts.empty())
+  if (opt.wrenches) {
+    if (opt.object || opt.mu || opt.contacts)
       throw InputError("--wrenches cannot be combined with --object, --mu or --contacts");
-    const std::vector<Wrench> w = wrenches_from(opt.wrenches);
+    if (opt.wrenches->empty())
+      throw InputError("--wrenches: empty file name (give a file, or - for standard input)");
+    const std::vector<Wrench> w = wrenches_from(*opt.wrenches);
     nlohmann::ordered_json out;
     out["force_closure"] = force_closure(w);
     std::cout << out.dump() << '\n';
     return 0;
   }
-  if (opt.object.empty()) throw InputError("fc needs --object (or --wrenches)");
-  if (opt.mu.empty()) throw InputError("fc needs --mu");
-  if (opt.contacts.empty()) throw InputError("fc needs --contacts");
-  const std::shared_ptr<const Curve> curve = parse_object_spec(opt.object);
-  const double mu = parse_mu(opt.mu);
-  const std::vector<double> q = parse_contacts(opt.contacts);
+  if (!opt.object) throw InputError("fc needs --object (or --wrenches)");
+  if (!opt.mu) throw InputError("fc needs --mu");
+  if (!opt.contacts) throw InputError("fc needs --contacts");
+  const std::shared_ptr<const Curve> curve = parse_object_spec(*opt.object);
+  const double mu = parse_mu(*opt.mu);
+  const std::vector<double> q = parse_contacts(*opt.contacts);
 
   const std::vector<Wrench> w = grasp_map(*curve, q, mu);
   const bool fc = force_closure(w);
@@ -90,7 +94,7 @@ int run_fc(const FcOptions& opt) {
     return 0;
   }
   std::cout << "grasp of " << curve->spec() << " with mu = " << format_double(mu) << " at u = "
-            << opt.contacts << ": " << (fc ? "force-closure" : "not force-closure") << '\n';
+            << *opt.contacts << ": " << (fc ? "force-closure" : "not force-closure") << '\n';
   if (fc) {
     std::cout << "FC contact modes (minimal force-closure finger sets):";
     for (const auto& c : mode_lists) {

@@ -33,7 +33,7 @@ const fs::path kInputs = kBadDir / "inputs";
 // One line of cases.txt.
 struct Case {
   std::string name;
-  std::string args;      // the arguments, with @IN@, @WORK@, @OUT@, @FILE@ and <STDIN
+  std::string args;      // the arguments, with @IN@, @WORK@, @OUT@, @FILE@, @EMPTY@, <STDIN
   std::string fragment;  // with the same placeholders
   int line = 0;          // in cases.txt
 };
@@ -129,6 +129,8 @@ Outcome run_case(const Case& c, const Workspace& ws) {
   for (std::string t; tokens >> t;) {
     if (t.size() > 1 && t[0] == '<') {
       input = t.substr(1);
+    } else if (t == "@EMPTY@") {
+      args.emplace_back();
     } else {
       args.push_back(t);
     }
