@@ -19,6 +19,7 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 #include <system_error>
 
@@ -26,6 +27,7 @@
 #include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
+#include "fingergait/sim/interference.h"
 #include "fingergait/sim/rolling.h"
 
 namespace fingergait::sim {
@@ -701,6 +703,19 @@ Scenario Loader::read(const YNode& root) const {
   const std::vector<Field> items = list(phases);
   if (items.empty()) fail(phases, "is empty; give at least one roll or gait");
   for (const Field& item : items) s.phases.push_back(phase(item, s.model.fingers.size()));
+
+  // The object as the interference checker's convex pieces, within curve_tolerance: a
+  // tolerance too fine for the curve (more than its piece budget) is refused here, named,
+  // rather than when a run starts.
+  try {
+    const InterferenceChecker checker(s.model);
+  } catch (const std::invalid_argument& e) {
+    const auto tolerance = m.get("curve_tolerance");
+    fail(tolerance ? *tolerance : m.require("object"),
+         "cannot be met by the interference checker's pieces of " + s.model.curve->spec() +
+             " with curve_tolerance " + format_double(s.model.curve_tolerance) + " (" +
+             e.what() + ")");
+  }
   check_reach(s, initial_u, items);
   return s;
 }

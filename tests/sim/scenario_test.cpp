@@ -789,6 +789,17 @@ TEST(Scenario, GaitTargetsOnAKnownContactAreRefused) {
             std::string::npos);
 }
 
+TEST(Scenario, ACurveToleranceTooFineForTheObjectIsRefused) {
+  // The interference checker's piece budget, named at the key (it once ended a run with
+  // an internal error).
+  const std::string message = error_of(edit("mu: 0.3\n", "mu: 0.3\ncurve_tolerance: 1e-12\n"));
+  EXPECT_EQ(message.rfind("s.yaml line 3: curve_tolerance: cannot be met by the interference "
+                          "checker's pieces of ellipse:4,2.5 with curve_tolerance 1e-12 (",
+                          0),
+            0u)
+      << message;
+}
+
 TEST(Scenario, AHandOfMoreThan64FingersIsRefused) {
   std::string hand = "hand:\n  fingers:\n";
   std::string initial = "initial:\n  pose: [0, 0, 0]\n  fingers:\n";
