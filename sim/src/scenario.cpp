@@ -37,6 +37,9 @@ namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 // Any number beyond this in magnitude is a typo, not a scene.
 constexpr double kMaxMagnitude = 1e6;
+// A length or a duration below this is a typo too (CVODE cannot even step across a roll
+// of 1e-300 s).
+constexpr double kMinSize = 1e-6;
 // Larger inputs are not scenarios; refusing them bounds the work of a bad input.
 constexpr std::size_t kMaxBytes = std::size_t{16} << 20;
 // The format nests five levels deep; anything much deeper is refused while parsing.
@@ -254,7 +257,8 @@ struct Field {
   std::string path;
 };
 
-enum class Sign { any, positive, non_negative };
+// positive: > 0; size: a length or a duration, > 0 and at least kMinSize.
+enum class Sign { any, positive, non_negative, size };
 
 class Loader {
  public:
@@ -363,7 +367,12 @@ class Loader {
     if (std::abs(value) > kMaxMagnitude) {
       fail(f, "magnitude above 1e6 is absurd, got " + shown(n.value));
     }
-    if (sign == Sign::positive && !(value > 0.0)) fail(f, "must be > 0, got " + n.value);
+    if ((sign == Sign::positive || sign == Sign::size) && !(value > 0.0)) {
+      fail(f, "must be > 0, got " + n.value);
+    }
+    if (sign == Sign::size && value < kMinSize) {
+      fail(f, "below 1e-6 is absurd for a length or a duration, got " + shown(n.value));
+    }
     if (sign == Sign::non_negative && !(value >= 0.0)) fail(f, "must be ≥ 0, got " + n.value);
     return value;
   }
@@ -481,9 +490,9 @@ FingerModel Loader::finger(const Field& f, const FingerModel& defaults) const {
   FingerModel finger = defaults;
   const std::array<double, 3> base = reals<3>(m.require("base"));
   finger.X_WB = Pose2{Vec2(base[0], base[1]), base[2] * kDegToRad};
-  finger.links = reals<3>(m.require("links"), Sign::positive);
-  if (const auto r = m.get("tip_radius")) finger.tip_radius = real(*r, Sign::positive);
-  if (const auto w = m.get("link_width")) finger.link_width = real(*w, Sign::positive);
+  finger.links = reals<3>(m.require("links"), Sign::size);
+  if (const auto r = m.get("tip_radius")) finger.tip_radius = real(*r, Sign::size);
+  if (const auto w = m.get("link_width")) finger.link_width = real(*w, Sign::size);
   if (const auto limits = m.get("joint_limits_deg")) {
     const std::vector<Field> joints = list(*limits);
     if (joints.size() != 3) {
@@ -507,8 +516,8 @@ FingerModel Loader::finger(const Field& f, const FingerModel& defaults) const {
 void Loader::hand(const Field& f, Model& model) const {
   const MapView m(*this, f, {"tip_radius", "link_width", "fingers"});
   FingerModel defaults;
-  if (const auto r = m.get("tip_radius")) defaults.tip_radius = real(*r, Sign::positive);
-  if (const auto w = m.get("link_width")) defaults.link_width = real(*w, Sign::positive);
+  if (const auto r = m.get("tip_radius")) defaults.tip_radius = real(*r, Sign::size);
+  if (const auto w = m.get("link_width")) defaults.link_width = real(*w, Sign::size);
   const Field fingers = m.require("fingers");
   const std::vector<Field> items = list(fingers);
   if (items.empty()) fail(fingers, "needs at least one finger");
@@ -628,7 +637,7 @@ RollPhase Loader::roll(const Field& f) const {
     const std::array<double, 2> v = reals<2>(*t);
     roll.translation = Vec2(v[0], v[1]);
   }
-  if (const auto d = m.get("duration")) roll.duration = real(*d, Sign::positive);
+  if (const auto d = m.get("duration")) roll.duration = real(*d, Sign::size);
   if (const auto w = m.get("rolling_weight")) roll.rolling_weight = real(*w, Sign::non_negative);
   return roll;
 }
@@ -666,7 +675,7 @@ GaitPhase Loader::gait(const Field& f, std::size_t finger_count) const {
     }
     gait.target.joints = angles<3>(*joints);
   }
-  if (const auto d = m.get("duration")) gait.duration = real(*d, Sign::positive);
+  if (const auto d = m.get("duration")) gait.duration = real(*d, Sign::size);
   if (const auto l = m.get("lift")) gait.lift = real(*l, Sign::non_negative);
   if (const auto n = m.get("samples")) gait.samples = static_cast<int>(integer(*n, 1, kMaxSamples));
   return gait;

@@ -50,7 +50,8 @@
 //
 // Angles are degrees in the file wherever the key ends in _deg (and the third element of
 // hand.fingers[i].base and initial.pose); they are stored in radians, as x · (π/180)
-// rounded once. Every number must be finite and at most 1e6 in magnitude.
+// rounded once. Every number must be finite and at most 1e6 in magnitude, and every
+// length (links, tip_radius, link_width) and duration at least 1e-6.
 //
 // Loading validates everything and throws InputError with one line naming the file, the
 // line and the field: "scenario.yaml line 12: phases[2].roll.duration: must be > 0, got 0".
