@@ -28,6 +28,7 @@
 #include "output_dir.h"
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
 #include "fingergait/render/atlas_figure.h"
 #include "fingergait/render/frames.h"
 #include "fingergait/render/gl_context.h"
@@ -211,16 +212,16 @@ struct RenderOptions {
   std::string gl;  // --gl osmesa|egl; empty: automatic
 };
 
-// The text of a file, or an InputError naming it.
+// The text of a summary.json, or an InputError naming it (at most 16 MiB: read_bounded).
 std::string read_text(const std::filesystem::path& path) {
+  constexpr std::size_t kMaxBytes = std::size_t{16} << 20;
   if (!std::filesystem::exists(path)) throw InputError(path.string() + ": missing");
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
+  std::string text;
+  if (read_bounded(path, kMaxBytes, text) != ReadStatus::ok)
     throw InputError(path.string() + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path.string() + ": cannot read the file");
-  return text.str();
+  if (text.size() > kMaxBytes)
+    throw InputError(path.string() + ": larger than 16 MiB; not a summary.json");
+  return text;
 }
 
 // The model of a run from its summary.json (object, mu, fingers), and its frame count.

@@ -5,6 +5,7 @@
 #include <array>
 #include <charconv>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <system_error>
 
@@ -83,6 +84,20 @@ std::string format_double(double x) {
   std::array<char, 32> buf{};
   const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), x);
   return std::string(buf.data(), r.ptr);
+}
+
+ReadStatus read_bounded(const std::filesystem::path& path, std::size_t max_bytes,
+                        std::string& text) {
+  text.clear();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return ReadStatus::is_directory;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return ReadStatus::cannot_open;
+  std::array<char, 65536> buffer;
+  while (text.size() <= max_bytes && (in.read(buffer.data(), buffer.size()) || in.gcount() > 0))
+    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) return ReadStatus::read_error;
+  return ReadStatus::ok;
 }
 
 }  // namespace fingergait

@@ -16,6 +16,7 @@
 
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
 
 namespace fingergait {
 namespace {
@@ -296,18 +297,17 @@ std::shared_ptr<const Curve> make_point_spline(const std::vector<Vec2>& points,
 
 std::shared_ptr<const Curve> read_point_spline(const std::string& path) {
   const std::string file = "points file '" + path + "'";
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw InputError(file + ": is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(file + ": cannot be opened");
-  // At most one buffer more than the limit, so that /dev/zero and the like end.
   std::string text;
-  char buffer[65536];
-  while (text.size() <= kMaxPointsBytes &&
-         (in.read(buffer, sizeof buffer) || in.gcount() > 0)) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  switch (read_bounded(path, kMaxPointsBytes, text)) {
+    case ReadStatus::ok:
+      break;
+    case ReadStatus::is_directory:
+      throw InputError(file + ": is a directory");
+    case ReadStatus::cannot_open:
+      throw InputError(file + ": cannot be opened");
+    case ReadStatus::read_error:
+      throw InputError(file + ": cannot be read");
   }
-  if (in.bad()) throw InputError(file + ": cannot be read");
   return parse_point_spline(text, path);
 }
 

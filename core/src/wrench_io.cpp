@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
 
 namespace fingergait {
 namespace {
@@ -104,17 +105,17 @@ std::vector<Wrench> parse_wrenches(std::string_view text, const std::string& sou
 
 std::vector<Wrench> read_wrenches(const std::string& path) {
   const std::string name = "wrench file '" + path + "'";
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(name + ": is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(name + ": cannot be read");
-  // At most one byte more than the limit, so /dev/zero and the like end.
   std::string text;
-  char buffer[65536];
-  while (text.size() <= kMaxBytes && (in.read(buffer, sizeof buffer) || in.gcount() > 0)) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  switch (read_bounded(path, kMaxBytes, text)) {
+    case ReadStatus::ok:
+      break;
+    case ReadStatus::is_directory:
+      throw InputError(name + ": is a directory");
+    case ReadStatus::cannot_open:
+      throw InputError(name + ": cannot be read");
+    case ReadStatus::read_error:
+      throw InputError(name + ": read error");
   }
-  if (in.bad()) throw InputError(name + ": read error");
   return parse_wrenches(text, name);
 }
 

@@ -10,9 +10,13 @@
 #include <system_error>
 
 #include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
 
 namespace fingergait::sim {
 namespace {
+
+// A trajectory.csv larger than this is refused (read_bounded: /dev/zero and the like end).
+constexpr std::size_t kMaxTrajectoryBytes = std::size_t{1} << 30;
 
 // A quoted excerpt of the input for an error message, cut short when long.
 std::string quote(std::string_view s) {
@@ -219,14 +223,24 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, const std::string& s
 TrajectoryTable read_trajectory_csv(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(name + ": is a directory, not a trajectory.csv");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(name + ": cannot open the trajectory file");
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  if (file.bad()) throw InputError(name + ": cannot read the trajectory file");
-  return parse_trajectory_csv(bytes.view(), name);
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_directory(path, ec) &&
+      !std::filesystem::is_regular_file(path, ec))
+    throw InputError(name + ": not a regular file, not a trajectory.csv");
+  std::string text;
+  switch (read_bounded(path, kMaxTrajectoryBytes, text)) {
+    case ReadStatus::ok:
+      break;
+    case ReadStatus::is_directory:
+      throw InputError(name + ": is a directory, not a trajectory.csv");
+    case ReadStatus::cannot_open:
+      throw InputError(name + ": cannot open the trajectory file");
+    case ReadStatus::read_error:
+      throw InputError(name + ": cannot read the trajectory file");
+  }
+  if (text.size() > kMaxTrajectoryBytes)
+    throw InputError(name + ": larger than " + std::to_string(kMaxTrajectoryBytes >> 30) +
+                     " GiB; not a trajectory file");
+  return parse_trajectory_csv(text, name);
 }
 
 const Tolerance* CompareTolerances::of(ColumnKind k) const {

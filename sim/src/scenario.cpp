@@ -947,19 +947,17 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(one_line(path + ": is a directory, not a scenario file"));
-  }
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(one_line(path + ": cannot open the scenario file"));
   std::string text;
-  char buffer[65536];
-  while (file.read(buffer, sizeof buffer) || file.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(file.gcount()));
-    if (text.size() > kMaxBytes) break;
+  switch (read_bounded(path, kMaxBytes, text)) {
+    case ReadStatus::ok:
+      break;
+    case ReadStatus::is_directory:
+      throw InputError(one_line(path + ": is a directory, not a scenario file"));
+    case ReadStatus::cannot_open:
+      throw InputError(one_line(path + ": cannot open the scenario file"));
+    case ReadStatus::read_error:
+      throw InputError(one_line(path + ": cannot read the scenario file"));
   }
-  if (file.bad()) throw InputError(one_line(path + ": cannot read the scenario file"));
   return parse_scenario(text, path);
 }
 

@@ -26,6 +26,13 @@ std::string npy_header_uint8(std::span<const std::size_t> shape);
 // Header and data together.
 std::string npy_uint8(std::span<const std::size_t> shape, std::span<const std::uint8_t> data);
 
+// Files that fingergait reads: the whole of `path` into `text`, but never more than
+// max_bytes + 1 bytes, so that /dev/zero and the like end (the caller refuses a text
+// longer than max_bytes). The callers word their own messages from the status.
+enum class ReadStatus { ok, is_directory, cannot_open, read_error };
+ReadStatus read_bounded(const std::filesystem::path& path, std::size_t max_bytes,
+                        std::string& text);
+
 // The shortest decimal string that reads back as the same double (std::to_chars).
 std::string format_double(double x);
 
