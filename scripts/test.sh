@@ -27,4 +27,4 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 # The libFuzzer targets, briefly: every seed once, then 10 s each (tests/fuzz/README.md).
 scripts/fuzz.sh 10
 echo "test.sh: all tests passed (Release -O2 -Werror, the installed package, -O0 determinism," \
-     "ASan/UBSan)"
+     "ASan/UBSan, fuzzing)"

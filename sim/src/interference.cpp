@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
 
 namespace fingergait::sim {
@@ -113,13 +114,13 @@ void refine(const Curve& curve, const Tangent& a, const Tangent& b, double tol, 
   if (!split) {
     out.push_back(a);
     if (out.size() > static_cast<std::size_t>(kMaxOutline)) {
-      throw std::invalid_argument("InterferenceChecker: curve_tolerance " + std::to_string(tol) +
+      throw std::invalid_argument("InterferenceChecker: curve_tolerance " + format_double(tol) +
                                   " needs more than " + std::to_string(kMaxPieces) + " pieces");
     }
     return;
   }
   if (depth >= kMaxDepth) {
-    throw std::invalid_argument("InterferenceChecker: curve_tolerance " + std::to_string(tol) +
+    throw std::invalid_argument("InterferenceChecker: curve_tolerance " + format_double(tol) +
                                 " cannot be met (interval too short)");
   }
   const Tangent m = tangent_at(curve, 0.5 * (a.u + b.u));
@@ -214,14 +215,14 @@ InterferenceChecker::InterferenceChecker(const Model& model, InterferenceSetting
     const double th = turn(a.t, b.t);
     if (!(th > 0.0) || th > kPi / 2) {
       throw std::invalid_argument("InterferenceChecker: the curve " + curve.spec() +
-                                  " is not convex at u = " + std::to_string(a.u));
+                                  " is not convex at u = " + format_double(a.u));
     }
     outline_.push_back(tangent_intersection(a, b));
     curve_deviation_ = std::max(curve_deviation_, interval_deviation(curve, a, b, outline_.back()));
   }
   if (!(curve_deviation_ <= tol)) {
-    throw std::invalid_argument("InterferenceChecker: curve_tolerance " + std::to_string(tol) +
-                                " cannot be met (deviation " + std::to_string(curve_deviation_) +
+    throw std::invalid_argument("InterferenceChecker: curve_tolerance " + format_double(tol) +
+                                " cannot be met (deviation " + format_double(curve_deviation_) +
                                 ")");
   }
 
@@ -328,7 +329,7 @@ InterferenceChecker::InterferenceChecker(const Model& model, InterferenceSetting
     boundary = false;
   }
   if (pieces_.size() > static_cast<std::size_t>(kMaxPieces)) {
-    throw std::invalid_argument("InterferenceChecker: curve_tolerance " + std::to_string(tol) +
+    throw std::invalid_argument("InterferenceChecker: curve_tolerance " + format_double(tol) +
                                 " needs more than " + std::to_string(kMaxPieces) + " pieces");
   }
 }

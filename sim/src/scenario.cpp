@@ -756,10 +756,7 @@ bool contact_reachable(const Model& model, std::size_t i, const Pose2& X_WO, dou
     }
     return false;
   };
-  constexpr int kSteps = 12;  // 5° steps up to ±60°
-  for (int k = -kSteps; k <= kSteps; ++k) {
-    if (!p.choose_phi3 && k != 0) continue;
-    const double phi3 = p.choose_phi3 ? normal + k * (kTwoPi / 72.0) : p.phi3;
+  for (const double phi3 : placement_phi3_candidates(p, normal)) {
     for (const int elbow : {p.elbow, -p.elbow}) {
       if (elbow != p.elbow && !p.choose_elbow) continue;
       if (reaches(c_W, phi3, elbow) && (!lift || reaches(c_W - *lift * n_W, phi3, elbow))) {
@@ -944,6 +941,15 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   }
   if (!builder.root()) loader.fail(1, "", "the file is empty (no YAML document)");
   return loader.read(*builder.root());
+}
+
+std::vector<double> placement_phi3_candidates(const FingerPlacement& p, double normal) {
+  if (!p.choose_phi3) return {p.phi3};
+  constexpr int kSteps = 12;  // 5° steps up to ±60°
+  std::vector<double> out;
+  out.reserve(2 * kSteps + 1);
+  for (int k = -kSteps; k <= kSteps; ++k) out.push_back(normal + k * (kTwoPi / 72.0));
+  return out;
 }
 
 Scenario load_scenario(const std::string& path) {

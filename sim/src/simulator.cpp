@@ -61,8 +61,8 @@ std::optional<std::pair<std::array<double, 3>, Contact>> choose_placement(
   double best_clearance = -1.0;
   for (const int elbow : {1, -1}) {
     if (!p.choose_elbow && elbow != p.elbow) continue;
-    for (int k = -12; k <= 12; ++k) {
-      const auto placed = place_on_object(model, i, s.X_WO, u, normal + k * (kTwoPi / 72.0), elbow);
+    for (const double phi3 : placement_phi3_candidates(p, normal)) {
+      const auto placed = place_on_object(model, i, s.X_WO, u, phi3, elbow);
       if (!placed) continue;
       std::vector<std::array<double, 3>> q = s.q;
       std::vector<bool> touching;
@@ -623,7 +623,7 @@ State initial_state(const Scenario& sc) {
   s.q.resize(n);
   s.contacts.resize(n);
   auto unreachable = [&](std::size_t i) {
-    return InputError(sc.source + ": initial.fingers[" + std::to_string(i + 1) +
+    return InputError(sc.source + ": initial.fingers[" + std::to_string(i) +
                       "]: the contact at u = " + format_double(*sc.initial[i].u) +
                       " is out of the finger's reach");
   };

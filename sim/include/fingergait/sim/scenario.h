@@ -99,6 +99,11 @@ struct FingerPlacement {
   std::optional<std::array<double, 3>> joints;  // rad; when not in contact
 };
 
+// The link 3 angles a placement allows at a contact whose inward normal points along
+// `normal` (rad, in W): p.phi3 alone, or, when the engine chooses, normal + k·5° for
+// k = −12 … 12. The simulator and the loader's reach check both try exactly these.
+std::vector<double> placement_phi3_candidates(const FingerPlacement& p, double normal);
+
 // The object turns by `rotation` about `center` (in W) and translates by `translation`,
 // both with the quintic profile s(τ) = 10τ³ − 15τ⁴ + 6τ⁵, τ = (t − t_0)/duration, which
 // starts and ends at rest; the touching fingers roll on it without slipping.
