@@ -131,13 +131,17 @@ render::Scene test_scene() {
     const Vec2 base(-1.6 + 0.7 * k, -1.3);
     const Vec2 knee = base + Vec2(0.3 * std::cos(a), 0.6);
     const Vec2 tip = knee + Vec2(0.4 * std::sin(a), 0.5);
-    scene.items.push_back(Polyline{{base, knee, tip}, Color{0.3f, 0.3f, 0.3f, 1.0f}, 8.0, false});
-    scene.items.push_back(Polyline{{tip, knee, base + Vec2(0.2, 0.0)},
-                                   Color{0.1f, 0.7f, 0.2f, 0.6f},
-                                   5.0,
-                                   k % 2 == 0});
-    scene.items.push_back(Disk{knee, 0.05, Color{1, 1, 1, 1}, Color{0, 0, 0, 1}, 1.5});
-    scene.items.push_back(Disk{tip, 0.09, Color{0.9f, 0.6f, 0.2f, 0.7f}, Color{0, 0, 0, 1}, 1.5});
+    // Built in place: GCC 12 at -O2 misreads moving a braced temporary into the variant
+    // (a -Wmaybe-uninitialized false positive).
+    scene.items.emplace_back(std::in_place_type<Polyline>, std::vector<Vec2>{base, knee, tip},
+                             Color{0.3f, 0.3f, 0.3f, 1.0f}, 8.0, false);
+    scene.items.emplace_back(std::in_place_type<Polyline>,
+                             std::vector<Vec2>{tip, knee, base + Vec2(0.2, 0.0)},
+                             Color{0.1f, 0.7f, 0.2f, 0.6f}, 5.0, k % 2 == 0);
+    scene.items.emplace_back(std::in_place_type<Disk>, knee, 0.05, Color{1, 1, 1, 1},
+                             Color{0, 0, 0, 1}, 1.5);
+    scene.items.emplace_back(std::in_place_type<Disk>, tip, 0.09, Color{0.9f, 0.6f, 0.2f, 0.7f},
+                             Color{0, 0, 0, 1}, 1.5);
   }
   scene.items.push_back(Label{12.0, 30.0, "t = 1.25 s  EGL / OSMesa", 20.0, Color{0, 0, 0, 1}});
   return scene;
