@@ -27,6 +27,7 @@
 #include "fingergait/core/atlas.h"
 #include "fingergait/core/curve.h"
 #include "fingergait/core/force_closure.h"
+#include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/types.h"
 #include "fingergait/core/wrench.h"
 #include "support/lp_force_closure.h"
@@ -155,6 +156,25 @@ BENCHMARK(BM_AtlasSweep)
     ->Args({2, 2048, 0, 0})
     ->Args({2, 2048, 1, 0})
     ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// FCGRASPID on n contacts evenly spaced round the ellipse (u_i = 2πi/n + 0.01): a dense
+// grasp with many modes, the case the level-wise enumeration is for. Reports the modes.
+void BM_FcGraspId(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::vector<double> u;
+  for (int i = 0; i < n; ++i) u.push_back(kTwoPi * i / n + 0.01);
+  const std::vector<Wrench> w = grasp_map(ellipse(), u, kMu);
+  std::size_t modes = 0;
+  for (auto _ : state) {
+    const std::vector<ContactMask> m = fc_grasp_id(w);
+    benchmark::DoNotOptimize(m.data());
+    modes = m.size();
+  }
+  state.counters["modes"] = static_cast<double>(modes);
+}
+
+BENCHMARK(BM_FcGraspId)->ArgName("contacts")->Arg(3)->Arg(6)->Arg(12)->Arg(24)->Arg(48)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -7,17 +7,6 @@
 #include "fingergait/core/force_closure.h"
 
 namespace fingergait {
-namespace {
-
-// The next larger mask with the same number of bits set (Gosper's hack).
-ContactMask next_combination(ContactMask x) {
-  const ContactMask lowest = x & (~x + 1);
-  const ContactMask ripple = x + lowest;
-  return ripple | (((x ^ ripple) >> 2) / lowest);
-}
-
-}  // namespace
-
 bool subset_force_closure(std::span<const Wrench> grasp_map, ContactMask mask) {
   Wrench columns[2 * kMaxContacts];
   std::size_t m = 0;
@@ -40,20 +29,53 @@ std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map) {
   assert(n >= 2 && n <= kMaxContacts && grasp_map.size() % 2 == 0);
   std::vector<ContactMask> modes;
   if (!force_closure(grasp_map)) return modes;
-  // Subsets by increasing size k, skipping supersets of modes found (FCGRASPID, lines
-  // 4–13); by Proposition 5.2 no mode has more than 6 contacts.
+  // FCGRASPID (lines 4–13) by increasing size k, level by level. Force closure is kept by
+  // adding contacts, so a k-set contains a mode of fewer contacts exactly when one of its
+  // (k − 1)-subsets is force-closure, and a set that is not force-closure (open) has only
+  // open subsets. Every open k-set and every mode is therefore made once, from the open
+  // set of its k − 1 lowest contacts and one contact above them. A candidate that contains
+  // a mode is skipped untested; the others are tested, and are modes or open sets of the
+  // next size. Whether a candidate contains a mode is asked of the modes themselves while
+  // they are few (one mask test each), else of its k − 1 other (k − 1)-subsets, each
+  // looked up among the open sets. By Proposition 5.2 no mode has more than 6 contacts.
+  constexpr std::size_t kScanPerLookup = 16;
   const int k_max = std::min(n, kSteinitzBound);
-  for (int k = 2; k <= k_max; ++k) {
-    const std::size_t found_before = modes.size();
-    const ContactMask first = (ContactMask{1} << k) - 1;
-    const ContactMask last = first << (n - k);
-    for (ContactMask s = first;; s = next_combination(s)) {
-      bool contains_mode = false;
-      for (std::size_t f = 0; f < found_before && !contains_mode; ++f)
-        contains_mode = (s & modes[f]) == modes[f];
-      if (!contains_mode && subset_force_closure(grasp_map, s)) modes.push_back(s);
-      if (s == last) break;
+  std::vector<ContactMask> open;  // the open sets of the current size, ascending
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const ContactMask s = (ContactMask{1} << i) | (ContactMask{1} << j);
+      if (subset_force_closure(grasp_map, s))
+        modes.push_back(s);
+      else
+        open.push_back(s);
     }
+  for (int k = 3; k <= k_max && !open.empty(); ++k) {
+    std::sort(open.begin(), open.end());
+    const std::size_t modes_before = modes.size();  // those of fewer than k contacts
+    // A mask test is far cheaper than a look-up (a binary search that misses the cache).
+    const bool scan = modes_before <= kScanPerLookup * static_cast<std::size_t>(k - 2) *
+                                          static_cast<std::size_t>(std::bit_width(open.size()));
+    std::vector<ContactMask> next;
+    for (const ContactMask s : open) {
+      for (int e = std::bit_width(s); e < n; ++e) {
+        const ContactMask c = s | (ContactMask{1} << e);
+        bool contains_mode = false;
+        if (scan) {
+          for (std::size_t f = 0; f < modes_before && !contains_mode; ++f)
+            contains_mode = (c & modes[f]) == modes[f];
+        } else {
+          // The subsets without one of s's contacts (s itself is open).
+          for (ContactMask rest = s; rest != 0 && !contains_mode; rest &= rest - 1)
+            contains_mode = !std::binary_search(open.begin(), open.end(), c & ~(rest & (~rest + 1)));
+        }
+        if (contains_mode) continue;
+        if (subset_force_closure(grasp_map, c))
+          modes.push_back(c);
+        else if (k < k_max)
+          next.push_back(c);
+      }
+    }
+    open = std::move(next);
   }
   // Sorted as contact lists, lexicographically.
   std::sort(modes.begin(), modes.end(), [](ContactMask x, ContactMask y) {
