@@ -17,6 +17,7 @@
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "text_table.h"
 
 namespace fingergait {
 namespace {
@@ -318,51 +319,13 @@ std::shared_ptr<const Curve> parse_point_spline(std::string_view text, const std
                      " MiB; not a points file");
   }
 
-  // Control bytes other than tab, newline and carriage return anywhere mean this is not a
-  // text file (checked first, so that binary data is named as such wherever it starts).
-  int control_line = 1;
-  for (const char ch : text) {
-    const auto byte = static_cast<unsigned char>(ch);
-    if (ch == '\n') {
-      ++control_line;
-    } else if ((byte < 0x20 && ch != '\t' && ch != '\r') || byte == 0x7f) {
-      constexpr std::string_view kHexDigits = "0123456789abcdef";
-      const std::string hex = {kHexDigits[byte >> 4], kHexDigits[byte & 0xf]};
-      throw InputError(file + " line " + std::to_string(control_line) +
-                       ": not a text file (control byte 0x" + hex + ")");
-    }
-  }
+  internal::require_text(text, file);
 
-  // Parse line by line: '#' starts a comment, blank lines are skipped, every other line
-  // holds exactly two finite numbers.
+  // Every line with fields holds exactly two finite numbers.
   std::vector<Vec2> points;
   std::vector<int> lines;
-  int line_number = 0;
-  std::size_t begin = 0;
-  while (begin < text.size()) {
-    std::size_t end = text.find('\n', begin);
-    if (end == std::string_view::npos) end = text.size();
-    ++line_number;
-    std::string_view line = text.substr(begin, end - begin);
-    begin = end + 1;
+  internal::for_each_row(text, [&](int line_number, const std::vector<std::string_view>& tokens) {
     const std::string where = file + " line " + std::to_string(line_number);
-
-    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
-      line = line.substr(0, hash);
-    }
-
-    // Split on spaces, tabs and carriage returns.
-    std::vector<std::string_view> tokens;
-    std::size_t pos = 0;
-    while (pos < line.size()) {
-      const std::size_t start = line.find_first_not_of(" \t\r", pos);
-      if (start == std::string_view::npos) break;
-      std::size_t stop = line.find_first_of(" \t\r", start);
-      if (stop == std::string_view::npos) stop = line.size();
-      tokens.push_back(line.substr(start, stop - start));
-      pos = stop;
-    }
-    if (tokens.empty()) continue;
     if (tokens.size() != 2) throw InputError(where + ": expected two numbers 'x y'");
     std::array<double, 2> xy = {0.0, 0.0};
     for (std::size_t k = 0; k < 2; ++k) {
@@ -377,7 +340,7 @@ std::shared_ptr<const Curve> parse_point_spline(std::string_view text, const std
     }
     points.emplace_back(xy[0], xy[1]);
     lines.push_back(line_number);
-  }
+  });
   if (points.empty()) throw InputError(file + ": no points (the file is empty or holds only comments)");
   return std::make_shared<const PointSpline>(points, PointLabels(source, std::move(lines)), source);
 }

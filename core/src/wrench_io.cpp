@@ -9,6 +9,7 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "text_table.h"
 
 namespace fingergait {
 namespace {
@@ -31,47 +32,11 @@ std::vector<Wrench> parse_wrenches(std::string_view text, const std::string& sou
     throw InputError(source_name + ": larger than " + std::to_string(kMaxBytes >> 20) +
                      " MiB; not a wrench file");
   }
-  // Control bytes other than tab, newline and carriage return anywhere mean this is not a
-  // text file (checked first, so that binary data is named as such wherever it starts).
-  int control_line = 1;
-  for (const char ch : text) {
-    const auto byte = static_cast<unsigned char>(ch);
-    if (ch == '\n') {
-      ++control_line;
-    } else if ((byte < 0x20 && ch != '\t' && ch != '\r') || byte == 0x7f) {
-      constexpr std::string_view kHex = "0123456789abcdef";
-      throw InputError(source_name + " line " + std::to_string(control_line) +
-                       ": not a text file (control byte 0x" + kHex[byte >> 4] +
-                       kHex[byte & 0xf] + ")");
-    }
-  }
+  internal::require_text(text, source_name);
 
   std::vector<Wrench> wrenches;
-  int number = 0;
-  std::size_t begin = 0;
-  while (begin < text.size()) {
-    std::size_t end = text.find('\n', begin);
-    if (end == std::string_view::npos) end = text.size();
-    ++number;
-    std::string_view line = text.substr(begin, end - begin);
-    begin = end + 1;
+  internal::for_each_row(text, [&](int number, const std::vector<std::string_view>& tokens) {
     const std::string where = source_name + " line " + std::to_string(number);
-
-    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
-      line = line.substr(0, hash);
-    }
-
-    // Fields separated by spaces, tabs and carriage returns.
-    std::vector<std::string_view> tokens;
-    for (std::size_t pos = 0; pos < line.size();) {
-      const std::size_t start = line.find_first_not_of(" \t\r", pos);
-      if (start == std::string_view::npos) break;
-      std::size_t stop = line.find_first_of(" \t\r", start);
-      if (stop == std::string_view::npos) stop = line.size();
-      tokens.push_back(line.substr(start, stop - start));
-      pos = stop;
-    }
-    if (tokens.empty()) continue;
     if (tokens.size() != 3) {
       throw InputError(where + ": expected three numbers 'fx fy tau', got " +
                        std::to_string(tokens.size()) +
@@ -94,7 +59,7 @@ std::vector<Wrench> parse_wrenches(std::string_view text, const std::string& sou
       w[k] = value;
     }
     wrenches.push_back(w);
-  }
+  });
   if (wrenches.empty()) {
     throw InputError(source_name + ": no wrenches (the " +
                      (text.empty() ? std::string("input is empty") : "input holds only comments") +
