@@ -292,8 +292,9 @@ class Runner {
     }
     const double clearance0 = clearance_now();
     if (clearance0 <= model_.clearance_threshold)
-      throw RunError(t0, phase_, FailureKind::interference, "roll starts with clearance " + format_double(clearance0) +
-                                     " at or below the threshold (" + last_closest_ + ")");
+      throw RunError(t0, phase_, FailureKind::interference,
+                     "roll starts with clearance " + format_double(clearance0) +
+                         " at or below the threshold (" + last_closest_ + ")");
     log_row(PhaseKind::roll, at_start, clearance0);
 
     std::string cause;
@@ -447,10 +448,9 @@ class Runner {
       State without = state_;
       without.contacts[fi].touching = false;
       if (!grasp_report(model_, without).fc)
-        throw RunError(t0, phase_, FailureKind::force_closure, "cannot lift finger " + std::to_string(f + 1) +
-                                       ": the remaining contacts " +
-                                       finger_list(touching_fingers(without)) +
-                                       " are not force-closure");
+        throw RunError(t0, phase_, FailureKind::force_closure,
+                       "cannot lift finger " + std::to_string(f + 1) + ": the remaining contacts " +
+                           finger_list(touching_fingers(without)) + " are not force-closure");
     }
     const FingerModel& finger = model_.fingers[fi];
     const Pose2 X_WO = state_.X_WO;
