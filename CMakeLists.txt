@@ -10,6 +10,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache (Debian's) makes the test command's repeated builds cheap, when it is there.
+find_program(FINGERGAIT_CCACHE ccache)
+if(FINGERGAIT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${FINGERGAIT_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${FINGERGAIT_CCACHE})
+endif()
+
 option(FINGERGAIT_WERROR "Treat warnings as errors" OFF)
 option(FINGERGAIT_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
@@ -36,12 +43,13 @@ endif()
 # The installed package: find_package(fingergait) gives fingergait::core, ::contact, ::sim
 # and ::render (tests/consumer builds against it; scripts/check_package.sh). The libraries
 # are static, so their private link dependencies are in the export too, as
-# $<LINK_ONLY:...>: the two interface targets of FingergaitDependencies.cmake go along as
-# fingergait::gmp and fingergait::gl_headers (system paths only), and fingergaitConfig.cmake
-# finds every package the four targets name.
+# $<LINK_ONLY:...>: the three interface targets of FingergaitDependencies.cmake go along as
+# fingergait::gmp, fingergait::gl_headers and fingergait::ompl (system paths only), and
+# fingergaitConfig.cmake finds every package the four targets name.
 set_target_properties(fingergait_gmp PROPERTIES EXPORT_NAME gmp)
 set_target_properties(fingergait_gl_headers PROPERTIES EXPORT_NAME gl_headers)
-install(TARGETS fingergait_gmp fingergait_gl_headers EXPORT fingergaitTargets)
+set_target_properties(fingergait_ompl PROPERTIES EXPORT_NAME ompl)
+install(TARGETS fingergait_gmp fingergait_gl_headers fingergait_ompl EXPORT fingergaitTargets)
 set(FINGERGAIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fingergait)
 install(EXPORT fingergaitTargets NAMESPACE fingergait:: DESTINATION ${FINGERGAIT_CMAKE_DIR})
 include(CMakePackageConfigHelpers)

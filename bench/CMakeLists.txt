@@ -22,6 +22,15 @@ target_compile_definitions(fingergait_sim_bench PRIVATE
                            FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 fingergait_target_defaults(fingergait_sim_bench)
 
+# The gait transfer's path planner: the 120° example's transfers, read from its committed
+# trajectory, the direct line and RRT-Connect.
+add_executable(fingergait_gait_path_bench gait_path_bench.cpp)
+target_link_libraries(fingergait_gait_path_bench PRIVATE fingergait::sim benchmark::benchmark)
+target_compile_definitions(fingergait_gait_path_bench PRIVATE
+                           FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+                           FINGERGAIT_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+fingergait_target_defaults(fingergait_gait_path_bench)
+
 # The frame export: frames per second at 960x720 with PNG encoding, and the whole 40-frame
 # export of the 120° example (issue 4).
 add_executable(fingergait_frames_bench frames_bench.cpp)

@@ -64,6 +64,11 @@ nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::RunResul
     pj["t_start"] = p.t_start;
     pj["t_end"] = p.t_end;
     if (p.kind == sim::PhaseKind::gait) pj["finger"] = p.finger + 1;
+    pj["stopped_by"] = p.stopped_by;
+    if (p.kind == sim::PhaseKind::roll) {
+      pj["rotation"] = p.rotation;
+      pj["translation"] = {p.translation.x(), p.translation.y()};
+    }
     j["phases"].push_back(pj);
   }
   j["final_theta"] = result.final_state.X_WO.theta;

@@ -33,6 +33,21 @@ if(NOT TARGET fingergait_gmp)
   target_link_libraries(fingergait_gmp INTERFACE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 endif()
 
+# The gait transfer's path planner (OMPL's RRT-Connect, sim/src/gait_path.cpp). OMPL's
+# config gives variables only; the interface target holds its headers as system paths (its
+# list also names /usr/include, which would upset the compiler's own include order) and
+# libompl alone: the shared library names its own dependencies, while the Boost entries of
+# OMPL_LIBRARIES are development symlinks Debian's libompl-dev does not pull in.
+find_package(ompl REQUIRED)
+if(NOT TARGET fingergait_ompl)
+  find_library(FINGERGAIT_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
+  set(FINGERGAIT_OMPL_INCLUDE_DIRS ${OMPL_INCLUDE_DIRS})
+  list(REMOVE_ITEM FINGERGAIT_OMPL_INCLUDE_DIRS /usr/include /usr/local/include)
+  add_library(fingergait_ompl INTERFACE)
+  target_include_directories(fingergait_ompl SYSTEM INTERFACE ${FINGERGAIT_OMPL_INCLUDE_DIRS})
+  target_link_libraries(fingergait_ompl INTERFACE ${FINGERGAIT_OMPL_LIBRARY})
+endif()
+
 if(FINGERGAIT_BUILD_TESTS OR FINGERGAIT_BUILD_BENCH)
   find_package(GTest REQUIRED)
   find_package(benchmark REQUIRED)

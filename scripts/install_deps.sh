@@ -10,6 +10,7 @@ packages=(
   libosmesa6 libgl-dev libegl1-mesa-dev libpng-dev libfreetype-dev fonts-dejavu-core
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libgmp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev libglpk-dev
+  libompl-dev ccache
   ffmpeg clang libclang-rt-14-dev
 )
 

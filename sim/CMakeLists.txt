@@ -1,5 +1,6 @@
 # fingergait::sim — the hand, the integrator and interference. So far: RAII owners of the
-# SUNDIALS objects with a small CVODE wrapper, and Box2D clearance queries.
+# SUNDIALS objects with a small CVODE wrapper, Box2D clearance queries, and the gait
+# transfer's path planner on OMPL (private: no OMPL type in the public headers).
 fingergait_add_library(sim
   SOURCES
     src/sundials.cpp
@@ -8,6 +9,10 @@ fingergait_add_library(sim
     src/interference.cpp
     src/rolling.cpp
     src/trajectory.cpp
+    src/grasp.cpp
+    src/placement.cpp
+    src/gait.cpp
+    src/gait_path.cpp
     src/simulator.cpp
     src/scenario.cpp
     src/compare.cpp
@@ -18,4 +23,4 @@ fingergait_add_library(sim
     SUNDIALS::nvecserial_shared
     SUNDIALS::sunmatrixdense_shared
     SUNDIALS::sunlinsoldense_shared
-  PRIVATE_DEPS box2d::box2d yaml-cpp)
+  PRIVATE_DEPS box2d::box2d yaml-cpp fingergait_ompl)

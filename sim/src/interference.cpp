@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
@@ -169,7 +170,7 @@ std::string body_name(int finger, int body) {
 }  // namespace
 
 InterferenceChecker::InterferenceChecker(const Model& model, InterferenceSettings settings)
-    : fingers_(model.fingers), settings_(settings) {
+    : fingers_(model.fingers), settings_(settings), self_interference_(model.self_interference) {
   if (!model.curve) throw std::invalid_argument("InterferenceChecker: the model has no curve");
   const double tol = model.curve_tolerance;
   if (!(tol > 0.0) || !std::isfinite(tol)) {
@@ -406,8 +407,16 @@ ClearanceReport InterferenceChecker::run(int only, const Pose2& X_WO,
   }
   auto involved = [&](int f) { return only < 0 || f == only; };
   auto object_pair = [&](int b) { return involved(b / 4) && !(b % 4 == 3 && touching[b / 4]); };
+  // Bodies of two different fingers, or (a < b) one of a finger's self pairs: link 1 (0)
+  // against link 3 (2) or the tip (3), link 2 (1) against the tip.
+  auto self_pair = [](int a, int b) {
+    const int ja = a % 4;
+    const int jb = b % 4;
+    return (ja == 0 && (jb == 2 || jb == 3)) || (ja == 1 && jb == 3);
+  };
   auto body_pair = [&](int a, int b) {
-    return a / 4 != b / 4 && (involved(a / 4) || involved(b / 4));
+    if (a / 4 == b / 4) return self_interference_ && involved(a / 4) && self_pair(a, b);
+    return involved(a / 4) || involved(b / 4);
   };
 
   ClearanceReport report;
@@ -496,6 +505,8 @@ ClearanceReport InterferenceChecker::run(int only, const Pose2& X_WO,
   }
 
   if (best_a >= 0) {
+    // A self pair names the tip first: "finger 1 tip / finger 1 link 2".
+    if (best_b >= 0 && best_b / 4 == best_a / 4 && best_b % 4 == 3) std::swap(best_a, best_b);
     report.closest = body_name(best_a / 4, best_a % 4) + " / " +
                      (best_b < 0 ? std::string("object") : body_name(best_b / 4, best_b % 4));
   }

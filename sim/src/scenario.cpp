@@ -28,7 +28,9 @@
 #include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/interference.h"
+#include "fingergait/sim/placement.h"
 #include "fingergait/sim/rolling.h"
+#include "fingergait/sim/simulator.h"
 
 namespace fingergait::sim {
 namespace {
@@ -48,6 +50,10 @@ constexpr long long kMaxSamples = 10000;
 constexpr long long kMaxFrames = 10000;
 constexpr long long kMaxSteps = 1000000000;
 constexpr double kMaxRtol = 0.1;
+// A friction coefficient above this is a percent or a typo, not a material.
+constexpr double kMaxMu = 10.0;
+// The largest gait seed: the planner's seed is 32 bits.
+constexpr long long kMaxSeed = 4294967295LL;
 // Two initial contacts closer than this in u (modulo 2π) coincide.
 constexpr double kCoincidentU = 1e-9;
 
@@ -447,6 +453,26 @@ class Loader {
     return static_cast<int>(e);
   }
 
+  // A plain true or false.
+  bool boolean(const Field& f) const {
+    const YNode& n = *f.node;
+    if (n.kind == YNode::Kind::scalar && n.plain && (n.value == "true" || n.value == "false")) {
+      return n.value == "true";
+    }
+    fail(f, "must be true or false, got " + describe(n));
+  }
+
+  // A contact's u: the object parameter in radians, within one turn either way (a value
+  // beyond it is most likely degrees).
+  double contact_u(const Field& f) const {
+    const double u = real(f);
+    if (std::abs(u) > kTwoPi) {
+      fail(f, "must be within [-2π, 2π]: u is in radians (the object parameter), got " +
+                  f.node->value);
+    }
+    return u;
+  }
+
   std::shared_ptr<const Curve> object(const Field& f) const;
   FingerModel finger(const Field& f, const FingerModel& defaults) const;
   void hand(const Field& f, Model& model) const;
@@ -458,6 +484,7 @@ class Loader {
   Phase phase(const Field& f, std::size_t finger_count) const;
   void check_reach(const Scenario& s, const std::vector<std::optional<Field>>& initial_u,
                    const std::vector<Field>& phases) const;
+  void check_initial_interference(const Scenario& s, const Field& initial) const;
 
   std::string source_;
 };
@@ -514,10 +541,11 @@ FingerModel Loader::finger(const Field& f, const FingerModel& defaults) const {
 }
 
 void Loader::hand(const Field& f, Model& model) const {
-  const MapView m(*this, f, {"tip_radius", "link_width", "fingers"});
+  const MapView m(*this, f, {"tip_radius", "link_width", "self_interference", "fingers"});
   FingerModel defaults;
   if (const auto r = m.get("tip_radius")) defaults.tip_radius = real(*r, Sign::size);
   if (const auto w = m.get("link_width")) defaults.link_width = real(*w, Sign::size);
+  if (const auto si = m.get("self_interference")) model.self_interference = boolean(*si);
   const Field fingers = m.require("fingers");
   const std::vector<Field> items = list(fingers);
   if (items.empty()) fail(fingers, "needs at least one finger");
@@ -582,7 +610,7 @@ FingerPlacement Loader::initial_finger(const Field& f, std::optional<Field>& u_f
   }
   const MapView c(*this, *contact, {"u", "phi3_deg", "elbow"});
   u_field = c.require("u");
-  placement.u = real(*u_field);
+  placement.u = contact_u(*u_field);
   if (const auto phi3 = c.get("phi3_deg"))
     placement.phi3 = degrees(*phi3);
   else
@@ -626,7 +654,7 @@ std::vector<std::optional<Field>> Loader::initial(const Field& f, Scenario& s) c
 
 RollPhase Loader::roll(const Field& f) const {
   const MapView m(*this, f,
-                  {"rotation_deg", "center", "translation", "duration", "rolling_weight"});
+                  {"rotation_deg", "center", "translation", "duration", "rolling_weight", "until"});
   RollPhase roll;
   if (const auto r = m.get("rotation_deg")) roll.rotation = degrees(*r);
   if (const auto c = m.get("center")) {
@@ -639,12 +667,23 @@ RollPhase Loader::roll(const Field& f) const {
   }
   if (const auto d = m.get("duration")) roll.duration = real(*d, Sign::size);
   if (const auto w = m.get("rolling_weight")) roll.rolling_weight = real(*w, Sign::non_negative);
+  if (const auto u = m.get("until")) {
+    const std::string name = text(*u);
+    if (name == "end") {
+      roll.until = RollPhase::Until::end;
+    } else if (name == "event") {
+      roll.until = RollPhase::Until::event;
+    } else {
+      fail(*u, "must be end or event, got " + shown(name));
+    }
+  }
   return roll;
 }
 
 GaitPhase Loader::gait(const Field& f, std::size_t finger_count) const {
-  const MapView m(
-      *this, f, {"finger", "u", "phi3_deg", "elbow", "joints_deg", "duration", "lift", "samples"});
+  const MapView m(*this, f,
+                  {"finger", "u", "phi3_deg", "elbow", "joints_deg", "duration", "lift", "samples",
+                   "via", "via_joints_deg", "seed"});
   GaitPhase gait;
   const Field finger = m.require("finger");
   gait.finger = static_cast<int>(integer(finger, 1, static_cast<long long>(finger_count))) - 1;
@@ -655,7 +694,7 @@ GaitPhase Loader::gait(const Field& f, std::size_t finger_count) const {
   const auto joints = m.get("joints_deg");
   if (to_contact && joints) fail(*joints, "give either u or joints_deg, not both");
   if (to_contact) {
-    gait.target.u = real(*u);
+    gait.target.u = contact_u(*u);
     if (const auto phi3 = m.get("phi3_deg"))
       gait.target.phi3 = degrees(*phi3);
     else
@@ -678,6 +717,23 @@ GaitPhase Loader::gait(const Field& f, std::size_t finger_count) const {
   if (const auto d = m.get("duration")) gait.duration = real(*d, Sign::size);
   if (const auto l = m.get("lift")) gait.lift = real(*l, Sign::non_negative);
   if (const auto n = m.get("samples")) gait.samples = static_cast<int>(integer(*n, 1, kMaxSamples));
+
+  // The waypoints of the transfer: tip-centre positions in O, or joint postures.
+  const auto via = m.get("via");
+  const auto via_joints = m.get("via_joints_deg");
+  if (via && via_joints) fail(*via_joints, "give either via or via_joints_deg, not both");
+  if (via) {
+    for (const Field& item : list(*via)) {
+      const std::array<double, 2> p = reals<2>(item);
+      gait.via.emplace_back(p[0], p[1]);
+    }
+  }
+  if (via_joints) {
+    for (const Field& item : list(*via_joints)) gait.via_joints.push_back(angles<3>(item));
+  }
+  if (const auto seed = m.get("seed")) {
+    gait.seed = static_cast<std::uint32_t>(integer(*seed, 0, kMaxSeed));
+  }
   return gait;
 }
 
@@ -699,7 +755,12 @@ Scenario Loader::read(const YNode& root) const {
   Scenario s;
   s.source = source_;
   s.model.curve = object(m.require("object"));
-  s.model.mu = real(m.require("mu"), Sign::positive);
+  const Field mu = m.require("mu");
+  s.model.mu = real(mu, Sign::positive);
+  if (s.model.mu > kMaxMu) {
+    fail(mu, "above 10 is not a friction coefficient (a percent? write 0.3 for 30 %), got " +
+                 mu.node->value);
+  }
   hand(m.require("hand"), s.model);
   const std::vector<std::optional<Field>> initial_u = initial(m.require("initial"), s);
   if (const auto i = m.get("integrator")) integrator(*i, s.model.integrator);
@@ -726,6 +787,7 @@ Scenario Loader::read(const YNode& root) const {
              e.what() + ")");
   }
   check_reach(s, initial_u, items);
+  check_initial_interference(s, m.require("initial"));
   return s;
 }
 
@@ -738,35 +800,6 @@ Field entry(const Field& map, std::string_view key) {
   return map;
 }
 
-// Whether finger i can touch p_O(u) with the object at X_WO in the posture `p` asks for
-// (link 3 along p.phi3, or, where p leaves it to the engine, any of the link 3 angles the
-// engine tries: the inward normal ± 60° in 5° steps, FingerPlacement), and, when `lift`
-// is given, also reach the approach point `lift` above the contact along the normal with
-// the same posture. The tip centre and the joint angles are those the simulator computes:
-// c_W = X_WO (p_O(u) − r n_O(u)) and inverse_kinematics (hand.h).
-bool contact_reachable(const Model& model, std::size_t i, const Pose2& X_WO, double u,
-                       const FingerPlacement& p, std::optional<double> lift) {
-  const FingerModel& finger = model.fingers[i];
-  const Vec2 n_W = rotate(X_WO.theta, model.curve->inward_normal(u));
-  const Vec2 c_W = transform(X_WO, model.curve->point(u)) - finger.tip_radius * n_W;
-  const double normal = std::atan2(n_W.y(), n_W.x());
-  const auto reaches = [&](const Vec2& c, double phi3, int elbow) {
-    for (const auto& q : inverse_kinematics(finger, c, phi3)) {
-      if ((q[1] >= 0 ? 1 : -1) == elbow) return true;
-    }
-    return false;
-  };
-  for (const double phi3 : placement_phi3_candidates(p, normal)) {
-    for (const int elbow : {p.elbow, -p.elbow}) {
-      if (elbow != p.elbow && !p.choose_elbow) continue;
-      if (reaches(c_W, phi3, elbow) && (!lift || reaches(c_W - *lift * n_W, phi3, elbow))) {
-        return true;
-      }
-    }
-  }
-  return false;
-}
-
 // A number for a message, to 6 significant digits.
 std::string approx(double x) {
   char buffer[32];
@@ -774,27 +807,23 @@ std::string approx(double x) {
   return buffer;
 }
 
-// The posture of a placement in words, for messages.
-std::string posture_words(const FingerPlacement& p) {
-  if (p.choose_phi3) {
-    return p.choose_elbow ? "in any posture the engine tries"
-                          : "with elbow " + std::to_string(p.elbow) +
-                                " and any link 3 angle the engine tries";
-  }
-  return "with link 3 at " + approx(p.phi3 / kDegToRad) + "° and elbow " +
-         std::to_string(p.elbow);
-}
-
 // Pre-flight: every initial contact and every gait's target contact within its finger's
-// reach, and no gait's target on a contact known to be held by another finger. The object's motion is prescribed (RollPhase), so its pose where each gait
+// reach (placement.h: a posture the placement allows reaches the contact, and for a gait
+// its whole approach), and no gait's target on a contact known to be held by another
+// finger. The object's motion is prescribed (RollPhase), so its pose where each gait
 // starts is known before simulating: the initial pose carried through the rolls before
-// it (a roll that a root function ends early leaves the object short of that pose, and
-// the simulator then judges the gait where the object is).
+// it. A roll that a root function ends early leaves the object short of that pose, and the
+// simulator then judges the gait where the object is; after a roll that ends at its first
+// event (until: event) the pose is not known before simulating, and the gaits after it
+// are left to the simulator.
 void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Field>>& initial_u,
                          const std::vector<Field>& phases) const {
   for (std::size_t i = 0; i < s.initial.size(); ++i) {
     const FingerPlacement& p = s.initial[i];
-    if (!p.u || contact_reachable(s.model, i, s.initial_pose, *p.u, p, std::nullopt)) continue;
+    if (!p.u ||
+        !reachable_postures(s.model, static_cast<int>(i), s.initial_pose, *p.u, p, Approach{0.0, 1})
+             .empty())
+      continue;
     fail(*initial_u[i], "finger " + std::to_string(i + 1) + " cannot reach the contact at u = " +
                             format_double(*p.u) + " " + posture_words(p) +
                             " (inverse kinematics has no solution)");
@@ -806,6 +835,8 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
   for (std::size_t i = 0; i < s.initial.size(); ++i) known[i] = s.initial[i].u;
   for (std::size_t k = 0; k < s.phases.size(); ++k) {
     if (const auto* roll = std::get_if<RollPhase>(&s.phases[k])) {
+      // From a roll that may stop early on, the object's pose is the simulator's to know.
+      if (roll->until == RollPhase::Until::event) return;
       const ObjectMotion motion{X_WO, 0.0, roll->duration, roll->rotation, roll->center,
                                 roll->translation};
       X_WO = motion.pose(roll->duration);
@@ -820,18 +851,46 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
       if (i == f || !known[i]) continue;
       const double d = std::abs(wrap_parameter(*gait.target.u) - wrap_parameter(*known[i]));
       if (std::min(d, kTwoPi - d) < kCoincidentU) {
-        fail(entry(entry(phases[k], "gait"), "u"), "coincides with the contact of finger " + std::to_string(i + 1) +
-                        " (u = " + format_double(*known[i]) + ")");
+        fail(entry(entry(phases[k], "gait"), "u"), "coincides with the contact of finger " +
+                                                       std::to_string(i + 1) +
+                                                       " (u = " + format_double(*known[i]) + ")");
       }
     }
-    if (contact_reachable(s.model, f, X_WO, *gait.target.u, gait.target, gait.lift)) continue;
+    if (!reachable_postures(s.model, gait.finger, X_WO, *gait.target.u, gait.target,
+                            Approach{gait.lift, gait.samples})
+             .empty())
+      continue;
     const Field where{phases[k].node, phases[k].line, phases[k].path + ".gait"};
-    fail(where, "finger " + std::to_string(f + 1) + " cannot reach its target u = " +
-                    format_double(*gait.target.u) + " " + posture_words(gait.target) +
-                    ", or the approach point " + format_double(gait.lift) +
-                    " above it, with the object where the rolls before it take it (x = " +
-                    approx(X_WO.p.x()) + ", y = " + approx(X_WO.p.y()) +
-                    ", theta = " + approx(X_WO.theta / kDegToRad) + "°)");
+    fail(where,
+         unreachable_target_message(gait.finger, *gait.target.u, gait.target, gait.lift, X_WO));
+  }
+}
+
+// No bodies that must not touch overlap in the initial state, and none is within
+// clearance_threshold when the first phase is a roll (the roll could not start: the
+// simulator checks the same clearance there). The state is the simulator's own
+// (initial_state, with the postures the engine chooses), checked by the same
+// InterferenceChecker the run uses.
+void Loader::check_initial_interference(const Scenario& s, const Field& initial) const {
+  State state;
+  try {
+    state = initial_state(s);
+  } catch (const InputError& e) {
+    std::string what = e.what();
+    if (what.starts_with(s.source + ": ")) what.erase(0, s.source.size() + 2);
+    fail(initial, what);
+  }
+  std::vector<bool> touching(state.contacts.size());
+  for (std::size_t i = 0; i < touching.size(); ++i) touching[i] = state.contacts[i].touching;
+  const ClearanceReport c = InterferenceChecker(s.model).check(state.X_WO, state.q, touching);
+  if (c.clearance <= 0.0) {
+    fail(initial, c.closest + " overlap (distance 0) in the initial state");
+  }
+  const bool roll_first = std::holds_alternative<RollPhase>(s.phases.front());
+  if (roll_first && c.clearance <= s.model.clearance_threshold) {
+    fail(initial, c.closest + " are " + approx(c.clearance) + " apart, at or below " +
+                      "clearance_threshold " + format_double(s.model.clearance_threshold) +
+                      " where the first roll starts");
   }
 }
 
@@ -986,7 +1045,8 @@ std::string scenario_to_yaml(const Scenario& s) {
   out += "object: " + yaml_string(model.curve ? model.curve->spec() : std::string()) + "\n";
   out += "mu: " + fmt(model.mu) + "\n";
 
-  out += "hand:\n  fingers:\n";
+  out += std::string("hand:\n  self_interference: ") +
+         (model.self_interference ? "true" : "false") + "\n  fingers:\n";
   for (const FingerModel& f : model.fingers) {
     out += "    - base: " + pose(f.X_WB) + "\n";
     out += "      links: " + list_of({fmt(f.links[0]), fmt(f.links[1]), fmt(f.links[2])}) + "\n";
@@ -1030,7 +1090,8 @@ std::string scenario_to_yaml(const Scenario& s) {
       out += "  - roll: {rotation_deg: " + format_degrees(roll->rotation) +
              ", center: " + vec2(roll->center) + ", translation: " + vec2(roll->translation) +
              ", duration: " + fmt(roll->duration) +
-             ", rolling_weight: " + fmt(roll->rolling_weight) + "}\n";
+             ", rolling_weight: " + fmt(roll->rolling_weight) +
+             ", until: " + (roll->until == RollPhase::Until::event ? "event" : "end") + "}\n";
     } else {
       const GaitPhase& gait = std::get<GaitPhase>(phase);
       out += "  - gait: {finger: " + std::to_string(gait.finger + 1);
@@ -1041,7 +1102,20 @@ std::string scenario_to_yaml(const Scenario& s) {
                degrees3(gait.target.joints.value_or(std::array<double, 3>{}));
       }
       out += ", duration: " + fmt(gait.duration) + ", lift: " + fmt(gait.lift) +
-             ", samples: " + std::to_string(gait.samples) + "}\n";
+             ", samples: " + std::to_string(gait.samples) + ", seed: " + std::to_string(gait.seed);
+      if (!gait.via.empty()) {
+        out += ", via: [";
+        for (std::size_t i = 0; i < gait.via.size(); ++i)
+          out += (i > 0 ? ", " : "") + vec2(gait.via[i]);
+        out += "]";
+      }
+      if (!gait.via_joints.empty()) {
+        out += ", via_joints_deg: [";
+        for (std::size_t i = 0; i < gait.via_joints.size(); ++i)
+          out += (i > 0 ? ", " : "") + degrees3(gait.via_joints[i]);
+        out += "]";
+      }
+      out += "}\n";
     }
   }
   return out;

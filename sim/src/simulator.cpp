@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string_view>
 #include <limits>
 #include <stdexcept>
 
@@ -10,105 +12,24 @@
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/wrench.h"
+#include "fingergait/sim/gait.h"
+#include "fingergait/sim/grasp.h"
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/interference.h"
+#include "fingergait/sim/placement.h"
 #include "fingergait/sim/rolling.h"
-#include "fingergait/sim/sundials.h"
+#include "sundials.h"
 
 namespace fingergait::sim {
 namespace {
 
+constexpr double kPi = kTwoPi / 2.0;
 
-std::vector<int> touching_fingers(const State& s) {
-  std::vector<int> out;
-  for (std::size_t i = 0; i < s.contacts.size(); ++i)
-    if (s.contacts[i].touching) out.push_back(static_cast<int>(i));
-  return out;
-}
-
-std::vector<bool> touching_mask(const State& s) {
-  std::vector<bool> out;
-  for (const Contact& c : s.contacts) out.push_back(c.touching);
-  return out;
-}
-
-// The finger placement that puts finger i's tip on p_O(u) with link 3 along φ_3 and the
-// elbow sign requested; empty when out of reach.
-std::optional<std::pair<std::array<double, 3>, Contact>> place_on_object(
-    const Model& model, int i, const Pose2& X_WO, double u, double phi3, int elbow) {
-  const FingerModel& f = model.fingers[static_cast<std::size_t>(i)];
-  const Vec2 n_W = rotate(X_WO.theta, model.curve->inward_normal(u));
-  const Vec2 c_W = transform(X_WO, model.curve->point(u)) - f.tip_radius * n_W;
-  for (const auto& q : inverse_kinematics(f, c_W, phi3)) {
-    if ((q[1] >= 0 ? 1 : -1) != elbow) continue;
-    Contact c{true, u, std::remainder(std::atan2(n_W.y(), n_W.x()) - phi3, kTwoPi)};
-    return std::make_pair(q, c);
-  }
-  return std::nullopt;
-}
-
-// The placement of finger i on p_O(u) that the scenario asks for, or, where it leaves
-// link 3's angle (and the elbow) to the engine, the reachable one with the largest
-// clearance of finger i to the object and the other fingers (at their joints in `s`):
-// link 3 within ±60° of the inward normal in 5° steps, both elbows unless one is given.
-std::optional<std::pair<std::array<double, 3>, Contact>> choose_placement(
-    const Model& model, const InterferenceChecker& checker, const State& s, int i, double u,
-    const FingerPlacement& p) {
-  if (!p.choose_phi3) return place_on_object(model, i, s.X_WO, u, p.phi3, p.elbow);
-  const Vec2 n_W = rotate(s.X_WO.theta, model.curve->inward_normal(u));
-  const double normal = std::atan2(n_W.y(), n_W.x());
-  std::optional<std::pair<std::array<double, 3>, Contact>> best;
-  double best_clearance = -1.0;
-  for (const int elbow : {1, -1}) {
-    if (!p.choose_elbow && elbow != p.elbow) continue;
-    for (const double phi3 : placement_phi3_candidates(p, normal)) {
-      const auto placed = place_on_object(model, i, s.X_WO, u, phi3, elbow);
-      if (!placed) continue;
-      std::vector<std::array<double, 3>> q = s.q;
-      std::vector<bool> touching;
-      for (const Contact& c : s.contacts) touching.push_back(c.touching);
-      q[static_cast<std::size_t>(i)] = placed->first;
-      touching[static_cast<std::size_t>(i)] = true;
-      const double c = checker.check_finger(i, s.X_WO, q, touching).clearance;
-      if (c > best_clearance) {
-        best_clearance = c;
-        best = placed;
-      }
-    }
-  }
-  return best;
-}
-
-// Force closure, contact modes and margin of the contacts in touch.
-struct GraspReport {
-  bool fc = false;
-  std::vector<ContactMask> modes;  // over finger indices
-  double epsilon = 0.0;
-};
-
-GraspReport grasp_report(const Model& model, const State& s) {
-  const std::vector<int> t = touching_fingers(s);
-  GraspReport g;
-  if (t.size() < 2) return g;
-  std::vector<double> u;
-  for (const int i : t) u.push_back(s.contacts[static_cast<std::size_t>(i)].u);
-  const std::vector<Wrench> w = grasp_map(*model.curve, u, model.mu);
-  g.fc = force_closure(w);
-  if (!g.fc) return g;
-  for (const ContactMask m : fc_grasp_id(w)) {
-    ContactMask fingers = 0;
-    for (const int k : contacts_of(m)) fingers |= ContactMask{1} << t[static_cast<std::size_t>(k)];
-    g.modes.push_back(fingers);
-  }
-  g.epsilon = epsilon_l1(w, model.curve->max_radius());
-  return g;
-}
-
-std::string finger_list(const std::vector<int>& fingers) {
-  std::string s = "{";
-  for (std::size_t k = 0; k < fingers.size(); ++k)
-    s += (k ? "," : "") + std::to_string(fingers[k] + 1);
-  return s + "}";
+// A number for a message, to 4 significant digits.
+std::string approx(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
 }
 
 class Runner {
@@ -137,7 +58,27 @@ class Runner {
       traj_.events.push_back({result.failure->t(), result.failure->phase(),
                               std::string("failure: ") + result.failure->what()});
       // The failed phase ends where the run stopped.
-      if (!traj_.phases.empty()) traj_.phases.back().t_end = result.failure->t();
+      if (!traj_.phases.empty()) {
+        PhaseRecord& rec = traj_.phases.back();
+        rec.t_end = result.failure->t();
+        if (rec.stopped_by.empty()) rec.stopped_by = std::string(to_string(result.failure->kind()));
+      }
+    }
+    // Each roll's achieved motion, from its first and last rows.
+    for (std::size_t p = 0; p < traj_.phases.size(); ++p) {
+      PhaseRecord& rec = traj_.phases[p];
+      if (rec.kind != PhaseKind::roll) continue;
+      const TrajectoryRow* first = nullptr;
+      const TrajectoryRow* last = nullptr;
+      for (const TrajectoryRow& r : traj_.rows) {
+        if (r.phase != static_cast<int>(p)) continue;
+        if (!first) first = &r;
+        last = &r;
+      }
+      if (!first) continue;
+      const Vec2 c = std::get<RollPhase>(sc_.phases[p]).center;
+      rec.rotation = last->X_WO.theta - first->X_WO.theta;
+      rec.translation = last->X_WO.p - (c + rotate(rec.rotation, first->X_WO.p - c));
     }
     traj_.max_residual = 0.0;
     traj_.min_clearance = std::numeric_limits<double>::infinity();
@@ -184,13 +125,13 @@ class Runner {
 
   void run_roll(const RollPhase& roll) {
     const double t0 = state_.t, t_end = t0 + roll.duration;
-    traj_.phases.push_back({PhaseKind::roll, t0, t_end, -1});
+    traj_.phases.push_back({PhaseKind::roll, t0, t_end, -1, {}, 0.0, Vec2::Zero()});
     const std::vector<int> touching = touching_fingers(state_);
     const GraspReport g0 = grasp_report(model_, state_);
     if (!g0.fc)
       throw RunError(t0, phase_, FailureKind::force_closure,
-                     "roll starts without force closure of the fingers in touch " +
-                         finger_list(touching));
+                     "roll starts without force closure of the contacts " +
+                         contact_list(state_, touching));
     const ObjectMotion motion{state_.X_WO, t0, roll.duration, roll.rotation, roll.center,
                               roll.translation};
     const std::vector<Contact> at_start = state_.contacts;
@@ -271,21 +212,9 @@ class Runner {
       }
     };
 
-    OdeOptions options;
-    options.method = model_.integrator.method == IntegratorSettings::Method::bdf
-                         ? OdeOptions::Method::bdf
-                         : OdeOptions::Method::adams;
-    options.rtol = model_.integrator.rtol;
-    options.atol = model_.integrator.atol;
-    options.stop_time = t_end;
-    options.min_step = model_.integrator.min_step;
-    options.max_step = model_.integrator.max_step;
-    options.max_error_test_failures = model_.integrator.max_error_test_failures;
-    options.max_convergence_failures = model_.integrator.max_convergence_failures;
-    options.max_nonlinear_iterations = model_.integrator.max_nonlinear_iterations;
     std::optional<OdeIntegrator> ode;
     try {
-      ode.emplace(rhs, t0, y0, options);
+      ode.emplace(rhs, t0, y0, model_.integrator, t_end);
       ode->set_roots(roots, g);
     } catch (const std::exception& e) {
       throw RunError(t0, phase_, FailureKind::solver, std::string("CVODE: ") + e.what());
@@ -343,234 +272,84 @@ class Runner {
     }
     traj_.events.push_back({state_.t, phase_, cause});
     traj_.phases.back().t_end = state_.t;
+    PhaseRecord& rec = traj_.phases.back();
+    rec.stopped_by = cause;
+    rec.rotation = state_.X_WO.theta - motion.X_WO0.theta;
+    rec.translation =
+        state_.X_WO.p - (roll.center + rotate(rec.rotation, motion.X_WO0.p - roll.center));
     account();
-  }
+    if (cause == "end" || roll.until == RollPhase::Until::event) return;
 
-  // The IK solution with the requested elbow sign, if reachable.
-  static std::optional<std::array<double, 3>> ik_elbow(const FingerModel& finger, const Vec2& c,
-                                                       double phi3, int elbow) {
-    for (const auto& q : inverse_kinematics(finger, c, phi3))
-      if ((q[1] >= 0 ? 1 : -1) == elbow) return q;
-    return std::nullopt;
-  }
-
-  // Joint-space samples from a to b (exclusive of a), each joint the short way round.
-  static void joint_segment(const std::array<double, 3>& a, const std::array<double, 3>& b,
-                            int samples, std::vector<std::array<double, 3>>& path) {
-    for (int k = 1; k <= samples; ++k) {
-      const double s = static_cast<double>(k) / samples;
-      std::array<double, 3> q;
-      for (int j = 0; j < 3; ++j) q[j] = a[j] + s * std::remainder(b[j] - a[j], kTwoPi);
-      path.push_back(q);
+    // The commanded motion had to be completed: say how far it got and what stopped it.
+    FailureKind kind = FailureKind::interference;
+    std::string why;
+    if (cause == "fc_lost") {
+      kind = FailureKind::force_closure;
+      const double eps_before =
+          traj_.rows.size() >= 2 && traj_.rows[traj_.rows.size() - 2].phase == phase_
+              ? traj_.rows[traj_.rows.size() - 2].epsilon
+              : g0.epsilon;
+      why = "contacts " + contact_list(state_, touching) + " are no longer force-closure (ε was " +
+            approx(eps_before) + ")";
+    } else if (cause.starts_with("clearance")) {
+      why = "clearance " + last_closest_ + " " + approx(traj_.rows.back().clearance);
+    } else {
+      kind = FailureKind::joint_limit;
+      why = cause.substr(std::string_view("joint_limit: ").size()) + " reached its limit";
     }
+    throw RunError(state_.t, phase_, kind,
+                   "roll stopped at " + roll_progress(roll, rec, state_.t - t0) +
+                       ": " + why);
   }
 
-  // Samples of the tip centre along a straight line with link 3 at a fixed angle; false
-  // when a sample is out of reach.
-  static bool straight_segment(const FingerModel& finger, const Vec2& from, const Vec2& to,
-                               double phi3, int elbow, int samples,
-                               std::vector<std::array<double, 3>>& path) {
-    for (int k = 1; k <= samples; ++k) {
-      const Vec2 c = from + (to - from) * (static_cast<double>(k) / samples);
-      const auto q = ik_elbow(finger, c, phi3, elbow);
-      if (!q) return false;
-      path.push_back(*q);
+  // How far a roll got, in words: the rotation when it turns, else the translation, else
+  // the time.
+  static std::string roll_progress(const RollPhase& roll, const PhaseRecord& rec, double elapsed) {
+    char text[96];
+    if (roll.rotation != 0.0) {
+      std::snprintf(text, sizeof text, "%.2f° of %.2f°", rec.rotation * 180.0 / kPi,
+                    roll.rotation * 180.0 / kPi);
+    } else if (roll.translation.norm() > 0.0) {
+      std::snprintf(text, sizeof text, "a translation of %.4g of %.4g", rec.translation.norm(),
+                    roll.translation.norm());
+    } else {
+      std::snprintf(text, sizeof text, "t = %.4g s of %.4g s", elapsed, roll.duration);
     }
-    return true;
-  }
-
-  // The transfer through free space from q_a (tip centre c_a) to q_b (tip centre c_b).
-  // Candidates, tried in order until one is interference-free: a straight line in joint
-  // space; then out along the ray from the object's centre, round a circle about it and
-  // in again, for circles of growing radius, with link 3's angle turning evenly.
-  std::vector<std::vector<std::array<double, 3>>> transfer_candidates(
-      const FingerModel& finger, const std::array<double, 3>& q_a,
-      const std::array<double, 3>& q_b, int samples) const {
-    std::vector<std::vector<std::array<double, 3>>> out;
-    out.emplace_back();
-    joint_segment(q_a, q_b, samples, out.back());
-    const FingerKinematics ka = forward_kinematics(finger, q_a), kb = forward_kinematics(finger, q_b);
-    const Vec2 o = state_.X_WO.p;
-    const Vec2 da = ka.tip_centre() - o, db = kb.tip_centre() - o;
-    const double a0 = std::atan2(da.y(), da.x());
-    const double sweep = std::remainder(std::atan2(db.y(), db.x()) - a0, kTwoPi);
-    const double phi_a = ka.phi[2];
-    const double dphi = std::remainder(kb.phi[2] - phi_a, kTwoPi);
-    const int elbow_a = q_a[1] >= 0 ? 1 : -1, elbow_b = q_b[1] >= 0 ? 1 : -1;
-    const double rho = model_.curve->max_radius() + finger.tip_radius;
-    for (const double margin : {0.3, 0.8, 1.5}) {
-      const double radius = std::max({rho + margin, da.norm(), db.norm()});
-      std::vector<std::array<double, 3>> path;
-      const int n = 3 * samples;
-      bool ok = true;
-      std::array<double, 3> prev = q_a;
-      for (int k = 0; k <= n && ok; ++k) {
-        // Out (first third), round (second), in (last) with link 3 turning evenly.
-        const double s = static_cast<double>(k) / n;
-        Vec2 c;
-        if (k <= samples) {
-          const double w = static_cast<double>(k) / samples;
-          c = o + da.normalized() * (da.norm() + w * (radius - da.norm()));
-        } else if (k <= 2 * samples) {
-          const double w = static_cast<double>(k - samples) / samples;
-          c = o + radius * Vec2(std::cos(a0 + w * sweep), std::sin(a0 + w * sweep));
-        } else {
-          const double w = static_cast<double>(k - 2 * samples) / samples;
-          c = o + db.normalized() * (radius + w * (db.norm() - radius));
-        }
-        const int elbow = k <= 2 * samples ? elbow_a : elbow_b;
-        const auto q = ik_elbow(finger, c, phi_a + s * dphi, elbow);
-        if (!q) {
-          ok = false;
-          break;
-        }
-        if (k == 2 * samples + 1 && elbow_a != elbow_b) joint_segment(prev, *q, samples, path);
-        if (k > 0) path.push_back(*q);
-        prev = *q;
-      }
-      if (ok) {
-        path.back() = q_b;
-        out.push_back(std::move(path));
-      }
-    }
-    return out;
+    return text;
   }
 
   void run_gait(const GaitPhase& gait) {
     const double t0 = state_.t;
-    const int f = gait.finger;
-    const auto fi = static_cast<std::size_t>(f);
-    const std::string who = "gait of finger " + std::to_string(f + 1);
-    traj_.phases.push_back({PhaseKind::gait, t0, t0 + gait.duration, f});
+    const auto fi = static_cast<std::size_t>(gait.finger);
+    traj_.phases.push_back({PhaseKind::gait, t0, t0 + gait.duration, gait.finger, {}, 0.0, Vec2::Zero()});
     const std::vector<Contact> at_start = state_.contacts;
-    // The remaining contacts must hold the object alone.
-    if (state_.contacts[fi].touching) {
-      State without = state_;
-      without.contacts[fi].touching = false;
-      if (!grasp_report(model_, without).fc)
-        throw RunError(t0, phase_, FailureKind::force_closure,
-                       "cannot lift finger " + std::to_string(f + 1) + ": the remaining contacts " +
-                           finger_list(touching_fingers(without)) + " are not force-closure");
-    }
-    const FingerModel& finger = model_.fingers[fi];
-    const Pose2 X_WO = state_.X_WO;
-    const double r = finger.tip_radius;
-    const std::array<double, 3> q_start = state_.q[fi];
+    const GaitOutcome outcome = plan_gait(model_, checker_, state_, gait);
+    traj_.clearance_queries += outcome.clearance_queries;
+    if (!outcome.motion) throw RunError(t0, phase_, outcome.kind, outcome.cause);
+    const GaitMotion& motion = *outcome.motion;
 
-    // Lift: back off along the contact normal with link 3 fixed.
-    std::vector<std::array<double, 3>> lift;
-    std::array<double, 3> q_lifted = q_start;
-    if (state_.contacts[fi].touching) {
-      const FingerKinematics k = forward_kinematics(finger, q_start);
-      const Vec2 n_W = rotate(X_WO.theta, model_.curve->inward_normal(state_.contacts[fi].u));
-      if (!straight_segment(finger, k.tip_centre(), k.tip_centre() - gait.lift * n_W, k.phi[2],
-                            q_start[1] >= 0 ? 1 : -1, gait.samples, lift))
-        throw RunError(t0, phase_, FailureKind::unreachable,
-                       who + ": the lift leaves the finger's workspace");
-      q_lifted = lift.back();
-    }
-    // Approach: from above the new contact along its normal, or straight to the parking
-    // joints.
-    std::vector<std::array<double, 3>> approach;
-    std::array<double, 3> q_goal;
-    std::optional<Contact> landing;
-    if (gait.target.u) {
-      const double u = *gait.target.u;
-      State others = state_;
-      others.contacts[fi].touching = false;
-      const auto placed = choose_placement(model_, checker_, others, f, u, gait.target);
-      if (!placed)
-        throw RunError(t0, phase_, FailureKind::unreachable,
-                       who + ": u = " + format_double(u) + " is out of reach");
-      landing = placed->second;
-      const double phi3 = forward_kinematics(finger, placed->first).phi[2];
-      const int elbow = placed->first[1] >= 0 ? 1 : -1;
-      const Vec2 n_W = rotate(X_WO.theta, model_.curve->inward_normal(u));
-      const Vec2 to = transform(X_WO, model_.curve->point(u)) - r * n_W;
-      const Vec2 from = to - gait.lift * n_W;
-      const auto above = ik_elbow(finger, from, phi3, elbow);
-      if (!above)
-        throw RunError(t0, phase_, FailureKind::unreachable,
-                       who + ": the approach point is out of reach");
-      q_goal = *above;
-      if (!straight_segment(finger, from, to, phi3, elbow, gait.samples, approach))
-        throw RunError(t0, phase_, FailureKind::unreachable,
-                       who + ": the approach leaves the finger's workspace");
-    } else {
-      q_goal = *gait.target.joints;
-    }
-
-    // Check every sample of lift, transfer candidate and approach; the finger is in the
-    // air until the last sample. Along the lift and the approach, which run along the
-    // contact normal, the tip itself is not checked against the object.
+    // The finger is in the air from the first sample to the last, where it lands.
     state_.contacts[fi].touching = false;
-    std::vector<bool> touching = touching_mask(state_);
-    auto clearance_at = [&](const std::array<double, 3>& q, bool near_object) {
-      std::vector<std::array<double, 3>> qs = state_.q;
-      qs[fi] = q;
-      touching[fi] = near_object;
-      const ClearanceReport c = checker_.check(X_WO, qs, touching);
-      traj_.clearance_queries += c.queries;
-      return c;
-    };
-    struct Sample {
-      std::array<double, 3> q;
-      double clearance;
-    };
-    std::vector<Sample> samples;
-    for (const auto& q : lift) {
-      const ClearanceReport c = clearance_at(q, true);
-      if (!(c.clearance > 0.0))
-        throw RunError(t0, phase_, FailureKind::interference,
-                       who + ": the lift interferes (" + c.closest + ")");
-      samples.push_back({q, c.clearance});
-    }
-    std::string blocked;
-    bool transferred = false;
-    for (const auto& candidate : transfer_candidates(finger, q_lifted, q_goal, gait.samples)) {
-      std::vector<Sample> trial;
-      for (const auto& q : candidate) {
-        const ClearanceReport c = clearance_at(q, false);
-        if (!(c.clearance > 0.0)) {
-          blocked = c.closest;
-          break;
-        }
-        trial.push_back({q, c.clearance});
-      }
-      if (trial.size() == candidate.size()) {
-        samples.insert(samples.end(), trial.begin(), trial.end());
-        transferred = true;
-        break;
-      }
-    }
-    if (!transferred)
-      throw RunError(t0, phase_, FailureKind::interference,
-                     who + ": no interference-free path found (" + blocked + ")");
-    for (const auto& q : approach) {
-      const ClearanceReport c = clearance_at(q, true);
-      if (!(c.clearance > 0.0))
-        throw RunError(t0, phase_, FailureKind::interference,
-                       who + ": the approach interferes (" + c.closest + ")");
-      samples.push_back({q, c.clearance});
-    }
-
-    traj_.events.push_back(
-        {t0, phase_, (at_start[fi].touching ? "lift finger " : "move finger ") + std::to_string(f + 1)});
-    for (std::size_t k = 0; k < samples.size(); ++k) {
+    traj_.events.push_back({t0, phase_,
+                            (at_start[fi].touching ? "lift finger " : "move finger ") +
+                                std::to_string(gait.finger + 1)});
+    const std::size_t n = motion.q.size();
+    for (std::size_t k = 0; k < n; ++k) {
       check_stop();
-      state_.t = t0 + gait.duration * static_cast<double>(k + 1) / static_cast<double>(samples.size());
-      state_.q[fi] = samples[k].q;
-      const bool last = k + 1 == samples.size();
+      state_.t = t0 + gait.duration * static_cast<double>(k + 1) / static_cast<double>(n);
+      state_.q[fi] = motion.q[k];
       std::vector<Contact> start_now = at_start;
-      if (last && landing) {
-        state_.contacts[fi] = *landing;
-        start_now[fi] = *landing;
+      if (k + 1 == n && motion.landing) {
+        state_.contacts[fi] = *motion.landing;
+        start_now[fi] = *motion.landing;
       }
-      log_row(PhaseKind::gait, start_now, samples[k].clearance);
+      log_row(PhaseKind::gait, start_now, motion.clearance[k]);
     }
     traj_.events.push_back({state_.t, phase_,
-                            (landing ? "place finger " : "park finger ") + std::to_string(f + 1)});
+                            (motion.landing ? "place finger " : "park finger ") +
+                                std::to_string(gait.finger + 1)});
     traj_.phases.back().t_end = state_.t;
+    traj_.phases.back().stopped_by = "end";
   }
 
   // Ends the run at this point when the caller asked it to stop.
@@ -606,6 +385,8 @@ std::string_view to_string(FailureKind kind) {
       return "interference";
     case FailureKind::force_closure:
       return "force_closure";
+    case FailureKind::joint_limit:
+      return "joint_limit";
     case FailureKind::interrupted:
       return "interrupted";
   }
@@ -627,35 +408,39 @@ State initial_state(const Scenario& sc) {
                       "]: the contact at u = " + format_double(*sc.initial[i].u) +
                       " is out of the finger's reach");
   };
-  // Fingers with a given posture (and a first guess for the others), then the postures
-  // the engine chooses, each against the fingers placed so far.
+  // Fingers with a given posture, and a first guess for the others (link 3 along the
+  // inward normal), then the postures the engine chooses, each against the fingers placed
+  // so far (placement.h).
   for (std::size_t i = 0; i < n; ++i) {
     const FingerPlacement& p = sc.initial[i];
     if (!p.u) {
       s.q[i] = *p.joints;
       continue;
     }
-    const Vec2 n_W = rotate(s.X_WO.theta, sc.model.curve->inward_normal(*p.u));
-    const double phi3 = p.choose_phi3 ? std::atan2(n_W.y(), n_W.x()) : p.phi3;
-    std::optional<std::pair<std::array<double, 3>, Contact>> placed;
-    for (const int elbow : {p.elbow, -p.elbow}) {
-      if (!placed && (elbow == p.elbow || p.choose_elbow))
-        placed = place_on_object(sc.model, static_cast<int>(i), s.X_WO, *p.u, phi3, elbow);
+    FingerPlacement guess = p;
+    guess.choose_phi3 = false;
+    if (p.choose_phi3) {
+      const Vec2 n_W = rotate(s.X_WO.theta, sc.model.curve->inward_normal(*p.u));
+      guess.phi3 = std::atan2(n_W.y(), n_W.x());
     }
-    if (!placed && !p.choose_phi3) throw unreachable(i);
-    if (placed) {
-      s.q[i] = placed->first;
-      s.contacts[i] = placed->second;
+    const std::vector<Posture> placed =
+        reachable_postures(sc.model, static_cast<int>(i), s.X_WO, *p.u, guess, Approach{});
+    if (placed.empty() && !p.choose_phi3) throw unreachable(i);
+    if (!placed.empty()) {
+      s.q[i] = placed.front().q;
+      s.contacts[i] = placed.front().contact;
     }
   }
   const InterferenceChecker checker(sc.model);
   for (std::size_t i = 0; i < n; ++i) {
     const FingerPlacement& p = sc.initial[i];
     if (!p.u || !p.choose_phi3) continue;
-    const auto placed = choose_placement(sc.model, checker, s, static_cast<int>(i), *p.u, p);
-    if (!placed) throw unreachable(i);
-    s.q[i] = placed->first;
-    s.contacts[i] = placed->second;
+    const std::vector<bool> touching = touching_mask(s);
+    const auto choice = choose_posture(sc.model, checker, s.X_WO, s.q, touching,
+                                       static_cast<int>(i), *p.u, p, Approach{});
+    if (!choice) throw unreachable(i);
+    s.q[i] = choice->posture.q;
+    s.contacts[i] = choice->posture.contact;
   }
   return s;
 }

@@ -1,4 +1,4 @@
-#include "fingergait/sim/sundials.h"
+#include "sundials.h"
 
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
@@ -176,14 +176,14 @@ struct OdeIntegrator::Impl {
 };
 
 OdeIntegrator::OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
-                             const OdeOptions& options) {
+                             const sim::IntegratorSettings& options, double stop_time) {
   // Validate the problem and the options.
   if (y0.empty()) throw std::invalid_argument("OdeIntegrator: empty state");
   if (!std::isfinite(t0) || !all_finite(y0)) {
     throw std::invalid_argument("OdeIntegrator: non-finite t0 or y0");
   }
   if (!(options.rtol > 0.0) || !(options.atol > 0.0) || !std::isfinite(options.rtol) ||
-      !std::isfinite(options.atol) || options.max_steps <= 0 || std::isnan(options.stop_time)) {
+      !std::isfinite(options.atol) || options.max_steps <= 0 || std::isnan(stop_time)) {
     throw std::invalid_argument("OdeIntegrator: rtol and atol must be positive and finite, "
                                 "max_steps positive");
   }
@@ -199,7 +199,7 @@ OdeIntegrator::OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
   if (!f) throw std::invalid_argument("OdeIntegrator: no right-hand side");
 
   // Create the SUNDIALS objects and copy y0 in.
-  const int lmm = options.method == OdeOptions::Method::bdf ? CV_BDF : CV_ADAMS;
+  const int lmm = options.method == sim::IntegratorSettings::Method::bdf ? CV_BDF : CV_ADAMS;
   impl_ = std::make_unique<Impl>(std::move(f), static_cast<sunindextype>(y0.size()), lmm);
   Impl& d = *impl_;
   std::copy(y0.begin(), y0.end(), d.y.values().begin());
@@ -218,7 +218,7 @@ OdeIntegrator::OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
   d.check(CVodeSetMaxConvFails(mem, options.max_convergence_failures), "CVodeSetMaxConvFails");
   d.check(CVodeSetMaxNonlinIters(mem, options.max_nonlinear_iterations), "CVodeSetMaxNonlinIters");
   d.check(CVodeSetLinearSolver(mem, d.ls.get(), d.A.get()), "CVodeSetLinearSolver");
-  if (std::isfinite(options.stop_time)) set_stop_time(options.stop_time);
+  if (std::isfinite(stop_time)) set_stop_time(stop_time);
 }
 
 OdeIntegrator::~OdeIntegrator() = default;

@@ -158,6 +158,45 @@ TEST(RunFaults, KinematicSingularityExits3) {
   fs::remove_all(dir);
 }
 
+// A roll that must end (until: end, the default) but is stopped by a root function exits 3,
+// saying how far it got; under until: event the same roll is a success.
+TEST(RunFaults, ARollStoppedShortExits3UnlessItWasAskedToStopAtAnEvent) {
+  const fs::path dir = scratch("short");
+  const fs::path yaml = circle_with(dir, "clearance_threshold: 0.65\n");
+  const fs::path out = dir / "run";
+  const ProcessResult r =
+      run_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string(), "--no-frames"}, dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(" in phase 0 (interference): roll stopped at "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("° of 60.00°: clearance finger "), std::string::npos) << r.err;
+  const nlohmann::json summary = expect_kept(out, "interference");
+  ASSERT_EQ(summary["phases"].size(), 1u);
+  const nlohmann::json& phase = summary["phases"][0];
+  EXPECT_EQ(phase["stopped_by"].get<std::string>().rfind("clearance: ", 0), 0u) << phase.dump();
+  EXPECT_GT(phase["rotation"].get<double>(), 0.1);
+  EXPECT_LT(phase["rotation"].get<double>(), 60.0 * M_PI / 180.0);
+  EXPECT_EQ(phase["translation"].size(), 2u);
+
+  // until: event.
+  std::string text = read_file(yaml);
+  const std::size_t at = text.find("- roll: {");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + std::string("- roll: {").size(), "until: event, ");
+  std::ofstream(yaml) << text;
+  const fs::path out2 = dir / "run2";
+  const ProcessResult ok =
+      run_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out2.string(), "--no-frames"}, dir);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_TRUE(ok.err.empty()) << ok.err;
+  const nlohmann::json s2 = nlohmann::json::parse(read_file(out2 / "summary.json"));
+  EXPECT_TRUE(s2["failure"].is_null());
+  EXPECT_EQ(s2["phases"][0]["stopped_by"], phase["stopped_by"]);
+  EXPECT_EQ(s2["phases"][0]["rotation"], phase["rotation"]);
+  EXPECT_EQ(read_file(out2 / "trajectory.csv"), read_file(out / "trajectory.csv"));
+  fs::remove_all(dir);
+}
+
 TEST(RunFaults, SigintAndSigtermStopTheRunAndKeepIt) {
   for (const int signo : {SIGINT, SIGTERM}) {
     const std::string name = signo == SIGINT ? "SIGINT" : "SIGTERM";

@@ -1,4 +1,5 @@
-// Tests the interference checker: pieces vs. the true curve, analytic clearances, pairs, timing.
+// Tests the interference checker: pieces vs. the true curve, analytic clearances, pairs,
+// self-interference, timing.
 #include "fingergait/sim/interference.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <random>
 
 #include "fingergait/sim/hand.h"
 
@@ -411,6 +413,169 @@ TEST(InterferenceQueries, RejectsBadInput) {
   EXPECT_THROW(checker.check(Pose2{Vec2(0.0, std::nan("")), 0.0}, g.q, {true, true, true}),
                std::invalid_argument);
   EXPECT_THROW(checker.check_finger(3, Pose2{}, g.q, {true, true, true}), std::invalid_argument);
+}
+
+// Self-interference. Links {2, 2, 1}, width 0.2, tip radius 0.3, base at the origin along x.
+// q = (0, π/2, 0.9π): joint 2 at (2, 0), joint 3 at (2, 2), the tip centre at
+// (2 + cos 1.4π, 2 + sin 1.4π) ≈ (1.691, 1.049): 0.309 from link 2's axis x = 2 (less than
+// 0.1 + 0.3, an overlap), 1.049 − 0.4 from link 1, and link 3 stays above y = 1.
+// q = (0, 0.9π, 0.9π) with links {2, 2, 2}: link 3 runs from (0.098, 0.618) to
+// (1.716, −0.558) across link 1, while the tip keeps 0.158 from link 1 and 0.218 from link 2.
+Model self_model(bool self, std::vector<FingerModel> fingers) {
+  Model m = model_of(make_ellipse(4.0, 2.5), 1e-3, std::move(fingers));
+  m.self_interference = self;
+  return m;
+}
+
+const Pose2 kFarObject{Vec2(0.0, 100.0), 0.0};
+
+TEST(InterferenceSelf, TipCrossingItsOwnLinkTwo) {
+  const std::array<double, 3> q{0.0, kPi / 2, 0.9 * kPi};
+  const FingerModel f = finger(Pose2{}, {2.0, 2.0, 1.0}, 0.2, 0.3);
+  // The geometry stated above.
+  const FingerKinematics k = forward_kinematics(f, q);
+  ASSERT_LT(std::fabs(k.tip_centre().x() - 2.0), 0.1 + 0.3);
+  ASSERT_GT(k.tip_centre().y() - 0.1 - 0.3, 0.5);
+  for (const bool cull : {true, false}) {
+    SCOPED_TRACE(cull ? "culled" : "every pair");
+    const InterferenceChecker on(self_model(true, {f}), InterferenceSettings{cull});
+    const ClearanceReport rep = on.check(kFarObject, std::span(&q, 1), {false});
+    EXPECT_EQ(rep.clearance, 0.0);
+    EXPECT_EQ(rep.closest, "finger 1 tip / finger 1 link 2");
+    EXPECT_EQ(rep.pairs, 4 + 3);
+    const ClearanceReport one = on.check_finger(0, kFarObject, std::span(&q, 1), {false});
+    EXPECT_EQ(one.clearance, 0.0);
+    EXPECT_EQ(one.closest, "finger 1 tip / finger 1 link 2");
+    // Off: only the object, 100 away, is checked.
+    const InterferenceChecker off(self_model(false, {f}), InterferenceSettings{cull});
+    const ClearanceReport free = off.check(kFarObject, std::span(&q, 1), {false});
+    EXPECT_GT(free.clearance, 90.0);
+    EXPECT_EQ(free.closest.find("/ finger 1"), std::string::npos) << free.closest;
+    EXPECT_EQ(free.pairs, 4);
+  }
+}
+
+TEST(InterferenceSelf, LinkThreeCrossingLinkOne) {
+  const std::array<double, 3> q{0.0, 0.9 * kPi, 0.9 * kPi};
+  const FingerModel f = finger(Pose2{}, {2.0, 2.0, 2.0}, 0.2, 0.3);
+  const FingerKinematics k = forward_kinematics(f, q);
+  ASSERT_GT(k.joints[2].y(), 0.5);
+  ASSERT_LT(k.tip_centre().y(), -0.5);
+  ASSERT_GT(k.tip_centre().x(), 1.0);
+  ASSERT_LT(k.tip_centre().x(), 2.0);
+  for (const bool cull : {true, false}) {
+    const InterferenceChecker on(self_model(true, {f}), InterferenceSettings{cull});
+    const ClearanceReport rep = on.check(kFarObject, std::span(&q, 1), {false});
+    EXPECT_EQ(rep.clearance, 0.0);
+    EXPECT_EQ(rep.closest, "finger 1 link 1 / finger 1 link 3");
+  }
+  const InterferenceChecker off(self_model(false, {f}));
+  EXPECT_GT(off.check(kFarObject, std::span(&q, 1), {false}).clearance, 90.0);
+}
+
+// Tiny bits-to-double, so the postures do not depend on the standard library's distributions.
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+}
+
+// Random postures of three fingers around the ellipse, self pairs included: culling gives
+// the minimum of every pair, and the counts follow the header's formula.
+TEST(InterferenceSelf, CullingAgreesWithEveryPairOnRandomPostures) {
+  Grasp g = three_finger_grasp(1e-3);
+  g.model.self_interference = true;
+  const InterferenceChecker culled(g.model);
+  const InterferenceChecker every(g.model, InterferenceSettings{false});
+  const int caps = every.boundary_piece_count();
+  std::mt19937_64 rng(20240611);
+  int self_closest = 0;
+  int zero = 0;
+  for (int i = 0; i < 300; ++i) {
+    auto q = g.q;
+    for (auto& qi : q) {
+      for (double& v : qi) v += uniform(rng, -kPi, kPi) * (i % 3 == 0 ? 1.0 : 0.1);
+    }
+    const std::vector<bool> touching{(i & 1) != 0, (i & 2) != 0, false};
+    const int tips = static_cast<int>(std::count(touching.begin(), touching.end(), true));
+    // The object in the grasp's place for a quarter of the postures, else far away.
+    const Pose2 X_WO = i % 4 == 0 ? Pose2{} : Pose2{Vec2(0.0, 40.0), 0.3};
+    const ClearanceReport a = culled.check(X_WO, q, touching);
+    const ClearanceReport b = every.check(X_WO, q, touching);
+    SCOPED_TRACE("posture " + std::to_string(i));
+    EXPECT_EQ(b.pairs, 12 - tips + 3 * 16 + 3 * 3);
+    EXPECT_EQ(b.queries, (12 - tips) * caps + 3 * 16 + 3 * 3);
+    EXPECT_EQ(a.pairs, b.pairs);
+    EXPECT_LE(a.queries, b.queries);
+    EXPECT_NEAR(a.clearance, b.clearance, 1e-6);
+    if (a.clearance > 1e-6) {
+      EXPECT_EQ(a.closest, b.closest);
+    } else {
+      ++zero;
+    }
+    const int f = i % 3;
+    const ClearanceReport af = culled.check_finger(f, X_WO, q, touching);
+    const ClearanceReport bf = every.check_finger(f, X_WO, q, touching);
+    EXPECT_EQ(bf.pairs, 4 - (touching[f] ? 1 : 0) + 2 * 16 + 3);
+    EXPECT_NEAR(af.clearance, bf.clearance, 1e-6);
+    if (af.clearance > 1e-6) {
+      EXPECT_EQ(af.closest, bf.closest);
+    }
+    const std::string me = "finger " + std::to_string(f + 1);
+    if (bf.clearance > 1e-6 && bf.closest.rfind(me, 0) == 0 &&
+        bf.closest.find("/ " + me) != std::string::npos) {
+      ++self_closest;
+    }
+  }
+  // The sample exercises the self pairs and the overlaps.
+  std::printf("%d of 300 postures overlap; a clear self pair was closest in check_finger %d times\n",
+              zero, self_closest);
+  EXPECT_GT(self_closest, 10);
+  EXPECT_GT(zero, 10);
+  EXPECT_LT(zero, 200);
+}
+
+// Without self-interference the reports are the same as before: the self pairs add
+// nothing, culled or not, and each posture gives identical numbers from two checkers.
+TEST(InterferenceSelf, OffChangesNothing) {
+  const Grasp g = three_finger_grasp(1e-3);
+  ASSERT_FALSE(g.model.self_interference);
+  const InterferenceChecker every(g.model, InterferenceSettings{false});
+  const ClearanceReport b = every.check(Pose2{}, g.q, {true, true, true});
+  EXPECT_EQ(b.pairs, 9 + 3 * 16);
+  EXPECT_EQ(b.queries, 9 * every.boundary_piece_count() + 3 * 16);
+}
+
+// check_finger(i) checks finger i's self pairs and no other finger's.
+TEST(InterferenceSelf, CheckFingerCoversOnlyItsOwnSelfPairs) {
+  // Finger 1 folded onto its link 2 (as above), finger 2 straight, finger 3 folded with
+  // link 3 across link 1; all far apart and far from the object.
+  const Model model =
+      self_model(true, {finger(Pose2{Vec2(-20.0, 0.0), 0.0}, {2.0, 2.0, 1.0}, 0.2, 0.3),
+                        finger(Pose2{Vec2(0.0, -20.0), 0.0}, {2.0, 2.0, 1.0}, 0.2, 0.3),
+                        finger(Pose2{Vec2(20.0, 0.0), 0.0}, {2.0, 2.0, 2.0}, 0.2, 0.3)});
+  const std::vector<std::array<double, 3>> q{
+      {0.0, kPi / 2, 0.9 * kPi}, {0.0, 0.0, 0.0}, {0.0, 0.9 * kPi, 0.9 * kPi}};
+  const std::vector<bool> touching{false, false, false};
+  for (const bool cull : {true, false}) {
+    const InterferenceChecker checker(model, InterferenceSettings{cull});
+    const ClearanceReport all = checker.check(kFarObject, q, touching);
+    EXPECT_EQ(all.clearance, 0.0);
+    EXPECT_EQ(all.pairs, 12 + 3 * 16 + 9);
+    const ClearanceReport one = checker.check_finger(0, kFarObject, q, touching);
+    EXPECT_EQ(one.clearance, 0.0);
+    EXPECT_EQ(one.closest, "finger 1 tip / finger 1 link 2");
+    EXPECT_EQ(one.pairs, 4 + 2 * 16 + 3);
+    // Finger 2 is straight and far from the others: its self pairs are clear, and the
+    // folded fingers' self overlaps are not its pairs.
+    const ClearanceReport two = checker.check_finger(1, kFarObject, q, touching);
+    EXPECT_GT(two.clearance, 0.3);
+    EXPECT_EQ(two.closest, "finger 2 tip / finger 2 link 2");
+    EXPECT_EQ(two.pairs, 4 + 2 * 16 + 3);
+    // q_3 = 0: the tip is 1 − 0.3 from link 2's end, and link 2's end is its closest point.
+    EXPECT_NEAR(two.clearance, 1.0 - 0.3, kBox2d);
+    const ClearanceReport three = checker.check_finger(2, kFarObject, q, touching);
+    EXPECT_EQ(three.clearance, 0.0);
+    EXPECT_EQ(three.closest, "finger 3 link 1 / finger 3 link 3");
+  }
 }
 
 // Not a timed test: prints the time per check on the example's geometry.

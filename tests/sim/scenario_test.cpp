@@ -29,6 +29,7 @@ mu: 0.3
 hand:
   tip_radius: 0.6
   link_width: 0.25
+  self_interference: true
   fingers:
     - base: [-6, 0, 90]
       links: [3, 2.5, 1.5]
@@ -42,9 +43,9 @@ hand:
 initial:
   pose: [0.5, -0.25, 30]
   fingers:
-    - contact: {u: 3.14159, phi3_deg: 0, elbow: -1}
+    - contact: {u: 3.14159, phi3_deg: -40, elbow: -1}
     - contact: {u: 0, phi3_deg: 180}
-    - joints_deg: [10, -20, 30]
+    - joints_deg: [-90, 20, -30]
 integrator: {method: bdf, rtol: 1e-8, atol: 1e-11, max_steps: 5000}
 clearance_threshold: 0.02
 curve_tolerance: 0.0005
@@ -53,12 +54,14 @@ phases:
   - roll: {rotation_deg: 24, center: [0.5, -0.25], translation: [1, 2], duration: 2.5,
            rolling_weight: 0.1}
   - gait: {finger: 3, u: 4.5, phi3_deg: -80, elbow: -1, duration: 0.75, lift: 0.4,
-           samples: 12}
+           samples: 12, seed: 4294967295, via: [[0.5, 4], [-1.25, 3.5]]}
   - gait:
       finger: 1
       u: null
       joints_deg: [0, 90, -90]
-  - roll: {}
+      via_joints_deg: [[10, 80, -45], [5, 85, -60]]
+      seed: 0
+  - roll: {until: event}
 )";
 
 // The smallest valid scenario; the bad inputs below are edits of it, so its line numbers
@@ -146,6 +149,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   ASSERT_TRUE(a.model.curve && b.model.curve);
   EXPECT_EQ(a.model.curve->spec(), b.model.curve->spec());
   EXPECT_EQ(a.model.mu, b.model.mu);
+  EXPECT_EQ(a.model.self_interference, b.model.self_interference);
   ASSERT_EQ(a.model.fingers.size(), b.model.fingers.size());
   for (std::size_t i = 0; i < a.model.fingers.size(); ++i) {
     const FingerModel& fa = a.model.fingers[i];
@@ -183,6 +187,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
       EXPECT_EQ(ra->translation, rb.translation);
       EXPECT_EQ(ra->duration, rb.duration);
       EXPECT_EQ(ra->rolling_weight, rb.rolling_weight);
+      EXPECT_EQ(ra->until, rb.until);
     } else {
       const GaitPhase& ga = std::get<GaitPhase>(a.phases[k]);
       const GaitPhase& gb = std::get<GaitPhase>(b.phases[k]);
@@ -191,6 +196,9 @@ void expect_same(const Scenario& a, const Scenario& b) {
       EXPECT_EQ(ga.duration, gb.duration);
       EXPECT_EQ(ga.lift, gb.lift);
       EXPECT_EQ(ga.samples, gb.samples);
+      EXPECT_EQ(ga.via, gb.via);
+      EXPECT_EQ(ga.via_joints, gb.via_joints);
+      EXPECT_EQ(ga.seed, gb.seed);
     }
   }
 }
@@ -210,6 +218,7 @@ TEST(Scenario, CompleteScenarioIsReadWithAnglesInRadians) {
   EXPECT_EQ(s.model.curve->spec(), "ellipse:4,2.5");
   EXPECT_NEAR(s.model.curve->point(0.0).x(), 4.0, 1e-15);
   EXPECT_EQ(s.model.mu, 0.3);
+  EXPECT_TRUE(s.model.self_interference);
 
   ASSERT_EQ(s.model.fingers.size(), 3u);
   const FingerModel& f1 = s.model.fingers[0];
@@ -242,7 +251,7 @@ TEST(Scenario, CompleteScenarioIsReadWithAnglesInRadians) {
   EXPECT_DOUBLE_EQ(s.initial_pose.theta, kPi / 6);
   ASSERT_EQ(s.initial.size(), 3u);
   EXPECT_EQ(s.initial[0].u, 3.14159);  // u stays in radians
-  EXPECT_EQ(s.initial[0].phi3, 0.0);
+  EXPECT_EQ(s.initial[0].phi3, -40 * kDeg);
   EXPECT_EQ(s.initial[0].elbow, -1);
   EXPECT_FALSE(s.initial[0].joints);
   EXPECT_EQ(s.initial[1].u, 0.0);
@@ -250,9 +259,9 @@ TEST(Scenario, CompleteScenarioIsReadWithAnglesInRadians) {
   EXPECT_EQ(s.initial[1].elbow, 1);
   EXPECT_FALSE(s.initial[2].u);
   ASSERT_TRUE(s.initial[2].joints);
-  EXPECT_DOUBLE_EQ((*s.initial[2].joints)[0], kPi / 18);
-  EXPECT_DOUBLE_EQ((*s.initial[2].joints)[1], -kPi / 9);
-  EXPECT_DOUBLE_EQ((*s.initial[2].joints)[2], kPi / 6);
+  EXPECT_DOUBLE_EQ((*s.initial[2].joints)[0], -kPi / 2);
+  EXPECT_DOUBLE_EQ((*s.initial[2].joints)[1], kPi / 9);
+  EXPECT_DOUBLE_EQ((*s.initial[2].joints)[2], -kPi / 6);
 
   EXPECT_EQ(s.model.integrator.method, IntegratorSettings::Method::bdf);
   EXPECT_EQ(s.model.integrator.rtol, 1e-8);
@@ -269,6 +278,7 @@ TEST(Scenario, CompleteScenarioIsReadWithAnglesInRadians) {
   EXPECT_EQ(roll.translation, Vec2(1, 2));
   EXPECT_EQ(roll.duration, 2.5);
   EXPECT_EQ(roll.rolling_weight, 0.1);
+  EXPECT_EQ(roll.until, RollPhase::Until::end);
   const auto& gait = std::get<GaitPhase>(s.phases[1]);
   EXPECT_EQ(gait.finger, 2);  // 1-based in the file
   EXPECT_EQ(gait.target.u, 4.5);
@@ -278,6 +288,9 @@ TEST(Scenario, CompleteScenarioIsReadWithAnglesInRadians) {
   EXPECT_EQ(gait.duration, 0.75);
   EXPECT_EQ(gait.lift, 0.4);
   EXPECT_EQ(gait.samples, 12);
+  EXPECT_EQ(gait.seed, 4294967295u);
+  EXPECT_EQ(gait.via, (std::vector<Vec2>{Vec2(0.5, 4), Vec2(-1.25, 3.5)}));  // in O, as given
+  EXPECT_TRUE(gait.via_joints.empty());
   const auto& park = std::get<GaitPhase>(s.phases[2]);
   EXPECT_EQ(park.finger, 0);
   EXPECT_FALSE(park.target.u);
@@ -285,9 +298,15 @@ TEST(Scenario, CompleteScenarioIsReadWithAnglesInRadians) {
   EXPECT_EQ((*park.target.joints)[0], 0.0);
   EXPECT_DOUBLE_EQ((*park.target.joints)[1], kPi / 2);
   EXPECT_DOUBLE_EQ((*park.target.joints)[2], -kPi / 2);
+  EXPECT_EQ(park.seed, 0u);
+  EXPECT_TRUE(park.via.empty());  // waypoints are allowed for parking too
+  ASSERT_EQ(park.via_joints.size(), 2u);
+  EXPECT_EQ(park.via_joints[0], (std::array<double, 3>{10 * kDeg, 80 * kDeg, -45 * kDeg}));
+  EXPECT_EQ(park.via_joints[1], (std::array<double, 3>{5 * kDeg, 85 * kDeg, -60 * kDeg}));
   const auto& still = std::get<RollPhase>(s.phases[3]);
   EXPECT_EQ(still.rotation, RollPhase{}.rotation);
   EXPECT_EQ(still.duration, RollPhase{}.duration);
+  EXPECT_EQ(still.until, RollPhase::Until::event);
 }
 
 TEST(Scenario, OmittedFieldsTakeTheStructDefaults) {
@@ -320,11 +339,16 @@ TEST(Scenario, OmittedFieldsTakeTheStructDefaults) {
   EXPECT_EQ(roll.translation, RollPhase{}.translation);
   EXPECT_EQ(roll.duration, RollPhase{}.duration);
   EXPECT_EQ(roll.rolling_weight, RollPhase{}.rolling_weight);
+  EXPECT_EQ(roll.until, RollPhase{}.until);
+  EXPECT_EQ(s.model.self_interference, model_defaults.self_interference);
   const auto& gait = std::get<GaitPhase>(s.phases[1]);
   EXPECT_EQ(gait.target.elbow, FingerPlacement{}.elbow);
   EXPECT_EQ(gait.duration, GaitPhase{}.duration);
   EXPECT_EQ(gait.lift, GaitPhase{}.lift);
   EXPECT_EQ(gait.samples, GaitPhase{}.samples);
+  EXPECT_EQ(gait.seed, GaitPhase{}.seed);
+  EXPECT_TRUE(gait.via.empty());
+  EXPECT_TRUE(gait.via_joints.empty());
 
   // Written back in full: the defaults are explicit in the output.
   const std::string yaml = scenario_to_yaml(s);
@@ -336,7 +360,10 @@ TEST(Scenario, OmittedFieldsTakeTheStructDefaults) {
   EXPECT_NE(yaml.find("clearance_threshold: 0.05\n"), std::string::npos);
   EXPECT_NE(yaml.find("frames: 40\n"), std::string::npos);
   EXPECT_NE(yaml.find("tip_radius: 0.7\n"), std::string::npos);
-  EXPECT_NE(yaml.find("samples: 30}"), std::string::npos);
+  EXPECT_NE(yaml.find("samples: 30, seed: 1}"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("rolling_weight: 0, until: end}"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("hand:\n  self_interference: false\n"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("via"), std::string::npos) << yaml;  // only when there are waypoints
 }
 
 TEST(Scenario, WrittenBackScenarioReadsBackTheSame) {
@@ -348,11 +375,45 @@ TEST(Scenario, WrittenBackScenarioReadsBackTheSame) {
   EXPECT_NE(yaml.find("joint_limits_deg: [[-90, 90], null, [-45, 135]]"), std::string::npos);
   EXPECT_NE(yaml.find("rotation_deg: 24,"), std::string::npos);
   EXPECT_NE(yaml.find("u: null, joints_deg: [0, 90, -90]"), std::string::npos);
+  // The new keys: written on every roll and gait, waypoints only where there are some.
+  EXPECT_NE(yaml.find("  self_interference: true\n"), std::string::npos);
+  EXPECT_NE(yaml.find("samples: 12, seed: 4294967295, via: [[0.5, 4], [-1.25, 3.5]]}"),
+            std::string::npos);
+  EXPECT_NE(yaml.find("seed: 0, via_joints_deg: [[10, 80, -45], [5, 85, -60]]}"),
+            std::string::npos);
+  EXPECT_NE(yaml.find("until: event}"), std::string::npos);
+  EXPECT_NE(yaml.find("until: end}"), std::string::npos);
+}
+
+TEST(Scenario, WaypointsAndSeedsRoundTripExactly) {
+  // Waypoints that are not short decimals, and degree postures that are not whole.
+  const std::string text =
+      edit("{finger: 2, u: 0.5, phi3_deg: 170}",
+           "{finger: 2, u: 0.5, phi3_deg: 170, seed: 123456789,\n"
+           "           via: [[0.1, 0.2], [3.3333333333333335, -1e-6], [-1e6, 1e6]]}\n"
+           "  - gait: {finger: 2, u: null, joints_deg: [1, 2, 3],\n"
+           "           via_joints_deg: [[33.333333333333336, -0.1, 359.99999999999994]]}\n"
+           "  - roll: {until: event, rotation_deg: -5}");
+  const Scenario s = parse_scenario(text, "via.yaml");
+  const auto& gait = std::get<GaitPhase>(s.phases[1]);
+  ASSERT_EQ(gait.via.size(), 3u);
+  EXPECT_EQ(gait.via[1], Vec2(3.3333333333333335, -1e-6));
+  EXPECT_EQ(gait.seed, 123456789u);
+  const auto& park = std::get<GaitPhase>(s.phases[2]);
+  ASSERT_EQ(park.via_joints.size(), 1u);
+  EXPECT_EQ(park.via_joints[0][0], 33.333333333333336 * kDeg);
+  expect_round_trip(s);
+  // Empty lists are no waypoints.
+  const Scenario none = parse_scenario(
+      edit("{finger: 2, u: 0.5, phi3_deg: 170}", "{finger: 2, u: 0.5, phi3_deg: 170, via: []}"),
+      "none.yaml");
+  EXPECT_TRUE(std::get<GaitPhase>(none.phases[1]).via.empty());
+  expect_round_trip(none);
 }
 
 TEST(Scenario, PostureLeftToTheEngineWhenPhi3IsAbsent) {
   std::string text = kComplete;
-  const std::string with = "{u: 3.14159, phi3_deg: 0, elbow: -1}";
+  const std::string with = "{u: 3.14159, phi3_deg: -40, elbow: -1}";
   ASSERT_NE(text.find(with), std::string::npos);
   text.replace(text.find(with), with.size(), "{u: 3.14159}");
   const Scenario s = parse_scenario(text, "auto.yaml");
@@ -676,6 +737,67 @@ std::vector<BadInput> bad_inputs() {
        edit("  - gait: " + gait,
             "  - gait:\n      finger: 2\n      u: 0.5\n      phi3_deg: 1\n      elbow: -2"),
        20, "phases[1].gait.elbow: must be 1 or -1, got -2"},
+      // Unit slips: u in degrees, μ in percent.
+      {"initial u in degrees", edit(contact1, "{u: 90, phi3_deg: 0}"), 12,
+       "initial.fingers[0].contact.u: must be within [-2π, 2π]: u is in radians (the object "
+       "parameter), got 90"},
+      {"initial u below -2π", edit(contact1, "{u: -6.3, phi3_deg: 0}"), 12,
+       "initial.fingers[0].contact.u: must be within [-2π, 2π]: u is in radians (the object "
+       "parameter), got -6.3"},
+      {"gait u in degrees", edit(gait, "{finger: 2, u: 28.6, phi3_deg: 170}"), 16,
+       "phases[1].gait.u: must be within [-2π, 2π]: u is in radians (the object parameter), got "
+       "28.6"},
+      {"mu a percent", edit("mu: 0.3", "mu: 30"), 2,
+       "mu: above 10 is not a friction coefficient (a percent? write 0.3 for 30 %), got 30"},
+      {"mu just above 10", edit("mu: 0.3", "mu: 10.000001"), 2,
+       "mu: above 10 is not a friction coefficient"},
+      // The new keys.
+      {"roll until unknown", edit("{rotation_deg: 24}", "{rotation_deg: 24, until: bogus}"), 15,
+       "phases[0].roll.until: must be end or event, got 'bogus'"},
+      {"roll until a list", edit("{rotation_deg: 24}", "{until: [end]}"), 15,
+       "phases[0].roll.until: must be text, got a list"},
+      {"roll key list", edit("{rotation_deg: 24}", "{untill: end}"), 15,
+       "phases[0].roll.untill: unknown key (expected one of: rotation_deg, center, translation, "
+       "duration, rolling_weight, until)"},
+      {"gait key list", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, waypoints: []}"), 16,
+       "phases[1].gait.waypoints: unknown key (expected one of: finger, u, phi3_deg, elbow, "
+       "joints_deg, duration, lift, samples, via, via_joints_deg, seed)"},
+      {"hand key list", edit("hand:\n", "hand:\n  self_interfere: true\n"), 4,
+       "hand.self_interfere: unknown key (expected one of: tip_radius, link_width, "
+       "self_interference, fingers)"},
+      {"via and via joints",
+       edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, via: [[1, 2]], via_joints_deg: [[0, 0, 0]]}"),
+       16, "phases[1].gait.via_joints_deg: give either via or via_joints_deg, not both"},
+      {"via item of three", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, via: [[1, 2, 3]]}"), 16,
+       "phases[1].gait.via[0]: must be a list of 2 numbers, got 3"},
+      {"via not a list of lists", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, via: [1, 2]}"), 16,
+       "phases[1].gait.via[0]: must be a list, got '1'"},
+      {"via a map", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, via: {x: 1}}"), 16,
+       "phases[1].gait.via: must be a list, got a map"},
+      {"via not finite", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, via: [[1, .nan]]}"), 16,
+       "phases[1].gait.via[0][1]: must be finite, got '.nan'"},
+      {"via absurd", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, via: [[2e6, 0]]}"), 16,
+       "phases[1].gait.via[0][0]: magnitude above 1e6 is absurd, got '2e6'"},
+      {"via block item line",
+       edit("  - gait: " + gait,
+            "  - gait:\n      finger: 2\n      u: 0.5\n      via:\n        - [1, 2]\n"
+            "        - [1, x]"),
+       21, "phases[1].gait.via[1][1]: must be a number, got 'x'"},
+      {"via joints of two",
+       edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, via_joints_deg: [[0, 0]]}"), 16,
+       "phases[1].gait.via_joints_deg[0]: must be a list of 3 numbers, got 2"},
+      {"seed negative", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, seed: -1}"), 16,
+       "phases[1].gait.seed: must be from 0 to 4294967295, got -1"},
+      {"seed 2^32", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, seed: 4294967296}"), 16,
+       "phases[1].gait.seed: must be from 0 to 4294967295, got 4294967296"},
+      {"seed not whole", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, seed: 1.5}"), 16,
+       "phases[1].gait.seed: must be a whole number, got '1.5'"},
+      {"self interference yes", edit("hand:\n", "hand:\n  self_interference: yes\n"), 4,
+       "hand.self_interference: must be true or false, got 'yes'"},
+      {"self interference quoted", edit("hand:\n", "hand:\n  self_interference: \"true\"\n"), 4,
+       "hand.self_interference: must be true or false, got the string 'true'"},
+      {"self interference one", edit("hand:\n", "hand:\n  self_interference: 1\n"), 4,
+       "hand.self_interference: must be true or false, got '1'"},
   };
 }
 
@@ -781,12 +903,87 @@ TEST(Scenario, GaitTargetsOnAKnownContactAreRefused) {
   // ... or where an earlier gait put it, modulo 2π.
   const std::string placed = edit(
       "  - roll: {rotation_deg: 24}\n  - gait: {finger: 2, u: 0.5, phi3_deg: 170}",
-      "  - gait: {finger: 1, u: 3.5}\n  - gait:\n      finger: 2\n      u: 9.783185307179586");
+      "  - gait: {finger: 1, u: 3.5}\n  - gait:\n      finger: 2\n      u: -2.7831853071795862");
   EXPECT_EQ(error_of(placed),
             "s.yaml line 18: phases[1].gait.u: coincides with the contact of finger 1 (u = 3.5)");
   // After a roll the contacts have moved: judged by the simulator, not here.
   EXPECT_EQ(error_of(edit("u: 0.5, phi3_deg: 170", "u: 3.14159")).find("coincides"),
             std::string::npos);
+}
+
+// `text` with the first occurrence of `from` replaced by `to`.
+std::string edited(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(Scenario, GaitsAfterARollUntilAnEventAreLeftToTheSimulator) {
+  // Finger 2 cannot reach u = 3.5 where the 24° roll takes the object ...
+  const std::string far = edit("u: 0.5, phi3_deg: 170", "u: 3.5");
+  EXPECT_NE(error_of(far).find("phases[1].gait: finger 2 cannot reach its target u = 3.5"),
+            std::string::npos);
+  // ... but a roll that stops at its first event leaves the object's pose unknown.
+  EXPECT_EQ(error_of(edited(far, "{rotation_deg: 24}", "{rotation_deg: 24, until: event}")), "");
+  // Gaits before such a roll are still checked.
+  const std::string before = edit(
+      "  - roll: {rotation_deg: 24}\n  - gait: {finger: 2, u: 0.5, phi3_deg: 170}",
+      "  - gait: {finger: 2, u: 3.5}\n  - roll: {until: event}\n  - gait: {finger: 2, u: 3.5}");
+  EXPECT_EQ(error_of(before).rfind("s.yaml line 15: phases[0].gait: finger 2 cannot reach its "
+                                   "target u = 3.5 in any posture the engine tries",
+                                   0),
+            0u)
+      << error_of(before);
+}
+
+TEST(Scenario, InterferenceInTheInitialStateIsRefusedAtLoad) {
+  // Finger 1 off the object, with link 1 through the top of the ellipse (y = 2.45 at
+  // x ∈ [-1.5, 1.5]; the ellipse reaches y = 2.5) and links 2, 3 pointing up.
+  const std::string through =
+      edited(edit("    - base: [-9, 0, 0]", "    - base: [-1.5, 2.45, 0]"),
+             "    - contact: {u: 3.14159, phi3_deg: 0}", "    - joints_deg: [0, 90, 0]");
+  EXPECT_EQ(error_of(through),
+            "s.yaml line 9: initial: finger 1 link 1 / object overlap (distance 0) in the "
+            "initial state");
+  // Link 1 just above the ellipse (its lower edge at y = 2.53): clear, but within
+  // clearance_threshold 0.05 where the first phase, a roll, would start.
+  const std::string near =
+      edited(edit("    - base: [-9, 0, 0]", "    - base: [-1.5, 2.63, 0]"),
+             "    - contact: {u: 3.14159, phi3_deg: 0}", "    - joints_deg: [0, 90, 0]");
+  const std::string message = error_of(near);
+  EXPECT_EQ(message.rfind("s.yaml line 9: initial: finger 1 link 1 / object are 0.0", 0), 0u)
+      << message;
+  EXPECT_NE(message.find(" apart, at or below clearance_threshold 0.05 where the first roll "
+                         "starts"),
+            std::string::npos)
+      << message;
+  // With a smaller threshold, or a gait first, it is fine.
+  EXPECT_EQ(error_of(edited(near, "mu: 0.3\n", "mu: 0.3\nclearance_threshold: 0.01\n")), "");
+  EXPECT_EQ(error_of(edited(near,
+                            "  - roll: {rotation_deg: 24}\n  - gait: {finger: 2, u: 0.5, "
+                            "phi3_deg: 170}",
+                            "  - gait: {finger: 1, u: null, joints_deg: [0, 90, 10]}\n"
+                            "  - roll: {}")),
+            "");
+  // But an overlap is refused whatever comes first.
+  EXPECT_NE(error_of(edited(through, "  - roll: {rotation_deg: 24}",
+                            "  - gait: {finger: 1, u: null, joints_deg: [0, 90, 10]}"))
+                .find("initial: finger 1 link 1 / object overlap"),
+            std::string::npos);
+
+  // Two fingers whose tips overlap, away from the object: tip centres at (-5.5, 4) and
+  // (-4.5, 4), radius 0.7.
+  std::string tips = edit("    - base: [-9, 0, 0]", "    - base: [-9.5, 1, 0]");
+  tips = edited(tips, "    - base: [9, 0, 180]", "    - base: [-0.5, 7, 180]");
+  tips = edited(tips, "    - contact: {u: 3.14159, phi3_deg: 0}", "    - joints_deg: [90, -90, 0]");
+  tips = edited(tips, "    - contact: {u: 0, phi3_deg: 180}", "    - joints_deg: [90, -90, 0]");
+  tips = edited(tips, "  - gait: {finger: 2, u: 0.5, phi3_deg: 170}\n", "");
+  EXPECT_EQ(error_of(tips),
+            "s.yaml line 9: initial: finger 1 tip / finger 2 tip overlap (distance 0) in the "
+            "initial state");
+  // Tip 2 at (-3.5, 4) instead: 0.6 apart, more than the threshold: accepted.
+  EXPECT_EQ(error_of(edited(tips, "[-0.5, 7, 180]", "[0.5, 7, 180]")), "");
 }
 
 TEST(Scenario, ACurveToleranceTooFineForTheObjectIsRefused) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <numbers>
@@ -38,6 +39,13 @@ RollPhase roll(double rotation_deg, double duration = 1.0) {
   RollPhase r;
   r.rotation = rotation_deg * kDeg;
   r.duration = duration;
+  return r;
+}
+
+// A roll that stops, successfully, at its first event.
+RollPhase roll_to_event(double rotation_deg) {
+  RollPhase r = roll(rotation_deg);
+  r.until = RollPhase::Until::event;
   return r;
 }
 
@@ -169,10 +177,11 @@ TEST(Simulator, SameScenarioTwiceGivesIdenticalCsv) {
 
 // circle_roll with the ellipse (3.2 cos u, 2 sin u) instead of the disk, turned by 90°:
 // the contacts roll off the axes until the line between them leaves a friction cone.
-Scenario ellipse_roll() {
+Scenario ellipse_roll(RollPhase::Until until = RollPhase::Until::event) {
   Scenario sc = circle_roll();
   sc.model.curve = make_ellipse(3.2, 2.0);
   sc.phases = {roll(90.0)};
+  std::get<RollPhase>(sc.phases[0]).until = until;
   return sc;
 }
 
@@ -231,6 +240,7 @@ TEST(Simulator, RollEndsAtTheClearanceThreshold) {
   Scenario sc = circle_roll();
   const double threshold = 0.65;
   sc.model.clearance_threshold = threshold;
+  std::get<RollPhase>(sc.phases[0]).until = RollPhase::Until::event;
   const RunResult res = run_scenario(sc);
   ASSERT_FALSE(res.failure) << res.failure->what();
   const Trajectory& tr = res.trajectory;
@@ -251,6 +261,7 @@ TEST(Simulator, RollEndsAtAJointLimit) {
   Scenario sc = circle_roll();
   const double lower = 1.2;
   sc.model.fingers[0].limits[1] = JointLimits{lower, 3.0};
+  std::get<RollPhase>(sc.phases[0]).until = RollPhase::Until::event;
   const RunResult res = run_scenario(sc);
   ASSERT_FALSE(res.failure) << res.failure->what();
   const Trajectory& tr = res.trajectory;
@@ -261,6 +272,64 @@ TEST(Simulator, RollEndsAtAJointLimit) {
   EXPECT_LT(at.t, 0.99);
   EXPECT_NEAR(at.q[0][1], lower, 1e-8);
   for (const TrajectoryRow& row : tr.rows) EXPECT_GE(row.q[0][1], lower - 1e-8);
+  ASSERT_EQ(tr.phases.size(), 1u);
+  EXPECT_EQ(tr.phases[0].stopped_by, "joint_limit: finger 1 joint 2");
+  EXPECT_EQ(tr.phases[0].rotation, at.X_WO.theta);
+  EXPECT_LT(tr.phases[0].rotation, 60.0 * kDeg);
+}
+
+// until: end (the default): the same events fail the run, saying how far the roll got;
+// the trajectory up to the event is kept.
+TEST(Simulator, RollThatMustEndFailsWhereForceClosureIsLost) {
+  const Scenario sc = ellipse_roll(RollPhase::Until::end);
+  const RunResult res = run_scenario(sc);
+  ASSERT_TRUE(res.failure);
+  EXPECT_EQ(res.failure->kind(), FailureKind::force_closure);
+  EXPECT_EQ(res.failure->phase(), 0);
+  const Trajectory& tr = res.trajectory;
+  ASSERT_GE(tr.rows.size(), 3u);
+  const TrajectoryRow& at = tr.rows.back();
+  EXPECT_EQ(res.failure->t(), at.t);
+  char prefix[64];
+  std::snprintf(prefix, sizeof prefix, "roll stopped at %.2f° of 90.00°: contacts {1: u = ",
+                at.X_WO.theta / kDeg);
+  const std::string what = res.failure->what();
+  EXPECT_EQ(what.rfind(prefix, 0), 0u) << what;
+  char eps[32];
+  std::snprintf(eps, sizeof eps, "(ε was %.4g)", tr.rows[tr.rows.size() - 2].epsilon);
+  EXPECT_NE(what.find("are no longer force-closure " + std::string(eps)), std::string::npos)
+      << what;
+  EXPECT_GT(tr.rows[tr.rows.size() - 2].epsilon, 0.0);
+  ASSERT_EQ(tr.phases.size(), 1u);
+  EXPECT_EQ(tr.phases[0].stopped_by, "fc_lost");
+  EXPECT_EQ(tr.phases[0].t_end, at.t);
+  EXPECT_EQ(tr.events.front().cause, "fc_lost");
+  EXPECT_EQ(tr.events.back().cause, "failure: " + what);
+}
+
+TEST(Simulator, RollThatMustEndFailsAtTheClearanceThreshold) {
+  Scenario sc = circle_roll();
+  sc.model.clearance_threshold = 0.65;
+  const RunResult res = run_scenario(sc);
+  ASSERT_TRUE(res.failure);
+  EXPECT_EQ(res.failure->kind(), FailureKind::interference);
+  const std::string what = res.failure->what();
+  EXPECT_EQ(what.rfind("roll stopped at ", 0), 0u) << what;
+  EXPECT_NE(what.find("° of 60.00°: clearance finger "), std::string::npos) << what;
+  EXPECT_NE(what.find(" / "), std::string::npos) << what;
+  EXPECT_NE(what.find(" 0.65"), std::string::npos) << what;
+  EXPECT_LT(res.trajectory.rows.back().X_WO.theta, 60.0 * kDeg);
+}
+
+TEST(Simulator, RollThatMustEndFailsAtAJointLimit) {
+  Scenario sc = circle_roll();
+  sc.model.fingers[0].limits[1] = JointLimits{1.2, 3.0};
+  const RunResult res = run_scenario(sc);
+  ASSERT_TRUE(res.failure);
+  EXPECT_EQ(res.failure->kind(), FailureKind::joint_limit);
+  EXPECT_EQ(to_string(res.failure->kind()), "joint_limit");
+  const std::string what = res.failure->what();
+  EXPECT_NE(what.find(": finger 1 joint 2 reached its limit"), std::string::npos) << what;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -402,8 +471,14 @@ TEST(Simulator, GaitThatLeavesTwoNonForceClosureContactsFails) {
   const RunResult res = run_scenario(sc);
   ASSERT_TRUE(res.failure);
   EXPECT_EQ(res.failure->phase(), 1);
-  EXPECT_EQ(std::string(res.failure->what()),
-            "cannot lift finger 1: the remaining contacts {2,3} are not force-closure");
+  EXPECT_EQ(res.failure->kind(), FailureKind::force_closure);
+  // The message names the fingers, their u and the margin before the lift.
+  char expected[160];
+  std::snprintf(expected, sizeof expected,
+                "cannot lift finger 1: the remaining contacts {2: u = %.4g, 3: u = %.4g} are not "
+                "force-closure (ε was ",
+                res.trajectory.rows.back().contacts[1].u, res.trajectory.rows.back().contacts[2].u);
+  EXPECT_EQ(std::string(res.failure->what()).rfind(expected, 0), 0u) << res.failure->what();
   const Trajectory& tr = res.trajectory;
   ASSERT_GT(tr.rows.size(), 2u);
   EXPECT_EQ(tr.rows.back().kind, PhaseKind::roll);
@@ -424,6 +499,46 @@ TEST(Simulator, GaitScenarioTwiceGivesIdenticalCsv) {
   EXPECT_EQ(a, b);
 }
 
+// until: event, then a gait: the gait starts from where the object really is.
+TEST(Simulator, GaitAfterARollStoppedByAnEventStartsFromTheAchievedPose) {
+  Scenario sc = three_fingers({90.0, 210.0, std::nullopt});
+  sc.phases = {place(2, 330.0), roll_to_event(60.0), park(0)};
+  // Stop the roll early at a joint limit of finger 2, found from a free run.
+  Scenario free = sc;
+  free.phases.pop_back();
+  const RunResult probe = run_scenario(free);
+  ASSERT_FALSE(probe.failure) << probe.failure->what();
+  double q2_min = 10.0, q2_max = -10.0;
+  for (const TrajectoryRow& row : probe.trajectory.rows)
+    if (row.phase == 1) {
+      q2_min = std::min(q2_min, row.q[1][1]);
+      q2_max = std::max(q2_max, row.q[1][1]);
+    }
+  ASSERT_LT(q2_min, q2_max);
+  const double q_start = probe.trajectory.rows.front().q[1][1];
+  const double limit = 0.5 * (q_start + (q2_max - q_start > q_start - q2_min ? q2_max : q2_min));
+  sc.model.fingers[1].limits[1] =
+      limit > q_start ? JointLimits{-3.2, limit} : JointLimits{limit, 3.2};
+  const RunResult res = run_scenario(sc);
+  ASSERT_FALSE(res.failure) << res.failure->what();
+  const Trajectory& tr = res.trajectory;
+  ASSERT_EQ(tr.phases.size(), 3u);
+  EXPECT_EQ(tr.phases[1].stopped_by, "joint_limit: finger 2 joint 2");
+  EXPECT_GT(tr.phases[1].rotation, 0.0);
+  EXPECT_LT(tr.phases[1].rotation, 59.0 * kDeg);
+  EXPECT_EQ(tr.phases[2].stopped_by, "end");
+  const TrajectoryRow* roll_end = nullptr;
+  for (const TrajectoryRow& row : tr.rows) {
+    if (row.phase == 1) roll_end = &row;
+    if (row.phase != 2) continue;
+    ASSERT_NE(roll_end, nullptr);
+    EXPECT_EQ(row.X_WO.theta, roll_end->X_WO.theta);
+    EXPECT_EQ(row.X_WO.p, roll_end->X_WO.p);
+  }
+  EXPECT_EQ(res.final_state.X_WO.theta, roll_end->X_WO.theta);
+  EXPECT_FALSE(res.final_state.contacts[0].touching);
+}
+
 // ---------------------------------------------------------------------------------------
 // 6. Failure handling: returned, not thrown, with the trajectory up to the failure.
 
@@ -436,7 +551,9 @@ TEST(Simulator, UnreachableGaitTargetIsReturnedAsFailure) {
   ASSERT_TRUE(res.failure);
   EXPECT_EQ(res.failure->phase(), 1);
   EXPECT_EQ(res.failure->kind(), FailureKind::unreachable);
-  EXPECT_NE(std::string(res.failure->what()).find("out of reach"), std::string::npos)
+  EXPECT_NE(std::string(res.failure->what()).find("gait of finger 3: finger 3 cannot reach its "
+                                                  "target u = 2.6179938779914944"),
+            std::string::npos)
       << res.failure->what();
   const Trajectory& tr = res.trajectory;
   ASSERT_GT(tr.rows.size(), 2u);

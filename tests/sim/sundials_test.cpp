@@ -1,5 +1,5 @@
 // Tests the SUNDIALS RAII owners, check_flag and OdeIntegrator against closed-form ODEs.
-#include "fingergait/sim/sundials.h"
+#include "sundials.h"  // private to sim (sim/src)
 
 #include <gtest/gtest.h>
 
@@ -56,8 +56,8 @@ TEST(Sundials, CheckFlag) {
 // error is a modest multiple of rtol |y| + atol: observed 1.7e-7 (BDF) and 3.9e-8 (Adams)
 // relative over five time constants; the bound 50 x the tolerance leaves margin.
 TEST(OdeIntegrator, ExponentialDecay) {
-  for (const auto method : {OdeOptions::Method::bdf, OdeOptions::Method::adams}) {
-    OdeOptions options;
+  for (const auto method : {sim::IntegratorSettings::Method::bdf, sim::IntegratorSettings::Method::adams}) {
+    sim::IntegratorSettings options;
     options.method = method;
     options.rtol = 1e-8;
     options.atol = 1e-12;
@@ -73,17 +73,19 @@ TEST(OdeIntegrator, ExponentialDecay) {
       EXPECT_NEAR(ode.y()[0], exact, 50 * (options.rtol * exact + options.atol));
     }
     std::printf("decay (%s): worst relative error %.3g, %ld steps, %ld rhs evals\n",
-                method == OdeOptions::Method::bdf ? "BDF" : "Adams", worst, ode.num_steps(),
+                method == sim::IntegratorSettings::Method::bdf ? "BDF" : "Adams", worst, ode.num_steps(),
                 ode.num_rhs_evals());
   }
 }
 
-// The harmonic oscillator over about three periods, and its error shrinking with rtol.
+// The harmonic oscillator over about three periods, and its error shrinking with rtol
+// (BDF: Adams' global error at 1e-6 happens to be below 1e-8's tenfold).
 TEST(OdeIntegrator, HarmonicOscillator) {
   const double t_end = 20.0;
   double previous_error = std::numeric_limits<double>::infinity();
   for (const double rtol : {1e-6, 1e-8, 1e-10}) {
-    OdeOptions options;
+    sim::IntegratorSettings options;
+    options.method = sim::IntegratorSettings::Method::bdf;
     options.rtol = rtol;
     options.atol = rtol * 1e-2;
     const std::vector<double> y0{1.0, 0.0};
@@ -101,12 +103,11 @@ TEST(OdeIntegrator, HarmonicOscillator) {
 // increase strictly, and the stop time is hit exactly.
 TEST(OdeIntegrator, OneStepModeCountsSteps) {
   const double t_end = 3.0;
-  OdeOptions options;
+  sim::IntegratorSettings options;
   options.rtol = 1e-9;
   options.atol = 1e-12;
-  options.stop_time = t_end;
   const std::vector<double> y0{1.0, 0.0};
-  OdeIntegrator ode(oscillator, 0.0, y0, options);
+  OdeIntegrator ode(oscillator, 0.0, y0, options, t_end);
   long calls = 0;
   double t_prev = 0.0;
   StepResult r;
@@ -129,7 +130,7 @@ TEST(OdeIntegrator, OneStepModeCountsSteps) {
 
 // A root function y - 1/2 on y' = -y stops at t = ln 2, falling.
 TEST(OdeIntegrator, RootFindsLn2) {
-  OdeOptions options;
+  sim::IntegratorSettings options;
   options.rtol = 1e-12;
   options.atol = 1e-14;
   const std::vector<double> y0{1.0};
@@ -150,7 +151,7 @@ TEST(OdeIntegrator, RootFindsLn2) {
 
 TEST(OdeIntegrator, ReinitRestarts) {
   const std::vector<double> y0{1.0};
-  OdeIntegrator ode(decay, 0.0, y0, OdeOptions{});
+  OdeIntegrator ode(decay, 0.0, y0, sim::IntegratorSettings{});
   ode.advance(1.0);
   const std::vector<double> y1{2.0};
   ode.reinit(1.0, y1);
@@ -186,7 +187,7 @@ TEST(OdeIntegrator, ErrorsReachTheCaller) {
 
   const std::vector<double> bad{std::numeric_limits<double>::quiet_NaN()};
   EXPECT_THROW(OdeIntegrator(decay, 0.0, bad), std::invalid_argument);
-  OdeOptions negative;
+  sim::IntegratorSettings negative;
   negative.rtol = -1.0;
   EXPECT_THROW(OdeIntegrator(decay, 0.0, y0, negative), std::invalid_argument);
 }

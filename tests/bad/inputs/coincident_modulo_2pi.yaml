@@ -1,4 +1,4 @@
-# Bad: valid.yaml with one thing broken (coincident_modulo_2pi.yaml).
+# Bad: valid.yaml with one thing broken (coincident_modulo_2pi.yaml: u = -3π/2, finger 1 at π/2).
 object: circle:2
 mu: 0.3
 hand:
@@ -12,6 +12,6 @@ initial:
   pose: [0, 0, 0]
   fingers:
     - contact: {u: 1.5707963267948966, phi3_deg: -90, elbow: 1}
-    - contact: {u: 7.853981633974483, phi3_deg: 90, elbow: 1}
+    - contact: {u: -4.71238898038469, phi3_deg: 90, elbow: 1}
 phases:
   - roll: {rotation_deg: 30, center: [0, 0], duration: 0.5}

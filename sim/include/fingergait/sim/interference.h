@@ -10,10 +10,17 @@
 //   * every finger's links 1, 2, 3 and tip against the object, except the tip of a finger
 //     that is touching (it touches the object at its contact by design);
 //   * for every two different fingers, each of the 4 bodies of one against each of the 4 of
-//     the other (16 pairs).
-// Bodies of the same finger are never checked against each other (adjacent links share a
-// joint; the tip is fixed to link 3). With n fingers and k touching tips that makes
-// 4n − k body–object pairs and 16 n(n − 1)/2 body–body pairs.
+//     the other (16 pairs);
+//   * only when model.self_interference is set, three pairs of every finger against itself:
+//     its tip against its own link 1, its tip against its own link 2, and its link 1 against
+//     its own link 3 (named "finger 1 tip / finger 1 link 2", "finger 1 link 1 / finger 1
+//     link 3"). The other pairs of one finger are never checked: adjacent links share a
+//     joint, link 2 shares one with each of links 1 and 3, and the tip is fixed to link 3.
+// With n fingers and k touching tips that makes 4n − k body–object pairs,
+// 16 n(n − 1)/2 body–body pairs and, with self-interference, 3n self pairs.
+// check_finger(i) counts 4 − [touching i] body–object pairs, 16 (n − 1) body–body pairs and,
+// with self-interference, finger i's 3 self pairs. The self pairs are culled and queried
+// like the others; without self-interference nothing of them is computed.
 //
 // The object as convex pieces. The curve is convex, so the CIRCUMSCRIBED polygon whose
 // edges lie on the tangent lines at parameters u_0 < … < u_{N−1} (vertex v_i = the
@@ -109,8 +116,8 @@ class InterferenceChecker {
                         const std::vector<bool>& touching) const;
 
   // Only the pairs that involve finger `finger` (0-based): its bodies against the object
-  // (its tip skipped when touching[finger]) and against every body of the other fingers.
-  // For the samples of a gait path.
+  // (its tip skipped when touching[finger]), against every body of the other fingers and,
+  // with model.self_interference, its own 3 self pairs. For the samples of a gait path.
   ClearanceReport check_finger(int finger, const Pose2& X_WO,
                                std::span<const std::array<double, 3>> q,
                                const std::vector<bool>& touching) const;
@@ -137,6 +144,7 @@ class InterferenceChecker {
 
   std::vector<FingerModel> fingers_;
   InterferenceSettings settings_;
+  bool self_interference_ = false;  // Model::self_interference: also the 3 self pairs per finger
   double curve_deviation_ = 0.0;
   std::vector<Vec2> outline_;
   Vec2 centroid_ = Vec2::Zero();

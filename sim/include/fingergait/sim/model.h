@@ -58,6 +58,10 @@ struct Model {
   // The largest distance between the true curve and the convex pieces that represent it
   // in the interference checks (the pieces enclose the curve).
   double curve_tolerance = 1e-3;
+  // Also keep each finger clear of itself: its tip against its own links 1 and 2, and its
+  // link 1 against its link 3 (interference.h). Off by default: the paper's links turn
+  // 360° past each other.
+  bool self_interference = false;
 };
 
 // One fingertip's contact: the object parameter u of the contact point p_O(u), and ψ, the

@@ -6,10 +6,13 @@
 //
 //   object: ellipse:4,2.5            # required; a core SPEC (curve.h); a relative
 //                                    # points:FILE is relative to the scenario's directory
-//   mu: 0.3                          # required, > 0
+//   mu: 0.3                          # required, > 0 and ≤ 10 (above 10 it is taken for a
+//                                    # percent: 30 for 0.3, and refused)
 //   hand:                            # required
 //     tip_radius: 0.7                # optional default for every finger, > 0
 //     link_width: 0.2                # optional default for every finger, > 0
+//     self_interference: false       # optional, true or false (plain); also keep each
+//                                    # finger clear of itself (model.h, interference.h)
 //     fingers:                       # required, at least one
 //       - base: [x, y, angle_deg]    # required; base pose in the world; angle in degrees
 //         links: [l1, l2, l3]        # required, each > 0
@@ -21,9 +24,11 @@
 //     fingers:                       # required; one entry per finger, in order, each
 //                                    # with exactly one of contact and joints_deg
 //       - contact: {u: 1.5708, phi3_deg: -90, elbow: 1}  # in contact at u (radians, the
-//                                    # object parameter); IK with link 3 along phi3_deg
-//                                    # and elbow ±1 (optional: without phi3_deg the
-//                                    # engine chooses the posture, see FingerPlacement)
+//                                    # object parameter, within [-2π, 2π]: a larger u is
+//                                    # taken for degrees and refused); IK with link 3
+//                                    # along phi3_deg and elbow ±1 (optional: without
+//                                    # phi3_deg the engine chooses the posture, see
+//                                    # FingerPlacement)
 //       - joints_deg: [q1, q2, q3]   # or: not in contact, at these joint angles
 //   integrator: {method: adams, rtol: 1e-10, atol: 1e-12, max_steps: 200000}
 //                                    # optional, each key optional; method adams or bdf,
@@ -40,13 +45,23 @@
 //                                    # roll and gait, every key of which is optional
 //                                    # except gait.finger and gait's target
 //     - roll: {rotation_deg: 24, center: [0, 0], duration: 1.0,
-//              translation: [0, 0], rolling_weight: 0}   # duration > 0, weight ≥ 0
+//              translation: [0, 0], rolling_weight: 0,   # duration > 0, weight ≥ 0
+//              until: end}               # end: the motion must be completed (an event
+//                                        # first fails the run); event: the roll stops,
+//                                        # successfully, at its first event (RollPhase)
 //     - gait: {finger: 3, u: 2.0, phi3_deg: -80, elbow: 1, duration: 0.5,
-//              lift: 0.3, samples: 30}   # finger counts from 1; u in radians
+//              lift: 0.3, samples: 30,   # finger counts from 1; u in radians within
+//                                        # [-2π, 2π], as for initial contacts
 //                                        # (phi3_deg, elbow optional); lift ≥ 0; samples
 //                                        # 1..10000
+//              seed: 1,                  # the path planner's seed, 0 … 4294967295
+//              via: [[x, y], ...]}       # optional waypoints of the transfer: tip-centre
+//                                        # positions in the object frame O; or instead
+//                                        # via_joints_deg: [[q1, q2, q3], ...], joint
+//                                        # postures; not both (GaitPhase)
 //     - gait: {finger: 3, u: null, joints_deg: [q1, q2, q3]}   # lifts the finger and
-//                                        # parks it at these joint angles
+//                                        # parks it at these joint angles (via or
+//                                        # via_joints_deg allowed here too)
 //
 // Angles are degrees in the file wherever the key ends in _deg (and the third element of
 // hand.fingers[i].base and initial.pose); they are stored in radians, as x · (π/180)
@@ -68,14 +83,27 @@
 // postures the engine tries when phi3_deg is left out (FingerPlacement). The object's
 // motion is prescribed, so a gait's target is checked with the object where the rolls
 // before it take it: the initial pose carried through each roll's rotation and
-// translation (ObjectMotion, rolling.h). A roll that a root function ends early leaves the
-// object short of that pose; the simulator then judges the gait where the object is.
+// translation (ObjectMotion, rolling.h), its approach (the `samples` points from `lift`
+// above it down to it) included (placement.h: reachable_postures). A roll that a root
+// function ends early leaves the object short of that pose; the simulator then judges the
+// gait where the object is. After a roll with until: event the object's pose is not known
+// before simulating: the gaits after it are not checked here (reach, coincident contacts)
+// but by the simulator when it gets there.
 // Refused: "s.yaml line 18: phases[3].gait: finger 2 cannot reach its target u = 1.57 …".
 // So is a gait's target at the u of another finger's contact where that is known before
 // simulating (an initial contact or one a gait put down, with no roll since), and a hand of
 // more than kMaxContacts (64) fingers.
+//
+// And the initial state (initial_state, simulator.h: the fingers in the postures the run
+// takes) is checked for interference (InterferenceChecker::check, the pairs the run
+// checks): refused when two bodies overlap, "s.yaml line 9: initial: finger 1 tip /
+// finger 2 tip overlap (distance 0) in the initial state", and, when the first phase is a
+// roll, when the clearance is at or below clearance_threshold (the roll could not start):
+// "initial: finger 1 link 3 / object are 0.012 apart, at or below clearance_threshold 0.05
+// where the first roll starts". Both are reported at the line of the initial key.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -115,6 +143,12 @@ struct RollPhase {
   // Redundancy resolution: the rolling rate u̇ of each contact minimises
   // |q̇|² + rolling_weight · (ds_o/dt)², the joint speed plus a penalty on rolling.
   double rolling_weight = 0.0;
+  // What ends the roll. end: the commanded motion must be completed; a root function
+  // (force closure lost, a clearance at its threshold, a joint at its limit) firing first
+  // fails the run. event: roll toward the commanded motion and stop, successfully, at the
+  // first event (or at the end); later phases start from where the object really is.
+  enum class Until { end, event };
+  Until until = Until::end;
 };
 
 // One finger lifts (only if the other touching fingers are force-closure), moves through
@@ -125,6 +159,13 @@ struct GaitPhase {
   double duration = 0.5;    // > 0
   double lift = 0.3;        // the tip backs off along the normal by this much first
   int samples = 30;         // checked samples per path segment
+  // Intermediate waypoints the transfer passes through, in order: tip-centre positions in
+  // the object frame O (via), or joint postures (via_joints_deg; rad here). At most one
+  // of the two lists is non-empty.
+  std::vector<Vec2> via;
+  std::vector<std::array<double, 3>> via_joints;
+  // The seed of the transfer's path planner (gait_path.h): same seed, same path.
+  std::uint32_t seed = 1;
 };
 
 using Phase = std::variant<RollPhase, GaitPhase>;

@@ -1,4 +1,4 @@
-// RAII owners for the SUNDIALS 6 objects the integrator uses, the one flag-checking helper,
+// Private to sim. RAII owners for the SUNDIALS 6 objects the integrator uses, the one flag-checking helper,
 // and OdeIntegrator, a small CVODE wrapper for y' = f(t, y) with root functions.
 //
 // Ownership. Each class owns exactly one C object, frees it in its destructor and is
@@ -25,6 +25,8 @@
 #include <span>
 #include <type_traits>
 #include <vector>
+
+#include "fingergait/sim/model.h"
 
 namespace fingergait {
 
@@ -111,20 +113,6 @@ using OdeRhs = std::function<void(double t, std::span<const double> y, std::span
 // component changes sign.
 using OdeRootFn = std::function<void(double t, std::span<const double> y, std::span<double> g)>;
 
-struct OdeOptions {
-  enum class Method { bdf, adams };
-  Method method = Method::bdf;  // both use Newton iterations with the dense solver
-  double rtol = 1e-8;           // CVodeSStolerances: error weight 1 / (rtol |y_i| + atol)
-  double atol = 1e-10;
-  long max_steps = 100000;      // CVodeSetMaxNumSteps, per call of step()/advance()
-  double stop_time = std::numeric_limits<double>::infinity();  // CVodeSetStopTime if finite
-  double min_step = 0.0;        // CVodeSetMinStep (0: none)
-  double max_step = 0.0;        // CVodeSetMaxStep (0: none)
-  int max_error_test_failures = 7;   // CVodeSetMaxErrTestFails, per step
-  int max_convergence_failures = 10;  // CVodeSetMaxConvFails, per step
-  int max_nonlinear_iterations = 3;   // CVodeSetMaxNonlinIters, per nonlinear solve
-};
-
 enum class StepStatus { success, stop_time, root };
 
 struct StepResult {
@@ -141,7 +129,14 @@ struct StepResult {
 // integrator may only be destroyed or assigned to.
 class OdeIntegrator {
  public:
-  OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0, const OdeOptions& options = {});
+  // `settings` are the scenario's (model.h: IntegratorSettings): the method (both use Newton
+  // iterations with the dense solver), CVodeSStolerances' rtol and atol (error weight
+  // 1 / (rtol |y_i| + atol)), CVodeSetMaxNumSteps per call of step()/advance() (max_steps),
+  // CVodeSetMinStep / CVodeSetMaxStep (0: none), CVodeSetMaxErrTestFails,
+  // CVodeSetMaxConvFails and CVodeSetMaxNonlinIters. stop_time: CVodeSetStopTime if finite.
+  OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
+                const sim::IntegratorSettings& settings = {},
+                double stop_time = std::numeric_limits<double>::infinity());
   ~OdeIntegrator();
   OdeIntegrator(OdeIntegrator&&) noexcept;
   OdeIntegrator& operator=(OdeIntegrator&&) noexcept;

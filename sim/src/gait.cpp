@@ -1,0 +1,256 @@
+// A finger gait as a checked motion (gait.h).
+#include "fingergait/sim/gait.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "fingergait/core/io.h"
+#include "fingergait/sim/gait_path.h"
+#include "fingergait/sim/grasp.h"
+#include "fingergait/sim/hand.h"
+#include "fingergait/sim/placement.h"
+
+namespace fingergait::sim {
+namespace {
+
+int elbow_of(const std::array<double, 3>& q) { return q[1] >= 0 ? 1 : -1; }
+
+// Samples of the tip centre along a straight line with link 3 at a fixed angle, k/samples
+// of the way for k = 1 … samples; false when a sample is out of reach.
+bool straight_segment(const FingerModel& finger, const Vec2& from, const Vec2& to, double phi3,
+                      int elbow, int samples, std::vector<std::array<double, 3>>& path) {
+  for (int k = 1; k <= samples; ++k) {
+    const Vec2 c = from + (to - from) * (static_cast<double>(k) / samples);
+    bool found = false;
+    for (const auto& q : inverse_kinematics(finger, c, phi3)) {
+      if (elbow_of(q) != elbow) continue;
+      path.push_back(q);
+      found = true;
+      break;
+    }
+    if (!found) return false;
+  }
+  return true;
+}
+
+// The joint-space distance between two postures, each joint the short way round.
+double joint_distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  double d = 0.0;
+  for (std::size_t j = 0; j < 3; ++j) d += std::pow(std::remainder(b[j] - a[j], kTwoPi), 2);
+  return std::sqrt(d);
+}
+
+// A number for a message, to 4 significant digits.
+std::string short_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
+}
+
+// What would help a blocked transfer, for the message.
+constexpr const char* kTransferHelp =
+    "; a larger lift, a via point or another target may help";
+
+}  // namespace
+
+GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, const State& state,
+                      const GaitPhase& gait) {
+  if (gait.finger < 0 || static_cast<std::size_t>(gait.finger) >= model.fingers.size())
+    throw std::invalid_argument("plan_gait: finger " + std::to_string(gait.finger) +
+                                " is not a finger of the model");
+  const int f = gait.finger;
+  const auto fi = static_cast<std::size_t>(f);
+  const FingerModel& finger = model.fingers[fi];
+  const Pose2& X_WO = state.X_WO;
+  const std::string who = "gait of finger " + std::to_string(f + 1);
+  GaitOutcome out;
+  const auto fail = [&](FailureKind kind, std::string cause) {
+    out.kind = kind;
+    out.cause = std::move(cause);
+    return out;
+  };
+
+  // The remaining contacts must hold the object alone.
+  if (state.contacts[fi].touching) {
+    State without = state;
+    without.contacts[fi].touching = false;
+    if (!grasp_report(model, without).fc) {
+      const GraspReport before = grasp_report(model, state);
+      return fail(FailureKind::force_closure,
+                  "cannot lift finger " + std::to_string(f + 1) + ": the remaining contacts " +
+                      contact_list(without, touching_fingers(without)) +
+                      " are not force-closure (ε was " + short_number(before.epsilon) + ")");
+    }
+  }
+
+  // Every body but the moving finger stays where it is; the moving finger's tip is checked
+  // against the object only in free space. A sample's clearance is the smallest over every
+  // pair (the trajectory's clearance column), not only the moving finger's.
+  std::vector<std::array<double, 3>> qs = state.q;
+  std::vector<bool> touching = touching_mask(state);
+  touching[fi] = false;
+  const auto clearance_at = [&](const std::array<double, 3>& q, bool near_object) {
+    qs[fi] = q;
+    touching[fi] = near_object;
+    const ClearanceReport c = checker.check(X_WO, qs, touching);
+    out.clearance_queries += c.queries;
+    touching[fi] = false;
+    return c;
+  };
+
+  GaitMotion motion;
+  // Lift: back off along the contact normal with link 3 fixed.
+  const std::array<double, 3> q_start = state.q[fi];
+  std::array<double, 3> q_lifted = q_start;
+  if (state.contacts[fi].touching) {
+    const FingerKinematics k = forward_kinematics(finger, q_start);
+    const Vec2 n_W = rotate(X_WO.theta, model.curve->inward_normal(state.contacts[fi].u));
+    std::vector<std::array<double, 3>> lift;
+    if (!straight_segment(finger, k.tip_centre(), k.tip_centre() - gait.lift * n_W, k.phi[2],
+                          elbow_of(q_start), gait.samples, lift))
+      return fail(FailureKind::unreachable, who + ": the lift leaves the finger's workspace");
+    for (const auto& q : lift) {
+      const ClearanceReport c = clearance_at(q, true);
+      if (!(c.clearance > 0.0))
+        return fail(FailureKind::interference, who + ": the lift interferes (" + c.closest + ")");
+      motion.q.push_back(q);
+      motion.clearance.push_back(c.clearance);
+    }
+    q_lifted = lift.back();
+  }
+  motion.lift_samples = static_cast<int>(motion.q.size());
+
+  // The target: the posture above the new contact the engine chooses, or the parking joints.
+  std::array<double, 3> q_goal{};
+  std::vector<std::array<double, 3>> approach;
+  if (gait.target.u) {
+    const double u = *gait.target.u;
+    std::vector<bool> others = touching_mask(state);
+    others[fi] = false;
+    const auto choice = choose_posture(model, checker, X_WO, state.q, others, f, u, gait.target,
+                                       Approach{gait.lift, gait.samples});
+    if (!choice)
+      return fail(FailureKind::unreachable,
+                  who + ": " + unreachable_target_message(f, u, gait.target, gait.lift, X_WO));
+    if (!(choice->clearance > 0.0))
+      return fail(FailureKind::interference,
+                  who + ": every posture at the target u = " + format_double(u) +
+                      " interferes (the least bad: " + choice->closest + ", clearance " +
+                      format_double(choice->clearance) + "); another target may help");
+    q_goal = choice->posture.q_above;
+    approach = choice->posture.approach;
+    motion.landing = choice->posture.contact;
+  } else {
+    q_goal = *gait.target.joints;
+    const ClearanceReport c = clearance_at(q_goal, false);
+    if (!(c.clearance > 0.0))
+      return fail(FailureKind::interference,
+                  who + ": the parking posture interferes (" + c.closest + ")");
+  }
+
+  // Via points: tip positions become the clear posture nearest the one before.
+  std::vector<std::array<double, 3>> via = gait.via_joints;
+  std::array<double, 3> previous = q_lifted;
+  for (std::size_t k = 0; k < gait.via.size(); ++k) {
+    const Vec2 c_W = transform(X_WO, gait.via[k]);
+    std::optional<std::array<double, 3>> best;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (int step = 0; step < 72; ++step) {
+      for (const auto& q : inverse_kinematics(finger, c_W, step * (kTwoPi / 72.0))) {
+        const double d = joint_distance(previous, q);
+        if (d < best_distance && clearance_at(q, false).clearance > 0.0) {
+          best = q;
+          best_distance = d;
+        }
+      }
+    }
+    if (!best)
+      return fail(FailureKind::unreachable,
+                  who + ": via[" + std::to_string(k) + "] (" + format_double(gait.via[k].x()) +
+                      ", " + format_double(gait.via[k].y()) +
+                      ") in the object frame is out of reach or interferes in every posture");
+    via.push_back(*best);
+    previous = *best;
+  }
+  for (std::size_t k = 0; k < via.size(); ++k) {
+    const ClearanceReport c = clearance_at(via[k], false);
+    if (!(c.clearance > 0.0))
+      return fail(FailureKind::interference, who + ": via posture " + std::to_string(k) +
+                                                 " interferes (" + c.closest + ")");
+  }
+
+  // Transfer through free space.
+  {
+    const ClearanceReport c = clearance_at(q_lifted, false);
+    if (!(c.clearance > 0.0))
+      return fail(FailureKind::interference,
+                  who + ": the lifted posture interferes (" + c.closest + ")" + kTransferHelp);
+    const ClearanceReport g = clearance_at(q_goal, false);
+    if (!(g.clearance > 0.0))
+      return fail(FailureKind::interference, who + ": the posture above the target interferes (" +
+                                                 g.closest + ")" + kTransferHelp);
+  }
+  GaitPathRequest request;
+  request.finger = f;
+  request.X_WO = X_WO;
+  request.q = state.q;
+  request.touching = touching_mask(state);
+  request.q_from = q_lifted;
+  request.q_to = q_goal;
+  request.via = via;
+  request.samples = gait.samples;
+  request.seed = gait.seed;
+  // The direct line when it is clear; else a planned path, first keeping the rolls'
+  // clearance threshold as a margin where the ends allow it (RRT-Connect's shortened paths
+  // otherwise graze the obstacles), then, if that finds none, any positive clearance.
+  double ends =
+      std::min(clearance_at(q_lifted, false).clearance, clearance_at(q_goal, false).clearance);
+  for (const auto& q : via) ends = std::min(ends, clearance_at(q, false).clearance);
+  const long iterations = request.max_iterations;
+  request.max_iterations = 0;
+  GaitPathResult path = plan_gait_path(model, checker, request);
+  out.clearance_queries += path.checks;
+  request.max_iterations = iterations;
+  if (!path.found && model.clearance_threshold > 0.0 && ends > model.clearance_threshold) {
+    request.min_clearance = model.clearance_threshold;
+    path = plan_gait_path(model, checker, request);
+    out.clearance_queries += path.checks;
+    motion.planner_iterations += path.iterations;
+  }
+  if (!path.found) {
+    request.min_clearance = 0.0;
+    path = plan_gait_path(model, checker, request);
+    out.clearance_queries += path.checks;
+    motion.planner_iterations += path.iterations;
+  }
+  if (!path.found)
+    return fail(FailureKind::interference,
+                who + ": no interference-free path found (segment " +
+                    std::to_string(path.failed_segment + 1) + " of " +
+                    std::to_string(via.size() + 1) + ", RRT-Connect gave up after " +
+                    std::to_string(path.iterations) + " iterations): blocked most by " +
+                    path.blocker + ", closest approach " + format_double(path.closest_approach) +
+                    kTransferHelp);
+  motion.direct_transfer = path.direct;
+  for (const auto& q : path.path) {
+    motion.q.push_back(q);
+    motion.clearance.push_back(clearance_at(q, false).clearance);
+  }
+  motion.transfer_samples = static_cast<int>(path.path.size());
+
+  // Approach: down along the new contact's normal.
+  for (const auto& q : approach) {
+    const ClearanceReport c = clearance_at(q, true);
+    if (!(c.clearance > 0.0))
+      return fail(FailureKind::interference, who + ": the approach interferes (" + c.closest + ")");
+    motion.q.push_back(q);
+    motion.clearance.push_back(c.clearance);
+  }
+  out.motion = std::move(motion);
+  return out;
+}
+
+}  // namespace fingergait::sim
