@@ -5,7 +5,12 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <utility>
+#include <variant>
+#include <vector>
 
+#include "fingergait/sim/gait.h"
+#include "fingergait/sim/interference.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 
@@ -37,6 +42,52 @@ BENCHMARK(BM_EllipseRotate120)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_CircleRoll(benchmark::State& state) { run_example(state, "circle_roll.yaml"); }
 BENCHMARK(BM_CircleRoll)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// One whole gait of the 120° example (sim/gait.h: the lift's force-closure test, the
+// posture choice, the transfer — direct line or RRT-Connect, with the margin first — and the
+// approach), from the state where the example's run starts it; time per gait over all 12.
+void BM_PlanGait_Example(benchmark::State& state) {
+  const sim::Scenario sc =
+      sim::load_scenario(std::string(FINGERGAIT_SCENARIO_DIR) + "/ellipse_rotate_120.yaml");
+  const sim::RunResult run = sim::run_scenario(sc);
+  if (run.failure) {
+    state.SkipWithError(run.failure->what());
+    return;
+  }
+  // The state before each gait phase: the last row of the phase before it.
+  std::vector<std::pair<sim::State, const sim::GaitPhase*>> gaits;
+  for (std::size_t k = 1; k < run.trajectory.rows.size(); ++k) {
+    const sim::TrajectoryRow& before = run.trajectory.rows[k - 1];
+    const sim::TrajectoryRow& row = run.trajectory.rows[k];
+    if (row.phase == before.phase) continue;
+    const auto* gait = std::get_if<sim::GaitPhase>(&sc.phases[static_cast<std::size_t>(row.phase)]);
+    if (!gait) continue;
+    gaits.push_back({sim::State{before.t, before.X_WO, before.q, before.contacts}, gait});
+  }
+  const sim::InterferenceChecker checker(sc.model);
+  long queries = 0, iterations = 0, direct = 0;
+  for (auto _ : state) {
+    for (const auto& [s, gait] : gaits) {
+      const sim::GaitOutcome out = sim::plan_gait(sc.model, checker, s, *gait);
+      if (!out.motion) {
+        state.SkipWithError(out.cause.c_str());
+        return;
+      }
+      queries += out.clearance_queries;
+      iterations += out.motion->planner_iterations;
+      direct += out.motion->direct_transfer;
+    }
+  }
+  const double n = static_cast<double>(state.iterations()) * static_cast<double>(gaits.size());
+  state.counters["gaits"] = static_cast<double>(gaits.size());
+  state.counters["per_gait"] =
+      benchmark::Counter(n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["box2d_queries"] = static_cast<double>(queries) / n;
+  state.counters["rrt_iterations"] = static_cast<double>(iterations) / n;
+  state.counters["direct"] = static_cast<double>(direct) / n;
+}
+BENCHMARK(BM_PlanGait_Example)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 }  // namespace
 }  // namespace fingergait
+
 BENCHMARK_MAIN();

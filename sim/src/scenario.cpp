@@ -579,7 +579,7 @@ void Loader::integrator(const Field& f, IntegratorSettings& settings) const {
   if (const auto steps = m.get("max_steps")) {
     settings.max_steps = static_cast<long>(integer(*steps, 1, kMaxSteps));
   }
-  // CVODE's step bounds (0: none) and per-step limits (sundials.h: OdeOptions).
+  // CVODE's step bounds (0: none) and per-step limits (model.h: IntegratorSettings).
   if (const auto h = m.get("min_step")) settings.min_step = real(*h, Sign::non_negative);
   if (const auto h = m.get("max_step")) settings.max_step = real(*h, Sign::non_negative);
   if (settings.max_step > 0.0 && settings.min_step > settings.max_step) {

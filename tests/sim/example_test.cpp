@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "fingergait/core/curve.h"
+#include "fingergait/sim/interference.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 
@@ -83,6 +84,39 @@ TEST(Example, EllipseRotate120MeetsTheContract) {
     EXPECT_GE(fc2_modes(before), 2) << "lift of finger " << gait.finger + 1 << " at t = " << now.t;
   }
   EXPECT_EQ(lifts, 8);  // per stage: the repositioned finger and the helper
+}
+
+// The paper's links turn 360° past each other, so self-interference is off by default: the
+// example's finger 2 brings its tip onto its own link 2 in the second roll. Asked for, it is
+// caught: the roll stops at the clearance threshold of that pair, and the run fails there.
+TEST(Example, SelfInterferenceIsCaughtWhenAsked) {
+  Scenario sc = example();
+  const RunResult free = run_scenario(sc);
+  ASSERT_FALSE(free.failure) << free.failure->what();
+  Model self = sc.model;
+  self.self_interference = true;
+  const InterferenceChecker checker(self);
+  int crossing = 0;
+  double first_crossing = -1.0;
+  for (const TrajectoryRow& r : free.trajectory.rows) {
+    std::vector<bool> touching;
+    for (const Contact& c : r.contacts) touching.push_back(c.touching);
+    const ClearanceReport c = checker.check(r.X_WO, r.q, touching);
+    if (c.clearance == 0.0 && c.closest == "finger 2 tip / finger 2 link 2") {
+      if (crossing++ == 0) first_crossing = r.t;
+    }
+  }
+  EXPECT_GT(crossing, 5);
+
+  sc.model.self_interference = true;
+  const RunResult caught = run_scenario(sc);
+  ASSERT_TRUE(caught.failure);
+  EXPECT_EQ(caught.failure->kind(), FailureKind::interference);
+  EXPECT_NE(std::string(caught.failure->what()).find("clearance finger 2 tip / finger 2 link 2"),
+            std::string::npos)
+      << caught.failure->what();
+  EXPECT_LT(caught.failure->t(), first_crossing);
+  EXPECT_NEAR(caught.trajectory.rows.back().clearance, sc.model.clearance_threshold, 1e-4);
 }
 
 }  // namespace
