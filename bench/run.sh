@@ -24,7 +24,8 @@ echo "load:  $(uptime)"
 echo "== build (Release, $build)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFINGERGAIT_BUILD_TESTS=ON \
       -DFINGERGAIT_BUILD_BENCH=ON >/dev/null
-cmake --build "$build" --target fingergait fingergait_bench fingergait_sim_bench -j"$(nproc)"
+cmake --build "$build" --target fingergait fingergait_bench fingergait_sim_bench \
+      fingergait_gait_path_bench -j"$(nproc)"
 bench_exe="$build/bench/fingergait_bench"
 cli_exe="$build/cli/fingergait"
 
@@ -80,3 +81,5 @@ time_command "$cli_exe" run scenarios/ellipse_rotate_120.yaml --no-frames
 echo "== simulation (--benchmark_min_time=$min_time)"
 "$build/bench/fingergait_sim_bench" --benchmark_min_time="$min_time"
 echo "load after: $(uptime)"
+echo "== gait transfers (--benchmark_min_time=$min_time)"
+"$build/bench/fingergait_gait_path_bench" --benchmark_min_time="$min_time"

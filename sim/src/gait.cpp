@@ -24,14 +24,9 @@ bool straight_segment(const FingerModel& finger, const Vec2& from, const Vec2& t
                       int elbow, int samples, std::vector<std::array<double, 3>>& path) {
   for (int k = 1; k <= samples; ++k) {
     const Vec2 c = from + (to - from) * (static_cast<double>(k) / samples);
-    bool found = false;
-    for (const auto& q : inverse_kinematics(finger, c, phi3)) {
-      if (elbow_of(q) != elbow) continue;
-      path.push_back(q);
-      found = true;
-      break;
-    }
-    if (!found) return false;
+    const auto q = inverse_kinematics(finger, c, phi3, elbow);
+    if (!q) return false;
+    path.push_back(*q);
   }
   return true;
 }
@@ -206,9 +201,16 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
   // The direct line when it is clear; else a planned path, first keeping the rolls'
   // clearance threshold as a margin where the ends allow it (RRT-Connect's shortened paths
   // otherwise graze the obstacles), then, if that finds none, any positive clearance.
-  double ends =
-      std::min(clearance_at(q_lifted, false).clearance, clearance_at(q_goal, false).clearance);
-  for (const auto& q : via) ends = std::min(ends, clearance_at(q, false).clearance);
+  // (The ends' clearance is the moving finger's own: another pair may sit at the threshold
+  // where a roll stopped.)
+  const auto own_clearance = [&](const std::array<double, 3>& q) {
+    qs[fi] = q;
+    const ClearanceReport c = checker.check_finger(f, X_WO, qs, touching);
+    out.clearance_queries += c.queries;
+    return c.clearance;
+  };
+  double ends = std::min(own_clearance(q_lifted), own_clearance(q_goal));
+  for (const auto& q : via) ends = std::min(ends, own_clearance(q));
   const long iterations = request.max_iterations;
   request.max_iterations = 0;
   GaitPathResult path = plan_gait_path(model, checker, request);

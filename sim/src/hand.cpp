@@ -52,4 +52,11 @@ std::vector<std::array<double, 3>> inverse_kinematics(const FingerModel& finger,
   return solutions;
 }
 
+std::optional<std::array<double, 3>> inverse_kinematics(const FingerModel& finger, const Vec2& c_W,
+                                                        double phi3, int elbow) {
+  for (const auto& q : inverse_kinematics(finger, c_W, phi3))
+    if ((q[1] >= 0 ? 1 : -1) == elbow) return q;
+  return std::nullopt;
+}
+
 }  // namespace fingergait::sim

@@ -14,16 +14,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-int elbow_of(const std::array<double, 3>& q) { return q[1] >= 0 ? 1 : -1; }
-
-// The inverse-kinematics solution with the requested elbow, if reachable.
-std::optional<std::array<double, 3>> ik_elbow(const FingerModel& finger, const Vec2& c_W,
-                                              double phi3, int elbow) {
-  for (const auto& q : inverse_kinematics(finger, c_W, phi3))
-    if (elbow_of(q) == elbow) return q;
-  return std::nullopt;
-}
-
 // A number for a message, to 6 significant digits.
 std::string approx(double x) {
   char buffer[32];
@@ -44,7 +34,7 @@ std::vector<Posture> reachable_postures(const Model& model, int finger, const Po
   for (const int elbow : {p.elbow, -p.elbow}) {
     if (elbow != p.elbow && !p.choose_elbow) continue;
     for (const double phi3 : placement_phi3_candidates(p, normal)) {
-      const auto q = ik_elbow(f, c_W, phi3, elbow);
+      const auto q = inverse_kinematics(f, c_W, phi3, elbow);
       if (!q) continue;
       Posture posture;
       posture.q = *q;
@@ -56,13 +46,13 @@ std::vector<Posture> reachable_postures(const Model& model, int finger, const Po
         // The approach: from the point above down to the contact with link 3 at the angle
         // the contact posture really has, and the elbow, fixed.
         const double phi3_q = forward_kinematics(f, *q).phi[2];
-        const auto q_above = ik_elbow(f, above, phi3_q, elbow);
+        const auto q_above = inverse_kinematics(f, above, phi3_q, elbow);
         if (!q_above) continue;
         posture.q_above = *q_above;
         bool reached = true;
         for (int k = 1; k <= approach.samples && reached; ++k) {
           const Vec2 c = above + (c_W - above) * (static_cast<double>(k) / approach.samples);
-          const auto qk = ik_elbow(f, c, phi3_q, elbow);
+          const auto qk = inverse_kinematics(f, c, phi3_q, elbow);
           if (!qk) reached = false;
           else posture.approach.push_back(*qk);
         }

@@ -812,10 +812,9 @@ std::string approx(double x) {
 // its whole approach), and no gait's target on a contact known to be held by another
 // finger. The object's motion is prescribed (RollPhase), so its pose where each gait
 // starts is known before simulating: the initial pose carried through the rolls before
-// it. A roll that a root function ends early leaves the object short of that pose, and the
-// simulator then judges the gait where the object is; after a roll that ends at its first
-// event (until: event) the pose is not known before simulating, and the gaits after it
-// are left to the simulator.
+// it (a roll with until: end completes its motion or fails the run). After a roll that
+// ends at its first event (until: event) the pose is not known before simulating, and the
+// gaits after it are left to the simulator.
 void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Field>>& initial_u,
                          const std::vector<Field>& phases) const {
   for (std::size_t i = 0; i < s.initial.size(); ++i) {

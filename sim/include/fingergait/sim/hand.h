@@ -30,5 +30,8 @@ FingerKinematics forward_kinematics(const FingerModel& finger, const std::array<
 // none when w is out of reach. Angles are wrapped to (−π, π].
 std::vector<std::array<double, 3>> inverse_kinematics(const FingerModel& finger, const Vec2& c_W,
                                                       double phi3);
+// The solution above whose elbow sign(q_2) (+1 for q_2 ≥ 0) is `elbow`, if there is one.
+std::optional<std::array<double, 3>> inverse_kinematics(const FingerModel& finger, const Vec2& c_W,
+                                                        double phi3, int elbow);
 
 }  // namespace fingergait::sim

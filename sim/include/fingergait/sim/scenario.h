@@ -84,9 +84,9 @@
 // motion is prescribed, so a gait's target is checked with the object where the rolls
 // before it take it: the initial pose carried through each roll's rotation and
 // translation (ObjectMotion, rolling.h), its approach (the `samples` points from `lift`
-// above it down to it) included (placement.h: reachable_postures). A roll that a root
-// function ends early leaves the object short of that pose; the simulator then judges the
-// gait where the object is. After a roll with until: event the object's pose is not known
+// above it down to it) included (placement.h: reachable_postures). A roll with until: end
+// either completes that motion or fails the run. After a roll with until: event the
+// object's pose is not known
 // before simulating: the gaits after it are not checked here (reach, coincident contacts)
 // but by the simulator when it gets there.
 // Refused: "s.yaml line 18: phases[3].gait: finger 2 cannot reach its target u = 1.57 …".
