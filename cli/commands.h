@@ -3,12 +3,14 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace fingergait::sim {
 struct Model;
+struct Scenario;
 struct TrajectoryRow;
 }  // namespace fingergait::sim
 
@@ -21,6 +23,7 @@ Command add_atlas_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
+Command add_plan_command(CLI::App& app);
 
 // The frame export shared by run and render (render_command.cpp).
 struct FrameSize {
@@ -35,5 +38,25 @@ FrameSize parse_frame_size(const std::string& text);
 void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
                   const std::string& dir, const std::string& shown, int count,
                   const FrameSize& size);
+
+// What `run` writes besides trajectory.csv and summary.json.
+struct RunOutputs {
+  bool frames = true;  // frames, contact_sheet.png and cspace.png
+  bool video = false;  // motion.mp4 and motion.gif
+  FrameSize size;
+};
+// What `run` then says: its exit code (0, 3 or 130) and the one line for standard error
+// (empty for 0), to print once the outputs are committed.
+struct RunWritten {
+  int exit_code = 0;
+  std::string line;
+};
+// Simulates `scenario` exactly as `fingergait run` does (SIGINT and SIGTERM end it at the
+// next step, interrupt.h) and writes its outputs into `staging` (output_dir.h), printing
+// the run's summary on standard output with `label` for the scenario and `shown` for the
+// output directory. t0: when the command started (summary.json's wall_s).
+RunWritten run_into(const sim::Scenario& scenario, const std::string& label,
+                    const std::string& staging, const std::string& shown,
+                    const RunOutputs& outputs, std::chrono::steady_clock::time_point t0);
 
 }  // namespace fingergait::cli

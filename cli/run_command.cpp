@@ -95,15 +95,28 @@ nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::RunResul
 
 int run_run(const RunOptions& opt) {
   if (!opt.gl.empty()) set_default_gl_backend(*parse_gl_backend(opt.gl));  // --gl
-  const FrameSize size = parse_frame_size(opt.size);  // bad --size fails before the run
+  RunOutputs outputs;
+  outputs.size = parse_frame_size(opt.size);  // bad --size fails before the run
+  outputs.frames = !opt.no_frames;
+  outputs.video = opt.video;
   const auto t0 = std::chrono::steady_clock::now();
   const sim::Scenario sc = sim::load_scenario(opt.scenario);
   // Everything is written beside --out and moved in at the end (output_dir.h); an
   // unwritable --out is refused before the run.
   OutputDir out(opt.out, "--out");
-  const std::string staging = out.staging().string();
   // SIGINT or SIGTERM ends the run at its next step (interrupt.h).
   const StopSignals signals;
+  const RunWritten written = run_into(sc, opt.scenario, out.staging().string(), opt.out, outputs, t0);
+  out.commit();
+  if (!written.line.empty()) std::fputs(written.line.c_str(), stderr);
+  return written.exit_code;
+}
+
+}  // namespace
+
+RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std::string& staging,
+                    const std::string& shown, const RunOutputs& outputs,
+                    std::chrono::steady_clock::time_point t0) {
   sim::RunControl control;
   control.stop = stop_requested;
   const sim::RunResult result = sim::run_scenario(sc, control);
@@ -118,7 +131,7 @@ int run_run(const RunOptions& opt) {
 
   // One screen of summary.
   const sim::Trajectory& tr = result.trajectory;
-  std::printf("%s: %s, mu = %s, %zu fingers\n", opt.scenario.c_str(), sc.model.curve->spec().c_str(),
+  std::printf("%s: %s, mu = %s, %zu fingers\n", label.c_str(), sc.model.curve->spec().c_str(),
               format_double(sc.model.mu).c_str(), sc.model.fingers.size());
   for (std::size_t p = 0; p < tr.phases.size(); ++p) {
     const sim::PhaseRecord& ph = tr.phases[p];
@@ -134,42 +147,38 @@ int run_run(const RunOptions& opt) {
               tr.rhs_evals, tr.rows.size(), tr.events.size());
   std::printf("largest residual %.3g, smallest clearance %.4g, wall %.3f s\n", tr.max_residual,
               tr.min_clearance, wall);
-  std::printf("wrote %s/trajectory.csv and summary.json\n", opt.out.c_str());
+  std::printf("wrote %s/trajectory.csv and summary.json\n", shown.c_str());
   // An interrupted run is written out without its frames: the user asked it to stop.
-  const bool frames = !opt.no_frames && !tr.rows.empty() && !interrupted;
+  const bool frames = outputs.frames && !tr.rows.empty() && !interrupted;
   if (frames) {
     // Fig. 7 on a thread of its own while the frames are drawn.
     std::future<std::string> cspace = std::async(
-        std::launch::async, [&] { return write_cspace(sc.model, tr.rows, staging, opt.out); });
-    write_frames(sc.model, tr.rows, staging, opt.out, sc.frames, size);
+        std::launch::async, [&] { return write_cspace(sc.model, tr.rows, staging, shown); });
+    write_frames(sc.model, tr.rows, staging, shown, sc.frames, outputs.size);
     std::printf("%s", cspace.get().c_str());
   }
-  if (opt.video && frames) write_video(staging, opt.out);
-  out.commit();
-  if (interrupted) {
-    std::fprintf(stderr,
-                 "fingergait: %s at t = %s in phase %d; the trajectory so far is in %s\n",
-                 result.failure->what(), format_double(result.failure->t()).c_str(),
-                 result.failure->phase(), opt.out.c_str());
-    return kInterruptedExitCode;
-  }
-  if (result.failure) {
-    std::fprintf(stderr, "fingergait: run failed at t = %s in phase %d (%s): %s\n",
-                 format_double(result.failure->t()).c_str(), result.failure->phase(),
-                 std::string(sim::to_string(result.failure->kind())).c_str(),
-                 result.failure->what());
-    return 3;
-  }
-  if (const std::optional<std::string> late = stop_requested()) {
-    // The signal came after the last step (while drawing): everything is written.
-    std::fprintf(stderr, "fingergait: %s after the run; all outputs are in %s\n", late->c_str(),
-                 opt.out.c_str());
-    return kInterruptedExitCode;
-  }
-  return 0;
-}
+  if (outputs.video && frames) write_video(staging, shown);
 
-}  // namespace
+  RunWritten written;
+  if (interrupted) {
+    written.line = "fingergait: " + std::string(result.failure->what()) + " at t = " +
+                   format_double(result.failure->t()) + " in phase " +
+                   std::to_string(result.failure->phase()) + "; the trajectory so far is in " +
+                   shown + "\n";
+    written.exit_code = kInterruptedExitCode;
+  } else if (result.failure) {
+    written.line = "fingergait: run failed at t = " + format_double(result.failure->t()) +
+                   " in phase " + std::to_string(result.failure->phase()) + " (" +
+                   std::string(sim::to_string(result.failure->kind())) + "): " +
+                   result.failure->what() + "\n";
+    written.exit_code = 3;
+  } else if (const std::optional<std::string> late = stop_requested()) {
+    // The signal came after the last step (while drawing): everything is written.
+    written.line = "fingergait: " + *late + " after the run; all outputs are in " + shown + "\n";
+    written.exit_code = kInterruptedExitCode;
+  }
+  return written;
+}
 
 Command add_run_command(CLI::App& app) {
   auto opt = std::make_shared<RunOptions>();

@@ -279,6 +279,7 @@ class Loader {
   }
 
   Scenario read(const YNode& root) const;
+  Task read_task(const YNode& root) const;
 
  private:
   // A map's entries, checked against the keys it may have: every key a name, none
@@ -478,7 +479,15 @@ class Loader {
   void hand(const Field& f, Model& model) const;
   void integrator(const Field& f, IntegratorSettings& settings) const;
   FingerPlacement initial_finger(const Field& f, std::optional<Field>& u_field) const;
-  std::vector<std::optional<Field>> initial(const Field& f, Scenario& s) const;
+  std::vector<std::optional<Field>> initial(const Field& f, Scenario& s,
+                                            bool fingers_optional = false) const;
+  // The keys a scenario and a task share (everything but phases, goal and planner); the
+  // initial contacts' u fields.
+  std::vector<std::optional<Field>> common(const MapView& m, Scenario& s,
+                                           bool fingers_optional) const;
+  void check_curve(const MapView& m, const Scenario& s) const;
+  Goal goal(const Field& f) const;
+  PlannerSettings planner(const Field& f) const;
   RollPhase roll(const Field& f) const;
   GaitPhase gait(const Field& f, std::size_t finger_count) const;
   Phase phase(const Field& f, std::size_t finger_count) const;
@@ -622,10 +631,12 @@ FingerPlacement Loader::initial_finger(const Field& f, std::optional<Field>& u_f
   return placement;
 }
 
-std::vector<std::optional<Field>> Loader::initial(const Field& f, Scenario& s) const {
+std::vector<std::optional<Field>> Loader::initial(const Field& f, Scenario& s,
+                                                  bool fingers_optional) const {
   const MapView m(*this, f, {"pose", "fingers"});
   const std::array<double, 3> pose = reals<3>(m.require("pose"));
   s.initial_pose = Pose2{Vec2(pose[0], pose[1]), pose[2] * kDegToRad};
+  if (fingers_optional && !m.has("fingers")) return {};
   const Field fingers = m.require("fingers");
   const std::vector<Field> items = list(fingers);
   if (items.size() != s.model.fingers.size()) {
@@ -747,12 +758,8 @@ Phase Loader::phase(const Field& f, std::size_t finger_count) const {
   return gait(m.require("gait"), finger_count);
 }
 
-Scenario Loader::read(const YNode& root) const {
-  const Field top{&root, root.line, ""};
-  const MapView m(*this, top,
-                  {"object", "mu", "hand", "initial", "integrator", "clearance_threshold",
-                   "curve_tolerance", "frames", "phases"});
-  Scenario s;
+std::vector<std::optional<Field>> Loader::common(const MapView& m, Scenario& s,
+                                                 bool fingers_optional) const {
   s.source = source_;
   s.model.curve = object(m.require("object"));
   const Field mu = m.require("mu");
@@ -762,21 +769,21 @@ Scenario Loader::read(const YNode& root) const {
                  mu.node->value);
   }
   hand(m.require("hand"), s.model);
-  const std::vector<std::optional<Field>> initial_u = initial(m.require("initial"), s);
+  std::vector<std::optional<Field>> initial_u =
+      initial(m.require("initial"), s, fingers_optional);
   if (const auto i = m.get("integrator")) integrator(*i, s.model.integrator);
   if (const auto c = m.get("clearance_threshold")) {
     s.model.clearance_threshold = real(*c, Sign::non_negative);
   }
   if (const auto c = m.get("curve_tolerance")) s.model.curve_tolerance = real(*c, Sign::positive);
   if (const auto fr = m.get("frames")) s.frames = static_cast<int>(integer(*fr, 1, kMaxFrames));
-  const Field phases = m.require("phases");
-  const std::vector<Field> items = list(phases);
-  if (items.empty()) fail(phases, "is empty; give at least one roll or gait");
-  for (const Field& item : items) s.phases.push_back(phase(item, s.model.fingers.size()));
+  return initial_u;
+}
 
-  // The object as the interference checker's convex pieces, within curve_tolerance: a
-  // tolerance too fine for the curve (more than its piece budget) is refused here, named,
-  // rather than when a run starts.
+// The object as the interference checker's convex pieces, within curve_tolerance: a
+// tolerance too fine for the curve (more than its piece budget) is refused here, named,
+// rather than when a run starts.
+void Loader::check_curve(const MapView& m, const Scenario& s) const {
   try {
     const InterferenceChecker checker(s.model);
   } catch (const std::invalid_argument& e) {
@@ -786,9 +793,67 @@ Scenario Loader::read(const YNode& root) const {
              " with curve_tolerance " + format_double(s.model.curve_tolerance) + " (" +
              e.what() + ")");
   }
+}
+
+Scenario Loader::read(const YNode& root) const {
+  const Field top{&root, root.line, ""};
+  const MapView m(*this, top,
+                  {"object", "mu", "hand", "initial", "integrator", "clearance_threshold",
+                   "curve_tolerance", "frames", "phases"});
+  Scenario s;
+  const std::vector<std::optional<Field>> initial_u = common(m, s, false);
+  const Field phases = m.require("phases");
+  const std::vector<Field> items = list(phases);
+  if (items.empty()) fail(phases, "is empty; give at least one roll or gait");
+  for (const Field& item : items) s.phases.push_back(phase(item, s.model.fingers.size()));
+  check_curve(m, s);
   check_reach(s, initial_u, items);
   check_initial_interference(s, m.require("initial"));
   return s;
+}
+
+Goal Loader::goal(const Field& f) const {
+  const MapView m(*this, f, {"rotation_deg", "translation", "tolerance_deg"});
+  Goal g;
+  g.rotation = degrees(m.require("rotation_deg"));
+  if (const auto t = m.get("translation")) {
+    const std::array<double, 2> v = reals<2>(*t);
+    g.translation = Vec2(v[0], v[1]);
+  }
+  if (const auto t = m.get("tolerance_deg")) g.tolerance = degrees(*t);
+  if (!(g.tolerance > 0.0)) {
+    fail(*m.get("tolerance_deg"), "must be > 0, got " + m.get("tolerance_deg")->node->value);
+  }
+  return g;
+}
+
+PlannerSettings Loader::planner(const Field& f) const {
+  const MapView m(*this, f, {"max_stages", "min_epsilon", "seed", "budget"});
+  PlannerSettings p;
+  if (const auto k = m.get("max_stages")) p.max_stages = static_cast<int>(integer(*k, 1, 1000));
+  if (const auto e = m.get("min_epsilon")) p.min_epsilon = real(*e, Sign::non_negative);
+  if (const auto k = m.get("seed")) p.seed = static_cast<std::uint32_t>(integer(*k, 0, kMaxSeed));
+  if (const auto k = m.get("budget")) p.budget = static_cast<long>(integer(*k, 1, kMaxSteps));
+  return p;
+}
+
+Task Loader::read_task(const YNode& root) const {
+  const Field top{&root, root.line, ""};
+  const MapView m(*this, top,
+                  {"object", "mu", "hand", "initial", "integrator", "clearance_threshold",
+                   "curve_tolerance", "frames", "goal", "planner"});
+  if (m.has("phases")) fail(*m.get("phases"), "a task has no phases: the planner finds them");
+  Task t;
+  const std::vector<std::optional<Field>> initial_u = common(m, t.scenario, true);
+  t.initial_given = !t.scenario.initial.empty();
+  t.goal = goal(m.require("goal"));
+  if (const auto p = m.get("planner")) t.planner = planner(*p);
+  check_curve(m, t.scenario);
+  if (t.initial_given) {
+    check_reach(t.scenario, initial_u, {});
+    check_initial_interference(t.scenario, m.require("initial"));
+  }
+  return t;
 }
 
 // The entry `key` of a map that has been read already (so it is there), at its key's line.
@@ -885,7 +950,7 @@ void Loader::check_initial_interference(const Scenario& s, const Field& initial)
   if (c.clearance <= 0.0) {
     fail(initial, c.closest + " overlap (distance 0) in the initial state");
   }
-  const bool roll_first = std::holds_alternative<RollPhase>(s.phases.front());
+  const bool roll_first = !s.phases.empty() && std::holds_alternative<RollPhase>(s.phases.front());
   if (roll_first && c.clearance <= s.model.clearance_threshold) {
     fail(initial, c.closest + " are " + approx(c.clearance) + " apart, at or below " +
                       "clearance_threshold " + format_double(s.model.clearance_threshold) +
@@ -969,8 +1034,11 @@ std::string pose(const Pose2& X) {
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& yaml_text, const std::string& source) {
-  const Loader loader(source);
+namespace {
+
+// The YAML tree of a scenario or task file, with its text checks: not huge, not binary, one
+// document, no anchors, aliases or tags.
+YNode parse_tree(const Loader& loader, const std::string& yaml_text) {
 
   // Text files only, and not huge ones.
   if (yaml_text.size() > kMaxBytes) {
@@ -998,8 +1066,38 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     loader.fail(line_of(e.mark), builder.path(), "YAML syntax error: " + e.msg);
   }
   if (!builder.root()) loader.fail(1, "", "the file is empty (no YAML document)");
-  return loader.read(*builder.root());
+  return *builder.root();
 }
+
+// The text of a scenario or task file (at most kMaxBytes), or an InputError naming it.
+std::string read_text(const std::string& path, const char* what) {
+  std::string text;
+  switch (read_bounded(path, kMaxBytes, text)) {
+    case ReadStatus::ok:
+      break;
+    case ReadStatus::is_directory:
+      throw InputError(one_line(path + ": is a directory, not a " + what + " file"));
+    case ReadStatus::cannot_open:
+      throw InputError(one_line(path + ": cannot open the " + what + " file"));
+    case ReadStatus::read_error:
+      throw InputError(one_line(path + ": cannot read the " + what + " file"));
+  }
+  return text;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source) {
+  const Loader loader(source);
+  return loader.read(parse_tree(loader, yaml_text));
+}
+
+Task parse_task(const std::string& yaml_text, const std::string& source) {
+  const Loader loader(source);
+  return loader.read_task(parse_tree(loader, yaml_text));
+}
+
+Task load_task(const std::string& path) { return parse_task(read_text(path, "task"), path); }
 
 std::vector<double> placement_phi3_candidates(const FingerPlacement& p, double normal) {
   if (!p.choose_phi3) return {p.phi3};
@@ -1011,18 +1109,7 @@ std::vector<double> placement_phi3_candidates(const FingerPlacement& p, double n
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::string text;
-  switch (read_bounded(path, kMaxBytes, text)) {
-    case ReadStatus::ok:
-      break;
-    case ReadStatus::is_directory:
-      throw InputError(one_line(path + ": is a directory, not a scenario file"));
-    case ReadStatus::cannot_open:
-      throw InputError(one_line(path + ": cannot open the scenario file"));
-    case ReadStatus::read_error:
-      throw InputError(one_line(path + ": cannot read the scenario file"));
-  }
-  return parse_scenario(text, path);
+  return parse_scenario(read_text(path, "scenario"), path);
 }
 
 namespace {

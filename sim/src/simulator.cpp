@@ -32,64 +32,25 @@ std::string approx(double x) {
   return text;
 }
 
+// One phase of a run, from a given state into a given trajectory.
 class Runner {
  public:
-  Runner(const Scenario& scenario, const RunControl& control)
-      : sc_(scenario), model_(scenario.model), checker_(scenario.model), control_(control) {}
+  Runner(const Model& model, const InterferenceChecker& checker, const RunControl& control,
+         State& state, Trajectory& trajectory, int phase)
+      : model_(model),
+        checker_(checker),
+        control_(control),
+        state_(state),
+        traj_(trajectory),
+        phase_(phase) {}
 
-  RunResult run() {
-    RunResult result;
-    state_ = initial_state(sc_);
-    try {
-      for (std::size_t p = 0; p < sc_.phases.size(); ++p) {
-        phase_ = static_cast<int>(p);
-        check_stop();
-        if (const auto* roll = std::get_if<RollPhase>(&sc_.phases[p]))
-          run_roll(*roll);
-        else
-          run_gait(std::get<GaitPhase>(sc_.phases[p]));
-      }
-    } catch (const RunError& e) {
-      result.failure = e;
-    } catch (const std::exception& e) {
-      result.failure = RunError(state_.t, phase_, FailureKind::solver, e.what());
-    }
-    if (result.failure) {
-      traj_.events.push_back({result.failure->t(), result.failure->phase(),
-                              std::string("failure: ") + result.failure->what()});
-      // The failed phase ends where the run stopped.
-      if (!traj_.phases.empty()) {
-        PhaseRecord& rec = traj_.phases.back();
-        rec.t_end = result.failure->t();
-        if (rec.stopped_by.empty()) rec.stopped_by = std::string(to_string(result.failure->kind()));
-      }
-    }
-    // Each roll's achieved motion, from its first and last rows.
-    for (std::size_t p = 0; p < traj_.phases.size(); ++p) {
-      PhaseRecord& rec = traj_.phases[p];
-      if (rec.kind != PhaseKind::roll) continue;
-      const TrajectoryRow* first = nullptr;
-      const TrajectoryRow* last = nullptr;
-      for (const TrajectoryRow& r : traj_.rows) {
-        if (r.phase != static_cast<int>(p)) continue;
-        if (!first) first = &r;
-        last = &r;
-      }
-      if (!first) continue;
-      const Vec2 c = std::get<RollPhase>(sc_.phases[p]).center;
-      rec.rotation = last->X_WO.theta - first->X_WO.theta;
-      rec.translation = last->X_WO.p - (c + rotate(rec.rotation, first->X_WO.p - c));
-    }
-    traj_.max_residual = 0.0;
-    traj_.min_clearance = std::numeric_limits<double>::infinity();
-    for (const TrajectoryRow& r : traj_.rows) {
-      traj_.max_residual = std::max(traj_.max_residual, r.residual);
-      traj_.min_clearance = std::min(traj_.min_clearance, r.clearance);
-    }
-    traj_.curve_deviation = checker_.curve_deviation();
-    result.trajectory = std::move(traj_);
-    result.final_state = state_;
-    return result;
+  // Runs `phase`; a failure is thrown as RunError.
+  void run(const Phase& phase) {
+    check_stop();
+    if (const auto* roll = std::get_if<RollPhase>(&phase))
+      run_roll(*roll);
+    else
+      run_gait(std::get<GaitPhase>(phase));
   }
 
  private:
@@ -359,13 +320,12 @@ class Runner {
       throw RunError(state_.t, phase_, FailureKind::interrupted, *cause);
   }
 
-  const Scenario& sc_;
   const Model& model_;
-  InterferenceChecker checker_;
-  RunControl control_;
-  State state_;
+  const InterferenceChecker& checker_;
+  const RunControl& control_;
+  State& state_;
+  Trajectory& traj_;
   int phase_ = 0;
-  Trajectory traj_;
   std::string last_closest_;
 };
 
@@ -445,8 +405,61 @@ State initial_state(const Scenario& sc) {
   return s;
 }
 
+PhaseRunner::PhaseRunner(const Model& model) : model_(model), checker_(model) {}
+
+std::optional<RunError> PhaseRunner::run(const Phase& phase, int index, State& state,
+                                         Trajectory& trajectory, const RunControl& control) const {
+  std::optional<RunError> failure;
+  const std::size_t first_row = trajectory.rows.size();
+  const std::size_t first_phase = trajectory.phases.size();
+  try {
+    Runner(model_, checker_, control, state, trajectory, index).run(phase);
+  } catch (const RunError& e) {
+    failure = e;
+  } catch (const std::exception& e) {
+    failure = RunError(state.t, index, FailureKind::solver, e.what());
+  }
+  if (!failure) return failure;
+  trajectory.events.push_back(
+      {failure->t(), failure->phase(), std::string("failure: ") + failure->what()});
+  // The failed phase ends where the run stopped; a roll's achieved motion is what its
+  // rows show.
+  if (trajectory.phases.size() > first_phase) {
+    PhaseRecord& rec = trajectory.phases.back();
+    rec.t_end = failure->t();
+    if (rec.stopped_by.empty()) rec.stopped_by = std::string(to_string(failure->kind()));
+    const auto* roll = std::get_if<RollPhase>(&phase);
+    if (roll && trajectory.rows.size() > first_row && rec.rotation == 0.0) {
+      const TrajectoryRow& from = trajectory.rows[first_row];
+      const TrajectoryRow& to = trajectory.rows.back();
+      rec.rotation = to.X_WO.theta - from.X_WO.theta;
+      rec.translation =
+          to.X_WO.p - (roll->center + rotate(rec.rotation, from.X_WO.p - roll->center));
+    }
+  }
+  return failure;
+}
+
 RunResult run_scenario(const Scenario& scenario, const RunControl& control) {
-  return Runner(scenario, control).run();
+  RunResult result;
+  State state = initial_state(scenario);
+  const PhaseRunner runner(scenario.model);
+  Trajectory& traj = result.trajectory;
+  for (std::size_t p = 0; p < scenario.phases.size() && !result.failure; ++p)
+    result.failure = runner.run(scenario.phases[p], static_cast<int>(p), state, traj, control);
+  summarise(traj, runner.checker());
+  result.final_state = std::move(state);
+  return result;
+}
+
+void summarise(Trajectory& traj, const InterferenceChecker& checker) {
+  traj.max_residual = 0.0;
+  traj.min_clearance = std::numeric_limits<double>::infinity();
+  for (const TrajectoryRow& r : traj.rows) {
+    traj.max_residual = std::max(traj.max_residual, r.residual);
+    traj.min_clearance = std::min(traj.min_clearance, r.clearance);
+  }
+  traj.curve_deviation = checker.curve_deviation();
 }
 
 }  // namespace fingergait::sim

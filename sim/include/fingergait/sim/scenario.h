@@ -179,6 +179,42 @@ struct Scenario {
   int frames = 40;
 };
 
+// A planning task (`fingergait plan`, plan/planner.h): a scenario without phases, whose
+// initial.fingers may be left out (the planner then chooses the initial grasp), with a
+// goal and the planner's settings. The format adds two keys to a scenario's and drops
+// phases:
+//
+//   goal:                            # required
+//     rotation_deg: 120              # required, signed (negative: clockwise), any magnitude
+//     translation: [0, 0]            # optional, the object's final displacement
+//     tolerance_deg: 1e-6            # optional, > 0: how close the final θ must come
+//   planner:                         # optional, every key optional
+//     max_stages: 40                 # 1 … 1000: rolls plus re-grasping stages
+//     min_epsilon: 0                 # ≥ 0: a floor on ε at every instant
+//     seed: 1                        # 0 … 4294967295
+//     budget: 200000                 # 1 … 1e9 simulated rows (CVODE steps and gait samples)
+//
+// Validated like a scenario, with the same one-line errors.
+struct Goal {
+  double rotation = 0.0;           // rad
+  Vec2 translation = Vec2::Zero();
+  double tolerance = 1e-6 * (kTwoPi / 360.0);  // rad
+};
+struct PlannerSettings {
+  int max_stages = 40;
+  double min_epsilon = 0.0;
+  std::uint32_t seed = 1;
+  long budget = 200000;
+};
+struct Task {
+  Scenario scenario;           // phases empty; initial empty when not given
+  bool initial_given = false;  // initial.fingers was in the file
+  Goal goal;
+  PlannerSettings planner;
+};
+Task load_task(const std::string& path);
+Task parse_task(const std::string& yaml_text, const std::string& source);
+
 // Reads and validates the scenario file at `path` (source = path in messages).
 Scenario load_scenario(const std::string& path);
 // The same for YAML text; `source` names it in messages, and a relative points:FILE is

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "fingergait/sim/failure.h"
+#include "fingergait/sim/interference.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/trajectory.h"
 
@@ -30,6 +31,35 @@ struct RunResult {
 struct RunControl {
   std::function<std::optional<std::string>()> stop;
 };
+
+// Runs single phases from any state: the engine of run_scenario, for callers that branch
+// from intermediate states (the planner). Same model, state and phase give the same
+// result, bit for bit, as the phase gets inside a whole run.
+class PhaseRunner {
+ public:
+  // Builds the interference checker once (InterferenceChecker: throws std::invalid_argument
+  // for a model it cannot represent). `model` must outlive the runner.
+  explicit PhaseRunner(const Model& model);
+
+  // Runs `phase`, the run's phase number `index`, from `state`: appends its rows, events
+  // and phase record to `trajectory` and leaves `state` where the phase ended. A failure
+  // is returned, never thrown: the trajectory then ends at it, with the event
+  // "failure: CAUSE", and the phase record ends at its time. `trajectory`'s summary figures
+  // (max_residual, min_clearance, curve_deviation) are left to summarise().
+  std::optional<RunError> run(const Phase& phase, int index, State& state, Trajectory& trajectory,
+                              const RunControl& control = {}) const;
+
+  const Model& model() const { return model_; }
+  const InterferenceChecker& checker() const { return checker_; }
+
+ private:
+  const Model& model_;
+  InterferenceChecker checker_;
+};
+
+// The summary figures of a trajectory: the largest residual and the smallest clearance over
+// its rows, and the checker's curve deviation.
+void summarise(Trajectory& trajectory, const InterferenceChecker& checker);
 
 // Runs every phase. Never throws for a failure during the run: it is returned in
 // `failure` with the trajectory up to that instant (every row complete; the failed phase

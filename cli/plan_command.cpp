@@ -1,0 +1,151 @@
+// fingergait plan: find a roll-and-gait plan for a task (plan/planner.h), write it as
+// DIR/plan.yaml (a scenario `fingergait run` replays) with DIR/plan.json, and, unless
+// --no-run, run it into DIR exactly as `fingergait run DIR/plan.yaml --out DIR` would. No
+// plan within the budget: exit 4, DIR/partial.yaml and DIR/plan.json.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "commands.h"
+#include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
+#include "fingergait/plan/planner.h"
+#include "fingergait/sim/scenario.h"
+#include "interrupt.h"
+#include "output_dir.h"
+#include "progress.h"
+
+namespace fingergait::cli {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct PlanOptions {
+  std::string task, out;
+  bool no_run = false;
+  bool no_frames = false;
+  std::string size = "960x720";
+};
+
+nlohmann::ordered_json plan_json(const sim::Task& task, const plan::PlanResult& r) {
+  const plan::PlanStats& st = r.stats;
+  nlohmann::ordered_json j;
+  j["found"] = r.found;
+  j["goal_rotation"] = task.goal.rotation;
+  j["rotation"] = st.rotation;
+  j["stages"] = st.stages;
+  j["rolls"] = st.rolls;
+  j["gaits"] = st.gaits;
+  j["min_epsilon"] = st.min_epsilon;
+  j["min_clearance"] = st.min_clearance;
+  j["expansions"] = st.expansions;
+  j["simulated_rows"] = st.simulated_rows;
+  j["wall_s"] = st.wall_s;
+  j["blocked_by"] = r.found ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(st.blocked_by);
+  j["stage_records"] = nlohmann::ordered_json::array();
+  for (const plan::StageRecord& s : st.stage_records) {
+    nlohmann::ordered_json sj;
+    sj["kind"] = s.kind;
+    sj["phases"] = {s.first_phase, s.last_phase};
+    sj["ended_by"] = s.ended_by;
+    sj["modes"] = s.modes;
+    if (s.kind == "roll") sj["rotation"] = s.rotation;
+    sj["min_epsilon"] = s.min_epsilon;
+    sj["min_clearance"] = s.min_clearance;
+    j["stage_records"].push_back(sj);
+  }
+  return j;
+}
+
+// The comment header of plan.yaml / partial.yaml.
+std::string header(const std::string& task_path, const sim::Task& task,
+                   const plan::PlanResult& r) {
+  char line[256];
+  std::string out = r.found ? "# A plan found by `fingergait plan " + task_path + "`:\n"
+                            : "# The best partial plan of `fingergait plan " + task_path +
+                                  "` (no plan reached the goal):\n";
+  std::snprintf(line, sizeof line,
+                "# %d stages (%d rolls, %d gaits) turn the object by %.6g° of %.6g°; smallest ε "
+                "%.4g, smallest clearance %.4g.\n",
+                r.stats.stages, r.stats.rolls, r.stats.gaits, r.stats.rotation / kDeg,
+                task.goal.rotation / kDeg, r.stats.min_epsilon, r.stats.min_clearance);
+  out += line;
+  out += "# `fingergait run` replays it as it is.\n";
+  return out;
+}
+
+int run_plan(const PlanOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunOutputs outputs;
+  outputs.size = parse_frame_size(opt.size);  // bad --size fails before the search
+  outputs.frames = !opt.no_frames;
+  const sim::Task task = sim::load_task(opt.task);
+  OutputDir out(opt.out, "--out");
+  const StopSignals signals;
+
+  plan::PlanControl control;
+  control.stop = stop_requested;
+  std::optional<ProgressBar> bar;
+  bar.emplace("plan");
+  control.progress = [&](double rotation, long) {
+    if (task.goal.rotation != 0.0) bar->update(std::min(1.0, rotation / std::abs(task.goal.rotation)));
+  };
+  const plan::PlanResult result = plan::plan(task, control);
+  bar.reset();
+
+  const std::filesystem::path dir = out.staging();
+  const std::string yaml = header(opt.task, task, result) + sim::scenario_to_yaml(result.scenario);
+  write_file_atomic(dir / (result.found ? "plan.yaml" : "partial.yaml"), yaml);
+  write_file_atomic(dir / "plan.json", plan_json(task, result).dump(2) + "\n");
+  std::printf("%s: %s in %d stages (%d rolls, %d gaits), smallest ε %.4g, %ld simulated rows, "
+              "%.3f s\n",
+              opt.task.c_str(), result.found ? "planned" : "no plan", result.stats.stages,
+              result.stats.rolls, result.stats.gaits, result.stats.min_epsilon,
+              result.stats.simulated_rows, result.stats.wall_s);
+
+  if (const std::optional<std::string> cause = stop_requested()) {
+    std::fprintf(stderr, "fingergait: %s during the search; %s left as it was\n", cause->c_str(),
+                 opt.out.c_str());
+    return kInterruptedExitCode;
+  }
+  if (!result.found) {
+    out.commit();
+    std::fprintf(stderr, "fingergait: no plan found: reached %.6g° of %.6g°: %s; the best partial "
+                 "plan is in %s/partial.yaml\n",
+                 result.stats.rotation / kDeg, task.goal.rotation / kDeg,
+                 result.stats.blocked_by.c_str(), opt.out.c_str());
+    return 4;
+  }
+  if (opt.no_run) {
+    out.commit();
+    return 0;
+  }
+  // The run, as `fingergait run DIR/plan.yaml --out DIR` does it: from the plan read back.
+  const sim::Scenario replay = sim::parse_scenario(yaml, (dir / "plan.yaml").string());
+  const RunWritten written =
+      run_into(replay, opt.out + "/plan.yaml", dir.string(), opt.out, outputs, t0);
+  out.commit();
+  if (!written.line.empty()) std::fputs(written.line.c_str(), stderr);
+  return written.exit_code;
+}
+
+}  // namespace
+
+Command add_plan_command(CLI::App& app) {
+  auto opt = std::make_shared<PlanOptions>();
+  CLI::App* p = app.add_subcommand("plan", "Find rolls and finger gaits that reach a task's goal");
+  p->add_option("task", opt->task, "Task YAML file (a scenario without phases, with a goal)")
+      ->required();
+  p->add_option("--out", opt->out, "Output directory")->required();
+  p->add_flag("--no-run", opt->no_run, "Write plan.yaml and plan.json only");
+  p->add_flag("--no-frames", opt->no_frames, "Run the plan without frames and contact sheet");
+  p->add_option("--size", opt->size, "Frame size WxH (default 960x720)");
+  return [p, opt] { return p->parsed() ? run_plan(*opt) : -1; };
+}
+
+}  // namespace fingergait::cli

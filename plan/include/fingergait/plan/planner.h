@@ -1,0 +1,99 @@
+// Roll-and-gait planning over the contact C-space: from a task (sim/scenario.h: Task) to a
+// scenario that `fingergait run` replays, rolling the object to its goal rotation with
+// finger gaits between the rolls.
+//
+// The search is a best-first search over stages (Goodwine & Burdick 2002's strata: a stage either
+// rolls with the set of touching fingers fixed, or re-grasps by single-finger gaits that
+// switch between FC contact modes; Leveroni & Salisbury 1996 plan such re-grasps in contact
+// space). A node is the state after a roll; expanding it tries re-grasps and the roll after
+// each, all simulated:
+//   1. the fingers' candidate contacts: u on a grid of kContactGrid values, kept when the
+//      finger reaches the contact and its approach (placement.h) and the tip keeps clear of
+//      the other contacts;
+//   2. the re-grasps: relocate one touching finger f to u_f'. When the other touching
+//      fingers do not hold the object alone, a free helper h is put down first at u_h such
+//      that (T ∪ {h}) \ {f} is force-closure — the grasp is then in the gait transition
+//      region of Definition 6.2, two FC modes — and after f's move the helper is lifted and
+//      parked again when the new grasp holds without it (or it stays and rolls too);
+//      ranked by the static margin, the least ε (core/force_closure.h: epsilon_l1) of the
+//      grasps that hold alone while a finger moves, best first;
+//   3. for the best of them, a cheap look-ahead: the state the gaits will leave, by the
+//      placement rules, and the roll from it; then, for the kCandidates whose look-ahead
+//      rolls furthest (weighted by the margin), the gaits and the roll after them through
+//      the simulator itself (sim/simulator.h: PhaseRunner), so every transfer is
+//      interference-checked, every lift tested for force closure and the roll ends where
+//      the paper's rolls end — at the impending interference, the loss of force closure or
+//      a joint limit. Each roll is offered whole and cut at 2/3 and 1/3 of its rotation
+//      (the furthest roll can leave the object where no re-grasp is possible).
+// The open node expanded next is the one with the fewest stages expected in all, the
+// stages so far plus a re-grasp and a roll per 30° still to turn (ties: the larger ε). Every
+// row must keep ε at or above a margin target; the targets 0.06, 0.045, … 0 (each at least
+// planner.min_epsilon) are tried in turn and the first that yields a plan wins, so the
+// plan's smallest ε is as large as the ladder allows. A roll that loses force closure, drops
+// below the target or fails (a singular Jacobian) is cut just before that point (until: end
+// at the rotation reached there): the rates of rolling are linear in the object's velocity,
+// so the shorter roll follows the same path.
+//
+// The plan is then replayed from the start by run_scenario (simulator.h): a plan is returned
+// only when that replay succeeds and reaches the goal.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fingergait/sim/scenario.h"
+
+namespace fingergait::plan {
+
+// Why a stage ended, and the FC modes it used, for plan.json.
+struct StageRecord {
+  std::string kind;            // "roll" or "regrasp"
+  int first_phase = 0;         // the phases of the plan it spans
+  int last_phase = 0;
+  std::string ended_by;        // a roll's stopped_by ("end", "fc_lost", "clearance: …", …);
+                               // a re-grasp's gaits, "place 3, move 1, park 3"
+  std::string modes;           // the FC modes of the grasp it ends in, "12 23"
+  double rotation = 0.0;       // rad, a roll's achieved rotation
+  double min_epsilon = 0.0;    // over the stage's rows
+  double min_clearance = 0.0;
+};
+
+struct PlanStats {
+  int stages = 0;
+  int rolls = 0;
+  int gaits = 0;
+  double min_epsilon = 0.0;    // over every row of the plan
+  double min_clearance = 0.0;
+  double rotation = 0.0;       // reached (rad)
+  long expansions = 0;         // simulated phases
+  long simulated_rows = 0;     // rows the simulations produced (the budget's unit)
+  double wall_s = 0.0;
+  std::vector<StageRecord> stage_records;
+  std::string blocked_by;      // when no plan: what stopped the furthest partial plan
+};
+
+struct PlanResult {
+  bool found = false;
+  // The plan (found) or the best partial plan, a scenario either way (at least one phase).
+  sim::Scenario scenario;
+  PlanStats stats;
+};
+
+// What a caller can do to a search from outside: `stop` is asked between simulations (a
+// cause ends the search: the result is then not found, stats.blocked_by the cause), and
+// `progress` is told the rotation reached so far and the rows simulated.
+struct PlanControl {
+  std::function<std::optional<std::string>()> stop;
+  std::function<void(double rotation, long rows)> progress;
+};
+
+// Plans the task. Deterministic: the same task gives the same plan, bit for bit (the search
+// counts simulated rows, never time). An initial grasp that is not force-closure is a
+// task without a plan (found = false, blocked_by says so). Throws InputError for a task
+// without initial.fingers: choosing the initial grasp is not implemented yet.
+PlanResult plan(const sim::Task& task, const PlanControl& control = {});
+
+}  // namespace fingergait::plan

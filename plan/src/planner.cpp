@@ -1,0 +1,636 @@
+// Roll-and-gait planning: the beam search of planner.h.
+#include "fingergait/plan/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <utility>
+
+#include "fingergait/core/error.h"
+#include "fingergait/core/force_closure.h"
+#include "fingergait/core/io.h"
+#include "fingergait/core/wrench.h"
+#include "fingergait/sim/grasp.h"
+#include "fingergait/sim/hand.h"
+#include "fingergait/sim/placement.h"
+#include "fingergait/sim/simulator.h"
+
+namespace fingergait::plan {
+namespace {
+
+using sim::Contact;
+using sim::GaitPhase;
+using sim::Phase;
+using sim::RollPhase;
+using sim::State;
+using Joints = std::array<double, 3>;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// The contact grid and the re-grasps simulated per node.
+constexpr int kContactGrid = 48;
+constexpr int kCandidates = 4;
+// ε at which the margin stops weighing on a child's score.
+constexpr double kMarginScale = 0.05;
+// The margins tried, best first: a plan whose every row keeps ε at or above the first that
+// succeeds is returned (each bounded below by planner.min_epsilon).
+constexpr double kMarginTargets[] = {0.06, 0.045, 0.035, 0.025, 0.015, 0.0};
+// The gaits and rolls the plan is made of.
+constexpr double kGaitDuration = 0.5;
+constexpr double kLift = 0.3;
+constexpr int kGaitSamples = 20;
+constexpr double kRollRate = 24.0 * kDeg;  // rad per second of roll duration
+// The rotation a roll is expected to reach, for the search's estimate of the stages left.
+constexpr double kExpectedRoll = 30.0 * kDeg;
+// A roll is also offered cut at these fractions of the rotation its event allows, since
+// the furthest roll can leave the object where no re-grasp is possible.
+constexpr double kRollCuts[] = {1.0, 2.0 / 3.0, 1.0 / 3.0};
+
+// A node of the search: the state after a stage and the plan that led there.
+struct Node {
+  State state;
+  std::vector<Phase> phases;
+  std::vector<StageRecord> stages;
+  double min_epsilon = kInf;
+  double min_clearance = kInf;
+  double rotation = 0.0;  // achieved so far (rad, signed)
+  int gaits = 0;
+  int rolls = 0;
+};
+
+// What simulating phases from a node gave.
+struct Simulated {
+  State state;
+  sim::Trajectory trajectory;
+  std::optional<sim::RunError> failure;
+};
+
+// One candidate re-grasp: the gaits, in order, and the grasp they are predicted to leave.
+struct Regrasp {
+  std::vector<GaitPhase> gaits;
+  std::string words;   // "place 3, move 1, park 3"
+  double margin = 0.0; // the least ε of the grasps that hold alone while a finger moves
+  State predicted;     // the state after the gaits, by the placement rules
+  double score = 0.0;  // after the predicted roll
+};
+
+std::string modes_of(const sim::Model& model, const State& s) {
+  return sim::modes_string(sim::grasp_report(model, s).modes);
+}
+
+class Search {
+ public:
+  Search(const sim::Task& task, const PlanControl& control)
+      : task_(task),
+        model_(task.scenario.model),
+        runner_(model_),
+        control_(control),
+        start_(std::chrono::steady_clock::now()) {}
+
+  PlanResult run() {
+    State initial = sim::initial_state(task_.scenario);
+    initial_ = initial;
+    if (sim::touching_fingers(initial).size() < 2 || !sim::grasp_report(model_, initial).fc) {
+      PlanResult none;
+      none.scenario = scenario_of(Node{});
+      none.stats = stats_of(Node{});
+      none.stats.blocked_by = "the initial grasp " +
+                              sim::contact_list(initial, sim::touching_fingers(initial)) +
+                              " is not force-closure with mu = " + format_double(model_.mu);
+      return none;
+    }
+    homes_ = home_postures(initial);
+
+    std::optional<Node> best_plan;
+    Node furthest;
+    furthest.state = initial;
+    std::string blocked = "no stage could be simulated";
+    // The margin targets, each at least planner.min_epsilon, without repeats.
+    std::vector<double> targets;
+    for (const double t : kMarginTargets) {
+      const double target = std::max(t, task_.planner.min_epsilon);
+      if (targets.empty() || target < targets.back()) targets.push_back(target);
+    }
+    for (const double target : targets) {
+      target_ = target;
+      Node root;
+      root.state = initial;
+      root.min_epsilon = sim::grasp_report(model_, initial).epsilon;
+      if (root.min_epsilon < target) continue;  // the initial grasp itself is below it
+      // Best first: the open node with the fewest stages expected in all, ties to the larger
+      // margin; expansion order breaks the remaining ties, so the search is deterministic.
+      std::vector<Node> open{root};
+      while (!open.empty() && !out_of_budget() && !check_stop()) {
+        const auto best = std::min_element(open.begin(), open.end(), [&](const Node& a, const Node& b) {
+          const double fa = expected_stages(a), fb = expected_stages(b);
+          if (fa != fb) return fa < fb;
+          return a.min_epsilon > b.min_epsilon;
+        });
+        const Node node = *best;
+        open.erase(best);
+        std::vector<Node> children;
+        expand(node, children, blocked);
+        for (Node& c : children) {
+          if (std::abs(c.rotation) > std::abs(furthest.rotation)) furthest = c;
+          if (reached(c)) {
+            if (!best_plan || better(c, *best_plan)) best_plan = c;
+          } else if (static_cast<int>(c.stages.size()) + 2 <= task_.planner.max_stages) {
+            open.push_back(std::move(c));
+          }
+        }
+        report();
+        if (best_plan) break;
+      }
+      if (best_plan || out_of_budget() || stopped_) break;
+    }
+
+    PlanResult result;
+    const Node& chosen = best_plan ? *best_plan : furthest;
+    result.found = best_plan.has_value();
+    result.scenario = scenario_of(chosen);
+    result.stats = stats_of(chosen);
+    if (!result.found) {
+      result.stats.blocked_by = stopped_ ? stop_cause_
+                                : out_of_budget()
+                                    ? "the budget of " + std::to_string(task_.planner.budget) +
+                                          " simulated rows ran out (" + blocked + ")"
+                                    : blocked;
+    }
+    return result;
+  }
+
+ private:
+  // The goal's rotation reached within tolerance.
+  bool reached(const Node& n) const {
+    return std::abs(task_.goal.rotation - n.rotation) <= task_.goal.tolerance;
+  }
+
+  bool better(const Node& a, const Node& b) const {
+    if (a.min_epsilon != b.min_epsilon) return a.min_epsilon > b.min_epsilon;
+    return a.stages.size() < b.stages.size();
+  }
+
+  bool out_of_budget() const { return rows_ >= task_.planner.budget; }
+
+  // The stages so far plus those the rest should take: a re-grasp and a roll per
+  // kExpectedRoll of the remaining rotation.
+  double expected_stages(const Node& n) const {
+    const double remaining = std::abs(task_.goal.rotation - n.rotation);
+    return static_cast<double>(n.stages.size()) + 2.0 * remaining / kExpectedRoll;
+  }
+
+  void report() const {
+    if (control_.progress) control_.progress(best_rotation_, rows_);
+  }
+
+  bool check_stop() {
+    if (stopped_) return true;
+    if (control_.stop) {
+      if (std::optional<std::string> cause = control_.stop()) {
+        stopped_ = true;
+        stop_cause_ = *cause;
+      }
+    }
+    return stopped_;
+  }
+
+  // Each finger's parking posture: where it starts when it starts in the air; else the
+  // clearest posture of a joint grid, with the object where it starts.
+  std::vector<Joints> home_postures(const State& s) const {
+    std::vector<Joints> homes(s.q.size());
+    for (std::size_t i = 0; i < s.q.size(); ++i) {
+      if (!s.contacts[i].touching) {
+        homes[i] = s.q[i];
+        continue;
+      }
+      double best = -1.0;
+      std::vector<Joints> q = s.q;
+      std::vector<bool> touching = sim::touching_mask(s);
+      touching[i] = false;
+      for (int a = -5; a <= 6; ++a)
+        for (int b = -5; b <= 6; ++b)
+          for (int c = -5; c <= 6; ++c) {
+            q[i] = {a * 30.0 * kDeg, b * 30.0 * kDeg, c * 30.0 * kDeg};
+            const double cl =
+                runner_.checker().check_finger(static_cast<int>(i), s.X_WO, q, touching).clearance;
+            if (cl > best) {
+              best = cl;
+              homes[i] = q[i];
+            }
+          }
+    }
+    return homes;
+  }
+
+  // Simulates `phases` from `from`, numbered from `first_index`.
+  Simulated simulate(const State& from, const std::vector<Phase>& phases, int first_index) {
+    Simulated out{from, {}, std::nullopt};
+    for (std::size_t k = 0; k < phases.size() && !out.failure; ++k) {
+      ++expansions_;
+      out.failure =
+          runner_.run(phases[k], first_index + static_cast<int>(k), out.state, out.trajectory);
+    }
+    rows_ += static_cast<long>(out.trajectory.rows.size());
+    return out;
+  }
+
+  // The roll toward the remaining rotation from `s`, stopped at its first event.
+  RollPhase roll_toward(const State& s, double done) const {
+    RollPhase r;
+    r.rotation = task_.goal.rotation - done;
+    r.center = s.X_WO.p;
+    r.duration = std::max(0.5, std::abs(r.rotation) / kRollRate);
+    r.until = RollPhase::Until::event;
+    return r;
+  }
+
+  // A roll from `s` that keeps force closure with ε ≥ target at every row: the roll to its
+  // event, or, where ε falls below the target or force closure is lost first (or the roll
+  // fails), the roll cut at the last row before that (until: end). nullopt: no useful roll.
+  struct RollOutcome {
+    RollPhase roll;
+    Simulated sim;
+  };
+  std::optional<RollOutcome> roll_from(const State& s, double done, int index) {
+    RollOutcome out{roll_toward(s, done), simulate(s, {roll_toward(s, done)}, index)};
+    const std::vector<sim::TrajectoryRow>& rows = out.sim.trajectory.rows;
+    if (rows.size() < 2) return std::nullopt;
+    std::size_t good = rows.size();
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (!rows[k].fc || rows[k].epsilon < target_) {
+        good = k;
+        break;
+      }
+    if (good == rows.size() && !out.sim.failure) return out;
+    // Cut: the rotation reached at the last good row.
+    if (good < 2) return std::nullopt;
+    return cut_roll(s, rows[good - 1].X_WO.theta - rows.front().X_WO.theta, index);
+  }
+
+  // The roll from `s` by exactly `rotation` (until: end), when it completes keeping force
+  // closure with ε ≥ target at every row.
+  std::optional<RollOutcome> cut_roll(const State& s, double rotation, int index) {
+    if (std::abs(rotation) < 0.5 * kDeg) return std::nullopt;
+    RollPhase cut;
+    cut.rotation = rotation;
+    cut.center = s.X_WO.p;
+    cut.duration = std::max(0.5, std::abs(rotation) / kRollRate);
+    cut.until = RollPhase::Until::end;
+    Simulated again = simulate(s, {cut}, index);
+    if (again.failure) return std::nullopt;
+    for (const sim::TrajectoryRow& r : again.trajectory.rows)
+      if (!r.fc || r.epsilon < target_) return std::nullopt;
+    return RollOutcome{cut, std::move(again)};
+  }
+
+  // The roll from `s` (roll_from) and the same roll cut at kRollCuts of its rotation.
+  std::vector<RollOutcome> rolls_from(const State& s, double done, int index) {
+    std::vector<RollOutcome> out;
+    std::optional<RollOutcome> full = roll_from(s, done, index);
+    if (!full) return out;
+    const double reached = full->sim.trajectory.phases.back().rotation;
+    out.push_back(std::move(*full));
+    for (const double fraction : kRollCuts) {
+      if (fraction == 1.0 || std::abs(reached * fraction) < 3.0 * kDeg) continue;
+      if (auto c = cut_roll(s, reached * fraction, index)) out.push_back(std::move(*c));
+    }
+    return out;
+  }
+
+  // The least ε and clearance of a trajectory's rows.
+  static std::pair<double, double> margins(const sim::Trajectory& tr) {
+    double eps = kInf, clear = kInf;
+    for (const sim::TrajectoryRow& r : tr.rows) {
+      eps = std::min(eps, r.epsilon);
+      clear = std::min(clear, r.clearance);
+    }
+    return {eps, clear};
+  }
+
+  double epsilon_of(const std::vector<double>& u) const {
+    if (u.size() < 2) return 0.0;
+    const std::vector<Wrench> w = grasp_map(*model_.curve, u, model_.mu);
+    if (!force_closure(w)) return 0.0;
+    return epsilon_l1(w, model_.curve->max_radius());
+  }
+
+  // The candidate contacts of finger f with the object at X_WO: reachable with their
+  // approach, the tip clear of the other touching contacts.
+  std::vector<double> contact_candidates(const State& s, int f) const {
+    std::vector<double> out;
+    const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
+    sim::FingerPlacement p;
+    p.choose_phi3 = true;
+    p.choose_elbow = true;
+    for (int k = 0; k < kContactGrid; ++k) {
+      const double u = kTwoPi * k / kContactGrid;
+      bool apart = true;
+      for (std::size_t i = 0; i < s.contacts.size(); ++i) {
+        if (static_cast<int>(i) == f || !s.contacts[i].touching) continue;
+        const double ri = model_.fingers[i].tip_radius;
+        if ((model_.curve->point(u) - model_.curve->point(s.contacts[i].u)).norm() <
+            r + ri + model_.clearance_threshold)
+          apart = false;
+      }
+      if (!apart) continue;
+      p.u = u;
+      if (!sim::reachable_postures(model_, f, s.X_WO, u, p, sim::Approach{kLift, kGaitSamples})
+               .empty())
+        out.push_back(u);
+    }
+    return out;
+  }
+
+  GaitPhase gait_to(int finger, std::optional<double> u) const {
+    GaitPhase g;
+    g.finger = finger;
+    if (u) {
+      g.target.u = *u;
+      g.target.choose_phi3 = true;
+      g.target.choose_elbow = true;
+    } else {
+      g.target.joints = homes_[static_cast<std::size_t>(finger)];
+    }
+    g.duration = kGaitDuration;
+    g.lift = kLift;
+    g.samples = kGaitSamples;
+    g.seed = task_.planner.seed;
+    return g;
+  }
+
+  // The state after gait g by the placement rules (the posture the gait will land in);
+  // false when no posture reaches it or every one interferes.
+  bool predict(State& s, const GaitPhase& g) const {
+    const auto i = static_cast<std::size_t>(g.finger);
+    if (!g.target.u) {
+      s.q[i] = *g.target.joints;
+      s.contacts[i].touching = false;
+      return true;
+    }
+    std::vector<bool> others = sim::touching_mask(s);
+    others[i] = false;
+    const auto choice = sim::choose_posture(model_, runner_.checker(), s.X_WO, s.q, others,
+                                            g.finger, *g.target.u, g.target,
+                                            sim::Approach{g.lift, g.samples});
+    if (!choice || !(choice->clearance > 0.0)) return false;
+    s.q[i] = choice->posture.approach.empty() ? choice->posture.q : choice->posture.approach.back();
+    s.contacts[i] = choice->posture.contact;
+    return true;
+  }
+
+  // The re-grasps of node n (planner.h, step 2), ranked by their static margin.
+  std::vector<Regrasp> regrasps(const Node& n) const {
+    const State& s = n.state;
+    const std::vector<int> touching = sim::touching_fingers(s);
+    std::vector<int> free;
+    for (std::size_t i = 0; i < s.contacts.size(); ++i)
+      if (!s.contacts[i].touching) free.push_back(static_cast<int>(i));
+    std::map<int, std::vector<double>> cand;
+    for (std::size_t i = 0; i < s.contacts.size(); ++i)
+      cand[static_cast<int>(i)] = contact_candidates(s, static_cast<int>(i));
+
+    const auto u_of = [&](const std::vector<int>& fingers) {
+      std::vector<double> u;
+      for (const int i : fingers) u.push_back(s.contacts[static_cast<std::size_t>(i)].u);
+      return u;
+    };
+    std::vector<Regrasp> out;
+    for (const int f : touching) {
+      std::vector<int> rest;
+      for (const int i : touching)
+        if (i != f) rest.push_back(i);
+      const std::vector<double> u_rest = u_of(rest);
+      const double hold_rest = epsilon_of(u_rest);
+      if (hold_rest >= target_ && hold_rest > 0.0) {
+        // The others hold alone: move f.
+        for (const double u : cand[f]) {
+          std::vector<double> after = u_rest;
+          after.push_back(u);
+          if (epsilon_of(after) < target_) continue;
+          Regrasp r;
+          r.gaits = {gait_to(f, u)};
+          r.words = "move " + std::to_string(f + 1);
+          r.margin = hold_rest;
+          out.push_back(std::move(r));
+        }
+        continue;
+      }
+      // A helper first, in the gait transition region: (rest ∪ {h}) holds while f moves.
+      for (const int h : free) {
+        for (const double uh : cand[h]) {
+          std::vector<double> hold = u_rest;
+          hold.push_back(uh);
+          const double hold_f = epsilon_of(hold);
+          if (hold_f < target_ || hold_f <= 0.0) continue;
+          for (const double u : cand[f]) {
+            if ((model_.curve->point(u) - model_.curve->point(uh)).norm() <
+                2.0 * model_.fingers[static_cast<std::size_t>(f)].tip_radius +
+                    model_.clearance_threshold)
+              continue;
+            std::vector<double> without_h = u_rest;
+            without_h.push_back(u);
+            const double hold_h = epsilon_of(without_h);
+            std::vector<double> all = without_h;
+            all.push_back(uh);
+            if (epsilon_of(all) < target_) continue;
+            Regrasp keep;
+            keep.gaits = {gait_to(h, uh), gait_to(f, u)};
+            keep.words = "place " + std::to_string(h + 1) + ", move " + std::to_string(f + 1);
+            keep.margin = hold_f;
+            out.push_back(keep);
+            if (hold_h >= target_ && hold_h > 0.0) {
+              Regrasp park = keep;
+              park.gaits.push_back(gait_to(h, std::nullopt));
+              park.words += ", park " + std::to_string(h + 1);
+              park.margin = std::min(hold_f, hold_h);
+              out.push_back(std::move(park));
+            }
+          }
+        }
+      }
+    }
+    std::stable_sort(out.begin(), out.end(),
+                     [](const Regrasp& a, const Regrasp& b) { return a.margin > b.margin; });
+    return out;
+  }
+
+  // Expands n: its re-grasps (or, at the root, a roll straight away), each with the roll
+  // after it, simulated; the children go to `children`.
+  void expand(const Node& n, std::vector<Node>& children, std::string& blocked) {
+    const int index = static_cast<int>(n.phases.size());
+    // At the root, the roll with the initial grasp.
+    if (n.phases.empty()) {
+      if (check_stop()) return;
+      for (const RollOutcome& roll : rolls_from(n.state, n.rotation, index)) {
+        Node c = n;
+        add_roll(c, roll, index);
+        children.push_back(std::move(c));
+      }
+    }
+    // Re-grasps, predicted cheaply, then ranked by the roll after them.
+    std::vector<Regrasp> options = regrasps(n);
+    if (options.empty()) {
+      blocked = "no re-grasp keeps ε ≥ " + format_double(target_) + " at " +
+                format_double(n.rotation / kDeg) + "°";
+      return;
+    }
+    // Predicted rolls for the best-margin options, a few per moved finger and contact.
+    constexpr std::size_t kPredicted = 16;
+    std::vector<Regrasp> scored;
+    // At most a few per kind of re-grasp ("place 3, move 1", "move 3", …), so that every
+    // finger's relocation is weighed, not only the best-margin kind's.
+    std::map<std::string, int> per_kind;
+    for (Regrasp& r : options) {
+      if (scored.size() >= kPredicted || check_stop() || out_of_budget()) break;
+      if (++per_kind[r.words] > 3) continue;
+      r.predicted = n.state;
+      bool ok = true;
+      for (const GaitPhase& g : r.gaits) ok = ok && predict(r.predicted, g);
+      if (!ok) continue;
+      const double sign = task_.goal.rotation >= 0 ? 1.0 : -1.0;
+      const auto roll = roll_from(r.predicted, n.rotation, index + static_cast<int>(r.gaits.size()));
+      if (!roll) continue;
+      const double w = std::min(1.0, r.margin / kMarginScale);
+      r.score = sign * (roll->sim.state.X_WO.theta - r.predicted.X_WO.theta) * w * w;
+      if (r.score <= 0.0) continue;
+      scored.push_back(r);
+    }
+    std::stable_sort(scored.begin(), scored.end(),
+                     [](const Regrasp& a, const Regrasp& b) { return a.score > b.score; });
+    // The real gaits and roll for the best of them.
+    int kept = 0;
+    for (const Regrasp& r : scored) {
+      if (kept >= kCandidates || check_stop() || out_of_budget()) break;
+      std::vector<Phase> gaits(r.gaits.begin(), r.gaits.end());
+      Simulated g = simulate(n.state, gaits, index);
+      if (g.failure) {
+        blocked = std::string(g.failure->what());
+        continue;
+      }
+      const int roll_index = index + static_cast<int>(gaits.size());
+      const std::vector<RollOutcome> rolls = rolls_from(g.state, n.rotation, roll_index);
+      if (rolls.empty()) continue;
+      Node c = n;
+      const auto [eps, clear] = margins(g.trajectory);
+      c.phases.insert(c.phases.end(), gaits.begin(), gaits.end());
+      c.state = g.state;
+      c.min_epsilon = std::min(c.min_epsilon, eps);
+      c.min_clearance = std::min(c.min_clearance, clear);
+      c.gaits += static_cast<int>(gaits.size());
+      StageRecord stage;
+      stage.kind = "regrasp";
+      stage.first_phase = index;
+      stage.last_phase = roll_index - 1;
+      stage.ended_by = r.words;
+      stage.modes = modes_of(model_, g.state);
+      stage.min_epsilon = eps;
+      stage.min_clearance = clear;
+      c.stages.push_back(stage);
+      for (const RollOutcome& roll : rolls) {
+        Node child = c;
+        add_roll(child, roll, roll_index);
+        children.push_back(std::move(child));
+      }
+      ++kept;
+    }
+  }
+
+  void add_roll(Node& c, const RollOutcome& roll, int index) {
+    const auto [eps, clear] = margins(roll.sim.trajectory);
+    const sim::PhaseRecord& rec = roll.sim.trajectory.phases.back();
+    c.phases.push_back(roll.roll);
+    c.state = roll.sim.state;
+    c.rotation += rec.rotation;
+    c.min_epsilon = std::min(c.min_epsilon, eps);
+    c.min_clearance = std::min(c.min_clearance, clear);
+    ++c.rolls;
+    StageRecord stage;
+    stage.kind = "roll";
+    stage.first_phase = index;
+    stage.last_phase = index;
+    stage.ended_by = rec.stopped_by;
+    stage.modes = modes_of(model_, c.state);
+    stage.rotation = rec.rotation;
+    stage.min_epsilon = eps;
+    stage.min_clearance = clear;
+    c.stages.push_back(stage);
+    best_rotation_ = std::max(best_rotation_, std::abs(c.rotation));
+  }
+
+  sim::Scenario scenario_of(const Node& n) const {
+    sim::Scenario sc = task_.scenario;
+    sc.phases = n.phases;
+    if (!task_.initial_given) {
+      sc.initial.clear();
+      for (std::size_t i = 0; i < initial_.contacts.size(); ++i) {
+        sim::FingerPlacement p;
+        if (initial_.contacts[i].touching) {
+          p.u = initial_.contacts[i].u;
+          p.phi3 = sim::forward_kinematics(model_.fingers[i], initial_.q[i]).phi[2];
+          p.elbow = initial_.q[i][1] >= 0 ? 1 : -1;
+        } else {
+          p.joints = initial_.q[i];
+        }
+        sc.initial.push_back(p);
+      }
+    }
+    if (sc.phases.empty()) sc.phases.push_back(roll_toward(initial_, 0.0));
+    return sc;
+  }
+
+  PlanStats stats_of(const Node& n) const {
+    PlanStats st;
+    st.stages = static_cast<int>(n.stages.size());
+    st.rolls = n.rolls;
+    st.gaits = n.gaits;
+    st.min_epsilon = std::isfinite(n.min_epsilon) ? n.min_epsilon : 0.0;
+    st.min_clearance = std::isfinite(n.min_clearance) ? n.min_clearance : 0.0;
+    st.rotation = n.rotation;
+    st.expansions = expansions_;
+    st.simulated_rows = rows_;
+    st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    st.stage_records = n.stages;
+    return st;
+  }
+
+  const sim::Task& task_;
+  const sim::Model& model_;
+  sim::PhaseRunner runner_;
+  PlanControl control_;
+  std::chrono::steady_clock::time_point start_;
+  State initial_;
+  std::vector<Joints> homes_;
+  double target_ = 0.0;
+  long rows_ = 0;
+  long expansions_ = 0;
+  double best_rotation_ = 0.0;
+  bool stopped_ = false;
+  std::string stop_cause_;
+};
+
+}  // namespace
+
+PlanResult plan(const sim::Task& task, const PlanControl& control) {
+  if (!task.initial_given)
+    throw InputError(task.scenario.source +
+                     ": initial.fingers: the planner does not choose the initial grasp yet; "
+                     "give initial.fingers");
+  PlanResult result = Search(task, control).run();
+  if (!result.found) return result;
+  // The plan is replayed from the start, as `fingergait run` will.
+  const sim::RunResult replay = sim::run_scenario(result.scenario);
+  if (replay.failure ||
+      std::abs(replay.final_state.X_WO.theta - task.scenario.initial_pose.theta -
+               task.goal.rotation) > task.goal.tolerance) {
+    result.found = false;
+    result.stats.blocked_by =
+        "the plan found did not replay (" +
+        (replay.failure ? std::string(replay.failure->what()) : std::string("goal missed")) + ")";
+  }
+  return result;
+}
+
+}  // namespace fingergait::plan
