@@ -45,6 +45,7 @@ nlohmann::ordered_json plan_json(const sim::Task& task, const plan::PlanResult& 
   j["min_clearance"] = st.min_clearance;
   j["expansions"] = st.expansions;
   j["simulated_rows"] = st.simulated_rows;
+  j["look_ahead_steps"] = st.look_ahead_steps;
   j["wall_s"] = st.wall_s;
   j["blocked_by"] = r.found ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(st.blocked_by);
   j["stage_records"] = nlohmann::ordered_json::array();

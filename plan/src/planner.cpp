@@ -16,6 +16,7 @@
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/placement.h"
+#include "fingergait/sim/rolling.h"
 #include "fingergait/sim/simulator.h"
 
 namespace fingergait::plan {
@@ -33,21 +34,25 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The contact grid and the re-grasps simulated per node.
 constexpr int kContactGrid = 48;
 constexpr int kCandidates = 4;
-// ε at which the margin stops weighing on a child's score.
-constexpr double kMarginScale = 0.05;
+// A re-grasp's gaits at most, and the partial re-grasps kept per level of their search.
+constexpr int kMaxGaits = 3;
+constexpr std::size_t kKeptPerLevel = 60;
+// The look-ahead's step and reach (rad of rotation).
+constexpr double kHorizonStep = 3.0 * kDeg;
+constexpr double kHorizonMax = 60.0 * kDeg;
 // The margins tried, best first: a plan whose every row keeps ε at or above the first that
 // succeeds is returned (each bounded below by planner.min_epsilon).
-constexpr double kMarginTargets[] = {0.06, 0.045, 0.035, 0.025, 0.015, 0.0};
+constexpr double kMarginTargets[] = {0.06, 0.045, 0.035, 0.03, 0.02, 0.01, 0.0};
 // The gaits and rolls the plan is made of.
 constexpr double kGaitDuration = 0.5;
 constexpr double kLift = 0.3;
-constexpr int kGaitSamples = 20;
+constexpr int kGaitSamples = 10;
 constexpr double kRollRate = 24.0 * kDeg;  // rad per second of roll duration
 // The rotation a roll is expected to reach, for the search's estimate of the stages left.
-constexpr double kExpectedRoll = 30.0 * kDeg;
+constexpr double kExpectedRoll = 24.0 * kDeg;
 // A roll is also offered cut at these fractions of the rotation its event allows, since
 // the furthest roll can leave the object where no re-grasp is possible.
-constexpr double kRollCuts[] = {1.0, 2.0 / 3.0, 1.0 / 3.0};
+constexpr double kRollCuts[] = {1.0, 0.5};
 
 // A node of the search: the state after a stage and the plan that led there.
 struct Node {
@@ -73,8 +78,7 @@ struct Regrasp {
   std::vector<GaitPhase> gaits;
   std::string words;   // "place 3, move 1, park 3"
   double margin = 0.0; // the least ε of the grasps that hold alone while a finger moves
-  State predicted;     // the state after the gaits, by the placement rules
-  double score = 0.0;  // after the predicted roll
+  double score = 0.0;  // the look-ahead's reach (rad)
 };
 
 std::string modes_of(const sim::Model& model, const State& s) {
@@ -87,6 +91,7 @@ class Search {
       : task_(task),
         model_(task.scenario.model),
         runner_(model_),
+
         control_(control),
         start_(std::chrono::steady_clock::now()) {}
 
@@ -114,8 +119,13 @@ class Search {
       const double target = std::max(t, task_.planner.min_epsilon);
       if (targets.empty() || target < targets.back()) targets.push_back(target);
     }
-    for (const double target : targets) {
+    for (std::size_t k = 0; k < targets.size(); ++k) {
+      const double target = targets[k];
       target_ = target;
+      // Each target gets an equal share of what is left of the budget.
+      const long used = rows_;
+      const long share = (task_.planner.budget - used) / static_cast<long>(targets.size() - k);
+      const long limit = used + std::max(1L, share);
       Node root;
       root.state = initial;
       root.min_epsilon = sim::grasp_report(model_, initial).epsilon;
@@ -123,7 +133,7 @@ class Search {
       // Best first: the open node with the fewest stages expected in all, ties to the larger
       // margin; expansion order breaks the remaining ties, so the search is deterministic.
       std::vector<Node> open{root};
-      while (!open.empty() && !out_of_budget() && !check_stop()) {
+      while (!open.empty() && rows_ < limit && !check_stop()) {
         const auto best = std::min_element(open.begin(), open.end(), [&](const Node& a, const Node& b) {
           const double fa = expected_stages(a), fb = expected_stages(b);
           if (fa != fb) return fa < fb;
@@ -173,6 +183,8 @@ class Search {
     return a.stages.size() < b.stages.size();
   }
 
+  // The budget counts the simulator's rows (CVODE steps and gait samples); the look-ahead's
+  // steps are reported apart (their number is bounded by the expansions').
   bool out_of_budget() const { return rows_ >= task_.planner.budget; }
 
   // The stages so far plus those the rest should take: a re-grasp and a roll per
@@ -361,96 +373,222 @@ class Search {
     return g;
   }
 
-  // The state after gait g by the placement rules (the posture the gait will land in);
-  // false when no posture reaches it or every one interferes.
-  bool predict(State& s, const GaitPhase& g) const {
-    const auto i = static_cast<std::size_t>(g.finger);
-    if (!g.target.u) {
-      s.q[i] = *g.target.joints;
-      s.contacts[i].touching = false;
-      return true;
+  // One finger rolling alone: how far it follows the object's turn toward the goal from
+  // posture q at contact (u, ψ), by its own rolling rates (sim/rolling.h; the fingers roll
+  // independently, each with its own free rate) integrated with RK4 in steps of
+  // kHorizonStep of rotation, up to kHorizonMax: it ends where the finger's clearance (its
+  // links against the object, its bodies against the others as they stand) reaches the
+  // threshold, a joint its limit, or the rates a singularity. u at every step is kept, for
+  // the grasp's force closure along the way.
+  struct FingerRoll {
+    double reach = 0.0;             // rad of rotation, ≥ 0
+    std::vector<double> u;          // u after each step
+    std::optional<sim::FingerPlacement> placement;  // the posture asked for (moved fingers)
+  };
+  FingerRoll horizon(const State& s, int f, const Joints& q0, const Contact& c0,
+                     double remaining) {
+    FingerRoll out;
+    const auto fi = static_cast<std::size_t>(f);
+    const sim::FingerModel& finger = model_.fingers[fi];
+    const double sign = remaining >= 0 ? 1.0 : -1.0;
+    const int steps = static_cast<int>(std::ceil(std::min(std::abs(remaining), kHorizonMax) / kHorizonStep));
+    const Twist2 V{sign, Vec2::Zero()};
+    std::vector<Joints> q = s.q;
+    std::vector<bool> touching = sim::touching_mask(s);
+    touching[fi] = true;
+    using Y = std::array<double, 4>;  // q1, q2, q3, u
+    const auto rate = [&](double alpha, const Y& y, Y& dy) {
+      const Pose2 X{s.X_WO.p, s.X_WO.theta + sign * alpha};
+      const sim::RollingRates r =
+          sim::rolling_rates(finger, {y[0], y[1], y[2]}, *model_.curve, y[3], X, V, 0.0);
+      dy = {r.qdot[0], r.qdot[1], r.qdot[2], r.udot};
+    };
+    Y y{q0[0], q0[1], q0[2], c0.u};
+    try {
+      for (int k = 1; k <= steps; ++k) {
+        const double a = (k - 1) * kHorizonStep, h = kHorizonStep;
+        Y k1, k2, k3, k4, t;
+        rate(a, y, k1);
+        for (int j = 0; j < 4; ++j) t[j] = y[j] + 0.5 * h * k1[j];
+        rate(a + 0.5 * h, t, k2);
+        for (int j = 0; j < 4; ++j) t[j] = y[j] + 0.5 * h * k2[j];
+        rate(a + 0.5 * h, t, k3);
+        for (int j = 0; j < 4; ++j) t[j] = y[j] + h * k3[j];
+        rate(a + h, t, k4);
+        for (int j = 0; j < 4; ++j) y[j] += h / 6.0 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+        for (std::size_t j = 0; j < 3; ++j)
+          if (const auto& l = finger.limits[j]; l && (y[j] < l->lower || y[j] > l->upper))
+            return out;
+        q[fi] = {y[0], y[1], y[2]};
+        const Pose2 X{s.X_WO.p, s.X_WO.theta + sign * k * kHorizonStep};
+        if (!(runner_.checker().check_finger(f, X, q, touching).clearance >
+              model_.clearance_threshold))
+          return out;
+        out.reach = k * kHorizonStep;
+        out.u.push_back(y[3]);
+        ++horizon_steps_;
+      }
+    } catch (const sim::RollingSingularity&) {
     }
-    std::vector<bool> others = sim::touching_mask(s);
-    others[i] = false;
-    const auto choice = sim::choose_posture(model_, runner_.checker(), s.X_WO, s.q, others,
-                                            g.finger, *g.target.u, g.target,
-                                            sim::Approach{g.lift, g.samples});
-    if (!choice || !(choice->clearance > 0.0)) return false;
-    s.q[i] = choice->posture.approach.empty() ? choice->posture.q : choice->posture.approach.back();
-    s.contacts[i] = choice->posture.contact;
-    return true;
+    return out;
   }
 
-  // The re-grasps of node n (planner.h, step 2), ranked by their static margin.
-  std::vector<Regrasp> regrasps(const Node& n) const {
-    const State& s = n.state;
-    const std::vector<int> touching = sim::touching_fingers(s);
-    std::vector<int> free;
-    for (std::size_t i = 0; i < s.contacts.size(); ++i)
-      if (!s.contacts[i].touching) free.push_back(static_cast<int>(i));
-    std::map<int, std::vector<double>> cand;
-    for (std::size_t i = 0; i < s.contacts.size(); ++i)
-      cand[static_cast<int>(i)] = contact_candidates(s, static_cast<int>(i));
+  // A finger's roll where it stands (memoised per node).
+  const FingerRoll& roll_in_place(const State& s, int f, double remaining) {
+    auto& memo = in_place_[f];
+    if (!memo) memo = horizon(s, f, s.q[static_cast<std::size_t>(f)], s.contacts[static_cast<std::size_t>(f)], remaining);
+    return *memo;
+  }
 
-    const auto u_of = [&](const std::vector<int>& fingers) {
-      std::vector<double> u;
-      for (const int i : fingers) u.push_back(s.contacts[static_cast<std::size_t>(i)].u);
-      return u;
-    };
-    std::vector<Regrasp> out;
-    for (const int f : touching) {
-      std::vector<int> rest;
-      for (const int i : touching)
-        if (i != f) rest.push_back(i);
-      const std::vector<double> u_rest = u_of(rest);
-      const double hold_rest = epsilon_of(u_rest);
-      if (hold_rest >= target_ && hold_rest > 0.0) {
-        // The others hold alone: move f.
-        for (const double u : cand[f]) {
-          std::vector<double> after = u_rest;
-          after.push_back(u);
-          if (epsilon_of(after) < target_) continue;
-          Regrasp r;
-          r.gaits = {gait_to(f, u)};
-          r.words = "move " + std::to_string(f + 1);
-          r.margin = hold_rest;
-          out.push_back(std::move(r));
+  // The best posture to put finger f down at u in, for the roll after: among link 3 at the
+  // inward normal ± 60° in 20° steps and both elbows, the reachable one (with its approach)
+  // whose roll reaches furthest (memoised per node).
+  const FingerRoll& roll_placed(const State& s, int f, double u, double remaining) {
+    auto& memo = placed_[{f, u}];
+    if (memo) return *memo;
+    FingerRoll best;
+    const Vec2 n_W = rotate(s.X_WO.theta, model_.curve->inward_normal(u));
+    const double normal = std::atan2(n_W.y(), n_W.x());
+    for (const int elbow : {1, -1}) {
+      for (int k = -3; k <= 3; ++k) {
+        sim::FingerPlacement p;
+        p.u = u;
+        p.phi3 = std::remainder(normal + k * 20.0 * kDeg, kTwoPi);
+        p.elbow = elbow;
+        const std::vector<sim::Posture> at =
+            sim::reachable_postures(model_, f, s.X_WO, u, p, sim::Approach{kLift, kGaitSamples});
+        if (at.empty()) continue;
+        const Joints q = at[0].approach.empty() ? at[0].q : at[0].approach.back();
+        FingerRoll r = horizon(s, f, q, at[0].contact, remaining);
+        if (!best.placement || r.reach > best.reach) {
+          best = std::move(r);
+          best.placement = p;
         }
+      }
+    }
+    memo = std::move(best);
+    return *memo;
+  }
+
+  // The look-ahead of a re-grasp: the roll after it reaches the least of its rolling
+  // fingers' reaches, and no further than the grasp keeps force closure with ε ≥ target
+  // (from the fingers' u along their rolls). The gaits' targets get the postures chosen.
+  double look_ahead(const State& s, Regrasp& r, double remaining) {
+    std::vector<const FingerRoll*> rolls(s.contacts.size(), nullptr);
+    std::vector<bool> down = sim::touching_mask(s);
+    for (GaitPhase& g : r.gaits) {
+      const auto fi = static_cast<std::size_t>(g.finger);
+      if (!g.target.u) {
+        down[fi] = false;
+        rolls[fi] = nullptr;
         continue;
       }
-      // A helper first, in the gait transition region: (rest ∪ {h}) holds while f moves.
-      for (const int h : free) {
-        for (const double uh : cand[h]) {
-          std::vector<double> hold = u_rest;
-          hold.push_back(uh);
-          const double hold_f = epsilon_of(hold);
-          if (hold_f < target_ || hold_f <= 0.0) continue;
-          for (const double u : cand[f]) {
-            if ((model_.curve->point(u) - model_.curve->point(uh)).norm() <
-                2.0 * model_.fingers[static_cast<std::size_t>(f)].tip_radius +
-                    model_.clearance_threshold)
-              continue;
-            std::vector<double> without_h = u_rest;
-            without_h.push_back(u);
-            const double hold_h = epsilon_of(without_h);
-            std::vector<double> all = without_h;
-            all.push_back(uh);
-            if (epsilon_of(all) < target_) continue;
-            Regrasp keep;
-            keep.gaits = {gait_to(h, uh), gait_to(f, u)};
-            keep.words = "place " + std::to_string(h + 1) + ", move " + std::to_string(f + 1);
-            keep.margin = hold_f;
-            out.push_back(keep);
-            if (hold_h >= target_ && hold_h > 0.0) {
-              Regrasp park = keep;
-              park.gaits.push_back(gait_to(h, std::nullopt));
-              park.words += ", park " + std::to_string(h + 1);
-              park.margin = std::min(hold_f, hold_h);
-              out.push_back(std::move(park));
-            }
-          }
+      const FingerRoll& fr = roll_placed(s, g.finger, *g.target.u, remaining);
+      if (!fr.placement) return 0.0;
+      g.target = *fr.placement;
+      down[fi] = true;
+      rolls[fi] = &fr;
+    }
+    double reach = kInf;
+    for (std::size_t i = 0; i < down.size(); ++i) {
+      if (!down[i]) continue;
+      if (!rolls[i]) rolls[i] = &roll_in_place(s, static_cast<int>(i), remaining);
+      reach = std::min(reach, rolls[i]->reach);
+    }
+    if (!std::isfinite(reach)) return 0.0;
+    // Force closure along the way, every step.
+    const int steps = static_cast<int>(std::floor(reach / kHorizonStep + 1e-9));
+    int ok = 0;
+    for (int k = 0; k < steps; ++k) {
+      std::vector<double> u;
+      for (std::size_t i = 0; i < down.size(); ++i)
+        if (down[i]) u.push_back(rolls[i]->u[static_cast<std::size_t>(k)]);
+      const double e = epsilon_of(u);
+      if (e < target_ || e <= 0.0) break;
+      ok = k + 1;
+    }
+    return ok * kHorizonStep;
+  }
+
+  // The re-grasps of node n (planner.h, step 2): sequences of up to kMaxGaits single-finger
+  // gaits — put a free finger down at u, move a touching finger to u, park a touching
+  // finger — each lift leaving a force-closure grasp with ε ≥ target, and the grasp at the
+  // end force-closure with ε ≥ target; no finger moved twice. Built level by level, keeping
+  // the kKeptPerLevel best by margin at each level; ranked by margin, best first.
+  std::vector<Regrasp> regrasps(const Node& n) const {
+    const State& s = n.state;
+    const std::size_t nf = s.contacts.size();
+    std::vector<std::vector<double>> cand(nf);
+    for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
+
+    // A grasp under construction: each finger's contact (nullopt: in the air).
+    struct Partial {
+      std::vector<std::optional<double>> u;
+      std::vector<GaitPhase> gaits;
+      std::string words;
+      std::vector<bool> moved;
+      double margin = kInf;
+    };
+    const auto eps = [&](const std::vector<std::optional<double>>& u, int without) {
+      std::vector<double> us;
+      for (std::size_t i = 0; i < u.size(); ++i)
+        if (u[i] && static_cast<int>(i) != without) us.push_back(*u[i]);
+      return epsilon_of(us);
+    };
+    const auto apart = [&](const std::vector<std::optional<double>>& u, int f, double uf) {
+      const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
+      for (std::size_t i = 0; i < u.size(); ++i) {
+        if (static_cast<int>(i) == f || !u[i]) continue;
+        if ((model_.curve->point(uf) - model_.curve->point(*u[i])).norm() <
+            r + model_.fingers[i].tip_radius + model_.clearance_threshold)
+          return false;
+      }
+      return true;
+    };
+    Partial root;
+    for (const Contact& c : s.contacts) root.u.push_back(c.touching ? std::optional<double>(c.u) : std::nullopt);
+    root.moved.assign(nf, false);
+
+    std::vector<Regrasp> out;
+    std::vector<Partial> level{root};
+    for (int depth = 0; depth < kMaxGaits && !level.empty(); ++depth) {
+      std::vector<Partial> next;
+      for (const Partial& p : level) {
+        for (std::size_t fi = 0; fi < nf; ++fi) {
+          if (p.moved[fi]) continue;
+          const int f = static_cast<int>(fi);
+          const bool down = p.u[fi].has_value();
+          // Lifting f leaves the others to hold alone.
+          const double hold = down ? eps(p.u, f) : kInf;
+          if (down && (hold < target_ || hold <= 0.0)) continue;
+          const auto extend = [&](std::optional<double> to, const std::string& word) {
+            Partial q = p;
+            q.u[fi] = to;
+            q.moved[fi] = true;
+            q.gaits.push_back(gait_to(f, to));
+            q.words += (q.words.empty() ? "" : ", ") + word + " " + std::to_string(f + 1);
+            q.margin = std::min(p.margin, hold);
+            next.push_back(std::move(q));
+          };
+          if (down) extend(std::nullopt, "park");
+          for (const double u : cand[fi])
+            if (apart(p.u, f, u)) extend(u, down ? "move" : "place");
         }
       }
+      // The complete ones: force-closure at the end with ε ≥ target.
+      for (const Partial& q : next) {
+        const double end = eps(q.u, -1);
+        if (end < target_ || end <= 0.0) continue;
+        Regrasp r;
+        r.gaits = q.gaits;
+        r.words = q.words;
+        r.margin = std::min(q.margin, end);
+        out.push_back(std::move(r));
+      }
+      std::stable_sort(next.begin(), next.end(),
+                       [](const Partial& a, const Partial& b) { return a.margin > b.margin; });
+      if (next.size() > kKeptPerLevel) next.resize(kKeptPerLevel);
+      level = std::move(next);
     }
     std::stable_sort(out.begin(), out.end(),
                      [](const Regrasp& a, const Regrasp& b) { return a.margin > b.margin; });
@@ -477,33 +615,27 @@ class Search {
                 format_double(n.rotation / kDeg) + "°";
       return;
     }
-    // Predicted rolls for the best-margin options, a few per moved finger and contact.
-    constexpr std::size_t kPredicted = 16;
+    // The look-ahead for every option (memoised per finger and contact).
+    in_place_.clear();
+    placed_.clear();
+    const double remaining = task_.goal.rotation - n.rotation;
     std::vector<Regrasp> scored;
-    // At most a few per kind of re-grasp ("place 3, move 1", "move 3", …), so that every
-    // finger's relocation is weighed, not only the best-margin kind's.
-    std::map<std::string, int> per_kind;
     for (Regrasp& r : options) {
-      if (scored.size() >= kPredicted || check_stop() || out_of_budget()) break;
-      if (++per_kind[r.words] > 3) continue;
-      r.predicted = n.state;
-      bool ok = true;
-      for (const GaitPhase& g : r.gaits) ok = ok && predict(r.predicted, g);
-      if (!ok) continue;
-      const double sign = task_.goal.rotation >= 0 ? 1.0 : -1.0;
-      const auto roll = roll_from(r.predicted, n.rotation, index + static_cast<int>(r.gaits.size()));
-      if (!roll) continue;
-      const double w = std::min(1.0, r.margin / kMarginScale);
-      r.score = sign * (roll->sim.state.X_WO.theta - r.predicted.X_WO.theta) * w * w;
+      if (check_stop()) return;
+      r.score = look_ahead(n.state, r, remaining);
       if (r.score <= 0.0) continue;
       scored.push_back(r);
     }
+    // By the look-ahead's reach; ties to the larger margin (the options come by margin).
     std::stable_sort(scored.begin(), scored.end(),
                      [](const Regrasp& a, const Regrasp& b) { return a.score > b.score; });
     // The real gaits and roll for the best of them.
     int kept = 0;
+    std::map<std::string, int> per_kind;
     for (const Regrasp& r : scored) {
       if (kept >= kCandidates || check_stop() || out_of_budget()) break;
+      // At most two of a kind ("place 3, move 1, park 3", …) among the simulated ones.
+      if (++per_kind[r.words] > 2) continue;
       std::vector<Phase> gaits(r.gaits.begin(), r.gaits.end());
       Simulated g = simulate(n.state, gaits, index);
       if (g.failure) {
@@ -591,6 +723,7 @@ class Search {
     st.rotation = n.rotation;
     st.expansions = expansions_;
     st.simulated_rows = rows_;
+    st.look_ahead_steps = horizon_steps_;
     st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     st.stage_records = n.stages;
     return st;
@@ -599,12 +732,16 @@ class Search {
   const sim::Task& task_;
   const sim::Model& model_;
   sim::PhaseRunner runner_;
+  // The look-ahead's rolls of the node being expanded.
+  std::map<int, std::optional<FingerRoll>> in_place_;
+  std::map<std::pair<int, double>, std::optional<FingerRoll>> placed_;
   PlanControl control_;
   std::chrono::steady_clock::time_point start_;
   State initial_;
   std::vector<Joints> homes_;
   double target_ = 0.0;
   long rows_ = 0;
+  long horizon_steps_ = 0;
   long expansions_ = 0;
   double best_rotation_ = 0.0;
   bool stopped_ = false;

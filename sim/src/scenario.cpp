@@ -841,7 +841,7 @@ Task Loader::read_task(const YNode& root) const {
   const Field top{&root, root.line, ""};
   const MapView m(*this, top,
                   {"object", "mu", "hand", "initial", "integrator", "clearance_threshold",
-                   "curve_tolerance", "frames", "goal", "planner"});
+                   "curve_tolerance", "frames", "goal", "planner", "phases"});
   if (m.has("phases")) fail(*m.get("phases"), "a task has no phases: the planner finds them");
   Task t;
   const std::vector<std::optional<Field>> initial_u = common(m, t.scenario, true);

@@ -4,3 +4,6 @@ fingergait_add_test(cli_test.cpp PROGRAM LIBS fingergait::core nlohmann_json::nl
                     fingergait_test_process)
 fingergait_add_test(run_faults_test.cpp PROGRAM LIBS fingergait::sim nlohmann_json::nlohmann_json
                     fingergait_test_process)
+# `fingergait plan`: plan.yaml replayed by `run`, exit 4 and partial.yaml.
+fingergait_add_test(plan_command_test.cpp PROGRAM LIBS fingergait::sim nlohmann_json::nlohmann_json
+                    fingergait_test_process)

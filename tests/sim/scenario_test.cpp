@@ -1028,3 +1028,83 @@ TEST(Scenario, EditsOfTheMinimalScenarioAreValidWhenUnchanged) {
 
 }  // namespace
 }  // namespace fingergait::sim
+
+// ---------------------------------------------------------------------------------------
+// Planning tasks (`fingergait plan`): a scenario without phases, with a goal.
+
+namespace fingergait::sim {
+namespace {
+
+// kMinimal's model and initial grasp with a goal instead of phases.
+std::string task_text(const std::string& goal, bool fingers = true) {
+  std::string text = kMinimal;
+  text = text.substr(0, text.find("phases:"));
+  if (!fingers) text = text.substr(0, text.find("  fingers:\n    - contact"));
+  return text + goal;
+}
+
+std::string task_error(const std::string& text) {
+  try {
+    parse_task(text, "t.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Task, ReadsTheGoalAndThePlannerSettings) {
+  const Task t = parse_task(task_text("goal: {rotation_deg: -120, translation: [0.5, 0], "
+                                      "tolerance_deg: 0.01}\nplanner: {max_stages: 9, "
+                                      "min_epsilon: 0.02, seed: 7, budget: 5000}\n"),
+                            "t.yaml");
+  EXPECT_TRUE(t.initial_given);
+  EXPECT_EQ(t.scenario.initial.size(), 2u);
+  EXPECT_TRUE(t.scenario.phases.empty());
+  EXPECT_EQ(t.goal.rotation, -120.0 * (kTwoPi / 360.0));
+  EXPECT_EQ(t.goal.translation, Vec2(0.5, 0.0));
+  EXPECT_EQ(t.goal.tolerance, 0.01 * (kTwoPi / 360.0));
+  EXPECT_EQ(t.planner.max_stages, 9);
+  EXPECT_EQ(t.planner.min_epsilon, 0.02);
+  EXPECT_EQ(t.planner.seed, 7u);
+  EXPECT_EQ(t.planner.budget, 5000);
+  // Defaults.
+  const Task d = parse_task(task_text("goal: {rotation_deg: 360}\n"), "t.yaml");
+  EXPECT_EQ(d.goal.tolerance, 1e-6 * (kTwoPi / 360.0));
+  EXPECT_EQ(d.planner.max_stages, PlannerSettings{}.max_stages);
+  EXPECT_EQ(d.planner.budget, PlannerSettings{}.budget);
+}
+
+TEST(Task, InitialFingersMayBeLeftOut) {
+  const Task t = parse_task(task_text("goal: {rotation_deg: 90}\n", false), "t.yaml");
+  EXPECT_FALSE(t.initial_given);
+  EXPECT_TRUE(t.scenario.initial.empty());
+}
+
+TEST(Task, RefusesWhatIsNotATask) {
+  EXPECT_EQ(task_error(std::string(kMinimal) + "goal: {rotation_deg: 90}\n")
+                .rfind("t.yaml line 14: phases: a task has no phases", 0),
+            0u);
+  EXPECT_EQ(task_error(task_text("")).rfind("t.yaml line 1: goal: missing (required)", 0), 0u);
+  EXPECT_NE(task_error(task_text("goal: {}\n")).find("goal.rotation_deg: missing (required)"),
+            std::string::npos);
+  EXPECT_NE(task_error(task_text("goal: {rotation_deg: 90, tolerance_deg: 0}\n"))
+                .find("goal.tolerance_deg: must be > 0, got 0"),
+            std::string::npos);
+  EXPECT_NE(task_error(task_text("goal: {rotation_deg: 90, speed: 2}\n"))
+                .find("goal.speed: unknown key"),
+            std::string::npos);
+  EXPECT_NE(task_error(task_text("goal: {rotation_deg: 90}\nplanner: {max_stages: 0}\n"))
+                .find("planner.max_stages: must be from 1 to 1000, got 0"),
+            std::string::npos);
+  EXPECT_NE(task_error(task_text("goal: {rotation_deg: 90}\nplanner: {min_epsilon: -1}\n"))
+                .find("planner.min_epsilon: must be ≥ 0, got -1"),
+            std::string::npos);
+  // The initial grasp is validated as a scenario's is.
+  std::string far = task_text("goal: {rotation_deg: 90}\n");
+  far.replace(far.find("base: [-9, 0, 0]"), 16, "base: [-19, 0, 0]");
+  EXPECT_NE(task_error(far).find("finger 1 cannot reach the contact"), std::string::npos)
+      << task_error(far);
+}
+
+}  // namespace
+}  // namespace fingergait::sim

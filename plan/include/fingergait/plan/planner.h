@@ -70,6 +70,7 @@ struct PlanStats {
   double rotation = 0.0;       // reached (rad)
   long expansions = 0;         // simulated phases
   long simulated_rows = 0;     // rows the simulations produced (the budget's unit)
+  long look_ahead_steps = 0;   // steps of the single-finger look-ahead rolls
   double wall_s = 0.0;
   std::vector<StageRecord> stage_records;
   std::string blocked_by;      // when no plan: what stopped the furthest partial plan

@@ -1,0 +1,110 @@
+// `fingergait plan`: a plan written as plan.yaml and plan.json and run into the directory
+// exactly as `fingergait run plan.yaml` runs it; no plan: exit 4 with one line and
+// partial.yaml; --no-run; the same task, the same plan.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "fingergait/sim/scenario.h"
+#include "support/subprocess.h"
+
+namespace fingergait {
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::ProcessResult;
+using test_support::read_file;
+using test_support::run_process;
+
+const fs::path kTasks =
+    (fs::path(__FILE__).parent_path() / "../../scenarios/tasks").lexically_normal();
+
+fs::path scratch(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("fingergait_plan_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (const char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(PlanCommand, WritesAPlanThatRunReplaysByteForByte) {
+  const fs::path dir = scratch("found");
+  const fs::path out = dir / "out";
+  const std::string task = (kTasks / "disk_three_fingers_90.yaml").string();
+  const ProcessResult r =
+      run_process(FINGERGAIT_EXE, {"plan", task, "--out", out.string(), "--no-frames"}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  for (const char* f : {"plan.yaml", "plan.json", "trajectory.csv", "summary.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_FALSE(fs::exists(out / "partial.yaml"));
+  const std::string yaml = read_file(out / "plan.yaml");
+  EXPECT_EQ(yaml.rfind("# A plan found by `fingergait plan ", 0), 0u) << yaml;
+  const nlohmann::json j = nlohmann::json::parse(read_file(out / "plan.json"));
+  EXPECT_TRUE(j["found"].get<bool>());
+  EXPECT_GE(j["stages"].get<int>(), 2);
+  EXPECT_EQ(j["stage_records"].size(), j["stages"].get<std::size_t>());
+  EXPECT_GT(j["min_epsilon"].get<double>(), 0.0);
+  EXPECT_TRUE(j["blocked_by"].is_null());
+
+  // `fingergait run plan.yaml` gives the same trajectory.
+  const fs::path again = dir / "again";
+  const ProcessResult rr = run_process(
+      FINGERGAIT_EXE, {"run", (out / "plan.yaml").string(), "--out", again.string(), "--no-frames"},
+      dir);
+  ASSERT_EQ(rr.exit_code, 0) << rr.err;
+  EXPECT_EQ(read_file(again / "trajectory.csv"), read_file(out / "trajectory.csv"));
+
+  // The same task, the same plan (plan.json differs only in wall_s).
+  const fs::path second = dir / "second";
+  const ProcessResult r2 = run_process(
+      FINGERGAIT_EXE, {"plan", task, "--out", second.string(), "--no-run"}, dir);
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_EQ(read_file(second / "plan.yaml"), yaml);
+  EXPECT_FALSE(fs::exists(second / "trajectory.csv"));  // --no-run
+  nlohmann::json j2 = nlohmann::json::parse(read_file(second / "plan.json"));
+  nlohmann::json j1 = j;
+  j1["wall_s"] = 0;
+  j2["wall_s"] = 0;
+  EXPECT_EQ(j1, j2);
+  fs::remove_all(dir);
+}
+
+TEST(PlanCommand, NoPlanExits4WithOneLineAndThePartialPlan) {
+  const fs::path dir = scratch("none");
+  // The paper's task at μ = 0.05: its initial grasp does not hold the object.
+  std::string text = read_file(kTasks / "ellipse_rotate_120.yaml");
+  text.replace(text.find("mu: 0.3"), 7, "mu: 0.05");
+  const fs::path task = dir / "task.yaml";
+  std::ofstream(task) << text;
+  const fs::path out = dir / "out";
+  const ProcessResult r =
+      run_process(FINGERGAIT_EXE, {"plan", task.string(), "--out", out.string()}, dir);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("fingergait: no plan found: reached 0° of 120°: the initial grasp {1: u = "
+                        "1.71, 2: u = 4.974} is not force-closure with mu = 0.05",
+                        0),
+            0u)
+      << r.err;
+  ASSERT_TRUE(fs::exists(out / "partial.yaml"));
+  EXPECT_FALSE(fs::exists(out / "plan.yaml"));
+  EXPECT_NO_THROW(sim::load_scenario((out / "partial.yaml").string()));
+  const nlohmann::json j = nlohmann::json::parse(read_file(out / "plan.json"));
+  EXPECT_FALSE(j["found"].get<bool>());
+  EXPECT_NE(j["blocked_by"].get<std::string>().find("not force-closure"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fingergait

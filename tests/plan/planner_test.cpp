@@ -1,0 +1,140 @@
+// Tests plan/src/planner.cpp: plans found for tasks and checked by independent means (the
+// GLPK LP force-closure reference on every row, the kinematic residual, the final rotation,
+// the replay from the written YAML), determinism, and a task without a plan.
+#include "fingergait/plan/planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "fingergait/core/wrench.h"
+#include "fingergait/sim/simulator.h"
+#include "support/lp_force_closure.h"
+
+namespace fingergait::plan {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string task_file(const std::string& name) {
+  return (std::filesystem::path(__FILE__).parent_path() / "../../scenarios/tasks" / name)
+      .lexically_normal()
+      .string();
+}
+
+// The task with its goal rotation replaced.
+sim::Task with_goal(sim::Task task, double degrees) {
+  task.goal.rotation = degrees * kDeg;
+  return task;
+}
+
+// Replays the plan from its YAML and checks it by means the planner does not use.
+void expect_sound(const sim::Task& task, const PlanResult& r) {
+  ASSERT_TRUE(r.found) << r.stats.blocked_by;
+  const sim::Scenario replayed =
+      sim::parse_scenario(sim::scenario_to_yaml(r.scenario), r.scenario.source);
+  const sim::RunResult run = sim::run_scenario(replayed);
+  ASSERT_FALSE(run.failure) << run.failure->what();
+  EXPECT_NEAR(run.final_state.X_WO.theta - task.scenario.initial_pose.theta, task.goal.rotation,
+              task.goal.tolerance);
+  const sim::Model& m = task.scenario.model;
+  double min_eps = 1e300;
+  for (const sim::TrajectoryRow& row : run.trajectory.rows) {
+    std::vector<double> u;
+    for (const sim::Contact& c : row.contacts)
+      if (c.touching) u.push_back(c.u);
+    ASSERT_GE(u.size(), 2u) << "t = " << row.t;
+    const std::vector<Wrench> w = grasp_map(*m.curve, u, m.mu);
+    ASSERT_TRUE(test_support::lp_force_closure(w)) << "t = " << row.t;
+    ASSERT_TRUE(row.fc) << "t = " << row.t;
+    ASSERT_GT(row.clearance, 0.0) << "t = " << row.t;
+    EXPECT_LT(row.residual, 1e-8) << "t = " << row.t;
+    min_eps = std::min(min_eps, row.epsilon);
+  }
+  EXPECT_EQ(min_eps, r.stats.min_epsilon);
+  EXPECT_GE(r.stats.min_epsilon, task.planner.min_epsilon);
+  // Stage records cover the plan's phases in order.
+  int next = 0;
+  for (const StageRecord& s : r.stats.stage_records) {
+    EXPECT_EQ(s.first_phase, next);
+    next = s.last_phase + 1;
+  }
+  EXPECT_EQ(next, static_cast<int>(r.scenario.phases.size()));
+  EXPECT_EQ(r.stats.stages, static_cast<int>(r.stats.stage_records.size()));
+}
+
+TEST(Planner, QuarterTurnOfADiskWithThreeFingers) {
+  const sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  const PlanResult r = plan(task);
+  expect_sound(task, r);
+  EXPECT_GE(r.stats.gaits, 2);  // fingers 1 and 2 alone cannot turn it 90°
+  EXPECT_GT(r.stats.min_epsilon, 0.05);
+}
+
+TEST(Planner, ClockwiseTurns) {
+  const sim::Task base = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  for (const double deg : {-90.0, -360.0}) {
+    SCOPED_TRACE(deg);
+    const sim::Task task = with_goal(base, deg);
+    expect_sound(task, plan(task));
+  }
+}
+
+TEST(Planner, SameTaskSamePlan) {
+  const sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  const PlanResult a = plan(task), b = plan(task);
+  EXPECT_EQ(sim::scenario_to_yaml(a.scenario), sim::scenario_to_yaml(b.scenario));
+  EXPECT_EQ(a.stats.simulated_rows, b.stats.simulated_rows);
+  EXPECT_EQ(a.stats.look_ahead_steps, b.stats.look_ahead_steps);
+}
+
+TEST(Planner, AMarginFloorIsKept) {
+  sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  task.planner.min_epsilon = 0.2;
+  const PlanResult r = plan(task);
+  if (r.found) {
+    expect_sound(task, r);
+  } else {
+    EXPECT_FALSE(r.stats.blocked_by.empty());
+  }
+  for (const StageRecord& s : r.stats.stage_records) EXPECT_GE(s.min_epsilon, 0.2);
+}
+
+TEST(Planner, AGraspThatDoesNotHoldHasNoPlan) {
+  // μ = 0.05 on the ellipse: the paper's initial grasp is not force-closure.
+  sim::Task task = sim::load_task(task_file("ellipse_rotate_120.yaml"));
+  task.scenario.model.mu = 0.05;
+  const PlanResult r = plan(task);
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.stats.blocked_by.find("is not force-closure with mu = 0.05"), std::string::npos)
+      << r.stats.blocked_by;
+  // The partial plan is a scenario that loads.
+  ASSERT_FALSE(r.scenario.phases.empty());
+  EXPECT_NO_THROW(sim::parse_scenario(sim::scenario_to_yaml(r.scenario), "partial.yaml"));
+}
+
+TEST(Planner, TheBudgetEndsTheSearch) {
+  sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  task.planner.budget = 50;
+  const PlanResult r = plan(task);
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.stats.blocked_by.find("budget of 50 simulated rows"), std::string::npos)
+      << r.stats.blocked_by;
+  EXPECT_LT(r.stats.simulated_rows, 2000);
+}
+
+TEST(Planner, StopEndsTheSearch) {
+  const sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  PlanControl control;
+  control.stop = [] { return std::optional<std::string>("interrupted by SIGINT"); };
+  const PlanResult r = plan(task, control);
+  EXPECT_FALSE(r.found);
+  EXPECT_EQ(r.stats.blocked_by, "interrupted by SIGINT");
+}
+
+}  // namespace
+}  // namespace fingergait::plan
