@@ -11,6 +11,12 @@ if(FINGERGAIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's -Wmaybe-uninitialized is unreliable under the sanitizers' instrumentation (its
+  # manual says so): GCC 12 flags std::variant<RollPhase, GaitPhase>'s move of a RollPhase
+  # as reading GaitPhase members. The Release build keeps the warning, as an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # FINGERGAIT_FUZZ builds the libFuzzer targets of tests/fuzz (clang only): every target is
