@@ -39,3 +39,10 @@ target_link_libraries(fingergait_frames_bench PRIVATE fingergait::render fingerg
 target_compile_definitions(fingergait_frames_bench PRIVATE
                            FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 fingergait_target_defaults(fingergait_frames_bench)
+
+# The planner (`fingergait plan`) on the shipped tasks of scenarios/tasks/ (issue 10).
+add_executable(fingergait_plan_bench plan_bench.cpp)
+target_link_libraries(fingergait_plan_bench PRIVATE fingergait::plan benchmark::benchmark)
+target_compile_definitions(fingergait_plan_bench PRIVATE
+                           FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+fingergait_target_defaults(fingergait_plan_bench)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <numbers>
 #include <utility>
 
@@ -42,7 +43,7 @@ constexpr double kHorizonStep = 3.0 * kDeg;
 constexpr double kHorizonMax = 60.0 * kDeg;
 // The margins tried, best first: a plan whose every row keeps ε at or above the first that
 // succeeds is returned (each bounded below by planner.min_epsilon).
-constexpr double kMarginTargets[] = {0.06, 0.045, 0.035, 0.03, 0.02, 0.01, 0.0};
+constexpr double kMarginTargets[] = {0.06, 0.045, 0.035, 0.031, 0.02, 0.01, 0.0};
 // The gaits and rolls the plan is made of.
 constexpr double kGaitDuration = 0.5;
 constexpr double kLift = 0.3;
@@ -133,6 +134,9 @@ class Search {
       // Best first: the open node with the fewest stages expected in all, ties to the larger
       // margin; expansion order breaks the remaining ties, so the search is deterministic.
       std::vector<Node> open{root};
+      // Nodes already met, by what matters for what can follow: the rotation reached (to
+      // 0.25°), the touching fingers and their contacts (to 1°).
+      std::set<std::string> seen{key_of(root)};
       while (!open.empty() && rows_ < limit && !check_stop()) {
         const auto best = std::min_element(open.begin(), open.end(), [&](const Node& a, const Node& b) {
           const double fa = expected_stages(a), fb = expected_stages(b);
@@ -147,7 +151,8 @@ class Search {
           if (std::abs(c.rotation) > std::abs(furthest.rotation)) furthest = c;
           if (reached(c)) {
             if (!best_plan || better(c, *best_plan)) best_plan = c;
-          } else if (static_cast<int>(c.stages.size()) + 2 <= task_.planner.max_stages) {
+          } else if (static_cast<int>(c.stages.size()) + 2 <= task_.planner.max_stages &&
+                     seen.insert(key_of(c)).second) {
             open.push_back(std::move(c));
           }
         }
@@ -173,6 +178,13 @@ class Search {
   }
 
  private:
+  static std::string key_of(const Node& n) {
+    std::string key = std::to_string(std::lround(n.rotation / (0.25 * kDeg)));
+    for (const Contact& c : n.state.contacts)
+      key += c.touching ? "," + std::to_string(std::lround(wrap_parameter(c.u) / kDeg)) : ",-";
+    return key;
+  }
+
   // The goal's rotation reached within tolerance.
   bool reached(const Node& n) const {
     return std::abs(task_.goal.rotation - n.rotation) <= task_.goal.tolerance;

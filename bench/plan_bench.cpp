@@ -1,0 +1,44 @@
+// `fingergait plan`'s search (plan/planner.h) on the shipped tasks: the wall time of one
+// plan, with the plan's figures as counters (found, stages, gaits, the smallest ε, the
+// simulated rows and the look-ahead's steps). Results in bench/README.md.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "fingergait/plan/planner.h"
+
+namespace fingergait {
+namespace {
+
+void plan_task(benchmark::State& state, const std::string& file, double goal_deg) {
+  sim::Task task = sim::load_task(std::string(FINGERGAIT_SCENARIO_DIR) + "/tasks/" + file);
+  task.goal.rotation = goal_deg * (kTwoPi / 360.0);
+  plan::PlanResult r;
+  for (auto _ : state) {
+    r = plan::plan(task);
+    benchmark::DoNotOptimize(r.stats.stages);
+  }
+  state.counters["found"] = r.found;
+  state.counters["stages"] = r.stats.stages;
+  state.counters["gaits"] = r.stats.gaits;
+  state.counters["min_epsilon"] = r.stats.min_epsilon;
+  state.counters["reached_deg"] = r.stats.rotation * (360.0 / kTwoPi);
+  state.counters["rows"] = static_cast<double>(r.stats.simulated_rows);
+  state.counters["look_ahead"] = static_cast<double>(r.stats.look_ahead_steps);
+}
+
+void BM_Plan_Disk90(benchmark::State& s) { plan_task(s, "disk_three_fingers_90.yaml", 90); }
+void BM_Plan_DiskMinus90(benchmark::State& s) { plan_task(s, "disk_three_fingers_90.yaml", -90); }
+void BM_Plan_DiskMinus360(benchmark::State& s) { plan_task(s, "disk_three_fingers_90.yaml", -360); }
+void BM_Plan_Disk360(benchmark::State& s) { plan_task(s, "disk_three_fingers_90.yaml", 360); }
+void BM_Plan_Ellipse120(benchmark::State& s) { plan_task(s, "ellipse_rotate_120.yaml", 120); }
+BENCHMARK(BM_Plan_Disk90)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Plan_DiskMinus90)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Plan_DiskMinus360)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Plan_Disk360)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_Ellipse120)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
+}  // namespace fingergait
+
+BENCHMARK_MAIN();
