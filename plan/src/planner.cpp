@@ -17,8 +17,8 @@
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/placement.h"
-#include "fingergait/sim/rolling.h"
 #include "fingergait/sim/simulator.h"
+#include "finger_roll.h"
 
 namespace fingergait::plan {
 namespace {
@@ -385,13 +385,7 @@ class Search {
     return g;
   }
 
-  // One finger rolling alone: how far it follows the object's turn toward the goal from
-  // posture q at contact (u, ψ), by its own rolling rates (sim/rolling.h; the fingers roll
-  // independently, each with its own free rate) integrated with RK4 in steps of
-  // kHorizonStep of rotation, up to kHorizonMax: it ends where the finger's clearance (its
-  // links against the object, its bodies against the others as they stand) reaches the
-  // threshold, a joint its limit, or the rates a singularity. u at every step is kept, for
-  // the grasp's force closure along the way.
+  // A finger's look-ahead roll (finger_roll.h), with the placement it was judged in.
   struct FingerRoll {
     double reach = 0.0;             // rad of rotation, ≥ 0
     std::vector<double> u;          // u after each step
@@ -399,50 +393,10 @@ class Search {
   };
   FingerRoll horizon(const State& s, int f, const Joints& q0, const Contact& c0,
                      double remaining) {
-    FingerRoll out;
-    const auto fi = static_cast<std::size_t>(f);
-    const sim::FingerModel& finger = model_.fingers[fi];
-    const double sign = remaining >= 0 ? 1.0 : -1.0;
-    const int steps = static_cast<int>(std::ceil(std::min(std::abs(remaining), kHorizonMax) / kHorizonStep));
-    const Twist2 V{sign, Vec2::Zero()};
-    std::vector<Joints> q = s.q;
-    std::vector<bool> touching = sim::touching_mask(s);
-    touching[fi] = true;
-    using Y = std::array<double, 4>;  // q1, q2, q3, u
-    const auto rate = [&](double alpha, const Y& y, Y& dy) {
-      const Pose2 X{s.X_WO.p, s.X_WO.theta + sign * alpha};
-      const sim::RollingRates r =
-          sim::rolling_rates(finger, {y[0], y[1], y[2]}, *model_.curve, y[3], X, V, 0.0);
-      dy = {r.qdot[0], r.qdot[1], r.qdot[2], r.udot};
-    };
-    Y y{q0[0], q0[1], q0[2], c0.u};
-    try {
-      for (int k = 1; k <= steps; ++k) {
-        const double a = (k - 1) * kHorizonStep, h = kHorizonStep;
-        Y k1, k2, k3, k4, t;
-        rate(a, y, k1);
-        for (int j = 0; j < 4; ++j) t[j] = y[j] + 0.5 * h * k1[j];
-        rate(a + 0.5 * h, t, k2);
-        for (int j = 0; j < 4; ++j) t[j] = y[j] + 0.5 * h * k2[j];
-        rate(a + 0.5 * h, t, k3);
-        for (int j = 0; j < 4; ++j) t[j] = y[j] + h * k3[j];
-        rate(a + h, t, k4);
-        for (int j = 0; j < 4; ++j) y[j] += h / 6.0 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
-        for (std::size_t j = 0; j < 3; ++j)
-          if (const auto& l = finger.limits[j]; l && (y[j] < l->lower || y[j] > l->upper))
-            return out;
-        q[fi] = {y[0], y[1], y[2]};
-        const Pose2 X{s.X_WO.p, s.X_WO.theta + sign * k * kHorizonStep};
-        if (!(runner_.checker().check_finger(f, X, q, touching).clearance >
-              model_.clearance_threshold))
-          return out;
-        out.reach = k * kHorizonStep;
-        out.u.push_back(y[3]);
-        ++horizon_steps_;
-      }
-    } catch (const sim::RollingSingularity&) {
-    }
-    return out;
+    const FingerRollPath path = roll_alone(model_, runner_.checker(), s, f, q0, c0.u, remaining,
+                                           kHorizonStep, kHorizonMax, model_.clearance_threshold);
+    horizon_steps_ += static_cast<long>(path.u.size());
+    return FingerRoll{path.reach, path.u, std::nullopt};
   }
 
   // A finger's roll where it stands (memoised per node).

@@ -1,0 +1,68 @@
+// Tests plan/src/finger_roll.cpp: one finger rolling alone (RK4 on sim/rolling.h's rates)
+// against the whole simulator (CVODE on the same rates, every finger together), and where
+// it stops.
+#include "finger_roll.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "fingergait/sim/simulator.h"
+
+namespace fingergait::plan {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+sim::Scenario circle_roll() {
+  const auto file =
+      std::filesystem::path(__FILE__).parent_path() / "../../scenarios/circle_roll.yaml";
+  return sim::load_scenario(file.lexically_normal().string());
+}
+
+TEST(FingerRoll, AgreesWithTheSimulatorFingerByFinger) {
+  // scenarios/circle_roll.yaml turns the disk by 60° about its centre with two fingers.
+  const sim::Scenario sc = circle_roll();
+  const sim::RunResult run = sim::run_scenario(sc);
+  ASSERT_FALSE(run.failure) << run.failure->what();
+  const sim::State start = sim::initial_state(sc);
+  const sim::InterferenceChecker checker(sc.model);
+  for (int f = 0; f < 2; ++f) {
+    SCOPED_TRACE(f);
+    const auto fi = static_cast<std::size_t>(f);
+    const FingerRollPath path = roll_alone(sc.model, checker, start, f, start.q[fi],
+                                           start.contacts[fi].u, 60.0 * kDeg, 1.0 * kDeg,
+                                           90.0 * kDeg, 0.0);
+    ASSERT_EQ(path.u.size(), 60u);
+    EXPECT_NEAR(path.reach, 60.0 * kDeg, 1e-12);
+    // The simulator's contact at the end of its 60° roll (CVODE, rtol 1e-10).
+    EXPECT_NEAR(path.u.back(), run.final_state.contacts[fi].u, 1e-7);
+  }
+}
+
+TEST(FingerRoll, StopsBeforeTheClearanceThreshold) {
+  // On circle_roll the smallest clearance falls from 0.70 to about 0.61.
+  const sim::Scenario sc = circle_roll();
+  const sim::State start = sim::initial_state(sc);
+  const sim::InterferenceChecker checker(sc.model);
+  double least = 1e300;
+  for (int f = 0; f < 2; ++f) {
+    const FingerRollPath path = roll_alone(sc.model, checker, start, f, start.q[static_cast<std::size_t>(f)],
+                                           start.contacts[static_cast<std::size_t>(f)].u,
+                                           60.0 * kDeg, 2.0 * kDeg, 90.0 * kDeg, 0.65);
+    EXPECT_EQ(path.u.size(), static_cast<std::size_t>(std::lround(path.reach / (2.0 * kDeg))));
+    least = std::min(least, path.reach);
+  }
+  EXPECT_GT(least, 0.0);
+  EXPECT_LT(least, 60.0 * kDeg);
+  // The other way round, and bounded by reach_max.
+  const FingerRollPath back = roll_alone(sc.model, checker, start, 0, start.q[0],
+                                         start.contacts[0].u, -60.0 * kDeg, 2.0 * kDeg,
+                                         10.0 * kDeg, 0.0);
+  EXPECT_NEAR(back.reach, 10.0 * kDeg, 1e-12);
+}
+
+}  // namespace
+}  // namespace fingergait::plan
