@@ -34,7 +34,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // The contact grid and the re-grasps simulated per node.
 constexpr int kContactGrid = 48;
-constexpr int kCandidates = 4;
+constexpr int kCandidates = 8;
 // A re-grasp's gaits at most, and the partial re-grasps kept per level of their search.
 constexpr int kMaxGaits = 3;
 constexpr std::size_t kKeptPerLevel = 60;
@@ -44,6 +44,7 @@ constexpr double kHorizonMax = 60.0 * kDeg;
 // The margins tried, best first: a plan whose every row keeps ε at or above the first that
 // succeeds is returned (each bounded below by planner.min_epsilon).
 constexpr double kMarginTargets[] = {0.06, 0.045, 0.035, 0.031, 0.02, 0.01, 0.0};
+constexpr double kFirstTarget = 0.02;
 // The gaits and rolls the plan is made of.
 constexpr double kGaitDuration = 0.5;
 constexpr double kLift = 0.3;
@@ -53,7 +54,7 @@ constexpr double kRollRate = 24.0 * kDeg;  // rad per second of roll duration
 constexpr double kExpectedRoll = 24.0 * kDeg;
 // A roll is also offered cut at these fractions of the rotation its event allows, since
 // the furthest roll can leave the object where no re-grasp is possible.
-constexpr double kRollCuts[] = {1.0, 0.5};
+constexpr double kRollCuts[] = {1.0, 0.7, 0.45};
 
 // A node of the search: the state after a stage and the plan that led there.
 struct Node {
@@ -81,6 +82,11 @@ struct Regrasp {
   double margin = 0.0; // the least ε of the grasps that hold alone while a finger moves
   double score = 0.0;  // the look-ahead's reach (rad)
 };
+
+// An angle the scenario file writes exactly: d · (π/180) for a double d, as the loader
+// reads `_deg` keys (sim/scenario.h: scenario_to_yaml writes d back). A plan's angles are
+// taken through it, so that plan.yaml replays the very motion that was simulated.
+double file_angle(double rad) { return (rad / kDeg) * kDeg; }
 
 std::string modes_of(const sim::Model& model, const State& s) {
   return sim::modes_string(sim::grasp_report(model, s).modes);
@@ -114,52 +120,34 @@ class Search {
     Node furthest;
     furthest.state = initial;
     std::string blocked = "no stage could be simulated";
-    // The margin targets, each at least planner.min_epsilon, without repeats.
-    std::vector<double> targets;
+    // The margin targets, anytime: first kFirstTarget; from a plan, ever higher targets
+    // while they succeed; without one, ever lower. Each at least planner.min_epsilon, and
+    // each search gets at most half of what is left of the budget (all of it for the
+    // last), so that a failing one cannot starve the next.
+    const double root_eps = sim::grasp_report(model_, initial).epsilon;
+    std::vector<double> up, down;
     for (const double t : kMarginTargets) {
-      const double target = std::max(t, task_.planner.min_epsilon);
-      if (targets.empty() || target < targets.back()) targets.push_back(target);
+      if (t > kFirstTarget && t <= root_eps) up.insert(up.begin(), t);
+      if (t < kFirstTarget) down.push_back(t);
     }
-    for (std::size_t k = 0; k < targets.size(); ++k) {
-      const double target = targets[k];
-      target_ = target;
-      // Each target gets an equal share of what is left of the budget.
-      const long used = rows_;
-      const long share = (task_.planner.budget - used) / static_cast<long>(targets.size() - k);
-      const long limit = used + std::max(1L, share);
-      Node root;
-      root.state = initial;
-      root.min_epsilon = sim::grasp_report(model_, initial).epsilon;
-      if (root.min_epsilon < target) continue;  // the initial grasp itself is below it
-      // Best first: the open node with the fewest stages expected in all, ties to the larger
-      // margin; expansion order breaks the remaining ties, so the search is deterministic.
-      std::vector<Node> open{root};
-      // Nodes already met, by what matters for what can follow: the rotation reached (to
-      // 0.25°), the touching fingers and their contacts (to 1°).
-      std::set<std::string> seen{key_of(root)};
-      while (!open.empty() && rows_ < limit && !check_stop()) {
-        const auto best = std::min_element(open.begin(), open.end(), [&](const Node& a, const Node& b) {
-          const double fa = expected_stages(a), fb = expected_stages(b);
-          if (fa != fb) return fa < fb;
-          return a.min_epsilon > b.min_epsilon;
-        });
-        const Node node = *best;
-        open.erase(best);
-        std::vector<Node> children;
-        expand(node, children, blocked);
-        for (Node& c : children) {
-          if (std::abs(c.rotation) > std::abs(furthest.rotation)) furthest = c;
-          if (reached(c)) {
-            if (!best_plan || better(c, *best_plan)) best_plan = c;
-          } else if (static_cast<int>(c.stages.size()) + 2 <= task_.planner.max_stages &&
-                     seen.insert(key_of(c)).second) {
-            open.push_back(std::move(c));
-          }
-        }
-        report();
-        if (best_plan) break;
+    std::optional<double> target = std::max(std::min(kFirstTarget, root_eps), task_.planner.min_epsilon);
+    std::size_t next_up = 0, next_down = 0;
+    while (target && !out_of_budget() && !stopped_) {
+      target_ = *target;
+      const bool last = best_plan ? next_up + 1 >= up.size() : next_down + 1 >= down.size();
+      const long left = task_.planner.budget - rows_;
+      const long limit = rows_ + (last ? left : std::max(1L, left / 2));
+      std::optional<Node> found = search(initial, limit, furthest, blocked);
+      if (found && (!best_plan || better(*found, *best_plan))) best_plan = found;
+      // The next target.
+      target.reset();
+      if (best_plan && found) {
+        while (next_up < up.size() && up[next_up] <= best_plan->min_epsilon) ++next_up;
+        if (next_up < up.size()) target = up[next_up++];
+      } else if (!best_plan) {
+        while (next_down < down.size() && down[next_down] < task_.planner.min_epsilon) ++next_down;
+        if (next_down < down.size()) target = down[next_down++];
       }
-      if (best_plan || out_of_budget() || stopped_) break;
     }
 
     PlanResult result;
@@ -178,6 +166,45 @@ class Search {
   }
 
  private:
+  // One best-first search at margin target_, until a plan, an empty open list or `limit`
+  // simulated rows: the open node with the fewest stages expected in all first, ties to the
+  // larger margin; the expansion order breaks the remaining ties, so it is deterministic.
+  std::optional<Node> search(const State& initial, long limit, Node& furthest,
+                             std::string& blocked) {
+    Node root;
+    root.state = initial;
+    root.min_epsilon = sim::grasp_report(model_, initial).epsilon;
+    if (root.min_epsilon < target_) return std::nullopt;
+    std::vector<Node> open{root};
+    // Nodes already met, by what matters for what can follow: the rotation reached (to
+    // 0.25°), the touching fingers and their contacts (to 1°).
+    std::set<std::string> seen{key_of(root)};
+    std::optional<Node> plan;
+    while (!open.empty() && rows_ < limit && !check_stop()) {
+      const auto best = std::min_element(open.begin(), open.end(), [&](const Node& a, const Node& b) {
+        const double fa = expected_stages(a), fb = expected_stages(b);
+        if (fa != fb) return fa < fb;
+        return a.min_epsilon > b.min_epsilon;
+      });
+      const Node node = *best;
+      open.erase(best);
+      std::vector<Node> children;
+      expand(node, children, blocked);
+      for (Node& c : children) {
+        if (std::abs(c.rotation) > std::abs(furthest.rotation)) furthest = c;
+        if (reached(c)) {
+          if (!plan || better(c, *plan)) plan = c;
+        } else if (static_cast<int>(c.stages.size()) + 2 <= task_.planner.max_stages &&
+                   seen.insert(key_of(c)).second) {
+          open.push_back(std::move(c));
+        }
+      }
+      report();
+      if (plan) break;
+    }
+    return plan;
+  }
+
   static std::string key_of(const Node& n) {
     std::string key = std::to_string(std::lround(n.rotation / (0.25 * kDeg)));
     for (const Contact& c : n.state.contacts)
@@ -237,7 +264,8 @@ class Search {
       for (int a = -5; a <= 6; ++a)
         for (int b = -5; b <= 6; ++b)
           for (int c = -5; c <= 6; ++c) {
-            q[i] = {a * 30.0 * kDeg, b * 30.0 * kDeg, c * 30.0 * kDeg};
+            q[i] = {file_angle(a * 30.0 * kDeg), file_angle(b * 30.0 * kDeg),
+                    file_angle(c * 30.0 * kDeg)};
             const double cl =
                 runner_.checker().check_finger(static_cast<int>(i), s.X_WO, q, touching).clearance;
             if (cl > best) {
@@ -264,7 +292,7 @@ class Search {
   // The roll toward the remaining rotation from `s`, stopped at its first event.
   RollPhase roll_toward(const State& s, double done) const {
     RollPhase r;
-    r.rotation = task_.goal.rotation - done;
+    r.rotation = file_angle(task_.goal.rotation - done);
     r.center = s.X_WO.p;
     r.duration = std::max(0.5, std::abs(r.rotation) / kRollRate);
     r.until = RollPhase::Until::event;
@@ -299,7 +327,7 @@ class Search {
   std::optional<RollOutcome> cut_roll(const State& s, double rotation, int index) {
     if (std::abs(rotation) < 0.5 * kDeg) return std::nullopt;
     RollPhase cut;
-    cut.rotation = rotation;
+    cut.rotation = file_angle(rotation);
     cut.center = s.X_WO.p;
     cut.duration = std::max(0.5, std::abs(rotation) / kRollRate);
     cut.until = RollPhase::Until::end;
@@ -419,7 +447,7 @@ class Search {
       for (int k = -3; k <= 3; ++k) {
         sim::FingerPlacement p;
         p.u = u;
-        p.phi3 = std::remainder(normal + k * 20.0 * kDeg, kTwoPi);
+        p.phi3 = file_angle(std::remainder(normal + k * 20.0 * kDeg, kTwoPi));
         p.elbow = elbow;
         const std::vector<sim::Posture> at =
             sim::reachable_postures(model_, f, s.X_WO, u, p, sim::Approach{kLift, kGaitSamples});
@@ -479,7 +507,8 @@ class Search {
   // The re-grasps of node n (planner.h, step 2): sequences of up to kMaxGaits single-finger
   // gaits — put a free finger down at u, move a touching finger to u, park a touching
   // finger — each lift leaving a force-closure grasp with ε ≥ target, and the grasp at the
-  // end force-closure with ε ≥ target; no finger moved twice. Built level by level, keeping
+  // end force-closure with ε ≥ target; no finger moved twice, except a helper put down and
+  // parked again. Built level by level, keeping
   // the kKeptPerLevel best by margin at each level; ranked by margin, best first.
   std::vector<Regrasp> regrasps(const Node& n) const {
     const State& s = n.state;
@@ -493,6 +522,7 @@ class Search {
       std::vector<GaitPhase> gaits;
       std::string words;
       std::vector<bool> moved;
+      std::vector<bool> helper;  // put down in this re-grasp from the air
       double margin = kInf;
     };
     const auto eps = [&](const std::vector<std::optional<double>>& u, int without) {
@@ -514,6 +544,7 @@ class Search {
     Partial root;
     for (const Contact& c : s.contacts) root.u.push_back(c.touching ? std::optional<double>(c.u) : std::nullopt);
     root.moved.assign(nf, false);
+    root.helper.assign(nf, false);
 
     std::vector<Regrasp> out;
     std::vector<Partial> level{root};
@@ -521,7 +552,10 @@ class Search {
       std::vector<Partial> next;
       for (const Partial& p : level) {
         for (std::size_t fi = 0; fi < nf; ++fi) {
-          if (p.moved[fi]) continue;
+          // A finger acts once, except that a helper put down in this re-grasp may be
+          // lifted and parked again (the paper's gait stages).
+          const bool helper = p.moved[fi] && p.helper[fi];
+          if (p.moved[fi] && !helper) continue;
           const int f = static_cast<int>(fi);
           const bool down = p.u[fi].has_value();
           // Lifting f leaves the others to hold alone.
@@ -530,6 +564,7 @@ class Search {
           const auto extend = [&](std::optional<double> to, const std::string& word) {
             Partial q = p;
             q.u[fi] = to;
+            q.helper[fi] = !down && to.has_value() && !p.moved[fi];
             q.moved[fi] = true;
             q.gaits.push_back(gait_to(f, to));
             q.words += (q.words.empty() ? "" : ", ") + word + " " + std::to_string(f + 1);
@@ -537,6 +572,7 @@ class Search {
             next.push_back(std::move(q));
           };
           if (down) extend(std::nullopt, "park");
+          if (helper) continue;
           for (const double u : cand[fi])
             if (apart(p.u, f, u)) extend(u, down ? "move" : "place");
         }
@@ -723,8 +759,9 @@ PlanResult plan(const sim::Task& task, const PlanControl& control) {
                      "give initial.fingers");
   PlanResult result = Search(task, control).run();
   if (!result.found) return result;
-  // The plan is replayed from the start, as `fingergait run` will.
-  const sim::RunResult replay = sim::run_scenario(result.scenario);
+  // The plan is replayed from the start as `fingergait run` will: from its YAML.
+  const sim::RunResult replay = sim::run_scenario(
+      sim::parse_scenario(sim::scenario_to_yaml(result.scenario), result.scenario.source));
   if (replay.failure ||
       std::abs(replay.final_state.X_WO.theta - task.scenario.initial_pose.theta -
                task.goal.rotation) > task.goal.tolerance) {

@@ -75,6 +75,16 @@ TEST(Planner, QuarterTurnOfADiskWithThreeFingers) {
   EXPECT_GT(r.stats.min_epsilon, 0.05);
 }
 
+// Section 7.3's task: the 120° turn of the ellipse with the shipped hand and initial grasp,
+// which the shipped scenario does by hand in 9 stages with a smallest ε of 0.0155.
+TEST(Planner, ThePapersTask) {
+  const sim::Task task = sim::load_task(task_file("ellipse_rotate_120.yaml"));
+  const PlanResult r = plan(task);
+  expect_sound(task, r);
+  EXPECT_LE(r.stats.stages, 9);
+  EXPECT_GT(r.stats.min_epsilon, 0.0155);
+}
+
 TEST(Planner, ClockwiseTurns) {
   const sim::Task base = sim::load_task(task_file("disk_three_fingers_90.yaml"));
   for (const double deg : {-90.0, -360.0}) {

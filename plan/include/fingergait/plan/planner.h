@@ -26,10 +26,14 @@
 //      a joint limit. Each roll is offered whole and cut at 2/3 and 1/3 of its rotation
 //      (the furthest roll can leave the object where no re-grasp is possible).
 // The open node expanded next is the one with the fewest stages expected in all, the
-// stages so far plus a re-grasp and a roll per 30° still to turn (ties: the larger ε). Every
-// row must keep ε at or above a margin target; the targets 0.06, 0.045, … 0 (each at least
-// planner.min_epsilon) are tried in turn and the first that yields a plan wins, so the
-// plan's smallest ε is as large as the ladder allows. A roll that loses force closure, drops
+// stages so far plus a re-grasp and a roll per 24° still to turn (ties: the larger ε), and
+// nodes already met (the same rotation to 0.25°, the same contacts to 1°) are not opened
+// twice. Every row must keep ε at or above a margin target, searched anytime: first 0.02;
+// from a plan, the higher targets 0.031, 0.035, 0.045, 0.06 while they succeed; without
+// one, 0.01 and 0 (each at least planner.min_epsilon; each search gets at most half of what
+// is left of the budget). Among the plans found the largest smallest ε wins, then the fewer
+// stages. A re-grasp moves each finger once, except a helper put down in it, which may be
+// lifted and parked again (the paper's stages: place 3, move 1, park 3). A roll that loses force closure, drops
 // below the target or fails (a singular Jacobian) is cut just before that point (until: end
 // at the rotation reached there): the rates of rolling are linear in the object's velocity,
 // so the shorter roll follows the same path.
