@@ -103,7 +103,20 @@ class Search {
         start_(std::chrono::steady_clock::now()) {}
 
   PlanResult run() {
-    State initial = sim::initial_state(task_.scenario);
+    if (!task_.initial_given) {
+      std::optional<std::vector<sim::FingerPlacement>> chosen = initial_grasp();
+      if (!chosen) {
+        PlanResult none;
+        none.scenario = task_.scenario;
+        none.stats.blocked_by = "no pair of fingers reaches a force-closure grasp clear of "
+                                "interference from the initial pose";
+        return none;
+      }
+      initial_placements_ = std::move(*chosen);
+    }
+    sim::Scenario start = task_.scenario;
+    if (!task_.initial_given) start.initial = initial_placements_;
+    State initial = sim::initial_state(start);
     initial_ = initial;
     if (sim::touching_fingers(initial).size() < 2 || !sim::grasp_report(model_, initial).fc) {
       PlanResult none;
@@ -114,6 +127,8 @@ class Search {
                               " is not force-closure with mu = " + format_double(model_.mu);
       return none;
     }
+    // Parking postures: a finger in the air parks where it starts; one in contact at the
+    // clearest posture of the joint grid.
     homes_ = home_postures(initial);
 
     std::optional<Node> best_plan;
@@ -694,23 +709,93 @@ class Search {
     best_rotation_ = std::max(best_rotation_, std::abs(c.rotation));
   }
 
+  // The initial grasp when the task leaves it to the planner: two fingers on contacts of
+  // the grid, each in the posture whose look-ahead roll reaches furthest (roll_placed), the
+  // others at their clearest parking posture; among the pairs with ε at least the first
+  // margin target (else among all force-closure pairs), the one whose roll toward the goal
+  // (the lesser of the two fingers' reaches, kept force-closure) goes furthest, ties to the
+  // larger ε, then to the earlier pair; every body clear by the clearance threshold.
+  std::optional<std::vector<sim::FingerPlacement>> initial_grasp() {
+    State s;
+    s.X_WO = task_.scenario.initial_pose;
+    const std::size_t nf = model_.fingers.size();
+    s.q.assign(nf, Joints{});
+    s.contacts.assign(nf, Contact{});
+    homes_ = home_postures_free(s);
+    s.q = homes_;
+    const double remaining = task_.goal.rotation;
+    std::map<int, std::vector<double>> cand;
+    for (std::size_t i = 0; i < nf; ++i) cand[static_cast<int>(i)] = contact_candidates(s, static_cast<int>(i));
+    placed_.clear();
+    double best_reach = -1.0, best_eps = 0.0;
+    std::optional<std::vector<sim::FingerPlacement>> best;
+    // Pairs with ε at least the first margin target first; any force-closure pair else.
+    for (const double floor : {std::max(kFirstTarget, task_.planner.min_epsilon), task_.planner.min_epsilon})
+    for (std::size_t a = 0; a < nf && !best; ++a)
+      for (std::size_t b = a + 1; b < nf; ++b)
+        for (const double ua : cand[static_cast<int>(a)])
+          for (const double ub : cand[static_cast<int>(b)]) {
+            if ((model_.curve->point(ua) - model_.curve->point(ub)).norm() <
+                model_.fingers[a].tip_radius + model_.fingers[b].tip_radius +
+                    model_.clearance_threshold)
+              continue;
+            const double eps = epsilon_of({ua, ub});
+            if (eps <= 0.0 || eps < floor) continue;
+            const FingerRoll& ra = roll_placed(s, static_cast<int>(a), ua, remaining);
+            const FingerRoll& rb = roll_placed(s, static_cast<int>(b), ub, remaining);
+            if (!ra.placement || !rb.placement) continue;
+            // The pair's roll: the lesser reach, while it stays force-closure.
+            const std::size_t steps = std::min(ra.u.size(), rb.u.size());
+            std::size_t ok = 0;
+            while (ok < steps && epsilon_of({ra.u[ok], rb.u[ok]}) > 0.0) ++ok;
+            const double reach = static_cast<double>(ok) * kHorizonStep;
+            if (reach < best_reach || (reach == best_reach && eps <= best_eps)) continue;
+            // Both placed: clear of each other and of the parked fingers.
+            std::vector<sim::FingerPlacement> placements(nf);
+            for (std::size_t i = 0; i < nf; ++i) placements[i].joints = homes_[i];
+            placements[a] = *ra.placement;
+            placements[b] = *rb.placement;
+            sim::Scenario trial = task_.scenario;
+            trial.initial = placements;
+            const State st = sim::initial_state(trial);
+            if (!(runner_.checker().check(st.X_WO, st.q, sim::touching_mask(st)).clearance >
+                  model_.clearance_threshold))
+              continue;
+            best_reach = reach;
+            best_eps = eps;
+            best = std::move(placements);
+          }
+    return best;
+  }
+
+  // Parking postures for every finger of a state with none touching: the clearest of the
+  // joint grid, each with the fingers before it parked.
+  std::vector<Joints> home_postures_free(State s) const {
+    for (std::size_t i = 0; i < s.q.size(); ++i) {
+      double best = -1.0;
+      Joints home{};
+      std::vector<bool> touching(s.q.size(), false);
+      for (int a = -5; a <= 6; ++a)
+        for (int b = -5; b <= 6; ++b)
+          for (int c = -5; c <= 6; ++c) {
+            s.q[i] = {file_angle(a * 30.0 * kDeg), file_angle(b * 30.0 * kDeg),
+                      file_angle(c * 30.0 * kDeg)};
+            const double cl =
+                runner_.checker().check_finger(static_cast<int>(i), s.X_WO, s.q, touching).clearance;
+            if (cl > best) {
+              best = cl;
+              home = s.q[i];
+            }
+          }
+      s.q[i] = home;
+    }
+    return s.q;
+  }
+
   sim::Scenario scenario_of(const Node& n) const {
     sim::Scenario sc = task_.scenario;
     sc.phases = n.phases;
-    if (!task_.initial_given) {
-      sc.initial.clear();
-      for (std::size_t i = 0; i < initial_.contacts.size(); ++i) {
-        sim::FingerPlacement p;
-        if (initial_.contacts[i].touching) {
-          p.u = initial_.contacts[i].u;
-          p.phi3 = sim::forward_kinematics(model_.fingers[i], initial_.q[i]).phi[2];
-          p.elbow = initial_.q[i][1] >= 0 ? 1 : -1;
-        } else {
-          p.joints = initial_.q[i];
-        }
-        sc.initial.push_back(p);
-      }
-    }
+    if (!task_.initial_given) sc.initial = initial_placements_;
     if (sc.phases.empty()) sc.phases.push_back(roll_toward(initial_, 0.0));
     return sc;
   }
@@ -741,6 +826,7 @@ class Search {
   std::chrono::steady_clock::time_point start_;
   State initial_;
   std::vector<Joints> homes_;
+  std::vector<sim::FingerPlacement> initial_placements_;  // chosen when the task gives none
   double target_ = 0.0;
   long rows_ = 0;
   long horizon_steps_ = 0;
@@ -753,10 +839,6 @@ class Search {
 }  // namespace
 
 PlanResult plan(const sim::Task& task, const PlanControl& control) {
-  if (!task.initial_given)
-    throw InputError(task.scenario.source +
-                     ": initial.fingers: the planner does not choose the initial grasp yet; "
-                     "give initial.fingers");
   PlanResult result = Search(task, control).run();
   if (!result.found) return result;
   // The plan is replayed from the start as `fingergait run` will: from its YAML.

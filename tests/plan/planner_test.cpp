@@ -94,6 +94,22 @@ TEST(Planner, ClockwiseTurns) {
   }
 }
 
+// Without initial.fingers the planner chooses the initial grasp; the plan writes it out.
+TEST(Planner, ChoosesTheInitialGraspWhenTheTaskLeavesItOut) {
+  sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  task.initial_given = false;
+  task.scenario.initial.clear();
+  const PlanResult r = plan(task);
+  ASSERT_TRUE(r.found) << r.stats.blocked_by;
+  ASSERT_EQ(r.scenario.initial.size(), 3u);
+  int touching = 0;
+  for (const sim::FingerPlacement& p : r.scenario.initial) touching += p.u.has_value();
+  EXPECT_EQ(touching, 2);
+  sim::Task replay = task;
+  replay.scenario.initial = r.scenario.initial;
+  expect_sound(replay, r);
+}
+
 TEST(Planner, SameTaskSamePlan) {
   const sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
   const PlanResult a = plan(task), b = plan(task);

@@ -97,8 +97,10 @@ struct PlanControl {
 
 // Plans the task. Deterministic: the same task gives the same plan, bit for bit (the search
 // counts simulated rows, never time). An initial grasp that is not force-closure is a
-// task without a plan (found = false, blocked_by says so). Throws InputError for a task
-// without initial.fingers: choosing the initial grasp is not implemented yet.
+// task without a plan (found = false, blocked_by says so). A task without initial.fingers
+// gets one chosen: two fingers on grid contacts in the postures whose look-ahead rolls
+// reach furthest, the pair with ε ≥ 0.02 (else any force-closure pair) that rolls furthest,
+// the other fingers parked; the plan writes it out.
 PlanResult plan(const sim::Task& task, const PlanControl& control = {});
 
 }  // namespace fingergait::plan
