@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "fingergait/sim/hand.h"
+#include "support/three_finger_disk.h"
 
 namespace fingergait::sim {
 namespace {
@@ -22,24 +23,8 @@ constexpr double kDeg = kPi / 180.0;
 
 using Joints = std::array<double, 3>;
 
-Vec2 unit(double a) { return Vec2(std::cos(a), std::sin(a)); }
 
-// The circle of radius 2 and three fingers with their bases 7 from its centre at 90°, 210°
-// and 330°, each pointing at the centre (as in simulator_test.cpp).
-Model three_fingers() {
-  Model m;
-  m.curve = make_circle(2.0);
-  m.mu = 0.7;
-  for (const double b : {90.0, 210.0, 330.0}) {
-    FingerModel f;
-    f.X_WB = Pose2{7.0 * unit(b * kDeg), (b + 180.0) * kDeg};
-    f.links = {2.0, 2.0, 1.5};
-    f.tip_radius = 0.7;
-    f.link_width = 0.2;
-    m.fingers.push_back(f);
-  }
-  return m;
-}
+Model three_fingers() { return test_support::three_finger_disk(); }
 
 // Finger 1 (index 0, base (0, 7), pointing down) swings straight, by its first joint, from
 // q_1 = −0.9 to 0.9: its tip sweeps the arc of radius 5.5 about the base, through (0, 1.5).

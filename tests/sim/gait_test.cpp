@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "fingergait/sim/hand.h"
+#include "support/three_finger_disk.h"
 #include "fingergait/sim/placement.h"
 
 namespace fingergait::sim {
@@ -20,20 +21,7 @@ constexpr std::array<double, 3> kParked{-1.0, 2.0, -1.0};
 
 Vec2 unit(double a) { return Vec2(std::cos(a), std::sin(a)); }
 
-// The disk R = 2, μ = 0.7 (two contacts hold it iff 110° to 250° apart), three fingers with
-// bases 7 from its centre at 90°, 210° and 330°, each pointing at it.
-Model three_fingers() {
-  Model m;
-  m.curve = make_circle(2.0);
-  m.mu = 0.7;
-  for (const double b : {90.0, 210.0, 330.0}) {
-    FingerModel f;
-    f.X_WB = Pose2{7.0 * unit(b * kDeg), (b + 180.0) * kDeg};
-    f.links = {2.0, 2.0, 1.5};
-    m.fingers.push_back(f);
-  }
-  return m;
-}
+Model three_fingers() { return test_support::three_finger_disk(); }
 
 // Finger i (0-based) in contact at u_deg with link 3 along the inward normal, or parked.
 State grasp(const Model& m, const std::array<std::optional<double>, 3>& u_deg) {

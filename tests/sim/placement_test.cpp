@@ -8,28 +8,15 @@
 #include <numbers>
 
 #include "fingergait/sim/hand.h"
+#include "support/three_finger_disk.h"
 
 namespace fingergait::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-Vec2 unit(double a) { return Vec2(std::cos(a), std::sin(a)); }
 
-// The disk R = 2 and three fingers with bases 7 from its centre at 90°, 210° and 330°, each
-// pointing at it (links 2, 2, 1.5; tips r = 0.7).
-Model three_fingers() {
-  Model m;
-  m.curve = make_circle(2.0);
-  m.mu = 0.7;
-  for (const double b : {90.0, 210.0, 330.0}) {
-    FingerModel f;
-    f.X_WB = Pose2{7.0 * unit(b * kDeg), (b + 180.0) * kDeg};
-    f.links = {2.0, 2.0, 1.5};
-    m.fingers.push_back(f);
-  }
-  return m;
-}
+Model three_fingers() { return test_support::three_finger_disk(); }
 
 FingerPlacement engine_chooses() {
   FingerPlacement p;

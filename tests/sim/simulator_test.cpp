@@ -19,6 +19,7 @@
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/wrench.h"
 #include "fingergait/sim/hand.h"
+#include "support/three_finger_disk.h"
 
 namespace fingergait::sim {
 namespace {
@@ -359,14 +360,7 @@ FingerPlacement parked() {
 Scenario three_fingers(const std::array<std::optional<double>, 3>& u_deg) {
   Scenario sc;
   sc.source = "three_fingers";
-  sc.model.curve = make_circle(2.0);
-  sc.model.mu = 0.7;
-  for (const double b : {90.0, 210.0, 330.0}) {
-    FingerModel f;
-    f.X_WB = Pose2{7.0 * unit(b * kDeg), (b + 180.0) * kDeg};
-    f.links = {2.0, 2.0, 1.5};
-    sc.model.fingers.push_back(f);
-  }
+  sc.model = test_support::three_finger_disk();
   for (const auto& u : u_deg) sc.initial.push_back(u ? contact_at(*u) : parked());
   return sc;
 }
