@@ -404,7 +404,7 @@ class Search {
       }
       if (!apart) continue;
       p.u = u;
-      if (!sim::reachable_postures(model_, f, s.X_WO, u, p, sim::Approach{kLift, kGaitSamples})
+      if (!sim::reachable_postures(model_, f, s.X_WO, u, p, sim::Approach{kLift, kGaitSamples}, 1)
                .empty())
         out.push_back(u);
     }

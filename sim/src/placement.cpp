@@ -24,7 +24,8 @@ std::string approx(double x) {
 }  // namespace
 
 std::vector<Posture> reachable_postures(const Model& model, int finger, const Pose2& X_WO, double u,
-                                        const FingerPlacement& p, const Approach& approach) {
+                                        const FingerPlacement& p, const Approach& approach,
+                                        std::size_t at_most) {
   const FingerModel& f = model.fingers[static_cast<std::size_t>(finger)];
   const Vec2 n_W = rotate(X_WO.theta, model.curve->inward_normal(u));
   const Vec2 c_W = transform(X_WO, model.curve->point(u)) - f.tip_radius * n_W;
@@ -59,6 +60,7 @@ std::vector<Posture> reachable_postures(const Model& model, int finger, const Po
         if (!reached) continue;
       }
       out.push_back(std::move(posture));
+      if (out.size() >= at_most) return out;
     }
   }
   return out;

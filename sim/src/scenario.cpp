@@ -885,7 +885,7 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
   for (std::size_t i = 0; i < s.initial.size(); ++i) {
     const FingerPlacement& p = s.initial[i];
     if (!p.u ||
-        !reachable_postures(s.model, static_cast<int>(i), s.initial_pose, *p.u, p, Approach{0.0, 1})
+        !reachable_postures(s.model, static_cast<int>(i), s.initial_pose, *p.u, p, Approach{0.0, 1}, 1)
              .empty())
       continue;
     fail(*initial_u[i], "finger " + std::to_string(i + 1) + " cannot reach the contact at u = " +
@@ -921,7 +921,7 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
       }
     }
     if (!reachable_postures(s.model, gait.finger, X_WO, *gait.target.u, gait.target,
-                            Approach{gait.lift, gait.samples})
+                            Approach{gait.lift, gait.samples}, 1)
              .empty())
       continue;
     const Field where{phases[k].node, phases[k].line, phases[k].path + ".gait"};

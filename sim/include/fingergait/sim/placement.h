@@ -49,9 +49,10 @@ struct Approach {
 // Every posture `p` allows for finger `finger` (0-based) at p_O(u) that reaches the contact
 // and its whole approach, in the order the candidates are tried: the elbow p.elbow, then
 // −p.elbow when p.choose_elbow, and for each φ_3 over placement_phi3_candidates(p, ∠n_W).
-// Empty when none is reachable.
+// Empty when none is reachable. With `at_most`, only the first that many (1: whether any is).
 std::vector<Posture> reachable_postures(const Model& model, int finger, const Pose2& X_WO, double u,
-                                        const FingerPlacement& p, const Approach& approach);
+                                        const FingerPlacement& p, const Approach& approach,
+                                        std::size_t at_most = static_cast<std::size_t>(-1));
 
 // The posture the engine takes: the posture p gives, or, where it leaves φ_3 (and the
 // elbow) to the engine, the reachable posture with the largest clearance of the finger
