@@ -80,6 +80,12 @@ std::string npy_uint8(std::span<const std::size_t> shape, std::span<const std::u
   return out;
 }
 
+std::string format_significant(double x, int digits) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*g", digits, x);
+  return text;
+}
+
 std::string format_double(double x) {
   std::array<char, 32> buf{};
   const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), x);

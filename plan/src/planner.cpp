@@ -106,11 +106,12 @@ class Search {
     if (!task_.initial_given) {
       std::optional<std::vector<sim::FingerPlacement>> chosen = initial_grasp();
       if (!chosen) {
-        PlanResult none;
-        none.scenario = task_.scenario;
-        none.stats.blocked_by = "no pair of fingers reaches a force-closure grasp clear of "
-                                "interference from the initial pose";
-        return none;
+        // The partial plan: every finger parked, and the roll that cannot start.
+        initial_placements_.assign(homes_.size(), sim::FingerPlacement{});
+        for (std::size_t i = 0; i < homes_.size(); ++i) initial_placements_[i].joints = homes_[i];
+        initial_.X_WO = task_.scenario.initial_pose;
+        return no_plan("no pair of fingers reaches a force-closure grasp clear of interference "
+                       "from the initial pose");
       }
       initial_placements_ = std::move(*chosen);
     }
@@ -118,15 +119,14 @@ class Search {
     if (!task_.initial_given) start.initial = initial_placements_;
     State initial = sim::initial_state(start);
     initial_ = initial;
-    if (sim::touching_fingers(initial).size() < 2 || !sim::grasp_report(model_, initial).fc) {
-      PlanResult none;
-      none.scenario = scenario_of(Node{});
-      none.stats = stats_of(Node{});
-      none.stats.blocked_by = "the initial grasp " +
-                              sim::contact_list(initial, sim::touching_fingers(initial)) +
-                              " is not force-closure with mu = " + format_double(model_.mu);
-      return none;
-    }
+    if (sim::touching_fingers(initial).size() < 2 || !sim::grasp_report(model_, initial).fc)
+      return no_plan("the initial grasp " +
+                     sim::contact_list(initial, sim::touching_fingers(initial)) +
+                     " is not force-closure with mu = " + format_double(model_.mu));
+    // Rolls turn the object about its own origin: a displacement is not planned for.
+    if (task_.goal.translation.norm() > 0.0)
+      return no_plan("goal.translation is not planned for yet (the planner turns the object "
+                     "about its origin)");
     // Parking postures: a finger in the air parks where it starts; one in contact at the
     // clearest posture of the joint grid.
     homes_ = home_postures(initial);
@@ -220,6 +220,15 @@ class Search {
     return plan;
   }
 
+  // No plan at all: the partial plan is the roll toward the goal from the start.
+  PlanResult no_plan(std::string why) const {
+    PlanResult none;
+    none.scenario = scenario_of(Node{});
+    none.stats = stats_of(Node{});
+    none.stats.blocked_by = std::move(why);
+    return none;
+  }
+
   static std::string key_of(const Node& n) {
     std::string key = std::to_string(std::lround(n.rotation / (0.25 * kDeg)));
     for (const Contact& c : n.state.contacts)
@@ -263,32 +272,35 @@ class Search {
     return stopped_;
   }
 
-  // Each finger's parking posture: where it starts when it starts in the air; else the
-  // clearest posture of a joint grid, with the object where it starts.
+  // The clearest posture of finger i on a grid of 30° per joint, in the air, against the
+  // object and the other fingers as they stand in s (the first of equals in grid order).
+  Joints clearest_posture(const State& s, std::size_t i) const {
+    std::vector<Joints> q = s.q;
+    std::vector<bool> touching = sim::touching_mask(s);
+    touching[i] = false;
+    double best = -1.0;
+    Joints home{};
+    for (int a = -5; a <= 6; ++a)
+      for (int b = -5; b <= 6; ++b)
+        for (int c = -5; c <= 6; ++c) {
+          q[i] = {file_angle(a * 30.0 * kDeg), file_angle(b * 30.0 * kDeg),
+                  file_angle(c * 30.0 * kDeg)};
+          const double cl =
+              runner_.checker().check_finger(static_cast<int>(i), s.X_WO, q, touching).clearance;
+          if (cl > best) {
+            best = cl;
+            home = q[i];
+          }
+        }
+    return home;
+  }
+
+  // Each finger's parking posture: where it starts when it starts in the air; else its
+  // clearest posture with the object where it starts.
   std::vector<Joints> home_postures(const State& s) const {
     std::vector<Joints> homes(s.q.size());
-    for (std::size_t i = 0; i < s.q.size(); ++i) {
-      if (!s.contacts[i].touching) {
-        homes[i] = s.q[i];
-        continue;
-      }
-      double best = -1.0;
-      std::vector<Joints> q = s.q;
-      std::vector<bool> touching = sim::touching_mask(s);
-      touching[i] = false;
-      for (int a = -5; a <= 6; ++a)
-        for (int b = -5; b <= 6; ++b)
-          for (int c = -5; c <= 6; ++c) {
-            q[i] = {file_angle(a * 30.0 * kDeg), file_angle(b * 30.0 * kDeg),
-                    file_angle(c * 30.0 * kDeg)};
-            const double cl =
-                runner_.checker().check_finger(static_cast<int>(i), s.X_WO, q, touching).clearance;
-            if (cl > best) {
-              best = cl;
-              homes[i] = q[i];
-            }
-          }
-    }
+    for (std::size_t i = 0; i < s.q.size(); ++i)
+      homes[i] = s.contacts[i].touching ? clearest_posture(s, i) : s.q[i];
     return homes;
   }
 
@@ -721,8 +733,9 @@ class Search {
     const std::size_t nf = model_.fingers.size();
     s.q.assign(nf, Joints{});
     s.contacts.assign(nf, Contact{});
-    homes_ = home_postures_free(s);
-    s.q = homes_;
+    // Every finger parked at its clearest posture, each with the fingers before it parked.
+    for (std::size_t i = 0; i < nf; ++i) s.q[i] = clearest_posture(s, i);
+    homes_ = s.q;
     const double remaining = task_.goal.rotation;
     std::map<int, std::vector<double>> cand;
     for (std::size_t i = 0; i < nf; ++i) cand[static_cast<int>(i)] = contact_candidates(s, static_cast<int>(i));
@@ -768,29 +781,6 @@ class Search {
     return best;
   }
 
-  // Parking postures for every finger of a state with none touching: the clearest of the
-  // joint grid, each with the fingers before it parked.
-  std::vector<Joints> home_postures_free(State s) const {
-    for (std::size_t i = 0; i < s.q.size(); ++i) {
-      double best = -1.0;
-      Joints home{};
-      std::vector<bool> touching(s.q.size(), false);
-      for (int a = -5; a <= 6; ++a)
-        for (int b = -5; b <= 6; ++b)
-          for (int c = -5; c <= 6; ++c) {
-            s.q[i] = {file_angle(a * 30.0 * kDeg), file_angle(b * 30.0 * kDeg),
-                      file_angle(c * 30.0 * kDeg)};
-            const double cl =
-                runner_.checker().check_finger(static_cast<int>(i), s.X_WO, s.q, touching).clearance;
-            if (cl > best) {
-              best = cl;
-              home = s.q[i];
-            }
-          }
-      s.q[i] = home;
-    }
-    return s.q;
-  }
 
   sim::Scenario scenario_of(const Node& n) const {
     sim::Scenario sc = task_.scenario;

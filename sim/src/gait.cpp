@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -38,13 +37,6 @@ double joint_distance(const std::array<double, 3>& a, const std::array<double, 3
   return std::sqrt(d);
 }
 
-// A number for a message, to 4 significant digits.
-std::string short_number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", x);
-  return text;
-}
-
 // What would help a blocked transfer, for the message.
 constexpr const char* kTransferHelp =
     "; a larger lift, a via point or another target may help";
@@ -77,7 +69,8 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
       return fail(FailureKind::force_closure,
                   "cannot lift finger " + std::to_string(f + 1) + ": the remaining contacts " +
                       contact_list(without, touching_fingers(without)) +
-                      " are not force-closure (ε was " + short_number(before.epsilon) + ")");
+                      " are not force-closure (ε was " + format_significant(before.epsilon, 4) +
+                      ")");
     }
   }
 

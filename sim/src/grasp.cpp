@@ -1,7 +1,7 @@
 // The grasp of the fingers in touch (grasp.h).
 #include "fingergait/sim/grasp.h"
 
-#include <cstdio>
+#include "fingergait/core/io.h"
 
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/wrench.h"
@@ -50,9 +50,8 @@ std::string finger_list(const std::vector<int>& fingers) {
 std::string contact_list(const State& s, const std::vector<int>& fingers) {
   std::string out = "{";
   for (std::size_t k = 0; k < fingers.size(); ++k) {
-    char u[32];
-    std::snprintf(u, sizeof u, "%.4g", s.contacts[static_cast<std::size_t>(fingers[k])].u);
-    out += (k ? ", " : "") + std::to_string(fingers[k] + 1) + ": u = " + u;
+    out += (k ? ", " : "") + std::to_string(fingers[k] + 1) + ": u = " +
+           format_significant(s.contacts[static_cast<std::size_t>(fingers[k])].u, 4);
   }
   return out + "}";
 }

@@ -2,7 +2,6 @@
 #include "fingergait/sim/placement.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -13,13 +12,6 @@ namespace fingergait::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// A number for a message, to 6 significant digits.
-std::string approx(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
 
 }  // namespace
 
@@ -110,15 +102,17 @@ std::string posture_words(const FingerPlacement& p) {
                           : "with elbow " + std::to_string(p.elbow) +
                                 " and any link 3 angle the engine tries";
   }
-  return "with link 3 at " + approx(p.phi3 / kDeg) + "° and elbow " + std::to_string(p.elbow);
+  return "with link 3 at " + format_significant(p.phi3 / kDeg, 6) + "° and elbow " +
+         std::to_string(p.elbow);
 }
 
 std::string unreachable_target_message(int finger, double u, const FingerPlacement& p, double lift,
                                        const Pose2& X_WO) {
   return "finger " + std::to_string(finger + 1) + " cannot reach its target u = " +
          format_double(u) + " " + posture_words(p) + ", or the approach point " +
-         format_double(lift) + " above it, with the object at (x = " + approx(X_WO.p.x()) +
-         ", y = " + approx(X_WO.p.y()) + ", theta = " + approx(X_WO.theta / kDeg) + "°)";
+         format_double(lift) + " above it, with the object at (x = " +
+         format_significant(X_WO.p.x(), 6) + ", y = " + format_significant(X_WO.p.y(), 6) +
+         ", theta = " + format_significant(X_WO.theta / kDeg, 6) + "°)";
 }
 
 }  // namespace fingergait::sim

@@ -10,7 +10,6 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -865,13 +864,6 @@ Field entry(const Field& map, std::string_view key) {
   return map;
 }
 
-// A number for a message, to 6 significant digits.
-std::string approx(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
-
 // Pre-flight: every initial contact and every gait's target contact within its finger's
 // reach (placement.h: a posture the placement allows reaches the contact, and for a gait
 // its whole approach), and no gait's target on a contact known to be held by another
@@ -952,7 +944,8 @@ void Loader::check_initial_interference(const Scenario& s, const Field& initial)
   }
   const bool roll_first = !s.phases.empty() && std::holds_alternative<RollPhase>(s.phases.front());
   if (roll_first && c.clearance <= s.model.clearance_threshold) {
-    fail(initial, c.closest + " are " + approx(c.clearance) + " apart, at or below " +
+    fail(initial, c.closest + " are " + format_significant(c.clearance, 6) +
+                      " apart, at or below " +
                       "clearance_threshold " + format_double(s.model.clearance_threshold) +
                       " where the first roll starts");
   }

@@ -25,12 +25,6 @@ namespace {
 
 constexpr double kPi = kTwoPi / 2.0;
 
-// A number for a message, to 4 significant digits.
-std::string approx(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", x);
-  return text;
-}
 
 // One phase of a run, from a given state into a given trajectory.
 class Runner {
@@ -232,8 +226,8 @@ class Runner {
       if (cause.empty() && r.status == StepStatus::stop_time) cause = "end";
     }
     traj_.events.push_back({state_.t, phase_, cause});
-    traj_.phases.back().t_end = state_.t;
     PhaseRecord& rec = traj_.phases.back();
+    rec.t_end = state_.t;
     rec.stopped_by = cause;
     rec.rotation = state_.X_WO.theta - motion.X_WO0.theta;
     rec.translation =
@@ -251,9 +245,9 @@ class Runner {
               ? traj_.rows[traj_.rows.size() - 2].epsilon
               : g0.epsilon;
       why = "contacts " + contact_list(state_, touching) + " are no longer force-closure (ε was " +
-            approx(eps_before) + ")";
+            format_significant(eps_before, 4) + ")";
     } else if (cause.starts_with("clearance")) {
-      why = "clearance " + last_closest_ + " " + approx(traj_.rows.back().clearance);
+      why = "clearance " + last_closest_ + " " + format_significant(traj_.rows.back().clearance, 4);
     } else {
       kind = FailureKind::joint_limit;
       why = cause.substr(std::string_view("joint_limit: ").size()) + " reached its limit";

@@ -2,7 +2,11 @@
 // exactly as `fingergait run plan.yaml` runs it; no plan: exit 4 with one line and
 // partial.yaml; --no-run; the same task, the same plan.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <filesystem>
 #include <fstream>
@@ -16,6 +20,7 @@ namespace fingergait {
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::count_lines;
 using test_support::ProcessResult;
 using test_support::read_file;
 using test_support::run_process;
@@ -23,18 +28,9 @@ using test_support::run_process;
 const fs::path kTasks =
     (fs::path(__FILE__).parent_path() / "../../scenarios/tasks").lexically_normal();
 
+// A fresh scratch directory for one test.
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("fingergait_plan_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-int count_lines(const std::string& s) {
-  int n = 0;
-  for (const char c : s) n += c == '\n';
-  return n;
+  return test_support::scratch_directory("plan_" + name);
 }
 
 TEST(PlanCommand, WritesAPlanThatRunReplaysByteForByte) {
@@ -103,6 +99,36 @@ TEST(PlanCommand, NoPlanExits4WithOneLineAndThePartialPlan) {
   const nlohmann::json j = nlohmann::json::parse(read_file(out / "plan.json"));
   EXPECT_FALSE(j["found"].get<bool>());
   EXPECT_NE(j["blocked_by"].get<std::string>().find("not force-closure"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// SIGINT during the search: exit 130 with one line, and --out left as it was (here: absent),
+// with no staging directory behind.
+TEST(PlanCommand, SigintLeavesOutAsItWas) {
+  const fs::path dir = scratch("sigint");
+  const fs::path out = dir / "out";
+  const test_support::StartedProcess child = test_support::start_process(
+      FINGERGAIT_EXE,
+      {"plan", (kTasks / "ellipse_rotate_120.yaml").string(), "--out", out.string()}, dir);
+  ASSERT_GT(child.pid, 0);
+  // The staging directory appears once the task is loaded and the search begins.
+  const auto staged = [&] {
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().filename().string().find(".tmp-") != std::string::npos) return true;
+    return false;
+  };
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!staged() && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(staged());
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_EQ(::kill(child.pid, SIGINT), 0);
+  const ProcessResult r = test_support::finish_process(child, 120.0);
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("interrupted by SIGINT during the search"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(staged());
   fs::remove_all(dir);
 }
 

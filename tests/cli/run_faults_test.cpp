@@ -24,6 +24,7 @@ namespace fingergait {
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::count_lines;
 using test_support::ProcessResult;
 using test_support::read_file;
 using test_support::run_process;
@@ -32,11 +33,7 @@ const fs::path kScenarios = (fs::path(__FILE__).parent_path() / "../../scenarios
 
 // A fresh scratch directory for one test.
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("fingergait_faults_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return test_support::scratch_directory("faults_" + name);
 }
 
 // scenarios/circle_roll.yaml with text appended (YAML: later top-level keys are new keys).
@@ -62,11 +59,6 @@ std::vector<std::string> leftovers(const fs::path& dir) {
   return out;
 }
 
-int count_lines(const std::string& s) {
-  int n = 0;
-  for (const char c : s) n += c == '\n';
-  return n;
-}
 
 // The kept outputs of a run that stopped early: trajectory.csv reads back (every row
 // complete, finite, times non-decreasing) and summary.json's failure matches its last row.

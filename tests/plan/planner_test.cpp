@@ -143,6 +143,18 @@ TEST(Planner, AGraspThatDoesNotHoldHasNoPlan) {
   EXPECT_NO_THROW(sim::parse_scenario(sim::scenario_to_yaml(r.scenario), "partial.yaml"));
 }
 
+// Rolls turn the object about its origin: a goal that also displaces it has no plan (and
+// never a plan that ignores the displacement).
+TEST(Planner, AGoalTranslationHasNoPlanYet) {
+  sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  task.goal.translation = Vec2(0.5, 0.0);
+  const PlanResult r = plan(task);
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.stats.blocked_by.find("goal.translation is not planned for"), std::string::npos)
+      << r.stats.blocked_by;
+  EXPECT_NO_THROW(sim::parse_scenario(sim::scenario_to_yaml(r.scenario), "partial.yaml"));
+}
+
 TEST(Planner, TheBudgetEndsTheSearch) {
   sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
   task.planner.budget = 50;

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -85,6 +86,18 @@ ProcessResult run_process(const std::string& exe, const std::vector<std::string>
                           const std::filesystem::path& scratch_dir,
                           const std::filesystem::path& input) {
   return finish_process(start_process(exe, args, scratch_dir, input));
+}
+
+std::filesystem::path scratch_directory(const std::string& name) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() /
+                                  ("fingergait_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+int count_lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
 }  // namespace fingergait::test_support

@@ -37,4 +37,10 @@ ProcessResult run_process(const std::string& exe, const std::vector<std::string>
 // The whole file as bytes ("" when it cannot be read).
 std::string read_file(const std::filesystem::path& path);
 
+// A fresh, empty scratch directory for one test: TMP/fingergait_NAME_PID.
+std::filesystem::path scratch_directory(const std::string& name);
+
+// The number of lines of a program's output ('\n' characters).
+int count_lines(const std::string& text);
+
 }  // namespace fingergait::test_support

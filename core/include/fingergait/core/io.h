@@ -35,5 +35,7 @@ ReadStatus read_bounded(const std::filesystem::path& path, std::size_t max_bytes
 
 // The shortest decimal string that reads back as the same double (std::to_chars).
 std::string format_double(double x);
+// x to `digits` significant digits (printf's %g), for messages: "0.004", "58.03", "1e-05".
+std::string format_significant(double x, int digits);
 
 }  // namespace fingergait
