@@ -7,7 +7,8 @@
 // (V_WO = (±1, 0): the rotation angle α is the independent variable), the finger's joints
 // and contact parameter follow
 //   d(q, u)/dα = rolling_rates(finger, q, curve, u, X_WO(α), V_WO, 0),
-// integrated here by classical RK4 in steps of `step` rad up to `reach_max`. The roll ends
+// integrated here by classical RK4 in steps of `step` rad up to min(|rotation|, reach_max),
+// the last step shortened to end there exactly. The roll ends
 // at the last step before the finger's clearance (InterferenceChecker::check_finger: its
 // links against the object, its bodies against the other fingers as they stand) falls to
 // `threshold`, a joint leaves its limits, or the rates meet a singularity
@@ -23,8 +24,9 @@
 namespace fingergait::plan {
 
 struct FingerRollPath {
-  double reach = 0.0;      // rad of rotation reached, a multiple of step, ≥ 0
-  std::vector<double> u;   // the contact parameter after each step
+  double reach = 0.0;         // rad of rotation reached, ≥ 0: alpha.back(), or 0
+  std::vector<double> alpha;  // the rotation (rad, ≥ 0) after each step
+  std::vector<double> u;      // the contact parameter after each step
 };
 
 // Finger f of state s rolls from posture q0 at contact u0 while the object turns by up to

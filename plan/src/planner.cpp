@@ -7,7 +7,9 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <memory>
 #include <numbers>
+#include <queue>
 #include <utility>
 
 #include "fingergait/core/error.h"
@@ -39,12 +41,16 @@ constexpr int kCandidates = 8;
 constexpr int kMaxGaits = 3;
 constexpr std::size_t kKeptPerLevel = 60;
 // The look-ahead's step and reach (rad of rotation).
-constexpr double kHorizonStep = 3.0 * kDeg;
+constexpr double kHorizonStep = 6.0 * kDeg;
 constexpr double kHorizonMax = 60.0 * kDeg;
-// The margins tried, best first: a plan whose every row keeps ε at or above the first that
-// succeeds is returned (each bounded below by planner.min_epsilon).
-constexpr double kMarginTargets[] = {0.06, 0.045, 0.035, 0.031, 0.02, 0.01, 0.0};
-constexpr double kFirstTarget = 0.02;
+// The margins tried, best first, from the first at most kStartFraction of the initial
+// grasp's ε (a plan's least ε is at most the initial one, and its gaits lose some): a plan
+// whose every row keeps ε at or above the first that succeeds is returned. 0.031 is twice
+// the least ε of the hand-written example of the paper's task (0.0155).
+constexpr double kMarginTargets[] = {0.2, 0.1, 0.06, 0.045, 0.031, 0.02, 0.01};
+constexpr double kStartFraction = 0.9;
+// A chosen initial grasp's pair has at least this ε when one can.
+constexpr double kInitialPairEpsilon = 0.02;
 // The gaits and rolls the plan is made of.
 constexpr double kGaitDuration = 0.5;
 constexpr double kLift = 0.3;
@@ -52,6 +58,7 @@ constexpr int kGaitSamples = 10;
 constexpr double kRollRate = 24.0 * kDeg;  // rad per second of roll duration
 // The rotation a roll is expected to reach, for the search's estimate of the stages left.
 constexpr double kExpectedRoll = 24.0 * kDeg;
+constexpr double kGreed = 1.0;
 // A roll is also offered cut at these fractions of the rotation its event allows, since
 // the furthest roll can leave the object where no re-grasp is possible.
 constexpr double kRollCuts[] = {1.0, 0.7, 0.45};
@@ -135,34 +142,22 @@ class Search {
     Node furthest;
     furthest.state = initial;
     std::string blocked = "no stage could be simulated";
-    // The margin targets, anytime: first kFirstTarget; from a plan, ever higher targets
-    // while they succeed; without one, ever lower. Each at least planner.min_epsilon, and
-    // each search gets at most half of what is left of the budget (all of it for the
-    // last), so that a failing one cannot starve the next.
+    // The margin targets, best first (planner.h): the ladder's values up to kStartFraction of
+    // the initial grasp's ε and down to planner.min_epsilon, which is the last target. The
+    // first target that gives a plan ends the search; each search gets at most half of the
+    // budget left (all of it for the last), so that a failing one cannot starve the next.
     const double root_eps = sim::grasp_report(model_, initial).epsilon;
-    std::vector<double> up, down;
-    for (const double t : kMarginTargets) {
-      if (t > kFirstTarget && t <= root_eps) up.insert(up.begin(), t);
-      if (t < kFirstTarget) down.push_back(t);
-    }
-    std::optional<double> target = std::max(std::min(kFirstTarget, root_eps), task_.planner.min_epsilon);
-    std::size_t next_up = 0, next_down = 0;
-    while (target && !out_of_budget() && !stopped_) {
-      target_ = *target;
-      const bool last = best_plan ? next_up + 1 >= up.size() : next_down + 1 >= down.size();
+    const double floor = task_.planner.min_epsilon;
+    std::vector<double> targets;
+    for (const double t : kMarginTargets)
+      if (t <= kStartFraction * root_eps && t > floor) targets.push_back(t);
+    targets.push_back(floor);
+    for (std::size_t k = 0; k < targets.size() && !best_plan && !out_of_budget() && !stopped_;
+         ++k) {
+      target_ = targets[k];
       const long left = task_.planner.budget - rows_;
-      const long limit = rows_ + (last ? left : std::max(1L, left / 2));
-      std::optional<Node> found = search(initial, limit, furthest, blocked);
-      if (found && (!best_plan || better(*found, *best_plan))) best_plan = found;
-      // The next target.
-      target.reset();
-      if (best_plan && found) {
-        while (next_up < up.size() && up[next_up] <= best_plan->min_epsilon) ++next_up;
-        if (next_up < up.size()) target = up[next_up++];
-      } else if (!best_plan) {
-        while (next_down < down.size() && down[next_down] < task_.planner.min_epsilon) ++next_down;
-        if (next_down < down.size()) target = down[next_down++];
-      }
+      const long limit = rows_ + (k + 1 == targets.size() ? left : std::max(1L, left / 2));
+      best_plan = search(initial, limit, furthest, blocked);
     }
 
     PlanResult result;
@@ -181,41 +176,113 @@ class Search {
   }
 
  private:
+  // An entry of the open list, simulated only when it is taken (lazy): a node to expand, a
+  // re-grasp from a node with the roll after it, or a roll cut short after a re-grasp.
+  struct Entry {
+    enum class Kind { expand, regrasp, cut };
+    Kind kind = Kind::expand;
+    double f = 0.0;       // the stages expected in all
+    double margin = 0.0;  // ties: the larger first
+    long order = 0;       // then the earlier
+    std::shared_ptr<const Node> node;  // expand: the node; regrasp: the parent; cut: the node
+                                       // after the re-grasp
+    Regrasp regrasp;                   // regrasp
+    double rotation = 0.0;             // cut: the roll's rotation
+  };
+  struct Later {
+    bool operator()(const Entry& a, const Entry& b) const {
+      if (a.f != b.f) return a.f > b.f;
+      if (a.margin != b.margin) return a.margin < b.margin;
+      return a.order > b.order;
+    }
+  };
+  using Open = std::priority_queue<Entry, std::vector<Entry>, Later>;
+
   // One best-first search at margin target_, until a plan, an empty open list or `limit`
-  // simulated rows: the open node with the fewest stages expected in all first, ties to the
-  // larger margin; the expansion order breaks the remaining ties, so it is deterministic.
+  // simulated rows: the entry with the fewest stages expected in all first (the estimate of
+  // a re-grasp from its look-ahead), ties to the larger margin, then to the earlier entry,
+  // so it is deterministic.
   std::optional<Node> search(const State& initial, long limit, Node& furthest,
                              std::string& blocked) {
-    Node root;
-    root.state = initial;
-    root.min_epsilon = sim::grasp_report(model_, initial).epsilon;
-    if (root.min_epsilon < target_) return std::nullopt;
-    std::vector<Node> open{root};
+    auto root = std::make_shared<Node>();
+    root->state = initial;
+    root->min_epsilon = sim::grasp_report(model_, initial).epsilon;
+    if (root->min_epsilon < target_) return std::nullopt;
+    Open open;
+    long order = 0;
     // Nodes already met, by what matters for what can follow: the rotation reached (to
     // 0.25°), the touching fingers and their contacts (to 1°).
-    std::set<std::string> seen{key_of(root)};
+    std::set<std::string> seen{key_of(*root)};
     std::optional<Node> plan;
-    while (!open.empty() && rows_ < limit && !check_stop()) {
-      const auto best = std::min_element(open.begin(), open.end(), [&](const Node& a, const Node& b) {
-        const double fa = expected_stages(a), fb = expected_stages(b);
-        if (fa != fb) return fa < fb;
-        return a.min_epsilon > b.min_epsilon;
-      });
-      const Node node = *best;
-      open.erase(best);
-      std::vector<Node> children;
-      expand(node, children, blocked);
-      for (Node& c : children) {
-        if (std::abs(c.rotation) > std::abs(furthest.rotation)) furthest = c;
-        if (reached(c)) {
-          if (!plan || better(c, *plan)) plan = c;
-        } else if (static_cast<int>(c.stages.size()) + 2 <= task_.planner.max_stages &&
-                   seen.insert(key_of(c)).second) {
-          open.push_back(std::move(c));
+    const auto push = [&](Entry e) {
+      e.order = order++;
+      open.push(std::move(e));
+    };
+    // A node after a roll: the plan, or a node to expand.
+    const auto arrive = [&](Node c) {
+      if (std::abs(c.rotation) > std::abs(furthest.rotation)) furthest = c;
+      if (reached(c)) {
+        if (!plan || better(c, *plan)) plan = std::move(c);
+        return;
+      }
+      if (static_cast<int>(c.stages.size()) + 2 > task_.planner.max_stages ||
+          !seen.insert(key_of(c)).second)
+        return;
+      Entry e;
+      e.f = expected_stages(c, 0.0);
+      e.margin = c.min_epsilon;
+      e.node = std::make_shared<const Node>(std::move(c));
+      push(std::move(e));
+    };
+    {
+      Entry e;
+      e.f = expected_stages(*root, 0.0);
+      e.margin = root->min_epsilon;
+      e.node = root;
+      push(std::move(e));
+    }
+    while (!open.empty() && rows_ < limit && !plan && !check_stop()) {
+      const Entry e = open.top();
+      open.pop();
+      switch (e.kind) {
+        case Entry::Kind::expand:
+          expand(e.node, blocked, [&](Entry x) { push(std::move(x)); });
+          break;
+        case Entry::Kind::regrasp: {
+          std::optional<Node> after = regrasp(*e.node, e.regrasp, blocked);
+          if (!after) break;
+          const int index = static_cast<int>(after->phases.size());
+          std::optional<RollOutcome> roll = roll_from(after->state, after->rotation, index);
+          if (!roll) break;
+          const double reached = roll->sim.trajectory.phases.back().rotation;
+          Node c = *after;
+          add_roll(c, *roll, index);
+          arrive(std::move(c));
+          // The same roll cut short, for later.
+          auto shared = std::make_shared<const Node>(std::move(*after));
+          for (const double fraction : kRollCuts) {
+            if (fraction == 1.0 || std::abs(reached * fraction) < 3.0 * kDeg) continue;
+            Entry cut;
+            cut.kind = Entry::Kind::cut;
+            cut.rotation = reached * fraction;
+            cut.f = expected_stages(*shared, cut.rotation) + 1.0;
+            cut.margin = shared->min_epsilon;
+            cut.node = shared;
+            push(std::move(cut));
+          }
+          break;
+        }
+        case Entry::Kind::cut: {
+          const int index = static_cast<int>(e.node->phases.size());
+          if (std::optional<RollOutcome> roll = cut_roll(e.node->state, e.rotation, index)) {
+            Node c = *e.node;
+            add_roll(c, *roll, index);
+            arrive(std::move(c));
+          }
+          break;
         }
       }
       report();
-      if (plan) break;
     }
     return plan;
   }
@@ -250,11 +317,16 @@ class Search {
   // steps are reported apart (their number is bounded by the expansions').
   bool out_of_budget() const { return rows_ >= task_.planner.budget; }
 
-  // The stages so far plus those the rest should take: a re-grasp and a roll per
-  // kExpectedRoll of the remaining rotation.
-  double expected_stages(const Node& n) const {
-    const double remaining = std::abs(task_.goal.rotation - n.rotation);
-    return static_cast<double>(n.stages.size()) + 2.0 * remaining / kExpectedRoll;
+  // The stages a rotation still to turn should take: a re-grasp and a roll per
+  // kExpectedRoll, weighted by kGreed (> 1: the search prefers progress to few stages).
+  static double stages_left(double rotation) {
+    return kGreed * 2.0 * std::max(0.0, rotation) / kExpectedRoll;
+  }
+
+  // The stages of n, plus a roll of `rolled` more, plus those the rest should take.
+  double expected_stages(const Node& n, double rolled) const {
+    return static_cast<double>(n.stages.size()) +
+           stages_left(std::abs(task_.goal.rotation - n.rotation) - std::abs(rolled));
   }
 
   void report() const {
@@ -365,20 +437,6 @@ class Search {
     return RollOutcome{cut, std::move(again)};
   }
 
-  // The roll from `s` (roll_from) and the same roll cut at kRollCuts of its rotation.
-  std::vector<RollOutcome> rolls_from(const State& s, double done, int index) {
-    std::vector<RollOutcome> out;
-    std::optional<RollOutcome> full = roll_from(s, done, index);
-    if (!full) return out;
-    const double reached = full->sim.trajectory.phases.back().rotation;
-    out.push_back(std::move(*full));
-    for (const double fraction : kRollCuts) {
-      if (fraction == 1.0 || std::abs(reached * fraction) < 3.0 * kDeg) continue;
-      if (auto c = cut_roll(s, reached * fraction, index)) out.push_back(std::move(*c));
-    }
-    return out;
-  }
-
   // The least ε and clearance of a trajectory's rows.
   static std::pair<double, double> margins(const sim::Trajectory& tr) {
     double eps = kInf, clear = kInf;
@@ -443,6 +501,7 @@ class Search {
   // A finger's look-ahead roll (finger_roll.h), with the placement it was judged in.
   struct FingerRoll {
     double reach = 0.0;             // rad of rotation, ≥ 0
+    std::vector<double> alpha;      // the rotation after each step
     std::vector<double> u;          // u after each step
     std::optional<sim::FingerPlacement> placement;  // the posture asked for (moved fingers)
   };
@@ -451,7 +510,7 @@ class Search {
     const FingerRollPath path = roll_alone(model_, runner_.checker(), s, f, q0, c0.u, remaining,
                                            kHorizonStep, kHorizonMax, model_.clearance_threshold);
     horizon_steps_ += static_cast<long>(path.u.size());
-    return FingerRoll{path.reach, path.u, std::nullopt};
+    return FingerRoll{path.reach, path.alpha, path.u, std::nullopt};
   }
 
   // A finger's roll where it stands (memoised per node).
@@ -517,18 +576,24 @@ class Search {
       reach = std::min(reach, rolls[i]->reach);
     }
     if (!std::isfinite(reach)) return 0.0;
-    // Force closure along the way, every step.
-    const int steps = static_cast<int>(std::floor(reach / kHorizonStep + 1e-9));
-    int ok = 0;
-    for (int k = 0; k < steps; ++k) {
+    // Force closure along the way, every step (the fingers' rolls share their steps).
+    std::size_t steps = std::numeric_limits<std::size_t>::max();
+    const std::vector<double>* alpha = nullptr;
+    for (std::size_t i = 0; i < down.size(); ++i)
+      if (down[i] && rolls[i]->u.size() < steps) {
+        steps = rolls[i]->u.size();
+        alpha = &rolls[i]->alpha;
+      }
+    double ok = 0.0;
+    for (std::size_t k = 0; k < steps; ++k) {
       std::vector<double> u;
       for (std::size_t i = 0; i < down.size(); ++i)
-        if (down[i]) u.push_back(rolls[i]->u[static_cast<std::size_t>(k)]);
+        if (down[i]) u.push_back(rolls[i]->u[k]);
       const double e = epsilon_of(u);
       if (e < target_ || e <= 0.0) break;
-      ok = k + 1;
+      ok = (*alpha)[k];
     }
-    return ok * kHorizonStep;
+    return ok;
   }
 
   // The re-grasps of node n (planner.h, step 2): sequences of up to kMaxGaits single-finger
@@ -542,7 +607,6 @@ class Search {
     const std::size_t nf = s.contacts.size();
     std::vector<std::vector<double>> cand(nf);
     for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
-
     // A grasp under construction: each finger's contact (nullopt: in the air).
     struct Partial {
       std::vector<std::optional<double>> u;
@@ -624,79 +688,74 @@ class Search {
     return out;
   }
 
-  // Expands n: its re-grasps (or, at the root, a roll straight away), each with the roll
-  // after it, simulated; the children go to `children`.
-  void expand(const Node& n, std::vector<Node>& children, std::string& blocked) {
-    const int index = static_cast<int>(n.phases.size());
-    // At the root, the roll with the initial grasp.
-    if (n.phases.empty()) {
-      if (check_stop()) return;
-      for (const RollOutcome& roll : rolls_from(n.state, n.rotation, index)) {
-        Node c = n;
-        add_roll(c, roll, index);
-        children.push_back(std::move(c));
-      }
-    }
-    // Re-grasps, predicted cheaply, then ranked by the roll after them.
-    std::vector<Regrasp> options = regrasps(n);
-    if (options.empty()) {
-      blocked = "no re-grasp keeps ε ≥ " + format_double(target_) + " at " +
-                format_double(n.rotation / kDeg) + "°";
-      return;
-    }
-    // The look-ahead for every option (memoised per finger and contact).
+  // Expands n: its re-grasps (at the root also the roll straight away), ranked by the
+  // look-ahead; the best kCandidates of them (at most two of a kind, "place 3, move 1,
+  // park 3", …) go to the open list, each estimated from its look-ahead's reach.
+  template <class Push>
+  void expand(const std::shared_ptr<const Node>& n, std::string& blocked, Push push) {
+    const double remaining = task_.goal.rotation - n->rotation;
     in_place_.clear();
     placed_.clear();
-    const double remaining = task_.goal.rotation - n.rotation;
+    std::vector<Regrasp> options = regrasps(*n);
+    if (options.empty())
+      blocked = "no re-grasp keeps ε ≥ " + format_double(target_) + " at " +
+                format_double(n->rotation / kDeg) + "°";
+    if (n->phases.empty()) options.insert(options.begin(), Regrasp{});
     std::vector<Regrasp> scored;
     for (Regrasp& r : options) {
       if (check_stop()) return;
-      r.score = look_ahead(n.state, r, remaining);
-      if (r.score <= 0.0) continue;
-      scored.push_back(r);
+      r.score = look_ahead(n->state, r, remaining);
+      if (r.score > 0.0) scored.push_back(r);
     }
     // By the look-ahead's reach; ties to the larger margin (the options come by margin).
     std::stable_sort(scored.begin(), scored.end(),
                      [](const Regrasp& a, const Regrasp& b) { return a.score > b.score; });
-    // The real gaits and roll for the best of them.
     int kept = 0;
     std::map<std::string, int> per_kind;
-    for (const Regrasp& r : scored) {
-      if (kept >= kCandidates || check_stop() || out_of_budget()) break;
-      // At most two of a kind ("place 3, move 1, park 3", …) among the simulated ones.
+    for (Regrasp& r : scored) {
+      if (kept >= kCandidates) break;
       if (++per_kind[r.words] > 2) continue;
-      std::vector<Phase> gaits(r.gaits.begin(), r.gaits.end());
-      Simulated g = simulate(n.state, gaits, index);
-      if (g.failure) {
-        blocked = std::string(g.failure->what());
-        continue;
-      }
-      const int roll_index = index + static_cast<int>(gaits.size());
-      const std::vector<RollOutcome> rolls = rolls_from(g.state, n.rotation, roll_index);
-      if (rolls.empty()) continue;
-      Node c = n;
-      const auto [eps, clear] = margins(g.trajectory);
-      c.phases.insert(c.phases.end(), gaits.begin(), gaits.end());
-      c.state = g.state;
-      c.min_epsilon = std::min(c.min_epsilon, eps);
-      c.min_clearance = std::min(c.min_clearance, clear);
-      c.gaits += static_cast<int>(gaits.size());
-      StageRecord stage;
-      stage.kind = "regrasp";
-      stage.first_phase = index;
-      stage.last_phase = roll_index - 1;
-      stage.ended_by = r.words;
-      stage.modes = modes_of(model_, g.state);
-      stage.min_epsilon = eps;
-      stage.min_clearance = clear;
-      c.stages.push_back(stage);
-      for (const RollOutcome& roll : rolls) {
-        Node child = c;
-        add_roll(child, roll, roll_index);
-        children.push_back(std::move(child));
-      }
+      Entry e;
+      e.kind = Entry::Kind::regrasp;
+      e.f = static_cast<double>(n->stages.size()) + (r.gaits.empty() ? 1.0 : 2.0) +
+            stages_left(std::abs(remaining) - r.score);
+      e.margin = r.gaits.empty() ? n->min_epsilon : std::min(n->min_epsilon, r.margin);
+      e.node = n;
+      e.regrasp = std::move(r);
+      push(std::move(e));
       ++kept;
     }
+  }
+
+  // The gaits of re-grasp r from node n, simulated: the node they lead to (no roll yet), or
+  // nullopt when a gait fails (`blocked` says why).
+  std::optional<Node> regrasp(const Node& n, const Regrasp& r, std::string& blocked) {
+    if (r.gaits.empty()) return n;
+    const int index = static_cast<int>(n.phases.size());
+    std::vector<Phase> gaits(r.gaits.begin(), r.gaits.end());
+    Simulated g = simulate(n.state, gaits, index);
+    if (g.failure) {
+      blocked = std::string(g.failure->what());
+      return std::nullopt;
+    }
+    Node c = n;
+    const auto [eps, clear] = margins(g.trajectory);
+    if (eps < target_) return std::nullopt;
+    c.phases.insert(c.phases.end(), gaits.begin(), gaits.end());
+    c.state = g.state;
+    c.min_epsilon = std::min(c.min_epsilon, eps);
+    c.min_clearance = std::min(c.min_clearance, clear);
+    c.gaits += static_cast<int>(gaits.size());
+    StageRecord stage;
+    stage.kind = "regrasp";
+    stage.first_phase = index;
+    stage.last_phase = index + static_cast<int>(gaits.size()) - 1;
+    stage.ended_by = r.words;
+    stage.modes = modes_of(model_, g.state);
+    stage.min_epsilon = eps;
+    stage.min_clearance = clear;
+    c.stages.push_back(stage);
+    return c;
   }
 
   void add_roll(Node& c, const RollOutcome& roll, int index) {
@@ -743,7 +802,7 @@ class Search {
     double best_reach = -1.0, best_eps = 0.0;
     std::optional<std::vector<sim::FingerPlacement>> best;
     // Pairs with ε at least the first margin target first; any force-closure pair else.
-    for (const double floor : {std::max(kFirstTarget, task_.planner.min_epsilon), task_.planner.min_epsilon})
+    for (const double floor : {std::max(kInitialPairEpsilon, task_.planner.min_epsilon), task_.planner.min_epsilon})
     for (std::size_t a = 0; a < nf && !best; ++a)
       for (std::size_t b = a + 1; b < nf; ++b)
         for (const double ua : cand[static_cast<int>(a)])
@@ -761,7 +820,7 @@ class Search {
             const std::size_t steps = std::min(ra.u.size(), rb.u.size());
             std::size_t ok = 0;
             while (ok < steps && epsilon_of({ra.u[ok], rb.u[ok]}) > 0.0) ++ok;
-            const double reach = static_cast<double>(ok) * kHorizonStep;
+            const double reach = ok == 0 ? 0.0 : (ra.u.size() <= rb.u.size() ? ra : rb).alpha[ok - 1];
             if (reach < best_reach || (reach == best_reach && eps <= best_eps)) continue;
             // Both placed: clear of each other and of the parked fingers.
             std::vector<sim::FingerPlacement> placements(nf);

@@ -20,14 +20,6 @@ bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y())
 
 bool finite(const Pose2& X) { return finite(X.p) && std::isfinite(X.theta); }
 
-// A Box2D proxy with its own vertex storage (b2DistanceProxy keeps a pointer) and the
-// transform of the shape relative to the shifted origin.
-struct Proxy {
-  std::array<b2Vec2, b2_maxPolygonVertices> vertices{};
-  b2DistanceProxy proxy;
-  b2Transform xf;
-};
-
 void validate(const ConvexPolygon& poly) {
   const std::size_t n = poly.p_BV.size();
   if (n < 3 || n > static_cast<std::size_t>(b2_maxPolygonVertices)) {
@@ -54,47 +46,75 @@ void validate(const Disk& disk) {
   if (!(disk.radius > 0.0)) throw InputError("clearance: disk radius must be positive");
 }
 
-const Pose2& pose_of(const ConvexShape& s) {
-  return std::visit([](const auto& shape) -> const Pose2& { return shape.X_WB; }, s);
-}
+}  // namespace
 
-// Fills a proxy for shape s, its transform taken relative to the point `origin` in W.
-void make_proxy(const ConvexShape& s, const Vec2& origin, Proxy& out) {
-  const Pose2& X_WB = pose_of(s);
-  const Vec2 p = X_WB.p - origin;
-  out.xf.Set(b2Vec2(static_cast<float>(p.x()), static_cast<float>(p.y())),
-             static_cast<float>(X_WB.theta));
-  if (const auto* poly = std::get_if<ConvexPolygon>(&s)) {
+PreparedShape::PreparedShape(const ConvexShape& shape) {
+  if (const auto* poly = std::get_if<ConvexPolygon>(&shape)) {
     validate(*poly);
     for (std::size_t i = 0; i < poly->p_BV.size(); ++i) {
-      out.vertices[i] = b2Vec2(static_cast<float>(poly->p_BV[i].x()),
-                               static_cast<float>(poly->p_BV[i].y()));
+      vertices_[2 * i] = static_cast<float>(poly->p_BV[i].x());
+      vertices_[2 * i + 1] = static_cast<float>(poly->p_BV[i].y());
     }
-    out.proxy.Set(out.vertices.data(), static_cast<int32>(poly->p_BV.size()), 0.0f);
+    count_ = static_cast<int>(poly->p_BV.size());
+    set_pose(poly->X_WB);
   } else {
-    const Disk& disk = std::get<Disk>(s);
-    validate(disk);
-    out.vertices[0] = b2Vec2(static_cast<float>(disk.p_BC.x()), static_cast<float>(disk.p_BC.y()));
-    out.proxy.Set(out.vertices.data(), 1, static_cast<float>(disk.radius));
+    const Disk& d = std::get<Disk>(shape);
+    validate(d);
+    *this = disk(d.p_BC, d.radius, d.X_WB);
   }
 }
 
-}  // namespace
+PreparedShape PreparedShape::box(double hx, double hy, const Pose2& X_WB) {
+  if (!(hx > 0.0) || !(hy > 0.0) || !std::isfinite(hx) || !std::isfinite(hy)) {
+    throw InputError("make_box: half-extents must be positive and finite");
+  }
+  if (!finite(X_WB)) throw InputError("clearance: non-finite polygon pose");
+  PreparedShape s;
+  const float x = static_cast<float>(hx);
+  const float y = static_cast<float>(hy);
+  s.vertices_ = {-x, -y, x, -y, x, y, -x, y};
+  s.count_ = 4;
+  s.set_pose(X_WB);
+  return s;
+}
 
-DistanceResult distance(const ConvexShape& a, const ConvexShape& b) {
-  // Build both proxies about a's origin, so float sees small coordinates.
-  const Vec2 origin = pose_of(a).p;
-  Proxy pa;
-  Proxy pb;
-  make_proxy(a, origin, pa);
-  make_proxy(b, origin, pb);
+PreparedShape PreparedShape::disk(const Vec2& p_BC, double radius, const Pose2& X_WB) {
+  validate(Disk{p_BC, radius, X_WB});
+  PreparedShape s;
+  s.vertices_[0] = static_cast<float>(p_BC.x());
+  s.vertices_[1] = static_cast<float>(p_BC.y());
+  s.count_ = 1;
+  s.radius_ = static_cast<float>(radius);
+  s.set_pose(X_WB);
+  return s;
+}
 
-  // GJK with the radii (a disk is a point with a radius).
+void PreparedShape::set_pose(const Pose2& X_WB) {
+  X_WB_ = X_WB;
+  b2Rot q;
+  q.Set(static_cast<float>(X_WB.theta));
+  sin_ = q.s;
+  cos_ = q.c;
+}
+
+DistanceResult distance(const PreparedShape& a, const PreparedShape& b) {
+  // Both proxies about a's origin, so float sees small coordinates.
+  const Vec2 origin = a.X_WB_.p;
+  std::array<b2Vec2, b2_maxPolygonVertices> va;
+  std::array<b2Vec2, b2_maxPolygonVertices> vb;
   b2DistanceInput input;
-  input.proxyA = pa.proxy;
-  input.proxyB = pb.proxy;
-  input.transformA = pa.xf;
-  input.transformB = pb.xf;
+  const auto fill = [&](const PreparedShape& s, std::array<b2Vec2, b2_maxPolygonVertices>& v,
+                        b2DistanceProxy& proxy, b2Transform& xf) {
+    for (int i = 0; i < s.count_; ++i) v[i] = b2Vec2(s.vertices_[2 * i], s.vertices_[2 * i + 1]);
+    proxy.Set(v.data(), s.count_, s.radius_);
+    const Vec2 p = s.X_WB_.p - origin;
+    xf.p = b2Vec2(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    xf.q.s = s.sin_;
+    xf.q.c = s.cos_;
+  };
+  fill(a, va, input.proxyA, input.transformA);
+  fill(b, vb, input.proxyB, input.transformB);
+  // GJK with the radii (a disk is a point with a radius).
   input.useRadii = true;
   b2SimplexCache cache;
   cache.count = 0;
@@ -110,6 +130,10 @@ DistanceResult distance(const ConvexShape& a, const ConvexShape& b) {
   r.p_WB = origin + Vec2(output.pointB.x, output.pointB.y);
   r.iterations = output.iterations;
   return r;
+}
+
+DistanceResult distance(const ConvexShape& a, const ConvexShape& b) {
+  return distance(PreparedShape(a), PreparedShape(b));
 }
 
 double clearance(const ConvexShape& a, const ConvexShape& b) { return distance(a, b).distance; }

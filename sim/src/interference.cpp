@@ -156,7 +156,7 @@ void bounding_circle(const std::vector<Vec2>& pts, Vec2& c, double& r) {
 // and, for the tip, its radius (so |point_a − point_b| − radius_a − radius_b bounds the
 // distance from above).
 struct Body {
-  ConvexShape shape;
+  PreparedShape shape;
   Vec2 centre = Vec2::Zero();  // of the bounding circle; inside the body
   double bound = 0.0;          // bounding circle radius
   double radius = 0.0;         // disk radius, 0 for a link
@@ -272,7 +272,7 @@ InterferenceChecker::InterferenceChecker(const Model& model, InterferenceSetting
       for (const Vec2& p : poly.p_BV) mean += p;
       cap_circle_.push_back(circle);
       cap_inner_point_.push_back(mean / static_cast<double>(m));
-      caps_.emplace_back(poly);
+      caps_.emplace_back(ConvexShape(poly));
       ++boundary_count_;
     }
     pieces_.push_back(std::move(poly));
@@ -398,12 +398,12 @@ ClearanceReport InterferenceChecker::run(int only, const Pose2& X_WO,
       const Vec2 mid_O = transform(X_OW, 0.5 * (k.joints[j] + k.joints[j + 1]));
       const double hx = 0.5 * fm.links[j];
       const double hy = 0.5 * fm.link_width;
-      bodies.push_back(Body{make_box(hx, hy, Pose2{mid_O, k.phi[j] + X_OW.theta}), mid_O,
-                            std::hypot(hx, hy), 0.0});
+      bodies.push_back(Body{PreparedShape::box(hx, hy, Pose2{mid_O, k.phi[j] + X_OW.theta}),
+                            mid_O, std::hypot(hx, hy), 0.0});
     }
     const Vec2 c_O = transform(X_OW, k.tip_centre());
-    bodies.push_back(Body{Disk{Vec2::Zero(), fm.tip_radius, Pose2{c_O, 0.0}}, c_O, fm.tip_radius,
-                          fm.tip_radius});
+    bodies.push_back(Body{PreparedShape::disk(Vec2::Zero(), fm.tip_radius, Pose2{c_O, 0.0}), c_O,
+                          fm.tip_radius, fm.tip_radius});
   }
   auto involved = [&](int f) { return only < 0 || f == only; };
   auto object_pair = [&](int b) { return involved(b / 4) && !(b % 4 == 3 && touching[b / 4]); };
@@ -499,7 +499,7 @@ ClearanceReport InterferenceChecker::run(int only, const Pose2& X_WO,
     for (const Candidate& c : cands) {
       if (c.lower >= report.clearance || report.clearance == 0.0) break;
       ++report.queries;
-      const ConvexShape& other = c.b >= 0 ? bodies[c.b].shape : caps_[-1 - c.b];
+      const PreparedShape& other = c.b >= 0 ? bodies[c.b].shape : caps_[-1 - c.b];
       record(clearance(bodies[c.a].shape, other), c.a, c.b >= 0 ? c.b : -1);
     }
   }

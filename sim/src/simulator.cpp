@@ -70,7 +70,15 @@ class Runner {
     traj_.rows.push_back(std::move(row));
   }
 
+  // The clearance of the current state; the root function's report when it was computed
+  // for this very state (CVODE evaluates the roots at the step it returns).
   double clearance_now() {
+    if (root_report_ && root_state_.X_WO.p == state_.X_WO.p &&
+        root_state_.X_WO.theta == state_.X_WO.theta && root_state_.q == state_.q &&
+        touching_mask(root_state_) == touching_mask(state_)) {
+      last_closest_ = root_report_->closest;
+      return root_report_->clearance;
+    }
     const std::vector<bool> t = touching_mask(state_);
     const ClearanceReport c = checker_.check(state_.X_WO, state_.q, t);
     traj_.clearance_queries += c.queries;
@@ -152,6 +160,7 @@ class Runner {
     const std::size_t clearance_root = surfaces.size();
     const int roots = static_cast<int>(surfaces.size() + 1 + limits.size());
     State scratch = state_;
+    root_report_.reset();
     OdeRootFn g = [&](double, std::span<const double> y, std::span<double> out) {
       std::vector<double> u(touching.size());
       for (std::size_t k = 0; k < touching.size(); ++k) u[k] = y[contact_offset + 2 * k];
@@ -160,6 +169,8 @@ class Runner {
       unpack(y, scratch);
       const ClearanceReport c = checker_.check(scratch.X_WO, scratch.q, touching_mask(scratch));
       traj_.clearance_queries += c.queries;
+      root_state_ = scratch;
+      root_report_ = c;
       out[clearance_root] = c.clearance - model_.clearance_threshold;
       for (std::size_t l = 0; l < limits.size(); ++l) {
         const double q = y[3 + 3 * limits[l].finger + static_cast<std::size_t>(limits[l].joint)];
@@ -321,6 +332,9 @@ class Runner {
   Trajectory& traj_;
   int phase_ = 0;
   std::string last_closest_;
+  // The root function's last clearance report and the state it was computed for.
+  std::optional<ClearanceReport> root_report_;
+  State root_state_;
 };
 
 }  // namespace

@@ -76,13 +76,14 @@ TEST(Planner, QuarterTurnOfADiskWithThreeFingers) {
 }
 
 // Section 7.3's task: the 120° turn of the ellipse with the shipped hand and initial grasp,
-// which the shipped scenario does by hand in 9 stages with a smallest ε of 0.0155.
+// which the shipped scenario does by hand in 9 stages with a smallest ε of 0.0155: the plan
+// keeps at least twice that margin in at most as many stages.
 TEST(Planner, ThePapersTask) {
   const sim::Task task = sim::load_task(task_file("ellipse_rotate_120.yaml"));
   const PlanResult r = plan(task);
   expect_sound(task, r);
   EXPECT_LE(r.stats.stages, 9);
-  EXPECT_GT(r.stats.min_epsilon, 0.0155);
+  EXPECT_GE(r.stats.min_epsilon, 2 * 0.0155);
 }
 
 TEST(Planner, ClockwiseTurns) {

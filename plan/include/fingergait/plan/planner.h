@@ -5,8 +5,8 @@
 // The search is a best-first search over stages (Goodwine & Burdick 2002's strata: a stage either
 // rolls with the set of touching fingers fixed, or re-grasps by single-finger gaits that
 // switch between FC contact modes; Leveroni & Salisbury 1996 plan such re-grasps in contact
-// space). A node is the state after a roll; expanding it tries re-grasps and the roll after
-// each, all simulated:
+// space). A node is the state after a roll; expanding it ranks its re-grasps, each to be
+// followed by a roll:
 //   1. the fingers' candidate contacts: u on a grid of kContactGrid values, kept when the
 //      finger reaches the contact and its approach (placement.h) and the tip keeps clear of
 //      the other contacts;
@@ -17,26 +17,31 @@
 //      parked again when the new grasp holds without it (or it stays and rolls too);
 //      ranked by the static margin, the least ε (core/force_closure.h: epsilon_l1) of the
 //      grasps that hold alone while a finger moves, best first;
-//   3. for the best of them, a cheap look-ahead: the state the gaits will leave, by the
-//      placement rules, and the roll from it; then, for the kCandidates whose look-ahead
-//      rolls furthest (weighted by the margin), the gaits and the roll after them through
-//      the simulator itself (sim/simulator.h: PhaseRunner), so every transfer is
-//      interference-checked, every lift tested for force closure and the roll ends where
-//      the paper's rolls end — at the impending interference, the loss of force closure or
-//      a joint limit. Each roll is offered whole and cut at 2/3 and 1/3 of its rotation
-//      (the furthest roll can leave the object where no re-grasp is possible).
-// The open node expanded next is the one with the fewest stages expected in all, the
-// stages so far plus a re-grasp and a roll per 24° still to turn (ties: the larger ε), and
-// nodes already met (the same rotation to 0.25°, the same contacts to 1°) are not opened
-// twice. Every row must keep ε at or above a margin target, searched anytime: first 0.02;
-// from a plan, the higher targets 0.031, 0.035, 0.045, 0.06 while they succeed; without
-// one, 0.01 and 0 (each at least planner.min_epsilon; each search gets at most half of what
-// is left of the budget). Among the plans found the largest smallest ε wins, then the fewer
-// stages. A re-grasp moves each finger once, except a helper put down in it, which may be
-// lifted and parked again (the paper's stages: place 3, move 1, park 3). A roll that loses force closure, drops
-// below the target or fails (a singular Jacobian) is cut just before that point (until: end
-// at the rotation reached there): the rates of rolling are linear in the object's velocity,
-// so the shorter roll follows the same path.
+//   3. for every re-grasp, a cheap look-ahead: the grasp the gaits will leave, by the
+//      placement rules, and how far each of its fingers rolls from there alone
+//      (finger_roll.h), the least of them kept while the grasp stays force-closure with
+//      ε ≥ target;
+//   4. the kCandidates that the look-ahead says roll furthest (at most two of a kind) go to
+//      the open list unsimulated (lazy evaluation). When one is taken, its gaits and the
+//      roll after them are simulated by the simulator itself (sim/simulator.h:
+//      PhaseRunner), so every transfer is interference-checked, every lift tested for
+//      force closure, and the roll ends where the paper's rolls end — at the impending
+//      interference, the loss of force closure or a joint limit. The same roll cut at
+//      kRollCuts of its rotation goes to the open list too, simulated when taken (the
+//      furthest roll can leave the object where no re-grasp is possible).
+// The entry taken next is the one with the fewest stages expected in all: the stages so far,
+// plus the re-grasp and roll it adds, plus a re-grasp and a roll per 24° still to turn
+// (for an unsimulated re-grasp, after the look-ahead's rotation); ties to the larger ε.
+// Nodes already met (the same rotation to 0.25°, the same contacts to 1°) are not opened
+// twice. Every row must keep ε at or above a margin target: the targets are tried best
+// first (kMarginTargets, from 0.9 of the initial grasp's ε down to planner.min_epsilon), and
+// the first that gives a plan ends the search (each gets at most half of the budget left).
+// Among the plans of one target the first found is taken (the fewest stages expected).
+// A re-grasp moves each finger once, except a helper put down in it, which may be lifted
+// and parked again (the paper's stages: place 3, move 1, park 3). A roll that loses force
+// closure, drops below the target or fails (a singular Jacobian) is cut just before that
+// point (until: end at the rotation reached there): the rates of rolling are linear in
+// the object's velocity, so the shorter roll follows the same path.
 //
 // The plan is then replayed from the start by run_scenario (simulator.h): a plan is returned
 // only when that replay succeeds and reaches the goal.

@@ -17,6 +17,7 @@
 //     overlap. When shapes overlap, distance is 0 and no penetration depth is reported.
 #pragma once
 
+#include <array>
 #include <variant>
 #include <vector>
 
@@ -61,5 +62,37 @@ bool overlaps(const ConvexShape& a, const ConvexShape& b);
 
 // A rectangle [-hx, hx] x [-hy, hy] in B placed by X_WB (a link or a box).
 ConvexPolygon make_box(double hx, double hy, const Pose2& X_WB = {});
+
+// A shape checked and converted to Box2D's float form once, for many queries (the
+// interference checker's bodies and object pieces): distance() of two prepared shapes is
+// bit for bit distance() of the shapes they were made from, without the per-query
+// validation, conversion and allocation.
+class PreparedShape {
+ public:
+  // Throws InputError as distance() does for an invalid shape.
+  explicit PreparedShape(const ConvexShape& shape);
+  // The box make_box(hx, hy, X_WB) and the disk Disk{p_BC, radius, X_WB}, made directly.
+  static PreparedShape box(double hx, double hy, const Pose2& X_WB);
+  static PreparedShape disk(const Vec2& p_BC, double radius, const Pose2& X_WB);
+
+  const Pose2& pose() const { return X_WB_; }
+
+ private:
+  PreparedShape() = default;
+  void set_pose(const Pose2& X_WB);
+  friend DistanceResult distance(const PreparedShape& a, const PreparedShape& b);
+
+  Pose2 X_WB_;
+  std::array<float, 16> vertices_{};  // x0, y0, x1, y1, …: the polygon's or the disk's centre
+  int count_ = 0;
+  float radius_ = 0.0f;
+  float sin_ = 0.0f;  // of float(theta), as Box2D's b2Rot::Set computes them
+  float cos_ = 1.0f;
+};
+
+DistanceResult distance(const PreparedShape& a, const PreparedShape& b);
+inline double clearance(const PreparedShape& a, const PreparedShape& b) {
+  return distance(a, b).distance;
+}
 
 }  // namespace fingergait

@@ -153,7 +153,7 @@ class InterferenceChecker {
   double inner_radius_ = 0.0;          // the disk about centroid_ inside the outline
   double outer_radius_ = 0.0;          // the disk about centroid_ holding the outline
   std::vector<ConvexPolygon> pieces_;
-  std::vector<ConvexShape> caps_;  // the boundary caps as Box2D shapes (pose: identity)
+  std::vector<PreparedShape> caps_;  // the boundary caps as Box2D shapes (pose: identity)
   std::vector<Circle> cap_circle_;
   std::vector<Vec2> cap_inner_point_;  // a point of each cap (its vertex centroid)
   int boundary_count_ = 0;
