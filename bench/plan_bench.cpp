@@ -10,9 +10,11 @@
 namespace fingergait {
 namespace {
 
-void plan_task(benchmark::State& state, const std::string& file, double goal_deg) {
+void plan_task(benchmark::State& state, const std::string& file, double goal_deg,
+               double mu = 0.0) {
   sim::Task task = sim::load_task(std::string(FINGERGAIT_SCENARIO_DIR) + "/tasks/" + file);
   task.goal.rotation = goal_deg * (kTwoPi / 360.0);
+  if (mu > 0.0) task.scenario.model.mu = mu;
   plan::PlanResult r;
   for (auto _ : state) {
     r = plan::plan(task);
@@ -32,11 +34,36 @@ void BM_Plan_DiskMinus90(benchmark::State& s) { plan_task(s, "disk_three_fingers
 void BM_Plan_DiskMinus360(benchmark::State& s) { plan_task(s, "disk_three_fingers_90.yaml", -360); }
 void BM_Plan_Disk360(benchmark::State& s) { plan_task(s, "disk_three_fingers_90.yaml", 360); }
 void BM_Plan_Ellipse120(benchmark::State& s) { plan_task(s, "ellipse_rotate_120.yaml", 120); }
+void BM_Plan_Ellipse360FourFingers(benchmark::State& s) {
+  plan_task(s, "ellipse_four_fingers_360.yaml", 360);
+}
+void BM_Plan_Superellipse90Mu02(benchmark::State& s) {
+  plan_task(s, "superellipse_four_fingers_90.yaml", 90, 0.2);
+}
+void BM_Plan_Superellipse90Mu04(benchmark::State& s) {
+  plan_task(s, "superellipse_four_fingers_90.yaml", 90);
+}
+void BM_Plan_Superellipse90Mu1(benchmark::State& s) {
+  plan_task(s, "superellipse_four_fingers_90.yaml", 90, 1.0);
+}
+void BM_Plan_EggPoints120(benchmark::State& s) { plan_task(s, "egg_points_120.yaml", 120); }
+void BM_Plan_Disk90Mu1(benchmark::State& s) { plan_task(s, "disk_three_fingers_90.yaml", 90, 1.0); }
+// Not found yet (issue 10's remaining work): the figures say how far the search gets.
+void BM_Plan_EllipseMinus120(benchmark::State& s) { plan_task(s, "ellipse_rotate_120.yaml", -120); }
+void BM_Plan_Ellipse360(benchmark::State& s) { plan_task(s, "ellipse_rotate_360.yaml", 360); }
 BENCHMARK(BM_Plan_Disk90)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_DiskMinus90)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_DiskMinus360)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_Disk360)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Plan_Ellipse120)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_Ellipse360FourFingers)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_Superellipse90Mu02)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_Superellipse90Mu04)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_Superellipse90Mu1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_EggPoints120)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_Disk90Mu1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Plan_EllipseMinus120)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_Ellipse360)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace fingergait

@@ -73,6 +73,7 @@ struct Node {
   double rotation = 0.0;  // achieved so far (rad, signed)
   int gaits = 0;
   int rolls = 0;
+  int root = 0;  // the initial grasp it starts from (Search::roots_)
 };
 
 // What simulating phases from a node gave.
@@ -99,6 +100,12 @@ std::string modes_of(const sim::Model& model, const State& s) {
   return sim::modes_string(sim::grasp_report(model, s).modes);
 }
 
+// An initial grasp of the search: the fingers' placements and the state they give.
+struct Root {
+  std::vector<sim::FingerPlacement> placements;
+  sim::State state;
+};
+
 class Search {
  public:
   Search(const sim::Task& task, const PlanControl& control)
@@ -110,43 +117,44 @@ class Search {
         start_(std::chrono::steady_clock::now()) {}
 
   PlanResult run() {
-    if (!task_.initial_given) {
-      std::optional<std::vector<sim::FingerPlacement>> chosen = initial_grasp();
-      if (!chosen) {
+    if (task_.initial_given) {
+      roots_.push_back({task_.scenario.initial, sim::initial_state(task_.scenario)});
+      const State& initial = roots_[0].state;
+      if (sim::touching_fingers(initial).size() < 2 || !sim::grasp_report(model_, initial).fc)
+        return no_plan("the initial grasp " +
+                       sim::contact_list(initial, sim::touching_fingers(initial)) +
+                       " is not force-closure with mu = " + format_double(model_.mu));
+      // Parking postures: a finger in the air parks where it starts; one in contact at the
+      // clearest posture of the joint grid.
+      homes_ = home_postures(initial);
+    } else {
+      roots_ = initial_grasps();  // parks every finger in homes_
+      if (roots_.empty()) {
         // The partial plan: every finger parked, and the roll that cannot start.
-        initial_placements_.assign(homes_.size(), sim::FingerPlacement{});
-        for (std::size_t i = 0; i < homes_.size(); ++i) initial_placements_[i].joints = homes_[i];
-        initial_.X_WO = task_.scenario.initial_pose;
+        sim::Scenario parked = task_.scenario;
+        parked.initial.assign(homes_.size(), sim::FingerPlacement{});
+        for (std::size_t i = 0; i < homes_.size(); ++i) parked.initial[i].joints = homes_[i];
+        roots_.push_back({parked.initial, sim::initial_state(parked)});
         return no_plan("no pair of fingers reaches a force-closure grasp clear of interference "
                        "from the initial pose");
       }
-      initial_placements_ = std::move(*chosen);
     }
-    sim::Scenario start = task_.scenario;
-    if (!task_.initial_given) start.initial = initial_placements_;
-    State initial = sim::initial_state(start);
-    initial_ = initial;
-    if (sim::touching_fingers(initial).size() < 2 || !sim::grasp_report(model_, initial).fc)
-      return no_plan("the initial grasp " +
-                     sim::contact_list(initial, sim::touching_fingers(initial)) +
-                     " is not force-closure with mu = " + format_double(model_.mu));
     // Rolls turn the object about its own origin: a displacement is not planned for.
     if (task_.goal.translation.norm() > 0.0)
       return no_plan("goal.translation is not planned for yet (the planner turns the object "
                      "about its origin)");
-    // Parking postures: a finger in the air parks where it starts; one in contact at the
-    // clearest posture of the joint grid.
-    homes_ = home_postures(initial);
 
     std::optional<Node> best_plan;
     Node furthest;
-    furthest.state = initial;
+    furthest.state = roots_[0].state;
     std::string blocked = "no stage could be simulated";
     // The margin targets, best first (planner.h): the ladder's values up to kStartFraction of
     // the initial grasp's ε and down to planner.min_epsilon, which is the last target. The
     // first target that gives a plan ends the search; each search gets at most half of the
     // budget left (all of it for the last), so that a failing one cannot starve the next.
-    const double root_eps = sim::grasp_report(model_, initial).epsilon;
+    double root_eps = 0.0;
+    for (const Root& r : roots_)
+      root_eps = std::max(root_eps, sim::grasp_report(model_, r.state).epsilon);
     const double floor = task_.planner.min_epsilon;
     std::vector<double> targets;
     for (const double t : kMarginTargets)
@@ -157,7 +165,7 @@ class Search {
       target_ = targets[k];
       const long left = task_.planner.budget - rows_;
       const long limit = rows_ + (k + 1 == targets.size() ? left : std::max(1L, left / 2));
-      best_plan = search(initial, limit, furthest, blocked);
+      best_plan = search(limit, furthest, blocked);
     }
 
     PlanResult result;
@@ -202,17 +210,12 @@ class Search {
   // simulated rows: the entry with the fewest stages expected in all first (the estimate of
   // a re-grasp from its look-ahead), ties to the larger margin, then to the earlier entry,
   // so it is deterministic.
-  std::optional<Node> search(const State& initial, long limit, Node& furthest,
-                             std::string& blocked) {
-    auto root = std::make_shared<Node>();
-    root->state = initial;
-    root->min_epsilon = sim::grasp_report(model_, initial).epsilon;
-    if (root->min_epsilon < target_) return std::nullopt;
+  std::optional<Node> search(long limit, Node& furthest, std::string& blocked) {
     Open open;
     long order = 0;
     // Nodes already met, by what matters for what can follow: the rotation reached (to
     // 0.25°), the touching fingers and their contacts (to 1°).
-    std::set<std::string> seen{key_of(*root)};
+    std::set<std::string> seen;
     std::optional<Node> plan;
     const auto push = [&](Entry e) {
       e.order = order++;
@@ -234,7 +237,13 @@ class Search {
       e.node = std::make_shared<const Node>(std::move(c));
       push(std::move(e));
     };
-    {
+    // The roots: the initial grasp, or those chosen for a task without one.
+    for (std::size_t k = 0; k < roots_.size(); ++k) {
+      auto root = std::make_shared<Node>();
+      root->state = roots_[k].state;
+      root->root = static_cast<int>(k);
+      root->min_epsilon = sim::grasp_report(model_, root->state).epsilon;
+      if (root->min_epsilon < target_ || !seen.insert(key_of(*root)).second) continue;
       Entry e;
       e.f = expected_stages(*root, 0.0);
       e.margin = root->min_epsilon;
@@ -780,13 +789,15 @@ class Search {
     best_rotation_ = std::max(best_rotation_, std::abs(c.rotation));
   }
 
-  // The initial grasp when the task leaves it to the planner: two fingers on contacts of
+  // The initial grasps when the task leaves them to the planner: two fingers on contacts of
   // the grid, each in the posture whose look-ahead roll reaches furthest (roll_placed), the
-  // others at their clearest parking posture; among the pairs with ε at least the first
-  // margin target (else among all force-closure pairs), the one whose roll toward the goal
-  // (the lesser of the two fingers' reaches, kept force-closure) goes furthest, ties to the
-  // larger ε, then to the earlier pair; every body clear by the clearance threshold.
-  std::optional<std::vector<sim::FingerPlacement>> initial_grasp() {
+  // others at their clearest parking posture, every body clear by the clearance threshold.
+  // A pair is judged by its roll toward the goal: the lesser of the two fingers' reaches,
+  // kept while the pair's ε stays at least kInitialPairEpsilon (or above 0 for a pair that
+  // starts below it). The pairs that start at or above kInitialPairEpsilon come first, then
+  // the furthest roll, then the larger ε, then grid order; the first kCandidates of them are
+  // returned, each at least two grid steps from the earlier ones of the same two fingers.
+  std::vector<Root> initial_grasps() {
     State s;
     s.X_WO = task_.scenario.initial_pose;
     const std::size_t nf = model_.fingers.size();
@@ -796,17 +807,21 @@ class Search {
     for (std::size_t i = 0; i < nf; ++i) s.q[i] = clearest_posture(s, i);
     homes_ = s.q;
     const double remaining = task_.goal.rotation;
-    std::map<int, std::vector<double>> cand;
-    for (std::size_t i = 0; i < nf; ++i) cand[static_cast<int>(i)] = contact_candidates(s, static_cast<int>(i));
+    std::vector<std::vector<double>> cand(nf);
+    for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
     placed_.clear();
-    double best_reach = -1.0, best_eps = 0.0;
-    std::optional<std::vector<sim::FingerPlacement>> best;
-    // Pairs with ε at least the first margin target first; any force-closure pair else.
-    for (const double floor : {std::max(kInitialPairEpsilon, task_.planner.min_epsilon), task_.planner.min_epsilon})
-    for (std::size_t a = 0; a < nf && !best; ++a)
+    struct Pair {
+      bool preferred;
+      double reach, eps;
+      std::size_t a, b;
+      double ua, ub;
+    };
+    std::vector<Pair> pairs;
+    const double floor = task_.planner.min_epsilon;
+    for (std::size_t a = 0; a < nf; ++a)
       for (std::size_t b = a + 1; b < nf; ++b)
-        for (const double ua : cand[static_cast<int>(a)])
-          for (const double ub : cand[static_cast<int>(b)]) {
+        for (const double ua : cand[a])
+          for (const double ub : cand[b]) {
             if ((model_.curve->point(ua) - model_.curve->point(ub)).norm() <
                 model_.fingers[a].tip_radius + model_.fingers[b].tip_radius +
                     model_.clearance_threshold)
@@ -816,36 +831,60 @@ class Search {
             const FingerRoll& ra = roll_placed(s, static_cast<int>(a), ua, remaining);
             const FingerRoll& rb = roll_placed(s, static_cast<int>(b), ub, remaining);
             if (!ra.placement || !rb.placement) continue;
-            // The pair's roll: the lesser reach, while it stays force-closure.
+            const bool preferred = eps >= std::max(kInitialPairEpsilon, floor);
+            const double keep = preferred ? std::max(kInitialPairEpsilon, floor) : 0.0;
             const std::size_t steps = std::min(ra.u.size(), rb.u.size());
             std::size_t ok = 0;
-            while (ok < steps && epsilon_of({ra.u[ok], rb.u[ok]}) > 0.0) ++ok;
-            const double reach = ok == 0 ? 0.0 : (ra.u.size() <= rb.u.size() ? ra : rb).alpha[ok - 1];
-            if (reach < best_reach || (reach == best_reach && eps <= best_eps)) continue;
-            // Both placed: clear of each other and of the parked fingers.
-            std::vector<sim::FingerPlacement> placements(nf);
-            for (std::size_t i = 0; i < nf; ++i) placements[i].joints = homes_[i];
-            placements[a] = *ra.placement;
-            placements[b] = *rb.placement;
-            sim::Scenario trial = task_.scenario;
-            trial.initial = placements;
-            const State st = sim::initial_state(trial);
-            if (!(runner_.checker().check(st.X_WO, st.q, sim::touching_mask(st)).clearance >
-                  model_.clearance_threshold))
-              continue;
-            best_reach = reach;
-            best_eps = eps;
-            best = std::move(placements);
+            while (ok < steps) {
+              const double e = epsilon_of({ra.u[ok], rb.u[ok]});
+              if (e <= 0.0 || e < keep) break;
+              ++ok;
+            }
+            const double reach =
+                ok == 0 ? 0.0 : (ra.u.size() <= rb.u.size() ? ra : rb).alpha[ok - 1];
+            pairs.push_back({preferred, reach, eps, a, b, ua, ub});
           }
-    return best;
+    std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+      if (x.preferred != y.preferred) return x.preferred;
+      if (x.reach != y.reach) return x.reach > y.reach;
+      return x.eps > y.eps;
+    });
+    const double apart = 2.0 * kTwoPi / kContactGrid + 1e-9;
+    std::vector<Root> roots;
+    std::vector<const Pair*> taken;
+    for (const Pair& p : pairs) {
+      if (roots.size() >= static_cast<std::size_t>(kCandidates)) break;
+      const bool near = std::any_of(taken.begin(), taken.end(), [&](const Pair* t) {
+        return t->a == p.a && t->b == p.b &&
+               std::abs(std::remainder(t->ua - p.ua, kTwoPi)) < apart &&
+               std::abs(std::remainder(t->ub - p.ub, kTwoPi)) < apart;
+      });
+      if (near) continue;
+      // Both placed: clear of each other and of the parked fingers.
+      Root root;
+      root.placements.resize(nf);
+      for (std::size_t i = 0; i < nf; ++i) root.placements[i].joints = homes_[i];
+      root.placements[p.a] = *roll_placed(s, static_cast<int>(p.a), p.ua, remaining).placement;
+      root.placements[p.b] = *roll_placed(s, static_cast<int>(p.b), p.ub, remaining).placement;
+      sim::Scenario trial = task_.scenario;
+      trial.initial = root.placements;
+      root.state = sim::initial_state(trial);
+      if (!(runner_.checker()
+                .check(root.state.X_WO, root.state.q, sim::touching_mask(root.state))
+                .clearance > model_.clearance_threshold))
+        continue;
+      taken.push_back(&p);
+      roots.push_back(std::move(root));
+    }
+    return roots;
   }
-
 
   sim::Scenario scenario_of(const Node& n) const {
     sim::Scenario sc = task_.scenario;
     sc.phases = n.phases;
-    if (!task_.initial_given) sc.initial = initial_placements_;
-    if (sc.phases.empty()) sc.phases.push_back(roll_toward(initial_, 0.0));
+    const Root& root = roots_[static_cast<std::size_t>(n.root)];
+    if (!task_.initial_given) sc.initial = root.placements;
+    if (sc.phases.empty()) sc.phases.push_back(roll_toward(root.state, 0.0));
     return sc;
   }
 
@@ -873,9 +912,9 @@ class Search {
   std::map<std::pair<int, double>, std::optional<FingerRoll>> placed_;
   PlanControl control_;
   std::chrono::steady_clock::time_point start_;
-  State initial_;
   std::vector<Joints> homes_;
-  std::vector<sim::FingerPlacement> initial_placements_;  // chosen when the task gives none
+  // The initial grasps the search starts from: the task's, or those chosen (initial_grasps).
+  std::vector<Root> roots_;
   double target_ = 0.0;
   long rows_ = 0;
   long horizon_steps_ = 0;
