@@ -538,8 +538,10 @@ class Search {
     FingerRoll best;
     const Vec2 n_W = rotate(s.X_WO.theta, model_.curve->inward_normal(u));
     const double normal = std::atan2(n_W.y(), n_W.x());
+    // A posture whose roll reaches the whole horizon cannot be bettered: the first wins.
+    const double whole = std::min(std::abs(remaining), kHorizonMax);
     for (const int elbow : {1, -1}) {
-      for (int k = -3; k <= 3; ++k) {
+      for (int k = -3; k <= 3 && !(best.placement && best.reach >= whole * (1 - 1e-12)); ++k) {
         sim::FingerPlacement p;
         p.u = u;
         p.phi3 = file_angle(std::remainder(normal + k * 20.0 * kDeg, kTwoPi));
