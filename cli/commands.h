@@ -32,12 +32,18 @@ struct FrameSize {
 };
 // "WxH", each side 1 … 8192; anything else is an InputError naming --size.
 FrameSize parse_frame_size(const std::string& text);
-// Writes DIR/frames/frame_0001.png … and DIR/contact_sheet.png with a progress bar on
-// standard error, and prints one line saying so, naming SHOWN (the output directory the
-// files will be moved to) for DIR (where they are staged, output_dir.h).
+// Which of the frame export's files to write (at least one).
+struct FrameFiles {
+  bool frames = true;  // DIR/frames/
+  bool sheet = true;   // DIR/contact_sheet.png
+};
+// Writes DIR/frames/frame_0001.png … and DIR/contact_sheet.png (those `files` asks for)
+// with a progress bar on standard error, and prints one line saying so, naming SHOWN (the
+// output directory the files will be moved to) for DIR (where they are staged,
+// output_dir.h).
 void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
                   const std::string& dir, const std::string& shown, int count,
-                  const FrameSize& size);
+                  const FrameSize& size, FrameFiles files = {});
 
 // What `run` writes besides trajectory.csv and summary.json.
 struct RunOutputs {

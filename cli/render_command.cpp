@@ -1,6 +1,8 @@
-// fingergait render: draw the frames and the contact sheet of an existing run again, from
-// RUNDIR/trajectory.csv and RUNDIR/summary.json, without simulating. Also the frame export
-// that `fingergait run` shares (commands.h).
+// fingergait render: draw the frames, the contact sheet and the C-space figure of an existing
+// run again, from RUNDIR/scenario.yaml (the model) and RUNDIR/trajectory.csv, without
+// simulating; --only picks among them. Also the frame export that `fingergait run` shares
+// (commands.h).
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -11,7 +13,6 @@
 #include <fstream>
 #include <future>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -35,6 +36,7 @@
 #include "fingergait/render/png_writer.h"
 #include "fingergait/sim/compare.h"
 #include "fingergait/sim/model.h"
+#include "fingergait/sim/scenario.h"
 #include "progress.h"
 
 namespace fingergait::cli {
@@ -61,12 +63,14 @@ FrameSize parse_frame_size(const std::string& text) {
 
 void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
                   const std::string& dir, const std::string& shown, int count,
-                  const FrameSize& size) {
+                  const FrameSize& size, FrameFiles files) {
   const auto t0 = std::chrono::steady_clock::now();
   render::ExportOptions options;
   options.count = count;
   options.width = size.width;
   options.height = size.height;
+  options.frame_files = files.frames;
+  options.contact_sheet = files.sheet;
   std::optional<ProgressBar> bar;
   bar.emplace("frames");
   render::ExportResult result;
@@ -79,11 +83,15 @@ void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   char last[32];
   std::snprintf(last, sizeof last, "frame_%04d.png", count);
-  std::printf(
-      "wrote %d frame%s %s/frames/frame_0001.png … %s (%dx%d) and contact_sheet.png (%dx%d) in "
-      "%.3f s, %d threads\n",
-      result.frames, result.frames == 1 ? "" : "s", shown.c_str(), last, size.width, size.height,
-      result.sheet_width, result.sheet_height, wall, result.threads);
+  const auto dims = [](int w, int h) { return std::to_string(w) + "x" + std::to_string(h); };
+  std::string what;
+  if (files.frames)
+    what = std::to_string(result.frames) + (result.frames == 1 ? " frame " : " frames ") + shown +
+           "/frames/frame_0001.png … " + last + " (" + dims(size.width, size.height) + ")";
+  if (files.sheet)
+    what += (files.frames ? " and " : shown + "/") + "contact_sheet.png (" +
+            dims(result.sheet_width, result.sheet_height) + ")";
+  std::printf("wrote %s in %.3f s, %d threads\n", what.c_str(), wall, result.threads);
 }
 
 // DIR/cspace.png (Fig. 7, render/atlas_figure.h: cspace_figure) for a model of exactly three
@@ -210,90 +218,8 @@ struct RenderOptions {
   std::optional<int> frames;
   bool video = false;
   std::string gl;  // --gl osmesa|egl; empty: automatic
+  std::vector<std::string> only;  // --only frames|sheet|cspace (repeatable); empty: all
 };
-
-// The text of a summary.json, or an InputError naming it (at most 16 MiB: read_bounded).
-std::string read_text(const std::filesystem::path& path) {
-  constexpr std::size_t kMaxBytes = std::size_t{16} << 20;
-  if (!std::filesystem::exists(path)) throw InputError(path.string() + ": missing");
-  std::string text;
-  if (read_bounded(path, kMaxBytes, text) != ReadStatus::ok)
-    throw InputError(path.string() + ": cannot read the file");
-  if (text.size() > kMaxBytes)
-    throw InputError(path.string() + ": larger than 16 MiB; not a summary.json");
-  return text;
-}
-
-// The model of a run from its summary.json (object, mu, fingers), and its frame count.
-struct RunModel {
-  sim::Model model;
-  std::optional<int> frames;
-};
-
-RunModel read_summary(const std::filesystem::path& path) {
-  const std::string where = path.string();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_text(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(where + ": not valid JSON (" + e.what() + ")");
-  }
-  const auto fail = [&](const std::string& field, const std::string& what) {
-    return InputError(where + ": " + field + ": " + what);
-  };
-  const auto number = [&](const nlohmann::json& v, const std::string& field, bool positive) {
-    if (!v.is_number()) throw fail(field, "expected a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x) || (positive && !(x > 0.0)))
-      throw fail(field, positive ? "expected a finite number > 0" : "expected a finite number");
-    return x;
-  };
-  if (!j.is_object()) throw fail("(top level)", "expected an object");
-
-  RunModel run;
-  if (!j.contains("object") || !j["object"].is_string())
-    throw fail("object", "expected the SPEC string");
-  try {
-    run.model.curve = parse_object_spec(j["object"].get<std::string>());
-  } catch (const InputError& e) {
-    throw fail("object", e.what());
-  }
-  if (!j.contains("mu")) throw fail("mu", "missing");
-  run.model.mu = number(j["mu"], "mu", true);
-  if (!j.contains("fingers") || !j["fingers"].is_array() || j["fingers"].empty())
-    throw fail("fingers", "expected a non-empty list");
-  for (std::size_t i = 0; i < j["fingers"].size(); ++i) {
-    const nlohmann::json& fj = j["fingers"][i];
-    const std::string name = "fingers[" + std::to_string(i) + "]";
-    if (!fj.is_object()) throw fail(name, "expected an object");
-    const auto triple = [&](const char* key, bool positive) {
-      const std::string field = name + "." + key;
-      if (!fj.contains(key) || !fj[key].is_array() || fj[key].size() != 3)
-        throw fail(field, "expected a list of 3 numbers");
-      std::array<double, 3> v{};
-      for (std::size_t k = 0; k < 3; ++k) v[k] = number(fj[key][k], field, positive);
-      return v;
-    };
-    const auto scalar = [&](const char* key) {
-      if (!fj.contains(key)) throw fail(name + "." + key, "missing");
-      return number(fj[key], name + "." + key, true);
-    };
-    sim::FingerModel f;
-    const std::array<double, 3> base = triple("base", false);
-    f.X_WB = Pose2{Vec2(base[0], base[1]), base[2]};
-    f.links = triple("links", true);
-    f.link_width = scalar("link_width");
-    f.tip_radius = scalar("tip_radius");
-    run.model.fingers.push_back(f);
-  }
-  if (j.contains("frames")) {
-    const nlohmann::json& fr = j["frames"];
-    if (!fr.is_number_integer() || fr.get<long long>() < 1 || fr.get<long long>() > 10000)
-      throw fail("frames", "expected an integer 1 … 10000");
-    run.frames = static_cast<int>(fr.get<long long>());
-  }
-  return run;
-}
 
 int run_render(const RenderOptions& opt) {
   if (!opt.gl.empty()) set_default_gl_backend(*parse_gl_backend(opt.gl));  // --gl
@@ -304,12 +230,27 @@ int run_render(const RenderOptions& opt) {
   if (!std::filesystem::is_directory(dir))
     throw InputError("RUNDIR '" + opt.rundir + "' is not a directory");
 
-  // The model from summary.json, the rows from trajectory.csv; the two must agree.
-  const RunModel run = read_summary(dir / "summary.json");
+  // What to draw: --only's figures, else all three.
+  const auto wanted = [&](const char* what) {
+    return opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), what) != opt.only.end();
+  };
+  const FrameFiles files{wanted("frames"), wanted("sheet")};
+  const bool cspace_wanted = wanted("cspace");
+  if (opt.video && !files.frames) throw InputError("--video needs the frames: add --only frames");
+
+  // The model from scenario.yaml (the resolved scenario the run wrote), the rows from
+  // trajectory.csv; the two must agree.
+  const std::filesystem::path scenario_file = dir / "scenario.yaml";
+  if (!std::filesystem::exists(scenario_file))
+    throw InputError(scenario_file.string() +
+                     ": missing (render reads the scenario a run records; run it again to "
+                     "record it)");
+  const sim::Scenario scenario = sim::load_scenario(scenario_file.string());
+  const sim::Model& model = scenario.model;
   const sim::TrajectoryTable table = sim::read_trajectory_csv(dir / "trajectory.csv");
-  if (table.fingers != static_cast<int>(run.model.fingers.size()))
+  if (table.fingers != static_cast<int>(model.fingers.size()))
     throw InputError((dir / "trajectory.csv").string() + ": " + std::to_string(table.fingers) +
-                     " fingers, but summary.json has " + std::to_string(run.model.fingers.size()));
+                     " fingers, but scenario.yaml has " + std::to_string(model.fingers.size()));
   if (table.rows.empty()) throw InputError((dir / "trajectory.csv").string() + ": no rows");
   const std::vector<sim::TrajectoryRow> rows = render::trajectory_rows(table);
 
@@ -318,12 +259,15 @@ int run_render(const RenderOptions& opt) {
   OutputDir out(dir, "RUNDIR");
   const std::string staging = out.staging().string();
   const StopSignals signals;  // a signal abandons the redraw (interrupt.h)
-  std::future<std::string> cspace = std::async(
-      std::launch::async, [&] { return write_cspace(run.model, rows, staging, opt.rundir); });
-  write_frames(run.model, rows, staging, opt.rundir, opt.frames.value_or(run.frames.value_or(40)),
-               size);
-  std::printf("%s", cspace.get().c_str());
-  if (opt.video) write_video(staging, opt.rundir);
+  std::future<std::string> cspace;
+  if (cspace_wanted)
+    cspace = std::async(std::launch::async,
+                        [&] { return write_cspace(model, rows, staging, opt.rundir); });
+  if (files.frames || files.sheet)
+    write_frames(model, rows, staging, opt.rundir, opt.frames.value_or(scenario.frames), size,
+                 files);
+  if (cspace.valid()) std::printf("%s", cspace.get().c_str());
+  if (opt.video && files.frames) write_video(staging, opt.rundir);
   if (abandoned_on_signal(opt.rundir)) return kInterruptedExitCode;
   out.commit();
   return 0;
@@ -334,12 +278,15 @@ int run_render(const RenderOptions& opt) {
 Command add_render_command(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();
   CLI::App* r = app.add_subcommand("render",
-                                   "Draw the frames and contact sheet of a run again from "
-                                   "RUNDIR/trajectory.csv and summary.json");
+                                   "Draw the frames, contact sheet and C-space figure of a run "
+                                   "again from RUNDIR/scenario.yaml and trajectory.csv");
   r->add_option("rundir", opt->rundir, "Directory of a run (fingergait run --out)")->required();
   r->add_option("--size", opt->size, "Frame size WxH (default 960x720)");
   r->add_option("--frames", opt->frames, "Number of frames (default: the run's, else 40)");
   r->add_flag("--video", opt->video, "Also write motion.mp4 and motion.gif through ffmpeg");
+  r->add_option("--only", opt->only,
+                "Draw only this figure: frames, sheet or cspace (repeatable; default: all)")
+      ->check(CLI::IsMember({"frames", "sheet", "cspace"}));
   r->add_option("--gl", opt->gl, "OpenGL backend: osmesa (default) or egl (surfaceless)")
       ->check(CLI::IsMember({"osmesa", "egl"}));
   return [r, opt] { return r->parsed() ? run_render(*opt) : -1; };

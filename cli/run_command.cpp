@@ -128,6 +128,12 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
   write_file_atomic(dir / "trajectory.csv",
                     sim::trajectory_csv(result.trajectory, static_cast<int>(sc.model.fingers.size())));
   write_file_atomic(dir / "summary.json", summary_json(sc, result, wall).dump(2) + "\n");
+  // The run's own record: running it reproduces trajectory.csv byte for byte, and render
+  // reads the model from it.
+  write_file_atomic(dir / "scenario.yaml",
+                    "# The scenario of this run: `fingergait run` on this file reproduces "
+                    "trajectory.csv byte for byte.\n" +
+                        sim::scenario_to_yaml(sc));
 
   // One screen of summary.
   const sim::Trajectory& tr = result.trajectory;
@@ -147,7 +153,7 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
               tr.rhs_evals, tr.rows.size(), tr.events.size());
   std::printf("largest residual %.3g, smallest clearance %.4g, wall %.3f s\n", tr.max_residual,
               tr.min_clearance, wall);
-  std::printf("wrote %s/trajectory.csv and summary.json\n", shown.c_str());
+  std::printf("wrote %s/trajectory.csv, summary.json and scenario.yaml\n", shown.c_str());
   // An interrupted run is written out without its frames: the user asked it to stop.
   const bool frames = outputs.frames && !tr.rows.empty() && !interrupted;
   if (frames) {

@@ -74,6 +74,8 @@ void check_options(const ExportOptions& o) {
                      std::to_string(o.height));
   if (o.threads < 0) throw InputError("frames: negative thread count");
   if (o.png_level < 0 || o.png_level > 9) throw InputError("frames: zlib level must be 0 … 9");
+  if (!o.frame_files && !o.contact_sheet)
+    throw InputError("frames: neither the frames nor the contact sheet asked for");
 }
 
 // Caption numbers drawn several to a drawing: the renderer's image is cut into boxes of
@@ -294,11 +296,13 @@ ExportResult export_frames(const sim::Model& model, const std::vector<sim::Traje
 
   ExportResult result;
   result.frames = options.count;
-  result.frames_dir = dir / "frames";
   std::error_code ec;
-  std::filesystem::create_directories(result.frames_dir, ec);
-  if (ec || !std::filesystem::is_directory(result.frames_dir))
-    throw InputError("frames: cannot create directory '" + result.frames_dir.string() + "'");
+  if (options.frame_files) {
+    result.frames_dir = dir / "frames";
+    std::filesystem::create_directories(result.frames_dir, ec);
+    if (ec || !std::filesystem::is_directory(result.frames_dir))
+      throw InputError("frames: cannot create directory '" + result.frames_dir.string() + "'");
+  }
 
   // Progress over the frames and the sheet.
   const int units = options.count + (options.contact_sheet ? 1 : 0);
@@ -336,7 +340,7 @@ ExportResult export_frames(const sim::Model& model, const std::vector<sim::Traje
         const FrameState& s = states[static_cast<std::size_t>(k)];
         const ImageRgba8 image = renderer->draw(frame_scene(
             model, s.row, FrameLabel{.frame = s.frame, .pixel_scale = pixel_scale}, view));
-        write_png(result.frames_dir / frame_name(s.frame), image, png);
+        if (options.frame_files) write_png(result.frames_dir / frame_name(s.frame), image, png);
         if (options.contact_sheet)
           thumbs[static_cast<std::size_t>(k)] = box_downscale(image, layout.factor);
         advance();
@@ -358,9 +362,11 @@ ExportResult export_frames(const sim::Model& model, const std::vector<sim::Traje
   if (error) std::rethrow_exception(error);
 
   // Frames of an earlier, longer export would otherwise stay behind.
-  for (const auto& entry : std::filesystem::directory_iterator(result.frames_dir, ec)) {
-    const long n = frame_number(entry.path().filename().string());
-    if (n > options.count) std::filesystem::remove(entry.path(), ec);
+  if (options.frame_files) {
+    for (const auto& entry : std::filesystem::directory_iterator(result.frames_dir, ec)) {
+      const long n = frame_number(entry.path().filename().string());
+      if (n > options.count) std::filesystem::remove(entry.path(), ec);
+    }
   }
 
   // The contact sheet.

@@ -7,3 +7,5 @@ fingergait_add_test(run_faults_test.cpp PROGRAM LIBS fingergait::sim nlohmann_js
 # `fingergait plan`: plan.yaml replayed by `run`, exit 4 and partial.yaml.
 fingergait_add_test(plan_command_test.cpp PROGRAM LIBS fingergait::sim nlohmann_json::nlohmann_json
                     fingergait_test_process)
+# The run directory as its own record: scenario.yaml replayed, render from it, render --only.
+fingergait_add_test(run_record_test.cpp PROGRAM LIBS fingergait::core fingergait_test_process)

@@ -55,6 +55,7 @@ struct ExportOptions {
   int threads = 0;    // drawing threads; 0: std::thread::hardware_concurrency()
   int png_level = 1;  // zlib level of every PNG
   bool contact_sheet = true;
+  bool frame_files = true;  // write DIR/frames/; false: the frames are drawn for the sheet only
 };
 
 inline constexpr int kMaxFrameSide = 8192;
@@ -62,14 +63,15 @@ inline constexpr int kMaxFrameSide = 8192;
 struct ExportResult {
   int frames = 0;
   int threads = 0;                      // threads actually used
-  std::filesystem::path frames_dir;     // DIR/frames
+  std::filesystem::path frames_dir;     // DIR/frames (empty when not written)
   std::filesystem::path contact_sheet;  // DIR/contact_sheet.png (empty when not written)
   int sheet_width = 0, sheet_height = 0;
 };
 
 // Writes DIR/frames/frame_0001.png … frame_NNNN.png (four digits, more beyond 9999) and
-// DIR/contact_sheet.png; frame files of an earlier export numbered beyond count are
-// removed. DIR must exist; DIR/frames is created. Throws InputError for bad options or
+// DIR/contact_sheet.png, each unless switched off (frame_files, contact_sheet; not both);
+// frame files of an earlier export numbered beyond count are removed. DIR must exist;
+// DIR/frames is created when the frames are written. Throws InputError for bad options or
 // rows (as frame_states), PngError for a file that cannot be written.
 ExportResult export_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
                            const std::filesystem::path& dir, const ExportOptions& options = {},
