@@ -658,6 +658,8 @@ class Search {
           // lifted and parked again (the paper's gait stages).
           const bool helper = p.moved[fi] && p.helper[fi];
           if (p.moved[fi] && !helper) continue;
+          // Parking a helper straight after putting it down would undo it.
+          if (helper && p.gaits.back().finger == static_cast<int>(fi)) continue;
           const int f = static_cast<int>(fi);
           const bool down = p.u[fi].has_value();
           // Lifting f leaves the others to hold alone.
