@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <tuple>
 #include <type_traits>
@@ -252,14 +254,22 @@ std::string curve_legend(const FcSurface& s) {
          std::string(equation_number(s.base)) + ")";
 }
 
-// The title line at the top.
+// The title line at the top, centred; a text too long for the image at 20 px (scaled) is
+// set smaller so that it stays within the image, 10 px (scaled) from either side.
 void title(Page& page, const SquareLayout& l, int width, const std::string& text) {
-  const double size = 20 * l.s;
+  const double room = width - 20 * l.s;
+  const double size = std::min(20 * l.s, 20 * l.s * room / std::max(1.0, text_width(text, 20 * l.s)));
   page.label(std::max(10 * l.s, 0.5 * width - 0.5 * text_width(text, size)), 40 * l.s, text, size);
 }
 
+// The object and μ for a title: the spec, a points file by its name alone.
 std::string object_text(const Curve& curve, double mu) {
-  return curve.spec() + ", μ = " + format_double(mu);
+  std::string spec = curve.spec();
+  constexpr std::string_view kPoints = "points:";
+  if (spec.rfind(kPoints, 0) == 0)
+    spec = std::string(kPoints) +
+           std::filesystem::path(spec.substr(kPoints.size())).filename().string();
+  return spec + ", μ = " + format_double(mu);
 }
 
 // Fig. 2.

@@ -103,18 +103,26 @@ int caption_box_y(const SheetLayout& l, const CaptionGrid& g, int k) {
   return (k % g.capacity) / g.per_row * l.caption;
 }
 
-// Drawing `batch` of the captions: black numbers on white (world units = pixels, y up).
-Scene caption_scene(const SheetLayout& l, const CaptionGrid& g, int batch) {
+// Drawing `batch` of the captions: black text on white (world units = pixels, y up), each
+// centred in its box: texts[k], or the number k + 1 when there are no texts.
+Scene caption_scene(const SheetLayout& l, const CaptionGrid& g, int batch,
+                    const std::vector<std::string>& texts) {
   Scene scene;
   const int w = g.per_row * l.thumb_width, h = g.per_column * l.caption;
   scene.view = View{0.0, static_cast<double>(w), 0.0, static_cast<double>(h)};
   scene.background = kBackground;
-  const double size = 0.72 * l.caption;
   for (int k = batch * g.capacity; k < std::min(l.count, (batch + 1) * g.capacity); ++k) {
-    const std::string text = std::to_string(k + 1);
-    // DejaVu Sans digits advance 0.636 em; the digits' height is about 0.73 em.
+    const bool numbered = texts.empty();
+    const std::string text = numbered ? std::to_string(k + 1) : texts[static_cast<std::size_t>(k)];
+    const double n = static_cast<double>(text.size());
+    // DejaVu Sans digits advance 0.636 em and mixed text about 0.6 em; the digits' height is
+    // about 0.73 em. A text is as large as its strip allows, up to 0.6 of its height.
+    const double advance = numbered ? 0.636 : 0.6;
+    const double size =
+        numbered ? 0.72 * l.caption
+                 : std::min(0.6 * l.caption, 0.96 * l.thumb_width / (advance * std::max(1.0, n)));
     scene.items.push_back(Label{.x = caption_box_x(l, g, k) + 0.5 * l.thumb_width -
-                                     0.318 * size * static_cast<double>(text.size()),
+                                     0.5 * advance * size * n,
                                 .y = caption_box_y(l, g, k) + 0.5 * l.caption + 0.36 * size,
                                 .text = text,
                                 .size = size,
@@ -175,6 +183,16 @@ ImageRgba8 assemble_sheet(const SheetLayout& l, const CaptionGrid& g,
 }
 
 }  // namespace
+
+std::string sheet_caption_text(const sim::TrajectoryRow& row, int frame) {
+  char head[96];
+  std::snprintf(head, sizeof head, "%d   t %.3f   %s   ", frame, row.t,
+                std::string(sim::to_string(row.kind)).c_str());
+  std::string text = head;
+  text += row.fc ? "FC" : "not FC";
+  if (row.fc && !row.modes.empty()) text += " " + sim::modes_string(row.modes);
+  return text;
+}
 
 std::vector<FrameState> frame_states(const std::vector<sim::TrajectoryRow>& rows, int count) {
   if (count < 1)
@@ -274,15 +292,18 @@ SheetLayout sheet_layout(int frame_width, int frame_height, int count) {
 }
 
 ImageRgba8 contact_sheet(const SheetLayout& layout, const std::vector<ImageRgba8>& thumbs,
-                         Renderer& renderer) {
+                         Renderer& renderer, const std::vector<std::string>& captions) {
+  if (!captions.empty() && static_cast<int>(captions.size()) != layout.count)
+    throw std::invalid_argument("contact_sheet: " + std::to_string(captions.size()) +
+                                " captions for " + std::to_string(layout.count) + " cells");
   if (static_cast<int>(thumbs.size()) != layout.count)
     throw std::invalid_argument("contact_sheet: " + std::to_string(thumbs.size()) +
                                 " thumbnails for " + std::to_string(layout.count) + " cells");
   const CaptionGrid grid = caption_grid(layout, renderer.width(), renderer.height());
-  std::vector<ImageRgba8> captions;
+  std::vector<ImageRgba8> drawn;
   for (int b = 0; b < grid.batches; ++b)
-    captions.push_back(renderer.draw(caption_scene(layout, grid, b)));
-  return assemble_sheet(layout, grid, thumbs, captions);
+    drawn.push_back(renderer.draw(caption_scene(layout, grid, b, captions)));
+  return assemble_sheet(layout, grid, thumbs, drawn);
 }
 
 ExportResult export_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
@@ -318,6 +339,9 @@ ExportResult export_frames(const sim::Model& model, const std::vector<sim::Traje
   // k < count, then draw caption batch k − count of the contact sheet.
   const CaptionGrid grid =
       options.contact_sheet ? caption_grid(layout, options.width, options.height) : CaptionGrid{};
+  std::vector<std::string> texts;
+  if (options.contact_sheet)
+    for (const FrameState& s : states) texts.push_back(sheet_caption_text(s.row, s.frame));
   const int tasks = options.count + grid.batches;
   std::vector<ImageRgba8> thumbs(options.contact_sheet ? states.size() : 0);
   std::vector<ImageRgba8> captions(static_cast<std::size_t>(grid.batches));
@@ -334,7 +358,7 @@ ExportResult export_frames(const sim::Model& model, const std::vector<sim::Traje
           renderer.emplace(RendererOptions{.width = options.width, .height = options.height});
         if (k >= options.count) {
           captions[static_cast<std::size_t>(k - options.count)] =
-              renderer->draw(caption_scene(layout, grid, k - options.count));
+              renderer->draw(caption_scene(layout, grid, k - options.count, texts));
           continue;
         }
         const FrameState& s = states[static_cast<std::size_t>(k)];

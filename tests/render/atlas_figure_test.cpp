@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <variant>
@@ -517,6 +519,48 @@ TEST(CspaceFigure, WrapAroundBreaksTheLine) {
   }
   // Every row's point, plus the two ends added at each break.
   EXPECT_EQ(total, rows.size() + 4);
+}
+
+// A points file deep in a long path: the title names the file alone and stays inside the
+// image (it was cut off at the right).
+TEST(CspaceFigure, TheTitleStaysWithinTheImage) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("fingergait_title_" + std::string(90, 'x')) / "shapes_from_a_colleague";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "egg_48_points.txt";
+  {
+    std::ofstream out(file);
+    for (int k = 0; k < 48; ++k) {
+      const double t = kTwoPi * k / 48;
+      out << 4 * std::cos(t) << " " << 2.6 * std::sin(t) * (1 - 0.12 * std::cos(t)) << "\n";
+    }
+  }
+  const std::shared_ptr<const Curve> egg = parse_object_spec("points:" + file.string());
+  std::vector<sim::TrajectoryRow> rows;
+  for (int k = 0; k <= 4; ++k) rows.push_back(path_row(0.1 * k, 7u, Vec3(1, 2 + 0.01 * k, 3)));
+  CspaceOptions opt = small_cspace();
+  opt.width = 640;
+  opt.height = 480;
+  const CspaceFigure f = cspace_figure(*egg, 0.3, rows, opt);
+  int titles = 0;
+  for (const Item& item : f.figure.scene.items) {
+    const auto* label = std::get_if<Label>(&item);
+    if (label == nullptr || label->text.rfind("Contact trajectory", 0) != 0) continue;
+    ++titles;
+    EXPECT_NE(label->text.find("points:egg_48_points.txt, μ = 0.3"), std::string::npos)
+        << label->text;
+    EXPECT_EQ(label->text.find(dir.string()), std::string::npos) << label->text;
+    // Its extent in pixels (a label's position and size are pixels), at the 0.6 em per
+    // glyph the figures lay text out with.
+    std::size_t glyphs = 0;
+    for (const unsigned char c : label->text) glyphs += (c & 0xC0) != 0x80;
+    EXPECT_GE(label->x, 0.0);
+    EXPECT_LE(label->x + 0.6 * label->size * static_cast<double>(glyphs), opt.width);
+    EXPECT_GE(label->size, 8.0);  // still legible
+  }
+  EXPECT_EQ(titles, 1);
+  std::filesystem::remove_all(dir.parent_path());
 }
 
 TEST(CspaceFigure, RejectsRowsOfAnotherHand) {

@@ -262,6 +262,45 @@ TEST(ContactSheet, EachThumbnailInItsCellWithItsNumberUnder) {
   EXPECT_EQ(sheet.at(sheet.width - 1, sheet.height - 1)[0], 255);  // white elsewhere
 }
 
+// Captions as the export writes them: legible (at least 11 px tall at the default size, the
+// frame's own label being about 5 px in its thumbnail), inside the strip, across most of it.
+TEST(ContactSheet, CaptionsSayTheTimeThePhaseAndTheModesLegibly) {
+  sim::TrajectoryRow row;
+  row.t = 1.6274;
+  row.kind = sim::PhaseKind::roll;
+  row.fc = true;
+  row.modes = {0b011, 0b110};
+  EXPECT_EQ(sheet_caption_text(row, 7), "7   t 1.627   roll   FC 12 23");
+  row.fc = false;
+  row.kind = sim::PhaseKind::gait;
+  EXPECT_EQ(sheet_caption_text(row, 12), "12   t 1.627   gait   not FC");
+
+  const SheetLayout l = sheet_layout(960, 720, 3);
+  std::vector<ImageRgba8> thumbs(3, ImageRgba8{240, 180, std::vector<std::uint8_t>(4 * 240 * 180, 255)});
+  const std::vector<std::string> captions{"1   t 0.000   roll   FC 12", "2   t 0.282   gait   FC 13",
+                                          "3   t 11.000   roll   not FC"};
+  Renderer renderer(RendererOptions{.width = 960, .height = 720});
+  const ImageRgba8 sheet = contact_sheet(l, thumbs, renderer, captions);
+  for (int k = 0; k < 3; ++k) {
+    const int x = l.cell_x(k), y = l.cell_y(k) + 181;
+    int top = l.caption, bottom = -1, left = 240, right = -1;
+    for (int yy = 0; yy < l.caption - 1; ++yy)
+      for (int xx = 0; xx < 240; ++xx)
+        if (sheet.at(x + xx, y + yy)[0] < 128) {
+          top = std::min(top, yy);
+          bottom = std::max(bottom, yy);
+          left = std::min(left, xx);
+          right = std::max(right, xx);
+        }
+    ASSERT_GE(bottom, 0) << "caption " << k;
+    EXPECT_GE(bottom - top + 1, 11) << "caption " << k;   // digits and capitals, in pixels
+    EXPECT_GT(right - left + 1, 120) << "caption " << k;  // across half the strip or more
+    EXPECT_GT(left, 0) << "caption " << k;                // not cut at the strip's sides
+    EXPECT_LT(right, 239) << "caption " << k;
+  }
+  EXPECT_THROW(contact_sheet(l, thumbs, renderer, {"only one"}), std::invalid_argument);
+}
+
 // The object's fill-colour pixels of an image: their centroid and the angle of their
 // principal axis (from the second moments), in pixels (x right, y down, centres at +0.5).
 struct Blob {

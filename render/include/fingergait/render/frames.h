@@ -96,12 +96,18 @@ struct SheetLayout {
 SheetLayout sheet_layout(int frame_width, int frame_height, int count);
 
 // The contact sheet: white, each thumbnail (thumbs[k] of layout.thumb_width ×
-// layout.thumb_height, from box_downscale) in cell k with a thin grey frame, and the number
-// k + 1 centred in the caption strip under it. The captions are drawn with `renderer` (of
-// any size that holds at least one caption strip: several numbers to a drawing, then cut
-// out), the rest on the CPU.
+// layout.thumb_height, from box_downscale) in cell k with a thin grey frame, and under it,
+// centred in its caption strip, captions[k] (as large as the strip allows, up to 0.6 of its
+// height) or, without captions, the number k + 1. The captions are drawn with `renderer` (of
+// any size that holds at least one caption strip: several to a drawing, then cut out), the
+// rest on the CPU. export_frames captions each frame with sheet_caption_text.
 ImageRgba8 contact_sheet(const SheetLayout& layout, const std::vector<ImageRgba8>& thumbs,
-                         Renderer& renderer);
+                         Renderer& renderer, const std::vector<std::string>& captions = {});
+
+// A frame's caption on the contact sheet, legible where the frame's own label is shrunk
+// with the thumbnail: "7   t 1.627   roll   FC 12 23" (number, time, phase kind, force
+// closure and its modes).
+std::string sheet_caption_text(const sim::TrajectoryRow& row, int frame);
 
 // An image downscaled by an integer factor ≥ 1: each output pixel the mean of a
 // factor × factor block (rounded to nearest), a last partial row or column dropped.
