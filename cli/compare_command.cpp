@@ -2,6 +2,7 @@
 // Exit 0 when they do, 1 when they part (the first row and column where they do), 2 for a
 // file that cannot be read.
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -19,6 +20,7 @@ namespace {
 struct CompareOptions {
   std::string a, b;
   std::string scale = "1";
+  bool json = false;
 };
 
 // A tolerance as people write it: 1e-7 rather than 1e-07.
@@ -31,10 +33,13 @@ std::string format_tolerance(double x) {
 
 std::string cell_text(const std::string& text) { return text.empty() ? "(empty)" : text; }
 
-// "(row R, line L)": rows are counted from 1 after the header, so row R is line R + 1.
-std::string where(const sim::CellDeviation& d) {
-  return "t = " + format_double(d.t) + " (row " + std::to_string(d.row + 1) + ", line " +
-         std::to_string(d.row + 2) + ")";
+// "t = T (row R, line L)": rows are counted from 1 after the header, so row R is line R + 1;
+// the row is of the file not interpolated, named when the other one is.
+std::string where(const sim::CellDeviation& d, const CompareOptions& opt) {
+  const std::string file =
+      d.interpolated == 'a' ? opt.b + " " : d.interpolated == 'b' ? opt.a + " " : "";
+  return "t = " + format_double(d.t) + " (" + file + "row " + std::to_string(d.row + 1) +
+         ", line " + std::to_string(d.row + 2) + ")";
 }
 
 // A trajectory file; devices and pipes are refused before reading, since a device such as
@@ -49,6 +54,36 @@ sim::TrajectoryTable read_table(const std::string& path) {
   return sim::read_trajectory_csv(path);
 }
 
+// The largest deviation of each column group, one line each.
+std::string group_table(const sim::Comparison& c) {
+  std::string out = "largest deviation per column group:\n";
+  char line[256];
+  for (const sim::GroupDeviation& g : c.groups) {
+    std::snprintf(line, sizeof line, "  %-9s %10.3g  %5.3f of tolerance %-8s at t = %s (%s)\n",
+                  g.group.c_str(), g.largest, g.ratio, format_tolerance(g.tolerance).c_str(),
+                  format_double(g.t).c_str(), g.column.c_str());
+    out += line;
+  }
+  return out;
+}
+
+nlohmann::json deviation_json(const sim::CellDeviation& d) {
+  nlohmann::json j;
+  j["t"] = d.t;
+  j["row"] = d.row + 1;
+  j["column"] = d.missing_row ? nlohmann::json(nullptr) : nlohmann::json(d.column_name);
+  j["a"] = d.a;
+  j["b"] = d.b;
+  j["interpolated"] = d.interpolated == 0 ? nlohmann::json(nullptr)
+                                          : nlohmann::json(std::string(1, d.interpolated));
+  j["event"] = d.event;
+  j["missing_row"] = d.missing_row;
+  j["exact"] = d.exact;
+  j["deviation"] = d.deviation;
+  j["tolerance"] = d.tolerance;
+  return j;
+}
+
 int run_compare(const CompareOptions& opt) {
   const double scale = parse_bounded_double(opt.scale, "--tolerance-scale");
   if (scale < 0.0)
@@ -58,38 +93,64 @@ int run_compare(const CompareOptions& opt) {
   const sim::TrajectoryTable b = read_table(opt.b);
   const sim::Comparison c = sim::compare_trajectories(a, b, tolerances);
 
-  // They part: the first row and column, both values and the tolerance applied.
+  if (opt.json) {
+    nlohmann::json j;
+    j["agree"] = !c.first_difference.has_value();
+    j["identical"] = c.identical;
+    j["rows"] = {c.rows_a, c.rows_b};
+    j["events"] = c.events;
+    j["first_difference"] =
+        c.first_difference ? deviation_json(*c.first_difference) : nlohmann::json(nullptr);
+    j["groups"] = nlohmann::json::array();
+    for (const sim::GroupDeviation& g : c.groups)
+      j["groups"].push_back({{"group", g.group}, {"largest", g.largest}, {"ratio", g.ratio},
+                             {"t", g.t}, {"column", g.column}, {"tolerance", g.tolerance}});
+    std::printf("%s\n", j.dump(2).c_str());
+    return c.first_difference ? 1 : 0;
+  }
+
+  // They part: the first time and column, both values (one interpolated at the other's row
+  // time) and the tolerance applied; then the table.
   if (const auto& d = c.first_difference) {
-    std::string line = "trajectories part at " + where(*d);
+    std::string line = "trajectories part at " + where(*d, opt);
     if (d->missing_row) {
-      line += ": " + (d->a.empty() ? opt.a : opt.b) + " ends after " + std::to_string(d->row) +
-              " rows, " + (d->a.empty() ? opt.b : opt.a) + " has " +
-              std::to_string(d->a.empty() ? c.rows_b : c.rows_a);
+      line += ": " + (d->a.empty() ? opt.a : opt.b) + " ends before, " +
+              (d->a.empty() ? opt.b : opt.a) + " goes on (" + std::to_string(c.rows_a) + " and " +
+              std::to_string(c.rows_b) + " rows)";
     } else {
-      line += ", column " + d->column_name + ": " + cell_text(d->a) + " vs " + cell_text(d->b);
-      if (d->exact)
+      line += ", column " + d->column_name + ": " + cell_text(d->a) +
+              (d->interpolated == 'a' ? " (interpolated)" : "") + " vs " + cell_text(d->b) +
+              (d->interpolated == 'b' ? " (interpolated)" : "");
+      if (d->event && d->column_name == "t")
+        line += ": an event at two times, tolerance " + format_tolerance(d->tolerance);
+      else if (d->event)
+        line += ": an event in one and not the other";
+      else if (d->exact)
         line += ", exact";
       else
         line += ", tolerance " + format_tolerance(d->tolerance) +
                 (d->floor > 0.0 ? " (or both below " + format_tolerance(d->floor) + ")" : "");
     }
-    std::printf("%s\n", line.c_str());
+    std::printf("%s\n%s", line.c_str(), group_table(c).c_str());
     return 1;
   }
 
   // They agree: say how closely.
   if (c.identical) {
     std::printf("identical (%zu rows)\n", c.rows_a);
-  } else if (const auto& l = c.largest) {
-    std::printf(
-        "within tolerance (largest relative deviation %.3g of tolerance in column %s: "
-        "%s vs %s at %s; %zu rows)\n",
-        c.largest_ratio, l->column_name.c_str(), l->a.c_str(), l->b.c_str(), where(*l).c_str(),
-        c.rows_a);
-  } else {
-    std::printf("within tolerance (only residuals below %s differ; %zu rows)\n",
-                format_tolerance(tolerances.residual.floor).c_str(), c.rows_a);
+    return 0;
   }
+  if (const auto& l = c.largest) {
+    std::printf(
+        "within tolerance (largest relative deviation %.3g of tolerance in column %s at t = %s; "
+        "%zu and %zu rows, %zu segments)\n",
+        c.largest_ratio, l->column_name.c_str(), format_double(l->t).c_str(), c.rows_a, c.rows_b,
+        c.events);
+  } else {
+    std::printf("within tolerance (%zu and %zu rows, %zu segments)\n", c.rows_a, c.rows_b,
+                c.events);
+  }
+  std::printf("%s", group_table(c).c_str());
   return 0;
 }
 
@@ -99,10 +160,11 @@ Command add_compare_command(CLI::App& app) {
   auto opt = std::make_shared<CompareOptions>();
   CLI::App* c = app.add_subcommand(
       "compare",
-      "Compare two trajectory.csv files with per-column tolerances (exit 0: they agree, "
-      "1: they part, 2: bad file)");
+      "Compare two trajectory.csv files in time, with per-column tolerances (exit 0: they "
+      "agree, 1: they part, 2: bad file)");
   c->add_option("a", opt->a, "First trajectory.csv")->required();
   c->add_option("b", opt->b, "Second trajectory.csv")->required();
+  c->add_flag("--json", opt->json, "Print the comparison as one JSON object");
   c->add_option("--tolerance-scale", opt->scale,
                 "Multiply every tolerance by S >= 0 (0: numbers must be equal); default 1")
       ->type_name("S");

@@ -6,7 +6,10 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <numbers>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 #include <system_error>
 
 #include "fingergait/core/error.h"
@@ -17,6 +20,10 @@ namespace {
 
 // A trajectory.csv larger than this is refused (read_bounded: /dev/zero and the like end).
 constexpr std::size_t kMaxTrajectoryBytes = std::size_t{1} << 30;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Row times closer than this (relative to the time, at least 1 s) are one node of an
+// interpolant.
+constexpr double kSameTime = 1e-10;
 
 // A quoted excerpt of the input for an error message, cut short when long.
 std::string quote(std::string_view s) {
@@ -282,6 +289,126 @@ CompareTolerances CompareTolerances::scaled(double s) const {
   return c;
 }
 
+namespace {
+
+// A run of rows with the same discrete state (phase, kind, contacts, fc, modes): between two
+// events. Rows [first, last].
+struct Segment {
+  std::size_t first = 0, last = 0;
+};
+
+bool discrete(ColumnKind k) {
+  return k == ColumnKind::phase || k == ColumnKind::kind || k == ColumnKind::contact ||
+         k == ColumnKind::fc || k == ColumnKind::modes;
+}
+
+// The first discrete column (in column order) where row ra of a and row rb of b differ, or npos.
+std::size_t state_difference(const TrajectoryTable& a, std::size_t ra, const TrajectoryTable& b,
+                             std::size_t rb) {
+  for (std::size_t j = 0; j < a.columns.size(); ++j)
+    if (discrete(a.kinds[j]) && a.rows[ra][j].text != b.rows[rb][j].text) return j;
+  return TrajectoryTable::npos;
+}
+
+// The phase around a segment: the rows of the same phase number.
+Segment phase_of(const TrajectoryTable& t, const Segment& s) {
+  Segment p = s;
+  const std::string& phase = t.rows[s.first][1].text;
+  while (p.first > 0 && t.rows[p.first - 1][1].text == phase) --p.first;
+  while (p.last + 1 < t.rows.size() && t.rows[p.last + 1][1].text == phase) ++p.last;
+  return p;
+}
+
+std::vector<Segment> segments_of(const TrajectoryTable& t) {
+  std::vector<Segment> out;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    if (r == 0 || state_difference(t, r - 1, t, r) != TrajectoryTable::npos)
+      out.push_back({r, r});
+    else
+      out.back().last = r;
+  }
+  return out;
+}
+
+double time_of(const TrajectoryTable& t, std::size_t r) { return t.rows[r][0].value; }
+
+// The value of column j of segment s at time `at` (within the segment's span): the
+// interpolant of compare.h, through the rows of distinct times nearest `at`. A parameter u is
+// unwrapped across 2π on the way.
+double interpolate(const TrajectoryTable& t, const Segment& s, std::size_t j, double at,
+                   bool smooth) {
+  // The rows of distinct times, in order: of rows closer than kSameTime (a root located
+  // and the step just after it), the last.
+  std::vector<std::size_t> nodes;
+  for (std::size_t r = s.first; r <= s.last; ++r) {
+    if (!nodes.empty() &&
+        time_of(t, r) - time_of(t, nodes.back()) <= kSameTime * std::max(1.0, std::abs(time_of(t, r))))
+      nodes.back() = r;
+    else
+      nodes.push_back(r);
+  }
+  const auto after = std::upper_bound(nodes.begin(), nodes.end(), at, [&](double x, std::size_t r) {
+    return x < time_of(t, r);
+  });
+  const std::size_t i = after == nodes.begin() ? 0 : static_cast<std::size_t>(after - nodes.begin()) - 1;
+  if (time_of(t, nodes[i]) == at || nodes.size() == 1) return t.rows[nodes[i]][j].value;
+  // The stencil: kStencil nodes about [i, i + 1] (2 for a linear one), inside the segment.
+  const std::size_t want = smooth ? std::min<std::size_t>(6, nodes.size()) : 2;
+  std::size_t lo = i + 1 >= want / 2 ? i + 1 - want / 2 : 0;
+  if (lo + want > nodes.size()) lo = nodes.size() - want;
+  const bool wrap = t.kinds[j] == ColumnKind::parameter;
+  const double ref = t.rows[nodes[lo]][j].value;
+  double value = 0.0;
+  for (std::size_t k = lo; k < lo + want; ++k) {
+    double w = 1.0;
+    const double tk = time_of(t, nodes[k]);
+    for (std::size_t m = lo; m < lo + want; ++m)
+      if (m != k) w *= (at - time_of(t, nodes[m])) / (tk - time_of(t, nodes[m]));
+    double y = t.rows[nodes[k]][j].value;
+    if (wrap) y = ref + std::remainder(y - ref, 2.0 * std::numbers::pi);
+    value += w * y;
+  }
+  return value;
+}
+
+// The group of a continuous column kind, for the report.
+const char* group_of(ColumnKind k) {
+  switch (k) {
+    case ColumnKind::pose:
+      return "pose";
+    case ColumnKind::joint:
+      return "joints";
+    case ColumnKind::parameter:
+      return "u";
+    case ColumnKind::epsilon:
+      return "epsilon";
+    case ColumnKind::clearance:
+      return "clearance";
+    case ColumnKind::residual:
+      return "residual";
+    default:
+      return "events";
+  }
+}
+
+}  // namespace
+
+double interpolate_at(const TrajectoryTable& table, std::size_t column, double t) {
+  if (column >= table.columns.size() || table.rows.empty())
+    throw std::invalid_argument("interpolate_at: no such column or no rows");
+  const std::vector<Segment> segments = segments_of(table);
+  for (const Segment& s : segments) {
+    if (t < time_of(table, s.first) || t > time_of(table, s.last)) continue;
+    const ColumnKind k = table.kinds[column];
+    const bool roll = table.rows[s.first][2].text == "roll";
+    const bool state = k == ColumnKind::pose || k == ColumnKind::joint || k == ColumnKind::parameter;
+    return roll && state ? interpolate(table, phase_of(table, s), column, t, true)
+                         : interpolate(table, s, column, t, false);
+  }
+  throw std::invalid_argument("interpolate_at: t = " + format_double(t) +
+                              " is outside the trajectory's segments");
+}
+
 Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable& b,
                                 const CompareTolerances& tolerances) {
   if (a.fingers != b.fingers || a.columns != b.columns)
@@ -291,72 +418,203 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
   Comparison c;
   c.rows_a = a.rows.size();
   c.rows_b = b.rows.size();
-  const std::size_t common = std::min(c.rows_a, c.rows_b);
-  const std::size_t t_col = 0;
+  c.identical = c.rows_a == c.rows_b;
+  for (std::size_t r = 0; c.identical && r < c.rows_a; ++r)
+    for (std::size_t j = 0; c.identical && j < a.columns.size(); ++j)
+      c.identical = a.rows[r][j].text == b.rows[r][j].text;
+  if (c.identical) return c;
 
-  // Common rows, left to right: the first cell beyond tolerance ends the comparison.
-  for (std::size_t r = 0; r < common; ++r) {
-    for (std::size_t j = 0; j < a.columns.size(); ++j) {
-      const Cell& x = a.rows[r][j];
-      const Cell& y = b.rows[r][j];
-      const Tolerance* tol = tolerances.of(a.kinds[j]);
+  const std::vector<Segment> sa = segments_of(a), sb = segments_of(b);
+  c.events = std::max(sa.size(), sb.size());
+  const double t_tol = tolerances.time.abs;
+  std::vector<GroupDeviation> groups;
+  // A deviation within tolerance, kept when it is its group's largest (the first of equals).
+  const auto note = [&](const char* group, double deviation, double tolerance, double t,
+                        std::size_t row, const std::string& column) {
+    const double ratio = tolerance > 0.0 ? deviation / tolerance : 0.0;
+    auto it = std::find_if(groups.begin(), groups.end(),
+                           [&](const GroupDeviation& g) { return g.group == group; });
+    if (it == groups.end())
+      groups.push_back(GroupDeviation{group, deviation, ratio, t, row, column, tolerance});
+    else if (deviation > it->largest)
+      *it = GroupDeviation{group, deviation, ratio, t, row, column, tolerance};
+  };
+  // The earliest difference wins; at equal times, the earlier column.
+  std::optional<CellDeviation> first;
+  const auto part = [&](CellDeviation d) {
+    if (!first || d.t < first->t || (d.t == first->t && d.column < first->column)) first = std::move(d);
+  };
+
+  // Events: the segments must follow each other in the same order and states, each
+  // starting at the same time within the time tolerance.
+  const std::size_t common = std::min(sa.size(), sb.size());
+  std::size_t matched = common;
+  for (std::size_t k = 0; k < common; ++k) {
+    const std::size_t ra = sa[k].first, rb = sb[k].first;
+    const double ta = time_of(a, ra), tb = time_of(b, rb);
+    const std::size_t j = state_difference(a, ra, b, rb);
+    if (j == TrajectoryTable::npos && std::abs(ta - tb) > t_tol) {
+      // The same event at two times.
       CellDeviation d;
+      d.event = true;
+      d.t = std::min(ta, tb);
+      d.row = ta <= tb ? ra : rb;
+      d.column = 0;
+      d.column_name = a.columns[0];
+      d.a = a.rows[ra][0].text;
+      d.b = b.rows[rb][0].text;
+      d.deviation = std::abs(ta - tb);
+      d.tolerance = t_tol;
+      part(d);
+      matched = k;
+      break;
+    }
+    if (j != TrajectoryTable::npos) {
+      // Another event, or one the other has not: they part where the earlier of the two
+      // segments starts, the other trajectory being in its own state at that time.
+      const bool a_first = ta <= tb;
+      const double t = a_first ? ta : tb;
+      const TrajectoryTable& other = a_first ? b : a;
+      const std::size_t r = a_first ? ra : rb;
+      std::size_t ro = 0;  // the other's row at time t: the last at or before it
+      for (std::size_t q = 0; q < other.rows.size() && time_of(other, q) <= t; ++q) ro = q;
+      const std::size_t col = state_difference(a_first ? a : b, r, other, ro);
+      CellDeviation d;
+      d.exact = true;
+      d.event = true;
+      d.t = t;
       d.row = r;
-      d.column = j;
-      d.column_name = a.columns[j];
-      d.a = x.text;
-      d.b = y.text;
-      d.t = a.rows[r][t_col].value;
-
-      // Exact columns, and a u that is empty on either side: the text decides.
-      if (tol == nullptr || x.text.empty() || y.text.empty()) {
-        if (x.text == y.text) continue;
-        c.identical = false;
-        d.exact = true;
-        c.first_difference = d;
-        return c;
-      }
-
-      // Numbers: equal values (inf included), two magnitudes under a floor > 0, or within
-      // abs + rel · max(|a|, |b|).
-      if (x.value == y.value) continue;
-      c.identical = false;
-      if (tol->floor > 0.0 && std::abs(x.value) < tol->floor && std::abs(y.value) < tol->floor)
-        continue;
-      d.floor = tol->floor;
-      d.deviation = std::abs(x.value - y.value);
-      const bool finite = std::isfinite(x.value) && std::isfinite(y.value);
-      d.tolerance =
-          finite ? tol->abs + tol->rel * std::max(std::abs(x.value), std::abs(y.value)) : tol->abs;
-      if (finite && d.deviation <= d.tolerance) {
-        const double ratio = d.tolerance > 0.0 ? d.deviation / d.tolerance : 0.0;
-        if (!c.largest || ratio > c.largest_ratio) {
-          c.largest = d;
-          c.largest_ratio = ratio;
-        }
-        continue;
-      }
-      c.first_difference = d;
-      c.largest.reset();
-      c.largest_ratio = 0.0;
-      return c;
+      d.column = col == TrajectoryTable::npos ? j : col;
+      d.column_name = a.columns[d.column];
+      d.a = a.rows[a_first ? r : ro][d.column].text;
+      d.b = b.rows[a_first ? ro : r][d.column].text;
+      part(d);
+      matched = k;
+      break;
+    }
+    if (k > 0) note("events", std::abs(ta - tb), t_tol, std::min(ta, tb), ra, a.columns[0]);
+  }
+  // One ends first: the first row of the longer beyond the shorter's end (and its tolerance).
+  if (matched == common) {
+    const double end_a = time_of(a, c.rows_a - 1), end_b = time_of(b, c.rows_b - 1);
+    if (sa.size() != sb.size() || std::abs(end_a - end_b) > t_tol) {
+      const bool a_longer = sa.size() != sb.size() ? sa.size() > sb.size() : end_a > end_b;
+      const TrajectoryTable& longer = a_longer ? a : b;
+      const double end = a_longer ? end_b : end_a;
+      std::size_t r = 0;
+      while (r < longer.rows.size() && time_of(longer, r) <= end + t_tol &&
+             !(sa.size() != sb.size() && r >= (a_longer ? sa : sb)[common].first))
+        ++r;
+      CellDeviation d;
+      d.missing_row = true;
+      d.event = true;
+      d.row = r;
+      d.column = a.columns.size();
+      d.t = time_of(longer, r);
+      (a_longer ? d.a : d.b) = longer.rows[r][0].text;
+      part(d);
+    } else {
+      note("events", std::abs(end_a - end_b), t_tol, std::min(end_a, end_b), c.rows_a - 1,
+           a.columns[0]);
     }
   }
 
-  // Every common row agrees: a different row count parts them at the first missing row.
-  if (c.rows_a != c.rows_b) {
-    c.identical = false;
-    const bool a_longer = c.rows_a > c.rows_b;
-    const Cell& t = (a_longer ? a : b).rows[common][t_col];
-    CellDeviation d;
-    d.row = common;
-    d.column = a.columns.size();
-    d.missing_row = true;
-    d.t = t.value;
-    (a_longer ? d.a : d.b) = t.text;
-    c.first_difference = d;
-    c.largest.reset();
-    c.largest_ratio = 0.0;
+  // Continuous columns at every row time of either file, the other interpolated in the
+  // same segment; only the segments both have in the same order are compared.
+  const auto compare_rows = [&](const TrajectoryTable& x, const std::vector<Segment>& sx,
+                                const TrajectoryTable& y, const std::vector<Segment>& sy,
+                                bool x_is_a) {
+    for (std::size_t k = 0; k < matched; ++k) {
+      const double y0 = time_of(y, sy[k].first), y1 = time_of(y, sy[k].last);
+      const bool roll = x.rows[sx[k].first][2].text == "roll";
+      // A roll's state (pose, joints, u) is smooth across its events (a contact mode that
+      // changes changes no rate): it is interpolated over the whole roll.
+      const Segment whole = roll ? phase_of(y, sy[k]) : sy[k];
+      for (std::size_t r = sx[k].first; r <= sx[k].last; ++r) {
+        const double t = time_of(x, r);
+        if (t < y0 || t > y1) continue;  // within the time tolerance of an event
+        for (std::size_t j = 0; j < x.columns.size(); ++j) {
+          const Tolerance* tol = tolerances.of(x.kinds[j]);
+          if (tol == nullptr || x.kinds[j] == ColumnKind::time) continue;
+          const Cell& cx = x.rows[r][j];
+          if (cx.text.empty()) continue;  // a u out of contact (the same in the other)
+          const bool infinite = !std::isfinite(cx.value) ||
+                                !std::isfinite(y.rows[sy[k].first][j].value) ||
+                                !std::isfinite(y.rows[sy[k].last][j].value);
+          double vy = 0.0;
+          std::string ty;
+          if (infinite) {
+            // inf (no pair of bodies): the cell at the same time, which must be equal.
+            std::size_t ry = sy[k].first;
+            for (std::size_t q = sy[k].first; q <= sy[k].last && time_of(y, q) <= t; ++q) ry = q;
+            vy = y.rows[ry][j].value;
+            ty = y.rows[ry][j].text;
+          } else {
+            const bool kinked = x.kinds[j] == ColumnKind::epsilon ||
+                                x.kinds[j] == ColumnKind::clearance ||
+                                x.kinds[j] == ColumnKind::residual;
+            vy = kinked || !roll ? interpolate(y, sy[k], j, t, false)
+                                 : interpolate(y, whole, j, t, true);
+            ty = format_double(vy);
+          }
+          double deviation = cx.value == vy ? 0.0 : std::abs(cx.value - vy);
+          if (x.kinds[j] == ColumnKind::parameter)
+            deviation = std::abs(std::remainder(cx.value - vy, 2.0 * std::numbers::pi));
+          const bool both_tiny = tol->floor > 0.0 && std::abs(cx.value) < tol->floor &&
+                                 std::abs(vy) < tol->floor;
+          const bool finite = std::isfinite(cx.value) && std::isfinite(vy);
+          const double allowed =
+              finite ? tol->abs + tol->rel * std::max(std::abs(cx.value), std::abs(vy)) : tol->abs;
+          const bool agree = cx.value == vy || both_tiny || (finite && deviation <= allowed);
+          if (agree) {
+            if (!both_tiny) note(group_of(x.kinds[j]), deviation, allowed, t, r, x.columns[j]);
+            continue;
+          }
+          CellDeviation d;
+          d.row = r;
+          d.column = j;
+          d.column_name = x.columns[j];
+          d.t = t;
+          d.a = x_is_a ? cx.text : ty;
+          d.b = x_is_a ? ty : cx.text;
+          d.interpolated = x_is_a ? 'b' : 'a';
+          d.deviation = finite ? deviation : kInfinity;
+          d.tolerance = allowed;
+          d.floor = tol->floor;
+          part(d);
+          break;  // the earliest column of this row; later rows cannot part earlier
+        }
+        if (first && first->t <= t) break;
+      }
+    }
+  };
+  compare_rows(a, sa, b, sb, true);
+  compare_rows(b, sb, a, sa, false);
+
+  c.groups = std::move(groups);
+  std::sort(c.groups.begin(), c.groups.end(), [](const GroupDeviation& x, const GroupDeviation& y) {
+    static constexpr std::string_view order[] = {"events", "pose", "joints", "u",
+                                                 "epsilon", "clearance", "residual"};
+    const auto rank = [](std::string_view g) {
+      return std::find(std::begin(order), std::end(order), g) - std::begin(order);
+    };
+    return rank(x.group) < rank(y.group);
+  });
+  c.first_difference = first;
+  // When they agree: the group deviation closest to its tolerance.
+  if (!first) {
+    for (const GroupDeviation& g : c.groups)
+      if (g.ratio > c.largest_ratio) {
+        c.largest_ratio = g.ratio;
+        CellDeviation d;
+        d.row = g.row;
+        d.column_name = g.column;
+        d.column = a.column(g.column);
+        d.t = g.t;
+        d.deviation = g.largest;
+        d.tolerance = g.tolerance;
+        c.largest = d;
+      }
   }
   return c;
 }

@@ -7,17 +7,24 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/sim/hand.h"
+#include "fingergait/sim/scenario.h"
+#include "fingergait/sim/simulator.h"
 #include "fingergait/sim/trajectory.h"
 
 namespace fingergait::sim {
@@ -219,8 +226,9 @@ TEST(CompareTrajectories, ToleranceOfEachColumnKind) {
     double tolerance;
   };
   const TrajectoryTable a = table_of(sample_trajectory());
-  for (const Case& k : {Case{"t", 1e-9}, Case{"x", 1e-7}, Case{"theta", 1e-7}, Case{"q2_3", 1e-7},
-                        Case{"u3", 1e-7}, Case{"epsilon", 1e-7}, Case{"clearance", 1e-5}}) {
+  // Row 3 is an event of its own (fc 0): its t is an event's time.
+  for (const Case& k : {Case{"t", 1e-7}, Case{"x", 1e-7}, Case{"theta", 1e-7}, Case{"q2_3", 1e-7},
+                        Case{"u3", 1e-7}, Case{"epsilon", 1e-3}, Case{"clearance", 1e-2}}) {
     SCOPED_TRACE(k.column);
     // Within: 0.6 of the tolerance, reported as the largest deviation.
     const Comparison in = compare_trajectories(a, table_of(perturbed(k.column, 0.6 * k.tolerance)));
@@ -249,23 +257,23 @@ TEST(CompareTrajectories, ToleranceOfEachColumnKind) {
 
 TEST(CompareTrajectories, ResidualsAgreeBelowTheFloorOrWithinItsAbsoluteTolerance) {
   Trajectory base = sample_trajectory();
-  // Both below 1e-8: any ratio agrees.
+  // Both below 1e-7: any ratio agrees.
   Trajectory small = base;
-  small.rows[3].residual = 9e-9;
+  small.rows[3].residual = 9e-8;
   const Comparison below = compare_trajectories(table_of(base), table_of(small));
   EXPECT_FALSE(below.identical);
   EXPECT_FALSE(below.first_difference);
   EXPECT_FALSE(below.largest);
-  // One above the floor: the absolute tolerance 1e-9 decides.
-  base.rows[3].residual = 2e-8;
+  // One above the floor: the absolute tolerance 1e-8 decides.
+  base.rows[3].residual = 2e-7;
   const Comparison near = compare_trajectories(table_of(base), table_of(perturbed("residual", 0)));
   ASSERT_TRUE(near.first_difference);
   EXPECT_EQ(near.first_difference->column_name, "residual");
-  EXPECT_EQ(near.first_difference->floor, 1e-8);
+  EXPECT_EQ(near.first_difference->floor, 1e-7);
   Trajectory close = base;
-  close.rows[3].residual = 2.05e-8;
+  close.rows[3].residual = 2.05e-7;
   EXPECT_FALSE(compare_trajectories(table_of(base), table_of(close)).first_difference);
-  close.rows[3].residual = 2.2e-8;
+  close.rows[3].residual = 2.2e-7;
   EXPECT_TRUE(compare_trajectories(table_of(base), table_of(close)).first_difference);
 }
 
@@ -412,6 +420,155 @@ TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
   }
   // A header alone is a trajectory of no rows.
   EXPECT_EQ(parse_trajectory_csv(header, "h.csv").rows.size(), 0u);
+}
+
+
+// ---------------------------------------------------------------------------------------
+// Comparison in time: runs with other step sequences, a changed roll, an extra event, and
+// the interpolant against the circle roll's closed form.
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+Scenario shipped(const std::string& name) {
+  return load_scenario((std::filesystem::path(__FILE__).parent_path() / "../../scenarios" /
+                        (name + ".yaml"))
+                           .lexically_normal()
+                           .string());
+}
+
+TrajectoryTable run_table(const Scenario& sc, const std::string& source) {
+  const RunResult r = run_scenario(sc);
+  EXPECT_FALSE(r.failure) << source << ": " << (r.failure ? r.failure->what() : "");
+  return parse_trajectory_csv(
+      trajectory_csv(r.trajectory, static_cast<int>(sc.model.fingers.size())), source);
+}
+
+// The quintic profile of rolls (scenario.h).
+double quintic(double tau) { return tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau)); }
+
+TEST(CompareInTime, ARunAtRtol1e9AgreesWithOneAt1e10ThoughItsStepsDiffer) {
+  for (const char* name : {"circle_roll", "ellipse_rotate_120", "superellipse_four_fingers"}) {
+    SCOPED_TRACE(name);
+    Scenario sc = shipped(name);
+    ASSERT_EQ(sc.model.integrator.rtol, 1e-10);
+    const TrajectoryTable golden = run_table(sc, "golden.csv");
+    sc.model.integrator.rtol = 1e-9;
+    const TrajectoryTable other = run_table(sc, "rtol9.csv");
+    EXPECT_NE(golden.rows.size(), other.rows.size());  // other steps
+    const Comparison c = compare_trajectories(golden, other);
+    EXPECT_FALSE(c.identical);
+    EXPECT_FALSE(c.first_difference)
+        << c.first_difference->column_name << " at t = " << c.first_difference->t << ": "
+        << c.first_difference->a << " vs " << c.first_difference->b;
+    // The state far within its tolerance; every group reported.
+    ASSERT_GE(c.groups.size(), 6u);
+    for (const GroupDeviation& g : c.groups) {
+      if (g.group == "pose" || g.group == "joints" || g.group == "u") {
+        EXPECT_LT(g.ratio, 0.5) << g.group << " " << g.largest << " at t = " << g.t;
+      }
+    }
+    // And the other way round.
+    EXPECT_FALSE(compare_trajectories(other, golden).first_difference);
+  }
+}
+
+// The first roll of the paper's example turned 24.001° instead of 24°: θ itself parts from
+// the golden by 0.001° s(t), which passes the tolerance 1e-7 at t_θ; the comparison parts in
+// that roll, no later than the first rows after t_θ, at a state column whose deviation is
+// beyond its tolerance there.
+TEST(CompareInTime, ARollOf24Point001DegreesPartsInThatRollAtTheRightTime) {
+  Scenario sc = shipped("ellipse_rotate_120");
+  const TrajectoryTable golden = run_table(sc, "golden.csv");
+  RollPhase& first = std::get<RollPhase>(sc.phases[0]);
+  ASSERT_EQ(first.rotation, 24.0 * kDeg);
+  ASSERT_EQ(first.duration, 1.0);
+  first.rotation = 24.001 * kDeg;
+  const TrajectoryTable changed = run_table(sc, "changed.csv");
+  const Comparison c = compare_trajectories(golden, changed);
+  ASSERT_TRUE(c.first_difference);
+  const CellDeviation& d = *c.first_difference;
+  // t_θ by bisection on the closed form.
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (0.001 * kDeg * quintic(mid) > 1e-7 ? hi : lo) = mid;
+  }
+  const double t_theta = hi;
+  EXPECT_FALSE(d.event);
+  EXPECT_FALSE(d.missing_row);
+  EXPECT_GT(d.t, 0.25 * t_theta);
+  EXPECT_LE(d.t, t_theta + 0.05) << d.column_name;
+  EXPECT_TRUE(d.column_name == "theta" || d.column_name[0] == 'q' || d.column_name[0] == 'u')
+      << d.column_name;
+  EXPECT_GT(d.deviation, d.tolerance);
+  if (d.column_name == "theta") {
+    EXPECT_NEAR(d.deviation, 0.001 * kDeg * quintic(d.t), 1e-10);
+  }
+}
+
+// An extra phase at the end, and an extra phase in the middle, are caught where they begin.
+TEST(CompareInTime, AnExtraEventIsCaughtAtIt) {
+  Scenario sc = shipped("circle_roll");
+  const TrajectoryTable golden = run_table(sc, "golden.csv");
+  RollPhase more = std::get<RollPhase>(sc.phases[0]);
+  more.rotation = 1.0 * kDeg;
+  more.duration = 0.1;
+  sc.phases.push_back(more);
+  const TrajectoryTable longer = run_table(sc, "longer.csv");
+  for (const bool golden_first : {true, false}) {
+    const Comparison c = golden_first ? compare_trajectories(golden, longer)
+                                      : compare_trajectories(longer, golden);
+    ASSERT_TRUE(c.first_difference);
+    EXPECT_TRUE(c.first_difference->event);
+    EXPECT_EQ(c.first_difference->t, 1.0);  // where the extra roll begins
+  }
+  // The same 60° as two rolls of 30°: the first ends at 0.5 s, an event the golden has not.
+  Scenario split = shipped("circle_roll");
+  RollPhase half = std::get<RollPhase>(split.phases[0]);
+  half.rotation = 30.0 * kDeg;
+  half.duration = 0.5;
+  split.phases = {half, half};
+  const Comparison c = compare_trajectories(golden, run_table(split, "split.csv"));
+  ASSERT_TRUE(c.first_difference);
+  EXPECT_LE(c.first_difference->t, 0.5);
+}
+
+// The interpolant of the comparison on the circle roll (rows at CVODE's steps): at the
+// midpoints between rows θ follows the closed form θ(t) = 60° s(t), and the interpolated
+// joints and contact parameters keep each tip centre on the circle of radius R + r about the
+// disk's centre at the angle u (the epicycloid's rolling circle): far below the 1e-7 the
+// comparison allows.
+TEST(CompareInTime, TheInterpolantFollowsTheCircleRollsClosedForm) {
+  const Scenario sc = shipped("circle_roll");
+  const TrajectoryTable t = run_table(sc, "circle.csv");
+  ASSERT_GT(t.rows.size(), 50u);
+  const std::size_t theta = t.column("theta");
+  const double R = 2.0, r = sc.model.fingers[0].tip_radius;
+  double worst_theta = 0.0, worst_tip = 0.0;
+  for (std::size_t k = 0; k + 1 < t.rows.size(); ++k) {
+    const double t0 = t.rows[k][0].value, t1 = t.rows[k + 1][0].value;
+    if (t1 - t0 < 1e-9) continue;
+    const double tm = 0.5 * (t0 + t1);
+    worst_theta = std::max(worst_theta,
+                           std::abs(interpolate_at(t, theta, tm) - 60.0 * kDeg * quintic(tm)));
+    const double th = interpolate_at(t, theta, tm);
+    for (int f = 0; f < 2; ++f) {
+      std::array<double, 3> q{};
+      for (int j = 0; j < 3; ++j)
+        q[static_cast<std::size_t>(j)] =
+            interpolate_at(t, t.column("q" + std::to_string(f + 1) + "_" + std::to_string(j + 1)), tm);
+      const double u = interpolate_at(t, t.column("u" + std::to_string(f + 1)), tm);
+      const Vec2 tip = forward_kinematics(sc.model.fingers[static_cast<std::size_t>(f)], q).tip_centre();
+      const Vec2 want = (R + r) * Vec2(std::cos(u + th), std::sin(u + th));
+      worst_tip = std::max(worst_tip, (tip - want).norm());
+    }
+  }
+  EXPECT_LT(worst_theta, 1e-11);
+  EXPECT_LT(worst_tip, 1e-8);
+  RecordProperty("worst_theta", std::to_string(worst_theta));
+  RecordProperty("worst_tip", std::to_string(worst_tip));
+  std::printf("interpolation error on the circle roll: theta %.3g, tip centre %.3g\n", worst_theta,
+              worst_tip);
 }
 
 }  // namespace

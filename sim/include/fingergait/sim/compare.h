@@ -1,4 +1,4 @@
-// Reading trajectory.csv back and comparing two trajectories cell by cell with per-column
+// Reading trajectory.csv back and comparing two trajectories in time with per-column
 // tolerances: the regression tests on contact trajectories (issue 3) and `fingergait compare`.
 //
 // The reader is strict. The header must be exactly the writer's column scheme for some
@@ -76,19 +76,24 @@ struct Tolerance {
   double floor = 0.0;
 };
 
-// The tolerance of each column kind. Joint angles, pose and contact parameters come from
-// CVODE with rtol 1e-10 and agree far better than 1e-7 between builds of the same code;
-// the clearance is a Box2D float distance (7 significant digits), so 1e-5; the residual
-// is a small quantity whose digits are noise, so it is only checked to stay negligible.
-// phase, kind, contact, fc and modes have no tolerance: their text must be equal.
+// The tolerance of each column kind (compare_trajectories compares in time, see below).
+// Pose, joints and contact parameters come from CVODE with rtol 1e-10: a run at rtol 1e-9,
+// with other steps, stays within 2e-8 of it on the shipped scenarios once interpolated, so
+// 1e-7. ε and clearance are minima (over the grasp's facets, over pairs of bodies) with a
+// kink wherever the minimiser changes, interpolated linearly: within 3e-4 and 2.1e-3 of the
+// other run, so 1e-3 and 1e-2 (the clearance is also a Box2D float distance). Events must
+// happen within 1e-7 s of each other. The residual is a small quantity whose digits are
+// noise and which grows with rtol (2e-10 at 1e-10, 1.1e-8 at 1e-9 on the example), so it is
+// only checked to stay negligible: both below 1e-7, or within 1e-8. phase, kind, contact, fc and modes have no
+// tolerance: their text must be equal.
 struct CompareTolerances {
-  Tolerance time{1e-9};
+  Tolerance time{1e-7};  // of events (abs alone is used)
   Tolerance pose{1e-7};
   Tolerance joint{1e-7};
   Tolerance parameter{1e-7};
-  Tolerance epsilon{1e-7};
-  Tolerance clearance{1e-5};
-  Tolerance residual{1e-9, 0.0, 1e-8};
+  Tolerance epsilon{1e-3};
+  Tolerance clearance{1e-2};
+  Tolerance residual{1e-8, 0.0, 1e-7};
 
   // The tolerance of a kind; nullptr for the exact kinds.
   const Tolerance* of(ColumnKind k) const;
@@ -108,24 +113,66 @@ struct CellDeviation {
   double deviation = 0.0;    // |a − b| of a numeric cell
   double tolerance = 0.0;    // abs + rel · max(|a|, |b|), applied to the cell
   double floor = 0.0;        // the floor of the column's tolerance
+  bool event = false;        // an event: a segment that starts or ends elsewhere or otherwise
+  char interpolated = 0;     // 'a' or 'b': the side interpolated at the other's row time
+};
+
+// The largest deviation seen in a group of columns (events: the start times of matching
+// segments; pose: x, y, theta; joints; u; epsilon; clearance; residual), where, and its
+// tolerance there.
+struct GroupDeviation {
+  std::string group;
+  double largest = 0.0;   // the largest |a − b| (for events: of times, s)
+  double ratio = 0.0;     // largest / tolerance
+  double t = 0.0;         // where it is
+  std::size_t row = 0;    // at the row time of this row (of a or of b)
+  std::string column;     // in which column
+  double tolerance = 0.0;
 };
 
 struct Comparison {
   std::size_t rows_a = 0, rows_b = 0;
   // Every cell holds the same value (and the row counts agree).
   bool identical = true;
-  // The first cell, row by row and left to right, where the trajectories part beyond
-  // tolerance; the first missing row when every common row agrees but the counts differ.
+  // The earliest cell (then the leftmost) where the trajectories part beyond tolerance; or
+  // the event where they do; or, when one ends earlier, the first row of the longer after
+  // the other's end (missing_row).
   std::optional<CellDeviation> first_difference;
   // When they agree: the numeric cell with the largest deviation / tolerance (none when
   // every numeric difference sits under a residual floor or there is none).
   std::optional<CellDeviation> largest;
   double largest_ratio = 0.0;  // its deviation / tolerance, ≤ 1
+  // The largest deviation of each group compared (in the order events, pose, joints, u,
+  // epsilon, clearance, residual; a group without a compared cell is left out).
+  std::vector<GroupDeviation> groups;
+  std::size_t events = 0;  // segments (runs between events) of the longer trajectory
 };
 
-// Compares a with b, rows matched by index. Throws InputError when the two have different
-// numbers of fingers (their columns cannot be matched).
+// Compares a with b in time. Each trajectory is cut into segments, runs of rows with the same
+// phase, kind, contacts, fc and modes; a segment boundary is an event (a phase that ends, a
+// root function, a finger that lifts or lands, a mode that changes). The segments must follow
+// each other in the same order and states, and start within tolerances.time of each other;
+// where they do not, the trajectories part at the earlier of the two starts (an event in one
+// and not the other names the first discrete column that differs there). Then, in every
+// segment both have, each row of either file is compared, column by column, with the other
+// file at the same time (rows within tolerances.time of an event that the other places just
+// before or after are skipped):
+//   * in a roll, pose, joints and u by the Lagrange interpolant through the 6 rows of distinct
+//     times nearest (fewer in a shorter roll; a u unwrapped across 2π), over the whole roll
+//     — its state is smooth across its events; the error of this interpolant on the circle
+//     roll's closed-form motion is bounded in the tests;
+//   * ε, clearance and residual (kinked minima), and everything in a gait (piecewise linear
+//     in time between the path's samples), linearly within the segment;
+//   * a clearance of inf (no pair) by its value at the same time, exactly.
+// The first difference is the earliest, the leftmost column of equal times. Throws
+// InputError when the two have different numbers of fingers (their columns cannot be
+// matched).
 Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable& b,
                                 const CompareTolerances& tolerances = {});
+
+// The value of a numeric column at time t as compare_trajectories takes it: interpolated as
+// described above in the segment whose time span holds t (the first of two that meet at t).
+// Throws std::invalid_argument for a column out of range or a t in no segment's span.
+double interpolate_at(const TrajectoryTable& table, std::size_t column, double t);
 
 }  // namespace fingergait::sim
