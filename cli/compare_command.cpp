@@ -11,6 +11,9 @@
 #include "commands.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/render/compare_plot.h"
+#include "fingergait/render/png_writer.h"
+#include "fingergait/render/renderer.h"
 #include "fingergait/sim/compare.h"
 #include "parse.h"
 
@@ -21,7 +24,33 @@ struct CompareOptions {
   std::string a, b;
   std::string scale = "1";
   bool json = false;
+  std::string plot;  // --plot FILE.png
+  std::string size = "1200x900";
 };
+
+// --plot: both trajectories' θ, u_i and ε against t with their difference, drawn by the
+// project's renderer (render/compare_plot.h) and written atomically.
+void write_plot(const CompareOptions& opt, const sim::TrajectoryTable& a,
+                const sim::TrajectoryTable& b, const sim::Comparison& c) {
+  FrameSize size;
+  try {
+    size = parse_frame_size(opt.size);
+  } catch (const InputError& e) {
+    std::string what = e.what();
+    if (what.rfind("--size", 0) == 0) what.replace(0, 6, "--plot-size");
+    throw InputError(what);
+  }
+  if (size.width < 400 || size.height < 300)
+    throw InputError("--plot-size: expected at least 400x300, got '" + opt.size + "'");
+  const render::ComparePlot plot =
+      render::compare_plot(a, b, c, opt.a, opt.b, {size.width, size.height});
+  render::Renderer renderer(render::RendererOptions{plot.width, plot.height, 4});
+  try {
+    write_png(opt.plot, renderer.draw(plot.scene), PngOptions{.compression_level = 6});
+  } catch (const PngError& e) {
+    throw InputError("--plot: " + std::string(e.what()));
+  }
+}
 
 // A tolerance as people write it: 1e-7 rather than 1e-07.
 std::string format_tolerance(double x) {
@@ -92,6 +121,7 @@ int run_compare(const CompareOptions& opt) {
   const sim::TrajectoryTable a = read_table(opt.a);
   const sim::TrajectoryTable b = read_table(opt.b);
   const sim::Comparison c = sim::compare_trajectories(a, b, tolerances);
+  if (!opt.plot.empty()) write_plot(opt, a, b, c);
 
   if (opt.json) {
     nlohmann::json j;
@@ -165,6 +195,11 @@ Command add_compare_command(CLI::App& app) {
   c->add_option("a", opt->a, "First trajectory.csv")->required();
   c->add_option("b", opt->b, "Second trajectory.csv")->required();
   c->add_flag("--json", opt->json, "Print the comparison as one JSON object");
+  c->add_option("--plot", opt->plot,
+                "Also draw both trajectories' theta, u and epsilon against t, with their "
+                "difference, into FILE.png")
+      ->type_name("FILE.png");
+  c->add_option("--plot-size", opt->size, "The plot's size WxH (default 1200x900)");
   c->add_option("--tolerance-scale", opt->scale,
                 "Multiply every tolerance by S >= 0 (0: numbers must be equal); default 1")
       ->type_name("S");

@@ -12,6 +12,7 @@ fingergait_add_library(render
     src/renderer.cpp
     src/text.cpp
     src/atlas_figure.cpp
+    src/compare_plot.cpp
     src/frame_scene.cpp
     src/frames.cpp
   DEPS

@@ -9,3 +9,5 @@ fingergait_add_test(plan_command_test.cpp PROGRAM LIBS fingergait::sim nlohmann_
                     fingergait_test_process)
 # The run directory as its own record: scenario.yaml replayed, render from it, render --only.
 fingergait_add_test(run_record_test.cpp PROGRAM LIBS fingergait::core fingergait_test_process)
+# `fingergait compare` in time: the report, --json and --plot.
+fingergait_add_test(compare_command_test.cpp PROGRAM LIBS nlohmann_json::nlohmann_json fingergait_test_process)
