@@ -8,6 +8,7 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -897,6 +898,61 @@ double angle_step(double a, double b) {
 
 }  // namespace
 
+// The rolls magnified, under the legend from y down (the pieces are a few pixels long in
+// the cube): each piece along which two fingers or more touch, in a box of its own, its
+// projection scaled to fill the box, numbered in order with its magnification against the
+// cube; as many as fit, three to a row.
+void cspace_insets(CspaceFigure& out, Page& page, const SquareLayout& l, const CspaceOptions& opt,
+                   double y, double line_w) {
+  std::vector<std::size_t> rolls;
+  for (std::size_t k = 0; k < out.pieces.size(); ++k)
+    if (std::popcount(out.pieces[k].touching & 7u) >= 2 && out.pieces[k].points.size() >= 2)
+      rolls.push_back(k);
+  const double x0 = l.legend_x, x1 = opt.width - 12 * l.s, y_end = opt.height - 8 * l.s;
+  const int columns = 3;
+  const double gap = 8 * l.s, box = (x1 - x0 - (columns - 1) * gap) / columns;
+  const double cell = box + 20 * l.s;  // a box and its caption
+  if (rolls.empty() || box < 30 * l.s || y + 14 * l.s + cell > y_end) return;
+  page.label(x0, y, "the rolls, magnified", 14 * l.s);
+  y += 12 * l.s;
+  const std::size_t fit = static_cast<std::size_t>(columns) *
+                          static_cast<std::size_t>((y_end - y) / cell);
+  const std::size_t shown = std::min(rolls.size(), fit);
+  for (std::size_t n = 0; n < shown; ++n) {
+    const CspacePiece& piece = out.pieces[rolls[n]];
+    const double bx = x0 + static_cast<double>(n % columns) * (box + gap);
+    const double by = y + static_cast<double>(n / columns) * cell;
+    page.rect_px(bx, by, bx + box, by + box, Color{1, 1, 1, 1}, kFigureInk);
+    // The piece's projection, in the cube's world units, and its extent.
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    Vec2 lo(kInf, kInf), hi(-kInf, -kInf);
+    std::vector<Vec2> w;
+    for (const Vec3& p : piece.points) {
+      w.push_back(c3_project(p));
+      lo = lo.cwiseMin(w.back());
+      hi = hi.cwiseMax(w.back());
+    }
+    const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-12});
+    const double px_per_unit = (box - 10 * l.s) / extent;
+    const Vec2 mid = 0.5 * (lo + hi);
+    Polyline line;
+    line.color = path_color(piece.touching);
+    line.width = 0.7 * line_w;
+    for (const Vec2& p : w)
+      line.points.push_back(page.world(bx + 0.5 * box + px_per_unit * (p.x() - mid.x()),
+                                       by + 0.5 * box - px_per_unit * (p.y() - mid.y())));
+    const Vec2 start = line.points.front();
+    add(out.figure.scene, std::move(line));
+    add(out.figure.scene, Disk{start, 2.5 * l.s / page.scale(), Color{1, 1, 1, 1}, kFigureInk,
+                               1.5 * l.s});
+    char caption[48];
+    std::snprintf(caption, sizeof caption, "%zu  ×%.0f", n + 1, px_per_unit / page.scale());
+    page.label(bx, by + box + 15 * l.s, caption, 11.5 * l.s);
+  }
+  if (shown < rolls.size())
+    page.label(x0, y_end, "and " + std::to_string(rolls.size() - shown) + " more", 11.5 * l.s);
+}
+
 CspaceFigure cspace_figure(const Curve& curve, double mu,
                            const std::vector<sim::TrajectoryRow>& rows,
                            const CspaceOptions& opt) {
@@ -1110,6 +1166,8 @@ CspaceFigure cspace_figure(const Curve& curve, double mu,
              "N = " + std::to_string(opt.res) +
                  (fig.subsample == 1 ? "" : ", one cell in " + std::to_string(fig.subsample)),
              0.9 * size);
+  y += 3.2 * row;
+  cspace_insets(out, page, l, opt, y, line_w);
   return out;
 }
 

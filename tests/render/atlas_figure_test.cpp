@@ -563,6 +563,35 @@ TEST(CspaceFigure, TheTitleStaysWithinTheImage) {
   std::filesystem::remove_all(dir.parent_path());
 }
 
+// Each roll (two fingers or more in touch) is drawn again, magnified, in a box under the
+// legend, numbered, with its magnification against the cube.
+TEST(CspaceFigure, TheRollsAreMagnifiedUnderTheLegend) {
+  std::vector<sim::TrajectoryRow> rows;
+  for (int k = 0; k <= 10; ++k) rows.push_back(path_row(0.1 * k, 7u, Vec3(1 + 0.002 * k, 2, 3)));
+  for (int k = 0; k <= 10; ++k)
+    rows.push_back(path_row(1.1 + 0.1 * k, 3u, Vec3(1.02, 2 - 0.003 * k, 3)));
+  const CspaceFigure f = cspace_figure(*ellipse(), 0.3, rows, small_cspace());
+  ASSERT_EQ(f.pieces.size(), 2u);
+  int heading = 0;
+  std::vector<double> magnification;
+  for (const Item& item : f.figure.scene.items) {
+    const auto* label = std::get_if<Label>(&item);
+    if (label == nullptr) continue;
+    if (label->text == "the rolls, magnified") ++heading;
+    const std::size_t x = label->text.find("  ×");
+    if (x != std::string::npos) {
+      EXPECT_EQ(label->text.substr(0, x), std::to_string(magnification.size() + 1));
+      magnification.push_back(std::stod(label->text.substr(x + 4)));
+      EXPECT_GT(label->x, 0.6 * 960);  // beside the cube, under the legend
+    }
+  }
+  EXPECT_EQ(heading, 1);
+  ASSERT_EQ(magnification.size(), 2u);
+  // A roll of 0.02 and one of 0.03 rad: tens of times their size in the cube.
+  EXPECT_GT(magnification[0], 20.0);
+  EXPECT_GT(magnification[1], 10.0);
+}
+
 TEST(CspaceFigure, RejectsRowsOfAnotherHand) {
   std::vector<sim::TrajectoryRow> rows{path_row(0, 3u, Vec3(1, 2, 3))};
   rows[0].contacts.resize(2);
