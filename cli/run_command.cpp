@@ -10,7 +10,6 @@
 #include <optional>
 #include <string>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 
 #include "commands.h"
@@ -21,6 +20,7 @@
 #include "fingergait/render/gl_context.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
+#include "fingergait/sim/summary.h"
 
 namespace fingergait::cli {
 
@@ -41,57 +41,6 @@ struct RunOptions {
   std::string size = "960x720";
   std::string gl;  // --gl osmesa|egl; empty: automatic
 };
-
-nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::RunResult& result,
-                                    double wall_s) {
-  const sim::Trajectory& tr = result.trajectory;
-  nlohmann::ordered_json j;
-  j["object"] = sc.model.curve->spec();
-  j["mu"] = sc.model.mu;
-  j["fingers"] = nlohmann::ordered_json::array();
-  for (const sim::FingerModel& f : sc.model.fingers) {
-    nlohmann::ordered_json fj;
-    fj["base"] = {f.X_WB.p.x(), f.X_WB.p.y(), f.X_WB.theta};
-    fj["links"] = f.links;
-    fj["link_width"] = f.link_width;
-    fj["tip_radius"] = f.tip_radius;
-    j["fingers"].push_back(fj);
-  }
-  j["phases"] = nlohmann::ordered_json::array();
-  for (const sim::PhaseRecord& p : tr.phases) {
-    nlohmann::ordered_json pj;
-    pj["kind"] = std::string(sim::to_string(p.kind));
-    pj["t_start"] = p.t_start;
-    pj["t_end"] = p.t_end;
-    if (p.kind == sim::PhaseKind::gait) pj["finger"] = p.finger + 1;
-    pj["stopped_by"] = p.stopped_by;
-    if (p.kind == sim::PhaseKind::roll) {
-      pj["rotation"] = p.rotation;
-      pj["translation"] = {p.translation.x(), p.translation.y()};
-    }
-    j["phases"].push_back(pj);
-  }
-  j["final_theta"] = result.final_state.X_WO.theta;
-  j["steps"] = tr.steps;
-  j["rhs_evals"] = tr.rhs_evals;
-  j["events"] = nlohmann::ordered_json::array();
-  for (const sim::Event& e : tr.events) j["events"].push_back({{"t", e.t}, {"phase", e.phase}, {"cause", e.cause}});
-  j["max_residual"] = tr.max_residual;
-  j["min_clearance"] = tr.min_clearance;
-  j["wall_s"] = wall_s;
-  j["rows"] = tr.rows.size();
-  j["clearance_queries"] = tr.clearance_queries;
-  j["curve_deviation"] = tr.curve_deviation;
-  j["frames"] = sc.frames;
-  if (result.failure)
-    j["failure"] = {{"t", result.failure->t()},
-                    {"phase", result.failure->phase()},
-                    {"cause", result.failure->what()},
-                    {"kind", std::string(sim::to_string(result.failure->kind()))}};
-  else
-    j["failure"] = nullptr;
-  return j;
-}
 
 int run_run(const RunOptions& opt) {
   if (!opt.gl.empty()) set_default_gl_backend(*parse_gl_backend(opt.gl));  // --gl
@@ -127,7 +76,7 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
   const std::filesystem::path dir(staging);
   write_file_atomic(dir / "trajectory.csv",
                     sim::trajectory_csv(result.trajectory, static_cast<int>(sc.model.fingers.size())));
-  write_file_atomic(dir / "summary.json", summary_json(sc, result, wall).dump(2) + "\n");
+  write_file_atomic(dir / "summary.json", sim::summary_json(sim::run_summary(sc, result, wall)));
   // The run's own record: running it reproduces trajectory.csv byte for byte, and render
   // reads the model from it.
   write_file_atomic(dir / "scenario.yaml",

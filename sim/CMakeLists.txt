@@ -16,6 +16,7 @@ fingergait_add_library(sim
     src/simulator.cpp
     src/scenario.cpp
     src/compare.cpp
+    src/summary.cpp
   DEPS
     fingergait::contact
     fingergait::core
@@ -23,4 +24,4 @@ fingergait_add_library(sim
     SUNDIALS::nvecserial_shared
     SUNDIALS::sunmatrixdense_shared
     SUNDIALS::sunlinsoldense_shared
-  PRIVATE_DEPS box2d::box2d yaml-cpp fingergait_ompl)
+  PRIVATE_DEPS box2d::box2d yaml-cpp fingergait_ompl nlohmann_json::nlohmann_json)

@@ -1,0 +1,136 @@
+// summary.json, the report of a run (`fingergait run`, `plan`): written and read here, next
+// to trajectory.csv's writer (trajectory.h) and reader (compare.h). Each field is listed
+// once, in the fields() of RunSummary and its parts below (const for the writer, mutable
+// for the reader), and that one list drives both, so the two cannot drift apart.
+//
+// The file, in this order (numbers in nlohmann::json's shortest round-trip form):
+//   object (the SPEC), mu, fingers [{base [x, y, θ], links [l1, l2, l3], link_width,
+//   tip_radius}], phases [{kind "roll"|"gait", t_start, t_end, finger (gaits, from 1),
+//   stopped_by, rotation and translation [x, y] (rolls)}], final_theta, steps, rhs_evals,
+//   events [{t, phase, cause}], max_residual, min_clearance, wall_s, rows,
+//   clearance_queries, curve_deviation, frames, failure (null or {t, phase, cause, kind}).
+// wall_s is the measured wall time, the one field that is not deterministic.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fingergait/sim/scenario.h"
+#include "fingergait/sim/simulator.h"
+
+namespace fingergait::sim {
+
+struct RunSummary {
+  struct Finger {
+    std::array<double, 3> base{};   // x, y, θ (rad) of the base in the world
+    std::array<double, 3> links{};  // lengths
+    double link_width = 0.0;
+    double tip_radius = 0.0;
+    template <class S, class V>
+    static void fields(S& s, V& v) {
+      v("base", s.base);
+      v("links", s.links);
+      v("link_width", s.link_width);
+      v("tip_radius", s.tip_radius);
+    }
+  };
+  struct Phase {
+    std::string kind;  // "roll" or "gait"
+    double t_start = 0.0, t_end = 0.0;
+    std::optional<int> finger;  // a gait's finger, from 1
+    std::string stopped_by;     // "end" or the event that stopped it
+    std::optional<double> rotation;                    // a roll's achieved rotation (rad)
+    std::optional<std::array<double, 2>> translation;  // and translation
+    template <class S, class V>
+    static void fields(S& s, V& v) {
+      v("kind", s.kind);
+      v("t_start", s.t_start);
+      v("t_end", s.t_end);
+      v.omitted_when_empty("finger", s.finger);
+      v("stopped_by", s.stopped_by);
+      v.omitted_when_empty("rotation", s.rotation);
+      v.omitted_when_empty("translation", s.translation);
+    }
+  };
+  struct Event {
+    double t = 0.0;
+    int phase = 0;
+    std::string cause;
+    template <class S, class V>
+    static void fields(S& s, V& v) {
+      v("t", s.t);
+      v("phase", s.phase);
+      v("cause", s.cause);
+    }
+  };
+  struct Failure {
+    double t = 0.0;
+    int phase = 0;
+    std::string cause;
+    std::string kind;  // failure.h: to_string(FailureKind)
+    template <class S, class V>
+    static void fields(S& s, V& v) {
+      v("t", s.t);
+      v("phase", s.phase);
+      v("cause", s.cause);
+      v("kind", s.kind);
+    }
+  };
+
+  std::string object;  // the object's SPEC
+  double mu = 0.0;
+  std::vector<Finger> fingers;
+  std::vector<Phase> phases;
+  double final_theta = 0.0;
+  long steps = 0;
+  long rhs_evals = 0;
+  std::vector<Event> events;
+  double max_residual = 0.0;
+  double min_clearance = 0.0;
+  double wall_s = 0.0;
+  std::size_t rows = 0;
+  long clearance_queries = 0;
+  double curve_deviation = 0.0;
+  int frames = 0;
+  std::optional<Failure> failure;  // written as null when the run succeeded
+
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    v("object", s.object);
+    v("mu", s.mu);
+    v("fingers", s.fingers);
+    v("phases", s.phases);
+    v("final_theta", s.final_theta);
+    v("steps", s.steps);
+    v("rhs_evals", s.rhs_evals);
+    v("events", s.events);
+    v("max_residual", s.max_residual);
+    v("min_clearance", s.min_clearance);
+    v("wall_s", s.wall_s);
+    v("rows", s.rows);
+    v("clearance_queries", s.clearance_queries);
+    v("curve_deviation", s.curve_deviation);
+    v("frames", s.frames);
+    v("failure", s.failure);
+  }
+};
+
+// The summary of a run of `scenario`, which took wall_s seconds.
+RunSummary run_summary(const Scenario& scenario, const RunResult& result, double wall_s);
+
+// summary.json's text (two-space indents, a final newline).
+std::string summary_json(const RunSummary& summary);
+
+// Parses summary.json's text; `source` names it in messages. Throws InputError naming the
+// source and the field ("phases[2].t_end: expected a number") for text that is not JSON, a
+// missing or mistyped field, or a key that is not a field.
+RunSummary parse_summary_json(std::string_view text, const std::string& source);
+// Reads a file (at most 16 MiB; InputError naming the path when it cannot be read).
+RunSummary read_summary_json(const std::filesystem::path& path);
+
+}  // namespace fingergait::sim
