@@ -14,5 +14,5 @@ set_tests_properties(determinism_hashes PROPERTIES LABELS determinism TIMEOUT 60
 # (tests/render/lsan.supp says why it is suppressed).
 if(FINGERGAIT_SANITIZE)
   set_tests_properties(determinism_hashes PROPERTIES
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0;LP_NUM_THREADS=0")
 endif()

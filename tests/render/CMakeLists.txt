@@ -19,7 +19,7 @@ fingergait_add_test(gl_backend_test.cpp LIBS fingergait::render)
 fingergait_add_test(gl_fallback_test.cpp LIBS fingergait::render)
 if(FINGERGAIT_SANITIZE)
   set_tests_properties(render_gl_context_test render_renderer_test render_atlas_figure_test PROPERTIES
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;LP_NUM_THREADS=0")
   # With both backends in one process, Mesa's EGL driver keeps 224 bytes that LeakSanitizer
   # attributes to no module (so no suppression can name them); leak checking is off for
   # this one test, address and undefined-behaviour checking stay on.
@@ -28,7 +28,7 @@ if(FINGERGAIT_SANITIZE)
 endif()
 if(FINGERGAIT_SANITIZE)
   set_tests_properties(render_frames_test PROPERTIES
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;LP_NUM_THREADS=0")
 endif()
 # Golden images (tests/render/golden/, re-blessed with FINGERGAIT_BLESS_IMAGES=1, see
 # tests/golden/README.md) and `--video` run through the built program.

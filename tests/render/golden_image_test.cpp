@@ -241,9 +241,10 @@ Exit spawn(std::vector<std::string> all, const fs::path& path, const fs::path& t
   std::vector<char*> argv;
   for (std::string& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
-  // PATH alone, and the sanitizers' options of a sanitized build.
+  // PATH alone, and the sanitizers' options of a sanitized build (with its llvmpipe thread
+  // count, tests/CMakeLists.txt).
   std::vector<std::string> env{"PATH=" + path.string()};
-  for (const char* name : {"LSAN_OPTIONS", "ASAN_OPTIONS", "UBSAN_OPTIONS"})
+  for (const char* name : {"LSAN_OPTIONS", "ASAN_OPTIONS", "UBSAN_OPTIONS", "LP_NUM_THREADS"})
     if (const char* v = std::getenv(name)) env.push_back(std::string(name) + "=" + v);
   std::vector<char*> envp;
   for (std::string& v : env) envp.push_back(v.data());
