@@ -174,7 +174,13 @@ void BM_FcGraspId(benchmark::State& state) {
   state.counters["modes"] = static_cast<double>(modes);
 }
 
-BENCHMARK(BM_FcGraspId)->ArgName("contacts")->Arg(3)->Arg(6)->Arg(12)->Arg(24)->Arg(48)
+BENCHMARK(BM_FcGraspId)
+    ->ArgName("contacts")
+    ->Arg(3)
+    ->Arg(6)
+    ->Arg(12)
+    ->Arg(24)
+    ->Arg(48)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -99,7 +99,8 @@ const Example& example() {
       r.q_to = touching(last, f) ? joints(last - n, f) : joints(last, f);
       r.samples = gait->samples;
       r.seed = gait->seed;
-      if (!(clearance_of(checker, r, r.q_from) > 0.0) || !(clearance_of(checker, r, r.q_to) > 0.0)) {
+      if (!(clearance_of(checker, r, r.q_from) > 0.0) ||
+          !(clearance_of(checker, r, r.q_to) > 0.0)) {
         continue;
       }
       e.requests.push_back(r);
@@ -123,7 +124,8 @@ std::vector<sim::GaitPathRequest> blocked_requests(const sim::InterferenceChecke
       }
       line = std::min(line, clearance_of(checker, r, q));
     }
-    const double ends = std::min(clearance_of(checker, r, r.q_from), clearance_of(checker, r, r.q_to));
+    const double ends =
+        std::min(clearance_of(checker, r, r.q_from), clearance_of(checker, r, r.q_to));
     if (!(line < ends)) continue;
     r.min_clearance = 0.5 * (line + ends);
     out.push_back(r);
@@ -161,9 +163,9 @@ void run(benchmark::State& state, const sim::Model& model, const sim::Interferen
   state.counters["checks"] = static_cast<double>(checks) / n;
   state.counters["iterations"] = static_cast<double>(iterations) / n;
   state.counters["samples"] = static_cast<double>(samples) / n;
-  state.counters["per_transfer"] = benchmark::Counter(
-      n * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_transfer"] =
+      benchmark::Counter(n * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_GaitPath_Direct(benchmark::State& state) {
@@ -196,8 +198,18 @@ void BM_GaitPath_Example(benchmark::State& state) {
 }
 // The example's gait phases (4, 8 and 12 are rolls).
 BENCHMARK(BM_GaitPath_Example)
-    ->Arg(1)->Arg(2)->Arg(3)->Arg(5)->Arg(6)->Arg(7)
-    ->Arg(9)->Arg(10)->Arg(11)->Arg(13)->Arg(14)->Arg(15)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->Arg(5)
+    ->Arg(6)
+    ->Arg(7)
+    ->Arg(9)
+    ->Arg(10)
+    ->Arg(11)
+    ->Arg(13)
+    ->Arg(14)
+    ->Arg(15)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 

@@ -10,8 +10,7 @@
 namespace fingergait {
 namespace {
 
-void plan_task(benchmark::State& state, const std::string& file, double goal_deg,
-               double mu = 0.0) {
+void plan_task(benchmark::State& state, const std::string& file, double goal_deg, double mu = 0.0) {
   sim::Task task = sim::load_task(std::string(FINGERGAIT_SCENARIO_DIR) + "/tasks/" + file);
   task.goal.rotation = goal_deg * (kTwoPi / 360.0);
   if (mu > 0.0) task.scenario.model.mu = mu;
@@ -56,7 +55,10 @@ BENCHMARK(BM_Plan_DiskMinus90)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_DiskMinus360)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_Disk360)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Plan_Ellipse120)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_Plan_Ellipse360FourFingers)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_Ellipse360FourFingers)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK(BM_Plan_Superellipse90Mu02)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Plan_Superellipse90Mu04)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Plan_Superellipse90Mu1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);

@@ -18,7 +18,8 @@ namespace fingergait {
 namespace {
 
 void run_example(benchmark::State& state, const std::string& file) {
-  const sim::Scenario scenario = sim::load_scenario(std::string(FINGERGAIT_SCENARIO_DIR) + "/" + file);
+  const sim::Scenario scenario =
+      sim::load_scenario(std::string(FINGERGAIT_SCENARIO_DIR) + "/" + file);
   sim::RunResult result;
   for (auto _ : state) {
     result = sim::run_scenario(scenario);
@@ -31,9 +32,9 @@ void run_example(benchmark::State& state, const std::string& file) {
   state.counters["rhs_evals"] = static_cast<double>(tr.rhs_evals);
   state.counters["rows"] = static_cast<double>(tr.rows.size());
   state.counters["box2d_per_step"] = static_cast<double>(tr.clearance_queries) / steps;
-  state.counters["time_per_step"] = benchmark::Counter(
-      steps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate |
-                                                           benchmark::Counter::kInvert);
+  state.counters["time_per_step"] =
+      benchmark::Counter(steps * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_EllipseRotate120(benchmark::State& state) { run_example(state, "ellipse_rotate_120.yaml"); }

@@ -8,8 +8,6 @@
 #include <optional>
 
 #include "commands.h"
-#include "interrupt.h"
-#include "output_dir.h"
 #include "fingergait/core/atlas.h"
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
@@ -18,6 +16,8 @@
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
+#include "interrupt.h"
+#include "output_dir.h"
 #include "parse.h"
 #include "progress.h"
 
@@ -106,7 +106,7 @@ int run_atlas(const AtlasOptions& opt) {
   req.res = opt.res;
   if (opt.slice) req.slice_u3 = parse_bounded_double(*opt.slice, "--slice");
   OutputDir out(opt.out, "--out");  // an unwritable --out is refused before the sweep
-  const StopSignals signals;         // a signal abandons the atlas (interrupt.h)
+  const StopSignals signals;        // a signal abandons the atlas (interrupt.h)
 
   std::optional<ProgressBar> bar;
   bar.emplace("atlas");
@@ -138,12 +138,11 @@ int run_atlas(const AtlasOptions& opt) {
               curve->spec().c_str(), format_double(mu).c_str(), req.fingers,
               static_cast<std::size_t>(c.cells), 100.0 * c.force_closure / c.cells);
   if (req.fingers == 3)
-    std::printf(" (F12 %llu, F13 %llu, F23 %llu, F123 %llu, gait transition %llu)",
-                static_cast<unsigned long long>(c.by_bit[0]),
-                static_cast<unsigned long long>(c.by_bit[1]),
-                static_cast<unsigned long long>(c.by_bit[2]),
-                static_cast<unsigned long long>(c.by_bit[3]),
-                static_cast<unsigned long long>(c.gait_transition));
+    std::printf(
+        " (F12 %llu, F13 %llu, F23 %llu, F123 %llu, gait transition %llu)",
+        static_cast<unsigned long long>(c.by_bit[0]), static_cast<unsigned long long>(c.by_bit[1]),
+        static_cast<unsigned long long>(c.by_bit[2]), static_cast<unsigned long long>(c.by_bit[3]),
+        static_cast<unsigned long long>(c.gait_transition));
   const double sweep = std::chrono::duration<double>(t1 - t0).count();
   const double draw = std::chrono::duration<double>(t2 - t1).count();
   const double write = std::chrono::duration<double>(t3 - t2).count();

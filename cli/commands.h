@@ -62,7 +62,7 @@ struct RunWritten {
 // the run's summary on standard output with `label` for the scenario and `shown` for the
 // output directory. t0: when the command started (summary.json's wall_s).
 RunWritten run_into(const sim::Scenario& scenario, const std::string& label,
-                    const std::string& staging, const std::string& shown,
-                    const RunOutputs& outputs, std::chrono::steady_clock::time_point t0);
+                    const std::string& staging, const std::string& shown, const RunOutputs& outputs,
+                    std::chrono::steady_clock::time_point t0);
 
 }  // namespace fingergait::cli

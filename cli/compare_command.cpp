@@ -2,9 +2,9 @@
 // Exit 0 when they do, 1 when they part (the first row and column where they do), 2 for a
 // file that cannot be read.
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <system_error>
 
@@ -65,8 +65,9 @@ std::string cell_text(const std::string& text) { return text.empty() ? "(empty)"
 // "t = T (row R, line L)": rows are counted from 1 after the header, so row R is line R + 1;
 // the row is of the file not interpolated, named when the other one is.
 std::string where(const sim::CellDeviation& d, const CompareOptions& opt) {
-  const std::string file =
-      d.interpolated == 'a' ? opt.b + " " : d.interpolated == 'b' ? opt.a + " " : "";
+  const std::string file = d.interpolated == 'a'   ? opt.b + " "
+                           : d.interpolated == 'b' ? opt.a + " "
+                                                   : "";
   return "t = " + format_double(d.t) + " (" + file + "row " + std::to_string(d.row + 1) +
          ", line " + std::to_string(d.row + 2) + ")";
 }
@@ -133,8 +134,12 @@ int run_compare(const CompareOptions& opt) {
         c.first_difference ? deviation_json(*c.first_difference) : nlohmann::json(nullptr);
     j["groups"] = nlohmann::json::array();
     for (const sim::GroupDeviation& g : c.groups)
-      j["groups"].push_back({{"group", g.group}, {"largest", g.largest}, {"ratio", g.ratio},
-                             {"t", g.t}, {"column", g.column}, {"tolerance", g.tolerance}});
+      j["groups"].push_back({{"group", g.group},
+                             {"largest", g.largest},
+                             {"ratio", g.ratio},
+                             {"t", g.t},
+                             {"column", g.column},
+                             {"tolerance", g.tolerance}});
     std::printf("%s\n", j.dump(2).c_str());
     return c.first_difference ? 1 : 0;
   }

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.h"
 #include "fingergait/core/curve.h"
@@ -50,8 +50,8 @@ std::vector<double> parse_contacts(const std::string& text) {
     for (std::size_t j = i + 1; j < q.size(); ++j)
       if (std::fabs(std::remainder(q[i] - q[j], kTwoPi)) < 1e-9)
         throw InputError("--contacts: contacts " + std::to_string(i + 1) + " and " +
-                         std::to_string(j + 1) + " coincide (u = " + format_double(q[i]) +
-                         " and " + format_double(q[j]) + ")");
+                         std::to_string(j + 1) + " coincide (u = " + format_double(q[i]) + " and " +
+                         format_double(q[j]) + ")");
   return q;
 }
 
@@ -93,8 +93,9 @@ int run_fc(const FcOptions& opt) {
     std::cout << out.dump() << '\n';
     return 0;
   }
-  std::cout << "grasp of " << curve->spec() << " with mu = " << format_double(mu) << " at u = "
-            << *opt.contacts << ": " << (fc ? "force-closure" : "not force-closure") << '\n';
+  std::cout << "grasp of " << curve->spec() << " with mu = " << format_double(mu)
+            << " at u = " << *opt.contacts << ": " << (fc ? "force-closure" : "not force-closure")
+            << '\n';
   if (fc) {
     std::cout << "FC contact modes (minimal force-closure finger sets):";
     for (const auto& c : mode_lists) {
@@ -114,7 +115,8 @@ int run_fc(const FcOptions& opt) {
 Command add_fc_command(CLI::App& app) {
   auto opt = std::make_shared<FcOptions>();
   CLI::App* fc = app.add_subcommand("fc", "Force closure of one grasp");
-  fc->add_option("--object", opt->object, "Object SPEC: ellipse:A,B circle:R superellipse:A,B,P points:FILE");
+  fc->add_option("--object", opt->object,
+                 "Object SPEC: ellipse:A,B circle:R superellipse:A,B,P points:FILE");
   fc->add_option("--mu", opt->mu, "Coulomb friction coefficient (> 0)");
   fc->add_option("--contacts", opt->contacts, "Contact parameters U1,U2[,...,Un]");
   fc->add_flag("--json", opt->json, "Print one JSON object");

@@ -5,8 +5,8 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace fingergait::cli {
@@ -24,7 +24,8 @@ extern "C" void on_stop_signal(int signo) {
 }  // namespace
 
 struct StopSignals::Saved {
-  struct sigaction old_int {}, old_term {};
+  struct sigaction old_int {
+  }, old_term{};
 };
 
 StopSignals::StopSignals() : saved_(std::make_unique<Saved>()) {
@@ -46,8 +47,9 @@ StopSignals::~StopSignals() {
 std::optional<std::string> stop_requested() {
   if (!g_stop.load(std::memory_order_relaxed)) return std::nullopt;
   const int signo = g_signal;
-  return std::string("interrupted by ") +
-         (signo == SIGINT ? "SIGINT" : signo == SIGTERM ? "SIGTERM" : "signal " + std::to_string(signo));
+  return std::string("interrupted by ") + (signo == SIGINT    ? "SIGINT"
+                                           : signo == SIGTERM ? "SIGTERM"
+                                                              : "signal " + std::to_string(signo));
 }
 
 bool abandoned_on_signal(const std::string& dir) {

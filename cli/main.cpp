@@ -38,10 +38,11 @@ int main(int argc, char** argv) {
   // fingergait draws frames on all cores itself (one GL context per thread); llvmpipe's own
   // rasteriser threads would only compete with them. A value the user set is kept.
   ::setenv("LP_NUM_THREADS", "0", 0);
-  CLI::App app{"fingergait: force closure, rolling manipulation and finger gaits of planar objects"};
+  CLI::App app{
+      "fingergait: force closure, rolling manipulation and finger gaits of planar objects"};
   app.require_subcommand(1);
-  const cli::Command commands[] = {cli::add_fc_command(app), cli::add_atlas_command(app),
-                                   cli::add_run_command(app), cli::add_compare_command(app),
+  const cli::Command commands[] = {cli::add_fc_command(app),     cli::add_atlas_command(app),
+                                   cli::add_run_command(app),    cli::add_compare_command(app),
                                    cli::add_render_command(app), cli::add_plan_command(app)};
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
@@ -51,7 +52,8 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      print_error(("unknown command '" + std::string(argv[1]) + "' (commands: " + names + ")").c_str());
+      print_error(
+          ("unknown command '" + std::string(argv[1]) + "' (commands: " + names + ")").c_str());
       return 2;
     }
   }

@@ -24,7 +24,8 @@ std::string quoted(const fs::path& p) {
 
 }  // namespace
 
-OutputDir::OutputDir(fs::path dir, std::string flag) : dir_(std::move(dir)), flag_(std::move(flag)) {
+OutputDir::OutputDir(fs::path dir, std::string flag)
+    : dir_(std::move(dir)), flag_(std::move(flag)) {
   const std::string shown = quoted(dir_);
   if (dir_.empty()) throw InputError(flag_ + ": empty directory name");
   std::error_code ec;
@@ -66,7 +67,8 @@ void OutputDir::commit() {
     throw InputError(flag_ + ": cannot create directory " + shown +
                      (ec ? ": " + ec.message() : ""));
   std::vector<fs::directory_entry> entries;  // listed first: the loop renames into staging
-  for (const fs::directory_entry& entry : fs::directory_iterator(staging_)) entries.push_back(entry);
+  for (const fs::directory_entry& entry : fs::directory_iterator(staging_))
+    entries.push_back(entry);
   // First every entry's place: a file cannot replace a directory nor the reverse, and
   // nothing is moved when one of them would fail so.
   for (const fs::directory_entry& entry : entries) {

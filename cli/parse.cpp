@@ -12,8 +12,8 @@ double parse_double(std::string_view text, std::string_view what) {
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
   if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value))
-    throw InputError(std::string(what) + ": expected a finite number, got '" +
-                     std::string(text) + "'");
+    throw InputError(std::string(what) + ": expected a finite number, got '" + std::string(text) +
+                     "'");
   return value;
 }
 

@@ -47,7 +47,8 @@ nlohmann::ordered_json plan_json(const sim::Task& task, const plan::PlanResult& 
   j["simulated_rows"] = st.simulated_rows;
   j["look_ahead_steps"] = st.look_ahead_steps;
   j["wall_s"] = st.wall_s;
-  j["blocked_by"] = r.found ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(st.blocked_by);
+  j["blocked_by"] =
+      r.found ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(st.blocked_by);
   j["stage_records"] = nlohmann::ordered_json::array();
   for (const plan::StageRecord& s : st.stage_records) {
     nlohmann::ordered_json sj;
@@ -64,8 +65,7 @@ nlohmann::ordered_json plan_json(const sim::Task& task, const plan::PlanResult& 
 }
 
 // The comment header of plan.yaml / partial.yaml.
-std::string header(const std::string& task_path, const sim::Task& task,
-                   const plan::PlanResult& r) {
+std::string header(const std::string& task_path, const sim::Task& task, const plan::PlanResult& r) {
   char line[256];
   std::string out = r.found ? "# A plan found by `fingergait plan " + task_path + "`:\n"
                             : "# The best partial plan of `fingergait plan " + task_path +
@@ -94,7 +94,8 @@ int run_plan(const PlanOptions& opt) {
   std::optional<ProgressBar> bar;
   bar.emplace("plan");
   control.progress = [&](double rotation, long) {
-    if (task.goal.rotation != 0.0) bar->update(std::min(1.0, rotation / std::abs(task.goal.rotation)));
+    if (task.goal.rotation != 0.0)
+      bar->update(std::min(1.0, rotation / std::abs(task.goal.rotation)));
   };
   const plan::PlanResult result = plan::plan(task, control);
   bar.reset();
@@ -103,11 +104,12 @@ int run_plan(const PlanOptions& opt) {
   const std::string yaml = header(opt.task, task, result) + sim::scenario_to_yaml(result.scenario);
   write_file_atomic(dir / (result.found ? "plan.yaml" : "partial.yaml"), yaml);
   write_file_atomic(dir / "plan.json", plan_json(task, result).dump(2) + "\n");
-  std::printf("%s: %s in %d stages (%d rolls, %d gaits), smallest ε %.4g, %ld simulated rows, "
-              "%.3f s\n",
-              opt.task.c_str(), result.found ? "planned" : "no plan", result.stats.stages,
-              result.stats.rolls, result.stats.gaits, result.stats.min_epsilon,
-              result.stats.simulated_rows, result.stats.wall_s);
+  std::printf(
+      "%s: %s in %d stages (%d rolls, %d gaits), smallest ε %.4g, %ld simulated rows, "
+      "%.3f s\n",
+      opt.task.c_str(), result.found ? "planned" : "no plan", result.stats.stages,
+      result.stats.rolls, result.stats.gaits, result.stats.min_epsilon, result.stats.simulated_rows,
+      result.stats.wall_s);
 
   if (const std::optional<std::string> cause = stop_requested()) {
     std::fprintf(stderr, "fingergait: %s during the search; %s left as it was\n", cause->c_str(),
@@ -116,7 +118,8 @@ int run_plan(const PlanOptions& opt) {
   }
   if (!result.found) {
     out.commit();
-    std::fprintf(stderr, "fingergait: no plan found: reached %.6g° of %.6g°: %s; the best partial "
+    std::fprintf(stderr,
+                 "fingergait: no plan found: reached %.6g° of %.6g°: %s; the best partial "
                  "plan is in %s/partial.yaml\n",
                  result.stats.rotation / kDeg, task.goal.rotation / kDeg,
                  result.stats.blocked_by.c_str(), opt.out.c_str());

@@ -7,7 +7,8 @@
 namespace fingergait::cli {
 
 ProgressBar::ProgressBar(std::string label)
-    : label_(std::move(label)), start_(std::chrono::steady_clock::now()),
+    : label_(std::move(label)),
+      start_(std::chrono::steady_clock::now()),
       tty_(::isatty(STDERR_FILENO) == 1) {}
 
 ProgressBar::~ProgressBar() {

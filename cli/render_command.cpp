@@ -2,6 +2,11 @@
 // run again, from RUNDIR/scenario.yaml (the model) and RUNDIR/trajectory.csv, without
 // simulating; --only picks among them. Also the frame export that `fingergait run` shares
 // (commands.h).
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -19,14 +24,7 @@
 #include <string_view>
 #include <vector>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include "commands.h"
-#include "interrupt.h"
-#include "output_dir.h"
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
@@ -37,6 +35,8 @@
 #include "fingergait/sim/compare.h"
 #include "fingergait/sim/model.h"
 #include "fingergait/sim/scenario.h"
+#include "interrupt.h"
+#include "output_dir.h"
 #include "progress.h"
 
 namespace fingergait::cli {
@@ -217,7 +217,7 @@ struct RenderOptions {
   std::string size = "960x720";
   std::optional<int> frames;
   bool video = false;
-  std::string gl;  // --gl osmesa|egl; empty: automatic
+  std::string gl;                 // --gl osmesa|egl; empty: automatic
   std::vector<std::string> only;  // --only frames|sheet|cspace (repeatable); empty: all
 };
 

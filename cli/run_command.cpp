@@ -11,16 +11,15 @@
 #include <string>
 #include <vector>
 
-
 #include "commands.h"
-#include "interrupt.h"
-#include "output_dir.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/render/gl_context.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "fingergait/sim/summary.h"
+#include "interrupt.h"
+#include "output_dir.h"
 
 namespace fingergait::cli {
 
@@ -55,7 +54,8 @@ int run_run(const RunOptions& opt) {
   OutputDir out(opt.out, "--out");
   // SIGINT or SIGTERM ends the run at its next step (interrupt.h).
   const StopSignals signals;
-  const RunWritten written = run_into(sc, opt.scenario, out.staging().string(), opt.out, outputs, t0);
+  const RunWritten written =
+      run_into(sc, opt.scenario, out.staging().string(), opt.out, outputs, t0);
   out.commit();
   if (!written.line.empty()) std::fputs(written.line.c_str(), stderr);
   return written.exit_code;
@@ -74,8 +74,9 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
       result.failure && result.failure->kind() == sim::FailureKind::interrupted;
 
   const std::filesystem::path dir(staging);
-  write_file_atomic(dir / "trajectory.csv",
-                    sim::trajectory_csv(result.trajectory, static_cast<int>(sc.model.fingers.size())));
+  write_file_atomic(
+      dir / "trajectory.csv",
+      sim::trajectory_csv(result.trajectory, static_cast<int>(sc.model.fingers.size())));
   write_file_atomic(dir / "summary.json", sim::summary_json(sim::run_summary(sc, result, wall)));
   // The run's own record: running it reproduces trajectory.csv byte for byte, and render
   // reads the model from it.
@@ -93,9 +94,10 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
     std::string end;
     for (const sim::Event& e : tr.events)
       if (e.phase == static_cast<int>(p)) end = e.cause;
-    std::printf("  phase %zu %s%s  t = %.4f … %.4f  %s\n", p, std::string(sim::to_string(ph.kind)).c_str(),
-                ph.kind == sim::PhaseKind::gait ? (" finger " + std::to_string(ph.finger + 1)).c_str() : "",
-                ph.t_start, ph.t_end, end.c_str());
+    std::printf(
+        "  phase %zu %s%s  t = %.4f … %.4f  %s\n", p, std::string(sim::to_string(ph.kind)).c_str(),
+        ph.kind == sim::PhaseKind::gait ? (" finger " + std::to_string(ph.finger + 1)).c_str() : "",
+        ph.t_start, ph.t_end, end.c_str());
   }
   std::printf("final theta %.6f rad (%.3f deg); %ld steps, %ld rhs evals, %zu rows, %zu events\n",
               result.final_state.X_WO.theta, result.final_state.X_WO.theta * 180.0 / M_PI, tr.steps,
@@ -116,16 +118,16 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
 
   RunWritten written;
   if (interrupted) {
-    written.line = "fingergait: " + std::string(result.failure->what()) + " at t = " +
-                   format_double(result.failure->t()) + " in phase " +
+    written.line = "fingergait: " + std::string(result.failure->what()) +
+                   " at t = " + format_double(result.failure->t()) + " in phase " +
                    std::to_string(result.failure->phase()) + "; the trajectory so far is in " +
                    shown + "\n";
     written.exit_code = kInterruptedExitCode;
   } else if (result.failure) {
     written.line = "fingergait: run failed at t = " + format_double(result.failure->t()) +
                    " in phase " + std::to_string(result.failure->phase()) + " (" +
-                   std::string(sim::to_string(result.failure->kind())) + "): " +
-                   result.failure->what() + "\n";
+                   std::string(sim::to_string(result.failure->kind())) +
+                   "): " + result.failure->what() + "\n";
     written.exit_code = 3;
   } else if (const std::optional<std::string> late = stop_requested()) {
     // The signal came after the last step (while drawing): everything is written.

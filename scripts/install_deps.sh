@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package fingergait builds, tests, fuzzes and benchmarks with
-# (ffmpeg for --video and its test; clang and its runtime for the libFuzzer targets).
+# (ffmpeg for --video and its test; clang and its runtime for the libFuzzer targets;
+# clang-format for the formatting check).
 # Idempotent: when everything is present it only checks, in well under a second.
 set -euo pipefail
 
@@ -11,7 +12,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libgmp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev libglpk-dev
   libompl-dev ccache
-  ffmpeg clang libclang-rt-14-dev
+  ffmpeg clang libclang-rt-14-dev clang-format
 )
 
 missing=()

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# The whole test suite: a warnings-as-errors Release build (-O2) and an address + undefined
-# behaviour sanitizer build, each running every ctest test; the installed package checked
+# The whole test suite: the formatting check (.clang-format), a warnings-as-errors Release
+# build (-O2) and an address + undefined behaviour sanitizer build, each running every
+# ctest test; the installed package checked
 # with tests/consumer; and an -O0 build held to the determinism hashes of the -O2 build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
+scripts/check_format.sh
 jobs=$(nproc)
 
 cmake -S . -B build-ci -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" \

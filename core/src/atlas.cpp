@@ -28,8 +28,7 @@ struct Contacts {
     plus.push_back(e.plus);
     minus.push_back(e.minus);
     own.push_back(cross_with_bound(e.plus, e.minus));
-    in_range = in_range && internal::in_filter_range(e.plus) &&
-               internal::in_filter_range(e.minus);
+    in_range = in_range && internal::in_filter_range(e.plus) && internal::in_filter_range(e.minus);
   }
   const Wrench& edge(int i, int s) const { return s == 0 ? plus[i] : minus[i]; }
 };
@@ -172,8 +171,9 @@ Atlas compute_atlas(const Curve& curve, double mu, const AtlasRequest& req,
                     const ProgressFn& progress) {
   check_request(mu, req);
   const int n = req.res;
-  const int threads =
-      req.threads > 0 ? req.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = req.threads > 0
+                          ? req.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   Contacts grid;
   for (int i = 0; i < n; ++i) grid.add(curve, atlas_cell_u(i, n), mu);
 
@@ -237,8 +237,8 @@ Atlas compute_atlas(const Curve& curve, double mu, const AtlasRequest& req,
         for (std::size_t k = 0; k < n3; ++k) {
           const int i3 = static_cast<int>(k);
           if (same3(i1, i3) || same3(i2, i3)) continue;
-          std::uint8_t v = (fc12 ? kPair12 : 0) | (p3(i1, i3) ? kPair13 : 0) |
-                           (p3(i2, i3) ? kPair23 : 0);
+          std::uint8_t v =
+              (fc12 ? kPair12 : 0) | (p3(i1, i3) ? kPair13 : 0) | (p3(i2, i3) ? kPair23 : 0);
           const PairSign a13 = s13(i1, i3), a31 = s31(i3, i1);
           const PairSign a23 = s13(i2, i3), a32 = s31(i3, i2);
           // The plane of one contact's friction sector supports the other two contacts'
@@ -254,14 +254,20 @@ Atlas compute_atlas(const Curve& curve, double mu, const AtlasRequest& req,
               if (sgn < 0) neg |= 1u << t;
             };
             // det[v0 v1 v_k]: contact 1's own pair against contacts 2 and 3.
-            put(faces.index(0, 1, 2), a12.a); put(faces.index(0, 1, 3), a12.b);
-            put(faces.index(0, 1, 4), a13.a); put(faces.index(0, 1, 5), a13.b);
+            put(faces.index(0, 1, 2), a12.a);
+            put(faces.index(0, 1, 3), a12.b);
+            put(faces.index(0, 1, 4), a13.a);
+            put(faces.index(0, 1, 5), a13.b);
             // det[v_k v2 v3] = det[v2 v3 v_k] (cyclic) for k = 0, 1; det[v2 v3 v_k], k = 4, 5.
-            put(faces.index(0, 2, 3), a21.a); put(faces.index(1, 2, 3), a21.b);
-            put(faces.index(2, 3, 4), a23.a); put(faces.index(2, 3, 5), a23.b);
+            put(faces.index(0, 2, 3), a21.a);
+            put(faces.index(1, 2, 3), a21.b);
+            put(faces.index(2, 3, 4), a23.a);
+            put(faces.index(2, 3, 5), a23.b);
             // det[v_k v4 v5] = det[v4 v5 v_k] for k = 0 … 3.
-            put(faces.index(0, 4, 5), a31.a); put(faces.index(1, 4, 5), a31.b);
-            put(faces.index(2, 4, 5), a32.a); put(faces.index(3, 4, 5), a32.b);
+            put(faces.index(0, 4, 5), a31.a);
+            put(faces.index(1, 4, 5), a31.b);
+            put(faces.index(2, 4, 5), a32.a);
+            put(faces.index(3, 4, 5), a32.b);
             for (int s = 0; s < 2; ++s)
               for (int t = 0; t < 2; ++t)
                 for (int r = 0; r < 2; ++r) {
@@ -271,8 +277,11 @@ Atlas compute_atlas(const Curve& curve, double mu, const AtlasRequest& req,
                 }
             int fc = faces.force_closure(pos, neg);
             if (fc < 0) {
-              const Wrench w[6] = {grid.plus[i1], grid.minus[i1], grid.plus[i2],
-                                   grid.minus[i2], c3.edge(slice ? 0 : i3, 0),
+              const Wrench w[6] = {grid.plus[i1],
+                                   grid.minus[i1],
+                                   grid.plus[i2],
+                                   grid.minus[i2],
+                                   c3.edge(slice ? 0 : i3, 0),
                                    c3.edge(slice ? 0 : i3, 1)};
               fc = force_closure_def31(w);
             }

@@ -74,8 +74,7 @@ RulePair gauss_kronrod_15(const Curve& curve, double lo, double hi) {
 }
 
 // `budget` counts down the rule evaluations left for the initial piece.
-double adaptive_speed_integral(const Curve& curve, double lo, double hi, int depth,
-                               int& budget) {
+double adaptive_speed_integral(const Curve& curve, double lo, double hi, int depth, int& budget) {
   const RulePair rules = gauss_kronrod_15(curve, lo, hi);
   --budget;
   const double mid = 0.5 * (lo + hi);
@@ -154,8 +153,7 @@ class Circle final : public Curve {
 class Superellipse final : public Curve {
  public:
   Superellipse(double a, double b, double p)
-      : Curve("superellipse:" + format_number(a) + "," + format_number(b) + "," +
-              format_number(p)),
+      : Curve("superellipse:" + format_number(a) + "," + format_number(b) + "," + format_number(p)),
         a_(a),
         b_(b),
         p_(p) {
@@ -317,10 +315,10 @@ double Curve::parameter_at_arc_length(double u0, double s) const {
   double lo = 0.0;
   double hi = kTwoPi;
   double delta = rest / perimeter_ * kTwoPi;
-  double residual = rest > 0.0 ? arc_length(std::min(u0, u0 + sign * delta),
-                                            std::max(u0, u0 + sign * delta)) -
-                                     rest
-                               : 0.0;
+  double residual =
+      rest > 0.0
+          ? arc_length(std::min(u0, u0 + sign * delta), std::max(u0, u0 + sign * delta)) - rest
+          : 0.0;
   for (int iteration = 0; iteration < 200 && residual != 0.0; ++iteration) {
     if (std::abs(residual) <= 4.0 * kEps * perimeter_) break;
     if (residual > 0.0) {
@@ -409,8 +407,8 @@ void Curve::finish_construction() {
     const Vec2& t1 = tangents[(i + 1) % kSamples];
     const double step = std::atan2(cross2(t0, t1), t0.dot(t1));
     if (step < -1e-9) {
-      throw InputError(prefix + "the curve is not convex (it turns right near u = " +
-                       format_number(u) + ")");
+      throw InputError(
+          prefix + "the curve is not convex (it turns right near u = " + format_number(u) + ")");
     }
     turning += step;
   }

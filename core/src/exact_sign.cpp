@@ -32,9 +32,8 @@ int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c) {
   ++t_exact_calls;
   // Scale all nine entries by one power of two so they become integers; the scale is
   // positive and common, so the determinant's sign is unchanged.
-  std::array<SplitDouble, 9> s{split(a.x()), split(a.y()), split(a.z()),
-                               split(b.x()), split(b.y()), split(b.z()),
-                               split(c.x()), split(c.y()), split(c.z())};
+  std::array<SplitDouble, 9> s{split(a.x()), split(a.y()), split(a.z()), split(b.x()), split(b.y()),
+                               split(b.z()), split(c.x()), split(c.y()), split(c.z())};
   int min_exp = INT_MAX;
   for (const auto& v : s)
     if (v.mantissa != 0.0 && v.exponent < min_exp) min_exp = v.exponent;
@@ -47,8 +46,7 @@ int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c) {
                    static_cast<mp_bitcnt_t>(s[i].exponent - min_exp));
   }
   // det[a b c] = a · (b × c)
-  const mpz_class det = z[0] * (z[4] * z[8] - z[5] * z[7]) +
-                        z[1] * (z[5] * z[6] - z[3] * z[8]) +
+  const mpz_class det = z[0] * (z[4] * z[8] - z[5] * z[7]) + z[1] * (z[5] * z[6] - z[3] * z[8]) +
                         z[2] * (z[3] * z[7] - z[4] * z[6]);
   return sgn(det);
 }

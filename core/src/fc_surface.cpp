@@ -13,12 +13,18 @@ double tsp(const Wrench& a, const Wrench& b, const Wrench& c) { return a.cross(b
 
 std::string_view equation_number(BaseEquation e) {
   switch (e) {
-    case BaseEquation::k4_1: return "4.1";
-    case BaseEquation::k4_2: return "4.2";
-    case BaseEquation::k4_5: return "4.5";
-    case BaseEquation::k4_6: return "4.6";
-    case BaseEquation::k4_8: return "4.8";
-    case BaseEquation::k4_12: return "4.12";
+    case BaseEquation::k4_1:
+      return "4.1";
+    case BaseEquation::k4_2:
+      return "4.2";
+    case BaseEquation::k4_5:
+      return "4.5";
+    case BaseEquation::k4_6:
+      return "4.6";
+    case BaseEquation::k4_8:
+      return "4.8";
+    case BaseEquation::k4_12:
+      return "4.12";
   }
   return "?";
 }
@@ -28,17 +34,25 @@ double base_equation(BaseEquation e, const Curve& curve, double mu, double u_i, 
   const EdgeWrenches wi = edge_wrenches(curve, u_i, mu);
   const EdgeWrenches wj = edge_wrenches(curve, u_j, mu);
   switch (e) {
-    case BaseEquation::k4_1: return tsp(wi.plus, wi.minus, wj.plus);
-    case BaseEquation::k4_2: return tsp(wi.plus, wi.minus, wj.minus);
-    default: break;
+    case BaseEquation::k4_1:
+      return tsp(wi.plus, wi.minus, wj.plus);
+    case BaseEquation::k4_2:
+      return tsp(wi.plus, wi.minus, wj.minus);
+    default:
+      break;
   }
   const EdgeWrenches wk = edge_wrenches(curve, u_k, mu);
   switch (e) {
-    case BaseEquation::k4_5: return tsp(wi.plus, wj.plus, wk.plus);
-    case BaseEquation::k4_6: return tsp(wi.plus, wj.plus, wk.minus);
-    case BaseEquation::k4_8: return tsp(wi.plus, wj.minus, wk.minus);
-    case BaseEquation::k4_12: return tsp(wi.minus, wj.minus, wk.minus);
-    default: break;
+    case BaseEquation::k4_5:
+      return tsp(wi.plus, wj.plus, wk.plus);
+    case BaseEquation::k4_6:
+      return tsp(wi.plus, wj.plus, wk.minus);
+    case BaseEquation::k4_8:
+      return tsp(wi.plus, wj.minus, wk.minus);
+    case BaseEquation::k4_12:
+      return tsp(wi.minus, wj.minus, wk.minus);
+    default:
+      break;
   }
   assert(false);
   return 0.0;
@@ -65,8 +79,12 @@ std::vector<FcSurface> fc_surfaces(int n) {
           const int minus_count = a % 2 + b % 2 + c % 2;
           int r = 0;  // the rotation: contacts (col[r], col[r+1], col[r+2]) mod 3
           switch (minus_count) {
-            case 0: s.base = BaseEquation::k4_5; break;
-            case 3: s.base = BaseEquation::k4_12; break;
+            case 0:
+              s.base = BaseEquation::k4_5;
+              break;
+            case 3:
+              s.base = BaseEquation::k4_12;
+              break;
             case 1:  // (+, +, −): the − last
               s.base = BaseEquation::k4_6;
               while (col[(r + 2) % 3] % 2 == 0) ++r;

@@ -27,7 +27,9 @@ bool is_zero(const Vec3& v) { return v.x() == 0.0 && v.y() == 0.0 && v.z() == 0.
 class PairSigns {
  public:
   PairSigns(const Vec3& a, const Vec3& b)
-      : a_(&a), b_(&b), ab_(cross_with_bound(a, b)),
+      : a_(&a),
+        b_(&b),
+        ab_(cross_with_bound(a, b)),
         in_range_(internal::in_filter_range(a) && internal::in_filter_range(b)) {}
   // The pair for −h = b × a.
   PairSigns reversed() const { return PairSigns(*b_, *a_); }

@@ -66,7 +66,8 @@ std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map) {
         } else {
           // The subsets without one of s's contacts (s itself is open).
           for (ContactMask rest = s; rest != 0 && !contains_mode; rest &= rest - 1)
-            contains_mode = !std::binary_search(open.begin(), open.end(), c & ~(rest & (~rest + 1)));
+            contains_mode =
+                !std::binary_search(open.begin(), open.end(), c & ~(rest & (~rest + 1)));
         }
         if (contains_mode) continue;
         if (subset_force_closure(grasp_map, c))
@@ -78,9 +79,8 @@ std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map) {
     open = std::move(next);
   }
   // Sorted as contact lists, lexicographically.
-  std::sort(modes.begin(), modes.end(), [](ContactMask x, ContactMask y) {
-    return contacts_of(x) < contacts_of(y);
-  });
+  std::sort(modes.begin(), modes.end(),
+            [](ContactMask x, ContactMask y) { return contacts_of(x) < contacts_of(y); });
   return modes;
 }
 

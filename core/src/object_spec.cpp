@@ -64,8 +64,8 @@ std::vector<double> parse_numbers(std::string_view spec, std::string_view parame
     double value = 0.0;
     const char* last = field.data() + field.size();
     const auto result = std::from_chars(field.data(), last, value);
-    if (result.ptr != last || (result.ec != std::errc() &&
-                               result.ec != std::errc::result_out_of_range)) {
+    if (result.ptr != last ||
+        (result.ec != std::errc() && result.ec != std::errc::result_out_of_range)) {
       throw InputError(prefix + name + " = '" + std::string(field) + "' is not a number");
     }
     if (result.ec == std::errc::result_out_of_range || !std::isfinite(value)) {

@@ -117,8 +117,7 @@ std::vector<Vec2> solve_cyclic_tridiagonal(const std::vector<double>& sub,
 // convexity, p' × p'' > 0, is checked exactly on each segment.
 class PointSpline final : public Curve {
  public:
-  PointSpline(const std::vector<Vec2>& points, const PointLabels& labels,
-              const std::string& source)
+  PointSpline(const std::vector<Vec2>& points, const PointLabels& labels, const std::string& source)
       : Curve("points:" + source) {
     check_polygon(points, labels);
     fit(points);
@@ -341,7 +340,8 @@ std::shared_ptr<const Curve> parse_point_spline(std::string_view text, const std
     points.emplace_back(xy[0], xy[1]);
     lines.push_back(line_number);
   });
-  if (points.empty()) throw InputError(file + ": no points (the file is empty or holds only comments)");
+  if (points.empty())
+    throw InputError(file + ": no points (the file is empty or holds only comments)");
   return std::make_shared<const PointSpline>(points, PointLabels(source, std::move(lines)), source);
 }
 

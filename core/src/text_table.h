@@ -26,8 +26,8 @@ inline void require_text(std::string_view text, const std::string& name) {
       std::string hex;
       hex += kHex[byte >> 4];
       hex += kHex[byte & 0xf];
-      throw InputError(name + " line " + std::to_string(line) + ": not a text file (control byte 0x" +
-                       hex + ")");
+      throw InputError(name + " line " + std::to_string(line) +
+                       ": not a text file (control byte 0x" + hex + ")");
     }
   }
 }

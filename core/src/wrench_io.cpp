@@ -39,8 +39,7 @@ std::vector<Wrench> parse_wrenches(std::string_view text, const std::string& sou
     const std::string where = source_name + " line " + std::to_string(number);
     if (tokens.size() != 3) {
       throw InputError(where + ": expected three numbers 'fx fy tau', got " +
-                       std::to_string(tokens.size()) +
-                       (tokens.size() == 1 ? " field" : " fields"));
+                       std::to_string(tokens.size()) + (tokens.size() == 1 ? " field" : " fields"));
     }
     Wrench w;
     for (int k = 0; k < 3; ++k) {

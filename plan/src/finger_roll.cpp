@@ -46,8 +46,7 @@ FingerRollPath roll_alone(const sim::Model& model, const sim::InterferenceChecke
       for (int j = 0; j < 4; ++j) y[j] += h / 6.0 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
       // Joint limits, then clearance.
       for (std::size_t j = 0; j < 3; ++j)
-        if (const auto& l = finger.limits[j]; l && (y[j] < l->lower || y[j] > l->upper))
-          return out;
+        if (const auto& l = finger.limits[j]; l && (y[j] < l->lower || y[j] > l->upper)) return out;
       q[fi] = {y[0], y[1], y[2]};
       const Pose2 X{s.X_WO.p, s.X_WO.theta + sign * (a + h)};
       if (!(checker.check_finger(f, X, q, touching).clearance > threshold)) return out;

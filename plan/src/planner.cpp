@@ -6,12 +6,13 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <set>
 #include <memory>
 #include <numbers>
 #include <queue>
+#include <set>
 #include <utility>
 
+#include "finger_roll.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/io.h"
@@ -20,7 +21,6 @@
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/placement.h"
 #include "fingergait/sim/simulator.h"
-#include "finger_roll.h"
 
 namespace fingergait::plan {
 namespace {
@@ -86,9 +86,9 @@ struct Simulated {
 // One candidate re-grasp: the gaits, in order, and the grasp they are predicted to leave.
 struct Regrasp {
   std::vector<GaitPhase> gaits;
-  std::string words;   // "place 3, move 1, park 3"
-  double margin = 0.0; // the least ε of the grasps that hold alone while a finger moves
-  double score = 0.0;  // the look-ahead's reach (rad)
+  std::string words;    // "place 3, move 1, park 3"
+  double margin = 0.0;  // the least ε of the grasps that hold alone while a finger moves
+  double score = 0.0;   // the look-ahead's reach (rad)
 };
 
 // An angle the scenario file writes exactly: d · (π/180) for a double d, as the loader
@@ -135,14 +135,16 @@ class Search {
         parked.initial.assign(homes_.size(), sim::FingerPlacement{});
         for (std::size_t i = 0; i < homes_.size(); ++i) parked.initial[i].joints = homes_[i];
         roots_.push_back({parked.initial, sim::initial_state(parked)});
-        return no_plan("no pair of fingers reaches a force-closure grasp clear of interference "
-                       "from the initial pose");
+        return no_plan(
+            "no pair of fingers reaches a force-closure grasp clear of interference "
+            "from the initial pose");
       }
     }
     // Rolls turn the object about its own origin: a displacement is not planned for.
     if (task_.goal.translation.norm() > 0.0)
-      return no_plan("goal.translation is not planned for yet (the planner turns the object "
-                     "about its origin)");
+      return no_plan(
+          "goal.translation is not planned for yet (the planner turns the object "
+          "about its origin)");
 
     std::optional<Node> best_plan;
     Node furthest;
@@ -189,9 +191,9 @@ class Search {
   struct Entry {
     enum class Kind { expand, regrasp, cut };
     Kind kind = Kind::expand;
-    double f = 0.0;       // the stages expected in all
-    double margin = 0.0;  // ties: the larger first
-    long order = 0;       // then the earlier
+    double f = 0.0;                    // the stages expected in all
+    double margin = 0.0;               // ties: the larger first
+    long order = 0;                    // then the earlier
     std::shared_ptr<const Node> node;  // expand: the node; regrasp: the parent; cut: the node
                                        // after the re-grasp
     Regrasp regrasp;                   // regrasp
@@ -509,13 +511,12 @@ class Search {
 
   // A finger's look-ahead roll (finger_roll.h), with the placement it was judged in.
   struct FingerRoll {
-    double reach = 0.0;             // rad of rotation, ≥ 0
-    std::vector<double> alpha;      // the rotation after each step
-    std::vector<double> u;          // u after each step
+    double reach = 0.0;                             // rad of rotation, ≥ 0
+    std::vector<double> alpha;                      // the rotation after each step
+    std::vector<double> u;                          // u after each step
     std::optional<sim::FingerPlacement> placement;  // the posture asked for (moved fingers)
   };
-  FingerRoll horizon(const State& s, int f, const Joints& q0, const Contact& c0,
-                     double remaining) {
+  FingerRoll horizon(const State& s, int f, const Joints& q0, const Contact& c0, double remaining) {
     const FingerRollPath path = roll_alone(model_, runner_.checker(), s, f, q0, c0.u, remaining,
                                            kHorizonStep, kHorizonMax, model_.clearance_threshold);
     horizon_steps_ += static_cast<long>(path.u.size());
@@ -525,7 +526,9 @@ class Search {
   // A finger's roll where it stands (memoised per node).
   const FingerRoll& roll_in_place(const State& s, int f, double remaining) {
     auto& memo = in_place_[f];
-    if (!memo) memo = horizon(s, f, s.q[static_cast<std::size_t>(f)], s.contacts[static_cast<std::size_t>(f)], remaining);
+    if (!memo)
+      memo = horizon(s, f, s.q[static_cast<std::size_t>(f)],
+                     s.contacts[static_cast<std::size_t>(f)], remaining);
     return *memo;
   }
 
@@ -644,7 +647,8 @@ class Search {
       return true;
     };
     Partial root;
-    for (const Contact& c : s.contacts) root.u.push_back(c.touching ? std::optional<double>(c.u) : std::nullopt);
+    for (const Contact& c : s.contacts)
+      root.u.push_back(c.touching ? std::optional<double>(c.u) : std::nullopt);
     root.moved.assign(nf, false);
     root.helper.assign(nf, false);
 
@@ -936,9 +940,8 @@ PlanResult plan(const sim::Task& task, const PlanControl& control) {
   // The plan is replayed from the start as `fingergait run` will: from its YAML.
   const sim::RunResult replay = sim::run_scenario(
       sim::parse_scenario(sim::scenario_to_yaml(result.scenario), result.scenario.source));
-  if (replay.failure ||
-      std::abs(replay.final_state.X_WO.theta - task.scenario.initial_pose.theta -
-               task.goal.rotation) > task.goal.tolerance) {
+  if (replay.failure || std::abs(replay.final_state.X_WO.theta - task.scenario.initial_pose.theta -
+                                 task.goal.rotation) > task.goal.tolerance) {
     result.found = false;
     result.stats.blocked_by =
         "the plan found did not replay (" +

@@ -259,7 +259,8 @@ std::string curve_legend(const FcSurface& s) {
 // set smaller so that it stays within the image, 10 px (scaled) from either side.
 void title(Page& page, const SquareLayout& l, int width, const std::string& text) {
   const double room = width - 20 * l.s;
-  const double size = std::min(20 * l.s, 20 * l.s * room / std::max(1.0, text_width(text, 20 * l.s)));
+  const double size =
+      std::min(20 * l.s, 20 * l.s * room / std::max(1.0, text_width(text, 20 * l.s)));
   page.label(std::max(10 * l.s, 0.5 * width - 0.5 * text_width(text, size)), 40 * l.s, text, size);
 }
 
@@ -549,7 +550,6 @@ void volume_body(AtlasFigure& fig, Page& page, const SquareLayout& l, const Atla
   Vec3 vertical = front;
   vertical[0] = facing[0] > 0 ? 0 : kTwoPi;  // the left front vertical edge
   axis(vertical, 2, Vec2(-1, 0), "u" + sub(3));
-
 }
 
 void volume_figure(AtlasFigure& fig, const Curve& curve, double mu, const Atlas& atlas,
@@ -915,8 +915,8 @@ void cspace_insets(CspaceFigure& out, Page& page, const SquareLayout& l, const C
   if (rolls.empty() || box < 30 * l.s || y + 14 * l.s + cell > y_end) return;
   page.label(x0, y, "the rolls, magnified", 14 * l.s);
   y += 12 * l.s;
-  const std::size_t fit = static_cast<std::size_t>(columns) *
-                          static_cast<std::size_t>((y_end - y) / cell);
+  const std::size_t fit =
+      static_cast<std::size_t>(columns) * static_cast<std::size_t>((y_end - y) / cell);
   const std::size_t shown = std::min(rolls.size(), fit);
   for (std::size_t n = 0; n < shown; ++n) {
     const CspacePiece& piece = out.pieces[rolls[n]];
@@ -943,8 +943,8 @@ void cspace_insets(CspaceFigure& out, Page& page, const SquareLayout& l, const C
                                        by + 0.5 * box - px_per_unit * (p.y() - mid.y())));
     const Vec2 start = line.points.front();
     add(out.figure.scene, std::move(line));
-    add(out.figure.scene, Disk{start, 2.5 * l.s / page.scale(), Color{1, 1, 1, 1}, kFigureInk,
-                               1.5 * l.s});
+    add(out.figure.scene,
+        Disk{start, 2.5 * l.s / page.scale(), Color{1, 1, 1, 1}, kFigureInk, 1.5 * l.s});
     char caption[48];
     std::snprintf(caption, sizeof caption, "%zu  ×%.0f", n + 1, px_per_unit / page.scale());
     page.label(bx, by + box + 15 * l.s, caption, 11.5 * l.s);
@@ -954,8 +954,7 @@ void cspace_insets(CspaceFigure& out, Page& page, const SquareLayout& l, const C
 }
 
 CspaceFigure cspace_figure(const Curve& curve, double mu,
-                           const std::vector<sim::TrajectoryRow>& rows,
-                           const CspaceOptions& opt) {
+                           const std::vector<sim::TrajectoryRow>& rows, const CspaceOptions& opt) {
   if (opt.width < 320 || opt.height < 240)
     throw std::invalid_argument("cspace_figure: image " + std::to_string(opt.width) + "x" +
                                 std::to_string(opt.height) + " is smaller than 320x240");
@@ -1034,8 +1033,7 @@ CspaceFigure cspace_figure(const Curve& curve, double mu,
       p[static_cast<int>(i)] = held[i];
     }
     if (r > 0) {
-      const Vec3 d(angle_step(prev[0], p[0]), angle_step(prev[1], p[1]),
-                   angle_step(prev[2], p[2]));
+      const Vec3 d(angle_step(prev[0], p[0]), angle_step(prev[1], p[1]), angle_step(prev[2], p[2]));
       if (jumped >= 0) {
         flush();
         CspaceJump j;
@@ -1109,25 +1107,23 @@ CspaceFigure cspace_figure(const Curve& curve, double mu,
   }
 
   title(page, l, opt.width,
-        "Contact trajectory in C" + sub(3) + " over the FC-2 regions — " +
-            object_text(curve, mu));
+        "Contact trajectory in C" + sub(3) + " over the FC-2 regions — " + object_text(curve, mu));
   // Legend: the path's kinds present, then the regions.
   const double size = 14 * l.s, row = 26 * l.s, sw = 30 * l.s;
   double y = l.top + 20 * l.s;
   unsigned present = 0;
   for (const CspacePiece& pc : out.pieces) present |= 1u << (pc.touching & 7u);
-  const std::array<std::pair<unsigned, std::string>, 5> kinds{
-      {{7u, "fingers 1, 2, 3 in touch"},
-       {3u, "fingers 1, 2 in touch"},
-       {5u, "fingers 1, 3 in touch"},
-       {6u, "fingers 2, 3 in touch"},
-       {0u, "fewer in touch"}}};
+  const std::array<std::pair<unsigned, std::string>, 5> kinds{{{7u, "fingers 1, 2, 3 in touch"},
+                                                               {3u, "fingers 1, 2 in touch"},
+                                                               {5u, "fingers 1, 3 in touch"},
+                                                               {6u, "fingers 2, 3 in touch"},
+                                                               {0u, "fewer in touch"}}};
   for (const auto& [m, text] : kinds) {
     const bool has = m == 0 ? (present & ~((1u << 7) | (1u << 3) | (1u << 5) | (1u << 6))) != 0
                             : (present & (1u << m)) != 0;
     if (!has) continue;
-    page.line_px(Vec2(l.legend_x, y - 5 * l.s), Vec2(l.legend_x + sw, y - 5 * l.s),
-                 path_color(m), line_w);
+    page.line_px(Vec2(l.legend_x, y - 5 * l.s), Vec2(l.legend_x + sw, y - 5 * l.s), path_color(m),
+                 line_w);
     page.label(l.legend_x + sw + 10 * l.s, y, text, size);
     y += row;
   }

@@ -235,7 +235,9 @@ ComparePlot compare_plot(const sim::TrajectoryTable& a, const sim::TrajectoryTab
     const double dscale = dmax > 0.0 ? dmax * 1.1 : 1.0;
     const auto y_of = [&](double v) { return y_mid - (y_mid - y0 - 6 * s) * (v - lo) / (hi - lo); };
     const double strip_mid = 0.5 * (y_mid + 4 * s + y1);
-    const auto dy_of = [&](double v) { return strip_mid - 0.45 * (y1 - y_mid - 4 * s) * v / dscale; };
+    const auto dy_of = [&](double v) {
+      return strip_mid - 0.45 * (y1 - y_mid - 4 * s) * v / dscale;
+    };
     const auto draw = [&](const Runs& runs, const auto& map, Color c, double width) {
       for (const auto& run : runs) {
         std::vector<Vec2> pts;

@@ -1,13 +1,13 @@
 #define EGL_NO_X11
-#include <EGL/egl.h>
+#include "fingergait/render/egl_probe.h"
 
+#include <EGL/egl.h>
 #include <EGL/eglext.h>
 
 #include <cstring>
 #include <sstream>
 #include <string>
 
-#include "fingergait/render/egl_probe.h"
 #include "egl_extensions.h"
 
 namespace fingergait {

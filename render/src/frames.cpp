@@ -121,12 +121,12 @@ Scene caption_scene(const SheetLayout& l, const CaptionGrid& g, int batch,
     const double size =
         numbered ? 0.72 * l.caption
                  : std::min(0.6 * l.caption, 0.96 * l.thumb_width / (advance * std::max(1.0, n)));
-    scene.items.push_back(Label{.x = caption_box_x(l, g, k) + 0.5 * l.thumb_width -
-                                     0.5 * advance * size * n,
-                                .y = caption_box_y(l, g, k) + 0.5 * l.caption + 0.36 * size,
-                                .text = text,
-                                .size = size,
-                                .color = kText});
+    scene.items.push_back(
+        Label{.x = caption_box_x(l, g, k) + 0.5 * l.thumb_width - 0.5 * advance * size * n,
+              .y = caption_box_y(l, g, k) + 0.5 * l.caption + 0.36 * size,
+              .text = text,
+              .size = size,
+              .color = kText});
   }
   return scene;
 }

@@ -1,4 +1,5 @@
 #include "fingergait/render/gl_context.h"
+
 #include "egl_extensions.h"
 #include "osmesa_abi.h"
 
@@ -10,8 +11,8 @@
 #include <dlfcn.h>
 
 #include <atomic>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <sstream>
@@ -145,7 +146,6 @@ struct GlFns {
 
 }  // namespace
 
-
 namespace {
 // The GlContext last made current on this thread. OSMesa and Mesa's EGL share libglapi's
 // current-context slot, so a backend's own "current context" query can still name a
@@ -258,20 +258,28 @@ struct GlContext::Impl {
     buffer = std::make_unique<unsigned char[]>(4 * static_cast<std::size_t>(width) *
                                                static_cast<std::size_t>(height));
     // A core profile 3.3 or newer first, a compatibility context otherwise.
-    const int attribs[] = {osmesa::kFormat,      osmesa::kRgba,
-                           osmesa::kDepthBits,   24,
-                           osmesa::kStencilBits, 8,
-                           osmesa::kAccumBits,   0,
-                           osmesa::kProfile,     osmesa::kCoreProfile,
-                           osmesa::kContextMajorVersion, 3,
-                           osmesa::kContextMinorVersion, 3,
+    const int attribs[] = {osmesa::kFormat,
+                           osmesa::kRgba,
+                           osmesa::kDepthBits,
+                           24,
+                           osmesa::kStencilBits,
+                           8,
+                           osmesa::kAccumBits,
+                           0,
+                           osmesa::kProfile,
+                           osmesa::kCoreProfile,
+                           osmesa::kContextMajorVersion,
+                           3,
+                           osmesa::kContextMinorVersion,
+                           3,
                            0};
     osmesa::ContextHandle ctx = lib.create_attribs(attribs, nullptr);
     core = ctx != nullptr;
     if (ctx == nullptr) ctx = lib.create_ext(osmesa::kRgba, 24, 8, 0, nullptr);
     if (ctx == nullptr) {
-      throw std::runtime_error("GlContext: OSMesaCreateContextAttribs and "
-                               "OSMesaCreateContextExt returned NULL");
+      throw std::runtime_error(
+          "GlContext: OSMesaCreateContextAttribs and "
+          "OSMesaCreateContextExt returned NULL");
     }
     osmesa_ctx.reset(ctx);
     load_gl();
@@ -290,10 +298,18 @@ struct GlContext::Impl {
     EGLConfig config = nullptr;
     EGLint count = 0;
     for (const EGLint surface_type : {EGLint{0}, EGLint{EGL_PBUFFER_BIT}}) {
-      const EGLint attribs[] = {EGL_SURFACE_TYPE, surface_type, EGL_RENDERABLE_TYPE,
-                                EGL_OPENGL_BIT,   EGL_RED_SIZE,  8,
-                                EGL_GREEN_SIZE,   8,             EGL_BLUE_SIZE,
-                                8,                EGL_ALPHA_SIZE, 8,
+      const EGLint attribs[] = {EGL_SURFACE_TYPE,
+                                surface_type,
+                                EGL_RENDERABLE_TYPE,
+                                EGL_OPENGL_BIT,
+                                EGL_RED_SIZE,
+                                8,
+                                EGL_GREEN_SIZE,
+                                8,
+                                EGL_BLUE_SIZE,
+                                8,
+                                EGL_ALPHA_SIZE,
+                                8,
                                 EGL_NONE};
       if (eglChooseConfig(dpy, attribs, &config, 1, &count) != EGL_TRUE) {
         throw std::runtime_error(egl_error("eglChooseConfig"));
@@ -336,12 +352,10 @@ struct GlContext::Impl {
   }
 };
 
-GlContext::GlContext(int width, int height, GlBackend backend)
-    : impl_(std::make_unique<Impl>()) {
+GlContext::GlContext(int width, int height, GlBackend backend) : impl_(std::make_unique<Impl>()) {
   if (width < 1 || height < 1 || width > kMaxSize || height > kMaxSize) {
     throw std::invalid_argument("GlContext: size " + std::to_string(width) + "x" +
-                                std::to_string(height) + " outside 1.." +
-                                std::to_string(kMaxSize));
+                                std::to_string(height) + " outside 1.." + std::to_string(kMaxSize));
   }
   impl_->width = width;
   impl_->height = height;

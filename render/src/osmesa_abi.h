@@ -26,13 +26,13 @@ using DestroyContextFn = void (*)(ContextHandle ctx);
 using GetProcAddressFn = Proc (*)(const char* name);
 
 // Attribute names and values (osmesa.h).
-inline constexpr int kFormat = 0x22;             // OSMESA_FORMAT
-inline constexpr int kRgba = GL_RGBA;            // OSMESA_RGBA
-inline constexpr int kDepthBits = 0x30;          // OSMESA_DEPTH_BITS
-inline constexpr int kStencilBits = 0x31;        // OSMESA_STENCIL_BITS
-inline constexpr int kAccumBits = 0x32;          // OSMESA_ACCUM_BITS
-inline constexpr int kProfile = 0x33;            // OSMESA_PROFILE
-inline constexpr int kCoreProfile = 0x34;        // OSMESA_CORE_PROFILE
+inline constexpr int kFormat = 0x22;               // OSMESA_FORMAT
+inline constexpr int kRgba = GL_RGBA;              // OSMESA_RGBA
+inline constexpr int kDepthBits = 0x30;            // OSMESA_DEPTH_BITS
+inline constexpr int kStencilBits = 0x31;          // OSMESA_STENCIL_BITS
+inline constexpr int kAccumBits = 0x32;            // OSMESA_ACCUM_BITS
+inline constexpr int kProfile = 0x33;              // OSMESA_PROFILE
+inline constexpr int kCoreProfile = 0x34;          // OSMESA_CORE_PROFILE
 inline constexpr int kContextMajorVersion = 0x36;  // OSMESA_CONTEXT_MAJOR_VERSION
 inline constexpr int kContextMinorVersion = 0x37;  // OSMESA_CONTEXT_MINOR_VERSION
 

@@ -59,8 +59,7 @@ class PngWriteStruct {
 // fopen / fclose; close() reports the result, the destructor closes silently.
 class File {
  public:
-  File(const std::filesystem::path& path, const char* mode)
-      : f_(std::fopen(path.c_str(), mode)) {}
+  File(const std::filesystem::path& path, const char* mode) : f_(std::fopen(path.c_str(), mode)) {}
   ~File() {
     if (f_ != nullptr) std::fclose(f_);
   }
@@ -98,8 +97,8 @@ class TempFileGuard {
 
 // The setjmp region: only pointers and ints live here, so a longjmp out of libpng skips no
 // destructor. Returns false when libpng reported an error.
-bool encode(png_structp png, png_infop info, std::FILE* file, png_uint_32 width,
-            png_uint_32 height, png_bytepp rows, int level, bool fast_filter) {
+bool encode(png_structp png, png_infop info, std::FILE* file, png_uint_32 width, png_uint_32 height,
+            png_bytepp rows, int level, bool fast_filter) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
   png_set_compression_level(png, level);
@@ -160,8 +159,8 @@ void write_png(const std::filesystem::path& path, const ImageRgba8& image,
   {
     PngWriteStruct png(&messages);
     if (!encode(png.png(), png.info(), file.get(), static_cast<png_uint_32>(image.width),
-                static_cast<png_uint_32>(image.height), rows.data(),
-                options.compression_level, options.fast_filter)) {
+                static_cast<png_uint_32>(image.height), rows.data(), options.compression_level,
+                options.fast_filter)) {
       std::string cause = std::string("libpng: ") + messages.error;
       if (messages.warning[0] != '\0') cause += std::string(" (") + messages.warning + ")";
       throw PngError(where + cause);

@@ -25,52 +25,52 @@ namespace {
 // current contexts. These thread-local pointers carry the names of the GL functions and so
 // hide gl.h's prototypes in this namespace; Impl::bind_gl fills them from the Renderer's
 // table each time it makes its context current (and before every draw).
-#define FINGERGAIT_GL_FUNCTIONS(X) \
-  X(glAttachShader) \
-  X(glBindBuffer) \
-  X(glBindFramebuffer) \
-  X(glBindRenderbuffer) \
-  X(glBindVertexArray) \
-  X(glBlendFunc) \
-  X(glBlitFramebuffer) \
-  X(glBufferData) \
-  X(glBufferSubData) \
-  X(glCheckFramebufferStatus) \
-  X(glClear) \
-  X(glClearColor) \
-  X(glClearDepth) \
-  X(glCompileShader) \
-  X(glCreateProgram) \
-  X(glCreateShader) \
-  X(glDeleteShader) \
-  X(glDepthFunc) \
-  X(glDepthMask) \
-  X(glDetachShader) \
-  X(glDisable) \
-  X(glDrawArrays) \
-  X(glEnable) \
-  X(glEnableVertexAttribArray) \
-  X(glFramebufferRenderbuffer) \
-  X(glGenBuffers) \
-  X(glGenFramebuffers) \
-  X(glGenRenderbuffers) \
-  X(glGenVertexArrays) \
-  X(glGetError) \
-  X(glGetIntegerv) \
-  X(glGetProgramInfoLog) \
-  X(glGetProgramiv) \
-  X(glGetShaderInfoLog) \
-  X(glGetShaderiv) \
-  X(glGetUniformLocation) \
-  X(glLinkProgram) \
-  X(glPixelStorei) \
-  X(glReadPixels) \
-  X(glRenderbufferStorage) \
+#define FINGERGAIT_GL_FUNCTIONS(X)    \
+  X(glAttachShader)                   \
+  X(glBindBuffer)                     \
+  X(glBindFramebuffer)                \
+  X(glBindRenderbuffer)               \
+  X(glBindVertexArray)                \
+  X(glBlendFunc)                      \
+  X(glBlitFramebuffer)                \
+  X(glBufferData)                     \
+  X(glBufferSubData)                  \
+  X(glCheckFramebufferStatus)         \
+  X(glClear)                          \
+  X(glClearColor)                     \
+  X(glClearDepth)                     \
+  X(glCompileShader)                  \
+  X(glCreateProgram)                  \
+  X(glCreateShader)                   \
+  X(glDeleteShader)                   \
+  X(glDepthFunc)                      \
+  X(glDepthMask)                      \
+  X(glDetachShader)                   \
+  X(glDisable)                        \
+  X(glDrawArrays)                     \
+  X(glEnable)                         \
+  X(glEnableVertexAttribArray)        \
+  X(glFramebufferRenderbuffer)        \
+  X(glGenBuffers)                     \
+  X(glGenFramebuffers)                \
+  X(glGenRenderbuffers)               \
+  X(glGenVertexArrays)                \
+  X(glGetError)                       \
+  X(glGetIntegerv)                    \
+  X(glGetProgramInfoLog)              \
+  X(glGetProgramiv)                   \
+  X(glGetShaderInfoLog)               \
+  X(glGetShaderiv)                    \
+  X(glGetUniformLocation)             \
+  X(glLinkProgram)                    \
+  X(glPixelStorei)                    \
+  X(glReadPixels)                     \
+  X(glRenderbufferStorage)            \
   X(glRenderbufferStorageMultisample) \
-  X(glShaderSource) \
-  X(glUniform2f) \
-  X(glUseProgram) \
-  X(glVertexAttribPointer) \
+  X(glShaderSource)                   \
+  X(glUniform2f)                      \
+  X(glUseProgram)                     \
+  X(glVertexAttribPointer)            \
   X(glViewport)
 
 #define X(name) thread_local decltype(&::name) name = nullptr;
@@ -85,11 +85,11 @@ struct GlFunctions {
 
 GlFunctions load_gl_functions(const GlContext& context) {
   GlFunctions fns;
-#define X(name)                                                                       \
-  fns.name = reinterpret_cast<decltype(&::name)>(context.get_proc_address(#name));    \
-  if (fns.name == nullptr) {                                                          \
+#define X(name)                                                                        \
+  fns.name = reinterpret_cast<decltype(&::name)>(context.get_proc_address(#name));     \
+  if (fns.name == nullptr) {                                                           \
     throw std::runtime_error(std::string("Renderer: no GL function " #name " from ") + \
-                             to_string(context.backend()));                           \
+                             to_string(context.backend()));                            \
   }
   FINGERGAIT_GL_FUNCTIONS(X)
 #undef X
@@ -563,7 +563,10 @@ struct Renderer::Impl {
   std::vector<const Label*> labels;
 
   explicit Impl(const RendererOptions& o)
-      : options(o), gl(o.width, o.height, o.backend), fns(load_gl_functions(gl)), text(o.font_path) {
+      : options(o),
+        gl(o.width, o.height, o.backend),
+        fns(load_gl_functions(gl)),
+        text(o.font_path) {
     gl.make_current();
     bind_gl_functions(fns);
     setup();

@@ -33,8 +33,10 @@ void validate(const ConvexPolygon& poly) {
     const Vec2& p2 = poly.p_BV[(i + 2) % n];
     if (!finite(p0)) throw InputError("clearance: non-finite polygon vertex");
     if (!(cross2(p1 - p0, p2 - p1) > 0.0)) {
-      throw InputError("clearance: polygon is not strictly convex and counter-clockwise at "
-                       "vertex " + std::to_string((i + 1) % n));
+      throw InputError(
+          "clearance: polygon is not strictly convex and counter-clockwise at "
+          "vertex " +
+          std::to_string((i + 1) % n));
     }
   }
 }

@@ -341,16 +341,16 @@ double interpolate(const TrajectoryTable& t, const Segment& s, std::size_t j, do
   // and the step just after it), the last.
   std::vector<std::size_t> nodes;
   for (std::size_t r = s.first; r <= s.last; ++r) {
-    if (!nodes.empty() &&
-        time_of(t, r) - time_of(t, nodes.back()) <= kSameTime * std::max(1.0, std::abs(time_of(t, r))))
+    if (!nodes.empty() && time_of(t, r) - time_of(t, nodes.back()) <=
+                              kSameTime * std::max(1.0, std::abs(time_of(t, r))))
       nodes.back() = r;
     else
       nodes.push_back(r);
   }
-  const auto after = std::upper_bound(nodes.begin(), nodes.end(), at, [&](double x, std::size_t r) {
-    return x < time_of(t, r);
-  });
-  const std::size_t i = after == nodes.begin() ? 0 : static_cast<std::size_t>(after - nodes.begin()) - 1;
+  const auto after = std::upper_bound(nodes.begin(), nodes.end(), at,
+                                      [&](double x, std::size_t r) { return x < time_of(t, r); });
+  const std::size_t i =
+      after == nodes.begin() ? 0 : static_cast<std::size_t>(after - nodes.begin()) - 1;
   if (time_of(t, nodes[i]) == at || nodes.size() == 1) return t.rows[nodes[i]][j].value;
   // The stencil: kStencil nodes about [i, i + 1] (2 for a linear one), inside the segment.
   const std::size_t want = smooth ? std::min<std::size_t>(6, nodes.size()) : 2;
@@ -401,7 +401,8 @@ double interpolate_at(const TrajectoryTable& table, std::size_t column, double t
     if (t < time_of(table, s.first) || t > time_of(table, s.last)) continue;
     const ColumnKind k = table.kinds[column];
     const bool roll = table.rows[s.first][2].text == "roll";
-    const bool state = k == ColumnKind::pose || k == ColumnKind::joint || k == ColumnKind::parameter;
+    const bool state =
+        k == ColumnKind::pose || k == ColumnKind::joint || k == ColumnKind::parameter;
     return roll && state ? interpolate(table, phase_of(table, s), column, t, true)
                          : interpolate(table, s, column, t, false);
   }
@@ -442,7 +443,8 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
   // The earliest difference wins; at equal times, the earlier column.
   std::optional<CellDeviation> first;
   const auto part = [&](CellDeviation d) {
-    if (!first || d.t < first->t || (d.t == first->t && d.column < first->column)) first = std::move(d);
+    if (!first || d.t < first->t || (d.t == first->t && d.column < first->column))
+      first = std::move(d);
   };
 
   // Events: the segments must follow each other in the same order and states, each
@@ -560,8 +562,8 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
           double deviation = cx.value == vy ? 0.0 : std::abs(cx.value - vy);
           if (x.kinds[j] == ColumnKind::parameter)
             deviation = std::abs(std::remainder(cx.value - vy, 2.0 * std::numbers::pi));
-          const bool both_tiny = tol->floor > 0.0 && std::abs(cx.value) < tol->floor &&
-                                 std::abs(vy) < tol->floor;
+          const bool both_tiny =
+              tol->floor > 0.0 && std::abs(cx.value) < tol->floor && std::abs(vy) < tol->floor;
           const bool finite = std::isfinite(cx.value) && std::isfinite(vy);
           const double allowed =
               finite ? tol->abs + tol->rel * std::max(std::abs(cx.value), std::abs(vy)) : tol->abs;
@@ -593,7 +595,7 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
 
   c.groups = std::move(groups);
   std::sort(c.groups.begin(), c.groups.end(), [](const GroupDeviation& x, const GroupDeviation& y) {
-    static constexpr std::string_view order[] = {"events", "pose", "joints", "u",
+    static constexpr std::string_view order[] = {"events",  "pose",      "joints",  "u",
                                                  "epsilon", "clearance", "residual"};
     const auto rank = [](std::string_view g) {
       return std::find(std::begin(order), std::end(order), g) - std::begin(order);

@@ -38,8 +38,7 @@ double joint_distance(const std::array<double, 3>& a, const std::array<double, 3
 }
 
 // What would help a blocked transfer, for the message.
-constexpr const char* kTransferHelp =
-    "; a larger lift, a via point or another target may help";
+constexpr const char* kTransferHelp = "; a larger lift, a via point or another target may help";
 
 }  // namespace
 
@@ -66,11 +65,11 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
     without.contacts[fi].touching = false;
     if (!grasp_report(model, without).fc) {
       const GraspReport before = grasp_report(model, state);
-      return fail(FailureKind::force_closure,
-                  "cannot lift finger " + std::to_string(f + 1) + ": the remaining contacts " +
-                      contact_list(without, touching_fingers(without)) +
-                      " are not force-closure (ε was " + format_significant(before.epsilon, 4) +
-                      ")");
+      return fail(FailureKind::force_closure, "cannot lift finger " + std::to_string(f + 1) +
+                                                  ": the remaining contacts " +
+                                                  contact_list(without, touching_fingers(without)) +
+                                                  " are not force-closure (ε was " +
+                                                  format_significant(before.epsilon, 4) + ")");
     }
   }
 
@@ -166,8 +165,8 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
   for (std::size_t k = 0; k < via.size(); ++k) {
     const ClearanceReport c = clearance_at(via[k], false);
     if (!(c.clearance > 0.0))
-      return fail(FailureKind::interference, who + ": via posture " + std::to_string(k) +
-                                                 " interferes (" + c.closest + ")");
+      return fail(FailureKind::interference,
+                  who + ": via posture " + std::to_string(k) + " interferes (" + c.closest + ")");
   }
 
   // Transfer through free space.

@@ -1,5 +1,17 @@
 #include "fingergait/sim/gait_path.h"
 
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,18 +24,6 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
-
-#include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/StateSampler.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/SO2StateSpace.h>
-#include <ompl/datastructures/NearestNeighborsLinear.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/util/Console.h>
 
 #include "fingergait/core/io.h"
 
@@ -158,8 +158,8 @@ bool direct_line(const Limits& limits, const Joints& a, const Joints& b, double 
   const Joints d = step(limits, a, b);
   const long n = samples;
   const long dense = std::max(steps_for(d, resolution), n);  // n: the output points suffice
-  long k = 1;  // next output point k/n
-  long i = 1;  // next dense point i/dense
+  long k = 1;                                                // next output point k/n
+  long i = 1;                                                // next dense point i/dense
   while (k < n || i < dense) {
     // The nearer of k/n and i/dense (equal fractions are one state).
     const bool output = k < n && (i >= dense || k * dense <= i * n);
@@ -308,8 +308,7 @@ void set_joints(const Limits& limits, const ob::StateSpace& space, const Joints&
 // max_iterations iterations. `iterations` counts them.
 std::optional<std::vector<Joints>> rrt_connect(const Limits& limits, const Joints& a,
                                                const Joints& b, const GaitPathRequest& request,
-                                               int segment, Validity& validity,
-                                               long& iterations) {
+                                               int segment, Validity& validity, long& iterations) {
   auto space = joint_space(limits);
   std::seed_seq seq{request.seed, static_cast<std::uint32_t>(segment)};
   std::mt19937_64 gen(seq);
@@ -429,7 +428,7 @@ GaitPathResult plan_gait_path(const Model& model, const InterferenceChecker& che
   Validity validity(checker, request);
   std::vector<double> target_clearance;
   for (std::size_t t = 0; t < targets.size(); ++t) {
-    const std::string what = t == 0                  ? std::string("q_from")
+    const std::string what = t == 0                    ? std::string("q_from")
                              : t + 1 == targets.size() ? std::string("q_to")
                                                        : "via[" + std::to_string(t - 1) + "]";
     check_posture(limits, targets[t], what);
@@ -450,13 +449,13 @@ GaitPathResult plan_gait_path(const Model& model, const InterferenceChecker& che
     const double clearance_b = target_clearance[s + 1];
     validity.begin_segment();
     Samples seg;
-    bool ok = direct_line(limits, a, b, clearance_b, request.samples, request.resolution,
-                          validity, seg);
+    bool ok =
+        direct_line(limits, a, b, clearance_b, request.samples, request.resolution, validity, seg);
     if (!ok) {
       result.direct = false;
       seg = Samples{};
-      const auto states = rrt_connect(limits, a, b, request, static_cast<int>(s), validity,
-                                      result.iterations);
+      const auto states =
+          rrt_connect(limits, a, b, request, static_cast<int>(s), validity, result.iterations);
       ok = states && shortcut(limits, *states, clearance_b, request.resolution, validity, seg);
     }
     if (!ok) {

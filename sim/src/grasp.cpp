@@ -1,9 +1,8 @@
 // The grasp of the fingers in touch (grasp.h).
 #include "fingergait/sim/grasp.h"
 
-#include "fingergait/core/io.h"
-
 #include "fingergait/core/force_closure.h"
+#include "fingergait/core/io.h"
 #include "fingergait/core/wrench.h"
 
 namespace fingergait::sim {
@@ -50,8 +49,8 @@ std::string finger_list(const std::vector<int>& fingers) {
 std::string contact_list(const State& s, const std::vector<int>& fingers) {
   std::string out = "{";
   for (std::size_t k = 0; k < fingers.size(); ++k) {
-    out += (k ? ", " : "") + std::to_string(fingers[k] + 1) + ": u = " +
-           format_significant(s.contacts[static_cast<std::size_t>(fingers[k])].u, 4);
+    out += (k ? ", " : "") + std::to_string(fingers[k] + 1) +
+           ": u = " + format_significant(s.contacts[static_cast<std::size_t>(fingers[k])].u, 4);
   }
   return out + "}";
 }

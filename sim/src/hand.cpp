@@ -43,8 +43,8 @@ std::vector<std::array<double, 3>> inverse_kinematics(const FingerModel& finger,
   if (!(std::fabs(cos_q2) <= 1.0)) return solutions;
   for (const int elbow : {1, -1}) {
     const double q2 = elbow * std::acos(cos_q2);
-    const double q1 = std::atan2(w.y(), w.x()) -
-                      std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+    const double q1 =
+        std::atan2(w.y(), w.x()) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
     const double q3 = phi3 - finger.X_WB.theta - q1 - q2;
     solutions.push_back({wrap_angle(q1), wrap_angle(q2), wrap_angle(q3)});
     if (cos_q2 == 1.0 || cos_q2 == -1.0) break;  // one solution at the workspace boundary

@@ -398,8 +398,8 @@ ClearanceReport InterferenceChecker::run(int only, const Pose2& X_WO,
       const Vec2 mid_O = transform(X_OW, 0.5 * (k.joints[j] + k.joints[j + 1]));
       const double hx = 0.5 * fm.links[j];
       const double hy = 0.5 * fm.link_width;
-      bodies.push_back(Body{PreparedShape::box(hx, hy, Pose2{mid_O, k.phi[j] + X_OW.theta}),
-                            mid_O, std::hypot(hx, hy), 0.0});
+      bodies.push_back(Body{PreparedShape::box(hx, hy, Pose2{mid_O, k.phi[j] + X_OW.theta}), mid_O,
+                            std::hypot(hx, hy), 0.0});
     }
     const Vec2 c_O = transform(X_OW, k.tip_centre());
     bodies.push_back(Body{PreparedShape::disk(Vec2::Zero(), fm.tip_radius, Pose2{c_O, 0.0}), c_O,

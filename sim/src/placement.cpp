@@ -46,8 +46,10 @@ std::vector<Posture> reachable_postures(const Model& model, int finger, const Po
         for (int k = 1; k <= approach.samples && reached; ++k) {
           const Vec2 c = above + (c_W - above) * (static_cast<double>(k) / approach.samples);
           const auto qk = inverse_kinematics(f, c, phi3_q, elbow);
-          if (!qk) reached = false;
-          else posture.approach.push_back(*qk);
+          if (!qk)
+            reached = false;
+          else
+            posture.approach.push_back(*qk);
         }
         if (!reached) continue;
       }
@@ -98,9 +100,9 @@ std::optional<PostureChoice> choose_posture(const Model& model, const Interferen
 
 std::string posture_words(const FingerPlacement& p) {
   if (p.choose_phi3) {
-    return p.choose_elbow ? "in any posture the engine tries"
-                          : "with elbow " + std::to_string(p.elbow) +
-                                " and any link 3 angle the engine tries";
+    return p.choose_elbow
+               ? "in any posture the engine tries"
+               : "with elbow " + std::to_string(p.elbow) + " and any link 3 angle the engine tries";
   }
   return "with link 3 at " + format_significant(p.phi3 / kDeg, 6) + "° and elbow " +
          std::to_string(p.elbow);
@@ -108,10 +110,11 @@ std::string posture_words(const FingerPlacement& p) {
 
 std::string unreachable_target_message(int finger, double u, const FingerPlacement& p, double lift,
                                        const Pose2& X_WO) {
-  return "finger " + std::to_string(finger + 1) + " cannot reach its target u = " +
-         format_double(u) + " " + posture_words(p) + ", or the approach point " +
-         format_double(lift) + " above it, with the object at (x = " +
-         format_significant(X_WO.p.x(), 6) + ", y = " + format_significant(X_WO.p.y(), 6) +
+  return "finger " + std::to_string(finger + 1) +
+         " cannot reach its target u = " + format_double(u) + " " + posture_words(p) +
+         ", or the approach point " + format_double(lift) +
+         " above it, with the object at (x = " + format_significant(X_WO.p.x(), 6) +
+         ", y = " + format_significant(X_WO.p.y(), 6) +
          ", theta = " + format_significant(X_WO.theta / kDeg, 6) + "°)";
 }
 

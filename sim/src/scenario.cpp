@@ -565,10 +565,10 @@ void Loader::hand(const Field& f, Model& model) const {
 }
 
 void Loader::integrator(const Field& f, IntegratorSettings& settings) const {
-  const MapView m(*this, f,
-                  {"method", "rtol", "atol", "max_steps", "min_step", "max_step",
-                   "max_error_test_failures", "max_convergence_failures",
-                   "max_nonlinear_iterations"});
+  const MapView m(
+      *this, f,
+      {"method", "rtol", "atol", "max_steps", "min_step", "max_step", "max_error_test_failures",
+       "max_convergence_failures", "max_nonlinear_iterations"});
   if (const auto method = m.get("method")) {
     const std::string name = text(*method);
     if (name == "adams") {
@@ -768,8 +768,7 @@ std::vector<std::optional<Field>> Loader::common(const MapView& m, Scenario& s,
                  mu.node->value);
   }
   hand(m.require("hand"), s.model);
-  std::vector<std::optional<Field>> initial_u =
-      initial(m.require("initial"), s, fingers_optional);
+  std::vector<std::optional<Field>> initial_u = initial(m.require("initial"), s, fingers_optional);
   if (const auto i = m.get("integrator")) integrator(*i, s.model.integrator);
   if (const auto c = m.get("clearance_threshold")) {
     s.model.clearance_threshold = real(*c, Sign::non_negative);
@@ -789,8 +788,8 @@ void Loader::check_curve(const MapView& m, const Scenario& s) const {
     const auto tolerance = m.get("curve_tolerance");
     fail(tolerance ? *tolerance : m.require("object"),
          "cannot be met by the interference checker's pieces of " + s.model.curve->spec() +
-             " with curve_tolerance " + format_double(s.model.curve_tolerance) + " (" +
-             e.what() + ")");
+             " with curve_tolerance " + format_double(s.model.curve_tolerance) + " (" + e.what() +
+             ")");
   }
 }
 
@@ -876,13 +875,13 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
                          const std::vector<Field>& phases) const {
   for (std::size_t i = 0; i < s.initial.size(); ++i) {
     const FingerPlacement& p = s.initial[i];
-    if (!p.u ||
-        !reachable_postures(s.model, static_cast<int>(i), s.initial_pose, *p.u, p, Approach{0.0, 1}, 1)
-             .empty())
+    if (!p.u || !reachable_postures(s.model, static_cast<int>(i), s.initial_pose, *p.u, p,
+                                    Approach{0.0, 1}, 1)
+                     .empty())
       continue;
-    fail(*initial_u[i], "finger " + std::to_string(i + 1) + " cannot reach the contact at u = " +
-                            format_double(*p.u) + " " + posture_words(p) +
-                            " (inverse kinematics has no solution)");
+    fail(*initial_u[i], "finger " + std::to_string(i + 1) +
+                            " cannot reach the contact at u = " + format_double(*p.u) + " " +
+                            posture_words(p) + " (inverse kinematics has no solution)");
   }
   Pose2 X_WO = s.initial_pose;
   // The contacts known before simulating: the initial ones and those gaits put down,
@@ -893,8 +892,8 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
     if (const auto* roll = std::get_if<RollPhase>(&s.phases[k])) {
       // From a roll that may stop early on, the object's pose is the simulator's to know.
       if (roll->until == RollPhase::Until::event) return;
-      const ObjectMotion motion{X_WO, 0.0, roll->duration, roll->rotation, roll->center,
-                                roll->translation};
+      const ObjectMotion motion{X_WO,           0.0,          roll->duration,
+                                roll->rotation, roll->center, roll->translation};
       X_WO = motion.pose(roll->duration);
       std::fill(known.begin(), known.end(), std::nullopt);
       continue;
@@ -945,9 +944,8 @@ void Loader::check_initial_interference(const Scenario& s, const Field& initial)
   const bool roll_first = !s.phases.empty() && std::holds_alternative<RollPhase>(s.phases.front());
   if (roll_first && c.clearance <= s.model.clearance_threshold) {
     fail(initial, c.closest + " are " + format_significant(c.clearance, 6) +
-                      " apart, at or below " +
-                      "clearance_threshold " + format_double(s.model.clearance_threshold) +
-                      " where the first roll starts");
+                      " apart, at or below " + "clearance_threshold " +
+                      format_double(s.model.clearance_threshold) + " where the first roll starts");
   }
 }
 
@@ -1032,7 +1030,6 @@ namespace {
 // The YAML tree of a scenario or task file, with its text checks: not huge, not binary, one
 // document, no anchors, aliases or tags.
 YNode parse_tree(const Loader& loader, const std::string& yaml_text) {
-
   // Text files only, and not huge ones.
   if (yaml_text.size() > kMaxBytes) {
     loader.fail(

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string_view>
 #include <limits>
 #include <stdexcept>
+#include <string_view>
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/fc_surface.h"
@@ -24,7 +24,6 @@ namespace fingergait::sim {
 namespace {
 
 constexpr double kPi = kTwoPi / 2.0;
-
 
 // One phase of a run, from a given state into a given trajectory.
 class Runner {
@@ -64,9 +63,9 @@ class Runner {
     row.clearance = clearance;
     for (std::size_t i = 0; i < state_.contacts.size(); ++i)
       if (state_.contacts[i].touching)
-        row.residual = std::max(row.residual, contact_residual(model_.fingers[i], state_.q[i],
-                                                               *model_.curve, state_.X_WO,
-                                                               state_.contacts[i], at_start[i]));
+        row.residual =
+            std::max(row.residual, contact_residual(model_.fingers[i], state_.q[i], *model_.curve,
+                                                    state_.X_WO, state_.contacts[i], at_start[i]));
     traj_.rows.push_back(std::move(row));
   }
 
@@ -92,11 +91,11 @@ class Runner {
     const std::vector<int> touching = touching_fingers(state_);
     const GraspReport g0 = grasp_report(model_, state_);
     if (!g0.fc)
-      throw RunError(t0, phase_, FailureKind::force_closure,
-                     "roll starts without force closure of the contacts " +
-                         contact_list(state_, touching));
-    const ObjectMotion motion{state_.X_WO, t0, roll.duration, roll.rotation, roll.center,
-                              roll.translation};
+      throw RunError(
+          t0, phase_, FailureKind::force_closure,
+          "roll starts without force closure of the contacts " + contact_list(state_, touching));
+    const ObjectMotion motion{state_.X_WO,   t0,          roll.duration,
+                              roll.rotation, roll.center, roll.translation};
     const std::vector<Contact> at_start = state_.contacts;
     const std::size_t n = model_.fingers.size();
 
@@ -140,7 +139,8 @@ class Runner {
                              : FailureKind::kinematic_singularity,
                          "finger " + std::to_string(i + 1) + ": " + e.what());
         }
-        for (int j = 0; j < 3; ++j) ydot[3 + 3 * i + static_cast<std::size_t>(j)] = r.qdot[static_cast<std::size_t>(j)];
+        for (int j = 0; j < 3; ++j)
+          ydot[3 + 3 * i + static_cast<std::size_t>(j)] = r.qdot[static_cast<std::size_t>(j)];
         ydot[contact_offset + 2 * k] = r.udot;
         ydot[contact_offset + 2 * k + 1] = r.psidot;
       }
@@ -149,7 +149,12 @@ class Runner {
     // Root functions: the FC-surfaces of the contacts in touch, the clearance margin and
     // the joint-limit margins.
     const std::vector<FcSurface> surfaces = fc_surfaces(static_cast<int>(touching.size()));
-    struct Limit { std::size_t finger; int joint; bool upper; double value; };
+    struct Limit {
+      std::size_t finger;
+      int joint;
+      bool upper;
+      double value;
+    };
     std::vector<Limit> limits;
     for (std::size_t i = 0; i < n; ++i)
       for (int j = 0; j < 3; ++j)
@@ -264,8 +269,7 @@ class Runner {
       why = cause.substr(std::string_view("joint_limit: ").size()) + " reached its limit";
     }
     throw RunError(state_.t, phase_, kind,
-                   "roll stopped at " + roll_progress(roll, rec, state_.t - t0) +
-                       ": " + why);
+                   "roll stopped at " + roll_progress(roll, rec, state_.t - t0) + ": " + why);
   }
 
   // How far a roll got, in words: the rotation when it turns, else the translation, else
@@ -287,7 +291,8 @@ class Runner {
   void run_gait(const GaitPhase& gait) {
     const double t0 = state_.t;
     const auto fi = static_cast<std::size_t>(gait.finger);
-    traj_.phases.push_back({PhaseKind::gait, t0, t0 + gait.duration, gait.finger, {}, 0.0, Vec2::Zero()});
+    traj_.phases.push_back(
+        {PhaseKind::gait, t0, t0 + gait.duration, gait.finger, {}, 0.0, Vec2::Zero()});
     const std::vector<Contact> at_start = state_.contacts;
     const GaitOutcome outcome = plan_gait(model_, checker_, state_, gait);
     traj_.clearance_queries += outcome.clearance_queries;
@@ -311,9 +316,9 @@ class Runner {
       }
       log_row(PhaseKind::gait, start_now, motion.clearance[k]);
     }
-    traj_.events.push_back({state_.t, phase_,
-                            (motion.landing ? "place finger " : "park finger ") +
-                                std::to_string(gait.finger + 1)});
+    traj_.events.push_back(
+        {state_.t, phase_,
+         (motion.landing ? "place finger " : "park finger ") + std::to_string(gait.finger + 1)});
     traj_.phases.back().t_end = state_.t;
     traj_.phases.back().stopped_by = "end";
   }

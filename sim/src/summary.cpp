@@ -92,8 +92,7 @@ class Reader {
   // After the fields: no key left that is not one.
   void finish() const {
     for (auto it = in_.begin(); it != in_.end(); ++it)
-      if (!seen_.contains(it.key()))
-        fail(field(it.key().c_str()), "not a field of summary.json");
+      if (!seen_.contains(it.key())) fail(field(it.key().c_str()), "not a field of summary.json");
   }
 
   template <class T>
@@ -166,8 +165,8 @@ RunSummary run_summary(const Scenario& sc, const RunResult& result, double wall_
   s.object = sc.model.curve->spec();
   s.mu = sc.model.mu;
   for (const FingerModel& f : sc.model.fingers)
-    s.fingers.push_back({{f.X_WB.p.x(), f.X_WB.p.y(), f.X_WB.theta}, f.links, f.link_width,
-                         f.tip_radius});
+    s.fingers.push_back(
+        {{f.X_WB.p.x(), f.X_WB.p.y(), f.X_WB.theta}, f.links, f.link_width, f.tip_radius});
   for (const PhaseRecord& p : tr.phases) {
     RunSummary::Phase ph;
     ph.kind = std::string(to_string(p.kind));
@@ -193,9 +192,9 @@ RunSummary run_summary(const Scenario& sc, const RunResult& result, double wall_
   s.curve_deviation = tr.curve_deviation;
   s.frames = sc.frames;
   if (result.failure)
-    s.failure = RunSummary::Failure{result.failure->t(), result.failure->phase(),
-                                    result.failure->what(),
-                                    std::string(to_string(result.failure->kind()))};
+    s.failure =
+        RunSummary::Failure{result.failure->t(), result.failure->phase(), result.failure->what(),
+                            std::string(to_string(result.failure->kind()))};
   return s;
 }
 

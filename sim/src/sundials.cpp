@@ -68,9 +68,7 @@ std::size_t NVector::size() const { return static_cast<std::size_t>(N_VGetLength
 
 std::span<double> NVector::values() { return {N_VGetArrayPointer(v_.get()), size()}; }
 
-std::span<const double> NVector::values() const {
-  return {N_VGetArrayPointer(v_.get()), size()};
-}
+std::span<const double> NVector::values() const { return {N_VGetArrayPointer(v_.get()), size()}; }
 
 DenseMatrix::DenseMatrix(sunindextype rows, sunindextype cols, SUNContext ctx)
     : m_(check_ptr(SUNDenseMatrix(rows, cols, ctx), "SUNDenseMatrix")) {}
@@ -104,7 +102,10 @@ struct OdeIntegrator::Impl {
   std::string last_message;    // CVODE's last error or warning message
 
   Impl(OdeRhs rhs, sunindextype n, int lmm)
-      : f(std::move(rhs)), y(n, ctx.get()), A(n, n, ctx.get()), ls(y.get(), A.get(), ctx.get()),
+      : f(std::move(rhs)),
+        y(n, ctx.get()),
+        A(n, n, ctx.get()),
+        ls(y.get(), A.get(), ctx.get()),
         mem(lmm, ctx.get()) {}
 
   // Calls a user function for CVODE: no exception crosses into C, and a non-finite output
@@ -132,24 +133,22 @@ struct OdeIntegrator::Impl {
     auto* self = static_cast<Impl*>(data);
     const auto n = static_cast<std::size_t>(N_VGetLength(y));
     const std::span<double> out(N_VGetArrayPointer(ydot), n);
-    return self->guarded("right-hand side", t, [&] {
-      self->f(t, std::span<const double>(N_VGetArrayPointer(y), n), out);
-    }, out);
+    return self->guarded(
+        "right-hand side", t,
+        [&] { self->f(t, std::span<const double>(N_VGetArrayPointer(y), n), out); }, out);
   }
 
   static int roots(double t, N_Vector y, double* gout, void* data) {
     auto* self = static_cast<Impl*>(data);
     const auto n = static_cast<std::size_t>(N_VGetLength(y));
     const std::span<double> out(gout, static_cast<std::size_t>(self->n_roots));
-    return self->guarded("root function", t, [&] {
-      self->g(t, std::span<const double>(N_VGetArrayPointer(y), n), out);
-    }, out);
+    return self->guarded(
+        "root function", t,
+        [&] { self->g(t, std::span<const double>(N_VGetArrayPointer(y), n), out); }, out);
   }
 
-  static void error_handler(int, const char* module, const char* function, char* msg,
-                            void* data) {
-    static_cast<Impl*>(data)->last_message =
-        std::string(module) + "::" + function + ": " + msg;
+  static void error_handler(int, const char* module, const char* function, char* msg, void* data) {
+    static_cast<Impl*>(data)->last_message = std::string(module) + "::" + function + ": " + msg;
   }
 
   // check_flag plus the pending callback exception and CVODE's own message.
@@ -184,17 +183,19 @@ OdeIntegrator::OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
   }
   if (!(options.rtol > 0.0) || !(options.atol > 0.0) || !std::isfinite(options.rtol) ||
       !std::isfinite(options.atol) || options.max_steps <= 0 || std::isnan(stop_time)) {
-    throw std::invalid_argument("OdeIntegrator: rtol and atol must be positive and finite, "
-                                "max_steps positive");
+    throw std::invalid_argument(
+        "OdeIntegrator: rtol and atol must be positive and finite, "
+        "max_steps positive");
   }
-  if (!(options.min_step >= 0.0) || !(options.max_step >= 0.0) || !std::isfinite(options.min_step) ||
-      !std::isfinite(options.max_step) ||
+  if (!(options.min_step >= 0.0) || !(options.max_step >= 0.0) ||
+      !std::isfinite(options.min_step) || !std::isfinite(options.max_step) ||
       (options.max_step > 0.0 && options.min_step > options.max_step) ||
       options.max_error_test_failures < 1 || options.max_convergence_failures < 1 ||
       options.max_nonlinear_iterations < 1) {
-    throw std::invalid_argument("OdeIntegrator: min_step and max_step must be finite and "
-                                "0 <= min_step <= max_step (0: none), the failure and iteration "
-                                "limits at least 1");
+    throw std::invalid_argument(
+        "OdeIntegrator: min_step and max_step must be finite and "
+        "0 <= min_step <= max_step (0: none), the failure and iteration "
+        "limits at least 1");
   }
   if (!f) throw std::invalid_argument("OdeIntegrator: no right-hand side");
 
@@ -279,8 +280,8 @@ std::vector<double> OdeIntegrator::interpolate(double t) const {
 
 std::vector<int> OdeIntegrator::roots_found() const {
   std::vector<int> info(static_cast<std::size_t>(impl_->n_roots), 0);
-  if (!info.empty()) impl_->check(CVodeGetRootInfo(impl_->mem.get(), info.data()),
-                                  "CVodeGetRootInfo");
+  if (!info.empty())
+    impl_->check(CVodeGetRootInfo(impl_->mem.get(), info.data()), "CVodeGetRootInfo");
   return info;
 }
 

@@ -1,5 +1,5 @@
-// Private to sim. RAII owners for the SUNDIALS 6 objects the integrator uses, the one flag-checking helper,
-// and OdeIntegrator, a small CVODE wrapper for y' = f(t, y) with root functions.
+// Private to sim. RAII owners for the SUNDIALS 6 objects the integrator uses, the one flag-checking
+// helper, and OdeIntegrator, a small CVODE wrapper for y' = f(t, y) with root functions.
 //
 // Ownership. Each class owns exactly one C object, frees it in its destructor and is
 // move-only. Free order matters: the CVODE memory, then the linear solver, the matrix and the
@@ -159,7 +159,7 @@ class OdeIntegrator {
   std::vector<double> interpolate(double t) const;
   // CVodeGetRootInfo after StepStatus::root: per function, +1 rising, -1 falling, 0 none.
   std::vector<int> roots_found() const;
-  long num_steps() const;      // CVodeGetNumSteps
+  long num_steps() const;  // CVodeGetNumSteps
   // CVodeGetNumRhsEvals plus CVodeGetNumLinRhsEvals (the difference-quotient Jacobian's).
   long num_rhs_evals() const;
 

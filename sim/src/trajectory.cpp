@@ -23,7 +23,8 @@ std::string trajectory_csv(const Trajectory& trajectory, int fingers) {
   for (int i = 1; i <= fingers; ++i) out += ",u" + std::to_string(i);
   out += ",fc,modes,epsilon,clearance,residual\n";
   for (const TrajectoryRow& r : trajectory.rows) {
-    out += format_double(r.t) + ',' + std::to_string(r.phase) + ',' + std::string(to_string(r.kind));
+    out +=
+        format_double(r.t) + ',' + std::to_string(r.phase) + ',' + std::string(to_string(r.kind));
     out += ',' + format_double(r.X_WO.p.x()) + ',' + format_double(r.X_WO.p.y()) + ',' +
            format_double(r.X_WO.theta);
     for (const auto& q : r.q)

@@ -38,7 +38,9 @@ struct Case {
   int line = 0;          // in cases.txt
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " (cases.txt line " << c.line << ")"; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name << " (cases.txt line " << c.line << ")";
+}
 
 std::string trim(std::string_view s) {
   const std::size_t begin = s.find_first_not_of(" \t\r");
@@ -80,8 +82,8 @@ struct Workspace {
   fs::path work, io;
 
   explicit Workspace(const std::string& name) {
-    const fs::path base = fs::temp_directory_path() /
-                          ("fingergait_bad_" + std::to_string(::getpid()) + "_" + name);
+    const fs::path base =
+        fs::temp_directory_path() / ("fingergait_bad_" + std::to_string(::getpid()) + "_" + name);
     work = base / "work";
     io = base / "io";
     fs::remove_all(base);
@@ -163,11 +165,11 @@ std::vector<std::string> problems(const Outcome& o, const std::string& fragment)
     found.push_back("did not end within " + std::to_string(kTimeLimitSeconds) + " s");
   if (p.exit_code != 2) found.push_back("exit code " + std::to_string(p.exit_code) + ", not 2");
   if (!p.out.empty()) found.push_back("printed on standard output: " + p.out.substr(0, 200));
-  if (p.err.empty() || p.err.back() != '\n' ||
-      std::count(p.err.begin(), p.err.end(), '\n') != 1) {
+  if (p.err.empty() || p.err.back() != '\n' || std::count(p.err.begin(), p.err.end(), '\n') != 1) {
     found.push_back("standard error is not exactly one line: '" + p.err.substr(0, 400) + "'");
   }
-  if (p.err.rfind("fingergait: ", 0) != 0) found.push_back("the message does not start with 'fingergait: '");
+  if (p.err.rfind("fingergait: ", 0) != 0)
+    found.push_back("the message does not start with 'fingergait: '");
   if (fragment.empty() || p.err.find(fragment) == std::string::npos)
     found.push_back("the message does not contain '" + fragment + "': " + p.err);
   if (!o.unchanged) found.push_back("the scratch directory changed:" + o.changed);
@@ -216,7 +218,8 @@ TEST(BadInputManifest, IsWellFormed) {
     SCOPED_TRACE("cases.txt line " + std::to_string(c.line));
     EXPECT_EQ(c.name.rfind("malformed_line_", 0), std::string::npos)
         << "not 'name | arguments | fragment'";
-    EXPECT_TRUE(names.insert(case_name(::testing::TestParamInfo<Case>(c, 0))).second) << "duplicate name " << c.name;
+    EXPECT_TRUE(names.insert(case_name(::testing::TestParamInfo<Case>(c, 0))).second)
+        << "duplicate name " << c.name;
     EXPECT_GE(c.fragment.size(), 5u) << "a fragment that short proves little";
     // A case that names an input file in inputs/ that is not there would be refused for
     // the wrong reason ("cannot be opened") — missing files live in @WORK@.
@@ -260,8 +263,7 @@ TEST(BadInputManifest, TheCheckCanFail) {
   EXPECT_EQ(problems(bad, "--contacts").size(), 1u) << "the wrong fragment";
 
   const Case writes{"writes",
-                    "atlas --object ellipse:4,2.5 --mu 0.3 --fingers 2 --res 4 --out @OUT@", "",
-                    0};
+                    "atlas --object ellipse:4,2.5 --mu 0.3 --fingers 2 --res 4 --out @OUT@", "", 0};
   const Outcome wrote = run_case(writes, ws);
   EXPECT_EQ(wrote.process.exit_code, 0) << wrote.process.err;
   EXPECT_FALSE(wrote.unchanged);

@@ -18,7 +18,8 @@ using test_support::ProcessResult;
 using test_support::read_file;
 using test_support::run_process;
 
-const fs::path kScenarios = (fs::path(__FILE__).parent_path() / "../../scenarios").lexically_normal();
+const fs::path kScenarios =
+    (fs::path(__FILE__).parent_path() / "../../scenarios").lexically_normal();
 
 ProcessResult fingergait(const std::vector<std::string>& args, const fs::path& dir) {
   return run_process(FINGERGAIT_EXE, args, dir);
@@ -29,9 +30,9 @@ fs::path run_edited(const fs::path& dir, const std::string& out, const std::stri
                     const std::string& to) {
   const fs::path first = dir / "golden";
   if (!fs::exists(first / "scenario.yaml")) {
-    const ProcessResult r = fingergait(
-        {"run", (kScenarios / "ellipse_rotate_120.yaml").string(), "--out", first.string(), "--no-frames"},
-        dir);
+    const ProcessResult r = fingergait({"run", (kScenarios / "ellipse_rotate_120.yaml").string(),
+                                        "--out", first.string(), "--no-frames"},
+                                       dir);
     EXPECT_EQ(r.exit_code, 0) << r.err;
   }
   std::string text = read_file(first / "scenario.yaml");

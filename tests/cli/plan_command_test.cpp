@@ -6,12 +6,11 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <thread>
-
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 
 #include "fingergait/sim/scenario.h"
 #include "support/subprocess.h"
@@ -63,8 +62,8 @@ TEST(PlanCommand, WritesAPlanThatRunReplaysByteForByte) {
 
   // The same task, the same plan (plan.json differs only in wall_s).
   const fs::path second = dir / "second";
-  const ProcessResult r2 = run_process(
-      FINGERGAIT_EXE, {"plan", task, "--out", second.string(), "--no-run"}, dir);
+  const ProcessResult r2 =
+      run_process(FINGERGAIT_EXE, {"plan", task, "--out", second.string(), "--no-run"}, dir);
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   EXPECT_EQ(read_file(second / "plan.yaml"), yaml);
   EXPECT_FALSE(fs::exists(second / "trajectory.csv"));  // --no-run

@@ -29,7 +29,8 @@ using test_support::ProcessResult;
 using test_support::read_file;
 using test_support::run_process;
 
-const fs::path kScenarios = (fs::path(__FILE__).parent_path() / "../../scenarios").lexically_normal();
+const fs::path kScenarios =
+    (fs::path(__FILE__).parent_path() / "../../scenarios").lexically_normal();
 
 // A fresh scratch directory for one test.
 fs::path scratch(const std::string& name) {
@@ -58,7 +59,6 @@ std::vector<std::string> leftovers(const fs::path& dir) {
       out.push_back(e.path().string());
   return out;
 }
-
 
 // The kept outputs of a run that stopped early: trajectory.csv reads back (every row
 // complete, finite, times non-decreasing) and summary.json's failure matches its last row.
@@ -89,7 +89,8 @@ TEST(RunFaults, TooMuchWorkExits3WithTimePhaseAndCause) {
   const fs::path dir = scratch("work");
   const fs::path yaml = circle_with(dir, "integrator: {max_steps: 5}\n");
   const fs::path out = dir / "run";
-  const ProcessResult r = run_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string()}, dir);
+  const ProcessResult r =
+      run_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string()}, dir);
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_EQ(r.err.rfind("fingergait: run failed at t = ", 0), 0u) << r.err;
@@ -118,8 +119,8 @@ TEST(RunFaults, ErrorTestAndConvergenceFailuresExit3) {
     SCOPED_TRACE(c.flag);
     const fs::path yaml = circle_with(dir, c.integrator);
     const fs::path out = dir / ("run_" + c.flag);
-    const ProcessResult r =
-        run_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string(), "--no-frames"}, dir);
+    const ProcessResult r = run_process(
+        FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string(), "--no-frames"}, dir);
     EXPECT_EQ(r.exit_code, 3) << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("in phase 0 (solver)"), std::string::npos) << r.err;
@@ -141,8 +142,8 @@ TEST(RunFaults, KinematicSingularityExits3) {
   const fs::path yaml = dir / "scenario.yaml";
   std::ofstream(yaml) << text;
   const fs::path out = dir / "run";
-  const ProcessResult r =
-      run_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string(), "--no-frames"}, dir);
+  const ProcessResult r = run_process(
+      FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string(), "--no-frames"}, dir);
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("(kinematic_singularity): finger "), std::string::npos) << r.err;
@@ -156,8 +157,8 @@ TEST(RunFaults, ARollStoppedShortExits3UnlessItWasAskedToStopAtAnEvent) {
   const fs::path dir = scratch("short");
   const fs::path yaml = circle_with(dir, "clearance_threshold: 0.65\n");
   const fs::path out = dir / "run";
-  const ProcessResult r =
-      run_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string(), "--no-frames"}, dir);
+  const ProcessResult r = run_process(
+      FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string(), "--no-frames"}, dir);
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(" in phase 0 (interference): roll stopped at "), std::string::npos) << r.err;
@@ -177,8 +178,8 @@ TEST(RunFaults, ARollStoppedShortExits3UnlessItWasAskedToStopAtAnEvent) {
   text.insert(at + std::string("- roll: {").size(), "until: event, ");
   std::ofstream(yaml) << text;
   const fs::path out2 = dir / "run2";
-  const ProcessResult ok =
-      run_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out2.string(), "--no-frames"}, dir);
+  const ProcessResult ok = run_process(
+      FINGERGAIT_EXE, {"run", yaml.string(), "--out", out2.string(), "--no-frames"}, dir);
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_TRUE(ok.err.empty()) << ok.err;
   const nlohmann::json s2 = nlohmann::json::parse(read_file(out2 / "summary.json"));
@@ -197,8 +198,8 @@ TEST(RunFaults, SigintAndSigtermStopTheRunAndKeepIt) {
     // About a million steps: far longer than the test waits.
     const fs::path yaml = circle_with(dir, "integrator: {max_step: 1.0e-6, max_steps: 10000000}\n");
     const fs::path out = dir / "run";
-    const test_support::StartedProcess child =
-        test_support::start_process(FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string()}, dir);
+    const test_support::StartedProcess child = test_support::start_process(
+        FINGERGAIT_EXE, {"run", yaml.string(), "--out", out.string()}, dir);
     ASSERT_GT(child.pid, 0);
     // The staging directory appears once the scenario is loaded and the run begins.
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
@@ -226,11 +227,11 @@ TEST(RunFaults, SigintAbandonsAnAtlasAndLeavesOutAsItWas) {
   const fs::path dir = scratch("atlas_signal");
   const fs::path out = dir / "atlas";
   // About 1.3e8 cells: a second or more on this machine, far longer than the wait.
-  const test_support::StartedProcess child = test_support::start_process(
-      FINGERGAIT_EXE,
-      {"atlas", "--object", "ellipse:4,2.5", "--mu", "0.3", "--fingers", "3", "--res", "512",
-       "--out", out.string()},
-      dir);
+  const test_support::StartedProcess child =
+      test_support::start_process(FINGERGAIT_EXE,
+                                  {"atlas", "--object", "ellipse:4,2.5", "--mu", "0.3", "--fingers",
+                                   "3", "--res", "512", "--out", out.string()},
+                                  dir);
   ASSERT_GT(child.pid, 0);
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (leftovers(dir).empty() && std::chrono::steady_clock::now() < until)
@@ -259,23 +260,24 @@ TEST(RunFaults, ARefusedRunLeavesOutAsItWas) {
 
   // Refused scenarios (exit 2): --out is untouched, no staging directory remains.
   const fs::path bad = circle_with(dir, "integrator: {max_step: -1}\n");
-  const ProcessResult refused = run_process(FINGERGAIT_EXE, {"run", bad.string(), "--out", out.string()}, dir);
+  const ProcessResult refused =
+      run_process(FINGERGAIT_EXE, {"run", bad.string(), "--out", out.string()}, dir);
   EXPECT_EQ(refused.exit_code, 2) << refused.err;
   EXPECT_EQ(read_file(out / "trajectory.csv"), "old\n");
   EXPECT_EQ(read_file(out / "keep.txt"), "mine\n");
   EXPECT_TRUE(fs::exists(out / "frames" / "frame_0099.png"));
   EXPECT_TRUE(leftovers(dir).empty());
   const ProcessResult bad_size = run_process(
-      FINGERGAIT_EXE, {"run", (kScenarios / "circle_roll.yaml").string(), "--out", out.string(),
-                       "--size", "0x0"},
+      FINGERGAIT_EXE,
+      {"run", (kScenarios / "circle_roll.yaml").string(), "--out", out.string(), "--size", "0x0"},
       dir);
   EXPECT_EQ(bad_size.exit_code, 2) << bad_size.err;
   EXPECT_EQ(read_file(out / "trajectory.csv"), "old\n");
 
   // A good run replaces what it writes (frames/ as a whole) and leaves the rest alone.
   const ProcessResult good = run_process(
-      FINGERGAIT_EXE, {"run", (kScenarios / "circle_roll.yaml").string(), "--out", out.string(),
-                       "--size", "96x72"},
+      FINGERGAIT_EXE,
+      {"run", (kScenarios / "circle_roll.yaml").string(), "--out", out.string(), "--size", "96x72"},
       dir);
   EXPECT_EQ(good.exit_code, 0) << good.err;
   EXPECT_NE(read_file(out / "trajectory.csv"), "old\n");
@@ -283,14 +285,15 @@ TEST(RunFaults, ARefusedRunLeavesOutAsItWas) {
   EXPECT_FALSE(fs::exists(out / "frames" / "frame_0099.png"));
   EXPECT_TRUE(fs::exists(out / "frames" / "frame_0001.png"));
   EXPECT_TRUE(fs::exists(out / "contact_sheet.png"));
-  EXPECT_NE(good.out.find("wrote " + out.string() + "/trajectory.csv"), std::string::npos) << good.out;
+  EXPECT_NE(good.out.find("wrote " + out.string() + "/trajectory.csv"), std::string::npos)
+      << good.out;
   EXPECT_EQ(good.out.find(".tmp-"), std::string::npos) << good.out;
   EXPECT_TRUE(leftovers(dir).empty());
 
   // render redraws through a staging directory too.
   const std::string sheet = read_file(out / "contact_sheet.png");
-  const ProcessResult again =
-      run_process(FINGERGAIT_EXE, {"render", out.string(), "--size", "64x48", "--frames", "3"}, dir);
+  const ProcessResult again = run_process(
+      FINGERGAIT_EXE, {"render", out.string(), "--size", "64x48", "--frames", "3"}, dir);
   EXPECT_EQ(again.exit_code, 0) << again.err;
   EXPECT_TRUE(fs::exists(out / "frames" / "frame_0003.png"));
   EXPECT_FALSE(fs::exists(out / "frames" / "frame_0004.png"));
@@ -302,7 +305,8 @@ TEST(RunFaults, ARefusedRunLeavesOutAsItWas) {
   std::ofstream(dir / "plain") << "x";
   for (const fs::path& target : {dir / "plain", dir / "plain" / "sub"}) {
     const ProcessResult r = run_process(
-        FINGERGAIT_EXE, {"run", (kScenarios / "circle_roll.yaml").string(), "--out", target.string()}, dir);
+        FINGERGAIT_EXE,
+        {"run", (kScenarios / "circle_roll.yaml").string(), "--out", target.string()}, dir);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("--out: "), std::string::npos) << r.err;

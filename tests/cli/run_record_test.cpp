@@ -19,7 +19,8 @@ using test_support::ProcessResult;
 using test_support::read_file;
 using test_support::run_process;
 
-const fs::path kScenarios = (fs::path(__FILE__).parent_path() / "../../scenarios").lexically_normal();
+const fs::path kScenarios =
+    (fs::path(__FILE__).parent_path() / "../../scenarios").lexically_normal();
 
 fs::path scratch(const std::string& name) {
   return test_support::scratch_directory("record_" + name);
@@ -49,8 +50,8 @@ TEST(RunRecord, TheRecordedScenarioReproducesTheTrajectoryOfEveryShippedScenario
         fingergait({"run", scenario.string(), "--out", a.string(), "--no-frames"}, dir);
     ASSERT_EQ(first.exit_code, 0) << first.err;
     ASSERT_TRUE(fs::exists(a / "scenario.yaml"));
-    const ProcessResult again =
-        fingergait({"run", (a / "scenario.yaml").string(), "--out", b.string(), "--no-frames"}, dir);
+    const ProcessResult again = fingergait(
+        {"run", (a / "scenario.yaml").string(), "--out", b.string(), "--no-frames"}, dir);
     ASSERT_EQ(again.exit_code, 0) << again.err;
     EXPECT_EQ(read_file(b / "trajectory.csv"), read_file(a / "trajectory.csv"));
     // Resolving a resolved scenario changes nothing.
@@ -61,9 +62,9 @@ TEST(RunRecord, TheRecordedScenarioReproducesTheTrajectoryOfEveryShippedScenario
 TEST(RunRecord, RenderNeedsOnlyTheScenarioAndTheTrajectory) {
   const fs::path dir = scratch("render");
   const fs::path run = dir / "run";
-  const ProcessResult r = fingergait(
-      {"run", (kScenarios / "ellipse_rotate_120.yaml").string(), "--out", run.string(), "--no-frames"},
-      dir);
+  const ProcessResult r = fingergait({"run", (kScenarios / "ellipse_rotate_120.yaml").string(),
+                                      "--out", run.string(), "--no-frames"},
+                                     dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // A directory with nothing else: render draws every figure from the two files.
   const fs::path bare = dir / "bare";
@@ -113,9 +114,8 @@ TEST(RunRecord, RenderOnlyWritesTheFiguresItNames) {
   const ProcessResult only_cspace = fingergait({"render", run.string(), "--only", "cspace"}, dir);
   ASSERT_EQ(only_cspace.exit_code, 0) << only_cspace.err;
   EXPECT_EQ(read_file(run / "cspace.png"), cspace);
-  const ProcessResult two =
-      fingergait({"render", run.string(), "--only", "sheet", "--only", "cspace", "--size", "64x48"},
-                 dir);
+  const ProcessResult two = fingergait(
+      {"render", run.string(), "--only", "sheet", "--only", "cspace", "--size", "64x48"}, dir);
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_EQ(read_file(run / "contact_sheet.png"), sheet);
 }

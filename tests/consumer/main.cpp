@@ -41,8 +41,8 @@ void check_core() {
   const std::vector<fingergait::ContactMask> modes = fingergait::fc_grasp_id(w);
   check(modes.size() == 1 && modes[0] == 0b011, "core: its one FC mode is fingers {1,2}");
   const double eps = fingergait::epsilon_l1(w, ellipse->max_radius());
-  check(std::abs(eps - 0.20751195121808486) < 1e-12, "core: epsilon = 0.2075 (" +
-                                                         std::to_string(eps) + ")");
+  check(std::abs(eps - 0.20751195121808486) < 1e-12,
+        "core: epsilon = 0.2075 (" + std::to_string(eps) + ")");
   // Two fingers: at both ends of the major axis the grasp is antipodal, hence force-closure;
   // at the ends of two half-axes the line between them leaves the friction cones.
   const std::vector<double> antipodal{0.0, 3.141592653589793}, corner{0.0, 1.5707963267948966};

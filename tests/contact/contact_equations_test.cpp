@@ -213,10 +213,9 @@ TEST(ContactEquations, SlippingGearPair) {
   EXPECT_NEAR(y[2], -R * th_o, 1e-10);
   EXPECT_NEAR(y[3] - y0[3], -r * th_f, 1e-10);
   // Both contact coordinates still name the world point (R, 0).
-  EXPECT_NEAR((transform(Pose2{Vec2::Zero(), y[0]}, disk_point(R, y[2])) - Vec2(R, 0)).norm(),
-              0.0, 1e-10);
-  EXPECT_NEAR((transform(Pose2{c_f, y[1]}, disk_point(r, y[3])) - Vec2(R, 0)).norm(), 0.0,
+  EXPECT_NEAR((transform(Pose2{Vec2::Zero(), y[0]}, disk_point(R, y[2])) - Vec2(R, 0)).norm(), 0.0,
               1e-10);
+  EXPECT_NEAR((transform(Pose2{c_f, y[1]}, disk_point(r, y[3])) - Vec2(R, 0)).norm(), 0.0, 1e-10);
 }
 
 }  // namespace

@@ -94,8 +94,8 @@ TEST(Atlas, DiskFc2SetsAreTheAnalyticStrips) {
       for (int k = 0; k < n; ++k) {
         if (i == j || j == k || i == k) continue;
         const std::uint8_t v = a.cells[static_cast<std::size_t>((i * n + j) * n + k)];
-        const std::uint8_t pairs = (strip(i, j) ? kPair12 : 0) | (strip(i, k) ? kPair13 : 0) |
-                                   (strip(j, k) ? kPair23 : 0);
+        const std::uint8_t pairs =
+            (strip(i, j) ? kPair12 : 0) | (strip(i, k) ? kPair13 : 0) | (strip(j, k) ? kPair23 : 0);
         ASSERT_EQ(v & 7, pairs) << i << "," << j << "," << k;
         if (pairs == 0) {
           const std::vector<double> q{atlas_cell_u(i, n), atlas_cell_u(j, n), atlas_cell_u(k, n)};

@@ -121,8 +121,8 @@ TEST(Curve, InwardNormalPointsInside) {
 }
 
 TEST(Ellipse, PerimeterMatchesCompleteEllipticIntegral) {
-  const std::vector<std::pair<double, double>> axes = {
-      {4.0, 2.5}, {1.0, 1.0}, {3.0, 0.1}, {0.5, 2.0}, {100.0, 1.0}, {1.0, 1e-3}};
+  const std::vector<std::pair<double, double>> axes = {{4.0, 2.5}, {1.0, 1.0},   {3.0, 0.1},
+                                                       {0.5, 2.0}, {100.0, 1.0}, {1.0, 1e-3}};
   for (const auto& [a, b] : axes) {
     const double major = std::max(a, b);
     const double minor = std::min(a, b);
@@ -149,8 +149,8 @@ TEST(Ellipse, QuarterArcLengthMatchesIncompleteEllipticIntegral) {
 
 TEST(Curve, ArcLengthIsAdditiveAndCountsWholeTurns) {
   const std::vector<std::shared_ptr<const Curve>> curves = {
-      make_ellipse(4.0, 2.5), make_superellipse(2.0, 1.0, 4.0),
-      make_superellipse(1.0, 1.5, 2.5), make_point_spline(circle_points(16, 1.0), "c16")};
+      make_ellipse(4.0, 2.5), make_superellipse(2.0, 1.0, 4.0), make_superellipse(1.0, 1.5, 2.5),
+      make_point_spline(circle_points(16, 1.0), "c16")};
   for (const auto& curve : curves) {
     SCOPED_TRACE(curve->spec());
     const double p = curve->perimeter();
@@ -240,8 +240,7 @@ TEST(Superellipse, PointsLieOnTheCurveAndDerivativesMatchDifferences) {
     SCOPED_TRACE(curve->spec());
     for (const double u : sample_parameters()) {
       const Vec2 p = curve->point(u);
-      EXPECT_NEAR(std::pow(std::abs(p.x() / a), exponent) +
-                      std::pow(std::abs(p.y() / b), exponent),
+      EXPECT_NEAR(std::pow(std::abs(p.x() / a), exponent) + std::pow(std::abs(p.y() / b), exponent),
                   1.0, 1e-13);
       EXPECT_NEAR(std::atan2(p.y(), p.x()), std::remainder(u, kTwoPi), 1e-13);
       // κ vanishes to all orders at the axes for large P; rounding may leave it a hair
@@ -349,8 +348,8 @@ TEST(PointSpline, NonConvexPointSetsRefused) {
   EXPECT_TRUE(contains(star_message, "wind around 2 times")) << star_message;
   // A convex polygon whose interpolating spline is not convex: a square with its side
   // midpoints pushed out a little, so that the spline overshoots at the corners.
-  const std::vector<Vec2> square = {{0, 0},    {0.5, -0.01}, {1, 0},   {1.01, 0.5},
-                                    {1, 1},    {0.5, 1.01},  {0, 1},   {-0.01, 0.5}};
+  const std::vector<Vec2> square = {{0, 0}, {0.5, -0.01}, {1, 0}, {1.01, 0.5},
+                                    {1, 1}, {0.5, 1.01},  {0, 1}, {-0.01, 0.5}};
   const std::string square_message =
       input_error_message([&] { make_point_spline(square, "square"); });
   EXPECT_TRUE(contains(square_message, "the spline from this point to the next is not convex"))
@@ -378,8 +377,8 @@ TEST(PointSpline, DegenerateInputRefused) {
                        "the last point repeats the first"));
   std::vector<Vec2> nan = circle_points(6, 1.0);
   nan[1].x() = std::nan("");
-  EXPECT_TRUE(contains(input_error_message([&] { make_point_spline(nan, "n"); }),
-                       "point 2: non-finite"));
+  EXPECT_TRUE(
+      contains(input_error_message([&] { make_point_spline(nan, "n"); }), "point 2: non-finite"));
 }
 
 TEST(ObjectSpec, ParsesAndPrintsCanonicalSpecs) {
@@ -398,8 +397,8 @@ TEST(ObjectSpec, ParsesAndPrintsCanonicalSpecs) {
     EXPECT_EQ(curve->spec(), canonical);
     EXPECT_EQ(parse_object_spec(curve->spec())->spec(), canonical);
   }
-  EXPECT_NEAR(parse_object_spec("ellipse:4,2.5")->perimeter(),
-              make_ellipse(4, 2.5)->perimeter(), 0.0);
+  EXPECT_NEAR(parse_object_spec("ellipse:4,2.5")->perimeter(), make_ellipse(4, 2.5)->perimeter(),
+              0.0);
 }
 
 TEST(ObjectSpec, MalformedSpecsRefusedWithOneLineMessages) {
@@ -489,11 +488,13 @@ TEST(PointsFile, ErrorsNameTheFileAndTheLine) {
       {"nan.txt", "1 0\n0 1\n-1 nan\n0 -1\n", " line 3: non-finite number 'nan'"},
       {"inf.txt", "inf 0\n0 1\n-1 0\n0 -1\n", " line 1: non-finite number 'inf'"},
       {"huge.txt", "1 0\n0 1e999\n-1 0\n0 -1\n", " line 2: number '1e999' is out of range"},
-      {"binary.txt", good + std::string("\x7f" "ELF\x02\x01\x00\x00", 8),
+      {"binary.txt",
+       good + std::string("\x7f"
+                          "ELF\x02\x01\x00\x00",
+                          8),
        " line 7: not a text file (control byte 0x7f)"},
       {"nul.txt", std::string("1 0\n0 1\0\n", 9), " line 2: not a text file (control byte 0x00)"},
-      {"repeat.txt", "1 0\n0 1\n\n0 1\n-1 0\n0 -1\n",
-       " line 4: repeats the point on line 2"},
+      {"repeat.txt", "1 0\n0 1\n\n0 1\n-1 0\n0 -1\n", " line 4: repeats the point on line 2"},
       {"clockwise.txt", "1 0\n0 -1\n-1 0\n0 1\n",
        ": the points run clockwise; they must be counter-clockwise"},
       {"dent.txt", "0 0\n2 0\n2 2\n1 0.5\n0 2\n", " line 4: the points do not form a convex"},

@@ -80,7 +80,8 @@ TEST(ExactSign, ExtremeMagnitudes) {
 TEST(ExactSign, FilterDecidesEasyCases) {
   Rng rng(5);
   const std::uint64_t before = exact_fallback_count();
-  for (int k = 0; k < 1000; ++k) orient3d(random_vec(rng, 1), random_vec(rng, 1), random_vec(rng, 1));
+  for (int k = 0; k < 1000; ++k)
+    orient3d(random_vec(rng, 1), random_vec(rng, 1), random_vec(rng, 1));
   EXPECT_LT(exact_fallback_count() - before, 5u);
 }
 

@@ -131,8 +131,8 @@ TEST(FcSurface, DiskAnalyticSurfaces) {
         EXPECT_NEAR(std::fabs(d), crit, 1e-9) << equation_number(f.base);
         ++roots;
       }
-      EXPECT_EQ(roots, 1) << equation_number(f.base) << " columns " << f.columns[0]
-                          << f.columns[1] << f.columns[2];
+      EXPECT_EQ(roots, 1) << equation_number(f.base) << " columns " << f.columns[0] << f.columns[1]
+                          << f.columns[2];
     }
     // The boundaries of the FC-sets in C_3 are only these planes: along random lines in
     // C_3, the contact modes change only where some θ_i − θ_j crosses ±crit. (Surfaces

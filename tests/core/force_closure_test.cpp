@@ -32,9 +32,9 @@ TEST(ForceClosure, HandCases) {
   expect_verdict({x, y, z, Vec3(-1, -1, -1)}, true);
   expect_verdict({x, y, z, Vec3(-1, -1, 0)}, false);  // on a face: not force-closure
   expect_verdict({x, y, z, Vec3(-1, -1, 1)}, false);
-  expect_verdict({x, -x, y, -y}, false);               // planar
-  expect_verdict({x, -x, 2 * x, -3 * x}, false);        // rank 1
-  expect_verdict({x, y, z}, false);                    // too few
+  expect_verdict({x, -x, y, -y}, false);          // planar
+  expect_verdict({x, -x, 2 * x, -3 * x}, false);  // rank 1
+  expect_verdict({x, y, z}, false);               // too few
   expect_verdict({Vec3::Zero(), x, y, z, Vec3(-1, -1, -1)}, true);
   expect_verdict({Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}, false);
   expect_verdict({x, x, y, z, Vec3(-1, -1, -1), Vec3(-1, -1, -1)}, true);  // duplicates
@@ -96,7 +96,8 @@ TEST(ForceClosure, PositiveScalingKeepsTheVerdict) {
     const auto g = test_support::random_grasp(rng, 2 + k % 5, 0.05, std::vector<double>{0.3, 0.6});
     std::vector<Wrench> w = grasp_map(*curve, g.q, g.mu);
     const bool fc = force_closure(w);
-    for (std::size_t i = 0; i < w.size(); ++i) w[i] *= std::ldexp(1.0, static_cast<int>(i % 7) * 150 - 450);
+    for (std::size_t i = 0; i < w.size(); ++i)
+      w[i] *= std::ldexp(1.0, static_cast<int>(i % 7) * 150 - 450);
     ASSERT_EQ(force_closure_def31(w), fc);
     ASSERT_EQ(force_closure_fast(w), fc);
   }
@@ -149,12 +150,15 @@ TEST(ForceClosure, NguyenTwoFingerTest) {
     const auto q = test_support::random_contacts(rng, 2, 1e-3);
     const Vec2 d = curve.point(q[1]) - curve.point(q[0]);
     const double half = std::atan(mu);
-    const double a1 = std::acos(std::clamp(d.normalized().dot(curve.inward_normal(q[0])), -1.0, 1.0));
-    const double a2 = std::acos(std::clamp((-d).normalized().dot(curve.inward_normal(q[1])), -1.0, 1.0));
+    const double a1 =
+        std::acos(std::clamp(d.normalized().dot(curve.inward_normal(q[0])), -1.0, 1.0));
+    const double a2 =
+        std::acos(std::clamp((-d).normalized().dot(curve.inward_normal(q[1])), -1.0, 1.0));
     if (std::fabs(a1 - half) < 1e-9 || std::fabs(a2 - half) < 1e-9) continue;
     const bool nguyen = a1 < half && a2 < half;
     const std::vector<Wrench> w = grasp_map(curve, q, mu);
-    ASSERT_EQ(force_closure_def31(w), nguyen) << curve.spec() << " mu " << mu << " q " << q[0] << "," << q[1];
+    ASSERT_EQ(force_closure_def31(w), nguyen)
+        << curve.spec() << " mu " << mu << " q " << q[0] << "," << q[1];
     ASSERT_EQ(force_closure_fast(w), nguyen);
     ++checked;
     fc_count += nguyen;

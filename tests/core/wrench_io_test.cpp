@@ -39,7 +39,7 @@ TEST(WrenchIo, ReadsNumbersCommentsBlankLinesTabsAndCrlf) {
   ASSERT_EQ(w.size(), 3u);
   EXPECT_EQ(w[0], Wrench(1, 0, 0));
   EXPECT_EQ(w[1], Wrench(-1, 2.5e-3, 7));
-  EXPECT_EQ(w[2].z(), -std::numeric_limits<double>::denorm_min());  // any finite double
+  EXPECT_EQ(w[2].z(), -std::numeric_limits<double>::denorm_min());     // any finite double
   EXPECT_EQ(parse_wrenches("1e308 -1e308 0", "w.txt")[0].x(), 1e308);  // no final newline
 }
 
@@ -84,7 +84,8 @@ TEST(WrenchIo, FilesAreNamedInMessages) {
     read_wrenches("/dev/zero");  // endless: read up to the limit only
     ADD_FAILURE() << "/dev/zero was read";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "wrench file '/dev/zero': larger than 16 MiB; not a wrench file");
+    EXPECT_EQ(std::string(e.what()),
+              "wrench file '/dev/zero': larger than 16 MiB; not a wrench file");
   }
 }
 
@@ -98,14 +99,16 @@ TEST(PointsText, RefusesMalformedTextInOneLine) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"", "points file 'p.txt': no points (the file is empty or holds only comments)"},
       {"1 0\n0 1\n-1 0\n0 -1 2\n", "points file 'p.txt' line 4: expected two numbers 'x y'"},
-      {"1 0\n0 1\n-1 0\n0 \x01\n", "points file 'p.txt' line 4: not a text file (control byte 0x01)"},
+      {"1 0\n0 1\n-1 0\n0 \x01\n",
+       "points file 'p.txt' line 4: not a text file (control byte 0x01)"},
       {"1 0\n0 1\n-1e7 0\n0 -1\n",
        "points file 'p.txt' line 3: coordinate magnitude above 1e6 is absurd (-1e+07, 0)"},
       {"1 0\n0 1\n-1 0\n0 1e400\n", "points file 'p.txt' line 4: number '1e400' is out of range"},
   };
   for (const auto& [text, message] : cases) EXPECT_EQ(points_error(text), message) << text;
   // Binary data is named as such even where it starts past a first line that looks fine.
-  EXPECT_EQ(points_error("\x89PNG\r\n\x1a\n"), "points file 'p.txt' line 2: not a text file (control byte 0x1a)");
+  EXPECT_EQ(points_error("\x89PNG\r\n\x1a\n"),
+            "points file 'p.txt' line 2: not a text file (control byte 0x1a)");
   // The same limit for points given directly.
   try {
     make_point_spline({{1, 0}, {0, 1}, {-1, 0}, {0, -2e6}}, "api");

@@ -17,7 +17,8 @@ namespace fingergait::fuzz {
 
 // An InputError's message: one line, starting with `prefix`.
 inline void check_one_line(std::string_view message, std::string_view prefix) {
-  if (message.find('\n') != std::string_view::npos) fail("a message on more than one line", message);
+  if (message.find('\n') != std::string_view::npos)
+    fail("a message on more than one line", message);
   if (message.substr(0, prefix.size()) != prefix) {
     fail("a message that does not start with '" + std::string(prefix) + "'", message);
   }

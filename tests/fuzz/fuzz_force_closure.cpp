@@ -62,7 +62,8 @@ std::vector<Wrench> decode(const std::uint8_t* data, std::size_t size) {
       Wrench v;
       for (int k = 0; k < 3; ++k) {
         const auto mantissa = static_cast<std::int8_t>(p[at + 2 * static_cast<std::size_t>(k)]);
-        const int e = static_cast<int>(p[at + 2 * static_cast<std::size_t>(k) + 1] * 1201 / 255) - 600;
+        const int e =
+            static_cast<int>(p[at + 2 * static_cast<std::size_t>(k) + 1] * 1201 / 255) - 600;
         v[k] = std::ldexp(static_cast<double>(mantissa), e);
       }
       w.push_back(v);
@@ -93,8 +94,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool def31 = fingergait::force_closure_def31(w);
   if (fast != def31) fail("force_closure_fast and force_closure_def31 disagree");
   if (fingergait::force_closure(w) != fast) fail("force_closure disagrees with both tests");
-  if (w.size() <= kMaxOracleWrenches &&
-      fingergait::test_support::exact_force_closure(w) != fast) {
+  if (w.size() <= kMaxOracleWrenches && fingergait::test_support::exact_force_closure(w) != fast) {
     fail("the exact rational oracle disagrees");
   }
   // Reversed (the fast test's pseudo-random order visits them differently) and scaled by

@@ -30,7 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const fingergait::InputError& e) {
     fingergait::fuzz::fail("the written-back scenario is refused", e.what());
   }
-  if (again != yaml) fingergait::fuzz::fail("writing back is not idempotent", yaml + "\n---\n" + again);
+  if (again != yaml)
+    fingergait::fuzz::fail("writing back is not idempotent", yaml + "\n---\n" + again);
   // The pre-flight passed every initial contact as reachable: the simulator must place
   // the fingers there without refusing one.
   try {

@@ -24,8 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const fingergait::Wrench& v : w)
     if (!v.allFinite()) fingergait::fuzz::fail("a non-finite wrench was read");
   // Definition 3.1 is O(m³): compared on the smaller sets only.
-  if (w.size() <= 64 &&
-      fingergait::force_closure_fast(w) != fingergait::force_closure_def31(w)) {
+  if (w.size() <= 64 && fingergait::force_closure_fast(w) != fingergait::force_closure_def31(w)) {
     fingergait::fuzz::fail("force_closure_fast and force_closure_def31 disagree");
   }
   return 0;

@@ -87,8 +87,8 @@ TEST_P(Golden, RunIsDeterministicAndWithinToleranceOfTheGolden) {
   std::string csv[2];
   for (int i = 0; i < 2; ++i) {
     const fs::path out = work / ("run" + std::to_string(i + 1));
-    const Output r =
-        fingergait({"run", (kSource / scenario).string(), "--out", out.string(), "--no-frames"}, work);
+    const Output r = fingergait(
+        {"run", (kSource / scenario).string(), "--out", out.string(), "--no-frames"}, work);
     ASSERT_EQ(r.exit_code, 0) << "fingergait run " << scenario << ":\n" << r.out << r.err;
     csv[i] = read_file(out / "trajectory.csv");
     ASSERT_FALSE(csv[i].empty()) << out / "trajectory.csv";

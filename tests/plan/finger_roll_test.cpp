@@ -32,9 +32,9 @@ TEST(FingerRoll, AgreesWithTheSimulatorFingerByFinger) {
   for (int f = 0; f < 2; ++f) {
     SCOPED_TRACE(f);
     const auto fi = static_cast<std::size_t>(f);
-    const FingerRollPath path = roll_alone(sc.model, checker, start, f, start.q[fi],
-                                           start.contacts[fi].u, 60.0 * kDeg, 1.0 * kDeg,
-                                           90.0 * kDeg, 0.0);
+    const FingerRollPath path =
+        roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u, 60.0 * kDeg,
+                   1.0 * kDeg, 90.0 * kDeg, 0.0);
     ASSERT_EQ(path.u.size(), 60u);
     EXPECT_NEAR(path.reach, 60.0 * kDeg, 1e-12);
     // The simulator's contact at the end of its 60° roll (CVODE, rtol 1e-10).
@@ -49,18 +49,18 @@ TEST(FingerRoll, StopsBeforeTheClearanceThreshold) {
   const sim::InterferenceChecker checker(sc.model);
   double least = 1e300;
   for (int f = 0; f < 2; ++f) {
-    const FingerRollPath path = roll_alone(sc.model, checker, start, f, start.q[static_cast<std::size_t>(f)],
-                                           start.contacts[static_cast<std::size_t>(f)].u,
-                                           60.0 * kDeg, 2.0 * kDeg, 90.0 * kDeg, 0.65);
+    const FingerRollPath path = roll_alone(
+        sc.model, checker, start, f, start.q[static_cast<std::size_t>(f)],
+        start.contacts[static_cast<std::size_t>(f)].u, 60.0 * kDeg, 2.0 * kDeg, 90.0 * kDeg, 0.65);
     EXPECT_EQ(path.u.size(), static_cast<std::size_t>(std::lround(path.reach / (2.0 * kDeg))));
     least = std::min(least, path.reach);
   }
   EXPECT_GT(least, 0.0);
   EXPECT_LT(least, 60.0 * kDeg);
   // The other way round, and bounded by reach_max.
-  const FingerRollPath back = roll_alone(sc.model, checker, start, 0, start.q[0],
-                                         start.contacts[0].u, -60.0 * kDeg, 2.0 * kDeg,
-                                         10.0 * kDeg, 0.0);
+  const FingerRollPath back =
+      roll_alone(sc.model, checker, start, 0, start.q[0], start.contacts[0].u, -60.0 * kDeg,
+                 2.0 * kDeg, 10.0 * kDeg, 0.0);
   EXPECT_NEAR(back.reach, 10.0 * kDeg, 1e-12);
 }
 

@@ -524,9 +524,9 @@ TEST(CspaceFigure, WrapAroundBreaksTheLine) {
 // A points file deep in a long path: the title names the file alone and stays inside the
 // image (it was cut off at the right).
 TEST(CspaceFigure, TheTitleStaysWithinTheImage) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("fingergait_title_" + std::string(90, 'x')) / "shapes_from_a_colleague";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("fingergait_title_" + std::string(90, 'x')) /
+                                    "shapes_from_a_colleague";
   std::filesystem::create_directories(dir);
   const std::filesystem::path file = dir / "egg_48_points.txt";
   {
@@ -610,9 +610,9 @@ TEST(CspaceFigureDrawn, ThePathIsDarkWhereItIsProjected) {
   for (int k = 5; k <= 35; k += 10) {
     const Vec2 p = map.to_pixel(c3_project(Vec3(0.5 + 0.1 * k, 1.5 + 0.05 * k, 2.0 + 0.08 * k)));
     const int x = static_cast<int>(p.x()), y = static_cast<int>(p.y());
-    const std::uint8_t* px = image.pixels.data() +
-                             4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
-                                  static_cast<std::size_t>(x));
+    const std::uint8_t* px = image.pixels.data() + 4 * (static_cast<std::size_t>(y) *
+                                                            static_cast<std::size_t>(image.width) +
+                                                        static_cast<std::size_t>(x));
     EXPECT_LT(px[0] + px[1] + px[2], 3 * 60) << "row " << k << " at pixel " << x << ", " << y;
   }
 }

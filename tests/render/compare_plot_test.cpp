@@ -59,8 +59,8 @@ TEST(ComparePlot, TheStripsMeasureTheDifference) {
   ASSERT_TRUE(c.first_difference);
   const ComparePlot plot = compare_plot(a, b, c, "a.csv", "b.csv");
   EXPECT_NEAR(plot.largest_difference[0], 2e-3 / kDeg, 1e-9);  // θ in degrees
-  EXPECT_NEAR(plot.largest_difference[1], 5e-3, 1e-12);         // u1
-  EXPECT_NEAR(plot.largest_difference[2], 0.0, 1e-15);          // ε
+  EXPECT_NEAR(plot.largest_difference[1], 5e-3, 1e-12);        // u1
+  EXPECT_NEAR(plot.largest_difference[2], 0.0, 1e-15);         // ε
 
   // Every point inside the image; a shaded phase (the second) and the red mark.
   const View& v = plot.scene.view;

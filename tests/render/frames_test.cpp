@@ -276,9 +276,10 @@ TEST(ContactSheet, CaptionsSayTheTimeThePhaseAndTheModesLegibly) {
   EXPECT_EQ(sheet_caption_text(row, 12), "12   t 1.627   gait   not FC");
 
   const SheetLayout l = sheet_layout(960, 720, 3);
-  std::vector<ImageRgba8> thumbs(3, ImageRgba8{240, 180, std::vector<std::uint8_t>(4 * 240 * 180, 255)});
-  const std::vector<std::string> captions{"1   t 0.000   roll   FC 12", "2   t 0.282   gait   FC 13",
-                                          "3   t 11.000   roll   not FC"};
+  std::vector<ImageRgba8> thumbs(
+      3, ImageRgba8{240, 180, std::vector<std::uint8_t>(4 * 240 * 180, 255)});
+  const std::vector<std::string> captions{
+      "1   t 0.000   roll   FC 12", "2   t 0.282   gait   FC 13", "3   t 11.000   roll   not FC"};
   Renderer renderer(RendererOptions{.width = 960, .height = 720});
   const ImageRgba8 sheet = contact_sheet(l, thumbs, renderer, captions);
   for (int k = 0; k < 3; ++k) {

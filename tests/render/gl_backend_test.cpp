@@ -11,13 +11,12 @@
 // framebuffer leaks that lsan.supp suppresses. Not yet resolved.
 #include <GL/gl.h>
 #include <GL/glext.h>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -50,8 +49,8 @@ TEST_P(Headless, ClearsAndReadsBackWithItsOwnGlFunctions) {
   gl.make_current();
   ASSERT_TRUE(gl.is_current());
   EXPECT_TRUE(gl.is_core_profile());
-  std::printf("%s: GL_RENDERER %s, GL_VERSION %s\n", to_string(gl.backend()),
-              gl.renderer().c_str(), gl.version().c_str());
+  std::printf("%s: GL_RENDERER %s, GL_VERSION %s\n", to_string(gl.backend()), gl.renderer().c_str(),
+              gl.version().c_str());
 
   const auto clear_color = gl_fn<decltype(&::glClearColor)>(gl, "glClearColor");
   const auto clear = gl_fn<decltype(&::glClear)>(gl, "glClear");
@@ -75,8 +74,8 @@ std::string backend_name(const ::testing::TestParamInfo<GlBackend>& param) {
   return to_string(param.param);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, Headless,
-                         ::testing::Values(GlBackend::osmesa, GlBackend::egl), backend_name);
+INSTANTIATE_TEST_SUITE_P(Backends, Headless, ::testing::Values(GlBackend::osmesa, GlBackend::egl),
+                         backend_name);
 
 TEST(GlBackend, ParsesAndPrintsNames) {
   for (const GlBackend b : {GlBackend::automatic, GlBackend::osmesa, GlBackend::egl}) {
@@ -116,16 +115,16 @@ render::Scene test_scene() {
   Scene scene;
   scene.view = View{-2.0, 2.0, -1.5, 1.5};
   scene.background = Color{0.95f, 0.9f, 0.8f, 0.75f};
-  scene.items.push_back(FilledPolygon{{Vec2(-1.5, -1.0), Vec2(1.2, -1.1), Vec2(1.4, 0.2),
-                                       Vec2(0.1, 1.2), Vec2(-1.3, 0.4)},
-                                      Color{0.2f, 0.5f, 0.8f, 1.0f},
-                                      Color{0, 0, 0, 1},
-                                      2.5});
   scene.items.push_back(FilledPolygon{
-      {Vec2(0.0, 0.0), Vec2(1.0, -0.4), Vec2(1.8, 0.9), Vec2(-0.2, 1.3)},
-      Color{0.9f, 0.2f, 0.1f, 0.5f},
-      {},
-      0.0});
+      {Vec2(-1.5, -1.0), Vec2(1.2, -1.1), Vec2(1.4, 0.2), Vec2(0.1, 1.2), Vec2(-1.3, 0.4)},
+      Color{0.2f, 0.5f, 0.8f, 1.0f},
+      Color{0, 0, 0, 1},
+      2.5});
+  scene.items.push_back(
+      FilledPolygon{{Vec2(0.0, 0.0), Vec2(1.0, -0.4), Vec2(1.8, 0.9), Vec2(-0.2, 1.3)},
+                    Color{0.9f, 0.2f, 0.1f, 0.5f},
+                    {},
+                    0.0});
   for (int k = 0; k < 5; ++k) {
     const double a = 0.7 * k;
     const Vec2 base(-1.6 + 0.7 * k, -1.3);

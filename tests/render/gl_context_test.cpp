@@ -1,10 +1,9 @@
 // Tests the OSMesa context: no DISPLAY, core profile, a shader-drawn triangle read back.
 #define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
-#include <GL/glext.h>
-
 #include "fingergait/render/gl_context.h"
 
+#include <GL/gl.h>
+#include <GL/glext.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -382,8 +382,9 @@ TEST(Video, RealFfmpegEncodesEveryFrameInOrder) {
   EXPECT_NE(e.out.find("motion.mp4"), std::string::npos) << e.out;
   EXPECT_NE(e.out.find("motion.gif"), std::string::npos) << e.out;
   int frames = 0;
-  while (fs::exists(out / "frames" / ("frame_" + std::string(4 - std::to_string(frames + 1).size(), '0') +
-                                      std::to_string(frames + 1) + ".png")))
+  while (fs::exists(out / "frames" /
+                    ("frame_" + std::string(4 - std::to_string(frames + 1).size(), '0') +
+                     std::to_string(frames + 1) + ".png")))
     ++frames;
   ASSERT_GT(frames, 1);
 
@@ -398,8 +399,8 @@ TEST(Video, RealFfmpegEncodesEveryFrameInOrder) {
 
     const fs::path decoded = tmp / ("decoded_" + video);
     fs::create_directories(decoded);
-    const Exit dec = spawn({ffmpeg.string(), "-nostdin", "-v", "error", "-i", (out / video).string(),
-                            (decoded / "%04d.png").string()},
+    const Exit dec = spawn({ffmpeg.string(), "-nostdin", "-v", "error", "-i",
+                            (out / video).string(), (decoded / "%04d.png").string()},
                            bin, tmp);
     ASSERT_EQ(dec.code, 0) << dec.err;
     for (int k = 1; k <= frames; ++k) {

@@ -67,8 +67,8 @@ TEST(Clearance, DiskAndBox) {
   // A disk offset in its own body frame, the body turned by 90 degrees: centre at (3, 1).
   EXPECT_NEAR(clearance(box, Disk{Vec2(1, -1), 0.25, at(2, 0, kPi / 2)}), 2.5 - 0.25, kTol);
   // Two disks.
-  EXPECT_NEAR(clearance(Disk{Vec2::Zero(), 1.0, at(0, 0)}, Disk{Vec2::Zero(), 1.5, at(3, 4)}),
-              2.5, kTol);
+  EXPECT_NEAR(clearance(Disk{Vec2::Zero(), 1.0, at(0, 0)}, Disk{Vec2::Zero(), 1.5, at(3, 4)}), 2.5,
+              kTol);
 }
 
 TEST(Clearance, RotatedBoxes) {
@@ -76,8 +76,8 @@ TEST(Clearance, RotatedBoxes) {
   const ConvexPolygon diamond = make_box(0.5, 0.5, at(0, 0, kPi / 4));
   EXPECT_NEAR(clearance(diamond, make_box(0.5, 0.5, at(3, 0))), 2.5 - std::sqrt(0.5), kTol);
   // Two squares turned by 45 degrees on a diagonal: parallel faces 0.5 from each centre.
-  EXPECT_NEAR(clearance(diamond, make_box(0.5, 0.5, at(2, 2, kPi / 4))),
-              2 * std::sqrt(2.0) - 1.0, kTol);
+  EXPECT_NEAR(clearance(diamond, make_box(0.5, 0.5, at(2, 2, kPi / 4))), 2 * std::sqrt(2.0) - 1.0,
+              kTol);
   // A sweep of orientations against the brute-force vertex-edge distance.
   for (int i = 0; i < 36; ++i) {
     for (int j = 0; j < 36; j += 5) {

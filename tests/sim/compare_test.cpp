@@ -422,7 +422,6 @@ TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
   EXPECT_EQ(parse_trajectory_csv(header, "h.csv").rows.size(), 0u);
 }
 
-
 // ---------------------------------------------------------------------------------------
 // Comparison in time: runs with other step sequences, a changed roll, an extra event, and
 // the interpolant against the circle roll's closed form.
@@ -430,10 +429,10 @@ TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 Scenario shipped(const std::string& name) {
-  return load_scenario((std::filesystem::path(__FILE__).parent_path() / "../../scenarios" /
-                        (name + ".yaml"))
-                           .lexically_normal()
-                           .string());
+  return load_scenario(
+      (std::filesystem::path(__FILE__).parent_path() / "../../scenarios" / (name + ".yaml"))
+          .lexically_normal()
+          .string());
 }
 
 TrajectoryTable run_table(const Scenario& sc, const std::string& source) {
@@ -516,8 +515,8 @@ TEST(CompareInTime, AnExtraEventIsCaughtAtIt) {
   sc.phases.push_back(more);
   const TrajectoryTable longer = run_table(sc, "longer.csv");
   for (const bool golden_first : {true, false}) {
-    const Comparison c = golden_first ? compare_trajectories(golden, longer)
-                                      : compare_trajectories(longer, golden);
+    const Comparison c =
+        golden_first ? compare_trajectories(golden, longer) : compare_trajectories(longer, golden);
     ASSERT_TRUE(c.first_difference);
     EXPECT_TRUE(c.first_difference->event);
     EXPECT_EQ(c.first_difference->t, 1.0);  // where the extra roll begins
@@ -549,16 +548,17 @@ TEST(CompareInTime, TheInterpolantFollowsTheCircleRollsClosedForm) {
     const double t0 = t.rows[k][0].value, t1 = t.rows[k + 1][0].value;
     if (t1 - t0 < 1e-9) continue;
     const double tm = 0.5 * (t0 + t1);
-    worst_theta = std::max(worst_theta,
-                           std::abs(interpolate_at(t, theta, tm) - 60.0 * kDeg * quintic(tm)));
+    worst_theta =
+        std::max(worst_theta, std::abs(interpolate_at(t, theta, tm) - 60.0 * kDeg * quintic(tm)));
     const double th = interpolate_at(t, theta, tm);
     for (int f = 0; f < 2; ++f) {
       std::array<double, 3> q{};
       for (int j = 0; j < 3; ++j)
-        q[static_cast<std::size_t>(j)] =
-            interpolate_at(t, t.column("q" + std::to_string(f + 1) + "_" + std::to_string(j + 1)), tm);
+        q[static_cast<std::size_t>(j)] = interpolate_at(
+            t, t.column("q" + std::to_string(f + 1) + "_" + std::to_string(j + 1)), tm);
       const double u = interpolate_at(t, t.column("u" + std::to_string(f + 1)), tm);
-      const Vec2 tip = forward_kinematics(sc.model.fingers[static_cast<std::size_t>(f)], q).tip_centre();
+      const Vec2 tip =
+          forward_kinematics(sc.model.fingers[static_cast<std::size_t>(f)], q).tip_centre();
       const Vec2 want = (R + r) * Vec2(std::cos(u + th), std::sin(u + th));
       worst_tip = std::max(worst_tip, (tip - want).norm());
     }

@@ -16,8 +16,8 @@ namespace fingergait::sim {
 namespace {
 
 Scenario example() {
-  const auto file = std::filesystem::path(__FILE__).parent_path() /
-                    "../../scenarios/ellipse_rotate_120.yaml";
+  const auto file =
+      std::filesystem::path(__FILE__).parent_path() / "../../scenarios/ellipse_rotate_120.yaml";
   return load_scenario(file.lexically_normal().string());
 }
 

@@ -1,4 +1,5 @@
-// Tests the gait transfer path planner: the direct line, RRT-Connect around a finger, vias, failure, determinism.
+// Tests the gait transfer path planner: the direct line, RRT-Connect around a finger, vias,
+// failure, determinism.
 #include "fingergait/sim/gait_path.h"
 
 #include <gtest/gtest.h>
@@ -22,7 +23,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
 using Joints = std::array<double, 3>;
-
 
 Model three_fingers() { return test_support::three_finger_disk(); }
 
@@ -248,11 +248,12 @@ TEST(GaitPath, SameRequestSameBitsAfterOtherCalls) {
   // A fresh checker gives the same too.
   const InterferenceChecker fresh(model);
   EXPECT_TRUE(identical(first, plan_gait_path(model, fresh, r)));
-  std::printf("seed 1: %zu samples, %ld iterations, hash %016llx; seed 2: %zu samples, %ld "
-              "iterations, hash %016llx\n",
-              first.path.size(), first.iterations,
-              static_cast<unsigned long long>(hash_of(first)), second_seed.path.size(),
-              second_seed.iterations, static_cast<unsigned long long>(hash_of(second_seed)));
+  std::printf(
+      "seed 1: %zu samples, %ld iterations, hash %016llx; seed 2: %zu samples, %ld "
+      "iterations, hash %016llx\n",
+      first.path.size(), first.iterations, static_cast<unsigned long long>(hash_of(first)),
+      second_seed.path.size(), second_seed.iterations,
+      static_cast<unsigned long long>(hash_of(second_seed)));
   EXPECT_NE(hash_of(first), hash_of(second_seed));
   // The same bits in every process and build (-O0 or -O2): the committed value, re-blessed on
   // purpose when the planner or the checker changes (the new value is printed above).

@@ -10,8 +10,8 @@
 #include <numbers>
 
 #include "fingergait/sim/hand.h"
-#include "support/three_finger_disk.h"
 #include "fingergait/sim/placement.h"
+#include "support/three_finger_disk.h"
 
 namespace fingergait::sim {
 namespace {
@@ -132,7 +132,8 @@ TEST(Gait, LiftingAndParkingBacksOffAlongTheNormal) {
   // The lift's samples are on the normal through the contact, 0.05 apart.
   const Vec2 c0 = forward_kinematics(m.fingers[0], s.q[0]).tip_centre();
   for (int k = 0; k < 8; ++k) {
-    const Vec2 c = forward_kinematics(m.fingers[0], motion.q[static_cast<std::size_t>(k)]).tip_centre();
+    const Vec2 c =
+        forward_kinematics(m.fingers[0], motion.q[static_cast<std::size_t>(k)]).tip_centre();
     EXPECT_NEAR((c - (c0 + 0.05 * (k + 1) * unit(90.0 * kDeg))).norm(), 0.0, 1e-12);
   }
   expect_checked(m, checker, s, g, motion);
@@ -161,7 +162,8 @@ TEST(Gait, ViaTipPositionsArePassedThroughInOrder) {
   const GaitOutcome none = plan_gait(m, checker, s, far);
   ASSERT_FALSE(none.motion);
   EXPECT_EQ(none.kind, FailureKind::unreachable);
-  EXPECT_NE(none.cause.find("via[0] (-9, 4) in the object frame is out of reach"), std::string::npos)
+  EXPECT_NE(none.cause.find("via[0] (-9, 4) in the object frame is out of reach"),
+            std::string::npos)
       << none.cause;
 }
 
@@ -172,9 +174,9 @@ TEST(Gait, AnUnreachableTargetHasTheLoadersMessage) {
   const GaitOutcome out = plan_gait(m, checker, s, place(2, 150.0));
   ASSERT_FALSE(out.motion);
   EXPECT_EQ(out.kind, FailureKind::unreachable);
-  EXPECT_EQ(out.cause, "gait of finger 3: " + unreachable_target_message(2, 150.0 * kDeg,
-                                                                          place(2, 150.0).target,
-                                                                          0.3, s.X_WO));
+  EXPECT_EQ(out.cause,
+            "gait of finger 3: " +
+                unreachable_target_message(2, 150.0 * kDeg, place(2, 150.0).target, 0.3, s.X_WO));
 }
 
 // A transfer whose direct joint-space line passes through another finger: found by a
@@ -223,7 +225,8 @@ TEST(Gait, ATransferBlockedByAnotherFingerGoesAroundIt) {
   // obstacle.
   std::array<double, 3> prev = *start;
   for (const auto& q : out.motion->q) {
-    for (std::size_t j = 0; j < 3; ++j) EXPECT_LT(std::abs(std::remainder(q[j] - prev[j], kTwoPi)), 0.5);
+    for (std::size_t j = 0; j < 3; ++j)
+      EXPECT_LT(std::abs(std::remainder(q[j] - prev[j], kTwoPi)), 0.5);
     prev = q;
   }
   // Deterministic: the same gait, the same samples.

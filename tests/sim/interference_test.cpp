@@ -526,8 +526,9 @@ TEST(InterferenceSelf, CullingAgreesWithEveryPairOnRandomPostures) {
     }
   }
   // The sample exercises the self pairs and the overlaps.
-  std::printf("%d of 300 postures overlap; a clear self pair was closest in check_finger %d times\n",
-              zero, self_closest);
+  std::printf(
+      "%d of 300 postures overlap; a clear self pair was closest in check_finger %d times\n", zero,
+      self_closest);
   EXPECT_GT(self_closest, 10);
   EXPECT_GT(zero, 10);
   EXPECT_LT(zero, 200);

@@ -15,7 +15,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-
 Model three_fingers() { return test_support::three_finger_disk(); }
 
 FingerPlacement engine_chooses() {
@@ -43,8 +42,8 @@ TEST(Placement, EveryPostureTouchesTheContactAlongItsNormal) {
     // The contact on the tip faces the object: ψ + φ_3 is the inward normal's angle.
     EXPECT_TRUE(p.contact.touching);
     EXPECT_EQ(p.contact.u, u);
-    EXPECT_NEAR(std::remainder(p.contact.psi + p.phi3 - std::atan2(n_W.y(), n_W.x()), kTwoPi),
-                0.0, 1e-12);
+    EXPECT_NEAR(std::remainder(p.contact.psi + p.phi3 - std::atan2(n_W.y(), n_W.x()), kTwoPi), 0.0,
+                1e-12);
     // Within ±60° of the normal, in 5° steps.
     const double off = std::remainder(p.phi3 - std::atan2(n_W.y(), n_W.x()), kTwoPi) / kDeg;
     EXPECT_LE(std::abs(off), 60.0 + 1e-9);

@@ -27,7 +27,8 @@ TEST(ObjectMotion, TwistIsThePoseDerivativeAndEndsAtRest) {
   EXPECT_EQ(m.twist(3.5).omega, 0.0);
   // The centre of rotation, translated, stays where the rigid motion takes it.
   const Pose2 end = m.pose(3.5);
-  EXPECT_NEAR((end.p - (Vec2(0.1, 0.4) + rotate(0.8, Vec2(0.4, -0.6)) + Vec2(0.3, -0.1))).norm(), 0, 1e-14);
+  EXPECT_NEAR((end.p - (Vec2(0.1, 0.4) + rotate(0.8, Vec2(0.4, -0.6)) + Vec2(0.3, -0.1))).norm(), 0,
+              1e-14);
 }
 
 TEST(RollingRates, NoSlipNoSeparation) {
@@ -63,7 +64,8 @@ TEST(RollingRates, NoSlipNoSeparation) {
     EXPECT_NEAR(rel.v_t, 0.0, 1e-9) << "rolling without slipping";
     EXPECT_NEAR(rel.v_n, 0.0, 1e-9) << "contact kept";
     // (C.1)-(C.2) with v_t = 0.
-    const ContactRates cr = contact_rates(curve->curvature(u), 1.0 / f.tip_radius, rel.omega_rel, 0.0);
+    const ContactRates cr =
+        contact_rates(curve->curvature(u), 1.0 / f.tip_radius, rel.omega_rel, 0.0);
     EXPECT_NEAR(cr.ds_o, curve->speed(u) * r.udot, 1e-9);
     EXPECT_NEAR(cr.ds_f, f.tip_radius * r.psidot, 1e-9);
     ++checked;
@@ -81,7 +83,8 @@ TEST(RollingRates, MinimisesJointSpeed) {
   const Twist2 V_WO{0.7, Vec2(0.1, 0.0)};
   const double u = 1.4;
   const Vec2 n_W = curve->inward_normal(u);
-  const auto sols = inverse_kinematics(f, curve->point(u) - 0.7 * n_W, std::atan2(n_W.y(), n_W.x()) + 0.2);
+  const auto sols =
+      inverse_kinematics(f, curve->point(u) - 0.7 * n_W, std::atan2(n_W.y(), n_W.x()) + 0.2);
   ASSERT_FALSE(sols.empty());
   const RollingRates best = rolling_rates(f, sols[0], *curve, u, X_WO, V_WO, 0.0);
   const double best_speed = Eigen::Vector3d(best.qdot[0], best.qdot[1], best.qdot[2]).norm();
@@ -90,7 +93,8 @@ TEST(RollingRates, MinimisesJointSpeed) {
   for (const double du : {-0.3, -0.01, 0.01, 0.3}) {
     const double udot = best.udot + du;
     const Vec2 c = curve->point(u) - 0.7 * n_W;
-    const Vec2 cdot = point_velocity(X_WO, V_WO, c) + 2.0 * (1.0 + 0.7 / 2.0) * curve->tangent(u) * udot;
+    const Vec2 cdot =
+        point_velocity(X_WO, V_WO, c) + 2.0 * (1.0 + 0.7 / 2.0) * curve->tangent(u) * udot;
     const double phidot = V_WO.omega + (1.0 / 0.7 + 0.5) * 2.0 * udot;
     const Eigen::Vector3d qdot = k.J.lu().solve(Eigen::Vector3d(cdot.x(), cdot.y(), phidot));
     EXPECT_GT(qdot.norm(), best_speed);

@@ -325,7 +325,8 @@ TEST(Scenario, OmittedFieldsTakeTheStructDefaults) {
   EXPECT_EQ(s.model.integrator.max_steps, integrator_defaults.max_steps);
   EXPECT_EQ(s.model.integrator.min_step, integrator_defaults.min_step);
   EXPECT_EQ(s.model.integrator.max_step, integrator_defaults.max_step);
-  EXPECT_EQ(s.model.integrator.max_error_test_failures, integrator_defaults.max_error_test_failures);
+  EXPECT_EQ(s.model.integrator.max_error_test_failures,
+            integrator_defaults.max_error_test_failures);
   EXPECT_EQ(s.model.integrator.max_convergence_failures,
             integrator_defaults.max_convergence_failures);
   EXPECT_EQ(s.model.integrator.max_nonlinear_iterations,
@@ -896,10 +897,12 @@ TEST(Scenario, ContactsOutOfReachAreRefusedBeforeSimulating) {
 
 TEST(Scenario, GaitTargetsOnAKnownContactAreRefused) {
   // Finger 2 put down where finger 1 touches, before any roll has moved finger 1 ...
-  const std::string initial = edit("  - roll: {rotation_deg: 24}\n  - gait: {finger: 2, u: 0.5, phi3_deg: 170}",
-                                   "  - gait: {finger: 2, u: 3.14159}");
-  EXPECT_EQ(error_of(initial),
-            "s.yaml line 15: phases[0].gait.u: coincides with the contact of finger 1 (u = 3.14159)");
+  const std::string initial =
+      edit("  - roll: {rotation_deg: 24}\n  - gait: {finger: 2, u: 0.5, phi3_deg: 170}",
+           "  - gait: {finger: 2, u: 3.14159}");
+  EXPECT_EQ(
+      error_of(initial),
+      "s.yaml line 15: phases[0].gait.u: coincides with the contact of finger 1 (u = 3.14159)");
   // ... or where an earlier gait put it, modulo 2π.
   const std::string placed = edit(
       "  - roll: {rotation_deg: 24}\n  - gait: {finger: 2, u: 0.5, phi3_deg: 170}",
@@ -1004,8 +1007,9 @@ TEST(Scenario, AHandOfMoreThan64FingersIsRefused) {
     hand += "    - {base: [9, 0, 180], links: [3, 2.5, 1.5]}\n";
     initial += "    - joints_deg: [0, 0, 0]\n";
   }
-  EXPECT_EQ(error_of("object: circle:1\nmu: 0.3\n" + hand + initial + "phases:\n  - roll: {}\n"),
-            "s.yaml line 4: hand.fingers: has 65 fingers; at most 64 (the contact modes' bit masks)");
+  EXPECT_EQ(
+      error_of("object: circle:1\nmu: 0.3\n" + hand + initial + "phases:\n  - roll: {}\n"),
+      "s.yaml line 4: hand.fingers: has 65 fingers; at most 64 (the contact modes' bit masks)");
 }
 
 TEST(Scenario, ShippedScenariosPassThePreFlight) {
@@ -1090,9 +1094,9 @@ TEST(Task, RefusesWhatIsNotATask) {
   EXPECT_NE(task_error(task_text("goal: {rotation_deg: 90, tolerance_deg: 0}\n"))
                 .find("goal.tolerance_deg: must be > 0, got 0"),
             std::string::npos);
-  EXPECT_NE(task_error(task_text("goal: {rotation_deg: 90, speed: 2}\n"))
-                .find("goal.speed: unknown key"),
-            std::string::npos);
+  EXPECT_NE(
+      task_error(task_text("goal: {rotation_deg: 90, speed: 2}\n")).find("goal.speed: unknown key"),
+      std::string::npos);
   EXPECT_NE(task_error(task_text("goal: {rotation_deg: 90}\nplanner: {max_stages: 0}\n"))
                 .find("planner.max_stages: must be from 1 to 1000, got 0"),
             std::string::npos);

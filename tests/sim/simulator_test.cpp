@@ -292,8 +292,8 @@ TEST(Simulator, RollThatMustEndFailsWhereForceClosureIsLost) {
   const TrajectoryRow& at = tr.rows.back();
   EXPECT_EQ(res.failure->t(), at.t);
   char prefix[64];
-  std::snprintf(prefix, sizeof prefix, "roll stopped at %.2f° of 90.00°: contacts {1: u = ",
-                at.X_WO.theta / kDeg);
+  std::snprintf(prefix, sizeof prefix,
+                "roll stopped at %.2f° of 90.00°: contacts {1: u = ", at.X_WO.theta / kDeg);
   const std::string what = res.failure->what();
   EXPECT_EQ(what.rfind(prefix, 0), 0u) << what;
   char eps[32];
@@ -545,8 +545,9 @@ TEST(Simulator, UnreachableGaitTargetIsReturnedAsFailure) {
   ASSERT_TRUE(res.failure);
   EXPECT_EQ(res.failure->phase(), 1);
   EXPECT_EQ(res.failure->kind(), FailureKind::unreachable);
-  EXPECT_NE(std::string(res.failure->what()).find("gait of finger 3: finger 3 cannot reach its "
-                                                  "target u = 2.6179938779914944"),
+  EXPECT_NE(std::string(res.failure->what())
+                .find("gait of finger 3: finger 3 cannot reach its "
+                      "target u = 2.6179938779914944"),
             std::string::npos)
       << res.failure->what();
   const Trajectory& tr = res.trajectory;
@@ -631,7 +632,8 @@ TEST(SimulatorFaults, RepeatedErrorTestFailures) {
   sc.model.integrator.rtol = 1e-12;
   sc.model.integrator.atol = 1e-14;
   sc.model.integrator.min_step = 0.05;
-  sc.model.integrator.max_nonlinear_iterations = 50;  // the corrector converges; the error test fails
+  sc.model.integrator.max_nonlinear_iterations =
+      50;  // the corrector converges; the error test fails
   const RunResult res = run_scenario(sc);
   expect_valid_up_to_failure(res);
   EXPECT_EQ(res.failure->kind(), FailureKind::solver);

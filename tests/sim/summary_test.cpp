@@ -15,9 +15,10 @@ namespace fingergait::sim {
 namespace {
 
 Scenario circle_roll() {
-  return load_scenario((std::filesystem::path(__FILE__).parent_path() / "../../scenarios/circle_roll.yaml")
-                           .lexically_normal()
-                           .string());
+  return load_scenario(
+      (std::filesystem::path(__FILE__).parent_path() / "../../scenarios/circle_roll.yaml")
+          .lexically_normal()
+          .string());
 }
 
 std::string refusal(const std::string& text) {
@@ -49,10 +50,10 @@ TEST(Summary, RoundTripsByteForByte) {
   EXPECT_FALSE(back.failure);
   // The keys in the documented order.
   std::size_t at = 0;
-  for (const char* key : {"\"object\"", "\"mu\"", "\"fingers\"", "\"phases\"", "\"final_theta\"",
-                          "\"steps\"", "\"rhs_evals\"", "\"events\"", "\"max_residual\"",
-                          "\"min_clearance\"", "\"wall_s\"", "\"rows\"", "\"clearance_queries\"",
-                          "\"curve_deviation\"", "\"frames\"", "\"failure\""}) {
+  for (const char* key :
+       {"\"object\"", "\"mu\"", "\"fingers\"", "\"phases\"", "\"final_theta\"", "\"steps\"",
+        "\"rhs_evals\"", "\"events\"", "\"max_residual\"", "\"min_clearance\"", "\"wall_s\"",
+        "\"rows\"", "\"clearance_queries\"", "\"curve_deviation\"", "\"frames\"", "\"failure\""}) {
     const std::size_t next = text.find(key, at);
     ASSERT_NE(next, std::string::npos) << key;
     at = next;
@@ -103,7 +104,8 @@ TEST(Summary, RefusesNamingTheField) {
             "summary.json: fingers[0].colour: not a field of summary.json");
   EXPECT_EQ(refusal(edited("\"steps\": ", "\"steps\": 0.5, \"x\": ")),
             "summary.json: steps: expected an integer");
-  EXPECT_NE(refusal(edited("\"base\": [", "\"base\": [1, ")).find("fingers[0].base: expected a list of 3"),
+  EXPECT_NE(refusal(edited("\"base\": [", "\"base\": [1, "))
+                .find("fingers[0].base: expected a list of 3"),
             std::string::npos);
   EXPECT_THROW(read_summary_json("/nonexistent/summary.json"), InputError);
 }

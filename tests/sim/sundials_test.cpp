@@ -56,7 +56,8 @@ TEST(Sundials, CheckFlag) {
 // error is a modest multiple of rtol |y| + atol: observed 1.7e-7 (BDF) and 3.9e-8 (Adams)
 // relative over five time constants; the bound 50 x the tolerance leaves margin.
 TEST(OdeIntegrator, ExponentialDecay) {
-  for (const auto method : {sim::IntegratorSettings::Method::bdf, sim::IntegratorSettings::Method::adams}) {
+  for (const auto method :
+       {sim::IntegratorSettings::Method::bdf, sim::IntegratorSettings::Method::adams}) {
     sim::IntegratorSettings options;
     options.method = method;
     options.rtol = 1e-8;
@@ -73,8 +74,8 @@ TEST(OdeIntegrator, ExponentialDecay) {
       EXPECT_NEAR(ode.y()[0], exact, 50 * (options.rtol * exact + options.atol));
     }
     std::printf("decay (%s): worst relative error %.3g, %ld steps, %ld rhs evals\n",
-                method == sim::IntegratorSettings::Method::bdf ? "BDF" : "Adams", worst, ode.num_steps(),
-                ode.num_rhs_evals());
+                method == sim::IntegratorSettings::Method::bdf ? "BDF" : "Adams", worst,
+                ode.num_steps(), ode.num_rhs_evals());
   }
 }
 
@@ -135,9 +136,8 @@ TEST(OdeIntegrator, RootFindsLn2) {
   options.atol = 1e-14;
   const std::vector<double> y0{1.0};
   OdeIntegrator ode(decay, 0.0, y0, options);
-  ode.set_roots(1, [](double, std::span<const double> y, std::span<double> g) {
-    g[0] = y[0] - 0.5;
-  });
+  ode.set_roots(1,
+                [](double, std::span<const double> y, std::span<double> g) { g[0] = y[0] - 0.5; });
   const StepResult r = ode.advance(10.0);
   ASSERT_EQ(r.status, StepStatus::root);
   EXPECT_NEAR(r.t, std::log(2.0), 1e-9);

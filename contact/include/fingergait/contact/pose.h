@@ -49,9 +49,7 @@ inline Pose2 compose(const Pose2& X_AB, const Pose2& X_BC) {
 }
 
 // X_BA = X_AB^-1.
-inline Pose2 inverse(const Pose2& X_AB) {
-  return Pose2{rotate(-X_AB.theta, -X_AB.p), -X_AB.theta};
-}
+inline Pose2 inverse(const Pose2& X_AB) { return Pose2{rotate(-X_AB.theta, -X_AB.p), -X_AB.theta}; }
 
 // Velocity in W of the material point of body B that is at p_WQ: v + omega J (p_WQ - p_WBo).
 inline Vec2 point_velocity(const Pose2& X_WB, const Twist2& V_WB, const Vec2& p_WQ) {

@@ -34,17 +34,17 @@ inline constexpr int kAtlasMaxRes2 = 16384;  // 2 fingers: N² cells
 inline constexpr int kAtlasMaxRes3 = 1024;   // 3 fingers: N³ cells (1 GiB)
 
 struct AtlasRequest {
-  int fingers = 2;                      // 2 or 3
-  int res = 256;                        // N
-  std::optional<double> slice_u3;       // 3 fingers only: fixed u3
-  int threads = 0;                      // 0: all hardware threads
+  int fingers = 2;                 // 2 or 3
+  int res = 256;                   // N
+  std::optional<double> slice_u3;  // 3 fingers only: fixed u3
+  int threads = 0;                 // 0: all hardware threads
 };
 
 struct AtlasCounts {
   std::uint64_t cells = 0;
-  std::uint64_t force_closure = 0;   // value ≠ 0
+  std::uint64_t force_closure = 0;        // value ≠ 0
   std::array<std::uint64_t, 4> by_bit{};  // cells with bit 1, 2, 4, 8 set
-  std::uint64_t gait_transition = 0;  // popcount(value & 7) ≥ 2
+  std::uint64_t gait_transition = 0;      // popcount(value & 7) ≥ 2
 };
 
 struct Atlas {

@@ -85,8 +85,8 @@ std::shared_ptr<const Curve> make_ellipse(double a, double b);
 // p(u) = (r cos u, r sin u), r > 0 (Example 6.1).
 std::shared_ptr<const Curve> make_circle(double r);
 // The superellipse |x/a|^p + |y/b|^p = 1 with 2 ≤ p ≤ 1000 (p < 2 has infinite curvature
-// at the axes and is refused, and so is a larger p, a rectangle in all but name), parametrised by the polar angle u: p(u) = r(u) (cos u, sin u),
-// r(u) = (|cos u / a|^p + |sin u / b|^p)^(−1/p).
+// at the axes and is refused, and so is a larger p, a rectangle in all but name), parametrised by
+// the polar angle u: p(u) = r(u) (cos u, sin u), r(u) = (|cos u / a|^p + |sin u / b|^p)^(−1/p).
 std::shared_ptr<const Curve> make_superellipse(double a, double b, double p);
 // The periodic cubic spline through points given counter-clockwise (at least 4, no two
 // consecutive equal), with u proportional to the cumulative chord length and scaled to

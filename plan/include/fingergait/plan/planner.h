@@ -59,14 +59,14 @@ namespace fingergait::plan {
 
 // Why a stage ended, and the FC modes it used, for plan.json.
 struct StageRecord {
-  std::string kind;            // "roll" or "regrasp"
-  int first_phase = 0;         // the phases of the plan it spans
+  std::string kind;     // "roll" or "regrasp"
+  int first_phase = 0;  // the phases of the plan it spans
   int last_phase = 0;
-  std::string ended_by;        // a roll's stopped_by ("end", "fc_lost", "clearance: …", …);
-                               // a re-grasp's gaits, "place 3, move 1, park 3"
-  std::string modes;           // the FC modes of the grasp it ends in, "12 23"
-  double rotation = 0.0;       // rad, a roll's achieved rotation
-  double min_epsilon = 0.0;    // over the stage's rows
+  std::string ended_by;      // a roll's stopped_by ("end", "fc_lost", "clearance: …", …);
+                             // a re-grasp's gaits, "place 3, move 1, park 3"
+  std::string modes;         // the FC modes of the grasp it ends in, "12 23"
+  double rotation = 0.0;     // rad, a roll's achieved rotation
+  double min_epsilon = 0.0;  // over the stage's rows
   double min_clearance = 0.0;
 };
 
@@ -74,15 +74,15 @@ struct PlanStats {
   int stages = 0;
   int rolls = 0;
   int gaits = 0;
-  double min_epsilon = 0.0;    // over every row of the plan
+  double min_epsilon = 0.0;  // over every row of the plan
   double min_clearance = 0.0;
-  double rotation = 0.0;       // reached (rad)
-  long expansions = 0;         // simulated phases
-  long simulated_rows = 0;     // rows the simulations produced (the budget's unit)
-  long look_ahead_steps = 0;   // steps of the single-finger look-ahead rolls
+  double rotation = 0.0;      // reached (rad)
+  long expansions = 0;        // simulated phases
+  long simulated_rows = 0;    // rows the simulations produced (the budget's unit)
+  long look_ahead_steps = 0;  // steps of the single-finger look-ahead rolls
   double wall_s = 0.0;
   std::vector<StageRecord> stage_records;
-  std::string blocked_by;      // when no plan: what stopped the furthest partial plan
+  std::string blocked_by;  // when no plan: what stopped the furthest partial plan
 };
 
 struct PlanResult {

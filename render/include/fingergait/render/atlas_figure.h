@@ -41,8 +41,8 @@
 // figure [cells_begin, cells_end) holds the voxel faces.
 #pragma once
 
-#include <cstddef>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -68,8 +68,8 @@ inline constexpr Color kFigureInk{0.0f, 0.0f, 0.0f, 1.0f};      // frame, ticks,
 struct AtlasFigureOptions {
   int width = 960;  // the image the scene is laid out for, in pixels
   int height = 720;
-  int curve_grid = 1024;          // G: the FC-curves' contouring grid (Fig. 2), ≥ 8
-  std::size_t max_faces = 8000;   // Fig. 6: voxel faces drawn at most (cells subsampled)
+  int curve_grid = 1024;         // G: the FC-curves' contouring grid (Fig. 2), ≥ 8
+  std::size_t max_faces = 8000;  // Fig. 6: voxel faces drawn at most (cells subsampled)
 };
 
 // One FC-curve of C_2: the zero set of `surface`, as polylines in (u1, u2).
@@ -129,10 +129,10 @@ AtlasFigure atlas_figure(const Curve& curve, double mu, const AtlasRequest& requ
 struct CspaceOptions {
   int width = 960;
   int height = 720;
-  int res = 64;                   // N of the atlas drawn under the path
-  std::size_t max_faces = 8000;   // as AtlasFigureOptions
-  float lighten = 0.7f;           // voxel colours mixed with white, 0 … 1
-  double jump_threshold = 0.5;    // rad: a larger step of a touching finger's u is a jump
+  int res = 64;                  // N of the atlas drawn under the path
+  std::size_t max_faces = 8000;  // as AtlasFigureOptions
+  float lighten = 0.7f;          // voxel colours mixed with white, 0 … 1
+  double jump_threshold = 0.5;   // rad: a larger step of a touching finger's u is a jump
 };
 
 // The world position in the 3-D view (Figs. 6, 7: scene coordinates) of the point
@@ -146,10 +146,10 @@ struct CspacePiece {
 };
 
 struct CspaceJump {
-  int finger = 0;                     // 0-based: the finger that moved
-  std::size_t row = 0;                // the row where it touches again
-  Vec3 from, to;                      // the lift point and the new point, in [0, 2π)³
-  std::vector<std::size_t> dashes;    // Polyline items
+  int finger = 0;                        // 0-based: the finger that moved
+  std::size_t row = 0;                   // the row where it touches again
+  Vec3 from, to;                         // the lift point and the new point, in [0, 2π)³
+  std::vector<std::size_t> dashes;       // Polyline items
   std::array<std::size_t, 2> markers{};  // Disk items at from and at to
 };
 

@@ -84,8 +84,8 @@ struct Tolerance {
 // other run, so 1e-3 and 1e-2 (the clearance is also a Box2D float distance). Events must
 // happen within 1e-7 s of each other. The residual is a small quantity whose digits are
 // noise and which grows with rtol (2e-10 at 1e-10, 1.1e-8 at 1e-9 on the example), so it is
-// only checked to stay negligible: both below 1e-7, or within 1e-8. phase, kind, contact, fc and modes have no
-// tolerance: their text must be equal.
+// only checked to stay negligible: both below 1e-7, or within 1e-8. phase, kind, contact, fc and
+// modes have no tolerance: their text must be equal.
 struct CompareTolerances {
   Tolerance time{1e-7};  // of events (abs alone is used)
   Tolerance pose{1e-7};
@@ -122,11 +122,11 @@ struct CellDeviation {
 // tolerance there.
 struct GroupDeviation {
   std::string group;
-  double largest = 0.0;   // the largest |a − b| (for events: of times, s)
-  double ratio = 0.0;     // largest / tolerance
-  double t = 0.0;         // where it is
-  std::size_t row = 0;    // at the row time of this row (of a or of b)
-  std::string column;     // in which column
+  double largest = 0.0;  // the largest |a − b| (for events: of times, s)
+  double ratio = 0.0;    // largest / tolerance
+  double t = 0.0;        // where it is
+  std::size_t row = 0;   // at the row time of this row (of a or of b)
+  std::string column;    // in which column
   double tolerance = 0.0;
 };
 

@@ -39,7 +39,7 @@ struct GaitMotion {
   std::optional<Contact> landing;  // the contact made at the last sample; none: parked
   int lift_samples = 0;
   int transfer_samples = 0;
-  bool direct_transfer = true;     // the transfer is the joint-space line (no RRT-Connect)
+  bool direct_transfer = true;  // the transfer is the joint-space line (no RRT-Connect)
   long planner_iterations = 0;
 };
 
@@ -48,7 +48,7 @@ struct GaitOutcome {
   // When motion is empty: why (force_closure, unreachable or interference) and the message.
   FailureKind kind = FailureKind::interference;
   std::string cause;
-  long clearance_queries = 0;      // Box2D distance calls made
+  long clearance_queries = 0;  // Box2D distance calls made
 };
 
 // Plans gait `gait` from `state` (the object stays at state.X_WO); never throws for a gait

@@ -56,20 +56,20 @@
 namespace fingergait::sim {
 
 struct GaitPathRequest {
-  int finger = 0;                    // 0-based, the moving finger
-  Pose2 X_WO;                        // the object, fixed during the transfer
+  int finger = 0;                        // 0-based, the moving finger
+  Pose2 X_WO;                            // the object, fixed during the transfer
   std::vector<std::array<double, 3>> q;  // every finger's joints (the moving finger's ignored)
-  std::vector<bool> touching;        // every finger's contact flag (the moving finger's ignored:
-                                     // its tip is checked against the object)
-  std::array<double, 3> q_from{};    // the lifted posture (valid)
-  std::array<double, 3> q_to{};      // the posture above the new contact (valid)
+  std::vector<bool> touching;      // every finger's contact flag (the moving finger's ignored:
+                                   // its tip is checked against the object)
+  std::array<double, 3> q_from{};  // the lifted posture (valid)
+  std::array<double, 3> q_to{};    // the posture above the new contact (valid)
   // Joint postures the path passes through, in order, between q_from and q_to.
   std::vector<std::array<double, 3>> via;
-  int samples = 30;                  // samples of the direct line per segment
-  double resolution = 0.02;          // rad: the largest joint step between checked states
-  double min_clearance = 0.0;        // a state is valid when its clearance exceeds this
+  int samples = 30;            // samples of the direct line per segment
+  double resolution = 0.02;    // rad: the largest joint step between checked states
+  double min_clearance = 0.0;  // a state is valid when its clearance exceeds this
   std::uint32_t seed = 1;
-  long max_iterations = 20000;       // RRT-Connect iterations per segment
+  long max_iterations = 20000;  // RRT-Connect iterations per segment
 };
 
 struct GaitPathResult {
@@ -78,9 +78,9 @@ struct GaitPathResult {
   // clearance; joint values continuous along the path (no 2π jumps).
   std::vector<std::array<double, 3>> path;
   std::vector<double> clearance;
-  bool direct = false;               // every segment was the straight line
-  long iterations = 0;               // RRT-Connect iterations over all segments
-  long checks = 0;                   // check_finger calls (state validity checks), all told
+  bool direct = false;  // every segment was the straight line
+  long iterations = 0;  // RRT-Connect iterations over all segments
+  long checks = 0;      // check_finger calls (state validity checks), all told
   // When not found (path and clearance empty): the segment that failed (0-based), the
   // closest pair (ClearanceReport::closest) of the most states rejected during that segment,
   // the direct line's and the planner's (ties: the pair met first), and the smallest

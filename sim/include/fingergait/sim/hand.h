@@ -18,9 +18,9 @@ namespace fingergait::sim {
 //   ∂c/∂q_k = Σ_{j ≥ k} l_j (−sin φ_j, cos φ_j),  ∂φ_3/∂q_k = 1.
 // det J = l_1 l_2 sin(q_2): singular when links 1 and 2 are aligned.
 struct FingerKinematics {
-  std::array<Vec2, 4> joints;  // p_W of joints 1, 2, 3 and of the tip centre
-  std::array<double, 3> phi{};   // link angles φ_1, φ_2, φ_3 in W
-  Eigen::Matrix3d J;             // rows: ċ_x, ċ_y, φ̇_3
+  std::array<Vec2, 4> joints;   // p_W of joints 1, 2, 3 and of the tip centre
+  std::array<double, 3> phi{};  // link angles φ_1, φ_2, φ_3 in W
+  Eigen::Matrix3d J;            // rows: ċ_x, ċ_y, φ̇_3
   const Vec2& tip_centre() const { return joints[3]; }
 };
 FingerKinematics forward_kinematics(const FingerModel& finger, const std::array<double, 3>& q);

@@ -27,10 +27,10 @@ struct JointLimits {
 };
 
 struct FingerModel {
-  Pose2 X_WB;                          // base pose in the world
-  std::array<double, 3> links{};       // link lengths l_1, l_2, l_3 > 0
-  double link_width = 0.2;             // links are rectangles of this width, centred on the axis
-  double tip_radius = 0.7;             // r > 0
+  Pose2 X_WB;                     // base pose in the world
+  std::array<double, 3> links{};  // link lengths l_1, l_2, l_3 > 0
+  double link_width = 0.2;        // links are rectangles of this width, centred on the axis
+  double tip_radius = 0.7;        // r > 0
   std::array<std::optional<JointLimits>, 3> limits;  // none: the joint turns freely
 };
 
@@ -75,7 +75,7 @@ struct Contact {
 
 struct State {
   double t = 0.0;
-  Pose2 X_WO;                          // the object's pose
+  Pose2 X_WO;                            // the object's pose
   std::vector<std::array<double, 3>> q;  // joint angles, finger-major
   std::vector<Contact> contacts;         // one per finger
 };

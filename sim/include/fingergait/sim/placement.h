@@ -34,9 +34,9 @@ struct Posture {
   // The approach's samples after q_above, the last at the contact (q up to rounding);
   // empty for lift 0.
   std::vector<std::array<double, 3>> approach;
-  Contact contact;                  // touching, u, ψ
-  double phi3 = 0.0;                // link 3's angle in W
-  int elbow = 1;                    // sign of q_2
+  Contact contact;    // touching, u, ψ
+  double phi3 = 0.0;  // link 3's angle in W
+  int elbow = 1;      // sign of q_2
 };
 
 // The approach to a contact: how far above it the finger comes down from, and in how

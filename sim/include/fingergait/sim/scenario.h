@@ -116,9 +116,9 @@ namespace fingergait::sim {
 // How a finger starts or ends: in contact at u (IK with link 3 along phi3, elbow ±1), or
 // free at given joint angles.
 struct FingerPlacement {
-  std::optional<double> u;               // in contact at p_O(u)
-  double phi3 = 0.0;                     // rad, link 3's angle in W at the contact
-  int elbow = 1;                         // +1 or −1: sign of q_2
+  std::optional<double> u;  // in contact at p_O(u)
+  double phi3 = 0.0;        // rad, link 3's angle in W at the contact
+  int elbow = 1;            // +1 or −1: sign of q_2
   // phi3_deg (and elbow) absent: the engine chooses them, among link 3 angles within ±60°
   // of the inward normal in 5° steps and both elbows, as the reachable solution with the
   // largest clearance to the object and the other fingers.
@@ -136,10 +136,10 @@ std::vector<double> placement_phi3_candidates(const FingerPlacement& p, double n
 // both with the quintic profile s(τ) = 10τ³ − 15τ⁴ + 6τ⁵, τ = (t − t_0)/duration, which
 // starts and ends at rest; the touching fingers roll on it without slipping.
 struct RollPhase {
-  double rotation = 0.0;   // rad
+  double rotation = 0.0;  // rad
   Vec2 center = Vec2::Zero();
   Vec2 translation = Vec2::Zero();
-  double duration = 1.0;   // > 0
+  double duration = 1.0;  // > 0
   // Redundancy resolution: the rolling rate u̇ of each contact minimises
   // |q̇|² + rolling_weight · (ds_o/dt)², the joint speed plus a penalty on rolling.
   double rolling_weight = 0.0;
@@ -154,11 +154,11 @@ struct RollPhase {
 // One finger lifts (only if the other touching fingers are force-closure), moves through
 // free space and is put down at `target` (or parked at target.joints).
 struct GaitPhase {
-  int finger = 0;           // 0-based
+  int finger = 0;  // 0-based
   FingerPlacement target;
-  double duration = 0.5;    // > 0
-  double lift = 0.3;        // the tip backs off along the normal by this much first
-  int samples = 30;         // checked samples per path segment
+  double duration = 0.5;  // > 0
+  double lift = 0.3;      // the tip backs off along the normal by this much first
+  int samples = 30;       // checked samples per path segment
   // Intermediate waypoints the transfer passes through, in order: tip-centre positions in
   // the object frame O (via), or joint postures (via_joints_deg; rad here). At most one
   // of the two lists is non-empty.
@@ -197,7 +197,7 @@ struct Scenario {
 //
 // Validated like a scenario, with the same one-line errors.
 struct Goal {
-  double rotation = 0.0;           // rad
+  double rotation = 0.0;  // rad
   Vec2 translation = Vec2::Zero();
   double tolerance = 1e-6 * (kTwoPi / 360.0);  // rad
 };

@@ -42,8 +42,8 @@ struct RunSummary {
   struct Phase {
     std::string kind;  // "roll" or "gait"
     double t_start = 0.0, t_end = 0.0;
-    std::optional<int> finger;  // a gait's finger, from 1
-    std::string stopped_by;     // "end" or the event that stopped it
+    std::optional<int> finger;                         // a gait's finger, from 1
+    std::string stopped_by;                            // "end" or the event that stopped it
     std::optional<double> rotation;                    // a roll's achieved rotation (rad)
     std::optional<std::array<double, 2>> translation;  // and translation
     template <class S, class V>

@@ -20,11 +20,11 @@ struct TrajectoryRow {
   Pose2 X_WO;
   std::vector<std::array<double, 3>> q;
   std::vector<Contact> contacts;
-  bool fc = false;                  // force closure of the contacts in touch
-  std::vector<ContactMask> modes;   // FC contact modes, over finger indices
+  bool fc = false;                 // force closure of the contacts in touch
+  std::vector<ContactMask> modes;  // FC contact modes, over finger indices
   double epsilon = 0.0;
-  double clearance = 0.0;           // smallest clearance between bodies that must not touch
-  double residual = 0.0;            // constraint residual of the contacts in touch
+  double clearance = 0.0;  // smallest clearance between bodies that must not touch
+  double residual = 0.0;   // constraint residual of the contacts in touch
 };
 
 struct PhaseRecord {
@@ -51,8 +51,8 @@ struct Trajectory {
   std::vector<TrajectoryRow> rows;
   std::vector<PhaseRecord> phases;
   std::vector<Event> events;
-  long steps = 0;       // accepted CVODE steps over all rolls
-  long rhs_evals = 0;   // right-hand-side evaluations over all rolls
+  long steps = 0;              // accepted CVODE steps over all rolls
+  long rhs_evals = 0;          // right-hand-side evaluations over all rolls
   long clearance_queries = 0;  // Box2D distance calls
   double max_residual = 0.0;
   double min_clearance = 0.0;
