@@ -23,8 +23,6 @@
 namespace fingergait::cli {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-
 struct PlanOptions {
   std::string task, out;
   bool no_run = false;

@@ -100,7 +100,7 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
         ph.t_start, ph.t_end, end.c_str());
   }
   std::printf("final theta %.6f rad (%.3f deg); %ld steps, %ld rhs evals, %zu rows, %zu events\n",
-              result.final_state.X_WO.theta, result.final_state.X_WO.theta * 180.0 / M_PI, tr.steps,
+              result.final_state.X_WO.theta, result.final_state.X_WO.theta * 180.0 / kPi, tr.steps,
               tr.rhs_evals, tr.rows.size(), tr.events.size());
   std::printf("largest residual %.3g, smallest clearance %.4g, wall %.3f s\n", tr.max_residual,
               tr.min_clearance, wall);

@@ -1,6 +1,7 @@
-# fingergait::sim — the hand, the integrator and interference. So far: RAII owners of the
-# SUNDIALS objects with a small CVODE wrapper, Box2D clearance queries, and the gait
-# transfer's path planner on OMPL (private: no OMPL type in the public headers).
+# fingergait::sim — the hand and its kinematics, rolling under CVODE (RAII owners of the
+# SUNDIALS objects with a small wrapper), Box2D interference, gaits (placement, the checked
+# motion, the transfer's path planner on OMPL, private: no OMPL type in the public headers),
+# scenarios, trajectories, summary.json and their comparison.
 fingergait_add_library(sim
   SOURCES
     src/sundials.cpp

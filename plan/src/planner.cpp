@@ -7,7 +7,6 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <numbers>
 #include <queue>
 #include <set>
 #include <utility>
@@ -32,7 +31,6 @@ using sim::RollPhase;
 using sim::State;
 using Joints = std::array<double, 3>;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // The contact grid and the re-grasps simulated per node.
 constexpr int kContactGrid = 48;

@@ -25,8 +25,6 @@
 namespace fingergait::render {
 namespace {
 
-constexpr double kPi = kTwoPi / 2;
-
 // Appends one item. Constructing the variant in place (rather than moving a temporary
 // variant in) also keeps GCC 12's -Wmaybe-uninitialized quiet about the vector's growth.
 template <class T>

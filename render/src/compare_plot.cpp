@@ -123,7 +123,7 @@ Runs difference_of(const sim::TrajectoryTable& a, const sim::TrajectoryTable& b,
     if (!row[j].text.empty()) {
       try {
         double v = row[j].value - sim::interpolate_at(b, j, row[0].value);
-        if (angle) v = std::remainder(v, 2.0 * std::numbers::pi);
+        if (angle) v = std::remainder(v, kTwoPi);
         if (std::isfinite(v)) d = scale * v;
       } catch (const std::invalid_argument&) {
         // A time in no segment of b (or b has no u there): nothing to compare.
@@ -172,7 +172,7 @@ ComparePlot compare_plot(const sim::TrajectoryTable& a, const sim::TrajectoryTab
   const auto x_of = [&](double t) { return left + (right - left) * (t - t0) / (t1 - t0); };
 
   // The panels: θ in degrees, each u_i, ε.
-  const double deg = 180.0 / std::numbers::pi;
+  const double deg = 1.0 / kDeg;
   struct Panel {
     std::string name, unit;
     std::vector<Series> series;

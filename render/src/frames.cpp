@@ -18,7 +18,6 @@
 namespace fingergait::render {
 namespace {
 
-constexpr double kPi = 3.141592653589793238462643383279502884;
 constexpr int kMaxFrames = 10000;
 constexpr double kThumbWidth = 240.0;  // the contact sheet's target thumbnail width
 

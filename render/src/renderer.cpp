@@ -117,7 +117,6 @@ constexpr double kLayerStep = 1.0 / (1 << 19);
 constexpr int kMaxSegments = 4096;
 constexpr double kJoinTolerance = 0.05;  // pixels
 constexpr double kDiskTolerance = 0.05;  // pixels
-constexpr double kPi = 3.14159265358979323846;
 // Pixel coordinates beyond this are refused: float vertices lose whole pixels there.
 constexpr double kMaxPixel = 1e7;
 

@@ -14,6 +14,7 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/core/types.h"
 
 namespace fingergait::sim {
 namespace {
@@ -365,7 +366,7 @@ double interpolate(const TrajectoryTable& t, const Segment& s, std::size_t j, do
     for (std::size_t m = lo; m < lo + want; ++m)
       if (m != k) w *= (at - time_of(t, nodes[m])) / (tk - time_of(t, nodes[m]));
     double y = t.rows[nodes[k]][j].value;
-    if (wrap) y = ref + std::remainder(y - ref, 2.0 * std::numbers::pi);
+    if (wrap) y = ref + std::remainder(y - ref, kTwoPi);
     value += w * y;
   }
   return value;
@@ -561,7 +562,7 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
           }
           double deviation = cx.value == vy ? 0.0 : std::abs(cx.value - vy);
           if (x.kinds[j] == ColumnKind::parameter)
-            deviation = std::abs(std::remainder(cx.value - vy, 2.0 * std::numbers::pi));
+            deviation = std::abs(std::remainder(cx.value - vy, kTwoPi));
           const bool both_tiny =
               tol->floor > 0.0 && std::abs(cx.value) < tol->floor && std::abs(vy) < tol->floor;
           const bool finite = std::isfinite(cx.value) && std::isfinite(vy);

@@ -18,7 +18,6 @@
 #include <limits>
 #include <memory>
 #include <mutex>
-#include <numbers>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -36,7 +35,6 @@ namespace og = ompl::geometric;
 using Joints = std::array<double, 3>;
 using Limits = std::array<std::optional<JointLimits>, 3>;
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // OMPL prints through a process-wide handler; it is silenced once, before the first plan.

@@ -3,17 +3,12 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
 
 namespace fingergait::sim {
-namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-}  // namespace
+namespace {}  // namespace
 
 std::vector<Posture> reachable_postures(const Model& model, int finger, const Pose2& X_WO, double u,
                                         const FingerPlacement& p, const Approach& approach,

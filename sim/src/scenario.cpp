@@ -35,7 +35,7 @@ namespace fingergait::sim {
 namespace {
 
 // Degrees to radians: rad = deg · kDegToRad, one rounding.
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kDegToRad = kDeg;
 // Any number beyond this in magnitude is a typo, not a scene.
 constexpr double kMaxMagnitude = 1e6;
 // A length or a duration below this is a typo too (CVODE cannot even step across a roll

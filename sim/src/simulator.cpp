@@ -23,8 +23,6 @@
 namespace fingergait::sim {
 namespace {
 
-constexpr double kPi = kTwoPi / 2.0;
-
 // One phase of a run, from a given state into a given trajectory.
 class Runner {
  public:

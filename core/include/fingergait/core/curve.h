@@ -20,8 +20,6 @@
 
 namespace fingergait {
 
-inline constexpr double kTwoPi = 6.283185307179586476925286766559;
-
 class Curve {
  public:
   virtual ~Curve() = default;

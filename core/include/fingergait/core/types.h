@@ -8,8 +8,14 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross()
+#include <numbers>
 
 namespace fingergait {
+
+// π, 2π and one degree in radians: the project's one definition of them.
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
+inline constexpr double kDeg = std::numbers::pi / 180.0;
 
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;

@@ -1,6 +1,6 @@
 // Whether the EGL path (Mesa's surfaceless platform, no display) is usable on this machine.
-// The EGL rendering path itself comes later; kept apart from gl_context.cpp so that the EGL
-// and OSMesa headers never meet in one translation unit.
+// Kept apart from gl_context.cpp so that the EGL and OSMesa headers never meet in one
+// translation unit.
 #pragma once
 
 namespace fingergait {

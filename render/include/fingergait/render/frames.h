@@ -13,7 +13,7 @@
 //   contacts, fc, modes, phase, kind, epsilon, clearance, residual ← row i's
 // The first and the last frame are the first and the last row, unchanged.
 //
-// Export. One Renderer (OpenGL through OSMesa) per thread draws frame_scene() of each state
+// Export. One Renderer (offscreen OpenGL, renderer.h) per thread draws frame_scene() of each state
 // in the one view fit_view() of the whole run; frames are handed out by an atomic counter,
 // and each frame's pixels depend on its state alone, so the files are byte-identical
 // whatever the number of threads. The contact sheet puts the frames, downscaled by an

@@ -1,5 +1,5 @@
 // Reading trajectory.csv back and comparing two trajectories in time with per-column
-// tolerances: the regression tests on contact trajectories (issue 3) and `fingergait compare`.
+// tolerances: the regression tests on contact trajectories and `fingergait compare`.
 //
 // The reader is strict. The header must be exactly the writer's column scheme for some
 // number n ≥ 1 of fingers (trajectory.h, trajectory_csv):

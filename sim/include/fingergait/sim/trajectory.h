@@ -1,5 +1,5 @@
 // The record of a run: one row per accepted CVODE step of a roll and per checked sample of
-// a gait path, the events, and the phases (issue 3's trajectory.csv and summary.json).
+// a gait path, the events, and the phases (trajectory.csv; summary.json: summary.h).
 #pragma once
 
 #include <string>
