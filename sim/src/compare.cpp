@@ -372,6 +372,17 @@ double interpolate(const TrajectoryTable& t, const Segment& s, std::size_t j, do
   return value;
 }
 
+// The value of column j of segment s at time `at` within its span, by the rule of
+// compare.h: a roll's state (pose, joints, u) is smooth across its events (a contact mode
+// that changes changes no rate), so it is interpolated over the whole roll; the kinked
+// minima and everything in a gait linearly within the segment.
+double value_in(const TrajectoryTable& t, const Segment& s, std::size_t j, double at) {
+  const ColumnKind k = t.kinds[j];
+  const bool state = k == ColumnKind::pose || k == ColumnKind::joint || k == ColumnKind::parameter;
+  return state && t.rows[s.first][2].text == "roll" ? interpolate(t, phase_of(t, s), j, at, true)
+                                                    : interpolate(t, s, j, at, false);
+}
+
 // The group of a continuous column kind, for the report.
 const char* group_of(ColumnKind k) {
   switch (k) {
@@ -397,18 +408,29 @@ const char* group_of(ColumnKind k) {
 double interpolate_at(const TrajectoryTable& table, std::size_t column, double t) {
   if (column >= table.columns.size() || table.rows.empty())
     throw std::invalid_argument("interpolate_at: no such column or no rows");
-  const std::vector<Segment> segments = segments_of(table);
-  for (const Segment& s : segments) {
-    if (t < time_of(table, s.first) || t > time_of(table, s.last)) continue;
-    const ColumnKind k = table.kinds[column];
-    const bool roll = table.rows[s.first][2].text == "roll";
-    const bool state =
-        k == ColumnKind::pose || k == ColumnKind::joint || k == ColumnKind::parameter;
-    return roll && state ? interpolate(table, phase_of(table, s), column, t, true)
-                         : interpolate(table, s, column, t, false);
+  const auto outside = [&] {
+    return std::invalid_argument("interpolate_at: t = " + format_double(t) +
+                                 " is outside the trajectory's segments");
+  };
+  // The first row at or after t; before it, when t falls between two rows of one segment.
+  const auto at_or_after =
+      std::lower_bound(table.rows.begin(), table.rows.end(), t,
+                       [](const std::vector<Cell>& row, double x) { return row[0].value < x; });
+  if (at_or_after == table.rows.end()) throw outside();
+  std::size_t r = static_cast<std::size_t>(at_or_after - table.rows.begin());
+  if (time_of(table, r) > t) {
+    if (r == 0 || state_difference(table, r - 1, table, r) != TrajectoryTable::npos)
+      throw outside();
+    --r;
   }
-  throw std::invalid_argument("interpolate_at: t = " + format_double(t) +
-                              " is outside the trajectory's segments");
+  // Its segment.
+  Segment s{r, r};
+  while (s.first > 0 && state_difference(table, s.first - 1, table, r) == TrajectoryTable::npos)
+    --s.first;
+  while (s.last + 1 < table.rows.size() &&
+         state_difference(table, s.last + 1, table, r) == TrajectoryTable::npos)
+    ++s.last;
+  return value_in(table, s, column, t);
 }
 
 Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable& b,
@@ -529,10 +551,6 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
                                 bool x_is_a) {
     for (std::size_t k = 0; k < matched; ++k) {
       const double y0 = time_of(y, sy[k].first), y1 = time_of(y, sy[k].last);
-      const bool roll = x.rows[sx[k].first][2].text == "roll";
-      // A roll's state (pose, joints, u) is smooth across its events (a contact mode that
-      // changes changes no rate): it is interpolated over the whole roll.
-      const Segment whole = roll ? phase_of(y, sy[k]) : sy[k];
       for (std::size_t r = sx[k].first; r <= sx[k].last; ++r) {
         const double t = time_of(x, r);
         if (t < y0 || t > y1) continue;  // within the time tolerance of an event
@@ -553,11 +571,7 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
             vy = y.rows[ry][j].value;
             ty = y.rows[ry][j].text;
           } else {
-            const bool kinked = x.kinds[j] == ColumnKind::epsilon ||
-                                x.kinds[j] == ColumnKind::clearance ||
-                                x.kinds[j] == ColumnKind::residual;
-            vy = kinked || !roll ? interpolate(y, sy[k], j, t, false)
-                                 : interpolate(y, whole, j, t, true);
+            vy = value_in(y, sy[k], j, t);
             ty = format_double(vy);
           }
           double deviation = cx.value == vy ? 0.0 : std::abs(cx.value - vy);

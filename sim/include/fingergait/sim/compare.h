@@ -103,7 +103,8 @@ struct CompareTolerances {
 
 // One cell of the comparison.
 struct CellDeviation {
-  std::size_t row = 0;       // data row index, 0-based (line row + 2 of each file)
+  std::size_t row = 0;       // data row index, 0-based (line row + 2): of the file not
+                             // interpolated, of the one where an event starts first
   std::size_t column = 0;    // column index; for a missing row, the number of columns
   std::string column_name;   // "" for a missing row
   std::string a, b;          // the cells as written; for a missing row, "" on the shorter side
