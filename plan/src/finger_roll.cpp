@@ -11,12 +11,13 @@ namespace fingergait::plan {
 
 FingerRollPath roll_alone(const sim::Model& model, const sim::InterferenceChecker& checker,
                           const sim::State& s, int f, const std::array<double, 3>& q0, double u0,
-                          double rotation, double step, double reach_max, double threshold) {
+                          const RollAlone& how) {
   FingerRollPath out;
   const auto fi = static_cast<std::size_t>(f);
   const sim::FingerModel& finger = model.fingers[fi];
-  const double sign = rotation >= 0 ? 1.0 : -1.0;
-  const double total = std::min(std::abs(rotation), reach_max);
+  const double sign = how.rotation >= 0 ? 1.0 : -1.0;
+  const double total = std::min(std::abs(how.rotation), how.reach_max);
+  const double step = how.step;
   const int steps = static_cast<int>(std::ceil(total / step - 1e-9));
   const Twist2 V{sign, Vec2::Zero()};
   std::vector<std::array<double, 3>> q = s.q;
@@ -25,8 +26,8 @@ FingerRollPath roll_alone(const sim::Model& model, const sim::InterferenceChecke
   using Y = std::array<double, 4>;  // q1, q2, q3, u
   const auto rate = [&](double alpha, const Y& y, Y& dy) {
     const Pose2 X{s.X_WO.p, s.X_WO.theta + sign * alpha};
-    const sim::RollingRates r =
-        sim::rolling_rates(finger, {y[0], y[1], y[2]}, *model.curve, y[3], X, V, 0.0);
+    const sim::RollingRates r = sim::rolling_rates(finger, {y[0], y[1], y[2]}, *model.curve, y[3],
+                                                   X, V, how.rolling_weight);
     dy = {r.qdot[0], r.qdot[1], r.qdot[2], r.udot};
   };
   Y y{q0[0], q0[1], q0[2], u0};
@@ -49,7 +50,7 @@ FingerRollPath roll_alone(const sim::Model& model, const sim::InterferenceChecke
         if (const auto& l = finger.limits[j]; l && (y[j] < l->lower || y[j] > l->upper)) return out;
       q[fi] = {y[0], y[1], y[2]};
       const Pose2 X{s.X_WO.p, s.X_WO.theta + sign * (a + h)};
-      if (!(checker.check_finger(f, X, q, touching).clearance > threshold)) return out;
+      if (!(checker.check_finger(f, X, q, touching).clearance > how.threshold)) return out;
       out.reach = a + h;
       out.alpha.push_back(a + h);
       out.u.push_back(y[3]);

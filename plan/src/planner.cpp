@@ -9,6 +9,7 @@
 #include <memory>
 #include <queue>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "finger_roll.h"
@@ -54,6 +55,18 @@ constexpr double kGaitDuration = 0.5;
 constexpr double kLift = 0.3;
 constexpr int kGaitSamples = 10;
 constexpr double kRollRate = 24.0 * kDeg;  // rad per second of roll duration
+// The redundancy resolutions a roll is tried with (the roll phase's rolling_weight): least
+// joint speed, and rolling penalised more and more. How far a grasp rolls depends on it as
+// much as on the grasp: on the paper's task the initial grasp rolls 12.7° clockwise with
+// weight 0 (finger 2's second link meets the object) and 23.5° with weight 10.
+constexpr double kRollingWeights[] = {0.0, 1.0, 10.0};
+// The stages a roll with rolling_weight > 0 counts as more than one (the search tries them
+// after the rolls of least joint speed that look as good).
+constexpr double kReweightCost = 1.0;
+// Crowding (Search::search): the bin of rotation, and the stages added to an entry's
+// estimate per node expanded in its bin since it was pushed.
+constexpr double kCrowdBin = 1.0 * kDeg;
+constexpr double kCrowding = 0.25;
 // The rotation a roll is expected to reach, for the search's estimate of the stages left.
 constexpr double kExpectedRoll = 24.0 * kDeg;
 constexpr double kGreed = 1.0;
@@ -87,6 +100,7 @@ struct Regrasp {
   std::string words;    // "place 3, move 1, park 3"
   double margin = 0.0;  // the least ε of the grasps that hold alone while a finger moves
   double score = 0.0;   // the look-ahead's reach (rad)
+  double weight = 0.0;  // the rolling_weight of the roll after it
 };
 
 // An angle the scenario file writes exactly: d · (π/180) for a double d, as the loader
@@ -185,9 +199,10 @@ class Search {
 
  private:
   // An entry of the open list, simulated only when it is taken (lazy): a node to expand, a
-  // re-grasp from a node with the roll after it, or a roll cut short after a re-grasp.
+  // re-grasp from a node with the roll after it, the roll after a re-grasp again with
+  // another rolling_weight, or a roll cut short after a re-grasp.
   struct Entry {
-    enum class Kind { expand, regrasp, cut };
+    enum class Kind { expand, regrasp, reweight, cut };
     Kind kind = Kind::expand;
     double f = 0.0;                    // the stages expected in all
     double margin = 0.0;               // ties: the larger first
@@ -196,6 +211,8 @@ class Search {
                                        // after the re-grasp
     Regrasp regrasp;                   // regrasp
     double rotation = 0.0;             // cut: the roll's rotation
+    double weight = 0.0;               // reweight, cut: the roll's rolling_weight
+    int crowd = 0;                     // the crowding of its bin when pushed
   };
   struct Later {
     bool operator()(const Entry& a, const Entry& b) const {
@@ -217,8 +234,17 @@ class Search {
     // 0.25°), the touching fingers and their contacts (to 1°).
     std::set<std::string> seen;
     std::optional<Node> plan;
+    // Crowding: the nodes expanded so far per kCrowdBin of rotation reached. An entry from
+    // a bin expanded again since it was pushed is put back with its estimate raised by
+    // kCrowding a node, so that a rotation where every re-grasp fails (the end of a long
+    // roll, the fingers cramped) does not hold the search.
+    std::map<long, int> crowd;
+    const auto bin_of = [](const Entry& e) {
+      return static_cast<long>(std::floor(std::abs(e.node->rotation) / kCrowdBin));
+    };
     const auto push = [&](Entry e) {
       e.order = order++;
+      e.crowd = crowd[bin_of(e)];
       open.push(std::move(e));
     };
     // A node after a roll: the plan, or a node to expand.
@@ -251,8 +277,14 @@ class Search {
       push(std::move(e));
     }
     while (!open.empty() && rows_ < limit && !plan && !check_stop()) {
-      const Entry e = open.top();
+      Entry e = open.top();
       open.pop();
+      if (const int now = crowd[bin_of(e)]; now > e.crowd) {
+        e.f += kCrowding * (now - e.crowd);
+        push(std::move(e));
+        continue;
+      }
+      if (e.kind == Entry::Kind::expand) ++crowd[bin_of(e)];
       switch (e.kind) {
         case Entry::Kind::expand:
           expand(e.node, blocked, [&](Entry x) { push(std::move(x)); });
@@ -260,30 +292,35 @@ class Search {
         case Entry::Kind::regrasp: {
           std::optional<Node> after = regrasp(*e.node, e.regrasp, blocked);
           if (!after) break;
-          const int index = static_cast<int>(after->phases.size());
-          std::optional<RollOutcome> roll = roll_from(after->state, after->rotation, index);
-          if (!roll) break;
-          const double reached = roll->sim.trajectory.phases.back().rotation;
-          Node c = *after;
-          add_roll(c, *roll, index);
-          arrive(std::move(c));
-          // The same roll cut short, for later.
           auto shared = std::make_shared<const Node>(std::move(*after));
-          for (const double fraction : kRollCuts) {
-            if (fraction == 1.0 || std::abs(reached * fraction) < 3.0 * kDeg) continue;
-            Entry cut;
-            cut.kind = Entry::Kind::cut;
-            cut.rotation = reached * fraction;
-            cut.f = expected_stages(*shared, cut.rotation) + 1.0;
-            cut.margin = shared->min_epsilon;
-            cut.node = shared;
-            push(std::move(cut));
+          roll_after(shared, 0.0, arrive, push);
+          // The roll again with each other redundancy resolution, for later, estimated
+          // from its look-ahead.
+          const double remaining = task_.goal.rotation - shared->rotation;
+          for (const double weight : kRollingWeights) {
+            if (weight == 0.0) continue;
+            in_place_.clear();
+            Regrasp none;
+            none.weight = weight;
+            const double reach = look_ahead(shared->state, none, remaining);
+            if (reach <= 0.0) continue;
+            Entry again;
+            again.kind = Entry::Kind::reweight;
+            again.weight = weight;
+            again.f = expected_stages(*shared, reach) + 1.0 + kReweightCost;
+            again.margin = shared->min_epsilon;
+            again.node = shared;
+            push(std::move(again));
           }
           break;
         }
+        case Entry::Kind::reweight:
+          roll_after(e.node, e.weight, arrive, push);
+          break;
         case Entry::Kind::cut: {
           const int index = static_cast<int>(e.node->phases.size());
-          if (std::optional<RollOutcome> roll = cut_roll(e.node->state, e.rotation, index)) {
+          if (std::optional<RollOutcome> roll =
+                  cut_roll(e.node->state, e.rotation, index, e.weight)) {
             Node c = *e.node;
             add_roll(c, *roll, index);
             arrive(std::move(c));
@@ -294,6 +331,32 @@ class Search {
       report();
     }
     return plan;
+  }
+
+  // The roll toward the goal from `after` (a node after a re-grasp) with rolling_weight
+  // `weight`, to its event: the node it leads to arrives, and the same roll cut short at
+  // kRollCuts of its rotation goes to the open list.
+  template <class Arrive, class Push>
+  void roll_after(const std::shared_ptr<const Node>& after, double weight, Arrive& arrive,
+                  Push& push) {
+    const int index = static_cast<int>(after->phases.size());
+    std::optional<RollOutcome> roll = roll_from(after->state, after->rotation, index, weight);
+    if (!roll) return;
+    const double reached = roll->sim.trajectory.phases.back().rotation;
+    Node c = *after;
+    add_roll(c, *roll, index);
+    arrive(std::move(c));
+    for (const double fraction : kRollCuts) {
+      if (fraction == 1.0 || std::abs(reached * fraction) < 3.0 * kDeg) continue;
+      Entry cut;
+      cut.kind = Entry::Kind::cut;
+      cut.rotation = reached * fraction;
+      cut.weight = weight;
+      cut.f = expected_stages(*after, cut.rotation) + 1.0;
+      cut.margin = after->min_epsilon;
+      cut.node = after;
+      push(std::move(cut));
+    }
   }
 
   // No plan at all: the partial plan is the roll toward the goal from the start.
@@ -398,11 +461,12 @@ class Search {
   }
 
   // The roll toward the remaining rotation from `s`, stopped at its first event.
-  RollPhase roll_toward(const State& s, double done) const {
+  RollPhase roll_toward(const State& s, double done, double weight) const {
     RollPhase r;
     r.rotation = file_angle(task_.goal.rotation - done);
     r.center = s.X_WO.p;
     r.duration = std::max(0.5, std::abs(r.rotation) / kRollRate);
+    r.rolling_weight = weight;
     r.until = RollPhase::Until::event;
     return r;
   }
@@ -414,8 +478,9 @@ class Search {
     RollPhase roll;
     Simulated sim;
   };
-  std::optional<RollOutcome> roll_from(const State& s, double done, int index) {
-    RollOutcome out{roll_toward(s, done), simulate(s, {roll_toward(s, done)}, index)};
+  std::optional<RollOutcome> roll_from(const State& s, double done, int index, double weight) {
+    const RollPhase toward = roll_toward(s, done, weight);
+    RollOutcome out{toward, simulate(s, {toward}, index)};
     const std::vector<sim::TrajectoryRow>& rows = out.sim.trajectory.rows;
     if (rows.size() < 2) return std::nullopt;
     std::size_t good = rows.size();
@@ -427,17 +492,18 @@ class Search {
     if (good == rows.size() && !out.sim.failure) return out;
     // Cut: the rotation reached at the last good row.
     if (good < 2) return std::nullopt;
-    return cut_roll(s, rows[good - 1].X_WO.theta - rows.front().X_WO.theta, index);
+    return cut_roll(s, rows[good - 1].X_WO.theta - rows.front().X_WO.theta, index, weight);
   }
 
   // The roll from `s` by exactly `rotation` (until: end), when it completes keeping force
   // closure with ε ≥ target at every row.
-  std::optional<RollOutcome> cut_roll(const State& s, double rotation, int index) {
+  std::optional<RollOutcome> cut_roll(const State& s, double rotation, int index, double weight) {
     if (std::abs(rotation) < 0.5 * kDeg) return std::nullopt;
     RollPhase cut;
     cut.rotation = file_angle(rotation);
     cut.center = s.X_WO.p;
     cut.duration = std::max(0.5, std::abs(rotation) / kRollRate);
+    cut.rolling_weight = weight;
     cut.until = RollPhase::Until::end;
     Simulated again = simulate(s, {cut}, index);
     if (again.failure) return std::nullopt;
@@ -514,27 +580,29 @@ class Search {
     std::vector<double> u;                          // u after each step
     std::optional<sim::FingerPlacement> placement;  // the posture asked for (moved fingers)
   };
-  FingerRoll horizon(const State& s, int f, const Joints& q0, const Contact& c0, double remaining) {
-    const FingerRollPath path = roll_alone(model_, runner_.checker(), s, f, q0, c0.u, remaining,
-                                           kHorizonStep, kHorizonMax, model_.clearance_threshold);
+  FingerRoll horizon(const State& s, int f, const Joints& q0, const Contact& c0, double remaining,
+                     double weight) {
+    const FingerRollPath path = roll_alone(
+        model_, runner_.checker(), s, f, q0, c0.u,
+        RollAlone{remaining, kHorizonStep, kHorizonMax, model_.clearance_threshold, weight});
     horizon_steps_ += static_cast<long>(path.u.size());
     return FingerRoll{path.reach, path.alpha, path.u, std::nullopt};
   }
 
   // A finger's roll where it stands (memoised per node).
-  const FingerRoll& roll_in_place(const State& s, int f, double remaining) {
-    auto& memo = in_place_[f];
+  const FingerRoll& roll_in_place(const State& s, int f, double remaining, double weight) {
+    auto& memo = in_place_[{f, weight}];
     if (!memo)
       memo = horizon(s, f, s.q[static_cast<std::size_t>(f)],
-                     s.contacts[static_cast<std::size_t>(f)], remaining);
+                     s.contacts[static_cast<std::size_t>(f)], remaining, weight);
     return *memo;
   }
 
   // The best posture to put finger f down at u in, for the roll after: among link 3 at the
   // inward normal ± 60° in 20° steps and both elbows, the reachable one (with its approach)
   // whose roll reaches furthest (memoised per node).
-  const FingerRoll& roll_placed(const State& s, int f, double u, double remaining) {
-    auto& memo = placed_[{f, u}];
+  const FingerRoll& roll_placed(const State& s, int f, double u, double remaining, double weight) {
+    auto& memo = placed_[{f, u, weight}];
     if (memo) return *memo;
     FingerRoll best;
     const Vec2 n_W = rotate(s.X_WO.theta, model_.curve->inward_normal(u));
@@ -551,7 +619,7 @@ class Search {
             sim::reachable_postures(model_, f, s.X_WO, u, p, sim::Approach{kLift, kGaitSamples});
         if (at.empty()) continue;
         const Joints q = at[0].approach.empty() ? at[0].q : at[0].approach.back();
-        FingerRoll r = horizon(s, f, q, at[0].contact, remaining);
+        FingerRoll r = horizon(s, f, q, at[0].contact, remaining, weight);
         if (!best.placement || r.reach > best.reach) {
           best = std::move(r);
           best.placement = p;
@@ -575,7 +643,7 @@ class Search {
         rolls[fi] = nullptr;
         continue;
       }
-      const FingerRoll& fr = roll_placed(s, g.finger, *g.target.u, remaining);
+      const FingerRoll& fr = roll_placed(s, g.finger, *g.target.u, remaining, r.weight);
       if (!fr.placement) return 0.0;
       g.target = *fr.placement;
       down[fi] = true;
@@ -584,7 +652,7 @@ class Search {
     double reach = kInf;
     for (std::size_t i = 0; i < down.size(); ++i) {
       if (!down[i]) continue;
-      if (!rolls[i]) rolls[i] = &roll_in_place(s, static_cast<int>(i), remaining);
+      if (!rolls[i]) rolls[i] = &roll_in_place(s, static_cast<int>(i), remaining, r.weight);
       reach = std::min(reach, rolls[i]->reach);
     }
     if (!std::isfinite(reach)) return 0.0;
@@ -821,6 +889,7 @@ class Search {
       double reach, eps;
       std::size_t a, b;
       double ua, ub;
+      double weight;  // the redundancy resolution its reach is for
     };
     std::vector<Pair> pairs;
     const double floor = task_.planner.min_epsilon;
@@ -834,21 +903,27 @@ class Search {
               continue;
             const double eps = epsilon_of({ua, ub});
             if (eps <= 0.0 || eps < floor) continue;
-            const FingerRoll& ra = roll_placed(s, static_cast<int>(a), ua, remaining);
-            const FingerRoll& rb = roll_placed(s, static_cast<int>(b), ub, remaining);
-            if (!ra.placement || !rb.placement) continue;
             const bool preferred = eps >= std::max(kInitialPairEpsilon, floor);
             const double keep = preferred ? std::max(kInitialPairEpsilon, floor) : 0.0;
-            const std::size_t steps = std::min(ra.u.size(), rb.u.size());
-            std::size_t ok = 0;
-            while (ok < steps) {
-              const double e = epsilon_of({ra.u[ok], rb.u[ok]});
-              if (e <= 0.0 || e < keep) break;
-              ++ok;
+            // The redundancy resolution under which the pair rolls furthest (the first of
+            // equals).
+            std::optional<Pair> best;
+            for (const double w : kRollingWeights) {
+              const FingerRoll& ra = roll_placed(s, static_cast<int>(a), ua, remaining, w);
+              const FingerRoll& rb = roll_placed(s, static_cast<int>(b), ub, remaining, w);
+              if (!ra.placement || !rb.placement) continue;
+              const std::size_t steps = std::min(ra.u.size(), rb.u.size());
+              std::size_t ok = 0;
+              while (ok < steps) {
+                const double e = epsilon_of({ra.u[ok], rb.u[ok]});
+                if (e <= 0.0 || e < keep) break;
+                ++ok;
+              }
+              const double reach =
+                  ok == 0 ? 0.0 : (ra.u.size() <= rb.u.size() ? ra : rb).alpha[ok - 1];
+              if (!best || reach > best->reach) best = Pair{preferred, reach, eps, a, b, ua, ub, w};
             }
-            const double reach =
-                ok == 0 ? 0.0 : (ra.u.size() <= rb.u.size() ? ra : rb).alpha[ok - 1];
-            pairs.push_back({preferred, reach, eps, a, b, ua, ub});
+            if (best) pairs.push_back(*best);
           }
     std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
       if (x.preferred != y.preferred) return x.preferred;
@@ -870,8 +945,10 @@ class Search {
       Root root;
       root.placements.resize(nf);
       for (std::size_t i = 0; i < nf; ++i) root.placements[i].joints = homes_[i];
-      root.placements[p.a] = *roll_placed(s, static_cast<int>(p.a), p.ua, remaining).placement;
-      root.placements[p.b] = *roll_placed(s, static_cast<int>(p.b), p.ub, remaining).placement;
+      root.placements[p.a] =
+          *roll_placed(s, static_cast<int>(p.a), p.ua, remaining, p.weight).placement;
+      root.placements[p.b] =
+          *roll_placed(s, static_cast<int>(p.b), p.ub, remaining, p.weight).placement;
       sim::Scenario trial = task_.scenario;
       trial.initial = root.placements;
       root.state = sim::initial_state(trial);
@@ -890,7 +967,7 @@ class Search {
     sc.phases = n.phases;
     const Root& root = roots_[static_cast<std::size_t>(n.root)];
     if (!task_.initial_given) sc.initial = root.placements;
-    if (sc.phases.empty()) sc.phases.push_back(roll_toward(root.state, 0.0));
+    if (sc.phases.empty()) sc.phases.push_back(roll_toward(root.state, 0.0, 0.0));
     return sc;
   }
 
@@ -914,8 +991,8 @@ class Search {
   const sim::Model& model_;
   sim::PhaseRunner runner_;
   // The look-ahead's rolls of the node being expanded.
-  std::map<int, std::optional<FingerRoll>> in_place_;
-  std::map<std::pair<int, double>, std::optional<FingerRoll>> placed_;
+  std::map<std::pair<int, double>, std::optional<FingerRoll>> in_place_;         // (f, weight)
+  std::map<std::tuple<int, double, double>, std::optional<FingerRoll>> placed_;  // (f, u, weight)
   PlanControl control_;
   std::chrono::steady_clock::time_point start_;
   std::vector<Joints> homes_;

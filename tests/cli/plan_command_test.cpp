@@ -101,14 +101,14 @@ TEST(PlanCommand, NoPlanExits4WithOneLineAndThePartialPlan) {
   fs::remove_all(dir);
 }
 
-// SIGINT during the search: exit 130 with one line, and --out left as it was (here: absent),
-// with no staging directory behind.
+// SIGINT during the search (of the three-finger full turn, which searches for seconds): exit
+// 130 with one line, and --out left as it was (here: absent), with no staging directory behind.
 TEST(PlanCommand, SigintLeavesOutAsItWas) {
   const fs::path dir = scratch("sigint");
   const fs::path out = dir / "out";
   const test_support::StartedProcess child = test_support::start_process(
       FINGERGAIT_EXE,
-      {"plan", (kTasks / "ellipse_rotate_120.yaml").string(), "--out", out.string()}, dir);
+      {"plan", (kTasks / "ellipse_rotate_360.yaml").string(), "--out", out.string()}, dir);
   ASSERT_GT(child.pid, 0);
   // The staging directory appears once the task is loaded and the search begins.
   const auto staged = [&] {

@@ -33,12 +33,35 @@ TEST(FingerRoll, AgreesWithTheSimulatorFingerByFinger) {
     SCOPED_TRACE(f);
     const auto fi = static_cast<std::size_t>(f);
     const FingerRollPath path =
-        roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u, 60.0 * kDeg,
-                   1.0 * kDeg, 90.0 * kDeg, 0.0);
+        roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u,
+                   RollAlone{60.0 * kDeg, 1.0 * kDeg, 90.0 * kDeg, 0.0, 0.0});
     ASSERT_EQ(path.u.size(), 60u);
     EXPECT_NEAR(path.reach, 60.0 * kDeg, 1e-12);
     // The simulator's contact at the end of its 60° roll (CVODE, rtol 1e-10).
     EXPECT_NEAR(path.u.back(), run.final_state.contacts[fi].u, 1e-7);
+  }
+}
+
+TEST(FingerRoll, AgreesWithTheSimulatorWithARollingWeight) {
+  // The same roll with rolling_weight 10: the contacts roll less, along another path.
+  sim::Scenario sc = circle_roll();
+  auto& roll = std::get<sim::RollPhase>(sc.phases.at(0));
+  roll.rolling_weight = 10.0;
+  const sim::RunResult run = sim::run_scenario(sc);
+  ASSERT_FALSE(run.failure) << run.failure->what();
+  const sim::RunResult plain = sim::run_scenario(circle_roll());
+  const sim::State start = sim::initial_state(sc);
+  const sim::InterferenceChecker checker(sc.model);
+  for (int f = 0; f < 2; ++f) {
+    SCOPED_TRACE(f);
+    const auto fi = static_cast<std::size_t>(f);
+    const FingerRollPath path =
+        roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u,
+                   RollAlone{roll.rotation, 1.0 * kDeg, 90.0 * kDeg, 0.0, 10.0});
+    ASSERT_EQ(path.u.size(), 60u);
+    EXPECT_NEAR(path.u.back(), run.final_state.contacts[fi].u, 1e-7);
+    // A different path from the unweighted roll's, by far more than the tolerance.
+    EXPECT_GT(std::abs(path.u.back() - plain.final_state.contacts[fi].u), 1e-3);
   }
 }
 
@@ -49,9 +72,10 @@ TEST(FingerRoll, StopsBeforeTheClearanceThreshold) {
   const sim::InterferenceChecker checker(sc.model);
   double least = 1e300;
   for (int f = 0; f < 2; ++f) {
-    const FingerRollPath path = roll_alone(
-        sc.model, checker, start, f, start.q[static_cast<std::size_t>(f)],
-        start.contacts[static_cast<std::size_t>(f)].u, 60.0 * kDeg, 2.0 * kDeg, 90.0 * kDeg, 0.65);
+    const FingerRollPath path =
+        roll_alone(sc.model, checker, start, f, start.q[static_cast<std::size_t>(f)],
+                   start.contacts[static_cast<std::size_t>(f)].u,
+                   RollAlone{60.0 * kDeg, 2.0 * kDeg, 90.0 * kDeg, 0.65, 0.0});
     EXPECT_EQ(path.u.size(), static_cast<std::size_t>(std::lround(path.reach / (2.0 * kDeg))));
     least = std::min(least, path.reach);
   }
@@ -59,8 +83,8 @@ TEST(FingerRoll, StopsBeforeTheClearanceThreshold) {
   EXPECT_LT(least, 60.0 * kDeg);
   // The other way round, and bounded by reach_max.
   const FingerRollPath back =
-      roll_alone(sc.model, checker, start, 0, start.q[0], start.contacts[0].u, -60.0 * kDeg,
-                 2.0 * kDeg, 10.0 * kDeg, 0.0);
+      roll_alone(sc.model, checker, start, 0, start.q[0], start.contacts[0].u,
+                 RollAlone{-60.0 * kDeg, 2.0 * kDeg, 10.0 * kDeg, 0.0, 0.0});
   EXPECT_NEAR(back.reach, 10.0 * kDeg, 1e-12);
 }
 

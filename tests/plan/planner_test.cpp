@@ -89,6 +89,36 @@ TEST(Planner, ThePapersTask) {
   EXPECT_GE(r.stats.min_epsilon, 2 * 0.0155);
 }
 
+// The paper's task clockwise from the same grasp: with the least joint speed the grasp rolls
+// only 12.7° (finger 2's second link meets the object), so the plan needs rolls that
+// penalise rolling (rolling_weight > 0).
+TEST(Planner, ThePapersTaskClockwise) {
+  const sim::Task task = with_goal(sim::load_task(task_file("ellipse_rotate_120.yaml")), -120);
+  const PlanResult r = plan(task);
+  expect_sound(task, r);
+  EXPECT_LE(r.stats.stages, 9);
+  EXPECT_GE(r.stats.min_epsilon, 2 * 0.0155);
+  bool weighted = false;
+  for (const sim::Phase& p : r.scenario.phases)
+    if (const auto* roll = std::get_if<sim::RollPhase>(&p)) weighted |= roll->rolling_weight > 0;
+  EXPECT_TRUE(weighted);
+}
+
+// The paper's task both ways with the initial grasp left to the planner.
+TEST(Planner, ThePapersTaskWithoutAnInitialGrasp) {
+  for (const double deg : {120.0, -120.0}) {
+    SCOPED_TRACE(deg);
+    sim::Task task = with_goal(sim::load_task(task_file("ellipse_rotate_120.yaml")), deg);
+    task.initial_given = false;
+    task.scenario.initial.clear();
+    const PlanResult r = plan(task);
+    ASSERT_TRUE(r.found) << r.stats.blocked_by;
+    sim::Task replay = task;
+    replay.scenario.initial = r.scenario.initial;
+    expect_sound(replay, r);
+  }
+}
+
 // Four fingers turn the paper's ellipse a full turn (section 7.3's hand and initial grasp
 // with a fourth finger opposite the third).
 TEST(Planner, AFullTurnOfTheEllipseWithFourFingers) {

@@ -28,10 +28,21 @@
 //      force closure, and the roll ends where the paper's rolls end — at the impending
 //      interference, the loss of force closure or a joint limit. The same roll cut at
 //      kRollCuts of its rotation goes to the open list too, simulated when taken (the
-//      furthest roll can leave the object where no re-grasp is possible).
+//      furthest roll can leave the object where no re-grasp is possible);
+//   5. rolls are simulated with the least joint speed first (rolling_weight 0). How far a
+//      grasp rolls depends on the redundancy resolution as much as on the grasp — a
+//      finger that curls into the object under least joint speed stays clear when rolling
+//      is penalised — so the same roll with rolling_weight 1 and 10 (kRollingWeights) goes
+//      to the open list too, estimated by the look-ahead under that weight and counted as
+//      one stage more (kReweightCost). A task's initial grasp is chosen under the weight
+//      whose look-ahead reaches furthest.
 // The entry taken next is the one with the fewest stages expected in all: the stages so far,
 // plus the re-grasp and roll it adds, plus a re-grasp and a roll per 24° still to turn
 // (for an unsimulated re-grasp, after the look-ahead's rotation); ties to the larger ε.
+// Crowding keeps one rotation from holding the search: an entry taken from a 1° bin of
+// rotation in which nodes were expanded since it was pushed goes back with a quarter of a
+// stage more per such node (at the end of a long roll the fingers can be so cramped that
+// every re-grasp fails, and the rolls cut shorter are the way on).
 // Nodes already met (the same rotation to 0.25°, the same contacts to 1°) are not opened
 // twice. Every row must keep ε at or above a margin target: the targets are tried best
 // first (kMarginTargets, from 0.9 of the initial grasp's ε down to planner.min_epsilon), and
