@@ -106,4 +106,24 @@ ReadStatus read_bounded(const std::filesystem::path& path, std::size_t max_bytes
   return ReadStatus::ok;
 }
 
+std::string escape_control(std::string_view text, bool backslash_quotes) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (backslash_quotes && (c == '"' || c == '\\')) {
+      out += '\\';
+      out += c;
+    } else if (byte < 0x20 || byte == 0x7f) {
+      constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 }  // namespace fingergait

@@ -71,25 +71,6 @@ struct YNode {
 
 int line_of(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 1; }
 
-// Control characters (and the key or value text they hide in) never break the one-line
-// message: they are written as \xNN.
-std::string one_line(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte == 0x7f) {
-      constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[byte >> 4];
-      out += kHex[byte & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 // A value quoted in a message, shortened when long.
 std::string shown(std::string_view text) {
   constexpr std::size_t kShown = 40;
@@ -169,7 +150,7 @@ class TreeBuilder : public YAML::EventHandler {
       if (open_node.kind == YNode::Kind::sequence) {
         p = index_path(p, open_node.items.size());
       } else if (open_node.items.size() % 2 == 1) {
-        p = join(p, one_line(open_node.items.back().value));
+        p = join(p, escape_control(open_node.items.back().value));
       }
     }
     return p;
@@ -270,8 +251,9 @@ class Loader {
   explicit Loader(std::string source) : source_(std::move(source)) {}
 
   [[noreturn]] void fail(int line, const std::string& path, const std::string& what) const {
-    throw InputError(one_line(source_ + " line " + std::to_string(line) + ": " +
-                              (path.empty() ? std::string("(document)") : path) + ": " + what));
+    throw InputError(escape_control(source_ + " line " + std::to_string(line) + ": " +
+                                    (path.empty() ? std::string("(document)") : path) + ": " +
+                                    what));
   }
   [[noreturn]] void fail(const Field& f, const std::string& what) const {
     fail(f.line, f.path, what);
@@ -984,22 +966,7 @@ std::string yaml_string(const std::string& text) {
                               std::string_view("._,:/+-").find(c) != std::string_view::npos;
                      });
   if (plain) return text;
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (byte < 0x20 || byte == 0x7f) {
-      constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[byte >> 4];
-      out += kHex[byte & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+  return "\"" + escape_control(text, true) + "\"";
 }
 
 std::string list_of(std::initializer_list<std::string> items) {
@@ -1066,11 +1033,11 @@ std::string read_text(const std::string& path, const char* what) {
     case ReadStatus::ok:
       break;
     case ReadStatus::is_directory:
-      throw InputError(one_line(path + ": is a directory, not a " + what + " file"));
+      throw InputError(escape_control(path + ": is a directory, not a " + what + " file"));
     case ReadStatus::cannot_open:
-      throw InputError(one_line(path + ": cannot open the " + what + " file"));
+      throw InputError(escape_control(path + ": cannot open the " + what + " file"));
     case ReadStatus::read_error:
-      throw InputError(one_line(path + ": cannot read the " + what + " file"));
+      throw InputError(escape_control(path + ": cannot read the " + what + " file"));
   }
   return text;
 }

@@ -1,4 +1,5 @@
-// Tests core/src/io.cpp: the .npy image, shortest round-trip numbers, atomic writes.
+// Tests core/src/io.cpp: the .npy image, shortest round-trip numbers, the control-character
+// escaper, atomic writes.
 #include "fingergait/core/io.h"
 
 #include <gtest/gtest.h>
@@ -43,6 +44,13 @@ TEST(Io, FormatDoubleRoundTrips) {
   }
   EXPECT_EQ(format_double(2.5), "2.5");
   EXPECT_EQ(format_double(4.0), "4");
+}
+
+TEST(Io, EscapeControlWritesControlBytesAsHex) {
+  EXPECT_EQ(escape_control("bad\nkey\t\x7f"), "bad\\x0akey\\x09\\x7f");
+  EXPECT_EQ(escape_control("μ = \"0.3\" \\"), "μ = \"0.3\" \\");  // UTF-8, quotes kept
+  EXPECT_EQ(escape_control("a\"b\\c\rd", true), "a\\\"b\\\\c\\x0dd");
+  EXPECT_EQ(escape_control(std::string_view("\0x", 2)), "\\x00x");
 }
 
 TEST(Io, AtomicWriteReplacesAndFailsCleanly) {

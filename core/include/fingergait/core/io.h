@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fingergait {
@@ -37,5 +38,11 @@ ReadStatus read_bounded(const std::filesystem::path& path, std::size_t max_bytes
 std::string format_double(double x);
 // x to `digits` significant digits (printf's %g), for messages: "0.004", "58.03", "1e-05".
 std::string format_significant(double x, int digits);
+
+// `text` with every control byte (below 0x20, and 0x7f) written as \xNN, two lower-case hex
+// digits, so that input quoted in a message keeps the message on one line; with
+// `backslash_quotes`, '"' and '\' are written as \" and \\ too (a double-quoted YAML
+// scalar's body). Other bytes, UTF-8 included, are kept.
+std::string escape_control(std::string_view text, bool backslash_quotes = false);
 
 }  // namespace fingergait
