@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fingergait/render/gl_context.h"
+#include "gl_shader.h"
 #include "text.h"
 
 namespace fingergait::render {
@@ -158,31 +159,6 @@ void check_framebuffer(const char* which) {
                              " framebuffer is incomplete (glCheckFramebufferStatus " + code + ")");
   }
 }
-
-// A compiled shader, deleted on scope exit (the program keeps it alive while linked).
-class Shader {
- public:
-  Shader(GLenum type, const char* source) : id_(glCreateShader(type)) {
-    if (id_ == 0) throw std::runtime_error("Renderer: glCreateShader returned 0");
-    glShaderSource(id_, 1, &source, nullptr);
-    glCompileShader(id_);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(id_, GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE) {
-      char log[1024] = {};
-      glGetShaderInfoLog(id_, sizeof log, nullptr, log);
-      glDeleteShader(id_);
-      throw std::runtime_error(std::string("Renderer: glCompileShader failed: ") + log);
-    }
-  }
-  ~Shader() { glDeleteShader(id_); }
-  Shader(const Shader&) = delete;
-  Shader& operator=(const Shader&) = delete;
-  GLuint id() const { return id_; }
-
- private:
-  GLuint id_;
-};
 
 // Pixels (x right, y down from the top) to NDC with GL's row 0 at the image's top row, so
 // that glReadPixels delivers the image top row first with no flip. The fragment colour is
@@ -623,8 +599,10 @@ void Renderer::Impl::setup() {
 
   // The shader program.
   {
-    const Shader vs(GL_VERTEX_SHADER, kVertexShader);
-    const Shader fs(GL_FRAGMENT_SHADER, kFragmentShader);
+    const internal::ShaderGl shader_gl{glCreateShader, glShaderSource,     glCompileShader,
+                                       glGetShaderiv,  glGetShaderInfoLog, glDeleteShader};
+    const internal::Shader vs(shader_gl, GL_VERTEX_SHADER, kVertexShader);
+    const internal::Shader fs(shader_gl, GL_FRAGMENT_SHADER, kFragmentShader);
     program = glCreateProgram();
     glAttachShader(program, vs.id());
     glAttachShader(program, fs.id());

@@ -4,6 +4,8 @@
 find_library(OSMESA_LIBRARY NAMES OSMesa libOSMesa.so.8)
 if(OSMESA_LIBRARY)
   fingergait_add_test(gl_context_test.cpp LIBS fingergait::render ${OSMESA_LIBRARY})
+  # The renderer's Shader (render/src/gl_shader.h), a private header.
+  target_include_directories(render_gl_context_test PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 else()
   message(STATUS "fingergait: no libOSMesa; render_gl_context_test is not built")
 endif()

@@ -11,32 +11,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "gl_shader.h"  // render/src: the renderer's Shader
+
 namespace fingergait {
 namespace {
 
-// A compiled shader, deleted on scope exit.
-class Shader {
- public:
-  Shader(GLenum type, const char* source) : id_(glCreateShader(type)) {
-    glShaderSource(id_, 1, &source, nullptr);
-    glCompileShader(id_);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(id_, GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE) {
-      char log[1024] = {};
-      glGetShaderInfoLog(id_, sizeof log, nullptr, log);
-      glDeleteShader(id_);
-      throw std::runtime_error(std::string("shader: ") + log);
-    }
-  }
-  ~Shader() { glDeleteShader(id_); }
-  Shader(const Shader&) = delete;
-  Shader& operator=(const Shader&) = delete;
-  GLuint id() const { return id_; }
+using render::internal::Shader;
 
- private:
-  GLuint id_;
-};
+// The GL functions a Shader calls, linked from libOSMesa.
+const render::internal::ShaderGl kShaderGl{&::glCreateShader,     &::glShaderSource,
+                                           &::glCompileShader,    &::glGetShaderiv,
+                                           &::glGetShaderInfoLog, &::glDeleteShader};
 
 // Channel-wise comparison to within one step of 8-bit rounding.
 void expect_colour(const std::array<std::uint8_t, 4>& got, int r, int g, int b, int a,
@@ -62,11 +47,11 @@ TEST(GlContext, DrawsATriangleWithoutADisplay) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
   // One orange triangle in the upper left quarter, by a GLSL 330 core shader pair.
-  const Shader vs(GL_VERTEX_SHADER,
+  const Shader vs(kShaderGl, GL_VERTEX_SHADER,
                   "#version 330 core\n"
                   "layout(location = 0) in vec2 p;\n"
                   "void main() { gl_Position = vec4(p, 0.0, 1.0); }\n");
-  const Shader fs(GL_FRAGMENT_SHADER,
+  const Shader fs(kShaderGl, GL_FRAGMENT_SHADER,
                   "#version 330 core\n"
                   "out vec4 colour;\n"
                   "void main() { colour = vec4(1.0, 0.5, 0.0, 1.0); }\n");
