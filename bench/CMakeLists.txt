@@ -1,9 +1,10 @@
 # The benchmarks: force-closure tests per second against the qhull and GLPK peers, and the
 # atlas sweep in cells per second (see bench/README.md for the measured figures).
 #
-# The peers live in fingergait_test_support (tests/support/), which tests/CMakeLists.txt
-# defines only when FINGERGAIT_BUILD_TESTS is on, so the benchmark needs the tests enabled
-# too; without them it is skipped with a message rather than failing the configure.
+# The peers live in fingergait_test_support (tests/support/, with the example run once that
+# the frame benchmark shares with tests/render), which tests/CMakeLists.txt defines only when
+# FINGERGAIT_BUILD_TESTS is on, so the benchmarks need the tests enabled too; without them
+# they are skipped with a message rather than failing the configure.
 if(NOT TARGET fingergait_test_support)
   message(WARNING "fingergait_bench needs FINGERGAIT_BUILD_TESTS=ON (for the qhull and "
                   "GLPK peers in tests/support); skipping the benchmark")
@@ -35,9 +36,7 @@ fingergait_target_defaults(fingergait_gait_path_bench)
 # export of the 120° example (issue 4).
 add_executable(fingergait_frames_bench frames_bench.cpp)
 target_link_libraries(fingergait_frames_bench PRIVATE fingergait::render fingergait::sim
-                      benchmark::benchmark)
-target_compile_definitions(fingergait_frames_bench PRIVATE
-                           FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+                      fingergait_test_example benchmark::benchmark)
 fingergait_target_defaults(fingergait_frames_bench)
 
 # The planner (`fingergait plan`) on the shipped tasks of scenarios/tasks/ (issue 10).

@@ -20,25 +20,15 @@
 #include "fingergait/render/renderer.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
+#include "support/example_run.h"
 
 namespace fingergait {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Example {
-  sim::Scenario scenario;
-  sim::RunResult result;
-};
-const Example& example() {
-  static const Example e = [] {
-    Example x{sim::load_scenario(std::string(FINGERGAIT_SCENARIO_DIR) + "/ellipse_rotate_120.yaml"),
-              {}};
-    x.result = sim::run_scenario(x.scenario);
-    return x;
-  }();
-  return e;
-}
+using Example = test_support::ExampleRun;
+const Example& example() { return test_support::example_run(); }
 
 fs::path out_dir(const std::string& name) {
   const fs::path d =

@@ -15,7 +15,7 @@ fingergait_add_test(atlas_figure_test.cpp LIBS fingergait::render)
 fingergait_add_test(compare_plot_test.cpp LIBS fingergait::render fingergait::sim)
 fingergait_add_test(renderer_test.cpp LIBS fingergait::render)
 fingergait_add_test(frame_scene_test.cpp LIBS fingergait::render fingergait::sim)
-fingergait_add_test(frames_test.cpp LIBS fingergait::render fingergait::sim)
+fingergait_add_test(frames_test.cpp LIBS fingergait::render fingergait::sim fingergait_test_example)
 # Both GL backends; GL functions come from GlContext::get_proc_address, so no GL library.
 fingergait_add_test(gl_backend_test.cpp LIBS fingergait::render)
 fingergait_add_test(gl_fallback_test.cpp LIBS fingergait::render)

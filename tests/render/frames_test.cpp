@@ -22,26 +22,15 @@
 #include "fingergait/sim/compare.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
+#include "support/example_run.h"
 
 namespace fingergait::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The 120° example, run once for every test that needs it.
-struct Example {
-  sim::Scenario scenario;
-  sim::RunResult result;
-};
-const Example& example() {
-  static const Example e = [] {
-    const auto file = fs::path(__FILE__).parent_path() / "../../scenarios/ellipse_rotate_120.yaml";
-    Example x{sim::load_scenario(file.lexically_normal().string()), {}};
-    x.result = sim::run_scenario(x.scenario);
-    return x;
-  }();
-  return e;
-}
+using Example = test_support::ExampleRun;
+const Example& example() { return test_support::example_run(); }
 
 void expect_same_row(const sim::TrajectoryRow& a, const sim::TrajectoryRow& b) {
   EXPECT_EQ(a.t, b.t);

@@ -1,5 +1,5 @@
 # Independent references for tests and benchmarks: the GLPK LP test, the qhull hull test,
-# an exact rational Definition 3.1, and seeded random grasps.
+# an exact rational Definition 3.1, and seeded random grasps; and the fixtures they share.
 #
 # The library uses only core's public headers (types.h is header-only), never core's
 # implementation, so the oracles stay independent of the code they check.
@@ -21,6 +21,14 @@ add_library(fingergait_test_process STATIC subprocess.cpp)
 target_include_directories(fingergait_test_process PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fingergait_test_process PUBLIC GTest::gtest)
 fingergait_target_defaults(fingergait_test_process)
+
+# The 120° example run once per process (tests/render/frames_test, bench/frames_bench).
+add_library(fingergait_test_example STATIC example_run.cpp)
+target_include_directories(fingergait_test_example PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(fingergait_test_example PUBLIC fingergait::sim)
+target_compile_definitions(fingergait_test_example PRIVATE
+                           FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+fingergait_target_defaults(fingergait_test_example)
 
 # The oracles checked against hand cases and against each other.
 add_executable(support_test support_test.cpp)

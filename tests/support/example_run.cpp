@@ -1,0 +1,17 @@
+#include "support/example_run.h"
+
+#include <string>
+
+namespace fingergait::test_support {
+
+const ExampleRun& example_run() {
+  static const ExampleRun e = [] {
+    ExampleRun x{
+        sim::load_scenario(std::string(FINGERGAIT_SCENARIO_DIR) + "/ellipse_rotate_120.yaml"), {}};
+    x.result = sim::run_scenario(x.scenario);
+    return x;
+  }();
+  return e;
+}
+
+}  // namespace fingergait::test_support
