@@ -25,10 +25,11 @@
 #include <vector>
 
 #include "commands.h"
+#include "fingergait/core/atlas.h"
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
-#include "fingergait/render/atlas_figure.h"
+#include "fingergait/render/cspace_figure.h"
 #include "fingergait/render/frames.h"
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"
@@ -94,16 +95,20 @@ void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>
   std::printf("wrote %s in %.3f s, %d threads\n", what.c_str(), wall, result.threads);
 }
 
-// DIR/cspace.png (Fig. 7, render/atlas_figure.h: cspace_figure) for a model of exactly three
-// fingers, written atomically (PNG fast filter, zlib level 1); nothing for any other hand.
-// Returns the line to print ("" when skipped): run and render draw it on a thread of its own
-// while the frames are exported, and print it after them. Declared where it is used
-// (run_command.cpp) and defined here, next to write_frames.
+// DIR/cspace.png (Fig. 7, render/cspace_figure.h, over the atlas of the model's curve and μ
+// at kCspaceAtlasRes) for a model of exactly three fingers, written atomically (PNG fast filter,
+// zlib level 1); nothing for any other hand. Returns the line to print ("" when skipped): run and
+// render draw it on a thread of its own while the frames are exported, and print it after them.
+// Declared where it is used (run_command.cpp) and defined here, next to write_frames.
 std::string write_cspace(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
                          const std::string& dir, const std::string& shown) {
   if (model.fingers.size() != 3 || rows.empty()) return "";
   const auto t0 = std::chrono::steady_clock::now();
-  const render::CspaceFigure fig = render::cspace_figure(*model.curve, model.mu, rows);
+  AtlasRequest request;
+  request.fingers = 3;
+  request.res = render::kCspaceAtlasRes;
+  const Atlas atlas = compute_atlas(*model.curve, model.mu, request);
+  const render::CspaceFigure fig = render::cspace_figure(*model.curve, model.mu, atlas, rows);
   render::Renderer renderer(render::RendererOptions{fig.figure.width, fig.figure.height, 4});
   const ImageRgba8 image = renderer.draw(fig.figure.scene);
   const std::filesystem::path path = std::filesystem::path(dir) / "cspace.png";

@@ -12,6 +12,7 @@ endif()
 fingergait_add_test(egl_probe_test.cpp LIBS fingergait::render)
 fingergait_add_test(png_writer_test.cpp LIBS fingergait::render PNG::PNG)
 fingergait_add_test(atlas_figure_test.cpp LIBS fingergait::render)
+fingergait_add_test(cspace_figure_test.cpp LIBS fingergait::render fingergait::sim)
 fingergait_add_test(compare_plot_test.cpp LIBS fingergait::render fingergait::sim)
 fingergait_add_test(renderer_test.cpp LIBS fingergait::render)
 fingergait_add_test(frame_scene_test.cpp LIBS fingergait::render fingergait::sim)
@@ -20,7 +21,8 @@ fingergait_add_test(frames_test.cpp LIBS fingergait::render fingergait::sim fing
 fingergait_add_test(gl_backend_test.cpp LIBS fingergait::render)
 fingergait_add_test(gl_fallback_test.cpp LIBS fingergait::render)
 if(FINGERGAIT_SANITIZE)
-  set_tests_properties(render_gl_context_test render_renderer_test render_atlas_figure_test PROPERTIES
+  set_tests_properties(render_gl_context_test render_renderer_test render_atlas_figure_test
+                       render_cspace_figure_test PROPERTIES
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;LP_NUM_THREADS=0")
   # With both backends in one process, Mesa's EGL driver keeps 224 bytes that LeakSanitizer
   # attributes to no module (so no suppression can name them); leak checking is off for

@@ -6,6 +6,7 @@
 //            the gait transition regions (two FC-2 sets at once) in their own colours;
 //   Fig. 6 — three fingers, the whole volume: the FC-2 contact regions in C_3, seen in an
 //            orthographic 3-D view of the cube [0, 2π]³.
+// Fig. 7, the contact trajectory of a run over Fig. 6's view, is cspace_figure.h's.
 //
 // Layout (every figure). World units are radians: u1 runs right, u2 up (Figs. 2, 4). The
 // view is chosen with exactly the image's aspect ratio, so pixel_map(scene.view, width,
@@ -41,7 +42,6 @@
 // figure [cells_begin, cells_end) holds the voxel faces.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -51,7 +51,6 @@
 #include "fingergait/core/curve.h"
 #include "fingergait/core/fc_surface.h"
 #include "fingergait/render/scene.h"
-#include "fingergait/sim/trajectory.h"
 
 namespace fingergait::render {
 
@@ -111,59 +110,8 @@ std::vector<FcCurve> fc_curves_c2(const Curve& curve, double mu, int grid = 1024
 AtlasFigure atlas_figure(const Curve& curve, double mu, const AtlasRequest& request,
                          const Atlas& atlas, const AtlasFigureOptions& options = {});
 
-// Fig. 7 — the contact trajectory of a three-finger run in C_3 over its FC-2 regions, in
-// Fig. 6's 3-D view (same camera, layout and axes; the atlas of the run's curve and μ at
-// resolution res, its voxels mixed with white by `lighten` so the path stands out).
-//
-// The path. Row r's point is (u1, u2, u3) mod 2π, where a finger that is not touching
-// holds the u of its last contact (before its first contact: the u of its first contact;
-// a finger that never touches: 0). Consecutive points are joined by the shorter way round
-// the torus along each coordinate; where that crosses a face of the cube the line is
-// broken there and goes on from the opposite face. A finger that touches again at another
-// u than the one it holds (it was lifted and placed elsewhere), or whose u changes by more
-// than jump_threshold between two rows in touch, makes a gait jump: the segment from the
-// previous point to the new one is drawn as separate dashes (each a Polyline item), with
-// a hollow marker at the lift and a filled one at the new contact (Disk items). Every
-// other segment is solid, joined into Polyline pieces coloured by the fingers in touch in
-// both of its rows (a new piece where that set changes, at a jump or at a wrap).
-struct CspaceOptions {
-  int width = 960;
-  int height = 720;
-  int res = 64;                  // N of the atlas drawn under the path
-  std::size_t max_faces = 8000;  // as AtlasFigureOptions
-  float lighten = 0.7f;          // voxel colours mixed with white, 0 … 1
-  double jump_threshold = 0.5;   // rad: a larger step of a touching finger's u is a jump
-};
-
 // The world position in the 3-D view (Figs. 6, 7: scene coordinates) of the point
 // (u1, u2, u3) of C_3.
 Vec2 c3_project(const Vec3& u);
-
-struct CspacePiece {
-  std::size_t item = 0;      // its Polyline in scene.items
-  unsigned touching = 0;     // bit i: finger i + 1 in touch along it
-  std::vector<Vec3> points;  // its points in [0, 2π]³; the Polyline's are their c3_project
-};
-
-struct CspaceJump {
-  int finger = 0;                        // 0-based: the finger that moved
-  std::size_t row = 0;                   // the row where it touches again
-  Vec3 from, to;                         // the lift point and the new point, in [0, 2π)³
-  std::vector<std::size_t> dashes;       // Polyline items
-  std::array<std::size_t, 2> markers{};  // Disk items at from and at to
-};
-
-struct CspaceFigure {
-  AtlasFigure figure;  // scene, size, the voxel faces [cells_begin, cells_end), subsample
-  std::vector<CspacePiece> pieces;
-  std::vector<CspaceJump> jumps;
-};
-
-// Throws std::invalid_argument for an image smaller than 320 × 240, no rows, a row that
-// does not have 3 contacts, a non-finite u of a touching contact, or a bad res or μ
-// (compute_atlas's InputError).
-CspaceFigure cspace_figure(const Curve& curve, double mu,
-                           const std::vector<sim::TrajectoryRow>& rows,
-                           const CspaceOptions& options = {});
 
 }  // namespace fingergait::render
