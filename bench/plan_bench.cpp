@@ -10,10 +10,17 @@
 namespace fingergait {
 namespace {
 
-void plan_task(benchmark::State& state, const std::string& file, double goal_deg, double mu = 0.0) {
+// The task of `file` with the goal `goal_deg`, μ replaced when mu > 0, and the initial grasp
+// left to the planner when `choose_grasp`.
+void plan_task(benchmark::State& state, const std::string& file, double goal_deg, double mu = 0.0,
+               bool choose_grasp = false) {
   sim::Task task = sim::load_task(std::string(FINGERGAIT_SCENARIO_DIR) + "/tasks/" + file);
   task.goal.rotation = goal_deg * (kTwoPi / 360.0);
   if (mu > 0.0) task.scenario.model.mu = mu;
+  if (choose_grasp) {
+    task.initial_given = false;
+    task.scenario.initial.clear();
+  }
   plan::PlanResult r;
   for (auto _ : state) {
     r = plan::plan(task);
@@ -47,14 +54,20 @@ void BM_Plan_Superellipse90Mu1(benchmark::State& s) {
 }
 void BM_Plan_EggPoints120(benchmark::State& s) { plan_task(s, "egg_points_120.yaml", 120); }
 void BM_Plan_Disk90Mu1(benchmark::State& s) { plan_task(s, "disk_three_fingers_90.yaml", 90, 1.0); }
-// Not found yet (issue 10's remaining work): the figures say how far the search gets.
 void BM_Plan_EllipseMinus120(benchmark::State& s) { plan_task(s, "ellipse_rotate_120.yaml", -120); }
+void BM_Plan_Ellipse120NoGrasp(benchmark::State& s) {
+  plan_task(s, "ellipse_rotate_120.yaml", 120, 0.0, true);
+}
+void BM_Plan_EllipseMinus120NoGrasp(benchmark::State& s) {
+  plan_task(s, "ellipse_rotate_120.yaml", -120, 0.0, true);
+}
+// Not found yet (issue 10's remaining work): the figures say how far the search gets.
 void BM_Plan_Ellipse360(benchmark::State& s) { plan_task(s, "ellipse_rotate_360.yaml", 360); }
 BENCHMARK(BM_Plan_Disk90)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_DiskMinus90)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_DiskMinus360)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_Disk360)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_Plan_Ellipse120)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_Ellipse120)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_Ellipse360FourFingers)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
@@ -65,6 +78,11 @@ BENCHMARK(BM_Plan_Superellipse90Mu1)->Unit(benchmark::kMillisecond)->UseRealTime
 BENCHMARK(BM_Plan_EggPoints120)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Plan_Disk90Mu1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_EllipseMinus120)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_Ellipse120NoGrasp)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_EllipseMinus120NoGrasp)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK(BM_Plan_Ellipse360)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

@@ -19,13 +19,13 @@ FingerRollPath roll_alone(const sim::Model& model, const sim::InterferenceChecke
   const double total = std::min(std::abs(how.rotation), how.reach_max);
   const double step = how.step;
   const int steps = static_cast<int>(std::ceil(total / step - 1e-9));
-  const Twist2 V{sign, Vec2::Zero()};
+  const Twist2 V{sign, how.translation_rate};
   std::vector<std::array<double, 3>> q = s.q;
   std::vector<bool> touching = sim::touching_mask(s);
   touching[fi] = true;
   using Y = std::array<double, 4>;  // q1, q2, q3, u
   const auto rate = [&](double alpha, const Y& y, Y& dy) {
-    const Pose2 X{s.X_WO.p, s.X_WO.theta + sign * alpha};
+    const Pose2 X{s.X_WO.p + alpha * how.translation_rate, s.X_WO.theta + sign * alpha};
     const sim::RollingRates r = sim::rolling_rates(finger, {y[0], y[1], y[2]}, *model.curve, y[3],
                                                    X, V, how.rolling_weight);
     dy = {r.qdot[0], r.qdot[1], r.qdot[2], r.udot};
@@ -49,7 +49,7 @@ FingerRollPath roll_alone(const sim::Model& model, const sim::InterferenceChecke
       for (std::size_t j = 0; j < 3; ++j)
         if (const auto& l = finger.limits[j]; l && (y[j] < l->lower || y[j] > l->upper)) return out;
       q[fi] = {y[0], y[1], y[2]};
-      const Pose2 X{s.X_WO.p, s.X_WO.theta + sign * (a + h)};
+      const Pose2 X{s.X_WO.p + (a + h) * how.translation_rate, s.X_WO.theta + sign * (a + h)};
       if (!(checker.check_finger(f, X, q, touching).clearance > how.threshold)) return out;
       out.reach = a + h;
       out.alpha.push_back(a + h);

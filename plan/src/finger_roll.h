@@ -30,18 +30,21 @@ struct FingerRollPath {
 };
 
 // How a look-ahead roll goes: the object turns by up to `rotation` (rad, signed: the
-// direction of the turn), at most reach_max, in RK4 steps of `step`; it ends where the
+// direction of the turn), at most reach_max, in RK4 steps of `step`, its origin moving by
+// translation_rate per rad turned (V_WO = (±1, translation_rate)); it ends where the
 // clearance falls to `threshold`; the redundancy is resolved with `rolling_weight` (as the
 // roll phase's key of that name).
 struct RollAlone {
   double rotation = 0.0;
+  Vec2 translation_rate = Vec2::Zero();
   double step = 0.0;
   double reach_max = 0.0;
   double threshold = 0.0;
   double rolling_weight = 0.0;
 };
 
-// Finger f of state s rolls from posture q0 at contact u0 while the object turns about p_WO.
+// Finger f of state s rolls from posture q0 at contact u0 while the object turns about its
+// origin p_WO (and moves with it).
 FingerRollPath roll_alone(const sim::Model& model, const sim::InterferenceChecker& checker,
                           const sim::State& s, int f, const std::array<double, 3>& q0, double u0,
                           const RollAlone& how);

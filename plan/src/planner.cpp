@@ -126,7 +126,10 @@ class Search {
         runner_(model_),
 
         control_(control),
-        start_(std::chrono::steady_clock::now()) {}
+        start_(std::chrono::steady_clock::now()),
+        translation_per_rad_(task.goal.rotation != 0.0
+                                 ? Vec2(task.goal.translation / task.goal.rotation)
+                                 : Vec2::Zero()) {}
 
   PlanResult run() {
     if (task_.initial_given) {
@@ -152,11 +155,12 @@ class Search {
             "from the initial pose");
       }
     }
-    // Rolls turn the object about its own origin: a displacement is not planned for.
-    if (task_.goal.translation.norm() > 0.0)
+    // A displacement goes along with the rotation (translation_per_rad_): one without a
+    // rotation is not planned for.
+    if (task_.goal.translation.norm() > 0.0 && task_.goal.rotation == 0.0)
       return no_plan(
-          "goal.translation is not planned for yet (the planner turns the object "
-          "about its origin)");
+          "a goal.translation without a goal rotation is not planned for yet (the planner "
+          "moves the object along as it turns it)");
 
     std::optional<Node> best_plan;
     Node furthest;
@@ -465,6 +469,7 @@ class Search {
     RollPhase r;
     r.rotation = file_angle(task_.goal.rotation - done);
     r.center = s.X_WO.p;
+    r.translation = translation_per_rad_ * r.rotation;
     r.duration = std::max(0.5, std::abs(r.rotation) / kRollRate);
     r.rolling_weight = weight;
     r.until = RollPhase::Until::event;
@@ -502,6 +507,7 @@ class Search {
     RollPhase cut;
     cut.rotation = file_angle(rotation);
     cut.center = s.X_WO.p;
+    cut.translation = translation_per_rad_ * cut.rotation;
     cut.duration = std::max(0.5, std::abs(rotation) / kRollRate);
     cut.rolling_weight = weight;
     cut.until = RollPhase::Until::end;
@@ -582,9 +588,10 @@ class Search {
   };
   FingerRoll horizon(const State& s, int f, const Joints& q0, const Contact& c0, double remaining,
                      double weight) {
-    const FingerRollPath path = roll_alone(
-        model_, runner_.checker(), s, f, q0, c0.u,
-        RollAlone{remaining, kHorizonStep, kHorizonMax, model_.clearance_threshold, weight});
+    const FingerRollPath path =
+        roll_alone(model_, runner_.checker(), s, f, q0, c0.u,
+                   RollAlone{remaining, (remaining >= 0 ? 1.0 : -1.0) * translation_per_rad_,
+                             kHorizonStep, kHorizonMax, model_.clearance_threshold, weight});
     horizon_steps_ += static_cast<long>(path.u.size());
     return FingerRoll{path.reach, path.alpha, path.u, std::nullopt};
   }
@@ -995,6 +1002,11 @@ class Search {
   std::map<std::tuple<int, double, double>, std::optional<FingerRoll>> placed_;  // (f, u, weight)
   PlanControl control_;
   std::chrono::steady_clock::time_point start_;
+  // The goal's displacement per rad of its rotation: every roll moves the object by its
+  // rotation times this, so that the object arrives at the goal's pose when it has turned
+  // by the goal's rotation (a roll's translation and rotation follow the same profile, and
+  // one stopped at an event has done the same fraction of both).
+  Vec2 translation_per_rad_;
   std::vector<Joints> homes_;
   // The initial grasps the search starts from: the task's, or those chosen (initial_grasps).
   std::vector<Root> roots_;
@@ -1015,8 +1027,14 @@ PlanResult plan(const sim::Task& task, const PlanControl& control) {
   // The plan is replayed from the start as `fingergait run` will: from its YAML.
   const sim::RunResult replay = sim::run_scenario(
       sim::parse_scenario(sim::scenario_to_yaml(result.scenario), result.scenario.source));
-  if (replay.failure || std::abs(replay.final_state.X_WO.theta - task.scenario.initial_pose.theta -
-                                 task.goal.rotation) > task.goal.tolerance) {
+  const Pose2& end = replay.final_state.X_WO;
+  const Pose2& start = task.scenario.initial_pose;
+  // The displacement within the distance the rotation's tolerance moves the farthest point.
+  const double reach = std::max(1.0, task.scenario.model.curve->max_radius());
+  const bool at_goal =
+      std::abs(end.theta - start.theta - task.goal.rotation) <= task.goal.tolerance &&
+      (end.p - start.p - task.goal.translation).norm() <= task.goal.tolerance * reach;
+  if (replay.failure || !at_goal) {
     result.found = false;
     result.stats.blocked_by =
         "the plan found did not replay (" +

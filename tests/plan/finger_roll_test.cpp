@@ -34,7 +34,11 @@ TEST(FingerRoll, AgreesWithTheSimulatorFingerByFinger) {
     const auto fi = static_cast<std::size_t>(f);
     const FingerRollPath path =
         roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u,
-                   RollAlone{60.0 * kDeg, 1.0 * kDeg, 90.0 * kDeg, 0.0, 0.0});
+                   RollAlone{.rotation = 60.0 * kDeg,
+                             .step = 1.0 * kDeg,
+                             .reach_max = 90.0 * kDeg,
+                             .threshold = 0.0,
+                             .rolling_weight = 0.0});
     ASSERT_EQ(path.u.size(), 60u);
     EXPECT_NEAR(path.reach, 60.0 * kDeg, 1e-12);
     // The simulator's contact at the end of its 60° roll (CVODE, rtol 1e-10).
@@ -57,11 +61,42 @@ TEST(FingerRoll, AgreesWithTheSimulatorWithARollingWeight) {
     const auto fi = static_cast<std::size_t>(f);
     const FingerRollPath path =
         roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u,
-                   RollAlone{roll.rotation, 1.0 * kDeg, 90.0 * kDeg, 0.0, 10.0});
+                   RollAlone{.rotation = roll.rotation,
+                             .step = 1.0 * kDeg,
+                             .reach_max = 90.0 * kDeg,
+                             .threshold = 0.0,
+                             .rolling_weight = 10.0});
     ASSERT_EQ(path.u.size(), 60u);
     EXPECT_NEAR(path.u.back(), run.final_state.contacts[fi].u, 1e-7);
     // A different path from the unweighted roll's, by far more than the tolerance.
     EXPECT_GT(std::abs(path.u.back() - plain.final_state.contacts[fi].u), 1e-3);
+  }
+}
+
+TEST(FingerRoll, AgreesWithTheSimulatorWhileTheObjectMoves) {
+  // The same roll with the disk moved by (0.3, -0.2) as it turns.
+  sim::Scenario sc = circle_roll();
+  auto& roll = std::get<sim::RollPhase>(sc.phases.at(0));
+  roll.translation = Vec2(0.3, -0.2);
+  const sim::RunResult run = sim::run_scenario(sc);
+  ASSERT_FALSE(run.failure) << run.failure->what();
+  const sim::RunResult still = sim::run_scenario(circle_roll());
+  const sim::State start = sim::initial_state(sc);
+  const sim::InterferenceChecker checker(sc.model);
+  for (int f = 0; f < 2; ++f) {
+    SCOPED_TRACE(f);
+    const auto fi = static_cast<std::size_t>(f);
+    const FingerRollPath path =
+        roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u,
+                   RollAlone{.rotation = roll.rotation,
+                             .translation_rate = roll.translation / roll.rotation,
+                             .step = 1.0 * kDeg,
+                             .reach_max = 90.0 * kDeg,
+                             .threshold = 0.0,
+                             .rolling_weight = 0.0});
+    ASSERT_EQ(path.u.size(), 60u);
+    EXPECT_NEAR(path.u.back(), run.final_state.contacts[fi].u, 1e-7);
+    EXPECT_GT(std::abs(path.u.back() - still.final_state.contacts[fi].u), 1e-3);
   }
 }
 
@@ -75,7 +110,11 @@ TEST(FingerRoll, StopsBeforeTheClearanceThreshold) {
     const FingerRollPath path =
         roll_alone(sc.model, checker, start, f, start.q[static_cast<std::size_t>(f)],
                    start.contacts[static_cast<std::size_t>(f)].u,
-                   RollAlone{60.0 * kDeg, 2.0 * kDeg, 90.0 * kDeg, 0.65, 0.0});
+                   RollAlone{.rotation = 60.0 * kDeg,
+                             .step = 2.0 * kDeg,
+                             .reach_max = 90.0 * kDeg,
+                             .threshold = 0.65,
+                             .rolling_weight = 0.0});
     EXPECT_EQ(path.u.size(), static_cast<std::size_t>(std::lround(path.reach / (2.0 * kDeg))));
     least = std::min(least, path.reach);
   }
@@ -84,7 +123,11 @@ TEST(FingerRoll, StopsBeforeTheClearanceThreshold) {
   // The other way round, and bounded by reach_max.
   const FingerRollPath back =
       roll_alone(sc.model, checker, start, 0, start.q[0], start.contacts[0].u,
-                 RollAlone{-60.0 * kDeg, 2.0 * kDeg, 10.0 * kDeg, 0.0, 0.0});
+                 RollAlone{.rotation = -60.0 * kDeg,
+                           .step = 2.0 * kDeg,
+                           .reach_max = 10.0 * kDeg,
+                           .threshold = 0.0,
+                           .rolling_weight = 0.0});
   EXPECT_NEAR(back.reach, 10.0 * kDeg, 1e-12);
 }
 

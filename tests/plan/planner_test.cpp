@@ -220,12 +220,34 @@ TEST(Planner, AGraspThatDoesNotHoldHasNoPlan) {
 
 // Rolls turn the object about its origin: a goal that also displaces it has no plan (and
 // never a plan that ignores the displacement).
-TEST(Planner, AGoalTranslationHasNoPlanYet) {
-  sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+// A goal translation goes along with the rotation: the disk turned a quarter turn and moved
+// by (0.4, -0.3), and the paper's ellipse turned 120° and moved by (0.3, 0.2).
+TEST(Planner, AGoalTranslationIsReachedWithTheRotation) {
+  for (const char* file : {"disk_three_fingers_90.yaml", "ellipse_rotate_120.yaml"}) {
+    SCOPED_TRACE(file);
+    sim::Task task = sim::load_task(task_file(file));
+    task.goal.translation =
+        std::string(file).starts_with("disk") ? Vec2(0.4, -0.3) : Vec2(0.3, 0.2);
+    const PlanResult r = plan(task);
+    expect_sound(task, r);
+    const sim::RunResult run =
+        sim::run_scenario(sim::parse_scenario(sim::scenario_to_yaml(r.scenario), "plan.yaml"));
+    // In proportion to the rotation done, to rounding.
+    const Vec2 moved = run.final_state.X_WO.p - task.scenario.initial_pose.p;
+    const double turned = run.final_state.X_WO.theta - task.scenario.initial_pose.theta;
+    EXPECT_LT((moved - task.goal.translation * (turned / task.goal.rotation)).norm(), 1e-12);
+  }
+}
+
+// A translation without a rotation is not planned for yet: no plan, a partial plan that
+// loads, and a reason.
+TEST(Planner, AGoalTranslationWithoutARotationHasNoPlanYet) {
+  sim::Task task = with_goal(sim::load_task(task_file("disk_three_fingers_90.yaml")), 0);
   task.goal.translation = Vec2(0.5, 0.0);
   const PlanResult r = plan(task);
   EXPECT_FALSE(r.found);
-  EXPECT_NE(r.stats.blocked_by.find("goal.translation is not planned for"), std::string::npos)
+  EXPECT_NE(r.stats.blocked_by.find("without a goal rotation is not planned for"),
+            std::string::npos)
       << r.stats.blocked_by;
   EXPECT_NO_THROW(sim::parse_scenario(sim::scenario_to_yaml(r.scenario), "partial.yaml"));
 }

@@ -54,8 +54,16 @@
 // point (until: end at the rotation reached there): the rates of rolling are linear in
 // the object's velocity, so the shorter roll follows the same path.
 //
+// A goal translation goes along with the rotation: every roll moves the object by its
+// rotation times goal.translation / goal.rotation (a roll's rotation and translation follow
+// one profile, so a roll stopped at an event has done the same fraction of both), and the
+// object arrives at the goal's pose when it has turned by the goal's rotation. A
+// translation without a rotation is not planned for yet (no plan).
+//
 // The plan is then replayed from the start by run_scenario (simulator.h): a plan is returned
-// only when that replay succeeds and reaches the goal.
+// only when that replay succeeds and reaches the goal — the rotation within
+// goal.tolerance, the displacement within goal.tolerance · max(1, the object's largest
+// radius).
 #pragma once
 
 #include <cstdint>

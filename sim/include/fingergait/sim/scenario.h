@@ -186,8 +186,8 @@ struct Scenario {
 //
 //   goal:                            # required
 //     rotation_deg: 120              # required, signed (negative: clockwise), any magnitude
-//     translation: [0, 0]            # optional, the object's final displacement (the
-//                                    # planner does not plan for one yet: no plan)
+//     translation: [0, 0]            # optional, the object's final displacement, moved
+//                                    # along with the rotation (none without a rotation)
 //     tolerance_deg: 1e-6            # optional, > 0: how close the final θ must come
 //   planner:                         # optional, every key optional
 //     max_stages: 40                 # 1 … 1000: rolls plus re-grasping stages
