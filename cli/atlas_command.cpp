@@ -12,12 +12,12 @@
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/core/output_dir.h"
 #include "fingergait/render/atlas_figure.h"
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
 #include "interrupt.h"
-#include "output_dir.h"
 #include "parse.h"
 #include "progress.h"
 

@@ -14,6 +14,10 @@ struct Scenario;
 struct TrajectoryRow;
 }  // namespace fingergait::sim
 
+namespace fingergait::render {
+struct RunFigures;
+}  // namespace fingergait::render
+
 namespace fingergait::cli {
 
 using Command = std::function<int()>;
@@ -32,18 +36,13 @@ struct FrameSize {
 };
 // "WxH", each side 1 … 8192; anything else is an InputError naming --size.
 FrameSize parse_frame_size(const std::string& text);
-// Which of the frame export's files to write (at least one).
-struct FrameFiles {
-  bool frames = true;  // DIR/frames/
-  bool sheet = true;   // DIR/contact_sheet.png
-};
-// Writes DIR/frames/frame_0001.png … and DIR/contact_sheet.png (those `files` asks for)
-// with a progress bar on standard error, and prints one line saying so, naming SHOWN (the
-// output directory the files will be moved to) for DIR (where they are staged,
-// output_dir.h).
-void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
-                  const std::string& dir, const std::string& shown, int count,
-                  const FrameSize& size, FrameFiles files = {});
+// Draws the figures of a run into DIR (render/run_figures.h: frames, contact sheet and
+// cspace.png, those `figures` asks for) with a progress bar on standard error, and prints
+// one line for the frames and the sheet and one for cspace.png, naming SHOWN (the output
+// directory the files will be moved to) for DIR (where they are staged, output_dir.h).
+void write_figures(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                   const std::string& dir, const std::string& shown,
+                   const render::RunFigures& figures);
 
 // What `run` writes besides trajectory.csv and summary.json.
 struct RunOutputs {

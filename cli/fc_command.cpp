@@ -39,19 +39,11 @@ std::vector<Wrench> wrenches_from(const std::string& path) {
   return parse_wrenches(text, "standard input");
 }
 
-// Contacts must be finite, at most 1e6 in magnitude and pairwise distinct on the circle S¹.
+// "U1,U2,…": contacts finite, at most 1e6 in magnitude and pairwise distinct on the circle S¹
+// (check_contacts, grasp_modes.h).
 std::vector<double> parse_contacts(const std::string& text) {
-  std::vector<double> q = parse_double_list(text, "--contacts");
-  if (q.size() < 2)
-    throw InputError("--contacts: need at least two contacts, got " + std::to_string(q.size()));
-  if (q.size() > static_cast<std::size_t>(kMaxContacts))
-    throw InputError("--contacts: at most " + std::to_string(kMaxContacts) + " contacts");
-  for (std::size_t i = 0; i < q.size(); ++i)
-    for (std::size_t j = i + 1; j < q.size(); ++j)
-      if (std::fabs(std::remainder(q[i] - q[j], kTwoPi)) < 1e-9)
-        throw InputError("--contacts: contacts " + std::to_string(i + 1) + " and " +
-                         std::to_string(j + 1) + " coincide (u = " + format_double(q[i]) + " and " +
-                         format_double(q[j]) + ")");
+  const std::vector<double> q = parse_double_list(text, "--contacts");
+  check_contacts(q, "--contacts");
   return q;
 }
 

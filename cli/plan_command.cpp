@@ -7,17 +7,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "commands.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/core/output_dir.h"
+#include "fingergait/plan/plan_record.h"
 #include "fingergait/plan/planner.h"
 #include "fingergait/sim/scenario.h"
 #include "interrupt.h"
-#include "output_dir.h"
 #include "progress.h"
 
 namespace fingergait::cli {
@@ -29,54 +29,6 @@ struct PlanOptions {
   bool no_frames = false;
   std::string size = "960x720";
 };
-
-nlohmann::ordered_json plan_json(const sim::Task& task, const plan::PlanResult& r) {
-  const plan::PlanStats& st = r.stats;
-  nlohmann::ordered_json j;
-  j["found"] = r.found;
-  j["goal_rotation"] = task.goal.rotation;
-  j["rotation"] = st.rotation;
-  j["stages"] = st.stages;
-  j["rolls"] = st.rolls;
-  j["gaits"] = st.gaits;
-  j["min_epsilon"] = st.min_epsilon;
-  j["min_clearance"] = st.min_clearance;
-  j["expansions"] = st.expansions;
-  j["simulated_rows"] = st.simulated_rows;
-  j["look_ahead_steps"] = st.look_ahead_steps;
-  j["wall_s"] = st.wall_s;
-  j["blocked_by"] =
-      r.found ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(st.blocked_by);
-  j["stage_records"] = nlohmann::ordered_json::array();
-  for (const plan::StageRecord& s : st.stage_records) {
-    nlohmann::ordered_json sj;
-    sj["kind"] = s.kind;
-    sj["phases"] = {s.first_phase, s.last_phase};
-    sj["ended_by"] = s.ended_by;
-    sj["modes"] = s.modes;
-    if (s.kind == "roll") sj["rotation"] = s.rotation;
-    sj["min_epsilon"] = s.min_epsilon;
-    sj["min_clearance"] = s.min_clearance;
-    j["stage_records"].push_back(sj);
-  }
-  return j;
-}
-
-// The comment header of plan.yaml / partial.yaml.
-std::string header(const std::string& task_path, const sim::Task& task, const plan::PlanResult& r) {
-  char line[256];
-  std::string out = r.found ? "# A plan found by `fingergait plan " + task_path + "`:\n"
-                            : "# The best partial plan of `fingergait plan " + task_path +
-                                  "` (no plan reached the goal):\n";
-  std::snprintf(line, sizeof line,
-                "# %d stages (%d rolls, %d gaits) turn the object by %.6g° of %.6g°; smallest ε "
-                "%.4g, smallest clearance %.4g.\n",
-                r.stats.stages, r.stats.rolls, r.stats.gaits, r.stats.rotation / kDeg,
-                task.goal.rotation / kDeg, r.stats.min_epsilon, r.stats.min_clearance);
-  out += line;
-  out += "# `fingergait run` replays it as it is.\n";
-  return out;
-}
 
 int run_plan(const PlanOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -99,9 +51,9 @@ int run_plan(const PlanOptions& opt) {
   bar.reset();
 
   const std::filesystem::path dir = out.staging();
-  const std::string yaml = header(opt.task, task, result) + sim::scenario_to_yaml(result.scenario);
+  const std::string yaml = plan::plan_yaml(opt.task, task, result);
   write_file_atomic(dir / (result.found ? "plan.yaml" : "partial.yaml"), yaml);
-  write_file_atomic(dir / "plan.json", plan_json(task, result).dump(2) + "\n");
+  write_file_atomic(dir / "plan.json", plan::plan_json(task, result));
   std::printf(
       "%s: %s in %d stages (%d rolls, %d gaits), smallest ε %.4g, %ld simulated rows, "
       "%.3f s\n",

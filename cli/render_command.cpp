@@ -16,7 +16,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -28,15 +27,16 @@
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/core/output_dir.h"
 #include "fingergait/render/atlas_figure.h"
 #include "fingergait/render/frames.h"
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"
+#include "fingergait/render/run_figures.h"
 #include "fingergait/sim/compare.h"
 #include "fingergait/sim/model.h"
 #include "fingergait/sim/scenario.h"
 #include "interrupt.h"
-#include "output_dir.h"
 #include "progress.h"
 
 namespace fingergait::cli {
@@ -61,62 +61,37 @@ FrameSize parse_frame_size(const std::string& text) {
   return FrameSize{side(all.substr(0, x)), side(all.substr(x + 1))};
 }
 
-void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
-                  const std::string& dir, const std::string& shown, int count,
-                  const FrameSize& size, FrameFiles files) {
-  const auto t0 = std::chrono::steady_clock::now();
-  render::ExportOptions options;
-  options.count = count;
-  options.width = size.width;
-  options.height = size.height;
-  options.frame_files = files.frames;
-  options.contact_sheet = files.sheet;
+void write_figures(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                   const std::string& dir, const std::string& shown,
+                   const render::RunFigures& figures) {
   std::optional<ProgressBar> bar;
-  bar.emplace("frames");
-  render::ExportResult result;
+  if (figures.frames || figures.sheet) bar.emplace("frames");
+  render::RunFiguresWritten result;
   try {
-    result = render::export_frames(model, rows, dir, options, [&](double f) { bar->update(f); });
+    result =
+        render::write_run_figures(model, rows, dir, figures, [&](double f) { bar->update(f); });
   } catch (const PngError& e) {
     throw InputError(e.what());
   }
   bar.reset();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  char last[32];
-  std::snprintf(last, sizeof last, "frame_%04d.png", count);
   const auto dims = [](int w, int h) { return std::to_string(w) + "x" + std::to_string(h); };
-  std::string what;
-  if (files.frames)
-    what = std::to_string(result.frames) + (result.frames == 1 ? " frame " : " frames ") + shown +
-           "/frames/frame_0001.png … " + last + " (" + dims(size.width, size.height) + ")";
-  if (files.sheet)
-    what += (files.frames ? " and " : shown + "/") + "contact_sheet.png (" +
-            dims(result.sheet_width, result.sheet_height) + ")";
-  std::printf("wrote %s in %.3f s, %d threads\n", what.c_str(), wall, result.threads);
-}
-
-// DIR/cspace.png (Fig. 7, render/atlas_figure.h: cspace_figure) for a model of exactly three
-// fingers, written atomically (PNG fast filter, zlib level 1); nothing for any other hand.
-// Returns the line to print ("" when skipped): run and render draw it on a thread of its own
-// while the frames are exported, and print it after them. Declared where it is used
-// (run_command.cpp) and defined here, next to write_frames.
-std::string write_cspace(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
-                         const std::string& dir, const std::string& shown) {
-  if (model.fingers.size() != 3 || rows.empty()) return "";
-  const auto t0 = std::chrono::steady_clock::now();
-  const render::CspaceFigure fig = render::cspace_figure(*model.curve, model.mu, rows);
-  render::Renderer renderer(render::RendererOptions{fig.figure.width, fig.figure.height, 4});
-  const ImageRgba8 image = renderer.draw(fig.figure.scene);
-  const std::filesystem::path path = std::filesystem::path(dir) / "cspace.png";
-  try {
-    write_png(path, image, PngOptions{.compression_level = 1, .fast_filter = true});
-  } catch (const PngError& e) {
-    throw InputError(e.what());
+  if (figures.frames || figures.sheet) {
+    char last[32];
+    std::snprintf(last, sizeof last, "frame_%04d.png", figures.count);
+    const render::ExportResult& ex = result.exported;
+    std::string what;
+    if (figures.frames)
+      what = std::to_string(ex.frames) + (ex.frames == 1 ? " frame " : " frames ") + shown +
+             "/frames/frame_0001.png … " + last + " (" + dims(figures.width, figures.height) + ")";
+    if (figures.sheet)
+      what += (figures.frames ? " and " : shown + "/") + "contact_sheet.png (" +
+              dims(ex.sheet_width, ex.sheet_height) + ")";
+    std::printf("wrote %s in %.3f s, %d threads\n", what.c_str(), result.export_wall_s, ex.threads);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  char line[64];
-  std::snprintf(line, sizeof line, ", %zu gait jumps) in %.3f s\n", fig.jumps.size(), wall);
-  return "wrote " + (std::filesystem::path(shown) / "cspace.png").string() +
-         " (Fig. 7: the contacts in C3" + line;
+  if (result.cspace)
+    std::printf("wrote %s (Fig. 7: the contacts in C3, %zu gait jumps) in %.3f s\n",
+                (std::filesystem::path(shown) / "cspace.png").c_str(), result.gait_jumps,
+                result.cspace_wall_s);
 }
 
 // --video (run and render): DIR/motion.mp4 and DIR/motion.gif from DIR/frames through
@@ -124,7 +99,7 @@ std::string write_cspace(const sim::Model& model, const std::vector<sim::Traject
 // (posix_spawnp with an argv); each file is written under a temporary name and renamed.
 // mp4: libx264, else mpeg4, yuv420p (sides rounded down to even); gif: palettegen and
 // paletteuse. Without ffmpeg one line on standard error says so and nothing else happens.
-// Declared where it is used (run_command.cpp) and defined here, next to write_frames.
+// Declared where it is used (run_command.cpp) and defined here, next to write_figures.
 namespace {
 
 bool ffmpeg_on_path() {
@@ -234,40 +209,26 @@ int run_render(const RenderOptions& opt) {
   const auto wanted = [&](const char* what) {
     return opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), what) != opt.only.end();
   };
-  const FrameFiles files{wanted("frames"), wanted("sheet")};
-  const bool cspace_wanted = wanted("cspace");
-  if (opt.video && !files.frames) throw InputError("--video needs the frames: add --only frames");
+  render::RunFigures figures;
+  figures.width = size.width;
+  figures.height = size.height;
+  figures.frames = wanted("frames");
+  figures.sheet = wanted("sheet");
+  figures.cspace = wanted("cspace");
+  if (opt.video && !figures.frames) throw InputError("--video needs the frames: add --only frames");
 
   // The model from scenario.yaml (the resolved scenario the run wrote), the rows from
-  // trajectory.csv; the two must agree.
-  const std::filesystem::path scenario_file = dir / "scenario.yaml";
-  if (!std::filesystem::exists(scenario_file))
-    throw InputError(scenario_file.string() +
-                     ": missing (render reads the scenario a run records; run it again to "
-                     "record it)");
-  const sim::Scenario scenario = sim::load_scenario(scenario_file.string());
-  const sim::Model& model = scenario.model;
-  const sim::TrajectoryTable table = sim::read_trajectory_csv(dir / "trajectory.csv");
-  if (table.fingers != static_cast<int>(model.fingers.size()))
-    throw InputError((dir / "trajectory.csv").string() + ": " + std::to_string(table.fingers) +
-                     " fingers, but scenario.yaml has " + std::to_string(model.fingers.size()));
-  if (table.rows.empty()) throw InputError((dir / "trajectory.csv").string() + ": no rows");
-  const std::vector<sim::TrajectoryRow> rows = render::trajectory_rows(table);
+  // trajectory.csv; the two must agree (run_figures.h).
+  const render::RecordedRun recorded = render::read_run_record(dir);
+  figures.count = opt.frames.value_or(recorded.scenario.frames);
 
   // Drawn beside RUNDIR and moved in at the end (output_dir.h): an interrupted or failed
   // render leaves the run's old frames as they were.
   OutputDir out(dir, "RUNDIR");
   const std::string staging = out.staging().string();
   const StopSignals signals;  // a signal abandons the redraw (interrupt.h)
-  std::future<std::string> cspace;
-  if (cspace_wanted)
-    cspace = std::async(std::launch::async,
-                        [&] { return write_cspace(model, rows, staging, opt.rundir); });
-  if (files.frames || files.sheet)
-    write_frames(model, rows, staging, opt.rundir, opt.frames.value_or(scenario.frames), size,
-                 files);
-  if (cspace.valid()) std::printf("%s", cspace.get().c_str());
-  if (opt.video && files.frames) write_video(staging, opt.rundir);
+  write_figures(recorded.scenario.model, recorded.rows, staging, opt.rundir, figures);
+  if (opt.video && figures.frames) write_video(staging, opt.rundir);
   if (abandoned_on_signal(opt.rundir)) return kInterruptedExitCode;
   out.commit();
   return 0;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <future>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -14,22 +13,20 @@
 #include "commands.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/core/output_dir.h"
 #include "fingergait/render/gl_context.h"
+#include "fingergait/render/run_figures.h"
+#include "fingergait/sim/run_record.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "fingergait/sim/summary.h"
 #include "interrupt.h"
-#include "output_dir.h"
 
 namespace fingergait::cli {
 
 // --video: DIR/motion.mp4 and motion.gif through ffmpeg, or a line saying it is missing
 // (render_command.cpp).
 void write_video(const std::string& dir, const std::string& shown);
-// DIR/cspace.png (Fig. 7) for a three-finger model; the line to print, "" when skipped
-// (render_command.cpp).
-std::string write_cspace(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
-                         const std::string& dir, const std::string& shown);
 
 namespace {
 
@@ -73,17 +70,8 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
   const bool interrupted =
       result.failure && result.failure->kind() == sim::FailureKind::interrupted;
 
-  const std::filesystem::path dir(staging);
-  write_file_atomic(
-      dir / "trajectory.csv",
-      sim::trajectory_csv(result.trajectory, static_cast<int>(sc.model.fingers.size())));
-  write_file_atomic(dir / "summary.json", sim::summary_json(sim::run_summary(sc, result, wall)));
-  // The run's own record: running it reproduces trajectory.csv byte for byte, and render
-  // reads the model from it.
-  write_file_atomic(dir / "scenario.yaml",
-                    "# The scenario of this run: `fingergait run` on this file reproduces "
-                    "trajectory.csv byte for byte.\n" +
-                        sim::scenario_to_yaml(sc));
+  // trajectory.csv, summary.json and scenario.yaml (sim/run_record.h).
+  sim::write_run_record(staging, sc, result, wall);
 
   // One screen of summary.
   const sim::Trajectory& tr = result.trajectory;
@@ -108,11 +96,11 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
   // An interrupted run is written out without its frames: the user asked it to stop.
   const bool frames = outputs.frames && !tr.rows.empty() && !interrupted;
   if (frames) {
-    // Fig. 7 on a thread of its own while the frames are drawn.
-    std::future<std::string> cspace = std::async(
-        std::launch::async, [&] { return write_cspace(sc.model, tr.rows, staging, shown); });
-    write_frames(sc.model, tr.rows, staging, shown, sc.frames, outputs.size);
-    std::printf("%s", cspace.get().c_str());
+    render::RunFigures figures;
+    figures.count = sc.frames;
+    figures.width = outputs.size.width;
+    figures.height = outputs.size.height;
+    write_figures(sc.model, tr.rows, staging, shown, figures);
   }
   if (outputs.video && frames) write_video(staging, shown);
 

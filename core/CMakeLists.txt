@@ -13,6 +13,7 @@ fingergait_add_library(core
     src/grasp_modes.cpp
     src/atlas.cpp
     src/io.cpp
+    src/output_dir.cpp
     src/wrench_io.cpp
   DEPS Eigen3::Eigen
   PRIVATE_DEPS fingergait_gmp Threads::Threads)

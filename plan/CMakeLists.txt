@@ -1,7 +1,10 @@
-# fingergait::plan — roll-and-gait planning over the contact C-space (`fingergait plan`).
+# fingergait::plan — roll-and-gait planning over the contact C-space (`fingergait plan`), and
+# the plan's record (plan.yaml, plan.json).
 fingergait_add_library(plan
   SOURCES
     src/finger_roll.cpp
     src/planner.cpp
+    src/plan_record.cpp
   DEPS
-    fingergait::sim)
+    fingergait::sim
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -15,6 +15,7 @@ fingergait_add_library(render
     src/compare_plot.cpp
     src/frame_scene.cpp
     src/frames.cpp
+    src/run_figures.cpp
   DEPS
     fingergait::core
     fingergait::sim

@@ -18,6 +18,7 @@ fingergait_add_library(sim
     src/scenario.cpp
     src/compare.cpp
     src/summary.cpp
+    src/run_record.cpp
   DEPS
     fingergait::contact
     fingergait::core

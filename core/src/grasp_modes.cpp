@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <bit>
 #include <cassert>
+#include <cmath>
+#include <string>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/force_closure.h"
+#include "fingergait/core/io.h"
 
 namespace fingergait {
 bool subset_force_closure(std::span<const Wrench> grasp_map, ContactMask mask) {
@@ -82,6 +86,24 @@ std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map) {
   std::sort(modes.begin(), modes.end(),
             [](ContactMask x, ContactMask y) { return contacts_of(x) < contacts_of(y); });
   return modes;
+}
+
+void check_contacts(std::span<const double> u, std::string_view what) {
+  const std::string name(what);
+  if (u.size() < 2)
+    throw InputError(name + ": need at least two contacts, got " + std::to_string(u.size()));
+  if (u.size() > static_cast<std::size_t>(kMaxContacts))
+    throw InputError(name + ": at most " + std::to_string(kMaxContacts) + " contacts");
+  for (std::size_t i = 0; i < u.size(); ++i)
+    if (!std::isfinite(u[i]) || std::fabs(u[i]) > 1e6)
+      throw InputError(name + ": contact " + std::to_string(i + 1) +
+                       " must be finite and at most 1e6 in magnitude, got " + format_double(u[i]));
+  for (std::size_t i = 0; i < u.size(); ++i)
+    for (std::size_t j = i + 1; j < u.size(); ++j)
+      if (std::fabs(std::remainder(u[i] - u[j], kTwoPi)) < 1e-9)
+        throw InputError(name + ": contacts " + std::to_string(i + 1) + " and " +
+                         std::to_string(j + 1) + " coincide (u = " + format_double(u[i]) + " and " +
+                         format_double(u[j]) + ")");
 }
 
 }  // namespace fingergait

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "fingergait/core/types.h"
@@ -31,5 +32,11 @@ std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map);
 
 // The contacts of a mask, ascending, 0-based.
 std::vector<int> contacts_of(ContactMask mask);
+
+// Checks the contact parameters of a grasp (`fingergait fc --contacts`, the Python fc):
+// 2 … kMaxContacts of them, each finite and at most 1e6 in magnitude, pairwise distinct on
+// the circle S¹ (closer than 1e-9 mod 2π is the same contact). Throws InputError naming
+// `what`: "--contacts: contacts 1 and 3 coincide (u = 0 and 6.283185307179586)".
+void check_contacts(std::span<const double> u, std::string_view what);
 
 }  // namespace fingergait

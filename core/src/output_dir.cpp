@@ -1,4 +1,4 @@
-#include "output_dir.h"
+#include "fingergait/core/output_dir.h"
 
 #include <cerrno>
 #include <cstdlib>
@@ -8,7 +8,7 @@
 
 #include "fingergait/core/error.h"
 
-namespace fingergait::cli {
+namespace fingergait {
 
 namespace fs = std::filesystem;
 
@@ -97,4 +97,4 @@ void OutputDir::commit() {
   committed_ = true;
 }
 
-}  // namespace fingergait::cli
+}  // namespace fingergait

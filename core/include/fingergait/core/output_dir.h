@@ -1,4 +1,5 @@
-// Staged output: a command writes into a fresh temporary directory beside its output
+// Staged output (the CLI's run, atlas, render and plan; the Python package's Run.write and
+// render): a command writes into a fresh temporary directory beside its output
 // directory and moves the finished files into place at the end, so a refused run, a
 // failure while writing or a kill leaves the output directory as it was.
 #pragma once
@@ -6,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-namespace fingergait::cli {
+namespace fingergait {
 
 class OutputDir {
  public:
@@ -37,4 +38,4 @@ class OutputDir {
   bool committed_ = false;
 };
 
-}  // namespace fingergait::cli
+}  // namespace fingergait

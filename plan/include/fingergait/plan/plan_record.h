@@ -1,0 +1,25 @@
+// What `fingergait plan` writes of a search (and the Python package's plan): DIR/plan.yaml
+// (or partial.yaml), the plan as a scenario under a comment header, and DIR/plan.json, its
+// statistics.
+#pragma once
+
+#include <string>
+
+#include "fingergait/plan/planner.h"
+#include "fingergait/sim/scenario.h"
+
+namespace fingergait::plan {
+
+// plan.yaml's text (partial.yaml's when !result.found): three comment lines naming
+// `task_path` and the plan's stages, rotation, ε and clearance, then
+// scenario_to_yaml(result.scenario). `fingergait run` replays it as it is.
+std::string plan_yaml(const std::string& task_path, const sim::Task& task,
+                      const PlanResult& result);
+
+// plan.json's text (two-space indents, a final newline): found, goal_rotation, rotation,
+// stages, rolls, gaits, min_epsilon, min_clearance, expansions, simulated_rows,
+// look_ahead_steps, wall_s, blocked_by (null when found) and stage_records [{kind, phases
+// [first, last], ended_by, modes, rotation (rolls), min_epsilon, min_clearance}].
+std::string plan_json(const sim::Task& task, const PlanResult& result);
+
+}  // namespace fingergait::plan

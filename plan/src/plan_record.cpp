@@ -1,0 +1,57 @@
+#include "fingergait/plan/plan_record.h"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "fingergait/core/types.h"
+
+namespace fingergait::plan {
+
+std::string plan_json(const sim::Task& task, const PlanResult& r) {
+  const PlanStats& st = r.stats;
+  nlohmann::ordered_json j;
+  j["found"] = r.found;
+  j["goal_rotation"] = task.goal.rotation;
+  j["rotation"] = st.rotation;
+  j["stages"] = st.stages;
+  j["rolls"] = st.rolls;
+  j["gaits"] = st.gaits;
+  j["min_epsilon"] = st.min_epsilon;
+  j["min_clearance"] = st.min_clearance;
+  j["expansions"] = st.expansions;
+  j["simulated_rows"] = st.simulated_rows;
+  j["look_ahead_steps"] = st.look_ahead_steps;
+  j["wall_s"] = st.wall_s;
+  j["blocked_by"] =
+      r.found ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(st.blocked_by);
+  j["stage_records"] = nlohmann::ordered_json::array();
+  for (const StageRecord& s : st.stage_records) {
+    nlohmann::ordered_json sj;
+    sj["kind"] = s.kind;
+    sj["phases"] = {s.first_phase, s.last_phase};
+    sj["ended_by"] = s.ended_by;
+    sj["modes"] = s.modes;
+    if (s.kind == "roll") sj["rotation"] = s.rotation;
+    sj["min_epsilon"] = s.min_epsilon;
+    sj["min_clearance"] = s.min_clearance;
+    j["stage_records"].push_back(sj);
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string plan_yaml(const std::string& task_path, const sim::Task& task, const PlanResult& r) {
+  char line[256];
+  std::string out = r.found ? "# A plan found by `fingergait plan " + task_path + "`:\n"
+                            : "# The best partial plan of `fingergait plan " + task_path +
+                                  "` (no plan reached the goal):\n";
+  std::snprintf(line, sizeof line,
+                "# %d stages (%d rolls, %d gaits) turn the object by %.6g° of %.6g°; smallest ε "
+                "%.4g, smallest clearance %.4g.\n",
+                r.stats.stages, r.stats.rolls, r.stats.gaits, r.stats.rotation / kDeg,
+                task.goal.rotation / kDeg, r.stats.min_epsilon, r.stats.min_clearance);
+  out += line;
+  out += "# `fingergait run` replays it as it is.\n";
+  return out + sim::scenario_to_yaml(r.scenario);
+}
+
+}  // namespace fingergait::plan

@@ -1,0 +1,49 @@
+// C++ exceptions to Python's at the module boundary: bad input (fingergait::InputError, and
+// the PNG writer's PngError, which the CLI reports the same way) becomes
+// fingergait.InputError, a ValueError carrying the CLI's one-line message; anything else
+// that a C++ call throws becomes a RuntimeError "internal error: …", as the CLI's exit 1.
+// pybind11's own translations (std::bad_alloc to MemoryError, error_already_set passing a
+// Python exception through) come first.
+#include <exception>
+#include <string>
+
+#include "bindings.h"
+#include "fingergait/core/error.h"
+#include "fingergait/render/png_writer.h"
+
+namespace fingergait::python {
+
+namespace py = pybind11;
+
+namespace {
+
+// fingergait.InputError, defined in Python (fingergait/errors.py) so that it can be a
+// ValueError subclass with a docstring; looked up when raised.
+void raise_input_error(const char* what) {
+  const py::object cls = py::module_::import("fingergait.errors").attr("InputError");
+  PyErr_SetString(cls.ptr(), what);
+}
+
+}  // namespace
+
+void bind_errors(py::module_& /*m*/) {
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const py::error_already_set&) {
+      throw;  // already a Python exception: pybind11 restores it
+    } catch (const py::builtin_exception&) {
+      throw;  // pybind11's own (type_error, value_error, …)
+    } catch (const InputError& e) {
+      raise_input_error(e.what());
+    } catch (const PngError& e) {
+      raise_input_error(e.what());
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception& e) {
+      PyErr_SetString(PyExc_RuntimeError, (std::string("internal error: ") + e.what()).c_str());
+    }
+  });
+}
+
+}  // namespace fingergait::python

@@ -1,0 +1,55 @@
+// plan: a roll-and-gait plan for a task (plan/planner.h), with the GIL released and Ctrl-C
+// polled between simulations; its plan.yaml and plan.json texts as `fingergait plan` writes
+// them (plan/plan_record.h).
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include "bindings.h"
+#include "fingergait/plan/plan_record.h"
+#include "fingergait/plan/planner.h"
+#include "fingergait/sim/scenario.h"
+#include "interrupt.h"
+
+namespace fingergait::python {
+
+namespace py = pybind11;
+
+namespace {
+
+// (found, plan.yaml's text or partial.yaml's, plan.json's text, blocked_by).
+py::tuple plan_task(const std::string& text, const std::string& source, bool is_path) {
+  SignalPoll signals;
+  bool found = false;
+  std::string yaml, json, blocked_by;
+  {
+    const py::gil_scoped_release release;
+    const sim::Task task = is_path ? sim::load_task(source) : sim::parse_task(text, source);
+    plan::PlanControl control;
+    control.stop = [&] { return signals.stop(); };
+    const plan::PlanResult result = plan::plan(task, control);
+    found = result.found;
+    yaml = plan::plan_yaml(source, task, result);
+    json = plan::plan_json(task, result);
+    blocked_by = result.stats.blocked_by;
+  }
+  signals.rethrow_if_interrupted();
+  return py::make_tuple(found, yaml, json, blocked_by);
+}
+
+}  // namespace
+
+void bind_plan(py::module_& m) {
+  m.def(
+      "plan_file", [](const std::string& path) { return plan_task("", path, true); },
+      py::arg("path"), "Plans the task file at PATH: (found, yaml, json, blocked_by).");
+  m.def(
+      "plan_text",
+      [](const std::string& text, const std::string& source) {
+        return plan_task(text, source, false);
+      },
+      py::arg("text"), py::arg("source"),
+      "Plans the task of YAML text: (found, yaml, json, blocked_by).");
+}
+
+}  // namespace fingergait::python

@@ -1,0 +1,226 @@
+// Scenarios and runs: load_scenario and scenario_from_yaml (sim/scenario.h), run
+// (sim/simulator.h: run_scenario, with the GIL released and Ctrl-C polled before every
+// step), and the handle of a run from which fingergait.Run copies its arrays and which
+// writes the run's directory as `fingergait run` does (sim/run_record.h,
+// render/run_figures.h, staged as core/output_dir.h says).
+#include "run.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "bindings.h"
+#include "fingergait/core/output_dir.h"
+#include "fingergait/render/run_figures.h"
+#include "fingergait/sim/run_record.h"
+#include "fingergait/sim/summary.h"
+#include "interrupt.h"
+
+namespace fingergait::python {
+
+namespace py = pybind11;
+
+namespace {
+
+ScenarioHandle load(const std::string& path) {
+  ScenarioHandle h;
+  {
+    const py::gil_scoped_release release;
+    h.scenario = std::make_shared<const sim::Scenario>(sim::load_scenario(path));
+  }
+  return h;
+}
+
+ScenarioHandle from_yaml(const std::string& text, const std::string& source) {
+  ScenarioHandle h;
+  {
+    const py::gil_scoped_release release;
+    h.scenario = std::make_shared<const sim::Scenario>(sim::parse_scenario(text, source));
+  }
+  return h;
+}
+
+RunHandle run(const ScenarioHandle& sc) {
+  RunHandle h;
+  h.scenario = sc.scenario;
+  SignalPoll signals;
+  {
+    const py::gil_scoped_release release;
+    sim::RunControl control;
+    control.stop = [&] { return signals.stop(); };
+    const auto t0 = std::chrono::steady_clock::now();
+    h.result = sim::run_scenario(*h.scenario, control);
+    h.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  signals.rethrow_if_interrupted();
+  return h;
+}
+
+// The per-row arrays, each copied into a new array that Python owns.
+py::dict arrays(const RunHandle& h) {
+  const std::vector<sim::TrajectoryRow>& rows = h.result.trajectory.rows;
+  const auto T = static_cast<py::ssize_t>(rows.size());
+  const auto n = static_cast<py::ssize_t>(h.scenario->model.fingers.size());
+  py::array_t<double> t(T), x(T), y(T), theta(T), epsilon(T), clearance(T), residual(T);
+  py::array_t<double> q({T, n, py::ssize_t{3}}), u({T, n});
+  py::array_t<bool> contact({T, n}), fc(T);
+  py::array_t<std::int64_t> phase(T);
+  py::array_t<std::int8_t> gait(T);
+  auto tv = t.mutable_unchecked<1>(), xv = x.mutable_unchecked<1>(), yv = y.mutable_unchecked<1>(),
+       thv = theta.mutable_unchecked<1>(), ev = epsilon.mutable_unchecked<1>(),
+       cv = clearance.mutable_unchecked<1>(), rv = residual.mutable_unchecked<1>();
+  auto qv = q.mutable_unchecked<3>();
+  auto uv = u.mutable_unchecked<2>();
+  auto contactv = contact.mutable_unchecked<2>();
+  auto fcv = fc.mutable_unchecked<1>();
+  auto pv = phase.mutable_unchecked<1>();
+  auto gv = gait.mutable_unchecked<1>();
+  py::list modes;
+  for (py::ssize_t i = 0; i < T; ++i) {
+    const sim::TrajectoryRow& r = rows[static_cast<std::size_t>(i)];
+    tv(i) = r.t;
+    xv(i) = r.X_WO.p.x();
+    yv(i) = r.X_WO.p.y();
+    thv(i) = r.X_WO.theta;
+    ev(i) = r.epsilon;
+    cv(i) = r.clearance;
+    rv(i) = r.residual;
+    fcv(i) = r.fc;
+    pv(i) = r.phase;
+    gv(i) = r.kind == sim::PhaseKind::gait ? 1 : 0;
+    for (py::ssize_t f = 0; f < n; ++f) {
+      const auto k = static_cast<std::size_t>(f);
+      for (py::ssize_t j = 0; j < 3; ++j) qv(i, f, j) = r.q[k][static_cast<std::size_t>(j)];
+      const sim::Contact& c = r.contacts[k];
+      contactv(i, f) = c.touching;
+      uv(i, f) = c.touching ? c.u : std::numeric_limits<double>::quiet_NaN();
+    }
+    modes.append(sim::modes_string(r.modes));
+  }
+  py::dict d;
+  d["t"] = t;
+  d["x"] = x;
+  d["y"] = y;
+  d["theta"] = theta;
+  d["q"] = q;
+  d["contact"] = contact;
+  d["u"] = u;
+  d["fc"] = fc;
+  d["modes"] = modes;
+  d["epsilon"] = epsilon;
+  d["clearance"] = clearance;
+  d["residual"] = residual;
+  d["phase"] = phase;
+  d["gait"] = gait;
+  return d;
+}
+
+py::list events(const RunHandle& h) {
+  py::list out;
+  for (const sim::Event& e : h.result.trajectory.events) {
+    py::dict d;
+    d["t"] = e.t;
+    d["phase"] = e.phase;
+    d["cause"] = e.cause;
+    out.append(d);
+  }
+  return out;
+}
+
+// None, or (kind, t, phase, cause) of the failure.
+py::object failure(const RunHandle& h) {
+  if (!h.result.failure) return py::none();
+  const sim::RunError& f = *h.result.failure;
+  return py::make_tuple(std::string(sim::to_string(f.kind())), f.t(), f.phase(),
+                        std::string(f.what()));
+}
+
+// The run's directory as `fingergait run DIR` writes it (without --video), staged beside
+// DIR and moved in when complete (Ctrl-C meanwhile leaves DIR as it was).
+void write(const RunHandle& h, const std::string& dir, bool frames, int width, int height) {
+  SignalPoll signals;
+  {
+    const py::gil_scoped_release release;
+    OutputDir out(dir, "dir");
+    sim::write_run_record(out.staging(), *h.scenario, h.result, h.wall_s);
+    const sim::Trajectory& tr = h.result.trajectory;
+    const bool interrupted =
+        h.result.failure && h.result.failure->kind() == sim::FailureKind::interrupted;
+    if (frames && !tr.rows.empty() && !interrupted) {
+      render::RunFigures figures;
+      figures.count = h.scenario->frames;
+      figures.width = width;
+      figures.height = height;
+      render::write_run_figures(h.scenario->model, tr.rows, out.staging(), figures);
+    }
+    // Ctrl-C while drawing abandons the staged outputs and leaves DIR as it was.
+    if (!signals.poll()) out.commit();
+  }
+  signals.rethrow_if_interrupted();
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  py::class_<ScenarioHandle>(m, "ScenarioHandle", "A loaded, validated scenario (sim/scenario.h).")
+      .def_property_readonly(
+          "source", [](const ScenarioHandle& h) { return h.scenario->source; },
+          "The file (or name) it was read from.")
+      .def_property_readonly(
+          "yaml", [](const ScenarioHandle& h) { return sim::scenario_to_yaml(*h.scenario); },
+          "The scenario fully resolved, every default written out (scenario.yaml's body).")
+      .def_property_readonly(
+          "object", [](const ScenarioHandle& h) { return h.scenario->model.curve->spec(); },
+          "The object's SPEC.")
+      .def_property_readonly(
+          "mu", [](const ScenarioHandle& h) { return h.scenario->model.mu; }, "Friction.")
+      .def_property_readonly(
+          "fingers",
+          [](const ScenarioHandle& h) {
+            return static_cast<int>(h.scenario->model.fingers.size());
+          },
+          "The number of fingers.")
+      .def_property_readonly(
+          "phases",
+          [](const ScenarioHandle& h) { return static_cast<int>(h.scenario->phases.size()); },
+          "The number of phases.")
+      .def_property_readonly(
+          "frames", [](const ScenarioHandle& h) { return h.scenario->frames; },
+          "The frames a run of it draws.");
+  m.def("load_scenario", &load, py::arg("path"), "Reads and validates a scenario file.");
+  m.def("scenario_from_yaml", &from_yaml, py::arg("text"), py::arg("source"),
+        "Parses and validates scenario YAML text; `source` names it in messages.");
+
+  py::class_<RunHandle>(m, "RunHandle", "A finished or failed run (sim/simulator.h: RunResult).")
+      .def("arrays", &arrays, "The per-row arrays, copied.")
+      .def("events", &events, "The events as dicts {t, phase, cause}.")
+      .def(
+          "summary_json",
+          [](const RunHandle& h) {
+            return sim::summary_json(sim::run_summary(*h.scenario, h.result, h.wall_s));
+          },
+          "summary.json's text.")
+      .def(
+          "trajectory_csv",
+          [](const RunHandle& h) {
+            return sim::trajectory_csv(h.result.trajectory,
+                                       static_cast<int>(h.scenario->model.fingers.size()));
+          },
+          "trajectory.csv's text.")
+      .def("failure", &failure, "None, or (kind, t, phase, cause).")
+      .def_readonly("wall_s", &RunHandle::wall_s, "The run's wall time in seconds.")
+      .def(
+          "scenario", [](const RunHandle& h) { return ScenarioHandle{h.scenario}; },
+          "The scenario it ran.")
+      .def("write", &write, py::arg("dir"), py::arg("frames"), py::arg("width"), py::arg("height"),
+           "Writes the run's directory as `fingergait run` does.");
+  m.def("run", &run, py::arg("scenario"),
+        "Runs a scenario; a failure is kept in the handle, never raised.");
+}
+
+}  // namespace fingergait::python

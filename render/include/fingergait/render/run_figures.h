@@ -1,0 +1,56 @@
+// The figures of a run directory, as `fingergait run` and `fingergait render` draw them (and
+// the Python package's Run.write and render): DIR/frames/frame_0001.png …, DIR/contact_sheet.png
+// (frames.h: export_frames) and, for a hand of exactly three fingers, DIR/cspace.png (Fig. 7,
+// atlas_figure.h: cspace_figure), the last drawn on a thread of its own while the frames are
+// exported. Every PNG is written atomically at zlib level 1 with the fast filter.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <vector>
+
+#include "fingergait/render/frames.h"
+#include "fingergait/sim/model.h"
+#include "fingergait/sim/scenario.h"
+#include "fingergait/sim/trajectory.h"
+
+namespace fingergait::render {
+
+// Which figures to draw, and the frames' number and size.
+struct RunFigures {
+  int count = 40;  // frames, 1 … 10000
+  int width = 960;
+  int height = 720;
+  bool frames = true;  // DIR/frames/
+  bool sheet = true;   // DIR/contact_sheet.png
+  bool cspace = true;  // DIR/cspace.png (three fingers only)
+};
+
+struct RunFiguresWritten {
+  ExportResult exported;  // frames and sheet; frames = 0 when neither was asked for
+  double export_wall_s = 0.0;
+  bool cspace = false;         // cspace.png written
+  std::size_t gait_jumps = 0;  // the dashed jumps of Fig. 7
+  double cspace_wall_s = 0.0;
+};
+
+// Draws into `dir` (which must exist) what `figures` asks for; `progress` is export_frames's.
+// Throws InputError for bad options or rows (export_frames), PngError for a file that cannot
+// be written.
+RunFiguresWritten write_run_figures(const sim::Model& model,
+                                    const std::vector<sim::TrajectoryRow>& rows,
+                                    const std::filesystem::path& dir, const RunFigures& figures,
+                                    const FrameProgressFn& progress = {});
+
+// A recorded run, read back from its directory for drawing: the scenario from
+// DIR/scenario.yaml (the resolved scenario the run wrote) and the rows of
+// DIR/trajectory.csv (ψ = 0, trajectory_rows). Throws InputError when scenario.yaml is
+// missing, either file is bad, the two disagree on the number of fingers, or there are no
+// rows.
+struct RecordedRun {
+  sim::Scenario scenario;
+  std::vector<sim::TrajectoryRow> rows;
+};
+RecordedRun read_run_record(const std::filesystem::path& dir);
+
+}  // namespace fingergait::render

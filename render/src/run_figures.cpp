@@ -1,0 +1,74 @@
+#include "fingergait/render/run_figures.h"
+
+#include <chrono>
+#include <future>
+#include <string>
+
+#include "fingergait/core/error.h"
+#include "fingergait/render/atlas_figure.h"
+#include "fingergait/render/png_writer.h"
+#include "fingergait/render/renderer.h"
+#include "fingergait/sim/compare.h"
+
+namespace fingergait::render {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+RunFiguresWritten write_run_figures(const sim::Model& model,
+                                    const std::vector<sim::TrajectoryRow>& rows,
+                                    const std::filesystem::path& dir, const RunFigures& figures,
+                                    const FrameProgressFn& progress) {
+  RunFiguresWritten written;
+  // Fig. 7 on a thread of its own while the frames are drawn.
+  std::future<void> cspace;
+  if (figures.cspace && model.fingers.size() == 3 && !rows.empty())
+    cspace = std::async(std::launch::async, [&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      const CspaceFigure fig = cspace_figure(*model.curve, model.mu, rows);
+      Renderer renderer(RendererOptions{fig.figure.width, fig.figure.height, 4});
+      const ImageRgba8 image = renderer.draw(fig.figure.scene);
+      write_png(dir / "cspace.png", image, PngOptions{.compression_level = 1, .fast_filter = true});
+      written.cspace = true;
+      written.gait_jumps = fig.jumps.size();
+      written.cspace_wall_s = seconds_since(t0);
+    });
+  if (figures.frames || figures.sheet) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ExportOptions options;
+    options.count = figures.count;
+    options.width = figures.width;
+    options.height = figures.height;
+    options.frame_files = figures.frames;
+    options.contact_sheet = figures.sheet;
+    written.exported = export_frames(model, rows, dir, options, progress);
+    written.export_wall_s = seconds_since(t0);
+  }
+  if (cspace.valid()) cspace.get();
+  return written;
+}
+
+RecordedRun read_run_record(const std::filesystem::path& dir) {
+  const std::filesystem::path scenario_file = dir / "scenario.yaml";
+  if (!std::filesystem::exists(scenario_file))
+    throw InputError(scenario_file.string() +
+                     ": missing (render reads the scenario a run records; run it again to "
+                     "record it)");
+  RecordedRun run;
+  run.scenario = sim::load_scenario(scenario_file.string());
+  const sim::Model& model = run.scenario.model;
+  const sim::TrajectoryTable table = sim::read_trajectory_csv(dir / "trajectory.csv");
+  if (table.fingers != static_cast<int>(model.fingers.size()))
+    throw InputError((dir / "trajectory.csv").string() + ": " + std::to_string(table.fingers) +
+                     " fingers, but scenario.yaml has " + std::to_string(model.fingers.size()));
+  if (table.rows.empty()) throw InputError((dir / "trajectory.csv").string() + ": no rows");
+  run.rows = trajectory_rows(table);
+  return run;
+}
+
+}  // namespace fingergait::render

@@ -1,0 +1,24 @@
+// The record of a run in its directory, as `fingergait run` writes it (and `plan`, and the
+// Python package's Run.write): DIR/trajectory.csv (trajectory.h), DIR/summary.json
+// (summary.h) and DIR/scenario.yaml, the resolved scenario under a one-line comment, from
+// which `fingergait run` reproduces trajectory.csv byte for byte and `render` reads the
+// model. The figures of a run are render/run_figures.h's.
+#pragma once
+
+#include <filesystem>
+
+#include "fingergait/sim/scenario.h"
+#include "fingergait/sim/simulator.h"
+
+namespace fingergait::sim {
+
+// Writes the three files into `dir` (which must exist), each atomically (core/io.h).
+// wall_s: the run's wall time, summary.json's wall_s. Throws InputError naming a file that
+// cannot be written.
+void write_run_record(const std::filesystem::path& dir, const Scenario& scenario,
+                      const RunResult& result, double wall_s);
+
+// scenario.yaml's text: the comment line and scenario_to_yaml(scenario).
+std::string scenario_record_yaml(const Scenario& scenario);
+
+}  // namespace fingergait::sim

@@ -1,0 +1,26 @@
+#include "fingergait/sim/run_record.h"
+
+#include <string>
+
+#include "fingergait/core/io.h"
+#include "fingergait/sim/summary.h"
+#include "fingergait/sim/trajectory.h"
+
+namespace fingergait::sim {
+
+std::string scenario_record_yaml(const Scenario& scenario) {
+  return "# The scenario of this run: `fingergait run` on this file reproduces "
+         "trajectory.csv byte for byte.\n" +
+         scenario_to_yaml(scenario);
+}
+
+void write_run_record(const std::filesystem::path& dir, const Scenario& scenario,
+                      const RunResult& result, double wall_s) {
+  write_file_atomic(
+      dir / "trajectory.csv",
+      trajectory_csv(result.trajectory, static_cast<int>(scenario.model.fingers.size())));
+  write_file_atomic(dir / "summary.json", summary_json(run_summary(scenario, result, wall_s)));
+  write_file_atomic(dir / "scenario.yaml", scenario_record_yaml(scenario));
+}
+
+}  // namespace fingergait::sim

@@ -1,0 +1,59 @@
+"""fg.plan: the plan and its statistics equal to `fingergait plan`'s plan.yaml and plan.json
+for the same task, from a file or a dict; Plan.run; NoPlan."""
+
+import json
+import math
+
+import pytest
+import yaml
+
+import fingergait as fg
+from conftest import DISK_TASK
+
+
+@pytest.fixture(scope="module")
+def disk_plan():
+    return fg.plan(DISK_TASK)
+
+
+def test_plan_equals_the_cli_plan(cli, tmp_path, disk_plan):
+    r = cli("plan", DISK_TASK, "--out", tmp_path / "p", "--no-run")
+    assert r.returncode == 0, r.stderr
+    assert disk_plan.scenario == (tmp_path / "p" / "plan.yaml").read_text()
+    expected = json.loads((tmp_path / "p" / "plan.json").read_text())
+    stats = dict(disk_plan.stats)
+    assert list(stats) == list(expected)
+    stats.pop("wall_s"), expected.pop("wall_s")
+    assert stats == expected
+    assert disk_plan.found and disk_plan.stats["gaits"] >= 2
+
+
+def test_plan_run_reaches_the_goal(disk_plan):
+    run = disk_plan.run()
+    assert isinstance(run, fg.Run) and run.failure is None
+    assert math.isclose(run.theta[-1], math.radians(90), abs_tol=1e-6)
+    assert run.epsilon[run.fc].min() > 0
+
+
+def test_plan_from_a_dict_is_the_same_plan(disk_plan):
+    task = yaml.safe_load(DISK_TASK.read_text())
+    p = fg.plan(task)
+    # The same search; only the header's task name differs.
+    assert p.scenario.split("\n", 1)[1] == disk_plan.scenario.split("\n", 1)[1]
+
+
+def test_no_plan_raises_no_plan():
+    task = yaml.safe_load(DISK_TASK.read_text())
+    task["goal"]["translation"] = [1, 0]
+    with pytest.raises(fg.NoPlan) as e:
+        fg.plan(task)
+    assert str(e.value) == e.value.stats["blocked_by"] and str(e.value)
+    assert e.value.stats["found"] is False
+    assert "phases:" in e.value.partial
+
+
+def test_plan_input_error():
+    task = yaml.safe_load(DISK_TASK.read_text())
+    task["mu"] = -1
+    with pytest.raises(fg.InputError, match="mu: must be > 0, got -1"):
+        fg.plan(task)

@@ -1,0 +1,194 @@
+"""fg.load_scenario, fg.scenario_from_yaml, fg.run and Run: the run's arrays equal to the
+trajectory.csv of `fingergait run` on the same scenario, its summary, events and directory
+equal to the CLI's, RunError with the partial run, Ctrl-C, and the loader's errors equal to
+the CLI's messages for every bad scenario of tests/bad."""
+
+import csv
+import io
+import json
+import math
+import os
+import pathlib
+import signal
+import threading
+
+import numpy as np
+import pytest
+
+import fingergait as fg
+from conftest import EXAMPLE, SOURCE_DIR
+
+
+def read_csv(text):
+    rows = list(csv.reader(io.StringIO(text)))
+    return rows[0], rows[1:]
+
+
+def test_run_arrays_equal_trajectory_csv(example_run, example_cli_dir):
+    run = example_run
+    text = (example_cli_dir / "trajectory.csv").read_text()
+    assert run.trajectory_csv() == text  # byte for byte
+    header, rows = read_csv(text)
+    col = {name: i for i, name in enumerate(header)}
+    n = run.q.shape[1]
+    T = len(rows)
+    assert n == 3 and T > 100
+    for name in ("t", "x", "y", "theta", "epsilon", "clearance", "residual"):
+        a = getattr(run, name)
+        assert a.shape == (T,) and a.dtype == np.float64
+        assert np.array_equal(a, np.array([float(r[col[name]]) for r in rows])), name
+    assert run.q.shape == (T, n, 3) and run.q.dtype == np.float64
+    for i in range(n):
+        for j in range(3):
+            expected = np.array([float(r[col[f"q{i + 1}_{j + 1}"]]) for r in rows])
+            assert np.array_equal(run.q[:, i, j], expected)
+    assert run.contact.shape == (T, n) and run.contact.dtype == np.bool_
+    assert run.u.shape == (T, n) and run.u.dtype == np.float64
+    for i in range(n):
+        touching = np.array([r[col[f"contact{i + 1}"]] == "1" for r in rows])
+        assert np.array_equal(run.contact[:, i], touching)
+        u = np.array([float(r[col[f"u{i + 1}"]]) if r[col[f"u{i + 1}"]] else math.nan
+                      for r in rows])
+        assert np.array_equal(run.u[:, i], u, equal_nan=True)
+        assert np.isnan(run.u[~touching, i]).all()
+    assert not run.contact.all()  # the gaits lift fingers
+    assert np.array_equal(run.fc, np.array([r[col["fc"]] == "1" for r in rows]))
+    assert run.modes == [r[col["modes"]] for r in rows]
+    assert np.array_equal(run.phase, np.array([int(r[col["phase"]]) for r in rows]))
+    assert list(run.kind) == [r[col["kind"]] for r in rows]
+    assert len(run) == T
+    for a in (run.t, run.q, run.u, run.contact, run.fc, run.phase):
+        assert a.flags["OWNDATA"]  # copies, not views into C++ memory
+
+
+def test_run_summary_and_events_equal_summary_json(example_run, example_cli_dir):
+    expected = json.loads((example_cli_dir / "summary.json").read_text())
+    summary = dict(example_run.summary)
+    assert list(summary) == list(expected)  # summary.json's keys, in order
+    assert summary["wall_s"] > 0
+    summary.pop("wall_s"), expected.pop("wall_s")
+    assert summary == expected
+    assert example_run.events == expected["events"]
+    assert example_run.failure is None
+    assert math.isclose(example_run.theta[-1], math.radians(120), abs_tol=1e-9)
+
+
+def test_run_write_equals_the_cli_run_directory(example_run, example_cli_dir, tmp_path):
+    out = tmp_path / "py"
+    example_run.write(out, frames=True, size=(160, 120))
+    names = sorted(p.relative_to(example_cli_dir).as_posix()
+                   for p in example_cli_dir.rglob("*") if p.is_file())
+    assert sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file()) == names
+    assert "frames/frame_0040.png" in names and "cspace.png" in names
+    for name in names:
+        if name == "summary.json":
+            continue  # wall_s differs
+        assert (out / name).read_bytes() == (example_cli_dir / name).read_bytes(), name
+    # No staging directory left beside it.
+    assert [p.name for p in tmp_path.iterdir()] == ["py"]
+
+
+def test_run_write_without_frames(example_run, tmp_path):
+    example_run.write(tmp_path / "r", frames=False)
+    assert sorted(p.name for p in (tmp_path / "r").iterdir()) == [
+        "scenario.yaml", "summary.json", "trajectory.csv"]
+    # scenario.yaml reproduces the run.
+    again = fg.load_scenario(tmp_path / "r" / "scenario.yaml")
+    assert again.yaml == example_run.scenario.yaml
+
+
+def test_render_equals_the_cli_render(cli, example_run, tmp_path):
+    py_dir, cli_dir = tmp_path / "py", tmp_path / "cli"
+    example_run.write(py_dir, frames=False)
+    example_run.write(cli_dir, frames=False)
+    fg.render(py_dir, size=(120, 90), frames=6)
+    r = cli("render", cli_dir, "--size", "120x90", "--frames", "6")
+    assert r.returncode == 0, r.stderr
+    names = sorted(p.relative_to(cli_dir).as_posix() for p in cli_dir.rglob("*.png"))
+    assert len(names) == 8  # six frames, the sheet and cspace.png
+    for name in names:
+        assert (py_dir / name).read_bytes() == (cli_dir / name).read_bytes(), name
+    fg.render(py_dir, size=(120, 90), frames=2, only=["sheet"])
+    assert (py_dir / "frames" / "frame_0006.png").exists()  # left alone
+
+
+def test_render_errors(tmp_path):
+    with pytest.raises(fg.InputError, match="is not a directory"):
+        fg.render(tmp_path / "missing")
+    with pytest.raises(fg.InputError, match="scenario.yaml: missing"):
+        fg.render(tmp_path)
+    with pytest.raises(fg.InputError, match="only: "):
+        fg.render(tmp_path, only=["movie"])
+
+
+def test_run_accepts_a_scenario_or_a_path():
+    sc = fg.load_scenario(SOURCE_DIR / "scenarios" / "circle_roll.yaml")
+    assert sc.fingers == 2 and sc.object == "circle:2" and sc.phases >= 1
+    a = fg.run(sc)
+    b = fg.run(str(SOURCE_DIR / "scenarios" / "circle_roll.yaml"))
+    c = fg.run(fg.scenario_from_yaml(sc.yaml, "again.yaml"))
+    assert a.trajectory_csv() == b.trajectory_csv() == c.trajectory_csv()
+
+
+def failing_scenario():
+    text = (SOURCE_DIR / "scenarios" / "circle_roll.yaml").read_text()
+    return text + "integrator: {max_steps: 5}\n"
+
+
+def test_run_error_carries_the_partial_run(cli, tmp_path):
+    path = tmp_path / "fails.yaml"
+    path.write_text(failing_scenario())
+    r = cli("run", path, "--out", tmp_path / "cli", "--no-frames")
+    assert r.returncode == 3
+    with pytest.raises(fg.RunError) as e:
+        fg.run(path)
+    err = e.value
+    assert str(err) == r.stderr.strip().removeprefix("fingergait: ")
+    assert err.kind == "solver" and err.phase == 0 and err.t > 0
+    assert "too much work" in err.cause
+    partial = err.run
+    assert isinstance(partial, fg.Run) and len(partial) == 6  # the start and 5 steps
+    assert partial.failure == {"kind": "solver", "t": err.t, "phase": 0, "cause": err.cause}
+    assert partial.trajectory_csv() == (tmp_path / "cli" / "trajectory.csv").read_text()
+    expected = json.loads((tmp_path / "cli" / "summary.json").read_text())
+    assert partial.summary["failure"] == expected["failure"]
+
+
+def test_ctrl_c_stops_a_run_with_keyboard_interrupt():
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            fg.run(EXAMPLE)  # takes over a second
+    finally:
+        timer.cancel()
+
+
+def bad_scenario_cases():
+    cases = []
+    for line in (SOURCE_DIR / "tests" / "bad" / "cases.txt").read_text().splitlines():
+        if not line.strip() or line.startswith("#"):
+            continue
+        name, args, fragment = (part.strip() for part in line.split("|", 2))
+        parts = args.split()
+        if parts[0] == "run" and parts[2:] == ["--out", "@OUT@", "--no-frames"]:
+            cases.append(pytest.param(parts[1].replace("@IN@/", ""), fragment, id=name))
+    return cases
+
+
+@pytest.mark.parametrize("file,fragment", bad_scenario_cases())
+def test_bad_scenarios_raise_input_error_with_the_cli_message(cli, tmp_path, file, fragment):
+    path = SOURCE_DIR / "tests" / "bad" / "inputs" / file
+    r = cli("run", path, "--out", tmp_path / "out", "--no-frames")
+    assert r.returncode == 2
+    with pytest.raises(fg.InputError) as e:
+        fg.run(fg.load_scenario(path))
+    message = str(e.value)
+    assert fragment in message
+    if not any(ord(c) < 0x20 for c in message):  # the CLI escapes control characters
+        assert message == r.stderr.strip().removeprefix("fingergait: ")
+
+
+def test_scenario_from_yaml_names_its_source():
+    with pytest.raises(fg.InputError, match=r"^mine.yaml line 1: \(document\): the file is empty"):
+        fg.scenario_from_yaml("", "mine.yaml")
