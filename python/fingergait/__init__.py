@@ -266,6 +266,11 @@ class Plan:
     """A plan found for a task: ``scenario``, the plan as scenario YAML text (plan.yaml, which
     ``fingergait run`` replays), and ``stats``, plan.json's dict."""
 
+    scenario: str
+    """The plan as scenario YAML text, plan.yaml's (its comment header included)."""
+    stats: Dict[str, Any]
+    """plan.json's dict: found, rotation, stages, rolls, gaits, min_epsilon, ..."""
+
     def __init__(self, scenario: str, stats: Dict[str, Any], source: str) -> None:
         self.scenario = scenario
         self.stats = stats

@@ -11,6 +11,7 @@ import os
 import pathlib
 import signal
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -154,14 +155,38 @@ def test_run_error_carries_the_partial_run(cli, tmp_path):
     assert partial.summary["failure"] == expected["failure"]
 
 
-def test_ctrl_c_stops_a_run_with_keyboard_interrupt():
-    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+def interrupted_after(seconds, call):
+    """Runs call() with SIGINT sent to the process after `seconds`; returns how long after
+    the signal call() raised KeyboardInterrupt."""
+    sent = []
+
+    def send():
+        sent.append(time.perf_counter())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Timer(seconds, send)
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            fg.run(EXAMPLE)  # takes over a second
+            call()
     finally:
         timer.cancel()
+    assert sent, "the call ended before the signal"
+    return time.perf_counter() - sent[0]
+
+
+def test_ctrl_c_stops_a_run_within_a_step():
+    # A roll held to steps of 1e-6 s: a million steps, some ten seconds uninterrupted.
+    text = (SOURCE_DIR / "scenarios" / "circle_roll.yaml").read_text()
+    slow = fg.scenario_from_yaml(text + "integrator: {max_step: 1e-6, max_steps: 100000000}\n",
+                                 "slow.yaml")
+    assert interrupted_after(0.2, lambda: fg.run(slow)) < 0.5
+
+
+def test_ctrl_c_stops_an_atlas():
+    # 64 million cells, about two seconds uninterrupted.
+    assert interrupted_after(
+        0.1, lambda: fg.atlas("ellipse:4,2.5", mu=0.3, fingers=3, res=400)) < 0.5
 
 
 def bad_scenario_cases():
@@ -171,14 +196,16 @@ def bad_scenario_cases():
             continue
         name, args, fragment = (part.strip() for part in line.split("|", 2))
         parts = args.split()
-        if parts[0] == "run" and parts[2:] == ["--out", "@OUT@", "--no-frames"]:
-            cases.append(pytest.param(parts[1].replace("@IN@/", ""), fragment, id=name))
+        if parts and parts[0] == "run" and parts[2:] == ["--out", "@OUT@", "--no-frames"]:
+            cases.append(pytest.param(parts[1], fragment, id=name))
     return cases
 
 
 @pytest.mark.parametrize("file,fragment", bad_scenario_cases())
 def test_bad_scenarios_raise_input_error_with_the_cli_message(cli, tmp_path, file, fragment):
-    path = SOURCE_DIR / "tests" / "bad" / "inputs" / file
+    inputs = str(SOURCE_DIR / "tests" / "bad" / "inputs")
+    path = file.replace("@IN@", inputs)
+    fragment = fragment.replace("@IN@", inputs)
     r = cli("run", path, "--out", tmp_path / "out", "--no-frames")
     assert r.returncode == 2
     with pytest.raises(fg.InputError) as e:
