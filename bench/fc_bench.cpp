@@ -183,6 +183,38 @@ BENCHMARK(BM_FcGraspId)
     ->Arg(48)
     ->Unit(benchmark::kMillisecond);
 
+// One whole `fingergait fc` query, the C++ side of the Python fg.fc call
+// (bench/python_fc_bench.py): the SPEC parsed, the contacts checked, the grasp map, the
+// verdict, FCGRASPID's modes and ε, on the README's grasp of the ellipse (4, 2.5), μ = 0.3,
+// u = (0, 3.14159, 1.5) (force-closure, one mode {1,2}).
+void BM_FcQuery(benchmark::State& state) {
+  const std::vector<double> u{0.0, 3.14159, 1.5};
+  for (auto _ : state) {
+    const std::shared_ptr<const Curve> curve = parse_object_spec("ellipse:4,2.5");
+    check_contacts(u, "contacts");
+    const std::vector<Wrench> w = grasp_map(*curve, u, kMu);
+    const bool fc = force_closure(w);
+    const std::vector<ContactMask> modes = fc ? fc_grasp_id(w) : std::vector<ContactMask>{};
+    std::vector<std::vector<int>> lists;
+    for (const ContactMask m : modes) lists.push_back(contacts_of(m));
+    const double eps = epsilon_l1(w, curve->max_radius());
+    benchmark::DoNotOptimize(lists.data());
+    benchmark::DoNotOptimize(eps);
+  }
+}
+
+BENCHMARK(BM_FcQuery)->Unit(benchmark::kMicrosecond);
+
+// The force-closure verdict alone of the six unit wrenches ±e_i (the C++ side of
+// fg.fc_wrenches on the same (6, 3) array).
+void BM_FcWrenchesQuery(benchmark::State& state) {
+  const std::vector<Wrench> w{Wrench(1, 0, 0),  Wrench(0, 1, 0),  Wrench(0, 0, 1),
+                              Wrench(-1, 0, 0), Wrench(0, -1, 0), Wrench(0, 0, -1)};
+  for (auto _ : state) benchmark::DoNotOptimize(force_closure(w));
+}
+
+BENCHMARK(BM_FcWrenchesQuery)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace fingergait
 
