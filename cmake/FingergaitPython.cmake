@@ -10,7 +10,7 @@
 set(FINGERGAIT_PYTHON_AVAILABLE OFF)
 if(NOT FINGERGAIT_SANITIZE AND NOT FINGERGAIT_FUZZ)
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python3_EXECUTABLE /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the package is built for")
   endif()
   find_package(Python3 COMPONENTS Interpreter Development.Module)
   if(Python3_FOUND)

@@ -47,4 +47,15 @@ cmake --build "$consumer" -j"$(nproc)" >/dev/null
 "$consumer/fingergait_consumer" scenarios/circle_roll.yaml "$consumer/out"
 "$prefix/bin/fingergait" fc --object ellipse:4,2.5 --mu 0.3 --contacts 0,3.14159,1.5 --json \
   >/dev/null
+# The Python package, when the build has it: imported from the prefix alone, and working.
+site=$(sed -n 's/^FINGERGAIT_PYTHON_INSTALL_DIR:[A-Z]*=//p' "$build/CMakeCache.txt")
+python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+if [[ -n $site && $(sed -n 's/^FINGERGAIT_BUILD_PYTHON:BOOL=//p' "$build/CMakeCache.txt") == ON ]]; then
+  (cd "$work" && PYTHONPATH="$prefix/$site" PYTHONDONTWRITEBYTECODE=1 "$python" -c '
+import sys, fingergait as fg
+assert fg.__file__.startswith(sys.argv[1]), fg.__file__
+assert fg.fc("ellipse:4,2.5", mu=0.3, contacts=[0.0, 3.14159, 1.5]).modes == [(1, 2)]
+' "$prefix/")
+  echo "check_package: the Python package installed in $prefix/$site imports and runs"
+fi
 echo "check_package: the package installed in $prefix builds and runs tests/consumer"

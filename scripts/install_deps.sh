@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package fingergait builds, tests, fuzzes and benchmarks with
 # (ffmpeg for --video and its test; clang and its runtime for the libFuzzer targets;
-# clang-format for the formatting check).
+# clang-format for the formatting check; pybind11, numpy and pytest for the Python package
+# and its tests, PyYAML and matplotlib for its tests and examples, setuptools, pip and venv
+# for `pip install --no-build-isolation .`).
 # Idempotent: when everything is present it only checks, in well under a second.
 set -euo pipefail
 
@@ -13,6 +15,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev libglpk-dev
   libompl-dev ccache
   ffmpeg clang libclang-rt-14-dev clang-format
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml python3-matplotlib
+  python3-setuptools python3-pip python3-venv
 )
 
 missing=()

@@ -1,12 +1,23 @@
 #!/usr/bin/env bash
-# Quick start: install what is missing, build fingergait, and run the main job — the 120°
-# rotation of the ellipse (4 cos u, 2.5 sin u) by three 3R fingers of the paper's section
-# 7.3 into out/ellipse_rotate_120 — and the force-closure atlas of Fig. 2 into out/fig2.
+# Quick start: install what is missing, build fingergait and its Python package, install the
+# package for the system interpreter (under /usr/local, where `cmake --install` puts it:
+# /usr/local/lib/python3.X/dist-packages is on Debian's python3 path), and run the main job —
+# the 120° rotation of the ellipse (4 cos u, 2.5 sin u) by three 3R fingers of the paper's
+# section 7.3 into out/ellipse_rotate_120 — and the force-closure atlas of Fig. 2 into out/fig2.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DFINGERGAIT_BUILD_TESTS=OFF \
       -DFINGERGAIT_BUILD_BENCH=OFF >/dev/null
-cmake --build build --target fingergait -j"$(nproc)"
+cmake --build build --target fingergait fingergait_python -j"$(nproc)"
+
+# The Python package (the component "python" alone; needs root for /usr/local).
+as_root=()
+[ "$(id -u)" -eq 0 ] || as_root=(sudo)
+"${as_root[@]}" cmake --install build --component python >/dev/null
+python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' build/CMakeCache.txt)
+(cd / && "$python" -c 'import fingergait as fg; print("quickstart: import fingergait works for",
+                       __import__("sys").executable, "from", fg.__file__)')
+
 build/cli/fingergait run scenarios/ellipse_rotate_120.yaml --out out/ellipse_rotate_120
 build/cli/fingergait atlas --object ellipse:4,2.5 --mu 0.3 --fingers 2 --res 512 --out out/fig2
