@@ -57,3 +57,9 @@ def test_plan_input_error():
     task["mu"] = -1
     with pytest.raises(fg.InputError, match="mu: must be > 0, got -1"):
         fg.plan(task)
+
+
+def test_ctrl_c_stops_a_search():
+    from test_run import interrupted_after
+    task = DISK_TASK.with_name("ellipse_rotate_120.yaml")  # about 1.5 s uninterrupted
+    assert interrupted_after(0.2, lambda: fg.plan(task)) < 0.5

@@ -219,3 +219,17 @@ def test_bad_scenarios_raise_input_error_with_the_cli_message(cli, tmp_path, fil
 def test_scenario_from_yaml_names_its_source():
     with pytest.raises(fg.InputError, match=r"^mine.yaml line 1: \(document\): the file is empty"):
         fg.scenario_from_yaml("", "mine.yaml")
+
+
+def test_run_write_refuses_a_file_for_its_directory(example_run, tmp_path):
+    (tmp_path / "f").write_text("x")
+    with pytest.raises(fg.InputError, match="exists and is not a directory"):
+        example_run.write(tmp_path / "f", frames=False)
+    assert (tmp_path / "f").read_text() == "x"
+
+
+def test_run_arrays_are_copies(example_run):
+    run = fg.Run(example_run._handle)
+    run.t[:] = 0.0
+    run.q[:] = 0.0
+    assert example_run.t[-1] > 10 and example_run.q.any()
