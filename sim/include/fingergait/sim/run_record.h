@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
