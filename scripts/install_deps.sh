@@ -2,7 +2,7 @@
 # Installs every Debian 12 package fingergait builds, tests, fuzzes and benchmarks with
 # (ffmpeg for --video and its test; clang and its runtime for the libFuzzer targets;
 # clang-format for the formatting check; pybind11, numpy and pytest for the Python package
-# and its tests, PyYAML and matplotlib for its tests and examples, setuptools, pip and venv
+# and its tests, PyYAML, matplotlib and mypy (its type stubs) for its tests and examples, setuptools, pip and venv
 # for `pip install --no-build-isolation .`).
 # Idempotent: when everything is present it only checks, in well under a second.
 set -euo pipefail
@@ -16,7 +16,7 @@ packages=(
   libompl-dev ccache
   ffmpeg clang libclang-rt-14-dev clang-format
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml python3-matplotlib
-  python3-setuptools python3-pip python3-venv
+  python3-setuptools python3-pip python3-venv mypy
 )
 
 missing=()

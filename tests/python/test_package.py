@@ -71,3 +71,47 @@ def test_internal_errors_are_python_exceptions():
     import pytest
     with pytest.raises(TypeError):
         fg._core.fc(1, 0.3, [0.0, 1.0])
+
+
+GOOD = '''
+import numpy as np
+import fingergait as fg
+
+r = fg.fc("ellipse:4,2.5", mu=0.3, contacts=[0.0, 3.14159, 1.5])
+ok: bool = r.force_closure
+modes: list = r.modes
+a: np.ndarray = fg.atlas("ellipse:4,2.5", mu=0.3, fingers=2, res=64, slice=None)
+b: bool = fg.fc_wrenches(np.zeros((3, 3)))
+run = fg.run(fg.load_scenario("s.yaml"))
+t: np.ndarray = run.t
+run.write("out", frames=False, size=(10, 10))
+fg.render("out", size=(1, 2), frames=3, only=["sheet"])
+p = fg.plan({"goal": {"rotation_deg": 90}})
+text: str = p.scenario
+try:
+    p.run()
+except fg.RunError as e:
+    kind: str = e.kind
+    partial: fg.Run = e.run
+'''
+BAD = '''
+import fingergait as fg
+fg.fc("circle:1", mu="0.3", contacts=[0.0, 1.0])
+fg.atlas("circle:1", 0.3, fingers=2, res=64, slices=1.0)
+x: str = fg.run("s.yaml").t
+'''
+
+
+def test_stubs_type_check(tmp_path):
+    # mypy (Debian's) against the stubs: the good calls pass, each bad one is an error.
+    import subprocess
+    import sys
+    (tmp_path / "good.py").write_text(GOOD)
+    (tmp_path / "bad.py").write_text(BAD)
+    r = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental", "--cache-dir",
+                        str(tmp_path / "cache"), "good.py", "bad.py"], cwd=tmp_path,
+                       capture_output=True, text=True, check=False,
+                       env={"MYPYPATH": str(STUB.parents[1]), "PATH": "/usr/bin:/bin"})
+    errors = [line for line in r.stdout.splitlines() if ": error:" in line]
+    assert all(line.startswith("bad.py:") for line in errors), r.stdout
+    assert sorted({line.split(":")[1] for line in errors}) == ["3", "4", "5"], r.stdout
