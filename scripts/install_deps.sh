@@ -2,8 +2,8 @@
 # Installs every Debian 12 package fingergait builds, tests, fuzzes and benchmarks with
 # (ffmpeg for --video and its test; clang and its runtime for the libFuzzer targets;
 # clang-format for the formatting check; pybind11, numpy and pytest for the Python package
-# and its tests, PyYAML, matplotlib and mypy (its type stubs) for its tests and examples, setuptools, pip and venv
-# for `pip install --no-build-isolation .`).
+# and its tests; PyYAML, matplotlib and mypy for those tests, the examples and the type
+# stubs; setuptools, pip and venv for `pip install --no-build-isolation .`).
 # Idempotent: when everything is present it only checks, in well under a second.
 set -euo pipefail
 
