@@ -18,6 +18,13 @@ as_root=()
 python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' build/CMakeCache.txt)
 (cd / && "$python" -c 'import fingergait as fg; print("quickstart: import fingergait works for",
                        __import__("sys").executable, "from", fg.__file__)')
+# A python3 earlier on PATH (pyenv's, say) is another interpreter, with its own site directory.
+on_path=$(command -v python3 || true)
+if [[ -n $on_path && $(realpath "$on_path") != $(realpath "$python") ]] &&
+   ! (cd / && python3 -c 'import fingergait' 2>/dev/null); then
+  echo "quickstart: note: python3 on PATH is $on_path, not $python, and does not see the" \
+       "package; use $python (or build for it: cmake -DPython3_EXECUTABLE=...)" >&2
+fi
 
 build/cli/fingergait run scenarios/ellipse_rotate_120.yaml --out out/ellipse_rotate_120
 build/cli/fingergait atlas --object ellipse:4,2.5 --mu 0.3 --fingers 2 --res 512 --out out/fig2
