@@ -12,23 +12,9 @@
 namespace {
 
 // Prints "fingergait: MESSAGE" as one line: a newline or other control character that the
-// message quotes from the input is written as \n or \xHH.
+// message quotes from the input is written as \n or \xHH (core/error.h: one_line).
 void print_error(const char* message) {
-  std::string line = "fingergait: ";
-  for (const char* p = message; *p; ++p) {
-    const unsigned char c = static_cast<unsigned char>(*p);
-    if (c == '\n') {
-      line += "\\n";
-    } else if (c < 0x20 || c == 0x7f) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      line += hex;
-    } else {
-      line += *p;
-    }
-  }
-  line += '\n';
-  std::fputs(line.c_str(), stderr);
+  std::fputs(("fingergait: " + fingergait::one_line(message) + "\n").c_str(), stderr);
 }
 
 }  // namespace

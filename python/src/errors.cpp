@@ -1,6 +1,7 @@
 // C++ exceptions to Python's at the module boundary: bad input (fingergait::InputError, and
 // the PNG writer's PngError, which the CLI reports the same way) becomes
-// fingergait.InputError, a ValueError carrying the CLI's one-line message; anything else
+// fingergait.InputError, a ValueError carrying the CLI's one-line message (core/error.h:
+// one_line, control characters escaped as the CLI prints them); anything else
 // that a C++ call throws becomes a RuntimeError "internal error: …", as the CLI's exit 1.
 // pybind11's own translations (std::bad_alloc to MemoryError, error_already_set passing a
 // Python exception through) come first.
@@ -21,7 +22,7 @@ namespace {
 // ValueError subclass with a docstring; looked up when raised.
 void raise_input_error(const char* what) {
   const py::object cls = py::module_::import("fingergait.errors").attr("InputError");
-  PyErr_SetString(cls.ptr(), what);
+  PyErr_SetString(cls.ptr(), one_line(what).c_str());
 }
 
 }  // namespace

@@ -212,8 +212,8 @@ def test_bad_scenarios_raise_input_error_with_the_cli_message(cli, tmp_path, fil
         fg.run(fg.load_scenario(path))
     message = str(e.value)
     assert fragment in message
-    if not any(ord(c) < 0x20 for c in message):  # the CLI escapes control characters
-        assert message == r.stderr.strip().removeprefix("fingergait: ")
+    assert message == r.stderr.rstrip("\n").removeprefix("fingergait: ")
+    assert "\n" not in message
 
 
 def test_scenario_from_yaml_names_its_source():

@@ -8,6 +8,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace fingergait {
 
@@ -15,5 +16,10 @@ class InputError : public std::runtime_error {
  public:
   explicit InputError(const std::string& what) : std::runtime_error(what) {}
 };
+
+// A message made one line, as the CLI prints it and the Python package's InputError carries
+// it: a newline that the message quotes from the input becomes \n, any other control
+// character (below 0x20, and 0x7f) \xHH.
+std::string one_line(std::string_view message);
 
 }  // namespace fingergait
