@@ -82,7 +82,7 @@ def test_atlas_releases_the_gil():
     t.start()
     time.sleep(0.02)  # the thread is running
     start = time.perf_counter()
-    fg.atlas("ellipse:4,2.5", mu=0.3, fingers=3, res=160)
+    fg.atlas("ellipse:4,2.5", mu=0.3, fingers=3, res=256)  # 16.8 M cells, ~0.2 s
     wall = time.perf_counter() - start
     done.set()
     t.join()
