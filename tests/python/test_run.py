@@ -8,7 +8,6 @@ import io
 import json
 import math
 import os
-import pathlib
 import signal
 import threading
 import time
@@ -17,7 +16,7 @@ import numpy as np
 import pytest
 
 import fingergait as fg
-from conftest import EXAMPLE, SOURCE_DIR
+from conftest import SOURCE_DIR
 
 
 def read_csv(text):
