@@ -8,13 +8,14 @@
 
 #include "commands.h"
 #include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
 
 namespace {
 
 // Prints "fingergait: MESSAGE" as one line: a newline or other control character that the
-// message quotes from the input is written as \n or \xHH (core/error.h: one_line).
+// message quotes from the input is written as \xNN (core/io.h: escape_control).
 void print_error(const char* message) {
-  std::fputs(("fingergait: " + fingergait::one_line(message) + "\n").c_str(), stderr);
+  std::fputs(("fingergait: " + fingergait::escape_control(message) + "\n").c_str(), stderr);
 }
 
 }  // namespace

@@ -28,7 +28,6 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/output_dir.h"
-#include "fingergait/render/atlas_figure.h"
 #include "fingergait/render/frames.h"
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"

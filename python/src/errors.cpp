@@ -1,7 +1,7 @@
 // C++ exceptions to Python's at the module boundary: bad input (fingergait::InputError, and
 // the PNG writer's PngError, which the CLI reports the same way) becomes
-// fingergait.InputError, a ValueError carrying the CLI's one-line message (core/error.h:
-// one_line, control characters escaped as the CLI prints them); anything else
+// fingergait.InputError, a ValueError carrying the CLI's one-line message (control bytes
+// escaped as the CLI prints them, core/io.h: escape_control); anything else
 // that a C++ call throws becomes a RuntimeError "internal error: …", as the CLI's exit 1.
 // pybind11's own translations (std::bad_alloc to MemoryError, error_already_set passing a
 // Python exception through) come first.
@@ -10,6 +10,7 @@
 
 #include "bindings.h"
 #include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
 #include "fingergait/render/png_writer.h"
 
 namespace fingergait::python {
@@ -22,7 +23,7 @@ namespace {
 // ValueError subclass with a docstring; looked up when raised.
 void raise_input_error(const char* what) {
   const py::object cls = py::module_::import("fingergait.errors").attr("InputError");
-  PyErr_SetString(cls.ptr(), one_line(what).c_str());
+  PyErr_SetString(cls.ptr(), escape_control(what).c_str());
 }
 
 }  // namespace

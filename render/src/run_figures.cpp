@@ -4,8 +4,9 @@
 #include <future>
 #include <string>
 
+#include "fingergait/core/atlas.h"
 #include "fingergait/core/error.h"
-#include "fingergait/render/atlas_figure.h"
+#include "fingergait/render/cspace_figure.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
 #include "fingergait/sim/compare.h"
@@ -30,7 +31,12 @@ RunFiguresWritten write_run_figures(const sim::Model& model,
   if (figures.cspace && model.fingers.size() == 3 && !rows.empty())
     cspace = std::async(std::launch::async, [&] {
       const auto t0 = std::chrono::steady_clock::now();
-      const CspaceFigure fig = cspace_figure(*model.curve, model.mu, rows);
+      // Over the atlas of the model's curve and μ at kCspaceAtlasRes (cspace_figure.h).
+      AtlasRequest request;
+      request.fingers = 3;
+      request.res = kCspaceAtlasRes;
+      const Atlas atlas = compute_atlas(*model.curve, model.mu, request);
+      const CspaceFigure fig = cspace_figure(*model.curve, model.mu, atlas, rows);
       Renderer renderer(RendererOptions{fig.figure.width, fig.figure.height, 4});
       const ImageRgba8 image = renderer.draw(fig.figure.scene);
       write_png(dir / "cspace.png", image, PngOptions{.compression_level = 1, .fast_filter = true});

@@ -61,5 +61,5 @@ def test_plan_input_error():
 
 def test_ctrl_c_stops_a_search():
     from test_run import interrupted_after
-    task = DISK_TASK.with_name("ellipse_rotate_120.yaml")  # about 1.5 s uninterrupted
+    task = DISK_TASK.with_name("ellipse_rotate_360.yaml")  # some 7 s uninterrupted
     assert interrupted_after(0.2, lambda: fg.plan(task)) < 0.5

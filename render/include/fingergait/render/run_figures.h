@@ -1,8 +1,8 @@
 // The figures of a run directory, as `fingergait run` and `fingergait render` draw them (and
 // the Python package's Run.write and render): DIR/frames/frame_0001.png …, DIR/contact_sheet.png
 // (frames.h: export_frames) and, for a hand of exactly three fingers, DIR/cspace.png (Fig. 7,
-// atlas_figure.h: cspace_figure), the last drawn on a thread of its own while the frames are
-// exported. Every PNG is written atomically at zlib level 1 with the fast filter.
+// cspace_figure.h, over the atlas at kCspaceAtlasRes), the last drawn on a thread of its own while
+// the frames are exported. Every PNG is written atomically at zlib level 1 with the fast filter.
 #pragma once
 
 #include <cstddef>
