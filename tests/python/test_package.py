@@ -108,10 +108,15 @@ def test_stubs_type_check(tmp_path):
     import sys
     (tmp_path / "good.py").write_text(GOOD)
     (tmp_path / "bad.py").write_text(BAD)
+    # An installed package (site-packages, with py.typed) mypy finds itself; the build
+    # tree's it finds through MYPYPATH, which must not name a site directory.
+    env = {"PATH": "/usr/bin:/bin"}
+    if STUB.parents[1].name not in ("site-packages", "dist-packages"):
+        env["MYPYPATH"] = str(STUB.parents[1])
     r = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental", "--cache-dir",
                         str(tmp_path / "cache"), "good.py", "bad.py"], cwd=tmp_path,
-                       capture_output=True, text=True, check=False,
-                       env={"MYPYPATH": str(STUB.parents[1]), "PATH": "/usr/bin:/bin"})
+                       capture_output=True, text=True, check=False, env=env)
+    assert r.returncode == 1, r.stdout + r.stderr  # 1: errors found (2 would be a crash)
     errors = [line for line in r.stdout.splitlines() if ": error:" in line]
     assert all(line.startswith("bad.py:") for line in errors), r.stdout
     assert sorted({line.split(":")[1] for line in errors}) == ["3", "4", "5"], r.stdout
