@@ -28,5 +28,5 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
 # The libFuzzer targets, briefly: every seed once, then 10 s each (tests/fuzz/README.md).
 scripts/fuzz.sh 10
-echo "test.sh: all tests passed (Release -O2 -Werror, the installed package, -O0 determinism," \
-     "ASan/UBSan, fuzzing)"
+echo "test.sh: all tests passed (Release -O2 -Werror with the Python suite, the installed package," \
+     "-O0 determinism, ASan/UBSan, fuzzing)"

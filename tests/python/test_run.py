@@ -232,3 +232,21 @@ def test_run_arrays_are_copies(example_run):
     run.t[:] = 0.0
     run.q[:] = 0.0
     assert example_run.t[-1] > 10 and example_run.q.any()
+
+
+def test_runs_in_two_threads_at_once_give_the_same_rows():
+    # The GIL is released during a run: two Python threads simulate at the same time, and
+    # each gets the run a single thread gets.
+    sc = fg.load_scenario(SOURCE_DIR / "scenarios" / "circle_roll.yaml")
+    alone = fg.run(sc).trajectory_csv()
+    results = [None, None]
+
+    def work(i):
+        results[i] = fg.run(sc).trajectory_csv()
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results == [alone, alone]
