@@ -44,12 +44,13 @@ def test_plan_from_a_dict_is_the_same_plan(disk_plan):
 
 def test_no_plan_raises_no_plan():
     task = yaml.safe_load(DISK_TASK.read_text())
-    task["goal"]["translation"] = [1, 0]
+    task["mu"] = 0.05  # the initial grasp does not hold
     with pytest.raises(fg.NoPlan) as e:
         fg.plan(task)
     assert str(e.value) == e.value.stats["blocked_by"] and str(e.value)
     assert e.value.stats["found"] is False
     assert "phases:" in e.value.partial
+    assert "is not force-closure with mu = 0.05" in str(e.value)
 
 
 def test_plan_input_error():
