@@ -183,6 +183,7 @@ class Search {
       target_ = targets[k];
       const long left = task_.planner.budget - rows_;
       const long limit = rows_ + (k + 1 == targets.size() ? left : std::max(1L, left / 2));
+      limit_ = limit;
       best_plan = search(limit, furthest, blocked);
     }
 
@@ -452,13 +453,23 @@ class Search {
     return homes;
   }
 
-  // Simulates `phases` from `from`, numbered from `first_index`.
+  // Simulates `phases` from `from`, numbered from `first_index`. The simulation itself stops
+  // (an interrupted phase) when the caller stops the search or its rows would take the
+  // search past its limit: one roll that crawls near a singularity in tiny steps cannot
+  // outrun the budget or SIGINT.
   Simulated simulate(const State& from, const std::vector<Phase>& phases, int first_index) {
     Simulated out{from, {}, std::nullopt};
+    sim::RunControl within;
+    within.stop = [&]() -> std::optional<std::string> {
+      if (check_stop()) return stop_cause_;
+      if (rows_ + static_cast<long>(out.trajectory.rows.size()) >= limit_)
+        return "the search's budget";
+      return std::nullopt;
+    };
     for (std::size_t k = 0; k < phases.size() && !out.failure; ++k) {
       ++expansions_;
-      out.failure =
-          runner_.run(phases[k], first_index + static_cast<int>(k), out.state, out.trajectory);
+      out.failure = runner_.run(phases[k], first_index + static_cast<int>(k), out.state,
+                                out.trajectory, within);
     }
     rows_ += static_cast<long>(out.trajectory.rows.size());
     return out;
@@ -1012,6 +1023,7 @@ class Search {
   std::vector<Root> roots_;
   double target_ = 0.0;
   long rows_ = 0;
+  long limit_ = 0;  // the rows the search at the current target may reach
   long horizon_steps_ = 0;
   long expansions_ = 0;
   double best_rotation_ = 0.0;
