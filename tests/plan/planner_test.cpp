@@ -140,15 +140,21 @@ TEST(Planner, AQuarterTurnOfASuperellipseWithLittleAndMuchFriction) {
   }
 }
 
-// A convex shape from a points file (an egg), mu = 0.5, the initial grasp chosen.
+// A convex shape from a points file (an egg), the initial grasp chosen, at mu = 0.5 (the
+// task's) and at the two ends of the range of friction, 0.2 and 1.
 TEST(Planner, AShapeFromAPointsFileWithTheInitialGraspChosen) {
-  const sim::Task task = sim::load_task(task_file("egg_points_120.yaml"));
-  ASSERT_FALSE(task.initial_given);
-  const PlanResult r = plan(task);
-  ASSERT_TRUE(r.found) << r.stats.blocked_by;
-  sim::Task replay = task;
-  replay.scenario.initial = r.scenario.initial;
-  expect_sound(replay, r);
+  const sim::Task base = sim::load_task(task_file("egg_points_120.yaml"));
+  ASSERT_FALSE(base.initial_given);
+  for (const double mu : {0.5, 0.2, 1.0}) {
+    SCOPED_TRACE(mu);
+    sim::Task task = base;
+    task.scenario.model.mu = mu;
+    const PlanResult r = plan(task);
+    ASSERT_TRUE(r.found) << r.stats.blocked_by;
+    sim::Task replay = task;
+    replay.scenario.initial = r.scenario.initial;
+    expect_sound(replay, r);
+  }
 }
 
 // The disk with three fingers a full turn, and a quarter turn with mu = 1.
