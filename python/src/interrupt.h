@@ -1,5 +1,5 @@
 // Ctrl-C during a long call. The call runs with the GIL released; the library's stop hooks
-// (sim::RunControl::stop before every step, plan::PlanControl::stop between simulations,
+// (sim::RunControl::stop before every step, plan::PlanControl::stop between and within simulations,
 // the atlas's progress callback) call SignalPoll::poll, which at most every 20 ms
 // re-acquires the GIL and runs PyErr_CheckSignals: Python's own SIGINT handler then raises
 // KeyboardInterrupt (or whatever handler the program installed raises), which the poll

@@ -111,8 +111,9 @@ struct PlanResult {
   PlanStats stats;
 };
 
-// What a caller can do to a search from outside: `stop` is asked between simulations (a
-// cause ends the search: the result is then not found, stats.blocked_by the cause), and
+// What a caller can do to a search from outside: `stop` is asked between simulations and
+// before every step of one (a cause ends the search: the result is then not found,
+// stats.blocked_by the cause), and
 // `progress` is told the rotation reached so far and the rows simulated.
 struct PlanControl {
   std::function<std::optional<std::string>()> stop;
