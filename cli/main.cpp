@@ -1,24 +1,12 @@
 // The fingergait command-line program. Bad input of any kind ends with one line on
-// standard error and exit code 2.
+// standard error and exit code 2; a bug with "internal error" and exit code 1 (errors.h).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
-#include <exception>
 #include <string>
 
 #include "commands.h"
-#include "fingergait/core/error.h"
-#include "fingergait/core/io.h"
-
-namespace {
-
-// Prints "fingergait: MESSAGE" as one line: a newline or other control character that the
-// message quotes from the input is written as \xNN (core/io.h: escape_control).
-void print_error(const char* message) {
-  std::fputs(("fingergait: " + fingergait::escape_control(message) + "\n").c_str(), stderr);
-}
-
-}  // namespace
+#include "errors.h"
 
 int main(int argc, char** argv) {
   namespace cli = fingergait::cli;
@@ -39,8 +27,7 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      print_error(
-          ("unknown command '" + std::string(argv[1]) + "' (commands: " + names + ")").c_str());
+      cli::print_error("unknown command '" + std::string(argv[1]) + "' (commands: " + names + ")");
       return 2;
     }
   }
@@ -53,18 +40,12 @@ int main(int argc, char** argv) {
     std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
     return 0;
   } catch (const CLI::ParseError& e) {
-    print_error(e.what());
+    cli::print_error(e.what());
     return 2;
   }
-  try {
+  return cli::report_errors([&] {
     for (const cli::Command& run : commands)
       if (const int rc = run(); rc >= 0) return rc;
-  } catch (const fingergait::InputError& e) {
-    print_error(e.what());
     return 2;
-  } catch (const std::exception& e) {
-    print_error((std::string("internal error: ") + e.what()).c_str());
-    return 1;
-  }
-  return 2;
+  });
 }

@@ -58,6 +58,9 @@ function(fingergait_add_library name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(fingergait_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   fingergait_target_defaults(fingergait_${name})
+  # __FILE__ relative to the source tree: FINGERGAIT_DEMAND's messages name
+  # sim/src/simulator.cpp, not the directory the library was built in.
+  target_compile_options(fingergait_${name} PRIVATE -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
   install(TARGETS fingergait_${name} EXPORT fingergaitTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -12,6 +12,7 @@ fingergait_add_library(core
     src/fc_surface.cpp
     src/grasp_modes.cpp
     src/atlas.cpp
+    src/error.cpp
     src/io.cpp
     src/wrench_io.cpp
   DEPS Eigen3::Eigen

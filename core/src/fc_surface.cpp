@@ -1,7 +1,6 @@
 #include "fingergait/core/fc_surface.h"
 
-#include <cassert>
-
+#include "fingergait/core/error.h"
 #include "fingergait/core/wrench.h"
 
 namespace fingergait {
@@ -54,8 +53,7 @@ double base_equation(BaseEquation e, const Curve& curve, double mu, double u_i, 
     default:
       break;
   }
-  assert(false);
-  return 0.0;
+  FINGERGAIT_UNREACHABLE("a base equation of section 4");
 }
 
 std::vector<FcSurface> fc_surfaces(int n) {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <bit>
-#include <cassert>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/force_closure.h"
 
 namespace fingergait {
@@ -26,7 +26,7 @@ std::vector<int> contacts_of(ContactMask mask) {
 
 std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map) {
   const int n = static_cast<int>(grasp_map.size() / 2);
-  assert(n >= 2 && n <= kMaxContacts && grasp_map.size() % 2 == 0);
+  FINGERGAIT_ASSERT(n >= 2 && n <= kMaxContacts && grasp_map.size() % 2 == 0);
   std::vector<ContactMask> modes;
   if (!force_closure(grasp_map)) return modes;
   // FCGRASPID (lines 4–13) by increasing size k, level by level. Force closure is kept by

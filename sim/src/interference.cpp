@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
 
@@ -321,9 +322,8 @@ InterferenceChecker::InterferenceChecker(const Model& model, InterferenceSetting
       for (int p = s; p <= e; ++p) ids.push_back(idx[p % m]);
       add_piece(ids, boundary);
     }
-    if (boundary && static_cast<int>(caps_.size()) != static_cast<int>(runs.size())) {
-      throw std::logic_error("InterferenceChecker: a boundary edge is not in a cap");
-    }
+    // Every boundary edge is in a cap.
+    FINGERGAIT_DEMAND(!boundary || caps_.size() == runs.size());
     idx = std::move(inner);
     boundary = false;
   }

@@ -185,7 +185,7 @@ class Runner {
     try {
       ode.emplace(rhs, t0, y0, model_.integrator, t_end);
       ode->set_roots(roots, g);
-    } catch (const std::exception& e) {
+    } catch (const CvodeError& e) {
       throw RunError(t0, phase_, FailureKind::solver, std::string("CVODE: ") + e.what());
     }
     const double clearance0 = clearance_now();
@@ -217,7 +217,7 @@ class Runner {
         account();
         throw RunError(state_.t, phase_, e.kind(),
                        std::string(e.what()) + " (rates at t = " + format_double(e.t()) + ")");
-      } catch (const std::exception& e) {
+      } catch (const CvodeError& e) {
         account();
         throw RunError(state_.t, phase_, FailureKind::solver, std::string("CVODE: ") + e.what());
       }
@@ -420,6 +420,17 @@ PhaseRunner::PhaseRunner(const Model& model) : model_(model), checker_(model) {}
 
 std::optional<RunError> PhaseRunner::run(const Phase& phase, int index, State& state,
                                          Trajectory& trajectory, const RunControl& control) const {
+  // The state is one of this model's: a finite pose, and a finite posture and contact per
+  // finger.
+  FINGERGAIT_DEMAND(state.q.size() == model_.fingers.size() &&
+                    state.contacts.size() == model_.fingers.size());
+  FINGERGAIT_DEMAND(std::isfinite(state.t) && state.X_WO.p.allFinite() &&
+                    std::isfinite(state.X_WO.theta));
+  for (std::size_t i = 0; i < state.q.size(); ++i) {
+    FINGERGAIT_DEMAND(std::isfinite(state.q[i][0]) && std::isfinite(state.q[i][1]) &&
+                      std::isfinite(state.q[i][2]));
+    FINGERGAIT_DEMAND(std::isfinite(state.contacts[i].u) && std::isfinite(state.contacts[i].psi));
+  }
   std::optional<RunError> failure;
   const std::size_t first_row = trajectory.rows.size();
   const std::size_t first_phase = trajectory.phases.size();
@@ -427,8 +438,6 @@ std::optional<RunError> PhaseRunner::run(const Phase& phase, int index, State& s
     Runner(model_, checker_, control, state, trajectory, index).run(phase);
   } catch (const RunError& e) {
     failure = e;
-  } catch (const std::exception& e) {
-    failure = RunError(state.t, index, FailureKind::solver, e.what());
   }
   if (!failure) return failure;
   trajectory.events.push_back(

@@ -20,7 +20,7 @@ namespace {
 
 template <class T>
 T* check_ptr(T* p, const char* call) {
-  if (p == nullptr) throw std::runtime_error(std::string(call) + " returned NULL");
+  if (p == nullptr) throw CvodeError(std::string(call) + " returned NULL");
   return p;
 }
 
@@ -44,7 +44,7 @@ int check_flag(int flag, const char* call) {
       std::free(name);
     }
   }
-  throw std::runtime_error(msg.str());
+  throw CvodeError(msg.str());
 }
 
 // --- RAII owners ---------------------------------------------------------------------------
@@ -122,7 +122,7 @@ struct OdeIntegrator::Impl {
       std::ostringstream msg;
       msg.precision(17);
       msg << what << " is not finite at t = " << at;
-      pending = std::make_exception_ptr(std::runtime_error(msg.str()));
+      pending = std::make_exception_ptr(CvodeError(msg.str()));
       return -1;
     }
     return 0;
@@ -161,14 +161,14 @@ struct OdeIntegrator::Impl {
     }
     try {
       check_flag(flag, call);
-    } catch (const std::runtime_error& e) {
+    } catch (const CvodeError& e) {
       double t_cur = t;
       CVodeGetCurrentTime(mem.get(), &t_cur);
       std::ostringstream msg;
       msg.precision(17);
       msg << e.what() << " at t = " << t_cur;
       if (!last_message.empty()) msg << ": " << last_message;
-      throw std::runtime_error(msg.str());
+      throw CvodeError(msg.str());
     }
     return flag;
   }

@@ -8,7 +8,9 @@
 // SUNDIALS 6 API (SUNContext_Create takes a void* communicator; 7 changes it to SUNComm).
 //
 // Errors. Every SUNDIALS return code passes through check_flag(); a constructor whose C call
-// returns NULL throws std::runtime_error naming the call. Destructors never throw: the codes
+// returns NULL throws CvodeError naming the call. CvodeError is the one exception of this
+// file that the simulator turns into a run failure (FailureKind::solver, exit 3); a bad
+// argument (std::invalid_argument) is a caller's bug. Destructors never throw: the codes
 // of the free functions are ignored there (they can only fail on a NULL argument).
 #pragma once
 
@@ -23,6 +25,8 @@
 #include <limits>
 #include <memory>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -30,8 +34,15 @@
 
 namespace fingergait {
 
+// A failure of SUNDIALS itself: a negative return code, a NULL from a constructor, or a
+// right-hand side or root function that returned a non-finite value.
+class CvodeError : public std::runtime_error {
+ public:
+  explicit CvodeError(const std::string& what) : std::runtime_error(what) {}
+};
+
 // Returns flag when flag >= 0 (CV_SUCCESS, CV_TSTOP_RETURN, CV_ROOT_RETURN, ...). Throws
-// std::runtime_error "<call> failed with flag <flag> (<NAME>)" when flag < 0, NAME from
+// CvodeError "<call> failed with flag <flag> (<NAME>)" when flag < 0, NAME from
 // CVodeGetReturnFlagName for calls whose name starts with "CVode" and omitted otherwise
 // (other SUNDIALS packages number their codes differently).
 int check_flag(int flag, const char* call);
@@ -124,7 +135,8 @@ struct StepResult {
 // (difference-quotient Jacobian), scalar tolerances. CVODE's messages are captured and
 // appended to the exceptions instead of printed. Rejects non-finite y0, tolerances and times
 // (std::invalid_argument). A right-hand side or root function that returns a non-finite
-// value stops the integration with std::runtime_error "... is not finite at t = <t>".
+// value stops the integration with CvodeError "... is not finite at t = <t>"; what f or g
+// throws reaches the caller unchanged.
 // Movable (the CVODE user data points into a heap block that moves with it); a moved-from
 // integrator may only be destroyed or assigned to.
 class OdeIntegrator {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/fc_surface.h"
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/wrench.h"
@@ -689,6 +690,27 @@ TEST(SimulatorFaults, StopEndsTheRunAtTheNextStep) {
   const RunResult a = run_scenario(sc, never), b = run_scenario(sc);
   EXPECT_FALSE(a.failure);
   EXPECT_EQ(trajectory_csv(a.trajectory, 2), trajectory_csv(b.trajectory, 2));
+}
+
+// A broken invariant is a bug, not a run failure: a state with a NaN joint angle is refused
+// by FINGERGAIT_DEMAND (core/error.h) with the file and line, and propagates as
+// InternalError instead of being returned as a solver failure (exit 3 in the CLI).
+TEST(SimulatorFaults, BrokenInvariantIsNotARunFailure) {
+  const Scenario sc = circle_roll();
+  State state = initial_state(sc);
+  state.q[0][1] = std::numeric_limits<double>::quiet_NaN();
+  const PhaseRunner runner(sc.model);
+  Trajectory traj;
+  try {
+    const std::optional<RunError> failure = runner.run(sc.phases.front(), 0, state, traj);
+    FAIL() << "returned " << (failure ? failure->what() : "no failure");
+  } catch (const InternalError& e) {
+    const std::string what = e.what();
+    EXPECT_TRUE(what.starts_with("sim/src/simulator.cpp:")) << what;
+    EXPECT_NE(what.find(": invariant failed: std::isfinite(state.q[i][0])"), std::string::npos)
+        << what;
+  }
+  EXPECT_TRUE(traj.rows.empty());
 }
 
 }  // namespace

@@ -44,12 +44,12 @@ TEST(Sundials, CheckFlag) {
   try {
     check_flag(CV_TOO_MUCH_WORK, "CVode");
     FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
+  } catch (const CvodeError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("CVode failed with flag -1"), std::string::npos) << what;
     EXPECT_NE(what.find("CV_TOO_MUCH_WORK"), std::string::npos) << what;
   }
-  EXPECT_THROW(check_flag(-801, "SUNLinSolSetup"), std::runtime_error);
+  EXPECT_THROW(check_flag(-801, "SUNLinSolSetup"), CvodeError);
 }
 
 // BDF and Adams on y' = -y at rtol 1e-8. CVODE controls the local error, so the global
@@ -180,7 +180,7 @@ TEST(OdeIntegrator, ErrorsReachTheCaller) {
   try {
     nan_rhs.advance(1.0);
     FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
+  } catch (const CvodeError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("not finite"), std::string::npos) << what;
   }

@@ -1,9 +1,19 @@
-// Errors that cross module boundaries.
+// Errors that cross module boundaries, in three tiers (Drake's DRAKE_ASSERT, DRAKE_DEMAND and
+// DRAKE_THROW_UNLESS):
 //
-// InputError is bad user input (a malformed shape, a non-finite number, a curve that is
-// not convex, ...). It is thrown at the entry point that received the input and caught
-// once, in the command-line program, which prints what() on one line and exits with 2.
-// Internal invariants are asserts; they never throw.
+// - FINGERGAIT_ASSERT(condition): a debug-only check for the hot path (the condition is
+//   compiled but not evaluated under NDEBUG).
+// - FINGERGAIT_DEMAND(condition): an always-on check of an internal invariant. A broken one
+//   is a bug, not a failure of the input or of the run: it throws InternalError naming the
+//   file, the line and the condition, which nothing in the library catches; the command line
+//   reports it as "internal error: FILE:LINE: ..." with exit code 1 (an exception rather than
+//   std::abort, so that staged output directories are still cleaned up on the way out).
+// - Exceptions for everything else, each caught where it is documented: InputError for bad
+//   user input (a malformed shape, a non-finite number, a curve that is not convex, ...),
+//   thrown at the entry point that received it and caught once, in the command-line program,
+//   which prints what() on one line and exits with 2; std::invalid_argument for a public
+//   function's documented argument checks; and the run's own failures (sim/failure.h:
+//   RunError, exit 3).
 #pragma once
 
 #include <stdexcept>
@@ -16,4 +26,33 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& what) : std::runtime_error(what) {}
 };
 
+// A broken internal invariant (FINGERGAIT_DEMAND): "FILE:LINE: invariant failed: CONDITION".
+class InternalError : public std::logic_error {
+ public:
+  explicit InternalError(const std::string& what) : std::logic_error(what) {}
+};
+
+namespace internal {
+// Throws InternalError "FILE:LINE: invariant failed: CONDITION".
+[[noreturn]] void demand_failed(const char* condition, const char* file, int line);
+}  // namespace internal
+
 }  // namespace fingergait
+
+#define FINGERGAIT_DEMAND(condition)                                                         \
+  do {                                                                                       \
+    if (!(condition)) ::fingergait::internal::demand_failed(#condition, __FILE__, __LINE__); \
+  } while (false)
+
+// A point the code cannot reach when its invariants hold: FINGERGAIT_DEMAND(false), with `what`
+// (a string literal) in place of the condition.
+#define FINGERGAIT_UNREACHABLE(what) ::fingergait::internal::demand_failed(what, __FILE__, __LINE__)
+
+#ifdef NDEBUG
+#define FINGERGAIT_ASSERT(condition)                         \
+  do {                                                       \
+    static_cast<void>(sizeof(static_cast<bool>(condition))); \
+  } while (false)
+#else
+#define FINGERGAIT_ASSERT(condition) FINGERGAIT_DEMAND(condition)
+#endif

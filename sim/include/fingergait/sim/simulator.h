@@ -44,8 +44,11 @@ class PhaseRunner {
   // Runs `phase`, the run's phase number `index`, from `state`: appends its rows, events
   // and phase record to `trajectory` and leaves `state` where the phase ended. A failure
   // is returned, never thrown: the trajectory then ends at it, with the event
-  // "failure: CAUSE", and the phase record ends at its time. `trajectory`'s summary figures
-  // (max_residual, min_clearance, curve_deviation) are left to summarise().
+  // "failure: CAUSE", and the phase record ends at its time. A failure is a RunError of the
+  // phase or CVODE's own (FailureKind::solver); any other exception is a bug and propagates.
+  // Precondition (FINGERGAIT_DEMAND, core/error.h): `state` has one joint triple and one
+  // contact per finger of the model, and every number in it is finite. `trajectory`'s summary
+  // figures (max_residual, min_clearance, curve_deviation) are left to summarise().
   std::optional<RunError> run(const Phase& phase, int index, State& state, Trajectory& trajectory,
                               const RunControl& control = {}) const;
 

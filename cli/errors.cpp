@@ -1,0 +1,27 @@
+#include "errors.h"
+
+#include <cstdio>
+#include <exception>
+
+#include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
+
+namespace fingergait::cli {
+
+void print_error(const std::string& message) {
+  std::fputs(("fingergait: " + escape_control(message) + "\n").c_str(), stderr);
+}
+
+int report_errors(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    print_error(e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    print_error(std::string("internal error: ") + e.what());
+    return 1;
+  }
+}
+
+}  // namespace fingergait::cli
