@@ -15,7 +15,10 @@ fingergait_add_library(sim
     src/gait.cpp
     src/gait_path.cpp
     src/simulator.cpp
-    src/scenario.cpp
+    src/yaml_tree.cpp
+    src/scenario_loader.cpp
+    src/scenario_reach.cpp
+    src/scenario_writer.cpp
     src/compare.cpp
     src/summary.cpp
   DEPS
