@@ -46,7 +46,7 @@ void BM_DrawFrame(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const render::FrameState& s = states[k++ % states.size()];
-    const ImageRgba8 image = renderer.draw(
+    const render::ImageRgba8 image = renderer.draw(
         render::frame_scene(ex.scenario.model, s.row, render::FrameLabel{s.frame, 1.0}, view));
     benchmark::DoNotOptimize(image.pixels.data());
   }

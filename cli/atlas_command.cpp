@@ -67,7 +67,8 @@ nlohmann::ordered_json atlas_json(const Curve& curve, double mu, const AtlasRequ
 }
 
 // The figure of the atlas (render/atlas_figure.h: Fig. 2, 4 or 6), drawn offscreen.
-ImageRgba8 draw_figure(const Curve& curve, double mu, const AtlasRequest& req, const Atlas& atlas) {
+render::ImageRgba8 draw_figure(const Curve& curve, double mu, const AtlasRequest& req,
+                               const Atlas& atlas) {
   const render::AtlasFigure fig = render::atlas_figure(curve, mu, req, atlas);
   render::Renderer renderer(render::RendererOptions{fig.width, fig.height, 4});
   return renderer.draw(fig.scene);
@@ -76,7 +77,7 @@ ImageRgba8 draw_figure(const Curve& curve, double mu, const AtlasRequest& req, c
 // Writes atlas.npy, atlas.json and atlas.png into the staging directory and moves them
 // into --out together (output_dir.h): a failure leaves --out as it was.
 void write_outputs(OutputDir& out, const Atlas& atlas, const std::string& json,
-                   const ImageRgba8& image) {
+                   const render::ImageRgba8& image) {
   const std::filesystem::path& dir = out.staging();
   const std::string header = npy_header_uint8(atlas.shape);
   write_file_atomic(dir / "atlas.npy",
@@ -86,15 +87,16 @@ void write_outputs(OutputDir& out, const Atlas& atlas, const std::string& json,
   write_file_atomic(dir / "atlas.json", json);
   try {
     // zlib level 1: a flat-coloured figure compresses well anyway, and faster.
-    write_png(dir / "atlas.png", image, PngOptions{.compression_level = 1, .fast_filter = true});
-  } catch (const PngError& e) {
+    render::write_png(dir / "atlas.png", image,
+                      render::PngOptions{.compression_level = 1, .fast_filter = true});
+  } catch (const render::PngError& e) {
     throw InputError(std::string("--out: ") + e.what());
   }
   out.commit();
 }
 
 int run_atlas(const AtlasOptions& opt) {
-  if (!opt.gl.empty()) set_default_gl_backend(*parse_gl_backend(opt.gl));  // --gl
+  if (!opt.gl.empty()) render::set_default_gl_backend(*render::parse_gl_backend(opt.gl));  // --gl
   const auto t0 = std::chrono::steady_clock::now();
   if (opt.object.empty()) throw InputError("atlas needs --object");
   if (opt.mu.empty()) throw InputError("atlas needs --mu");
@@ -127,7 +129,7 @@ int run_atlas(const AtlasOptions& opt) {
   const auto t1 = std::chrono::steady_clock::now();
 
   // Drawn before any file is written: a renderer failure leaves nothing behind.
-  const ImageRgba8 image = draw_figure(*curve, mu, req, atlas);
+  const render::ImageRgba8 image = draw_figure(*curve, mu, req, atlas);
   const auto t2 = std::chrono::steady_clock::now();
   if (abandoned_on_signal(opt.out)) return kInterruptedExitCode;
   write_outputs(out, atlas, atlas_json(*curve, mu, req, atlas).dump(2) + "\n", image);

@@ -46,8 +46,9 @@ void write_plot(const CompareOptions& opt, const sim::TrajectoryTable& a,
       render::compare_plot(a, b, c, opt.a, opt.b, {size.width, size.height});
   render::Renderer renderer(render::RendererOptions{plot.width, plot.height, 4});
   try {
-    write_png(opt.plot, renderer.draw(plot.scene), PngOptions{.compression_level = 6});
-  } catch (const PngError& e) {
+    render::write_png(opt.plot, renderer.draw(plot.scene),
+                      render::PngOptions{.compression_level = 6});
+  } catch (const render::PngError& e) {
     throw InputError("--plot: " + std::string(e.what()));
   }
 }

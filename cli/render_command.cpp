@@ -77,7 +77,7 @@ void write_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>
   render::ExportResult result;
   try {
     result = render::export_frames(model, rows, dir, options, [&](double f) { bar->update(f); });
-  } catch (const PngError& e) {
+  } catch (const render::PngError& e) {
     throw InputError(e.what());
   }
   bar.reset();
@@ -110,11 +110,11 @@ std::string write_cspace(const sim::Model& model, const std::vector<sim::Traject
   const Atlas atlas = compute_atlas(*model.curve, model.mu, request);
   const render::CspaceFigure fig = render::cspace_figure(*model.curve, model.mu, atlas, rows);
   render::Renderer renderer(render::RendererOptions{fig.figure.width, fig.figure.height, 4});
-  const ImageRgba8 image = renderer.draw(fig.figure.scene);
+  const render::ImageRgba8 image = renderer.draw(fig.figure.scene);
   const std::filesystem::path path = std::filesystem::path(dir) / "cspace.png";
   try {
-    write_png(path, image, PngOptions{.compression_level = 1, .fast_filter = true});
-  } catch (const PngError& e) {
+    render::write_png(path, image, render::PngOptions{.compression_level = 1, .fast_filter = true});
+  } catch (const render::PngError& e) {
     throw InputError(e.what());
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -227,7 +227,7 @@ struct RenderOptions {
 };
 
 int run_render(const RenderOptions& opt) {
-  if (!opt.gl.empty()) set_default_gl_backend(*parse_gl_backend(opt.gl));  // --gl
+  if (!opt.gl.empty()) render::set_default_gl_backend(*render::parse_gl_backend(opt.gl));  // --gl
   const FrameSize size = parse_frame_size(opt.size);
   if (opt.frames && (*opt.frames < 1 || *opt.frames > 10000))
     throw InputError("--frames: expected 1 … 10000, got " + std::to_string(*opt.frames));

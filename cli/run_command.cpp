@@ -42,7 +42,7 @@ struct RunOptions {
 };
 
 int run_run(const RunOptions& opt) {
-  if (!opt.gl.empty()) set_default_gl_backend(*parse_gl_backend(opt.gl));  // --gl
+  if (!opt.gl.empty()) render::set_default_gl_backend(*render::parse_gl_backend(opt.gl));  // --gl
   RunOutputs outputs;
   outputs.size = parse_frame_size(opt.size);  // bad --size fails before the run
   outputs.frames = !opt.no_frames;

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <string>
 
-namespace fingergait::internal {
+namespace fingergait::render::internal {
 
 // Whether the space-separated extension list names ext exactly.
 inline bool has_extension(const char* list, const char* ext) {
@@ -17,4 +17,4 @@ inline bool has_extension(const char* list, const char* ext) {
   return false;
 }
 
-}  // namespace fingergait::internal
+}  // namespace fingergait::render::internal

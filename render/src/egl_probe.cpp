@@ -10,7 +10,7 @@
 
 #include "egl_extensions.h"
 
-namespace fingergait {
+namespace fingergait::render {
 
 namespace {
 
@@ -48,4 +48,4 @@ bool egl_surfaceless_available() {
   return guard.initialised;
 }
 
-}  // namespace fingergait
+}  // namespace fingergait::render

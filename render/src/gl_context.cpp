@@ -21,7 +21,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace fingergait {
+namespace fingergait::render {
 
 namespace {
 
@@ -478,4 +478,4 @@ ImageRgba8 GlContext::read_pixels() const {
   return image;
 }
 
-}  // namespace fingergait
+}  // namespace fingergait::render

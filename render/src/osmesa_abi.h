@@ -7,7 +7,7 @@
 
 #include <GL/gl.h>
 
-namespace fingergait::osmesa {
+namespace fingergait::render::osmesa {
 
 struct Context;  // struct osmesa_context, opaque
 using ContextHandle = Context*;
@@ -36,4 +36,4 @@ inline constexpr int kCoreProfile = 0x34;          // OSMESA_CORE_PROFILE
 inline constexpr int kContextMajorVersion = 0x36;  // OSMESA_CONTEXT_MAJOR_VERSION
 inline constexpr int kContextMinorVersion = 0x37;  // OSMESA_CONTEXT_MINOR_VERSION
 
-}  // namespace fingergait::osmesa
+}  // namespace fingergait::render::osmesa

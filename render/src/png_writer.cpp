@@ -12,7 +12,7 @@
 #include <system_error>
 #include <vector>
 
-namespace fingergait {
+namespace fingergait::render {
 
 namespace {
 
@@ -175,4 +175,4 @@ void write_png(const std::filesystem::path& path, const ImageRgba8& image,
   guard.release();
 }
 
-}  // namespace fingergait
+}  // namespace fingergait::render

@@ -12,7 +12,7 @@
 
 #include "fingergait/core/error.h"
 
-namespace fingergait {
+namespace fingergait::sim {
 
 namespace {
 
@@ -41,7 +41,7 @@ void validate(const ConvexPolygon& poly) {
   }
 }
 
-void validate(const Disk& disk) {
+void validate(const ConvexDisk& disk) {
   if (!finite(disk.p_BC) || !finite(disk.X_WB) || !std::isfinite(disk.radius)) {
     throw InputError("clearance: non-finite disk");
   }
@@ -60,7 +60,7 @@ PreparedShape::PreparedShape(const ConvexShape& shape) {
     count_ = static_cast<int>(poly->p_BV.size());
     set_pose(poly->X_WB);
   } else {
-    const Disk& d = std::get<Disk>(shape);
+    const ConvexDisk& d = std::get<ConvexDisk>(shape);
     validate(d);
     *this = disk(d.p_BC, d.radius, d.X_WB);
   }
@@ -81,7 +81,7 @@ PreparedShape PreparedShape::box(double hx, double hy, const Pose2& X_WB) {
 }
 
 PreparedShape PreparedShape::disk(const Vec2& p_BC, double radius, const Pose2& X_WB) {
-  validate(Disk{p_BC, radius, X_WB});
+  validate(ConvexDisk{p_BC, radius, X_WB});
   PreparedShape s;
   s.vertices_[0] = static_cast<float>(p_BC.x());
   s.vertices_[1] = static_cast<float>(p_BC.y());
@@ -149,4 +149,4 @@ ConvexPolygon make_box(double hx, double hy, const Pose2& X_WB) {
   return ConvexPolygon{{Vec2(-hx, -hy), Vec2(hx, -hy), Vec2(hx, hy), Vec2(-hx, hy)}, X_WB};
 }
 
-}  // namespace fingergait
+}  // namespace fingergait::sim

@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace fingergait {
+namespace fingergait::sim {
 
 namespace {
 
@@ -175,7 +175,7 @@ struct OdeIntegrator::Impl {
 };
 
 OdeIntegrator::OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
-                             const sim::IntegratorSettings& options, double stop_time) {
+                             const IntegratorSettings& options, double stop_time) {
   // Validate the problem and the options.
   if (y0.empty()) throw std::invalid_argument("OdeIntegrator: empty state");
   if (!std::isfinite(t0) || !all_finite(y0)) {
@@ -200,7 +200,7 @@ OdeIntegrator::OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
   if (!f) throw std::invalid_argument("OdeIntegrator: no right-hand side");
 
   // Create the SUNDIALS objects and copy y0 in.
-  const int lmm = options.method == sim::IntegratorSettings::Method::bdf ? CV_BDF : CV_ADAMS;
+  const int lmm = options.method == IntegratorSettings::Method::bdf ? CV_BDF : CV_ADAMS;
   impl_ = std::make_unique<Impl>(std::move(f), static_cast<sunindextype>(y0.size()), lmm);
   Impl& d = *impl_;
   std::copy(y0.begin(), y0.end(), d.y.values().begin());
@@ -299,4 +299,4 @@ long OdeIntegrator::num_rhs_evals() const {
   return n + n_jac;
 }
 
-}  // namespace fingergait
+}  // namespace fingergait::sim

@@ -32,7 +32,7 @@
 
 #include "fingergait/sim/model.h"
 
-namespace fingergait {
+namespace fingergait::sim {
 
 // A failure of SUNDIALS itself: a negative return code, a NULL from a constructor, or a
 // right-hand side or root function that returned a non-finite value.
@@ -147,7 +147,7 @@ class OdeIntegrator {
   // CVodeSetMinStep / CVodeSetMaxStep (0: none), CVodeSetMaxErrTestFails,
   // CVodeSetMaxConvFails and CVodeSetMaxNonlinIters. stop_time: CVodeSetStopTime if finite.
   OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
-                const sim::IntegratorSettings& settings = {},
+                const IntegratorSettings& settings = {},
                 double stop_time = std::numeric_limits<double>::infinity());
   ~OdeIntegrator();
   OdeIntegrator(OdeIntegrator&&) noexcept;
@@ -181,4 +181,4 @@ class OdeIntegrator {
   StepResult run(double t_out, int task);
 };
 
-}  // namespace fingergait
+}  // namespace fingergait::sim

@@ -79,7 +79,7 @@ void check_sim_and_render(const std::string& scenario_path, const std::filesyste
   const fingergait::render::Scene scene = fingergait::render::frame_scene(
       sc.model, rows.back(), fingergait::render::FrameLabel{.frame = 1, .pixel_scale = 1.0 / 3},
       fingergait::render::fit_view(sc.model, rows));
-  const fingergait::ImageRgba8 image = renderer.draw(scene);
+  const fingergait::render::ImageRgba8 image = renderer.draw(scene);
   check(image.width == 320 && image.height == 240 && image.pixels.size() == 320u * 240u * 4u,
         "render: a 320x240 RGBA image");
   // The frame has a background and something drawn on it: at least two colours.
@@ -89,7 +89,7 @@ void check_sim_and_render(const std::string& scenario_path, const std::filesyste
   check(varied, "render: the frame shows the hand and the object");
   std::filesystem::create_directories(out);
   const std::filesystem::path png = out / "frame.png";
-  fingergait::write_png(png, image);
+  fingergait::render::write_png(png, image);
   check(std::filesystem::is_regular_file(png) && std::filesystem::file_size(png) > 1000,
         "render: wrote " + png.string());
 }

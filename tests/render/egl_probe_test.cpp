@@ -5,7 +5,7 @@
 
 #include <cstdlib>
 
-namespace fingergait {
+namespace fingergait::render {
 namespace {
 
 TEST(EglProbe, SurfacelessPlatformInitialises) {
@@ -17,4 +17,4 @@ TEST(EglProbe, SurfacelessPlatformInitialises) {
 }
 
 }  // namespace
-}  // namespace fingergait
+}  // namespace fingergait::render

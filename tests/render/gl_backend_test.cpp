@@ -24,7 +24,7 @@
 #include "fingergait/render/renderer.h"
 #include "fingergait/render/scene.h"
 
-namespace fingergait {
+namespace fingergait::render {
 namespace {
 
 class Headless : public ::testing::TestWithParam<GlBackend> {
@@ -218,4 +218,4 @@ TEST(GlBackend, ManyEglContextsShareOneDisplay) {
 }
 
 }  // namespace
-}  // namespace fingergait
+}  // namespace fingergait::render

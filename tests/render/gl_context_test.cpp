@@ -13,10 +13,10 @@
 
 #include "gl_shader.h"  // render/src: the renderer's Shader
 
-namespace fingergait {
+namespace fingergait::render {
 namespace {
 
-using render::internal::Shader;
+using internal::Shader;
 
 // The GL functions a Shader calls, linked from libOSMesa.
 const render::internal::ShaderGl kShaderGl{&::glCreateShader,     &::glShaderSource,
@@ -110,4 +110,4 @@ TEST(GlContext, RejectsBadSizesAndUnboundReads) {
 }
 
 }  // namespace
-}  // namespace fingergait
+}  // namespace fingergait::render

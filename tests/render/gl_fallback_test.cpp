@@ -10,7 +10,7 @@
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/renderer.h"
 
-namespace fingergait {
+namespace fingergait::render {
 namespace {
 
 class WithoutOsmesa : public ::testing::Environment {
@@ -54,4 +54,4 @@ TEST(GlFallback, RendererDrawsThroughEgl) {
 }
 
 }  // namespace
-}  // namespace fingergait
+}  // namespace fingergait::render

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace fingergait {
+namespace fingergait::render {
 namespace {
 
 namespace fs = std::filesystem;
@@ -132,4 +132,4 @@ TEST_F(PngWriterTest, RejectsBadImages) {
 }
 
 }  // namespace
-}  // namespace fingergait
+}  // namespace fingergait::render

@@ -9,7 +9,7 @@
 
 #include "fingergait/core/error.h"
 
-namespace fingergait {
+namespace fingergait::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -61,14 +61,16 @@ TEST(Clearance, SquaresAtKnownDistance) {
 TEST(Clearance, DiskAndBox) {
   const ConvexPolygon box = make_box(0.5, 1.0, at(0, 0));
   // Facing the right side.
-  EXPECT_NEAR(clearance(box, Disk{Vec2::Zero(), 0.3, at(2, 0.2)}), 1.2, kTol);
+  EXPECT_NEAR(clearance(box, ConvexDisk{Vec2::Zero(), 0.3, at(2, 0.2)}), 1.2, kTol);
   // Facing the corner (0.5, 1).
-  EXPECT_NEAR(clearance(Disk{Vec2::Zero(), 0.5, at(1.5, 3)}, box), std::sqrt(5.0) - 0.5, kTol);
-  // A disk offset in its own body frame, the body turned by 90 degrees: centre at (3, 1).
-  EXPECT_NEAR(clearance(box, Disk{Vec2(1, -1), 0.25, at(2, 0, kPi / 2)}), 2.5 - 0.25, kTol);
-  // Two disks.
-  EXPECT_NEAR(clearance(Disk{Vec2::Zero(), 1.0, at(0, 0)}, Disk{Vec2::Zero(), 1.5, at(3, 4)}), 2.5,
+  EXPECT_NEAR(clearance(ConvexDisk{Vec2::Zero(), 0.5, at(1.5, 3)}, box), std::sqrt(5.0) - 0.5,
               kTol);
+  // A disk offset in its own body frame, the body turned by 90 degrees: centre at (3, 1).
+  EXPECT_NEAR(clearance(box, ConvexDisk{Vec2(1, -1), 0.25, at(2, 0, kPi / 2)}), 2.5 - 0.25, kTol);
+  // Two disks.
+  EXPECT_NEAR(
+      clearance(ConvexDisk{Vec2::Zero(), 1.0, at(0, 0)}, ConvexDisk{Vec2::Zero(), 1.5, at(3, 4)}),
+      2.5, kTol);
 }
 
 TEST(Clearance, RotatedBoxes) {
@@ -109,8 +111,10 @@ TEST(Clearance, OverlapGivesZero) {
   // Touching counts as overlapping.
   EXPECT_TRUE(overlaps(a, make_box(0.5, 0.5, at(1.0, 0.2))));
   // A disk inside a box, and two overlapping disks.
-  EXPECT_TRUE(overlaps(make_box(2, 2), Disk{Vec2::Zero(), 0.5, at(0.3, 0.1)}));
-  EXPECT_EQ(clearance(Disk{Vec2::Zero(), 1, at(0, 0)}, Disk{Vec2::Zero(), 1, at(1.5, 0)}), 0.0);
+  EXPECT_TRUE(overlaps(make_box(2, 2), ConvexDisk{Vec2::Zero(), 0.5, at(0.3, 0.1)}));
+  EXPECT_EQ(
+      clearance(ConvexDisk{Vec2::Zero(), 1, at(0, 0)}, ConvexDisk{Vec2::Zero(), 1, at(1.5, 0)}),
+      0.0);
   // Just apart is not overlapping.
   EXPECT_FALSE(overlaps(a, make_box(0.5, 0.5, at(1.001, 0.2))));
 }
@@ -136,12 +140,12 @@ TEST(Clearance, RejectsBadShapes) {
   EXPECT_THROW(clearance(box, collinear), InputError);
   const ConvexPolygon two{{Vec2(0, 0), Vec2(1, 0)}, {}};
   EXPECT_THROW(clearance(box, two), InputError);
-  EXPECT_THROW(clearance(box, Disk{Vec2::Zero(), 0.0, at(3, 0)}), InputError);
+  EXPECT_THROW(clearance(box, ConvexDisk{Vec2::Zero(), 0.0, at(3, 0)}), InputError);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(clearance(box, Disk{Vec2::Zero(), 1.0, at(nan, 0)}), InputError);
+  EXPECT_THROW(clearance(box, ConvexDisk{Vec2::Zero(), 1.0, at(nan, 0)}), InputError);
   EXPECT_THROW(clearance(make_box(1, 1, at(0, 0, nan)), box), InputError);
   EXPECT_THROW(make_box(0, 1), InputError);
 }
 
 }  // namespace
-}  // namespace fingergait
+}  // namespace fingergait::sim

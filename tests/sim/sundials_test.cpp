@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace fingergait {
+namespace fingergait::sim {
 namespace {
 
 // y' = -y.
@@ -193,4 +193,4 @@ TEST(OdeIntegrator, ErrorsReachTheCaller) {
 }
 
 }  // namespace
-}  // namespace fingergait
+}  // namespace fingergait::sim

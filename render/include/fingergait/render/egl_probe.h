@@ -3,11 +3,11 @@
 // translation unit.
 #pragma once
 
-namespace fingergait {
+namespace fingergait::render {
 
 // True when the client extensions offer EGL_EXT_platform_base and
 // EGL_MESA_platform_surfaceless and a surfaceless display initialises (it is terminated
 // again before returning). Never throws.
 bool egl_surfaceless_available();
 
-}  // namespace fingergait
+}  // namespace fingergait::render

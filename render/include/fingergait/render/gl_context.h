@@ -36,7 +36,7 @@
 
 #include "fingergait/render/image.h"
 
-namespace fingergait {
+namespace fingergait::render {
 
 // OSMesa is loaded at run time (libOSMesa.so.8, or the library the environment variable
 // FINGERGAIT_OSMESA_LIBRARY names), so a machine without it still draws through EGL.
@@ -99,4 +99,4 @@ class GlContext {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace fingergait
+}  // namespace fingergait::render

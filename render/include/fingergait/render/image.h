@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace fingergait {
+namespace fingergait::render {
 
 // Row-major, TOP row first, 4 bytes per pixel in the order R, G, B, A (straight alpha).
 // pixels.size() == 4 * width * height.
@@ -23,4 +23,4 @@ struct ImageRgba8 {
   }
 };
 
-}  // namespace fingergait
+}  // namespace fingergait::render

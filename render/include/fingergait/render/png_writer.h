@@ -17,7 +17,7 @@
 
 #include "fingergait/render/image.h"
 
-namespace fingergait {
+namespace fingergait::render {
 
 class PngError : public std::runtime_error {
  public:
@@ -38,4 +38,4 @@ struct PngOptions {
 void write_png(const std::filesystem::path& path, const ImageRgba8& image,
                const PngOptions& options = {});
 
-}  // namespace fingergait
+}  // namespace fingergait::render

@@ -24,7 +24,7 @@
 #include "fingergait/contact/pose.h"
 #include "fingergait/core/types.h"
 
-namespace fingergait {
+namespace fingergait::sim {
 
 // A convex polygon: vertices p_BV in B, counter-clockwise, strictly convex, 3 to 8 of them.
 struct ConvexPolygon {
@@ -33,13 +33,13 @@ struct ConvexPolygon {
 };
 
 // A disk of radius > 0 centred at p_BC in B.
-struct Disk {
+struct ConvexDisk {
   Vec2 p_BC = Vec2::Zero();
   double radius = 0.0;
   Pose2 X_WB;
 };
 
-using ConvexShape = std::variant<ConvexPolygon, Disk>;
+using ConvexShape = std::variant<ConvexPolygon, ConvexDisk>;
 
 struct DistanceResult {
   double distance = 0.0;  // >= 0; 0 when overlapping
@@ -71,7 +71,7 @@ class PreparedShape {
  public:
   // Throws InputError as distance() does for an invalid shape.
   explicit PreparedShape(const ConvexShape& shape);
-  // The box make_box(hx, hy, X_WB) and the disk Disk{p_BC, radius, X_WB}, made directly.
+  // The box make_box(hx, hy, X_WB) and the disk ConvexDisk{p_BC, radius, X_WB}, made directly.
   static PreparedShape box(double hx, double hy, const Pose2& X_WB);
   static PreparedShape disk(const Vec2& p_BC, double radius, const Pose2& X_WB);
 
@@ -95,4 +95,4 @@ inline double clearance(const PreparedShape& a, const PreparedShape& b) {
   return distance(a, b).distance;
 }
 
-}  // namespace fingergait
+}  // namespace fingergait::sim
