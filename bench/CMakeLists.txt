@@ -19,17 +19,14 @@ fingergait_target_defaults(fingergait_bench)
 # The simulator: the scenarios/ files that the tests and the CLI run too.
 add_executable(fingergait_sim_bench sim_bench.cpp)
 target_link_libraries(fingergait_sim_bench PRIVATE fingergait::sim benchmark::benchmark)
-target_compile_definitions(fingergait_sim_bench PRIVATE
-                           FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+fingergait_test_data(fingergait_sim_bench)
 fingergait_target_defaults(fingergait_sim_bench)
 
 # The gait transfer's path planner: the 120° example's transfers, read from its committed
 # trajectory, the direct line and RRT-Connect.
 add_executable(fingergait_gait_path_bench gait_path_bench.cpp)
 target_link_libraries(fingergait_gait_path_bench PRIVATE fingergait::sim benchmark::benchmark)
-target_compile_definitions(fingergait_gait_path_bench PRIVATE
-                           FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
-                           FINGERGAIT_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+fingergait_test_data(fingergait_gait_path_bench)
 fingergait_target_defaults(fingergait_gait_path_bench)
 
 # The frame export: frames per second at 960x720 with PNG encoding, and the whole 40-frame
@@ -42,6 +39,5 @@ fingergait_target_defaults(fingergait_frames_bench)
 # The planner (`fingergait plan`) on the shipped tasks of scenarios/tasks/ (issue 10).
 add_executable(fingergait_plan_bench plan_bench.cpp)
 target_link_libraries(fingergait_plan_bench PRIVATE fingergait::plan benchmark::benchmark)
-target_compile_definitions(fingergait_plan_bench PRIVATE
-                           FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+fingergait_test_data(fingergait_plan_bench)
 fingergait_target_defaults(fingergait_plan_bench)

@@ -57,11 +57,11 @@ double clearance_of(const sim::InterferenceChecker& checker, const sim::GaitPath
 const Example& example() {
   static const Example ex = [] {
     Example e;
-    const sim::Scenario sc =
-        sim::load_scenario(std::string(FINGERGAIT_SCENARIO_DIR) + "/ellipse_rotate_120.yaml");
+    const sim::Scenario sc = sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) +
+                                                "/scenarios/ellipse_rotate_120.yaml");
     e.model = sc.model;
-    const sim::TrajectoryTable table =
-        sim::read_trajectory_csv(std::string(FINGERGAIT_GOLDEN_DIR) + "/ellipse_rotate_120.csv");
+    const sim::TrajectoryTable table = sim::read_trajectory_csv(
+        std::string(FINGERGAIT_SOURCE_DIR) + "/tests/golden/ellipse_rotate_120.csv");
     const int nf = table.fingers;
     const std::size_t c_phase = table.column("phase");
     const std::size_t c_x = table.column("x");

@@ -11,7 +11,7 @@ namespace fingergait {
 namespace {
 
 void plan_task(benchmark::State& state, const std::string& file, double goal_deg, double mu = 0.0) {
-  sim::Task task = sim::load_task(std::string(FINGERGAIT_SCENARIO_DIR) + "/tasks/" + file);
+  sim::Task task = sim::load_task(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/tasks/" + file);
   task.goal.rotation = goal_deg * (kTwoPi / 360.0);
   if (mu > 0.0) task.scenario.model.mu = mu;
   plan::PlanResult r;

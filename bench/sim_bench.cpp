@@ -19,7 +19,7 @@ namespace {
 
 void run_example(benchmark::State& state, const std::string& file) {
   const sim::Scenario scenario =
-      sim::load_scenario(std::string(FINGERGAIT_SCENARIO_DIR) + "/" + file);
+      sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/" + file);
   sim::RunResult result;
   for (auto _ : state) {
     result = sim::run_scenario(scenario);
@@ -48,7 +48,7 @@ BENCHMARK(BM_CircleRoll)->Unit(benchmark::kMillisecond)->UseRealTime();
 // approach), from the state where the example's run starts it; time per gait over all 12.
 void BM_PlanGait_Example(benchmark::State& state) {
   const sim::Scenario sc =
-      sim::load_scenario(std::string(FINGERGAIT_SCENARIO_DIR) + "/ellipse_rotate_120.yaml");
+      sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/ellipse_rotate_120.yaml");
   const sim::RunResult run = sim::run_scenario(sc);
   if (run.failure) {
     state.SkipWithError(run.failure->what());

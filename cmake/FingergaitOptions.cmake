@@ -42,6 +42,13 @@ function(fingergait_target_defaults target)
   endif()
 endfunction()
 
+# fingergait_test_data(<target>): the one way a test, a benchmark or a test-support library
+# finds the project's data (scenarios/, tests/golden/, tests/bad/, ...): the compile
+# definition FINGERGAIT_SOURCE_DIR, the source tree's absolute path.
+function(fingergait_test_data target)
+  target_compile_definitions(${target} PRIVATE FINGERGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
 # fingergait_add_library(<name> SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
 # A module library fingergait_<name> with the alias fingergait::<name>; its public
 # headers live in <module>/include/fingergait/<name>/. The library and those headers are

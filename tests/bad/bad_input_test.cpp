@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 // --out unwritable; sanitizer builds are several times slower).
 constexpr int kTimeLimitSeconds = 60;
 
-const fs::path kBadDir = FINGERGAIT_BAD_DIR;
+const fs::path kBadDir = fs::path(FINGERGAIT_SOURCE_DIR) / "tests/bad";
 const fs::path kInputs = kBadDir / "inputs";
 
 // One line of cases.txt.

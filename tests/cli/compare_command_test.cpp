@@ -18,8 +18,7 @@ using test_support::ProcessResult;
 using test_support::read_file;
 using test_support::run_process;
 
-const fs::path kScenarios =
-    (fs::path(__FILE__).parent_path() / "../../scenarios").lexically_normal();
+const fs::path kScenarios = fs::path(FINGERGAIT_SOURCE_DIR) / "scenarios";
 
 ProcessResult fingergait(const std::vector<std::string>& args, const fs::path& dir) {
   return run_process(FINGERGAIT_EXE, args, dir);

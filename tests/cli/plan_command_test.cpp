@@ -24,8 +24,7 @@ using test_support::ProcessResult;
 using test_support::read_file;
 using test_support::run_process;
 
-const fs::path kTasks =
-    (fs::path(__FILE__).parent_path() / "../../scenarios/tasks").lexically_normal();
+const fs::path kTasks = fs::path(FINGERGAIT_SOURCE_DIR) / "scenarios/tasks";
 
 // A fresh scratch directory for one test.
 fs::path scratch(const std::string& name) {

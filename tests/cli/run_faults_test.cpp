@@ -29,8 +29,7 @@ using test_support::ProcessResult;
 using test_support::read_file;
 using test_support::run_process;
 
-const fs::path kScenarios =
-    (fs::path(__FILE__).parent_path() / "../../scenarios").lexically_normal();
+const fs::path kScenarios = fs::path(FINGERGAIT_SOURCE_DIR) / "scenarios";
 
 // A fresh scratch directory for one test.
 fs::path scratch(const std::string& name) {

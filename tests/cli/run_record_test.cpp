@@ -19,8 +19,7 @@ using test_support::ProcessResult;
 using test_support::read_file;
 using test_support::run_process;
 
-const fs::path kScenarios =
-    (fs::path(__FILE__).parent_path() / "../../scenarios").lexically_normal();
+const fs::path kScenarios = fs::path(FINGERGAIT_SOURCE_DIR) / "scenarios";
 
 fs::path scratch(const std::string& name) {
   return test_support::scratch_directory("record_" + name);

@@ -2,5 +2,4 @@
 # (byte-identical trajectory.csv) and compared with its golden by `fingergait compare`.
 fingergait_add_test(trajectory_test.cpp PROGRAM LIBS fingergait_test_process)
 target_compile_definitions(golden_trajectory_test PRIVATE
-  FINGERGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FINGERGAIT_GOLDEN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")

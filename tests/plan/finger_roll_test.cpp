@@ -17,8 +17,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 sim::Scenario circle_roll() {
-  const auto file =
-      std::filesystem::path(__FILE__).parent_path() / "../../scenarios/circle_roll.yaml";
+  const auto file = std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/circle_roll.yaml";
   return sim::load_scenario(file.lexically_normal().string());
 }
 

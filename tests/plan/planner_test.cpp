@@ -21,7 +21,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string task_file(const std::string& name) {
-  return (std::filesystem::path(__FILE__).parent_path() / "../../scenarios/tasks" / name)
+  return (std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/tasks" / name)
       .lexically_normal()
       .string();
 }

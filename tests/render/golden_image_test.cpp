@@ -43,7 +43,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kSource = fs::path(__FILE__).parent_path();
+const fs::path kSource = fs::path(FINGERGAIT_SOURCE_DIR) / "tests/render";
 const fs::path kGoldenDir = kSource / "golden";
 const fs::path kScenarioDir = (kSource / "../../scenarios").lexically_normal();
 constexpr int kWidth = 320, kHeight = 240;

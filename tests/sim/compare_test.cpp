@@ -430,7 +430,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 Scenario shipped(const std::string& name) {
   return load_scenario(
-      (std::filesystem::path(__FILE__).parent_path() / "../../scenarios" / (name + ".yaml"))
+      (std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios" / (name + ".yaml"))
           .lexically_normal()
           .string());
 }

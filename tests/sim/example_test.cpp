@@ -17,7 +17,7 @@ namespace {
 
 Scenario example() {
   const auto file =
-      std::filesystem::path(__FILE__).parent_path() / "../../scenarios/ellipse_rotate_120.yaml";
+      std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/ellipse_rotate_120.yaml";
   return load_scenario(file.lexically_normal().string());
 }
 

@@ -1013,8 +1013,7 @@ TEST(Scenario, AHandOfMoreThan64FingersIsRefused) {
 }
 
 TEST(Scenario, ShippedScenariosPassThePreFlight) {
-  const std::filesystem::path dir =
-      std::filesystem::path(__FILE__).parent_path() / "../../scenarios";
+  const std::filesystem::path dir = std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios";
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".yaml") continue;

@@ -33,7 +33,7 @@ Vec2 unit(double angle) { return Vec2(std::cos(angle), std::sin(angle)); }
 // The shipped scenario: disk R = 2, two tips r = 0.7, a 60° turn about the centre in 1 s.
 Scenario circle_roll() {
   const std::filesystem::path file =
-      std::filesystem::path(__FILE__).parent_path() / "../../scenarios/circle_roll.yaml";
+      std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/circle_roll.yaml";
   return load_scenario(file.lexically_normal().string());
 }
 

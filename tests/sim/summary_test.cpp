@@ -15,10 +15,9 @@ namespace fingergait::sim {
 namespace {
 
 Scenario circle_roll() {
-  return load_scenario(
-      (std::filesystem::path(__FILE__).parent_path() / "../../scenarios/circle_roll.yaml")
-          .lexically_normal()
-          .string());
+  return load_scenario((std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/circle_roll.yaml")
+                           .lexically_normal()
+                           .string());
 }
 
 std::string refusal(const std::string& text) {

@@ -26,8 +26,7 @@ fingergait_target_defaults(fingergait_test_process)
 add_library(fingergait_test_example STATIC example_run.cpp)
 target_include_directories(fingergait_test_example PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fingergait_test_example PUBLIC fingergait::sim)
-target_compile_definitions(fingergait_test_example PRIVATE
-                           FINGERGAIT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+fingergait_test_data(fingergait_test_example)
 fingergait_target_defaults(fingergait_test_example)
 
 # The oracles checked against hand cases and against each other.

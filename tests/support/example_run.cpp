@@ -6,8 +6,9 @@ namespace fingergait::test_support {
 
 const ExampleRun& example_run() {
   static const ExampleRun e = [] {
-    ExampleRun x{
-        sim::load_scenario(std::string(FINGERGAIT_SCENARIO_DIR) + "/ellipse_rotate_120.yaml"), {}};
+    ExampleRun x{sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) +
+                                    "/scenarios/ellipse_rotate_120.yaml"),
+                 {}};
     x.result = sim::run_scenario(x.scenario);
     return x;
   }();
