@@ -20,6 +20,8 @@ fingergait_target_defaults(fingergait_bench)
 add_executable(fingergait_sim_bench sim_bench.cpp)
 target_link_libraries(fingergait_sim_bench PRIVATE fingergait::sim benchmark::benchmark)
 fingergait_test_data(fingergait_sim_bench)
+# gait.h is private to sim: the benchmark sees sim/src.
+target_include_directories(fingergait_sim_bench PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 fingergait_target_defaults(fingergait_sim_bench)
 
 # The gait transfer's path planner: the 120° example's transfers, read from its committed
@@ -27,6 +29,8 @@ fingergait_target_defaults(fingergait_sim_bench)
 add_executable(fingergait_gait_path_bench gait_path_bench.cpp)
 target_link_libraries(fingergait_gait_path_bench PRIVATE fingergait::sim benchmark::benchmark)
 fingergait_test_data(fingergait_gait_path_bench)
+# gait_path.h is private to sim: the benchmark sees sim/src.
+target_include_directories(fingergait_gait_path_bench PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 fingergait_target_defaults(fingergait_gait_path_bench)
 
 # The frame export: frames per second at 960x720 with PNG encoding, and the whole 40-frame

@@ -1,4 +1,4 @@
-// The gait transfer's path planner (sim/gait_path.h) on the transfers of the 120° example.
+// The gait transfer's path planner (sim/src/gait_path.h) on the transfers of the 120° example.
 //
 // The requests come from the committed trajectory of scenarios/ellipse_rotate_120.yaml
 // (tests/golden/ellipse_rotate_120.csv), not from a fresh run, so the figures do not move
@@ -30,9 +30,9 @@
 #include <vector>
 
 #include "fingergait/sim/compare.h"
-#include "fingergait/sim/gait_path.h"
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/scenario.h"
+#include "gait_path.h"
 
 namespace fingergait {
 namespace {

@@ -9,10 +9,10 @@
 #include <variant>
 #include <vector>
 
-#include "fingergait/sim/gait.h"
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
+#include "gait.h"
 
 namespace fingergait {
 namespace {
@@ -43,7 +43,7 @@ BENCHMARK(BM_EllipseRotate120)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_CircleRoll(benchmark::State& state) { run_example(state, "circle_roll.yaml"); }
 BENCHMARK(BM_CircleRoll)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// One whole gait of the 120° example (sim/gait.h: the lift's force-closure test, the
+// One whole gait of the 120° example (sim/src/gait.h: the lift's force-closure test, the
 // posture choice, the transfer — direct line or RRT-Connect, with the margin first — and the
 // approach), from the state where the example's run starts it; time per gait over all 12.
 void BM_PlanGait_Example(benchmark::State& state) {

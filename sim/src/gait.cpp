@@ -1,5 +1,5 @@
 // A finger gait as a checked motion (gait.h).
-#include "fingergait/sim/gait.h"
+#include "gait.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <stdexcept>
 
 #include "fingergait/core/io.h"
-#include "fingergait/sim/gait_path.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/placement.h"
+#include "gait_path.h"
 
 namespace fingergait::sim {
 namespace {

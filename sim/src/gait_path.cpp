@@ -1,4 +1,4 @@
-#include "fingergait/sim/gait_path.h"
+#include "gait_path.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>

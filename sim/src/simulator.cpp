@@ -12,12 +12,12 @@
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/wrench.h"
-#include "fingergait/sim/gait.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/placement.h"
 #include "fingergait/sim/rolling.h"
+#include "gait.h"
 #include "sundials.h"
 
 namespace fingergait::sim {

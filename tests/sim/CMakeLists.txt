@@ -10,6 +10,9 @@ fingergait_add_test(placement_test.cpp LIBS fingergait::sim)
 fingergait_add_test(gait_test.cpp LIBS fingergait::sim)
 fingergait_add_test(simulator_test.cpp LIBS fingergait::sim)
 fingergait_add_test(example_test.cpp LIBS fingergait::sim)
-# The CVODE wrapper is private to sim: its test sees sim/src.
-target_include_directories(sim_sundials_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 fingergait_add_test(gait_path_test.cpp LIBS fingergait::sim)
+# The CVODE wrapper and the gait (gait.h, gait_path.h) are private to sim: their tests see
+# sim/src.
+foreach(test sim_sundials_test sim_gait_test sim_gait_path_test)
+  target_include_directories(${test} PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
+endforeach()

@@ -1,6 +1,6 @@
 // Tests the gait transfer path planner: the direct line, RRT-Connect around a finger, vias,
 // failure, determinism.
-#include "fingergait/sim/gait_path.h"
+#include "gait_path.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Tests sim/src/gait.cpp: a gait as a checked motion — the force-closure condition of a
 // lift, the lift, transfer and approach samples, the landing contact, via points, and the
 // transfer around another finger that blocks the direct joint-space line.
-#include "fingergait/sim/gait.h"
+#include "gait.h"
 
 #include <gtest/gtest.h>
 

@@ -164,7 +164,7 @@ struct GaitPhase {
   // of the two lists is non-empty.
   std::vector<Vec2> via;
   std::vector<std::array<double, 3>> via_joints;
-  // The seed of the transfer's path planner (gait_path.h): same seed, same path.
+  // The seed of the transfer's path planner (sim/src/gait_path.h): same seed, same path.
   std::uint32_t seed = 1;
 };
 
