@@ -46,7 +46,8 @@ RelativeContactMotion relative_contact_motion(const Pose2& X_WO, const Twist2& V
     throw ContactEquationError("relative_contact_motion: t_WF is not a unit vector");
   }
 
-  // Velocity of F's material point at C relative to O's, projected on t_F and n_O = J t_F.
+  // Velocity of F's material point at C relative to O's, projected on t_F and on the finger's
+  // inward normal n_F = J t_F.
   const Vec2 v_rel = point_velocity(X_WF, V_WF, p_WC) - point_velocity(X_WO, V_WO, p_WC);
   return RelativeContactMotion{V_WF.omega - V_WO.omega, v_rel.dot(t_WF), v_rel.dot(perp(t_WF))};
 }

@@ -5,7 +5,8 @@
 // Conventions.
 //   * Each boundary c_B(s_B), B in {O (object), F (finger)}, is parametrised by arc length
 //     s_B in B's own frame, counter-clockwise (interior on the left). Its unit tangent is
-//     t_B = dc_B/ds_B, its outward normal n_B = -J t_B = (t_B.y, -t_B.x), and its curvature
+//     t_B = dc_B/ds_B, its inward normal n_B = J t_B = (-t_B.y, t_B.x) (the one convention of
+//     the library, as curve.h's n(u): README, Conventions), and its curvature
 //     kappa_B = d(alpha_B)/ds_B, alpha_B the angle of t_B: kappa > 0 convex, 0 straight.
 //   * phi is the angle of F in O (theta of X_OF); omega_rel = d(phi)/dt = omega_F - omega_O.
 //   * In contact the points coincide and the normals are opposite, n_O = -R(phi) n_F, hence
@@ -60,12 +61,13 @@ ContactRates contact_rates(double kappa_o, double kappa_f, double omega_rel, dou
 struct RelativeContactMotion {
   double omega_rel = 0.0;  // omega_F - omega_O
   double v_t = 0.0;        // (v_F(C) - v_O(C)) . t_WF, the sliding velocity of (C.1)-(C.2)
-  double v_n = 0.0;        // (v_F(C) - v_O(C)) . n_WO: > 0 separating, < 0 penetrating
+  double v_n = 0.0;        // (v_F(C) - v_O(C)) . n_WF: > 0 separating, < 0 penetrating
 };
 
 // p_WC is the contact point and t_WF the finger's unit counter-clockwise tangent at C, both
-// in W (n_WO = J t_WF is then the object's outward normal). Throws ContactEquationError
-// when t_WF is not a unit vector (to 1e-9) or an argument is not finite.
+// in W (n_WF = J t_WF is then the finger's inward normal, which points away from the object).
+// Throws ContactEquationError when t_WF is not a unit vector (to 1e-9) or an argument is not
+// finite.
 RelativeContactMotion relative_contact_motion(const Pose2& X_WO, const Twist2& V_WO,
                                               const Pose2& X_WF, const Twist2& V_WF,
                                               const Vec2& p_WC, const Vec2& t_WF);
