@@ -18,6 +18,7 @@ fingergait_add_library(sim
     src/yaml_tree.cpp
     src/scenario_loader.cpp
     src/scenario_reach.cpp
+    src/scenario_fields.cpp
     src/scenario_writer.cpp
     src/compare.cpp
     src/summary.cpp

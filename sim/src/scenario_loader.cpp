@@ -25,6 +25,7 @@
 #include "fingergait/sim/placement.h"
 #include "fingergait/sim/rolling.h"
 #include "fingergait/sim/scenario.h"
+#include "scenario_fields.h"
 
 namespace fingergait::sim {
 namespace internal {
@@ -97,41 +98,12 @@ void Loader::hand(const Field& f, Model& model) const {
 }
 
 void Loader::integrator(const Field& f, IntegratorSettings& settings) const {
-  const MapView m(
-      *this, f,
-      {"method", "rtol", "atol", "max_steps", "min_step", "max_step", "max_error_test_failures",
-       "max_convergence_failures", "max_nonlinear_iterations"});
-  if (const auto method = m.get("method")) {
-    const std::string name = text(*method);
-    if (name == "adams") {
-      settings.method = IntegratorSettings::Method::adams;
-    } else if (name == "bdf") {
-      settings.method = IntegratorSettings::Method::bdf;
-    } else {
-      fail(*method, "must be adams or bdf, got " + shown(name));
-    }
-  }
-  if (const auto rtol = m.get("rtol")) {
-    settings.rtol = real(*rtol, Sign::positive);
-    if (settings.rtol > kMaxRtol) fail(*rtol, "must be in (0, 0.1], got " + rtol->node->value);
-  }
-  if (const auto atol = m.get("atol")) settings.atol = real(*atol, Sign::positive);
-  if (const auto steps = m.get("max_steps")) {
-    settings.max_steps = static_cast<long>(integer(*steps, 1, kMaxSteps));
-  }
-  // CVODE's step bounds (0: none) and per-step limits (model.h: IntegratorSettings).
-  if (const auto h = m.get("min_step")) settings.min_step = real(*h, Sign::non_negative);
-  if (const auto h = m.get("max_step")) settings.max_step = real(*h, Sign::non_negative);
+  const MapView m(*this, f, keys_of(kIntegratorFields));
+  read_fields(*this, m, kIntegratorFields, settings);
   if (settings.max_step > 0.0 && settings.min_step > settings.max_step) {
     fail(*m.get("min_step"), "must not exceed max_step (" + format_double(settings.max_step) +
                                  "), got " + format_double(settings.min_step));
   }
-  if (const auto k = m.get("max_error_test_failures"))
-    settings.max_error_test_failures = static_cast<int>(integer(*k, 1, 1000));
-  if (const auto k = m.get("max_convergence_failures"))
-    settings.max_convergence_failures = static_cast<int>(integer(*k, 1, 1000));
-  if (const auto k = m.get("max_nonlinear_iterations"))
-    settings.max_nonlinear_iterations = static_cast<int>(integer(*k, 1, 1000));
 }
 
 // One entry of initial.fingers; u_field is set to the contact's u when there is one.
@@ -195,30 +167,8 @@ std::vector<std::optional<Field>> Loader::initial(const Field& f, Scenario& s,
 }
 
 RollPhase Loader::roll(const Field& f) const {
-  const MapView m(*this, f,
-                  {"rotation_deg", "center", "translation", "duration", "rolling_weight", "until"});
   RollPhase roll;
-  if (const auto r = m.get("rotation_deg")) roll.rotation = degrees(*r);
-  if (const auto c = m.get("center")) {
-    const std::array<double, 2> v = reals<2>(*c);
-    roll.center = Vec2(v[0], v[1]);
-  }
-  if (const auto t = m.get("translation")) {
-    const std::array<double, 2> v = reals<2>(*t);
-    roll.translation = Vec2(v[0], v[1]);
-  }
-  if (const auto d = m.get("duration")) roll.duration = real(*d, Sign::size);
-  if (const auto w = m.get("rolling_weight")) roll.rolling_weight = real(*w, Sign::non_negative);
-  if (const auto u = m.get("until")) {
-    const std::string name = text(*u);
-    if (name == "end") {
-      roll.until = RollPhase::Until::end;
-    } else if (name == "event") {
-      roll.until = RollPhase::Until::event;
-    } else {
-      fail(*u, "must be end or event, got " + shown(name));
-    }
-  }
+  read_fields(*this, MapView(*this, f, keys_of(kRollFields)), kRollFields, roll);
   return roll;
 }
 

@@ -15,6 +15,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -75,12 +76,14 @@ class Loader {
   Scenario read(const YNode& root) const;
   Task read_task(const YNode& root) const;
 
- private:
+  // The readers of single values, public for the field tables (scenario_fields.h).
   // A map's entries, checked against the keys it may have: every key a name, none
   // unknown, none given twice.
   class MapView {
    public:
     MapView(const Loader& loader, const Field& field, std::initializer_list<std::string_view> keys)
+        : MapView(loader, field, std::span<const std::string_view>(keys.begin(), keys.size())) {}
+    MapView(const Loader& loader, const Field& field, std::span<const std::string_view> keys)
         : loader_(loader), field_(field) {
       if (field.node->kind != YNode::Kind::map) {
         loader.fail(field, "must be a map, got " + describe(*field.node));
@@ -268,6 +271,7 @@ class Loader {
     return u;
   }
 
+ private:
   std::shared_ptr<const Curve> object(const Field& f) const;
   FingerModel finger(const Field& f, const FingerModel& defaults) const;
   void hand(const Field& f, Model& model) const;

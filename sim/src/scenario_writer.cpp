@@ -12,9 +12,10 @@
 #include "fingergait/core/io.h"
 #include "fingergait/core/types.h"
 #include "fingergait/sim/scenario.h"
+#include "scenario_fields.h"
 
 namespace fingergait::sim {
-namespace {
+namespace internal {
 
 // The shortest degree value d with d · kDeg == rad: the candidates are the doubles
 // next to rad / kDeg (a degree value read from a file is among them). When none
@@ -80,7 +81,9 @@ std::string posture(const FingerPlacement& p) {
   return out;
 }
 
-}  // namespace
+}  // namespace internal
+
+using namespace internal;
 
 std::string scenario_to_yaml(const Scenario& s) {
   const Model& model = s.model;
@@ -115,15 +118,7 @@ std::string scenario_to_yaml(const Scenario& s) {
     }
   }
 
-  const IntegratorSettings& in = model.integrator;
-  out += std::string("integrator: {method: ") +
-         (in.method == IntegratorSettings::Method::bdf ? "bdf" : "adams") +
-         ", rtol: " + fmt(in.rtol) + ", atol: " + fmt(in.atol) +
-         ", max_steps: " + std::to_string(in.max_steps) + ", min_step: " + fmt(in.min_step) +
-         ", max_step: " + fmt(in.max_step) +
-         ", max_error_test_failures: " + std::to_string(in.max_error_test_failures) +
-         ", max_convergence_failures: " + std::to_string(in.max_convergence_failures) +
-         ", max_nonlinear_iterations: " + std::to_string(in.max_nonlinear_iterations) + "}\n";
+  out += "integrator: " + flow_map(kIntegratorFields, model.integrator) + "\n";
   out += "clearance_threshold: " + fmt(model.clearance_threshold) + "\n";
   out += "curve_tolerance: " + fmt(model.curve_tolerance) + "\n";
   out += "frames: " + std::to_string(s.frames) + "\n";
@@ -131,11 +126,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   out += "phases:\n";
   for (const Phase& phase : s.phases) {
     if (const auto* roll = std::get_if<RollPhase>(&phase)) {
-      out += "  - roll: {rotation_deg: " + format_degrees(roll->rotation) +
-             ", center: " + vec2(roll->center) + ", translation: " + vec2(roll->translation) +
-             ", duration: " + fmt(roll->duration) +
-             ", rolling_weight: " + fmt(roll->rolling_weight) +
-             ", until: " + (roll->until == RollPhase::Until::event ? "event" : "end") + "}\n";
+      out += "  - roll: " + flow_map(kRollFields, *roll) + "\n";
     } else {
       const GaitPhase& gait = std::get<GaitPhase>(phase);
       out += "  - gait: {finger: " + std::to_string(gait.finger + 1);
