@@ -2,9 +2,12 @@
 # The libFuzzer targets of tests/fuzz: builds them with clang in build-fuzz
 # (FINGERGAIT_FUZZ: ASan + UBSan + coverage), runs each once over its committed seed
 # corpus (the regressions), then fuzzes each for SECONDS (default 10) starting from the
-# seeds. Fails on any crash, leak, timeout or undefined behaviour; the input that caused
-# it is left in build-fuzz/artifacts/. New inputs go to build-fuzz/corpus/, never into the
-# committed seeds. tests/fuzz/README.md has the longer command.
+# seeds. A target's seeds are its committed corpus, tests/fuzz/corpus/TARGET, and the
+# refused inputs of tests/bad/inputs it reads (scenario: *.yaml, points: *.txt, wrenches:
+# *.w; the empty file for all three), gathered into build-fuzz/seeds/TARGET. Fails on any
+# crash, leak, timeout or undefined behaviour; the input that caused it is left in
+# build-fuzz/artifacts/. New inputs go to build-fuzz/corpus/, never into the committed
+# seeds. tests/fuzz/README.md has the longer command.
 #
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]
 set -euo pipefail
@@ -13,6 +16,9 @@ seconds=${1:-10}
 jobs=$(nproc)
 build=build-fuzz
 targets=(scenario points wrenches force_closure)
+# The inputs of tests/bad/inputs each target reads.
+declare -A bad_inputs=([scenario]="*.yaml empty.txt" [points]="*.txt" [wrenches]="*.w empty.txt"
+                       [force_closure]="")
 
 cmake -S . -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFINGERGAIT_FUZZ=ON \
@@ -25,7 +31,14 @@ mkdir -p "$build/artifacts"
 summary=()
 for t in "${targets[@]}"; do
   exe="$build/tests/fuzz/fuzz_$t"
-  seeds="tests/fuzz/corpus/$t"
+  seeds="$build/seeds/$t"
+  rm -rf "$seeds"
+  mkdir -p "$seeds"
+  cp tests/fuzz/corpus/"$t"/* "$seeds"/
+  read -ra patterns <<<"${bad_inputs[$t]}"
+  for pattern in "${patterns[@]}"; do
+    cp tests/bad/inputs/$pattern "$seeds"/
+  done
   work="$build/corpus/$t"
   mkdir -p "$work"
   log="$build/fuzz_$t.log"

@@ -1,2 +1,0 @@
-- object: circle:2
-- mu: 0.3

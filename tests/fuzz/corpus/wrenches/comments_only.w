@@ -1,3 +1,0 @@
-# no wrenches here
-
-   # nor here
