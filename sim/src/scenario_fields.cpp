@@ -1,6 +1,7 @@
 #include "scenario_fields.h"
 
 #include <string>
+#include <vector>
 
 #include "fingergait/core/io.h"
 
@@ -102,6 +103,55 @@ const std::array<FieldSpec<RollPhase>, 6> kRollFields{{
      },
      [](const RollPhase& r) -> std::string {
        return r.until == RollPhase::Until::event ? "event" : "end";
+     }},
+}};
+
+const std::array<FieldSpec<FingerModel>, 5> kFingerFields{{
+    {"base",
+     [](const Loader& l, const Field& f, FingerModel& m) {
+       const std::array<double, 3> base = l.reals<3>(f);
+       m.X_WB = Pose2{Vec2(base[0], base[1]), base[2] * kDegToRad};
+     },
+     [](const FingerModel& m) { return pose(m.X_WB); }, true},
+    {"links",
+     [](const Loader& l, const Field& f, FingerModel& m) { m.links = l.reals<3>(f, Sign::size); },
+     [](const FingerModel& m) {
+       return list_of({fmt(m.links[0]), fmt(m.links[1]), fmt(m.links[2])});
+     },
+     true},
+    {"tip_radius",
+     [](const Loader& l, const Field& f, FingerModel& m) { m.tip_radius = l.real(f, Sign::size); },
+     [](const FingerModel& m) { return fmt(m.tip_radius); }},
+    {"link_width",
+     [](const Loader& l, const Field& f, FingerModel& m) { m.link_width = l.real(f, Sign::size); },
+     [](const FingerModel& m) { return fmt(m.link_width); }},
+    {"joint_limits_deg",
+     [](const Loader& l, const Field& f, FingerModel& m) {
+       const std::vector<Field> joints = l.list(f);
+       if (joints.size() != 3) {
+         l.fail(f, "must be a list of 3 entries, [lo, hi] or null per joint, got " +
+                       std::to_string(joints.size()));
+       }
+       for (std::size_t j = 0; j < 3; ++j) {
+         if (joints[j].node->kind == YNode::Kind::null) continue;
+         const std::array<double, 2> lo_hi = l.angles<2>(joints[j]);
+         if (!(lo_hi[0] < lo_hi[1])) {
+           l.fail(joints[j], "lower limit must be < upper limit, got [" +
+                                 joints[j].node->items[0].value + ", " +
+                                 joints[j].node->items[1].value + "]");
+         }
+         m.limits[j] = JointLimits{lo_hi[0], lo_hi[1]};
+       }
+     },
+     [](const FingerModel& m) {
+       std::string limits[3];
+       for (std::size_t j = 0; j < 3; ++j) {
+         limits[j] =
+             m.limits[j]
+                 ? list_of({format_degrees(m.limits[j]->lower), format_degrees(m.limits[j]->upper)})
+                 : "null";
+       }
+       return list_of({limits[0], limits[1], limits[2]});
      }},
 }};
 

@@ -26,6 +26,7 @@ struct FieldSpec {
   std::string_view key;
   void (*read)(const Loader& loader, const Field& value, T& into);
   std::string (*write)(const T& from);
+  bool required = false;  // refused when missing ("missing (required)")
 };
 
 // The writer's number formats (scenario_writer.cpp): shortest round-trip, and the shortest
@@ -44,6 +45,8 @@ std::string posture(const FingerPlacement& p);
 extern const std::array<FieldSpec<IntegratorSettings>, 9> kIntegratorFields;
 // phases[i].roll (scenario.h: RollPhase).
 extern const std::array<FieldSpec<RollPhase>, 6> kRollFields;
+// hand.fingers[i] (model.h: FingerModel; tip_radius and link_width default to the hand's).
+extern const std::array<FieldSpec<FingerModel>, 5> kFingerFields;
 
 // The keys of a table, in its order, for the loader's MapView.
 template <class T, std::size_t N>
@@ -53,12 +56,17 @@ std::array<std::string_view, N> keys_of(const std::array<FieldSpec<T>, N>& field
   return keys;
 }
 
-// Reads the fields of `m` that are given into `into`, in the table's order.
+// Reads the fields of `m` that are given into `into`, in the table's order; a required one
+// that is missing is refused.
 template <class T, std::size_t N>
 void read_fields(const Loader& loader, const Loader::MapView& m,
                  const std::array<FieldSpec<T>, N>& fields, T& into) {
-  for (const FieldSpec<T>& f : fields)
-    if (const auto value = m.get(f.key)) f.read(loader, *value, into);
+  for (const FieldSpec<T>& f : fields) {
+    if (const auto value = m.get(f.key))
+      f.read(loader, *value, into);
+    else if (f.required)
+      m.require(f.key);
+  }
 }
 
 // `from` as a YAML flow map, every field of the table in its order: "{key: value, ...}".
@@ -68,6 +76,18 @@ std::string flow_map(const std::array<FieldSpec<T>, N>& fields, const T& from) {
   for (std::size_t i = 0; i < N; ++i)
     out += (i > 0 ? ", " : "") + std::string(fields[i].key) + ": " + fields[i].write(from);
   return out + "}";
+}
+
+// `from` as an item of a YAML block list at `indent`, one line a field of the table in its
+// order: "INDENT- key: value\nINDENT  key: value\n...".
+template <class T, std::size_t N>
+std::string block_item(const std::array<FieldSpec<T>, N>& fields, const T& from,
+                       const std::string& indent) {
+  std::string out;
+  for (std::size_t i = 0; i < N; ++i)
+    out += indent + (i == 0 ? "- " : "  ") + std::string(fields[i].key) + ": " +
+           fields[i].write(from) + "\n";
+  return out;
 }
 
 }  // namespace fingergait::sim::internal

@@ -54,30 +54,8 @@ std::shared_ptr<const Curve> Loader::object(const Field& f) const {
 }
 
 FingerModel Loader::finger(const Field& f, const FingerModel& defaults) const {
-  const MapView m(*this, f, {"base", "links", "tip_radius", "link_width", "joint_limits_deg"});
   FingerModel finger = defaults;
-  const std::array<double, 3> base = reals<3>(m.require("base"));
-  finger.X_WB = Pose2{Vec2(base[0], base[1]), base[2] * kDegToRad};
-  finger.links = reals<3>(m.require("links"), Sign::size);
-  if (const auto r = m.get("tip_radius")) finger.tip_radius = real(*r, Sign::size);
-  if (const auto w = m.get("link_width")) finger.link_width = real(*w, Sign::size);
-  if (const auto limits = m.get("joint_limits_deg")) {
-    const std::vector<Field> joints = list(*limits);
-    if (joints.size() != 3) {
-      fail(*limits, "must be a list of 3 entries, [lo, hi] or null per joint, got " +
-                        std::to_string(joints.size()));
-    }
-    for (std::size_t j = 0; j < 3; ++j) {
-      if (joints[j].node->kind == YNode::Kind::null) continue;
-      const std::array<double, 2> lo_hi = angles<2>(joints[j]);
-      if (!(lo_hi[0] < lo_hi[1])) {
-        fail(joints[j], "lower limit must be < upper limit, got [" +
-                            joints[j].node->items[0].value + ", " + joints[j].node->items[1].value +
-                            "]");
-      }
-      finger.limits[j] = JointLimits{lo_hi[0], lo_hi[1]};
-    }
-  }
+  read_fields(*this, MapView(*this, f, keys_of(kFingerFields)), kFingerFields, finger);
   return finger;
 }
 

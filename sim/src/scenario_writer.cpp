@@ -94,20 +94,7 @@ std::string scenario_to_yaml(const Scenario& s) {
 
   out += std::string("hand:\n  self_interference: ") +
          (model.self_interference ? "true" : "false") + "\n  fingers:\n";
-  for (const FingerModel& f : model.fingers) {
-    out += "    - base: " + pose(f.X_WB) + "\n";
-    out += "      links: " + list_of({fmt(f.links[0]), fmt(f.links[1]), fmt(f.links[2])}) + "\n";
-    out += "      tip_radius: " + fmt(f.tip_radius) + "\n";
-    out += "      link_width: " + fmt(f.link_width) + "\n";
-    std::string limits[3];
-    for (std::size_t j = 0; j < 3; ++j) {
-      limits[j] =
-          f.limits[j]
-              ? list_of({format_degrees(f.limits[j]->lower), format_degrees(f.limits[j]->upper)})
-              : "null";
-    }
-    out += "      joint_limits_deg: " + list_of({limits[0], limits[1], limits[2]}) + "\n";
-  }
+  for (const FingerModel& f : model.fingers) out += block_item(kFingerFields, f, "    ");
 
   out += "initial:\n  pose: " + pose(s.initial_pose) + "\n  fingers:\n";
   for (const FingerPlacement& p : s.initial) {
