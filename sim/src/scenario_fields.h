@@ -1,8 +1,9 @@
 // Private to sim. The fields of the scenario's flat maps, each listed once: its key, how the
 // loader reads it (scenario_loader.cpp) and how the writer writes it back
-// (scenario_writer.cpp), so that the two cannot disagree on a name, an order or a unit. The
-// maps with structure of their own (hand, fingers, initial, gait) are read and written by
-// hand.
+// (scenario_writer.cpp), so that the two cannot disagree on a name, an order or a unit:
+// integrator, a roll phase and a finger. The top level, hand, initial and a gait phase, whose
+// fields depend on each other (either u or joints_deg, either via or via_joints_deg), are
+// still read and written by hand.
 #pragma once
 
 #include <array>

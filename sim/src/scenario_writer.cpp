@@ -83,7 +83,17 @@ std::string posture(const FingerPlacement& p) {
 
 }  // namespace internal
 
-using namespace internal;
+using internal::block_item;
+using internal::degrees3;
+using internal::flow_map;
+using internal::fmt;
+using internal::kFingerFields;
+using internal::kIntegratorFields;
+using internal::kRollFields;
+using internal::pose;
+using internal::posture;
+using internal::vec2;
+using internal::yaml_string;
 
 std::string scenario_to_yaml(const Scenario& s) {
   const Model& model = s.model;
