@@ -69,7 +69,7 @@ void write_figures(const sim::Model& model, const std::vector<sim::TrajectoryRow
   try {
     result =
         render::write_run_figures(model, rows, dir, figures, [&](double f) { bar->update(f); });
-  } catch (const PngError& e) {
+  } catch (const render::PngError& e) {
     throw InputError(e.what());
   }
   bar.reset();
@@ -196,7 +196,7 @@ struct RenderOptions {
 };
 
 int run_render(const RenderOptions& opt) {
-  if (!opt.gl.empty()) set_default_gl_backend(*parse_gl_backend(opt.gl));  // --gl
+  if (!opt.gl.empty()) render::set_default_gl_backend(*render::parse_gl_backend(opt.gl));  // --gl
   const FrameSize size = parse_frame_size(opt.size);
   if (opt.frames && (*opt.frames < 1 || *opt.frames > 10000))
     throw InputError("--frames: expected 1 … 10000, got " + std::to_string(*opt.frames));

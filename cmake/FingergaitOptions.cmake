@@ -42,6 +42,13 @@ function(fingergait_target_defaults target)
   endif()
 endfunction()
 
+# fingergait_test_data(<target>): the one way a test, a benchmark or a test-support library
+# finds the project's data (scenarios/, tests/golden/, tests/bad/, ...): the compile
+# definition FINGERGAIT_SOURCE_DIR, the source tree's absolute path.
+function(fingergait_test_data target)
+  target_compile_definitions(${target} PRIVATE FINGERGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
 # fingergait_add_library(<name> SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
 # A module library fingergait_<name> with the alias fingergait::<name>; its public
 # headers live in <module>/include/fingergait/<name>/. The library and those headers are
@@ -58,6 +65,9 @@ function(fingergait_add_library name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(fingergait_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   fingergait_target_defaults(fingergait_${name})
+  # __FILE__ relative to the source tree: FINGERGAIT_DEMAND's messages name
+  # sim/src/simulator.cpp, not the directory the library was built in.
+  target_compile_options(fingergait_${name} PRIVATE -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
   install(TARGETS fingergait_${name} EXPORT fingergaitTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cassert>
 #include <cmath>
 #include <string>
 
@@ -30,7 +29,7 @@ std::vector<int> contacts_of(ContactMask mask) {
 
 std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map) {
   const int n = static_cast<int>(grasp_map.size() / 2);
-  assert(n >= 2 && n <= kMaxContacts && grasp_map.size() % 2 == 0);
+  FINGERGAIT_ASSERT(n >= 2 && n <= kMaxContacts && grasp_map.size() % 2 == 0);
   std::vector<ContactMask> modes;
   if (!force_closure(grasp_map)) return modes;
   // FCGRASPID (lines 4–13) by increasing size k, level by level. Force closure is kept by

@@ -38,7 +38,7 @@ void bind_errors(py::module_& /*m*/) {
       throw;  // pybind11's own (type_error, value_error, …)
     } catch (const InputError& e) {
       raise_input_error(e.what());
-    } catch (const PngError& e) {
+    } catch (const render::PngError& e) {
       raise_input_error(e.what());
     } catch (const std::bad_alloc&) {
       throw;

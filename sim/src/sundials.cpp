@@ -14,13 +14,13 @@
 #include <stdexcept>
 #include <string>
 
-namespace fingergait {
+namespace fingergait::sim {
 
 namespace {
 
 template <class T>
 T* check_ptr(T* p, const char* call) {
-  if (p == nullptr) throw std::runtime_error(std::string(call) + " returned NULL");
+  if (p == nullptr) throw CvodeError(std::string(call) + " returned NULL");
   return p;
 }
 
@@ -44,7 +44,7 @@ int check_flag(int flag, const char* call) {
       std::free(name);
     }
   }
-  throw std::runtime_error(msg.str());
+  throw CvodeError(msg.str());
 }
 
 // --- RAII owners ---------------------------------------------------------------------------
@@ -122,7 +122,7 @@ struct OdeIntegrator::Impl {
       std::ostringstream msg;
       msg.precision(17);
       msg << what << " is not finite at t = " << at;
-      pending = std::make_exception_ptr(std::runtime_error(msg.str()));
+      pending = std::make_exception_ptr(CvodeError(msg.str()));
       return -1;
     }
     return 0;
@@ -161,21 +161,21 @@ struct OdeIntegrator::Impl {
     }
     try {
       check_flag(flag, call);
-    } catch (const std::runtime_error& e) {
+    } catch (const CvodeError& e) {
       double t_cur = t;
       CVodeGetCurrentTime(mem.get(), &t_cur);
       std::ostringstream msg;
       msg.precision(17);
       msg << e.what() << " at t = " << t_cur;
       if (!last_message.empty()) msg << ": " << last_message;
-      throw std::runtime_error(msg.str());
+      throw CvodeError(msg.str());
     }
     return flag;
   }
 };
 
 OdeIntegrator::OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
-                             const sim::IntegratorSettings& options, double stop_time) {
+                             const IntegratorSettings& options, double stop_time) {
   // Validate the problem and the options.
   if (y0.empty()) throw std::invalid_argument("OdeIntegrator: empty state");
   if (!std::isfinite(t0) || !all_finite(y0)) {
@@ -200,7 +200,7 @@ OdeIntegrator::OdeIntegrator(OdeRhs f, double t0, std::span<const double> y0,
   if (!f) throw std::invalid_argument("OdeIntegrator: no right-hand side");
 
   // Create the SUNDIALS objects and copy y0 in.
-  const int lmm = options.method == sim::IntegratorSettings::Method::bdf ? CV_BDF : CV_ADAMS;
+  const int lmm = options.method == IntegratorSettings::Method::bdf ? CV_BDF : CV_ADAMS;
   impl_ = std::make_unique<Impl>(std::move(f), static_cast<sunindextype>(y0.size()), lmm);
   Impl& d = *impl_;
   std::copy(y0.begin(), y0.end(), d.y.values().begin());
@@ -299,4 +299,4 @@ long OdeIntegrator::num_rhs_evals() const {
   return n + n_jac;
 }
 
-}  // namespace fingergait
+}  // namespace fingergait::sim
