@@ -6,6 +6,7 @@ fingergait_add_library(core
     src/point_spline.cpp
     src/object_spec.cpp
     src/wrench.cpp
+    src/holding_force.cpp
     src/exact_sign.cpp
     src/force_closure.cpp
     src/epsilon.cpp

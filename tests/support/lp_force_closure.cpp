@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -115,6 +116,44 @@ double lp_force_closure_margin(std::span<const Wrench> w) {
   const std::vector<Vec3> cols = normalised_columns(w);
   if (cols.empty()) return -1.0;
   return solve_margin_lp(cols);
+}
+
+double lp_holding_force(std::span<const Wrench> w, const Wrench& w_ext) {
+  const int m = static_cast<int>(w.size());
+  glp_term_out(GLP_OFF);
+  ProbPtr lp(glp_create_prob());
+  glp_set_obj_dir(lp.get(), GLP_MIN);
+  // Rows 1–3: W x = −w_ext.
+  glp_add_rows(lp.get(), 3);
+  for (int r = 0; r < 3; ++r) glp_set_row_bnds(lp.get(), r + 1, GLP_FX, -w_ext(r), -w_ext(r));
+  // Columns 1 … m: x_j ≥ 0, each costing 1.
+  glp_add_cols(lp.get(), m);
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  for (int j = 0; j < m; ++j) {
+    glp_set_col_bnds(lp.get(), j + 1, GLP_LO, 0.0, 0.0);
+    glp_set_obj_coef(lp.get(), j + 1, 1.0);
+    for (int r = 0; r < 3; ++r) {
+      const double v = w[static_cast<std::size_t>(j)](r);
+      if (!std::isfinite(v)) throw std::invalid_argument("lp_holding_force: non-finite wrench");
+      if (v == 0.0) continue;
+      ia.push_back(r + 1);
+      ja.push_back(j + 1);
+      ar.push_back(v);
+    }
+  }
+  glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.presolve = GLP_OFF;
+  parm.tol_bnd = kGlpkTolerance;
+  parm.tol_dj = kGlpkTolerance;
+  check_glpk(glp_simplex(lp.get(), &parm), "glp_simplex");
+  const int status = glp_get_status(lp.get());
+  if (status == GLP_NOFEAS) return std::numeric_limits<double>::infinity();
+  if (status != GLP_OPT) check_glpk(status, "glp_get_status (not optimal)");
+  return glp_get_obj_val(lp.get());
 }
 
 bool lp_force_closure(std::span<const Wrench> w) {

@@ -37,4 +37,9 @@ bool lp_force_closure(std::span<const Wrench> w);
 // infeasible. Exposed for tests and for reporting how far a set is from the boundary.
 double lp_force_closure_margin(std::span<const Wrench> w);
 
+// The reference for core/holding_force.h: min 1ᵀx subject to W x = −w_ext, x ≥ 0, solved
+// by GLPK's primal simplex (tolerances 1e-11); +∞ when it is infeasible. Independent of
+// the force-closure test: it answers for any W.
+double lp_holding_force(std::span<const Wrench> w, const Wrench& w_ext);
+
 }  // namespace fingergait::test_support
