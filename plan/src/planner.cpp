@@ -301,10 +301,11 @@ class Search {
           roll_after(shared, 0.0, arrive, push);
           // The roll again with each other redundancy resolution, for later, estimated
           // from its look-ahead.
+          // The look-ahead's memo is the expanded node's: cleared for this one.
           const double remaining = task_.goal.rotation - shared->rotation;
+          in_place_.clear();
           for (const double weight : kRollingWeights) {
             if (weight == 0.0) continue;
-            in_place_.clear();
             Regrasp none;
             none.weight = weight;
             const double reach = look_ahead(shared->state, none, remaining);

@@ -21,9 +21,12 @@ sim::Scenario circle_roll() {
   return sim::load_scenario(file.lexically_normal().string());
 }
 
-TEST(FingerRoll, AgreesWithTheSimulatorFingerByFinger) {
-  // scenarios/circle_roll.yaml turns the disk by 60° about its centre with two fingers.
-  const sim::Scenario sc = circle_roll();
+// Each finger of sc's roll, rolled alone with `how` (1° steps, no clearance threshold),
+// reaches the whole roll and ends where the simulator's run of sc ends it (u within 1e-7:
+// CVODE at rtol 1e-10), and, when `other` is given, more than 1e-3 from where that other
+// run ends it (another path).
+void expect_matches_simulator(const sim::Scenario& sc, const RollAlone& how,
+                              const sim::RunResult* other = nullptr) {
   const sim::RunResult run = sim::run_scenario(sc);
   ASSERT_FALSE(run.failure) << run.failure->what();
   const sim::State start = sim::initial_state(sc);
@@ -32,17 +35,23 @@ TEST(FingerRoll, AgreesWithTheSimulatorFingerByFinger) {
     SCOPED_TRACE(f);
     const auto fi = static_cast<std::size_t>(f);
     const FingerRollPath path =
-        roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u,
-                   RollAlone{.rotation = 60.0 * kDeg,
-                             .step = 1.0 * kDeg,
-                             .reach_max = 90.0 * kDeg,
-                             .threshold = 0.0,
-                             .rolling_weight = 0.0});
+        roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u, how);
     ASSERT_EQ(path.u.size(), 60u);
-    EXPECT_NEAR(path.reach, 60.0 * kDeg, 1e-12);
-    // The simulator's contact at the end of its 60° roll (CVODE, rtol 1e-10).
+    EXPECT_NEAR(path.reach, std::abs(how.rotation), 1e-12);
     EXPECT_NEAR(path.u.back(), run.final_state.contacts[fi].u, 1e-7);
+    if (other) {
+      EXPECT_GT(std::abs(path.u.back() - other->final_state.contacts[fi].u), 1e-3);
+    }
   }
+}
+
+TEST(FingerRoll, AgreesWithTheSimulatorFingerByFinger) {
+  // scenarios/circle_roll.yaml turns the disk by 60° about its centre with two fingers.
+  expect_matches_simulator(circle_roll(), RollAlone{.rotation = 60.0 * kDeg,
+                                                    .step = 1.0 * kDeg,
+                                                    .reach_max = 90.0 * kDeg,
+                                                    .threshold = 0.0,
+                                                    .rolling_weight = 0.0});
 }
 
 TEST(FingerRoll, AgreesWithTheSimulatorWithARollingWeight) {
@@ -50,26 +59,14 @@ TEST(FingerRoll, AgreesWithTheSimulatorWithARollingWeight) {
   sim::Scenario sc = circle_roll();
   auto& roll = std::get<sim::RollPhase>(sc.phases.at(0));
   roll.rolling_weight = 10.0;
-  const sim::RunResult run = sim::run_scenario(sc);
-  ASSERT_FALSE(run.failure) << run.failure->what();
   const sim::RunResult plain = sim::run_scenario(circle_roll());
-  const sim::State start = sim::initial_state(sc);
-  const sim::InterferenceChecker checker(sc.model);
-  for (int f = 0; f < 2; ++f) {
-    SCOPED_TRACE(f);
-    const auto fi = static_cast<std::size_t>(f);
-    const FingerRollPath path =
-        roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u,
-                   RollAlone{.rotation = roll.rotation,
-                             .step = 1.0 * kDeg,
-                             .reach_max = 90.0 * kDeg,
-                             .threshold = 0.0,
-                             .rolling_weight = 10.0});
-    ASSERT_EQ(path.u.size(), 60u);
-    EXPECT_NEAR(path.u.back(), run.final_state.contacts[fi].u, 1e-7);
-    // A different path from the unweighted roll's, by far more than the tolerance.
-    EXPECT_GT(std::abs(path.u.back() - plain.final_state.contacts[fi].u), 1e-3);
-  }
+  expect_matches_simulator(sc,
+                           RollAlone{.rotation = roll.rotation,
+                                     .step = 1.0 * kDeg,
+                                     .reach_max = 90.0 * kDeg,
+                                     .threshold = 0.0,
+                                     .rolling_weight = 10.0},
+                           &plain);
 }
 
 TEST(FingerRoll, AgreesWithTheSimulatorWhileTheObjectMoves) {
@@ -77,26 +74,15 @@ TEST(FingerRoll, AgreesWithTheSimulatorWhileTheObjectMoves) {
   sim::Scenario sc = circle_roll();
   auto& roll = std::get<sim::RollPhase>(sc.phases.at(0));
   roll.translation = Vec2(0.3, -0.2);
-  const sim::RunResult run = sim::run_scenario(sc);
-  ASSERT_FALSE(run.failure) << run.failure->what();
   const sim::RunResult still = sim::run_scenario(circle_roll());
-  const sim::State start = sim::initial_state(sc);
-  const sim::InterferenceChecker checker(sc.model);
-  for (int f = 0; f < 2; ++f) {
-    SCOPED_TRACE(f);
-    const auto fi = static_cast<std::size_t>(f);
-    const FingerRollPath path =
-        roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u,
-                   RollAlone{.rotation = roll.rotation,
-                             .translation_rate = roll.translation / roll.rotation,
-                             .step = 1.0 * kDeg,
-                             .reach_max = 90.0 * kDeg,
-                             .threshold = 0.0,
-                             .rolling_weight = 0.0});
-    ASSERT_EQ(path.u.size(), 60u);
-    EXPECT_NEAR(path.u.back(), run.final_state.contacts[fi].u, 1e-7);
-    EXPECT_GT(std::abs(path.u.back() - still.final_state.contacts[fi].u), 1e-3);
-  }
+  expect_matches_simulator(sc,
+                           RollAlone{.rotation = roll.rotation,
+                                     .translation_rate = roll.translation / roll.rotation,
+                                     .step = 1.0 * kDeg,
+                                     .reach_max = 90.0 * kDeg,
+                                     .threshold = 0.0,
+                                     .rolling_weight = 0.0},
+                           &still);
 }
 
 TEST(FingerRoll, StopsBeforeTheClearanceThreshold) {

@@ -32,6 +32,22 @@ void check_glpk(int rc, const char* what) {
   }
 }
 
+// Solves the loaded LP by the primal simplex, quiet, with tight feasibility tolerances:
+// true when optimal, false when infeasible; any other outcome throws.
+bool solve(glp_prob* lp) {
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.presolve = GLP_OFF;
+  parm.tol_bnd = kGlpkTolerance;
+  parm.tol_dj = kGlpkTolerance;
+  check_glpk(glp_simplex(lp, &parm), "glp_simplex");
+  const int status = glp_get_status(lp);
+  if (status == GLP_NOFEAS) return false;
+  if (status != GLP_OPT) check_glpk(status, "glp_get_status (not optimal)");
+  return true;
+}
+
 // The nonzero columns of W, each scaled to unit length.
 std::vector<Vec3> normalised_columns(std::span<const Wrench> w) {
   std::vector<Vec3> cols;
@@ -92,19 +108,8 @@ double solve_margin_lp(const std::vector<Vec3>& cols) {
   }
   glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
 
-  // Primal simplex, quiet, with tight feasibility tolerances.
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
-  parm.presolve = GLP_OFF;
-  parm.tol_bnd = kGlpkTolerance;
-  parm.tol_dj = kGlpkTolerance;
-  check_glpk(glp_simplex(lp.get(), &parm), "glp_simplex");
-
   // Infeasible: no nonnegative null vector. Optimal: the smallest c_i of the solution.
-  const int status = glp_get_status(lp.get());
-  if (status == GLP_NOFEAS) return -1.0;
-  if (status != GLP_OPT) check_glpk(status, "glp_get_status (not optimal)");
+  if (!solve(lp.get())) return -1.0;
   double t = glp_get_col_prim(lp.get(), 1);
   for (int j = 2; j <= m; ++j) t = std::min(t, glp_get_col_prim(lp.get(), j));
   return t;
@@ -143,16 +148,7 @@ double lp_holding_force(std::span<const Wrench> w, const Wrench& w_ext) {
     }
   }
   glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
-  parm.presolve = GLP_OFF;
-  parm.tol_bnd = kGlpkTolerance;
-  parm.tol_dj = kGlpkTolerance;
-  check_glpk(glp_simplex(lp.get(), &parm), "glp_simplex");
-  const int status = glp_get_status(lp.get());
-  if (status == GLP_NOFEAS) return std::numeric_limits<double>::infinity();
-  if (status != GLP_OPT) check_glpk(status, "glp_get_status (not optimal)");
+  if (!solve(lp.get())) return std::numeric_limits<double>::infinity();
   return glp_get_obj_val(lp.get());
 }
 
