@@ -4,6 +4,7 @@ fingergait_add_library(plan
   SOURCES
     src/finger_roll.cpp
     src/planner.cpp
+    src/regrasp_path.cpp
     src/plan_record.cpp
   DEPS
     fingergait::sim

@@ -21,6 +21,7 @@
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/placement.h"
 #include "fingergait/sim/simulator.h"
+#include "regrasp_path.h"
 
 namespace fingergait::plan {
 namespace {
@@ -74,6 +75,42 @@ constexpr double kGreed = 1.0;
 // the furthest roll can leave the object where no re-grasp is possible.
 constexpr double kRollCuts[] = {1.0, 0.7, 0.45};
 
+// The least |sin q_2| of a rolling finger in a plan (Search::usable).
+constexpr double kSingularMargin = 0.02;
+// A period's closing gaits at most, and the paths of them tried (close_to).
+constexpr int kMaxCloseGaits = 10;
+constexpr int kCloseAttempts = 12;
+
+// The object's symmetry period: π when the curve is centrally symmetric in its
+// parametrisation, p(u + π) = −p(u) (an ellipse, a superellipse, a circle: turned by π the
+// object covers itself, and its point at u + π is where the point at u was), checked on 64
+// points to 1e-12 of its size; 0 otherwise.
+double symmetry_period(const Curve& curve) {
+  for (int k = 0; k < 64; ++k) {
+    const double u = kTwoPi * (k + 0.5) / 64.0;
+    if ((curve.point(u + kPi) + curve.point(u)).norm() > 1e-12 * curve.max_radius()) return 0.0;
+  }
+  return kPi;
+}
+
+// Whether the task's plans may close a period (planner.h): the object symmetric, the goal a
+// rotation beyond one period and without a displacement (a closed period must leave the
+// object where it was).
+bool periodic_task(const sim::Task& task) {
+  const double period = symmetry_period(*task.scenario.model.curve);
+  return period > 0.0 && task.goal.translation.norm() == 0.0 &&
+         std::abs(task.goal.rotation) > period + task.goal.tolerance;
+}
+
+// A state a plan passed through after one of its stages (or at its start), which a later
+// state turned by the period may return to (close_to).
+struct Waypoint {
+  State state;
+  double rotation = 0.0;
+  std::size_t phases = 0;  // the plan's phases and stages up to it
+  std::size_t stages = 0;
+};
+
 // A node of the search: the state after a stage and the plan that led there.
 struct Node {
   State state;
@@ -85,7 +122,14 @@ struct Node {
   int gaits = 0;
   int rolls = 0;
   int root = 0;  // the initial grasp it starts from (Search::roots_)
+  std::vector<std::shared_ptr<const Waypoint>> path;  // after each stage, and the start
 };
+
+// Records where n stands as a waypoint of its path.
+void mark(Node& n) {
+  n.path.push_back(std::make_shared<const Waypoint>(
+      Waypoint{n.state, n.rotation, n.phases.size(), n.stages.size()}));
+}
 
 // What simulating phases from a node gave.
 struct Simulated {
@@ -129,7 +173,10 @@ class Search {
         start_(std::chrono::steady_clock::now()),
         translation_per_rad_(task.goal.rotation != 0.0
                                  ? Vec2(task.goal.translation / task.goal.rotation)
-                                 : Vec2::Zero()) {}
+                                 : Vec2::Zero()),
+        period_(periodic_task(task)
+                    ? std::copysign(symmetry_period(*task.scenario.model.curve), task.goal.rotation)
+                    : 0.0) {}
 
   PlanResult run() {
     if (task_.initial_given) {
@@ -207,17 +254,18 @@ class Search {
   // re-grasp from a node with the roll after it, the roll after a re-grasp again with
   // another rolling_weight, or a roll cut short after a re-grasp.
   struct Entry {
-    enum class Kind { expand, regrasp, reweight, cut };
+    enum class Kind { expand, regrasp, reweight, cut, close };
     Kind kind = Kind::expand;
-    double f = 0.0;                    // the stages expected in all
-    double margin = 0.0;               // ties: the larger first
-    long order = 0;                    // then the earlier
-    std::shared_ptr<const Node> node;  // expand: the node; regrasp: the parent; cut: the node
-                                       // after the re-grasp
-    Regrasp regrasp;                   // regrasp
-    double rotation = 0.0;             // cut: the roll's rotation
-    double weight = 0.0;               // reweight, cut: the roll's rolling_weight
-    int crowd = 0;                     // the crowding of its bin when pushed
+    double f = 0.0;                        // the stages expected in all
+    double margin = 0.0;                   // ties: the larger first
+    long order = 0;                        // then the earlier
+    std::shared_ptr<const Node> node;      // expand: the node; regrasp: the parent; cut: the node
+                                           // after the re-grasp
+    Regrasp regrasp;                       // regrasp
+    double rotation = 0.0;                 // cut: the roll's rotation
+    double weight = 0.0;                   // reweight, cut, close: the roll's rolling_weight
+    int crowd = 0;                         // the crowding of its bin when pushed
+    std::shared_ptr<const Waypoint> back;  // close: the waypoint the period returns to
   };
   struct Later {
     bool operator()(const Entry& a, const Entry& b) const {
@@ -274,6 +322,7 @@ class Search {
       root->state = roots_[k].state;
       root->root = static_cast<int>(k);
       root->min_epsilon = sim::grasp_report(model_, root->state).epsilon;
+      mark(*root);
       if (root->min_epsilon < target_ || !seen.insert(key_of(*root)).second) continue;
       Entry e;
       e.f = expected_stages(*root, 0.0);
@@ -281,7 +330,16 @@ class Search {
       e.node = root;
       push(std::move(e));
     }
-    while (!open.empty() && rows_ < limit && !plan && !check_stop()) {
+    // A plan that closes a period is found early (its estimate is the whole plan's stages,
+    // while the search's estimate of the stages left is greedy): the search goes on for as
+    // many rows again as it took, for a direct plan of fewer stages (better()).
+    const long start_rows = rows_;
+    long closed_by = -1;  // the rows at which a period closed, else −1
+    const auto searching = [&] {
+      if (!plan) return true;
+      return closed_by >= 0 && rows_ < std::min(limit, closed_by + (closed_by - start_rows));
+    };
+    while (!open.empty() && rows_ < limit && searching() && !check_stop()) {
       Entry e = open.top();
       open.pop();
       if (const int now = crowd[bin_of(e)]; now > e.crowd) {
@@ -333,6 +391,21 @@ class Search {
           }
           break;
         }
+        case Entry::Kind::close: {
+          const int index = static_cast<int>(e.node->phases.size());
+          if (std::optional<RollOutcome> roll =
+                  cut_roll(e.node->state, e.rotation, index, e.weight)) {
+            Node c = *e.node;
+            add_roll(c, *roll, index);
+            if (std::optional<Node> closed = close_to(c, *e.back, blocked)) {
+              Node whole = repeat(*closed, *e.back);
+              if (std::abs(whole.rotation) > std::abs(furthest.rotation)) furthest = whole;
+              if (!plan || better(whole, *plan)) plan = std::move(whole);
+              if (closed_by < 0) closed_by = rows_;
+            }
+          }
+          break;
+        }
       }
       report();
     }
@@ -352,6 +425,28 @@ class Search {
     Node c = *after;
     add_roll(c, *roll, index);
     arrive(std::move(c));
+    // A period closes where the roll passes a waypoint of the path turned by the period.
+    for (const std::shared_ptr<const Waypoint>& back : after->path) {
+      if (period_ == 0.0) break;
+      const double rel = back->rotation + period_ - after->rotation;
+      if (rel * reached <= 0.0 || std::abs(rel) < 0.5 * kDeg ||
+          std::abs(rel) > std::abs(reached) + task_.goal.tolerance ||
+          std::abs(task_.goal.rotation - back->rotation) < std::abs(period_))
+        continue;
+      Entry close;
+      close.kind = Entry::Kind::close;
+      close.rotation = rel;
+      close.weight = weight;
+      close.back = back;
+      // The stages of the whole plan: those up to the waypoint, then the period's (with the
+      // roll and the closing re-grasp) as often as the goal takes it, a part of it last.
+      const double cycle = static_cast<double>(after->stages.size() - back->stages) + 2.0;
+      close.f = static_cast<double>(back->stages) +
+                cycle * (task_.goal.rotation - back->rotation) / period_;
+      close.margin = after->min_epsilon;
+      close.node = after;
+      push(std::move(close));
+    }
     for (const double fraction : kRollCuts) {
       if (fraction == 1.0 || std::abs(reached * fraction) < 3.0 * kDeg) continue;
       Entry cut;
@@ -363,6 +458,202 @@ class Search {
       cut.node = after;
       push(std::move(cut));
     }
+  }
+
+  // The whole plan from a closed period: n's plan up to the waypoint `back`, then the period
+  // (n's phases from the waypoint on, ending where the waypoint stood, turned) as often as
+  // the goal holds it whole, each time with the object turned by one more period, and last
+  // the period's phases up to the rest of the goal, the roll that passes it cut there
+  // (until: end; a roll's path does not depend on how far it goes).
+  Node repeat(const Node& n, const Waypoint& back) const {
+    Node whole = n;
+    whole.phases.resize(back.phases);
+    whole.stages.resize(back.stages);
+    whole.rotation = back.rotation;
+    whole.gaits = whole.rolls = 0;
+    for (const StageRecord& st : whole.stages) count(whole, st);
+    const double left = task_.goal.rotation - back.rotation;
+    const int periods =
+        static_cast<int>(std::floor((std::abs(left) + task_.goal.tolerance) / std::abs(period_)));
+    for (int k = 0; k < periods; ++k) append_turned(whole, n, back, k * period_, kInf);
+    const double rest = left - periods * period_;
+    if (std::abs(rest) > task_.goal.tolerance)
+      append_turned(whole, n, back, periods * period_, rest);
+    return whole;
+  }
+
+  // Counts stage st's rolls and gaits into n.
+  static void count(Node& n, const StageRecord& st) {
+    if (st.kind == "roll")
+      ++n.rolls;
+    else
+      n.gaits += st.last_phase - st.first_phase + 1;
+  }
+
+  // Appends to `to` the phases of n from the waypoint `back` on as they run with the object
+  // turned by `by` (a multiple of the period): the same phases, the gaits' contacts moved
+  // along the curve with the object (the point at u + by of the turned object is where the
+  // point at u was), up to a rotation of `upto` (kInf: all of them).
+  void append_turned(Node& to, const Node& n, const Waypoint& back, double by, double upto) const {
+    double turned = 0.0;
+    for (std::size_t k = back.stages; k < n.stages.size(); ++k) {
+      StageRecord st = n.stages[k];
+      const int offset = static_cast<int>(to.phases.size()) - st.first_phase;
+      bool last = false;
+      for (int ph = st.first_phase; ph <= st.last_phase; ++ph) {
+        Phase phase = n.phases[static_cast<std::size_t>(ph)];
+        if (auto* g = std::get_if<GaitPhase>(&phase); g && g->target.u)
+          g->target.u = wrap_parameter(*g->target.u + by);
+        if (auto* r = std::get_if<RollPhase>(&phase);
+            r && std::isfinite(upto) && std::abs(turned + st.rotation) >= std::abs(upto)) {
+          // The roll that passes the rest of the goal, cut there.
+          const double part = upto - turned;
+          r->rotation = file_angle(part);
+          r->duration = std::max(0.5, std::abs(part) / kRollRate);
+          r->until = RollPhase::Until::end;
+          st.rotation = part;
+          st.ended_by = "end";
+          last = true;
+        }
+        to.phases.push_back(std::move(phase));
+      }
+      st.first_phase += offset;
+      st.last_phase += offset;
+      turned += st.rotation;
+      count(to, st);
+      to.rotation += st.rotation;
+      to.stages.push_back(std::move(st));
+      if (last) break;
+    }
+  }
+
+  // Ends a period: from node n, which stands at the waypoint `back` turned by the period,
+  // single-finger gaits with the object held still (regrasp_path.h) to the waypoint's grasp
+  // turned by the period — the same contacts in the world, the same joints. Each gait is
+  // simulated; one that fails is barred from the grasp it left and the path searched
+  // again. nullopt: no such gaits.
+  std::optional<Node> close_to(const Node& n, const Waypoint& back, std::string& blocked) {
+    const State& m = back.state;
+    const State& s = n.state;
+    const std::size_t nf = s.contacts.size();
+    RegraspPathProblem problem;
+    problem.spots.resize(nf);
+    problem.from.assign(nf, kParked);
+    problem.to.assign(nf, kParked);
+    std::vector<std::optional<sim::FingerPlacement>> exact(nf);  // the target spots'
+    std::vector<int> target_spot(nf, kParked);
+    const auto same_joints = [](const Joints& a, const Joints& b) {
+      for (int j = 0; j < 3; ++j)
+        if (std::abs(std::remainder(a[j] - b[j], kTwoPi)) > 1e-7) return false;
+      return true;
+    };
+    for (std::size_t i = 0; i < nf; ++i) {
+      std::vector<double>& spots = problem.spots[i];
+      spots = reachable_contacts(s, static_cast<int>(i));
+      if (m.contacts[i].touching) {
+        sim::FingerPlacement p;
+        p.u = wrap_parameter(m.contacts[i].u + period_);
+        p.phi3 = sim::forward_kinematics(model_.fingers[i], m.q[i]).phi[2];
+        p.elbow = m.q[i][1] >= 0.0 ? 1 : -1;
+        exact[i] = p;
+        target_spot[i] = static_cast<int>(spots.size());
+        problem.to[i] = target_spot[i];
+        spots.push_back(*p.u);
+      } else if (!s.contacts[i].touching && !same_joints(s.q[i], m.q[i])) {
+        return std::nullopt;  // parked elsewhere than where the period must end
+      }
+      if (s.contacts[i].touching) {
+        if (m.contacts[i].touching && same_joints(s.q[i], m.q[i])) {
+          problem.from[i] = target_spot[i];
+        } else {
+          problem.from[i] = static_cast<int>(spots.size());
+          spots.push_back(s.contacts[i].u);
+        }
+      }
+    }
+    const auto u_of = [&](const std::vector<int>& g) {
+      std::vector<double> u;
+      for (std::size_t i = 0; i < nf; ++i)
+        if (g[i] != kParked) u.push_back(problem.spots[i][static_cast<std::size_t>(g[i])]);
+      return u;
+    };
+    std::set<std::pair<std::vector<int>, std::pair<int, int>>> failed;
+    problem.epsilon = [&](const std::vector<int>& g) { return epsilon_of(u_of(g)); };
+    problem.allowed = [&](const std::vector<int>& g, int f, int spot) {
+      if (failed.count({g, {f, spot}}) != 0) return false;
+      if (spot == kParked) return true;
+      const double uf = problem.spots[static_cast<std::size_t>(f)][static_cast<std::size_t>(spot)];
+      const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
+      for (std::size_t i = 0; i < nf; ++i) {
+        if (static_cast<int>(i) == f || g[i] == kParked) continue;
+        const double ui = problem.spots[i][static_cast<std::size_t>(g[i])];
+        if ((model_.curve->point(uf) - model_.curve->point(ui)).norm() <
+            r + model_.fingers[i].tip_radius + model_.clearance_threshold)
+          return false;
+      }
+      return true;
+    };
+    problem.target = target_;
+    problem.max_gaits = kMaxCloseGaits;
+    for (int attempt = 0; attempt < kCloseAttempts; ++attempt) {
+      const std::optional<RegraspPath> path = find_regrasp_path(problem);
+      if (!path) {
+        blocked = "no gaits return the grasp to its start after a period";
+        return std::nullopt;
+      }
+      Node c = n;
+      std::vector<int> g = problem.from;
+      std::string words;
+      bool ok = true;
+      for (const RegraspMove& move : path->moves) {
+        GaitPhase gait = gait_to(move.finger, std::nullopt);
+        const auto fi = static_cast<std::size_t>(move.finger);
+        const bool down = g[fi] != kParked;
+        if (move.spot != kParked) {
+          gait = gait_to(move.finger, problem.spots[fi][static_cast<std::size_t>(move.spot)]);
+          if (move.spot == target_spot[fi]) gait.target = *exact[fi];
+        }
+        const int index = static_cast<int>(c.phases.size());
+        Simulated sm = simulate(c.state, {gait}, index);
+        const double eps = sm.failure ? 0.0 : margins(sm.trajectory).first;
+        if (sm.failure || eps < target_) {
+          if (sm.failure) blocked = std::string(sm.failure->what());
+          failed.insert({g, {move.finger, move.spot}});
+          ok = false;
+          break;
+        }
+        c.phases.push_back(gait);
+        c.state = sm.state;
+        c.min_epsilon = std::min(c.min_epsilon, eps);
+        c.min_clearance = std::min(c.min_clearance, margins(sm.trajectory).second);
+        ++c.gaits;
+        words += (words.empty() ? "" : ", ") +
+                 std::string(move.spot == kParked ? "park"
+                             : down               ? "move"
+                                                  : "place") +
+                 " " + std::to_string(move.finger + 1);
+        g[fi] = move.spot;
+      }
+      if (!ok) continue;
+      // The world as at the waypoint: the same joints and the same fingers in contact.
+      for (std::size_t i = 0; i < nf; ++i)
+        if (c.state.contacts[i].touching != m.contacts[i].touching ||
+            !same_joints(c.state.q[i], m.q[i]))
+          return std::nullopt;
+      if (!path->moves.empty()) {
+        StageRecord stage;
+        stage.kind = "regrasp";
+        stage.first_phase = static_cast<int>(n.phases.size());
+        stage.last_phase = static_cast<int>(c.phases.size()) - 1;
+        stage.ended_by = words;
+        stage.modes = modes_of(model_, c.state);
+        stage.min_epsilon = c.min_epsilon;
+        stage.min_clearance = c.min_clearance;
+        c.stages.push_back(stage);
+      }
+      return c;
+    }
+    return std::nullopt;
   }
 
   // No plan at all: the partial plan is the roll toward the goal from the start.
@@ -488,6 +779,17 @@ class Search {
     return r;
   }
 
+  // Whether a roll's row may stay in a plan: force-closure with ε ≥ target, and every
+  // touching finger's elbow bent by at least kSingularMargin (|sin q_2|): near the
+  // kinematic singularity of a straight elbow the rolling rates grow without bound and a
+  // replay from a state a rounding error away can meet it (sim/rolling.h).
+  bool usable(const sim::TrajectoryRow& r) const {
+    if (!r.fc || r.epsilon < target_) return false;
+    for (std::size_t i = 0; i < r.q.size(); ++i)
+      if (r.contacts[i].touching && std::abs(std::sin(r.q[i][1])) < kSingularMargin) return false;
+    return true;
+  }
+
   // A roll from `s` that keeps force closure with ε ≥ target at every row: the roll to its
   // event, or, where ε falls below the target or force closure is lost first (or the roll
   // fails), the roll cut at the last row before that (until: end). nullopt: no useful roll.
@@ -502,7 +804,7 @@ class Search {
     if (rows.size() < 2) return std::nullopt;
     std::size_t good = rows.size();
     for (std::size_t k = 0; k < rows.size(); ++k)
-      if (!rows[k].fc || rows[k].epsilon < target_) {
+      if (!usable(rows[k])) {
         good = k;
         break;
       }
@@ -526,7 +828,7 @@ class Search {
     Simulated again = simulate(s, {cut}, index);
     if (again.failure) return std::nullopt;
     for (const sim::TrajectoryRow& r : again.trajectory.rows)
-      if (!r.fc || r.epsilon < target_) return std::nullopt;
+      if (!usable(r)) return std::nullopt;
     return RollOutcome{cut, std::move(again)};
   }
 
@@ -547,14 +849,31 @@ class Search {
     return epsilon_l1(w, model_.curve->max_radius());
   }
 
+  // Whether finger f reaches the contact at u, with its approach, the object at X_WO.
+  bool reaches(const Pose2& X_WO, int f, double u) const {
+    sim::FingerPlacement p;
+    p.choose_phi3 = true;
+    p.choose_elbow = true;
+    p.u = u;
+    return !sim::reachable_postures(model_, f, X_WO, u, p, sim::Approach{kLift, kGaitSamples}, 1)
+                .empty();
+  }
+
+  // The contacts of the grid that finger f reaches in s.
+  std::vector<double> reachable_contacts(const State& s, int f) const {
+    std::vector<double> out;
+    for (int k = 0; k < kContactGrid; ++k) {
+      const double u = kTwoPi * k / kContactGrid;
+      if (reaches(s.X_WO, f, u)) out.push_back(u);
+    }
+    return out;
+  }
+
   // The candidate contacts of finger f with the object at X_WO: reachable with their
   // approach, the tip clear of the other touching contacts.
   std::vector<double> contact_candidates(const State& s, int f) const {
     std::vector<double> out;
     const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
-    sim::FingerPlacement p;
-    p.choose_phi3 = true;
-    p.choose_elbow = true;
     for (int k = 0; k < kContactGrid; ++k) {
       const double u = kTwoPi * k / kContactGrid;
       bool apart = true;
@@ -565,11 +884,7 @@ class Search {
             r + ri + model_.clearance_threshold)
           apart = false;
       }
-      if (!apart) continue;
-      p.u = u;
-      if (!sim::reachable_postures(model_, f, s.X_WO, u, p, sim::Approach{kLift, kGaitSamples}, 1)
-               .empty())
-        out.push_back(u);
+      if (apart && reaches(s.X_WO, f, u)) out.push_back(u);
     }
     return out;
   }
@@ -857,6 +1172,7 @@ class Search {
     stage.min_epsilon = eps;
     stage.min_clearance = clear;
     c.stages.push_back(stage);
+    mark(c);
     return c;
   }
 
@@ -879,6 +1195,7 @@ class Search {
     stage.min_epsilon = eps;
     stage.min_clearance = clear;
     c.stages.push_back(stage);
+    mark(c);
     best_rotation_ = std::max(best_rotation_, std::abs(c.rotation));
   }
 
@@ -1023,6 +1340,9 @@ class Search {
   // The initial grasps the search starts from: the task's, or those chosen (initial_grasps).
   std::vector<Root> roots_;
   double target_ = 0.0;
+  // The object's symmetry period signed as the goal (symmetry_period); 0 when it has none
+  // or the goal is not a rotation beyond it alone (period closures are then not tried).
+  double period_ = 0.0;
   long rows_ = 0;
   long limit_ = 0;  // the rows the search at the current target may reach
   long horizon_steps_ = 0;
@@ -1047,6 +1367,17 @@ PlanResult plan(const sim::Task& task, const PlanControl& control) {
   const bool at_goal =
       std::abs(end.theta - start.theta - task.goal.rotation) <= task.goal.tolerance &&
       (end.p - start.p - task.goal.translation).norm() <= task.goal.tolerance * reach;
+  // The margins of the plan are the replay's (a repeated period replays a rounding error
+  // away from the period simulated in the search).
+  if (!replay.trajectory.rows.empty()) {
+    double eps = kInf, clear = kInf;
+    for (const sim::TrajectoryRow& row : replay.trajectory.rows) {
+      eps = std::min(eps, row.epsilon);
+      clear = std::min(clear, row.clearance);
+    }
+    result.stats.min_epsilon = eps;
+    result.stats.min_clearance = clear;
+  }
   if (replay.failure || !at_goal) {
     result.found = false;
     result.stats.blocked_by =

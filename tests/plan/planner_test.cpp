@@ -128,6 +128,49 @@ TEST(Planner, AFullTurnOfTheEllipseWithFourFingers) {
   EXPECT_GE(r.stats.gaits, 4);
 }
 
+// Two full turns of centrally symmetric objects: the plan closes a half-turn period (back
+// to a grasp it passed, turned by π: the same contacts in the world, the same joints) and
+// repeats it, the gaits' contacts moved by π each time. The repeated phases are checked
+// here by their structure, and the whole plan by its replay like every other.
+void expect_periodic(const PlanResult& r) {
+  const std::vector<sim::Phase>& ph = r.scenario.phases;
+  // Some period P and start k0 with phase k + P the same as phase k (a gait's u moved by π)
+  // over at least one whole period.
+  bool found = false;
+  for (std::size_t period = 2; period <= ph.size() / 2 && !found; ++period) {
+    for (std::size_t k0 = 0; k0 + 2 * period <= ph.size() && !found; ++k0) {
+      bool same = true;
+      for (std::size_t k = k0; k < k0 + period && same; ++k) {
+        const sim::Phase& a = ph[k];
+        const sim::Phase& b = ph[k + period];
+        if (a.index() != b.index()) {
+          same = false;
+        } else if (const auto* ra = std::get_if<sim::RollPhase>(&a)) {
+          same = ra->rotation == std::get<sim::RollPhase>(b).rotation &&
+                 ra->rolling_weight == std::get<sim::RollPhase>(b).rolling_weight;
+        } else if (const auto* ga = std::get_if<sim::GaitPhase>(&a)) {
+          const auto& gb = std::get<sim::GaitPhase>(b);
+          same = ga->finger == gb.finger && ga->target.u.has_value() == gb.target.u.has_value();
+          if (same && ga->target.u)
+            same = std::abs(std::remainder(*gb.target.u - *ga->target.u - kPi, 2 * kPi)) < 1e-12;
+        }
+      }
+      found = same;
+    }
+  }
+  EXPECT_TRUE(found) << "no repeated period in the plan's " << ph.size() << " phases";
+}
+
+TEST(Planner, TwoFullTurnsRepeatAPeriod) {
+  for (const char* file : {"ellipse_four_fingers_360.yaml", "disk_three_fingers_90.yaml"}) {
+    SCOPED_TRACE(file);
+    const sim::Task task = with_goal(sim::load_task(task_file(file)), 720);
+    const PlanResult r = plan(task);
+    expect_sound(task, r);
+    expect_periodic(r);
+  }
+}
+
 // The superellipse |x/3|^4 + |y/2|^4 = 1 held by four fingers at its sides, a quarter turn at
 // the two ends of the range of friction, mu = 0.2 and 1.
 TEST(Planner, AQuarterTurnOfASuperellipseWithLittleAndMuchFriction) {

@@ -54,6 +54,25 @@
 // point (until: end at the rotation reached there): the rates of rolling are linear in
 // the object's velocity, so the shorter roll follows the same path.
 //
+// Rolls are kept only while every rolling finger's elbow stays bent, |sin q_2| ≥ 0.02: a
+// roll that passes closer to the straight-elbow singularity is cut before it, since a
+// replay a rounding error away can meet the singularity itself.
+//
+// Periods. An object that covers itself turned by π (p(u + π) = −p(u): ellipses,
+// superellipses, circles) brings the world back to where it was after a half turn, so a
+// turn beyond π can be planned as a period repeated — the finger gait as a cycle. Where a
+// roll passes the rotation of an earlier waypoint of its plan (the start, or the state
+// after any stage) plus π, the search also tries the roll cut there followed by the
+// single-finger gaits, with the object still, that return every finger to the waypoint's
+// contacts (moved by π along the curve: the same points in the world) and joints — an A*
+// search over grasps (plan/src/regrasp_path.h) in which every lift leaves a force-closure
+// grasp with ε ≥ target, each gait simulated. The plan is then the stages up to the
+// waypoint, the period as often as the goal holds it (its gaits' contacts moved by π each
+// time), and the period's stages up to the rest of the goal, the roll that passes it cut.
+// Such a plan is estimated by its whole stage count; when one is found the search goes on
+// for as many simulated rows again, for a plan of fewer stages. The margins reported are
+// the replay's.
+//
 // A goal translation goes along with the rotation: every roll moves the object by its
 // rotation times goal.translation / goal.rotation (a roll's rotation and translation follow
 // one profile, so a roll stopped at an event has done the same fraction of both), and the
