@@ -61,7 +61,12 @@ void BM_Plan_Ellipse120NoGrasp(benchmark::State& s) {
 void BM_Plan_EllipseMinus120NoGrasp(benchmark::State& s) {
   plan_task(s, "ellipse_rotate_120.yaml", -120, 0.0, true);
 }
-// Not found yet (issue 10's remaining work): the figures say how far the search gets.
+// Two full turns, planned as a half-turn period repeated (planner.h: Periods).
+void BM_Plan_Ellipse720FourFingers(benchmark::State& s) {
+  plan_task(s, "ellipse_four_fingers_360.yaml", 720);
+}
+void BM_Plan_Disk720(benchmark::State& s) { plan_task(s, "disk_three_fingers_90.yaml", 720); }
+// Not found yet: the figures say how far the search gets.
 void BM_Plan_Ellipse360(benchmark::State& s) { plan_task(s, "ellipse_rotate_360.yaml", 360); }
 BENCHMARK(BM_Plan_Disk90)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_DiskMinus90)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -83,6 +88,11 @@ BENCHMARK(BM_Plan_EllipseMinus120NoGrasp)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+BENCHMARK(BM_Plan_Ellipse720FourFingers)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_Plan_Disk720)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Plan_Ellipse360)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
