@@ -66,6 +66,14 @@ void BM_Plan_Ellipse720FourFingers(benchmark::State& s) {
   plan_task(s, "ellipse_four_fingers_360.yaml", 720);
 }
 void BM_Plan_Disk720(benchmark::State& s) { plan_task(s, "disk_three_fingers_90.yaml", 720); }
+// The ellipse a full turn by three equal fingers 120° apart at mu = 0.4, and the disk a
+// quarter turn by four at mu = 0.2, the initial grasps chosen.
+void BM_Plan_Ellipse360ThreeFingers(benchmark::State& s) {
+  plan_task(s, "ellipse_three_fingers_360.yaml", 360);
+}
+void BM_Plan_Disk90FourFingersMu02(benchmark::State& s) {
+  plan_task(s, "disk_four_fingers_90.yaml", 90);
+}
 // Not found yet: the figures say how far the search gets.
 void BM_Plan_Ellipse360(benchmark::State& s) { plan_task(s, "ellipse_rotate_360.yaml", 360); }
 BENCHMARK(BM_Plan_Disk90)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -93,6 +101,14 @@ BENCHMARK(BM_Plan_Ellipse720FourFingers)
     ->UseRealTime()
     ->Iterations(1);
 BENCHMARK(BM_Plan_Disk720)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_Ellipse360ThreeFingers)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_Plan_Disk90FourFingersMu02)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK(BM_Plan_Ellipse360)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

@@ -1,11 +1,11 @@
 # One helper turns a test file into a test target: tests/<module>/<name>_test.cpp becomes
-# the executable <module>_<name>_test, registered with ctest. PROGRAM: the test runs the
+# the executable <module>_<name>_test, registered with ctest (with ARGS, if given). PROGRAM: the test runs the
 # built fingergait, whose path it gets as FINGERGAIT_EXE; under the sanitizers the
 # program's GL allocations are suppressed as tests/render/lsan.supp says, and llvmpipe
 # draws on the calling thread (LP_NUM_THREADS=0): LeakSanitizer's stop-the-world at exit
 # once crashed ("Tracer caught signal 11") while llvmpipe's worker threads wound down.
 function(fingergait_add_test source)
-  cmake_parse_arguments(ARG "PROGRAM" "" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "PROGRAM" "" "LIBS;LABELS;ARGS" ${ARGN})
   get_filename_component(name ${source} NAME_WE)
   get_filename_component(dir ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   set(target ${dir}_${name})
@@ -14,7 +14,7 @@ function(fingergait_add_test source)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   fingergait_test_data(${target})
   fingergait_target_defaults(${target})
-  add_test(NAME ${target} COMMAND ${target})
+  add_test(NAME ${target} COMMAND ${target} ${ARG_ARGS})
   set_tests_properties(${target} PROPERTIES LABELS "${dir};${ARG_LABELS}" TIMEOUT 600)
   if(ARG_PROGRAM)
     target_compile_definitions(${target} PRIVATE FINGERGAIT_EXE="$<TARGET_FILE:fingergait>")

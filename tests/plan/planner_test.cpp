@@ -128,6 +128,26 @@ TEST(Planner, AFullTurnOfTheEllipseWithFourFingers) {
   EXPECT_GE(r.stats.gaits, 4);
 }
 
+// The ellipse a full turn by three fingers (a hand of three equal fingers 120° apart, μ = 0.4,
+// the initial grasp chosen).
+TEST(Planner, AFullTurnOfTheEllipseWithThreeFingers) {
+  const sim::Task task = sim::load_task(task_file("ellipse_three_fingers_360.yaml"));
+  ASSERT_EQ(task.scenario.model.fingers.size(), 3u);
+  const PlanResult r = plan(task);
+  expect_sound(task, r);
+  EXPECT_GE(r.stats.gaits, 4);
+}
+
+// The disk at μ = 0.2, where two fingers hold it alone only within 22.6° of antipodal: four
+// fingers, the initial grasp chosen.
+TEST(Planner, TheDiskWithLittleFriction) {
+  const sim::Task task = sim::load_task(task_file("disk_four_fingers_90.yaml"));
+  ASSERT_EQ(task.scenario.model.mu, 0.2);
+  const PlanResult r = plan(task);
+  expect_sound(task, r);
+  EXPECT_GE(r.stats.gaits, 2);
+}
+
 // Two full turns of centrally symmetric objects: the plan closes a half-turn period (back
 // to a grasp it passed, turned by π: the same contacts in the world, the same joints) and
 // repeats it, the gaits' contacts moved by π each time. The repeated phases are checked
