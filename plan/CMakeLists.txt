@@ -4,6 +4,10 @@ fingergait_add_library(plan
   SOURCES
     src/finger_roll.cpp
     src/planner.cpp
+    src/search.cpp
+    src/search_periods.cpp
+    src/search_regrasps.cpp
+    src/search_rolls.cpp
     src/regrasp_path.cpp
     src/plan_record.cpp
   DEPS

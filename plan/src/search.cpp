@@ -1,0 +1,371 @@
+// The search loop of search.h and its bookkeeping.
+#include "search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <tuple>
+#include <utility>
+
+#include "finger_roll.h"
+#include "fingergait/core/error.h"
+#include "fingergait/core/force_closure.h"
+#include "fingergait/core/io.h"
+#include "fingergait/core/wrench.h"
+#include "fingergait/sim/grasp.h"
+#include "fingergait/sim/hand.h"
+#include "fingergait/sim/placement.h"
+#include "regrasp_path.h"
+
+namespace fingergait::plan::internal {
+
+std::string modes_of(const sim::Model& model, const State& s) {
+  return sim::modes_string(sim::grasp_report(model, s).modes);
+}
+
+void mark(Node& n) {
+  n.path.push_back(std::make_shared<const Waypoint>(
+      Waypoint{n.state, n.rotation, n.phases.size(), n.stages.size()}));
+}
+
+PlanResult Search::run() {
+  if (task_.initial_given) {
+    roots_.push_back({task_.scenario.initial, sim::initial_state(task_.scenario)});
+    const State& initial = roots_[0].state;
+    if (sim::touching_fingers(initial).size() < 2 || !sim::grasp_report(model_, initial).fc)
+      return no_plan("the initial grasp " +
+                     sim::contact_list(initial, sim::touching_fingers(initial)) +
+                     " is not force-closure with mu = " + format_double(model_.mu));
+    // Parking postures: a finger in the air parks where it starts; one in contact at the
+    // clearest posture of the joint grid.
+    homes_ = home_postures(initial);
+  } else {
+    roots_ = initial_grasps();  // parks every finger in homes_
+    if (roots_.empty()) {
+      // The partial plan: every finger parked, and the roll that cannot start.
+      sim::Scenario parked = task_.scenario;
+      parked.initial.assign(homes_.size(), sim::FingerPlacement{});
+      for (std::size_t i = 0; i < homes_.size(); ++i) parked.initial[i].joints = homes_[i];
+      roots_.push_back({parked.initial, sim::initial_state(parked)});
+      return no_plan(
+          "no pair of fingers reaches a force-closure grasp clear of interference "
+          "from the initial pose");
+    }
+  }
+  // A displacement goes along with the rotation (translation_per_rad_): one without a
+  // rotation is not planned for.
+  if (task_.goal.translation.norm() > 0.0 && task_.goal.rotation == 0.0)
+    return no_plan(
+        "a goal.translation without a goal rotation is not planned for yet (the planner "
+        "moves the object along as it turns it)");
+
+  std::optional<Node> best_plan;
+  Node furthest;
+  furthest.state = roots_[0].state;
+  std::string blocked = "no stage could be simulated";
+  // The margin targets, best first (planner.h): the ladder's values up to kStartFraction of
+  // the initial grasp's ε and down to planner.min_epsilon, which is the last target. The
+  // first target that gives a plan ends the search; each search gets at most half of the
+  // budget left (all of it for the last), so that a failing one cannot starve the next.
+  double root_eps = 0.0;
+  for (const Root& r : roots_)
+    root_eps = std::max(root_eps, sim::grasp_report(model_, r.state).epsilon);
+  const double floor = task_.planner.min_epsilon;
+  std::vector<double> targets;
+  for (const double t : kMarginTargets)
+    if (t <= kStartFraction * root_eps && t > floor) targets.push_back(t);
+  targets.push_back(floor);
+  for (std::size_t k = 0; k < targets.size() && !best_plan && !out_of_budget() && !stopped_; ++k) {
+    target_ = targets[k];
+    const long left = task_.planner.budget - rows_;
+    const long limit = rows_ + (k + 1 == targets.size() ? left : std::max(1L, left / 2));
+    limit_ = limit;
+    best_plan = search(limit, furthest, blocked);
+  }
+
+  PlanResult result;
+  const Node& chosen = best_plan ? *best_plan : furthest;
+  result.found = best_plan.has_value();
+  result.scenario = scenario_of(chosen);
+  result.stats = stats_of(chosen);
+  if (!result.found) {
+    result.stats.blocked_by = stopped_ ? stop_cause_
+                              : out_of_budget()
+                                  ? "the budget of " + std::to_string(task_.planner.budget) +
+                                        " simulated rows ran out (" + blocked + ")"
+                                  : blocked;
+  }
+  return result;
+}
+
+std::optional<Node> Search::search(long limit, Node& furthest, std::string& blocked) {
+  Open open;
+  long order = 0;
+  // Nodes already met, by what matters for what can follow: the rotation reached (to
+  // 0.25°), the touching fingers and their contacts (to 1°).
+  std::set<std::string> seen;
+  std::optional<Node> plan;
+  // Crowding: the nodes expanded so far per kCrowdBin of rotation reached. An entry from
+  // a bin expanded again since it was pushed is put back with its estimate raised by
+  // kCrowding a node, so that a rotation where every re-grasp fails (the end of a long
+  // roll, the fingers cramped) does not hold the search.
+  std::map<long, int> crowd;
+  const auto bin_of = [](const Entry& e) {
+    return static_cast<long>(std::floor(std::abs(e.node->rotation) / kCrowdBin));
+  };
+  const auto push = [&](Entry e) {
+    e.order = order++;
+    e.crowd = crowd[bin_of(e)];
+    open.push(std::move(e));
+  };
+  // A node after a roll: the plan, or a node to expand.
+  const auto arrive = [&](Node c) {
+    if (std::abs(c.rotation) > std::abs(furthest.rotation)) furthest = c;
+    if (reached(c)) {
+      if (!plan || better(c, *plan)) plan = std::move(c);
+      return;
+    }
+    if (static_cast<int>(c.stages.size()) + 2 > task_.planner.max_stages ||
+        !seen.insert(key_of(c)).second)
+      return;
+    Entry e;
+    e.f = expected_stages(c, 0.0);
+    e.margin = c.min_epsilon;
+    e.node = std::make_shared<const Node>(std::move(c));
+    push(std::move(e));
+  };
+  // The roots: the initial grasp, or those chosen for a task without one.
+  for (std::size_t k = 0; k < roots_.size(); ++k) {
+    auto root = std::make_shared<Node>();
+    root->state = roots_[k].state;
+    root->root = static_cast<int>(k);
+    root->min_epsilon = sim::grasp_report(model_, root->state).epsilon;
+    mark(*root);
+    if (root->min_epsilon < target_ || !seen.insert(key_of(*root)).second) continue;
+    Entry e;
+    e.f = expected_stages(*root, 0.0);
+    e.margin = root->min_epsilon;
+    e.node = root;
+    push(std::move(e));
+  }
+  // A plan that closes a period is found early (its estimate is the whole plan's stages,
+  // while the search's estimate of the stages left is greedy): the search goes on for as
+  // many rows again as it took, for a direct plan of fewer stages (better()).
+  const long start_rows = rows_;
+  long closed_by = -1;  // the rows at which a period closed, else −1
+  const auto searching = [&] {
+    if (!plan) return true;
+    return closed_by >= 0 && rows_ < std::min(limit, closed_by + (closed_by - start_rows));
+  };
+  while (!open.empty() && rows_ < limit && searching() && !check_stop()) {
+    Entry e = open.top();
+    open.pop();
+    if (const int now = crowd[bin_of(e)]; now > e.crowd) {
+      e.f += kCrowding * (now - e.crowd);
+      push(std::move(e));
+      continue;
+    }
+    if (e.kind == Entry::Kind::expand) ++crowd[bin_of(e)];
+    switch (e.kind) {
+      case Entry::Kind::expand:
+        expand(e.node, blocked, [&](Entry x) { push(std::move(x)); });
+        break;
+      case Entry::Kind::regrasp: {
+        std::optional<Node> after = regrasp(*e.node, e.regrasp, blocked);
+        if (!after) break;
+        auto shared = std::make_shared<const Node>(std::move(*after));
+        roll_after(shared, 0.0, arrive, push);
+        // The roll again with each other redundancy resolution, for later, estimated
+        // from its look-ahead.
+        // The look-ahead's memo is the expanded node's: cleared for this one.
+        const double remaining = task_.goal.rotation - shared->rotation;
+        in_place_.clear();
+        for (const double weight : kRollingWeights) {
+          if (weight == 0.0) continue;
+          Regrasp none;
+          none.weight = weight;
+          const double reach = look_ahead(shared->state, none, remaining);
+          if (reach <= 0.0) continue;
+          Entry again;
+          again.kind = Entry::Kind::reweight;
+          again.weight = weight;
+          again.f = expected_stages(*shared, reach) + 1.0 + kReweightCost;
+          again.margin = shared->min_epsilon;
+          again.node = shared;
+          push(std::move(again));
+        }
+        break;
+      }
+      case Entry::Kind::reweight:
+        roll_after(e.node, e.weight, arrive, push);
+        break;
+      case Entry::Kind::cut: {
+        const int index = static_cast<int>(e.node->phases.size());
+        if (std::optional<RollOutcome> roll =
+                cut_roll(e.node->state, e.rotation, index, e.weight)) {
+          Node c = *e.node;
+          add_roll(c, *roll, index);
+          arrive(std::move(c));
+        }
+        break;
+      }
+      case Entry::Kind::close: {
+        const int index = static_cast<int>(e.node->phases.size());
+        if (std::optional<RollOutcome> roll =
+                cut_roll(e.node->state, e.rotation, index, e.weight)) {
+          Node c = *e.node;
+          add_roll(c, *roll, index);
+          if (std::optional<Node> closed = close_to(c, *e.back, blocked)) {
+            Node whole = repeat(*closed, *e.back);
+            if (std::abs(whole.rotation) > std::abs(furthest.rotation)) furthest = whole;
+            if (!plan || better(whole, *plan)) plan = std::move(whole);
+            if (closed_by < 0) closed_by = rows_;
+          }
+        }
+        break;
+      }
+    }
+    report();
+  }
+  return plan;
+}
+
+void Search::roll_after(const std::shared_ptr<const Node>& after, double weight,
+                        const Arrive& arrive, const Push& push) {
+  const int index = static_cast<int>(after->phases.size());
+  std::optional<RollOutcome> roll = roll_from(after->state, after->rotation, index, weight);
+  if (!roll) return;
+  const double reached = roll->sim.trajectory.phases.back().rotation;
+  Node c = *after;
+  add_roll(c, *roll, index);
+  arrive(std::move(c));
+  // A period closes where the roll passes a waypoint of the path turned by the period.
+  for (const std::shared_ptr<const Waypoint>& back : after->path) {
+    if (period_ == 0.0) break;
+    const double rel = back->rotation + period_ - after->rotation;
+    if (rel * reached <= 0.0 || std::abs(rel) < 0.5 * kDeg ||
+        std::abs(rel) > std::abs(reached) + task_.goal.tolerance ||
+        std::abs(task_.goal.rotation - back->rotation) < std::abs(period_))
+      continue;
+    Entry close;
+    close.kind = Entry::Kind::close;
+    close.rotation = rel;
+    close.weight = weight;
+    close.back = back;
+    // The stages of the whole plan: those up to the waypoint, then the period's (with the
+    // roll and the closing re-grasp) as often as the goal takes it, a part of it last.
+    const double cycle = static_cast<double>(after->stages.size() - back->stages) + 2.0;
+    close.f = static_cast<double>(back->stages) +
+              cycle * (task_.goal.rotation - back->rotation) / period_;
+    close.margin = after->min_epsilon;
+    close.node = after;
+    push(std::move(close));
+  }
+  for (const double fraction : kRollCuts) {
+    if (fraction == 1.0 || std::abs(reached * fraction) < 3.0 * kDeg) continue;
+    Entry cut;
+    cut.kind = Entry::Kind::cut;
+    cut.rotation = reached * fraction;
+    cut.weight = weight;
+    cut.f = expected_stages(*after, cut.rotation) + 1.0;
+    cut.margin = after->min_epsilon;
+    cut.node = after;
+    push(std::move(cut));
+  }
+}
+
+PlanResult Search::no_plan(std::string why) const {
+  PlanResult none;
+  none.scenario = scenario_of(Node{});
+  none.stats = stats_of(Node{});
+  none.stats.blocked_by = std::move(why);
+  return none;
+}
+
+std::string Search::key_of(const Node& n) {
+  std::string key = std::to_string(std::lround(n.rotation / (0.25 * kDeg)));
+  for (const Contact& c : n.state.contacts)
+    key += c.touching ? "," + std::to_string(std::lround(wrap_parameter(c.u) / kDeg)) : ",-";
+  return key;
+}
+
+bool Search::reached(const Node& n) const {
+  return std::abs(task_.goal.rotation - n.rotation) <= task_.goal.tolerance;
+}
+
+bool Search::better(const Node& a, const Node& b) const {
+  if (a.min_epsilon != b.min_epsilon) return a.min_epsilon > b.min_epsilon;
+  return a.stages.size() < b.stages.size();
+}
+
+double Search::stages_left(double rotation) {
+  return kGreed * 2.0 * std::max(0.0, rotation) / kExpectedRoll;
+}
+
+double Search::expected_stages(const Node& n, double rolled) const {
+  return static_cast<double>(n.stages.size()) +
+         stages_left(std::abs(task_.goal.rotation - n.rotation) - std::abs(rolled));
+}
+
+void Search::report() const {
+  if (control_.progress) control_.progress(best_rotation_, rows_);
+}
+
+bool Search::check_stop() {
+  if (stopped_) return true;
+  if (control_.stop) {
+    if (std::optional<std::string> cause = control_.stop()) {
+      stopped_ = true;
+      stop_cause_ = *cause;
+    }
+  }
+  return stopped_;
+}
+
+Simulated Search::simulate(const State& from, const std::vector<Phase>& phases, int first_index) {
+  Simulated out{from, {}, std::nullopt};
+  sim::RunControl within;
+  within.stop = [&]() -> std::optional<std::string> {
+    if (check_stop()) return stop_cause_;
+    if (rows_ + static_cast<long>(out.trajectory.rows.size()) >= limit_)
+      return "the search's budget";
+    return std::nullopt;
+  };
+  for (std::size_t k = 0; k < phases.size() && !out.failure; ++k) {
+    ++expansions_;
+    out.failure = runner_.run(phases[k], first_index + static_cast<int>(k), out.state,
+                              out.trajectory, within);
+  }
+  rows_ += static_cast<long>(out.trajectory.rows.size());
+  return out;
+}
+
+sim::Scenario Search::scenario_of(const Node& n) const {
+  sim::Scenario sc = task_.scenario;
+  sc.phases = n.phases;
+  const Root& root = roots_[static_cast<std::size_t>(n.root)];
+  if (!task_.initial_given) sc.initial = root.placements;
+  if (sc.phases.empty()) sc.phases.push_back(roll_toward(root.state, 0.0, 0.0));
+  return sc;
+}
+
+PlanStats Search::stats_of(const Node& n) const {
+  PlanStats st;
+  st.stages = static_cast<int>(n.stages.size());
+  st.rolls = n.rolls;
+  st.gaits = n.gaits;
+  st.min_epsilon = std::isfinite(n.min_epsilon) ? n.min_epsilon : 0.0;
+  st.min_clearance = std::isfinite(n.min_clearance) ? n.min_clearance : 0.0;
+  st.rotation = n.rotation;
+  st.expansions = expansions_;
+  st.simulated_rows = rows_;
+  st.look_ahead_steps = horizon_steps_;
+  st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  st.stage_records = n.stages;
+  return st;
+}
+
+}  // namespace fingergait::plan::internal

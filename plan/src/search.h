@@ -1,0 +1,371 @@
+// Private to plan. The best-first search over stages of planner.h, as one class whose
+// members live in files by concern: the search loop and its bookkeeping (search.cpp), rolls
+// and the single-finger look-ahead (search_rolls.cpp), contacts, re-grasps and initial
+// grasps (search_regrasps.cpp), and periods (search_periods.cpp).
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <queue>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "fingergait/plan/planner.h"
+#include "fingergait/sim/simulator.h"
+
+namespace fingergait::plan::internal {
+
+using sim::Contact;
+using sim::GaitPhase;
+using sim::Phase;
+using sim::RollPhase;
+using sim::State;
+using Joints = std::array<double, 3>;
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+// The contact grid and the re-grasps simulated per node.
+inline constexpr int kContactGrid = 48;
+inline constexpr int kCandidates = 8;
+// A re-grasp's gaits at most, and the partial re-grasps kept per level of their search.
+inline constexpr int kMaxGaits = 3;
+inline constexpr std::size_t kKeptPerLevel = 60;
+// The look-ahead's step and reach (rad of rotation).
+inline constexpr double kHorizonStep = 6.0 * kDeg;
+inline constexpr double kHorizonMax = 60.0 * kDeg;
+// The margins tried, best first, from the first at most kStartFraction of the initial
+// grasp's ε (a plan's least ε is at most the initial one, and its gaits lose some): a plan
+// whose every row keeps ε at or above the first that succeeds is returned. 0.031 is twice
+// the least ε of the hand-written example of the paper's task (0.0155).
+inline constexpr double kMarginTargets[] = {0.2, 0.1, 0.06, 0.045, 0.031, 0.02, 0.01};
+inline constexpr double kStartFraction = 0.9;
+// A chosen initial grasp's pair has at least this ε when one can.
+inline constexpr double kInitialPairEpsilon = 0.02;
+// The gaits and rolls the plan is made of.
+inline constexpr double kGaitDuration = 0.5;
+inline constexpr double kLift = 0.3;
+inline constexpr int kGaitSamples = 10;
+inline constexpr double kRollRate = 24.0 * kDeg;  // rad per second of roll duration
+// The redundancy resolutions a roll is tried with (the roll phase's rolling_weight): least
+// joint speed, and rolling penalised more and more. How far a grasp rolls depends on it as
+// much as on the grasp: on the paper's task the initial grasp rolls 12.7° clockwise with
+// weight 0 (finger 2's second link meets the object) and 23.5° with weight 10.
+inline constexpr double kRollingWeights[] = {0.0, 1.0, 10.0};
+// The stages a roll with rolling_weight > 0 counts as more than one (the search tries them
+// after the rolls of least joint speed that look as good).
+inline constexpr double kReweightCost = 1.0;
+// Crowding (Search::search): the bin of rotation, and the stages added to an entry's
+// estimate per node expanded in its bin since it was pushed.
+inline constexpr double kCrowdBin = 1.0 * kDeg;
+inline constexpr double kCrowding = 0.25;
+// The rotation a roll is expected to reach, for the search's estimate of the stages left.
+inline constexpr double kExpectedRoll = 24.0 * kDeg;
+inline constexpr double kGreed = 1.0;
+// A roll is also offered cut at these fractions of the rotation its event allows, since
+// the furthest roll can leave the object where no re-grasp is possible.
+inline constexpr double kRollCuts[] = {1.0, 0.7, 0.45};
+
+// The least |sin q_2| of a rolling finger in a plan (Search::usable).
+inline constexpr double kSingularMargin = 0.02;
+// A period's closing gaits at most, and the paths of them tried (close_to).
+inline constexpr int kMaxCloseGaits = 10;
+inline constexpr int kCloseAttempts = 12;
+
+// The object's symmetry period: π when the curve is centrally symmetric in its
+// parametrisation, p(u + π) = −p(u) (an ellipse, a superellipse, a circle: turned by π the
+// object covers itself, and its point at u + π is where the point at u was), checked on 64
+// points to 1e-12 of its size; 0 otherwise.
+double symmetry_period(const Curve& curve);
+
+// Whether the task's plans may close a period (planner.h): the object symmetric, the goal a
+// rotation beyond one period and without a displacement (a closed period must leave the
+// object where it was).
+bool periodic_task(const sim::Task& task);
+
+// A state a plan passed through after one of its stages (or at its start), which a later
+// state turned by the period may return to (close_to).
+struct Waypoint {
+  State state;
+  double rotation = 0.0;
+  std::size_t phases = 0;  // the plan's phases and stages up to it
+  std::size_t stages = 0;
+};
+
+// A node of the search: the state after a stage and the plan that led there.
+struct Node {
+  State state;
+  std::vector<Phase> phases;
+  std::vector<StageRecord> stages;
+  double min_epsilon = kInf;
+  double min_clearance = kInf;
+  double rotation = 0.0;  // achieved so far (rad, signed)
+  int gaits = 0;
+  int rolls = 0;
+  int root = 0;  // the initial grasp it starts from (Search::roots_)
+  std::vector<std::shared_ptr<const Waypoint>> path;  // after each stage, and the start
+};
+
+// Records where n stands as a waypoint of its path.
+void mark(Node& n);
+
+// What simulating phases from a node gave.
+struct Simulated {
+  State state;
+  sim::Trajectory trajectory;
+  std::optional<sim::RunError> failure;
+};
+
+// One candidate re-grasp: the gaits, in order, and the grasp they are predicted to leave.
+struct Regrasp {
+  std::vector<GaitPhase> gaits;
+  std::string words;    // "place 3, move 1, park 3"
+  double margin = 0.0;  // the least ε of the grasps that hold alone while a finger moves
+  double score = 0.0;   // the look-ahead's reach (rad)
+  double weight = 0.0;  // the rolling_weight of the roll after it
+};
+
+// An angle the scenario file writes exactly: d · (π/180) for a double d, as the loader
+// reads `_deg` keys (sim/scenario.h: scenario_to_yaml writes d back). A plan's angles are
+// taken through it, so that plan.yaml replays the very motion that was simulated.
+inline double file_angle(double rad) { return (rad / kDeg) * kDeg; }
+
+// The FC modes of the grasp in s, "12 23".
+std::string modes_of(const sim::Model& model, const State& s);
+
+// An initial grasp of the search: the fingers' placements and the state they give.
+struct Root {
+  std::vector<sim::FingerPlacement> placements;
+  sim::State state;
+};
+
+class Search {
+ public:
+  Search(const sim::Task& task, const PlanControl& control)
+      : task_(task),
+        model_(task.scenario.model),
+        runner_(model_),
+
+        control_(control),
+        start_(std::chrono::steady_clock::now()),
+        translation_per_rad_(task.goal.rotation != 0.0
+                                 ? Vec2(task.goal.translation / task.goal.rotation)
+                                 : Vec2::Zero()),
+        period_(periodic_task(task)
+                    ? std::copysign(symmetry_period(*task.scenario.model.curve), task.goal.rotation)
+                    : 0.0) {}
+
+  PlanResult run();
+
+ private:
+  // An entry of the open list, simulated only when it is taken (lazy): a node to expand, a
+  // re-grasp from a node with the roll after it, the roll after a re-grasp again with
+  // another rolling_weight, or a roll cut short after a re-grasp.
+  struct Entry {
+    enum class Kind { expand, regrasp, reweight, cut, close };
+    Kind kind = Kind::expand;
+    double f = 0.0;                        // the stages expected in all
+    double margin = 0.0;                   // ties: the larger first
+    long order = 0;                        // then the earlier
+    std::shared_ptr<const Node> node;      // expand: the node; regrasp: the parent; cut: the node
+                                           // after the re-grasp
+    Regrasp regrasp;                       // regrasp
+    double rotation = 0.0;                 // cut: the roll's rotation
+    double weight = 0.0;                   // reweight, cut, close: the roll's rolling_weight
+    int crowd = 0;                         // the crowding of its bin when pushed
+    std::shared_ptr<const Waypoint> back;  // close: the waypoint the period returns to
+  };
+  struct Later {
+    bool operator()(const Entry& a, const Entry& b) const {
+      if (a.f != b.f) return a.f > b.f;
+      if (a.margin != b.margin) return a.margin < b.margin;
+      return a.order > b.order;
+    }
+  };
+  using Open = std::priority_queue<Entry, std::vector<Entry>, Later>;
+  // Where search() sends a node after a roll, and an entry for the open list.
+  using Arrive = std::function<void(Node)>;
+  using Push = std::function<void(Entry)>;
+  // A roll and its simulation (roll_from, cut_roll).
+  struct RollOutcome {
+    RollPhase roll;
+    Simulated sim;
+  };
+  // A finger's look-ahead roll (finger_roll.h), with the placement it was judged in.
+  struct FingerRoll {
+    double reach = 0.0;                             // rad of rotation, ≥ 0
+    std::vector<double> alpha;                      // the rotation after each step
+    std::vector<double> u;                          // u after each step
+    std::optional<sim::FingerPlacement> placement;  // the posture asked for (moved fingers)
+  };
+
+  // --- The search (search.cpp) ---
+
+  // One best-first search at margin target_, until a plan, an empty open list or `limit`
+  // simulated rows: the entry with the fewest stages expected in all first (the estimate of
+  // a re-grasp from its look-ahead), ties to the larger margin, then to the earlier entry,
+  // so it is deterministic.
+  std::optional<Node> search(long limit, Node& furthest, std::string& blocked);
+  // The roll toward the goal from `after` (a node after a re-grasp) with rolling_weight
+  // `weight`, to its event: the node it leads to arrives, and the same roll cut short at
+  // kRollCuts of its rotation goes to the open list.
+  void roll_after(const std::shared_ptr<const Node>& after, double weight, const Arrive& arrive,
+                  const Push& push);
+  // No plan at all: the partial plan is the roll toward the goal from the start.
+  PlanResult no_plan(std::string why) const;
+  static std::string key_of(const Node& n);
+  // The goal's rotation reached within tolerance.
+  bool reached(const Node& n) const;
+  bool better(const Node& a, const Node& b) const;
+  // The budget counts the simulator's rows (CVODE steps and gait samples); the look-ahead's
+  // steps are reported apart (their number is bounded by the expansions').
+  bool out_of_budget() const { return rows_ >= task_.planner.budget; }
+  // The stages a rotation still to turn should take: a re-grasp and a roll per
+  // kExpectedRoll, weighted by kGreed (> 1: the search prefers progress to few stages).
+  static double stages_left(double rotation);
+  // The stages of n, plus a roll of `rolled` more, plus those the rest should take.
+  double expected_stages(const Node& n, double rolled) const;
+  void report() const;
+  bool check_stop();
+  // Simulates `phases` from `from`, numbered from `first_index`. The simulation itself stops
+  // (an interrupted phase) when the caller stops the search or its rows would take the
+  // search past its limit: one roll that crawls near a singularity in tiny steps cannot
+  // outrun the budget or SIGINT.
+  Simulated simulate(const State& from, const std::vector<Phase>& phases, int first_index);
+  sim::Scenario scenario_of(const Node& n) const;
+  PlanStats stats_of(const Node& n) const;
+
+  // --- Rolls and the look-ahead (search_rolls.cpp) ---
+
+  // The roll toward the remaining rotation from `s`, stopped at its first event.
+  RollPhase roll_toward(const State& s, double done, double weight) const;
+  // Whether a roll's row may stay in a plan: force-closure with ε ≥ target, and every
+  // touching finger's elbow bent by at least kSingularMargin (|sin q_2|): near the
+  // kinematic singularity of a straight elbow the rolling rates grow without bound and a
+  // replay from a state a rounding error away can meet it (sim/rolling.h).
+  bool usable(const sim::TrajectoryRow& r) const;
+  // A roll from `s` that keeps force closure with ε ≥ target at every row: the roll to its
+  // event, or, where ε falls below the target or force closure is lost first (or the roll
+  // fails), the roll cut at the last row before that (until: end). nullopt: no useful roll.
+  std::optional<RollOutcome> roll_from(const State& s, double done, int index, double weight);
+  // The roll from `s` by exactly `rotation` (until: end), when it completes keeping force
+  // closure with ε ≥ target at every row.
+  std::optional<RollOutcome> cut_roll(const State& s, double rotation, int index, double weight);
+  // The least ε and clearance of a trajectory's rows.
+  static std::pair<double, double> margins(const sim::Trajectory& tr);
+  FingerRoll horizon(const State& s, int f, const Joints& q0, const Contact& c0, double remaining,
+                     double weight);
+  // A finger's roll where it stands (memoised per node).
+  const FingerRoll& roll_in_place(const State& s, int f, double remaining, double weight);
+  // The best posture to put finger f down at u in, for the roll after: among link 3 at the
+  // inward normal ± 60° in 20° steps and both elbows, the reachable one (with its approach)
+  // whose roll reaches furthest (memoised per node).
+  const FingerRoll& roll_placed(const State& s, int f, double u, double remaining, double weight);
+  // The look-ahead of a re-grasp: the roll after it reaches the least of its rolling
+  // fingers' reaches, and no further than the grasp keeps force closure with ε ≥ target
+  // (from the fingers' u along their rolls). The gaits' targets get the postures chosen.
+  double look_ahead(const State& s, Regrasp& r, double remaining);
+  void add_roll(Node& c, const RollOutcome& roll, int index);
+
+  // --- Contacts, re-grasps and initial grasps (search_regrasps.cpp) ---
+
+  // The clearest posture of finger i on a grid of 30° per joint, in the air, against the
+  // object and the other fingers as they stand in s (the first of equals in grid order).
+  Joints clearest_posture(const State& s, std::size_t i) const;
+  // Each finger's parking posture: where it starts when it starts in the air; else its
+  // clearest posture with the object where it starts.
+  std::vector<Joints> home_postures(const State& s) const;
+  double epsilon_of(const std::vector<double>& u) const;
+  // Whether finger f reaches the contact at u, with its approach, the object at X_WO.
+  bool reaches(const Pose2& X_WO, int f, double u) const;
+  // The contacts of the grid that finger f reaches in s.
+  std::vector<double> reachable_contacts(const State& s, int f) const;
+  // The candidate contacts of finger f with the object at X_WO: reachable with their
+  // approach, the tip clear of the other touching contacts.
+  std::vector<double> contact_candidates(const State& s, int f) const;
+  GaitPhase gait_to(int finger, std::optional<double> u) const;
+  // The re-grasps of node n (planner.h, step 2): sequences of up to kMaxGaits single-finger
+  // gaits — put a free finger down at u, move a touching finger to u, park a touching
+  // finger — each lift leaving a force-closure grasp with ε ≥ target, and the grasp at the
+  // end force-closure with ε ≥ target; no finger moved twice, except a helper put down and
+  // parked again. Built level by level, keeping
+  // the kKeptPerLevel best by margin at each level; ranked by margin, best first.
+  std::vector<Regrasp> regrasps(const Node& n) const;
+  // Expands n: its re-grasps (at the root also the roll straight away), ranked by the
+  // look-ahead; the best kCandidates of them (at most two of a kind, "place 3, move 1,
+  // park 3", …) go to the open list, each estimated from its look-ahead's reach.
+  void expand(const std::shared_ptr<const Node>& n, std::string& blocked, const Push& push);
+  // The gaits of re-grasp r from node n, simulated: the node they lead to (no roll yet), or
+  // nullopt when a gait fails (`blocked` says why).
+  std::optional<Node> regrasp(const Node& n, const Regrasp& r, std::string& blocked);
+  // The initial grasps when the task leaves them to the planner: two fingers on contacts of
+  // the grid, each in the posture whose look-ahead roll reaches furthest (roll_placed), the
+  // others at their clearest parking posture, every body clear by the clearance threshold.
+  // A pair is judged by its roll toward the goal: the lesser of the two fingers' reaches,
+  // kept while the pair's ε stays at least kInitialPairEpsilon (or above 0 for a pair that
+  // starts below it). The pairs that start at or above kInitialPairEpsilon come first, then
+  // the furthest roll, then the larger ε, then grid order; the first kCandidates of them are
+  // returned, each at least two grid steps from the earlier ones of the same two fingers.
+  std::vector<Root> initial_grasps();
+
+  // --- Periods (search_periods.cpp) ---
+
+  // The whole plan from a closed period: n's plan up to the waypoint `back`, then the period
+  // (n's phases from the waypoint on, ending where the waypoint stood, turned) as often as
+  // the goal holds it whole, each time with the object turned by one more period, and last
+  // the period's phases up to the rest of the goal, the roll that passes it cut there
+  // (until: end; a roll's path does not depend on how far it goes).
+  Node repeat(const Node& n, const Waypoint& back) const;
+  // Counts stage st's rolls and gaits into n.
+  static void count(Node& n, const StageRecord& st);
+  // Appends to `to` the phases of n from the waypoint `back` on as they run with the object
+  // turned by `by` (a multiple of the period): the same phases, the gaits' contacts moved
+  // along the curve with the object (the point at u + by of the turned object is where the
+  // point at u was), up to a rotation of `upto` (kInf: all of them).
+  void append_turned(Node& to, const Node& n, const Waypoint& back, double by, double upto) const;
+  // Ends a period: from node n, which stands at the waypoint `back` turned by the period,
+  // single-finger gaits with the object held still (regrasp_path.h) to the waypoint's grasp
+  // turned by the period — the same contacts in the world, the same joints. Each gait is
+  // simulated; one that fails is barred from the grasp it left and the path searched
+  // again. nullopt: no such gaits.
+  std::optional<Node> close_to(const Node& n, const Waypoint& back, std::string& blocked);
+
+  // --- State ---
+
+  const sim::Task& task_;
+  const sim::Model& model_;
+  sim::PhaseRunner runner_;
+  // The look-ahead's rolls of the node being expanded.
+  std::map<std::pair<int, double>, std::optional<FingerRoll>> in_place_;         // (f, weight)
+  std::map<std::tuple<int, double, double>, std::optional<FingerRoll>> placed_;  // (f, u, weight)
+  PlanControl control_;
+  std::chrono::steady_clock::time_point start_;
+  // The goal's displacement per rad of its rotation: every roll moves the object by its
+  // rotation times this, so that the object arrives at the goal's pose when it has turned
+  // by the goal's rotation (a roll's translation and rotation follow the same profile, and
+  // one stopped at an event has done the same fraction of both).
+  Vec2 translation_per_rad_;
+  std::vector<Joints> homes_;
+  // The initial grasps the search starts from: the task's, or those chosen (initial_grasps).
+  std::vector<Root> roots_;
+  double target_ = 0.0;
+  // The object's symmetry period signed as the goal (symmetry_period); 0 when it has none
+  // or the goal is not a rotation beyond it alone (period closures are then not tried).
+  double period_ = 0.0;
+  long rows_ = 0;
+  long limit_ = 0;  // the rows the search at the current target may reach
+  long horizon_steps_ = 0;
+  long expansions_ = 0;
+  double best_rotation_ = 0.0;
+  bool stopped_ = false;
+  std::string stop_cause_;
+};
+
+}  // namespace fingergait::plan::internal

@@ -1,0 +1,219 @@
+// Periods of search.h: closing a half turn back to a waypoint, and repeating it.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <tuple>
+#include <utility>
+
+#include "finger_roll.h"
+#include "fingergait/core/error.h"
+#include "fingergait/core/force_closure.h"
+#include "fingergait/core/io.h"
+#include "fingergait/core/wrench.h"
+#include "fingergait/sim/grasp.h"
+#include "fingergait/sim/hand.h"
+#include "fingergait/sim/placement.h"
+#include "regrasp_path.h"
+#include "search.h"
+
+namespace fingergait::plan::internal {
+
+double symmetry_period(const Curve& curve) {
+  for (int k = 0; k < 64; ++k) {
+    const double u = kTwoPi * (k + 0.5) / 64.0;
+    if ((curve.point(u + kPi) + curve.point(u)).norm() > 1e-12 * curve.max_radius()) return 0.0;
+  }
+  return kPi;
+}
+
+bool periodic_task(const sim::Task& task) {
+  const double period = symmetry_period(*task.scenario.model.curve);
+  return period > 0.0 && task.goal.translation.norm() == 0.0 &&
+         std::abs(task.goal.rotation) > period + task.goal.tolerance;
+}
+
+Node Search::repeat(const Node& n, const Waypoint& back) const {
+  Node whole = n;
+  whole.phases.resize(back.phases);
+  whole.stages.resize(back.stages);
+  whole.rotation = back.rotation;
+  whole.gaits = whole.rolls = 0;
+  for (const StageRecord& st : whole.stages) count(whole, st);
+  const double left = task_.goal.rotation - back.rotation;
+  const int periods =
+      static_cast<int>(std::floor((std::abs(left) + task_.goal.tolerance) / std::abs(period_)));
+  for (int k = 0; k < periods; ++k) append_turned(whole, n, back, k * period_, kInf);
+  const double rest = left - periods * period_;
+  if (std::abs(rest) > task_.goal.tolerance) append_turned(whole, n, back, periods * period_, rest);
+  return whole;
+}
+
+void Search::count(Node& n, const StageRecord& st) {
+  if (st.kind == "roll")
+    ++n.rolls;
+  else
+    n.gaits += st.last_phase - st.first_phase + 1;
+}
+
+void Search::append_turned(Node& to, const Node& n, const Waypoint& back, double by,
+                           double upto) const {
+  double turned = 0.0;
+  for (std::size_t k = back.stages; k < n.stages.size(); ++k) {
+    StageRecord st = n.stages[k];
+    const int offset = static_cast<int>(to.phases.size()) - st.first_phase;
+    bool last = false;
+    for (int ph = st.first_phase; ph <= st.last_phase; ++ph) {
+      Phase phase = n.phases[static_cast<std::size_t>(ph)];
+      if (auto* g = std::get_if<GaitPhase>(&phase); g && g->target.u)
+        g->target.u = wrap_parameter(*g->target.u + by);
+      if (auto* r = std::get_if<RollPhase>(&phase);
+          r && std::isfinite(upto) && std::abs(turned + st.rotation) >= std::abs(upto)) {
+        // The roll that passes the rest of the goal, cut there.
+        const double part = upto - turned;
+        r->rotation = file_angle(part);
+        r->duration = std::max(0.5, std::abs(part) / kRollRate);
+        r->until = RollPhase::Until::end;
+        st.rotation = part;
+        st.ended_by = "end";
+        last = true;
+      }
+      to.phases.push_back(std::move(phase));
+    }
+    st.first_phase += offset;
+    st.last_phase += offset;
+    turned += st.rotation;
+    count(to, st);
+    to.rotation += st.rotation;
+    to.stages.push_back(std::move(st));
+    if (last) break;
+  }
+}
+
+std::optional<Node> Search::close_to(const Node& n, const Waypoint& back, std::string& blocked) {
+  const State& m = back.state;
+  const State& s = n.state;
+  const std::size_t nf = s.contacts.size();
+  RegraspPathProblem problem;
+  problem.spots.resize(nf);
+  problem.from.assign(nf, kParked);
+  problem.to.assign(nf, kParked);
+  std::vector<std::optional<sim::FingerPlacement>> exact(nf);  // the target spots'
+  std::vector<int> target_spot(nf, kParked);
+  const auto same_joints = [](const Joints& a, const Joints& b) {
+    for (int j = 0; j < 3; ++j)
+      if (std::abs(std::remainder(a[j] - b[j], kTwoPi)) > 1e-7) return false;
+    return true;
+  };
+  for (std::size_t i = 0; i < nf; ++i) {
+    std::vector<double>& spots = problem.spots[i];
+    spots = reachable_contacts(s, static_cast<int>(i));
+    if (m.contacts[i].touching) {
+      sim::FingerPlacement p;
+      p.u = wrap_parameter(m.contacts[i].u + period_);
+      p.phi3 = sim::forward_kinematics(model_.fingers[i], m.q[i]).phi[2];
+      p.elbow = m.q[i][1] >= 0.0 ? 1 : -1;
+      exact[i] = p;
+      target_spot[i] = static_cast<int>(spots.size());
+      problem.to[i] = target_spot[i];
+      spots.push_back(*p.u);
+    } else if (!s.contacts[i].touching && !same_joints(s.q[i], m.q[i])) {
+      return std::nullopt;  // parked elsewhere than where the period must end
+    }
+    if (s.contacts[i].touching) {
+      if (m.contacts[i].touching && same_joints(s.q[i], m.q[i])) {
+        problem.from[i] = target_spot[i];
+      } else {
+        problem.from[i] = static_cast<int>(spots.size());
+        spots.push_back(s.contacts[i].u);
+      }
+    }
+  }
+  const auto u_of = [&](const std::vector<int>& g) {
+    std::vector<double> u;
+    for (std::size_t i = 0; i < nf; ++i)
+      if (g[i] != kParked) u.push_back(problem.spots[i][static_cast<std::size_t>(g[i])]);
+    return u;
+  };
+  std::set<std::pair<std::vector<int>, std::pair<int, int>>> failed;
+  problem.epsilon = [&](const std::vector<int>& g) { return epsilon_of(u_of(g)); };
+  problem.allowed = [&](const std::vector<int>& g, int f, int spot) {
+    if (failed.count({g, {f, spot}}) != 0) return false;
+    if (spot == kParked) return true;
+    const double uf = problem.spots[static_cast<std::size_t>(f)][static_cast<std::size_t>(spot)];
+    const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
+    for (std::size_t i = 0; i < nf; ++i) {
+      if (static_cast<int>(i) == f || g[i] == kParked) continue;
+      const double ui = problem.spots[i][static_cast<std::size_t>(g[i])];
+      if ((model_.curve->point(uf) - model_.curve->point(ui)).norm() <
+          r + model_.fingers[i].tip_radius + model_.clearance_threshold)
+        return false;
+    }
+    return true;
+  };
+  problem.target = target_;
+  problem.max_gaits = kMaxCloseGaits;
+  for (int attempt = 0; attempt < kCloseAttempts; ++attempt) {
+    const std::optional<RegraspPath> path = find_regrasp_path(problem);
+    if (!path) {
+      blocked = "no gaits return the grasp to its start after a period";
+      return std::nullopt;
+    }
+    Node c = n;
+    std::vector<int> g = problem.from;
+    std::string words;
+    bool ok = true;
+    for (const RegraspMove& move : path->moves) {
+      GaitPhase gait = gait_to(move.finger, std::nullopt);
+      const auto fi = static_cast<std::size_t>(move.finger);
+      const bool down = g[fi] != kParked;
+      if (move.spot != kParked) {
+        gait = gait_to(move.finger, problem.spots[fi][static_cast<std::size_t>(move.spot)]);
+        if (move.spot == target_spot[fi]) gait.target = *exact[fi];
+      }
+      const int index = static_cast<int>(c.phases.size());
+      Simulated sm = simulate(c.state, {gait}, index);
+      const double eps = sm.failure ? 0.0 : margins(sm.trajectory).first;
+      if (sm.failure || eps < target_) {
+        if (sm.failure) blocked = std::string(sm.failure->what());
+        failed.insert({g, {move.finger, move.spot}});
+        ok = false;
+        break;
+      }
+      c.phases.push_back(gait);
+      c.state = sm.state;
+      c.min_epsilon = std::min(c.min_epsilon, eps);
+      c.min_clearance = std::min(c.min_clearance, margins(sm.trajectory).second);
+      ++c.gaits;
+      words += (words.empty() ? "" : ", ") +
+               std::string(move.spot == kParked ? "park"
+                           : down               ? "move"
+                                                : "place") +
+               " " + std::to_string(move.finger + 1);
+      g[fi] = move.spot;
+    }
+    if (!ok) continue;
+    // The world as at the waypoint: the same joints and the same fingers in contact.
+    for (std::size_t i = 0; i < nf; ++i)
+      if (c.state.contacts[i].touching != m.contacts[i].touching ||
+          !same_joints(c.state.q[i], m.q[i]))
+        return std::nullopt;
+    if (!path->moves.empty()) {
+      StageRecord stage;
+      stage.kind = "regrasp";
+      stage.first_phase = static_cast<int>(n.phases.size());
+      stage.last_phase = static_cast<int>(c.phases.size()) - 1;
+      stage.ended_by = words;
+      stage.modes = modes_of(model_, c.state);
+      stage.min_epsilon = c.min_epsilon;
+      stage.min_clearance = c.min_clearance;
+      c.stages.push_back(stage);
+    }
+    return c;
+  }
+  return std::nullopt;
+}
+
+}  // namespace fingergait::plan::internal

@@ -1,0 +1,356 @@
+// Contacts, re-grasps and initial grasps of search.h.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <tuple>
+#include <utility>
+
+#include "finger_roll.h"
+#include "fingergait/core/error.h"
+#include "fingergait/core/force_closure.h"
+#include "fingergait/core/io.h"
+#include "fingergait/core/wrench.h"
+#include "fingergait/sim/grasp.h"
+#include "fingergait/sim/hand.h"
+#include "fingergait/sim/placement.h"
+#include "regrasp_path.h"
+#include "search.h"
+
+namespace fingergait::plan::internal {
+
+Joints Search::clearest_posture(const State& s, std::size_t i) const {
+  std::vector<Joints> q = s.q;
+  std::vector<bool> touching = sim::touching_mask(s);
+  touching[i] = false;
+  double best = -1.0;
+  Joints home{};
+  for (int a = -5; a <= 6; ++a)
+    for (int b = -5; b <= 6; ++b)
+      for (int c = -5; c <= 6; ++c) {
+        q[i] = {file_angle(a * 30.0 * kDeg), file_angle(b * 30.0 * kDeg),
+                file_angle(c * 30.0 * kDeg)};
+        const double cl =
+            runner_.checker().check_finger(static_cast<int>(i), s.X_WO, q, touching).clearance;
+        if (cl > best) {
+          best = cl;
+          home = q[i];
+        }
+      }
+  return home;
+}
+
+std::vector<Joints> Search::home_postures(const State& s) const {
+  std::vector<Joints> homes(s.q.size());
+  for (std::size_t i = 0; i < s.q.size(); ++i)
+    homes[i] = s.contacts[i].touching ? clearest_posture(s, i) : s.q[i];
+  return homes;
+}
+
+double Search::epsilon_of(const std::vector<double>& u) const {
+  if (u.size() < 2) return 0.0;
+  const std::vector<Wrench> w = grasp_map(*model_.curve, u, model_.mu);
+  if (!force_closure(w)) return 0.0;
+  return epsilon_l1(w, model_.curve->max_radius());
+}
+
+bool Search::reaches(const Pose2& X_WO, int f, double u) const {
+  sim::FingerPlacement p;
+  p.choose_phi3 = true;
+  p.choose_elbow = true;
+  p.u = u;
+  return !sim::reachable_postures(model_, f, X_WO, u, p, sim::Approach{kLift, kGaitSamples}, 1)
+              .empty();
+}
+
+std::vector<double> Search::reachable_contacts(const State& s, int f) const {
+  std::vector<double> out;
+  for (int k = 0; k < kContactGrid; ++k) {
+    const double u = kTwoPi * k / kContactGrid;
+    if (reaches(s.X_WO, f, u)) out.push_back(u);
+  }
+  return out;
+}
+
+std::vector<double> Search::contact_candidates(const State& s, int f) const {
+  std::vector<double> out;
+  const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
+  for (int k = 0; k < kContactGrid; ++k) {
+    const double u = kTwoPi * k / kContactGrid;
+    bool apart = true;
+    for (std::size_t i = 0; i < s.contacts.size(); ++i) {
+      if (static_cast<int>(i) == f || !s.contacts[i].touching) continue;
+      const double ri = model_.fingers[i].tip_radius;
+      if ((model_.curve->point(u) - model_.curve->point(s.contacts[i].u)).norm() <
+          r + ri + model_.clearance_threshold)
+        apart = false;
+    }
+    if (apart && reaches(s.X_WO, f, u)) out.push_back(u);
+  }
+  return out;
+}
+
+GaitPhase Search::gait_to(int finger, std::optional<double> u) const {
+  GaitPhase g;
+  g.finger = finger;
+  if (u) {
+    g.target.u = *u;
+    g.target.choose_phi3 = true;
+    g.target.choose_elbow = true;
+  } else {
+    g.target.joints = homes_[static_cast<std::size_t>(finger)];
+  }
+  g.duration = kGaitDuration;
+  g.lift = kLift;
+  g.samples = kGaitSamples;
+  g.seed = task_.planner.seed;
+  return g;
+}
+
+std::vector<Regrasp> Search::regrasps(const Node& n) const {
+  const State& s = n.state;
+  const std::size_t nf = s.contacts.size();
+  std::vector<std::vector<double>> cand(nf);
+  for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
+  // A grasp under construction: each finger's contact (nullopt: in the air).
+  struct Partial {
+    std::vector<std::optional<double>> u;
+    std::vector<GaitPhase> gaits;
+    std::string words;
+    std::vector<bool> moved;
+    std::vector<bool> helper;  // put down in this re-grasp from the air
+    double margin = kInf;
+  };
+  const auto eps = [&](const std::vector<std::optional<double>>& u, int without) {
+    std::vector<double> us;
+    for (std::size_t i = 0; i < u.size(); ++i)
+      if (u[i] && static_cast<int>(i) != without) us.push_back(*u[i]);
+    return epsilon_of(us);
+  };
+  const auto apart = [&](const std::vector<std::optional<double>>& u, int f, double uf) {
+    const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      if (static_cast<int>(i) == f || !u[i]) continue;
+      if ((model_.curve->point(uf) - model_.curve->point(*u[i])).norm() <
+          r + model_.fingers[i].tip_radius + model_.clearance_threshold)
+        return false;
+    }
+    return true;
+  };
+  Partial root;
+  for (const Contact& c : s.contacts)
+    root.u.push_back(c.touching ? std::optional<double>(c.u) : std::nullopt);
+  root.moved.assign(nf, false);
+  root.helper.assign(nf, false);
+
+  std::vector<Regrasp> out;
+  std::vector<Partial> level{root};
+  for (int depth = 0; depth < kMaxGaits && !level.empty(); ++depth) {
+    std::vector<Partial> next;
+    for (const Partial& p : level) {
+      for (std::size_t fi = 0; fi < nf; ++fi) {
+        // A finger acts once, except that a helper put down in this re-grasp may be
+        // lifted and parked again (the paper's gait stages).
+        const bool helper = p.moved[fi] && p.helper[fi];
+        if (p.moved[fi] && !helper) continue;
+        // Parking a helper straight after putting it down would undo it.
+        if (helper && p.gaits.back().finger == static_cast<int>(fi)) continue;
+        const int f = static_cast<int>(fi);
+        const bool down = p.u[fi].has_value();
+        // Lifting f leaves the others to hold alone.
+        const double hold = down ? eps(p.u, f) : kInf;
+        if (down && (hold < target_ || hold <= 0.0)) continue;
+        const auto extend = [&](std::optional<double> to, const std::string& word) {
+          Partial q = p;
+          q.u[fi] = to;
+          q.helper[fi] = !down && to.has_value() && !p.moved[fi];
+          q.moved[fi] = true;
+          q.gaits.push_back(gait_to(f, to));
+          q.words += (q.words.empty() ? "" : ", ") + word + " " + std::to_string(f + 1);
+          q.margin = std::min(p.margin, hold);
+          next.push_back(std::move(q));
+        };
+        if (down) extend(std::nullopt, "park");
+        if (helper) continue;
+        for (const double u : cand[fi])
+          if (apart(p.u, f, u)) extend(u, down ? "move" : "place");
+      }
+    }
+    // The complete ones: force-closure at the end with ε ≥ target.
+    for (const Partial& q : next) {
+      const double end = eps(q.u, -1);
+      if (end < target_ || end <= 0.0) continue;
+      Regrasp r;
+      r.gaits = q.gaits;
+      r.words = q.words;
+      r.margin = std::min(q.margin, end);
+      out.push_back(std::move(r));
+    }
+    std::stable_sort(next.begin(), next.end(),
+                     [](const Partial& a, const Partial& b) { return a.margin > b.margin; });
+    if (next.size() > kKeptPerLevel) next.resize(kKeptPerLevel);
+    level = std::move(next);
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Regrasp& a, const Regrasp& b) { return a.margin > b.margin; });
+  return out;
+}
+
+void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, const Push& push) {
+  const double remaining = task_.goal.rotation - n->rotation;
+  in_place_.clear();
+  placed_.clear();
+  std::vector<Regrasp> options = regrasps(*n);
+  if (options.empty())
+    blocked = "no re-grasp keeps ε ≥ " + format_double(target_) + " at " +
+              format_double(n->rotation / kDeg) + "°";
+  if (n->phases.empty()) options.insert(options.begin(), Regrasp{});
+  std::vector<Regrasp> scored;
+  for (Regrasp& r : options) {
+    if (check_stop()) return;
+    r.score = look_ahead(n->state, r, remaining);
+    if (r.score > 0.0) scored.push_back(r);
+  }
+  // By the look-ahead's reach; ties to the larger margin (the options come by margin).
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const Regrasp& a, const Regrasp& b) { return a.score > b.score; });
+  int kept = 0;
+  std::map<std::string, int> per_kind;
+  for (Regrasp& r : scored) {
+    if (kept >= kCandidates) break;
+    if (++per_kind[r.words] > 2) continue;
+    Entry e;
+    e.kind = Entry::Kind::regrasp;
+    e.f = static_cast<double>(n->stages.size()) + (r.gaits.empty() ? 1.0 : 2.0) +
+          stages_left(std::abs(remaining) - r.score);
+    e.margin = r.gaits.empty() ? n->min_epsilon : std::min(n->min_epsilon, r.margin);
+    e.node = n;
+    e.regrasp = std::move(r);
+    push(std::move(e));
+    ++kept;
+  }
+}
+
+std::optional<Node> Search::regrasp(const Node& n, const Regrasp& r, std::string& blocked) {
+  if (r.gaits.empty()) return n;
+  const int index = static_cast<int>(n.phases.size());
+  std::vector<Phase> gaits(r.gaits.begin(), r.gaits.end());
+  Simulated g = simulate(n.state, gaits, index);
+  if (g.failure) {
+    blocked = std::string(g.failure->what());
+    return std::nullopt;
+  }
+  Node c = n;
+  const auto [eps, clear] = margins(g.trajectory);
+  if (eps < target_) return std::nullopt;
+  c.phases.insert(c.phases.end(), gaits.begin(), gaits.end());
+  c.state = g.state;
+  c.min_epsilon = std::min(c.min_epsilon, eps);
+  c.min_clearance = std::min(c.min_clearance, clear);
+  c.gaits += static_cast<int>(gaits.size());
+  StageRecord stage;
+  stage.kind = "regrasp";
+  stage.first_phase = index;
+  stage.last_phase = index + static_cast<int>(gaits.size()) - 1;
+  stage.ended_by = r.words;
+  stage.modes = modes_of(model_, g.state);
+  stage.min_epsilon = eps;
+  stage.min_clearance = clear;
+  c.stages.push_back(stage);
+  mark(c);
+  return c;
+}
+
+std::vector<Root> Search::initial_grasps() {
+  State s;
+  s.X_WO = task_.scenario.initial_pose;
+  const std::size_t nf = model_.fingers.size();
+  s.q.assign(nf, Joints{});
+  s.contacts.assign(nf, Contact{});
+  // Every finger parked at its clearest posture, each with the fingers before it parked.
+  for (std::size_t i = 0; i < nf; ++i) s.q[i] = clearest_posture(s, i);
+  homes_ = s.q;
+  const double remaining = task_.goal.rotation;
+  std::vector<std::vector<double>> cand(nf);
+  for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
+  placed_.clear();
+  struct Pair {
+    bool preferred;
+    double reach, eps;
+    std::size_t a, b;
+    double ua, ub;
+    double weight;  // the redundancy resolution its reach is for
+  };
+  std::vector<Pair> pairs;
+  const double floor = task_.planner.min_epsilon;
+  for (std::size_t a = 0; a < nf; ++a)
+    for (std::size_t b = a + 1; b < nf; ++b)
+      for (const double ua : cand[a])
+        for (const double ub : cand[b]) {
+          if ((model_.curve->point(ua) - model_.curve->point(ub)).norm() <
+              model_.fingers[a].tip_radius + model_.fingers[b].tip_radius +
+                  model_.clearance_threshold)
+            continue;
+          const double eps = epsilon_of({ua, ub});
+          if (eps <= 0.0 || eps < floor) continue;
+          const bool preferred = eps >= std::max(kInitialPairEpsilon, floor);
+          const double keep = preferred ? std::max(kInitialPairEpsilon, floor) : 0.0;
+          // The redundancy resolution under which the pair rolls furthest (the first of
+          // equals).
+          std::optional<Pair> best;
+          for (const double w : kRollingWeights) {
+            const FingerRoll& ra = roll_placed(s, static_cast<int>(a), ua, remaining, w);
+            const FingerRoll& rb = roll_placed(s, static_cast<int>(b), ub, remaining, w);
+            if (!ra.placement || !rb.placement) continue;
+            const std::size_t steps = std::min(ra.u.size(), rb.u.size());
+            std::size_t ok = 0;
+            while (ok < steps) {
+              const double e = epsilon_of({ra.u[ok], rb.u[ok]});
+              if (e <= 0.0 || e < keep) break;
+              ++ok;
+            }
+            const double reach =
+                ok == 0 ? 0.0 : (ra.u.size() <= rb.u.size() ? ra : rb).alpha[ok - 1];
+            if (!best || reach > best->reach) best = Pair{preferred, reach, eps, a, b, ua, ub, w};
+          }
+          if (best) pairs.push_back(*best);
+        }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+    if (x.preferred != y.preferred) return x.preferred;
+    if (x.reach != y.reach) return x.reach > y.reach;
+    return x.eps > y.eps;
+  });
+  const double apart = 2.0 * kTwoPi / kContactGrid + 1e-9;
+  std::vector<Root> roots;
+  std::vector<const Pair*> taken;
+  for (const Pair& p : pairs) {
+    if (roots.size() >= static_cast<std::size_t>(kCandidates)) break;
+    const bool near = std::any_of(taken.begin(), taken.end(), [&](const Pair* t) {
+      return t->a == p.a && t->b == p.b && std::abs(std::remainder(t->ua - p.ua, kTwoPi)) < apart &&
+             std::abs(std::remainder(t->ub - p.ub, kTwoPi)) < apart;
+    });
+    if (near) continue;
+    // Both placed: clear of each other and of the parked fingers.
+    Root root;
+    root.placements.resize(nf);
+    for (std::size_t i = 0; i < nf; ++i) root.placements[i].joints = homes_[i];
+    root.placements[p.a] =
+        *roll_placed(s, static_cast<int>(p.a), p.ua, remaining, p.weight).placement;
+    root.placements[p.b] =
+        *roll_placed(s, static_cast<int>(p.b), p.ub, remaining, p.weight).placement;
+    sim::Scenario trial = task_.scenario;
+    trial.initial = root.placements;
+    root.state = sim::initial_state(trial);
+    if (!(runner_.checker()
+              .check(root.state.X_WO, root.state.q, sim::touching_mask(root.state))
+              .clearance > model_.clearance_threshold))
+      continue;
+    taken.push_back(&p);
+    roots.push_back(std::move(root));
+  }
+  return roots;
+}
+
+}  // namespace fingergait::plan::internal

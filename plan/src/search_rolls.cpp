@@ -1,0 +1,201 @@
+// Rolls and the single-finger look-ahead of search.h.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <tuple>
+#include <utility>
+
+#include "finger_roll.h"
+#include "fingergait/core/error.h"
+#include "fingergait/core/force_closure.h"
+#include "fingergait/core/io.h"
+#include "fingergait/core/wrench.h"
+#include "fingergait/sim/grasp.h"
+#include "fingergait/sim/hand.h"
+#include "fingergait/sim/placement.h"
+#include "regrasp_path.h"
+#include "search.h"
+
+namespace fingergait::plan::internal {
+
+RollPhase Search::roll_toward(const State& s, double done, double weight) const {
+  RollPhase r;
+  r.rotation = file_angle(task_.goal.rotation - done);
+  r.center = s.X_WO.p;
+  r.translation = translation_per_rad_ * r.rotation;
+  r.duration = std::max(0.5, std::abs(r.rotation) / kRollRate);
+  r.rolling_weight = weight;
+  r.until = RollPhase::Until::event;
+  return r;
+}
+
+bool Search::usable(const sim::TrajectoryRow& r) const {
+  if (!r.fc || r.epsilon < target_) return false;
+  for (std::size_t i = 0; i < r.q.size(); ++i)
+    if (r.contacts[i].touching && std::abs(std::sin(r.q[i][1])) < kSingularMargin) return false;
+  return true;
+}
+
+std::optional<Search::RollOutcome> Search::roll_from(const State& s, double done, int index,
+                                                     double weight) {
+  const RollPhase toward = roll_toward(s, done, weight);
+  RollOutcome out{toward, simulate(s, {toward}, index)};
+  const std::vector<sim::TrajectoryRow>& rows = out.sim.trajectory.rows;
+  if (rows.size() < 2) return std::nullopt;
+  std::size_t good = rows.size();
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (!usable(rows[k])) {
+      good = k;
+      break;
+    }
+  if (good == rows.size() && !out.sim.failure) return out;
+  // Cut: the rotation reached at the last good row.
+  if (good < 2) return std::nullopt;
+  return cut_roll(s, rows[good - 1].X_WO.theta - rows.front().X_WO.theta, index, weight);
+}
+
+std::optional<Search::RollOutcome> Search::cut_roll(const State& s, double rotation, int index,
+                                                    double weight) {
+  if (std::abs(rotation) < 0.5 * kDeg) return std::nullopt;
+  RollPhase cut;
+  cut.rotation = file_angle(rotation);
+  cut.center = s.X_WO.p;
+  cut.translation = translation_per_rad_ * cut.rotation;
+  cut.duration = std::max(0.5, std::abs(rotation) / kRollRate);
+  cut.rolling_weight = weight;
+  cut.until = RollPhase::Until::end;
+  Simulated again = simulate(s, {cut}, index);
+  if (again.failure) return std::nullopt;
+  for (const sim::TrajectoryRow& r : again.trajectory.rows)
+    if (!usable(r)) return std::nullopt;
+  return RollOutcome{cut, std::move(again)};
+}
+
+std::pair<double, double> Search::margins(const sim::Trajectory& tr) {
+  double eps = kInf, clear = kInf;
+  for (const sim::TrajectoryRow& r : tr.rows) {
+    eps = std::min(eps, r.epsilon);
+    clear = std::min(clear, r.clearance);
+  }
+  return {eps, clear};
+}
+
+Search::FingerRoll Search::horizon(const State& s, int f, const Joints& q0, const Contact& c0,
+                                   double remaining, double weight) {
+  const FingerRollPath path =
+      roll_alone(model_, runner_.checker(), s, f, q0, c0.u,
+                 RollAlone{remaining, (remaining >= 0 ? 1.0 : -1.0) * translation_per_rad_,
+                           kHorizonStep, kHorizonMax, model_.clearance_threshold, weight});
+  horizon_steps_ += static_cast<long>(path.u.size());
+  return FingerRoll{path.reach, path.alpha, path.u, std::nullopt};
+}
+
+const Search::FingerRoll& Search::roll_in_place(const State& s, int f, double remaining,
+                                                double weight) {
+  auto& memo = in_place_[{f, weight}];
+  if (!memo)
+    memo = horizon(s, f, s.q[static_cast<std::size_t>(f)], s.contacts[static_cast<std::size_t>(f)],
+                   remaining, weight);
+  return *memo;
+}
+
+const Search::FingerRoll& Search::roll_placed(const State& s, int f, double u, double remaining,
+                                              double weight) {
+  auto& memo = placed_[{f, u, weight}];
+  if (memo) return *memo;
+  FingerRoll best;
+  const Vec2 n_W = rotate(s.X_WO.theta, model_.curve->inward_normal(u));
+  const double normal = std::atan2(n_W.y(), n_W.x());
+  // A posture whose roll reaches the whole horizon cannot be bettered: the first wins.
+  const double whole = std::min(std::abs(remaining), kHorizonMax);
+  for (const int elbow : {1, -1}) {
+    for (int k = -3; k <= 3 && !(best.placement && best.reach >= whole * (1 - 1e-12)); ++k) {
+      sim::FingerPlacement p;
+      p.u = u;
+      p.phi3 = file_angle(std::remainder(normal + k * 20.0 * kDeg, kTwoPi));
+      p.elbow = elbow;
+      const std::vector<sim::Posture> at =
+          sim::reachable_postures(model_, f, s.X_WO, u, p, sim::Approach{kLift, kGaitSamples});
+      if (at.empty()) continue;
+      const Joints q = at[0].approach.empty() ? at[0].q : at[0].approach.back();
+      FingerRoll r = horizon(s, f, q, at[0].contact, remaining, weight);
+      if (!best.placement || r.reach > best.reach) {
+        best = std::move(r);
+        best.placement = p;
+      }
+    }
+  }
+  memo = std::move(best);
+  return *memo;
+}
+
+double Search::look_ahead(const State& s, Regrasp& r, double remaining) {
+  std::vector<const FingerRoll*> rolls(s.contacts.size(), nullptr);
+  std::vector<bool> down = sim::touching_mask(s);
+  for (GaitPhase& g : r.gaits) {
+    const auto fi = static_cast<std::size_t>(g.finger);
+    if (!g.target.u) {
+      down[fi] = false;
+      rolls[fi] = nullptr;
+      continue;
+    }
+    const FingerRoll& fr = roll_placed(s, g.finger, *g.target.u, remaining, r.weight);
+    if (!fr.placement) return 0.0;
+    g.target = *fr.placement;
+    down[fi] = true;
+    rolls[fi] = &fr;
+  }
+  double reach = kInf;
+  for (std::size_t i = 0; i < down.size(); ++i) {
+    if (!down[i]) continue;
+    if (!rolls[i]) rolls[i] = &roll_in_place(s, static_cast<int>(i), remaining, r.weight);
+    reach = std::min(reach, rolls[i]->reach);
+  }
+  if (!std::isfinite(reach)) return 0.0;
+  // Force closure along the way, every step (the fingers' rolls share their steps).
+  std::size_t steps = std::numeric_limits<std::size_t>::max();
+  const std::vector<double>* alpha = nullptr;
+  for (std::size_t i = 0; i < down.size(); ++i)
+    if (down[i] && rolls[i]->u.size() < steps) {
+      steps = rolls[i]->u.size();
+      alpha = &rolls[i]->alpha;
+    }
+  double ok = 0.0;
+  for (std::size_t k = 0; k < steps; ++k) {
+    std::vector<double> u;
+    for (std::size_t i = 0; i < down.size(); ++i)
+      if (down[i]) u.push_back(rolls[i]->u[k]);
+    const double e = epsilon_of(u);
+    if (e < target_ || e <= 0.0) break;
+    ok = (*alpha)[k];
+  }
+  return ok;
+}
+
+void Search::add_roll(Node& c, const RollOutcome& roll, int index) {
+  const auto [eps, clear] = margins(roll.sim.trajectory);
+  const sim::PhaseRecord& rec = roll.sim.trajectory.phases.back();
+  c.phases.push_back(roll.roll);
+  c.state = roll.sim.state;
+  c.rotation += rec.rotation;
+  c.min_epsilon = std::min(c.min_epsilon, eps);
+  c.min_clearance = std::min(c.min_clearance, clear);
+  ++c.rolls;
+  StageRecord stage;
+  stage.kind = "roll";
+  stage.first_phase = index;
+  stage.last_phase = index;
+  stage.ended_by = rec.stopped_by;
+  stage.modes = modes_of(model_, c.state);
+  stage.rotation = rec.rotation;
+  stage.min_epsilon = eps;
+  stage.min_clearance = clear;
+  c.stages.push_back(stage);
+  mark(c);
+  best_rotation_ = std::max(best_rotation_, std::abs(c.rotation));
+}
+
+}  // namespace fingergait::plan::internal
