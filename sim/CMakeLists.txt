@@ -19,6 +19,7 @@ fingergait_add_library(sim
     src/scenario_loader.cpp
     src/scenario_reach.cpp
     src/scenario_fields.cpp
+    src/scenario_phases.cpp
     src/scenario_writer.cpp
     src/compare.cpp
     src/summary.cpp

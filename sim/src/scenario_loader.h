@@ -1,7 +1,8 @@
 // Private to sim. The scenario loader: a YAML tree (yaml_tree.h) read into a Scenario or a
-// Task field by field, each checked with its line; scenario_loader.cpp reads the fields,
-// scenario_reach.cpp holds the pre-flight checks (every contact within reach, no initial
-// interference).
+// Task field by field, each checked with its line. The fields are those of the tables of
+// scenario_fields.h, each read with the readers of single values here; scenario_loader.cpp
+// reads a file through them, scenario_reach.cpp holds the pre-flight checks (every contact
+// within reach, no initial interference).
 #pragma once
 
 #include <algorithm>
@@ -271,24 +272,11 @@ class Loader {
     return u;
   }
 
- private:
+  // An object SPEC (curve.h), a relative points file found beside the scenario.
   std::shared_ptr<const Curve> object(const Field& f) const;
-  FingerModel finger(const Field& f, const FingerModel& defaults) const;
-  void hand(const Field& f, Model& model) const;
-  void integrator(const Field& f, IntegratorSettings& settings) const;
-  FingerPlacement initial_finger(const Field& f, std::optional<Field>& u_field) const;
-  std::vector<std::optional<Field>> initial(const Field& f, Scenario& s,
-                                            bool fingers_optional = false) const;
-  // The keys a scenario and a task share (everything but phases, goal and planner); the
-  // initial contacts' u fields.
-  std::vector<std::optional<Field>> common(const MapView& m, Scenario& s,
-                                           bool fingers_optional) const;
+
+ private:
   void check_curve(const MapView& m, const Scenario& s) const;
-  Goal goal(const Field& f) const;
-  PlannerSettings planner(const Field& f) const;
-  RollPhase roll(const Field& f) const;
-  GaitPhase gait(const Field& f, std::size_t finger_count) const;
-  Phase phase(const Field& f, std::size_t finger_count) const;
   void check_reach(const Scenario& s, const std::vector<std::optional<Field>>& initial_u,
                    const std::vector<Field>& phases) const;
   void check_initial_interference(const Scenario& s, const Field& initial) const;

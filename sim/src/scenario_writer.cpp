@@ -1,13 +1,14 @@
-// The resolved scenario written back as YAML (scenario_to_yaml), every default written out.
+// The resolved scenario written back as YAML (scenario_to_yaml), every default written out:
+// the tables of scenario_fields.h as block and flow maps, and the values they write.
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <span>
 #include <string>
 #include <string_view>
-#include <variant>
 
 #include "fingergait/core/io.h"
 #include "fingergait/core/types.h"
@@ -52,13 +53,17 @@ std::string yaml_string(const std::string& text) {
   return "\"" + escape_control(text, true) + "\"";
 }
 
-std::string list_of(std::initializer_list<std::string> items) {
+std::string list_of(std::span<const std::string> items) {
   std::string out = "[";
   for (const std::string& item : items) {
     if (out.size() > 1) out += ", ";
     out += item;
   }
   return out + "]";
+}
+
+std::string list_of(std::initializer_list<std::string> items) {
+  return list_of(std::span<const std::string>(items.begin(), items.size()));
 }
 
 std::string fmt(double x) { return format_double(x); }
@@ -73,84 +78,55 @@ std::string pose(const Pose2& X) {
   return list_of({fmt(X.p.x()), fmt(X.p.y()), format_degrees(X.theta)});
 }
 
-// ", phi3_deg: …, elbow: …" of a contact placement, leaving out what the engine chooses.
-std::string posture(const FingerPlacement& p) {
+namespace {
+
+// The lines of `text`, each with its newline, after `first` (the first line) or `other`.
+std::string prefixed_lines(const std::string& text, std::string_view first,
+                           std::string_view other) {
   std::string out;
-  if (!p.choose_phi3) out += ", phi3_deg: " + format_degrees(p.phi3);
-  if (!p.choose_elbow) out += ", elbow: " + std::to_string(p.elbow);
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    end = end == std::string::npos ? text.size() : end + 1;
+    out += std::string(start == 0 ? first : other) + text.substr(start, end - start);
+    start = end;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string block_map(std::span<const WrittenField> fields) {
+  std::string out;
+  for (const WrittenField& f : fields) {
+    out += std::string(f.key) + ":";
+    if (!f.block) {
+      out += " " + f.value + "\n";
+      continue;
+    }
+    out += "\n" + prefixed_lines(f.value, "  ", "  ");
+  }
+  return out;
+}
+
+std::string flow_map(std::span<const WrittenField> fields) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    out += (i > 0 ? ", " : "") + std::string(fields[i].key) + ": " + fields[i].value;
+  return out + "}";
+}
+
+std::string block_list(std::span<const std::string> items) {
+  std::string out;
+  for (const std::string& item : items) out += prefixed_lines(item, "- ", "  ");
   return out;
 }
 
 }  // namespace internal
 
-using internal::block_item;
-using internal::degrees3;
-using internal::flow_map;
-using internal::fmt;
-using internal::kFingerFields;
-using internal::kIntegratorFields;
-using internal::kRollFields;
-using internal::pose;
-using internal::posture;
-using internal::vec2;
-using internal::yaml_string;
-
 std::string scenario_to_yaml(const Scenario& s) {
-  const Model& model = s.model;
-  std::string out;
-  out += "# fingergait scenario, fully resolved: every default written out.\n";
-  out += "object: " + yaml_string(model.curve ? model.curve->spec() : std::string()) + "\n";
-  out += "mu: " + fmt(model.mu) + "\n";
-
-  out += std::string("hand:\n  self_interference: ") +
-         (model.self_interference ? "true" : "false") + "\n  fingers:\n";
-  for (const FingerModel& f : model.fingers) out += block_item(kFingerFields, f, "    ");
-
-  out += "initial:\n  pose: " + pose(s.initial_pose) + "\n  fingers:\n";
-  for (const FingerPlacement& p : s.initial) {
-    if (p.u) {
-      out += "    - contact: {u: " + fmt(*p.u) + posture(p) + "}\n";
-    } else {
-      out += "    - joints_deg: " + degrees3(p.joints.value_or(std::array<double, 3>{})) + "\n";
-    }
-  }
-
-  out += "integrator: " + flow_map(kIntegratorFields, model.integrator) + "\n";
-  out += "clearance_threshold: " + fmt(model.clearance_threshold) + "\n";
-  out += "curve_tolerance: " + fmt(model.curve_tolerance) + "\n";
-  out += "frames: " + std::to_string(s.frames) + "\n";
-
-  out += "phases:\n";
-  for (const Phase& phase : s.phases) {
-    if (const auto* roll = std::get_if<RollPhase>(&phase)) {
-      out += "  - roll: " + flow_map(kRollFields, *roll) + "\n";
-    } else {
-      const GaitPhase& gait = std::get<GaitPhase>(phase);
-      out += "  - gait: {finger: " + std::to_string(gait.finger + 1);
-      if (gait.target.u) {
-        out += ", u: " + fmt(*gait.target.u) + posture(gait.target);
-      } else {
-        out += ", u: null, joints_deg: " +
-               degrees3(gait.target.joints.value_or(std::array<double, 3>{}));
-      }
-      out += ", duration: " + fmt(gait.duration) + ", lift: " + fmt(gait.lift) +
-             ", samples: " + std::to_string(gait.samples) + ", seed: " + std::to_string(gait.seed);
-      if (!gait.via.empty()) {
-        out += ", via: [";
-        for (std::size_t i = 0; i < gait.via.size(); ++i)
-          out += (i > 0 ? ", " : "") + vec2(gait.via[i]);
-        out += "]";
-      }
-      if (!gait.via_joints.empty()) {
-        out += ", via_joints_deg: [";
-        for (std::size_t i = 0; i < gait.via_joints.size(); ++i)
-          out += (i > 0 ? ", " : "") + degrees3(gait.via_joints[i]);
-        out += "]";
-      }
-      out += "}\n";
-    }
-  }
-  return out;
+  return "# fingergait scenario, fully resolved: every default written out.\n" +
+         internal::block_map(internal::kScenarioMap, s);
 }
 
 }  // namespace fingergait::sim

@@ -386,6 +386,49 @@ TEST(Scenario, WrittenBackScenarioReadsBackTheSame) {
   EXPECT_NE(yaml.find("until: end}"), std::string::npos);
 }
 
+// The writer's whole text of the complete scenario, byte for byte: the keys in their order,
+// block maps and lists, flow maps, and numbers and angles in their shortest forms.
+TEST(Scenario, WrittenScenarioIsExactlyTheResolvedText) {
+  const char* const kWritten = R"(# fingergait scenario, fully resolved: every default written out.
+object: ellipse:4,2.5
+mu: 0.3
+hand:
+  self_interference: true
+  fingers:
+    - base: [-6, 0, 90]
+      links: [3, 2.5, 1.5]
+      tip_radius: 0.6
+      link_width: 0.25
+      joint_limits_deg: [null, null, null]
+    - base: [6, 0.5, 180]
+      links: [3, 2.5, 1.5]
+      tip_radius: 0.7
+      link_width: 0.25
+      joint_limits_deg: [[-90, 90], null, [-45, 135]]
+    - base: [3, -3, 45]
+      links: [2, 2, 1]
+      tip_radius: 0.6
+      link_width: 0.1
+      joint_limits_deg: [null, null, null]
+initial:
+  pose: [0.5, -0.25, 30]
+  fingers:
+    - contact: {u: 3.14159, phi3_deg: -40, elbow: -1}
+    - contact: {u: 0, phi3_deg: 180, elbow: 1}
+    - joints_deg: [-90, 20, -30]
+integrator: {method: bdf, rtol: 1e-08, atol: 1e-11, max_steps: 5000, min_step: 0, max_step: 0, max_error_test_failures: 7, max_convergence_failures: 10, max_nonlinear_iterations: 3}
+clearance_threshold: 0.02
+curve_tolerance: 5e-04
+frames: 12
+phases:
+  - roll: {rotation_deg: 24, center: [0.5, -0.25], translation: [1, 2], duration: 2.5, rolling_weight: 0.1, until: end}
+  - gait: {finger: 3, u: 4.5, phi3_deg: -80, elbow: -1, duration: 0.75, lift: 0.4, samples: 12, seed: 4294967295, via: [[0.5, 4], [-1.25, 3.5]]}
+  - gait: {finger: 1, u: null, joints_deg: [0, 90, -90], duration: 0.5, lift: 0.3, samples: 30, seed: 0, via_joints_deg: [[10, 80, -45], [5, 85, -60]]}
+  - roll: {rotation_deg: 0, center: [0, 0], translation: [0, 0], duration: 1, rolling_weight: 0, until: event}
+)";
+  EXPECT_EQ(scenario_to_yaml(parse_scenario(kComplete, "complete.yaml")), kWritten);
+}
+
 TEST(Scenario, WaypointsAndSeedsRoundTripExactly) {
   // Waypoints that are not short decimals, and degree postures that are not whole.
   const std::string text =
