@@ -1,5 +1,5 @@
-# fingergait::contact — planar rolling-contact kinematics (the contact equations) and the
-# planar pose/twist types every module above core uses.
+# fingergait::contact — planar rolling-contact kinematics: the contact equations, in the
+# namespace fingergait::contact (the pose and twist types they use are core's, core/pose.h).
 fingergait_add_library(contact
   SOURCES
     src/contact_equations.cpp

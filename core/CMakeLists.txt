@@ -1,4 +1,5 @@
-# fingergait::core — curves, edge wrenches, exact force closure, FC-surfaces, contact
+# fingergait::core — the vocabulary of every module (planar poses and twists with the frame
+# convention, vectors, errors), curves, edge wrenches, exact force closure, FC-surfaces, contact
 # modes and the C-space atlas.
 fingergait_add_library(core
   SOURCES

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace fingergait {
+namespace fingergait::contact {
 
 namespace {
 
@@ -52,4 +52,4 @@ RelativeContactMotion relative_contact_motion(const Pose2& X_WO, const Twist2& V
   return RelativeContactMotion{V_WF.omega - V_WO.omega, v_rel.dot(t_WF), v_rel.dot(perp(t_WF))};
 }
 
-}  // namespace fingergait
+}  // namespace fingergait::contact

@@ -53,13 +53,14 @@ void check_core() {
 
 void check_contact() {
   // A unit disk rolling on a unit disk at relative rate 2: each arc length moves at 1.
-  const fingergait::ContactRates r = fingergait::contact_rates(1.0, 1.0, 2.0, 0.0);
+  const fingergait::contact::ContactRates r =
+      fingergait::contact::contact_rates(1.0, 1.0, 2.0, 0.0);
   check(std::abs(r.ds_o - 1.0) < 1e-15 && std::abs(r.ds_f + 1.0) < 1e-15,
         "contact: disk on disk, ds_o = 1 and ds_f = -1");
   bool threw = false;
   try {
-    fingergait::contact_rates(-1.0, 1.0, 1.0, 0.0);
-  } catch (const fingergait::ContactEquationError&) {
+    fingergait::contact::contact_rates(-1.0, 1.0, 1.0, 0.0);
+  } catch (const fingergait::contact::ContactEquationError&) {
     threw = true;
   }
   check(threw, "contact: kappa_f + kappa_o = 0 is refused");

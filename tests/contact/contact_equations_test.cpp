@@ -8,7 +8,7 @@
 #include <limits>
 #include <numbers>
 
-namespace fingergait {
+namespace fingergait::contact {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -219,4 +219,4 @@ TEST(ContactEquations, SlippingGearPair) {
 }
 
 }  // namespace
-}  // namespace fingergait
+}  // namespace fingergait::contact

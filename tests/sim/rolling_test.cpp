@@ -60,12 +60,13 @@ TEST(RollingRates, NoSlipNoSeparation) {
     const Twist2 V_WF{tw.z(), Vec2(tw.x(), tw.y())};
     const Vec2 p_WC = transform(X_WO, curve->point(u));
     const Vec2 t_WF = -rotate(X_WO.theta, curve->tangent(u));  // the tip's ccw tangent at C
-    const RelativeContactMotion rel = relative_contact_motion(X_WO, V_WO, X_WF, V_WF, p_WC, t_WF);
+    const contact::RelativeContactMotion rel =
+        contact::relative_contact_motion(X_WO, V_WO, X_WF, V_WF, p_WC, t_WF);
     EXPECT_NEAR(rel.v_t, 0.0, 1e-9) << "rolling without slipping";
     EXPECT_NEAR(rel.v_n, 0.0, 1e-9) << "contact kept";
     // (C.1)-(C.2) with v_t = 0.
-    const ContactRates cr =
-        contact_rates(curve->curvature(u), 1.0 / f.tip_radius, rel.omega_rel, 0.0);
+    const contact::ContactRates cr =
+        contact::contact_rates(curve->curvature(u), 1.0 / f.tip_radius, rel.omega_rel, 0.0);
     EXPECT_NEAR(cr.ds_o, curve->speed(u) * r.udot, 1e-9);
     EXPECT_NEAR(cr.ds_f, f.tip_radius * r.psidot, 1e-9);
     ++checked;

@@ -1,6 +1,6 @@
 // The planar contact equations: how the contact point moves along the boundaries of two
 // convex bodies in point contact (Montana 1988; Murray, Li & Sastry 1994, ch. 5, reduced to
-// the plane). Frames follow fingergait/contact/pose.h.
+// the plane). Frames follow fingergait/core/pose.h.
 //
 // Conventions.
 //   * Each boundary c_B(s_B), B in {O (object), F (finger)}, is parametrised by arc length
@@ -35,9 +35,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "fingergait/contact/pose.h"
+#include "fingergait/core/pose.h"
 
-namespace fingergait {
+namespace fingergait::contact {
 
 // Thrown by contact_rates() when kappa_f + kappa_o <= 0 or an argument is not finite. A
 // broken contract of the caller (the engine), not bad user input.
@@ -72,4 +72,4 @@ RelativeContactMotion relative_contact_motion(const Pose2& X_WO, const Twist2& V
                                               const Pose2& X_WF, const Twist2& V_WF,
                                               const Vec2& p_WC, const Vec2& t_WF);
 
-}  // namespace fingergait
+}  // namespace fingergait::contact

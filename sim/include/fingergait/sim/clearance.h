@@ -1,7 +1,7 @@
 // Clearance between convex bodies through Box2D 2.4's GJK distance (b2Distance).
 //
 // A shape is a convex polygon or a disk given in its body frame B, placed in the world by
-// X_WB (frames as in fingergait/contact/pose.h). distance() returns the Euclidean distance
+// X_WB (frames as in fingergait/core/pose.h). distance() returns the Euclidean distance
 // between the two point sets, the closest points, and whether they overlap.
 //
 // Limits of Box2D 2.4, stated here because callers must respect them:
@@ -21,7 +21,7 @@
 #include <variant>
 #include <vector>
 
-#include "fingergait/contact/pose.h"
+#include "fingergait/core/pose.h"
 #include "fingergait/core/types.h"
 
 namespace fingergait::sim {

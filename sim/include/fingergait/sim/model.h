@@ -1,6 +1,6 @@
 // The fixed problem (Model) and the changing state (State) of a rolling-manipulation run.
 //
-// Frames follow fingergait/contact/pose.h: W world, O object, B_i the base of finger i,
+// Frames follow fingergait/core/pose.h: W world, O object, B_i the base of finger i,
 // L_ij link j of finger i. The object's boundary is the core curve p_O(u) (curve.h).
 //
 // A finger is a planar 3R chain: its base frame B_i sits at base = (x, y, angle) in W;
@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "fingergait/contact/pose.h"
 #include "fingergait/core/curve.h"
+#include "fingergait/core/pose.h"
 
 namespace fingergait::sim {
 

@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "fingergait/contact/pose.h"
 #include "fingergait/core/curve.h"
+#include "fingergait/core/pose.h"
 #include "fingergait/sim/model.h"
 
 namespace fingergait::sim {

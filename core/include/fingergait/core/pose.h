@@ -1,4 +1,4 @@
-// Planar poses and twists, and the frame convention of every module above core.
+// Planar poses and twists, and the frame convention of the whole library.
 //
 // Frames (Drake's monogram notation). X_AB is the pose of frame B in frame A; p_AQ is the
 // point Q measured from A's origin and expressed in A; a vector with one frame letter, t_A or
