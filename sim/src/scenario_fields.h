@@ -61,7 +61,8 @@ struct MapRule {
 };
 
 // A map's table: its fields in the order of the loader's "expected one of" list, which is
-// also the order they are read and written in (but write_last), and its rules.
+// also the order they are read in and written in (write_last fields after the others), and
+// its rules.
 template <class Into, class From = Into>
 struct MapSpec {
   std::span<const FieldSpec<Into, From>> fields;
