@@ -1,4 +1,4 @@
-// `fingergait run` when things go wrong (issue 5): numerical faults end the run with exit
+// `fingergait run` when things go wrong: numerical faults end the run with exit
 // code 3 and one line giving the time, the phase, the kind and the cause; SIGINT and
 // SIGTERM end it at the next step with exit code 130; in both cases trajectory.csv is
 // complete and valid up to that instant and summary.json records the failure. Outputs are

@@ -1,4 +1,4 @@
-// Golden images (issue 4): small frames of the 120° example at three fixed times and of a
+// Golden images: small frames of the 120° example at three fixed times and of a
 // scene the renderer was never tuned on (scenarios/superellipse_four_fingers.yaml: another
 // shape, four fingers), drawn as the frame export draws them and compared with the PNGs in
 // tests/render/golden/ with a tolerance, never byte equality: at most 0.5% of the pixels

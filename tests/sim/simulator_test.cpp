@@ -83,7 +83,7 @@ TEST(Simulator, CircleRollTracesAnEpicycloid) {
   EXPECT_EQ(tr.events[0].cause, "end");
   EXPECT_EQ(tr.rows.back().t, 1.0);
   EXPECT_NEAR(tr.rows.back().X_WO.theta, 60.0 * kDeg, 1e-9);
-  EXPECT_LT(tr.max_residual, 1e-8);  // issue 3: below 1e-8 on the example
+  EXPECT_LT(tr.max_residual, 1e-8);  // below 1e-8 on the example
 
   const TrajectoryRow& first = tr.rows.front();
   for (std::size_t i = 0; i < 2; ++i) {
@@ -586,7 +586,7 @@ TEST(Simulator, KinematicSingularityDuringARollIsReturnedAsFailure) {
 }
 
 // ---------------------------------------------------------------------------------------
-// 7. Faults provoked on purpose (issue 5): each ends the run with its kind, the time, the
+// 7. Faults provoked on purpose: each ends the run with its kind, the time, the
 // phase and the cause, and the trajectory up to that instant is complete and valid.
 
 // Every row finite, times non-decreasing, the failure at the last row's time.
