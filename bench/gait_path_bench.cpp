@@ -24,7 +24,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numbers>
 #include <string>
 #include <variant>
 #include <vector>
@@ -227,8 +226,8 @@ void BM_GaitPath_RrtSwing(benchmark::State& state) {
   model.curve = make_circle(2.0);
   for (const double b : {90.0, 210.0, 330.0}) {
     sim::FingerModel f;
-    const double a = b * std::numbers::pi / 180.0;
-    f.X_WB = Pose2{7.0 * Vec2(std::cos(a), std::sin(a)), a + std::numbers::pi};
+    const double a = b * kDeg;
+    f.X_WB = Pose2{7.0 * Vec2(std::cos(a), std::sin(a)), a + kPi};
     f.links = {2.0, 2.0, 1.5};
     f.tip_radius = 0.7;
     f.link_width = 0.2;
@@ -240,7 +239,7 @@ void BM_GaitPath_RrtSwing(benchmark::State& state) {
   r.X_WO = Pose2{Vec2(0.0, -6.0), 0.0};
   r.q_from = {-0.9, 0.0, 0.0};
   r.q_to = {0.9, 0.0, 0.0};
-  r.q = {r.q_from, {std::numbers::pi, 0.0, 0.0}, {-0.5, 0.0, 0.0}};
+  r.q = {r.q_from, {kPi, 0.0, 0.0}, {-0.5, 0.0, 0.0}};
   r.touching = {false, false, false};
   std::vector<sim::GaitPathRequest> requests;
   for (std::uint32_t seed = 1; seed <= 10; ++seed) {

@@ -7,7 +7,6 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 #include <system_error>
 
@@ -36,7 +35,7 @@ constexpr std::array<double, 4> kGaussWeights = {
 
 // Quadrature pieces are at most this long before adaptive refinement starts, so that a
 // coincidental agreement of the two rules on a long piece cannot end the refinement early.
-constexpr double kMaxInitialPiece = std::numbers::pi / 8.0;
+constexpr double kMaxInitialPiece = kPi / 8.0;
 // A piece is accepted when the Kronrod and Gauss estimates agree to this relative size;
 // the Kronrod estimate is then far more accurate still.
 constexpr double kRelativeTolerance = 1e-14;
@@ -185,9 +184,7 @@ class Superellipse final : public Curve {
   }
 
  protected:
-  std::vector<double> breakpoints() const override {
-    return {0.0, 0.5 * std::numbers::pi, std::numbers::pi, 1.5 * std::numbers::pi};
-  }
+  std::vector<double> breakpoints() const override { return {0.0, 0.5 * kPi, kPi, 1.5 * kPi}; }
 
  private:
   struct Radial {

@@ -6,12 +6,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numbers>
+
+#include "fingergait/core/types.h"
 
 namespace fingergait::contact {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 // Classical fourth-order Runge-Kutta over [0, t_end] with n equal steps.
 template <std::size_t N, class F>

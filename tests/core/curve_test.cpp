@@ -9,17 +9,15 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "fingergait/core/error.h"
+#include "fingergait/core/types.h"
 
 namespace fingergait {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 // Parameters spread over a few turns in both directions, including the axes.
 std::vector<double> sample_parameters() {

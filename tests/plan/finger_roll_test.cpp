@@ -7,14 +7,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 
+#include "fingergait/core/types.h"
 #include "fingergait/sim/simulator.h"
 
 namespace fingergait::plan {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 sim::Scenario circle_roll() {
   const auto file = std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/circle_roll.yaml";

@@ -7,18 +7,16 @@
 
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 #include <string>
 #include <vector>
 
+#include "fingergait/core/types.h"
 #include "fingergait/core/wrench.h"
 #include "fingergait/sim/simulator.h"
 #include "support/lp_force_closure.h"
 
 namespace fingergait::plan {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string task_file(const std::string& name) {
   return (std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/tasks" / name)

@@ -17,13 +17,12 @@
 #include "fingergait/core/atlas.h"
 #include "fingergait/core/curve.h"
 #include "fingergait/core/fc_surface.h"
+#include "fingergait/core/types.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
 
 namespace fingergait::render {
 namespace {
-
-constexpr double kPi = kTwoPi / 2;
 
 struct Case {
   std::shared_ptr<const Curve> curve;

@@ -6,17 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "fingergait/core/types.h"
 #include "fingergait/sim/trajectory.h"
 
 namespace fingergait::render {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Two fingers rolling for 1 s (phase 0) then a gait lifting finger 2 (phase 1).
 sim::Trajectory sample(double theta_shift, double u1_shift) {
