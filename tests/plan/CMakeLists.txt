@@ -1,18 +1,20 @@
-# The planner's searches are the longest tests of the suite: the whole turns run as a
-# second ctest entry, so that ctest -j runs the two halves side by side.
+# The planner's searches are the longest tests of the suite: they run as four ctest entries
+# (the whole turns, the searches that choose their initial grasps, the superellipse, the
+# rest), so that ctest -j runs them side by side.
 set(whole_turns "*FullTurn*:*LittleFriction*")
+set(chosen_grasps "*WithoutAnInitialGrasp*:*PointsFile*:*ChoosesTheInitialGrasp*")
+set(superellipse "*Superellipse*")
 fingergait_add_test(planner_test.cpp LIBS fingergait::plan fingergait_test_support
-  ARGS --gtest_filter=-${whole_turns})
+  ARGS --gtest_filter=-${whole_turns}:${chosen_grasps}:${superellipse})
 # Under the sanitizers only the two 720° turns of the whole turns run (they take the period
 # code through everything the others do, at a fraction of their searches' length).
 if(FINGERGAIT_SANITIZE)
-  set(whole_turns_run "*TwoFullTurns*")
-else()
-  set(whole_turns_run "${whole_turns}")
+  set(whole_turns "*TwoFullTurns*")
 endif()
-add_test(NAME plan_planner_whole_turns_test COMMAND plan_planner_test
-  --gtest_filter=${whole_turns_run})
-set_tests_properties(plan_planner_whole_turns_test PROPERTIES LABELS plan TIMEOUT 600)
+foreach(group whole_turns chosen_grasps superellipse)
+  add_test(NAME plan_planner_${group}_test COMMAND plan_planner_test --gtest_filter=${${group}})
+  set_tests_properties(plan_planner_${group}_test PROPERTIES LABELS plan TIMEOUT 600)
+endforeach()
 # finger_roll.h is private to plan: its test sees plan/src.
 fingergait_add_test(finger_roll_test.cpp LIBS fingergait::plan)
 target_include_directories(plan_finger_roll_test PRIVATE ${PROJECT_SOURCE_DIR}/plan/src)
