@@ -35,6 +35,33 @@ ContactRates contact_rates(double kappa_o, double kappa_f, double omega_rel, dou
                       -(omega_rel + kappa_o * v_t) / kappa_sum};
 }
 
+ContactMotion contact_motion_from_object_rate(double kappa_o, double kappa_f, double ds_o,
+                                              double v_t) {
+  if (!std::isfinite(kappa_o) || !std::isfinite(kappa_f) || !std::isfinite(ds_o) ||
+      !std::isfinite(v_t)) {
+    throw ContactEquationError("contact_motion_from_object_rate: non-finite argument");
+  }
+  // The angle condition solved for omega_rel, the point condition for ds_f.
+  return ContactMotion{ds_o, -ds_o - v_t, (kappa_f + kappa_o) * ds_o + kappa_f * v_t, v_t};
+}
+
+ContactMotion contact_motion_from_rotation(double kappa_o, double kappa_f, double ds_o,
+                                           double omega_rel) {
+  if (!std::isfinite(kappa_o) || !std::isfinite(kappa_f) || !std::isfinite(ds_o) ||
+      !std::isfinite(omega_rel)) {
+    throw ContactEquationError("contact_motion_from_rotation: non-finite argument");
+  }
+  if (!(kappa_f > 0.0)) {
+    std::ostringstream msg;
+    msg.precision(17);
+    msg << "contact_motion_from_rotation: kappa_f = " << kappa_f << " <= 0";
+    throw ContactEquationError(msg.str());
+  }
+  // The angle condition solved for ds_f, the point condition for v_t.
+  const double ds_f = (kappa_o * ds_o - omega_rel) / kappa_f;
+  return ContactMotion{ds_o, ds_f, omega_rel, -ds_o - ds_f};
+}
+
 RelativeContactMotion relative_contact_motion(const Pose2& X_WO, const Twist2& V_WO,
                                               const Pose2& X_WF, const Twist2& V_WF,
                                               const Vec2& p_WC, const Vec2& t_WF) {

@@ -81,6 +81,48 @@ TEST(ContactRates, SingularAndNonFiniteThrow) {
   }
 }
 
+// The other two solutions of (C.1)-(C.2) give back the rates contact_rates starts from,
+// over a grid of curvatures (convex, straight and concave objects) and rates.
+TEST(ContactMotion, InvertsContactRates) {
+  for (const double ko : {-0.4, 0.0, 0.25, 1.7})
+    for (const double kf : {0.5, 1.0 / 0.7, 3.0})
+      for (const double w : {-1.3, 0.0, 0.6})
+        for (const double vt : {-0.9, 0.0, 2.2}) {
+          const ContactRates c = contact_rates(ko, kf, w, vt);
+          const ContactMotion a = contact_motion_from_object_rate(ko, kf, c.ds_o, vt);
+          EXPECT_NEAR(a.omega_rel, w, 1e-14);
+          EXPECT_NEAR(a.ds_f, c.ds_f, 1e-14);
+          EXPECT_EQ(a.v_t, vt);
+          const ContactMotion b = contact_motion_from_rotation(ko, kf, c.ds_o, w);
+          EXPECT_NEAR(b.v_t, vt, 1e-14);
+          EXPECT_NEAR(b.ds_f, c.ds_f, 1e-14);
+          EXPECT_EQ(b.omega_rel, w);
+        }
+}
+
+// By hand: a tip of radius 0.5 (kappa_f = 2) that does not turn (omega_rel = 0) while its
+// contact runs along a straight edge at 1.5 slides by -1.5 and stays on the same tip point;
+// around a disk of radius 2 (kappa_o = 0.5) at ds_o/dt = 2 its centre orbits at radius 2.5,
+// so it slides by -(2 + 0.5) / 2 * 2 = -2.5 and its contact runs around the tip at
+// 0.5 * 2 / 2 = 0.5 (the normal turns at 1 rad/s, so does the tip point, of radius 0.5).
+TEST(ContactMotion, NonTurningTipByHand) {
+  const ContactMotion line = contact_motion_from_rotation(0.0, 2.0, 1.5, 0.0);
+  EXPECT_DOUBLE_EQ(line.v_t, -1.5);
+  EXPECT_DOUBLE_EQ(line.ds_f, 0.0);
+  const ContactMotion disk = contact_motion_from_rotation(0.5, 2.0, 2.0, 0.0);
+  EXPECT_DOUBLE_EQ(disk.v_t, -2.5);
+  EXPECT_DOUBLE_EQ(disk.ds_f, 0.5);
+  // Rolling on the disk: omega_rel = (2 + 0.5) * 2 and the arcs balance.
+  const ContactMotion roll = contact_motion_from_object_rate(0.5, 2.0, 2.0, 0.0);
+  EXPECT_DOUBLE_EQ(roll.omega_rel, 5.0);
+  EXPECT_DOUBLE_EQ(roll.ds_f, -2.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(contact_motion_from_rotation(0.0, 0.0, 1.0, 0.0), ContactEquationError);
+  EXPECT_THROW(contact_motion_from_rotation(0.0, -1.0, 1.0, 0.0), ContactEquationError);
+  EXPECT_THROW(contact_motion_from_rotation(0.0, 1.0, nan, 0.0), ContactEquationError);
+  EXPECT_THROW(contact_motion_from_object_rate(0.0, 1.0, 1.0, nan), ContactEquationError);
+}
+
 TEST(RelativeContactMotion, SlidingAndSeparatingSigns) {
   // A non-rotating disk of radius 1 on the line, centre (0, 1), moving with (V, W).
   const Pose2 X_WO{};

@@ -56,6 +56,35 @@ struct ContactRates {
 // Throws ContactEquationError otherwise or when an argument is not finite.
 ContactRates contact_rates(double kappa_o, double kappa_f, double omega_rel, double v_t);
 
+// (C.1)-(C.2) solved for other unknowns. The two equations are linear in the four rates
+// (ds_o/dt, ds_f/dt, omega_rel, v_t); given two, they fix the other two. All three solutions
+// below are the same two identities,
+//     kappa_o ds_o/dt - kappa_f ds_f/dt = omega_rel,        -(ds_o/dt + ds_f/dt) = v_t.
+struct ContactMotion {
+  double ds_o = 0.0;
+  double ds_f = 0.0;
+  double omega_rel = 0.0;
+  double v_t = 0.0;
+};
+
+// Given the contact's rate on the object and the sliding velocity (a rolling contact:
+// v_t = 0 and ds_o/dt its free rate):
+//     omega_rel = (kappa_f + kappa_o) ds_o/dt + kappa_f v_t,     ds_f/dt = -ds_o/dt - v_t.
+// Defined for any curvatures; throws ContactEquationError when an argument is not finite.
+ContactMotion contact_motion_from_object_rate(double kappa_o, double kappa_f, double ds_o,
+                                              double v_t);
+
+// Given the contact's rate on the object and the relative rotation (a sliding contact whose
+// path on the object is commanded and whose rotation is chosen):
+//     ds_f/dt = (kappa_o ds_o/dt - omega_rel) / kappa_f,         v_t = -ds_o/dt - ds_f/dt,
+// so that, for instance, a tip that does not turn relative to the object (omega_rel = 0)
+// slides with v_t = -(kappa_f + kappa_o) ds_o/dt / kappa_f, i.e. (C.1)'s
+// ds_o/dt = -kappa_f v_t / (kappa_f + kappa_o). Needs kappa_f > 0 (a finger with a flat
+// side cannot be told where on it the contact is from the rotation alone): throws
+// ContactEquationError otherwise or when an argument is not finite.
+ContactMotion contact_motion_from_rotation(double kappa_o, double kappa_f, double ds_o,
+                                           double omega_rel);
+
 // The relative motion of F with respect to O at a contact point, from the two bodies'
 // poses and twists in the world.
 struct RelativeContactMotion {

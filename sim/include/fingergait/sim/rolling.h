@@ -1,4 +1,5 @@
-// Rolling phases: the commanded object motion and the rolling of each fingertip on it.
+// Rolling and sliding phases: the commanded object motion, and the rolling or sliding of
+// each fingertip on it.
 #pragma once
 
 #include <array>
@@ -33,9 +34,10 @@ struct ObjectMotion {
 //   c_W = X_WO (p_O(u) − r n_O(u)),
 // whose velocity is that of the object's material point there plus the rolling term,
 //   ċ = v_O + ω_O J (c_W − p_WO) + R(θ) σ (1 + rκ_o) t_O(u) · u̇,     σ = |p_O'(u)|,
-// (dn/ds = −κ t for the inward normal) and the contact equation (C.1) with v_t = 0,
-// κ_f = 1/r, ds_o/dt = σ u̇, gives the tip's turning rate
-//   φ̇_3 = ω_O + (1/r + κ_o) σ u̇.
+// (dn/ds = −κ t for the inward normal) and the contact equations (C.1)-(C.2) with v_t = 0,
+// κ_f = 1/r, ds_o/dt = σ u̇, solved for the relative rotation (contact_equations.h:
+// contact_motion_from_object_rate), give the tip's turning rate
+//   φ̇_3 = ω_O + ω_rel = ω_O + (1/r + κ_o) σ u̇.
 // With J_q the finger Jacobian of (c, φ_3) (hand.h): J_q q̇ = [ċ; φ̇_3] = a + b u̇, so
 // q̇ = g + h u̇ with g = J_q⁻¹ a, h = J_q⁻¹ b. The one free rate per finger, u̇, is
 // resolved by minimising |q̇|² + w (σ u̇)² (w = rolling_weight ≥ 0):
@@ -68,15 +70,43 @@ RollingRates rolling_rates(const FingerModel& finger, const std::array<double, 3
                            const Curve& curve, double u, const Pose2& X_WO, const Twist2& V_WO,
                            double rolling_weight);
 
+// One circular fingertip sliding on the object along a commanded path u(t).
+//
+// The tip centre stays on the same offset curve as a rolling tip's, so with u̇ now given,
+//   ċ = v_O + ω_O J (c_W − p_WO) + R(θ) σ (1 + rκ_o) t_O(u) · u̇,   φ̇_3 = ω_O + ω_rel,
+// and the free rate is the tip's rotation relative to the object, ω_rel:
+// J_q q̇ = a' + e_3 ω_rel, q̇ = g + h ω_rel with g = J_q⁻¹ a', h = J_q⁻¹ e_3, resolved by
+// minimising |q̇|² + w (r ω_rel)² (w = rolling_weight ≥ 0; w → ∞: the tip does not turn
+// relative to the object):
+//   ω_rel = −(g · h) / (h · h + w r²).
+// With ds_o/dt = σ u̇ and ω_rel known, (C.1)-(C.2) give the slip and the contact's motion
+// on the tip (contact_motion_from_rotation, contact_equations.h):
+//   ds_f/dt = (κ_o ds_o/dt − ω_rel) / κ_f,   v_t = −ds_o/dt − ds_f/dt,   r ψ̇ = ds_f/dt,
+// v_t the velocity of the tip's material point at C relative to the object's, along the
+// tip's counter-clockwise tangent t_F = −t_O. Undefined, and thrown as RollingSingularity,
+// where a roll's rates are.
+struct SlidingRates {
+  std::array<double, 3> qdot{};
+  double udot = 0.0;  // the commanded rate
+  double psidot = 0.0;
+  double omega_rel = 0.0;
+  double v_t = 0.0;
+};
+SlidingRates sliding_rates(const FingerModel& finger, const std::array<double, 3>& q,
+                           const Curve& curve, double u, double udot, const Pose2& X_WO,
+                           const Twist2& V_WO, double rolling_weight);
+
 // The constraint residual of a finger in contact: the integrated contact coordinates
 // (u, ψ) and the kinematics describe the same contact twice. The largest of
 //   |c(q) + r e(φ_3 + ψ) − X_WO p_O(u)|     the contact points' distance,
 //   r · ∠(e(φ_3 + ψ), R(θ) n_O(u))           the normals' misalignment, as a length,
 //   |s_o(u_0 → u) + r (ψ − ψ_0)|             the no-slip arc-length balance since the
 //                                            phase began at (u_0, ψ_0),
-// with e(α) = (cos α, sin α).
+// with e(α) = (cos α, sin α). A sliding contact's arcs do not balance: by (C.1)-(C.2)
+// ds_o/dt + ds_f/dt = −v_t, so its third term is |s_o(u_0 → u) + r (ψ − ψ_0) + δ| with
+// δ = ∫ v_t dt the slip since the phase began (slip; 0 for a rolling contact).
 double contact_residual(const FingerModel& finger, const std::array<double, 3>& q,
                         const Curve& curve, const Pose2& X_WO, const Contact& contact,
-                        const Contact& at_phase_start);
+                        const Contact& at_phase_start, double slip = 0.0);
 
 }  // namespace fingergait::sim
