@@ -84,7 +84,7 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
       if (e.phase == static_cast<int>(p)) end = e.cause;
     std::printf(
         "  phase %zu %s%s  t = %.4f … %.4f  %s\n", p, std::string(sim::to_string(ph.kind)).c_str(),
-        ph.kind == sim::PhaseKind::gait ? (" finger " + std::to_string(ph.finger + 1)).c_str() : "",
+        ph.kind != sim::PhaseKind::roll ? (" finger " + std::to_string(ph.finger + 1)).c_str() : "",
         ph.t_start, ph.t_end, end.c_str());
   }
   std::printf("final theta %.6f rad (%.3f deg); %ld steps, %ld rhs evals, %zu rows, %zu events\n",

@@ -423,7 +423,9 @@ std::vector<sim::TrajectoryRow> trajectory_rows(const sim::TrajectoryTable& tabl
     sim::TrajectoryRow row;
     row.t = cells[c_t].value;
     row.phase = static_cast<int>(cells[c_phase].value);
-    row.kind = cells[c_kind].text == "gait" ? sim::PhaseKind::gait : sim::PhaseKind::roll;
+    row.kind = cells[c_kind].text == "gait"    ? sim::PhaseKind::gait
+               : cells[c_kind].text == "slide" ? sim::PhaseKind::slide
+                                               : sim::PhaseKind::roll;
     row.X_WO.p = Vec2(cells[c_x].value, cells[c_y].value);
     row.X_WO.theta = cells[c_theta].value;
     row.q.resize(static_cast<std::size_t>(n));

@@ -111,8 +111,8 @@ Cell parse_cell(std::string_view text, ColumnKind kind, const std::string& colum
       break;
     }
     case ColumnKind::kind:
-      if (text != "roll" && text != "gait") bad("roll or gait");
-      cell.value = text == "gait" ? 1.0 : 0.0;
+      if (text != "roll" && text != "gait" && text != "slide") bad("roll, gait or slide");
+      cell.value = text == "gait" ? 1.0 : text == "slide" ? 2.0 : 0.0;
       break;
     case ColumnKind::contact:
     case ColumnKind::fc:
@@ -379,8 +379,8 @@ double interpolate(const TrajectoryTable& t, const Segment& s, std::size_t j, do
 double value_in(const TrajectoryTable& t, const Segment& s, std::size_t j, double at) {
   const ColumnKind k = t.kinds[j];
   const bool state = k == ColumnKind::pose || k == ColumnKind::joint || k == ColumnKind::parameter;
-  return state && t.rows[s.first][2].text == "roll" ? interpolate(t, phase_of(t, s), j, at, true)
-                                                    : interpolate(t, s, j, at, false);
+  const bool smooth = state && t.rows[s.first][2].text != "gait";
+  return smooth ? interpolate(t, phase_of(t, s), j, at, true) : interpolate(t, s, j, at, false);
 }
 
 // The group of a continuous column kind, for the report.

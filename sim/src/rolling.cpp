@@ -38,6 +38,18 @@ Twist2 ObjectMotion::twist(double t) const {
   return Twist2{omega, omega * perp(rotate(rotation * s, X_WO0.p - center)) + translation * sdot};
 }
 
+double ContactPath::u(double t) const {
+  double s = 0.0, ds = 0.0;
+  profile((t - t0) / duration, s, ds);
+  return u0 + (u1 - u0) * s;
+}
+
+double ContactPath::udot(double t) const {
+  double s = 0.0, ds = 0.0;
+  profile((t - t0) / duration, s, ds);
+  return (u1 - u0) * ds / duration;
+}
+
 namespace {
 
 // The contact's geometry in W and the finger's Jacobian, shared by rolls and slides:

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/io.h"
 
 namespace fingergait::sim::internal {
@@ -103,6 +104,78 @@ const std::array<FieldSpec<RollPhase>, 6> kRollFields{{
      },
      [](const RollPhase& r) -> std::string {
        return r.until == RollPhase::Until::event ? "event" : "end";
+     }},
+}};
+
+const std::array<FieldSpec<SlidePhase>, 11> kSlideFields{{
+    {"finger",
+     [](const Loader& l, const Field& f, SlidePhase& p) {
+       p.finger = static_cast<int>(l.integer(f, 1, kMaxContacts)) - 1;
+     },
+     [](const SlidePhase& p) { return std::to_string(p.finger + 1); }, true},
+    {"u", [](const Loader& l, const Field& f, SlidePhase& p) { p.u = l.contact_u(f); },
+     [](const SlidePhase& p) { return fmt(p.u); }, true},
+    {"duration",
+     [](const Loader& l, const Field& f, SlidePhase& p) { p.duration = l.real(f, Sign::size); },
+     [](const SlidePhase& p) { return fmt(p.duration); }},
+    {"normal_force",
+     [](const Loader& l, const Field& f, SlidePhase& p) {
+       p.normal_force = l.real(f, Sign::non_negative);
+     },
+     [](const SlidePhase& p) { return fmt(p.normal_force); }},
+    {"mu_kinetic",
+     [](const Loader& l, const Field& f, SlidePhase& p) {
+       p.mu_kinetic = l.real(f, Sign::non_negative);
+       if (p.mu_kinetic > kMaxMu) {
+         l.fail(f, "above 10 is not a friction coefficient (a percent? write 0.3 for 30 %), got " +
+                       f.node->value);
+       }
+     },
+     [](const SlidePhase& p) { return fmt(p.mu_kinetic); }},
+    {"rotation_deg",
+     [](const Loader& l, const Field& f, SlidePhase& p) { p.rotation = l.degrees(f); },
+     [](const SlidePhase& p) { return format_degrees(p.rotation); }},
+    {"center",
+     [](const Loader& l, const Field& f, SlidePhase& p) {
+       const std::array<double, 2> v = l.reals<2>(f);
+       p.center = Vec2(v[0], v[1]);
+     },
+     [](const SlidePhase& p) { return vec2(p.center); }},
+    {"translation",
+     [](const Loader& l, const Field& f, SlidePhase& p) {
+       const std::array<double, 2> v = l.reals<2>(f);
+       p.translation = Vec2(v[0], v[1]);
+     },
+     [](const SlidePhase& p) { return vec2(p.translation); }},
+    {"rolling_weight",
+     [](const Loader& l, const Field& f, SlidePhase& p) {
+       p.rolling_weight = l.real(f, Sign::non_negative);
+     },
+     [](const SlidePhase& p) { return fmt(p.rolling_weight); }},
+    {"until",
+     [](const Loader& l, const Field& f, SlidePhase& p) {
+       const std::string name = l.text(f);
+       if (name == "end") {
+         p.until = RollPhase::Until::end;
+       } else if (name == "event") {
+         p.until = RollPhase::Until::event;
+       } else {
+         l.fail(f, "must be end or event, got " + shown(name));
+       }
+     },
+     [](const SlidePhase& p) -> std::string {
+       return p.until == RollPhase::Until::event ? "event" : "end";
+     }},
+    {"max_holding_force",
+     [](const Loader& l, const Field& f, SlidePhase& p) {
+       if (f.node->kind == YNode::Kind::null) {
+         p.max_holding_force.reset();
+       } else {
+         p.max_holding_force = l.real(f, Sign::positive);
+       }
+     },
+     [](const SlidePhase& p) -> std::string {
+       return p.max_holding_force ? fmt(*p.max_holding_force) : "null";
      }},
 }};
 

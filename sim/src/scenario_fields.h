@@ -1,9 +1,9 @@
 // Private to sim. The fields of the scenario's flat maps, each listed once: its key, how the
 // loader reads it (scenario_loader.cpp) and how the writer writes it back
 // (scenario_writer.cpp), so that the two cannot disagree on a name, an order or a unit:
-// integrator, a roll phase and a finger. The top level, hand, initial and a gait phase, whose
-// fields depend on each other (either u or joints_deg, either via or via_joints_deg), are
-// still read and written by hand.
+// integrator, a roll phase, a slide phase and a finger. The top level, hand, initial and a gait
+// phase, whose fields depend on each other (either u or joints_deg, either via or via_joints_deg),
+// are still read and written by hand.
 #pragma once
 
 #include <array>
@@ -46,6 +46,9 @@ std::string posture(const FingerPlacement& p);
 extern const std::array<FieldSpec<IntegratorSettings>, 9> kIntegratorFields;
 // phases[i].roll (scenario.h: RollPhase).
 extern const std::array<FieldSpec<RollPhase>, 6> kRollFields;
+// phases[i].slide (scenario.h: SlidePhase). The loader sets mu_kinetic to the scenario's mu
+// before reading, and checks finger against the hand's size and that finger and u are given.
+extern const std::array<FieldSpec<SlidePhase>, 11> kSlideFields;
 // hand.fingers[i] (model.h: FingerModel; tip_radius and link_width default to the hand's).
 extern const std::array<FieldSpec<FingerModel>, 5> kFingerFields;
 

@@ -207,13 +207,28 @@ GaitPhase Loader::gait(const Field& f, std::size_t finger_count) const {
   return gait;
 }
 
-Phase Loader::phase(const Field& f, std::size_t finger_count) const {
-  const MapView m(*this, f, {"roll", "gait"});
-  if (m.size() != 1) {
-    fail(f, m.size() == 0 ? "must be one of roll: {...} or gait: {...}"
-                          : "has both roll and gait; give one per phase entry");
+SlidePhase Loader::slide(const Field& f, std::size_t finger_count, double mu) const {
+  const MapView m(*this, f, keys_of(kSlideFields));
+  // The finger within the hand first (the table knows only the largest hand).
+  if (const auto finger = m.get("finger"))
+    integer(*finger, 1, static_cast<long long>(finger_count));
+  SlidePhase slide;
+  slide.mu_kinetic = mu;
+  read_fields(*this, m, kSlideFields, slide);
+  return slide;
+}
+
+Phase Loader::phase(const Field& f, std::size_t finger_count, double mu) const {
+  const MapView m(*this, f, {"roll", "gait", "slide"});
+  if (m.size() == 0) fail(f, "must be one of roll: {...}, gait: {...} or slide: {...}");
+  if (m.size() > 1) {
+    std::vector<std::string> given;
+    for (const char* kind : {"roll", "gait", "slide"})
+      if (m.has(kind)) given.emplace_back(kind);
+    fail(f, "has both " + given[0] + " and " + given[1] + "; give one per phase entry");
   }
   if (const auto r = m.get("roll")) return roll(*r);
+  if (const auto s = m.get("slide")) return slide(*s, finger_count, mu);
   return gait(m.require("gait"), finger_count);
 }
 
@@ -263,7 +278,8 @@ Scenario Loader::read(const YNode& root) const {
   const Field phases = m.require("phases");
   const std::vector<Field> items = list(phases);
   if (items.empty()) fail(phases, "is empty; give at least one roll or gait");
-  for (const Field& item : items) s.phases.push_back(phase(item, s.model.fingers.size()));
+  for (const Field& item : items)
+    s.phases.push_back(phase(item, s.model.fingers.size(), s.model.mu));
   check_curve(m, s);
   check_reach(s, initial_u, items);
   check_initial_interference(s, m.require("initial"));

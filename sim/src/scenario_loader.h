@@ -288,7 +288,8 @@ class Loader {
   PlannerSettings planner(const Field& f) const;
   RollPhase roll(const Field& f) const;
   GaitPhase gait(const Field& f, std::size_t finger_count) const;
-  Phase phase(const Field& f, std::size_t finger_count) const;
+  SlidePhase slide(const Field& f, std::size_t finger_count, double mu) const;
+  Phase phase(const Field& f, std::size_t finger_count, double mu) const;
   void check_reach(const Scenario& s, const std::vector<std::optional<Field>>& initial_u,
                    const std::vector<Field>& phases) const;
   void check_initial_interference(const Scenario& s, const Field& initial) const;

@@ -42,7 +42,42 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
   // until a roll moves them.
   std::vector<std::optional<double>> known(s.initial.size());
   for (std::size_t i = 0; i < s.initial.size(); ++i) known[i] = s.initial[i].u;
+  // Which fingers touch: rolls and slides keep it, gaits set it.
+  std::vector<bool> touching(s.initial.size());
+  for (std::size_t i = 0; i < s.initial.size(); ++i) touching[i] = s.initial[i].u.has_value();
   for (std::size_t k = 0; k < s.phases.size(); ++k) {
+    if (const auto* slide = std::get_if<SlidePhase>(&s.phases[k])) {
+      // The slider touches, two holders at least touch besides it, and its end contact is
+      // within reach where the slide leaves the object.
+      const Field where = entry(phases[k], "slide");
+      const auto f = static_cast<std::size_t>(slide->finger);
+      if (!touching[f]) {
+        fail(entry(where, "finger"),
+             "finger " + std::to_string(f + 1) + " is not in contact where the slide starts");
+      }
+      const auto holders = std::count(touching.begin(), touching.end(), true) - 1;
+      if (holders < 2) {
+        fail(entry(where, "finger"),
+             "needs at least two other fingers in contact to hold the object while finger " +
+                 std::to_string(f + 1) + " slides, has " + std::to_string(holders));
+      }
+      if (slide->until == RollPhase::Until::event) return;
+      const ObjectMotion motion{
+          X_WO, 0.0, slide->duration, slide->rotation, slide->center, slide->translation};
+      X_WO = motion.pose(slide->duration);
+      FingerPlacement any;
+      any.u = slide->u;
+      any.choose_phi3 = true;
+      any.choose_elbow = true;
+      if (reachable_postures(s.model, slide->finger, X_WO, slide->u, any, Approach{0.0, 1}, 1)
+              .empty()) {
+        fail(entry(where, "u"), "finger " + std::to_string(f + 1) +
+                                    " cannot reach the contact at u = " + format_double(slide->u) +
+                                    " where the slide ends (inverse kinematics has no solution)");
+      }
+      std::fill(known.begin(), known.end(), std::nullopt);
+      continue;
+    }
     if (const auto* roll = std::get_if<RollPhase>(&s.phases[k])) {
       // From a roll that may stop early on, the object's pose is the simulator's to know.
       if (roll->until == RollPhase::Until::event) return;
@@ -55,6 +90,7 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
     const GaitPhase& gait = std::get<GaitPhase>(s.phases[k]);
     const auto f = static_cast<std::size_t>(gait.finger);
     known[f] = gait.target.u;
+    touching[f] = gait.target.u.has_value();
     if (!gait.target.u) continue;
     for (std::size_t i = 0; i < known.size(); ++i) {
       if (i == f || !known[i]) continue;
@@ -95,11 +131,13 @@ void Loader::check_initial_interference(const Scenario& s, const Field& initial)
   if (c.clearance <= 0.0) {
     fail(initial, c.closest + " overlap (distance 0) in the initial state");
   }
-  const bool roll_first = !s.phases.empty() && std::holds_alternative<RollPhase>(s.phases.front());
+  const bool roll_first = !s.phases.empty() && !std::holds_alternative<GaitPhase>(s.phases.front());
   if (roll_first && c.clearance <= s.model.clearance_threshold) {
     fail(initial, c.closest + " are " + format_significant(c.clearance, 6) +
                       " apart, at or below " + "clearance_threshold " +
-                      format_double(s.model.clearance_threshold) + " where the first roll starts");
+                      format_double(s.model.clearance_threshold) + " where the first " +
+                      (std::holds_alternative<SlidePhase>(s.phases.front()) ? "slide" : "roll") +
+                      " starts");
   }
 }
 

@@ -90,6 +90,7 @@ using internal::fmt;
 using internal::kFingerFields;
 using internal::kIntegratorFields;
 using internal::kRollFields;
+using internal::kSlideFields;
 using internal::pose;
 using internal::posture;
 using internal::vec2;
@@ -124,6 +125,8 @@ std::string scenario_to_yaml(const Scenario& s) {
   for (const Phase& phase : s.phases) {
     if (const auto* roll = std::get_if<RollPhase>(&phase)) {
       out += "  - roll: " + flow_map(kRollFields, *roll) + "\n";
+    } else if (const auto* slide = std::get_if<SlidePhase>(&phase)) {
+      out += "  - slide: " + flow_map(kSlideFields, *slide) + "\n";
     } else {
       const GaitPhase& gait = std::get<GaitPhase>(phase);
       out += "  - gait: {finger: " + std::to_string(gait.finger + 1);

@@ -7,9 +7,11 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "fingergait/contact/contact_equations.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/fc_surface.h"
 #include "fingergait/core/force_closure.h"
+#include "fingergait/core/holding_force.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/wrench.h"
 #include "fingergait/sim/grasp.h"
@@ -39,13 +41,47 @@ class Runner {
   void run(const Phase& phase) {
     check_stop();
     if (const auto* roll = std::get_if<RollPhase>(&phase))
-      run_roll(*roll);
+      run_roll(*roll, nullptr);
+    else if (const auto* slide = std::get_if<SlidePhase>(&phase))
+      run_roll(RollPhase{slide->rotation, slide->center, slide->translation, slide->duration,
+                         slide->rolling_weight, slide->until},
+               slide);
     else
       run_gait(std::get<GaitPhase>(phase));
   }
 
  private:
-  // One logged row for the current state.
+  // What a slide adds to a roll: the slider, its commanded path, its statics and the slip
+  // integrated since the phase began.
+  struct Slider {
+    const SlidePhase* phase = nullptr;
+    ContactPath path;
+    const ObjectMotion* motion = nullptr;
+    double slip = 0.0;  // δ = ∫ v_t dt
+  };
+
+  // The slider's rates in `s` at time t.
+  SlidingRates slider_rates(const State& s, double t) const {
+    const auto i = static_cast<std::size_t>(slider_.phase->finger);
+    return sliding_rates(model_.fingers[i], s.q[i], *model_.curve, s.contacts[i].u,
+                         slider_.path.udot(t), s.X_WO, slider_.motion->twist(t),
+                         slider_.phase->rolling_weight);
+  }
+
+  // The holders' least total normal force against the slider's wrench in `s`
+  // (core/holding_force.h), with the slip sign of v_t.
+  double holding_force_of(const State& s, const std::vector<int>& holders, double v_t) const {
+    std::vector<double> u;
+    for (const int i : holders) u.push_back(s.contacts[static_cast<std::size_t>(i)].u);
+    const std::vector<Wrench> w = grasp_map(*model_.curve, u, model_.mu);
+    const int sign = (v_t > 0.0) - (v_t < 0.0);
+    const SlidePhase& p = *slider_.phase;
+    return holding_force(
+        w, sliding_wrench(*model_.curve, s.contacts[static_cast<std::size_t>(p.finger)].u,
+                          p.normal_force, p.mu_kinetic, sign));
+  }
+
+  // One logged row for the current state. In a slide the grasp figures are the holders'.
   void log_row(PhaseKind kind, const std::vector<Contact>& at_start, double clearance) {
     TrajectoryRow row;
     row.t = state_.t;
@@ -54,7 +90,15 @@ class Runner {
     row.X_WO = state_.X_WO;
     row.q = state_.q;
     row.contacts = state_.contacts;
-    const GraspReport g = grasp_report(model_, state_);
+    row.slip.assign(state_.contacts.size(), 0.0);
+    State holders_only = state_;
+    if (kind == PhaseKind::slide) {
+      const auto f = static_cast<std::size_t>(slider_.phase->finger);
+      holders_only.contacts[f].touching = false;
+      row.slip[f] = slider_rates(state_, state_.t).v_t;
+      row.holding_force = holding_force_of(state_, touching_fingers(holders_only), row.slip[f]);
+    }
+    const GraspReport g = grasp_report(model_, holders_only);
     row.fc = g.fc;
     row.modes = g.modes;
     row.epsilon = g.epsilon;
@@ -62,8 +106,13 @@ class Runner {
     for (std::size_t i = 0; i < state_.contacts.size(); ++i)
       if (state_.contacts[i].touching)
         row.residual =
-            std::max(row.residual, contact_residual(model_.fingers[i], state_.q[i], *model_.curve,
-                                                    state_.X_WO, state_.contacts[i], at_start[i]));
+            std::max(row.residual,
+                     contact_residual(model_.fingers[i], state_.q[i], *model_.curve, state_.X_WO,
+                                      state_.contacts[i], at_start[i],
+                                      kind == PhaseKind::slide &&
+                                              i == static_cast<std::size_t>(slider_.phase->finger)
+                                          ? slider_.slip
+                                          : 0.0));
     traj_.rows.push_back(std::move(row));
   }
 
@@ -83,17 +132,35 @@ class Runner {
     return c.clearance;
   }
 
-  void run_roll(const RollPhase& roll) {
+  // A roll, or with `slide` a slide: the same motion of the object, on which the holders
+  // (every touching finger but the slider) roll while the slider slides.
+  void run_roll(const RollPhase& roll, const SlidePhase* slide) {
+    const PhaseKind kind = slide ? PhaseKind::slide : PhaseKind::roll;
+    const std::string what = slide ? "slide" : "roll";
     const double t0 = state_.t, t_end = t0 + roll.duration;
-    traj_.phases.push_back({PhaseKind::roll, t0, t_end, -1, {}, 0.0, Vec2::Zero()});
+    traj_.phases.push_back({kind, t0, t_end, slide ? slide->finger : -1, {}, 0.0, Vec2::Zero()});
     const std::vector<int> touching = touching_fingers(state_);
-    const GraspReport g0 = grasp_report(model_, state_);
+    std::vector<int> holders = touching;
+    State holders_state = state_;
+    if (slide) {
+      const auto f = static_cast<std::size_t>(slide->finger);
+      if (!state_.contacts[f].touching)
+        throw RunError(t0, phase_, FailureKind::unreachable,
+                       "finger " + std::to_string(f + 1) + " cannot slide: it is not in contact");
+      std::erase(holders, slide->finger);
+      holders_state.contacts[f].touching = false;
+    }
+    const GraspReport g0 = grasp_report(model_, holders_state);
     if (!g0.fc)
-      throw RunError(
-          t0, phase_, FailureKind::force_closure,
-          "roll starts without force closure of the contacts " + contact_list(state_, touching));
+      throw RunError(t0, phase_, FailureKind::force_closure,
+                     what + " starts without force closure of the " +
+                         (slide ? "holders " : "contacts ") + contact_list(state_, holders));
     const ObjectMotion motion{state_.X_WO,   t0,          roll.duration,
                               roll.rotation, roll.center, roll.translation};
+    if (slide) {
+      const double u0 = state_.contacts[static_cast<std::size_t>(slide->finger)].u;
+      slider_ = Slider{slide, ContactPath{u0, slide->u, t0, slide->duration}, &motion, 0.0};
+    }
     const std::vector<Contact> at_start = state_.contacts;
     const std::size_t n = model_.fingers.size();
 
@@ -104,6 +171,9 @@ class Runner {
       y0.push_back(state_.contacts[static_cast<std::size_t>(i)].u);
       y0.push_back(state_.contacts[static_cast<std::size_t>(i)].psi);
     }
+    // A slide's last component: the slip δ = ∫ v_t dt.
+    const std::size_t slip_index = y0.size();
+    if (slide) y0.push_back(0.0);
     const std::size_t contact_offset = 3 + 3 * n;
     auto unpack = [&](std::span<const double> y, State& s) {
       s.X_WO = Pose2{Vec2(y[0], y[1]), y[2]};
@@ -126,15 +196,25 @@ class Runner {
       for (std::size_t k = 0; k < touching.size(); ++k) {
         const auto i = static_cast<std::size_t>(touching[k]);
         const std::array<double, 3> q{y[3 + 3 * i], y[4 + 3 * i], y[5 + 3 * i]};
+        const double u = y[contact_offset + 2 * k];
         RollingRates r;
         try {
-          r = rolling_rates(model_.fingers[i], q, curve, y[contact_offset + 2 * k], X, V,
-                            roll.rolling_weight);
+          if (slide && touching[k] == slide->finger) {
+            const SlidingRates sr = sliding_rates(model_.fingers[i], q, curve, u,
+                                                  slider_.path.udot(t), X, V, roll.rolling_weight);
+            r = RollingRates{sr.qdot, sr.udot, sr.psidot};
+            ydot[slip_index] = sr.v_t;
+          } else {
+            r = rolling_rates(model_.fingers[i], q, curve, u, X, V, roll.rolling_weight);
+          }
         } catch (const RollingSingularity& e) {
           throw RunError(t, phase_,
                          e.kind() == RollingSingularity::Kind::contact
                              ? FailureKind::singular_contact
                              : FailureKind::kinematic_singularity,
+                         "finger " + std::to_string(i + 1) + ": " + e.what());
+        } catch (const ContactEquationError& e) {
+          throw RunError(t, phase_, FailureKind::solver,
                          "finger " + std::to_string(i + 1) + ": " + e.what());
         }
         for (int j = 0; j < 3; ++j)
@@ -144,9 +224,13 @@ class Runner {
       }
     };
 
-    // Root functions: the FC-surfaces of the contacts in touch, the clearance margin and
-    // the joint-limit margins.
-    const std::vector<FcSurface> surfaces = fc_surfaces(static_cast<int>(touching.size()));
+    // Root functions: the FC-surfaces of the holders (the contacts in touch, in a roll), the
+    // clearance margin, the joint-limit margins and, for a slide with max_holding_force,
+    // the holding-force margin.
+    const std::vector<FcSurface> surfaces = fc_surfaces(static_cast<int>(holders.size()));
+    std::vector<std::size_t> holder_slots;  // each holder's k in touching
+    for (std::size_t k = 0; k < touching.size(); ++k)
+      if (!slide || touching[k] != slide->finger) holder_slots.push_back(k);
     struct Limit {
       std::size_t finger;
       int joint;
@@ -161,12 +245,15 @@ class Runner {
           limits.push_back({i, j, true, l->upper});
         }
     const std::size_t clearance_root = surfaces.size();
-    const int roots = static_cast<int>(surfaces.size() + 1 + limits.size());
+    const std::size_t force_root = clearance_root + 1 + limits.size();
+    const std::optional<double> max_force = slide ? slide->max_holding_force : std::nullopt;
+    const int roots = static_cast<int>(force_root + (max_force ? 1 : 0));
     State scratch = state_;
     root_report_.reset();
-    OdeRootFn g = [&](double, std::span<const double> y, std::span<double> out) {
-      std::vector<double> u(touching.size());
-      for (std::size_t k = 0; k < touching.size(); ++k) u[k] = y[contact_offset + 2 * k];
+    OdeRootFn g = [&](double t, std::span<const double> y, std::span<double> out) {
+      std::vector<double> u(holder_slots.size());
+      for (std::size_t h = 0; h < holder_slots.size(); ++h)
+        u[h] = y[contact_offset + 2 * holder_slots[h]];
       for (std::size_t s = 0; s < surfaces.size(); ++s)
         out[s] = evaluate(surfaces[s], curve, model_.mu, u);
       unpack(y, scratch);
@@ -178,6 +265,13 @@ class Runner {
       for (std::size_t l = 0; l < limits.size(); ++l) {
         const double q = y[3 + 3 * limits[l].finger + static_cast<std::size_t>(limits[l].joint)];
         out[clearance_root + 1 + l] = limits[l].upper ? limits[l].value - q : q - limits[l].value;
+      }
+      if (max_force) {
+        // Bounded while the slider slides: at rest (the phase's ends) friction is static.
+        const double force = holding_force_of(scratch, holders, slider_rates(scratch, t).v_t);
+        out[force_root] = slider_.path.udot(t) == 0.0 ? *max_force
+                          : std::isfinite(force)      ? *max_force - force
+                                                      : -*max_force;
       }
     };
 
@@ -191,9 +285,9 @@ class Runner {
     const double clearance0 = clearance_now();
     if (clearance0 <= model_.clearance_threshold)
       throw RunError(t0, phase_, FailureKind::interference,
-                     "roll starts with clearance " + format_double(clearance0) +
+                     what + " starts with clearance " + format_double(clearance0) +
                          " at or below the threshold (" + last_closest_ + ")");
-    log_row(PhaseKind::roll, at_start, clearance0);
+    log_row(kind, at_start, clearance0);
 
     std::string cause;
     const auto account = [&] {
@@ -206,8 +300,8 @@ class Runner {
         account();
         throw RunError(state_.t, phase_, FailureKind::solver,
                        "CVODE: too much work: integrator.max_steps = " +
-                           std::to_string(model_.integrator.max_steps) +
-                           " steps taken in this roll before t = " + format_double(t_end));
+                           std::to_string(model_.integrator.max_steps) + " steps taken in this " +
+                           what + " before t = " + format_double(t_end));
       }
       StepResult r;
       try {
@@ -223,9 +317,12 @@ class Runner {
       }
       state_.t = r.t;
       unpack(ode->y(), state_);
+      if (slide) slider_.slip = ode->y()[slip_index];
       const double clearance = clearance_now();
-      log_row(PhaseKind::roll, at_start, clearance);
+      log_row(kind, at_start, clearance);
       const bool fc = traj_.rows.back().fc;
+      const bool over = max_force && slider_.path.udot(r.t) != 0.0 &&
+                        !(*traj_.rows.back().holding_force <= *max_force);
       if (r.status == StepStatus::root) {
         const std::vector<int> found = ode->roots_found();
         for (std::size_t s = 0; s < surfaces.size() && cause.empty(); ++s)
@@ -235,8 +332,10 @@ class Runner {
           if (found[clearance_root + 1 + l] != 0)
             cause = "joint_limit: finger " + std::to_string(limits[l].finger + 1) + " joint " +
                     std::to_string(limits[l].joint + 1);
+        if (cause.empty() && max_force && found[force_root] < 0) cause = "holding_force";
       }
       if (cause.empty() && !fc) cause = "fc_lost";  // between root functions' sign checks
+      if (cause.empty() && over) cause = "holding_force";
       if (cause.empty() && r.status == StepStatus::stop_time) cause = "end";
     }
     traj_.events.push_back({state_.t, phase_, cause});
@@ -250,24 +349,34 @@ class Runner {
     if (cause == "end" || roll.until == RollPhase::Until::event) return;
 
     // The commanded motion had to be completed: say how far it got and what stopped it.
-    FailureKind kind = FailureKind::interference;
+    FailureKind failure = FailureKind::interference;
     std::string why;
     if (cause == "fc_lost") {
-      kind = FailureKind::force_closure;
+      failure = FailureKind::force_closure;
       const double eps_before =
           traj_.rows.size() >= 2 && traj_.rows[traj_.rows.size() - 2].phase == phase_
               ? traj_.rows[traj_.rows.size() - 2].epsilon
               : g0.epsilon;
-      why = "contacts " + contact_list(state_, touching) + " are no longer force-closure (ε was " +
-            format_significant(eps_before, 4) + ")";
+      why = (slide ? "holders " : "contacts ") + contact_list(state_, holders) +
+            " are no longer force-closure (ε was " + format_significant(eps_before, 4) + ")";
+    } else if (cause == "holding_force") {
+      failure = FailureKind::force_closure;
+      why = "the holders need a normal force of " +
+            format_significant(*traj_.rows.back().holding_force, 4) +
+            " to balance the slider, above max_holding_force " + format_double(*max_force);
     } else if (cause.starts_with("clearance")) {
       why = "clearance " + last_closest_ + " " + format_significant(traj_.rows.back().clearance, 4);
     } else {
-      kind = FailureKind::joint_limit;
+      failure = FailureKind::joint_limit;
       why = cause.substr(std::string_view("joint_limit: ").size()) + " reached its limit";
     }
-    throw RunError(state_.t, phase_, kind,
-                   "roll stopped at " + roll_progress(roll, rec, state_.t - t0) + ": " + why);
+    const std::string progress =
+        slide ? "of finger " + std::to_string(slide->finger + 1) + " stopped at u = " +
+                    format_significant(state_.contacts[static_cast<std::size_t>(slide->finger)].u,
+                                       4) +
+                    " of " + format_significant(slide->u, 4)
+              : "stopped at " + roll_progress(roll, rec, state_.t - t0);
+    throw RunError(state_.t, phase_, failure, what + " " + progress + ": " + why);
   }
 
   // How far a roll got, in words: the rotation when it turns, else the translation, else
@@ -335,6 +444,7 @@ class Runner {
   Trajectory& traj_;
   int phase_ = 0;
   std::string last_closest_;
+  Slider slider_;  // during a slide
   // The root function's last clearance report and the state it was computed for.
   std::optional<ClearanceReport> root_report_;
   State root_state_;
@@ -449,12 +559,13 @@ std::optional<RunError> PhaseRunner::run(const Phase& phase, int index, State& s
     rec.t_end = failure->t();
     if (rec.stopped_by.empty()) rec.stopped_by = std::string(to_string(failure->kind()));
     const auto* roll = std::get_if<RollPhase>(&phase);
-    if (roll && trajectory.rows.size() > first_row && rec.rotation == 0.0) {
+    const auto* slide = std::get_if<SlidePhase>(&phase);
+    if ((roll || slide) && trajectory.rows.size() > first_row && rec.rotation == 0.0) {
+      const Vec2 center = roll ? roll->center : slide->center;
       const TrajectoryRow& from = trajectory.rows[first_row];
       const TrajectoryRow& to = trajectory.rows.back();
       rec.rotation = to.X_WO.theta - from.X_WO.theta;
-      rec.translation =
-          to.X_WO.p - (roll->center + rotate(rec.rotation, from.X_WO.p - roll->center));
+      rec.translation = to.X_WO.p - (center + rotate(rec.rotation, from.X_WO.p - center));
     }
   }
   return failure;

@@ -172,9 +172,9 @@ RunSummary run_summary(const Scenario& sc, const RunResult& result, double wall_
     ph.kind = std::string(to_string(p.kind));
     ph.t_start = p.t_start;
     ph.t_end = p.t_end;
-    if (p.kind == PhaseKind::gait) ph.finger = p.finger + 1;
+    if (p.kind != PhaseKind::roll) ph.finger = p.finger + 1;
     ph.stopped_by = p.stopped_by;
-    if (p.kind == PhaseKind::roll) {
+    if (p.kind != PhaseKind::gait) {
       ph.rotation = p.rotation;
       ph.translation = std::array<double, 2>{p.translation.x(), p.translation.y()};
     }

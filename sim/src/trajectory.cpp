@@ -4,7 +4,17 @@
 
 namespace fingergait::sim {
 
-std::string_view to_string(PhaseKind k) { return k == PhaseKind::roll ? "roll" : "gait"; }
+std::string_view to_string(PhaseKind k) {
+  switch (k) {
+    case PhaseKind::roll:
+      return "roll";
+    case PhaseKind::gait:
+      return "gait";
+    case PhaseKind::slide:
+      return "slide";
+  }
+  return "?";
+}
 
 std::string modes_string(const std::vector<ContactMask>& modes) {
   std::string s;

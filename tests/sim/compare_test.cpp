@@ -400,7 +400,7 @@ TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
       {with_cell(good, 2, "phase", "01"), "bad.csv line 2: column phase: expected a phase number"},
       {with_cell(good, 2, "phase", "0.0"), "bad.csv line 2: column phase"},
       {with_cell(good, 2, "kind", "Roll"),
-       "bad.csv line 2: column kind: expected roll or gait, got 'Roll'"},
+       "bad.csv line 2: column kind: expected roll, gait or slide, got 'Roll'"},
       {with_cell(good, 2, "contact3", "2"), "bad.csv line 2: column contact3: expected 0 or 1"},
       {with_cell(good, 2, "fc", "true"), "bad.csv line 2: column fc: expected 0 or 1"},
       {with_cell(good, 3, "modes", "12  23"), "bad.csv line 3: column modes: expected modes"},

@@ -695,7 +695,7 @@ std::vector<BadInput> bad_inputs() {
       {"phase neither", edit("  - roll: {rotation_deg: 24}", "  - {}"), 15,
        "phases[0]: must be one of roll"},
       {"phase unknown kind", edit("  - roll: {rotation_deg: 24}", "  - hold: {}"), 15,
-       "phases[0].hold: unknown key (expected one of: roll, gait)"},
+       "phases[0].hold: unknown key (expected one of: roll, gait, slide)"},
       {"phase a scalar", edit("  - roll: {rotation_deg: 24}", "  - roll"), 15,
        "phases[0]: must be a map, got 'roll'"},
       {"roll duration zero", edit("{rotation_deg: 24}", "{rotation_deg: 24, duration: 0}"), 15,

@@ -9,7 +9,7 @@
 // number written shortest round-trip reads back as the same double, bit for bit. Refused
 // with an InputError that names the file, the line and the column: a wrong header, a wrong
 // cell count, a malformed or non-finite number (clearance alone may be "inf": no pair of
-// bodies to measure), phase not a non-negative integer, kind not roll/gait, contact and fc
+// bodies to measure), phase not a non-negative integer, kind not roll/gait/slide, contact and fc
 // not 0/1, u empty when in contact or written when not, modes not digit groups separated
 // by single spaces, a carriage return, an empty line, a last line without its newline.
 #pragma once
@@ -158,7 +158,8 @@ struct Comparison {
 // segment both have, each row of either file is compared, column by column, with the other
 // file at the same time (rows within tolerances.time of an event that the other places just
 // before or after are skipped):
-//   * in a roll, pose, joints and u by the Lagrange interpolant through the 6 rows of distinct
+//   * in a roll or a slide, pose, joints and u by the Lagrange interpolant through the 6 rows of
+//   distinct
 //     times nearest (fewer in a shorter roll; a u unwrapped across 2π), over the whole roll
 //     — its state is smooth across its events; the error of this interpolant on the circle
 //     roll's closed-form motion is bounded in the tests;

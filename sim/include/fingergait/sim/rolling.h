@@ -28,6 +28,18 @@ struct ObjectMotion {
   Twist2 twist(double t) const;
 };
 
+// The commanded contact path of a slide phase: from u_0 at t_0 to u_1 with the same profile,
+//   u(t) = u_0 + (u_1 − u_0) s(τ),   u̇(t) = (u_1 − u_0) s'(τ) / T.
+struct ContactPath {
+  double u0 = 0.0;
+  double u1 = 0.0;
+  double t0 = 0.0;
+  double duration = 1.0;
+
+  double u(double t) const;
+  double udot(double t) const;
+};
+
 // One circular fingertip rolling without slipping on the object.
 //
 // The contact is at p_O(u); the tip centre must stay on the offset curve

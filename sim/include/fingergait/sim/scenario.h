@@ -42,8 +42,9 @@
 //   curve_tolerance: 0.001           # optional, > 0
 //   frames: 40                       # optional, 1..10000; frames rendered at fixed times
 //   phases:                          # required, at least one; each entry exactly one of
-//                                    # roll and gait, every key of which is optional
-//                                    # except gait.finger and gait's target
+//                                    # roll, gait and slide, every key of which is
+//                                    # optional except gait.finger and gait's target,
+//                                    # slide.finger and slide.u
 //     - roll: {rotation_deg: 24, center: [0, 0], duration: 1.0,
 //              translation: [0, 0], rolling_weight: 0,   # duration > 0, weight ≥ 0
 //              until: end}               # end: the motion must be completed (an event
@@ -62,6 +63,16 @@
 //     - gait: {finger: 3, u: null, joints_deg: [q1, q2, q3]}   # lifts the finger and
 //                                        # parks it at these joint angles (via or
 //                                        # via_joints_deg allowed here too)
+//     - slide: {finger: 3, u: 2.4, duration: 1.0, normal_force: 1.0, mu_kinetic: 0.25,
+//               rotation_deg: 0, center: [0, 0], translation: [0, 0], rolling_weight: 0,
+//               until: end, max_holding_force: 5}
+//                                        # finger (required) counts from 1 and must be in
+//                                        # contact where the slide starts, with at least two
+//                                        # other fingers in contact (the holders); u
+//                                        # (required) as a gait's; normal_force ≥ 0;
+//                                        # mu_kinetic ≥ 0 (default: mu); max_holding_force
+//                                        # > 0 or null (default: none); the others as a
+//                                        # roll's (SlidePhase)
 //
 // Angles are degrees in the file wherever the key ends in _deg (and the third element of
 // hand.fingers[i].base and initial.pose); they are stored in radians, as x · (π/180)
@@ -168,7 +179,35 @@ struct GaitPhase {
   std::uint32_t seed = 1;
 };
 
-using Phase = std::variant<RollPhase, GaitPhase>;
+// One finger slides on the object (section 7.4) while the other touching fingers, the
+// holders, roll on it without slipping as in a roll and keep it in force closure. The
+// slider's contact moves along the object from its u where the phase starts to `u` with
+// the quintic profile over `duration`; the object follows rotation, center and
+// translation as in a roll (held still by default). The slider's free rate is its tip's
+// rotation relative to the object, chosen to minimise |q̇|² + rolling_weight (r ω_rel)²
+// (rolling.h: sliding_rates). It pushes with `normal_force` and kinetic friction on the
+// cone edge opposite its slip, f = f_n (n − sign(v_t) μ_k t) (core/holding_force.h:
+// sliding_wrench), and at every step the least total normal force with which the holders
+// balance that wrench (holding_force) is logged. What ends it, as a roll's `until`: the
+// holders losing force closure, a clearance at its threshold, a joint at its limit, or,
+// when max_holding_force is given, the holding force rising above it while the slider
+// slides (u̇ ≠ 0: at the phase's ends the slider is at rest, its friction static, and the
+// logged holding force, computed without friction, is not bounded).
+struct SlidePhase {
+  int finger = 0;             // 0-based
+  double u = 0.0;             // the slider's final contact parameter
+  double duration = 1.0;      // > 0
+  double normal_force = 1.0;  // f_n ≥ 0
+  double mu_kinetic = 0.3;    // μ_k ≥ 0; the loader's default is the scenario's mu
+  double rotation = 0.0;      // rad
+  Vec2 center = Vec2::Zero();
+  Vec2 translation = Vec2::Zero();
+  double rolling_weight = 0.0;  // ≥ 0
+  RollPhase::Until until = RollPhase::Until::end;
+  std::optional<double> max_holding_force;  // > 0; none: not bounded
+};
+
+using Phase = std::variant<RollPhase, GaitPhase, SlidePhase>;
 
 struct Scenario {
   std::string source;  // the file it was read from

@@ -5,9 +5,9 @@
 //
 // The file, in this order (numbers in nlohmann::json's shortest round-trip form):
 //   object (the SPEC), mu, fingers [{base [x, y, θ], links [l1, l2, l3], link_width,
-//   tip_radius}], phases [{kind "roll"|"gait", t_start, t_end, finger (gaits, from 1),
-//   stopped_by, rotation and translation [x, y] (rolls)}], final_theta, steps, rhs_evals,
-//   events [{t, phase, cause}], max_residual, min_clearance, wall_s, rows,
+//   tip_radius}], phases [{kind "roll"|"gait"|"slide", t_start, t_end, finger (gaits and
+//   slides, from 1), stopped_by, rotation and translation [x, y] (rolls and slides)}], final_theta,
+//   steps, rhs_evals, events [{t, phase, cause}], max_residual, min_clearance, wall_s, rows,
 //   clearance_queries, curve_deviation, frames, failure (null or {t, phase, cause, kind}).
 // wall_s is the measured wall time, the one field that is not deterministic.
 #pragma once
@@ -40,11 +40,11 @@ struct RunSummary {
     }
   };
   struct Phase {
-    std::string kind;  // "roll" or "gait"
+    std::string kind;  // "roll", "gait" or "slide"
     double t_start = 0.0, t_end = 0.0;
-    std::optional<int> finger;                         // a gait's finger, from 1
+    std::optional<int> finger;                         // a gait's or slide's finger, from 1
     std::string stopped_by;                            // "end" or the event that stopped it
-    std::optional<double> rotation;                    // a roll's achieved rotation (rad)
+    std::optional<double> rotation;                    // a roll's or slide's rotation (rad)
     std::optional<std::array<double, 2>> translation;  // and translation
     template <class S, class V>
     static void fields(S& s, V& v) {

@@ -2,6 +2,7 @@
 // a gait path, the events, and the phases (trajectory.csv; summary.json: summary.h).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,7 +11,7 @@
 
 namespace fingergait::sim {
 
-enum class PhaseKind { roll, gait };
+enum class PhaseKind { roll, gait, slide };
 std::string_view to_string(PhaseKind k);
 
 struct TrajectoryRow {
@@ -20,18 +21,25 @@ struct TrajectoryRow {
   Pose2 X_WO;
   std::vector<std::array<double, 3>> q;
   std::vector<Contact> contacts;
-  bool fc = false;                 // force closure of the contacts in touch
+  bool fc = false;  // force closure of the contacts in touch; in a slide row, of the holders
   std::vector<ContactMask> modes;  // FC contact modes, over finger indices
   double epsilon = 0.0;
   double clearance = 0.0;  // smallest clearance between bodies that must not touch
   double residual = 0.0;   // constraint residual of the contacts in touch
+  // Per finger, the slip velocity v_t of its contact (rolling.h: sliding_rates): the
+  // slider's in a slide row, 0 for every other finger and row.
+  std::vector<double> slip;
+  // A slide row's holding force: the least total normal force with which the holders
+  // balance the slider's wrench (core/holding_force.h; +∞ when they are not force-closure).
+  // None in other rows.
+  std::optional<double> holding_force;
 };
 
 struct PhaseRecord {
   PhaseKind kind = PhaseKind::roll;
   double t_start = 0.0;
   double t_end = 0.0;
-  int finger = -1;  // the gait's finger (0-based), −1 for a roll
+  int finger = -1;  // the gait's or the slide's finger (0-based), −1 for a roll
   // What ended it: "end" (the commanded motion completed) or the event's cause ("fc_lost",
   // "clearance: …", "joint_limit: …"); for a failed phase, what was happening when it failed.
   std::string stopped_by;

@@ -1,0 +1,199 @@
+// Tests the slide phase of sim/src/simulator.cpp: the slider follows its commanded path
+// while the holders keep the object, the logged holding force against an independent LP
+// (GLPK), the holding-force event, and the failures where a slide cannot start.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "fingergait/core/holding_force.h"
+#include "fingergait/core/wrench.h"
+#include "fingergait/sim/scenario.h"
+#include "fingergait/sim/simulator.h"
+#include "fingergait/sim/trajectory.h"
+#include "support/lp_force_closure.h"
+
+namespace fingergait::sim {
+namespace {
+
+// The hand of scenarios/ellipse_rotate_120.yaml with finger 3 also in contact, on the top
+// side near the right vertex; it slides towards the vertex, fingers 1 and 2 hold.
+std::string slide_scenario(const std::string& slide) {
+  return R"(object: ellipse:4,2.5
+mu: 0.3
+hand:
+  tip_radius: 0.7
+  link_width: 0.3
+  fingers:
+    - base: [-6.5778, 2.3941, -20]
+      links: [3, 3, 1.5]
+    - base: [6.5778, -2.3941, 160]
+      links: [3, 3, 1.5]
+    - base: [3.5, 6.0622, -120]
+      links: [3, 3, 1.5]
+initial:
+  pose: [0, 0, 0]
+  fingers:
+    - contact: {u: 1.710422666954443, phi3_deg: -69.980136, elbow: 1}
+    - contact: {u: 4.974188368183839, phi3_deg: 129.507002, elbow: 1}
+    - contact: {u: 1.2217304763960306}
+phases:
+  - slide: )" +
+         slide + "\n";
+}
+
+constexpr double kU0 = 1.2217304763960306;
+
+// The quintic profile, written out again: s(τ) = 10τ³ − 15τ⁴ + 6τ⁵.
+double quintic(double tau) { return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau); }
+
+int sign_of(double v) { return (v > 0.0) - (v < 0.0); }
+
+TEST(SimulatorSlide, SliderFollowsItsPathWhileTheHoldersHold) {
+  const Scenario sc = parse_scenario(
+      slide_scenario("{finger: 3, u: 0.9, duration: 1.0, normal_force: 1.5, mu_kinetic: 0.25}"),
+      "s.yaml");
+  const State start = initial_state(sc);
+  const RunResult res = run_scenario(sc);
+  ASSERT_FALSE(res.failure) << res.failure->what();
+  const Trajectory& tr = res.trajectory;
+  ASSERT_GT(tr.rows.size(), 20u);
+  ASSERT_EQ(tr.phases.size(), 1u);
+  EXPECT_EQ(tr.phases[0].kind, PhaseKind::slide);
+  EXPECT_EQ(tr.phases[0].finger, 2);
+  EXPECT_EQ(tr.phases[0].stopped_by, "end");
+
+  const Curve& curve = *sc.model.curve;
+  double largest_slip = 0.0;
+  for (const TrajectoryRow& r : tr.rows) {
+    EXPECT_EQ(r.kind, PhaseKind::slide);
+    // The object held still, the holders do not move at all, the slider on its path.
+    EXPECT_EQ(r.X_WO.p, start.X_WO.p);
+    EXPECT_EQ(r.X_WO.theta, start.X_WO.theta);
+    for (const std::size_t i : {0u, 1u}) {
+      EXPECT_EQ(r.q[i], start.q[i]);
+      EXPECT_EQ(r.contacts[i].u, start.contacts[i].u);
+      EXPECT_EQ(r.slip[i], 0.0);
+    }
+    EXPECT_NEAR(r.contacts[2].u, kU0 + (0.9 - kU0) * quintic(r.t), 1e-8) << "t = " << r.t;
+    EXPECT_LT(r.residual, 1e-8) << "t = " << r.t;
+    EXPECT_TRUE(r.fc);
+    largest_slip = std::max(largest_slip, std::fabs(r.slip[2]));
+
+    // The holding force against GLPK's simplex on the same LP.
+    ASSERT_TRUE(r.holding_force.has_value());
+    const std::vector<Wrench> w =
+        grasp_map(curve, std::vector<double>{r.contacts[0].u, r.contacts[1].u}, sc.model.mu);
+    const Wrench slider = sliding_wrench(curve, r.contacts[2].u, 1.5, 0.25, sign_of(r.slip[2]));
+    const double reference = test_support::lp_holding_force(w, slider);
+    EXPECT_NEAR(*r.holding_force, reference, 1e-9 * std::max(1.0, reference)) << "t = " << r.t;
+    EXPECT_TRUE(std::isfinite(*r.holding_force));
+  }
+  // At rest at both ends, sliding in between.
+  EXPECT_EQ(tr.rows.front().slip[2], 0.0);
+  EXPECT_NEAR(tr.rows.back().slip[2], 0.0, 1e-12);
+  EXPECT_GT(largest_slip, 0.1);
+  EXPECT_NEAR(res.final_state.contacts[2].u, 0.9, 1e-9);
+  EXPECT_TRUE(res.final_state.contacts[2].touching);
+}
+
+// The object turns while finger 3 slides: the holders roll, every contact stays kinematic.
+TEST(SimulatorSlide, SlideWhileTheObjectTurns) {
+  const Scenario sc = parse_scenario(
+      slide_scenario("{finger: 3, u: 1.0, rotation_deg: 10, rolling_weight: 1, duration: 0.8}"),
+      "s.yaml");
+  const RunResult res = run_scenario(sc);
+  ASSERT_FALSE(res.failure) << res.failure->what();
+  EXPECT_NEAR(res.final_state.X_WO.theta, 10.0 * kDeg, 1e-9);
+  EXPECT_NEAR(res.final_state.contacts[2].u, 1.0, 1e-9);
+  EXPECT_NE(res.final_state.contacts[0].u, initial_state(sc).contacts[0].u);
+  EXPECT_LT(res.trajectory.max_residual, 1e-8);
+  EXPECT_NEAR(res.trajectory.phases[0].rotation, 10.0 * kDeg, 1e-9);
+}
+
+// max_holding_force below the largest holding force of the slide: an event where the
+// holding force reaches it (the root function locates it), which fails a slide that must
+// end and stops one that may. The bound holds while the slider slides: the first and last
+// rows, at rest, are not bounded (there the slider's friction is static and the logged force
+// is the frictionless one, here much larger).
+TEST(SimulatorSlide, MaxHoldingForceEndsTheSlide) {
+  const std::string base = "finger: 3, u: 0.9, duration: 1.0, normal_force: 1.5";
+  const RunResult free_run =
+      run_scenario(parse_scenario(slide_scenario("{" + base + "}"), "s.yaml"));
+  ASSERT_FALSE(free_run.failure);
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  const std::vector<TrajectoryRow>& rows = free_run.trajectory.rows;
+  EXPECT_GT(*rows.front().holding_force, 2.0 * *rows[1].holding_force);
+  for (std::size_t k = 1; k + 1 < rows.size(); ++k) {
+    lo = std::min(lo, *free_run.trajectory.rows[k].holding_force);
+    hi = std::max(hi, *free_run.trajectory.rows[k].holding_force);
+  }
+  ASSERT_LT(lo, hi * 0.99);
+  const double bound = 0.5 * (lo + hi);
+  char bound_text[64];
+  std::snprintf(bound_text, sizeof bound_text, "%.17g", bound);
+
+  const Scenario stops = parse_scenario(
+      slide_scenario("{" + base + ", until: event, max_holding_force: " + bound_text + "}"),
+      "s.yaml");
+  const RunResult a = run_scenario(stops);
+  ASSERT_FALSE(a.failure) << a.failure->what();
+  EXPECT_EQ(a.trajectory.phases[0].stopped_by, "holding_force");
+  EXPECT_LT(a.trajectory.phases[0].t_end, 1.0);
+  EXPECT_NEAR(*a.trajectory.rows.back().holding_force, bound, 1e-6 * bound);
+  for (std::size_t k = 1; k + 1 < a.trajectory.rows.size(); ++k)
+    EXPECT_LE(*a.trajectory.rows[k].holding_force, bound);
+
+  const Scenario fails = parse_scenario(
+      slide_scenario("{" + base + ", max_holding_force: " + bound_text + "}"), "s.yaml");
+  const RunResult b = run_scenario(fails);
+  ASSERT_TRUE(b.failure);
+  EXPECT_EQ(b.failure->kind(), FailureKind::force_closure);
+  EXPECT_NEAR(b.failure->t(), a.trajectory.phases[0].t_end, 1e-12);
+  const std::string what = b.failure->what();
+  EXPECT_NE(what.find("slide of finger 3 stopped at u = "), std::string::npos) << what;
+  EXPECT_NE(what.find("above max_holding_force"), std::string::npos) << what;
+}
+
+// A slide needs its finger in contact and holders that are force-closure by themselves.
+TEST(SimulatorSlide, SlideThatCannotStartFails) {
+  const Scenario sc = parse_scenario(slide_scenario("{finger: 3, u: 0.9}"), "s.yaml");
+  const PhaseRunner runner(sc.model);
+  {
+    State s = initial_state(sc);
+    s.contacts[1].touching = false;
+    Trajectory tr;
+    const auto failure = runner.run(sc.phases[0], 0, s, tr);
+    ASSERT_TRUE(failure);
+    EXPECT_EQ(failure->kind(), FailureKind::force_closure);
+    EXPECT_NE(
+        std::string(failure->what()).find("slide starts without force closure of the holders"),
+        std::string::npos)
+        << failure->what();
+  }
+  {
+    State s = initial_state(sc);
+    s.contacts[2].touching = false;
+    Trajectory tr;
+    const auto failure = runner.run(sc.phases[0], 0, s, tr);
+    ASSERT_TRUE(failure);
+    EXPECT_EQ(failure->kind(), FailureKind::unreachable);
+    EXPECT_NE(std::string(failure->what()).find("finger 3 cannot slide"), std::string::npos)
+        << failure->what();
+  }
+}
+
+TEST(SimulatorSlide, SameSlideTwiceGivesIdenticalCsv) {
+  const Scenario sc = parse_scenario(
+      slide_scenario("{finger: 3, u: 1.0, rotation_deg: -5, duration: 0.5}"), "s.yaml");
+  const std::string a = trajectory_csv(run_scenario(sc).trajectory, 3);
+  const std::string b = trajectory_csv(run_scenario(sc).trajectory, 3);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a.find(",slide,"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fingergait::sim
