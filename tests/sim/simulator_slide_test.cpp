@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "fingergait/core/holding_force.h"
@@ -18,6 +20,8 @@
 
 namespace fingergait::sim {
 namespace {
+
+constexpr double kPi = std::numbers::pi;
 
 // The hand of scenarios/ellipse_rotate_120.yaml with finger 3 also in contact, on the top
 // side near the right vertex; it slides towards the vertex, fingers 1 and 2 hold.
@@ -98,6 +102,50 @@ TEST(SimulatorSlide, SliderFollowsItsPathWhileTheHoldersHold) {
   EXPECT_GT(largest_slip, 0.1);
   EXPECT_NEAR(res.final_state.contacts[2].u, 0.9, 1e-9);
   EXPECT_TRUE(res.final_state.contacts[2].touching);
+}
+
+// On the disk R = 2 (tests/support/three_finger_disk.h's hand) finger 1 slides from 90° to
+// 60° without turning (a rolling weight so large that ω_rel ≈ 0) while fingers 2 and 3, 120°
+// apart, hold: at every row the closed forms of a translating tip, v_t = −(R + r) u̇ and
+// ψ − ψ_0 = u − u_0, and residuals below 1e-8.
+TEST(SimulatorSlide, TipSlidingAroundTheDiskWithoutTurning) {
+  Scenario sc = parse_scenario(R"(object: circle:2
+mu: 0.7
+hand:
+  tip_radius: 0.7
+  link_width: 0.2
+  fingers:
+    - base: [0, 7, 270]
+      links: [2, 2, 1.5]
+    - base: [-6.0621778264910704, -3.5, 30]
+      links: [2, 2, 1.5]
+    - base: [6.0621778264910704, -3.5, 150]
+      links: [2, 2, 1.5]
+initial:
+  pose: [0, 0, 0]
+  fingers:
+    - contact: {u: 1.5707963267948966}
+    - contact: {u: 3.6651914291880923}
+    - contact: {u: 5.759586531581287}
+phases:
+  - slide: {finger: 1, u: 1.0471975511965976, duration: 1.0}
+)",
+                               "s.yaml");
+  // Beyond what a file may say (1e6), to make ω_rel negligible.
+  std::get<SlidePhase>(sc.phases[0]).rolling_weight = 1e12;
+  const RunResult res = run_scenario(sc);
+  ASSERT_FALSE(res.failure) << res.failure->what();
+  const double R = 2.0, r = 0.7, u0 = kPi / 2, u1 = kPi / 3;
+  const double psi0 = res.trajectory.rows.front().contacts[0].psi;
+  ASSERT_GT(res.trajectory.rows.size(), 20u);
+  for (const TrajectoryRow& row : res.trajectory.rows) {
+    const double tau = row.t;
+    const double udot = (u1 - u0) * 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau);
+    EXPECT_NEAR(row.slip[0], -(R + r) * udot, 1e-9) << "t = " << row.t;
+    EXPECT_NEAR(row.contacts[0].psi - psi0, row.contacts[0].u - u0, 1e-9) << "t = " << row.t;
+    EXPECT_LT(row.residual, 1e-8) << "t = " << row.t;
+  }
+  EXPECT_NEAR(res.final_state.contacts[0].u, u1, 1e-9);
 }
 
 // The object turns while finger 3 slides: the holders roll, every contact stays kinematic.
