@@ -38,6 +38,12 @@ Twist2 ObjectMotion::twist(double t) const {
   return Twist2{omega, omega * perp(rotate(rotation * s, X_WO0.p - center)) + translation * sdot};
 }
 
+Twist2 ObjectMotion::twist_per_rate(double t) const {
+  double s = 0.0, ds = 0.0;
+  profile((t - t0) / duration, s, ds);
+  return Twist2{rotation, rotation * perp(rotate(rotation * s, X_WO0.p - center)) + translation};
+}
+
 double ContactPath::u(double t) const {
   double s = 0.0, ds = 0.0;
   profile((t - t0) / duration, s, ds);

@@ -68,13 +68,27 @@ class Runner {
                          slider_.phase->rolling_weight);
   }
 
-  // The holders' least total normal force against the slider's wrench in `s`
-  // (core/holding_force.h), with the slip sign of v_t.
-  double holding_force_of(const State& s, const std::vector<int>& holders, double v_t) const {
+  // The slide's direction of slip in `s` at time t: the sign of v_t per unit profile rate ṡ.
+  // The object's twist and u̇ are both ṡ times a rate per unit ṡ, and v_t is linear in them,
+  // so v_t = ṡ · v_dir: sign(v_t) wherever the slider moves, and at the phase's ends (ṡ = 0,
+  // at rest) the direction it starts or ends sliding in.
+  int slip_sign(const State& s, double t) const {
+    const auto i = static_cast<std::size_t>(slider_.phase->finger);
+    const double v_dir =
+        sliding_rates(model_.fingers[i], s.q[i], *model_.curve, s.contacts[i].u,
+                      slider_.path.u1 - slider_.path.u0, s.X_WO, slider_.motion->twist_per_rate(t),
+                      slider_.phase->rolling_weight)
+            .v_t;
+    return (v_dir > 0.0) - (v_dir < 0.0);
+  }
+
+  // The holders' least total normal force against the slider's wrench in `s` at time t
+  // (core/holding_force.h), its friction opposite the slide's slip (slip_sign).
+  double holding_force_of(const State& s, const std::vector<int>& holders, double t) const {
     std::vector<double> u;
     for (const int i : holders) u.push_back(s.contacts[static_cast<std::size_t>(i)].u);
     const std::vector<Wrench> w = grasp_map(*model_.curve, u, model_.mu);
-    const int sign = (v_t > 0.0) - (v_t < 0.0);
+    const int sign = slip_sign(s, t);
     const SlidePhase& p = *slider_.phase;
     return holding_force(
         w, sliding_wrench(*model_.curve, s.contacts[static_cast<std::size_t>(p.finger)].u,
@@ -96,7 +110,7 @@ class Runner {
       const auto f = static_cast<std::size_t>(slider_.phase->finger);
       holders_only.contacts[f].touching = false;
       row.slip[f] = slider_rates(state_, state_.t).v_t;
-      row.holding_force = holding_force_of(state_, touching_fingers(holders_only), row.slip[f]);
+      row.holding_force = holding_force_of(state_, touching_fingers(holders_only), state_.t);
     }
     const GraspReport g = grasp_report(model_, holders_only);
     row.fc = g.fc;
@@ -267,11 +281,8 @@ class Runner {
         out[clearance_root + 1 + l] = limits[l].upper ? limits[l].value - q : q - limits[l].value;
       }
       if (max_force) {
-        // Bounded while the slider slides: at rest (the phase's ends) friction is static.
-        const double force = holding_force_of(scratch, holders, slider_rates(scratch, t).v_t);
-        out[force_root] = slider_.path.udot(t) == 0.0 ? *max_force
-                          : std::isfinite(force)      ? *max_force - force
-                                                      : -*max_force;
+        const double force = holding_force_of(scratch, holders, t);
+        out[force_root] = std::isfinite(force) ? *max_force - force : -*max_force;
       }
     };
 
@@ -290,6 +301,8 @@ class Runner {
     log_row(kind, at_start, clearance0);
 
     std::string cause;
+    // A slide whose holders need more than max_holding_force from the start ends there.
+    if (max_force && !(*traj_.rows.back().holding_force <= *max_force)) cause = "holding_force";
     const auto account = [&] {
       traj_.steps += ode->num_steps();
       traj_.rhs_evals += ode->num_rhs_evals();
@@ -321,8 +334,7 @@ class Runner {
       const double clearance = clearance_now();
       log_row(kind, at_start, clearance);
       const bool fc = traj_.rows.back().fc;
-      const bool over = max_force && slider_.path.udot(r.t) != 0.0 &&
-                        !(*traj_.rows.back().holding_force <= *max_force);
+      const bool over = max_force && !(*traj_.rows.back().holding_force <= *max_force);
       if (r.status == StepStatus::root) {
         const std::vector<int> found = ode->roots_found();
         for (std::size_t s = 0; s < surfaces.size() && cause.empty(); ++s)

@@ -72,7 +72,13 @@ TEST(SimulatorSlide, SliderFollowsItsPathWhileTheHoldersHold) {
 
   const Curve& curve = *sc.model.curve;
   double largest_slip = 0.0;
+  // The slide's slip direction: that of the rows in motion, at rest too (at the ends).
+  int direction = 0;
+  for (const TrajectoryRow& r : tr.rows)
+    if (r.slip[2] != 0.0) direction = direction == 0 ? sign_of(r.slip[2]) : direction;
+  ASSERT_NE(direction, 0);
   for (const TrajectoryRow& r : tr.rows) {
+    if (r.slip[2] != 0.0) EXPECT_EQ(sign_of(r.slip[2]), direction) << "t = " << r.t;
     EXPECT_EQ(r.kind, PhaseKind::slide);
     // The object held still, the holders do not move at all, the slider on its path.
     EXPECT_EQ(r.X_WO.p, start.X_WO.p);
@@ -91,7 +97,7 @@ TEST(SimulatorSlide, SliderFollowsItsPathWhileTheHoldersHold) {
     ASSERT_TRUE(r.holding_force.has_value());
     const std::vector<Wrench> w =
         grasp_map(curve, std::vector<double>{r.contacts[0].u, r.contacts[1].u}, sc.model.mu);
-    const Wrench slider = sliding_wrench(curve, r.contacts[2].u, 1.5, 0.25, sign_of(r.slip[2]));
+    const Wrench slider = sliding_wrench(curve, r.contacts[2].u, 1.5, 0.25, direction);
     const double reference = test_support::lp_holding_force(w, slider);
     EXPECT_NEAR(*r.holding_force, reference, 1e-9 * std::max(1.0, reference)) << "t = " << r.t;
     EXPECT_TRUE(std::isfinite(*r.holding_force));
@@ -164,9 +170,8 @@ TEST(SimulatorSlide, SlideWhileTheObjectTurns) {
 
 // max_holding_force below the largest holding force of the slide: an event where the
 // holding force reaches it (the root function locates it), which fails a slide that must
-// end and stops one that may. The bound holds while the slider slides: the first and last
-// rows, at rest, are not bounded (there the slider's friction is static and the logged force
-// is the frictionless one, here much larger).
+// end and stops one that may; a bound below the holding force at the start ends the slide
+// there.
 TEST(SimulatorSlide, MaxHoldingForceEndsTheSlide) {
   const std::string base = "finger: 3, u: 0.9, duration: 1.0, normal_force: 1.5";
   const RunResult free_run =
@@ -174,10 +179,9 @@ TEST(SimulatorSlide, MaxHoldingForceEndsTheSlide) {
   ASSERT_FALSE(free_run.failure);
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   const std::vector<TrajectoryRow>& rows = free_run.trajectory.rows;
-  EXPECT_GT(*rows.front().holding_force, 2.0 * *rows[1].holding_force);
-  for (std::size_t k = 1; k + 1 < rows.size(); ++k) {
-    lo = std::min(lo, *free_run.trajectory.rows[k].holding_force);
-    hi = std::max(hi, *free_run.trajectory.rows[k].holding_force);
+  for (const TrajectoryRow& r : rows) {
+    lo = std::min(lo, *r.holding_force);
+    hi = std::max(hi, *r.holding_force);
   }
   ASSERT_LT(lo, hi * 0.99);
   const double bound = 0.5 * (lo + hi);
@@ -192,7 +196,7 @@ TEST(SimulatorSlide, MaxHoldingForceEndsTheSlide) {
   EXPECT_EQ(a.trajectory.phases[0].stopped_by, "holding_force");
   EXPECT_LT(a.trajectory.phases[0].t_end, 1.0);
   EXPECT_NEAR(*a.trajectory.rows.back().holding_force, bound, 1e-6 * bound);
-  for (std::size_t k = 1; k + 1 < a.trajectory.rows.size(); ++k)
+  for (std::size_t k = 0; k + 1 < a.trajectory.rows.size(); ++k)
     EXPECT_LE(*a.trajectory.rows[k].holding_force, bound);
 
   const Scenario fails = parse_scenario(
@@ -204,6 +208,16 @@ TEST(SimulatorSlide, MaxHoldingForceEndsTheSlide) {
   const std::string what = b.failure->what();
   EXPECT_NE(what.find("slide of finger 3 stopped at u = "), std::string::npos) << what;
   EXPECT_NE(what.find("above max_holding_force"), std::string::npos) << what;
+
+  // Below the holding force where the slide starts: it ends at once.
+  std::snprintf(bound_text, sizeof bound_text, "%.17g", 0.5 * *rows.front().holding_force);
+  const RunResult c = run_scenario(parse_scenario(
+      slide_scenario("{" + base + ", until: event, max_holding_force: " + bound_text + "}"),
+      "s.yaml"));
+  ASSERT_FALSE(c.failure) << c.failure->what();
+  EXPECT_EQ(c.trajectory.rows.size(), 1u);
+  EXPECT_EQ(c.trajectory.phases[0].t_end, 0.0);
+  EXPECT_EQ(c.trajectory.phases[0].stopped_by, "holding_force");
 }
 
 // A slide needs its finger in contact and holders that are force-closure by themselves.

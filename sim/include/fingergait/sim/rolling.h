@@ -26,6 +26,9 @@ struct ObjectMotion {
 
   Pose2 pose(double t) const;
   Twist2 twist(double t) const;
+  // The twist per unit profile rate, twist(t) = ṡ(t) · twist_per_rate(t): the direction of
+  // the motion, defined at its ends too (where ṡ = 0).
+  Twist2 twist_per_rate(double t) const;
 };
 
 // The commanded contact path of a slide phase: from u_0 at t_0 to u_1 with the same profile,

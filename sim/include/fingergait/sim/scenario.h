@@ -190,9 +190,9 @@ struct GaitPhase {
 // sliding_wrench), and at every step the least total normal force with which the holders
 // balance that wrench (holding_force) is logged. What ends it, as a roll's `until`: the
 // holders losing force closure, a clearance at its threshold, a joint at its limit, or,
-// when max_holding_force is given, the holding force rising above it while the slider
-// slides (u̇ ≠ 0: at the phase's ends the slider is at rest, its friction static, and the
-// logged holding force, computed without friction, is not bounded).
+// when max_holding_force is given, the holding force rising above it (at the start: the
+// slide ends where it starts). The friction's direction is the slide's even where the
+// slider is at rest, at the phase's ends (rolling.h's ObjectMotion::twist_per_rate).
 struct SlidePhase {
   int finger = 0;             // 0-based
   double u = 0.0;             // the slider's final contact parameter

@@ -30,8 +30,9 @@ struct TrajectoryRow {
   // slider's in a slide row, 0 for every other finger and row.
   std::vector<double> slip;
   // A slide row's holding force: the least total normal force with which the holders
-  // balance the slider's wrench (core/holding_force.h; +∞ when they are not force-closure).
-  // None in other rows.
+  // balance the slider's wrench (core/holding_force.h; +∞ when they are not force-closure),
+  // its friction opposite the slide's slip, also at rest at the phase's ends. None in other
+  // rows.
   std::optional<double> holding_force;
 };
 
