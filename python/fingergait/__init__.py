@@ -157,6 +157,9 @@ class Run:
     """(T, n) bool, finger in contact."""
     u: np.ndarray
     """(T, n) float64, the contact parameter u; NaN where the finger is not in contact."""
+    vt: np.ndarray
+    """(T, n) float64, the contact's slip velocity v_t (0 rolling, the slider's in a slide);
+    NaN where the finger is not in contact."""
     fc: np.ndarray
     """(T,) bool, force closure of the fingers in contact."""
     modes: List[str]
@@ -167,10 +170,13 @@ class Run:
     """(T,) float64, the smallest clearance between bodies that must not touch."""
     residual: np.ndarray
     """(T,) float64, the contact constraint residual."""
+    holding_force: np.ndarray
+    """(T,) float64, a slide row's holding force (the holders' least total normal force
+    against the slider's wrench; inf when they are not force-closure); NaN in other rows."""
     phase: np.ndarray
     """(T,) int64, the phase (0-based)."""
     kind: np.ndarray
-    """(T,) str, "roll" or "gait"."""
+    """(T,) str, "roll", "gait" or "slide"."""
     events: List[Dict[str, Any]]
     """The events, each {"t", "phase", "cause"}."""
     summary: Dict[str, Any]
@@ -188,13 +194,15 @@ class Run:
         self.q = arrays["q"]
         self.contact = arrays["contact"]
         self.u = arrays["u"]
+        self.vt = arrays["vt"]
         self.fc = arrays["fc"]
         self.modes = arrays["modes"]
         self.epsilon = arrays["epsilon"]
         self.clearance = arrays["clearance"]
         self.residual = arrays["residual"]
+        self.holding_force = arrays["holding_force"]
         self.phase = arrays["phase"]
-        self.kind = np.where(arrays["gait"] == 1, "gait", "roll")
+        self.kind = np.array(["roll", "gait", "slide"])[arrays["kind"]]
         self.events = handle.events()
         self.summary = json.loads(handle.summary_json())
         f = handle.failure()

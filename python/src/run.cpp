@@ -66,20 +66,22 @@ py::dict arrays(const RunHandle& h) {
   const std::vector<sim::TrajectoryRow>& rows = h.result.trajectory.rows;
   const auto T = static_cast<py::ssize_t>(rows.size());
   const auto n = static_cast<py::ssize_t>(h.scenario->model.fingers.size());
-  py::array_t<double> t(T), x(T), y(T), theta(T), epsilon(T), clearance(T), residual(T);
-  py::array_t<double> q({T, n, py::ssize_t{3}}), u({T, n});
+  py::array_t<double> t(T), x(T), y(T), theta(T), epsilon(T), clearance(T), residual(T),
+      holding_force(T);
+  py::array_t<double> q({T, n, py::ssize_t{3}}), u({T, n}), vt({T, n});
   py::array_t<bool> contact({T, n}), fc(T);
   py::array_t<std::int64_t> phase(T);
-  py::array_t<std::int8_t> gait(T);
+  py::array_t<std::int8_t> kind(T);
   auto tv = t.mutable_unchecked<1>(), xv = x.mutable_unchecked<1>(), yv = y.mutable_unchecked<1>(),
        thv = theta.mutable_unchecked<1>(), ev = epsilon.mutable_unchecked<1>(),
-       cv = clearance.mutable_unchecked<1>(), rv = residual.mutable_unchecked<1>();
+       cv = clearance.mutable_unchecked<1>(), rv = residual.mutable_unchecked<1>(),
+       hv = holding_force.mutable_unchecked<1>();
   auto qv = q.mutable_unchecked<3>();
-  auto uv = u.mutable_unchecked<2>();
+  auto uv = u.mutable_unchecked<2>(), vtv = vt.mutable_unchecked<2>();
   auto contactv = contact.mutable_unchecked<2>();
   auto fcv = fc.mutable_unchecked<1>();
   auto pv = phase.mutable_unchecked<1>();
-  auto gv = gait.mutable_unchecked<1>();
+  auto kv = kind.mutable_unchecked<1>();
   py::list modes;
   for (py::ssize_t i = 0; i < T; ++i) {
     const sim::TrajectoryRow& r = rows[static_cast<std::size_t>(i)];
@@ -92,13 +94,17 @@ py::dict arrays(const RunHandle& h) {
     rv(i) = r.residual;
     fcv(i) = r.fc;
     pv(i) = r.phase;
-    gv(i) = r.kind == sim::PhaseKind::gait ? 1 : 0;
+    kv(i) = static_cast<std::int8_t>(r.kind);  // 0 roll, 1 gait, 2 slide
+    hv(i) = r.holding_force ? *r.holding_force : std::numeric_limits<double>::quiet_NaN();
     for (py::ssize_t f = 0; f < n; ++f) {
       const auto k = static_cast<std::size_t>(f);
       for (py::ssize_t j = 0; j < 3; ++j) qv(i, f, j) = r.q[k][static_cast<std::size_t>(j)];
       const sim::Contact& c = r.contacts[k];
       contactv(i, f) = c.touching;
       uv(i, f) = c.touching ? c.u : std::numeric_limits<double>::quiet_NaN();
+      vtv(i, f) = !c.touching         ? std::numeric_limits<double>::quiet_NaN()
+                  : k < r.slip.size() ? r.slip[k]
+                                      : 0.0;
     }
     modes.append(sim::modes_string(r.modes));
   }
@@ -110,13 +116,15 @@ py::dict arrays(const RunHandle& h) {
   d["q"] = q;
   d["contact"] = contact;
   d["u"] = u;
+  d["vt"] = vt;
   d["fc"] = fc;
   d["modes"] = modes;
   d["epsilon"] = epsilon;
   d["clearance"] = clearance;
   d["residual"] = residual;
+  d["holding_force"] = holding_force;
   d["phase"] = phase;
-  d["gait"] = gait;
+  d["kind"] = kind;
   return d;
 }
 

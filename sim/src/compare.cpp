@@ -97,8 +97,13 @@ Cell parse_cell(std::string_view text, ColumnKind kind, const std::string& colum
         bad("a finite number or inf");
       break;
     case ColumnKind::parameter:
+    case ColumnKind::slip:
       if (!text.empty() && (!parse_number(text, cell.value) || !std::isfinite(cell.value)))
         bad("a finite number or nothing");
+      break;
+    case ColumnKind::holding_force:
+      if (!text.empty() && (!parse_number(text, cell.value) || cell.value < 0.0))
+        bad("a number ≥ 0, inf or nothing");
       break;
     case ColumnKind::phase: {
       int phase = 0;
@@ -129,13 +134,13 @@ Cell parse_cell(std::string_view text, ColumnKind kind, const std::string& colum
 // The header line: the writer's scheme for some number of fingers ≥ 1.
 int parse_header(std::string_view line, const std::string& source) {
   const std::vector<std::string_view> names = split(line, ',');
-  const std::size_t fixed = trajectory_columns(0).size();  // t … theta, fc … residual
-  if (names.size() < fixed + 5 || (names.size() - fixed) % 5 != 0)
+  const std::size_t fixed = trajectory_columns(0).size();  // t … theta, fc … holding_force
+  if (names.size() < fixed + 6 || (names.size() - fixed) % 6 != 0)
     refuse(source, 1,
-           "not a trajectory.csv header: expected t,phase,kind,x,y,theta,q1_1,... with 11 + 5n "
+           "not a trajectory.csv header: expected t,phase,kind,x,y,theta,q1_1,... with 12 + 6n "
            "columns for n fingers, got " +
                std::to_string(names.size()) + " columns");
-  const int fingers = static_cast<int>((names.size() - fixed) / 5);
+  const int fingers = static_cast<int>((names.size() - fixed) / 6);
   const std::vector<std::string> expected = trajectory_columns(fingers);
   for (std::size_t j = 0; j < names.size(); ++j)
     if (names[j] != expected[j])
@@ -160,7 +165,9 @@ std::vector<std::string> trajectory_columns(int fingers) {
     for (int j = 1; j <= 3; ++j) c.push_back(numbered("q", i, j));
   for (int i = 1; i <= fingers; ++i) c.push_back(numbered("contact", i));
   for (int i = 1; i <= fingers; ++i) c.push_back(numbered("u", i));
-  for (const char* name : {"fc", "modes", "epsilon", "clearance", "residual"}) c.push_back(name);
+  for (int i = 1; i <= fingers; ++i) c.push_back(numbered("vt", i));
+  for (const char* name : {"fc", "modes", "epsilon", "clearance", "residual", "holding_force"})
+    c.push_back(name);
   return c;
 }
 
@@ -170,7 +177,8 @@ std::vector<ColumnKind> trajectory_column_kinds(int fingers) {
   k.insert(k.end(), static_cast<std::size_t>(3 * fingers), K::joint);
   k.insert(k.end(), static_cast<std::size_t>(fingers), K::contact);
   k.insert(k.end(), static_cast<std::size_t>(fingers), K::parameter);
-  k.insert(k.end(), {K::fc, K::modes, K::epsilon, K::clearance, K::residual});
+  k.insert(k.end(), static_cast<std::size_t>(fingers), K::slip);
+  k.insert(k.end(), {K::fc, K::modes, K::epsilon, K::clearance, K::residual, K::holding_force});
   return k;
 }
 
@@ -200,9 +208,11 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, const std::string& s
   table.columns = trajectory_columns(table.fingers);
   table.kinds = trajectory_column_kinds(table.fingers);
   const std::size_t n = static_cast<std::size_t>(table.fingers);
-  const std::size_t first_contact = 6 + 3 * n, first_u = 6 + 4 * n;
+  const std::size_t first_contact = 6 + 3 * n, first_u = 6 + 4 * n, first_vt = 6 + 5 * n;
+  const std::size_t holding = table.columns.size() - 1;
 
-  // Data lines: one cell per column, u written exactly when the finger is in contact.
+  // Data lines: one cell per column, u and vt written exactly when the finger is in contact,
+  // holding_force exactly in a slide row.
   table.rows.reserve(lines.size() - 1);
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const std::size_t line = i + 1;
@@ -217,12 +227,19 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, const std::string& s
       row.push_back(parse_cell(fields[j], table.kinds[j], table.columns[j], source, line));
     for (std::size_t f = 0; f < n; ++f) {
       const bool touching = row[first_contact + f].text == "1";
-      if (touching == row[first_u + f].text.empty())
-        refuse(source, line,
-               "column " + table.columns[first_u + f] +
-                   (touching ? ": empty although " + table.columns[first_contact + f] + " is 1"
-                             : ": written although " + table.columns[first_contact + f] + " is 0"));
+      for (const std::size_t j : {first_u + f, first_vt + f})
+        if (touching == row[j].text.empty())
+          refuse(
+              source, line,
+              "column " + table.columns[j] +
+                  (touching ? ": empty although " + table.columns[first_contact + f] + " is 1"
+                            : ": written although " + table.columns[first_contact + f] + " is 0"));
     }
+    const bool slide = row[2].text == "slide";
+    if (slide == row[holding].text.empty())
+      refuse(source, line,
+             slide ? "column holding_force: empty in a slide row"
+                   : "column holding_force: written in a " + row[2].text + " row");
     table.rows.push_back(std::move(row));
   }
   return table;
@@ -267,6 +284,10 @@ const Tolerance* CompareTolerances::of(ColumnKind k) const {
       return &clearance;
     case ColumnKind::residual:
       return &residual;
+    case ColumnKind::slip:
+      return &slip;
+    case ColumnKind::holding_force:
+      return &holding_force;
     case ColumnKind::phase:
     case ColumnKind::kind:
     case ColumnKind::contact:
@@ -281,8 +302,8 @@ CompareTolerances CompareTolerances::scaled(double s) const {
   if (!(s >= 0.0) || !std::isfinite(s))
     throw InputError("tolerance scale: expected a finite number >= 0, got " + format_short(s));
   CompareTolerances c = *this;
-  for (Tolerance* t :
-       {&c.time, &c.pose, &c.joint, &c.parameter, &c.epsilon, &c.clearance, &c.residual}) {
+  for (Tolerance* t : {&c.time, &c.pose, &c.joint, &c.parameter, &c.slip, &c.epsilon, &c.clearance,
+                       &c.residual, &c.holding_force}) {
     t->abs *= s;
     t->rel *= s;
     t->floor *= s;
@@ -378,7 +399,8 @@ double interpolate(const TrajectoryTable& t, const Segment& s, std::size_t j, do
 // minima and everything in a gait linearly within the segment.
 double value_in(const TrajectoryTable& t, const Segment& s, std::size_t j, double at) {
   const ColumnKind k = t.kinds[j];
-  const bool state = k == ColumnKind::pose || k == ColumnKind::joint || k == ColumnKind::parameter;
+  const bool state = k == ColumnKind::pose || k == ColumnKind::joint ||
+                     k == ColumnKind::parameter || k == ColumnKind::slip;
   const bool smooth = state && t.rows[s.first][2].text != "gait";
   return smooth ? interpolate(t, phase_of(t, s), j, at, true) : interpolate(t, s, j, at, false);
 }
@@ -398,6 +420,10 @@ const char* group_of(ColumnKind k) {
       return "clearance";
     case ColumnKind::residual:
       return "residual";
+    case ColumnKind::slip:
+      return "slip";
+    case ColumnKind::holding_force:
+      return "holding_force";
     default:
       return "events";
   }
@@ -610,8 +636,9 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
 
   c.groups = std::move(groups);
   std::sort(c.groups.begin(), c.groups.end(), [](const GroupDeviation& x, const GroupDeviation& y) {
-    static constexpr std::string_view order[] = {"events",  "pose",      "joints",  "u",
-                                                 "epsilon", "clearance", "residual"};
+    static constexpr std::string_view order[] = {"events",    "pose",     "joints",
+                                                 "u",         "slip",     "epsilon",
+                                                 "clearance", "residual", "holding_force"};
     const auto rank = [](std::string_view g) {
       return std::find(std::begin(order), std::end(order), g) - std::begin(order);
     };

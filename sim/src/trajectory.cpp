@@ -31,7 +31,8 @@ std::string trajectory_csv(const Trajectory& trajectory, int fingers) {
     for (int j = 1; j <= 3; ++j) out += ",q" + std::to_string(i) + "_" + std::to_string(j);
   for (int i = 1; i <= fingers; ++i) out += ",contact" + std::to_string(i);
   for (int i = 1; i <= fingers; ++i) out += ",u" + std::to_string(i);
-  out += ",fc,modes,epsilon,clearance,residual\n";
+  for (int i = 1; i <= fingers; ++i) out += ",vt" + std::to_string(i);
+  out += ",fc,modes,epsilon,clearance,residual,holding_force\n";
   for (const TrajectoryRow& r : trajectory.rows) {
     out +=
         format_double(r.t) + ',' + std::to_string(r.phase) + ',' + std::string(to_string(r.kind));
@@ -41,10 +42,14 @@ std::string trajectory_csv(const Trajectory& trajectory, int fingers) {
       for (const double v : q) out += ',' + format_double(v);
     for (const Contact& c : r.contacts) out += c.touching ? ",1" : ",0";
     for (const Contact& c : r.contacts) out += ',' + (c.touching ? format_double(c.u) : "");
+    for (std::size_t i = 0; i < r.contacts.size(); ++i)
+      out +=
+          ',' + (r.contacts[i].touching ? format_double(i < r.slip.size() ? r.slip[i] : 0.0) : "");
     out += r.fc ? ",1," : ",0,";
     out += modes_string(r.modes);
     out += ',' + format_double(r.epsilon) + ',' + format_double(r.clearance) + ',' +
-           format_double(r.residual) + '\n';
+           format_double(r.residual) + ',' +
+           (r.holding_force ? format_double(*r.holding_force) : std::string()) + '\n';
   }
   return out;
 }

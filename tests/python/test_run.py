@@ -51,6 +51,7 @@ def test_run_arrays_equal_trajectory_csv(example_run, example_cli_dir):
                       for r in rows])
         assert np.array_equal(run.u[:, i], u, equal_nan=True)
         assert np.isnan(run.u[~touching, i]).all()
+    assert_slip_columns(run, header, rows)
     assert not run.contact.all()  # the gaits lift fingers
     assert np.array_equal(run.fc, np.array([r[col["fc"]] == "1" for r in rows]))
     assert run.modes == [r[col["modes"]] for r in rows]
@@ -59,6 +60,58 @@ def test_run_arrays_equal_trajectory_csv(example_run, example_cli_dir):
     assert len(run) == T
     for a in (run.t, run.q, run.u, run.contact, run.fc, run.phase):
         assert a.flags["OWNDATA"]  # copies, not views into C++ memory
+
+
+def assert_slip_columns(run, header, rows):
+    """run.vt and run.holding_force equal trajectory.csv's vt1 … vtn and holding_force."""
+    col = {name: i for i, name in enumerate(header)}
+    T, n = run.u.shape
+    assert run.vt.shape == (T, n) and run.vt.dtype == np.float64
+    for i in range(n):
+        cells = [r[col[f"vt{i + 1}"]] for r in rows]
+        vt = np.array([float(c) if c else math.nan for c in cells])
+        assert np.array_equal(run.vt[:, i], vt, equal_nan=True), i
+    assert run.holding_force.shape == (T,) and run.holding_force.dtype == np.float64
+    cells = [r[col["holding_force"]] for r in rows]
+    force = np.array([float(c) if c else math.nan for c in cells])
+    assert np.array_equal(run.holding_force, force, equal_nan=True)
+    assert list(run.kind) == [r[col["kind"]] for r in rows]
+
+
+SLIDE = """object: ellipse:4,2.5
+mu: 0.3
+hand:
+  tip_radius: 0.7
+  link_width: 0.3
+  fingers:
+    - base: [-6.5778, 2.3941, -20]
+      links: [3, 3, 1.5]
+    - base: [6.5778, -2.3941, 160]
+      links: [3, 3, 1.5]
+    - base: [3.5, 6.0622, -120]
+      links: [3, 3, 1.5]
+initial:
+  pose: [0, 0, 0]
+  fingers:
+    - contact: {u: 1.710422666954443, phi3_deg: -69.980136, elbow: 1}
+    - contact: {u: 4.974188368183839, phi3_deg: 129.507002, elbow: 1}
+    - contact: {u: 1.2217304763960306}
+phases:
+  - slide: {finger: 3, u: 0.9, duration: 1.0, normal_force: 1.5}
+  - roll: {rotation_deg: 5}
+"""
+
+
+def test_slide_arrays_equal_trajectory_csv():
+    run = fg.run(fg.scenario_from_yaml(SLIDE))
+    header, rows = read_csv(run.trajectory_csv())
+    assert_slip_columns(run, header, rows)
+    slide = run.kind == "slide"
+    assert slide.any() and (run.kind == "roll").any()
+    assert np.isfinite(run.holding_force[slide]).all() and (run.holding_force[slide] > 0).all()
+    assert np.isnan(run.holding_force[~slide]).all()
+    assert np.abs(run.vt[slide, 2]).max() > 0.1
+    assert (run.vt[:, :2] == 0).all() and (run.vt[~slide] == 0).all()
 
 
 def test_run_summary_and_events_equal_summary_json(example_run, example_cli_dir):

@@ -366,6 +366,44 @@ std::string with_cell(std::string csv, int line, const std::string& column,
   return csv.replace(start, end - start, cell);
 }
 
+// Slide rows: the slip velocities and the holding force (inf too) read back bit for bit,
+// and compare_trajectories sees a change in either.
+TEST(ReadTrajectory, SlideRowsReadBackAndCompare) {
+  Trajectory tr = sample_trajectory();
+  for (std::size_t i = 0; i < 4; ++i) {
+    TrajectoryRow& r = tr.rows[i];
+    r.kind = PhaseKind::slide;
+    r.slip = {0.0, 0.0, i == 0 ? 0.0 : -0.3 * static_cast<double>(i) - 1e-17};
+    r.holding_force = i == 3 ? kInf : 2.318830164 + 0.01 * static_cast<double>(i);
+  }
+  const std::string csv = trajectory_csv(tr, kFingers);
+  const TrajectoryTable t = parse_trajectory_csv(csv, "test.csv");
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(t.rows[i][t.column("kind")].text, "slide");
+    EXPECT_EQ(bits(t.rows[i][t.column("vt3")].value), bits(tr.rows[i].slip[2]));
+    EXPECT_EQ(bits(t.rows[i][t.column("holding_force")].value), bits(*tr.rows[i].holding_force));
+  }
+  EXPECT_EQ(t.rows[3][t.column("holding_force")].text, "inf");
+  EXPECT_EQ(t.rows[4][t.column("holding_force")].text, "");  // a gait row
+  EXPECT_EQ(t.rows[4][t.column("vt1")].text, "0");
+  EXPECT_EQ(t.rows[4][t.column("vt2")].text, "");  // finger 2 lifted
+  EXPECT_TRUE(compare_trajectories(t, t).identical);
+
+  Trajectory slip = tr;
+  slip.rows[2].slip[2] += 1e-5;
+  const Comparison a = compare_trajectories(t, table_of(slip));
+  ASSERT_TRUE(a.first_difference);
+  EXPECT_EQ(a.first_difference->column_name, "vt3");
+  Trajectory force = tr;
+  *force.rows[1].holding_force += 0.1;
+  const Comparison b = compare_trajectories(t, table_of(force));
+  ASSERT_TRUE(b.first_difference);
+  EXPECT_EQ(b.first_difference->column_name, "holding_force");
+  Trajectory within = tr;
+  *within.rows[1].holding_force += 1e-3;
+  EXPECT_FALSE(compare_trajectories(t, table_of(within)).first_difference);
+}
+
 TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
   const std::string good = trajectory_csv(sample_trajectory(), kFingers);
   ASSERT_EQ(refusal(good), "");
@@ -383,7 +421,7 @@ TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
       {good.substr(0, good.size() - 1), "bad.csv line 7: the last line has no newline"},
       {header + "\n", "bad.csv line 2: empty line"},
       {with_cell(good, 3, "residual", "1\r"), "bad.csv line 3: carriage return"},
-      {with_cell(good, 3, "x", "1,2"), "bad.csv line 3: expected 26 cells, got 27"},
+      {with_cell(good, 3, "x", "1,2"), "bad.csv line 3: expected 30 cells, got 31"},
       {with_cell(good, 4, "q2_1", "0.5x"),
        "bad.csv line 4: column q2_1: expected a finite number, got '0.5x'"},
       {with_cell(good, 4, "q2_1", " 0.5"), "bad.csv line 4: column q2_1: expected a finite number"},
@@ -411,6 +449,17 @@ TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
        "bad.csv line 6: column u2: written although contact2 is 0"},
       {with_cell(good, 6, "u1", "abc"),
        "bad.csv line 6: column u1: expected a finite number or nothing"},
+      {with_cell(good, 3, "vt1", ""), "bad.csv line 3: column vt1: empty although contact1 is 1"},
+      {with_cell(good, 6, "vt2", "0"),
+       "bad.csv line 6: column vt2: written although contact2 is 0"},
+      {with_cell(good, 4, "vt3", "inf"),
+       "bad.csv line 4: column vt3: expected a finite number or nothing, got 'inf'"},
+      {with_cell(good, 3, "holding_force", "1.5"),
+       "bad.csv line 3: column holding_force: written in a roll row"},
+      {with_cell(good, 3, "kind", "slide"),
+       "bad.csv line 3: column holding_force: empty in a slide row"},
+      {with_cell(with_cell(good, 3, "kind", "slide"), 3, "holding_force", "-1"),
+       "bad.csv line 3: column holding_force: expected a number ≥ 0, inf or nothing, got '-1'"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.needle);

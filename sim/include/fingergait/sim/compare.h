@@ -3,14 +3,15 @@
 //
 // The reader is strict. The header must be exactly the writer's column scheme for some
 // number n ≥ 1 of fingers (trajectory.h, trajectory_csv):
-//   t, phase, kind, x, y, theta, q1_1 … qn_3, contact1 … contactn, u1 … un, fc, modes,
-//   epsilon, clearance, residual
+//   t, phase, kind, x, y, theta, q1_1 … qn_3, contact1 … contactn, u1 … un, vt1 … vtn, fc,
+//   modes, epsilon, clearance, residual, holding_force
 // and every line holds one cell per column. Numbers are read with std::from_chars, so a
 // number written shortest round-trip reads back as the same double, bit for bit. Refused
 // with an InputError that names the file, the line and the column: a wrong header, a wrong
 // cell count, a malformed or non-finite number (clearance alone may be "inf": no pair of
 // bodies to measure), phase not a non-negative integer, kind not roll/gait/slide, contact and fc
-// not 0/1, u empty when in contact or written when not, modes not digit groups separated
+// not 0/1, u or vt empty when in contact or written when not, holding_force (a number ≥ 0
+// or inf) empty in a slide row or written in another, modes not digit groups separated
 // by single spaces, a carriage return, an empty line, a last line without its newline.
 #pragma once
 
@@ -25,18 +26,20 @@ namespace fingergait::sim {
 
 // What a column holds, which decides how it is read and compared.
 enum class ColumnKind {
-  time,       // t
-  phase,      // phase: exact
-  kind,       // kind: exact
-  pose,       // x, y, theta
-  joint,      // qi_j
-  contact,    // contacti: exact
-  parameter,  // ui, empty when not in contact
-  fc,         // fc: exact
-  modes,      // modes: exact
-  epsilon,    // epsilon
-  clearance,  // clearance (Box2D computes it in float)
-  residual,   // residual
+  time,           // t
+  phase,          // phase: exact
+  kind,           // kind: exact
+  pose,           // x, y, theta
+  joint,          // qi_j
+  contact,        // contacti: exact
+  parameter,      // ui, empty when not in contact
+  fc,             // fc: exact
+  modes,          // modes: exact
+  epsilon,        // epsilon
+  clearance,      // clearance (Box2D computes it in float)
+  residual,       // residual
+  slip,           // vti, empty when not in contact
+  holding_force,  // holding_force, empty except in a slide row; may be inf
 };
 
 // The writer's column names for a hand of `fingers` fingers, in order, and their kinds.
@@ -84,8 +87,12 @@ struct Tolerance {
 // other run, so 1e-3 and 1e-2 (the clearance is also a Box2D float distance). Events must
 // happen within 1e-7 s of each other. The residual is a small quantity whose digits are
 // noise and which grows with rtol (2e-10 at 1e-10, 1.1e-8 at 1e-9 on the example), so it is
-// only checked to stay negligible: both below 1e-7, or within 1e-8. phase, kind, contact, fc and
-// modes have no tolerance: their text must be equal.
+// only checked to stay negligible: both below 1e-7, or within 1e-8. The slip velocity is a rate
+// of the state, interpolated as the state is (within 1.5e-12 between rtol 1e-9 and 1e-10 on a
+// slide of the ellipse): 1e-6. The holding force is a minimum over LP bases, kinked where the
+// optimal basis changes, interpolated linearly (within 4.5e-3, 3.2e-3 relative, on that
+// slide): 1e-2 and 1e-2 relative. phase, kind, contact, fc and modes have no tolerance: their
+// text must be equal.
 struct CompareTolerances {
   Tolerance time{1e-7};  // of events (abs alone is used)
   Tolerance pose{1e-7};
@@ -94,6 +101,8 @@ struct CompareTolerances {
   Tolerance epsilon{1e-3};
   Tolerance clearance{1e-2};
   Tolerance residual{1e-8, 0.0, 1e-7};
+  Tolerance slip{1e-6};
+  Tolerance holding_force{1e-2, 1e-2};
 
   // The tolerance of a kind; nullptr for the exact kinds.
   const Tolerance* of(ColumnKind k) const;
@@ -143,8 +152,8 @@ struct Comparison {
   // every numeric difference sits under a residual floor or there is none).
   std::optional<CellDeviation> largest;
   double largest_ratio = 0.0;  // its deviation / tolerance, ≤ 1
-  // The largest deviation of each group compared (in the order events, pose, joints, u,
-  // epsilon, clearance, residual; a group without a compared cell is left out).
+  // The largest deviation of each group compared (in the order events, pose, joints, u, slip,
+  // epsilon, clearance, residual, holding_force; a group without a compared cell is left out).
   std::vector<GroupDeviation> groups;
   std::size_t events = 0;  // segments (runs between events) of the longer trajectory
 };
@@ -158,13 +167,12 @@ struct Comparison {
 // segment both have, each row of either file is compared, column by column, with the other
 // file at the same time (rows within tolerances.time of an event that the other places just
 // before or after are skipped):
-//   * in a roll or a slide, pose, joints and u by the Lagrange interpolant through the 6 rows of
-//   distinct
-//     times nearest (fewer in a shorter roll; a u unwrapped across 2π), over the whole roll
-//     — its state is smooth across its events; the error of this interpolant on the circle
-//     roll's closed-form motion is bounded in the tests;
-//   * ε, clearance and residual (kinked minima), and everything in a gait (piecewise linear
-//     in time between the path's samples), linearly within the segment;
+//   * in a roll or a slide, pose, joints, u and vt by the Lagrange interpolant through the 6
+//     rows of distinct times nearest (fewer in a shorter phase; a u unwrapped across 2π), over
+//     the whole phase — its state is smooth across its events; the error of this interpolant
+//     on the circle roll's closed-form motion is bounded in the tests;
+//   * ε, clearance, residual and holding_force (kinked minima), and everything in a gait
+//     (piecewise linear in time between the path's samples), linearly within the segment;
 //   * a clearance of inf (no pair) by its value at the same time, exactly.
 // The first difference is the earliest, the leftmost column of equal times. Throws
 // InputError when the two have different numbers of fingers (their columns cannot be

@@ -74,8 +74,12 @@ struct Trajectory {
 std::string modes_string(const std::vector<ContactMask>& modes);
 
 // trajectory.csv: the header and one line per row, every number shortest round-trip.
-//   t, phase, kind, x, y, theta, q1_1 … qn_3, contact1 … contactn, u1 … un, fc, modes,
-//   epsilon, clearance, residual
+//   t, phase, kind, x, y, theta, q1_1 … qn_3, contact1 … contactn, u1 … un, vt1 … vtn, fc,
+//   modes, epsilon, clearance, residual, holding_force
+// kind is roll, gait or slide; ui and vti (the slip velocity, 0 for a rolling contact) are
+// written when finger i is in contact and empty when it is not; holding_force is written in
+// slide rows (inf when the holders are not force-closure) and empty in the others. The
+// reader is parse_trajectory_csv (compare.h), which accepts exactly this.
 std::string trajectory_csv(const Trajectory& trajectory, int fingers);
 
 }  // namespace fingergait::sim
