@@ -78,7 +78,9 @@ TEST(SimulatorSlide, SliderFollowsItsPathWhileTheHoldersHold) {
     if (r.slip[2] != 0.0) direction = direction == 0 ? sign_of(r.slip[2]) : direction;
   ASSERT_NE(direction, 0);
   for (const TrajectoryRow& r : tr.rows) {
-    if (r.slip[2] != 0.0) EXPECT_EQ(sign_of(r.slip[2]), direction) << "t = " << r.t;
+    if (r.slip[2] != 0.0) {
+      EXPECT_EQ(sign_of(r.slip[2]), direction) << "t = " << r.t;
+    }
     EXPECT_EQ(r.kind, PhaseKind::slide);
     // The object held still, the holders do not move at all, the slider on its path.
     EXPECT_EQ(r.X_WO.p, start.X_WO.p);
