@@ -1,7 +1,8 @@
 // The rolling-manipulation example without frames: the whole 120° ellipse rotation of
 // scenarios/ellipse_rotate_120.yaml (issue 3's speed target: under 0.5 s on this machine).
 // Counters: accepted CVODE steps, right-hand-side evaluations, Box2D distance queries per
-// step and the time per step, all per run; results in bench/README.md.
+// step and the time per step, all per run; and a slide's cost per step against a roll's;
+// results in bench/README.md.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -87,6 +88,65 @@ void BM_PlanGait_Example(benchmark::State& state) {
   state.counters["direct"] = static_cast<double>(direct) / n;
 }
 BENCHMARK(BM_PlanGait_Example)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A slide's cost per step against a roll's, from the same state: the hand of the 120°
+// example with all three fingers on the ellipse (finger 3 near the right vertex), turning it
+// by 10° in 1 s, once as a roll on all three and once with finger 3 sliding to u = 0.9 while
+// fingers 1 and 2 hold (the sliding rates, the slip integral, the holders' force-closure
+// roots and the holding-force LP at every logged row and root evaluation).
+const char* const kThreeFingers = R"(object: ellipse:4,2.5
+mu: 0.3
+hand:
+  tip_radius: 0.7
+  link_width: 0.3
+  fingers:
+    - base: [-6.5778, 2.3941, -20]
+      links: [3, 3, 1.5]
+    - base: [6.5778, -2.3941, 160]
+      links: [3, 3, 1.5]
+    - base: [3.5, 6.0622, -120]
+      links: [3, 3, 1.5]
+initial:
+  pose: [0, 0, 0]
+  fingers:
+    - contact: {u: 1.710422666954443, phi3_deg: -69.980136, elbow: 1}
+    - contact: {u: 4.974188368183839, phi3_deg: 129.507002, elbow: 1}
+    - contact: {u: 1.2217304763960306}
+phases:
+  - )";
+
+void run_phase(benchmark::State& state, const std::string& phase) {
+  const sim::Scenario sc = sim::parse_scenario(std::string(kThreeFingers) + phase + "\n", "bench");
+  const sim::State start = sim::initial_state(sc);
+  const sim::PhaseRunner runner(sc.model);
+  sim::Trajectory tr;
+  for (auto _ : state) {
+    sim::State s = start;
+    tr = sim::Trajectory{};
+    if (const auto failure = runner.run(sc.phases[0], 0, s, tr)) {
+      state.SkipWithError(failure->what());
+      return;
+    }
+    benchmark::DoNotOptimize(tr.rows.data());
+  }
+  const double steps = static_cast<double>(tr.steps);
+  state.counters["steps"] = steps;
+  state.counters["rhs_evals"] = static_cast<double>(tr.rhs_evals);
+  state.counters["box2d_per_step"] = static_cast<double>(tr.clearance_queries) / steps;
+  state.counters["time_per_step"] =
+      benchmark::Counter(steps * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_Roll_ThreeFingers(benchmark::State& state) {
+  run_phase(state, "roll: {rotation_deg: 10, duration: 1.0}");
+}
+BENCHMARK(BM_Roll_ThreeFingers)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Slide_ThreeFingers(benchmark::State& state) {
+  run_phase(state, "slide: {finger: 3, u: 0.9, rotation_deg: 10, duration: 1.0}");
+}
+BENCHMARK(BM_Slide_ThreeFingers)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace fingergait
