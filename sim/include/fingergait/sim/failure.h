@@ -13,9 +13,11 @@ enum class FailureKind {
   solver,                 // CVODE: too much work, repeated error-test or convergence failures
   singular_contact,       // κ_f + κ_o near 0: the contact equations cannot be solved for u̇
   kinematic_singularity,  // a finger's Jacobian of (c, φ_3) is singular (det J_q ≈ 0)
-  unreachable,            // an inverse-kinematics target is out of the finger's reach
+  unreachable,            // an inverse-kinematics target is out of the finger's reach, or a
+                          // slide's finger not in contact
   interference,           // bodies that must not touch come closer than allowed
-  force_closure,          // a roll or a lift without force closure of the fingers in touch
+  force_closure,          // a roll or a lift without force closure of the fingers in touch,
+                          // a slide whose holders lose it or need more than max_holding_force
   joint_limit,            // a joint reached its limit during a roll that had to be completed
   interrupted,            // RunControl::stop was set (SIGINT or SIGTERM in the CLI)
 };
