@@ -15,6 +15,7 @@ fingergait_add_library(sim
     src/gait.cpp
     src/gait_path.cpp
     src/simulator.cpp
+    src/slide.cpp
     src/yaml_tree.cpp
     src/scenario_loader.cpp
     src/scenario_reach.cpp

@@ -11,7 +11,6 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/fc_surface.h"
 #include "fingergait/core/force_closure.h"
-#include "fingergait/core/holding_force.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/wrench.h"
 #include "fingergait/sim/grasp.h"
@@ -20,6 +19,7 @@
 #include "fingergait/sim/placement.h"
 #include "fingergait/sim/rolling.h"
 #include "gait.h"
+#include "slide.h"
 #include "sundials.h"
 
 namespace fingergait::sim {
@@ -51,50 +51,6 @@ class Runner {
   }
 
  private:
-  // What a slide adds to a roll: the slider, its commanded path, its statics and the slip
-  // integrated since the phase began.
-  struct Slider {
-    const SlidePhase* phase = nullptr;
-    ContactPath path;
-    const ObjectMotion* motion = nullptr;
-    double slip = 0.0;  // δ = ∫ v_t dt
-  };
-
-  // The slider's rates in `s` at time t.
-  SlidingRates slider_rates(const State& s, double t) const {
-    const auto i = static_cast<std::size_t>(slider_.phase->finger);
-    return sliding_rates(model_.fingers[i], s.q[i], *model_.curve, s.contacts[i].u,
-                         slider_.path.udot(t), s.X_WO, slider_.motion->twist(t),
-                         slider_.phase->rolling_weight);
-  }
-
-  // The slide's direction of slip in `s` at time t: the sign of v_t per unit profile rate ṡ.
-  // The object's twist and u̇ are both ṡ times a rate per unit ṡ, and v_t is linear in them,
-  // so v_t = ṡ · v_dir: sign(v_t) wherever the slider moves, and at the phase's ends (ṡ = 0,
-  // at rest) the direction it starts or ends sliding in.
-  int slip_sign(const State& s, double t) const {
-    const auto i = static_cast<std::size_t>(slider_.phase->finger);
-    const double v_dir =
-        sliding_rates(model_.fingers[i], s.q[i], *model_.curve, s.contacts[i].u,
-                      slider_.path.u1 - slider_.path.u0, s.X_WO, slider_.motion->twist_per_rate(t),
-                      slider_.phase->rolling_weight)
-            .v_t;
-    return (v_dir > 0.0) - (v_dir < 0.0);
-  }
-
-  // The holders' least total normal force against the slider's wrench in `s` at time t
-  // (core/holding_force.h), its friction opposite the slide's slip (slip_sign).
-  double holding_force_of(const State& s, const std::vector<int>& holders, double t) const {
-    std::vector<double> u;
-    for (const int i : holders) u.push_back(s.contacts[static_cast<std::size_t>(i)].u);
-    const std::vector<Wrench> w = grasp_map(*model_.curve, u, model_.mu);
-    const int sign = slip_sign(s, t);
-    const SlidePhase& p = *slider_.phase;
-    return holding_force(
-        w, sliding_wrench(*model_.curve, s.contacts[static_cast<std::size_t>(p.finger)].u,
-                          p.normal_force, p.mu_kinetic, sign));
-  }
-
   // One logged row for the current state. In a slide the grasp figures are the holders'.
   void log_row(PhaseKind kind, const std::vector<Contact>& at_start, double clearance) {
     TrajectoryRow row;
@@ -109,8 +65,8 @@ class Runner {
     if (kind == PhaseKind::slide) {
       const auto f = static_cast<std::size_t>(slider_.phase->finger);
       holders_only.contacts[f].touching = false;
-      row.slip[f] = slider_rates(state_, state_.t).v_t;
-      row.holding_force = holding_force_of(state_, touching_fingers(holders_only), state_.t);
+      row.slip[f] = slider_.rates(state_, state_.t).v_t;
+      row.holding_force = slider_.holding_force(state_, touching_fingers(holders_only), state_.t);
     }
     const GraspReport g = grasp_report(model_, holders_only);
     row.fc = g.fc;
@@ -173,7 +129,8 @@ class Runner {
                               roll.rotation, roll.center, roll.translation};
     if (slide) {
       const double u0 = state_.contacts[static_cast<std::size_t>(slide->finger)].u;
-      slider_ = Slider{slide, ContactPath{u0, slide->u, t0, slide->duration}, &motion, 0.0};
+      slider_ = internal::Slide{&model_, slide, ContactPath{u0, slide->u, t0, slide->duration},
+                                &motion, 0.0};
     }
     const std::vector<Contact> at_start = state_.contacts;
     const std::size_t n = model_.fingers.size();
@@ -281,7 +238,7 @@ class Runner {
         out[clearance_root + 1 + l] = limits[l].upper ? limits[l].value - q : q - limits[l].value;
       }
       if (max_force) {
-        const double force = holding_force_of(scratch, holders, t);
+        const double force = slider_.holding_force(scratch, holders, t);
         out[force_root] = std::isfinite(force) ? *max_force - force : -*max_force;
       }
     };
@@ -456,7 +413,7 @@ class Runner {
   Trajectory& traj_;
   int phase_ = 0;
   std::string last_closest_;
-  Slider slider_;  // during a slide
+  internal::Slide slider_;  // during a slide
   // The root function's last clearance report and the state it was computed for.
   std::optional<ClearanceReport> root_report_;
   State root_state_;

@@ -1,0 +1,37 @@
+// Private to sim. What a slide phase adds to a roll (scenario.h: SlidePhase): the slider's
+// commanded path, its rates, the direction of its slip and the holders' least normal force
+// against its wrench, for the simulator's right-hand side, root functions and rows.
+#pragma once
+
+#include <vector>
+
+#include "fingergait/sim/model.h"
+#include "fingergait/sim/rolling.h"
+#include "fingergait/sim/scenario.h"
+
+namespace fingergait::sim::internal {
+
+struct Slide {
+  const Model* model = nullptr;
+  const SlidePhase* phase = nullptr;
+  ContactPath path;                      // of the slider's u
+  const ObjectMotion* motion = nullptr;  // of the object, as in a roll
+  double slip = 0.0;                     // δ = ∫ v_t dt since the phase began
+
+  // The slider's rates in `s` at time t (rolling.h: sliding_rates).
+  SlidingRates rates(const State& s, double t) const;
+
+  // The direction of the slip in `s` at time t: the sign of v_t per unit profile rate ṡ.
+  // The object's twist and u̇ are both ṡ times a rate per unit ṡ (ObjectMotion::
+  // twist_per_rate, u_1 − u_0) and v_t is linear in them, so v_t = ṡ · v_dir: sign(v_t)
+  // wherever the slider moves, and at the phase's ends (ṡ = 0, at rest) the direction it
+  // starts or ends sliding in.
+  int slip_sign(const State& s, double t) const;
+
+  // The least total normal force with which `holders` balance the slider's wrench
+  // f = f_n (n − slip_sign · μ_k t) in `s` at time t (core/holding_force.h: the LP
+  // min 1ᵀx, W x = −w_ext, x ≥ 0; +∞ when the holders are not force-closure).
+  double holding_force(const State& s, const std::vector<int>& holders, double t) const;
+};
+
+}  // namespace fingergait::sim::internal
