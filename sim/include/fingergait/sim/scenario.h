@@ -103,14 +103,19 @@
 // Refused: "s.yaml line 18: phases[3].gait: finger 2 cannot reach its target u = 1.57 …".
 // So is a gait's target at the u of another finger's contact where that is known before
 // simulating (an initial contact or one a gait put down, with no roll since), and a hand of
-// more than kMaxContacts (64) fingers.
+// more than kMaxContacts (64) fingers. A slide moves the object as a roll does; its finger
+// must be in contact where it starts (initial contacts and gaits say which fingers are),
+// with at least two other fingers in contact, and its end contact u must have a solution in
+// some posture with the object where the slide leaves it ("phases[2].slide.u: finger 3
+// cannot reach the contact at u = 4 where the slide ends …"); after a slide with
+// until: event the same is left to the simulator as after such a roll.
 //
 // And the initial state (initial_state, simulator.h: the fingers in the postures the run
 // takes) is checked for interference (InterferenceChecker::check, the pairs the run
 // checks): refused when two bodies overlap, "s.yaml line 9: initial: finger 1 tip /
 // finger 2 tip overlap (distance 0) in the initial state", and, when the first phase is a
-// roll, when the clearance is at or below clearance_threshold (the roll could not start):
-// "initial: finger 1 link 3 / object are 0.012 apart, at or below clearance_threshold 0.05
+// roll or a slide, when the clearance is at or below clearance_threshold (the roll could not
+// start): "initial: finger 1 link 3 / object are 0.012 apart, at or below clearance_threshold 0.05
 // where the first roll starts". Both are reported at the line of the initial key.
 #pragma once
 

@@ -42,10 +42,11 @@ struct PhaseRecord {
   double t_end = 0.0;
   int finger = -1;  // the gait's or the slide's finger (0-based), −1 for a roll
   // What ended it: "end" (the commanded motion completed) or the event's cause ("fc_lost",
-  // "clearance: …", "joint_limit: …"); for a failed phase, what was happening when it failed.
+  // "clearance: …", "joint_limit: …", and for a slide "holding_force": above
+  // max_holding_force); for a failed phase, what was happening when it failed.
   std::string stopped_by;
-  // A roll's achieved motion: θ(t_end) − θ(t_start), and the displacement beyond the turn
-  // about the roll's centre c, p(t_end) − (c + R(rotation)(p(t_start) − c)).
+  // A roll's or a slide's achieved motion: θ(t_end) − θ(t_start), and the displacement beyond the
+  // turn about the roll's centre c, p(t_end) − (c + R(rotation)(p(t_start) − c)).
   double rotation = 0.0;
   Vec2 translation = Vec2::Zero();
 };
