@@ -330,9 +330,9 @@ class Runner {
             " are no longer force-closure (ε was " + format_significant(eps_before, 4) + ")";
     } else if (cause == "holding_force") {
       failure = FailureKind::force_closure;
-      why = "the holders need a normal force of " +
-            format_significant(*traj_.rows.back().holding_force, 4) +
-            " to balance the slider, above max_holding_force " + format_double(*max_force);
+      why = "the normal force the holders need to balance the slider reached max_holding_force " +
+            format_double(*max_force) + " (" +
+            format_significant(*traj_.rows.back().holding_force, 4) + ")";
     } else if (cause.starts_with("clearance")) {
       why = "clearance " + last_closest_ + " " + format_significant(traj_.rows.back().clearance, 4);
     } else {

@@ -209,7 +209,11 @@ TEST(SimulatorSlide, MaxHoldingForceEndsTheSlide) {
   EXPECT_NEAR(b.failure->t(), a.trajectory.phases[0].t_end, 1e-12);
   const std::string what = b.failure->what();
   EXPECT_NE(what.find("slide of finger 3 stopped at u = "), std::string::npos) << what;
-  EXPECT_NE(what.find("above max_holding_force"), std::string::npos) << what;
+  EXPECT_NE(
+      what.find(
+          "the normal force the holders need to balance the slider reached max_holding_force "),
+      std::string::npos)
+      << what;
 
   // Below the holding force where the slide starts: it ends at once.
   std::snprintf(bound_text, sizeof bound_text, "%.17g", 0.5 * *rows.front().holding_force);
