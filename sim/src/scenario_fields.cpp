@@ -440,7 +440,7 @@ constexpr TopField kPhasesField{
           const std::vector<Field> items = l.list(f);
           if (items.empty()) l.fail(f, "is empty; give at least one roll or gait");
           for (const Field& item : items) {
-            PhaseRead<Phase> phase{.finger_count = s.model.fingers.size()};
+            PhaseRead<Phase> phase{.finger_count = s.model.fingers.size(), .mu = s.model.mu};
             read_map(l, item, kPhaseMap, phase);
             s.phases.push_back(phase.phase);
           }

@@ -78,11 +78,13 @@ struct Document {
   std::vector<std::optional<Field>> initial_u;
 };
 
-// What a phase, or a phase of kind P, is read into: the phase and the hand's finger count.
+// What a phase, or a phase of kind P, is read into: the phase, the hand's finger count and
+// the scenario's mu (a slide's mu_kinetic defaults to it).
 template <class P>
 struct PhaseRead {
   P phase{};
   std::size_t finger_count = 0;
+  double mu = 0.0;
 };
 
 extern const MapSpec<Document, Scenario> kScenarioMap;

@@ -1,12 +1,12 @@
 // The tables of a phase entry and of each kind of phase (scenario_fields.h; scenario.h:
-// RollPhase, GaitPhase). A phase entry is a map with one key, the kind, whose value is a
-// flow map of that kind's fields: "- roll: {rotation_deg: 24, ...}".
+// RollPhase, GaitPhase, SlidePhase). A phase entry is a map with one key, the kind, whose value is
+// a flow map of that kind's fields: "- roll: {rotation_deg: 24, ...}".
 //
-// A new kind of phase, say slide: its struct in scenario.h's Phase variant; its fields as a
-// table here, FieldSpec<PhaseRead<SlidePhase>, SlidePhase> (PhaseRead carries the finger
-// count, for a finger index); and its entry phase_kind<SlidePhase, kSlideMap>("slide") in
-// kPhaseKinds. The loader and the writer then read and write it, and the entry's message
-// when no kind is given names it.
+// A new kind of phase: its struct in scenario.h's Phase variant; its fields as a table here,
+// FieldSpec<PhaseRead<P>, P> (PhaseRead carries the finger count, for a finger index, and
+// the scenario's mu); and its entry phase_kind<P, kPMap>("name") in kPhaseKinds. The loader
+// and the writer then read and write it, and the entry's message when no kind is given
+// names it.
 #include <string>
 #include <variant>
 #include <vector>
@@ -196,6 +196,96 @@ constexpr std::array<MapRule<GaitRead>, 2> kGaitRules{{
 
 constexpr MapSpec<GaitRead, GaitPhase> kGaitMap{kGaitFields, kGaitRules};
 
+// ---- slide ----
+
+using SlideRead = PhaseRead<SlidePhase>;
+
+constexpr std::array<FieldSpec<SlideRead, SlidePhase>, 11> kSlideFields{{
+    {.key = "finger",
+     .read =
+         [](const Loader& l, const Field& f, SlideRead& r) {
+           r.phase.finger =
+               static_cast<int>(l.integer(f, 1, static_cast<long long>(r.finger_count))) - 1;
+         },
+     .write = [](const SlidePhase& p) { return std::to_string(p.finger + 1); },
+     .required = true},
+    {.key = "u",
+     .read = [](const Loader& l, const Field& f, SlideRead& r) { r.phase.u = l.contact_u(f); },
+     .write = [](const SlidePhase& p) { return fmt(p.u); },
+     .required = true},
+    {.key = "duration",
+     .read = [](const Loader& l, const Field& f,
+                SlideRead& r) { r.phase.duration = l.real(f, Sign::size); },
+     .write = [](const SlidePhase& p) { return fmt(p.duration); }},
+    {.key = "normal_force",
+     .read = [](const Loader& l, const Field& f,
+                SlideRead& r) { r.phase.normal_force = l.real(f, Sign::non_negative); },
+     .write = [](const SlidePhase& p) { return fmt(p.normal_force); }},
+    {.key = "mu_kinetic",
+     .read =
+         [](const Loader& l, const Field& f, SlideRead& r) {
+           r.phase.mu_kinetic = l.real(f, Sign::non_negative);
+           if (r.phase.mu_kinetic > kMaxMu) {
+             l.fail(f,
+                    "above 10 is not a friction coefficient (a percent? write 0.3 for 30 %), "
+                    "got " +
+                        f.node->value);
+           }
+         },
+     .write = [](const SlidePhase& p) { return fmt(p.mu_kinetic); },
+     .absent = [](const Loader&, const MapView&, SlideRead& r) { r.phase.mu_kinetic = r.mu; }},
+    {.key = "rotation_deg",
+     .read = [](const Loader& l, const Field& f, SlideRead& r) { r.phase.rotation = l.degrees(f); },
+     .write = [](const SlidePhase& p) { return format_degrees(p.rotation); }},
+    {.key = "center",
+     .read =
+         [](const Loader& l, const Field& f, SlideRead& r) {
+           const std::array<double, 2> v = l.reals<2>(f);
+           r.phase.center = Vec2(v[0], v[1]);
+         },
+     .write = [](const SlidePhase& p) { return vec2(p.center); }},
+    {.key = "translation",
+     .read =
+         [](const Loader& l, const Field& f, SlideRead& r) {
+           const std::array<double, 2> v = l.reals<2>(f);
+           r.phase.translation = Vec2(v[0], v[1]);
+         },
+     .write = [](const SlidePhase& p) { return vec2(p.translation); }},
+    {.key = "rolling_weight",
+     .read = [](const Loader& l, const Field& f,
+                SlideRead& r) { r.phase.rolling_weight = l.real(f, Sign::non_negative); },
+     .write = [](const SlidePhase& p) { return fmt(p.rolling_weight); }},
+    {.key = "until",
+     .read =
+         [](const Loader& l, const Field& f, SlideRead& r) {
+           const std::string name = l.text(f);
+           if (name == "end") {
+             r.phase.until = RollPhase::Until::end;
+           } else if (name == "event") {
+             r.phase.until = RollPhase::Until::event;
+           } else {
+             l.fail(f, "must be end or event, got " + shown(name));
+           }
+         },
+     .write = [](const SlidePhase& p) -> std::string {
+       return p.until == RollPhase::Until::event ? "event" : "end";
+     }},
+    {.key = "max_holding_force",
+     .read =
+         [](const Loader& l, const Field& f, SlideRead& r) {
+           if (f.node->kind == YNode::Kind::null) {
+             r.phase.max_holding_force.reset();
+           } else {
+             r.phase.max_holding_force = l.real(f, Sign::positive);
+           }
+         },
+     .write = [](const SlidePhase& p) -> std::string {
+       return p.max_holding_force ? fmt(*p.max_holding_force) : "null";
+     }},
+}};
+
+constexpr MapSpec<SlideRead, SlidePhase> kSlideMap{kSlideFields};
+
 // ---- a phase entry: one key, the kind ----
 
 // The entry of kind P, keyed `key`, its value a flow map of kSpec.
@@ -204,7 +294,7 @@ constexpr FieldSpec<PhaseRead<Phase>, Phase> phase_kind(std::string_view key) {
   return {.key = key,
           .read =
               [](const Loader& l, const Field& f, PhaseRead<Phase>& into) {
-                PhaseRead<P> phase{.finger_count = into.finger_count};
+                PhaseRead<P> phase{.finger_count = into.finger_count, .mu = into.mu};
                 read_map(l, f, kSpec, phase);
                 into.phase = phase.phase;
               },
@@ -212,9 +302,10 @@ constexpr FieldSpec<PhaseRead<Phase>, Phase> phase_kind(std::string_view key) {
           .written = [](const Phase& from) { return std::holds_alternative<P>(from); }};
 }
 
-constexpr std::array<FieldSpec<PhaseRead<Phase>, Phase>, 2> kPhaseKinds{{
+constexpr std::array<FieldSpec<PhaseRead<Phase>, Phase>, 3> kPhaseKinds{{
     phase_kind<RollPhase, kRollMap>("roll"),
     phase_kind<GaitPhase, kGaitMap>("gait"),
+    phase_kind<SlidePhase, kSlideMap>("slide"),
 }};
 
 // Exactly one kind: "must be one of roll: {...} or gait: {...}", "has both roll and gait".

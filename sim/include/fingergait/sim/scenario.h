@@ -42,8 +42,9 @@
 //   curve_tolerance: 0.001           # optional, > 0
 //   frames: 40                       # optional, 1..10000; frames rendered at fixed times
 //   phases:                          # required, at least one; each entry exactly one of
-//                                    # roll and gait, every key of which is optional
-//                                    # except gait.finger and gait's target
+//                                    # roll, gait and slide, every key of which is
+//                                    # optional except gait.finger and gait's target,
+//                                    # slide.finger and slide.u
 //     - roll: {rotation_deg: 24, center: [0, 0], duration: 1.0,
 //              translation: [0, 0], rolling_weight: 0,   # duration > 0, weight ≥ 0
 //              until: end}               # end: the motion must be completed (an event
@@ -62,6 +63,16 @@
 //     - gait: {finger: 3, u: null, joints_deg: [q1, q2, q3]}   # lifts the finger and
 //                                        # parks it at these joint angles (via or
 //                                        # via_joints_deg allowed here too)
+//     - slide: {finger: 3, u: 2.4, duration: 1.0, normal_force: 1.0, mu_kinetic: 0.25,
+//               rotation_deg: 0, center: [0, 0], translation: [0, 0], rolling_weight: 0,
+//               until: end, max_holding_force: 5}
+//                                        # finger (required) counts from 1 and must be in
+//                                        # contact where the slide starts, with at least two
+//                                        # other fingers in contact (the holders); u
+//                                        # (required) as a gait's; normal_force ≥ 0;
+//                                        # mu_kinetic ≥ 0 (default: mu); max_holding_force
+//                                        # > 0 or null (default: none); the others as a
+//                                        # roll's (SlidePhase)
 //
 // Angles are degrees in the file wherever the key ends in _deg (and the third element of
 // hand.fingers[i].base and initial.pose); they are stored in radians, as x · (π/180)
@@ -92,14 +103,19 @@
 // Refused: "s.yaml line 18: phases[3].gait: finger 2 cannot reach its target u = 1.57 …".
 // So is a gait's target at the u of another finger's contact where that is known before
 // simulating (an initial contact or one a gait put down, with no roll since), and a hand of
-// more than kMaxContacts (64) fingers.
+// more than kMaxContacts (64) fingers. A slide moves the object as a roll does; its finger
+// must be in contact where it starts (initial contacts and gaits say which fingers are),
+// with at least two other fingers in contact, and its end contact u must have a solution in
+// some posture with the object where the slide leaves it ("phases[2].slide.u: finger 3
+// cannot reach the contact at u = 4 where the slide ends …"); after a slide with
+// until: event the same is left to the simulator as after such a roll.
 //
 // And the initial state (initial_state, simulator.h: the fingers in the postures the run
 // takes) is checked for interference (InterferenceChecker::check, the pairs the run
 // checks): refused when two bodies overlap, "s.yaml line 9: initial: finger 1 tip /
 // finger 2 tip overlap (distance 0) in the initial state", and, when the first phase is a
-// roll, when the clearance is at or below clearance_threshold (the roll could not start):
-// "initial: finger 1 link 3 / object are 0.012 apart, at or below clearance_threshold 0.05
+// roll or a slide, when the clearance is at or below clearance_threshold (the roll could not
+// start): "initial: finger 1 link 3 / object are 0.012 apart, at or below clearance_threshold 0.05
 // where the first roll starts". Both are reported at the line of the initial key.
 #pragma once
 
@@ -168,7 +184,35 @@ struct GaitPhase {
   std::uint32_t seed = 1;
 };
 
-using Phase = std::variant<RollPhase, GaitPhase>;
+// One finger slides on the object (section 7.4) while the other touching fingers, the
+// holders, roll on it without slipping as in a roll and keep it in force closure. The
+// slider's contact moves along the object from its u where the phase starts to `u` with
+// the quintic profile over `duration`; the object follows rotation, center and
+// translation as in a roll (held still by default). The slider's free rate is its tip's
+// rotation relative to the object, chosen to minimise |q̇|² + rolling_weight (r ω_rel)²
+// (rolling.h: sliding_rates). It pushes with `normal_force` and kinetic friction on the
+// cone edge opposite its slip, f = f_n (n − sign(v_t) μ_k t) (core/holding_force.h:
+// sliding_wrench), and at every step the least total normal force with which the holders
+// balance that wrench (holding_force) is logged. What ends it, as a roll's `until`: the
+// holders losing force closure, a clearance at its threshold, a joint at its limit, or,
+// when max_holding_force is given, the holding force rising above it (at the start: the
+// slide ends where it starts). The friction's direction is the slide's even where the
+// slider is at rest, at the phase's ends (rolling.h's ObjectMotion::twist_per_rate).
+struct SlidePhase {
+  int finger = 0;             // 0-based
+  double u = 0.0;             // the slider's final contact parameter
+  double duration = 1.0;      // > 0
+  double normal_force = 1.0;  // f_n ≥ 0
+  double mu_kinetic = 0.3;    // μ_k ≥ 0; the loader's default is the scenario's mu
+  double rotation = 0.0;      // rad
+  Vec2 center = Vec2::Zero();
+  Vec2 translation = Vec2::Zero();
+  double rolling_weight = 0.0;  // ≥ 0
+  RollPhase::Until until = RollPhase::Until::end;
+  std::optional<double> max_holding_force;  // > 0; none: not bounded
+};
+
+using Phase = std::variant<RollPhase, GaitPhase, SlidePhase>;
 
 struct Scenario {
   std::string source;  // the file it was read from

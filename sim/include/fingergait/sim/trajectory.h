@@ -2,6 +2,7 @@
 // a gait path, the events, and the phases (trajectory.csv; summary.json: summary.h).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,7 +11,7 @@
 
 namespace fingergait::sim {
 
-enum class PhaseKind { roll, gait };
+enum class PhaseKind { roll, gait, slide };
 std::string_view to_string(PhaseKind k);
 
 struct TrajectoryRow {
@@ -20,23 +21,32 @@ struct TrajectoryRow {
   Pose2 X_WO;
   std::vector<std::array<double, 3>> q;
   std::vector<Contact> contacts;
-  bool fc = false;                 // force closure of the contacts in touch
+  bool fc = false;  // force closure of the contacts in touch; in a slide row, of the holders
   std::vector<ContactMask> modes;  // FC contact modes, over finger indices
   double epsilon = 0.0;
   double clearance = 0.0;  // smallest clearance between bodies that must not touch
   double residual = 0.0;   // constraint residual of the contacts in touch
+  // Per finger, the slip velocity v_t of its contact (rolling.h: sliding_rates): the
+  // slider's in a slide row, 0 for every other finger and row.
+  std::vector<double> slip;
+  // A slide row's holding force: the least total normal force with which the holders
+  // balance the slider's wrench (core/holding_force.h; +∞ when they are not force-closure),
+  // its friction opposite the slide's slip, also at rest at the phase's ends. None in other
+  // rows.
+  std::optional<double> holding_force;
 };
 
 struct PhaseRecord {
   PhaseKind kind = PhaseKind::roll;
   double t_start = 0.0;
   double t_end = 0.0;
-  int finger = -1;  // the gait's finger (0-based), −1 for a roll
+  int finger = -1;  // the gait's or the slide's finger (0-based), −1 for a roll
   // What ended it: "end" (the commanded motion completed) or the event's cause ("fc_lost",
-  // "clearance: …", "joint_limit: …"); for a failed phase, what was happening when it failed.
+  // "clearance: …", "joint_limit: …", and for a slide "holding_force": above
+  // max_holding_force); for a failed phase, what was happening when it failed.
   std::string stopped_by;
-  // A roll's achieved motion: θ(t_end) − θ(t_start), and the displacement beyond the turn
-  // about the roll's centre c, p(t_end) − (c + R(rotation)(p(t_start) − c)).
+  // A roll's or a slide's achieved motion: θ(t_end) − θ(t_start), and the displacement beyond the
+  // turn about the roll's centre c, p(t_end) − (c + R(rotation)(p(t_start) − c)).
   double rotation = 0.0;
   Vec2 translation = Vec2::Zero();
 };
@@ -65,8 +75,12 @@ struct Trajectory {
 std::string modes_string(const std::vector<ContactMask>& modes);
 
 // trajectory.csv: the header and one line per row, every number shortest round-trip.
-//   t, phase, kind, x, y, theta, q1_1 … qn_3, contact1 … contactn, u1 … un, fc, modes,
-//   epsilon, clearance, residual
+//   t, phase, kind, x, y, theta, q1_1 … qn_3, contact1 … contactn, u1 … un, vt1 … vtn, fc,
+//   modes, epsilon, clearance, residual, holding_force
+// kind is roll, gait or slide; ui and vti (the slip velocity, 0 for a rolling contact) are
+// written when finger i is in contact and empty when it is not; holding_force is written in
+// slide rows (inf when the holders are not force-closure) and empty in the others. The
+// reader is parse_trajectory_csv (compare.h), which accepts exactly this.
 std::string trajectory_csv(const Trajectory& trajectory, int fingers);
 
 }  // namespace fingergait::sim
