@@ -24,8 +24,11 @@ ctest --test-dir build-O0 --output-on-failure -R '^determinism_hashes$'
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFINGERGAIT_WERROR=ON \
       -DFINGERGAIT_SANITIZE=ON -DFINGERGAIT_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$jobs"
+# A test that fails is run once more: LeakSanitizer's own tracer now and then crashes at a
+# program's exit ("Tracer caught signal 11", no leak found), which says nothing of the code;
+# a failure of the code fails twice.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs"
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" --repeat until-pass:2
 # The libFuzzer targets, briefly: every seed once, then 10 s each (tests/fuzz/README.md).
 scripts/fuzz.sh 10
 echo "test.sh: all tests passed (Release -O2 -Werror with the Python suite, the installed package," \

@@ -2,8 +2,9 @@
 # the executable <module>_<name>_test, registered with ctest (with ARGS, if given). PROGRAM: the test runs the
 # built fingergait, whose path it gets as FINGERGAIT_EXE; under the sanitizers the
 # program's GL allocations are suppressed as tests/render/lsan.supp says, and llvmpipe
-# draws on the calling thread (LP_NUM_THREADS=0): LeakSanitizer's stop-the-world at exit
-# once crashed ("Tracer caught signal 11") while llvmpipe's worker threads wound down.
+# draws on the calling thread (LP_NUM_THREADS=0) and keeps no shader cache (whose writer is
+# a thread of its own): LeakSanitizer's stop-the-world at exit has crashed ("Tracer caught
+# signal 11") while Mesa's threads wound down.
 function(fingergait_add_test source)
   cmake_parse_arguments(ARG "PROGRAM" "" "LIBS;LABELS;ARGS" ${ARGN})
   get_filename_component(name ${source} NAME_WE)
@@ -21,7 +22,7 @@ function(fingergait_add_test source)
     add_dependencies(${target} fingergait)
     if(FINGERGAIT_SANITIZE)
       set_tests_properties(${target} PROPERTIES ENVIRONMENT
-        "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0;LP_NUM_THREADS=0")
+        "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0;LP_NUM_THREADS=0;MESA_SHADER_CACHE_DISABLE=true")
     endif()
   endif()
 endfunction()
