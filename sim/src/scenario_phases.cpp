@@ -17,6 +17,21 @@
 namespace fingergait::sim::internal {
 namespace {
 
+// A point [x, y]; a roll's or a slide's `until` (end or event), read and written.
+Vec2 point2(const Loader& l, const Field& f) {
+  const std::array<double, 2> v = l.reals<2>(f);
+  return Vec2(v[0], v[1]);
+}
+RollPhase::Until until_of(const Loader& l, const Field& f) {
+  const std::string name = l.text(f);
+  if (name == "event") return RollPhase::Until::event;
+  if (name != "end") l.fail(f, "must be end or event, got " + shown(name));
+  return RollPhase::Until::end;
+}
+std::string until_text(RollPhase::Until until) {
+  return until == RollPhase::Until::event ? "event" : "end";
+}
+
 // ---- roll ----
 
 using RollRead = PhaseRead<RollPhase>;
@@ -26,18 +41,11 @@ constexpr std::array<FieldSpec<RollRead, RollPhase>, 6> kRollFields{{
      .read = [](const Loader& l, const Field& f, RollRead& r) { r.phase.rotation = l.degrees(f); },
      .write = [](const RollPhase& r) { return format_degrees(r.rotation); }},
     {.key = "center",
-     .read =
-         [](const Loader& l, const Field& f, RollRead& r) {
-           const std::array<double, 2> v = l.reals<2>(f);
-           r.phase.center = Vec2(v[0], v[1]);
-         },
+     .read = [](const Loader& l, const Field& f, RollRead& r) { r.phase.center = point2(l, f); },
      .write = [](const RollPhase& r) { return vec2(r.center); }},
     {.key = "translation",
-     .read =
-         [](const Loader& l, const Field& f, RollRead& r) {
-           const std::array<double, 2> v = l.reals<2>(f);
-           r.phase.translation = Vec2(v[0], v[1]);
-         },
+     .read = [](const Loader& l, const Field& f,
+                RollRead& r) { r.phase.translation = point2(l, f); },
      .write = [](const RollPhase& r) { return vec2(r.translation); }},
     {.key = "duration",
      .read = [](const Loader& l, const Field& f,
@@ -48,20 +56,8 @@ constexpr std::array<FieldSpec<RollRead, RollPhase>, 6> kRollFields{{
                 RollRead& r) { r.phase.rolling_weight = l.real(f, Sign::non_negative); },
      .write = [](const RollPhase& r) { return fmt(r.rolling_weight); }},
     {.key = "until",
-     .read =
-         [](const Loader& l, const Field& f, RollRead& r) {
-           const std::string name = l.text(f);
-           if (name == "end") {
-             r.phase.until = RollPhase::Until::end;
-           } else if (name == "event") {
-             r.phase.until = RollPhase::Until::event;
-           } else {
-             l.fail(f, "must be end or event, got " + shown(name));
-           }
-         },
-     .write = [](const RollPhase& r) -> std::string {
-       return r.until == RollPhase::Until::event ? "event" : "end";
-     }},
+     .read = [](const Loader& l, const Field& f, RollRead& r) { r.phase.until = until_of(l, f); },
+     .write = [](const RollPhase& r) { return until_text(r.until); }},
 }};
 
 constexpr MapSpec<RollRead, RollPhase> kRollMap{kRollFields};
@@ -238,38 +234,19 @@ constexpr std::array<FieldSpec<SlideRead, SlidePhase>, 11> kSlideFields{{
      .read = [](const Loader& l, const Field& f, SlideRead& r) { r.phase.rotation = l.degrees(f); },
      .write = [](const SlidePhase& p) { return format_degrees(p.rotation); }},
     {.key = "center",
-     .read =
-         [](const Loader& l, const Field& f, SlideRead& r) {
-           const std::array<double, 2> v = l.reals<2>(f);
-           r.phase.center = Vec2(v[0], v[1]);
-         },
+     .read = [](const Loader& l, const Field& f, SlideRead& r) { r.phase.center = point2(l, f); },
      .write = [](const SlidePhase& p) { return vec2(p.center); }},
     {.key = "translation",
-     .read =
-         [](const Loader& l, const Field& f, SlideRead& r) {
-           const std::array<double, 2> v = l.reals<2>(f);
-           r.phase.translation = Vec2(v[0], v[1]);
-         },
+     .read = [](const Loader& l, const Field& f,
+                SlideRead& r) { r.phase.translation = point2(l, f); },
      .write = [](const SlidePhase& p) { return vec2(p.translation); }},
     {.key = "rolling_weight",
      .read = [](const Loader& l, const Field& f,
                 SlideRead& r) { r.phase.rolling_weight = l.real(f, Sign::non_negative); },
      .write = [](const SlidePhase& p) { return fmt(p.rolling_weight); }},
     {.key = "until",
-     .read =
-         [](const Loader& l, const Field& f, SlideRead& r) {
-           const std::string name = l.text(f);
-           if (name == "end") {
-             r.phase.until = RollPhase::Until::end;
-           } else if (name == "event") {
-             r.phase.until = RollPhase::Until::event;
-           } else {
-             l.fail(f, "must be end or event, got " + shown(name));
-           }
-         },
-     .write = [](const SlidePhase& p) -> std::string {
-       return p.until == RollPhase::Until::event ? "event" : "end";
-     }},
+     .read = [](const Loader& l, const Field& f, SlideRead& r) { r.phase.until = until_of(l, f); },
+     .write = [](const SlidePhase& p) { return until_text(p.until); }},
     {.key = "max_holding_force",
      .read =
          [](const Loader& l, const Field& f, SlideRead& r) {
