@@ -14,6 +14,7 @@
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "gait.h"
+#include "support/three_fingers_on_ellipse.h"
 
 namespace fingergait {
 namespace {
@@ -90,33 +91,14 @@ void BM_PlanGait_Example(benchmark::State& state) {
 BENCHMARK(BM_PlanGait_Example)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // A slide's cost per step against a roll's, from the same state: the hand of the 120°
-// example with all three fingers on the ellipse (finger 3 near the right vertex), turning it
+// example with all three fingers on the ellipse (tests/support/three_fingers_on_ellipse.h,
+// finger 3 near the right vertex), turning it
 // by 10° in 1 s, once as a roll on all three and once with finger 3 sliding to u = 0.9 while
 // fingers 1 and 2 hold (the sliding rates, the slip integral, the holders' force-closure
 // roots and the holding-force LP at every logged row and root evaluation).
-const char* const kThreeFingers = R"(object: ellipse:4,2.5
-mu: 0.3
-hand:
-  tip_radius: 0.7
-  link_width: 0.3
-  fingers:
-    - base: [-6.5778, 2.3941, -20]
-      links: [3, 3, 1.5]
-    - base: [6.5778, -2.3941, 160]
-      links: [3, 3, 1.5]
-    - base: [3.5, 6.0622, -120]
-      links: [3, 3, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 1.710422666954443, phi3_deg: -69.980136, elbow: 1}
-    - contact: {u: 4.974188368183839, phi3_deg: 129.507002, elbow: 1}
-    - contact: {u: 1.2217304763960306}
-phases:
-  - )";
-
 void run_phase(benchmark::State& state, const std::string& phase) {
-  const sim::Scenario sc = sim::parse_scenario(std::string(kThreeFingers) + phase + "\n", "bench");
+  const sim::Scenario sc =
+      sim::parse_scenario(test_support::three_fingers_on_ellipse("  - " + phase + "\n"), "bench");
   const sim::State start = sim::initial_state(sc);
   const sim::PhaseRunner runner(sc.model);
   sim::Trajectory tr;

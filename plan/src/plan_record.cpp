@@ -16,6 +16,7 @@ std::string plan_json(const sim::Task& task, const PlanResult& r) {
   j["stages"] = st.stages;
   j["rolls"] = st.rolls;
   j["gaits"] = st.gaits;
+  j["slides"] = st.slides;
   j["min_epsilon"] = st.min_epsilon;
   j["min_clearance"] = st.min_clearance;
   j["expansions"] = st.expansions;
@@ -39,15 +40,22 @@ std::string plan_json(const sim::Task& task, const PlanResult& r) {
   return j.dump(2) + "\n";
 }
 
+std::string phase_counts(const PlanStats& st) {
+  std::string out = std::to_string(st.rolls) + " rolls, " + std::to_string(st.gaits) + " gaits";
+  if (st.slides > 0)
+    out += ", " + std::to_string(st.slides) + (st.slides == 1 ? " slide" : " slides");
+  return out;
+}
+
 std::string plan_yaml(const std::string& task_path, const sim::Task& task, const PlanResult& r) {
   char line[256];
   std::string out = r.found ? "# A plan found by `fingergait plan " + task_path + "`:\n"
                             : "# The best partial plan of `fingergait plan " + task_path +
                                   "` (no plan reached the goal):\n";
   std::snprintf(line, sizeof line,
-                "# %d stages (%d rolls, %d gaits) turn the object by %.6g° of %.6g°; smallest ε "
+                "# %d stages (%s) turn the object by %.6g° of %.6g°; smallest ε "
                 "%.4g, smallest clearance %.4g.\n",
-                r.stats.stages, r.stats.rolls, r.stats.gaits, r.stats.rotation / kDeg,
+                r.stats.stages, phase_counts(r.stats).c_str(), r.stats.rotation / kDeg,
                 task.goal.rotation / kDeg, r.stats.min_epsilon, r.stats.min_clearance);
   out += line;
   out += "# `fingergait run` replays it as it is.\n";

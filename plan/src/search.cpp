@@ -357,6 +357,7 @@ PlanStats Search::stats_of(const Node& n) const {
   st.stages = static_cast<int>(n.stages.size());
   st.rolls = n.rolls;
   st.gaits = n.gaits;
+  st.slides = n.slides;
   st.min_epsilon = std::isfinite(n.min_epsilon) ? n.min_epsilon : 0.0;
   st.min_clearance = std::isfinite(n.min_clearance) ? n.min_clearance : 0.0;
   st.rotation = n.rotation;

@@ -28,6 +28,7 @@ using sim::Contact;
 using sim::GaitPhase;
 using sim::Phase;
 using sim::RollPhase;
+using sim::SlidePhase;
 using sim::State;
 using Joints = std::array<double, 3>;
 
@@ -54,6 +55,11 @@ inline constexpr double kGaitDuration = 0.5;
 inline constexpr double kLift = 0.3;
 inline constexpr int kGaitSamples = 10;
 inline constexpr double kRollRate = 24.0 * kDeg;  // rad per second of roll duration
+// A slide (planner.allow_slide): its duration, and the step along its arc at which the
+// arc is checked to keep clear of the other contacts. Its path does not depend on the
+// duration (the rates are linear in the profile's rate), only the time it takes.
+inline constexpr double kSlideDuration = 0.5;
+inline constexpr double kSlideArcStep = 2.0 * kDeg;
 // The redundancy resolutions a roll is tried with (the roll phase's rolling_weight): least
 // joint speed, and rolling penalised more and more. How far a grasp rolls depends on it as
 // much as on the grasp: on the paper's task the initial grasp rolls 12.7° clockwise with
@@ -108,6 +114,7 @@ struct Node {
   double min_clearance = kInf;
   double rotation = 0.0;  // achieved so far (rad, signed)
   int gaits = 0;
+  int slides = 0;
   int rolls = 0;
   int root = 0;  // the initial grasp it starts from (Search::roots_)
   std::vector<std::shared_ptr<const Waypoint>> path;  // after each stage, and the start
@@ -123,10 +130,11 @@ struct Simulated {
   std::optional<sim::RunError> failure;
 };
 
-// One candidate re-grasp: the gaits, in order, and the grasp they are predicted to leave.
+// One candidate re-grasp: its phases in order, single-finger gaits and (with
+// planner.allow_slide) slides, and the grasp they are predicted to leave.
 struct Regrasp {
-  std::vector<GaitPhase> gaits;
-  std::string words;    // "place 3, move 1, park 3"
+  std::vector<Phase> moves;
+  std::string words;    // "place 3, move 1, park 3", "place 3, slide 1, park 3"
   double margin = 0.0;  // the least ε of the grasps that hold alone while a finger moves
   double score = 0.0;   // the look-ahead's reach (rad)
   double weight = 0.0;  // the rolling_weight of the roll after it
@@ -291,11 +299,18 @@ class Search {
   // approach, the tip clear of the other touching contacts.
   std::vector<double> contact_candidates(const State& s, int f) const;
   GaitPhase gait_to(int finger, std::optional<double> u) const;
+  // The slide of finger f to u, the object held still (the shorter way around).
+  SlidePhase slide_to(int finger, double u) const;
+  // Whether finger f's contact can slide from u0 to u the shorter way without its tip
+  // coming within reach of another contact of `u` (checked every kSlideArcStep of the arc).
+  bool slide_clear(const std::vector<std::optional<double>>& u, int f, double u0, double u1) const;
   // The re-grasps of node n (planner.h, step 2): sequences of up to kMaxGaits single-finger
   // gaits — put a free finger down at u, move a touching finger to u, park a touching
   // finger — each lift leaving a force-closure grasp with ε ≥ target, and the grasp at the
   // end force-closure with ε ≥ target; no finger moved twice, except a helper put down and
-  // parked again. Built level by level, keeping
+  // parked again. With planner.allow_slide a touching finger may also slide to u along
+  // the curve where it would move (the same holders, so the same margin; offered first,
+  // so that a slide wins a tie with the gait it replaces). Built level by level, keeping
   // the kKeptPerLevel best by margin at each level; ranked by margin, best first.
   std::vector<Regrasp> regrasps(const Node& n) const;
   // Expands n: its re-grasps (at the root also the roll straight away), ranked by the
@@ -323,7 +338,7 @@ class Search {
   // the period's phases up to the rest of the goal, the roll that passes it cut there
   // (until: end; a roll's path does not depend on how far it goes).
   Node repeat(const Node& n, const Waypoint& back) const;
-  // Counts stage st's rolls and gaits into n.
+  // Counts the rolls, gaits and slides of stage st (n's phases first … last) into n.
   static void count(Node& n, const StageRecord& st);
   // Appends to `to` the phases of n from the waypoint `back` on as they run with the object
   // turned by `by` (a multiple of the period): the same phases, the gaits' contacts moved

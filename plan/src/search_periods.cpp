@@ -40,7 +40,7 @@ Node Search::repeat(const Node& n, const Waypoint& back) const {
   whole.phases.resize(back.phases);
   whole.stages.resize(back.stages);
   whole.rotation = back.rotation;
-  whole.gaits = whole.rolls = 0;
+  whole.gaits = whole.slides = whole.rolls = 0;
   for (const StageRecord& st : whole.stages) count(whole, st);
   const double left = task_.goal.rotation - back.rotation;
   const int periods =
@@ -52,10 +52,12 @@ Node Search::repeat(const Node& n, const Waypoint& back) const {
 }
 
 void Search::count(Node& n, const StageRecord& st) {
-  if (st.kind == "roll")
-    ++n.rolls;
-  else
-    n.gaits += st.last_phase - st.first_phase + 1;
+  for (int k = st.first_phase; k <= st.last_phase; ++k) {
+    const Phase& ph = n.phases[static_cast<std::size_t>(k)];
+    ++(std::holds_alternative<RollPhase>(ph)   ? n.rolls
+       : std::holds_alternative<GaitPhase>(ph) ? n.gaits
+                                               : n.slides);
+  }
 }
 
 void Search::append_turned(Node& to, const Node& n, const Waypoint& back, double by,
@@ -69,6 +71,7 @@ void Search::append_turned(Node& to, const Node& n, const Waypoint& back, double
       Phase phase = n.phases[static_cast<std::size_t>(ph)];
       if (auto* g = std::get_if<GaitPhase>(&phase); g && g->target.u)
         g->target.u = wrap_parameter(*g->target.u + by);
+      if (auto* sl = std::get_if<SlidePhase>(&phase)) sl->u = wrap_parameter(sl->u + by);
       if (auto* r = std::get_if<RollPhase>(&phase);
           r && std::isfinite(upto) && std::abs(turned + st.rotation) >= std::abs(upto)) {
         // The roll that passes the rest of the goal, cut there.

@@ -109,6 +109,32 @@ GaitPhase Search::gait_to(int finger, std::optional<double> u) const {
   return g;
 }
 
+SlidePhase Search::slide_to(int finger, double u) const {
+  SlidePhase sl;
+  sl.finger = finger;
+  sl.u = u;
+  sl.duration = kSlideDuration;
+  sl.mu_kinetic = model_.mu;
+  return sl;
+}
+
+bool Search::slide_clear(const std::vector<std::optional<double>>& u, int f, double u0,
+                         double u1) const {
+  const double d = std::remainder(u1 - u0, kTwoPi);
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(d) / kSlideArcStep)));
+  const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
+  for (int k = 0; k <= steps; ++k) {
+    const Vec2 p = model_.curve->point(u0 + d * k / steps);
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      if (static_cast<int>(i) == f || !u[i]) continue;
+      if ((p - model_.curve->point(*u[i])).norm() <
+          r + model_.fingers[i].tip_radius + model_.clearance_threshold)
+        return false;
+    }
+  }
+  return true;
+}
+
 std::vector<Regrasp> Search::regrasps(const Node& n) const {
   const State& s = n.state;
   const std::size_t nf = s.contacts.size();
@@ -117,7 +143,8 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
   // A grasp under construction: each finger's contact (nullopt: in the air).
   struct Partial {
     std::vector<std::optional<double>> u;
-    std::vector<GaitPhase> gaits;
+    std::vector<Phase> moves;
+    int last = -1;  // the finger of the last move
     std::string words;
     std::vector<bool> moved;
     std::vector<bool> helper;  // put down in this re-grasp from the air
@@ -156,26 +183,31 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
         const bool helper = p.moved[fi] && p.helper[fi];
         if (p.moved[fi] && !helper) continue;
         // Parking a helper straight after putting it down would undo it.
-        if (helper && p.gaits.back().finger == static_cast<int>(fi)) continue;
+        if (helper && p.last == static_cast<int>(fi)) continue;
         const int f = static_cast<int>(fi);
         const bool down = p.u[fi].has_value();
         // Lifting f leaves the others to hold alone.
         const double hold = down ? eps(p.u, f) : kInf;
         if (down && (hold < target_ || hold <= 0.0)) continue;
-        const auto extend = [&](std::optional<double> to, const std::string& word) {
+        const auto extend = [&](std::optional<double> to, const std::string& word, Phase move) {
           Partial q = p;
           q.u[fi] = to;
           q.helper[fi] = !down && to.has_value() && !p.moved[fi];
           q.moved[fi] = true;
-          q.gaits.push_back(gait_to(f, to));
+          q.moves.push_back(std::move(move));
+          q.last = f;
           q.words += (q.words.empty() ? "" : ", ") + word + " " + std::to_string(f + 1);
           q.margin = std::min(p.margin, hold);
           next.push_back(std::move(q));
         };
-        if (down) extend(std::nullopt, "park");
+        if (down) extend(std::nullopt, "park", gait_to(f, std::nullopt));
         if (helper) continue;
-        for (const double u : cand[fi])
-          if (apart(p.u, f, u)) extend(u, down ? "move" : "place");
+        for (const double u : cand[fi]) {
+          if (!apart(p.u, f, u)) continue;
+          if (down && task_.planner.allow_slide && slide_clear(p.u, f, *p.u[fi], u))
+            extend(u, "slide", slide_to(f, u));
+          extend(u, down ? "move" : "place", gait_to(f, u));
+        }
       }
     }
     // The complete ones: force-closure at the end with ε ≥ target.
@@ -183,7 +215,7 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
       const double end = eps(q.u, -1);
       if (end < target_ || end <= 0.0) continue;
       Regrasp r;
-      r.gaits = q.gaits;
+      r.moves = q.moves;
       r.words = q.words;
       r.margin = std::min(q.margin, end);
       out.push_back(std::move(r));
@@ -223,9 +255,9 @@ void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, 
     if (++per_kind[r.words] > 2) continue;
     Entry e;
     e.kind = Entry::Kind::regrasp;
-    e.f = static_cast<double>(n->stages.size()) + (r.gaits.empty() ? 1.0 : 2.0) +
+    e.f = static_cast<double>(n->stages.size()) + (r.moves.empty() ? 1.0 : 2.0) +
           stages_left(std::abs(remaining) - r.score);
-    e.margin = r.gaits.empty() ? n->min_epsilon : std::min(n->min_epsilon, r.margin);
+    e.margin = r.moves.empty() ? n->min_epsilon : std::min(n->min_epsilon, r.margin);
     e.node = n;
     e.regrasp = std::move(r);
     push(std::move(e));
@@ -234,30 +266,38 @@ void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, 
 }
 
 std::optional<Node> Search::regrasp(const Node& n, const Regrasp& r, std::string& blocked) {
-  if (r.gaits.empty()) return n;
+  if (r.moves.empty()) return n;
   const int index = static_cast<int>(n.phases.size());
-  std::vector<Phase> gaits(r.gaits.begin(), r.gaits.end());
-  Simulated g = simulate(n.state, gaits, index);
+  Simulated g = simulate(n.state, r.moves, index);
   if (g.failure) {
     blocked = std::string(g.failure->what());
     return std::nullopt;
   }
+  // A slide must reach its end, and its rows must be usable as a roll's: the holders
+  // force-closure with ε ≥ target, no elbow near straight.
+  for (const sim::PhaseRecord& ph : g.trajectory.phases)
+    if (ph.kind == sim::PhaseKind::slide && ph.stopped_by != "end") {
+      blocked = "slide of finger " + std::to_string(ph.finger + 1) + " stopped by " + ph.stopped_by;
+      return std::nullopt;
+    }
+  for (const sim::TrajectoryRow& row : g.trajectory.rows)
+    if (row.kind == sim::PhaseKind::slide && !usable(row)) return std::nullopt;
   Node c = n;
   const auto [eps, clear] = margins(g.trajectory);
   if (eps < target_) return std::nullopt;
-  c.phases.insert(c.phases.end(), gaits.begin(), gaits.end());
+  c.phases.insert(c.phases.end(), r.moves.begin(), r.moves.end());
   c.state = g.state;
   c.min_epsilon = std::min(c.min_epsilon, eps);
   c.min_clearance = std::min(c.min_clearance, clear);
-  c.gaits += static_cast<int>(gaits.size());
   StageRecord stage;
   stage.kind = "regrasp";
   stage.first_phase = index;
-  stage.last_phase = index + static_cast<int>(gaits.size()) - 1;
+  stage.last_phase = index + static_cast<int>(r.moves.size()) - 1;
   stage.ended_by = r.words;
   stage.modes = modes_of(model_, g.state);
   stage.min_epsilon = eps;
   stage.min_clearance = clear;
+  count(c, stage);
   c.stages.push_back(stage);
   mark(c);
   return c;

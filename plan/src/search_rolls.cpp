@@ -135,7 +135,16 @@ const Search::FingerRoll& Search::roll_placed(const State& s, int f, double u, d
 double Search::look_ahead(const State& s, Regrasp& r, double remaining) {
   std::vector<const FingerRoll*> rolls(s.contacts.size(), nullptr);
   std::vector<bool> down = sim::touching_mask(s);
-  for (GaitPhase& g : r.gaits) {
+  for (Phase& move : r.moves) {
+    if (auto* sl = std::get_if<SlidePhase>(&move)) {
+      // The posture a slide leaves is the slide's own; the best one at its end stands in
+      // for it (the roll after it is simulated from where the slide really ends).
+      const FingerRoll& fr = roll_placed(s, sl->finger, sl->u, remaining, r.weight);
+      if (!fr.placement) return 0.0;
+      rolls[static_cast<std::size_t>(sl->finger)] = &fr;
+      continue;
+    }
+    GaitPhase& g = std::get<GaitPhase>(move);
     const auto fi = static_cast<std::size_t>(g.finger);
     if (!g.target.u) {
       down[fi] = false;

@@ -56,6 +56,12 @@ double ContactPath::udot(double t) const {
   return (u1 - u0) * ds / duration;
 }
 
+double slide_end(double u0, double u) {
+  const double d = u - u0;
+  if (std::abs(d) <= kPi) return u;
+  return u - kTwoPi * std::round(d / kTwoPi);
+}
+
 namespace {
 
 // The contact's geometry in W and the finger's Jacobian, shared by rolls and slides:

@@ -340,7 +340,7 @@ constexpr std::array<FieldSpec<Goal>, 3> kGoalFields{{
 
 constexpr MapSpec<Goal> kGoalMap{kGoalFields};
 
-constexpr std::array<FieldSpec<PlannerSettings>, 4> kPlannerFields{{
+constexpr std::array<FieldSpec<PlannerSettings>, 5> kPlannerFields{{
     {.key = "max_stages",
      .read = [](const Loader& l, const Field& f,
                 PlannerSettings& p) { p.max_stages = static_cast<int>(l.integer(f, 1, 1000)); }},
@@ -355,6 +355,9 @@ constexpr std::array<FieldSpec<PlannerSettings>, 4> kPlannerFields{{
     {.key = "budget",
      .read = [](const Loader& l, const Field& f,
                 PlannerSettings& p) { p.budget = static_cast<long>(l.integer(f, 1, kMaxSteps)); }},
+    {.key = "allow_slide",
+     .read = [](const Loader& l, const Field& f,
+                PlannerSettings& p) { p.allow_slide = l.boolean(f); }},
 }};
 
 constexpr MapSpec<PlannerSettings> kPlannerMap{kPlannerFields};

@@ -129,7 +129,8 @@ class Runner {
                               roll.rotation, roll.center, roll.translation};
     if (slide) {
       const double u0 = state_.contacts[static_cast<std::size_t>(slide->finger)].u;
-      slider_ = internal::Slide{&model_, slide, ContactPath{u0, slide->u, t0, slide->duration},
+      slider_ = internal::Slide{&model_, slide,
+                                ContactPath{u0, slide_end(u0, slide->u), t0, slide->duration},
                                 &motion, 0.0};
     }
     const std::vector<Contact> at_start = state_.contacts;

@@ -42,9 +42,17 @@ void expect_sound(const sim::Task& task, const PlanResult& r) {
   const sim::Model& m = task.scenario.model;
   double min_eps = 1e300, max_residual = 0.0;
   for (const sim::TrajectoryRow& row : run.trajectory.rows) {
+    // In a slide row the holders, without the slider, must hold; their holding force is finite.
+    const int slider = row.kind == sim::PhaseKind::slide
+                           ? run.trajectory.phases[static_cast<std::size_t>(row.phase)].finger
+                           : -1;
+    if (slider >= 0) {
+      ASSERT_TRUE(row.holding_force) << "t = " << row.t;
+      ASSERT_TRUE(std::isfinite(*row.holding_force)) << "t = " << row.t;
+    }
     std::vector<double> u;
-    for (const sim::Contact& c : row.contacts)
-      if (c.touching) u.push_back(c.u);
+    for (std::size_t i = 0; i < row.contacts.size(); ++i)
+      if (row.contacts[i].touching && static_cast<int>(i) != slider) u.push_back(row.contacts[i].u);
     ASSERT_GE(u.size(), 2u) << "t = " << row.t;
     const std::vector<Wrench> w = grasp_map(*m.curve, u, m.mu);
     ASSERT_TRUE(test_support::lp_force_closure(w)) << "t = " << row.t;
@@ -100,6 +108,31 @@ TEST(Planner, ThePapersTaskClockwise) {
   for (const sim::Phase& p : r.scenario.phases)
     if (const auto* roll = std::get_if<sim::RollPhase>(&p)) weighted |= roll->rolling_weight > 0;
   EXPECT_TRUE(weighted);
+  EXPECT_EQ(r.stats.slides, 0);  // not allowed by default
+}
+
+// The same task with planner.allow_slide: a finger that the plan without slides lifts and
+// moves slides instead, along the ellipse, the other fingers holding; the slide rows keep the
+// holders force-closure by the LP (expect_sound) with a finite holding force.
+TEST(Planner, SlidesWhereAGaitWouldMoveAFinger) {
+  sim::Task task = with_goal(sim::load_task(task_file("ellipse_rotate_120.yaml")), -120);
+  task.planner.allow_slide = true;
+  const PlanResult r = plan(task);
+  expect_sound(task, r);
+  EXPECT_LE(r.stats.stages, 9);
+  EXPECT_GE(r.stats.min_epsilon, 2 * 0.0155);
+  int slides = 0, gaits = 0;
+  for (const sim::Phase& p : r.scenario.phases) {
+    slides += std::holds_alternative<sim::SlidePhase>(p);
+    gaits += std::holds_alternative<sim::GaitPhase>(p);
+  }
+  EXPECT_GE(slides, 1);
+  EXPECT_EQ(r.stats.slides, slides);
+  EXPECT_EQ(r.stats.gaits, gaits);
+  bool said = false;
+  for (const StageRecord& st : r.stats.stage_records)
+    said |= st.ended_by.find("slide ") != std::string::npos;
+  EXPECT_TRUE(said);
 }
 
 // The paper's task both ways with the initial grasp left to the planner.

@@ -78,25 +78,8 @@ def assert_slip_columns(run, header, rows):
     assert list(run.kind) == [r[col["kind"]] for r in rows]
 
 
-SLIDE = """object: ellipse:4,2.5
-mu: 0.3
-hand:
-  tip_radius: 0.7
-  link_width: 0.3
-  fingers:
-    - base: [-6.5778, 2.3941, -20]
-      links: [3, 3, 1.5]
-    - base: [6.5778, -2.3941, 160]
-      links: [3, 3, 1.5]
-    - base: [3.5, 6.0622, -120]
-      links: [3, 3, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 1.710422666954443, phi3_deg: -69.980136, elbow: 1}
-    - contact: {u: 4.974188368183839, phi3_deg: 129.507002, elbow: 1}
-    - contact: {u: 1.2217304763960306}
-phases:
+# The hand of the 120° example with all three fingers on the ellipse (tests/support).
+SLIDE = (SOURCE_DIR / "tests/support/three_fingers_on_ellipse.yaml").read_text() + """phases:
   - slide: {finger: 3, u: 0.9, duration: 1.0, normal_force: 1.5}
   - roll: {rotation_deg: 5}
 """

@@ -282,6 +282,18 @@ void slide_without_turning(const Curve& curve, const FingerModel& f, double u0, 
 
 // Around a circle of radius R (κ_o = 1/R): ds_o/dt = −κ_f v_t / (κ_f + κ_o), i.e. the tip
 // slips by −(R + r) Δu, its centre's path, and its contact runs around it by r Δu.
+TEST(ContactPath, SlideEndIsTheNearerTurnOfTheTarget) {
+  EXPECT_EQ(slide_end(1.0, 2.0), 2.0);  // within π: the target itself, bit for bit
+  EXPECT_EQ(slide_end(2.0, 2.0 - kPi), 2.0 - kPi);
+  EXPECT_NEAR(slide_end(0.1, 6.2), 6.2 - 2.0 * kPi, 1e-15);
+  EXPECT_NEAR(slide_end(6.0, 0.2), 0.2 + 2.0 * kPi, 1e-15);
+  EXPECT_NEAR(slide_end(-1.0, 5.0), 5.0 - 2.0 * kPi, 1e-15);
+  EXPECT_NEAR(slide_end(7.0, -5.0), -5.0 + 4.0 * kPi, 1e-15);
+  for (const double u0 : {-7.0, -1.0, 0.0, 3.0, 9.0})
+    for (const double u : {-6.0, -2.0, 0.5, 4.0, 6.2})
+      EXPECT_LE(std::abs(slide_end(u0, u) - u0), kPi + 1e-12) << u0 << " " << u;
+}
+
 TEST(SlidingRates, TipSlidingAroundACircleWithoutTurning) {
   const auto circle = make_circle(2.0);
   FingerModel f;

@@ -7,35 +7,26 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/sim/scenario.h"
+#include "support/three_fingers_on_ellipse.h"
 
 namespace fingergait::sim {
 namespace {
 
-// Three fingers in contact on the ellipse, the third slides; line 20 is the slide.
-const char* const kSlide = R"(object: ellipse:4,2.5
-mu: 0.3
-hand:
-  tip_radius: 0.7
-  link_width: 0.3
-  fingers:
-    - base: [-6.5778, 2.3941, -20]
-      links: [3, 3, 1.5]
-    - base: [6.5778, -2.3941, 160]
-      links: [3, 3, 1.5]
-    - base: [3.5, 6.0622, -120]
-      links: [3, 3, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 1.710422666954443, phi3_deg: -69.980136, elbow: 1}
-    - contact: {u: 4.974188368183839, phi3_deg: 129.507002, elbow: 1}
-    - contact: {u: 1.2217304763960306}
-phases:
-  - slide: {finger: 3, u: 0.9}
-)";
+// Three fingers in contact on the ellipse, the third slides (tests/support).
+const std::string& slide_text() {
+  static const std::string text =
+      test_support::three_fingers_on_ellipse("  - slide: {finger: 3, u: 0.9}\n");
+  return text;
+}
+
+// "s.yaml line L: " for the line of phase entry k.
+std::string at(int k) {
+  return "s.yaml line " + std::to_string(test_support::three_fingers_on_ellipse_phase_line() + k) +
+         ": ";
+}
 
 std::string with_slide(const std::string& slide) {
-  std::string text = kSlide;
+  std::string text = slide_text();
   const std::string from = "{finger: 3, u: 0.9}";
   text.replace(text.find(from), from.size(), slide);
   return text;
@@ -51,7 +42,7 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(ScenarioSlide, FieldsAndDefaults) {
-  const Scenario d = parse_scenario(kSlide, "s.yaml");
+  const Scenario d = parse_scenario(slide_text(), "s.yaml");
   const SlidePhase& a = std::get<SlidePhase>(d.phases.at(0));
   EXPECT_EQ(a.finger, 2);
   EXPECT_EQ(a.u, 0.9);
@@ -114,35 +105,35 @@ TEST(ScenarioSlide, BadSlidesAreRefusedNamingTheField) {
     std::string message;
   };
   const Case cases[] = {
-      {"{u: 0.9}", "s.yaml line 20: phases[0].slide.finger: missing (required)"},
-      {"{finger: 3}", "s.yaml line 20: phases[0].slide.u: missing (required)"},
-      {"{finger: 4, u: 0.9}", "s.yaml line 20: phases[0].slide.finger: must be from 1 to 3, got 4"},
-      {"{finger: 0, u: 0.9}", "s.yaml line 20: phases[0].slide.finger: must be from 1 to 3, got 0"},
+      {"{u: 0.9}", at(0) + "phases[0].slide.finger: missing (required)"},
+      {"{finger: 3}", at(0) + "phases[0].slide.u: missing (required)"},
+      {"{finger: 4, u: 0.9}", at(0) + "phases[0].slide.finger: must be from 1 to 3, got 4"},
+      {"{finger: 0, u: 0.9}", at(0) + "phases[0].slide.finger: must be from 1 to 3, got 0"},
       {"{finger: 3, u: 90}",
-       "s.yaml line 20: phases[0].slide.u: must be within [-2π, 2π]: u is in radians (the object "
-       "parameter), got 90"},
-      {"{finger: 3, u: 0.9, duration: 0}",
-       "s.yaml line 20: phases[0].slide.duration: must be > 0, got 0"},
+       at(0) + "phases[0].slide.u: must be within [-2π, 2π]: u is in radians (the object "
+               "parameter), got 90"},
+      {"{finger: 3, u: 0.9, duration: 0}", at(0) + "phases[0].slide.duration: must be > 0, got 0"},
       {"{finger: 3, u: 0.9, normal_force: -1}",
-       "s.yaml line 20: phases[0].slide.normal_force: must be ≥ 0, got -1"},
+       at(0) + "phases[0].slide.normal_force: must be ≥ 0, got -1"},
       {"{finger: 3, u: 0.9, mu_kinetic: -0.1}",
-       "s.yaml line 20: phases[0].slide.mu_kinetic: must be ≥ 0, got -0.1"},
+       at(0) + "phases[0].slide.mu_kinetic: must be ≥ 0, got -0.1"},
       {"{finger: 3, u: 0.9, mu_kinetic: 25}",
-       "s.yaml line 20: phases[0].slide.mu_kinetic: above 10 is not a friction coefficient (a "
-       "percent? write 0.3 for 30 %), got 25"},
+       at(0) + "phases[0].slide.mu_kinetic: above 10 is not a friction coefficient (a "
+               "percent? write 0.3 for 30 %), got 25"},
       {"{finger: 3, u: 0.9, max_holding_force: 0}",
-       "s.yaml line 20: phases[0].slide.max_holding_force: must be > 0, got 0"},
+       at(0) + "phases[0].slide.max_holding_force: must be > 0, got 0"},
       {"{finger: 3, u: 0.9, until: later}",
-       "s.yaml line 20: phases[0].slide.until: must be end or event, got 'later'"},
+       at(0) + "phases[0].slide.until: must be end or event, got 'later'"},
       {"{finger: 3, u: 0.9, rolling_weight: -1}",
-       "s.yaml line 20: phases[0].slide.rolling_weight: must be ≥ 0, got -1"},
+       at(0) + "phases[0].slide.rolling_weight: must be ≥ 0, got -1"},
       {"{finger: 3, u: 0.9, speed: 2}",
-       "s.yaml line 20: phases[0].slide.speed: unknown key (expected one of: finger, u, duration, "
-       "normal_force, mu_kinetic, rotation_deg, center, translation, rolling_weight, until, "
-       "max_holding_force)"},
+       at(0) +
+           "phases[0].slide.speed: unknown key (expected one of: finger, u, duration, "
+           "normal_force, mu_kinetic, rotation_deg, center, translation, rolling_weight, until, "
+           "max_holding_force)"},
       {"{finger: 3, u: 4.0}",
-       "s.yaml line 20: phases[0].slide.u: finger 3 cannot reach the contact at u = 4 where the "
-       "slide ends (inverse kinematics has no solution)"},
+       at(0) + "phases[0].slide.u: finger 3 cannot reach the contact at u = 4 where the "
+               "slide ends (inverse kinematics has no solution)"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.slide);
@@ -152,23 +143,24 @@ TEST(ScenarioSlide, BadSlidesAreRefusedNamingTheField) {
 
 TEST(ScenarioSlide, SliderAndHoldersMustTouch) {
   // Finger 3 off the object: it cannot slide.
-  std::string off = kSlide;
+  std::string off = slide_text();
   off.replace(off.find("    - contact: {u: 1.2217304763960306}"),
               std::string("    - contact: {u: 1.2217304763960306}").size(),
               "    - joints_deg: [-60, 130, 80]");
-  EXPECT_EQ(error_of(off),
-            "s.yaml line 20: phases[0].slide.finger: finger 3 is not in contact where the slide "
-            "starts");
+  EXPECT_EQ(error_of(off), at(0) +
+                               "phases[0].slide.finger: finger 3 is not in contact where the slide "
+                               "starts");
   // Finger 2 lifted and parked first: one holder is left.
-  std::string one = kSlide;
+  std::string one = slide_text();
   one.replace(one.find("  - slide:"), 0,
               "  - gait: {finger: 2, u: null, joints_deg: [30, 120, 100]}\n");
   EXPECT_EQ(error_of(one),
-            "s.yaml line 21: phases[1].slide.finger: needs at least two other fingers in contact "
-            "to hold the object while finger 3 slides, has 1");
+            at(1) +
+                "phases[1].slide.finger: needs at least two other fingers in contact "
+                "to hold the object while finger 3 slides, has 1");
   // A slide and a roll in one entry.
   EXPECT_EQ(error_of(with_slide("{finger: 3, u: 0.9}\n    roll: {}")),
-            "s.yaml line 20: phases[0]: has both roll and slide; give one per phase entry");
+            at(0) + "phases[0]: has both roll and slide; give one per phase entry");
 }
 
 }  // namespace

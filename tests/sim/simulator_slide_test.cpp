@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -17,39 +18,20 @@
 #include "fingergait/sim/simulator.h"
 #include "fingergait/sim/trajectory.h"
 #include "support/lp_force_closure.h"
+#include "support/three_fingers_on_ellipse.h"
 
 namespace fingergait::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// The hand of scenarios/ellipse_rotate_120.yaml with finger 3 also in contact, on the top
-// side near the right vertex; it slides towards the vertex, fingers 1 and 2 hold.
+// Three fingers on the ellipse (tests/support): finger 3 slides towards the right vertex,
+// fingers 1 and 2 hold.
 std::string slide_scenario(const std::string& slide) {
-  return R"(object: ellipse:4,2.5
-mu: 0.3
-hand:
-  tip_radius: 0.7
-  link_width: 0.3
-  fingers:
-    - base: [-6.5778, 2.3941, -20]
-      links: [3, 3, 1.5]
-    - base: [6.5778, -2.3941, 160]
-      links: [3, 3, 1.5]
-    - base: [3.5, 6.0622, -120]
-      links: [3, 3, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 1.710422666954443, phi3_deg: -69.980136, elbow: 1}
-    - contact: {u: 4.974188368183839, phi3_deg: 129.507002, elbow: 1}
-    - contact: {u: 1.2217304763960306}
-phases:
-  - slide: )" +
-         slide + "\n";
+  return test_support::three_fingers_on_ellipse("  - slide: " + slide + "\n");
 }
 
-constexpr double kU0 = 1.2217304763960306;
+constexpr double kU0 = test_support::kThreeFingersU3;
 
 // The quintic profile, written out again: s(τ) = 10τ³ − 15τ⁴ + 6τ⁵.
 double quintic(double tau) { return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau); }
@@ -251,6 +233,22 @@ TEST(SimulatorSlide, SlideThatCannotStartFails) {
     EXPECT_EQ(failure->kind(), FailureKind::unreachable);
     EXPECT_NE(std::string(failure->what()).find("finger 3 cannot slide"), std::string::npos)
         << failure->what();
+  }
+}
+
+// u and u − 2π name the same point: the slide goes the shorter way to it either way, along
+// the same quintic path.
+TEST(SimulatorSlide, SlideGoesTheShorterWayAround) {
+  char around[32];
+  std::snprintf(around, sizeof around, "%.17g", 0.9 - 2.0 * kPi);
+  for (const std::string& u : {std::string("0.9"), std::string(around)}) {
+    const RunResult r = run_scenario(
+        parse_scenario(slide_scenario("{finger: 3, u: " + u + ", duration: 1.0}"), "s.yaml"));
+    ASSERT_FALSE(r.failure) << r.failure->what();
+    for (const TrajectoryRow& row : r.trajectory.rows)
+      ASSERT_NEAR(row.contacts[2].u, kU0 + (0.9 - kU0) * quintic(row.t), 1e-8)
+          << "u: " << u << ", t = " << row.t;
+    EXPECT_NEAR(r.final_state.contacts[2].u, 0.9, 1e-9) << "u: " << u;
   }
 }
 

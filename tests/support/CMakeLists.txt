@@ -22,8 +22,9 @@ target_include_directories(fingergait_test_process PUBLIC ${PROJECT_SOURCE_DIR}/
 target_link_libraries(fingergait_test_process PUBLIC GTest::gtest)
 fingergait_target_defaults(fingergait_test_process)
 
-# The 120° example run once per process (tests/render/frames_test, bench/frames_bench).
-add_library(fingergait_test_example STATIC example_run.cpp)
+# The 120° example run once per process (tests/render/frames_test, bench/frames_bench), and
+# its hand with all three fingers on the ellipse (the slide tests and benchmark).
+add_library(fingergait_test_example STATIC example_run.cpp three_fingers_on_ellipse.cpp)
 target_include_directories(fingergait_test_example PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fingergait_test_example PUBLIC fingergait::sim)
 fingergait_test_data(fingergait_test_example)

@@ -10,6 +10,10 @@
 
 namespace fingergait::plan {
 
+// "3 rolls, 4 gaits", with ", 1 slide" / ", 2 slides" when the plan slides: how plan.yaml's
+// header and `fingergait plan`'s report count a plan's phases.
+std::string phase_counts(const PlanStats& stats);
+
 // plan.yaml's text (partial.yaml's when !result.found): three comment lines naming
 // `task_path` and the plan's stages, rotation, ε and clearance, then
 // scenario_to_yaml(result.scenario). `fingergait run` replays it as it is.
@@ -17,7 +21,7 @@ std::string plan_yaml(const std::string& task_path, const sim::Task& task,
                       const PlanResult& result);
 
 // plan.json's text (two-space indents, a final newline): found, goal_rotation, rotation,
-// stages, rolls, gaits, min_epsilon, min_clearance, expansions, simulated_rows,
+// stages, rolls, gaits, slides, min_epsilon, min_clearance, expansions, simulated_rows,
 // look_ahead_steps, wall_s, blocked_by (null when found) and stage_records [{kind, phases
 // [first, last], ended_by, modes, rotation (rolls), min_epsilon, min_clearance}].
 std::string plan_json(const sim::Task& task, const PlanResult& result);

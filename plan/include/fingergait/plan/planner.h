@@ -73,6 +73,16 @@
 // for as many simulated rows again, for a plan of fewer stages. The margins reported are
 // the replay's.
 //
+// Slides (planner.allow_slide: true; section 7.4). Where a re-grasp would move a touching
+// finger f to u (lift it, carry it, put it down), f may instead slide to u along the curve
+// the shorter way (sim/scenario.h: SlidePhase, the object held still): the same fingers
+// hold meanwhile, so the move and the slide have the same margin, and the slide is offered
+// first (it wins a tie). A slide is offered only where its arc keeps f's tip clear of the
+// other contacts (checked every 2°); it is estimated by the same look-ahead (the best
+// posture at u standing in for the one the slide leaves), simulated by the slide phase,
+// and kept only when it reaches u with every row usable as a roll's (the holders
+// force-closure with ε ≥ target, every elbow bent). Its words are "slide f".
+//
 // A goal translation goes along with the rotation: every roll moves the object by its
 // rotation times goal.translation / goal.rotation (a roll's rotation and translation follow
 // one profile, so a roll stopped at an event has done the same fraction of both), and the
@@ -101,7 +111,8 @@ struct StageRecord {
   int first_phase = 0;  // the phases of the plan it spans
   int last_phase = 0;
   std::string ended_by;      // a roll's stopped_by ("end", "fc_lost", "clearance: …", …);
-                             // a re-grasp's gaits, "place 3, move 1, park 3"
+                             // a re-grasp's gaits and slides, "place 3, move 1, park 3",
+                             // "place 3, slide 1, park 3"
   std::string modes;         // the FC modes of the grasp it ends in, "12 23"
   double rotation = 0.0;     // rad, a roll's achieved rotation
   double min_epsilon = 0.0;  // over the stage's rows
@@ -112,6 +123,7 @@ struct PlanStats {
   int stages = 0;
   int rolls = 0;
   int gaits = 0;
+  int slides = 0;            // planner.allow_slide
   double min_epsilon = 0.0;  // over every row of the plan
   double min_clearance = 0.0;
   double rotation = 0.0;      // reached (rad)

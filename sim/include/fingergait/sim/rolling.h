@@ -43,6 +43,11 @@ struct ContactPath {
   double udot(double t) const;
 };
 
+// Where a slide from u_0 to the point u of the curve ends on its path: u itself when
+// |u − u_0| ≤ π, else u − 2πk, the k that brings it within π of u_0 (u and u ± 2π are the
+// same point, and a slide goes the shorter way around).
+double slide_end(double u0, double u);
+
 // One circular fingertip rolling without slipping on the object.
 //
 // The contact is at p_O(u); the tip centre must stay on the offset curve

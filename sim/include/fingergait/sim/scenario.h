@@ -186,11 +186,11 @@ struct GaitPhase {
 
 // One finger slides on the object (section 7.4) while the other touching fingers, the
 // holders, roll on it without slipping as in a roll and keep it in force closure. The
-// slider's contact moves along the object from its u where the phase starts to `u` with
-// the quintic profile over `duration`; the object follows rotation, center and
-// translation as in a roll (held still by default). The slider's free rate is its tip's
-// rotation relative to the object, chosen to minimise |q̇|² + rolling_weight (r ω_rel)²
-// (rolling.h: sliding_rates). It pushes with `normal_force` and kinetic friction on the
+// slider's contact moves along the object from its u where the phase starts to `u`, the
+// shorter way around (rolling.h: slide_end), with the quintic profile over `duration`; the object
+// follows rotation, center and translation as in a roll (held still by default). The slider's free
+// rate is its tip's rotation relative to the object, chosen to minimise |q̇|² + rolling_weight (r
+// ω_rel)² (rolling.h: sliding_rates). It pushes with `normal_force` and kinetic friction on the
 // cone edge opposite its slip, f = f_n (n − sign(v_t) μ_k t) (core/holding_force.h:
 // sliding_wrench), and at every step the least total normal force with which the holders
 // balance that wrench (holding_force) is logged. What ends it, as a roll's `until`: the
@@ -238,6 +238,8 @@ struct Scenario {
 //     min_epsilon: 0                 # ≥ 0: a floor on ε at every instant
 //     seed: 1                        # 0 … 4294967295
 //     budget: 200000                 # 1 … 1e9 simulated rows (CVODE steps and gait samples)
+//     allow_slide: false             # true: a touching finger may also be relocated by a
+//                                    # slide (section 7.4) where a gait would lift it
 //
 // Validated like a scenario, with the same one-line errors.
 struct Goal {
@@ -250,6 +252,7 @@ struct PlannerSettings {
   double min_epsilon = 0.0;
   std::uint32_t seed = 1;
   long budget = 200000;
+  bool allow_slide = false;
 };
 struct Task {
   Scenario scenario;           // phases empty; initial empty when not given

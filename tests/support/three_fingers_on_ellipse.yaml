@@ -1,0 +1,22 @@
+object: ellipse:4,2.5
+mu: 0.3
+hand:
+  tip_radius: 0.7
+  link_width: 0.3
+  fingers:
+    - base: [-6.5778, 2.3941, -20]
+      links: [3, 3, 1.5]
+    - base: [6.5778, -2.3941, 160]
+      links: [3, 3, 1.5]
+    - base: [3.5, 6.0622, -120]
+      links: [3, 3, 1.5]
+initial:
+  pose: [0, 0, 0]
+  fingers:
+    - contact: {u: 1.710422666954443, phi3_deg: -69.980136, elbow: 1}
+    - contact: {u: 4.974188368183839, phi3_deg: 129.507002, elbow: 1}
+    - contact: {u: 1.2217304763960306}
+# The hand and initial grasp of scenarios/ellipse_rotate_120.yaml with finger 3 also on the
+# ellipse, on its top side near the right vertex: a scenario without phases, to which the
+# slide tests (tests/sim, tests/python) and benchmark (bench/sim_bench.cpp) append theirs
+# (tests/support/three_fingers_on_ellipse.h).
