@@ -39,8 +39,9 @@ FrameSize parse_frame_size(const std::string& text);
 // Draws the figures of a run into DIR (render/run_figures.h: frames, contact sheet and
 // cspace.png, those `figures` asks for) with a progress bar on standard error, and prints
 // one line for the frames and the sheet and one for cspace.png, naming SHOWN (the output
-// directory the files will be moved to) for DIR (where they are staged, output_dir.h).
-void write_figures(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+// directory the files will be moved to) for DIR (where they are staged, output_dir.h). The
+// scenario's phases mark the sliding finger of its slide rows.
+void write_figures(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows,
                    const std::string& dir, const std::string& shown,
                    const render::RunFigures& figures);
 

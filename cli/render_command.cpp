@@ -1,6 +1,6 @@
 // fingergait render: draw the frames, the contact sheet and the C-space figure of an existing
-// run again, from RUNDIR/scenario.yaml (the model) and RUNDIR/trajectory.csv, without
-// simulating; --only picks among them. Also the frame export that `fingergait run` shares
+// run again, from RUNDIR/scenario.yaml (the model and the phases) and RUNDIR/trajectory.csv,
+// without simulating; --only picks among them. Also the frame export that `fingergait run` shares
 // (commands.h).
 #include <fcntl.h>
 #include <spawn.h>
@@ -60,7 +60,7 @@ FrameSize parse_frame_size(const std::string& text) {
   return FrameSize{side(all.substr(0, x)), side(all.substr(x + 1))};
 }
 
-void write_figures(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+void write_figures(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows,
                    const std::string& dir, const std::string& shown,
                    const render::RunFigures& figures) {
   std::optional<ProgressBar> bar;
@@ -68,7 +68,7 @@ void write_figures(const sim::Model& model, const std::vector<sim::TrajectoryRow
   render::RunFiguresWritten result;
   try {
     result =
-        render::write_run_figures(model, rows, dir, figures, [&](double f) { bar->update(f); });
+        render::write_run_figures(scenario, rows, dir, figures, [&](double f) { bar->update(f); });
   } catch (const render::PngError& e) {
     throw InputError(e.what());
   }
@@ -216,7 +216,7 @@ int run_render(const RenderOptions& opt) {
   figures.cspace = wanted("cspace");
   if (opt.video && !figures.frames) throw InputError("--video needs the frames: add --only frames");
 
-  // The model from scenario.yaml (the resolved scenario the run wrote), the rows from
+  // The model and phases from scenario.yaml (the resolved scenario the run wrote), the rows from
   // trajectory.csv; the two must agree (run_figures.h).
   const render::RecordedRun recorded = render::read_run_record(dir);
   figures.count = opt.frames.value_or(recorded.scenario.frames);
@@ -226,7 +226,7 @@ int run_render(const RenderOptions& opt) {
   OutputDir out(dir, "RUNDIR");
   const std::string staging = out.staging().string();
   const StopSignals signals;  // a signal abandons the redraw (interrupt.h)
-  write_figures(recorded.scenario.model, recorded.rows, staging, opt.rundir, figures);
+  write_figures(recorded.scenario, recorded.rows, staging, opt.rundir, figures);
   if (opt.video && figures.frames) write_video(staging, opt.rundir);
   if (abandoned_on_signal(opt.rundir)) return kInterruptedExitCode;
   out.commit();

@@ -100,7 +100,7 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
     figures.count = sc.frames;
     figures.width = outputs.size.width;
     figures.height = outputs.size.height;
-    write_figures(sc.model, tr.rows, staging, shown, figures);
+    write_figures(sc, tr.rows, staging, shown, figures);
   }
   if (outputs.video && frames) write_video(staging, shown);
 

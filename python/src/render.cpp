@@ -38,7 +38,7 @@ void render_dir(const std::string& dir, int width, int height, std::optional<int
     figures.sheet = sheet;
     figures.cspace = cspace;
     OutputDir out(dir, "dir");
-    render::write_run_figures(recorded.scenario.model, recorded.rows, out.staging(), figures);
+    render::write_run_figures(recorded.scenario, recorded.rows, out.staging(), figures);
     // Ctrl-C while drawing abandons the staged figures: DIR is left as it was.
     if (!signals.poll()) out.commit();
   }

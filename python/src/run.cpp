@@ -164,7 +164,7 @@ void write(const RunHandle& h, const std::string& dir, bool frames, int width, i
       figures.count = h.scenario->frames;
       figures.width = width;
       figures.height = height;
-      render::write_run_figures(h.scenario->model, tr.rows, out.staging(), figures);
+      render::write_run_figures(*h.scenario, tr.rows, out.staging(), figures);
     }
     // Ctrl-C while drawing abandons the staged outputs and leaves DIR as it was.
     if (!signals.poll()) out.commit();

@@ -6,7 +6,9 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <variant>
 
+#include "fingergait/core/error.h"
 #include "fingergait/sim/hand.h"
 
 namespace fingergait::render {
@@ -24,6 +26,8 @@ constexpr double kObjectOutlineWidth = 1.5;
 constexpr double kMarkWidth = 2.5;
 constexpr double kFingerOutlineWidth = 1.2;
 constexpr double kSectorWidth = 2.0;
+constexpr double kArrowWidth = 2.5;
+constexpr double kRingWidth = 2.0;
 constexpr double kLabelSize = 20.0;
 constexpr double kLabelX = 12.0, kLabelY = 28.0;
 
@@ -34,6 +38,37 @@ void check_row(const sim::Model& model, const sim::TrajectoryRow& row) {
                                 " joint triples and " + std::to_string(row.contacts.size()) +
                                 " contacts for " + std::to_string(model.fingers.size()) +
                                 " fingers");
+}
+
+// The slide given with a row: of a slide row, its finger one of the model's, μ_k finite
+// and ≥ 0, and row.slip of one entry per finger or none.
+void check_slide(const sim::Model& model, const sim::TrajectoryRow& row,
+                 const sim::SlidePhase& slide) {
+  if (row.kind != sim::PhaseKind::slide)
+    throw std::invalid_argument("frame_scene: a slide given for a " +
+                                std::string(sim::to_string(row.kind)) + " row");
+  if (slide.finger < 0 || static_cast<std::size_t>(slide.finger) >= model.fingers.size())
+    throw std::invalid_argument("frame_scene: the slide's finger " +
+                                std::to_string(slide.finger + 1) + " is not one of the " +
+                                std::to_string(model.fingers.size()) + " fingers");
+  if (!std::isfinite(slide.mu_kinetic) || slide.mu_kinetic < 0.0)
+    throw std::invalid_argument("frame_scene: the slide's mu_kinetic is not a finite number >= 0");
+  if (!row.slip.empty() && row.slip.size() != model.fingers.size())
+    throw std::invalid_argument("frame_scene: the row has " + std::to_string(row.slip.size()) +
+                                " slip velocities for " + std::to_string(model.fingers.size()) +
+                                " fingers");
+}
+
+// An arrow from `from` along the unit direction d, `length` long: a shaft and a triangular
+// head `head` long (at most half the length).
+void push_arrow(Scene& scene, const Vec2& from, const Vec2& d, double length, double head,
+                const Color& color, double width) {
+  head = std::min(head, 0.5 * length);
+  const Vec2 to = from + length * d;
+  const Vec2 base = to - head * d;
+  scene.items.push_back(Polyline{.points = {from, base}, .color = color, .width = width});
+  scene.items.push_back(FilledPolygon{
+      .points = {to, base + 0.5 * head * perp(d), base - 0.5 * head * perp(d)}, .fill = color});
 }
 
 // The square base plate of a finger, centred on the base, turned with it.
@@ -66,14 +101,35 @@ Color darker(const Color& c, float f) { return Color{c.r * f, c.g * f, c.b * f, 
 
 }  // namespace
 
-std::string frame_label_text(const sim::TrajectoryRow& row, int frame) {
+std::string frame_label_text(const sim::TrajectoryRow& row, int frame,
+                             const sim::SlidePhase* slide) {
   char head[128];
   std::snprintf(head, sizeof head, "frame %d  t = %.3f  phase %d (%s)  ", frame, row.t, row.phase,
                 std::string(sim::to_string(row.kind)).c_str());
   std::string text = head;
+  if (slide != nullptr) text += "finger " + std::to_string(slide->finger + 1) + " slides  ";
   text += row.fc ? "force-closure" : "not force-closure";
   if (!row.modes.empty()) text += "  modes " + sim::modes_string(row.modes);
   return text;
+}
+
+const sim::SlidePhase* row_slide(const sim::TrajectoryRow& row,
+                                 const std::vector<sim::Phase>& phases) {
+  if (row.kind != sim::PhaseKind::slide) return nullptr;
+  const std::string at = "frames: a slide row at t = " + std::to_string(row.t) + " has phase " +
+                         std::to_string(row.phase);
+  if (row.phase < 0 || static_cast<std::size_t>(row.phase) >= phases.size())
+    throw InputError(at + ", but the scenario has " + std::to_string(phases.size()) +
+                     " phases (its trajectory and scenario disagree)");
+  const auto* slide = std::get_if<sim::SlidePhase>(&phases[static_cast<std::size_t>(row.phase)]);
+  if (slide == nullptr)
+    throw InputError(
+        at + ", which the scenario has as a " +
+        (std::holds_alternative<sim::RollPhase>(phases[static_cast<std::size_t>(row.phase)])
+             ? "roll"
+             : "gait") +
+        ", not a slide (its trajectory and scenario disagree)");
+  return slide;
 }
 
 std::vector<Vec2> object_outline(const Curve& curve, const Pose2& X_WO) {
@@ -97,8 +153,12 @@ std::vector<Vec2> link_rectangle(const sim::FingerModel& finger, const std::arra
 }
 
 Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const FrameLabel& label,
-                  const View& view) {
+                  const View& view, const sim::SlidePhase* slide) {
   check_row(model, row);
+  if (slide != nullptr) check_slide(model, row, *slide);
+  // The slider's index, or the number of fingers when there is none.
+  const std::size_t slider =
+      slide != nullptr ? static_cast<std::size_t>(slide->finger) : model.fingers.size();
   const Curve& curve = *model.curve;
   const double rho = curve.max_radius();
   const double px = label.pixel_scale;
@@ -136,7 +196,7 @@ Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const 
   for (std::size_t i = 0; i < model.fingers.size(); ++i) {
     const sim::FingerModel& f = model.fingers[i];
     const bool on = i < 64 && ((active >> i) & 1u) != 0;
-    const Color body = on ? kFingerActive : kFingerIdle;
+    const Color body = i == slider ? kFingerSliding : on ? kFingerActive : kFingerIdle;
     const double outline_w = kFingerOutlineWidth * px;
     scene.items.push_back(FilledPolygon{.points = base_plate(f),
                                         .fill = darker(kFingerIdle, 0.6f),
@@ -159,25 +219,54 @@ Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const 
                                  .fill = kJoint});
   }
 
-  // Each contact in touch: its point and the edges of its friction sector, into the object.
-  for (const sim::Contact& c : row.contacts) {
-    if (!c.touching) continue;
-    const Vec2 p_WC = transform(row.X_WO, curve.point(c.u));
-    const Vec2 t_W = rotate(row.X_WO.theta, curve.tangent(c.u));
-    const Vec2 n_W = rotate(row.X_WO.theta, curve.inward_normal(c.u));
+  // Each contact in touch but the slider's: its point and the edges of its friction sector,
+  // into the object.
+  const auto push_sector = [&](const Vec2& p_WC, const Vec2& t_W, const Vec2& n_W,
+                               const Color& color) {
     for (const double sign : {1.0, -1.0}) {
       const Vec2 f_W = (n_W + sign * model.mu * t_W).normalized();
       scene.items.push_back(Polyline{.points = {p_WC, p_WC + kSectorLength * rho * f_W},
-                                     .color = kContact,
+                                     .color = color,
                                      .width = kSectorWidth * px});
     }
+  };
+  for (std::size_t i = 0; i < row.contacts.size(); ++i) {
+    const sim::Contact& c = row.contacts[i];
+    if (!c.touching || i == slider) continue;
+    const Vec2 p_WC = transform(row.X_WO, curve.point(c.u));
+    const Vec2 t_W = rotate(row.X_WO.theta, curve.tangent(c.u));
+    const Vec2 n_W = rotate(row.X_WO.theta, curve.inward_normal(c.u));
+    push_sector(p_WC, t_W, n_W, kContact);
     scene.items.push_back(Disk{.centre = p_WC, .radius = kContactRadius * rho, .fill = kContact});
+  }
+
+  // The slider's contact: its sector, the slip and the friction force f ∝ n − sign(v_t) μ_k t
+  // where it slips, and its point as a ring.
+  if (slider < row.contacts.size() && row.contacts[slider].touching) {
+    const double u = row.contacts[slider].u;
+    const Vec2 p_WC = transform(row.X_WO, curve.point(u));
+    const Vec2 t_W = rotate(row.X_WO.theta, curve.tangent(u));
+    const Vec2 n_W = rotate(row.X_WO.theta, curve.inward_normal(u));
+    push_sector(p_WC, t_W, n_W, kFingerSliding);
+    const double v_t = row.slip.empty() ? 0.0 : row.slip[slider];
+    if (v_t != 0.0) {
+      const double s = v_t > 0.0 ? 1.0 : -1.0;
+      push_arrow(scene, p_WC, s * t_W, kSlipLength * rho, kArrowHead * rho, kSlip,
+                 kArrowWidth * px);
+      push_arrow(scene, p_WC, (n_W - s * slide->mu_kinetic * t_W).normalized(),
+                 kFrictionLength * rho, kArrowHead * rho, kFriction, kArrowWidth * px);
+    }
+    scene.items.push_back(Disk{.centre = p_WC,
+                               .radius = kContactRadius * rho,
+                               .fill = kBackground,
+                               .outline = kFingerSliding,
+                               .outline_width = kRingWidth * px});
   }
 
   // The label.
   scene.items.push_back(Label{.x = kLabelX * px,
                               .y = kLabelY * px,
-                              .text = frame_label_text(row, label.frame),
+                              .text = frame_label_text(row, label.frame, slide),
                               .size = kLabelSize * px,
                               .color = kText});
   return scene;

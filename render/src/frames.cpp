@@ -40,6 +40,9 @@ sim::TrajectoryRow interpolate(const sim::TrajectoryRow& a, const sim::Trajector
     if (u < 0.0 || u >= kTwoPi) u = wrap_parameter(u);
     r.contacts[i].u = u;
   }
+  if (a.kind == sim::PhaseKind::slide && b.kind == sim::PhaseKind::slide && a.phase == b.phase)
+    for (std::size_t i = 0; i < r.slip.size() && i < b.slip.size(); ++i)
+      r.slip[i] = (1.0 - w) * a.slip[i] + w * b.slip[i];
   return r;
 }
 
@@ -183,11 +186,14 @@ ImageRgba8 assemble_sheet(const SheetLayout& l, const CaptionGrid& g,
 
 }  // namespace
 
-std::string sheet_caption_text(const sim::TrajectoryRow& row, int frame) {
+std::string sheet_caption_text(const sim::TrajectoryRow& row, int frame,
+                               const sim::SlidePhase* slide) {
   char head[96];
-  std::snprintf(head, sizeof head, "%d   t %.3f   %s   ", frame, row.t,
+  std::snprintf(head, sizeof head, "%d   t %.3f   %s", frame, row.t,
                 std::string(sim::to_string(row.kind)).c_str());
   std::string text = head;
+  if (slide != nullptr) text += " " + std::to_string(slide->finger + 1);
+  text += "   ";
   text += row.fc ? "FC" : "not FC";
   if (row.fc && !row.modes.empty()) text += " " + sim::modes_string(row.modes);
   return text;
@@ -305,11 +311,20 @@ ImageRgba8 contact_sheet(const SheetLayout& layout, const std::vector<ImageRgba8
   return assemble_sheet(layout, grid, thumbs, drawn);
 }
 
-ExportResult export_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
-                           const std::filesystem::path& dir, const ExportOptions& options,
-                           const FrameProgressFn& progress) {
+namespace {
+
+// export_frames, each slide row with its slide when `phases` is given.
+ExportResult export_phased(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                           const std::vector<sim::Phase>* phases, const std::filesystem::path& dir,
+                           const ExportOptions& options, const FrameProgressFn& progress) {
   check_options(options);
   const std::vector<FrameState> states = frame_states(rows, options.count);
+  // Each frame's slide (nullptr but in a slide row), every row checked against the phases.
+  std::vector<const sim::SlidePhase*> slides(states.size(), nullptr);
+  if (phases != nullptr) {
+    for (const sim::TrajectoryRow& row : rows) row_slide(row, *phases);
+    for (std::size_t k = 0; k < states.size(); ++k) slides[k] = row_slide(states[k].row, *phases);
+  }
   const View view = fit_view(model, rows);
   const double pixel_scale = options.height / 720.0;
   const SheetLayout layout = sheet_layout(options.width, options.height, options.count);
@@ -340,7 +355,8 @@ ExportResult export_frames(const sim::Model& model, const std::vector<sim::Traje
       options.contact_sheet ? caption_grid(layout, options.width, options.height) : CaptionGrid{};
   std::vector<std::string> texts;
   if (options.contact_sheet)
-    for (const FrameState& s : states) texts.push_back(sheet_caption_text(s.row, s.frame));
+    for (std::size_t k = 0; k < states.size(); ++k)
+      texts.push_back(sheet_caption_text(states[k].row, states[k].frame, slides[k]));
   const int tasks = options.count + grid.batches;
   std::vector<ImageRgba8> thumbs(options.contact_sheet ? states.size() : 0);
   std::vector<ImageRgba8> captions(static_cast<std::size_t>(grid.batches));
@@ -361,8 +377,9 @@ ExportResult export_frames(const sim::Model& model, const std::vector<sim::Traje
           continue;
         }
         const FrameState& s = states[static_cast<std::size_t>(k)];
-        const ImageRgba8 image = renderer->draw(frame_scene(
-            model, s.row, FrameLabel{.frame = s.frame, .pixel_scale = pixel_scale}, view));
+        const ImageRgba8 image = renderer->draw(
+            frame_scene(model, s.row, FrameLabel{.frame = s.frame, .pixel_scale = pixel_scale},
+                        view, slides[static_cast<std::size_t>(k)]));
         if (options.frame_files) write_png(result.frames_dir / frame_name(s.frame), image, png);
         if (options.contact_sheet)
           thumbs[static_cast<std::size_t>(k)] = box_downscale(image, layout.factor);
@@ -404,6 +421,20 @@ ExportResult export_frames(const sim::Model& model, const std::vector<sim::Traje
   return result;
 }
 
+}  // namespace
+
+ExportResult export_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                           const std::filesystem::path& dir, const ExportOptions& options,
+                           const FrameProgressFn& progress) {
+  return export_phased(model, rows, nullptr, dir, options, progress);
+}
+
+ExportResult export_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                           const std::vector<sim::Phase>& phases, const std::filesystem::path& dir,
+                           const ExportOptions& options, const FrameProgressFn& progress) {
+  return export_phased(model, rows, &phases, dir, options, progress);
+}
+
 std::vector<sim::TrajectoryRow> trajectory_rows(const sim::TrajectoryTable& table) {
   const int n = table.fingers;
   const auto col = [&](const std::string& name) {
@@ -413,9 +444,10 @@ std::vector<sim::TrajectoryRow> trajectory_rows(const sim::TrajectoryTable& tabl
   };
   const std::size_t c_t = col("t"), c_phase = col("phase"), c_kind = col("kind"), c_x = col("x"),
                     c_y = col("y"), c_theta = col("theta"), c_q = col("q1_1"),
-                    c_contact = col("contact1"), c_u = col("u1"), c_fc = col("fc"),
-                    c_modes = col("modes"), c_eps = col("epsilon"), c_clear = col("clearance"),
-                    c_res = col("residual");
+                    c_contact = col("contact1"), c_u = col("u1"), c_vt = col("vt1"),
+                    c_fc = col("fc"), c_modes = col("modes"), c_eps = col("epsilon"),
+                    c_clear = col("clearance"), c_res = col("residual"),
+                    c_hold = col("holding_force");
   std::vector<sim::TrajectoryRow> rows;
   rows.reserve(table.rows.size());
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -430,10 +462,12 @@ std::vector<sim::TrajectoryRow> trajectory_rows(const sim::TrajectoryTable& tabl
     row.X_WO.theta = cells[c_theta].value;
     row.q.resize(static_cast<std::size_t>(n));
     row.contacts.resize(static_cast<std::size_t>(n));
+    row.slip.resize(static_cast<std::size_t>(n));
     for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
       for (std::size_t j = 0; j < 3; ++j) row.q[i][j] = cells[c_q + 3 * i + j].value;
       row.contacts[i].touching = cells[c_contact + i].text == "1";
       row.contacts[i].u = cells[c_u + i].value;
+      row.slip[i] = cells[c_vt + i].value;
     }
     row.fc = cells[c_fc].text == "1";
     // "12 23": one mask per group of finger digits.
@@ -453,6 +487,7 @@ std::vector<sim::TrajectoryRow> trajectory_rows(const sim::TrajectoryTable& tabl
     row.epsilon = cells[c_eps].value;
     row.clearance = cells[c_clear].value;
     row.residual = cells[c_res].value;
+    if (!cells[c_hold].text.empty()) row.holding_force = cells[c_hold].value;
     rows.push_back(std::move(row));
   }
   return rows;

@@ -15,20 +15,37 @@
 //      their axes (joint j to joint j + 1, forward_kinematics), the circular tip of
 //      tip_radius at the tip centre, the joints as small dark disks. Fingers of the FC
 //      contact modes in row.modes (their union) are drawn in kFingerActive (orange), the
-//      others in kFingerIdle (grey);
-//   4. each contact in touch: the point p_WC = X_WO p_O(u) as a small red disk, and its
-//      friction sector as the two edge forces f± = n ± μ t (core/wrench.h, eq. 2.1) drawn
-//      from p_WC into the object as short red segments of length kSectorLength · ρ
-//      (ρ = the curve's max_radius) along f± / |f±|;
-//   5. the label, in pixels at the top left:
-//      "frame k  t = 1.234  phase p (roll|gait)  force-closure|not force-closure"
+//      slider of a slide row (below) in kFingerSliding (teal), the others in kFingerIdle
+//      (grey);
+//   4. each contact in touch but the slider's: the point p_WC = X_WO p_O(u) as a small red
+//      disk, and its friction sector as the two edge forces f± = n ± μ t (core/wrench.h,
+//      eq. 2.1) drawn from p_WC into the object as short red segments of length
+//      kSectorLength · ρ (ρ = the curve's max_radius) along f± / |f±|;
+//   5. in a slide row given its slide (frame_scene's `slide`), the slider's contact, when in
+//      touch: its sector edges f± as in 4 but in kFingerSliding; where its slip velocity
+//      v_t = row.slip[finger] ≠ 0, the slip arrow in kSlip, from p_WC along sign(v_t) t
+//      (kSlipLength · ρ long), and the friction force arrow in kFriction, from p_WC along
+//      the unit direction of n − sign(v_t) μ_k t (kFrictionLength · ρ long): the force
+//      f = f_n (n − sign(v_t) μ_k t) the slider exerts (sim/scenario.h: SlidePhase), on the
+//      edge of the kinetic cone opposite the slip. μ_k is the slide's mu_kinetic, the sector
+//      the model's μ: the arrow lies on the sector's edge when μ_k = μ, inside it when
+//      μ_k < μ and outside when μ_k > μ. At the slide's ends (v_t = 0, at rest) neither
+//      arrow is drawn. Each arrow is a shaft and a triangular head kArrowHead · ρ long. Last,
+//      the point p_WC as a ring: a white disk outlined in kFingerSliding;
+//   6. the label, in pixels at the top left:
+//      "frame k  t = 1.234  phase p (roll|gait|slide)  force-closure|not force-closure"
+//      with "  finger N slides" (N from 1) after the phase in a slide row given its slide,
 //      followed by "  modes 12 23" when the row has FC contact modes.
+// A row of another kind, or a slide row drawn without its slide, is drawn by 1–4 and 6
+// alone (its slider, if any, then grey and red like any other finger).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "fingergait/render/scene.h"
 #include "fingergait/sim/model.h"
+#include "fingergait/sim/scenario.h"
 #include "fingergait/sim/trajectory.h"
 
 namespace fingergait::render {
@@ -39,13 +56,21 @@ inline constexpr Color kObjectOutline{0.20f, 0.28f, 0.42f, 1.0f};
 inline constexpr Color kObjectMark{0.10f, 0.18f, 0.45f, 1.0f};
 inline constexpr Color kFingerIdle{0.62f, 0.62f, 0.64f, 1.0f};    // grey
 inline constexpr Color kFingerActive{0.96f, 0.58f, 0.20f, 1.0f};  // orange: in an FC mode
+// Teal: the slider of a slide row, its sector edges and its contact ring. Its red is 0, which
+// no blend of the other colours of a frame reaches but black text's.
+inline constexpr Color kFingerSliding{0.0f, 0.55f, 0.60f, 1.0f};
 inline constexpr Color kFingerOutline{0.15f, 0.15f, 0.17f, 1.0f};
 inline constexpr Color kJoint{0.12f, 0.12f, 0.14f, 1.0f};
-inline constexpr Color kContact{0.80f, 0.08f, 0.08f, 1.0f};  // points and sectors
+inline constexpr Color kContact{0.80f, 0.08f, 0.08f, 1.0f};   // points and sectors
+inline constexpr Color kSlip{0.55f, 0.10f, 0.75f, 1.0f};      // purple: the slip arrow
+inline constexpr Color kFriction{0.05f, 0.45f, 0.10f, 1.0f};  // green: the friction force
 inline constexpr Color kText{0.0f, 0.0f, 0.0f, 1.0f};
 
 inline constexpr int kObjectSamples = 256;
-inline constexpr double kSectorLength = 0.25;  // of the curve's max_radius ρ
+inline constexpr double kSectorLength = 0.25;    // of the curve's max_radius ρ
+inline constexpr double kSlipLength = 0.30;      // · ρ
+inline constexpr double kFrictionLength = 0.40;  // · ρ, beyond the sector's edges
+inline constexpr double kArrowHead = 0.06;       // · ρ
 
 // How a frame is annotated: its number (from 1) in the label, and the pixel scale of the
 // label and of every line width and outline (1 at 960 x 720; frames of another size scale
@@ -55,15 +80,25 @@ struct FrameLabel {
   double pixel_scale = 1.0;
 };
 
-// The label text of a row: "frame 3  t = 0.25  phase 0 (roll)  force-closure  modes 12".
+// The label text of a row: "frame 3  t = 0.25  phase 0 (roll)  force-closure  modes 12",
+// with "  finger N slides" after the phase when `slide` is given (N = slide->finger + 1).
 // t is printed with three decimals.
-std::string frame_label_text(const sim::TrajectoryRow& row, int frame);
+std::string frame_label_text(const sim::TrajectoryRow& row, int frame,
+                             const sim::SlidePhase* slide = nullptr);
+
+// The slide a row shows: phases[row.phase] for a slide row, nullptr for a row of another
+// kind. Throws InputError when a slide row's phase is not an index of `phases` or
+// phases[row.phase] is not a slide (a recorded run whose scenario.yaml disagrees with its
+// trajectory.csv).
+const sim::SlidePhase* row_slide(const sim::TrajectoryRow& row,
+                                 const std::vector<sim::Phase>& phases);
 
 // The scene of `row` seen through `view`. row.q and row.contacts must hold one entry per
-// finger of the model (std::invalid_argument otherwise: a broken contract); contacts not
-// in touch are not drawn.
+// finger of the model, row.slip one or none (none: v_t = 0); contacts not in touch are not
+// drawn. `slide`, given for a slide row only (row_slide), draws its slider as step 5 above;
+// its finger must be one of the model's. A broken contract throws std::invalid_argument.
 Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const FrameLabel& label,
-                  const View& view);
+                  const View& view, const sim::SlidePhase* slide = nullptr);
 
 // The world points of the object's boundary at pose X_WO: kObjectSamples points of p_O(u),
 // u = 2π k / kObjectSamples, counter-clockwise.

@@ -10,11 +10,14 @@
 //   q_ij          ← q_ij(row_i) + w · wrap(q_ij(row_{i+1}) − q_ij(row_i)), wrap to (−π, π]
 //   u_i           ← the same with the difference wrapped, when contact i is in touch in both
 //                   rows (and wrapped back to [0, 2π)); otherwise row i's u
-//   contacts, fc, modes, phase, kind, epsilon, clearance, residual ← row i's
+//   v_t,i (slip)  ← (1 − w) · row_i + w · row_{i+1} when both rows are of the same slide
+//                   phase (so the same finger slides in both); otherwise row i's
+//   contacts, fc, modes, phase, kind, epsilon, clearance, residual, holding_force ← row i's
 // The first and the last frame are the first and the last row, unchanged.
 //
 // Export. One Renderer (offscreen OpenGL, renderer.h) per thread draws frame_scene() of each state
-// in the one view fit_view() of the whole run; frames are handed out by an atomic counter,
+// in the one view fit_view() of the whole run, a slide row with its slide (row_slide) when
+// the scenario's phases are given; frames are handed out by an atomic counter,
 // and each frame's pixels depend on its state alone, so the files are byte-identical
 // whatever the number of threads. The contact sheet puts the frames, downscaled by an
 // integer factor with a box filter, in a grid (8 columns up to 64 frames, ⌈√count⌉ beyond)
@@ -31,6 +34,7 @@
 #include "fingergait/render/renderer.h"
 #include "fingergait/sim/compare.h"
 #include "fingergait/sim/model.h"
+#include "fingergait/sim/scenario.h"
 #include "fingergait/sim/trajectory.h"
 
 namespace fingergait::render {
@@ -73,6 +77,15 @@ struct ExportResult {
 // frame files of an earlier export numbered beyond count are removed. DIR must exist;
 // DIR/frames is created when the frames are written. Throws InputError for bad options or
 // rows (as frame_states), PngError for a file that cannot be written.
+//
+// `phases` are the phases of the scenario that produced the rows: each slide row is drawn
+// with its slide, the sliding finger marked (frame_scene.h, step 5) and named in the label
+// and the sheet's caption; InputError when a slide row's phase is not a slide of `phases`
+// (row_slide), checked for every row before anything is drawn. Without `phases` a slide
+// row is drawn as any other row.
+ExportResult export_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                           const std::vector<sim::Phase>& phases, const std::filesystem::path& dir,
+                           const ExportOptions& options = {}, const FrameProgressFn& progress = {});
 ExportResult export_frames(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
                            const std::filesystem::path& dir, const ExportOptions& options = {},
                            const FrameProgressFn& progress = {});
@@ -106,14 +119,17 @@ ImageRgba8 contact_sheet(const SheetLayout& layout, const std::vector<ImageRgba8
 
 // A frame's caption on the contact sheet, legible where the frame's own label is shrunk
 // with the thumbnail: "7   t 1.627   roll   FC 12 23" (number, time, phase kind, force
-// closure and its modes).
-std::string sheet_caption_text(const sim::TrajectoryRow& row, int frame);
+// closure and its modes); with `slide` given, the kind is followed by the sliding finger
+// (from 1): "12   t 1.750   slide 1   FC 23".
+std::string sheet_caption_text(const sim::TrajectoryRow& row, int frame,
+                               const sim::SlidePhase* slide = nullptr);
 
 // An image downscaled by an integer factor ≥ 1: each output pixel the mean of a
 // factor × factor block (rounded to nearest), a last partial row or column dropped.
 ImageRgba8 box_downscale(const ImageRgba8& image, int factor);
 
-// The trajectory rows of a trajectory.csv table (sim/compare.h's reader); ψ, which the file
+// The trajectory rows of a trajectory.csv table (sim/compare.h's reader): slip from the vt
+// columns (0 where empty), holding_force from its column where written; ψ, which the file
 // does not hold, is 0. Throws InputError naming the table's source for a modes cell that
 // names a finger the hand does not have.
 std::vector<sim::TrajectoryRow> trajectory_rows(const sim::TrajectoryTable& table);

@@ -35,8 +35,14 @@ struct RunFiguresWritten {
 };
 
 // Draws into `dir` (which must exist) what `figures` asks for; `progress` is export_frames's.
-// Throws InputError for bad options or rows (export_frames), PngError for a file that cannot
-// be written.
+// The scenario's model draws, its phases mark each slide row's sliding finger (export_frames
+// with phases). Throws InputError for bad options or rows, or rows whose slides are not the
+// scenario's (export_frames), PngError for a file that cannot be written.
+RunFiguresWritten write_run_figures(const sim::Scenario& scenario,
+                                    const std::vector<sim::TrajectoryRow>& rows,
+                                    const std::filesystem::path& dir, const RunFigures& figures,
+                                    const FrameProgressFn& progress = {});
+// The same from the model alone: slide rows are drawn without their slides.
 RunFiguresWritten write_run_figures(const sim::Model& model,
                                     const std::vector<sim::TrajectoryRow>& rows,
                                     const std::filesystem::path& dir, const RunFigures& figures,
