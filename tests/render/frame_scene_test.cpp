@@ -1,6 +1,7 @@
 // Tests the scene of a frame (frame_scene.h): the items it holds for a known state, the
 // object at its pose, the links at the forward-kinematics positions (computed here by hand),
-// the contacts and their friction sectors, the label, and the run's fixed view.
+// the contacts and their friction sectors, the label, the run's fixed view, and a slide row's
+// sliding finger: its colour, its slip and friction arrows, its label and its phase lookup.
 #include "fingergait/render/frame_scene.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "fingergait/core/curve.h"
+#include "fingergait/core/error.h"
 
 namespace fingergait::render {
 namespace {
@@ -314,6 +316,250 @@ TEST(FitView, ContainsEverythingAtEveryRowWithRoomForTheLabel) {
   EXPECT_NEAR(v.x_max, right + margin, 1e-9);
   EXPECT_NEAR(v.y_min, bottom - margin, 1e-9);
   EXPECT_NEAR(v.y_max, top + margin + 0.10 * (top - bottom + 2.0 * margin), 1e-9);
+}
+
+// ---- a slide row -------------------------------------------------------------------------
+
+// Finger 1 slides at u = 1.2 with slip velocity v_t (μ_k = 0.2, not the model's μ = 0.3),
+// finger 2 holds at u = 4.5; phase 1 of slide_phases() is the slide.
+sim::TrajectoryRow slide_row(double v_t) {
+  sim::TrajectoryRow r = known_row();
+  r.phase = 1;
+  r.kind = sim::PhaseKind::slide;
+  r.contacts = {sim::Contact{true, 1.2, 0.0}, sim::Contact{true, 4.5, 0.0}};
+  r.slip = {v_t, 0.0};
+  r.fc = false;
+  r.modes = {ContactMask{0b10}};
+  return r;
+}
+
+sim::SlidePhase the_slide() {
+  sim::SlidePhase s;
+  s.finger = 0;
+  s.mu_kinetic = 0.2;
+  return s;
+}
+
+std::vector<sim::Phase> slide_phases() { return {sim::RollPhase{}, the_slide(), sim::GaitPhase{}}; }
+
+// The world contact point, tangent and inward normal of the ellipse (4 cos u, 2.5 sin u) at u,
+// at the pose of known_row(), by hand: t ∝ p'(u), n = t turned by +90°.
+struct ContactFrame {
+  Vec2 p_WC, t_W, n_W;
+};
+ContactFrame contact_by_hand(double u) {
+  const double th = 0.3, c = std::cos(th), sn = std::sin(th);
+  const auto R = [&](const Vec2& v) {
+    return Vec2(c * v.x() - sn * v.y(), sn * v.x() + c * v.y());
+  };
+  const Vec2 t_O = Vec2(-4.0 * std::sin(u), 2.5 * std::cos(u)).normalized();
+  return {Vec2(1.0, -0.5) + R(Vec2(4.0 * std::cos(u), 2.5 * std::sin(u))), R(t_O),
+          R(Vec2(-t_O.y(), t_O.x()))};
+}
+
+bool same_points(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) return false;
+  return true;
+}
+
+// Two items equal in every field.
+bool same_item(const Item& a, const Item& b) {
+  if (a.index() != b.index()) return false;
+  if (const auto* p = std::get_if<FilledPolygon>(&a)) {
+    const auto& q = std::get<FilledPolygon>(b);
+    return same_points(p->points, q.points) && same(p->fill, q.fill) &&
+           same(p->outline, q.outline) && p->outline_width == q.outline_width;
+  }
+  if (const auto* p = std::get_if<Polyline>(&a)) {
+    const auto& q = std::get<Polyline>(b);
+    return same_points(p->points, q.points) && same(p->color, q.color) && p->width == q.width &&
+           p->closed == q.closed;
+  }
+  if (const auto* p = std::get_if<Disk>(&a)) {
+    const auto& q = std::get<Disk>(b);
+    return p->centre == q.centre && p->radius == q.radius && same(p->fill, q.fill) &&
+           same(p->outline, q.outline) && p->outline_width == q.outline_width;
+  }
+  const auto& p = std::get<Label>(a);
+  const auto& q = std::get<Label>(b);
+  return p.x == q.x && p.y == q.y && p.text == q.text && p.size == q.size && same(p.color, q.color);
+}
+
+// The unit direction of a two-point polyline.
+Vec2 direction(const Polyline& l) { return (l.points[1] - l.points[0]).normalized(); }
+
+TEST(FrameSceneSlide, TheSliderInItsColourWithItsSlipAndFrictionArrows) {
+  const sim::Model m = two_finger_model();
+  const sim::SlidePhase slide = the_slide();
+  for (const double v_t : {0.7, -0.4}) {
+    SCOPED_TRACE("v_t = " + std::to_string(v_t));
+    const Scene s = frame_scene(m, slide_row(v_t), FrameLabel{}, wide_view(), &slide);
+    // Object 4, fingers 2 × 8, finger 2's contact 3; the slider's two sector edges, the slip
+    // arrow and the friction arrow (shaft and head each) and its ring; the label.
+    ASSERT_EQ(s.items.size(), 4u + 16u + 3u + 7u + 1u);
+
+    // Finger 1's links and tip in the slider's colour, finger 2 (in the mode {2}) in orange.
+    for (int j = 1; j <= 3; ++j) {
+      EXPECT_TRUE(same(std::get<FilledPolygon>(s.items[4 + j]).fill, kFingerSliding));
+      EXPECT_TRUE(same(std::get<FilledPolygon>(s.items[12 + j]).fill, kFingerActive));
+    }
+    EXPECT_TRUE(same(std::get<Disk>(s.items[4 + 4]).fill, kFingerSliding));
+    EXPECT_TRUE(same(std::get<Disk>(s.items[12 + 4]).fill, kFingerActive));
+
+    // Finger 2's contact as before: red edges and a red point at u = 4.5.
+    const ContactFrame c2 = contact_by_hand(4.5);
+    for (int e = 0; e < 2; ++e)
+      EXPECT_TRUE(same(std::get<Polyline>(s.items[20 + e]).color, kContact));
+    const auto& point2 = std::get<Disk>(s.items[22]);
+    EXPECT_TRUE(same(point2.fill, kContact));
+    EXPECT_NEAR((point2.centre - c2.p_WC).norm(), 0.0, 1e-12);
+
+    // The slider's sector: the edges n ± μ t (the model's μ) in the slider's colour.
+    const ContactFrame c = contact_by_hand(1.2);
+    for (int e = 0; e < 2; ++e) {
+      const auto& edge = std::get<Polyline>(s.items[23 + e]);
+      EXPECT_TRUE(same(edge.color, kFingerSliding));
+      EXPECT_NEAR((edge.points[0] - c.p_WC).norm(), 0.0, 1e-12);
+      const Vec2 f = (c.n_W + (e == 0 ? 0.3 : -0.3) * c.t_W).normalized();
+      EXPECT_NEAR((direction(edge) - f).norm(), 0.0, 1e-12);
+    }
+
+    // The slip arrow: from p_WC along sign(v_t) t, kSlipLength ρ to the head's tip.
+    const double sign = v_t > 0.0 ? 1.0 : -1.0;
+    const auto& slip = std::get<Polyline>(s.items[25]);
+    const auto& slip_head = std::get<FilledPolygon>(s.items[26]);
+    EXPECT_TRUE(same(slip.color, kSlip));
+    EXPECT_TRUE(same(slip_head.fill, kSlip));
+    EXPECT_NEAR((slip.points[0] - c.p_WC).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((direction(slip) - sign * c.t_W).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((slip_head.points[0] - (c.p_WC + kSlipLength * 4.0 * sign * c.t_W)).norm(), 0.0,
+                1e-12);
+
+    // The friction force: from p_WC along normalize(n − sign(v_t) μ_k t), into the object.
+    const Vec2 f = (c.n_W - sign * 0.2 * c.t_W).normalized();
+    const auto& friction = std::get<Polyline>(s.items[27]);
+    const auto& friction_head = std::get<FilledPolygon>(s.items[28]);
+    EXPECT_TRUE(same(friction.color, kFriction));
+    EXPECT_TRUE(same(friction_head.fill, kFriction));
+    EXPECT_NEAR((friction.points[0] - c.p_WC).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((direction(friction) - f).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((friction_head.points[0] - (c.p_WC + kFrictionLength * 4.0 * f)).norm(), 0.0,
+                1e-12);
+    // μ_k < μ: inside the sector, on the side opposite the slip.
+    EXPECT_LT(std::abs(f.dot(c.t_W)), (c.n_W + 0.3 * c.t_W).normalized().dot(c.t_W));
+    EXPECT_LT(sign * f.dot(c.t_W), 0.0);
+
+    // The point as a ring: white inside, outlined in the slider's colour.
+    const auto& ring = std::get<Disk>(s.items[29]);
+    EXPECT_NEAR((ring.centre - c.p_WC).norm(), 0.0, 1e-12);
+    EXPECT_TRUE(same(ring.fill, kBackground));
+    EXPECT_TRUE(same(ring.outline, kFingerSliding));
+    EXPECT_GT(ring.outline_width, 0.0);
+  }
+}
+
+TEST(FrameSceneSlide, AtRestNoArrows) {
+  const sim::Model m = two_finger_model();
+  const sim::SlidePhase slide = the_slide();
+  const Scene moving = frame_scene(m, slide_row(0.7), FrameLabel{}, wide_view(), &slide);
+  const Scene rest = frame_scene(m, slide_row(0.0), FrameLabel{}, wide_view(), &slide);
+  // The four arrow items gone, nothing else changed.
+  ASSERT_EQ(rest.items.size(), moving.items.size() - 4);
+  for (std::size_t i = 0; i < rest.items.size(); ++i)
+    EXPECT_TRUE(same_item(rest.items[i], moving.items[i < 25 ? i : i + 4])) << "item " << i;
+  for (const Item& it : rest.items) {
+    if (const auto* l = std::get_if<Polyline>(&it)) {
+      EXPECT_FALSE(same(l->color, kSlip));
+      EXPECT_FALSE(same(l->color, kFriction));
+    }
+  }
+  // No slip logged at all: at rest too.
+  sim::TrajectoryRow no_slip = slide_row(0.7);
+  no_slip.slip.clear();
+  EXPECT_EQ(frame_scene(m, no_slip, FrameLabel{}, wide_view(), &slide).items.size(),
+            rest.items.size());
+}
+
+TEST(FrameSceneSlide, LabelNamesTheSlidingFinger) {
+  const sim::SlidePhase slide = the_slide();
+  EXPECT_EQ(frame_label_text(slide_row(0.7), 7, &slide),
+            "frame 7  t = 1.250  phase 1 (slide)  finger 1 slides  not force-closure  modes 2");
+  sim::TrajectoryRow row = slide_row(0.0);
+  row.fc = true;
+  EXPECT_EQ(frame_label_text(row, 3, &slide),
+            "frame 3  t = 1.250  phase 1 (slide)  finger 1 slides  force-closure  modes 2");
+  const Scene s = frame_scene(two_finger_model(), row, FrameLabel{3, 1.0}, wide_view(), &slide);
+  EXPECT_NE(std::get<Label>(s.items.back()).text.find("finger 1 slides"), std::string::npos);
+  // Without the slide, the label of before.
+  EXPECT_EQ(frame_label_text(row, 3),
+            "frame 3  t = 1.250  phase 1 (slide)  force-closure  modes 2");
+}
+
+TEST(FrameSceneSlide, OtherRowsDrawTheSameItemsAsWithoutTheSlide) {
+  const sim::Model m = two_finger_model();
+  // A gait row and a roll row: no slide found, the same items as frame_scene of old.
+  for (const sim::PhaseKind kind : {sim::PhaseKind::gait, sim::PhaseKind::roll}) {
+    sim::TrajectoryRow row = known_row();
+    row.kind = kind;
+    row.phase = kind == sim::PhaseKind::gait ? 2 : 0;
+    const sim::SlidePhase* slide = row_slide(row, slide_phases());
+    EXPECT_EQ(slide, nullptr);
+    const Scene with = frame_scene(m, row, FrameLabel{4, 1.5}, wide_view(), slide);
+    const Scene plain = frame_scene(m, row, FrameLabel{4, 1.5}, wide_view());
+    ASSERT_EQ(with.items.size(), 4u + 16u + 3u + 1u);
+    ASSERT_EQ(with.items.size(), plain.items.size());
+    for (std::size_t i = 0; i < with.items.size(); ++i)
+      EXPECT_TRUE(same_item(with.items[i], plain.items[i])) << "item " << i;
+  }
+  // A slide row drawn with its slide differs from the same row without it in the slider's
+  // links, tip and contact only.
+  const std::vector<sim::Phase> phases = slide_phases();
+  const sim::TrajectoryRow row = slide_row(0.7);
+  const Scene with = frame_scene(m, row, FrameLabel{}, wide_view(), row_slide(row, phases));
+  const Scene plain = frame_scene(m, row, FrameLabel{}, wide_view());
+  ASSERT_EQ(plain.items.size(), 4u + 16u + 6u + 1u);
+  for (std::size_t i = 0; i < 20; ++i) {
+    const bool slider_body = i >= 5 && i <= 8;  // finger 1's links and tip
+    EXPECT_EQ(same_item(with.items[i], plain.items[i]), !slider_body) << "item " << i;
+  }
+  // Finger 2's contact, after finger 1's in the plain scene, first in the slide's.
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_TRUE(same_item(with.items[20 + i], plain.items[23 + i]));
+}
+
+TEST(FrameSceneSlide, RowSlideLooksThePhaseUpAndRefusesADisagreement) {
+  const std::vector<sim::Phase> phases = slide_phases();
+  sim::TrajectoryRow row = slide_row(0.7);
+  const sim::SlidePhase* slide = row_slide(row, phases);
+  ASSERT_NE(slide, nullptr);
+  EXPECT_EQ(slide, &std::get<sim::SlidePhase>(phases[1]));
+  // A slide row whose phase is a roll, a gait, or no phase of the scenario.
+  for (const int phase : {0, 2, 3, -1}) {
+    row.phase = phase;
+    EXPECT_THROW(row_slide(row, phases), InputError) << "phase " << phase;
+  }
+  row.phase = 0;
+  try {
+    row_slide(row, phases);
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("phase 0, which the scenario has as a roll, not a slide"),
+              std::string::npos)
+        << e.what();
+  }
+  // frame_scene's contract: a slide only for a slide row, its finger one of the hand's.
+  const sim::SlidePhase good = the_slide();
+  EXPECT_THROW(frame_scene(two_finger_model(), known_row(), FrameLabel{}, wide_view(), &good),
+               std::invalid_argument);
+  sim::SlidePhase bad = good;
+  bad.finger = 2;
+  EXPECT_THROW(frame_scene(two_finger_model(), slide_row(0.7), FrameLabel{}, wide_view(), &bad),
+               std::invalid_argument);
+  sim::TrajectoryRow short_slip = slide_row(0.7);
+  short_slip.slip = {0.7};
+  EXPECT_THROW(frame_scene(two_finger_model(), short_slip, FrameLabel{}, wide_view(), &good),
+               std::invalid_argument);
 }
 
 }  // namespace
