@@ -1,7 +1,9 @@
-// Tests the frame export (frames.h): the frame times and the interpolation between rows,
-// the trajectory.csv round trip, the box filter and the contact sheet's grid, and, drawn
-// with the renderer, that the drawn pose agrees with the trajectory, that drawing needs no
-// display, and that the files do not depend on the number of threads.
+// Tests the frame export (frames.h): the frame times and the interpolation between rows
+// (the slip within one slide), the trajectory.csv round trip (the slip and holding force of a
+// slide included), the slide's sheet caption and the export's check of the slides, the box filter
+// and the contact sheet's grid, and, drawn with the renderer, that the drawn pose agrees with the
+// trajectory, that drawing needs no display, and that the files do not depend on the number of
+// threads.
 #include "fingergait/render/frames.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +16,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "fingergait/core/error.h"
@@ -54,6 +57,8 @@ void expect_same_row(const sim::TrajectoryRow& a, const sim::TrajectoryRow& b) {
   EXPECT_EQ(a.epsilon, b.epsilon);
   EXPECT_EQ(a.clearance, b.clearance);
   EXPECT_EQ(a.residual, b.residual);
+  EXPECT_EQ(a.slip, b.slip);
+  EXPECT_EQ(a.holding_force, b.holding_force);
 }
 
 // A one-finger row whose every number is a linear function of t.
@@ -156,6 +161,27 @@ TEST(FrameStates, ContactsThatChangeAreNotInterpolated) {
   EXPECT_EQ(s[1].row.contacts[0].u, 1.5);
 }
 
+// The slip within one slide phase is interpolated; across phases, or from a slide into a
+// row of another kind, it is row i's.
+TEST(FrameStates, SlipLinearWithinOneSlide) {
+  sim::TrajectoryRow a = linear_row(0.0, 2), b = linear_row(1.0, 2);
+  a.kind = b.kind = sim::PhaseKind::slide;
+  a.slip = {0.4};
+  b.slip = {-0.2};
+  std::vector<FrameState> s = frame_states({a, b}, 5);  // t = 0, 0.25, …, 1
+  EXPECT_NEAR(s[1].row.slip[0], 0.25, 1e-15);
+  EXPECT_NEAR(s[2].row.slip[0], 0.1, 1e-15);
+  EXPECT_EQ(s[4].row.slip[0], -0.2);
+  b.phase = 3;
+  s = frame_states({a, b}, 5);
+  EXPECT_EQ(s[1].row.slip[0], 0.4);
+  EXPECT_EQ(s[3].row.slip[0], 0.4);
+  b.phase = 2;
+  b.kind = sim::PhaseKind::roll;
+  s = frame_states({a, b}, 5);
+  EXPECT_EQ(s[2].row.slip[0], 0.4);
+}
+
 TEST(FrameStates, RejectsBadInput) {
   const std::vector<sim::TrajectoryRow> rows = {linear_row(0.0, 0), linear_row(1.0, 0)};
   EXPECT_THROW(frame_states(rows, 0), InputError);
@@ -182,6 +208,28 @@ TEST(TrajectoryRows, RoundTripThroughTrajectoryCsv) {
   ASSERT_NE(at, std::string::npos);
   csv.replace(at, 4, ",15,");
   EXPECT_THROW(trajectory_rows(sim::parse_trajectory_csv(csv, "bad.csv")), InputError);
+}
+
+// scenarios/ellipse_slide.yaml through trajectory.csv: its slide rows' slip velocities and
+// holding forces come back exactly, as `fingergait render` reads them.
+TEST(TrajectoryRows, SlipAndHoldingForceRoundTrip) {
+  const sim::Scenario sc =
+      sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/ellipse_slide.yaml");
+  const sim::RunResult result = sim::run_scenario(sc);
+  ASSERT_FALSE(result.failure) << result.failure->what();
+  const sim::Trajectory& tr = result.trajectory;
+  const int n = static_cast<int>(sc.model.fingers.size());
+  const std::vector<sim::TrajectoryRow> rows =
+      trajectory_rows(sim::parse_trajectory_csv(sim::trajectory_csv(tr, n), "slide.csv"));
+  ASSERT_EQ(rows.size(), tr.rows.size());
+  int slipping = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE("row " + std::to_string(i));
+    expect_same_row(rows[i], tr.rows[i]);
+    if (HasFatalFailure() || HasNonfatalFailure()) break;
+    if (rows[i].kind == sim::PhaseKind::slide && rows[i].slip[0] != 0.0) ++slipping;
+  }
+  EXPECT_GT(slipping, 10);
 }
 
 TEST(BoxDownscale, MeanOfEachBlockRounded) {
@@ -263,6 +311,14 @@ TEST(ContactSheet, CaptionsSayTheTimeThePhaseAndTheModesLegibly) {
   row.fc = false;
   row.kind = sim::PhaseKind::gait;
   EXPECT_EQ(sheet_caption_text(row, 12), "12   t 1.627   gait   not FC");
+  // A slide's caption names its sliding finger.
+  row.kind = sim::PhaseKind::slide;
+  row.fc = true;
+  row.modes = {0b110};
+  sim::SlidePhase slide;
+  slide.finger = 0;
+  EXPECT_EQ(sheet_caption_text(row, 20, &slide), "20   t 1.627   slide 1   FC 23");
+  EXPECT_EQ(sheet_caption_text(row, 20), "20   t 1.627   slide   FC 23");
 
   const SheetLayout l = sheet_layout(960, 720, 3);
   std::vector<ImageRgba8> thumbs(
@@ -440,6 +496,32 @@ TEST(FrameExport, RejectsBadOptions) {
   o = ExportOptions{};
   o.count = 0;
   EXPECT_THROW(export_frames(ex.scenario.model, ex.result.trajectory.rows, dir, o), InputError);
+}
+
+// A slide row whose phase the scenario has as a roll: refused before anything is drawn.
+TEST(FrameExport, RejectsASlideTheScenarioDoesNotHave) {
+  const Example& ex = example();
+  std::vector<sim::TrajectoryRow> rows = ex.result.trajectory.rows;
+  ASSERT_FALSE(ex.scenario.phases.empty());
+  ASSERT_TRUE(std::holds_alternative<sim::RollPhase>(ex.scenario.phases[0]));
+  rows[3].kind = sim::PhaseKind::slide;
+  rows[3].phase = 0;
+  const fs::path dir =
+      fs::temp_directory_path() / ("fingergait_bad_slide_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ExportOptions o;
+  o.count = 2;
+  o.width = 64;
+  o.height = 48;
+  EXPECT_THROW(export_frames(ex.scenario.model, rows, ex.scenario.phases, dir, o), InputError);
+  EXPECT_FALSE(fs::exists(dir / "frames"));
+  EXPECT_FALSE(fs::exists(dir / "contact_sheet.png"));
+  // The phases of the run itself: no slide row, drawn.
+  EXPECT_EQ(export_frames(ex.scenario.model, ex.result.trajectory.rows, ex.scenario.phases, dir, o)
+                .frames,
+            2);
+  fs::remove_all(dir);
 }
 
 }  // namespace
