@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
 
 namespace fingergait::render {
@@ -116,7 +117,7 @@ std::string frame_label_text(const sim::TrajectoryRow& row, int frame,
 const sim::SlidePhase* row_slide(const sim::TrajectoryRow& row,
                                  const std::vector<sim::Phase>& phases) {
   if (row.kind != sim::PhaseKind::slide) return nullptr;
-  const std::string at = "frames: a slide row at t = " + std::to_string(row.t) + " has phase " +
+  const std::string at = "frames: the slide row at t = " + format_double(row.t) + " has phase " +
                          std::to_string(row.phase);
   if (row.phase < 0 || static_cast<std::size_t>(row.phase) >= phases.size())
     throw InputError(at + ", but the scenario has " + std::to_string(phases.size()) +

@@ -37,6 +37,9 @@ endif()
 # Golden images (tests/render/golden/, re-blessed with FINGERGAIT_BLESS_IMAGES=1, see
 # tests/golden/README.md) and `--video` run through the built program.
 fingergait_add_test(golden_image_test.cpp PROGRAM LIBS fingergait::render fingergait::sim PNG::PNG)
+# A slide's frames through the built program: the slider's colour in its frames only.
+fingergait_add_test(slide_frames_test.cpp PROGRAM LIBS fingergait::render fingergait::sim PNG::PNG
+                    fingergait_test_process)
 
 # A build-time check that render/ needs no OSMesa headers (Mesa >= 25.1 has none): the GL
 # context is compiled again with an include directory whose GL/osmesa.h is an #error.

@@ -1,0 +1,136 @@
+// Tests the frames of a slide end to end, through the built program: `fingergait run
+// scenarios/ellipse_slide.yaml` draws the sliding finger in kFingerSliding in the frames of its
+// slide and in no other frame, `fingergait render` redraws them so from the recorded run, and
+// a recorded trajectory.csv whose slide row the scenario.yaml does not have is refused (exit 2,
+// one line).
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "fingergait/render/frame_scene.h"
+#include "fingergait/render/frames.h"
+#include "fingergait/render/image.h"
+#include "fingergait/sim/compare.h"
+#include "support/subprocess.h"
+
+namespace fingergait::render {
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::run_process;
+
+const fs::path kScenario = fs::path(FINGERGAIT_SOURCE_DIR) / "scenarios/ellipse_slide.yaml";
+
+ImageRgba8 read_png(const fs::path& path) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  ImageRgba8 out;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+    ADD_FAILURE() << path << ": " << image.message;
+    return out;
+  }
+  image.format = PNG_FORMAT_RGBA;
+  out.width = static_cast<int>(image.width);
+  out.height = static_cast<int>(image.height);
+  out.pixels.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) {
+    ADD_FAILURE() << path << ": " << image.message;
+    out = {};
+  }
+  png_image_free(&image);
+  return out;
+}
+
+// The pixels of the slider's colour, within 3 levels a channel. Its red is 0, which no
+// other colour of a frame, nor a blend of them, comes near but black text, whose green and
+// blue are 0 too.
+long slider_pixels(const ImageRgba8& image) {
+  const auto level = [](float c) { return static_cast<int>(std::lround(255.0f * c)); };
+  const int r = level(kFingerSliding.r), g = level(kFingerSliding.g), b = level(kFingerSliding.b);
+  long n = 0;
+  for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4)
+    if (std::abs(image.pixels[i] - r) <= 3 && std::abs(image.pixels[i + 1] - g) <= 3 &&
+        std::abs(image.pixels[i + 2] - b) <= 3)
+      ++n;
+  return n;
+}
+
+// Checks the `count` frames of DIR/frames against the kinds of the rows they show
+// (frame_states of DIR/trajectory.csv): the slider's colour in every slide frame, in no other.
+void check_frames(const fs::path& dir, int count) {
+  const std::vector<sim::TrajectoryRow> rows =
+      trajectory_rows(sim::read_trajectory_csv(dir / "trajectory.csv"));
+  const std::vector<FrameState> states = frame_states(rows, count);
+  int slides = 0, others = 0;
+  for (const FrameState& s : states) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", s.frame);
+    const ImageRgba8 image = read_png(dir / "frames" / name);
+    ASSERT_GT(image.width, 0) << name;
+    const long n = slider_pixels(image);
+    if (s.row.kind == sim::PhaseKind::slide) {
+      ++slides;
+      EXPECT_GT(n, 100) << name << " (t = " << s.row.t << ", a slide frame)";
+    } else {
+      ++others;
+      EXPECT_EQ(n, 0) << name << " (t = " << s.row.t << ", a " << sim::to_string(s.row.kind)
+                      << " frame)";
+    }
+  }
+  EXPECT_GE(slides, 2);
+  EXPECT_GE(others, 2);
+}
+
+TEST(SlideFrames, RunAndRenderDrawTheSliderInTheSlideFramesOnly) {
+  const fs::path scratch = test_support::scratch_directory("slide_frames");
+  const fs::path out = scratch / "run";
+  const auto run =
+      run_process(FINGERGAIT_EXE,
+                  {"run", kScenario.string(), "--out", out.string(), "--size", "320x240"}, scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  check_frames(out, 40);
+
+  const auto render = run_process(
+      FINGERGAIT_EXE, {"render", out.string(), "--size", "320x240", "--frames", "15"}, scratch);
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  check_frames(out, 15);
+  fs::remove_all(scratch);
+}
+
+TEST(SlideFrames, RenderRefusesASlideRowTheScenarioDoesNotHave) {
+  const fs::path scratch = test_support::scratch_directory("slide_frames_bad");
+  const fs::path out = scratch / "run";
+  const auto run = run_process(
+      FINGERGAIT_EXE, {"run", kScenario.string(), "--out", out.string(), "--no-frames"}, scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+
+  // The first row (phase 0, a roll) turned into a slide row: kind slide and a holding force.
+  const fs::path csv = out / "trajectory.csv";
+  std::string text = test_support::read_file(csv);
+  const std::size_t line = text.find('\n') + 1;
+  const std::size_t end = text.find('\n', line);
+  const std::size_t kind = text.find(",roll,", line);
+  ASSERT_LT(kind, end);
+  text.insert(end, "1");
+  text.replace(kind, 6, ",slide,");
+  std::ofstream(csv, std::ios::binary) << text;
+
+  const auto render = run_process(FINGERGAIT_EXE, {"render", out.string()}, scratch);
+  EXPECT_EQ(render.exit_code, 2) << render.err;
+  EXPECT_NE(render.err.find("has phase 0, which the scenario has as a roll, not a slide"),
+            std::string::npos)
+      << render.err;
+  EXPECT_EQ(test_support::count_lines(render.err), 1) << render.err;
+  EXPECT_FALSE(fs::exists(out / "frames"));
+  fs::remove_all(scratch);
+}
+
+}  // namespace
+}  // namespace fingergait::render
