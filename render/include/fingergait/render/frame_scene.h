@@ -26,12 +26,12 @@
 //      v_t = row.slip[finger] ≠ 0, the slip arrow in kSlip, from p_WC along sign(v_t) t
 //      (kSlipLength · ρ long), and the friction force arrow in kFriction, from p_WC along
 //      the unit direction of n − sign(v_t) μ_k t (kFrictionLength · ρ long): the force
-//      f = f_n (n − sign(v_t) μ_k t) the slider exerts (sim/scenario.h: SlidePhase), on the
-//      edge of the kinetic cone opposite the slip. μ_k is the slide's mu_kinetic, the sector
-//      the model's μ: the arrow lies on the sector's edge when μ_k = μ, inside it when
-//      μ_k < μ and outside when μ_k > μ. At the slide's ends (v_t = 0, at rest) neither
-//      arrow is drawn. Each arrow is a shaft and a triangular head kArrowHead · ρ long. Last,
-//      the point p_WC as a ring: a white disk outlined in kFingerSliding;
+//      f = f_n (n − sign(v_t) μ_k t) the slider exerts on the object (sim/src/slide.h), on
+//      the edge of the kinetic cone opposite the slip. μ_k is the slide's mu_kinetic, the
+//      sector the model's μ: the arrow lies on the sector's edge when μ_k = μ, inside it
+//      when μ_k < μ and outside when μ_k > μ. At the slide's ends (v_t = 0, at rest)
+//      neither arrow is drawn. Each arrow is a shaft and a triangular head kArrowHead · ρ long.
+//      Last, the point p_WC as a ring: a white disk outlined in kFingerSliding;
 //   6. the label, in pixels at the top left:
 //      "frame k  t = 1.234  phase p (roll|gait|slide)  force-closure|not force-closure"
 //      with "  finger N slides" (N from 1) after the phase in a slide row given its slide,
