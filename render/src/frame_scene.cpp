@@ -252,7 +252,9 @@ Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const 
     const double v_t = row.slip.empty() ? 0.0 : row.slip[slider];
     if (v_t != 0.0) {
       const double s = v_t > 0.0 ? 1.0 : -1.0;
-      push_arrow(scene, p_WC, s * t_W, kSlipLength * rho, kArrowHead * rho, kSlip,
+      // v_t is measured along the tip's tangent t_F = −t_O (contact/contact_equations.h): the
+      // tip slides over the object along −sign(v_t) t.
+      push_arrow(scene, p_WC, -s * t_W, kSlipLength * rho, kArrowHead * rho, kSlip,
                  kArrowWidth * px);
       push_arrow(scene, p_WC, (n_W - s * slide->mu_kinetic * t_W).normalized(),
                  kFrictionLength * rho, kArrowHead * rho, kFriction, kArrowWidth * px);

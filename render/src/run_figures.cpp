@@ -20,14 +20,15 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// write_run_figures, with the scenario's phases when given.
-RunFiguresWritten write_figures(const sim::Model& model, const std::vector<sim::Phase>* phases,
-                                const std::vector<sim::TrajectoryRow>& rows,
-                                const std::filesystem::path& dir, const RunFigures& figures,
-                                const FrameProgressFn& progress) {
+}  // namespace
+
+RunFiguresWritten write_run_figures(const sim::Scenario& scenario,
+                                    const std::vector<sim::TrajectoryRow>& rows,
+                                    const std::filesystem::path& dir, const RunFigures& figures,
+                                    const FrameProgressFn& progress) {
+  const sim::Model& model = scenario.model;
   // Rows whose slides are not the scenario's are refused before anything is drawn.
-  if (phases != nullptr)
-    for (const sim::TrajectoryRow& row : rows) row_slide(row, *phases);
+  for (const sim::TrajectoryRow& row : rows) row_slide(row, scenario.phases);
   RunFiguresWritten written;
   // Fig. 7 on a thread of its own while the frames are drawn.
   std::future<void> cspace;
@@ -55,29 +56,11 @@ RunFiguresWritten write_figures(const sim::Model& model, const std::vector<sim::
     options.height = figures.height;
     options.frame_files = figures.frames;
     options.contact_sheet = figures.sheet;
-    written.exported = phases != nullptr
-                           ? export_frames(model, rows, *phases, dir, options, progress)
-                           : export_frames(model, rows, dir, options, progress);
+    written.exported = export_frames(model, rows, scenario.phases, dir, options, progress);
     written.export_wall_s = seconds_since(t0);
   }
   if (cspace.valid()) cspace.get();
   return written;
-}
-
-}  // namespace
-
-RunFiguresWritten write_run_figures(const sim::Scenario& scenario,
-                                    const std::vector<sim::TrajectoryRow>& rows,
-                                    const std::filesystem::path& dir, const RunFigures& figures,
-                                    const FrameProgressFn& progress) {
-  return write_figures(scenario.model, &scenario.phases, rows, dir, figures, progress);
-}
-
-RunFiguresWritten write_run_figures(const sim::Model& model,
-                                    const std::vector<sim::TrajectoryRow>& rows,
-                                    const std::filesystem::path& dir, const RunFigures& figures,
-                                    const FrameProgressFn& progress) {
-  return write_figures(model, nullptr, rows, dir, figures, progress);
 }
 
 RecordedRun read_run_record(const std::filesystem::path& dir) {

@@ -426,15 +426,16 @@ TEST(FrameSceneSlide, TheSliderInItsColourWithItsSlipAndFrictionArrows) {
       EXPECT_NEAR((direction(edge) - f).norm(), 0.0, 1e-12);
     }
 
-    // The slip arrow: from p_WC along sign(v_t) t, kSlipLength ρ to the head's tip.
+    // The slip arrow: from p_WC along −sign(v_t) t (v_t is along the tip's tangent, −t),
+    // kSlipLength ρ to the head's tip.
     const double sign = v_t > 0.0 ? 1.0 : -1.0;
     const auto& slip = std::get<Polyline>(s.items[25]);
     const auto& slip_head = std::get<FilledPolygon>(s.items[26]);
     EXPECT_TRUE(same(slip.color, kSlip));
     EXPECT_TRUE(same(slip_head.fill, kSlip));
     EXPECT_NEAR((slip.points[0] - c.p_WC).norm(), 0.0, 1e-12);
-    EXPECT_NEAR((direction(slip) - sign * c.t_W).norm(), 0.0, 1e-12);
-    EXPECT_NEAR((slip_head.points[0] - (c.p_WC + kSlipLength * 4.0 * sign * c.t_W)).norm(), 0.0,
+    EXPECT_NEAR((direction(slip) + sign * c.t_W).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((slip_head.points[0] - (c.p_WC - kSlipLength * 4.0 * sign * c.t_W)).norm(), 0.0,
                 1e-12);
 
     // The friction force: from p_WC along normalize(n − sign(v_t) μ_k t), into the object.
@@ -447,9 +448,10 @@ TEST(FrameSceneSlide, TheSliderInItsColourWithItsSlipAndFrictionArrows) {
     EXPECT_NEAR((direction(friction) - f).norm(), 0.0, 1e-12);
     EXPECT_NEAR((friction_head.points[0] - (c.p_WC + kFrictionLength * 4.0 * f)).norm(), 0.0,
                 1e-12);
-    // μ_k < μ: inside the sector, on the side opposite the slip.
+    // μ_k < μ: inside the sector, on the slip arrow's side (the tip drags the object along).
     EXPECT_LT(std::abs(f.dot(c.t_W)), (c.n_W + 0.3 * c.t_W).normalized().dot(c.t_W));
     EXPECT_LT(sign * f.dot(c.t_W), 0.0);
+    EXPECT_GT(f.dot(direction(slip)), 0.0);
 
     // The point as a ring: white inside, outlined in the slider's colour.
     const auto& ring = std::get<Disk>(s.items[29]);

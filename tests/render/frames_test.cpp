@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -230,6 +231,46 @@ TEST(TrajectoryRows, SlipAndHoldingForceRoundTrip) {
     if (rows[i].kind == sim::PhaseKind::slide && rows[i].slip[0] != 0.0) ++slipping;
   }
   EXPECT_GT(slipping, 10);
+}
+
+// The slip arrow of a simulated slide points where the slider's contact point really moves
+// over the object from one row to the next (the object held still in both shipped slides),
+// and the friction arrow leans the same way (the tip drags the object along).
+TEST(FrameScene, SlipArrowPointsWhereTheContactMoves) {
+  for (const char* name : {"ellipse_slide", "ellipse_slide_relocate"}) {
+    SCOPED_TRACE(name);
+    const sim::Scenario sc =
+        sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+    const sim::RunResult result = sim::run_scenario(sc);
+    ASSERT_FALSE(result.failure) << result.failure->what();
+    const std::vector<sim::TrajectoryRow>& rows = result.trajectory.rows;
+    const Curve& curve = *sc.model.curve;
+    int checked = 0;
+    for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
+      const sim::TrajectoryRow& a = rows[k];
+      const sim::TrajectoryRow& b = rows[k + 1];
+      const sim::SlidePhase* slide = row_slide(a, sc.phases);
+      if (slide == nullptr || b.phase != a.phase) continue;
+      const auto f = static_cast<std::size_t>(slide->finger);
+      if (std::abs(a.slip[f]) < 1e-3) continue;
+      const Vec2 moved = transform(b.X_WO, curve.point(b.contacts[f].u)) -
+                         transform(a.X_WO, curve.point(a.contacts[f].u));
+      const Scene scene = frame_scene(sc.model, a, FrameLabel{}, View{-10, 10, -10, 10}, slide);
+      std::optional<Vec2> slip, friction;
+      for (const Item& it : scene.items)
+        if (const auto* l = std::get_if<Polyline>(&it)) {
+          const Vec2 d = (l->points.back() - l->points.front()).normalized();
+          if (l->color.r == kSlip.r && l->color.g == kSlip.g && l->color.b == kSlip.b) slip = d;
+          if (l->color.r == kFriction.r && l->color.g == kFriction.g && l->color.b == kFriction.b)
+            friction = d;
+        }
+      ASSERT_TRUE(slip && friction) << "t = " << a.t;
+      EXPECT_GT(slip->dot(moved.normalized()), 0.99) << "t = " << a.t;
+      EXPECT_GT(friction->dot(*slip), 0.0) << "t = " << a.t;
+      ++checked;
+    }
+    EXPECT_GT(checked, 20);
+  }
 }
 
 TEST(BoxDownscale, MeanOfEachBlockRounded) {

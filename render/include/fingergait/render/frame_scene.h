@@ -23,11 +23,13 @@
 //      kSectorLength · ρ (ρ = the curve's max_radius) along f± / |f±|;
 //   5. in a slide row given its slide (frame_scene's `slide`), the slider's contact, when in
 //      touch: its sector edges f± as in 4 but in kFingerSliding; where its slip velocity
-//      v_t = row.slip[finger] ≠ 0, the slip arrow in kSlip, from p_WC along sign(v_t) t
-//      (kSlipLength · ρ long), and the friction force arrow in kFriction, from p_WC along
-//      the unit direction of n − sign(v_t) μ_k t (kFrictionLength · ρ long): the force
+//      v_t = row.slip[finger] ≠ 0, the slip arrow in kSlip, from p_WC along −sign(v_t) t
+//      (kSlipLength · ρ long): the way the tip slides over the object (v_t is measured along
+//      the tip's tangent, −t: contact/contact_equations.h), where its contact point moves
+//      along the curve; and the friction force arrow in kFriction, from p_WC along the unit
+//      direction of n − sign(v_t) μ_k t (kFrictionLength · ρ long): the force
 //      f = f_n (n − sign(v_t) μ_k t) the slider exerts on the object (sim/src/slide.h), on
-//      the edge of the kinetic cone opposite the slip. μ_k is the slide's mu_kinetic, the
+//      the edge of the kinetic cone on the slip's side (the tip drags the object along). μ_k is the slide's mu_kinetic, the
 //      sector the model's μ: the arrow lies on the sector's edge when μ_k = μ, inside it
 //      when μ_k < μ and outside when μ_k > μ. At the slide's ends (v_t = 0, at rest)
 //      neither arrow is drawn. Each arrow is a shaft and a triangular head kArrowHead · ρ long.

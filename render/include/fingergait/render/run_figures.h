@@ -42,11 +42,6 @@ RunFiguresWritten write_run_figures(const sim::Scenario& scenario,
                                     const std::vector<sim::TrajectoryRow>& rows,
                                     const std::filesystem::path& dir, const RunFigures& figures,
                                     const FrameProgressFn& progress = {});
-// The same from the model alone: slide rows are drawn without their slides.
-RunFiguresWritten write_run_figures(const sim::Model& model,
-                                    const std::vector<sim::TrajectoryRow>& rows,
-                                    const std::filesystem::path& dir, const RunFigures& figures,
-                                    const FrameProgressFn& progress = {});
 
 // A recorded run, read back from its directory for drawing: the scenario from
 // DIR/scenario.yaml (the resolved scenario the run wrote) and the rows of
