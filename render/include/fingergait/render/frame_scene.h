@@ -29,10 +29,11 @@
 //      along the curve; and the friction force arrow in kFriction, from p_WC along the unit
 //      direction of n − sign(v_t) μ_k t (kFrictionLength · ρ long): the force
 //      f = f_n (n − sign(v_t) μ_k t) the slider exerts on the object (sim/src/slide.h), on
-//      the edge of the kinetic cone on the slip's side (the tip drags the object along). μ_k is the slide's mu_kinetic, the
-//      sector the model's μ: the arrow lies on the sector's edge when μ_k = μ, inside it
-//      when μ_k < μ and outside when μ_k > μ. At the slide's ends (v_t = 0, at rest)
-//      neither arrow is drawn. Each arrow is a shaft and a triangular head kArrowHead · ρ long.
+//      the edge of the kinetic cone on the slip's side (the tip drags the object along).
+//      μ_k is the slide's mu_kinetic, the sector the model's μ: the arrow lies on the
+//      sector's edge when μ_k = μ, inside it when μ_k < μ and outside when μ_k > μ. At the
+//      slide's ends (v_t = 0, at rest) neither arrow is drawn. Each arrow is a shaft and a
+//      triangular head kArrowHead · ρ long.
 //      Last, the point p_WC as a ring: a white disk outlined in kFingerSliding;
 //   6. the label, in pixels at the top left:
 //      "frame k  t = 1.234  phase p (roll|gait|slide)  force-closure|not force-closure"
