@@ -277,7 +277,7 @@ class Plan:
     scenario: str
     """The plan as scenario YAML text, plan.yaml's (its comment header included)."""
     stats: Dict[str, Any]
-    """plan.json's dict: found, rotation, stages, rolls, gaits, min_epsilon, ..."""
+    """plan.json's dict: found, rotation, stages, rolls, gaits, slides, min_epsilon, ..."""
 
     def __init__(self, scenario: str, stats: Dict[str, Any], source: str) -> None:
         self.scenario = scenario
@@ -296,7 +296,9 @@ class Plan:
 
     def __repr__(self) -> str:
         s = self.stats
-        return f"Plan({s['stages']} stages, {s['rolls']} rolls, {s['gaits']} gaits)"
+        n = s.get("slides", 0)
+        slides = f", {n} slide" + ("s" if n > 1 else "") if n else ""
+        return f"Plan({s['stages']} stages, {s['rolls']} rolls, {s['gaits']} gaits{slides})"
 
 
 def plan(task: Union[PathLike, Dict[str, Any]]) -> Plan:

@@ -8,7 +8,7 @@ import pytest
 import yaml
 
 import fingergait as fg
-from conftest import DISK_TASK
+from conftest import DISK_TASK, SOURCE_DIR
 
 
 @pytest.fixture(scope="module")
@@ -51,6 +51,20 @@ def test_no_plan_raises_no_plan():
     assert e.value.stats["found"] is False
     assert "phases:" in e.value.partial
     assert "is not force-closure with mu = 0.05" in str(e.value)
+
+
+def test_a_task_that_allows_slides_gets_a_slide():
+    # The paper's task clockwise from its grasp: with allow_slide a move becomes a slide.
+    task = yaml.safe_load((SOURCE_DIR / "scenarios/tasks/ellipse_rotate_120.yaml").read_text())
+    task["goal"]["rotation_deg"] = -120
+    task["planner"] = {"allow_slide": True}
+    p = fg.plan(task)
+    assert p.stats["slides"] >= 1 and "- slide: {finger:" in p.scenario
+    assert any("slide " in s["ended_by"] for s in p.stats["stage_records"])
+    assert f"{p.stats['slides']} slide" in repr(p)
+    run = p.run()
+    assert run.failure is None and (run.kind == "slide").any()
+    assert math.isclose(run.theta[-1], math.radians(-120), abs_tol=1e-6)
 
 
 def test_plan_input_error():
