@@ -10,21 +10,48 @@
 
 namespace fingergait::plan {
 
+namespace {
+
+// The plan replayed from the start as `fingergait run` will: from its YAML.
+sim::RunResult replay_of(const sim::Scenario& plan) {
+  return sim::run_scenario(sim::parse_scenario(sim::scenario_to_yaml(plan), plan.source));
+}
+
+// The rotation still to turn after the replay: the goal's less the replay's.
+double rotation_left(const sim::Task& task, const sim::RunResult& replay) {
+  return task.goal.rotation - (replay.final_state.X_WO.theta - task.scenario.initial_pose.theta);
+}
+
+}  // namespace
+
 PlanResult plan(const sim::Task& task, const PlanControl& control) {
   PlanResult result = internal::Search(task, control).run();
   if (!result.found) return result;
-  // The plan is replayed from the start as `fingergait run` will: from its YAML.
-  const sim::RunResult replay = sim::run_scenario(
-      sim::parse_scenario(sim::scenario_to_yaml(result.scenario), result.scenario.source));
+  sim::RunResult replay = replay_of(result.scenario);
+  // A repeated period replays a rounding error away from the period simulated in the search:
+  // a slide carries its slider's posture over where a gait would set it afresh, so a roll
+  // that ends at an event in a copy can end a hair's breadth from where it ended in the
+  // period. The last roll (until: end, its rotation the rest of the goal) then takes up what
+  // the copies' rolls turned more or less, and the plan is replayed again.
+  auto* last = result.scenario.phases.empty()
+                   ? nullptr
+                   : std::get_if<sim::RollPhase>(&result.scenario.phases.back());
+  const double left = rotation_left(task, replay);
+  if (!replay.failure && last != nullptr && last->until == sim::RollPhase::Until::end &&
+      std::abs(left) > task.goal.tolerance && std::abs(left) <= internal::kTrimmable) {
+    last->rotation = internal::file_angle(last->rotation + left);
+    if (!result.stats.stage_records.empty() && result.stats.stage_records.back().kind == "roll")
+      result.stats.stage_records.back().rotation = last->rotation;
+    replay = replay_of(result.scenario);
+  }
   const Pose2& end = replay.final_state.X_WO;
   const Pose2& start = task.scenario.initial_pose;
   // The displacement within the distance the rotation's tolerance moves the farthest point.
   const double reach = std::max(1.0, task.scenario.model.curve->max_radius());
   const bool at_goal =
-      std::abs(end.theta - start.theta - task.goal.rotation) <= task.goal.tolerance &&
+      std::abs(rotation_left(task, replay)) <= task.goal.tolerance &&
       (end.p - start.p - task.goal.translation).norm() <= task.goal.tolerance * reach;
-  // The margins of the plan are the replay's (a repeated period replays a rounding error
-  // away from the period simulated in the search).
+  // The margins of the plan are the replay's.
   if (!replay.trajectory.rows.empty()) {
     double eps = internal::kInf, clear = internal::kInf;
     for (const sim::TrajectoryRow& row : replay.trajectory.rows) {

@@ -81,6 +81,10 @@ inline constexpr double kRollCuts[] = {1.0, 0.7, 0.45};
 
 // The least |sin q_2| of a rolling finger in a plan (Search::usable).
 inline constexpr double kSingularMargin = 0.02;
+// The most the plan's last roll is lengthened or shortened by after its replay, to take up
+// what a repeated period's copies turned more or less than the period (planner.cpp): a
+// rounding error's consequence, never a plan's shortfall.
+inline constexpr double kTrimmable = 1e-4;
 // A period's closing gaits at most, and the paths of them tried (close_to).
 inline constexpr int kMaxCloseGaits = 10;
 inline constexpr int kCloseAttempts = 12;

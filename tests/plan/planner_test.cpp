@@ -204,6 +204,10 @@ void expect_periodic(const PlanResult& r) {
           same = ga->finger == gb.finger && ga->target.u.has_value() == gb.target.u.has_value();
           if (same && ga->target.u)
             same = std::abs(std::remainder(*gb.target.u - *ga->target.u - kPi, 2 * kPi)) < 1e-12;
+        } else if (const auto* sa = std::get_if<sim::SlidePhase>(&a)) {
+          const auto& sb = std::get<sim::SlidePhase>(b);
+          same = sa->finger == sb.finger &&
+                 std::abs(std::remainder(sb.u - sa->u - kPi, 2 * kPi)) < 1e-12;
         }
       }
       found = same;
@@ -220,6 +224,18 @@ TEST(Planner, TwoFullTurnsRepeatAPeriod) {
     expect_sound(task, r);
     expect_periodic(r);
   }
+}
+
+// The four-finger ellipse turned twice with planner.allow_slide: the period holds slides
+// (their u moved by π in each copy, like the gaits'), and the copies replay to the goal, the
+// last roll taking up the rounding error a slide carries over into a copy (planner.h).
+TEST(Planner, AFullTurnTwiceWithSlidesInThePeriod) {
+  sim::Task task = with_goal(sim::load_task(task_file("ellipse_four_fingers_360.yaml")), 720);
+  task.planner.allow_slide = true;
+  const PlanResult r = plan(task);
+  expect_sound(task, r);
+  expect_periodic(r);
+  EXPECT_GE(r.stats.slides, 2);
 }
 
 // The superellipse |x/3|^4 + |y/2|^4 = 1 held by four fingers at its sides, a quarter turn at

@@ -10,7 +10,7 @@ else()
   message(STATUS "fingergait: no libOSMesa; render_gl_context_test is not built")
 endif()
 fingergait_add_test(egl_probe_test.cpp LIBS fingergait::render)
-fingergait_add_test(png_writer_test.cpp LIBS fingergait::render PNG::PNG)
+fingergait_add_test(png_writer_test.cpp LIBS fingergait::render fingergait_test_png)
 fingergait_add_test(atlas_figure_test.cpp LIBS fingergait::render)
 fingergait_add_test(cspace_figure_test.cpp LIBS fingergait::render fingergait::sim)
 fingergait_add_test(compare_plot_test.cpp LIBS fingergait::render fingergait::sim)
@@ -36,10 +36,11 @@ if(FINGERGAIT_SANITIZE)
 endif()
 # Golden images (tests/render/golden/, re-blessed with FINGERGAIT_BLESS_IMAGES=1, see
 # tests/golden/README.md) and `--video` run through the built program.
-fingergait_add_test(golden_image_test.cpp PROGRAM LIBS fingergait::render fingergait::sim PNG::PNG)
+fingergait_add_test(golden_image_test.cpp PROGRAM LIBS fingergait::render fingergait::sim
+                    fingergait_test_png)
 # A slide's frames through the built program: the slider's colour in its frames only.
-fingergait_add_test(slide_frames_test.cpp PROGRAM LIBS fingergait::render fingergait::sim PNG::PNG
-                    fingergait_test_process)
+fingergait_add_test(slide_frames_test.cpp PROGRAM LIBS fingergait::render fingergait::sim
+                    fingergait_test_png fingergait_test_process)
 
 # A build-time check that render/ needs no OSMesa headers (Mesa >= 25.1 has none): the GL
 # context is compiled again with an include directory whose GL/osmesa.h is an #error.

@@ -16,7 +16,6 @@
 // install_deps.sh installs it): both videos decoded again frame by frame match the PNGs.
 #include <fcntl.h>
 #include <gtest/gtest.h>
-#include <png.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -37,6 +36,7 @@
 #include "fingergait/render/renderer.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
+#include "support/read_png.h"
 
 namespace fingergait::render {
 namespace {
@@ -51,26 +51,6 @@ constexpr int kWidth = 320, kHeight = 240;
 bool blessing() {
   const char* v = std::getenv("FINGERGAIT_BLESS_IMAGES");
   return v != nullptr && std::string(v) == "1";
-}
-
-ImageRgba8 read_png(const fs::path& path) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  ImageRgba8 out;
-  if (!png_image_begin_read_from_file(&image, path.c_str())) {
-    ADD_FAILURE() << path << ": " << image.message;
-    return out;
-  }
-  image.format = PNG_FORMAT_RGBA;
-  out.width = static_cast<int>(image.width);
-  out.height = static_cast<int>(image.height);
-  out.pixels.resize(PNG_IMAGE_SIZE(image));
-  if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) {
-    ADD_FAILURE() << path << ": " << image.message;
-    out = {};
-  }
-  png_image_free(&image);
-  return out;
 }
 
 struct Difference {
@@ -133,7 +113,7 @@ void check_golden(const std::string& name, const ImageRgba8& actual) {
   }
   ASSERT_TRUE(fs::exists(golden_path))
       << golden_path << " is missing; bless it with FINGERGAIT_BLESS_IMAGES=1";
-  const ImageRgba8 golden = read_png(golden_path);
+  const ImageRgba8 golden = test_support::read_png(golden_path);
   const Difference d = compare(actual, golden);
   const long pixels = long(actual.width) * actual.height;
   if (within_tolerance(d, pixels)) return;
@@ -406,8 +386,9 @@ TEST(Video, RealFfmpegEncodesEveryFrameInOrder) {
     for (int k = 1; k <= frames; ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "%04d.png", k);
-      const ImageRgba8 got = read_png(decoded / name);
-      const ImageRgba8 want = read_png(out / "frames" / ("frame_" + std::string(name)));
+      const ImageRgba8 got = test_support::read_png(decoded / name);
+      const ImageRgba8 want =
+          test_support::read_png(out / "frames" / ("frame_" + std::string(name)));
       const Difference d = compare(got, want);
       ASSERT_TRUE(d.same_size) << name;
       EXPECT_LT(d.mean_abs, 4.0) << "frame " << k;
@@ -415,7 +396,7 @@ TEST(Video, RealFfmpegEncodesEveryFrameInOrder) {
       if (k < frames) {
         char next[32];
         std::snprintf(next, sizeof next, "frame_%04d.png", k + 1);
-        EXPECT_LT(d.mean_abs, compare(got, read_png(out / "frames" / next)).mean_abs)
+        EXPECT_LT(d.mean_abs, compare(got, test_support::read_png(out / "frames" / next)).mean_abs)
             << "frame " << k;
       }
     }

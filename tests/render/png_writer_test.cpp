@@ -2,7 +2,6 @@
 #include "fingergait/render/png_writer.h"
 
 #include <gtest/gtest.h>
-#include <png.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -11,6 +10,8 @@
 #include <iterator>
 #include <string>
 #include <vector>
+
+#include "support/read_png.h"
 
 namespace fingergait::render {
 namespace {
@@ -49,25 +50,6 @@ ImageRgba8 pattern(int w, int h) {
   return image;
 }
 
-// Reads a PNG as RGBA8 with libpng's simplified API (a different code path from the
-// writer's).
-ImageRgba8 read_back(const fs::path& path) {
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) {
-    ADD_FAILURE() << "cannot read " << path << ": " << png.message;
-    return {};
-  }
-  png.format = PNG_FORMAT_RGBA;
-  ImageRgba8 image{static_cast<int>(png.width), static_cast<int>(png.height),
-                   std::vector<std::uint8_t>(PNG_IMAGE_SIZE(png))};
-  if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr)) {
-    ADD_FAILURE() << "cannot decode " << path << ": " << png.message;
-  }
-  png_image_free(&png);
-  return image;
-}
-
 std::string contents(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -77,7 +59,7 @@ TEST_F(PngWriterTest, RoundTrip) {
   const ImageRgba8 image = pattern(37, 23);
   const fs::path path = dir_ / "pattern.png";
   write_png(path, image);
-  const ImageRgba8 back = read_back(path);
+  const ImageRgba8 back = test_support::read_png(path);
   EXPECT_EQ(back.width, image.width);
   EXPECT_EQ(back.height, image.height);
   EXPECT_EQ(back.pixels, image.pixels);
@@ -85,7 +67,7 @@ TEST_F(PngWriterTest, RoundTrip) {
   EXPECT_EQ(files(), std::vector<fs::path>{path});
   // Another compression level gives the same pixels.
   write_png(path, image, PngOptions{0});
-  EXPECT_EQ(read_back(path).pixels, image.pixels);
+  EXPECT_EQ(test_support::read_png(path).pixels, image.pixels);
   EXPECT_EQ(files().size(), 1u);
 }
 

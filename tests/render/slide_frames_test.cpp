@@ -4,7 +4,6 @@
 // a recorded trajectory.csv whose slide row the scenario.yaml does not have is refused (exit 2,
 // one line).
 #include <gtest/gtest.h>
-#include <png.h>
 
 #include <cmath>
 #include <cstdio>
@@ -18,6 +17,7 @@
 #include "fingergait/render/frames.h"
 #include "fingergait/render/image.h"
 #include "fingergait/sim/compare.h"
+#include "support/read_png.h"
 #include "support/subprocess.h"
 
 namespace fingergait::render {
@@ -27,26 +27,6 @@ namespace fs = std::filesystem;
 using test_support::run_process;
 
 const fs::path kScenario = fs::path(FINGERGAIT_SOURCE_DIR) / "scenarios/ellipse_slide.yaml";
-
-ImageRgba8 read_png(const fs::path& path) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  ImageRgba8 out;
-  if (!png_image_begin_read_from_file(&image, path.c_str())) {
-    ADD_FAILURE() << path << ": " << image.message;
-    return out;
-  }
-  image.format = PNG_FORMAT_RGBA;
-  out.width = static_cast<int>(image.width);
-  out.height = static_cast<int>(image.height);
-  out.pixels.resize(PNG_IMAGE_SIZE(image));
-  if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) {
-    ADD_FAILURE() << path << ": " << image.message;
-    out = {};
-  }
-  png_image_free(&image);
-  return out;
-}
 
 // The pixels of the slider's colour, within 3 levels a channel. Its red is 0, which no
 // other colour of a frame, nor a blend of them, comes near but black text, whose green and
@@ -72,7 +52,7 @@ void check_frames(const fs::path& dir, int count) {
   for (const FrameState& s : states) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%04d.png", s.frame);
-    const ImageRgba8 image = read_png(dir / "frames" / name);
+    const ImageRgba8 image = test_support::read_png(dir / "frames" / name);
     ASSERT_GT(image.width, 0) << name;
     const long n = slider_pixels(image);
     if (s.row.kind == sim::PhaseKind::slide) {

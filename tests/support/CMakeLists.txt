@@ -30,6 +30,12 @@ target_link_libraries(fingergait_test_example PUBLIC fingergait::sim)
 fingergait_test_data(fingergait_test_example)
 fingergait_target_defaults(fingergait_test_example)
 
+# Reading PNGs back in tests (tests/render), apart from render/'s writer.
+add_library(fingergait_test_png STATIC read_png.cpp)
+target_include_directories(fingergait_test_png PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(fingergait_test_png PUBLIC fingergait::render PRIVATE PNG::PNG GTest::gtest)
+fingergait_target_defaults(fingergait_test_png)
+
 # The oracles checked against hand cases and against each other.
 add_executable(support_test support_test.cpp)
 target_link_libraries(support_test PRIVATE fingergait_test_support GTest::gtest

@@ -71,7 +71,11 @@
 // time), and the period's stages up to the rest of the goal, the roll that passes it cut.
 // Such a plan is estimated by its whole stage count; when one is found the search goes on
 // for as many simulated rows again, for a plan of fewer stages. The margins reported are
-// the replay's.
+// the replay's. A copy of the period replays a rounding error away from the period (a
+// slide carries its slider's posture over, where a gait sets it afresh), so a roll that
+// ends at an event in a copy may turn a hair more or less than in the period: the plan's
+// last roll, which ends the goal, is then lengthened or shortened by what the replay missed
+// (at most 1e-4 rad) and the plan replayed again.
 //
 // Slides (planner.allow_slide: true; section 7.4). Where a re-grasp would move a touching
 // finger f to u (lift it, carry it, put it down), f may instead slide to u along the curve
