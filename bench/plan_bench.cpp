@@ -10,10 +10,10 @@
 namespace fingergait {
 namespace {
 
-// The task of `file` with the goal `goal_deg`, μ replaced when mu > 0, and the initial grasp
-// left to the planner when `choose_grasp`.
+// The task of `file` with the goal `goal_deg`, μ replaced when mu > 0, the initial grasp
+// left to the planner when `choose_grasp`, and slides allowed when `allow_slide`.
 void plan_task(benchmark::State& state, const std::string& file, double goal_deg, double mu = 0.0,
-               bool choose_grasp = false) {
+               bool choose_grasp = false, bool allow_slide = false) {
   sim::Task task = sim::load_task(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/tasks/" + file);
   task.goal.rotation = goal_deg * (kTwoPi / 360.0);
   if (mu > 0.0) task.scenario.model.mu = mu;
@@ -21,6 +21,7 @@ void plan_task(benchmark::State& state, const std::string& file, double goal_deg
     task.initial_given = false;
     task.scenario.initial.clear();
   }
+  task.planner.allow_slide = allow_slide;
   plan::PlanResult r;
   for (auto _ : state) {
     r = plan::plan(task);
@@ -29,6 +30,7 @@ void plan_task(benchmark::State& state, const std::string& file, double goal_deg
   state.counters["found"] = r.found;
   state.counters["stages"] = r.stats.stages;
   state.counters["gaits"] = r.stats.gaits;
+  state.counters["slides"] = r.stats.slides;
   state.counters["min_epsilon"] = r.stats.min_epsilon;
   state.counters["reached_deg"] = r.stats.rotation * (360.0 / kTwoPi);
   state.counters["rows"] = static_cast<double>(r.stats.simulated_rows);
@@ -76,6 +78,13 @@ void BM_Plan_Disk90FourFingersMu02(benchmark::State& s) {
 }
 // Not found yet: the figures say how far the search gets.
 void BM_Plan_Ellipse360(benchmark::State& s) { plan_task(s, "ellipse_rotate_360.yaml", 360); }
+// With planner.allow_slide.
+void BM_Plan_EllipseMinus120Slides(benchmark::State& s) {
+  plan_task(s, "ellipse_slide_minus120.yaml", -120);
+}
+void BM_Plan_Ellipse720FourFingersSlides(benchmark::State& s) {
+  plan_task(s, "ellipse_four_fingers_360.yaml", 720, 0.0, false, true);
+}
 BENCHMARK(BM_Plan_Disk90)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_DiskMinus90)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Plan_DiskMinus360)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -110,6 +119,14 @@ BENCHMARK(BM_Plan_Disk90FourFingersMu02)
     ->UseRealTime()
     ->Iterations(1);
 BENCHMARK(BM_Plan_Ellipse360)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Plan_EllipseMinus120Slides)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_Plan_Ellipse720FourFingersSlides)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace fingergait

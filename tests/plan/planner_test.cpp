@@ -111,12 +111,13 @@ TEST(Planner, ThePapersTaskClockwise) {
   EXPECT_EQ(r.stats.slides, 0);  // not allowed by default
 }
 
-// The same task with planner.allow_slide: a finger that the plan without slides lifts and
-// moves slides instead, along the ellipse, the other fingers holding; the slide rows keep the
-// holders force-closure by the LP (expect_sound) with a finite holding force.
+// The same task with planner.allow_slide (ellipse_slide_minus120.yaml): a finger that the
+// plan without slides lifts and moves slides instead, along the ellipse, the other fingers
+// holding; the slide rows keep the holders force-closure by the LP (expect_sound) with a
+// finite holding force.
 TEST(Planner, SlidesWhereAGaitWouldMoveAFinger) {
-  sim::Task task = with_goal(sim::load_task(task_file("ellipse_rotate_120.yaml")), -120);
-  task.planner.allow_slide = true;
+  const sim::Task task = sim::load_task(task_file("ellipse_slide_minus120.yaml"));
+  ASSERT_TRUE(task.planner.allow_slide);
   const PlanResult r = plan(task);
   expect_sound(task, r);
   EXPECT_LE(r.stats.stages, 9);
