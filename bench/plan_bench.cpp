@@ -11,7 +11,8 @@ namespace fingergait {
 namespace {
 
 // The task of `file` with the goal `goal_deg`, μ replaced when mu > 0, the initial grasp
-// left to the planner when `choose_grasp`, and slides allowed when `allow_slide`.
+// left to the planner when `choose_grasp`, and slides allowed when `allow_slide` (as well as
+// when the task allows them).
 void plan_task(benchmark::State& state, const std::string& file, double goal_deg, double mu = 0.0,
                bool choose_grasp = false, bool allow_slide = false) {
   sim::Task task = sim::load_task(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/tasks/" + file);
@@ -21,7 +22,7 @@ void plan_task(benchmark::State& state, const std::string& file, double goal_deg
     task.initial_given = false;
     task.scenario.initial.clear();
   }
-  task.planner.allow_slide = allow_slide;
+  if (allow_slide) task.planner.allow_slide = true;
   plan::PlanResult r;
   for (auto _ : state) {
     r = plan::plan(task);
