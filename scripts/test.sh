@@ -5,6 +5,14 @@
 # with tests/consumer; and an -O0 build held to the determinism hashes of the -O2 build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache (CMakeLists.txt) shares its cache between clones at different paths: paths under the
+# clone are hashed and compiled relative to it, and the working directory of the -g builds is
+# not hashed (the debug info, and so a sanitizer report's file names, may then name the clone
+# that compiled first). __FILE__ is relative to the build directory, which FINGERGAIT_DEMAND's
+# messages strip (core/src/error.cpp). Test sources that hold the clone's path
+# (FINGERGAIT_SOURCE_DIR, FINGERGAIT_EXE) are compiled again in each clone.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-true}"
 scripts/install_deps.sh
 scripts/check_format.sh
 jobs=$(nproc)
