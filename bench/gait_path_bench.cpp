@@ -32,6 +32,7 @@
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/scenario.h"
 #include "gait_path.h"
+#include "support/test_paths.h"
 
 namespace fingergait {
 namespace {

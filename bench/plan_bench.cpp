@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fingergait/plan/planner.h"
+#include "support/test_paths.h"
 
 namespace fingergait {
 namespace {

@@ -14,6 +14,7 @@
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "gait.h"
+#include "support/test_paths.h"
 #include "support/three_fingers_on_ellipse.h"
 
 namespace fingergait {

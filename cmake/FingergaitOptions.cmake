@@ -43,10 +43,11 @@ function(fingergait_target_defaults target)
 endfunction()
 
 # fingergait_test_data(<target>): the one way a test, a benchmark or a test-support library
-# finds the project's data (scenarios/, tests/golden/, tests/bad/, ...): the compile
-# definition FINGERGAIT_SOURCE_DIR, the source tree's absolute path.
+# finds the project's data (scenarios/, tests/golden/, tests/bad/, ...) and the built program:
+# tests/support/test_paths.h's FINGERGAIT_SOURCE_DIR and FINGERGAIT_EXE, from the library
+# fingergait_test_paths (tests/support/CMakeLists.txt).
 function(fingergait_test_data target)
-  target_compile_definitions(${target} PRIVATE FINGERGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${target} PRIVATE fingergait_test_paths)
 endfunction()
 
 # fingergait_add_library(<name> SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])

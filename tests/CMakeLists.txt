@@ -1,6 +1,6 @@
 # One helper turns a test file into a test target: tests/<module>/<name>_test.cpp becomes
 # the executable <module>_<name>_test, registered with ctest (with ARGS, if given). PROGRAM: the test runs the
-# built fingergait, whose path it gets as FINGERGAIT_EXE; under the sanitizers the
+# built fingergait, whose path it gets as FINGERGAIT_EXE (support/test_paths.h); under the sanitizers the
 # program's GL allocations are suppressed as tests/render/lsan.supp says, and llvmpipe
 # draws on the calling thread (LP_NUM_THREADS=0) and keeps no shader cache (whose writer is
 # a thread of its own): LeakSanitizer's stop-the-world at exit has crashed ("Tracer caught
@@ -18,7 +18,6 @@ function(fingergait_add_test source)
   add_test(NAME ${target} COMMAND ${target} ${ARG_ARGS})
   set_tests_properties(${target} PROPERTIES LABELS "${dir};${ARG_LABELS}" TIMEOUT 600)
   if(ARG_PROGRAM)
-    target_compile_definitions(${target} PRIVATE FINGERGAIT_EXE="$<TARGET_FILE:fingergait>")
     add_dependencies(${target} fingergait)
     if(FINGERGAIT_SANITIZE)
       set_tests_properties(${target} PROPERTIES ENVIRONMENT

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "support/subprocess.h"
+#include "support/test_paths.h"
 
 namespace fingergait {
 namespace {

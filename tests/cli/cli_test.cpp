@@ -27,6 +27,7 @@
 #include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/wrench.h"
 #include "support/subprocess.h"
+#include "support/test_paths.h"
 
 extern char** environ;
 

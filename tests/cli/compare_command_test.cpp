@@ -9,6 +9,7 @@
 #include <string>
 
 #include "support/subprocess.h"
+#include "support/test_paths.h"
 
 namespace fingergait {
 namespace {

@@ -12,6 +12,7 @@
 #include "fingergait/core/error.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
+#include "support/test_paths.h"
 
 namespace fingergait {
 namespace {
@@ -24,7 +25,7 @@ TEST(CliErrors, InputErrorExitsWith2) {
 TEST(CliErrors, BrokenInvariantExitsWith1) {
   const auto broken_run = []() -> int {
     const sim::Scenario sc =
-        sim::load_scenario(FINGERGAIT_SOURCE_DIR "/scenarios/circle_roll.yaml");
+        sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/circle_roll.yaml");
     sim::State state = sim::initial_state(sc);
     state.q[0][1] = std::numeric_limits<double>::quiet_NaN();
     sim::Trajectory traj;

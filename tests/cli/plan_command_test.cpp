@@ -14,6 +14,7 @@
 
 #include "fingergait/sim/scenario.h"
 #include "support/subprocess.h"
+#include "support/test_paths.h"
 
 namespace fingergait {
 namespace {

@@ -10,6 +10,7 @@
 
 #include "fingergait/core/types.h"
 #include "fingergait/sim/simulator.h"
+#include "support/test_paths.h"
 
 namespace fingergait::plan {
 namespace {

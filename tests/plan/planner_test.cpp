@@ -14,6 +14,7 @@
 #include "fingergait/core/wrench.h"
 #include "fingergait/sim/simulator.h"
 #include "support/lp_force_closure.h"
+#include "support/test_paths.h"
 
 namespace fingergait::plan {
 namespace {

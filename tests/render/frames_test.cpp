@@ -27,6 +27,7 @@
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "support/example_run.h"
+#include "support/test_paths.h"
 
 namespace fingergait::render {
 namespace {

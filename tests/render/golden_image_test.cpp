@@ -37,6 +37,7 @@
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "support/read_png.h"
+#include "support/test_paths.h"
 
 namespace fingergait::render {
 namespace {

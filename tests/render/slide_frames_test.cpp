@@ -19,6 +19,7 @@
 #include "fingergait/sim/compare.h"
 #include "support/read_png.h"
 #include "support/subprocess.h"
+#include "support/test_paths.h"
 
 namespace fingergait::render {
 namespace {

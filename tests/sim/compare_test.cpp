@@ -26,6 +26,7 @@
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "fingergait/sim/trajectory.h"
+#include "support/test_paths.h"
 
 namespace fingergait::sim {
 namespace {

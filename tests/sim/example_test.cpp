@@ -11,6 +11,7 @@
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
+#include "support/test_paths.h"
 
 namespace fingergait::sim {
 namespace {

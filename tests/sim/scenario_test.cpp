@@ -15,6 +15,7 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "support/test_paths.h"
 
 namespace fingergait::sim {
 namespace {

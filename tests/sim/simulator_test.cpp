@@ -20,6 +20,7 @@
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/wrench.h"
 #include "fingergait/sim/hand.h"
+#include "support/test_paths.h"
 #include "support/three_finger_disk.h"
 
 namespace fingergait::sim {

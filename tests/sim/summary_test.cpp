@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fingergait/core/error.h"
+#include "support/test_paths.h"
 
 namespace fingergait::sim {
 namespace {

@@ -16,6 +16,14 @@ target_link_libraries(fingergait_test_support
   PRIVATE fingergait_glpk Qhull::qhull_r fingergait_gmp)
 fingergait_target_defaults(fingergait_test_support)
 
+# The source tree's and the built program's paths (test_paths.h), compiled here alone.
+add_library(fingergait_test_paths STATIC test_paths.cpp)
+target_include_directories(fingergait_test_paths PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(fingergait_test_paths PRIVATE
+  FINGERGAIT_SOURCE_DIR_PATH="${PROJECT_SOURCE_DIR}"
+  FINGERGAIT_EXE_PATH="$<TARGET_FILE:fingergait>")
+fingergait_target_defaults(fingergait_test_paths)
+
 # Running the fingergait program from tests (tests/cli, tests/golden).
 add_library(fingergait_test_process STATIC subprocess.cpp)
 target_include_directories(fingergait_test_process PUBLIC ${PROJECT_SOURCE_DIR}/tests)

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "support/test_paths.h"
+
 namespace fingergait::test_support {
 
 const ExampleRun& example_run() {
