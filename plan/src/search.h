@@ -299,14 +299,18 @@ class Search {
   bool reaches(const Pose2& X_WO, int f, double u) const;
   // The contacts of the grid that finger f reaches in s.
   std::vector<double> reachable_contacts(const State& s, int f) const;
+  // Whether finger f's tip at the contact u_f keeps clear of the other contacts of `u`
+  // (nullopt: in the air): the contact points at least the two tips' radii and the
+  // clearance threshold apart.
+  bool tip_clear(const std::vector<std::optional<double>>& u, int f, double u_f) const;
   // The candidate contacts of finger f with the object at X_WO: reachable with their
-  // approach, the tip clear of the other touching contacts.
+  // approach, the tip clear of the other touching contacts (tip_clear).
   std::vector<double> contact_candidates(const State& s, int f) const;
   GaitPhase gait_to(int finger, std::optional<double> u) const;
   // The slide of finger f to u, the object held still (the shorter way around).
   SlidePhase slide_to(int finger, double u) const;
-  // Whether finger f's contact can slide from u0 to u the shorter way without its tip
-  // coming within reach of another contact of `u` (checked every kSlideArcStep of the arc).
+  // Whether finger f's contact can slide from u0 to u1 the shorter way with its tip clear of
+  // the other contacts of `u` (tip_clear, every kSlideArcStep of the arc).
   bool slide_clear(const std::vector<std::optional<double>>& u, int f, double u0, double u1) const;
   // The re-grasps of node n (planner.h, step 2): sequences of up to kMaxGaits single-finger
   // gaits — put a free finger down at u, move a touching finger to u, park a touching

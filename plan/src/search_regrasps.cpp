@@ -74,20 +74,25 @@ std::vector<double> Search::reachable_contacts(const State& s, int f) const {
   return out;
 }
 
-std::vector<double> Search::contact_candidates(const State& s, int f) const {
-  std::vector<double> out;
+bool Search::tip_clear(const std::vector<std::optional<double>>& u, int f, double u_f) const {
   const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    if (static_cast<int>(i) == f || !u[i]) continue;
+    if ((model_.curve->point(u_f) - model_.curve->point(*u[i])).norm() <
+        r + model_.fingers[i].tip_radius + model_.clearance_threshold)
+      return false;
+  }
+  return true;
+}
+
+std::vector<double> Search::contact_candidates(const State& s, int f) const {
+  std::vector<std::optional<double>> at;
+  for (const Contact& c : s.contacts)
+    at.push_back(c.touching ? std::optional<double>(c.u) : std::nullopt);
+  std::vector<double> out;
   for (int k = 0; k < kContactGrid; ++k) {
     const double u = kTwoPi * k / kContactGrid;
-    bool apart = true;
-    for (std::size_t i = 0; i < s.contacts.size(); ++i) {
-      if (static_cast<int>(i) == f || !s.contacts[i].touching) continue;
-      const double ri = model_.fingers[i].tip_radius;
-      if ((model_.curve->point(u) - model_.curve->point(s.contacts[i].u)).norm() <
-          r + ri + model_.clearance_threshold)
-        apart = false;
-    }
-    if (apart && reaches(s.X_WO, f, u)) out.push_back(u);
+    if (tip_clear(at, f, u) && reaches(s.X_WO, f, u)) out.push_back(u);
   }
   return out;
 }
@@ -122,16 +127,8 @@ bool Search::slide_clear(const std::vector<std::optional<double>>& u, int f, dou
                          double u1) const {
   const double d = std::remainder(u1 - u0, kTwoPi);
   const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(d) / kSlideArcStep)));
-  const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
-  for (int k = 0; k <= steps; ++k) {
-    const Vec2 p = model_.curve->point(u0 + d * k / steps);
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      if (static_cast<int>(i) == f || !u[i]) continue;
-      if ((p - model_.curve->point(*u[i])).norm() <
-          r + model_.fingers[i].tip_radius + model_.clearance_threshold)
-        return false;
-    }
-  }
+  for (int k = 0; k <= steps; ++k)
+    if (!tip_clear(u, f, u0 + d * k / steps)) return false;
   return true;
 }
 
@@ -155,16 +152,6 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
     for (std::size_t i = 0; i < u.size(); ++i)
       if (u[i] && static_cast<int>(i) != without) us.push_back(*u[i]);
     return epsilon_of(us);
-  };
-  const auto apart = [&](const std::vector<std::optional<double>>& u, int f, double uf) {
-    const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      if (static_cast<int>(i) == f || !u[i]) continue;
-      if ((model_.curve->point(uf) - model_.curve->point(*u[i])).norm() <
-          r + model_.fingers[i].tip_radius + model_.clearance_threshold)
-        return false;
-    }
-    return true;
   };
   Partial root;
   for (const Contact& c : s.contacts)
@@ -203,7 +190,7 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
         if (down) extend(std::nullopt, "park", gait_to(f, std::nullopt));
         if (helper) continue;
         for (const double u : cand[fi]) {
-          if (!apart(p.u, f, u)) continue;
+          if (!tip_clear(p.u, f, u)) continue;
           if (down && task_.planner.allow_slide && slide_clear(p.u, f, *p.u[fi], u))
             extend(u, "slide", slide_to(f, u));
           extend(u, down ? "move" : "place", gait_to(f, u));
