@@ -18,7 +18,7 @@ fingergait_target_defaults(fingergait_bench)
 
 # The simulator: the scenarios/ files that the tests and the CLI run too.
 add_executable(fingergait_sim_bench sim_bench.cpp)
-target_link_libraries(fingergait_sim_bench PRIVATE fingergait::sim fingergait_test_example
+target_link_libraries(fingergait_sim_bench PRIVATE fingergait::sim fingergait::record fingergait_test_example
                       benchmark::benchmark)
 fingergait_test_data(fingergait_sim_bench)
 # gait.h is private to sim: the benchmark sees sim/src.
@@ -28,7 +28,7 @@ fingergait_target_defaults(fingergait_sim_bench)
 # The gait transfer's path planner: the 120° example's transfers, read from its committed
 # trajectory, the direct line and RRT-Connect.
 add_executable(fingergait_gait_path_bench gait_path_bench.cpp)
-target_link_libraries(fingergait_gait_path_bench PRIVATE fingergait::sim benchmark::benchmark)
+target_link_libraries(fingergait_gait_path_bench PRIVATE fingergait::sim fingergait::record benchmark::benchmark)
 fingergait_test_data(fingergait_gait_path_bench)
 # gait_path.h is private to sim: the benchmark sees sim/src.
 target_include_directories(fingergait_gait_path_bench PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)

@@ -28,7 +28,8 @@
 #include <variant>
 #include <vector>
 
-#include "fingergait/sim/compare.h"
+#include "fingergait/record/compare.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/scenario.h"
 #include "gait_path.h"
@@ -57,10 +58,10 @@ double clearance_of(const sim::InterferenceChecker& checker, const sim::GaitPath
 const Example& example() {
   static const Example ex = [] {
     Example e;
-    const sim::Scenario sc = sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) +
-                                                "/scenarios/ellipse_rotate_120.yaml");
+    const sim::Scenario sc = record::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) +
+                                                   "/scenarios/ellipse_rotate_120.yaml");
     e.model = sc.model;
-    const sim::TrajectoryTable table = sim::read_trajectory_csv(
+    const record::TrajectoryTable table = record::read_trajectory_csv(
         std::string(FINGERGAIT_SOURCE_DIR) + "/tests/golden/ellipse_rotate_120.csv");
     const int nf = table.fingers;
     const std::size_t c_phase = table.column("phase");

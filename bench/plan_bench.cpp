@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fingergait/plan/planner.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "support/test_paths.h"
 
 namespace fingergait {
@@ -16,7 +17,8 @@ namespace {
 // when the task allows them).
 void plan_task(benchmark::State& state, const std::string& file, double goal_deg, double mu = 0.0,
                bool choose_grasp = false, bool allow_slide = false) {
-  sim::Task task = sim::load_task(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/tasks/" + file);
+  sim::Task task =
+      record::load_task(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/tasks/" + file);
   task.goal.rotation = goal_deg * (kTwoPi / 360.0);
   if (mu > 0.0) task.scenario.model.mu = mu;
   if (choose_grasp) {

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
@@ -22,7 +23,7 @@ namespace {
 
 void run_example(benchmark::State& state, const std::string& file) {
   const sim::Scenario scenario =
-      sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/" + file);
+      record::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/" + file);
   sim::RunResult result;
   for (auto _ : state) {
     result = sim::run_scenario(scenario);
@@ -50,8 +51,8 @@ BENCHMARK(BM_CircleRoll)->Unit(benchmark::kMillisecond)->UseRealTime();
 // posture choice, the transfer — direct line or RRT-Connect, with the margin first — and the
 // approach), from the state where the example's run starts it; time per gait over all 12.
 void BM_PlanGait_Example(benchmark::State& state) {
-  const sim::Scenario sc =
-      sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/ellipse_rotate_120.yaml");
+  const sim::Scenario sc = record::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) +
+                                                 "/scenarios/ellipse_rotate_120.yaml");
   const sim::RunResult run = sim::run_scenario(sc);
   if (run.failure) {
     state.SkipWithError(run.failure->what());
@@ -98,8 +99,8 @@ BENCHMARK(BM_PlanGait_Example)->Unit(benchmark::kMillisecond)->UseRealTime();
 // fingers 1 and 2 hold (the sliding rates, the slip integral, the holders' force-closure
 // roots and the holding-force LP at every logged row and root evaluation).
 void run_phase(benchmark::State& state, const std::string& phase) {
-  const sim::Scenario sc =
-      sim::parse_scenario(test_support::three_fingers_on_ellipse("  - " + phase + "\n"), "bench");
+  const sim::Scenario sc = record::parse_scenario(
+      test_support::three_fingers_on_ellipse("  - " + phase + "\n"), "bench");
   const sim::State start = sim::initial_state(sc);
   const sim::PhaseRunner runner(sc.model);
   sim::Trajectory tr;

@@ -11,10 +11,10 @@
 #include "commands.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/record/compare.h"
 #include "fingergait/render/compare_plot.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
-#include "fingergait/sim/compare.h"
 #include "parse.h"
 
 namespace fingergait::cli {
@@ -30,8 +30,8 @@ struct CompareOptions {
 
 // --plot: both trajectories' θ, u_i and ε against t with their difference, drawn by the
 // project's renderer (render/compare_plot.h) and written atomically.
-void write_plot(const CompareOptions& opt, const sim::TrajectoryTable& a,
-                const sim::TrajectoryTable& b, const sim::Comparison& c) {
+void write_plot(const CompareOptions& opt, const record::TrajectoryTable& a,
+                const record::TrajectoryTable& b, const record::Comparison& c) {
   FrameSize size;
   try {
     size = parse_frame_size(opt.size);
@@ -65,7 +65,7 @@ std::string cell_text(const std::string& text) { return text.empty() ? "(empty)"
 
 // "t = T (row R, line L)": rows are counted from 1 after the header, so row R is line R + 1;
 // the row is of the file not interpolated, named when the other one is.
-std::string where(const sim::CellDeviation& d, const CompareOptions& opt) {
+std::string where(const record::CellDeviation& d, const CompareOptions& opt) {
   const std::string file = d.interpolated == 'a'   ? opt.b + " "
                            : d.interpolated == 'b' ? opt.a + " "
                                                    : "";
@@ -75,21 +75,21 @@ std::string where(const sim::CellDeviation& d, const CompareOptions& opt) {
 
 // A trajectory file; devices and pipes are refused before reading, since a device such as
 // /dev/zero never ends.
-sim::TrajectoryTable read_table(const std::string& path) {
+record::TrajectoryTable read_table(const std::string& path) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
   if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
       !std::filesystem::is_directory(status)) {
     throw InputError(path + ": not a regular file, not a trajectory.csv");
   }
-  return sim::read_trajectory_csv(path);
+  return record::read_trajectory_csv(path);
 }
 
 // The largest deviation of each column group, one line each.
-std::string group_table(const sim::Comparison& c) {
+std::string group_table(const record::Comparison& c) {
   std::string out = "largest deviation per column group:\n";
   char line[256];
-  for (const sim::GroupDeviation& g : c.groups) {
+  for (const record::GroupDeviation& g : c.groups) {
     std::snprintf(line, sizeof line, "  %-9s %10.3g  %5.3f of tolerance %-8s at t = %s (%s)\n",
                   g.group.c_str(), g.largest, g.ratio, format_tolerance(g.tolerance).c_str(),
                   format_double(g.t).c_str(), g.column.c_str());
@@ -98,7 +98,7 @@ std::string group_table(const sim::Comparison& c) {
   return out;
 }
 
-nlohmann::json deviation_json(const sim::CellDeviation& d) {
+nlohmann::json deviation_json(const record::CellDeviation& d) {
   nlohmann::json j;
   j["t"] = d.t;
   j["row"] = d.row + 1;
@@ -119,10 +119,10 @@ int run_compare(const CompareOptions& opt) {
   const double scale = parse_bounded_double(opt.scale, "--tolerance-scale");
   if (scale < 0.0)
     throw InputError("--tolerance-scale: expected a number >= 0, got '" + opt.scale + "'");
-  const sim::CompareTolerances tolerances = sim::CompareTolerances{}.scaled(scale);
-  const sim::TrajectoryTable a = read_table(opt.a);
-  const sim::TrajectoryTable b = read_table(opt.b);
-  const sim::Comparison c = sim::compare_trajectories(a, b, tolerances);
+  const record::CompareTolerances tolerances = record::CompareTolerances{}.scaled(scale);
+  const record::TrajectoryTable a = read_table(opt.a);
+  const record::TrajectoryTable b = read_table(opt.b);
+  const record::Comparison c = record::compare_trajectories(a, b, tolerances);
   if (!opt.plot.empty()) write_plot(opt, a, b, c);
 
   if (opt.json) {
@@ -134,7 +134,7 @@ int run_compare(const CompareOptions& opt) {
     j["first_difference"] =
         c.first_difference ? deviation_json(*c.first_difference) : nlohmann::json(nullptr);
     j["groups"] = nlohmann::json::array();
-    for (const sim::GroupDeviation& g : c.groups)
+    for (const record::GroupDeviation& g : c.groups)
       j["groups"].push_back({{"group", g.group},
                              {"largest", g.largest},
                              {"ratio", g.ratio},

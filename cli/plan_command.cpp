@@ -16,6 +16,7 @@
 #include "fingergait/core/output_dir.h"
 #include "fingergait/plan/plan_record.h"
 #include "fingergait/plan/planner.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/scenario.h"
 #include "interrupt.h"
 #include "progress.h"
@@ -35,7 +36,7 @@ int run_plan(const PlanOptions& opt) {
   RunOutputs outputs;
   outputs.size = parse_frame_size(opt.size);  // bad --size fails before the search
   outputs.frames = !opt.no_frames;
-  const sim::Task task = sim::load_task(opt.task);
+  const sim::Task task = record::load_task(opt.task);
   OutputDir out(opt.out, "--out");
   const StopSignals signals;
 
@@ -78,7 +79,7 @@ int run_plan(const PlanOptions& opt) {
     return 0;
   }
   // The run, as `fingergait run DIR/plan.yaml --out DIR` does it: from the plan read back.
-  const sim::Scenario replay = sim::parse_scenario(yaml, (dir / "plan.yaml").string());
+  const sim::Scenario replay = record::parse_scenario(yaml, (dir / "plan.yaml").string());
   const RunWritten written =
       run_into(replay, opt.out + "/plan.yaml", dir.string(), opt.out, outputs, t0);
   out.commit();

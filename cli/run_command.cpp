@@ -14,12 +14,13 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/output_dir.h"
+#include "fingergait/record/run_record.h"
+#include "fingergait/record/scenario_yaml.h"
+#include "fingergait/record/summary.h"
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/run_figures.h"
-#include "fingergait/sim/run_record.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
-#include "fingergait/sim/summary.h"
 #include "interrupt.h"
 
 namespace fingergait::cli {
@@ -45,7 +46,7 @@ int run_run(const RunOptions& opt) {
   outputs.frames = !opt.no_frames;
   outputs.video = opt.video;
   const auto t0 = std::chrono::steady_clock::now();
-  const sim::Scenario sc = sim::load_scenario(opt.scenario);
+  const sim::Scenario sc = record::load_scenario(opt.scenario);
   // Everything is written beside --out and moved in at the end (output_dir.h); an
   // unwritable --out is refused before the run.
   OutputDir out(opt.out, "--out");
@@ -70,8 +71,8 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
   const bool interrupted =
       result.failure && result.failure->kind() == sim::FailureKind::interrupted;
 
-  // trajectory.csv, summary.json and scenario.yaml (sim/run_record.h).
-  sim::write_run_record(staging, sc, result, wall);
+  // trajectory.csv, summary.json and scenario.yaml (record/run_record.h).
+  record::write_run_record(staging, sc, result, wall);
 
   // One screen of summary.
   const sim::Trajectory& tr = result.trajectory;

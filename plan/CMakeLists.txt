@@ -12,4 +12,5 @@ fingergait_add_library(plan
     src/plan_record.cpp
   DEPS
     fingergait::sim
+    fingergait::record
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -26,6 +26,7 @@ fingergait_add_library(render
   DEPS
     fingergait::core
     fingergait::sim
+    fingergait::record
   PRIVATE_DEPS
     fingergait_gl_headers
     ${CMAKE_DL_LIBS}

@@ -22,6 +22,7 @@ cmake -S . -B build-ci -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2
 cmake --build build-ci -j"$jobs"
 ctest --test-dir build-ci --output-on-failure -j"$jobs"
 scripts/check_package.sh build-ci
+scripts/check_layout.sh build-ci
 
 # The determinism contract at -O0: only the program, against the hashes the -O2 build met.
 cmake -S . -B build-O0 -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 \

@@ -1,7 +1,8 @@
 # fingergait::sim — the hand and its kinematics, rolling under CVODE (RAII owners of the
 # SUNDIALS objects with a small wrapper), Box2D interference, gaits (placement, the checked
 # motion, the transfer's path planner on OMPL, private: no OMPL type in the public headers),
-# scenarios, trajectories, summary.json and their comparison.
+# the slide, the simulator and its trajectory rows. Physics only: the file formats are
+# record/'s.
 fingergait_add_library(sim
   SOURCES
     src/sundials.cpp
@@ -16,15 +17,6 @@ fingergait_add_library(sim
     src/gait_path.cpp
     src/simulator.cpp
     src/slide.cpp
-    src/yaml_tree.cpp
-    src/scenario_loader.cpp
-    src/scenario_reach.cpp
-    src/scenario_fields.cpp
-    src/scenario_phases.cpp
-    src/scenario_writer.cpp
-    src/compare.cpp
-    src/summary.cpp
-    src/run_record.cpp
   DEPS
     fingergait::contact
     fingergait::core
@@ -32,4 +24,4 @@ fingergait_add_library(sim
     SUNDIALS::nvecserial_shared
     SUNDIALS::sunmatrixdense_shared
     SUNDIALS::sunlinsoldense_shared
-  PRIVATE_DEPS box2d::box2d yaml-cpp fingergait_ompl nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS box2d::box2d fingergait_ompl)

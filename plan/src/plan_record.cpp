@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fingergait/core/types.h"
+#include "fingergait/record/scenario_yaml.h"
 
 namespace fingergait::plan {
 
@@ -59,7 +60,7 @@ std::string plan_yaml(const std::string& task_path, const sim::Task& task, const
                 task.goal.rotation / kDeg, r.stats.min_epsilon, r.stats.min_clearance);
   out += line;
   out += "# `fingergait run` replays it as it is.\n";
-  return out + sim::scenario_to_yaml(r.scenario);
+  return out + record::scenario_to_yaml(r.scenario);
 }
 
 }  // namespace fingergait::plan

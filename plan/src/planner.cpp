@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
 #include "search.h"
 
@@ -14,7 +15,7 @@ namespace {
 
 // The plan replayed from the start as `fingergait run` will: from its YAML.
 sim::RunResult replay_of(const sim::Scenario& plan) {
-  return sim::run_scenario(sim::parse_scenario(sim::scenario_to_yaml(plan), plan.source));
+  return sim::run_scenario(record::parse_scenario(record::scenario_to_yaml(plan), plan.source));
 }
 
 // The rotation still to turn after the replay: the goal's less the replay's.

@@ -145,7 +145,7 @@ struct Regrasp {
 };
 
 // An angle the scenario file writes exactly: d · (π/180) for a double d, as the loader
-// reads `_deg` keys (sim/scenario.h: scenario_to_yaml writes d back). A plan's angles are
+// reads `_deg` keys (record/scenario_yaml.h: scenario_to_yaml writes d back). A plan's angles are
 // taken through it, so that plan.yaml replays the very motion that was simulated.
 inline double file_angle(double rad) { return (rad / kDeg) * kDeg; }
 

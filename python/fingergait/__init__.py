@@ -127,7 +127,7 @@ class Scenario:
 
 
 def load_scenario(path: PathLike) -> Scenario:
-    """Reads and validates a scenario file (the format of sim/scenario.h). Raises
+    """Reads and validates a scenario file (the format of record/scenario_yaml.h). Raises
     InputError with the loader's one-line message naming the file, line and field."""
     return Scenario(_core.load_scenario(os.fspath(path)))
 
@@ -180,7 +180,7 @@ class Run:
     events: List[Dict[str, Any]]
     """The events, each {"t", "phase", "cause"}."""
     summary: Dict[str, Any]
-    """summary.json's dict (the keys of sim/summary.h)."""
+    """summary.json's dict (the keys of record/summary.h)."""
     failure: Optional[Dict[str, Any]]
     """None, or {"kind", "t", "phase", "cause"} of a run that stopped early."""
 

@@ -8,6 +8,7 @@
 #include "bindings.h"
 #include "fingergait/plan/plan_record.h"
 #include "fingergait/plan/planner.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/scenario.h"
 #include "interrupt.h"
 
@@ -24,7 +25,7 @@ py::tuple plan_task(const std::string& text, const std::string& source, bool is_
   std::string yaml, json, blocked_by;
   {
     const py::gil_scoped_release release;
-    const sim::Task task = is_path ? sim::load_task(source) : sim::parse_task(text, source);
+    const sim::Task task = is_path ? record::load_task(source) : record::parse_task(text, source);
     plan::PlanControl control;
     control.stop = [&] { return signals.stop(); };
     const plan::PlanResult result = plan::plan(task, control);

@@ -1,7 +1,7 @@
-// Scenarios and runs: load_scenario and scenario_from_yaml (sim/scenario.h), run
+// Scenarios and runs: load_scenario and scenario_from_yaml (record/scenario_yaml.h), run
 // (sim/simulator.h: run_scenario, with the GIL released and Ctrl-C polled before every
 // step), and the handle of a run from which fingergait.Run copies its arrays and which
-// writes the run's directory as `fingergait run` does (sim/run_record.h,
+// writes the run's directory as `fingergait run` does (record/run_record.h,
 // render/run_figures.h, staged as core/output_dir.h says).
 #include "run.h"
 
@@ -16,9 +16,11 @@
 
 #include "bindings.h"
 #include "fingergait/core/output_dir.h"
+#include "fingergait/record/run_record.h"
+#include "fingergait/record/scenario_yaml.h"
+#include "fingergait/record/summary.h"
+#include "fingergait/record/trajectory_csv.h"
 #include "fingergait/render/run_figures.h"
-#include "fingergait/sim/run_record.h"
-#include "fingergait/sim/summary.h"
 #include "interrupt.h"
 
 namespace fingergait::python {
@@ -31,7 +33,7 @@ ScenarioHandle load(const std::string& path) {
   ScenarioHandle h;
   {
     const py::gil_scoped_release release;
-    h.scenario = std::make_shared<const sim::Scenario>(sim::load_scenario(path));
+    h.scenario = std::make_shared<const sim::Scenario>(record::load_scenario(path));
   }
   return h;
 }
@@ -40,7 +42,7 @@ ScenarioHandle from_yaml(const std::string& text, const std::string& source) {
   ScenarioHandle h;
   {
     const py::gil_scoped_release release;
-    h.scenario = std::make_shared<const sim::Scenario>(sim::parse_scenario(text, source));
+    h.scenario = std::make_shared<const sim::Scenario>(record::parse_scenario(text, source));
   }
   return h;
 }
@@ -155,7 +157,7 @@ void write(const RunHandle& h, const std::string& dir, bool frames, int width, i
   {
     const py::gil_scoped_release release;
     OutputDir out(dir, "dir");
-    sim::write_run_record(out.staging(), *h.scenario, h.result, h.wall_s);
+    record::write_run_record(out.staging(), *h.scenario, h.result, h.wall_s);
     const sim::Trajectory& tr = h.result.trajectory;
     const bool interrupted =
         h.result.failure && h.result.failure->kind() == sim::FailureKind::interrupted;
@@ -180,7 +182,7 @@ void bind_run(py::module_& m) {
           "source", [](const ScenarioHandle& h) { return h.scenario->source; },
           "The file (or name) it was read from.")
       .def_property_readonly(
-          "yaml", [](const ScenarioHandle& h) { return sim::scenario_to_yaml(*h.scenario); },
+          "yaml", [](const ScenarioHandle& h) { return record::scenario_to_yaml(*h.scenario); },
           "The scenario fully resolved, every default written out (scenario.yaml's body).")
       .def_property_readonly(
           "object", [](const ScenarioHandle& h) { return h.scenario->model.curve->spec(); },
@@ -210,14 +212,14 @@ void bind_run(py::module_& m) {
       .def(
           "summary_json",
           [](const RunHandle& h) {
-            return sim::summary_json(sim::run_summary(*h.scenario, h.result, h.wall_s));
+            return record::summary_json(record::run_summary(*h.scenario, h.result, h.wall_s));
           },
           "summary.json's text.")
       .def(
           "trajectory_csv",
           [](const RunHandle& h) {
-            return sim::trajectory_csv(h.result.trajectory,
-                                       static_cast<int>(h.scenario->model.fingers.size()));
+            return record::trajectory_csv(h.result.trajectory,
+                                          static_cast<int>(h.scenario->model.fingers.size()));
           },
           "trajectory.csv's text.")
       .def("failure", &failure, "None, or (kind, t, phase, cause).")

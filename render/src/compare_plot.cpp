@@ -14,6 +14,8 @@
 #include <variant>
 #include <vector>
 
+#include "fingergait/record/trajectory_csv.h"
+
 namespace fingergait::render {
 namespace {
 
@@ -98,10 +100,10 @@ struct Series {
 
 // The runs of column j of a table: consecutive rows with a value (a u is empty out of
 // contact); a run also ends at a phase boundary of a gait whose rows jump.
-Runs runs_of(const sim::TrajectoryTable& t, std::size_t j, double scale) {
+Runs runs_of(const record::TrajectoryTable& t, std::size_t j, double scale) {
   Runs out;
   bool open = false;
-  for (const std::vector<sim::Cell>& row : t.rows) {
+  for (const std::vector<record::Cell>& row : t.rows) {
     if (row[j].text.empty()) {
       open = false;
       continue;
@@ -114,15 +116,15 @@ Runs runs_of(const sim::TrajectoryTable& t, std::size_t j, double scale) {
 }
 
 // a − b at a's row times, b interpolated; a u difference taken the short way round 2π.
-Runs difference_of(const sim::TrajectoryTable& a, const sim::TrajectoryTable& b, std::size_t j,
-                   double scale, bool angle) {
+Runs difference_of(const record::TrajectoryTable& a, const record::TrajectoryTable& b,
+                   std::size_t j, double scale, bool angle) {
   Runs out;
   bool open = false;
-  for (const std::vector<sim::Cell>& row : a.rows) {
+  for (const std::vector<record::Cell>& row : a.rows) {
     std::optional<double> d;
     if (!row[j].text.empty()) {
       try {
-        double v = row[j].value - sim::interpolate_at(b, j, row[0].value);
+        double v = row[j].value - record::interpolate_at(b, j, row[0].value);
         if (angle) v = std::remainder(v, kTwoPi);
         if (std::isfinite(v)) d = scale * v;
       } catch (const std::invalid_argument&) {
@@ -150,8 +152,8 @@ void extend(const Runs& runs, double& lo, double& hi) {
 
 }  // namespace
 
-ComparePlot compare_plot(const sim::TrajectoryTable& a, const sim::TrajectoryTable& b,
-                         const sim::Comparison& comparison, const std::string& label_a,
+ComparePlot compare_plot(const record::TrajectoryTable& a, const record::TrajectoryTable& b,
+                         const record::Comparison& comparison, const std::string& label_a,
                          const std::string& label_b, const ComparePlotOptions& options) {
   const int W = options.width, H = options.height;
   if (W < 400 || W > 8192 || H < 300 || H > 8192)

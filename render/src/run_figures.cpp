@@ -6,11 +6,12 @@
 
 #include "fingergait/core/atlas.h"
 #include "fingergait/core/error.h"
+#include "fingergait/record/compare.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/render/cspace_figure.h"
 #include "fingergait/render/frame_scene.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
-#include "fingergait/sim/compare.h"
 
 namespace fingergait::render {
 
@@ -70,14 +71,14 @@ RecordedRun read_run_record(const std::filesystem::path& dir) {
                      ": missing (render reads the scenario a run records; run it again to "
                      "record it)");
   RecordedRun run;
-  run.scenario = sim::load_scenario(scenario_file.string());
+  run.scenario = record::load_scenario(scenario_file.string());
   const sim::Model& model = run.scenario.model;
-  const sim::TrajectoryTable table = sim::read_trajectory_csv(dir / "trajectory.csv");
+  const record::TrajectoryTable table = record::read_trajectory_csv(dir / "trajectory.csv");
   if (table.fingers != static_cast<int>(model.fingers.size()))
     throw InputError((dir / "trajectory.csv").string() + ": " + std::to_string(table.fingers) +
                      " fingers, but scenario.yaml has " + std::to_string(model.fingers.size()));
   if (table.rows.empty()) throw InputError((dir / "trajectory.csv").string() + ": no rows");
-  run.rows = trajectory_rows(table);
+  run.rows = record::trajectory_rows(table);
   return run;
 }
 

@@ -8,7 +8,15 @@
 #include "fingergait/sim/hand.h"
 
 namespace fingergait::sim {
-namespace {}  // namespace
+
+std::vector<double> placement_phi3_candidates(const FingerPlacement& p, double normal) {
+  if (!p.choose_phi3) return {p.phi3};
+  constexpr int kSteps = 12;  // 5° steps up to ±60°
+  std::vector<double> out;
+  out.reserve(2 * kSteps + 1);
+  for (int k = -kSteps; k <= kSteps; ++k) out.push_back(normal + k * (kTwoPi / 72.0));
+  return out;
+}
 
 std::vector<Posture> reachable_postures(const Model& model, int finger, const Pose2& X_WO, double u,
                                         const FingerPlacement& p, const Approach& approach,

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "fingergait/core/error.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "support/test_paths.h"
@@ -25,7 +26,7 @@ TEST(CliErrors, InputErrorExitsWith2) {
 TEST(CliErrors, BrokenInvariantExitsWith1) {
   const auto broken_run = []() -> int {
     const sim::Scenario sc =
-        sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/circle_roll.yaml");
+        record::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/circle_roll.yaml");
     sim::State state = sim::initial_state(sc);
     state.q[0][1] = std::numeric_limits<double>::quiet_NaN();
     sim::Trajectory traj;

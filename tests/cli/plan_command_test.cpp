@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/scenario.h"
 #include "support/subprocess.h"
 #include "support/test_paths.h"
@@ -94,7 +95,7 @@ TEST(PlanCommand, NoPlanExits4WithOneLineAndThePartialPlan) {
       << r.err;
   ASSERT_TRUE(fs::exists(out / "partial.yaml"));
   EXPECT_FALSE(fs::exists(out / "plan.yaml"));
-  EXPECT_NO_THROW(sim::load_scenario((out / "partial.yaml").string()));
+  EXPECT_NO_THROW(record::load_scenario((out / "partial.yaml").string()));
   const nlohmann::json j = nlohmann::json::parse(read_file(out / "plan.json"));
   EXPECT_FALSE(j["found"].get<bool>());
   EXPECT_NE(j["blocked_by"].get<std::string>().find("not force-closure"), std::string::npos);

@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "fingergait/sim/compare.h"
+#include "fingergait/record/compare.h"
 #include "support/subprocess.h"
 #include "support/test_paths.h"
 
@@ -63,7 +63,7 @@ std::vector<std::string> leftovers(const fs::path& dir) {
 // The kept outputs of a run that stopped early: trajectory.csv reads back (every row
 // complete, finite, times non-decreasing) and summary.json's failure matches its last row.
 nlohmann::json expect_kept(const fs::path& out, const std::string& kind) {
-  const sim::TrajectoryTable table = sim::read_trajectory_csv(out / "trajectory.csv");
+  const record::TrajectoryTable table = record::read_trajectory_csv(out / "trajectory.csv");
   EXPECT_FALSE(table.rows.empty());
   const nlohmann::json summary = nlohmann::json::parse(read_file(out / "summary.json"));
   EXPECT_TRUE(summary["failure"].is_object()) << summary.dump();
@@ -74,11 +74,11 @@ nlohmann::json expect_kept(const fs::path& out, const std::string& kind) {
   EXPECT_EQ(summary["rows"].get<std::size_t>(), table.rows.size());
   EXPECT_NEAR(f["t"].get<double>(), table.rows.back().front().value, 1e-12);
   double t = -1.0;
-  for (const std::vector<sim::Cell>& row : table.rows) {
+  for (const std::vector<record::Cell>& row : table.rows) {
     EXPECT_EQ(row.size(), table.columns.size());
     EXPECT_GE(row.front().value, t);
     t = row.front().value;
-    for (const sim::Cell& c : row) EXPECT_TRUE(std::isfinite(c.value)) << c.text;
+    for (const record::Cell& c : row) EXPECT_TRUE(std::isfinite(c.value)) << c.text;
   }
   const nlohmann::json& last = summary["events"].back();
   EXPECT_EQ(last["cause"], "failure: " + f["cause"].get<std::string>());

@@ -13,4 +13,4 @@ find_package(fingergait 0.1 REQUIRED)
 add_executable(fingergait_consumer main.cpp)
 target_compile_options(fingergait_consumer PRIVATE -Wall -Wextra -Werror)
 target_link_libraries(fingergait_consumer PRIVATE
-  fingergait::core fingergait::contact fingergait::sim fingergait::render)
+  fingergait::core fingergait::contact fingergait::sim fingergait::record fingergait::render)

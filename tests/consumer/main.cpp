@@ -2,7 +2,7 @@
 //   fingergait_consumer SCENARIO OUTDIR
 // core: force closure, the FC contact modes and ε of a three-finger ellipse grasp (the
 // README's `fingergait fc` example); contact: the rolling rates of a disk on a disk;
-// sim: SCENARIO loaded and run to its end; render: the run's last state drawn and written
+// record: SCENARIO loaded; sim: run to its end; render: the run's last state drawn and written
 // to OUTDIR/frame.png. Prints one line per check; exits 1 on the first wrong result.
 #include <cmath>
 #include <cstdio>
@@ -17,6 +17,7 @@
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/wrench.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/render/frame_scene.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
@@ -67,7 +68,7 @@ void check_contact() {
 }
 
 void check_sim_and_render(const std::string& scenario_path, const std::filesystem::path& out) {
-  const fingergait::sim::Scenario sc = fingergait::sim::load_scenario(scenario_path);
+  const fingergait::sim::Scenario sc = fingergait::record::load_scenario(scenario_path);
   const fingergait::sim::RunResult run = fingergait::sim::run_scenario(sc);
   const auto& rows = run.trajectory.rows;
   check(!run.failure.has_value(), "sim: " + scenario_path + " runs to its end");

@@ -11,7 +11,7 @@ foreach(name ${FINGERGAIT_FUZZ_TARGETS})
   fingergait_target_defaults(fuzz_${name})
   add_dependencies(fuzz fuzz_${name})
 endforeach()
-target_link_libraries(fuzz_scenario PRIVATE fingergait::sim)
+target_link_libraries(fuzz_scenario PRIVATE fingergait::record)
 # The exact rational oracle, compiled in (it uses only core's public types and GMP).
 target_sources(fuzz_force_closure PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/exact_oracle.cpp)
 target_include_directories(fuzz_force_closure PRIVATE ${PROJECT_SOURCE_DIR}/tests)

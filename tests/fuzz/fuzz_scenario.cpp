@@ -1,4 +1,4 @@
-// libFuzzer target: the scenario loader (sim/scenario.h) on arbitrary text. Every input is
+// libFuzzer target: the scenario loader (record/scenario_yaml.h) on arbitrary text. Every input is
 // read or refused with one InputError line naming the source and a line; any other
 // exception, a crash or undefined behaviour is a finding. A scenario that is read must
 // write back to YAML that reads back to the same YAML (scenario_to_yaml's promise), and
@@ -9,6 +9,7 @@
 #include <string>
 
 #include "fingergait/core/error.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "fuzz_check.h"
@@ -18,15 +19,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   sim::Scenario s;
   try {
-    s = sim::parse_scenario(text, "fuzz.yaml");
+    s = record::parse_scenario(text, "fuzz.yaml");
   } catch (const fingergait::InputError& e) {
     fingergait::fuzz::check_one_line(e.what(), "fuzz.yaml line ");
     return 0;
   }
-  const std::string yaml = sim::scenario_to_yaml(s);
+  const std::string yaml = record::scenario_to_yaml(s);
   std::string again;
   try {
-    again = sim::scenario_to_yaml(sim::parse_scenario(yaml, s.source));
+    again = record::scenario_to_yaml(record::parse_scenario(yaml, s.source));
   } catch (const fingergait::InputError& e) {
     fingergait::fuzz::fail("the written-back scenario is refused", e.what());
   }

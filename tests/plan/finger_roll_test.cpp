@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "fingergait/core/types.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
 #include "support/test_paths.h"
 
@@ -17,7 +18,7 @@ namespace {
 
 sim::Scenario circle_roll() {
   const auto file = std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/circle_roll.yaml";
-  return sim::load_scenario(file.lexically_normal().string());
+  return record::load_scenario(file.lexically_normal().string());
 }
 
 // Each finger of sc's roll, rolled alone with `how` (1° steps, no clearance threshold),

@@ -12,6 +12,7 @@
 
 #include "fingergait/core/types.h"
 #include "fingergait/core/wrench.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
 #include "support/lp_force_closure.h"
 #include "support/test_paths.h"
@@ -35,7 +36,7 @@ sim::Task with_goal(sim::Task task, double degrees) {
 void expect_sound(const sim::Task& task, const PlanResult& r) {
   ASSERT_TRUE(r.found) << r.stats.blocked_by;
   const sim::Scenario replayed =
-      sim::parse_scenario(sim::scenario_to_yaml(r.scenario), r.scenario.source);
+      record::parse_scenario(record::scenario_to_yaml(r.scenario), r.scenario.source);
   const sim::RunResult run = sim::run_scenario(replayed);
   ASSERT_FALSE(run.failure) << run.failure->what();
   EXPECT_NEAR(run.final_state.X_WO.theta - task.scenario.initial_pose.theta, task.goal.rotation,
@@ -78,7 +79,7 @@ void expect_sound(const sim::Task& task, const PlanResult& r) {
 }
 
 TEST(Planner, QuarterTurnOfADiskWithThreeFingers) {
-  const sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  const sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
   const PlanResult r = plan(task);
   expect_sound(task, r);
   EXPECT_GE(r.stats.gaits, 2);  // fingers 1 and 2 alone cannot turn it 90°
@@ -89,7 +90,7 @@ TEST(Planner, QuarterTurnOfADiskWithThreeFingers) {
 // which the shipped scenario does by hand in 9 stages with a smallest ε of 0.0155: the plan
 // keeps at least twice that margin in at most as many stages.
 TEST(Planner, ThePapersTask) {
-  const sim::Task task = sim::load_task(task_file("ellipse_rotate_120.yaml"));
+  const sim::Task task = record::load_task(task_file("ellipse_rotate_120.yaml"));
   const PlanResult r = plan(task);
   expect_sound(task, r);
   EXPECT_LE(r.stats.stages, 9);
@@ -100,7 +101,7 @@ TEST(Planner, ThePapersTask) {
 // only 12.7° (finger 2's second link meets the object), so the plan needs rolls that
 // penalise rolling (rolling_weight > 0).
 TEST(Planner, ThePapersTaskClockwise) {
-  const sim::Task task = with_goal(sim::load_task(task_file("ellipse_rotate_120.yaml")), -120);
+  const sim::Task task = with_goal(record::load_task(task_file("ellipse_rotate_120.yaml")), -120);
   const PlanResult r = plan(task);
   expect_sound(task, r);
   EXPECT_LE(r.stats.stages, 9);
@@ -117,7 +118,7 @@ TEST(Planner, ThePapersTaskClockwise) {
 // holding; the slide rows keep the holders force-closure by the LP (expect_sound) with a
 // finite holding force.
 TEST(Planner, SlidesWhereAGaitWouldMoveAFinger) {
-  const sim::Task task = sim::load_task(task_file("ellipse_slide_minus120.yaml"));
+  const sim::Task task = record::load_task(task_file("ellipse_slide_minus120.yaml"));
   ASSERT_TRUE(task.planner.allow_slide);
   const PlanResult r = plan(task);
   expect_sound(task, r);
@@ -141,7 +142,7 @@ TEST(Planner, SlidesWhereAGaitWouldMoveAFinger) {
 TEST(Planner, ThePapersTaskWithoutAnInitialGrasp) {
   for (const double deg : {120.0, -120.0}) {
     SCOPED_TRACE(deg);
-    sim::Task task = with_goal(sim::load_task(task_file("ellipse_rotate_120.yaml")), deg);
+    sim::Task task = with_goal(record::load_task(task_file("ellipse_rotate_120.yaml")), deg);
     task.initial_given = false;
     task.scenario.initial.clear();
     const PlanResult r = plan(task);
@@ -155,7 +156,7 @@ TEST(Planner, ThePapersTaskWithoutAnInitialGrasp) {
 // Four fingers turn the paper's ellipse a full turn (section 7.3's hand and initial grasp
 // with a fourth finger opposite the third).
 TEST(Planner, AFullTurnOfTheEllipseWithFourFingers) {
-  const sim::Task task = sim::load_task(task_file("ellipse_four_fingers_360.yaml"));
+  const sim::Task task = record::load_task(task_file("ellipse_four_fingers_360.yaml"));
   const PlanResult r = plan(task);
   expect_sound(task, r);
   EXPECT_GE(r.stats.gaits, 4);
@@ -164,7 +165,7 @@ TEST(Planner, AFullTurnOfTheEllipseWithFourFingers) {
 // The ellipse a full turn by three fingers (a hand of three equal fingers 120° apart, μ = 0.4,
 // the initial grasp chosen).
 TEST(Planner, AFullTurnOfTheEllipseWithThreeFingers) {
-  const sim::Task task = sim::load_task(task_file("ellipse_three_fingers_360.yaml"));
+  const sim::Task task = record::load_task(task_file("ellipse_three_fingers_360.yaml"));
   ASSERT_EQ(task.scenario.model.fingers.size(), 3u);
   const PlanResult r = plan(task);
   expect_sound(task, r);
@@ -174,7 +175,7 @@ TEST(Planner, AFullTurnOfTheEllipseWithThreeFingers) {
 // The disk at μ = 0.2, where two fingers hold it alone only within 22.6° of antipodal: four
 // fingers, the initial grasp chosen.
 TEST(Planner, TheDiskWithLittleFriction) {
-  const sim::Task task = sim::load_task(task_file("disk_four_fingers_90.yaml"));
+  const sim::Task task = record::load_task(task_file("disk_four_fingers_90.yaml"));
   ASSERT_EQ(task.scenario.model.mu, 0.2);
   const PlanResult r = plan(task);
   expect_sound(task, r);
@@ -221,7 +222,7 @@ void expect_periodic(const PlanResult& r) {
 TEST(Planner, TwoFullTurnsRepeatAPeriod) {
   for (const char* file : {"ellipse_four_fingers_360.yaml", "disk_three_fingers_90.yaml"}) {
     SCOPED_TRACE(file);
-    const sim::Task task = with_goal(sim::load_task(task_file(file)), 720);
+    const sim::Task task = with_goal(record::load_task(task_file(file)), 720);
     const PlanResult r = plan(task);
     expect_sound(task, r);
     expect_periodic(r);
@@ -232,7 +233,7 @@ TEST(Planner, TwoFullTurnsRepeatAPeriod) {
 // (their u moved by π in each copy, like the gaits'), and the copies replay to the goal, the
 // last roll taking up the rounding error a slide carries over into a copy (planner.h).
 TEST(Planner, AFullTurnTwiceWithSlidesInThePeriod) {
-  sim::Task task = with_goal(sim::load_task(task_file("ellipse_four_fingers_360.yaml")), 720);
+  sim::Task task = with_goal(record::load_task(task_file("ellipse_four_fingers_360.yaml")), 720);
   task.planner.allow_slide = true;
   const PlanResult r = plan(task);
   expect_sound(task, r);
@@ -243,7 +244,7 @@ TEST(Planner, AFullTurnTwiceWithSlidesInThePeriod) {
 // The superellipse |x/3|^4 + |y/2|^4 = 1 held by four fingers at its sides, a quarter turn at
 // the two ends of the range of friction, mu = 0.2 and 1.
 TEST(Planner, AQuarterTurnOfASuperellipseWithLittleAndMuchFriction) {
-  const sim::Task base = sim::load_task(task_file("superellipse_four_fingers_90.yaml"));
+  const sim::Task base = record::load_task(task_file("superellipse_four_fingers_90.yaml"));
   for (const double mu : {0.2, 1.0}) {
     SCOPED_TRACE(mu);
     sim::Task task = base;
@@ -255,7 +256,7 @@ TEST(Planner, AQuarterTurnOfASuperellipseWithLittleAndMuchFriction) {
 // A convex shape from a points file (an egg), the initial grasp chosen, at mu = 0.5 (the
 // task's) and at the two ends of the range of friction, 0.2 and 1.
 TEST(Planner, AShapeFromAPointsFileWithTheInitialGraspChosen) {
-  const sim::Task base = sim::load_task(task_file("egg_points_120.yaml"));
+  const sim::Task base = record::load_task(task_file("egg_points_120.yaml"));
   ASSERT_FALSE(base.initial_given);
   for (const double mu : {0.5, 0.2, 1.0}) {
     SCOPED_TRACE(mu);
@@ -271,7 +272,7 @@ TEST(Planner, AShapeFromAPointsFileWithTheInitialGraspChosen) {
 
 // The disk with three fingers a full turn, and a quarter turn with mu = 1.
 TEST(Planner, TheDiskAFullTurnAndWithMuchFriction) {
-  const sim::Task base = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  const sim::Task base = record::load_task(task_file("disk_three_fingers_90.yaml"));
   expect_sound(with_goal(base, 360), plan(with_goal(base, 360)));
   sim::Task grippy = base;
   grippy.scenario.model.mu = 1.0;
@@ -279,7 +280,7 @@ TEST(Planner, TheDiskAFullTurnAndWithMuchFriction) {
 }
 
 TEST(Planner, ClockwiseTurns) {
-  const sim::Task base = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  const sim::Task base = record::load_task(task_file("disk_three_fingers_90.yaml"));
   for (const double deg : {-90.0, -360.0}) {
     SCOPED_TRACE(deg);
     const sim::Task task = with_goal(base, deg);
@@ -289,7 +290,7 @@ TEST(Planner, ClockwiseTurns) {
 
 // Without initial.fingers the planner chooses the initial grasp; the plan writes it out.
 TEST(Planner, ChoosesTheInitialGraspWhenTheTaskLeavesItOut) {
-  sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
   task.initial_given = false;
   task.scenario.initial.clear();
   const PlanResult r = plan(task);
@@ -304,15 +305,15 @@ TEST(Planner, ChoosesTheInitialGraspWhenTheTaskLeavesItOut) {
 }
 
 TEST(Planner, SameTaskSamePlan) {
-  const sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  const sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
   const PlanResult a = plan(task), b = plan(task);
-  EXPECT_EQ(sim::scenario_to_yaml(a.scenario), sim::scenario_to_yaml(b.scenario));
+  EXPECT_EQ(record::scenario_to_yaml(a.scenario), record::scenario_to_yaml(b.scenario));
   EXPECT_EQ(a.stats.simulated_rows, b.stats.simulated_rows);
   EXPECT_EQ(a.stats.look_ahead_steps, b.stats.look_ahead_steps);
 }
 
 TEST(Planner, AMarginFloorIsKept) {
-  sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
   task.planner.min_epsilon = 0.2;
   const PlanResult r = plan(task);
   if (r.found) {
@@ -325,7 +326,7 @@ TEST(Planner, AMarginFloorIsKept) {
 
 TEST(Planner, AGraspThatDoesNotHoldHasNoPlan) {
   // μ = 0.05 on the ellipse: the paper's initial grasp is not force-closure.
-  sim::Task task = sim::load_task(task_file("ellipse_rotate_120.yaml"));
+  sim::Task task = record::load_task(task_file("ellipse_rotate_120.yaml"));
   task.scenario.model.mu = 0.05;
   const PlanResult r = plan(task);
   EXPECT_FALSE(r.found);
@@ -333,7 +334,7 @@ TEST(Planner, AGraspThatDoesNotHoldHasNoPlan) {
       << r.stats.blocked_by;
   // The partial plan is a scenario that loads.
   ASSERT_FALSE(r.scenario.phases.empty());
-  EXPECT_NO_THROW(sim::parse_scenario(sim::scenario_to_yaml(r.scenario), "partial.yaml"));
+  EXPECT_NO_THROW(record::parse_scenario(record::scenario_to_yaml(r.scenario), "partial.yaml"));
 }
 
 // Rolls turn the object about its origin: a goal that also displaces it has no plan (and
@@ -343,13 +344,13 @@ TEST(Planner, AGraspThatDoesNotHoldHasNoPlan) {
 TEST(Planner, AGoalTranslationIsReachedWithTheRotation) {
   for (const char* file : {"disk_three_fingers_90.yaml", "ellipse_rotate_120.yaml"}) {
     SCOPED_TRACE(file);
-    sim::Task task = sim::load_task(task_file(file));
+    sim::Task task = record::load_task(task_file(file));
     task.goal.translation =
         std::string(file).starts_with("disk") ? Vec2(0.4, -0.3) : Vec2(0.3, 0.2);
     const PlanResult r = plan(task);
     expect_sound(task, r);
-    const sim::RunResult run =
-        sim::run_scenario(sim::parse_scenario(sim::scenario_to_yaml(r.scenario), "plan.yaml"));
+    const sim::RunResult run = sim::run_scenario(
+        record::parse_scenario(record::scenario_to_yaml(r.scenario), "plan.yaml"));
     // In proportion to the rotation done, to rounding.
     const Vec2 moved = run.final_state.X_WO.p - task.scenario.initial_pose.p;
     const double turned = run.final_state.X_WO.theta - task.scenario.initial_pose.theta;
@@ -360,18 +361,18 @@ TEST(Planner, AGoalTranslationIsReachedWithTheRotation) {
 // A translation without a rotation is not planned for yet: no plan, a partial plan that
 // loads, and a reason.
 TEST(Planner, AGoalTranslationWithoutARotationHasNoPlanYet) {
-  sim::Task task = with_goal(sim::load_task(task_file("disk_three_fingers_90.yaml")), 0);
+  sim::Task task = with_goal(record::load_task(task_file("disk_three_fingers_90.yaml")), 0);
   task.goal.translation = Vec2(0.5, 0.0);
   const PlanResult r = plan(task);
   EXPECT_FALSE(r.found);
   EXPECT_NE(r.stats.blocked_by.find("without a goal rotation is not planned for"),
             std::string::npos)
       << r.stats.blocked_by;
-  EXPECT_NO_THROW(sim::parse_scenario(sim::scenario_to_yaml(r.scenario), "partial.yaml"));
+  EXPECT_NO_THROW(record::parse_scenario(record::scenario_to_yaml(r.scenario), "partial.yaml"));
 }
 
 TEST(Planner, TheBudgetEndsTheSearch) {
-  sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
   task.planner.budget = 50;
   const PlanResult r = plan(task);
   EXPECT_FALSE(r.found);
@@ -381,7 +382,7 @@ TEST(Planner, TheBudgetEndsTheSearch) {
 }
 
 TEST(Planner, StopEndsTheSearch) {
-  const sim::Task task = sim::load_task(task_file("disk_three_fingers_90.yaml"));
+  const sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
   PlanControl control;
   control.stop = [] { return std::optional<std::string>("interrupted by SIGINT"); };
   const PlanResult r = plan(task, control);

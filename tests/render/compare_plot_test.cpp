@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fingergait/core/types.h"
+#include "fingergait/record/trajectory_csv.h"
 #include "fingergait/sim/trajectory.h"
 
 namespace fingergait::render {
@@ -41,19 +42,19 @@ sim::Trajectory sample(double theta_shift, double u1_shift) {
   return tr;
 }
 
-sim::TrajectoryTable table(const sim::Trajectory& tr, const std::string& name) {
-  return sim::parse_trajectory_csv(sim::trajectory_csv(tr, 2), name);
+record::TrajectoryTable table(const sim::Trajectory& tr, const std::string& name) {
+  return record::parse_trajectory_csv(record::trajectory_csv(tr, 2), name);
 }
 
 TEST(ComparePlot, TheStripsMeasureTheDifference) {
-  const sim::TrajectoryTable a = table(sample(0.0, 0.0), "a.csv");
-  const sim::TrajectoryTable same = table(sample(0.0, 0.0), "b.csv");
-  const ComparePlot flat = compare_plot(a, same, sim::compare_trajectories(a, same), "a", "b");
+  const record::TrajectoryTable a = table(sample(0.0, 0.0), "a.csv");
+  const record::TrajectoryTable same = table(sample(0.0, 0.0), "b.csv");
+  const ComparePlot flat = compare_plot(a, same, record::compare_trajectories(a, same), "a", "b");
   ASSERT_EQ(flat.largest_difference.size(), 3u);
   for (const double d : flat.largest_difference) EXPECT_EQ(d, 0.0);
 
-  const sim::TrajectoryTable b = table(sample(2e-3, -5e-3), "b.csv");
-  const sim::Comparison c = sim::compare_trajectories(a, b);
+  const record::TrajectoryTable b = table(sample(2e-3, -5e-3), "b.csv");
+  const record::Comparison c = record::compare_trajectories(a, b);
   ASSERT_TRUE(c.first_difference);
   const ComparePlot plot = compare_plot(a, b, c, "a.csv", "b.csv");
   EXPECT_NEAR(plot.largest_difference[0], 2e-3 / kDeg, 1e-9);  // θ in degrees
@@ -81,10 +82,10 @@ TEST(ComparePlot, TheStripsMeasureTheDifference) {
 }
 
 TEST(ComparePlot, RejectsWhatItCannotDraw) {
-  const sim::TrajectoryTable a = table(sample(0.0, 0.0), "a.csv");
-  const sim::Comparison c = sim::compare_trajectories(a, a);
+  const record::TrajectoryTable a = table(sample(0.0, 0.0), "a.csv");
+  const record::Comparison c = record::compare_trajectories(a, a);
   EXPECT_THROW(compare_plot(a, a, c, "a", "a", {100, 900}), std::invalid_argument);
-  sim::TrajectoryTable empty = a;
+  record::TrajectoryTable empty = a;
   empty.rows.clear();
   EXPECT_THROW(compare_plot(a, empty, c, "a", "b"), std::invalid_argument);
 }

@@ -21,9 +21,10 @@
 #include <vector>
 
 #include "fingergait/core/error.h"
+#include "fingergait/record/compare.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/render/frame_scene.h"
 #include "fingergait/render/renderer.h"
-#include "fingergait/sim/compare.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "support/example_run.h"
@@ -195,9 +196,9 @@ TEST(FrameStates, RejectsBadInput) {
 TEST(TrajectoryRows, RoundTripThroughTrajectoryCsv) {
   const sim::Trajectory& tr = example().result.trajectory;
   const int n = static_cast<int>(example().scenario.model.fingers.size());
-  const sim::TrajectoryTable table =
-      sim::parse_trajectory_csv(sim::trajectory_csv(tr, n), "test.csv");
-  const std::vector<sim::TrajectoryRow> rows = trajectory_rows(table);
+  const record::TrajectoryTable table =
+      record::parse_trajectory_csv(record::trajectory_csv(tr, n), "test.csv");
+  const std::vector<sim::TrajectoryRow> rows = record::trajectory_rows(table);
   ASSERT_EQ(rows.size(), tr.rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     SCOPED_TRACE("row " + std::to_string(i));
@@ -205,24 +206,24 @@ TEST(TrajectoryRows, RoundTripThroughTrajectoryCsv) {
     if (HasFatalFailure() || HasNonfatalFailure()) break;
   }
   // A mode naming a fifth finger of a three-finger hand.
-  std::string csv = sim::trajectory_csv(tr, n);
+  std::string csv = record::trajectory_csv(tr, n);
   const std::size_t at = csv.find(",12,");
   ASSERT_NE(at, std::string::npos);
   csv.replace(at, 4, ",15,");
-  EXPECT_THROW(trajectory_rows(sim::parse_trajectory_csv(csv, "bad.csv")), InputError);
+  EXPECT_THROW(record::trajectory_rows(record::parse_trajectory_csv(csv, "bad.csv")), InputError);
 }
 
 // scenarios/ellipse_slide.yaml through trajectory.csv: its slide rows' slip velocities and
 // holding forces come back exactly, as `fingergait render` reads them.
 TEST(TrajectoryRows, SlipAndHoldingForceRoundTrip) {
   const sim::Scenario sc =
-      sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/ellipse_slide.yaml");
+      record::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/ellipse_slide.yaml");
   const sim::RunResult result = sim::run_scenario(sc);
   ASSERT_FALSE(result.failure) << result.failure->what();
   const sim::Trajectory& tr = result.trajectory;
   const int n = static_cast<int>(sc.model.fingers.size());
-  const std::vector<sim::TrajectoryRow> rows =
-      trajectory_rows(sim::parse_trajectory_csv(sim::trajectory_csv(tr, n), "slide.csv"));
+  const std::vector<sim::TrajectoryRow> rows = record::trajectory_rows(
+      record::parse_trajectory_csv(record::trajectory_csv(tr, n), "slide.csv"));
   ASSERT_EQ(rows.size(), tr.rows.size());
   int slipping = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -241,7 +242,7 @@ TEST(FrameScene, SlipArrowPointsWhereTheContactMoves) {
   for (const char* name : {"ellipse_slide", "ellipse_slide_relocate"}) {
     SCOPED_TRACE(name);
     const sim::Scenario sc =
-        sim::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+        record::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
     const sim::RunResult result = sim::run_scenario(sc);
     ASSERT_FALSE(result.failure) << result.failure->what();
     const std::vector<sim::TrajectoryRow>& rows = result.trajectory.rows;

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/render/frame_scene.h"
 #include "fingergait/render/frames.h"
 #include "fingergait/render/png_writer.h"
@@ -144,7 +145,7 @@ struct SimRun {
   sim::RunResult result;
 };
 SimRun run(const std::string& name) {
-  SimRun r{sim::load_scenario((kScenarioDir / (name + ".yaml")).string()), {}};
+  SimRun r{record::load_scenario((kScenarioDir / (name + ".yaml")).string()), {}};
   r.result = sim::run_scenario(r.scenario);
   return r;
 }

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "fingergait/record/compare.h"
 #include "fingergait/render/frame_scene.h"
 #include "fingergait/render/frames.h"
 #include "fingergait/render/image.h"
-#include "fingergait/sim/compare.h"
 #include "support/read_png.h"
 #include "support/subprocess.h"
 #include "support/test_paths.h"
@@ -47,7 +47,7 @@ long slider_pixels(const ImageRgba8& image) {
 // (frame_states of DIR/trajectory.csv): the slider's colour in every slide frame, in no other.
 void check_frames(const fs::path& dir, int count) {
   const std::vector<sim::TrajectoryRow> rows =
-      trajectory_rows(sim::read_trajectory_csv(dir / "trajectory.csv"));
+      record::trajectory_rows(record::read_trajectory_csv(dir / "trajectory.csv"));
   const std::vector<FrameState> states = frame_states(rows, count);
   int slides = 0, others = 0;
   for (const FrameState& s : states) {

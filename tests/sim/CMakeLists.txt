@@ -3,16 +3,12 @@ fingergait_add_test(clearance_test.cpp LIBS fingergait::sim)
 fingergait_add_test(hand_test.cpp LIBS fingergait::sim)
 fingergait_add_test(rolling_test.cpp LIBS fingergait::sim)
 fingergait_add_test(interference_test.cpp LIBS fingergait::sim)
-fingergait_add_test(scenario_test.cpp LIBS fingergait::sim)
-fingergait_add_test(scenario_slide_test.cpp LIBS fingergait::sim fingergait_test_example)
-fingergait_add_test(compare_test.cpp LIBS fingergait::sim)
-fingergait_add_test(summary_test.cpp LIBS fingergait::sim)
 fingergait_add_test(placement_test.cpp LIBS fingergait::sim)
 fingergait_add_test(gait_test.cpp LIBS fingergait::sim)
-fingergait_add_test(simulator_test.cpp LIBS fingergait::sim)
-fingergait_add_test(simulator_slide_test.cpp LIBS fingergait::sim fingergait_test_support
+fingergait_add_test(simulator_test.cpp LIBS fingergait::sim fingergait::record)
+fingergait_add_test(simulator_slide_test.cpp LIBS fingergait::sim fingergait::record fingergait_test_support
                     fingergait_test_example)
-fingergait_add_test(example_test.cpp LIBS fingergait::sim)
+fingergait_add_test(example_test.cpp LIBS fingergait::sim fingergait::record)
 fingergait_add_test(gait_path_test.cpp LIBS fingergait::sim)
 # The CVODE wrapper and the gait (gait.h, gait_path.h) are private to sim: their tests see
 # sim/src.

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "fingergait/core/curve.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
@@ -15,6 +16,8 @@
 
 namespace fingergait::sim {
 namespace {
+
+using record::load_scenario;
 
 Scenario example() {
   const auto file =

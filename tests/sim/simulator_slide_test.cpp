@@ -14,6 +14,8 @@
 
 #include "fingergait/core/holding_force.h"
 #include "fingergait/core/wrench.h"
+#include "fingergait/record/scenario_yaml.h"
+#include "fingergait/record/trajectory_csv.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "fingergait/sim/trajectory.h"
@@ -22,6 +24,9 @@
 
 namespace fingergait::sim {
 namespace {
+
+using record::parse_scenario;
+using record::trajectory_csv;
 
 constexpr double kPi = std::numbers::pi;
 

@@ -19,12 +19,17 @@
 #include "fingergait/core/fc_surface.h"
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/wrench.h"
+#include "fingergait/record/scenario_yaml.h"
+#include "fingergait/record/trajectory_csv.h"
 #include "fingergait/sim/hand.h"
 #include "support/test_paths.h"
 #include "support/three_finger_disk.h"
 
 namespace fingergait::sim {
 namespace {
+
+using record::load_scenario;
+using record::trajectory_csv;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;

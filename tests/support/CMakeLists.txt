@@ -34,7 +34,7 @@ fingergait_target_defaults(fingergait_test_process)
 # its hand with all three fingers on the ellipse (the slide tests and benchmark).
 add_library(fingergait_test_example STATIC example_run.cpp three_fingers_on_ellipse.cpp)
 target_include_directories(fingergait_test_example PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(fingergait_test_example PUBLIC fingergait::sim)
+target_link_libraries(fingergait_test_example PUBLIC fingergait::sim fingergait::record)
 fingergait_test_data(fingergait_test_example)
 fingergait_target_defaults(fingergait_test_example)
 

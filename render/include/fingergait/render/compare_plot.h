@@ -5,7 +5,7 @@
 // one colour per finger, broken where the finger is not in contact) and ε. Each shows
 // trajectory a (thin, dark) over trajectory b (wide, light) and, in a strip under it, their
 // difference a − b at a's row times with b interpolated there as the comparison takes it
-// (sim/compare.h: interpolate_at; times in no segment of b are left out). a's phases are
+// (record/compare.h: interpolate_at; times in no segment of b are left out). a's phases are
 // shaded alternately behind every panel; where the trajectories part, a red vertical line
 // marks the time. The strip's scale is its largest |a − b|, written beside it.
 #pragma once
@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "fingergait/record/compare.h"
 #include "fingergait/render/scene.h"
-#include "fingergait/sim/compare.h"
 
 namespace fingergait::render {
 
@@ -34,8 +34,8 @@ struct ComparePlot {
 // The plot of a against b (comparison: compare_trajectories(a, b) for the mark where they
 // part), captioned `label_a` and `label_b` (the file names). Throws std::invalid_argument for
 // a size out of range, tables of different hands or a table without rows.
-ComparePlot compare_plot(const sim::TrajectoryTable& a, const sim::TrajectoryTable& b,
-                         const sim::Comparison& comparison, const std::string& label_a,
+ComparePlot compare_plot(const record::TrajectoryTable& a, const record::TrajectoryTable& b,
+                         const record::Comparison& comparison, const std::string& label_a,
                          const std::string& label_b, const ComparePlotOptions& options = {});
 
 }  // namespace fingergait::render

@@ -32,7 +32,6 @@
 
 #include "fingergait/render/image.h"
 #include "fingergait/render/renderer.h"
-#include "fingergait/sim/compare.h"
 #include "fingergait/sim/model.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/trajectory.h"
@@ -127,11 +126,5 @@ std::string sheet_caption_text(const sim::TrajectoryRow& row, int frame,
 // An image downscaled by an integer factor ≥ 1: each output pixel the mean of a
 // factor × factor block (rounded to nearest), a last partial row or column dropped.
 ImageRgba8 box_downscale(const ImageRgba8& image, int factor);
-
-// The trajectory rows of a trajectory.csv table (sim/compare.h's reader): slip from the vt
-// columns (0 where empty), holding_force from its column where written; ψ, which the file
-// does not hold, is 0. Throws InputError naming the table's source for a modes cell that
-// names a finger the hand does not have.
-std::vector<sim::TrajectoryRow> trajectory_rows(const sim::TrajectoryTable& table);
 
 }  // namespace fingergait::render

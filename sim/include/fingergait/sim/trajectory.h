@@ -1,5 +1,6 @@
-// The record of a run: one row per accepted CVODE step of a roll and per checked sample of
-// a gait path, the events, and the phases (trajectory.csv; summary.json: summary.h).
+// The record of a run: one row per accepted CVODE step of a roll and a slide and per checked
+// sample of a gait path, the events, and the phases. Their files are record/'s
+// (trajectory.csv: record/trajectory_csv.h; summary.json: record/summary.h).
 #pragma once
 
 #include <optional>
@@ -73,14 +74,5 @@ struct Trajectory {
 
 // "12 23": each mode's fingers, numbered from 1, concatenated; modes separated by spaces.
 std::string modes_string(const std::vector<ContactMask>& modes);
-
-// trajectory.csv: the header and one line per row, every number shortest round-trip.
-//   t, phase, kind, x, y, theta, q1_1 … qn_3, contact1 … contactn, u1 … un, vt1 … vtn, fc,
-//   modes, epsilon, clearance, residual, holding_force
-// kind is roll, gait or slide; ui and vti (the slip velocity, 0 for a rolling contact) are
-// written when finger i is in contact and empty when it is not; holding_force is written in
-// slide rows (inf when the holders are not force-closure) and empty in the others. The
-// reader is parse_trajectory_csv (compare.h), which accepts exactly this.
-std::string trajectory_csv(const Trajectory& trajectory, int fingers);
 
 }  // namespace fingergait::sim

@@ -1,4 +1,4 @@
-// Private to sim. The maps of a scenario or task file as tables of fields, each field listed
+// Private to record. The maps of a scenario or task file as tables of fields, each field listed
 // once: its key, how the loader reads it (read_map, scenario_loader.cpp) and how the writer
 // writes it back (block_map and flow_map, scenario_writer.cpp), so that the two cannot
 // disagree on a name, an order or a unit. A table also holds the rules about its fields
@@ -25,7 +25,7 @@
 #include "fingergait/sim/scenario.h"
 #include "scenario_loader.h"
 
-namespace fingergait::sim::internal {
+namespace fingergait::record::internal {
 
 using MapView = Loader::MapView;
 
@@ -176,4 +176,4 @@ std::string yaml_string(const std::string& text);
 std::string degrees3(const std::array<double, 3>& q);
 std::string pose(const Pose2& X);
 
-}  // namespace fingergait::sim::internal
+}  // namespace fingergait::record::internal

@@ -12,10 +12,12 @@
 
 #include "fingergait/core/io.h"
 #include "fingergait/core/types.h"
-#include "fingergait/sim/scenario.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "scenario_fields.h"
 
-namespace fingergait::sim {
+namespace fingergait::record {
+
+using namespace fingergait::sim;  // the scenario and run types the files hold
 namespace internal {
 
 // The shortest degree value d with d · kDeg == rad: the candidates are the doubles
@@ -129,4 +131,4 @@ std::string scenario_to_yaml(const Scenario& s) {
          internal::block_map(internal::kScenarioMap, s);
 }
 
-}  // namespace fingergait::sim
+}  // namespace fingergait::record

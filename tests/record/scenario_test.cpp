@@ -1,7 +1,5 @@
 // Tests the scenario loader: values and units, defaults, the write-back round trip, and
 // the one-line refusal (file, line, field) of every kind of bad input.
-#include "fingergait/sim/scenario.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,10 +13,13 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "support/test_paths.h"
 
-namespace fingergait::sim {
+namespace fingergait::record {
 namespace {
+
+using namespace fingergait::sim;  // the scenarios and trajectories the files hold
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
@@ -1074,13 +1075,15 @@ TEST(Scenario, EditsOfTheMinimalScenarioAreValidWhenUnchanged) {
 }
 
 }  // namespace
-}  // namespace fingergait::sim
+}  // namespace fingergait::record
 
 // ---------------------------------------------------------------------------------------
 // Planning tasks (`fingergait plan`): a scenario without phases, with a goal.
 
-namespace fingergait::sim {
+namespace fingergait::record {
 namespace {
+
+using namespace fingergait::sim;  // the scenarios and trajectories the files hold
 
 // kMinimal's model and initial grasp with a goal instead of phases.
 std::string task_text(const std::string& goal, bool fingers = true) {
@@ -1154,4 +1157,4 @@ TEST(Task, RefusesWhatIsNotATask) {
 }
 
 }  // namespace
-}  // namespace fingergait::sim
+}  // namespace fingergait::record

@@ -11,11 +11,13 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/interference.h"
-#include "fingergait/sim/scenario.h"
 #include "scenario_fields.h"
 
-namespace fingergait::sim {
+namespace fingergait::record {
+
+using namespace fingergait::sim;  // the scenario and run types the files hold
 namespace internal {
 
 std::shared_ptr<const Curve> Loader::object(const Field& f) const {
@@ -136,17 +138,8 @@ Task parse_task(const std::string& yaml_text, const std::string& source) {
 
 Task load_task(const std::string& path) { return parse_task(read_text(path, "task"), path); }
 
-std::vector<double> placement_phi3_candidates(const FingerPlacement& p, double normal) {
-  if (!p.choose_phi3) return {p.phi3};
-  constexpr int kSteps = 12;  // 5° steps up to ±60°
-  std::vector<double> out;
-  out.reserve(2 * kSteps + 1);
-  for (int k = -kSteps; k <= kSteps; ++k) out.push_back(normal + k * (kTwoPi / 72.0));
-  return out;
-}
-
 Scenario load_scenario(const std::string& path) {
   return parse_scenario(read_text(path, "scenario"), path);
 }
 
-}  // namespace fingergait::sim
+}  // namespace fingergait::record

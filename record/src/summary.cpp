@@ -1,6 +1,6 @@
 // summary.json (summary.h): a writer and a reader, both driven by the field lists of
 // RunSummary.
-#include "fingergait/sim/summary.h"
+#include "fingergait/record/summary.h"
 
 #include <cmath>
 #include <limits>
@@ -12,7 +12,9 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 
-namespace fingergait::sim {
+namespace fingergait::record {
+
+using namespace fingergait::sim;  // the scenario and run types the files hold
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -230,4 +232,4 @@ RunSummary read_summary_json(const std::filesystem::path& path) {
   return parse_summary_json(text, name);
 }
 
-}  // namespace fingergait::sim
+}  // namespace fingergait::record

@@ -1,4 +1,4 @@
-// Private to sim. A YAML tree with a line for every node, built from the parser's events, so
+// Private to record. A YAML tree with a line for every node, built from the parser's events, so
 // that keys keep their order and duplicates, and anchors, aliases and tags can be refused;
 // the scenario loader (scenario_loader.h) reads scenarios and tasks from it.
 #pragma once
@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace fingergait::sim::internal {
+namespace fingergait::record::internal {
 
 // Larger inputs are not scenarios; refusing them bounds the work of a bad input.
 constexpr std::size_t kMaxBytes = std::size_t{16} << 20;
@@ -43,4 +43,4 @@ struct TreeRefusal {
 // document, no anchors, aliases or tags. Throws TreeRefusal.
 YNode parse_tree(const std::string& yaml_text);
 
-}  // namespace fingergait::sim::internal
+}  // namespace fingergait::record::internal

@@ -1,74 +1,16 @@
-// Reading trajectory.csv back and comparing two trajectories in time with per-column
-// tolerances: the regression tests on contact trajectories and `fingergait compare`.
-//
-// The reader is strict. The header must be exactly the writer's column scheme for some
-// number n ≥ 1 of fingers (trajectory.h, trajectory_csv):
-//   t, phase, kind, x, y, theta, q1_1 … qn_3, contact1 … contactn, u1 … un, vt1 … vtn, fc,
-//   modes, epsilon, clearance, residual, holding_force
-// and every line holds one cell per column. Numbers are read with std::from_chars, so a
-// number written shortest round-trip reads back as the same double, bit for bit. Refused
-// with an InputError that names the file, the line and the column: a wrong header, a wrong
-// cell count, a malformed or non-finite number (clearance alone may be "inf": no pair of
-// bodies to measure), phase not a non-negative integer, kind not roll/gait/slide, contact and fc
-// not 0/1, u or vt empty when in contact or written when not, holding_force (a number ≥ 0
-// or inf) empty in a slide row or written in another, modes not digit groups separated
-// by single spaces, a carriage return, an empty line, a last line without its newline.
+// Comparing two trajectories in time with per-column tolerances: the regression tests on
+// contact trajectories and `fingergait compare`. The tables are trajectory.csv's, as its
+// reader gives them (trajectory_csv.h).
 #pragma once
 
 #include <cstddef>
-#include <filesystem>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
-namespace fingergait::sim {
+#include "fingergait/record/trajectory_csv.h"
 
-// What a column holds, which decides how it is read and compared.
-enum class ColumnKind {
-  time,           // t
-  phase,          // phase: exact
-  kind,           // kind: exact
-  pose,           // x, y, theta
-  joint,          // qi_j
-  contact,        // contacti: exact
-  parameter,      // ui, empty when not in contact
-  fc,             // fc: exact
-  modes,          // modes: exact
-  epsilon,        // epsilon
-  clearance,      // clearance (Box2D computes it in float)
-  residual,       // residual
-  slip,           // vti, empty when not in contact
-  holding_force,  // holding_force, empty except in a slide row; may be inf
-};
-
-// The writer's column names for a hand of `fingers` fingers, in order, and their kinds.
-std::vector<std::string> trajectory_columns(int fingers);
-std::vector<ColumnKind> trajectory_column_kinds(int fingers);
-
-// One cell: the text as written and, for a numeric cell, its value (0 for an empty u and
-// for the text columns; roll = 0, gait = 1 for kind).
-struct Cell {
-  std::string text;
-  double value = 0.0;
-};
-
-struct TrajectoryTable {
-  std::string source;  // the file name, for messages
-  int fingers = 0;
-  std::vector<std::string> columns;     // trajectory_columns(fingers)
-  std::vector<ColumnKind> kinds;        // column_kind of each column
-  std::vector<std::vector<Cell>> rows;  // rows[i][j]: data row i (line i + 2), column j
-
-  // The index of a column, or npos.
-  std::size_t column(std::string_view name) const;
-  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
-};
-
-// Parses the text of a trajectory.csv; `source` names it in error messages.
-TrajectoryTable parse_trajectory_csv(std::string_view text, const std::string& source);
-// Reads and parses a file (InputError naming the path when it cannot be read).
-TrajectoryTable read_trajectory_csv(const std::filesystem::path& path);
+namespace fingergait::record {
 
 // A tolerance: numbers a and b agree when |a − b| ≤ abs + rel · max(|a|, |b|), or, when
 // floor > 0, when |a| < floor and |b| < floor (used for the residual alone: two residuals
@@ -185,4 +127,4 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
 // Throws std::invalid_argument for a column out of range or a t in no segment's span.
 double interpolate_at(const TrajectoryTable& table, std::size_t column, double t);
 
-}  // namespace fingergait::sim
+}  // namespace fingergait::record

@@ -1,7 +1,7 @@
-// Tests sim/src/summary.cpp: summary.json written and read back through the one field list
+// Tests record/src/summary.cpp: summary.json written and read back through the one field list
 // (byte for byte, a failure and an infinite clearance included), the key order of the file,
 // and refusals that name the field.
-#include "fingergait/sim/summary.h"
+#include "fingergait/record/summary.h"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,13 @@
 #include <string>
 
 #include "fingergait/core/error.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "support/test_paths.h"
 
-namespace fingergait::sim {
+namespace fingergait::record {
 namespace {
+
+using namespace fingergait::sim;  // the scenarios and trajectories the files hold
 
 Scenario circle_roll() {
   return load_scenario((std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/circle_roll.yaml")
@@ -111,4 +114,4 @@ TEST(Summary, RefusesNamingTheField) {
 }
 
 }  // namespace
-}  // namespace fingergait::sim
+}  // namespace fingergait::record

@@ -1,4 +1,4 @@
-// Private to sim. The scenario loader: a YAML tree (yaml_tree.h) read into a Scenario or a
+// Private to record. The scenario loader: a YAML tree (yaml_tree.h) read into a Scenario or a
 // Task field by field, each checked with its line. The fields are those of the tables of
 // scenario_fields.h, each read with the readers of single values here; scenario_loader.cpp
 // reads a file through them, scenario_reach.cpp holds the pre-flight checks (every contact
@@ -29,7 +29,11 @@
 #include "fingergait/sim/scenario.h"
 #include "yaml_tree.h"
 
-namespace fingergait::sim::internal {
+namespace fingergait::record::internal {
+
+// The reader fills sim's types (sim/scenario.h, sim/model.h): record's private code names them
+// as sim does.
+using namespace fingergait::sim;
 
 // Degrees to radians: rad = deg · kDegToRad, one rounding.
 constexpr double kDegToRad = kDeg;
@@ -287,4 +291,4 @@ class Loader {
 // The entry `key` of a map that has been read already (so it is there), at its key's line.
 Field entry(const Field& map, std::string_view key);
 
-}  // namespace fingergait::sim::internal
+}  // namespace fingergait::record::internal

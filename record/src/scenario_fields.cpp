@@ -12,7 +12,7 @@
 #include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/io.h"
 
-namespace fingergait::sim::internal {
+namespace fingergait::record::internal {
 namespace {
 
 // ---- integrator: the CVODE settings (model.h: IntegratorSettings) ----
@@ -483,4 +483,4 @@ constexpr std::array<MapRule<Document>, 1> kTaskRules{{
 const MapSpec<Document, Scenario> kScenarioMap{kScenarioTopFields};
 const MapSpec<Document, Scenario> kTaskMap{kTaskTopFields, kTaskRules};
 
-}  // namespace fingergait::sim::internal
+}  // namespace fingergait::record::internal

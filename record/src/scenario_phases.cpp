@@ -14,7 +14,7 @@
 #include "fingergait/core/io.h"
 #include "scenario_fields.h"
 
-namespace fingergait::sim::internal {
+namespace fingergait::record::internal {
 namespace {
 
 // A point [x, y]; a roll's or a slide's `until` (end or event), read and written.
@@ -309,4 +309,4 @@ constexpr std::array<MapRule<PhaseRead<Phase>>, 1> kPhaseRules{{
 
 const MapSpec<PhaseRead<Phase>, Phase> kPhaseMap{kPhaseKinds, kPhaseRules};
 
-}  // namespace fingergait::sim::internal
+}  // namespace fingergait::record::internal

@@ -1,5 +1,5 @@
 // summary.json, the report of a run (`fingergait run`, `plan`): written and read here, next
-// to trajectory.csv's writer (trajectory.h) and reader (compare.h). Each field is listed
+// to trajectory.csv's writer and reader (trajectory_csv.h). Each field is listed
 // once, in the fields() of RunSummary and its parts below (const for the writer, mutable
 // for the reader), and that one list drives both, so the two cannot drift apart.
 //
@@ -23,7 +23,7 @@
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 
-namespace fingergait::sim {
+namespace fingergait::record {
 
 struct RunSummary {
   struct Finger {
@@ -121,7 +121,7 @@ struct RunSummary {
 };
 
 // The summary of a run of `scenario`, which took wall_s seconds.
-RunSummary run_summary(const Scenario& scenario, const RunResult& result, double wall_s);
+RunSummary run_summary(const sim::Scenario& scenario, const sim::RunResult& result, double wall_s);
 
 // summary.json's text (two-space indents, a final newline).
 std::string summary_json(const RunSummary& summary);
@@ -133,4 +133,4 @@ RunSummary parse_summary_json(std::string_view text, const std::string& source);
 // Reads a file (at most 16 MiB; InputError naming the path when it cannot be read).
 RunSummary read_summary_json(const std::filesystem::path& path);
 
-}  // namespace fingergait::sim
+}  // namespace fingergait::record

@@ -15,7 +15,7 @@
 #include "fingergait/sim/simulator.h"
 #include "scenario_loader.h"
 
-namespace fingergait::sim::internal {
+namespace fingergait::record::internal {
 
 // Pre-flight: every initial contact and every gait's target contact within its finger's
 // reach (placement.h: a posture the placement allows reaches the contact, and for a gait
@@ -141,4 +141,4 @@ void Loader::check_initial_interference(const Scenario& s, const Field& initial)
   }
 }
 
-}  // namespace fingergait::sim::internal
+}  // namespace fingergait::record::internal

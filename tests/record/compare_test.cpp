@@ -1,7 +1,7 @@
-// Tests the trajectory.csv reader and the trajectory comparison (sim/compare.cpp): exact
-// round trip of trajectory_csv, first differing cell, per-kind tolerances, row counts and
-// the refusal (file, line, column) of malformed files.
-#include "fingergait/sim/compare.h"
+// Tests the trajectory comparison (record/compare.cpp): the first differing cell, per-kind
+// tolerances, row counts, slide columns, and runs compared in time. The reader's own tests are
+// trajectory_csv_test.cpp.
+#include "fingergait/record/compare.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -22,138 +22,19 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "fingergait/sim/trajectory.h"
+#include "record/sample_trajectory.h"
 #include "support/test_paths.h"
 
-namespace fingergait::sim {
+namespace fingergait::record {
 namespace {
 
-constexpr int kFingers = 3;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// A three-finger trajectory whose numbers stress the round trip: 17-digit values, -0, a
-// subnormal, huge and tiny magnitudes, a finger out of contact, a gait row, inf clearance.
-Trajectory sample_trajectory() {
-  Trajectory tr;
-  for (int i = 0; i < 6; ++i) {
-    TrajectoryRow r;
-    r.t = 0.1 * i + 1e-17 * i;
-    r.phase = i < 4 ? 0 : 1;
-    r.kind = i < 4 ? PhaseKind::roll : PhaseKind::gait;
-    r.X_WO.p = Vec2(0.1 + i / 3.0, -2.0 / 7.0 * i);
-    r.X_WO.theta = i == 0 ? -0.0 : std::nextafter(2.0943951023931953, 3.0) * i / 5.0;
-    for (int f = 0; f < kFingers; ++f)
-      r.q.push_back({-0.7953988301841436 + f + i * 1e-3, 1.5907976603682872 / (i + 1),
-                     i == 2 ? 4.9406564584124654e-324 : -1e-300 * (f + 1)});
-    for (int f = 0; f < kFingers; ++f) {
-      Contact c;
-      c.touching = !(i >= 4 && f == 1);
-      c.u = 1.5707963267948966 + f * 2.0943951023931953 + i * 0.1;
-      c.psi = 0.25;
-      r.contacts.push_back(c);
-    }
-    r.fc = i != 3;
-    if (r.fc)
-      r.modes = i == 1 ? std::vector<ContactMask>{0b011, 0b110} : std::vector<ContactMask>{0b101};
-    r.epsilon = 0.20751433915982234 / (i + 1);
-    r.clearance = i == 5 ? kInf : 0.7000000476837158 - i * 0.01;
-    r.residual = 7.596885841390481e-16 * (i + 1);
-    tr.rows.push_back(r);
-  }
-  return tr;
-}
-
-TrajectoryTable table_of(const Trajectory& tr, const std::string& source = "test.csv") {
-  return parse_trajectory_csv(trajectory_csv(tr, kFingers), source);
-}
-
-std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
-
-// The message of the InputError that parsing `text` throws ("" when it does not throw).
-std::string refusal(const std::string& text) {
-  try {
-    parse_trajectory_csv(text, "bad.csv");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-TEST(ReadTrajectory, RoundTripsTrajectoryCsvExactly) {
-  const Trajectory tr = sample_trajectory();
-  const std::string csv = trajectory_csv(tr, kFingers);
-  const TrajectoryTable t = parse_trajectory_csv(csv, "test.csv");
-
-  // The header is the writer's.
-  EXPECT_EQ(t.fingers, kFingers);
-  std::string header;
-  for (const std::string& c : t.columns) header += (header.empty() ? "" : ",") + c;
-  EXPECT_EQ(header + "\n", csv.substr(0, csv.find('\n') + 1));
-  ASSERT_EQ(t.rows.size(), tr.rows.size());
-
-  // Every number reads back bit for bit; the text columns as written.
-  const auto value = [&](std::size_t row, const std::string& column) {
-    const std::size_t j = t.column(column);
-    EXPECT_NE(j, TrajectoryTable::npos) << column;
-    return t.rows[row][j];
-  };
-  for (std::size_t i = 0; i < tr.rows.size(); ++i) {
-    SCOPED_TRACE("row " + std::to_string(i));
-    const TrajectoryRow& r = tr.rows[i];
-    EXPECT_EQ(bits(value(i, "t").value), bits(r.t));
-    EXPECT_EQ(value(i, "phase").value, r.phase);
-    EXPECT_EQ(value(i, "kind").text, to_string(r.kind));
-    EXPECT_EQ(bits(value(i, "x").value), bits(r.X_WO.p.x()));
-    EXPECT_EQ(bits(value(i, "y").value), bits(r.X_WO.p.y()));
-    EXPECT_EQ(bits(value(i, "theta").value), bits(r.X_WO.theta));
-    for (int f = 0; f < kFingers; ++f) {
-      const std::string n = std::to_string(f + 1);
-      for (int j = 0; j < 3; ++j)
-        EXPECT_EQ(bits(value(i, "q" + n + "_" + std::to_string(j + 1)).value), bits(r.q[f][j]));
-      EXPECT_EQ(value(i, "contact" + n).text, r.contacts[f].touching ? "1" : "0");
-      if (r.contacts[f].touching)
-        EXPECT_EQ(bits(value(i, "u" + n).value), bits(r.contacts[f].u));
-      else
-        EXPECT_EQ(value(i, "u" + n).text, "");
-    }
-    EXPECT_EQ(value(i, "fc").text, r.fc ? "1" : "0");
-    EXPECT_EQ(value(i, "modes").text, modes_string(r.modes));
-    EXPECT_EQ(bits(value(i, "epsilon").value), bits(r.epsilon));
-    EXPECT_EQ(bits(value(i, "clearance").value), bits(r.clearance));
-    EXPECT_EQ(bits(value(i, "residual").value), bits(r.residual));
-  }
-  EXPECT_EQ(value(1, "modes").text, "12 23");
-  EXPECT_TRUE(std::signbit(value(0, "theta").value));
-  EXPECT_EQ(value(5, "clearance").value, kInf);
-}
-
-TEST(ReadTrajectory, ReadsAFileAndRefusesMissingOnesByName) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("fingergait_compare_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path file = dir / "trajectory.csv";
-  {
-    std::ofstream out(file, std::ios::binary);
-    out << trajectory_csv(sample_trajectory(), kFingers);
-  }
-  const TrajectoryTable t = read_trajectory_csv(file);
-  EXPECT_EQ(t.source, file.string());
-  EXPECT_EQ(t.rows.size(), 6u);
-  EXPECT_TRUE(compare_trajectories(t, table_of(sample_trajectory())).identical);
-
-  for (const std::filesystem::path& bad : {dir / "missing.csv", dir}) {
-    try {
-      read_trajectory_csv(bad);
-      ADD_FAILURE() << bad << " was read";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(bad.string()), std::string::npos) << e.what();
-    }
-  }
-  std::filesystem::remove_all(dir);
-}
+using namespace fingergait::sim;  // the scenarios and trajectories the files hold
+using namespace sample;
 
 TEST(CompareTrajectories, IdenticalTrajectories) {
   const TrajectoryTable a = table_of(sample_trajectory());
@@ -354,19 +235,6 @@ TEST(CompareTrajectories, DifferentHandsCannotBeCompared) {
   EXPECT_THROW(CompareTolerances{}.scaled(-1.0), InputError);
 }
 
-// Replaces the cell in `column` of data line `line` (2 = the first row) by `cell`.
-std::string with_cell(std::string csv, int line, const std::string& column,
-                      const std::string& cell) {
-  const std::vector<std::string> columns = trajectory_columns(kFingers);
-  const std::size_t j =
-      static_cast<std::size_t>(std::find(columns.begin(), columns.end(), column) - columns.begin());
-  std::size_t start = 0;
-  for (int l = 1; l < line; ++l) start = csv.find('\n', start) + 1;
-  for (std::size_t k = 0; k < j; ++k) start = csv.find(',', start) + 1;
-  const std::size_t end = csv.find_first_of(",\n", start);
-  return csv.replace(start, end - start, cell);
-}
-
 // Slide rows: the slip velocities and the holding force (inf too) read back bit for bit,
 // and compare_trajectories sees a change in either.
 TEST(ReadTrajectory, SlideRowsReadBackAndCompare) {
@@ -403,73 +271,6 @@ TEST(ReadTrajectory, SlideRowsReadBackAndCompare) {
   Trajectory within = tr;
   *within.rows[1].holding_force += 1e-3;
   EXPECT_FALSE(compare_trajectories(t, table_of(within)).first_difference);
-}
-
-TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
-  const std::string good = trajectory_csv(sample_trajectory(), kFingers);
-  ASSERT_EQ(refusal(good), "");
-  struct Case {
-    std::string text;
-    std::string needle;
-  };
-  const std::string header = good.substr(0, good.find('\n') + 1);
-  const std::vector<Case> cases = {
-      {"", "bad.csv line 1: empty file"},
-      {"t,phase\n", "bad.csv line 1: not a trajectory.csv header"},
-      {"x" + good, "bad.csv line 1: not a trajectory.csv header: column 1 should be 't'"},
-      {with_cell(good, 1, "u2", "v2"),
-       "bad.csv line 1: not a trajectory.csv header: column 20 should be 'u2'"},
-      {good.substr(0, good.size() - 1), "bad.csv line 7: the last line has no newline"},
-      {header + "\n", "bad.csv line 2: empty line"},
-      {with_cell(good, 3, "residual", "1\r"), "bad.csv line 3: carriage return"},
-      {with_cell(good, 3, "x", "1,2"), "bad.csv line 3: expected 30 cells, got 31"},
-      {with_cell(good, 4, "q2_1", "0.5x"),
-       "bad.csv line 4: column q2_1: expected a finite number, got '0.5x'"},
-      {with_cell(good, 4, "q2_1", " 0.5"), "bad.csv line 4: column q2_1: expected a finite number"},
-      {with_cell(good, 4, "q2_1", "+0.5"), "bad.csv line 4: column q2_1: expected a finite number"},
-      {with_cell(good, 5, "t", "nan"),
-       "bad.csv line 5: column t: expected a finite number, got 'nan'"},
-      {with_cell(good, 5, "epsilon", "inf"),
-       "bad.csv line 5: column epsilon: expected a finite number"},
-      {with_cell(good, 5, "x", ""), "bad.csv line 5: column x: expected a finite number, got ''"},
-      {with_cell(good, 5, "clearance", "-inf"),
-       "bad.csv line 5: column clearance: expected a finite number or inf"},
-      {with_cell(good, 5, "clearance", "nan"), "bad.csv line 5: column clearance"},
-      {with_cell(good, 2, "phase", "-1"), "bad.csv line 2: column phase: expected a phase number"},
-      {with_cell(good, 2, "phase", "01"), "bad.csv line 2: column phase: expected a phase number"},
-      {with_cell(good, 2, "phase", "0.0"), "bad.csv line 2: column phase"},
-      {with_cell(good, 2, "kind", "Roll"),
-       "bad.csv line 2: column kind: expected roll, gait or slide, got 'Roll'"},
-      {with_cell(good, 2, "contact3", "2"), "bad.csv line 2: column contact3: expected 0 or 1"},
-      {with_cell(good, 2, "fc", "true"), "bad.csv line 2: column fc: expected 0 or 1"},
-      {with_cell(good, 3, "modes", "12  23"), "bad.csv line 3: column modes: expected modes"},
-      {with_cell(good, 3, "modes", "12;23"), "bad.csv line 3: column modes"},
-      {with_cell(good, 3, "modes", " 12"), "bad.csv line 3: column modes"},
-      {with_cell(good, 3, "u1", ""), "bad.csv line 3: column u1: empty although contact1 is 1"},
-      {with_cell(good, 6, "u2", "1.5"),
-       "bad.csv line 6: column u2: written although contact2 is 0"},
-      {with_cell(good, 6, "u1", "abc"),
-       "bad.csv line 6: column u1: expected a finite number or nothing"},
-      {with_cell(good, 3, "vt1", ""), "bad.csv line 3: column vt1: empty although contact1 is 1"},
-      {with_cell(good, 6, "vt2", "0"),
-       "bad.csv line 6: column vt2: written although contact2 is 0"},
-      {with_cell(good, 4, "vt3", "inf"),
-       "bad.csv line 4: column vt3: expected a finite number or nothing, got 'inf'"},
-      {with_cell(good, 3, "holding_force", "1.5"),
-       "bad.csv line 3: column holding_force: written in a roll row"},
-      {with_cell(good, 3, "kind", "slide"),
-       "bad.csv line 3: column holding_force: empty in a slide row"},
-      {with_cell(with_cell(good, 3, "kind", "slide"), 3, "holding_force", "-1"),
-       "bad.csv line 3: column holding_force: expected a number ≥ 0, inf or nothing, got '-1'"},
-  };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.needle);
-    const std::string message = refusal(c.text);
-    EXPECT_NE(message.find(c.needle), std::string::npos) << "message: " << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
-  // A header alone is a trajectory of no rows.
-  EXPECT_EQ(parse_trajectory_csv(header, "h.csv").rows.size(), 0u);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -622,4 +423,4 @@ TEST(CompareInTime, TheInterpolantFollowsTheCircleRollsClosedForm) {
 }
 
 }  // namespace
-}  // namespace fingergait::sim
+}  // namespace fingergait::record

@@ -1,12 +1,15 @@
-#include "fingergait/sim/run_record.h"
+#include "fingergait/record/run_record.h"
 
 #include <string>
 
 #include "fingergait/core/io.h"
-#include "fingergait/sim/summary.h"
-#include "fingergait/sim/trajectory.h"
+#include "fingergait/record/scenario_yaml.h"
+#include "fingergait/record/summary.h"
+#include "fingergait/record/trajectory_csv.h"
 
-namespace fingergait::sim {
+namespace fingergait::record {
+
+using namespace fingergait::sim;  // the scenario and run types the files hold
 
 std::string scenario_record_yaml(const Scenario& scenario) {
   return "# The scenario of this run: `fingergait run` on this file reproduces "
@@ -23,4 +26,4 @@ void write_run_record(const std::filesystem::path& dir, const Scenario& scenario
   write_file_atomic(dir / "scenario.yaml", scenario_record_yaml(scenario));
 }
 
-}  // namespace fingergait::sim
+}  // namespace fingergait::record

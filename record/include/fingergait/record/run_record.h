@@ -11,15 +11,15 @@
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 
-namespace fingergait::sim {
+namespace fingergait::record {
 
 // Writes the three files into `dir` (which must exist), each atomically (core/io.h).
 // wall_s: the run's wall time, summary.json's wall_s. Throws InputError naming a file that
 // cannot be written.
-void write_run_record(const std::filesystem::path& dir, const Scenario& scenario,
-                      const RunResult& result, double wall_s);
+void write_run_record(const std::filesystem::path& dir, const sim::Scenario& scenario,
+                      const sim::RunResult& result, double wall_s);
 
 // scenario.yaml's text: the comment line and scenario_to_yaml(scenario).
-std::string scenario_record_yaml(const Scenario& scenario);
+std::string scenario_record_yaml(const sim::Scenario& scenario);
 
-}  // namespace fingergait::sim
+}  // namespace fingergait::record

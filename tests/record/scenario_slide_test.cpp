@@ -1,4 +1,4 @@
-// Tests the slide phase of the scenario loader and writer (sim/src/scenario_*.cpp): its
+// Tests the slide phase of the scenario loader and writer (record/src/scenario_*.cpp): its
 // fields and defaults, the write-back round trip, and the one-line refusal of bad slides.
 #include <gtest/gtest.h>
 
@@ -6,11 +6,13 @@
 #include <variant>
 
 #include "fingergait/core/error.h"
-#include "fingergait/sim/scenario.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "support/three_fingers_on_ellipse.h"
 
-namespace fingergait::sim {
+namespace fingergait::record {
 namespace {
+
+using namespace fingergait::sim;  // the scenarios and trajectories the files hold
 
 // Three fingers in contact on the ellipse, the third slides (tests/support).
 const std::string& slide_text() {
@@ -164,4 +166,4 @@ TEST(ScenarioSlide, SliderAndHoldersMustTouch) {
 }
 
 }  // namespace
-}  // namespace fingergait::sim
+}  // namespace fingergait::record

@@ -11,7 +11,7 @@
 
 #include "fingergait/core/io.h"
 
-namespace fingergait::sim::internal {
+namespace fingergait::record::internal {
 namespace {
 
 // The format nests five levels deep; anything much deeper is refused while parsing.
@@ -211,4 +211,4 @@ YNode parse_tree(const std::string& yaml_text) {
   return *builder.root();
 }
 
-}  // namespace fingergait::sim::internal
+}  // namespace fingergait::record::internal

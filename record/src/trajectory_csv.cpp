@@ -1,0 +1,347 @@
+#include "fingergait/record/trajectory_csv.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+#include <system_error>
+
+#include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
+#include "fingergait/core/types.h"
+
+namespace fingergait::record {
+namespace {
+
+// A trajectory.csv larger than this is refused (read_bounded: /dev/zero and the like end).
+constexpr std::size_t kMaxTrajectoryBytes = std::size_t{1} << 30;
+
+// A quoted excerpt of the input for an error message, cut short when long.
+std::string quote(std::string_view s) {
+  constexpr std::size_t kMax = 40;
+  std::string q(1, '\'');
+  q.append(s.substr(0, kMax)).append(s.size() > kMax ? "...'" : "'");
+  return q;
+}
+
+// "<prefix><i>" and "<prefix><i>_<j>", appended rather than prepended (GCC 12 warns,
+// wrongly, about `"q" + std::to_string(i)`).
+std::string numbered(const char* prefix, int i, int j = 0) {
+  std::string s(prefix);
+  s += std::to_string(i);
+  if (j > 0) s.append("_").append(std::to_string(j));
+  return s;
+}
+
+[[noreturn]] void refuse(const std::string& source, std::size_t line, const std::string& what) {
+  throw InputError(source + " line " + std::to_string(line) + ": " + what);
+}
+
+// The fields of a line between separators (one field for a line without any).
+std::vector<std::string_view> split(std::string_view line, char sep) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = line.find(sep, start);
+    fields.push_back(line.substr(start, end - start));
+    if (end == std::string_view::npos) return fields;
+    start = end + 1;
+  }
+}
+
+// A double that is the whole of `text`; NaN is never accepted.
+bool parse_number(std::string_view text, double& value) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  return !text.empty() && ec == std::errc() && ptr == end && !std::isnan(value);
+}
+
+// Modes: groups of digits separated by single spaces, or nothing.
+bool valid_modes(std::string_view text) {
+  if (text.empty()) return true;
+  if (text.front() == ' ' || text.back() == ' ') return false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == ' ' ? text[i - 1] == ' ' : (c < '0' || c > '9')) return false;
+  }
+  return true;
+}
+
+// One cell of a data line, checked against its column's kind.
+Cell parse_cell(std::string_view text, ColumnKind kind, const std::string& column,
+                const std::string& source, std::size_t line) {
+  Cell cell{std::string(text), 0.0};
+  const auto bad = [&](const std::string& expected) {
+    refuse(source, line, "column " + column + ": expected " + expected + ", got " + quote(text));
+  };
+  switch (kind) {
+    case ColumnKind::time:
+    case ColumnKind::pose:
+    case ColumnKind::joint:
+    case ColumnKind::epsilon:
+    case ColumnKind::residual:
+      if (!parse_number(text, cell.value) || !std::isfinite(cell.value)) bad("a finite number");
+      break;
+    case ColumnKind::clearance:
+      if (!parse_number(text, cell.value) || cell.value == -std::numeric_limits<double>::infinity())
+        bad("a finite number or inf");
+      break;
+    case ColumnKind::parameter:
+    case ColumnKind::slip:
+      if (!text.empty() && (!parse_number(text, cell.value) || !std::isfinite(cell.value)))
+        bad("a finite number or nothing");
+      break;
+    case ColumnKind::holding_force:
+      if (!text.empty() && (!parse_number(text, cell.value) || cell.value < 0.0))
+        bad("a number ≥ 0, inf or nothing");
+      break;
+    case ColumnKind::phase: {
+      int phase = 0;
+      const char* end = text.data() + text.size();
+      const auto [ptr, ec] = std::from_chars(text.data(), end, phase);
+      if (text.empty() || ec != std::errc() || ptr != end || phase < 0 ||
+          std::to_string(phase) != text)
+        bad("a phase number (0, 1, ...)");
+      cell.value = phase;
+      break;
+    }
+    case ColumnKind::kind:
+      if (text != "roll" && text != "gait" && text != "slide") bad("roll, gait or slide");
+      cell.value = text == "gait" ? 1.0 : text == "slide" ? 2.0 : 0.0;
+      break;
+    case ColumnKind::contact:
+    case ColumnKind::fc:
+      if (text != "0" && text != "1") bad("0 or 1");
+      cell.value = text == "1" ? 1.0 : 0.0;
+      break;
+    case ColumnKind::modes:
+      if (!valid_modes(text)) bad("modes such as '12 23'");
+      break;
+  }
+  return cell;
+}
+
+// The header line: the writer's scheme for some number of fingers ≥ 1.
+int parse_header(std::string_view line, const std::string& source) {
+  const std::vector<std::string_view> names = split(line, ',');
+  const std::size_t fixed = trajectory_columns(0).size();  // t … theta, fc … holding_force
+  if (names.size() < fixed + 6 || (names.size() - fixed) % 6 != 0)
+    refuse(source, 1,
+           "not a trajectory.csv header: expected t,phase,kind,x,y,theta,q1_1,... with 12 + 6n "
+           "columns for n fingers, got " +
+               std::to_string(names.size()) + " columns");
+  const int fingers = static_cast<int>((names.size() - fixed) / 6);
+  const std::vector<std::string> expected = trajectory_columns(fingers);
+  for (std::size_t j = 0; j < names.size(); ++j)
+    if (names[j] != expected[j])
+      refuse(source, 1,
+             "not a trajectory.csv header: column " + std::to_string(j + 1) + " should be '" +
+                 expected[j] + "' (" + std::to_string(fingers) + " fingers), got " +
+                 quote(names[j]));
+  return fingers;
+}
+
+}  // namespace
+
+std::vector<std::string> trajectory_columns(int fingers) {
+  std::vector<std::string> c = {"t", "phase", "kind", "x", "y", "theta"};
+  for (int i = 1; i <= fingers; ++i)
+    for (int j = 1; j <= 3; ++j) c.push_back(numbered("q", i, j));
+  for (int i = 1; i <= fingers; ++i) c.push_back(numbered("contact", i));
+  for (int i = 1; i <= fingers; ++i) c.push_back(numbered("u", i));
+  for (int i = 1; i <= fingers; ++i) c.push_back(numbered("vt", i));
+  for (const char* name : {"fc", "modes", "epsilon", "clearance", "residual", "holding_force"})
+    c.push_back(name);
+  return c;
+}
+
+std::vector<ColumnKind> trajectory_column_kinds(int fingers) {
+  using K = ColumnKind;
+  std::vector<K> k = {K::time, K::phase, K::kind, K::pose, K::pose, K::pose};
+  k.insert(k.end(), static_cast<std::size_t>(3 * fingers), K::joint);
+  k.insert(k.end(), static_cast<std::size_t>(fingers), K::contact);
+  k.insert(k.end(), static_cast<std::size_t>(fingers), K::parameter);
+  k.insert(k.end(), static_cast<std::size_t>(fingers), K::slip);
+  k.insert(k.end(), {K::fc, K::modes, K::epsilon, K::clearance, K::residual, K::holding_force});
+  return k;
+}
+
+std::size_t TrajectoryTable::column(std::string_view name) const {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  return it == columns.end() ? npos : static_cast<std::size_t>(it - columns.begin());
+}
+
+TrajectoryTable parse_trajectory_csv(std::string_view text, const std::string& source) {
+  TrajectoryTable table;
+  table.source = source;
+  if (text.empty()) refuse(source, 1, "empty file, expected the trajectory.csv header");
+
+  // Lines end with '\n', the last one included: a file cut short is refused.
+  std::vector<std::string_view> lines = split(text, '\n');
+  if (!lines.back().empty())
+    refuse(source, lines.size(), "the last line has no newline (the file is cut short?)");
+  lines.pop_back();
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].find('\r') != std::string_view::npos)
+      refuse(source, i + 1, "carriage return: lines must end with '\\n' alone");
+    if (lines[i].empty()) refuse(source, i + 1, "empty line");
+  }
+
+  // The header fixes the number of fingers and so every column.
+  table.fingers = parse_header(lines[0], source);
+  table.columns = trajectory_columns(table.fingers);
+  table.kinds = trajectory_column_kinds(table.fingers);
+  const std::size_t n = static_cast<std::size_t>(table.fingers);
+  const std::size_t first_contact = 6 + 3 * n, first_u = 6 + 4 * n, first_vt = 6 + 5 * n;
+  const std::size_t holding = table.columns.size() - 1;
+
+  // Data lines: one cell per column, u and vt written exactly when the finger is in contact,
+  // holding_force exactly in a slide row.
+  table.rows.reserve(lines.size() - 1);
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::size_t line = i + 1;
+    const std::vector<std::string_view> fields = split(lines[i], ',');
+    if (fields.size() != table.columns.size())
+      refuse(source, line,
+             "expected " + std::to_string(table.columns.size()) + " cells, got " +
+                 std::to_string(fields.size()));
+    std::vector<Cell> row;
+    row.reserve(fields.size());
+    for (std::size_t j = 0; j < fields.size(); ++j)
+      row.push_back(parse_cell(fields[j], table.kinds[j], table.columns[j], source, line));
+    for (std::size_t f = 0; f < n; ++f) {
+      const bool touching = row[first_contact + f].text == "1";
+      for (const std::size_t j : {first_u + f, first_vt + f})
+        if (touching == row[j].text.empty())
+          refuse(
+              source, line,
+              "column " + table.columns[j] +
+                  (touching ? ": empty although " + table.columns[first_contact + f] + " is 1"
+                            : ": written although " + table.columns[first_contact + f] + " is 0"));
+    }
+    const bool slide = row[2].text == "slide";
+    if (slide == row[holding].text.empty())
+      refuse(source, line,
+             slide ? "column holding_force: empty in a slide row"
+                   : "column holding_force: written in a " + row[2].text + " row");
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+TrajectoryTable read_trajectory_csv(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_directory(path, ec) &&
+      !std::filesystem::is_regular_file(path, ec))
+    throw InputError(name + ": not a regular file, not a trajectory.csv");
+  std::string text;
+  switch (read_bounded(path, kMaxTrajectoryBytes, text)) {
+    case ReadStatus::ok:
+      break;
+    case ReadStatus::is_directory:
+      throw InputError(name + ": is a directory, not a trajectory.csv");
+    case ReadStatus::cannot_open:
+      throw InputError(name + ": cannot open the trajectory file");
+    case ReadStatus::read_error:
+      throw InputError(name + ": cannot read the trajectory file");
+  }
+  if (text.size() > kMaxTrajectoryBytes)
+    throw InputError(name + ": larger than " + std::to_string(kMaxTrajectoryBytes >> 30) +
+                     " GiB; not a trajectory file");
+  return parse_trajectory_csv(text, name);
+}
+
+std::string trajectory_csv(const sim::Trajectory& trajectory, int fingers) {
+  std::string out;
+  for (const std::string& name : trajectory_columns(fingers)) {
+    if (!out.empty()) out += ',';
+    out += name;
+  }
+  out += '\n';
+  for (const sim::TrajectoryRow& r : trajectory.rows) {
+    out += format_double(r.t) + ',' + std::to_string(r.phase) + ',' +
+           std::string(sim::to_string(r.kind));
+    out += ',' + format_double(r.X_WO.p.x()) + ',' + format_double(r.X_WO.p.y()) + ',' +
+           format_double(r.X_WO.theta);
+    for (const auto& q : r.q)
+      for (const double v : q) out += ',' + format_double(v);
+    for (const sim::Contact& c : r.contacts) out += c.touching ? ",1" : ",0";
+    for (const sim::Contact& c : r.contacts) out += ',' + (c.touching ? format_double(c.u) : "");
+    for (std::size_t i = 0; i < r.contacts.size(); ++i)
+      out +=
+          ',' + (r.contacts[i].touching ? format_double(i < r.slip.size() ? r.slip[i] : 0.0) : "");
+    out += r.fc ? ",1," : ",0,";
+    out += sim::modes_string(r.modes);
+    out += ',' + format_double(r.epsilon) + ',' + format_double(r.clearance) + ',' +
+           format_double(r.residual) + ',' +
+           (r.holding_force ? format_double(*r.holding_force) : std::string()) + '\n';
+  }
+  return out;
+}
+
+std::vector<sim::TrajectoryRow> trajectory_rows(const TrajectoryTable& table) {
+  const int n = table.fingers;
+  const auto col = [&](const std::string& name) {
+    const std::size_t c = table.column(name);
+    if (c == TrajectoryTable::npos) throw InputError(table.source + ": no column " + name);
+    return c;
+  };
+  const std::size_t c_t = col("t"), c_phase = col("phase"), c_kind = col("kind"), c_x = col("x"),
+                    c_y = col("y"), c_theta = col("theta"), c_q = col("q1_1"),
+                    c_contact = col("contact1"), c_u = col("u1"), c_vt = col("vt1"),
+                    c_fc = col("fc"), c_modes = col("modes"), c_eps = col("epsilon"),
+                    c_clear = col("clearance"), c_res = col("residual"),
+                    c_hold = col("holding_force");
+  std::vector<sim::TrajectoryRow> rows;
+  rows.reserve(table.rows.size());
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const std::vector<Cell>& cells = table.rows[r];
+    sim::TrajectoryRow row;
+    row.t = cells[c_t].value;
+    row.phase = static_cast<int>(cells[c_phase].value);
+    row.kind = cells[c_kind].text == "gait"    ? sim::PhaseKind::gait
+               : cells[c_kind].text == "slide" ? sim::PhaseKind::slide
+                                               : sim::PhaseKind::roll;
+    row.X_WO.p = Vec2(cells[c_x].value, cells[c_y].value);
+    row.X_WO.theta = cells[c_theta].value;
+    row.q.resize(static_cast<std::size_t>(n));
+    row.contacts.resize(static_cast<std::size_t>(n));
+    row.slip.resize(static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+      for (std::size_t j = 0; j < 3; ++j) row.q[i][j] = cells[c_q + 3 * i + j].value;
+      row.contacts[i].touching = cells[c_contact + i].text == "1";
+      row.contacts[i].u = cells[c_u + i].value;
+      row.slip[i] = cells[c_vt + i].value;
+    }
+    row.fc = cells[c_fc].text == "1";
+    // "12 23": one mask per group of finger digits.
+    ContactMask mask = 0;
+    for (const char ch : cells[c_modes].text + " ") {
+      if (ch == ' ') {
+        if (mask != 0) row.modes.push_back(mask);
+        mask = 0;
+        continue;
+      }
+      const int finger = ch - '0';
+      if (finger < 1 || finger > n)
+        throw InputError(table.source + " line " + std::to_string(r + 2) + ": modes: '" +
+                         cells[c_modes].text + "' names a finger the hand does not have");
+      mask |= ContactMask{1} << (finger - 1);
+    }
+    row.epsilon = cells[c_eps].value;
+    row.clearance = cells[c_clear].value;
+    row.residual = cells[c_res].value;
+    if (!cells[c_hold].text.empty()) row.holding_force = cells[c_hold].value;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace fingergait::record

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The module layout the README's Layout section states, checked:
+#   - sim is physics only: its target links neither yaml-cpp nor nlohmann-json (read from the
+#     exported link interface of a configured build, BUILD) and no file under sim/ includes
+#     either library's headers; the file formats are record/'s.
+#   - where the phase variant (sim/scenario.h: Phase) is dispatched: the sites per library
+#     module (std::visit, std::get_if, std::holds_alternative and PhaseKind:: cases), printed
+#     so that the README's count can be compared with the code.
+#
+#   scripts/check_layout.sh [BUILD]     # BUILD: default build-ci
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build-ci}
+fail=0
+
+export_file=$(find "$build/CMakeFiles/Export" -name fingergaitTargets.cmake -print -quit 2>/dev/null || true)
+if [[ -z $export_file ]]; then
+  echo "check_layout: no fingergaitTargets.cmake under $build/CMakeFiles/Export (configure $build first)" >&2
+  exit 2
+fi
+# The INTERFACE_LINK_LIBRARIES line of the block that sets fingergait::sim's properties.
+sim_links=$(awk '/set_target_properties\(fingergait::sim /{s=1} s&&/INTERFACE_LINK_LIBRARIES/{print; exit}' "$export_file")
+if [[ -z $sim_links ]]; then
+  echo "check_layout: fingergait::sim's link interface not found in $export_file" >&2
+  exit 1
+fi
+if grep -q -e 'yaml-cpp' -e 'nlohmann' <<<"$sim_links"; then
+  echo "check_layout: fingergait::sim links a file-format library: $sim_links" >&2
+  fail=1
+fi
+if hits=$(git grep -n -e '#include <yaml-cpp/' -e '#include <nlohmann/' -- sim/); then
+  echo "check_layout: sim/ includes a file-format library's headers:" >&2
+  echo "$hits" >&2
+  fail=1
+fi
+
+printf 'check_layout: phase-variant dispatch sites per module:'
+for module in core contact sim record plan render cli python; do
+  n=$( (git grep -o -e 'std::visit' -e 'get_if<' -e 'holds_alternative<' -e 'PhaseKind::' -- \
+          "$module/" || true) | wc -l)
+  printf ' %s %s' "$module" "$n"
+done
+printf '\n'
+[[ $fail -eq 0 ]] && echo "check_layout: sim links neither yaml-cpp nor nlohmann-json"
+exit $fail

@@ -1,0 +1,5 @@
+fingergait_add_test(scenario_test.cpp LIBS fingergait::record)
+fingergait_add_test(scenario_slide_test.cpp LIBS fingergait::record fingergait_test_example)
+fingergait_add_test(trajectory_csv_test.cpp LIBS fingergait::record)
+fingergait_add_test(compare_test.cpp LIBS fingergait::record)
+fingergait_add_test(summary_test.cpp LIBS fingergait::record)
