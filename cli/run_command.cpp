@@ -82,7 +82,7 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
     const sim::PhaseRecord& ph = tr.phases[p];
     std::string end;
     for (const sim::Event& e : tr.events)
-      if (e.phase == static_cast<int>(p)) end = e.cause;
+      if (e.phase == static_cast<int>(p)) end = sim::to_string(e);
     std::printf(
         "  phase %zu %s%s  t = %.4f … %.4f  %s\n", p, std::string(sim::to_string(ph.kind)).c_str(),
         ph.kind != sim::PhaseKind::roll ? (" finger " + std::to_string(ph.finger + 1)).c_str() : "",

@@ -10,13 +10,18 @@ fingergait_add_library(sim
     src/hand.cpp
     src/interference.cpp
     src/rolling.cpp
+    src/event.cpp
     src/trajectory.cpp
     src/grasp.cpp
     src/placement.cpp
     src/gait.cpp
     src/gait_path.cpp
     src/simulator.cpp
-    src/slide.cpp
+    src/phases/phase_context.cpp
+    src/phases/rolling_motion.cpp
+    src/phases/roll.cpp
+    src/phases/slide.cpp
+    src/phases/gait.cpp
   DEPS
     fingergait::contact
     fingergait::core
@@ -25,3 +30,5 @@ fingergait_add_library(sim
     SUNDIALS::sunmatrixdense_shared
     SUNDIALS::sunlinsoldense_shared
   PRIVATE_DEPS box2d::box2d fingergait_ompl)
+# The phase runners (src/phases/) include sim's private headers by name.
+target_include_directories(fingergait_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -118,7 +118,7 @@ SlidePhase Search::slide_to(int finger, double u) const {
   SlidePhase sl;
   sl.finger = finger;
   sl.u = u;
-  sl.duration = kSlideDuration;
+  sl.motion.duration = kSlideDuration;
   sl.mu_kinetic = model_.mu;
   return sl;
 }
@@ -263,8 +263,10 @@ std::optional<Node> Search::regrasp(const Node& n, const Regrasp& r, std::string
   // A slide must reach its end, and its rows must be usable as a roll's: the holders
   // force-closure with ε ≥ target, no elbow near straight.
   for (const sim::PhaseRecord& ph : g.trajectory.phases)
-    if (ph.kind == sim::PhaseKind::slide && ph.stopped_by != "end") {
-      blocked = "slide of finger " + std::to_string(ph.finger + 1) + " stopped by " + ph.stopped_by;
+    if (ph.kind == sim::PhaseKind::slide &&
+        (!ph.stopped_by || ph.stopped_by->kind != sim::EventKind::end)) {
+      blocked = "slide of finger " + std::to_string(ph.finger + 1) + " stopped by " +
+                sim::stopped_by_text(ph);
       return std::nullopt;
     }
   for (const sim::TrajectoryRow& row : g.trajectory.rows)

@@ -197,7 +197,7 @@ void Search::add_roll(Node& c, const RollOutcome& roll, int index) {
   stage.kind = "roll";
   stage.first_phase = index;
   stage.last_phase = index;
-  stage.ended_by = rec.stopped_by;
+  stage.ended_by = sim::stopped_by_text(rec);
   stage.modes = modes_of(model_, c.state);
   stage.rotation = rec.rotation;
   stage.min_epsilon = eps;

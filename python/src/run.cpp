@@ -136,7 +136,7 @@ py::list events(const RunHandle& h) {
     py::dict d;
     d["t"] = e.t;
     d["phase"] = e.phase;
-    d["cause"] = e.cause;
+    d["cause"] = sim::to_string(e);
     out.append(d);
   }
   return out;

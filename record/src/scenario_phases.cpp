@@ -32,32 +32,64 @@ std::string until_text(RollPhase::Until until) {
   return until == RollPhase::Until::event ? "event" : "end";
 }
 
+// ---- the object's motion: a roll's, and a slide's (SlidePhase::motion) ----
+
+RollPhase& motion_of(RollPhase& p) { return p; }
+const RollPhase& motion_of(const RollPhase& p) { return p; }
+RollPhase& motion_of(SlidePhase& p) { return p.motion; }
+const RollPhase& motion_of(const SlidePhase& p) { return p.motion; }
+
+// Each field of the motion once, for the tables of both kinds.
+template <class P>
+constexpr FieldSpec<PhaseRead<P>, P> kRotationField{
+    .key = "rotation_deg",
+    .read = [](const Loader& l, const Field& f,
+               PhaseRead<P>& r) { motion_of(r.phase).rotation = l.degrees(f); },
+    .write = [](const P& p) { return format_degrees(motion_of(p).rotation); }};
+template <class P>
+constexpr FieldSpec<PhaseRead<P>, P> kCenterField{
+    .key = "center",
+    .read = [](const Loader& l, const Field& f,
+               PhaseRead<P>& r) { motion_of(r.phase).center = point2(l, f); },
+    .write = [](const P& p) { return vec2(motion_of(p).center); }};
+template <class P>
+constexpr FieldSpec<PhaseRead<P>, P> kTranslationField{
+    .key = "translation",
+    .read = [](const Loader& l, const Field& f,
+               PhaseRead<P>& r) { motion_of(r.phase).translation = point2(l, f); },
+    .write = [](const P& p) { return vec2(motion_of(p).translation); }};
+template <class P>
+constexpr FieldSpec<PhaseRead<P>, P> kDurationField{
+    .key = "duration",
+    .read = [](const Loader& l, const Field& f,
+               PhaseRead<P>& r) { motion_of(r.phase).duration = l.real(f, Sign::size); },
+    .write = [](const P& p) { return fmt(motion_of(p).duration); }};
+template <class P>
+constexpr FieldSpec<PhaseRead<P>, P> kRollingWeightField{
+    .key = "rolling_weight",
+    .read =
+        [](const Loader& l, const Field& f, PhaseRead<P>& r) {
+          motion_of(r.phase).rolling_weight = l.real(f, Sign::non_negative);
+        },
+    .write = [](const P& p) { return fmt(motion_of(p).rolling_weight); }};
+template <class P>
+constexpr FieldSpec<PhaseRead<P>, P> kUntilField{
+    .key = "until",
+    .read = [](const Loader& l, const Field& f,
+               PhaseRead<P>& r) { motion_of(r.phase).until = until_of(l, f); },
+    .write = [](const P& p) { return until_text(motion_of(p).until); }};
+
 // ---- roll ----
 
 using RollRead = PhaseRead<RollPhase>;
 
 constexpr std::array<FieldSpec<RollRead, RollPhase>, 6> kRollFields{{
-    {.key = "rotation_deg",
-     .read = [](const Loader& l, const Field& f, RollRead& r) { r.phase.rotation = l.degrees(f); },
-     .write = [](const RollPhase& r) { return format_degrees(r.rotation); }},
-    {.key = "center",
-     .read = [](const Loader& l, const Field& f, RollRead& r) { r.phase.center = point2(l, f); },
-     .write = [](const RollPhase& r) { return vec2(r.center); }},
-    {.key = "translation",
-     .read = [](const Loader& l, const Field& f,
-                RollRead& r) { r.phase.translation = point2(l, f); },
-     .write = [](const RollPhase& r) { return vec2(r.translation); }},
-    {.key = "duration",
-     .read = [](const Loader& l, const Field& f,
-                RollRead& r) { r.phase.duration = l.real(f, Sign::size); },
-     .write = [](const RollPhase& r) { return fmt(r.duration); }},
-    {.key = "rolling_weight",
-     .read = [](const Loader& l, const Field& f,
-                RollRead& r) { r.phase.rolling_weight = l.real(f, Sign::non_negative); },
-     .write = [](const RollPhase& r) { return fmt(r.rolling_weight); }},
-    {.key = "until",
-     .read = [](const Loader& l, const Field& f, RollRead& r) { r.phase.until = until_of(l, f); },
-     .write = [](const RollPhase& r) { return until_text(r.until); }},
+    kRotationField<RollPhase>,
+    kCenterField<RollPhase>,
+    kTranslationField<RollPhase>,
+    kDurationField<RollPhase>,
+    kRollingWeightField<RollPhase>,
+    kUntilField<RollPhase>,
 }};
 
 constexpr MapSpec<RollRead, RollPhase> kRollMap{kRollFields};
@@ -209,10 +241,7 @@ constexpr std::array<FieldSpec<SlideRead, SlidePhase>, 11> kSlideFields{{
      .read = [](const Loader& l, const Field& f, SlideRead& r) { r.phase.u = l.contact_u(f); },
      .write = [](const SlidePhase& p) { return fmt(p.u); },
      .required = true},
-    {.key = "duration",
-     .read = [](const Loader& l, const Field& f,
-                SlideRead& r) { r.phase.duration = l.real(f, Sign::size); },
-     .write = [](const SlidePhase& p) { return fmt(p.duration); }},
+    kDurationField<SlidePhase>,
     {.key = "normal_force",
      .read = [](const Loader& l, const Field& f,
                 SlideRead& r) { r.phase.normal_force = l.real(f, Sign::non_negative); },
@@ -230,23 +259,11 @@ constexpr std::array<FieldSpec<SlideRead, SlidePhase>, 11> kSlideFields{{
          },
      .write = [](const SlidePhase& p) { return fmt(p.mu_kinetic); },
      .absent = [](const Loader&, const MapView&, SlideRead& r) { r.phase.mu_kinetic = r.mu; }},
-    {.key = "rotation_deg",
-     .read = [](const Loader& l, const Field& f, SlideRead& r) { r.phase.rotation = l.degrees(f); },
-     .write = [](const SlidePhase& p) { return format_degrees(p.rotation); }},
-    {.key = "center",
-     .read = [](const Loader& l, const Field& f, SlideRead& r) { r.phase.center = point2(l, f); },
-     .write = [](const SlidePhase& p) { return vec2(p.center); }},
-    {.key = "translation",
-     .read = [](const Loader& l, const Field& f,
-                SlideRead& r) { r.phase.translation = point2(l, f); },
-     .write = [](const SlidePhase& p) { return vec2(p.translation); }},
-    {.key = "rolling_weight",
-     .read = [](const Loader& l, const Field& f,
-                SlideRead& r) { r.phase.rolling_weight = l.real(f, Sign::non_negative); },
-     .write = [](const SlidePhase& p) { return fmt(p.rolling_weight); }},
-    {.key = "until",
-     .read = [](const Loader& l, const Field& f, SlideRead& r) { r.phase.until = until_of(l, f); },
-     .write = [](const SlidePhase& p) { return until_text(p.until); }},
+    kRotationField<SlidePhase>,
+    kCenterField<SlidePhase>,
+    kTranslationField<SlidePhase>,
+    kRollingWeightField<SlidePhase>,
+    kUntilField<SlidePhase>,
     {.key = "max_holding_force",
      .read =
          [](const Loader& l, const Field& f, SlideRead& r) {

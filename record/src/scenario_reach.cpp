@@ -61,10 +61,14 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
              "needs at least two other fingers in contact to hold the object while finger " +
                  std::to_string(f + 1) + " slides, has " + std::to_string(holders));
       }
-      if (slide->until == RollPhase::Until::event) return;
-      const ObjectMotion motion{
-          X_WO, 0.0, slide->duration, slide->rotation, slide->center, slide->translation};
-      X_WO = motion.pose(slide->duration);
+      if (slide->motion.until == RollPhase::Until::event) return;
+      const ObjectMotion motion{X_WO,
+                                0.0,
+                                slide->motion.duration,
+                                slide->motion.rotation,
+                                slide->motion.center,
+                                slide->motion.translation};
+      X_WO = motion.pose(slide->motion.duration);
       FingerPlacement any;
       any.u = slide->u;
       any.choose_phi3 = true;
@@ -129,11 +133,11 @@ void Loader::check_initial_interference(const Scenario& s, const Field& initial)
   for (std::size_t i = 0; i < touching.size(); ++i) touching[i] = state.contacts[i].touching;
   const ClearanceReport c = InterferenceChecker(s.model).check(state.X_WO, state.q, touching);
   if (c.clearance <= 0.0) {
-    fail(initial, c.closest + " overlap (distance 0) in the initial state");
+    fail(initial, to_string(c.closest) + " overlap (distance 0) in the initial state");
   }
   const bool roll_first = !s.phases.empty() && !std::holds_alternative<GaitPhase>(s.phases.front());
   if (roll_first && c.clearance <= s.model.clearance_threshold) {
-    fail(initial, c.closest + " are " + format_significant(c.clearance, 6) +
+    fail(initial, to_string(c.closest) + " are " + format_significant(c.clearance, 6) +
                       " apart, at or below " + "clearance_threshold " +
                       format_double(s.model.clearance_threshold) + " where the first " +
                       (std::holds_alternative<SlidePhase>(s.phases.front()) ? "slide" : "roll") +

@@ -175,7 +175,7 @@ RunSummary run_summary(const Scenario& sc, const RunResult& result, double wall_
     ph.t_start = p.t_start;
     ph.t_end = p.t_end;
     if (p.kind != PhaseKind::roll) ph.finger = p.finger + 1;
-    ph.stopped_by = p.stopped_by;
+    ph.stopped_by = stopped_by_text(p);
     if (p.kind != PhaseKind::gait) {
       ph.rotation = p.rotation;
       ph.translation = std::array<double, 2>{p.translation.x(), p.translation.y()};
@@ -185,7 +185,7 @@ RunSummary run_summary(const Scenario& sc, const RunResult& result, double wall_
   s.final_theta = result.final_state.X_WO.theta;
   s.steps = tr.steps;
   s.rhs_evals = tr.rhs_evals;
-  for (const Event& e : tr.events) s.events.push_back({e.t, e.phase, e.cause});
+  for (const Event& e : tr.events) s.events.push_back({e.t, e.phase, to_string(e)});
   s.max_residual = tr.max_residual;
   s.min_clearance = tr.min_clearance;
   s.wall_s = wall_s;

@@ -102,7 +102,8 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
     for (const auto& q : lift) {
       const ClearanceReport c = clearance_at(q, true);
       if (!(c.clearance > 0.0))
-        return fail(FailureKind::interference, who + ": the lift interferes (" + c.closest + ")");
+        return fail(FailureKind::interference,
+                    who + ": the lift interferes (" + to_string(c.closest) + ")");
       motion.q.push_back(q);
       motion.clearance.push_back(c.clearance);
     }
@@ -125,7 +126,7 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
     if (!(choice->clearance > 0.0))
       return fail(FailureKind::interference,
                   who + ": every posture at the target u = " + format_double(u) +
-                      " interferes (the least bad: " + choice->closest + ", clearance " +
+                      " interferes (the least bad: " + to_string(choice->closest) + ", clearance " +
                       format_double(choice->clearance) + "); another target may help");
     q_goal = choice->posture.q_above;
     approach = choice->posture.approach;
@@ -135,7 +136,7 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
     const ClearanceReport c = clearance_at(q_goal, false);
     if (!(c.clearance > 0.0))
       return fail(FailureKind::interference,
-                  who + ": the parking posture interferes (" + c.closest + ")");
+                  who + ": the parking posture interferes (" + to_string(c.closest) + ")");
   }
 
   // Via points: tip positions become the clear posture nearest the one before.
@@ -165,20 +166,20 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
   for (std::size_t k = 0; k < via.size(); ++k) {
     const ClearanceReport c = clearance_at(via[k], false);
     if (!(c.clearance > 0.0))
-      return fail(FailureKind::interference,
-                  who + ": via posture " + std::to_string(k) + " interferes (" + c.closest + ")");
+      return fail(FailureKind::interference, who + ": via posture " + std::to_string(k) +
+                                                 " interferes (" + to_string(c.closest) + ")");
   }
 
   // Transfer through free space.
   {
     const ClearanceReport c = clearance_at(q_lifted, false);
     if (!(c.clearance > 0.0))
-      return fail(FailureKind::interference,
-                  who + ": the lifted posture interferes (" + c.closest + ")" + kTransferHelp);
+      return fail(FailureKind::interference, who + ": the lifted posture interferes (" +
+                                                 to_string(c.closest) + ")" + kTransferHelp);
     const ClearanceReport g = clearance_at(q_goal, false);
     if (!(g.clearance > 0.0))
       return fail(FailureKind::interference, who + ": the posture above the target interferes (" +
-                                                 g.closest + ")" + kTransferHelp);
+                                                 to_string(g.closest) + ")" + kTransferHelp);
   }
   GaitPathRequest request;
   request.finger = f;
@@ -239,7 +240,8 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
   for (const auto& q : approach) {
     const ClearanceReport c = clearance_at(q, true);
     if (!(c.clearance > 0.0))
-      return fail(FailureKind::interference, who + ": the approach interferes (" + c.closest + ")");
+      return fail(FailureKind::interference,
+                  who + ": the approach interferes (" + to_string(c.closest) + ")");
     motion.q.push_back(q);
     motion.clearance.push_back(c.clearance);
   }

@@ -119,11 +119,11 @@ class Validity {
   double min_clearance() const { return min_clearance_; }
   // The pair that rejected the most states of the segment (ties: the one met first).
   std::string blocker() const {
-    const std::pair<std::string, long>* best = nullptr;
+    const std::pair<std::optional<BodyPair>, long>* best = nullptr;
     for (const auto& entry : tally_) {
       if (!best || entry.second > best->second) best = &entry;
     }
-    return best ? best->first : std::string();
+    return best ? to_string(best->first) : std::string();
   }
   double closest_approach() const {
     return std::isfinite(closest_approach_) ? std::max(0.0, closest_approach_) : 0.0;
@@ -137,7 +137,7 @@ class Validity {
   std::vector<Joints> q_;
   std::vector<bool> touching_;
   long checks_ = 0;
-  std::vector<std::pair<std::string, long>> tally_;
+  std::vector<std::pair<std::optional<BodyPair>, long>> tally_;
   double closest_approach_ = kInf;
 };
 
@@ -432,8 +432,9 @@ GaitPathResult plan_gait_path(const Model& model, const InterferenceChecker& che
     check_posture(limits, targets[t], what);
     const ClearanceReport r = validity.report(targets[t]);
     if (!(r.clearance > request.min_clearance)) {
-      throw std::invalid_argument("plan_gait_path: " + what + " interferes (" + r.closest +
-                                  ", clearance " + format_double(r.clearance) + ")");
+      throw std::invalid_argument("plan_gait_path: " + what + " interferes (" +
+                                  to_string(r.closest) + ", clearance " +
+                                  format_double(r.clearance) + ")");
     }
     target_clearance.push_back(r.clearance);
   }

@@ -161,9 +161,9 @@ struct Body {
   double radius = 0.0;         // disk radius, 0 for a link
 };
 
-std::string body_name(int finger, int body) {
-  std::string s = "finger " + std::to_string(finger + 1);
-  return body == 3 ? s + " tip" : s + " link " + std::to_string(body + 1);
+// Body `body` of finger `finger`: links 0, 1, 2 and the tip, 3.
+BodyId body_id(int finger, int body) {
+  return body == 3 ? BodyId::tip_of(finger) : BodyId::link_of(finger, body);
 }
 
 }  // namespace
@@ -505,8 +505,8 @@ ClearanceReport InterferenceChecker::run(int only, const Pose2& X_WO,
   if (best_a >= 0) {
     // A self pair names the tip first: "finger 1 tip / finger 1 link 2".
     if (best_b >= 0 && best_b / 4 == best_a / 4 && best_b % 4 == 3) std::swap(best_a, best_b);
-    report.closest = body_name(best_a / 4, best_a % 4) + " / " +
-                     (best_b < 0 ? std::string("object") : body_name(best_b / 4, best_b % 4));
+    report.closest = BodyPair{body_id(best_a / 4, best_a % 4),
+                              best_b < 0 ? BodyId::object() : body_id(best_b / 4, best_b % 4)};
   }
   return report;
 }

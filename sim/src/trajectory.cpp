@@ -14,6 +14,11 @@ std::string_view to_string(PhaseKind k) {
   return "?";
 }
 
+std::string stopped_by_text(const PhaseRecord& phase) {
+  if (phase.stopped_by) return to_string(*phase.stopped_by);
+  return phase.failed ? std::string(to_string(*phase.failed)) : std::string();
+}
+
 std::string modes_string(const std::vector<ContactMask>& modes) {
   std::string s;
   for (const ContactMask m : modes) {

@@ -48,12 +48,12 @@ TEST(ScenarioSlide, FieldsAndDefaults) {
   const SlidePhase& a = std::get<SlidePhase>(d.phases.at(0));
   EXPECT_EQ(a.finger, 2);
   EXPECT_EQ(a.u, 0.9);
-  EXPECT_EQ(a.duration, 1.0);
+  EXPECT_EQ(a.motion.duration, 1.0);
   EXPECT_EQ(a.normal_force, 1.0);
   EXPECT_EQ(a.mu_kinetic, 0.3);  // the scenario's mu
-  EXPECT_EQ(a.rotation, 0.0);
-  EXPECT_EQ(a.rolling_weight, 0.0);
-  EXPECT_EQ(a.until, RollPhase::Until::end);
+  EXPECT_EQ(a.motion.rotation, 0.0);
+  EXPECT_EQ(a.motion.rolling_weight, 0.0);
+  EXPECT_EQ(a.motion.until, RollPhase::Until::end);
   EXPECT_FALSE(a.max_holding_force);
 
   const Scenario s = parse_scenario(
@@ -63,14 +63,14 @@ TEST(ScenarioSlide, FieldsAndDefaults) {
       "s.yaml");
   const SlidePhase& b = std::get<SlidePhase>(s.phases.at(0));
   EXPECT_EQ(b.u, 1.0);
-  EXPECT_EQ(b.duration, 0.5);
+  EXPECT_EQ(b.motion.duration, 0.5);
   EXPECT_EQ(b.normal_force, 2.0);
   EXPECT_EQ(b.mu_kinetic, 0.25);
-  EXPECT_EQ(b.rotation, 30.0 * kDeg);
-  EXPECT_EQ(b.center, Vec2(0.5, -1.0));
-  EXPECT_EQ(b.translation, Vec2(0.1, 0.2));
-  EXPECT_EQ(b.rolling_weight, 0.5);
-  EXPECT_EQ(b.until, RollPhase::Until::event);
+  EXPECT_EQ(b.motion.rotation, 30.0 * kDeg);
+  EXPECT_EQ(b.motion.center, Vec2(0.5, -1.0));
+  EXPECT_EQ(b.motion.translation, Vec2(0.1, 0.2));
+  EXPECT_EQ(b.motion.rolling_weight, 0.5);
+  EXPECT_EQ(b.motion.until, RollPhase::Until::event);
   EXPECT_EQ(b.max_holding_force, 12.0);
 }
 
@@ -88,14 +88,14 @@ TEST(ScenarioSlide, WrittenBackSlideReadsBackTheSame) {
     const SlidePhase& b = std::get<SlidePhase>(back.phases.at(0));
     EXPECT_EQ(a.finger, b.finger);
     EXPECT_EQ(a.u, b.u);
-    EXPECT_EQ(a.duration, b.duration);
+    EXPECT_EQ(a.motion.duration, b.motion.duration);
     EXPECT_EQ(a.normal_force, b.normal_force);
     EXPECT_EQ(a.mu_kinetic, b.mu_kinetic);
-    EXPECT_EQ(a.rotation, b.rotation);
-    EXPECT_EQ(a.center, b.center);
-    EXPECT_EQ(a.translation, b.translation);
-    EXPECT_EQ(a.rolling_weight, b.rolling_weight);
-    EXPECT_EQ(a.until, b.until);
+    EXPECT_EQ(a.motion.rotation, b.motion.rotation);
+    EXPECT_EQ(a.motion.center, b.motion.center);
+    EXPECT_EQ(a.motion.translation, b.motion.translation);
+    EXPECT_EQ(a.motion.rolling_weight, b.motion.rolling_weight);
+    EXPECT_EQ(a.motion.until, b.motion.until);
     EXPECT_EQ(a.max_holding_force, b.max_holding_force);
     EXPECT_EQ(scenario_to_yaml(back), yaml);
   }

@@ -59,7 +59,7 @@ TEST(Example, EllipseRotate120MeetsTheContract) {
   EXPECT_EQ(tr.phases.back().kind, PhaseKind::roll);
   for (const Event& e : tr.events) {
     if (tr.phases[static_cast<std::size_t>(e.phase)].kind == PhaseKind::roll) {
-      EXPECT_EQ(e.cause, "end") << "phase " << e.phase << " at t = " << e.t;
+      EXPECT_EQ(to_string(e), "end") << "phase " << e.phase << " at t = " << e.t;
     }
   }
 
@@ -106,7 +106,7 @@ TEST(Example, SelfInterferenceIsCaughtWhenAsked) {
     std::vector<bool> touching;
     for (const Contact& c : r.contacts) touching.push_back(c.touching);
     const ClearanceReport c = checker.check(r.X_WO, r.q, touching);
-    if (c.clearance == 0.0 && c.closest == "finger 2 tip / finger 2 link 2") {
+    if (c.clearance == 0.0 && to_string(c.closest) == "finger 2 tip / finger 2 link 2") {
       if (crossing++ == 0) first_crossing = r.t;
     }
   }

@@ -70,7 +70,7 @@ void expect_valid_path(const InterferenceChecker& checker, const GaitPathRequest
   for (std::size_t k = 0; k < res.path.size(); ++k) {
     SCOPED_TRACE("sample " + std::to_string(k));
     const ClearanceReport c = clearance_of(checker, r, res.path[k]);
-    EXPECT_GT(c.clearance, r.min_clearance) << c.closest;
+    EXPECT_GT(c.clearance, r.min_clearance) << to_string(c.closest);
     EXPECT_EQ(c.clearance, res.clearance[k]);
     for (std::size_t j = 0; j < 3; ++j) {
       EXPECT_LT(std::fabs(std::remainder(res.path[k][j] - prev[j], kTwoPi)), max_step);
@@ -145,7 +145,7 @@ TEST(GaitPath, BlockedLineIsPlannedAroundTheFinger) {
     const ClearanceReport c = clearance_of(checker, r, q);
     if (c.clearance <= 0.0) {
       ++blocked;
-      EXPECT_NE(c.closest.find("finger 3"), std::string::npos) << c.closest;
+      EXPECT_NE(to_string(c.closest).find("finger 3"), std::string::npos) << to_string(c.closest);
     }
   }
   EXPECT_GT(blocked, 10);

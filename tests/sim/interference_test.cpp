@@ -190,7 +190,7 @@ TEST(InterferenceClearance, DiskNearEllipseMatchesTrueDistance) {
       const std::array<double, 3> q{0.0, 0.0, 0.0};
       const ClearanceReport rep = checker.check(X_WO, std::span(&q, 1), std::vector<bool>{false});
       SCOPED_TRACE("centre " + std::to_string(c_O.x()) + ", " + std::to_string(c_O.y()));
-      EXPECT_EQ(rep.closest, "finger 1 tip / object");
+      EXPECT_EQ(to_string(rep.closest), "finger 1 tip / object");
       EXPECT_LE(rep.clearance, d_true - r + kBox2d);
       EXPECT_NEAR(rep.clearance, d_true - r, checker.curve_deviation() + kBox2d);
     }
@@ -207,13 +207,13 @@ TEST(InterferenceClearance, FingersFacingEachOther) {
   const std::vector<std::array<double, 3>> q(2, {0.0, 0.0, 0.0});
   const ClearanceReport rep = checker.check(Pose2{Vec2(0.0, 100.0), 0.0}, q, {false, false});
   EXPECT_NEAR(rep.clearance, 2.0 - 2 * r, kBox2d);
-  EXPECT_EQ(rep.closest, "finger 1 tip / finger 2 tip");
+  EXPECT_EQ(to_string(rep.closest), "finger 1 tip / finger 2 tip");
   // Bent by q_1 = 90°, finger 1 stands along x = −4 from y = 0 to 3: its link 1 (x up to
   // −3.9) is 4.9 − r from finger 2's tip centre (1, 0), nearer than anything else.
   const std::vector<std::array<double, 3>> bent{{kPi / 2, 0.0, 0.0}, {0.0, 0.0, 0.0}};
   const ClearanceReport b = checker.check(Pose2{Vec2(0.0, 100.0), 0.0}, bent, {false, false});
   EXPECT_NEAR(b.clearance, 4.9 - r, kBox2d);
-  EXPECT_EQ(b.closest, "finger 1 link 1 / finger 2 tip");
+  EXPECT_EQ(to_string(b.closest), "finger 1 link 1 / finger 2 tip");
 }
 
 // Two parallel straight fingers one unit apart: the links are the closest bodies.
@@ -225,7 +225,7 @@ TEST(InterferenceClearance, ParallelFingersLinkGap) {
   const std::vector<std::array<double, 3>> q(2, {0.0, 0.0, 0.0});
   const ClearanceReport rep = checker.check(Pose2{Vec2(0.0, -50.0), 0.0}, q, {false, false});
   EXPECT_NEAR(rep.clearance, 0.8, kBox2d);
-  EXPECT_NE(rep.closest.find("link"), std::string::npos);
+  EXPECT_NE(to_string(rep.closest).find("link"), std::string::npos);
   EXPECT_EQ(rep.pairs, 4 + 4 + 16);
 }
 
@@ -240,8 +240,8 @@ TEST(InterferenceClearance, OverlapsGiveZero) {
     const std::vector<std::array<double, 3>> q(2, {0.0, 0.0, 0.0});
     const ClearanceReport rep = checker.check(Pose2{Vec2(0.0, 50.0), 0.0}, q, {false, false});
     EXPECT_EQ(rep.clearance, 0.0);
-    EXPECT_NE(rep.closest.find("finger 1"), std::string::npos);
-    EXPECT_NE(rep.closest.find("finger 2"), std::string::npos);
+    EXPECT_NE(to_string(rep.closest).find("finger 1"), std::string::npos);
+    EXPECT_NE(to_string(rep.closest).find("finger 2"), std::string::npos);
   }
   // The ellipse's boundary crosses finger 1's link 1 (no body centre inside it).
   const Model crossing = model_of(make_ellipse(4.0, 2.5), 1e-3,
@@ -252,7 +252,7 @@ TEST(InterferenceClearance, OverlapsGiveZero) {
     const ClearanceReport over =
         checker.check(Pose2{Vec2(0.0, 2.55), 0.0}, std::span(&q, 1), {false});
     EXPECT_EQ(over.clearance, 0.0);
-    EXPECT_EQ(over.closest, "finger 1 link 1 / object");
+    EXPECT_EQ(to_string(over.closest), "finger 1 link 1 / object");
     EXPECT_GT(over.queries, 0);
   }
   // A finger deep inside the object overlaps it without touching its boundary.
@@ -263,7 +263,7 @@ TEST(InterferenceClearance, OverlapsGiveZero) {
     const std::array<double, 3> q{0.0, 0.0, 0.0};
     const ClearanceReport rep = checker.check(Pose2{}, std::span(&q, 1), {false});
     EXPECT_EQ(rep.clearance, 0.0);
-    EXPECT_EQ(rep.closest, "finger 1 link 1 / object");
+    EXPECT_EQ(to_string(rep.closest), "finger 1 link 1 / object");
   }
 }
 
@@ -280,7 +280,7 @@ TEST(InterferenceClearance, TouchingTipIsExcluded) {
   const InterferenceChecker checker(model);
   const std::array<double, 3> q{0.0, 0.0, 0.0};
   const ClearanceReport touching = checker.check(Pose2{}, std::span(&q, 1), {true});
-  EXPECT_EQ(touching.closest, "finger 1 link 3 / object");
+  EXPECT_EQ(to_string(touching.closest), "finger 1 link 3 / object");
   // Link 3 ends at the tip centre, r from the curve along the normal; its corners are
   // farther (the curve lies inside its tangent line).
   EXPECT_LE(touching.clearance, r + kBox2d);
@@ -288,7 +288,7 @@ TEST(InterferenceClearance, TouchingTipIsExcluded) {
   EXPECT_EQ(touching.pairs, 3);
   const ClearanceReport free = checker.check(Pose2{}, std::span(&q, 1), {false});
   EXPECT_EQ(free.clearance, 0.0);
-  EXPECT_EQ(free.closest, "finger 1 tip / object");
+  EXPECT_EQ(to_string(free.closest), "finger 1 tip / object");
   EXPECT_EQ(free.pairs, 4);
 }
 
@@ -348,7 +348,7 @@ TEST(InterferenceQueries, CountsAndCullingAgreeWithEveryPair) {
   const InterferenceChecker every(g.model, InterferenceSettings{false});
   const int caps = every.boundary_piece_count();
   const ClearanceReport grasp = culled.check(Pose2{}, g.q, {true, true, true});
-  EXPECT_GT(grasp.clearance, 0.1) << grasp.closest;
+  EXPECT_GT(grasp.clearance, 0.1) << to_string(grasp.closest);
   for (const std::vector<bool>& touching :
        {std::vector<bool>{true, false, true}, std::vector<bool>{false, false, false},
         std::vector<bool>{true, true, true}}) {
@@ -366,7 +366,7 @@ TEST(InterferenceQueries, CountsAndCullingAgreeWithEveryPair) {
       EXPECT_LE(a.queries, b.queries);
       EXPECT_NEAR(a.clearance, b.clearance, 1e-6);
       if (a.clearance > 1e-6) {
-        EXPECT_EQ(a.closest, b.closest);
+        EXPECT_EQ(to_string(a.closest), to_string(b.closest));
       }
       culled_queries += a.queries;
       ++checks;
@@ -387,10 +387,10 @@ TEST(InterferenceQueries, CheckFingerInvolvesOnlyThatFinger) {
     const InterferenceChecker checker(model, InterferenceSettings{cull});
     const ClearanceReport all = checker.check(Pose2{}, kStraight3, touching);
     EXPECT_EQ(all.clearance, 0.0);
-    EXPECT_EQ(all.closest.find("finger 1"), std::string::npos);
+    EXPECT_EQ(to_string(all.closest).find("finger 1"), std::string::npos);
     const ClearanceReport one = checker.check_finger(0, Pose2{}, kStraight3, touching);
     EXPECT_GT(one.clearance, 1.0);
-    EXPECT_EQ(one.closest.rfind("finger 1", 0), 0u) << one.closest;
+    EXPECT_EQ(to_string(one.closest).rfind("finger 1", 0), 0u) << to_string(one.closest);
     EXPECT_EQ(one.pairs, 4 + 2 * 16);
     if (!cull) {
       EXPECT_EQ(one.queries, 4 * checker.boundary_piece_count() + 2 * 16);
@@ -441,16 +441,17 @@ TEST(InterferenceSelf, TipCrossingItsOwnLinkTwo) {
     const InterferenceChecker on(self_model(true, {f}), InterferenceSettings{cull});
     const ClearanceReport rep = on.check(kFarObject, std::span(&q, 1), {false});
     EXPECT_EQ(rep.clearance, 0.0);
-    EXPECT_EQ(rep.closest, "finger 1 tip / finger 1 link 2");
+    EXPECT_EQ(to_string(rep.closest), "finger 1 tip / finger 1 link 2");
     EXPECT_EQ(rep.pairs, 4 + 3);
     const ClearanceReport one = on.check_finger(0, kFarObject, std::span(&q, 1), {false});
     EXPECT_EQ(one.clearance, 0.0);
-    EXPECT_EQ(one.closest, "finger 1 tip / finger 1 link 2");
+    EXPECT_EQ(to_string(one.closest), "finger 1 tip / finger 1 link 2");
     // Off: only the object, 100 away, is checked.
     const InterferenceChecker off(self_model(false, {f}), InterferenceSettings{cull});
     const ClearanceReport free = off.check(kFarObject, std::span(&q, 1), {false});
     EXPECT_GT(free.clearance, 90.0);
-    EXPECT_EQ(free.closest.find("/ finger 1"), std::string::npos) << free.closest;
+    EXPECT_EQ(to_string(free.closest).find("/ finger 1"), std::string::npos)
+        << to_string(free.closest);
     EXPECT_EQ(free.pairs, 4);
   }
 }
@@ -467,7 +468,7 @@ TEST(InterferenceSelf, LinkThreeCrossingLinkOne) {
     const InterferenceChecker on(self_model(true, {f}), InterferenceSettings{cull});
     const ClearanceReport rep = on.check(kFarObject, std::span(&q, 1), {false});
     EXPECT_EQ(rep.clearance, 0.0);
-    EXPECT_EQ(rep.closest, "finger 1 link 1 / finger 1 link 3");
+    EXPECT_EQ(to_string(rep.closest), "finger 1 link 1 / finger 1 link 3");
   }
   const InterferenceChecker off(self_model(false, {f}));
   EXPECT_GT(off.check(kFarObject, std::span(&q, 1), {false}).clearance, 90.0);
@@ -507,7 +508,7 @@ TEST(InterferenceSelf, CullingAgreesWithEveryPairOnRandomPostures) {
     EXPECT_LE(a.queries, b.queries);
     EXPECT_NEAR(a.clearance, b.clearance, 1e-6);
     if (a.clearance > 1e-6) {
-      EXPECT_EQ(a.closest, b.closest);
+      EXPECT_EQ(to_string(a.closest), to_string(b.closest));
     } else {
       ++zero;
     }
@@ -517,11 +518,11 @@ TEST(InterferenceSelf, CullingAgreesWithEveryPairOnRandomPostures) {
     EXPECT_EQ(bf.pairs, 4 - (touching[f] ? 1 : 0) + 2 * 16 + 3);
     EXPECT_NEAR(af.clearance, bf.clearance, 1e-6);
     if (af.clearance > 1e-6) {
-      EXPECT_EQ(af.closest, bf.closest);
+      EXPECT_EQ(to_string(af.closest), to_string(bf.closest));
     }
     const std::string me = "finger " + std::to_string(f + 1);
-    if (bf.clearance > 1e-6 && bf.closest.rfind(me, 0) == 0 &&
-        bf.closest.find("/ " + me) != std::string::npos) {
+    if (bf.clearance > 1e-6 && to_string(bf.closest).rfind(me, 0) == 0 &&
+        to_string(bf.closest).find("/ " + me) != std::string::npos) {
       ++self_closest;
     }
   }
@@ -563,19 +564,19 @@ TEST(InterferenceSelf, CheckFingerCoversOnlyItsOwnSelfPairs) {
     EXPECT_EQ(all.pairs, 12 + 3 * 16 + 9);
     const ClearanceReport one = checker.check_finger(0, kFarObject, q, touching);
     EXPECT_EQ(one.clearance, 0.0);
-    EXPECT_EQ(one.closest, "finger 1 tip / finger 1 link 2");
+    EXPECT_EQ(to_string(one.closest), "finger 1 tip / finger 1 link 2");
     EXPECT_EQ(one.pairs, 4 + 2 * 16 + 3);
     // Finger 2 is straight and far from the others: its self pairs are clear, and the
     // folded fingers' self overlaps are not its pairs.
     const ClearanceReport two = checker.check_finger(1, kFarObject, q, touching);
     EXPECT_GT(two.clearance, 0.3);
-    EXPECT_EQ(two.closest, "finger 2 tip / finger 2 link 2");
+    EXPECT_EQ(to_string(two.closest), "finger 2 tip / finger 2 link 2");
     EXPECT_EQ(two.pairs, 4 + 2 * 16 + 3);
     // q_3 = 0: the tip is 1 − 0.3 from link 2's end, and link 2's end is its closest point.
     EXPECT_NEAR(two.clearance, 1.0 - 0.3, kBox2d);
     const ClearanceReport three = checker.check_finger(2, kFarObject, q, touching);
     EXPECT_EQ(three.clearance, 0.0);
-    EXPECT_EQ(three.closest, "finger 3 link 1 / finger 3 link 3");
+    EXPECT_EQ(to_string(three.closest), "finger 3 link 1 / finger 3 link 3");
   }
 }
 

@@ -140,7 +140,7 @@ TEST(Placement, TheEngineTakesTheClearestReachablePosture) {
   }
   EXPECT_EQ(choice->clearance, best);
   EXPECT_GT(choice->clearance, 0.0);
-  EXPECT_FALSE(choice->closest.empty());
+  EXPECT_TRUE(choice->closest.has_value());
   EXPECT_EQ(choice->posture.contact.u, *p.u);
 }
 

@@ -55,7 +55,7 @@ TEST(SimulatorSlide, SliderFollowsItsPathWhileTheHoldersHold) {
   ASSERT_EQ(tr.phases.size(), 1u);
   EXPECT_EQ(tr.phases[0].kind, PhaseKind::slide);
   EXPECT_EQ(tr.phases[0].finger, 2);
-  EXPECT_EQ(tr.phases[0].stopped_by, "end");
+  EXPECT_EQ(stopped_by_text(tr.phases[0]), "end");
 
   const Curve& curve = *sc.model.curve;
   double largest_slip = 0.0;
@@ -127,7 +127,7 @@ phases:
 )",
                                "s.yaml");
   // Beyond what a file may say (1e6), to make ω_rel negligible.
-  std::get<SlidePhase>(sc.phases[0]).rolling_weight = 1e12;
+  std::get<SlidePhase>(sc.phases[0]).motion.rolling_weight = 1e12;
   const RunResult res = run_scenario(sc);
   ASSERT_FALSE(res.failure) << res.failure->what();
   const double R = 2.0, r = 0.7, u0 = kPi / 2, u1 = kPi / 3;
@@ -182,7 +182,7 @@ TEST(SimulatorSlide, MaxHoldingForceEndsTheSlide) {
       "s.yaml");
   const RunResult a = run_scenario(stops);
   ASSERT_FALSE(a.failure) << a.failure->what();
-  EXPECT_EQ(a.trajectory.phases[0].stopped_by, "holding_force");
+  EXPECT_EQ(stopped_by_text(a.trajectory.phases[0]), "holding_force");
   EXPECT_LT(a.trajectory.phases[0].t_end, 1.0);
   EXPECT_NEAR(*a.trajectory.rows.back().holding_force, bound, 1e-6 * bound);
   for (std::size_t k = 0; k + 1 < a.trajectory.rows.size(); ++k)
@@ -210,7 +210,7 @@ TEST(SimulatorSlide, MaxHoldingForceEndsTheSlide) {
   ASSERT_FALSE(c.failure) << c.failure->what();
   EXPECT_EQ(c.trajectory.rows.size(), 1u);
   EXPECT_EQ(c.trajectory.phases[0].t_end, 0.0);
-  EXPECT_EQ(c.trajectory.phases[0].stopped_by, "holding_force");
+  EXPECT_EQ(stopped_by_text(c.trajectory.phases[0]), "holding_force");
 }
 
 // A slide needs its finger in contact and holders that are force-closure by themselves.

@@ -86,7 +86,7 @@ TEST(Simulator, CircleRollTracesAnEpicycloid) {
   const Trajectory& tr = res.trajectory;
   ASSERT_GT(tr.rows.size(), 20u);
   ASSERT_EQ(tr.events.size(), 1u);
-  EXPECT_EQ(tr.events[0].cause, "end");
+  EXPECT_EQ(to_string(tr.events[0]), "end");
   EXPECT_EQ(tr.rows.back().t, 1.0);
   EXPECT_NEAR(tr.rows.back().X_WO.theta, 60.0 * kDeg, 1e-9);
   EXPECT_LT(tr.max_residual, 1e-8);  // below 1e-8 on the example
@@ -199,7 +199,7 @@ TEST(Simulator, RollEndsWhereForceClosureIsLost) {
   ASSERT_FALSE(res.failure) << res.failure->what();
   const Trajectory& tr = res.trajectory;
   ASSERT_EQ(tr.events.size(), 1u);
-  EXPECT_EQ(tr.events[0].cause, "fc_lost");
+  EXPECT_EQ(to_string(tr.events[0]), "fc_lost");
   ASSERT_GE(tr.rows.size(), 3u);
   const TrajectoryRow& at = tr.rows.back();
   const TrajectoryRow& before = tr.rows[tr.rows.size() - 2];
@@ -239,7 +239,7 @@ TEST(Simulator, NextRollAfterFcLostFailsWithTheTrajectoryKept) {
   EXPECT_NE(std::string(res.failure->what()).find("without force closure"), std::string::npos)
       << res.failure->what();
   ASSERT_FALSE(res.trajectory.rows.empty());
-  EXPECT_EQ(res.trajectory.events.front().cause, "fc_lost");
+  EXPECT_EQ(to_string(res.trajectory.events.front()), "fc_lost");
   EXPECT_EQ(res.trajectory.rows.back().t, res.failure->t());
 }
 
@@ -253,7 +253,10 @@ TEST(Simulator, RollEndsAtTheClearanceThreshold) {
   ASSERT_FALSE(res.failure) << res.failure->what();
   const Trajectory& tr = res.trajectory;
   ASSERT_EQ(tr.events.size(), 1u);
-  EXPECT_EQ(tr.events[0].cause.rfind("clearance", 0), 0u) << tr.events[0].cause;
+  EXPECT_EQ(to_string(tr.events[0]).rfind("clearance", 0), 0u) << to_string(tr.events[0]);
+  EXPECT_EQ(tr.events[0].kind, EventKind::clearance);
+  ASSERT_TRUE(tr.events[0].pair);
+  EXPECT_EQ(tr.events[0].pair->b, BodyId::object());
   ASSERT_GE(tr.rows.size(), 2u);
   const TrajectoryRow& at = tr.rows.back();
   EXPECT_EQ(tr.events[0].t, at.t);
@@ -274,14 +277,17 @@ TEST(Simulator, RollEndsAtAJointLimit) {
   ASSERT_FALSE(res.failure) << res.failure->what();
   const Trajectory& tr = res.trajectory;
   ASSERT_EQ(tr.events.size(), 1u);
-  EXPECT_EQ(tr.events[0].cause, "joint_limit: finger 1 joint 2");
+  EXPECT_EQ(to_string(tr.events[0]), "joint_limit: finger 1 joint 2");
+  EXPECT_EQ(tr.events[0].kind, EventKind::joint_limit);
+  EXPECT_EQ(tr.events[0].finger, 0);
+  EXPECT_EQ(tr.events[0].joint, 1);
   const TrajectoryRow& at = tr.rows.back();
   EXPECT_EQ(tr.events[0].t, at.t);
   EXPECT_LT(at.t, 0.99);
   EXPECT_NEAR(at.q[0][1], lower, 1e-8);
   for (const TrajectoryRow& row : tr.rows) EXPECT_GE(row.q[0][1], lower - 1e-8);
   ASSERT_EQ(tr.phases.size(), 1u);
-  EXPECT_EQ(tr.phases[0].stopped_by, "joint_limit: finger 1 joint 2");
+  EXPECT_EQ(stopped_by_text(tr.phases[0]), "joint_limit: finger 1 joint 2");
   EXPECT_EQ(tr.phases[0].rotation, at.X_WO.theta);
   EXPECT_LT(tr.phases[0].rotation, 60.0 * kDeg);
 }
@@ -309,10 +315,10 @@ TEST(Simulator, RollThatMustEndFailsWhereForceClosureIsLost) {
       << what;
   EXPECT_GT(tr.rows[tr.rows.size() - 2].epsilon, 0.0);
   ASSERT_EQ(tr.phases.size(), 1u);
-  EXPECT_EQ(tr.phases[0].stopped_by, "fc_lost");
+  EXPECT_EQ(stopped_by_text(tr.phases[0]), "fc_lost");
   EXPECT_EQ(tr.phases[0].t_end, at.t);
-  EXPECT_EQ(tr.events.front().cause, "fc_lost");
-  EXPECT_EQ(tr.events.back().cause, "failure: " + what);
+  EXPECT_EQ(to_string(tr.events.front()), "fc_lost");
+  EXPECT_EQ(to_string(tr.events.back()), "failure: " + what);
 }
 
 TEST(Simulator, RollThatMustEndFailsAtTheClearanceThreshold) {
@@ -399,7 +405,7 @@ TEST(Simulator, GaitsKeepTheRemainingContactsForceClosure) {
   EXPECT_EQ(tr.phases[0].finger, 2);
   EXPECT_EQ(tr.phases[2].finger, 0);
   std::vector<std::string> causes;
-  for (const Event& e : tr.events) causes.push_back(e.cause);
+  for (const Event& e : tr.events) causes.push_back(to_string(e));
   EXPECT_EQ(causes, (std::vector<std::string>{"move finger 3", "place finger 3", "end",
                                               "lift finger 1", "park finger 1"}));
 
@@ -461,7 +467,7 @@ TEST(Simulator, GaitThatLeavesASingleContactFails) {
   EXPECT_EQ(tr.rows.back().phase, 1);
   EXPECT_TRUE(tr.rows.back().contacts[1].touching);
   EXPECT_TRUE(res.final_state.contacts[1].touching);
-  EXPECT_EQ(tr.events.back().cause.rfind("failure: cannot lift finger 2", 0), 0u);
+  EXPECT_EQ(to_string(tr.events.back()).rfind("failure: cannot lift finger 2", 0), 0u);
 }
 
 TEST(Simulator, GaitThatLeavesTwoNonForceClosureContactsFails) {
@@ -524,10 +530,10 @@ TEST(Simulator, GaitAfterARollStoppedByAnEventStartsFromTheAchievedPose) {
   ASSERT_FALSE(res.failure) << res.failure->what();
   const Trajectory& tr = res.trajectory;
   ASSERT_EQ(tr.phases.size(), 3u);
-  EXPECT_EQ(tr.phases[1].stopped_by, "joint_limit: finger 2 joint 2");
+  EXPECT_EQ(stopped_by_text(tr.phases[1]), "joint_limit: finger 2 joint 2");
   EXPECT_GT(tr.phases[1].rotation, 0.0);
   EXPECT_LT(tr.phases[1].rotation, 59.0 * kDeg);
-  EXPECT_EQ(tr.phases[2].stopped_by, "end");
+  EXPECT_EQ(stopped_by_text(tr.phases[2]), "end");
   const TrajectoryRow* roll_end = nullptr;
   for (const TrajectoryRow& row : tr.rows) {
     if (row.phase == 1) roll_end = &row;
@@ -566,7 +572,7 @@ TEST(Simulator, UnreachableGaitTargetIsReturnedAsFailure) {
   EXPECT_EQ(res.final_state.q, tr.rows.back().q);
   ASSERT_EQ(tr.phases.size(), 2u);
   EXPECT_EQ(tr.events.back().phase, 1);
-  EXPECT_EQ(tr.events.back().cause.rfind("failure: ", 0), 0u);
+  EXPECT_EQ(to_string(tr.events.back()).rfind("failure: ", 0), 0u);
   EXPECT_EQ(tr.events.back().t, res.failure->t());
   // The summary figures cover the rows that were kept.
   EXPECT_GT(tr.steps, 0);
@@ -587,7 +593,7 @@ TEST(Simulator, KinematicSingularityDuringARollIsReturnedAsFailure) {
   ASSERT_GT(tr.rows.size(), 10u);
   EXPECT_GT(tr.rows.back().t, 0.5);
   EXPECT_LE(tr.rows.back().t, res.failure->t());
-  EXPECT_EQ(tr.events.back().cause.rfind("failure: ", 0), 0u);
+  EXPECT_EQ(to_string(tr.events.back()).rfind("failure: ", 0), 0u);
   for (const TrajectoryRow& row : tr.rows) EXPECT_TRUE(std::isfinite(row.X_WO.theta));
 }
 
@@ -614,7 +620,7 @@ void expect_valid_up_to_failure(const RunResult& res) {
   EXPECT_EQ(res.failure->t(), tr.rows.back().t);
   EXPECT_EQ(res.final_state.t, tr.rows.back().t);
   ASSERT_FALSE(tr.events.empty());
-  EXPECT_EQ(tr.events.back().cause, std::string("failure: ") + res.failure->what());
+  EXPECT_EQ(to_string(tr.events.back()), std::string("failure: ") + res.failure->what());
   EXPECT_EQ(tr.events.back().phase, res.failure->phase());
   ASSERT_FALSE(tr.phases.empty());
   EXPECT_EQ(tr.phases.back().t_end, res.failure->t());

@@ -75,11 +75,13 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "fingergait/sim/clearance.h"
+#include "fingergait/sim/event.h"
 #include "fingergait/sim/model.h"
 
 namespace fingergait::sim {
@@ -88,9 +90,10 @@ struct ClearanceReport {
   // The least distance over the checked pairs; 0 when two bodies overlap; +∞ when no pair
   // is checked.
   double clearance = 0.0;
-  // The closest pair, with fingers and links numbered from 1 as in the trajectory columns:
-  // "finger 2 link 3 / object", "finger 1 tip / finger 3 link 2"; empty when no pair.
-  std::string closest;
+  // The closest pair (event.h; as text "finger 2 link 3 / object", "finger 1 tip / finger 3
+  // link 2", fingers and links numbered from 1 as in the trajectory columns); none when no
+  // pair is checked.
+  std::optional<BodyPair> closest;
   int queries = 0;  // Box2D distance calls (each body–cap or body–body query counts one)
   int pairs = 0;    // body–object plus body–body pairs checked, before culling
 };

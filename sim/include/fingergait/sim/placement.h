@@ -63,7 +63,7 @@ std::vector<Posture> reachable_postures(const Model& model, int finger, const Po
 struct PostureChoice {
   Posture posture;
   double clearance = 0.0;
-  std::string closest;
+  std::optional<BodyPair> closest;
 };
 std::optional<PostureChoice> choose_posture(const Model& model, const InterferenceChecker& checker,
                                             const Pose2& X_WO,

@@ -84,16 +84,14 @@ struct GaitPhase {
 // slide ends where it starts). The friction's direction is the slide's even where the
 // slider is at rest, at the phase's ends (rolling.h's ObjectMotion::twist_per_rate).
 struct SlidePhase {
-  int finger = 0;             // 0-based
-  double u = 0.0;             // the slider's final contact parameter
-  double duration = 1.0;      // > 0
-  double normal_force = 1.0;  // f_n ≥ 0
-  double mu_kinetic = 0.3;    // μ_k ≥ 0; the loader's default is the scenario's mu
-  double rotation = 0.0;      // rad
-  Vec2 center = Vec2::Zero();
-  Vec2 translation = Vec2::Zero();
-  double rolling_weight = 0.0;  // ≥ 0
-  RollPhase::Until until = RollPhase::Until::end;
+  // The object's motion and what ends the slide, as a roll's: rotation, center,
+  // translation, duration (also the slider's), rolling_weight (the slider's free rate
+  // included) and until.
+  RollPhase motion;
+  int finger = 0;                           // 0-based
+  double u = 0.0;                           // the slider's final contact parameter
+  double normal_force = 1.0;                // f_n ≥ 0
+  double mu_kinetic = 0.3;                  // μ_k ≥ 0; the loader's default is the scenario's mu
   std::optional<double> max_holding_force;  // > 0; none: not bounded
 };
 

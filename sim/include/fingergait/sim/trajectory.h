@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "fingergait/core/grasp_modes.h"
+#include "fingergait/sim/event.h"
+#include "fingergait/sim/failure.h"
 #include "fingergait/sim/model.h"
 
 namespace fingergait::sim {
@@ -42,20 +44,15 @@ struct PhaseRecord {
   double t_start = 0.0;
   double t_end = 0.0;
   int finger = -1;  // the gait's or the slide's finger (0-based), −1 for a roll
-  // What ended it: "end" (the commanded motion completed) or the event's cause ("fc_lost",
-  // "clearance: …", "joint_limit: …", and for a slide "holding_force": above
-  // max_holding_force); for a failed phase, what was happening when it failed.
-  std::string stopped_by;
+  // What ended it: the event (EventKind::end: the commanded motion completed; fc_lost,
+  // clearance, joint_limit, and for a slide holding_force: above max_holding_force). A phase
+  // that failed before any event has none, and `failed` says how it failed.
+  std::optional<Event> stopped_by;
+  std::optional<FailureKind> failed;
   // A roll's or a slide's achieved motion: θ(t_end) − θ(t_start), and the displacement beyond the
   // turn about the roll's centre c, p(t_end) − (c + R(rotation)(p(t_start) − c)).
   double rotation = 0.0;
   Vec2 translation = Vec2::Zero();
-};
-
-struct Event {
-  double t = 0.0;
-  int phase = 0;
-  std::string cause;  // "end", "fc_lost", "clearance: …", "joint_limit: …", "lift", "place", …
 };
 
 struct Trajectory {
@@ -71,6 +68,10 @@ struct Trajectory {
   // represent it in the clearance checks (interference.h).
   double curve_deviation = 0.0;
 };
+
+// What ended a phase, as summary.json's phases[].stopped_by writes it: the event's text, or
+// for a phase that failed before any event the failure's kind ("interference", …).
+std::string stopped_by_text(const PhaseRecord& phase);
 
 // "12 23": each mode's fingers, numbered from 1, concatenated; modes separated by spaces.
 std::string modes_string(const std::vector<ContactMask>& modes);

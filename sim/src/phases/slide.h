@@ -1,6 +1,7 @@
 // Private to sim. What a slide phase adds to a roll (scenario.h: SlidePhase): the slider's
 // commanded path, its rates, the direction of its slip and the holders' least normal force
-// against its wrench, for the simulator's right-hand side, root functions and rows.
+// against its wrench, for the rolling motion's right-hand side, witness functions and rows
+// (rolling_motion.h). run_slide (phases.h) owns one for the length of the phase.
 #pragma once
 
 #include <vector>
@@ -12,11 +13,11 @@
 namespace fingergait::sim::internal {
 
 struct Slide {
-  const Model* model = nullptr;
-  const SlidePhase* phase = nullptr;
-  ContactPath path;                      // of the slider's u
-  const ObjectMotion* motion = nullptr;  // of the object, as in a roll
-  double slip = 0.0;                     // δ = ∫ v_t dt since the phase began
+  const Model& model;
+  const SlidePhase& phase;
+  ContactPath path;     // of the slider's u
+  ObjectMotion motion;  // of the object, as in a roll
+  double slip = 0.0;    // δ = ∫ v_t dt since the phase began
 
   // The slider's rates in `s` at time t (rolling.h: sliding_rates).
   SlidingRates rates(const State& s, double t) const;

@@ -1,0 +1,88 @@
+// The phase runners' shared context (phase_context.h): stopping, clearance and rows.
+#include "phase_context.h"
+
+#include <algorithm>
+
+#include "fingergait/core/error.h"
+#include "fingergait/sim/grasp.h"
+#include "fingergait/sim/rolling.h"
+#include "slide.h"
+
+namespace fingergait::sim::internal {
+
+void PhaseContext::check_stop() const {
+  if (!control_.stop) return;
+  if (std::optional<std::string> cause = control_.stop()) fail(FailureKind::interrupted, *cause);
+}
+
+PhaseRecord& PhaseContext::begin_phase(PhaseKind kind, double duration, int finger) {
+  PhaseRecord rec;
+  rec.kind = kind;
+  rec.t_start = state.t;
+  rec.t_end = state.t + duration;
+  rec.finger = finger;
+  trajectory.phases.push_back(std::move(rec));
+  return trajectory.phases.back();
+}
+
+Event PhaseContext::event(EventKind kind, int finger) const {
+  Event e;
+  e.t = state.t;
+  e.phase = phase;
+  e.kind = kind;
+  e.finger = finger;
+  return e;
+}
+
+const ClearanceReport& PhaseContext::clearance_now() {
+  if (root_report_ && root_state_.X_WO.p == state.X_WO.p &&
+      root_state_.X_WO.theta == state.X_WO.theta && root_state_.q == state.q &&
+      touching_mask(root_state_) == touching_mask(state)) {
+    last_ = *root_report_;
+    return last_;
+  }
+  last_ = checker.check(state.X_WO, state.q, touching_mask(state));
+  trajectory.clearance_queries += last_.queries;
+  return last_;
+}
+
+void PhaseContext::remember_root_report(const State& s, const ClearanceReport& report) {
+  root_state_ = s;
+  root_report_ = report;
+}
+
+void PhaseContext::log_row(PhaseKind kind, const std::vector<Contact>& at_start, double clearance,
+                           const Slide* slider) {
+  FINGERGAIT_DEMAND((kind == PhaseKind::slide) == (slider != nullptr));
+  TrajectoryRow row;
+  row.t = state.t;
+  row.phase = phase;
+  row.kind = kind;
+  row.X_WO = state.X_WO;
+  row.q = state.q;
+  row.contacts = state.contacts;
+  row.slip.assign(state.contacts.size(), 0.0);
+  State holders_only = state;
+  const int slider_finger = slider ? slider->phase.finger : -1;
+  if (slider) {
+    const auto f = static_cast<std::size_t>(slider_finger);
+    holders_only.contacts[f].touching = false;
+    row.slip[f] = slider->rates(state, state.t).v_t;
+    row.holding_force = slider->holding_force(state, touching_fingers(holders_only), state.t);
+  }
+  const GraspReport g = grasp_report(model, holders_only);
+  row.fc = g.fc;
+  row.modes = g.modes;
+  row.epsilon = g.epsilon;
+  row.clearance = clearance;
+  for (std::size_t i = 0; i < state.contacts.size(); ++i)
+    if (state.contacts[i].touching)
+      row.residual =
+          std::max(row.residual,
+                   contact_residual(model.fingers[i], state.q[i], *model.curve, state.X_WO,
+                                    state.contacts[i], at_start[i],
+                                    static_cast<int>(i) == slider_finger ? slider->slip : 0.0));
+  trajectory.rows.push_back(std::move(row));
+}
+
+}  // namespace fingergait::sim::internal
