@@ -38,6 +38,7 @@ add_subdirectory(sim)
 add_subdirectory(record)
 add_subdirectory(plan)
 add_subdirectory(render)
+add_subdirectory(figures)
 add_subdirectory(cli)
 if(FINGERGAIT_BUILD_PYTHON)
   add_subdirectory(python)
@@ -46,12 +47,13 @@ if(FINGERGAIT_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-# The installed package: find_package(fingergait) gives fingergait::core, ::contact, ::sim
-# and ::render (tests/consumer builds against it; scripts/check_package.sh). The libraries
-# are static, so their private link dependencies are in the export too, as
-# $<LINK_ONLY:...>: the three interface targets of FingergaitDependencies.cmake go along as
-# fingergait::gmp, fingergait::gl_headers and fingergait::ompl (system paths only), and
-# fingergaitConfig.cmake finds every package the four targets name.
+# The installed package: find_package(fingergait) gives fingergait::core, ::contact, ::sim,
+# ::record, ::plan, ::render and ::figures (tests/consumer builds against it;
+# scripts/check_package.sh). The libraries are static, so their private link dependencies are
+# in the export too, as $<LINK_ONLY:...>: the three interface targets of
+# FingergaitDependencies.cmake go along as fingergait::gmp, fingergait::gl_headers and
+# fingergait::ompl (system paths only), and fingergaitConfig.cmake finds every package the
+# module targets name.
 set_target_properties(fingergait_gmp PROPERTIES EXPORT_NAME gmp)
 set_target_properties(fingergait_gl_headers PROPERTIES EXPORT_NAME gl_headers)
 set_target_properties(fingergait_ompl PROPERTIES EXPORT_NAME ompl)

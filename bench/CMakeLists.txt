@@ -2,7 +2,7 @@
 # atlas sweep in cells per second (see bench/README.md for the measured figures).
 #
 # The peers live in fingergait_test_support (tests/support/, with the example run once that
-# the frame benchmark shares with tests/render), which tests/CMakeLists.txt defines only when
+# the frame benchmark shares with tests/figures), which tests/CMakeLists.txt defines only when
 # FINGERGAIT_BUILD_TESTS is on, so the benchmarks need the tests enabled too; without them
 # they are skipped with a message rather than failing the configure.
 if(NOT TARGET fingergait_test_support)
@@ -37,7 +37,7 @@ fingergait_target_defaults(fingergait_gait_path_bench)
 # The frame export: frames per second at 960x720 with PNG encoding, and the whole 40-frame
 # export of the 120° example (issue 4).
 add_executable(fingergait_frames_bench frames_bench.cpp)
-target_link_libraries(fingergait_frames_bench PRIVATE fingergait::render fingergait::sim
+target_link_libraries(fingergait_frames_bench PRIVATE fingergait::figures fingergait::sim
                       fingergait_test_example benchmark::benchmark)
 fingergait_target_defaults(fingergait_frames_bench)
 

@@ -15,8 +15,8 @@
 #include <filesystem>
 #include <string>
 
-#include "fingergait/render/frame_scene.h"
-#include "fingergait/render/frames.h"
+#include "fingergait/figures/frame_scene.h"
+#include "fingergait/figures/frames.h"
 #include "fingergait/render/renderer.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
@@ -40,14 +40,14 @@ fs::path out_dir(const std::string& name) {
 void BM_DrawFrame(benchmark::State& state) {
   const Example& ex = example();
   const auto& rows = ex.result.trajectory.rows;
-  const std::vector<render::FrameState> states = render::frame_states(rows, 40);
-  const render::View view = render::fit_view(ex.scenario.model, rows);
+  const std::vector<figures::FrameState> states = figures::frame_states(rows, 40);
+  const render::View view = figures::fit_view(ex.scenario.model, rows);
   render::Renderer renderer(render::RendererOptions{.width = 960, .height = 720});
   std::size_t k = 0;
   for (auto _ : state) {
-    const render::FrameState& s = states[k++ % states.size()];
+    const figures::FrameState& s = states[k++ % states.size()];
     const render::ImageRgba8 image = renderer.draw(
-        render::frame_scene(ex.scenario.model, s.row, render::FrameLabel{s.frame, 1.0}, view));
+        figures::frame_scene(ex.scenario.model, s.row, figures::FrameLabel{s.frame, 1.0}, view));
     benchmark::DoNotOptimize(image.pixels.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
@@ -57,12 +57,12 @@ BENCHMARK(BM_DrawFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_FramesPng(benchmark::State& state) {
   const Example& ex = example();
   const fs::path dir = out_dir("png" + std::to_string(state.range(0)));
-  render::ExportOptions options;
+  figures::ExportOptions options;
   options.threads = static_cast<int>(state.range(0));
   options.contact_sheet = false;
-  render::ExportResult result;
+  figures::ExportResult result;
   for (auto _ : state) {
-    result = render::export_frames(ex.scenario.model, ex.result.trajectory.rows, dir, options);
+    result = figures::export_frames(ex.scenario.model, ex.result.trajectory.rows, dir, options);
     benchmark::DoNotOptimize(result.frames);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * options.count);
@@ -78,11 +78,11 @@ BENCHMARK(BM_FramesPng)
 void BM_ExportExample(benchmark::State& state) {
   const Example& ex = example();
   const fs::path dir = out_dir("export");
-  render::ExportOptions options;  // 40 frames, 960x720, contact sheet, all threads
+  figures::ExportOptions options;  // 40 frames, 960x720, contact sheet, all threads
   options.count = ex.scenario.frames;
-  render::ExportResult result;
+  figures::ExportResult result;
   for (auto _ : state) {
-    result = render::export_frames(ex.scenario.model, ex.result.trajectory.rows, dir, options);
+    result = figures::export_frames(ex.scenario.model, ex.result.trajectory.rows, dir, options);
     benchmark::DoNotOptimize(result.frames);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * options.count);

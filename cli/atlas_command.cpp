@@ -13,7 +13,7 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/output_dir.h"
-#include "fingergait/render/atlas_figure.h"
+#include "fingergait/figures/atlas_figure.h"
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
@@ -66,10 +66,10 @@ nlohmann::ordered_json atlas_json(const Curve& curve, double mu, const AtlasRequ
   return j;
 }
 
-// The figure of the atlas (render/atlas_figure.h: Fig. 2, 4 or 6), drawn offscreen.
+// The figure of the atlas (figures/atlas_figure.h: Fig. 2, 4 or 6), drawn offscreen.
 render::ImageRgba8 draw_figure(const Curve& curve, double mu, const AtlasRequest& req,
                                const Atlas& atlas) {
-  const render::AtlasFigure fig = render::atlas_figure(curve, mu, req, atlas);
+  const figures::AtlasFigure fig = figures::atlas_figure(curve, mu, req, atlas);
   render::Renderer renderer(render::RendererOptions{fig.width, fig.height, 4});
   return renderer.draw(fig.scene);
 }

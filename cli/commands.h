@@ -14,9 +14,9 @@ struct Scenario;
 struct TrajectoryRow;
 }  // namespace fingergait::sim
 
-namespace fingergait::render {
+namespace fingergait::figures {
 struct RunFigures;
-}  // namespace fingergait::render
+}  // namespace fingergait::figures
 
 namespace fingergait::cli {
 
@@ -36,14 +36,14 @@ struct FrameSize {
 };
 // "WxH", each side 1 … 8192; anything else is an InputError naming --size.
 FrameSize parse_frame_size(const std::string& text);
-// Draws the figures of a run into DIR (render/run_figures.h: frames, contact sheet and
+// Draws the figures of a run into DIR (figures/run_figures.h: frames, contact sheet and
 // cspace.png, those `figures` asks for) with a progress bar on standard error, and prints
 // one line for the frames and the sheet and one for cspace.png, naming SHOWN (the output
 // directory the files will be moved to) for DIR (where they are staged, output_dir.h). The
 // scenario's phases mark the sliding finger of its slide rows.
 void write_figures(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows,
                    const std::string& dir, const std::string& shown,
-                   const render::RunFigures& figures);
+                   const figures::RunFigures& figures);
 
 // What `run` writes besides trajectory.csv and summary.json.
 struct RunOutputs {

@@ -11,8 +11,8 @@
 #include "commands.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/figures/compare_plot.h"
 #include "fingergait/record/compare.h"
-#include "fingergait/render/compare_plot.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
 #include "parse.h"
@@ -29,7 +29,7 @@ struct CompareOptions {
 };
 
 // --plot: both trajectories' θ, u_i and ε against t with their difference, drawn by the
-// project's renderer (render/compare_plot.h) and written atomically.
+// project's renderer (figures/compare_plot.h) and written atomically.
 void write_plot(const CompareOptions& opt, const record::TrajectoryTable& a,
                 const record::TrajectoryTable& b, const record::Comparison& c) {
   FrameSize size;
@@ -42,8 +42,8 @@ void write_plot(const CompareOptions& opt, const record::TrajectoryTable& a,
   }
   if (size.width < 400 || size.height < 300)
     throw InputError("--plot-size: expected at least 400x300, got '" + opt.size + "'");
-  const render::ComparePlot plot =
-      render::compare_plot(a, b, c, opt.a, opt.b, {size.width, size.height});
+  const figures::ComparePlot plot =
+      figures::compare_plot(a, b, c, opt.a, opt.b, {size.width, size.height});
   render::Renderer renderer(render::RendererOptions{plot.width, plot.height, 4});
   try {
     render::write_png(opt.plot, renderer.draw(plot.scene),

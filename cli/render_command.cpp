@@ -28,11 +28,11 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/output_dir.h"
+#include "fingergait/figures/frames.h"
+#include "fingergait/figures/run_figures.h"
 #include "fingergait/record/compare.h"
-#include "fingergait/render/frames.h"
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"
-#include "fingergait/render/run_figures.h"
 #include "fingergait/sim/model.h"
 #include "fingergait/sim/scenario.h"
 #include "interrupt.h"
@@ -43,7 +43,7 @@ namespace fingergait::cli {
 FrameSize parse_frame_size(const std::string& text) {
   const auto bad = [&] {
     return InputError(
-        "--size: expected WxH with 1 <= W, H <= " + std::to_string(render::kMaxFrameSide) +
+        "--size: expected WxH with 1 <= W, H <= " + std::to_string(figures::kMaxFrameSide) +
         " (e.g. 960x720), got '" + text + "'");
   };
   const std::size_t x = text.find('x');
@@ -52,7 +52,7 @@ FrameSize parse_frame_size(const std::string& text) {
     int v = 0;
     if (s.empty() || s.front() < '0' || s.front() > '9') throw bad();
     const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || ptr != s.data() + s.size() || v < 1 || v > render::kMaxFrameSide)
+    if (ec != std::errc() || ptr != s.data() + s.size() || v < 1 || v > figures::kMaxFrameSide)
       throw bad();
     return v;
   };
@@ -62,13 +62,13 @@ FrameSize parse_frame_size(const std::string& text) {
 
 void write_figures(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows,
                    const std::string& dir, const std::string& shown,
-                   const render::RunFigures& figures) {
+                   const figures::RunFigures& figures) {
   std::optional<ProgressBar> bar;
   if (figures.frames || figures.sheet) bar.emplace("frames");
-  render::RunFiguresWritten result;
+  figures::RunFiguresWritten result;
   try {
     result =
-        render::write_run_figures(scenario, rows, dir, figures, [&](double f) { bar->update(f); });
+        figures::write_run_figures(scenario, rows, dir, figures, [&](double f) { bar->update(f); });
   } catch (const render::PngError& e) {
     throw InputError(e.what());
   }
@@ -77,7 +77,7 @@ void write_figures(const sim::Scenario& scenario, const std::vector<sim::Traject
   if (figures.frames || figures.sheet) {
     char last[32];
     std::snprintf(last, sizeof last, "frame_%04d.png", figures.count);
-    const render::ExportResult& ex = result.exported;
+    const figures::ExportResult& ex = result.exported;
     std::string what;
     if (figures.frames)
       what = std::to_string(ex.frames) + (ex.frames == 1 ? " frame " : " frames ") + shown +
@@ -208,7 +208,7 @@ int run_render(const RenderOptions& opt) {
   const auto wanted = [&](const char* what) {
     return opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), what) != opt.only.end();
   };
-  render::RunFigures figures;
+  figures::RunFigures figures;
   figures.width = size.width;
   figures.height = size.height;
   figures.frames = wanted("frames");
@@ -218,7 +218,7 @@ int run_render(const RenderOptions& opt) {
 
   // The model and phases from scenario.yaml (the resolved scenario the run wrote), the rows from
   // trajectory.csv; the two must agree (run_figures.h).
-  const render::RecordedRun recorded = render::read_run_record(dir);
+  const figures::RecordedRun recorded = figures::read_run_record(dir);
   figures.count = opt.frames.value_or(recorded.scenario.frames);
 
   // Drawn beside RUNDIR and moved in at the end (output_dir.h): an interrupted or failed

@@ -14,11 +14,11 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/output_dir.h"
+#include "fingergait/figures/run_figures.h"
 #include "fingergait/record/run_record.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/record/summary.h"
 #include "fingergait/render/gl_context.h"
-#include "fingergait/render/run_figures.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "interrupt.h"
@@ -97,7 +97,7 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
   // An interrupted run is written out without its frames: the user asked it to stop.
   const bool frames = outputs.frames && !tr.rows.empty() && !interrupted;
   if (frames) {
-    render::RunFigures figures;
+    figures::RunFigures figures;
     figures.count = sc.frames;
     figures.width = outputs.size.width;
     figures.height = outputs.size.height;

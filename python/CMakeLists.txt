@@ -18,7 +18,8 @@ set_target_properties(fingergait_python PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(fingergait_python PRIVATE
-  fingergait::core fingergait::sim fingergait::record fingergait::plan fingergait::render)
+  fingergait::core fingergait::sim fingergait::record fingergait::plan fingergait::render
+  fingergait::figures)
 fingergait_target_defaults(fingergait_python)
 
 # The package's Python files, copied beside the module at build time.

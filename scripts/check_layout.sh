@@ -3,6 +3,9 @@
 #   - sim is physics only: its target links neither yaml-cpp nor nlohmann-json (read from the
 #     exported link interface of a configured build, BUILD) and no file under sim/ includes
 #     either library's headers; the file formats are record/'s.
+#   - render is GL only, over core: its target links neither fingergait::sim nor
+#     fingergait::record (the exported link interface again) and no file under render/ includes
+#     their headers; what is drawn from runs is figures/'s.
 #   - where the phase variant (sim/scenario.h: Phase) is dispatched: the sites per library
 #     module (std::visit, std::get_if, std::holds_alternative and PhaseKind:: cases), printed
 #     so that the README's count can be compared with the code.
@@ -34,12 +37,29 @@ if hits=$(git grep -n -e '#include <yaml-cpp/' -e '#include <nlohmann/' -- sim/)
   fail=1
 fi
 
+# The same line of fingergait::render's block: GL only, over core.
+render_links=$(awk '/set_target_properties\(fingergait::render /{s=1} s&&/INTERFACE_LINK_LIBRARIES/{print; exit}' "$export_file")
+if [[ -z $render_links ]]; then
+  echo "check_layout: fingergait::render's link interface not found in $export_file" >&2
+  exit 1
+fi
+if grep -q -e 'fingergait::sim' -e 'fingergait::record' <<<"$render_links"; then
+  echo "check_layout: fingergait::render links sim or record: $render_links" >&2
+  fail=1
+fi
+if hits=$(git grep -n -e '#include "fingergait/sim/' -e '#include "fingergait/record/' -- render/); then
+  echo "check_layout: render/ includes sim's or record's headers:" >&2
+  echo "$hits" >&2
+  fail=1
+fi
+
 printf 'check_layout: phase-variant dispatch sites per module:'
-for module in core contact sim record plan render cli python; do
+for module in core contact sim record plan render figures cli python; do
   n=$( (git grep -o -e 'std::visit' -e 'get_if<' -e 'holds_alternative<' -e 'PhaseKind::' -- \
           "$module/" || true) | wc -l)
   printf ' %s %s' "$module" "$n"
 done
 printf '\n'
-[[ $fail -eq 0 ]] && echo "check_layout: sim links neither yaml-cpp nor nlohmann-json"
+[[ $fail -eq 0 ]] && echo "check_layout: sim links neither yaml-cpp nor nlohmann-json;" \
+  "render links neither sim nor record"
 exit $fail

@@ -1,6 +1,6 @@
 // render: the frames, contact sheet and cspace.png of a recorded run directory, drawn again
 // from its scenario.yaml and trajectory.csv as `fingergait render` does
-// (render/run_figures.h), staged beside the directory and moved in when complete.
+// (figures/run_figures.h), staged beside the directory and moved in when complete.
 #include <pybind11/stl.h>
 
 #include <filesystem>
@@ -10,7 +10,7 @@
 #include "bindings.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/output_dir.h"
-#include "fingergait/render/run_figures.h"
+#include "fingergait/figures/run_figures.h"
 #include "interrupt.h"
 
 namespace fingergait::python {
@@ -29,8 +29,8 @@ void render_dir(const std::string& dir, int width, int height, std::optional<int
     const py::gil_scoped_release release;
     if (!std::filesystem::is_directory(dir))
       throw InputError("dir '" + dir + "' is not a directory");
-    const render::RecordedRun recorded = render::read_run_record(dir);
-    render::RunFigures figures;
+    const figures::RecordedRun recorded = figures::read_run_record(dir);
+    figures::RunFigures figures;
     figures.count = frames.value_or(recorded.scenario.frames);
     figures.width = width;
     figures.height = height;
@@ -38,7 +38,7 @@ void render_dir(const std::string& dir, int width, int height, std::optional<int
     figures.sheet = sheet;
     figures.cspace = cspace;
     OutputDir out(dir, "dir");
-    render::write_run_figures(recorded.scenario, recorded.rows, out.staging(), figures);
+    figures::write_run_figures(recorded.scenario, recorded.rows, out.staging(), figures);
     // Ctrl-C while drawing abandons the staged figures: DIR is left as it was.
     if (!signals.poll()) out.commit();
   }

@@ -2,7 +2,7 @@
 // (sim/simulator.h: run_scenario, with the GIL released and Ctrl-C polled before every
 // step), and the handle of a run from which fingergait.Run copies its arrays and which
 // writes the run's directory as `fingergait run` does (record/run_record.h,
-// render/run_figures.h, staged as core/output_dir.h says).
+// figures/run_figures.h, staged as core/output_dir.h says).
 #include "run.h"
 
 #include <pybind11/numpy.h>
@@ -16,11 +16,11 @@
 
 #include "bindings.h"
 #include "fingergait/core/output_dir.h"
+#include "fingergait/figures/run_figures.h"
 #include "fingergait/record/run_record.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/record/summary.h"
 #include "fingergait/record/trajectory_csv.h"
-#include "fingergait/render/run_figures.h"
 #include "interrupt.h"
 
 namespace fingergait::python {
@@ -162,11 +162,11 @@ void write(const RunHandle& h, const std::string& dir, bool frames, int width, i
     const bool interrupted =
         h.result.failure && h.result.failure->kind() == sim::FailureKind::interrupted;
     if (frames && !tr.rows.empty() && !interrupted) {
-      render::RunFigures figures;
+      figures::RunFigures figures;
       figures.count = h.scenario->frames;
       figures.width = width;
       figures.height = height;
-      render::write_run_figures(*h.scenario, tr.rows, out.staging(), figures);
+      figures::write_run_figures(*h.scenario, tr.rows, out.staging(), figures);
     }
     // Ctrl-C while drawing abandons the staged outputs and leaves DIR as it was.
     if (!signals.poll()) out.commit();

@@ -1,5 +1,5 @@
 # A program built against the INSTALLED fingergait package, the way another project uses it:
-# find_package and the four exported targets, nothing from fingergait's source or build
+# find_package and the exported targets it names, nothing from fingergait's source or build
 # tree. scripts/check_package.sh installs fingergait, configures this with
 # CMAKE_PREFIX_PATH=<prefix>, builds it and runs it.
 cmake_minimum_required(VERSION 3.25)
@@ -13,4 +13,5 @@ find_package(fingergait 0.1 REQUIRED)
 add_executable(fingergait_consumer main.cpp)
 target_compile_options(fingergait_consumer PRIVATE -Wall -Wextra -Werror)
 target_link_libraries(fingergait_consumer PRIVATE
-  fingergait::core fingergait::contact fingergait::sim fingergait::record fingergait::render)
+  fingergait::core fingergait::contact fingergait::sim fingergait::record fingergait::render
+  fingergait::figures)

@@ -2,8 +2,9 @@
 //   fingergait_consumer SCENARIO OUTDIR
 // core: force closure, the FC contact modes and ε of a three-finger ellipse grasp (the
 // README's `fingergait fc` example); contact: the rolling rates of a disk on a disk;
-// record: SCENARIO loaded; sim: run to its end; render: the run's last state drawn and written
-// to OUTDIR/frame.png. Prints one line per check; exits 1 on the first wrong result.
+// record: SCENARIO loaded; sim: run to its end; figures: the scene of the run's last state;
+// render: that scene drawn and written to OUTDIR/frame.png. Prints one line per check; exits 1
+// on the first wrong result.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,8 +18,8 @@
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/wrench.h"
+#include "fingergait/figures/frame_scene.h"
 #include "fingergait/record/scenario_yaml.h"
-#include "fingergait/render/frame_scene.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
 #include "fingergait/sim/scenario.h"
@@ -78,9 +79,9 @@ void check_sim_and_render(const std::string& scenario_path, const std::filesyste
   if (rows.empty()) return;
 
   fingergait::render::Renderer renderer({.width = 320, .height = 240});
-  const fingergait::render::Scene scene = fingergait::render::frame_scene(
-      sc.model, rows.back(), fingergait::render::FrameLabel{.frame = 1, .pixel_scale = 1.0 / 3},
-      fingergait::render::fit_view(sc.model, rows));
+  const fingergait::render::Scene scene = fingergait::figures::frame_scene(
+      sc.model, rows.back(), fingergait::figures::FrameLabel{.frame = 1, .pixel_scale = 1.0 / 3},
+      fingergait::figures::fit_view(sc.model, rows));
   const fingergait::render::ImageRgba8 image = renderer.draw(scene);
   check(image.width == 320 && image.height == 240 && image.pixels.size() == 320u * 240u * 4u,
         "render: a 320x240 RGBA image");

@@ -11,18 +11,12 @@ else()
 endif()
 fingergait_add_test(egl_probe_test.cpp LIBS fingergait::render)
 fingergait_add_test(png_writer_test.cpp LIBS fingergait::render fingergait_test_png)
-fingergait_add_test(atlas_figure_test.cpp LIBS fingergait::render)
-fingergait_add_test(cspace_figure_test.cpp LIBS fingergait::render fingergait::sim)
-fingergait_add_test(compare_plot_test.cpp LIBS fingergait::render fingergait::sim)
 fingergait_add_test(renderer_test.cpp LIBS fingergait::render)
-fingergait_add_test(frame_scene_test.cpp LIBS fingergait::render fingergait::sim)
-fingergait_add_test(frames_test.cpp LIBS fingergait::render fingergait::sim fingergait_test_example)
 # Both GL backends; GL functions come from GlContext::get_proc_address, so no GL library.
 fingergait_add_test(gl_backend_test.cpp LIBS fingergait::render)
 fingergait_add_test(gl_fallback_test.cpp LIBS fingergait::render)
 if(FINGERGAIT_SANITIZE)
-  set_tests_properties(render_gl_context_test render_renderer_test render_atlas_figure_test
-                       render_cspace_figure_test PROPERTIES
+  set_tests_properties(render_gl_context_test render_renderer_test PROPERTIES
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;LP_NUM_THREADS=0")
   # With both backends in one process, Mesa's EGL driver keeps 224 bytes that LeakSanitizer
   # attributes to no module (so no suppression can name them); leak checking is off for
@@ -30,17 +24,6 @@ if(FINGERGAIT_SANITIZE)
   set_tests_properties(render_gl_backend_test render_gl_fallback_test PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
-if(FINGERGAIT_SANITIZE)
-  set_tests_properties(render_frames_test PROPERTIES
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;LP_NUM_THREADS=0")
-endif()
-# Golden images (tests/render/golden/, re-blessed with FINGERGAIT_BLESS_IMAGES=1, see
-# tests/golden/README.md) and `--video` run through the built program.
-fingergait_add_test(golden_image_test.cpp PROGRAM LIBS fingergait::render fingergait::sim
-                    fingergait_test_png)
-# A slide's frames through the built program: the slider's colour in its frames only.
-fingergait_add_test(slide_frames_test.cpp PROGRAM LIBS fingergait::render fingergait::sim
-                    fingergait_test_png fingergait_test_process)
 
 # A build-time check that render/ needs no OSMesa headers (Mesa >= 25.1 has none): the GL
 # context is compiled again with an include directory whose GL/osmesa.h is an #error.

@@ -30,7 +30,7 @@ target_include_directories(fingergait_test_process PUBLIC ${PROJECT_SOURCE_DIR}/
 target_link_libraries(fingergait_test_process PUBLIC GTest::gtest)
 fingergait_target_defaults(fingergait_test_process)
 
-# The 120° example run once per process (tests/render/frames_test, bench/frames_bench), and
+# The 120° example run once per process (tests/figures/frames_test, bench/frames_bench), and
 # its hand with all three fingers on the ellipse (the slide tests and benchmark).
 add_library(fingergait_test_example STATIC example_run.cpp three_fingers_on_ellipse.cpp)
 target_include_directories(fingergait_test_example PUBLIC ${PROJECT_SOURCE_DIR}/tests)
@@ -38,7 +38,7 @@ target_link_libraries(fingergait_test_example PUBLIC fingergait::sim fingergait:
 fingergait_test_data(fingergait_test_example)
 fingergait_target_defaults(fingergait_test_example)
 
-# Reading PNGs back in tests (tests/render), apart from render/'s writer.
+# Reading PNGs back in tests (tests/render, tests/figures), apart from render/'s writer.
 add_library(fingergait_test_png STATIC read_png.cpp)
 target_include_directories(fingergait_test_png PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fingergait_test_png PUBLIC fingergait::render PRIVATE PNG::PNG GTest::gtest)

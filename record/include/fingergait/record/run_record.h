@@ -2,7 +2,7 @@
 // Python package's Run.write): DIR/trajectory.csv (trajectory.h), DIR/summary.json
 // (summary.h) and DIR/scenario.yaml, the resolved scenario under a one-line comment, from
 // which `fingergait run` reproduces trajectory.csv byte for byte and `render` reads the
-// model. The figures of a run are render/run_figures.h's.
+// model. The figures of a run are figures/run_figures.h's.
 #pragma once
 
 #include <filesystem>

@@ -1,7 +1,7 @@
 // An abstract 2-D scene: what a frame shows, in world units, with no reference to how it
-// was computed. Built from a simulation state (frame_scene.h) or from data (the C-space
-// figures); drawn by the renderer (renderer.h). Like MuJoCo's split of mjv_ (build a
-// scene) from mjr_ (draw it).
+// was computed. Built by fingergait::figures from a run's state (figures/frame_scene.h) or
+// from data (the C-space figures); drawn by the renderer (renderer.h). Like MuJoCo's split of
+// mjv_ (build a scene) from mjr_ (draw it).
 //
 // Coordinates: world units, y up. The view maps the world rectangle [x_min, x_max] ×
 // [y_min, y_max] onto the image, preserving the aspect ratio (the rectangle is widened in

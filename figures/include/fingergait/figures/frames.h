@@ -15,15 +15,15 @@
 //   contacts, fc, modes, phase, kind, epsilon, clearance, residual, holding_force ← row i's
 // The first and the last frame are the first and the last row, unchanged.
 //
-// Export. One Renderer (offscreen OpenGL, renderer.h) per thread draws frame_scene() of each state
-// in the one view fit_view() of the whole run, a slide row with its slide (row_slide) when
+// Export. One Renderer (offscreen OpenGL, render/renderer.h) per thread draws frame_scene() of each
+// state in the one view fit_view() of the whole run, a slide row with its slide (row_slide) when
 // the scenario's phases are given; frames are handed out by an atomic counter,
 // and each frame's pixels depend on its state alone, so the files are byte-identical
 // whatever the number of threads. The contact sheet puts the frames, downscaled by an
 // integer factor with a box filter, in a grid (8 columns up to 64 frames, ⌈√count⌉ beyond)
 // with each frame's number in a caption strip under it; the same threads draw the caption
 // numbers after the frames, and the sheet is put together on the CPU. Every PNG is written
-// atomically (png_writer.h) at a low zlib level: lossless, and fast to encode.
+// atomically (render/png_writer.h) at a low zlib level: lossless, and fast to encode.
 #pragma once
 
 #include <filesystem>
@@ -36,7 +36,7 @@
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/trajectory.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 
 struct FrameState {
   int frame = 1;           // its number, from 1
@@ -113,8 +113,10 @@ SheetLayout sheet_layout(int frame_width, int frame_height, int count);
 // height) or, without captions, the number k + 1. The captions are drawn with `renderer` (of
 // any size that holds at least one caption strip: several to a drawing, then cut out), the
 // rest on the CPU. export_frames captions each frame with sheet_caption_text.
-ImageRgba8 contact_sheet(const SheetLayout& layout, const std::vector<ImageRgba8>& thumbs,
-                         Renderer& renderer, const std::vector<std::string>& captions = {});
+render::ImageRgba8 contact_sheet(const SheetLayout& layout,
+                                 const std::vector<render::ImageRgba8>& thumbs,
+                                 render::Renderer& renderer,
+                                 const std::vector<std::string>& captions = {});
 
 // A frame's caption on the contact sheet, legible where the frame's own label is shrunk
 // with the thumbnail: "7   t 1.627   roll   FC 12 23" (number, time, phase kind, force
@@ -125,6 +127,6 @@ std::string sheet_caption_text(const sim::TrajectoryRow& row, int frame,
 
 // An image downscaled by an integer factor ≥ 1: each output pixel the mean of a
 // factor × factor block (rounded to nearest), a last partial row or column dropped.
-ImageRgba8 box_downscale(const ImageRgba8& image, int factor);
+render::ImageRgba8 box_downscale(const render::ImageRgba8& image, int factor);
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

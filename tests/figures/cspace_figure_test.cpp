@@ -1,6 +1,6 @@
 // Tests Fig. 7 (cspace_figure.h): the contact path in C3 over an atlas, its pieces, gait jumps,
 // wraps round the torus, title, magnified rolls, and the pixels where the path is projected.
-#include "fingergait/render/cspace_figure.h"
+#include "fingergait/figures/cspace_figure.h"
 
 #include <gtest/gtest.h>
 
@@ -18,8 +18,19 @@
 #include "fingergait/core/curve.h"
 #include "fingergait/render/renderer.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 namespace {
+
+using render::Disk;
+using render::ImageRgba8;
+using render::Item;
+using render::Label;
+using render::pixel_map;
+using render::PixelMap;
+using render::Polyline;
+using render::Renderer;
+using render::RendererOptions;
+using render::View;
 
 // The three-finger volume of `curve` at μ 0.3 and resolution n.
 Atlas volume(const Curve& curve, int n) {
@@ -283,4 +294,4 @@ TEST(CspaceFigureDrawn, ThePathIsDarkWhereItIsProjected) {
 }
 
 }  // namespace
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

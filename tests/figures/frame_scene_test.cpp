@@ -2,7 +2,7 @@
 // object at its pose, the links at the forward-kinematics positions (computed here by hand),
 // the contacts and their friction sectors, the label, the run's fixed view, and a slide row's
 // sliding finger: its colour, its slip and friction arrows, its label and its phase lookup.
-#include "fingergait/render/frame_scene.h"
+#include "fingergait/figures/frame_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,17 @@
 #include "fingergait/core/curve.h"
 #include "fingergait/core/error.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 namespace {
+
+using render::Color;
+using render::Disk;
+using render::FilledPolygon;
+using render::Item;
+using render::Label;
+using render::Polyline;
+using render::Scene;
+using render::View;
 
 constexpr double kTol = 1e-12;
 
@@ -565,4 +574,4 @@ TEST(FrameSceneSlide, RowSlideLooksThePhaseUpAndRefusesADisagreement) {
 }
 
 }  // namespace
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

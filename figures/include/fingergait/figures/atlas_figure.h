@@ -1,4 +1,4 @@
-// The paper's C-space figures as scenes (scene.h), built from an atlas (core/atlas.h):
+// The paper's C-space figures as scenes (render/scene.h), built from an atlas (core/atlas.h):
 //   Fig. 2 — two fingers: the FC-regions of C_2 shaded on the u1–u2 square [0, 2π]² (the
 //            torus with opposite edges identified), the four FC-curves of C_2 drawn from
 //            their equations, axes in radians;
@@ -52,17 +52,17 @@
 #include "fingergait/core/fc_surface.h"
 #include "fingergait/render/scene.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 
 // Colours of the figures. Cells: the FC shade (Fig. 2) and the region types (Fig. 4, 6).
-inline constexpr Color kAtlasBackground{1.0f, 1.0f, 1.0f, 1.0f};
-inline constexpr Color kFcShade{0.66f, 0.76f, 0.90f, 1.0f};     // light blue-grey
-inline constexpr Color kRegionF12{0.94f, 0.55f, 0.20f, 1.0f};   // orange
-inline constexpr Color kRegionF13{0.35f, 0.70f, 0.35f, 1.0f};   // green
-inline constexpr Color kRegionF23{0.38f, 0.55f, 0.90f, 1.0f};   // blue
-inline constexpr Color kRegionF123{0.62f, 0.45f, 0.78f, 1.0f};  // purple
-inline constexpr Color kRegionGait{0.78f, 0.16f, 0.22f, 1.0f};  // crimson: ≥ 2 FC-2 sets
-inline constexpr Color kFigureInk{0.0f, 0.0f, 0.0f, 1.0f};      // frame, ticks, text
+inline constexpr render::Color kAtlasBackground{1.0f, 1.0f, 1.0f, 1.0f};
+inline constexpr render::Color kFcShade{0.66f, 0.76f, 0.90f, 1.0f};     // light blue-grey
+inline constexpr render::Color kRegionF12{0.94f, 0.55f, 0.20f, 1.0f};   // orange
+inline constexpr render::Color kRegionF13{0.35f, 0.70f, 0.35f, 1.0f};   // green
+inline constexpr render::Color kRegionF23{0.38f, 0.55f, 0.90f, 1.0f};   // blue
+inline constexpr render::Color kRegionF123{0.62f, 0.45f, 0.78f, 1.0f};  // purple
+inline constexpr render::Color kRegionGait{0.78f, 0.16f, 0.22f, 1.0f};  // crimson: ≥ 2 FC-2 sets
+inline constexpr render::Color kFigureInk{0.0f, 0.0f, 0.0f, 1.0f};      // frame, ticks, text
 
 struct AtlasFigureOptions {
   int width = 960;  // the image the scene is laid out for, in pixels
@@ -75,13 +75,13 @@ struct AtlasFigureOptions {
 struct FcCurve {
   FcSurface surface;
   std::string legend;  // e.g. "(w1+ × w1−)·w2+ = 0  (4.1)"
-  Color color;
+  render::Color color;
   std::vector<std::vector<Vec2>> polylines;
 };
 
 // A figure and what tests need to find in it.
 struct AtlasFigure {
-  Scene scene;
+  render::Scene scene;
   int width = 0, height = 0;                   // the image size it is laid out for
   std::size_t cells_begin = 0, cells_end = 0;  // the shaded cells in scene.items
   std::vector<FcCurve> curves;                 // Fig. 2 only
@@ -96,7 +96,7 @@ Vec2 cell_centre_world(int i1, int i2, int n);
 // 2 fingers: kFcShade for 1. 3 fingers: kRegionF12/F13/F23 for 1/2/4, kRegionF123 for 8,
 // kRegionGait for any value with two or more of the bits 1, 2, 4 (a gait transition
 // region, Definition 6.2).
-Color atlas_cell_color(int fingers, std::uint8_t value);
+render::Color atlas_cell_color(int fingers, std::uint8_t value);
 
 // The four FC-curves of C_2 for this curve and μ, contoured on a G × G grid as described
 // above, coloured and named for the legend. Throws std::invalid_argument for G < 8 or μ
@@ -114,4 +114,4 @@ AtlasFigure atlas_figure(const Curve& curve, double mu, const AtlasRequest& requ
 // (u1, u2, u3) of C_3.
 Vec2 c3_project(const Vec3& u);
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

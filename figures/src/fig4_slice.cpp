@@ -7,7 +7,9 @@
 
 #include "figure_common.h"
 
-namespace fingergait::render::internal {
+namespace fingergait::figures::internal {
+
+using render::Scene;
 
 void slice_figure(AtlasFigure& fig, const Curve& curve, double mu, double u3, const Atlas& atlas,
                   const AtlasFigureOptions& opt) {
@@ -38,4 +40,4 @@ void slice_figure(AtlasFigure& fig, const Curve& curve, double mu, double u3, co
   legend.note(y + 0.9 * legend.row, "two contacts coincide");
 }
 
-}  // namespace fingergait::render::internal
+}  // namespace fingergait::figures::internal

@@ -4,7 +4,7 @@
 // and the contact sheet's grid, and, drawn with the renderer, that the drawn pose agrees with the
 // trajectory, that drawing needs no display, and that the files do not depend on the number of
 // threads.
-#include "fingergait/render/frames.h"
+#include "fingergait/figures/frames.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -21,17 +21,27 @@
 #include <vector>
 
 #include "fingergait/core/error.h"
+#include "fingergait/figures/frame_scene.h"
 #include "fingergait/record/compare.h"
 #include "fingergait/record/scenario_yaml.h"
-#include "fingergait/render/frame_scene.h"
 #include "fingergait/render/renderer.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "support/example_run.h"
 #include "support/test_paths.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 namespace {
+
+using render::ImageRgba8;
+using render::Item;
+using render::pixel_map;
+using render::PixelMap;
+using render::Polyline;
+using render::Renderer;
+using render::RendererOptions;
+using render::Scene;
+using render::View;
 
 namespace fs = std::filesystem;
 
@@ -568,4 +578,4 @@ TEST(FrameExport, RejectsASlideTheScenarioDoesNotHave) {
 }
 
 }  // namespace
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

@@ -1,4 +1,4 @@
-#include "fingergait/render/frames.h"
+#include "fingergait/figures/frames.h"
 
 #include <algorithm>
 #include <atomic>
@@ -12,10 +12,20 @@
 #include <thread>
 
 #include "fingergait/core/error.h"
-#include "fingergait/render/frame_scene.h"
+#include "fingergait/figures/frame_scene.h"
 #include "fingergait/render/png_writer.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
+
+using render::ImageRgba8;
+using render::Label;
+using render::PngOptions;
+using render::Renderer;
+using render::RendererOptions;
+using render::Scene;
+using render::View;
+using render::write_png;
+
 namespace {
 
 constexpr int kMaxFrames = 10000;
@@ -435,4 +445,4 @@ ExportResult export_frames(const sim::Model& model, const std::vector<sim::Traje
   return export_phased(model, rows, &phases, dir, options, progress);
 }
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

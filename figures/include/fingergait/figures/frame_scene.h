@@ -51,23 +51,23 @@
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/trajectory.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 
-inline constexpr Color kBackground{1.0f, 1.0f, 1.0f, 1.0f};
-inline constexpr Color kObjectFill{0.72f, 0.80f, 0.90f, 1.0f};  // light grey-blue
-inline constexpr Color kObjectOutline{0.20f, 0.28f, 0.42f, 1.0f};
-inline constexpr Color kObjectMark{0.10f, 0.18f, 0.45f, 1.0f};
-inline constexpr Color kFingerIdle{0.62f, 0.62f, 0.64f, 1.0f};    // grey
-inline constexpr Color kFingerActive{0.96f, 0.58f, 0.20f, 1.0f};  // orange: in an FC mode
+inline constexpr render::Color kBackground{1.0f, 1.0f, 1.0f, 1.0f};
+inline constexpr render::Color kObjectFill{0.72f, 0.80f, 0.90f, 1.0f};  // light grey-blue
+inline constexpr render::Color kObjectOutline{0.20f, 0.28f, 0.42f, 1.0f};
+inline constexpr render::Color kObjectMark{0.10f, 0.18f, 0.45f, 1.0f};
+inline constexpr render::Color kFingerIdle{0.62f, 0.62f, 0.64f, 1.0f};    // grey
+inline constexpr render::Color kFingerActive{0.96f, 0.58f, 0.20f, 1.0f};  // orange: in an FC mode
 // Teal: the slider of a slide row, its sector edges and its contact ring. Its red is 0, which
 // no blend of the other colours of a frame reaches but black text's.
-inline constexpr Color kFingerSliding{0.0f, 0.55f, 0.60f, 1.0f};
-inline constexpr Color kFingerOutline{0.15f, 0.15f, 0.17f, 1.0f};
-inline constexpr Color kJoint{0.12f, 0.12f, 0.14f, 1.0f};
-inline constexpr Color kContact{0.80f, 0.08f, 0.08f, 1.0f};   // points and sectors
-inline constexpr Color kSlip{0.55f, 0.10f, 0.75f, 1.0f};      // purple: the slip arrow
-inline constexpr Color kFriction{0.05f, 0.45f, 0.10f, 1.0f};  // green: the friction force
-inline constexpr Color kText{0.0f, 0.0f, 0.0f, 1.0f};
+inline constexpr render::Color kFingerSliding{0.0f, 0.55f, 0.60f, 1.0f};
+inline constexpr render::Color kFingerOutline{0.15f, 0.15f, 0.17f, 1.0f};
+inline constexpr render::Color kJoint{0.12f, 0.12f, 0.14f, 1.0f};
+inline constexpr render::Color kContact{0.80f, 0.08f, 0.08f, 1.0f};   // points and sectors
+inline constexpr render::Color kSlip{0.55f, 0.10f, 0.75f, 1.0f};      // purple: the slip arrow
+inline constexpr render::Color kFriction{0.05f, 0.45f, 0.10f, 1.0f};  // green: the friction force
+inline constexpr render::Color kText{0.0f, 0.0f, 0.0f, 1.0f};
 
 inline constexpr int kObjectSamples = 256;
 inline constexpr double kSectorLength = 0.25;    // of the curve's max_radius ρ
@@ -100,8 +100,9 @@ const sim::SlidePhase* row_slide(const sim::TrajectoryRow& row,
 // finger of the model, row.slip one or none (none: v_t = 0); contacts not in touch are not
 // drawn. `slide`, given for a slide row only (row_slide), draws its slider as step 5 above;
 // its finger must be one of the model's. A broken contract throws std::invalid_argument.
-Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const FrameLabel& label,
-                  const View& view, const sim::SlidePhase* slide = nullptr);
+render::Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row,
+                          const FrameLabel& label, const render::View& view,
+                          const sim::SlidePhase* slide = nullptr);
 
 // The world points of the object's boundary at pose X_WO: kObjectSamples points of p_O(u),
 // u = 2π k / kObjectSamples, counter-clockwise.
@@ -116,6 +117,6 @@ std::vector<Vec2> link_rectangle(const sim::FingerModel& finger, const std::arra
 // box of the object's outline and of every finger (base plate, link rectangles, tip
 // circle) over all rows, widened by 6% of its larger side on every side and by a further
 // 10% of its height at the top for the label. Throws std::invalid_argument for no rows.
-View fit_view(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows);
+render::View fit_view(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows);
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

@@ -1,4 +1,4 @@
-// What the C-space figures share (private to fingergait::render): the page that maps world
+// What the C-space figures share (private to fingergait::figures): the page that maps world
 // to pixels, text and colour helpers, the square's layout and axes (Figs. 2, 4), the
 // legend's rows, the title, and the 3-D view of the cube C_3 (Figs. 6, 7). The layout every
 // figure follows is described in atlas_figure.h. One file a figure: fig2_two_fingers.cpp,
@@ -15,20 +15,20 @@
 
 #include "fingergait/core/atlas.h"
 #include "fingergait/core/curve.h"
-#include "fingergait/render/atlas_figure.h"
+#include "fingergait/figures/atlas_figure.h"
 #include "fingergait/render/scene.h"
 
-namespace fingergait::render::internal {
+namespace fingergait::figures::internal {
 
 // Appends one item. Constructing the variant in place (rather than moving a temporary
 // variant in) also keeps GCC 12's -Wmaybe-uninitialized quiet about the vector's growth.
 template <class T>
-void add(Scene& scene, T&& item) {
+void add(render::Scene& scene, T&& item) {
   scene.items.emplace_back(std::in_place_type<std::decay_t<T>>, std::forward<T>(item));
 }
 
 // The grey of the cube's back edges (Figs. 6, 7).
-inline constexpr Color kBackEdge{0.55f, 0.55f, 0.58f, 1.0f};
+inline constexpr render::Color kBackEdge{0.55f, 0.55f, 0.58f, 1.0f};
 
 // A digit 0–9 as a subscript ("₁").
 std::string sub(int digit);
@@ -38,17 +38,18 @@ std::string fmt(double x);
 // The labels are centred or right-aligned with it, and a few pixels off is harmless.
 double text_width(const std::string& text, double size);
 // c with r, g, b scaled by f.
-Color shaded(Color c, float f);
+render::Color shaded(render::Color c, float f);
 // c with r, g, b mixed with white: x + f (1 − x).
-Color lightened(Color c, float f);
+render::Color lightened(render::Color c, float f);
 // The axis-aligned rectangle [x0, x1] × [y0, y1] filled with `fill`, no outline.
-FilledPolygon rect(double x0, double y0, double x1, double y1, Color fill);
+render::FilledPolygon rect(double x0, double y0, double x1, double y1, render::Color fill);
 
 // The figure's page: world ↔ pixels through pixel_map (the view has the image's aspect, so
 // no widening), and helpers that add items in pixel coordinates.
 class Page {
  public:
-  Page(Scene& scene, int width, int height) : scene_(scene), width_(width), height_(height) {}
+  Page(render::Scene& scene, int width, int height)
+      : scene_(scene), width_(width), height_(height) {}
 
   // Sets the view so that the world rectangle [wx0, wx1] × [wy0, wy1] lands on the pixel
   // rectangle [px0, px1] × [py0, py1] (py0 the top), with equal scales: the world box is
@@ -62,18 +63,19 @@ class Page {
   }
 
   // Text with its baseline's left end at (x, y) pixels; centred on x; or its right end at x.
-  void label(double x, double y, const std::string& text, double size, Color c = kFigureInk);
+  void label(double x, double y, const std::string& text, double size,
+             render::Color c = kFigureInk);
   void label_centred(double x, double y, const std::string& text, double size);
   void label_right(double x, double y, const std::string& text, double size);
   // A line from a to b and a rectangle [x0, x1] × [y0, y1] (y0 the top), in pixels.
-  void line_px(const Vec2& a, const Vec2& b, Color c, double width);
-  void rect_px(double x0, double y0, double x1, double y1, Color fill,
-               Color outline = {0, 0, 0, 0});
+  void line_px(const Vec2& a, const Vec2& b, render::Color c, double width);
+  void rect_px(double x0, double y0, double x1, double y1, render::Color fill,
+               render::Color outline = {0, 0, 0, 0});
 
  private:
-  Scene& scene_;
+  render::Scene& scene_;
   int width_, height_;
-  PixelMap map_;
+  render::PixelMap map_;
 };
 
 // Pixel layout of every figure, scaled with the image height (s = 1 at 720 pixels): the
@@ -86,7 +88,7 @@ struct SquareLayout {
 SquareLayout square_layout(int width, int height);
 
 // The frame of the square [0, 2π]², its ticks in radians and the axis names (Figs. 2, 4).
-void square_axes(Page& page, Scene& scene, const SquareLayout& l, const std::string& x_name,
+void square_axes(Page& page, render::Scene& scene, const SquareLayout& l, const std::string& x_name,
                  const std::string& y_name);
 
 // Figs. 2, 4: fits the view to the square [0, 2π]² and shades the cells of the (N, N) atlas in
@@ -108,8 +110,8 @@ std::string object_text(const Curve& curve, double mu);
 // advances by `row` itself. A swatch is a filled box, a line a stroke; the text follows it.
 struct Legend {
   Legend(Page& page, const SquareLayout& l);
-  void swatch(double y, Color fill, const std::string& text) const;
-  void line(double y, Color color, double width, const std::string& text) const;
+  void swatch(double y, render::Color fill, const std::string& text) const;
+  void line(double y, render::Color color, double width, const std::string& text) const;
   // A line of the note under the entries, in smaller type.
   void note(double y, const std::string& text) const;
 
@@ -146,4 +148,4 @@ void slice_figure(AtlasFigure& fig, const Curve& curve, double mu, double u3, co
 void volume_figure(AtlasFigure& fig, const Curve& curve, double mu, const Atlas& atlas,
                    const AtlasFigureOptions& opt);  // Fig. 6: fig6_volume.cpp
 
-}  // namespace fingergait::render::internal
+}  // namespace fingergait::figures::internal

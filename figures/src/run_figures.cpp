@@ -1,4 +1,4 @@
-#include "fingergait/render/run_figures.h"
+#include "fingergait/figures/run_figures.h"
 
 #include <chrono>
 #include <future>
@@ -6,14 +6,20 @@
 
 #include "fingergait/core/atlas.h"
 #include "fingergait/core/error.h"
+#include "fingergait/figures/cspace_figure.h"
+#include "fingergait/figures/frame_scene.h"
 #include "fingergait/record/compare.h"
 #include "fingergait/record/scenario_yaml.h"
-#include "fingergait/render/cspace_figure.h"
-#include "fingergait/render/frame_scene.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
+
+using render::ImageRgba8;
+using render::PngOptions;
+using render::Renderer;
+using render::RendererOptions;
+using render::write_png;
 
 namespace {
 
@@ -82,4 +88,4 @@ RecordedRun read_run_record(const std::filesystem::path& dir) {
   return run;
 }
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

@@ -1,5 +1,5 @@
 // Tests the C-space figures (Figs. 2, 4, 6): cells, FC-curves (eq. 6.1), pixels against the atlas.
-#include "fingergait/render/atlas_figure.h"
+#include "fingergait/figures/atlas_figure.h"
 
 #include <gtest/gtest.h>
 
@@ -21,8 +21,19 @@
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 namespace {
+
+using render::Color;
+using render::FilledPolygon;
+using render::ImageRgba8;
+using render::pixel_map;
+using render::PixelMap;
+using render::Renderer;
+using render::RendererOptions;
+using render::Scene;
+using render::View;
+using render::write_png;
 
 struct Case {
   std::shared_ptr<const Curve> curve;
@@ -372,4 +383,4 @@ TEST(AtlasFigureDrawn, SlicePngAgreesWithTheAtlasInEachRegionColour) {
 }
 
 }  // namespace
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

@@ -1,5 +1,5 @@
 // The plot of `fingergait compare --plot`: two trajectories against time, drawn as an abstract
-// scene (scene.h) for the project's renderer.
+// scene (render/scene.h) for the project's renderer.
 //
 // Three panels, one above the other: θ (degrees), every finger's contact parameter u_i (rad;
 // one colour per finger, broken where the finger is not in contact) and ε. Each shows
@@ -16,7 +16,7 @@
 #include "fingergait/record/compare.h"
 #include "fingergait/render/scene.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 
 struct ComparePlotOptions {
   int width = 1200;  // pixels, 400 … 8192
@@ -24,7 +24,7 @@ struct ComparePlotOptions {
 };
 
 struct ComparePlot {
-  Scene scene;  // its view: world units = pixels, y up
+  render::Scene scene;  // its view: world units = pixels, y up
   int width = 0, height = 0;
   // The largest |a − b| of each panel's strip, in the panel's unit (degrees for θ), in the
   // order θ, u, ε; 0 where nothing could be compared.
@@ -38,4 +38,4 @@ ComparePlot compare_plot(const record::TrajectoryTable& a, const record::Traject
                          const record::Comparison& comparison, const std::string& label_a,
                          const std::string& label_b, const ComparePlotOptions& options = {});
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

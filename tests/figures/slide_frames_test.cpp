@@ -13,16 +13,18 @@
 #include <string>
 #include <vector>
 
+#include "fingergait/figures/frame_scene.h"
+#include "fingergait/figures/frames.h"
 #include "fingergait/record/compare.h"
-#include "fingergait/render/frame_scene.h"
-#include "fingergait/render/frames.h"
 #include "fingergait/render/image.h"
 #include "support/read_png.h"
 #include "support/subprocess.h"
 #include "support/test_paths.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 namespace {
+
+using render::ImageRgba8;
 
 namespace fs = std::filesystem;
 using test_support::run_process;
@@ -114,4 +116,4 @@ TEST(SlideFrames, RenderRefusesASlideRowTheScenarioDoesNotHave) {
 }
 
 }  // namespace
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

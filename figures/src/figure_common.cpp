@@ -13,7 +13,14 @@
 
 #include "fingergait/core/io.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
+
+using render::Color;
+using render::FilledPolygon;
+using render::Label;
+using render::Polyline;
+using render::Scene;
+
 namespace internal {
 namespace {
 
@@ -402,4 +409,4 @@ void volume_body(AtlasFigure& fig, Page& page, const SquareLayout& l, const Atla
 }
 
 }  // namespace internal
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

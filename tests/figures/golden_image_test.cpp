@@ -1,7 +1,7 @@
 // Golden images: small frames of the 120° example at three fixed times and of a
 // scene the renderer was never tuned on (scenarios/superellipse_four_fingers.yaml: another
 // shape, four fingers), drawn as the frame export draws them and compared with the PNGs in
-// tests/render/golden/ with a tolerance, never byte equality: at most 0.5% of the pixels
+// tests/figures/golden/ with a tolerance, never byte equality: at most 0.5% of the pixels
 // may differ by more than 16 levels in some channel, and the mean absolute difference over
 // all channels must be at most 1 level. A failure names the frame, the counts, the box of
 // the differing pixels and the first few of them, and leaves NAME.actual.png and
@@ -30,9 +30,9 @@
 #include <string>
 #include <vector>
 
+#include "fingergait/figures/frame_scene.h"
+#include "fingergait/figures/frames.h"
 #include "fingergait/record/scenario_yaml.h"
-#include "fingergait/render/frame_scene.h"
-#include "fingergait/render/frames.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
 #include "fingergait/sim/scenario.h"
@@ -40,12 +40,19 @@
 #include "support/read_png.h"
 #include "support/test_paths.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 namespace {
+
+using render::ImageRgba8;
+using render::PngOptions;
+using render::Renderer;
+using render::RendererOptions;
+using render::View;
+using render::write_png;
 
 namespace fs = std::filesystem;
 
-const fs::path kSource = fs::path(FINGERGAIT_SOURCE_DIR) / "tests/render";
+const fs::path kSource = fs::path(FINGERGAIT_SOURCE_DIR) / "tests/figures";
 const fs::path kGoldenDir = kSource / "golden";
 const fs::path kScenarioDir = (kSource / "../../scenarios").lexically_normal();
 constexpr int kWidth = 320, kHeight = 240;
@@ -407,4 +414,4 @@ TEST(Video, RealFfmpegEncodesEveryFrameInOrder) {
 }
 
 }  // namespace
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

@@ -1,4 +1,4 @@
-#include "fingergait/render/frame_scene.h"
+#include "fingergait/figures/frame_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,16 @@
 #include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
+
+using render::Color;
+using render::Disk;
+using render::FilledPolygon;
+using render::Label;
+using render::Polyline;
+using render::Scene;
+using render::View;
+
 namespace {
 
 // Sizes in world units, relative to the finger's link width w or to the curve's ρ.
@@ -310,4 +319,4 @@ View fit_view(const sim::Model& model, const std::vector<sim::TrajectoryRow>& ro
   return View{x0 - margin, x1 + margin, y0 - margin, y1 + margin + 0.10 * height};
 }
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

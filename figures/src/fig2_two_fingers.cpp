@@ -15,9 +15,14 @@
 
 #include "figure_common.h"
 #include "fingergait/core/wrench.h"
-#include "fingergait/render/atlas_figure.h"
+#include "fingergait/figures/atlas_figure.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
+
+using render::Color;
+using render::Polyline;
+using render::Scene;
+
 namespace {
 
 using internal::sub;
@@ -315,4 +320,4 @@ void two_finger_figure(AtlasFigure& fig, const Curve& curve, double mu, const At
 }
 
 }  // namespace internal
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

@@ -9,12 +9,12 @@
 #include <filesystem>
 #include <vector>
 
-#include "fingergait/render/frames.h"
+#include "fingergait/figures/frames.h"
 #include "fingergait/sim/model.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/trajectory.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 
 // Which figures to draw, and the frames' number and size.
 struct RunFigures {
@@ -54,4 +54,4 @@ struct RecordedRun {
 };
 RecordedRun read_run_record(const std::filesystem::path& dir);
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

@@ -28,10 +28,10 @@
 
 #include "fingergait/core/atlas.h"
 #include "fingergait/core/curve.h"
-#include "fingergait/render/atlas_figure.h"
+#include "fingergait/figures/atlas_figure.h"
 #include "fingergait/sim/trajectory.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 
 // N of the atlas that `fingergait run` and `render` draw Fig. 7 over.
 inline constexpr int kCspaceAtlasRes = 64;
@@ -72,4 +72,4 @@ CspaceFigure cspace_figure(const Curve& curve, double mu, const Atlas& atlas,
                            const std::vector<sim::TrajectoryRow>& rows,
                            const CspaceOptions& options = {});
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

@@ -1,7 +1,7 @@
 // The public part of atlas_figure.h that is no one figure's: the cell geometry and colours,
 // the 3-D view's projection, and atlas_figure(), which checks the atlas and draws Fig. 2, 4
 // or 6 (fig2_two_fingers.cpp, fig4_slice.cpp, fig6_volume.cpp).
-#include "fingergait/render/atlas_figure.h"
+#include "fingergait/figures/atlas_figure.h"
 
 #include <bit>
 #include <cstddef>
@@ -11,7 +11,9 @@
 
 #include "figure_common.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
+
+using render::Color;
 
 Vec2 cell_centre_world(int i1, int i2, int n) {
   return Vec2(atlas_cell_u(i1, n), atlas_cell_u(i2, n));
@@ -65,4 +67,4 @@ AtlasFigure atlas_figure(const Curve& curve, double mu, const AtlasRequest& requ
   return fig;
 }
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

@@ -13,9 +13,15 @@
 #include <vector>
 
 #include "figure_common.h"
-#include "fingergait/render/cspace_figure.h"
+#include "fingergait/figures/cspace_figure.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
+
+using render::Color;
+using render::Disk;
+using render::Polyline;
+using render::Scene;
+
 namespace {
 
 using internal::add;
@@ -385,4 +391,4 @@ CspaceFigure cspace_figure(const Curve& curve, double mu, const Atlas& atlas,
   return out;
 }
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

@@ -1,7 +1,7 @@
-// Tests render/src/compare_plot.cpp: the difference strips measure a − b as the comparison
+// Tests figures/src/compare_plot.cpp: the difference strips measure a − b as the comparison
 // does (a known shift of θ and of one u), nothing is drawn outside the image, phases are
 // shaded and the time where the trajectories part is marked.
-#include "fingergait/render/compare_plot.h"
+#include "fingergait/figures/compare_plot.h"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +14,13 @@
 #include "fingergait/record/trajectory_csv.h"
 #include "fingergait/sim/trajectory.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
 namespace {
+
+using render::FilledPolygon;
+using render::Item;
+using render::Polyline;
+using render::View;
 
 // Two fingers rolling for 1 s (phase 0) then a gait lifting finger 2 (phase 1).
 sim::Trajectory sample(double theta_shift, double u1_shift) {
@@ -91,4 +96,4 @@ TEST(ComparePlot, RejectsWhatItCannotDraw) {
 }
 
 }  // namespace
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

@@ -1,5 +1,5 @@
 // The compare plot (compare_plot.h).
-#include "fingergait/render/compare_plot.h"
+#include "fingergait/figures/compare_plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +16,15 @@
 
 #include "fingergait/record/trajectory_csv.h"
 
-namespace fingergait::render {
+namespace fingergait::figures {
+
+using render::Color;
+using render::FilledPolygon;
+using render::Label;
+using render::Polyline;
+using render::Scene;
+using render::View;
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -287,4 +295,4 @@ ComparePlot compare_plot(const record::TrajectoryTable& a, const record::Traject
   return plot;
 }
 
-}  // namespace fingergait::render
+}  // namespace fingergait::figures

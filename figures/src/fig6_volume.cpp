@@ -4,7 +4,7 @@
 
 #include "figure_common.h"
 
-namespace fingergait::render::internal {
+namespace fingergait::figures::internal {
 
 void volume_figure(AtlasFigure& fig, const Curve& curve, double mu, const Atlas& atlas,
                    const AtlasFigureOptions& opt) {
@@ -28,4 +28,4 @@ void volume_figure(AtlasFigure& fig, const Curve& curve, double mu, const Atlas&
   legend.note(y + 0.9 * legend.row, "N = " + std::to_string(n) + ", FC-3 cells not shown");
 }
 
-}  // namespace fingergait::render::internal
+}  // namespace fingergait::figures::internal

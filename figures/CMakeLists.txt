@@ -1,0 +1,20 @@
+# fingergait::figures — what is drawn, over render (the scene and its renderer) and record (the
+# run directory and trajectory.csv): the frames of a run (frame_scene, frames: built from
+# trajectory rows, never from the integrator) and their contact sheet, the figures of a run
+# directory (run_figures), the C-space figures, one file each (fig2_two_fingers.cpp …
+# fig7_cspace.cpp) over what they share (figure_common.h), and the compare plot.
+fingergait_add_library(figures
+  SOURCES
+    src/figure_common.cpp
+    src/atlas_figure.cpp
+    src/fig2_two_fingers.cpp
+    src/fig4_slice.cpp
+    src/fig6_volume.cpp
+    src/fig7_cspace.cpp
+    src/compare_plot.cpp
+    src/frame_scene.cpp
+    src/frames.cpp
+    src/run_figures.cpp
+  DEPS
+    fingergait::render
+    fingergait::record)

@@ -1,0 +1,19 @@
+# The figures drawn through the renderer; GL's allocations under the sanitizers are suppressed
+# as tests/render/lsan.supp says.
+set(render_lsan "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp;LP_NUM_THREADS=0")
+fingergait_add_test(atlas_figure_test.cpp LIBS fingergait::figures)
+fingergait_add_test(cspace_figure_test.cpp LIBS fingergait::figures fingergait::sim)
+fingergait_add_test(compare_plot_test.cpp LIBS fingergait::figures fingergait::sim)
+fingergait_add_test(frame_scene_test.cpp LIBS fingergait::figures fingergait::sim)
+fingergait_add_test(frames_test.cpp LIBS fingergait::figures fingergait::sim fingergait_test_example)
+if(FINGERGAIT_SANITIZE)
+  set_tests_properties(figures_atlas_figure_test figures_cspace_figure_test figures_frames_test
+                       PROPERTIES ENVIRONMENT "${render_lsan}")
+endif()
+# Golden images (tests/figures/golden/, re-blessed with FINGERGAIT_BLESS_IMAGES=1, see
+# tests/golden/README.md) and `--video` run through the built program.
+fingergait_add_test(golden_image_test.cpp PROGRAM LIBS fingergait::figures fingergait::sim
+                    fingergait_test_png)
+# A slide's frames through the built program: the slider's colour in its frames only.
+fingergait_add_test(slide_frames_test.cpp PROGRAM LIBS fingergait::figures fingergait::sim
+                    fingergait_test_png fingergait_test_process)
