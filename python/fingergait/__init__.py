@@ -8,20 +8,31 @@ library calls, and hands back numpy arrays and plain Python objects that Python 
     r = fg.fc("ellipse:4,2.5", mu=0.3, contacts=[0.0, 3.14159, 1.5])
     r.force_closure, r.modes, r.epsilon          # True, [(1, 2)], 0.2075...
     a = fg.atlas("ellipse:4,2.5", mu=0.3, fingers=2, res=256)   # atlas.npy's array
-    run = fg.run("scenarios/ellipse_rotate_120.yaml")
+    sc = fg.load_scenario("scenarios/ellipse_rotate_120.yaml")
+    sc.phases[0]                                 # RollPhase(rotation_deg=24.0, ...)
+    run = fg.run(sc)
     run.t, run.theta, run.epsilon                # (T,) float64
     run.write("out/ellipse", frames=True)        # what `fingergait run` writes
 
 Bad input raises InputError (a ValueError) with the CLI's one-line message; a failed run
 raises RunError with the partial run; a task without a plan raises NoPlan. Long calls
 release the GIL, and Ctrl-C stops them with KeyboardInterrupt.
+
+No parameter is named after a Python builtin. The former names that were (``object``,
+``slice``, ``dir``) are still accepted as keywords, with a DeprecationWarning:
+``fc(object=...)`` is ``fc(obj=...)``, ``atlas(slice=...)`` is ``atlas(u3=...)``,
+``render(dir=...)`` and ``Run.write(dir=...)`` are ``path=...``.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import json
 import os
-from typing import Any, Dict, List, NamedTuple, Optional, Sequence, Tuple, Union
+import warnings
+from typing import (Any, Callable, Dict, List, NamedTuple, Optional, Sequence, Tuple, TypeVar,
+                    Union)
 
 import numpy as np
 
@@ -29,16 +40,58 @@ from . import _fingergait as _core
 from .errors import InputError, NoPlan, RunError
 
 __all__ = [
-    "FcResult", "InputError", "NoPlan", "Plan", "Run", "RunError", "Scenario", "atlas", "fc",
-    "fc_wrenches", "load_scenario", "plan", "render", "run", "scenario_from_yaml",
+    "FcResult", "GaitPhase", "InputError", "NoPlan", "Plan", "RollPhase", "Run", "RunError",
+    "Scenario", "SlidePhase", "atlas", "fc", "fc_wrenches", "load_scenario", "plan", "render",
+    "run", "scenario_from_yaml",
 ]
 __version__ = "0.1.0"
 
 PathLike = Union[str, "os.PathLike[str]"]
+_F = TypeVar("_F", bound=Callable[..., Any])
+
+
+def _renamed_keywords(**renames: str) -> Callable[[_F], _F]:
+    """Accepts each old keyword name (renames: old=new) with a DeprecationWarning, as the new
+    one; both at once is a TypeError. The signature (inspect, help) shows the new names."""
+    def decorate(func: _F) -> _F:
+        @functools.wraps(func)
+        def wrapper(*args: Any, **kwargs: Any) -> Any:
+            for old, new in renames.items():
+                if old in kwargs:
+                    if new in kwargs:
+                        raise TypeError(f"{func.__qualname__}() got both {new!r} and its "
+                                        f"deprecated name {old!r}")
+                    warnings.warn(f"{func.__qualname__}(): the keyword {old!r} is deprecated, "
+                                  f"use {new!r}", DeprecationWarning, stacklevel=2)
+                    kwargs[new] = kwargs.pop(old)
+            return func(*args, **kwargs)
+        wrapper._renamed_keywords = dict(renames)  # type: ignore[attr-defined]
+        return wrapper  # type: ignore[return-value]
+    return decorate
 
 
 class FcResult(NamedTuple):
-    """The force-closure test of one grasp (``fingergait fc --json``)."""
+    """The force-closure test of one grasp, as ``fingergait fc --json`` reports it.
+
+    A named tuple ``(force_closure, modes, epsilon)``, returned by :func:`fc`.
+
+    Attributes
+    ----------
+    force_closure : bool
+        Whether the contacts are force-closure (Definition 3.1, decided exactly).
+    modes : list of tuple of int
+        FCGRASPID's FC contact modes: the minimal force-closure finger sets, fingers
+        numbered from 1; empty when not force-closure.
+    epsilon : float
+        The Ferrari-Canny L1 margin, moments divided by the object's largest radius.
+
+    Examples
+    --------
+    >>> r = fg.fc("ellipse:4,2.5", mu=0.3, contacts=[0.0, 3.14159, 1.5])
+    >>> r.force_closure, r.modes
+    (True, [(1, 2)])
+    >>> closed, modes, eps = r
+    """
 
     force_closure: bool
     """Whether the contacts are force-closure (Definition 3.1, decided exactly)."""
@@ -48,40 +101,336 @@ class FcResult(NamedTuple):
     """The Ferrari-Canny L1 margin, moments divided by the object's largest radius."""
 
 
-def fc(object: str, mu: float, contacts: Sequence[float]) -> FcResult:
+@_renamed_keywords(object="obj")
+def fc(obj: str, mu: float, contacts: Sequence[float]) -> FcResult:
     """The force-closure verdict, FC contact modes and margin of a grasp.
 
-    object: a SPEC (``ellipse:A,B``, ``circle:R``, ``superellipse:A,B,P``, ``points:FILE``);
-    mu: the Coulomb friction coefficient (> 0); contacts: the contact parameters u_i
-    (radians), 2 to 64 of them, pairwise distinct. Raises InputError for bad input.
+    What ``fingergait fc --object OBJ --mu MU --contacts U1,U2,... --json`` prints.
+
+    Parameters
+    ----------
+    obj : str
+        The object, a SPEC: ``ellipse:A,B``, ``circle:R``, ``superellipse:A,B,P`` or
+        ``points:FILE``. (Formerly ``object``, still accepted as a keyword with a
+        DeprecationWarning.)
+    mu : float
+        The Coulomb friction coefficient, in (0, 1e6].
+    contacts : sequence of float
+        The contact parameters u_i (radians), 2 to 64 of them, pairwise distinct.
+
+    Returns
+    -------
+    FcResult
+        ``(force_closure, modes, epsilon)``.
+
+    Raises
+    ------
+    InputError
+        For a malformed SPEC, a bad ``mu``, fewer than 2 or more than 64 contacts, a
+        non-finite or repeated contact, with the CLI's message.
+
+    Examples
+    --------
+    >>> r = fg.fc("ellipse:4,2.5", mu=0.3, contacts=[0.0, 3.14159, 1.5])
+    >>> r.force_closure, r.modes, r.epsilon
+    (True, [(1, 2)], 0.20751195121808486)
     """
-    closed, modes, eps = _core.fc(object, float(mu), [float(u) for u in contacts])
+    closed, modes, eps = _core.fc(obj, float(mu), [float(u) for u in contacts])
     return FcResult(bool(closed), [tuple(m) for m in modes], float(eps))
 
 
 def fc_wrenches(wrenches: Any) -> bool:
-    """Force closure of arbitrary planar wrenches: an (m, 3) array of rows (fx, fy, tau)
-    (``fingergait fc --wrenches``). Raises InputError for another shape, no rows or a
-    non-finite value."""
+    """Force closure of arbitrary planar wrenches, decided exactly.
+
+    What ``fingergait fc --wrenches FILE`` prints: whether the wrenches positively span R^3.
+
+    Parameters
+    ----------
+    wrenches : array_like, shape (m, 3)
+        The wrenches, one a row ``(fx, fy, tau)``; any float array or nested sequence.
+
+    Returns
+    -------
+    bool
+        True when the wrenches are force-closure.
+
+    Raises
+    ------
+    InputError
+        For another shape, no rows or a non-finite value.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> fg.fc_wrenches(np.vstack([np.eye(3), -np.eye(3)]))
+    True
+    >>> fg.fc_wrenches(np.eye(3))
+    False
+    """
     return bool(_core.fc_wrenches(np.ascontiguousarray(wrenches, dtype=np.float64)))
 
 
-def atlas(object: str, mu: float, fingers: int = 3, res: int = 128,
-          slice: Optional[float] = None, threads: int = 0) -> np.ndarray:
-    """The force-closure atlas of C_2 or C_3, the array ``fingergait atlas`` writes to
-    atlas.npy (uint8, C order).
+@_renamed_keywords(object="obj", slice="u3")
+def atlas(obj: str, mu: float, fingers: int = 3, res: int = 128, u3: Optional[float] = None,
+          threads: int = 0) -> np.ndarray:
+    """The force-closure atlas of C_2 or C_3, the array ``fingergait atlas`` writes.
 
-    Cell i stands for u = (i + 0.5) * 2 pi / res. fingers=2: shape (res, res), 1 where
-    force-closure. fingers=3: shape (res, res, res), or (res, res) at u3 = slice; values are
-    bit masks, 1: fingers {1,2} force-closure, 2: {1,3}, 4: {2,3}, 8: {1,2,3} an FC-3 mode.
-    threads: 0 uses every core. The GIL is released during the sweep.
+    Cell i stands for u = (i + 0.5) * 2 pi / res. The GIL is released during the sweep, and
+    Ctrl-C stops it (KeyboardInterrupt).
+
+    Parameters
+    ----------
+    obj : str
+        The object, a SPEC (as for :func:`fc`). (Formerly ``object``, still accepted as a
+        keyword with a DeprecationWarning.)
+    mu : float
+        The Coulomb friction coefficient, in (0, 1e6].
+    fingers : int, default 3
+        2 for a map of C_2, 3 for the volume of C_3 (or a slice of it).
+    res : int, default 128
+        Cells per axis.
+    u3 : float, optional
+        With ``fingers=3``: only the slice at the third finger's u = u3 (radians), a
+        (res, res) array (``fingergait atlas --slice U3``). (Formerly ``slice``, still
+        accepted as a keyword with a DeprecationWarning.)
+    threads : int, default 0
+        Worker threads; 0 uses every core. The result does not depend on it.
+
+    Returns
+    -------
+    numpy.ndarray of uint8, C order
+        ``fingers=2``: shape (res, res), 1 where force-closure. ``fingers=3``: shape
+        (res, res, res), or (res, res) with ``u3``; values are bit masks, 1: fingers {1,2}
+        force-closure, 2: {1,3}, 4: {2,3}, 8: {1,2,3} an FC-3 mode. atlas.npy's array.
+
+    Raises
+    ------
+    InputError
+        For a malformed SPEC, a bad ``mu``, ``fingers`` other than 2 or 3, a ``res`` out of
+        range, ``u3`` with two fingers or not finite, a negative ``threads``.
+    KeyboardInterrupt
+        On Ctrl-C during the sweep.
+
+    Examples
+    --------
+    >>> a = fg.atlas("ellipse:4,2.5", mu=0.3, fingers=2, res=64)
+    >>> a.shape, a.dtype
+    ((64, 64), dtype('uint8'))
+    >>> s = fg.atlas("ellipse:4,2.5", mu=0.3, fingers=3, res=64, u3=1.5)   # (64, 64)
     """
-    return _core.atlas(object, float(mu), int(fingers), int(res),
-                       None if slice is None else float(slice), int(threads))
+    return _core.atlas(obj, float(mu), int(fingers), int(res),
+                       None if u3 is None else float(u3), int(threads))
 
+
+# ---- phases ----
+
+Point = Tuple[float, float]
+Joints = Tuple[float, float, float]
+
+
+@dataclasses.dataclass(frozen=True)
+class RollPhase:
+    """A roll phase of a scenario (the YAML ``- roll: {...}``), read-only.
+
+    The object turns by ``rotation_deg`` about ``center`` and translates by ``translation``
+    over ``duration``, the touching fingers rolling on it without slipping (sim/scenario.h:
+    RollPhase). The fields are the YAML keys of record/scenario_yaml.h, with every default
+    filled in, angles in degrees as the file gives them.
+
+    Attributes
+    ----------
+    kind : str
+        ``"roll"``.
+    rotation_deg : float
+        The object's rotation, degrees (signed).
+    center : tuple of float
+        ``(x, y)``, the centre of the rotation in the world.
+    translation : tuple of float
+        ``(x, y)``, the object's translation.
+    duration : float
+        Seconds, > 0.
+    rolling_weight : float
+        The penalty on rolling in the redundancy resolution, >= 0.
+    until : str
+        ``"end"`` (the motion must be completed) or ``"event"`` (stops at its first event).
+
+    Examples
+    --------
+    >>> sc = fg.load_scenario("scenarios/ellipse_rotate_120.yaml")
+    >>> sc.phases[0]
+    RollPhase(kind='roll', rotation_deg=24.0, center=(0.0, 0.0), translation=(0.0, 0.0), duration=1.0, rolling_weight=0.0, until='end')
+    >>> dataclasses.asdict(sc.phases[0])["rotation_deg"]
+    24.0
+    """
+
+    kind: str
+    rotation_deg: float
+    center: Point
+    translation: Point
+    duration: float
+    rolling_weight: float
+    until: str
+
+
+@dataclasses.dataclass(frozen=True)
+class GaitPhase:
+    """A gait phase of a scenario (the YAML ``- gait: {...}``), read-only.
+
+    One finger lifts, moves through free space and is put down at contact ``u`` (or parked
+    at ``joints_deg`` when ``u`` is None) (sim/scenario.h: GaitPhase). The fields are the
+    YAML keys of record/scenario_yaml.h, with every default filled in.
+
+    Attributes
+    ----------
+    kind : str
+        ``"gait"``.
+    finger : int
+        The finger, numbered from 1.
+    u : float or None
+        The new contact's parameter (radians); None: the finger is parked at ``joints_deg``.
+    phi3_deg : float or None
+        Link 3's angle in the world at the new contact, degrees; None where the engine
+        chooses it (left out of the file) and when parked.
+    elbow : int or None
+        +1 or -1; None where the engine chooses it and when parked.
+    joints_deg : tuple of float or None
+        ``(q1, q2, q3)`` degrees, where a parked finger goes; None for a contact.
+    duration : float
+        Seconds, > 0.
+    lift : float
+        How far the tip backs off along the normal first, >= 0.
+    samples : int
+        Checked samples per path segment.
+    seed : int
+        The transfer path planner's seed.
+    via : tuple of tuple of float
+        Waypoints ``(x, y)`` of the transfer in the object frame; empty when none.
+    via_joints_deg : tuple of tuple of float
+        Waypoint postures ``(q1, q2, q3)`` in degrees; empty when none.
+
+    Examples
+    --------
+    >>> sc = fg.load_scenario("scenarios/ellipse_rotate_120.yaml")
+    >>> g = sc.phases[1]
+    >>> g.kind, g.finger, g.u, g.elbow, g.samples
+    ('gait', 3, 1.2217304763960306, 1, 20)
+    >>> sc.phases[3].u, sc.phases[3].joints_deg
+    (None, (-60.0, 130.0, 80.0))
+    """
+
+    kind: str
+    finger: int
+    u: Optional[float]
+    phi3_deg: Optional[float]
+    elbow: Optional[int]
+    joints_deg: Optional[Joints]
+    duration: float
+    lift: float
+    samples: int
+    seed: int
+    via: Tuple[Point, ...]
+    via_joints_deg: Tuple[Joints, ...]
+
+
+@dataclasses.dataclass(frozen=True)
+class SlidePhase:
+    """A slide phase of a scenario (the YAML ``- slide: {...}``), read-only.
+
+    One finger slides on the object to contact ``u`` while the others hold it and roll, the
+    object following ``rotation_deg``, ``center`` and ``translation`` as in a roll
+    (sim/scenario.h: SlidePhase, section 7.4). The fields are the YAML keys of
+    record/scenario_yaml.h, with every default filled in.
+
+    Attributes
+    ----------
+    kind : str
+        ``"slide"``.
+    finger : int
+        The slider, numbered from 1.
+    u : float
+        The slider's final contact parameter (radians).
+    duration : float
+        Seconds, > 0.
+    normal_force : float
+        The slider's normal force, >= 0.
+    mu_kinetic : float
+        The kinetic friction coefficient (the scenario's mu unless given).
+    rotation_deg : float
+        The object's rotation, degrees.
+    center : tuple of float
+        ``(x, y)``, the centre of the rotation.
+    translation : tuple of float
+        ``(x, y)``, the object's translation.
+    rolling_weight : float
+        The penalty on the slider tip's rotation relative to the object, >= 0.
+    until : str
+        ``"end"`` or ``"event"``, as a roll's.
+    max_holding_force : float or None
+        The bound on the holders' force; None: not bounded.
+
+    Examples
+    --------
+    >>> sc = fg.load_scenario("scenarios/ellipse_slide.yaml")
+    >>> s = sc.phases[2]
+    >>> s.kind, s.finger, s.u, s.duration, s.rolling_weight, s.mu_kinetic
+    ('slide', 1, 1.7976891295541595, 0.5, 10.0, 0.3)
+    """
+
+    kind: str
+    finger: int
+    u: float
+    duration: float
+    normal_force: float
+    mu_kinetic: float
+    rotation_deg: float
+    center: Point
+    translation: Point
+    rolling_weight: float
+    until: str
+    max_holding_force: Optional[float]
+
+
+Phase = Union[RollPhase, GaitPhase, SlidePhase]
+_PHASE_TYPES = {"roll": RollPhase, "gait": GaitPhase, "slide": SlidePhase}
+
+
+def _phase(fields: Dict[str, Any]) -> Phase:
+    return _PHASE_TYPES[fields["kind"]](**fields)  # type: ignore[no-any-return]
+
+
+# ---- scenarios ----
 
 class Scenario:
-    """A loaded and validated scenario (model, initial state and phases)."""
+    """A loaded and validated scenario: the model, the initial state and the phases.
+
+    Made by :func:`load_scenario` and :func:`scenario_from_yaml`; ``Run.scenario`` and
+    ``Plan.scenario`` are Scenarios too. Immutable; its properties are read-only.
+
+    Attributes
+    ----------
+    source : str
+        The file (or name) it was read from.
+    yaml : str
+        The scenario fully resolved, every default written out (scenario.yaml's text).
+    object : str
+        The object's SPEC (the YAML key ``object``).
+    mu : float
+        The friction coefficient.
+    fingers : int
+        The number of fingers.
+    phases : tuple of RollPhase, GaitPhase or SlidePhase
+        The phases in order (formerly their number, now ``len(phases)``).
+    frames : int
+        The number of frames a run of it draws.
+
+    Examples
+    --------
+    >>> sc = fg.load_scenario("scenarios/ellipse_slide.yaml")
+    >>> sc.object, sc.mu, sc.fingers, len(sc.phases)
+    ('ellipse:4,2.5', 0.3, 3, 5)
+    >>> [p.kind for p in sc.phases]
+    ['roll', 'gait', 'slide', 'gait', 'roll']
+    """
 
     def __init__(self, handle: Any) -> None:
         self._handle = handle
@@ -98,7 +447,7 @@ class Scenario:
 
     @property
     def object(self) -> str:
-        """The object's SPEC."""
+        """The object's SPEC (the YAML key ``object``)."""
         return self._handle.object
 
     @property
@@ -112,9 +461,12 @@ class Scenario:
         return self._handle.fingers
 
     @property
-    def phases(self) -> int:
-        """The number of phases."""
-        return self._handle.phases
+    def phases(self) -> Tuple[Phase, ...]:
+        """The phases in order: a tuple of RollPhase, GaitPhase and SlidePhase, each a frozen
+        dataclass of its kind and its fields named by the YAML keys, every default filled
+        in (``dataclasses.asdict`` gives a dict). Formerly this was the number of phases, now
+        ``len(scenario.phases)``."""
+        return tuple(_phase(d) for d in self._handle.phases)
 
     @property
     def frames(self) -> int:
@@ -123,25 +475,118 @@ class Scenario:
 
     def __repr__(self) -> str:
         return (f"Scenario({self.source!r}: {self.object}, mu={self.mu}, "
-                f"{self.fingers} fingers, {self.phases} phases)")
+                f"{self.fingers} fingers, {len(self._handle.phases)} phases)")
 
 
 def load_scenario(path: PathLike) -> Scenario:
-    """Reads and validates a scenario file (the format of record/scenario_yaml.h). Raises
-    InputError with the loader's one-line message naming the file, line and field."""
+    """Reads and validates a scenario file.
+
+    The format of record/scenario_yaml.h, checked as ``fingergait run`` checks it
+    (reach and the initial state's interference included).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The scenario file; a relative ``points:FILE`` in it is relative to its directory.
+
+    Returns
+    -------
+    Scenario
+        The scenario, ready for :func:`run`.
+
+    Raises
+    ------
+    InputError
+        For a file that cannot be read or is not a valid scenario, with the loader's
+        one-line message naming the file, line and field.
+
+    Examples
+    --------
+    >>> sc = fg.load_scenario("scenarios/ellipse_rotate_120.yaml")
+    >>> len(sc.phases), sc.phases[0].kind
+    (17, 'roll')
+    """
     return Scenario(_core.load_scenario(os.fspath(path)))
 
 
 def scenario_from_yaml(text: str, source: str = "<string>") -> Scenario:
-    """Parses and validates scenario YAML text; ``source`` names it in messages, and a
-    relative ``points:FILE`` is resolved against its directory."""
+    """Parses and validates scenario YAML text.
+
+    Parameters
+    ----------
+    text : str
+        The scenario, in the format of a scenario file.
+    source : str, default "<string>"
+        Its name in messages; a relative ``points:FILE`` is resolved against its directory.
+
+    Returns
+    -------
+    Scenario
+        The scenario, ready for :func:`run`.
+
+    Raises
+    ------
+    InputError
+        For text that is not a valid scenario, with the loader's one-line message.
+
+    Examples
+    --------
+    >>> sc = fg.load_scenario("scenarios/circle_roll.yaml")
+    >>> again = fg.scenario_from_yaml(sc.yaml, "again.yaml")
+    >>> again.yaml == sc.yaml
+    True
+    """
     return Scenario(_core.scenario_from_yaml(text, source))
 
 
+# ---- runs ----
+
 class Run:
-    """A run of a scenario: one row per accepted CVODE step of a roll and per checked sample
-    of a gait path, exactly the rows of trajectory.csv. Every array is a copy that Python
-    owns."""
+    """A run of a scenario, the rows of trajectory.csv as arrays.
+
+    One row per accepted CVODE step of a roll or a slide and per checked sample of a gait
+    path, exactly the rows of trajectory.csv. Every array is a copy that Python owns. Made by
+    :func:`run` and :meth:`Plan.run`; a failed run's partial Run is ``RunError.run``.
+
+    Attributes
+    ----------
+    t, x, y, theta : numpy.ndarray of float64, shape (T,)
+        Time, the object's position and angle (rad) in the world.
+    q : numpy.ndarray of float64, shape (T, n, 3)
+        Joint angles, ``q[:, i, j]`` of finger i + 1, joint j + 1 (rad).
+    contact : numpy.ndarray of bool, shape (T, n)
+        Finger in contact.
+    u, vt : numpy.ndarray of float64, shape (T, n)
+        The contact parameter and slip velocity; NaN where the finger is not in contact.
+    fc : numpy.ndarray of bool, shape (T,)
+        Force closure of the fingers in contact.
+    modes : list of str
+        Per row the FC contact modes as trajectory.csv writes them (``"12 23"``).
+    epsilon, clearance, residual, holding_force : numpy.ndarray of float64, shape (T,)
+        The margin, the smallest clearance, the constraint residual, a slide row's holding
+        force (NaN in other rows).
+    phase : numpy.ndarray of int64, shape (T,)
+        The phase (0-based).
+    kind : numpy.ndarray of str, shape (T,)
+        ``"roll"``, ``"gait"`` or ``"slide"``.
+    events : list of dict
+        The events, each ``{"t", "phase", "cause"}``.
+    summary : dict
+        summary.json's dict.
+    failure : dict or None
+        None for a run that completed; ``{"kind", "t", "phase", "cause"}`` for the partial
+        run of a RunError.
+    scenario : Scenario
+        The scenario that ran.
+
+    Examples
+    --------
+    >>> run = fg.run("scenarios/ellipse_rotate_120.yaml")
+    >>> round(float(np.degrees(run.theta[-1])), 6)
+    120.0
+    >>> run.q.shape[1:], run.failure, run.scenario.fingers
+    ((3, 3), None, 3)
+    """
 
     t: np.ndarray
     """(T,) float64, time."""
@@ -211,21 +656,62 @@ class Run:
 
     @property
     def scenario(self) -> Scenario:
-        """The scenario that ran."""
+        """The scenario that ran (the type of ``Plan.scenario``)."""
         return Scenario(self._handle.scenario())
 
     def trajectory_csv(self) -> str:
-        """trajectory.csv's text, byte for byte what ``fingergait run`` writes."""
+        """trajectory.csv's text.
+
+        Returns
+        -------
+        str
+            Byte for byte what ``fingergait run`` writes for the same scenario.
+
+        Examples
+        --------
+        >>> run = fg.run("scenarios/circle_roll.yaml")
+        >>> run.trajectory_csv().splitlines()[0].split(",")[:4]
+        ['t', 'phase', 'kind', 'x']
+        """
         return self._handle.trajectory_csv()
 
-    def write(self, dir: PathLike, frames: bool = True,
+    @_renamed_keywords(dir="path")
+    def write(self, path: PathLike, frames: bool = True,
               size: Tuple[int, int] = (960, 720)) -> None:
-        """Writes what ``fingergait run SCENARIO --out DIR`` writes: trajectory.csv,
-        summary.json and scenario.yaml and, with ``frames`` (and a run that was not
-        interrupted), frames/frame_0001.png ..., contact_sheet.png and for three fingers
-        cspace.png, at ``size`` (width, height). Staged beside DIR and moved in complete."""
+        """Writes the run's directory, what ``fingergait run SCENARIO --out PATH`` writes.
+
+        trajectory.csv, summary.json and scenario.yaml and, with ``frames`` (and a run that
+        was not interrupted), frames/frame_0001.png ..., contact_sheet.png and for three
+        fingers cspace.png. Staged beside ``path`` and moved in complete; the GIL is released.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The directory to write (replaced if it exists). (Formerly ``dir``, still accepted
+            as a keyword with a DeprecationWarning.)
+        frames : bool, default True
+            Draw the frames and figures too.
+        size : tuple of int, default (960, 720)
+            ``(width, height)`` of the frames in pixels.
+
+        Returns
+        -------
+        None
+
+        Raises
+        ------
+        InputError
+            When ``path`` exists and is not a directory, or a file cannot be written.
+        KeyboardInterrupt
+            On Ctrl-C while drawing; ``path`` is then left as it was.
+
+        Examples
+        --------
+        >>> run = fg.run("scenarios/circle_roll.yaml")
+        >>> run.write("out/circle", frames=False)   # trajectory.csv, summary.json, ...
+        """
         width, height = size
-        self._handle.write(os.fspath(dir), bool(frames), int(width), int(height))
+        self._handle.write(os.fspath(path), bool(frames), int(width), int(height))
 
     def __len__(self) -> int:
         return int(self.t.shape[0])
@@ -246,53 +732,161 @@ def _run_from_handle(handle: Any) -> Run:
 
 
 def run(scenario: Union[Scenario, PathLike]) -> Run:
-    """Simulates a scenario (a Scenario, or the path of a scenario file) as ``fingergait
-    run`` does. Raises RunError (with the partial run) when the run fails, InputError for a
-    scenario that cannot be loaded, KeyboardInterrupt on Ctrl-C (within a step). The GIL is
-    released during the run."""
+    """Simulates a scenario, as ``fingergait run`` does.
+
+    The GIL is released during the run.
+
+    Parameters
+    ----------
+    scenario : Scenario, str or os.PathLike
+        A Scenario, or the path of a scenario file (loaded with :func:`load_scenario`).
+
+    Returns
+    -------
+    Run
+        The completed run (its ``failure`` is None).
+
+    Raises
+    ------
+    RunError
+        When the run fails (the CLI's exit 3), with the partial run as ``.run``.
+    InputError
+        For a scenario file that cannot be loaded.
+    KeyboardInterrupt
+        On Ctrl-C, within a step.
+
+    Examples
+    --------
+    >>> run = fg.run("scenarios/ellipse_rotate_120.yaml")
+    >>> len(run) > 100, bool(run.fc.all()), run.failure
+    (True, True, None)
+    """
     sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     return _run_from_handle(_core.run(sc._handle))
 
 
-def render(dir: PathLike, size: Tuple[int, int] = (960, 720), frames: Optional[int] = None,
+_FIGURES = ("frames", "sheet", "cspace")
+
+
+@_renamed_keywords(dir="path")
+def render(path: PathLike, size: Tuple[int, int] = (960, 720), frames: Optional[int] = None,
            only: Optional[Sequence[str]] = None) -> None:
-    """Draws the frames, the contact sheet and cspace.png of a run directory again from its
-    scenario.yaml and trajectory.csv, as ``fingergait render DIR`` does: ``size`` (width,
-    height), ``frames`` the number of frames (default: the run's), ``only`` a subset of
-    "frames", "sheet", "cspace". Staged beside DIR and moved in complete."""
-    chosen = {"frames", "sheet", "cspace"} if only is None else set(only)
-    unknown = chosen - {"frames", "sheet", "cspace"}
+    """Draws the figures of a run directory again, as ``fingergait render`` does.
+
+    The frames, the contact sheet and cspace.png, from the directory's scenario.yaml and
+    trajectory.csv. Staged beside the directory and moved in complete; the GIL is released.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A run directory (written by :meth:`Run.write` or ``fingergait run``). (Formerly
+        ``dir``, still accepted as a keyword with a DeprecationWarning.)
+    size : tuple of int, default (960, 720)
+        ``(width, height)`` in pixels.
+    frames : int, optional
+        The number of frames, 1 ... 10000; default: the scenario's.
+    only : sequence of str, optional
+        A subset of ``"frames"``, ``"sheet"``, ``"cspace"`` to draw; default: all three.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    InputError
+        When ``path`` is not a directory or not a readable run, for a bad ``frames`` or an
+        unknown or empty ``only``.
+    KeyboardInterrupt
+        On Ctrl-C while drawing; the directory is then left as it was.
+
+    Examples
+    --------
+    >>> fg.run("scenarios/circle_roll.yaml").write("out/circle", frames=False)
+    >>> fg.render("out/circle", size=(480, 360), only=["sheet"])
+    """
+    chosen = set(_FIGURES) if only is None else set(only)
+    unknown = chosen - set(_FIGURES)
     if unknown:
         raise InputError(f"only: expected frames, sheet or cspace, got {sorted(unknown)[0]!r}")
     width, height = size
-    _core.render(os.fspath(dir), int(width), int(height),
+    _core.render(os.fspath(path), int(width), int(height),
                  None if frames is None else int(frames),
                  "frames" in chosen, "sheet" in chosen, "cspace" in chosen)
 
 
-class Plan:
-    """A plan found for a task: ``scenario``, the plan as scenario YAML text (plan.yaml, which
-    ``fingergait run`` replays), and ``stats``, plan.json's dict."""
+# ---- plans ----
 
-    scenario: str
+class Plan:
+    """A plan found for a task by :func:`plan`.
+
+    Only a successful search makes a Plan (a task without a plan raises NoPlan), so it has
+    no ``found`` flag: the former one, always True, is kept as a deprecated property.
+
+    Attributes
+    ----------
+    scenario : Scenario
+        The plan as a scenario, the type of ``Run.scenario`` (formerly the YAML text, now
+        ``yaml``).
+    yaml : str
+        The plan as scenario YAML text, plan.yaml's (its comment header included), which
+        ``fingergait run`` replays.
+    stats : dict
+        plan.json's dict: rotation, stages, rolls, gaits, slides, min_epsilon, ...
+
+    Examples
+    --------
+    >>> p = fg.plan("scenarios/tasks/disk_three_fingers_90.yaml")
+    >>> p.stats["stages"], [phase.kind for phase in p.scenario.phases]
+    (3, ['roll', 'gait', 'gait', 'gait', 'roll'])
+    >>> p.yaml.startswith("#")             # plan.yaml's text
+    True
+    >>> round(float(np.degrees(p.run().theta[-1])), 6)
+    90.0
+    """
+
+    scenario: Scenario
+    """The plan as a scenario (the type of ``Run.scenario``)."""
+    yaml: str
     """The plan as scenario YAML text, plan.yaml's (its comment header included)."""
     stats: Dict[str, Any]
-    """plan.json's dict: found, rotation, stages, rolls, gaits, slides, min_epsilon, ..."""
+    """plan.json's dict: rotation, stages, rolls, gaits, slides, min_epsilon, ..."""
 
-    def __init__(self, scenario: str, stats: Dict[str, Any], source: str) -> None:
-        self.scenario = scenario
+    def __init__(self, yaml: str, stats: Dict[str, Any], source: str) -> None:
+        self.yaml = yaml
         self.stats = stats
-        self._source = source
+        self.scenario = scenario_from_yaml(yaml, source)
 
     @property
     def found(self) -> bool:
-        """Always True (a task without a plan raises NoPlan)."""
-        return bool(self.stats["found"])
+        """Deprecated, always True: a Plan exists only for a task with a plan (a task
+        without one raises NoPlan)."""
+        warnings.warn("Plan.found is always True (a task without a plan raises NoPlan) and "
+                      "is deprecated", DeprecationWarning, stacklevel=2)
+        return True
 
     def run(self) -> Run:
-        """Runs the plan, as ``fingergait plan`` does after the search: the plan read back
-        from its YAML text."""
-        return run(scenario_from_yaml(self.scenario, self._source))
+        """Runs the plan, as ``fingergait plan`` does after the search.
+
+        Returns
+        -------
+        Run
+            The run of ``scenario``, the plan read back from its YAML text.
+
+        Raises
+        ------
+        RunError
+            When the run fails (with the partial run).
+        KeyboardInterrupt
+            On Ctrl-C, within a step.
+
+        Examples
+        --------
+        >>> p = fg.plan("scenarios/tasks/disk_three_fingers_90.yaml")
+        >>> p.run().failure is None
+        True
+        """
+        return run(self.scenario)
 
     def __repr__(self) -> str:
         s = self.stats
@@ -302,10 +896,43 @@ class Plan:
 
 
 def plan(task: Union[PathLike, Dict[str, Any]]) -> Plan:
-    """Plans rolls and finger gaits that reach a task's goal (``fingergait plan``): ``task``
-    a task file's path or a dict of the same keys (sim/scenario.h: Task). Raises NoPlan when
-    no plan is found, InputError for a bad task, KeyboardInterrupt on Ctrl-C. The GIL is
-    released during the search."""
+    """Plans rolls, finger gaits (and slides) that reach a task's goal (``fingergait plan``).
+
+    The GIL is released during the search.
+
+    Parameters
+    ----------
+    task : str, os.PathLike or dict
+        A task file's path, or a dict of the same keys (record/scenario_yaml.h: a scenario
+        without phases, with ``goal`` and ``planner``).
+
+    Returns
+    -------
+    Plan
+        The plan: its scenario, plan.yaml's text and plan.json's dict.
+
+    Raises
+    ------
+    NoPlan
+        When no plan reaches the goal (the CLI's exit 4), with the partial plan.
+    InputError
+        For a task that cannot be read or is not valid.
+    KeyboardInterrupt
+        On Ctrl-C.
+
+    Examples
+    --------
+    >>> p = fg.plan("scenarios/tasks/disk_three_fingers_90.yaml")
+    >>> p.stats["gaits"] >= 2, type(p.scenario) is fg.Scenario
+    (True, True)
+    >>> import yaml
+    >>> task = yaml.safe_load(open("scenarios/tasks/disk_three_fingers_90.yaml"))
+    >>> task["mu"] = 0.05                  # the initial grasp does not hold
+    >>> fg.plan(task)
+    Traceback (most recent call last):
+    ...
+    fingergait.errors.NoPlan: ...
+    """
     if isinstance(task, dict):
         source = "<task>"
         found, yaml, stats_json, blocked_by = _core.plan_text(json.dumps(task), source)

@@ -25,14 +25,14 @@ namespace {
 
 struct Abandoned {};  // thrown from the progress callback on Ctrl-C
 
-py::array_t<std::uint8_t> atlas(const std::string& object, double mu, int fingers, int res,
-                                std::optional<double> slice, int threads) {
-  const std::shared_ptr<const Curve> curve = parse_object_spec(object);
+py::array_t<std::uint8_t> atlas(const std::string& obj, double mu, int fingers, int res,
+                                std::optional<double> u3, int threads) {
+  const std::shared_ptr<const Curve> curve = parse_object_spec(obj);
   checked_mu(mu);
   AtlasRequest req;
   req.fingers = fingers;
   req.res = res;
-  if (slice) req.slice_u3 = checked_number(*slice, "slice");
+  if (u3) req.slice_u3 = checked_number(*u3, "u3");
   if (threads < 0)
     throw InputError("threads: must be 0 (all) or more, got " + std::to_string(threads));
   req.threads = threads;
@@ -59,8 +59,8 @@ py::array_t<std::uint8_t> atlas(const std::string& object, double mu, int finger
 }  // namespace
 
 void bind_atlas(py::module_& m) {
-  m.def("atlas", &atlas, py::arg("object"), py::arg("mu"), py::arg("fingers"), py::arg("res"),
-        py::arg("slice") = py::none(), py::arg("threads") = 0,
+  m.def("atlas", &atlas, py::arg("obj"), py::arg("mu"), py::arg("fingers"), py::arg("res"),
+        py::arg("u3") = py::none(), py::arg("threads") = 0,
         "The atlas of C_2 or C_3 as a uint8 array in atlas.npy's layout (core/atlas.h).");
 }
 

@@ -19,7 +19,7 @@ namespace py = pybind11;
 
 namespace {
 
-void render_dir(const std::string& dir, int width, int height, std::optional<int> frames,
+void render_dir(const std::string& path, int width, int height, std::optional<int> frames,
                 bool draw_frames, bool sheet, bool cspace) {
   if (frames && (*frames < 1 || *frames > 10000))
     throw InputError("frames: expected 1 … 10000, got " + std::to_string(*frames));
@@ -27,9 +27,9 @@ void render_dir(const std::string& dir, int width, int height, std::optional<int
   SignalPoll signals;
   {
     const py::gil_scoped_release release;
-    if (!std::filesystem::is_directory(dir))
-      throw InputError("dir '" + dir + "' is not a directory");
-    const render::RecordedRun recorded = render::read_run_record(dir);
+    if (!std::filesystem::is_directory(path))
+      throw InputError("path '" + path + "' is not a directory");
+    const render::RecordedRun recorded = render::read_run_record(path);
     render::RunFigures figures;
     figures.count = frames.value_or(recorded.scenario.frames);
     figures.width = width;
@@ -37,7 +37,7 @@ void render_dir(const std::string& dir, int width, int height, std::optional<int
     figures.frames = draw_frames;
     figures.sheet = sheet;
     figures.cspace = cspace;
-    OutputDir out(dir, "dir");
+    OutputDir out(path, "path");
     render::write_run_figures(recorded.scenario, recorded.rows, out.staging(), figures);
     // Ctrl-C while drawing abandons the staged figures: DIR is left as it was.
     if (!signals.poll()) out.commit();
@@ -48,7 +48,7 @@ void render_dir(const std::string& dir, int width, int height, std::optional<int
 }  // namespace
 
 void bind_render(py::module_& m) {
-  m.def("render", &render_dir, py::arg("dir"), py::arg("width"), py::arg("height"),
+  m.def("render", &render_dir, py::arg("path"), py::arg("width"), py::arg("height"),
         py::arg("frames"), py::arg("draw_frames"), py::arg("sheet"), py::arg("cspace"),
         "Draws the figures of a run directory again, as `fingergait render` does.");
 }

@@ -8,14 +8,18 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "bindings.h"
+#include "fingergait/core/io.h"
 #include "fingergait/core/output_dir.h"
+#include "fingergait/core/types.h"
 #include "fingergait/record/run_record.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/record/summary.h"
@@ -61,6 +65,105 @@ RunHandle run(const ScenarioHandle& sc) {
   }
   signals.rethrow_if_interrupted();
   return h;
+}
+
+// ---- the phases, as dicts of the YAML keys (record/scenario_yaml.h) ----
+
+// An angle in degrees as scenario.yaml writes it: the shortest degree value d with
+// d · kDeg == rad among the doubles next to rad / kDeg, else the nearest (the rule of
+// record/src/scenario_writer.cpp: format_degrees, whose text reads back to this double), so
+// that a phase's rotation_deg: 24 is 24.0 here, not 23.999999999999996.
+double degrees(double rad) {
+  if (rad == 0.0 || !std::isfinite(rad)) return rad;
+  constexpr int kReach = 4;
+  double d = rad / kDeg;
+  for (int i = 0; i < kReach; ++i) d = std::nextafter(d, -std::numeric_limits<double>::infinity());
+  double best = d;
+  double best_error = std::numeric_limits<double>::infinity();
+  std::size_t best_size = 0;
+  for (int i = 0; i <= 2 * kReach; ++i) {
+    const double error = std::abs(d * kDeg - rad);
+    const std::size_t size = format_double(d).size();
+    if (error < best_error || (error == best_error && size < best_size)) {
+      best = d;
+      best_error = error;
+      best_size = size;
+    }
+    d = std::nextafter(d, std::numeric_limits<double>::infinity());
+  }
+  return best;
+}
+
+py::tuple vec2(const Vec2& v) { return py::make_tuple(v.x(), v.y()); }
+
+py::tuple degrees3(const std::array<double, 3>& q) {
+  return py::make_tuple(degrees(q[0]), degrees(q[1]), degrees(q[2]));
+}
+
+const char* until_text(sim::RollPhase::Until until) {
+  return until == sim::RollPhase::Until::event ? "event" : "end";
+}
+
+py::dict phase_dict(const sim::RollPhase& r) {
+  py::dict d;
+  d["kind"] = "roll";
+  d["rotation_deg"] = degrees(r.rotation);
+  d["center"] = vec2(r.center);
+  d["translation"] = vec2(r.translation);
+  d["duration"] = r.duration;
+  d["rolling_weight"] = r.rolling_weight;
+  d["until"] = until_text(r.until);
+  return d;
+}
+
+// A gait's target as the file gives it: u (None: parked at joints_deg), phi3_deg and
+// elbow (None where the engine chooses them, and when parked), joints_deg (None in contact).
+py::dict phase_dict(const sim::GaitPhase& g) {
+  const sim::FingerPlacement& t = g.target;
+  py::dict d;
+  d["kind"] = "gait";
+  d["finger"] = g.finger + 1;
+  d["u"] = t.u ? py::object(py::float_(*t.u)) : py::object(py::none());
+  d["phi3_deg"] =
+      t.u && !t.choose_phi3 ? py::object(py::float_(degrees(t.phi3))) : py::object(py::none());
+  d["elbow"] = t.u && !t.choose_elbow ? py::object(py::int_(t.elbow)) : py::object(py::none());
+  d["joints_deg"] = !t.u ? py::object(degrees3(t.joints.value_or(std::array<double, 3>{})))
+                         : py::object(py::none());
+  d["duration"] = g.duration;
+  d["lift"] = g.lift;
+  d["samples"] = g.samples;
+  d["seed"] = g.seed;
+  py::list via, via_joints;
+  for (const Vec2& p : g.via) via.append(vec2(p));
+  for (const std::array<double, 3>& q : g.via_joints) via_joints.append(degrees3(q));
+  d["via"] = py::tuple(via);
+  d["via_joints_deg"] = py::tuple(via_joints);
+  return d;
+}
+
+py::dict phase_dict(const sim::SlidePhase& s) {
+  py::dict d;
+  d["kind"] = "slide";
+  d["finger"] = s.finger + 1;
+  d["u"] = s.u;
+  d["duration"] = s.duration;
+  d["normal_force"] = s.normal_force;
+  d["mu_kinetic"] = s.mu_kinetic;
+  d["rotation_deg"] = degrees(s.rotation);
+  d["center"] = vec2(s.center);
+  d["translation"] = vec2(s.translation);
+  d["rolling_weight"] = s.rolling_weight;
+  d["until"] = until_text(s.until);
+  d["max_holding_force"] = s.max_holding_force ? py::object(py::float_(*s.max_holding_force))
+                                               : py::object(py::none());
+  return d;
+}
+
+py::list phases(const ScenarioHandle& h) {
+  py::list out;
+  for (const sim::Phase& phase : h.scenario->phases)
+    out.append(std::visit([](const auto& p) { return phase_dict(p); }, phase));
+  return out;
 }
 
 // The per-row arrays, each copied into a new array that Python owns.
@@ -150,13 +253,13 @@ py::object failure(const RunHandle& h) {
                         std::string(f.what()));
 }
 
-// The run's directory as `fingergait run DIR` writes it (without --video), staged beside
-// DIR and moved in when complete (Ctrl-C meanwhile leaves DIR as it was).
-void write(const RunHandle& h, const std::string& dir, bool frames, int width, int height) {
+// The run's directory as `fingergait run --out PATH` writes it (without --video), staged
+// beside PATH and moved in when complete (Ctrl-C meanwhile leaves PATH as it was).
+void write(const RunHandle& h, const std::string& path, bool frames, int width, int height) {
   SignalPoll signals;
   {
     const py::gil_scoped_release release;
-    OutputDir out(dir, "dir");
+    OutputDir out(path, "path");
     record::write_run_record(out.staging(), *h.scenario, h.result, h.wall_s);
     const sim::Trajectory& tr = h.result.trajectory;
     const bool interrupted =
@@ -195,10 +298,9 @@ void bind_run(py::module_& m) {
             return static_cast<int>(h.scenario->model.fingers.size());
           },
           "The number of fingers.")
-      .def_property_readonly(
-          "phases",
-          [](const ScenarioHandle& h) { return static_cast<int>(h.scenario->phases.size()); },
-          "The number of phases.")
+      .def_property_readonly("phases", &phases,
+                             "The phases in order, each a dict of its kind and its fields, "
+                             "named by the YAML keys (record/scenario_yaml.h).")
       .def_property_readonly(
           "frames", [](const ScenarioHandle& h) { return h.scenario->frames; },
           "The frames a run of it draws.");
@@ -227,7 +329,7 @@ void bind_run(py::module_& m) {
       .def(
           "scenario", [](const RunHandle& h) { return ScenarioHandle{h.scenario}; },
           "The scenario it ran.")
-      .def("write", &write, py::arg("dir"), py::arg("frames"), py::arg("width"), py::arg("height"),
+      .def("write", &write, py::arg("path"), py::arg("frames"), py::arg("width"), py::arg("height"),
            "Writes the run's directory as `fingergait run` does.");
   m.def("run", &run, py::arg("scenario"),
         "Runs a scenario; a failure is kept in the handle, never raised.");
