@@ -9,7 +9,7 @@ library calls, and hands back numpy arrays and plain Python objects that Python 
     r.force_closure, r.modes, r.epsilon          # True, [(1, 2)], 0.2075...
     a = fg.atlas("ellipse:4,2.5", mu=0.3, fingers=2, res=256)   # atlas.npy's array
     sc = fg.load_scenario("scenarios/ellipse_rotate_120.yaml")
-    sc.phases[0]                                 # RollPhase(rotation_deg=24.0, ...)
+    sc.phases[0]                                 # RollPhase(kind='roll', rotation_deg=24.0, ...)
     run = fg.run(sc)
     run.t, run.theta, run.epsilon                # (T,) float64
     run.write("out/ellipse", frames=True)        # what `fingergait run` writes

@@ -1,4 +1,8 @@
-# Type stubs of the package fingergait (the docstrings are in __init__.py).
+# Type stubs of the package fingergait (the docstrings are in __init__.py). Only the current
+# parameter names: the deprecated keywords (fc and atlas's object, atlas's slice, render and
+# Run.write's dir) and Plan.found still work at run time, with a DeprecationWarning, but a
+# type checker flags them.
+import dataclasses
 import os
 from typing import Any, Dict, List, NamedTuple, Optional, Sequence, Tuple, Union
 
@@ -12,22 +16,66 @@ from .errors import RunError as RunError
 __version__: str
 
 PathLike = Union[str, os.PathLike[str]]
+Point = Tuple[float, float]
+Joints = Tuple[float, float, float]
 
 class FcResult(NamedTuple):
     force_closure: bool
     modes: List[Tuple[int, ...]]
     epsilon: float
 
-def fc(object: str, mu: float, contacts: Sequence[float]) -> FcResult: ...
+def fc(obj: str, mu: float, contacts: Sequence[float]) -> FcResult: ...
 def fc_wrenches(wrenches: npt.ArrayLike) -> bool: ...
 def atlas(
-    object: str,
+    obj: str,
     mu: float,
     fingers: int = ...,
     res: int = ...,
-    slice: Optional[float] = ...,
+    u3: Optional[float] = ...,
     threads: int = ...,
 ) -> npt.NDArray[np.uint8]: ...
+
+@dataclasses.dataclass(frozen=True)
+class RollPhase:
+    kind: str
+    rotation_deg: float
+    center: Point
+    translation: Point
+    duration: float
+    rolling_weight: float
+    until: str
+
+@dataclasses.dataclass(frozen=True)
+class GaitPhase:
+    kind: str
+    finger: int
+    u: Optional[float]
+    phi3_deg: Optional[float]
+    elbow: Optional[int]
+    joints_deg: Optional[Joints]
+    duration: float
+    lift: float
+    samples: int
+    seed: int
+    via: Tuple[Point, ...]
+    via_joints_deg: Tuple[Joints, ...]
+
+@dataclasses.dataclass(frozen=True)
+class SlidePhase:
+    kind: str
+    finger: int
+    u: float
+    duration: float
+    normal_force: float
+    mu_kinetic: float
+    rotation_deg: float
+    center: Point
+    translation: Point
+    rolling_weight: float
+    until: str
+    max_holding_force: Optional[float]
+
+Phase = Union[RollPhase, GaitPhase, SlidePhase]
 
 class Scenario:
     @property
@@ -41,7 +89,7 @@ class Scenario:
     @property
     def fingers(self) -> int: ...
     @property
-    def phases(self) -> int: ...
+    def phases(self) -> Tuple[Phase, ...]: ...
     @property
     def frames(self) -> int: ...
 
@@ -71,22 +119,21 @@ class Run:
     @property
     def scenario(self) -> Scenario: ...
     def trajectory_csv(self) -> str: ...
-    def write(self, dir: PathLike, frames: bool = ..., size: Tuple[int, int] = ...) -> None: ...
+    def write(self, path: PathLike, frames: bool = ..., size: Tuple[int, int] = ...) -> None: ...
     def __len__(self) -> int: ...
 
 def run(scenario: Union[Scenario, PathLike]) -> Run: ...
 def render(
-    dir: PathLike,
+    path: PathLike,
     size: Tuple[int, int] = ...,
     frames: Optional[int] = ...,
     only: Optional[Sequence[str]] = ...,
 ) -> None: ...
 
 class Plan:
-    scenario: str
+    scenario: Scenario
+    yaml: str
     stats: Dict[str, Any]
-    @property
-    def found(self) -> bool: ...
     def run(self) -> Run: ...
 
 def plan(task: Union[PathLike, Dict[str, Any]]) -> Plan: ...

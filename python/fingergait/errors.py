@@ -13,17 +13,61 @@ if TYPE_CHECKING:  # pragma: no cover
 
 
 class InputError(ValueError):
-    """Bad input: a malformed SPEC or scenario, a number out of range, a file that cannot
-    be read or written. The message is the line `fingergait` prints (without its
-    "fingergait: " prefix), e.g. "s.yaml line 12: phases[2].roll.duration: must be > 0, got 0".
+    """Bad input (the CLI's exit 2).
+
+    A malformed SPEC or scenario, a number out of range, a file that cannot be read or
+    written. The message is the line ``fingergait`` prints (without its "fingergait: "
+    prefix), e.g. "s.yaml line 12: phases[2].roll.duration: must be > 0, got 0"; a keyword
+    argument is named where the CLI names its flag.
+
+    Parameters
+    ----------
+    message : str
+        The one-line message.
+
+    Examples
+    --------
+    >>> try:
+    ...     fg.fc("ellipse:4", mu=0.3, contacts=[0, 1])
+    ... except fg.InputError as e:
+    ...     print(e)
+    object 'ellipse:4': ellipse needs two numbers A,B
     """
 
 
 class RunError(RuntimeError):
-    """A run that stopped early (the CLI's exit 3): ``kind`` (summary.json's failure.kind:
-    "solver", "singular_contact", "kinematic_singularity", "unreachable", "interference",
-    "force_closure" or "joint_limit"), the time ``t``, the ``phase`` (0-based), the
-    ``cause``, and the partial ``run``, a Run up to the instant of the failure."""
+    """A run that stopped early (the CLI's exit 3), raised by :func:`fingergait.run`.
+
+    Parameters
+    ----------
+    message : str
+        The CLI's one-line message.
+    kind : str
+        summary.json's failure.kind: "solver", "singular_contact", "kinematic_singularity",
+        "unreachable", "interference", "force_closure" or "joint_limit".
+    t : float
+        The time of the failure.
+    phase : int
+        The phase it failed in (0-based).
+    cause : str
+        What stopped it.
+    run : Run
+        The partial run, up to the instant of the failure (its ``failure`` is set).
+
+    Attributes
+    ----------
+    kind, t, phase, cause, run
+        As the parameters.
+
+    Examples
+    --------
+    >>> text = open("scenarios/circle_roll.yaml").read() + "integrator: {max_steps: 5}\\n"
+    >>> try:
+    ...     fg.run(fg.scenario_from_yaml(text, "fails.yaml"))
+    ... except fg.RunError as e:
+    ...     print(e.kind, e.phase, len(e.run))
+    solver 0 6
+    """
 
     def __init__(self, message: str, kind: str, t: float, phase: int, cause: str,
                  run: "Run") -> None:
@@ -36,9 +80,39 @@ class RunError(RuntimeError):
 
 
 class NoPlan(RuntimeError):
-    """No plan reached the task's goal within the planner's budget (the CLI's exit 4). The
-    message is what blocked the furthest partial plan; ``partial`` is that partial plan as
-    scenario YAML text (partial.yaml) and ``stats`` plan.json's dict."""
+    """No plan reached the task's goal within the planner's budget (the CLI's exit 4).
+
+    Raised by :func:`fingergait.plan`.
+
+    Parameters
+    ----------
+    message : str
+        What blocked the furthest partial plan (plan.json's ``blocked_by``).
+    partial : str
+        That partial plan as scenario YAML text (partial.yaml).
+    stats : dict
+        plan.json's dict (its ``found`` False).
+
+    Attributes
+    ----------
+    partial : str
+        As the parameter.
+    stats : dict
+        As the parameter.
+    blocked_by : str or None
+        ``stats["blocked_by"]``.
+
+    Examples
+    --------
+    >>> import yaml
+    >>> task = yaml.safe_load(open("scenarios/tasks/disk_three_fingers_90.yaml"))
+    >>> task["mu"] = 0.05
+    >>> try:
+    ...     fg.plan(task)
+    ... except fg.NoPlan as e:
+    ...     print(e.stats["found"], "phases:" in e.partial)
+    False True
+    """
 
     def __init__(self, message: str, partial: str, stats: "dict[str, Any]") -> None:
         super().__init__(message)

@@ -154,8 +154,8 @@ py::dict phase_dict(const sim::SlidePhase& s) {
   d["translation"] = vec2(s.translation);
   d["rolling_weight"] = s.rolling_weight;
   d["until"] = until_text(s.until);
-  d["max_holding_force"] = s.max_holding_force ? py::object(py::float_(*s.max_holding_force))
-                                               : py::object(py::none());
+  d["max_holding_force"] =
+      s.max_holding_force ? py::object(py::float_(*s.max_holding_force)) : py::object(py::none());
   return d;
 }
 

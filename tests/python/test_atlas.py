@@ -23,7 +23,7 @@ def test_atlas_equals_atlas_npy(cli, tmp_path, spec, mu, fingers, res, slice_u3)
     out = cli(*args)
     assert out.returncode == 0, out.stderr
     expected = np.load(tmp_path / "a" / "atlas.npy")
-    a = fg.atlas(spec, mu=mu, fingers=fingers, res=res, slice=slice_u3)
+    a = fg.atlas(spec, mu=mu, fingers=fingers, res=res, u3=slice_u3)
     assert a.dtype == np.uint8 and expected.dtype == np.uint8
     assert a.shape == expected.shape
     assert np.array_equal(a, expected)
@@ -47,8 +47,8 @@ def test_atlas_threads_do_not_change_it():
 @pytest.mark.parametrize("kwargs,match", [
     (dict(fingers=4, res=32), "fingers"),
     (dict(fingers=2, res=1), ""),
-    (dict(fingers=2, res=32, slice=1.0), ""),
-    (dict(fingers=3, res=32, slice=float("nan")), "slice"),
+    (dict(fingers=2, res=32, u3=1.0), ""),
+    (dict(fingers=3, res=32, u3=float("nan")), "^u3: expected a finite number"),
 ])
 def test_atlas_input_errors(kwargs, match):
     with pytest.raises(fg.InputError, match=match):

@@ -36,13 +36,13 @@ def test_fc_readme_example():
 
 
 @pytest.mark.parametrize("kwargs,cli_args", [
-    (dict(object="ellipse:4", mu=0.3, contacts=[0, 1]),
+    (dict(obj="ellipse:4", mu=0.3, contacts=[0, 1]),
      ["--object", "ellipse:4", "--mu", "0.3", "--contacts", "0,1"]),
-    (dict(object="ellipse:4,2.5", mu=0.3, contacts=[0.5]),
+    (dict(obj="ellipse:4,2.5", mu=0.3, contacts=[0.5]),
      ["--object", "ellipse:4,2.5", "--mu", "0.3", "--contacts", "0.5"]),
-    (dict(object="ellipse:4,2.5", mu=0.3, contacts=[0, 6.283185307179586]),
+    (dict(obj="ellipse:4,2.5", mu=0.3, contacts=[0, 6.283185307179586]),
      ["--object", "ellipse:4,2.5", "--mu", "0.3", "--contacts", "0,6.283185307179586"]),
-    (dict(object="nonsense", mu=0.3, contacts=[0, 1]),
+    (dict(obj="nonsense", mu=0.3, contacts=[0, 1]),
      ["--object", "nonsense", "--mu", "0.3", "--contacts", "0,1"]),
 ])
 def test_fc_input_errors_carry_the_cli_message(cli, kwargs, cli_args):

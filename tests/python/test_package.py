@@ -80,25 +80,47 @@ import fingergait as fg
 r = fg.fc("ellipse:4,2.5", mu=0.3, contacts=[0.0, 3.14159, 1.5])
 ok: bool = r.force_closure
 modes: list = r.modes
-a: np.ndarray = fg.atlas("ellipse:4,2.5", mu=0.3, fingers=2, res=64, slice=None)
+a: np.ndarray = fg.atlas("ellipse:4,2.5", mu=0.3, fingers=2, res=64, u3=None)
 b: bool = fg.fc_wrenches(np.zeros((3, 3)))
+c: bool = fg.fc(obj="circle:1", mu=0.3, contacts=[0.0, 1.0]).force_closure
 run = fg.run(fg.load_scenario("s.yaml"))
 t: np.ndarray = run.t
 run.write("out", frames=False, size=(10, 10))
+run.write(path="out")
 fg.render("out", size=(1, 2), frames=3, only=["sheet"])
+fg.render(path="out")
 p = fg.plan({"goal": {"rotation_deg": 90}})
-text: str = p.scenario
+text: str = p.yaml
+sc: fg.Scenario = p.scenario
+same: fg.Scenario = run.scenario
+for phase in sc.phases:
+    if isinstance(phase, fg.RollPhase):
+        deg: float = phase.rotation_deg
+    elif isinstance(phase, fg.GaitPhase):
+        finger: int = phase.finger
+        u: "float | None" = phase.u
+    else:
+        force: "float | None" = phase.max_holding_force
+n: int = len(sc.phases)
 try:
     p.run()
 except fg.RunError as e:
     kind: str = e.kind
     partial: fg.Run = e.run
 '''
+# Each line from 3 on is one error: old names, a wrong type, the removed and read-only ones.
 BAD = '''
 import fingergait as fg
 fg.fc("circle:1", mu="0.3", contacts=[0.0, 1.0])
 fg.atlas("circle:1", 0.3, fingers=2, res=64, slices=1.0)
 x: str = fg.run("s.yaml").t
+fg.fc(object="circle:1", mu=0.3, contacts=[0.0, 1.0])
+fg.atlas("circle:1", 0.3, slice=1.0)
+fg.render(dir="out")
+text: str = fg.plan("t.yaml").scenario
+n: int = fg.load_scenario("s.yaml").phases
+fg.load_scenario("s.yaml").phases[0].duration = 2.0
+f: bool = fg.plan("t.yaml").found
 '''
 
 
@@ -119,4 +141,4 @@ def test_stubs_type_check(tmp_path):
     assert r.returncode == 1, r.stdout + r.stderr  # 1: errors found (2 would be a crash)
     errors = [line for line in r.stdout.splitlines() if ": error:" in line]
     assert all(line.startswith("bad.py:") for line in errors), r.stdout
-    assert sorted({line.split(":")[1] for line in errors}) == ["3", "4", "5"], r.stdout
+    assert sorted({int(line.split(":")[1]) for line in errors}) == list(range(3, 13)), r.stdout

@@ -19,13 +19,16 @@ def disk_plan():
 def test_plan_equals_the_cli_plan(cli, tmp_path, disk_plan):
     r = cli("plan", DISK_TASK, "--out", tmp_path / "p", "--no-run")
     assert r.returncode == 0, r.stderr
-    assert disk_plan.scenario == (tmp_path / "p" / "plan.yaml").read_text()
+    assert disk_plan.yaml == (tmp_path / "p" / "plan.yaml").read_text()
+    # The plan's scenario is plan.yaml read back: what `fingergait run plan.yaml` runs.
+    again = fg.load_scenario(tmp_path / "p" / "plan.yaml")
+    assert disk_plan.scenario.yaml == again.yaml
     expected = json.loads((tmp_path / "p" / "plan.json").read_text())
     stats = dict(disk_plan.stats)
     assert list(stats) == list(expected)
     stats.pop("wall_s"), expected.pop("wall_s")
     assert stats == expected
-    assert disk_plan.found and disk_plan.stats["gaits"] >= 2
+    assert disk_plan.stats["found"] is True and disk_plan.stats["gaits"] >= 2
 
 
 def test_plan_run_reaches_the_goal(disk_plan):
@@ -39,7 +42,8 @@ def test_plan_from_a_dict_is_the_same_plan(disk_plan):
     task = yaml.safe_load(DISK_TASK.read_text())
     p = fg.plan(task)
     # The same search; only the header's task name differs.
-    assert p.scenario.split("\n", 1)[1] == disk_plan.scenario.split("\n", 1)[1]
+    assert p.yaml.split("\n", 1)[1] == disk_plan.yaml.split("\n", 1)[1]
+    assert p.scenario.yaml == disk_plan.scenario.yaml
 
 
 def test_no_plan_raises_no_plan():
@@ -59,9 +63,10 @@ def test_a_task_that_allows_slides_gets_a_slide():
     task["goal"]["rotation_deg"] = -120
     task["planner"] = {"allow_slide": True}
     p = fg.plan(task)
-    assert p.stats["slides"] >= 1 and "- slide: {finger:" in p.scenario
+    assert p.stats["slides"] >= 1 and "- slide: {finger:" in p.yaml
     assert any("slide " in s["ended_by"] for s in p.stats["stage_records"])
     assert f"{p.stats['slides']} slide" in repr(p)
+    assert p.stats["slides"] == sum(ph.kind == "slide" for ph in p.scenario.phases)
     run = p.run()
     assert run.failure is None and (run.kind == "slide").any()
     assert math.isclose(run.theta[-1], math.radians(-120), abs_tol=1e-6)

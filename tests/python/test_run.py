@@ -159,7 +159,7 @@ def test_render_errors(tmp_path):
 
 def test_run_accepts_a_scenario_or_a_path():
     sc = fg.load_scenario(SOURCE_DIR / "scenarios" / "circle_roll.yaml")
-    assert sc.fingers == 2 and sc.object == "circle:2" and sc.phases >= 1
+    assert sc.fingers == 2 and sc.object == "circle:2" and len(sc.phases) >= 1
     a = fg.run(sc)
     b = fg.run(str(SOURCE_DIR / "scenarios" / "circle_roll.yaml"))
     c = fg.run(fg.scenario_from_yaml(sc.yaml, "again.yaml"))
