@@ -51,13 +51,22 @@ def test_no_parameter_is_named_after_a_builtin(name, obj):
 
 
 def test_the_module_core_has_no_builtin_parameter_names():
-    # The extension's own signatures (pybind11 writes them into the docstrings).
-    for name in dir(fg._core):
-        obj = getattr(fg._core, name)
-        if callable(obj) and obj.__doc__:
-            first = obj.__doc__.splitlines()[0]
-            for builtin in ("object", "slice", "dir", "input", "type", "id"):
-                assert f"({builtin}:" not in first and f", {builtin}:" not in first, first
+    # The extension's own signatures, which pybind11 writes into the docstrings: its
+    # functions and the methods of its classes.
+    import re
+    routines = [getattr(fg._core, n) for n in dir(fg._core) if not n.startswith("_")]
+    for cls in [r for r in routines if inspect.isclass(r)]:
+        routines += [getattr(cls, n) for n in dir(cls) if not n.startswith("_")]
+    checked = 0
+    for routine in routines:
+        doc = getattr(routine, "__doc__", None) or ""
+        first = doc.splitlines()[0] if doc else ""
+        if not re.match(r"^\w+\(", first):
+            continue
+        params = re.findall(r"[(,] ?(\w+):", first)
+        assert not [p for p in params if p in BUILTINS], first
+        checked += 1
+    assert checked >= 10
 
 
 # (call, the deprecated keyword, the new one): each the same result, with a warning.
