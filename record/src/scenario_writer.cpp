@@ -17,30 +17,34 @@
 
 namespace fingergait::record {
 
+double degrees_written(double rad) {
+  if (rad == 0.0 || !std::isfinite(rad)) return rad;
+  constexpr int kReach = 4;
+  double d = rad / kDeg;
+  for (int i = 0; i < kReach; ++i) d = std::nextafter(d, -std::numeric_limits<double>::infinity());
+  double best = d;
+  double best_error = std::numeric_limits<double>::infinity();
+  std::size_t best_size = 0;
+  for (int i = 0; i <= 2 * kReach; ++i) {
+    const double error = std::abs(d * kDeg - rad);
+    const std::size_t size = format_double(d).size();
+    if (error < best_error || (error == best_error && size < best_size)) {
+      best = d;
+      best_error = error;
+      best_size = size;
+    }
+    d = std::nextafter(d, std::numeric_limits<double>::infinity());
+  }
+  return best;
+}
+
 using namespace fingergait::sim;  // the scenario and run types the files hold
 namespace internal {
 
 // The shortest degree value d with d · kDeg == rad: the candidates are the doubles
 // next to rad / kDeg (a degree value read from a file is among them). When none
 // converts back exactly the nearest is taken.
-std::string format_degrees(double rad) {
-  if (rad == 0.0 || !std::isfinite(rad)) return format_double(rad);
-  constexpr int kReach = 4;
-  double d = rad / kDeg;
-  for (int i = 0; i < kReach; ++i) d = std::nextafter(d, -std::numeric_limits<double>::infinity());
-  std::string best;
-  double best_error = std::numeric_limits<double>::infinity();
-  for (int i = 0; i <= 2 * kReach; ++i) {
-    const double error = std::abs(d * kDeg - rad);
-    std::string text = format_double(d);
-    if (error < best_error || (error == best_error && text.size() < best.size())) {
-      best = std::move(text);
-      best_error = error;
-    }
-    d = std::nextafter(d, std::numeric_limits<double>::infinity());
-  }
-  return best;
-}
+std::string format_degrees(double rad) { return format_double(degrees_written(rad)); }
 
 // A string as a YAML scalar: plain when it is made of characters that cannot mean
 // anything else, double-quoted with escapes otherwise.

@@ -164,4 +164,10 @@ sim::Scenario parse_scenario(const std::string& yaml_text, const std::string& so
 // written as the nearest one.)
 std::string scenario_to_yaml(const sim::Scenario& scenario);
 
+// An angle of `rad` radians as the file writes it, in degrees: among the doubles next to
+// rad / (π/180), the one d whose conversion d · (π/180) is nearest rad, the shortest of equals
+// (its shortest round-trip text reads back as this double). 0 and non-finite values as they
+// are. A 24° rotation reads back as 24, not 23.999999999999996.
+double degrees_written(double rad);
+
 }  // namespace fingergait::record
