@@ -6,13 +6,18 @@
 #   - render is GL only, over core: its target links neither fingergait::sim nor
 #     fingergait::record (the exported link interface again) and no file under render/ includes
 #     their headers; what is drawn from runs is figures/'s.
-#   - where the phase variant (sim/scenario.h: Phase) is dispatched: the sites per library
-#     module (std::visit, std::get_if, std::holds_alternative and PhaseKind:: cases), printed
-#     so that the README's count can be compared with the code.
+#   - where the phase variant (sim/scenario.h: Phase) is dispatched: the sites per module,
+#     printed so that the README's count can be compared with the code (with --sites, each
+#     site's line).
 #
 #   scripts/check_layout.sh [BUILD]     # BUILD: default build-ci
 set -euo pipefail
 cd "$(dirname "$0")/.."
+show_sites=0
+if [[ ${1:-} == --sites ]]; then
+  show_sites=1
+  shift
+fi
 build=${1:-build-ci}
 fail=0
 
@@ -53,13 +58,19 @@ if hits=$(git grep -n -e '#include "fingergait/sim/' -e '#include "fingergait/re
   fail=1
 fi
 
-printf 'check_layout: phase-variant dispatch sites per module:'
+# A site: a line that visits the phase variant (std::visit) or asks for one of its kinds by
+# type (get_if, holds_alternative, get of RollPhase, GaitPhase, SlidePhase, or a template's P).
+# PhaseKind, the kind of a row or a record, is a plain enum and is not counted.
+sites_re='std::visit|(get_if|holds_alternative|get)<(sim::)?(RollPhase|GaitPhase|SlidePhase|P)>'
+printf 'check_layout: phase-variant dispatch sites (lines) per module:'
 for module in core contact sim record plan render figures cli python; do
-  n=$( (git grep -o -e 'std::visit' -e 'get_if<' -e 'holds_alternative<' -e 'PhaseKind::' -- \
-          "$module/" || true) | wc -l)
+  n=$( (git grep -n -E "$sites_re" -- "$module/" || true) | wc -l)
   printf ' %s %s' "$module" "$n"
 done
 printf '\n'
+if [[ $show_sites -eq 1 ]]; then
+  git grep -n -E "$sites_re" -- core contact sim record plan render figures cli python || true
+fi
 [[ $fail -eq 0 ]] && echo "check_layout: sim links neither yaml-cpp nor nlohmann-json;" \
   "render links neither sim nor record"
 exit $fail

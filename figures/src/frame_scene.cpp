@@ -135,9 +135,7 @@ const sim::SlidePhase* row_slide(const sim::TrajectoryRow& row,
   if (slide == nullptr)
     throw InputError(
         at + ", which the scenario has as a " +
-        (std::holds_alternative<sim::RollPhase>(phases[static_cast<std::size_t>(row.phase)])
-             ? "roll"
-             : "gait") +
+        std::string(sim::to_string(sim::kind_of(phases[static_cast<std::size_t>(row.phase)]))) +
         ", not a slide (its trajectory and scenario disagree)");
   return slide;
 }

@@ -17,6 +17,93 @@
 
 namespace fingergait::record::internal {
 
+namespace {
+
+// The walk of the pre-flight through the phases: what is known of the object and the fingers
+// before simulating where each phase starts. Each kind of phase has its step; a step returns
+// false where the rest is the simulator's to know (after a roll or slide with until: event).
+struct ReachWalk {
+  const Loader& loader;
+  const Scenario& s;
+  const std::vector<Field>& phases;
+  std::size_t k = 0;  // the phase walked
+  Pose2 X_WO;
+  // The contacts known before simulating: the initial ones and those gaits put down, until
+  // a roll or a slide moves them.
+  std::vector<std::optional<double>> known;
+  // Which fingers touch: rolls and slides keep it, gaits set it.
+  std::vector<bool> touching;
+
+  // The object's pose where a roll or a slide with until: end leaves it (it completes its
+  // motion or fails the run).
+  bool moved_by(const RollPhase& m) {
+    if (m.until == RollPhase::Until::event) return false;
+    const ObjectMotion motion{X_WO, 0.0, m.duration, m.rotation, m.center, m.translation};
+    X_WO = motion.pose(m.duration);
+    std::fill(known.begin(), known.end(), std::nullopt);
+    return true;
+  }
+
+  bool step(const RollPhase& roll) { return moved_by(roll); }
+
+  // The slider touches, two holders at least touch besides it, and its end contact is
+  // within reach where the slide leaves the object.
+  bool step(const SlidePhase& slide) {
+    const Field where = entry(phases[k], "slide");
+    const auto f = static_cast<std::size_t>(slide.finger);
+    if (!touching[f]) {
+      loader.fail(entry(where, "finger"),
+                  "finger " + std::to_string(f + 1) + " is not in contact where the slide starts");
+    }
+    const auto holders = std::count(touching.begin(), touching.end(), true) - 1;
+    if (holders < 2) {
+      loader.fail(entry(where, "finger"),
+                  "needs at least two other fingers in contact to hold the object while finger " +
+                      std::to_string(f + 1) + " slides, has " + std::to_string(holders));
+    }
+    if (!moved_by(slide.motion)) return false;
+    FingerPlacement any;
+    any.u = slide.u;
+    any.choose_phi3 = true;
+    any.choose_elbow = true;
+    if (reachable_postures(s.model, slide.finger, X_WO, slide.u, any, Approach{0.0, 1}, 1)
+            .empty()) {
+      loader.fail(entry(where, "u"),
+                  "finger " + std::to_string(f + 1) +
+                      " cannot reach the contact at u = " + format_double(slide.u) +
+                      " where the slide ends (inverse kinematics has no solution)");
+    }
+    return true;
+  }
+
+  // The target within reach with its approach, and not on a contact known to be another
+  // finger's.
+  bool step(const GaitPhase& gait) {
+    const auto f = static_cast<std::size_t>(gait.finger);
+    known[f] = gait.target.u;
+    touching[f] = gait.target.u.has_value();
+    if (!gait.target.u) return true;
+    for (std::size_t i = 0; i < known.size(); ++i) {
+      if (i == f || !known[i]) continue;
+      const double d = std::abs(wrap_parameter(*gait.target.u) - wrap_parameter(*known[i]));
+      if (std::min(d, kTwoPi - d) < kCoincidentU) {
+        loader.fail(entry(entry(phases[k], "gait"), "u"),
+                    "coincides with the contact of finger " + std::to_string(i + 1) +
+                        " (u = " + format_double(*known[i]) + ")");
+      }
+    }
+    if (!reachable_postures(s.model, gait.finger, X_WO, *gait.target.u, gait.target,
+                            Approach{gait.lift, gait.samples}, 1)
+             .empty())
+      return true;
+    const Field where{phases[k].node, phases[k].line, phases[k].path + ".gait"};
+    loader.fail(where, unreachable_target_message(gait.finger, *gait.target.u, gait.target,
+                                                  gait.lift, X_WO));
+  }
+};
+
+}  // namespace
+
 // Pre-flight: every initial contact and every gait's target contact within its finger's
 // reach (placement.h: a posture the placement allows reaches the contact, and for a gait
 // its whole approach), and no gait's target on a contact known to be held by another
@@ -37,82 +124,20 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
                             " cannot reach the contact at u = " + format_double(*p.u) + " " +
                             posture_words(p) + " (inverse kinematics has no solution)");
   }
-  Pose2 X_WO = s.initial_pose;
-  // The contacts known before simulating: the initial ones and those gaits put down,
-  // until a roll moves them.
-  std::vector<std::optional<double>> known(s.initial.size());
-  for (std::size_t i = 0; i < s.initial.size(); ++i) known[i] = s.initial[i].u;
-  // Which fingers touch: rolls and slides keep it, gaits set it.
-  std::vector<bool> touching(s.initial.size());
-  for (std::size_t i = 0; i < s.initial.size(); ++i) touching[i] = s.initial[i].u.has_value();
-  for (std::size_t k = 0; k < s.phases.size(); ++k) {
-    if (const auto* slide = std::get_if<SlidePhase>(&s.phases[k])) {
-      // The slider touches, two holders at least touch besides it, and its end contact is
-      // within reach where the slide leaves the object.
-      const Field where = entry(phases[k], "slide");
-      const auto f = static_cast<std::size_t>(slide->finger);
-      if (!touching[f]) {
-        fail(entry(where, "finger"),
-             "finger " + std::to_string(f + 1) + " is not in contact where the slide starts");
-      }
-      const auto holders = std::count(touching.begin(), touching.end(), true) - 1;
-      if (holders < 2) {
-        fail(entry(where, "finger"),
-             "needs at least two other fingers in contact to hold the object while finger " +
-                 std::to_string(f + 1) + " slides, has " + std::to_string(holders));
-      }
-      if (slide->motion.until == RollPhase::Until::event) return;
-      const ObjectMotion motion{X_WO,
-                                0.0,
-                                slide->motion.duration,
-                                slide->motion.rotation,
-                                slide->motion.center,
-                                slide->motion.translation};
-      X_WO = motion.pose(slide->motion.duration);
-      FingerPlacement any;
-      any.u = slide->u;
-      any.choose_phi3 = true;
-      any.choose_elbow = true;
-      if (reachable_postures(s.model, slide->finger, X_WO, slide->u, any, Approach{0.0, 1}, 1)
-              .empty()) {
-        fail(entry(where, "u"), "finger " + std::to_string(f + 1) +
-                                    " cannot reach the contact at u = " + format_double(slide->u) +
-                                    " where the slide ends (inverse kinematics has no solution)");
-      }
-      std::fill(known.begin(), known.end(), std::nullopt);
-      continue;
-    }
-    if (const auto* roll = std::get_if<RollPhase>(&s.phases[k])) {
-      // From a roll that may stop early on, the object's pose is the simulator's to know.
-      if (roll->until == RollPhase::Until::event) return;
-      const ObjectMotion motion{X_WO,           0.0,          roll->duration,
-                                roll->rotation, roll->center, roll->translation};
-      X_WO = motion.pose(roll->duration);
-      std::fill(known.begin(), known.end(), std::nullopt);
-      continue;
-    }
-    const GaitPhase& gait = std::get<GaitPhase>(s.phases[k]);
-    const auto f = static_cast<std::size_t>(gait.finger);
-    known[f] = gait.target.u;
-    touching[f] = gait.target.u.has_value();
-    if (!gait.target.u) continue;
-    for (std::size_t i = 0; i < known.size(); ++i) {
-      if (i == f || !known[i]) continue;
-      const double d = std::abs(wrap_parameter(*gait.target.u) - wrap_parameter(*known[i]));
-      if (std::min(d, kTwoPi - d) < kCoincidentU) {
-        fail(entry(entry(phases[k], "gait"), "u"), "coincides with the contact of finger " +
-                                                       std::to_string(i + 1) +
-                                                       " (u = " + format_double(*known[i]) + ")");
-      }
-    }
-    if (!reachable_postures(s.model, gait.finger, X_WO, *gait.target.u, gait.target,
-                            Approach{gait.lift, gait.samples}, 1)
-             .empty())
-      continue;
-    const Field where{phases[k].node, phases[k].line, phases[k].path + ".gait"};
-    fail(where,
-         unreachable_target_message(gait.finger, *gait.target.u, gait.target, gait.lift, X_WO));
+  ReachWalk walk{.loader = *this,
+                 .s = s,
+                 .phases = phases,
+                 .k = 0,
+                 .X_WO = s.initial_pose,
+                 .known = std::vector<std::optional<double>>(s.initial.size()),
+                 .touching = std::vector<bool>(s.initial.size())};
+  for (std::size_t i = 0; i < s.initial.size(); ++i) {
+    walk.known[i] = s.initial[i].u;
+    walk.touching[i] = s.initial[i].u.has_value();
   }
+  // The one dispatch on the kind of phase in record's pre-flight.
+  for (; walk.k < s.phases.size(); ++walk.k)
+    if (!std::visit([&](const auto& phase) { return walk.step(phase); }, s.phases[walk.k])) return;
 }
 
 // No bodies that must not touch overlap in the initial state, and none is within
@@ -135,13 +160,12 @@ void Loader::check_initial_interference(const Scenario& s, const Field& initial)
   if (c.clearance <= 0.0) {
     fail(initial, to_string(c.closest) + " overlap (distance 0) in the initial state");
   }
-  const bool roll_first = !s.phases.empty() && !std::holds_alternative<GaitPhase>(s.phases.front());
+  const bool roll_first = !s.phases.empty() && kind_of(s.phases.front()) != PhaseKind::gait;
   if (roll_first && c.clearance <= s.model.clearance_threshold) {
     fail(initial, to_string(c.closest) + " are " + format_significant(c.clearance, 6) +
                       " apart, at or below " + "clearance_threshold " +
                       format_double(s.model.clearance_threshold) + " where the first " +
-                      (std::holds_alternative<SlidePhase>(s.phases.front()) ? "slide" : "roll") +
-                      " starts");
+                      std::string(to_string(kind_of(s.phases.front()))) + " starts");
   }
 }
 

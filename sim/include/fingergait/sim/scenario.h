@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -96,6 +98,15 @@ struct SlidePhase {
 };
 
 using Phase = std::variant<RollPhase, GaitPhase, SlidePhase>;
+
+// The kind of a phase, in the order of Phase's alternatives (a row's `kind` in
+// trajectory.csv); its name, "roll", "gait" or "slide".
+enum class PhaseKind { roll, gait, slide };
+std::string_view to_string(PhaseKind k);
+inline PhaseKind kind_of(const Phase& phase) { return static_cast<PhaseKind>(phase.index()); }
+static_assert(std::is_same_v<std::variant_alternative_t<0, Phase>, RollPhase> &&
+              std::is_same_v<std::variant_alternative_t<1, Phase>, GaitPhase> &&
+              std::is_same_v<std::variant_alternative_t<2, Phase>, SlidePhase>);
 
 struct Scenario {
   std::string source;  // the file it was read from

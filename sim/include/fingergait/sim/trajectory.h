@@ -11,11 +11,9 @@
 #include "fingergait/sim/event.h"
 #include "fingergait/sim/failure.h"
 #include "fingergait/sim/model.h"
+#include "fingergait/sim/scenario.h"
 
 namespace fingergait::sim {
-
-enum class PhaseKind { roll, gait, slide };
-std::string_view to_string(PhaseKind k);
 
 struct TrajectoryRow {
   double t = 0.0;
