@@ -8,6 +8,11 @@
 
 namespace fingergait::cli {
 
+namespace {
+// The machine, not the input nor the program (core/error.h: EnvironmentError).
+constexpr int kEnvironmentExit = 5;
+}  // namespace
+
 void print_error(const std::string& message) {
   std::fputs(("fingergait: " + escape_control(message) + "\n").c_str(), stderr);
 }
@@ -18,6 +23,9 @@ int report_errors(const std::function<int()>& body) {
   } catch (const InputError& e) {
     print_error(e.what());
     return 2;
+  } catch (const EnvironmentError& e) {
+    print_error(std::string("environment: ") + e.what());
+    return kEnvironmentExit;
   } catch (const std::exception& e) {
     print_error(std::string("internal error: ") + e.what());
     return 1;

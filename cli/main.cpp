@@ -1,6 +1,9 @@
 // The fingergait command-line program. Bad input of any kind ends with one line on
-// standard error and exit code 2; a bug with "internal error" and exit code 1 (errors.h).
+// standard error and exit code 2; an environment that fails it (no GL context, a disk that
+// is full) with "environment: ..." and exit code 5; a bug with "internal error" and exit
+// code 1 (errors.h).
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -13,6 +16,9 @@ int main(int argc, char** argv) {
   // fingergait draws frames on all cores itself (one GL context per thread); llvmpipe's own
   // rasteriser threads would only compete with them. A value the user set is kept.
   ::setenv("LP_NUM_THREADS", "0", 0);
+  // A file size limit (ulimit -f) makes a write past it fail with EFBIG, reported as the
+  // environment (exit 5) with the staged outputs removed, rather than kill the program.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "fingergait: force closure, rolling manipulation and finger gaits of planar objects"};
   app.require_subcommand(1);

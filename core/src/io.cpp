@@ -3,8 +3,10 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <system_error>
@@ -18,7 +20,32 @@ struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
 };
 
+// "cannot write 'PATH': CAUSE".
+std::string cannot_write(const std::filesystem::path& path, const std::string& cause) {
+  std::string s = "cannot write '";
+  s += path.string();
+  s += "': ";
+  s += cause;
+  return s;
+}
+
 }  // namespace
+
+bool is_environment_errno(int err) {
+  switch (err) {
+    case ENOSPC:
+    case EDQUOT:
+    case EFBIG:
+    case EIO:
+    case EMFILE:
+    case ENFILE:
+    case ENOMEM:
+    case ENOBUFS:
+      return true;
+    default:
+      return false;
+  }
+}
 
 void write_file_atomic(const std::filesystem::path& path, std::span<const char> bytes) {
   write_file_atomic(path, {bytes});
@@ -29,23 +56,35 @@ void write_file_atomic(const std::filesystem::path& path,
   const std::filesystem::path tmp =
       path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
   {
+    errno = 0;
     std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
-    if (!f) throw InputError("cannot write '" + path.string() + "'");
+    if (!f) {
+      const int err = errno;
+      if (is_environment_errno(err)) throw EnvironmentError(cannot_write(path, std::strerror(err)));
+      throw InputError("cannot write '" + path.string() + "'");
+    }
     bool ok = true;
+    errno = 0;
     for (const std::span<const char> bytes : parts)
       ok = ok && std::fwrite(bytes.data(), 1, bytes.size(), f.get()) == bytes.size();
     ok = ok && std::fflush(f.get()) == 0;
     if (!ok || std::fclose(f.release()) != 0) {
+      // The file was opened: what failed is the medium (ENOSPC, EFBIG, EIO, ...).
+      const int err = errno;
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
-      throw InputError("cannot write '" + path.string() + "' (disk full?)");
+      throw EnvironmentError(cannot_write(path, err != 0 ? std::strerror(err) : "write failed"));
     }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
+    const std::error_code cause = ec;
     std::filesystem::remove(tmp, ec);
-    throw InputError("cannot write '" + path.string() + "': " + ec.message());
+    if (const std::error_condition c = cause.default_error_condition();
+        c.category() == std::generic_category() && is_environment_errno(c.value()))
+      throw EnvironmentError(cannot_write(path, cause.message()));
+    throw InputError(cannot_write(path, cause.message()));
   }
 }
 

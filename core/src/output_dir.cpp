@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
 
 namespace fingergait {
 
@@ -48,8 +49,12 @@ OutputDir::OutputDir(fs::path dir, std::string flag)
   const std::string pattern = (parent / leaf).string();
   std::vector<char> buffer(pattern.begin(), pattern.end());
   buffer.push_back('\0');
-  if (::mkdtemp(buffer.data()) == nullptr)
-    throw InputError(flag_ + ": cannot write beside " + shown + ": " + std::strerror(errno));
+  if (::mkdtemp(buffer.data()) == nullptr) {
+    const int err = errno;
+    std::string what = flag_ + ": cannot write beside " + shown + ": " + std::strerror(err);
+    if (is_environment_errno(err)) throw EnvironmentError(what);  // disk full, ... (io.h)
+    throw InputError(what);
+  }
   staging_ = fs::path(buffer.data());
 }
 

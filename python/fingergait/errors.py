@@ -1,7 +1,8 @@
 """The exceptions of fingergait.
 
 InputError is bad input, with the one-line message the command-line program prints for it;
-RunError is a run that failed (the partial run attached); NoPlan is a task without a plan.
+RunError is a run that failed (the partial run attached); NoPlan is a task without a plan;
+EnvironmentFailure is the machine failing the call (no OpenGL context, a disk that is full).
 """
 
 from __future__ import annotations
@@ -17,6 +18,14 @@ class InputError(ValueError):
     be read or written. The message is the line `fingergait` prints (without its
     "fingergait: " prefix), e.g. "s.yaml line 12: phases[2].roll.duration: must be > 0, got 0".
     """
+
+
+class EnvironmentFailure(OSError):
+    """The environment, not the input: no OpenGL context (neither OSMesa nor EGL opens or
+    makes one current), or an output file that the medium cannot take (disk full, a file
+    size limit, an I/O error). The CLI's exit 5; the message is what it prints after
+    "fingergait: environment: ". Named so as not to shadow the builtin EnvironmentError
+    (an alias of OSError, which this subclasses)."""
 
 
 class RunError(RuntimeError):

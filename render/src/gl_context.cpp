@@ -21,6 +21,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "fingergait/core/error.h"
+
 namespace fingergait::render {
 
 namespace {
@@ -105,21 +107,21 @@ std::shared_ptr<EglDisplay> acquire_egl_display() {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!has_extension(client, "EGL_EXT_platform_base") ||
       !has_extension(client, "EGL_MESA_platform_surfaceless")) {
-    throw std::runtime_error(
+    throw EnvironmentError(
         "GlContext: EGL offers no EGL_EXT_platform_base / EGL_MESA_platform_surfaceless");
   }
   const auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (get_platform_display == nullptr) {
-    throw std::runtime_error("GlContext: eglGetProcAddress(eglGetPlatformDisplayEXT) is NULL");
+    throw EnvironmentError("GlContext: eglGetProcAddress(eglGetPlatformDisplayEXT) is NULL");
   }
   const EGLDisplay dpy =
       get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (dpy == EGL_NO_DISPLAY) throw std::runtime_error(egl_error("eglGetPlatformDisplayEXT"));
+  if (dpy == EGL_NO_DISPLAY) throw EnvironmentError(egl_error("eglGetPlatformDisplayEXT"));
   EGLint major = 0;
   EGLint minor = 0;
   if (eglInitialize(dpy, &major, &minor) != EGL_TRUE) {
-    throw std::runtime_error(egl_error("eglInitialize"));
+    throw EnvironmentError(egl_error("eglInitialize"));
   }
   auto d = std::make_shared<EglDisplay>(dpy);
   shared = d;
@@ -233,8 +235,8 @@ struct GlContext::Impl {
     const auto load = [&](auto& fn, const char* name) {
       fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(proc(name));
       if (fn == nullptr) {
-        throw std::runtime_error(std::string("GlContext: no GL function ") + name + " from " +
-                                 to_string(backend));
+        throw EnvironmentError(std::string("GlContext: no GL function ") + name + " from " +
+                               to_string(backend));
       }
     };
     load(gl.GetString, "glGetString");
@@ -253,7 +255,7 @@ struct GlContext::Impl {
 
   void create_osmesa() {
     const OsmesaLib& lib = osmesa_lib();
-    if (!lib.error.empty()) throw std::runtime_error("GlContext: " + lib.error);
+    if (!lib.error.empty()) throw EnvironmentError("GlContext: " + lib.error);
     backend = GlBackend::osmesa;
     buffer = std::make_unique<unsigned char[]>(4 * static_cast<std::size_t>(width) *
                                                static_cast<std::size_t>(height));
@@ -277,7 +279,7 @@ struct GlContext::Impl {
     core = ctx != nullptr;
     if (ctx == nullptr) ctx = lib.create_ext(osmesa::kRgba, 24, 8, 0, nullptr);
     if (ctx == nullptr) {
-      throw std::runtime_error(
+      throw EnvironmentError(
           "GlContext: OSMesaCreateContextAttribs and "
           "OSMesaCreateContextExt returned NULL");
     }
@@ -290,9 +292,9 @@ struct GlContext::Impl {
     display = acquire_egl_display();
     const EGLDisplay dpy = display->dpy;
     if (!has_extension(eglQueryString(dpy, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context")) {
-      throw std::runtime_error("GlContext: the EGL display lacks EGL_KHR_surfaceless_context");
+      throw EnvironmentError("GlContext: the EGL display lacks EGL_KHR_surfaceless_context");
     }
-    if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) throw std::runtime_error(egl_error("eglBindAPI"));
+    if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) throw EnvironmentError(egl_error("eglBindAPI"));
 
     // Any surface type (none is needed), else a pbuffer-capable config.
     EGLConfig config = nullptr;
@@ -312,11 +314,11 @@ struct GlContext::Impl {
                                 8,
                                 EGL_NONE};
       if (eglChooseConfig(dpy, attribs, &config, 1, &count) != EGL_TRUE) {
-        throw std::runtime_error(egl_error("eglChooseConfig"));
+        throw EnvironmentError(egl_error("eglChooseConfig"));
       }
       if (count > 0) break;
     }
-    if (count < 1) throw std::runtime_error("GlContext: eglChooseConfig found no RGBA8 config");
+    if (count < 1) throw EnvironmentError("GlContext: eglChooseConfig found no RGBA8 config");
 
     const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
                                   3,
@@ -326,7 +328,7 @@ struct GlContext::Impl {
                                   EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                   EGL_NONE};
     egl = eglCreateContext(dpy, config, EGL_NO_CONTEXT, ctx_attribs);
-    if (egl == EGL_NO_CONTEXT) throw std::runtime_error(egl_error("eglCreateContext (3.3 core)"));
+    if (egl == EGL_NO_CONTEXT) throw EnvironmentError(egl_error("eglCreateContext (3.3 core)"));
     core = true;
     load_gl();
   }
@@ -346,8 +348,8 @@ struct GlContext::Impl {
                                depth_stencil);
     const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (const GLenum err = gl.GetError(); err != GL_NO_ERROR || status != GL_FRAMEBUFFER_COMPLETE) {
-      throw std::runtime_error("GlContext: the EGL context's framebuffer object failed (GL error " +
-                               std::to_string(err) + ", status " + std::to_string(status) + ")");
+      throw EnvironmentError("GlContext: the EGL context's framebuffer object failed (GL error " +
+                             std::to_string(err) + ", status " + std::to_string(status) + ")");
     }
   }
 };
@@ -370,15 +372,15 @@ GlContext::GlContext(int width, int height, GlBackend backend) : impl_(std::make
     case GlBackend::automatic:
       try {
         impl_->create_osmesa();
-      } catch (const std::runtime_error& osmesa_error) {
+      } catch (const EnvironmentError& osmesa_error) {
         impl_ = std::make_unique<Impl>();
         impl_->width = width;
         impl_->height = height;
         try {
           impl_->create_egl();
-        } catch (const std::runtime_error& egl_err) {
-          throw std::runtime_error(std::string("GlContext: no backend: OSMesa: ") +
-                                   osmesa_error.what() + "; EGL: " + egl_err.what());
+        } catch (const EnvironmentError& egl_err) {
+          throw EnvironmentError(std::string("GlContext: no backend: OSMesa: ") +
+                                 osmesa_error.what() + "; EGL: " + egl_err.what());
         }
       }
       break;
@@ -402,7 +404,7 @@ void GlContext::make_current() {
     tl_current = nullptr;
     if (!osmesa_lib().make_current(s.osmesa_ctx.get(), s.buffer.get(), GL_UNSIGNED_BYTE, s.width,
                                    s.height)) {
-      throw std::runtime_error("GlContext: OSMesaMakeCurrent failed");
+      throw EnvironmentError("GlContext: OSMesaMakeCurrent failed");
     }
     tl_current = &s;
     return;
@@ -410,12 +412,12 @@ void GlContext::make_current() {
   if (tl_current != &s && eglGetCurrentContext() == s.egl) {
     if (eglMakeCurrent(s.display->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT) !=
         EGL_TRUE) {
-      throw std::runtime_error(egl_error("eglMakeCurrent (release)"));
+      throw EnvironmentError(egl_error("eglMakeCurrent (release)"));
     }
   }
   tl_current = nullptr;
   if (eglMakeCurrent(s.display->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, s.egl) != EGL_TRUE) {
-    throw std::runtime_error(egl_error("eglMakeCurrent (surfaceless)"));
+    throw EnvironmentError(egl_error("eglMakeCurrent (surfaceless)"));
   }
   tl_current = &s;
   if (s.fbo == 0) s.create_fbo();

@@ -12,6 +12,9 @@
 #include <system_error>
 #include <vector>
 
+#include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
+
 namespace fingergait::render {
 
 namespace {
@@ -38,11 +41,11 @@ class PngWriteStruct {
  public:
   explicit PngWriteStruct(PngMessages* messages)
       : png_(png_create_write_struct(PNG_LIBPNG_VER_STRING, messages, on_error, on_warning)) {
-    if (png_ == nullptr) throw PngError("png_create_write_struct returned NULL");
+    if (png_ == nullptr) throw EnvironmentError("png_create_write_struct returned NULL");
     info_ = png_create_info_struct(png_);
     if (info_ == nullptr) {
       png_destroy_write_struct(&png_, nullptr);
-      throw PngError("png_create_info_struct returned NULL");
+      throw EnvironmentError("png_create_info_struct returned NULL");
     }
   }
   ~PngWriteStruct() { png_destroy_write_struct(&png_, &info_); }
@@ -68,9 +71,10 @@ class File {
   std::FILE* get() const { return f_; }
   // True when everything written reached the file.
   bool close() {
-    const bool ok = std::ferror(f_) == 0 && std::fclose(f_) == 0;
+    const bool clean = std::ferror(f_) == 0;
+    const bool closed = std::fclose(f_) == 0;  // closed even after an error
     f_ = nullptr;
-    return ok;
+    return clean && closed;
   }
 
  private:
@@ -148,9 +152,13 @@ void write_png(const std::filesystem::path& path, const ImageRgba8& image,
 
   // Create the temporary file exclusively ("x"), next to the target.
   const std::filesystem::path tmp = temporary_name(path);
+  errno = 0;
   File file(tmp, "wbx");
   if (file.get() == nullptr) {
-    throw PngError(where + "cannot create " + tmp.string() + ": " + std::strerror(errno));
+    const int err = errno;
+    std::string what = where + "cannot create " + tmp.string() + ": " + std::strerror(err);
+    if (is_environment_errno(err)) throw EnvironmentError(what);
+    throw PngError(what);
   }
   TempFileGuard guard(tmp);
 
@@ -158,20 +166,35 @@ void write_png(const std::filesystem::path& path, const ImageRgba8& image,
   PngMessages messages;
   {
     PngWriteStruct png(&messages);
+    errno = 0;
     if (!encode(png.png(), png.info(), file.get(), static_cast<png_uint_32>(image.width),
                 static_cast<png_uint_32>(image.height), rows.data(), options.compression_level,
                 options.fast_filter)) {
+      const int err = errno;
       std::string cause = std::string("libpng: ") + messages.error;
       if (messages.warning[0] != '\0') cause += std::string(" (") + messages.warning + ")";
+      // libpng's own fwrite failed ("Write Error"): the medium, not the image.
+      if (std::ferror(file.get()) != 0)
+        throw EnvironmentError(where + cause + ": " + (err != 0 ? std::strerror(err) : "?"));
       throw PngError(where + cause);
     }
   }
-  if (!file.close()) throw PngError(where + "writing " + tmp.string() + " failed");
+  if (!file.close()) {  // errno: of the failed write or of fclose
+    const int err = errno;
+    throw EnvironmentError(where + "writing " + tmp.string() + " failed" +
+                           (err != 0 ? std::string(": ") + std::strerror(err) : std::string()));
+  }
 
   // Move into place.
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw PngError(where + "rename from " + tmp.string() + " failed: " + ec.message());
+  if (ec) {
+    std::string what = where + "rename from " + tmp.string() + " failed: " + ec.message();
+    if (const std::error_condition c = ec.default_error_condition();
+        c.category() == std::generic_category() && is_environment_errno(c.value()))
+      throw EnvironmentError(what);
+    throw PngError(what);
+  }
   guard.release();
 }
 

@@ -11,7 +11,10 @@ fingergait_add_test(plan_command_test.cpp PROGRAM LIBS fingergait::record nlohma
 fingergait_add_test(run_record_test.cpp PROGRAM LIBS fingergait::core fingergait_test_process)
 # `fingergait compare` in time: the report, --json and --plot.
 fingergait_add_test(compare_command_test.cpp PROGRAM LIBS nlohmann_json::nlohmann_json fingergait_test_process)
-# The error boundary of cli/errors.cpp: exit 2 for bad input, 1 for a broken invariant.
+# The environment tier through the program: no GL context, a full medium (exit 5).
+fingergait_add_test(environment_test.cpp PROGRAM LIBS fingergait_test_process)
+# The error boundary of cli/errors.cpp: exit 2 for bad input, 5 for the environment, 1 for a
+# broken invariant.
 fingergait_add_test(errors_test.cpp LIBS fingergait::record)
 target_sources(cli_errors_test PRIVATE ${PROJECT_SOURCE_DIR}/cli/errors.cpp)
 target_include_directories(cli_errors_test PRIVATE ${PROJECT_SOURCE_DIR}/cli)

@@ -1,4 +1,5 @@
-// Tests cli/errors.cpp, the command line's error boundary: bad input exits with 2, and a
+// Tests cli/errors.cpp, the command line's error boundary: bad input exits with 2, the
+// environment (no GL context, a full disk) with 5 and "environment: ...", and a
 // broken invariant inside the library — a run handed a state with a NaN joint angle — exits
 // with 1 and "internal error: FILE:LINE: invariant failed: ...", not with the run-failure
 // exit code 3.
@@ -21,6 +22,14 @@ namespace {
 TEST(CliErrors, InputErrorExitsWith2) {
   EXPECT_EXIT(std::exit(cli::report_errors([]() -> int { throw InputError("x.yaml:3: bad"); })),
               testing::ExitedWithCode(2), "^fingergait: x\\.yaml:3: bad\n$");
+}
+
+TEST(CliErrors, EnvironmentErrorExitsWith5) {
+  EXPECT_EXIT(std::exit(cli::report_errors([]() -> int {
+                throw EnvironmentError("GlContext: no backend: OSMesa: x; EGL: y");
+              })),
+              testing::ExitedWithCode(5),
+              "^fingergait: environment: GlContext: no backend: OSMesa: x; EGL: y\n$");
 }
 
 TEST(CliErrors, BrokenInvariantExitsWith1) {

@@ -1,9 +1,10 @@
 // Tests core/src/io.cpp: the .npy image, shortest round-trip numbers, the control-character
-// escaper, atomic writes.
+// escaper, atomic writes, and which of their failures are the environment's.
 #include "fingergait/core/io.h"
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "fingergait/core/error.h"
+#include "support/file_size_limit.h"
 
 namespace fingergait {
 namespace {
@@ -64,6 +66,40 @@ TEST(Io, AtomicWriteReplacesAndFailsCleanly) {
   ss << in.rdbuf();
   EXPECT_EQ(ss.str(), "second");
   EXPECT_THROW(write_file_atomic(dir / "missing" / "b.txt", std::string("x")), InputError);
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1) << "no temporary left behind";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Io, EnvironmentErrnosAreTheMediumsNotThePaths) {
+  for (const int err : {ENOSPC, EDQUOT, EFBIG, EIO, EMFILE, ENFILE, ENOMEM, ENOBUFS})
+    EXPECT_TRUE(is_environment_errno(err)) << err;
+  for (const int err : {0, ENOENT, ENOTDIR, EACCES, EPERM, EROFS, EISDIR, EEXIST, ENAMETOOLONG})
+    EXPECT_FALSE(is_environment_errno(err)) << err;
+}
+
+// A medium that takes no more (a file size limit: EFBIG, as ENOSPC on a full disk) is the
+// environment's failure, not bad input; nothing is left behind and the old file is kept.
+TEST(Io, AtomicWriteOnAFullMediumIsAnEnvironmentError) {
+  const auto dir = std::filesystem::temp_directory_path() / "fingergait_io_full_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir / "a.txt", std::string("old"));
+  {
+    const test_support::FileSizeLimit limit(1024);
+    try {
+      write_file_atomic(dir / "a.txt", std::string(64 * 1024, 'x'));
+      ADD_FAILURE() << "no exception";
+    } catch (const EnvironmentError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "cannot write '" + (dir / "a.txt").string() + "': File too large");
+    }
+  }
+  std::ifstream in(dir / "a.txt");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(ss.str(), "old");
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1) << "no temporary left behind";

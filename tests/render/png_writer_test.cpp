@@ -1,4 +1,5 @@
-// Tests the atomic PNG writer: a round trip through libpng, and failures that leave no file.
+// Tests the atomic PNG writer: a round trip through libpng, and failures that leave no file
+// (a path that cannot be written: PngError; a medium that is full: EnvironmentError).
 #include "fingergait/render/png_writer.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "fingergait/core/error.h"
+#include "support/file_size_limit.h"
 #include "support/read_png.h"
 
 namespace fingergait::render {
@@ -100,6 +103,29 @@ TEST_F(PngWriterTest, LibpngErrorLeavesTheOldFile) {
     const std::string what = e.what();
     EXPECT_NE(what.find("libpng"), std::string::npos) << what;
     EXPECT_NE(what.find("kept.png"), std::string::npos) << what;
+  }
+  EXPECT_EQ(contents(path), before);
+  EXPECT_EQ(files(), std::vector<fs::path>{path});
+}
+
+// The medium takes no more (a file size limit; a full disk the same): EnvironmentError, not
+// PngError, naming the path and the cause; the old image stays, no temporary is left.
+TEST_F(PngWriterTest, FullMediumIsAnEnvironmentError) {
+  const fs::path path = dir_ / "kept.png";
+  write_png(path, pattern(8, 8));
+  const std::string before = contents(path);
+  {
+    const test_support::FileSizeLimit limit(512);
+    try {
+      write_png(path, pattern(256, 256), PngOptions{0});
+      FAIL() << "no exception";
+    } catch (const PngError& e) {
+      FAIL() << "PngError: " << e.what();
+    } catch (const EnvironmentError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("kept.png"), std::string::npos) << what;
+      EXPECT_NE(what.find("File too large"), std::string::npos) << what;
+    }
   }
   EXPECT_EQ(contents(path), before);
   EXPECT_EQ(files(), std::vector<fs::path>{path});

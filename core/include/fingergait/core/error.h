@@ -1,5 +1,5 @@
-// Errors that cross module boundaries, in three tiers (Drake's DRAKE_ASSERT, DRAKE_DEMAND and
-// DRAKE_THROW_UNLESS):
+// Errors that cross module boundaries, in four tiers (the first three Drake's DRAKE_ASSERT,
+// DRAKE_DEMAND and DRAKE_THROW_UNLESS):
 //
 // - FINGERGAIT_ASSERT(condition): a debug-only check for the hot path (the condition is
 //   compiled but not evaluated under NDEBUG).
@@ -14,6 +14,14 @@
 //   which prints what() on one line and exits with 2; std::invalid_argument for a public
 //   function's documented argument checks; and the run's own failures (sim/failure.h:
 //   RunError, exit 3).
+// - EnvironmentError for the machine the program runs on rather than its input or its code:
+//   no OpenGL context (neither OSMesa nor EGL opens, makes a context or makes it current, a
+//   GL function missing from the library loaded at run time), an output file that cannot
+//   be written for the medium's sake (disk full, a file size limit, an I/O error, no file
+//   descriptors or memory left: io.h's is_environment_errno). A directory the user named
+//   that cannot be written (missing, not a directory, no permission, read-only) stays
+//   InputError. The command line prints "environment: " and what() on one line and exits
+//   with 5.
 #pragma once
 
 #include <stdexcept>
@@ -24,6 +32,14 @@ namespace fingergait {
 class InputError : public std::runtime_error {
  public:
   explicit InputError(const std::string& what) : std::runtime_error(what) {}
+};
+
+// The environment failed the program (see above): what() names what and why, e.g.
+// "GlContext: no backend: OSMesa: ...; EGL: ..." or "cannot write 'DIR/trajectory.csv': No
+// space left on device".
+class EnvironmentError : public std::runtime_error {
+ public:
+  explicit EnvironmentError(const std::string& what) : std::runtime_error(what) {}
 };
 
 // A broken internal invariant (FINGERGAIT_DEMAND): "FILE:LINE: invariant failed: CONDITION".

@@ -13,12 +13,21 @@ namespace fingergait {
 
 // Writes `bytes` to `path` through a temporary file in the same directory that is renamed
 // over `path` when complete, so a reader never sees a half-written file. Throws
-// InputError naming the path when it cannot be written.
+// InputError naming the path when its directory cannot be written (missing, not a
+// directory, no permission, read-only), EnvironmentError (error.h) naming the path and the
+// cause when the medium fails: a write, flush or close that fails, or an open or rename
+// failing with an errno of is_environment_errno.
 void write_file_atomic(const std::filesystem::path& path, std::span<const char> bytes);
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 // The same for a file made of several parts, written one after the other.
 void write_file_atomic(const std::filesystem::path& path,
                        std::initializer_list<std::span<const char>> parts);
+
+// Whether `err`, the errno of a failed file operation, is the environment's rather than the
+// path's: the medium full (ENOSPC, EDQUOT), a file size limit (EFBIG), an I/O error (EIO),
+// the process or system out of file descriptors or memory (EMFILE, ENFILE, ENOMEM,
+// ENOBUFS). Every other errno (ENOENT, ENOTDIR, EACCES, EROFS, EISDIR, ...) is the path's.
+bool is_environment_errno(int err);
 
 // The header of a NumPy .npy file (format 1.0) holding a C-order uint8 array of the given
 // shape: magic, version, header length, the dict, padded so the data starts at a multiple

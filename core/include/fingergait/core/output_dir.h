@@ -13,7 +13,8 @@ class OutputDir {
  public:
   // Makes DIR's parent if missing and a temporary directory ".NAME.tmp-XXXXXX" in it.
   // Throws InputError naming `flag` and DIR when DIR exists and is not a directory or
-  // nothing can be written there.
+  // nothing can be written there, EnvironmentError when the temporary directory cannot be
+  // made for the medium's sake (disk full, ...: io.h's is_environment_errno).
   OutputDir(std::filesystem::path dir, std::string flag);
   // Removes the temporary directory and whatever is in it, unless committed.
   ~OutputDir();

@@ -34,6 +34,7 @@
 #include <string>
 #include <string_view>
 
+#include "fingergait/core/error.h"
 #include "fingergait/render/image.h"
 
 namespace fingergait::render {
@@ -58,15 +59,15 @@ class GlContext {
   using Proc = void (*)();
 
   // 1 <= width, height <= 16384. Throws std::invalid_argument for other sizes and
-  // std::runtime_error when the backend (for automatic: both) makes no context, with the
-  // reason.
+  // EnvironmentError (fingergait/core/error.h, a std::runtime_error) when the backend (for
+  // automatic: both) makes no context or lacks a GL function, with the reason.
   GlContext(int width, int height, GlBackend backend = GlBackend::automatic);
   ~GlContext();
   GlContext(GlContext&&) noexcept;
   GlContext& operator=(GlContext&&) noexcept;
 
   // OSMesaMakeCurrent on this context's buffer, or eglMakeCurrent with no surface and then
-  // glBindFramebuffer of the context's framebuffer object; throws std::runtime_error on
+  // glBindFramebuffer of the context's framebuffer object; throws EnvironmentError on
   // failure.
   void make_current();
   // Whether this is the context this thread last made current (through make_current) and

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fingergait/core/error.h"
 #include "fingergait/render/image.h"
 
 namespace fingergait::render {
@@ -34,7 +35,10 @@ struct PngOptions {
 // Writes image (8-bit RGBA, top row first, non-interlaced) to path. Throws PngError naming
 // the path and the cause: an image whose pixel count does not match its size, a bad
 // compression level, a directory that does not exist or is not writable, a libpng error
-// (with its message) or a failed close or rename.
+// (with its message) or a failed rename. Throws EnvironmentError (fingergait/core/error.h)
+// naming the path and the cause when the medium fails rather than the path or the image: a
+// write or close that fails (disk full, a file size limit, an I/O error), or a create or
+// rename failing with an errno of is_environment_errno (fingergait/core/io.h).
 void write_png(const std::filesystem::path& path, const ImageRgba8& image,
                const PngOptions& options = {});
 
