@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "exact_sign_internal.h"
+#include "exact_sign_testing.h"
 
 namespace fingergait {
 namespace {
@@ -73,6 +74,6 @@ int orient3d(const Vec3& a, const Vec3& b, const Vec3& c) {
   return orient3d_exact(a, b, c);
 }
 
-std::uint64_t exact_fallback_count() { return t_exact_calls; }
+std::uint64_t test_hooks::exact_fallback_count() { return t_exact_calls; }
 
 }  // namespace fingergait

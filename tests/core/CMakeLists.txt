@@ -1,6 +1,8 @@
 set(core_test_libs fingergait::core fingergait_test_support)
 fingergait_add_test(curve_test.cpp LIBS ${core_test_libs})
 fingergait_add_test(exact_sign_test.cpp LIBS ${core_test_libs})
+# The exact path's counter (core/src/exact_sign_testing.h), a private test hook.
+target_include_directories(core_exact_sign_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 fingergait_add_test(force_closure_test.cpp LIBS ${core_test_libs})
 fingergait_add_test(holding_force_test.cpp LIBS ${core_test_libs})
 fingergait_add_test(lp_agreement_test.cpp LIBS ${core_test_libs})

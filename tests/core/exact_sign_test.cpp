@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "exact_sign_testing.h"  // core/src: the exact path's counter
 #include "support/exact_oracle.h"
 #include "support/random_grasps.h"
 
@@ -79,10 +80,10 @@ TEST(ExactSign, ExtremeMagnitudes) {
 
 TEST(ExactSign, FilterDecidesEasyCases) {
   Rng rng(5);
-  const std::uint64_t before = exact_fallback_count();
+  const std::uint64_t before = test_hooks::exact_fallback_count();
   for (int k = 0; k < 1000; ++k)
     orient3d(random_vec(rng, 1), random_vec(rng, 1), random_vec(rng, 1));
-  EXPECT_LT(exact_fallback_count() - before, 5u);
+  EXPECT_LT(test_hooks::exact_fallback_count() - before, 5u);
 }
 
 TEST(ExactSign, SplitCrossProductMatches) {

@@ -13,8 +13,6 @@
 // No fixed epsilon is involved anywhere. Inputs must be finite.
 #pragma once
 
-#include <cstdint>
-
 #include "fingergait/core/types.h"
 
 namespace fingergait {
@@ -34,8 +32,5 @@ struct CrossWithBound {
 };
 CrossWithBound cross_with_bound(const Vec3& a, const Vec3& b);
 int tsp_sign(const CrossWithBound& ab, const Vec3& a, const Vec3& b, const Vec3& c);
-
-// How many sign decisions went to the exact path in this thread (for tests and benches).
-std::uint64_t exact_fallback_count();
 
 }  // namespace fingergait
