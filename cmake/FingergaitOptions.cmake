@@ -37,6 +37,18 @@ endif()
 
 function(fingergait_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  # GCC 12's -Wrestrict misfires inside libstdc++ on std::string concatenation at -O3
+  # ("const char*" + std::string&&, operator+= after a replace: __builtin_memcpy "accessing
+  # 9223372036854775809 or more bytes ... may overlap"), a known false positive of the
+  # optimiser (GCC bugs 105329 and 105651; GCC 13 has the fix). A Release build (-O3) with
+  # FINGERGAIT_WERROR stopped on them, in sim/src/grasp.cpp first. The code is correct and
+  # the warning points into libstdc++'s inlined string code, so rewriting every
+  # concatenation in every module would only dodge the optimiser's path: the warning is off
+  # for GCC 12 alone, other compilers and GCC versions keep it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(FINGERGAIT_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
