@@ -1,7 +1,8 @@
 """The exceptions of fingergait.
 
 InputError is bad input, with the one-line message the command-line program prints for it;
-RunError is a run that failed (the partial run attached); NoPlan is a task without a plan.
+RunError is a run that failed (the partial run attached); NoPlan is a task without a plan;
+EnvironmentFailure is the machine failing the call (no OpenGL context, a disk that is full).
 """
 
 from __future__ import annotations
@@ -33,6 +34,14 @@ class InputError(ValueError):
     ...     print(e)
     object 'ellipse:4': ellipse needs two numbers A,B
     """
+
+
+class EnvironmentFailure(OSError):
+    """The environment, not the input: no OpenGL context (neither OSMesa nor EGL opens or
+    makes one current), or an output file that the medium cannot take (disk full, a file
+    size limit, an I/O error). The CLI's exit 5; the message is what it prints after
+    "fingergait: environment: ". Named so as not to shadow the builtin EnvironmentError
+    (an alias of OSError, which this subclasses)."""
 
 
 class RunError(RuntimeError):
