@@ -1,5 +1,7 @@
 #include "fingergait/render/renderer.h"
 
+#include "fingergait/core/error.h"
+
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -86,11 +88,11 @@ struct GlFunctions {
 
 GlFunctions load_gl_functions(const GlContext& context) {
   GlFunctions fns;
-#define X(name)                                                                        \
-  fns.name = reinterpret_cast<decltype(&::name)>(context.get_proc_address(#name));     \
-  if (fns.name == nullptr) {                                                           \
-    throw std::runtime_error(std::string("Renderer: no GL function " #name " from ") + \
-                             to_string(context.backend()));                            \
+#define X(name)                                                                      \
+  fns.name = reinterpret_cast<decltype(&::name)>(context.get_proc_address(#name));   \
+  if (fns.name == nullptr) {                                                         \
+    throw EnvironmentError(std::string("Renderer: no GL function " #name " from ") + \
+                           to_string(context.backend()));                            \
   }
   FINGERGAIT_GL_FUNCTIONS(X)
 #undef X
@@ -155,8 +157,8 @@ void check_framebuffer(const char* which) {
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     char code[16];
     std::snprintf(code, sizeof code, "0x%04X", status);
-    throw std::runtime_error(std::string("Renderer: the ") + which +
-                             " framebuffer is incomplete (glCheckFramebufferStatus " + code + ")");
+    throw EnvironmentError(std::string("Renderer: the ") + which +
+                           " framebuffer is incomplete (glCheckFramebufferStatus " + code + ")");
   }
 }
 
@@ -612,7 +614,7 @@ void Renderer::Impl::setup() {
     if (linked != GL_TRUE) {
       char log[1024] = {};
       glGetProgramInfoLog(program, sizeof log, nullptr, log);
-      throw std::runtime_error(std::string("Renderer: glLinkProgram failed: ") + log);
+      throw EnvironmentError(std::string("Renderer: glLinkProgram failed: ") + log);
     }
     glDetachShader(program, vs.id());
     glDetachShader(program, fs.id());

@@ -168,8 +168,10 @@ BodyId body_id(int finger, int body) {
 
 }  // namespace
 
-InterferenceChecker::InterferenceChecker(const Model& model, InterferenceSettings settings)
-    : fingers_(model.fingers), settings_(settings), self_interference_(model.self_interference) {
+InterferenceChecker::InterferenceChecker(const Model& model) : InterferenceChecker(model, true) {}
+
+InterferenceChecker::InterferenceChecker(const Model& model, bool cull)
+    : fingers_(model.fingers), cull_(cull), self_interference_(model.self_interference) {
   if (!model.curve) throw std::invalid_argument("InterferenceChecker: the model has no curve");
   const double tol = model.curve_tolerance;
   if (!(tol > 0.0) || !std::isfinite(tol)) {
@@ -441,7 +443,7 @@ ClearanceReport InterferenceChecker::run(int only, const Pose2& X_WO,
     for (int b = a + 1; b < nb; ++b) report.pairs += body_pair(a, b) ? 1 : 0;
   }
 
-  if (!settings_.cull) {
+  if (!cull_) {
     // Every body–cap and body–body query.
     for (int b = 0; b < nb; ++b) {
       if (!object_pair(b)) continue;

@@ -11,8 +11,9 @@ fingergait_add_test(simulator_slide_test.cpp LIBS fingergait::sim fingergait::re
 fingergait_add_test(example_test.cpp LIBS fingergait::sim fingergait::record)
 fingergait_add_test(gait_path_test.cpp LIBS fingergait::sim)
 fingergait_add_test(event_test.cpp LIBS fingergait::sim)
-# The CVODE wrapper and the gait (gait.h, gait_path.h) are private to sim: their tests see
+# The CVODE wrapper, the gait (gait.h, gait_path.h) and the all-pairs interference checker
+# (interference_testing.h) are private to sim: their tests see
 # sim/src.
-foreach(test sim_sundials_test sim_gait_test sim_gait_path_test)
+foreach(test sim_sundials_test sim_gait_test sim_gait_path_test sim_interference_test)
   target_include_directories(${test} PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 endforeach()

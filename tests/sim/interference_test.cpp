@@ -12,6 +12,7 @@
 #include <random>
 
 #include "fingergait/sim/hand.h"
+#include "interference_testing.h"
 
 namespace fingergait::sim {
 namespace {
@@ -236,7 +237,7 @@ TEST(InterferenceClearance, OverlapsGiveZero) {
                {finger(Pose2{Vec2(0.0, 0.0), 0.0}, {1.0, 1.0, 1.0}, 0.2, 0.3),
                 finger(Pose2{Vec2(1.5, -1.0), kPi / 2}, {0.5, 0.5, 2.0}, 0.2, 0.3)});
   for (const bool cull : {true, false}) {
-    const InterferenceChecker checker(model, InterferenceSettings{cull});
+    const InterferenceChecker checker = InterferenceTesting::make(model, cull);
     const std::vector<std::array<double, 3>> q(2, {0.0, 0.0, 0.0});
     const ClearanceReport rep = checker.check(Pose2{Vec2(0.0, 50.0), 0.0}, q, {false, false});
     EXPECT_EQ(rep.clearance, 0.0);
@@ -247,7 +248,7 @@ TEST(InterferenceClearance, OverlapsGiveZero) {
   const Model crossing = model_of(make_ellipse(4.0, 2.5), 1e-3,
                                   {finger(Pose2{Vec2(0.0, 0.0), 0.0}, {1.0, 1.0, 1.0}, 0.2, 0.3)});
   for (const bool cull : {true, false}) {
-    const InterferenceChecker checker(crossing, InterferenceSettings{cull});
+    const InterferenceChecker checker = InterferenceTesting::make(crossing, cull);
     const std::array<double, 3> q{0.0, 0.0, 0.0};
     const ClearanceReport over =
         checker.check(Pose2{Vec2(0.0, 2.55), 0.0}, std::span(&q, 1), {false});
@@ -259,7 +260,7 @@ TEST(InterferenceClearance, OverlapsGiveZero) {
   const Model inside = model_of(make_ellipse(4.0, 2.5), 1e-3,
                                 {finger(Pose2{Vec2(-1.0, 0.0), 0.0}, {0.5, 0.5, 0.5}, 0.1, 0.1)});
   for (const bool cull : {true, false}) {
-    const InterferenceChecker checker(inside, InterferenceSettings{cull});
+    const InterferenceChecker checker = InterferenceTesting::make(inside, cull);
     const std::array<double, 3> q{0.0, 0.0, 0.0};
     const ClearanceReport rep = checker.check(Pose2{}, std::span(&q, 1), {false});
     EXPECT_EQ(rep.clearance, 0.0);
@@ -345,7 +346,7 @@ Grasp three_finger_grasp(double tol) {
 TEST(InterferenceQueries, CountsAndCullingAgreeWithEveryPair) {
   const Grasp g = three_finger_grasp(1e-3);
   const InterferenceChecker culled(g.model);
-  const InterferenceChecker every(g.model, InterferenceSettings{false});
+  const InterferenceChecker every = InterferenceTesting::make(g.model, false);
   const int caps = every.boundary_piece_count();
   const ClearanceReport grasp = culled.check(Pose2{}, g.q, {true, true, true});
   EXPECT_GT(grasp.clearance, 0.1) << to_string(grasp.closest);
@@ -384,7 +385,7 @@ TEST(InterferenceQueries, CheckFingerInvolvesOnlyThatFinger) {
                                 finger(Pose2{Vec2(7.5, 5.0), kPi / 2}, {1.0, 1.0, 1.0}, 0.2, 0.3)});
   const std::vector<bool> touching{false, false, false};
   for (const bool cull : {true, false}) {
-    const InterferenceChecker checker(model, InterferenceSettings{cull});
+    const InterferenceChecker checker = InterferenceTesting::make(model, cull);
     const ClearanceReport all = checker.check(Pose2{}, kStraight3, touching);
     EXPECT_EQ(all.clearance, 0.0);
     EXPECT_EQ(to_string(all.closest).find("finger 1"), std::string::npos);
@@ -438,7 +439,7 @@ TEST(InterferenceSelf, TipCrossingItsOwnLinkTwo) {
   ASSERT_GT(k.tip_centre().y() - 0.1 - 0.3, 0.5);
   for (const bool cull : {true, false}) {
     SCOPED_TRACE(cull ? "culled" : "every pair");
-    const InterferenceChecker on(self_model(true, {f}), InterferenceSettings{cull});
+    const InterferenceChecker on = InterferenceTesting::make(self_model(true, {f}), cull);
     const ClearanceReport rep = on.check(kFarObject, std::span(&q, 1), {false});
     EXPECT_EQ(rep.clearance, 0.0);
     EXPECT_EQ(to_string(rep.closest), "finger 1 tip / finger 1 link 2");
@@ -447,7 +448,7 @@ TEST(InterferenceSelf, TipCrossingItsOwnLinkTwo) {
     EXPECT_EQ(one.clearance, 0.0);
     EXPECT_EQ(to_string(one.closest), "finger 1 tip / finger 1 link 2");
     // Off: only the object, 100 away, is checked.
-    const InterferenceChecker off(self_model(false, {f}), InterferenceSettings{cull});
+    const InterferenceChecker off = InterferenceTesting::make(self_model(false, {f}), cull);
     const ClearanceReport free = off.check(kFarObject, std::span(&q, 1), {false});
     EXPECT_GT(free.clearance, 90.0);
     EXPECT_EQ(to_string(free.closest).find("/ finger 1"), std::string::npos)
@@ -465,7 +466,7 @@ TEST(InterferenceSelf, LinkThreeCrossingLinkOne) {
   ASSERT_GT(k.tip_centre().x(), 1.0);
   ASSERT_LT(k.tip_centre().x(), 2.0);
   for (const bool cull : {true, false}) {
-    const InterferenceChecker on(self_model(true, {f}), InterferenceSettings{cull});
+    const InterferenceChecker on = InterferenceTesting::make(self_model(true, {f}), cull);
     const ClearanceReport rep = on.check(kFarObject, std::span(&q, 1), {false});
     EXPECT_EQ(rep.clearance, 0.0);
     EXPECT_EQ(to_string(rep.closest), "finger 1 link 1 / finger 1 link 3");
@@ -485,7 +486,7 @@ TEST(InterferenceSelf, CullingAgreesWithEveryPairOnRandomPostures) {
   Grasp g = three_finger_grasp(1e-3);
   g.model.self_interference = true;
   const InterferenceChecker culled(g.model);
-  const InterferenceChecker every(g.model, InterferenceSettings{false});
+  const InterferenceChecker every = InterferenceTesting::make(g.model, false);
   const int caps = every.boundary_piece_count();
   std::mt19937_64 rng(20240611);
   int self_closest = 0;
@@ -540,7 +541,7 @@ TEST(InterferenceSelf, CullingAgreesWithEveryPairOnRandomPostures) {
 TEST(InterferenceSelf, OffChangesNothing) {
   const Grasp g = three_finger_grasp(1e-3);
   ASSERT_FALSE(g.model.self_interference);
-  const InterferenceChecker every(g.model, InterferenceSettings{false});
+  const InterferenceChecker every = InterferenceTesting::make(g.model, false);
   const ClearanceReport b = every.check(Pose2{}, g.q, {true, true, true});
   EXPECT_EQ(b.pairs, 9 + 3 * 16);
   EXPECT_EQ(b.queries, 9 * every.boundary_piece_count() + 3 * 16);
@@ -558,7 +559,7 @@ TEST(InterferenceSelf, CheckFingerCoversOnlyItsOwnSelfPairs) {
       {0.0, kPi / 2, 0.9 * kPi}, {0.0, 0.0, 0.0}, {0.0, 0.9 * kPi, 0.9 * kPi}};
   const std::vector<bool> touching{false, false, false};
   for (const bool cull : {true, false}) {
-    const InterferenceChecker checker(model, InterferenceSettings{cull});
+    const InterferenceChecker checker = InterferenceTesting::make(model, cull);
     const ClearanceReport all = checker.check(kFarObject, q, touching);
     EXPECT_EQ(all.clearance, 0.0);
     EXPECT_EQ(all.pairs, 12 + 3 * 16 + 9);
@@ -584,7 +585,7 @@ TEST(InterferenceSelf, CheckFingerCoversOnlyItsOwnSelfPairs) {
 TEST(InterferenceTiming, TimePerCheck) {
   const Grasp g = three_finger_grasp(1e-3);
   for (const bool cull : {true, false}) {
-    const InterferenceChecker checker(g.model, InterferenceSettings{cull});
+    const InterferenceChecker checker = InterferenceTesting::make(g.model, cull);
     const std::vector<bool> touching{true, true, true};
     const int n = cull ? 5000 : 500;
     double sum = 0.0;

@@ -62,8 +62,9 @@
 // radius, cap vertex centroid) an upper bound. Pairs whose lower bound exceeds the smallest
 // upper bound are dropped, the rest are sorted by lower bound and queried in that order
 // until the lower bound reaches the smallest distance found (or it is 0). The result is
-// the same minimum as querying every pair (settings.cull = false, for tests), up to
-// Box2D's float roundoff, since only pairs that cannot be closer are skipped.
+// the same minimum as querying every pair (the tests compare with a checker that queries every
+// pair: sim/src/interference_testing.h), up to Box2D's float roundoff, since only pairs that cannot
+// be closer are skipped.
 //
 // Accuracy: Box2D computes in float about the first shape's origin (clearance.h): each
 // distance carries an error of about 1e-6 relative to the size of the configuration. The
@@ -98,19 +99,13 @@ struct ClearanceReport {
   int pairs = 0;    // body–object plus body–body pairs checked, before culling
 };
 
-struct InterferenceSettings {
-  // Skip the pairs that bounding circles prove cannot be the closest. Off queries every
-  // body–cap and body–body pair (a reference for tests).
-  bool cull = true;
-};
-
 class InterferenceChecker {
  public:
   // Copies the hand geometry and builds the object's pieces once, in O. Throws
   // std::invalid_argument for a missing curve, a tolerance that is not positive and
   // finite, non-positive finger dimensions, or a tolerance that needs more than 4096
   // pieces.
-  explicit InterferenceChecker(const Model& model, InterferenceSettings settings = {});
+  explicit InterferenceChecker(const Model& model);
 
   // Every pair listed at the top of this header. q holds one joint triple per finger and
   // touching one flag per finger (a touching finger's tip is not checked against the
@@ -146,7 +141,11 @@ class InterferenceChecker {
   bool inside_outline(const Vec2& p_O) const;
 
   std::vector<FingerModel> fingers_;
-  InterferenceSettings settings_;
+  // The reference that queries every body–cap and body–body pair, for tests.
+  friend struct InterferenceTesting;
+  InterferenceChecker(const Model& model, bool cull);
+
+  bool cull_ = true;  // skip the pairs that bounding circles prove cannot be the closest
   bool self_interference_ = false;  // Model::self_interference: also the 3 self pairs per finger
   double curve_deviation_ = 0.0;
   std::vector<Vec2> outline_;
