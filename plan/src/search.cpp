@@ -79,10 +79,9 @@ PlanResult Search::run() {
     if (t <= kStartFraction * root_eps && t > floor) targets.push_back(t);
   targets.push_back(floor);
   for (std::size_t k = 0; k < targets.size() && !best_plan && !out_of_budget() && !stopped_; ++k) {
-    target_ = targets[k];
     const long left = task_.planner.budget - rows_;
     const long limit = rows_ + (k + 1 == targets.size() ? left : std::max(1L, left / 2));
-    limit_ = limit;
+    aim(targets[k], limit);
     best_plan = search(limit, furthest, blocked);
   }
 
@@ -114,7 +113,7 @@ std::optional<Node> Search::search(long limit, Node& furthest, std::string& bloc
   // roll, the fingers cramped) does not hold the search.
   std::map<long, int> crowd;
   const auto bin_of = [](const Entry& e) {
-    return static_cast<long>(std::floor(std::abs(e.node->rotation) / kCrowdBin));
+    return static_cast<long>(std::floor(std::abs(e.from->rotation) / kCrowdBin));
   };
   const auto push = [&](Entry e) {
     e.order = order++;
@@ -131,11 +130,9 @@ std::optional<Node> Search::search(long limit, Node& furthest, std::string& bloc
     if (static_cast<int>(c.stages.size()) + 2 > task_.planner.max_stages ||
         !seen.insert(key_of(c)).second)
       return;
-    Entry e;
-    e.f = expected_stages(c, 0.0);
-    e.margin = c.min_epsilon;
-    e.node = std::make_shared<const Node>(std::move(c));
-    push(std::move(e));
+    const double f = expected_stages(c, 0.0);
+    const double margin = c.min_epsilon;
+    push(Entry{f, margin, 0, 0, std::make_shared<const Node>(std::move(c)), Expand{}});
   };
   // The roots: the initial grasp, or those chosen for a task without one.
   for (std::size_t k = 0; k < roots_.size(); ++k) {
@@ -145,11 +142,7 @@ std::optional<Node> Search::search(long limit, Node& furthest, std::string& bloc
     root->min_epsilon = sim::grasp_report(model_, root->state).epsilon;
     mark(*root);
     if (root->min_epsilon < target_ || !seen.insert(key_of(*root)).second) continue;
-    Entry e;
-    e.f = expected_stages(*root, 0.0);
-    e.margin = root->min_epsilon;
-    e.node = root;
-    push(std::move(e));
+    push(Entry{expected_stages(*root, 0.0), root->min_epsilon, 0, 0, root, Expand{}});
   }
   // A plan that closes a period is found early (its estimate is the whole plan's stages,
   // while the search's estimate of the stages left is greedy): the search goes on for as
@@ -168,69 +161,69 @@ std::optional<Node> Search::search(long limit, Node& furthest, std::string& bloc
       push(std::move(e));
       continue;
     }
-    if (e.kind == Entry::Kind::expand) ++crowd[bin_of(e)];
-    switch (e.kind) {
-      case Entry::Kind::expand:
-        expand(e.node, blocked, [&](Entry x) { push(std::move(x)); });
-        break;
-      case Entry::Kind::regrasp: {
-        std::optional<Node> after = regrasp(*e.node, e.regrasp, blocked);
-        if (!after) break;
-        auto shared = std::make_shared<const Node>(std::move(*after));
-        roll_after(shared, 0.0, arrive, push);
-        // The roll again with each other redundancy resolution, for later, estimated
-        // from its look-ahead.
-        // The look-ahead's memo is the expanded node's: cleared for this one.
-        const double remaining = task_.goal.rotation - shared->rotation;
-        in_place_.clear();
-        for (const double weight : kRollingWeights) {
-          if (weight == 0.0) continue;
-          Regrasp none;
-          none.weight = weight;
-          const double reach = look_ahead(shared->state, none, remaining);
-          if (reach <= 0.0) continue;
-          Entry again;
-          again.kind = Entry::Kind::reweight;
-          again.weight = weight;
-          again.f = expected_stages(*shared, reach) + 1.0 + kReweightCost;
-          again.margin = shared->min_epsilon;
-          again.node = shared;
-          push(std::move(again));
-        }
-        break;
-      }
-      case Entry::Kind::reweight:
-        roll_after(e.node, e.weight, arrive, push);
-        break;
-      case Entry::Kind::cut: {
-        const int index = static_cast<int>(e.node->phases.size());
-        if (std::optional<RollOutcome> roll =
-                cut_roll(e.node->state, e.rotation, index, e.weight)) {
-          Node c = *e.node;
-          add_roll(c, *roll, index);
-          arrive(std::move(c));
-        }
-        break;
-      }
-      case Entry::Kind::close: {
-        const int index = static_cast<int>(e.node->phases.size());
-        if (std::optional<RollOutcome> roll =
-                cut_roll(e.node->state, e.rotation, index, e.weight)) {
-          Node c = *e.node;
-          add_roll(c, *roll, index);
-          if (std::optional<Node> closed = close_to(c, *e.back, blocked)) {
-            Node whole = repeat(*closed, *e.back);
-            if (std::abs(whole.rotation) > std::abs(furthest.rotation)) furthest = whole;
-            if (!plan || better(whole, *plan)) plan = std::move(whole);
-            if (closed_by < 0) closed_by = rows_;
-          }
-        }
-        break;
-      }
-    }
+    // The move taken: the one dispatch on the open list's moves.
+    std::visit(
+        Overloaded{
+            [&](const Expand&) {
+              ++crowd[bin_of(e)];
+              expand(e.from, blocked, push);
+            },
+            [&](const RegraspThenRoll& m) { regrasp_and_roll(e.from, m, blocked, arrive, push); },
+            [&](const Reweight& m) { roll_after(e.from, m.weight, arrive, push); },
+            [&](const CutRoll& m) { cut(*e.from, m, arrive); },
+            [&](const ClosePeriod& m) {
+              std::optional<Node> whole = close(*e.from, m, blocked);
+              if (!whole) return;
+              if (std::abs(whole->rotation) > std::abs(furthest.rotation)) furthest = *whole;
+              if (!plan || better(*whole, *plan)) plan = std::move(*whole);
+              if (closed_by < 0) closed_by = rows_;
+            },
+        },
+        e.move);
     report();
   }
   return plan;
+}
+
+void Search::regrasp_and_roll(const std::shared_ptr<const Node>& from, const RegraspThenRoll& move,
+                              std::string& blocked, const Arrive& arrive, const Push& push) {
+  std::optional<Node> after = regrasp(*from, move.regrasp, blocked);
+  if (!after) return;
+  auto shared = std::make_shared<const Node>(std::move(*after));
+  roll_after(shared, 0.0, arrive, push);
+  // The roll again with each other redundancy resolution, for later, estimated from its
+  // look-ahead. The look-ahead's memo is the expanded node's: cleared for this one.
+  const double remaining = task_.goal.rotation - shared->rotation;
+  in_place_.clear();
+  for (const double weight : kRollingWeights) {
+    if (weight == 0.0) continue;
+    Regrasp none;
+    none.weight = weight;
+    const double reach = look_ahead(shared->state, none, remaining);
+    if (reach <= 0.0) continue;
+    push(Entry{expected_stages(*shared, reach) + 1.0 + kReweightCost, shared->min_epsilon, 0, 0,
+               shared, Reweight{weight}});
+  }
+}
+
+void Search::cut(const Node& from, const CutRoll& move, const Arrive& arrive) {
+  const int index = static_cast<int>(from.phases.size());
+  if (std::optional<RollOutcome> roll = cut_roll(from.state, move.rotation, index, move.weight)) {
+    Node c = from;
+    add_roll(c, *roll, index);
+    arrive(std::move(c));
+  }
+}
+
+std::optional<Node> Search::close(const Node& from, const ClosePeriod& move, std::string& blocked) {
+  const int index = static_cast<int>(from.phases.size());
+  std::optional<RollOutcome> roll = cut_roll(from.state, move.rotation, index, move.weight);
+  if (!roll) return std::nullopt;
+  Node c = from;
+  add_roll(c, *roll, index);
+  std::optional<Node> closed = close_to(c, *move.back, blocked);
+  if (!closed) return std::nullopt;
+  return repeat(*closed, *move.back);
 }
 
 void Search::roll_after(const std::shared_ptr<const Node>& after, double weight,
@@ -250,30 +243,18 @@ void Search::roll_after(const std::shared_ptr<const Node>& after, double weight,
         std::abs(rel) > std::abs(reached) + task_.goal.tolerance ||
         std::abs(task_.goal.rotation - back->rotation) < std::abs(period_))
       continue;
-    Entry close;
-    close.kind = Entry::Kind::close;
-    close.rotation = rel;
-    close.weight = weight;
-    close.back = back;
     // The stages of the whole plan: those up to the waypoint, then the period's (with the
     // roll and the closing re-grasp) as often as the goal takes it, a part of it last.
     const double cycle = static_cast<double>(after->stages.size() - back->stages) + 2.0;
-    close.f = static_cast<double>(back->stages) +
-              cycle * (task_.goal.rotation - back->rotation) / period_;
-    close.margin = after->min_epsilon;
-    close.node = after;
-    push(std::move(close));
+    const double f = static_cast<double>(back->stages) +
+                     cycle * (task_.goal.rotation - back->rotation) / period_;
+    push(Entry{f, after->min_epsilon, 0, 0, after, ClosePeriod{rel, weight, back}});
   }
   for (const double fraction : kRollCuts) {
     if (fraction == 1.0 || std::abs(reached * fraction) < 3.0 * kDeg) continue;
-    Entry cut;
-    cut.kind = Entry::Kind::cut;
-    cut.rotation = reached * fraction;
-    cut.weight = weight;
-    cut.f = expected_stages(*after, cut.rotation) + 1.0;
-    cut.margin = after->min_epsilon;
-    cut.node = after;
-    push(std::move(cut));
+    const double rotation = reached * fraction;
+    push(Entry{expected_stages(*after, rotation) + 1.0, after->min_epsilon, 0, 0, after,
+               CutRoll{rotation, weight}});
   }
 }
 

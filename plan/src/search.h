@@ -21,6 +21,8 @@
 
 #include "fingergait/plan/planner.h"
 #include "fingergait/sim/simulator.h"
+#include "moves.h"
+#include "node.h"
 
 namespace fingergait::plan::internal {
 
@@ -30,9 +32,6 @@ using sim::Phase;
 using sim::RollPhase;
 using sim::SlidePhase;
 using sim::State;
-using Joints = std::array<double, 3>;
-
-inline constexpr double kInf = std::numeric_limits<double>::infinity();
 // The contact grid and the re-grasps simulated per node.
 inline constexpr int kContactGrid = 48;
 inline constexpr int kCandidates = 8;
@@ -100,50 +99,6 @@ double symmetry_period(const Curve& curve);
 // object where it was).
 bool periodic_task(const sim::Task& task);
 
-// A state a plan passed through after one of its stages (or at its start), which a later
-// state turned by the period may return to (close_to).
-struct Waypoint {
-  State state;
-  double rotation = 0.0;
-  std::size_t phases = 0;  // the plan's phases and stages up to it
-  std::size_t stages = 0;
-};
-
-// A node of the search: the state after a stage and the plan that led there.
-struct Node {
-  State state;
-  std::vector<Phase> phases;
-  std::vector<StageRecord> stages;
-  double min_epsilon = kInf;
-  double min_clearance = kInf;
-  double rotation = 0.0;  // achieved so far (rad, signed)
-  int gaits = 0;
-  int slides = 0;
-  int rolls = 0;
-  int root = 0;  // the initial grasp it starts from (Search::roots_)
-  std::vector<std::shared_ptr<const Waypoint>> path;  // after each stage, and the start
-};
-
-// Records where n stands as a waypoint of its path.
-void mark(Node& n);
-
-// What simulating phases from a node gave.
-struct Simulated {
-  State state;
-  sim::Trajectory trajectory;
-  std::optional<sim::RunError> failure;
-};
-
-// One candidate re-grasp: its phases in order, single-finger gaits and (with
-// planner.allow_slide) slides, and the grasp they are predicted to leave.
-struct Regrasp {
-  std::vector<Phase> moves;
-  std::string words;    // "place 3, move 1, park 3", "place 3, slide 1, park 3"
-  double margin = 0.0;  // the least ε of the grasps that hold alone while a finger moves
-  double score = 0.0;   // the look-ahead's reach (rad)
-  double weight = 0.0;  // the rolling_weight of the roll after it
-};
-
 // An angle the scenario file writes exactly: d · (π/180) for a double d, as the loader
 // reads `_deg` keys (record/scenario_yaml.h: scenario_to_yaml writes d back). A plan's angles are
 // taken through it, so that plan.yaml replays the very motion that was simulated.
@@ -176,35 +131,28 @@ class Search {
 
   PlanResult run();
 
- private:
-  // An entry of the open list, simulated only when it is taken (lazy): a node to expand, a
-  // re-grasp from a node with the roll after it, the roll after a re-grasp again with
-  // another rolling_weight, or a roll cut short after a re-grasp.
-  struct Entry {
-    enum class Kind { expand, regrasp, reweight, cut, close };
-    Kind kind = Kind::expand;
-    double f = 0.0;                        // the stages expected in all
-    double margin = 0.0;                   // ties: the larger first
-    long order = 0;                        // then the earlier
-    std::shared_ptr<const Node> node;      // expand: the node; regrasp: the parent; cut: the node
-                                           // after the re-grasp
-    Regrasp regrasp;                       // regrasp
-    double rotation = 0.0;                 // cut: the roll's rotation
-    double weight = 0.0;                   // reweight, cut, close: the roll's rolling_weight
-    int crowd = 0;                         // the crowding of its bin when pushed
-    std::shared_ptr<const Waypoint> back;  // close: the waypoint the period returns to
-  };
-  struct Later {
-    bool operator()(const Entry& a, const Entry& b) const {
-      if (a.f != b.f) return a.f > b.f;
-      if (a.margin != b.margin) return a.margin < b.margin;
-      return a.order > b.order;
-    }
-  };
-  using Open = std::priority_queue<Entry, std::vector<Entry>, Later>;
-  // Where search() sends a node after a roll, and an entry for the open list.
+  // Where a move sends a node after a roll, and an entry for the open list.
   using Arrive = std::function<void(Node)>;
   using Push = std::function<void(Entry)>;
+
+  // --- The moves, each taken alone (search.cpp; moves.h); search() takes them in turn ---
+
+  // Sets the margin target of the search and the simulated rows it may reach.
+  void aim(double target, long limit) {
+    target_ = target;
+    limit_ = limit;
+  }
+  // The re-grasp from `from`, then roll_after with rolling_weight 0; the roll with each other
+  // rolling weight goes to the open list as a Reweight, estimated from its look-ahead.
+  void regrasp_and_roll(const std::shared_ptr<const Node>& from, const RegraspThenRoll& move,
+                        std::string& blocked, const Arrive& arrive, const Push& push);
+  // The roll from `from` cut by move.rotation (cut_roll): the node it leads to arrives.
+  void cut(const Node& from, const CutRoll& move, const Arrive& arrive);
+  // The roll from `from` to the waypoint turned by the period, the gaits back to its grasp
+  // (close_to) and the period repeated (repeat): the whole plan, or nullopt.
+  std::optional<Node> close(const Node& from, const ClosePeriod& move, std::string& blocked);
+
+ private:
   // A roll and its simulation (roll_from, cut_roll).
   struct RollOutcome {
     RollPhase roll;

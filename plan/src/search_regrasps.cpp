@@ -240,14 +240,10 @@ void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, 
   for (Regrasp& r : scored) {
     if (kept >= kCandidates) break;
     if (++per_kind[r.words] > 2) continue;
-    Entry e;
-    e.kind = Entry::Kind::regrasp;
-    e.f = static_cast<double>(n->stages.size()) + (r.moves.empty() ? 1.0 : 2.0) +
-          stages_left(std::abs(remaining) - r.score);
-    e.margin = r.moves.empty() ? n->min_epsilon : std::min(n->min_epsilon, r.margin);
-    e.node = n;
-    e.regrasp = std::move(r);
-    push(std::move(e));
+    const double f = static_cast<double>(n->stages.size()) + (r.moves.empty() ? 1.0 : 2.0) +
+                     stages_left(std::abs(remaining) - r.score);
+    const double margin = r.moves.empty() ? n->min_epsilon : std::min(n->min_epsilon, r.margin);
+    push(Entry{f, margin, 0, 0, n, RegraspThenRoll{std::move(r)}});
     ++kept;
   }
 }

@@ -21,3 +21,6 @@ target_include_directories(plan_finger_roll_test PRIVATE ${PROJECT_SOURCE_DIR}/p
 # regrasp_path.h is private to plan too.
 fingergait_add_test(regrasp_path_test.cpp LIBS fingergait::plan)
 target_include_directories(plan_regrasp_path_test PRIVATE ${PROJECT_SOURCE_DIR}/plan/src)
+# The search's moves (moves.h, search.h) are private to plan as well.
+fingergait_add_test(moves_test.cpp LIBS fingergait::plan fingergait_test_support)
+target_include_directories(plan_moves_test PRIVATE ${PROJECT_SOURCE_DIR}/plan/src)

@@ -1,0 +1,66 @@
+// Private to plan. What the search (search.h) builds: the nodes of its tree, the waypoints of
+// their paths, and the candidate re-grasps it tries from a node.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fingergait/plan/planner.h"
+#include "fingergait/sim/simulator.h"
+
+namespace fingergait::plan::internal {
+
+using Joints = std::array<double, 3>;
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A state a plan passed through after one of its stages (or at its start), which a later
+// state turned by the period may return to (close_to).
+struct Waypoint {
+  sim::State state;
+  double rotation = 0.0;
+  std::size_t phases = 0;  // the plan's phases and stages up to it
+  std::size_t stages = 0;
+};
+
+// A node of the search: the state after a stage and the plan that led there.
+struct Node {
+  sim::State state;
+  std::vector<sim::Phase> phases;
+  std::vector<StageRecord> stages;
+  double min_epsilon = kInf;
+  double min_clearance = kInf;
+  double rotation = 0.0;  // achieved so far (rad, signed)
+  int gaits = 0;
+  int slides = 0;
+  int rolls = 0;
+  int root = 0;  // the initial grasp it starts from (Search::roots_)
+  std::vector<std::shared_ptr<const Waypoint>> path;  // after each stage, and the start
+};
+
+// Records where n stands as a waypoint of its path.
+void mark(Node& n);
+
+// What simulating phases from a node gave.
+struct Simulated {
+  sim::State state;
+  sim::Trajectory trajectory;
+  std::optional<sim::RunError> failure;
+};
+
+// One candidate re-grasp: its phases in order, single-finger gaits and (with
+// planner.allow_slide) slides, and the grasp they are predicted to leave.
+struct Regrasp {
+  std::vector<sim::Phase> moves;
+  std::string words;    // "place 3, move 1, park 3", "place 3, slide 1, park 3"
+  double margin = 0.0;  // the least ε of the grasps that hold alone while a finger moves
+  double score = 0.0;   // the look-ahead's reach (rad)
+  double weight = 0.0;  // the rolling_weight of the roll after it
+};
+
+}  // namespace fingergait::plan::internal

@@ -1,0 +1,100 @@
+// Tests plan/src/moves.h: the open list's order (Later), and a move taken alone from a known
+// node (a CutRoll from the paper's initial grasp).
+#include "moves.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "fingergait/core/types.h"
+#include "fingergait/record/scenario_yaml.h"
+#include "fingergait/sim/grasp.h"
+#include "fingergait/sim/simulator.h"
+#include "search.h"
+#include "support/test_paths.h"
+
+namespace fingergait::plan::internal {
+namespace {
+
+Entry entry(double f, double margin, long order) {
+  return Entry{f, margin, order, 0, nullptr, Expand{}};
+}
+
+TEST(Later, TakesTheFewestStagesThenTheLargerMarginThenTheEarlier) {
+  Open open;
+  open.push(entry(3.0, 0.1, 0));
+  open.push(entry(2.0, 0.05, 1));
+  open.push(entry(2.0, 0.1, 2));
+  open.push(entry(2.0, 0.1, 3));
+  open.push(entry(1.5, 0.0, 4));
+  std::vector<long> taken;
+  for (; !open.empty(); open.pop()) taken.push_back(open.top().order);
+  EXPECT_EQ(taken, (std::vector<long>{4, 2, 3, 1, 0}));
+}
+
+TEST(Later, IsAStrictOrder) {
+  const Later later;
+  const Entry a = entry(2.0, 0.1, 7);
+  EXPECT_FALSE(later(a, a));
+  EXPECT_TRUE(later(entry(2.0, 0.1, 8), a));
+  EXPECT_FALSE(later(a, entry(2.0, 0.1, 8)));
+}
+
+sim::Task paper_task() {
+  return record::load_task(
+      (std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/tasks/ellipse_rotate_120.yaml")
+          .lexically_normal()
+          .string());
+}
+
+// The node at the task's initial grasp, as the search starts from it.
+std::shared_ptr<Node> start_node(const sim::Task& task) {
+  auto n = std::make_shared<Node>();
+  n->state = sim::initial_state(task.scenario);
+  n->min_epsilon = sim::grasp_report(task.scenario.model, n->state).epsilon;
+  mark(*n);
+  return n;
+}
+
+TEST(CutRoll, RollsTheNodeByExactlyItsRotation) {
+  const sim::Task task = paper_task();
+  Search search(task, PlanControl{});
+  search.aim(0.0, 1000000);
+  const std::shared_ptr<Node> from = start_node(task);
+  std::vector<Node> arrived;
+  search.cut(*from, CutRoll{10.0 * kDeg, 0.0}, [&](Node n) { arrived.push_back(std::move(n)); });
+  ASSERT_EQ(arrived.size(), 1u);
+  const Node& c = arrived[0];
+  // One roll to its end, recorded as one stage, the object turned by the cut's rotation.
+  ASSERT_EQ(c.phases.size(), 1u);
+  const auto* roll = std::get_if<sim::RollPhase>(&c.phases[0]);
+  ASSERT_NE(roll, nullptr);
+  EXPECT_EQ(roll->until, sim::RollPhase::Until::end);
+  EXPECT_NEAR(roll->rotation, 10.0 * kDeg, 1e-15);
+  ASSERT_EQ(c.stages.size(), 1u);
+  EXPECT_EQ(c.stages[0].kind, "roll");
+  EXPECT_EQ(c.stages[0].ended_by, "end");
+  EXPECT_EQ(c.rolls, 1);
+  EXPECT_NEAR(c.rotation, 10.0 * kDeg, 1e-6);
+  EXPECT_NEAR(c.state.X_WO.theta - from->state.X_WO.theta, 10.0 * kDeg, 1e-6);
+  EXPECT_LE(c.min_epsilon, from->min_epsilon);
+  EXPECT_EQ(c.path.size(), 2u);  // the start and the node after the roll
+}
+
+TEST(CutRoll, ShorterThanHalfADegreeLeadsNowhere) {
+  const sim::Task task = paper_task();
+  Search search(task, PlanControl{});
+  search.aim(0.0, 1000000);
+  const std::shared_ptr<Node> from = start_node(task);
+  int arrived = 0;
+  search.cut(*from, CutRoll{0.4 * kDeg, 0.0}, [&](const Node&) { ++arrived; });
+  EXPECT_EQ(arrived, 0);
+}
+
+}  // namespace
+}  // namespace fingergait::plan::internal
