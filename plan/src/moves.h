@@ -67,10 +67,4 @@ struct Later {
 };
 using Open = std::priority_queue<Entry, std::vector<Entry>, Later>;
 
-// The visitor of a variant made of one lambda per alternative.
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-
 }  // namespace fingergait::plan::internal

@@ -26,7 +26,8 @@ double rotation_left(const sim::Task& task, const sim::RunResult& replay) {
 }  // namespace
 
 PlanResult plan(const sim::Task& task, const PlanControl& control) {
-  PlanResult result = internal::Search(task, control).run();
+  internal::Search search(task, control);
+  PlanResult result = search.run();
   if (!result.found) return result;
   sim::RunResult replay = replay_of(result.scenario);
   // A repeated period replays a rounding error away from the period simulated in the search:
@@ -34,12 +35,15 @@ PlanResult plan(const sim::Task& task, const PlanControl& control) {
   // that ends at an event in a copy can end a hair's breadth from where it ended in the
   // period. The last roll (until: end, its rotation the rest of the goal) then takes up what
   // the copies' rolls turned more or less, and the plan is replayed again.
-  auto* last = result.scenario.phases.empty()
-                   ? nullptr
-                   : std::get_if<sim::RollPhase>(&result.scenario.phases.back());
+  sim::RollPhase* last =
+      result.scenario.phases.empty()
+          ? nullptr
+          : internal::on_phase(
+                result.scenario.phases.back(), [](sim::RollPhase& r) { return &r; },
+                [](const auto&) -> sim::RollPhase* { return nullptr; });
   const double left = rotation_left(task, replay);
   if (!replay.failure && last != nullptr && last->until == sim::RollPhase::Until::end &&
-      std::abs(left) > task.goal.tolerance && std::abs(left) <= internal::kTrimmable) {
+      std::abs(left) > task.goal.tolerance && std::abs(left) <= search.tuning().trimmable) {
     last->rotation = internal::file_angle(last->rotation + left);
     if (!result.stats.stage_records.empty() && result.stats.stage_records.back().kind == "roll")
       result.stats.stage_records.back().rotation = last->rotation;

@@ -66,7 +66,7 @@ PlanResult Search::run() {
   Node furthest;
   furthest.state = roots_[0].state;
   std::string blocked = "no stage could be simulated";
-  // The margin targets, best first (planner.h): the ladder's values up to kStartFraction of
+  // The margin targets, best first (planner.h): the ladder's values up to tuning_.start_fraction of
   // the initial grasp's ε and down to planner.min_epsilon, which is the last target. The
   // first target that gives a plan ends the search; each search gets at most half of the
   // budget left (all of it for the last), so that a failing one cannot starve the next.
@@ -75,8 +75,8 @@ PlanResult Search::run() {
     root_eps = std::max(root_eps, sim::grasp_report(model_, r.state).epsilon);
   const double floor = task_.planner.min_epsilon;
   std::vector<double> targets;
-  for (const double t : kMarginTargets)
-    if (t <= kStartFraction * root_eps && t > floor) targets.push_back(t);
+  for (const double t : tuning_.margin_targets)
+    if (t <= tuning_.start_fraction * root_eps && t > floor) targets.push_back(t);
   targets.push_back(floor);
   for (std::size_t k = 0; k < targets.size() && !best_plan && !out_of_budget() && !stopped_; ++k) {
     const long left = task_.planner.budget - rows_;
@@ -107,13 +107,13 @@ std::optional<Node> Search::search(long limit, Node& furthest, std::string& bloc
   // 0.25°), the touching fingers and their contacts (to 1°).
   std::set<std::string> seen;
   std::optional<Node> plan;
-  // Crowding: the nodes expanded so far per kCrowdBin of rotation reached. An entry from
+  // Crowding: the nodes expanded so far per tuning_.crowd_bin of rotation reached. An entry from
   // a bin expanded again since it was pushed is put back with its estimate raised by
-  // kCrowding a node, so that a rotation where every re-grasp fails (the end of a long
+  // tuning_.crowding a node, so that a rotation where every re-grasp fails (the end of a long
   // roll, the fingers cramped) does not hold the search.
   std::map<long, int> crowd;
-  const auto bin_of = [](const Entry& e) {
-    return static_cast<long>(std::floor(std::abs(e.from->rotation) / kCrowdBin));
+  const auto bin_of = [this](const Entry& e) {
+    return static_cast<long>(std::floor(std::abs(e.from->rotation) / tuning_.crowd_bin));
   };
   const auto push = [&](Entry e) {
     e.order = order++;
@@ -157,7 +157,7 @@ std::optional<Node> Search::search(long limit, Node& furthest, std::string& bloc
     Entry e = open.top();
     open.pop();
     if (const int now = crowd[bin_of(e)]; now > e.crowd) {
-      e.f += kCrowding * (now - e.crowd);
+      e.f += tuning_.crowding * (now - e.crowd);
       push(std::move(e));
       continue;
     }
@@ -195,14 +195,14 @@ void Search::regrasp_and_roll(const std::shared_ptr<const Node>& from, const Reg
   // look-ahead. The look-ahead's memo is the expanded node's: cleared for this one.
   const double remaining = task_.goal.rotation - shared->rotation;
   in_place_.clear();
-  for (const double weight : kRollingWeights) {
+  for (const double weight : tuning_.rolling_weights) {
     if (weight == 0.0) continue;
     Regrasp none;
     none.weight = weight;
     const double reach = look_ahead(shared->state, none, remaining);
     if (reach <= 0.0) continue;
-    push(Entry{expected_stages(*shared, reach) + 1.0 + kReweightCost, shared->min_epsilon, 0, 0,
-               shared, Reweight{weight}});
+    push(Entry{expected_stages(*shared, reach) + 1.0 + tuning_.reweight_cost, shared->min_epsilon,
+               0, 0, shared, Reweight{weight}});
   }
 }
 
@@ -250,7 +250,7 @@ void Search::roll_after(const std::shared_ptr<const Node>& after, double weight,
                      cycle * (task_.goal.rotation - back->rotation) / period_;
     push(Entry{f, after->min_epsilon, 0, 0, after, ClosePeriod{rel, weight, back}});
   }
-  for (const double fraction : kRollCuts) {
+  for (const double fraction : tuning_.roll_cuts) {
     if (fraction == 1.0 || std::abs(reached * fraction) < 3.0 * kDeg) continue;
     const double rotation = reached * fraction;
     push(Entry{expected_stages(*after, rotation) + 1.0, after->min_epsilon, 0, 0, after,
@@ -282,8 +282,8 @@ bool Search::better(const Node& a, const Node& b) const {
   return a.stages.size() < b.stages.size();
 }
 
-double Search::stages_left(double rotation) {
-  return kGreed * 2.0 * std::max(0.0, rotation) / kExpectedRoll;
+double Search::stages_left(double rotation) const {
+  return tuning_.greed * 2.0 * std::max(0.0, rotation) / tuning_.expected_roll;
 }
 
 double Search::expected_stages(const Node& n, double rolled) const {

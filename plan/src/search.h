@@ -19,10 +19,12 @@
 #include <utility>
 #include <vector>
 
+#include "dispatch.h"
 #include "fingergait/plan/planner.h"
 #include "fingergait/sim/simulator.h"
 #include "moves.h"
 #include "node.h"
+#include "tuning.h"
 
 namespace fingergait::plan::internal {
 
@@ -32,62 +34,6 @@ using sim::Phase;
 using sim::RollPhase;
 using sim::SlidePhase;
 using sim::State;
-// The contact grid and the re-grasps simulated per node.
-inline constexpr int kContactGrid = 48;
-inline constexpr int kCandidates = 8;
-// A re-grasp's gaits at most, and the partial re-grasps kept per level of their search.
-inline constexpr int kMaxGaits = 3;
-inline constexpr std::size_t kKeptPerLevel = 60;
-// The look-ahead's step and reach (rad of rotation).
-inline constexpr double kHorizonStep = 6.0 * kDeg;
-inline constexpr double kHorizonMax = 60.0 * kDeg;
-// The margins tried, best first, from the first at most kStartFraction of the initial
-// grasp's ε (a plan's least ε is at most the initial one, and its gaits lose some): a plan
-// whose every row keeps ε at or above the first that succeeds is returned. 0.031 is twice
-// the least ε of the hand-written example of the paper's task (0.0155).
-inline constexpr double kMarginTargets[] = {0.2, 0.1, 0.06, 0.045, 0.031, 0.02, 0.01};
-inline constexpr double kStartFraction = 0.9;
-// A chosen initial grasp's pair has at least this ε when one can.
-inline constexpr double kInitialPairEpsilon = 0.02;
-// The gaits and rolls the plan is made of.
-inline constexpr double kGaitDuration = 0.5;
-inline constexpr double kLift = 0.3;
-inline constexpr int kGaitSamples = 10;
-inline constexpr double kRollRate = 24.0 * kDeg;  // rad per second of roll duration
-// A slide (planner.allow_slide): its duration, and the step along its arc at which the
-// arc is checked to keep clear of the other contacts. Its path does not depend on the
-// duration (the rates are linear in the profile's rate), only the time it takes.
-inline constexpr double kSlideDuration = 0.5;
-inline constexpr double kSlideArcStep = 2.0 * kDeg;
-// The redundancy resolutions a roll is tried with (the roll phase's rolling_weight): least
-// joint speed, and rolling penalised more and more. How far a grasp rolls depends on it as
-// much as on the grasp: on the paper's task the initial grasp rolls 12.7° clockwise with
-// weight 0 (finger 2's second link meets the object) and 23.5° with weight 10.
-inline constexpr double kRollingWeights[] = {0.0, 1.0, 10.0};
-// The stages a roll with rolling_weight > 0 counts as more than one (the search tries them
-// after the rolls of least joint speed that look as good).
-inline constexpr double kReweightCost = 1.0;
-// Crowding (Search::search): the bin of rotation, and the stages added to an entry's
-// estimate per node expanded in its bin since it was pushed.
-inline constexpr double kCrowdBin = 1.0 * kDeg;
-inline constexpr double kCrowding = 0.25;
-// The rotation a roll is expected to reach, for the search's estimate of the stages left.
-inline constexpr double kExpectedRoll = 24.0 * kDeg;
-inline constexpr double kGreed = 1.0;
-// A roll is also offered cut at these fractions of the rotation its event allows, since
-// the furthest roll can leave the object where no re-grasp is possible.
-inline constexpr double kRollCuts[] = {1.0, 0.7, 0.45};
-
-// The least |sin q_2| of a rolling finger in a plan (Search::usable).
-inline constexpr double kSingularMargin = 0.02;
-// The most the plan's last roll is lengthened or shortened by after its replay, to take up
-// what a repeated period's copies turned more or less than the period (planner.cpp): a
-// rounding error's consequence, never a plan's shortfall.
-inline constexpr double kTrimmable = 1e-4;
-// A period's closing gaits at most, and the paths of them tried (close_to).
-inline constexpr int kMaxCloseGaits = 10;
-inline constexpr int kCloseAttempts = 12;
-
 // The object's symmetry period: π when the curve is centrally symmetric in its
 // parametrisation, p(u + π) = −p(u) (an ellipse, a superellipse, a circle: turned by π the
 // object covers itself, and its point at u + π is where the point at u was), checked on 64
@@ -115,8 +61,9 @@ struct Root {
 
 class Search {
  public:
-  Search(const sim::Task& task, const PlanControl& control)
-      : task_(task),
+  Search(const sim::Task& task, const PlanControl& control, PlannerTuning tuning = {})
+      : tuning_(std::move(tuning)),
+        task_(task),
         model_(task.scenario.model),
         runner_(model_),
 
@@ -130,6 +77,7 @@ class Search {
                     : 0.0) {}
 
   PlanResult run();
+  const PlannerTuning& tuning() const { return tuning_; }
 
   // Where a move sends a node after a roll, and an entry for the open list.
   using Arrive = std::function<void(Node)>;
@@ -175,7 +123,7 @@ class Search {
   std::optional<Node> search(long limit, Node& furthest, std::string& blocked);
   // The roll toward the goal from `after` (a node after a re-grasp) with rolling_weight
   // `weight`, to its event: the node it leads to arrives, and the same roll cut short at
-  // kRollCuts of its rotation goes to the open list.
+  // tuning_.roll_cuts of its rotation goes to the open list.
   void roll_after(const std::shared_ptr<const Node>& after, double weight, const Arrive& arrive,
                   const Push& push);
   // No plan at all: the partial plan is the roll toward the goal from the start.
@@ -188,8 +136,9 @@ class Search {
   // steps are reported apart (their number is bounded by the expansions').
   bool out_of_budget() const { return rows_ >= task_.planner.budget; }
   // The stages a rotation still to turn should take: a re-grasp and a roll per
-  // kExpectedRoll, weighted by kGreed (> 1: the search prefers progress to few stages).
-  static double stages_left(double rotation);
+  // tuning_.expected_roll, weighted by tuning_.greed (> 1: the search prefers progress to few
+  // stages).
+  double stages_left(double rotation) const;
   // The stages of n, plus a roll of `rolled` more, plus those the rest should take.
   double expected_stages(const Node& n, double rolled) const;
   void report() const;
@@ -207,7 +156,7 @@ class Search {
   // The roll toward the remaining rotation from `s`, stopped at its first event.
   RollPhase roll_toward(const State& s, double done, double weight) const;
   // Whether a roll's row may stay in a plan: force-closure with ε ≥ target, and every
-  // touching finger's elbow bent by at least kSingularMargin (|sin q_2|): near the
+  // touching finger's elbow bent by at least tuning_.singular_margin (|sin q_2|): near the
   // kinematic singularity of a straight elbow the rolling rates grow without bound and a
   // replay from a state a rounding error away can meet it (sim/rolling.h).
   bool usable(const sim::TrajectoryRow& r) const;
@@ -258,19 +207,19 @@ class Search {
   // The slide of finger f to u, the object held still (the shorter way around).
   SlidePhase slide_to(int finger, double u) const;
   // Whether finger f's contact can slide from u0 to u1 the shorter way with its tip clear of
-  // the other contacts of `u` (tip_clear, every kSlideArcStep of the arc).
+  // the other contacts of `u` (tip_clear, every tuning_.slide_arc_step of the arc).
   bool slide_clear(const std::vector<std::optional<double>>& u, int f, double u0, double u1) const;
-  // The re-grasps of node n (planner.h, step 2): sequences of up to kMaxGaits single-finger
+  // The re-grasps of node n (planner.h, step 2): sequences of up to tuning_.max_gaits single-finger
   // gaits — put a free finger down at u, move a touching finger to u, park a touching
   // finger — each lift leaving a force-closure grasp with ε ≥ target, and the grasp at the
   // end force-closure with ε ≥ target; no finger moved twice, except a helper put down and
   // parked again. With planner.allow_slide a touching finger may also slide to u along
   // the curve where it would move (the same holders, so the same margin; offered first,
   // so that a slide wins a tie with the gait it replaces). Built level by level, keeping
-  // the kKeptPerLevel best by margin at each level; ranked by margin, best first.
+  // the tuning_.kept_per_level best by margin at each level; ranked by margin, best first.
   std::vector<Regrasp> regrasps(const Node& n) const;
   // Expands n: its re-grasps (at the root also the roll straight away), ranked by the
-  // look-ahead; the best kCandidates of them (at most two of a kind, "place 3, move 1,
+  // look-ahead; the best tuning_.candidates of them (at most two of a kind, "place 3, move 1,
   // park 3", …) go to the open list, each estimated from its look-ahead's reach.
   void expand(const std::shared_ptr<const Node>& n, std::string& blocked, const Push& push);
   // The gaits of re-grasp r from node n, simulated: the node they lead to (no roll yet), or
@@ -280,10 +229,10 @@ class Search {
   // the grid, each in the posture whose look-ahead roll reaches furthest (roll_placed), the
   // others at their clearest parking posture, every body clear by the clearance threshold.
   // A pair is judged by its roll toward the goal: the lesser of the two fingers' reaches,
-  // kept while the pair's ε stays at least kInitialPairEpsilon (or above 0 for a pair that
-  // starts below it). The pairs that start at or above kInitialPairEpsilon come first, then
-  // the furthest roll, then the larger ε, then grid order; the first kCandidates of them are
-  // returned, each at least two grid steps from the earlier ones of the same two fingers.
+  // kept while the pair's ε stays at least tuning_.initial_pair_epsilon (or above 0 for a
+  // pair that starts below it). The pairs that start at or above it come first, then the
+  // furthest roll, then the larger ε, then grid order; the first tuning_.candidates of them
+  // are returned, each at least two grid steps from the earlier ones of the same two fingers.
   std::vector<Root> initial_grasps();
 
   // --- Periods (search_periods.cpp) ---
@@ -310,6 +259,7 @@ class Search {
 
   // --- State ---
 
+  const PlannerTuning tuning_;
   const sim::Task& task_;
   const sim::Model& model_;
   sim::PhaseRunner runner_;

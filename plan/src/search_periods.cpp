@@ -52,12 +52,11 @@ Node Search::repeat(const Node& n, const Waypoint& back) const {
 }
 
 void Search::count(Node& n, const StageRecord& st) {
-  for (int k = st.first_phase; k <= st.last_phase; ++k) {
-    const Phase& ph = n.phases[static_cast<std::size_t>(k)];
-    ++(std::holds_alternative<RollPhase>(ph)   ? n.rolls
-       : std::holds_alternative<GaitPhase>(ph) ? n.gaits
-                                               : n.slides);
-  }
+  for (int k = st.first_phase; k <= st.last_phase; ++k)
+    ++on_phase(
+        n.phases[static_cast<std::size_t>(k)], [&](const RollPhase&) -> int& { return n.rolls; },
+        [&](const GaitPhase&) -> int& { return n.gaits; },
+        [&](const SlidePhase&) -> int& { return n.slides; });
 }
 
 void Search::append_turned(Node& to, const Node& n, const Waypoint& back, double by,
@@ -69,20 +68,23 @@ void Search::append_turned(Node& to, const Node& n, const Waypoint& back, double
     bool last = false;
     for (int ph = st.first_phase; ph <= st.last_phase; ++ph) {
       Phase phase = n.phases[static_cast<std::size_t>(ph)];
-      if (auto* g = std::get_if<GaitPhase>(&phase); g && g->target.u)
-        g->target.u = wrap_parameter(*g->target.u + by);
-      if (auto* sl = std::get_if<SlidePhase>(&phase)) sl->u = wrap_parameter(sl->u + by);
-      if (auto* r = std::get_if<RollPhase>(&phase);
-          r && std::isfinite(upto) && std::abs(turned + st.rotation) >= std::abs(upto)) {
-        // The roll that passes the rest of the goal, cut there.
-        const double part = upto - turned;
-        r->rotation = file_angle(part);
-        r->duration = std::max(0.5, std::abs(part) / kRollRate);
-        r->until = RollPhase::Until::end;
-        st.rotation = part;
-        st.ended_by = "end";
-        last = true;
-      }
+      on_phase(
+          phase,
+          [&](GaitPhase& g) {
+            if (g.target.u) g.target.u = wrap_parameter(*g.target.u + by);
+          },
+          [&](SlidePhase& sl) { sl.u = wrap_parameter(sl.u + by); },
+          [&](RollPhase& r) {
+            if (!std::isfinite(upto) || std::abs(turned + st.rotation) < std::abs(upto)) return;
+            // The roll that passes the rest of the goal, cut there.
+            const double part = upto - turned;
+            r.rotation = file_angle(part);
+            r.duration = std::max(0.5, std::abs(part) / tuning_.roll_rate);
+            r.until = RollPhase::Until::end;
+            st.rotation = part;
+            st.ended_by = "end";
+            last = true;
+          });
       to.phases.push_back(std::move(phase));
     }
     st.first_phase += offset;
@@ -157,8 +159,8 @@ std::optional<Node> Search::close_to(const Node& n, const Waypoint& back, std::s
     return true;
   };
   problem.target = target_;
-  problem.max_gaits = kMaxCloseGaits;
-  for (int attempt = 0; attempt < kCloseAttempts; ++attempt) {
+  problem.max_gaits = tuning_.max_close_gaits;
+  for (int attempt = 0; attempt < tuning_.close_attempts; ++attempt) {
     const std::optional<RegraspPath> path = find_regrasp_path(problem);
     if (!path) {
       blocked = "no gaits return the grasp to its start after a period";

@@ -61,14 +61,15 @@ bool Search::reaches(const Pose2& X_WO, int f, double u) const {
   p.choose_phi3 = true;
   p.choose_elbow = true;
   p.u = u;
-  return !sim::reachable_postures(model_, f, X_WO, u, p, sim::Approach{kLift, kGaitSamples}, 1)
+  return !sim::reachable_postures(model_, f, X_WO, u, p,
+                                  sim::Approach{tuning_.lift, tuning_.gait_samples}, 1)
               .empty();
 }
 
 std::vector<double> Search::reachable_contacts(const State& s, int f) const {
   std::vector<double> out;
-  for (int k = 0; k < kContactGrid; ++k) {
-    const double u = kTwoPi * k / kContactGrid;
+  for (int k = 0; k < tuning_.contact_grid; ++k) {
+    const double u = kTwoPi * k / tuning_.contact_grid;
     if (reaches(s.X_WO, f, u)) out.push_back(u);
   }
   return out;
@@ -90,8 +91,8 @@ std::vector<double> Search::contact_candidates(const State& s, int f) const {
   for (const Contact& c : s.contacts)
     at.push_back(c.touching ? std::optional<double>(c.u) : std::nullopt);
   std::vector<double> out;
-  for (int k = 0; k < kContactGrid; ++k) {
-    const double u = kTwoPi * k / kContactGrid;
+  for (int k = 0; k < tuning_.contact_grid; ++k) {
+    const double u = kTwoPi * k / tuning_.contact_grid;
     if (tip_clear(at, f, u) && reaches(s.X_WO, f, u)) out.push_back(u);
   }
   return out;
@@ -107,9 +108,9 @@ GaitPhase Search::gait_to(int finger, std::optional<double> u) const {
   } else {
     g.target.joints = homes_[static_cast<std::size_t>(finger)];
   }
-  g.duration = kGaitDuration;
-  g.lift = kLift;
-  g.samples = kGaitSamples;
+  g.duration = tuning_.gait_duration;
+  g.lift = tuning_.lift;
+  g.samples = tuning_.gait_samples;
   g.seed = task_.planner.seed;
   return g;
 }
@@ -118,7 +119,7 @@ SlidePhase Search::slide_to(int finger, double u) const {
   SlidePhase sl;
   sl.finger = finger;
   sl.u = u;
-  sl.motion.duration = kSlideDuration;
+  sl.motion.duration = tuning_.slide_duration;
   sl.mu_kinetic = model_.mu;
   return sl;
 }
@@ -126,7 +127,7 @@ SlidePhase Search::slide_to(int finger, double u) const {
 bool Search::slide_clear(const std::vector<std::optional<double>>& u, int f, double u0,
                          double u1) const {
   const double d = std::remainder(u1 - u0, kTwoPi);
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(d) / kSlideArcStep)));
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(d) / tuning_.slide_arc_step)));
   for (int k = 0; k <= steps; ++k)
     if (!tip_clear(u, f, u0 + d * k / steps)) return false;
   return true;
@@ -161,7 +162,7 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
 
   std::vector<Regrasp> out;
   std::vector<Partial> level{root};
-  for (int depth = 0; depth < kMaxGaits && !level.empty(); ++depth) {
+  for (int depth = 0; depth < tuning_.max_gaits && !level.empty(); ++depth) {
     std::vector<Partial> next;
     for (const Partial& p : level) {
       for (std::size_t fi = 0; fi < nf; ++fi) {
@@ -209,7 +210,7 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
     }
     std::stable_sort(next.begin(), next.end(),
                      [](const Partial& a, const Partial& b) { return a.margin > b.margin; });
-    if (next.size() > kKeptPerLevel) next.resize(kKeptPerLevel);
+    if (next.size() > tuning_.kept_per_level) next.resize(tuning_.kept_per_level);
     level = std::move(next);
   }
   std::stable_sort(out.begin(), out.end(),
@@ -238,7 +239,7 @@ void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, 
   int kept = 0;
   std::map<std::string, int> per_kind;
   for (Regrasp& r : scored) {
-    if (kept >= kCandidates) break;
+    if (kept >= tuning_.candidates) break;
     if (++per_kind[r.words] > 2) continue;
     const double f = static_cast<double>(n->stages.size()) + (r.moves.empty() ? 1.0 : 2.0) +
                      stages_left(std::abs(remaining) - r.score);
@@ -320,12 +321,12 @@ std::vector<Root> Search::initial_grasps() {
             continue;
           const double eps = epsilon_of({ua, ub});
           if (eps <= 0.0 || eps < floor) continue;
-          const bool preferred = eps >= std::max(kInitialPairEpsilon, floor);
-          const double keep = preferred ? std::max(kInitialPairEpsilon, floor) : 0.0;
+          const bool preferred = eps >= std::max(tuning_.initial_pair_epsilon, floor);
+          const double keep = preferred ? std::max(tuning_.initial_pair_epsilon, floor) : 0.0;
           // The redundancy resolution under which the pair rolls furthest (the first of
           // equals).
           std::optional<Pair> best;
-          for (const double w : kRollingWeights) {
+          for (const double w : tuning_.rolling_weights) {
             const FingerRoll& ra = roll_placed(s, static_cast<int>(a), ua, remaining, w);
             const FingerRoll& rb = roll_placed(s, static_cast<int>(b), ub, remaining, w);
             if (!ra.placement || !rb.placement) continue;
@@ -347,11 +348,11 @@ std::vector<Root> Search::initial_grasps() {
     if (x.reach != y.reach) return x.reach > y.reach;
     return x.eps > y.eps;
   });
-  const double apart = 2.0 * kTwoPi / kContactGrid + 1e-9;
+  const double apart = 2.0 * kTwoPi / tuning_.contact_grid + 1e-9;
   std::vector<Root> roots;
   std::vector<const Pair*> taken;
   for (const Pair& p : pairs) {
-    if (roots.size() >= static_cast<std::size_t>(kCandidates)) break;
+    if (roots.size() >= static_cast<std::size_t>(tuning_.candidates)) break;
     const bool near = std::any_of(taken.begin(), taken.end(), [&](const Pair* t) {
       return t->a == p.a && t->b == p.b && std::abs(std::remainder(t->ua - p.ua, kTwoPi)) < apart &&
              std::abs(std::remainder(t->ub - p.ub, kTwoPi)) < apart;

@@ -26,7 +26,7 @@ RollPhase Search::roll_toward(const State& s, double done, double weight) const 
   r.rotation = file_angle(task_.goal.rotation - done);
   r.center = s.X_WO.p;
   r.translation = translation_per_rad_ * r.rotation;
-  r.duration = std::max(0.5, std::abs(r.rotation) / kRollRate);
+  r.duration = std::max(0.5, std::abs(r.rotation) / tuning_.roll_rate);
   r.rolling_weight = weight;
   r.until = RollPhase::Until::event;
   return r;
@@ -35,7 +35,8 @@ RollPhase Search::roll_toward(const State& s, double done, double weight) const 
 bool Search::usable(const sim::TrajectoryRow& r) const {
   if (!r.fc || r.epsilon < target_) return false;
   for (std::size_t i = 0; i < r.q.size(); ++i)
-    if (r.contacts[i].touching && std::abs(std::sin(r.q[i][1])) < kSingularMargin) return false;
+    if (r.contacts[i].touching && std::abs(std::sin(r.q[i][1])) < tuning_.singular_margin)
+      return false;
   return true;
 }
 
@@ -64,7 +65,7 @@ std::optional<Search::RollOutcome> Search::cut_roll(const State& s, double rotat
   cut.rotation = file_angle(rotation);
   cut.center = s.X_WO.p;
   cut.translation = translation_per_rad_ * cut.rotation;
-  cut.duration = std::max(0.5, std::abs(rotation) / kRollRate);
+  cut.duration = std::max(0.5, std::abs(rotation) / tuning_.roll_rate);
   cut.rolling_weight = weight;
   cut.until = RollPhase::Until::end;
   Simulated again = simulate(s, {cut}, index);
@@ -85,10 +86,10 @@ std::pair<double, double> Search::margins(const sim::Trajectory& tr) {
 
 Search::FingerRoll Search::horizon(const State& s, int f, const Joints& q0, const Contact& c0,
                                    double remaining, double weight) {
-  const FingerRollPath path =
-      roll_alone(model_, runner_.checker(), s, f, q0, c0.u,
-                 RollAlone{remaining, (remaining >= 0 ? 1.0 : -1.0) * translation_per_rad_,
-                           kHorizonStep, kHorizonMax, model_.clearance_threshold, weight});
+  const FingerRollPath path = roll_alone(
+      model_, runner_.checker(), s, f, q0, c0.u,
+      RollAlone{remaining, (remaining >= 0 ? 1.0 : -1.0) * translation_per_rad_,
+                tuning_.horizon_step, tuning_.horizon_max, model_.clearance_threshold, weight});
   horizon_steps_ += static_cast<long>(path.u.size());
   return FingerRoll{path.reach, path.alpha, path.u, std::nullopt};
 }
@@ -110,15 +111,15 @@ const Search::FingerRoll& Search::roll_placed(const State& s, int f, double u, d
   const Vec2 n_W = rotate(s.X_WO.theta, model_.curve->inward_normal(u));
   const double normal = std::atan2(n_W.y(), n_W.x());
   // A posture whose roll reaches the whole horizon cannot be bettered: the first wins.
-  const double whole = std::min(std::abs(remaining), kHorizonMax);
+  const double whole = std::min(std::abs(remaining), tuning_.horizon_max);
   for (const int elbow : {1, -1}) {
     for (int k = -3; k <= 3 && !(best.placement && best.reach >= whole * (1 - 1e-12)); ++k) {
       sim::FingerPlacement p;
       p.u = u;
       p.phi3 = file_angle(std::remainder(normal + k * 20.0 * kDeg, kTwoPi));
       p.elbow = elbow;
-      const std::vector<sim::Posture> at =
-          sim::reachable_postures(model_, f, s.X_WO, u, p, sim::Approach{kLift, kGaitSamples});
+      const std::vector<sim::Posture> at = sim::reachable_postures(
+          model_, f, s.X_WO, u, p, sim::Approach{tuning_.lift, tuning_.gait_samples});
       if (at.empty()) continue;
       const Joints q = at[0].approach.empty() ? at[0].q : at[0].approach.back();
       FingerRoll r = horizon(s, f, q, at[0].contact, remaining, weight);
@@ -135,27 +136,35 @@ const Search::FingerRoll& Search::roll_placed(const State& s, int f, double u, d
 double Search::look_ahead(const State& s, Regrasp& r, double remaining) {
   std::vector<const FingerRoll*> rolls(s.contacts.size(), nullptr);
   std::vector<bool> down = sim::touching_mask(s);
+  // Each move's finger and the roll it would roll with; false: a finger put down or slid
+  // where no posture rolls.
   for (Phase& move : r.moves) {
-    if (auto* sl = std::get_if<SlidePhase>(&move)) {
-      // The posture a slide leaves is the slide's own; the best one at its end stands in
-      // for it (the roll after it is simulated from where the slide really ends).
-      const FingerRoll& fr = roll_placed(s, sl->finger, sl->u, remaining, r.weight);
-      if (!fr.placement) return 0.0;
-      rolls[static_cast<std::size_t>(sl->finger)] = &fr;
-      continue;
-    }
-    GaitPhase& g = std::get<GaitPhase>(move);
-    const auto fi = static_cast<std::size_t>(g.finger);
-    if (!g.target.u) {
-      down[fi] = false;
-      rolls[fi] = nullptr;
-      continue;
-    }
-    const FingerRoll& fr = roll_placed(s, g.finger, *g.target.u, remaining, r.weight);
-    if (!fr.placement) return 0.0;
-    g.target = *fr.placement;
-    down[fi] = true;
-    rolls[fi] = &fr;
+    const bool placed = on_phase(
+        move,
+        [&](SlidePhase& sl) {
+          // The posture a slide leaves is the slide's own; the best one at its end stands in
+          // for it (the roll after it is simulated from where the slide really ends).
+          const FingerRoll& fr = roll_placed(s, sl.finger, sl.u, remaining, r.weight);
+          if (!fr.placement) return false;
+          rolls[static_cast<std::size_t>(sl.finger)] = &fr;
+          return true;
+        },
+        [&](GaitPhase& g) {
+          const auto fi = static_cast<std::size_t>(g.finger);
+          if (!g.target.u) {
+            down[fi] = false;
+            rolls[fi] = nullptr;
+            return true;
+          }
+          const FingerRoll& fr = roll_placed(s, g.finger, *g.target.u, remaining, r.weight);
+          if (!fr.placement) return false;
+          g.target = *fr.placement;
+          down[fi] = true;
+          rolls[fi] = &fr;
+          return true;
+        },
+        [](RollPhase&) -> bool { FINGERGAIT_UNREACHABLE("a roll among a re-grasp's moves"); });
+    if (!placed) return 0.0;
   }
   double reach = kInf;
   for (std::size_t i = 0; i < down.size(); ++i) {

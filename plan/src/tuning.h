@@ -1,0 +1,70 @@
+// Private to plan. The search's tuning (search.h): the numbers that shape what it tries and in
+// which order, none of them part of a task. A Search owns one; the defaults are the planner's.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "fingergait/core/types.h"
+
+namespace fingergait::plan::internal {
+
+struct PlannerTuning {
+  // The contact grid and the re-grasps simulated per node.
+  int contact_grid = 48;
+  int candidates = 8;
+  // A re-grasp's gaits at most, and the partial re-grasps kept per level of their search.
+  int max_gaits = 3;
+  std::size_t kept_per_level = 60;
+  // The look-ahead's step and reach (rad of rotation).
+  double horizon_step = 6.0 * kDeg;
+  double horizon_max = 60.0 * kDeg;
+  // The margins tried, best first, from the first at most start_fraction of the initial
+  // grasp's ε (a plan's least ε is at most the initial one, and its gaits lose some): a plan
+  // whose every row keeps ε at or above the first that succeeds is returned. 0.031 is twice
+  // the least ε of the hand-written example of the paper's task (0.0155).
+  std::vector<double> margin_targets = {0.2, 0.1, 0.06, 0.045, 0.031, 0.02, 0.01};
+  double start_fraction = 0.9;
+  // A chosen initial grasp's pair has at least this ε when one can.
+  double initial_pair_epsilon = 0.02;
+  // The gaits and rolls the plan is made of.
+  double gait_duration = 0.5;
+  double lift = 0.3;
+  int gait_samples = 10;
+  double roll_rate = 24.0 * kDeg;  // rad per second of roll duration
+  // A slide (planner.allow_slide): its duration, and the step along its arc at which the
+  // arc is checked to keep clear of the other contacts. Its path does not depend on the
+  // duration (the rates are linear in the profile's rate), only the time it takes.
+  double slide_duration = 0.5;
+  double slide_arc_step = 2.0 * kDeg;
+  // The redundancy resolutions a roll is tried with (the roll phase's rolling_weight): least
+  // joint speed, and rolling penalised more and more. How far a grasp rolls depends on it as
+  // much as on the grasp: on the paper's task the initial grasp rolls 12.7° clockwise with
+  // weight 0 (finger 2's second link meets the object) and 23.5° with weight 10.
+  std::vector<double> rolling_weights = {0.0, 1.0, 10.0};
+  // The stages a roll with rolling_weight > 0 counts as more than one (the search tries them
+  // after the rolls of least joint speed that look as good).
+  double reweight_cost = 1.0;
+  // Crowding (Search::search): the bin of rotation, and the stages added to an entry's
+  // estimate per node expanded in its bin since it was pushed.
+  double crowd_bin = 1.0 * kDeg;
+  double crowding = 0.25;
+  // The rotation a roll is expected to reach, for the search's estimate of the stages left.
+  double expected_roll = 24.0 * kDeg;
+  double greed = 1.0;
+  // A roll is also offered cut at these fractions of the rotation its event allows, since
+  // the furthest roll can leave the object where no re-grasp is possible.
+  std::vector<double> roll_cuts = {1.0, 0.7, 0.45};
+
+  // The least |sin q_2| of a rolling finger in a plan (Search::usable).
+  double singular_margin = 0.02;
+  // The most the plan's last roll is lengthened or shortened by after its replay, to take up
+  // what a repeated period's copies turned more or less than the period (planner.cpp): a
+  // rounding error's consequence, never a plan's shortfall.
+  double trimmable = 1e-4;
+  // A period's closing gaits at most, and the paths of them tried (close_to).
+  int max_close_gaits = 10;
+  int close_attempts = 12;
+};
+
+}  // namespace fingergait::plan::internal
