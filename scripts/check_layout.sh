@@ -62,14 +62,16 @@ fi
 # type (get_if, holds_alternative, get of RollPhase, GaitPhase, SlidePhase, or a template's P).
 # PhaseKind, the kind of a row or a record, is a plain enum and is not counted.
 sites_re='std::visit|(get_if|holds_alternative|get)<(sim::)?(RollPhase|GaitPhase|SlidePhase|P)>'
+# The sites under the given paths, comment lines left out.
+sites() { (git grep -n -E "$sites_re" -- "$@" || true) | grep -v -E '^[^:]*:[0-9]+: *//' || true; }
 printf 'check_layout: phase-variant dispatch sites (lines) per module:'
 for module in core contact sim record plan render figures cli python; do
-  n=$( (git grep -n -E "$sites_re" -- "$module/" || true) | wc -l)
+  n=$(sites "$module/" | wc -l)
   printf ' %s %s' "$module" "$n"
 done
 printf '\n'
 if [[ $show_sites -eq 1 ]]; then
-  git grep -n -E "$sites_re" -- core contact sim record plan render figures cli python || true
+  sites core contact sim record plan render figures cli python
 fi
 [[ $fail -eq 0 ]] && echo "check_layout: sim links neither yaml-cpp nor nlohmann-json;" \
   "render links neither sim nor record"

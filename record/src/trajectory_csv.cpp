@@ -7,10 +7,12 @@
 #include <iterator>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
+#include <variant>
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
@@ -73,6 +75,24 @@ bool valid_modes(std::string_view text) {
   return true;
 }
 
+// The kinds of phase a row may have, by name (sim/scenario.h: PhaseKind, one per alternative of
+// Phase), and their names for a message: "roll, gait or slide".
+std::optional<sim::PhaseKind> phase_kind_named(std::string_view name) {
+  for (std::size_t k = 0; k < std::variant_size_v<sim::Phase>; ++k)
+    if (sim::to_string(static_cast<sim::PhaseKind>(k)) == name)
+      return static_cast<sim::PhaseKind>(k);
+  return std::nullopt;
+}
+std::string phase_kind_names() {
+  constexpr std::size_t n = std::variant_size_v<sim::Phase>;
+  std::string names;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0) names += k + 1 == n ? " or " : ", ";
+    names += sim::to_string(static_cast<sim::PhaseKind>(k));
+  }
+  return names;
+}
+
 // One cell of a data line, checked against its column's kind.
 Cell parse_cell(std::string_view text, ColumnKind kind, const std::string& column,
                 const std::string& source, std::size_t line) {
@@ -111,10 +131,12 @@ Cell parse_cell(std::string_view text, ColumnKind kind, const std::string& colum
       cell.value = phase;
       break;
     }
-    case ColumnKind::kind:
-      if (text != "roll" && text != "gait" && text != "slide") bad("roll, gait or slide");
-      cell.value = text == "gait" ? 1.0 : text == "slide" ? 2.0 : 0.0;
+    case ColumnKind::kind: {
+      const std::optional<sim::PhaseKind> k = phase_kind_named(text);
+      if (!k) bad(phase_kind_names());
+      cell.value = static_cast<double>(*k);  // roll 0, gait 1, slide 2
       break;
+    }
     case ColumnKind::contact:
     case ColumnKind::fc:
       if (text != "0" && text != "1") bad("0 or 1");
@@ -306,9 +328,7 @@ std::vector<sim::TrajectoryRow> trajectory_rows(const TrajectoryTable& table) {
     sim::TrajectoryRow row;
     row.t = cells[c_t].value;
     row.phase = static_cast<int>(cells[c_phase].value);
-    row.kind = cells[c_kind].text == "gait"    ? sim::PhaseKind::gait
-               : cells[c_kind].text == "slide" ? sim::PhaseKind::slide
-                                               : sim::PhaseKind::roll;
+    row.kind = static_cast<sim::PhaseKind>(static_cast<int>(cells[c_kind].value));
     row.X_WO.p = Vec2(cells[c_x].value, cells[c_y].value);
     row.X_WO.theta = cells[c_theta].value;
     row.q.resize(static_cast<std::size_t>(n));
