@@ -31,6 +31,7 @@
 #include "fingergait/figures/frames.h"
 #include "fingergait/figures/run_figures.h"
 #include "fingergait/record/compare.h"
+#include "fingergait/record/run_record.h"
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/sim/model.h"
@@ -218,7 +219,7 @@ int run_render(const RenderOptions& opt) {
 
   // The model and phases from scenario.yaml (the resolved scenario the run wrote), the rows from
   // trajectory.csv; the two must agree (run_figures.h).
-  const figures::RecordedRun recorded = figures::read_run_record(dir);
+  const record::RecordedRun recorded = record::read_run_record(dir);
   figures.count = opt.frames.value_or(recorded.scenario.frames);
 
   // Drawn beside RUNDIR and moved in at the end (output_dir.h): an interrupted or failed

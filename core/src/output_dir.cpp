@@ -40,9 +40,12 @@ OutputDir::OutputDir(fs::path dir, std::string flag)
   if (parent.empty()) parent = ".";
   const std::string name = clean.filename().string();
   fs::create_directories(parent, ec);
-  if (ec || !fs::is_directory(parent))
-    throw InputError(flag_ + ": cannot create directory " + shown + ": cannot make '" +
-                     parent.string() + "'" + (ec ? ": " + ec.message() : ""));
+  if (ec || !fs::is_directory(parent)) {
+    const std::string what = flag_ + ": cannot create directory " + shown + ": cannot make '" +
+                             parent.string() + "'" + (ec ? ": " + ec.message() : "");
+    if (ec && is_environment_errno(ec.value())) throw EnvironmentError(what);  // (io.h)
+    throw InputError(what);
+  }
   std::string leaf(".");
   leaf.append(name == "." || name == ".." ? std::string("out") : name);
   leaf.append(".tmp-XXXXXX");
@@ -68,9 +71,12 @@ void OutputDir::commit() {
   const std::string shown = quoted(dir_);
   std::error_code ec;
   fs::create_directories(dir_, ec);
-  if (ec || !fs::is_directory(dir_))
-    throw InputError(flag_ + ": cannot create directory " + shown +
-                     (ec ? ": " + ec.message() : ""));
+  if (ec || !fs::is_directory(dir_)) {
+    const std::string what =
+        flag_ + ": cannot create directory " + shown + (ec ? ": " + ec.message() : "");
+    if (ec && is_environment_errno(ec.value())) throw EnvironmentError(what);
+    throw InputError(what);
+  }
   std::vector<fs::directory_entry> entries;  // listed first: the loop renames into staging
   for (const fs::directory_entry& entry : fs::directory_iterator(staging_))
     entries.push_back(entry);
@@ -93,9 +99,12 @@ void OutputDir::commit() {
     } else {
       fs::rename(entry.path(), target, ec);
     }
-    if (ec)
-      throw InputError(flag_ + ": cannot move '" + entry.path().filename().string() + "' into " +
-                       shown + ": " + ec.message());
+    if (ec) {
+      const std::string what = flag_ + ": cannot move '" + entry.path().filename().string() +
+                               "' into " + shown + ": " + ec.message();
+      if (is_environment_errno(ec.value())) throw EnvironmentError(what);
+      throw InputError(what);
+    }
   }
   std::error_code ignored;
   fs::remove_all(staging_, ignored);

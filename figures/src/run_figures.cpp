@@ -70,22 +70,4 @@ RunFiguresWritten write_run_figures(const sim::Scenario& scenario,
   return written;
 }
 
-RecordedRun read_run_record(const std::filesystem::path& dir) {
-  const std::filesystem::path scenario_file = dir / "scenario.yaml";
-  if (!std::filesystem::exists(scenario_file))
-    throw InputError(scenario_file.string() +
-                     ": missing (render reads the scenario a run records; run it again to "
-                     "record it)");
-  RecordedRun run;
-  run.scenario = record::load_scenario(scenario_file.string());
-  const sim::Model& model = run.scenario.model;
-  const record::TrajectoryTable table = record::read_trajectory_csv(dir / "trajectory.csv");
-  if (table.fingers != static_cast<int>(model.fingers.size()))
-    throw InputError((dir / "trajectory.csv").string() + ": " + std::to_string(table.fingers) +
-                     " fingers, but scenario.yaml has " + std::to_string(model.fingers.size()));
-  if (table.rows.empty()) throw InputError((dir / "trajectory.csv").string() + ": no rows");
-  run.rows = record::trajectory_rows(table);
-  return run;
-}
-
 }  // namespace fingergait::figures

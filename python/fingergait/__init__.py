@@ -15,7 +15,8 @@ library calls, and hands back numpy arrays and plain Python objects that Python 
     run.write("out/ellipse", frames=True)        # what `fingergait run` writes
 
 Bad input raises InputError (a ValueError) with the CLI's one-line message; a failed run
-raises RunError with the partial run; a task without a plan raises NoPlan. Long calls
+raises RunError with the partial run; a task without a plan raises NoPlan; the machine failing
+the call (no OpenGL context, a full disk) raises EnvironmentFailure (an OSError). Long calls
 release the GIL, and Ctrl-C stops them with KeyboardInterrupt.
 
 No parameter is named after a Python builtin. The former names that were (``object``,
@@ -37,10 +38,11 @@ from typing import (Any, Callable, Dict, List, NamedTuple, Optional, Sequence, T
 import numpy as np
 
 from . import _fingergait as _core
-from .errors import InputError, NoPlan, RunError
+from .errors import EnvironmentFailure, InputError, NoPlan, RunError
 
 __all__ = [
-    "FcResult", "GaitPhase", "InputError", "NoPlan", "Plan", "RollPhase", "Run", "RunError",
+    "EnvironmentFailure", "FcResult", "GaitPhase", "InputError", "NoPlan", "Plan", "RollPhase",
+    "Run", "RunError",
     "Scenario", "SlidePhase", "atlas", "fc", "fc_wrenches", "load_scenario", "plan", "render",
     "run", "scenario_from_yaml",
 ]

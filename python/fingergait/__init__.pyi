@@ -9,6 +9,7 @@ from typing import Any, Dict, List, NamedTuple, Optional, Sequence, Tuple, Union
 import numpy as np
 import numpy.typing as npt
 
+from .errors import EnvironmentFailure as EnvironmentFailure
 from .errors import InputError as InputError
 from .errors import NoPlan as NoPlan
 from .errors import RunError as RunError

@@ -41,7 +41,18 @@ class EnvironmentFailure(OSError):
     makes one current), or an output file that the medium cannot take (disk full, a file
     size limit, an I/O error). The CLI's exit 5; the message is what it prints after
     "fingergait: environment: ". Named so as not to shadow the builtin EnvironmentError
-    (an alias of OSError, which this subclasses)."""
+    (an alias of OSError, which this subclasses).
+
+    Parameters
+    ----------
+    message : str
+        What failed and why, e.g. "GlContext: no backend: OSMesa: ...; EGL: ...".
+
+    Examples
+    --------
+    >>> issubclass(fg.EnvironmentFailure, OSError)
+    True
+    """
 
 
 class RunError(RuntimeError):

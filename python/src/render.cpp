@@ -11,6 +11,7 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/output_dir.h"
 #include "fingergait/figures/run_figures.h"
+#include "fingergait/record/run_record.h"
 #include "interrupt.h"
 
 namespace fingergait::python {
@@ -29,7 +30,7 @@ void render_dir(const std::string& path, int width, int height, std::optional<in
     const py::gil_scoped_release release;
     if (!std::filesystem::is_directory(path))
       throw InputError("path '" + path + "' is not a directory");
-    const figures::RecordedRun recorded = figures::read_run_record(path);
+    const record::RecordedRun recorded = record::read_run_record(path);
     figures::RunFigures figures;
     figures.count = frames.value_or(recorded.scenario.frames);
     figures.width = width;

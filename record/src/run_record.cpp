@@ -1,7 +1,9 @@
 #include "fingergait/record/run_record.h"
 
+#include <filesystem>
 #include <string>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/record/summary.h"
@@ -24,6 +26,24 @@ void write_run_record(const std::filesystem::path& dir, const Scenario& scenario
       trajectory_csv(result.trajectory, static_cast<int>(scenario.model.fingers.size())));
   write_file_atomic(dir / "summary.json", summary_json(run_summary(scenario, result, wall_s)));
   write_file_atomic(dir / "scenario.yaml", scenario_record_yaml(scenario));
+}
+
+RecordedRun read_run_record(const std::filesystem::path& dir) {
+  const std::filesystem::path scenario_file = dir / "scenario.yaml";
+  if (!std::filesystem::exists(scenario_file))
+    throw InputError(scenario_file.string() +
+                     ": missing (render reads the scenario a run records; run it again to "
+                     "record it)");
+  RecordedRun run;
+  run.scenario = load_scenario(scenario_file.string());
+  const Model& model = run.scenario.model;
+  const TrajectoryTable table = read_trajectory_csv(dir / "trajectory.csv");
+  if (table.fingers != static_cast<int>(model.fingers.size()))
+    throw InputError((dir / "trajectory.csv").string() + ": " + std::to_string(table.fingers) +
+                     " fingers, but scenario.yaml has " + std::to_string(model.fingers.size()));
+  if (table.rows.empty()) throw InputError((dir / "trajectory.csv").string() + ": no rows");
+  run.rows = trajectory_rows(table);
+  return run;
 }
 
 }  // namespace fingergait::record

@@ -31,9 +31,21 @@
 
 namespace fingergait::record::internal {
 
-// The reader fills sim's types (sim/scenario.h, sim/model.h): record's private code names them
-// as sim does.
-using namespace fingergait::sim;
+// The types the reader fills (sim/scenario.h, sim/model.h), named as sim names them.
+using sim::FingerModel;
+using sim::FingerPlacement;
+using sim::GaitPhase;
+using sim::Goal;
+using sim::IntegratorSettings;
+using sim::JointLimits;
+using sim::Model;
+using sim::Phase;
+using sim::PhaseKind;
+using sim::PlannerSettings;
+using sim::RollPhase;
+using sim::Scenario;
+using sim::SlidePhase;
+using sim::Task;
 
 // Degrees to radians: rad = deg · kDegToRad, one rounding.
 constexpr double kDegToRad = kDeg;

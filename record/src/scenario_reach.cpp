@@ -17,6 +17,8 @@
 
 namespace fingergait::record::internal {
 
+using namespace fingergait::sim;  // the pre-flight asks sim: reach, motion, interference
+
 namespace {
 
 // The walk of the pre-flight through the phases: what is known of the object and the fingers

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "fingergait/core/error.h"
+
 namespace fingergait::render::internal {
 
 // The GL functions a Shader calls.
@@ -38,7 +40,7 @@ class Shader {
       char log[1024] = {};
       gl.get_shader_info_log(id_, sizeof log, nullptr, log);
       delete_(id_);
-      throw std::runtime_error(std::string("Renderer: glCompileShader failed: ") + log);
+      throw EnvironmentError(std::string("Renderer: glCompileShader failed: ") + log);
     }
   }
   ~Shader() { delete_(id_); }

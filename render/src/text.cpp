@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "fingergait/core/error.h"
+
 namespace fingergait::render::internal {
 
 namespace {
@@ -155,8 +157,8 @@ TextRasterizer::TextRasterizer(const std::string& font_path) : impl_(std::make_u
   impl_->path = font_path;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(font_path, ec)) {
-    throw std::runtime_error("font " + font_path +
-                             " not found (Debian package fonts-dejavu-core provides it)");
+    throw EnvironmentError("font " + font_path +
+                           " not found (Debian package fonts-dejavu-core provides it)");
   }
   FT_Library library = nullptr;
   check_ft(FT_Init_FreeType(&library), "FT_Init_FreeType", font_path);

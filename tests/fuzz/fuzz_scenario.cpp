@@ -16,6 +16,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace sim = fingergait::sim;
+  namespace record = fingergait::record;
   const std::string text(reinterpret_cast<const char*>(data), size);
   sim::Scenario s;
   try {

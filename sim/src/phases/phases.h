@@ -3,9 +3,9 @@
 // the context's trajectory; a failure is thrown as RunError. PhaseRunner::run
 // (simulator.cpp) is the one place that dispatches on the kind.
 //
-// A new kind of phase: its struct in scenario.h's Phase and its PhaseKind (trajectory.h), its
-// runner here and in a source of its own in this folder, its fields in
-// record/src/scenario_phases.cpp, and its name in record/src/trajectory_csv.cpp's kind column.
+// A new kind of phase: its struct in scenario.h's Phase and its PhaseKind (scenario.h), its name
+// (trajectory.cpp), its runner here and in a source of its own in this folder with its branch
+// in PhaseRunner::run, and its fields and reach step in record (README.md's Layout lists them).
 #pragma once
 
 #include "fingergait/sim/scenario.h"

@@ -126,185 +126,237 @@ struct Layout {
   }
 };
 
-}  // namespace
-
-Event integrate_motion(PhaseContext& ctx, const MotionSpec& spec) {
-  const Model& model = ctx.model;
-  const Curve& curve = *model.curve;
-  State& state = ctx.state;
-  Trajectory& traj = ctx.trajectory;
-  Slide* const slider = spec.slider;
-  const PhaseKind kind = slider ? PhaseKind::slide : PhaseKind::roll;
-  const std::string what(to_string(kind));
-  const double t0 = state.t, t_end = t0 + spec.roll.duration;
-  const int slider_finger = slider ? slider->phase.finger : -1;
-  // The phase's state on entry: its record pushed, a slider in contact, the holders touching.
-  FINGERGAIT_DEMAND(!traj.phases.empty() && traj.phases.back().kind == kind);
-  FINGERGAIT_DEMAND(!slider || state.contacts[static_cast<std::size_t>(slider_finger)].touching);
-  for (const int h : spec.holders)
-    FINGERGAIT_DEMAND(h != slider_finger && state.contacts[static_cast<std::size_t>(h)].touching);
-
-  Layout layout;
-  layout.fingers = model.fingers.size();
-  layout.touching = touching_fingers(state);
-  layout.contact_offset = 3 + 3 * layout.fingers;
-  layout.slip_index = layout.contact_offset + 2 * layout.touching.size();
-  const std::vector<double> y0 = layout.pack(state, slider != nullptr);
-  const std::vector<Contact> at_start = state.contacts;
-
-  OdeRhs rhs = [&](double t, std::span<const double> y, std::span<double> ydot) {
-    const Twist2 V = spec.object.twist(t);
-    const Pose2 X{Vec2(y[0], y[1]), y[2]};
-    ydot[0] = V.v.x();
-    ydot[1] = V.v.y();
-    ydot[2] = V.omega;
-    std::fill(ydot.begin() + 3, ydot.end(), 0.0);
-    for (std::size_t k = 0; k < layout.touching.size(); ++k) {
-      const auto i = static_cast<std::size_t>(layout.touching[k]);
-      const std::array<double, 3> q{y[layout.q(i, 0)], y[layout.q(i, 1)], y[layout.q(i, 2)]};
-      const double u = y[layout.u(k)];
-      RollingRates r;
-      try {
-        if (layout.touching[k] == slider_finger) {
-          const SlidingRates sr = sliding_rates(model.fingers[i], q, curve, u, slider->path.udot(t),
-                                                X, V, spec.roll.rolling_weight);
-          r = RollingRates{sr.qdot, sr.udot, sr.psidot};
-          ydot[layout.slip_index] = sr.v_t;
-        } else {
-          r = rolling_rates(model.fingers[i], q, curve, u, X, V, spec.roll.rolling_weight);
-        }
-      } catch (const RollingSingularity& e) {
-        throw RunError(t, ctx.phase,
-                       e.kind() == RollingSingularity::Kind::contact
-                           ? FailureKind::singular_contact
-                           : FailureKind::kinematic_singularity,
-                       "finger " + std::to_string(i + 1) + ": " + e.what());
-      } catch (const contact::ContactEquationError& e) {
-        throw RunError(t, ctx.phase, FailureKind::solver,
-                       "finger " + std::to_string(i + 1) + ": " + e.what());
-      }
-      for (int j = 0; j < 3; ++j) ydot[layout.q(i, j)] = r.qdot[static_cast<std::size_t>(j)];
-      ydot[layout.u(k)] = r.udot;
-      ydot[layout.psi(k)] = r.psidot;
-    }
-  };
-
-  // The witnesses, evaluated in one pass: the holders' u once for the FC-surfaces, one
-  // clearance query, and the holding force's LP only for a bounded slide.
-  const std::vector<FcSurface> surfaces = fc_surfaces(static_cast<int>(spec.holders.size()));
-  std::vector<std::size_t> holder_slots;  // each holder's k in layout.touching
-  for (std::size_t k = 0; k < layout.touching.size(); ++k)
-    if (layout.touching[k] != slider_finger) holder_slots.push_back(k);
-  FINGERGAIT_DEMAND(holder_slots.size() == spec.holders.size());
-  const std::optional<double> max_force =
-      slider ? slider->phase.max_holding_force : std::optional<double>();
-  const std::vector<Witness> witnesses =
-      witnesses_of(model, surfaces.size(), max_force.has_value());
-  State scratch = state;
-  ctx.forget_root_report();
-  OdeRootFn g = [&](double t, std::span<const double> y, std::span<double> out) {
-    FINGERGAIT_DEMAND(out.size() == witnesses.size());
-    std::vector<double> u(holder_slots.size());
-    for (std::size_t h = 0; h < holder_slots.size(); ++h) u[h] = y[layout.u(holder_slots[h])];
-    layout.unpack(y, scratch);
-    const ClearanceReport c = ctx.checker.check(scratch.X_WO, scratch.q, touching_mask(scratch));
-    traj.clearance_queries += c.queries;
-    ctx.remember_root_report(scratch, c);
-    for (std::size_t i = 0; i < witnesses.size(); ++i) {
-      const Witness& w = witnesses[i];
-      switch (w.kind) {
-        case Witness::Kind::fc_surface:
-          out[i] = evaluate(surfaces[w.surface], curve, model.mu, u);
-          break;
-        case Witness::Kind::clearance:
-          out[i] = c.clearance - model.clearance_threshold;
-          break;
-        case Witness::Kind::joint_limit: {
-          const double q = y[layout.q(static_cast<std::size_t>(w.finger), w.joint)];
-          out[i] = w.upper ? w.limit - q : q - w.limit;
-          break;
-        }
-        case Witness::Kind::holding_force: {
-          const double force = slider->holding_force(scratch, spec.holders, t);
-          out[i] = std::isfinite(force) ? *max_force - force : -*max_force;
-          break;
-        }
-      }
-    }
-  };
-
-  std::optional<OdeIntegrator> ode;
-  try {
-    ode.emplace(rhs, t0, y0, model.integrator, t_end);
-    ode->set_roots(static_cast<int>(witnesses.size()), g);
-  } catch (const CvodeError& e) {
-    throw RunError(t0, ctx.phase, FailureKind::solver, std::string("CVODE: ") + e.what());
+// One integration of a rolling motion: its state vector, right-hand side, witnesses and the
+// loop over CVODE's steps (integrate_motion).
+class Integration {
+ public:
+  Integration(PhaseContext& ctx, const MotionSpec& spec)
+      : ctx_(ctx),
+        spec_(spec),
+        model_(ctx.model),
+        slider_(spec.slider),
+        kind_(spec.slider ? PhaseKind::slide : PhaseKind::roll),
+        slider_finger_(spec.slider ? spec.slider->phase.finger : -1),
+        t_end_(ctx.state.t + spec.roll.duration),
+        at_start_(ctx.state.contacts),
+        max_force_(spec.slider ? spec.slider->phase.max_holding_force : std::optional<double>()),
+        scratch_(ctx.state) {
+    // The phase's state on entry: its record pushed, a slider in contact, the holders
+    // touching.
+    const State& s = ctx.state;
+    FINGERGAIT_DEMAND(!ctx.trajectory.phases.empty() && ctx.trajectory.phases.back().kind == kind_);
+    FINGERGAIT_DEMAND(!slider_ || s.contacts[static_cast<std::size_t>(slider_finger_)].touching);
+    for (const int h : spec.holders)
+      FINGERGAIT_DEMAND(h != slider_finger_ && s.contacts[static_cast<std::size_t>(h)].touching);
+    layout_.fingers = model_.fingers.size();
+    layout_.touching = touching_fingers(s);
+    layout_.contact_offset = 3 + 3 * layout_.fingers;
+    layout_.slip_index = layout_.contact_offset + 2 * layout_.touching.size();
+    for (std::size_t k = 0; k < layout_.touching.size(); ++k)
+      if (layout_.touching[k] != slider_finger_) holder_slots_.push_back(k);
+    FINGERGAIT_DEMAND(holder_slots_.size() == spec.holders.size());
+    surfaces_ = fc_surfaces(static_cast<int>(spec.holders.size()));
+    witnesses_ = witnesses_of(model_, surfaces_.size(), max_force_.has_value());
   }
-  const ClearanceReport& start = ctx.clearance_now();
-  if (start.clearance <= model.clearance_threshold)
-    ctx.fail(FailureKind::interference,
-             what + " starts with clearance " + format_double(start.clearance) +
-                 " at or below the threshold (" + to_string(start.closest) + ")");
-  ctx.log_row(kind, at_start, start.clearance, slider);
 
-  PhaseRecord& rec = traj.phases.back();
-  const auto record_progress = [&] {
-    rec.t_end = state.t;
-    rec.rotation = state.X_WO.theta - spec.object.X_WO0.theta;
-    rec.translation = state.X_WO.p - (spec.roll.center +
-                                      rotate(rec.rotation, spec.object.X_WO0.p - spec.roll.center));
-  };
-  const auto over_bound = [&] {
-    return max_force && !(*traj.rows.back().holding_force <= *max_force);
-  };
-  const auto account = [&] {
-    traj.steps += ode->num_steps();
-    traj.rhs_evals += ode->num_rhs_evals();
-  };
+  Event run();
+
+ private:
+  // The state's rates at t: the object's twist, and each touching finger's joint and contact
+  // rates, rolling (the slider: sliding) on it.
+  void rates(double t, std::span<const double> y, std::span<double> ydot) const;
+  // The witnesses at t, evaluated in one pass: the holders' u once for the FC-surfaces, one
+  // clearance query (remembered for the row of the step CVODE returns), and the holding
+  // force's LP only for a bounded slide.
+  void roots(double t, std::span<const double> y, std::span<double> out);
+  // What ended the motion at the step just logged, if anything: the first witness whose
+  // crossing is an event, else a loss of force closure or a holding force over its bound
+  // between two sign checks, else the motion's end.
+  std::optional<Event> ended_at(const StepResult& r, const std::vector<int>& found) const;
+  // The phase record's time and achieved motion, up to the current state.
+  void record_progress();
+  // Whether the last row's holding force is over max_holding_force.
+  bool over_bound() const {
+    return max_force_ && !(*ctx_.trajectory.rows.back().holding_force <= *max_force_);
+  }
+  void account(const OdeIntegrator& ode) const {
+    ctx_.trajectory.steps += ode.num_steps();
+    ctx_.trajectory.rhs_evals += ode.num_rhs_evals();
+  }
+
+  PhaseContext& ctx_;
+  const MotionSpec& spec_;
+  const Model& model_;
+  Slide* const slider_;
+  const PhaseKind kind_;
+  const int slider_finger_;
+  const double t_end_;
+  const std::vector<Contact> at_start_;
+  const std::optional<double> max_force_;
+  Layout layout_;
+  std::vector<std::size_t> holder_slots_;  // each holder's k in layout_.touching
+  std::vector<FcSurface> surfaces_;
+  std::vector<Witness> witnesses_;
+  State scratch_;  // the state the root functions evaluate
+};
+
+void Integration::rates(double t, std::span<const double> y, std::span<double> ydot) const {
+  const Curve& curve = *model_.curve;
+  const Twist2 V = spec_.object.twist(t);
+  const Pose2 X{Vec2(y[0], y[1]), y[2]};
+  ydot[0] = V.v.x();
+  ydot[1] = V.v.y();
+  ydot[2] = V.omega;
+  std::fill(ydot.begin() + 3, ydot.end(), 0.0);
+  for (std::size_t k = 0; k < layout_.touching.size(); ++k) {
+    const auto i = static_cast<std::size_t>(layout_.touching[k]);
+    const std::array<double, 3> q{y[layout_.q(i, 0)], y[layout_.q(i, 1)], y[layout_.q(i, 2)]};
+    const double u = y[layout_.u(k)];
+    RollingRates r;
+    try {
+      if (layout_.touching[k] == slider_finger_) {
+        const SlidingRates sr = sliding_rates(model_.fingers[i], q, curve, u, slider_->path.udot(t),
+                                              X, V, spec_.roll.rolling_weight);
+        r = RollingRates{sr.qdot, sr.udot, sr.psidot};
+        ydot[layout_.slip_index] = sr.v_t;
+      } else {
+        r = rolling_rates(model_.fingers[i], q, curve, u, X, V, spec_.roll.rolling_weight);
+      }
+    } catch (const RollingSingularity& e) {
+      throw RunError(t, ctx_.phase,
+                     e.kind() == RollingSingularity::Kind::contact
+                         ? FailureKind::singular_contact
+                         : FailureKind::kinematic_singularity,
+                     "finger " + std::to_string(i + 1) + ": " + e.what());
+    }
+    // contact::ContactEquationError, a broken contract of the contact equations (κ_f + κ_o ≤ 0
+    // is caught above as a singular contact), is a bug: it propagates, never a run failure.
+    for (int j = 0; j < 3; ++j) ydot[layout_.q(i, j)] = r.qdot[static_cast<std::size_t>(j)];
+    ydot[layout_.u(k)] = r.udot;
+    ydot[layout_.psi(k)] = r.psidot;
+  }
+}
+
+void Integration::roots(double t, std::span<const double> y, std::span<double> out) {
+  FINGERGAIT_DEMAND(out.size() == witnesses_.size());
+  std::vector<double> u(holder_slots_.size());
+  for (std::size_t h = 0; h < holder_slots_.size(); ++h) u[h] = y[layout_.u(holder_slots_[h])];
+  layout_.unpack(y, scratch_);
+  const ClearanceReport c = ctx_.checker.check(scratch_.X_WO, scratch_.q, touching_mask(scratch_));
+  ctx_.trajectory.clearance_queries += c.queries;
+  ctx_.remember_root_report(scratch_, c);
+  for (std::size_t i = 0; i < witnesses_.size(); ++i) {
+    const Witness& w = witnesses_[i];
+    switch (w.kind) {
+      case Witness::Kind::fc_surface:
+        out[i] = evaluate(surfaces_[w.surface], *model_.curve, model_.mu, u);
+        break;
+      case Witness::Kind::clearance:
+        out[i] = c.clearance - model_.clearance_threshold;
+        break;
+      case Witness::Kind::joint_limit: {
+        const double q = y[layout_.q(static_cast<std::size_t>(w.finger), w.joint)];
+        out[i] = w.upper ? w.limit - q : q - w.limit;
+        break;
+      }
+      case Witness::Kind::holding_force: {
+        const double force = slider_->holding_force(scratch_, spec_.holders, t);
+        out[i] = std::isfinite(force) ? *max_force_ - force : -*max_force_;
+        break;
+      }
+    }
+  }
+}
+
+std::optional<Event> Integration::ended_at(const StepResult& r,
+                                           const std::vector<int>& found) const {
+  const TrajectoryRow& row = ctx_.trajectory.rows.back();
+  if (r.status == StepStatus::root) {
+    FINGERGAIT_DEMAND(found.size() == witnesses_.size());
+    for (std::size_t i = 0; i < witnesses_.size(); ++i)
+      if (found[i] != 0)
+        if (std::optional<Event> e = event_of(witnesses_[i], found[i], row, ctx_.last_clearance()))
+          return e;
+  }
+  if (!row.fc) return ctx_.event(EventKind::fc_lost);
+  if (over_bound()) return ctx_.event(EventKind::holding_force);
+  if (r.status == StepStatus::stop_time) return ctx_.event(EventKind::end);
+  return std::nullopt;
+}
+
+void Integration::record_progress() {
+  const State& s = ctx_.state;
+  PhaseRecord& rec = ctx_.trajectory.phases.back();
+  const Vec2 c = spec_.roll.center;
+  rec.t_end = s.t;
+  rec.rotation = s.X_WO.theta - spec_.object.X_WO0.theta;
+  rec.translation = s.X_WO.p - (c + rotate(rec.rotation, spec_.object.X_WO0.p - c));
+}
+
+Event Integration::run() {
+  State& state = ctx_.state;
+  const std::string what(to_string(kind_));
+  const std::vector<double> y0 = layout_.pack(state, slider_ != nullptr);
+  std::optional<OdeIntegrator> ode;
+  ctx_.forget_root_report();
+  try {
+    ode.emplace(
+        [this](double t, std::span<const double> y, std::span<double> ydot) { rates(t, y, ydot); },
+        state.t, y0, model_.integrator, t_end_);
+    ode->set_roots(
+        static_cast<int>(witnesses_.size()),
+        [this](double t, std::span<const double> y, std::span<double> out) { roots(t, y, out); });
+  } catch (const CvodeError& e) {
+    ctx_.fail(FailureKind::solver, std::string("CVODE: ") + e.what());
+  }
+  const ClearanceReport& start = ctx_.clearance_now();
+  if (start.clearance <= model_.clearance_threshold)
+    ctx_.fail(FailureKind::interference,
+              what + " starts with clearance " + format_double(start.clearance) +
+                  " at or below the threshold (" + to_string(start.closest) + ")");
+  ctx_.log_row(kind_, at_start_, start.clearance, slider_);
+  record_progress();
+
   std::optional<Event> ended;
   // A slide whose holders need more than max_holding_force from the start ends there.
-  if (over_bound()) ended = ctx.event(EventKind::holding_force);
+  if (over_bound()) ended = ctx_.event(EventKind::holding_force);
   while (!ended) {
-    ctx.check_stop();
-    if (ode->num_steps() >= model.integrator.max_steps) {
-      account();
-      ctx.fail(FailureKind::solver, "CVODE: too much work: integrator.max_steps = " +
-                                        std::to_string(model.integrator.max_steps) +
-                                        " steps taken in this " + what +
-                                        " before t = " + format_double(t_end));
+    ctx_.check_stop();
+    if (ode->num_steps() >= model_.integrator.max_steps) {
+      account(*ode);
+      ctx_.fail(FailureKind::solver, "CVODE: too much work: integrator.max_steps = " +
+                                         std::to_string(model_.integrator.max_steps) +
+                                         " steps taken in this " + what +
+                                         " before t = " + format_double(t_end_));
     }
     StepResult r;
     try {
-      r = ode->step(t_end);
+      r = ode->step(t_end_);
     } catch (const RunError& e) {
       // From the right-hand side at a trial time: the run ends at the last accepted step.
-      account();
-      ctx.fail(e.kind(), std::string(e.what()) + " (rates at t = " + format_double(e.t()) + ")");
+      account(*ode);
+      ctx_.fail(e.kind(), std::string(e.what()) + " (rates at t = " + format_double(e.t()) + ")");
     } catch (const CvodeError& e) {
-      account();
-      ctx.fail(FailureKind::solver, std::string("CVODE: ") + e.what());
+      account(*ode);
+      ctx_.fail(FailureKind::solver, std::string("CVODE: ") + e.what());
     }
     state.t = r.t;
-    layout.unpack(ode->y(), state);
-    if (slider) slider->slip = ode->y()[layout.slip_index];
-    ctx.log_row(kind, at_start, ctx.clearance_now().clearance, slider);
+    layout_.unpack(ode->y(), state);
+    if (slider_) slider_->slip = ode->y()[layout_.slip_index];
+    ctx_.log_row(kind_, at_start_, ctx_.clearance_now().clearance, slider_);
     record_progress();
-    const TrajectoryRow& row = traj.rows.back();
-    if (r.status == StepStatus::root) {
-      const std::vector<int> found = ode->roots_found();
-      FINGERGAIT_DEMAND(found.size() == witnesses.size());
-      for (std::size_t i = 0; i < witnesses.size() && !ended; ++i)
-        if (found[i] != 0) ended = event_of(witnesses[i], found[i], row, ctx.last_clearance());
-    }
-    // Between two of the witnesses' sign checks.
-    if (!ended && !row.fc) ended = ctx.event(EventKind::fc_lost);
-    if (!ended && over_bound()) ended = ctx.event(EventKind::holding_force);
-    if (!ended && r.status == StepStatus::stop_time) ended = ctx.event(EventKind::end);
+    ended = ended_at(r, r.status == StepStatus::root ? ode->roots_found() : std::vector<int>());
   }
   record_progress();
-  account();
-  traj.events.push_back(*ended);
+  account(*ode);
+  ctx_.trajectory.events.push_back(*ended);
   return *ended;
+}
+
+}  // namespace
+
+Event integrate_motion(PhaseContext& ctx, const MotionSpec& spec) {
+  return Integration(ctx, spec).run();
 }
 
 void fail_unfinished(const PhaseContext& ctx, const MotionSpec& spec, const Event& event,

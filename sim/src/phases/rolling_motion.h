@@ -31,7 +31,7 @@
 namespace fingergait::sim::internal {
 
 struct MotionSpec {
-  const RollPhase& roll;       // duration and rolling_weight (a slide's motion)
+  const RollPhase& roll;       // duration, rolling_weight and center (a slide's motion)
   const ObjectMotion& object;  // the object's motion from the phase's start
   std::vector<int> holders;    // the touching fingers that roll (all but the slider)
   Slide* slider = nullptr;     // a slide's slider; nullptr in a roll

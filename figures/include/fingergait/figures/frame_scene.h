@@ -28,7 +28,7 @@
 //      the tip's tangent, −t: contact/contact_equations.h), where its contact point moves
 //      along the curve; and the friction force arrow in kFriction, from p_WC along the unit
 //      direction of n − sign(v_t) μ_k t (kFrictionLength · ρ long): the force
-//      f = f_n (n − sign(v_t) μ_k t) the slider exerts on the object (sim/src/slide.h), on
+//      f = f_n (n − sign(v_t) μ_k t) the slider exerts on the object (sim/src/phases/slide.h), on
 //      the edge of the kinetic cone on the slip's side (the tip drags the object along).
 //      μ_k is the slide's mu_kinetic, the sector the model's μ: the arrow lies on the
 //      sector's edge when μ_k = μ, inside it when μ_k < μ and outside when μ_k > μ. At the

@@ -37,21 +37,11 @@ struct RunFiguresWritten {
 // Draws into `dir` (which must exist) what `figures` asks for; `progress` is export_frames's.
 // The scenario's model draws, its phases mark each slide row's sliding finger (export_frames
 // with phases). Throws InputError for bad options or rows, or rows whose slides are not the
-// scenario's (export_frames), PngError for a file that cannot be written.
+// scenario's (export_frames), PngError for a file that cannot be written, EnvironmentError when the
+// medium or the GL context fails.
 RunFiguresWritten write_run_figures(const sim::Scenario& scenario,
                                     const std::vector<sim::TrajectoryRow>& rows,
                                     const std::filesystem::path& dir, const RunFigures& figures,
                                     const FrameProgressFn& progress = {});
-
-// A recorded run, read back from its directory for drawing: the scenario from
-// DIR/scenario.yaml (the resolved scenario the run wrote) and the rows of
-// DIR/trajectory.csv (ψ = 0, trajectory_rows). Throws InputError when scenario.yaml is
-// missing, either file is bad, the two disagree on the number of fingers, or there are no
-// rows.
-struct RecordedRun {
-  sim::Scenario scenario;
-  std::vector<sim::TrajectoryRow> rows;
-};
-RecordedRun read_run_record(const std::filesystem::path& dir);
 
 }  // namespace fingergait::figures

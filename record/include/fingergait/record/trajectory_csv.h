@@ -57,7 +57,8 @@ std::vector<std::string> trajectory_columns(int fingers);
 std::vector<ColumnKind> trajectory_column_kinds(int fingers);
 
 // One cell: the text as written and, for a numeric cell, its value (0 for an empty u and
-// for the text columns; roll = 0, gait = 1 for kind).
+// for the text columns; for kind, the PhaseKind's value: roll 0, gait 1, slide 2, which
+// trajectory_rows reads, so a table made by hand sets it with the text).
 struct Cell {
   std::string text;
   double value = 0.0;
