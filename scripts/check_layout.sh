@@ -26,37 +26,31 @@ if [[ -z $export_file ]]; then
   echo "check_layout: no fingergaitTargets.cmake under $build/CMakeFiles/Export (configure $build first)" >&2
   exit 2
 fi
-# The INTERFACE_LINK_LIBRARIES line of the block that sets fingergait::sim's properties.
-sim_links=$(awk '/set_target_properties\(fingergait::sim /{s=1} s&&/INTERFACE_LINK_LIBRARIES/{print; exit}' "$export_file")
-if [[ -z $sim_links ]]; then
-  echo "check_layout: fingergait::sim's link interface not found in $export_file" >&2
-  exit 1
-fi
-if grep -q -e 'yaml-cpp' -e 'nlohmann' <<<"$sim_links"; then
-  echo "check_layout: fingergait::sim links a file-format library: $sim_links" >&2
-  fail=1
-fi
-if hits=$(git grep -n -e '#include <yaml-cpp/' -e '#include <nlohmann/' -- sim/); then
-  echo "check_layout: sim/ includes a file-format library's headers:" >&2
-  echo "$hits" >&2
-  fail=1
-fi
-
-# The same line of fingergait::render's block: GL only, over core.
-render_links=$(awk '/set_target_properties\(fingergait::render /{s=1} s&&/INTERFACE_LINK_LIBRARIES/{print; exit}' "$export_file")
-if [[ -z $render_links ]]; then
-  echo "check_layout: fingergait::render's link interface not found in $export_file" >&2
-  exit 1
-fi
-if grep -q -e 'fingergait::sim' -e 'fingergait::record' <<<"$render_links"; then
-  echo "check_layout: fingergait::render links sim or record: $render_links" >&2
-  fail=1
-fi
-if hits=$(git grep -n -e '#include "fingergait/sim/' -e '#include "fingergait/record/' -- render/); then
-  echo "check_layout: render/ includes sim's or record's headers:" >&2
-  echo "$hits" >&2
-  fail=1
-fi
+# A module that must not depend on others: its exported link interface (the
+# INTERFACE_LINK_LIBRARIES line of its set_target_properties block) matches none of
+# `links` and no file under MODULE/ matches `includes` (grep -E patterns).
+#   forbid MODULE WHAT LINKS INCLUDES
+forbid() {
+  local module=$1 what=$2 links=$3 includes=$4 line hits
+  line=$(awk "/set_target_properties\\(fingergait::$module /{s=1} s&&/INTERFACE_LINK_LIBRARIES/{print; exit}" \
+           "$export_file")
+  if [[ -z $line ]]; then
+    echo "check_layout: fingergait::$module's link interface not found in $export_file" >&2
+    exit 1
+  fi
+  if grep -q -E "$links" <<<"$line"; then
+    echo "check_layout: fingergait::$module links $what: $line" >&2
+    fail=1
+  fi
+  if hits=$(git grep -n -E "$includes" -- "$module/"); then
+    echo "check_layout: $module/ includes $what's headers:" >&2
+    echo "$hits" >&2
+    fail=1
+  fi
+}
+# sim is physics only; render is GL only, over core.
+forbid sim "a file-format library" 'yaml-cpp|nlohmann' '#include <(yaml-cpp|nlohmann)/'
+forbid render "sim or record" 'fingergait::(sim|record)' '#include "fingergait/(sim|record)/'
 
 # A site: a line that visits the phase variant (std::visit) or asks for one of its kinds by
 # type (get_if, holds_alternative, get of RollPhase, GaitPhase, SlidePhase, or a template's P).

@@ -347,7 +347,6 @@ Event Integration::run() {
     record_progress();
     ended = ended_at(r, r.status == StepStatus::root ? ode->roots_found() : std::vector<int>());
   }
-  record_progress();
   account(*ode);
   ctx_.trajectory.events.push_back(*ended);
   return *ended;
