@@ -17,6 +17,9 @@
 # with the last roll cut at 106.9° (there ε reaches the floor 0.1); the last roll was then
 # lengthened to the goal (a roll's path does not depend on how far it goes). At lower
 # floors the planner prefers a plan of 3 stages without a slide (place 3 and no move).
+# Finger 3 starts parked at [-150, 90, 0]°, the planner's clearest posture now that a
+# finger is kept clear of itself (hand.self_interference, on by default); the posture it
+# was planned with, [180, -150, -150]°, put its tip on its own link 1.
 object: ellipse:4,2.5
 mu: 0.3
 hand:
@@ -34,7 +37,7 @@ initial:
   fingers:
     - contact: {u: 1.5707963267948966, phi3_deg: -30.000000000000004, elbow: 1}
     - contact: {u: 4.71238898038469, phi3_deg: 149.99999999999997, elbow: 1}
-    - joints_deg: [180, -150, -150]
+    - joints_deg: [-150, 90, 0]
 integrator: {method: adams, rtol: 1e-10, atol: 1e-12, max_steps: 200000, min_step: 0, max_step: 0, max_error_test_failures: 7, max_convergence_failures: 10, max_nonlinear_iterations: 3}
 clearance_threshold: 0.05
 curve_tolerance: 0.001

@@ -105,6 +105,9 @@ class Search {
   struct RollOutcome {
     RollPhase roll;
     Simulated sim;
+    // A roll cut just before the event that stopped it (roll_from): the event's words
+    // ("clearance: finger 2 link 2 / object"); empty for a roll that ran as simulated.
+    std::string cut_before;
   };
   // A finger's look-ahead roll (finger_roll.h), with the placement it was judged in.
   struct FingerRoll {
@@ -160,9 +163,12 @@ class Search {
   // kinematic singularity of a straight elbow the rolling rates grow without bound and a
   // replay from a state a rounding error away can meet it (sim/rolling.h).
   bool usable(const sim::TrajectoryRow& r) const;
-  // A roll from `s` that keeps force closure with ε ≥ target at every row: the roll to its
-  // event, or, where ε falls below the target or force closure is lost first (or the roll
-  // fails), the roll cut at the last row before that (until: end). nullopt: no useful roll.
+  // A roll from `s` that keeps force closure with ε ≥ target at every row, always until: end
+  // so that it comes to rest: the roll to its commanded end, or the roll cut just before the
+  // event that stops it (at 1 − tuning_.event_backoff of the rotation the event allows; the
+  // last row before the event where that does not complete), or, where ε falls below the
+  // target or force closure is lost first (or the roll fails), the roll cut at the last row
+  // before that. nullopt: no useful roll.
   std::optional<RollOutcome> roll_from(const State& s, double done, int index, double weight);
   // The roll from `s` by exactly `rotation` (until: end), when it completes keeping force
   // closure with ε ≥ target at every row.

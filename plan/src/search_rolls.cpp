@@ -43,7 +43,7 @@ bool Search::usable(const sim::TrajectoryRow& r) const {
 std::optional<Search::RollOutcome> Search::roll_from(const State& s, double done, int index,
                                                      double weight) {
   const RollPhase toward = roll_toward(s, done, weight);
-  RollOutcome out{toward, simulate(s, {toward}, index)};
+  RollOutcome out{toward, simulate(s, {toward}, index), {}};
   const std::vector<sim::TrajectoryRow>& rows = out.sim.trajectory.rows;
   if (rows.size() < 2) return std::nullopt;
   std::size_t good = rows.size();
@@ -52,7 +52,21 @@ std::optional<Search::RollOutcome> Search::roll_from(const State& s, double done
       good = k;
       break;
     }
-  if (good == rows.size() && !out.sim.failure) return out;
+  if (good == rows.size() && !out.sim.failure) {
+    const sim::PhaseRecord& rec = out.sim.trajectory.phases.back();
+    if (rec.stopped_by && rec.stopped_by->kind == sim::EventKind::end) {
+      out.roll.until = RollPhase::Until::end;  // the same motion: nothing stopped it
+      return out;
+    }
+    // Stopped by an event in motion: cut just short of it, so that it comes to rest.
+    const double reached = rows.back().X_WO.theta - rows.front().X_WO.theta;
+    std::optional<RollOutcome> cut =
+        cut_roll(s, reached * (1.0 - tuning_.event_backoff), index, weight);
+    if (!cut) cut = cut_roll(s, rows[rows.size() - 2].X_WO.theta - rows.front().X_WO.theta, index,
+                             weight);
+    if (cut) cut->cut_before = sim::stopped_by_text(rec);
+    return cut;
+  }
   // Cut: the rotation reached at the last good row.
   if (good < 2) return std::nullopt;
   return cut_roll(s, rows[good - 1].X_WO.theta - rows.front().X_WO.theta, index, weight);
@@ -72,7 +86,7 @@ std::optional<Search::RollOutcome> Search::cut_roll(const State& s, double rotat
   if (again.failure) return std::nullopt;
   for (const sim::TrajectoryRow& r : again.trajectory.rows)
     if (!usable(r)) return std::nullopt;
-  return RollOutcome{cut, std::move(again)};
+  return RollOutcome{cut, std::move(again), {}};
 }
 
 std::pair<double, double> Search::margins(const sim::Trajectory& tr) {
@@ -206,7 +220,8 @@ void Search::add_roll(Node& c, const RollOutcome& roll, int index) {
   stage.kind = "roll";
   stage.first_phase = index;
   stage.last_phase = index;
-  stage.ended_by = sim::stopped_by_text(rec);
+  stage.ended_by =
+      roll.cut_before.empty() ? sim::stopped_by_text(rec) : "end, cut before " + roll.cut_before;
   stage.modes = modes_of(model_, c.state);
   stage.rotation = rec.rotation;
   stage.min_epsilon = eps;

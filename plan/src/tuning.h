@@ -32,6 +32,10 @@ struct PlannerTuning {
   double lift = 0.3;
   int gait_samples = 10;
   double roll_rate = 24.0 * kDeg;  // rad per second of roll duration
+  // A roll that meets an event is cut this fraction of its rotation short of it and written
+  // until: end, so that it comes to rest there (a roll's path does not depend on how far it
+  // goes, so the cut roll is the same motion up to where it stops).
+  double event_backoff = 1e-3;
   // A slide (planner.allow_slide): its duration, and the step along its arc at which the
   // arc is checked to keep clear of the other contacts. Its path does not depend on the
   // duration (the rates are linear in the profile's rate), only the time it takes.

@@ -52,7 +52,10 @@
 // and parked again (the paper's stages: place 3, move 1, park 3). A roll that loses force
 // closure, drops below the target or fails (a singular Jacobian) is cut just before that
 // point (until: end at the rotation reached there): the rates of rolling are linear in
-// the object's velocity, so the shorter roll follows the same path.
+// the object's velocity, so the shorter roll follows the same path. A roll that meets an
+// event (a clearance at its threshold, a joint limit) is cut the same way, a thousandth of
+// its rotation short of it, so that every roll of a plan comes to rest: a plan never holds
+// `until: event`.
 //
 // Rolls are kept only while every rolling finger's elbow stays bent, |sin q_2| ≥ 0.02: a
 // roll that passes closer to the straight-elbow singularity is cut before it, since a
@@ -114,7 +117,9 @@ struct StageRecord {
   std::string kind;     // "roll" or "regrasp"
   int first_phase = 0;  // the phases of the plan it spans
   int last_phase = 0;
-  std::string ended_by;      // a roll's stopped_by ("end", "fc_lost", "clearance: …", …);
+  std::string ended_by;      // a roll's stopped_by ("end", "fc_lost", "clearance: …", …;
+                             // "end, cut before clearance: …" for a roll cut just short
+                             // of the event that would stop it in motion);
                              // a re-grasp's gaits and slides, "place 3, move 1, park 3",
                              // "place 3, slide 1, park 3"
   std::string modes;         // the FC modes of the grasp it ends in, "12 23"

@@ -61,7 +61,7 @@ struct Model {
   // Also keep each finger clear of itself: its tip against its own links 1 and 2, and its
   // link 1 against its link 3 (interference.h). Off by default: the paper's links turn
   // 360° past each other.
-  bool self_interference = false;
+  bool self_interference = true;
 };
 
 // One fingertip's contact: the object parameter u of the contact point p_O(u), and ψ, the
