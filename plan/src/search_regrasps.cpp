@@ -105,6 +105,7 @@ GaitPhase Search::gait_to(int finger, std::optional<double> u) const {
     g.target.u = *u;
     g.target.choose_phi3 = true;
     g.target.choose_elbow = true;
+    g.settle = task_.planner.settle;
   } else {
     g.target.joints = homes_[static_cast<std::size_t>(finger)];
   }

@@ -340,7 +340,7 @@ constexpr std::array<FieldSpec<Goal>, 3> kGoalFields{{
 
 constexpr MapSpec<Goal> kGoalMap{kGoalFields};
 
-constexpr std::array<FieldSpec<PlannerSettings>, 5> kPlannerFields{{
+constexpr std::array<FieldSpec<PlannerSettings>, 6> kPlannerFields{{
     {.key = "max_stages",
      .read = [](const Loader& l, const Field& f,
                 PlannerSettings& p) { p.max_stages = static_cast<int>(l.integer(f, 1, 1000)); }},
@@ -358,6 +358,9 @@ constexpr std::array<FieldSpec<PlannerSettings>, 5> kPlannerFields{{
     {.key = "allow_slide",
      .read = [](const Loader& l, const Field& f,
                 PlannerSettings& p) { p.allow_slide = l.boolean(f); }},
+    {.key = "settle",
+     .read = [](const Loader& l, const Field& f,
+                PlannerSettings& p) { p.settle = l.real(f, Sign::non_negative); }},
 }};
 
 constexpr MapSpec<PlannerSettings> kPlannerMap{kPlannerFields};

@@ -106,7 +106,7 @@ std::string list_written(const std::vector<T>& items, Write write) {
   return list_of(texts);
 }
 
-constexpr std::array<FieldSpec<GaitRead, GaitPhase>, 11> kGaitFields{{
+constexpr std::array<FieldSpec<GaitRead, GaitPhase>, 12> kGaitFields{{
     {.key = "finger",
      .read =
          [](const Loader& l, const Field& f, GaitRead& g) {
@@ -157,6 +157,11 @@ constexpr std::array<FieldSpec<GaitRead, GaitPhase>, 11> kGaitFields{{
      .read = [](const Loader& l, const Field& f,
                 GaitRead& g) { g.phase.lift = l.real(f, Sign::non_negative); },
      .write = [](const GaitPhase& g) { return fmt(g.lift); }},
+    {.key = "settle",
+     .read = [](const Loader& l, const Field& f,
+                GaitRead& g) { g.phase.settle = l.real(f, Sign::non_negative); },
+     .write = [](const GaitPhase& g) { return fmt(g.settle); },
+     .written = [](const GaitPhase& g) { return g.settle != 0.0; }},
     {.key = "samples",
      .read = [](const Loader& l, const Field& f,
                 GaitRead& g) { g.phase.samples = static_cast<int>(l.integer(f, 1, kMaxSamples)); },

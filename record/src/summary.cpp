@@ -180,6 +180,8 @@ RunSummary run_summary(const Scenario& sc, const RunResult& result, double wall_
       ph.rotation = p.rotation;
       ph.translation = std::array<double, 2>{p.translation.x(), p.translation.y()};
     }
+    ph.joint_speed_first = p.joint_speed_first;
+    ph.joint_speed_last = p.joint_speed_last;
     s.phases.push_back(std::move(ph));
   }
   s.final_theta = result.final_state.X_WO.theta;

@@ -6,10 +6,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/placement.h"
+#include "fingergait/sim/rolling.h"
 #include "gait_path.h"
 
 namespace fingergait::sim {
@@ -247,6 +249,55 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
   }
   out.motion = std::move(motion);
   return out;
+}
+
+namespace {
+
+// The arc length of the polyline q_start, q_1, …, q_n at each of its samples (L_0 = 0).
+std::vector<double> arc_lengths(const std::array<double, 3>& q_start,
+                                const std::vector<std::array<double, 3>>& q) {
+  std::vector<double> L{0.0};
+  for (std::size_t k = 0; k < q.size(); ++k)
+    L.push_back(L.back() + joint_distance(k == 0 ? q_start : q[k - 1], q[k]));
+  return L;
+}
+
+}  // namespace
+
+std::vector<double> gait_sample_times(const std::array<double, 3>& q_start,
+                                      const std::vector<std::array<double, 3>>& q) {
+  const std::vector<double> L = arc_lengths(q_start, q);
+  const double n = static_cast<double>(q.size());
+  std::vector<double> tau;
+  tau.reserve(q.size());
+  for (std::size_t k = 1; k < L.size(); ++k)
+    tau.push_back(L.back() > 0.0
+                      ? quintic_profile_inverse(std::min(1.0, L[k] / L.back()))
+                      : static_cast<double>(k) / n);
+  if (!tau.empty()) tau.back() = 1.0;
+  return tau;
+}
+
+double gait_joint_speed(const std::array<double, 3>& q_start,
+                        const std::vector<std::array<double, 3>>& q, const std::vector<double>& tau,
+                        std::size_t k, double duration) {
+  FINGERGAIT_DEMAND(tau.size() == q.size() && k <= q.size() && duration > 0.0);
+  const std::vector<double> L = arc_lengths(q_start, q);
+  if (q.empty() || !(L.back() > 0.0)) return 0.0;
+  // The segment into sample k, or out of the start; segments of length 0 have no direction.
+  std::size_t seg = std::max<std::size_t>(k, 1);
+  while (seg < q.size() && !(L[seg] - L[seg - 1] > 0.0)) ++seg;
+  while (seg > 1 && !(L[seg] - L[seg - 1] > 0.0)) --seg;
+  const std::array<double, 3>& a = seg == 1 ? q_start : q[seg - 2];
+  const std::array<double, 3>& b = q[seg - 1];
+  const double ds = L[seg] - L[seg - 1];
+  const double rate = L.back() * quintic_profile_rate(k == 0 ? 0.0 : tau[k - 1]) / duration;
+  double fastest = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    fastest = std::max(fastest, std::abs(std::remainder(b[jj] - a[jj], kTwoPi)) / ds * rate);
+  }
+  return fastest;
 }
 
 }  // namespace fingergait::sim

@@ -51,6 +51,22 @@ struct GaitOutcome {
   long clearance_queries = 0;  // Box2D distance calls made
 };
 
+// The gait's time profile (scenario.h: GaitPhase): the finger follows the polyline of its
+// samples in joint space from q_start, sample k at arc length L_k of the whole length L
+// (Euclidean in (q_1, q_2, q_3)), with the quintic profile of that length: sample k is
+// reached at τ_k = s⁻¹(L_k / L) of the gait's duration (rolling.h: quintic_profile_inverse),
+// so the finger starts and ends at rest and its joint speed peaks at 1.875 L / duration.
+// Returns τ_1 … τ_n, non-decreasing, τ_n = 1; a path of length 0 gets evenly spaced τ.
+std::vector<double> gait_sample_times(const std::array<double, 3>& q_start,
+                                      const std::vector<std::array<double, 3>>& q);
+
+// The finger's largest joint speed |q̇_j| at sample k (0: the start, q_start) of a gait of
+// `duration` with the times `tau` above: the direction of the polyline's segment into the
+// sample (out of it at the start) times the profile's speed there, L s'(τ_k) / duration.
+double gait_joint_speed(const std::array<double, 3>& q_start,
+                        const std::vector<std::array<double, 3>>& q, const std::vector<double>& tau,
+                        std::size_t k, double duration);
+
 // Plans gait `gait` from `state` (the object stays at state.X_WO); never throws for a gait
 // that cannot be done (the outcome says why), only for a gait that names no finger of the
 // model (std::invalid_argument).

@@ -6,17 +6,38 @@
 #include <stdexcept>
 
 #include "fingergait/contact/contact_equations.h"
+#include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
 
 namespace fingergait::sim {
+double quintic_profile(double tau) {
+  tau = std::clamp(tau, 0.0, 1.0);
+  return tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+}
+
+double quintic_profile_rate(double tau) {
+  tau = std::clamp(tau, 0.0, 1.0);
+  return 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau);
+}
+
+double quintic_profile_inverse(double s) {
+  FINGERGAIT_DEMAND(s >= 0.0 && s <= 1.0);
+  double lo = 0.0, hi = 1.0;
+  while (true) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    (quintic_profile(mid) < s ? lo : hi) = mid;
+  }
+  return quintic_profile(lo) == s ? lo : hi;
+}
+
 namespace {
 
 // s(τ) and ds/dτ of the quintic profile.
 void profile(double tau, double& s, double& ds) {
-  tau = std::clamp(tau, 0.0, 1.0);
-  s = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
-  ds = 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau);
+  s = quintic_profile(tau);
+  ds = quintic_profile_rate(tau);
 }
 
 Vec2 unit(double angle) { return Vec2(std::cos(angle), std::sin(angle)); }

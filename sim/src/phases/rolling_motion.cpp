@@ -175,6 +175,8 @@ class Integration {
   std::optional<Event> ended_at(const StepResult& r, const std::vector<int>& found) const;
   // The phase record's time and achieved motion, up to the current state.
   void record_progress();
+  // The largest joint speed |q̇_ij| of the touching fingers at (t, y): the others are still.
+  double joint_speed(double t, std::span<const double> y) const;
   // Whether the last row's holding force is over max_holding_force.
   bool over_bound() const {
     return max_force_ && !(*ctx_.trajectory.rows.back().holding_force <= *max_force_);
@@ -293,6 +295,16 @@ void Integration::record_progress() {
   rec.translation = s.X_WO.p - (c + rotate(rec.rotation, spec_.object.X_WO0.p - c));
 }
 
+double Integration::joint_speed(double t, std::span<const double> y) const {
+  std::vector<double> ydot(y.size());
+  rates(t, y, ydot);
+  double fastest = 0.0;
+  for (const int f : layout_.touching)
+    for (int j = 0; j < 3; ++j)
+      fastest = std::max(fastest, std::abs(ydot[layout_.q(static_cast<std::size_t>(f), j)]));
+  return fastest;
+}
+
 Event Integration::run() {
   State& state = ctx_.state;
   const std::string what(to_string(kind_));
@@ -316,6 +328,7 @@ Event Integration::run() {
                   " at or below the threshold (" + to_string(start.closest) + ")");
   ctx_.log_row(kind_, at_start_, start.clearance, slider_);
   record_progress();
+  ctx_.trajectory.phases.back().joint_speed_first = joint_speed(state.t, y0);
 
   std::optional<Event> ended;
   // A slide whose holders need more than max_holding_force from the start ends there.
@@ -348,6 +361,9 @@ Event Integration::run() {
     ended = ended_at(r, r.status == StepStatus::root ? ode->roots_found() : std::vector<int>());
   }
   account(*ode);
+  ctx_.trajectory.phases.back().joint_speed_last =
+      ode->num_steps() == 0 ? ctx_.trajectory.phases.back().joint_speed_first
+                                       : joint_speed(state.t, ode->y());
   ctx_.trajectory.events.push_back(*ended);
   return *ended;
 }

@@ -12,8 +12,8 @@
 //   hand:                            # required
 //     tip_radius: 0.7                # optional default for every finger, > 0
 //     link_width: 0.2                # optional default for every finger, > 0
-//     self_interference: false       # optional, true or false (plain); also keep each
-//                                    # finger clear of itself (model.h, interference.h)
+//     self_interference: true        # optional, true or false (plain): keep each finger
+//                                    # clear of itself too (model.h, interference.h)
 //     fingers:                       # required, at least one
 //       - base: [x, y, angle_deg]    # required; base pose in the world; angle in degrees
 //         links: [l1, l2, l3]        # required, each > 0
@@ -56,6 +56,9 @@
 //                                        # [-2π, 2π], as for initial contacts
 //                                        # (phi3_deg, elbow optional); lift ≥ 0; samples
 //                                        # 1..10000
+//              settle: 0.2,              # optional, ≥ 0 (default 0): seconds at rest
+//                                        # after the finger arrives, a row every 0.05 s;
+//                                        # written only when not 0
 //              seed: 1,                  # the path planner's seed, 0 … 4294967295
 //              via: [[x, y], ...]}       # optional waypoints of the transfer: tip-centre
 //                                        # positions in the object frame O; or instead
@@ -136,6 +139,8 @@
 //     budget: 200000                 # 1 … 1e9 simulated rows (CVODE steps and gait samples)
 //     allow_slide: false             # true: a touching finger may also be relocated by a
 //                                    # slide (section 7.4) where a gait would lift it
+//     settle: 0.2                    # ≥ 0, seconds: every gait that puts a finger down
+//                                    # rests this long before the next lift or roll
 //
 // Validated like a scenario, with the same one-line errors.
 #pragma once

@@ -6,7 +6,8 @@
 // The file, in this order (numbers in nlohmann::json's shortest round-trip form):
 //   object (the SPEC), mu, fingers [{base [x, y, θ], links [l1, l2, l3], link_width,
 //   tip_radius}], phases [{kind "roll"|"gait"|"slide", t_start, t_end, finger (gaits and
-//   slides, from 1), stopped_by, rotation and translation [x, y] (rolls and slides)}], final_theta,
+//   slides, from 1), stopped_by, rotation and translation [x, y] (rolls and slides),
+//   joint_speed_first, joint_speed_last}], final_theta,
 //   steps, rhs_evals, events [{t, phase, cause}], max_residual, min_clearance, wall_s, rows,
 //   clearance_queries, curve_deviation, frames, failure (null or {t, phase, cause, kind}).
 // wall_s is the measured wall time, the one field that is not deterministic.
@@ -46,6 +47,9 @@ struct RunSummary {
     std::string stopped_by;                            // "end" or the event that stopped it
     std::optional<double> rotation;                    // a roll's or slide's rotation (rad)
     std::optional<std::array<double, 2>> translation;  // and translation
+    // The largest joint speed in the phase's first and last rows (rad/s; sim/trajectory.h:
+    // PhaseRecord); absent only in a summary written before they were recorded.
+    std::optional<double> joint_speed_first, joint_speed_last;
     template <class S, class V>
     static void fields(S& s, V& v) {
       v("kind", s.kind);
@@ -55,6 +59,8 @@ struct RunSummary {
       v("stopped_by", s.stopped_by);
       v.omitted_when_empty("rotation", s.rotation);
       v.omitted_when_empty("translation", s.translation);
+      v.omitted_when_empty("joint_speed_first", s.joint_speed_first);
+      v.omitted_when_empty("joint_speed_last", s.joint_speed_last);
     }
   };
   struct Event {

@@ -59,8 +59,9 @@ struct Model {
   // in the interference checks (the pieces enclose the curve).
   double curve_tolerance = 1e-3;
   // Also keep each finger clear of itself: its tip against its own links 1 and 2, and its
-  // link 1 against its link 3 (interference.h). Off by default: the paper's links turn
-  // 360° past each other.
+  // link 1 against its link 3 (interference.h). On by default, since no real finger folds
+  // through itself (and MuJoCo ignores collisions within a chain, so no engine would flag
+  // it); off lets the links turn 360° past each other, as the paper's drawings allow.
   bool self_interference = true;
 };
 

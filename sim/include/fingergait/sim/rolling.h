@@ -12,6 +12,13 @@
 
 namespace fingergait::sim {
 
+// The quintic profile s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ of rolls, slides and gaits, τ clamped to
+// [0, 1], its rate s'(τ) = 30τ²(1 − τ)², and its inverse τ(s) on [0, 1]: s is strictly
+// increasing there, so τ(s) is found by bisection to the last bit.
+double quintic_profile(double tau);
+double quintic_profile_rate(double tau);
+double quintic_profile_inverse(double s);
+
 // The commanded object motion of a roll phase: from X_WO(t_0) the object turns by Δθ about
 // the world point c and translates by d, with the quintic profile
 //   s(τ) = 10τ³ − 15τ⁴ + 6τ⁵,  τ = (t − t_0)/T ∈ [0, 1]   (s, ṡ, s̈ vanish at both ends):

@@ -55,11 +55,18 @@ struct RollPhase {
 };
 
 // One finger lifts (only if the other touching fingers are force-closure), moves through
-// free space and is put down at `target` (or parked at target.joints).
+// free space and is put down at `target` (or parked at target.joints), then the hand stays
+// at rest for `settle`. The finger follows its checked path (the polyline of its samples in
+// joint space) with the quintic profile of its length over `duration`, so that it starts
+// and ends at rest (sim/src/gait.h: gait_sample_times); a row is logged where the gait
+// starts, at every sample, and every kSettleRowInterval of the settle.
 struct GaitPhase {
   int finger = 0;  // 0-based
   FingerPlacement target;
   double duration = 0.5;  // > 0
+  // Seconds at rest after the finger arrives (≥ 0), so that a controller can shift the
+  // load onto a finger put down before the next one lifts (plan: planner.settle).
+  double settle = 0.0;
   double lift = 0.3;      // the tip backs off along the normal by this much first
   int samples = 30;       // checked samples per path segment
   // Intermediate waypoints the transfer passes through, in order: tip-centre positions in
@@ -99,6 +106,9 @@ struct SlidePhase {
 
 using Phase = std::variant<RollPhase, GaitPhase, SlidePhase>;
 
+// The time between the rows logged while a gait settles (GaitPhase::settle), in seconds.
+inline constexpr double kSettleRowInterval = 0.05;
+
 // The kind of a phase, in the order of Phase's alternatives (a row's `kind` in
 // trajectory.csv); its name, "roll", "gait" or "slide".
 enum class PhaseKind { roll, gait, slide };
@@ -131,6 +141,8 @@ struct PlannerSettings {
   std::uint32_t seed = 1;
   long budget = 200000;
   bool allow_slide = false;
+  // Seconds every gait that puts a finger down settles for (GaitPhase::settle), ≥ 0.
+  double settle = 0.2;
 };
 struct Task {
   Scenario scenario;           // phases empty; initial empty when not given

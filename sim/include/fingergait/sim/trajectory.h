@@ -51,6 +51,11 @@ struct PhaseRecord {
   // turn about the roll's centre c, p(t_end) − (c + R(rotation)(p(t_start) − c)).
   double rotation = 0.0;
   Vec2 translation = Vec2::Zero();
+  // The largest joint speed |q̇_ij| over every finger's joints (rad/s) in the phase's first
+  // and last rows: 0 for a motion that starts and ends at rest (rolls and slides until: end,
+  // gaits), not for a roll stopped by an event (until: event) or a phase that failed.
+  double joint_speed_first = 0.0;
+  double joint_speed_last = 0.0;
 };
 
 struct Trajectory {
