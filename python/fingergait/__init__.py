@@ -301,6 +301,8 @@ class GaitPhase:
         Seconds, > 0.
     lift : float
         How far the tip backs off along the normal first, >= 0.
+    settle : float
+        Seconds the hand stays at rest after the finger arrives, >= 0.
     samples : int
         Checked samples per path segment.
     seed : int
@@ -328,6 +330,7 @@ class GaitPhase:
     joints_deg: Optional[Joints]
     duration: float
     lift: float
+    settle: float
     samples: int
     seed: int
     via: Tuple[Point, ...]

@@ -56,6 +56,7 @@ class GaitPhase:
     joints_deg: Optional[Joints]
     duration: float
     lift: float
+    settle: float
     samples: int
     seed: int
     via: Tuple[Point, ...]

@@ -110,6 +110,7 @@ py::dict phase_dict(const sim::GaitPhase& g) {
                          : py::object(py::none());
   d["duration"] = g.duration;
   d["lift"] = g.lift;
+  d["settle"] = g.settle;
   d["samples"] = g.samples;
   d["seed"] = g.seed;
   py::list via, via_joints;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "fingergait/core/types.h"
@@ -15,6 +16,7 @@
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
 #include "support/lp_force_closure.h"
+#include "support/self_overlap.h"
 #include "support/test_paths.h"
 
 namespace fingergait::plan {
@@ -32,6 +34,52 @@ sim::Task with_goal(sim::Task task, double degrees) {
   return task;
 }
 
+// The plan is one a hand can carry out: no roll until: event, every phase at rest in its
+// first and last rows, every gait that puts a finger down followed by planner.settle at
+// rest, and no finger overlapping itself in any row (an independent geometric test).
+void expect_physical(const sim::Task& task, const PlanResult& r, const sim::RunResult& run) {
+  for (const sim::Phase& ph : r.scenario.phases)
+    if (const auto* roll = std::get_if<sim::RollPhase>(&ph)) {
+      EXPECT_EQ(roll->until, sim::RollPhase::Until::end);
+    }
+  const sim::Trajectory& tr = run.trajectory;
+  ASSERT_EQ(tr.phases.size(), r.scenario.phases.size());
+  for (std::size_t k = 0; k < tr.phases.size(); ++k) {
+    SCOPED_TRACE("phase " + std::to_string(k));
+    EXPECT_LT(tr.phases[k].joint_speed_first, 1e-12);
+    EXPECT_LT(tr.phases[k].joint_speed_last, 1e-12);
+    const auto* gait = std::get_if<sim::GaitPhase>(&r.scenario.phases[k]);
+    if (gait == nullptr || !gait->target.u) continue;
+    EXPECT_EQ(gait->settle, task.planner.settle);
+    // The rows of the settle: the finger arrived and nothing moves.
+    const double arrived = tr.phases[k].t_start + gait->duration;
+    EXPECT_NEAR(tr.phases[k].t_end - arrived, task.planner.settle, 1e-12);
+    const sim::TrajectoryRow* at = nullptr;
+    int resting = 0;
+    for (const sim::TrajectoryRow& row : tr.rows) {
+      if (row.phase != static_cast<int>(k) || row.t < arrived - 1e-12) continue;
+      if (at == nullptr) at = &row;
+      EXPECT_EQ(row.q, at->q);
+      EXPECT_EQ(row.X_WO.theta, at->X_WO.theta);
+      ++resting;
+    }
+    if (task.planner.settle > 0.0) {
+      EXPECT_GE(resting, 2);
+    }
+  }
+  const sim::Model& m = task.scenario.model;
+  std::vector<test_support::RawFinger> raw;
+  for (const sim::FingerModel& f : m.fingers)
+    raw.push_back({{f.X_WB.p.x(), f.X_WB.p.y(), f.X_WB.theta}, f.links, f.link_width, f.tip_radius});
+  int overlapping = 0;
+  for (const sim::TrajectoryRow& row : tr.rows)
+    for (std::size_t i = 0; i < raw.size(); ++i)
+      if (!test_support::self_overlaps(raw[i], row.q[i]).empty() && overlapping++ < 3)
+        ADD_FAILURE() << "finger " << i + 1 << " overlaps itself at t = " << row.t << ": "
+                      << test_support::self_overlaps(raw[i], row.q[i])[0];
+  EXPECT_EQ(overlapping, 0);
+}
+
 // Replays the plan from its YAML and checks it by means the planner does not use.
 void expect_sound(const sim::Task& task, const PlanResult& r) {
   ASSERT_TRUE(r.found) << r.stats.blocked_by;
@@ -39,6 +87,7 @@ void expect_sound(const sim::Task& task, const PlanResult& r) {
       record::parse_scenario(record::scenario_to_yaml(r.scenario), r.scenario.source);
   const sim::RunResult run = sim::run_scenario(replayed);
   ASSERT_FALSE(run.failure) << run.failure->what();
+  expect_physical(task, r, run);
   EXPECT_NEAR(run.final_state.X_WO.theta - task.scenario.initial_pose.theta, task.goal.rotation,
               task.goal.tolerance);
   const sim::Model& m = task.scenario.model;

@@ -365,7 +365,8 @@ TEST(Scenario, OmittedFieldsTakeTheStructDefaults) {
   EXPECT_NE(yaml.find("tip_radius: 0.7\n"), std::string::npos);
   EXPECT_NE(yaml.find("samples: 30, seed: 1}"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("rolling_weight: 0, until: end}"), std::string::npos) << yaml;
-  EXPECT_NE(yaml.find("hand:\n  self_interference: false\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("hand:\n  self_interference: true\n"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("settle"), std::string::npos) << yaml;  // only when not 0
   EXPECT_EQ(yaml.find("via"), std::string::npos) << yaml;  // only when there are waypoints
 }
 
@@ -807,7 +808,7 @@ std::vector<BadInput> bad_inputs() {
        "duration, rolling_weight, until)"},
       {"gait key list", edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, waypoints: []}"), 16,
        "phases[1].gait.waypoints: unknown key (expected one of: finger, u, phi3_deg, elbow, "
-       "joints_deg, duration, lift, samples, via, via_joints_deg, seed)"},
+       "joints_deg, duration, lift, settle, samples, via, via_joints_deg, seed)"},
       {"hand key list", edit("hand:\n", "hand:\n  self_interfere: true\n"), 4,
        "hand.self_interfere: unknown key (expected one of: tip_radius, link_width, "
        "self_interference, fingers)"},

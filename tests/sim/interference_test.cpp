@@ -73,8 +73,12 @@ FingerModel finger(const Pose2& X_WB, std::array<double, 3> links, double width,
   return f;
 }
 
+// A model without self-interference: the tests of the pairs between bodies of different
+// fingers and the object (the self pairs have their own tests, InterferenceSelf, which turn
+// it on; model.h's default).
 Model model_of(std::shared_ptr<const Curve> curve, double tol, std::vector<FingerModel> fingers) {
   Model m;
+  m.self_interference = false;
   m.curve = std::move(curve);
   m.curve_tolerance = tol;
   m.fingers = std::move(fingers);

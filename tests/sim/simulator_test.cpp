@@ -431,18 +431,21 @@ TEST(Simulator, GaitsKeepTheRemainingContactsForceClosure) {
   const Vec2 c3 = forward_kinematics(sc.model.fingers[2], first_roll->q[2]).tip_centre();
   EXPECT_NEAR((c3 - 2.7 * unit(330.0 * kDeg)).norm(), 0.0, 1e-12);
 
-  // Lifting finger 1: the contacts that remain, {2, 3}, are force-closure at the lift, and
+  // Lifting finger 1: the gait's first row is where it starts, finger 1 still down and as
+  // the roll before left it; the contacts that remain, {2, 3}, are force-closure there, and
   // finger 1 is off the object from the first sample of its gait on.
-  const auto lift =
+  const auto start =
       std::find_if(tr.rows.begin(), tr.rows.end(), [](const auto& row) { return row.phase == 2; });
-  ASSERT_NE(lift, tr.rows.begin());
-  ASSERT_NE(lift, tr.rows.end());
-  const TrajectoryRow& before_lift = *(lift - 1);
+  ASSERT_NE(start, tr.rows.begin());
+  ASSERT_NE(start, tr.rows.end());
+  const TrajectoryRow& before_lift = *start;
   ASSERT_TRUE(before_lift.contacts[0].touching);
+  EXPECT_EQ(before_lift.q, (start - 1)->q);
+  EXPECT_EQ(before_lift.t, (start - 1)->t);
   std::vector<Contact> remaining = before_lift.contacts;
   remaining[0].touching = false;
   EXPECT_TRUE(force_closed(sc.model, remaining));
-  for (auto it = lift; it != tr.rows.end(); ++it) {
+  for (auto it = start + 1; it != tr.rows.end(); ++it) {
     EXPECT_FALSE(it->contacts[0].touching);
     EXPECT_TRUE(it->contacts[1].touching && it->contacts[2].touching);
   }

@@ -7,7 +7,8 @@ add_library(fingergait_test_support STATIC
   lp_force_closure.cpp
   qhull_force_closure.cpp
   exact_oracle.cpp
-  random_grasps.cpp)
+  random_grasps.cpp
+  self_overlap.cpp)
 target_include_directories(fingergait_test_support PUBLIC
   ${PROJECT_SOURCE_DIR}/tests
   ${PROJECT_SOURCE_DIR}/core/include)

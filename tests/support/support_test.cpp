@@ -2,15 +2,18 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "support/exact_oracle.h"
 #include "support/lp_force_closure.h"
 #include "support/qhull_force_closure.h"
 #include "support/random_grasps.h"
+#include "support/self_overlap.h"
 
 namespace fingergait::test_support {
 namespace {
@@ -287,6 +290,27 @@ TEST(RandomGrasps, EllipseEdgeWrenchesMatchTheDefinition) {
   expect_all(ellipse_grasp_map(4.0, 2.5, 0.3, antipodal), true);
   const std::array<double, 2> near = {0.0, 0.3};
   expect_all(ellipse_grasp_map(4.0, 2.5, 0.3, near), false);
+}
+
+// The self-overlap test (self_overlap.h) on the paper's finger (links 3, 3, 1.5, r = 0.7,
+// width 0.3, base at the origin along x): straight and bent postures are clear; link 3
+// folded back onto link 2 puts the tip on link 2 (its centre 1.5 sin 20° = 0.51 from the
+// axis of link 2, within r + w/2); an elbow folded shut with link 3 turned back along link
+// 1 puts link 3 and the tip on link 1.
+TEST(SelfOverlap, FoldedFingersOverlapAndOpenOnesDoNot) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  const RawFinger f{{0.0, 0.0, 0.0}, {3.0, 3.0, 1.5}, 0.3, 0.7};
+  EXPECT_TRUE(self_overlaps(f, {0.0, 0.0, 0.0}).empty());
+  EXPECT_TRUE(self_overlaps(f, {0.3, 1.2, 1.0}).empty());
+  EXPECT_TRUE(self_overlaps(f, {0.0, 0.0, 140.0 * kDeg}).empty());  // 1.5 sin 40° = 0.96
+  EXPECT_EQ(self_overlaps(f, {0.0, 0.0, 160.0 * kDeg}), std::vector<std::string>{"tip/link 2"});
+  const std::vector<std::string> shut = self_overlaps(f, {0.0, 175.0 * kDeg, -175.0 * kDeg});
+  EXPECT_NE(std::find(shut.begin(), shut.end(), "tip/link 1"), shut.end());
+  EXPECT_NE(std::find(shut.begin(), shut.end(), "link 1/link 3"), shut.end());
+  // The base pose moves the whole finger: the verdicts do not change.
+  const RawFinger g{{5.0, -2.0, 1.1}, {3.0, 3.0, 1.5}, 0.3, 0.7};
+  EXPECT_EQ(self_overlaps(g, {0.0, 0.0, 160.0 * kDeg}), std::vector<std::string>{"tip/link 2"});
+  EXPECT_TRUE(self_overlaps(g, {0.0, 0.0, 140.0 * kDeg}).empty());
 }
 
 }  // namespace
