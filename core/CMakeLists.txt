@@ -8,6 +8,8 @@ fingergait_add_library(core
     src/object_spec.cpp
     src/wrench.cpp
     src/holding_force.cpp
+    src/friction_margin.cpp
+    src/grip_force.cpp
     src/exact_sign.cpp
     src/force_closure.cpp
     src/epsilon.cpp

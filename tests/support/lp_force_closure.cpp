@@ -33,8 +33,9 @@ void check_glpk(int rc, const char* what) {
 }
 
 // Solves the loaded LP by the primal simplex, quiet, with tight feasibility tolerances:
-// true when optimal, false when infeasible; any other outcome throws.
-bool solve(glp_prob* lp) {
+// true when optimal, false when infeasible; any other outcome throws. With `exact`, the
+// floating simplex only warm-starts GLPK's rational one (glp_exact), whose verdict counts.
+bool solve(glp_prob* lp, bool exact = false) {
   glp_smcp parm;
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
@@ -42,6 +43,7 @@ bool solve(glp_prob* lp) {
   parm.tol_bnd = kGlpkTolerance;
   parm.tol_dj = kGlpkTolerance;
   check_glpk(glp_simplex(lp, &parm), "glp_simplex");
+  if (exact) check_glpk(glp_exact(lp, &parm), "glp_exact");
   const int status = glp_get_status(lp);
   if (status == GLP_NOFEAS) return false;
   if (status != GLP_OPT) check_glpk(status, "glp_get_status (not optimal)");
@@ -70,8 +72,8 @@ bool full_rank(const std::vector<Vec3>& cols) {
 }
 
 // max t s.t. W c = 0, Σ c = 1, c_i − t ≥ 0, c ≥ 0; returns min_i c_i of the optimal
-// solution, or −1 when infeasible.
-double solve_margin_lp(const std::vector<Vec3>& cols) {
+// solution, or −1 when infeasible (by the rational simplex with `exact`).
+double solve_margin_lp(const std::vector<Vec3>& cols, bool exact = false) {
   const int m = static_cast<int>(cols.size());
   glp_term_out(GLP_OFF);
   ProbPtr lp(glp_create_prob());
@@ -109,7 +111,7 @@ double solve_margin_lp(const std::vector<Vec3>& cols) {
   glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
 
   // Infeasible: no nonnegative null vector. Optimal: the smallest c_i of the solution.
-  if (!solve(lp.get())) return -1.0;
+  if (!solve(lp.get(), exact)) return -1.0;
   double t = glp_get_col_prim(lp.get(), 1);
   for (int j = 2; j <= m; ++j) t = std::min(t, glp_get_col_prim(lp.get(), j));
   return t;
@@ -121,6 +123,12 @@ double lp_force_closure_margin(std::span<const Wrench> w) {
   const std::vector<Vec3> cols = normalised_columns(w);
   if (cols.empty()) return -1.0;
   return solve_margin_lp(cols);
+}
+
+double lp_force_closure_margin_exact(std::span<const Wrench> w) {
+  const std::vector<Vec3> cols = normalised_columns(w);
+  if (cols.empty()) return -1.0;
+  return solve_margin_lp(cols, true);
 }
 
 double lp_holding_force(std::span<const Wrench> w, const Wrench& w_ext) {
@@ -147,6 +155,43 @@ double lp_holding_force(std::span<const Wrench> w, const Wrench& w_ext) {
       ar.push_back(v);
     }
   }
+  glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+  if (!solve(lp.get())) return std::numeric_limits<double>::infinity();
+  return glp_get_obj_val(lp.get());
+}
+
+double lp_grip_force(std::span<const Wrench> w, const Wrench& w_ext) {
+  if (w.size() % 2 != 0) throw std::invalid_argument("lp_grip_force: odd number of wrenches");
+  if (!w_ext.allFinite()) throw std::invalid_argument("lp_grip_force: non-finite w_ext");
+  const int n = static_cast<int>(w.size());  // x columns
+  const int contacts = n / 2;
+  const int z = n + 1;  // z's column
+  glp_term_out(GLP_OFF);
+  ProbPtr lp(glp_create_prob());
+  glp_set_obj_dir(lp.get(), GLP_MIN);
+  // Rows 1–3: W x = −w_ext; rows 4 … 3+m: a_i + b_i − z ≤ 0.
+  glp_add_rows(lp.get(), 3 + contacts);
+  for (int r = 0; r < 3; ++r) glp_set_row_bnds(lp.get(), r + 1, GLP_FX, -w_ext(r), -w_ext(r));
+  for (int i = 0; i < contacts; ++i) glp_set_row_bnds(lp.get(), 4 + i, GLP_UP, 0.0, 0.0);
+  // Columns 1 … 2m: x ≥ 0 at no cost; column 2m+1: z ≥ 0, the objective.
+  glp_add_cols(lp.get(), n + 1);
+  for (int j = 1; j <= n + 1; ++j) glp_set_col_bnds(lp.get(), j, GLP_LO, 0.0, 0.0);
+  glp_set_obj_coef(lp.get(), z, 1.0);
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  const auto put = [&](int r, int c, double v) {
+    ia.push_back(r);
+    ja.push_back(c);
+    ar.push_back(v);
+  };
+  for (int j = 0; j < n; ++j) {
+    const Wrench& wj = w[static_cast<std::size_t>(j)];
+    if (!wj.allFinite()) throw std::invalid_argument("lp_grip_force: non-finite wrench");
+    for (int r = 0; r < 3; ++r)
+      if (wj(r) != 0.0) put(r + 1, j + 1, wj(r));
+    put(4 + j / 2, j + 1, 1.0);
+  }
+  for (int i = 0; i < contacts; ++i) put(4 + i, z, -1.0);
   glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
   if (!solve(lp.get())) return std::numeric_limits<double>::infinity();
   return glp_get_obj_val(lp.get());

@@ -37,9 +37,25 @@ bool lp_force_closure(std::span<const Wrench> w);
 // infeasible. Exposed for tests and for reporting how far a set is from the boundary.
 double lp_force_closure_margin(std::span<const Wrench> w);
 
+// The same LP solved by GLPK's rational simplex (glp_exact, warm-started by the floating
+// one): t* exactly for the normalised columns (doubles), −1 when the LP is infeasible. Near
+// the boundary the floating simplex can report GLP_NOFEAS for a feasible margin LP whose
+// solution has an entry below about 1e-5 (seen on two-contact grasps close to μ*); this one
+// cannot. Slow (rational arithmetic): for the grasps on which the floating verdict is in
+// doubt.
+double lp_force_closure_margin_exact(std::span<const Wrench> w);
+
 // The reference for core/holding_force.h: min 1ᵀx subject to W x = −w_ext, x ≥ 0, solved
 // by GLPK's primal simplex (tolerances 1e-11); +∞ when it is infeasible. Independent of
 // the force-closure test: it answers for any W.
 double lp_holding_force(std::span<const Wrench> w, const Wrench& w_ext);
+
+// The reference for core/grip_force.h, formulated for GLPK on its own: columns x_1 … x_2m
+// ≥ 0 (contact i's a_i, b_i are x_{2i−1}, x_{2i}) and z ≥ 0, rows
+//   W x = −w_ext            (3 fixed rows)
+//   x_{2i−1} + x_{2i} − z ≤ 0 (one upper-bounded row per contact)
+// minimising z, by GLPK's primal simplex (tolerances 1e-11): z*, or +∞ when infeasible.
+// w holds 2m wrenches; throws std::invalid_argument for an odd count or a non-finite entry.
+double lp_grip_force(std::span<const Wrench> w, const Wrench& w_ext);
 
 }  // namespace fingergait::test_support

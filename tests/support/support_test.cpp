@@ -123,6 +123,33 @@ TEST(Oracles, NonFiniteInputIsRejected) {
   EXPECT_THROW(exact_force_closure(w), std::invalid_argument);
 }
 
+// The rational simplex: the signed axes have the margin 1/6 (c_i = 1/6 each), and without
+// −e3 the set is on the boundary, t* = 0 exactly.
+TEST(Oracles, ExactMarginLpByHand) {
+  EXPECT_EQ(lp_force_closure_margin_exact(kAxes), 1.0 / 6.0);
+  const std::vector<Wrench> boundary(kAxes.begin(), kAxes.end() - 1);
+  EXPECT_EQ(lp_force_closure_margin_exact(boundary), 0.0);
+  EXPECT_EQ(lp_force_closure_margin_exact(std::vector<Wrench>{{1, 0, 0}, {0, 1, 0}}), -1.0);
+}
+
+// The grip LP on a disk of radius R held at (R, 0) and (−R, 0) with friction μ: contact 1
+// has f± = (−1, ±μ) with moments ±μ R, contact 2 f± = (1, ∓μ) with moments ±μ R. A weight
+// (0, −W) needs friction W from the two, at most μ per unit of normal force each:
+// z* = W / (2μ). A push (1, 0) is held by contact 1's normal force 1; contact 1 alone
+// cannot hold (−1, 0).
+TEST(Oracles, GripLpByHand) {
+  const double mu = 0.25, r = 2.0, weight = 3.0;
+  const std::vector<Wrench> w{
+      {-1, mu, mu * r}, {-1, -mu, -mu * r}, {1, -mu, mu * r}, {1, mu, -mu * r}};
+  EXPECT_NEAR(lp_grip_force(w, Wrench(0, -weight, 0)), weight / (2 * mu), 1e-12);
+  EXPECT_NEAR(lp_grip_force(w, Wrench(1, 0, 0)), 1.0, 1e-12);
+  EXPECT_EQ(lp_grip_force(std::span<const Wrench>(w).first(2), Wrench(-1, 0, 0)),
+            std::numeric_limits<double>::infinity());
+  EXPECT_EQ(lp_grip_force(w, Wrench::Zero()), 0.0);
+  EXPECT_THROW(lp_grip_force(std::span<const Wrench>(w).first(3), Wrench::Zero()),
+               std::invalid_argument);
+}
+
 TEST(ExactTsp, KnownSigns) {
   const Vec3 e1(1, 0, 0), e2(0, 1, 0), e3(0, 0, 1);
   EXPECT_EQ(exact_tsp_sign(e1, e2, e3), 1);
