@@ -1,5 +1,6 @@
 #include "fingergait/plan/plan_record.h"
 
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -20,6 +21,12 @@ std::string plan_json(const sim::Task& task, const PlanResult& r) {
   j["slides"] = st.slides;
   j["min_epsilon"] = st.min_epsilon;
   j["min_clearance"] = st.min_clearance;
+  // null where the plan needs no finite μ (never in a plan found) or any μ > 0 holds it.
+  const double margin = task.scenario.model.mu / st.mu_critical;
+  j["mu_critical"] = std::isfinite(st.mu_critical) ? nlohmann::ordered_json(st.mu_critical)
+                                                   : nlohmann::ordered_json(nullptr);
+  j["mu_margin"] = std::isfinite(margin) && margin > 0.0 ? nlohmann::ordered_json(margin)
+                                                         : nlohmann::ordered_json(nullptr);
   j["expansions"] = st.expansions;
   j["simulated_rows"] = st.simulated_rows;
   j["look_ahead_steps"] = st.look_ahead_steps;
@@ -46,6 +53,14 @@ std::string phase_counts(const PlanStats& st) {
   if (st.slides > 0)
     out += ", " + std::to_string(st.slides) + (st.slides == 1 ? " slide" : " slides");
   return out;
+}
+
+std::string friction_words(const sim::Task& task, const PlanStats& st) {
+  if (!std::isfinite(st.mu_critical)) return "";
+  char line[128];
+  std::snprintf(line, sizeof line, ", friction margin %.3g (needs μ ≥ %.3g)",
+                task.scenario.model.mu / st.mu_critical, st.mu_critical);
+  return line;
 }
 
 std::string plan_yaml(const std::string& task_path, const sim::Task& task, const PlanResult& r) {

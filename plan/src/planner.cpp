@@ -58,13 +58,15 @@ PlanResult plan(const sim::Task& task, const PlanControl& control) {
       (end.p - start.p - task.goal.translation).norm() <= task.goal.tolerance * reach;
   // The margins of the plan are the replay's.
   if (!replay.trajectory.rows.empty()) {
-    double eps = internal::kInf, clear = internal::kInf;
+    double eps = internal::kInf, clear = internal::kInf, mu = 0.0;
     for (const sim::TrajectoryRow& row : replay.trajectory.rows) {
       eps = std::min(eps, row.epsilon);
       clear = std::min(clear, row.clearance);
+      mu = std::max(mu, row.mu_critical);
     }
     result.stats.min_epsilon = eps;
     result.stats.min_clearance = clear;
+    result.stats.mu_critical = mu;
   }
   if (replay.failure || !at_goal) {
     result.found = false;

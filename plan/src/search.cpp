@@ -13,6 +13,7 @@
 #include "finger_roll.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/force_closure.h"
+#include "fingergait/core/friction_margin.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/wrench.h"
 #include "fingergait/sim/grasp.h"
@@ -61,6 +62,18 @@ PlanResult Search::run() {
     return no_plan(
         "a goal.translation without a goal rotation is not planned for yet (the planner "
         "moves the object along as it turns it)");
+
+  // planner.mu_margin: a plan's first row is its initial grasp, which must hold at
+  // mu / mu_margin itself.
+  double least_mu = kInf;
+  for (const Root& r : roots_) least_mu = std::min(least_mu, grasp_mu_critical(r.state));
+  if (!(least_mu * task_.planner.mu_margin < model_.mu) && task_.planner.mu_margin != 1.0)
+    return no_plan(std::string(task_.initial_given ? "the initial grasp" : "every initial grasp tried") +
+                   " is force-closure only for mu > " + format_significant(least_mu, 4) +
+                   ", above mu / planner.mu_margin = " +
+                   format_significant(model_.mu / task_.planner.mu_margin, 4) +
+                   " (a mu_margin below " + format_significant(model_.mu / least_mu, 4) +
+                   (task_.initial_given ? " or another initial grasp may help)" : " may help)"));
 
   std::optional<Node> best_plan;
   Node furthest;
@@ -141,7 +154,10 @@ std::optional<Node> Search::search(long limit, Node& furthest, std::string& bloc
     root->root = static_cast<int>(k);
     root->min_epsilon = sim::grasp_report(model_, root->state).epsilon;
     mark(*root);
-    if (root->min_epsilon < target_ || !seen.insert(key_of(*root)).second) continue;
+    sim::TrajectoryRow grasp;
+    grasp.mu_critical = grasp_mu_critical(root->state);
+    if (root->min_epsilon < target_ || !friction_held(grasp) || !seen.insert(key_of(*root)).second)
+      continue;
     push(Entry{expected_stages(*root, 0.0), root->min_epsilon, 0, 0, root, Expand{}});
   }
   // A plan that closes a period is found early (its estimate is the whole plan's stages,
@@ -256,6 +272,13 @@ void Search::roll_after(const std::shared_ptr<const Node>& after, double weight,
     push(Entry{expected_stages(*after, rotation) + 1.0, after->min_epsilon, 0, 0, after,
                CutRoll{rotation, weight}});
   }
+}
+
+double Search::grasp_mu_critical(const State& s) const {
+  std::vector<double> u;
+  for (const Contact& c : s.contacts)
+    if (c.touching) u.push_back(c.u);
+  return mu_critical(*model_.curve, u);
 }
 
 PlanResult Search::no_plan(std::string why) const {

@@ -40,6 +40,8 @@ const Tolerance* CompareTolerances::of(ColumnKind k) const {
       return &slip;
     case ColumnKind::holding_force:
       return &holding_force;
+    case ColumnKind::mu_critical:
+      return &mu_critical;
     case ColumnKind::phase:
     case ColumnKind::kind:
     case ColumnKind::contact:
@@ -55,7 +57,7 @@ CompareTolerances CompareTolerances::scaled(double s) const {
     throw InputError("tolerance scale: expected a finite number >= 0, got " + format_double(s));
   CompareTolerances c = *this;
   for (Tolerance* t : {&c.time, &c.pose, &c.joint, &c.parameter, &c.slip, &c.epsilon, &c.clearance,
-                       &c.residual, &c.holding_force}) {
+                       &c.residual, &c.holding_force, &c.mu_critical}) {
     t->abs *= s;
     t->rel *= s;
     t->floor *= s;
@@ -176,6 +178,8 @@ const char* group_of(ColumnKind k) {
       return "slip";
     case ColumnKind::holding_force:
       return "holding_force";
+    case ColumnKind::mu_critical:
+      return "mu_critical";
     default:
       return "events";
   }
@@ -390,7 +394,8 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
   std::sort(c.groups.begin(), c.groups.end(), [](const GroupDeviation& x, const GroupDeviation& y) {
     static constexpr std::string_view order[] = {"events",    "pose",     "joints",
                                                  "u",         "slip",     "epsilon",
-                                                 "clearance", "residual", "holding_force"};
+                                                 "clearance", "residual", "holding_force",
+                                                 "mu_critical"};
     const auto rank = [](std::string_view g) {
       return std::find(std::begin(order), std::end(order), g) - std::begin(order);
     };

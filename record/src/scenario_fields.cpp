@@ -340,7 +340,7 @@ constexpr std::array<FieldSpec<Goal>, 3> kGoalFields{{
 
 constexpr MapSpec<Goal> kGoalMap{kGoalFields};
 
-constexpr std::array<FieldSpec<PlannerSettings>, 6> kPlannerFields{{
+constexpr std::array<FieldSpec<PlannerSettings>, 7> kPlannerFields{{
     {.key = "max_stages",
      .read = [](const Loader& l, const Field& f,
                 PlannerSettings& p) { p.max_stages = static_cast<int>(l.integer(f, 1, 1000)); }},
@@ -361,6 +361,14 @@ constexpr std::array<FieldSpec<PlannerSettings>, 6> kPlannerFields{{
     {.key = "settle",
      .read = [](const Loader& l, const Field& f,
                 PlannerSettings& p) { p.settle = l.real(f, Sign::non_negative); }},
+    {.key = "mu_margin",
+     .read =
+         [](const Loader& l, const Field& f, PlannerSettings& p) {
+           p.mu_margin = l.real(f, Sign::size);
+           if (!(p.mu_margin >= 1.0 && p.mu_margin <= 1e3))
+             l.fail(f, "must be ≥ 1 (1: the plan needs the task's mu) and ≤ 1000, got " +
+                           f.node->value);
+         }},
 }};
 
 constexpr MapSpec<PlannerSettings> kPlannerMap{kPlannerFields};

@@ -2,6 +2,7 @@
 // RunSummary.
 #include "fingergait/record/summary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -190,6 +191,12 @@ RunSummary run_summary(const Scenario& sc, const RunResult& result, double wall_
   for (const Event& e : tr.events) s.events.push_back({e.t, e.phase, to_string(e)});
   s.max_residual = tr.max_residual;
   s.min_clearance = tr.min_clearance;
+  double mu = 0.0;
+  for (const TrajectoryRow& r : tr.rows) mu = std::max(mu, r.mu_critical);
+  if (!tr.rows.empty() && std::isfinite(mu)) {
+    s.mu_critical = mu;
+    if (mu > 0.0) s.mu_margin = sc.model.mu / mu;
+  }
   s.wall_s = wall_s;
   s.rows = tr.rows.size();
   s.clearance_queries = tr.clearance_queries;

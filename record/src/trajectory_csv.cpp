@@ -121,6 +121,9 @@ Cell parse_cell(std::string_view text, ColumnKind kind, const std::string& colum
       if (!text.empty() && (!parse_number(text, cell.value) || cell.value < 0.0))
         bad("a number ≥ 0, inf or nothing");
       break;
+    case ColumnKind::mu_critical:
+      if (!parse_number(text, cell.value) || cell.value < 0.0) bad("a number ≥ 0 or inf");
+      break;
     case ColumnKind::phase: {
       int phase = 0;
       const char* end = text.data() + text.size();
@@ -152,11 +155,11 @@ Cell parse_cell(std::string_view text, ColumnKind kind, const std::string& colum
 // The header line: the writer's scheme for some number of fingers ≥ 1.
 int parse_header(std::string_view line, const std::string& source) {
   const std::vector<std::string_view> names = split(line, ',');
-  const std::size_t fixed = trajectory_columns(0).size();  // t … theta, fc … holding_force
+  const std::size_t fixed = trajectory_columns(0).size();  // t … theta, fc … mu_critical
   if (names.size() < fixed + 6 || (names.size() - fixed) % 6 != 0)
     refuse(source, 1,
-           "not a trajectory.csv header: expected t,phase,kind,x,y,theta,q1_1,... with 12 + 6n "
-           "columns for n fingers, got " +
+           "not a trajectory.csv header: expected t,phase,kind,x,y,theta,q1_1,... with " +
+               std::to_string(fixed) + " + 6n columns for n fingers, got " +
                std::to_string(names.size()) + " columns");
   const int fingers = static_cast<int>((names.size() - fixed) / 6);
   const std::vector<std::string> expected = trajectory_columns(fingers);
@@ -178,7 +181,8 @@ std::vector<std::string> trajectory_columns(int fingers) {
   for (int i = 1; i <= fingers; ++i) c.push_back(numbered("contact", i));
   for (int i = 1; i <= fingers; ++i) c.push_back(numbered("u", i));
   for (int i = 1; i <= fingers; ++i) c.push_back(numbered("vt", i));
-  for (const char* name : {"fc", "modes", "epsilon", "clearance", "residual", "holding_force"})
+  for (const char* name :
+       {"fc", "modes", "epsilon", "clearance", "residual", "holding_force", "mu_critical"})
     c.push_back(name);
   return c;
 }
@@ -190,7 +194,8 @@ std::vector<ColumnKind> trajectory_column_kinds(int fingers) {
   k.insert(k.end(), static_cast<std::size_t>(fingers), K::contact);
   k.insert(k.end(), static_cast<std::size_t>(fingers), K::parameter);
   k.insert(k.end(), static_cast<std::size_t>(fingers), K::slip);
-  k.insert(k.end(), {K::fc, K::modes, K::epsilon, K::clearance, K::residual, K::holding_force});
+  k.insert(k.end(), {K::fc, K::modes, K::epsilon, K::clearance, K::residual, K::holding_force,
+                     K::mu_critical});
   return k;
 }
 
@@ -221,7 +226,7 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, const std::string& s
   table.kinds = trajectory_column_kinds(table.fingers);
   const std::size_t n = static_cast<std::size_t>(table.fingers);
   const std::size_t first_contact = 6 + 3 * n, first_u = 6 + 4 * n, first_vt = 6 + 5 * n;
-  const std::size_t holding = table.columns.size() - 1;
+  const std::size_t holding = table.column("holding_force");
 
   // Data lines: one cell per column, u and vt written exactly when the finger is in contact,
   // holding_force exactly in a slide row.
@@ -303,7 +308,8 @@ std::string trajectory_csv(const sim::Trajectory& trajectory, int fingers) {
     out += sim::modes_string(r.modes);
     out += ',' + format_double(r.epsilon) + ',' + format_double(r.clearance) + ',' +
            format_double(r.residual) + ',' +
-           (r.holding_force ? format_double(*r.holding_force) : std::string()) + '\n';
+           (r.holding_force ? format_double(*r.holding_force) : std::string()) + ',' +
+           format_double(r.mu_critical) + '\n';
   }
   return out;
 }
@@ -320,7 +326,7 @@ std::vector<sim::TrajectoryRow> trajectory_rows(const TrajectoryTable& table) {
                     c_contact = col("contact1"), c_u = col("u1"), c_vt = col("vt1"),
                     c_fc = col("fc"), c_modes = col("modes"), c_eps = col("epsilon"),
                     c_clear = col("clearance"), c_res = col("residual"),
-                    c_hold = col("holding_force");
+                    c_hold = col("holding_force"), c_mu = col("mu_critical");
   std::vector<sim::TrajectoryRow> rows;
   rows.reserve(table.rows.size());
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -359,6 +365,7 @@ std::vector<sim::TrajectoryRow> trajectory_rows(const TrajectoryTable& table) {
     row.clearance = cells[c_clear].value;
     row.residual = cells[c_res].value;
     if (!cells[c_hold].text.empty()) row.holding_force = cells[c_hold].value;
+    row.mu_critical = cells[c_mu].value;
     rows.push_back(std::move(row));
   }
   return rows;

@@ -121,7 +121,7 @@ TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
       {good.substr(0, good.size() - 1), "bad.csv line 7: the last line has no newline"},
       {header + "\n", "bad.csv line 2: empty line"},
       {with_cell(good, 3, "residual", "1\r"), "bad.csv line 3: carriage return"},
-      {with_cell(good, 3, "x", "1,2"), "bad.csv line 3: expected 30 cells, got 31"},
+      {with_cell(good, 3, "x", "1,2"), "bad.csv line 3: expected 31 cells, got 32"},
       {with_cell(good, 4, "q2_1", "0.5x"),
        "bad.csv line 4: column q2_1: expected a finite number, got '0.5x'"},
       {with_cell(good, 4, "q2_1", " 0.5"), "bad.csv line 4: column q2_1: expected a finite number"},
@@ -160,6 +160,10 @@ TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
        "bad.csv line 3: column holding_force: empty in a slide row"},
       {with_cell(with_cell(good, 3, "kind", "slide"), 3, "holding_force", "-1"),
        "bad.csv line 3: column holding_force: expected a number ≥ 0, inf or nothing, got '-1'"},
+      {with_cell(good, 3, "mu_critical", ""),
+       "bad.csv line 3: column mu_critical: expected a number ≥ 0 or inf, got ''"},
+      {with_cell(good, 4, "mu_critical", "-0.5"),
+       "bad.csv line 4: column mu_critical: expected a number ≥ 0 or inf, got '-0.5'"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.needle);
@@ -177,6 +181,7 @@ TEST(TrajectoryRows, RowsReadBackAreTheRowsWritten) {
   tr.rows[2].kind = PhaseKind::slide;
   tr.rows[2].slip = {0.0, 0.0, -0.125};
   tr.rows[2].holding_force = 3.5;
+  tr.rows[1].mu_critical = 0.2110000000000001;
   const std::vector<TrajectoryRow> rows = trajectory_rows(table_of(tr));
   ASSERT_EQ(rows.size(), tr.rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -200,6 +205,7 @@ TEST(TrajectoryRows, RowsReadBackAreTheRowsWritten) {
     EXPECT_EQ(bits(a.epsilon), bits(b.epsilon));
     EXPECT_EQ(bits(a.clearance), bits(b.clearance));
     EXPECT_EQ(a.holding_force, b.holding_force);
+    EXPECT_EQ(bits(a.mu_critical), bits(b.mu_critical));
   }
   EXPECT_EQ(rows[2].slip[2], -0.125);
   // Written again, the rows give the same file.

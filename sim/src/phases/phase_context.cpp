@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "fingergait/core/error.h"
+#include "fingergait/core/friction_margin.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/rolling.h"
 #include "slide.h"
@@ -74,6 +75,10 @@ void PhaseContext::log_row(PhaseKind kind, const std::vector<Contact>& at_start,
   row.fc = g.fc;
   row.modes = g.modes;
   row.epsilon = g.epsilon;
+  std::vector<double> u;
+  for (const Contact& c : holders_only.contacts)
+    if (c.touching) u.push_back(c.u);
+  row.mu_critical = mu_critical(*model.curve, u);
   row.clearance = clearance;
   for (std::size_t i = 0; i < state.contacts.size(); ++i)
     if (state.contacts[i].touching)

@@ -14,6 +14,10 @@ namespace fingergait::plan {
 // header and `fingergait plan`'s report count a plan's phases.
 std::string phase_counts(const PlanStats& stats);
 
+// ", friction margin 1.42 (needs μ ≥ 0.211)": the plan's mu / mu_critical and the friction it
+// needs, as `fingergait plan`'s report gives them; "" where mu_critical is not finite.
+std::string friction_words(const sim::Task& task, const PlanStats& stats);
+
 // plan.yaml's text (partial.yaml's when !result.found): three comment lines naming
 // `task_path` and the plan's stages, rotation, ε and clearance, then
 // scenario_to_yaml(result.scenario). `fingergait run` replays it as it is.
@@ -21,7 +25,9 @@ std::string plan_yaml(const std::string& task_path, const sim::Task& task,
                       const PlanResult& result);
 
 // plan.json's text (two-space indents, a final newline): found, goal_rotation, rotation,
-// stages, rolls, gaits, slides, min_epsilon, min_clearance, expansions, simulated_rows,
+// stages, rolls, gaits, slides, min_epsilon, min_clearance, mu_critical (the largest over the
+// rows, PlanStats) and mu_margin (mu / mu_critical; each null where not finite), expansions,
+// simulated_rows,
 // look_ahead_steps, wall_s, blocked_by (null when found) and stage_records [{kind, phases
 // [first, last], ended_by, modes, rotation (rolls), min_epsilon, min_clearance}].
 std::string plan_json(const sim::Task& task, const PlanResult& result);

@@ -104,6 +104,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -135,6 +136,9 @@ struct PlanStats {
   int slides = 0;            // planner.allow_slide
   double min_epsilon = 0.0;  // over every row of the plan
   double min_clearance = 0.0;
+  // The friction the plan needs: the largest mu_critical over its rows (sim/trajectory.h),
+  // +∞ when a row is force-closure at no μ; its friction margin is mu / mu_critical.
+  double mu_critical = std::numeric_limits<double>::infinity();
   double rotation = 0.0;      // reached (rad)
   long expansions = 0;        // simulated phases
   long simulated_rows = 0;    // rows the simulations produced (the budget's unit)

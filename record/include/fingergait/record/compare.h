@@ -33,8 +33,10 @@ struct Tolerance {
 // of the state, interpolated as the state is (within 1.5e-12 between rtol 1e-9 and 1e-10 on a
 // slide of the ellipse): 1e-6. The holding force is a minimum over LP bases, kinked where the
 // optimal basis changes, interpolated linearly (within 4.5e-3, 3.2e-3 relative, on that
-// slide): 1e-2 and 1e-2 relative. phase, kind, contact, fc and modes have no tolerance: their
-// text must be equal.
+// slide): 1e-2 and 1e-2 relative. mu_critical is a root of the grasp's TSP polynomials in μ,
+// kinked where the root that decides changes, so it is held like ε: 1e-3 and 1e-3 relative
+// (an inf, no μ at all, must be inf on both sides, as the holding force's). phase, kind,
+// contact, fc and modes have no tolerance: their text must be equal.
 struct CompareTolerances {
   Tolerance time{1e-7};  // of events (abs alone is used)
   Tolerance pose{1e-7};
@@ -45,6 +47,7 @@ struct CompareTolerances {
   Tolerance residual{1e-8, 0.0, 1e-7};
   Tolerance slip{1e-6};
   Tolerance holding_force{1e-2, 1e-2};
+  Tolerance mu_critical{1e-3, 1e-3};
 
   // The tolerance of a kind; nullptr for the exact kinds.
   const Tolerance* of(ColumnKind k) const;

@@ -141,6 +141,8 @@
 //                                    # slide (section 7.4) where a gait would lift it
 //     settle: 0.2                    # ≥ 0, seconds: every gait that puts a finger down
 //                                    # rests this long before the next lift or roll
+//     mu_margin: 1                   # 1 … 1000: every row stays force-closure at
+//                                    # mu / mu_margin (1: at mu, today's plans)
 //
 // Validated like a scenario, with the same one-line errors.
 #pragma once

@@ -8,7 +8,8 @@
 //   tip_radius}], phases [{kind "roll"|"gait"|"slide", t_start, t_end, finger (gaits and
 //   slides, from 1), stopped_by, rotation and translation [x, y] (rolls and slides),
 //   joint_speed_first, joint_speed_last}], final_theta,
-//   steps, rhs_evals, events [{t, phase, cause}], max_residual, min_clearance, wall_s, rows,
+//   steps, rhs_evals, events [{t, phase, cause}], max_residual, min_clearance, mu_critical,
+//   mu_margin (each where finite), wall_s, rows,
 //   clearance_queries, curve_deviation, frames, failure (null or {t, phase, cause, kind}).
 // wall_s is the measured wall time, the one field that is not deterministic.
 #pragma once
@@ -98,6 +99,10 @@ struct RunSummary {
   std::vector<Event> events;
   double max_residual = 0.0;
   double min_clearance = 0.0;
+  // The friction the run needs: the largest mu_critical over its rows (sim/trajectory.h), and
+  // its friction margin mu / mu_critical; each absent where it is not finite (a row that is
+  // force-closure at no μ, or mu_critical 0).
+  std::optional<double> mu_critical, mu_margin;
   double wall_s = 0.0;
   std::size_t rows = 0;
   long clearance_queries = 0;
@@ -117,6 +122,8 @@ struct RunSummary {
     v("events", s.events);
     v("max_residual", s.max_residual);
     v("min_clearance", s.min_clearance);
+    v.omitted_when_empty("mu_critical", s.mu_critical);
+    v.omitted_when_empty("mu_margin", s.mu_margin);
     v("wall_s", s.wall_s);
     v("rows", s.rows);
     v("clearance_queries", s.clearance_queries);

@@ -4,10 +4,12 @@
 // The file: the header and one line per row, every number in shortest round-trip form
 // (core/io.h: format_double):
 //   t, phase, kind, x, y, theta, q1_1 … qn_3, contact1 … contactn, u1 … un, vt1 … vtn, fc,
-//   modes, epsilon, clearance, residual, holding_force
+//   modes, epsilon, clearance, residual, holding_force, mu_critical
 // kind is roll, gait or slide; ui and vti (the slip velocity, 0 for a rolling contact) are
 // written when finger i is in contact and empty when it is not; holding_force is written in
-// slide rows (inf when the holders are not force-closure) and empty in the others.
+// slide rows (inf when the holders are not force-closure) and empty in the others;
+// mu_critical (sim/trajectory.h) is written in every row, inf where no μ makes the contacts
+// force-closure.
 //
 // The reader is strict. The header must be exactly the writer's column scheme for some
 // number n ≥ 1 of fingers (trajectory_columns), and every line holds one cell per column.
@@ -17,7 +19,7 @@
 // (clearance alone may be "inf": no pair of bodies to measure), phase not a non-negative
 // integer, kind not roll/gait/slide, contact and fc not 0/1, u or vt empty when in contact or
 // written when not, holding_force (a number ≥ 0 or inf) empty in a slide row or written in
-// another, modes not digit groups separated by single spaces, a carriage return, an empty
+// another, mu_critical not a number ≥ 0 or inf, modes not digit groups separated by single spaces, a carriage return, an empty
 // line, a last line without its newline.
 #pragma once
 
@@ -50,6 +52,7 @@ enum class ColumnKind {
   residual,       // residual
   slip,           // vti, empty when not in contact
   holding_force,  // holding_force, empty except in a slide row; may be inf
+  mu_critical,    // mu_critical, ≥ 0; may be inf
 };
 
 // The writer's column names for a hand of `fingers` fingers, in order, and their kinds.

@@ -143,6 +143,9 @@ struct PlannerSettings {
   bool allow_slide = false;
   // Seconds every gait that puts a finger down settles for (GaitPhase::settle), ≥ 0.
   double settle = 0.2;
+  // ≥ 1: every row of the plan stays force-closure at mu / mu_margin (its mu_critical, sim/
+  // trajectory.h, below that), so the plan replays with exit 0 at that friction too.
+  double mu_margin = 1.0;
 };
 struct Task {
   Scenario scenario;           // phases empty; initial empty when not given

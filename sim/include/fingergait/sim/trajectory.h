@@ -3,6 +3,7 @@
 // (trajectory.csv: record/trajectory_csv.h; summary.json: record/summary.h).
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,11 @@ struct TrajectoryRow {
   // its friction opposite the slide's slip, also at rest at the phase's ends. None in other
   // rows.
   std::optional<double> holding_force;
+  // The least friction coefficient at which the contacts in touch (in a slide row, the
+  // holders) are still force-closure (core/friction_margin.h: mu_critical): the row is
+  // force-closure iff μ > mu_critical. +∞ with fewer than two such contacts, or when they are
+  // not force-closure at any μ up to kMuCriticalBound.
+  double mu_critical = std::numeric_limits<double>::infinity();
 };
 
 struct PhaseRecord {
