@@ -67,6 +67,11 @@ void expect_physical(const sim::Task& task, const PlanResult& r, const sim::RunR
       EXPECT_GE(resting, 2);
     }
   }
+  // The friction it needs: the largest mu_critical of its rows, below mu / mu_margin.
+  double needs = 0.0;
+  for (const sim::TrajectoryRow& row : tr.rows) needs = std::max(needs, row.mu_critical);
+  EXPECT_EQ(r.stats.mu_critical, needs);
+  EXPECT_LT(needs * task.planner.mu_margin, task.scenario.model.mu);
   const sim::Model& m = task.scenario.model;
   std::vector<test_support::RawFinger> raw;
   for (const sim::FingerModel& f : m.fingers)
@@ -200,6 +205,35 @@ TEST(Planner, ThePapersTaskWithoutAnInitialGrasp) {
     replay.scenario.initial = r.scenario.initial;
     expect_sound(replay, r);
   }
+}
+
+// planner.mu_margin: the paper's task with the initial grasp left to the planner, planned to
+// hold at μ / 1.3 everywhere (the paper's own initial grasp needs μ > 0.2311, a margin of
+// 1.298 at most, and is refused with a message that says so); the plan, its μ lowered to
+// 0.3 / 1.3, replays to the goal.
+TEST(Planner, AFrictionMarginIsKeptAndThePlanReplaysAtTheLowerFriction) {
+  sim::Task given = record::load_task(task_file("ellipse_rotate_120.yaml"));
+  given.planner.mu_margin = 1.3;
+  const PlanResult refused = plan(given);
+  EXPECT_FALSE(refused.found);
+  EXPECT_NE(refused.stats.blocked_by.find("the initial grasp is force-closure only for mu > 0.2311"),
+            std::string::npos)
+      << refused.stats.blocked_by;
+  sim::Task task = given;
+  task.initial_given = false;
+  task.scenario.initial.clear();
+  const PlanResult r = plan(task);
+  ASSERT_TRUE(r.found) << r.stats.blocked_by;
+  sim::Task replay = task;
+  replay.scenario.initial = r.scenario.initial;
+  expect_sound(replay, r);
+  EXPECT_GE(task.scenario.model.mu / r.stats.mu_critical, 1.3);
+  sim::Scenario lower =
+      record::parse_scenario(record::scenario_to_yaml(r.scenario), r.scenario.source);
+  lower.model.mu = 0.3 / 1.3;
+  const sim::RunResult at_lower = sim::run_scenario(lower);
+  ASSERT_FALSE(at_lower.failure) << at_lower.failure->what();
+  EXPECT_NEAR(at_lower.final_state.X_WO.theta, task.goal.rotation, task.goal.tolerance);
 }
 
 // Four fingers turn the paper's ellipse a full turn (section 7.3's hand and initial grasp
