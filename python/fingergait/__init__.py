@@ -260,7 +260,7 @@ class RollPhase:
     --------
     >>> sc = fg.load_scenario("scenarios/ellipse_rotate_120.yaml")
     >>> sc.phases[0]
-    RollPhase(kind='roll', rotation_deg=24.0, center=(0.0, 0.0), translation=(0.0, 0.0), duration=1.0, rolling_weight=0.0, until='end')
+    RollPhase(kind='roll', rotation_deg=24.0, center=(0.0, 0.0), translation=(0.0, 0.0), duration=1.0, rolling_weight=3.0, until='end')
     >>> dataclasses.asdict(sc.phases[0])["rotation_deg"]
     24.0
     """
@@ -317,9 +317,9 @@ class GaitPhase:
     >>> sc = fg.load_scenario("scenarios/ellipse_rotate_120.yaml")
     >>> g = sc.phases[1]
     >>> g.kind, g.finger, g.u, g.elbow, g.samples
-    ('gait', 3, 1.2217304763960306, 1, 20)
+    ('gait', 3, 1.2740903539558606, 1, 20)
     >>> sc.phases[3].u, sc.phases[3].joints_deg
-    (None, (-60.0, 130.0, 80.0))
+    (None, (-60.0, 140.0, 80.0))
     """
 
     kind: str

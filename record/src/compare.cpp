@@ -132,7 +132,8 @@ double interpolate(const TrajectoryTable& t, const Segment& s, std::size_t j, do
   const std::size_t want = smooth ? std::min<std::size_t>(6, nodes.size()) : 2;
   std::size_t lo = i + 1 >= want / 2 ? i + 1 - want / 2 : 0;
   if (lo + want > nodes.size()) lo = nodes.size() - want;
-  const bool wrap = t.kinds[j] == ColumnKind::parameter;
+  // Angles modulo 2π: a contact's u, and a joint, which a gait's path may carry across ±π.
+  const bool wrap = t.kinds[j] == ColumnKind::parameter || t.kinds[j] == ColumnKind::joint;
   const double ref = t.rows[nodes[lo]][j].value;
   double value = 0.0;
   for (std::size_t k = lo; k < lo + want; ++k) {
@@ -357,7 +358,7 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
             ty = format_double(vy);
           }
           double deviation = cx.value == vy ? 0.0 : std::abs(cx.value - vy);
-          if (x.kinds[j] == ColumnKind::parameter)
+          if (x.kinds[j] == ColumnKind::parameter || x.kinds[j] == ColumnKind::joint)
             deviation = std::abs(std::remainder(cx.value - vy, kTwoPi));
           const bool both_tiny =
               tol->floor > 0.0 && std::abs(cx.value) < tol->floor && std::abs(vy) < tol->floor;

@@ -101,7 +101,7 @@ TEST(SlideFrames, RenderRefusesASlideRowTheScenarioDoesNotHave) {
   const std::size_t end = text.find('\n', line);
   const std::size_t kind = text.find(",roll,", line);
   ASSERT_LT(kind, end);
-  text.insert(end, "1");
+  text.insert(text.rfind(',', end - 1), "1");  // holding_force, the cell before mu_critical
   text.replace(kind, 6, ",slide,");
   std::ofstream(csv, std::ios::binary) << text;
 

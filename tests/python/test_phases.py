@@ -18,7 +18,7 @@ SCENARIOS = SOURCE_DIR / "scenarios"
 DEFAULTS = {
     "roll": {"rotation_deg": 0.0, "center": (0.0, 0.0), "translation": (0.0, 0.0),
              "duration": 1.0, "rolling_weight": 0.0, "until": "end"},
-    "gait": {"duration": 0.5, "lift": 0.3, "samples": 30, "seed": 1, "via": (),
+    "gait": {"duration": 0.5, "lift": 0.3, "settle": 0.0, "samples": 30, "seed": 1, "via": (),
              "via_joints_deg": (), "phi3_deg": None, "elbow": None, "joints_deg": None},
     "slide": {"duration": 1.0, "normal_force": 1.0, "rotation_deg": 0.0,
               "center": (0.0, 0.0), "translation": (0.0, 0.0), "rolling_weight": 0.0,
@@ -77,16 +77,17 @@ def test_ellipse_rotate_120_phases_spelled_out():
     assert [p.kind for p in phases] == ["roll", "gait", "gait", "gait"] * 4 + ["roll"]
     roll = phases[0]
     assert roll == fg.RollPhase(kind="roll", rotation_deg=24.0, center=(0.0, 0.0),
-                                translation=(0.0, 0.0), duration=1.0, rolling_weight=0.0,
+                                translation=(0.0, 0.0), duration=1.0, rolling_weight=3.0,
                                 until="end")
     put_down = phases[1]
     assert (put_down.finger, put_down.u, put_down.phi3_deg, put_down.elbow) == (
-        3, 1.2217304763960306, -78.815634, 1)
+        3, 1.2740903539558606, -78.815634, 1)
     assert (put_down.duration, put_down.lift, put_down.samples) == (0.5, 0.3, 20)
+    assert put_down.settle == 0.0
     assert put_down.joints_deg is None and put_down.via == () and put_down.seed == 1
     parked = phases[3]
     assert parked.u is None and parked.phi3_deg is None and parked.elbow is None
-    assert parked.joints_deg == (-60.0, 130.0, 80.0)
+    assert parked.joints_deg == (-60.0, 140.0, 80.0)
     assert phases[5].elbow == -1 and phases[5].phi3_deg == -95.857167
     assert phases[11].joints_deg == (30.0, 120.0, 100.0)
 

@@ -366,7 +366,7 @@ TEST(Scenario, OmittedFieldsTakeTheStructDefaults) {
   EXPECT_NE(yaml.find("samples: 30, seed: 1}"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("rolling_weight: 0, until: end}"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("hand:\n  self_interference: true\n"), std::string::npos) << yaml;
-  EXPECT_EQ(yaml.find("settle"), std::string::npos) << yaml;  // only when not 0
+  EXPECT_NE(yaml.find("lift: 0.3, settle: 0, samples: 30"), std::string::npos) << yaml;
   EXPECT_EQ(yaml.find("via"), std::string::npos) << yaml;  // only when there are waypoints
 }
 
@@ -425,8 +425,8 @@ curve_tolerance: 5e-04
 frames: 12
 phases:
   - roll: {rotation_deg: 24, center: [0.5, -0.25], translation: [1, 2], duration: 2.5, rolling_weight: 0.1, until: end}
-  - gait: {finger: 3, u: 4.5, phi3_deg: -80, elbow: -1, duration: 0.75, lift: 0.4, samples: 12, seed: 4294967295, via: [[0.5, 4], [-1.25, 3.5]]}
-  - gait: {finger: 1, u: null, joints_deg: [0, 90, -90], duration: 0.5, lift: 0.3, samples: 30, seed: 0, via_joints_deg: [[10, 80, -45], [5, 85, -60]]}
+  - gait: {finger: 3, u: 4.5, phi3_deg: -80, elbow: -1, duration: 0.75, lift: 0.4, settle: 0, samples: 12, seed: 4294967295, via: [[0.5, 4], [-1.25, 3.5]]}
+  - gait: {finger: 1, u: null, joints_deg: [0, 90, -90], duration: 0.5, lift: 0.3, settle: 0, samples: 30, seed: 0, via_joints_deg: [[10, 80, -45], [5, 85, -60]]}
   - roll: {rotation_deg: 0, center: [0, 0], translation: [0, 0], duration: 1, rolling_weight: 0, until: event}
 )";
   EXPECT_EQ(scenario_to_yaml(parse_scenario(kComplete, "complete.yaml")), kWritten);

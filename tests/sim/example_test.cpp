@@ -90,16 +90,27 @@ TEST(Example, EllipseRotate120MeetsTheContract) {
   EXPECT_EQ(lifts, 8);  // per stage: the repositioned finger and the helper
 }
 
-// The paper's links turn 360° past each other, so self-interference is off by default: the
-// example's finger 2 brings its tip onto its own link 2 in the second roll. Asked for, it is
-// caught: the roll stops at the clearance threshold of that pair, and the run fails there.
-TEST(Example, SelfInterferenceIsCaughtWhenAsked) {
+// Self-interference is checked by default, and the example keeps clear of it. The example's
+// previous initial grasp (finger 2 at u = 4.974, link 3 at 129.5°, elbow +1, before the
+// example was re-derived) rolled at least joint speed curls finger 2 onto its own link 2:
+// with the check off a 48° roll passes through it (the pair at clearance 0 on many rows);
+// with it on, as by default, the roll stops at the clearance threshold of that pair before
+// the first such row, and the run fails there.
+TEST(Example, SelfInterferenceIsCaughtByDefault) {
   Scenario sc = example();
-  const RunResult free = run_scenario(sc);
+  EXPECT_TRUE(sc.model.self_interference);
+  sc.initial[1].u = 4.974188368183839;
+  sc.initial[1].phi3 = 129.507002 * kDeg;
+  sc.initial[1].elbow = 1;
+  RollPhase roll;
+  roll.rotation = 48.0 * kDeg;
+  roll.duration = 2.0;
+  sc.phases = {roll};
+  Scenario off = sc;
+  off.model.self_interference = false;
+  const RunResult free = run_scenario(off);
   ASSERT_FALSE(free.failure) << free.failure->what();
-  Model self = sc.model;
-  self.self_interference = true;
-  const InterferenceChecker checker(self);
+  const InterferenceChecker checker(sc.model);
   int crossing = 0;
   double first_crossing = -1.0;
   for (const TrajectoryRow& r : free.trajectory.rows) {
@@ -112,7 +123,6 @@ TEST(Example, SelfInterferenceIsCaughtWhenAsked) {
   }
   EXPECT_GT(crossing, 5);
 
-  sc.model.self_interference = true;
   const RunResult caught = run_scenario(sc);
   ASSERT_TRUE(caught.failure);
   EXPECT_EQ(caught.failure->kind(), FailureKind::interference);

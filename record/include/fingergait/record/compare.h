@@ -113,10 +113,11 @@ struct Comparison {
 // file at the same time (rows within tolerances.time of an event that the other places just
 // before or after are skipped):
 //   * in a roll or a slide, pose, joints, u and vt by the Lagrange interpolant through the 6
-//     rows of distinct times nearest (fewer in a shorter phase; a u unwrapped across 2π), over
+//     rows of distinct times nearest (fewer in a shorter phase; a u or a joint unwrapped
+//     across 2π, and compared modulo 2π: a gait's path may carry a joint across ±π), over
 //     the whole phase — its state is smooth across its events; the error of this interpolant
 //     on the circle roll's closed-form motion is bounded in the tests;
-//   * ε, clearance, residual and holding_force (kinked minima), and everything in a gait
+//   * ε, clearance, residual, holding_force and mu_critical (kinked), and everything in a gait
 //     (piecewise linear in time between the path's samples), linearly within the segment;
 //   * a clearance of inf (no pair) by its value at the same time, exactly.
 // The first difference is the earliest, the leftmost column of equal times. Throws

@@ -57,8 +57,7 @@
 //                                        # (phi3_deg, elbow optional); lift ≥ 0; samples
 //                                        # 1..10000
 //              settle: 0.2,              # optional, ≥ 0 (default 0): seconds at rest
-//                                        # after the finger arrives, a row every 0.05 s;
-//                                        # written only when not 0
+//                                        # after the finger arrives, a row every 0.05 s
 //              seed: 1,                  # the path planner's seed, 0 … 4294967295
 //              via: [[x, y], ...]}       # optional waypoints of the transfer: tip-centre
 //                                        # positions in the object frame O; or instead
