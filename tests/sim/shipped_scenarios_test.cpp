@@ -1,10 +1,13 @@
 // Every shipped scenario (scenarios/*.yaml) is one a hand can carry out: it runs to its
 // end, no finger overlaps itself in any row (an independent geometric test,
-// tests/support/self_overlap.h), and every phase that starts or ends at rest by its
-// profile has joint speed 0 in its first and last rows (trajectory.h: PhaseRecord).
+// tests/support/self_overlap.h), every phase that starts or ends at rest by its profile has
+// joint speed 0 in its first and last rows (trajectory.h: PhaseRecord), and every row's
+// mu_critical is where the GLPK LP reference (tests/support/lp_force_closure.h) changes its
+// verdict: force-closure 1e-6 (relative) above it, not 1e-6 below.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <variant>
@@ -12,6 +15,8 @@
 
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
+#include "fingergait/core/wrench.h"
+#include "support/lp_force_closure.h"
 #include "support/self_overlap.h"
 #include "support/test_paths.h"
 
@@ -45,6 +50,29 @@ TEST(ShippedScenarios, RunWithNoFingerThroughItselfAndAtRestAtTheirBoundaries) {
       for (std::size_t i = 0; i < raw.size(); ++i)
         overlapping += !test_support::self_overlaps(raw[i], row.q[i]).empty();
     EXPECT_EQ(overlapping, 0);
+    int checked = 0;
+    for (const TrajectoryRow& row : run.trajectory.rows) {
+      const int slider = row.kind == PhaseKind::slide
+                             ? run.trajectory.phases[static_cast<std::size_t>(row.phase)].finger
+                             : -1;
+      std::vector<double> u;
+      for (std::size_t i = 0; i < row.contacts.size(); ++i)
+        if (row.contacts[i].touching && static_cast<int>(i) != slider) u.push_back(row.contacts[i].u);
+      ASSERT_TRUE(std::isfinite(row.mu_critical)) << "t = " << row.t;
+      EXPECT_LT(row.mu_critical, sc.model.mu) << "t = " << row.t;
+      // The LP decides to 1e-9 of its margin, which a μ within 1e-3 of 0 can fall below (the
+      // disk's contacts need no friction at all): it is asked 1e-3 above then.
+      EXPECT_TRUE(test_support::lp_force_closure(grasp_map(
+          *sc.model.curve, u, row.mu_critical + std::max(1e-6 * row.mu_critical, 1e-3))))
+          << "t = " << row.t;
+      if (row.mu_critical > 1e-3) {
+        EXPECT_FALSE(test_support::lp_force_closure(
+            grasp_map(*sc.model.curve, u, row.mu_critical * (1 - 1e-6))))
+            << "t = " << row.t;
+      }
+      ++checked;
+    }
+    EXPECT_EQ(checked, static_cast<int>(run.trajectory.rows.size()));
     ASSERT_EQ(run.trajectory.phases.size(), sc.phases.size());
     for (std::size_t k = 0; k < sc.phases.size(); ++k) {
       const auto* roll = std::get_if<RollPhase>(&sc.phases[k]);
