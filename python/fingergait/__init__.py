@@ -570,6 +570,9 @@ class Run:
     epsilon, clearance, residual, holding_force : numpy.ndarray of float64, shape (T,)
         The margin, the smallest clearance, the constraint residual, a slide row's holding
         force (NaN in other rows).
+    mu_critical : numpy.ndarray of float64, shape (T,)
+        The least friction coefficient at which the row's contacts (a slide's holders) are
+        force-closure; inf where none is.
     phase : numpy.ndarray of int64, shape (T,)
         The phase (0-based).
     kind : numpy.ndarray of str, shape (T,)
@@ -623,6 +626,9 @@ class Run:
     holding_force: np.ndarray
     """(T,) float64, a slide row's holding force (the holders' least total normal force
     against the slider's wrench; inf when they are not force-closure); NaN in other rows."""
+    mu_critical: np.ndarray
+    """(T,) float64, the least μ at which the row's contacts (a slide's holders) are
+    force-closure (core/friction_margin.h); inf where no μ makes them so."""
     phase: np.ndarray
     """(T,) int64, the phase (0-based)."""
     kind: np.ndarray
@@ -651,6 +657,7 @@ class Run:
         self.clearance = arrays["clearance"]
         self.residual = arrays["residual"]
         self.holding_force = arrays["holding_force"]
+        self.mu_critical = arrays["mu_critical"]
         self.phase = arrays["phase"]
         self.kind = np.array(["roll", "gait", "slide"])[arrays["kind"]]
         self.events = handle.events()

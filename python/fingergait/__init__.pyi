@@ -113,6 +113,7 @@ class Run:
     clearance: npt.NDArray[np.float64]
     residual: npt.NDArray[np.float64]
     holding_force: npt.NDArray[np.float64]
+    mu_critical: npt.NDArray[np.float64]
     phase: npt.NDArray[np.int64]
     kind: npt.NDArray[np.str_]
     events: List[Dict[str, Any]]

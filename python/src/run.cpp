@@ -152,7 +152,7 @@ py::dict arrays(const RunHandle& h) {
   const auto T = static_cast<py::ssize_t>(rows.size());
   const auto n = static_cast<py::ssize_t>(h.scenario->model.fingers.size());
   py::array_t<double> t(T), x(T), y(T), theta(T), epsilon(T), clearance(T), residual(T),
-      holding_force(T);
+      holding_force(T), mu_critical(T);
   py::array_t<double> q({T, n, py::ssize_t{3}}), u({T, n}), vt({T, n});
   py::array_t<bool> contact({T, n}), fc(T);
   py::array_t<std::int64_t> phase(T);
@@ -160,7 +160,7 @@ py::dict arrays(const RunHandle& h) {
   auto tv = t.mutable_unchecked<1>(), xv = x.mutable_unchecked<1>(), yv = y.mutable_unchecked<1>(),
        thv = theta.mutable_unchecked<1>(), ev = epsilon.mutable_unchecked<1>(),
        cv = clearance.mutable_unchecked<1>(), rv = residual.mutable_unchecked<1>(),
-       hv = holding_force.mutable_unchecked<1>();
+       hv = holding_force.mutable_unchecked<1>(), muv = mu_critical.mutable_unchecked<1>();
   auto qv = q.mutable_unchecked<3>();
   auto uv = u.mutable_unchecked<2>(), vtv = vt.mutable_unchecked<2>();
   auto contactv = contact.mutable_unchecked<2>();
@@ -181,6 +181,7 @@ py::dict arrays(const RunHandle& h) {
     pv(i) = r.phase;
     kv(i) = static_cast<std::int8_t>(r.kind);  // 0 roll, 1 gait, 2 slide
     hv(i) = r.holding_force ? *r.holding_force : std::numeric_limits<double>::quiet_NaN();
+    muv(i) = r.mu_critical;
     for (py::ssize_t f = 0; f < n; ++f) {
       const auto k = static_cast<std::size_t>(f);
       for (py::ssize_t j = 0; j < 3; ++j) qv(i, f, j) = r.q[k][static_cast<std::size_t>(j)];
@@ -208,6 +209,7 @@ py::dict arrays(const RunHandle& h) {
   d["clearance"] = clearance;
   d["residual"] = residual;
   d["holding_force"] = holding_force;
+  d["mu_critical"] = mu_critical;
   d["phase"] = phase;
   d["kind"] = kind;
   return d;

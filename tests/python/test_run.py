@@ -33,7 +33,7 @@ def test_run_arrays_equal_trajectory_csv(example_run, example_cli_dir):
     n = run.q.shape[1]
     T = len(rows)
     assert n == 3 and T > 100
-    for name in ("t", "x", "y", "theta", "epsilon", "clearance", "residual"):
+    for name in ("t", "x", "y", "theta", "epsilon", "clearance", "residual", "mu_critical"):
         a = getattr(run, name)
         assert a.shape == (T,) and a.dtype == np.float64
         assert np.array_equal(a, np.array([float(r[col[name]]) for r in rows])), name
@@ -83,6 +83,24 @@ SLIDE = (SOURCE_DIR / "tests/support/three_fingers_on_ellipse.yaml").read_text()
   - slide: {finger: 3, u: 0.9, duration: 1.0, normal_force: 1.5}
   - roll: {rotation_deg: 5}
 """
+
+
+def test_the_friction_a_run_needs(example_run):
+    # Every row of the example is force-closure, so it needs less friction than it has: the
+    # largest mu_critical is summary.json's, and mu over it the friction margin.
+    run = example_run
+    assert np.isfinite(run.mu_critical).all() and (run.mu_critical < 0.3).all()
+    assert run.summary["mu_critical"] == run.mu_critical.max()
+    assert run.summary["mu_margin"] == 0.3 / run.mu_critical.max()
+    assert run.summary["mu_margin"] > 1
+    # At the row that needs the most, a little less friction than it needs is not enough.
+    k = int(np.argmax(run.mu_critical))
+    touching = [run.u[k, i] for i in range(run.u.shape[1]) if run.contact[k, i]]
+    assert fg.fc("ellipse:4,2.5", run.mu_critical[k] * 1.001, touching).force_closure
+    assert not fg.fc("ellipse:4,2.5", run.mu_critical[k] * 0.999, touching).force_closure
+    # Every phase of the example starts and ends at rest.
+    for phase in run.summary["phases"]:
+        assert phase["joint_speed_first"] == 0 and phase["joint_speed_last"] < 1e-12
 
 
 def test_slide_arrays_equal_trajectory_csv():
