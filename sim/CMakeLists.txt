@@ -13,6 +13,7 @@ fingergait_add_library(sim
     src/event.cpp
     src/trajectory.cpp
     src/grasp.cpp
+    src/load.cpp
     src/placement.cpp
     src/gait.cpp
     src/gait_path.cpp

@@ -156,7 +156,7 @@ std::optional<Node> Search::search(long limit, Node& furthest, std::string& bloc
     mark(*root);
     sim::TrajectoryRow grasp;
     grasp.mu_critical = grasp_mu_critical(root->state);
-    if (root->min_epsilon < target_ || !friction_held(grasp) || !seen.insert(key_of(*root)).second)
+    if (root->min_epsilon < target_ || !holds(grasp) || !seen.insert(key_of(*root)).second)
       continue;
     push(Entry{expected_stages(*root, 0.0), root->min_epsilon, 0, 0, root, Expand{}});
   }

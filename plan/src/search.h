@@ -175,13 +175,15 @@ class Search {
   std::optional<RollOutcome> cut_roll(const State& s, double rotation, int index, double weight);
   // The least ε and clearance of a trajectory's rows.
   static std::pair<double, double> margins(const sim::Trajectory& tr);
-  // Whether a row keeps force closure at μ / planner.mu_margin (its mu_critical below it);
-  // with mu_margin 1 every force-closure row does (the row's fc decides, as without it).
-  bool friction_held(const sim::TrajectoryRow& r) const {
-    return task_.planner.mu_margin == 1.0 || r.mu_critical * task_.planner.mu_margin < model_.mu;
+  // Whether a row keeps force closure at μ / planner.mu_margin (its mu_critical below it;
+  // with mu_margin 1 every force-closure row does: the row's fc decides, as without it) and
+  // carries the task's loads within the hand's limits (sim/load.h).
+  bool holds(const sim::TrajectoryRow& r) const {
+    return !r.past_limit && (task_.planner.mu_margin == 1.0 ||
+                             r.mu_critical * task_.planner.mu_margin < model_.mu);
   }
   // Whether every row of `tr` does.
-  bool friction_held(const sim::Trajectory& tr) const;
+  bool holds(const sim::Trajectory& tr) const;
   // The mu_critical of the grasp of the fingers touching in s (core/friction_margin.h).
   double grasp_mu_critical(const State& s) const;
   FingerRoll horizon(const State& s, int f, const Joints& q0, const Contact& c0, double remaining,

@@ -181,7 +181,7 @@ std::optional<Node> Search::close_to(const Node& n, const Waypoint& back, std::s
       const int index = static_cast<int>(c.phases.size());
       Simulated sm = simulate(c.state, {gait}, index);
       const double eps = sm.failure ? 0.0 : margins(sm.trajectory).first;
-      if (sm.failure || eps < target_ || !friction_held(sm.trajectory)) {
+      if (sm.failure || eps < target_ || !holds(sm.trajectory)) {
         if (sm.failure) blocked = std::string(sm.failure->what());
         failed.insert({g, {move.finger, move.spot}});
         ok = false;

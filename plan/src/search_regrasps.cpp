@@ -271,7 +271,7 @@ std::optional<Node> Search::regrasp(const Node& n, const Regrasp& r, std::string
     if (row.kind == sim::PhaseKind::slide && !usable(row)) return std::nullopt;
   Node c = n;
   const auto [eps, clear] = margins(g.trajectory);
-  if (eps < target_ || !friction_held(g.trajectory)) return std::nullopt;
+  if (eps < target_ || !holds(g.trajectory)) return std::nullopt;
   c.phases.insert(c.phases.end(), r.moves.begin(), r.moves.end());
   c.state = g.state;
   c.min_epsilon = std::min(c.min_epsilon, eps);

@@ -33,7 +33,7 @@ RollPhase Search::roll_toward(const State& s, double done, double weight) const 
 }
 
 bool Search::usable(const sim::TrajectoryRow& r) const {
-  if (!r.fc || r.epsilon < target_ || !friction_held(r)) return false;
+  if (!r.fc || r.epsilon < target_ || !holds(r)) return false;
   for (std::size_t i = 0; i < r.q.size(); ++i)
     if (r.contacts[i].touching && std::abs(std::sin(r.q[i][1])) < tuning_.singular_margin)
       return false;
@@ -89,9 +89,9 @@ std::optional<Search::RollOutcome> Search::cut_roll(const State& s, double rotat
   return RollOutcome{cut, std::move(again), {}};
 }
 
-bool Search::friction_held(const sim::Trajectory& tr) const {
+bool Search::holds(const sim::Trajectory& tr) const {
   return std::all_of(tr.rows.begin(), tr.rows.end(),
-                     [this](const sim::TrajectoryRow& r) { return friction_held(r); });
+                     [this](const sim::TrajectoryRow& r) { return holds(r); });
 }
 
 std::pair<double, double> Search::margins(const sim::Trajectory& tr) {

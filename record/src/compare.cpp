@@ -42,6 +42,9 @@ const Tolerance* CompareTolerances::of(ColumnKind k) const {
       return &holding_force;
     case ColumnKind::mu_critical:
       return &mu_critical;
+    case ColumnKind::grip_force:
+    case ColumnKind::torque:
+      return &load;
     case ColumnKind::phase:
     case ColumnKind::kind:
     case ColumnKind::contact:
@@ -57,7 +60,7 @@ CompareTolerances CompareTolerances::scaled(double s) const {
     throw InputError("tolerance scale: expected a finite number >= 0, got " + format_double(s));
   CompareTolerances c = *this;
   for (Tolerance* t : {&c.time, &c.pose, &c.joint, &c.parameter, &c.slip, &c.epsilon, &c.clearance,
-                       &c.residual, &c.holding_force, &c.mu_critical}) {
+                       &c.residual, &c.holding_force, &c.mu_critical, &c.load}) {
     t->abs *= s;
     t->rel *= s;
     t->floor *= s;
@@ -181,6 +184,9 @@ const char* group_of(ColumnKind k) {
       return "holding_force";
     case ColumnKind::mu_critical:
       return "mu_critical";
+    case ColumnKind::grip_force:
+    case ColumnKind::torque:
+      return "load";
     default:
       return "events";
   }
@@ -396,7 +402,7 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
     static constexpr std::string_view order[] = {"events",    "pose",     "joints",
                                                  "u",         "slip",     "epsilon",
                                                  "clearance", "residual", "holding_force",
-                                                 "mu_critical"};
+                                                 "mu_critical", "load"};
     const auto rank = [](std::string_view g) {
       return std::find(std::begin(order), std::end(order), g) - std::begin(order);
     };

@@ -97,7 +97,7 @@ constexpr MapSpec<IntegratorSettings> kIntegratorMap{kIntegratorFields, kIntegra
 
 // ---- hand.fingers[i] (model.h: FingerModel; tip_radius and link_width default to the hand's) ----
 
-constexpr std::array<FieldSpec<FingerModel>, 5> kFingerFields{{
+constexpr std::array<FieldSpec<FingerModel>, 7> kFingerFields{{
     {.key = "base",
      .read =
          [](const Loader& l, const Field& f, FingerModel& m) {
@@ -151,6 +151,17 @@ constexpr std::array<FieldSpec<FingerModel>, 5> kFingerFields{{
            }
            return list_of({limits[0], limits[1], limits[2]});
          }},
+    // The hand's limits against a load (model.h); written only where set.
+    {.key = "max_normal_force",
+     .read = [](const Loader& l, const Field& f,
+                FingerModel& m) { m.max_normal_force = l.real(f, Sign::positive); },
+     .write = [](const FingerModel& m) { return fmt(*m.max_normal_force); },
+     .written = [](const FingerModel& m) { return m.max_normal_force.has_value(); }},
+    {.key = "max_joint_torque",
+     .read = [](const Loader& l, const Field& f,
+                FingerModel& m) { m.max_joint_torque = l.real(f, Sign::positive); },
+     .write = [](const FingerModel& m) { return fmt(*m.max_joint_torque); },
+     .written = [](const FingerModel& m) { return m.max_joint_torque.has_value(); }},
 }};
 
 constexpr MapSpec<FingerModel> kFingerMap{kFingerFields};
@@ -163,7 +174,7 @@ struct HandRead {
   FingerModel defaults;
 };
 
-constexpr std::array<FieldSpec<HandRead, Model>, 4> kHandFields{{
+constexpr std::array<FieldSpec<HandRead, Model>, 6> kHandFields{{
     // Defaults of every finger's own keys: written out per finger, not here.
     {.key = "tip_radius",
      .read = [](const Loader& l, const Field& f,
@@ -171,6 +182,12 @@ constexpr std::array<FieldSpec<HandRead, Model>, 4> kHandFields{{
     {.key = "link_width",
      .read = [](const Loader& l, const Field& f,
                 HandRead& h) { h.defaults.link_width = l.real(f, Sign::size); }},
+    {.key = "max_normal_force",
+     .read = [](const Loader& l, const Field& f,
+                HandRead& h) { h.defaults.max_normal_force = l.real(f, Sign::positive); }},
+    {.key = "max_joint_torque",
+     .read = [](const Loader& l, const Field& f,
+                HandRead& h) { h.defaults.max_joint_torque = l.real(f, Sign::positive); }},
     {.key = "self_interference",
      .read = [](const Loader& l, const Field& f,
                 HandRead& h) { h.model.self_interference = l.boolean(f); },
@@ -373,12 +390,76 @@ constexpr std::array<FieldSpec<PlannerSettings>, 7> kPlannerFields{{
 
 constexpr MapSpec<PlannerSettings> kPlannerMap{kPlannerFields};
 
+// ---- load: the external wrenches (model.h: Load) ----
+
+// What a load entry is read into: the load, and which keys it gave.
+struct LoadRead {
+  Load load;
+  bool force = false, torque = false, gravity = false, mass = false;
+};
+
+constexpr std::array<FieldSpec<LoadRead, Load>, 4> kLoadFields{{
+    {.key = "force",
+     .read =
+         [](const Loader& l, const Field& f, LoadRead& r) {
+           const std::array<double, 2> v = l.reals<2>(f);
+           r.load.force = Vec2(v[0], v[1]);
+           r.force = true;
+         },
+     .write = [](const Load& load) { return vec2(load.force); },
+     .written = [](const Load& load) { return !load.gravity; }},
+    {.key = "torque",
+     .read =
+         [](const Loader& l, const Field& f, LoadRead& r) {
+           r.load.torque = l.real(f);
+           r.torque = true;
+         },
+     .write = [](const Load& load) { return fmt(load.torque); },
+     .written = [](const Load& load) { return !load.gravity; }},
+    {.key = "gravity",
+     .read =
+         [](const Loader& l, const Field& f, LoadRead& r) {
+           const std::array<double, 2> v = l.reals<2>(f);
+           r.load.gravity = Vec2(v[0], v[1]);
+           r.gravity = true;
+         },
+     .write = [](const Load& load) { return vec2(*load.gravity); },
+     .written = [](const Load& load) { return load.gravity.has_value(); }},
+    {.key = "mass",
+     .read =
+         [](const Loader& l, const Field& f, LoadRead& r) {
+           r.load.mass = l.real(f, Sign::positive);
+           r.mass = true;
+         },
+     .write = [](const Load& load) { return fmt(load.mass); },
+     .written = [](const Load& load) { return load.gravity.has_value(); }},
+}};
+
+constexpr MapSpec<LoadRead, Load> kLoadMap{kLoadFields};
+
+void read_loads(const Loader& l, const Field& f, Model& model) {
+  for (const Field& item : l.list(f)) {
+    LoadRead r;
+    read_map(l, item, kLoadMap, r);
+    if ((r.force || r.torque) == (r.gravity || r.mass))
+      l.fail(item, "must be {force: [fx, fy], torque: t} or {gravity: [gx, gy], mass: m}");
+    if (r.gravity != r.mass) l.fail(item, "a gravity entry needs both gravity and mass");
+    model.loads.push_back(r.load);
+  }
+}
+
+std::string loads_written(const std::vector<Load>& loads) {
+  std::vector<std::string> items;
+  for (const Load& load : loads) items.push_back(flow_map(kLoadMap, load));
+  return list_of(items);
+}
+
 // ---- the top level ----
 
 using TopField = FieldSpec<Document, Scenario>;
 
 // The fields a scenario and a task share, in both files' order.
-constexpr std::array<TopField, 8> kSharedTopFields{{
+constexpr std::array<TopField, 9> kSharedTopFields{{
     {.key = "object",
      .read = [](const Loader& l, const Field& f,
                 Document& d) { d.task.scenario.model.curve = l.object(f); },
@@ -409,6 +490,11 @@ constexpr std::array<TopField, 8> kSharedTopFields{{
      .write = [](const Scenario& s) { return block_map(kHandMap, s.model); },
      .required = true,
      .block = true},
+    {.key = "load",
+     .read = [](const Loader& l, const Field& f,
+                Document& d) { read_loads(l, f, d.task.scenario.model); },
+     .write = [](const Scenario& s) { return loads_written(s.model.loads); },
+     .written = [](const Scenario& s) { return !s.model.loads.empty(); }},
     {.key = "initial",
      .read = [](const Loader& l, const Field& f, Document& d) { read_map(l, f, kInitialMap, d); },
      .write = [](const Scenario& s) { return block_map(kInitialMap, s); },
@@ -463,11 +549,11 @@ constexpr TopField kPhasesField{
     .required = true,
     .block = true};
 
-constexpr std::array<TopField, 9> kScenarioTopFields =
+constexpr std::array<TopField, 10> kScenarioTopFields =
     concat(kSharedTopFields, std::array<TopField, 1>{kPhasesField});
 
 // A task: the shared fields, its goal and planner; phases are the planner's to find.
-constexpr std::array<TopField, 11> kTaskTopFields =
+constexpr std::array<TopField, 12> kTaskTopFields =
     concat(kSharedTopFields,
            std::array<TopField, 3>{{
                {.key = "goal",

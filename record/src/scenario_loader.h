@@ -38,6 +38,7 @@ using sim::GaitPhase;
 using sim::Goal;
 using sim::IntegratorSettings;
 using sim::JointLimits;
+using sim::Load;
 using sim::Model;
 using sim::Phase;
 using sim::PhaseKind;

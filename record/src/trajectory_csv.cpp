@@ -124,6 +124,11 @@ Cell parse_cell(std::string_view text, ColumnKind kind, const std::string& colum
     case ColumnKind::mu_critical:
       if (!parse_number(text, cell.value) || cell.value < 0.0) bad("a number ≥ 0 or inf");
       break;
+    case ColumnKind::grip_force:
+    case ColumnKind::torque:
+      if (!text.empty() && (!parse_number(text, cell.value) || cell.value < 0.0))
+        bad("a number ≥ 0, inf or nothing");
+      break;
     case ColumnKind::phase: {
       int phase = 0;
       const char* end = text.data() + text.size();
@@ -156,12 +161,12 @@ Cell parse_cell(std::string_view text, ColumnKind kind, const std::string& colum
 int parse_header(std::string_view line, const std::string& source) {
   const std::vector<std::string_view> names = split(line, ',');
   const std::size_t fixed = trajectory_columns(0).size();  // t … theta, fc … mu_critical
-  if (names.size() < fixed + 6 || (names.size() - fixed) % 6 != 0)
+  if (names.size() < fixed + 7 || (names.size() - fixed) % 7 != 0)
     refuse(source, 1,
            "not a trajectory.csv header: expected t,phase,kind,x,y,theta,q1_1,... with " +
-               std::to_string(fixed) + " + 6n columns for n fingers, got " +
+               std::to_string(fixed) + " + 7n columns for n fingers, got " +
                std::to_string(names.size()) + " columns");
-  const int fingers = static_cast<int>((names.size() - fixed) / 6);
+  const int fingers = static_cast<int>((names.size() - fixed) / 7);
   const std::vector<std::string> expected = trajectory_columns(fingers);
   for (std::size_t j = 0; j < names.size(); ++j)
     if (names[j] != expected[j])
@@ -182,8 +187,10 @@ std::vector<std::string> trajectory_columns(int fingers) {
   for (int i = 1; i <= fingers; ++i) c.push_back(numbered("u", i));
   for (int i = 1; i <= fingers; ++i) c.push_back(numbered("vt", i));
   for (const char* name :
-       {"fc", "modes", "epsilon", "clearance", "residual", "holding_force", "mu_critical"})
+       {"fc", "modes", "epsilon", "clearance", "residual", "holding_force", "mu_critical",
+        "grip_force"})
     c.push_back(name);
+  for (int i = 1; i <= fingers; ++i) c.push_back(numbered("torque", i));
   return c;
 }
 
@@ -195,7 +202,8 @@ std::vector<ColumnKind> trajectory_column_kinds(int fingers) {
   k.insert(k.end(), static_cast<std::size_t>(fingers), K::parameter);
   k.insert(k.end(), static_cast<std::size_t>(fingers), K::slip);
   k.insert(k.end(), {K::fc, K::modes, K::epsilon, K::clearance, K::residual, K::holding_force,
-                     K::mu_critical});
+                     K::mu_critical, K::grip_force});
+  k.insert(k.end(), static_cast<std::size_t>(fingers), K::torque);
   return k;
 }
 
@@ -309,7 +317,13 @@ std::string trajectory_csv(const sim::Trajectory& trajectory, int fingers) {
     out += ',' + format_double(r.epsilon) + ',' + format_double(r.clearance) + ',' +
            format_double(r.residual) + ',' +
            (r.holding_force ? format_double(*r.holding_force) : std::string()) + ',' +
-           format_double(r.mu_critical) + '\n';
+           format_double(r.mu_critical) + ',' +
+           (r.grip_force ? format_double(*r.grip_force) : std::string());
+    for (int i = 0; i < fingers; ++i)
+      out += ',' + (static_cast<std::size_t>(i) < r.torque.size()
+                        ? format_double(r.torque[static_cast<std::size_t>(i)])
+                        : std::string());
+    out += '\n';
   }
   return out;
 }
@@ -326,7 +340,8 @@ std::vector<sim::TrajectoryRow> trajectory_rows(const TrajectoryTable& table) {
                     c_contact = col("contact1"), c_u = col("u1"), c_vt = col("vt1"),
                     c_fc = col("fc"), c_modes = col("modes"), c_eps = col("epsilon"),
                     c_clear = col("clearance"), c_res = col("residual"),
-                    c_hold = col("holding_force"), c_mu = col("mu_critical");
+                    c_hold = col("holding_force"), c_mu = col("mu_critical"),
+                    c_grip = col("grip_force"), c_torque = col("torque1");
   std::vector<sim::TrajectoryRow> rows;
   rows.reserve(table.rows.size());
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -366,6 +381,11 @@ std::vector<sim::TrajectoryRow> trajectory_rows(const TrajectoryTable& table) {
     row.residual = cells[c_res].value;
     if (!cells[c_hold].text.empty()) row.holding_force = cells[c_hold].value;
     row.mu_critical = cells[c_mu].value;
+    if (!cells[c_grip].text.empty()) {
+      row.grip_force = cells[c_grip].value;
+      for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
+        row.torque.push_back(cells[c_torque + i].value);
+    }
     rows.push_back(std::move(row));
   }
   return rows;

@@ -36,6 +36,8 @@ std::string to_string(const Event& e) {
       return "joint_limit: " + finger + " joint " + std::to_string(e.joint + 1);
     case EventKind::holding_force:
       return "holding_force";
+    case EventKind::load_limit:
+      return "load_limit: " + e.cause;
     case EventKind::lift:
       return "lift " + finger;
     case EventKind::move:

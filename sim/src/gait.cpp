@@ -10,6 +10,7 @@
 #include "fingergait/core/io.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/hand.h"
+#include "fingergait/sim/load.h"
 #include "fingergait/sim/placement.h"
 #include "fingergait/sim/rolling.h"
 #include "gait_path.h"
@@ -72,6 +73,15 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
                                                   contact_list(without, touching_fingers(without)) +
                                                   " are not force-closure (ε was " +
                                                   format_significant(before.epsilon, 4) + ")");
+    }
+    // And carry the loads within the hand's limits (load.h).
+    if (!model.loads.empty()) {
+      const LoadReport load = load_report(model, without, touching_fingers(without));
+      if (load.past_limit)
+        return fail(FailureKind::load_limit, "cannot lift finger " + std::to_string(f + 1) +
+                                                 ": the remaining contacts " +
+                                                 contact_list(without, touching_fingers(without)) +
+                                                 " cannot carry the load: " + *load.past_limit);
     }
   }
 

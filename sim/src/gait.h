@@ -12,7 +12,8 @@
 //             again not checked against the object.
 // The new contact's posture is the engine's choice (choose_posture, placement.h) among those
 // that reach the contact and its approach. Before any of it: the other touching fingers
-// must be force-closure by themselves (grasp.h), since f lets go.
+// must be force-closure by themselves (grasp.h), since f lets go, and carry the model's
+// loads within the hand's limits (load.h).
 //
 // A tip position in `gait.via` (object frame O) becomes the posture that puts the tip centre
 // there, among link 3 angles in 5° steps all round and both elbows, that is clear (> 0)

@@ -31,6 +31,8 @@ std::string_view to_string(FailureKind kind) {
       return "force_closure";
     case FailureKind::joint_limit:
       return "joint_limit";
+    case FailureKind::load_limit:
+      return "load_limit";
     case FailureKind::interrupted:
       return "interrupted";
   }

@@ -101,7 +101,13 @@ TEST(SlideFrames, RenderRefusesASlideRowTheScenarioDoesNotHave) {
   const std::size_t end = text.find('\n', line);
   const std::size_t kind = text.find(",roll,", line);
   ASSERT_LT(kind, end);
-  text.insert(text.rfind(',', end - 1), "1");  // holding_force, the cell before mu_critical
+  // holding_force: the cell after as many commas as there are columns before it.
+  const std::string header = text.substr(0, line);
+  std::size_t comma = 0;
+  for (std::size_t at = 0; at < header.find("holding_force"); ++at) comma += header[at] == ',';
+  std::size_t cell = line;
+  for (std::size_t k = 0; k < comma; ++k) cell = text.find(',', cell) + 1;
+  text.insert(cell, "1");
   text.replace(kind, 6, ",slide,");
   std::ofstream(csv, std::ios::binary) << text;
 

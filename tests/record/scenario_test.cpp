@@ -811,7 +811,7 @@ std::vector<BadInput> bad_inputs() {
        "joints_deg, duration, lift, settle, samples, via, via_joints_deg, seed)"},
       {"hand key list", edit("hand:\n", "hand:\n  self_interfere: true\n"), 4,
        "hand.self_interfere: unknown key (expected one of: tip_radius, link_width, "
-       "self_interference, fingers)"},
+       "max_normal_force, max_joint_torque, self_interference, fingers)"},
       {"via and via joints",
        edit(gait, "{finger: 2, u: 0.5, phi3_deg: 170, via: [[1, 2]], via_joints_deg: [[0, 0, 0]]}"),
        16, "phases[1].gait.via_joints_deg: give either via or via_joints_deg, not both"},
@@ -901,7 +901,7 @@ TEST(Scenario, MessagesStayOnOneLine) {
   // A key with a newline in it (quoted) is named with the newline escaped.
   const std::string message = error_of(std::string(kMinimal) + "\"bad\\nkey\": 1\n");
   EXPECT_EQ(message,
-            "s.yaml line 17: bad\\x0akey: unknown key (expected one of: object, mu, hand, "
+            "s.yaml line 17: bad\\x0akey: unknown key (expected one of: object, mu, hand, load, "
             "initial, integrator, clearance_threshold, curve_tolerance, frames, phases)");
 }
 

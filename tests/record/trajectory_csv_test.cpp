@@ -121,7 +121,7 @@ TEST(ReadTrajectory, RefusesMalformedFilesNamingFileLineAndColumn) {
       {good.substr(0, good.size() - 1), "bad.csv line 7: the last line has no newline"},
       {header + "\n", "bad.csv line 2: empty line"},
       {with_cell(good, 3, "residual", "1\r"), "bad.csv line 3: carriage return"},
-      {with_cell(good, 3, "x", "1,2"), "bad.csv line 3: expected 31 cells, got 32"},
+      {with_cell(good, 3, "x", "1,2"), "bad.csv line 3: expected 35 cells, got 36"},
       {with_cell(good, 4, "q2_1", "0.5x"),
        "bad.csv line 4: column q2_1: expected a finite number, got '0.5x'"},
       {with_cell(good, 4, "q2_1", " 0.5"), "bad.csv line 4: column q2_1: expected a finite number"},

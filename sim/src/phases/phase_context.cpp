@@ -6,6 +6,7 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/friction_margin.h"
 #include "fingergait/sim/grasp.h"
+#include "fingergait/sim/load.h"
 #include "fingergait/sim/rolling.h"
 #include "slide.h"
 
@@ -79,6 +80,12 @@ void PhaseContext::log_row(PhaseKind kind, const std::vector<Contact>& at_start,
   for (const Contact& c : holders_only.contacts)
     if (c.touching) u.push_back(c.u);
   row.mu_critical = mu_critical(*model.curve, u);
+  if (!model.loads.empty()) {
+    LoadReport load = load_report(model, holders_only, touching_fingers(holders_only));
+    row.grip_force = load.grip_force;
+    row.torque = std::move(load.torque);
+    row.past_limit = std::move(load.past_limit);
+  }
   row.clearance = clearance;
   for (std::size_t i = 0; i < state.contacts.size(); ++i)
     if (state.contacts[i].touching)

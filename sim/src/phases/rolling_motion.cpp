@@ -281,6 +281,11 @@ std::optional<Event> Integration::ended_at(const StepResult& r,
           return e;
   }
   if (!row.fc) return ctx_.event(EventKind::fc_lost);
+  if (row.past_limit) {
+    Event e = ctx_.event(EventKind::load_limit);
+    e.cause = *row.past_limit;
+    return e;
+  }
   if (over_bound()) return ctx_.event(EventKind::holding_force);
   if (r.status == StepStatus::stop_time) return ctx_.event(EventKind::end);
   return std::nullopt;
@@ -331,8 +336,13 @@ Event Integration::run() {
   ctx_.trajectory.phases.back().joint_speed_first = joint_speed(state.t, y0);
 
   std::optional<Event> ended;
-  // A slide whose holders need more than max_holding_force from the start ends there.
+  // A slide whose holders need more than max_holding_force from the start ends there, as does
+  // a motion whose fingers start past the hand's limits against a load.
   if (over_bound()) ended = ctx_.event(EventKind::holding_force);
+  if (!ended && ctx_.trajectory.rows.back().past_limit) {
+    ended = ctx_.event(EventKind::load_limit);
+    ended->cause = *ctx_.trajectory.rows.back().past_limit;
+  }
   while (!ended) {
     ctx_.check_stop();
     if (ode->num_steps() >= model_.integrator.max_steps) {
@@ -401,6 +411,10 @@ void fail_unfinished(const PhaseContext& ctx, const MotionSpec& spec, const Even
       break;
     case EventKind::clearance:
       why = "clearance " + to_string(event.pair) + " " + format_significant(last.clearance, 4);
+      break;
+    case EventKind::load_limit:
+      failure = FailureKind::load_limit;
+      why = event.cause;
       break;
     case EventKind::joint_limit:
       failure = FailureKind::joint_limit;

@@ -48,6 +48,7 @@ struct CompareTolerances {
   Tolerance slip{1e-6};
   Tolerance holding_force{1e-2, 1e-2};
   Tolerance mu_critical{1e-3, 1e-3};
+  Tolerance load{1e-2, 1e-2};  // grip_force and torquei, LP optima as the holding force
 
   // The tolerance of a kind; nullptr for the exact kinds.
   const Tolerance* of(ColumnKind k) const;

@@ -4,12 +4,14 @@
 // The file: the header and one line per row, every number in shortest round-trip form
 // (core/io.h: format_double):
 //   t, phase, kind, x, y, theta, q1_1 … qn_3, contact1 … contactn, u1 … un, vt1 … vtn, fc,
-//   modes, epsilon, clearance, residual, holding_force, mu_critical
+//   modes, epsilon, clearance, residual, holding_force, mu_critical, grip_force, torque1 …
+//   torquen
 // kind is roll, gait or slide; ui and vti (the slip velocity, 0 for a rolling contact) are
 // written when finger i is in contact and empty when it is not; holding_force is written in
 // slide rows (inf when the holders are not force-closure) and empty in the others;
 // mu_critical (sim/trajectory.h) is written in every row, inf where no μ makes the contacts
-// force-closure.
+// force-closure; grip_force and torquei (sim/load.h) in every row of a run with a load (inf
+// where a load is not held), empty in a run without one.
 //
 // The reader is strict. The header must be exactly the writer's column scheme for some
 // number n ≥ 1 of fingers (trajectory_columns), and every line holds one cell per column.
@@ -53,6 +55,8 @@ enum class ColumnKind {
   slip,           // vti, empty when not in contact
   holding_force,  // holding_force, empty except in a slide row; may be inf
   mu_critical,    // mu_critical, ≥ 0; may be inf
+  grip_force,     // grip_force, ≥ 0 or inf; empty without a load
+  torque,         // torquei, ≥ 0 or inf; empty without a load
 };
 
 // The writer's column names for a hand of `fingers` fingers, in order, and their kinds.

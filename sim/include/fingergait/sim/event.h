@@ -3,7 +3,7 @@
 // at the edges (summary.json, the CLI, messages) by to_string, in the forms
 //   "finger 2 link 3", "finger 1 tip", "object"; "finger 1 link 3 / object";
 //   "end", "fc_lost", "clearance: finger 1 link 3 / object", "joint_limit: finger 1 joint 2",
-//   "holding_force", "lift finger 3", "move finger 3", "place finger 3", "park finger 3",
+//   "holding_force", "load_limit: finger 2 normal force", "lift finger 3", "move finger 3", "place finger 3", "park finger 3",
 //   "failure: CAUSE".
 #pragma once
 
@@ -43,6 +43,7 @@ enum class EventKind {
   clearance,      // the clearance of `pair` reached clearance_threshold
   joint_limit,    // joint `joint` of finger `finger` reached its limit
   holding_force,  // a slide's holders would need more than max_holding_force
+  load_limit,     // the touching fingers cannot carry a load within the hand's limits
   lift,           // a gait lifts finger `finger` from the object
   move,           // a gait moves finger `finger`, which was not in contact
   place,          // a gait puts finger `finger` down on the object
@@ -57,7 +58,7 @@ struct Event {
   int finger = -1;               // lift, move, place, park, joint_limit: 0-based
   int joint = -1;                // joint_limit: 0-based
   std::optional<BodyPair> pair;  // clearance
-  std::string cause;             // failure: the failure's cause
+  std::string cause;             // failure: the failure's cause; load_limit: which limit
 };
 
 // The event's text (summary.json's events[].cause and phases[].stopped_by).

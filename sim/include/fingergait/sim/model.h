@@ -32,6 +32,20 @@ struct FingerModel {
   double link_width = 0.2;        // links are rectangles of this width, centred on the axis
   double tip_radius = 0.7;        // r > 0
   std::array<std::optional<JointLimits>, 3> limits;  // none: the joint turns freely
+  // The largest normal force its tip may press with and the largest |torque| of any of its
+  // joints, against a load (sim/load.h); none: not bounded.
+  std::optional<double> max_normal_force;
+  std::optional<double> max_joint_torque;
+};
+
+// An external wrench the grasp must resist (sim/load.h): a force and a torque in W at the
+// object's origin, given as such, or a gravity entry, the force m g of a mass m centred at
+// the object's origin (torque 0), kept as given so that it is written back so.
+struct Load {
+  Vec2 force = Vec2::Zero();  // in W
+  double torque = 0.0;
+  std::optional<Vec2> gravity;  // a gravity entry: force = mass · gravity
+  double mass = 0.0;
 };
 
 struct IntegratorSettings {
@@ -63,6 +77,8 @@ struct Model {
   // through itself (and MuJoCo ignores collisions within a chain, so no engine would flag
   // it); off lets the links turn 360° past each other, as the paper's drawings allow.
   bool self_interference = true;
+  // The loads the touching fingers must carry at every row (none: no load, no forces).
+  std::vector<Load> loads;
 };
 
 // One fingertip's contact: the object parameter u of the contact point p_O(u), and ψ, the

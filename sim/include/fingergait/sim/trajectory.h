@@ -41,6 +41,12 @@ struct TrajectoryRow {
   // force-closure iff μ > mu_critical. +∞ with fewer than two such contacts, or when they are
   // not force-closure at any μ up to kMuCriticalBound.
   double mu_critical = std::numeric_limits<double>::infinity();
+  // With a load (Model::loads; sim/load.h): the largest normal force the worst entry needs of
+  // the touching fingers (a slide's holders), and per finger its largest joint |torque|; and,
+  // when the row is past the hand's limits, why. None and empty without a load.
+  std::optional<double> grip_force;
+  std::vector<double> torque;
+  std::optional<std::string> past_limit;
 };
 
 struct PhaseRecord {
