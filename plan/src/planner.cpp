@@ -26,8 +26,14 @@ double rotation_left(const sim::Task& task, const sim::RunResult& replay) {
 }  // namespace
 
 PlanResult plan(const sim::Task& task, const PlanControl& control) {
-  internal::Search search(task, control);
+  // With a margin on friction the loads are carried within the limits at mu / mu_margin too,
+  // so that the plan replays with exit 0 at that friction (planner.h).
+  sim::Task searched = task;
+  if (task.planner.mu_margin != 1.0 && !task.scenario.model.loads.empty())
+    searched.scenario.model.load_mu = task.scenario.model.mu / task.planner.mu_margin;
+  internal::Search search(searched, control);
   PlanResult result = search.run();
+  result.scenario.model.load_mu.reset();
   if (!result.found) return result;
   sim::RunResult replay = replay_of(result.scenario);
   // A repeated period replays a rounding error away from the period simulated in the search:

@@ -68,12 +68,13 @@ PlanResult Search::run() {
   double least_mu = kInf;
   for (const Root& r : roots_) least_mu = std::min(least_mu, grasp_mu_critical(r.state));
   if (!(least_mu * task_.planner.mu_margin < model_.mu) && task_.planner.mu_margin != 1.0)
-    return no_plan(std::string(task_.initial_given ? "the initial grasp" : "every initial grasp tried") +
-                   " is force-closure only for mu > " + format_significant(least_mu, 4) +
-                   ", above mu / planner.mu_margin = " +
-                   format_significant(model_.mu / task_.planner.mu_margin, 4) +
-                   " (a mu_margin below " + format_significant(model_.mu / least_mu, 4) +
-                   (task_.initial_given ? " or another initial grasp may help)" : " may help)"));
+    return no_plan(
+        std::string(task_.initial_given ? "the initial grasp" : "every initial grasp tried") +
+        " is force-closure only for mu > " + format_significant(least_mu, 4) +
+        ", above mu / planner.mu_margin = " +
+        format_significant(model_.mu / task_.planner.mu_margin, 4) + " (a mu_margin below " +
+        format_significant(model_.mu / least_mu, 4) +
+        (task_.initial_given ? " or another initial grasp may help)" : " may help)"));
 
   std::optional<Node> best_plan;
   Node furthest;

@@ -179,8 +179,8 @@ class Search {
   // with mu_margin 1 every force-closure row does: the row's fc decides, as without it) and
   // carries the task's loads within the hand's limits (sim/load.h).
   bool holds(const sim::TrajectoryRow& r) const {
-    return !r.past_limit && (task_.planner.mu_margin == 1.0 ||
-                             r.mu_critical * task_.planner.mu_margin < model_.mu);
+    return !r.past_limit &&
+           (task_.planner.mu_margin == 1.0 || r.mu_critical * task_.planner.mu_margin < model_.mu);
   }
   // Whether every row of `tr` does.
   bool holds(const sim::Trajectory& tr) const;

@@ -62,8 +62,8 @@ std::optional<Search::RollOutcome> Search::roll_from(const State& s, double done
     const double reached = rows.back().X_WO.theta - rows.front().X_WO.theta;
     std::optional<RollOutcome> cut =
         cut_roll(s, reached * (1.0 - tuning_.event_backoff), index, weight);
-    if (!cut) cut = cut_roll(s, rows[rows.size() - 2].X_WO.theta - rows.front().X_WO.theta, index,
-                             weight);
+    if (!cut)
+      cut = cut_roll(s, rows[rows.size() - 2].X_WO.theta - rows.front().X_WO.theta, index, weight);
     if (cut) cut->cut_before = sim::stopped_by_text(rec);
     return cut;
   }

@@ -399,10 +399,9 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
 
   c.groups = std::move(groups);
   std::sort(c.groups.begin(), c.groups.end(), [](const GroupDeviation& x, const GroupDeviation& y) {
-    static constexpr std::string_view order[] = {"events",    "pose",     "joints",
-                                                 "u",         "slip",     "epsilon",
-                                                 "clearance", "residual", "holding_force",
-                                                 "mu_critical", "load"};
+    static constexpr std::string_view order[] = {
+        "events",    "pose",     "joints",        "u",           "slip", "epsilon",
+        "clearance", "residual", "holding_force", "mu_critical", "load"};
     const auto rank = [](std::string_view g) {
       return std::find(std::begin(order), std::end(order), g) - std::begin(order);
     };

@@ -186,9 +186,8 @@ std::vector<std::string> trajectory_columns(int fingers) {
   for (int i = 1; i <= fingers; ++i) c.push_back(numbered("contact", i));
   for (int i = 1; i <= fingers; ++i) c.push_back(numbered("u", i));
   for (int i = 1; i <= fingers; ++i) c.push_back(numbered("vt", i));
-  for (const char* name :
-       {"fc", "modes", "epsilon", "clearance", "residual", "holding_force", "mu_critical",
-        "grip_force"})
+  for (const char* name : {"fc", "modes", "epsilon", "clearance", "residual", "holding_force",
+                           "mu_critical", "grip_force"})
     c.push_back(name);
   for (int i = 1; i <= fingers; ++i) c.push_back(numbered("torque", i));
   return c;

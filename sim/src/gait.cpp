@@ -281,9 +281,8 @@ std::vector<double> gait_sample_times(const std::array<double, 3>& q_start,
   std::vector<double> tau;
   tau.reserve(q.size());
   for (std::size_t k = 1; k < L.size(); ++k)
-    tau.push_back(L.back() > 0.0
-                      ? quintic_profile_inverse(std::min(1.0, L[k] / L.back()))
-                      : static_cast<double>(k) / n);
+    tau.push_back(L.back() > 0.0 ? quintic_profile_inverse(std::min(1.0, L[k] / L.back()))
+                                 : static_cast<double>(k) / n);
   if (!tau.empty()) tau.back() = 1.0;
   return tau;
 }

@@ -28,13 +28,14 @@ LoadReport load_report(const Model& model, const State& s, const std::vector<int
     const Load& load = model.loads[e];
     const Vec2 f_W = load.gravity ? Vec2(load.mass * *load.gravity) : load.force;
     const Vec2 f_O = rotate(-s.X_WO.theta, f_W);
-    const GripForce g = grip_force(*model.curve, u, model.mu, Wrench(f_O.x(), f_O.y(), load.torque));
+    const GripForce g = grip_force(*model.curve, u, model.load_mu.value_or(model.mu),
+                                   Wrench(f_O.x(), f_O.y(), load.torque));
     if (!g.feasible()) {
       out.grip_force = inf;
       std::fill(out.torque.begin(), out.torque.end(), inf);
       if (!out.past_limit)
-        out.past_limit = "load " + std::to_string(e + 1) + " cannot be held by fingers " +
-                         finger_list(holders);
+        out.past_limit =
+            "load " + std::to_string(e + 1) + " cannot be held by fingers " + finger_list(holders);
       continue;
     }
     out.grip_force = std::max(out.grip_force, g.grip);

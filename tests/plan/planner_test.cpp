@@ -75,7 +75,8 @@ void expect_physical(const sim::Task& task, const PlanResult& r, const sim::RunR
   const sim::Model& m = task.scenario.model;
   std::vector<test_support::RawFinger> raw;
   for (const sim::FingerModel& f : m.fingers)
-    raw.push_back({{f.X_WB.p.x(), f.X_WB.p.y(), f.X_WB.theta}, f.links, f.link_width, f.tip_radius});
+    raw.push_back(
+        {{f.X_WB.p.x(), f.X_WB.p.y(), f.X_WB.theta}, f.links, f.link_width, f.tip_radius});
   int overlapping = 0;
   for (const sim::TrajectoryRow& row : tr.rows)
     for (std::size_t i = 0; i < raw.size(); ++i)
@@ -216,8 +217,9 @@ TEST(Planner, AFrictionMarginIsKeptAndThePlanReplaysAtTheLowerFriction) {
   given.planner.mu_margin = 1.3;
   const PlanResult refused = plan(given);
   EXPECT_FALSE(refused.found);
-  EXPECT_NE(refused.stats.blocked_by.find("the initial grasp is force-closure only for mu > 0.2311"),
-            std::string::npos)
+  EXPECT_NE(
+      refused.stats.blocked_by.find("the initial grasp is force-closure only for mu > 0.2311"),
+      std::string::npos)
       << refused.stats.blocked_by;
   sim::Task task = given;
   task.initial_given = false;
@@ -234,6 +236,41 @@ TEST(Planner, AFrictionMarginIsKeptAndThePlanReplaysAtTheLowerFriction) {
   const sim::RunResult at_lower = sim::run_scenario(lower);
   ASSERT_FALSE(at_lower.failure) << at_lower.failure->what();
   EXPECT_NEAR(at_lower.final_state.X_WO.theta, task.goal.rotation, task.goal.tolerance);
+}
+
+// The paper's task against gravity in the plane (9.81 on a unit mass), each finger pressing
+// with at most 70 and every row force-closure at μ / 1.3, the initial grasp left to the
+// planner: the same task planned without the limit needs up to 111 at μ / 1.3. The plan
+// keeps every row within the limit, at μ and at μ / 1.3, and replays at μ / 1.3 with exit 0.
+TEST(Planner, ALoadWithinTheHandsLimitsAtAFrictionMargin) {
+  sim::Task task = record::load_task(task_file("ellipse_rotate_120.yaml"));
+  task.initial_given = false;
+  task.scenario.initial.clear();
+  sim::Load gravity;
+  gravity.gravity = Vec2(0.0, -9.81);
+  gravity.mass = 1.0;
+  task.scenario.model.loads = {gravity};
+  for (sim::FingerModel& f : task.scenario.model.fingers) f.max_normal_force = 70.0;
+  task.planner.mu_margin = 1.3;
+  const PlanResult r = plan(task);
+  ASSERT_TRUE(r.found) << r.stats.blocked_by;
+  sim::Task replay = task;
+  replay.scenario.initial = r.scenario.initial;
+  expect_sound(replay, r);
+  sim::Scenario lower =
+      record::parse_scenario(record::scenario_to_yaml(r.scenario), r.scenario.source);
+  ASSERT_EQ(lower.model.loads.size(), 1u);
+  ASSERT_EQ(lower.model.fingers[0].max_normal_force, 70.0);
+  const sim::RunResult at_mu = sim::run_scenario(lower);
+  lower.model.mu = 0.3 / 1.3;
+  const sim::RunResult at_lower = sim::run_scenario(lower);
+  ASSERT_FALSE(at_lower.failure) << at_lower.failure->what();
+  for (const sim::RunResult* run : {&at_mu, &at_lower})
+    for (const sim::TrajectoryRow& row : run->trajectory.rows) {
+      ASSERT_TRUE(row.grip_force) << "t = " << row.t;
+      EXPECT_LE(*row.grip_force, 70.0) << "t = " << row.t;
+      EXPECT_FALSE(row.past_limit) << "t = " << row.t;
+    }
 }
 
 // Four fingers turn the paper's ellipse a full turn (section 7.3's hand and initial grasp

@@ -13,9 +13,9 @@
 #include <variant>
 #include <vector>
 
+#include "fingergait/core/wrench.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
-#include "fingergait/core/wrench.h"
 #include "support/lp_force_closure.h"
 #include "support/self_overlap.h"
 #include "support/test_paths.h"
@@ -25,8 +25,8 @@ namespace {
 
 std::vector<std::filesystem::path> shipped_scenarios() {
   std::vector<std::filesystem::path> files;
-  for (const auto& e :
-       std::filesystem::directory_iterator(std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios"))
+  for (const auto& e : std::filesystem::directory_iterator(
+           std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios"))
     if (e.path().extension() == ".yaml") files.push_back(e.path().lexically_normal());
   std::sort(files.begin(), files.end());
   return files;
@@ -57,13 +57,14 @@ TEST(ShippedScenarios, RunWithNoFingerThroughItselfAndAtRestAtTheirBoundaries) {
                              : -1;
       std::vector<double> u;
       for (std::size_t i = 0; i < row.contacts.size(); ++i)
-        if (row.contacts[i].touching && static_cast<int>(i) != slider) u.push_back(row.contacts[i].u);
+        if (row.contacts[i].touching && static_cast<int>(i) != slider)
+          u.push_back(row.contacts[i].u);
       ASSERT_TRUE(std::isfinite(row.mu_critical)) << "t = " << row.t;
       EXPECT_LT(row.mu_critical, sc.model.mu) << "t = " << row.t;
       // The LP decides to 1e-9 of its margin, which a μ within 1e-3 of 0 can fall below (the
       // disk's contacts need no friction at all): it is asked 1e-3 above then.
-      EXPECT_TRUE(test_support::lp_force_closure(grasp_map(
-          *sc.model.curve, u, row.mu_critical + std::max(1e-6 * row.mu_critical, 1e-3))))
+      EXPECT_TRUE(test_support::lp_force_closure(
+          grasp_map(*sc.model.curve, u, row.mu_critical + std::max(1e-6 * row.mu_critical, 1e-3))))
           << "t = " << row.t;
       if (row.mu_critical > 1e-3) {
         EXPECT_FALSE(test_support::lp_force_closure(

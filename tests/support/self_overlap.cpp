@@ -63,7 +63,8 @@ std::vector<std::string> self_overlaps(const RawFinger& f, const std::array<doub
   double phi = f.base[2];
   for (std::size_t j = 0; j < 3; ++j) {
     phi += q[j];
-    joint[j + 1] = {joint[j].x + f.links[j] * std::cos(phi), joint[j].y + f.links[j] * std::sin(phi)};
+    joint[j + 1] = {joint[j].x + f.links[j] * std::cos(phi),
+                    joint[j].y + f.links[j] * std::sin(phi)};
   }
   std::vector<std::string> out;
   const P tip = joint[3];

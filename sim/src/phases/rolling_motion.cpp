@@ -373,7 +373,7 @@ Event Integration::run() {
   account(*ode);
   ctx_.trajectory.phases.back().joint_speed_last =
       ode->num_steps() == 0 ? ctx_.trajectory.phases.back().joint_speed_first
-                                       : joint_speed(state.t, ode->y());
+                            : joint_speed(state.t, ode->y());
   ctx_.trajectory.events.push_back(*ended);
   return *ended;
 }

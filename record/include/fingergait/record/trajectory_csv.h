@@ -21,8 +21,8 @@
 // (clearance alone may be "inf": no pair of bodies to measure), phase not a non-negative
 // integer, kind not roll/gait/slide, contact and fc not 0/1, u or vt empty when in contact or
 // written when not, holding_force (a number ≥ 0 or inf) empty in a slide row or written in
-// another, mu_critical not a number ≥ 0 or inf, modes not digit groups separated by single spaces, a carriage return, an empty
-// line, a last line without its newline.
+// another, mu_critical not a number ≥ 0 or inf, modes not digit groups separated by single spaces,
+// a carriage return, an empty line, a last line without its newline.
 #pragma once
 
 #include <cstddef>

@@ -3,8 +3,8 @@
 // at the edges (summary.json, the CLI, messages) by to_string, in the forms
 //   "finger 2 link 3", "finger 1 tip", "object"; "finger 1 link 3 / object";
 //   "end", "fc_lost", "clearance: finger 1 link 3 / object", "joint_limit: finger 1 joint 2",
-//   "holding_force", "load_limit: finger 2 normal force", "lift finger 3", "move finger 3", "place finger 3", "park finger 3",
-//   "failure: CAUSE".
+//   "holding_force", "load_limit: finger 2 normal force", "lift finger 3", "move finger 3", "place
+//   finger 3", "park finger 3", "failure: CAUSE".
 #pragma once
 
 #include <optional>

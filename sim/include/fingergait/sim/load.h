@@ -4,8 +4,8 @@
 //
 // A load entry is a wrench in W at the object's origin (model.h: Load). In the object frame
 // O it is w_ext = [R(θ)ᵀ f_W; τ] (a torque is the same in every frame). The contact forces
-// of the holders, each inside its friction cone, that balance it with the largest normal
-// force least are grip_force's LP (core/grip_force.h):
+// of the holders, each inside its friction cone (at Model::load_mu, by default mu), that
+// balance it with the largest normal force least are grip_force's LP (core/grip_force.h):
 //   z* = min z   subject to   W x = −w_ext,   x ≥ 0,   a_i + b_i ≤ z,
 // and finger i's force on the object is f_i = a_i f_i^+ + b_i f_i^- (in O; R(θ) f_i in W).
 // Its tip pushes with f_i at the contact point p_i, so its joints must give

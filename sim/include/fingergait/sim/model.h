@@ -77,8 +77,12 @@ struct Model {
   // through itself (and MuJoCo ignores collisions within a chain, so no engine would flag
   // it); off lets the links turn 360° past each other, as the paper's drawings allow.
   bool self_interference = true;
-  // The loads the touching fingers must carry at every row (none: no load, no forces).
+  // The loads the touching fingers must carry at every row (none: no load, no forces), and
+  // the friction coefficient their contact forces are found with (load.h; none: mu). Not a
+  // scenario's key: the planner sets it to mu / planner.mu_margin, so that its plans carry
+  // the loads within the limits at that friction too.
   std::vector<Load> loads;
+  std::optional<double> load_mu;
 };
 
 // One fingertip's contact: the object parameter u of the contact point p_O(u), and ψ, the

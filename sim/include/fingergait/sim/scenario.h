@@ -67,8 +67,8 @@ struct GaitPhase {
   // Seconds at rest after the finger arrives (≥ 0), so that a controller can shift the
   // load onto a finger put down before the next one lifts (plan: planner.settle).
   double settle = 0.0;
-  double lift = 0.3;      // the tip backs off along the normal by this much first
-  int samples = 30;       // checked samples per path segment
+  double lift = 0.3;  // the tip backs off along the normal by this much first
+  int samples = 30;   // checked samples per path segment
   // Intermediate waypoints the transfer passes through, in order: tip-centre positions in
   // the object frame O (via), or joint postures (via_joints_deg; rad here). At most one
   // of the two lists is non-empty.

@@ -1,0 +1,17 @@
+# Bad: a task whose load has a negative mass.
+object: circle:2
+mu: 0.3
+load: [{gravity: [0, -9.81], mass: -1}]
+hand:
+  tip_radius: 0.7
+  fingers:
+    - base: [0, 7, -90]
+      links: [2, 2, 1.5]
+    - base: [0, -7, 90]
+      links: [2, 2, 1.5]
+initial:
+  pose: [0, 0, 0]
+  fingers:
+    - contact: {u: 1.5707963267948966, phi3_deg: -90, elbow: 1}
+    - contact: {u: 4.71238898038469, phi3_deg: 90, elbow: 1}
+goal: {rotation_deg: 90}

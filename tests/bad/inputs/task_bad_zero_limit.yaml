@@ -1,0 +1,17 @@
+# Bad: a task whose hand's max_normal_force is 0.
+object: circle:2
+mu: 0.3
+hand:
+  max_normal_force: 0
+  tip_radius: 0.7
+  fingers:
+    - base: [0, 7, -90]
+      links: [2, 2, 1.5]
+    - base: [0, -7, 90]
+      links: [2, 2, 1.5]
+initial:
+  pose: [0, 0, 0]
+  fingers:
+    - contact: {u: 1.5707963267948966, phi3_deg: -90, elbow: 1}
+    - contact: {u: 4.71238898038469, phi3_deg: 90, elbow: 1}
+goal: {rotation_deg: 90}
