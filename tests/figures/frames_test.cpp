@@ -285,6 +285,55 @@ TEST(FrameScene, SlipArrowPointsWhereTheContactMoves) {
   }
 }
 
+// With a load the frame draws the contact forces of the entry that needs the most: one
+// arrow per holder, the longest kLoadLength ρ, the arrows' forces summing with the load to
+// zero (the directions weighted by the lengths, which are proportional to the forces), and
+// the legend in the label; without one, none of it.
+TEST(FrameScene, ALoadsContactForcesAsArrowsWithALegend) {
+  sim::Scenario sc = record::load_scenario(std::string(FINGERGAIT_SOURCE_DIR) +
+                                           "/scenarios/ellipse_rotate_120.yaml");
+  sc.phases.resize(1);
+  const sim::RunResult plain = sim::run_scenario(sc);
+  ASSERT_FALSE(plain.failure);
+  const auto arrows = [](const Scene& scene) {
+    std::vector<Vec2> out;
+    for (const Item& it : scene.items)
+      if (const auto* l = std::get_if<Polyline>(&it))
+        if (l->color.r == kLoadForce.r && l->color.g == kLoadForce.g && l->color.b == kLoadForce.b)
+          out.push_back(l->points.back() - l->points.front());
+    return out;
+  };
+  const auto label = [](const Scene& scene) {
+    for (const Item& it : scene.items)
+      if (const auto* l = std::get_if<render::Label>(&it)) return l->text;
+    return std::string();
+  };
+  const View view{-10, 10, -10, 10};
+  const Scene without = frame_scene(sc.model, plain.trajectory.rows[5], FrameLabel{}, view);
+  EXPECT_TRUE(arrows(without).empty());
+  EXPECT_EQ(label(without).find("load"), std::string::npos);
+  sim::Load gravity;
+  gravity.gravity = Vec2(0.0, -9.81);
+  gravity.mass = 1.0;
+  sc.model.loads = {gravity};
+  const sim::RunResult loaded = sim::run_scenario(sc);
+  ASSERT_FALSE(loaded.failure);
+  const sim::TrajectoryRow& row = loaded.trajectory.rows[5];
+  const Scene scene = frame_scene(sc.model, row, FrameLabel{}, view);
+  const std::vector<Vec2> a = arrows(scene);
+  ASSERT_EQ(a.size(), 2u);  // fingers 1 and 2 hold in the first roll
+  const double rho = sc.model.curve->max_radius();
+  // The shafts end a head's length short of the tips: with it the longest is kLoadLength ρ,
+  // and the forces balance
+  // the weight up to the scale (the load's torque about the origin aside, which the
+  // contacts' moments take).
+  Vec2 sum = Vec2::Zero();
+  for (const Vec2& d : a) sum += d + kArrowHead * rho * d.normalized();
+  EXPECT_GT(sum.normalized().y(), 0.999) << sum.transpose();
+  EXPECT_NEAR(std::max(a[0].norm(), a[1].norm()) + kArrowHead * rho, kLoadLength * rho, 1e-9);
+  EXPECT_NE(label(scene).find("  load 1: largest force "), std::string::npos) << label(scene);
+}
+
 TEST(BoxDownscale, MeanOfEachBlockRounded) {
   ImageRgba8 img{5, 3, std::vector<std::uint8_t>(4 * 15)};
   for (int y = 0; y < 3; ++y)

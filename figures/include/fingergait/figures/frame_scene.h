@@ -35,7 +35,13 @@
 //      slide's ends (v_t = 0, at rest) neither arrow is drawn. Each arrow is a shaft and a
 //      triangular head kArrowHead · ρ long.
 //      Last, the point p_WC as a ring: a white disk outlined in kFingerSliding;
-//   6. the label, in pixels at the top left:
+//   6. with a load (model.loads, sim/load.h), the contact forces of the load entry that needs
+//      the largest normal force in this row (core/grip_force.h at the row's contacts, a
+//      slide's holders): an arrow in kLoadForce from each holder's p_WC along its force f_i
+//      on the object, kLoadLength · ρ · |f_i| / max_k |f_k| long (the largest force gets the
+//      full length); the label then ends with its legend, "  load 1: largest force 41.7"
+//      (max_k |f_k|, to 3 significant digits);
+//   7. the label, in pixels at the top left:
 //      "frame k  t = 1.234  phase p (roll|gait|slide)  force-closure|not force-closure"
 //      with "  finger N slides" (N from 1) after the phase in a slide row given its slide,
 //      followed by "  modes 12 23" when the row has FC contact modes.
@@ -64,9 +70,10 @@ inline constexpr render::Color kFingerActive{0.96f, 0.58f, 0.20f, 1.0f};  // ora
 inline constexpr render::Color kFingerSliding{0.0f, 0.55f, 0.60f, 1.0f};
 inline constexpr render::Color kFingerOutline{0.15f, 0.15f, 0.17f, 1.0f};
 inline constexpr render::Color kJoint{0.12f, 0.12f, 0.14f, 1.0f};
-inline constexpr render::Color kContact{0.80f, 0.08f, 0.08f, 1.0f};   // points and sectors
-inline constexpr render::Color kSlip{0.55f, 0.10f, 0.75f, 1.0f};      // purple: the slip arrow
-inline constexpr render::Color kFriction{0.05f, 0.45f, 0.10f, 1.0f};  // green: the friction force
+inline constexpr render::Color kContact{0.80f, 0.08f, 0.08f, 1.0f};    // points and sectors
+inline constexpr render::Color kSlip{0.55f, 0.10f, 0.75f, 1.0f};       // purple: the slip arrow
+inline constexpr render::Color kFriction{0.05f, 0.45f, 0.10f, 1.0f};   // green: the friction force
+inline constexpr render::Color kLoadForce{0.85f, 0.10f, 0.55f, 1.0f};  // magenta: a load's forces
 inline constexpr render::Color kText{0.0f, 0.0f, 0.0f, 1.0f};
 
 inline constexpr int kObjectSamples = 256;
@@ -74,6 +81,7 @@ inline constexpr double kSectorLength = 0.25;    // of the curve's max_radius ρ
 inline constexpr double kSlipLength = 0.30;      // · ρ
 inline constexpr double kFrictionLength = 0.40;  // · ρ, beyond the sector's edges
 inline constexpr double kArrowHead = 0.06;       // · ρ
+inline constexpr double kLoadLength = 0.60;      // · ρ, the largest contact force's arrow
 
 // How a frame is annotated: its number (from 1) in the label, and the pixel scale of the
 // label and of every line width and outline (1 at 960 x 720; frames of another size scale
