@@ -98,9 +98,18 @@ BENCHMARK(BM_PlanGait_Example)->Unit(benchmark::kMillisecond)->UseRealTime();
 // by 10° in 1 s, once as a roll on all three and once with finger 3 sliding to u = 0.9 while
 // fingers 1 and 2 hold (the sliding rates, the slip integral, the holders' force-closure
 // roots and the holding-force LP at every logged row and root evaluation).
-void run_phase(benchmark::State& state, const std::string& phase) {
-  const sim::Scenario sc = record::parse_scenario(
+void run_phase(benchmark::State& state, const std::string& phase, bool loaded = false) {
+  sim::Scenario sc = record::parse_scenario(
       test_support::three_fingers_on_ellipse("  - " + phase + "\n"), "bench");
+  if (loaded) {
+    // Gravity on a unit mass and a pushing force with a torque: two LPs per row.
+    sim::Load gravity, push;
+    gravity.gravity = Vec2(0.0, -9.81);
+    gravity.mass = 1.0;
+    push.force = Vec2(2.0, 1.0);
+    push.torque = 0.5;
+    sc.model.loads = {gravity, push};
+  }
   const sim::State start = sim::initial_state(sc);
   const sim::PhaseRunner runner(sc.model);
   sim::Trajectory tr;
@@ -126,6 +135,13 @@ void BM_Roll_ThreeFingers(benchmark::State& state) {
   run_phase(state, "roll: {rotation_deg: 10, duration: 1.0}");
 }
 BENCHMARK(BM_Roll_ThreeFingers)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same roll against two loads (sim/load.h: the grip-force LP of each entry and the joint
+// torques at every row): the target is at most 1.5× the unloaded roll's time per step.
+void BM_Roll_ThreeFingers_Loaded(benchmark::State& state) {
+  run_phase(state, "roll: {rotation_deg: 10, duration: 1.0}", true);
+}
+BENCHMARK(BM_Roll_ThreeFingers_Loaded)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Slide_ThreeFingers(benchmark::State& state) {
   run_phase(state, "slide: {finger: 3, u: 0.9, rotation_deg: 10, duration: 1.0}");
