@@ -333,6 +333,7 @@ bool Search::check_stop() {
 Simulated Search::simulate(const State& from, const std::vector<Phase>& phases, int first_index) {
   Simulated out{from, {}, std::nullopt};
   sim::RunControl within;
+  within.friction_margin = task_.planner.mu_margin != 1.0;  // Search::holds reads it then only
   within.stop = [&]() -> std::optional<std::string> {
     if (check_stop()) return stop_cause_;
     if (rows_ + static_cast<long>(out.trajectory.rows.size()) >= limit_)

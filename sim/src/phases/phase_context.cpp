@@ -79,7 +79,7 @@ void PhaseContext::log_row(PhaseKind kind, const std::vector<Contact>& at_start,
   std::vector<double> u;
   for (const Contact& c : holders_only.contacts)
     if (c.touching) u.push_back(c.u);
-  row.mu_critical = mu_critical(*model.curve, u);
+  if (control_.friction_margin) row.mu_critical = mu_critical(*model.curve, u);
   if (!model.loads.empty()) {
     LoadReport load = load_report(model, holders_only, touching_fingers(holders_only));
     row.grip_force = load.grip_force;

@@ -30,6 +30,11 @@ struct RunResult {
 // run ends there with FailureKind::interrupted and that cause.
 struct RunControl {
   std::function<std::optional<std::string>()> stop;
+  // Whether each row gets its mu_critical (trajectory.h); false leaves it +∞, for a caller
+  // that does not read it (the planner's searches without planner.mu_margin): on a disk,
+  // whose contacts need no friction at all, the exact test decides at rounding level and
+  // mu_critical costs about 0.15 ms a row.
+  bool friction_margin = true;
 };
 
 // Runs single phases from any state: the engine of run_scenario, for callers that branch
