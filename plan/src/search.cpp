@@ -18,6 +18,7 @@
 #include "fingergait/core/wrench.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/hand.h"
+#include "fingergait/sim/load.h"
 #include "fingergait/sim/placement.h"
 #include "regrasp_path.h"
 
@@ -75,6 +76,22 @@ PlanResult Search::run() {
         format_significant(model_.mu / task_.planner.mu_margin, 4) + " (a mu_margin below " +
         format_significant(model_.mu / least_mu, 4) +
         (task_.initial_given ? " or another initial grasp may help)" : " may help)"));
+
+  // A load: the initial grasp must carry it within the hand's limits (sim/load.h).
+  if (!model_.loads.empty()) {
+    std::optional<std::string> why;
+    bool any = false;
+    for (const Root& r : roots_) {
+      const sim::LoadReport load =
+          sim::load_report(model_, r.state, sim::touching_fingers(r.state));
+      if (!load.past_limit) any = true;
+      if (!why) why = load.past_limit;
+    }
+    if (!any && why)
+      return no_plan(
+          std::string(task_.initial_given ? "the initial grasp" : "every initial grasp tried") +
+          " cannot carry the load: " + *why);
+  }
 
   std::optional<Node> best_plan;
   Node furthest;

@@ -132,5 +132,44 @@ TEST(PlanCommand, SigintLeavesOutAsItWas) {
   fs::remove_all(dir);
 }
 
+// A load the initial grasp cannot carry within the hand's limits (50 down on fingers that
+// may press with at most 1 each): `plan` finds no plan (exit 4) and says which fingers and
+// which limit; `run` of a roll from that grasp fails at its first row (exit 3, load_limit),
+// naming the finger and the numbers. One line on standard error each.
+TEST(PlanCommand, ALoadTheInitialGraspCannotCarryExits4AndItsRunExits3) {
+  const fs::path dir = scratch("load");
+  std::string task = read_file(kTasks / "disk_three_fingers_90.yaml");
+  const auto put = [&](const std::string& after, const std::string& text) {
+    const std::size_t at = task.find(after);
+    ASSERT_NE(at, std::string::npos) << after;
+    task.insert(at + after.size(), text);
+  };
+  put("mu: 0.7\n", "load: [{force: [0, -50], torque: 0}]\n");
+  put("  link_width: 0.2\n", "  max_normal_force: 1\n");
+  std::ofstream(dir / "task.yaml") << task;
+  const ProcessResult p = run_process(
+      FINGERGAIT_EXE, {"plan", (dir / "task.yaml").string(), "--out", (dir / "p").string()}, dir);
+  EXPECT_EQ(p.exit_code, 4) << p.err;
+  EXPECT_EQ(count_lines(p.err), 1) << p.err;
+  EXPECT_NE(p.err.find("the initial grasp cannot carry the load: finger "), std::string::npos)
+      << p.err;
+  EXPECT_NE(p.err.find("above its max_normal_force 1 (load 1)"), std::string::npos) << p.err;
+
+  std::string scenario =
+      task.substr(0, task.find("goal:")) + "phases:\n  - roll: {rotation_deg: 10, duration: 1}\n";
+  std::ofstream(dir / "scenario.yaml") << scenario;
+  const ProcessResult r = run_process(
+      FINGERGAIT_EXE,
+      {"run", (dir / "scenario.yaml").string(), "--out", (dir / "r").string(), "--no-frames"}, dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("at t = 0 in phase 0 (load_limit)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("normal force"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("above its max_normal_force 1 (load 1)"), std::string::npos) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(read_file(dir / "r" / "summary.json"));
+  EXPECT_EQ(summary["failure"]["kind"], "load_limit");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace fingergait
