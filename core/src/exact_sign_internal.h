@@ -8,6 +8,16 @@
 
 namespace fingergait::internal {
 
+// The unit axes, and two exact tests on top of orient3d: a × b = 0 exactly (component k of
+// a × b is det[a b e_k]), and v = 0.
+inline const Vec3 kAxes[3] = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+inline bool parallel_exact(const Vec3& a, const Vec3& b) {
+  for (const Vec3& e : kAxes)
+    if (orient3d(a, b, e) != 0) return false;
+  return true;
+}
+inline bool is_zero(const Vec3& v) { return v.x() == 0.0 && v.y() == 0.0 && v.z() == 0.0; }
+
 // Shewchuk's orient3d error bound A, (7ε + 56ε²) with ε = 2^−53.
 inline constexpr double kTspErrBound = (7.0 + 56.0 * 0x1p-53) * 0x1p-53;
 

@@ -12,16 +12,9 @@
 namespace fingergait {
 namespace {
 
-const Vec3 kAxes[3] = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
-
-// w_i × w_j = 0 exactly. Component k of a × b is det[a b e_k].
-bool parallel_exact(const Vec3& a, const Vec3& b) {
-  for (const Vec3& e : kAxes)
-    if (orient3d(a, b, e) != 0) return false;
-  return true;
-}
-
-bool is_zero(const Vec3& v) { return v.x() == 0.0 && v.y() == 0.0 && v.z() == 0.0; }
+using internal::is_zero;
+using internal::kAxes;
+using internal::parallel_exact;
 
 // The exact TSP signs of one pair (a, b) against many c: the cross product is formed once.
 class PairSigns {

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "exact_sign_internal.h"
 #include "fingergait/core/exact_sign.h"
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/wrench.h"
@@ -29,15 +30,9 @@ constexpr double kFeasible = 1e-10;
 // A cell's matrix is singular when |det| falls below this fraction of its columns' norms.
 constexpr double kSingular = 1e-13;
 
-const Vec3 kAxes[3] = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
-
-bool parallel_exact(const Vec3& a, const Vec3& b) {
-  for (const Vec3& e : kAxes)
-    if (orient3d(a, b, e) != 0) return false;
-  return true;
-}
-
-bool is_zero(const Vec3& v) { return v.x() == 0.0 && v.y() == 0.0 && v.z() == 0.0; }
+using internal::is_zero;
+using internal::kAxes;
+using internal::parallel_exact;
 
 // The face of T_i = conv{0, w^+, w^-} a cell puts contact i on, and its (a_i, b_i) there in
 // terms of z and the cell's edge coordinates s (one per edge, two for the triangle).

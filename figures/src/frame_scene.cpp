@@ -9,9 +9,9 @@
 #include <variant>
 
 #include "fingergait/core/error.h"
-#include "fingergait/core/grip_force.h"
 #include "fingergait/core/io.h"
 #include "fingergait/sim/hand.h"
+#include "fingergait/sim/load.h"
 
 namespace fingergait::figures {
 
@@ -277,38 +277,27 @@ Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const 
   // A load's contact forces: those of the entry that needs the most, scaled to the largest.
   std::string legend;
   if (!model.loads.empty()) {
-    std::vector<std::size_t> holders;
-    std::vector<double> u;
+    sim::State s;
+    s.X_WO = row.X_WO;
+    s.q = row.q;
+    s.contacts = row.contacts;
+    std::vector<int> holders;
     for (std::size_t i = 0; i < row.contacts.size(); ++i)
-      if (row.contacts[i].touching && i != slider) {
-        holders.push_back(i);
-        u.push_back(row.contacts[i].u);
-      }
-    GripForce worst;
-    std::size_t entry = 0;
-    for (std::size_t e = 0; e < model.loads.size() && u.size() >= 2; ++e) {
-      const sim::Load& load = model.loads[e];
-      const Vec2 f_O =
-          rotate(-row.X_WO.theta, load.gravity ? Vec2(load.mass * *load.gravity) : load.force);
-      GripForce g = grip_force(curve, u, model.mu, Wrench(f_O.x(), f_O.y(), load.torque));
-      if (g.feasible() && (worst.x.empty() || g.grip > worst.grip)) {
-        worst = std::move(g);
-        entry = e;
-      }
-    }
+      if (row.contacts[i].touching && i != slider) holders.push_back(static_cast<int>(i));
+    const sim::LoadReport load = sim::load_report(model, s, holders);
     double largest = 0.0;
-    for (const Vec2& f : worst.f_O) largest = std::max(largest, f.norm());
-    for (std::size_t k = 0; k < worst.f_O.size() && largest > 0.0; ++k) {
-      const double size = worst.f_O[k].norm();
-      if (size == 0.0) continue;
-      const Vec2 p_WC = transform(row.X_WO, curve.point(u[k]));
-      push_arrow(scene, p_WC, rotate(row.X_WO.theta, worst.f_O[k] / size),
-                 kLoadLength * rho * size / largest, kArrowHead * rho, kLoadForce,
+    for (const Vec2& f : load.worst_forces_W) largest = std::max(largest, f.norm());
+    for (std::size_t k = 0; k < load.worst_forces_W.size() && largest > 0.0; ++k) {
+      const Vec2& f = load.worst_forces_W[k];
+      if (f.norm() == 0.0) continue;
+      const double u = row.contacts[static_cast<std::size_t>(holders[k])].u;
+      push_arrow(scene, transform(row.X_WO, curve.point(u)), f.normalized(),
+                 kLoadLength * rho * f.norm() / largest, kArrowHead * rho, kLoadForce,
                  kArrowWidth * px);
     }
     if (largest > 0.0) {
       char text[64];
-      std::snprintf(text, sizeof text, "  load %zu: largest force %.3g", entry + 1, largest);
+      std::snprintf(text, sizeof text, "  load %zu: largest force %.3g", load.worst + 1, largest);
       legend = text;
     }
   }

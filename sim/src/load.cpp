@@ -17,6 +17,10 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 
 }  // namespace
 
+Vec2 load_force_W(const Load& load) {
+  return load.gravity ? Vec2(load.mass * *load.gravity) : load.force;
+}
+
 LoadReport load_report(const Model& model, const State& s, const std::vector<int>& holders) {
   FINGERGAIT_DEMAND(!model.loads.empty());
   const double inf = std::numeric_limits<double>::infinity();
@@ -26,8 +30,7 @@ LoadReport load_report(const Model& model, const State& s, const std::vector<int
   for (const int f : holders) u.push_back(s.contacts[static_cast<std::size_t>(f)].u);
   for (std::size_t e = 0; e < model.loads.size(); ++e) {
     const Load& load = model.loads[e];
-    const Vec2 f_W = load.gravity ? Vec2(load.mass * *load.gravity) : load.force;
-    const Vec2 f_O = rotate(-s.X_WO.theta, f_W);
+    const Vec2 f_O = rotate(-s.X_WO.theta, load_force_W(load));
     const GripForce g = grip_force(*model.curve, u, model.load_mu.value_or(model.mu),
                                    Wrench(f_O.x(), f_O.y(), load.torque));
     if (!g.feasible()) {
@@ -37,6 +40,11 @@ LoadReport load_report(const Model& model, const State& s, const std::vector<int
         out.past_limit =
             "load " + std::to_string(e + 1) + " cannot be held by fingers " + finger_list(holders);
       continue;
+    }
+    if (out.worst_forces_W.empty() || g.grip > out.grip_force) {
+      out.worst = e;
+      out.worst_forces_W.clear();
+      for (const Vec2& f : g.f_O) out.worst_forces_W.push_back(rotate(s.X_WO.theta, f));
     }
     out.grip_force = std::max(out.grip_force, g.grip);
     for (std::size_t k = 0; k < holders.size(); ++k) {

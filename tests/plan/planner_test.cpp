@@ -28,6 +28,13 @@ std::string task_file(const std::string& name) {
       .string();
 }
 
+// The task with its initial grasp left to the planner.
+sim::Task without_initial_grasp(sim::Task task) {
+  task.initial_given = false;
+  task.scenario.initial.clear();
+  return task;
+}
+
 // The task with its goal rotation replaced.
 sim::Task with_goal(sim::Task task, double degrees) {
   task.goal.rotation = degrees * kDeg;
@@ -198,13 +205,10 @@ TEST(Planner, ThePapersTaskWithoutAnInitialGrasp) {
   for (const double deg : {120.0, -120.0}) {
     SCOPED_TRACE(deg);
     sim::Task task = with_goal(record::load_task(task_file("ellipse_rotate_120.yaml")), deg);
-    task.initial_given = false;
-    task.scenario.initial.clear();
+    task = without_initial_grasp(task);
     const PlanResult r = plan(task);
     ASSERT_TRUE(r.found) << r.stats.blocked_by;
-    sim::Task replay = task;
-    replay.scenario.initial = r.scenario.initial;
-    expect_sound(replay, r);
+    expect_sound(task, r);
   }
 }
 
@@ -222,13 +226,10 @@ TEST(Planner, AFrictionMarginIsKeptAndThePlanReplaysAtTheLowerFriction) {
       std::string::npos)
       << refused.stats.blocked_by;
   sim::Task task = given;
-  task.initial_given = false;
-  task.scenario.initial.clear();
+  task = without_initial_grasp(task);
   const PlanResult r = plan(task);
   ASSERT_TRUE(r.found) << r.stats.blocked_by;
-  sim::Task replay = task;
-  replay.scenario.initial = r.scenario.initial;
-  expect_sound(replay, r);
+  expect_sound(task, r);
   EXPECT_GE(task.scenario.model.mu / r.stats.mu_critical, 1.3);
   sim::Scenario lower =
       record::parse_scenario(record::scenario_to_yaml(r.scenario), r.scenario.source);
@@ -244,8 +245,7 @@ TEST(Planner, AFrictionMarginIsKeptAndThePlanReplaysAtTheLowerFriction) {
 // keeps every row within the limit, at μ and at μ / 1.3, and replays at μ / 1.3 with exit 0.
 TEST(Planner, ALoadWithinTheHandsLimitsAtAFrictionMargin) {
   sim::Task task = record::load_task(task_file("ellipse_rotate_120.yaml"));
-  task.initial_given = false;
-  task.scenario.initial.clear();
+  task = without_initial_grasp(task);
   sim::Load gravity;
   gravity.gravity = Vec2(0.0, -9.81);
   gravity.mass = 1.0;
@@ -254,9 +254,7 @@ TEST(Planner, ALoadWithinTheHandsLimitsAtAFrictionMargin) {
   task.planner.mu_margin = 1.3;
   const PlanResult r = plan(task);
   ASSERT_TRUE(r.found) << r.stats.blocked_by;
-  sim::Task replay = task;
-  replay.scenario.initial = r.scenario.initial;
-  expect_sound(replay, r);
+  expect_sound(task, r);
   sim::Scenario lower =
       record::parse_scenario(record::scenario_to_yaml(r.scenario), r.scenario.source);
   ASSERT_EQ(lower.model.loads.size(), 1u);
@@ -384,9 +382,7 @@ TEST(Planner, AShapeFromAPointsFileWithTheInitialGraspChosen) {
     task.scenario.model.mu = mu;
     const PlanResult r = plan(task);
     ASSERT_TRUE(r.found) << r.stats.blocked_by;
-    sim::Task replay = task;
-    replay.scenario.initial = r.scenario.initial;
-    expect_sound(replay, r);
+    expect_sound(task, r);
   }
 }
 
@@ -411,17 +407,14 @@ TEST(Planner, ClockwiseTurns) {
 // Without initial.fingers the planner chooses the initial grasp; the plan writes it out.
 TEST(Planner, ChoosesTheInitialGraspWhenTheTaskLeavesItOut) {
   sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
-  task.initial_given = false;
-  task.scenario.initial.clear();
+  task = without_initial_grasp(task);
   const PlanResult r = plan(task);
   ASSERT_TRUE(r.found) << r.stats.blocked_by;
   ASSERT_EQ(r.scenario.initial.size(), 3u);
   int touching = 0;
   for (const sim::FingerPlacement& p : r.scenario.initial) touching += p.u.has_value();
   EXPECT_EQ(touching, 2);
-  sim::Task replay = task;
-  replay.scenario.initial = r.scenario.initial;
-  expect_sound(replay, r);
+  expect_sound(task, r);
 }
 
 TEST(Planner, SameTaskSamePlan) {

@@ -35,8 +35,8 @@
 //      slide's ends (v_t = 0, at rest) neither arrow is drawn. Each arrow is a shaft and a
 //      triangular head kArrowHead · ρ long.
 //      Last, the point p_WC as a ring: a white disk outlined in kFingerSliding;
-//   6. with a load (model.loads, sim/load.h), the contact forces of the load entry that needs
-//      the largest normal force in this row (core/grip_force.h at the row's contacts, a
+//   6. with a load (model.loads), the contact forces of the load entry that needs the
+//      largest normal force in this row (sim/load.h: load_report of the row's contacts, a
 //      slide's holders): an arrow in kLoadForce from each holder's p_WC along its force f_i
 //      on the object, kLoadLength · ρ · |f_i| / max_k |f_k| long (the largest force gets the
 //      full length); the label then ends with its legend, "  load 1: largest force 41.7"

@@ -21,6 +21,7 @@
 // In a slide row the holders carry the load; the slider's own push is holding_force's.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,10 +33,17 @@ namespace fingergait::sim {
 struct LoadReport {
   double grip_force = 0.0;     // the largest z* over the entries; +∞ when one is not held
   std::vector<double> torque;  // per finger, the largest |τ_ij|; 0 when not holding
+  // The entry held with the largest z* (0-based) and its contact forces on the object in W,
+  // one per holder in the holders' order; empty when no entry is held.
+  std::size_t worst = 0;
+  std::vector<Vec2> worst_forces_W;
   // Why the row is past a limit: "finger 2 normal force 12.3 above max_normal_force 10",
   // "finger 1 joint torque …", "load 1 cannot be held by fingers {1,2}"; none: within.
   std::optional<std::string> past_limit;
 };
+
+// The force of a load entry in W: m g for a gravity entry, else its force.
+Vec2 load_force_W(const Load& load);
 
 // The loads of `model` on the holders (0-based finger indices, each touching in s), the
 // object at s.X_WO; requires model.loads not empty.
