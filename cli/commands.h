@@ -28,6 +28,12 @@ Command add_run_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
+Command add_export_command(CLI::App& app);
+
+// --mujoco OUT of export, run and plan: OUT/model.xml and OUT/ctrl.csv of the rows
+// (mjcf/mujoco_export.h), staged, and one line on standard output.
+void write_mujoco_export(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows,
+                         const std::string& out);
 
 // The frame export shared by run and render (render_command.cpp).
 struct FrameSize {

@@ -57,4 +57,7 @@ if(FINGERGAIT_BUILD_TESTS OR FINGERGAIT_BUILD_BENCH)
   add_library(fingergait_glpk INTERFACE)
   target_include_directories(fingergait_glpk SYSTEM INTERFACE ${GLPK_INCLUDE_DIR})
   target_link_libraries(fingergait_glpk INTERFACE ${GLPK_LIBRARY})
+  # MuJoCo 2.2 (Debian's libmujoco-dev) replays the exports in tests/mujoco/; the library
+  # itself writes the exports as text and links no MuJoCo.
+  find_package(mujoco 2.2 REQUIRED)
 endif()

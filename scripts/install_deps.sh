@@ -14,7 +14,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libgmp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev libglpk-dev
   libompl-dev ccache
-  ffmpeg clang libclang-rt-14-dev clang-format
+  ffmpeg clang libclang-rt-14-dev clang-format libmujoco-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml python3-matplotlib
   python3-setuptools python3-pip python3-venv mypy
 )

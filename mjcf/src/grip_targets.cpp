@@ -1,0 +1,222 @@
+#include "grip_targets.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <variant>
+
+#include "fingergait/core/error.h"
+#include "fingergait/core/pose.h"
+#include "fingergait/sim/hand.h"
+
+namespace fingergait::mjcf::internal {
+namespace {
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+Vec2 perp(const Vec2& v) { return Vec2(-v.y(), v.x()); }
+
+// The first and second time derivatives of a sampled signal at sample k, from the quadratic
+// through three samples of distinct times: k and its neighbours, or the three at the end
+// where k has only one. idx: the samples of one phase in time order, times strictly
+// increasing.
+struct Derivatives {
+  double d1 = 0.0;
+  double d2 = 0.0;
+};
+template <typename Value>
+Derivatives differentiate(const std::vector<double>& t, const std::vector<std::size_t>& idx,
+                          std::size_t k, const Value& value) {
+  if (idx.size() < 3) {
+    if (idx.size() < 2) return {};
+    const double h = t[idx[1]] - t[idx[0]];
+    return {(value(idx[1]) - value(idx[0])) / h, 0.0};
+  }
+  const std::size_t mid = std::clamp<std::size_t>(k, 1, idx.size() - 2);
+  const double t0 = t[idx[mid - 1]], t1 = t[idx[mid]], t2 = t[idx[mid + 1]];
+  const double y0 = value(idx[mid - 1]), y1 = value(idx[mid]), y2 = value(idx[mid + 1]);
+  // Lagrange basis derivatives at τ = t[idx[k]].
+  const double tk = t[idx[k]];
+  const double d01 = t0 - t1, d02 = t0 - t2, d12 = t1 - t2;
+  const double l0 = ((tk - t1) + (tk - t2)) / (d01 * d02);
+  const double l1 = ((tk - t0) + (tk - t2)) / (-d01 * d12);
+  const double l2 = ((tk - t0) + (tk - t1)) / (d02 * d12);
+  const double s2 = 2.0 * (y0 / (d01 * d02) - y1 / (d01 * d12) + y2 / (d02 * d12));
+  return {l0 * y0 + l1 * y1 + l2 * y2, s2};
+}
+
+// The rows of each phase (consecutive rows of one phase index), times strictly increasing: a
+// row at the time of the one before it is left out and takes that row's derivatives.
+std::vector<std::vector<std::size_t>> phase_samples(const std::vector<sim::TrajectoryRow>& rows,
+                                                    std::vector<std::size_t>& sample_of) {
+  std::vector<std::vector<std::size_t>> groups;
+  sample_of.assign(rows.size(), 0);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (r == 0 || rows[r].phase != rows[r - 1].phase) groups.emplace_back();
+    auto& g = groups.back();
+    if (g.empty() || rows[r].t > rows[g.back()].t) g.push_back(r);
+    sample_of[r] = g.size() - 1;
+  }
+  return groups;
+}
+
+// The slider's push in a slide row, f_n (n − sign(v_t) μ_k t) in W, its sign the phase's.
+struct Slider {
+  int finger = -1;
+  double normal_force = 0.0;
+  double mu_kinetic = 0.0;
+  double sign = 0.0;
+};
+
+}  // namespace
+
+ContactForces squeeze_forces(const std::vector<Vec2>& p_W, const std::vector<Vec2>& n_W, double mu,
+                             const Vec2& p_WO, const Vec3& w_W, double grip) {
+  const auto m = static_cast<Eigen::Index>(p_W.size());
+  Eigen::MatrixXd W(3, 2 * m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const Vec2& n = n_W[static_cast<std::size_t>(i)];
+    const Vec2 t = -perp(n);  // the curve's tangent, n = R(+90°) t
+    const Vec2 r = p_W[static_cast<std::size_t>(i)] - p_WO;
+    for (int e = 0; e < 2; ++e) {
+      const Vec2 f = n + (e == 0 ? mu : -mu) * t;
+      W.col(2 * i + e) << f.x(), f.y(), cross(r, f);
+    }
+  }
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(W);
+  const Eigen::MatrixXd pinv = cod.pseudoInverse();
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(2 * m);
+  Eigen::VectorXd squeeze = ones - pinv * (W * ones);
+  const Eigen::VectorXd particular = pinv * w_W;
+  ContactForces out;
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < m; ++i) largest = std::max(largest, squeeze(2 * i) + squeeze(2 * i + 1));
+  if (!(largest > 0.0) || squeeze.minCoeff() <= 1e-9 * largest) return out;
+  squeeze /= largest;
+  // s x̂_k + p_k ≥ s x̂_k / 3  ⇔  s ≥ −(3/2) p_k / x̂_k.
+  double s = grip;
+  for (Eigen::Index k = 0; k < 2 * m; ++k) s = std::max(s, -1.5 * particular(k) / squeeze(k));
+  const Eigen::VectorXd x = s * squeeze + particular;
+  out.least_margin = 0.5;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double a = x(2 * i), b = x(2 * i + 1);
+    const Vec2& n = n_W[static_cast<std::size_t>(i)];
+    const Vec2 t = -perp(n);
+    out.f_W.push_back((a + b) * n + (a - b) * mu * t);
+    out.largest_normal = std::max(out.largest_normal, a + b);
+    out.least_margin = std::min(out.least_margin, std::min(a, b) / (a + b));
+  }
+  return out;
+}
+
+std::vector<sim::TrajectoryRow> unwrapped_joints(std::vector<sim::TrajectoryRow> rows) {
+  for (std::size_t r = 1; r < rows.size(); ++r)
+    for (std::size_t i = 0; i < rows[r].q.size(); ++i)
+      for (std::size_t j = 0; j < 3; ++j) {
+        double& q = rows[r].q[i][j];
+        q += kTwoPi * std::round((rows[r - 1].q[i][j] - q) / kTwoPi);
+      }
+  return rows;
+}
+
+CtrlTable grip_targets(const sim::Scenario& scenario,
+                       const std::vector<sim::TrajectoryRow>& rows_as_run,
+                       const MujocoSettings& settings, const ObjectInertia& object,
+                       const Vec2& gravity) {
+  const sim::Model& model = scenario.model;
+  const std::size_t n = model.fingers.size();
+  const std::vector<sim::TrajectoryRow> rows = unwrapped_joints(rows_as_run);
+  std::vector<double> t(rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) t[r] = rows[r].t;
+  std::vector<std::size_t> sample_of;
+  const auto groups = phase_samples(rows, sample_of);
+
+  // The slide phases' sliders, their friction's sign from the slip of their rows.
+  std::vector<Slider> sliders(scenario.phases.size());
+  for (std::size_t p = 0; p < scenario.phases.size(); ++p)
+    if (const auto* slide = std::get_if<sim::SlidePhase>(&scenario.phases[p]))
+      sliders[p] = Slider{slide->finger, slide->normal_force, slide->mu_kinetic, 0.0};
+  for (const sim::TrajectoryRow& row : rows) {
+    const auto p = static_cast<std::size_t>(row.phase);
+    if (p < sliders.size() && sliders[p].finger >= 0 && sliders[p].sign == 0.0) {
+      const double v = row.slip[static_cast<std::size_t>(sliders[p].finger)];
+      if (v != 0.0) sliders[p].sign = v > 0.0 ? 1.0 : -1.0;
+    }
+  }
+
+  CtrlTable out;
+  out.t = t;
+  out.ctrl.resize(rows.size());
+  std::size_t group = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (r > 0 && rows[r].phase != rows[r - 1].phase) ++group;
+    const auto& idx = groups[group];
+    const std::size_t k = sample_of[r];
+    const sim::TrajectoryRow& row = rows[r];
+    const auto d = [&](auto value) { return differentiate(t, idx, k, value); };
+
+    // What the contacts must give the object: m a − m g and I α (moments about O's origin).
+    const Vec3 w(object.mass * d([&](std::size_t i) { return rows[i].X_WO.p.x(); }).d2 -
+                     object.mass * gravity.x(),
+                 object.mass * d([&](std::size_t i) { return rows[i].X_WO.p.y(); }).d2 -
+                     object.mass * gravity.y(),
+                 object.izz * d([&](std::size_t i) { return rows[i].X_WO.theta; }).d2);
+
+    std::vector<Vec2> force(n, Vec2::Zero());
+    std::vector<int> holders;
+    std::vector<Vec2> p_W, n_W;
+    const auto p = static_cast<std::size_t>(row.phase);
+    const Slider slider = p < sliders.size() ? sliders[p] : Slider{};
+    Vec3 w_holders = w;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!row.contacts[i].touching) continue;
+      const double u = row.contacts[i].u;
+      const Vec2 pi = transform(row.X_WO, model.curve->point(u));
+      const Vec2 ni = rotate(row.X_WO.theta, model.curve->inward_normal(u));
+      if (row.kind == sim::PhaseKind::slide && static_cast<int>(i) == slider.finger) {
+        const Vec2 ti = -perp(ni);
+        force[i] = slider.normal_force * (ni - slider.sign * slider.mu_kinetic * ti);
+        w_holders -= Vec3(force[i].x(), force[i].y(), cross(pi - row.X_WO.p, force[i]));
+        continue;
+      }
+      holders.push_back(static_cast<int>(i));
+      p_W.push_back(pi);
+      n_W.push_back(ni);
+    }
+    if (holders.size() >= 2) {
+      const ContactForces cf = squeeze_forces(p_W, n_W, model.mu, row.X_WO.p, w_holders,
+                                              settings.grip);
+      if (!cf.f_W.empty()) {
+        for (std::size_t h = 0; h < holders.size(); ++h)
+          force[static_cast<std::size_t>(holders[h])] = cf.f_W[h];
+        out.largest_normal_force = std::max(out.largest_normal_force, cf.largest_normal);
+        out.least_cone_margin = std::min(out.least_cone_margin, cf.least_margin);
+      }
+    }
+
+    auto& c = out.ctrl[r];
+    c.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const sim::FingerModel& fm = model.fingers[i];
+      const sim::FingerKinematics kin = sim::forward_kinematics(fm, row.q[i]);
+      const Vec2 contact = row.contacts[i].touching
+                               ? transform(row.X_WO, model.curve->point(row.contacts[i].u))
+                               : kin.tip_centre();
+      for (std::size_t j = 0; j < 3; ++j) {
+        const Derivatives dq = d([&](std::size_t s) { return rows[s].q[i][j]; });
+        // The links' weight about joint j: their centres, the midpoints of links j … 3.
+        double weight = 0.0;
+        for (std::size_t l = j; l < 3; ++l)
+          weight += cross(0.5 * (kin.joints[l] + kin.joints[l + 1]) - kin.joints[j],
+                          settings.link_mass * gravity);
+        const double tau = cross(contact - kin.joints[j], force[i]) - weight +
+                           settings.armature * dq.d2 + settings.damping * dq.d1;
+        c[3 * i + j] = row.q[i][j] + tau / settings.kp;
+        FINGERGAIT_DEMAND(std::isfinite(c[3 * i + j]));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace fingergait::mjcf::internal
