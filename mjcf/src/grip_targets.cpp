@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <variant>
 
 #include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
 #include "fingergait/core/pose.h"
 #include "fingergait/sim/hand.h"
 
@@ -70,9 +72,48 @@ struct Slider {
 
 }  // namespace
 
+namespace {
+
+// argmin |x − c|² subject to W x = w and x ≥ l, by its active set: for every set S of
+// coefficients held at their bounds, the least-squares point with x_S = l_S on W x = w;
+// the optimum is the feasible one of least |x − c| (it is that of its own active set, and
+// every feasible point lies above it). Empty when no set gives a feasible point.
+std::optional<Eigen::VectorXd> nearest_balanced(const Eigen::MatrixXd& W, const Eigen::Vector3d& w,
+                                                const Eigen::VectorXd& c, const Eigen::VectorXd& l) {
+  const auto k = static_cast<int>(c.size());
+  std::optional<Eigen::VectorXd> best;
+  double best_cost = 0.0;
+  for (unsigned set = 0; set < (1u << k); ++set) {
+    Eigen::VectorXd x = c;
+    std::vector<int> free;
+    for (int j = 0; j < k; ++j) {
+      if (set & (1u << j)) x(j) = l(j);
+      else free.push_back(j);
+    }
+    if (free.size() < 3) continue;  // W has rank 3 for every grasp that can squeeze
+    Eigen::MatrixXd A(3, static_cast<Eigen::Index>(free.size()));
+    for (std::size_t f = 0; f < free.size(); ++f) A.col(static_cast<Eigen::Index>(f)) = W.col(free[f]);
+    const Eigen::Vector3d r = w - W * x;  // what the free coefficients must add
+    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
+    const Eigen::VectorXd dx = cod.solve(r);  // the least-norm correction
+    if ((A * dx - r).norm() > 1e-9 * (1.0 + w.norm() + c.norm())) continue;
+    for (std::size_t f = 0; f < free.size(); ++f) x(free[f]) += dx(static_cast<Eigen::Index>(f));
+    if (((x - l).array() < -1e-12 * (1.0 + c.norm())).any()) continue;
+    const double cost = (x - c).squaredNorm();
+    if (!best || cost < best_cost) {
+      best = x;
+      best_cost = cost;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 ContactForces squeeze_forces(const std::vector<Vec2>& p_W, const std::vector<Vec2>& n_W, double mu,
                              const Vec2& p_WO, const Vec3& w_W, double grip) {
   const auto m = static_cast<Eigen::Index>(p_W.size());
+  FINGERGAIT_DEMAND(m >= 2 && m <= kMaxHolders);
   Eigen::MatrixXd W(3, 2 * m);
   for (Eigen::Index i = 0; i < m; ++i) {
     const Vec2& n = n_W[static_cast<std::size_t>(i)];
@@ -83,23 +124,21 @@ ContactForces squeeze_forces(const std::vector<Vec2>& p_W, const std::vector<Vec
       W.col(2 * i + e) << f.x(), f.y(), cross(r, f);
     }
   }
-  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(W);
-  const Eigen::MatrixXd pinv = cod.pseudoInverse();
-  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(2 * m);
-  Eigen::VectorXd squeeze = ones - pinv * (W * ones);
-  const Eigen::VectorXd particular = pinv * w_W;
+  // Every contact pushing along its normal with `grip` (a = b = grip / 2) is the aim; its
+  // coefficients are kept at least a margin δ of that, the largest δ of the list the grasp
+  // allows, and where none does the aim is doubled (up to 64 times) so that it dilutes w.
   ContactForces out;
-  double largest = 0.0;
-  for (Eigen::Index i = 0; i < m; ++i) largest = std::max(largest, squeeze(2 * i) + squeeze(2 * i + 1));
-  if (!(largest > 0.0) || squeeze.minCoeff() <= 1e-9 * largest) return out;
-  squeeze /= largest;
-  // s x̂_k + p_k ≥ s x̂_k / 3  ⇔  s ≥ −(3/2) p_k / x̂_k.
-  double s = grip;
-  for (Eigen::Index k = 0; k < 2 * m; ++k) s = std::max(s, -1.5 * particular(k) / squeeze(k));
-  const Eigen::VectorXd x = s * squeeze + particular;
+  std::optional<Eigen::VectorXd> x;
+  for (double scale = std::max(grip, 1e-3); !x && scale <= 64.0 * std::max(grip, 1e-3); scale *= 2)
+    for (const double margin : {0.5, 0.25, 0.1, 0.02}) {
+      const Eigen::VectorXd c = Eigen::VectorXd::Constant(2 * m, 0.5 * scale);
+      x = nearest_balanced(W, w_W, c, margin * c);
+      if (x) break;
+    }
+  if (!x) return out;
   out.least_margin = 0.5;
   for (Eigen::Index i = 0; i < m; ++i) {
-    const double a = x(2 * i), b = x(2 * i + 1);
+    const double a = (*x)(2 * i), b = (*x)(2 * i + 1);
     const Vec2& n = n_W[static_cast<std::size_t>(i)];
     const Vec2 t = -perp(n);
     out.f_W.push_back((a + b) * n + (a - b) * mu * t);
@@ -183,10 +222,16 @@ CtrlTable grip_targets(const sim::Scenario& scenario,
       p_W.push_back(pi);
       n_W.push_back(ni);
     }
+    if (holders.size() > static_cast<std::size_t>(kMaxHolders))
+      throw InputError(scenario.source + ": the MuJoCo export squeezes with at most " +
+                       std::to_string(kMaxHolders) + " touching fingers, the row at t " +
+                       format_double(row.t) + " has " + std::to_string(holders.size()));
+    bool held = false;
     if (holders.size() >= 2) {
       const ContactForces cf = squeeze_forces(p_W, n_W, model.mu, row.X_WO.p, w_holders,
                                               settings.grip);
-      if (!cf.f_W.empty()) {
+      held = !cf.f_W.empty();
+      if (held) {
         for (std::size_t h = 0; h < holders.size(); ++h)
           force[static_cast<std::size_t>(holders[h])] = cf.f_W[h];
         out.largest_normal_force = std::max(out.largest_normal_force, cf.largest_normal);
@@ -194,6 +239,7 @@ CtrlTable grip_targets(const sim::Scenario& scenario,
       }
     }
 
+    if (!held && !holders.empty()) ++out.unheld_rows;
     auto& c = out.ctrl[r];
     c.resize(3 * n);
     for (std::size_t i = 0; i < n; ++i) {

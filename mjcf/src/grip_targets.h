@@ -16,13 +16,15 @@ struct ObjectInertia {
 };
 
 // The contact forces on the object at one instant: every touching contact's edge
-// coefficients x = (a_1, b_1, …) (its force a f⁺ + b f⁻, f± = n ± μ t, in W), balancing the
-// wrench w_W = [f; τ] (τ about O's origin) the contacts must give the object:
-//   W x = w,   x = s x̂ + W⁺ w,   x̂ = (I − W⁺ W) 1 scaled to a largest normal force of 1,
-// the squeeze x̂ (the internal force nearest to every contact pushing along its normal,
-// W x̂ = 0) at the least s ≥ grip that leaves every coefficient at least a third of its
-// share of the squeeze (s x̂_k + (W⁺ w)_k ≥ s x̂_k / 3). Empty when the contacts have no
-// squeeze inside their cones (some x̂_k ≤ 0) — a grasp that is not force-closure.
+// coefficients x = (a_1, b_1, …) (its force a f⁺ + b f⁻, f± = n ± μ t, in W) that balance
+// the wrench w_W = [f; τ] (τ about O's origin) the contacts must give the object and are
+// nearest to every contact pushing along its normal with `grip`:
+//   x = argmin |x − c|²  subject to  W x = w,  x ≥ δ c,   c = (grip / 2) 1,
+// with the largest margin δ of {½, ¼, 0.1, 0.02} the grasp allows; where none does (a
+// load too large for the squeeze) the aim c is doubled, up to 64 times. The optimum is
+// continuous in the contacts, so the targets are too. Empty when no aim is feasible: the
+// contacts cannot hold the object so (not force-closure, or a load beyond 64 grips).
+inline constexpr int kMaxHolders = 6;
 struct ContactForces {
   std::vector<Vec2> f_W;     // per contact
   double largest_normal = 0.0;
@@ -36,6 +38,7 @@ struct CtrlTable {
   std::vector<std::vector<double>> ctrl;  // per row, 3 n targets, finger-major
   double largest_normal_force = 0.0;
   double least_cone_margin = 0.5;
+  std::size_t unheld_rows = 0;  // rows whose touching fingers have no squeeze (forces 0)
 };
 
 // The rows with every joint angle shifted by whole turns to the nearest of the row before:

@@ -101,6 +101,7 @@ MujocoExport export_mujoco(const sim::Scenario& scenario,
   out.mesh_vertices = in.outline.size();
   out.largest_normal_force = table.largest_normal_force;
   out.least_cone_margin = table.least_cone_margin;
+  out.unheld_rows = table.unheld_rows;
   return out;
 }
 

@@ -203,9 +203,10 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
   request.via = via;
   request.samples = gait.samples;
   request.seed = gait.seed;
-  // The direct line when it is clear; else a planned path, first keeping the rolls'
-  // clearance threshold as a margin where the ends allow it (RRT-Connect's shortened paths
-  // otherwise graze the obstacles), then, if that finds none, any positive clearance.
+  // The direct line or else a planned path, keeping the rolls' clearance threshold as a
+  // margin, or half the ends' clearance where that is less (a direct line and RRT-Connect's
+  // shortened paths otherwise graze the obstacles), and, if neither is found so, any
+  // positive clearance.
   // (The ends' clearance is the moving finger's own: another pair may sit at the threshold
   // where a roll stopped.)
   const auto own_clearance = [&](const std::array<double, 3>& q) {
@@ -216,23 +217,21 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
   };
   double ends = std::min(own_clearance(q_lifted), own_clearance(q_goal));
   for (const auto& q : via) ends = std::min(ends, own_clearance(q));
+  // The tries, in order: the direct line and then a planned path with the margin, then
+  // both with any positive clearance. A hand that follows its path to within a few
+  // millimetres (a servo's lag, MuJoCo's replay: tests/mujoco/) must not graze another finger.
   const long iterations = request.max_iterations;
-  request.max_iterations = 0;
-  GaitPathResult path = plan_gait_path(model, checker, request);
-  out.clearance_queries += path.checks;
-  request.max_iterations = iterations;
-  if (!path.found && model.clearance_threshold > 0.0 && ends > model.clearance_threshold) {
-    request.min_clearance = model.clearance_threshold;
-    path = plan_gait_path(model, checker, request);
-    out.clearance_queries += path.checks;
-    motion.planner_iterations += path.iterations;
-  }
-  if (!path.found) {
-    request.min_clearance = 0.0;
-    path = plan_gait_path(model, checker, request);
-    out.clearance_queries += path.checks;
-    motion.planner_iterations += path.iterations;
-  }
+  const double margin = std::min(model.clearance_threshold, 0.5 * ends);
+  GaitPathResult path;
+  for (const double min_clearance : {std::max(margin, 0.0), 0.0})
+    for (const long tries : {0L, iterations}) {
+      if (path.found) break;
+      request.min_clearance = min_clearance;
+      request.max_iterations = tries;
+      path = plan_gait_path(model, checker, request);
+      out.clearance_queries += path.checks;
+      motion.planner_iterations += path.iterations;
+    }
   if (!path.found)
     return fail(FailureKind::interference,
                 who + ": no interference-free path found (segment " +

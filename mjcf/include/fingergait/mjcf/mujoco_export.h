@@ -64,6 +64,9 @@ struct MujocoExport {
   std::size_t mesh_vertices = 0;  // the polygon's
   double largest_normal_force = 0.0;  // over the rows and holders, N
   double least_cone_margin = 0.0;     // min over holders of min(a, b) / (a + b), in [0, ½]
+  // Rows whose touching fingers cannot squeeze the object (grip_targets.h: squeeze_forces
+  // found no forces; fewer than two holders): their targets push with no force.
+  std::size_t unheld_rows = 0;
 };
 
 // The export of `rows` (a run of `scenario`, as read back from its directory: ψ unused).
