@@ -6,3 +6,6 @@ fingergait_target_defaults(fingergait_mujoco_replay_lib)
 add_executable(fingergait_mujoco_replay replay_main.cpp)
 target_link_libraries(fingergait_mujoco_replay PRIVATE fingergait_mujoco_replay_lib fingergait::record)
 fingergait_target_defaults(fingergait_mujoco_replay)
+fingergait_add_test(replay_test.cpp LIBS fingergait_mujoco_replay_lib fingergait::mjcf fingergait::plan
+                    fingergait::record)
+target_include_directories(mujoco_replay_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
