@@ -30,10 +30,11 @@ Command add_render_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_export_command(CLI::App& app);
 
-// --mujoco OUT of export, run and plan: OUT/model.xml and OUT/ctrl.csv of the rows
-// (mjcf/mujoco_export.h), staged, and one line on standard output.
+// --mujoco OUT of export, run and plan: model.xml and ctrl.csv of the rows
+// (mjcf/mujoco_export.h) into `staging` (OUT's staging directory, output_dir.h), and one
+// line on standard output naming `shown` (OUT).
 void write_mujoco_export(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows,
-                         const std::string& out);
+                         const std::string& staging, const std::string& shown);
 
 // The frame export shared by run and render (render_command.cpp).
 struct FrameSize {
@@ -56,6 +57,8 @@ struct RunOutputs {
   bool frames = true;  // frames, contact_sheet.png and cspace.png
   bool video = false;  // motion.mp4 and motion.gif
   FrameSize size;
+  // --mujoco OUT: the export's staging directory and OUT (empty: no export).
+  std::string mujoco_staging, mujoco_shown;
 };
 // What `run` then says: its exit code (0, 3 or 130) and the one line for standard error
 // (empty for 0), to print once the outputs are committed.

@@ -10,19 +10,20 @@
 #include "commands.h"
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/core/output_dir.h"
 #include "fingergait/mjcf/mujoco_export.h"
 #include "fingergait/record/run_record.h"
 
 namespace fingergait::cli {
 
 void write_mujoco_export(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows,
-                         const std::string& out) {
+                         const std::string& staging, const std::string& shown) {
   const mjcf::MujocoExport exported = mjcf::export_mujoco(scenario, rows);
-  mjcf::write_mujoco(out, exported, "--mujoco");
+  mjcf::write_mujoco(staging, exported);
   std::printf(
       "wrote %s/model.xml (MuJoCo: %zu-vertex object) and ctrl.csv (%zu rows; planned normal "
       "forces up to %s, cone margin %s)\n",
-      out.c_str(), exported.mesh_vertices, exported.ctrl_rows,
+      shown.c_str(), exported.mesh_vertices, exported.ctrl_rows,
       format_significant(exported.largest_normal_force, 4).c_str(),
       format_significant(exported.least_cone_margin, 3).c_str());
 }
@@ -39,8 +40,10 @@ int run_export(const ExportOptions& opt) {
   const std::filesystem::path dir(opt.rundir);
   if (!std::filesystem::is_directory(dir))
     throw InputError("RUNDIR '" + opt.rundir + "' is not a directory");
+  OutputDir out(opt.mujoco, "--mujoco");  // an unwritable OUT is refused before any reading
   const record::RecordedRun recorded = record::read_run_record(dir);
-  write_mujoco_export(recorded.scenario, recorded.rows, opt.mujoco);
+  write_mujoco_export(recorded.scenario, recorded.rows, out.staging().string(), opt.mujoco);
+  out.commit();
   return 0;
 }
 

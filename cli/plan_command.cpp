@@ -29,15 +29,24 @@ struct PlanOptions {
   bool no_run = false;
   bool no_frames = false;
   std::string size = "960x720";
+  std::string mujoco;  // --mujoco OUT
 };
 
 int run_plan(const PlanOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (!opt.mujoco.empty() && opt.no_run)
+    throw InputError("--mujoco exports the plan's run: it cannot go with --no-run");
   RunOutputs outputs;
   outputs.size = parse_frame_size(opt.size);  // bad --size fails before the search
   outputs.frames = !opt.no_frames;
   const sim::Task task = record::load_task(opt.task);
   OutputDir out(opt.out, "--out");
+  std::optional<OutputDir> mujoco;
+  if (!opt.mujoco.empty()) {
+    mujoco.emplace(opt.mujoco, "--mujoco");
+    outputs.mujoco_staging = mujoco->staging().string();
+    outputs.mujoco_shown = opt.mujoco;
+  }
   const StopSignals signals;
 
   plan::PlanControl control;
@@ -84,6 +93,7 @@ int run_plan(const PlanOptions& opt) {
   const RunWritten written =
       run_into(replay, opt.out + "/plan.yaml", dir.string(), opt.out, outputs, t0);
   out.commit();
+  if (mujoco && written.exit_code != kInterruptedExitCode) mujoco->commit();
   if (!written.line.empty()) std::fputs(written.line.c_str(), stderr);
   return written.exit_code;
 }
@@ -99,6 +109,8 @@ Command add_plan_command(CLI::App& app) {
   p->add_flag("--no-run", opt->no_run, "Write plan.yaml and plan.json only");
   p->add_flag("--no-frames", opt->no_frames, "Run the plan without frames and contact sheet");
   p->add_option("--size", opt->size, "Frame size WxH (default 960x720)");
+  p->add_option("--mujoco", opt->mujoco,
+                "Also write the plan's run as OUT/model.xml and OUT/ctrl.csv for MuJoCo");
   return [p, opt] { return p->parsed() ? run_plan(*opt) : -1; };
 }
 

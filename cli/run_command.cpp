@@ -37,6 +37,7 @@ struct RunOptions {
   bool video = false;
   std::string size = "960x720";
   std::string gl;  // --gl osmesa|egl; empty: automatic
+  std::string mujoco;  // --mujoco OUT
 };
 
 int run_run(const RunOptions& opt) {
@@ -50,11 +51,18 @@ int run_run(const RunOptions& opt) {
   // Everything is written beside --out and moved in at the end (output_dir.h); an
   // unwritable --out is refused before the run.
   OutputDir out(opt.out, "--out");
+  std::optional<OutputDir> mujoco;
+  if (!opt.mujoco.empty()) {
+    mujoco.emplace(opt.mujoco, "--mujoco");
+    outputs.mujoco_staging = mujoco->staging().string();
+    outputs.mujoco_shown = opt.mujoco;
+  }
   // SIGINT or SIGTERM ends the run at its next step (interrupt.h).
   const StopSignals signals;
   const RunWritten written =
       run_into(sc, opt.scenario, out.staging().string(), opt.out, outputs, t0);
   out.commit();
+  if (mujoco && written.exit_code != kInterruptedExitCode) mujoco->commit();
   if (!written.line.empty()) std::fputs(written.line.c_str(), stderr);
   return written.exit_code;
 }
@@ -104,6 +112,9 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
     write_figures(sc, tr.rows, staging, shown, figures);
   }
   if (outputs.video && frames) write_video(staging, shown);
+  // The MuJoCo export of what ran (a failed run's rows too), not of an interrupted one.
+  if (!outputs.mujoco_staging.empty() && !tr.rows.empty() && !interrupted)
+    write_mujoco_export(sc, tr.rows, outputs.mujoco_staging, outputs.mujoco_shown);
 
   RunWritten written;
   if (interrupted) {
@@ -134,6 +145,8 @@ Command add_run_command(CLI::App& app) {
   r->add_flag("--no-frames", opt->no_frames, "Do not render the frames and the contact sheet");
   r->add_option("--size", opt->size, "Frame size WxH (default 960x720)");
   r->add_flag("--video", opt->video, "Also write motion.mp4 and motion.gif through ffmpeg");
+  r->add_option("--mujoco", opt->mujoco,
+                "Also write OUT/model.xml and OUT/ctrl.csv for MuJoCo (as fingergait export)");
   r->add_option("--gl", opt->gl, "OpenGL backend: osmesa (default) or egl (surfaceless)")
       ->check(CLI::IsMember({"osmesa", "egl"}));
   return [r, opt] { return r->parsed() ? run_run(*opt) : -1; };

@@ -52,9 +52,8 @@ std::string model_xml(const ModelInputs& in) {
 
   std::ostringstream x;
   x << "<!--\n"
-       "fingergait's MuJoCo export of "
-    << comment_safe(sc.source.empty() ? std::string("a run") : sc.source)
-    << "\n"
+       "fingergait's MuJoCo export of a run: "
+    << comment_safe(model.curve->spec()) << ", mu " << mu << ", " << n << " fingers\n"
        "(fingergait export; the README's \"MuJoCo\" section).\n\n"
        "Replay protocol: load this model, reset to the keyframe \"start\"\n"
        "(mj_resetDataKeyframe), then before every mj_step set ctrl to ctrl.csv linearly\n"

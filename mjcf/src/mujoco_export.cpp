@@ -5,7 +5,6 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
-#include "fingergait/core/output_dir.h"
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/load.h"
 #include "grip_targets.h"
@@ -105,12 +104,9 @@ MujocoExport export_mujoco(const sim::Scenario& scenario,
   return out;
 }
 
-void write_mujoco(const std::filesystem::path& out, const MujocoExport& exported,
-                  const std::string& flag) {
-  OutputDir dir(out, flag);
-  write_file_atomic(dir.staging() / "model.xml", exported.model_xml);
-  write_file_atomic(dir.staging() / "ctrl.csv", exported.ctrl_csv);
-  dir.commit();
+void write_mujoco(const std::filesystem::path& dir, const MujocoExport& exported) {
+  write_file_atomic(dir / "model.xml", exported.model_xml);
+  write_file_atomic(dir / "ctrl.csv", exported.ctrl_csv);
 }
 
 }  // namespace fingergait::mjcf

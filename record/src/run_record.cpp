@@ -32,8 +32,8 @@ RecordedRun read_run_record(const std::filesystem::path& dir) {
   const std::filesystem::path scenario_file = dir / "scenario.yaml";
   if (!std::filesystem::exists(scenario_file))
     throw InputError(scenario_file.string() +
-                     ": missing (render reads the scenario a run records; run it again to "
-                     "record it)");
+                     ": missing (a run directory records its scenario there; run it again "
+                     "to record it)");
   RecordedRun run;
   run.scenario = load_scenario(scenario_file.string());
   const Model& model = run.scenario.model;

@@ -50,7 +50,8 @@ std::filesystem::path run_and_export(const sim::Scenario& scenario, const std::s
   const record::RecordedRun recorded = record::read_run_record(dir / "run");
   const mjcf::MujocoExport exported = mjcf::export_mujoco(recorded.scenario, recorded.rows);
   EXPECT_EQ(exported.unheld_rows, 0u);
-  mjcf::write_mujoco(dir / "mujoco", exported, "--mujoco");
+  std::filesystem::create_directories(dir / "mujoco");
+  mjcf::write_mujoco(dir / "mujoco", exported);
   return dir;
 }
 

@@ -75,9 +75,8 @@ MujocoExport export_mujoco(const sim::Scenario& scenario,
                            const std::vector<sim::TrajectoryRow>& rows,
                            const MujocoSettings& settings = {});
 
-// Writes OUT/model.xml and OUT/ctrl.csv, staged (core/output_dir.h: nothing half-written);
-// `flag` names the option in messages ("--mujoco").
-void write_mujoco(const std::filesystem::path& out, const MujocoExport& exported,
-                  const std::string& flag);
+// Writes DIR/model.xml and DIR/ctrl.csv into the directory DIR, each atomically (core/io.h);
+// the commands stage DIR (core/output_dir.h), so that nothing is half-written.
+void write_mujoco(const std::filesystem::path& dir, const MujocoExport& exported);
 
 }  // namespace fingergait::mjcf
