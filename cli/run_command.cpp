@@ -36,7 +36,7 @@ struct RunOptions {
   bool no_frames = false;
   bool video = false;
   std::string size = "960x720";
-  std::string gl;  // --gl osmesa|egl; empty: automatic
+  std::string gl;      // --gl osmesa|egl; empty: automatic
   std::string mujoco;  // --mujoco OUT
 };
 

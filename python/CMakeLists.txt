@@ -7,7 +7,7 @@
 # The module's own sources, split by concern.
 set(FINGERGAIT_PYTHON_SOURCES
   src/module.cpp src/errors.cpp src/interrupt.cpp src/fc.cpp src/atlas.cpp src/run.cpp
-  src/plan.cpp src/render.cpp)
+  src/plan.cpp src/render.cpp src/export.cpp)
 set(FINGERGAIT_PYTHON_FILES
   fingergait/__init__.py fingergait/__init__.pyi fingergait/errors.py fingergait/py.typed)
 
@@ -19,7 +19,7 @@ set_target_properties(fingergait_python PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(fingergait_python PRIVATE
   fingergait::core fingergait::sim fingergait::record fingergait::plan fingergait::render
-  fingergait::figures)
+  fingergait::figures fingergait::mjcf)
 fingergait_target_defaults(fingergait_python)
 
 # The package's Python files, copied beside the module at build time.

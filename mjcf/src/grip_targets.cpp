@@ -79,7 +79,8 @@ namespace {
 // the optimum is the feasible one of least |x − c| (it is that of its own active set, and
 // every feasible point lies above it). Empty when no set gives a feasible point.
 std::optional<Eigen::VectorXd> nearest_balanced(const Eigen::MatrixXd& W, const Eigen::Vector3d& w,
-                                                const Eigen::VectorXd& c, const Eigen::VectorXd& l) {
+                                                const Eigen::VectorXd& c,
+                                                const Eigen::VectorXd& l) {
   const auto k = static_cast<int>(c.size());
   std::optional<Eigen::VectorXd> best;
   double best_cost = 0.0;
@@ -87,12 +88,15 @@ std::optional<Eigen::VectorXd> nearest_balanced(const Eigen::MatrixXd& W, const 
     Eigen::VectorXd x = c;
     std::vector<int> free;
     for (int j = 0; j < k; ++j) {
-      if (set & (1u << j)) x(j) = l(j);
-      else free.push_back(j);
+      if (set & (1u << j))
+        x(j) = l(j);
+      else
+        free.push_back(j);
     }
     if (free.size() < 3) continue;  // W has rank 3 for every grasp that can squeeze
     Eigen::MatrixXd A(3, static_cast<Eigen::Index>(free.size()));
-    for (std::size_t f = 0; f < free.size(); ++f) A.col(static_cast<Eigen::Index>(f)) = W.col(free[f]);
+    for (std::size_t f = 0; f < free.size(); ++f)
+      A.col(static_cast<Eigen::Index>(f)) = W.col(free[f]);
     const Eigen::Vector3d r = w - W * x;  // what the free coefficients must add
     const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
     const Eigen::VectorXd dx = cod.solve(r);  // the least-norm correction
@@ -228,8 +232,8 @@ CtrlTable grip_targets(const sim::Scenario& scenario,
                        format_double(row.t) + " has " + std::to_string(holders.size()));
     bool held = false;
     if (holders.size() >= 2) {
-      const ContactForces cf = squeeze_forces(p_W, n_W, model.mu, row.X_WO.p, w_holders,
-                                              settings.grip);
+      const ContactForces cf =
+          squeeze_forces(p_W, n_W, model.mu, row.X_WO.p, w_holders, settings.grip);
       held = !cf.f_W.empty();
       if (held) {
         for (std::size_t h = 0; h < holders.size(); ++h)

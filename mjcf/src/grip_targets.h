@@ -26,7 +26,7 @@ struct ObjectInertia {
 // contacts cannot hold the object so (not force-closure, or a load beyond 64 grips).
 inline constexpr int kMaxHolders = 6;
 struct ContactForces {
-  std::vector<Vec2> f_W;     // per contact
+  std::vector<Vec2> f_W;  // per contact
   double largest_normal = 0.0;
   double least_margin = 0.0;  // min_k min(a, b) / (a + b)
 };

@@ -53,7 +53,8 @@ std::string model_xml(const ModelInputs& in) {
   std::ostringstream x;
   x << "<!--\n"
        "fingergait's MuJoCo export of a run: "
-    << comment_safe(model.curve->spec()) << ", mu " << mu << ", " << n << " fingers\n"
+    << comment_safe(model.curve->spec()) << ", mu " << mu << ", " << n
+    << " fingers\n"
        "(fingergait export; the README's \"MuJoCo\" section).\n\n"
        "Replay protocol: load this model, reset to the keyframe \"start\"\n"
        "(mj_resetDataKeyframe), then before every mj_step set ctrl to ctrl.csv linearly\n"
@@ -88,8 +89,10 @@ std::string model_xml(const ModelInputs& in) {
 
   x << "  <worldbody>\n"
        "    <body name=\"object\">\n"
-       "      <joint name=\"object_x\" type=\"slide\" axis=\"1 0 0\" armature=\"0\" damping=\"0\"/>\n"
-       "      <joint name=\"object_y\" type=\"slide\" axis=\"0 1 0\" armature=\"0\" damping=\"0\"/>\n"
+       "      <joint name=\"object_x\" type=\"slide\" axis=\"1 0 0\" armature=\"0\" "
+       "damping=\"0\"/>\n"
+       "      <joint name=\"object_y\" type=\"slide\" axis=\"0 1 0\" armature=\"0\" "
+       "damping=\"0\"/>\n"
        "      <joint name=\"object_theta\" type=\"hinge\" axis=\"0 0 1\" armature=\"0\" "
        "damping=\"0\"/>\n"
        "      <inertial pos=\"0 0 0\" mass=\""
@@ -133,8 +136,8 @@ std::string model_xml(const ModelInputs& in) {
   x << "  </worldbody>\n";
 
   // The pairs fingergait checks, each with the run's μ (so no geom's friction overrides it).
-  const std::string pair_tail = "\" condim=\"3\" friction=\"" + mu + " " + mu + " 0 0 0\" solref=\"" +
-                                num(set.solref_time) + " 1\"/>\n";
+  const std::string pair_tail = "\" condim=\"3\" friction=\"" + mu + " " + mu +
+                                " 0 0 0\" solref=\"" + num(set.solref_time) + " 1\"/>\n";
   const auto body = [](int i, int b) { return b < 3 ? finger_body(i, b) : tip_name(i); };
   x << "  <contact>\n";
   for (int i = 0; i < n; ++i)

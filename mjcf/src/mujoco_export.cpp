@@ -16,8 +16,8 @@ namespace {
 void check_settings(const MujocoSettings& s, double curve_tolerance) {
   const auto positive = [](double v, const char* name) {
     if (!(std::isfinite(v) && v > 0.0))
-      throw InputError(std::string("MuJoCo export: ") + name + " must be positive and finite, got " +
-                       format_double(v));
+      throw InputError(std::string("MuJoCo export: ") + name +
+                       " must be positive and finite, got " + format_double(v));
   };
   positive(s.timestep, "timestep");
   positive(s.impratio, "impratio");
@@ -52,7 +52,8 @@ MujocoExport export_mujoco(const sim::Scenario& scenario,
   const sim::Model& model = scenario.model;
   check_settings(settings, model.curve_tolerance);
   const std::size_t n = model.fingers.size();
-  if (rows.empty()) throw InputError(scenario.source + ": a run without rows has nothing to export");
+  if (rows.empty())
+    throw InputError(scenario.source + ": a run without rows has nothing to export");
   for (const sim::TrajectoryRow& row : rows)
     if (row.q.size() != n || row.contacts.size() != n || row.slip.size() != n)
       throw InputError(scenario.source + ": the trajectory's rows do not match its " +

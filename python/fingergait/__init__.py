@@ -43,8 +43,8 @@ from .errors import EnvironmentFailure, InputError, NoPlan, RunError
 __all__ = [
     "EnvironmentFailure", "FcResult", "GaitPhase", "InputError", "NoPlan", "Plan", "RollPhase",
     "Run", "RunError",
-    "Scenario", "SlidePhase", "atlas", "fc", "fc_wrenches", "load_scenario", "plan", "render",
-    "run", "scenario_from_yaml",
+    "Scenario", "SlidePhase", "atlas", "export_mujoco", "fc", "fc_wrenches", "load_scenario",
+    "plan", "render", "run", "scenario_from_yaml",
 ]
 __version__ = "0.1.0"
 
@@ -725,6 +725,35 @@ class Run:
         width, height = size
         self._handle.write(os.fspath(path), bool(frames), int(width), int(height))
 
+    def write_mujoco(self, out: PathLike) -> None:
+        """Writes the run as a MuJoCo model and control sequence, as ``--mujoco OUT`` does.
+
+        ``out/model.xml`` (the planar scene in MJCF, with the replay protocol in its first
+        comment) and ``out/ctrl.csv`` (the joint targets over time); byte for byte what
+        ``fingergait run SCENARIO --mujoco OUT`` writes. Staged beside ``out``; the GIL is
+        released. The README's "MuJoCo" section gives the protocol.
+
+        Parameters
+        ----------
+        out : str or os.PathLike
+            The directory to write (its model.xml and ctrl.csv replaced).
+
+        Returns
+        -------
+        None
+
+        Raises
+        ------
+        InputError
+            When ``out`` exists and is not a directory, or cannot be written.
+
+        Examples
+        --------
+        >>> run = fg.run("scenarios/ellipse_rotate_120.yaml")
+        >>> run.write_mujoco("out/mujoco")   # model.xml, ctrl.csv
+        """
+        _core.write_mujoco(self._handle, os.fspath(out))
+
     def __len__(self) -> int:
         return int(self.t.shape[0])
 
@@ -775,6 +804,38 @@ def run(scenario: Union[Scenario, PathLike]) -> Run:
     """
     sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     return _run_from_handle(_core.run(sc._handle))
+
+
+def export_mujoco(path: PathLike, out: PathLike) -> None:
+    """Writes a run directory as a MuJoCo model and control sequence, as ``fingergait export``.
+
+    ``out/model.xml`` and ``out/ctrl.csv`` from the directory's scenario.yaml and
+    trajectory.csv, what ``fingergait export PATH --mujoco OUT`` writes. Staged beside
+    ``out``; the GIL is released.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A run directory (written by :meth:`Run.write`, ``fingergait run`` or ``plan``).
+    out : str or os.PathLike
+        The directory to write.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    InputError
+        For a directory without its scenario.yaml or trajectory.csv, files that disagree, or
+        an ``out`` that cannot be written; ``out`` is then left as it was.
+
+    Examples
+    --------
+    >>> fg.run("scenarios/ellipse_slide.yaml").write("out/slide", frames=False)
+    >>> fg.export_mujoco("out/slide", "out/slide_mujoco")   # model.xml, ctrl.csv
+    """
+    _core.export_mujoco(os.fspath(path), os.fspath(out))
 
 
 _FIGURES = ("frames", "sheet", "cspace")

@@ -55,10 +55,10 @@ TEST(ExportCommand, RunAndExportWriteTheSameModelAndControls) {
   }
   const std::string xml = read(dir / "export_mj" / "model.xml");
   for (const char* name :
-       {"<body name=\"object\">", "name=\"object_x\" type=\"slide\"", "name=\"object_y\" type=\"slide\"",
-        "name=\"object_theta\" type=\"hinge\"", "<key name=\"start\"", "collision=\"predefined\"",
-        "cone=\"elliptic\"", "gravity=\"0 0 0\"", "<position name=\"finger3_q3\" joint=\"finger3_q3\"",
-        "Replay protocol"})
+       {"<body name=\"object\">", "name=\"object_x\" type=\"slide\"",
+        "name=\"object_y\" type=\"slide\"", "name=\"object_theta\" type=\"hinge\"",
+        "<key name=\"start\"", "collision=\"predefined\"", "cone=\"elliptic\"", "gravity=\"0 0 0\"",
+        "<position name=\"finger3_q3\" joint=\"finger3_q3\"", "Replay protocol"})
     EXPECT_NE(xml.find(name), std::string::npos) << name;
   const std::string ctrl = read(dir / "export_mj" / "ctrl.csv");
   EXPECT_EQ(ctrl.substr(0, ctrl.find('\n')),

@@ -83,7 +83,8 @@ Replay replay(const std::filesystem::path& out, const std::vector<sim::Trajector
     // The rows around data.time, for the pose the run had then.
     while (row + 1 < rows.size() && rows[row + 1].t <= d->time) {
       // A phase's last row passed: its pose against MuJoCo's now.
-      if (rows[row + 1].phase != rows[row].phase) r.phase_ends.push_back(error_at(d.get(), rows[row]));
+      if (rows[row + 1].phase != rows[row].phase)
+        r.phase_ends.push_back(error_at(d.get(), rows[row]));
       ++row;
     }
     if (d->time >= t_end) break;
@@ -112,8 +113,10 @@ Replay replay(const std::filesystem::path& out, const std::vector<sim::Trajector
       for (int c = 0; c < d->ncon; ++c) {
         mjtNum f[6];
         mj_contactForce(m.get(), d.get(), c, f);
-        std::fprintf(stderr, " [%s/%s %.1f %.1f d%.2g]", mj_id2name(m.get(), mjOBJ_GEOM, d->contact[c].geom1),
-                     mj_id2name(m.get(), mjOBJ_GEOM, d->contact[c].geom2), f[0], f[1], d->contact[c].dist);
+        std::fprintf(stderr, " [%s/%s %.1f %.1f d%.2g]",
+                     mj_id2name(m.get(), mjOBJ_GEOM, d->contact[c].geom1),
+                     mj_id2name(m.get(), mjOBJ_GEOM, d->contact[c].geom2), f[0], f[1],
+                     d->contact[c].dist);
       }
       std::fprintf(stderr, "\n");
     }

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   }
   try {
     const auto run = fingergait::record::read_run_record(argv[2]);
-    const auto r = fingergait::mujoco_test::replay(argv[1], run.rows, argc == 4 ? std::atol(argv[3]) : 0);
+    const auto r =
+        fingergait::mujoco_test::replay(argv[1], run.rows, argc == 4 ? std::atol(argv[3]) : 0);
     for (std::size_t p = 0; p < r.phase_ends.size(); ++p)
       std::printf("phase %zu end t %.3f: dtheta %+.4f deg, dxy %.5f\n", p, r.phase_ends[p].t,
                   r.phase_ends[p].dtheta * 180.0 / M_PI, r.phase_ends[p].dxy);

@@ -4,7 +4,10 @@
 // The object's pose must stay within 1° and 0.01 ρ (the curve's largest radius) of
 // trajectory.csv at every phase end and at the end. A negative control, the example's model
 // with friction 0.05, must lose the object.
+#include "mujoco/replay.h"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -12,7 +15,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "fingergait/core/io.h"
 #include "fingergait/mjcf/mujoco_export.h"
@@ -20,7 +22,6 @@
 #include "fingergait/record/run_record.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
-#include "mujoco/replay.h"
 #include "support/test_paths.h"
 
 namespace fingergait::mujoco_test {
@@ -92,8 +93,8 @@ TEST(MujocoReplay, ThePapersTaskPlannedClockwise) {
 }
 
 TEST(MujocoReplay, TheSlideScenario) {
-  const auto dir =
-      run_and_export(record::load_scenario(source("scenarios/ellipse_slide.yaml").string()), "slide");
+  const auto dir = run_and_export(
+      record::load_scenario(source("scenarios/ellipse_slide.yaml").string()), "slide");
   expect_held(dir, "ellipse_slide.yaml");
 }
 

@@ -175,6 +175,31 @@ def test_render_errors(tmp_path):
         fg.render(tmp_path, only=["movie"])
 
 
+def test_write_mujoco_equals_the_cli_export(cli, example_run, tmp_path):
+    run_dir = tmp_path / "run"
+    example_run.write(run_dir, frames=False)
+    example_run.write_mujoco(tmp_path / "py")
+    fg.export_mujoco(run_dir, tmp_path / "py_dir")
+    r = cli("export", run_dir, "--mujoco", tmp_path / "cli")
+    assert r.returncode == 0, r.stderr
+    for name in ("model.xml", "ctrl.csv"):
+        cli_bytes = (tmp_path / "cli" / name).read_bytes()
+        assert (tmp_path / "py" / name).read_bytes() == cli_bytes, name
+        assert (tmp_path / "py_dir" / name).read_bytes() == cli_bytes, name
+    header = (tmp_path / "py" / "ctrl.csv").read_text().splitlines()[0].split(",")
+    assert header[:2] == ["t", "finger1_q1"] and len(header) == 1 + 3 * 3
+    # No staging directory left beside the outputs.
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cli", "py", "py_dir", "run"]
+
+
+def test_export_mujoco_errors(tmp_path):
+    with pytest.raises(fg.InputError, match="is not a directory"):
+        fg.export_mujoco(tmp_path / "missing", tmp_path / "out")
+    with pytest.raises(fg.InputError, match="scenario.yaml: missing"):
+        fg.export_mujoco(tmp_path, tmp_path / "out")
+    assert not (tmp_path / "out").exists()
+
+
 def test_run_accepts_a_scenario_or_a_path():
     sc = fg.load_scenario(SOURCE_DIR / "scenarios" / "circle_roll.yaml")
     assert sc.fingers == 2 and sc.object == "circle:2" and len(sc.phases) >= 1

@@ -45,15 +45,15 @@ namespace fingergait::mjcf {
 // The physics of the exported model, written into it. The defaults are those the test
 // suite replays with (tests/mujoco/).
 struct MujocoSettings {
-  double timestep = 5e-4;       // s; Euler (joint damping implicit)
-  double impratio = 100.0;      // friction-to-normal impedance ratio (elliptic cones)
-  double solref_time = 0.01;    // s, contact solref (time constant, damping ratio 1)
-  double mesh_tolerance = 1e-4; // the polygon's deviation from the curve; ≤ curve_tolerance
-  double grip = 10.0;           // N, the least normal force of each holder's squeeze
-  double kp = 1e4;              // N·m/rad, every joint's position servo
-  double armature = 1.0;        // kg·m², every finger joint's
-  double damping = 100.0;       // N·m·s/rad, every finger joint's
-  double link_mass = 0.01;      // kg per link (the tip's included)
+  double timestep = 5e-4;        // s; Euler (joint damping implicit)
+  double impratio = 100.0;       // friction-to-normal impedance ratio (elliptic cones)
+  double solref_time = 0.01;     // s, contact solref (time constant, damping ratio 1)
+  double mesh_tolerance = 1e-4;  // the polygon's deviation from the curve; ≤ curve_tolerance
+  double grip = 10.0;            // N, the least normal force of each holder's squeeze
+  double kp = 1e4;               // N·m/rad, every joint's position servo
+  double armature = 1.0;         // kg·m², every finger joint's
+  double damping = 100.0;        // N·m·s/rad, every finger joint's
+  double link_mass = 0.01;       // kg per link (the tip's included)
 };
 
 // What the export wrote, for its one line and the tests.
@@ -61,7 +61,7 @@ struct MujocoExport {
   std::string model_xml;
   std::string ctrl_csv;
   std::size_t ctrl_rows = 0;
-  std::size_t mesh_vertices = 0;  // the polygon's
+  std::size_t mesh_vertices = 0;      // the polygon's
   double largest_normal_force = 0.0;  // over the rows and holders, N
   double least_cone_margin = 0.0;     // min over holders of min(a, b) / (a + b), in [0, ½]
   // Rows whose touching fingers cannot squeeze the object (grip_targets.h: squeeze_forces
