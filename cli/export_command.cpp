@@ -20,12 +20,17 @@ void write_mujoco_export(const sim::Scenario& scenario, const std::vector<sim::T
                          const std::string& staging, const std::string& shown) {
   const mjcf::MujocoExport exported = mjcf::export_mujoco(scenario, rows);
   mjcf::write_mujoco(staging, exported);
+  std::string caveats;
+  if (exported.unheld_rows > 0)
+    caveats += "; " + std::to_string(exported.unheld_rows) + " rows without a squeeze";
+  if (exported.over_limit_rows > 0)
+    caveats += "; " + std::to_string(exported.over_limit_rows) + " rows past a max_normal_force";
   std::printf(
       "wrote %s/model.xml (MuJoCo: %zu-vertex object) and ctrl.csv (%zu rows; planned normal "
-      "forces up to %s, cone margin %s)\n",
+      "forces up to %s, cone margin %s%s)\n",
       shown.c_str(), exported.mesh_vertices, exported.ctrl_rows,
       format_significant(exported.largest_normal_force, 4).c_str(),
-      format_significant(exported.least_cone_margin, 3).c_str());
+      format_significant(exported.least_cone_margin, 3).c_str(), caveats.c_str());
 }
 
 namespace {

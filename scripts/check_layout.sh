@@ -6,6 +6,8 @@
 #   - render is GL only, over core: its target links neither fingergait::sim nor
 #     fingergait::record (the exported link interface again) and no file under render/ includes
 #     their headers; what is drawn from runs is figures/'s.
+#   - mjcf writes text only: its target links no MuJoCo (nor a file-format library) and no
+#     file under mjcf/ includes MuJoCo's headers; tests/mujoco/ replays its exports.
 #   - where the phase variant (sim/scenario.h: Phase) is dispatched: the sites per module,
 #     printed so that the README's count can be compared with the code (with --sites, each
 #     site's line).
@@ -51,6 +53,7 @@ forbid() {
 # sim is physics only; render is GL only, over core.
 forbid sim "a file-format library" 'yaml-cpp|nlohmann' '#include <(yaml-cpp|nlohmann)/'
 forbid render "sim or record" 'fingergait::(sim|record)' '#include "fingergait/(sim|record)/'
+forbid mjcf "MuJoCo or a file-format library" 'mujoco|yaml-cpp|nlohmann' '#include <(mujoco|yaml-cpp|nlohmann)/'
 
 # A site: a line that visits the phase variant (std::visit) or asks for one of its kinds by
 # type (get_if, holds_alternative, get of RollPhase, GaitPhase, SlidePhase, or a template's P).
@@ -59,14 +62,14 @@ sites_re='std::visit|(get_if|holds_alternative|get)<(sim::)?(RollPhase|GaitPhase
 # The sites under the given paths, comment lines left out.
 sites() { (git grep -n -E "$sites_re" -- "$@" || true) | grep -v -E '^[^:]*:[0-9]+: *//' || true; }
 printf 'check_layout: phase-variant dispatch sites (lines) per module:'
-for module in core contact sim record plan render figures cli python; do
+for module in core contact sim record mjcf plan render figures cli python; do
   n=$(sites "$module/" | wc -l)
   printf ' %s %s' "$module" "$n"
 done
 printf '\n'
 if [[ $show_sites -eq 1 ]]; then
-  sites core contact sim record plan render figures cli python
+  sites core contact sim record mjcf plan render figures cli python
 fi
 [[ $fail -eq 0 ]] && echo "check_layout: sim links neither yaml-cpp nor nlohmann-json;" \
-  "render links neither sim nor record"
+  "render links neither sim nor record; mjcf links no MuJoCo"
 exit $fail

@@ -115,9 +115,9 @@ std::optional<Eigen::VectorXd> nearest_balanced(const Eigen::MatrixXd& W, const 
 }  // namespace
 
 ContactForces squeeze_forces(const std::vector<Vec2>& p_W, const std::vector<Vec2>& n_W, double mu,
-                             const Vec2& p_WO, const Vec3& w_W, double grip) {
+                             const Vec2& p_WO, const Vec3& w_W, const std::vector<double>& aim) {
   const auto m = static_cast<Eigen::Index>(p_W.size());
-  FINGERGAIT_DEMAND(m >= 2 && m <= kMaxHolders);
+  FINGERGAIT_DEMAND(m >= 2 && m <= kMaxHolders && aim.size() == p_W.size());
   Eigen::MatrixXd W(3, 2 * m);
   for (Eigen::Index i = 0; i < m; ++i) {
     const Vec2& n = n_W[static_cast<std::size_t>(i)];
@@ -128,14 +128,16 @@ ContactForces squeeze_forces(const std::vector<Vec2>& p_W, const std::vector<Vec
       W.col(2 * i + e) << f.x(), f.y(), cross(r, f);
     }
   }
-  // Every contact pushing along its normal with `grip` (a = b = grip / 2) is the aim; its
-  // coefficients are kept at least a margin δ of that, the largest δ of the list the grasp
-  // allows, and where none does the aim is doubled (up to 64 times) so that it dilutes w.
+  // Every contact pushing along its normal with its aim (a = b = aim / 2); its coefficients
+  // kept at least a margin δ of that, the largest δ of the list the grasp allows, and where
+  // none does the aim doubled (up to 64 times) so that it dilutes w.
   ContactForces out;
   std::optional<Eigen::VectorXd> x;
-  for (double scale = std::max(grip, 1e-3); !x && scale <= 64.0 * std::max(grip, 1e-3); scale *= 2)
+  Eigen::VectorXd c(2 * m);
+  for (Eigen::Index i = 0; i < m; ++i)
+    c(2 * i) = c(2 * i + 1) = 0.5 * std::max(aim[static_cast<std::size_t>(i)], 1e-3);
+  for (int doubling = 0; !x && doubling <= 6; ++doubling, c *= 2.0)
     for (const double margin : {0.5, 0.25, 0.1, 0.02}) {
-      const Eigen::VectorXd c = Eigen::VectorXd::Constant(2 * m, 0.5 * scale);
       x = nearest_balanced(W, w_W, c, margin * c);
       if (x) break;
     }
@@ -230,20 +232,30 @@ CtrlTable grip_targets(const sim::Scenario& scenario,
       throw InputError(scenario.source + ": the MuJoCo export squeezes with at most " +
                        std::to_string(kMaxHolders) + " touching fingers, the row at t " +
                        format_double(row.t) + " has " + std::to_string(holders.size()));
-    bool held = false;
+    bool held = false, over_limit = false;
     if (holders.size() >= 2) {
-      const ContactForces cf =
-          squeeze_forces(p_W, n_W, model.mu, row.X_WO.p, w_holders, settings.grip);
+      // Each holder's aim: the grip, or half its max_normal_force where that is less.
+      std::vector<double> aim;
+      for (const int h : holders) {
+        const auto& limit = model.fingers[static_cast<std::size_t>(h)].max_normal_force;
+        aim.push_back(limit ? std::min(settings.grip, 0.5 * *limit) : settings.grip);
+      }
+      const ContactForces cf = squeeze_forces(p_W, n_W, model.mu, row.X_WO.p, w_holders, aim);
       held = !cf.f_W.empty();
       if (held) {
-        for (std::size_t h = 0; h < holders.size(); ++h)
-          force[static_cast<std::size_t>(holders[h])] = cf.f_W[h];
+        for (std::size_t h = 0; h < holders.size(); ++h) {
+          const auto i = static_cast<std::size_t>(holders[h]);
+          force[i] = cf.f_W[h];
+          const auto& limit = model.fingers[i].max_normal_force;
+          if (limit && force[i].dot(n_W[h]) > *limit) over_limit = true;
+        }
         out.largest_normal_force = std::max(out.largest_normal_force, cf.largest_normal);
         out.least_cone_margin = std::min(out.least_cone_margin, cf.least_margin);
       }
     }
 
     if (!held && !holders.empty()) ++out.unheld_rows;
+    if (over_limit) ++out.over_limit_rows;
     auto& c = out.ctrl[r];
     c.resize(3 * n);
     for (std::size_t i = 0; i < n; ++i) {

@@ -102,6 +102,7 @@ MujocoExport export_mujoco(const sim::Scenario& scenario,
   out.largest_normal_force = table.largest_normal_force;
   out.least_cone_margin = table.least_cone_margin;
   out.unheld_rows = table.unheld_rows;
+  out.over_limit_rows = table.over_limit_rows;
   return out;
 }
 

@@ -28,8 +28,9 @@
 // state the servo then pushes each tip with exactly its planned force. The contact forces
 // at a row balance the object's planned motion, m a and I α (from the rows by finite
 // differences), against the gravity load and, in a slide row, the slider's push
-// f_n (n − sign(v_t) μ t), and squeeze it with at least `grip` newtons of normal force
-// at every holder, as far inside the friction cones as the grasp allows.
+// f_n (n − sign(v_t) μ t), and squeeze it, each holder aiming at `grip` newtons of normal
+// force (or half its max_normal_force, where less), as far inside the friction cones as the
+// grasp allows (grip_targets.h: squeeze_forces).
 #pragma once
 
 #include <cstddef>
@@ -49,7 +50,7 @@ struct MujocoSettings {
   double impratio = 100.0;       // friction-to-normal impedance ratio (elliptic cones)
   double solref_time = 0.01;     // s, contact solref (time constant, damping ratio 1)
   double mesh_tolerance = 1e-4;  // the polygon's deviation from the curve; ≤ curve_tolerance
-  double grip = 10.0;            // N, the least normal force of each holder's squeeze
+  double grip = 10.0;            // N, the normal force each holder's squeeze aims at
   double kp = 1e4;               // N·m/rad, every joint's position servo
   double armature = 1.0;         // kg·m², every finger joint's
   double damping = 100.0;        // N·m·s/rad, every finger joint's
@@ -67,6 +68,9 @@ struct MujocoExport {
   // Rows whose touching fingers cannot squeeze the object (grip_targets.h: squeeze_forces
   // found no forces; fewer than two holders): their targets push with no force.
   std::size_t unheld_rows = 0;
+  // Rows where a holder is commanded past its finger's max_normal_force (the aim is at most
+  // half of it; only a load too large for that aim passes it).
+  std::size_t over_limit_rows = 0;
 };
 
 // The export of `rows` (a run of `scenario`, as read back from its directory: ψ unused).
