@@ -49,7 +49,7 @@ if(FINGERGAIT_FUZZ)
 endif()
 
 # The installed package: find_package(fingergait) gives fingergait::core, ::contact, ::sim,
-# ::record, ::plan, ::render and ::figures (tests/consumer builds against it;
+# ::record, ::mjcf, ::plan, ::render and ::figures (tests/consumer builds against it;
 # scripts/check_package.sh). The libraries are static, so their private link dependencies are
 # in the export too, as $<LINK_ONLY:...>: the three interface targets of
 # FingergaitDependencies.cmake go along as fingergait::gmp, fingergait::gl_headers and

@@ -14,4 +14,4 @@ add_executable(fingergait_consumer main.cpp)
 target_compile_options(fingergait_consumer PRIVATE -Wall -Wextra -Werror)
 target_link_libraries(fingergait_consumer PRIVATE
   fingergait::core fingergait::contact fingergait::sim fingergait::record fingergait::render
-  fingergait::figures)
+  fingergait::figures fingergait::mjcf)

@@ -3,7 +3,7 @@
 // core: force closure, the FC contact modes and ε of a three-finger ellipse grasp (the
 // README's `fingergait fc` example); contact: the rolling rates of a disk on a disk;
 // record: SCENARIO loaded; sim: run to its end; figures: the scene of the run's last state;
-// render: that scene drawn and written to OUTDIR/frame.png. Prints one line per check; exits 1
+// render: that scene drawn and written to OUTDIR/frame.png; mjcf: the run's MuJoCo export. Prints one line per check; exits 1
 // on the first wrong result.
 #include <cmath>
 #include <cstdio>
@@ -19,6 +19,7 @@
 #include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/wrench.h"
 #include "fingergait/figures/frame_scene.h"
+#include "fingergait/mjcf/mujoco_export.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
@@ -95,6 +96,11 @@ void check_sim_and_render(const std::string& scenario_path, const std::filesyste
   fingergait::render::write_png(png, image);
   check(std::filesystem::is_regular_file(png) && std::filesystem::file_size(png) > 1000,
         "render: wrote " + png.string());
+
+  const fingergait::mjcf::MujocoExport exported = fingergait::mjcf::export_mujoco(sc, rows);
+  check(exported.ctrl_rows == rows.size() &&
+            exported.model_xml.find("<key name=\"start\"") != std::string::npos,
+        "mjcf: model.xml with its keyframe and one ctrl.csv row per trajectory row");
 }
 
 }  // namespace
