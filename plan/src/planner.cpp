@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "fingergait/core/io.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
 #include "search.h"
@@ -76,9 +77,24 @@ PlanResult plan(const sim::Task& task, const PlanControl& control) {
   }
   if (replay.failure || !at_goal) {
     result.found = false;
-    result.stats.blocked_by =
-        "the plan found did not replay (" +
-        (replay.failure ? std::string(replay.failure->what()) : std::string("goal missed")) + ")";
+    if (replay.failure) {
+      result.stats.blocked_by =
+          "the plan found did not replay (" + std::string(replay.failure->what()) + ")";
+    } else {
+      // By how much, against which tolerance.
+      const double missed = std::abs(rotation_left(task, replay));
+      const double off = (end.p - start.p - task.goal.translation).norm();
+      result.stats.blocked_by =
+          "the plan found missed the goal on replay: " +
+          (missed > task.goal.tolerance
+               ? "its rotation by " + format_significant(missed / kDeg, 3) +
+                     "° (goal.tolerance_deg " + format_significant(task.goal.tolerance / kDeg, 3) +
+                     ")"
+               : "its translation by " + format_significant(off, 3) + " (goal.tolerance_deg " +
+                     format_significant(task.goal.tolerance / kDeg, 3) + " × the object's radius " +
+                     format_significant(reach, 3) + ": " +
+                     format_significant(task.goal.tolerance * reach, 3) + ")");
+    }
   }
   return result;
 }

@@ -110,7 +110,7 @@ PlanResult Search::run() {
     if (t <= tuning_.start_fraction * root_eps && t > floor) targets.push_back(t);
   targets.push_back(floor);
   for (std::size_t k = 0; k < targets.size() && !best_plan && !out_of_budget() && !stopped_; ++k) {
-    const long left = task_.planner.budget - rows_;
+    const long left = budget() - rows_;
     const long limit = rows_ + (k + 1 == targets.size() ? left : std::max(1L, left / 2));
     aim(targets[k], limit);
     best_plan = search(limit, furthest, blocked);
@@ -124,11 +124,20 @@ PlanResult Search::run() {
   if (!result.found) {
     result.stats.blocked_by = stopped_ ? stop_cause_
                               : out_of_budget()
-                                  ? "the budget of " + std::to_string(task_.planner.budget) +
-                                        " simulated rows ran out (" + blocked + ")"
+                                  ? "the budget of " + std::to_string(budget()) +
+                                        " simulated rows ran out at " +
+                                        format_significant(std::abs(furthest.rotation) / kDeg, 4) +
+                                        "° (raise planner.budget)"
                                   : blocked;
   }
   return result;
+}
+
+long Search::budget() const {
+  if (task_.planner.budget > 0) return task_.planner.budget;
+  constexpr long kDefaultBudget = 200000;
+  const double turns = std::abs(task_.goal.rotation) / kTwoPi;
+  return kDefaultBudget * std::max(1L, static_cast<long>(std::ceil(turns - 1e-9)));
 }
 
 std::optional<Node> Search::search(long limit, Node& furthest, std::string& blocked) {

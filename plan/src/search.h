@@ -137,7 +137,10 @@ class Search {
   bool better(const Node& a, const Node& b) const;
   // The budget counts the simulator's rows (CVODE steps and gait samples); the look-ahead's
   // steps are reported apart (their number is bounded by the expansions').
-  bool out_of_budget() const { return rows_ >= task_.planner.budget; }
+  bool out_of_budget() const { return rows_ >= budget(); }
+  // planner.budget, or where it is 0 (the default) kDefaultBudget, and as much again per
+  // further 360° of the goal's rotation: a 720° turn gets 400000 rows.
+  long budget() const;
   // The stages a rotation still to turn should take: a re-grasp and a roll per
   // tuning_.expected_roll, weighted by tuning_.greed (> 1: the search prefers progress to few
   // stages).

@@ -339,7 +339,19 @@ constexpr MapSpec<Document, Scenario> kInitialMap{kInitialFields};
 
 constexpr std::array<FieldSpec<Goal>, 3> kGoalFields{{
     {.key = "rotation_deg",
-     .read = [](const Loader& l, const Field& f, Goal& g) { g.rotation = l.degrees(f); },
+     .read =
+         [](const Loader& l, const Field& f, Goal& g) {
+           g.rotation = l.degrees(f);
+           // A round angle written in radians (3.14159 for 180°, 2.0943951 for 120°): within
+           // one turn and 1e-4 of a multiple of π/12, in the units of the number as given.
+           const double v = std::abs(g.rotation / kDegToRad);
+           const double twelfths = v / (kPi / 12.0);
+           if (v > 0.0 && v <= kTwoPi + 1e-4 &&
+               std::abs(twelfths - std::round(twelfths)) * (kPi / 12.0) <= 1e-4)
+             l.fail(f, "rotation_deg is in degrees; " + f.node->value + " looks like radians (" +
+                           format_significant(g.rotation / kDegToRad * 180.0 / kPi, 6) +
+                           "°?): write the angle in degrees");
+         },
      .required = true},
     {.key = "translation",
      .read =

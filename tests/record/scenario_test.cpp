@@ -1120,7 +1120,8 @@ TEST(Task, ReadsTheGoalAndThePlannerSettings) {
   EXPECT_EQ(t.planner.budget, 5000);
   // Defaults.
   const Task d = parse_task(task_text("goal: {rotation_deg: 360}\n"), "t.yaml");
-  EXPECT_EQ(d.goal.tolerance, 1e-6 * (kTwoPi / 360.0));
+  EXPECT_EQ(d.goal.tolerance, 1e-6);  // rad
+  EXPECT_EQ(d.planner.budget, 0);     // the search's default, scaled by the goal
   EXPECT_EQ(d.planner.max_stages, PlannerSettings{}.max_stages);
   EXPECT_EQ(d.planner.budget, PlannerSettings{}.budget);
 }
@@ -1138,6 +1139,16 @@ TEST(Task, RefusesWhatIsNotATask) {
   EXPECT_EQ(task_error(task_text("")).rfind("t.yaml line 1: goal: missing (required)", 0), 0u);
   EXPECT_NE(task_error(task_text("goal: {}\n")).find("goal.rotation_deg: missing (required)"),
             std::string::npos);
+  // A round angle in radians, refused with a hint; degrees that are not one pass.
+  for (const char* radians : {"3.14159", "-2.0943951", "6.2832", "1.5708"})
+    EXPECT_NE(task_error(task_text("goal: {rotation_deg: " + std::string(radians) + "}\n"))
+                  .find("goal.rotation_deg: rotation_deg is in degrees; " + std::string(radians) +
+                        " looks like radians"),
+              std::string::npos)
+        << radians;
+  for (const char* degrees : {"0.001", "1", "3.2", "7", "90", "-360"})
+    EXPECT_EQ(task_error(task_text("goal: {rotation_deg: " + std::string(degrees) + "}\n")), "")
+        << degrees;
   EXPECT_NE(task_error(task_text("goal: {rotation_deg: 90, tolerance_deg: 0}\n"))
                 .find("goal.tolerance_deg: must be > 0, got 0"),
             std::string::npos);

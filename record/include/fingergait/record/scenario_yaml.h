@@ -127,15 +127,21 @@
 // scenario's and drops phases:
 //
 //   goal:                            # required
-//     rotation_deg: 120              # required, signed (negative: clockwise), any magnitude
+//     rotation_deg: 120              # required, signed (negative: clockwise), any magnitude;
+//                                    # a round angle in radians (0 < |v| ≤ 2π and within
+//                                    # 1e-4 of a multiple of π/12: 3.14159, 2.0943951) is
+//                                    # refused as one
 //     translation: [0, 0]            # optional, the object's final displacement, moved
 //                                    # along with the rotation (none without a rotation)
-//     tolerance_deg: 1e-6            # optional, > 0: how close the final θ must come
+//     tolerance_deg: 5.7295779513e-5 # optional, > 0: how close the final θ must come
+//                                    # (default 1e-6 rad; the translation within it times
+//                                    # max(1, the object's largest radius))
 //   planner:                         # optional, every key optional
 //     max_stages: 40                 # 1 … 1000: rolls plus re-grasping stages
 //     min_epsilon: 0                 # ≥ 0: a floor on ε at every instant
 //     seed: 1                        # 0 … 4294967295
-//     budget: 200000                 # 1 … 1e9 simulated rows (CVODE steps and gait samples)
+//     budget: 200000                 # 1 … 1e9 simulated rows (CVODE steps and gait samples);
+//                                    # default 200000 per started 360° of the goal
 //     allow_slide: false             # true: a touching finger may also be relocated by a
 //                                    # slide (section 7.4) where a gait would lift it
 //     settle: 0.2                    # ≥ 0, seconds: every gait that puts a finger down

@@ -133,13 +133,17 @@ struct Scenario {
 struct Goal {
   double rotation = 0.0;  // rad
   Vec2 translation = Vec2::Zero();
-  double tolerance = 1e-6 * (kTwoPi / 360.0);  // rad
+  // rad; 1e-6 rad: a replay within it of its own plan is the same motion (a long plan's
+  // replay drifts by a few 1e-8 rad; 1e-6° was missed by 720° plans).
+  double tolerance = 1e-6;
 };
 struct PlannerSettings {
   int max_stages = 40;
   double min_epsilon = 0.0;
   std::uint32_t seed = 1;
-  long budget = 200000;
+  // Simulated rows (CVODE steps and gait samples) the search may spend; 0: the default,
+  // 200000 and as much again per further 360° of the goal's rotation (plan/src/search.h).
+  long budget = 0;
   bool allow_slide = false;
   // Seconds every gait that puts a finger down settles for (GaitPhase::settle), ≥ 0.
   double settle = 0.2;
