@@ -64,11 +64,10 @@ int run_plan(const PlanOptions& opt) {
   const std::string yaml = plan::plan_yaml(opt.task, task, result);
   write_file_atomic(dir / (result.found ? "plan.yaml" : "partial.yaml"), yaml);
   write_file_atomic(dir / "plan.json", plan::plan_json(task, result));
-  std::printf("%s: %s in %d stages (%s), smallest ε %.4g%s, %ld simulated rows, %.3f s\n",
-              opt.task.c_str(), result.found ? "planned" : "no plan", result.stats.stages,
-              plan::phase_counts(result.stats).c_str(), result.stats.min_epsilon,
-              plan::friction_words(task, result.stats).c_str(), result.stats.simulated_rows,
-              result.stats.wall_s);
+  std::printf("%s: %s in %s, smallest ε %.4g%s, %ld simulated rows, %.3f s\n", opt.task.c_str(),
+              result.found ? "planned" : "no plan", plan::stage_counts(result.stats).c_str(),
+              result.stats.min_epsilon, plan::friction_words(task, result.stats).c_str(),
+              result.stats.simulated_rows, result.stats.wall_s);
 
   if (const std::optional<std::string> cause = stop_requested()) {
     std::fprintf(stderr, "fingergait: %s during the search; %s left as it was\n", cause->c_str(),

@@ -48,11 +48,18 @@ std::string plan_json(const sim::Task& task, const PlanResult& r) {
   return j.dump(2) + "\n";
 }
 
-std::string phase_counts(const PlanStats& st) {
-  std::string out = std::to_string(st.rolls) + " rolls, " + std::to_string(st.gaits) + " gaits";
-  if (st.slides > 0)
-    out += ", " + std::to_string(st.slides) + (st.slides == 1 ? " slide" : " slides");
-  return out;
+std::string stage_counts(const PlanStats& st) {
+  const auto n = [](int k, const char* one, const char* many) {
+    return std::to_string(k) + " " + (k == 1 ? one : many);
+  };
+  const int regrasps = st.stages - st.rolls;
+  std::string out = n(st.stages, "stage", "stages") + " (" + n(st.rolls, "roll", "rolls") + ", " +
+                    n(regrasps, "re-grasp", "re-grasps");
+  if (st.gaits > 0 || st.slides > 0) {
+    out += " of " + n(st.gaits, "gait", "gaits");
+    if (st.slides > 0) out += " and " + n(st.slides, "slide", "slides");
+  }
+  return out + ")";
 }
 
 std::string friction_words(const sim::Task& task, const PlanStats& st) {
@@ -69,10 +76,10 @@ std::string plan_yaml(const std::string& task_path, const sim::Task& task, const
                             : "# The best partial plan of `fingergait plan " + task_path +
                                   "` (no plan reached the goal):\n";
   std::snprintf(line, sizeof line,
-                "# %d stages (%s) turn the object by %.6g° of %.6g°; smallest ε "
+                "# %s: the object turned by %.6g° of %.6g°; smallest ε "
                 "%.4g, smallest clearance %.4g.\n",
-                r.stats.stages, phase_counts(r.stats).c_str(), r.stats.rotation / kDeg,
-                task.goal.rotation / kDeg, r.stats.min_epsilon, r.stats.min_clearance);
+                stage_counts(r.stats).c_str(), r.stats.rotation / kDeg, task.goal.rotation / kDeg,
+                r.stats.min_epsilon, r.stats.min_clearance);
   out += line;
   out += "# `fingergait run` replays it as it is.\n";
   return out + record::scenario_to_yaml(r.scenario);

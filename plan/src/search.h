@@ -254,6 +254,11 @@ class Search {
   // furthest roll, then the larger ε, then grid order; the first tuning_.candidates of them
   // are returned, each at least two grid steps from the earlier ones of the same two fingers.
   std::vector<Root> initial_grasps();
+  // A pair's root with every other finger put down as well (initial_grasps), or nullopt
+  // when some finger finds no clear contact that keeps the grasp force-closure.
+  std::optional<Root> with_every_finger_down(const Root& pair, const State& parked,
+                                             const std::vector<std::vector<double>>& cand,
+                                             double remaining);
 
   // --- Periods (search_periods.cpp) ---
 
@@ -296,6 +301,9 @@ class Search {
   std::vector<Joints> homes_;
   // The initial grasps the search starts from: the task's, or those chosen (initial_grasps).
   std::vector<Root> roots_;
+  // roots_[extra_roots_from_ …]: grasps of more than two fingers, pushed at
+  // tuning_.extra_root_cost more stages than their estimate.
+  std::size_t extra_roots_from_ = static_cast<std::size_t>(-1);
   double target_ = 0.0;
   // The object's symmetry period signed as the goal (symmetry_period); 0 when it has none
   // or the goal is not a rotation beyond it alone (period closures are then not tried).

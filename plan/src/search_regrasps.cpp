@@ -1,6 +1,7 @@
 // Contacts, re-grasps and initial grasps of search.h.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <memory>
@@ -377,7 +378,62 @@ std::vector<Root> Search::initial_grasps() {
     taken.push_back(&p);
     roots.push_back(std::move(root));
   }
+  // Grasps of more fingers: each pair's root with the other fingers put down too, one
+  // after the other (in finger order), each at the candidate contact that leaves the
+  // largest ε, clear of the contacts and bodies already there; after the pairs, so that
+  // the search takes them when the pairs' search crowds (Search::search: their extra cost).
+  const std::size_t pair_roots = roots.size();
+  for (std::size_t k = 0; k < pair_roots && nf > 2; ++k) {
+    if (auto more = with_every_finger_down(roots[k], s, cand, remaining)) roots.push_back(*more);
+  }
+  extra_roots_from_ = pair_roots;
   return roots;
+}
+
+std::optional<Root> Search::with_every_finger_down(const Root& pair, const State& parked,
+                                                   const std::vector<std::vector<double>>& cand,
+                                                   double remaining) {
+  const std::size_t nf = model_.fingers.size();
+  Root root = pair;
+  for (std::size_t i = 0; i < nf; ++i) {
+    if (root.state.contacts[i].touching) continue;
+    std::vector<double> u;
+    for (std::size_t j = 0; j < nf; ++j)
+      if (root.state.contacts[j].touching) u.push_back(root.state.contacts[j].u);
+    std::optional<Root> best;
+    double best_eps = 0.0;
+    for (const double ui : cand[i]) {
+      bool apart = true;
+      for (std::size_t j = 0; j < nf && apart; ++j)
+        if (root.state.contacts[j].touching)
+          apart =
+              (model_.curve->point(ui) - model_.curve->point(root.state.contacts[j].u)).norm() >=
+              model_.fingers[i].tip_radius + model_.fingers[j].tip_radius +
+                  model_.clearance_threshold;
+      if (!apart) continue;
+      std::vector<double> with = u;
+      with.push_back(ui);
+      const double eps = epsilon_of(with);
+      if (eps <= best_eps) continue;
+      const FingerRoll& r = roll_placed(parked, static_cast<int>(i), ui, remaining, 0.0);
+      if (!r.placement) continue;
+      Root trial_root = root;
+      trial_root.placements[i] = *r.placement;
+      sim::Scenario trial = task_.scenario;
+      trial.initial = trial_root.placements;
+      trial_root.state = sim::initial_state(trial);
+      if (!(runner_.checker()
+                .check(trial_root.state.X_WO, trial_root.state.q,
+                       sim::touching_mask(trial_root.state))
+                .clearance > model_.clearance_threshold))
+        continue;
+      best = std::move(trial_root);
+      best_eps = eps;
+    }
+    if (!best) return std::nullopt;
+    root = std::move(*best);
+  }
+  return root;
 }
 
 }  // namespace fingergait::plan::internal

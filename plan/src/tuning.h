@@ -27,6 +27,10 @@ struct PlannerTuning {
   double start_fraction = 0.9;
   // A chosen initial grasp's pair has at least this ε when one can.
   double initial_pair_epsilon = 0.02;
+  // The stages a chosen initial grasp of more than two fingers counts as more than its
+  // estimate (Search::search): the search takes the pairs first and these where the pairs'
+  // search crowds.
+  double extra_root_cost = -1.0;
   // The gaits and rolls the plan is made of.
   double gait_duration = 0.5;
   double lift = 0.3;

@@ -2,7 +2,7 @@
 # (the whole turns, the searches that choose their initial grasps, the superellipse, the
 # rest), so that ctest -j runs them side by side.
 set(whole_turns "*FullTurn*:*LittleFriction*")
-set(chosen_grasps "*WithoutAnInitialGrasp*:*PointsFile*:*ChoosesTheInitialGrasp*:*FrictionMargin*:*ALoad*")
+set(chosen_grasps "*WithoutAnInitialGrasp*:*PointsFile*:*ChoosesTheInitialGrasp*:*ChoosesAGraspOfEveryFinger*:*FrictionMargin*:*ALoad*")
 set(superellipse "*Superellipse*")
 fingergait_add_test(planner_test.cpp LIBS fingergait::plan fingergait_test_support
   ARGS --gtest_filter=-${whole_turns}:${chosen_grasps}:${superellipse})

@@ -413,7 +413,20 @@ TEST(Planner, ChoosesTheInitialGraspWhenTheTaskLeavesItOut) {
   ASSERT_EQ(r.scenario.initial.size(), 3u);
   int touching = 0;
   for (const sim::FingerPlacement& p : r.scenario.initial) touching += p.u.has_value();
-  EXPECT_EQ(touching, 2);
+  EXPECT_GE(touching, 2);  // a pair, the third parked, or all three down
+  expect_sound(task, r);
+}
+
+// Initial grasps of every finger count, not pairs alone: the four-finger disk turned 720°,
+// which stalled near 100° from every pair's grasp, plans with the defaults.
+TEST(Planner, ChoosesAGraspOfEveryFingerWhereThePairsStall) {
+  const sim::Task task = record::load_task(task_file("disk_four_fingers_720.yaml"));
+  ASSERT_FALSE(task.initial_given);
+  const PlanResult r = plan(task);
+  ASSERT_TRUE(r.found) << r.stats.blocked_by;
+  int touching = 0;
+  for (const sim::FingerPlacement& p : r.scenario.initial) touching += p.u.has_value();
+  EXPECT_EQ(touching, 4);
   expect_sound(task, r);
 }
 

@@ -10,9 +10,11 @@
 
 namespace fingergait::plan {
 
-// "3 rolls, 4 gaits", with ", 1 slide" / ", 2 slides" when the plan slides: how plan.yaml's
-// header and `fingergait plan`'s report count a plan's phases.
-std::string phase_counts(const PlanStats& stats);
+// "12 stages (6 rolls, 6 re-grasps of 20 gaits)", "1 stage (1 roll, 0 re-grasps)", with
+// " and 2 slides" after the gaits when the plan slides: a stage is a roll or a re-grasp, and a
+// re-grasp is made of gaits (and slides), so that the counts add up. How plan.yaml's header
+// and `fingergait plan`'s report count a plan's stages and phases.
+std::string stage_counts(const PlanStats& stats);
 
 // ", friction margin 1.42 (needs μ ≥ 0.211)": the plan's mu / mu_critical and the friction it
 // needs, as `fingergait plan`'s report gives them; "" where mu_critical is not finite.

@@ -44,7 +44,12 @@
 // stage more per such node (at the end of a long roll the fingers can be so cramped that
 // every re-grasp fails, and the rolls cut shorter are the way on).
 // Nodes already met (the same rotation to 0.25°, the same contacts to 1°) are not opened
-// twice. Every row must keep ε at or above a margin target: the targets are tried best
+// twice. A task without an initial grasp starts from several (Search::initial_grasps): pairs of
+// fingers on grid contacts with the others parked, ranked by the look-ahead of their roll, and
+// each of those pairs with every other finger put down too, at the contact that leaves the
+// largest ε; these are estimated a stage ahead of the pairs (a grasp of every finger lifts any
+// of them without a helper put down first), so the search takes them first. Every row must
+// keep ε at or above a margin target: the targets are tried best
 // first (kMarginTargets, from 0.9 of the initial grasp's ε down to planner.min_epsilon), and
 // the first that gives a plan ends the search (each gets at most half of the budget left).
 // Among the plans of one target the first found is taken (the fewest stages expected).
@@ -169,7 +174,8 @@ struct PlanControl {
 // task without a plan (found = false, blocked_by says so). A task without initial.fingers
 // gets one chosen: two fingers on grid contacts in the postures whose look-ahead rolls
 // reach furthest, the pair with ε ≥ 0.02 (else any force-closure pair) that rolls furthest,
-// the other fingers parked; the plan writes it out.
+// the other fingers parked, or such a pair with every other finger down too (see above);
+// the plan writes it out.
 PlanResult plan(const sim::Task& task, const PlanControl& control = {});
 
 }  // namespace fingergait::plan
