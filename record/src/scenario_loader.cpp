@@ -64,6 +64,7 @@ Scenario Loader::read(const YNode& root) const {
   s.source = source_;
   const MapView m = read_map(*this, Field{&root, root.line, ""}, kScenarioMap, doc);
   check_curve(m, s);
+  check_bases(s, m.require("hand"), false);
   check_reach(s, doc.initial_u, list(m.require("phases")));
   check_initial_interference(s, m.require("initial"));
   return std::move(s);
@@ -77,6 +78,7 @@ Task Loader::read_task(const YNode& root) const {
   const MapView m = read_map(*this, Field{&root, root.line, ""}, kTaskMap, doc);
   t.initial_given = !t.scenario.initial.empty();
   check_curve(m, t.scenario);
+  check_bases(t.scenario, m.require("hand"), true);
   if (t.initial_given) {
     check_reach(t.scenario, doc.initial_u, {});
     check_initial_interference(t.scenario, m.require("initial"));

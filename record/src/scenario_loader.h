@@ -107,21 +107,36 @@ class Loader {
         loader.fail(field, "must be a map, got " + describe(*field.node));
       }
       const std::vector<YNode>& items = field.node->items;
+      // Every unknown key of the map at once: the first names the line, the others follow.
+      const YNode* first_unknown = nullptr;
+      std::string others;
       for (std::size_t i = 0; i + 1 < items.size(); i += 2) {
         const YNode& key = items[i];
-        const YNode& value = items[i + 1];
         if (key.kind != YNode::Kind::scalar) {
           loader.fail(key.line, field.path, "keys must be names, got " + describe(key));
         }
-        const std::string path = join(field.path, key.value);
-        if (std::find(keys.begin(), keys.end(), key.value) == keys.end()) {
-          std::string expected;
-          for (const std::string_view k : keys) {
-            if (!expected.empty()) expected += ", ";
-            expected += k;
-          }
-          loader.fail(key.line, path, "unknown key (expected one of: " + expected + ")");
+        if (std::find(keys.begin(), keys.end(), key.value) != keys.end()) continue;
+        if (first_unknown == nullptr) {
+          first_unknown = &key;
+        } else {
+          others += (others.empty() ? "" : ", ") + join(field.path, key.value) + " (line " +
+                    std::to_string(key.line) + ")";
         }
+      }
+      if (first_unknown != nullptr) {
+        std::string expected;
+        for (const std::string_view k : keys) {
+          if (!expected.empty()) expected += ", ";
+          expected += k;
+        }
+        loader.fail(first_unknown->line, join(field.path, first_unknown->value),
+                    "unknown key" + (others.empty() ? std::string() : "; also unknown: " + others) +
+                        " (expected one of: " + expected + ")");
+      }
+      for (std::size_t i = 0; i + 1 < items.size(); i += 2) {
+        const YNode& key = items[i];
+        const YNode& value = items[i + 1];
+        const std::string path = join(field.path, key.value);
         for (const Entry& earlier : entries_) {
           if (earlier.key == key.value) {
             loader.fail(
@@ -297,6 +312,10 @@ class Loader {
   void check_reach(const Scenario& s, const std::vector<std::optional<Field>>& initial_u,
                    const std::vector<Field>& phases) const;
   void check_initial_interference(const Scenario& s, const Field& initial) const;
+  // No finger's base lies in or on the object at its initial pose; for a task also every
+  // finger able to touch it there (the base within l_1 + l_2 + l_3 + r of its boundary), so
+  // that the planner's grasps are not refused for a reason it cannot name.
+  void check_bases(const Scenario& s, const Field& hand, bool task) const;
 
   std::string source_;
 };

@@ -3,6 +3,7 @@
 // initial state.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <variant>
 #include <vector>
@@ -140,6 +141,63 @@ void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Fiel
   // The one dispatch on the kind of phase in record's pre-flight.
   for (; walk.k < s.phases.size(); ++walk.k)
     if (!std::visit([&](const auto& phase) { return walk.step(phase); }, s.phases[walk.k])) return;
+}
+
+// The distance from a point p_O (object frame) to the curve and whether it lies inside: the
+// nearest of 4096 samples refined by golden-section search on |p(u) − p_O|, inside when
+// p_O − p(u*) points along the inward normal there (the curve is convex).
+namespace {
+struct Nearest {
+  double distance = 0.0;
+  bool inside = false;
+};
+Nearest nearest_on_curve(const Curve& curve, const Vec2& p_O) {
+  constexpr int kSamples = 4096;
+  double best_u = 0.0, best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < kSamples; ++k) {
+    const double u = kTwoPi * k / kSamples;
+    const double d = (curve.point(u) - p_O).squaredNorm();
+    if (d < best) {
+      best = d;
+      best_u = u;
+    }
+  }
+  double lo = best_u - kTwoPi / kSamples, hi = best_u + kTwoPi / kSamples;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int it = 0; it < 60; ++it) {
+    const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+    if ((curve.point(a) - p_O).squaredNorm() < (curve.point(b) - p_O).squaredNorm())
+      hi = b;
+    else
+      lo = a;
+  }
+  const double u = 0.5 * (lo + hi);
+  return {(curve.point(u) - p_O).norm(), (p_O - curve.point(u)).dot(curve.inward_normal(u)) > 0.0};
+}
+}  // namespace
+
+void Loader::check_bases(const Scenario& s, const Field& hand, bool task) const {
+  const Field fingers_field = entry(hand, "fingers");
+  const std::vector<Field> fingers = list(fingers_field);
+  for (std::size_t i = 0; i < s.model.fingers.size() && i < fingers.size(); ++i) {
+    const FingerModel& f = s.model.fingers[i];
+    const Field base = entry(fingers[i], "base");
+    const Nearest n =
+        nearest_on_curve(*s.model.curve, transform(inverse(s.initial_pose), f.X_WB.p));
+    const std::string who = "finger " + std::to_string(i + 1);
+    if (n.inside || n.distance <= 1e-9)
+      fail(base, who + "'s base lies " + (n.inside ? "inside" : "on") +
+                     " the object at its initial pose (" + format_significant(n.distance, 4) +
+                     " from its boundary)");
+    const double reach = f.links[0] + f.links[1] + f.links[2] + f.tip_radius;
+    if (task && n.distance > reach)
+      fail(base, who + " cannot reach the object: its base is " +
+                     format_significant(n.distance, 4) +
+                     " from the object's nearest point at its initial pose, beyond its reach " +
+                     format_significant(reach, 4) + " (links " + format_double(f.links[0]) + " + " +
+                     format_double(f.links[1]) + " + " + format_double(f.links[2]) +
+                     ", tip radius " + format_double(f.tip_radius) + ")");
+  }
 }
 
 // No bodies that must not touch overlap in the initial state, and none is within

@@ -1155,17 +1155,41 @@ TEST(Task, RefusesWhatIsNotATask) {
   EXPECT_NE(
       task_error(task_text("goal: {rotation_deg: 90, speed: 2}\n")).find("goal.speed: unknown key"),
       std::string::npos);
+  // Every unknown key of a map in the one line.
+  EXPECT_NE(task_error(task_text("goal: {rotation_deg: 90, speed: 2, colour: red}\n"))
+                .find("goal.speed: unknown key; also unknown: goal.colour (line "),
+            std::string::npos);
   EXPECT_NE(task_error(task_text("goal: {rotation_deg: 90}\nplanner: {max_stages: 0}\n"))
                 .find("planner.max_stages: must be from 1 to 1000, got 0"),
             std::string::npos);
   EXPECT_NE(task_error(task_text("goal: {rotation_deg: 90}\nplanner: {min_epsilon: -1}\n"))
                 .find("planner.min_epsilon: must be ≥ 0, got -1"),
             std::string::npos);
-  // The initial grasp is validated as a scenario's is.
-  std::string far = task_text("goal: {rotation_deg: 90}\n");
-  far.replace(far.find("base: [-9, 0, 0]"), 16, "base: [-19, 0, 0]");
-  EXPECT_NE(task_error(far).find("finger 1 cannot reach the contact"), std::string::npos)
-      << task_error(far);
+  // A finger that cannot touch the object at all, named with the distances, with or without
+  // initial fingers; a base inside the object, in a task or a scenario.
+  for (const bool fingers : {true, false}) {
+    std::string far = task_text("goal: {rotation_deg: 90}\n", fingers);
+    far.replace(far.find("base: [-9, 0, 0]"), 16, "base: [-19, 0, 0]");
+    EXPECT_NE(task_error(far).find("hand.fingers[0].base: finger 1 cannot reach the object: its "
+                                   "base is 15 from the object's nearest point"),
+              std::string::npos)
+        << task_error(far);
+  }
+  std::string inside = task_text("goal: {rotation_deg: 90}\n", false);
+  inside.replace(inside.find("base: [-9, 0, 0]"), 16, "base: [-1, 0, 0]");
+  EXPECT_NE(task_error(inside).find("finger 1's base lies inside the object at its initial pose"),
+            std::string::npos)
+      << task_error(inside);
+  std::string scenario = kMinimal;
+  scenario.replace(scenario.find("base: [-9, 0, 0]"), 16, "base: [-1, 0, 0]");
+  try {
+    parse_scenario(scenario, "s.yaml");
+    ADD_FAILURE() << "a base inside the object was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("finger 1's base lies inside the object"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
