@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -99,8 +100,18 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
   std::printf("final theta %.6f rad (%.3f deg); %ld steps, %ld rhs evals, %zu rows, %zu events\n",
               result.final_state.X_WO.theta, result.final_state.X_WO.theta * 180.0 / kPi, tr.steps,
               tr.rhs_evals, tr.rows.size(), tr.events.size());
-  std::printf("largest residual %.3g, smallest clearance %.4g, wall %.3f s\n", tr.max_residual,
-              tr.min_clearance, wall);
+  // The clearance of rolls and slides apart from that of gaits (whose transfers may pass
+  // closer than the rolls' threshold), and the translation achieved.
+  double in_rolls = std::numeric_limits<double>::infinity(), in_gaits = in_rolls;
+  for (const sim::TrajectoryRow& r : tr.rows) {
+    double& m = r.kind == sim::PhaseKind::gait ? in_gaits : in_rolls;
+    m = std::min(m, r.clearance);
+  }
+  const Vec2 moved = result.final_state.X_WO.p - sc.initial_pose.p;
+  std::printf("final position (%.6g, %.6g), moved by (%.6g, %.6g)\n",
+              result.final_state.X_WO.p.x(), result.final_state.X_WO.p.y(), moved.x(), moved.y());
+  std::printf("largest residual %.3g, smallest clearance %.4g (rolls %.4g, gaits %.4g), wall %.3f s\n",
+              tr.max_residual, tr.min_clearance, in_rolls, in_gaits, wall);
   std::printf("wrote %s/trajectory.csv, summary.json and scenario.yaml\n", shown.c_str());
   // An interrupted run is written out without its frames: the user asked it to stop.
   const bool frames = outputs.frames && !tr.rows.empty() && !interrupted;

@@ -8,7 +8,8 @@
 //   tip_radius}], phases [{kind "roll"|"gait"|"slide", t_start, t_end, finger (gaits and
 //   slides, from 1), stopped_by, rotation and translation [x, y] (rolls and slides),
 //   joint_speed_first, joint_speed_last}], final_theta,
-//   steps, rhs_evals, events [{t, phase, cause}], max_residual, min_clearance, mu_critical,
+//   steps, rhs_evals, events [{t, phase, cause}], max_residual, min_clearance,
+//   min_clearance_rolls, min_clearance_gaits, mu_critical,
 //   mu_margin (each where finite), wall_s, rows,
 //   clearance_queries, curve_deviation, frames, failure (null or {t, phase, cause, kind}).
 // wall_s is the measured wall time, the one field that is not deterministic.
@@ -99,6 +100,10 @@ struct RunSummary {
   std::vector<Event> events;
   double max_residual = 0.0;
   double min_clearance = 0.0;
+  // The smallest clearance over the rows of rolls and slides (the object moving, held) and
+  // over those of gaits (a finger carried through free space, where the planner's transfers
+  // may pass closer than the rolls' threshold); absent without such rows.
+  std::optional<double> min_clearance_rolls, min_clearance_gaits;
   // The friction the run needs: the largest mu_critical over its rows (sim/trajectory.h), and
   // its friction margin mu / mu_critical; each absent where it is not finite (a row that is
   // force-closure at no μ, or mu_critical 0).
@@ -122,6 +127,8 @@ struct RunSummary {
     v("events", s.events);
     v("max_residual", s.max_residual);
     v("min_clearance", s.min_clearance);
+    v.omitted_when_empty("min_clearance_rolls", s.min_clearance_rolls);
+    v.omitted_when_empty("min_clearance_gaits", s.min_clearance_gaits);
     v.omitted_when_empty("mu_critical", s.mu_critical);
     v.omitted_when_empty("mu_margin", s.mu_margin);
     v("wall_s", s.wall_s);
