@@ -30,6 +30,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import json
+import math
 import os
 import warnings
 from typing import (Any, Callable, Dict, List, NamedTuple, Optional, Sequence, Tuple, TypeVar,
@@ -1014,5 +1015,8 @@ def plan(task: Union[PathLike, Dict[str, Any]]) -> Plan:
         found, yaml, stats_json, blocked_by = _core.plan_file(source)
     stats = json.loads(stats_json)
     if not found:
-        raise NoPlan(blocked_by, yaml, stats)
+        # The CLI's words: how far the furthest plan got, then what ended the search.
+        reached = (f"reached {stats['rotation'] * 180 / math.pi:.6g}° of "
+                   f"{stats['goal_rotation'] * 180 / math.pi:.6g}°: ")
+        raise NoPlan(reached + blocked_by, yaml, stats)
     return Plan(yaml, stats, os.path.join(os.path.dirname(source), "plan.yaml"))

@@ -107,7 +107,8 @@ class NoPlan(RuntimeError):
     Parameters
     ----------
     message : str
-        What blocked the furthest partial plan (plan.json's ``blocked_by``).
+        "reached X° of Y°: " and what ended the search (plan.json's ``blocked_by``), as the
+        CLI's line says it.
     partial : str
         That partial plan as scenario YAML text (partial.yaml).
     stats : dict

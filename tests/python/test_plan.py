@@ -51,7 +51,9 @@ def test_no_plan_raises_no_plan():
     task["mu"] = 0.05  # the initial grasp does not hold
     with pytest.raises(fg.NoPlan) as e:
         fg.plan(task)
-    assert str(e.value) == e.value.stats["blocked_by"] and str(e.value)
+    # The CLI's words: how far the search got, then what ended it.
+    assert str(e.value) == "reached 0° of 90°: " + e.value.stats["blocked_by"]
+    assert e.value.blocked_by == e.value.stats["blocked_by"]
     assert e.value.stats["found"] is False
     assert "phases:" in e.value.partial
     assert "is not force-closure with mu = 0.05" in str(e.value)
