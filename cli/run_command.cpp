@@ -3,9 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -108,10 +108,12 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
     m = std::min(m, r.clearance);
   }
   const Vec2 moved = result.final_state.X_WO.p - sc.initial_pose.p;
-  std::printf("final position (%.6g, %.6g), moved by (%.6g, %.6g)\n",
-              result.final_state.X_WO.p.x(), result.final_state.X_WO.p.y(), moved.x(), moved.y());
-  std::printf("largest residual %.3g, smallest clearance %.4g (rolls %.4g, gaits %.4g), wall %.3f s\n",
-              tr.max_residual, tr.min_clearance, in_rolls, in_gaits, wall);
+  std::printf("final position (%.6g, %.6g), moved by (%.6g, %.6g)\n", result.final_state.X_WO.p.x(),
+              result.final_state.X_WO.p.y(), moved.x(), moved.y());
+  const auto clear = [](double c) { return std::isfinite(c) ? format_significant(c, 4) : "none"; };
+  std::printf("largest residual %.3g, smallest clearance %.4g (rolls %s, gaits %s), wall %.3f s\n",
+              tr.max_residual, tr.min_clearance, clear(in_rolls).c_str(), clear(in_gaits).c_str(),
+              wall);
   std::printf("wrote %s/trajectory.csv, summary.json and scenario.yaml\n", shown.c_str());
   // An interrupted run is written out without its frames: the user asked it to stop.
   const bool frames = outputs.frames && !tr.rows.empty() && !interrupted;

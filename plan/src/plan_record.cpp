@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/types.h"
 #include "fingergait/record/scenario_yaml.h"
 
@@ -81,8 +82,24 @@ std::string plan_yaml(const std::string& task_path, const sim::Task& task, const
                 stage_counts(r.stats).c_str(), r.stats.rotation / kDeg, task.goal.rotation / kDeg,
                 r.stats.min_epsilon, r.stats.min_clearance);
   out += line;
-  out += "# `fingergait run` replays it as it is.\n";
-  return out + record::scenario_to_yaml(r.scenario);
+  const std::string body = record::scenario_to_yaml(r.scenario);
+  // A partial plan may not be a scenario `run` accepts (every finger parked, a roll that
+  // cannot start): the header says so, with the loader's own words.
+  std::string refused;
+  if (!r.found) {
+    try {
+      record::parse_scenario(body, task_path);
+    } catch (const InputError& e) {
+      // Without "SOURCE line N: ": the lines are those of the scenario below the header.
+      refused = e.what();
+      if (const std::size_t at = refused.find(": ", refused.find(" line "));
+          at != std::string::npos)
+        refused.erase(0, at + 2);
+    }
+  }
+  out += refused.empty() ? "# `fingergait run` replays it as it is.\n"
+                         : "# `fingergait run` refuses it: " + refused + "\n";
+  return out + body;
 }
 
 }  // namespace fingergait::plan

@@ -192,7 +192,8 @@ RunSummary run_summary(const Scenario& sc, const RunResult& result, double wall_
   s.max_residual = tr.max_residual;
   s.min_clearance = tr.min_clearance;
   for (const TrajectoryRow& r : tr.rows) {
-    std::optional<double>& m = r.kind == PhaseKind::gait ? s.min_clearance_gaits : s.min_clearance_rolls;
+    std::optional<double>& m =
+        r.kind == PhaseKind::gait ? s.min_clearance_gaits : s.min_clearance_rolls;
     if (std::isfinite(r.clearance)) m = std::min(m.value_or(r.clearance), r.clearance);
   }
   double mu = 0.0;

@@ -96,9 +96,39 @@ TEST(PlanCommand, NoPlanExits4WithOneLineAndThePartialPlan) {
   ASSERT_TRUE(fs::exists(out / "partial.yaml"));
   EXPECT_FALSE(fs::exists(out / "plan.yaml"));
   EXPECT_NO_THROW(record::load_scenario((out / "partial.yaml").string()));
+  EXPECT_NE(read_file(out / "partial.yaml").find("\n# `fingergait run` replays it as it is.\n"),
+            std::string::npos);
   const nlohmann::json j = nlohmann::json::parse(read_file(out / "plan.json"));
   EXPECT_FALSE(j["found"].get<bool>());
   EXPECT_NE(j["blocked_by"].get<std::string>().find("not force-closure"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// A partial plan that is no scenario `run` accepts says so in its header, in the loader's
+// words, and `run` refuses it with them (exit 2): two short fingers on one side of a disk,
+// parked where they fold onto themselves.
+TEST(PlanCommand, APartialPlanRunRefusesSaysWhyInItsHeader) {
+  const fs::path dir = scratch("refused");
+  const fs::path task = dir / "task.yaml";
+  std::ofstream(task) << "object: circle:2\nmu: 0.1\nhand:\n  tip_radius: 0.5\n  link_width: 0.2\n"
+                         "  fingers:\n    - base: [5, 1.5, 180]\n      links: [1.2, 1.2, 0.5]\n"
+                         "    - base: [5, -1.5, 180]\n      links: [1.2, 1.2, 0.5]\n"
+                         "initial:\n  pose: [0, 0, 0]\ngoal:\n  rotation_deg: 90\n";
+  const fs::path out = dir / "out";
+  const ProcessResult r =
+      run_process(FINGERGAIT_EXE, {"plan", task.string(), "--out", out.string()}, dir);
+  ASSERT_EQ(r.exit_code, 4) << r.err;
+  const std::string partial = read_file(out / "partial.yaml");
+  const std::string says = "\n# `fingergait run` refuses it: ";
+  const std::size_t at = partial.find(says);
+  ASSERT_NE(at, std::string::npos) << partial.substr(0, 400);
+  const std::string why =
+      partial.substr(at + says.size(), partial.find('\n', at + 1) - at - says.size());
+  const ProcessResult run =
+      run_process(FINGERGAIT_EXE,
+                  {"run", (out / "partial.yaml").string(), "--out", (dir / "run").string()}, dir);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find(why), std::string::npos) << why << " / " << run.err;
   fs::remove_all(dir);
 }
 
