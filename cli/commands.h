@@ -29,6 +29,7 @@ Command add_compare_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_export_command(CLI::App& app);
+Command add_sweep_command(CLI::App& app);
 
 // --mujoco OUT of export, run and plan: model.xml and ctrl.csv of the rows
 // (mjcf/mujoco_export.h) into `staging` (OUT's staging directory, output_dir.h), and one

@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev libglpk-dev
   libompl-dev ccache
   ffmpeg clang libclang-rt-14-dev clang-format libmujoco-dev
+  python3-distributed python3-dask python3-tqdm python3-pandas
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml python3-matplotlib
   python3-setuptools python3-pip python3-venv mypy
 )

@@ -45,7 +45,7 @@ __all__ = [
     "EnvironmentFailure", "FcResult", "GaitPhase", "InputError", "NoPlan", "Plan", "RollPhase",
     "Run", "RunError",
     "Scenario", "SlidePhase", "atlas", "export_mujoco", "fc", "fc_wrenches", "load_scenario",
-    "plan", "render", "run", "scenario_from_yaml",
+    "plan", "render", "run", "scenario_from_yaml", "sweep",
 ]
 __version__ = "0.1.0"
 
@@ -837,6 +837,54 @@ def export_mujoco(path: PathLike, out: PathLike) -> None:
     >>> fg.export_mujoco("out/slide", "out/slide_mujoco")   # model.xml, ctrl.csv
     """
     _core.export_mujoco(os.fspath(path), os.fspath(out))
+
+
+def sweep(spec_or_path: Any, out: Optional[PathLike] = None, client: Any = None,
+          workers: Optional[int] = None, resume: bool = False) -> Any:
+    """Plans, runs or tests every point of a sweep, on Dask (``fingergait sweep``).
+
+    The sweep file's format, the outputs and what a sweep survives are in the README's
+    "Sweeps" section and ``fingergait/_sweep.py``.
+
+    Parameters
+    ----------
+    spec_or_path : dict, str or os.PathLike
+        A sweep spec (the sweep file's map) or the path of a sweep file.
+    out : str or os.PathLike, optional
+        The directory to write (results.csv, sweep.json, sweep.png, points/ID/); none: the
+        results are only returned.
+    client : distributed.Client, optional
+        The Dask client to run the points on; none: an embedded LocalCluster of ``workers``
+        processes on 127.0.0.1, one thread each, or with ``workers=0`` the points one after
+        the other in this process.
+    workers : int, optional
+        The embedded cluster's worker processes (default: the cores).
+    resume : bool, default False
+        Skip the points already in ``out``.
+
+    Returns
+    -------
+    pandas.DataFrame or list of dict
+        One row per point, in point order, with results.csv's columns (a DataFrame where
+        pandas is installed).
+
+    Raises
+    ------
+    InputError
+        For a sweep file that is wrong as a whole (the CLI's exit 2).
+
+    Examples
+    --------
+    >>> table = fg.sweep({"task": "scenarios/tasks/disk_three_fingers_90.yaml",
+    ...                   "axes": [{"path": "mu", "values": [0.7, 1.0]}]}, workers=0)
+    >>> list(table["outcome"])
+    ['planned', 'planned']
+    """
+    from . import _sweep
+    try:
+        return _sweep.sweep(spec_or_path, out=out, client=client, workers=workers, resume=resume)
+    except _sweep.SweepError as e:
+        raise InputError(str(e)) from None
 
 
 _FIGURES = ("frames", "sheet", "cspace")

@@ -128,6 +128,13 @@ class Run:
 
 def run(scenario: Union[Scenario, PathLike]) -> Run: ...
 def export_mujoco(path: PathLike, out: PathLike) -> None: ...
+def sweep(
+    spec_or_path: Any,
+    out: Optional[PathLike] = ...,
+    client: Any = ...,
+    workers: Optional[int] = ...,
+    resume: bool = ...,
+) -> Any: ...
 def render(
     path: PathLike,
     size: Tuple[int, int] = ...,

@@ -1,0 +1,601 @@
+"""Sweeps of plans, runs or force-closure tests over a grid of task edits, on Dask (the
+implementation of fg.sweep and of the command, fingergait/sweep.py).
+
+``python3 -m fingergait.sweep SWEEP.yaml --out DIR [--scheduler ADDRESS] [--workers N]
+[--resume]`` (``fingergait sweep`` hands its arguments here) and :func:`sweep` in Python.
+
+A sweep file::
+
+    task: ../tasks/ellipse_rotate_120.yaml   # a path relative to this file, or the task inline
+    what: plan                               # plan | run | fc
+    axes:
+      - {path: mu, values: [0.2, 0.3, 0.4]}
+      - {path: goal.rotation_deg, range: {from: 90, to: 180, count: 4}}
+      - {path: object.b, random: {low: 1.5, high: 3, count: 5}}
+    mode: grid                               # grid (the product, first axis slowest) | zip
+    seed: 1                                  # for random axes
+
+``scenario:`` instead of ``task:`` sweeps a scenario (``what: run`` or ``fc``). A path is dotted
+into the task: ``mu``, ``goal.rotation_deg``, ``planner.mu_margin``,
+``hand.fingers[2].links[1]``, ``hand.fingers[*].base`` (every finger), ``object`` (the SPEC
+string) or one of its parameters, ``object.a``, ``object.b``, ``object.p``, ``object.r``.
+
+Every point is the task with its axis values written in, so any point replays alone from
+DIR/points/ID/ (its task.yaml). DIR/results.csv has one row per point in point order whatever
+the scheduling; every number in shortest round-trip form, so that, less wall_s and worker, the
+file is the same with one worker, many, or a cluster. Points are Dask tasks of plain data (the
+point's task text in, its row and files' bytes out), keyed by point id (pure=False); the client
+writes each point's files atomically as it completes, so a killed worker costs only its points
+and --resume skips those already on disk.
+"""
+from __future__ import annotations
+
+import argparse
+import copy
+import itertools
+import json
+import math
+import os
+import re
+import socket
+import sys
+import tempfile
+import time
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+import yaml
+
+OUTCOMES = ("planned", "no_plan", "run_failed", "input_error", "internal_error")
+COLUMNS_AFTER_AXES = ("outcome", "stages", "rolls", "gaits", "slides", "min_epsilon", "mu_margin",
+                      "rotation_deg", "message", "simulated_rows", "wall_s", "worker")
+# The object SPEC's parameters by name, in the SPEC's order (core/curve.h).
+SHAPE_PARAMETERS = {"ellipse": ("a", "b"), "circle": ("r",), "superellipse": ("a", "b", "p")}
+
+
+class SweepError(ValueError):
+    """A sweep file that is wrong as a whole (exit 2): one line naming the file and field."""
+
+
+# ---- the spec -------------------------------------------------------------------------------
+
+def _fail(source: str, field: str, what: str) -> SweepError:
+    return SweepError(f"{source}: {field}: {what}")
+
+
+def _axis_values(source: str, k: int, axis: Any, seed: int) -> List[Any]:
+    where = f"axes[{k}]"
+    if not isinstance(axis, dict) or "path" not in axis:
+        raise _fail(source, where, "must be a map with a path and values, range or random")
+    kinds = [key for key in ("values", "range", "random") if key in axis]
+    unknown = sorted(set(axis) - {"path", "values", "range", "random"})
+    if unknown:
+        raise _fail(source, f"{where}.{unknown[0]}", "unknown key (expected path and one of "
+                    "values, range, random)")
+    if len(kinds) != 1:
+        raise _fail(source, where, "needs exactly one of values, range, random")
+    kind = kinds[0]
+    if kind == "values":
+        values = axis["values"]
+        if not isinstance(values, list) or not values:
+            raise _fail(source, f"{where}.values", "must be a non-empty list")
+        return values
+    spec = axis[kind]
+    if not isinstance(spec, dict):
+        raise _fail(source, f"{where}.{kind}", "must be a map")
+    keys = ("from", "to", "count") if kind == "range" else ("low", "high", "count")
+    for key in keys:
+        if key not in spec:
+            raise _fail(source, f"{where}.{kind}.{key}", "missing (required)")
+    count = spec["count"]
+    if not isinstance(count, int) or isinstance(count, bool) or count < 1:
+        raise _fail(source, f"{where}.{kind}.count", f"must be a whole number ≥ 1, got {count!r}")
+    a, b = spec[keys[0]], spec[keys[1]]
+    for key, v in ((keys[0], a), (keys[1], b)):
+        if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
+            raise _fail(source, f"{where}.{kind}.{key}", f"must be a finite number, got {v!r}")
+    if kind == "range":
+        if count == 1:
+            return [float(a)]
+        return [float(a + (b - a) * i / (count - 1)) for i in range(count)]
+    rng = np.random.default_rng([seed, k])  # one stream per axis: adding an axis moves no other
+    return [float(v) for v in rng.uniform(a, b, count)]
+
+
+def load_spec(spec_or_path: Any) -> Dict[str, Any]:
+    """The sweep spec, read and checked: the task (a dict), what, the axes and their points."""
+    if isinstance(spec_or_path, dict):
+        spec, source, base = copy.deepcopy(spec_or_path), "<sweep>", os.getcwd()
+    else:
+        source = os.fspath(spec_or_path)
+        base = os.path.dirname(os.path.abspath(source))
+        try:
+            with open(source, encoding="utf-8") as f:
+                spec = yaml.safe_load(f)
+        except OSError as e:
+            raise SweepError(f"{source}: cannot be read ({e.strerror})") from None
+        except yaml.YAMLError as e:
+            raise SweepError(f"{source}: not YAML ({str(e).splitlines()[0]})") from None
+    if not isinstance(spec, dict):
+        raise _fail(source, "(document)", "must be a map")
+    unknown = sorted(set(spec) - {"task", "scenario", "what", "axes", "mode", "seed"})
+    if unknown:
+        raise _fail(source, unknown[0], "unknown key (expected task or scenario, what, axes, "
+                    "mode, seed)")
+    if ("task" in spec) == ("scenario" in spec):
+        raise _fail(source, "task", "give exactly one of task and scenario")
+    which = "task" if "task" in spec else "scenario"
+    task = spec[which]
+    if isinstance(task, str):
+        path = task if os.path.isabs(task) else os.path.join(base, task)
+        try:
+            with open(path, encoding="utf-8") as f:
+                task = yaml.safe_load(f)
+        except OSError as e:
+            raise _fail(source, which, f"{task}: cannot be read ({e.strerror})") from None
+        task_base = os.path.dirname(os.path.abspath(path))
+    else:
+        task_base = base
+    if not isinstance(task, dict):
+        raise _fail(source, which, "must be a path or a map")
+    # A points file named by the task is found from the task's folder, wherever points run.
+    obj = task.get("object")
+    if isinstance(obj, str) and obj.startswith("points:") and not os.path.isabs(obj[7:]):
+        task["object"] = "points:" + os.path.join(task_base, obj[7:])
+    what = spec.get("what", "plan" if which == "task" else "run")
+    if what not in ("plan", "run", "fc"):
+        raise _fail(source, "what", f"must be plan, run or fc, got {what!r}")
+    if what == "plan" and which != "task":
+        raise _fail(source, "what", "plan needs a task (with a goal), not a scenario")
+    seed = spec.get("seed", 1)
+    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+        raise _fail(source, "seed", f"must be a whole number ≥ 0, got {seed!r}")
+    axes = spec.get("axes")
+    if not isinstance(axes, list) or not axes:
+        raise _fail(source, "axes", "must be a non-empty list")
+    paths = []
+    values = []
+    for k, axis in enumerate(axes):
+        vals = _axis_values(source, k, axis, seed)
+        path = axis["path"]
+        if not isinstance(path, str) or not path:
+            raise _fail(source, f"axes[{k}].path", "must be a dotted path into the task")
+        try:
+            _apply(copy.deepcopy(task), path, vals[0])
+        except KeyError as e:
+            raise _fail(source, f"axes[{k}].path", f"{path}: {e.args[0]}") from None
+        paths.append(path)
+        values.append(vals)
+    mode = spec.get("mode", "grid")
+    if mode == "grid":
+        points = list(itertools.product(*values))
+    elif mode == "zip":
+        if len({len(v) for v in values}) != 1:
+            raise _fail(source, "mode", "zip needs axes of one length, got " +
+                        ", ".join(str(len(v)) for v in values))
+        points = list(zip(*values))
+    else:
+        raise _fail(source, "mode", f"must be grid or zip, got {mode!r}")
+    if not points:
+        raise _fail(source, "axes", "the grid is empty")
+    return {"source": source, "which": which, "task": task, "what": what, "paths": paths,
+            "points": [list(p) for p in points], "mode": mode, "seed": seed,
+            "spec": spec}
+
+
+_STEP = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)((?:\[(?:\d+|\*)\])*)$")
+
+
+def _apply(task: Dict[str, Any], path: str, value: Any) -> None:
+    """Writes value at the dotted path into task (KeyError with a reason for a bad path)."""
+    parts = path.split(".")
+    if parts[0] == "object" and len(parts) == 2:  # a parameter of the SPEC string
+        spec = task.get("object")
+        if not isinstance(spec, str) or ":" not in spec:
+            raise KeyError("the task has no object SPEC")
+        kind, args = spec.split(":", 1)
+        names = SHAPE_PARAMETERS.get(kind)
+        if names is None or parts[1] not in names:
+            raise KeyError(f"{kind} has no parameter {parts[1]!r}" +
+                           (f" (it has {', '.join(names)})" if names else ""))
+        numbers = args.split(",")
+        numbers[names.index(parts[1])] = repr(float(value))
+        task["object"] = kind + ":" + ",".join(numbers)
+        return
+    targets: List[Tuple[Any, Any]] = [(None, task)]
+    for n, part in enumerate(parts):
+        m = _STEP.match(part)
+        if not m:
+            raise KeyError(f"{part!r} is not a key or key[index]")
+        key, indices = m.group(1), re.findall(r"\[(\d+|\*)\]", m.group(2))
+        steps: List[Any] = [key] + [int(i) if i != "*" else "*" for i in indices]
+        for s_i, step in enumerate(steps):
+            last = n == len(parts) - 1 and s_i == len(steps) - 1
+            nxt: List[Tuple[Any, Any]] = []
+            for _, node in targets:
+                if step == "*":
+                    if not isinstance(node, list):
+                        raise KeyError("[*] of something that is not a list")
+                    keys = list(range(len(node)))
+                elif isinstance(step, int):
+                    if not isinstance(node, list) or step >= len(node):
+                        raise KeyError(f"no [{step}] there")
+                    keys = [step]
+                else:
+                    if not isinstance(node, dict):
+                        raise KeyError(f"{step!r} of something that is not a map")
+                    if step not in node and not last:
+                        node[step] = {}
+                    keys = [step]
+                for k in keys:
+                    if last:
+                        node[k] = copy.deepcopy(value)
+                    else:
+                        nxt.append((node, node[k]))
+            targets = nxt
+
+
+def point_task(spec: Dict[str, Any], k: int) -> Dict[str, Any]:
+    """The task of point k: the sweep's task with the point's axis values written in."""
+    task = copy.deepcopy(spec["task"])
+    for path, value in zip(spec["paths"], spec["points"][k]):
+        _apply(task, path, value)
+    return task
+
+
+# ---- one point, on a worker ---------------------------------------------------------------
+
+def _num(x: Any) -> str:
+    """A number in shortest round-trip form; '' for none."""
+    if x is None:
+        return ""
+    if isinstance(x, bool):
+        return "true" if x else "false"
+    if isinstance(x, int):
+        return str(x)
+    if isinstance(x, float):
+        return repr(x) if math.isfinite(x) else ("inf" if x > 0 else "-inf" if x < 0 else "nan")
+    return str(x)
+
+
+def run_point(payload: Dict[str, Any]) -> Dict[str, Any]:
+    """Plans, runs or tests one point (plain data in: its task as YAML text; out: its row and
+    its files' bytes). Runs on a Dask worker or in-process."""
+    import fingergait as fg  # on the worker
+
+    t0 = time.perf_counter()
+    task = yaml.safe_load(payload["task_yaml"])
+    row: Dict[str, Any] = {"outcome": "", "message": ""}
+    files: Dict[str, str] = {"task.yaml": payload["task_yaml"]}
+    what = payload["what"]
+    try:
+        if what == "plan":
+            try:
+                p = fg.plan(task)
+                s = p.stats
+                row["outcome"] = "planned"
+                files["plan.yaml"] = p.yaml
+            except fg.NoPlan as e:
+                s = e.stats
+                row["outcome"] = "no_plan"
+                row["message"] = e.blocked_by or str(e)
+                files["partial.yaml"] = e.partial
+            for key in ("stages", "rolls", "gaits", "slides", "min_epsilon", "mu_margin",
+                        "simulated_rows"):
+                row[key] = s.get(key)
+            row["rotation_deg"] = s["rotation"] * 180.0 / math.pi
+            stats = {k: v for k, v in s.items() if k != "wall_s"}
+            files["plan.json"] = json.dumps(stats, indent=2, sort_keys=True) + "\n"
+        elif what == "run":
+            sc = fg.scenario_from_yaml(yaml.safe_dump(task, sort_keys=False), "<point>")
+            try:
+                r = fg.run(sc)
+                row["outcome"] = "planned"
+            except fg.RunError as e:
+                r = e.run
+                row["outcome"] = "run_failed"
+                row["message"] = str(e)
+            row["rotation_deg"] = float(r.summary["final_theta"]) * 180.0 / math.pi
+            row["simulated_rows"] = len(r)
+            files["trajectory.csv"] = r.trajectory_csv()
+        else:  # fc: the initial contacts
+            u = [f["contact"]["u"] for f in task["initial"]["fingers"] if "contact" in f]
+            res = fg.fc(task["object"], float(task["mu"]), u)
+            row["outcome"] = "planned" if res.force_closure else "no_plan"
+            row["min_epsilon"] = float(res.epsilon)
+            row["message"] = "" if res.force_closure else "not force-closure"
+    except fg.InputError as e:
+        row["outcome"] = "input_error"
+        row["message"] = str(e).splitlines()[0] if str(e) else "input error"
+    except Exception as e:  # a bug: its line, and the sweep goes on
+        row["outcome"] = "internal_error"
+        row["message"] = f"{type(e).__name__}: {e}".splitlines()[0]
+    row["wall_s"] = time.perf_counter() - t0
+    row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
+    return {"point": payload["point"], "row": row, "files": files}
+
+
+# ---- the client: points out, results in, files on disk -------------------------------------
+
+def _point_dir(out: str, k: int) -> str:
+    return os.path.join(out, "points", f"{k:05d}")
+
+
+def _write_atomic(path: str, text: str) -> None:
+    d = os.path.dirname(path)
+    os.makedirs(d, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".tmp-", dir=d)
+    with os.fdopen(fd, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def _store(out: str, result: Dict[str, Any]) -> None:
+    """A point's files and its result.json, the last written last: a point is on disk when
+    its result.json is."""
+    d = _point_dir(out, result["point"])
+    for name, text in result["files"].items():
+        _write_atomic(os.path.join(d, name), text)
+    _write_atomic(os.path.join(d, "result.json"),
+                  json.dumps({"point": result["point"], "row": result["row"]}, sort_keys=True))
+
+
+def _stored(out: str, k: int) -> Optional[Dict[str, Any]]:
+    try:
+        with open(os.path.join(_point_dir(out, k), "result.json"), encoding="utf-8") as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def results_csv(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]]) -> str:
+    """results.csv's text: the point, one column per axis, then COLUMNS_AFTER_AXES."""
+    def cell(v: Any) -> str:
+        text = _num(v) if not isinstance(v, str) else v
+        if isinstance(v, (list, dict)):
+            text = json.dumps(v)
+        if any(c in text for c in ',"\n'):
+            text = '"' + text.replace('"', '""').replace("\n", " ") + '"'
+        return text
+
+    lines = [",".join(["point"] + [cell(p) for p in spec["paths"]] + list(COLUMNS_AFTER_AXES))]
+    for k, row in enumerate(rows):
+        vals = [str(k)] + [cell(v) for v in spec["points"][k]]
+        vals += [cell(row.get(c)) for c in COLUMNS_AFTER_AXES]
+        lines.append(",".join(vals))
+    return "\n".join(lines) + "\n"
+
+
+def _payloads(spec: Dict[str, Any]) -> List[Dict[str, Any]]:
+    return [{"point": k, "what": spec["what"],
+             "task_yaml": yaml.safe_dump(point_task(spec, k), sort_keys=False)}
+            for k in range(len(spec["points"]))]
+
+
+def _progress(total: int, done: int):
+    try:
+        from tqdm import tqdm
+        return tqdm(total=total, initial=done, unit="point", file=sys.stderr, dynamic_ncols=True,
+                    disable=None)
+    except ImportError:  # tqdm is optional
+        return None
+
+
+def _sweep_json(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], wall: float, workers: int,
+                address: str) -> str:
+    counts = {o: sum(r.get("outcome") == o for r in rows) for o in OUTCOMES}
+    return json.dumps({"spec": spec["spec"], "points": len(rows), "counts": counts,
+                       "wall_s": wall, "workers": workers, "scheduler": address},
+                      indent=2, sort_keys=True, default=str) + "\n"
+
+
+def _figure(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], path: str) -> None:
+    """sweep.png: for one axis, stages and ε against it; for two, a map of outcome and ε."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                  for p in spec["points"] for v in p)
+    if not numeric or len(spec["paths"]) > 2:
+        return
+    eps = [r.get("min_epsilon") if r.get("min_epsilon") is not None else float("nan") for r in rows]
+    ok = [r.get("outcome") == "planned" for r in rows]
+    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
+    if len(spec["paths"]) == 1:
+        x = [p[0] for p in spec["points"]]
+        stages = [r.get("stages") if r.get("stages") is not None else float("nan") for r in rows]
+        ax.plot(x, stages, "o-", color="#3060a0", label="stages")
+        ax.set_xlabel(spec["paths"][0])
+        ax.set_ylabel("stages", color="#3060a0")
+        ax2 = ax.twinx()
+        ax2.plot(x, eps, "s--", color="#c06020", label="smallest ε")
+        ax2.set_ylabel("smallest ε", color="#c06020")
+        ax.scatter([xi for xi, o in zip(x, ok) if o], [s for s, o in zip(stages, ok) if o],
+                   s=80, facecolors="none", edgecolors="k", label="planned")
+        ax.legend(loc="upper left")
+    else:
+        x = [p[0] for p in spec["points"]]
+        y = [p[1] for p in spec["points"]]
+        sc = ax.scatter(x, y, c=eps, cmap="viridis", s=120, marker="s")
+        ax.scatter([xi for xi, o in zip(x, ok) if not o], [yi for yi, o in zip(y, ok) if not o],
+                   marker="x", color="r", s=60, label="no plan")
+        fig.colorbar(sc, ax=ax, label="smallest ε")
+        ax.set_xlabel(spec["paths"][0])
+        ax.set_ylabel(spec["paths"][1])
+        ax.legend(loc="upper left")
+    ax.set_title(f"{os.path.basename(spec['source'])}: {spec['what']} over {len(rows)} points")
+    fig.tight_layout()
+    fd, tmp = tempfile.mkstemp(prefix=".sweep.png.tmp-", dir=os.path.dirname(path))
+    os.close(fd)
+    fig.savefig(tmp, format="png", metadata={"Software": None})
+    plt.close(fig)
+    os.replace(tmp, path)
+
+
+def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
+          workers: Optional[int] = None, resume: bool = False) -> Any:
+    """Runs a sweep: every point of the spec planned (or run, or tested) and its results.
+
+    Parameters
+    ----------
+    spec_or_path : dict, str or os.PathLike
+        A sweep spec (the sweep file's map) or the path of a sweep file.
+    out : str or os.PathLike, optional
+        The directory to write (results.csv, sweep.json, sweep.png, points/ID/); none: the
+        results are only returned.
+    client : distributed.Client, optional
+        The Dask client to run the points on; none: an embedded LocalCluster of ``workers``
+        processes on 127.0.0.1 (one thread each), or with ``workers=0`` the points one after
+        the other in this process.
+    workers : int, optional
+        The embedded cluster's worker processes (default: the cores).
+    resume : bool, default False
+        Skip the points already in ``out`` (their result.json written).
+
+    Returns
+    -------
+    pandas.DataFrame or list of dict
+        One row per point, in point order: the columns of results.csv (a DataFrame where
+        pandas is installed).
+
+    Raises
+    ------
+    SweepError
+        For a sweep file that is wrong as a whole.
+
+    Examples
+    --------
+    >>> table = fg.sweep({"task": "scenarios/tasks/disk_three_fingers_90.yaml",
+    ...                   "axes": [{"path": "mu", "values": [0.7, 1.0]}]}, workers=0)
+    >>> list(table["outcome"])
+    ['planned', 'planned']
+    """
+    spec = load_spec(spec_or_path)
+    n = len(spec["points"])
+    results: List[Optional[Dict[str, Any]]] = [None] * n
+    if out is not None:
+        out = os.fspath(out)
+        if os.path.exists(out) and not os.path.isdir(out):
+            raise SweepError(f"--out: {out!r} exists and is not a directory")
+        os.makedirs(out, exist_ok=True)
+        if resume:
+            for k in range(n):
+                stored = _stored(out, k)
+                if stored is not None:
+                    results[k] = stored["row"]
+    todo = [p for p in _payloads(spec) if results[p["point"]] is None]
+    t0 = time.perf_counter()
+    bar = _progress(n, n - len(todo))
+    address = "in-process"
+    n_workers = 0
+
+    def finished(result: Dict[str, Any]) -> None:
+        results[result["point"]] = result["row"]
+        if out is not None:
+            _store(out, result)
+        if bar is not None:
+            planned = sum(r is not None and r["outcome"] == "planned" for r in results)
+            failed = sum(r is not None and r["outcome"] != "planned" for r in results)
+            bar.set_postfix(planned=planned, other=failed, refresh=False)
+            bar.update(1)
+
+    own_cluster = None
+    interrupted = False
+    try:
+        if client is None and workers == 0:
+            for p in todo:
+                finished(run_point(p))
+        else:
+            from distributed import Client, LocalCluster, as_completed
+            if client is None:
+                n_workers = workers or os.cpu_count() or 1
+                own_cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1,
+                                           processes=True, host="127.0.0.1",
+                                           dashboard_address=None, silence_logs=40)
+                client = Client(own_cluster)
+            else:
+                n_workers = len(client.scheduler_info().get("workers", {}))
+            address = client.scheduler.address
+            futures = [client.submit(run_point, p, key=f"fingergait-point-{p['point']}",
+                                     pure=False, retries=3) for p in todo]
+            for future in as_completed(futures):
+                finished(future.result())
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        if bar is not None:
+            bar.close()
+        if own_cluster is not None:
+            client.close()
+            own_cluster.close()
+    wall = time.perf_counter() - t0
+    done = [r for r in results if r is not None]
+    if out is not None and not interrupted:
+        rows = [r for r in results]  # every point finished
+        _write_atomic(os.path.join(out, "results.csv"), results_csv(spec, rows))
+        _write_atomic(os.path.join(out, "sweep.json"),
+                      _sweep_json(spec, rows, wall, n_workers, address))
+        _figure(spec, rows, os.path.join(out, "sweep.png"))
+    if interrupted:
+        raise KeyboardInterrupt(f"{len(done)} of {n} points finished and kept")
+    table = []
+    for k, row in enumerate(results):
+        entry = {"point": k}
+        entry.update(dict(zip(spec["paths"], spec["points"][k])))
+        entry.update({c: row.get(c) for c in COLUMNS_AFTER_AXES})
+        table.append(entry)
+    try:
+        import pandas as pd
+        return pd.DataFrame(table)
+    except ImportError:
+        return table
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    ap = argparse.ArgumentParser(prog="fingergait sweep",
+                                 description="Plan, run or test every point of a sweep on Dask")
+    ap.add_argument("sweep", help="SWEEP.yaml")
+    ap.add_argument("--out", required=True, help="Output directory")
+    ap.add_argument("--scheduler", help="A Dask scheduler's address (tcp://HOST:PORT); "
+                    "default: an embedded LocalCluster on 127.0.0.1")
+    ap.add_argument("--workers", type=int, help="The embedded cluster's worker processes "
+                    "(default: the cores; 0: one after the other in this process)")
+    ap.add_argument("--resume", action="store_true", help="Skip the points already in --out")
+    try:
+        args = ap.parse_args(argv)
+    except SystemExit as e:
+        return 2 if e.code else 0
+    if args.workers is not None and args.workers < 0:
+        print("fingergait: --workers: must be ≥ 0", file=sys.stderr)
+        return 2
+    client = None
+    try:
+        if args.scheduler:
+            from distributed import Client
+            client = Client(args.scheduler, timeout=10)
+        table = sweep(args.sweep, out=args.out, client=client, workers=args.workers,
+                      resume=args.resume)
+    except SweepError as e:
+        print(f"fingergait: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt as e:
+        print(f"fingergait: interrupted; {e}; --resume runs the rest", file=sys.stderr)
+        return 130
+    except OSError as e:
+        print(f"fingergait: {e}", file=sys.stderr)
+        return 2
+    finally:
+        if client is not None:
+            client.close()
+    rows = table.to_dict("records") if hasattr(table, "to_dict") else table
+    counts = {o: sum(r["outcome"] == o for r in rows) for o in OUTCOMES}
+    print(f"{args.sweep}: {len(rows)} points: " +
+          ", ".join(f"{v} {k}" for k, v in counts.items() if v) + f"; wrote {args.out}/results.csv")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
