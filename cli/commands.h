@@ -29,6 +29,11 @@ Command add_compare_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_export_command(CLI::App& app);
+Command add_view_command(CLI::App& app);
+
+// The view page of the run in DIR (figures/view_page.h: write_view) written to OUT, and one
+// line on standard output naming SHOWN for OUT (view_command.cpp).
+void write_view_page(const std::string& dir, const std::string& out, const std::string& shown);
 
 // --mujoco OUT of export, run and plan: model.xml and ctrl.csv of the rows
 // (mjcf/mujoco_export.h) into `staging` (OUT's staging directory, output_dir.h), and one
@@ -56,6 +61,7 @@ void write_figures(const sim::Scenario& scenario, const std::vector<sim::Traject
 struct RunOutputs {
   bool frames = true;  // frames, contact_sheet.png and cspace.png
   bool video = false;  // motion.mp4 and motion.gif
+  bool view = true;    // view.html (figures/view_page.h), from the run directory's files
   FrameSize size;
   // --mujoco OUT: the export's staging directory and OUT (empty: no export).
   std::string mujoco_staging, mujoco_shown;

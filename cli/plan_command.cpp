@@ -28,6 +28,7 @@ struct PlanOptions {
   std::string task, out;
   bool no_run = false;
   bool no_frames = false;
+  bool no_view = false;
   std::string size = "960x720";
   std::string mujoco;  // --mujoco OUT
 };
@@ -39,6 +40,7 @@ int run_plan(const PlanOptions& opt) {
   RunOutputs outputs;
   outputs.size = parse_frame_size(opt.size);  // bad --size fails before the search
   outputs.frames = !opt.no_frames;
+  outputs.view = !opt.no_view;
   const sim::Task task = record::load_task(opt.task);
   OutputDir out(opt.out, "--out");
   std::optional<OutputDir> mujoco;
@@ -108,6 +110,7 @@ Command add_plan_command(CLI::App& app) {
   p->add_option("--out", opt->out, "Output directory")->required();
   p->add_flag("--no-run", opt->no_run, "Write plan.yaml and plan.json only");
   p->add_flag("--no-frames", opt->no_frames, "Run the plan without frames and contact sheet");
+  p->add_flag("--no-view", opt->no_view, "Run the plan without view.html");
   p->add_option("--size", opt->size, "Frame size WxH (default 960x720)");
   p->add_option("--mujoco", opt->mujoco,
                 "Also write the plan's run as OUT/model.xml and OUT/ctrl.csv for MuJoCo");

@@ -1,5 +1,5 @@
 // fingergait run: simulate a scenario, write trajectory.csv and summary.json, and (unless
-// --no-frames) the frames and the contact sheet.
+// --no-frames) the frames and the contact sheet, and (unless --no-view) view.html.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +34,7 @@ namespace {
 struct RunOptions {
   std::string scenario, out;
   bool no_frames = false;
+  bool no_view = false;
   bool video = false;
   std::string size = "960x720";
   std::string gl;      // --gl osmesa|egl; empty: automatic
@@ -45,6 +46,7 @@ int run_run(const RunOptions& opt) {
   RunOutputs outputs;
   outputs.size = parse_frame_size(opt.size);  // bad --size fails before the run
   outputs.frames = !opt.no_frames;
+  outputs.view = !opt.no_view;
   outputs.video = opt.video;
   const auto t0 = std::chrono::steady_clock::now();
   const sim::Scenario sc = record::load_scenario(opt.scenario);
@@ -112,6 +114,11 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
     write_figures(sc, tr.rows, staging, shown, figures);
   }
   if (outputs.video && frames) write_video(staging, shown);
+  // The page, from the files just written (and plan.json where `plan` wrote it), so that it is
+  // byte for byte what `fingergait view` writes; not of an interrupted run.
+  if (outputs.view && !tr.rows.empty() && !interrupted)
+    write_view_page(staging, (std::filesystem::path(staging) / "view.html").string(),
+                    (std::filesystem::path(shown) / "view.html").string());
   // The MuJoCo export of what ran (a failed run's rows too), not of an interrupted one.
   if (!outputs.mujoco_staging.empty() && !tr.rows.empty() && !interrupted)
     write_mujoco_export(sc, tr.rows, outputs.mujoco_staging, outputs.mujoco_shown);
@@ -143,6 +150,7 @@ Command add_run_command(CLI::App& app) {
   r->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   r->add_option("--out", opt->out, "Output directory")->required();
   r->add_flag("--no-frames", opt->no_frames, "Do not render the frames and the contact sheet");
+  r->add_flag("--no-view", opt->no_view, "Do not write view.html (the page that plays the run)");
   r->add_option("--size", opt->size, "Frame size WxH (default 960x720)");
   r->add_flag("--video", opt->video, "Also write motion.mp4 and motion.gif through ffmpeg");
   r->add_option("--mujoco", opt->mujoco,

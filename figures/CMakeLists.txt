@@ -2,7 +2,8 @@
 # run directory and trajectory.csv): the frames of a run (frame_scene, frames: built from
 # trajectory rows, never from the integrator) and their contact sheet, the figures of a run
 # directory (run_figures), the C-space figures, one file each (fig2_two_fingers.cpp …
-# fig7_cspace.cpp) over what they share (figure_common.h), and the compare plot.
+# fig7_cspace.cpp) over what they share (figure_common.h), the compare plot, and view.html, a
+# run's self-contained player page (view_page: its data; view_page_html: its script).
 fingergait_add_library(figures
   SOURCES
     src/figure_common.cpp
@@ -15,6 +16,10 @@ fingergait_add_library(figures
     src/frame_scene.cpp
     src/frames.cpp
     src/run_figures.cpp
+    src/view_page.cpp
+    src/view_page_html.cpp
   DEPS
     fingergait::render
-    fingergait::record)
+    fingergait::record
+  PRIVATE_DEPS
+    nlohmann_json::nlohmann_json)

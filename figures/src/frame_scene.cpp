@@ -82,15 +82,6 @@ void push_arrow(Scene& scene, const Vec2& from, const Vec2& d, double length, do
       .points = {to, base + 0.5 * head * perp(d), base - 0.5 * head * perp(d)}, .fill = color});
 }
 
-// The square base plate of a finger, centred on the base, turned with it.
-std::vector<Vec2> base_plate(const sim::FingerModel& finger) {
-  const double h = kBaseHalfSide * finger.link_width;
-  std::vector<Vec2> pts;
-  for (const Vec2& c : {Vec2(-h, -h), Vec2(h, -h), Vec2(h, h), Vec2(-h, h)})
-    pts.push_back(transform(finger.X_WB, c));
-  return pts;
-}
-
 // The distance from O's origin to the boundary along O's x-axis, towards +x (sign = 1) or
 // −x (sign = −1): where the sampled outline crosses the ray; half of ρ when it does not
 // (an origin outside the curve).
@@ -111,6 +102,34 @@ double reach_along_x(const Curve& curve, double sign) {
 Color darker(const Color& c, float f) { return Color{c.r * f, c.g * f, c.b * f, c.a}; }
 
 }  // namespace
+
+std::vector<Vec2> base_plate(const sim::FingerModel& finger) {
+  const double h = kBaseHalfSide * finger.link_width;
+  std::vector<Vec2> pts;
+  for (const Vec2& c : {Vec2(-h, -h), Vec2(h, -h), Vec2(h, h), Vec2(-h, h)})
+    pts.push_back(transform(finger.X_WB, c));
+  return pts;
+}
+
+ObjectMark object_mark(const Curve& curve) {
+  const double tip = kMarkReach * reach_along_x(curve, 1.0);
+  const double tail = kMarkReach * reach_along_x(curve, -1.0);
+  return ObjectMark{.tail = Vec2(-tail, 0.0),
+                    .tip = Vec2(tip, 0.0),
+                    .head = std::min(kMarkHead * curve.max_radius(), 0.5 * tip)};
+}
+
+FrameGeometryConstants frame_geometry_constants() {
+  return FrameGeometryConstants{.contact_radius = kContactRadius,
+                                .mark_dot_radius = kMarkDotRadius,
+                                .joint_radius = kJointRadius,
+                                .object_outline_width = kObjectOutlineWidth,
+                                .mark_width = kMarkWidth,
+                                .finger_outline_width = kFingerOutlineWidth,
+                                .sector_width = kSectorWidth,
+                                .arrow_width = kArrowWidth,
+                                .ring_width = kRingWidth};
+}
 
 std::string frame_label_text(const sim::TrajectoryRow& row, int frame,
                              const sim::SlidePhase* slide) {
@@ -182,9 +201,8 @@ Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const 
                                       .outline_width = kObjectOutlineWidth * px});
 
   // Its orientation: an arrow along O's x-axis through the origin, and a dot at the origin.
-  const double tip = kMarkReach * reach_along_x(curve, 1.0);
-  const double tail = kMarkReach * reach_along_x(curve, -1.0);
-  const double head = std::min(kMarkHead * rho, 0.5 * tip);
+  const ObjectMark mark = object_mark(curve);
+  const double tip = mark.tip.x(), tail = -mark.tail.x(), head = mark.head;
   scene.items.push_back(Polyline{
       .points = {transform(row.X_WO, Vec2(-tail, 0.0)), transform(row.X_WO, Vec2(tip - head, 0.0))},
       .color = kObjectMark,

@@ -121,6 +121,29 @@ std::vector<Vec2> object_outline(const Curve& curve, const Pose2& X_WO);
 std::vector<Vec2> link_rectangle(const sim::FingerModel& finger, const std::array<double, 3>& q,
                                  int j);
 
+// The square base plate of a finger, centred on its base and turned with it, in W,
+// counter-clockwise.
+std::vector<Vec2> base_plate(const sim::FingerModel& finger);
+
+// The orientation mark of step 2 in O: the arrow's tail (−x), its tip (+x) and the
+// length of its head.
+struct ObjectMark {
+  Vec2 tail;
+  Vec2 tip;
+  double head = 0.0;
+};
+ObjectMark object_mark(const Curve& curve);
+
+// The sizes a frame draws with, for the view page (view_page.h) to draw alike: radii as
+// multiples of ρ (contact, mark dot) or of the link width (joint), line widths in pixels at
+// pixel scale 1.
+struct FrameGeometryConstants {
+  double contact_radius, mark_dot_radius, joint_radius;
+  double object_outline_width, mark_width, finger_outline_width, sector_width, arrow_width,
+      ring_width;
+};
+FrameGeometryConstants frame_geometry_constants();
+
 // One view for a whole run, so that every frame is drawn at the same scale: the bounding
 // box of the object's outline and of every finger (base plate, link rectangles, tip
 // circle) over all rows, widened by 6% of its larger side on every side and by a further

@@ -1,0 +1,564 @@
+#include "fingergait/figures/view_page.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
+#include "fingergait/figures/frame_scene.h"
+#include "fingergait/record/run_record.h"
+#include "fingergait/sim/hand.h"
+#include "fingergait/sim/load.h"
+
+namespace fingergait::figures {
+
+namespace {
+
+// Digits: positions and directions to 6 significant digits (a micro-unit of a unit-sized
+// scene, far below a pixel), times to 10 (rows a CVODE step apart stay apart), the
+// readout's values to 6.
+constexpr int kGeometryDigits = 6;
+constexpr int kTimeDigits = 10;
+
+// The page's JSON text, written by hand so that every number has a fixed form.
+class Json {
+ public:
+  void raw(std::string_view s) { out_ += s; }
+  void num(double v, int digits = kGeometryDigits) {
+    if (!std::isfinite(v)) {
+      out_ += "null";
+      return;
+    }
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    const std::string_view s(buf);
+    out_ += (s == "-0") ? std::string_view("0") : s;
+  }
+  void num(const Vec2& p) {
+    num(p.x());
+    out_ += ',';
+    num(p.y());
+  }
+  void integer(long long v) { out_ += std::to_string(v); }
+  // A JSON string, safe inside a <script> element: <, >, &, U+2028 and U+2029 as \u escapes,
+  // and every control character.
+  void str(std::string_view s) {
+    out_ += '"';
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const unsigned char c = static_cast<unsigned char>(s[i]);
+      char buf[8];
+      if (c == '"' || c == '\\') {
+        out_ += '\\';
+        out_ += static_cast<char>(c);
+      } else if (c < 0x20 || c == '<' || c == '>' || c == '&' || c == 0x7f) {
+        std::snprintf(buf, sizeof buf, "\\u%04x", c);
+        out_ += buf;
+      } else if (c == 0xe2 && i + 2 < s.size() && static_cast<unsigned char>(s[i + 1]) == 0x80 &&
+                 (static_cast<unsigned char>(s[i + 2]) == 0xa8 ||
+                  static_cast<unsigned char>(s[i + 2]) == 0xa9)) {
+        out_ += static_cast<unsigned char>(s[i + 2]) == 0xa8 ? "\\u2028" : "\\u2029";
+        i += 2;
+      } else {
+        out_ += static_cast<char>(c);
+      }
+    }
+    out_ += '"';
+  }
+  void key(std::string_view k) {
+    str(k);
+    out_ += ':';
+  }
+  std::string& text() { return out_; }
+
+ private:
+  std::string out_;
+};
+
+// HTML text: &, <, >, " and ' as entities.
+std::string html_escape(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string css(const render::Color& c) {
+  char buf[16];
+  const auto byte = [](float v) {
+    return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+  };
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  return buf;
+}
+
+// Every row of the scenario's kind and phase, each slide row with its slide.
+void check_rows(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows) {
+  if (rows.empty()) throw InputError("view: the trajectory has no rows");
+  const std::size_t n = scenario.model.fingers.size();
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const sim::TrajectoryRow& row = rows[r];
+    const std::string at = "view: the row at t = " + format_double(row.t);
+    if (row.q.size() != n || row.contacts.size() != n)
+      throw InputError(at + " has " + std::to_string(row.q.size()) + " fingers, but the scenario " +
+                       std::to_string(n) + " (its trajectory and scenario disagree)");
+    if (!std::isfinite(row.t) || (r > 0 && row.t < rows[r - 1].t))
+      throw InputError(at + ": its time is not finite or goes back");
+    if (row.phase < 0 || static_cast<std::size_t>(row.phase) >= scenario.phases.size())
+      throw InputError(at + " has phase " + std::to_string(row.phase) + ", but the scenario has " +
+                       std::to_string(scenario.phases.size()) +
+                       " phases (its trajectory and scenario disagree)");
+    const sim::PhaseKind kind = sim::kind_of(scenario.phases[static_cast<std::size_t>(row.phase)]);
+    if (kind != row.kind)
+      throw InputError(at + " is a " + std::string(sim::to_string(row.kind)) + " row of phase " +
+                       std::to_string(row.phase) + ", which the scenario has as a " +
+                       std::string(sim::to_string(kind)) +
+                       " (its trajectory and scenario disagree)");
+    row_slide(row, scenario.phases);
+  }
+}
+
+// The finger of a phase: a gait's or a slide's, −1 for a roll.
+int phase_finger(const sim::Phase& phase) {
+  if (const auto* g = std::get_if<sim::GaitPhase>(&phase)) return g->finger;
+  if (const auto* s = std::get_if<sim::SlidePhase>(&phase)) return s->finger;
+  return -1;
+}
+
+// The constants and fixed geometry of the scene: colours, sizes, the view, the object's
+// outline and mark in O, the fingers' bases.
+void write_scene_constants(Json& j, const sim::Model& model,
+                           const std::vector<sim::TrajectoryRow>& rows) {
+  const Curve& curve = *model.curve;
+  j.key("colors");
+  j.raw("{");
+  const std::pair<const char*, render::Color> colors[] = {
+      {"background", kBackground}, {"objectFill", kObjectFill},
+      {"objectOutline", kObjectOutline}, {"objectMark", kObjectMark},
+      {"fingerIdle", kFingerIdle}, {"fingerActive", kFingerActive},
+      {"fingerSliding", kFingerSliding}, {"fingerOutline", kFingerOutline},
+      {"joint", kJoint}, {"contact", kContact},
+      {"slip", kSlip}, {"friction", kFriction},
+      {"loadForce", kLoadForce}, {"text", kText},
+      {"basePlate", render::Color{kFingerIdle.r * 0.6f, kFingerIdle.g * 0.6f,
+                                  kFingerIdle.b * 0.6f, 1.0f}}};
+  bool first = true;
+  for (const auto& [name, c] : colors) {
+    if (!first) j.raw(",");
+    first = false;
+    j.key(name);
+    j.str(css(c));
+  }
+  j.raw("},");
+  const render::View v = fit_view(model, rows);
+  j.key("view");
+  j.raw("[");
+  j.num(v.x_min);
+  j.raw(",");
+  j.num(v.x_max);
+  j.raw(",");
+  j.num(v.y_min);
+  j.raw(",");
+  j.num(v.y_max);
+  j.raw("],");
+  j.key("rho");
+  j.num(curve.max_radius());
+  j.raw(",");
+  j.key("mu");
+  j.num(model.mu);
+  j.raw(",");
+  const FrameGeometryConstants k = frame_geometry_constants();
+  j.key("sizes");
+  j.raw("{");
+  j.key("contact");
+  j.num(k.contact_radius);
+  j.raw(",");
+  j.key("markDot");
+  j.num(k.mark_dot_radius);
+  j.raw(",");
+  j.key("joint");
+  j.num(k.joint_radius);
+  j.raw(",");
+  j.key("arrowHead");
+  j.num(kArrowHead);
+  j.raw(",");
+  j.key("widths");
+  j.raw("[");
+  j.num(k.object_outline_width);
+  j.raw(",");
+  j.num(k.mark_width);
+  j.raw(",");
+  j.num(k.finger_outline_width);
+  j.raw(",");
+  j.num(k.sector_width);
+  j.raw(",");
+  j.num(k.arrow_width);
+  j.raw(",");
+  j.num(k.ring_width);
+  j.raw("]},");
+  // The outline in O; the page places it at each row's X_WO.
+  j.key("outline");
+  j.raw("[");
+  first = true;
+  for (const Vec2& p : object_outline(curve, Pose2{})) {
+    if (!first) j.raw(",");
+    first = false;
+    j.num(p);
+  }
+  j.raw("],");
+  const ObjectMark mark = object_mark(curve);
+  j.key("mark");
+  j.raw("[");
+  j.num(mark.tail);
+  j.raw(",");
+  j.num(mark.tip);
+  j.raw(",");
+  j.num(mark.head);
+  j.raw("],");
+  j.key("fingers");
+  j.raw("[");
+  for (std::size_t i = 0; i < model.fingers.size(); ++i) {
+    const sim::FingerModel& f = model.fingers[i];
+    if (i > 0) j.raw(",");
+    j.raw("{");
+    j.key("w");
+    j.num(f.link_width);
+    j.raw(",");
+    j.key("r");
+    j.num(f.tip_radius);
+    j.raw(",");
+    j.key("base");
+    j.raw("[");
+    const std::vector<Vec2> plate = base_plate(f);
+    for (std::size_t c = 0; c < plate.size(); ++c) {
+      if (c > 0) j.raw(",");
+      j.num(plate[c]);
+    }
+    j.raw("]}");
+  }
+  j.raw("],");
+}
+
+// The phases (from the rows), the stages, the readout's columns.
+void write_timeline(Json& j, const sim::Scenario& scenario,
+                    const std::vector<sim::TrajectoryRow>& rows,
+                    const std::vector<ViewStage>& stages) {
+  j.key("phases");
+  j.raw("[");
+  for (std::size_t r = 0; r < rows.size();) {
+    std::size_t e = r;
+    while (e + 1 < rows.size() && rows[e + 1].phase == rows[r].phase) ++e;
+    if (r > 0) j.raw(",");
+    j.raw("{");
+    j.key("index");
+    j.integer(rows[r].phase);
+    j.raw(",");
+    j.key("kind");
+    j.str(sim::to_string(rows[r].kind));
+    j.raw(",");
+    j.key("finger");
+    j.integer(phase_finger(scenario.phases[static_cast<std::size_t>(rows[r].phase)]));
+    j.raw(",");
+    j.key("rows");
+    j.raw("[");
+    j.integer(static_cast<long long>(r));
+    j.raw(",");
+    j.integer(static_cast<long long>(e));
+    j.raw("]}");
+    r = e + 1;
+  }
+  j.raw("],");
+  j.key("stages");
+  j.raw("[");
+  for (std::size_t s = 0; s < stages.size(); ++s) {
+    if (s > 0) j.raw(",");
+    j.raw("{");
+    j.key("kind");
+    j.str(stages[s].kind);
+    j.raw(",");
+    j.key("phases");
+    j.raw("[");
+    j.integer(stages[s].first_phase);
+    j.raw(",");
+    j.integer(stages[s].last_phase);
+    j.raw("],");
+    j.key("words");
+    j.str(stages[s].words);
+    j.raw(",");
+    j.key("modes");
+    j.str(stages[s].modes);
+    j.raw("}");
+  }
+  j.raw("],");
+
+  // The readout, one entry per row in each column.
+  const std::size_t n = scenario.model.fingers.size();
+  const bool load = !scenario.model.loads.empty();
+  const auto column = [&](const char* name, auto&& write) {
+    j.key(name);
+    j.raw("[");
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (r > 0) j.raw(",");
+      write(rows[r]);
+    }
+    j.raw("],");
+  };
+  column("t", [&](const sim::TrajectoryRow& row) { j.num(row.t, kTimeDigits); });
+  column("phase", [&](const sim::TrajectoryRow& row) { j.integer(row.phase); });
+  column("fc", [&](const sim::TrajectoryRow& row) { j.integer(row.fc ? 1 : 0); });
+  column("modes", [&](const sim::TrajectoryRow& row) { j.str(sim::modes_string(row.modes)); });
+  column("epsilon", [&](const sim::TrajectoryRow& row) { j.num(row.epsilon); });
+  column("clearance", [&](const sim::TrajectoryRow& row) { j.num(row.clearance); });
+  if (load)
+    column("grip", [&](const sim::TrajectoryRow& row) {
+      j.num(row.grip_force.value_or(std::nan("")));
+    });
+  // Per row, each finger's joints, and its contact's u (null when lifted).
+  column("q", [&](const sim::TrajectoryRow& row) {
+    j.raw("[");
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t a = 0; a < 3; ++a) {
+        if (i + a > 0) j.raw(",");
+        j.num(row.q[i][a]);
+      }
+    j.raw("]");
+  });
+  column("u", [&](const sim::TrajectoryRow& row) {
+    j.raw("[");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0) j.raw(",");
+      j.num(row.contacts[i].touching ? row.contacts[i].u : std::nan(""));
+    }
+    j.raw("]");
+  });
+}
+
+// The geometry of one drawn row, in W: {"row", "pose": [x, y, θ], "fingers": [[colour,
+// joint 1, joint 2, joint 3, tip centre] …], "contacts": [[slider?, p, edge+, edge−] …],
+// "arrows": [[colour, from, to] …]}, sizes at pixel scale 1 left to the page.
+void write_draw_row(Json& j, const sim::Scenario& scenario, const sim::TrajectoryRow& row,
+                    std::size_t index) {
+  const sim::Model& model = scenario.model;
+  const Curve& curve = *model.curve;
+  const double rho = curve.max_radius();
+  const sim::SlidePhase* slide = row_slide(row, scenario.phases);
+  const std::size_t slider =
+      slide != nullptr ? static_cast<std::size_t>(slide->finger) : model.fingers.size();
+  ContactMask active = 0;
+  for (const ContactMask m : row.modes) active |= m;
+  j.raw("[");
+  j.integer(static_cast<long long>(index));
+  j.raw(",[");
+  j.num(row.X_WO.p);
+  j.raw(",");
+  j.num(row.X_WO.theta);
+  j.raw("],[");
+  // Each finger: 0 idle, 1 in an FC mode, 2 the slider; its joints and tip centre.
+  for (std::size_t i = 0; i < model.fingers.size(); ++i) {
+    const bool on = i < 64 && ((active >> i) & 1u) != 0;
+    if (i > 0) j.raw(",");
+    j.integer(i == slider ? 2 : on ? 1 : 0);
+    const sim::FingerKinematics fk = sim::forward_kinematics(model.fingers[i], row.q[i]);
+    for (const Vec2& p : fk.joints) {
+      j.raw(",");
+      j.num(p);
+    }
+  }
+  j.raw("],[");
+  // Each contact in touch: 1 for the slider's; its point and its sector's edge ends.
+  bool first = true;
+  std::string arrows;
+  Json a;
+  const auto arrow = [&](int colour, const Vec2& from, const Vec2& to) {
+    if (!a.text().empty()) a.raw(",");
+    a.integer(colour);
+    a.raw(",");
+    a.num(from);
+    a.raw(",");
+    a.num(to);
+  };
+  for (std::size_t i = 0; i < row.contacts.size(); ++i) {
+    const sim::Contact& c = row.contacts[i];
+    if (!c.touching) continue;
+    const Vec2 p_WC = transform(row.X_WO, curve.point(c.u));
+    const Vec2 t_W = rotate(row.X_WO.theta, curve.tangent(c.u));
+    const Vec2 n_W = rotate(row.X_WO.theta, curve.inward_normal(c.u));
+    if (!first) j.raw(",");
+    first = false;
+    j.integer(i == slider ? 1 : 0);
+    j.raw(",");
+    j.num(p_WC);
+    for (const double sign : {1.0, -1.0}) {
+      j.raw(",");
+      j.num(p_WC + kSectorLength * rho * (n_W + sign * model.mu * t_W).normalized());
+    }
+    const double v_t = row.slip.empty() ? 0.0 : row.slip[i];
+    if (i == slider && v_t != 0.0) {
+      // As frame_scene: the slip along −sign(v_t) t, the friction force along n − sign(v_t) μ_k t.
+      const double s = v_t > 0.0 ? 1.0 : -1.0;
+      arrow(0, p_WC, p_WC - kSlipLength * rho * s * t_W);
+      arrow(1, p_WC,
+            p_WC + kFrictionLength * rho * (n_W - s * slide->mu_kinetic * t_W).normalized());
+    }
+  }
+  // A load's contact forces, as frame_scene draws them.
+  if (!model.loads.empty()) {
+    sim::State s;
+    s.X_WO = row.X_WO;
+    s.q = row.q;
+    s.contacts = row.contacts;
+    std::vector<int> holders;
+    for (std::size_t i = 0; i < row.contacts.size(); ++i)
+      if (row.contacts[i].touching && i != slider) holders.push_back(static_cast<int>(i));
+    const sim::LoadReport load = sim::load_report(model, s, holders);
+    double largest = 0.0;
+    for (const Vec2& f : load.worst_forces_W) largest = std::max(largest, f.norm());
+    for (std::size_t k = 0; k < load.worst_forces_W.size() && largest > 0.0; ++k) {
+      const Vec2& f = load.worst_forces_W[k];
+      if (f.norm() == 0.0) continue;
+      const Vec2 p = transform(
+          row.X_WO, curve.point(row.contacts[static_cast<std::size_t>(holders[k])].u));
+      arrow(2, p, p + kLoadLength * rho * f / largest);
+    }
+  }
+  j.raw("],[");
+  j.raw(a.text());
+  j.raw("]]");
+}
+
+}  // namespace
+
+std::vector<ViewStage> view_stages(const std::string& plan_json, const std::string& file) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(plan_json);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file + ": not JSON (" + e.what() + ")");
+  }
+  const auto bad = [&](const std::string& what) {
+    return InputError(file + ": stage_records" + what);
+  };
+  std::vector<ViewStage> stages;
+  if (!doc.is_object() || !doc.contains("stage_records")) return stages;
+  const nlohmann::json& list = doc["stage_records"];
+  if (!list.is_array()) throw bad(": not a list");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const nlohmann::json& s = list[i];
+    const std::string at = "[" + std::to_string(i) + "]";
+    if (!s.is_object() || !s.contains("kind") || !s["kind"].is_string() ||
+        !s.contains("phases") || !s["phases"].is_array() || s["phases"].size() != 2 ||
+        !s["phases"][0].is_number_integer() || !s["phases"][1].is_number_integer())
+      throw bad(at + ": expected {kind, phases: [first, last], ended_by, modes}");
+    ViewStage stage;
+    stage.kind = s["kind"].get<std::string>();
+    stage.first_phase = s["phases"][0].get<int>();
+    stage.last_phase = s["phases"][1].get<int>();
+    if (s.contains("ended_by") && s["ended_by"].is_string())
+      stage.words = s["ended_by"].get<std::string>();
+    if (s.contains("modes") && s["modes"].is_string()) stage.modes = s["modes"].get<std::string>();
+    stages.push_back(std::move(stage));
+  }
+  return stages;
+}
+
+std::vector<std::size_t> view_draw_rows(const std::vector<sim::TrajectoryRow>& rows) {
+  std::vector<std::size_t> out;
+  if (rows.size() <= kViewDrawRows) {
+    for (std::size_t r = 0; r < rows.size(); ++r) out.push_back(r);
+    return out;
+  }
+  // About kViewDrawRows − (phase ends) slots evenly spaced in time; a row is kept when it is
+  // the first at or after its slot's time, or a phase's first or last row.
+  std::size_t ends = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    if (r == 0 || r + 1 == rows.size() || rows[r].phase != rows[r - 1].phase ||
+        rows[r].phase != rows[r + 1].phase)
+      ++ends;
+  const std::size_t slots = kViewDrawRows > ends + 2 ? kViewDrawRows - ends : 2;
+  const double t0 = rows.front().t, t1 = rows.back().t;
+  const double dt = (t1 - t0) / static_cast<double>(slots - 1);
+  double next = t0;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const bool end = r == 0 || r + 1 == rows.size() || rows[r].phase != rows[r - 1].phase ||
+                     rows[r].phase != rows[r + 1].phase;
+    const bool slot = dt > 0.0 && rows[r].t >= next;
+    if (end || slot) out.push_back(r);
+    if (slot)
+      while (next <= rows[r].t) next += dt;
+  }
+  return out;
+}
+
+std::string view_page(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows,
+                      const std::vector<ViewStage>& stages) {
+  const sim::Model& model = scenario.model;
+  if (!model.curve) throw InputError("view: the scenario has no object");
+  check_rows(scenario, rows);
+  char head[160];
+  std::snprintf(head, sizeof head, ", %zu fingers, \xce\xbc = %s", model.fingers.size(),
+                format_double(model.mu).c_str());
+  const std::string title = model.curve->spec() + head;
+
+  Json j;
+  j.raw("{");
+  j.key("title");
+  j.str(title);
+  j.raw(",");
+  j.key("load");
+  j.raw(model.loads.empty() ? "false," : "true,");
+  write_scene_constants(j, model, rows);
+  write_timeline(j, scenario, rows, stages);
+  j.key("draw");
+  j.raw("[");
+  const std::vector<std::size_t> drawn = view_draw_rows(rows);
+  for (std::size_t d = 0; d < drawn.size(); ++d) {
+    if (d > 0) j.raw(",\n");
+    write_draw_row(j, scenario, rows[drawn[d]], drawn[d]);
+  }
+  j.raw("]}");
+
+  std::string page = kViewPageHead;
+  const std::string escaped = html_escape(title);
+  const std::string marker = "@TITLE@";
+  for (std::size_t at = page.find(marker); at != std::string::npos; at = page.find(marker, at))
+    page.replace(at, marker.size(), escaped), at += escaped.size();
+  page += j.text();
+  page += kViewPageTail;
+  return page;
+}
+
+std::size_t write_view(const std::filesystem::path& dir, const std::filesystem::path& out) {
+  if (!std::filesystem::is_directory(dir))
+    throw InputError("DIR '" + dir.string() + "' is not a directory");
+  const record::RecordedRun recorded = record::read_run_record(dir);
+  std::vector<ViewStage> stages;
+  const std::filesystem::path plan = dir / "plan.json";
+  if (std::filesystem::exists(plan)) {
+    if (!std::filesystem::is_regular_file(plan))
+      throw InputError(plan.string() + ": not a regular file");
+    std::ifstream in(plan, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) throw InputError(plan.string() + ": cannot be read");
+    stages = view_stages(text.str(), plan.string());
+  }
+  const std::string page = view_page(recorded.scenario, recorded.rows, stages);
+  write_file_atomic(out, page);
+  return page.size();
+}
+
+}  // namespace fingergait::figures
