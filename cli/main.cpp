@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   const cli::Command commands[] = {cli::add_fc_command(app),     cli::add_atlas_command(app),
                                    cli::add_run_command(app),    cli::add_compare_command(app),
                                    cli::add_render_command(app), cli::add_plan_command(app),
-                                   cli::add_export_command(app),    cli::add_view_command(app)};
+                                   cli::add_export_command(app), cli::add_view_command(app)};
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
     bool known = false;

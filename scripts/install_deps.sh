@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package fingergait builds, tests, fuzzes and benchmarks with
-# (ffmpeg for --video and its test; clang and its runtime for the libFuzzer targets;
+# (ffmpeg for --video and its test; chromium, headless, for view.html's browser test
+# (tests/figures/view_browser_test.cpp); clang and its runtime for the libFuzzer targets;
 # clang-format for the formatting check; pybind11, numpy and pytest for the Python package
 # and its tests; PyYAML, matplotlib and mypy for those tests, the examples and the type
 # stubs; setuptools, pip and venv for `pip install --no-build-isolation .`).
@@ -14,7 +15,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libgmp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev libglpk-dev
   libompl-dev ccache
-  ffmpeg clang libclang-rt-14-dev clang-format libmujoco-dev
+  ffmpeg chromium clang libclang-rt-14-dev clang-format libmujoco-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml python3-matplotlib
   python3-setuptools python3-pip python3-venv mypy
 )

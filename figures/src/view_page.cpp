@@ -86,12 +86,23 @@ std::string html_escape(std::string_view s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -147,15 +158,22 @@ void write_scene_constants(Json& j, const sim::Model& model,
   j.key("colors");
   j.raw("{");
   const std::pair<const char*, render::Color> colors[] = {
-      {"background", kBackground}, {"objectFill", kObjectFill},
-      {"objectOutline", kObjectOutline}, {"objectMark", kObjectMark},
-      {"fingerIdle", kFingerIdle}, {"fingerActive", kFingerActive},
-      {"fingerSliding", kFingerSliding}, {"fingerOutline", kFingerOutline},
-      {"joint", kJoint}, {"contact", kContact},
-      {"slip", kSlip}, {"friction", kFriction},
-      {"loadForce", kLoadForce}, {"text", kText},
-      {"basePlate", render::Color{kFingerIdle.r * 0.6f, kFingerIdle.g * 0.6f,
-                                  kFingerIdle.b * 0.6f, 1.0f}}};
+      {"background", kBackground},
+      {"objectFill", kObjectFill},
+      {"objectOutline", kObjectOutline},
+      {"objectMark", kObjectMark},
+      {"fingerIdle", kFingerIdle},
+      {"fingerActive", kFingerActive},
+      {"fingerSliding", kFingerSliding},
+      {"fingerOutline", kFingerOutline},
+      {"joint", kJoint},
+      {"contact", kContact},
+      {"slip", kSlip},
+      {"friction", kFriction},
+      {"loadForce", kLoadForce},
+      {"text", kText},
+      {"basePlate",
+       render::Color{kFingerIdle.r * 0.6f, kFingerIdle.g * 0.6f, kFingerIdle.b * 0.6f, 1.0f}}};
   bool first = true;
   for (const auto& [name, c] : colors) {
     if (!first) j.raw(",");
@@ -324,9 +342,8 @@ void write_timeline(Json& j, const sim::Scenario& scenario,
   column("epsilon", [&](const sim::TrajectoryRow& row) { j.num(row.epsilon); });
   column("clearance", [&](const sim::TrajectoryRow& row) { j.num(row.clearance); });
   if (load)
-    column("grip", [&](const sim::TrajectoryRow& row) {
-      j.num(row.grip_force.value_or(std::nan("")));
-    });
+    column("grip",
+           [&](const sim::TrajectoryRow& row) { j.num(row.grip_force.value_or(std::nan(""))); });
   // Per row, each finger's joints, and its contact's u (null when lifted).
   column("q", [&](const sim::TrajectoryRow& row) {
     j.raw("[");
@@ -430,8 +447,8 @@ void write_draw_row(Json& j, const sim::Scenario& scenario, const sim::Trajector
     for (std::size_t k = 0; k < load.worst_forces_W.size() && largest > 0.0; ++k) {
       const Vec2& f = load.worst_forces_W[k];
       if (f.norm() == 0.0) continue;
-      const Vec2 p = transform(
-          row.X_WO, curve.point(row.contacts[static_cast<std::size_t>(holders[k])].u));
+      const Vec2 p =
+          transform(row.X_WO, curve.point(row.contacts[static_cast<std::size_t>(holders[k])].u));
       arrow(2, p, p + kLoadLength * rho * f / largest);
     }
   }
@@ -459,9 +476,9 @@ std::vector<ViewStage> view_stages(const std::string& plan_json, const std::stri
   for (std::size_t i = 0; i < list.size(); ++i) {
     const nlohmann::json& s = list[i];
     const std::string at = "[" + std::to_string(i) + "]";
-    if (!s.is_object() || !s.contains("kind") || !s["kind"].is_string() ||
-        !s.contains("phases") || !s["phases"].is_array() || s["phases"].size() != 2 ||
-        !s["phases"][0].is_number_integer() || !s["phases"][1].is_number_integer())
+    if (!s.is_object() || !s.contains("kind") || !s["kind"].is_string() || !s.contains("phases") ||
+        !s["phases"].is_array() || s["phases"].size() != 2 || !s["phases"][0].is_number_integer() ||
+        !s["phases"][1].is_number_integer())
       throw bad(at + ": expected {kind, phases: [first, last], ended_by, modes}");
     ViewStage stage;
     stage.kind = s["kind"].get<std::string>();

@@ -3,8 +3,8 @@
 // core: force closure, the FC contact modes and ε of a three-finger ellipse grasp (the
 // README's `fingergait fc` example); contact: the rolling rates of a disk on a disk;
 // record: SCENARIO loaded; sim: run to its end; figures: the scene of the run's last state;
-// render: that scene drawn and written to OUTDIR/frame.png; mjcf: the run's MuJoCo export. Prints one line per check; exits 1
-// on the first wrong result.
+// render: that scene drawn and written to OUTDIR/frame.png; mjcf: the run's MuJoCo export. Prints
+// one line per check; exits 1 on the first wrong result.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

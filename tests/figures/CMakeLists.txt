@@ -17,3 +17,12 @@ fingergait_add_test(golden_image_test.cpp PROGRAM LIBS fingergait::figures finge
 # A slide's frames through the built program: the slider's colour in its frames only.
 fingergait_add_test(slide_frames_test.cpp PROGRAM LIBS fingergait::figures fingergait::sim
                     fingergait_test_png fingergait_test_process)
+# view.html in headless Chromium (scripts/install_deps.sh installs it; without it the test
+# fails): the page's scene against the frames, its console and its network requests.
+fingergait_add_test(view_browser_test.cpp PROGRAM LIBS fingergait::figures fingergait::sim
+                    fingergait::record fingergait_test_png fingergait_test_process
+                    nlohmann_json::nlohmann_json)
+set_tests_properties(figures_view_browser_test PROPERTIES TIMEOUT 120)
+if(FINGERGAIT_SANITIZE)
+  set_tests_properties(figures_view_browser_test PROPERTIES ENVIRONMENT "${render_lsan}")
+endif()
