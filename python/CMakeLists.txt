@@ -7,7 +7,7 @@
 # The module's own sources, split by concern.
 set(FINGERGAIT_PYTHON_SOURCES
   src/module.cpp src/errors.cpp src/interrupt.cpp src/fc.cpp src/atlas.cpp src/run.cpp
-  src/plan.cpp src/render.cpp src/export.cpp)
+  src/plan.cpp src/render.cpp src/export.cpp src/view.cpp)
 set(FINGERGAIT_PYTHON_FILES
   fingergait/__init__.py fingergait/__init__.pyi fingergait/errors.py fingergait/py.typed)
 

@@ -8,7 +8,6 @@
 #include <sstream>
 #include <string>
 #include <string_view>
-#include <variant>
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
@@ -81,10 +80,16 @@ class Json {
   std::string out_;
 };
 
-// HTML text: &, <, >, " and ' as entities.
+// HTML text: &, <, >, " and ' as entities, and U+2028 and U+2029 as character references.
 std::string html_escape(std::string_view s) {
   std::string out;
-  for (const char c : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (s.substr(i, 3) == "\xe2\x80\xa8" || s.substr(i, 3) == "\xe2\x80\xa9") {
+      out += s[i + 2] == '\xa8' ? "&#x2028;" : "&#x2029;";
+      i += 2;
+      continue;
+    }
     switch (c) {
       case '&':
         out += "&amp;";
@@ -143,11 +148,25 @@ void check_rows(const sim::Scenario& scenario, const std::vector<sim::Trajectory
   }
 }
 
-// The finger of a phase: a gait's or a slide's, −1 for a roll.
-int phase_finger(const sim::Phase& phase) {
-  if (const auto* g = std::get_if<sim::GaitPhase>(&phase)) return g->finger;
-  if (const auto* s = std::get_if<sim::SlidePhase>(&phase)) return s->finger;
-  return -1;
+// The finger of the phase of rows[first … last]: a slide's slider (row_slide), a gait's the
+// one finger it moves (the others hold still: the largest joint travel over its rows), −1 for
+// a roll. From the rows, so that the phase variant is dispatched in row_slide alone.
+int phase_finger(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows,
+                 std::size_t first, std::size_t last) {
+  if (const sim::SlidePhase* slide = row_slide(rows[first], scenario.phases)) return slide->finger;
+  if (rows[first].kind != sim::PhaseKind::gait) return -1;
+  int moved = -1;
+  double most = 0.0;
+  for (std::size_t i = 0; i < rows[first].q.size(); ++i) {
+    double travel = 0.0;
+    for (std::size_t r = first; r < last; ++r)
+      for (std::size_t a = 0; a < 3; ++a) travel += std::abs(rows[r + 1].q[i][a] - rows[r].q[i][a]);
+    if (travel > most) {
+      most = travel;
+      moved = static_cast<int>(i);
+    }
+  }
+  return moved;
 }
 
 // The constants and fixed geometry of the scene: colours, sizes, the view, the object's
@@ -289,7 +308,7 @@ void write_timeline(Json& j, const sim::Scenario& scenario,
     j.str(sim::to_string(rows[r].kind));
     j.raw(",");
     j.key("finger");
-    j.integer(phase_finger(scenario.phases[static_cast<std::size_t>(rows[r].phase)]));
+    j.integer(phase_finger(scenario, rows, r, e));
     j.raw(",");
     j.key("rows");
     j.raw("[");
@@ -573,7 +592,16 @@ std::size_t write_view(const std::filesystem::path& dir, const std::filesystem::
     if (!in) throw InputError(plan.string() + ": cannot be read");
     stages = view_stages(text.str(), plan.string());
   }
-  const std::string page = view_page(recorded.scenario, recorded.rows, stages);
+  std::string page;
+  try {
+    page = view_page(recorded.scenario, recorded.rows, stages);
+  } catch (const InputError& e) {
+    // A row the scenario does not have: named by the file it is in.
+    std::string what = e.what();
+    for (const std::string_view prefix : {"view: ", "frames: "})
+      if (what.starts_with(prefix)) what.erase(0, prefix.size());
+    throw InputError((dir / "trajectory.csv").string() + ": " + what);
+  }
   write_file_atomic(out, page);
   return page.size();
 }

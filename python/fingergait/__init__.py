@@ -44,7 +44,7 @@ __all__ = [
     "EnvironmentFailure", "FcResult", "GaitPhase", "InputError", "NoPlan", "Plan", "RollPhase",
     "Run", "RunError",
     "Scenario", "SlidePhase", "atlas", "export_mujoco", "fc", "fc_wrenches", "load_scenario",
-    "plan", "render", "run", "scenario_from_yaml",
+    "plan", "render", "run", "scenario_from_yaml", "view",
 ]
 __version__ = "0.1.0"
 
@@ -689,12 +689,13 @@ class Run:
 
     @_renamed_keywords(dir="path")
     def write(self, path: PathLike, frames: bool = True,
-              size: Tuple[int, int] = (960, 720)) -> None:
+              size: Tuple[int, int] = (960, 720), view: bool = True) -> None:
         """Writes the run's directory, what ``fingergait run SCENARIO --out PATH`` writes.
 
         trajectory.csv, summary.json and scenario.yaml and, with ``frames`` (and a run that
         was not interrupted), frames/frame_0001.png ..., contact_sheet.png and for three
-        fingers cspace.png. Staged beside ``path`` and moved in complete; the GIL is released.
+        fingers cspace.png; with ``view``, view.html (see :func:`view`). Staged beside
+        ``path`` and moved in complete; the GIL is released.
 
         Parameters
         ----------
@@ -705,6 +706,9 @@ class Run:
             Draw the frames and figures too.
         size : tuple of int, default (960, 720)
             ``(width, height)`` of the frames in pixels.
+        view : bool, default True
+            Write view.html, the page that plays the run (``fingergait run``'s, unless
+            ``--no-view``).
 
         Returns
         -------
@@ -720,10 +724,12 @@ class Run:
         Examples
         --------
         >>> run = fg.run("scenarios/circle_roll.yaml")
-        >>> run.write("out/circle", frames=False)   # trajectory.csv, summary.json, ...
+        >>> run.write("out/circle", frames=False)   # trajectory.csv, ..., view.html
+        >>> sorted(os.listdir("out/circle"))
+        ['scenario.yaml', 'summary.json', 'trajectory.csv', 'view.html']
         """
         width, height = size
-        self._handle.write(os.fspath(path), bool(frames), int(width), int(height))
+        self._handle.write(os.fspath(path), bool(frames), int(width), int(height), bool(view))
 
     def write_mujoco(self, out: PathLike) -> None:
         """Writes the run as a MuJoCo model and control sequence, as ``--mujoco OUT`` does.
@@ -836,6 +842,44 @@ def export_mujoco(path: PathLike, out: PathLike) -> None:
     >>> fg.export_mujoco("out/slide", "out/slide_mujoco")   # model.xml, ctrl.csv
     """
     _core.export_mujoco(os.fspath(path), os.fspath(out))
+
+
+def view(path: PathLike, out: Optional[PathLike] = None) -> str:
+    """Writes the page that plays a run directory in a browser, as ``fingergait view``.
+
+    One self-contained HTML file (its data and script inline, no network request; it works
+    from ``file://``): the scene as the frames draw it, play/pause and speed, a timeline of
+    the phases (and, with the directory's plan.json, the plan's stages), epsilon, the
+    clearance and a load's grip force, the contacts' path in C3 and a readout of each row.
+    ``view.html#t=4.231`` opens at that time, ``#row=N`` at row N. From the directory's
+    scenario.yaml and trajectory.csv; written atomically; the GIL is released.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A run directory (written by :meth:`Run.write`, ``fingergait run`` or ``plan``).
+    out : str or os.PathLike, optional
+        The file to write; default ``path/view.html``.
+
+    Returns
+    -------
+    str
+        The path of the page written.
+
+    Raises
+    ------
+    InputError
+        For a directory without its scenario.yaml or trajectory.csv, files that disagree, a
+        bad plan.json, or an ``out`` that cannot be written; nothing is then written.
+
+    Examples
+    --------
+    >>> fg.run("scenarios/circle_roll.yaml").write("out/circle_v", frames=False, view=False)
+    >>> page = fg.view("out/circle_v")
+    >>> os.path.basename(page), open(page, encoding="utf-8").read(15)
+    ('view.html', '<!DOCTYPE html>')
+    """
+    return str(_core.view(os.fspath(path), "" if out is None else os.fspath(out)))
 
 
 _FIGURES = ("frames", "sheet", "cspace")

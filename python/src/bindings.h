@@ -11,8 +11,8 @@ void bind_fc(pybind11::module_& m);      // fc.cpp: fc, fc_wrenches
 void bind_atlas(pybind11::module_& m);   // atlas.cpp: atlas
 void bind_run(pybind11::module_& m);     // run.cpp: Scenario, load_scenario, run, RunHandle
 void bind_plan(pybind11::module_& m);    // plan.cpp: plan
-void bind_render(pybind11::module_& m);
-void bind_export(
-    pybind11::module_& m);  // export.cpp: export_mujoco, write_mujoco  // render.cpp: render
+void bind_render(pybind11::module_& m);  // render.cpp: render
+void bind_export(pybind11::module_& m);  // export.cpp: export_mujoco, write_mujoco
+void bind_view(pybind11::module_& m);    // view.cpp: view
 
 }  // namespace fingergait::python

@@ -21,4 +21,5 @@ PYBIND11_MODULE(_fingergait, m) {
   fingergait::python::bind_plan(m);
   fingergait::python::bind_render(m);
   fingergait::python::bind_export(m);
+  fingergait::python::bind_view(m);
 }

@@ -21,6 +21,7 @@
 #include "fingergait/core/output_dir.h"
 #include "fingergait/core/types.h"
 #include "fingergait/figures/run_figures.h"
+#include "fingergait/figures/view_page.h"
 #include "fingergait/record/run_record.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/record/summary.h"
@@ -235,9 +236,11 @@ py::object failure(const RunHandle& h) {
                         std::string(f.what()));
 }
 
-// The run's directory as `fingergait run --out PATH` writes it (without --video), staged
+// The run's directory as `fingergait run --out PATH` writes it (without --video; with
+// view.html unless `view` is false), staged
 // beside PATH and moved in when complete (Ctrl-C meanwhile leaves PATH as it was).
-void write(const RunHandle& h, const std::string& path, bool frames, int width, int height) {
+void write(const RunHandle& h, const std::string& path, bool frames, int width, int height,
+           bool view) {
   SignalPoll signals;
   {
     const py::gil_scoped_release release;
@@ -253,6 +256,9 @@ void write(const RunHandle& h, const std::string& path, bool frames, int width, 
       figures.height = height;
       figures::write_run_figures(*h.scenario, tr.rows, out.staging(), figures);
     }
+    // view.html from the files just written, as `fingergait run` writes it.
+    if (view && !tr.rows.empty() && !interrupted)
+      figures::write_view(out.staging(), out.staging() / "view.html");
     // Ctrl-C while drawing abandons the staged outputs and leaves DIR as it was.
     if (!signals.poll()) out.commit();
   }
@@ -312,7 +318,7 @@ void bind_run(py::module_& m) {
           "scenario", [](const RunHandle& h) { return ScenarioHandle{h.scenario}; },
           "The scenario it ran.")
       .def("write", &write, py::arg("path"), py::arg("frames"), py::arg("width"), py::arg("height"),
-           "Writes the run's directory as `fingergait run` does.");
+           py::arg("view"), "Writes the run's directory as `fingergait run` does.");
   m.def("run", &run, py::arg("scenario"),
         "Runs a scenario; a failure is kept in the handle, never raised.");
 }

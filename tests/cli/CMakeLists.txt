@@ -20,3 +20,5 @@ target_sources(cli_errors_test PRIVATE ${PROJECT_SOURCE_DIR}/cli/errors.cpp)
 target_include_directories(cli_errors_test PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 # `fingergait export --mujoco` and `--mujoco` on run and plan: the same files from all three.
 fingergait_add_test(export_command_test.cpp PROGRAM LIBS fingergait_test_process)
+# `fingergait view` and the view.html that run writes (--no-view).
+fingergait_add_test(view_command_test.cpp PROGRAM LIBS fingergait_test_process)

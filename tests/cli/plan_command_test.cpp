@@ -1,6 +1,6 @@
 // `fingergait plan`: a plan written as plan.yaml and plan.json and run into the directory
 // exactly as `fingergait run plan.yaml` runs it; no plan: exit 4 with one line and
-// partial.yaml; --no-run; the same task, the same plan.
+// partial.yaml; --no-run; the same task, the same plan; view.html with the plan's stages.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -60,6 +60,17 @@ TEST(PlanCommand, WritesAPlanThatRunReplaysByteForByte) {
       dir);
   ASSERT_EQ(rr.exit_code, 0) << rr.err;
   EXPECT_EQ(read_file(again / "trajectory.csv"), read_file(out / "trajectory.csv"));
+
+  // view.html: the plan's stages on its timeline (plan.json's words), and `fingergait view`
+  // writes the same page again; the replay's page, without plan.json, has no stages.
+  const std::string page = read_file(out / "view.html");
+  EXPECT_NE(page.find("\"stages\":[{\"kind\":\"roll\""), std::string::npos);
+  EXPECT_NE(page.find(j["stage_records"][1]["ended_by"].get<std::string>()), std::string::npos);
+  EXPECT_NE(read_file(again / "view.html").find("\"stages\":[]"), std::string::npos);
+  const ProcessResult rv =
+      run_process(FINGERGAIT_EXE, {"view", out.string(), "--out", (dir / "v.html").string()}, dir);
+  ASSERT_EQ(rv.exit_code, 0) << rv.err;
+  EXPECT_EQ(read_file(dir / "v.html"), page);
 
   // The same task, the same plan (plan.json differs only in wall_s).
   const fs::path second = dir / "second";

@@ -17,6 +17,9 @@ fingergait_add_test(golden_image_test.cpp PROGRAM LIBS fingergait::figures finge
 # A slide's frames through the built program: the slider's colour in its frames only.
 fingergait_add_test(slide_frames_test.cpp PROGRAM LIBS fingergait::figures fingergait::sim
                     fingergait_test_png fingergait_test_process)
+# view.html's data, without a browser.
+fingergait_add_test(view_page_test.cpp LIBS fingergait::figures fingergait::sim
+                    fingergait_test_example nlohmann_json::nlohmann_json)
 # view.html in headless Chromium (scripts/install_deps.sh installs it; without it the test
 # fails): the page's scene against the frames, its console and its network requests.
 fingergait_add_test(view_browser_test.cpp PROGRAM LIBS fingergait::figures fingergait::sim

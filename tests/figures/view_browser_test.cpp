@@ -76,18 +76,20 @@ void take_screenshots(const std::string& chromium, const std::vector<Shot>& shot
     std::vector<fs::path> netlogs;
     for (std::size_t k = first; k < std::min(first + 2, shots.size()); ++k) {
       const Shot& s = shots[k];
-      const fs::path netlog = scratch / ("netlog_" + std::to_string(k) + ".json");
+      // A directory of its own: its standard output and error files (subprocess.h) too.
+      const fs::path launch = scratch / ("launch_" + std::to_string(k));
+      fs::create_directories(launch);
+      const fs::path netlog = launch / "netlog.json";
       netlogs.push_back(netlog);
       started.push_back(test_support::start_process(
           chromium,
           {"--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
-           "--user-data-dir=" + (scratch / ("profile_" + std::to_string(k))).string(),
-           "--no-first-run", "--disable-background-networking", "--disable-component-update",
-           "--disable-sync", "--disable-extensions", "--proxy-server=127.0.0.1:9",
-           "--enable-logging=stderr", "--v=0", "--log-net-log=" + netlog.string(),
-           "--screenshot=" + s.png.string(),
+           "--user-data-dir=" + (launch / "profile").string(), "--no-first-run",
+           "--disable-background-networking", "--disable-component-update", "--disable-sync",
+           "--disable-extensions", "--proxy-server=127.0.0.1:9", "--enable-logging=stderr", "--v=0",
+           "--log-net-log=" + netlog.string(), "--screenshot=" + s.png.string(),
            "--window-size=" + std::to_string(s.width) + "," + std::to_string(s.height), s.url},
-          scratch));
+          launch));
     }
     for (std::size_t i = 0; i < started.size(); ++i) {
       const test_support::ProcessResult r = test_support::finish_process(started[i], 60.0);
@@ -115,7 +117,7 @@ void take_screenshots(const std::string& chromium, const std::vector<Shot>& shot
         EXPECT_EQ(initiator, "not an origin")
             << s.url << " requested " << p.value("url", std::string("?"));
       }
-      EXPECT_GE(log["events"].size(), 1u) << netlogs[i];
+      EXPECT_GE(log["events"].size(), 1u) << netlogs[i] << ": an empty net log";
       (void)requests;
     }
   }

@@ -145,10 +145,28 @@ def test_run_write_equals_the_cli_run_directory(example_run, example_cli_dir, tm
 def test_run_write_without_frames(example_run, tmp_path):
     example_run.write(tmp_path / "r", frames=False)
     assert sorted(p.name for p in (tmp_path / "r").iterdir()) == [
-        "scenario.yaml", "summary.json", "trajectory.csv"]
+        "scenario.yaml", "summary.json", "trajectory.csv", "view.html"]
     # scenario.yaml reproduces the run.
     again = fg.load_scenario(tmp_path / "r" / "scenario.yaml")
     assert again.yaml == example_run.scenario.yaml
+
+
+def test_view_equals_the_cli_view(cli, example_run, tmp_path):
+    # Run.write's view.html, fg.view's and `fingergait view`'s are the same bytes; view=False
+    # writes none.
+    py_dir, bare = tmp_path / "py", tmp_path / "bare"
+    example_run.write(py_dir, frames=False)
+    example_run.write(bare, frames=False, view=False)
+    assert not (bare / "view.html").exists()
+    assert fg.view(bare, tmp_path / "fg.html") == str(tmp_path / "fg.html")
+    r = cli("view", bare)
+    assert r.returncode == 0, r.stderr
+    page = (py_dir / "view.html").read_bytes()
+    assert page.startswith(b"<!DOCTYPE html>") and len(page) > 10000
+    assert (tmp_path / "fg.html").read_bytes() == page
+    assert (bare / "view.html").read_bytes() == page
+    with pytest.raises(fg.InputError, match="scenario.yaml: missing"):
+        fg.view(tmp_path)
 
 
 def test_render_equals_the_cli_render(cli, example_run, tmp_path):
