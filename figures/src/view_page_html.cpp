@@ -387,16 +387,19 @@ const char* const kViewPageTail = R"HTML(</script>
     if (playing) {
       if (cur >= N - 1) cur = 0;
       simT = D.t[cur]; last = null;
-      window.requestAnimationFrame(tick);
+      window.setTimeout(tick, 0);
     }
   }
-  function tick(ts) {
+  // Playback on a timer (about 30 frames a second), the run's time advancing with the wall
+  // clock times the speed.
+  function tick() {
     if (!playing) return;
-    if (last !== null) simT += (ts - last) / 1000 * parseFloat(el("speed").value);
-    last = ts;
+    const now = performance.now();
+    if (last !== null) simT += (now - last) / 1000 * parseFloat(el("speed").value);
+    last = now;
     if (simT >= t1) { show(N - 1); setPlaying(false); return; }
     show(Math.max(cur, rowAt(simT)));
-    window.requestAnimationFrame(tick);
+    window.setTimeout(tick, 33);
   }
   function seek(ev, canvas, W) {
     const rect = canvas.getBoundingClientRect();

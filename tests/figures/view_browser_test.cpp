@@ -6,7 +6,9 @@
 // (frame_scene): the masks of the object's fill, of the fingers' bodies and of their tips
 // (the bodies' colours within the tip circles), by colour, sampled to one size, agree with an
 // intersection over union ≥ 0.9. Two more screenshots of the whole page, at two instants,
-// differ. In every launch the page logs nothing on the console (Chromium's
+// differ. A copy of the page with a driving script appended (one more launch, --dump-dom)
+// steps it with the arrow keys, plays it for 1.5 s of virtual time and sets #t=5.5, and the
+// readout follows. In every launch the page logs nothing on the console (Chromium's
 // --enable-logging=stderr prints each console message as a ":CONSOLE" line) and makes no
 // network request: Chromium's net log (--log-net-log) holds no URL request that a document
 // started (its "initiator" is an origin; Chromium's own background requests have "not an
@@ -19,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -61,6 +64,8 @@ std::string find_chromium() {
   return "";
 }
 
+// A launch: a screenshot into `png`, or with `png` empty the page's DOM after 5 s of
+// virtual time (--dump-dom, its standard output).
 struct Shot {
   std::string url;
   fs::path png;
@@ -68,9 +73,10 @@ struct Shot {
 };
 
 // Screenshots of `shots`, two Chromium processes at a time, each with its own profile, net
-// log and log; checks each launch's log and net log.
-void take_screenshots(const std::string& chromium, const std::vector<Shot>& shots,
-                      const fs::path& scratch) {
+// log and log; checks each launch's log and net log. Returns each launch's standard output.
+std::vector<std::string> take_screenshots(const std::string& chromium,
+                                          const std::vector<Shot>& shots, const fs::path& scratch) {
+  std::vector<std::string> outs;
   for (std::size_t first = 0; first < shots.size(); first += 2) {
     std::vector<test_support::StartedProcess> started;
     std::vector<fs::path> netlogs;
@@ -81,20 +87,35 @@ void take_screenshots(const std::string& chromium, const std::vector<Shot>& shot
       fs::create_directories(launch);
       const fs::path netlog = launch / "netlog.json";
       netlogs.push_back(netlog);
-      started.push_back(test_support::start_process(
-          chromium,
-          {"--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
-           "--user-data-dir=" + (launch / "profile").string(), "--no-first-run",
-           "--disable-background-networking", "--disable-component-update", "--disable-sync",
-           "--disable-extensions", "--proxy-server=127.0.0.1:9", "--enable-logging=stderr", "--v=0",
-           "--log-net-log=" + netlog.string(), "--screenshot=" + s.png.string(),
-           "--window-size=" + std::to_string(s.width) + "," + std::to_string(s.height), s.url},
-          launch));
+      std::vector<std::string> args{
+          "--headless",
+          "--no-sandbox",
+          "--disable-gpu",
+          "--hide-scrollbars",
+          "--user-data-dir=" + (launch / "profile").string(),
+          "--no-first-run",
+          "--disable-background-networking",
+          "--disable-component-update",
+          "--disable-sync",
+          "--disable-extensions",
+          "--proxy-server=127.0.0.1:9",
+          "--enable-logging=stderr",
+          "--v=0",
+          "--log-net-log=" + netlog.string(),
+          "--window-size=" + std::to_string(s.width) + "," + std::to_string(s.height)};
+      if (s.png.empty()) {
+        args.insert(args.end(), {"--virtual-time-budget=5000", "--dump-dom"});
+      } else {
+        args.push_back("--screenshot=" + s.png.string());
+      }
+      args.push_back(s.url);
+      started.push_back(test_support::start_process(chromium, args, launch));
     }
     for (std::size_t i = 0; i < started.size(); ++i) {
       const test_support::ProcessResult r = test_support::finish_process(started[i], 60.0);
       const Shot& s = shots[first + i];
       EXPECT_EQ(r.exit_code, 0) << s.url << "\n" << r.err;
+      outs.push_back(r.out);
       // Every console message of the page, an error or not, is a failure.
       std::size_t at = 0;
       while ((at = r.err.find(":CONSOLE", at)) != std::string::npos) {
@@ -104,9 +125,11 @@ void take_screenshots(const std::string& chromium, const std::vector<Shot>& shot
       }
       // No URL request started by a document.
       const std::string text = test_support::read_file(netlogs[i]);
-      ASSERT_FALSE(text.empty()) << netlogs[i];
       const nlohmann::json log = nlohmann::json::parse(text, nullptr, false);
-      ASSERT_FALSE(log.is_discarded()) << netlogs[i] << " is not JSON";
+      if (text.empty() || log.is_discarded()) {
+        ADD_FAILURE() << netlogs[i] << " is empty or not JSON";
+        continue;
+      }
       const int start_job = log["constants"]["logEventTypes"]["URL_REQUEST_START_JOB"].get<int>();
       int requests = 0;
       for (const nlohmann::json& e : log["events"]) {
@@ -121,6 +144,7 @@ void take_screenshots(const std::string& chromium, const std::vector<Shot>& shot
       (void)requests;
     }
   }
+  return outs;
 }
 
 bool near(const std::uint8_t* px, const render::Color& c, int tol) {
@@ -252,7 +276,68 @@ TEST(ViewBrowser, ThePageDrawsWhatTheFramesDrawAndLoadsNothing) {
   shots.push_back({"file://" + pages[0].string() + "#t=1", scratch / "page_a.png", 1280, 1000});
   shots.push_back(
       {"file://" + pages[0].string() + "#row=2000", scratch / "page_b.png", 1280, 1000});
-  take_screenshots(chromium, shots, scratch);
+  // Its controls, driven by a script appended to a copy of the page: → → ← from row 10, play
+  // for 1.5 s of virtual time at speed 1, pause, then #t=5.5; the readout's first line after
+  // each, written into the DOM that --dump-dom prints.
+  std::string driven = test_support::read_file(pages[0]);
+  const std::size_t body = driven.rfind("</body>");
+  ASSERT_NE(body, std::string::npos);
+  driven.insert(body, R"(<script>
+window.addEventListener("load", function () {
+  const key = function (k) { document.dispatchEvent(new KeyboardEvent("keydown", { key: k })); };
+  const line = function () { return document.getElementById("readout").textContent.split("\n")[0]; };
+  key("ArrowRight"); key("ArrowRight"); key("ArrowLeft");
+  const stepped = line();
+  key(" ");
+  setTimeout(function () {
+    key(" ");
+    const played = line();
+    location.hash = "#t=5.5";
+    setTimeout(function () {
+      document.body.setAttribute("data-driven", stepped + "|" + played + "|" + line());
+    }, 100);
+  }, 1500);
+});
+</script>)");
+  const fs::path driven_page = pages[0].parent_path() / "driven.html";
+  {
+    std::ofstream f(driven_page, std::ios::binary);
+    f << driven;
+  }
+  shots.push_back({"file://" + driven_page.string() + "#row=10", "", 1280, 1000});
+  const std::vector<std::string> outs = take_screenshots(chromium, shots, scratch);
+  ASSERT_EQ(outs.size(), shots.size());
+  {
+    const std::string& dom = outs.back();
+    const std::string attr = "data-driven=\"";
+    const std::size_t at = dom.find(attr);
+    ASSERT_NE(at, std::string::npos) << "the driven page did not finish: " << dom.substr(0, 300);
+    const std::size_t from0 = at + attr.size();
+    const std::string result = dom.substr(from0, dom.find('"', from0) - from0);
+    std::vector<std::string> parts;
+    std::size_t from = 0;
+    for (std::size_t bar = result.find('|'); bar != std::string::npos;
+         bar = result.find('|', from)) {
+      parts.push_back(result.substr(from, bar - from));
+      from = bar + 1;
+    }
+    parts.push_back(result.substr(from));
+    ASSERT_EQ(parts.size(), 3u) << result;
+    std::printf("driven: %s\n", result.c_str());
+    const auto row_of = [](const std::string& l) {
+      const std::size_t r = l.find("row ");
+      return r == std::string::npos ? -1 : std::atoi(l.c_str() + r + 4);
+    };
+    const auto t_of = [](const std::string& l) { return std::atof(l.c_str() + 1); };
+    EXPECT_EQ(row_of(parts[0]), 11) << parts[0];  // 10, → 11, → 12, ← 11
+    // Played for 1.5 s of the run's time (within what a timer's ticks allow).
+    EXPECT_GT(t_of(parts[1]), t_of(parts[0]) + 1.0) << parts[1];
+    EXPECT_LT(t_of(parts[1]), t_of(parts[0]) + 2.0) << parts[1];
+    const int at55 = row_of(parts[2]);
+    ASSERT_GT(at55, 0) << parts[2];
+    EXPECT_LE(runs[0].rows[static_cast<std::size_t>(at55)].t, 5.5);
+    EXPECT_GT(runs[0].rows[static_cast<std::size_t>(at55) + 1].t, 5.5);
+  }
 
   render::Renderer renderer(render::RendererOptions{.width = kFrameW, .height = kFrameH});
   std::vector<ImageRgba8> shot_images;
