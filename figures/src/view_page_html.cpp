@@ -315,15 +315,32 @@ const char* const kViewPageTail = R"HTML(</script>
     });
   }
 
-  // The contacts' path in C3 as three u-panels, (u1, u2), (u2, u3), (u1, u3), u wrapped into
-  // [0, 2π), points where both contacts touch; the current point marked.
+  // The contacts' path in C3 as three u-panels, (u1, u2), (u2, u3), (u1, u3), points where
+  // both contacts touch, the current point marked. Each axis spans its u's range over the run
+  // (padded), or [0, 2π) with u wrapped when that range is wider than 2π.
   const pairs = nf >= 3 ? [[0, 1], [1, 2], [0, 2]] : nf === 2 ? [[0, 1]] : [];
-  const wrap = function (u) { const p = 2 * Math.PI; return ((u % p) + p) % p; };
+  const uRange = [];
+  for (let i = 0; i < nf; ++i) {
+    let lo = Infinity, hi = -Infinity;
+    for (let r = 0; r < N; ++r) {
+      const u = D.u[r][i];
+      if (u !== null) { lo = Math.min(lo, u); hi = Math.max(hi, u); }
+    }
+    if (!(hi >= lo)) { lo = 0; hi = 2 * Math.PI; }
+    const pad = Math.max(0.05 * (hi - lo), 0.05);
+    uRange.push(hi - lo > 2 * Math.PI ? { wrap: true, lo: 0, hi: 2 * Math.PI }
+                                      : { wrap: false, lo: lo - pad, hi: hi + pad });
+  }
+  const axis = function (i, u) {
+    const g = uRange[i], p = 2 * Math.PI;
+    const v = g.wrap ? ((u % p) + p) % p : u;
+    return (v - g.lo) / (g.hi - g.lo);
+  };
   function drawCspace(r) {
     const ctx = csCtx, side = csH - 14;
     const at = function (k, a, b) {
-      const x0 = k * (side + 10) + 4;
-      return [x0 + side * wrap(a) / (2 * Math.PI), 2 + side - side * wrap(b) / (2 * Math.PI)];
+      const x0 = k * (side + 10) + 4, pr = pairs[k];
+      return [x0 + side * axis(pr[0], a), 2 + side - side * axis(pr[1], b)];
     };
     if (!csBg) {
       ctx.clearRect(0, 0, 330, csH);
