@@ -162,7 +162,8 @@ const char* const kViewPageTail = R"HTML(</script>
     ctx.font = Math.round(20 * px) + "px sans-serif";
     const ph = D.phases[phaseOf(r)];
     ctx.fillText("row " + r + "  t = " + fmt(D.t[r], 3) + "  phase " + D.phase[r] + " (" +
-                 ph.kind + ")  " + (D.fc[r] ? "force-closure" : "not force-closure") +
+                 ph.kind + ")  " + (ph.kind === "slide" ? "finger " + (ph.finger + 1) + " slides  " : "") +
+                 (D.fc[r] ? "force-closure" : "not force-closure") +
                  (D.modes[r] ? "  modes " + D.modes[r] : ""), 12 * px, 28 * px);
   }
 
