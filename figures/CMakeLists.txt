@@ -3,7 +3,8 @@
 # trajectory rows, never from the integrator) and their contact sheet, the figures of a run
 # directory (run_figures), the C-space figures, one file each (fig2_two_fingers.cpp …
 # fig7_cspace.cpp) over what they share (figure_common.h), the compare plot, and view.html, a
-# run's self-contained player page (view_page: its data; view_page_html: its script).
+# run's self-contained player page (view_page: its data, written by view_json; view_page_html:
+# its script).
 fingergait_add_library(figures
   SOURCES
     src/figure_common.cpp
@@ -16,6 +17,7 @@ fingergait_add_library(figures
     src/frame_scene.cpp
     src/frames.cpp
     src/run_figures.cpp
+    src/view_json.cpp
     src/view_page.cpp
     src/view_page_html.cpp
   DEPS

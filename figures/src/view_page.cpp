@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
@@ -15,103 +16,11 @@
 #include "fingergait/record/run_record.h"
 #include "fingergait/sim/hand.h"
 #include "fingergait/sim/load.h"
+#include "view_json.h"
 
 namespace fingergait::figures {
 
 namespace {
-
-// Digits: positions and directions to 6 significant digits (a micro-unit of a unit-sized
-// scene, far below a pixel), times to 10 (rows a CVODE step apart stay apart), the
-// readout's values to 6.
-constexpr int kGeometryDigits = 6;
-constexpr int kTimeDigits = 10;
-
-// The page's JSON text, written by hand so that every number has a fixed form.
-class Json {
- public:
-  void raw(std::string_view s) { out_ += s; }
-  void num(double v, int digits = kGeometryDigits) {
-    if (!std::isfinite(v)) {
-      out_ += "null";
-      return;
-    }
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    const std::string_view s(buf);
-    out_ += (s == "-0") ? std::string_view("0") : s;
-  }
-  void num(const Vec2& p) {
-    num(p.x());
-    out_ += ',';
-    num(p.y());
-  }
-  void integer(long long v) { out_ += std::to_string(v); }
-  // A JSON string, safe inside a <script> element: <, >, &, U+2028 and U+2029 as \u escapes,
-  // and every control character.
-  void str(std::string_view s) {
-    out_ += '"';
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      const unsigned char c = static_cast<unsigned char>(s[i]);
-      char buf[8];
-      if (c == '"' || c == '\\') {
-        out_ += '\\';
-        out_ += static_cast<char>(c);
-      } else if (c < 0x20 || c == '<' || c == '>' || c == '&' || c == 0x7f) {
-        std::snprintf(buf, sizeof buf, "\\u%04x", c);
-        out_ += buf;
-      } else if (c == 0xe2 && i + 2 < s.size() && static_cast<unsigned char>(s[i + 1]) == 0x80 &&
-                 (static_cast<unsigned char>(s[i + 2]) == 0xa8 ||
-                  static_cast<unsigned char>(s[i + 2]) == 0xa9)) {
-        out_ += static_cast<unsigned char>(s[i + 2]) == 0xa8 ? "\\u2028" : "\\u2029";
-        i += 2;
-      } else {
-        out_ += static_cast<char>(c);
-      }
-    }
-    out_ += '"';
-  }
-  void key(std::string_view k) {
-    str(k);
-    out_ += ':';
-  }
-  std::string& text() { return out_; }
-
- private:
-  std::string out_;
-};
-
-// HTML text: &, <, >, " and ' as entities, and U+2028 and U+2029 as character references.
-std::string html_escape(std::string_view s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (s.substr(i, 3) == "\xe2\x80\xa8" || s.substr(i, 3) == "\xe2\x80\xa9") {
-      out += s[i + 2] == '\xa8' ? "&#x2028;" : "&#x2029;";
-      i += 2;
-      continue;
-    }
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string css(const render::Color& c) {
   char buf[16];
@@ -171,7 +80,7 @@ int phase_finger(const sim::Scenario& scenario, const std::vector<sim::Trajector
 
 // The constants and fixed geometry of the scene: colours, sizes, the view, the object's
 // outline and mark in O, the fingers' bases.
-void write_scene_constants(Json& j, const sim::Model& model,
+void write_scene_constants(ViewJson& j, const sim::Model& model,
                            const std::vector<sim::TrajectoryRow>& rows) {
   const Curve& curve = *model.curve;
   j.key("colors");
@@ -202,51 +111,20 @@ void write_scene_constants(Json& j, const sim::Model& model,
   }
   j.raw("},");
   const render::View v = fit_view(model, rows);
-  j.key("view");
-  j.raw("[");
-  j.num(v.x_min);
-  j.raw(",");
-  j.num(v.x_max);
-  j.raw(",");
-  j.num(v.y_min);
-  j.raw(",");
-  j.num(v.y_max);
-  j.raw("],");
-  j.key("rho");
-  j.num(curve.max_radius());
-  j.raw(",");
-  j.key("mu");
-  j.num(model.mu);
-  j.raw(",");
+  j.field("view", {v.x_min, v.x_max, v.y_min, v.y_max});
+  j.field("rho", curve.max_radius());
+  j.field("mu", model.mu);
   const FrameGeometryConstants k = frame_geometry_constants();
   j.key("sizes");
   j.raw("{");
-  j.key("contact");
-  j.num(k.contact_radius);
+  j.field("contact", k.contact_radius);
+  j.field("markDot", k.mark_dot_radius);
+  j.field("joint", k.joint_radius);
+  j.field("arrowHead", kArrowHead);
+  j.field("widths", {k.object_outline_width, k.mark_width, k.finger_outline_width, k.sector_width,
+                     k.arrow_width, k.ring_width});
+  j.text().back() = '}';  // the last field's comma
   j.raw(",");
-  j.key("markDot");
-  j.num(k.mark_dot_radius);
-  j.raw(",");
-  j.key("joint");
-  j.num(k.joint_radius);
-  j.raw(",");
-  j.key("arrowHead");
-  j.num(kArrowHead);
-  j.raw(",");
-  j.key("widths");
-  j.raw("[");
-  j.num(k.object_outline_width);
-  j.raw(",");
-  j.num(k.mark_width);
-  j.raw(",");
-  j.num(k.finger_outline_width);
-  j.raw(",");
-  j.num(k.sector_width);
-  j.raw(",");
-  j.num(k.arrow_width);
-  j.raw(",");
-  j.num(k.ring_width);
-  j.raw("]},");
   // The outline in O; the page places it at each row's X_WO.
   j.key("outline");
   j.raw("[");
@@ -258,26 +136,15 @@ void write_scene_constants(Json& j, const sim::Model& model,
   }
   j.raw("],");
   const ObjectMark mark = object_mark(curve);
-  j.key("mark");
-  j.raw("[");
-  j.num(mark.tail);
-  j.raw(",");
-  j.num(mark.tip);
-  j.raw(",");
-  j.num(mark.head);
-  j.raw("],");
+  j.field("mark", {mark.tail.x(), mark.tail.y(), mark.tip.x(), mark.tip.y(), mark.head});
   j.key("fingers");
   j.raw("[");
   for (std::size_t i = 0; i < model.fingers.size(); ++i) {
     const sim::FingerModel& f = model.fingers[i];
     if (i > 0) j.raw(",");
     j.raw("{");
-    j.key("w");
-    j.num(f.link_width);
-    j.raw(",");
-    j.key("r");
-    j.num(f.tip_radius);
-    j.raw(",");
+    j.field("w", f.link_width);
+    j.field("r", f.tip_radius);
     j.key("base");
     j.raw("[");
     const std::vector<Vec2> plate = base_plate(f);
@@ -290,8 +157,8 @@ void write_scene_constants(Json& j, const sim::Model& model,
   j.raw("],");
 }
 
-// The phases (from the rows), the stages, the readout's columns.
-void write_timeline(Json& j, const sim::Scenario& scenario,
+// The phases (runs of rows of one phase, with their finger) and a plan's stages.
+void write_timeline(ViewJson& j, const sim::Scenario& scenario,
                     const std::vector<sim::TrajectoryRow>& rows,
                     const std::vector<ViewStage>& stages) {
   j.key("phases");
@@ -341,8 +208,12 @@ void write_timeline(Json& j, const sim::Scenario& scenario,
     j.raw("}");
   }
   j.raw("],");
+}
 
-  // The readout, one entry per row in each column.
+// The readout, one entry per row in each column: t, phase, fc, modes, ε, clearance, the
+// grip force (with a load), each finger's joints, its contact's u (null when lifted).
+void write_readout(ViewJson& j, const sim::Scenario& scenario,
+                   const std::vector<sim::TrajectoryRow>& rows) {
   const std::size_t n = scenario.model.fingers.size();
   const bool load = !scenario.model.loads.empty();
   const auto column = [&](const char* name, auto&& write) {
@@ -383,10 +254,38 @@ void write_timeline(Json& j, const sim::Scenario& scenario,
   });
 }
 
+// A load's contact forces in a row, as frame_scene draws them: from each holder's contact
+// (those in touch but the slider) along its force on the object of the entry that needs the
+// most (sim::load_report), kLoadLength ρ long for the largest. None without a load.
+std::vector<std::pair<Vec2, Vec2>> load_arrows(const sim::Model& model,
+                                               const sim::TrajectoryRow& row, std::size_t slider) {
+  std::vector<std::pair<Vec2, Vec2>> out;
+  if (model.loads.empty()) return out;
+  sim::State s;
+  s.X_WO = row.X_WO;
+  s.q = row.q;
+  s.contacts = row.contacts;
+  std::vector<int> holders;
+  for (std::size_t i = 0; i < row.contacts.size(); ++i)
+    if (row.contacts[i].touching && i != slider) holders.push_back(static_cast<int>(i));
+  const sim::LoadReport load = sim::load_report(model, s, holders);
+  double largest = 0.0;
+  for (const Vec2& f : load.worst_forces_W) largest = std::max(largest, f.norm());
+  const double rho = model.curve->max_radius();
+  for (std::size_t k = 0; k < load.worst_forces_W.size() && largest > 0.0; ++k) {
+    const Vec2& f = load.worst_forces_W[k];
+    if (f.norm() == 0.0) continue;
+    const Vec2 p = transform(
+        row.X_WO, model.curve->point(row.contacts[static_cast<std::size_t>(holders[k])].u));
+    out.emplace_back(p, p + kLoadLength * rho * f / largest);
+  }
+  return out;
+}
+
 // The geometry of one drawn row, in W: {"row", "pose": [x, y, θ], "fingers": [[colour,
 // joint 1, joint 2, joint 3, tip centre] …], "contacts": [[slider?, p, edge+, edge−] …],
 // "arrows": [[colour, from, to] …]}, sizes at pixel scale 1 left to the page.
-void write_draw_row(Json& j, const sim::Scenario& scenario, const sim::TrajectoryRow& row,
+void write_draw_row(ViewJson& j, const sim::Scenario& scenario, const sim::TrajectoryRow& row,
                     std::size_t index) {
   const sim::Model& model = scenario.model;
   const Curve& curve = *model.curve;
@@ -418,7 +317,7 @@ void write_draw_row(Json& j, const sim::Scenario& scenario, const sim::Trajector
   // Each contact in touch: 1 for the slider's; its point and its sector's edge ends.
   bool first = true;
   std::string arrows;
-  Json a;
+  ViewJson a;
   const auto arrow = [&](int colour, const Vec2& from, const Vec2& to) {
     if (!a.text().empty()) a.raw(",");
     a.integer(colour);
@@ -452,25 +351,7 @@ void write_draw_row(Json& j, const sim::Scenario& scenario, const sim::Trajector
     }
   }
   // A load's contact forces, as frame_scene draws them.
-  if (!model.loads.empty()) {
-    sim::State s;
-    s.X_WO = row.X_WO;
-    s.q = row.q;
-    s.contacts = row.contacts;
-    std::vector<int> holders;
-    for (std::size_t i = 0; i < row.contacts.size(); ++i)
-      if (row.contacts[i].touching && i != slider) holders.push_back(static_cast<int>(i));
-    const sim::LoadReport load = sim::load_report(model, s, holders);
-    double largest = 0.0;
-    for (const Vec2& f : load.worst_forces_W) largest = std::max(largest, f.norm());
-    for (std::size_t k = 0; k < load.worst_forces_W.size() && largest > 0.0; ++k) {
-      const Vec2& f = load.worst_forces_W[k];
-      if (f.norm() == 0.0) continue;
-      const Vec2 p =
-          transform(row.X_WO, curve.point(row.contacts[static_cast<std::size_t>(holders[k])].u));
-      arrow(2, p, p + kLoadLength * rho * f / largest);
-    }
-  }
+  for (const auto& [from, to] : load_arrows(model, row, slider)) arrow(2, from, to);
   j.raw("],[");
   j.raw(a.text());
   j.raw("]]");
@@ -549,7 +430,7 @@ std::string view_page(const sim::Scenario& scenario, const std::vector<sim::Traj
                 format_double(model.mu).c_str());
   const std::string title = model.curve->spec() + head;
 
-  Json j;
+  ViewJson j;
   j.raw("{");
   j.key("title");
   j.str(title);
@@ -558,6 +439,7 @@ std::string view_page(const sim::Scenario& scenario, const std::vector<sim::Traj
   j.raw(model.loads.empty() ? "false," : "true,");
   write_scene_constants(j, model, rows);
   write_timeline(j, scenario, rows, stages);
+  write_readout(j, scenario, rows);
   j.key("draw");
   j.raw("[");
   const std::vector<std::size_t> drawn = view_draw_rows(rows);

@@ -17,6 +17,8 @@
 #include "fingergait/core/error.h"
 #include "fingergait/figures/frame_scene.h"
 #include "fingergait/sim/hand.h"
+#include "fingergait/sim/load.h"
+#include "fingergait/sim/simulator.h"
 #include "support/example_run.h"
 
 namespace fingergait::figures {
@@ -83,6 +85,35 @@ TEST(ViewPage, HoldsTheFramesGeometryForEveryDrawnRowAndEveryRowInTheReadout) {
   // The frames' colours.
   EXPECT_EQ(d["colors"]["objectFill"], "#b8cce6");
   EXPECT_EQ(d["colors"]["fingerActive"], "#f59433");
+}
+
+TEST(ViewPage, DrawsALoadsContactForcesAndPlotsItsGripForce) {
+  sim::Scenario sc = example_run().scenario;
+  sim::Load gravity;
+  gravity.gravity = Vec2(0.0, -9.81);
+  gravity.mass = 1.0;
+  sc.model.loads = {gravity};
+  const sim::RunResult run = sim::run_scenario(sc);
+  ASSERT_FALSE(run.failure);
+  const std::vector<sim::TrajectoryRow>& rows = run.trajectory.rows;
+  const nlohmann::json d = page_data(view_page(sc, rows, {}));
+  ASSERT_TRUE(d["load"].get<bool>());
+  ASSERT_EQ(d["grip"].size(), rows.size());
+  ASSERT_TRUE(rows[5].grip_force.has_value());
+  EXPECT_NEAR(d["grip"][5].get<double>(), *rows[5].grip_force, 1e-5 * *rows[5].grip_force);
+  // Row 5: fingers 1 and 2 hold, two arrows in the load's colour (2), the longer kLoadLength ρ.
+  const nlohmann::json& arrows = d["draw"][5][4];
+  int loads = 0;
+  double longest = 0.0;
+  for (std::size_t a = 0; a + 4 < arrows.size(); a += 5) {
+    if (arrows[a].get<int>() != 2) continue;
+    ++loads;
+    longest =
+        std::max(longest, std::hypot(arrows[a + 3].get<double>() - arrows[a + 1].get<double>(),
+                                     arrows[a + 4].get<double>() - arrows[a + 2].get<double>()));
+  }
+  EXPECT_EQ(loads, 2);
+  EXPECT_NEAR(longest, kLoadLength * sc.model.curve->max_radius(), 1e-4);
 }
 
 TEST(ViewPage, EscapesEveryStringItHolds) {
