@@ -45,8 +45,7 @@ __all__ = [
     "EnvironmentFailure", "FcResult", "GaitPhase", "InputError", "NoPlan", "Plan", "RollPhase",
     "Run", "RunError",
     "Scenario", "SlidePhase", "atlas", "export_mujoco", "fc", "fc_wrenches", "load_scenario",
-    "plan", "render", "run", "scenario_from_yaml", "sweep",
-    "view",
+    "plan", "render", "run", "scenario_from_yaml", "sweep", "view",
 ]
 __version__ = "0.1.0"
 
@@ -846,6 +845,44 @@ def export_mujoco(path: PathLike, out: PathLike) -> None:
     _core.export_mujoco(os.fspath(path), os.fspath(out))
 
 
+def view(path: PathLike, out: Optional[PathLike] = None) -> str:
+    """Writes the page that plays a run directory in a browser, as ``fingergait view``.
+
+    One self-contained HTML file (its data and script inline, no network request; it works
+    from ``file://``): the scene as the frames draw it, play/pause and speed, a timeline of
+    the phases (and, with the directory's plan.json, the plan's stages), epsilon, the
+    clearance and a load's grip force, the contacts' path in C3 and a readout of each row.
+    ``view.html#t=4.231`` opens at that time, ``#row=N`` at row N. From the directory's
+    scenario.yaml and trajectory.csv; written atomically; the GIL is released.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A run directory (written by :meth:`Run.write`, ``fingergait run`` or ``plan``).
+    out : str or os.PathLike, optional
+        The file to write; default ``path/view.html``.
+
+    Returns
+    -------
+    str
+        The path of the page written.
+
+    Raises
+    ------
+    InputError
+        For a directory without its scenario.yaml or trajectory.csv, files that disagree, a
+        bad plan.json, or an ``out`` that cannot be written; nothing is then written.
+
+    Examples
+    --------
+    >>> fg.run("scenarios/circle_roll.yaml").write("out/circle_v", frames=False, view=False)
+    >>> page = fg.view("out/circle_v")
+    >>> os.path.basename(page), open(page, encoding="utf-8").read(15)
+    ('view.html', '<!DOCTYPE html>')
+    """
+    return str(_core.view(os.fspath(path), "" if out is None else os.fspath(out)))
+
+
 def sweep(spec_or_path: Any, out: Optional[PathLike] = None, client: Any = None,
           workers: Optional[int] = None, resume: bool = False) -> Any:
     """Plans, runs or tests every point of a sweep, on Dask (``fingergait sweep``).
@@ -874,27 +911,6 @@ def sweep(spec_or_path: Any, out: Optional[PathLike] = None, client: Any = None,
     pandas.DataFrame or list of dict
         One row per point, in point order, with results.csv's columns (a DataFrame where
         pandas is installed).
-def view(path: PathLike, out: Optional[PathLike] = None) -> str:
-    """Writes the page that plays a run directory in a browser, as ``fingergait view``.
-
-    One self-contained HTML file (its data and script inline, no network request; it works
-    from ``file://``): the scene as the frames draw it, play/pause and speed, a timeline of
-    the phases (and, with the directory's plan.json, the plan's stages), epsilon, the
-    clearance and a load's grip force, the contacts' path in C3 and a readout of each row.
-    ``view.html#t=4.231`` opens at that time, ``#row=N`` at row N. From the directory's
-    scenario.yaml and trajectory.csv; written atomically; the GIL is released.
-
-    Parameters
-    ----------
-    path : str or os.PathLike
-        A run directory (written by :meth:`Run.write`, ``fingergait run`` or ``plan``).
-    out : str or os.PathLike, optional
-        The file to write; default ``path/view.html``.
-
-    Returns
-    -------
-    str
-        The path of the page written.
 
     Raises
     ------
@@ -913,17 +929,6 @@ def view(path: PathLike, out: Optional[PathLike] = None) -> str:
         return _sweep.sweep(spec_or_path, out=out, client=client, workers=workers, resume=resume)
     except _sweep.SweepError as e:
         raise InputError(str(e)) from None
-        For a directory without its scenario.yaml or trajectory.csv, files that disagree, a
-        bad plan.json, or an ``out`` that cannot be written; nothing is then written.
-
-    Examples
-    --------
-    >>> fg.run("scenarios/circle_roll.yaml").write("out/circle_v", frames=False, view=False)
-    >>> page = fg.view("out/circle_v")
-    >>> os.path.basename(page), open(page, encoding="utf-8").read(15)
-    ('view.html', '<!DOCTYPE html>')
-    """
-    return str(_core.view(os.fspath(path), "" if out is None else os.fspath(out)))
 
 
 _FIGURES = ("frames", "sheet", "cspace")
