@@ -1,0 +1,214 @@
+"""fingergait sweep and fg.sweep (issue 23): a 12-point sweep (μ × the goal over the disk task)
+gives the same results.csv, less wall_s and worker, one point after the other, on an embedded
+two-worker LocalCluster, on a dask-scheduler with two dask-worker processes started here on
+127.0.0.1, and with a worker killed mid-sweep; --resume runs only what is missing; the sweep
+files that are wrong as a whole are refused with one line, exit 2; a point the task refuses
+is that point's row."""
+import csv
+import io
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import pytest
+
+import fingergait as fg
+from conftest import DISK_TASK, SOURCE_DIR
+
+SWEEP = {"task": str(DISK_TASK), "what": "plan",
+         "axes": [{"path": "mu", "values": [0.6, 0.7, 0.8, 1.0]},
+                  {"path": "goal.rotation_deg", "values": [45, 90, -90]}]}
+
+
+def write_sweep(tmp_path, spec, name="sweep.yaml"):
+    import yaml
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(spec, sort_keys=False))
+    return path
+
+
+def deterministic_part(results_csv):
+    """results.csv less its wall_s and worker columns."""
+    rows = list(csv.reader(io.StringIO(results_csv.read_text())))
+    drop = {rows[0].index("wall_s"), rows[0].index("worker")}
+    return [[c for i, c in enumerate(r) if i not in drop] for r in rows]
+
+
+@pytest.fixture(scope="module")
+def sequential(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sweep") / "sequential"
+    table = fg.sweep(SWEEP, out=out, workers=0)
+    return out, table
+
+
+def test_a_sequential_sweep_writes_every_point(sequential):
+    out, table = sequential
+    assert list(table["point"]) == list(range(12))
+    assert list(table["outcome"]) == ["planned"] * 12
+    rows = deterministic_part(out / "results.csv")
+    assert rows[0] == ["point", "mu", "goal.rotation_deg", "outcome", "stages", "rolls", "gaits",
+                       "slides", "min_epsilon", "mu_margin", "rotation_deg", "message",
+                       "simulated_rows"]
+    assert [r[1:3] for r in rows[1:4]] == [["0.6", "45"], ["0.6", "90"], ["0.6", "-90"]]
+    # Every point replays alone from its directory: its task and its plan.
+    for k in range(12):
+        d = out / "points" / f"{k:05d}"
+        assert (d / "plan.yaml").exists() and (d / "task.yaml").exists()
+    again = fg.run(fg.load_scenario(out / "points" / "00004" / "plan.yaml"))
+    assert abs(again.summary["final_theta"] - 90 * 3.141592653589793 / 180) < 1e-6
+    assert (out / "sweep.png").stat().st_size > 1000
+    import json
+    info = json.loads((out / "sweep.json").read_text())
+    assert info["counts"]["planned"] == 12 and info["points"] == 12
+
+
+def test_two_local_workers_give_the_sequential_results(cli, sequential, tmp_path):
+    path = write_sweep(tmp_path, SWEEP)
+    r = cli("sweep", path, "--out", tmp_path / "two", "--workers", "2")
+    assert r.returncode == 0, r.stderr
+    assert deterministic_part(tmp_path / "two" / "results.csv") == \
+        deterministic_part(sequential[0] / "results.csv")
+    import json
+    info = json.loads((tmp_path / "two" / "sweep.json").read_text())
+    assert info["workers"] == 2 and info["scheduler"].startswith("tcp://127.0.0.1:")
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def start_cluster(workers):
+    port = free_port()
+    env = dict(os.environ)
+    scheduler = subprocess.Popen(
+        ["dask-scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    address = f"tcp://127.0.0.1:{port}"
+    procs = [subprocess.Popen(["dask-worker", address, "--nthreads", "1", "--no-dashboard",
+                               "--no-nanny", "--host", "127.0.0.1"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+             for _ in range(workers)]
+    from distributed import Client
+    client = Client(address, timeout=30)
+    client.wait_for_workers(workers, timeout=60)
+    return scheduler, procs, client
+
+
+def stop_cluster(scheduler, procs, client):
+    client.close()
+    for p in procs + [scheduler]:
+        if p.poll() is None:
+            p.terminate()
+    for p in procs + [scheduler]:
+        try:
+            p.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            p.kill()
+
+
+def test_a_scheduler_and_two_workers_give_the_sequential_results(sequential, tmp_path):
+    scheduler, procs, client = start_cluster(2)
+    try:
+        fg.sweep(SWEEP, out=tmp_path / "cluster", client=client)
+        workers = {r["worker"] for r in
+                   csv.DictReader(io.StringIO((tmp_path / "cluster" / "results.csv").read_text()))}
+        assert len(workers) >= 1
+    finally:
+        stop_cluster(scheduler, procs, client)
+    assert deterministic_part(tmp_path / "cluster" / "results.csv") == \
+        deterministic_part(sequential[0] / "results.csv")
+
+
+def test_a_worker_killed_mid_sweep_costs_only_its_points(sequential, tmp_path):
+    # Slower points (the paper's task, a few tenths of a second each), so that one worker can
+    # be killed while points run.
+    spec = {"task": str(SOURCE_DIR / "scenarios" / "tasks" / "ellipse_rotate_120.yaml"),
+            "axes": [{"path": "goal.rotation_deg", "values": [-120, -100, -80, 120, 100, 80]}]}
+    reference = fg.sweep(spec, out=tmp_path / "reference", workers=0)
+    scheduler, procs, client = start_cluster(2)
+    try:
+        import threading
+        done = {}
+
+        def run():
+            done["table"] = fg.sweep(spec, out=tmp_path / "killed", client=client)
+        t = threading.Thread(target=run)
+        t.start()
+        deadline = time.time() + 60
+        while time.time() < deadline and not list((tmp_path / "killed").glob("points/*/result.json")):
+            time.sleep(0.02)
+        procs[0].send_signal(signal.SIGKILL)  # one worker gone while the others run
+        t.join(timeout=300)
+        assert not t.is_alive()
+    finally:
+        stop_cluster(scheduler, procs, client)
+    assert list(done["table"]["outcome"]) == list(reference["outcome"])
+    assert deterministic_part(tmp_path / "killed" / "results.csv") == \
+        deterministic_part(tmp_path / "reference" / "results.csv")
+
+
+def test_resume_runs_only_the_missing_points(sequential, tmp_path):
+    out = tmp_path / "resumed"
+    shutil.copytree(sequential[0], out)
+    (out / "results.csv").unlink()
+    kept = out / "points" / "00000" / "result.json"
+    stamp = kept.stat().st_mtime_ns
+    for k in (3, 7, 11):
+        shutil.rmtree(out / "points" / f"{k:05d}")
+    table = fg.sweep(SWEEP, out=out, workers=0, resume=True)
+    assert list(table["outcome"]) == ["planned"] * 12
+    assert kept.stat().st_mtime_ns == stamp  # not run again
+    assert (out / "points" / "00007" / "plan.yaml").exists()
+    assert deterministic_part(out / "results.csv") == \
+        deterministic_part(sequential[0] / "results.csv")
+
+
+def test_a_point_the_task_refuses_is_its_row(tmp_path):
+    spec = {"task": str(DISK_TASK), "axes": [{"path": "mu", "values": [0.7, -1.0]}]}
+    table = fg.sweep(spec, workers=0)
+    assert list(table["outcome"]) == ["planned", "input_error"]
+    assert "mu" in table["message"][1]
+
+
+@pytest.mark.parametrize("edit, message", [
+    ({"axes": []}, "axes: must be a non-empty list"),
+    ({"axes": [{"path": "hand.fingers[9].links", "values": [1]}]}, "axes[0].path: hand.fingers[9].links: no [9] there"),
+    ({"axes": [{"path": "object.q", "values": [1]}]}, "axes[0].path: object.q: circle has no parameter 'q'"),
+    ({"axes": [{"path": "mu", "values": [1], "range": {"from": 0, "to": 1, "count": 2}}]},
+     "axes[0]: needs exactly one of values, range, random"),
+    ({"axes": [{"path": "mu", "range": {"from": 0, "to": 1, "count": 0}}]},
+     "axes[0].range.count: must be a whole number ≥ 1"),
+    ({"mode": "zip", "axes": [{"path": "mu", "values": [1, 2]}, {"path": "seed", "values": [1]}]},
+     "mode: zip needs axes of one length, got 2, 1"),
+    ({"what": "dance"}, "what: must be plan, run or fc"),
+    ({"colour": 1}, "colour: unknown key"),
+])
+def test_a_wrong_sweep_file_is_refused_with_one_line(cli, tmp_path, edit, message):
+    spec = dict(SWEEP)
+    spec.update(edit)
+    path = write_sweep(tmp_path, spec)
+    r = cli("sweep", path, "--out", tmp_path / "out")
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.count("\n") == 1 and message in r.stderr, r.stderr
+    assert not (tmp_path / "out" / "results.csv").exists()
+    with pytest.raises(fg.InputError, match=message.replace("[", r"\[").replace("]", r"\]")
+                       .replace("(", r"\(").replace(")", r"\)")):
+        fg.sweep(spec, workers=0)
+
+
+def test_random_axes_are_drawn_from_the_seed_and_written_per_point(tmp_path):
+    spec = {"task": str(DISK_TASK), "what": "fc", "seed": 5,
+            "axes": [{"path": "mu", "random": {"low": 0.2, "high": 1.0, "count": 4}}]}
+    a = fg.sweep(spec, out=tmp_path / "a", workers=0)
+    b = fg.sweep(spec, workers=0)
+    assert list(a["mu"]) == list(b["mu"]) and len(set(a["mu"])) == 4
+    assert all(0.2 <= m <= 1.0 for m in a["mu"])
+    import yaml
+    task = yaml.safe_load((tmp_path / "a" / "points" / "00002" / "task.yaml").read_text())
+    assert task["mu"] == a["mu"][2]
