@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -16,17 +17,22 @@
 namespace fingergait::cli {
 namespace {
 
+// The interpreter: $FINGERGAIT_PYTHON where set (the one the package was built for), else
+// python3 on PATH.
 int run_sweep(const std::vector<std::string>& args) {
-  std::vector<std::string> argv{"python3", "-m", "fingergait.sweep"};
+  const char* chosen = std::getenv("FINGERGAIT_PYTHON");
+  const std::string python = chosen != nullptr && *chosen != '\0' ? chosen : "python3";
+  std::vector<std::string> argv{python, "-m", "fingergait.sweep"};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> c_argv;
   for (std::string& a : argv) c_argv.push_back(a.data());
   c_argv.push_back(nullptr);
-  ::execvp("python3", c_argv.data());
-  // Only reached when python3 could not be started.
-  throw EnvironmentError("sweep: python3 could not be started (" +
+  ::execvp(python.c_str(), c_argv.data());
+  // Only reached when the interpreter could not be started.
+  throw EnvironmentError("sweep: " + python + " could not be started (" +
                          std::string(std::strerror(errno)) +
-                         "); the sweep runs in the Python package (python3 -m fingergait.sweep)");
+                         "); the sweep runs in the Python package (python3 -m fingergait.sweep; "
+                         "FINGERGAIT_PYTHON names another interpreter)");
 }
 
 }  // namespace

@@ -119,6 +119,28 @@ ObjectMark object_mark(const Curve& curve) {
                     .head = std::min(kMarkHead * curve.max_radius(), 0.5 * tip)};
 }
 
+LoadForces load_forces(const sim::Model& model, const sim::TrajectoryRow& row, std::size_t slider) {
+  LoadForces out;
+  if (model.loads.empty()) return out;
+  sim::State s;
+  s.X_WO = row.X_WO;
+  s.q = row.q;
+  s.contacts = row.contacts;
+  std::vector<int> holders;
+  for (std::size_t i = 0; i < row.contacts.size(); ++i)
+    if (row.contacts[i].touching && i != slider) holders.push_back(static_cast<int>(i));
+  const sim::LoadReport load = sim::load_report(model, s, holders);
+  for (const Vec2& f : load.worst_forces_W) out.largest = std::max(out.largest, f.norm());
+  out.worst = load.worst;
+  for (std::size_t k = 0; k < load.worst_forces_W.size() && out.largest > 0.0; ++k) {
+    const Vec2& f = load.worst_forces_W[k];
+    if (f.norm() == 0.0) continue;
+    const double u = row.contacts[static_cast<std::size_t>(holders[k])].u;
+    out.forces.push_back({transform(row.X_WO, model.curve->point(u)), f});
+  }
+  return out;
+}
+
 FrameGeometryConstants frame_geometry_constants() {
   return FrameGeometryConstants{.contact_radius = kContactRadius,
                                 .mark_dot_radius = kMarkDotRadius,
@@ -294,30 +316,15 @@ Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const 
 
   // A load's contact forces: those of the entry that needs the most, scaled to the largest.
   std::string legend;
-  if (!model.loads.empty()) {
-    sim::State s;
-    s.X_WO = row.X_WO;
-    s.q = row.q;
-    s.contacts = row.contacts;
-    std::vector<int> holders;
-    for (std::size_t i = 0; i < row.contacts.size(); ++i)
-      if (row.contacts[i].touching && i != slider) holders.push_back(static_cast<int>(i));
-    const sim::LoadReport load = sim::load_report(model, s, holders);
-    double largest = 0.0;
-    for (const Vec2& f : load.worst_forces_W) largest = std::max(largest, f.norm());
-    for (std::size_t k = 0; k < load.worst_forces_W.size() && largest > 0.0; ++k) {
-      const Vec2& f = load.worst_forces_W[k];
-      if (f.norm() == 0.0) continue;
-      const double u = row.contacts[static_cast<std::size_t>(holders[k])].u;
-      push_arrow(scene, transform(row.X_WO, curve.point(u)), f.normalized(),
-                 kLoadLength * rho * f.norm() / largest, kArrowHead * rho, kLoadForce,
-                 kArrowWidth * px);
-    }
-    if (largest > 0.0) {
-      char text[64];
-      std::snprintf(text, sizeof text, "  load %zu: largest force %.3g", load.worst + 1, largest);
-      legend = text;
-    }
+  const LoadForces load = load_forces(model, row, slider);
+  for (const LoadForce& lf : load.forces)
+    push_arrow(scene, lf.p_W, lf.f_W.normalized(), kLoadLength * rho * lf.f_W.norm() / load.largest,
+               kArrowHead * rho, kLoadForce, kArrowWidth * px);
+  if (load.largest > 0.0) {
+    char text[64];
+    std::snprintf(text, sizeof text, "  load %zu: largest force %.3g", load.worst + 1,
+                  load.largest);
+    legend = text;
   }
 
   // The label.

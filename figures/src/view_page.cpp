@@ -260,25 +260,10 @@ void write_readout(ViewJson& j, const sim::Scenario& scenario,
 std::vector<std::pair<Vec2, Vec2>> load_arrows(const sim::Model& model,
                                                const sim::TrajectoryRow& row, std::size_t slider) {
   std::vector<std::pair<Vec2, Vec2>> out;
-  if (model.loads.empty()) return out;
-  sim::State s;
-  s.X_WO = row.X_WO;
-  s.q = row.q;
-  s.contacts = row.contacts;
-  std::vector<int> holders;
-  for (std::size_t i = 0; i < row.contacts.size(); ++i)
-    if (row.contacts[i].touching && i != slider) holders.push_back(static_cast<int>(i));
-  const sim::LoadReport load = sim::load_report(model, s, holders);
-  double largest = 0.0;
-  for (const Vec2& f : load.worst_forces_W) largest = std::max(largest, f.norm());
+  const LoadForces load = load_forces(model, row, slider);
   const double rho = model.curve->max_radius();
-  for (std::size_t k = 0; k < load.worst_forces_W.size() && largest > 0.0; ++k) {
-    const Vec2& f = load.worst_forces_W[k];
-    if (f.norm() == 0.0) continue;
-    const Vec2 p = transform(
-        row.X_WO, model.curve->point(row.contacts[static_cast<std::size_t>(holders[k])].u));
-    out.emplace_back(p, p + kLoadLength * rho * f / largest);
-  }
+  for (const LoadForce& lf : load.forces)
+    out.emplace_back(lf.p_W, lf.p_W + kLoadLength * rho * lf.f_W / load.largest);
   return out;
 }
 

@@ -437,42 +437,8 @@ def _figure(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], path: str) -> 
 
 def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
           workers: Optional[int] = None, resume: bool = False) -> Any:
-    """Runs a sweep: every point of the spec planned (or run, or tested) and its results.
-
-    Parameters
-    ----------
-    spec_or_path : dict, str or os.PathLike
-        A sweep spec (the sweep file's map) or the path of a sweep file.
-    out : str or os.PathLike, optional
-        The directory to write (results.csv, sweep.json, sweep.png, points/ID/); none: the
-        results are only returned.
-    client : distributed.Client, optional
-        The Dask client to run the points on; none: an embedded LocalCluster of ``workers``
-        processes on 127.0.0.1 (one thread each), or with ``workers=0`` the points one after
-        the other in this process.
-    workers : int, optional
-        The embedded cluster's worker processes (default: the cores).
-    resume : bool, default False
-        Skip the points already in ``out`` (their result.json written).
-
-    Returns
-    -------
-    pandas.DataFrame or list of dict
-        One row per point, in point order: the columns of results.csv (a DataFrame where
-        pandas is installed).
-
-    Raises
-    ------
-    SweepError
-        For a sweep file that is wrong as a whole.
-
-    Examples
-    --------
-    >>> table = fg.sweep({"task": "scenarios/tasks/disk_three_fingers_90.yaml",
-    ...                   "axes": [{"path": "mu", "values": [0.7, 1.0]}]}, workers=0)
-    >>> list(table["outcome"])
-    ['planned', 'planned']
-    """
+    """The sweep of :func:`fingergait.sweep`, whose docstring states the parameters and the
+    result; raises SweepError (fg.sweep's InputError) for a file wrong as a whole."""
     spec = load_spec(spec_or_path)
     n = len(spec["points"])
     results: List[Optional[Dict[str, Any]]] = [None] * n

@@ -83,6 +83,22 @@ inline constexpr double kFrictionLength = 0.40;  // · ρ, beyond the sector's e
 inline constexpr double kArrowHead = 0.06;       // · ρ
 inline constexpr double kLoadLength = 0.60;      // · ρ, the largest contact force's arrow
 
+// A load's contact forces as a frame and the view page draw them: the forces of the load
+// entry that needs the most (sim/load.h: load_report, worst_forces_W) on the row's holders —
+// its touching fingers but `slider` (a slide row's, else none) —, each at its contact point in
+// W; an arrow is kLoadLength · ρ · |f| / largest long. Empty without a load.
+struct LoadForce {
+  Vec2 p_W = Vec2::Zero();  // the contact point
+  Vec2 f_W = Vec2::Zero();  // the force on the object, ≠ 0
+};
+struct LoadForces {
+  std::vector<LoadForce> forces;
+  double largest = 0.0;   // max |f| (0: none drawn)
+  std::size_t worst = 0;  // the entry (0-based)
+};
+LoadForces load_forces(const sim::Model& model, const sim::TrajectoryRow& row,
+                       std::size_t slider = static_cast<std::size_t>(-1));
+
 // How a frame is annotated: its number (from 1) in the label, and the pixel scale of the
 // label and of every line width and outline (1 at 960 x 720; frames of another size scale
 // it with their height so that every size looks alike).
