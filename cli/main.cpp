@@ -22,11 +22,10 @@ int main(int argc, char** argv) {
   CLI::App app{
       "fingergait: force closure, rolling manipulation and finger gaits of planar objects"};
   app.require_subcommand(1);
-  const cli::Command commands[] = {cli::add_fc_command(app),     cli::add_atlas_command(app),
-                                   cli::add_run_command(app),    cli::add_compare_command(app),
-                                   cli::add_render_command(app), cli::add_plan_command(app),
-                                   cli::add_export_command(app), cli::add_sweep_command(app),
-                                   cli::add_view_command(app)};
+  const cli::Command commands[] = {
+      cli::add_fc_command(app),      cli::add_atlas_command(app),  cli::add_run_command(app),
+      cli::add_compare_command(app), cli::add_render_command(app), cli::add_plan_command(app),
+      cli::add_export_command(app),  cli::add_sweep_command(app),  cli::add_view_command(app)};
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
     bool known = false;
