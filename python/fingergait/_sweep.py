@@ -399,8 +399,12 @@ def _figure(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], path: str) -> 
         return
     numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool)
                   for p in spec["points"] for v in p)
-    if not numeric or len(spec["paths"]) > 2:
+    # The axes that vary (an axis of one value is a setting, not a dimension).
+    varying = [k for k in range(len(spec["paths"])) if len({p[k] for p in spec["points"]}) > 1]
+    if not numeric or not 1 <= len(varying) <= 2:
         return
+    spec = dict(spec, paths=[spec["paths"][k] for k in varying],
+                points=[[p[k] for k in varying] for p in spec["points"]])
     eps = [r.get("min_epsilon") if r.get("min_epsilon") is not None else float("nan") for r in rows]
     ok = [r.get("outcome") == "planned" for r in rows]
     fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)

@@ -8,8 +8,12 @@ fingergait_add_test(planner_test.cpp LIBS fingergait::plan fingergait_test_suppo
   ARGS --gtest_filter=-${whole_turns}:${chosen_grasps}:${superellipse})
 # Under the sanitizers only the two 720° turns of the whole turns run (they take the period
 # code through everything the others do, at a fraction of their searches' length).
+# The four-finger disk's 720° (ChoosesAGraspOfEveryFinger) is left to the Release build too:
+# its 12,000 rows, each checked by the LP, are a third of the sanitizers' planner time, and the
+# other chosen grasps take the same code.
 if(FINGERGAIT_SANITIZE)
   set(whole_turns "*TwoFullTurns*")
+  set(chosen_grasps "*WithoutAnInitialGrasp*:*PointsFile*:*ChoosesTheInitialGrasp*:*FrictionMargin*:*ALoad*")
 endif()
 foreach(group whole_turns chosen_grasps superellipse)
   add_test(NAME plan_planner_${group}_test COMMAND plan_planner_test --gtest_filter=${${group}})
