@@ -13,7 +13,7 @@
 namespace fingergait::mjcf {
 namespace {
 
-void check_settings(const MujocoSettings& s, double curve_tolerance) {
+void check_settings(const MujocoSettings& s) {
   const auto positive = [](double v, const char* name) {
     if (!(std::isfinite(v) && v > 0.0))
       throw InputError(std::string("MuJoCo export: ") + name +
@@ -28,7 +28,6 @@ void check_settings(const MujocoSettings& s, double curve_tolerance) {
   positive(s.link_mass, "link_mass");
   if (!(std::isfinite(s.grip) && s.grip >= 0.0) || !(std::isfinite(s.damping) && s.damping >= 0.0))
     throw InputError("MuJoCo export: grip and damping must be finite and >= 0");
-  (void)curve_tolerance;
 }
 
 std::string ctrl_csv_text(const internal::CtrlTable& table, int fingers) {
@@ -50,7 +49,7 @@ MujocoExport export_mujoco(const sim::Scenario& scenario,
                            const std::vector<sim::TrajectoryRow>& rows,
                            const MujocoSettings& settings) {
   const sim::Model& model = scenario.model;
-  check_settings(settings, model.curve_tolerance);
+  check_settings(settings);
   const std::size_t n = model.fingers.size();
   if (rows.empty())
     throw InputError(scenario.source + ": a run without rows has nothing to export");
@@ -68,16 +67,18 @@ MujocoExport export_mujoco(const sim::Scenario& scenario,
 
   // Gravity: the run's first gravity load, with its mass; other loads are not modelled.
   in.mass = 1.0;
-  std::size_t gravity_entries = 0, other_entries = 0;
+  bool modelled = false;  // the first gravity entry
+  std::size_t left_out = 0;
   for (const sim::Load& load : model.loads) {
-    if (load.gravity && gravity_entries++ == 0) {
+    if (load.gravity && !modelled) {
+      modelled = true;
       in.gravity = *load.gravity;
       in.mass = load.mass;
     } else {
-      ++other_entries;
+      ++left_out;
     }
   }
-  if (gravity_entries + other_entries > 1 || other_entries > 0)
+  if (left_out > 0)
     in.note = "Of the run's " + std::to_string(model.loads.size()) +
               " load entries only the first gravity entry is modelled (as the option's gravity "
               "and the object's mass); MuJoCo applies no other external wrench here.";
