@@ -1,7 +1,10 @@
 // Frame export (issue 4's speed target: the whole 40-frame export of the 120° example in
 // under 0.7 s on this machine's 2 cores, beyond the run without frames). The example is
 // simulated once, outside the timed loops. Benchmarks, wall-clock:
+//   BM_RendererSetup        a 960x720 Renderer made (GL context, framebuffers, shaders)
+//   BM_FrameScene           one frame's Scene built (frame_scene), nothing drawn
 //   BM_DrawFrame            one 960x720 frame drawn (Renderer::draw), no PNG, one thread
+//   BM_WritePng             one drawn 960x720 frame encoded and written (zlib level 1)
 //   BM_FramesPng/threads:T  export_frames of the 40 frames at 960x720 without the contact
 //                           sheet, T drawing threads: frames per second including PNG
 //                           encoding and the files' writes (items_per_second = frames/s)
@@ -17,6 +20,7 @@
 
 #include "fingergait/figures/frame_scene.h"
 #include "fingergait/figures/frames.h"
+#include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
@@ -37,6 +41,44 @@ fs::path out_dir(const std::string& name) {
   return d;
 }
 
+void BM_RendererSetup(benchmark::State& state) {
+  for (auto _ : state) {
+    render::Renderer renderer(render::RendererOptions{.width = 960, .height = 720});
+    benchmark::DoNotOptimize(renderer.width());
+  }
+}
+BENCHMARK(BM_RendererSetup)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_FrameScene(benchmark::State& state) {
+  const Example& ex = example();
+  const auto& rows = ex.result.trajectory.rows;
+  const std::vector<figures::FrameState> states = figures::frame_states(rows, 40);
+  const render::View view = figures::fit_view(ex.scenario.model, rows);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const figures::FrameState& s = states[k++ % states.size()];
+    const render::Scene scene =
+        figures::frame_scene(ex.scenario.model, s.row, figures::FrameLabel{s.frame, 1.0}, view);
+    benchmark::DoNotOptimize(scene.items.data());
+  }
+}
+BENCHMARK(BM_FrameScene)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+void BM_WritePng(benchmark::State& state) {
+  const Example& ex = example();
+  const auto& rows = ex.result.trajectory.rows;
+  const std::vector<figures::FrameState> states = figures::frame_states(rows, 40);
+  const render::View view = figures::fit_view(ex.scenario.model, rows);
+  render::Renderer renderer(render::RendererOptions{.width = 960, .height = 720});
+  const figures::FrameState& s = states[states.size() / 2];
+  const render::ImageRgba8 image = renderer.draw(
+      figures::frame_scene(ex.scenario.model, s.row, figures::FrameLabel{s.frame, 1.0}, view));
+  const fs::path file = out_dir("write_png") / "frame.png";
+  for (auto _ : state)
+    render::write_png(file, image, render::PngOptions{.compression_level = 1, .fast_filter = true});
+}
+BENCHMARK(BM_WritePng)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_DrawFrame(benchmark::State& state) {
   const Example& ex = example();
   const auto& rows = ex.result.trajectory.rows;
@@ -44,10 +86,12 @@ void BM_DrawFrame(benchmark::State& state) {
   const render::View view = figures::fit_view(ex.scenario.model, rows);
   render::Renderer renderer(render::RendererOptions{.width = 960, .height = 720});
   std::size_t k = 0;
+  render::ImageRgba8 image;
   for (auto _ : state) {
     const figures::FrameState& s = states[k++ % states.size()];
-    const render::ImageRgba8 image = renderer.draw(
-        figures::frame_scene(ex.scenario.model, s.row, figures::FrameLabel{s.frame, 1.0}, view));
+    renderer.draw(
+        figures::frame_scene(ex.scenario.model, s.row, figures::FrameLabel{s.frame, 1.0}, view),
+        image);
     benchmark::DoNotOptimize(image.pixels.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));

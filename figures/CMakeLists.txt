@@ -15,6 +15,7 @@ fingergait_add_library(figures
     src/fig7_cspace.cpp
     src/compare_plot.cpp
     src/frame_scene.cpp
+    src/frame_encoders.cpp
     src/frames.cpp
     src/run_figures.cpp
     src/view_json.cpp

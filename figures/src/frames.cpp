@@ -1,12 +1,9 @@
 #include "fingergait/figures/frames.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <mutex>
-#include <optional>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -14,6 +11,7 @@
 #include "fingergait/core/error.h"
 #include "fingergait/figures/frame_scene.h"
 #include "fingergait/render/png_writer.h"
+#include "frame_encoders.h"
 
 namespace fingergait::figures {
 
@@ -359,57 +357,42 @@ ExportResult export_phased(const sim::Model& model, const std::vector<sim::Traje
     if (progress) progress(static_cast<double>(done) / units);
   };
 
-  // Tasks, handed out by an atomic counter: draw, write and downscale frame k for
-  // k < count, then draw caption batch k − count of the contact sheet.
+  // One renderer draws the frames and then the caption batches on this thread; the
+  // encoders write and downscale each frame (frame_encoders.h).
   const CaptionGrid grid =
       options.contact_sheet ? caption_grid(layout, options.width, options.height) : CaptionGrid{};
   std::vector<std::string> texts;
   if (options.contact_sheet)
     for (std::size_t k = 0; k < states.size(); ++k)
       texts.push_back(sheet_caption_text(states[k].row, states[k].frame, slides[k]));
-  const int tasks = options.count + grid.batches;
   std::vector<ImageRgba8> thumbs(options.contact_sheet ? states.size() : 0);
   std::vector<ImageRgba8> captions(static_cast<std::size_t>(grid.batches));
-  std::atomic<int> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
   const PngOptions png{.compression_level = options.png_level, .fast_filter = true};
-  const auto work = [&] {
-    try {
-      std::optional<Renderer> renderer;
-      for (int k = next++; k < tasks && !failed; k = next++) {
-        if (!renderer)
-          renderer.emplace(RendererOptions{.width = options.width, .height = options.height});
-        if (k >= options.count) {
-          captions[static_cast<std::size_t>(k - options.count)] =
-              renderer->draw(caption_scene(layout, grid, k - options.count, texts));
-          continue;
-        }
-        const FrameState& s = states[static_cast<std::size_t>(k)];
-        const ImageRgba8 image = renderer->draw(
-            frame_scene(model, s.row, FrameLabel{.frame = s.frame, .pixel_scale = pixel_scale},
-                        view, slides[static_cast<std::size_t>(k)]));
-        if (options.frame_files) write_png(result.frames_dir / frame_name(s.frame), image, png);
-        if (options.contact_sheet)
-          thumbs[static_cast<std::size_t>(k)] = box_downscale(image, layout.factor);
-        advance();
-      }
-    } catch (...) {
-      const std::lock_guard lock(error_mutex);
-      if (!error) error = std::current_exception();
-      failed = true;
-    }
-  };
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = std::min(tasks, options.threads > 0 ? options.threads : static_cast<int>(hw));
+  const int threads =
+      std::min(options.count, options.threads > 0 ? options.threads : static_cast<int>(hw));
   result.threads = threads;
   {
-    std::vector<std::jthread> pool;
-    for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-    work();
+    internal::FrameEncoders encoders(threads - 1, [&](int k, const ImageRgba8& image) {
+      if (options.frame_files) write_png(result.frames_dir / frame_name(k + 1), image, png);
+      if (options.contact_sheet)
+        thumbs[static_cast<std::size_t>(k)] = box_downscale(image, layout.factor);
+      advance();
+    });
+    Renderer renderer(RendererOptions{.width = options.width, .height = options.height});
+    for (int k = 0; k < options.count; ++k) {
+      const FrameState& s = states[static_cast<std::size_t>(k)];
+      ImageRgba8& image = encoders.acquire();
+      renderer.draw(
+          frame_scene(model, s.row, FrameLabel{.frame = s.frame, .pixel_scale = pixel_scale}, view,
+                      slides[static_cast<std::size_t>(k)]),
+          image);
+      encoders.submit(k, image);
+    }
+    for (int b = 0; b < grid.batches; ++b)
+      captions[static_cast<std::size_t>(b)] = renderer.draw(caption_scene(layout, grid, b, texts));
+    encoders.finish();
   }
-  if (error) std::rethrow_exception(error);
 
   // Frames of an earlier, longer export would otherwise stay behind.
   if (options.frame_files) {

@@ -101,18 +101,29 @@ class TempFileGuard {
 
 // The setjmp region: only pointers and ints live here, so a longjmp out of libpng skips no
 // destructor. Returns false when libpng reported an error.
+// An opaque image is written as RGB: libpng drops the alpha byte of every pixel
+// (png_set_filler on write), so a quarter less goes through zlib.
 bool encode(png_structp png, png_infop info, std::FILE* file, png_uint_32 width, png_uint_32 height,
-            png_bytepp rows, int level, bool fast_filter) {
+            png_bytepp rows, int level, bool fast_filter, bool opaque) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
   png_set_compression_level(png, level);
   if (fast_filter) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, width, height, 8, opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
+  if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);
   png_write_image(png, rows);
   png_write_end(png, nullptr);
   return true;
+}
+
+bool opaque(const ImageRgba8& image) {
+  const std::uint8_t* p = image.pixels.data();
+  const std::size_t n = image.pixels.size();
+  std::uint8_t all = 255;
+  for (std::size_t i = 3; i < n; i += 4) all &= p[i];
+  return all == 255;
 }
 
 std::filesystem::path temporary_name(const std::filesystem::path& path) {
@@ -169,7 +180,7 @@ void write_png(const std::filesystem::path& path, const ImageRgba8& image,
     errno = 0;
     if (!encode(png.png(), png.info(), file.get(), static_cast<png_uint_32>(image.width),
                 static_cast<png_uint_32>(image.height), rows.data(), options.compression_level,
-                options.fast_filter)) {
+                options.fast_filter, opaque(image))) {
       const int err = errno;
       std::string cause = std::string("libpng: ") + messages.error;
       if (messages.warning[0] != '\0') cause += std::string(" (") + messages.warning + ")";

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,6 +60,7 @@ namespace {
   X(glGenRenderbuffers)               \
   X(glGenVertexArrays)                \
   X(glGetError)                       \
+  X(glGetFloatv)                      \
   X(glGetIntegerv)                    \
   X(glGetProgramInfoLog)              \
   X(glGetProgramiv)                   \
@@ -103,6 +105,17 @@ void bind_gl_functions(const GlFunctions& fns) {
 #define X(name) name = fns.name;
   FINGERGAIT_GL_FUNCTIONS(X)
 #undef X
+}
+
+// The options, once their image size is checked: 1 … 16384 on each side, as gl_context.h.
+const RendererOptions& checked_size(const RendererOptions& o) {
+  constexpr int kMaxSide = 16384;
+  if (o.width < 1 || o.height < 1 || o.width > kMaxSide || o.height > kMaxSide) {
+    throw std::invalid_argument("Renderer: size " + std::to_string(o.width) + "x" +
+                                std::to_string(o.height) + " outside 1.." +
+                                std::to_string(kMaxSide));
+  }
+  return o;
 }
 
 // One vertex: pixel position, NDC depth of its layer, straight-alpha colour.
@@ -520,8 +533,9 @@ struct Renderer::Impl {
   GlFunctions fns;
   internal::TextRasterizer text;
   bool multisampled = false;
-  GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
-  GLuint resolve_fbo = 0, resolve_colour = 0, resolve_depth = 0;
+  GLuint msaa_fbo = 0, msaa_colour = 0;
+  GLuint resolve_fbo = 0, resolve_colour = 0;
+  GLuint depth = 0;  // of the framebuffer drawn into (ensure_depth); 0 until needed
   GLuint program = 0, vao = 0, vbo = 0;
   std::size_t vbo_capacity = 0;  // bytes
 
@@ -529,6 +543,11 @@ struct Renderer::Impl {
   // layers continue the last frame's, nearer than anything left in the buffer, so the
   // buffer needs no clearing per frame and the image does not depend on where they start.
   int layer = 0;
+
+  // The last background read back (background_pixel): its clear colour and its bytes.
+  bool probed = false;
+  GLfloat probed_colour[4] = {};
+  std::uint32_t probed_pixel = 0;
 
   // Reused every frame: the scene's triangles and draw calls, the tiles they touch,
   // pixel-space scratch and the labels.
@@ -540,8 +559,8 @@ struct Renderer::Impl {
   std::vector<const Label*> labels;
 
   explicit Impl(const RendererOptions& o)
-      : options(o),
-        gl(o.width, o.height, o.backend),
+      : options(checked_size(o)),
+        gl(1, 1, o.backend),  // drawn into framebuffer objects only (see setup)
         fns(load_gl_functions(gl)),
         text(o.font_path) {
     gl.make_current();
@@ -551,6 +570,11 @@ struct Renderer::Impl {
 
   void setup();
   void tessellate(const Scene& scene, const PixelMap& map);
+  void ensure_depth();
+  void upload_and_draw_runs();
+  void draw_multisampled(ImageRgba8& image);
+  void draw_single_sampled(ImageRgba8& image);
+  std::uint32_t background_pixel();
 };
 
 void Renderer::Impl::setup() {
@@ -574,12 +598,6 @@ void Renderer::Impl::setup() {
   glBindRenderbuffer(GL_RENDERBUFFER, resolve_colour);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_colour);
-  if (!multisampled) {
-    glGenRenderbuffers(1, &resolve_depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, resolve_depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, resolve_depth);
-  }
   check_gl("glRenderbufferStorage (resolve framebuffer)");
   check_framebuffer("resolve");
 
@@ -591,10 +609,6 @@ void Renderer::Impl::setup() {
     glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, options.samples, GL_RGBA8, w, h);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour);
-    glGenRenderbuffers(1, &msaa_depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, options.samples, GL_DEPTH_COMPONENT24, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
     check_gl("glRenderbufferStorageMultisample");
     check_framebuffer("multisampled");
   }
@@ -648,9 +662,29 @@ void Renderer::Impl::setup() {
   glDisable(GL_CULL_FACE);
   if (multisampled) glEnable(GL_MULTISAMPLE);
   glClearDepth(1.0);
-  glBindFramebuffer(GL_FRAMEBUFFER, multisampled ? msaa_fbo : resolve_fbo);
-  glClear(GL_DEPTH_BUFFER_BIT);
   check_gl("Renderer setup (blend, depth and viewport state)");
+}
+
+// The depth buffer of the framebuffer drawn into, made (and cleared) when a scene first
+// has a translucent stroke: a frame of opaque shapes never needs it, and llvmpipe's
+// first touch of a 960 x 720 x 4-sample buffer costs tens of milliseconds.
+void Renderer::Impl::ensure_depth() {
+  if (depth != 0) return;
+  const int w = options.width;
+  const int h = options.height;
+  glBindFramebuffer(GL_FRAMEBUFFER, multisampled ? msaa_fbo : resolve_fbo);
+  glGenRenderbuffers(1, &depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth);
+  if (multisampled) {
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, options.samples, GL_DEPTH_COMPONENT24, w, h);
+  } else {
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+  }
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+  check_gl("glRenderbufferStorage (depth)");
+  check_framebuffer(multisampled ? "multisampled" : "resolve");
+  glClear(GL_DEPTH_BUFFER_BIT);
+  check_gl("glClear (depth)");
 }
 
 void Renderer::Impl::tessellate(const Scene& scene, const PixelMap& map) {
@@ -723,6 +757,109 @@ void Renderer::Impl::tessellate(const Scene& scene, const PixelMap& map) {
   mask.rects(rects);
 }
 
+// The triangles uploaded at once (the buffer grown only when too small) and drawn, one
+// draw call per run: a handful for a frame. Into the bound draw framebuffer.
+void Renderer::Impl::upload_and_draw_runs() {
+  const std::size_t bytes = vertices.size() * sizeof(Vertex);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  if (bytes > vbo_capacity) {
+    vbo_capacity = std::max(bytes, 2 * vbo_capacity);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vbo_capacity), nullptr, GL_STREAM_DRAW);
+  }
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), vertices.data());
+  check_gl("glBufferSubData");
+
+  if (std::any_of(runs.begin(), runs.end(), [](const Run& r) { return r.depth && r.count > 0; }))
+    ensure_depth();
+  bool blend_on = false, depth_on = false;
+  for (const Run& run : runs) {
+    if (run.count == 0) continue;
+    if (run.clear_depth) glClear(GL_DEPTH_BUFFER_BIT);
+    if (run.blend != blend_on) {
+      blend_on = run.blend;
+      blend_on ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
+    }
+    if (run.depth != depth_on) {
+      depth_on = run.depth;
+      depth_on ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
+    }
+    glDrawArrays(GL_TRIANGLES, run.first, run.count);
+  }
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  check_gl("glDrawArrays");
+}
+
+// The bytes glClear leaves in the read-back buffer for the current clear colour (GL's own
+// float-to-unorm conversion), so that the image can be filled with the background on the
+// CPU: the whole buffer cleared and one pixel read, once per colour (a scissored clear
+// would cost llvmpipe a shader compilation).
+std::uint32_t Renderer::Impl::background_pixel() {
+  GLfloat c[4] = {};
+  glGetFloatv(GL_COLOR_CLEAR_VALUE, c);
+  if (probed && std::equal(c, c + 4, probed_colour)) return probed_pixel;
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+  glClear(GL_COLOR_BUFFER_BIT);
+  std::uint8_t px[4] = {};
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  check_gl("glReadPixels (the background)");
+  std::copy(c, c + 4, probed_colour);
+  std::memcpy(&probed_pixel, px, sizeof px);
+  probed = true;
+  return probed_pixel;
+}
+
+// Multisampled: the shapes are drawn, and only the touched tiles resolved and read back;
+// the rest of the image is the background, filled on the CPU.
+void Renderer::Impl::draw_multisampled(ImageRgba8& image) {
+  const int w = options.width;
+  const std::uint32_t bg = background_pixel();
+  {
+    auto* p = reinterpret_cast<std::uint32_t*>(image.pixels.data());
+    std::fill(p, p + image.pixels.size() / 4, bg);
+  }
+  if (vertices.empty() || rects.empty()) return;  // every triangle is off the image
+
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+  glClear(GL_COLOR_BUFFER_BIT);
+  check_gl("glClear");
+  upload_and_draw_runs();
+
+  // Resolve the touched tiles into the read-back buffer and read them (GL's row 0 is the
+  // image's top row: see the vertex shader).
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
+  for (const Rect& r : rects) {
+    glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  }
+  check_gl("glBlitFramebuffer");
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glPixelStorei(GL_PACK_ROW_LENGTH, w);
+  for (const Rect& r : rects) {
+    std::uint8_t* first = image.pixels.data() + 4 * (static_cast<std::size_t>(r.y0) * w + r.x0);
+    glReadPixels(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_RGBA, GL_UNSIGNED_BYTE, first);
+  }
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  check_gl("glReadPixels");
+}
+
+// Single-sampled: the whole image is cleared, drawn and read back.
+void Renderer::Impl::draw_single_sampled(ImageRgba8& image) {
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+  glClear(GL_COLOR_BUFFER_BIT);
+  check_gl("glClear");
+  if (!vertices.empty() && !rects.empty()) upload_and_draw_runs();
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, options.width, options.height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+  check_gl("glReadPixels");
+}
+
 Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 
 Renderer::~Renderer() = default;
@@ -738,6 +875,12 @@ double Renderer::label_width(const std::string& text, double size) {
 }
 
 ImageRgba8 Renderer::draw(const Scene& scene) {
+  ImageRgba8 image;
+  draw(scene, image);
+  return image;
+}
+
+void Renderer::draw(const Scene& scene, ImageRgba8& image) {
   Impl& s = *impl_;
   const int w = s.options.width;
   const int h = s.options.height;
@@ -749,72 +892,16 @@ ImageRgba8 Renderer::draw(const Scene& scene) {
   if (!s.gl.is_current()) s.gl.make_current();
   bind_gl_functions(s.fns);  // another Renderer on this thread may have bound its own
 
-  // Clear both colour buffers to the (premultiplied) background; the multisampled one only
-  // when something is drawn.
   const Color bg = clamped(scene.background);
   glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
-  glBindFramebuffer(GL_FRAMEBUFFER, s.resolve_fbo);
-  glClear(GL_COLOR_BUFFER_BIT);
-  if (s.multisampled && !s.rects.empty()) {
-    glBindFramebuffer(GL_FRAMEBUFFER, s.msaa_fbo);
-    glClear(GL_COLOR_BUFFER_BIT);
+  image.width = w;
+  image.height = h;
+  image.pixels.resize(4 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  if (s.multisampled) {
+    s.draw_multisampled(image);
+  } else {
+    s.draw_single_sampled(image);
   }
-  check_gl("glClear");
-
-  // Triangles that touch no tile are all off the image.
-  if (!s.vertices.empty() && !s.rects.empty()) {
-    glBindFramebuffer(GL_FRAMEBUFFER, s.multisampled ? s.msaa_fbo : s.resolve_fbo);
-
-    // Upload every triangle at once, growing the buffer only when it is too small.
-    const std::size_t bytes = s.vertices.size() * sizeof(Vertex);
-    glBindBuffer(GL_ARRAY_BUFFER, s.vbo);
-    if (bytes > s.vbo_capacity) {
-      s.vbo_capacity = std::max(bytes, 2 * s.vbo_capacity);
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(s.vbo_capacity), nullptr,
-                   GL_STREAM_DRAW);
-    }
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), s.vertices.data());
-    check_gl("glBufferSubData");
-
-    // One draw call per run: a handful for a frame.
-    bool blend_on = false, depth_on = false;
-    for (const Run& run : s.runs) {
-      if (run.count == 0) continue;
-      if (run.clear_depth) glClear(GL_DEPTH_BUFFER_BIT);
-      if (run.blend != blend_on) {
-        blend_on = run.blend;
-        blend_on ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
-      }
-      if (run.depth != depth_on) {
-        depth_on = run.depth;
-        depth_on ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
-      }
-      glDrawArrays(GL_TRIANGLES, run.first, run.count);
-    }
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
-    check_gl("glDrawArrays");
-
-    // Resolve the samples of the touched tiles into the read-back buffer.
-    if (s.multisampled) {
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa_fbo);
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolve_fbo);
-      for (const Rect& r : s.rects) {
-        glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
-      }
-      check_gl("glBlitFramebuffer");
-    }
-  }
-
-  // Read back: GL's row 0 is the image's top row (see the vertex shader).
-  ImageRgba8 image{
-      w, h,
-      std::vector<std::uint8_t>(4 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h))};
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.resolve_fbo);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
-  check_gl("glReadPixels");
 
   // Straight alpha again where the background let some through.
   if (bg.a < 1.0f) {
@@ -829,7 +916,6 @@ ImageRgba8 Renderer::draw(const Scene& scene) {
 
   // Labels last, in order.
   for (const Label* label : s.labels) s.text.draw(*label, image);
-  return image;
 }
 
 }  // namespace fingergait::render

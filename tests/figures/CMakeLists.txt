@@ -6,6 +6,8 @@ fingergait_add_test(cspace_figure_test.cpp LIBS fingergait::figures fingergait::
 fingergait_add_test(compare_plot_test.cpp LIBS fingergait::figures fingergait::sim)
 fingergait_add_test(frame_scene_test.cpp LIBS fingergait::figures fingergait::sim)
 fingergait_add_test(frames_test.cpp LIBS fingergait::figures fingergait::sim fingergait_test_example)
+# The export's encoder pool (figures/src/frame_encoders.h), a private header.
+target_include_directories(figures_frames_test PRIVATE ${PROJECT_SOURCE_DIR}/figures/src)
 if(FINGERGAIT_SANITIZE)
   set_tests_properties(figures_atlas_figure_test figures_cspace_figure_test figures_frames_test
                        PROPERTIES ENVIRONMENT "${render_lsan}")

@@ -10,13 +10,19 @@
 #include <unistd.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <variant>
 #include <vector>
 
@@ -27,6 +33,7 @@
 #include "fingergait/render/renderer.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
+#include "frame_encoders.h"
 #include "support/example_run.h"
 #include "support/test_paths.h"
 
@@ -535,7 +542,7 @@ TEST(FrameExport, FilesIndependentOfThreadCount) {
       fs::temp_directory_path() / ("fingergait_frames_test_" + std::to_string(::getpid()));
   fs::remove_all(base);
   std::vector<fs::path> dirs;
-  for (const int threads : {1, 2}) {
+  for (const int threads : {1, 2, 3}) {
     const fs::path dir = base / std::to_string(threads);
     fs::create_directories(dir / "frames");
     // A frame left by an earlier, longer export, and a file that is not a frame.
@@ -575,16 +582,68 @@ TEST(FrameExport, FilesIndependentOfThreadCount) {
   }
   names.push_back("contact_sheet.png");
   for (const std::string& name : names) {
-    const std::string a = bytes_of(dirs[0] / name), b = bytes_of(dirs[1] / name);
+    const std::string a = bytes_of(dirs[0] / name);
     ASSERT_GT(a.size(), 8u) << name;
     EXPECT_EQ(a.substr(1, 3), "PNG") << name;
-    EXPECT_TRUE(a == b) << name << " differs between 1 and 2 threads";
+    for (std::size_t d = 1; d < dirs.size(); ++d)
+      EXPECT_TRUE(a == bytes_of(dirs[d] / name))
+          << name << " differs between 1 and " << d + 1 << " threads";
   }
   // Only the frames and the sheet: no temporary files left behind.
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dirs[1] / "frames")) ++files;
   EXPECT_EQ(files, 9u);
   fs::remove_all(base);
+}
+
+// The encoders run every submitted job once, on the image as it was drawn, with no more
+// than encoders + 2 buffers in flight; with 0 encoders the job runs inside submit.
+TEST(FrameEncoders, RunsEveryJobOnceOnItsImage) {
+  for (const int encoders : {0, 1, 3}) {
+    std::mutex m;
+    std::vector<int> seen(50, 0);
+    std::atomic<int> in_flight{0}, most{0};
+    bool pixels_ok = true;
+    {
+      internal::FrameEncoders pool(encoders, [&](int frame, const ImageRgba8& image) {
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        const std::lock_guard lock(m);
+        ++seen[static_cast<std::size_t>(frame)];
+        pixels_ok &= image.width == frame + 1 && image.pixels.size() == 1 &&
+                     image.pixels[0] == static_cast<std::uint8_t>(frame);
+        --in_flight;
+      });
+      for (int k = 0; k < 50; ++k) {
+        ImageRgba8& image = pool.acquire();
+        most = std::max(most.load(), ++in_flight);
+        image.width = k + 1;
+        image.pixels.assign(1, static_cast<std::uint8_t>(k));
+        pool.submit(k, image);
+      }
+      pool.finish();
+    }
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 50) << encoders << " encoders";
+    EXPECT_TRUE(pixels_ok) << encoders << " encoders";
+    EXPECT_LE(most.load(), encoders > 0 ? encoders + 2 : 1) << encoders << " encoders";
+  }
+}
+
+// A job's error reaches the drawing thread (from acquire, submit or finish), and the pool
+// still stops and joins its threads.
+TEST(FrameEncoders, AJobsErrorReachesTheDrawingThread) {
+  for (const int encoders : {0, 2}) {
+    bool caught = false;
+    try {
+      internal::FrameEncoders pool(encoders, [](int frame, const ImageRgba8&) {
+        if (frame == 3) throw std::runtime_error("disk full at frame 3");
+      });
+      for (int k = 0; k < 40; ++k) pool.submit(k, pool.acquire());
+      pool.finish();
+    } catch (const std::runtime_error& e) {
+      caught = std::string(e.what()) == "disk full at frame 3";
+    }
+    EXPECT_TRUE(caught) << encoders << " encoders";
+  }
 }
 
 TEST(FrameExport, RejectsBadOptions) {

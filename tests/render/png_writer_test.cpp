@@ -74,6 +74,23 @@ TEST_F(PngWriterTest, RoundTrip) {
   EXPECT_EQ(files().size(), 1u);
 }
 
+// An opaque image is written as RGB (colour type 2 in the IHDR chunk), one with any alpha
+// below 255 as RGBA (type 6); both read back as the same RGBA pixels.
+TEST_F(PngWriterTest, OpaqueImagesAreWrittenAsRgb) {
+  ImageRgba8 opaque = pattern(37, 23);
+  for (std::size_t i = 3; i < opaque.pixels.size(); i += 4) opaque.pixels[i] = 255;
+  const ImageRgba8 translucent = pattern(37, 23);
+  // The colour type is byte 25: the 8-byte signature, the chunk length and type, then
+  // width (4), height (4), bit depth (1).
+  const auto colour_type = [](const std::string& png) { return static_cast<int>(png.at(25)); };
+  write_png(dir_ / "opaque.png", opaque);
+  write_png(dir_ / "translucent.png", translucent);
+  EXPECT_EQ(colour_type(contents(dir_ / "opaque.png")), 2);
+  EXPECT_EQ(colour_type(contents(dir_ / "translucent.png")), 6);
+  EXPECT_EQ(test_support::read_png(dir_ / "opaque.png").pixels, opaque.pixels);
+  EXPECT_EQ(test_support::read_png(dir_ / "translucent.png").pixels, translucent.pixels);
+}
+
 TEST_F(PngWriterTest, UnwritableDirectoryThrowsAndLeavesNoFile) {
   const ImageRgba8 image = pattern(8, 8);
   // A directory that does not exist.

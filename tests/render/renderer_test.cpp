@@ -342,6 +342,36 @@ TEST(Renderer, SameSceneGivesIdenticalBytes) {
   EXPECT_TRUE(moved.draw(scene).pixels == first.pixels);
 }
 
+// draw(scene, image) reuses the buffer: whatever it held (another scene, another size, a
+// transparent background), the result is a fresh draw's bytes. A renderer that drew only
+// opaque shapes before its first translucent stroke (its depth buffer made then) draws it
+// as one that drew the stroke first.
+TEST(Renderer, DrawIntoAReusedImageGivesAFreshDrawsBytes) {
+  const Scene scene = fig8_like_scene(1.3);
+  Renderer fresh(options(320, 240));
+  const ImageRgba8 expected = fresh.draw(scene);
+
+  Renderer r(options(320, 240));
+  Scene opaque;
+  opaque.view = pixel_view(320, 240);
+  opaque.background = Color{0.2f, 0.3f, 0.4f, 1};
+  opaque.items.push_back(rectangle(10, 10, 300, 200, Color{1, 0, 0, 1}));
+  ImageRgba8 image{7, 3, std::vector<std::uint8_t>(84, 9)};
+  r.draw(opaque, image);
+  EXPECT_EQ(image.width, 320);
+  EXPECT_EQ(image.height, 240);
+  EXPECT_TRUE(image.pixels == r.draw(opaque).pixels);
+  r.draw(scene, image);
+  EXPECT_TRUE(image.pixels == expected.pixels);
+  Scene clear;
+  clear.view = pixel_view(320, 240);
+  clear.background = Color{0, 0, 0, 0};
+  r.draw(clear, image);
+  expect_rgba(image.at(5, 5), 0, 0, 0, 0, 0, "transparent background over a reused image");
+  r.draw(scene, image);
+  EXPECT_TRUE(image.pixels == expected.pixels);
+}
+
 TEST(Renderer, UntunedTranslucentSceneComposites) {
   // Four translucent shapes that overlap, a star-shaped polygon and a four-finger layout.
   Renderer renderer(options(300, 300));

@@ -15,13 +15,14 @@
 //   contacts, fc, modes, phase, kind, epsilon, clearance, residual, holding_force ← row i's
 // The first and the last frame are the first and the last row, unchanged.
 //
-// Export. One Renderer (offscreen OpenGL, render/renderer.h) per thread draws frame_scene() of each
-// state in the one view fit_view() of the whole run, a slide row with its slide (row_slide) when
-// the scenario's phases are given; frames are handed out by an atomic counter,
-// and each frame's pixels depend on its state alone, so the files are byte-identical
-// whatever the number of threads. The contact sheet puts the frames, downscaled by an
+// Export. One Renderer (offscreen OpenGL, render/renderer.h), on the calling thread, draws
+// frame_scene() of each state in the one view fit_view() of the whole run, a slide row with its
+// slide (row_slide) when the scenario's phases are given; the other threads encode and write the
+// frames as they come (a GL context costs more to set up than the frames cost to draw, so one is
+// made). Each frame's pixels depend on its state alone, so the files are byte-identical whatever
+// the number of threads. The contact sheet puts the frames, downscaled by an
 // integer factor with a box filter, in a grid (8 columns up to 64 frames, ⌈√count⌉ beyond)
-// with each frame's number in a caption strip under it; the same threads draw the caption
+// with each frame's number in a caption strip under it; the renderer draws the caption
 // numbers after the frames, and the sheet is put together on the CPU. Every PNG is written
 // atomically (render/png_writer.h) at a low zlib level: lossless, and fast to encode.
 #pragma once
@@ -48,14 +49,14 @@ struct FrameState {
 std::vector<FrameState> frame_states(const std::vector<sim::TrajectoryRow>& rows, int count);
 
 // The progress of the export, fraction in [0, 1] (as core/atlas.h's ProgressFn). Called
-// under a lock from the drawing threads, with increasing fractions, 1 at the end.
+// under a lock from the export's threads, with increasing fractions, 1 at the end.
 using FrameProgressFn = std::function<void(double fraction)>;
 
 struct ExportOptions {
   int count = 40;   // frames, 1 … 10000
   int width = 960;  // frame size in pixels, 1 … kMaxFrameSide
   int height = 720;
-  int threads = 0;    // drawing threads; 0: std::thread::hardware_concurrency()
+  int threads = 0;    // threads in all (one draws, the rest encode); 0: hardware_concurrency()
   int png_level = 1;  // zlib level of every PNG
   bool contact_sheet = true;
   bool frame_files = true;  // write DIR/frames/; false: the frames are drawn for the sheet only

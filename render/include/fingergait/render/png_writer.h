@@ -32,8 +32,9 @@ struct PngOptions {
   bool fast_filter = false;
 };
 
-// Writes image (8-bit RGBA, top row first, non-interlaced) to path. Throws PngError naming
-// the path and the cause: an image whose pixel count does not match its size, a bad
+// Writes image (8-bit RGBA, top row first, non-interlaced) to path: as an RGB PNG when every
+// pixel is opaque (the same pixels, a quarter less to compress), else as RGBA. Throws PngError
+// naming the path and the cause: an image whose pixel count does not match its size, a bad
 // compression level, a directory that does not exist or is not writable, a libpng error
 // (with its message) or a failed rename. Throws EnvironmentError (fingergait/core/error.h)
 // naming the path and the cause when the medium fails rather than the path or the image: a

@@ -67,6 +67,8 @@ class Renderer {
   // a negative width or radius, or a bad view, std::runtime_error naming the GL call that
   // failed.
   ImageRgba8 draw(const Scene& scene);
+  // The same into `image`, whose pixel buffer is reused (frame after frame, no allocation).
+  void draw(const Scene& scene, ImageRgba8& image);
 
   // The advance width in pixels of text drawn as a Label of this size (no kerning), for
   // laying labels out; a glyph's ink may reach a pixel or two past either end.
