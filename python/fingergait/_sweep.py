@@ -31,20 +31,31 @@ and --resume skips those already on disk.
 from __future__ import annotations
 
 import argparse
+import collections
+import contextlib
 import copy
 import itertools
 import json
 import math
 import os
 import re
+import shutil
+import signal
 import socket
 import sys
 import tempfile
+import threading
 import time
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 import yaml
+
+# libyaml's loader and dumper where PyYAML has them (a point's task text is parsed on the
+# worker and written by the client, a few times faster than in Python; the two write the
+# same text for a task).
+_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
 OUTCOMES = ("planned", "no_plan", "run_failed", "input_error", "internal_error")
 COLUMNS_AFTER_AXES = ("outcome", "stages", "rolls", "gaits", "slides", "min_epsilon", "mu_margin",
@@ -61,6 +72,13 @@ class SweepError(ValueError):
 
 def _fail(source: str, field: str, what: str) -> SweepError:
     return SweepError(f"{source}: {field}: {what}")
+
+
+def _short(x: float) -> float:
+    """A range's value as the nearest short decimal: rounded to 15 significant digits, so
+    that from 0.2 to 1.0 in 17 steps gives 0.3, not 0.30000000000000004 (a double holds 15
+    digits exactly, so a value written in the sweep file with 15 or fewer is kept as it is)."""
+    return float(f"{float(x):.15g}")
 
 
 def _axis_values(source: str, k: int, axis: Any, seed: int) -> List[Any]:
@@ -96,8 +114,8 @@ def _axis_values(source: str, k: int, axis: Any, seed: int) -> List[Any]:
             raise _fail(source, f"{where}.{kind}.{key}", f"must be a finite number, got {v!r}")
     if kind == "range":
         if count == 1:
-            return [float(a)]
-        return [float(a + (b - a) * i / (count - 1)) for i in range(count)]
+            return [_short(float(a))]
+        return [_short(a + (b - a) * i / (count - 1)) for i in range(count)]
     rng = np.random.default_rng([seed, k])  # one stream per axis: adding an axis moves no other
     return [float(v) for v in rng.uniform(a, b, count)]
 
@@ -264,7 +282,7 @@ def run_point(payload: Dict[str, Any]) -> Dict[str, Any]:
     import fingergait as fg  # on the worker
 
     t0 = time.perf_counter()
-    task = yaml.safe_load(payload["task_yaml"])
+    task = yaml.load(payload["task_yaml"], Loader=_Loader)
     row: Dict[str, Any] = {"outcome": "", "message": ""}
     files: Dict[str, str] = {"task.yaml": payload["task_yaml"]}
     what = payload["what"]
@@ -287,7 +305,7 @@ def run_point(payload: Dict[str, Any]) -> Dict[str, Any]:
             stats = {k: v for k, v in s.items() if k != "wall_s"}
             files["plan.json"] = json.dumps(stats, indent=2, sort_keys=True) + "\n"
         elif what == "run":
-            sc = fg.scenario_from_yaml(yaml.safe_dump(task, sort_keys=False), "<point>")
+            sc = fg.scenario_from_yaml(payload["task_yaml"], "<point>")
             try:
                 r = fg.run(sc)
                 row["outcome"] = "planned"
@@ -325,24 +343,64 @@ def _write_atomic(path: str, text: str) -> None:
     d = os.path.dirname(path)
     os.makedirs(d, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".tmp-", dir=d)
-    with os.fdopen(fd, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+
+
+_TMP = ".tmp-"  # in the name of whatever is being written; none is left once a write ends
 
 
 def _store(out: str, result: Dict[str, Any]) -> None:
-    """A point's files and its result.json, the last written last: a point is on disk when
-    its result.json is."""
-    d = _point_dir(out, result["point"])
-    for name, text in result["files"].items():
-        _write_atomic(os.path.join(d, name), text)
-    _write_atomic(os.path.join(d, "result.json"),
-                  json.dumps({"point": result["point"], "row": result["row"]}, sort_keys=True))
-
-
-def _stored(out: str, k: int) -> Optional[Dict[str, Any]]:
+    """A point's directory, whole or not at all: its files and result.json (the mark of a
+    point on disk) written into a hidden directory beside it, which is then renamed."""
+    final = _point_dir(out, result["point"])
+    points = os.path.dirname(final)
+    os.makedirs(points, exist_ok=True)
+    tmp = tempfile.mkdtemp(prefix="." + os.path.basename(final) + _TMP, dir=points)
     try:
-        with open(os.path.join(_point_dir(out, k), "result.json"), encoding="utf-8") as f:
+        for name, text in result["files"].items():
+            with open(os.path.join(tmp, name), "w", encoding="utf-8") as f:
+                f.write(text)
+        with open(os.path.join(tmp, "result.json"), "w", encoding="utf-8") as f:
+            f.write(json.dumps({"point": result["point"], "row": result["row"]}, sort_keys=True))
+        if os.path.isdir(final):  # the point run again (no --resume): the new one replaces it
+            shutil.rmtree(final)
+        os.rename(tmp, final)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def _clean(out: str) -> None:
+    """What a sweep killed outright (SIGKILL, power) may have left half-written: hidden
+    temporary files and point directories, never a finished point."""
+    for d in (out, os.path.join(out, "points")):
+        with contextlib.suppress(OSError):
+            for name in os.listdir(d):
+                if name.startswith(".") and _TMP in name:
+                    path = os.path.join(d, name)
+                    if os.path.isdir(path):
+                        shutil.rmtree(path, ignore_errors=True)
+                    else:
+                        with contextlib.suppress(OSError):
+                            os.unlink(path)
+
+
+def _stored(out: str, k: int, task_yaml: str) -> Optional[Dict[str, Any]]:
+    """Point k's result on disk, if it is there and is of this point's task (a directory of
+    another sweep's points is run again, not reused)."""
+    d = _point_dir(out, k)
+    try:
+        with open(os.path.join(d, "task.yaml"), encoding="utf-8") as f:
+            if f.read() != task_yaml:
+                return None
+        with open(os.path.join(d, "result.json"), encoding="utf-8") as f:
             return json.load(f)
     except (OSError, ValueError):
         return None
@@ -368,25 +426,130 @@ def results_csv(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]]) -> str:
 
 def _payloads(spec: Dict[str, Any]) -> List[Dict[str, Any]]:
     return [{"point": k, "what": spec["what"],
-             "task_yaml": yaml.safe_dump(point_task(spec, k), sort_keys=False)}
+             "task_yaml": yaml.dump(point_task(spec, k), Dumper=_Dumper, sort_keys=False)}
             for k in range(len(spec["points"]))]
+
+
+def run_batch(payloads: List[Dict[str, Any]]) -> List[Dict[str, Any]]:
+    """Several short points as one Dask task: each point's result as :func:`run_point`
+    gives it alone (its own wall_s and worker), so a batch changes no byte of any row or
+    file."""
+    return [run_point(p) for p in payloads]
+
+
+# Points shorter than BATCH_BELOW_S are sent in batches of about BATCH_S each: a Dask task
+# costs the scheduler and the client about a millisecond whatever it does.
+BATCH_BELOW_S = 0.05
+BATCH_S = 0.2
+
+
+class _Batcher:
+    """The points still to send, cut into tasks as they are sent. Until points of the sweep
+    have finished, a point of a plan or run sweep is sent alone and an fc point (tens of
+    microseconds) is taken as short; then the median of the finished points' wall_s
+    decides. A batch is consecutive points, never more than a quarter of what is left per
+    worker, so that every worker still has work at the end."""
+
+    def __init__(self, todo: Sequence[Dict[str, Any]], what: str, batch: bool) -> None:
+        self.queue = collections.deque(todo)
+        self.batch = batch
+        self.estimate: Optional[float] = 0.0 if what == "fc" else None
+        self.durations: List[float] = []
+
+    def finished(self, wall_s: float) -> None:
+        self.durations.append(wall_s)
+        if len(self.durations) <= 64 or len(self.durations) % 16 == 0:
+            self.estimate = float(np.median(self.durations[-256:]))
+
+    def take(self, workers: int) -> List[Dict[str, Any]]:
+        size = 1
+        if self.batch and self.estimate is not None and self.estimate < BATCH_BELOW_S:
+            size = int(BATCH_S / max(self.estimate, 1e-5))
+            size = min(size, math.ceil(len(self.queue) / (4 * max(workers, 1))))
+        return [self.queue.popleft() for _ in range(max(1, min(size, len(self.queue))))]
+
+
+def _task_key(batch: Sequence[Dict[str, Any]]) -> str:
+    """A task's key, from its point ids: fingergait-point-ID, or fingergait-points-FIRST-LAST
+    for a batch (consecutive points of those still to run)."""
+    first, last = batch[0]["point"], batch[-1]["point"]
+    return f"fingergait-point-{first}" if len(batch) == 1 else f"fingergait-points-{first}-{last}"
+
+
+class _Interrupt:
+    """Ctrl-C (SIGINT) while the sweep runs in the main thread: a KeyboardInterrupt, except
+    inside `with self.deferred():` (a point being written, the final files), where it waits
+    for the block's end; so an interrupted sweep never leaves half a point."""
+
+    def __init__(self) -> None:
+        self.depth = 0
+        self.pending = False
+        self.previous: Any = None
+        self.installed = (threading.current_thread() is threading.main_thread() and
+                          signal.getsignal(signal.SIGINT) is signal.default_int_handler)
+
+    def _handler(self, signum: int, frame: Any) -> None:
+        if self.depth:
+            self.pending = True
+        else:
+            raise KeyboardInterrupt
+
+    def __enter__(self) -> "_Interrupt":
+        if self.installed:
+            self.previous = signal.signal(signal.SIGINT, self._handler)
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        if self.installed:
+            signal.signal(signal.SIGINT, self.previous)
+
+    @contextlib.contextmanager
+    def deferred(self):
+        self.depth += 1
+        try:
+            yield
+        finally:
+            self.depth -= 1
+        if not self.depth and self.pending:
+            self.pending = False
+            raise KeyboardInterrupt
+
+
+@contextlib.contextmanager
+def _sigint_ignored():
+    """SIGINT ignored while the embedded cluster starts its worker processes, which inherit
+    it: Ctrl-C at a terminal reaches the whole process group, and the client, not each
+    worker, is to stop the sweep (it then closes the cluster)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def _progress(total: int, done: int):
     try:
         from tqdm import tqdm
         return tqdm(total=total, initial=done, unit="point", file=sys.stderr, dynamic_ncols=True,
-                    disable=None)
+                    disable=None, desc="sweep")
     except ImportError:  # tqdm is optional
         return None
 
 
 def _sweep_json(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], wall: float, workers: int,
-                address: str) -> str:
+                address: str, timing: Dict[str, float]) -> str:
+    """sweep.json: the spec, the counts by outcome, the wall time (with, apart, the start-up
+    before the first point was sent and the points' own span), workers and scheduler."""
     counts = {o: sum(r.get("outcome") == o for r in rows) for o in OUTCOMES}
-    return json.dumps({"spec": spec["spec"], "points": len(rows), "counts": counts,
-                       "wall_s": wall, "workers": workers, "scheduler": address},
-                      indent=2, sort_keys=True, default=str) + "\n"
+    info = {"spec": spec["spec"], "points": len(rows), "counts": counts, "wall_s": wall,
+            "workers": workers, "scheduler": address}
+    if "points_start" in timing and "points_end" in timing:
+        info["points_wall_s"] = timing["points_end"] - timing["points_start"]
+        info["start_s"] = timing["points_start"] - timing["t0"]
+    return json.dumps(info, indent=2, sort_keys=True, default=str) + "\n"
 
 
 def _figure(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], path: str) -> None:
@@ -407,7 +570,7 @@ def _figure(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], path: str) -> 
                 points=[[p[k] for k in varying] for p in spec["points"]])
     eps = [r.get("min_epsilon") if r.get("min_epsilon") is not None else float("nan") for r in rows]
     ok = [r.get("outcome") == "planned" for r in rows]
-    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
+    fig, ax = plt.subplots(figsize=(6.4, 4.0 if len(spec["paths"]) == 1 else 4.9), dpi=100)
     if len(spec["paths"]) == 1:
         x = [p[0] for p in spec["points"]]
         stages = [r.get("stages") if r.get("stages") is not None else float("nan") for r in rows]
@@ -423,94 +586,142 @@ def _figure(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], path: str) -> 
     else:
         x = [p[0] for p in spec["points"]]
         y = [p[1] for p in spec["points"]]
-        sc = ax.scatter(x, y, c=eps, cmap="viridis", s=120, marker="s")
-        ax.scatter([xi for xi, o in zip(x, ok) if not o], [yi for yi, o in zip(y, ok) if not o],
-                   marker="x", color="r", s=60, label="no plan")
+        sc = ax.scatter([xi for xi, o in zip(x, ok) if o], [yi for yi, o in zip(y, ok) if o],
+                        c=[e for e, o in zip(eps, ok) if o], cmap="viridis", s=120, marker="s",
+                        label=f"planned ({sum(ok)}; colour: smallest ε)")
+        # The other outcomes, each its own mark.
+        for outcome, mark, colour, label in (
+                ("no_plan", "x", "#c02020", "no plan"),
+                ("input_error", "P", "#909090", "task refused (input_error)"),
+                ("run_failed", "v", "#e08000", "run failed"),
+                ("internal_error", "*", "#000000", "internal error")):
+            at = [(xi, yi) for xi, yi, r in zip(x, y, rows) if r.get("outcome") == outcome]
+            if at:
+                ax.scatter([a for a, _ in at], [b for _, b in at], marker=mark, color=colour,
+                           s=70, label=f"{label} ({len(at)})")
         fig.colorbar(sc, ax=ax, label="smallest ε")
         ax.set_xlabel(spec["paths"][0])
         ax.set_ylabel(spec["paths"][1])
-        ax.legend(loc="upper left")
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize="small",
+                  frameon=False)
     ax.set_title(f"{os.path.basename(spec['source'])}: {spec['what']} over {len(rows)} points")
     fig.tight_layout()
     fd, tmp = tempfile.mkstemp(prefix=".sweep.png.tmp-", dir=os.path.dirname(path))
     os.close(fd)
-    fig.savefig(tmp, format="png", metadata={"Software": None})
-    plt.close(fig)
-    os.replace(tmp, path)
+    try:
+        fig.savefig(tmp, format="png", metadata={"Software": None})
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    finally:
+        plt.close(fig)
 
 
 def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
-          workers: Optional[int] = None, resume: bool = False) -> Any:
+          workers: Optional[int] = None, resume: bool = False, batch: bool = True) -> Any:
     """The sweep of :func:`fingergait.sweep`, whose docstring states the parameters and the
-    result; raises SweepError (fg.sweep's InputError) for a file wrong as a whole."""
+    result; raises SweepError (fg.sweep's InputError) for a file wrong as a whole, and
+    KeyboardInterrupt, every finished point kept, for Ctrl-C. batch=False sends every point
+    as a task of its own (the results are the same byte for byte)."""
     spec = load_spec(spec_or_path)
     n = len(spec["points"])
     results: List[Optional[Dict[str, Any]]] = [None] * n
+    payloads = _payloads(spec)
     if out is not None:
         out = os.fspath(out)
         if os.path.exists(out) and not os.path.isdir(out):
             raise SweepError(f"--out: {out!r} exists and is not a directory")
         os.makedirs(out, exist_ok=True)
+        _clean(out)
         if resume:
-            for k in range(n):
-                stored = _stored(out, k)
+            for p in payloads:
+                stored = _stored(out, p["point"], p["task_yaml"])
                 if stored is not None:
-                    results[k] = stored["row"]
-    todo = [p for p in _payloads(spec) if results[p["point"]] is None]
+                    results[p["point"]] = stored["row"]
+    todo = [p for p in payloads if results[p["point"]] is None]
+    if out is not None and todo:
+        # results.csv, sweep.json and sweep.png are of a finished sweep: until this one has
+        # finished, there are none.
+        for name in ("results.csv", "sweep.json", "sweep.png"):
+            with contextlib.suppress(FileNotFoundError):
+                os.unlink(os.path.join(out, name))
     t0 = time.perf_counter()
+    counts = collections.Counter(r["outcome"] for r in results if r is not None)
     bar = _progress(n, n - len(todo))
     address = "in-process"
     n_workers = 0
+    timing: Dict[str, float] = {"t0": t0}
+    interrupt = _Interrupt()
 
     def finished(result: Dict[str, Any]) -> None:
-        results[result["point"]] = result["row"]
-        if out is not None:
-            _store(out, result)
+        with interrupt.deferred():
+            if out is not None:
+                _store(out, result)
+            results[result["point"]] = result["row"]
+        counts[result["row"]["outcome"]] += 1
         if bar is not None:
-            planned = sum(r is not None and r["outcome"] == "planned" for r in results)
-            failed = sum(r is not None and r["outcome"] != "planned" for r in results)
-            bar.set_postfix(planned=planned, other=failed, refresh=False)
+            bar.set_postfix(collections.OrderedDict(
+                planned=counts["planned"], failed=sum(counts.values()) - counts["planned"]),
+                refresh=False)
             bar.update(1)
 
     own_cluster = None
+    scratch: Optional[str] = None
     interrupted = False
-    try:
-        if client is None and workers == 0:
-            for p in todo:
-                finished(run_point(p))
-        else:
-            from distributed import Client, LocalCluster, as_completed
-            if client is None:
-                n_workers = workers or os.cpu_count() or 1
-                own_cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1,
-                                           processes=True, host="127.0.0.1",
-                                           dashboard_address=None, silence_logs=40)
-                client = Client(own_cluster)
-            else:
-                n_workers = len(client.scheduler_info().get("workers", {}))
-            address = client.scheduler.address
-            futures = [client.submit(run_point, p, key=f"fingergait-point-{p['point']}",
-                                     pure=False, retries=3) for p in todo]
-            for future in as_completed(futures):
-                finished(future.result())
-    except KeyboardInterrupt:
-        interrupted = True
-    finally:
-        if bar is not None:
-            bar.close()
-        if own_cluster is not None:
-            client.close()
-            own_cluster.close()
-    wall = time.perf_counter() - t0
-    done = [r for r in results if r is not None]
-    if out is not None and not interrupted:
-        rows = [r for r in results]  # every point finished
-        _write_atomic(os.path.join(out, "results.csv"), results_csv(spec, rows))
-        _write_atomic(os.path.join(out, "sweep.json"),
-                      _sweep_json(spec, rows, wall, n_workers, address))
-        _figure(spec, rows, os.path.join(out, "sweep.png"))
+    with interrupt:
+        try:
+            if client is None and workers == 0:
+                timing["points_start"] = time.perf_counter()
+                for p in todo:
+                    finished(run_point(p))
+            elif todo or client is not None:
+                from distributed import Client, LocalCluster
+                if client is None:
+                    n_workers = workers or os.cpu_count() or 1
+                    # Its own scratch space (not a /tmp/dask-worker-space other clusters
+                    # share and purge) and no dashboard; the scheduler's HTTP server on a
+                    # free port of 127.0.0.1.
+                    scratch = tempfile.mkdtemp(prefix="fingergait-sweep-")
+                    with _sigint_ignored():
+                        own_cluster = LocalCluster(
+                            n_workers=n_workers, threads_per_worker=1, processes=True,
+                            host="127.0.0.1", dashboard_address="127.0.0.1:0",
+                            scheduler_kwargs={"dashboard": False}, local_directory=scratch,
+                            silence_logs=40)
+                    client = Client(own_cluster)
+                else:
+                    n_workers = len(client.scheduler_info().get("workers", {}))
+                address = client.scheduler.address
+                timing["points_start"] = time.perf_counter()
+                _schedule(client, todo, spec["what"], batch, n_workers, finished)
+            timing["points_end"] = time.perf_counter()
+        except KeyboardInterrupt:
+            interrupted = True
+        finally:
+            if bar is not None:
+                bar.close()
+            if own_cluster is not None:
+                with _sigint_ignored():  # a second Ctrl-C must not leave the workers behind
+                    client.close()
+                    own_cluster.close()
+            if scratch is not None:
+                shutil.rmtree(scratch, ignore_errors=True)
+        wall = time.perf_counter() - t0
+        if out is not None and not interrupted:
+            try:
+                with interrupt.deferred():  # every point finished: the sweep's own files
+                    rows = list(results)
+                    _write_atomic(os.path.join(out, "results.csv"), results_csv(spec, rows))
+                    _write_atomic(os.path.join(out, "sweep.json"),
+                                  _sweep_json(spec, rows, wall, n_workers, address, timing))
+                    _figure(spec, rows, os.path.join(out, "sweep.png"))
+            except KeyboardInterrupt:
+                interrupted = True
     if interrupted:
-        raise KeyboardInterrupt(f"{len(done)} of {n} points finished and kept")
+        done = sum(r is not None for r in results)
+        raise KeyboardInterrupt(f"{done} of {n} points finished and kept")
     table = []
     for k, row in enumerate(results):
         entry = {"point": k}
@@ -522,6 +733,45 @@ def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
         return pd.DataFrame(table)
     except ImportError:
         return table
+
+
+def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: bool,
+              n_workers: int, finished: Any) -> None:
+    """Sends the points to the cluster and hands each result to finished as it arrives. A
+    few tasks per worker are out at a time (so that batches are cut from the durations of
+    the points before them, and Ctrl-C has little to cancel); a killed worker's tasks are
+    run again by Dask (retries)."""
+    from distributed import as_completed
+    batcher = _Batcher(todo, what, batch)
+    pending = as_completed()
+    futures: Dict[str, Any] = {}
+    checked = time.monotonic()
+    try:
+        def fill() -> None:
+            while batcher.queue and len(futures) < 2 * max(n_workers, 1):
+                points = batcher.take(n_workers)
+                key = _task_key(points)
+                future = (client.submit(run_point, points[0], key=key, pure=False, retries=3)
+                          if len(points) == 1 else
+                          client.submit(run_batch, points, key=key, pure=False, retries=3))
+                futures[key] = future
+                pending.add(future)
+
+        fill()
+        for future in pending:
+            got = future.result()
+            del futures[future.key]
+            for result in (got if isinstance(got, list) else [got]):
+                finished(result)
+                batcher.finished(result["row"]["wall_s"])
+            if time.monotonic() - checked > 1.0:  # a cluster that grows gets more work out
+                checked = time.monotonic()
+                n_workers = max(1, len(client.scheduler_info().get("workers", {})))
+            fill()
+    finally:
+        if futures:  # interrupted: what is still out is cancelled, not left to run
+            with contextlib.suppress(Exception):
+                client.cancel(list(futures.values()), force=True)
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:

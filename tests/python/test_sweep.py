@@ -125,12 +125,24 @@ def test_a_scheduler_and_two_workers_give_the_sequential_results(sequential, tmp
         deterministic_part(sequential[0] / "results.csv")
 
 
-def test_a_worker_killed_mid_sweep_costs_only_its_points(sequential, tmp_path):
+SLOW_SWEEP = {"task": str(SOURCE_DIR / "scenarios" / "tasks" / "ellipse_rotate_120.yaml"),
+              "axes": [{"path": "goal.rotation_deg",
+                        "values": [-120, -100, -80, -60, 120, 100, 80, 60]}]}
+
+
+@pytest.fixture(scope="module")
+def slow_reference(tmp_path_factory):
+    """The slower sweep (the paper's task, a few tenths of a second a point), one point after
+    the other."""
+    out = tmp_path_factory.mktemp("slow") / "reference"
+    return out, fg.sweep(SLOW_SWEEP, out=out, workers=0)
+
+
+def test_a_worker_killed_mid_sweep_costs_only_its_points(slow_reference, tmp_path):
     # Slower points (the paper's task, a few tenths of a second each), so that one worker can
     # be killed while points run.
-    spec = {"task": str(SOURCE_DIR / "scenarios" / "tasks" / "ellipse_rotate_120.yaml"),
-            "axes": [{"path": "goal.rotation_deg", "values": [-120, -100, -80, 120, 100, 80]}]}
-    reference = fg.sweep(spec, out=tmp_path / "reference", workers=0)
+    spec = SLOW_SWEEP
+    reference = slow_reference[1]
     scheduler, procs, client = start_cluster(2)
     try:
         import threading
@@ -150,7 +162,7 @@ def test_a_worker_killed_mid_sweep_costs_only_its_points(sequential, tmp_path):
         stop_cluster(scheduler, procs, client)
     assert list(done["table"]["outcome"]) == list(reference["outcome"])
     assert deterministic_part(tmp_path / "killed" / "results.csv") == \
-        deterministic_part(tmp_path / "reference" / "results.csv")
+        deterministic_part(slow_reference[0] / "results.csv")
 
 
 def test_resume_runs_only_the_missing_points(sequential, tmp_path):
@@ -212,3 +224,136 @@ def test_random_axes_are_drawn_from_the_seed_and_written_per_point(tmp_path):
     import yaml
     task = yaml.safe_load((tmp_path / "a" / "points" / "00002" / "task.yaml").read_text())
     assert task["mu"] == a["mu"][2]
+
+
+# ---- batches, ranges, Ctrl-C, the progress bar ------------------------------------------
+
+FC_SWEEP = {"task": str(DISK_TASK), "what": "fc",
+            "axes": [{"path": "initial.fingers[1].contact.u", "values": [3.0, 3.6651914291880923, 4.2]},
+                     {"path": "mu", "range": {"from": 0.2, "to": 1.2, "count": 51}}]}
+
+
+def test_short_points_are_batched_and_the_results_do_not_change(tmp_path):
+    from distributed import Client, LocalCluster, get_task_stream
+    from fingergait import _sweep
+    sequential = tmp_path / "sequential"
+    fg.sweep(FC_SWEEP, out=sequential, workers=0)
+    tasks = {}
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, protocol="tcp://",
+                      host="127.0.0.1",
+                      dashboard_address="127.0.0.1:0", scheduler_kwargs={"dashboard": False}) \
+            as cluster, Client(cluster) as client:
+        for batch in (False, True):
+            with get_task_stream(client) as stream:
+                _sweep.sweep(FC_SWEEP, out=tmp_path / f"batch_{batch}", client=client,
+                             batch=batch)
+            tasks[batch] = [t["key"] for t in stream.data]
+    # Unbatched, a task a point, keyed by its id; batched, far fewer tasks, keyed by their
+    # first and last point.
+    assert sorted(tasks[False]) == sorted(f"fingergait-point-{k}" for k in range(153))
+    assert len(tasks[True]) <= 153 // 4, tasks[True]
+    spans = sorted(tuple(int(x) for x in key.split("-")[2:]) for key in tasks[True])
+    covered = [k for span in spans for k in range(span[0], span[-1] + 1)]
+    assert covered == list(range(153))
+    # The same files, byte for byte (less wall_s and worker in results.csv).
+    for batch in (False, True):
+        out = tmp_path / f"batch_{batch}"
+        assert deterministic_part(out / "results.csv") == \
+            deterministic_part(sequential / "results.csv")
+        for k in (0, 76, 152):
+            for name in ("task.yaml",):
+                assert (out / "points" / f"{k:05d}" / name).read_bytes() == \
+                    (sequential / "points" / f"{k:05d}" / name).read_bytes()
+    # wall_s and worker are still each point's own.
+    rows = list(csv.DictReader(io.StringIO((tmp_path / "batch_True" / "results.csv").read_text())))
+    assert len({r["wall_s"] for r in rows}) > 100
+
+
+def test_a_range_gives_short_decimals(tmp_path):
+    spec = {"task": str(DISK_TASK), "what": "fc",
+            "axes": [{"path": "mu", "range": {"from": 0.2, "to": 1.0, "count": 17}}]}
+    fg.sweep(spec, out=tmp_path, workers=0)
+    mus = [r["mu"] for r in csv.DictReader(io.StringIO((tmp_path / "results.csv").read_text()))]
+    assert mus == ["0.2", "0.25", "0.3", "0.35", "0.4", "0.45", "0.5", "0.55", "0.6", "0.65",
+                   "0.7", "0.75", "0.8", "0.85", "0.9", "0.95", "1.0"]
+    import yaml
+    assert yaml.safe_load((tmp_path / "points" / "00002" / "task.yaml").read_text())["mu"] == 0.3
+
+
+def sweep_processes(sid):
+    """The processes of session sid still alive (the sweep, its cluster's workers)."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    fields = f.read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[3]) == sid and fields[0] != "Z":
+                found.append(int(entry))
+    return found
+
+
+def test_ctrl_c_keeps_every_finished_point_and_resume_completes(cli, slow_reference, tmp_path):
+    path = write_sweep(tmp_path, SLOW_SWEEP)
+    out = tmp_path / "out"
+    exe = os.environ["FINGERGAIT_EXE"]
+    # Ctrl-C at a terminal: SIGINT to the whole process group (the program and its workers).
+    proc = subprocess.Popen([exe, "sweep", str(path), "--out", str(out), "--workers", "2"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and not list(out.glob("points/*/result.json")):
+        time.sleep(0.01)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert err.count("\n") == 1 and "interrupted" in err and "--resume" in err, err
+    # Nothing of the cluster is left running.
+    deadline = time.time() + 10
+    while time.time() < deadline and sweep_processes(proc.pid):
+        time.sleep(0.1)
+    assert sweep_processes(proc.pid) == []
+    # DIR is consistent: every point's directory whole, nothing half-written, no results.csv.
+    kept = sorted(p.name for p in (out / "points").iterdir())
+    assert kept and all(name.isdigit() for name in kept), kept
+    assert len(kept) < 8
+    for name in kept:
+        assert sorted(p.name for p in (out / "points" / name).iterdir()) == \
+            ["plan.json", "plan.yaml", "result.json", "task.yaml"]
+    assert not [p for p in out.rglob("*") if ".tmp-" in p.name]
+    assert not (out / "results.csv").exists()
+    stamps = {name: (out / "points" / name / "result.json").stat().st_mtime_ns for name in kept}
+    r = cli("sweep", path, "--out", out, "--resume", "--workers", "0")
+    assert r.returncode == 0, r.stderr
+    assert all((out / "points" / name / "result.json").stat().st_mtime_ns == stamps[name]
+               for name in kept)  # not run again
+    assert deterministic_part(out / "results.csv") == \
+        deterministic_part(slow_reference[0] / "results.csv")
+
+
+def test_the_progress_bar_counts_points_planned_failed_and_the_time_left(tmp_path):
+    import pty
+    spec = {"task": str(DISK_TASK), "what": "fc",
+            "axes": [{"path": "mu", "values": [0.1, 0.7, 1.0]}]}
+    path = write_sweep(tmp_path, spec)
+    leader, follower = pty.openpty()  # a terminal, where tqdm draws its bar
+    proc = subprocess.Popen([sys.executable, "-m", "fingergait.sweep", str(path), "--out",
+                             str(tmp_path / "out"), "--workers", "0"],
+                            stdout=subprocess.DEVNULL, stderr=follower)
+    os.close(follower)
+    text = b""
+    while True:
+        try:
+            chunk = os.read(leader, 4096)
+        except OSError:
+            break
+        if not chunk:
+            break
+        text += chunk
+    os.close(leader)
+    assert proc.wait(timeout=60) == 0
+    last = [t for t in text.decode().replace("\n", "\r").split("\r") if t.strip()][-1]
+    assert "3/3" in last and "planned=2" in last and "failed=1" in last, last
+    assert "<00:00" in last, last  # elapsed<remaining
