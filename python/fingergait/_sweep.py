@@ -441,19 +441,20 @@ def run_batch(payloads: List[Dict[str, Any]]) -> List[Dict[str, Any]]:
 # costs the scheduler and the client about a millisecond whatever it does.
 BATCH_BELOW_S = 0.05
 BATCH_S = 0.2
+FC_GUESS_S = 0.001  # an fc point: its task parsed and one fg.fc
 
 
 class _Batcher:
     """The points still to send, cut into tasks as they are sent. Until points of the sweep
-    have finished, a point of a plan or run sweep is sent alone and an fc point (tens of
-    microseconds) is taken as short; then the median of the finished points' wall_s
-    decides. A batch is consecutive points, never more than a quarter of what is left per
-    worker, so that every worker still has work at the end."""
+    have finished, a point of a plan or run sweep is sent alone and an fc point is taken to
+    last FC_GUESS_S; then the median of the finished points' wall_s decides. A batch is
+    consecutive points lasting from BATCH_BELOW_S to BATCH_S: the longest while a quarter of
+    what is left per worker is longer, so that at the end every worker still has work."""
 
     def __init__(self, todo: Sequence[Dict[str, Any]], what: str, batch: bool) -> None:
         self.queue = collections.deque(todo)
         self.batch = batch
-        self.estimate: Optional[float] = 0.0 if what == "fc" else None
+        self.estimate: Optional[float] = FC_GUESS_S if what == "fc" else None
         self.durations: List[float] = []
 
     def finished(self, wall_s: float) -> None:
@@ -464,8 +465,9 @@ class _Batcher:
     def take(self, workers: int) -> List[Dict[str, Any]]:
         size = 1
         if self.batch and self.estimate is not None and self.estimate < BATCH_BELOW_S:
-            size = int(BATCH_S / max(self.estimate, 1e-5))
-            size = min(size, math.ceil(len(self.queue) / (4 * max(workers, 1))))
+            shortest = int(BATCH_BELOW_S / max(self.estimate, 1e-6))
+            longest = max(shortest, int(BATCH_S / max(self.estimate, 1e-6)))
+            size = min(longest, max(shortest, math.ceil(len(self.queue) / (4 * max(workers, 1)))))
         return [self.queue.popleft() for _ in range(max(1, min(size, len(self.queue))))]
 
 
@@ -737,10 +739,10 @@ def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
 
 def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: bool,
               n_workers: int, finished: Any) -> None:
-    """Sends the points to the cluster and hands each result to finished as it arrives. A
-    few tasks per worker are out at a time (so that batches are cut from the durations of
-    the points before them, and Ctrl-C has little to cancel); a killed worker's tasks are
-    run again by Dask (retries)."""
+    """Sends the points to the cluster and hands each result to finished as it arrives. Two
+    tasks per worker are out at a time, one running and one waiting (so that batches are
+    cut from the durations of the points before them, and Ctrl-C has little to cancel);
+    unbatched, all at once. A killed worker's tasks are run again by Dask (retries)."""
     from distributed import as_completed
     batcher = _Batcher(todo, what, batch)
     pending = as_completed()
@@ -748,14 +750,22 @@ def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: boo
     checked = time.monotonic()
     try:
         def fill() -> None:
-            while batcher.queue and len(futures) < 2 * max(n_workers, 1):
+            # Unbatched, every point is sent at once (nothing to learn from the first).
+            window = 2 * max(n_workers, 1) if batch else len(todo)
+            singles: List[Dict[str, Any]] = []
+            while batcher.queue and len(futures) + len(singles) < window:
                 points = batcher.take(n_workers)
+                if len(points) == 1:
+                    singles.append(points[0])
+                    continue
                 key = _task_key(points)
-                future = (client.submit(run_point, points[0], key=key, pure=False, retries=3)
-                          if len(points) == 1 else
-                          client.submit(run_batch, points, key=key, pure=False, retries=3))
-                futures[key] = future
-                pending.add(future)
+                futures[key] = client.submit(run_batch, points, key=key, pure=False, retries=3)
+                pending.add(futures[key])
+            if singles:  # one message for them all
+                for future in client.map(run_point, singles, key=[_task_key([p]) for p in singles],
+                                         pure=False, retries=3):
+                    futures[future.key] = future
+                    pending.add(future)
 
         fill()
         for future in pending:
