@@ -120,6 +120,31 @@ def _axis_values(source: str, k: int, axis: Any, seed: int) -> List[Any]:
     return [float(v) for v in rng.uniform(a, b, count)]
 
 
+MAX_FILE_BYTES = 16 << 20  # as the scenario reader's limit
+
+
+def _read_yaml(path: str, name: str) -> Any:
+    """The YAML document of a file, or SweepError saying, after name, why not."""
+    try:
+        with open(path, "rb") as f:
+            data = f.read(MAX_FILE_BYTES + 1)
+    except OSError as e:
+        raise SweepError(f"{name}: cannot be read ({e.strerror})") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise SweepError(f"{name}: the file is larger than 16 MiB")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise SweepError(f"{name}: not UTF-8 text (byte {e.start + 1})") from None
+    try:
+        return yaml.load(text, Loader=_Loader)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f" line {mark.line + 1}" if mark is not None else ""
+        what = getattr(e, "problem", None) or str(e).splitlines()[0]
+        raise SweepError(f"{name}{where}: YAML syntax error ({what})") from None
+
+
 def load_spec(spec_or_path: Any) -> Dict[str, Any]:
     """The sweep spec, read and checked: the task (a dict), what, the axes and their points."""
     if isinstance(spec_or_path, dict):
@@ -127,13 +152,7 @@ def load_spec(spec_or_path: Any) -> Dict[str, Any]:
     else:
         source = os.fspath(spec_or_path)
         base = os.path.dirname(os.path.abspath(source))
-        try:
-            with open(source, encoding="utf-8") as f:
-                spec = yaml.safe_load(f)
-        except OSError as e:
-            raise SweepError(f"{source}: cannot be read ({e.strerror})") from None
-        except yaml.YAMLError as e:
-            raise SweepError(f"{source}: not YAML ({str(e).splitlines()[0]})") from None
+        spec = _read_yaml(source, source)
     if not isinstance(spec, dict):
         raise _fail(source, "(document)", "must be a map")
     unknown = sorted(set(spec) - {"task", "scenario", "what", "axes", "mode", "seed"})
@@ -146,11 +165,7 @@ def load_spec(spec_or_path: Any) -> Dict[str, Any]:
     task = spec[which]
     if isinstance(task, str):
         path = task if os.path.isabs(task) else os.path.join(base, task)
-        try:
-            with open(path, encoding="utf-8") as f:
-                task = yaml.safe_load(f)
-        except OSError as e:
-            raise _fail(source, which, f"{task}: cannot be read ({e.strerror})") from None
+        task = _read_yaml(path, f"{source}: {which}: {task}")
         task_base = os.path.dirname(os.path.abspath(path))
     else:
         task_base = base
@@ -532,6 +547,19 @@ def _sigint_ignored():
         signal.signal(signal.SIGINT, previous)
 
 
+def _stop_resource_tracker() -> None:
+    """Ends multiprocessing's resource tracker, which the embedded cluster's worker processes
+    started, and waits for it: else it outlives the sweep's process for a moment, the last
+    process of the sweep's still running when the command has ended."""
+    try:
+        from multiprocessing import resource_tracker
+        stop = getattr(resource_tracker._resource_tracker, "_stop", None)
+        if stop is not None:
+            stop()
+    except Exception:  # a private interface of multiprocessing: where it differs, it exits alone
+        pass
+
+
 def _progress(total: int, done: int):
     try:
         from tqdm import tqdm
@@ -710,6 +738,7 @@ def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
                     own_cluster.close()
             if scratch is not None:
                 shutil.rmtree(scratch, ignore_errors=True)
+                _stop_resource_tracker()
         wall = time.perf_counter() - t0
         if out is not None and not interrupted:
             try:
@@ -784,9 +813,17 @@ def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: boo
                 client.cancel(list(futures.values()), force=True)
 
 
+class _ArgumentParser(argparse.ArgumentParser):
+    """argparse's, with a wrong command line as one line (the CLI's bad-input contract)."""
+
+    def error(self, message: str):  # type: ignore[override]
+        print(f"fingergait: sweep: {message} (fingergait sweep --help)", file=sys.stderr)
+        raise SystemExit(2)
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
-    ap = argparse.ArgumentParser(prog="fingergait sweep",
-                                 description="Plan, run or test every point of a sweep on Dask")
+    ap = _ArgumentParser(prog="fingergait sweep",
+                         description="Plan, run or test every point of a sweep on Dask")
     ap.add_argument("sweep", help="SWEEP.yaml")
     ap.add_argument("--out", required=True, help="Output directory")
     ap.add_argument("--scheduler", help="A Dask scheduler's address (tcp://HOST:PORT); "
@@ -799,7 +836,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     except SystemExit as e:
         return 2 if e.code else 0
     if args.workers is not None and args.workers < 0:
-        print("fingergait: --workers: must be ≥ 0", file=sys.stderr)
+        print(f"fingergait: --workers: must be ≥ 0, got {args.workers}", file=sys.stderr)
         return 2
     client = None
     try:

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -178,10 +179,18 @@ std::vector<std::string> problems(const Outcome& o, const std::string& fragment)
   return found;
 }
 
+// `fingergait sweep` runs the Python package (python3 -m fingergait.sweep): its cases need
+// the package, which the build gives them through FINGERGAIT_PYTHON and PYTHONPATH
+// (tests/bad/CMakeLists.txt) where it builds it, and not in the sanitizer builds.
+bool is_sweep(const Case& c) { return c.args.rfind("sweep ", 0) == 0; }
+bool python_package_built() { return std::getenv("FINGERGAIT_PYTHON") != nullptr; }
+
 class BadInput : public ::testing::TestWithParam<Case> {};
 
 TEST_P(BadInput, IsRefusedCleanly) {
   const Case& c = GetParam();
+  if (is_sweep(c) && !python_package_built())
+    GTEST_SKIP() << "fingergait sweep needs the Python package, not built here";
   SCOPED_TRACE("cases.txt line " + std::to_string(c.line) + ": fingergait " + c.args);
   const Workspace ws(c.name);
   const Outcome o = run_case(c, ws);
@@ -247,6 +256,16 @@ TEST(BadInputManifest, TheValidBaseRuns) {
   const Outcome o = run_case(c, ws);
   EXPECT_EQ(o.process.exit_code, 0) << o.process.err;
   EXPECT_TRUE(fs::is_regular_file(ws.work / "out" / "trajectory.csv"));
+}
+
+TEST(BadInputManifest, TheValidSweepBaseRuns) {
+  // The bad sweep files are edits of sweep_valid.yaml, which must run.
+  if (!python_package_built()) GTEST_SKIP() << "the Python package is not built here";
+  const Workspace ws("valid_sweep_base");
+  const Case c{"valid_sweep", "sweep @IN@/sweep_valid.yaml --out @OUT@ --workers 0", "", 0};
+  const Outcome o = run_case(c, ws);
+  EXPECT_EQ(o.process.exit_code, 0) << o.process.err;
+  EXPECT_TRUE(fs::is_regular_file(ws.work / "out" / "results.csv"));
 }
 
 TEST(BadInputManifest, TheCheckCanFail) {

@@ -1,0 +1,4 @@
+task: ../../../scenarios/tasks/disk_three_fingers_90.yaml
+what: fc
+axes:
+  - {path: object.q, values: [2]}

@@ -1,0 +1,3 @@
+task: ../../../scenarios/tasks/disk_three_fingers_90.yaml
+what: fc
+axes: []

@@ -1,0 +1,3 @@
+what: fc
+axes:
+  - {path: mu, values: [0.7, 1.0]}
