@@ -354,11 +354,18 @@ def _point_dir(out: str, k: int) -> str:
     return os.path.join(out, "points", f"{k:05d}")
 
 
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
 def _write_atomic(path: str, text: str) -> None:
     d = os.path.dirname(path)
     os.makedirs(d, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".tmp-", dir=d)
     try:
+        os.fchmod(fd, 0o666 & ~_umask())  # as open() would make it, not mkstemp's 0600
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
         os.replace(tmp, path)
@@ -379,6 +386,7 @@ def _store(out: str, result: Dict[str, Any]) -> None:
     os.makedirs(points, exist_ok=True)
     tmp = tempfile.mkdtemp(prefix="." + os.path.basename(final) + _TMP, dir=points)
     try:
+        os.chmod(tmp, 0o777 & ~_umask())  # as os.mkdir would make it, not mkdtemp's 0700
         for name, text in result["files"].items():
             with open(os.path.join(tmp, name), "w", encoding="utf-8") as f:
                 f.write(text)
@@ -637,6 +645,7 @@ def _figure(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], path: str) -> 
     ax.set_title(f"{os.path.basename(spec['source'])}: {spec['what']} over {len(rows)} points")
     fig.tight_layout()
     fd, tmp = tempfile.mkstemp(prefix=".sweep.png.tmp-", dir=os.path.dirname(path))
+    os.fchmod(fd, 0o666 & ~_umask())
     os.close(fd)
     try:
         fig.savefig(tmp, format="png", metadata={"Software": None})
