@@ -24,9 +24,12 @@ Every point is the task with its axis values written in, so any point replays al
 DIR/points/ID/ (its task.yaml). DIR/results.csv has one row per point in point order whatever
 the scheduling; every number in shortest round-trip form, so that, less wall_s and worker, the
 file is the same with one worker, many, or a cluster. Points are Dask tasks of plain data (the
-point's task text in, its row and files' bytes out), keyed by point id (pure=False); the client
-writes each point's files atomically as it completes, so a killed worker costs only its points
-and --resume skips those already on disk.
+point's task text in, its row and files' bytes out), keyed by point id (pure=False); points
+shorter than 50 ms go in batches of consecutive points, one task each, every point in it
+reported as alone (:class:`_Batcher`). The client writes each point's directory whole as it
+completes (renamed into place), so a killed worker costs only its points, --resume skips
+those already on disk, and Ctrl-C (:class:`_Interrupt`) leaves every finished point there and
+nothing half-written (exit 130).
 """
 from __future__ import annotations
 
