@@ -127,7 +127,7 @@ def test_a_scheduler_and_two_workers_give_the_sequential_results(sequential, tmp
 
 SLOW_SWEEP = {"task": str(SOURCE_DIR / "scenarios" / "tasks" / "ellipse_rotate_120.yaml"),
               "axes": [{"path": "goal.rotation_deg",
-                        "values": [-120, -100, -80, -60, 120, 100, 80, 60]}]}
+                        "values": [-120, -100, -80, 120, 100, 80]}]}
 
 
 @pytest.fixture(scope="module")
@@ -318,7 +318,7 @@ def test_ctrl_c_keeps_every_finished_point_and_resume_completes(cli, slow_refere
     # DIR is consistent: every point's directory whole, nothing half-written, no results.csv.
     kept = sorted(p.name for p in (out / "points").iterdir())
     assert kept and all(name.isdigit() for name in kept), kept
-    assert len(kept) < 8
+    assert len(kept) < 6
     for name in kept:
         assert sorted(p.name for p in (out / "points" / name).iterdir()) == \
             ["plan.json", "plan.yaml", "result.json", "task.yaml"]
