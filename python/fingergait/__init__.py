@@ -916,6 +916,9 @@ def sweep(spec_or_path: Any, out: Optional[PathLike] = None, client: Any = None,
     ------
     InputError
         For a sweep file that is wrong as a whole (the CLI's exit 2).
+    KeyboardInterrupt
+        For Ctrl-C (the CLI's exit 130): every point finished by then is in ``out``, whole,
+        and ``resume=True`` runs the rest.
 
     Examples
     --------
