@@ -5,6 +5,10 @@
 # the frame benchmark shares with tests/figures), which tests/CMakeLists.txt defines only when
 # FINGERGAIT_BUILD_TESTS is on, so the benchmarks need the tests enabled too; without them
 # they are skipped with a message rather than failing the configure.
+
+# The frame export's peers (issue 26) need none of the test support: bench/peers/.
+add_subdirectory(peers)
+
 if(NOT TARGET fingergait_test_support)
   message(WARNING "fingergait_bench needs FINGERGAIT_BUILD_TESTS=ON (for the qhull and "
                   "GLPK peers in tests/support); skipping the benchmark")
