@@ -1,0 +1,151 @@
+#!/usr/bin/env python3
+"""The frame export against its peers, side by side (issue 26, bench/README.md).
+
+Makes the 120° example's run (`fingergait run SCENARIO --no-frames`) and its MuJoCo export in
+a temporary directory, then times three whole processes that each write the same frames
+(count and size) as PNGs at zlib level 1:
+
+  fingergait  fingergait render RUNDIR --only frames
+  mujoco      fingergait_mujoco_frames MODEL.xml TRAJECTORY.csv OUTDIR   (bench/peers/)
+  matplotlib  python3 bench/peers/matplotlib_frames.py RUNDIR OUTDIR     (bench/peers/)
+
+after one warm-up run of each, in turns (fingergait, mujoco, matplotlib, fingergait, ...) for
+ROUNDS rounds: wall time (perf_counter around subprocess.run) and CPU time (user + system of
+the child, getrusage(RUSAGE_CHILDREN) deltas). Every run's output directory is emptied before
+it starts (outside the timing) and checked after it: FRAMES PNGs of the asked size. Prints
+min / median / max of each and the median ratios against fingergait.
+
+    cmake --build build -j2 --target fingergait fingergait_mujoco_frames
+    python3 bench/frames_peers.py --build build
+"""
+
+import argparse
+import os
+import resource
+import shutil
+import statistics
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def run(cmd, env=None):
+    """Runs cmd; returns (wall s, CPU s). Exits with its output when it fails."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if proc.returncode != 0:
+        sys.exit(f"frames_peers: {' '.join(cmd)} failed ({proc.returncode}):\n"
+                 f"{proc.stdout.decode(errors='replace')}")
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu
+
+
+def check_frames(name, outdir, frames, width, height):
+    """outdir holds frame_0001.png … of width × height (their PNG headers), and nothing else."""
+    expected = [f"frame_{k:04d}.png" for k in range(1, frames + 1)]
+    found = sorted(f for f in os.listdir(outdir) if f.endswith(".png"))
+    if found != expected:
+        sys.exit(f"frames_peers: {name} wrote {len(found)} PNGs in {outdir}, expected {frames}")
+    for f in found:
+        with open(os.path.join(outdir, f), "rb") as fh:
+            head = fh.read(24)
+        if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+            sys.exit(f"frames_peers: {name}: {f} is not a PNG")
+        w, h = struct.unpack(">II", head[16:24])
+        if (w, h) != (width, height):
+            sys.exit(f"frames_peers: {name}: {f} is {w}x{h}, expected {width}x{height}")
+
+
+def commit():
+    try:
+        out = subprocess.run(["git", "-C", ROOT, "describe", "--always", "--dirty"],
+                             capture_output=True, text=True, check=True)
+        return out.stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "?"
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--build", default="build", help="build directory (default: build)")
+    p.add_argument("--scenario", default=os.path.join(ROOT, "scenarios/ellipse_rotate_120.yaml"))
+    p.add_argument("--rounds", type=int, default=7)
+    p.add_argument("--frames", type=int, default=40)
+    p.add_argument("--size", default="960x720")
+    p.add_argument("--python", default=sys.executable, help="the matplotlib peer's interpreter")
+    p.add_argument("--matplotlib-jobs", type=int, help="the matplotlib peer's --jobs")
+    p.add_argument("--mujoco-lp-threads", help="LP_NUM_THREADS for the MuJoCo peer only")
+    p.add_argument("--keep", action="store_true", help="keep the temporary directory")
+    args = p.parse_args()
+    width, height = (int(v) for v in args.size.split("x"))
+
+    fingergait = os.path.join(args.build, "cli", "fingergait")
+    mujoco = os.path.join(args.build, "bench", "peers", "fingergait_mujoco_frames")
+    for exe in (fingergait, mujoco):
+        if not os.access(exe, os.X_OK):
+            sys.exit(f"frames_peers: no {exe}: cmake --build {args.build} "
+                     "--target fingergait fingergait_mujoco_frames")
+
+    tmp = tempfile.mkdtemp(prefix="frames_peers.")
+    try:
+        rundir, mjdir = os.path.join(tmp, "run"), os.path.join(tmp, "mj")
+        run([fingergait, "run", args.scenario, "--out", rundir, "--no-frames", "--no-view"])
+        run([fingergait, "export", rundir, "--mujoco", mjdir])
+        size = ["--frames", str(args.frames), "--size", args.size]
+        mpl_jobs = [] if args.matplotlib_jobs is None else ["--jobs", str(args.matplotlib_jobs)]
+        mujoco_env = None
+        if args.mujoco_lp_threads is not None:
+            mujoco_env = dict(os.environ, LP_NUM_THREADS=args.mujoco_lp_threads)
+        commands = [
+            ("fingergait", [fingergait, "render", rundir, "--only", "frames"] + size,
+             os.path.join(rundir, "frames"), None),
+            ("mujoco", [mujoco, os.path.join(mjdir, "model.xml"),
+                        os.path.join(rundir, "trajectory.csv"), os.path.join(tmp, "mujoco")] + size,
+             os.path.join(tmp, "mujoco"), mujoco_env),
+            ("matplotlib", [args.python, os.path.join(ROOT, "bench/peers/matplotlib_frames.py"),
+                            rundir, os.path.join(tmp, "matplotlib")] + size + mpl_jobs,
+             os.path.join(tmp, "matplotlib"), None),
+        ]
+
+        load0 = os.getloadavg()
+        times = {name: [] for name, *_ in commands}
+        for r in range(args.rounds + 1):  # round 0: the warm-up
+            for name, cmd, outdir, env in commands:
+                shutil.rmtree(outdir, ignore_errors=True)
+                wall, cpu = run(cmd, env)
+                check_frames(name, outdir, args.frames, width, height)
+                if r > 0:
+                    times[name].append((wall, cpu))
+        load1 = os.getloadavg()
+    finally:
+        if args.keep:
+            print(f"kept {tmp}")
+        else:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+    print(f"{args.frames} frames at {args.size}, {args.rounds} rounds after a warm-up; "
+          f"commit {commit()}, {os.cpu_count()} CPUs, load average {load0[0]:.2f} at the start, "
+          f"{load1[0]:.2f} at the end")
+    print(f"{'':12}{'wall min':>10}{'median':>9}{'max':>9}{'CPU min':>11}{'median':>9}{'max':>9}")
+    medians = {}
+    for name, runs in times.items():
+        wall = sorted(w for w, _ in runs)
+        cpu = sorted(c for _, c in runs)
+        medians[name] = (statistics.median(wall), statistics.median(cpu))
+        print(f"{name:12}{wall[0]:9.3f}s{medians[name][0]:8.3f}s{wall[-1]:8.3f}s"
+              f"{cpu[0]:10.3f}s{medians[name][1]:8.3f}s{cpu[-1]:8.3f}s")
+    fg_wall, fg_cpu = medians["fingergait"]
+    for name in ("mujoco", "matplotlib"):
+        print(f"{name}/fingergait (medians): wall {medians[name][0] / fg_wall:.2f}x, "
+              f"CPU {medians[name][1] / fg_cpu:.2f}x")
+
+
+if __name__ == "__main__":
+    main()
