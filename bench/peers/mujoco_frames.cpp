@@ -1,18 +1,19 @@
 // fingergait_mujoco_frames: the MuJoCo peer of `fingergait render RUN --only frames` (issue 26,
 // bench/README.md). MuJoCo 2.2's own renderer draws the frames of a run from its MuJoCo export
 // (`fingergait export RUN --mujoco DIR`: model.xml) and its trajectory.csv, offscreen through
-// OSMesa (llvmpipe), and writes them as PNGs with the options fingergait uses (zlib level 1,
-// no row filter).
+// OSMesa (llvmpipe, 4x MSAA), and writes them as RGB PNGs with the options fingergait uses
+// (zlib level 1, no row filter).
 //
 //   fingergait_mujoco_frames MODEL.xml TRAJECTORY.csv OUTDIR [--frames 40] [--size 960x720]
 //
 // Frame k of N (k = 0 … N − 1) shows the last trajectory row at or before
 // t_first + (t_last − t_first) k / (N − 1): qpos from the row (the model's joints object_x,
 // object_y, object_theta and finger<i>_q<j> are the columns x, y, theta and q<i>_<j>), the
-// fingers out of contact (contact<i> = 0) greyed, MuJoCo's contact points, and a caption. The
-// free camera looks straight down, fitted to the extents of every geom over the whole
-// trajectory. Rendering runs on the main thread; a second thread encodes and writes the PNG
-// of the frame before (as fingergait's export, which uses both cores).
+// fingers out of contact (contact<i> = 0) greyed, MuJoCo's contact points with their friction
+// sector edges, and a caption. The free camera looks straight down, fitted to the extents of
+// every geom over the whole trajectory. Rendering runs on the main thread; a second thread
+// encodes and writes the PNG of the frame before (fingergait's export uses both cores too).
+// LP_NUM_THREADS is 0 (llvmpipe rasterises in the calling thread) unless set.
 //
 // Exit status: 0 done, 2 bad input (arguments, model, trajectory, output directory), 3 the
 // environment (OSMesa, OpenGL, writing a file).
@@ -337,6 +338,32 @@ void add_geoms(const mjModel* m, const mjData* d, Bounds& b) {
   }
 }
 
+// Each of MuJoCo's contacts (mj_forward's collisions of the export's pairs) as fingergait draws
+// a contact: the two edges n ± μt of its friction sector from the contact point into the
+// larger of its geoms (the object), 0.25 of that geom's bounding radius long, as 2-pixel red
+// lines just above every geom (z_top), so that the top-down camera sees them.
+void add_friction_sectors(const mjModel* m, const mjData* d, double z_top, mjvScene& scn) {
+  const float red[4] = {0.80f, 0.08f, 0.08f, 1.0f};
+  for (int c = 0; c < d->ncon && scn.ngeom + 2 <= scn.maxgeom; ++c) {
+    const mjContact& con = d->contact[c];
+    // The frame's normal points from geom1 to geom2 (MuJoCo orders a pair's geoms by type).
+    const double r1 = m->geom_rbound[con.geom1], r2 = m->geom_rbound[con.geom2];
+    const double into = r2 >= r1 ? 1.0 : -1.0;
+    const double nx = into * con.frame[0], ny = into * con.frame[1];
+    const double mu = con.friction[0], len = 0.25 * std::max(r1, r2);
+    for (const double sign : {1.0, -1.0}) {
+      double ex = nx - sign * mu * ny, ey = ny + sign * mu * nx;  // n ± μ t, t = n turned +90°
+      const double norm = std::hypot(ex, ey);
+      ex *= len / norm;
+      ey *= len / norm;
+      mjvGeom* g = scn.geoms + scn.ngeom++;
+      mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, red);
+      mjv_makeConnector(g, mjGEOM_LINE, 2.0, con.pos[0], con.pos[1], z_top, con.pos[0] + ex,
+                        con.pos[1] + ey, z_top);
+    }
+  }
+}
+
 int run(const Options& o) {
   // llvmpipe's own rasteriser threads: off unless the user chose (as the fingergait CLI).
   setenv("LP_NUM_THREADS", "0", 0);
@@ -445,6 +472,7 @@ int run(const Options& o) {
     }
     mj_forward(m, d);
     mjv_updateScene(m, d, &opt, nullptr, &cam, mjCAT_ALL, &scn);
+    add_friction_sectors(m, d, b.z1, scn);
     mjr_render(viewport, &scn, &con);
     char caption[160];
     std::snprintf(caption, sizeof caption, "frame %d  t = %.3f  phase %d (%s)", k + 1,
