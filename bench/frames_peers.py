@@ -9,11 +9,14 @@ a temporary directory, then times three whole processes that each write the same
   mujoco      fingergait_mujoco_frames MODEL.xml TRAJECTORY.csv OUTDIR   (bench/peers/)
   matplotlib  python3 bench/peers/matplotlib_frames.py RUNDIR OUTDIR     (bench/peers/)
 
-after one warm-up run of each, in turns (fingergait, mujoco, matplotlib, fingergait, ...) for
-ROUNDS rounds: wall time (perf_counter around subprocess.run) and CPU time (user + system of
-the child, getrusage(RUSAGE_CHILDREN) deltas). Every run's output directory is emptied before
-it starts (outside the timing) and checked after it: FRAMES PNGs of the asked size. Prints
-min / median / max of each and the median ratios against fingergait.
+each peer in two settings: MuJoCo with llvmpipe's rasteriser threads off and on
+(LP_NUM_THREADS=0, its default, and 2), matplotlib in one process and in one per CPU (--jobs).
+After one warm-up run of each, the five run in turns (fingergait, mujoco LP 0, matplotlib 1,
+mujoco LP 2, matplotlib N, fingergait, ...) for ROUNDS rounds: wall time (perf_counter around
+subprocess.run) and CPU time (user + system of the child, getrusage(RUSAGE_CHILDREN) deltas).
+Every run's output directory is emptied before it starts (outside the timing) and checked
+after it: FRAMES PNGs of the asked size. Prints min / median / max of each, and each peer's
+median ratios against fingergait in its faster setting (the lower median wall time).
 
     cmake --build build -j2 --target fingergait fingergait_mujoco_frames
     python3 bench/frames_peers.py --build build
@@ -80,8 +83,6 @@ def main():
     p.add_argument("--frames", type=int, default=40)
     p.add_argument("--size", default="960x720")
     p.add_argument("--python", default=sys.executable, help="the matplotlib peer's interpreter")
-    p.add_argument("--matplotlib-jobs", type=int, help="the matplotlib peer's --jobs")
-    p.add_argument("--mujoco-lp-threads", help="LP_NUM_THREADS for the MuJoCo peer only")
     p.add_argument("--keep", action="store_true", help="keep the temporary directory")
     args = p.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
@@ -99,25 +100,28 @@ def main():
         run([fingergait, "run", args.scenario, "--out", rundir, "--no-frames", "--no-view"])
         run([fingergait, "export", rundir, "--mujoco", mjdir])
         size = ["--frames", str(args.frames), "--size", args.size]
-        mpl_jobs = [] if args.matplotlib_jobs is None else ["--jobs", str(args.matplotlib_jobs)]
-        mujoco_env = None
-        if args.mujoco_lp_threads is not None:
-            mujoco_env = dict(os.environ, LP_NUM_THREADS=args.mujoco_lp_threads)
+        mujoco_cmd = [mujoco, os.path.join(mjdir, "model.xml"),
+                      os.path.join(rundir, "trajectory.csv"), os.path.join(tmp, "mujoco")] + size
+        mpl_cmd = [args.python, os.path.join(ROOT, "bench/peers/matplotlib_frames.py"), rundir,
+                   os.path.join(tmp, "matplotlib")] + size
+        # (name, peer, command, output directory, environment): each peer in two settings,
+        # llvmpipe's own threads off and on (LP_NUM_THREADS 0 and 2) for MuJoCo, one process
+        # and one per CPU for matplotlib; the faster is the peer's figure.
+        mujoco_out, mpl_out = os.path.join(tmp, "mujoco"), os.path.join(tmp, "matplotlib")
+        ncpu = len(os.sched_getaffinity(0))
         commands = [
-            ("fingergait", [fingergait, "render", rundir, "--only", "frames"] + size,
+            ("fingergait", "fingergait", [fingergait, "render", rundir, "--only", "frames"] + size,
              os.path.join(rundir, "frames"), None),
-            ("mujoco", [mujoco, os.path.join(mjdir, "model.xml"),
-                        os.path.join(rundir, "trajectory.csv"), os.path.join(tmp, "mujoco")] + size,
-             os.path.join(tmp, "mujoco"), mujoco_env),
-            ("matplotlib", [args.python, os.path.join(ROOT, "bench/peers/matplotlib_frames.py"),
-                            rundir, os.path.join(tmp, "matplotlib")] + size + mpl_jobs,
-             os.path.join(tmp, "matplotlib"), None),
+            ("mujoco LP 0", "mujoco", mujoco_cmd, mujoco_out, dict(os.environ, LP_NUM_THREADS="0")),
+            ("matplotlib 1", "matplotlib", mpl_cmd + ["--jobs", "1"], mpl_out, None),
+            ("mujoco LP 2", "mujoco", mujoco_cmd, mujoco_out, dict(os.environ, LP_NUM_THREADS="2")),
+            (f"matplotlib {ncpu}", "matplotlib", mpl_cmd + ["--jobs", str(ncpu)], mpl_out, None),
         ]
 
         load0 = os.getloadavg()
         times = {name: [] for name, *_ in commands}
         for r in range(args.rounds + 1):  # round 0: the warm-up
-            for name, cmd, outdir, env in commands:
+            for name, _, cmd, outdir, env in commands:
                 shutil.rmtree(outdir, ignore_errors=True)
                 wall, cpu = run(cmd, env)
                 check_frames(name, outdir, args.frames, width, height)
@@ -133,19 +137,19 @@ def main():
     print(f"{args.frames} frames at {args.size}, {args.rounds} rounds after a warm-up; "
           f"commit {commit()}, {os.cpu_count()} CPUs, load average {load0[0]:.2f} at the start, "
           f"{load1[0]:.2f} at the end")
-    print(f"{'':12}{'wall min':>10}{'median':>9}{'max':>9}{'CPU min':>11}{'median':>9}{'max':>9}")
+    print(f"{'':14}{'wall min':>10}{'median':>9}{'max':>9}{'CPU min':>11}{'median':>9}{'max':>9}")
     medians = {}
     for name, runs in times.items():
         wall = sorted(w for w, _ in runs)
         cpu = sorted(c for _, c in runs)
         medians[name] = (statistics.median(wall), statistics.median(cpu))
-        print(f"{name:12}{wall[0]:9.3f}s{medians[name][0]:8.3f}s{wall[-1]:8.3f}s"
+        print(f"{name:14}{wall[0]:9.3f}s{medians[name][0]:8.3f}s{wall[-1]:8.3f}s"
               f"{cpu[0]:10.3f}s{medians[name][1]:8.3f}s{cpu[-1]:8.3f}s")
     fg_wall, fg_cpu = medians["fingergait"]
-    for name in ("mujoco", "matplotlib"):
-        print(f"{name}/fingergait (medians): wall {medians[name][0] / fg_wall:.2f}x, "
-              f"CPU {medians[name][1] / fg_cpu:.2f}x")
-
+    for peer in ("mujoco", "matplotlib"):
+        best = min((name for name, p, *_ in commands if p == peer), key=lambda n: medians[n][0])
+        print(f"{peer}/fingergait (medians; {best}, the faster setting): "
+              f"wall {medians[best][0] / fg_wall:.2f}x, CPU {medians[best][1] / fg_cpu:.2f}x")
 
 if __name__ == "__main__":
     main()

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The matplotlib peer of `fingergait render RUNDIR --only frames` (issue 26, bench/README.md).
 
-    python3 bench/peers/matplotlib_frames.py RUNDIR OUTDIR [--frames 40] [--size 960x720] [--jobs N]
+    python3 bench/peers/matplotlib_frames.py RUNDIR OUTDIR [--frames 40] [--size 960x720] [--jobs 1]
 
 Draws the frames of a run (RUNDIR/scenario.yaml and RUNDIR/trajectory.csv) with matplotlib's
 Agg backend as fingergait draws them (figures/src/frame_scene.cpp): the object filled and
@@ -15,7 +15,8 @@ level 1).
 
 The efficient way: one figure and its artists made once, their data updated per frame, the Agg
 canvas drawn and its buffer handed to Pillow as RGB (no savefig machinery); with --jobs N
-(default: the CPUs this process may use), N forked workers share the frames. Only
+(default 1), N forked workers share the frames (faster on an idle machine; on the shared one
+of bench/README.md one process was). Only
 `ellipse:A,B` objects. Exit status: 0 done, 2 bad input, 3 a worker failed.
 """
 
@@ -138,7 +139,7 @@ def main():
     p.add_argument("outdir")
     p.add_argument("--frames", type=int, default=40)
     p.add_argument("--size", default="960x720")
-    p.add_argument("--jobs", type=int, default=len(os.sched_getaffinity(0)))
+    p.add_argument("--jobs", type=int, default=1)
     args = p.parse_args()
     try:
         width, height = (int(v) for v in args.size.split("x"))
