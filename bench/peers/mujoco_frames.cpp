@@ -96,15 +96,10 @@ Options parse_args(int argc, char** argv) {
   return o;
 }
 
-// trajectory.csv: its header and the numeric columns asked for, row by row.
+// trajectory.csv: the numeric columns asked for, row by row, and the kind column.
 struct Trajectory {
-  std::vector<std::string> names;         // the columns kept
-  std::vector<std::vector<double>> rows;  // rows[r][c], c indexing names
-  std::vector<std::string> kinds;         // the kind column, if any
-  int column(const std::string& name) const {
-    const auto it = std::find(names.begin(), names.end(), name);
-    return it == names.end() ? -1 : static_cast<int>(it - names.begin());
-  }
+  std::vector<std::vector<double>> rows;  // rows[r][c], c indexing the columns asked for
+  std::vector<std::string> kinds;         // roll, gait, slide; empty without the column
 };
 
 std::vector<std::string> split(const std::string& line) {
@@ -127,7 +122,6 @@ Trajectory read_trajectory(const std::string& path, const std::vector<std::strin
   for (const std::string& w : wanted) {
     const auto it = std::find(header.begin(), header.end(), w);
     if (it == header.end()) throw InputError(path + ": no column '" + w + "'");
-    tr.names.push_back(w);
     index.push_back(static_cast<int>(it - header.begin()));
   }
   const auto kind_it = std::find(header.begin(), header.end(), "kind");
