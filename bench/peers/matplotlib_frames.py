@@ -228,7 +228,9 @@ def main():
 
     def draw(k):
         tk = t[0] + (t[-1] - t[0]) * k / max(args.frames - 1, 1)
-        r = len(t) - 1 if k == args.frames - 1 else int(np.searchsorted(t, tk, side="right")) - 1
+        r = int(np.searchsorted(t, tk, side="right")) - 1
+        if k == args.frames - 1 and k > 0:
+            r = len(t) - 1
         R, p0 = rotation(pose[r, 2]), pose[r, :2]
         obj.set_xy(outline_o @ R.T + p0)
         mark.set_data(*(mark_o @ R.T + p0).T)

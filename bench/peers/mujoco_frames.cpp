@@ -457,7 +457,7 @@ int run(const Options& o) {
   for (int k = 0; k < o.frames; ++k) {
     const double t = o.frames == 1 ? t_first : t_first + (t_last - t_first) * k / (o.frames - 1);
     while (r + 1 < tr.rows.size() && tr.rows[r + 1][0] <= t) ++r;
-    if (k == o.frames - 1) r = tr.rows.size() - 1;
+    if (k > 0 && k == o.frames - 1) r = tr.rows.size() - 1;
     set_row(r);
     for (int g = 0; g < m->ngeom; ++g) {
       const int i = geom_finger[static_cast<std::size_t>(g)];
