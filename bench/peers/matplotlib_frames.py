@@ -236,7 +236,7 @@ def main():
         mark.set_data(*(mark_o @ R.T + p0).T)
         arrow.set_xy(arrow_o @ R.T + p0)
         dot.center = p0
-        active = set()
+        active = set()  # the fingers of the modes, "12 23": one digit per finger (≤ 9 fingers)
         for m in rows["modes"][r].split():
             active.update(int(ch) - 1 for ch in m)
         rects, colours, joint_pts = [], [], []
