@@ -10,11 +10,11 @@
 // verdict differs from it (0 expected; the floating-point peers may differ on grasps
 // within their tolerance of an FC-surface).
 //
-// Atlas. compute_atlas on the same ellipse and μ, 3 fingers at N = 256 (N³ cells) and 2
-// fingers at N = 2048 (N² cells), on all hardware threads (threads = 0) and on one, timed
-// by wall clock; items_per_second is cells per second. The progress:1 rows pass a progress
-// callback (a no-op), as the CLI does, which changes how compute_atlas schedules its
-// threads.
+// Atlas. BM_AtlasNaiveLoop, the naive yardstick (below). compute_atlas on the same ellipse and μ, 3
+// fingers at N = 256 (N³ cells) and 2 fingers at N = 2048 (N² cells), on all hardware threads
+// (threads = 0) and on one, timed by wall clock; items_per_second is cells per second. The
+// progress:1 rows pass a progress callback (a no-op), as the CLI does, which changes how
+// compute_atlas schedules its threads.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -125,6 +125,46 @@ BENCHMARK_TEMPLATE(BM_ForceClosure, Fast)->Apply(fc_args);
 BENCHMARK_TEMPLATE(BM_ForceClosure, Dispatch)->Apply(fc_args);
 BENCHMARK_TEMPLATE(BM_ForceClosure, Qhull)->Apply(fc_args);
 BENCHMARK_TEMPLATE(BM_ForceClosure, Glpk)->Apply(fc_args);
+
+// The yardstick of `fingergait atlas --fingers 3 --res 256` (bench/README.md): a naive
+// single-thread loop over the N³ cells of C_3 deciding Definition 3.1 (force_closure_def31)
+// on each cell's six edge wrenches, taken from a table of the two at each of the N
+// contact parameters; no FC-2 modes, no file, no figure. items_per_second: cells. With
+// sorted:1 only the cells a < b < c are tested (force closure does not depend on the
+// contacts' order, and two coinciding contacts never close), a sixth of them: the faster
+// yardstick.
+void BM_AtlasNaiveLoop(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const bool sorted = state.range(1) != 0;
+  std::vector<std::array<Wrench, 2>> edges(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const std::array<double, 1> u{(i + 0.5) * kTwoPi / n};
+    const std::vector<Wrench> w = grasp_map(ellipse(), u, kMu);
+    edges[static_cast<std::size_t>(i)] = {w[0], w[1]};
+  }
+  std::uint64_t fc = 0;
+  for (auto _ : state) {
+    fc = 0;
+    std::array<Wrench, 6> w;
+    for (int a = 0; a < n; ++a)
+      for (int b = sorted ? a + 1 : 0; b < n; ++b)
+        for (int c = sorted ? b + 1 : 0; c < n; ++c) {
+          const auto& ea = edges[static_cast<std::size_t>(a)];
+          const auto& eb = edges[static_cast<std::size_t>(b)];
+          const auto& ec = edges[static_cast<std::size_t>(c)];
+          w = {ea[0], ea[1], eb[0], eb[1], ec[0], ec[1]};
+          fc += force_closure_def31(w) ? 1 : 0;
+        }
+    benchmark::DoNotOptimize(fc);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n) * n * n);
+  state.counters["fc_cells"] = static_cast<double>(fc);
+}
+BENCHMARK(BM_AtlasNaiveLoop)
+    ->ArgName("res")
+    ->Arg(256)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // Args: fingers, res, threads (0: all hardware threads), progress (1: pass a callback).
 void BM_AtlasSweep(benchmark::State& state) {

@@ -17,6 +17,7 @@
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
+#include "fingergait/render/renderer_thread.h"
 #include "interrupt.h"
 #include "parse.h"
 #include "progress.h"
@@ -29,7 +30,8 @@ struct AtlasOptions {
   std::optional<std::string> slice;  // absent unless given
   int fingers = 0;
   int res = 0;
-  std::string gl;  // --gl osmesa|egl; empty: automatic
+  std::string gl;          // --gl osmesa|egl; empty: automatic
+  bool no_figure = false;  // --no-figure: atlas.npy and atlas.json only
 };
 
 nlohmann::ordered_json atlas_json(const Curve& curve, double mu, const AtlasRequest& req,
@@ -66,18 +68,33 @@ nlohmann::ordered_json atlas_json(const Curve& curve, double mu, const AtlasRequ
   return j;
 }
 
+// The figure's renderer, set up on its own thread while the cells are swept (llvmpipe's
+// first context costs about what the figure's drawing does; renderer_thread.h), warmed
+// with a filled square so that its shaders are compiled by then too.
+std::unique_ptr<render::RendererThread> start_figure_renderer() {
+  const figures::AtlasFigureOptions fig;
+  render::Scene warm_up;
+  warm_up.view = render::View{0.0, 1.0, 0.0, 1.0};
+  warm_up.items.push_back(render::FilledPolygon{
+      {Vec2(0.25, 0.25), Vec2(0.75, 0.25), Vec2(0.75, 0.75), Vec2(0.25, 0.75)},
+      render::Color{0.5f, 0.5f, 0.5f, 1.0f}});
+  return std::make_unique<render::RendererThread>(render::RendererOptions{fig.width, fig.height, 4},
+                                                  std::move(warm_up));
+}
+
 // The figure of the atlas (figures/atlas_figure.h: Fig. 2, 4 or 6), drawn offscreen.
-render::ImageRgba8 draw_figure(const Curve& curve, double mu, const AtlasRequest& req,
-                               const Atlas& atlas) {
+render::ImageRgba8 draw_figure(render::RendererThread& renderer, const Curve& curve, double mu,
+                               const AtlasRequest& req, const Atlas& atlas) {
   const figures::AtlasFigure fig = figures::atlas_figure(curve, mu, req, atlas);
-  render::Renderer renderer(render::RendererOptions{fig.width, fig.height, 4});
+  FINGERGAIT_DEMAND(fig.width == figures::AtlasFigureOptions{}.width &&
+                    fig.height == figures::AtlasFigureOptions{}.height);
   return renderer.draw(fig.scene);
 }
 
 // Writes atlas.npy, atlas.json and atlas.png into the staging directory and moves them
 // into --out together (output_dir.h): a failure leaves --out as it was.
 void write_outputs(OutputDir& out, const Atlas& atlas, const std::string& json,
-                   const render::ImageRgba8& image) {
+                   const render::ImageRgba8* image) {
   const std::filesystem::path& dir = out.staging();
   const std::string header = npy_header_uint8(atlas.shape);
   write_file_atomic(dir / "atlas.npy",
@@ -85,13 +102,13 @@ void write_outputs(OutputDir& out, const Atlas& atlas, const std::string& json,
                      std::span<const char>(reinterpret_cast<const char*>(atlas.cells.data()),
                                            atlas.cells.size())});
   write_file_atomic(dir / "atlas.json", json);
-  try {
-    // zlib level 1: a flat-coloured figure compresses well anyway, and faster.
-    render::write_png(dir / "atlas.png", image,
-                      render::PngOptions{.compression_level = 1, .fast_filter = true});
-  } catch (const render::PngError& e) {
-    throw InputError(std::string("--out: ") + e.what());
-  }
+  if (image != nullptr) try {
+      // zlib level 1: a flat-coloured figure compresses well anyway, and faster.
+      render::write_png(dir / "atlas.png", *image,
+                        render::PngOptions{.compression_level = 1, .fast_filter = true});
+    } catch (const render::PngError& e) {
+      throw InputError(std::string("--out: ") + e.what());
+    }
   out.commit();
 }
 
@@ -109,6 +126,9 @@ int run_atlas(const AtlasOptions& opt) {
   if (opt.slice) req.slice_u3 = parse_bounded_double(*opt.slice, "--slice");
   OutputDir out(opt.out, "--out");  // an unwritable --out is refused before the sweep
   const StopSignals signals;        // a signal abandons the atlas (interrupt.h)
+  check_atlas_request(mu, req);     // before the renderer starts
+  const std::unique_ptr<render::RendererThread> renderer =
+      opt.no_figure ? nullptr : start_figure_renderer();
 
   std::optional<ProgressBar> bar;
   bar.emplace("atlas");
@@ -129,10 +149,12 @@ int run_atlas(const AtlasOptions& opt) {
   const auto t1 = std::chrono::steady_clock::now();
 
   // Drawn before any file is written: a renderer failure leaves nothing behind.
-  const render::ImageRgba8 image = draw_figure(*curve, mu, req, atlas);
+  std::optional<render::ImageRgba8> image;
+  if (renderer) image = draw_figure(*renderer, *curve, mu, req, atlas);
   const auto t2 = std::chrono::steady_clock::now();
   if (abandoned_on_signal(opt.out)) return kInterruptedExitCode;
-  write_outputs(out, atlas, atlas_json(*curve, mu, req, atlas).dump(2) + "\n", image);
+  write_outputs(out, atlas, atlas_json(*curve, mu, req, atlas).dump(2) + "\n",
+                image ? &*image : nullptr);
   const auto t3 = std::chrono::steady_clock::now();
 
   const AtlasCounts& c = atlas.counts;
@@ -148,10 +170,16 @@ int run_atlas(const AtlasOptions& opt) {
   const double sweep = std::chrono::duration<double>(t1 - t0).count();
   const double draw = std::chrono::duration<double>(t2 - t1).count();
   const double write = std::chrono::duration<double>(t3 - t2).count();
-  std::printf(
-      "\nwrote %s/atlas.npy, atlas.json and atlas.png; sweep %.3f s (%.1f M cells/s), figure "
-      "%.3f s, write %.3f s\n",
-      opt.out.c_str(), sweep, c.cells / sweep * 1e-6, draw, write);
+  if (image) {
+    std::printf(
+        "\nwrote %s/atlas.npy, atlas.json and atlas.png; sweep %.3f s (%.1f M cells/s), figure "
+        "%.3f s, write %.3f s\n",
+        opt.out.c_str(), sweep, c.cells / sweep * 1e-6, draw, write);
+  } else {
+    std::printf(
+        "\nwrote %s/atlas.npy and atlas.json; sweep %.3f s (%.1f M cells/s), write %.3f s\n",
+        opt.out.c_str(), sweep, c.cells / sweep * 1e-6, write);
+  }
   return 0;
 }
 
@@ -168,6 +196,8 @@ Command add_atlas_command(CLI::App& app) {
   a->add_option("--gl", opt->gl, "OpenGL backend: osmesa (default) or egl (surfaceless)")
       ->check(CLI::IsMember({"osmesa", "egl"}));
   a->add_option("--slice", opt->slice, "Fixed u3 (3 fingers): write the (N, N) slice");
+  a->add_flag("--no-figure", opt->no_figure,
+              "Write atlas.npy and atlas.json only (no atlas.png, no OpenGL)");
   return [a, opt] { return a->parsed() ? run_atlas(*opt) : -1; };
 }
 

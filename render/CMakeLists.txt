@@ -11,6 +11,7 @@ fingergait_add_library(render
     src/png_writer.cpp
     src/scene.cpp
     src/renderer.cpp
+    src/renderer_thread.cpp
     src/text.cpp
   DEPS
     fingergait::core

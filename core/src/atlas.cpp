@@ -1,6 +1,7 @@
 #include "fingergait/core/atlas.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <cmath>
@@ -151,7 +152,9 @@ void parallel_rows(int rows, int threads, const ProgressFn& progress, Body body)
   if (progress) progress(1.0);
 }
 
-void check_request(double mu, const AtlasRequest& req) {
+}  // namespace
+
+void check_atlas_request(double mu, const AtlasRequest& req) {
   if (!(mu > 0.0) || !std::isfinite(mu))
     throw InputError("mu must be a positive finite number, got " + format_double(mu));
   if (req.fingers != 2 && req.fingers != 3)
@@ -165,11 +168,9 @@ void check_request(double mu, const AtlasRequest& req) {
     throw InputError("--slice must be a finite number");
 }
 
-}  // namespace
-
 Atlas compute_atlas(const Curve& curve, double mu, const AtlasRequest& req,
                     const ProgressFn& progress) {
-  check_request(mu, req);
+  check_atlas_request(mu, req);
   const int n = req.res;
   const int threads = req.threads > 0
                           ? req.threads
@@ -221,85 +222,116 @@ Atlas compute_atlas(const Curve& curve, double mu, const AtlasRequest& req,
     atlas.cells.assign(nn * nn * n3, 0);
     const SixFaces& faces = six_faces();
     const bool in_range = grid.in_range && c3.in_range;
-    parallel_rows(n, threads, progress, [&](int i1) {
-      std::uint8_t* row = atlas.cells.data() + static_cast<std::size_t>(i1) * nn * n3;
-      for (int i2 = 0; i2 < n; ++i2) {
-        std::uint8_t* out = row + static_cast<std::size_t>(i2) * n3;
-        if (i1 == i2) continue;
-        const bool fc12 = pair[i1 * nn + i2] != 0;
-        // The four cross products w_1^s × w_2^t of the 3-contact TSPs, once per (i1, i2).
-        CrossWithBound x[2][2];
-        if (!fc12)
-          for (int s = 0; s < 2; ++s)
-            for (int t = 0; t < 2; ++t)
-              x[s][t] = cross_with_bound(grid.edge(i1, s), grid.edge(i2, t));
-        const PairSign a12 = sign2[i1 * nn + i2], a21 = sign2[i2 * nn + i1];
-        for (std::size_t k = 0; k < n3; ++k) {
-          const int i3 = static_cast<int>(k);
-          if (same3(i1, i3) || same3(i2, i3)) continue;
-          std::uint8_t v =
-              (fc12 ? kPair12 : 0) | (p3(i1, i3) ? kPair13 : 0) | (p3(i2, i3) ? kPair23 : 0);
-          const PairSign a13 = s13(i1, i3), a31 = s31(i3, i1);
-          const PairSign a23 = s13(i2, i3), a32 = s31(i3, i2);
-          // The plane of one contact's friction sector supports the other two contacts'
-          // wrenches: faces (v0,v1), (v2,v3), (v4,v5) of Definition 3.1, decided by the
-          // 2-contact tables alone.
-          if (v == 0 && !own_plane_supports(a12, a13) && !own_plane_supports(a21, a23) &&
-              !own_plane_supports(a31, a32)) {
-            // FC-3 test on (w_1^±, w_2^±, w_3^±): twelve 2-contact signs from the tables,
-            // eight 3-contact signs computed here.
-            std::uint32_t pos = 0, neg = 0;
-            auto put = [&](int t, int sgn) {
-              if (sgn > 0) pos |= 1u << t;
-              if (sgn < 0) neg |= 1u << t;
-            };
-            // det[v0 v1 v_k]: contact 1's own pair against contacts 2 and 3.
-            put(faces.index(0, 1, 2), a12.a);
-            put(faces.index(0, 1, 3), a12.b);
-            put(faces.index(0, 1, 4), a13.a);
-            put(faces.index(0, 1, 5), a13.b);
-            // det[v_k v2 v3] = det[v2 v3 v_k] (cyclic) for k = 0, 1; det[v2 v3 v_k], k = 4, 5.
-            put(faces.index(0, 2, 3), a21.a);
-            put(faces.index(1, 2, 3), a21.b);
-            put(faces.index(2, 3, 4), a23.a);
-            put(faces.index(2, 3, 5), a23.b);
-            // det[v_k v4 v5] = det[v4 v5 v_k] for k = 0 … 3.
-            put(faces.index(0, 4, 5), a31.a);
-            put(faces.index(1, 4, 5), a31.b);
-            put(faces.index(2, 4, 5), a32.a);
-            put(faces.index(3, 4, 5), a32.b);
-            for (int s = 0; s < 2; ++s)
-              for (int t = 0; t < 2; ++t)
-                for (int r = 0; r < 2; ++r) {
-                  const Wrench& w3 = c3.edge(slice ? 0 : i3, r);
-                  put(faces.index(s, 2 + t, 4 + r),
-                      exact_tsp(x[s][t], grid.edge(i1, s), grid.edge(i2, t), w3, in_range));
-                }
-            int fc = faces.force_closure(pos, neg);
-            if (fc < 0) {
-              const Wrench w[6] = {grid.plus[i1],
-                                   grid.minus[i1],
-                                   grid.plus[i2],
-                                   grid.minus[i2],
-                                   c3.edge(slice ? 0 : i3, 0),
-                                   c3.edge(slice ? 0 : i3, 1)};
-              fc = force_closure_def31(w);
-            }
-            if (fc > 0) v = kTriple;
-          }
-          out[k] = v;
-        }
+    // The value of cell (i1, i2, i3), i1 ≠ i2, given the cross products w_1^s × w_2^t of
+    // its 3-contact TSPs (used only when {1,2} is not force-closure).
+    auto cell = [&](int i1, int i2, int i3, const CrossWithBound(&x)[2][2]) -> std::uint8_t {
+      if (same3(i1, i3) || same3(i2, i3)) return 0;
+      const bool fc12 = pair[i1 * nn + i2] != 0;
+      std::uint8_t v =
+          (fc12 ? kPair12 : 0) | (p3(i1, i3) ? kPair13 : 0) | (p3(i2, i3) ? kPair23 : 0);
+      const PairSign a12 = sign2[i1 * nn + i2], a21 = sign2[i2 * nn + i1];
+      const PairSign a13 = s13(i1, i3), a31 = s31(i3, i1);
+      const PairSign a23 = s13(i2, i3), a32 = s31(i3, i2);
+      // The plane of one contact's friction sector supports the other two contacts'
+      // wrenches: faces (v0,v1), (v2,v3), (v4,v5) of Definition 3.1, decided by the
+      // 2-contact tables alone.
+      if (v != 0 || own_plane_supports(a12, a13) || own_plane_supports(a21, a23) ||
+          own_plane_supports(a31, a32))
+        return v;
+      // FC-3 test on (w_1^±, w_2^±, w_3^±): twelve 2-contact signs from the tables,
+      // eight 3-contact signs computed here.
+      std::uint32_t pos = 0, neg = 0;
+      auto put = [&](int t, int sgn) {
+        if (sgn > 0) pos |= 1u << t;
+        if (sgn < 0) neg |= 1u << t;
+      };
+      // det[v0 v1 v_k]: contact 1's own pair against contacts 2 and 3.
+      put(faces.index(0, 1, 2), a12.a);
+      put(faces.index(0, 1, 3), a12.b);
+      put(faces.index(0, 1, 4), a13.a);
+      put(faces.index(0, 1, 5), a13.b);
+      // det[v_k v2 v3] = det[v2 v3 v_k] (cyclic) for k = 0, 1; det[v2 v3 v_k], k = 4, 5.
+      put(faces.index(0, 2, 3), a21.a);
+      put(faces.index(1, 2, 3), a21.b);
+      put(faces.index(2, 3, 4), a23.a);
+      put(faces.index(2, 3, 5), a23.b);
+      // det[v_k v4 v5] = det[v4 v5 v_k] for k = 0 … 3.
+      put(faces.index(0, 4, 5), a31.a);
+      put(faces.index(1, 4, 5), a31.b);
+      put(faces.index(2, 4, 5), a32.a);
+      put(faces.index(3, 4, 5), a32.b);
+      const int k3 = slice ? 0 : i3;
+      for (int s = 0; s < 2; ++s)
+        for (int t = 0; t < 2; ++t)
+          for (int r = 0; r < 2; ++r)
+            put(faces.index(s, 2 + t, 4 + r),
+                exact_tsp(x[s][t], grid.edge(i1, s), grid.edge(i2, t), c3.edge(k3, r), in_range));
+      int fc = faces.force_closure(pos, neg);
+      if (fc < 0) {
+        const Wrench w[6] = {grid.plus[i1],  grid.minus[i1], grid.plus[i2],
+                             grid.minus[i2], c3.edge(k3, 0), c3.edge(k3, 1)};
+        fc = force_closure_def31(w);
       }
-    });
+      return fc > 0 ? kTriple : 0;
+    };
+    auto crosses = [&](int i1, int i2, CrossWithBound(&x)[2][2]) {
+      if (pair[i1 * nn + i2] != 0) return;
+      for (int s = 0; s < 2; ++s)
+        for (int t = 0; t < 2; ++t) x[s][t] = cross_with_bound(grid.edge(i1, s), grid.edge(i2, t));
+    };
+
+    if (slice) {
+      parallel_rows(n, threads, progress, [&](int i1) {
+        for (int i2 = 0; i2 < n; ++i2) {
+          if (i1 == i2) continue;
+          CrossWithBound x[2][2];
+          crosses(i1, i2, x);
+          atlas.cells[static_cast<std::size_t>(i1) * nn + i2] = cell(i1, i2, 0, x);
+        }
+      });
+    } else {
+      // Each cell i1 < i2 < i3 once; its five permutations take its value with the pair
+      // bits relabelled (a pair's verdict and Definition 3.1's do not depend on the order of
+      // the contacts, and every sign is exact), and cells of coinciding contacts stay 0.
+      // Each thread writes the cells of its own triples, so no byte is written twice.
+      std::uint8_t* cells = atlas.cells.data();
+      auto at = [&](int a, int b, int c) -> std::uint8_t& {
+        return cells[(static_cast<std::size_t>(a) * nn + b) * nn + c];
+      };
+      parallel_rows(n, threads, progress, [&](int i1) {
+        for (int i2 = i1 + 1; i2 < n; ++i2) {
+          CrossWithBound x[2][2];
+          crosses(i1, i2, x);
+          for (int i3 = i2 + 1; i3 < n; ++i3) {
+            const std::uint8_t v = cell(i1, i2, i3, x);
+            const std::uint8_t t = v & kTriple;
+            const std::uint8_t b12 = v & kPair12, b13 = (v & kPair13) >> 1,
+                               b23 = (v & kPair23) >> 2;
+            // The value of a permuted cell: its {1,2}, {1,3}, {2,3} bits from these.
+            auto bits = [t](int p12, int p13, int p23) {
+              return static_cast<std::uint8_t>(t | p12 | p13 << 1 | p23 << 2);
+            };
+            at(i1, i2, i3) = v;
+            at(i1, i3, i2) = bits(b13, b12, b23);
+            at(i2, i1, i3) = bits(b12, b23, b13);
+            at(i2, i3, i1) = bits(b23, b12, b13);
+            at(i3, i1, i2) = bits(b13, b23, b12);
+            at(i3, i2, i1) = bits(b23, b13, b12);
+          }
+        }
+      });
+    }
   }
 
-  // Counts over all cells.
+  // Counts over all cells, from how often each value occurs.
   AtlasCounts& c = atlas.counts;
   c.cells = atlas.cells.size();
-  for (const std::uint8_t v : atlas.cells) {
-    c.force_closure += v != 0;
-    for (int b = 0; b < 4; ++b) c.by_bit[b] += (v >> b) & 1;
-    c.gait_transition += std::popcount(static_cast<unsigned>(v & 7)) >= 2;
+  std::array<std::uint64_t, 256> seen{};
+  for (const std::uint8_t v : atlas.cells) ++seen[v];
+  for (unsigned v = 1; v < seen.size(); ++v) {
+    c.force_closure += seen[v];
+    for (int b = 0; b < 4; ++b) c.by_bit[b] += ((v >> b) & 1) * seen[v];
+    if (std::popcount(v & 7u) >= 2) c.gait_transition += seen[v];
   }
   return atlas;
 }

@@ -441,6 +441,23 @@ TEST_F(CliTest, AtlasTwoFingers) {
   EXPECT_EQ(j.value("shape", std::vector<int>{}), (std::vector<int>{64, 64}));
 }
 
+// --no-figure: atlas.npy and atlas.json as with the figure, byte for byte, and no atlas.png.
+TEST_F(CliTest, AtlasNoFigureWritesTheSameDataAndNoPng) {
+  std::string npy, json, npy_bare, json_bare;
+  const fs::path with = dir_ / "with", bare = dir_ / "bare";
+  run_atlas(
+      cat(cat({"atlas"}, kEllipse), {"--fingers", "3", "--res", "20", "--out", with.string()}), npy,
+      json);
+  run_atlas(cat(cat({"atlas"}, kEllipse),
+                {"--fingers", "3", "--res", "20", "--out", bare.string(), "--no-figure"}),
+            npy_bare, json_bare);
+  if (HasFatalFailure()) return;
+  EXPECT_TRUE(fs::is_regular_file(with / "atlas.png"));
+  EXPECT_FALSE(fs::exists(bare / "atlas.png"));
+  EXPECT_TRUE(npy == npy_bare);
+  EXPECT_EQ(json, json_bare);
+}
+
 TEST_F(CliTest, AtlasThreeFingersVolumeAndSlice) {
   const auto curve = make_ellipse(4, 2.5);
   const int n = 24;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fingergait/render/png_writer.h"
+#include "fingergait/render/renderer_thread.h"
 #include "fingergait/render/scene.h"
 
 namespace fingergait::render {
@@ -370,6 +371,29 @@ TEST(Renderer, DrawIntoAReusedImageGivesAFreshDrawsBytes) {
   expect_rgba(image.at(5, 5), 0, 0, 0, 0, 0, "transparent background over a reused image");
   r.draw(scene, image);
   EXPECT_TRUE(image.pixels == expected.pixels);
+}
+
+// A RendererThread draws a plain Renderer's bytes, scene after scene, warmed up or not; a
+// set-up that fails (a bad size) fails every draw with the constructor's exception; one
+// destroyed without drawing joins its thread.
+TEST(RendererThread, DrawsAPlainRenderersBytes) {
+  const Scene a = fig8_like_scene(0.4), b = fig8_like_scene(2.1);
+  Renderer plain(options(320, 240));
+  const ImageRgba8 pa = plain.draw(a), pb = plain.draw(b);
+  RendererThread cold(options(320, 240));
+  RendererThread warm(options(320, 240), b);
+  EXPECT_TRUE(cold.draw(a).pixels == pa.pixels);
+  EXPECT_TRUE(cold.draw(b).pixels == pb.pixels);
+  EXPECT_TRUE(warm.draw(a).pixels == pa.pixels);
+
+  RendererThread bad(options(0, 10));
+  EXPECT_THROW(bad.draw(a), std::invalid_argument);
+  EXPECT_THROW(bad.draw(a), std::invalid_argument);
+  Scene broken = a;
+  broken.background = Color{NAN, 0, 0, 1};
+  EXPECT_THROW(cold.draw(broken), std::invalid_argument);
+  EXPECT_TRUE(cold.draw(a).pixels == pa.pixels);  // still drawing after an error
+  { RendererThread unused(options(64, 64)); }
 }
 
 TEST(Renderer, UntunedTranslucentSceneComposites) {

@@ -59,7 +59,10 @@ struct Atlas {
 using ProgressFn = std::function<void(double fraction)>;
 
 // Throws InputError for fingers ∉ {2, 3}, N out of range, a slice with 2 fingers or a
-// non-finite slice value, or μ not positive and finite.
+// non-finite slice value, or μ not positive and finite: what compute_atlas refuses.
+void check_atlas_request(double mu, const AtlasRequest& request);
+
+// Throws as check_atlas_request.
 Atlas compute_atlas(const Curve& curve, double mu, const AtlasRequest& request,
                     const ProgressFn& progress = {});
 
