@@ -161,8 +161,9 @@ void BM_AtlasNaiveLoop(benchmark::State& state) {
   state.counters["fc_cells"] = static_cast<double>(fc);
 }
 BENCHMARK(BM_AtlasNaiveLoop)
-    ->ArgName("res")
-    ->Arg(256)
+    ->ArgNames({"res", "sorted"})
+    ->Args({256, 0})
+    ->Args({256, 1})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
