@@ -6,11 +6,12 @@
 
 # The module's own sources, split by concern.
 set(FINGERGAIT_PYTHON_SOURCES
-  src/module.cpp src/errors.cpp src/interrupt.cpp src/fc.cpp src/atlas.cpp src/run.cpp
-  src/plan.cpp src/render.cpp src/export.cpp src/view.cpp)
+  src/module.cpp src/errors.cpp src/interrupt.cpp src/shape.cpp src/rows.cpp src/fc.cpp
+  src/fc_batch.cpp src/mu_critical.cpp src/atlas.cpp src/run.cpp src/plan.cpp src/render.cpp
+  src/export.cpp src/view.cpp)
 set(FINGERGAIT_PYTHON_FILES
   fingergait/__init__.py fingergait/__init__.pyi fingergait/errors.py fingergait/py.typed
-  fingergait/_sweep.py fingergait/sweep.py)
+  fingergait/_sweep.py fingergait/sweep.py fingergait/_batch.py)
 
 pybind11_add_module(fingergait_python MODULE NO_EXTRAS ${FINGERGAIT_PYTHON_SOURCES})
 set_target_properties(fingergait_python PROPERTIES

@@ -8,6 +8,10 @@ library calls, and hands back numpy arrays and plain Python objects that Python 
     r = fg.fc("ellipse:4,2.5", mu=0.3, contacts=[0.0, 3.14159, 1.5])
     r.force_closure, r.modes, r.epsilon          # True, [(1, 2)], 0.2075...
     a = fg.atlas("ellipse:4,2.5", mu=0.3, fingers=2, res=256)   # atlas.npy's array
+    s = fg.Shape("ellipse:4,2.5")                # parsed once, usable wherever a SPEC is
+    u = np.random.default_rng(0).uniform(0, 2 * np.pi, (10**6, 3))
+    fg.fc_batch(s, 0.3, u).force_closure         # (10**6,) bool, fc of every row, threaded
+    fg.mu_critical_batch(s, u)                   # (10**6,) the least mu of each row
     sc = fg.load_scenario("scenarios/ellipse_rotate_120.yaml")
     sc.phases[0]                                 # RollPhase(kind='roll', rotation_deg=24.0, ...)
     run = fg.run(sc)
@@ -39,6 +43,8 @@ from typing import (Any, Callable, Dict, List, NamedTuple, Optional, Sequence, T
 import numpy as np
 
 from . import _fingergait as _core
+from ._batch import (FcBatchResult, ObjectLike, Shape, _object, fc_batch, mu_critical,
+                     mu_critical_batch)
 from .errors import EnvironmentFailure, InputError, NoPlan, RunError
 
 __all__ = [
@@ -46,6 +52,8 @@ __all__ = [
     "Run", "RunError",
     "Scenario", "SlidePhase", "atlas", "export_mujoco", "fc", "fc_wrenches", "load_scenario",
     "plan", "render", "run", "scenario_from_yaml", "sweep", "view",
+    # batch queries from numpy (_batch.py)
+    "FcBatchResult", "Shape", "fc_batch", "mu_critical", "mu_critical_batch",
 ]
 __version__ = "0.1.0"
 
@@ -105,16 +113,17 @@ class FcResult(NamedTuple):
 
 
 @_renamed_keywords(object="obj")
-def fc(obj: str, mu: float, contacts: Sequence[float]) -> FcResult:
+def fc(obj: Union[str, Shape], mu: float, contacts: Sequence[float]) -> FcResult:
     """The force-closure verdict, FC contact modes and margin of a grasp.
 
     What ``fingergait fc --object OBJ --mu MU --contacts U1,U2,... --json`` prints.
 
     Parameters
     ----------
-    obj : str
+    obj : str or Shape
         The object, a SPEC: ``ellipse:A,B``, ``circle:R``, ``superellipse:A,B,P`` or
-        ``points:FILE``. (Formerly ``object``, still accepted as a keyword with a
+        ``points:FILE``, or a :class:`Shape` (parsed once: most of a call's cost with a SPEC
+        is its parse). (Formerly ``object``, still accepted as a keyword with a
         DeprecationWarning.)
     mu : float
         The Coulomb friction coefficient, in (0, 1e6].
@@ -138,7 +147,7 @@ def fc(obj: str, mu: float, contacts: Sequence[float]) -> FcResult:
     >>> r.force_closure, r.modes, r.epsilon
     (True, [(1, 2)], 0.20751195121808486)
     """
-    closed, modes, eps = _core.fc(obj, float(mu), [float(u) for u in contacts])
+    closed, modes, eps = _core.fc(_object(obj), float(mu), [float(u) for u in contacts])
     return FcResult(bool(closed), [tuple(m) for m in modes], float(eps))
 
 
@@ -174,8 +183,8 @@ def fc_wrenches(wrenches: Any) -> bool:
 
 
 @_renamed_keywords(object="obj", slice="u3")
-def atlas(obj: str, mu: float, fingers: int = 3, res: int = 128, u3: Optional[float] = None,
-          threads: int = 0) -> np.ndarray:
+def atlas(obj: Union[str, Shape], mu: float, fingers: int = 3, res: int = 128,
+          u3: Optional[float] = None, threads: int = 0) -> np.ndarray:
     """The force-closure atlas of C_2 or C_3, the array ``fingergait atlas`` writes.
 
     Cell i stands for u = (i + 0.5) * 2 pi / res. The GIL is released during the sweep, and
@@ -183,8 +192,8 @@ def atlas(obj: str, mu: float, fingers: int = 3, res: int = 128, u3: Optional[fl
 
     Parameters
     ----------
-    obj : str
-        The object, a SPEC (as for :func:`fc`). (Formerly ``object``, still accepted as a
+    obj : str or Shape
+        The object, a SPEC or a :class:`Shape` (as for :func:`fc`). (Formerly ``object``, still accepted as a
         keyword with a DeprecationWarning.)
     mu : float
         The Coulomb friction coefficient, in (0, 1e6].
@@ -221,7 +230,7 @@ def atlas(obj: str, mu: float, fingers: int = 3, res: int = 128, u3: Optional[fl
     ((64, 64), dtype('uint8'))
     >>> s = fg.atlas("ellipse:4,2.5", mu=0.3, fingers=3, res=64, u3=1.5)   # (64, 64)
     """
-    return _core.atlas(obj, float(mu), int(fingers), int(res),
+    return _core.atlas(_object(obj), float(mu), int(fingers), int(res),
                        None if u3 is None else float(u3), int(threads))
 
 

@@ -16,6 +16,7 @@
 #include "checks.h"
 #include "fingergait/core/curve.h"
 #include "interrupt.h"
+#include "shape.h"
 
 namespace fingergait::python {
 
@@ -25,9 +26,9 @@ namespace {
 
 struct Abandoned {};  // thrown from the progress callback on Ctrl-C
 
-py::array_t<std::uint8_t> atlas(const std::string& obj, double mu, int fingers, int res,
+py::array_t<std::uint8_t> atlas(const py::object& obj, double mu, int fingers, int res,
                                 std::optional<double> u3, int threads) {
-  const std::shared_ptr<const Curve> curve = parse_object_spec(obj);
+  const std::shared_ptr<const Curve> curve = curve_arg(obj, "obj");
   checked_mu(mu);
   AtlasRequest req;
   req.fingers = fingers;

@@ -16,6 +16,7 @@
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/wrench.h"
+#include "shape.h"
 
 namespace fingergait::python {
 
@@ -24,9 +25,9 @@ namespace py = pybind11;
 namespace {
 
 // (force_closure, modes as tuples of fingers numbered from 1, epsilon).
-std::tuple<bool, py::list, double> fc(const std::string& obj, double mu,
+std::tuple<bool, py::list, double> fc(const py::object& obj, double mu,
                                       const std::vector<double>& contacts) {
-  const std::shared_ptr<const Curve> curve = parse_object_spec(obj);
+  const std::shared_ptr<const Curve> curve = curve_arg(obj, "obj");
   checked_mu(mu);
   check_contacts(contacts, "contacts");
   const std::vector<Wrench> w = grasp_map(*curve, contacts, mu);
@@ -67,9 +68,10 @@ bool fc_wrenches(const py::array_t<double, py::array::c_style | py::array::force
 }  // namespace
 
 void bind_fc(py::module_& m) {
-  m.def("fc", &fc, py::arg("obj"), py::arg("mu"), py::arg("contacts"),
-        "(force_closure, modes, epsilon) of the grasp of OBJ (a SPEC) at contacts u with "
-        "friction mu, as `fingergait fc` computes them.");
+  m.def(
+      "fc", &fc, py::arg("obj"), py::arg("mu"), py::arg("contacts"),
+      "(force_closure, modes, epsilon) of the grasp of OBJ (a SPEC or a Shape) at contacts u with "
+      "friction mu, as `fingergait fc` computes them.");
   m.def("fc_wrenches", &fc_wrenches, py::arg("wrenches"),
         "Force closure of an (m, 3) array of wrenches (fx, fy, tau), decided exactly.");
 }

@@ -15,7 +15,10 @@ PYBIND11_MODULE(_fingergait, m) {
       "The compiled core of fingergait: force closure, atlases, runs, plans and figures. Use it "
       "through the package `fingergait`, whose functions wrap these.";
   fingergait::python::bind_errors(m);
+  fingergait::python::bind_shape(m);
   fingergait::python::bind_fc(m);
+  fingergait::python::bind_fc_batch(m);
+  fingergait::python::bind_mu_critical(m);
   fingergait::python::bind_atlas(m);
   fingergait::python::bind_run(m);
   fingergait::python::bind_plan(m);

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 import fingergait as fg
+import fingergait._batch
 import fingergait.errors
 from conftest import DISK_TASK, EXAMPLE, SOURCE_DIR
 
@@ -181,13 +182,13 @@ def test_classes_have_numpydoc_sections(name):
 def test_help_shows_the_docstring():
     import pydoc
     text = pydoc.render_doc(fg.fc, renderer=pydoc.plaintext)
-    assert "fc(obj: 'str', mu: 'float', contacts: 'Sequence[float]')" in text
+    assert "fc(obj: 'Union[str, Shape]', mu: 'float', contacts: 'Sequence[float]')" in text
     assert "Parameters\n    ----------" in text and "Examples\n    --------" in text
 
 
 def docstring_examples():
     finder = doctest.DocTestFinder(exclude_empty=True)
-    tests = finder.find(fg) + finder.find(fingergait.errors)
+    tests = finder.find(fg) + finder.find(fingergait.errors) + finder.find(fingergait._batch)
     return [pytest.param(t, id=t.name) for t in sorted(tests, key=lambda t: t.name)
             if t.examples]
 
@@ -206,8 +207,9 @@ def test_docstring_examples_hold(test, tmp_path, monkeypatch):
 
 def test_every_public_docstring_has_examples():
     names = {t.name.split(".", 1)[1] for t in doctest.DocTestFinder().find(fg) if t.examples}
-    names |= {t.name.split(".", 2)[2] for t in doctest.DocTestFinder().find(fingergait.errors)
-              if t.examples}
+    for module in (fingergait.errors, fingergait._batch):  # names defined there, exported
+        names |= {t.name.split(".", 2)[2] for t in doctest.DocTestFinder().find(module)
+                  if t.examples}
     assert set(fg.__all__) <= names, set(fg.__all__) - names
 
 
