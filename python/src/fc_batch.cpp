@@ -32,7 +32,7 @@ namespace py = pybind11;
 namespace {
 
 // The modes of a chunk's rows: counts[r - first] of them a row, one after the other.
-struct ChunkModes {
+struct alignas(64) ChunkModes {  // a cache line each: chunks of two threads side by side
   std::vector<std::uint32_t> counts;
   std::vector<ContactMask> masks;
 };
