@@ -29,7 +29,8 @@ def test_every_stub_name_exists_in_the_module():
     names = stub_names()
     assert {"fc", "fc_wrenches", "atlas", "load_scenario", "scenario_from_yaml", "run",
             "render", "plan", "Run", "Plan", "Scenario", "InputError", "RunError",
-            "NoPlan"} <= set(names)
+            "NoPlan", "Shape", "FcBatchResult", "fc_batch", "mu_critical",
+            "mu_critical_batch"} <= set(names)
     for name, node in names.items():
         assert hasattr(fg, name), name
         obj = getattr(fg, name)
@@ -107,6 +108,17 @@ try:
 except fg.RunError as e:
     kind: str = e.kind
     partial: fg.Run = e.run
+shape = fg.Shape("ellipse:4,2.5")
+rho: float = shape.max_radius
+points: np.ndarray = shape.point(np.zeros(4))
+kappa = shape.curvature([0.0, 1.0])
+same_fc: bool = fg.fc(shape, 0.3, [0.0, 1.0]).force_closure
+batch: fg.FcBatchResult = fg.fc_batch(shape, mu=0.3, contacts=np.zeros((2, 3)), threads=2)
+closed: np.ndarray = batch.force_closure
+row_modes: list = batch.modes_of(0)
+mu_star: float = fg.mu_critical("circle:1", [0.0, 1.0])
+mu_stars: np.ndarray = fg.mu_critical_batch(shape, [[0.0, 1.0]], threads=1)
+a2: np.ndarray = fg.atlas(shape, 0.3, fingers=2, res=64)
 '''
 # Each line from 3 on is one error: old names, a wrong type, the removed and read-only ones.
 BAD = '''
@@ -121,6 +133,10 @@ text: str = fg.plan("t.yaml").scenario
 n: int = fg.load_scenario("s.yaml").phases
 fg.load_scenario("s.yaml").phases[0].duration = 2.0
 f: bool = fg.plan("t.yaml").found
+fg.fc_batch("circle:1", 0.3, [[0.0, 1.0]], threads="2")
+fg.mu_critical(3, [0.0, 1.0])
+r: str = fg.Shape("circle:1").max_radius
+fg.fc_batch(obj="circle:1", mu=0.3, contacts=[[0.0, 1.0]])
 '''
 
 
@@ -141,4 +157,4 @@ def test_stubs_type_check(tmp_path):
     assert r.returncode == 1, r.stdout + r.stderr  # 1: errors found (2 would be a crash)
     errors = [line for line in r.stdout.splitlines() if ": error:" in line]
     assert all(line.startswith("bad.py:") for line in errors), r.stdout
-    assert sorted({int(line.split(":")[1]) for line in errors}) == list(range(3, 13)), r.stdout
+    assert sorted({int(line.split(":")[1]) for line in errors}) == list(range(3, 17)), r.stdout
