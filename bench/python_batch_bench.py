@@ -10,6 +10,9 @@ round so that a burst of load on a shared machine does not land on one of them o
   fg.mu_critical_batch threads=1 and threads=2, on N // 5 of the rows
   fg.fc                one call a grasp, with the SPEC string and with the Shape (the best of
                        REPEATS timeit repeats of LOOPS calls)
+and the CPU time a grasp (the process's, all threads; the median over the rounds): on a
+machine whose other work leaves a thread no core, threads=2 gains no wall time, and the CPU
+time tells what a grasp costs on a core of its own.
 The results are checked first: fc_batch's rows equal fg.fc's on a sample, and threads=1 and 2
 give identical arrays.
 
@@ -29,9 +32,11 @@ import fingergait as fg
 SPEC, MU, N_CONTACTS = "ellipse:4,2.5", 0.3, 3
 
 
-def timed(fn):
-    t = time.perf_counter()
+def timed(fn, cpu):
+    """The wall seconds of fn(); its CPU seconds (all threads of the process) appended to cpu."""
+    t, c = time.perf_counter(), time.process_time()
     fn()
+    cpu.append(time.process_time() - c)
     return time.perf_counter() - t
 
 
@@ -55,12 +60,15 @@ def main():
     load = os.getloadavg()
     batch = {("fc_batch", t): [] for t in (1, 2)}
     batch.update({("mu_critical_batch", t): [] for t in (1, 2)})
+    cpu = {key: [] for key in batch}
     for _ in range(args.rounds):
         for threads in (1, 2):
-            batch["fc_batch", threads].append(
-                args.rows / timed(lambda: fg.fc_batch(shape, MU, u, threads=threads)))
-            batch["mu_critical_batch", threads].append(
-                len(few) / timed(lambda: fg.mu_critical_batch(shape, few, threads=threads)))
+            key = ("fc_batch", threads)
+            batch[key].append(args.rows / timed(
+                lambda: fg.fc_batch(shape, MU, u, threads=threads), cpu[key]))
+            key = ("mu_critical_batch", threads)
+            batch[key].append(len(few) / timed(
+                lambda: fg.mu_critical_batch(shape, few, threads=threads), cpu[key]))
     c = list(u[0])
     per_call = {
         "fg.fc (SPEC)": lambda: fg.fc(SPEC, MU, c),
@@ -75,9 +83,11 @@ def main():
     print(f"load average {load[0]:.2f} before, {load_after[0]:.2f} after; "
           f"{os.cpu_count()} hardware threads")
     for (name, threads), rates in batch.items():
+        rows = args.rows if name == "fc_batch" else len(few)
+        cpu_ns = statistics.median(cpu[name, threads]) / rows * 1e9
         print(f"{name:18s} threads={threads}  best {max(rates) / 1e6:6.3f} M grasps/s  "
               f"median {statistics.median(rates) / 1e6:6.3f} M/s  "
-              f"({1e9 / max(rates):7.1f} ns a grasp)")
+              f"({1e9 / max(rates):7.1f} ns wall, {cpu_ns:7.1f} ns CPU a grasp)")
     for name, t in us.items():
         print(f"{name:18s} {t:9.3f} us a call ({1 / t:6.3f} M grasps/s)")
     best2 = max(batch["fc_batch", 2])
