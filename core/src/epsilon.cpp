@@ -8,7 +8,10 @@
 namespace fingergait {
 
 double epsilon_l1(std::span<const Wrench> w, double rho) {
-  if (!force_closure(w)) return 0.0;
+  return force_closure(w) ? epsilon_l1_of_force_closure(w, rho) : 0.0;
+}
+
+double epsilon_l1_of_force_closure(std::span<const Wrench> w, double rho) {
   // The wrenches in force units: moments divided by ρ.
   std::vector<Vec3> v;
   v.reserve(w.size());

@@ -28,10 +28,14 @@ std::vector<int> contacts_of(ContactMask mask) {
 }
 
 std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map) {
+  if (!force_closure(grasp_map)) return {};
+  return fc_grasp_id_of_force_closure(grasp_map);
+}
+
+std::vector<ContactMask> fc_grasp_id_of_force_closure(std::span<const Wrench> grasp_map) {
   const int n = static_cast<int>(grasp_map.size() / 2);
   FINGERGAIT_ASSERT(n >= 2 && n <= kMaxContacts && grasp_map.size() % 2 == 0);
   std::vector<ContactMask> modes;
-  if (!force_closure(grasp_map)) return modes;
   // FCGRASPID (lines 4–13) by increasing size k, level by level. Force closure is kept by
   // adding contacts, so a k-set contains a mode of fewer contacts exactly when one of its
   // (k − 1)-subsets is force-closure, and a set that is not force-closure (open) has only
@@ -41,13 +45,15 @@ std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map) {
   // next size. Whether a candidate contains a mode is asked of the modes themselves while
   // they are few (one mask test each), else of its k − 1 other (k − 1)-subsets, each
   // looked up among the open sets. By Proposition 5.2 no mode has more than 6 contacts.
+  // The whole grasp is force-closure: a candidate of all n contacts is a mode untested.
+  const ContactMask all = n == kMaxContacts ? ~ContactMask{0} : (ContactMask{1} << n) - 1;
   constexpr std::size_t kScanPerLookup = 16;
   const int k_max = std::min(n, kSteinitzBound);
   std::vector<ContactMask> open;  // the open sets of the current size, ascending
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
       const ContactMask s = (ContactMask{1} << i) | (ContactMask{1} << j);
-      if (subset_force_closure(grasp_map, s))
+      if (s == all || subset_force_closure(grasp_map, s))
         modes.push_back(s);
       else
         open.push_back(s);
@@ -73,7 +79,7 @@ std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map) {
                 !std::binary_search(open.begin(), open.end(), c & ~(rest & (~rest + 1)));
         }
         if (contains_mode) continue;
-        if (subset_force_closure(grasp_map, c))
+        if (c == all || subset_force_closure(grasp_map, c))
           modes.push_back(c);
         else if (k < k_max)
           next.push_back(c);

@@ -2,7 +2,8 @@
 // released (rows.h). Each row is computed by the calls fc makes, on the same doubles, so
 // every result equals fc's on that row:
 //   W = the edge wrenches edge_wrenches(curve, u_i, μ) of the row (grasp_map's columns),
-//   force_closure(W); when force-closure, fc_grasp_id(W) and epsilon_l1(W, ρ); else no
+//   force_closure(W); when force-closure, fc_grasp_id(W) and epsilon_l1(W, ρ) (their
+//   _of_force_closure forms, which skip the test of W that each would repeat); else no
 //   modes and ε = 0 (what epsilon_l1 returns for a set that is not force-closure).
 // The modes come back as an (N, k) uint64 array: row r's modes as ContactMasks (bit i set ⇔
 // contact i + 1, core/grasp_modes.h), in fc's order, then zeros; k is the most modes of any
@@ -64,8 +65,8 @@ py::tuple fc_batch(const py::object& shape, double mu, const ContactArray& conta
     ChunkModes& m = modes[chunk];
     m.counts.push_back(0);
     if (!fc) return;
-    eps_out[r] = epsilon_l1(W, rho);
-    const std::vector<ContactMask> found = fc_grasp_id(W);
+    eps_out[r] = epsilon_l1_of_force_closure(W, rho);
+    const std::vector<ContactMask> found = fc_grasp_id_of_force_closure(W);
     m.counts.back() = static_cast<std::uint32_t>(found.size());
     m.masks.insert(m.masks.end(), found.begin(), found.end());
   });

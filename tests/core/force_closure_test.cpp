@@ -185,6 +185,22 @@ TEST(Epsilon, KnownValueForAxisWrenches) {
   EXPECT_NEAR(epsilon_l1(w2, 2.0), 1.0 / std::sqrt(3.0), 1e-15);
 }
 
+TEST(Epsilon, OfForceClosureIsEpsilonOfAForceClosureSet) {
+  const auto curve = make_ellipse(4, 2.5);
+  int closed = 0;
+  for (int i = 0; i < 400; ++i) {
+    const int n = 2 + i % 4;
+    std::vector<double> q;
+    for (int k = 0; k < n; ++k) q.push_back(0.37 * i + 2.1 * k + 0.05 * k * k);
+    const std::vector<Wrench> w = grasp_map(*curve, q, 0.1 + 0.002 * i);
+    if (!force_closure(w)) continue;
+    ++closed;
+    EXPECT_EQ(epsilon_l1_of_force_closure(w, curve->max_radius()),
+              epsilon_l1(w, curve->max_radius()));
+  }
+  EXPECT_GT(closed, 100);
+}
+
 TEST(Epsilon, GrowsWithFriction) {
   const auto curve = make_ellipse(4, 2.5);
   const std::vector<double> q{0.0, 2.2, 4.1};

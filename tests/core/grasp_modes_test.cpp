@@ -60,6 +60,9 @@ TEST(GraspModes, MatchesBruteForceAndSteinitzBound) {
     const std::vector<ContactMask> modes = fc_grasp_id(w);
     ASSERT_EQ(modes, brute_force_modes(w)) << "trial " << trial;
     ASSERT_EQ(modes.empty(), !force_closure(w));
+    if (!modes.empty()) {
+      ASSERT_EQ(fc_grasp_id_of_force_closure(w), modes) << "trial " << trial;
+    }
     fc_grasps += !modes.empty();
     for (const ContactMask m : modes) {
       const int k = std::popcount(m);

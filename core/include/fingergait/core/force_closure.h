@@ -47,5 +47,8 @@ bool force_closure(std::span<const Wrench> w);
 // when the set is not force-closure. Computed in floating point (it is a measure, not a
 // decision): O(m⁴) facet enumeration, fine for the m ≤ 48 of practical hands.
 double epsilon_l1(std::span<const Wrench> w, double rho);
+// epsilon_l1 of a set the caller has found force-closure (force_closure(w) true), without
+// testing it again: the same value epsilon_l1 returns for it (fg.fc_batch's rows).
+double epsilon_l1_of_force_closure(std::span<const Wrench> w, double rho);
 
 }  // namespace fingergait

@@ -29,6 +29,9 @@ bool subset_force_closure(std::span<const Wrench> grasp_map, ContactMask mask);
 // contact lists. Empty when the whole grasp is not force-closure.
 // n = grasp_map.size() / 2, 2 ≤ n ≤ 64.
 std::vector<ContactMask> fc_grasp_id(std::span<const Wrench> grasp_map);
+// fc_grasp_id of a grasp map the caller has found force-closure (force_closure(grasp_map)
+// true), without testing it again: the same modes (fg.fc_batch's rows).
+std::vector<ContactMask> fc_grasp_id_of_force_closure(std::span<const Wrench> grasp_map);
 
 // The contacts of a mask, ascending, 0-based.
 std::vector<int> contacts_of(ContactMask mask);
