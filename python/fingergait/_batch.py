@@ -299,7 +299,7 @@ def fc_batch(shape: ObjectLike, mu: float, contacts: Any, threads: int = 0) -> F
 
     Row r of the result is :func:`fc` of ``contacts[r]``, computed by the same C++ calls on
     the same doubles (so equal to it bit for bit), without fc's cost of parsing the SPEC and
-    converting a list for every grasp: about 0.6 us a grasp of 3 contacts on one core. The
+    converting a list for every grasp: about 0.45 us a grasp of 3 contacts on one core. The
     GIL is released and the rows are spread over ``threads`` threads; Ctrl-C stops the
     call (KeyboardInterrupt).
 
