@@ -119,6 +119,12 @@ ObjectMark object_mark(const Curve& curve) {
                     .head = std::min(kMarkHead * curve.max_radius(), 0.5 * tip)};
 }
 
+std::string load_label(const LoadForces& load) {
+  char text[64];
+  std::snprintf(text, sizeof text, "load %zu: largest force %.3g", load.worst + 1, load.largest);
+  return text;
+}
+
 LoadForces load_forces(const sim::Model& model, const sim::TrajectoryRow& row, std::size_t slider) {
   LoadForces out;
   if (model.loads.empty()) return out;
@@ -320,12 +326,7 @@ Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const 
   for (const LoadForce& lf : load.forces)
     push_arrow(scene, lf.p_W, lf.f_W.normalized(), kLoadLength * rho * lf.f_W.norm() / load.largest,
                kArrowHead * rho, kLoadForce, kArrowWidth * px);
-  if (load.largest > 0.0) {
-    char text[64];
-    std::snprintf(text, sizeof text, "  load %zu: largest force %.3g", load.worst + 1,
-                  load.largest);
-    legend = text;
-  }
+  if (load.largest > 0.0) legend = "  " + load_label(load);
 
   // The label.
   scene.items.push_back(Label{.x = kLabelX * px,

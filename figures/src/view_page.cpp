@@ -256,20 +256,27 @@ void write_readout(ViewJson& j, const sim::Scenario& scenario,
 
 // A load's contact forces in a row, as frame_scene draws them: from each holder's contact
 // (those in touch but the slider) along its force on the object of the entry that needs the
-// most (sim::load_report), kLoadLength ρ long for the largest. None without a load.
-std::vector<std::pair<Vec2, Vec2>> load_arrows(const sim::Model& model,
-                                               const sim::TrajectoryRow& row, std::size_t slider) {
-  std::vector<std::pair<Vec2, Vec2>> out;
+// most (sim::load_report), kLoadLength ρ long for the largest; and the label frame_scene
+// gives them. None (and no label) without a load.
+struct LoadArrows {
+  std::vector<std::pair<Vec2, Vec2>> arrows;
+  std::string label;
+};
+
+LoadArrows load_arrows(const sim::Model& model, const sim::TrajectoryRow& row, std::size_t slider) {
+  LoadArrows out;
   const LoadForces load = load_forces(model, row, slider);
   const double rho = model.curve->max_radius();
   for (const LoadForce& lf : load.forces)
-    out.emplace_back(lf.p_W, lf.p_W + kLoadLength * rho * lf.f_W / load.largest);
+    out.arrows.emplace_back(lf.p_W, lf.p_W + kLoadLength * rho * lf.f_W / load.largest);
+  if (load.largest > 0.0) out.label = load_label(load);
   return out;
 }
 
 // The geometry of one drawn row, in W: {"row", "pose": [x, y, θ], "fingers": [[colour,
 // joint 1, joint 2, joint 3, tip centre] …], "contacts": [[slider?, p, edge+, edge−] …],
-// "arrows": [[colour, from, to] …]}, sizes at pixel scale 1 left to the page.
+// "arrows": [[colour, from, to] …], and with a load "load": the label's text}, sizes at pixel
+// scale 1 left to the page.
 void write_draw_row(ViewJson& j, const sim::Scenario& scenario, const sim::TrajectoryRow& row,
                     std::size_t index) {
   const sim::Model& model = scenario.model;
@@ -336,10 +343,16 @@ void write_draw_row(ViewJson& j, const sim::Scenario& scenario, const sim::Traje
     }
   }
   // A load's contact forces, as frame_scene draws them.
-  for (const auto& [from, to] : load_arrows(model, row, slider)) arrow(2, from, to);
+  const LoadArrows load = load_arrows(model, row, slider);
+  for (const auto& [from, to] : load.arrows) arrow(2, from, to);
   j.raw("],[");
   j.raw(a.text());
-  j.raw("]]");
+  j.raw("]");
+  if (!load.label.empty()) {
+    j.raw(",");
+    j.str(load.label);
+  }
+  j.raw("]");
 }
 
 }  // namespace

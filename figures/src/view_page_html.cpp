@@ -164,7 +164,8 @@ const char* const kViewPageTail = R"HTML(</script>
     ctx.fillText("row " + r + "  t = " + fmt(D.t[r], 3) + "  phase " + D.phase[r] + " (" +
                  ph.kind + ")  " + (ph.kind === "slide" ? "finger " + (ph.finger + 1) + " slides  " : "") +
                  (D.fc[r] ? "force-closure" : "not force-closure") +
-                 (D.modes[r] ? "  modes " + D.modes[r] : ""), 12 * px, 28 * px);
+                 (D.modes[r] ? "  modes " + D.modes[r] : "") + (g[5] ? "  " + g[5] : ""),
+                 12 * px, 28 * px);
   }
 
   // The index into D.phases of row r's phase run.

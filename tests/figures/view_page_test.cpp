@@ -114,6 +114,15 @@ TEST(ViewPage, DrawsALoadsContactForcesAndPlotsItsGripForce) {
   }
   EXPECT_EQ(loads, 2);
   EXPECT_NEAR(longest, kLoadLength * sc.model.curve->max_radius(), 1e-4);
+  // The label's load text, the frames' own: "load 1: largest force F".
+  ASSERT_EQ(d["draw"][5].size(), 6u);
+  const std::string text = d["draw"][5][5].get<std::string>();
+  EXPECT_EQ(text, load_label(load_forces(sc.model, rows[5])));
+  EXPECT_EQ(text.rfind("load 1: largest force ", 0), 0u) << text;
+  // Without a load, no text.
+  const nlohmann::json bare =
+      page_data(view_page(example_run().scenario, example_run().result.trajectory.rows, {}));
+  EXPECT_EQ(bare["draw"][5].size(), 5u);
 }
 
 TEST(ViewPage, EscapesEveryStringItHolds) {

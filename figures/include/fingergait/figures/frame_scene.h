@@ -99,6 +99,10 @@ struct LoadForces {
 LoadForces load_forces(const sim::Model& model, const sim::TrajectoryRow& row,
                        std::size_t slider = static_cast<std::size_t>(-1));
 
+// What the label says of them: "load K: largest force F" (K from 1, F to 3 significant
+// digits), for the frames and view.html alike.
+std::string load_label(const LoadForces& load);
+
 // How a frame is annotated: its number (from 1) in the label, and the pixel scale of the
 // label and of every line width and outline (1 at 960 x 720; frames of another size scale
 // it with their height so that every size looks alike).
