@@ -69,17 +69,12 @@ nlohmann::ordered_json atlas_json(const Curve& curve, double mu, const AtlasRequ
 }
 
 // The figure's renderer, set up on its own thread while the cells are swept (llvmpipe's
-// first context costs about what the figure's drawing does; renderer_thread.h), warmed
-// with a filled square so that its shaders are compiled by then too.
+// first context costs about what the figure's drawing does; renderer_thread.h), warmed up
+// so that its shaders are compiled by then too.
 std::unique_ptr<render::RendererThread> start_figure_renderer() {
   const figures::AtlasFigureOptions fig;
-  render::Scene warm_up;
-  warm_up.view = render::View{0.0, 1.0, 0.0, 1.0};
-  warm_up.items.push_back(render::FilledPolygon{
-      {Vec2(0.25, 0.25), Vec2(0.75, 0.25), Vec2(0.75, 0.75), Vec2(0.25, 0.75)},
-      render::Color{0.5f, 0.5f, 0.5f, 1.0f}});
   return std::make_unique<render::RendererThread>(render::RendererOptions{fig.width, fig.height, 4},
-                                                  std::move(warm_up));
+                                                  render::opaque_warm_up());
 }
 
 // The figure of the atlas (figures/atlas_figure.h: Fig. 2, 4 or 6), drawn offscreen.

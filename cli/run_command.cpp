@@ -77,6 +77,11 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
                     std::chrono::steady_clock::time_point t0) {
   sim::RunControl control;
   control.stop = stop_requested;
+  // The frames' renderer set up on its own thread while the scenario runs (renderer_thread.h).
+  std::optional<render::RendererThread> renderer;
+  if (outputs.frames)
+    renderer.emplace(render::RendererOptions{outputs.size.width, outputs.size.height, 4},
+                     render::opaque_warm_up());
   const sim::RunResult result = sim::run_scenario(sc, control);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool interrupted =
@@ -124,6 +129,7 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
     figures.count = sc.frames;
     figures.width = outputs.size.width;
     figures.height = outputs.size.height;
+    figures.renderer = &*renderer;
     write_figures(sc, tr.rows, staging, shown, figures);
   }
   if (outputs.video && frames) write_video(staging, shown);

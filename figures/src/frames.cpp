@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -379,18 +380,23 @@ ExportResult export_phased(const sim::Model& model, const std::vector<sim::Traje
         thumbs[static_cast<std::size_t>(k)] = box_downscale(image, layout.factor);
       advance();
     });
-    Renderer renderer(RendererOptions{.width = options.width, .height = options.height});
+    render::RendererThread* shared = options.renderer;
+    std::optional<Renderer> own;
+    if (shared == nullptr || shared->width() != options.width || shared->height() != options.height)
+      own.emplace(RendererOptions{.width = options.width, .height = options.height});
+    const auto draw = [&](const Scene& scene, ImageRgba8& image) {
+      own ? own->draw(scene, image) : shared->draw(scene, image);
+    };
     for (int k = 0; k < options.count; ++k) {
       const FrameState& s = states[static_cast<std::size_t>(k)];
       ImageRgba8& image = encoders.acquire();
-      renderer.draw(
-          frame_scene(model, s.row, FrameLabel{.frame = s.frame, .pixel_scale = pixel_scale}, view,
-                      slides[static_cast<std::size_t>(k)]),
-          image);
+      draw(frame_scene(model, s.row, FrameLabel{.frame = s.frame, .pixel_scale = pixel_scale}, view,
+                       slides[static_cast<std::size_t>(k)]),
+           image);
       encoders.submit(k, image);
     }
     for (int b = 0; b < grid.batches; ++b)
-      captions[static_cast<std::size_t>(b)] = renderer.draw(caption_scene(layout, grid, b, texts));
+      draw(caption_scene(layout, grid, b, texts), captions[static_cast<std::size_t>(b)]);
     encoders.finish();
   }
 

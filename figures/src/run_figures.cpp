@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <future>
+#include <optional>
 #include <string>
 
 #include "fingergait/core/atlas.h"
@@ -12,6 +13,7 @@
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/render/png_writer.h"
 #include "fingergait/render/renderer.h"
+#include "fingergait/render/renderer_thread.h"
 
 namespace fingergait::figures {
 
@@ -37,7 +39,14 @@ RunFiguresWritten write_run_figures(const sim::Scenario& scenario,
   // Rows whose slides are not the scenario's are refused before anything is drawn.
   for (const sim::TrajectoryRow& row : rows) row_slide(row, scenario.phases);
   RunFiguresWritten written;
-  // Fig. 7 on a thread of its own while the frames are drawn.
+  // One renderer for the frames, the sheet and Fig. 7 (a GL context costs more to set up than
+  // they cost to draw), the caller's when it made one.
+  std::optional<render::RendererThread> own;
+  if (figures.renderer == nullptr && (figures.frames || figures.sheet || figures.cspace))
+    own.emplace(RendererOptions{figures.width, figures.height, 4});
+  render::RendererThread* renderer = figures.renderer != nullptr ? figures.renderer : &*own;
+  // Fig. 7 on a thread of its own while the frames are drawn (its drawing takes its turn on
+  // the renderer).
   std::future<void> cspace;
   if (figures.cspace && model.fingers.size() == 3 && !rows.empty())
     cspace = std::async(std::launch::async, [&] {
@@ -48,8 +57,12 @@ RunFiguresWritten write_run_figures(const sim::Scenario& scenario,
       request.res = kCspaceAtlasRes;
       const Atlas atlas = compute_atlas(*model.curve, model.mu, request);
       const CspaceFigure fig = cspace_figure(*model.curve, model.mu, atlas, rows);
-      Renderer renderer(RendererOptions{fig.figure.width, fig.figure.height, 4});
-      const ImageRgba8 image = renderer.draw(fig.figure.scene);
+      const bool fits =
+          renderer->width() == fig.figure.width && renderer->height() == fig.figure.height;
+      const ImageRgba8 image =
+          fits ? renderer->draw(fig.figure.scene)
+               : Renderer(RendererOptions{fig.figure.width, fig.figure.height, 4})
+                     .draw(fig.figure.scene);
       write_png(dir / "cspace.png", image, PngOptions{.compression_level = 1, .fast_filter = true});
       written.cspace = true;
       written.gait_jumps = fig.jumps.size();
@@ -63,6 +76,7 @@ RunFiguresWritten write_run_figures(const sim::Scenario& scenario,
     options.height = figures.height;
     options.frame_files = figures.frames;
     options.contact_sheet = figures.sheet;
+    options.renderer = renderer;
     written.exported = export_frames(model, rows, scenario.phases, dir, options, progress);
     written.export_wall_s = seconds_since(t0);
   }

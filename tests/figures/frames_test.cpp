@@ -542,8 +542,12 @@ TEST(FrameExport, FilesIndependentOfThreadCount) {
       fs::temp_directory_path() / ("fingergait_frames_test_" + std::to_string(::getpid()));
   fs::remove_all(base);
   std::vector<fs::path> dirs;
-  for (const int threads : {1, 2, 3}) {
-    const fs::path dir = base / std::to_string(threads);
+  // 1, 2 and 3 threads, and 2 with a renderer set up beforehand (ExportOptions::renderer).
+  render::RendererThread shared(render::RendererOptions{.width = 480, .height = 360},
+                                render::opaque_warm_up());
+  for (const int variant : {1, 2, 3, 4}) {
+    const int threads = variant == 4 ? 2 : variant;
+    const fs::path dir = base / std::to_string(variant);
     fs::create_directories(dir / "frames");
     // A frame left by an earlier, longer export, and a file that is not a frame.
     std::ofstream(dir / "frames" / "frame_0009.png") << "stale";
@@ -553,6 +557,7 @@ TEST(FrameExport, FilesIndependentOfThreadCount) {
     o.width = 480;
     o.height = 360;
     o.threads = threads;
+    if (variant == 4) o.renderer = &shared;
     int calls = 0;
     double last = 0.0;
     bool increasing = true;
@@ -587,7 +592,7 @@ TEST(FrameExport, FilesIndependentOfThreadCount) {
     EXPECT_EQ(a.substr(1, 3), "PNG") << name;
     for (std::size_t d = 1; d < dirs.size(); ++d)
       EXPECT_TRUE(a == bytes_of(dirs[d] / name))
-          << name << " differs between 1 and " << d + 1 << " threads";
+          << name << " differs between variant 1 and " << d + 1;
   }
   // Only the frames and the sheet: no temporary files left behind.
   std::size_t files = 0;

@@ -11,6 +11,7 @@
 #include <ctime>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "fingergait/render/png_writer.h"
@@ -394,6 +395,18 @@ TEST(RendererThread, DrawsAPlainRenderersBytes) {
   EXPECT_THROW(cold.draw(broken), std::invalid_argument);
   EXPECT_TRUE(cold.draw(a).pixels == pa.pixels);  // still drawing after an error
   { RendererThread unused(options(64, 64)); }
+
+  // Callers on two threads take turns; draw into a reused image.
+  ImageRgba8 ia, ib;
+  std::thread other([&] {
+    for (int k = 0; k < 5; ++k) warm.draw(b, ib);
+  });
+  for (int k = 0; k < 5; ++k) warm.draw(a, ia);
+  other.join();
+  EXPECT_TRUE(ia.pixels == pa.pixels);
+  EXPECT_TRUE(ib.pixels == pb.pixels);
+  EXPECT_EQ(warm.width(), 320);
+  EXPECT_EQ(warm.height(), 240);
 }
 
 TEST(Renderer, UntunedTranslucentSceneComposites) {

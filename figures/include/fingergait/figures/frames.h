@@ -33,6 +33,7 @@
 
 #include "fingergait/render/image.h"
 #include "fingergait/render/renderer.h"
+#include "fingergait/render/renderer_thread.h"
 #include "fingergait/sim/model.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/trajectory.h"
@@ -60,6 +61,9 @@ struct ExportOptions {
   int png_level = 1;  // zlib level of every PNG
   bool contact_sheet = true;
   bool frame_files = true;  // write DIR/frames/; false: the frames are drawn for the sheet only
+  // Draw with this renderer, set up beforehand (renderer_thread.h), when it is of the frames'
+  // size; else one is made here. Not owned.
+  render::RendererThread* renderer = nullptr;
 };
 
 inline constexpr int kMaxFrameSide = 8192;

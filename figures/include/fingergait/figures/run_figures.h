@@ -24,6 +24,9 @@ struct RunFigures {
   bool frames = true;  // DIR/frames/
   bool sheet = true;   // DIR/contact_sheet.png
   bool cspace = true;  // DIR/cspace.png (three fingers only)
+  // The renderer to draw them all with, set up beforehand beside other work (a command
+  // starts it before it simulates: renderer_thread.h); null: made here. Not owned.
+  render::RendererThread* renderer = nullptr;
 };
 
 struct RunFiguresWritten {

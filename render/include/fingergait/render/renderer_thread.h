@@ -18,6 +18,10 @@
 
 namespace fingergait::render {
 
+// A warm-up scene of one opaque filled square: it compiles what opaque fills and outlines,
+// a frame's and a C-space figure's only kind of shape, need.
+Scene opaque_warm_up();
+
 class RendererThread {
  public:
   // Starts the thread, which makes the Renderer and, given `warm_up`, draws it once (its
@@ -29,8 +33,14 @@ class RendererThread {
   RendererThread& operator=(const RendererThread&) = delete;
 
   // The scene drawn on the renderer's thread (waiting for its set-up first). Rethrows what
-  // the set-up or the drawing threw, as Renderer's constructor and draw would.
+  // the set-up or the drawing threw, as Renderer's constructor and draw would. Callers on
+  // several threads take turns.
   ImageRgba8 draw(const Scene& scene);
+  // The same into `image`, whose buffer is reused (Renderer::draw(scene, image)).
+  void draw(const Scene& scene, ImageRgba8& image);
+
+  int width() const;
+  int height() const;
 
  private:
   struct Impl;
