@@ -34,7 +34,6 @@
 #include "fingergait/record/run_record.h"
 #include "fingergait/render/gl_context.h"
 #include "fingergait/render/png_writer.h"
-#include "fingergait/render/renderer_thread.h"
 #include "fingergait/sim/model.h"
 #include "fingergait/sim/scenario.h"
 #include "interrupt.h"
@@ -217,11 +216,6 @@ int run_render(const RenderOptions& opt) {
   figures.sheet = wanted("sheet");
   figures.cspace = wanted("cspace");
   if (opt.video && !figures.frames) throw InputError("--video needs the frames: add --only frames");
-
-  // The renderer set up on its own thread while the run is read (renderer_thread.h).
-  render::RendererThread renderer(render::RendererOptions{size.width, size.height, 4},
-                                  render::opaque_warm_up());
-  figures.renderer = &renderer;
 
   // The model and phases from scenario.yaml (the resolved scenario the run wrote), the rows from
   // trajectory.csv; the two must agree (run_figures.h).

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <future>
-#include <optional>
 #include <string>
 
 #include "fingergait/core/atlas.h"
@@ -39,12 +38,10 @@ RunFiguresWritten write_run_figures(const sim::Scenario& scenario,
   // Rows whose slides are not the scenario's are refused before anything is drawn.
   for (const sim::TrajectoryRow& row : rows) row_slide(row, scenario.phases);
   RunFiguresWritten written;
-  // One renderer for the frames, the sheet and Fig. 7 (a GL context costs more to set up than
-  // they cost to draw), the caller's when it made one.
-  std::optional<render::RendererThread> own;
-  if (figures.renderer == nullptr && (figures.frames || figures.sheet || figures.cspace))
-    own.emplace(RendererOptions{figures.width, figures.height, 4});
-  render::RendererThread* renderer = figures.renderer != nullptr ? figures.renderer : &*own;
+  // The caller's renderer, when it made one, for the frames, the sheet and Fig. 7 (a GL
+  // context costs more to set up than they cost to draw); else the frames and Fig. 7 make
+  // their own, drawing at once on their own threads.
+  render::RendererThread* renderer = figures.renderer;
   // Fig. 7 on a thread of its own while the frames are drawn (its drawing takes its turn on
   // the renderer).
   std::future<void> cspace;
@@ -57,8 +54,8 @@ RunFiguresWritten write_run_figures(const sim::Scenario& scenario,
       request.res = kCspaceAtlasRes;
       const Atlas atlas = compute_atlas(*model.curve, model.mu, request);
       const CspaceFigure fig = cspace_figure(*model.curve, model.mu, atlas, rows);
-      const bool fits =
-          renderer->width() == fig.figure.width && renderer->height() == fig.figure.height;
+      const bool fits = renderer != nullptr && renderer->width() == fig.figure.width &&
+                        renderer->height() == fig.figure.height;
       const ImageRgba8 image =
           fits ? renderer->draw(fig.figure.scene)
                : Renderer(RendererOptions{fig.figure.width, fig.figure.height, 4})
