@@ -68,15 +68,6 @@ nlohmann::ordered_json atlas_json(const Curve& curve, double mu, const AtlasRequ
   return j;
 }
 
-// The figure's renderer, set up on its own thread while the cells are swept (llvmpipe's
-// first context costs about what the figure's drawing does; renderer_thread.h), warmed up
-// so that its shaders are compiled by then too.
-std::unique_ptr<render::RendererThread> start_figure_renderer() {
-  const figures::AtlasFigureOptions fig;
-  return std::make_unique<render::RendererThread>(render::RendererOptions{fig.width, fig.height, 4},
-                                                  render::opaque_warm_up());
-}
-
 // The figure of the atlas (figures/atlas_figure.h: Fig. 2, 4 or 6), drawn offscreen.
 render::ImageRgba8 draw_figure(render::RendererThread& renderer, const Curve& curve, double mu,
                                const AtlasRequest& req, const Atlas& atlas) {
@@ -122,8 +113,13 @@ int run_atlas(const AtlasOptions& opt) {
   OutputDir out(opt.out, "--out");  // an unwritable --out is refused before the sweep
   const StopSignals signals;        // a signal abandons the atlas (interrupt.h)
   check_atlas_request(mu, req);     // before the renderer starts
-  const std::unique_ptr<render::RendererThread> renderer =
-      opt.no_figure ? nullptr : start_figure_renderer();
+  // The figure's renderer, set up on its own thread while the cells are swept (llvmpipe's
+  // first context costs about what the figure's drawing does; renderer_thread.h).
+  std::optional<render::RendererThread> renderer;
+  if (!opt.no_figure) {
+    const figures::AtlasFigureOptions fig;
+    renderer.emplace(render::RendererOptions{fig.width, fig.height, 4}, render::opaque_warm_up());
+  }
 
   std::optional<ProgressBar> bar;
   bar.emplace("atlas");

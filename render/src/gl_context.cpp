@@ -27,8 +27,6 @@ namespace fingergait::render {
 
 namespace {
 
-constexpr int kMaxSize = 16384;
-
 // ---- OSMesa, loaded at run time so that its absence leaves EGL usable -------------------
 
 struct OsmesaLib {
@@ -355,9 +353,10 @@ struct GlContext::Impl {
 };
 
 GlContext::GlContext(int width, int height, GlBackend backend) : impl_(std::make_unique<Impl>()) {
-  if (width < 1 || height < 1 || width > kMaxSize || height > kMaxSize) {
+  if (width < 1 || height < 1 || width > GlContext::kMaxSide || height > GlContext::kMaxSide) {
     throw std::invalid_argument("GlContext: size " + std::to_string(width) + "x" +
-                                std::to_string(height) + " outside 1.." + std::to_string(kMaxSize));
+                                std::to_string(height) + " outside 1.." +
+                                std::to_string(GlContext::kMaxSide));
   }
   impl_->width = width;
   impl_->height = height;

@@ -107,9 +107,9 @@ void bind_gl_functions(const GlFunctions& fns) {
 #undef X
 }
 
-// The options, once their image size is checked: 1 … 16384 on each side, as gl_context.h.
+// The options, once their image size is checked: 1 … GlContext::kMaxSide on each side.
 const RendererOptions& checked_size(const RendererOptions& o) {
-  constexpr int kMaxSide = 16384;
+  constexpr int kMaxSide = GlContext::kMaxSide;
   if (o.width < 1 || o.height < 1 || o.width > kMaxSide || o.height > kMaxSide) {
     throw std::invalid_argument("Renderer: size " + std::to_string(o.width) + "x" +
                                 std::to_string(o.height) + " outside 1.." +
@@ -260,8 +260,8 @@ struct Rect {
 };
 
 // Which kTile × kTile tiles of the image the scene's triangles touch (by bounding box,
-// grown by a pixel): only those are cleared, drawn and resolved out of the multisampled
-// buffer, whose resolve costs llvmpipe about 6 ns a pixel.
+// grown by a pixel): only those are resolved out of the multisampled buffer (its resolve
+// costs llvmpipe about 6 ns a pixel) and read back; the rest of the image is the background.
 class TileMask {
  public:
   static constexpr int kTile = 32;

@@ -57,8 +57,9 @@ GlBackend default_gl_backend();
 class GlContext {
  public:
   using Proc = void (*)();
+  static constexpr int kMaxSide = 16384;  // of a context, and of a Renderer's image
 
-  // 1 <= width, height <= 16384. Throws std::invalid_argument for other sizes and
+  // 1 <= width, height <= kMaxSide. Throws std::invalid_argument for other sizes and
   // EnvironmentError (fingergait/core/error.h, a std::runtime_error) when the backend (for
   // automatic: both) makes no context or lacks a GL function, with the reason.
   GlContext(int width, int height, GlBackend backend = GlBackend::automatic);
