@@ -55,10 +55,7 @@ int run_plan(const PlanOptions& opt) {
   control.stop = stop_requested;
   std::optional<ProgressBar> bar;
   bar.emplace("plan");
-  control.progress = [&](double rotation, long) {
-    if (task.goal.rotation != 0.0)
-      bar->update(std::min(1.0, rotation / std::abs(task.goal.rotation)));
-  };
+  control.progress = [&](double share, long) { bar->update(std::min(1.0, share)); };
   const plan::PlanResult result = plan::plan(task, control);
   bar.reset();
 
@@ -79,10 +76,10 @@ int run_plan(const PlanOptions& opt) {
   if (!result.found) {
     out.commit();
     std::fprintf(stderr,
-                 "fingergait: no plan found: reached %.6g° of %.6g°: %s; the best partial "
-                 "plan is in %s/partial.yaml\n",
-                 result.stats.rotation / kDeg, task.goal.rotation / kDeg,
-                 result.stats.blocked_by.c_str(), opt.out.c_str());
+                 "fingergait: no plan found: %s: %s; the best partial plan is in "
+                 "%s/partial.yaml\n",
+                 plan::reached_words(task, result.stats).c_str(), result.stats.blocked_by.c_str(),
+                 opt.out.c_str());
     return 4;
   }
   if (opt.no_run) {

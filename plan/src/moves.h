@@ -26,16 +26,17 @@ struct Reweight {
   double weight = 0.0;
 };
 
-// The roll after a re-grasp (the node) cut short: by exactly `rotation` (rad, signed), with
-// rolling_weight `weight` (Search::cut).
+// The roll after a re-grasp (the node) cut short: by exactly `progress` along the goal's path
+// (goal_path.h: σ, signed; the rotation where it leads), with rolling_weight `weight`
+// (Search::cut).
 struct CutRoll {
-  double rotation = 0.0;
+  double progress = 0.0;
   double weight = 0.0;
 };
 
-// The roll after a re-grasp (the node) by `rotation`, to where the waypoint `back` stands
-// turned by the object's period, then the gaits back to its grasp and the period repeated
-// to the goal (Search::close).
+// The roll after a re-grasp (the node) by `rotation` (a period's path is a pure rotation: its
+// progress), to where the waypoint `back` stands turned by the object's period, then the gaits
+// back to its grasp and the period repeated to the goal (Search::close).
 struct ClosePeriod {
   double rotation = 0.0;
   double weight = 0.0;

@@ -36,6 +36,7 @@ struct Node {
   double min_epsilon = kInf;
   double min_clearance = kInf;
   double rotation = 0.0;  // achieved so far (rad, signed)
+  double progress = 0.0;  // along the goal's path (goal_path.h: σ; the rotation where it leads)
   int gaits = 0;
   int slides = 0;
   int rolls = 0;

@@ -16,6 +16,8 @@ std::string plan_json(const sim::Task& task, const PlanResult& r) {
   j["found"] = r.found;
   j["goal_rotation"] = task.goal.rotation;
   j["rotation"] = st.rotation;
+  j["goal_translation"] = {task.goal.translation.x(), task.goal.translation.y()};
+  j["translation"] = {st.translation.x(), st.translation.y()};
   j["stages"] = st.stages;
   j["rolls"] = st.rolls;
   j["gaits"] = st.gaits;
@@ -63,6 +65,20 @@ std::string stage_counts(const PlanStats& st) {
   return out + ")";
 }
 
+std::string reached_words(const sim::Task& task, const PlanStats& st) {
+  char line[256];
+  std::snprintf(line, sizeof line, "reached %.6g° of %.6g°", st.rotation / kDeg,
+                task.goal.rotation / kDeg);
+  std::string out = line;
+  if (task.goal.translation.norm() > 0.0) {
+    std::snprintf(line, sizeof line, " and a translation of (%.6g, %.6g) of (%.6g, %.6g)",
+                  st.translation.x(), st.translation.y(), task.goal.translation.x(),
+                  task.goal.translation.y());
+    out += line;
+  }
+  return out;
+}
+
 std::string friction_words(const sim::Task& task, const PlanStats& st) {
   if (!std::isfinite(st.mu_critical)) return "";
   char line[128];
@@ -76,11 +92,18 @@ std::string plan_yaml(const std::string& task_path, const sim::Task& task, const
   std::string out = r.found ? "# A plan found by `fingergait plan " + task_path + "`:\n"
                             : "# The best partial plan of `fingergait plan " + task_path +
                                   "` (no plan reached the goal):\n";
+  std::string moved;
+  if (task.goal.translation.norm() > 0.0) {
+    std::snprintf(line, sizeof line, " and moved by (%.6g, %.6g) of (%.6g, %.6g)",
+                  r.stats.translation.x(), r.stats.translation.y(), task.goal.translation.x(),
+                  task.goal.translation.y());
+    moved = line;
+  }
   std::snprintf(line, sizeof line,
-                "# %s: the object turned by %.6g° of %.6g°; smallest ε "
+                "# %s: the object turned by %.6g° of %.6g°%s; smallest ε "
                 "%.4g, smallest clearance %.4g.\n",
                 stage_counts(r.stats).c_str(), r.stats.rotation / kDeg, task.goal.rotation / kDeg,
-                r.stats.min_epsilon, r.stats.min_clearance);
+                moved.c_str(), r.stats.min_epsilon, r.stats.min_clearance);
   out += line;
   const std::string body = record::scenario_to_yaml(r.scenario);
   // A partial plan may not be a scenario `run` accepts (every finger parked, a roll that

@@ -8,6 +8,7 @@
 #include "fingergait/core/io.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
+#include "goal_path.h"
 #include "search.h"
 
 namespace fingergait::plan {
@@ -50,7 +51,8 @@ PlanResult plan(const sim::Task& task, const PlanControl& control) {
                 [](const auto&) -> sim::RollPhase* { return nullptr; });
   const double left = rotation_left(task, replay);
   if (!replay.failure && last != nullptr && last->until == sim::RollPhase::Until::end &&
-      std::abs(left) > task.goal.tolerance && std::abs(left) <= search.tuning().trimmable) {
+      task.goal.translation.norm() == 0.0 && std::abs(left) > task.goal.tolerance &&
+      std::abs(left) <= search.tuning().trimmable) {
     last->rotation = internal::file_angle(last->rotation + left);
     if (!result.stats.stage_records.empty() && result.stats.stage_records.back().kind == "roll")
       result.stats.stage_records.back().rotation = last->rotation;
@@ -58,11 +60,10 @@ PlanResult plan(const sim::Task& task, const PlanControl& control) {
   }
   const Pose2& end = replay.final_state.X_WO;
   const Pose2& start = task.scenario.initial_pose;
-  // The displacement within the distance the rotation's tolerance moves the farthest point.
-  const double reach = std::max(1.0, task.scenario.model.curve->max_radius());
-  const bool at_goal =
-      std::abs(rotation_left(task, replay)) <= task.goal.tolerance &&
-      (end.p - start.p - task.goal.translation).norm() <= task.goal.tolerance * reach;
+  const internal::GoalPath path = internal::goal_path(task);
+  const double off = (end.p - start.p - task.goal.translation).norm();
+  const bool at_goal = std::abs(rotation_left(task, replay)) <= path.angle_tolerance &&
+                       off <= path.position_tolerance;
   // The margins of the plan are the replay's.
   if (!replay.trajectory.rows.empty()) {
     double eps = internal::kInf, clear = internal::kInf, mu = 0.0;
@@ -83,17 +84,20 @@ PlanResult plan(const sim::Task& task, const PlanControl& control) {
     } else {
       // By how much, against which tolerance.
       const double missed = std::abs(rotation_left(task, replay));
-      const double off = (end.p - start.p - task.goal.translation).norm();
-      result.stats.blocked_by =
-          "the plan found missed the goal on replay: " +
-          (missed > task.goal.tolerance
-               ? "its rotation by " + format_significant(missed / kDeg, 3) +
-                     "° (goal.tolerance_deg " + format_significant(task.goal.tolerance / kDeg, 3) +
-                     ")"
-               : "its translation by " + format_significant(off, 3) + " (goal.tolerance_deg " +
-                     format_significant(task.goal.tolerance / kDeg, 3) + " × the object's radius " +
-                     format_significant(reach, 3) + ": " +
-                     format_significant(task.goal.tolerance * reach, 3) + ")");
+      const std::string position_tolerance =
+          task.goal.position_tolerance
+              ? "goal.tolerance_position " + format_significant(path.position_tolerance, 3)
+              : "goal.tolerance_deg " + format_significant(task.goal.tolerance / kDeg, 3) +
+                    " × the object's radius " +
+                    format_significant(internal::path_length_scale(task), 3) + ": " +
+                    format_significant(path.position_tolerance, 3);
+      result.stats.blocked_by = "the plan found missed the goal on replay: " +
+                                (missed > path.angle_tolerance
+                                     ? "its rotation by " + format_significant(missed / kDeg, 3) +
+                                           "° (goal.tolerance_deg " +
+                                           format_significant(task.goal.tolerance / kDeg, 3) + ")"
+                                     : "its translation by " + format_significant(off, 3) + " (" +
+                                           position_tolerance + ")");
     }
   }
   return result;

@@ -57,13 +57,6 @@ PlanResult Search::run() {
           "from the initial pose");
     }
   }
-  // A displacement goes along with the rotation (translation_per_rad_): one without a
-  // rotation is not planned for.
-  if (task_.goal.translation.norm() > 0.0 && task_.goal.rotation == 0.0)
-    return no_plan(
-        "a goal.translation without a goal rotation is not planned for yet (the planner "
-        "moves the object along as it turns it)");
-
   // planner.mu_margin: a plan's first row is its initial grasp, which must hold at
   // mu / mu_margin itself.
   double least_mu = kInf;
@@ -122,13 +115,13 @@ PlanResult Search::run() {
   result.scenario = scenario_of(chosen);
   result.stats = stats_of(chosen);
   if (!result.found) {
-    result.stats.blocked_by = stopped_ ? stop_cause_
-                              : out_of_budget()
-                                  ? "the budget of " + std::to_string(budget()) +
-                                        " simulated rows ran out at " +
-                                        format_significant(std::abs(furthest.rotation) / kDeg, 4) +
-                                        "° (raise planner.budget)"
-                                  : blocked;
+    result.stats.blocked_by =
+        stopped_ ? stop_cause_
+        : out_of_budget()
+            ? "the budget of " + std::to_string(budget()) + " simulated rows ran out at " +
+                  format_significant(std::abs(furthest.rotation) / kDeg, 4) + "°" +
+                  translation_words(furthest) + " (raise planner.budget)"
+            : blocked;
   }
   return result;
 }
@@ -136,24 +129,24 @@ PlanResult Search::run() {
 long Search::budget() const {
   if (task_.planner.budget > 0) return task_.planner.budget;
   constexpr long kDefaultBudget = 200000;
-  const double turns = std::abs(task_.goal.rotation) / kTwoPi;
+  const double turns = std::abs(path_.goal) / kTwoPi;
   return kDefaultBudget * std::max(1L, static_cast<long>(std::ceil(turns - 1e-9)));
 }
 
 std::optional<Node> Search::search(long limit, Node& furthest, std::string& blocked) {
   Open open;
   long order = 0;
-  // Nodes already met, by what matters for what can follow: the rotation reached (to
-  // 0.25°), the touching fingers and their contacts (to 1°).
+  // Nodes already met, by what matters for what can follow: the progress made (to 0.25°),
+  // the touching fingers and their contacts (to 1°).
   std::set<std::string> seen;
   std::optional<Node> plan;
-  // Crowding: the nodes expanded so far per tuning_.crowd_bin of rotation reached. An entry from
+  // Crowding: the nodes expanded so far per tuning_.crowd_bin of progress made. An entry from
   // a bin expanded again since it was pushed is put back with its estimate raised by
   // tuning_.crowding a node, so that a rotation where every re-grasp fails (the end of a long
   // roll, the fingers cramped) does not hold the search.
   std::map<long, int> crowd;
   const auto bin_of = [this](const Entry& e) {
-    return static_cast<long>(std::floor(std::abs(e.from->rotation) / tuning_.crowd_bin));
+    return static_cast<long>(std::floor(std::abs(e.from->progress) / tuning_.crowd_bin));
   };
   const auto push = [&](Entry e) {
     e.order = order++;
@@ -162,7 +155,7 @@ std::optional<Node> Search::search(long limit, Node& furthest, std::string& bloc
   };
   // A node after a roll: the plan, or a node to expand.
   const auto arrive = [&](Node c) {
-    if (std::abs(c.rotation) > std::abs(furthest.rotation)) furthest = c;
+    if (std::abs(c.progress) > std::abs(furthest.progress)) furthest = c;
     if (reached(c)) {
       if (!plan || better(c, *plan)) plan = std::move(c);
       return;
@@ -218,7 +211,7 @@ std::optional<Node> Search::search(long limit, Node& furthest, std::string& bloc
             [&](const ClosePeriod& m) {
               std::optional<Node> whole = close(*e.from, m, blocked);
               if (!whole) return;
-              if (std::abs(whole->rotation) > std::abs(furthest.rotation)) furthest = *whole;
+              if (std::abs(whole->progress) > std::abs(furthest.progress)) furthest = *whole;
               if (!plan || better(*whole, *plan)) plan = std::move(*whole);
               if (closed_by < 0) closed_by = rows_;
             },
@@ -237,7 +230,7 @@ void Search::regrasp_and_roll(const std::shared_ptr<const Node>& from, const Reg
   roll_after(shared, 0.0, arrive, push);
   // The roll again with each other redundancy resolution, for later, estimated from its
   // look-ahead. The look-ahead's memo is the expanded node's: cleared for this one.
-  const double remaining = task_.goal.rotation - shared->rotation;
+  const double remaining = path_.goal - shared->progress;
   in_place_.clear();
   for (const double weight : tuning_.rolling_weights) {
     if (weight == 0.0) continue;
@@ -252,7 +245,7 @@ void Search::regrasp_and_roll(const std::shared_ptr<const Node>& from, const Reg
 
 void Search::cut(const Node& from, const CutRoll& move, const Arrive& arrive) {
   const int index = static_cast<int>(from.phases.size());
-  if (std::optional<RollOutcome> roll = cut_roll(from.state, move.rotation, index, move.weight)) {
+  if (std::optional<RollOutcome> roll = cut_roll(from.state, move.progress, index, move.weight)) {
     Node c = from;
     add_roll(c, *roll, index);
     arrive(std::move(c));
@@ -273,9 +266,9 @@ std::optional<Node> Search::close(const Node& from, const ClosePeriod& move, std
 void Search::roll_after(const std::shared_ptr<const Node>& after, double weight,
                         const Arrive& arrive, const Push& push) {
   const int index = static_cast<int>(after->phases.size());
-  std::optional<RollOutcome> roll = roll_from(after->state, after->rotation, index, weight);
+  std::optional<RollOutcome> roll = roll_from(after->state, after->progress, index, weight);
   if (!roll) return;
-  const double reached = roll->sim.trajectory.phases.back().rotation;
+  const double reached = progress_to(roll->sim.trajectory, roll->sim.trajectory.rows.size() - 1);
   Node c = *after;
   add_roll(c, *roll, index);
   arrive(std::move(c));
@@ -296,9 +289,9 @@ void Search::roll_after(const std::shared_ptr<const Node>& after, double weight,
   }
   for (const double fraction : tuning_.roll_cuts) {
     if (fraction == 1.0 || std::abs(reached * fraction) < 3.0 * kDeg) continue;
-    const double rotation = reached * fraction;
-    push(Entry{expected_stages(*after, rotation) + 1.0, after->min_epsilon, 0, 0, after,
-               CutRoll{rotation, weight}});
+    const double progress = reached * fraction;
+    push(Entry{expected_stages(*after, progress) + 1.0, after->min_epsilon, 0, 0, after,
+               CutRoll{progress, weight}});
   }
 }
 
@@ -318,14 +311,20 @@ PlanResult Search::no_plan(std::string why) const {
 }
 
 std::string Search::key_of(const Node& n) {
-  std::string key = std::to_string(std::lround(n.rotation / (0.25 * kDeg)));
+  std::string key = std::to_string(std::lround(n.progress / (0.25 * kDeg)));
   for (const Contact& c : n.state.contacts)
     key += c.touching ? "," + std::to_string(std::lround(wrap_parameter(c.u) / kDeg)) : ",-";
   return key;
 }
 
-bool Search::reached(const Node& n) const {
-  return std::abs(task_.goal.rotation - n.rotation) <= task_.goal.tolerance;
+bool Search::reached(const Node& n) const { return path_.at_goal(n.progress); }
+
+std::string Search::translation_words(const Node& n) const {
+  if (task_.goal.translation.norm() == 0.0) return "";
+  const double moved =
+      n.phases.empty() ? 0.0 : (n.state.X_WO.p - task_.scenario.initial_pose.p).norm();
+  return " and " + format_significant(moved, 4) + " of the translation's " +
+         format_significant(task_.goal.translation.norm(), 4);
 }
 
 bool Search::better(const Node& a, const Node& b) const {
@@ -333,17 +332,17 @@ bool Search::better(const Node& a, const Node& b) const {
   return a.stages.size() < b.stages.size();
 }
 
-double Search::stages_left(double rotation) const {
-  return tuning_.greed * 2.0 * std::max(0.0, rotation) / tuning_.expected_roll;
+double Search::stages_left(double progress) const {
+  return tuning_.greed * 2.0 * std::max(0.0, progress) / tuning_.expected_roll;
 }
 
 double Search::expected_stages(const Node& n, double rolled) const {
   return static_cast<double>(n.stages.size()) +
-         stages_left(std::abs(task_.goal.rotation - n.rotation) - std::abs(rolled));
+         stages_left(std::abs(path_.goal - n.progress) - std::abs(rolled));
 }
 
 void Search::report() const {
-  if (control_.progress) control_.progress(best_rotation_, rows_);
+  if (control_.progress) control_.progress(best_progress_ / std::abs(path_.goal), rows_);
 }
 
 bool Search::check_stop() {
@@ -394,6 +393,7 @@ PlanStats Search::stats_of(const Node& n) const {
   st.min_epsilon = std::isfinite(n.min_epsilon) ? n.min_epsilon : 0.0;
   st.min_clearance = std::isfinite(n.min_clearance) ? n.min_clearance : 0.0;
   st.rotation = n.rotation;
+  if (!n.phases.empty()) st.translation = n.state.X_WO.p - task_.scenario.initial_pose.p;
   st.expansions = expansions_;
   st.simulated_rows = rows_;
   st.look_ahead_steps = horizon_steps_;

@@ -22,6 +22,7 @@
 #include "dispatch.h"
 #include "fingergait/plan/planner.h"
 #include "fingergait/sim/simulator.h"
+#include "goal_path.h"
 #include "moves.h"
 #include "node.h"
 #include "tuning.h"
@@ -69,9 +70,7 @@ class Search {
 
         control_(control),
         start_(std::chrono::steady_clock::now()),
-        translation_per_rad_(task.goal.rotation != 0.0
-                                 ? Vec2(task.goal.translation / task.goal.rotation)
-                                 : Vec2::Zero()),
+        path_(goal_path(task)),
         period_(periodic_task(task)
                     ? std::copysign(symmetry_period(*task.scenario.model.curve), task.goal.rotation)
                     : 0.0) {}
@@ -94,7 +93,7 @@ class Search {
   // rolling weight goes to the open list as a Reweight, estimated from its look-ahead.
   void regrasp_and_roll(const std::shared_ptr<const Node>& from, const RegraspThenRoll& move,
                         std::string& blocked, const Arrive& arrive, const Push& push);
-  // The roll from `from` cut by move.rotation (cut_roll): the node it leads to arrives.
+  // The roll from `from` cut at move.progress (cut_roll): the node it leads to arrives.
   void cut(const Node& from, const CutRoll& move, const Arrive& arrive);
   // The roll from `from` to the waypoint turned by the period, the gaits back to its grasp
   // (close_to) and the period repeated (repeat): the whole plan, or nullopt.
@@ -111,8 +110,8 @@ class Search {
   };
   // A finger's look-ahead roll (finger_roll.h), with the placement it was judged in.
   struct FingerRoll {
-    double reach = 0.0;                             // rad of rotation, ≥ 0
-    std::vector<double> alpha;                      // the rotation after each step
+    double reach = 0.0;                             // |σ| reached (goal_path.h), ≥ 0
+    std::vector<double> alpha;                      // |σ| after each step
     std::vector<double> u;                          // u after each step
     std::optional<sim::FingerPlacement> placement;  // the posture asked for (moved fingers)
   };
@@ -126,25 +125,28 @@ class Search {
   std::optional<Node> search(long limit, Node& furthest, std::string& blocked);
   // The roll toward the goal from `after` (a node after a re-grasp) with rolling_weight
   // `weight`, to its event: the node it leads to arrives, and the same roll cut short at
-  // tuning_.roll_cuts of its rotation goes to the open list.
+  // tuning_.roll_cuts of its progress goes to the open list.
   void roll_after(const std::shared_ptr<const Node>& after, double weight, const Arrive& arrive,
                   const Push& push);
   // No plan at all: the partial plan is the roll toward the goal from the start.
   PlanResult no_plan(std::string why) const;
   static std::string key_of(const Node& n);
-  // The goal's rotation reached within tolerance.
+  // The goal reached: its rotation and translation each within its tolerance.
   bool reached(const Node& n) const;
+  // How far n moved the object, for a goal with a translation: " and 0.31 of the
+  // translation's 0.58"; "" for a goal without one.
+  std::string translation_words(const Node& n) const;
   bool better(const Node& a, const Node& b) const;
   // The budget counts the simulator's rows (CVODE steps and gait samples); the look-ahead's
   // steps are reported apart (their number is bounded by the expansions').
   bool out_of_budget() const { return rows_ >= budget(); }
   // planner.budget, or where it is 0 (the default) kDefaultBudget, and as much again per
-  // further 360° of the goal's rotation: a 720° turn gets 400000 rows.
+  // further 2π of the goal's path (its rotation where it leads): a 720° turn gets 400000 rows.
   long budget() const;
-  // The stages a rotation still to turn should take: a re-grasp and a roll per
-  // tuning_.expected_roll, weighted by tuning_.greed (> 1: the search prefers progress to few
-  // stages).
-  double stages_left(double rotation) const;
+  // The stages a progress still to make should take (the rotation to turn, where it leads): a
+  // re-grasp and a roll per tuning_.expected_roll, weighted by tuning_.greed (> 1: the search
+  // prefers progress to few stages).
+  double stages_left(double progress) const;
   // The stages of n, plus a roll of `rolled` more, plus those the rest should take.
   double expected_stages(const Node& n, double rolled) const;
   void report() const;
@@ -159,7 +161,8 @@ class Search {
 
   // --- Rolls and the look-ahead (search_rolls.cpp) ---
 
-  // The roll toward the remaining rotation from `s`, stopped at its first event.
+  // The roll from `s`, at progress `done`, along the goal's path to its end, stopped at its
+  // first event.
   RollPhase roll_toward(const State& s, double done, double weight) const;
   // Whether a roll's row may stay in a plan: force-closure with ε ≥ target, and every
   // touching finger's elbow bent by at least tuning_.singular_margin (|sin q_2|): near the
@@ -168,14 +171,16 @@ class Search {
   bool usable(const sim::TrajectoryRow& r) const;
   // A roll from `s` that keeps force closure with ε ≥ target at every row, always until: end
   // so that it comes to rest: the roll to its commanded end, or the roll cut just before the
-  // event that stops it (at 1 − tuning_.event_backoff of the rotation the event allows; the
+  // event that stops it (at 1 − tuning_.event_backoff of the progress the event allows; the
   // last row before the event where that does not complete), or, where ε falls below the
   // target or force closure is lost first (or the roll fails), the roll cut at the last row
   // before that. nullopt: no useful roll.
   std::optional<RollOutcome> roll_from(const State& s, double done, int index, double weight);
-  // The roll from `s` by exactly `rotation` (until: end), when it completes keeping force
-  // closure with ε ≥ target at every row.
-  std::optional<RollOutcome> cut_roll(const State& s, double rotation, int index, double weight);
+  // The roll from `s` by exactly `progress` along the path (until: end), when it completes keeping
+  // force closure with ε ≥ target at every row.
+  std::optional<RollOutcome> cut_roll(const State& s, double progress, int index, double weight);
+  // The progress of a roll's trajectory: from its first row to its row k.
+  double progress_to(const sim::Trajectory& tr, std::size_t k) const;
   // The least ε and clearance of a trajectory's rows.
   static std::pair<double, double> margins(const sim::Trajectory& tr);
   // Whether a row keeps force closure at μ / planner.mu_margin (its mu_critical below it;
@@ -293,11 +298,9 @@ class Search {
   std::map<std::tuple<int, double, double>, std::optional<FingerRoll>> placed_;  // (f, u, weight)
   PlanControl control_;
   std::chrono::steady_clock::time_point start_;
-  // The goal's displacement per rad of its rotation: every roll moves the object by its
-  // rotation times this, so that the object arrives at the goal's pose when it has turned
-  // by the goal's rotation (a roll's translation and rotation follow the same profile, and
-  // one stopped at an event has done the same fraction of both).
-  Vec2 translation_per_rad_;
+  // The line from the start pose to the goal's along which every roll moves the object, and
+  // the progress σ along it by which the search measures a node (goal_path.h).
+  const GoalPath path_;
   std::vector<Joints> homes_;
   // The initial grasps the search starts from: the task's, or those chosen (initial_grasps).
   std::vector<Root> roots_;
@@ -312,7 +315,7 @@ class Search {
   long limit_ = 0;  // the rows the search at the current target may reach
   long horizon_steps_ = 0;
   long expansions_ = 0;
-  double best_rotation_ = 0.0;
+  double best_progress_ = 0.0;  // |σ|
   bool stopped_ = false;
   std::string stop_cause_;
 };

@@ -48,6 +48,7 @@ Node Search::repeat(const Node& n, const Waypoint& back) const {
   for (int k = 0; k < periods; ++k) append_turned(whole, n, back, k * period_, kInf);
   const double rest = left - periods * period_;
   if (std::abs(rest) > task_.goal.tolerance) append_turned(whole, n, back, periods * period_, rest);
+  whole.progress = whole.rotation;  // a periodic task's goal is a pure rotation (goal_path.h)
   return whole;
 }
 

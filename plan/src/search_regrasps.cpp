@@ -221,13 +221,13 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
 }
 
 void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, const Push& push) {
-  const double remaining = task_.goal.rotation - n->rotation;
+  const double remaining = path_.goal - n->progress;
   in_place_.clear();
   placed_.clear();
   std::vector<Regrasp> options = regrasps(*n);
   if (options.empty())
     blocked = "no re-grasp keeps ε ≥ " + format_double(target_) + " at " +
-              format_double(n->rotation / kDeg) + "°";
+              format_double(n->rotation / kDeg) + "°" + translation_words(*n);
   if (n->phases.empty()) options.insert(options.begin(), Regrasp{});
   std::vector<Regrasp> scored;
   for (Regrasp& r : options) {
@@ -300,7 +300,7 @@ std::vector<Root> Search::initial_grasps() {
   // Every finger parked at its clearest posture, each with the fingers before it parked.
   for (std::size_t i = 0; i < nf; ++i) s.q[i] = clearest_posture(s, i);
   homes_ = s.q;
-  const double remaining = task_.goal.rotation;
+  const double remaining = path_.goal;
   std::vector<std::vector<double>> cand(nf);
   for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
   placed_.clear();

@@ -23,10 +23,11 @@ namespace fingergait::plan::internal {
 
 RollPhase Search::roll_toward(const State& s, double done, double weight) const {
   RollPhase r;
-  r.rotation = file_angle(task_.goal.rotation - done);
+  const double sigma = path_.goal - done;
+  std::tie(r.rotation, r.translation) = path_.roll(sigma, file_angle);
   r.center = s.X_WO.p;
-  r.translation = translation_per_rad_ * r.rotation;
-  r.duration = std::max(0.5, std::abs(r.rotation) / tuning_.roll_rate);
+  r.duration =
+      std::max(0.5, std::abs(path_.progress_of(r.rotation, r.translation)) / tuning_.roll_rate);
   r.rolling_weight = weight;
   r.until = RollPhase::Until::event;
   return r;
@@ -59,27 +60,31 @@ std::optional<Search::RollOutcome> Search::roll_from(const State& s, double done
       return out;
     }
     // Stopped by an event in motion: cut just short of it, so that it comes to rest.
-    const double reached = rows.back().X_WO.theta - rows.front().X_WO.theta;
-    std::optional<RollOutcome> cut =
-        cut_roll(s, reached * (1.0 - tuning_.event_backoff), index, weight);
-    if (!cut)
-      cut = cut_roll(s, rows[rows.size() - 2].X_WO.theta - rows.front().X_WO.theta, index, weight);
+    const sim::Trajectory& tr = out.sim.trajectory;
+    std::optional<RollOutcome> cut = cut_roll(
+        s, progress_to(tr, rows.size() - 1) * (1.0 - tuning_.event_backoff), index, weight);
+    if (!cut) cut = cut_roll(s, progress_to(tr, rows.size() - 2), index, weight);
     if (cut) cut->cut_before = sim::stopped_by_text(rec);
     return cut;
   }
-  // Cut: the rotation reached at the last good row.
+  // Cut: the progress reached at the last good row.
   if (good < 2) return std::nullopt;
-  return cut_roll(s, rows[good - 1].X_WO.theta - rows.front().X_WO.theta, index, weight);
+  return cut_roll(s, progress_to(out.sim.trajectory, good - 1), index, weight);
 }
 
-std::optional<Search::RollOutcome> Search::cut_roll(const State& s, double rotation, int index,
+double Search::progress_to(const sim::Trajectory& tr, std::size_t k) const {
+  const sim::TrajectoryRow& first = tr.rows.front();
+  return path_.progress_of(tr.rows[k].X_WO.theta - first.X_WO.theta,
+                           tr.rows[k].X_WO.p - first.X_WO.p);
+}
+
+std::optional<Search::RollOutcome> Search::cut_roll(const State& s, double progress, int index,
                                                     double weight) {
-  if (std::abs(rotation) < 0.5 * kDeg) return std::nullopt;
+  if (std::abs(progress) < 0.5 * kDeg) return std::nullopt;
   RollPhase cut;
-  cut.rotation = file_angle(rotation);
+  std::tie(cut.rotation, cut.translation) = path_.roll(progress, file_angle);
   cut.center = s.X_WO.p;
-  cut.translation = translation_per_rad_ * cut.rotation;
-  cut.duration = std::max(0.5, std::abs(rotation) / tuning_.roll_rate);
+  cut.duration = std::max(0.5, std::abs(progress) / tuning_.roll_rate);
   cut.rolling_weight = weight;
   cut.until = RollPhase::Until::end;
   Simulated again = simulate(s, {cut}, index);
@@ -105,10 +110,12 @@ std::pair<double, double> Search::margins(const sim::Trajectory& tr) {
 
 Search::FingerRoll Search::horizon(const State& s, int f, const Joints& q0, const Contact& c0,
                                    double remaining, double weight) {
-  const FingerRollPath path = roll_alone(
-      model_, runner_.checker(), s, f, q0, c0.u,
-      RollAlone{remaining, (remaining >= 0 ? 1.0 : -1.0) * translation_per_rad_,
-                tuning_.horizon_step, tuning_.horizon_max, model_.clearance_threshold, weight});
+  const double sign = remaining >= 0 ? 1.0 : -1.0;
+  const FingerRollPath path =
+      roll_alone(model_, runner_.checker(), s, f, q0, c0.u,
+                 RollAlone{std::abs(remaining), Twist2{sign * path_.omega, sign * path_.v},
+                           tuning_.horizon_step, tuning_.horizon_max, model_.clearance_threshold,
+                           weight, path_.rotation_leads ? 0 : tuning_.first_step_halvings});
   horizon_steps_ += static_cast<long>(path.u.size());
   return FingerRoll{path.reach, path.alpha, path.u, std::nullopt};
 }
@@ -218,6 +225,7 @@ void Search::add_roll(Node& c, const RollOutcome& roll, int index) {
   c.phases.push_back(roll.roll);
   c.state = roll.sim.state;
   c.rotation += rec.rotation;
+  c.progress += path_.progress_of(rec.rotation, rec.translation);
   c.min_epsilon = std::min(c.min_epsilon, eps);
   c.min_clearance = std::min(c.min_clearance, clear);
   ++c.rolls;
@@ -233,7 +241,7 @@ void Search::add_roll(Node& c, const RollOutcome& roll, int index) {
   stage.min_clearance = clear;
   c.stages.push_back(stage);
   mark(c);
-  best_rotation_ = std::max(best_rotation_, std::abs(c.rotation));
+  best_progress_ = std::max(best_progress_, std::abs(c.progress));
 }
 
 }  // namespace fingergait::plan::internal

@@ -19,6 +19,9 @@ struct PlannerTuning {
   // The look-ahead's step and reach (rad of rotation).
   double horizon_step = 6.0 * kDeg;
   double horizon_max = 60.0 * kDeg;
+  // Where the goal's translation leads (goal_path.h), a finger stopped within its first
+  // look-ahead step is measured by that step halved up to this often (finger_roll.h).
+  int first_step_halvings = 3;
   // The margins tried, best first, from the first at most start_fraction of the initial
   // grasp's ε (a plan's least ε is at most the initial one, and its gaits lose some): a plan
   // whose every row keeps ε at or above the first that succeeds is returned. 0.031 is twice

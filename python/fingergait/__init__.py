@@ -1121,6 +1121,10 @@ def plan(task: Union[PathLike, Dict[str, Any]]) -> Plan:
     if not found:
         # The CLI's words: how far the furthest plan got, then what ended the search.
         reached = (f"reached {stats['rotation'] * 180 / math.pi:.6g}° of "
-                   f"{stats['goal_rotation'] * 180 / math.pi:.6g}°: ")
+                   f"{stats['goal_rotation'] * 180 / math.pi:.6g}°")
+        if any(stats["goal_translation"]):
+            (x, y), (gx, gy) = stats["translation"], stats["goal_translation"]
+            reached += f" and a translation of ({x:.6g}, {y:.6g}) of ({gx:.6g}, {gy:.6g})"
+        reached += ": "
         raise NoPlan(reached + blocked_by, yaml, stats)
     return Plan(yaml, stats, os.path.join(os.path.dirname(source), "plan.yaml"))

@@ -337,37 +337,78 @@ constexpr MapSpec<Document, Scenario> kInitialMap{kInitialFields};
 
 // ---- goal and planner: a task's (scenario.h: Goal, PlannerSettings); a task is not written ----
 
-constexpr std::array<FieldSpec<Goal>, 3> kGoalFields{{
+// A goal is read with the object's initial pose at hand: `pose` is absolute, and becomes the
+// rotation and translation from there.
+struct GoalRead {
+  Goal goal;
+  Pose2 start;
+};
+
+// An angle given in degrees that looks like a round angle written in radians (3.14159 for
+// 180°, 2.0943951 for 120°): within one turn and 1e-4 of a multiple of π/12, in the units of
+// the number as given. Refused with a hint, as a contact's u in degrees is.
+void refuse_radians(const Loader& l, const Field& f, std::string_view name, double degrees) {
+  const double v = std::abs(degrees);
+  const double twelfths = v / (kPi / 12.0);
+  if (v > 0.0 && v <= kTwoPi + 1e-4 &&
+      std::abs(twelfths - std::round(twelfths)) * (kPi / 12.0) <= 1e-4)
+    l.fail(f, std::string(name) + " is in degrees; " + f.node->value + " looks like radians (" +
+                  format_significant(degrees * 180.0 / kPi, 6) + "°?): write the angle in degrees");
+}
+
+constexpr std::array<FieldSpec<GoalRead>, 5> kGoalFields{{
     {.key = "rotation_deg",
      .read =
-         [](const Loader& l, const Field& f, Goal& g) {
-           g.rotation = l.degrees(f);
-           // A round angle written in radians (3.14159 for 180°, 2.0943951 for 120°): within
-           // one turn and 1e-4 of a multiple of π/12, in the units of the number as given.
-           const double v = std::abs(g.rotation / kDegToRad);
-           const double twelfths = v / (kPi / 12.0);
-           if (v > 0.0 && v <= kTwoPi + 1e-4 &&
-               std::abs(twelfths - std::round(twelfths)) * (kPi / 12.0) <= 1e-4)
-             l.fail(f, "rotation_deg is in degrees; " + f.node->value + " looks like radians (" +
-                           format_significant(g.rotation / kDegToRad * 180.0 / kPi, 6) +
-                           "°?): write the angle in degrees");
-         },
-     .required = true},
+         [](const Loader& l, const Field& f, GoalRead& g) {
+           g.goal.rotation = l.degrees(f);
+           refuse_radians(l, f, "rotation_deg", g.goal.rotation / kDegToRad);
+         }},
     {.key = "translation",
      .read =
-         [](const Loader& l, const Field& f, Goal& g) {
+         [](const Loader& l, const Field& f, GoalRead& g) {
            const std::array<double, 2> v = l.reals<2>(f);
-           g.translation = Vec2(v[0], v[1]);
+           g.goal.translation = Vec2(v[0], v[1]);
+         }},
+    {.key = "pose",
+     .read =
+         [](const Loader& l, const Field& f, GoalRead& g) {
+           const std::array<double, 3> X = l.reals<3>(f);
+           refuse_radians(l, l.list(f)[2], "theta_deg", X[2]);
+           g.goal.rotation = X[2] * kDegToRad - g.start.theta;
+           g.goal.translation = Vec2(X[0], X[1]) - g.start.p;
          }},
     {.key = "tolerance_deg",
      .read =
-         [](const Loader& l, const Field& f, Goal& g) {
-           g.tolerance = l.degrees(f);
-           if (!(g.tolerance > 0.0)) l.fail(f, "must be > 0, got " + f.node->value);
+         [](const Loader& l, const Field& f, GoalRead& g) {
+           g.goal.tolerance = l.degrees(f);
+           if (!(g.goal.tolerance > 0.0)) l.fail(f, "must be > 0, got " + f.node->value);
+         }},
+    {.key = "tolerance_position",
+     .read = [](const Loader& l, const Field& f,
+                GoalRead& g) { g.goal.position_tolerance = l.real(f, Sign::size); }},
+}};
+
+constexpr std::array<MapRule<GoalRead>, 2> kGoalRules{{
+    {.before = "pose",
+     .check =
+         [](const Loader& l, const MapView& m, GoalRead&) {
+           const auto pose = m.get("pose");
+           if (pose && (m.has("rotation_deg") || m.has("translation")))
+             l.fail(*pose,
+                    "is the goal's absolute pose [x, y, theta_deg]: give it, or rotation_deg and "
+                    "translation (relative to initial.pose), not both");
+         }},
+    {.before = "",  // after the last field
+     .check =
+         [](const Loader& l, const MapView& m, GoalRead& g) {
+           if (!m.has("rotation_deg") && !m.has("translation") && !m.has("pose"))
+             l.fail(m.field(), "gives no motion: give rotation_deg, translation or pose");
+           if (g.goal.rotation == 0.0 && g.goal.translation.norm() == 0.0)
+             l.fail(m.field(), "asks for no motion (the object is at the goal already)");
          }},
 }};
 
-constexpr MapSpec<Goal> kGoalMap{kGoalFields};
+constexpr MapSpec<GoalRead> kGoalMap{kGoalFields, kGoalRules};
 
 constexpr std::array<FieldSpec<PlannerSettings>, 7> kPlannerFields{{
     {.key = "max_stages",
@@ -569,8 +610,13 @@ constexpr std::array<TopField, 12> kTaskTopFields =
     concat(kSharedTopFields,
            std::array<TopField, 3>{{
                {.key = "goal",
-                .read = [](const Loader& l, const Field& f,
-                           Document& d) { read_map(l, f, kGoalMap, d.task.goal); },
+                .read =
+                    [](const Loader& l, const Field& f, Document& d) {
+                      // initial (its pose) is read before the goal.
+                      GoalRead g{d.task.goal, d.task.scenario.initial_pose};
+                      read_map(l, f, kGoalMap, g);
+                      d.task.goal = g.goal;
+                    },
                 .required = true},
                {.key = "planner",
                 .read = [](const Loader& l, const Field& f,

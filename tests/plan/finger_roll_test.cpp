@@ -21,7 +21,7 @@ sim::Scenario circle_roll() {
   return record::load_scenario(file.lexically_normal().string());
 }
 
-// Each finger of sc's roll, rolled alone with `how` (1° steps, no clearance threshold),
+// Each finger of sc's roll, rolled alone with `how` (no clearance threshold),
 // reaches the whole roll and ends where the simulator's run of sc ends it (u within 1e-7:
 // CVODE at rtol 1e-10), and, when `other` is given, more than 1e-3 from where that other
 // run ends it (another path).
@@ -36,8 +36,8 @@ void expect_matches_simulator(const sim::Scenario& sc, const RollAlone& how,
     const auto fi = static_cast<std::size_t>(f);
     const FingerRollPath path =
         roll_alone(sc.model, checker, start, f, start.q[fi], start.contacts[fi].u, how);
-    ASSERT_EQ(path.u.size(), 60u);
-    EXPECT_NEAR(path.reach, std::abs(how.rotation), 1e-12);
+    ASSERT_EQ(path.u.size(), static_cast<std::size_t>(std::lround(how.extent / how.step)));
+    EXPECT_NEAR(path.reach, how.extent, 1e-12);
     EXPECT_NEAR(path.u.back(), run.final_state.contacts[fi].u, 1e-7);
     if (other) {
       EXPECT_GT(std::abs(path.u.back() - other->final_state.contacts[fi].u), 1e-3);
@@ -47,7 +47,7 @@ void expect_matches_simulator(const sim::Scenario& sc, const RollAlone& how,
 
 TEST(FingerRoll, AgreesWithTheSimulatorFingerByFinger) {
   // scenarios/circle_roll.yaml turns the disk by 60° about its centre with two fingers.
-  expect_matches_simulator(circle_roll(), RollAlone{.rotation = 60.0 * kDeg,
+  expect_matches_simulator(circle_roll(), RollAlone{.extent = 60.0 * kDeg,
                                                     .step = 1.0 * kDeg,
                                                     .reach_max = 90.0 * kDeg,
                                                     .threshold = 0.0,
@@ -61,7 +61,7 @@ TEST(FingerRoll, AgreesWithTheSimulatorWithARollingWeight) {
   roll.rolling_weight = 10.0;
   const sim::RunResult plain = sim::run_scenario(circle_roll());
   expect_matches_simulator(sc,
-                           RollAlone{.rotation = roll.rotation,
+                           RollAlone{.extent = roll.rotation,
                                      .step = 1.0 * kDeg,
                                      .reach_max = 90.0 * kDeg,
                                      .threshold = 0.0,
@@ -76,13 +76,31 @@ TEST(FingerRoll, AgreesWithTheSimulatorWhileTheObjectMoves) {
   roll.translation = Vec2(0.3, -0.2);
   const sim::RunResult still = sim::run_scenario(circle_roll());
   expect_matches_simulator(sc,
-                           RollAlone{.rotation = roll.rotation,
-                                     .translation_rate = roll.translation / roll.rotation,
+                           RollAlone{.extent = roll.rotation,
+                                     .velocity = Twist2{1.0, roll.translation / roll.rotation},
                                      .step = 1.0 * kDeg,
                                      .reach_max = 90.0 * kDeg,
                                      .threshold = 0.0,
                                      .rolling_weight = 0.0},
                            &still);
+}
+
+TEST(FingerRoll, AgreesWithTheSimulatorInAPureTranslation) {
+  // The disk moved by (0.3, -0.2) without turning: α runs over the displacement's fraction
+  // (0 … 1, in 60 steps), the rotation no longer the independent variable.
+  sim::Scenario sc = circle_roll();
+  auto& roll = std::get<sim::RollPhase>(sc.phases.at(0));
+  roll.rotation = 0.0;
+  roll.translation = Vec2(0.3, -0.2);
+  const sim::RunResult turned = sim::run_scenario(circle_roll());
+  expect_matches_simulator(sc,
+                           RollAlone{.extent = 1.0,
+                                     .velocity = Twist2{0.0, roll.translation},
+                                     .step = 1.0 / 60.0,
+                                     .reach_max = 2.0,
+                                     .threshold = 0.0,
+                                     .rolling_weight = 0.0},
+                           &turned);
 }
 
 TEST(FingerRoll, StopsBeforeTheClearanceThreshold) {
@@ -95,7 +113,7 @@ TEST(FingerRoll, StopsBeforeTheClearanceThreshold) {
     const FingerRollPath path =
         roll_alone(sc.model, checker, start, f, start.q[static_cast<std::size_t>(f)],
                    start.contacts[static_cast<std::size_t>(f)].u,
-                   RollAlone{.rotation = 60.0 * kDeg,
+                   RollAlone{.extent = 60.0 * kDeg,
                              .step = 2.0 * kDeg,
                              .reach_max = 90.0 * kDeg,
                              .threshold = 0.65,
@@ -108,7 +126,8 @@ TEST(FingerRoll, StopsBeforeTheClearanceThreshold) {
   // The other way round, and bounded by reach_max.
   const FingerRollPath back =
       roll_alone(sc.model, checker, start, 0, start.q[0], start.contacts[0].u,
-                 RollAlone{.rotation = -60.0 * kDeg,
+                 RollAlone{.extent = 60.0 * kDeg,
+                           .velocity = Twist2{-1.0, Vec2::Zero()},
                            .step = 2.0 * kDeg,
                            .reach_max = 10.0 * kDeg,
                            .threshold = 0.0,

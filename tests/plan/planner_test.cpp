@@ -103,6 +103,11 @@ void expect_sound(const sim::Task& task, const PlanResult& r) {
   expect_physical(task, r, run);
   EXPECT_NEAR(run.final_state.X_WO.theta - task.scenario.initial_pose.theta, task.goal.rotation,
               task.goal.tolerance);
+  // The displacement within the documented default: the angle's tolerance times
+  // max(1, the object's largest radius).
+  const double scale = std::max(1.0, task.scenario.model.curve->max_radius());
+  EXPECT_LE((run.final_state.X_WO.p - task.scenario.initial_pose.p - task.goal.translation).norm(),
+            task.goal.position_tolerance.value_or(task.goal.tolerance * scale));
   const sim::Model& m = task.scenario.model;
   double min_eps = 1e300, max_residual = 0.0;
   for (const sim::TrajectoryRow& row : run.trajectory.rows) {
@@ -484,17 +489,45 @@ TEST(Planner, AGoalTranslationIsReachedWithTheRotation) {
   }
 }
 
-// A translation without a rotation is not planned for yet: no plan, a partial plan that
-// loads, and a reason.
-TEST(Planner, AGoalTranslationWithoutARotationHasNoPlanYet) {
-  sim::Task task = with_goal(record::load_task(task_file("disk_three_fingers_90.yaml")), 0);
-  task.goal.translation = Vec2(0.5, 0.0);
+// A pure translation is planned as a turn is: rolls along the line, every roll's rotation 0.
+// The disk moved by (0.5, 0.3) (one roll's reach) and the paper's ellipse by (-2, 1),
+// beyond the reach of one roll of its hand: roll, re-grasp, roll again.
+TEST(Planner, APureTranslation) {
+  for (const auto& [file, by] : {std::pair{"disk_three_fingers_90.yaml", Vec2(0.5, 0.3)},
+                                 std::pair{"ellipse_rotate_120.yaml", Vec2(-2.0, 1.0)}}) {
+    SCOPED_TRACE(file);
+    sim::Task task = with_goal(record::load_task(task_file(file)), 0);
+    task.goal.translation = by;
+    const PlanResult r = plan(task);
+    expect_sound(task, r);
+    for (const sim::Phase& ph : r.scenario.phases)
+      if (const auto* roll = std::get_if<sim::RollPhase>(&ph)) {
+        EXPECT_EQ(roll->rotation, 0.0);
+        // Along the line: the roll's translation parallel to the goal's.
+        EXPECT_NEAR(roll->translation.x() * by.y() - roll->translation.y() * by.x(), 0.0, 1e-15);
+        EXPECT_GT(roll->translation.dot(by), 0.0);
+      }
+    if (std::string(file).starts_with("ellipse")) {
+      EXPECT_GE(r.stats.rolls, 2);
+    }
+    EXPECT_EQ(r.stats.rotation, 0.0);
+    EXPECT_LT((r.stats.translation - by).norm(), 1e-6);
+  }
+}
+
+// A goal pose: a translation that leads over a small rotation, the two in proportion in
+// every roll.
+TEST(Planner, AGoalPoseWhereTheTranslationLeads) {
+  sim::Task task = with_goal(record::load_task(task_file("disk_three_fingers_90.yaml")), 10.0);
+  task.goal.translation = Vec2(-0.6, 0.4);
   const PlanResult r = plan(task);
-  EXPECT_FALSE(r.found);
-  EXPECT_NE(r.stats.blocked_by.find("without a goal rotation is not planned for"),
-            std::string::npos)
-      << r.stats.blocked_by;
-  EXPECT_NO_THROW(record::parse_scenario(record::scenario_to_yaml(r.scenario), "partial.yaml"));
+  expect_sound(task, r);
+  for (const sim::Phase& ph : r.scenario.phases)
+    if (const auto* roll = std::get_if<sim::RollPhase>(&ph)) {
+      EXPECT_LT((roll->translation - task.goal.translation * (roll->rotation / task.goal.rotation))
+                    .norm(),
+                1e-12);
+    }
 }
 
 TEST(Planner, TheBudgetEndsTheSearch) {

@@ -1126,6 +1126,38 @@ TEST(Task, ReadsTheGoalAndThePlannerSettings) {
   EXPECT_EQ(d.planner.budget, PlannerSettings{}.budget);
 }
 
+TEST(Task, ReadsAPoseOrATranslationAsTheGoal) {
+  // kMinimal's object starts at initial.pose [0, 0, 0].
+  std::string text = task_text("goal: {pose: [0.5, -0.25, 30], tolerance_position: 1e-5}\n");
+  Task t = parse_task(text, "t.yaml");
+  EXPECT_EQ(t.goal.rotation, 30.0 * kDeg);
+  EXPECT_EQ(t.goal.translation, Vec2(0.5, -0.25));
+  EXPECT_EQ(t.goal.position_tolerance, 1e-5);
+  // Absolute: from another initial pose, the rotation and translation that reach it.
+  text.replace(text.find("pose: [0, 0, 0]"), 15, "pose: [1, 2, 10]");
+  t = parse_task(text, "t.yaml");
+  EXPECT_DOUBLE_EQ(t.goal.rotation, 20.0 * kDeg);
+  EXPECT_EQ(t.goal.translation, Vec2(-0.5, -2.25));
+  // A pure translation; the position tolerance is derived where not given.
+  t = parse_task(task_text("goal: {translation: [0.5, 0.3]}\n"), "t.yaml");
+  EXPECT_EQ(t.goal.rotation, 0.0);
+  EXPECT_EQ(t.goal.translation, Vec2(0.5, 0.3));
+  EXPECT_FALSE(t.goal.position_tolerance);
+  // A pose with a rotation or translation besides; an angle in radians; no tolerance.
+  EXPECT_NE(task_error(task_text("goal: {rotation_deg: 10, pose: [0, 0, 10]}\n"))
+                .find("goal.pose: is the goal's absolute pose [x, y, theta_deg]: give it, or "
+                      "rotation_deg and translation"),
+            std::string::npos);
+  EXPECT_NE(task_error(task_text("goal: {pose: [1, 0, 3.14159]}\n"))
+                .find("goal.pose[2]: theta_deg is in degrees; 3.14159 looks like radians"),
+            std::string::npos);
+  EXPECT_NE(task_error(task_text("goal: {pose: [0, 0, 0]}\n")).find("goal: asks for no motion"),
+            std::string::npos);
+  EXPECT_NE(task_error(task_text("goal: {translation: [1, 0], tolerance_position: 0}\n"))
+                .find("goal.tolerance_position: must be > 0, got 0"),
+            std::string::npos);
+}
+
 TEST(Task, InitialFingersMayBeLeftOut) {
   const Task t = parse_task(task_text("goal: {rotation_deg: 90}\n", false), "t.yaml");
   EXPECT_FALSE(t.initial_given);
@@ -1137,7 +1169,11 @@ TEST(Task, RefusesWhatIsNotATask) {
                 .rfind("t.yaml line 14: phases: a task has no phases", 0),
             0u);
   EXPECT_EQ(task_error(task_text("")).rfind("t.yaml line 1: goal: missing (required)", 0), 0u);
-  EXPECT_NE(task_error(task_text("goal: {}\n")).find("goal.rotation_deg: missing (required)"),
+  EXPECT_NE(task_error(task_text("goal: {}\n"))
+                .find("goal: gives no motion: give rotation_deg, translation or pose"),
+            std::string::npos);
+  EXPECT_NE(task_error(task_text("goal: {rotation_deg: 0, translation: [0, 0]}\n"))
+                .find("goal: asks for no motion"),
             std::string::npos);
   // A round angle in radians, refused with a hint; degrees that are not one pass.
   for (const char* radians : {"3.14159", "-2.0943951", "6.2832", "1.5708"})

@@ -95,16 +95,22 @@
 // and kept only when it reaches u with every row usable as a roll's (the holders
 // force-closure with ε ≥ target, every elbow bent). Its words are "slide f".
 //
-// A goal translation goes along with the rotation: every roll moves the object by its
-// rotation times goal.translation / goal.rotation (a roll's rotation and translation follow
-// one profile, so a roll stopped at an event has done the same fraction of both), and the
-// object arrives at the goal's pose when it has turned by the goal's rotation. A
-// translation without a rotation is not planned for yet (no plan).
+// Poses. The goal is a rotation, a translation, both, or an absolute pose (record: goal.pose,
+// read as the rotation and translation from the initial pose). The search moves the object
+// along the straight line in (x, y, θ) from its start to the goal pose (plan/src/goal_path.h):
+// every roll moves it along the line, its rotation and translation in the goal's proportion
+// (they follow one motion profile, so a roll stopped at an event has done the same fraction
+// of both), and the search measures a node by its progress σ along the line — the rotation
+// where the rotation leads, |Δθ| ≥ |Δp| / ℓ, else the distance moved in units of
+// ℓ = max(1, the object's largest radius). Everything above said of "rotation" holds of σ: a
+// pure translation or one beyond a roll's reach is planned as a long turn is, roll, re-grasp,
+// roll again, each roll to where the workspace or the grasp ends it. Periods are closed for
+// pure rotations only.
 //
 // The plan is then replayed from the start by run_scenario (simulator.h): a plan is returned
 // only when that replay succeeds and reaches the goal — the rotation within
-// goal.tolerance, the displacement within goal.tolerance · max(1, the object's largest
-// radius).
+// goal.tolerance (1e-6 rad by default), the displacement within goal.position_tolerance
+// (by default goal.tolerance · ℓ, the distance that angle moves the object's farthest point).
 #pragma once
 
 #include <cstdint>
@@ -144,10 +150,11 @@ struct PlanStats {
   // The friction the plan needs: the largest mu_critical over its rows (sim/trajectory.h),
   // +∞ when a row is force-closure at no μ; its friction margin is mu / mu_critical.
   double mu_critical = std::numeric_limits<double>::infinity();
-  double rotation = 0.0;      // reached (rad)
-  long expansions = 0;        // simulated phases
-  long simulated_rows = 0;    // rows the simulations produced (the budget's unit)
-  long look_ahead_steps = 0;  // steps of the single-finger look-ahead rolls
+  double rotation = 0.0;            // reached (rad)
+  Vec2 translation = Vec2::Zero();  // reached: the object's displacement
+  long expansions = 0;              // simulated phases
+  long simulated_rows = 0;          // rows the simulations produced (the budget's unit)
+  long look_ahead_steps = 0;        // steps of the single-finger look-ahead rolls
   double wall_s = 0.0;
   std::vector<StageRecord> stage_records;
   std::string blocked_by;  // when no plan: what stopped the furthest partial plan
@@ -163,10 +170,11 @@ struct PlanResult {
 // What a caller can do to a search from outside: `stop` is asked between simulations and
 // before every step of one (a cause ends the search: the result is then not found,
 // stats.blocked_by the cause), and
-// `progress` is told the rotation reached so far and the rows simulated.
+// `progress` is told the share of the goal's path made so far (0 … 1: of its rotation, where
+// the rotation leads) and the rows simulated.
 struct PlanControl {
   std::function<std::optional<std::string>()> stop;
-  std::function<void(double rotation, long rows)> progress;
+  std::function<void(double share, long rows)> progress;
 };
 
 // Plans the task. Deterministic: the same task gives the same plan, bit for bit (the search

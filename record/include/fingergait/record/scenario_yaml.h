@@ -126,16 +126,24 @@
 // initial grasp), with a goal and the planner's settings. The format adds two keys to a
 // scenario's and drops phases:
 //
-//   goal:                            # required
-//     rotation_deg: 120              # required, signed (negative: clockwise), any magnitude;
+//   goal:                            # required: rotation_deg, translation or both, or pose
+//     rotation_deg: 120              # signed (negative: clockwise), any magnitude; default 0;
 //                                    # a round angle in radians (0 < |v| ≤ 2π and within
 //                                    # 1e-4 of a multiple of π/12: 3.14159, 2.0943951) is
 //                                    # refused as one
-//     translation: [0, 0]            # optional, the object's final displacement, moved
-//                                    # along with the rotation (none without a rotation)
+//     translation: [0, 0]            # the object's displacement, default none; the planner
+//                                    # moves the object along the straight line in (x, y, θ)
+//                                    # to the goal, a pure translation too
+//     pose: [x, y, theta_deg]        # instead of the two above: the goal pose, absolute
+//                                    # (the rotation and translation from initial.pose)
 //     tolerance_deg: 5.7295779513e-5 # optional, > 0: how close the final θ must come
-//                                    # (default 1e-6 rad; the translation within it times
-//                                    # max(1, the object's largest radius))
+//                                    # (default 1e-6 rad: a replay within it of its own plan
+//                                    # is the same motion; long plans drift by a few 1e-8)
+//     tolerance_position: 1e-6       # optional, > 0: how close the final position must come
+//                                    # (default tolerance_deg's angle times max(1, the
+//                                    # object's largest radius), the distance that angle
+//                                    # moves its farthest point)
+//                                    # A goal of no motion is refused.
 //   planner:                         # optional, every key optional
 //     max_stages: 40                 # 1 … 1000: rolls plus re-grasping stages
 //     min_epsilon: 0                 # ≥ 0: a floor on ε at every instant

@@ -136,6 +136,9 @@ struct Goal {
   // rad; 1e-6 rad: a replay within it of its own plan is the same motion (a long plan's
   // replay drifts by a few 1e-8 rad; 1e-6° was missed by 720° plans).
   double tolerance = 1e-6;
+  // The translation's tolerance (the object's units); unset: tolerance times max(1, the
+  // object's largest radius), the distance that angle moves its farthest point.
+  std::optional<double> position_tolerance;
 };
 struct PlannerSettings {
   int max_stages = 40;
