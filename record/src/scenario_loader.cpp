@@ -1,6 +1,6 @@
 // Scenario and task files: YAML read into a Model, the initial state and the phases (or a
-// task's goal and planner), validated field by field with the line of every field, through
-// the tables of scenario_fields.h (the writer is scenario_writer.cpp).
+// task's goal and planner), validated field by field with the line and path of every field,
+// through the tables of scenario_fields.h (the writer is scenario_writer.cpp).
 #include "scenario_loader.h"
 
 #include <filesystem>
@@ -128,13 +128,14 @@ std::string read_text(const std::string& path, const char* what) {
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& yaml_text, const std::string& source) {
-  const Loader loader(source);
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
+                        TextOrigin origin) {
+  const Loader loader(source, origin);
   return loader.read(tree(loader, yaml_text));
 }
 
-Task parse_task(const std::string& yaml_text, const std::string& source) {
-  const Loader loader(source);
+Task parse_task(const std::string& yaml_text, const std::string& source, TextOrigin origin) {
+  const Loader loader(source, origin);
   return loader.read_task(tree(loader, yaml_text));
 }
 

@@ -1,5 +1,6 @@
 // Private to record. The scenario loader: a YAML tree (yaml_tree.h) read into a Scenario or a
-// Task field by field, each checked with its line. The fields are those of the tables of
+// Task field by field, each checked with its line and key path (the line left out of the
+// messages for text made from a mapping, TextOrigin). The fields are those of the tables of
 // scenario_fields.h, each read with the readers of single values here; scenario_loader.cpp
 // reads a file through them, scenario_reach.cpp holds the pre-flight checks (every contact
 // within reach, no initial interference).
@@ -26,6 +27,7 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/types.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/scenario.h"
 #include "yaml_tree.h"
 
@@ -80,16 +82,21 @@ enum class Sign { any, positive, non_negative, size };
 
 class Loader {
  public:
-  explicit Loader(std::string source) : source_(std::move(source)) {}
+  Loader(std::string source, TextOrigin origin) : source_(std::move(source)), origin_(origin) {}
 
+  // The one-line message: the source, the line where the text has its author's lines, the
+  // field's path and what is wrong.
   [[noreturn]] void fail(int line, const std::string& path, const std::string& what) const {
-    throw InputError(escape_control(source_ + " line " + std::to_string(line) + ": " +
-                                    (path.empty() ? std::string("(document)") : path) + ": " +
-                                    what));
+    throw InputError(
+        escape_control(source_ + (cites_lines() ? " line " + std::to_string(line) : "") + ": " +
+                       (path.empty() ? std::string("(document)") : path) + ": " + what));
   }
   [[noreturn]] void fail(const Field& f, const std::string& what) const {
     fail(f.line, f.path, what);
   }
+  // Whether messages give lines: a mapping's text was made by the program, its lines are
+  // nobody's (TextOrigin).
+  bool cites_lines() const { return origin_ == TextOrigin::file; }
 
   Scenario read(const YNode& root) const;
   Task read_task(const YNode& root) const;
@@ -119,8 +126,8 @@ class Loader {
         if (first_unknown == nullptr) {
           first_unknown = &key;
         } else {
-          others += (others.empty() ? "" : ", ") + join(field.path, key.value) + " (line " +
-                    std::to_string(key.line) + ")";
+          others += (others.empty() ? "" : ", ") + join(field.path, key.value) +
+                    (loader.cites_lines() ? " (line " + std::to_string(key.line) + ")" : "");
         }
       }
       if (first_unknown != nullptr) {
@@ -139,9 +146,11 @@ class Loader {
         const std::string path = join(field.path, key.value);
         for (const Entry& earlier : entries_) {
           if (earlier.key == key.value) {
-            loader.fail(
-                key.line, path,
-                "duplicated key (first given at line " + std::to_string(earlier.key_line) + ")");
+            loader.fail(key.line, path,
+                        "duplicated key" +
+                            (loader.cites_lines()
+                                 ? " (first given at line " + std::to_string(earlier.key_line) + ")"
+                                 : ""));
           }
         }
         entries_.push_back(Entry{key.value, key.line, Field{&value, key.line, path}});
@@ -318,6 +327,7 @@ class Loader {
   void check_bases(const Scenario& s, const Field& hand, bool task) const;
 
   std::string source_;
+  TextOrigin origin_;
 };
 
 // The entry `key` of a map that has been read already (so it is there), at its key's line.

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -861,6 +862,36 @@ TEST(Scenario, BadInputsAreRefusedWithFileLineAndField) {
   }
 }
 
+// The message of parsing `text` as made from a mapping ("" if none).
+std::string mapping_error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "s.yaml", TextOrigin::mapping);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, TextFromAMappingIsPlacedByKeyPathAlone) {
+  // Every bad input's message as the file's, its lines left out: "s.yaml line L: " becomes
+  // "s.yaml: ", and the lines a message names beside its field go.
+  const std::regex source_line(R"(^s\.yaml line \d+:)");
+  const std::regex other_lines(R"( \((first given at )?line \d+\))");
+  for (const BadInput& c : bad_inputs()) {
+    SCOPED_TRACE(c.name);
+    const std::string in_file = error_of(c.text);
+    const std::string from_mapping = mapping_error_of(c.text);
+    EXPECT_EQ(from_mapping, std::regex_replace(std::regex_replace(in_file, source_line, "s.yaml:"),
+                                               other_lines, ""));
+    EXPECT_EQ(from_mapping.find(" line "), std::string::npos) << from_mapping;
+  }
+  // The paths those lines stood beside stay.
+  EXPECT_EQ(mapping_error_of(edit("mu: 0.3", "mu: 0.3\nmu: 0.4")), "s.yaml: mu: duplicated key");
+  EXPECT_EQ(mapping_error_of(edit("mu: 0.3", "mu: 0.3\nmuu: 1\nfriction: 2")),
+            "s.yaml: muu: unknown key; also unknown: friction (expected one of: object, mu, hand, "
+            "load, initial, integrator, clearance_threshold, curve_tolerance, frames, phases)");
+}
+
 TEST(Scenario, MutatedScenariosAreReadOrRefusedCleanly) {
   // Deterministic mutations of the complete scenario (bytes changed, deleted, repeated):
   // each one parses, or is refused with one line naming the source and a line.
@@ -1101,6 +1132,23 @@ std::string task_error(const std::string& text) {
     return e.what();
   }
   return "";
+}
+
+TEST(Task, TextFromAMappingIsPlacedByKeyPathAlone) {
+  const auto error = [](const std::string& text) {
+    try {
+      parse_task(text, "<task>", TextOrigin::mapping);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error(task_text("goal: {rotation_deg: 3.14159}\n")),
+            "<task>: goal.rotation_deg: rotation_deg is in degrees; 3.14159 looks like radians "
+            "(180°?): write the angle in degrees");
+  EXPECT_EQ(error(task_text("goal: {}\n")), "<task>: goal.rotation_deg: missing (required)");
+  EXPECT_EQ(error(task_text("goal: {rotation_deg: 90}\nplanner: {budget: 0}\n")),
+            "<task>: planner.budget: must be from 1 to 1000000000, got 0");
 }
 
 TEST(Task, ReadsTheGoalAndThePlannerSettings) {

@@ -86,10 +86,12 @@
 // line and the field: "scenario.yaml line 12: phases[2].roll.duration: must be > 0, got 0".
 // A map's field is reported at the line of its key, a list's item at its own line, and a
 // missing field at the line of the map that lacks it (the line of that map's key, or of
-// the list item it is). Refused outright: unknown or duplicated keys, YAML anchors,
-// aliases and tags, more than one document, empty or binary (non-UTF-8, control bytes)
-// files, files over 16 MiB, nesting deeper than the format needs, and two initial
-// contacts at the same u.
+// the list item it is). Text made from a mapping (TextOrigin::mapping: a Python dict) has
+// no lines of its author's, so its messages name the source and the field's key path
+// alone: "<task>: goal.rotation_deg: rotation_deg is in degrees; …". Refused outright: unknown or
+// duplicated keys, YAML anchors, aliases and tags, more than one document, empty or binary
+// (non-UTF-8, control bytes) files, files over 16 MiB, nesting deeper than the format needs, and
+// two initial contacts at the same u.
 //
 // Reach is checked too, before anything is simulated (the pre-flight): every initial
 // contact, and every gait's target contact and the approach point `lift` above it, must
@@ -158,15 +160,23 @@
 
 namespace fingergait::record {
 
+// Where the text of a scenario or a task came from, which decides how its messages place a
+// field. file: text its author wrote or can open (a file, a string given as one), placed by
+// line and key path. mapping: text made from a mapping (a Python dict as JSON or YAML, a
+// sweep's point), whose lines are nobody's: placed by key path alone.
+enum class TextOrigin { file, mapping };
+
 sim::Task load_task(const std::string& path);
-sim::Task parse_task(const std::string& yaml_text, const std::string& source);
+sim::Task parse_task(const std::string& yaml_text, const std::string& source,
+                     TextOrigin origin = TextOrigin::file);
 
 // Reads and validates the scenario file at `path` (source = path in messages).
 sim::Scenario load_scenario(const std::string& path);
 // The same for YAML text; `source` names it in messages, and a relative points:FILE is
 // resolved against source's directory (made absolute, so the result does not depend on
 // where it is written back).
-sim::Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
+sim::Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
+                             TextOrigin origin = TextOrigin::file);
 
 // The fully resolved scenario as YAML: every default written out, numbers in the
 // shortest form that reads back to the same double (an angle as the shortest degree
