@@ -1094,7 +1094,8 @@ def plan(task: Union[PathLike, Dict[str, Any]]) -> Plan:
     NoPlan
         When no plan reaches the goal (the CLI's exit 4), with the partial plan.
     InputError
-        For a task that cannot be read or is not valid.
+        For a task that cannot be read or is not valid: a file's message names its line, a
+        dict's the key path alone (``<task>: goal.rotation_deg: ...``).
     KeyboardInterrupt
         On Ctrl-C.
 
@@ -1110,10 +1111,16 @@ def plan(task: Union[PathLike, Dict[str, Any]]) -> Plan:
     Traceback (most recent call last):
     ...
     fingergait.errors.NoPlan: ...
+    >>> task["goal"]["rotation_deg"] = 3.14159  # radians by mistake
+    >>> fg.plan(task)
+    Traceback (most recent call last):
+    ...
+    fingergait.errors.InputError: <task>: goal.rotation_deg: rotation_deg is in degrees; ...
     """
     if isinstance(task, dict):
         source = "<task>"
-        found, yaml, stats_json, blocked_by = _core.plan_text(json.dumps(task), source)
+        found, yaml, stats_json, blocked_by = _core.plan_text(json.dumps(task), source,
+                                                              from_mapping=True)
     else:
         source = os.fspath(task)
         found, yaml, stats_json, blocked_by = _core.plan_file(source)

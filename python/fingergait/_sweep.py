@@ -323,7 +323,10 @@ def run_point(payload: Dict[str, Any]) -> Dict[str, Any]:
             stats = {k: v for k, v in s.items() if k != "wall_s"}
             files["plan.json"] = json.dumps(stats, indent=2, sort_keys=True) + "\n"
         elif what == "run":
-            sc = fg.scenario_from_yaml(payload["task_yaml"], "<point>")
+            # The text is the point's dict written out: messages name key paths, as the
+            # axes do, not its lines.
+            sc = fg.Scenario(fg._core.scenario_from_yaml(payload["task_yaml"], "<point>",
+                                                         from_mapping=True))
             try:
                 r = fg.run(sc)
                 row["outcome"] = "planned"

@@ -18,8 +18,9 @@ class InputError(ValueError):
 
     A malformed SPEC or scenario, a number out of range, a file that cannot be read or
     written. The message is the line ``fingergait`` prints (without its "fingergait: "
-    prefix), e.g. "s.yaml line 12: phases[2].roll.duration: must be > 0, got 0"; a keyword
-    argument is named where the CLI names its flag.
+    prefix), e.g. "s.yaml line 12: phases[2].roll.duration: must be > 0, got 0"; a dict
+    given for a file is placed by key path alone, "<task>: goal.rotation_deg: ..."; a
+    keyword argument is named where the CLI names its flag.
 
     Parameters
     ----------

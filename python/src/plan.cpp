@@ -3,6 +3,7 @@
 // them (plan/plan_record.h).
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <string>
 
 #include "bindings.h"
@@ -18,14 +19,17 @@ namespace py = pybind11;
 
 namespace {
 
-// (found, plan.yaml's text or partial.yaml's, plan.json's text, blocked_by).
-py::tuple plan_task(const std::string& text, const std::string& source, bool is_path) {
+// The task of the file at `source` (no origin) or of `text`; (found, plan.yaml's text or
+// partial.yaml's, plan.json's text, blocked_by).
+py::tuple plan_task(const std::string& text, const std::string& source,
+                    std::optional<record::TextOrigin> origin) {
   SignalPoll signals;
   bool found = false;
   std::string yaml, json, blocked_by;
   {
     const py::gil_scoped_release release;
-    const sim::Task task = is_path ? record::load_task(source) : record::parse_task(text, source);
+    const sim::Task task =
+        origin ? record::parse_task(text, source, *origin) : record::load_task(source);
     plan::PlanControl control;
     control.stop = [&] { return signals.stop(); };
     const plan::PlanResult result = plan::plan(task, control);
@@ -42,15 +46,17 @@ py::tuple plan_task(const std::string& text, const std::string& source, bool is_
 
 void bind_plan(py::module_& m) {
   m.def(
-      "plan_file", [](const std::string& path) { return plan_task("", path, true); },
+      "plan_file", [](const std::string& path) { return plan_task("", path, std::nullopt); },
       py::arg("path"), "Plans the task file at PATH: (found, yaml, json, blocked_by).");
   m.def(
       "plan_text",
-      [](const std::string& text, const std::string& source) {
-        return plan_task(text, source, false);
+      [](const std::string& text, const std::string& source, bool from_mapping) {
+        return plan_task(text, source,
+                         from_mapping ? record::TextOrigin::mapping : record::TextOrigin::file);
       },
-      py::arg("text"), py::arg("source"),
-      "Plans the task of YAML text: (found, yaml, json, blocked_by).");
+      py::arg("text"), py::arg("source"), py::arg("from_mapping") = false,
+      "Plans the task of YAML text: (found, yaml, json, blocked_by). from_mapping: the text "
+      "was made from a dict, so messages name key paths, not lines.");
 }
 
 }  // namespace fingergait::python

@@ -43,11 +43,14 @@ ScenarioHandle load(const std::string& path) {
   return h;
 }
 
-ScenarioHandle from_yaml(const std::string& text, const std::string& source) {
+ScenarioHandle from_yaml(const std::string& text, const std::string& source, bool from_mapping) {
+  const record::TextOrigin origin =
+      from_mapping ? record::TextOrigin::mapping : record::TextOrigin::file;
   ScenarioHandle h;
   {
     const py::gil_scoped_release release;
-    h.scenario = std::make_shared<const sim::Scenario>(record::parse_scenario(text, source));
+    h.scenario =
+        std::make_shared<const sim::Scenario>(record::parse_scenario(text, source, origin));
   }
   return h;
 }
@@ -294,7 +297,9 @@ void bind_run(py::module_& m) {
           "The frames a run of it draws.");
   m.def("load_scenario", &load, py::arg("path"), "Reads and validates a scenario file.");
   m.def("scenario_from_yaml", &from_yaml, py::arg("text"), py::arg("source"),
-        "Parses and validates scenario YAML text; `source` names it in messages.");
+        py::arg("from_mapping") = false,
+        "Parses and validates scenario YAML text; `source` names it in messages. "
+        "from_mapping: the text was made from a dict, so messages name key paths, not lines.");
 
   py::class_<RunHandle>(m, "RunHandle", "A finished or failed run (sim/simulator.h: RunResult).")
       .def("arrays", &arrays, "The per-row arrays, copied.")

@@ -1,8 +1,10 @@
 """fg.plan: the plan and its statistics equal to `fingergait plan`'s plan.yaml and plan.json
-for the same task, from a file or a dict; Plan.run; NoPlan."""
+for the same task, from a file or a dict; Plan.run; NoPlan; a dict's bad input named by key
+path, a file's by line."""
 
 import json
 import math
+import re
 
 import pytest
 import yaml
@@ -78,6 +80,68 @@ def test_plan_input_error():
     task = yaml.safe_load(DISK_TASK.read_text())
     task["mu"] = -1
     with pytest.raises(fg.InputError, match="mu: must be > 0, got -1"):
+        fg.plan(task)
+
+
+def edited(task, path, value=None, remove=False):
+    """task with the entry at path (a list of keys and indices) set to value, or removed."""
+    *parents, last = path
+    node = task
+    for step in parents:
+        node = node[step]
+    if remove:
+        del node[last]
+    else:
+        node[last] = value
+    return task
+
+
+@pytest.mark.parametrize("path, value, remove, message", [
+    # A bad value deep in a list.
+    (["hand", "fingers", 2, "links", 1], -1, False,
+     "<task>: hand.fingers[2].links[1]: must be > 0, got -1"),
+    (["initial", "fingers", 1, "contact", "u"], 210, False,
+     "<task>: initial.fingers[1].contact.u: must be within [-2π, 2π]: u is in radians (the "
+     "object parameter), got 210"),
+    # Unknown keys, every one of a map named.
+    (["initial", "fingers", 0, "u_deg"], 90, False,
+     "<task>: initial.fingers[0].u_deg: unknown key (expected one of: contact, joints_deg)"),
+    (["goal", "speed"], {"colour": 1}, False,
+     "<task>: goal.speed: unknown key (expected one of: rotation_deg, translation, "
+     "tolerance_deg)"),
+    # Missing required keys, named under the map that lacks them.
+    (["goal", "rotation_deg"], None, True, "<task>: goal.rotation_deg: missing (required)"),
+    (["hand", "fingers", 1, "base"], None, True,
+     "<task>: hand.fingers[1].base: missing (required)"),
+    (["hand"], None, True, "<task>: hand: missing (required)"),
+    # The goal's guard against radians.
+    (["goal", "rotation_deg"], 3.14159, False,
+     "<task>: goal.rotation_deg: rotation_deg is in degrees; 3.14159 looks like radians (180°?): "
+     "write the angle in degrees"),
+    # The pre-flight's reach, at the finger's base.
+    (["hand", "fingers", 0, "base"], [0, 20, -90], False,
+     "<task>: hand.fingers[0].base: finger 1 cannot reach the object"),
+])
+def test_a_dict_task_is_refused_by_key_path(tmp_path, path, value, remove, message):
+    task = edited(yaml.safe_load(DISK_TASK.read_text()), path, value, remove)
+    with pytest.raises(fg.InputError) as e:
+        fg.plan(task)
+    assert str(e.value).startswith(message)
+    assert " line " not in str(e.value)
+    # The same task as a file: the same words, at a line of the file.
+    file = tmp_path / "t.yaml"
+    file.write_text(yaml.safe_dump(task, sort_keys=False))
+    with pytest.raises(fg.InputError) as in_file:
+        fg.plan(file)
+    assert re.sub("^" + re.escape(f"{file} line ") + r"\d+: ", "<task>: ",
+                  str(in_file.value)) == str(e.value)
+
+
+def test_a_dict_task_names_every_unknown_key_by_path():
+    task = yaml.safe_load(DISK_TASK.read_text())
+    task["goal"].update(speed=2, colour="red")
+    with pytest.raises(fg.InputError, match=re.escape(
+            "<task>: goal.speed: unknown key; also unknown: goal.colour (expected one of:")):
         fg.plan(task)
 
 

@@ -3,7 +3,7 @@ gives the same results.csv, less wall_s and worker, one point after the other, o
 two-worker LocalCluster, on a dask-scheduler with two dask-worker processes started here on
 127.0.0.1, and with a worker killed mid-sweep; --resume runs only what is missing; the sweep
 files that are wrong as a whole are refused with one line, exit 2; a point the task refuses
-is that point's row."""
+is that point's row, its message naming the key path."""
 import csv
 import io
 import os
@@ -186,6 +186,36 @@ def test_a_point_the_task_refuses_is_its_row(tmp_path):
     table = fg.sweep(spec, workers=0)
     assert list(table["outcome"]) == ["planned", "input_error"]
     assert "mu" in table["message"][1]
+
+
+CIRCLE = SOURCE_DIR / "scenarios" / "circle_roll.yaml"
+
+
+def circle_without_links():
+    import yaml
+    scenario = yaml.safe_load(CIRCLE.read_text())
+    del scenario["hand"]["fingers"][1]["links"]
+    return scenario
+
+
+@pytest.mark.parametrize("which, source, axis, message", [
+    ("scenario", CIRCLE, {"path": "hand.fingers[1].links[1]", "values": [-1]},
+     "<point>: hand.fingers[1].links[1]: must be > 0, got -1"),
+    ("scenario", CIRCLE, {"path": "initial.fingers[0].u_deg", "values": [90]},
+     "<point>: initial.fingers[0].u_deg: unknown key (expected one of: contact, joints_deg)"),
+    ("scenario", None, {"path": "mu", "values": [0.3]},
+     "<point>: hand.fingers[1].links: missing (required)"),
+    ("task", DISK_TASK, {"path": "goal.rotation_deg", "values": [3.14159]},
+     "<task>: goal.rotation_deg: rotation_deg is in degrees; 3.14159 looks like radians"),
+])
+def test_a_point_the_loader_refuses_is_named_by_key_path(which, source, axis, message):
+    # A point is its dict written out: its message names the key path, as the axes do, not
+    # a line of that text.
+    spec = {which: str(source) if source else circle_without_links(), "axes": [axis]}
+    table = fg.sweep(spec, workers=0)
+    assert list(table["outcome"]) == ["input_error"]
+    assert table["message"][0].startswith(message), table["message"][0]
+    assert " line " not in table["message"][0]
 
 
 @pytest.mark.parametrize("edit, message", [
