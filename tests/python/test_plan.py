@@ -107,10 +107,11 @@ def edited(task, path, value=None, remove=False):
     (["initial", "fingers", 0, "u_deg"], 90, False,
      "<task>: initial.fingers[0].u_deg: unknown key (expected one of: contact, joints_deg)"),
     (["goal", "speed"], {"colour": 1}, False,
-     "<task>: goal.speed: unknown key (expected one of: rotation_deg, translation, "
-     "tolerance_deg)"),
+     "<task>: goal.speed: unknown key (expected one of: rotation_deg, translation, pose, "
+     "tolerance_deg, tolerance_position)"),
     # Missing required keys, named under the map that lacks them.
-    (["goal", "rotation_deg"], None, True, "<task>: goal.rotation_deg: missing (required)"),
+    (["goal", "rotation_deg"], None, True,
+     "<task>: goal: gives no motion: give rotation_deg, translation or pose"),
     (["hand", "fingers", 1, "base"], None, True,
      "<task>: hand.fingers[1].base: missing (required)"),
     (["hand"], None, True, "<task>: hand: missing (required)"),
@@ -149,3 +150,24 @@ def test_ctrl_c_stops_a_search():
     from test_run import interrupted_after
     task = DISK_TASK.with_name("ellipse_rotate_360.yaml")  # some 7 s uninterrupted
     assert interrupted_after(0.2, lambda: fg.plan(task)) < 0.5
+
+
+def test_a_pose_goal_from_a_dict_is_planned_and_reached():
+    # The disk from (0, 0, 0) to the absolute pose (0.5, 0.3, 0°): a pure translation.
+    task = yaml.safe_load(DISK_TASK.read_text())
+    task["goal"] = {"pose": [0.5, 0.3, 0]}
+    p = fg.plan(task)
+    assert p.stats["goal_rotation"] == 0.0
+    assert p.stats["goal_translation"] == [0.5, 0.3]
+    assert math.hypot(p.stats["translation"][0] - 0.5, p.stats["translation"][1] - 0.3) < 1e-6
+    run = p.run()
+    assert math.hypot(run.x[-1] - 0.5, run.y[-1] - 0.3) < 1e-6 and abs(run.theta[-1]) < 1e-6
+
+
+def test_no_plan_for_a_translation_says_how_far_it_moved():
+    task = yaml.safe_load(DISK_TASK.read_text())
+    task["goal"] = {"translation": [0.5, 0.3]}
+    task["planner"] = {"budget": 1}
+    with pytest.raises(fg.NoPlan) as e:
+        fg.plan(task)
+    assert str(e.value).startswith("reached 0° of 0° and a translation of (0, 0) of (0.5, 0.3): ")

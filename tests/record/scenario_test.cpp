@@ -1146,7 +1146,8 @@ TEST(Task, TextFromAMappingIsPlacedByKeyPathAlone) {
   EXPECT_EQ(error(task_text("goal: {rotation_deg: 3.14159}\n")),
             "<task>: goal.rotation_deg: rotation_deg is in degrees; 3.14159 looks like radians "
             "(180°?): write the angle in degrees");
-  EXPECT_EQ(error(task_text("goal: {}\n")), "<task>: goal.rotation_deg: missing (required)");
+  EXPECT_EQ(error(task_text("goal: {}\n")),
+            "<task>: goal: gives no motion: give rotation_deg, translation or pose");
   EXPECT_EQ(error(task_text("goal: {rotation_deg: 90}\nplanner: {budget: 0}\n")),
             "<task>: planner.budget: must be from 1 to 1000000000, got 0");
 }
