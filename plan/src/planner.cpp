@@ -25,6 +25,16 @@ double rotation_left(const sim::Task& task, const sim::RunResult& replay) {
   return task.goal.rotation - (replay.final_state.X_WO.theta - task.scenario.initial_pose.theta);
 }
 
+// The bound on a plan's constraint residual, and the tightenings of rtol tried to keep it.
+constexpr double kPlanResidual = 1e-8;
+constexpr int kTightenings = 2;
+
+double max_residual(const sim::RunResult& run) {
+  double most = 0.0;
+  for (const sim::TrajectoryRow& row : run.trajectory.rows) most = std::max(most, row.residual);
+  return most;
+}
+
 }  // namespace
 
 PlanResult plan(const sim::Task& task, const PlanControl& control) {
@@ -56,6 +66,15 @@ PlanResult plan(const sim::Task& task, const PlanControl& control) {
     last->rotation = internal::file_angle(last->rotation + left);
     if (!result.stats.stage_records.empty() && result.stats.stage_records.back().kind == "roll")
       result.stats.stage_records.back().rotation = last->rotation;
+    replay = replay_of(result.scenario);
+  }
+  // Every row of a plan keeps its contact constraints within kPlanResidual: where the replay
+  // drifts further (a long roll on a spline, at the task's rtol), the plan's integrator is
+  // tightened and the plan replayed again (its rolls end at fixed extents, until: end, so it
+  // is the same motion, integrated more closely).
+  for (int k = 0; k < kTightenings && !replay.failure && max_residual(replay) >= kPlanResidual;
+       ++k) {
+    result.scenario.model.integrator.rtol *= 0.25;
     replay = replay_of(result.scenario);
   }
   const Pose2& end = replay.final_state.X_WO;

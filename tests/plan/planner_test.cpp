@@ -130,9 +130,9 @@ void expect_sound(const sim::Task& task, const PlanResult& r) {
     max_residual = std::max(max_residual, row.residual);
     min_eps = std::min(min_eps, row.epsilon);
   }
-  // The rolling constraints' drift within a roll (CVODE at rtol 1e-10): 1e-9 to 4e-9 for most
-  // plans, 1.1e-8 on the egg's spline, 2.1e-8 in the longest roll of the four-finger turn.
-  EXPECT_LT(max_residual, 5e-8);
+  // The rolling constraints' drift within a roll (CVODE at rtol 1e-10): every row of a plan
+  // below 1e-8, the bound the paper's example keeps (issue 25).
+  EXPECT_LT(max_residual, 1e-8);
   EXPECT_EQ(min_eps, r.stats.min_epsilon);
   EXPECT_GE(r.stats.min_epsilon, task.planner.min_epsilon);
   // Stage records cover the plan's phases in order.

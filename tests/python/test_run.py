@@ -276,13 +276,15 @@ def test_ctrl_c_stops_a_run_within_a_step():
     text = (SOURCE_DIR / "scenarios" / "circle_roll.yaml").read_text()
     slow = fg.scenario_from_yaml(text + "integrator: {max_step: 1e-6, max_steps: 100000000}\n",
                                  "slow.yaml")
-    assert interrupted_after(0.2, lambda: fg.run(slow)) < 0.5
+    # Well before the end, with room for a loaded machine (0.53 s was seen at load 7).
+    assert interrupted_after(0.2, lambda: fg.run(slow)) < 2.0
 
 
 def test_ctrl_c_stops_an_atlas():
-    # 64 million cells, about two seconds uninterrupted.
+    # 216 million cells, some seven seconds uninterrupted; stopped well before, with room for a
+    # loaded machine (an atlas of two seconds stopped 0.53 s after the signal at load 7).
     assert interrupted_after(
-        0.1, lambda: fg.atlas("ellipse:4,2.5", mu=0.3, fingers=3, res=400)) < 0.5
+        0.1, lambda: fg.atlas("ellipse:4,2.5", mu=0.3, fingers=3, res=600)) < 2.0
 
 
 def bad_scenario_cases():
