@@ -178,8 +178,8 @@ std::optional<Node> Search::search(long limit, Node& furthest, std::string& bloc
     grasp.mu_critical = grasp_mu_critical(root->state);
     if (root->min_epsilon < target_ || !holds(grasp) || !seen.insert(key_of(*root)).second)
       continue;
-    const double extra = k >= extra_roots_from_ ? tuning_.extra_root_cost : 0.0;
-    push(Entry{expected_stages(*root, 0.0) + extra, root->min_epsilon, 0, 0, root, Expand{}});
+    push(Entry{expected_stages(*root, 0.0) + roots_[k].extra_stages, root->min_epsilon, 0, 0, root,
+               Expand{}});
   }
   // A plan that closes a period is found early (its estimate is the whole plan's stages,
   // while the search's estimate of the stages left is greedy): the search goes on for as

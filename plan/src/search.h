@@ -58,6 +58,9 @@ std::string modes_of(const sim::Model& model, const State& s);
 struct Root {
   std::vector<sim::FingerPlacement> placements;
   sim::State state;
+  // The stages the search counts it as more than its estimate (a grasp of every finger:
+  // tuning_.extra_root_cost).
+  double extra_stages = 0.0;
 };
 
 class Search {
@@ -98,6 +101,17 @@ class Search {
   // The roll from `from` to the waypoint turned by the period, the gaits back to its grasp
   // (close_to) and the period repeated (repeat): the whole plan, or nullopt.
   std::optional<Node> close(const Node& from, const ClosePeriod& move, std::string& blocked);
+
+  // The initial grasps when the task leaves them to the planner: two fingers on contacts of
+  // the grid, each in the posture whose look-ahead roll reaches furthest (roll_placed), the
+  // others at their clearest parking posture, every body clear by the clearance threshold.
+  // A pair is judged by its roll toward the goal: the lesser of the two fingers' reaches,
+  // kept while the pair's ε stays at least tuning_.initial_pair_epsilon (or above 0 for a
+  // pair that starts below it). The pairs that start at or above it come first, then the
+  // furthest roll, then the larger ε, then grid order; the first tuning_.candidates of them
+  // are returned, each at least two grid steps from the earlier ones of the same two fingers.
+  // Then grasps of three fingers, the others parked (triple_grasps).
+  std::vector<Root> initial_grasps();
 
  private:
   // A roll and its simulation (roll_from, cut_roll).
@@ -250,15 +264,12 @@ class Search {
   // The gaits of re-grasp r from node n, simulated: the node they lead to (no roll yet), or
   // nullopt when a gait fails (`blocked` says why).
   std::optional<Node> regrasp(const Node& n, const Regrasp& r, std::string& blocked);
-  // The initial grasps when the task leaves them to the planner: two fingers on contacts of
-  // the grid, each in the posture whose look-ahead roll reaches furthest (roll_placed), the
-  // others at their clearest parking posture, every body clear by the clearance threshold.
-  // A pair is judged by its roll toward the goal: the lesser of the two fingers' reaches,
-  // kept while the pair's ε stays at least tuning_.initial_pair_epsilon (or above 0 for a
-  // pair that starts below it). The pairs that start at or above it come first, then the
-  // furthest roll, then the larger ε, then grid order; the first tuning_.candidates of them
-  // are returned, each at least two grid steps from the earlier ones of the same two fingers.
-  std::vector<Root> initial_grasps();
+  // Roots of three fingers, the others parked (initial_grasps): every triple of fingers on
+  // every tuning_.triple_stride-th candidate contact that is force-closure with ε above
+  // planner.min_epsilon, the tuning_.triples_judged of largest ε judged by their roll as a
+  // pair is, the first tuning_.candidates of them (clear of interference) returned.
+  std::vector<Root> triple_grasps(const State& s, const std::vector<std::vector<double>>& cand,
+                                  double remaining);
   // A pair's root with every other finger put down as well (initial_grasps), or nullopt
   // when some finger finds no clear contact that keeps the grasp force-closure.
   std::optional<Root> with_every_finger_down(const Root& pair, const State& parked,
@@ -304,9 +315,6 @@ class Search {
   std::vector<Joints> homes_;
   // The initial grasps the search starts from: the task's, or those chosen (initial_grasps).
   std::vector<Root> roots_;
-  // roots_[extra_roots_from_ …]: grasps of more than two fingers, pushed at
-  // tuning_.extra_root_cost more stages than their estimate.
-  std::size_t extra_roots_from_ = static_cast<std::size_t>(-1);
   double target_ = 0.0;
   // The object's symmetry period signed as the goal (symmetry_period); 0 when it has none
   // or the goal is not a rotation beyond it alone (period closures are then not tried).

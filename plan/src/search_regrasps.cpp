@@ -384,9 +384,111 @@ std::vector<Root> Search::initial_grasps() {
   // the search takes them when the pairs' search crowds (Search::search: their extra cost).
   const std::size_t pair_roots = roots.size();
   for (std::size_t k = 0; k < pair_roots && nf > 2; ++k) {
-    if (auto more = with_every_finger_down(roots[k], s, cand, remaining)) roots.push_back(*more);
+    if (auto more = with_every_finger_down(roots[k], s, cand, remaining)) {
+      more->extra_stages = tuning_.extra_root_cost;
+      roots.push_back(*more);
+    }
   }
-  extra_roots_from_ = pair_roots;
+  // Grasps of three fingers, the others parked: FC-3 sets where no pair holds (a low μ),
+  // and, with four fingers or more, the triples between the pairs and every finger.
+  if (nf > 2)
+    for (Root& r : triple_grasps(s, cand, remaining)) roots.push_back(std::move(r));
+  return roots;
+}
+
+std::vector<Root> Search::triple_grasps(const State& s,
+                                        const std::vector<std::vector<double>>& cand,
+                                        double remaining) {
+  const std::size_t nf = model_.fingers.size();
+  const double floor = task_.planner.min_epsilon;
+  const double preferred_eps = std::max(tuning_.initial_pair_epsilon, floor);
+  const auto apart = [&](std::size_t i, double ui, std::size_t j, double uj) {
+    return (model_.curve->point(ui) - model_.curve->point(uj)).norm() >=
+           model_.fingers[i].tip_radius + model_.fingers[j].tip_radius + model_.clearance_threshold;
+  };
+  struct Triple {
+    bool preferred;
+    double reach, eps;
+    std::array<std::size_t, 3> f;
+    std::array<double, 3> u;
+    double weight;
+  };
+  // Every triple of fingers on every tuning_.triple_stride-th candidate contact, by ε.
+  std::vector<Triple> triples;
+  const auto every = [&](std::size_t i) {
+    std::vector<double> out;
+    for (std::size_t k = 0; k < cand[i].size(); k += tuning_.triple_stride)
+      out.push_back(cand[i][k]);
+    return out;
+  };
+  for (std::size_t a = 0; a < nf; ++a)
+    for (std::size_t b = a + 1; b < nf; ++b)
+      for (std::size_t c = b + 1; c < nf; ++c)
+        for (const double ua : every(a))
+          for (const double ub : every(b)) {
+            if (!apart(a, ua, b, ub)) continue;
+            for (const double uc : every(c)) {
+              if (!apart(a, ua, c, uc) || !apart(b, ub, c, uc)) continue;
+              const double eps = epsilon_of({ua, ub, uc});
+              if (eps <= 0.0 || eps < floor) continue;
+              triples.push_back(
+                  Triple{eps >= preferred_eps, 0.0, eps, {a, b, c}, {ua, ub, uc}, 0.0});
+            }
+          }
+  std::stable_sort(triples.begin(), triples.end(),
+                   [](const Triple& x, const Triple& y) { return x.eps > y.eps; });
+  if (triples.size() > tuning_.triples_judged) triples.resize(tuning_.triples_judged);
+  // Each judged as a pair is: its roll toward the goal, the least of its fingers' reaches
+  // while its ε stays at least the preferred ε (above 0 for one that starts below it).
+  for (Triple& t : triples) {
+    const double keep = t.preferred ? preferred_eps : 0.0;
+    for (const double w : tuning_.rolling_weights) {
+      std::array<const FingerRoll*, 3> r{};
+      bool placed = true;
+      for (std::size_t k = 0; k < 3; ++k) {
+        r[k] = &roll_placed(s, static_cast<int>(t.f[k]), t.u[k], remaining, w);
+        placed = placed && r[k]->placement.has_value();
+      }
+      if (!placed) continue;
+      const FingerRoll* shortest = *std::min_element(
+          r.begin(), r.end(),
+          [](const FingerRoll* x, const FingerRoll* y) { return x->u.size() < y->u.size(); });
+      std::size_t ok = 0;
+      while (ok < shortest->u.size() && [&] {
+        const double e = epsilon_of({r[0]->u[ok], r[1]->u[ok], r[2]->u[ok]});
+        return e > 0.0 && e >= keep;
+      }())
+        ++ok;
+      const double reach = ok == 0 ? 0.0 : shortest->alpha[ok - 1];
+      if (reach > t.reach) {
+        t.reach = reach;
+        t.weight = w;
+      }
+    }
+  }
+  std::stable_sort(triples.begin(), triples.end(), [](const Triple& x, const Triple& y) {
+    if (x.preferred != y.preferred) return x.preferred;
+    if (x.reach != y.reach) return x.reach > y.reach;
+    return x.eps > y.eps;
+  });
+  std::vector<Root> roots;
+  for (const Triple& t : triples) {
+    if (roots.size() >= static_cast<std::size_t>(tuning_.candidates) || t.reach <= 0.0) break;
+    Root root;
+    root.placements.resize(nf);
+    for (std::size_t i = 0; i < nf; ++i) root.placements[i].joints = homes_[i];
+    for (std::size_t k = 0; k < 3; ++k)
+      root.placements[t.f[k]] =
+          *roll_placed(s, static_cast<int>(t.f[k]), t.u[k], remaining, t.weight).placement;
+    sim::Scenario trial = task_.scenario;
+    trial.initial = root.placements;
+    root.state = sim::initial_state(trial);
+    if (!(runner_.checker()
+              .check(root.state.X_WO, root.state.q, sim::touching_mask(root.state))
+              .clearance > model_.clearance_threshold))
+      continue;
+    roots.push_back(std::move(root));
+  }
   return roots;
 }
 

@@ -30,10 +30,14 @@ struct PlannerTuning {
   double start_fraction = 0.9;
   // A chosen initial grasp's pair has at least this ε when one can.
   double initial_pair_epsilon = 0.02;
-  // The stages a chosen initial grasp of more than two fingers counts as more than its
-  // estimate (Search::search): the search takes the pairs first and these where the pairs'
-  // search crowds.
+  // The stages a chosen initial grasp of every finger counts as more than its estimate
+  // (Search::search; negative: fewer, since any of its fingers lifts without a helper put
+  // down first). Grasps of three fingers count as their estimate.
   double extra_root_cost = -1.0;
+  // Chosen initial grasps of three fingers: every triple_stride-th candidate contact of each
+  // finger, and the triples of largest ε judged by their look-ahead (Search::triple_grasps).
+  std::size_t triple_stride = 2;
+  std::size_t triples_judged = 64;
   // The gaits and rolls the plan is made of.
   double gait_duration = 0.5;
   double lift = 0.3;

@@ -12,10 +12,13 @@
 #include <vector>
 
 #include "fingergait/core/types.h"
+#include "fingergait/core/wrench.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/grasp.h"
+#include "fingergait/sim/interference.h"
 #include "fingergait/sim/simulator.h"
 #include "search.h"
+#include "support/lp_force_closure.h"
 #include "support/test_paths.h"
 
 namespace fingergait::plan::internal {
@@ -94,6 +97,34 @@ TEST(CutRoll, ShorterThanHalfADegreeLeadsNowhere) {
   int arrived = 0;
   search.cut(*from, CutRoll{0.4 * kDeg, 0.0}, [&](const Node&) { ++arrived; });
   EXPECT_EQ(arrived, 0);
+}
+
+// The initial grasps chosen for a task without one include grasps of three fingers, the
+// others parked: each force-closure by the LP reference, every body clear, ε at least the
+// task's floor; at μ 0.1 on the disk of three fingers.
+TEST(InitialGrasps, IncludeGraspsOfThreeFingers) {
+  sim::Task task = record::load_task(
+      (std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/tasks/disk_three_fingers_90.yaml")
+          .string());
+  task.initial_given = false;
+  task.scenario.initial.clear();
+  task.scenario.model.mu = 0.1;
+  Search search(task, PlanControl{});
+  const std::vector<Root> roots = search.initial_grasps();
+  const sim::Model& m = task.scenario.model;
+  int triples = 0;
+  for (const Root& r : roots) {
+    const std::vector<int> down = sim::touching_fingers(r.state);
+    if (down.size() != 3 || r.extra_stages != 0.0) continue;  // pairs, every finger (its cost)
+    ++triples;
+    std::vector<double> u;
+    for (const int f : down) u.push_back(r.state.contacts[static_cast<std::size_t>(f)].u);
+    EXPECT_TRUE(test_support::lp_force_closure(grasp_map(*m.curve, u, m.mu)));
+    const sim::InterferenceChecker checker(m);
+    EXPECT_GT(checker.check(r.state.X_WO, r.state.q, sim::touching_mask(r.state)).clearance,
+              m.clearance_threshold);
+  }
+  EXPECT_GE(triples, 1);
 }
 
 }  // namespace
