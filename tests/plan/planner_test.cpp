@@ -490,14 +490,16 @@ TEST(Planner, AGoalTranslationIsReachedWithTheRotation) {
 }
 
 // A pure translation is planned as a turn is: rolls along the line, every roll's rotation 0.
-// The disk moved by (0.5, 0.3) (one roll's reach) and the paper's ellipse by (-2, 1),
-// beyond the reach of one roll of its hand: roll, re-grasp, roll again.
+// The disk moved by (0.5, 0.3) (one roll's reach), and ellipse_translate.yaml: the paper's
+// ellipse moved by (-2.5, -1), beyond the reach of one roll of its hand (roll, re-grasp, roll
+// again).
 TEST(Planner, APureTranslation) {
-  for (const auto& [file, by] : {std::pair{"disk_three_fingers_90.yaml", Vec2(0.5, 0.3)},
-                                 std::pair{"ellipse_rotate_120.yaml", Vec2(-2.0, 1.0)}}) {
-    SCOPED_TRACE(file);
-    sim::Task task = with_goal(record::load_task(task_file(file)), 0);
-    task.goal.translation = by;
+  sim::Task disk = with_goal(record::load_task(task_file("disk_three_fingers_90.yaml")), 0);
+  disk.goal.translation = Vec2(0.5, 0.3);
+  for (const sim::Task& task : {disk, record::load_task(task_file("ellipse_translate.yaml"))}) {
+    SCOPED_TRACE(task.scenario.model.curve->spec());
+    const Vec2 by = task.goal.translation;
+    ASSERT_EQ(task.goal.rotation, 0.0);
     const PlanResult r = plan(task);
     expect_sound(task, r);
     for (const sim::Phase& ph : r.scenario.phases)
@@ -507,27 +509,32 @@ TEST(Planner, APureTranslation) {
         EXPECT_NEAR(roll->translation.x() * by.y() - roll->translation.y() * by.x(), 0.0, 1e-15);
         EXPECT_GT(roll->translation.dot(by), 0.0);
       }
-    if (std::string(file).starts_with("ellipse")) {
-      EXPECT_GE(r.stats.rolls, 2);
-    }
     EXPECT_EQ(r.stats.rotation, 0.0);
     EXPECT_LT((r.stats.translation - by).norm(), 1e-6);
   }
+  EXPECT_GE(plan(record::load_task(task_file("ellipse_translate.yaml"))).stats.rolls, 2);
 }
 
-// A goal pose: a translation that leads over a small rotation, the two in proportion in
-// every roll.
-TEST(Planner, AGoalPoseWhereTheTranslationLeads) {
-  sim::Task task = with_goal(record::load_task(task_file("disk_three_fingers_90.yaml")), 10.0);
-  task.goal.translation = Vec2(-0.6, 0.4);
-  const PlanResult r = plan(task);
-  expect_sound(task, r);
-  for (const sim::Phase& ph : r.scenario.phases)
-    if (const auto* roll = std::get_if<sim::RollPhase>(&ph)) {
-      EXPECT_LT((roll->translation - task.goal.translation * (roll->rotation / task.goal.rotation))
-                    .norm(),
-                1e-12);
-    }
+// Goal poses: the disk moved by (-0.6, 0.4) as it turns 10° (the translation leads), and
+// ellipse_pose.yaml, the paper's ellipse to the pose (-2, 1, 120°) (the rotation leads); the
+// translation and the rotation in proportion in every roll.
+TEST(Planner, AGoalPose) {
+  sim::Task disk = with_goal(record::load_task(task_file("disk_three_fingers_90.yaml")), 10.0);
+  disk.goal.translation = Vec2(-0.6, 0.4);
+  const sim::Task ellipse = record::load_task(task_file("ellipse_pose.yaml"));
+  EXPECT_EQ(ellipse.goal.translation, Vec2(-2, 1));
+  for (const sim::Task& task : {disk, ellipse}) {
+    SCOPED_TRACE(task.scenario.model.curve->spec());
+    const PlanResult r = plan(task);
+    expect_sound(task, r);
+    for (const sim::Phase& ph : r.scenario.phases)
+      if (const auto* roll = std::get_if<sim::RollPhase>(&ph)) {
+        EXPECT_LT(
+            (roll->translation - task.goal.translation * (roll->rotation / task.goal.rotation))
+                .norm(),
+            1e-12);
+      }
+  }
 }
 
 TEST(Planner, TheBudgetEndsTheSearch) {
