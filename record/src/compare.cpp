@@ -222,6 +222,230 @@ double interpolate_at(const TrajectoryTable& table, std::size_t column, double t
   return value_in(table, s, column, t);
 }
 
+namespace {
+
+// One comparison of compare_trajectories (compare.h), in the order it reports: the events
+// (the segments' order, states and start times), the ends, then the continuous columns. It
+// keeps the earliest difference and each group's largest deviation within tolerance.
+class Comparer {
+ public:
+  Comparer(const TrajectoryTable& a, const TrajectoryTable& b, const CompareTolerances& tolerances)
+      : a_(a), b_(b), tol_(tolerances), sa_(segments_of(a)), sb_(segments_of(b)) {}
+
+  Comparison run(Comparison c) {
+    c.events = std::max(sa_.size(), sb_.size());
+    const std::size_t common = std::min(sa_.size(), sb_.size());
+    const std::size_t matched = compare_events(common);
+    if (matched == common) compare_ends(common);
+    compare_rows(a_, sa_, b_, sb_, true, matched);
+    compare_rows(b_, sb_, a_, sa_, false, matched);
+    return finish(std::move(c));
+  }
+
+ private:
+  // A deviation within tolerance, kept when it is its group's largest (the first of equals).
+  void note(const char* group, double deviation, double tolerance, double t, std::size_t row,
+            const std::string& column) {
+    const double ratio = tolerance > 0.0 ? deviation / tolerance : 0.0;
+    auto it = std::find_if(groups_.begin(), groups_.end(),
+                           [&](const GroupDeviation& g) { return g.group == group; });
+    if (it == groups_.end())
+      groups_.push_back(GroupDeviation{group, deviation, ratio, t, row, column, tolerance});
+    else if (deviation > it->largest)
+      *it = GroupDeviation{group, deviation, ratio, t, row, column, tolerance};
+  }
+  // The earliest difference wins; at equal times, the earlier column.
+  void part(CellDeviation d) {
+    if (!first_ || d.t < first_->t || (d.t == first_->t && d.column < first_->column))
+      first_ = std::move(d);
+  }
+
+  // Events: the segments must follow each other in the same order and states, each starting
+  // at the same time within the time tolerance. Returns how many segments matched.
+  std::size_t compare_events(std::size_t common) {
+    const double t_tol = tol_.time.abs;
+    for (std::size_t k = 0; k < common; ++k) {
+      const std::size_t ra = sa_[k].first, rb = sb_[k].first;
+      const double ta = time_of(a_, ra), tb = time_of(b_, rb);
+      const std::size_t j = state_difference(a_, ra, b_, rb);
+      if (j == TrajectoryTable::npos && std::abs(ta - tb) > t_tol) {
+        // The same event at two times.
+        CellDeviation d;
+        d.event = true;
+        d.t = std::min(ta, tb);
+        d.row = ta <= tb ? ra : rb;
+        d.column = 0;
+        d.column_name = a_.columns[0];
+        d.a = a_.rows[ra][0].text;
+        d.b = b_.rows[rb][0].text;
+        d.deviation = std::abs(ta - tb);
+        d.tolerance = t_tol;
+        part(d);
+        return k;
+      }
+      if (j != TrajectoryTable::npos) {
+        parted_states(ra, rb, j);
+        return k;
+      }
+      if (k > 0) note("events", std::abs(ta - tb), t_tol, std::min(ta, tb), ra, a_.columns[0]);
+    }
+    return common;
+  }
+  // Another event, or one the other has not (column j differs at the segments' starts ra,
+  // rb): they part where the earlier of the two segments starts, the other trajectory being
+  // in its own state at that time.
+  void parted_states(std::size_t ra, std::size_t rb, std::size_t j) {
+    const double ta = time_of(a_, ra), tb = time_of(b_, rb);
+    const bool a_first = ta <= tb;
+    const double t = a_first ? ta : tb;
+    const TrajectoryTable& other = a_first ? b_ : a_;
+    const std::size_t r = a_first ? ra : rb;
+    std::size_t ro = 0;  // the other's row at time t: the last at or before it
+    for (std::size_t q = 0; q < other.rows.size() && time_of(other, q) <= t; ++q) ro = q;
+    const std::size_t col = state_difference(a_first ? a_ : b_, r, other, ro);
+    CellDeviation d;
+    d.exact = true;
+    d.event = true;
+    d.t = t;
+    d.row = r;
+    d.column = col == TrajectoryTable::npos ? j : col;
+    d.column_name = a_.columns[d.column];
+    d.a = a_.rows[a_first ? r : ro][d.column].text;
+    d.b = b_.rows[a_first ? ro : r][d.column].text;
+    part(d);
+  }
+  // One ends first: the first row of the longer beyond the shorter's end (and its tolerance).
+  void compare_ends(std::size_t common) {
+    const double t_tol = tol_.time.abs;
+    const double end_a = time_of(a_, a_.rows.size() - 1), end_b = time_of(b_, b_.rows.size() - 1);
+    if (sa_.size() == sb_.size() && std::abs(end_a - end_b) <= t_tol) {
+      note("events", std::abs(end_a - end_b), t_tol, std::min(end_a, end_b), a_.rows.size() - 1,
+           a_.columns[0]);
+      return;
+    }
+    const bool a_longer = sa_.size() != sb_.size() ? sa_.size() > sb_.size() : end_a > end_b;
+    const TrajectoryTable& longer = a_longer ? a_ : b_;
+    const double end = a_longer ? end_b : end_a;
+    std::size_t r = 0;
+    while (r < longer.rows.size() && time_of(longer, r) <= end + t_tol &&
+           !(sa_.size() != sb_.size() && r >= (a_longer ? sa_ : sb_)[common].first))
+      ++r;
+    CellDeviation d;
+    d.missing_row = true;
+    d.event = true;
+    d.row = r;
+    d.column = a_.columns.size();
+    d.t = time_of(longer, r);
+    (a_longer ? d.a : d.b) = longer.rows[r][0].text;
+    part(d);
+  }
+
+  // Continuous columns at every row time of x, y interpolated in the same segment; only the
+  // `matched` segments both have in the same order are compared.
+  void compare_rows(const TrajectoryTable& x, const std::vector<Segment>& sx,
+                    const TrajectoryTable& y, const std::vector<Segment>& sy, bool x_is_a,
+                    std::size_t matched) {
+    for (std::size_t k = 0; k < matched; ++k) {
+      const double y0 = time_of(y, sy[k].first), y1 = time_of(y, sy[k].last);
+      for (std::size_t r = sx[k].first; r <= sx[k].last; ++r) {
+        const double t = time_of(x, r);
+        if (t < y0 || t > y1) continue;  // within the time tolerance of an event
+        for (std::size_t j = 0; j < x.columns.size(); ++j)
+          if (!compare_cell(x, r, y, sy[k], j, x_is_a)) break;  // the earliest column of this row
+        if (first_ && first_->t <= t) break;                    // later rows cannot part earlier
+      }
+    }
+  }
+  // Cell (r, j) of x against y interpolated at its time in segment s: false where they part.
+  bool compare_cell(const TrajectoryTable& x, std::size_t r, const TrajectoryTable& y,
+                    const Segment& s, std::size_t j, bool x_is_a) {
+    const Tolerance* tol = tol_.of(x.kinds[j]);
+    if (tol == nullptr || x.kinds[j] == ColumnKind::time) return true;
+    const Cell& cx = x.rows[r][j];
+    if (cx.text.empty()) return true;  // a u out of contact (the same in the other)
+    const double t = time_of(x, r);
+    const bool infinite = !std::isfinite(cx.value) || !std::isfinite(y.rows[s.first][j].value) ||
+                          !std::isfinite(y.rows[s.last][j].value);
+    double vy = 0.0;
+    std::string ty;
+    if (infinite) {
+      // inf (no pair of bodies): the cell at the same time, which must be equal.
+      std::size_t ry = s.first;
+      for (std::size_t q = s.first; q <= s.last && time_of(y, q) <= t; ++q) ry = q;
+      vy = y.rows[ry][j].value;
+      ty = y.rows[ry][j].text;
+    } else {
+      vy = value_in(y, s, j, t);
+      ty = format_double(vy);
+    }
+    double deviation = cx.value == vy ? 0.0 : std::abs(cx.value - vy);
+    if (x.kinds[j] == ColumnKind::parameter || x.kinds[j] == ColumnKind::joint)
+      deviation = std::abs(std::remainder(cx.value - vy, kTwoPi));
+    const bool both_tiny =
+        tol->floor > 0.0 && std::abs(cx.value) < tol->floor && std::abs(vy) < tol->floor;
+    const bool finite = std::isfinite(cx.value) && std::isfinite(vy);
+    const double allowed =
+        finite ? tol->abs + tol->rel * std::max(std::abs(cx.value), std::abs(vy)) : tol->abs;
+    if (cx.value == vy || both_tiny || (finite && deviation <= allowed)) {
+      if (!both_tiny) note(group_of(x.kinds[j]), deviation, allowed, t, r, x.columns[j]);
+      return true;
+    }
+    CellDeviation d;
+    d.row = r;
+    d.column = j;
+    d.column_name = x.columns[j];
+    d.t = t;
+    d.a = x_is_a ? cx.text : ty;
+    d.b = x_is_a ? ty : cx.text;
+    d.interpolated = x_is_a ? 'b' : 'a';
+    d.deviation = finite ? deviation : kInfinity;
+    d.tolerance = allowed;
+    d.floor = tol->floor;
+    part(d);
+    return false;
+  }
+
+  // The groups in the report's order, the earliest difference, and when they agree the
+  // group deviation closest to its tolerance.
+  Comparison finish(Comparison c) {
+    c.groups = std::move(groups_);
+    std::sort(c.groups.begin(), c.groups.end(),
+              [](const GroupDeviation& x, const GroupDeviation& y) {
+                static constexpr std::string_view order[] = {
+                    "events",    "pose",     "joints",        "u",           "slip", "epsilon",
+                    "clearance", "residual", "holding_force", "mu_critical", "load"};
+                const auto rank = [](std::string_view g) {
+                  return std::find(std::begin(order), std::end(order), g) - std::begin(order);
+                };
+                return rank(x.group) < rank(y.group);
+              });
+    c.first_difference = first_;
+    if (first_) return c;
+    for (const GroupDeviation& g : c.groups)
+      if (g.ratio > c.largest_ratio) {
+        c.largest_ratio = g.ratio;
+        CellDeviation d;
+        d.row = g.row;
+        d.column_name = g.column;
+        d.column = a_.column(g.column);
+        d.t = g.t;
+        d.deviation = g.largest;
+        d.tolerance = g.tolerance;
+        c.largest = d;
+      }
+    return c;
+  }
+
+  const TrajectoryTable& a_;
+  const TrajectoryTable& b_;
+  const CompareTolerances& tol_;
+  const std::vector<Segment> sa_, sb_;
+  std::vector<GroupDeviation> groups_;
+  std::optional<CellDeviation> first_;
+};
+
+}  // namespace
+
 Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable& b,
                                 const CompareTolerances& tolerances) {
   if (a.fingers != b.fingers || a.columns != b.columns)
@@ -236,194 +460,7 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
     for (std::size_t j = 0; c.identical && j < a.columns.size(); ++j)
       c.identical = a.rows[r][j].text == b.rows[r][j].text;
   if (c.identical) return c;
-
-  const std::vector<Segment> sa = segments_of(a), sb = segments_of(b);
-  c.events = std::max(sa.size(), sb.size());
-  const double t_tol = tolerances.time.abs;
-  std::vector<GroupDeviation> groups;
-  // A deviation within tolerance, kept when it is its group's largest (the first of equals).
-  const auto note = [&](const char* group, double deviation, double tolerance, double t,
-                        std::size_t row, const std::string& column) {
-    const double ratio = tolerance > 0.0 ? deviation / tolerance : 0.0;
-    auto it = std::find_if(groups.begin(), groups.end(),
-                           [&](const GroupDeviation& g) { return g.group == group; });
-    if (it == groups.end())
-      groups.push_back(GroupDeviation{group, deviation, ratio, t, row, column, tolerance});
-    else if (deviation > it->largest)
-      *it = GroupDeviation{group, deviation, ratio, t, row, column, tolerance};
-  };
-  // The earliest difference wins; at equal times, the earlier column.
-  std::optional<CellDeviation> first;
-  const auto part = [&](CellDeviation d) {
-    if (!first || d.t < first->t || (d.t == first->t && d.column < first->column))
-      first = std::move(d);
-  };
-
-  // Events: the segments must follow each other in the same order and states, each
-  // starting at the same time within the time tolerance.
-  const std::size_t common = std::min(sa.size(), sb.size());
-  std::size_t matched = common;
-  for (std::size_t k = 0; k < common; ++k) {
-    const std::size_t ra = sa[k].first, rb = sb[k].first;
-    const double ta = time_of(a, ra), tb = time_of(b, rb);
-    const std::size_t j = state_difference(a, ra, b, rb);
-    if (j == TrajectoryTable::npos && std::abs(ta - tb) > t_tol) {
-      // The same event at two times.
-      CellDeviation d;
-      d.event = true;
-      d.t = std::min(ta, tb);
-      d.row = ta <= tb ? ra : rb;
-      d.column = 0;
-      d.column_name = a.columns[0];
-      d.a = a.rows[ra][0].text;
-      d.b = b.rows[rb][0].text;
-      d.deviation = std::abs(ta - tb);
-      d.tolerance = t_tol;
-      part(d);
-      matched = k;
-      break;
-    }
-    if (j != TrajectoryTable::npos) {
-      // Another event, or one the other has not: they part where the earlier of the two
-      // segments starts, the other trajectory being in its own state at that time.
-      const bool a_first = ta <= tb;
-      const double t = a_first ? ta : tb;
-      const TrajectoryTable& other = a_first ? b : a;
-      const std::size_t r = a_first ? ra : rb;
-      std::size_t ro = 0;  // the other's row at time t: the last at or before it
-      for (std::size_t q = 0; q < other.rows.size() && time_of(other, q) <= t; ++q) ro = q;
-      const std::size_t col = state_difference(a_first ? a : b, r, other, ro);
-      CellDeviation d;
-      d.exact = true;
-      d.event = true;
-      d.t = t;
-      d.row = r;
-      d.column = col == TrajectoryTable::npos ? j : col;
-      d.column_name = a.columns[d.column];
-      d.a = a.rows[a_first ? r : ro][d.column].text;
-      d.b = b.rows[a_first ? ro : r][d.column].text;
-      part(d);
-      matched = k;
-      break;
-    }
-    if (k > 0) note("events", std::abs(ta - tb), t_tol, std::min(ta, tb), ra, a.columns[0]);
-  }
-  // One ends first: the first row of the longer beyond the shorter's end (and its tolerance).
-  if (matched == common) {
-    const double end_a = time_of(a, c.rows_a - 1), end_b = time_of(b, c.rows_b - 1);
-    if (sa.size() != sb.size() || std::abs(end_a - end_b) > t_tol) {
-      const bool a_longer = sa.size() != sb.size() ? sa.size() > sb.size() : end_a > end_b;
-      const TrajectoryTable& longer = a_longer ? a : b;
-      const double end = a_longer ? end_b : end_a;
-      std::size_t r = 0;
-      while (r < longer.rows.size() && time_of(longer, r) <= end + t_tol &&
-             !(sa.size() != sb.size() && r >= (a_longer ? sa : sb)[common].first))
-        ++r;
-      CellDeviation d;
-      d.missing_row = true;
-      d.event = true;
-      d.row = r;
-      d.column = a.columns.size();
-      d.t = time_of(longer, r);
-      (a_longer ? d.a : d.b) = longer.rows[r][0].text;
-      part(d);
-    } else {
-      note("events", std::abs(end_a - end_b), t_tol, std::min(end_a, end_b), c.rows_a - 1,
-           a.columns[0]);
-    }
-  }
-
-  // Continuous columns at every row time of either file, the other interpolated in the
-  // same segment; only the segments both have in the same order are compared.
-  const auto compare_rows = [&](const TrajectoryTable& x, const std::vector<Segment>& sx,
-                                const TrajectoryTable& y, const std::vector<Segment>& sy,
-                                bool x_is_a) {
-    for (std::size_t k = 0; k < matched; ++k) {
-      const double y0 = time_of(y, sy[k].first), y1 = time_of(y, sy[k].last);
-      for (std::size_t r = sx[k].first; r <= sx[k].last; ++r) {
-        const double t = time_of(x, r);
-        if (t < y0 || t > y1) continue;  // within the time tolerance of an event
-        for (std::size_t j = 0; j < x.columns.size(); ++j) {
-          const Tolerance* tol = tolerances.of(x.kinds[j]);
-          if (tol == nullptr || x.kinds[j] == ColumnKind::time) continue;
-          const Cell& cx = x.rows[r][j];
-          if (cx.text.empty()) continue;  // a u out of contact (the same in the other)
-          const bool infinite = !std::isfinite(cx.value) ||
-                                !std::isfinite(y.rows[sy[k].first][j].value) ||
-                                !std::isfinite(y.rows[sy[k].last][j].value);
-          double vy = 0.0;
-          std::string ty;
-          if (infinite) {
-            // inf (no pair of bodies): the cell at the same time, which must be equal.
-            std::size_t ry = sy[k].first;
-            for (std::size_t q = sy[k].first; q <= sy[k].last && time_of(y, q) <= t; ++q) ry = q;
-            vy = y.rows[ry][j].value;
-            ty = y.rows[ry][j].text;
-          } else {
-            vy = value_in(y, sy[k], j, t);
-            ty = format_double(vy);
-          }
-          double deviation = cx.value == vy ? 0.0 : std::abs(cx.value - vy);
-          if (x.kinds[j] == ColumnKind::parameter || x.kinds[j] == ColumnKind::joint)
-            deviation = std::abs(std::remainder(cx.value - vy, kTwoPi));
-          const bool both_tiny =
-              tol->floor > 0.0 && std::abs(cx.value) < tol->floor && std::abs(vy) < tol->floor;
-          const bool finite = std::isfinite(cx.value) && std::isfinite(vy);
-          const double allowed =
-              finite ? tol->abs + tol->rel * std::max(std::abs(cx.value), std::abs(vy)) : tol->abs;
-          const bool agree = cx.value == vy || both_tiny || (finite && deviation <= allowed);
-          if (agree) {
-            if (!both_tiny) note(group_of(x.kinds[j]), deviation, allowed, t, r, x.columns[j]);
-            continue;
-          }
-          CellDeviation d;
-          d.row = r;
-          d.column = j;
-          d.column_name = x.columns[j];
-          d.t = t;
-          d.a = x_is_a ? cx.text : ty;
-          d.b = x_is_a ? ty : cx.text;
-          d.interpolated = x_is_a ? 'b' : 'a';
-          d.deviation = finite ? deviation : kInfinity;
-          d.tolerance = allowed;
-          d.floor = tol->floor;
-          part(d);
-          break;  // the earliest column of this row; later rows cannot part earlier
-        }
-        if (first && first->t <= t) break;
-      }
-    }
-  };
-  compare_rows(a, sa, b, sb, true);
-  compare_rows(b, sb, a, sa, false);
-
-  c.groups = std::move(groups);
-  std::sort(c.groups.begin(), c.groups.end(), [](const GroupDeviation& x, const GroupDeviation& y) {
-    static constexpr std::string_view order[] = {
-        "events",    "pose",     "joints",        "u",           "slip", "epsilon",
-        "clearance", "residual", "holding_force", "mu_critical", "load"};
-    const auto rank = [](std::string_view g) {
-      return std::find(std::begin(order), std::end(order), g) - std::begin(order);
-    };
-    return rank(x.group) < rank(y.group);
-  });
-  c.first_difference = first;
-  // When they agree: the group deviation closest to its tolerance.
-  if (!first) {
-    for (const GroupDeviation& g : c.groups)
-      if (g.ratio > c.largest_ratio) {
-        c.largest_ratio = g.ratio;
-        CellDeviation d;
-        d.row = g.row;
-        d.column_name = g.column;
-        d.column = a.column(g.column);
-        d.t = g.t;
-        d.deviation = g.largest;
-        d.tolerance = g.tolerance;
-        c.largest = d;
-      }
-  }
-  return c;
+  return Comparer(a, b, tolerances).run(std::move(c));
 }
 
 }  // namespace fingergait::record
