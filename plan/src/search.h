@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <queue>
+#include <set>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -25,6 +26,7 @@
 #include "goal_path.h"
 #include "moves.h"
 #include "node.h"
+#include "regrasp_path.h"
 #include "tuning.h"
 
 namespace fingergait::plan::internal {
@@ -297,6 +299,23 @@ class Search {
   // simulated; one that fails is barred from the grasp it left and the path searched
   // again. nullopt: no such gaits.
   std::optional<Node> close_to(const Node& n, const Waypoint& back, std::string& blocked);
+  // A period's closing re-grasp as a search over grasps (regrasp_path.h): the spots of every
+  // finger (its reachable grid contacts, where it stands, and the waypoint's contact turned
+  // by the period, placed exactly as there), the grasps it starts from and must reach, and the
+  // moves found to fail.
+  struct Closing {
+    RegraspPathProblem problem;
+    std::vector<std::optional<sim::FingerPlacement>> exact;  // the target spots' placements
+    std::vector<int> target_spot;
+    std::set<std::pair<std::vector<int>, std::pair<int, int>>> failed;  // (grasp, (f, spot))
+  };
+  // close_to's problem from n to the waypoint turned by the period; nullopt when a finger is
+  // parked elsewhere than where the period must end.
+  std::optional<Closing> closing_of(const Node& n, const Waypoint& back) const;
+  // The gaits of `path`, simulated from n: the node after them (with its re-grasp stage), or
+  // nullopt when one fails (the move then barred in cl.failed; `blocked` says why).
+  std::optional<Node> follow(const Node& n, Closing& cl, const RegraspPath& path,
+                             std::string& blocked);
 
   // --- State ---
 

@@ -98,21 +98,28 @@ void Search::append_turned(Node& to, const Node& n, const Waypoint& back, double
   }
 }
 
-std::optional<Node> Search::close_to(const Node& n, const Waypoint& back, std::string& blocked) {
+namespace {
+
+// The same joint angles, to 1e-7 rad (mod 2π).
+bool same_joints(const Joints& a, const Joints& b) {
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(std::remainder(a[j] - b[j], kTwoPi)) > 1e-7) return false;
+  return true;
+}
+
+}  // namespace
+
+std::optional<Search::Closing> Search::closing_of(const Node& n, const Waypoint& back) const {
   const State& m = back.state;
   const State& s = n.state;
   const std::size_t nf = s.contacts.size();
-  RegraspPathProblem problem;
+  Closing cl;
+  RegraspPathProblem& problem = cl.problem;
   problem.spots.resize(nf);
   problem.from.assign(nf, kParked);
   problem.to.assign(nf, kParked);
-  std::vector<std::optional<sim::FingerPlacement>> exact(nf);  // the target spots'
-  std::vector<int> target_spot(nf, kParked);
-  const auto same_joints = [](const Joints& a, const Joints& b) {
-    for (int j = 0; j < 3; ++j)
-      if (std::abs(std::remainder(a[j] - b[j], kTwoPi)) > 1e-7) return false;
-    return true;
-  };
+  cl.exact.resize(nf);
+  cl.target_spot.assign(nf, kParked);
   for (std::size_t i = 0; i < nf; ++i) {
     std::vector<double>& spots = problem.spots[i];
     spots = reachable_contacts(s, static_cast<int>(i));
@@ -121,32 +128,90 @@ std::optional<Node> Search::close_to(const Node& n, const Waypoint& back, std::s
       p.u = wrap_parameter(m.contacts[i].u + period_);
       p.phi3 = sim::forward_kinematics(model_.fingers[i], m.q[i]).phi[2];
       p.elbow = m.q[i][1] >= 0.0 ? 1 : -1;
-      exact[i] = p;
-      target_spot[i] = static_cast<int>(spots.size());
-      problem.to[i] = target_spot[i];
+      cl.exact[i] = p;
+      cl.target_spot[i] = static_cast<int>(spots.size());
+      problem.to[i] = cl.target_spot[i];
       spots.push_back(*p.u);
     } else if (!s.contacts[i].touching && !same_joints(s.q[i], m.q[i])) {
       return std::nullopt;  // parked elsewhere than where the period must end
     }
     if (s.contacts[i].touching) {
       if (m.contacts[i].touching && same_joints(s.q[i], m.q[i])) {
-        problem.from[i] = target_spot[i];
+        problem.from[i] = cl.target_spot[i];
       } else {
         problem.from[i] = static_cast<int>(spots.size());
         spots.push_back(s.contacts[i].u);
       }
     }
   }
+  problem.target = target_;
+  problem.max_gaits = tuning_.max_close_gaits;
+  return cl;
+}
+
+std::optional<Node> Search::follow(const Node& n, Closing& cl, const RegraspPath& path,
+                                   std::string& blocked) {
+  const RegraspPathProblem& problem = cl.problem;
+  Node c = n;
+  std::vector<int> g = problem.from;
+  std::string words;
+  for (const RegraspMove& move : path.moves) {
+    GaitPhase gait = gait_to(move.finger, std::nullopt);
+    const auto fi = static_cast<std::size_t>(move.finger);
+    const bool down = g[fi] != kParked;
+    if (move.spot != kParked) {
+      gait = gait_to(move.finger, problem.spots[fi][static_cast<std::size_t>(move.spot)]);
+      if (move.spot == cl.target_spot[fi]) gait.target = *cl.exact[fi];
+    }
+    const int index = static_cast<int>(c.phases.size());
+    Simulated sm = simulate(c.state, {gait}, index);
+    const double eps = sm.failure ? 0.0 : margins(sm.trajectory).first;
+    if (sm.failure || eps < target_ || !holds(sm.trajectory)) {
+      if (sm.failure) blocked = std::string(sm.failure->what());
+      cl.failed.insert({g, {move.finger, move.spot}});
+      return std::nullopt;
+    }
+    c.phases.push_back(gait);
+    c.state = sm.state;
+    c.min_epsilon = std::min(c.min_epsilon, eps);
+    c.min_clearance = std::min(c.min_clearance, margins(sm.trajectory).second);
+    ++c.gaits;
+    words += (words.empty() ? "" : ", ") +
+             std::string(move.spot == kParked ? "park"
+                         : down               ? "move"
+                                              : "place") +
+             " " + std::to_string(move.finger + 1);
+    g[fi] = move.spot;
+  }
+  if (!path.moves.empty()) {
+    StageRecord stage;
+    stage.kind = "regrasp";
+    stage.first_phase = static_cast<int>(n.phases.size());
+    stage.last_phase = static_cast<int>(c.phases.size()) - 1;
+    stage.ended_by = words;
+    stage.modes = modes_of(model_, c.state);
+    stage.min_epsilon = c.min_epsilon;
+    stage.min_clearance = c.min_clearance;
+    c.stages.push_back(stage);
+  }
+  return c;
+}
+
+std::optional<Node> Search::close_to(const Node& n, const Waypoint& back, std::string& blocked) {
+  std::optional<Closing> cl = closing_of(n, back);
+  if (!cl) return std::nullopt;
+  RegraspPathProblem& problem = cl->problem;
+  const std::size_t nf = n.state.contacts.size();
   const auto u_of = [&](const std::vector<int>& g) {
     std::vector<double> u;
     for (std::size_t i = 0; i < nf; ++i)
       if (g[i] != kParked) u.push_back(problem.spots[i][static_cast<std::size_t>(g[i])]);
     return u;
   };
-  std::set<std::pair<std::vector<int>, std::pair<int, int>>> failed;
   problem.epsilon = [&](const std::vector<int>& g) { return epsilon_of(u_of(g)); };
+  // A finger f put at `spot` in grasp g: not a move that failed, its tip clear of the others.
   problem.allowed = [&](const std::vector<int>& g, int f, int spot) {
-    if (failed.count({g, {f, spot}}) != 0) return false;
+    if (cl->failed.count({g, {f, spot}}) != 0) return false;
     if (spot == kParked) return true;
     const double uf = problem.spots[static_cast<std::size_t>(f)][static_cast<std::size_t>(spot)];
     const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
@@ -159,64 +224,20 @@ std::optional<Node> Search::close_to(const Node& n, const Waypoint& back, std::s
     }
     return true;
   };
-  problem.target = target_;
-  problem.max_gaits = tuning_.max_close_gaits;
   for (int attempt = 0; attempt < tuning_.close_attempts; ++attempt) {
     const std::optional<RegraspPath> path = find_regrasp_path(problem);
     if (!path) {
       blocked = "no gaits return the grasp to its start after a period";
       return std::nullopt;
     }
-    Node c = n;
-    std::vector<int> g = problem.from;
-    std::string words;
-    bool ok = true;
-    for (const RegraspMove& move : path->moves) {
-      GaitPhase gait = gait_to(move.finger, std::nullopt);
-      const auto fi = static_cast<std::size_t>(move.finger);
-      const bool down = g[fi] != kParked;
-      if (move.spot != kParked) {
-        gait = gait_to(move.finger, problem.spots[fi][static_cast<std::size_t>(move.spot)]);
-        if (move.spot == target_spot[fi]) gait.target = *exact[fi];
-      }
-      const int index = static_cast<int>(c.phases.size());
-      Simulated sm = simulate(c.state, {gait}, index);
-      const double eps = sm.failure ? 0.0 : margins(sm.trajectory).first;
-      if (sm.failure || eps < target_ || !holds(sm.trajectory)) {
-        if (sm.failure) blocked = std::string(sm.failure->what());
-        failed.insert({g, {move.finger, move.spot}});
-        ok = false;
-        break;
-      }
-      c.phases.push_back(gait);
-      c.state = sm.state;
-      c.min_epsilon = std::min(c.min_epsilon, eps);
-      c.min_clearance = std::min(c.min_clearance, margins(sm.trajectory).second);
-      ++c.gaits;
-      words += (words.empty() ? "" : ", ") +
-               std::string(move.spot == kParked ? "park"
-                           : down               ? "move"
-                                                : "place") +
-               " " + std::to_string(move.finger + 1);
-      g[fi] = move.spot;
-    }
-    if (!ok) continue;
+    std::optional<Node> c = follow(n, *cl, *path, blocked);
+    if (!c) continue;  // a gait failed: barred, and the path searched again
     // The world as at the waypoint: the same joints and the same fingers in contact.
+    const State& m = back.state;
     for (std::size_t i = 0; i < nf; ++i)
-      if (c.state.contacts[i].touching != m.contacts[i].touching ||
-          !same_joints(c.state.q[i], m.q[i]))
+      if (c->state.contacts[i].touching != m.contacts[i].touching ||
+          !same_joints(c->state.q[i], m.q[i]))
         return std::nullopt;
-    if (!path->moves.empty()) {
-      StageRecord stage;
-      stage.kind = "regrasp";
-      stage.first_phase = static_cast<int>(n.phases.size());
-      stage.last_phase = static_cast<int>(c.phases.size()) - 1;
-      stage.ended_by = words;
-      stage.modes = modes_of(model_, c.state);
-      stage.min_epsilon = c.min_epsilon;
-      stage.min_clearance = c.min_clearance;
-      c.stages.push_back(stage);
-    }
     return c;
   }
   return std::nullopt;
