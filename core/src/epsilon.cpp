@@ -33,15 +33,20 @@ double epsilon_l1_of_force_closure(std::span<const Wrench> w, double rho) {
         const double len = normal.norm();
         if (len <= area_tol) continue;
         normal /= len;
-        double offset = normal.dot(v[a]);
-        if (offset < 0.0) {
-          normal = -normal;
-          offset = -offset;
+        const double offset = normal.dot(v[a]);
+        if (std::abs(offset) >= best) continue;
+        // A facet: every point on one side of the plane, the origin on the other — or, for a
+        // plane through the origin (within plane_tol: a grasp at the edge of force closure),
+        // on either. The side is not taken from offset's sign alone, which rounding decides
+        // for such a plane.
+        bool below = true, above = true;
+        for (std::size_t k = 0; k < m && (below || above); ++k) {
+          const double d = normal.dot(v[k]) - offset;
+          below = below && d <= plane_tol;
+          above = above && d >= -plane_tol;
         }
-        if (offset >= best) continue;
-        bool facet = true;
-        for (std::size_t k = 0; k < m && facet; ++k) facet = normal.dot(v[k]) <= offset + plane_tol;
-        if (facet) best = offset;
+        if ((below && offset >= -plane_tol) || (above && offset <= plane_tol))
+          best = std::abs(offset);
       }
     }
   }

@@ -115,13 +115,13 @@ PlanResult Search::run() {
   result.scenario = scenario_of(chosen);
   result.stats = stats_of(chosen);
   if (!result.found) {
-    result.stats.blocked_by =
-        stopped_ ? stop_cause_
-        : out_of_budget()
-            ? "the budget of " + std::to_string(budget()) + " simulated rows ran out at " +
-                  format_significant(std::abs(furthest.rotation) / kDeg, 4) + "°" +
-                  translation_words(furthest) + " (raise planner.budget)"
-            : blocked;
+    result.stats.blocked_by = stopped_ ? stop_cause_
+                              : out_of_budget()
+                                  ? "the budget of " + std::to_string(budget()) +
+                                        " simulated rows ran out at " +
+                                        format_significant(furthest.rotation / kDeg, 4) + "°" +
+                                        translation_words(furthest) + " (raise planner.budget)"
+                                  : blocked;
   }
   return result;
 }

@@ -201,6 +201,20 @@ TEST(Epsilon, OfForceClosureIsEpsilonOfAForceClosureSet) {
   EXPECT_GT(closed, 100);
 }
 
+// Two contacts 90° apart on a circle at μ = 1: their chord lies on both cones' edges, the
+// grasp at the very edge of force closure (one rounding decides the exact test). Its margin
+// is 0, and ε must say so (it was 1.0: the facet through the origin was taken facing the
+// wrong way); at μ = 1.001 it is small and positive, at 0.999 zero.
+TEST(Epsilon, ZeroAtTheEdgeOfForceClosure) {
+  const auto curve = parse_object_spec("circle:2.98");
+  const std::vector<double> u{5.497787143782138, 3.926990816987241};
+  EXPECT_LT(epsilon_l1(grasp_map(*curve, u, 1.0), curve->max_radius()), 1e-9);
+  const double near = epsilon_l1(grasp_map(*curve, u, 1.001), curve->max_radius());
+  EXPECT_GT(near, 0.0);
+  EXPECT_LT(near, 1e-3);
+  EXPECT_EQ(epsilon_l1(grasp_map(*curve, u, 0.999), curve->max_radius()), 0.0);
+}
+
 TEST(Epsilon, GrowsWithFriction) {
   const auto curve = make_ellipse(4, 2.5);
   const std::vector<double> q{0.0, 2.2, 4.1};
