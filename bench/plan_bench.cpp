@@ -1,16 +1,21 @@
-// `fingergait plan`'s search (plan/planner.h) on the shipped tasks: the wall time of one
-// plan, with the plan's figures as counters (found, stages, gaits, the smallest ε, the
-// simulated rows and the look-ahead's steps). Results in bench/README.md.
+// `fingergait plan`'s search (plan/planner.h) on the shipped tasks and on the hidden tasks of
+// tests/plan/hidden/ (issue 25): the wall time of one plan, with the plan's figures as
+// counters (found, stages, gaits, the smallest ε, the simulated rows and the look-ahead's
+// steps). Results in bench/README.md.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <string>
 
 #include "fingergait/plan/planner.h"
 #include "fingergait/record/scenario_yaml.h"
+#include "support/hidden_tasks.h"
 #include "support/test_paths.h"
 
 namespace fingergait {
 namespace {
+
+void plan_loaded(benchmark::State& state, const sim::Task& task);
 
 // The task of `file` with the goal `goal_deg`, μ replaced when mu > 0, the initial grasp
 // left to the planner when `choose_grasp`, and slides allowed when `allow_slide` (as well as
@@ -26,6 +31,11 @@ void plan_task(benchmark::State& state, const std::string& file, double goal_deg
     task.scenario.initial.clear();
   }
   if (allow_slide) task.planner.allow_slide = true;
+  plan_loaded(state, task);
+}
+
+// One whole search for `task` per iteration, the plan's figures as counters.
+void plan_loaded(benchmark::State& state, const sim::Task& task) {
   plan::PlanResult r;
   for (auto _ : state) {
     r = plan::plan(task);
@@ -131,6 +141,25 @@ BENCHMARK(BM_Plan_Ellipse720FourFingersSlides)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+
+// The hidden tasks of tests/plan/hidden/ as they are (the initial grasp chosen by the
+// planner), one benchmark each, BM_PlanHidden/<file's stem>; the tasks that do not plan today
+// (support/hidden_tasks.h) as BM_PlanHiddenNotYet/<stem>.
+const bool hidden_registered = [] {
+  const auto add = [](const std::string& group, const std::string& file) {
+    const std::string path = std::string(FINGERGAIT_SOURCE_DIR) + "/tests/plan/hidden/" + file;
+    benchmark::RegisterBenchmark(
+        (group + "/" + std::filesystem::path(file).stem().string()).c_str(),
+        [path](benchmark::State& s) { plan_loaded(s, record::load_task(path)); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(1);
+  };
+  for (const test_support::HiddenTask& t : test_support::kHiddenTasks) add("BM_PlanHidden", t.file);
+  for (const test_support::HiddenTask& t : test_support::kHiddenTasksNotYet)
+    add("BM_PlanHiddenNotYet", t.file);
+  return true;
+}();
 
 }  // namespace
 }  // namespace fingergait

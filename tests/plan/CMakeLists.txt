@@ -4,7 +4,7 @@
 set(whole_turns "*FullTurn*:*LittleFriction*")
 set(chosen_grasps "*WithoutAnInitialGrasp*:*PointsFile*:*ChoosesTheInitialGrasp*:*ChoosesAGraspOfEveryFinger*:*FrictionMargin*:*ALoad*")
 set(superellipse "*Superellipse*")
-fingergait_add_test(planner_test.cpp LIBS fingergait::plan fingergait_test_support
+fingergait_add_test(planner_test.cpp LIBS fingergait::plan fingergait_test_plan_checks
   ARGS --gtest_filter=-${whole_turns}:${chosen_grasps}:${superellipse})
 # Under the sanitizers only the two 720° turns of the whole turns run (they take the period
 # code through everything the others do, at a fraction of their searches' length).
@@ -19,6 +19,13 @@ foreach(group whole_turns chosen_grasps superellipse)
   add_test(NAME plan_planner_${group}_test COMMAND plan_planner_test --gtest_filter=${${group}})
   set_tests_properties(plan_planner_${group}_test PROPERTIES LABELS plan TIMEOUT 600)
 endforeach()
+# The hidden tasks of issue 25 (hidden/): planned with the defaults and checked row by row,
+# their own ctest entry so that ctest -j runs them beside the others; in the Release build
+# only (their searches, each row checked by the LP, would take minutes under the sanitizers).
+if(NOT FINGERGAIT_SANITIZE)
+  fingergait_add_test(hidden_tasks_test.cpp LIBS fingergait::plan fingergait_test_plan_checks)
+  set_tests_properties(plan_hidden_tasks_test PROPERTIES LABELS plan)
+endif()
 # finger_roll.h is private to plan: its test sees plan/src.
 fingergait_add_test(finger_roll_test.cpp LIBS fingergait::plan)
 target_include_directories(plan_finger_roll_test PRIVATE ${PROJECT_SOURCE_DIR}/plan/src)

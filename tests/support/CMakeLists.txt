@@ -39,6 +39,15 @@ target_link_libraries(fingergait_test_example PUBLIC fingergait::sim fingergait:
 fingergait_test_data(fingergait_test_example)
 fingergait_target_defaults(fingergait_test_example)
 
+# The checks every planned task gets (plan_checks.h): the replay judged row by row by the
+# LP force-closure and self-overlap references above (tests/plan).
+add_library(fingergait_test_plan_checks STATIC plan_checks.cpp)
+target_include_directories(fingergait_test_plan_checks PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(fingergait_test_plan_checks
+  PUBLIC fingergait::plan fingergait::sim GTest::gtest
+  PRIVATE fingergait::record fingergait_test_support)
+fingergait_target_defaults(fingergait_test_plan_checks)
+
 # Reading PNGs back in tests (tests/render, tests/figures), apart from render/'s writer.
 add_library(fingergait_test_png STATIC read_png.cpp)
 target_include_directories(fingergait_test_png PUBLIC ${PROJECT_SOURCE_DIR}/tests)

@@ -1,0 +1,23 @@
+# The cam of cam.txt turned a half turn and moved by (1, 0.6), by 4 equal fingers (links 3, 3,
+# 1.5, tip radius 0.7, width 0.3), their bases 6.5 from the object's centre at 45°, 135°, 225°,
+# 315°, facing it; mu 0.7. No initial grasp: the planner chooses it.
+# (tests/plan/hidden_tasks_test.cpp)
+object: points:cam.txt
+mu: 0.7
+hand:
+  tip_radius: 0.7
+  link_width: 0.3
+  fingers:
+    - base: [4.596194078, 4.596194078, -135]
+      links: [3, 3, 1.5]
+    - base: [-4.596194078, 4.596194078, -45]
+      links: [3, 3, 1.5]
+    - base: [-4.596194078, -4.596194078, 45]
+      links: [3, 3, 1.5]
+    - base: [4.596194078, -4.596194078, 135]
+      links: [3, 3, 1.5]
+initial:
+  pose: [0, 0, 0]
+goal:
+  rotation_deg: 180
+  translation: [1.0, 0.6]
