@@ -4,7 +4,7 @@ each, every plan checked independently, and the success rate, the time distribut
 failure's message printed.
 
     PYTHONPATH=build/python python3 bench/random_queries.py [-n 100] [--seed 1]
-        [--timeout 10] [--jobs 1] [--out out/random_queries] [--only I,J,...]
+        [--timeout 10] [--clock wall|cpu] [--jobs 1] [--out out/random_queries] [--only I,J,...]
 
 The draw. Task i (0-based) comes from its own generator, numpy.random.default_rng([seed, i]),
 so it does not depend on N, and is drawn in this order:
@@ -30,7 +30,9 @@ so it does not depend on N, and is drawn in this order:
 Each task is written to OUT/tasks/task_III.yaml before it is planned, so that any query is
 replayed by `fingergait plan OUT/tasks/task_III.yaml --out DIR`. It is planned with
 fg.plan(path) in a worker process; a plan not returned within --timeout seconds of its start
-(10 by default) counts as a failure ("timeout") and the worker is killed and replaced.
+(10 by default) counts as a failure ("timeout") and the worker is killed and replaced. The
+seconds are wall-clock by default; --clock cpu measures the worker's CPU time instead (a
+search is single-threaded), which a shared machine's load disturbs far less.
 
 The check, independent of the planner's own: the plan (OUT/plans/task_III.yaml) replayed with
 fg.run from its YAML text and every row of the replay judged from the task's raw numbers —
@@ -328,8 +330,9 @@ def check_plan(t: Dict[str, Any], run: Any, scenario: Any) -> List[str]:
 
 
 def worker(conn: Any) -> None:
-    """Plans the tasks sent to it: ("plan", index, path, task) -> ("planned", index, seconds,
-    yaml, stats) or ("noplan", index, seconds, message), then ("checked", index, failures)."""
+    """Plans the tasks sent to it: ("plan", index, path, task) -> ("started", index), then
+    ("planned", index, wall, cpu, yaml, stats) followed by ("checked", index, failures), or
+    ("noplan" | "error", index, wall, cpu, message); wall and cpu are the search's seconds."""
     import fingergait as fg
     while True:
         msg = conn.recv()
@@ -337,17 +340,19 @@ def worker(conn: Any) -> None:
             return
         _, index, path, t = msg
         conn.send(("started", index))
-        start = time.perf_counter()
+        wall, cpu = time.perf_counter(), time.process_time()
         try:
             p = fg.plan(path)
         except fg.NoPlan as e:
-            conn.send(("noplan", index, time.perf_counter() - start, str(e)))
+            conn.send(("noplan", index, time.perf_counter() - wall, time.process_time() - cpu,
+                       str(e)))
             continue
         except Exception as e:  # a bug or bad input: the message is the finding
-            conn.send(("error", index, time.perf_counter() - start, f"{type(e).__name__}: {e}"))
+            conn.send(("error", index, time.perf_counter() - wall, time.process_time() - cpu,
+                       f"{type(e).__name__}: {e}"))
             continue
-        seconds = time.perf_counter() - start
-        conn.send(("planned", index, seconds, p.yaml, p.stats))
+        conn.send(("planned", index, time.perf_counter() - wall, time.process_time() - cpu,
+                   p.yaml, p.stats))
         try:
             run = p.run()
             failures = check_plan(t, run, p.scenario)
@@ -356,14 +361,32 @@ def worker(conn: Any) -> None:
         conn.send(("checked", index, failures))
 
 
+CLOCK_TICK = os.sysconf("SC_CLK_TCK")
+
+
 class Worker:
+    """A worker process and the task it has, with when its search started on both clocks."""
+
     def __init__(self, ctx: Any) -> None:
         self.conn, child = ctx.Pipe()
         self.proc = ctx.Process(target=worker, args=(child,), daemon=True)
         self.proc.start()
         child.close()
         self.index: Optional[int] = None
-        self.deadline = math.inf
+        self.searching = False
+        self.wall0 = self.cpu0 = 0.0
+
+    def cpu(self) -> float:
+        """The process's CPU seconds (user + system, /proc/PID/stat)."""
+        with open(f"/proc/{self.proc.pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / CLOCK_TICK
+
+    def elapsed(self, clock: str) -> float:
+        """Seconds of the search so far on the clock ("wall" or "cpu"); 0 when not searching."""
+        if not self.searching:
+            return 0.0
+        return time.monotonic() - self.wall0 if clock == "wall" else self.cpu() - self.cpu0
 
     def kill(self) -> None:
         self.proc.kill()
@@ -382,6 +405,9 @@ def main() -> int:
     ap.add_argument("-n", type=int, default=100, help="tasks to draw (default 100)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--timeout", type=float, default=10.0, help="seconds per plan (10)")
+    ap.add_argument("--clock", choices=["wall", "cpu"], default="wall",
+                    help="the clock of the time limit and of the times reported: wall (the "
+                         "default) or the worker's CPU time, steadier on a shared machine")
     ap.add_argument("--jobs", type=int, default=1, help="plans at a time (1)")
     ap.add_argument("--out", default="out/random_queries")
     ap.add_argument("--only", default="", help="comma-separated task indices to run")
@@ -406,56 +432,61 @@ def main() -> int:
         for w in workers:
             if w.index is None and todo:
                 i = todo.pop(0)
-                w.index, w.deadline = i, math.inf
+                w.index, w.searching = i, False
                 w.conn.send(("plan", i, tasks[i][1], tasks[i][0]))
         busy = [w for w in workers if w.index is not None]
-        now = time.monotonic()
-        timeout = min([w.deadline - now for w in busy] + [1.0])
-        ready = wait([w.conn for w in busy], timeout=max(0.0, timeout))
-        for w in busy:
+        left = [args.timeout - w.elapsed(args.clock) for w in busy if w.searching]
+        # CPU time is polled; wall time is waited for exactly.
+        poll = 0.2 if args.clock == "cpu" else 1.0
+        ready = wait([w.conn for w in busy], timeout=max(0.0, min(left + [poll])))
+        for k, w in enumerate(list(workers)):
+            if w.index is None:
+                continue
+            i = w.index
             if w.conn in ready:
                 try:
                     msg = w.conn.recv()
                 except EOFError:  # the worker died (a crash is a finding too)
-                    msg = ("error", w.index, math.nan,
+                    msg = ("error", i, math.nan, math.nan,
                            f"the worker died (exit code {w.proc.exitcode})")
                     w.kill()
-                    workers[workers.index(w)] = Worker(ctx)
-                kind, i = msg[0], msg[1]
+                    workers[k] = w = Worker(ctx)
+                kind = msg[0]
                 if kind == "started":
-                    w.deadline = time.monotonic() + args.timeout
+                    w.searching, w.wall0, w.cpu0 = True, time.monotonic(), w.cpu()
                     continue
+                w.searching = False
                 rec = results.setdefault(i, {"index": i, "task": tasks[i][1]})
+                if kind in ("planned", "noplan", "error"):
+                    rec.update(wall=msg[2], cpu=msg[3],
+                               seconds=msg[2] if args.clock == "wall" else msg[3])
                 if kind == "planned":
-                    rec.update(status="planned", seconds=msg[2], stats=msg[4])
+                    rec.update(status="planned", stats=msg[5])
                     with open(os.path.join(args.out, "plans", f"task_{i:03d}.yaml"), "w") as f:
-                        f.write(msg[3])
-                    if msg[2] > args.timeout:
-                        rec.update(status="timeout", message=f"planned in {msg[2]:.2f} s, over "
-                                   f"the {args.timeout:g} s limit")
-                    w.deadline = math.inf
-                    continue
+                        f.write(msg[4])
+                    continue  # the check follows
                 if kind == "checked":
                     rec["check"] = msg[2]
-                    if rec["status"] == "planned":
-                        rec["status"] = "ok" if not msg[2] else "check_failed"
-                        if msg[2]:
-                            rec["message"] = "check: " + "; ".join(msg[2])
-                elif kind in ("noplan", "error"):
-                    rec.update(status=kind, seconds=msg[2],
-                               message=("no plan: " if kind == "noplan" else "error: ") + msg[3])
+                    if rec["seconds"] > args.timeout:
+                        rec.update(status="timeout", message=f"planned in {rec['seconds']:.2f} s "
+                                   f"({args.clock}), over the {args.timeout:g} s limit")
+                    elif msg[2]:
+                        rec.update(status="check_failed", message="check: " + "; ".join(msg[2]))
+                    else:
+                        rec["status"] = "ok"
+                else:
+                    rec.update(status=kind,
+                               message=("no plan: " if kind == "noplan" else "error: ") + msg[4])
                 w.index = None
                 report(rec, tasks[i][0])
-            elif time.monotonic() >= w.deadline:
-                assert w.index is not None
-                i = w.index
+            elif w.searching and w.elapsed(args.clock) >= args.timeout:
                 rec = {"index": i, "task": tasks[i][1], "status": "timeout",
                        "seconds": args.timeout,
-                       "message": f"no plan within {args.timeout:g} s (killed)"}
+                       "message": f"no plan within {args.timeout:g} s ({args.clock}; killed)"}
                 results[i] = rec
                 report(rec, tasks[i][0])
                 w.kill()
-                workers[workers.index(w)] = Worker(ctx)
+                workers[k] = Worker(ctx)
     for w in workers:
         w.conn.send(None)
         w.proc.join()
@@ -483,15 +514,20 @@ def summarize(results: Dict[int, Dict[str, Any]], tasks: Dict[int, Any],
     n = len(recs)
     ok = sum(r["status"] == "ok" for r in recs)
     counts = Counter(r["status"] for r in recs)
-    print(f"\nseed {args.seed}, {n} tasks, timeout {args.timeout:g} s, {args.jobs} at a time, "
+    print(f"\nseed {args.seed}, {n} tasks, timeout {args.timeout:g} s ({args.clock} clock), "
+          f"{args.jobs} at a time, "
           f"{wall:.0f} s in all")
     print(f"success: {ok}/{n} = {100.0 * ok / max(1, n):.1f}%  (" +
           ", ".join(f"{k} {v}" for k, v in sorted(counts.items())) + ")")
     secs = np.array([r["seconds"] for r in recs if r.get("status") in ("ok", "check_failed")])
     if len(secs):
         q = np.percentile(secs, [0, 25, 50, 75, 90, 100])
-        print("planning time of the plans found (s): min {:.2f}, quartiles {:.2f} {:.2f} {:.2f}, "
-              "90% {:.2f}, max {:.2f}".format(*q))
+        print(f"planning time of the plans found ({args.clock}, s): " +
+              "min {:.2f}, quartiles {:.2f} {:.2f} {:.2f}, 90% {:.2f}, max {:.2f}".format(*q))
+        found = [r for r in recs if r.get("status") in ("ok", "check_failed")]
+        print("  median wall {:.2f} s, median CPU {:.2f} s".format(
+            float(np.median([r["wall"] for r in found])),
+            float(np.median([r["cpu"] for r in found]))))
         edges = [0, 0.5, 1, 2, 5, 10, math.inf]
         hist = [int(((secs >= a) & (secs < b)).sum()) for a, b in zip(edges, edges[1:])]
         print("  " + ", ".join(f"[{a:g}, {b:g}) s: {h}" for a, b, h in
@@ -513,7 +549,8 @@ def summarize(results: Dict[int, Dict[str, Any]], tasks: Dict[int, Any],
         for cls, c in Counter(classify(r.get("message", r["status"])) for r in fails).most_common():
             print(f"  {c:3d}  {cls}")
     with open(os.path.join(args.out, "results.json"), "w") as f:
-        json.dump({"seed": args.seed, "timeout": args.timeout, "results": recs}, f, indent=1,
+        json.dump({"seed": args.seed, "timeout": args.timeout, "clock": args.clock,
+                   "results": recs}, f, indent=1,
                   default=float)
 
 
