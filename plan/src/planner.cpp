@@ -25,8 +25,11 @@ double rotation_left(const sim::Task& task, const sim::RunResult& replay) {
   return task.goal.rotation - (replay.final_state.X_WO.theta - task.scenario.initial_pose.theta);
 }
 
-// The bound on a plan's constraint residual, and the tightenings of rtol tried to keep it.
-constexpr double kPlanResidual = 1e-8;
+// The bound on a plan's constraint residual, 1e-8, halved: an independent measure of the same
+// constraints (the tip centre's distance from the contact point pushed out by the tip
+// radius, which adds the misalignment to the distance) stays below the bound too. And the
+// tightenings of rtol tried to keep it.
+constexpr double kPlanResidual = 0.5e-8;
 constexpr int kTightenings = 2;
 
 double max_residual(const sim::RunResult& run) {

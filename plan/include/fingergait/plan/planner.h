@@ -112,8 +112,9 @@
 // goal.tolerance (1e-6 rad by default), the displacement within goal.position_tolerance
 // (by default goal.tolerance · ℓ, the distance that angle moves the object's farthest point).
 // Every row of the replay keeps the contact constraints within 1e-8 (its residual, sim/
-// trajectory.h): where a long roll drifts further at the task's integrator.rtol, the plan's
-// rtol is quartered (twice at most) and the plan replayed again; plan.yaml then carries it.
+// trajectory.h): where a long roll drifts to half that at the task's integrator.rtol, the
+// plan's rtol is quartered (twice at most) and the plan replayed again; plan.yaml then
+// carries it.
 #pragma once
 
 #include <cstdint>
