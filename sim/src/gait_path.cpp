@@ -7,7 +7,7 @@
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
-#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
@@ -336,7 +336,10 @@ std::optional<std::vector<Joints>> rrt_connect(const Limits& limits, const Joint
 
   auto planner = std::make_shared<og::RRTConnect>(si);
   planner->setProblemDefinition(pdef);
-  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();  // also sets the planner up
+  // GNAT: exact nearest neighbours, as a linear scan finds them (the same tree, the same
+  // path), in O(log n) rather than O(n) a query — a transfer's 20,000 iterations took seconds
+  // of linear scans. Also sets the planner up.
+  planner->setNearestNeighbors<ompl::NearestNeighborsGNATNoThreadSafety>();
 
   // Stop after max_iterations evaluations of the condition (one per RRT-Connect iteration).
   const long max_iterations = request.max_iterations;
