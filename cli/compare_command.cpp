@@ -85,6 +85,16 @@ record::TrajectoryTable read_table(const std::string& path) {
   return record::read_trajectory_csv(path);
 }
 
+// "not compared (not recorded in an older trajectory.csv layout): mu_critical\n", or "" when
+// every column was compared.
+std::string not_recorded_line(const record::Comparison& c) {
+  if (c.not_recorded.empty()) return "";
+  std::string line = "not compared (not recorded in an older trajectory.csv layout):";
+  for (std::size_t k = 0; k < c.not_recorded.size(); ++k)
+    line += (k == 0 ? " " : ", ") + c.not_recorded[k];
+  return line + "\n";
+}
+
 // The largest deviation of each column group, one line each.
 std::string group_table(const record::Comparison& c) {
   std::string out = "largest deviation per column group:\n";
@@ -131,6 +141,7 @@ int run_compare(const CompareOptions& opt) {
     j["identical"] = c.identical;
     j["rows"] = {c.rows_a, c.rows_b};
     j["events"] = c.events;
+    j["not_recorded"] = c.not_recorded;
     j["first_difference"] =
         c.first_difference ? deviation_json(*c.first_difference) : nlohmann::json(nullptr);
     j["groups"] = nlohmann::json::array();
@@ -167,13 +178,13 @@ int run_compare(const CompareOptions& opt) {
         line += ", tolerance " + format_tolerance(d->tolerance) +
                 (d->floor > 0.0 ? " (or both below " + format_tolerance(d->floor) + ")" : "");
     }
-    std::printf("%s\n%s", line.c_str(), group_table(c).c_str());
+    std::printf("%s\n%s%s", line.c_str(), not_recorded_line(c).c_str(), group_table(c).c_str());
     return 1;
   }
 
   // They agree: say how closely.
   if (c.identical) {
-    std::printf("identical (%zu rows)\n", c.rows_a);
+    std::printf("identical (%zu rows)\n%s", c.rows_a, not_recorded_line(c).c_str());
     return 0;
   }
   if (const auto& l = c.largest) {
@@ -186,7 +197,7 @@ int run_compare(const CompareOptions& opt) {
     std::printf("within tolerance (%zu and %zu rows, %zu segments)\n", c.rows_a, c.rows_b,
                 c.events);
   }
-  std::printf("%s", group_table(c).c_str());
+  std::printf("%s%s", not_recorded_line(c).c_str(), group_table(c).c_str());
   return 0;
 }
 

@@ -303,8 +303,9 @@ Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const 
     const Vec2 t_W = rotate(row.X_WO.theta, curve.tangent(u));
     const Vec2 n_W = rotate(row.X_WO.theta, curve.inward_normal(u));
     push_sector(p_WC, t_W, n_W, kFingerSliding);
+    // No slip drawn where v_t is 0 or not recorded (NaN: a slide row of an older layout).
     const double v_t = row.slip.empty() ? 0.0 : row.slip[slider];
-    if (v_t != 0.0) {
+    if (v_t != 0.0 && !std::isnan(v_t)) {
       const double s = v_t > 0.0 ? 1.0 : -1.0;
       // v_t is measured along the tip's tangent t_F = −t_O (contact/contact_equations.h): the
       // tip slides over the object along −sign(v_t) t.

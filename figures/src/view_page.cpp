@@ -334,7 +334,7 @@ void write_draw_row(ViewJson& j, const sim::Scenario& scenario, const sim::Traje
       j.num(p_WC + kSectorLength * rho * (n_W + sign * model.mu * t_W).normalized());
     }
     const double v_t = row.slip.empty() ? 0.0 : row.slip[i];
-    if (i == slider && v_t != 0.0) {
+    if (i == slider && v_t != 0.0 && !std::isnan(v_t)) {  // NaN: not recorded (older layout)
       // As frame_scene: the slip along −sign(v_t) t, the friction force along n − sign(v_t) μ_k t.
       const double s = v_t > 0.0 ? 1.0 : -1.0;
       arrow(0, p_WC, p_WC - kSlipLength * rho * s * t_W);

@@ -192,6 +192,18 @@ const char* group_of(ColumnKind k) {
   }
 }
 
+// The columns with a cell not recorded in a or in b, in column order.
+std::vector<std::string> not_recorded(const TrajectoryTable& a, const TrajectoryTable& b) {
+  std::vector<std::string> out;
+  const auto has_unrecorded = [](const TrajectoryTable& t, std::size_t j) {
+    return std::any_of(t.rows.begin(), t.rows.end(),
+                       [&](const std::vector<Cell>& row) { return !row[j].recorded(); });
+  };
+  for (std::size_t j = 0; j < a.columns.size(); ++j)
+    if (has_unrecorded(a, j) || has_unrecorded(b, j)) out.push_back(a.columns[j]);
+  return out;
+}
+
 }  // namespace
 
 double interpolate_at(const TrajectoryTable& table, std::size_t column, double t) {
@@ -231,6 +243,7 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
   Comparison c;
   c.rows_a = a.rows.size();
   c.rows_b = b.rows.size();
+  c.not_recorded = not_recorded(a, b);
   c.identical = c.rows_a == c.rows_b;
   for (std::size_t r = 0; c.identical && r < c.rows_a; ++r)
     for (std::size_t j = 0; c.identical && j < a.columns.size(); ++j)
@@ -347,7 +360,8 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
           const Tolerance* tol = tolerances.of(x.kinds[j]);
           if (tol == nullptr || x.kinds[j] == ColumnKind::time) continue;
           const Cell& cx = x.rows[r][j];
-          if (cx.text.empty()) continue;  // a u out of contact (the same in the other)
+          // A u out of contact (the same in the other), or a cell not recorded.
+          if (cx.text.empty()) continue;
           const bool infinite = !std::isfinite(cx.value) ||
                                 !std::isfinite(y.rows[sy[k].first][j].value) ||
                                 !std::isfinite(y.rows[sy[k].last][j].value);
@@ -363,6 +377,7 @@ Comparison compare_trajectories(const TrajectoryTable& a, const TrajectoryTable&
             vy = value_in(y, sy[k], j, t);
             ty = format_double(vy);
           }
+          if (std::isnan(vy)) continue;  // not recorded in y
           double deviation = cx.value == vy ? 0.0 : std::abs(cx.value - vy);
           if (x.kinds[j] == ColumnKind::parameter || x.kinds[j] == ColumnKind::joint)
             deviation = std::abs(std::remainder(cx.value - vy, kTwoPi));

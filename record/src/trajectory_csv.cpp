@@ -157,53 +157,121 @@ Cell parse_cell(std::string_view text, ColumnKind kind, const std::string& colum
   return cell;
 }
 
-// The header line: the writer's scheme for some number of fingers ≥ 1.
-int parse_header(std::string_view line, const std::string& source) {
+// Every layout, newest first: the order in which a header is matched against them.
+constexpr TrajectoryLayout kLayoutsNewestFirst[] = {
+    TrajectoryLayout::loads, TrajectoryLayout::mu_critical, TrajectoryLayout::slip,
+    TrajectoryLayout::rolls};
+
+struct Header {
+  int fingers = 0;
+  TrajectoryLayout layout = kCurrentLayout;
+};
+
+// The header line: a layout's scheme for some number of fingers ≥ 1. Refused as for the
+// current layout when no layout has its column count, else at the first wrong column of the
+// layout (of those with its count, newest first) whose names it follows longest.
+Header parse_header(std::string_view line, const std::string& source) {
   const std::vector<std::string_view> names = split(line, ',');
-  const std::size_t fixed = trajectory_columns(0).size();  // t … theta, fc … mu_critical
-  if (names.size() < fixed + 7 || (names.size() - fixed) % 7 != 0)
+  struct Mismatch {
+    std::size_t column = 0;
+    Header header;
+  };
+  std::optional<Mismatch> nearest;
+  for (const TrajectoryLayout layout : kLayoutsNewestFirst) {
+    const std::size_t fixed = trajectory_columns(0, layout).size();
+    const std::size_t per_finger = trajectory_columns(1, layout).size() - fixed;
+    if (names.size() < fixed + per_finger || (names.size() - fixed) % per_finger != 0) continue;
+    const int fingers = static_cast<int>((names.size() - fixed) / per_finger);
+    const std::vector<std::string> expected = trajectory_columns(fingers, layout);
+    std::size_t j = 0;
+    while (j < names.size() && names[j] == expected[j]) ++j;
+    if (j == names.size()) return {fingers, layout};
+    if (!nearest || j > nearest->column) nearest = Mismatch{j, {fingers, layout}};
+  }
+  if (!nearest) {
+    const std::size_t fixed = trajectory_columns(0).size();  // t … theta, fc … grip_force
     refuse(source, 1,
            "not a trajectory.csv header: expected t,phase,kind,x,y,theta,q1_1,... with " +
                std::to_string(fixed) + " + 7n columns for n fingers, got " +
                std::to_string(names.size()) + " columns");
-  const int fingers = static_cast<int>((names.size() - fixed) / 7);
-  const std::vector<std::string> expected = trajectory_columns(fingers);
-  for (std::size_t j = 0; j < names.size(); ++j)
-    if (names[j] != expected[j])
-      refuse(source, 1,
-             "not a trajectory.csv header: column " + std::to_string(j + 1) + " should be '" +
-                 expected[j] + "' (" + std::to_string(fingers) + " fingers), got " +
-                 quote(names[j]));
-  return fingers;
+  }
+  const std::size_t j = nearest->column;
+  const int fingers = nearest->header.fingers;
+  refuse(source, 1,
+         "not a trajectory.csv header: column " + std::to_string(j + 1) + " should be '" +
+             trajectory_columns(fingers, nearest->header.layout)[j] + "' (" +
+             std::to_string(fingers) + " fingers), got " + quote(names[j]));
+}
+
+// A cell a file of an older layout does not hold (trajectory_csv.h): the value NaN.
+Cell not_recorded() { return Cell{"", std::numeric_limits<double>::quiet_NaN()}; }
+
+// The cell of a column of kind `kind` that a file of an older layout lacks, in a row that is a
+// slide row or not, of a finger that touches or not (for vt), by trajectory_csv.h's rules.
+Cell missing_cell(ColumnKind kind, bool slide, bool touching) {
+  switch (kind) {
+    case ColumnKind::slip:
+      if (!touching) return Cell{};
+      return slide ? not_recorded() : Cell{"0", 0.0};
+    case ColumnKind::holding_force:
+      return slide ? not_recorded() : Cell{};
+    case ColumnKind::mu_critical:
+      return not_recorded();
+    case ColumnKind::grip_force:
+    case ColumnKind::torque:
+      return Cell{};
+    default:
+      FINGERGAIT_DEMAND(false);  // every other column is in every layout
+  }
+  return Cell{};
+}
+
+// One column of a layout: its name and kind.
+struct Column {
+  std::string name;
+  ColumnKind kind;
+};
+
+// The columns of `layout` for `fingers` fingers (trajectory_csv.h), the one list from which
+// names and kinds are both taken.
+std::vector<Column> columns_of(int fingers, TrajectoryLayout layout) {
+  using K = ColumnKind;
+  std::vector<Column> c = {{"t", K::time}, {"phase", K::phase}, {"kind", K::kind},
+                           {"x", K::pose}, {"y", K::pose},      {"theta", K::pose}};
+  const auto per_finger = [&](const char* prefix, K kind) {
+    for (int i = 1; i <= fingers; ++i) c.push_back({numbered(prefix, i), kind});
+  };
+  for (int i = 1; i <= fingers; ++i)
+    for (int j = 1; j <= 3; ++j) c.push_back({numbered("q", i, j), K::joint});
+  per_finger("contact", K::contact);
+  per_finger("u", K::parameter);
+  if (layout >= TrajectoryLayout::slip) per_finger("vt", K::slip);
+  c.insert(c.end(), {{"fc", K::fc},
+                     {"modes", K::modes},
+                     {"epsilon", K::epsilon},
+                     {"clearance", K::clearance},
+                     {"residual", K::residual}});
+  if (layout >= TrajectoryLayout::slip) c.push_back({"holding_force", K::holding_force});
+  if (layout >= TrajectoryLayout::mu_critical) c.push_back({"mu_critical", K::mu_critical});
+  if (layout >= TrajectoryLayout::loads) {
+    c.push_back({"grip_force", K::grip_force});
+    per_finger("torque", K::torque);
+  }
+  return c;
 }
 
 }  // namespace
 
-std::vector<std::string> trajectory_columns(int fingers) {
-  std::vector<std::string> c = {"t", "phase", "kind", "x", "y", "theta"};
-  for (int i = 1; i <= fingers; ++i)
-    for (int j = 1; j <= 3; ++j) c.push_back(numbered("q", i, j));
-  for (int i = 1; i <= fingers; ++i) c.push_back(numbered("contact", i));
-  for (int i = 1; i <= fingers; ++i) c.push_back(numbered("u", i));
-  for (int i = 1; i <= fingers; ++i) c.push_back(numbered("vt", i));
-  for (const char* name : {"fc", "modes", "epsilon", "clearance", "residual", "holding_force",
-                           "mu_critical", "grip_force"})
-    c.push_back(name);
-  for (int i = 1; i <= fingers; ++i) c.push_back(numbered("torque", i));
-  return c;
+std::vector<std::string> trajectory_columns(int fingers, TrajectoryLayout layout) {
+  std::vector<std::string> names;
+  for (Column& c : columns_of(fingers, layout)) names.push_back(std::move(c.name));
+  return names;
 }
 
-std::vector<ColumnKind> trajectory_column_kinds(int fingers) {
-  using K = ColumnKind;
-  std::vector<K> k = {K::time, K::phase, K::kind, K::pose, K::pose, K::pose};
-  k.insert(k.end(), static_cast<std::size_t>(3 * fingers), K::joint);
-  k.insert(k.end(), static_cast<std::size_t>(fingers), K::contact);
-  k.insert(k.end(), static_cast<std::size_t>(fingers), K::parameter);
-  k.insert(k.end(), static_cast<std::size_t>(fingers), K::slip);
-  k.insert(k.end(), {K::fc, K::modes, K::epsilon, K::clearance, K::residual, K::holding_force,
-                     K::mu_critical, K::grip_force});
-  k.insert(k.end(), static_cast<std::size_t>(fingers), K::torque);
-  return k;
+std::vector<ColumnKind> trajectory_column_kinds(int fingers, TrajectoryLayout layout) {
+  std::vector<ColumnKind> kinds;
+  for (const Column& c : columns_of(fingers, layout)) kinds.push_back(c.kind);
+  return kinds;
 }
 
 std::size_t TrajectoryTable::column(std::string_view name) const {
@@ -227,40 +295,56 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, const std::string& s
     if (lines[i].empty()) refuse(source, i + 1, "empty line");
   }
 
-  // The header fixes the number of fingers and so every column.
-  table.fingers = parse_header(lines[0], source);
+  // The header fixes the layout and the number of fingers, and so every column; where each
+  // column of the current scheme is in the file (npos: one its layout lacks).
+  const Header header = parse_header(lines[0], source);
+  table.fingers = header.fingers;
+  table.layout = header.layout;
   table.columns = trajectory_columns(table.fingers);
   table.kinds = trajectory_column_kinds(table.fingers);
+  const std::vector<std::string> file_columns = trajectory_columns(table.fingers, table.layout);
+  std::vector<std::size_t> in_file(table.columns.size(), TrajectoryTable::npos);
+  for (std::size_t j = 0; j < table.columns.size(); ++j) {
+    const auto it = std::find(file_columns.begin(), file_columns.end(), table.columns[j]);
+    if (it != file_columns.end()) in_file[j] = static_cast<std::size_t>(it - file_columns.begin());
+  }
   const std::size_t n = static_cast<std::size_t>(table.fingers);
   const std::size_t first_contact = 6 + 3 * n, first_u = 6 + 4 * n, first_vt = 6 + 5 * n;
   const std::size_t holding = table.column("holding_force");
 
-  // Data lines: one cell per column, u and vt written exactly when the finger is in contact,
-  // holding_force exactly in a slide row.
+  // Data lines: one cell per column of the file's layout, in file order (which the current
+  // scheme keeps), then the columns it lacks filled in; u and vt written exactly when the
+  // finger is in contact, holding_force exactly in a slide row, where recorded.
   table.rows.reserve(lines.size() - 1);
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const std::size_t line = i + 1;
     const std::vector<std::string_view> fields = split(lines[i], ',');
-    if (fields.size() != table.columns.size())
+    if (fields.size() != file_columns.size())
       refuse(source, line,
-             "expected " + std::to_string(table.columns.size()) + " cells, got " +
+             "expected " + std::to_string(file_columns.size()) + " cells, got " +
                  std::to_string(fields.size()));
-    std::vector<Cell> row;
-    row.reserve(fields.size());
-    for (std::size_t j = 0; j < fields.size(); ++j)
-      row.push_back(parse_cell(fields[j], table.kinds[j], table.columns[j], source, line));
+    std::vector<Cell> row(table.columns.size());
+    for (std::size_t j = 0; j < row.size(); ++j)
+      if (in_file[j] != TrajectoryTable::npos)
+        row[j] = parse_cell(fields[in_file[j]], table.kinds[j], table.columns[j], source, line);
+    const bool slide = row[2].text == "slide";
+    for (std::size_t j = 0; j < row.size(); ++j)
+      if (in_file[j] == TrajectoryTable::npos) {
+        const bool slip = table.kinds[j] == ColumnKind::slip;
+        row[j] = missing_cell(table.kinds[j], slide,
+                              slip && row[first_contact + (j - first_vt)].text == "1");
+      }
     for (std::size_t f = 0; f < n; ++f) {
       const bool touching = row[first_contact + f].text == "1";
       for (const std::size_t j : {first_u + f, first_vt + f})
-        if (touching == row[j].text.empty())
+        if (row[j].recorded() && touching == row[j].text.empty())
           refuse(
               source, line,
               "column " + table.columns[j] +
                   (touching ? ": empty although " + table.columns[first_contact + f] + " is 1"
                             : ": written although " + table.columns[first_contact + f] + " is 0"));
     }
-    const bool slide = row[2].text == "slide";
-    if (slide == row[holding].text.empty())
+    if (row[holding].recorded() && slide == row[holding].text.empty())
       refuse(source, line,
              slide ? "column holding_force: empty in a slide row"
                    : "column holding_force: written in a " + row[2].text + " row");

@@ -1,6 +1,7 @@
 // `fingergait compare` as a program (cli/compare_command.cpp): in time, a run at another rtol
 // agrees and says how closely, per column group; a changed roll parts in one line and exit 1;
-// --json gives the same; --plot draws a PNG.
+// --json gives the same; --plot draws a PNG; a file of an older layout (tests/record/layouts)
+// agrees with the current golden of its run and says which column it could not compare.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -91,6 +92,32 @@ TEST(CompareCommand, AChangedRollPartsInOneLineWithExit1) {
   EXPECT_FALSE(report["agree"].get<bool>());
   EXPECT_LT(report["first_difference"]["t"].get<double>(), 1.0);
   EXPECT_FALSE(report["first_difference"]["event"].get<bool>());
+}
+
+TEST(CompareCommand, AFileOfAnOlderLayoutAgreesWithTheCurrentOneAndSaysWhatItLeftOut) {
+  const fs::path dir = test_support::scratch_directory("compare_layouts");
+  const fs::path source = FINGERGAIT_SOURCE_DIR;
+  const std::string current = (source / "tests/golden/circle_roll.csv").string();
+  const std::string rolls = (source / "tests/record/layouts/circle_roll_rolls.csv").string();
+  const std::string before_loads =
+      (source / "tests/record/layouts/circle_roll_mu_critical.csv").string();
+  const ProcessResult r = fingergait({"compare", rolls, current}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.rfind("within tolerance (119 and 119 rows, 1 segments)\n"
+                        "not compared (not recorded in an older trajectory.csv layout): "
+                        "mu_critical\n",
+                        0),
+            0u)
+      << r.out;
+  const ProcessResult j = fingergait({"compare", current, rolls, "--json"}, dir);
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const nlohmann::json report = nlohmann::json::parse(j.out);
+  EXPECT_TRUE(report["agree"].get<bool>());
+  EXPECT_EQ(report["not_recorded"], nlohmann::json::array({"mu_critical"}));
+  // mu_critical recorded, the load columns empty in both: the same cells.
+  const ProcessResult same = fingergait({"compare", before_loads, current}, dir);
+  ASSERT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_EQ(same.out, "identical (119 rows)\n");
 }
 
 }  // namespace

@@ -23,9 +23,10 @@
 //      kSectorLength · ρ (ρ = the curve's max_radius) along f± / |f±|;
 //   5. in a slide row given its slide (frame_scene's `slide`), the slider's contact, when in
 //      touch: its sector edges f± as in 4 but in kFingerSliding; where its slip velocity
-//      v_t = row.slip[finger] ≠ 0, the slip arrow in kSlip, from p_WC along −sign(v_t) t
-//      (kSlipLength · ρ long): the way the tip slides over the object (v_t is measured along
-//      the tip's tangent, −t: contact/contact_equations.h), where its contact point moves
+//      v_t = row.slip[finger] ≠ 0 (and is known: NaN, a slide row of the oldest
+//      trajectory.csv layout, draws neither arrow), the slip arrow in kSlip, from p_WC along
+//      −sign(v_t) t (kSlipLength · ρ long): the way the tip slides over the object (v_t is measured
+//      along the tip's tangent, −t: contact/contact_equations.h), where its contact point moves
 //      along the curve; and the friction force arrow in kFriction, from p_WC along the unit
 //      direction of n − sign(v_t) μ_k t (kFrictionLength · ρ long): the force
 //      f = f_n (n − sign(v_t) μ_k t) the slider exerts on the object (sim/src/phases/slide.h), on

@@ -102,6 +102,9 @@ struct Comparison {
   // epsilon, clearance, residual, holding_force; a group without a compared cell is left out).
   std::vector<GroupDeviation> groups;
   std::size_t events = 0;  // segments (runs between events) of the longer trajectory
+  // The columns left out where a file of an older layout did not record them (a cell not
+  // recorded, trajectory_csv.h: Cell::recorded, in a or in b), in column order.
+  std::vector<std::string> not_recorded;
 };
 
 // Compares a with b in time. Each trajectory is cut into segments, runs of rows with the same
@@ -120,7 +123,9 @@ struct Comparison {
 //     on the circle roll's closed-form motion is bounded in the tests;
 //   * ε, clearance, residual, holding_force and mu_critical (kinked), and everything in a gait
 //     (piecewise linear in time between the path's samples), linearly within the segment;
-//   * a clearance of inf (no pair) by its value at the same time, exactly.
+//   * a clearance of inf (no pair) by its value at the same time, exactly;
+//   * a cell not recorded (an older layout: mu_critical, say) not at all, on either side: its
+//     column is named in not_recorded.
 // The first difference is the earliest, the leftmost column of equal times. Throws
 // InputError when the two have different numbers of fingers (their columns cannot be
 // matched).
