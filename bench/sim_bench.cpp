@@ -98,9 +98,13 @@ BENCHMARK(BM_PlanGait_Example)->Unit(benchmark::kMillisecond)->UseRealTime();
 // by 10° in 1 s, once as a roll on all three and once with finger 3 sliding to u = 0.9 while
 // fingers 1 and 2 hold (the sliding rates, the slip integral, the holders' force-closure
 // roots and the holding-force LP at every logged row and root evaluation).
-void run_phase(benchmark::State& state, const std::string& phase, bool loaded = false) {
+void run_phase(benchmark::State& state, const std::string& phase, bool loaded = false,
+               bool limited = false) {
   sim::Scenario sc = record::parse_scenario(
       test_support::three_fingers_on_ellipse("  - " + phase + "\n"), "bench");
+  // Finger 3 may press with at most 2, where the forces of least largest normal force ask up
+  // to 14.9 of it: at every row they break its limit, and the limit scale's LP finds others.
+  if (limited) sc.model.fingers[2].max_normal_force = 2.0;
   if (loaded) {
     // Gravity on a unit mass and a pushing force with a torque: two LPs per row.
     sim::Load gravity, push;
@@ -142,6 +146,13 @@ void BM_Roll_ThreeFingers_Loaded(benchmark::State& state) {
   run_phase(state, "roll: {rotation_deg: 10, duration: 1.0}", true);
 }
 BENCHMARK(BM_Roll_ThreeFingers_Loaded)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same loaded roll within a limit that only other forces keep (sim/load.h: past_limit):
+// the limit scale's LP (core/limit_scale.h) at every row, for both entries.
+void BM_Roll_ThreeFingers_Limited(benchmark::State& state) {
+  run_phase(state, "roll: {rotation_deg: 10, duration: 1.0}", true, true);
+}
+BENCHMARK(BM_Roll_ThreeFingers_Limited)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Slide_ThreeFingers(benchmark::State& state) {
   run_phase(state, "slide: {finger: 3, u: 0.9, rotation_deg: 10, duration: 1.0}");

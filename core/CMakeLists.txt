@@ -10,6 +10,8 @@ fingergait_add_library(core
     src/holding_force.cpp
     src/friction_margin.cpp
     src/grip_force.cpp
+    src/dense_simplex.cpp
+    src/limit_scale.cpp
     src/exact_sign.cpp
     src/force_closure.cpp
     src/epsilon.cpp

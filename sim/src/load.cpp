@@ -7,6 +7,8 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/grip_force.h"
 #include "fingergait/core/io.h"
+#include "fingergait/core/limit_scale.h"
+#include "fingergait/core/wrench.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/hand.h"
 
@@ -15,30 +17,142 @@ namespace {
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+// One limited quantity of the holders' forces, for the message that names it.
+struct Limit {
+  enum class What : std::uint8_t { normal_force, joint_torque };
+  What what = What::normal_force;
+  std::size_t finger = 0;  // of the model
+  int joint = 0;           // 0-based (joint torque)
+  double limit = 0.0;      // N_i or T_i
+};
+
+// The limit rows of past_limit's LP (load.h) for holders with edge wrenches w (in O): finger
+// i's normal force over N_i, ± each joint torque over T_i; G's row k the coefficients in x of
+// quantity k over its limit.
+struct LimitRows {
+  Eigen::MatrixXd G;
+  std::vector<Limit> limits;
+};
+
+LimitRows limit_rows(const Model& model, const State& s, const std::vector<int>& holders,
+                     std::span<const Wrench> w) {
+  const auto n = static_cast<Eigen::Index>(w.size());
+  std::vector<Eigen::RowVectorXd> rows;
+  LimitRows out;
+  const auto add = [&](Eigen::RowVectorXd row, const Limit& limit) {
+    rows.push_back(row / limit.limit);
+    out.limits.push_back(limit);
+  };
+  for (std::size_t k = 0; k < holders.size(); ++k) {
+    const auto i = static_cast<std::size_t>(holders[k]);
+    const FingerModel& fm = model.fingers[i];
+    const auto a = static_cast<Eigen::Index>(2 * k), b = a + 1;
+    if (fm.max_normal_force) {
+      Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n);
+      row(a) = row(b) = 1.0;
+      add(row, {Limit::What::normal_force, i, 0, *fm.max_normal_force});
+    }
+    if (fm.max_joint_torque) {
+      // τ_ij = (p − o_ij) × R(θ) f, f = a f^+ + b f^-: the coefficients of a and b.
+      const Vec2 p_W = transform(s.X_WO, model.curve->point(s.contacts[i].u));
+      const Vec2 f_plus = rotate(s.X_WO.theta, w[2 * k].head<2>());
+      const Vec2 f_minus = rotate(s.X_WO.theta, w[2 * k + 1].head<2>());
+      const FingerKinematics kin = forward_kinematics(fm, s.q[i]);
+      for (int j = 0; j < 3; ++j) {
+        const Vec2 r = p_W - kin.joints[static_cast<std::size_t>(j)];
+        Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n);
+        row(a) = cross(r, f_plus);
+        row(b) = cross(r, f_minus);
+        const Limit limit{Limit::What::joint_torque, i, j, *fm.max_joint_torque};
+        add(row, limit);
+        add(-row, limit);
+      }
+    }
+  }
+  out.G = Eigen::MatrixXd(static_cast<Eigen::Index>(rows.size()), n);
+  for (std::size_t k = 0; k < rows.size(); ++k) out.G.row(static_cast<Eigen::Index>(k)) = rows[k];
+  return out;
+}
+
+// Whether x balances the load within every row of G (x from another LP, in the same W).
+bool within(const Eigen::MatrixXd& G, std::span<const double> x) {
+  if (G.rows() == 0) return true;
+  const Eigen::Map<const Eigen::VectorXd> v(x.data(), static_cast<Eigen::Index>(x.size()));
+  return (G * v).maxCoeff() <= 1.0;
+}
+
+// The message of a binding limit at the optimum: its quantity is s* times its limit.
+std::string binding(const Limit& l, double scale, const CarriedLoad& load) {
+  const std::string value = format_significant(scale * l.limit, 4);
+  const std::string finger = "finger " + std::to_string(l.finger + 1);
+  const std::string quantity = l.what == Limit::What::normal_force
+                                   ? " normal force " + value + " above its max_normal_force "
+                                   : " joint " + std::to_string(l.joint + 1) + " torque " + value +
+                                         " above its max_joint_torque ";
+  return finger + quantity + format_double(l.limit) + " (" + load.name +
+         "): no forces within the friction cones hold it within every limit; at best every "
+         "limit × " +
+         format_significant(scale, 4);
+}
+
+// Whether some holder has a limit of its own (max_normal_force or max_joint_torque).
+bool has_finger_limits(const Model& model, const std::vector<int>& holders) {
+  return std::any_of(holders.begin(), holders.end(), [&](int f) {
+    const FingerModel& fm = model.fingers[static_cast<std::size_t>(f)];
+    return fm.max_normal_force || fm.max_joint_torque;
+  });
+}
+
 }  // namespace
 
 Vec2 load_force_W(const Load& load) {
   return load.gravity ? Vec2(load.mass * *load.gravity) : load.force;
 }
 
+std::optional<std::string> past_limit(const Model& model, const State& s,
+                                      const std::vector<int>& holders, const CarriedLoad& load,
+                                      std::span<const double> tried) {
+  std::vector<double> u;
+  for (const int f : holders) u.push_back(s.contacts[static_cast<std::size_t>(f)].u);
+  const std::vector<Wrench> w = grasp_map(*model.curve, u, load.mu);
+  const LimitRows rows = limit_rows(model, s, holders, w);
+  // Forces already known to balance the load settle it when they are within every limit.
+  if (tried.size() == w.size() && within(rows.G, tried)) return std::nullopt;
+  const LimitScale best = limit_scale(w, load.w_O, rows.G);
+  if (best.within()) return std::nullopt;
+  if (!std::isfinite(best.scale))
+    return load.name + " cannot be held by fingers " + finger_list(holders);
+  // A limit that binds at the optimum: the first whose row reaches s* (to rounding).
+  const Eigen::Map<const Eigen::VectorXd> x(best.x.data(),
+                                            static_cast<Eigen::Index>(best.x.size()));
+  const Eigen::VectorXd fraction = rows.G * x;
+  std::size_t k = 0;
+  while (k + 1 < rows.limits.size() &&
+         fraction(static_cast<Eigen::Index>(k)) < best.scale * (1.0 - 1e-9))
+    ++k;
+  return binding(rows.limits[k], best.scale, load);
+}
+
 LoadReport load_report(const Model& model, const State& s, const std::vector<int>& holders) {
   FINGERGAIT_DEMAND(!model.loads.empty());
   const double inf = std::numeric_limits<double>::infinity();
+  const double mu = model.load_mu.value_or(model.mu);
+  const bool limited = has_finger_limits(model, holders);
   LoadReport out;
   out.torque.assign(model.fingers.size(), 0.0);
   std::vector<double> u;
   for (const int f : holders) u.push_back(s.contacts[static_cast<std::size_t>(f)].u);
   for (std::size_t e = 0; e < model.loads.size(); ++e) {
     const Load& load = model.loads[e];
+    const std::string name = "load " + std::to_string(e + 1);
     const Vec2 f_O = rotate(-s.X_WO.theta, load_force_W(load));
-    const GripForce g = grip_force(*model.curve, u, model.load_mu.value_or(model.mu),
-                                   Wrench(f_O.x(), f_O.y(), load.torque));
+    const Wrench w_ext(f_O.x(), f_O.y(), load.torque);
+    const GripForce g = grip_force(*model.curve, u, mu, w_ext);
     if (!g.feasible()) {
       out.grip_force = inf;
       std::fill(out.torque.begin(), out.torque.end(), inf);
       if (!out.past_limit)
-        out.past_limit =
-            "load " + std::to_string(e + 1) + " cannot be held by fingers " + finger_list(holders);
+        out.past_limit = name + " cannot be held by fingers " + finger_list(holders);
       continue;
     }
     if (out.worst_forces_W.empty() || g.grip > out.grip_force) {
@@ -49,27 +163,18 @@ LoadReport load_report(const Model& model, const State& s, const std::vector<int
     out.grip_force = std::max(out.grip_force, g.grip);
     for (std::size_t k = 0; k < holders.size(); ++k) {
       const auto i = static_cast<std::size_t>(holders[k]);
-      const FingerModel& fm = model.fingers[i];
-      const double normal = g.x[2 * k] + g.x[2 * k + 1];
-      if (fm.max_normal_force && normal > *fm.max_normal_force && !out.past_limit)
-        out.past_limit = "finger " + std::to_string(i + 1) + " normal force " +
-                         format_significant(normal, 4) + " above its max_normal_force " +
-                         format_double(*fm.max_normal_force) + " (load " + std::to_string(e + 1) +
-                         ")";
       // τ_ij = (p − o_ij) × f: the force at the contact point about each joint.
       const Vec2 fi_W = rotate(s.X_WO.theta, g.f_O[k]);
       const Vec2 p_W = transform(s.X_WO, model.curve->point(u[k]));
-      const FingerKinematics kin = forward_kinematics(fm, s.q[i]);
+      const FingerKinematics kin = forward_kinematics(model.fingers[i], s.q[i]);
       double largest = 0.0;
       for (std::size_t j = 0; j < 3; ++j)
         largest = std::max(largest, std::abs(cross(p_W - kin.joints[j], fi_W)));
       out.torque[i] = std::max(out.torque[i], largest);
-      if (fm.max_joint_torque && largest > *fm.max_joint_torque && !out.past_limit)
-        out.past_limit = "finger " + std::to_string(i + 1) + " joint torque " +
-                         format_significant(largest, 4) + " above its max_joint_torque " +
-                         format_double(*fm.max_joint_torque) + " (load " + std::to_string(e + 1) +
-                         ")";
     }
+    // Within the limits: by any forces, these of least largest normal force tried first.
+    if (limited && !out.past_limit)
+      out.past_limit = past_limit(model, s, holders, CarriedLoad{name, w_ext, mu}, g.x);
   }
   return out;
 }

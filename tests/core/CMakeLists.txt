@@ -14,3 +14,6 @@ fingergait_add_test(atlas_test.cpp LIBS ${core_test_libs})
 fingergait_add_test(io_test.cpp LIBS ${core_test_libs})
 fingergait_add_test(wrench_io_test.cpp LIBS ${core_test_libs})
 fingergait_add_test(error_test.cpp LIBS fingergait::core)
+fingergait_add_test(limit_scale_test.cpp LIBS ${core_test_libs})
+# The dense simplex under the limit scale (core/src/dense_simplex.h), private to core.
+target_include_directories(core_limit_scale_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

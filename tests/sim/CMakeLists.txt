@@ -11,7 +11,8 @@ fingergait_add_test(simulator_slide_test.cpp LIBS fingergait::sim fingergait::re
 fingergait_add_test(example_test.cpp LIBS fingergait::sim fingergait::record)
 fingergait_add_test(gait_path_test.cpp LIBS fingergait::sim)
 fingergait_add_test(event_test.cpp LIBS fingergait::sim)
-fingergait_add_test(load_test.cpp LIBS fingergait::sim fingergait::record fingergait_test_support)
+fingergait_add_test(load_test.cpp LIBS fingergait::sim fingergait::record fingergait_test_support
+                    fingergait_test_example)
 fingergait_add_test(shipped_scenarios_test.cpp LIBS fingergait::sim fingergait::record
                     fingergait_test_support)
 # The CVODE wrapper, the gait (gait.h, gait_path.h) and the all-pairs interference checker

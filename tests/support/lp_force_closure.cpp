@@ -197,6 +197,67 @@ double lp_grip_force(std::span<const Wrench> w, const Wrench& w_ext) {
   return glp_get_obj_val(lp.get());
 }
 
+namespace {
+
+// The LP x ≥ 0, W x = −w_ext, rows L x (− s) ≤ upper, for lp_limit_scale (with_s: the column
+// s ≥ 0 is the objective, minimised) and lp_within_limits (no s, no objective): true when
+// GLPK finds it feasible, and then s* in `scale`.
+bool solve_limits(std::span<const Wrench> w, const Wrench& w_ext, const Eigen::MatrixXd& L,
+                  const Eigen::VectorXd& upper, bool with_s, double& scale) {
+  if (w.size() % 2 != 0) throw std::invalid_argument("lp limits: odd number of wrenches");
+  const int n = static_cast<int>(w.size());
+  if (L.cols() != n || L.rows() != upper.size())
+    throw std::invalid_argument("lp limits: inconsistent sizes");
+  if (!w_ext.allFinite() || !L.allFinite() || !upper.allFinite())
+    throw std::invalid_argument("lp limits: non-finite entry");
+  const int k = static_cast<int>(L.rows());
+  glp_term_out(GLP_OFF);
+  ProbPtr lp(glp_create_prob());
+  glp_set_obj_dir(lp.get(), GLP_MIN);
+  // Rows 1–3: W x = −w_ext; rows 4 … 3+k: L_k x (− s) ≤ upper_k.
+  glp_add_rows(lp.get(), 3 + k);
+  for (int r = 0; r < 3; ++r) glp_set_row_bnds(lp.get(), r + 1, GLP_FX, -w_ext(r), -w_ext(r));
+  for (int i = 0; i < k; ++i) glp_set_row_bnds(lp.get(), 4 + i, GLP_UP, 0.0, upper(i));
+  glp_add_cols(lp.get(), n + (with_s ? 1 : 0));
+  for (int j = 1; j <= n + (with_s ? 1 : 0); ++j) glp_set_col_bnds(lp.get(), j, GLP_LO, 0.0, 0.0);
+  if (with_s) glp_set_obj_coef(lp.get(), n + 1, 1.0);
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  const auto put = [&](int r, int c, double v) {
+    if (v == 0.0) return;
+    ia.push_back(r);
+    ja.push_back(c);
+    ar.push_back(v);
+  };
+  for (int j = 0; j < n; ++j) {
+    const Wrench& wj = w[static_cast<std::size_t>(j)];
+    if (!wj.allFinite()) throw std::invalid_argument("lp limits: non-finite wrench");
+    for (int r = 0; r < 3; ++r) put(r + 1, j + 1, wj(r));
+    for (int i = 0; i < k; ++i) put(4 + i, j + 1, L(i, j));
+  }
+  if (with_s)
+    for (int i = 0; i < k; ++i) put(4 + i, n + 1, -1.0);
+  glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+  if (!solve(lp.get())) return false;
+  scale = with_s ? glp_get_obj_val(lp.get()) : 0.0;
+  return true;
+}
+
+}  // namespace
+
+double lp_limit_scale(std::span<const Wrench> w, const Wrench& w_ext, const Eigen::MatrixXd& G) {
+  double scale = 0.0;
+  if (!solve_limits(w, w_ext, G, Eigen::VectorXd::Zero(G.rows()), true, scale))
+    return std::numeric_limits<double>::infinity();
+  return scale;
+}
+
+bool lp_within_limits(std::span<const Wrench> w, const Wrench& w_ext, const Eigen::MatrixXd& L,
+                      const Eigen::VectorXd& limits) {
+  double unused = 0.0;
+  return solve_limits(w, w_ext, L, limits, false, unused);
+}
+
 bool lp_force_closure(std::span<const Wrench> w) {
   const std::vector<Vec3> cols = normalised_columns(w);
   if (cols.size() < 4 || !full_rank(cols)) return false;

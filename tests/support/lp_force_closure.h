@@ -25,6 +25,7 @@
 // per thread); GLPK's terminal output is switched off.
 #pragma once
 
+#include <Eigen/Core>
 #include <span>
 
 #include "fingergait/core/types.h"
@@ -57,5 +58,17 @@ double lp_holding_force(std::span<const Wrench> w, const Wrench& w_ext);
 // minimising z, by GLPK's primal simplex (tolerances 1e-11): z*, or +∞ when infeasible.
 // w holds 2m wrenches; throws std::invalid_argument for an odd count or a non-finite entry.
 double lp_grip_force(std::span<const Wrench> w, const Wrench& w_ext);
+
+// The reference for core/limit_scale.h, for GLPK on its own: columns x_1 … x_2m ≥ 0 and s ≥ 0,
+// rows W x = −w_ext (3 fixed rows) and G_k x − s ≤ 0 (one upper-bounded row per row of G),
+// minimising s by GLPK's primal simplex (tolerances 1e-11): s*, or +∞ when infeasible.
+double lp_limit_scale(std::span<const Wrench> w, const Wrench& w_ext, const Eigen::MatrixXd& G);
+
+// Whether some forces inside the friction cones balance w_ext with every limited quantity
+// within its limit, as a pure feasibility LP with no objective and the rows as the caller
+// states them, unscaled: x ≥ 0, W x = −w_ext, L x ≤ limits (L: one row per quantity, its
+// coefficients in x; limits > 0). GLPK's primal simplex, tolerances 1e-11.
+bool lp_within_limits(std::span<const Wrench> w, const Wrench& w_ext, const Eigen::MatrixXd& L,
+                      const Eigen::VectorXd& limits);
 
 }  // namespace fingergait::test_support

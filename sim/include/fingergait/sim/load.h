@@ -1,6 +1,7 @@
 // Loads, contact forces and joint torques (section 2 of the issue "plans a hand can carry
 // out"): what the touching fingers must push with to hold the object against each external
-// wrench of Model::loads, and what that asks of their joints.
+// wrench of Model::loads, what that asks of their joints, and whether the hand's limits allow
+// it.
 //
 // A load entry is a wrench in W at the object's origin (model.h: Load). In the object frame
 // O it is w_ext = [R(θ)ᵀ f_W; τ] (a torque is the same in every frame). The contact forces
@@ -13,16 +14,16 @@
 // with J_i the Jacobian of the tip centre c_i and of φ_3 (hand.h): joint j turns the force's
 // point about itself, τ_ij = (p_i − o_ij) × f_i, o_ij the joint's position.
 // A row's grip_force is the largest z* over the entries, its torque of finger i the largest
-// |τ_ij| over the joints and the entries (0 for a finger not holding). The row is within the
-// hand's limits when every entry is balanced (z* finite) and every holder's normal force and
-// joint torques in the entries' solutions are within its max_normal_force and
-// max_joint_torque (model.h) — the forces of least largest normal force, so a row refused
-// here might still be held by other forces of a larger normal force on another finger.
+// |τ_ij| over the joints and the entries (0 for a finger not holding): the forces of least
+// largest normal force, whatever the limits (trajectory.csv's grip_force and torque columns).
+// Whether the row is within the hand's limits is past_limit's question, below: not whether
+// those forces are within them, but whether any forces are.
 // In a slide row the holders carry the load; the slider's own push is holding_force's.
 #pragma once
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,8 +38,9 @@ struct LoadReport {
   // one per holder in the holders' order; empty when no entry is held.
   std::size_t worst = 0;
   std::vector<Vec2> worst_forces_W;
-  // Why the row is past a limit: "finger 2 normal force 12.3 above max_normal_force 10",
-  // "finger 1 joint torque …", "load 1 cannot be held by fingers {1,2}"; none: within.
+  // Why the row is past a limit for one of the entries (past_limit's why, of the first entry
+  // past one): "finger 2 normal force 12.3 above its max_normal_force 10 (load 1): …",
+  // "load 1 cannot be held by fingers {1,2}"; none: every entry within the limits.
   std::optional<std::string> past_limit;
 };
 
@@ -46,7 +48,38 @@ struct LoadReport {
 Vec2 load_force_W(const Load& load);
 
 // The loads of `model` on the holders (0-based finger indices, each touching in s), the
-// object at s.X_WO; requires model.loads not empty.
+// object at s.X_WO; requires model.loads not empty. Each entry's limits are decided by
+// past_limit (the grip-force solution tried first).
 LoadReport load_report(const Model& model, const State& s, const std::vector<int>& holders);
+
+// A wrench the holders carry, and what it is carried within.
+struct CarriedLoad {
+  std::string name;  // in messages: "load 1"
+  Wrench w_O;        // on the object, moments about O's origin
+  double mu = 0.0;   // the friction its contact forces are found with
+};
+
+// Whether the holders in s carry `load` within the limits: the one decision of "past a
+// limit". With x = (a_1, b_1, …) the edge
+// coordinates of the holders' forces (at load.mu), finger i's normal force n_i = a_i + b_i
+// and its joint torques τ_ij = (p_i − o_ij) × R(θ)(a_i f_i^+ + b_i f_i^-), both linear in x,
+// the limit scale (core/limit_scale.h)
+//   s* = min s  subject to  W x = −w_ext,  x ≥ 0,
+//                           n_i ≤ s N_i,  |τ_ij| ≤ s T_i   (each holder with those limits),
+// N_i and T_i finger i's max_normal_force and max_joint_torque (model.h), is the least common
+// fraction of the limits at which some forces inside the friction cones balance the load. The
+// holders carry it within the limits iff s* ≤ 1: iff some forces balance it with every normal
+// force and joint torque within its limit — those of least largest normal force
+// or any others, weighted by each finger's own limits. So a finger near its limit hands the
+// load to one that is not, and a row is past a limit only when no distribution of the forces
+// is within them all. `tried` (an x, e.g. the grip-force solution): forces tried first, which
+// settle it without the LP when they balance the load within every limit. Past (s* > 1): why,
+// named by a limit that binds at the optimum x* (n_i(x*) = s* N_i, …): "finger 2 normal force
+// 12.3 above its max_normal_force 10 (load 1): no forces within the friction cones hold it
+// within every limit; at best every limit × 1.23", "finger 1 joint 2 torque …", and, when
+// nothing balances it (s* = +∞), "load 1 cannot be held by fingers {1,2}". None: within.
+std::optional<std::string> past_limit(const Model& model, const State& s,
+                                      const std::vector<int>& holders, const CarriedLoad& load,
+                                      std::span<const double> tried = {});
 
 }  // namespace fingergait::sim
