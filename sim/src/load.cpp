@@ -19,23 +19,23 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 
 // One limited quantity of the holders' forces, for the message that names it.
 struct Limit {
-  enum class What : std::uint8_t { normal_force, joint_torque };
+  enum class What : std::uint8_t { normal_force, joint_torque, total_normal_force };
   What what = What::normal_force;
-  std::size_t finger = 0;  // of the model
+  std::size_t finger = 0;  // of the model (normal force, joint torque)
   int joint = 0;           // 0-based (joint torque)
-  double limit = 0.0;      // N_i or T_i
+  double limit = 0.0;      // N_i, T_i or H
 };
 
 // The limit rows of past_limit's LP (load.h) for holders with edge wrenches w (in O): finger
-// i's normal force over N_i, ± each joint torque over T_i; G's row k the coefficients in x of
-// quantity k over its limit.
+// i's normal force over N_i, ± each joint torque over T_i, the total over H; G's row k the
+// coefficients in x of quantity k over its limit.
 struct LimitRows {
   Eigen::MatrixXd G;
   std::vector<Limit> limits;
 };
 
 LimitRows limit_rows(const Model& model, const State& s, const std::vector<int>& holders,
-                     std::span<const Wrench> w) {
+                     std::span<const Wrench> w, std::optional<double> max_total) {
   const auto n = static_cast<Eigen::Index>(w.size());
   std::vector<Eigen::RowVectorXd> rows;
   LimitRows out;
@@ -69,6 +69,8 @@ LimitRows limit_rows(const Model& model, const State& s, const std::vector<int>&
       }
     }
   }
+  if (max_total)
+    add(Eigen::RowVectorXd::Ones(n), {Limit::What::total_normal_force, 0, 0, *max_total});
   out.G = Eigen::MatrixXd(static_cast<Eigen::Index>(rows.size()), n);
   for (std::size_t k = 0; k < rows.size(); ++k) out.G.row(static_cast<Eigen::Index>(k)) = rows[k];
   return out;
@@ -81,18 +83,31 @@ bool within(const Eigen::MatrixXd& G, std::span<const double> x) {
   return (G * v).maxCoeff() <= 1.0;
 }
 
-// The message of a binding limit at the optimum: its quantity is s* times its limit.
-std::string binding(const Limit& l, double scale, const CarriedLoad& load) {
+// The message of a binding limit at the optimum, and whose limit it is: its quantity is s*
+// times its limit.
+PastLimit binding(const Limit& l, double scale, const CarriedLoad& load) {
   const std::string value = format_significant(scale * l.limit, 4);
   const std::string finger = "finger " + std::to_string(l.finger + 1);
-  const std::string quantity = l.what == Limit::What::normal_force
-                                   ? " normal force " + value + " above its max_normal_force "
-                                   : " joint " + std::to_string(l.joint + 1) + " torque " + value +
-                                         " above its max_joint_torque ";
-  return finger + quantity + format_double(l.limit) + " (" + load.name +
-         "): no forces within the friction cones hold it within every limit; at best every "
-         "limit × " +
-         format_significant(scale, 4);
+  std::string quantity;
+  switch (l.what) {
+    case Limit::What::normal_force:
+      quantity = finger + " normal force " + value + " above its max_normal_force ";
+      break;
+    case Limit::What::joint_torque:
+      quantity = finger + " joint " + std::to_string(l.joint + 1) + " torque " + value +
+                 " above its max_joint_torque ";
+      break;
+    case Limit::What::total_normal_force:
+      quantity = "the holders' total normal force " + value + " above max_holding_force ";
+      break;
+  }
+  const PastLimit::Limit whose = l.what == Limit::What::total_normal_force
+                                     ? PastLimit::Limit::holding
+                                     : PastLimit::Limit::finger;
+  return {whose, quantity + format_double(l.limit) + " (" + load.name +
+                     "): no forces within the friction cones hold it within every limit; at "
+                     "best every limit × " +
+                     format_significant(scale, 4)};
 }
 
 // Whether some holder has a limit of its own (max_normal_force or max_joint_torque).
@@ -109,19 +124,20 @@ Vec2 load_force_W(const Load& load) {
   return load.gravity ? Vec2(load.mass * *load.gravity) : load.force;
 }
 
-std::optional<std::string> past_limit(const Model& model, const State& s,
-                                      const std::vector<int>& holders, const CarriedLoad& load,
-                                      std::span<const double> tried) {
+std::optional<PastLimit> past_limit(const Model& model, const State& s,
+                                    const std::vector<int>& holders, const CarriedLoad& load,
+                                    std::span<const double> tried) {
   std::vector<double> u;
   for (const int f : holders) u.push_back(s.contacts[static_cast<std::size_t>(f)].u);
   const std::vector<Wrench> w = grasp_map(*model.curve, u, load.mu);
-  const LimitRows rows = limit_rows(model, s, holders, w);
+  const LimitRows rows = limit_rows(model, s, holders, w, load.max_total_normal_force);
   // Forces already known to balance the load settle it when they are within every limit.
   if (tried.size() == w.size() && within(rows.G, tried)) return std::nullopt;
   const LimitScale best = limit_scale(w, load.w_O, rows.G);
   if (best.within()) return std::nullopt;
   if (!std::isfinite(best.scale))
-    return load.name + " cannot be held by fingers " + finger_list(holders);
+    return PastLimit{PastLimit::Limit::finger,
+                     load.name + " cannot be held by fingers " + finger_list(holders)};
   // A limit that binds at the optimum: the first whose row reaches s* (to rounding).
   const Eigen::Map<const Eigen::VectorXd> x(best.x.data(),
                                             static_cast<Eigen::Index>(best.x.size()));
@@ -131,6 +147,19 @@ std::optional<std::string> past_limit(const Model& model, const State& s,
          fraction(static_cast<Eigen::Index>(k)) < best.scale * (1.0 - 1e-9))
     ++k;
   return binding(rows.limits[k], best.scale, load);
+}
+
+std::optional<PastLimit> push_past_limit(const Model& model, const State& s,
+                                         const std::vector<int>& holders, const Wrench& w_O,
+                                         std::optional<double> max_holding_force) {
+  // Nothing to be within: a push the holders cannot balance is a loss of force closure,
+  // which the row records (fc) and which ends the motion first.
+  if (!has_finger_limits(model, holders) && !max_holding_force) return std::nullopt;
+  const CarriedLoad push{"the slider's push", w_O, model.mu, max_holding_force};
+  std::vector<double> u;
+  for (const int f : holders) u.push_back(s.contacts[static_cast<std::size_t>(f)].u);
+  const GripForce g = grip_force(*model.curve, u, model.mu, w_O);
+  return past_limit(model, s, holders, push, g.x);
 }
 
 LoadReport load_report(const Model& model, const State& s, const std::vector<int>& holders) {
@@ -174,7 +203,9 @@ LoadReport load_report(const Model& model, const State& s, const std::vector<int
     }
     // Within the limits: by any forces, these of least largest normal force tried first.
     if (limited && !out.past_limit)
-      out.past_limit = past_limit(model, s, holders, CarriedLoad{name, w_ext, mu}, g.x);
+      if (std::optional<PastLimit> past =
+              past_limit(model, s, holders, CarriedLoad{name, w_ext, mu, std::nullopt}, g.x))
+        out.past_limit = std::move(past->why);
   }
   return out;
 }

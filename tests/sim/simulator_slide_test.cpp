@@ -1,6 +1,8 @@
 // Tests the slide phase of sim/src/simulator.cpp: the slider follows its commanded path
 // while the holders keep the object, the logged holding force against an independent LP
-// (GLPK), the holding-force event, and the failures where a slide cannot start.
+// (GLPK), the holding-force event, the slider's push carried within max_holding_force and the
+// holders' own limits by the load machinery (sim/load.h: push_past_limit) against GLPK, and
+// the failures where a slide cannot start.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,10 +14,13 @@
 #include <variant>
 #include <vector>
 
+#include "fingergait/core/grip_force.h"
 #include "fingergait/core/holding_force.h"
 #include "fingergait/core/wrench.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/record/trajectory_csv.h"
+#include "fingergait/sim/grasp.h"
+#include "fingergait/sim/load.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 #include "fingergait/sim/trajectory.h"
@@ -211,6 +216,141 @@ TEST(SimulatorSlide, MaxHoldingForceEndsTheSlide) {
   EXPECT_EQ(c.trajectory.rows.size(), 1u);
   EXPECT_EQ(c.trajectory.phases[0].t_end, 0.0);
   EXPECT_EQ(stopped_by_text(c.trajectory.phases[0]), "holding_force");
+}
+
+// The state of a logged row with the slider lifted (the holders alone touching), and the
+// slider's push there: f_n (n − sign(v_t) μ_k t) at its contact.
+struct HoldersAndPush {
+  State holders;
+  Wrench push;
+};
+HoldersAndPush holders_and_push(const Model& m, const TrajectoryRow& r, double normal_force,
+                                double mu_kinetic, int direction) {
+  HoldersAndPush out;
+  out.holders.t = r.t;
+  out.holders.X_WO = r.X_WO;
+  out.holders.q = r.q;
+  out.holders.contacts = r.contacts;
+  out.holders.contacts[2].touching = false;
+  out.push = sliding_wrench(*m.curve, r.contacts[2].u, normal_force, mu_kinetic, direction);
+  return out;
+}
+
+// max_holding_force is decided by the load machinery (sim/load.h: push_past_limit, the limit
+// scale of the push with the bound on the holders' total normal force): on every row of a free
+// slide, past the bound exactly where GLPK's least total normal force (lp_holding_force) is
+// above it (rows within 1e-9 of it left out); the rows of the bounded slide carry the limit's
+// kind, and the event is the holding_force event as before.
+TEST(SimulatorSlide, MaxHoldingForceIsTheLoadMachinerysDecision) {
+  const std::string base = "finger: 3, u: 0.9, duration: 1.0, normal_force: 1.5";
+  const Scenario free_sc = parse_scenario(slide_scenario("{" + base + "}"), "s.yaml");
+  const RunResult free_run = run_scenario(free_sc);
+  ASSERT_FALSE(free_run.failure);
+  const Model& m = free_sc.model;
+  int direction = 0;
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (const TrajectoryRow& r : free_run.trajectory.rows) {
+    if (r.slip[2] != 0.0 && direction == 0) direction = sign_of(r.slip[2]);
+    lo = std::min(lo, *r.holding_force);
+    hi = std::max(hi, *r.holding_force);
+  }
+  ASSERT_NE(direction, 0);
+  const double bound = 0.5 * (lo + hi);
+  int past = 0, within = 0;
+  for (const TrajectoryRow& r : free_run.trajectory.rows) {
+    SCOPED_TRACE("t = " + std::to_string(r.t));
+    const HoldersAndPush hp = holders_and_push(m, r, 1.5, m.mu, direction);
+    const std::vector<Wrench> w =
+        grasp_map(*m.curve, std::vector<double>{r.contacts[0].u, r.contacts[1].u}, m.mu);
+    const double reference = test_support::lp_holding_force(w, hp.push);
+    if (std::abs(reference - bound) < 1e-9 * bound) continue;
+    const std::optional<PastLimit> verdict = push_past_limit(m, hp.holders, {0, 1}, hp.push, bound);
+    EXPECT_EQ(verdict.has_value(), reference > bound);
+    if (verdict) {
+      EXPECT_EQ(verdict->limit, PastLimit::Limit::holding);
+      EXPECT_NE(verdict->why.find("above max_holding_force"), std::string::npos) << verdict->why;
+      ++past;
+    } else {
+      ++within;
+    }
+    // Unbounded and no limits: nothing to be within.
+    EXPECT_FALSE(push_past_limit(m, hp.holders, {0, 1}, hp.push, std::nullopt));
+  }
+  EXPECT_GT(past, 10);
+  EXPECT_GT(within, 10);
+
+  char bound_text[64];
+  std::snprintf(bound_text, sizeof bound_text, "%.17g", bound);
+  const RunResult stopped = run_scenario(parse_scenario(
+      slide_scenario("{" + base + ", until: event, max_holding_force: " + bound_text + "}"),
+      "s.yaml"));
+  ASSERT_FALSE(stopped.failure) << stopped.failure->what();
+  EXPECT_EQ(stopped_by_text(stopped.trajectory.phases[0]), "holding_force");
+  for (std::size_t k = 0; k + 1 < stopped.trajectory.rows.size(); ++k)
+    EXPECT_FALSE(stopped.trajectory.rows[k].past_limit) << "t = " << stopped.trajectory.rows[k].t;
+}
+
+// The slider's push is a load the holders carry within their own limits too: with finger 1
+// able to press with at most the middle of what the forces of least largest normal force ask
+// of it over the slide, the holders carry the push exactly where GLPK's feasibility LP finds
+// forces within that limit, and a slide that must end fails where they do not (load_limit,
+// naming the finger and the push).
+TEST(SimulatorSlide, TheHoldersCarryThePushWithinTheirLimits) {
+  const std::string base = "finger: 3, u: 0.9, duration: 1.0, normal_force: 1.5";
+  Scenario sc = parse_scenario(slide_scenario("{" + base + "}"), "s.yaml");
+  const RunResult free_run = run_scenario(sc);
+  ASSERT_FALSE(free_run.failure);
+  int direction = 0;
+  for (const TrajectoryRow& r : free_run.trajectory.rows)
+    if (r.slip[2] != 0.0 && direction == 0) direction = sign_of(r.slip[2]);
+  ASSERT_NE(direction, 0);
+  // Finger 1's least and largest normal force in the forces of least largest normal force.
+  double finger1_lo = std::numeric_limits<double>::infinity(), finger1 = 0.0;
+  for (const TrajectoryRow& r : free_run.trajectory.rows) {
+    const HoldersAndPush hp = holders_and_push(sc.model, r, 1.5, sc.model.mu, direction);
+    const GripForce g =
+        grip_force(*sc.model.curve, std::vector<double>{r.contacts[0].u, r.contacts[1].u},
+                   sc.model.mu, hp.push);
+    ASSERT_TRUE(g.feasible());
+    finger1 = std::max(finger1, g.x[0] + g.x[1]);
+    finger1_lo = std::min(finger1_lo, g.x[0] + g.x[1]);
+  }
+  ASSERT_LT(finger1_lo, 0.9 * finger1);
+  sc.model.fingers[0].max_normal_force = 0.5 * (finger1_lo + finger1);
+  int past = 0, within = 0;
+  for (const TrajectoryRow& r : free_run.trajectory.rows) {
+    SCOPED_TRACE("t = " + std::to_string(r.t));
+    const HoldersAndPush hp = holders_and_push(sc.model, r, 1.5, sc.model.mu, direction);
+    const std::vector<Wrench> w = grasp_map(
+        *sc.model.curve, std::vector<double>{r.contacts[0].u, r.contacts[1].u}, sc.model.mu);
+    Eigen::MatrixXd L = Eigen::MatrixXd::Zero(1, 4);
+    L(0, 0) = L(0, 1) = 1.0;
+    const Eigen::VectorXd limit =
+        Eigen::VectorXd::Constant(1, *sc.model.fingers[0].max_normal_force);
+    const double scale = test_support::lp_limit_scale(w, hp.push, L / limit(0));
+    if (std::abs(scale - 1.0) < 1e-7) continue;
+    const bool reference = test_support::lp_within_limits(w, hp.push, L, limit);
+    const std::optional<PastLimit> verdict =
+        push_past_limit(sc.model, hp.holders, {0, 1}, hp.push, std::nullopt);
+    EXPECT_EQ(!verdict, reference);
+    if (verdict) {
+      EXPECT_EQ(verdict->limit, PastLimit::Limit::finger);
+      EXPECT_NE(verdict->why.find("finger 1 normal force "), std::string::npos) << verdict->why;
+      EXPECT_NE(verdict->why.find("(the slider's push)"), std::string::npos) << verdict->why;
+      ++past;
+    } else {
+      ++within;
+    }
+  }
+  EXPECT_GT(past, 5);
+  EXPECT_GT(within, 5);
+  const RunResult limited = run_scenario(sc);
+  ASSERT_TRUE(limited.failure);
+  EXPECT_EQ(limited.failure->kind(), FailureKind::load_limit);
+  const std::string what = limited.failure->what();
+  EXPECT_NE(what.find("slide of finger 3 stopped at u = "), std::string::npos) << what;
+  EXPECT_NE(what.find("finger 1 normal force "), std::string::npos) << what;
+  EXPECT_NE(what.find("(the slider's push)"), std::string::npos) << what;
 }
 
 // A slide needs its finger in contact and holders that are force-closure by themselves.

@@ -80,12 +80,18 @@ void PhaseContext::log_row(PhaseKind kind, const std::vector<Contact>& at_start,
   for (const Contact& c : holders_only.contacts)
     if (c.touching) u.push_back(c.u);
   if (control_.friction_margin) row.mu_critical = mu_critical(*model.curve, u);
+  // The loads and, in a slide, the slider's push carried within the hand's limits (load.h):
+  // the first past a limit says why.
+  const std::vector<int> holders = touching_fingers(holders_only);
   if (!model.loads.empty()) {
-    LoadReport load = load_report(model, holders_only, touching_fingers(holders_only));
+    LoadReport load = load_report(model, holders_only, holders);
     row.grip_force = load.grip_force;
     row.torque = std::move(load.torque);
-    row.past_limit = std::move(load.past_limit);
+    if (load.past_limit) row.past_limit = PastLimit{PastLimit::Limit::finger, *load.past_limit};
   }
+  if (slider && !row.past_limit)
+    row.past_limit = push_past_limit(model, holders_only, holders, slider->push(state, state.t),
+                                     slider->phase.max_holding_force);
   row.clearance = clearance;
   for (std::size_t i = 0; i < state.contacts.size(); ++i)
     if (state.contacts[i].touching)

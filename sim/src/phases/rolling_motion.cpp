@@ -177,9 +177,13 @@ class Integration {
   void record_progress();
   // The largest joint speed |q̇_ij| of the touching fingers at (t, y): the others are still.
   double joint_speed(double t, std::span<const double> y) const;
-  // Whether the last row's holding force is over max_holding_force.
-  bool over_bound() const {
-    return max_force_ && !(*ctx_.trajectory.rows.back().holding_force <= *max_force_);
+  // The event of a row past a limit (sim/load.h: past_limit): a finger's limit or a load not
+  // held is a load_limit event naming it, the slide's max_holding_force a holding_force event.
+  Event limit_event(const PastLimit& past) const {
+    if (past.limit == PastLimit::Limit::holding) return ctx_.event(EventKind::holding_force);
+    Event e = ctx_.event(EventKind::load_limit);
+    e.cause = past.why;
+    return e;
   }
   void account(const OdeIntegrator& ode) const {
     ctx_.trajectory.steps += ode.num_steps();
@@ -281,12 +285,7 @@ std::optional<Event> Integration::ended_at(const StepResult& r,
           return e;
   }
   if (!row.fc) return ctx_.event(EventKind::fc_lost);
-  if (row.past_limit) {
-    Event e = ctx_.event(EventKind::load_limit);
-    e.cause = *row.past_limit;
-    return e;
-  }
-  if (over_bound()) return ctx_.event(EventKind::holding_force);
+  if (row.past_limit) return limit_event(*row.past_limit);
   if (r.status == StepStatus::stop_time) return ctx_.event(EventKind::end);
   return std::nullopt;
 }
@@ -336,13 +335,10 @@ Event Integration::run() {
   ctx_.trajectory.phases.back().joint_speed_first = joint_speed(state.t, y0);
 
   std::optional<Event> ended;
-  // A slide whose holders need more than max_holding_force from the start ends there, as does
-  // a motion whose fingers start past the hand's limits against a load.
-  if (over_bound()) ended = ctx_.event(EventKind::holding_force);
-  if (!ended && ctx_.trajectory.rows.back().past_limit) {
-    ended = ctx_.event(EventKind::load_limit);
-    ended->cause = *ctx_.trajectory.rows.back().past_limit;
-  }
+  // A motion whose fingers start past the hand's limits against a load, or a slide whose
+  // holders need more than max_holding_force from the start, ends there.
+  if (const std::optional<PastLimit>& past = ctx_.trajectory.rows.back().past_limit)
+    ended = limit_event(*past);
   while (!ended) {
     ctx_.check_stop();
     if (ode->num_steps() >= model_.integrator.max_steps) {

@@ -14,8 +14,11 @@
 //   joint_limit    q − lower and upper − q of each limited joint: 0 is a joint_limit event;
 //   holding_force  max_holding_force − the holders' holding force (a slide with that bound):
 //                  falling through 0 is a holding_force event.
-// A row whose holders are not force-closure, or (a slide) above max_holding_force, between two
-// sign checks ends the motion too.
+// A row whose holders are not force-closure between two sign checks ends the motion too (an
+// fc_lost event), as does a row past a limit (TrajectoryRow::past_limit, decided for the
+// loads and the slider's push alike by sim/load.h: past_limit): a load_limit event, or a
+// holding_force event where the slide's max_holding_force is the limit — the holding_force
+// witness only locates where the holding force crosses that bound between two rows.
 #pragma once
 
 #include <string>

@@ -27,14 +27,16 @@ int Slide::slip_sign(const State& s, double t) const {
   return (v_dir > 0.0) - (v_dir < 0.0);
 }
 
+Wrench Slide::push(const State& s, double t) const {
+  return sliding_wrench(*model.curve, s.contacts[static_cast<std::size_t>(phase.finger)].u,
+                        phase.normal_force, phase.mu_kinetic, slip_sign(s, t));
+}
+
 double Slide::holding_force(const State& s, const std::vector<int>& holders, double t) const {
   std::vector<double> u;
   for (const int i : holders) u.push_back(s.contacts[static_cast<std::size_t>(i)].u);
   const std::vector<Wrench> w = grasp_map(*model.curve, u, model.mu);
-  const Wrench slider =
-      sliding_wrench(*model.curve, s.contacts[static_cast<std::size_t>(phase.finger)].u,
-                     phase.normal_force, phase.mu_kinetic, slip_sign(s, t));
-  return fingergait::holding_force(w, slider);
+  return fingergait::holding_force(w, push(s, t));
 }
 
 void run_slide(PhaseContext& ctx, const SlidePhase& slide) {

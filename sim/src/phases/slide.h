@@ -29,9 +29,15 @@ struct Slide {
   // starts or ends sliding in.
   int slip_sign(const State& s, double t) const;
 
-  // The least total normal force with which `holders` balance the slider's wrench
-  // f = f_n (n − slip_sign · μ_k t) in `s` at time t (core/holding_force.h: the LP
-  // min 1ᵀx, W x = −w_ext, x ≥ 0; +∞ when the holders are not force-closure).
+  // The slider's wrench on the object, its push f = f_n (n − slip_sign · μ_k t) in `s` at
+  // time t (core/holding_force.h: sliding_wrench), which the holders carry (sim/load.h:
+  // push_past_limit decides whether within the limits and max_holding_force).
+  Wrench push(const State& s, double t) const;
+
+  // The least total normal force with which `holders` balance the push in `s` at time t
+  // (core/holding_force.h: the LP min 1ᵀx, W x = −w_ext, x ≥ 0; +∞ when the holders are not
+  // force-closure): the row's holding_force, and the witness that locates where it crosses
+  // max_holding_force (rolling_motion.h).
   double holding_force(const State& s, const std::vector<int>& holders, double t) const;
 };
 

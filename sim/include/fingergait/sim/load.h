@@ -18,10 +18,12 @@
 // largest normal force, whatever the limits (trajectory.csv's grip_force and torque columns).
 // Whether the row is within the hand's limits is past_limit's question, below: not whether
 // those forces are within them, but whether any forces are.
-// In a slide row the holders carry the load; the slider's own push is holding_force's.
+// In a slide row the holders carry the loads; the slider's push is a wrench they carry too
+// (push_past_limit), apart from the loads as holding_force is (trajectory.h).
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -54,32 +56,59 @@ LoadReport load_report(const Model& model, const State& s, const std::vector<int
 
 // A wrench the holders carry, and what it is carried within.
 struct CarriedLoad {
-  std::string name;  // in messages: "load 1"
+  std::string name;  // in messages: "load 1", "the slider's push"
   Wrench w_O;        // on the object, moments about O's origin
   double mu = 0.0;   // the friction its contact forces are found with
+  // A bound on the holders' total normal force Σ_i (a_i + b_i) (a slide's max_holding_force);
+  // none: not bounded.
+  std::optional<double> max_total_normal_force;
+};
+
+// Why a row is past a limit, and whose limit it is (TrajectoryRow::past_limit): a finger's
+// (max_normal_force, max_joint_torque, or a wrench not held at all: a load_limit event) or the
+// slide's max_holding_force (a holding_force event).
+struct PastLimit {
+  enum class Limit : std::uint8_t { finger, holding };
+  Limit limit = Limit::finger;
+  std::string why;
 };
 
 // Whether the holders in s carry `load` within the limits: the one decision of "past a
-// limit". With x = (a_1, b_1, …) the edge
+// limit", for the load entries and a slide's push alike. With x = (a_1, b_1, …) the edge
 // coordinates of the holders' forces (at load.mu), finger i's normal force n_i = a_i + b_i
 // and its joint torques τ_ij = (p_i − o_ij) × R(θ)(a_i f_i^+ + b_i f_i^-), both linear in x,
 // the limit scale (core/limit_scale.h)
 //   s* = min s  subject to  W x = −w_ext,  x ≥ 0,
 //                           n_i ≤ s N_i,  |τ_ij| ≤ s T_i   (each holder with those limits),
+//                           Σ_i n_i ≤ s H                   (load.max_total_normal_force),
 // N_i and T_i finger i's max_normal_force and max_joint_torque (model.h), is the least common
 // fraction of the limits at which some forces inside the friction cones balance the load. The
 // holders carry it within the limits iff s* ≤ 1: iff some forces balance it with every normal
-// force and joint torque within its limit — those of least largest normal force
+// force, joint torque and the total within its limit — those of least largest normal force
 // or any others, weighted by each finger's own limits. So a finger near its limit hands the
 // load to one that is not, and a row is past a limit only when no distribution of the forces
 // is within them all. `tried` (an x, e.g. the grip-force solution): forces tried first, which
 // settle it without the LP when they balance the load within every limit. Past (s* > 1): why,
 // named by a limit that binds at the optimum x* (n_i(x*) = s* N_i, …): "finger 2 normal force
 // 12.3 above its max_normal_force 10 (load 1): no forces within the friction cones hold it
-// within every limit; at best every limit × 1.23", "finger 1 joint 2 torque …", and, when
-// nothing balances it (s* = +∞), "load 1 cannot be held by fingers {1,2}". None: within.
-std::optional<std::string> past_limit(const Model& model, const State& s,
-                                      const std::vector<int>& holders, const CarriedLoad& load,
-                                      std::span<const double> tried = {});
+// within every limit; at best every limit × 1.23", "finger 1 joint 2 torque …", "the holders'
+// total normal force … above max_holding_force …" (Limit::holding), and, when nothing
+// balances it (s* = +∞), "load 1 cannot be held by fingers {1,2}". None: within.
+std::optional<PastLimit> past_limit(const Model& model, const State& s,
+                                    const std::vector<int>& holders, const CarriedLoad& load,
+                                    std::span<const double> tried = {});
+
+// The slider's push w_O (core/holding_force.h: sliding_wrench) carried by the holders, in a
+// slide row: past_limit with the push at mu (as the row's holding_force), the holders' own
+// limits and the slide's max_holding_force H on their total normal force (none: not
+// bounded), the forces of least largest normal force tried first. The total alone gives
+// s* = N*/H, N* the holding force (holding_force.h's LP min 1ᵀx), so a slide with
+// max_holding_force and no finger limits is past where N* > H, as it was (to the LP's
+// rounding, 1e-9 relative; the holding_force witness of rolling_motion.h still locates where
+// N* crosses H between rows). Neither a limit nor a bound: none, without an LP (a push the
+// holders cannot balance at all is their loss of force closure, which ends the motion first).
+std::optional<PastLimit> push_past_limit(const Model& model, const State& s,
+                                         const std::vector<int>& holders, const Wrench& w_O,
+                                         std::optional<double> max_holding_force);
 
 }  // namespace fingergait::sim

@@ -33,7 +33,7 @@ struct FingerModel {
   double tip_radius = 0.7;        // r > 0
   std::array<std::optional<JointLimits>, 3> limits;  // none: the joint turns freely
   // The largest normal force its tip may press with and the largest |torque| of any of its
-  // joints, against a load (sim/load.h: past_limit); none: not bounded.
+  // joints, against a load and a slide's push (sim/load.h: past_limit); none: not bounded.
   std::optional<double> max_normal_force;
   std::optional<double> max_joint_torque;
 };

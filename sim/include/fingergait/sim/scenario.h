@@ -90,7 +90,9 @@ struct GaitPhase {
 // balance that wrench (holding_force) is logged. What ends it, as a roll's `until`: the
 // holders losing force closure, a clearance at its threshold, a joint at its limit, or,
 // when max_holding_force is given, the holding force rising above it (at the start: the
-// slide ends where it starts). The friction's direction is the slide's even where the
+// slide ends where it starts), or the holders unable to carry the push within their own
+// max_normal_force and max_joint_torque (model.h) — both decided as a load's limits are
+// (sim/load.h: push_past_limit). The friction's direction is the slide's even where the
 // slider is at rest, at the phase's ends (rolling.h's ObjectMotion::twist_per_rate).
 struct SlidePhase {
   // The object's motion and what ends the slide, as a roll's: rotation, center,

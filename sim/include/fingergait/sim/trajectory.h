@@ -11,6 +11,7 @@
 #include "fingergait/core/grasp_modes.h"
 #include "fingergait/sim/event.h"
 #include "fingergait/sim/failure.h"
+#include "fingergait/sim/load.h"
 #include "fingergait/sim/model.h"
 #include "fingergait/sim/scenario.h"
 
@@ -42,11 +43,13 @@ struct TrajectoryRow {
   // not force-closure at any μ up to kMuCriticalBound.
   double mu_critical = std::numeric_limits<double>::infinity();
   // With a load (Model::loads; sim/load.h): the largest normal force the worst entry needs of
-  // the touching fingers (a slide's holders), and per finger its largest joint |torque|; and,
-  // when the row is past the hand's limits, why. None and empty without a load.
+  // the touching fingers (a slide's holders), and per finger its largest joint |torque|. None
+  // and empty without a load.
   std::optional<double> grip_force;
   std::vector<double> torque;
-  std::optional<std::string> past_limit;
+  // When no forces of the holders carry a load entry, or in a slide row the slider's push,
+  // within the hand's limits (sim/load.h: past_limit), why and whose limit; none: within.
+  std::optional<PastLimit> past_limit;
 };
 
 struct PhaseRecord {
