@@ -1,11 +1,9 @@
 // The two-phase dense simplex method of dense_simplex.h.
 #include "dense_simplex.h"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -22,25 +20,27 @@ constexpr double kReducedCost = 1e-11;
 constexpr double kTie = 1e-12;
 // Phase 1 ends feasible when the artificials sum to at most this times max(1, |b|∞).
 constexpr double kFeasible = 1e-9;
-// A refined basic solution is kept when no entry is below −kRefined times max(1, |z|∞).
-constexpr double kRefined = 1e-9;
 
-// One row of the scaled problem: a z (+ sign · slack) = b, before b is made ≥ 0.
-struct ScaledRow {
-  Eigen::RowVectorXd a;
-  double b = 0.0;
-  bool inequality = false;
+// The rows of the problem with a coefficient, each divided by its largest |a_j|: a z = b or
+// a z ≤ b (inequality), before b is made ≥ 0.
+struct ScaledRows {
+  Eigen::MatrixXd a;
+  Eigen::VectorXd b;
+  std::vector<bool> inequality;
+  bool feasible = true;  // false when a row without coefficients fails: 0 = b ≠ 0, 0 ≤ b < 0
 };
 
 class Tableau {
  public:
   // The rows a z + slack_i = b_i (an inequality) or a z = b_i, b ≥ 0 (each row negated
   // where b < 0, its slack then −1), with an artificial where no +1 slack can start basic.
-  Tableau(const std::vector<ScaledRow>& rows, int n) : n_(n), m_(static_cast<int>(rows.size())) {
+  explicit Tableau(const ScaledRows& rows)
+      : n_(static_cast<int>(rows.a.cols())), m_(static_cast<int>(rows.a.rows())) {
     int slacks = 0, artificials = 0;
-    for (const ScaledRow& r : rows) {
-      slacks += r.inequality;
-      artificials += !r.inequality || r.b < 0.0;
+    for (int i = 0; i < m_; ++i) {
+      const bool inequality = rows.inequality[static_cast<std::size_t>(i)];
+      slacks += inequality;
+      artificials += !inequality || rows.b(i) < 0.0;
     }
     first_artificial_ = n_ + slacks;
     cols_ = first_artificial_ + artificials;
@@ -51,11 +51,10 @@ class Tableau {
     allowed_.assign(static_cast<std::size_t>(cols_), true);
     int slack = n_, artificial = first_artificial_;
     for (int i = 0; i < m_; ++i) {
-      const ScaledRow& r = rows[static_cast<std::size_t>(i)];
-      const double sign = r.b < 0.0 ? -1.0 : 1.0;
-      t_.block(i, 0, 1, n_) = sign * r.a;
-      t_(i, rhs_) = sign * r.b;
-      if (r.inequality) {
+      const double sign = rows.b(i) < 0.0 ? -1.0 : 1.0;
+      t_.block(i, 0, 1, n_) = sign * rows.a.row(i);
+      t_(i, rhs_) = sign * rows.b(i);
+      if (rows.inequality[static_cast<std::size_t>(i)]) {
         t_(i, slack) = sign;
         if (sign > 0.0) basis_[static_cast<std::size_t>(i)] = slack;
         ++slack;
@@ -65,7 +64,6 @@ class Tableau {
         basis_[static_cast<std::size_t>(i)] = artificial++;
       }
     }
-    scaled_ = t_.topRows(m_);
     max_b_ = m_ > 0 ? t_.col(rhs_).head(m_).maxCoeff() : 0.0;
   }
 
@@ -103,36 +101,12 @@ class Tableau {
     return iterate(false);
   }
 
-  // The basic solution's first n variables, solved again from the scaled rows where that
-  // gives a solution as feasible as the tableau's.
+  // The basic solution's first n variables (those of a dropped row's artificial: 0).
   Eigen::VectorXd solution() const {
     Eigen::VectorXd z = Eigen::VectorXd::Zero(n_);
-    std::vector<int> rows;
-    for (int i = 0; i < m_; ++i) {
-      if (!active(i)) continue;
-      rows.push_back(i);
-      if (basis(i) < n_) z(basis(i)) = std::max(0.0, t_(i, rhs_));
-    }
-    const auto k = static_cast<Eigen::Index>(rows.size());
-    if (k == 0) return z;
-    Eigen::MatrixXd b(k, k);
-    Eigen::VectorXd rhs(k);
-    for (Eigen::Index r = 0; r < k; ++r) {
-      rhs(r) = scaled_(rows[static_cast<std::size_t>(r)], rhs_);
-      for (Eigen::Index c = 0; c < k; ++c)
-        b(r, c) =
-            scaled_(rows[static_cast<std::size_t>(r)], basis(rows[static_cast<std::size_t>(c)]));
-    }
-    const Eigen::FullPivLU<Eigen::MatrixXd> lu(b);
-    if (!lu.isInvertible()) return z;
-    const Eigen::VectorXd y = lu.solve(rhs);
-    if (!y.allFinite() || y.minCoeff() < -kRefined * std::max(1.0, y.cwiseAbs().maxCoeff()))
-      return z;
-    Eigen::VectorXd refined = Eigen::VectorXd::Zero(n_);
-    for (Eigen::Index c = 0; c < k; ++c)
-      if (basis(rows[static_cast<std::size_t>(c)]) < n_)
-        refined(basis(rows[static_cast<std::size_t>(c)])) = std::max(0.0, y(c));
-    return refined;
+    for (int i = 0; i < m_; ++i)
+      if (active(i) && basis(i) < n_) z(basis(i)) = std::max(0.0, t_(i, rhs_));
+    return z;
   }
 
  private:
@@ -191,8 +165,7 @@ class Tableau {
 
   int n_, m_;
   int first_artificial_ = 0, cols_ = 0, rhs_ = 0;
-  Eigen::MatrixXd t_;       // m_ rows, then the reduced costs; the last column b
-  Eigen::MatrixXd scaled_;  // the rows as built, for solution()
+  Eigen::MatrixXd t_;  // m_ rows, then the reduced costs; the last column b
   std::vector<int> basis_;
   std::vector<bool> active_, allowed_;
   double max_b_ = 0.0;
@@ -209,31 +182,40 @@ void check(const LinearProgram& lp) {
     throw std::invalid_argument("solve_dense_simplex: non-finite entry");
 }
 
-// The row a z (≤ or =) b divided by its largest |a_j|; none when a = 0, with `feasible`
-// false when 0 (≤ or =) b fails.
-std::optional<ScaledRow> scaled_row(const Eigen::RowVectorXd& a, double b, bool inequality,
-                                    bool& feasible) {
-  const double scale = a.size() > 0 ? a.cwiseAbs().maxCoeff() : 0.0;
-  if (scale == 0.0) {
-    if (inequality ? b < 0.0 : b != 0.0) feasible = false;
-    return std::nullopt;
+// The rows of lp that have a coefficient, scaled; a row without is only checked.
+ScaledRows scaled_rows(const LinearProgram& lp) {
+  const Eigen::Index e = lp.A_eq.rows(), k = lp.A_le.rows(), n = lp.c.size();
+  ScaledRows out;
+  out.a.resize(e + k, n);
+  out.b.resize(e + k);
+  Eigen::Index m = 0;
+  for (Eigen::Index i = 0; i < e + k; ++i) {
+    const bool inequality = i >= e;
+    const auto a = inequality ? lp.A_le.row(i - e) : lp.A_eq.row(i);
+    const double b = inequality ? lp.b_le(i - e) : lp.b_eq(i);
+    const double scale = n > 0 ? a.cwiseAbs().maxCoeff() : 0.0;
+    if (scale == 0.0) {
+      if (inequality ? b < 0.0 : b != 0.0) out.feasible = false;
+      continue;
+    }
+    out.a.row(m) = a / scale;
+    out.b(m) = b / scale;
+    out.inequality.push_back(inequality);
+    ++m;
   }
-  return ScaledRow{a / scale, b / scale, inequality};
+  out.a.conservativeResize(m, n);
+  out.b.conservativeResize(m);
+  return out;
 }
 
 }  // namespace
 
 LpSolution solve_dense_simplex(const LinearProgram& lp) {
   check(lp);
-  std::vector<ScaledRow> rows;
-  bool feasible = true;
-  for (Eigen::Index i = 0; i < lp.A_eq.rows(); ++i)
-    if (auto r = scaled_row(lp.A_eq.row(i), lp.b_eq(i), false, feasible)) rows.push_back(*r);
-  for (Eigen::Index i = 0; i < lp.A_le.rows(); ++i)
-    if (auto r = scaled_row(lp.A_le.row(i), lp.b_le(i), true, feasible)) rows.push_back(*r);
+  const ScaledRows rows = scaled_rows(lp);
   LpSolution out;
-  if (!feasible) return out;
-  Tableau tableau(rows, static_cast<int>(lp.c.size()));
+  if (!rows.feasible) return out;
+  Tableau tableau(rows);
   if (!tableau.phase1()) return out;
   if (!tableau.phase2(lp.c)) {
     out.status = LpStatus::unbounded;

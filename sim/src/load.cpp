@@ -118,6 +118,45 @@ bool has_finger_limits(const Model& model, const std::vector<int>& holders) {
   });
 }
 
+// The holders in s: their contact parameters, their edge wrenches at mu (grasp-map order) and
+// the limit rows of their limits and the bound on their total (past_limit's LP), made once
+// for every wrench they carry at that friction.
+struct Holders {
+  std::vector<double> u;
+  std::vector<Wrench> w;
+  LimitRows rows;
+};
+
+Holders holders_at(const Model& model, const State& s, const std::vector<int>& holders, double mu,
+                   std::optional<double> max_total) {
+  Holders h;
+  for (const int f : holders) h.u.push_back(s.contacts[static_cast<std::size_t>(f)].u);
+  h.w = grasp_map(*model.curve, h.u, mu);
+  h.rows = limit_rows(model, s, holders, h.w, max_total);
+  return h;
+}
+
+// past_limit (load.h) on holders made by holders_at at load.mu and its bound.
+std::optional<PastLimit> decide(const Holders& h, const std::vector<int>& holders,
+                                const CarriedLoad& load, std::span<const double> tried) {
+  // Forces already known to balance the load settle it when they are within every limit.
+  if (tried.size() == h.w.size() && within(h.rows.G, tried)) return std::nullopt;
+  const LimitScale best = limit_scale(h.w, load.w_O, h.rows.G);
+  if (best.within()) return std::nullopt;
+  if (!std::isfinite(best.scale))
+    return PastLimit{PastLimit::Limit::finger,
+                     load.name + " cannot be held by fingers " + finger_list(holders)};
+  // A limit that binds at the optimum: the first whose row reaches s* (to rounding).
+  const Eigen::Map<const Eigen::VectorXd> x(best.x.data(),
+                                            static_cast<Eigen::Index>(best.x.size()));
+  const Eigen::VectorXd fraction = h.rows.G * x;
+  std::size_t k = 0;
+  while (k + 1 < h.rows.limits.size() &&
+         fraction(static_cast<Eigen::Index>(k)) < best.scale * (1.0 - 1e-9))
+    ++k;
+  return binding(h.rows.limits[k], best.scale, load);
+}
+
 }  // namespace
 
 Vec2 load_force_W(const Load& load) {
@@ -127,26 +166,8 @@ Vec2 load_force_W(const Load& load) {
 std::optional<PastLimit> past_limit(const Model& model, const State& s,
                                     const std::vector<int>& holders, const CarriedLoad& load,
                                     std::span<const double> tried) {
-  std::vector<double> u;
-  for (const int f : holders) u.push_back(s.contacts[static_cast<std::size_t>(f)].u);
-  const std::vector<Wrench> w = grasp_map(*model.curve, u, load.mu);
-  const LimitRows rows = limit_rows(model, s, holders, w, load.max_total_normal_force);
-  // Forces already known to balance the load settle it when they are within every limit.
-  if (tried.size() == w.size() && within(rows.G, tried)) return std::nullopt;
-  const LimitScale best = limit_scale(w, load.w_O, rows.G);
-  if (best.within()) return std::nullopt;
-  if (!std::isfinite(best.scale))
-    return PastLimit{PastLimit::Limit::finger,
-                     load.name + " cannot be held by fingers " + finger_list(holders)};
-  // A limit that binds at the optimum: the first whose row reaches s* (to rounding).
-  const Eigen::Map<const Eigen::VectorXd> x(best.x.data(),
-                                            static_cast<Eigen::Index>(best.x.size()));
-  const Eigen::VectorXd fraction = rows.G * x;
-  std::size_t k = 0;
-  while (k + 1 < rows.limits.size() &&
-         fraction(static_cast<Eigen::Index>(k)) < best.scale * (1.0 - 1e-9))
-    ++k;
-  return binding(rows.limits[k], best.scale, load);
+  return decide(holders_at(model, s, holders, load.mu, load.max_total_normal_force), holders, load,
+                tried);
 }
 
 std::optional<PastLimit> push_past_limit(const Model& model, const State& s,
@@ -156,10 +177,8 @@ std::optional<PastLimit> push_past_limit(const Model& model, const State& s,
   // which the row records (fc) and which ends the motion first.
   if (!has_finger_limits(model, holders) && !max_holding_force) return std::nullopt;
   const CarriedLoad push{"the slider's push", w_O, model.mu, max_holding_force};
-  std::vector<double> u;
-  for (const int f : holders) u.push_back(s.contacts[static_cast<std::size_t>(f)].u);
-  const GripForce g = grip_force(*model.curve, u, model.mu, w_O);
-  return past_limit(model, s, holders, push, g.x);
+  const Holders h = holders_at(model, s, holders, model.mu, max_holding_force);
+  return decide(h, holders, push, grip_force(h.w, w_O).x);
 }
 
 LoadReport load_report(const Model& model, const State& s, const std::vector<int>& holders) {
@@ -167,16 +186,16 @@ LoadReport load_report(const Model& model, const State& s, const std::vector<int
   const double inf = std::numeric_limits<double>::infinity();
   const double mu = model.load_mu.value_or(model.mu);
   const bool limited = has_finger_limits(model, holders);
+  const Holders h = holders_at(model, s, holders, mu, std::nullopt);
+  const std::vector<double>& u = h.u;
   LoadReport out;
   out.torque.assign(model.fingers.size(), 0.0);
-  std::vector<double> u;
-  for (const int f : holders) u.push_back(s.contacts[static_cast<std::size_t>(f)].u);
   for (std::size_t e = 0; e < model.loads.size(); ++e) {
     const Load& load = model.loads[e];
     const std::string name = "load " + std::to_string(e + 1);
     const Vec2 f_O = rotate(-s.X_WO.theta, load_force_W(load));
     const Wrench w_ext(f_O.x(), f_O.y(), load.torque);
-    const GripForce g = grip_force(*model.curve, u, mu, w_ext);
+    const GripForce g = grip_force(h.w, w_ext);
     if (!g.feasible()) {
       out.grip_force = inf;
       std::fill(out.torque.begin(), out.torque.end(), inf);
@@ -204,7 +223,7 @@ LoadReport load_report(const Model& model, const State& s, const std::vector<int
     // Within the limits: by any forces, these of least largest normal force tried first.
     if (limited && !out.past_limit)
       if (std::optional<PastLimit> past =
-              past_limit(model, s, holders, CarriedLoad{name, w_ext, mu, std::nullopt}, g.x))
+              decide(h, holders, CarriedLoad{name, w_ext, mu, std::nullopt}, g.x))
         out.past_limit = std::move(past->why);
   }
   return out;

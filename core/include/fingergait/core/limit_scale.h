@@ -19,9 +19,10 @@
 // Method: the LP in (x, s), 2m + 1 variables, 3 equalities and one inequality per row of G,
 // solved by the two-phase dense simplex method with Bland's rule (core/src/dense_simplex.h),
 // to about 1e-9 relative (feasibility of phase 1 to 1e-9; checked against GLPK in
-// tests/core/limit_scale_test.cpp). Cost: 6–8 µs a grasp on average over that test's random
-// grasps (2–4 contacts, up to 5m + 1 rows of G; Release, one core of a loaded machine), about
-// 2 µs for three contacts and a single row (bench/sim_bench.cpp: BM_Roll_ThreeFingers_Limited).
+// tests/core/limit_scale_test.cpp). Cost: 3.5–4.5 µs a grasp on average over that test's
+// random grasps (2–4 contacts, up to 5m + 1 rows of G; Release, one core of the bench/README.md
+// machine), about 1 µs for three contacts and a single row (bench/sim_bench.cpp:
+// BM_Roll_ThreeFingers_Limited).
 #pragma once
 
 #include <Eigen/Core>
