@@ -8,7 +8,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "fingergait/core/error.h"
 
@@ -119,6 +121,7 @@ class Ellipse final : public Curve {
   Vec2 point(double u) const override { return {a_ * std::cos(u), b_ * std::sin(u)}; }
   Vec2 d1(double u) const override { return {-a_ * std::sin(u), b_ * std::cos(u)}; }
   Vec2 d2(double u) const override { return {-a_ * std::cos(u), -b_ * std::sin(u)}; }
+  std::vector<double> definition() const override { return {a_, b_}; }
 
  private:
   double a_;
@@ -136,6 +139,7 @@ class Circle final : public Curve {
   Vec2 point(double u) const override { return {r_ * std::cos(u), r_ * std::sin(u)}; }
   Vec2 d1(double u) const override { return {-r_ * std::sin(u), r_ * std::cos(u)}; }
   Vec2 d2(double u) const override { return {-r_ * std::cos(u), -r_ * std::sin(u)}; }
+  std::vector<double> definition() const override { return {r_}; }
 
  private:
   double r_;
@@ -183,6 +187,8 @@ class Superellipse final : public Curve {
     return (q.r2 - q.r) * direction(u) + 2.0 * q.r1 * perpendicular(u);
   }
 
+  std::vector<double> definition() const override { return {a_, b_, p_}; }
+
  protected:
   std::vector<double> breakpoints() const override { return {0.0, 0.5 * kPi, kPi, 1.5 * kPi}; }
 
@@ -224,6 +230,14 @@ class Superellipse final : public Curve {
 };
 
 }  // namespace
+
+bool same_curve(const Curve& a, const Curve& b) {
+  if (&a == &b) return true;
+  const auto kind = [](const Curve& c) {
+    return std::string_view(c.spec()).substr(0, c.spec().find(':'));
+  };
+  return kind(a) == kind(b) && a.definition() == b.definition();
+}
 
 double wrap_parameter(double u) {
   require_finite(u, "curve parameter");

@@ -138,6 +138,17 @@ class PointSpline final : public Curve {
     return 2.0 * c_[i] + tau * 6.0 * d_[i];
   }
 
+  // The points, a_i = P_i.
+  std::vector<double> definition() const override {
+    std::vector<double> xy;
+    xy.reserve(2 * a_.size());
+    for (const Vec2& p : a_) {
+      xy.push_back(p.x());
+      xy.push_back(p.y());
+    }
+    return xy;
+  }
+
  protected:
   std::vector<double> breakpoints() const override {
     return std::vector<double>(knots_.begin(), knots_.end() - 1);

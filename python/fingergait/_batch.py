@@ -20,7 +20,7 @@ tests find their docstring examples here).
 
 from __future__ import annotations
 
-from typing import Any, List, NamedTuple, Sequence, Tuple, Union
+from typing import Any, List, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -39,6 +39,14 @@ class Shape:
     normal n = R(+90 deg) t and the curvature (x'y'' - y'x'') / |p'|^3, each u of any finite
     value up to 1e6 in magnitude, taken modulo 2 pi. Immutable; pickled as its SPEC (a
     ``points:FILE`` shape reads its file again where it is unpickled).
+
+    Two Shapes are equal when they are the same curve, the same p(u) at every u, so that
+    every query of the one is answered as of the other: the same kind and numbers, which
+    for ``ellipse``, ``circle`` and ``superellipse`` the canonical SPEC spells exactly, and
+    for ``points:FILE`` the same points as read (one file named by two paths is one curve;
+    a file changed between two parses gives two). Kinds differ even where they trace one
+    set: ``circle:2`` and ``ellipse:2,2`` are different Shapes. A Shape is hashable, alike
+    for equal Shapes, and never equal to a SPEC string.
 
     Parameters
     ----------
@@ -73,9 +81,11 @@ class Shape:
     (array([-1., -0.]), 0.64)
     >>> fg.fc(s, mu=0.3, contacts=[0.0, 3.14159, 1.5]).modes
     [(1, 2)]
+    >>> s == fg.Shape("ellipse:4.0,2.50"), s == fg.Shape("ellipse:2.5,4")
+    (True, False)
     """
 
-    __slots__ = ("_handle",)
+    __slots__ = ("_handle", "_hash")
 
     def __init__(self, spec: Union[str, "Shape"]) -> None:
         if isinstance(spec, Shape):
@@ -84,6 +94,7 @@ class Shape:
             self._handle = _core.Shape(spec)
         else:
             raise TypeError(f"spec: expected a SPEC string, got {type(spec).__name__}")
+        self._hash: Optional[int] = None
 
     @property
     def spec(self) -> str:
@@ -203,6 +214,17 @@ class Shape:
         """
         k = self._handle.curvatures(_parameters(u))
         return float(k) if k.ndim == 0 else k
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Shape):
+            return NotImplemented
+        return self._handle is other._handle or bool(self._handle == other._handle)
+
+    def __hash__(self) -> int:
+        # Kept: a points shape's hash reads all its points.
+        if self._hash is None:
+            self._hash = hash(self._handle)
+        return self._hash
 
     def __reduce__(self) -> Tuple[Any, Tuple[str]]:
         return (Shape, (self.spec,))

@@ -2,12 +2,16 @@
 // evaluated at an array of parameters u of any shape: p(u) and the unit tangent and inward
 // normal as arrays of shape u.shape + (2,), κ(u) of shape u.shape. Every u must be finite and
 // at most 1e6 in magnitude (checks.h: checked_number), an InputError naming its index
-// otherwise; the GIL is released while the values are computed.
+// otherwise; the GIL is released while the values are computed. Two Shapes are equal when
+// they are the same curve (core/curve.h: same_curve), and hash alike then.
 #include "shape.h"
 
 #include <pybind11/numpy.h>
 
+#include <cstddef>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bindings.h"
@@ -67,6 +71,17 @@ py::array_t<double> vectors_at(const DoubleArray& u, F f) {
   return out;
 }
 
+// A hash consistent with same_curve: of the kind and the definition (-0 as 0, which
+// compares equal to it).
+std::size_t curve_hash(const Curve& curve) {
+  const std::string& spec = curve.spec();
+  std::size_t h = std::hash<std::string_view>{}(std::string_view(spec).substr(0, spec.find(':')));
+  for (const double x : curve.definition()) {
+    h ^= std::hash<double>{}(x == 0.0 ? 0.0 : x) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  }
+  return h;
+}
+
 py::array_t<double> curvatures_at(const Curve& curve, const DoubleArray& u) {
   check_parameters(u);
   py::array_t<double> out(std::vector<py::ssize_t>(u.shape(), u.shape() + u.ndim()));
@@ -89,6 +104,11 @@ void bind_shape(py::module_& m) {
       .def_property_readonly("max_radius",
                              [](const ShapeHandle& s) { return s.curve->max_radius(); })
       .def_property_readonly("perimeter", [](const ShapeHandle& s) { return s.curve->perimeter(); })
+      .def(
+          "__eq__",
+          [](const ShapeHandle& a, const ShapeHandle& b) { return same_curve(*a.curve, *b.curve); },
+          py::is_operator(), "The same curve: kind and definition (core/curve.h: same_curve).")
+      .def("__hash__", [](const ShapeHandle& s) { return curve_hash(*s.curve); })
       .def(
           "points",
           [](const ShapeHandle& s, const DoubleArray& u) {

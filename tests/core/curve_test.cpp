@@ -399,6 +399,27 @@ TEST(ObjectSpec, ParsesAndPrintsCanonicalSpecs) {
               0.0);
 }
 
+TEST(Curve, SameCurveIsTheKindAndTheDefinition) {
+  const auto ellipse = parse_object_spec("ellipse:4,2.5");
+  EXPECT_EQ(ellipse->definition(), (std::vector<double>{4.0, 2.5}));
+  EXPECT_TRUE(same_curve(*ellipse, *ellipse));
+  EXPECT_TRUE(same_curve(*ellipse, *parse_object_spec("ellipse:4.0,25e-1")));
+  EXPECT_FALSE(same_curve(*ellipse, *make_ellipse(2.5, 4)));
+  EXPECT_FALSE(same_curve(*ellipse, *make_superellipse(4, 2.5, 2)));
+  // One circle, traced by two kinds' code: two curves.
+  EXPECT_FALSE(same_curve(*make_circle(2), *make_ellipse(2, 2)));
+  EXPECT_EQ(make_superellipse(2, 1, 4)->definition(), (std::vector<double>{2.0, 1.0, 4.0}));
+  // A spline is its points, whatever names them.
+  const auto points = circle_points(16, 1.0);
+  const auto spline = make_point_spline(points, "a");
+  ASSERT_EQ(spline->definition().size(), 32U);
+  EXPECT_EQ(spline->definition()[2], points[1].x());
+  EXPECT_EQ(spline->definition()[3], points[1].y());
+  EXPECT_TRUE(same_curve(*spline, *make_point_spline(points, "b")));
+  EXPECT_FALSE(same_curve(*spline, *make_point_spline(circle_points(16, 1.5), "a")));
+  EXPECT_FALSE(same_curve(*spline, *make_point_spline(circle_points(17, 1.0), "a")));
+}
+
 TEST(ObjectSpec, MalformedSpecsRefusedWithOneLineMessages) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"ellipse:4", "ellipse needs two numbers A,B"},

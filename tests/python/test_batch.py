@@ -1,7 +1,7 @@
-"""Batch queries from numpy (issue 23): fg.Shape's geometry against closed forms, fg.fc_batch
-equal to fg.fc on every row, fg.mu_critical_batch equal to fg.mu_critical on every row and
-both against a bisection on the exact test of wrenches formed here, their errors, threads,
-the released GIL and Ctrl-C."""
+"""Batch queries from numpy (issue 23): fg.Shape's geometry against closed forms and its
+equality (the same curve), fg.fc_batch equal to fg.fc on every row, fg.mu_critical_batch
+equal to fg.mu_critical on every row and both against a bisection on the exact test of
+wrenches formed here, their errors, threads, the released GIL and Ctrl-C."""
 
 import os
 import pickle
@@ -93,6 +93,46 @@ def test_shape_is_usable_wherever_a_spec_is():
     again = pickle.loads(pickle.dumps(s))
     assert isinstance(again, fg.Shape) and again.spec == s.spec
     assert np.array_equal(again.point([1.0, 2.0]), s.point([1.0, 2.0]))
+
+
+def test_shapes_of_one_curve_are_equal_and_hash_alike():
+    s = fg.Shape(ELLIPSE)
+    same = [fg.Shape("ellipse:4.0,2.50"), fg.Shape("ellipse:4e0,25e-1"), fg.Shape(s),
+            pickle.loads(pickle.dumps(s))]
+    for t in same:
+        assert t == s and s == t and not t != s and hash(t) == hash(s)
+    assert len({s, *same}) == 1 and {s: 1}[same[0]] == 1
+    # Other numbers, another kind (one circle, but parametrised by another curve's code),
+    # a SPEC string: not equal.
+    others = [fg.Shape("ellipse:2.5,4"), fg.Shape("ellipse:4,2.5000000000000004"),
+              fg.Shape("circle:2"), fg.Shape("ellipse:2,2"), fg.Shape("superellipse:4,2.5,2")]
+    for t in others:
+        assert t != s and not t == s
+    assert fg.Shape("circle:2") != fg.Shape("ellipse:2,2")
+    assert len({s, *others}) == len(others) + 1
+    assert s != ELLIPSE and ELLIPSE != s and s != 4
+
+
+def test_shapes_of_a_points_file_are_equal_by_their_points(tmp_path, monkeypatch):
+    spec = ellipse_points_file(tmp_path / "e.txt")
+    s = fg.Shape(spec)
+    # The same points: equal, whatever the path that names the file or how it is written.
+    monkeypatch.chdir(tmp_path)
+    by_relative_path = fg.Shape("points:e.txt")
+    assert by_relative_path.spec != s.spec and by_relative_path == s
+    assert hash(by_relative_path) == hash(s)
+    text = (tmp_path / "e.txt").read_text()
+    (tmp_path / "commented.txt").write_text("# the same points\n" + text.replace(" ", "  "))
+    assert fg.Shape("points:commented.txt") == s
+    # The file changed (the points scaled by 1.01) after s was parsed: another curve under
+    # the same SPEC, and s keeps its own.
+    points = np.loadtxt(tmp_path / "e.txt")
+    np.savetxt(tmp_path / "e.txt", 1.01 * points, fmt="%.17g")
+    changed = fg.Shape(spec)
+    assert changed.spec == s.spec and changed != s
+    assert changed.point(0.0)[0] != s.point(0.0)[0]
+    assert fg.Shape(ellipse_points_file(tmp_path / "other.txt", count=47)) != s
+    assert fg.Shape(ellipse_points_file(tmp_path / "same.txt")) == s
 
 
 def test_shape_refuses_bad_input():

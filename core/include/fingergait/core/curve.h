@@ -52,6 +52,12 @@ class Curve {
   // moments into force units in the quantitative margin (force_closure.h).
   double max_radius() const { return max_radius_; }
 
+  // The numbers that define the curve of its kind (spec() up to the colon): an ellipse's A
+  // and B, a circle's R, a superellipse's A, B and P, a spline's points x0, y0, x1, y1, …
+  // as given. Two curves are one (the same p(u) at every u: same_curve) when kind and
+  // definition are equal; a points SPEC names its file, this its points as read.
+  virtual std::vector<double> definition() const = 0;
+
  protected:
   explicit Curve(std::string spec) : spec_(std::move(spec)) {}
   // Called once by every concrete constructor when the curve is fully set up: checks
@@ -73,6 +79,12 @@ class Curve {
   double perimeter_ = 0.0;
   double max_radius_ = 0.0;
 };
+
+// Whether a and b are one curve: the same kind and definition (so that every query of the
+// one is answered as of the other). Kinds differ where the sets traced coincide:
+// circle:2 and ellipse:2,2 are two curves, as are an ellipse and the superellipse of P = 2,
+// whose parameters u differ. One points file named by two paths is one curve.
+bool same_curve(const Curve& a, const Curve& b);
 
 // u modulo 2π, in [0, 2π). A non-finite u is a broken contract: std::invalid_argument.
 double wrap_parameter(double u);
