@@ -908,8 +908,9 @@ def sweep(spec_or_path: Any, out: Optional[PathLike] = None, client: Any = None,
         results are only returned.
     client : distributed.Client, optional
         The Dask client to run the points on; none: an embedded LocalCluster of ``workers``
-        processes on 127.0.0.1, one thread each, or with ``workers=0`` the points one after
-        the other in this process.
+        processes on 127.0.0.1, one thread each (started as Dask is configured to, spawn by
+        default; ``fingergait sweep`` forks them), or with ``workers=0`` the points one
+        after the other in this process.
     workers : int, optional
         The embedded cluster's worker processes (default: the cores).
     resume : bool, default False
@@ -938,9 +939,11 @@ def sweep(spec_or_path: Any, out: Optional[PathLike] = None, client: Any = None,
     """
     from . import _sweep
     try:
-        return _sweep.sweep(spec_or_path, out=out, client=client, workers=workers, resume=resume)
+        table = _sweep.sweep(spec_or_path, out=out, client=client, workers=workers,
+                             resume=resume)
     except _sweep.SweepError as e:
         raise InputError(str(e)) from None
+    return _sweep.frame(table)
 
 
 _FIGURES = ("frames", "sheet", "cspace")

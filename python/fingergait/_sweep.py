@@ -26,7 +26,8 @@ the scheduling; every number in shortest round-trip form, so that, less wall_s a
 file is the same with one worker, many, or a cluster. Points are Dask tasks of plain data (the
 point's task text in, its row and files' bytes out), keyed by point id (pure=False); points
 shorter than 50 ms go in batches of consecutive points, one task each, every point in it
-reported as alone (:class:`_Batcher`). The client writes each point's directory whole as it
+reported as alone (:class:`_Batcher`). The command's embedded cluster forks its workers
+from itself (:func:`_worker_processes`). The client writes each point's directory whole as it
 completes (renamed into place), so a killed worker costs only its points, --resume skips
 those already on disk, and Ctrl-C (:class:`_Interrupt`) leaves every finished point there and
 nothing half-written (exit 130).
@@ -39,6 +40,7 @@ import contextlib
 import copy
 import itertools
 import json
+import logging
 import math
 import os
 import re
@@ -468,14 +470,18 @@ def run_batch(payloads: List[Dict[str, Any]]) -> List[Dict[str, Any]]:
 BATCH_BELOW_S = 0.05
 BATCH_S = 0.2
 FC_GUESS_S = 0.001  # an fc point: its task parsed and one fg.fc
+# The finished points whose median is the estimate: one point is no estimate (a plan sweep's
+# first to finish is often one without a plan, found in a few ms, among points of 0.1-0.5 s).
+ESTIMATE_FROM = 3
 
 
 class _Batcher:
-    """The points still to send, cut into tasks as they are sent. Until points of the sweep
-    have finished, a point of a plan or run sweep is sent alone and an fc point is taken to
-    last FC_GUESS_S; then the median of the finished points' wall_s decides. A batch is
-    consecutive points lasting from BATCH_BELOW_S to BATCH_S: the longest while a quarter of
-    what is left per worker is longer, so that at the end every worker still has work."""
+    """The points still to send, cut into tasks as they are sent. Until ESTIMATE_FROM points
+    of the sweep have finished, a point of a plan or run sweep is sent alone and an fc point
+    is taken to last FC_GUESS_S; then the median of the finished points' wall_s decides. A
+    batch is consecutive points lasting from BATCH_BELOW_S to BATCH_S: the longest while a
+    quarter of what is left per worker is longer, so that at the end every worker still has
+    work."""
 
     def __init__(self, todo: Sequence[Dict[str, Any]], what: str, batch: bool) -> None:
         self.queue = collections.deque(todo)
@@ -485,6 +491,8 @@ class _Batcher:
 
     def finished(self, wall_s: float) -> None:
         self.durations.append(wall_s)
+        if len(self.durations) < ESTIMATE_FROM:
+            return
         if len(self.durations) <= 64 or len(self.durations) % 16 == 0:
             self.estimate = float(np.median(self.durations[-256:]))
 
@@ -507,12 +515,19 @@ def _task_key(batch: Sequence[Dict[str, Any]]) -> str:
 class _Interrupt:
     """Ctrl-C (SIGINT) while the sweep runs in the main thread: a KeyboardInterrupt, except
     inside `with self.deferred():` (a point being written, the final files), where it waits
-    for the block's end; so an interrupted sweep never leaves half a point."""
+    for the block's end; so an interrupted sweep never leaves half a point.
+
+    Python drops an exception raised in a destructor, printing it: a KeyboardInterrupt that
+    falls in one (a Dask future's, released as the loop moves on) would be lost, the sweep
+    running on to its end. While the sweep runs, such a one is not printed and the signal
+    is sent again a moment later (:meth:`_unraisable`)."""
 
     def __init__(self) -> None:
         self.depth = 0
         self.pending = False
+        self.active = False
         self.previous: Any = None
+        self.previous_hook: Any = None
         self.installed = (threading.current_thread() is threading.main_thread() and
                           signal.getsignal(signal.SIGINT) is signal.default_int_handler)
 
@@ -522,13 +537,28 @@ class _Interrupt:
         else:
             raise KeyboardInterrupt
 
+    def _unraisable(self, unraisable: Any) -> None:
+        if (self.active and unraisable.exc_type is not None and
+                issubclass(unraisable.exc_type, KeyboardInterrupt)):
+            threading.Timer(0.005, self._again).start()  # out of the destructor by then
+        else:
+            self.previous_hook(unraisable)
+
+    def _again(self) -> None:
+        if self.active:
+            signal.pthread_kill(threading.main_thread().ident, signal.SIGINT)
+
     def __enter__(self) -> "_Interrupt":
         if self.installed:
             self.previous = signal.signal(signal.SIGINT, self._handler)
+            self.previous_hook, sys.unraisablehook = sys.unraisablehook, self._unraisable
+            self.active = True
         return self
 
     def __exit__(self, *exc: Any) -> None:
         if self.installed:
+            self.active = False
+            sys.unraisablehook = self.previous_hook
             signal.signal(signal.SIGINT, self.previous)
 
     @contextlib.contextmanager
@@ -593,59 +623,68 @@ def _sweep_json(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], wall: floa
     return json.dumps(info, indent=2, sort_keys=True, default=str) + "\n"
 
 
-def _figure(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], path: str) -> None:
-    """sweep.png: for one axis, stages and ε against it; for two, a map of outcome and ε."""
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        return
+def _figure_spec(spec: Dict[str, Any]) -> Optional[Dict[str, Any]]:
+    """The spec of sweep.png, its axes those that vary (an axis of one value is a setting,
+    not a dimension); None where there is no figure to draw: none or more than two vary, or
+    a value is not a number."""
     numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool)
                   for p in spec["points"] for v in p)
-    # The axes that vary (an axis of one value is a setting, not a dimension).
     varying = [k for k in range(len(spec["paths"])) if len({p[k] for p in spec["points"]}) > 1]
     if not numeric or not 1 <= len(varying) <= 2:
-        return
-    spec = dict(spec, paths=[spec["paths"][k] for k in varying],
+        return None
+    return dict(spec, paths=[spec["paths"][k] for k in varying],
                 points=[[p[k] for k in varying] for p in spec["points"]])
-    eps = [r.get("min_epsilon") if r.get("min_epsilon") is not None else float("nan") for r in rows]
-    ok = [r.get("outcome") == "planned" for r in rows]
-    fig, ax = plt.subplots(figsize=(6.4, 4.0 if len(spec["paths"]) == 1 else 4.9), dpi=100)
-    if len(spec["paths"]) == 1:
-        x = [p[0] for p in spec["points"]]
-        stages = [r.get("stages") if r.get("stages") is not None else float("nan") for r in rows]
-        ax.plot(x, stages, "o-", color="#3060a0", label="stages")
-        ax.set_xlabel(spec["paths"][0])
-        ax.set_ylabel("stages", color="#3060a0")
-        ax2 = ax.twinx()
-        ax2.plot(x, eps, "s--", color="#c06020", label="smallest ε")
-        ax2.set_ylabel("smallest ε", color="#c06020")
-        ax.scatter([xi for xi, o in zip(x, ok) if o], [s for s, o in zip(stages, ok) if o],
-                   s=80, facecolors="none", edgecolors="k", label="planned")
-        ax.legend(loc="upper left")
+
+
+def _figure_modules() -> Optional[Tuple[Any, Any]]:
+    """matplotlib's Figure and its Agg canvas, or None without matplotlib. Not pyplot: it
+    would set the backend of the whole process (a user's too) and keep figures alive."""
+    try:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+    except ImportError:
+        return None
+    return Figure, FigureCanvasAgg
+
+
+class _FigurePrefetch:
+    """matplotlib imported on a thread of its own while the points run (about half a second
+    of the client's, which the figure would otherwise add after them), started once a core
+    of this machine has no point to run: from the start with one worker on two cores, in
+    the sweep's tail with as many workers as cores."""
+
+    def __init__(self, wanted: bool) -> None:
+        self.wanted = wanted
+        self.thread: Optional[threading.Thread] = None
+
+    def running(self, points: int) -> None:
+        """Told how many points are running; starts the import if a core is left free."""
+        if self.wanted and self.thread is None and points < (os.cpu_count() or 1):
+            # Not a daemon: an interrupted sweep's exit waits for the import to end rather
+            # than tearing down the interpreter under it.
+            self.thread = threading.Thread(target=_figure_modules, name="fingergait-figure")
+            self.thread.start()
+
+    def join(self) -> None:
+        if self.thread is not None:
+            self.thread.join()
+
+
+def _figure(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], path: str) -> None:
+    """sweep.png: for one axis, stages and ε against it; for two, a map of outcome and ε."""
+    shown = _figure_spec(spec)
+    modules = _figure_modules() if shown is not None else None
+    if shown is None or modules is None:
+        return
+    figure, canvas = modules
+    fig = figure(figsize=(6.4, 4.0 if len(shown["paths"]) == 1 else 4.9), dpi=100)
+    canvas(fig)
+    ax = fig.subplots()
+    if len(shown["paths"]) == 1:
+        _plot_one_axis(ax, shown, rows)
     else:
-        x = [p[0] for p in spec["points"]]
-        y = [p[1] for p in spec["points"]]
-        sc = ax.scatter([xi for xi, o in zip(x, ok) if o], [yi for yi, o in zip(y, ok) if o],
-                        c=[e for e, o in zip(eps, ok) if o], cmap="viridis", s=120, marker="s",
-                        label=f"planned ({sum(ok)}; colour: smallest ε)")
-        # The other outcomes, each its own mark.
-        for outcome, mark, colour, label in (
-                ("no_plan", "x", "#c02020", "no plan"),
-                ("input_error", "P", "#909090", "task refused (input_error)"),
-                ("run_failed", "v", "#e08000", "run failed"),
-                ("internal_error", "*", "#000000", "internal error")):
-            at = [(xi, yi) for xi, yi, r in zip(x, y, rows) if r.get("outcome") == outcome]
-            if at:
-                ax.scatter([a for a, _ in at], [b for _, b in at], marker=mark, color=colour,
-                           s=70, label=f"{label} ({len(at)})")
-        fig.colorbar(sc, ax=ax, label="smallest ε")
-        ax.set_xlabel(spec["paths"][0])
-        ax.set_ylabel(spec["paths"][1])
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize="small",
-                  frameon=False)
-    ax.set_title(f"{os.path.basename(spec['source'])}: {spec['what']} over {len(rows)} points")
+        _plot_two_axes(fig, ax, shown, rows)
+    ax.set_title(f"{os.path.basename(shown['source'])}: {shown['what']} over {len(rows)} points")
     fig.tight_layout()
     fd, tmp = tempfile.mkstemp(prefix=".sweep.png.tmp-", dir=os.path.dirname(path))
     os.fchmod(fd, 0o666 & ~_umask())
@@ -657,16 +696,64 @@ def _figure(spec: Dict[str, Any], rows: Sequence[Dict[str, Any]], path: str) -> 
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
-    finally:
-        plt.close(fig)
+
+
+def _nan_for_none(rows: Sequence[Dict[str, Any]], key: str) -> List[float]:
+    return [r.get(key) if r.get(key) is not None else float("nan") for r in rows]
+
+
+def _plot_one_axis(ax: Any, spec: Dict[str, Any], rows: Sequence[Dict[str, Any]]) -> None:
+    """Stages and the smallest ε against the axis, the planned points circled."""
+    x = [p[0] for p in spec["points"]]
+    stages = _nan_for_none(rows, "stages")
+    ok = [r.get("outcome") == "planned" for r in rows]
+    ax.plot(x, stages, "o-", color="#3060a0", label="stages")
+    ax.set_xlabel(spec["paths"][0])
+    ax.set_ylabel("stages", color="#3060a0")
+    ax2 = ax.twinx()
+    ax2.plot(x, _nan_for_none(rows, "min_epsilon"), "s--", color="#c06020", label="smallest ε")
+    ax2.set_ylabel("smallest ε", color="#c06020")
+    ax.scatter([xi for xi, o in zip(x, ok) if o], [s for s, o in zip(stages, ok) if o],
+               s=80, facecolors="none", edgecolors="k", label="planned")
+    ax.legend(loc="upper left")
+
+
+def _plot_two_axes(fig: Any, ax: Any, spec: Dict[str, Any],
+                   rows: Sequence[Dict[str, Any]]) -> None:
+    """The map over the two axes: planned points coloured by ε, every other outcome its
+    own mark."""
+    x = [p[0] for p in spec["points"]]
+    y = [p[1] for p in spec["points"]]
+    eps = _nan_for_none(rows, "min_epsilon")
+    ok = [r.get("outcome") == "planned" for r in rows]
+    sc = ax.scatter([xi for xi, o in zip(x, ok) if o], [yi for yi, o in zip(y, ok) if o],
+                    c=[e for e, o in zip(eps, ok) if o], cmap="viridis", s=120, marker="s",
+                    label=f"planned ({sum(ok)}; colour: smallest ε)")
+    for outcome, mark, colour, label in (
+            ("no_plan", "x", "#c02020", "no plan"),
+            ("input_error", "P", "#909090", "task refused (input_error)"),
+            ("run_failed", "v", "#e08000", "run failed"),
+            ("internal_error", "*", "#000000", "internal error")):
+        at = [(xi, yi) for xi, yi, r in zip(x, y, rows) if r.get("outcome") == outcome]
+        if at:
+            ax.scatter([a for a, _ in at], [b for _, b in at], marker=mark, color=colour,
+                       s=70, label=f"{label} ({len(at)})")
+    fig.colorbar(sc, ax=ax, label="smallest ε")
+    ax.set_xlabel(spec["paths"][0])
+    ax.set_ylabel(spec["paths"][1])
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize="small",
+              frameon=False)
 
 
 def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
-          workers: Optional[int] = None, resume: bool = False, batch: bool = True) -> Any:
-    """The sweep of :func:`fingergait.sweep`, whose docstring states the parameters and the
-    result; raises SweepError (fg.sweep's InputError) for a file wrong as a whole, and
-    KeyboardInterrupt, every finished point kept, for Ctrl-C. batch=False sends every point
-    as a task of its own (the results are the same byte for byte)."""
+          workers: Optional[int] = None, resume: bool = False, batch: bool = True,
+          worker_start: Optional[str] = None) -> List[Dict[str, Any]]:
+    """The sweep of :func:`fingergait.sweep`, whose docstring states the parameters; returns
+    the table as a list of dicts (:func:`frame` makes fg.sweep's DataFrame of it). Raises
+    SweepError (fg.sweep's InputError) for a file wrong as a whole, and KeyboardInterrupt,
+    every finished point kept, for Ctrl-C. batch=False sends every point as a task of its
+    own (the results are the same byte for byte); worker_start is how the embedded cluster
+    starts its workers (:func:`_worker_processes`)."""
     spec = load_spec(spec_or_path)
     n = len(spec["points"])
     results: List[Optional[Dict[str, Any]]] = [None] * n
@@ -709,48 +796,34 @@ def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
                 refresh=False)
             bar.update(1)
 
-    own_cluster = None
-    scratch: Optional[str] = None
     interrupted = False
+    prefetch = _FigurePrefetch(out is not None and _figure_spec(spec) is not None)
     with interrupt:
         try:
-            if client is None and workers == 0:
-                timing["points_start"] = time.perf_counter()
-                for p in todo:
-                    finished(run_point(p))
-            elif todo or client is not None:
-                from distributed import Client, LocalCluster
-                if client is None:
-                    n_workers = workers or os.cpu_count() or 1
-                    # Its own scratch space (not a /tmp/dask-worker-space other clusters
-                    # share and purge) and no dashboard; the scheduler's HTTP server on a
-                    # free port of 127.0.0.1.
-                    scratch = tempfile.mkdtemp(prefix="fingergait-sweep-")
-                    with _sigint_ignored():
-                        own_cluster = LocalCluster(
-                            n_workers=n_workers, threads_per_worker=1, processes=True,
-                            host="127.0.0.1", dashboard_address="127.0.0.1:0",
-                            scheduler_kwargs={"dashboard": False}, local_directory=scratch,
-                            silence_logs=40)
-                    client = Client(own_cluster)
-                else:
-                    n_workers = len(client.scheduler_info().get("workers", {}))
-                address = client.scheduler.address
-                timing["points_start"] = time.perf_counter()
-                _schedule(client, todo, spec["what"], batch, n_workers, finished)
-            timing["points_end"] = time.perf_counter()
+            with contextlib.ExitStack() as cluster:
+                if client is None and workers == 0:
+                    timing["points_start"] = time.perf_counter()
+                    prefetch.running(1)
+                    for p in todo:
+                        finished(run_point(p))
+                elif todo or client is not None:
+                    if client is None:
+                        n_workers = workers or os.cpu_count() or 1
+                        client = cluster.enter_context(_embedded_cluster(n_workers, worker_start))
+                    else:
+                        n_workers = len(client.scheduler_info().get("workers", {}))
+                    address = client.scheduler.address
+                    timing["points_start"] = time.perf_counter()
+                    _schedule(client, todo, spec["what"], batch, n_workers, finished,
+                              prefetch.running)
+                timing["points_end"] = time.perf_counter()
+                if bar is not None:  # the bar's line ends with the points, not the close
+                    bar.close()
         except KeyboardInterrupt:
             interrupted = True
         finally:
-            if bar is not None:
+            if bar is not None:  # interrupted (closing it again does nothing)
                 bar.close()
-            if own_cluster is not None:
-                with _sigint_ignored():  # a second Ctrl-C must not leave the workers behind
-                    client.close()
-                    own_cluster.close()
-            if scratch is not None:
-                shutil.rmtree(scratch, ignore_errors=True)
-                _stop_resource_tracker()
         wall = time.perf_counter() - t0
         if out is not None and not interrupted:
             try:
@@ -759,31 +832,103 @@ def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
                     _write_atomic(os.path.join(out, "results.csv"), results_csv(spec, rows))
                     _write_atomic(os.path.join(out, "sweep.json"),
                                   _sweep_json(spec, rows, wall, n_workers, address, timing))
+                    prefetch.join()
                     _figure(spec, rows, os.path.join(out, "sweep.png"))
             except KeyboardInterrupt:
                 interrupted = True
     if interrupted:
         done = sum(r is not None for r in results)
         raise KeyboardInterrupt(f"{done} of {n} points finished and kept")
+    return _table(spec, results)
+
+
+def _table(spec: Dict[str, Any],
+           results: Sequence[Optional[Dict[str, Any]]]) -> List[Dict[str, Any]]:
+    """The rows of fg.sweep's table: the point, its axis values, then results.csv's columns."""
     table = []
     for k, row in enumerate(results):
-        entry = {"point": k}
+        entry: Dict[str, Any] = {"point": k}
         entry.update(dict(zip(spec["paths"], spec["points"][k])))
-        entry.update({c: row.get(c) for c in COLUMNS_AFTER_AXES})
+        entry.update({c: (row or {}).get(c) for c in COLUMNS_AFTER_AXES})
         table.append(entry)
+    return table
+
+
+def frame(table: List[Dict[str, Any]]) -> Any:
+    """fg.sweep's result: the table as a pandas DataFrame where pandas is installed (the
+    command, which needs none, does not import it)."""
     try:
         import pandas as pd
-        return pd.DataFrame(table)
-    except ImportError:
+    except ImportError:  # pandas is optional
         return table
+    return pd.DataFrame(table)
+
+
+@contextlib.contextmanager
+def _embedded_cluster(n_workers: int, worker_start: Optional[str]):
+    """A client of a LocalCluster of n_workers processes, one thread each, on 127.0.0.1,
+    closed with its workers on leaving (Ctrl-C included). It has its own scratch space (not
+    a /tmp/dask-worker-space other clusters share and purge) and no dashboard; the
+    scheduler's HTTP server is on a free port of 127.0.0.1. Dask's logs below CRITICAL are
+    silenced: what concerns the user the sweep reports itself (each point's outcome, a
+    failure in one line), and the errors Dask logs when the cluster is closed under running
+    points after Ctrl-C ("Scheduler was unaware of this worker", "Couldn't gather keys")
+    are of the teardown, not of the sweep."""
+    from distributed import Client, LocalCluster
+    scratch = tempfile.mkdtemp(prefix="fingergait-sweep-")
+    try:
+        with _worker_processes(worker_start):
+            with _sigint_ignored():
+                cluster = LocalCluster(
+                    n_workers=n_workers, threads_per_worker=1, processes=True,
+                    host="127.0.0.1", dashboard_address="127.0.0.1:0",
+                    scheduler_kwargs={"dashboard": False}, local_directory=scratch,
+                    silence_logs=logging.CRITICAL)
+            try:
+                with Client(cluster) as client:
+                    yield client
+            finally:
+                with _sigint_ignored():  # a second Ctrl-C must not leave the workers behind
+                    cluster.close()
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+        _stop_resource_tracker()
+
+
+@contextlib.contextmanager
+def _worker_processes(start: Optional[str]):
+    """While the embedded cluster lives (a killed worker is started again the same way): its
+    worker processes started by the multiprocessing method start, Dask's configured one
+    (spawn by default) where None.
+
+    With "fork" a worker is a copy of this process, which has imported everything a point
+    needs: no interpreter to start, nothing to import again (with spawn, about 0.7 s of CPU
+    a worker, and their exit a whole interpreter's teardown), and pandas left out of Dask's
+    version report, which imports it in every process of the cluster to print its version
+    (0.3 to 0.6 s each, the scheduler's on the first worker's registration) when the
+    workers are this process and no pandas object travels. Only a process that knows its
+    own threads should fork: the command's, not a user's (sweep's default)."""
+    if start is None:
+        yield
+        return
+    import dask
+    from distributed import versions
+    kept = list(versions.optional_packages)
+    if start == "fork":
+        versions.optional_packages[:] = [p for p in kept if p[0] != "pandas"]
+    try:
+        with dask.config.set({"distributed.worker.multiprocessing-method": start}):
+            yield
+    finally:
+        versions.optional_packages[:] = kept
 
 
 def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: bool,
-              n_workers: int, finished: Any) -> None:
-    """Sends the points to the cluster and hands each result to finished as it arrives. Two
-    tasks per worker are out at a time, one running and one waiting (so that batches are
-    cut from the durations of the points before them, and Ctrl-C has little to cancel);
-    unbatched, all at once. A killed worker's tasks are run again by Dask (retries)."""
+              n_workers: int, finished: Any, running: Any) -> None:
+    """Sends the points to the cluster and hands each result to finished as it arrives, at
+    most :func:`_window` tasks out at a time, telling running(n) how many tasks can be
+    running (those out, up to one a worker). A killed worker's tasks are run again by Dask
+    (retries)."""
     from distributed import as_completed
     batcher = _Batcher(todo, what, batch)
     pending = as_completed()
@@ -791,8 +936,7 @@ def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: boo
     checked = time.monotonic()
     try:
         def fill() -> None:
-            # Unbatched, every point is sent at once (nothing to learn from the first).
-            window = 2 * max(n_workers, 1) if batch else len(todo)
+            window = _window(batch, n_workers, len(batcher.queue), len(todo))
             singles: List[Dict[str, Any]] = []
             while batcher.queue and len(futures) + len(singles) < window:
                 points = batcher.take(n_workers)
@@ -809,6 +953,7 @@ def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: boo
                     pending.add(future)
 
         fill()
+        running(min(len(futures), n_workers))
         for future in pending:
             got = future.result()
             del futures[future.key]
@@ -819,10 +964,24 @@ def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: boo
                 checked = time.monotonic()
                 n_workers = max(1, len(client.scheduler_info().get("workers", {})))
             fill()
+            running(min(len(futures), n_workers))
     finally:
         if futures:  # interrupted: what is still out is cancelled, not left to run
             with contextlib.suppress(Exception):
                 client.cancel(list(futures.values()), force=True)
+
+
+def _window(batch: bool, workers: int, left: int, points: int) -> int:
+    """How many tasks may be out at a time, with `left` points still to send: two per worker,
+    one running and one waiting on it (so that batches are cut from the durations of the
+    points before them, and Ctrl-C has little to cancel), but one per worker for the last
+    points, each sent when a worker is free: a waiting task is bound to its worker when it
+    is sent, and at the end of the sweep that can leave a worker idle while another still
+    has two to run. Unbatched, every point at once (nothing to learn from the first)."""
+    if not batch:
+        return points
+    workers = max(workers, 1)
+    return 2 * workers if left > workers or workers == 1 else workers
 
 
 class _ArgumentParser(argparse.ArgumentParser):
@@ -855,8 +1014,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         if args.scheduler:
             from distributed import Client
             client = Client(args.scheduler, timeout=10)
-        table = sweep(args.sweep, out=args.out, client=client, workers=args.workers,
-                      resume=args.resume)
+        # This process's threads are its own (Dask's, the bar's): its workers can be forks.
+        rows = sweep(args.sweep, out=args.out, client=client, workers=args.workers,
+                     resume=args.resume, worker_start="fork")
     except SweepError as e:
         print(f"fingergait: {e}", file=sys.stderr)
         return 2
@@ -869,7 +1029,6 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     finally:
         if client is not None:
             client.close()
-    rows = table.to_dict("records") if hasattr(table, "to_dict") else table
     counts = {o: sum(r["outcome"] == o for r in rows) for o in OUTCOMES}
     print(f"{args.sweep}: {len(rows)} points: " +
           ", ".join(f"{v} {k}" for k, v in counts.items() if v) + f"; wrote {args.out}/results.csv")

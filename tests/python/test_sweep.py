@@ -357,3 +357,22 @@ def test_the_progress_bar_counts_points_planned_failed_and_the_time_left(tmp_pat
     last = [t for t in text.decode().replace("\n", "\r").split("\r") if t.strip()][-1]
     assert "3/3" in last and "planned=2" in last and "failed=1" in last, last
     assert "<00:00" in last, last  # elapsed<remaining
+
+
+def test_a_ctrl_c_that_falls_in_a_destructor_is_not_lost(capfd):
+    from fingergait import _sweep
+
+    class Released:
+        def __del__(self):  # as a Dask future's release, where Ctrl-C may land
+            signal.raise_signal(signal.SIGINT)
+
+    interrupt = _sweep._Interrupt()
+    if not interrupt.installed:
+        pytest.skip("SIGINT is not Python's default here")
+    started = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        with interrupt:
+            Released()  # destroyed at once: the KeyboardInterrupt is raised in __del__
+            time.sleep(5)
+    assert time.monotonic() - started < 2
+    assert "Exception ignored" not in capfd.readouterr().err
