@@ -14,12 +14,18 @@
 //     link_width: 0.2                # optional default for every finger, > 0
 //     self_interference: true        # optional, true or false (plain): keep each finger
 //                                    # clear of itself too (model.h, interference.h)
+//     max_normal_force: 70           # optional default for every finger, > 0: the largest
+//                                    # normal force a finger may push with (sim/load.h)
+//     max_joint_torque: 50           # optional default for every finger, > 0: the largest
+//                                    # |torque| at any of its joints
 //     fingers:                       # required, at least one
 //       - base: [x, y, angle_deg]    # required; base pose in the world; angle in degrees
 //         links: [l1, l2, l3]        # required, each > 0
 //         tip_radius: 0.7            # optional, overrides hand.tip_radius
 //         link_width: 0.2            # optional, overrides hand.link_width
 //         joint_limits_deg: [[lo, hi], null, [lo, hi]]   # optional, per joint, lo < hi
+//         max_normal_force: 70       # optional, overrides hand.max_normal_force
+//         max_joint_torque: 50       # optional, overrides hand.max_joint_torque
 //   initial:                         # required
 //     pose: [x, y, theta_deg]        # required; the object's pose X_WO
 //     fingers:                       # required; one entry per finger, in order, each
@@ -39,6 +45,15 @@
 //                                    # min_step ≤ max_step), max_error_test_failures (7),
 //                                    # max_convergence_failures (10) and
 //                                    # max_nonlinear_iterations (3), each 1 … 1000
+//   load:                            # optional: the external wrenches the grasp must
+//                                    # resist at every row (sim/load.h), in W at the
+//                                    # object's origin; each entry exactly one of
+//     - {force: [fx, fy], torque: t} # a wrench (either key may be left out: 0)
+//     - {gravity: [gx, gy], mass: m} # or gravity on the object, m > 0 (both keys)
+//                                    # Each row then has the least-largest contact forces,
+//                                    # grip_force and torques (trajectory.csv), and a row
+//                                    # where no forces keep every finger's limits is past a
+//                                    # limit: an event, like the loss of force closure.
 //   clearance_threshold: 0.05        # optional, ≥ 0
 //   curve_tolerance: 0.001           # optional, > 0
 //   frames: 40                       # optional, 1..10000; frames rendered at fixed times
