@@ -40,7 +40,8 @@
 //     load, which every run of those writers was (loads came with these columns).
 // A cell not recorded has empty text and the value NaN (Cell::recorded), which no cell of a
 // file ever has (a NaN in a file is refused); compare leaves it out and says which columns it
-// could not compare, and trajectory_rows gives NaN for it.
+// could not compare, and trajectory_rows gives NaN for a slip or mu_critical not recorded and
+// no holding_force for one.
 #pragma once
 
 #include <cmath>

@@ -30,7 +30,8 @@ struct TrajectoryRow {
   double clearance = 0.0;  // smallest clearance between bodies that must not touch
   double residual = 0.0;   // constraint residual of the contacts in touch
   // Per finger, the slip velocity v_t of its contact (rolling.h: sliding_rates): the
-  // slider's in a slide row, 0 for every other finger and row.
+  // slider's in a slide row, 0 for every other finger and row (NaN in a slide row read from a
+  // trajectory.csv of the first layout, which did not record it: record/trajectory_csv.h).
   std::vector<double> slip;
   // A slide row's holding force: the least total normal force with which the holders
   // balance the slider's wrench (core/holding_force.h; +∞ when they are not force-closure),
@@ -40,7 +41,8 @@ struct TrajectoryRow {
   // The least friction coefficient at which the contacts in touch (in a slide row, the
   // holders) are still force-closure (core/friction_margin.h: mu_critical): the row is
   // force-closure iff μ > mu_critical. +∞ with fewer than two such contacts, or when they are
-  // not force-closure at any μ up to kMuCriticalBound.
+  // not force-closure at any μ up to kMuCriticalBound. NaN in a row read from a trajectory.csv
+  // written before the column (record/trajectory_csv.h).
   double mu_critical = std::numeric_limits<double>::infinity();
   // With a load (Model::loads; sim/load.h): the largest normal force the worst entry needs of
   // the touching fingers (a slide's holders), and per finger its largest joint |torque|. None
