@@ -886,6 +886,10 @@ def _embedded_cluster(n_workers: int, worker_start: Optional[str]):
                     silence_logs=logging.CRITICAL)
             try:
                 with Client(cluster) as client:
+                    # Dask finds the source of the code that submits each task for the
+                    # dashboard's list of computations, which this cluster has not; the first
+                    # lookup resolves the file of every module loaded (0.1 s, in the points).
+                    client._get_computation_code = lambda *args, **kwargs: "<fingergait sweep>"
                     yield client
             finally:
                 with _sigint_ignored():  # a second Ctrl-C must not leave the workers behind
