@@ -929,10 +929,11 @@ def _worker_processes(start: Optional[str]):
 
 def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: bool,
               n_workers: int, finished: Any, running: Any) -> None:
-    """Sends the points to the cluster and hands each result to finished as it arrives, at
-    most :func:`_window` tasks out at a time, telling running(n) how many tasks can be
-    running (those out, up to one a worker). A killed worker's tasks are run again by Dask
-    (retries)."""
+    """Sends the points to the cluster and hands each result to finished as it arrives. Two
+    tasks per worker are out at a time, one running and one waiting (so that batches are
+    cut from the durations of the points before them, and Ctrl-C has little to cancel);
+    unbatched, all at once. running(n) is told how many tasks can be running (those out, up
+    to one a worker). A killed worker's tasks are run again by Dask (retries)."""
     from distributed import as_completed
     batcher = _Batcher(todo, what, batch)
     pending = as_completed()
@@ -940,7 +941,8 @@ def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: boo
     checked = time.monotonic()
     try:
         def fill() -> None:
-            window = _window(batch, n_workers, len(batcher.queue), len(todo))
+            # Unbatched, every point is sent at once (nothing to learn from the first).
+            window = 2 * max(n_workers, 1) if batch else len(todo)
             singles: List[Dict[str, Any]] = []
             while batcher.queue and len(futures) + len(singles) < window:
                 points = batcher.take(n_workers)
@@ -973,19 +975,6 @@ def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: boo
         if futures:  # interrupted: what is still out is cancelled, not left to run
             with contextlib.suppress(Exception):
                 client.cancel(list(futures.values()), force=True)
-
-
-def _window(batch: bool, workers: int, left: int, points: int) -> int:
-    """How many tasks may be out at a time, with `left` points still to send: two per worker,
-    one running and one waiting on it (so that batches are cut from the durations of the
-    points before them, and Ctrl-C has little to cancel), but one per worker for the last
-    points, each sent when a worker is free: a waiting task is bound to its worker when it
-    is sent, and at the end of the sweep that can leave a worker idle while another still
-    has two to run. Unbatched, every point at once (nothing to learn from the first)."""
-    if not batch:
-        return points
-    workers = max(workers, 1)
-    return 2 * workers if left > workers or workers == 1 else workers
 
 
 class _ArgumentParser(argparse.ArgumentParser):
