@@ -27,7 +27,7 @@ file is the same with one worker, many, or a cluster. Points are Dask tasks of p
 point's task text in, its row and files' bytes out), keyed by point id (pure=False); points
 shorter than 50 ms go in batches of consecutive points, one task each, every point in it
 reported as alone (:class:`_Batcher`). The command's embedded cluster forks its workers
-from itself (:func:`_worker_processes`). The client writes each point's directory whole as it
+from itself (:func:`_cluster_settings`). The client writes each point's directory whole as it
 completes (renamed into place), so a killed worker costs only its points, --resume skips
 those already on disk, and Ctrl-C (:class:`_Interrupt`) leaves every finished point there and
 nothing half-written (exit 130).
@@ -753,7 +753,7 @@ def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
     SweepError (fg.sweep's InputError) for a file wrong as a whole, and KeyboardInterrupt,
     every finished point kept, for Ctrl-C. batch=False sends every point as a task of its
     own (the results are the same byte for byte); worker_start is how the embedded cluster
-    starts its workers (:func:`_worker_processes`)."""
+    starts its workers (:func:`_cluster_settings`)."""
     spec = load_spec(spec_or_path)
     n = len(spec["points"])
     results: List[Optional[Dict[str, Any]]] = [None] * n
@@ -877,7 +877,7 @@ def _embedded_cluster(n_workers: int, worker_start: Optional[str]):
     from distributed import Client, LocalCluster
     scratch = tempfile.mkdtemp(prefix="fingergait-sweep-")
     try:
-        with _worker_processes(worker_start):
+        with _cluster_settings(worker_start):
             with _sigint_ignored():
                 cluster = LocalCluster(
                     n_workers=n_workers, threads_per_worker=1, processes=True,
@@ -900,28 +900,29 @@ def _embedded_cluster(n_workers: int, worker_start: Optional[str]):
 
 
 @contextlib.contextmanager
-def _worker_processes(start: Optional[str]):
-    """While the embedded cluster lives (a killed worker is started again the same way): its
-    worker processes started by the multiprocessing method start, Dask's configured one
-    (spawn by default) where None.
+def _cluster_settings(start: Optional[str]):
+    """Dask's settings while the embedded cluster lives (a killed worker is started again
+    under them). Its processes do not run Dask's statistical profiler, a thread in each that
+    samples the stacks every 10 ms for the dashboard, which this cluster has not (2 % of the
+    points' time on two workers). Its workers are started by the multiprocessing method
+    start, or Dask's configured one (spawn by default) where None.
 
     With "fork" a worker is a copy of this process, which has imported everything a point
-    needs: no interpreter to start, nothing to import again (with spawn, about 0.7 s of CPU
-    a worker, and their exit a whole interpreter's teardown), and pandas left out of Dask's
-    version report, which imports it in every process of the cluster to print its version
-    (0.3 to 0.6 s each, the scheduler's on the first worker's registration) when the
-    workers are this process and no pandas object travels. Only a process that knows its
-    own threads should fork: the command's, not a user's (sweep's default)."""
-    if start is None:
-        yield
-        return
+    needs: no interpreter to start, nothing to import again, and pandas left out of Dask's
+    version report, which would import it in every process of the cluster (the scheduler's
+    on the first worker's registration) only to print its version, where the workers are
+    this process and no pandas object travels. Only a process that knows its own threads
+    should fork: the command's, not a user's (sweep's default)."""
     import dask
     from distributed import versions
+    settings: Dict[str, Any] = {"distributed.worker.profile.enabled": False}
+    if start is not None:
+        settings["distributed.worker.multiprocessing-method"] = start
     kept = list(versions.optional_packages)
     if start == "fork":
         versions.optional_packages[:] = [p for p in kept if p[0] != "pandas"]
     try:
-        with dask.config.set({"distributed.worker.multiprocessing-method": start}):
+        with dask.config.set(settings):
             yield
     finally:
         versions.optional_packages[:] = kept
