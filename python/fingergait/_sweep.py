@@ -929,13 +929,15 @@ def _cluster_settings(start: Optional[str]):
 
 
 def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: bool,
-              n_workers: int, finished: Any, running: Any) -> None:
+              n_workers: int, finished: Any, running: Any = None) -> None:
     """Sends the points to the cluster and hands each result to finished as it arrives. Two
     tasks per worker are out at a time, one running and one waiting (so that batches are
     cut from the durations of the points before them, and Ctrl-C has little to cancel);
-    unbatched, all at once. running(n) is told how many tasks can be running (those out, up
-    to one a worker). A killed worker's tasks are run again by Dask (retries)."""
+    unbatched, all at once. running(n), where given, is told how many tasks can be running
+    (those out, up to one a worker). A killed worker's tasks are run again by Dask
+    (retries)."""
     from distributed import as_completed
+    running = running or (lambda points: None)
     batcher = _Batcher(todo, what, batch)
     pending = as_completed()
     futures: Dict[str, Any] = {}
