@@ -27,7 +27,7 @@ file is the same with one worker, many, or a cluster. Points are Dask tasks of p
 point's task text in, its row and files' bytes out), keyed by point id (pure=False); points
 shorter than 50 ms go in batches of consecutive points, one task each, every point in it
 reported as alone (:class:`_Batcher`). The command's embedded cluster forks its workers
-from itself (:func:`_worker_processes`). The client writes each point's directory whole as it
+from itself (:func:`_cluster_settings`). The client writes each point's directory whole as it
 completes (renamed into place), so a killed worker costs only its points, --resume skips
 those already on disk, and Ctrl-C (:class:`_Interrupt`) leaves every finished point there and
 nothing half-written (exit 130).
@@ -756,7 +756,7 @@ def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
     SweepError (fg.sweep's InputError) for a file wrong as a whole, and KeyboardInterrupt,
     every finished point kept, for Ctrl-C. batch=False sends every point as a task of its
     own (the results are the same byte for byte); worker_start is how the embedded cluster
-    starts its workers (:func:`_worker_processes`)."""
+    starts its workers (:func:`_cluster_settings`)."""
     spec = load_spec(spec_or_path)
     n = len(spec["points"])
     results: List[Optional[Dict[str, Any]]] = [None] * n
@@ -880,7 +880,7 @@ def _embedded_cluster(n_workers: int, worker_start: Optional[str]):
     from distributed import Client, LocalCluster
     scratch = tempfile.mkdtemp(prefix="fingergait-sweep-")
     try:
-        with _worker_processes(worker_start):
+        with _cluster_settings(worker_start):
             with _sigint_ignored():
                 cluster = LocalCluster(
                     n_workers=n_workers, threads_per_worker=1, processes=True,
@@ -889,6 +889,10 @@ def _embedded_cluster(n_workers: int, worker_start: Optional[str]):
                     silence_logs=logging.CRITICAL)
             try:
                 with Client(cluster) as client:
+                    # Dask finds the source of the code that submits each task for the
+                    # dashboard's list of computations, which this cluster has not; the first
+                    # lookup resolves the file of every module loaded (0.1 s, in the points).
+                    client._get_computation_code = lambda *args, **kwargs: "<fingergait sweep>"
                     yield client
             finally:
                 with _sigint_ignored():  # a second Ctrl-C must not leave the workers behind
@@ -899,47 +903,52 @@ def _embedded_cluster(n_workers: int, worker_start: Optional[str]):
 
 
 @contextlib.contextmanager
-def _worker_processes(start: Optional[str]):
-    """While the embedded cluster lives (a killed worker is started again the same way): its
-    worker processes started by the multiprocessing method start, Dask's configured one
-    (spawn by default) where None.
+def _cluster_settings(start: Optional[str]):
+    """Dask's settings while the embedded cluster lives (a killed worker is started again
+    under them). Its processes do not run Dask's statistical profiler, a thread in each that
+    samples the stacks every 10 ms for the dashboard, which this cluster has not (2 % of the
+    points' time on two workers). Its workers are started by the multiprocessing method
+    start, or Dask's configured one (spawn by default) where None.
 
     With "fork" a worker is a copy of this process, which has imported everything a point
-    needs: no interpreter to start, nothing to import again (with spawn, about 0.7 s of CPU
-    a worker, and their exit a whole interpreter's teardown), and pandas left out of Dask's
-    version report, which imports it in every process of the cluster to print its version
-    (0.3 to 0.6 s each, the scheduler's on the first worker's registration) when the
-    workers are this process and no pandas object travels. Only a process that knows its
-    own threads should fork: the command's, not a user's (sweep's default)."""
-    if start is None:
-        yield
-        return
+    needs: no interpreter to start, nothing to import again, and pandas left out of Dask's
+    version report, which would import it in every process of the cluster (the scheduler's
+    on the first worker's registration) only to print its version, where the workers are
+    this process and no pandas object travels. Only a process that knows its own threads
+    should fork: the command's, not a user's (sweep's default)."""
     import dask
     from distributed import versions
+    settings: Dict[str, Any] = {"distributed.worker.profile.enabled": False}
+    if start is not None:
+        settings["distributed.worker.multiprocessing-method"] = start
     kept = list(versions.optional_packages)
     if start == "fork":
         versions.optional_packages[:] = [p for p in kept if p[0] != "pandas"]
     try:
-        with dask.config.set({"distributed.worker.multiprocessing-method": start}):
+        with dask.config.set(settings):
             yield
     finally:
         versions.optional_packages[:] = kept
 
 
 def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: bool,
-              n_workers: int, finished: Any, running: Any) -> None:
-    """Sends the points to the cluster and hands each result to finished as it arrives, at
-    most :func:`_window` tasks out at a time, telling running(n) how many tasks can be
-    running (those out, up to one a worker). A killed worker's tasks are run again by Dask
+              n_workers: int, finished: Any, running: Any = None) -> None:
+    """Sends the points to the cluster and hands each result to finished as it arrives. Two
+    tasks per worker are out at a time, one running and one waiting (so that batches are
+    cut from the durations of the points before them, and Ctrl-C has little to cancel);
+    unbatched, all at once. running(n), where given, is told how many tasks can be running
+    (those out, up to one a worker). A killed worker's tasks are run again by Dask
     (retries)."""
     from distributed import as_completed
+    running = running or (lambda points: None)
     batcher = _Batcher(todo, what, batch)
     pending = as_completed()
     futures: Dict[str, Any] = {}
     checked = time.monotonic()
     try:
         def fill() -> None:
-            window = _window(batch, n_workers, len(batcher.queue), len(todo))
+            # Unbatched, every point is sent at once (nothing to learn from the first).
+            window = 2 * max(n_workers, 1) if batch else len(todo)
             singles: List[Dict[str, Any]] = []
             while batcher.queue and len(futures) + len(singles) < window:
                 points = batcher.take(n_workers)
@@ -972,19 +981,6 @@ def _schedule(client: Any, todo: Sequence[Dict[str, Any]], what: str, batch: boo
         if futures:  # interrupted: what is still out is cancelled, not left to run
             with contextlib.suppress(Exception):
                 client.cancel(list(futures.values()), force=True)
-
-
-def _window(batch: bool, workers: int, left: int, points: int) -> int:
-    """How many tasks may be out at a time, with `left` points still to send: two per worker,
-    one running and one waiting on it (so that batches are cut from the durations of the
-    points before them, and Ctrl-C has little to cancel), but one per worker for the last
-    points, each sent when a worker is free: a waiting task is bound to its worker when it
-    is sent, and at the end of the sweep that can leave a worker idle while another still
-    has two to run. Unbatched, every point at once (nothing to learn from the first)."""
-    if not batch:
-        return points
-    workers = max(workers, 1)
-    return 2 * workers if left > workers or workers == 1 else workers
 
 
 class _ArgumentParser(argparse.ArgumentParser):
