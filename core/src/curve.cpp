@@ -121,6 +121,11 @@ class Ellipse final : public Curve {
   Vec2 point(double u) const override { return {a_ * std::cos(u), b_ * std::sin(u)}; }
   Vec2 d1(double u) const override { return {-a_ * std::sin(u), b_ * std::cos(u)}; }
   Vec2 d2(double u) const override { return {-a_ * std::cos(u), -b_ * std::sin(u)}; }
+  CurveJet jet(double u) const override {
+    const double c = std::cos(u);
+    const double s = std::sin(u);
+    return {{a_ * c, b_ * s}, {-a_ * s, b_ * c}, {-a_ * c, -b_ * s}};
+  }
   std::vector<double> definition() const override { return {a_, b_}; }
 
  private:
@@ -139,6 +144,11 @@ class Circle final : public Curve {
   Vec2 point(double u) const override { return {r_ * std::cos(u), r_ * std::sin(u)}; }
   Vec2 d1(double u) const override { return {-r_ * std::sin(u), r_ * std::cos(u)}; }
   Vec2 d2(double u) const override { return {-r_ * std::cos(u), -r_ * std::sin(u)}; }
+  CurveJet jet(double u) const override {
+    const double c = std::cos(u);
+    const double s = std::sin(u);
+    return {{r_ * c, r_ * s}, {-r_ * s, r_ * c}, {-r_ * c, -r_ * s}};
+  }
   std::vector<double> definition() const override { return {r_}; }
 
  private:
@@ -187,6 +197,13 @@ class Superellipse final : public Curve {
     return (q.r2 - q.r) * direction(u) + 2.0 * q.r1 * perpendicular(u);
   }
 
+  CurveJet jet(double u) const override {
+    const Radial q = radial(u);
+    const Vec2 e = direction(u);
+    const Vec2 e_perp = perpendicular(u);
+    return {q.r * e, q.r1 * e + q.r * e_perp, (q.r2 - q.r) * e + 2.0 * q.r1 * e_perp};
+  }
+
   std::vector<double> definition() const override { return {a_, b_, p_}; }
 
  protected:
@@ -202,6 +219,14 @@ class Superellipse final : public Curve {
   static Vec2 direction(double u) { return {std::cos(u), std::sin(u)}; }
   static Vec2 perpendicular(double u) { return {-std::sin(u), std::cos(u)}; }
 
+  // x^(p−2) for x ∈ [0, 1], equal to std::pow(x, p − 2) bit for bit: one of the two scaled
+  // terms is exactly 1. (x·x for P = 4 is not: glibc's pow(x, 2) differs from it in its
+  // last bit at rare x.)
+  double power_p_minus_2(double x) const {
+    if (x == 1.0) return 1.0;
+    return std::pow(x, p_ - 2.0);
+  }
+
   Radial radial(double u) const {
     const double c = std::cos(u);
     const double s = std::sin(u);
@@ -211,8 +236,8 @@ class Superellipse final : public Curve {
     const double m = std::max(xa, yb);
     const double x = xa / m;
     const double y = yb / m;
-    const double xp2 = std::pow(x, p_ - 2.0);
-    const double yp2 = std::pow(y, p_ - 2.0);
+    const double xp2 = power_p_minus_2(x);
+    const double yp2 = power_p_minus_2(y);
     const double g_scaled = x * x * xp2 + y * y * yp2;
     const double denominator = m * m * g_scaled;
     // r, h = g'/(p g), h' and the derivatives of r.
@@ -255,9 +280,9 @@ Vec2 Curve::inward_normal(double u) const {
 }
 
 double Curve::curvature(double u) const {
-  const Vec2 v = d1(u);
-  const double speed = v.norm();
-  return cross2(v, d2(u)) / (speed * speed * speed);
+  const CurveJet j = jet(u);
+  const double speed = j.d1.norm();
+  return cross2(j.d1, j.d2) / (speed * speed * speed);
 }
 
 double Curve::integrate_speed(double lo, double hi) const {

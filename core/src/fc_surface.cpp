@@ -8,6 +8,9 @@ namespace {
 
 double tsp(const Wrench& a, const Wrench& b, const Wrench& c) { return a.cross(b).dot(c); }
 
+// The third contact's wrenches of a 2-contact equation, which 4.1 and 4.2 never read.
+const EdgeWrenches kUnused{Wrench::Zero(), Wrench::Zero()};
+
 }  // namespace
 
 std::string_view equation_number(BaseEquation e) {
@@ -28,20 +31,15 @@ std::string_view equation_number(BaseEquation e) {
   return "?";
 }
 
-double base_equation(BaseEquation e, const Curve& curve, double mu, double u_i, double u_j,
-                     double u_k) {
-  const EdgeWrenches wi = edge_wrenches(curve, u_i, mu);
-  const EdgeWrenches wj = edge_wrenches(curve, u_j, mu);
+namespace {
+
+double base_equation(BaseEquation e, const EdgeWrenches& wi, const EdgeWrenches& wj,
+                     const EdgeWrenches& wk) {
   switch (e) {
     case BaseEquation::k4_1:
       return tsp(wi.plus, wi.minus, wj.plus);
     case BaseEquation::k4_2:
       return tsp(wi.plus, wi.minus, wj.minus);
-    default:
-      break;
-  }
-  const EdgeWrenches wk = edge_wrenches(curve, u_k, mu);
-  switch (e) {
     case BaseEquation::k4_5:
       return tsp(wi.plus, wj.plus, wk.plus);
     case BaseEquation::k4_6:
@@ -50,10 +48,20 @@ double base_equation(BaseEquation e, const Curve& curve, double mu, double u_i, 
       return tsp(wi.plus, wj.minus, wk.minus);
     case BaseEquation::k4_12:
       return tsp(wi.minus, wj.minus, wk.minus);
-    default:
-      break;
   }
   FINGERGAIT_UNREACHABLE("a base equation of section 4");
+}
+
+bool two_contact(BaseEquation e) { return e == BaseEquation::k4_1 || e == BaseEquation::k4_2; }
+
+}  // namespace
+
+double base_equation(BaseEquation e, const Curve& curve, double mu, double u_i, double u_j,
+                     double u_k) {
+  const EdgeWrenches wi = edge_wrenches(curve, u_i, mu);
+  const EdgeWrenches wj = edge_wrenches(curve, u_j, mu);
+  const EdgeWrenches wk = two_contact(e) ? kUnused : edge_wrenches(curve, u_k, mu);
+  return base_equation(e, wi, wj, wk);
 }
 
 std::vector<FcSurface> fc_surfaces(int n) {
@@ -105,6 +113,12 @@ double evaluate(const FcSurface& s, const Curve& curve, double mu, std::span<con
   const double u_k = s.two_contact() ? 0.0 : q[static_cast<std::size_t>(s.contacts[2])];
   return base_equation(s.base, curve, mu, q[static_cast<std::size_t>(s.contacts[0])],
                        q[static_cast<std::size_t>(s.contacts[1])], u_k);
+}
+
+double evaluate(const FcSurface& s, std::span<const EdgeWrenches> w) {
+  const auto at = [&](int i) -> const EdgeWrenches& { return w[static_cast<std::size_t>(i)]; };
+  return base_equation(s.base, at(s.contacts[0]), at(s.contacts[1]),
+                       s.two_contact() ? kUnused : at(s.contacts[2]));
 }
 
 }  // namespace fingergait

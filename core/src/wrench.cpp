@@ -11,8 +11,9 @@ EdgeWrenches edge_wrenches(const Vec2& p, const Vec2& t, const Vec2& n, double m
 }
 
 EdgeWrenches edge_wrenches(const Curve& curve, double u, double mu) {
-  const Vec2 t = curve.tangent(u);
-  return edge_wrenches(curve.point(u), t, Vec2(-t.y(), t.x()), mu);
+  const CurveJet j = curve.jet(u);
+  const Vec2 t = j.d1.normalized();  // curve.tangent(u)
+  return edge_wrenches(j.p, t, Vec2(-t.y(), t.x()), mu);
 }
 
 std::vector<Wrench> grasp_map(const Curve& curve, std::span<const double> q, double mu) {

@@ -35,7 +35,8 @@ struct Tangent {
 };
 
 Tangent tangent_at(const Curve& curve, double u) {
-  return Tangent{u, curve.point(u), curve.tangent(u)};
+  const CurveJet j = curve.jet(u);
+  return Tangent{u, j.p, j.d1.normalized()};  // curve.point(u), curve.tangent(u)
 }
 
 // The signed angle from direction a to direction b, in (−π, π].

@@ -102,12 +102,12 @@ ContactFrame contact_frame(const FingerModel& finger, const std::array<double, 3
   ContactFrame f;
   f.r = finger.tip_radius;
   // The object's geometry at the contact, in W.
-  const Vec2 d1 = curve.d1(u);
-  f.sigma = d1.norm();
-  f.t_W = rotate(X_WO.theta, d1 / f.sigma);
+  const CurveJet j = curve.jet(u);
+  f.sigma = j.d1.norm();
+  f.t_W = rotate(X_WO.theta, j.d1 / f.sigma);
   f.n_W = perp(f.t_W);
-  f.kappa = curve.curvature(u);
-  f.c_W = transform(X_WO, curve.point(u)) - f.r * f.n_W;
+  f.kappa = cross2(j.d1, j.d2) / (f.sigma * f.sigma * f.sigma);  // curve.curvature(u)
+  f.c_W = transform(X_WO, j.p) - f.r * f.n_W;
   const Vec2 v_c = point_velocity(X_WO, V_WO, f.c_W);
   f.a = Eigen::Vector3d(v_c.x(), v_c.y(), V_WO.omega);
   f.b_c = f.sigma * (1.0 + f.r * f.kappa) * f.t_W;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -97,6 +98,23 @@ TEST(Ellipse, PointTangentNormalCurvatureMatchClosedForms) {
     const double kappa = a * b / std::pow(a * a * s * s + b * b * c * c, 1.5);
     EXPECT_NEAR(curve->curvature(u), kappa, 1e-14 * kappa);
     EXPECT_NEAR(curve->speed(u), speed, 1e-14);
+  }
+}
+
+TEST(Curve, JetIsPointAndDerivativesBitForBit) {
+  // jet(u) shares the costly terms; its values must be those of point, d1 and d2 exactly,
+  // so that callers using either give the same bytes.
+  const std::vector<std::shared_ptr<const Curve>> curves = {
+      make_ellipse(4, 2.5),         make_circle(1.5),
+      make_superellipse(3, 2.2, 4), make_superellipse(2.7, 1.9, 3.3),
+      make_superellipse(3, 2, 2),   make_point_spline(circle_points(9, 2.0), "nine")};
+  for (const auto& curve : curves) {
+    for (const double u : sample_parameters()) {
+      const CurveJet j = curve->jet(u);
+      EXPECT_EQ(j.p, curve->point(u)) << curve->spec() << " u = " << u;
+      EXPECT_EQ(j.d1, curve->d1(u)) << curve->spec() << " u = " << u;
+      EXPECT_EQ(j.d2, curve->d2(u)) << curve->spec() << " u = " << u;
+    }
   }
 }
 

@@ -80,6 +80,19 @@ TEST(FcSurface, EvaluateEqualsTheTspOfItsColumns) {
   }
 }
 
+TEST(FcSurface, EvaluateFromWrenchesIsEvaluateBitForBit) {
+  test_support::Rng rng(22);
+  const auto curve = make_superellipse(3, 2.2, 4);
+  for (int trial = 0; trial < 100; ++trial) {
+    const int n = 2 + trial % 5;
+    const auto q = test_support::random_contacts(rng, n, 0.05);
+    std::vector<EdgeWrenches> w;
+    for (const double u : q) w.push_back(edge_wrenches(*curve, u, 0.4));
+    for (const FcSurface& f : fc_surfaces(n))
+      ASSERT_EQ(evaluate(f, w), evaluate(f, *curve, 0.4, q)) << equation_number(f.base);
+  }
+}
+
 TEST(FcSurface, ForceClosureChangesOnlyAcrossSurfaces) {
   // Along a path in C_3, the verdict may flip only between samples where some FC-surface
   // changes sign.

@@ -202,6 +202,7 @@ class Integration {
   Layout layout_;
   std::vector<std::size_t> holder_slots_;  // each holder's k in layout_.touching
   std::vector<FcSurface> surfaces_;
+  std::vector<EdgeWrenches> wrenches_;  // roots()'s scratch: each holder's edge wrenches
   std::vector<Witness> witnesses_;
   State scratch_;  // the state the root functions evaluate
 };
@@ -245,8 +246,10 @@ void Integration::rates(double t, std::span<const double> y, std::span<double> y
 
 void Integration::roots(double t, std::span<const double> y, std::span<double> out) {
   FINGERGAIT_DEMAND(out.size() == witnesses_.size());
-  std::vector<double> u(holder_slots_.size());
-  for (std::size_t h = 0; h < holder_slots_.size(); ++h) u[h] = y[layout_.u(holder_slots_[h])];
+  // Each holder's edge wrenches once, for all C(2n, 3) surfaces.
+  wrenches_.resize(holder_slots_.size());
+  for (std::size_t h = 0; h < holder_slots_.size(); ++h)
+    wrenches_[h] = edge_wrenches(*model_.curve, y[layout_.u(holder_slots_[h])], model_.mu);
   layout_.unpack(y, scratch_);
   const ClearanceReport c = ctx_.checker.check(scratch_.X_WO, scratch_.q, touching_mask(scratch_));
   ctx_.trajectory.clearance_queries += c.queries;
@@ -255,7 +258,7 @@ void Integration::roots(double t, std::span<const double> y, std::span<double> o
     const Witness& w = witnesses_[i];
     switch (w.kind) {
       case Witness::Kind::fc_surface:
-        out[i] = evaluate(surfaces_[w.surface], *model_.curve, model_.mu, u);
+        out[i] = evaluate(surfaces_[w.surface], wrenches_);
         break;
       case Witness::Kind::clearance:
         out[i] = c.clearance - model_.clearance_threshold;

@@ -20,6 +20,13 @@
 
 namespace fingergait {
 
+// p(u), p'(u) and p''(u) at one u.
+struct CurveJet {
+  Vec2 p;
+  Vec2 d1;
+  Vec2 d2;
+};
+
 class Curve {
  public:
   virtual ~Curve() = default;
@@ -28,6 +35,9 @@ class Curve {
   virtual Vec2 point(double u) const = 0;
   virtual Vec2 d1(double u) const = 0;
   virtual Vec2 d2(double u) const = 0;
+  // All three at once, equal bit for bit to point(u), d1(u) and d2(u): a curve whose three
+  // share costly terms (a superellipse's powers) computes them once.
+  virtual CurveJet jet(double u) const { return {point(u), d1(u), d2(u)}; }
 
   // The canonical SPEC string of the command line, e.g. "ellipse:4,2.5".
   const std::string& spec() const { return spec_; }

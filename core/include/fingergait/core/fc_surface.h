@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "fingergait/core/curve.h"
+#include "fingergait/core/wrench.h"
 
 namespace fingergait {
 
@@ -49,5 +50,9 @@ std::vector<FcSurface> fc_surfaces(int n);
 // The surface's TSP at the contact configuration q = (u_1, …, u_n): the function whose
 // zero set it is. Usable as a root function of an ODE solver or sampled for plots.
 double evaluate(const FcSurface& s, const Curve& curve, double mu, std::span<const double> q);
+// The same from every contact's edge wrenches, w[i] = edge_wrenches(curve, q[i], mu), equal
+// bit for bit: a caller evaluating many surfaces at one q (all C(2n, 3) of them as root
+// functions) computes each contact's wrenches once.
+double evaluate(const FcSurface& s, std::span<const EdgeWrenches> w);
 
 }  // namespace fingergait
