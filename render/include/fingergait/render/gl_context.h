@@ -19,7 +19,7 @@
 // libglapi, EGL through glvnd's libGLdispatch), so a GL function taken from the wrong one
 // does not reach the current context. Code that draws takes every GL function from
 // get_proc_address (OSMesaGetProcAddress or eglGetProcAddress) of the context it draws
-// with, never from symbols linked at build time; renderer.cpp does so.
+// with, never from symbols linked at build time; the renderer does so (render/src/gl_functions.h).
 //
 // Threads: the current context is per thread; a context is used by one thread at a time.
 // EGL contexts share one process-wide surfaceless display, initialised with the first and
