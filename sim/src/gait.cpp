@@ -43,6 +43,319 @@ double joint_distance(const std::array<double, 3>& a, const std::array<double, 3
 // What would help a blocked transfer, for the message.
 constexpr const char* kTransferHelp = "; a larger lift, a via point or another target may help";
 
+using Joints = std::array<double, 3>;
+
+// plan_gait's steps (gait.h), run in order by run(): the remaining contacts hold, lift,
+// target, via postures, transfer, approach. A step returns false when the gait cannot be
+// done, having said why (fail); the outcome then has no motion.
+class GaitPlan {
+ public:
+  // `gait.finger` a finger of the model (plan_gait checks it).
+  GaitPlan(const Model& model, const InterferenceChecker& checker, const State& state,
+           const GaitPhase& gait)
+      : model_(model),
+        checker_(checker),
+        state_(state),
+        gait_(gait),
+        f_(gait.finger),
+        fi_(static_cast<std::size_t>(gait.finger)),
+        finger_(model.fingers[fi_]),
+        X_WO_(state.X_WO),
+        who_("gait of finger " + std::to_string(gait.finger + 1)),
+        qs_(state.q),
+        touching_(touching_mask(state)) {
+    touching_[fi_] = false;
+  }
+
+  GaitOutcome run() {
+    if (!remaining_contacts_hold() || !lift() || !choose_target() || !via_postures() ||
+        !transfer() || !approach()) {
+      return std::move(out_);
+    }
+    FINGERGAIT_DEMAND(motion_.q.size() == motion_.clearance.size());
+    out_.motion = std::move(motion_);
+    return std::move(out_);
+  }
+
+ private:
+  bool fail(FailureKind kind, std::string cause) {
+    out_.kind = kind;
+    out_.cause = std::move(cause);
+    return false;
+  }
+
+  // Every body but the moving finger stays where it is; the moving finger's tip is checked
+  // against the object only in free space (not `near_object`). A sample's clearance is the
+  // smallest over every pair (the trajectory's clearance column), not only the moving
+  // finger's.
+  ClearanceReport clearance_at(const Joints& q, bool near_object) {
+    qs_[fi_] = q;
+    touching_[fi_] = near_object;
+    const ClearanceReport c = checker_.check(X_WO_, qs_, touching_);
+    out_.clearance_queries += c.queries;
+    touching_[fi_] = false;
+    return c;
+  }
+
+  // The moving finger's own clearance in posture q, the tip checked against the object.
+  double own_clearance(const Joints& q) {
+    qs_[fi_] = q;
+    const ClearanceReport c = checker_.check_finger(f_, X_WO_, qs_, touching_);
+    out_.clearance_queries += c.queries;
+    return c.clearance;
+  }
+
+  bool remaining_contacts_hold();
+  bool lift();
+  bool choose_target();
+  std::optional<Joints> nearest_clear_posture(const Vec2& c_W, const Joints& previous);
+  bool via_postures();
+  bool transfer_ends_clear();
+  GaitPathRequest transfer_request() const;
+  double transfer_margin();
+  GaitPathResult find_transfer_path(GaitPathRequest& request, double margin);
+  bool transfer();
+  bool approach();
+
+  const Model& model_;
+  const InterferenceChecker& checker_;
+  const State& state_;
+  const GaitPhase& gait_;
+  const int f_;
+  const std::size_t fi_;
+  const FingerModel& finger_;
+  const Pose2& X_WO_;
+  const std::string who_;
+  GaitOutcome out_;
+  GaitMotion motion_;
+  // Every finger's joints and touching flags for the checks, the moving finger's set per
+  // check (clearance_at, own_clearance).
+  std::vector<Joints> qs_;
+  std::vector<bool> touching_;
+  Joints q_lifted_{};             // after the lift (the start when f does not touch)
+  Joints q_goal_{};               // above the new contact, or the parking joints
+  std::vector<Joints> approach_;  // down to the new contact (none when parking)
+  std::vector<Joints> via_;       // the via postures, in order
+};
+
+// The remaining contacts must hold the object alone: force closure (grasp.h), and the
+// loads carried within the hand's limits (load.h).
+bool GaitPlan::remaining_contacts_hold() {
+  if (!state_.contacts[fi_].touching) return true;
+  State without = state_;
+  without.contacts[fi_].touching = false;
+  if (!grasp_report(model_, without).fc) {
+    const GraspReport before = grasp_report(model_, state_);
+    return fail(FailureKind::force_closure,
+                "cannot lift finger " + std::to_string(f_ + 1) + ": the remaining contacts " +
+                    contact_list(without, touching_fingers(without)) +
+                    " are not force-closure (ε was " + format_significant(before.epsilon, 4) + ")");
+  }
+  if (!model_.loads.empty()) {
+    const LoadReport load = load_report(model_, without, touching_fingers(without));
+    if (load.past_limit)
+      return fail(FailureKind::load_limit, "cannot lift finger " + std::to_string(f_ + 1) +
+                                               ": the remaining contacts " +
+                                               contact_list(without, touching_fingers(without)) +
+                                               " cannot carry the load: " + *load.past_limit);
+  }
+  return true;
+}
+
+// Lift: the tip centre backs off along the contact's inward normal, from c_W to
+// c_W - lift n_W with n_W = R(θ_WO) n_O(u), link 3 and the elbow fixed; every sample clear.
+bool GaitPlan::lift() {
+  const Joints q_start = state_.q[fi_];
+  q_lifted_ = q_start;
+  if (state_.contacts[fi_].touching) {
+    const FingerKinematics k = forward_kinematics(finger_, q_start);
+    const Vec2 n_W = rotate(X_WO_.theta, model_.curve->inward_normal(state_.contacts[fi_].u));
+    std::vector<Joints> lift;
+    if (!straight_segment(finger_, k.tip_centre(), k.tip_centre() - gait_.lift * n_W, k.phi[2],
+                          elbow_of(q_start), gait_.samples, lift))
+      return fail(FailureKind::unreachable, who_ + ": the lift leaves the finger's workspace");
+    FINGERGAIT_DEMAND(!lift.empty());
+    for (const auto& q : lift) {
+      const ClearanceReport c = clearance_at(q, true);
+      if (!(c.clearance > 0.0))
+        return fail(FailureKind::interference,
+                    who_ + ": the lift interferes (" + to_string(c.closest) + ")");
+      motion_.q.push_back(q);
+      motion_.clearance.push_back(c.clearance);
+    }
+    q_lifted_ = lift.back();
+  }
+  motion_.lift_samples = static_cast<int>(motion_.q.size());
+  return true;
+}
+
+// The target: the posture above the new contact the engine chooses (placement.h), or the
+// parking joints, clear.
+bool GaitPlan::choose_target() {
+  if (!gait_.target.u) {
+    q_goal_ = *gait_.target.joints;
+    const ClearanceReport c = clearance_at(q_goal_, false);
+    if (!(c.clearance > 0.0))
+      return fail(FailureKind::interference,
+                  who_ + ": the parking posture interferes (" + to_string(c.closest) + ")");
+    return true;
+  }
+  const double u = *gait_.target.u;
+  std::vector<bool> others = touching_mask(state_);
+  others[fi_] = false;
+  const auto choice = choose_posture(model_, checker_, X_WO_, state_.q, others, f_, u, gait_.target,
+                                     Approach{gait_.lift, gait_.samples});
+  if (!choice)
+    return fail(FailureKind::unreachable,
+                who_ + ": " + unreachable_target_message(f_, u, gait_.target, gait_.lift, X_WO_));
+  if (!(choice->clearance > 0.0))
+    return fail(FailureKind::interference,
+                who_ + ": every posture at the target u = " + format_double(u) +
+                    " interferes (the least bad: " + to_string(choice->closest) + ", clearance " +
+                    format_double(choice->clearance) + "); another target may help");
+  q_goal_ = choice->posture.q_above;
+  approach_ = choice->posture.approach;
+  motion_.landing = choice->posture.contact;
+  return true;
+}
+
+// The clear posture that puts the tip centre at c_W, among link 3 angles φ_3 = 2πk/72 and
+// both elbows, nearest `previous` in joint space (joint_distance); none when every one is
+// out of reach or interferes.
+std::optional<Joints> GaitPlan::nearest_clear_posture(const Vec2& c_W, const Joints& previous) {
+  std::optional<Joints> best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (int step = 0; step < 72; ++step) {
+    for (const auto& q : inverse_kinematics(finger_, c_W, step * (kTwoPi / 72.0))) {
+      const double d = joint_distance(previous, q);
+      if (d < best_distance && clearance_at(q, false).clearance > 0.0) {
+        best = q;
+        best_distance = d;
+      }
+    }
+  }
+  return best;
+}
+
+// Via points: the given via joints, then each tip position p_O (object frame) as the clear
+// posture nearest the one before (from the lifted posture); every via posture clear.
+bool GaitPlan::via_postures() {
+  via_ = gait_.via_joints;
+  Joints previous = q_lifted_;
+  for (std::size_t k = 0; k < gait_.via.size(); ++k) {
+    const std::optional<Joints> best =
+        nearest_clear_posture(transform(X_WO_, gait_.via[k]), previous);
+    if (!best)
+      return fail(FailureKind::unreachable,
+                  who_ + ": via[" + std::to_string(k) + "] (" + format_double(gait_.via[k].x()) +
+                      ", " + format_double(gait_.via[k].y()) +
+                      ") in the object frame is out of reach or interferes in every posture");
+    via_.push_back(*best);
+    previous = *best;
+  }
+  for (std::size_t k = 0; k < via_.size(); ++k) {
+    const ClearanceReport c = clearance_at(via_[k], false);
+    if (!(c.clearance > 0.0))
+      return fail(FailureKind::interference, who_ + ": via posture " + std::to_string(k) +
+                                                 " interferes (" + to_string(c.closest) + ")");
+  }
+  return true;
+}
+
+// The transfer's ends, the lifted posture and the one above the target, clear in free space.
+bool GaitPlan::transfer_ends_clear() {
+  const ClearanceReport c = clearance_at(q_lifted_, false);
+  if (!(c.clearance > 0.0))
+    return fail(FailureKind::interference, who_ + ": the lifted posture interferes (" +
+                                               to_string(c.closest) + ")" + kTransferHelp);
+  const ClearanceReport g = clearance_at(q_goal_, false);
+  if (!(g.clearance > 0.0))
+    return fail(FailureKind::interference, who_ + ": the posture above the target interferes (" +
+                                               to_string(g.closest) + ")" + kTransferHelp);
+  return true;
+}
+
+// The transfer path's request: from the lifted posture through the via postures to the goal.
+GaitPathRequest GaitPlan::transfer_request() const {
+  GaitPathRequest request;
+  request.finger = f_;
+  request.X_WO = X_WO_;
+  request.q = state_.q;
+  request.touching = touching_mask(state_);
+  request.q_from = q_lifted_;
+  request.q_to = q_goal_;
+  request.via = via_;
+  request.samples = gait_.samples;
+  request.seed = gait_.seed;
+  return request;
+}
+
+// The margin the transfer keeps: the rolls' clearance threshold, or half the ends' clearance
+// where that is less (a direct line and RRT-Connect's shortened paths otherwise graze the
+// obstacles), margin = min(threshold, ½ min over the ends and via postures). The ends'
+// clearance is the moving finger's own: another pair may sit at the threshold where a roll
+// stopped.
+double GaitPlan::transfer_margin() {
+  double ends = std::min(own_clearance(q_lifted_), own_clearance(q_goal_));
+  for (const auto& q : via_) ends = std::min(ends, own_clearance(q));
+  return std::min(model_.clearance_threshold, 0.5 * ends);
+}
+
+// The tries, in order: the direct line and then a planned path with the margin, then both
+// with any positive clearance; the first found. A hand that follows its path to within a few
+// millimetres (a servo's lag, MuJoCo's replay: tests/mujoco/) must not graze another finger.
+GaitPathResult GaitPlan::find_transfer_path(GaitPathRequest& request, double margin) {
+  const long iterations = request.max_iterations;
+  GaitPathResult path;
+  for (const double min_clearance : {std::max(margin, 0.0), 0.0})
+    for (const long tries : {0L, iterations}) {
+      if (path.found) break;
+      request.min_clearance = min_clearance;
+      request.max_iterations = tries;
+      path = plan_gait_path(model_, checker_, request);
+      out_.clearance_queries += path.checks;
+      motion_.planner_iterations += path.iterations;
+    }
+  return path;
+}
+
+// Transfer through free space: the direct line or else a planned path (gait_path.h), each
+// sample's clearance recorded.
+bool GaitPlan::transfer() {
+  if (!transfer_ends_clear()) return false;
+  GaitPathRequest request = transfer_request();
+  const double margin = transfer_margin();
+  const GaitPathResult path = find_transfer_path(request, margin);
+  if (!path.found)
+    return fail(FailureKind::interference,
+                who_ + ": no interference-free path found (segment " +
+                    std::to_string(path.failed_segment + 1) + " of " +
+                    std::to_string(via_.size() + 1) + ", RRT-Connect gave up after " +
+                    std::to_string(path.iterations) + " iterations): blocked most by " +
+                    path.blocker + ", closest approach " + format_double(path.closest_approach) +
+                    kTransferHelp);
+  motion_.direct_transfer = path.direct;
+  for (const auto& q : path.path) {
+    motion_.q.push_back(q);
+    motion_.clearance.push_back(clearance_at(q, false).clearance);
+  }
+  motion_.transfer_samples = static_cast<int>(path.path.size());
+  return true;
+}
+
+// Approach: down along the new contact's normal; every sample clear.
+bool GaitPlan::approach() {
+  for (const auto& q : approach_) {
+    const ClearanceReport c = clearance_at(q, true);
+    if (!(c.clearance > 0.0))
+      return fail(FailureKind::interference,
+                  who_ + ": the approach interferes (" + to_string(c.closest) + ")");
+    motion_.q.push_back(q);
+    motion_.clearance.push_back(c.clearance);
+  }
+  return true;
+}
+
 }  // namespace
 
 GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, const State& state,
@@ -50,214 +363,7 @@ GaitOutcome plan_gait(const Model& model, const InterferenceChecker& checker, co
   if (gait.finger < 0 || static_cast<std::size_t>(gait.finger) >= model.fingers.size())
     throw std::invalid_argument("plan_gait: finger " + std::to_string(gait.finger) +
                                 " is not a finger of the model");
-  const int f = gait.finger;
-  const auto fi = static_cast<std::size_t>(f);
-  const FingerModel& finger = model.fingers[fi];
-  const Pose2& X_WO = state.X_WO;
-  const std::string who = "gait of finger " + std::to_string(f + 1);
-  GaitOutcome out;
-  const auto fail = [&](FailureKind kind, std::string cause) {
-    out.kind = kind;
-    out.cause = std::move(cause);
-    return out;
-  };
-
-  // The remaining contacts must hold the object alone.
-  if (state.contacts[fi].touching) {
-    State without = state;
-    without.contacts[fi].touching = false;
-    if (!grasp_report(model, without).fc) {
-      const GraspReport before = grasp_report(model, state);
-      return fail(FailureKind::force_closure, "cannot lift finger " + std::to_string(f + 1) +
-                                                  ": the remaining contacts " +
-                                                  contact_list(without, touching_fingers(without)) +
-                                                  " are not force-closure (ε was " +
-                                                  format_significant(before.epsilon, 4) + ")");
-    }
-    // And carry the loads within the hand's limits (load.h).
-    if (!model.loads.empty()) {
-      const LoadReport load = load_report(model, without, touching_fingers(without));
-      if (load.past_limit)
-        return fail(FailureKind::load_limit, "cannot lift finger " + std::to_string(f + 1) +
-                                                 ": the remaining contacts " +
-                                                 contact_list(without, touching_fingers(without)) +
-                                                 " cannot carry the load: " + *load.past_limit);
-    }
-  }
-
-  // Every body but the moving finger stays where it is; the moving finger's tip is checked
-  // against the object only in free space. A sample's clearance is the smallest over every
-  // pair (the trajectory's clearance column), not only the moving finger's.
-  std::vector<std::array<double, 3>> qs = state.q;
-  std::vector<bool> touching = touching_mask(state);
-  touching[fi] = false;
-  const auto clearance_at = [&](const std::array<double, 3>& q, bool near_object) {
-    qs[fi] = q;
-    touching[fi] = near_object;
-    const ClearanceReport c = checker.check(X_WO, qs, touching);
-    out.clearance_queries += c.queries;
-    touching[fi] = false;
-    return c;
-  };
-
-  GaitMotion motion;
-  // Lift: back off along the contact normal with link 3 fixed.
-  const std::array<double, 3> q_start = state.q[fi];
-  std::array<double, 3> q_lifted = q_start;
-  if (state.contacts[fi].touching) {
-    const FingerKinematics k = forward_kinematics(finger, q_start);
-    const Vec2 n_W = rotate(X_WO.theta, model.curve->inward_normal(state.contacts[fi].u));
-    std::vector<std::array<double, 3>> lift;
-    if (!straight_segment(finger, k.tip_centre(), k.tip_centre() - gait.lift * n_W, k.phi[2],
-                          elbow_of(q_start), gait.samples, lift))
-      return fail(FailureKind::unreachable, who + ": the lift leaves the finger's workspace");
-    for (const auto& q : lift) {
-      const ClearanceReport c = clearance_at(q, true);
-      if (!(c.clearance > 0.0))
-        return fail(FailureKind::interference,
-                    who + ": the lift interferes (" + to_string(c.closest) + ")");
-      motion.q.push_back(q);
-      motion.clearance.push_back(c.clearance);
-    }
-    q_lifted = lift.back();
-  }
-  motion.lift_samples = static_cast<int>(motion.q.size());
-
-  // The target: the posture above the new contact the engine chooses, or the parking joints.
-  std::array<double, 3> q_goal{};
-  std::vector<std::array<double, 3>> approach;
-  if (gait.target.u) {
-    const double u = *gait.target.u;
-    std::vector<bool> others = touching_mask(state);
-    others[fi] = false;
-    const auto choice = choose_posture(model, checker, X_WO, state.q, others, f, u, gait.target,
-                                       Approach{gait.lift, gait.samples});
-    if (!choice)
-      return fail(FailureKind::unreachable,
-                  who + ": " + unreachable_target_message(f, u, gait.target, gait.lift, X_WO));
-    if (!(choice->clearance > 0.0))
-      return fail(FailureKind::interference,
-                  who + ": every posture at the target u = " + format_double(u) +
-                      " interferes (the least bad: " + to_string(choice->closest) + ", clearance " +
-                      format_double(choice->clearance) + "); another target may help");
-    q_goal = choice->posture.q_above;
-    approach = choice->posture.approach;
-    motion.landing = choice->posture.contact;
-  } else {
-    q_goal = *gait.target.joints;
-    const ClearanceReport c = clearance_at(q_goal, false);
-    if (!(c.clearance > 0.0))
-      return fail(FailureKind::interference,
-                  who + ": the parking posture interferes (" + to_string(c.closest) + ")");
-  }
-
-  // Via points: tip positions become the clear posture nearest the one before.
-  std::vector<std::array<double, 3>> via = gait.via_joints;
-  std::array<double, 3> previous = q_lifted;
-  for (std::size_t k = 0; k < gait.via.size(); ++k) {
-    const Vec2 c_W = transform(X_WO, gait.via[k]);
-    std::optional<std::array<double, 3>> best;
-    double best_distance = std::numeric_limits<double>::infinity();
-    for (int step = 0; step < 72; ++step) {
-      for (const auto& q : inverse_kinematics(finger, c_W, step * (kTwoPi / 72.0))) {
-        const double d = joint_distance(previous, q);
-        if (d < best_distance && clearance_at(q, false).clearance > 0.0) {
-          best = q;
-          best_distance = d;
-        }
-      }
-    }
-    if (!best)
-      return fail(FailureKind::unreachable,
-                  who + ": via[" + std::to_string(k) + "] (" + format_double(gait.via[k].x()) +
-                      ", " + format_double(gait.via[k].y()) +
-                      ") in the object frame is out of reach or interferes in every posture");
-    via.push_back(*best);
-    previous = *best;
-  }
-  for (std::size_t k = 0; k < via.size(); ++k) {
-    const ClearanceReport c = clearance_at(via[k], false);
-    if (!(c.clearance > 0.0))
-      return fail(FailureKind::interference, who + ": via posture " + std::to_string(k) +
-                                                 " interferes (" + to_string(c.closest) + ")");
-  }
-
-  // Transfer through free space.
-  {
-    const ClearanceReport c = clearance_at(q_lifted, false);
-    if (!(c.clearance > 0.0))
-      return fail(FailureKind::interference, who + ": the lifted posture interferes (" +
-                                                 to_string(c.closest) + ")" + kTransferHelp);
-    const ClearanceReport g = clearance_at(q_goal, false);
-    if (!(g.clearance > 0.0))
-      return fail(FailureKind::interference, who + ": the posture above the target interferes (" +
-                                                 to_string(g.closest) + ")" + kTransferHelp);
-  }
-  GaitPathRequest request;
-  request.finger = f;
-  request.X_WO = X_WO;
-  request.q = state.q;
-  request.touching = touching_mask(state);
-  request.q_from = q_lifted;
-  request.q_to = q_goal;
-  request.via = via;
-  request.samples = gait.samples;
-  request.seed = gait.seed;
-  // The direct line or else a planned path, keeping the rolls' clearance threshold as a
-  // margin, or half the ends' clearance where that is less (a direct line and RRT-Connect's
-  // shortened paths otherwise graze the obstacles), and, if neither is found so, any
-  // positive clearance.
-  // (The ends' clearance is the moving finger's own: another pair may sit at the threshold
-  // where a roll stopped.)
-  const auto own_clearance = [&](const std::array<double, 3>& q) {
-    qs[fi] = q;
-    const ClearanceReport c = checker.check_finger(f, X_WO, qs, touching);
-    out.clearance_queries += c.queries;
-    return c.clearance;
-  };
-  double ends = std::min(own_clearance(q_lifted), own_clearance(q_goal));
-  for (const auto& q : via) ends = std::min(ends, own_clearance(q));
-  // The tries, in order: the direct line and then a planned path with the margin, then
-  // both with any positive clearance. A hand that follows its path to within a few
-  // millimetres (a servo's lag, MuJoCo's replay: tests/mujoco/) must not graze another finger.
-  const long iterations = request.max_iterations;
-  const double margin = std::min(model.clearance_threshold, 0.5 * ends);
-  GaitPathResult path;
-  for (const double min_clearance : {std::max(margin, 0.0), 0.0})
-    for (const long tries : {0L, iterations}) {
-      if (path.found) break;
-      request.min_clearance = min_clearance;
-      request.max_iterations = tries;
-      path = plan_gait_path(model, checker, request);
-      out.clearance_queries += path.checks;
-      motion.planner_iterations += path.iterations;
-    }
-  if (!path.found)
-    return fail(FailureKind::interference,
-                who + ": no interference-free path found (segment " +
-                    std::to_string(path.failed_segment + 1) + " of " +
-                    std::to_string(via.size() + 1) + ", RRT-Connect gave up after " +
-                    std::to_string(path.iterations) + " iterations): blocked most by " +
-                    path.blocker + ", closest approach " + format_double(path.closest_approach) +
-                    kTransferHelp);
-  motion.direct_transfer = path.direct;
-  for (const auto& q : path.path) {
-    motion.q.push_back(q);
-    motion.clearance.push_back(clearance_at(q, false).clearance);
-  }
-  motion.transfer_samples = static_cast<int>(path.path.size());
-
-  // Approach: down along the new contact's normal.
-  for (const auto& q : approach) {
-    const ClearanceReport c = clearance_at(q, true);
-    if (!(c.clearance > 0.0))
-      return fail(FailureKind::interference,
-                  who + ": the approach interferes (" + to_string(c.closest) + ")");
-    motion.q.push_back(q);
-    motion.clearance.push_back(c.clearance);
-  }
-  out.motion = std::move(motion);
-  return out;
+  return GaitPlan(model, checker, state, gait).run();
 }
 
 namespace {
