@@ -12,6 +12,8 @@ fingergait_add_library(record
     src/scenario_fields.cpp
     src/scenario_phases.cpp
     src/scenario_writer.cpp
+    src/task_yaml.cpp
+    src/yaml_fields.cpp
     src/trajectory_csv.cpp
     src/compare.cpp
     src/summary.cpp

@@ -1,6 +1,7 @@
-// The tables of a scenario's and a task's maps but the phases (scenario_fields.h): the top
-// level, hand, hand.fingers[i], initial, initial.fingers[i] and its contact, integrator,
-// goal and planner.
+// The tables of a scenario's maps but the phases (scenario_fields.h): the top level (the
+// fields a document extending a scenario shares, yaml_fields.h: scenario_top_fields, and
+// phases), hand, hand.fingers[i], initial, initial.fingers[i] and its contact, integrator and
+// load.
 #include "scenario_fields.h"
 
 #include <algorithm>
@@ -285,20 +286,21 @@ constexpr MapSpec<InitialFinger, FingerPlacement> kInitialFingerMap{kInitialFing
 
 // ---- initial: the object's pose and each finger's placement ----
 
-constexpr std::array<FieldSpec<Document, Scenario>, 2> kInitialFields{{
+constexpr std::array<FieldSpec<ScenarioRead, Scenario>, 2> kInitialFields{{
     {.key = "pose",
      .read =
-         [](const Loader& l, const Field& f, Document& d) {
+         [](const Loader& l, const Field& f, ScenarioRead& d) {
            const std::array<double, 3> X = l.reals<3>(f);
-           d.task.scenario.initial_pose = Pose2{Vec2(X[0], X[1]), X[2] * kDegToRad};
+           d.scenario.initial_pose = Pose2{Vec2(X[0], X[1]), X[2] * kDegToRad};
          },
      .write = [](const Scenario& s) { return pose(s.initial_pose); },
      .required = true},
-    // Required but in a task, where the planner may choose the initial grasp.
+    // Required but where the document lets it be left out (a planning task: the planner may
+    // choose the initial grasp).
     {.key = "fingers",
      .read =
-         [](const Loader& l, const Field& f, Document& d) {
-           Scenario& s = d.task.scenario;
+         [](const Loader& l, const Field& f, ScenarioRead& d) {
+           Scenario& s = d.scenario;
            const std::vector<Field> items = l.list(f);
            if (items.size() != s.model.fingers.size()) {
              l.fail(f, "has " + std::to_string(items.size()) +
@@ -327,121 +329,13 @@ constexpr std::array<FieldSpec<Document, Scenario>, 2> kInitialFields{{
          },
      .write = [](const Scenario& s) { return block_list_of(kInitialFingerMap, s.initial); },
      .absent =
-         [](const Loader&, const MapView& m, Document& d) {
-           if (!d.is_task) m.require("fingers");
+         [](const Loader&, const MapView& m, ScenarioRead& d) {
+           if (!d.fingers_optional) m.require("fingers");
          },
      .block = true},
 }};
 
-constexpr MapSpec<Document, Scenario> kInitialMap{kInitialFields};
-
-// ---- goal and planner: a task's (scenario.h: Goal, PlannerSettings); a task is not written ----
-
-// A goal is read with the object's initial pose at hand: `pose` is absolute, and becomes the
-// rotation and translation from there.
-struct GoalRead {
-  Goal goal;
-  Pose2 start;
-};
-
-// An angle given in degrees that looks like a round angle written in radians (3.14159 for
-// 180°, 2.0943951 for 120°): within one turn and 1e-4 of a multiple of π/12, in the units of
-// the number as given. Refused with a hint, as a contact's u in degrees is.
-void refuse_radians(const Loader& l, const Field& f, std::string_view name, double degrees) {
-  const double v = std::abs(degrees);
-  const double twelfths = v / (kPi / 12.0);
-  if (v > 0.0 && v <= kTwoPi + 1e-4 &&
-      std::abs(twelfths - std::round(twelfths)) * (kPi / 12.0) <= 1e-4)
-    l.fail(f, std::string(name) + " is in degrees; " + f.node->value + " looks like radians (" +
-                  format_significant(degrees * 180.0 / kPi, 6) + "°?): write the angle in degrees");
-}
-
-constexpr std::array<FieldSpec<GoalRead>, 5> kGoalFields{{
-    {.key = "rotation_deg",
-     .read =
-         [](const Loader& l, const Field& f, GoalRead& g) {
-           g.goal.rotation = l.degrees(f);
-           refuse_radians(l, f, "rotation_deg", g.goal.rotation / kDegToRad);
-         }},
-    {.key = "translation",
-     .read =
-         [](const Loader& l, const Field& f, GoalRead& g) {
-           const std::array<double, 2> v = l.reals<2>(f);
-           g.goal.translation = Vec2(v[0], v[1]);
-         }},
-    {.key = "pose",
-     .read =
-         [](const Loader& l, const Field& f, GoalRead& g) {
-           const std::array<double, 3> X = l.reals<3>(f);
-           refuse_radians(l, l.list(f)[2], "theta_deg", X[2]);
-           g.goal.rotation = X[2] * kDegToRad - g.start.theta;
-           g.goal.translation = Vec2(X[0], X[1]) - g.start.p;
-         }},
-    {.key = "tolerance_deg",
-     .read =
-         [](const Loader& l, const Field& f, GoalRead& g) {
-           g.goal.tolerance = l.degrees(f);
-           if (!(g.goal.tolerance > 0.0)) l.fail(f, "must be > 0, got " + f.node->value);
-         }},
-    {.key = "tolerance_position",
-     .read = [](const Loader& l, const Field& f,
-                GoalRead& g) { g.goal.position_tolerance = l.real(f, Sign::size); }},
-}};
-
-constexpr std::array<MapRule<GoalRead>, 2> kGoalRules{{
-    {.before = "pose",
-     .check =
-         [](const Loader& l, const MapView& m, GoalRead&) {
-           const auto pose = m.get("pose");
-           if (pose && (m.has("rotation_deg") || m.has("translation")))
-             l.fail(*pose,
-                    "is the goal's absolute pose [x, y, theta_deg]: give it, or rotation_deg and "
-                    "translation (relative to initial.pose), not both");
-         }},
-    {.before = "",  // after the last field
-     .check =
-         [](const Loader& l, const MapView& m, GoalRead& g) {
-           if (!m.has("rotation_deg") && !m.has("translation") && !m.has("pose"))
-             l.fail(m.field(), "gives no motion: give rotation_deg, translation or pose");
-           if (g.goal.rotation == 0.0 && g.goal.translation.norm() == 0.0)
-             l.fail(m.field(), "asks for no motion (the object is at the goal already)");
-         }},
-}};
-
-constexpr MapSpec<GoalRead> kGoalMap{kGoalFields, kGoalRules};
-
-constexpr std::array<FieldSpec<PlannerSettings>, 7> kPlannerFields{{
-    {.key = "max_stages",
-     .read = [](const Loader& l, const Field& f,
-                PlannerSettings& p) { p.max_stages = static_cast<int>(l.integer(f, 1, 1000)); }},
-    {.key = "min_epsilon",
-     .read = [](const Loader& l, const Field& f,
-                PlannerSettings& p) { p.min_epsilon = l.real(f, Sign::non_negative); }},
-    {.key = "seed",
-     .read =
-         [](const Loader& l, const Field& f, PlannerSettings& p) {
-           p.seed = static_cast<std::uint32_t>(l.integer(f, 0, kMaxSeed));
-         }},
-    {.key = "budget",
-     .read = [](const Loader& l, const Field& f,
-                PlannerSettings& p) { p.budget = static_cast<long>(l.integer(f, 1, kMaxSteps)); }},
-    {.key = "allow_slide",
-     .read = [](const Loader& l, const Field& f,
-                PlannerSettings& p) { p.allow_slide = l.boolean(f); }},
-    {.key = "settle",
-     .read = [](const Loader& l, const Field& f,
-                PlannerSettings& p) { p.settle = l.real(f, Sign::non_negative); }},
-    {.key = "mu_margin",
-     .read =
-         [](const Loader& l, const Field& f, PlannerSettings& p) {
-           p.mu_margin = l.real(f, Sign::size);
-           if (!(p.mu_margin >= 1.0 && p.mu_margin <= 1e3))
-             l.fail(f, "must be ≥ 1 (1: the plan needs the task's mu) and ≤ 1000, got " +
-                           f.node->value);
-         }},
-}};
-
-constexpr MapSpec<PlannerSettings> kPlannerMap{kPlannerFields};
+constexpr MapSpec<ScenarioRead, Scenario> kInitialMap{kInitialFields};
 
 // ---- load: the external wrenches (model.h: Load) ----
 
@@ -509,13 +403,13 @@ std::string loads_written(const std::vector<Load>& loads) {
 
 // ---- the top level ----
 
-using TopField = FieldSpec<Document, Scenario>;
+using TopField = FieldSpec<ScenarioRead, Scenario>;
 
-// The fields a scenario and a task share, in both files' order.
+// The fields a scenario and a document extending it share, in both files' order.
 constexpr std::array<TopField, 9> kSharedTopFields{{
     {.key = "object",
      .read = [](const Loader& l, const Field& f,
-                Document& d) { d.task.scenario.model.curve = l.object(f); },
+                ScenarioRead& d) { d.scenario.model.curve = l.object(f); },
      .write =
          [](const Scenario& s) {
            return yaml_string(s.model.curve ? s.model.curve->spec() : std::string());
@@ -523,8 +417,8 @@ constexpr std::array<TopField, 9> kSharedTopFields{{
      .required = true},
     {.key = "mu",
      .read =
-         [](const Loader& l, const Field& f, Document& d) {
-           double& mu = d.task.scenario.model.mu;
+         [](const Loader& l, const Field& f, ScenarioRead& d) {
+           double& mu = d.scenario.model.mu;
            mu = l.real(f, Sign::positive);
            if (mu > kMaxMu) {
              l.fail(f,
@@ -536,8 +430,8 @@ constexpr std::array<TopField, 9> kSharedTopFields{{
      .required = true},
     {.key = "hand",
      .read =
-         [](const Loader& l, const Field& f, Document& d) {
-           HandRead hand{d.task.scenario.model, FingerModel{}};
+         [](const Loader& l, const Field& f, ScenarioRead& d) {
+           HandRead hand{d.scenario.model, FingerModel{}};
            read_map(l, f, kHandMap, hand);
          },
      .write = [](const Scenario& s) { return block_map(kHandMap, s.model); },
@@ -545,32 +439,33 @@ constexpr std::array<TopField, 9> kSharedTopFields{{
      .block = true},
     {.key = "load",
      .read = [](const Loader& l, const Field& f,
-                Document& d) { read_loads(l, f, d.task.scenario.model); },
+                ScenarioRead& d) { read_loads(l, f, d.scenario.model); },
      .write = [](const Scenario& s) { return loads_written(s.model.loads); },
      .written = [](const Scenario& s) { return !s.model.loads.empty(); }},
     {.key = "initial",
-     .read = [](const Loader& l, const Field& f, Document& d) { read_map(l, f, kInitialMap, d); },
+     .read = [](const Loader& l, const Field& f,
+                ScenarioRead& d) { read_map(l, f, kInitialMap, d); },
      .write = [](const Scenario& s) { return block_map(kInitialMap, s); },
      .required = true,
      .block = true},
     {.key = "integrator",
      .read = [](const Loader& l, const Field& f,
-                Document& d) { read_map(l, f, kIntegratorMap, d.task.scenario.model.integrator); },
+                ScenarioRead& d) { read_map(l, f, kIntegratorMap, d.scenario.model.integrator); },
      .write = [](const Scenario& s) { return flow_map(kIntegratorMap, s.model.integrator); }},
     {.key = "clearance_threshold",
      .read =
-         [](const Loader& l, const Field& f, Document& d) {
-           d.task.scenario.model.clearance_threshold = l.real(f, Sign::non_negative);
+         [](const Loader& l, const Field& f, ScenarioRead& d) {
+           d.scenario.model.clearance_threshold = l.real(f, Sign::non_negative);
          },
      .write = [](const Scenario& s) { return fmt(s.model.clearance_threshold); }},
     {.key = "curve_tolerance",
      .read = [](const Loader& l, const Field& f,
-                Document& d) { d.task.scenario.model.curve_tolerance = l.real(f, Sign::positive); },
+                ScenarioRead& d) { d.scenario.model.curve_tolerance = l.real(f, Sign::positive); },
      .write = [](const Scenario& s) { return fmt(s.model.curve_tolerance); }},
     {.key = "frames",
      .read =
-         [](const Loader& l, const Field& f, Document& d) {
-           d.task.scenario.frames = static_cast<int>(l.integer(f, 1, kMaxFrames));
+         [](const Loader& l, const Field& f, ScenarioRead& d) {
+           d.scenario.frames = static_cast<int>(l.integer(f, 1, kMaxFrames));
          },
      .write = [](const Scenario& s) { return std::to_string(s.frames); }},
 }};
@@ -588,8 +483,8 @@ constexpr std::array<TopField, N + M> concat(const std::array<TopField, N>& a,
 constexpr TopField kPhasesField{
     .key = "phases",
     .read =
-        [](const Loader& l, const Field& f, Document& d) {
-          Scenario& s = d.task.scenario;
+        [](const Loader& l, const Field& f, ScenarioRead& d) {
+          Scenario& s = d.scenario;
           const std::vector<Field> items = l.list(f);
           if (items.empty()) l.fail(f, "is empty; give at least one roll or gait");
           for (const Field& item : items) {
@@ -605,37 +500,17 @@ constexpr TopField kPhasesField{
 constexpr std::array<TopField, 10> kScenarioTopFields =
     concat(kSharedTopFields, std::array<TopField, 1>{kPhasesField});
 
-// A task: the shared fields, its goal and planner; phases are the planner's to find.
-constexpr std::array<TopField, 12> kTaskTopFields =
-    concat(kSharedTopFields,
-           std::array<TopField, 3>{{
-               {.key = "goal",
-                .read =
-                    [](const Loader& l, const Field& f, Document& d) {
-                      // initial (its pose) is read before the goal.
-                      GoalRead g{d.task.goal, d.task.scenario.initial_pose};
-                      read_map(l, f, kGoalMap, g);
-                      d.task.goal = g.goal;
-                    },
-                .required = true},
-               {.key = "planner",
-                .read = [](const Loader& l, const Field& f,
-                           Document& d) { read_map(l, f, kPlannerMap, d.task.planner); }},
-               {.key = "phases"},
-           }});
-
-constexpr std::array<MapRule<Document>, 1> kTaskRules{{
-    {.before = "object",
-     .check =
-         [](const Loader& l, const MapView& m, Document&) {
-           if (const auto phases = m.get("phases"))
-             l.fail(*phases, "a task has no phases: the planner finds them");
-         }},
-}};
-
 }  // namespace
 
-const MapSpec<Document, Scenario> kScenarioMap{kScenarioTopFields};
-const MapSpec<Document, Scenario> kTaskMap{kTaskTopFields, kTaskRules};
+const MapSpec<ScenarioRead, Scenario> kScenarioMap{kScenarioTopFields};
 
 }  // namespace fingergait::record::internal
+
+namespace fingergait::record::yaml {
+
+static_assert(internal::kSharedTopFields.size() == kScenarioTopFieldCount);
+std::span<const FieldSpec<ScenarioRead, sim::Scenario>> scenario_top_fields() {
+  return internal::kSharedTopFields;
+}
+
+}  // namespace fingergait::record::yaml

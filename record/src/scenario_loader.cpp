@@ -1,6 +1,7 @@
-// Scenario and task files: YAML read into a Model, the initial state and the phases (or a
-// task's goal and planner), validated field by field with the line and path of every field,
-// through the tables of scenario_fields.h (the writer is scenario_writer.cpp).
+// Scenario files: YAML read into a Model, the initial state and the phases, validated field by
+// field with the line and path of every field, through the tables of scenario_fields.h (the
+// writer is scenario_writer.cpp); and the parts of yaml_fields.h a document extending a
+// scenario's reads through: its tree, its pre-flight and its file's text.
 #include "scenario_loader.h"
 
 #include <filesystem>
@@ -18,7 +19,8 @@
 namespace fingergait::record {
 
 using namespace fingergait::sim;  // the scenario and run types the files hold
-namespace internal {
+
+namespace yaml {
 
 std::shared_ptr<const Curve> Loader::object(const Field& f) const {
   std::string spec = text(f);
@@ -43,66 +45,7 @@ std::shared_ptr<const Curve> Loader::object(const Field& f) const {
   }
 }
 
-// The object as the interference checker's convex pieces, within curve_tolerance: a
-// tolerance too fine for the curve (more than its piece budget) is refused here, named,
-// rather than when a run starts.
-void Loader::check_curve(const MapView& m, const Scenario& s) const {
-  try {
-    const InterferenceChecker checker(s.model);
-  } catch (const std::invalid_argument& e) {
-    const auto tolerance = m.get("curve_tolerance");
-    fail(tolerance ? *tolerance : m.require("object"),
-         "cannot be met by the interference checker's pieces of " + s.model.curve->spec() +
-             " with curve_tolerance " + format_double(s.model.curve_tolerance) + " (" + e.what() +
-             ")");
-  }
-}
-
-Scenario Loader::read(const YNode& root) const {
-  Document doc;
-  Scenario& s = doc.task.scenario;
-  s.source = source_;
-  const MapView m = read_map(*this, Field{&root, root.line, ""}, kScenarioMap, doc);
-  check_curve(m, s);
-  check_bases(s, m.require("hand"), false);
-  check_reach(s, doc.initial_u, list(m.require("phases")));
-  check_initial_interference(s, m.require("initial"));
-  return std::move(s);
-}
-
-Task Loader::read_task(const YNode& root) const {
-  Document doc;
-  doc.is_task = true;
-  Task& t = doc.task;
-  t.scenario.source = source_;
-  const MapView m = read_map(*this, Field{&root, root.line, ""}, kTaskMap, doc);
-  t.initial_given = !t.scenario.initial.empty();
-  check_curve(m, t.scenario);
-  check_bases(t.scenario, m.require("hand"), true);
-  if (t.initial_given) {
-    check_reach(t.scenario, doc.initial_u, {});
-    check_initial_interference(t.scenario, m.require("initial"));
-  }
-  return std::move(t);
-}
-
-// The entry `key` of a map that has been read already (so it is there), at its key's line.
-Field entry(const Field& map, std::string_view key) {
-  const std::vector<YNode>& items = map.node->items;
-  for (std::size_t i = 0; i + 1 < items.size(); i += 2) {
-    if (items[i].value == key) return Field{&items[i + 1], items[i].line, join(map.path, key)};
-  }
-  return map;
-}
-
-}  // namespace internal
-
-namespace {
-
-using internal::Loader;
-
-// The YAML tree of a scenario or task file, its refusals reported as the loader's.
-internal::YNode tree(const Loader& loader, const std::string& yaml_text) {
+YNode document_tree(const Loader& loader, const std::string& yaml_text) {
   try {
     return internal::parse_tree(yaml_text);
   } catch (const internal::TreeRefusal& r) {
@@ -110,8 +53,19 @@ internal::YNode tree(const Loader& loader, const std::string& yaml_text) {
   }
 }
 
-// The text of a scenario or task file (at most internal::kMaxBytes), or an InputError naming it.
-std::string read_text(const std::string& path, const char* what) {
+void check_scenario(const Loader& loader, const MapView& top, const ScenarioRead& doc) {
+  const Scenario& s = doc.scenario;
+  internal::check_curve(loader, top, s);
+  internal::check_bases(loader, s, top.require("hand"), doc.bases_within_reach);
+  // Initial fingers are given but where a document lets them be left out.
+  if (s.initial.empty()) return;
+  const std::optional<Field> phases = top.get("phases");
+  internal::check_reach(loader, s, doc.initial_u,
+                        phases ? loader.list(*phases) : std::vector<Field>{});
+  internal::check_initial_interference(loader, s, top.require("initial"));
+}
+
+std::string read_document_text(const std::string& path, const char* what) {
   std::string text;
   switch (read_bounded(path, internal::kMaxBytes, text)) {
     case ReadStatus::ok:
@@ -126,23 +80,36 @@ std::string read_text(const std::string& path, const char* what) {
   return text;
 }
 
-}  // namespace
+}  // namespace yaml
+
+namespace internal {
+
+// The object as the interference checker's convex pieces, within curve_tolerance: a
+// tolerance too fine for the curve (more than its piece budget) is refused here, named,
+// rather than when a run starts.
+void check_curve(const Loader& loader, const MapView& m, const Scenario& s) {
+  try {
+    const InterferenceChecker checker(s.model);
+  } catch (const std::invalid_argument& e) {
+    const auto tolerance = m.get("curve_tolerance");
+    loader.fail(tolerance ? *tolerance : m.require("object"),
+                "cannot be met by the interference checker's pieces of " + s.model.curve->spec() +
+                    " with curve_tolerance " + format_double(s.model.curve_tolerance) + " (" +
+                    e.what() + ")");
+  }
+}
+
+}  // namespace internal
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
                         TextOrigin origin) {
-  const Loader loader(source, origin);
-  return loader.read(tree(loader, yaml_text));
+  yaml::ScenarioRead doc;
+  yaml::read_document(yaml_text, source, origin, internal::kScenarioMap, doc);
+  return std::move(doc.scenario);
 }
-
-Task parse_task(const std::string& yaml_text, const std::string& source, TextOrigin origin) {
-  const Loader loader(source, origin);
-  return loader.read_task(tree(loader, yaml_text));
-}
-
-Task load_task(const std::string& path) { return parse_task(read_text(path, "task"), path); }
 
 Scenario load_scenario(const std::string& path) {
-  return parse_scenario(read_text(path, "scenario"), path);
+  return parse_scenario(yaml::read_document_text(path, "scenario"), path);
 }
 
 }  // namespace fingergait::record

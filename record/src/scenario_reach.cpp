@@ -115,19 +115,20 @@ struct ReachWalk {
 // it (a roll with until: end completes its motion or fails the run). After a roll that
 // ends at its first event (until: event) the pose is not known before simulating, and the
 // gaits after it are left to the simulator.
-void Loader::check_reach(const Scenario& s, const std::vector<std::optional<Field>>& initial_u,
-                         const std::vector<Field>& phases) const {
+void check_reach(const Loader& loader, const Scenario& s,
+                 const std::vector<std::optional<Field>>& initial_u,
+                 const std::vector<Field>& phases) {
   for (std::size_t i = 0; i < s.initial.size(); ++i) {
     const FingerPlacement& p = s.initial[i];
     if (!p.u || !reachable_postures(s.model, static_cast<int>(i), s.initial_pose, *p.u, p,
                                     Approach{0.0, 1}, 1)
                      .empty())
       continue;
-    fail(*initial_u[i], "finger " + std::to_string(i + 1) +
-                            " cannot reach the contact at u = " + format_double(*p.u) + " " +
-                            posture_words(p) + " (inverse kinematics has no solution)");
+    loader.fail(*initial_u[i], "finger " + std::to_string(i + 1) +
+                                   " cannot reach the contact at u = " + format_double(*p.u) + " " +
+                                   posture_words(p) + " (inverse kinematics has no solution)");
   }
-  ReachWalk walk{.loader = *this,
+  ReachWalk walk{.loader = loader,
                  .s = s,
                  .phases = phases,
                  .k = 0,
@@ -176,9 +177,9 @@ Nearest nearest_on_curve(const Curve& curve, const Vec2& p_O) {
 }
 }  // namespace
 
-void Loader::check_bases(const Scenario& s, const Field& hand, bool task) const {
+void check_bases(const Loader& loader, const Scenario& s, const Field& hand, bool within_reach) {
   const Field fingers_field = entry(hand, "fingers");
-  const std::vector<Field> fingers = list(fingers_field);
+  const std::vector<Field> fingers = loader.list(fingers_field);
   for (std::size_t i = 0; i < s.model.fingers.size() && i < fingers.size(); ++i) {
     const FingerModel& f = s.model.fingers[i];
     const Field base = entry(fingers[i], "base");
@@ -186,17 +187,17 @@ void Loader::check_bases(const Scenario& s, const Field& hand, bool task) const 
         nearest_on_curve(*s.model.curve, transform(inverse(s.initial_pose), f.X_WB.p));
     const std::string who = "finger " + std::to_string(i + 1);
     if (n.inside || n.distance <= 1e-9)
-      fail(base, who + "'s base lies " + (n.inside ? "inside" : "on") +
-                     " the object at its initial pose (" + format_significant(n.distance, 4) +
-                     " from its boundary)");
+      loader.fail(base, who + "'s base lies " + (n.inside ? "inside" : "on") +
+                            " the object at its initial pose (" +
+                            format_significant(n.distance, 4) + " from its boundary)");
     const double reach = f.links[0] + f.links[1] + f.links[2] + f.tip_radius;
-    if (task && n.distance > reach)
-      fail(base, who + " cannot reach the object: its base is " +
-                     format_significant(n.distance, 4) +
-                     " from the object's nearest point at its initial pose, beyond its reach " +
-                     format_significant(reach, 4) + " (links " + format_double(f.links[0]) + " + " +
-                     format_double(f.links[1]) + " + " + format_double(f.links[2]) +
-                     ", tip radius " + format_double(f.tip_radius) + ")");
+    if (within_reach && n.distance > reach)
+      loader.fail(
+          base, who + " cannot reach the object: its base is " + format_significant(n.distance, 4) +
+                    " from the object's nearest point at its initial pose, beyond its reach " +
+                    format_significant(reach, 4) + " (links " + format_double(f.links[0]) + " + " +
+                    format_double(f.links[1]) + " + " + format_double(f.links[2]) +
+                    ", tip radius " + format_double(f.tip_radius) + ")");
   }
 }
 
@@ -205,27 +206,27 @@ void Loader::check_bases(const Scenario& s, const Field& hand, bool task) const 
 // simulator checks the same clearance there). The state is the simulator's own
 // (initial_state, with the postures the engine chooses), checked by the same
 // InterferenceChecker the run uses.
-void Loader::check_initial_interference(const Scenario& s, const Field& initial) const {
+void check_initial_interference(const Loader& loader, const Scenario& s, const Field& initial) {
   State state;
   try {
     state = initial_state(s);
   } catch (const InputError& e) {
     std::string what = e.what();
     if (what.starts_with(s.source + ": ")) what.erase(0, s.source.size() + 2);
-    fail(initial, what);
+    loader.fail(initial, what);
   }
   std::vector<bool> touching(state.contacts.size());
   for (std::size_t i = 0; i < touching.size(); ++i) touching[i] = state.contacts[i].touching;
   const ClearanceReport c = InterferenceChecker(s.model).check(state.X_WO, state.q, touching);
   if (c.clearance <= 0.0) {
-    fail(initial, to_string(c.closest) + " overlap (distance 0) in the initial state");
+    loader.fail(initial, to_string(c.closest) + " overlap (distance 0) in the initial state");
   }
   const bool roll_first = !s.phases.empty() && kind_of(s.phases.front()) != PhaseKind::gait;
   if (roll_first && c.clearance <= s.model.clearance_threshold) {
-    fail(initial, to_string(c.closest) + " are " + format_significant(c.clearance, 6) +
-                      " apart, at or below " + "clearance_threshold " +
-                      format_double(s.model.clearance_threshold) + " where the first " +
-                      std::string(to_string(kind_of(s.phases.front()))) + " starts");
+    loader.fail(initial, to_string(c.closest) + " are " + format_significant(c.clearance, 6) +
+                             " apart, at or below " + "clearance_threshold " +
+                             format_double(s.model.clearance_threshold) + " where the first " +
+                             std::string(to_string(kind_of(s.phases.front()))) + " starts");
   }
 }
 

@@ -151,36 +151,6 @@ std::size_t first_binary_byte(std::string_view text) {
 
 }  // namespace
 
-// A value quoted in a message, shortened when long.
-std::string shown(std::string_view text) {
-  constexpr std::size_t kShown = 40;
-  if (text.size() <= kShown) return "'" + std::string(text) + "'";
-  return "'" + std::string(text.substr(0, kShown)) + "...'";
-}
-
-std::string join(const std::string& parent, std::string_view key) {
-  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
-}
-
-std::string index_path(const std::string& parent, std::size_t i) {
-  return parent + "[" + std::to_string(i) + "]";
-}
-
-// What a node is, for "must be X, got Y".
-std::string describe(const YNode& node) {
-  switch (node.kind) {
-    case YNode::Kind::null:
-      return "nothing (null)";
-    case YNode::Kind::sequence:
-      return "a list";
-    case YNode::Kind::map:
-      return "a map";
-    case YNode::Kind::scalar:
-      break;
-  }
-  return (node.plain ? "" : "the string ") + shown(node.value);
-}
-
 YNode parse_tree(const std::string& yaml_text) {
   // Text files only, and not huge ones.
   if (yaml_text.size() > kMaxBytes) {
