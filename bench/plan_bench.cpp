@@ -8,22 +8,22 @@
 #include <string>
 
 #include "fingergait/plan/planner.h"
-#include "fingergait/record/scenario_yaml.h"
+#include "fingergait/plan/task.h"
 #include "support/hidden_tasks.h"
 #include "support/test_paths.h"
 
 namespace fingergait {
 namespace {
 
-void plan_loaded(benchmark::State& state, const sim::Task& task);
+void plan_loaded(benchmark::State& state, const plan::Task& task);
 
 // The task of `file` with the goal `goal_deg`, μ replaced when mu > 0, the initial grasp
 // left to the planner when `choose_grasp`, and slides allowed when `allow_slide` (as well as
 // when the task allows them).
 void plan_task(benchmark::State& state, const std::string& file, double goal_deg, double mu = 0.0,
                bool choose_grasp = false, bool allow_slide = false) {
-  sim::Task task =
-      record::load_task(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/tasks/" + file);
+  plan::Task task =
+      plan::load_task(std::string(FINGERGAIT_SOURCE_DIR) + "/scenarios/tasks/" + file);
   task.goal.rotation = goal_deg * (kTwoPi / 360.0);
   if (mu > 0.0) task.scenario.model.mu = mu;
   if (choose_grasp) {
@@ -35,7 +35,7 @@ void plan_task(benchmark::State& state, const std::string& file, double goal_deg
 }
 
 // One whole search for `task` per iteration, the plan's figures as counters.
-void plan_loaded(benchmark::State& state, const sim::Task& task) {
+void plan_loaded(benchmark::State& state, const plan::Task& task) {
   plan::PlanResult r;
   for (auto _ : state) {
     r = plan::plan(task);
@@ -150,7 +150,7 @@ const bool hidden_registered = [] {
     const std::string path = std::string(FINGERGAIT_SOURCE_DIR) + "/tests/plan/hidden/" + file;
     benchmark::RegisterBenchmark(
         (group + "/" + std::filesystem::path(file).stem().string()).c_str(),
-        [path](benchmark::State& s) { plan_loaded(s, record::load_task(path)); })
+        [path](benchmark::State& s) { plan_loaded(s, plan::load_task(path)); })
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->Iterations(1);

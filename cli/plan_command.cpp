@@ -16,6 +16,7 @@
 #include "fingergait/core/output_dir.h"
 #include "fingergait/plan/plan_record.h"
 #include "fingergait/plan/planner.h"
+#include "fingergait/plan/task.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/scenario.h"
 #include "interrupt.h"
@@ -41,7 +42,7 @@ int run_plan(const PlanOptions& opt) {
   outputs.size = parse_frame_size(opt.size);  // bad --size fails before the search
   outputs.frames = !opt.no_frames;
   outputs.view = !opt.no_view;
-  const sim::Task task = record::load_task(opt.task);
+  const plan::Task task = plan::load_task(opt.task);
   OutputDir out(opt.out, "--out");
   std::optional<OutputDir> mujoco;
   if (!opt.mujoco.empty()) {

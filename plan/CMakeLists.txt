@@ -1,5 +1,6 @@
-# fingergait::plan — roll-and-gait planning over the contact C-space (`fingergait plan`), and
-# the plan's record (plan.yaml, plan.json).
+# fingergait::plan — roll-and-gait planning over the contact C-space (`fingergait plan`): its
+# task (task.h; the task file read through record's field tables, record/yaml_fields.h), the
+# search, and the plan's record (plan.yaml, plan.json).
 fingergait_add_library(plan
   SOURCES
     src/finger_roll.cpp
@@ -10,6 +11,7 @@ fingergait_add_library(plan
     src/search_rolls.cpp
     src/regrasp_path.cpp
     src/plan_record.cpp
+    src/task_yaml.cpp
   DEPS
     fingergait::sim
     fingergait::record

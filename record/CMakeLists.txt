@@ -1,6 +1,7 @@
-# fingergait::record — the file formats of runs and plans, over sim: scenario and task YAML
-# (read field by field from one table per map, validated with the line of every field,
-# pre-flighted for reach and interference, and written back), trajectory.csv (written, read
+# fingergait::record — the file formats of runs and plans, over sim: scenario YAML (read field by
+# field from one table per map, validated with the line of every field, pre-flighted for reach
+# and interference, and written back; its field tables public, yaml_fields.h, for the documents
+# that extend a scenario's, plan's task), trajectory.csv (written, read
 # and turned back into rows), summary.json, the run directory, and the comparison of two
 # trajectories in time. sim itself knows no file format: yaml-cpp and nlohmann-json are
 # linked here.
@@ -12,7 +13,6 @@ fingergait_add_library(record
     src/scenario_fields.cpp
     src/scenario_phases.cpp
     src/scenario_writer.cpp
-    src/task_yaml.cpp
     src/yaml_fields.cpp
     src/trajectory_csv.cpp
     src/compare.cpp

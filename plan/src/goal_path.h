@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "fingergait/core/types.h"
+#include "fingergait/plan/task.h"
 #include "fingergait/sim/scenario.h"
 
 namespace fingergait::plan::internal {
@@ -54,15 +55,15 @@ struct GoalPath {
 };
 
 // ℓ of the line above for the task's object.
-inline double path_length_scale(const sim::Task& task) {
+inline double path_length_scale(const Task& task) {
   return std::max(1.0, task.scenario.model.curve->max_radius());
 }
 
 // The goal's path and tolerances: goal.tolerance for the angle, and for the position
 // goal.position_tolerance where given, else goal.tolerance · ℓ (the distance that angle moves
 // the object's farthest point).
-inline GoalPath goal_path(const sim::Task& task) {
-  const sim::Goal& g = task.goal;
+inline GoalPath goal_path(const Task& task) {
+  const Goal& g = task.goal;
   const double l = path_length_scale(task);
   GoalPath path;
   path.rotation_leads = std::abs(g.rotation) >= g.translation.norm() / l;

@@ -10,7 +10,7 @@
 
 namespace fingergait::plan {
 
-std::string plan_json(const sim::Task& task, const PlanResult& r) {
+std::string plan_json(const Task& task, const PlanResult& r) {
   const PlanStats& st = r.stats;
   nlohmann::ordered_json j;
   j["found"] = r.found;
@@ -65,7 +65,7 @@ std::string stage_counts(const PlanStats& st) {
   return out + ")";
 }
 
-std::string reached_words(const sim::Task& task, const PlanStats& st) {
+std::string reached_words(const Task& task, const PlanStats& st) {
   char line[256];
   std::snprintf(line, sizeof line, "reached %.6g° of %.6g°", st.rotation / kDeg,
                 task.goal.rotation / kDeg);
@@ -79,7 +79,7 @@ std::string reached_words(const sim::Task& task, const PlanStats& st) {
   return out;
 }
 
-std::string friction_words(const sim::Task& task, const PlanStats& st) {
+std::string friction_words(const Task& task, const PlanStats& st) {
   if (!std::isfinite(st.mu_critical)) return "";
   char line[128];
   std::snprintf(line, sizeof line, ", friction margin %.3g (needs μ ≥ %.3g)",
@@ -87,7 +87,7 @@ std::string friction_words(const sim::Task& task, const PlanStats& st) {
   return line;
 }
 
-std::string plan_yaml(const std::string& task_path, const sim::Task& task, const PlanResult& r) {
+std::string plan_yaml(const std::string& task_path, const Task& task, const PlanResult& r) {
   char line[256];
   std::string out = r.found ? "# A plan found by `fingergait plan " + task_path + "`:\n"
                             : "# The best partial plan of `fingergait plan " + task_path +

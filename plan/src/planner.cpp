@@ -21,7 +21,7 @@ sim::RunResult replay_of(const sim::Scenario& plan) {
 }
 
 // The rotation still to turn after the replay: the goal's less the replay's.
-double rotation_left(const sim::Task& task, const sim::RunResult& replay) {
+double rotation_left(const Task& task, const sim::RunResult& replay) {
   return task.goal.rotation - (replay.final_state.X_WO.theta - task.scenario.initial_pose.theta);
 }
 
@@ -40,10 +40,10 @@ double max_residual(const sim::RunResult& run) {
 
 }  // namespace
 
-PlanResult plan(const sim::Task& task, const PlanControl& control) {
+PlanResult plan(const Task& task, const PlanControl& control) {
   // With a margin on friction the loads are carried within the limits at mu / mu_margin too,
   // so that the plan replays with exit 0 at that friction (planner.h).
-  sim::Task searched = task;
+  Task searched = task;
   if (task.planner.mu_margin != 1.0 && !task.scenario.model.loads.empty())
     searched.scenario.model.load_mu = task.scenario.model.mu / task.planner.mu_margin;
   internal::Search search(searched, control);

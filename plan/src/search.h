@@ -46,7 +46,7 @@ double symmetry_period(const Curve& curve);
 // Whether the task's plans may close a period (planner.h): the object symmetric, the goal a
 // rotation beyond one period and without a displacement (a closed period must leave the
 // object where it was).
-bool periodic_task(const sim::Task& task);
+bool periodic_task(const Task& task);
 
 // An angle the scenario file writes exactly: d · (π/180) for a double d, as the loader
 // reads `_deg` keys (record/scenario_yaml.h: scenario_to_yaml writes d back). A plan's angles are
@@ -67,7 +67,7 @@ struct Root {
 
 class Search {
  public:
-  Search(const sim::Task& task, const PlanControl& control, PlannerTuning tuning = {})
+  Search(const Task& task, const PlanControl& control, PlannerTuning tuning = {})
       : tuning_(std::move(tuning)),
         task_(task),
         model_(task.scenario.model),
@@ -320,7 +320,7 @@ class Search {
   // --- State ---
 
   const PlannerTuning tuning_;
-  const sim::Task& task_;
+  const Task& task_;
   const sim::Model& model_;
   sim::PhaseRunner runner_;
   // The look-ahead's rolls of the node being expanded.

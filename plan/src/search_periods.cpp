@@ -29,7 +29,7 @@ double symmetry_period(const Curve& curve) {
   return kPi;
 }
 
-bool periodic_task(const sim::Task& task) {
+bool periodic_task(const Task& task) {
   const double period = symmetry_period(*task.scenario.model.curve);
   return period > 0.0 && task.goal.translation.norm() == 0.0 &&
          std::abs(task.goal.rotation) > period + task.goal.tolerance;

@@ -9,6 +9,7 @@
 #include "bindings.h"
 #include "fingergait/plan/plan_record.h"
 #include "fingergait/plan/planner.h"
+#include "fingergait/plan/task.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/scenario.h"
 #include "interrupt.h"
@@ -28,8 +29,8 @@ py::tuple plan_task(const std::string& text, const std::string& source,
   std::string yaml, json, blocked_by;
   {
     const py::gil_scoped_release release;
-    const sim::Task task =
-        origin ? record::parse_task(text, source, *origin) : record::load_task(source);
+    const plan::Task task =
+        origin ? plan::parse_task(text, source, *origin) : plan::load_task(source);
     plan::PlanControl control;
     control.stop = [&] { return signals.stop(); };
     const plan::PlanResult result = plan::plan(task, control);

@@ -19,6 +19,7 @@
 #include "fingergait/core/io.h"
 #include "fingergait/mjcf/mujoco_export.h"
 #include "fingergait/plan/planner.h"
+#include "fingergait/plan/task.h"
 #include "fingergait/record/run_record.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
@@ -56,7 +57,7 @@ std::filesystem::path run_and_export(const sim::Scenario& scenario, const std::s
   return dir;
 }
 
-sim::Scenario planned(sim::Task task) {
+sim::Scenario planned(plan::Task task) {
   const plan::PlanResult r = plan::plan(task);
   EXPECT_TRUE(r.found) << r.stats.blocked_by;
   return r.scenario;
@@ -86,7 +87,7 @@ TEST(MujocoReplay, ThePapersExample) {
 }
 
 TEST(MujocoReplay, ThePapersTaskPlannedClockwise) {
-  sim::Task task = record::load_task(source("scenarios/tasks/ellipse_rotate_120.yaml").string());
+  plan::Task task = plan::load_task(source("scenarios/tasks/ellipse_rotate_120.yaml").string());
   task.goal.rotation = -task.goal.rotation;
   const auto dir = run_and_export(planned(task), "clockwise");
   expect_held(dir, "the paper's task planned, -120°");
@@ -99,8 +100,8 @@ TEST(MujocoReplay, TheSlideScenario) {
 }
 
 TEST(MujocoReplay, TheFourFingerFullTurn) {
-  const sim::Task task =
-      record::load_task(source("scenarios/tasks/ellipse_four_fingers_360.yaml").string());
+  const plan::Task task =
+      plan::load_task(source("scenarios/tasks/ellipse_four_fingers_360.yaml").string());
   const auto dir = run_and_export(planned(task), "four_fingers_360");
   expect_held(dir, "ellipse_four_fingers_360.yaml planned");
 }
@@ -108,7 +109,7 @@ TEST(MujocoReplay, TheFourFingerFullTurn) {
 // The paper's task against gravity 9.81 on a unit mass, each finger pressing with at most 70,
 // every row force-closure at μ / 1.3, the grasp the planner's: replayed with gravity on.
 TEST(MujocoReplay, ThePapersTaskPlannedAgainstGravity) {
-  sim::Task task = record::load_task(source("scenarios/tasks/ellipse_rotate_120.yaml").string());
+  plan::Task task = plan::load_task(source("scenarios/tasks/ellipse_rotate_120.yaml").string());
   task.scenario.initial.clear();
   task.initial_given = false;
   sim::Load gravity;

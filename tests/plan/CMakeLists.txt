@@ -26,6 +26,8 @@ if(NOT FINGERGAIT_SANITIZE)
   fingergait_add_test(hidden_tasks_test.cpp LIBS fingergait::plan fingergait_test_plan_checks)
   set_tests_properties(plan_hidden_tasks_test PROPERTIES LABELS plan)
 endif()
+# The task file (task.h), read through record's field tables.
+fingergait_add_test(task_yaml_test.cpp LIBS fingergait::plan)
 # finger_roll.h is private to plan: its test sees plan/src.
 fingergait_add_test(finger_roll_test.cpp LIBS fingergait::plan)
 target_include_directories(plan_finger_roll_test PRIVATE ${PROJECT_SOURCE_DIR}/plan/src)

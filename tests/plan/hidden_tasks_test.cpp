@@ -18,7 +18,7 @@
 #include <string>
 
 #include "fingergait/plan/planner.h"
-#include "fingergait/record/scenario_yaml.h"
+#include "fingergait/plan/task.h"
 #include "support/plan_checks.h"
 #include "support/test_paths.h"
 
@@ -42,7 +42,7 @@ class Hidden : public testing::TestWithParam<HiddenTask> {};
 
 TEST_P(Hidden, PlansAndTheReplayPassesTheIndependentChecks) {
   const char* file = GetParam().file;
-  const sim::Task task = record::load_task(hidden_task(file));
+  const Task task = load_task(hidden_task(file));
   ASSERT_FALSE(task.initial_given);  // the planner chooses the grasp
   const auto start = std::chrono::steady_clock::now();
   const PlanResult r = plan(task);

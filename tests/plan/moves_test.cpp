@@ -13,7 +13,7 @@
 
 #include "fingergait/core/types.h"
 #include "fingergait/core/wrench.h"
-#include "fingergait/record/scenario_yaml.h"
+#include "fingergait/plan/task.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/simulator.h"
@@ -48,15 +48,15 @@ TEST(Later, IsAStrictOrder) {
   EXPECT_FALSE(later(a, entry(2.0, 0.1, 8)));
 }
 
-sim::Task paper_task() {
-  return record::load_task(
+Task paper_task() {
+  return load_task(
       (std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/tasks/ellipse_rotate_120.yaml")
           .lexically_normal()
           .string());
 }
 
 // The node at the task's initial grasp, as the search starts from it.
-std::shared_ptr<Node> start_node(const sim::Task& task) {
+std::shared_ptr<Node> start_node(const Task& task) {
   auto n = std::make_shared<Node>();
   n->state = sim::initial_state(task.scenario);
   n->min_epsilon = sim::grasp_report(task.scenario.model, n->state).epsilon;
@@ -65,7 +65,7 @@ std::shared_ptr<Node> start_node(const sim::Task& task) {
 }
 
 TEST(CutRoll, RollsTheNodeByExactlyItsRotation) {
-  const sim::Task task = paper_task();
+  const Task task = paper_task();
   Search search(task, PlanControl{});
   search.aim(0.0, 1000000);
   const std::shared_ptr<Node> from = start_node(task);
@@ -90,7 +90,7 @@ TEST(CutRoll, RollsTheNodeByExactlyItsRotation) {
 }
 
 TEST(CutRoll, ShorterThanHalfADegreeLeadsNowhere) {
-  const sim::Task task = paper_task();
+  const Task task = paper_task();
   Search search(task, PlanControl{});
   search.aim(0.0, 1000000);
   const std::shared_ptr<Node> from = start_node(task);
@@ -103,7 +103,7 @@ TEST(CutRoll, ShorterThanHalfADegreeLeadsNowhere) {
 // others parked: each force-closure by the LP reference, every body clear, ε at least the
 // task's floor; at μ 0.1 on the disk of three fingers.
 TEST(InitialGrasps, IncludeGraspsOfThreeFingers) {
-  sim::Task task = record::load_task(
+  Task task = load_task(
       (std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/tasks/disk_three_fingers_90.yaml")
           .string());
   task.initial_given = false;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fingergait/core/types.h"
+#include "fingergait/plan/task.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
 #include "support/plan_checks.h"
@@ -27,14 +28,14 @@ std::string task_file(const std::string& name) {
 }
 
 // The task with its initial grasp left to the planner.
-sim::Task without_initial_grasp(sim::Task task) {
+Task without_initial_grasp(Task task) {
   task.initial_given = false;
   task.scenario.initial.clear();
   return task;
 }
 
 // The task with its goal rotation replaced.
-sim::Task with_goal(sim::Task task, double degrees) {
+Task with_goal(Task task, double degrees) {
   task.goal.rotation = degrees * kDeg;
   return task;
 }
@@ -42,12 +43,12 @@ sim::Task with_goal(sim::Task task, double degrees) {
 // Replays the plan from its YAML and checks it by means the planner does not use
 // (support/plan_checks.h): every row's residual below 1e-8, the bound the paper's example
 // keeps (issue 25; the planner tightens a plan's rtol where its replay drifts further).
-void expect_sound(const sim::Task& task, const PlanResult& r) {
+void expect_sound(const Task& task, const PlanResult& r) {
   test_support::expect_sound(task, r, {.max_residual = 1e-8});
 }
 
 TEST(Planner, QuarterTurnOfADiskWithThreeFingers) {
-  const sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
+  const Task task = load_task(task_file("disk_three_fingers_90.yaml"));
   const PlanResult r = plan(task);
   expect_sound(task, r);
   EXPECT_GE(r.stats.gaits, 2);  // fingers 1 and 2 alone cannot turn it 90°
@@ -58,7 +59,7 @@ TEST(Planner, QuarterTurnOfADiskWithThreeFingers) {
 // which the shipped scenario does by hand in 9 stages with a smallest ε of 0.0155: the plan
 // keeps at least twice that margin in at most as many stages.
 TEST(Planner, ThePapersTask) {
-  const sim::Task task = record::load_task(task_file("ellipse_rotate_120.yaml"));
+  const Task task = load_task(task_file("ellipse_rotate_120.yaml"));
   const PlanResult r = plan(task);
   expect_sound(task, r);
   EXPECT_LE(r.stats.stages, 9);
@@ -69,7 +70,7 @@ TEST(Planner, ThePapersTask) {
 // only 12.7° (finger 2's second link meets the object), so the plan needs rolls that
 // penalise rolling (rolling_weight > 0).
 TEST(Planner, ThePapersTaskClockwise) {
-  const sim::Task task = with_goal(record::load_task(task_file("ellipse_rotate_120.yaml")), -120);
+  const Task task = with_goal(load_task(task_file("ellipse_rotate_120.yaml")), -120);
   const PlanResult r = plan(task);
   expect_sound(task, r);
   EXPECT_LE(r.stats.stages, 9);
@@ -86,7 +87,7 @@ TEST(Planner, ThePapersTaskClockwise) {
 // holding; the slide rows keep the holders force-closure by the LP (expect_sound) with a
 // finite holding force.
 TEST(Planner, SlidesWhereAGaitWouldMoveAFinger) {
-  const sim::Task task = record::load_task(task_file("ellipse_slide_minus120.yaml"));
+  const Task task = load_task(task_file("ellipse_slide_minus120.yaml"));
   ASSERT_TRUE(task.planner.allow_slide);
   const PlanResult r = plan(task);
   expect_sound(task, r);
@@ -110,7 +111,7 @@ TEST(Planner, SlidesWhereAGaitWouldMoveAFinger) {
 TEST(Planner, ThePapersTaskWithoutAnInitialGrasp) {
   for (const double deg : {120.0, -120.0}) {
     SCOPED_TRACE(deg);
-    sim::Task task = with_goal(record::load_task(task_file("ellipse_rotate_120.yaml")), deg);
+    Task task = with_goal(load_task(task_file("ellipse_rotate_120.yaml")), deg);
     task = without_initial_grasp(task);
     const PlanResult r = plan(task);
     ASSERT_TRUE(r.found) << r.stats.blocked_by;
@@ -123,7 +124,7 @@ TEST(Planner, ThePapersTaskWithoutAnInitialGrasp) {
 // 1.298 at most, and is refused with a message that says so); the plan, its μ lowered to
 // 0.3 / 1.3, replays to the goal.
 TEST(Planner, AFrictionMarginIsKeptAndThePlanReplaysAtTheLowerFriction) {
-  sim::Task given = record::load_task(task_file("ellipse_rotate_120.yaml"));
+  Task given = load_task(task_file("ellipse_rotate_120.yaml"));
   given.planner.mu_margin = 1.3;
   const PlanResult refused = plan(given);
   EXPECT_FALSE(refused.found);
@@ -131,7 +132,7 @@ TEST(Planner, AFrictionMarginIsKeptAndThePlanReplaysAtTheLowerFriction) {
       refused.stats.blocked_by.find("the initial grasp is force-closure only for mu > 0.2311"),
       std::string::npos)
       << refused.stats.blocked_by;
-  sim::Task task = given;
+  Task task = given;
   task = without_initial_grasp(task);
   const PlanResult r = plan(task);
   ASSERT_TRUE(r.found) << r.stats.blocked_by;
@@ -150,7 +151,7 @@ TEST(Planner, AFrictionMarginIsKeptAndThePlanReplaysAtTheLowerFriction) {
 // planner: the same task planned without the limit needs up to 111 at μ / 1.3. The plan
 // keeps every row within the limit, at μ and at μ / 1.3, and replays at μ / 1.3 with exit 0.
 TEST(Planner, ALoadWithinTheHandsLimitsAtAFrictionMargin) {
-  sim::Task task = record::load_task(task_file("ellipse_rotate_120.yaml"));
+  Task task = load_task(task_file("ellipse_rotate_120.yaml"));
   task = without_initial_grasp(task);
   sim::Load gravity;
   gravity.gravity = Vec2(0.0, -9.81);
@@ -180,7 +181,7 @@ TEST(Planner, ALoadWithinTheHandsLimitsAtAFrictionMargin) {
 // Four fingers turn the paper's ellipse a full turn (section 7.3's hand and initial grasp
 // with a fourth finger opposite the third).
 TEST(Planner, AFullTurnOfTheEllipseWithFourFingers) {
-  const sim::Task task = record::load_task(task_file("ellipse_four_fingers_360.yaml"));
+  const Task task = load_task(task_file("ellipse_four_fingers_360.yaml"));
   const PlanResult r = plan(task);
   expect_sound(task, r);
   EXPECT_GE(r.stats.gaits, 4);
@@ -189,7 +190,7 @@ TEST(Planner, AFullTurnOfTheEllipseWithFourFingers) {
 // The ellipse a full turn by three fingers (a hand of three equal fingers 120° apart, μ = 0.4,
 // the initial grasp chosen).
 TEST(Planner, AFullTurnOfTheEllipseWithThreeFingers) {
-  const sim::Task task = record::load_task(task_file("ellipse_three_fingers_360.yaml"));
+  const Task task = load_task(task_file("ellipse_three_fingers_360.yaml"));
   ASSERT_EQ(task.scenario.model.fingers.size(), 3u);
   const PlanResult r = plan(task);
   expect_sound(task, r);
@@ -199,7 +200,7 @@ TEST(Planner, AFullTurnOfTheEllipseWithThreeFingers) {
 // The disk at μ = 0.2, where two fingers hold it alone only within 22.6° of antipodal: four
 // fingers, the initial grasp chosen.
 TEST(Planner, TheDiskWithLittleFriction) {
-  const sim::Task task = record::load_task(task_file("disk_four_fingers_90.yaml"));
+  const Task task = load_task(task_file("disk_four_fingers_90.yaml"));
   ASSERT_EQ(task.scenario.model.mu, 0.2);
   const PlanResult r = plan(task);
   expect_sound(task, r);
@@ -246,7 +247,7 @@ void expect_periodic(const PlanResult& r) {
 TEST(Planner, TwoFullTurnsRepeatAPeriod) {
   for (const char* file : {"ellipse_four_fingers_360.yaml", "disk_three_fingers_90.yaml"}) {
     SCOPED_TRACE(file);
-    const sim::Task task = with_goal(record::load_task(task_file(file)), 720);
+    const Task task = with_goal(load_task(task_file(file)), 720);
     const PlanResult r = plan(task);
     expect_sound(task, r);
     expect_periodic(r);
@@ -257,7 +258,7 @@ TEST(Planner, TwoFullTurnsRepeatAPeriod) {
 // (their u moved by π in each copy, like the gaits'), and the copies replay to the goal, the
 // last roll taking up the rounding error a slide carries over into a copy (planner.h).
 TEST(Planner, AFullTurnTwiceWithSlidesInThePeriod) {
-  sim::Task task = with_goal(record::load_task(task_file("ellipse_four_fingers_360.yaml")), 720);
+  Task task = with_goal(load_task(task_file("ellipse_four_fingers_360.yaml")), 720);
   task.planner.allow_slide = true;
   const PlanResult r = plan(task);
   expect_sound(task, r);
@@ -268,10 +269,10 @@ TEST(Planner, AFullTurnTwiceWithSlidesInThePeriod) {
 // The superellipse |x/3|^4 + |y/2|^4 = 1 held by four fingers at its sides, a quarter turn at
 // the two ends of the range of friction, mu = 0.2 and 1.
 TEST(Planner, AQuarterTurnOfASuperellipseWithLittleAndMuchFriction) {
-  const sim::Task base = record::load_task(task_file("superellipse_four_fingers_90.yaml"));
+  const Task base = load_task(task_file("superellipse_four_fingers_90.yaml"));
   for (const double mu : {0.2, 1.0}) {
     SCOPED_TRACE(mu);
-    sim::Task task = base;
+    Task task = base;
     task.scenario.model.mu = mu;
     expect_sound(task, plan(task));
   }
@@ -280,11 +281,11 @@ TEST(Planner, AQuarterTurnOfASuperellipseWithLittleAndMuchFriction) {
 // A convex shape from a points file (an egg), the initial grasp chosen, at mu = 0.5 (the
 // task's) and at the two ends of the range of friction, 0.2 and 1.
 TEST(Planner, AShapeFromAPointsFileWithTheInitialGraspChosen) {
-  const sim::Task base = record::load_task(task_file("egg_points_120.yaml"));
+  const Task base = load_task(task_file("egg_points_120.yaml"));
   ASSERT_FALSE(base.initial_given);
   for (const double mu : {0.5, 0.2, 1.0}) {
     SCOPED_TRACE(mu);
-    sim::Task task = base;
+    Task task = base;
     task.scenario.model.mu = mu;
     const PlanResult r = plan(task);
     ASSERT_TRUE(r.found) << r.stats.blocked_by;
@@ -294,25 +295,25 @@ TEST(Planner, AShapeFromAPointsFileWithTheInitialGraspChosen) {
 
 // The disk with three fingers a full turn, and a quarter turn with mu = 1.
 TEST(Planner, TheDiskAFullTurnAndWithMuchFriction) {
-  const sim::Task base = record::load_task(task_file("disk_three_fingers_90.yaml"));
+  const Task base = load_task(task_file("disk_three_fingers_90.yaml"));
   expect_sound(with_goal(base, 360), plan(with_goal(base, 360)));
-  sim::Task grippy = base;
+  Task grippy = base;
   grippy.scenario.model.mu = 1.0;
   expect_sound(grippy, plan(grippy));
 }
 
 TEST(Planner, ClockwiseTurns) {
-  const sim::Task base = record::load_task(task_file("disk_three_fingers_90.yaml"));
+  const Task base = load_task(task_file("disk_three_fingers_90.yaml"));
   for (const double deg : {-90.0, -360.0}) {
     SCOPED_TRACE(deg);
-    const sim::Task task = with_goal(base, deg);
+    const Task task = with_goal(base, deg);
     expect_sound(task, plan(task));
   }
 }
 
 // Without initial.fingers the planner chooses the initial grasp; the plan writes it out.
 TEST(Planner, ChoosesTheInitialGraspWhenTheTaskLeavesItOut) {
-  sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
+  Task task = load_task(task_file("disk_three_fingers_90.yaml"));
   task = without_initial_grasp(task);
   const PlanResult r = plan(task);
   ASSERT_TRUE(r.found) << r.stats.blocked_by;
@@ -326,7 +327,7 @@ TEST(Planner, ChoosesTheInitialGraspWhenTheTaskLeavesItOut) {
 // Initial grasps of every finger count, not pairs alone: the four-finger disk turned 720°,
 // which stalled near 100° from every pair's grasp, plans with the defaults.
 TEST(Planner, ChoosesAGraspOfEveryFingerWhereThePairsStall) {
-  const sim::Task task = record::load_task(task_file("disk_four_fingers_720.yaml"));
+  const Task task = load_task(task_file("disk_four_fingers_720.yaml"));
   ASSERT_FALSE(task.initial_given);
   const PlanResult r = plan(task);
   ASSERT_TRUE(r.found) << r.stats.blocked_by;
@@ -337,7 +338,7 @@ TEST(Planner, ChoosesAGraspOfEveryFingerWhereThePairsStall) {
 }
 
 TEST(Planner, SameTaskSamePlan) {
-  const sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
+  const Task task = load_task(task_file("disk_three_fingers_90.yaml"));
   const PlanResult a = plan(task), b = plan(task);
   EXPECT_EQ(record::scenario_to_yaml(a.scenario), record::scenario_to_yaml(b.scenario));
   EXPECT_EQ(a.stats.simulated_rows, b.stats.simulated_rows);
@@ -345,7 +346,7 @@ TEST(Planner, SameTaskSamePlan) {
 }
 
 TEST(Planner, AMarginFloorIsKept) {
-  sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
+  Task task = load_task(task_file("disk_three_fingers_90.yaml"));
   task.planner.min_epsilon = 0.2;
   const PlanResult r = plan(task);
   if (r.found) {
@@ -358,7 +359,7 @@ TEST(Planner, AMarginFloorIsKept) {
 
 TEST(Planner, AGraspThatDoesNotHoldHasNoPlan) {
   // μ = 0.05 on the ellipse: the paper's initial grasp is not force-closure.
-  sim::Task task = record::load_task(task_file("ellipse_rotate_120.yaml"));
+  Task task = load_task(task_file("ellipse_rotate_120.yaml"));
   task.scenario.model.mu = 0.05;
   const PlanResult r = plan(task);
   EXPECT_FALSE(r.found);
@@ -376,7 +377,7 @@ TEST(Planner, AGraspThatDoesNotHoldHasNoPlan) {
 TEST(Planner, AGoalTranslationIsReachedWithTheRotation) {
   for (const char* file : {"disk_three_fingers_90.yaml", "ellipse_rotate_120.yaml"}) {
     SCOPED_TRACE(file);
-    sim::Task task = record::load_task(task_file(file));
+    Task task = load_task(task_file(file));
     task.goal.translation =
         std::string(file).starts_with("disk") ? Vec2(0.4, -0.3) : Vec2(0.3, 0.2);
     const PlanResult r = plan(task);
@@ -395,9 +396,9 @@ TEST(Planner, AGoalTranslationIsReachedWithTheRotation) {
 // ellipse moved by (-2.5, -1), beyond the reach of one roll of its hand (roll, re-grasp, roll
 // again).
 TEST(Planner, APureTranslation) {
-  sim::Task disk = with_goal(record::load_task(task_file("disk_three_fingers_90.yaml")), 0);
+  Task disk = with_goal(load_task(task_file("disk_three_fingers_90.yaml")), 0);
   disk.goal.translation = Vec2(0.5, 0.3);
-  for (const sim::Task& task : {disk, record::load_task(task_file("ellipse_translate.yaml"))}) {
+  for (const Task& task : {disk, load_task(task_file("ellipse_translate.yaml"))}) {
     SCOPED_TRACE(task.scenario.model.curve->spec());
     const Vec2 by = task.goal.translation;
     ASSERT_EQ(task.goal.rotation, 0.0);
@@ -413,18 +414,18 @@ TEST(Planner, APureTranslation) {
     EXPECT_EQ(r.stats.rotation, 0.0);
     EXPECT_LT((r.stats.translation - by).norm(), 1e-6);
   }
-  EXPECT_GE(plan(record::load_task(task_file("ellipse_translate.yaml"))).stats.rolls, 2);
+  EXPECT_GE(plan(load_task(task_file("ellipse_translate.yaml"))).stats.rolls, 2);
 }
 
 // Goal poses: the disk moved by (-0.6, 0.4) as it turns 10° (the translation leads), and
 // ellipse_pose.yaml, the paper's ellipse to the pose (-2, 1, 120°) (the rotation leads); the
 // translation and the rotation in proportion in every roll.
 TEST(Planner, AGoalPose) {
-  sim::Task disk = with_goal(record::load_task(task_file("disk_three_fingers_90.yaml")), 10.0);
+  Task disk = with_goal(load_task(task_file("disk_three_fingers_90.yaml")), 10.0);
   disk.goal.translation = Vec2(-0.6, 0.4);
-  const sim::Task ellipse = record::load_task(task_file("ellipse_pose.yaml"));
+  const Task ellipse = load_task(task_file("ellipse_pose.yaml"));
   EXPECT_EQ(ellipse.goal.translation, Vec2(-2, 1));
-  for (const sim::Task& task : {disk, ellipse}) {
+  for (const Task& task : {disk, ellipse}) {
     SCOPED_TRACE(task.scenario.model.curve->spec());
     const PlanResult r = plan(task);
     expect_sound(task, r);
@@ -439,7 +440,7 @@ TEST(Planner, AGoalPose) {
 }
 
 TEST(Planner, TheBudgetEndsTheSearch) {
-  sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
+  Task task = load_task(task_file("disk_three_fingers_90.yaml"));
   task.planner.budget = 50;
   const PlanResult r = plan(task);
   EXPECT_FALSE(r.found);
@@ -449,7 +450,7 @@ TEST(Planner, TheBudgetEndsTheSearch) {
 }
 
 TEST(Planner, StopEndsTheSearch) {
-  const sim::Task task = record::load_task(task_file("disk_three_fingers_90.yaml"));
+  const Task task = load_task(task_file("disk_three_fingers_90.yaml"));
   PlanControl control;
   control.stop = [] { return std::optional<std::string>("interrupted by SIGINT"); };
   const PlanResult r = plan(task, control);

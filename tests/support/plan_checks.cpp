@@ -16,7 +16,7 @@
 
 namespace fingergait::test_support {
 
-void expect_physical(const sim::Task& task, const plan::PlanResult& r, const sim::RunResult& run) {
+void expect_physical(const plan::Task& task, const plan::PlanResult& r, const sim::RunResult& run) {
   for (const sim::Phase& ph : r.scenario.phases)
     if (const auto* roll = std::get_if<sim::RollPhase>(&ph)) {
       EXPECT_EQ(roll->until, sim::RollPhase::Until::end);
@@ -65,7 +65,8 @@ void expect_physical(const sim::Task& task, const plan::PlanResult& r, const sim
   EXPECT_EQ(overlapping, 0);
 }
 
-void expect_sound(const sim::Task& task, const plan::PlanResult& r, const PlanCheckLimits& limits) {
+void expect_sound(const plan::Task& task, const plan::PlanResult& r,
+                  const PlanCheckLimits& limits) {
   ASSERT_TRUE(r.found) << r.stats.blocked_by;
   const sim::Scenario replayed =
       record::parse_scenario(record::scenario_to_yaml(r.scenario), r.scenario.source);

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "fingergait/plan/planner.h"
+#include "fingergait/plan/task.h"
 #include "fingergait/sim/scenario.h"
 #include "fingergait/sim/simulator.h"
 
@@ -28,14 +29,14 @@ struct PlanCheckLimits {
 // first and last rows, every gait that puts a finger down followed by planner.settle at
 // rest, the friction it needs below mu / mu_margin, and no finger overlapping itself in any
 // row (an independent geometric test).
-void expect_physical(const sim::Task& task, const plan::PlanResult& r, const sim::RunResult& run);
+void expect_physical(const plan::Task& task, const plan::PlanResult& r, const sim::RunResult& run);
 
 // Replays the plan from its YAML and checks it: expect_physical, the pose reached, and in
 // every row the touching fingers (a slide's holders) force-closure by the LP and by the row,
 // a slide's holding force finite, the clearance positive, the residual below
 // limits.max_residual; the smallest ε the one reported and at least planner.min_epsilon,
 // and the stage records covering the phases in order.
-void expect_sound(const sim::Task& task, const plan::PlanResult& r,
+void expect_sound(const plan::Task& task, const plan::PlanResult& r,
                   const PlanCheckLimits& limits = {});
 
 }  // namespace fingergait::test_support

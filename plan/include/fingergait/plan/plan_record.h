@@ -18,17 +18,16 @@ std::string stage_counts(const PlanStats& stats);
 
 // "reached 104.1° of 120°", and for a goal with a translation " and a translation of
 // (0.31, 0.18) of (0.5, 0.3)": how far a plan (or the furthest partial plan) got.
-std::string reached_words(const sim::Task& task, const PlanStats& stats);
+std::string reached_words(const Task& task, const PlanStats& stats);
 
 // ", friction margin 1.42 (needs μ ≥ 0.211)": the plan's mu / mu_critical and the friction it
 // needs, as `fingergait plan`'s report gives them; "" where mu_critical is not finite.
-std::string friction_words(const sim::Task& task, const PlanStats& stats);
+std::string friction_words(const Task& task, const PlanStats& stats);
 
 // plan.yaml's text (partial.yaml's when !result.found): three comment lines naming
 // `task_path` and the plan's stages, rotation, ε and clearance, then
 // scenario_to_yaml(result.scenario). `fingergait run` replays it as it is.
-std::string plan_yaml(const std::string& task_path, const sim::Task& task,
-                      const PlanResult& result);
+std::string plan_yaml(const std::string& task_path, const Task& task, const PlanResult& result);
 
 // plan.json's text (two-space indents, a final newline): found, goal_rotation, rotation,
 // goal_translation [x, y], translation [x, y] (reached), stages, rolls, gaits, slides, min_epsilon,
@@ -36,6 +35,6 @@ std::string plan_yaml(const std::string& task_path, const sim::Task& task,
 // mu_critical; each null where not finite), expansions, simulated_rows, look_ahead_steps, wall_s,
 // blocked_by (null when found) and stage_records [{kind, phases [first, last], ended_by, modes,
 // rotation (rolls), min_epsilon, min_clearance}].
-std::string plan_json(const sim::Task& task, const PlanResult& result);
+std::string plan_json(const Task& task, const PlanResult& result);
 
 }  // namespace fingergait::plan

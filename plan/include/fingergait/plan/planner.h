@@ -1,4 +1,4 @@
-// Roll-and-gait planning over the contact C-space: from a task (sim/scenario.h: Task) to a
+// Roll-and-gait planning over the contact C-space: from a task (task.h: Task) to a
 // scenario that `fingergait run` replays, rolling the object to its goal rotation with
 // finger gaits between the rolls.
 //
@@ -124,6 +124,7 @@
 #include <string>
 #include <vector>
 
+#include "fingergait/plan/task.h"
 #include "fingergait/sim/scenario.h"
 
 namespace fingergait::plan {
@@ -188,6 +189,6 @@ struct PlanControl {
 // reach furthest, the pair with ε ≥ 0.02 (else any force-closure pair) that rolls furthest,
 // the other fingers parked, or such a pair with every other finger down too (see above);
 // the plan writes it out.
-PlanResult plan(const sim::Task& task, const PlanControl& control = {});
+PlanResult plan(const Task& task, const PlanControl& control = {});
 
 }  // namespace fingergait::plan

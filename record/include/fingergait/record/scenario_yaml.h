@@ -1,5 +1,5 @@
-// Scenario and task files (sim/scenario.h: Scenario, Task): YAML read, validated and written
-// back.
+// Scenario files (sim/scenario.h: Scenario): YAML read, validated and written back; the part of
+// a planning task's file that is a scenario's (plan/task.h) is read the same way.
 //
 // The format (every key; a key marked "optional" takes the default of the member
 // initialiser of the struct it fills, in sim/scenario.h and sim/model.h: those are the one place
@@ -138,43 +138,9 @@
 // start): "initial: finger 1 link 3 / object are 0.012 apart, at or below clearance_threshold 0.05
 // where the first roll starts". Both are reported at the line of the initial key.
 //
-// A planning task (`fingergait plan`, plan/planner.h; sim/scenario.h: Task) is a scenario
-// without phases, whose initial.fingers may be left out (the planner then chooses the
-// initial grasp), with a goal and the planner's settings. The format adds two keys to a
-// scenario's and drops phases:
-//
-//   goal:                            # required: rotation_deg, translation or both, or pose
-//     rotation_deg: 120              # signed (negative: clockwise), any magnitude; default 0;
-//                                    # a round angle in radians (0 < |v| ≤ 2π and within
-//                                    # 1e-4 of a multiple of π/12: 3.14159, 2.0943951) is
-//                                    # refused as one
-//     translation: [0, 0]            # the object's displacement, default none; the planner
-//                                    # moves the object along the straight line in (x, y, θ)
-//                                    # to the goal, a pure translation too
-//     pose: [x, y, theta_deg]        # instead of the two above: the goal pose, absolute
-//                                    # (the rotation and translation from initial.pose)
-//     tolerance_deg: 5.7295779513e-5 # optional, > 0: how close the final θ must come
-//                                    # (default 1e-6 rad: a replay within it of its own plan
-//                                    # is the same motion; long plans drift by a few 1e-8)
-//     tolerance_position: 1e-6       # optional, > 0: how close the final position must come
-//                                    # (default tolerance_deg's angle times max(1, the
-//                                    # object's largest radius), the distance that angle
-//                                    # moves its farthest point)
-//                                    # A goal of no motion is refused.
-//   planner:                         # optional, every key optional
-//     max_stages: 40                 # 1 … 1000: rolls plus re-grasping stages
-//     min_epsilon: 0                 # ≥ 0: a floor on ε at every instant
-//     seed: 1                        # 0 … 4294967295
-//     budget: 200000                 # 1 … 1e9 simulated rows (CVODE steps and gait samples);
-//                                    # default 200000 per started 360° of the goal
-//     allow_slide: false             # true: a touching finger may also be relocated by a
-//                                    # slide (section 7.4) where a gait would lift it
-//     settle: 0.2                    # ≥ 0, seconds: every gait that puts a finger down
-//                                    # rests this long before the next lift or roll
-//     mu_margin: 1                   # 1 … 1000: every row stays force-closure at
-//                                    # mu / mu_margin (1: at mu, today's plans)
-//
-// Validated like a scenario, with the same one-line errors.
+// A planning task (`fingergait plan`; plan/task.h documents its keys) is a scenario without
+// phases, with a goal and the planner's settings: a document that extends a scenario's, read by
+// plan through record's field tables (yaml_fields.h), with the same one-line errors.
 #pragma once
 
 #include <string>
@@ -188,10 +154,6 @@ namespace fingergait::record {
 // line and key path. mapping: text made from a mapping (a Python dict as JSON or YAML, a
 // sweep's point), whose lines are nobody's: placed by key path alone.
 enum class TextOrigin { file, mapping };
-
-sim::Task load_task(const std::string& path);
-sim::Task parse_task(const std::string& yaml_text, const std::string& source,
-                     TextOrigin origin = TextOrigin::file);
 
 // Reads and validates the scenario file at `path` (source = path in messages).
 sim::Scenario load_scenario(const std::string& path);

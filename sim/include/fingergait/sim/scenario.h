@@ -1,7 +1,7 @@
-// Scenarios: a Model, the initial state and the list of phases (and a planning task: a
-// scenario with a goal). The YAML format of both, every key and its default, and its reader
-// and writer are record/'s (record/scenario_yaml.h); the member initialisers below and in
-// model.h are the one place the defaults live.
+// Scenarios: a Model, the initial state and the list of phases. Their YAML format, every key and
+// its default, and its reader and writer are record/'s (record/scenario_yaml.h); the member
+// initialisers below and in model.h are the one place the defaults live. (A planning task, a
+// scenario with a goal, is plan/'s: plan/task.h.)
 #pragma once
 
 #include <cstdint>
@@ -129,37 +129,4 @@ struct Scenario {
   int frames = 40;
 };
 
-// A planning task (`fingergait plan`, plan/planner.h): a scenario without phases, whose
-// initial.fingers may be left out (the planner then chooses the initial grasp), with a goal
-// and the planner's settings. Its file format is record/scenario_yaml.h's.
-struct Goal {
-  double rotation = 0.0;  // rad
-  Vec2 translation = Vec2::Zero();
-  // rad; 1e-6 rad: a replay within it of its own plan is the same motion (a long plan's
-  // replay drifts by a few 1e-8 rad; 1e-6° was missed by 720° plans).
-  double tolerance = 1e-6;
-  // The translation's tolerance (the object's units); unset: tolerance times max(1, the
-  // object's largest radius), the distance that angle moves its farthest point.
-  std::optional<double> position_tolerance;
-};
-struct PlannerSettings {
-  int max_stages = 40;
-  double min_epsilon = 0.0;
-  std::uint32_t seed = 1;
-  // Simulated rows (CVODE steps and gait samples) the search may spend; 0: the default,
-  // 200000 and as much again per further 360° of the goal's rotation (plan/src/search.h).
-  long budget = 0;
-  bool allow_slide = false;
-  // Seconds every gait that puts a finger down settles for (GaitPhase::settle), ≥ 0.
-  double settle = 0.2;
-  // ≥ 1: every row of the plan stays force-closure at mu / mu_margin (its mu_critical, sim/
-  // trajectory.h, below that), so the plan replays with exit 0 at that friction too.
-  double mu_margin = 1.0;
-};
-struct Task {
-  Scenario scenario;           // phases empty; initial empty when not given
-  bool initial_given = false;  // initial.fingers was in the file
-  Goal goal;
-  PlannerSettings planner;
-};
 }  // namespace fingergait::sim

@@ -1,6 +1,6 @@
-// Planning task files (scenario_yaml.h: the task's keys): a scenario's top level without phases,
-// read through record's field tables (yaml_fields.h), with the goal and the planner's settings as
-// tables of their own and initial.fingers optional. A task is not written.
+// Planning task files (task.h: the task's keys): a scenario's top level without phases, read
+// through record's field tables (record/yaml_fields.h), with the goal and the planner's settings
+// as tables of their own and initial.fingers optional. A task is not written.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,17 +10,15 @@
 
 #include "fingergait/core/io.h"
 #include "fingergait/core/types.h"
+#include "fingergait/plan/task.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/record/yaml_fields.h"
 #include "fingergait/sim/scenario.h"
 
-namespace fingergait::record {
+namespace fingergait::plan {
 namespace {
 
 using namespace fingergait::record::yaml;  // the field tables and their readers
-using sim::Goal;
-using sim::PlannerSettings;
-using sim::Task;
 
 // ---- goal and planner (Goal, PlannerSettings) ----
 
@@ -176,11 +174,12 @@ const MapSpec<TaskRead, sim::Scenario>& task_map() {
 
 }  // namespace
 
-Task parse_task(const std::string& yaml_text, const std::string& source, TextOrigin origin) {
+Task parse_task(const std::string& yaml_text, const std::string& source,
+                record::TextOrigin origin) {
   TaskRead doc;
   doc.fingers_optional = true;    // the planner then chooses the initial grasp
   doc.bases_within_reach = true;  // and its grasps are not refused for a reason it cannot name
-  read_document(yaml_text, source, origin, task_map(), doc);
+  record::yaml::read_document(yaml_text, source, origin, task_map(), doc);
   Task t;
   t.scenario = std::move(doc.scenario);
   t.initial_given = !t.scenario.initial.empty();
@@ -190,7 +189,7 @@ Task parse_task(const std::string& yaml_text, const std::string& source, TextOri
 }
 
 Task load_task(const std::string& path) {
-  return parse_task(read_document_text(path, "task"), path);
+  return parse_task(record::yaml::read_document_text(path, "task"), path);
 }
 
-}  // namespace fingergait::record
+}  // namespace fingergait::plan
