@@ -3,6 +3,8 @@
 #   - sim is physics only: its target links neither yaml-cpp nor nlohmann-json (read from the
 #     exported link interface of a configured build, BUILD) and no file under sim/ includes
 #     either library's headers; the file formats are record/'s.
+#   - sim knows no planning task: no file under sim/ names plan's Task, Goal or PlannerSettings
+#     (plan/task.h), nor includes a plan header.
 #   - render is GL only, over core: its target links neither fingergait::sim nor
 #     fingergait::record (the exported link interface again) and no file under render/ includes
 #     their headers; what is drawn from runs is figures/'s.
@@ -52,6 +54,12 @@ forbid() {
 }
 # sim is physics only; render is GL only, over core.
 forbid sim "a file-format library" 'yaml-cpp|nlohmann' '#include <(yaml-cpp|nlohmann)/'
+# sim knows no planning task (plan/task.h: Task, Goal, PlannerSettings).
+if hits=$(git grep -n -E '\b(struct|class) (Task|Goal|PlannerSettings)\b|\b(plan::)?(Task|PlannerSettings)\b[ &]|#include "fingergait/plan/' -- sim/); then
+  echo "check_layout: sim/ names a planning task (plan/task.h's):" >&2
+  echo "$hits" >&2
+  fail=1
+fi
 forbid render "sim or record" 'fingergait::(sim|record)' '#include "fingergait/(sim|record)/'
 forbid mjcf "MuJoCo or a file-format library" 'mujoco|yaml-cpp|nlohmann' '#include <(mujoco|yaml-cpp|nlohmann)/'
 
@@ -70,6 +78,7 @@ printf '\n'
 if [[ $show_sites -eq 1 ]]; then
   sites core contact sim record mjcf plan render figures cli python
 fi
-[[ $fail -eq 0 ]] && echo "check_layout: sim links neither yaml-cpp nor nlohmann-json;" \
+[[ $fail -eq 0 ]] && echo "check_layout: sim links neither yaml-cpp nor nlohmann-json" \
+  "and knows no planning task;" \
   "render links neither sim nor record; mjcf links no MuJoCo"
 exit $fail

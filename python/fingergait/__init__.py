@@ -1084,7 +1084,7 @@ def plan(task: Union[PathLike, Dict[str, Any]]) -> Plan:
     Parameters
     ----------
     task : str, os.PathLike or dict
-        A task file's path, or a dict of the same keys (record/scenario_yaml.h: a scenario
+        A task file's path, or a dict of the same keys (plan/task.h: a scenario
         without phases, with ``goal`` and ``planner``).
 
     Returns
