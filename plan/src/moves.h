@@ -3,8 +3,12 @@
 // needs; the search loop (Search::search) dispatches on them in its one std::visit.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <optional>
 #include <queue>
+#include <set>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -67,5 +71,28 @@ struct Later {
   }
 };
 using Open = std::priority_queue<Entry, std::vector<Entry>, Later>;
+
+// One best-first search at one margin target, kept between its turns (Search::advance): its
+// open list, the nodes met, the crowding of each bin, and the plan found.
+struct Frontier {
+  explicit Frontier(double margin_target) : target(margin_target) {}
+  double target = 0.0;
+  bool started = false;  // the roots pushed
+  Open open;
+  long order = 0;
+  // Nodes already met, by what matters for what can follow (Search::key_of).
+  std::set<std::string> seen;
+  // The nodes expanded so far per bin of progress (Search::advance).
+  std::map<long, int> crowd;
+  std::optional<Node> plan;
+  long spent = 0;       // the rows this search simulated
+  long closed_by = -1;  // `spent` when a period closed, else −1
+  // Whether it can go on: its open list not empty and, with a plan, the search for a shorter
+  // one not over (a closed period's plan is searched past for as many rows again).
+  bool open_ended() const {
+    if (started && open.empty()) return false;
+    return !plan || (closed_by >= 0 && spent < 2 * closed_by);
+  }
+};
 
 }  // namespace fingergait::plan::internal

@@ -81,13 +81,17 @@ class Search {
                     : 0.0) {}
 
   PlanResult run();
+  // The roots (the task's initial grasp, or those chosen: initial_grasps) and the checks on
+  // them before any search: the no-plan result where none can start, else nullopt. run()
+  // calls it first.
+  std::optional<PlanResult> start();
   const PlannerTuning& tuning() const { return tuning_; }
 
   // Where a move sends a node after a roll, and an entry for the open list.
   using Arrive = std::function<void(Node)>;
   using Push = std::function<void(Entry)>;
 
-  // --- The moves, each taken alone (search.cpp; moves.h); search() takes them in turn ---
+  // --- The moves, each taken alone (search.cpp; moves.h); advance() takes them in turn ---
 
   // Sets the margin target of the search and the simulated rows it may reach.
   void aim(double target, long limit) {
@@ -103,6 +107,19 @@ class Search {
   // The roll from `from` to the waypoint turned by the period, the gaits back to its grasp
   // (close_to) and the period repeated (repeat): the whole plan, or nullopt.
   std::optional<Node> close(const Node& from, const ClosePeriod& move, std::string& blocked);
+
+  // --- The searches (search.cpp) ---
+
+  // The searches at every margin target in turns (one Frontier each, best target first),
+  // until one finds a plan, every open list empties or the budget ends: the plan, or nullopt.
+  std::optional<Node> schedule(std::vector<Frontier>& frontiers, Node& furthest,
+                               std::string& blocked);
+  // One best-first search at margin target_ = s.target, taken on from where it stopped until
+  // it has simulated `until` rows in all (s.spent), it ends (Frontier::open_ended) or the budget
+  // does: the entry with the fewest stages expected in all first (the estimate of a re-grasp
+  // from its look-ahead), ties to the larger margin, then to the earlier entry, so it is
+  // deterministic. The moves it takes do not depend on where its turns end.
+  void advance(Frontier& s, long until, Node& furthest, std::string& blocked);
 
   // The initial grasps when the task leaves them to the planner: two fingers on contacts of
   // the grid, each in the posture whose look-ahead roll reaches furthest (roll_placed), the
@@ -134,11 +151,8 @@ class Search {
 
   // --- The search (search.cpp) ---
 
-  // One best-first search at margin target_, until a plan, an empty open list or `limit`
-  // simulated rows: the entry with the fewest stages expected in all first (the estimate of
-  // a re-grasp from its look-ahead), ties to the larger margin, then to the earlier entry,
-  // so it is deterministic.
-  std::optional<Node> search(long limit, Node& furthest, std::string& blocked);
+  // The search's first entries: the roots at least target_ and holding.
+  void push_roots(Frontier& s, const Push& push);
   // The roll toward the goal from `after` (a node after a re-grasp) with rolling_weight
   // `weight`, to its event: the node it leads to arrives, and the same roll cut short at
   // tuning_.roll_cuts of its progress goes to the open list.
@@ -339,7 +353,7 @@ class Search {
   // or the goal is not a rotation beyond it alone (period closures are then not tried).
   double period_ = 0.0;
   long rows_ = 0;
-  long limit_ = 0;  // the rows the search at the current target may reach
+  long limit_ = 0;  // the rows a simulation may reach: the budget
   long horizon_steps_ = 0;
   long expansions_ = 0;
   double best_progress_ = 0.0;  // |σ|

@@ -28,6 +28,10 @@ struct PlannerTuning {
   // the least ε of the hand-written example of the paper's task (0.0155).
   std::vector<double> margin_targets = {0.2, 0.1, 0.06, 0.045, 0.031, 0.02, 0.01};
   double start_fraction = 0.9;
+  // The targets' searches take turns (Search::schedule): in round r the search at the k-th
+  // target may go on until it has simulated first_allowance · 2^r · margin_share^k rows.
+  double first_allowance = 4000.0;
+  double margin_share = 0.5;
   // A chosen initial grasp's pair has at least this ε when one can.
   double initial_pair_epsilon = 0.02;
   // The stages a chosen initial grasp of every finger counts as more than its estimate

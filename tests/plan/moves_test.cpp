@@ -127,5 +127,36 @@ TEST(InitialGrasps, IncludeGraspsOfThreeFingers) {
   EXPECT_GE(triples, 1);
 }
 
+// The search at one target gives the same plan and spends the same rows whether it runs in
+// one turn or in many short ones (Search::schedule relies on it).
+TEST(Advance, TheMovesDoNotDependOnWhereTurnsEnd) {
+  Task task = paper_task();
+  task.goal.rotation = -120.0 * kDeg;
+  const auto run_in_turns = [&](long step) {
+    Search search(task, PlanControl{});
+    EXPECT_FALSE(search.start().has_value());
+    Frontier f(0.03);
+    Node furthest;
+    std::string blocked;
+    int turns = 0;
+    for (long until = step; f.open_ended() && turns < 10000; until += step, ++turns)
+      search.advance(f, until, furthest, blocked);
+    return std::make_pair(std::move(f), turns);
+  };
+  const auto [whole, one] = run_in_turns(10000000);
+  const auto [pieces, many] = run_in_turns(300);
+  EXPECT_EQ(one, 1);
+  EXPECT_GT(many, 10);
+  ASSERT_TRUE(whole.plan.has_value());
+  ASSERT_TRUE(pieces.plan.has_value());
+  EXPECT_EQ(pieces.spent, whole.spent);
+  EXPECT_EQ(pieces.plan->phases.size(), whole.plan->phases.size());
+  EXPECT_EQ(pieces.plan->stages.size(), whole.plan->stages.size());
+  EXPECT_EQ(pieces.plan->rotation, whole.plan->rotation);
+  EXPECT_EQ(pieces.plan->min_epsilon, whole.plan->min_epsilon);
+  EXPECT_EQ(pieces.plan->state.X_WO.p, whole.plan->state.X_WO.p);
+  EXPECT_EQ(pieces.plan->state.q, whole.plan->state.q);
+}
+
 }  // namespace
 }  // namespace fingergait::plan::internal

@@ -49,9 +49,12 @@
 // each of those pairs with every other finger put down too, at the contact that leaves the
 // largest ε; these are estimated a stage ahead of the pairs (a grasp of every finger lifts any
 // of them without a helper put down first), so the search takes them first. Every row must
-// keep ε at or above a margin target: the targets are tried best
-// first (kMarginTargets, from 0.9 of the initial grasp's ε down to planner.min_epsilon), and
-// the first that gives a plan ends the search (each gets at most half of the budget left).
+// keep ε at or above a margin target (PlannerTuning::margin_targets, from 0.9 of the initial
+// grasp's ε down to planner.min_epsilon). Each target has its own best-first search, and the
+// searches take turns, best target first, each taken on where it stopped: in round r the
+// k-th may reach first_allowance · 2^r · margin_share^k simulated rows (Search::schedule).
+// The first that gives a plan ends the search, so a low target that plans at once is not
+// kept waiting behind a higher one that would spend the budget in vain.
 // Among the plans of one target the first found is taken (the fewest stages expected).
 // A re-grasp moves each finger once, except a helper put down in it, which may be lifted
 // and parked again (the paper's stages: place 3, move 1, park 3). A roll that loses force
