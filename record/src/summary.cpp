@@ -1,17 +1,20 @@
-// summary.json (summary.h): a writer and a reader, both driven by the field lists of
-// RunSummary.
+// summary.json (summary.h): a writer and a reader, both driven by one table per map of the
+// file (field_table.h's mechanism, the scenario YAML's).
 #include "fingergait/record/summary.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/record/field_table.h"
 
 namespace fingergait::record {
 
@@ -33,70 +36,60 @@ struct IsArray : std::false_type {};
 template <class T, std::size_t N>
 struct IsArray<std::array<T, N>> : std::true_type {};
 
-// The writer: each field in order, into an ordered object.
-class Writer {
- public:
-  explicit Writer(Json& out) : out_(out) {}
+// ---- summary.json's maps as tables of fields (field_table.h, the YAML tables' mechanism) ----
 
-  template <class T>
-  void operator()(const char* key, const T& value) {
-    out_[key] = to_json(value);
-  }
-  template <class T>
-  void omitted_when_empty(const char* key, const std::optional<T>& value) {
-    if (value) out_[key] = to_json(*value);
-  }
+class JsonReader;
+// A field's value and its path ("phases[2].t_end") for messages.
+struct JsonValue {
+  const Json* json;
+  std::string path;
+};
+// The JSON side of the field tables: a field is read through the JsonReader from its value;
+// one missing is refused ("missing") or stays empty; it is written as a JSON value.
+struct JsonFormat {
+  using Reader = JsonReader;
+  using Value = JsonValue;
+  using Map = Json;
+  using Text = Json;
+};
+template <class T>
+using JsonField = FieldOf<JsonFormat, T>;
 
-  template <class T>
-  static Json to_json(const T& value) {
-    if constexpr (IsOptional<T>::value) {
-      return value ? to_json(*value) : Json(nullptr);
-    } else if constexpr (IsVector<T>::value || IsArray<T>::value) {
-      Json a = Json::array();
-      for (const auto& v : value) a.push_back(to_json(v));
-      return a;
-    } else if constexpr (std::is_class_v<T> && !std::is_same_v<T, std::string>) {
-      Json o = Json::object();
-      Writer w(o);
-      T::fields(value, w);
-      return o;
-    } else {
-      return Json(value);
-    }
-  }
+// Each map's table (its fields in the file's order), Table<T>::fields, below.
+template <class T>
+struct Table;
 
- private:
-  Json& out_;
+template <class T>
+concept HasTable = requires {
+  Table<T>::fields;
 };
 
-// The reader: each field of an object, checked for its type, every key accounted for.
-class Reader {
- public:
-  Reader(const Json& in, std::string path, const std::string& source)
-      : in_(in), path_(std::move(path)), source_(source) {}
-
-  template <class T>
-  void operator()(const char* key, T& value) {
-    const Json* v = find(key);
-    if (v == nullptr) fail(field(key), "missing");
-    from_json(*v, field(key), value);
-  }
-  template <class T>
-  void omitted_when_empty(const char* key, std::optional<T>& value) {
-    const Json* v = find(key);
-    if (v == nullptr) {
-      value.reset();
-      return;
+// A value as JSON: lists, optionals (null when empty) and maps by their table.
+template <class T>
+Json to_json(const T& value) {
+  if constexpr (IsOptional<T>::value) {
+    return value ? to_json(*value) : Json(nullptr);
+  } else if constexpr (IsVector<T>::value || IsArray<T>::value) {
+    Json a = Json::array();
+    for (const auto& v : value) a.push_back(to_json(v));
+    return a;
+  } else if constexpr (HasTable<T>) {
+    Json o = Json::object();
+    for (const JsonField<T>& field : Table<T>::fields) {
+      if (field.written == nullptr || field.written(value))
+        o[std::string(field.key)] = field.write(value);
     }
-    T x{};
-    from_json(*v, field(key), x);
-    value = std::move(x);
+    return o;
+  } else {
+    return Json(value);
   }
-  // After the fields: no key left that is not one.
-  void finish() const {
-    for (auto it = in_.begin(); it != in_.end(); ++it)
-      if (!seen_.contains(it.key())) fail(field(it.key().c_str()), "not a field of summary.json");
-  }
+}
+
+// The reader: each value checked for its type, each map's fields read in its table's order
+// (the first missing one refused), then every key accounted for.
+class JsonReader {
+ public:
+  explicit JsonReader(const std::string& source) : source_(source) {}
 
   template <class T>
   void from_json(const Json& v, const std::string& where, T& out) const {
@@ -137,27 +130,141 @@ class Reader {
       out = v.get<T>();
     } else {
       if (!v.is_object()) fail(where, "expected an object");
-      Reader r(v, where, source_);
-      T::fields(out, r);
-      r.finish();
+      read_map(v, where, out);
     }
   }
 
- private:
-  const Json* find(const char* key) {
-    seen_.insert(key);
-    const auto it = in_.find(key);
-    return it == in_.end() ? nullptr : &*it;
+  // The object `in` (at `path`, empty for the top level) into `out` by T's table.
+  template <class T>
+  void read_map(const Json& in, const std::string& path, T& out) const {
+    const auto field_path = [&](std::string_view key) {
+      return path.empty() ? std::string(key) : path + "." + std::string(key);
+    };
+    std::set<std::string, std::less<>> seen;
+    for (const JsonField<T>& field : Table<T>::fields) {
+      seen.emplace(field.key);
+      const auto it = in.find(std::string(field.key));
+      if (it == in.end()) {
+        if (field.required) fail(field_path(field.key), "missing");
+        if (field.absent != nullptr) field.absent(*this, in, out);
+        continue;
+      }
+      field.read(*this, JsonValue{&*it, field_path(field.key)}, out);
+    }
+    for (auto it = in.begin(); it != in.end(); ++it)
+      if (!seen.contains(it.key())) fail(field_path(it.key()), "not a field of summary.json");
   }
-  std::string field(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+
+ private:
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
     throw InputError(source_ + ": " + where + ": " + what);
   }
 
-  const Json& in_;
-  std::string path_;
   const std::string& source_;
-  std::set<std::string> seen_;
+};
+
+template <class M>
+struct MemberOf;
+template <class C, class T>
+struct MemberOf<T C::*> {
+  using Class = C;
+  using Type = T;
+};
+template <auto M>
+using ClassOf = typename MemberOf<decltype(M)>::Class;
+template <auto M>
+using TypeOf = typename MemberOf<decltype(M)>::Type;
+
+template <auto M>
+void read_member(const JsonReader& reader, const JsonValue& v, ClassOf<M>& into) {
+  reader.from_json(*v.json, v.path, into.*M);
+}
+template <auto M>
+Json write_member(const ClassOf<M>& from) {
+  return to_json(from.*M);
+}
+// An optional member given: its value read as the value itself (a null number is +inf).
+template <auto M>
+void read_given(const JsonReader& reader, const JsonValue& v, ClassOf<M>& into) {
+  typename TypeOf<M>::value_type x{};
+  reader.from_json(*v.json, v.path, x);
+  into.*M = std::move(x);
+}
+template <auto M>
+Json write_given(const ClassOf<M>& from) {
+  return to_json(*(from.*M));
+}
+template <auto M>
+bool has_value(const ClassOf<M>& from) {
+  return (from.*M).has_value();
+}
+
+// A field always written and required (an optional one written as null when empty).
+template <auto M>
+constexpr JsonField<ClassOf<M>> field(std::string_view key) {
+  return {.key = key, .read = &read_member<M>, .write = &write_member<M>, .required = true};
+}
+// An optional field written only when it has a value, empty when missing.
+template <auto M>
+constexpr JsonField<ClassOf<M>> omitted_when_empty(std::string_view key) {
+  return {.key = key, .read = &read_given<M>, .write = &write_given<M>, .written = &has_value<M>};
+}
+
+// The tables, in the file's order (summary.h).
+using S = RunSummary;
+template <>
+struct Table<S::Finger> {
+  static constexpr std::array fields{
+      field<&S::Finger::base>("base"), field<&S::Finger::links>("links"),
+      field<&S::Finger::link_width>("link_width"), field<&S::Finger::tip_radius>("tip_radius")};
+};
+template <>
+struct Table<S::Phase> {
+  static constexpr std::array fields{
+      field<&S::Phase::kind>("kind"),
+      field<&S::Phase::t_start>("t_start"),
+      field<&S::Phase::t_end>("t_end"),
+      omitted_when_empty<&S::Phase::finger>("finger"),
+      field<&S::Phase::stopped_by>("stopped_by"),
+      omitted_when_empty<&S::Phase::rotation>("rotation"),
+      omitted_when_empty<&S::Phase::translation>("translation"),
+      omitted_when_empty<&S::Phase::joint_speed_first>("joint_speed_first"),
+      omitted_when_empty<&S::Phase::joint_speed_last>("joint_speed_last")};
+};
+template <>
+struct Table<S::Event> {
+  static constexpr std::array fields{field<&S::Event::t>("t"), field<&S::Event::phase>("phase"),
+                                     field<&S::Event::cause>("cause")};
+};
+template <>
+struct Table<S::Failure> {
+  static constexpr std::array fields{field<&S::Failure::t>("t"), field<&S::Failure::phase>("phase"),
+                                     field<&S::Failure::cause>("cause"),
+                                     field<&S::Failure::kind>("kind")};
+};
+template <>
+struct Table<S> {
+  static constexpr std::array fields{
+      field<&S::object>("object"),
+      field<&S::mu>("mu"),
+      field<&S::fingers>("fingers"),
+      field<&S::phases>("phases"),
+      field<&S::final_theta>("final_theta"),
+      field<&S::steps>("steps"),
+      field<&S::rhs_evals>("rhs_evals"),
+      field<&S::events>("events"),
+      field<&S::max_residual>("max_residual"),
+      field<&S::min_clearance>("min_clearance"),
+      omitted_when_empty<&S::min_clearance_rolls>("min_clearance_rolls"),
+      omitted_when_empty<&S::min_clearance_gaits>("min_clearance_gaits"),
+      omitted_when_empty<&S::mu_critical>("mu_critical"),
+      omitted_when_empty<&S::mu_margin>("mu_margin"),
+      field<&S::wall_s>("wall_s"),
+      field<&S::rows>("rows"),
+      field<&S::clearance_queries>("clearance_queries"),
+      field<&S::curve_deviation>("curve_deviation"),
+      field<&S::frames>("frames"),
+      field<&S::failure>("failure")};
 };
 
 }  // namespace
@@ -214,9 +321,7 @@ RunSummary run_summary(const Scenario& sc, const RunResult& result, double wall_
   return s;
 }
 
-std::string summary_json(const RunSummary& summary) {
-  return Writer::to_json(summary).dump(2) + "\n";
-}
+std::string summary_json(const RunSummary& summary) { return to_json(summary).dump(2) + "\n"; }
 
 RunSummary parse_summary_json(std::string_view text, const std::string& source) {
   Json j;
@@ -227,9 +332,7 @@ RunSummary parse_summary_json(std::string_view text, const std::string& source) 
   }
   if (!j.is_object()) throw InputError(source + ": expected a JSON object");
   RunSummary s;
-  Reader reader(j, "", source);
-  RunSummary::fields(s, reader);
-  reader.finish();
+  JsonReader(source).read_map(j, "", s);
   return s;
 }
 

@@ -1,4 +1,4 @@
-// Tests record/src/summary.cpp: summary.json written and read back through the one field list
+// Tests record/src/summary.cpp: summary.json written and read back through its field tables
 // (byte for byte, a failure and an infinite clearance included), the key order of the file,
 // and refusals that name the field.
 #include "fingergait/record/summary.h"

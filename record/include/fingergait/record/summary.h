@@ -1,7 +1,8 @@
 // summary.json, the report of a run (`fingergait run`, `plan`): written and read here, next
 // to trajectory.csv's writer and reader (trajectory_csv.h). Each field is listed
-// once, in the fields() of RunSummary and its parts below (const for the writer, mutable
-// for the reader), and that one list drives both, so the two cannot drift apart.
+// once, in the table of RunSummary or of its part in record/src/summary.cpp (field_table.h, the
+// mechanism of the scenario YAML's tables), and that one table drives both, so the two cannot
+// drift apart.
 //
 // The file, in this order (numbers in nlohmann::json's shortest round-trip form):
 //   object (the SPEC), mu, fingers [{base [x, y, θ], links [l1, l2, l3], link_width,
@@ -34,13 +35,6 @@ struct RunSummary {
     std::array<double, 3> links{};  // lengths
     double link_width = 0.0;
     double tip_radius = 0.0;
-    template <class S, class V>
-    static void fields(S& s, V& v) {
-      v("base", s.base);
-      v("links", s.links);
-      v("link_width", s.link_width);
-      v("tip_radius", s.tip_radius);
-    }
   };
   struct Phase {
     std::string kind;  // "roll", "gait" or "slide"
@@ -52,42 +46,17 @@ struct RunSummary {
     // The largest joint speed in the phase's first and last rows (rad/s; sim/trajectory.h:
     // PhaseRecord); absent only in a summary written before they were recorded.
     std::optional<double> joint_speed_first, joint_speed_last;
-    template <class S, class V>
-    static void fields(S& s, V& v) {
-      v("kind", s.kind);
-      v("t_start", s.t_start);
-      v("t_end", s.t_end);
-      v.omitted_when_empty("finger", s.finger);
-      v("stopped_by", s.stopped_by);
-      v.omitted_when_empty("rotation", s.rotation);
-      v.omitted_when_empty("translation", s.translation);
-      v.omitted_when_empty("joint_speed_first", s.joint_speed_first);
-      v.omitted_when_empty("joint_speed_last", s.joint_speed_last);
-    }
   };
   struct Event {
     double t = 0.0;
     int phase = 0;
     std::string cause;
-    template <class S, class V>
-    static void fields(S& s, V& v) {
-      v("t", s.t);
-      v("phase", s.phase);
-      v("cause", s.cause);
-    }
   };
   struct Failure {
     double t = 0.0;
     int phase = 0;
     std::string cause;
     std::string kind;  // failure.h: to_string(FailureKind)
-    template <class S, class V>
-    static void fields(S& s, V& v) {
-      v("t", s.t);
-      v("phase", s.phase);
-      v("cause", s.cause);
-      v("kind", s.kind);
-    }
   };
 
   std::string object;  // the object's SPEC
@@ -114,30 +83,6 @@ struct RunSummary {
   double curve_deviation = 0.0;
   int frames = 0;
   std::optional<Failure> failure;  // written as null when the run succeeded
-
-  template <class S, class V>
-  static void fields(S& s, V& v) {
-    v("object", s.object);
-    v("mu", s.mu);
-    v("fingers", s.fingers);
-    v("phases", s.phases);
-    v("final_theta", s.final_theta);
-    v("steps", s.steps);
-    v("rhs_evals", s.rhs_evals);
-    v("events", s.events);
-    v("max_residual", s.max_residual);
-    v("min_clearance", s.min_clearance);
-    v.omitted_when_empty("min_clearance_rolls", s.min_clearance_rolls);
-    v.omitted_when_empty("min_clearance_gaits", s.min_clearance_gaits);
-    v.omitted_when_empty("mu_critical", s.mu_critical);
-    v.omitted_when_empty("mu_margin", s.mu_margin);
-    v("wall_s", s.wall_s);
-    v("rows", s.rows);
-    v("clearance_queries", s.clearance_queries);
-    v("curve_deviation", s.curve_deviation);
-    v("frames", s.frames);
-    v("failure", s.failure);
-  }
 };
 
 // The summary of a run of `scenario`, which took wall_s seconds.

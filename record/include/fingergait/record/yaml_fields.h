@@ -5,7 +5,8 @@
 // must be > 0, got 0"; for text made from a mapping, TextOrigin::mapping, the key path alone).
 //
 // A map of a file is a table of fields (MapSpec: each field's key, how it is read and how it is
-// written, and the rules between fields), read by read_map with a Loader, which refuses unknown
+// written, and the rules between fields; field_table.h's mechanism, which summary.json's tables
+// share), read by read_map with a Loader, which refuses unknown
 // and duplicated keys and reports every bad value at the line of its field. A document that
 // extends a scenario reads its top level into a type derived from ScenarioRead, through a table
 // that begins with scenario_top_fields_for<Doc>() (the scenario's keys but phases, in the file's
@@ -28,6 +29,7 @@
 
 #include "fingergait/core/curve.h"
 #include "fingergait/core/types.h"
+#include "fingergait/record/field_table.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/scenario.h"
 
@@ -185,45 +187,29 @@ using MapView = Loader::MapView;
 // The entry `key` of a map that has been read already (so it is there), at its key's line.
 Field entry(const Field& map, std::string_view key);
 
-// One field of a map: its key, how it is read into an Into and how it is written from a
-// From. Most maps read into the struct they write from; some read into one that also holds
-// what reading needs (the finger count, the hand's defaults) or what it reports (where a
-// contact's u was given).
-template <class Into, class From = Into>
-struct FieldSpec {
-  std::string_view key;
-  // The value given in the file, into `into`, refused through the loader. nullptr: a key
-  // the map accepts whose value a rule of the table refuses.
-  void (*read)(const Loader& loader, const Field& value, Into& into) = nullptr;
-  // The value of `from` as YAML text: a scalar or a flow collection, or with `block` the
-  // lines of a block map or list, unindented. nullptr: never written.
-  std::string (*write)(const From& from) = nullptr;
-  bool required = false;  // refused when missing ("missing (required)")
-  // When the key is missing and not required: what follows from the fields read before it
-  // (nullptr: the member initialisers' defaults stand).
-  void (*absent)(const Loader& loader, const MapView& map, Into& into) = nullptr;
-  // Whether the writer writes the field for `from` (nullptr: always).
-  bool (*written)(const From& from) = nullptr;
-  bool block = false;       // written on the lines under its key, indented by two
-  bool write_last = false;  // written after the map's other fields
+// The YAML side of record's field tables (field_table.h): a field is read through the Loader
+// from its Field, a missing one's default follows from the MapView, and it is written as YAML
+// text.
+struct YamlFormat {
+  using Reader = Loader;
+  using Value = Field;
+  using Map = MapView;
+  using Text = std::string;
 };
 
-// A rule about several fields of a map, run when reading reaches the field `before`,
-// before that field is read (empty: after the last field).
+// One field of a map (field_table.h: FieldOf): required fields missing are refused with
+// "missing (required)".
+template <class Into, class From = Into>
+using FieldSpec = FieldOf<YamlFormat, Into, From>;
+
+// A rule about several fields of a map (field_table.h: MapRuleOf).
 template <class Into>
-struct MapRule {
-  std::string_view before;
-  void (*check)(const Loader& loader, const MapView& map, Into& into) = nullptr;
-};
+using MapRule = MapRuleOf<YamlFormat, Into>;
 
-// A map's table: its fields in the order of the loader's "expected one of" list, which is
-// also the order they are read in and written in (write_last fields after the others), and
-// its rules.
+// A map's table (field_table.h: MapSpecOf): its fields in the order of the loader's "expected
+// one of" list, which is also the order they are read in and written in, and its rules.
 template <class Into, class From = Into>
-struct MapSpec {
-  std::span<const FieldSpec<Into, From>> fields;
-  std::span<const MapRule<Into>> rules = {};
-};
+using MapSpec = MapSpecOf<YamlFormat, Into, From>;
 
 // Reads the map `f` into `into`: refuses keys not in the table (Loader::MapView), then
 // reads the given fields in the table's order, refusing a required one that is missing,
