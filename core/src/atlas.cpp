@@ -168,6 +168,173 @@ void check_atlas_request(double mu, const AtlasRequest& req) {
     throw InputError("--slice must be a finite number");
 }
 
+namespace {
+
+// The tables against the third contact of a slice at u3 (empty for a volume, whose third
+// contact is the grid again): sign3[i] = (A(i,3), B(i,3)), sign3r[i] = (A(3,i), B(3,i)),
+// pair3 the verdicts, coincide3 whether grid contact i is the third contact.
+struct SliceTables {
+  std::vector<PairSign> sign3, sign3r;
+  std::vector<std::uint8_t> pair3, coincide3;
+
+  SliceTables(const Contacts& grid, const Contacts* third, std::size_t nn)
+      : sign3(third ? nn : 0),
+        sign3r(third ? nn : 0),
+        pair3(third ? nn : 0),
+        coincide3(third ? nn : 0) {
+    if (third == nullptr) return;
+    for (std::size_t i = 0; i < nn; ++i) {
+      const int ii = static_cast<int>(i);
+      sign3[i] = pair_sign(grid, ii, *third, 0);
+      sign3r[i] = pair_sign(*third, 0, grid, ii);
+      coincide3[i] = grid.plus[i] == third->plus[0] && grid.minus[i] == third->minus[0];
+      pair3[i] = !coincide3[i] && pair_fc(sign3[i], sign3r[i]);
+    }
+  }
+};
+
+// The value of a three-finger cell from the pair tables (sign2, pair: the grid against
+// itself), the third contact's (the grid again or a slice's) and the FC-3 test.
+struct TripleCell {
+  const Contacts& grid;
+  const Contacts& c3;
+  const std::vector<PairSign>& sign2;
+  const std::vector<std::uint8_t>& pair;
+  const SliceTables& t3;
+  bool slice;
+  std::size_t nn;
+  const SixFaces& faces = six_faces();
+  bool in_range = grid.in_range && c3.in_range;
+
+  PairSign s13(int i, int k) const { return slice ? t3.sign3[i] : sign2[i * nn + k]; }
+  PairSign s31(int k, int i) const { return slice ? t3.sign3r[i] : sign2[k * nn + i]; }
+  std::uint8_t p3(int i, int k) const { return slice ? t3.pair3[i] : pair[i * nn + k]; }
+  bool same3(int i, int k) const { return slice ? t3.coincide3[i] != 0 : i == k; }
+
+  // The cross products w_1^s × w_2^t of the cells (i1, i2, ·) when {1,2} is not
+  // force-closure (the 3-contact TSPs need them).
+  void crosses(int i1, int i2, CrossWithBound (&x)[2][2]) const {
+    if (pair[i1 * nn + i2] != 0) return;
+    for (int s = 0; s < 2; ++s)
+      for (int t = 0; t < 2; ++t) x[s][t] = cross_with_bound(grid.edge(i1, s), grid.edge(i2, t));
+  }
+
+  // The value of cell (i1, i2, i3), i1 ≠ i2, given crosses(i1, i2, x).
+  std::uint8_t operator()(int i1, int i2, int i3, const CrossWithBound (&x)[2][2]) const {
+    if (same3(i1, i3) || same3(i2, i3)) return 0;
+    const bool fc12 = pair[i1 * nn + i2] != 0;
+    std::uint8_t v = (fc12 ? kPair12 : 0) | (p3(i1, i3) ? kPair13 : 0) | (p3(i2, i3) ? kPair23 : 0);
+    const PairSign a12 = sign2[i1 * nn + i2], a21 = sign2[i2 * nn + i1];
+    const PairSign a13 = s13(i1, i3), a31 = s31(i3, i1);
+    const PairSign a23 = s13(i2, i3), a32 = s31(i3, i2);
+    // The plane of one contact's friction sector supports the other two contacts'
+    // wrenches: faces (v0,v1), (v2,v3), (v4,v5) of Definition 3.1, decided by the
+    // 2-contact tables alone.
+    if (v != 0 || own_plane_supports(a12, a13) || own_plane_supports(a21, a23) ||
+        own_plane_supports(a31, a32))
+      return v;
+    // FC-3 test on (w_1^±, w_2^±, w_3^±): twelve 2-contact signs from the tables,
+    // eight 3-contact signs computed here.
+    std::uint32_t pos = 0, neg = 0;
+    auto put = [&](int t, int sgn) {
+      if (sgn > 0) pos |= 1u << t;
+      if (sgn < 0) neg |= 1u << t;
+    };
+    // det[v0 v1 v_k]: contact 1's own pair against contacts 2 and 3.
+    put(faces.index(0, 1, 2), a12.a);
+    put(faces.index(0, 1, 3), a12.b);
+    put(faces.index(0, 1, 4), a13.a);
+    put(faces.index(0, 1, 5), a13.b);
+    // det[v_k v2 v3] = det[v2 v3 v_k] (cyclic) for k = 0, 1; det[v2 v3 v_k], k = 4, 5.
+    put(faces.index(0, 2, 3), a21.a);
+    put(faces.index(1, 2, 3), a21.b);
+    put(faces.index(2, 3, 4), a23.a);
+    put(faces.index(2, 3, 5), a23.b);
+    // det[v_k v4 v5] = det[v4 v5 v_k] for k = 0 … 3.
+    put(faces.index(0, 4, 5), a31.a);
+    put(faces.index(1, 4, 5), a31.b);
+    put(faces.index(2, 4, 5), a32.a);
+    put(faces.index(3, 4, 5), a32.b);
+    const int k3 = slice ? 0 : i3;
+    for (int s = 0; s < 2; ++s)
+      for (int t = 0; t < 2; ++t)
+        for (int r = 0; r < 2; ++r)
+          put(faces.index(s, 2 + t, 4 + r),
+              exact_tsp(x[s][t], grid.edge(i1, s), grid.edge(i2, t), c3.edge(k3, r), in_range));
+    int fc = faces.force_closure(pos, neg);
+    if (fc < 0) {
+      const Wrench w[6] = {grid.plus[i1],  grid.minus[i1], grid.plus[i2],
+                           grid.minus[i2], c3.edge(k3, 0), c3.edge(k3, 1)};
+      fc = force_closure_def31(w);
+    }
+    return fc > 0 ? kTriple : 0;
+  }
+};
+
+// The cells of a slice at u3: (i1, i2) for i1 ≠ i2.
+void fill_slice(Atlas& atlas, const TripleCell& cell, int n, int threads,
+                const ProgressFn& progress) {
+  const auto nn = static_cast<std::size_t>(n);
+  parallel_rows(n, threads, progress, [&](int i1) {
+    for (int i2 = 0; i2 < n; ++i2) {
+      if (i1 == i2) continue;
+      CrossWithBound x[2][2];
+      cell.crosses(i1, i2, x);
+      atlas.cells[static_cast<std::size_t>(i1) * nn + i2] = cell(i1, i2, 0, x);
+    }
+  });
+}
+
+// The cells of the volume: each cell i1 < i2 < i3 once; its five permutations take its value
+// with the pair bits relabelled (a pair's verdict and Definition 3.1's do not depend on the
+// order of the contacts, and every sign is exact), and cells of coinciding contacts stay 0.
+// Each thread writes the cells of its own triples, so no byte is written twice.
+void fill_volume(Atlas& atlas, const TripleCell& cell, int n, int threads,
+                 const ProgressFn& progress) {
+  const auto nn = static_cast<std::size_t>(n);
+  std::uint8_t* cells = atlas.cells.data();
+  auto at = [&](int a, int b, int c) -> std::uint8_t& {
+    return cells[(static_cast<std::size_t>(a) * nn + b) * nn + c];
+  };
+  parallel_rows(n, threads, progress, [&](int i1) {
+    for (int i2 = i1 + 1; i2 < n; ++i2) {
+      CrossWithBound x[2][2];
+      cell.crosses(i1, i2, x);
+      for (int i3 = i2 + 1; i3 < n; ++i3) {
+        const std::uint8_t v = cell(i1, i2, i3, x);
+        const std::uint8_t t = v & kTriple;
+        const std::uint8_t b12 = v & kPair12, b13 = (v & kPair13) >> 1, b23 = (v & kPair23) >> 2;
+        // The value of a permuted cell: its {1,2}, {1,3}, {2,3} bits from these.
+        auto bits = [t](int p12, int p13, int p23) {
+          return static_cast<std::uint8_t>(t | p12 | p13 << 1 | p23 << 2);
+        };
+        at(i1, i2, i3) = v;
+        at(i1, i3, i2) = bits(b13, b12, b23);
+        at(i2, i1, i3) = bits(b12, b23, b13);
+        at(i2, i3, i1) = bits(b23, b12, b13);
+        at(i3, i1, i2) = bits(b13, b23, b12);
+        at(i3, i2, i1) = bits(b23, b13, b12);
+      }
+    }
+  });
+}
+
+// Counts over all cells, from how often each value occurs.
+AtlasCounts count_cells(const std::vector<std::uint8_t>& cells) {
+  AtlasCounts c;
+  c.cells = cells.size();
+  std::array<std::uint64_t, 256> seen{};
+  for (const std::uint8_t v : cells) ++seen[v];
+  for (unsigned v = 1; v < seen.size(); ++v) {
+    c.force_closure += seen[v];
+    for (int b = 0; b < 4; ++b) c.by_bit[b] += ((v >> b) & 1) * seen[v];
+    if (std::popcount(v & 7u) >= 2) c.gait_transition += seen[v];
+  }
+  return c;
+}
+
+}  // namespace
+
 Atlas compute_atlas(const Curve& curve, double mu, const AtlasRequest& req,
                     const ProgressFn& progress) {
   check_atlas_request(mu, req);
@@ -198,141 +365,23 @@ Atlas compute_atlas(const Curve& curve, double mu, const AtlasRequest& req,
     Contacts third;
     const bool slice = req.slice_u3.has_value();
     if (slice) third.add(curve, *req.slice_u3, mu);
-    const Contacts& c3 = slice ? third : grid;
-    const std::size_t n3 = slice ? 1 : nn;
-    // Tables against the third contact: sign3[i * n3 + k] = (A(i,k), B(i,k)) and
-    // sign3r[k * n + i] = (A(k,i), B(k,i)), pair3 the verdicts.
-    std::vector<PairSign> sign3(slice ? nn : 0), sign3r(slice ? nn : 0);
-    std::vector<std::uint8_t> pair3(slice ? nn : 0);
-    std::vector<std::uint8_t> coincide3(slice ? nn : 0);
-    if (slice) {
-      for (int i = 0; i < n; ++i) {
-        sign3[i] = pair_sign(grid, i, third, 0);
-        sign3r[i] = pair_sign(third, 0, grid, i);
-        coincide3[i] = grid.plus[i] == third.plus[0] && grid.minus[i] == third.minus[0];
-        pair3[i] = !coincide3[i] && pair_fc(sign3[i], sign3r[i]);
-      }
-    }
-    auto s13 = [&](int i, int k) { return slice ? sign3[i] : sign2[i * nn + k]; };
-    auto s31 = [&](int k, int i) { return slice ? sign3r[i] : sign2[k * nn + i]; };
-    auto p3 = [&](int i, int k) { return slice ? pair3[i] : pair[i * nn + k]; };
-    auto same3 = [&](int i, int k) { return slice ? coincide3[i] != 0 : i == k; };
-
+    const SliceTables t3(grid, slice ? &third : nullptr, nn);
+    const TripleCell cell{.grid = grid,
+                          .c3 = slice ? third : grid,
+                          .sign2 = sign2,
+                          .pair = pair,
+                          .t3 = t3,
+                          .slice = slice,
+                          .nn = nn};
     atlas.shape = slice ? std::vector<std::size_t>{nn, nn} : std::vector<std::size_t>{nn, nn, nn};
-    atlas.cells.assign(nn * nn * n3, 0);
-    const SixFaces& faces = six_faces();
-    const bool in_range = grid.in_range && c3.in_range;
-    // The value of cell (i1, i2, i3), i1 ≠ i2, given the cross products w_1^s × w_2^t of
-    // its 3-contact TSPs (used only when {1,2} is not force-closure).
-    auto cell = [&](int i1, int i2, int i3, const CrossWithBound(&x)[2][2]) -> std::uint8_t {
-      if (same3(i1, i3) || same3(i2, i3)) return 0;
-      const bool fc12 = pair[i1 * nn + i2] != 0;
-      std::uint8_t v =
-          (fc12 ? kPair12 : 0) | (p3(i1, i3) ? kPair13 : 0) | (p3(i2, i3) ? kPair23 : 0);
-      const PairSign a12 = sign2[i1 * nn + i2], a21 = sign2[i2 * nn + i1];
-      const PairSign a13 = s13(i1, i3), a31 = s31(i3, i1);
-      const PairSign a23 = s13(i2, i3), a32 = s31(i3, i2);
-      // The plane of one contact's friction sector supports the other two contacts'
-      // wrenches: faces (v0,v1), (v2,v3), (v4,v5) of Definition 3.1, decided by the
-      // 2-contact tables alone.
-      if (v != 0 || own_plane_supports(a12, a13) || own_plane_supports(a21, a23) ||
-          own_plane_supports(a31, a32))
-        return v;
-      // FC-3 test on (w_1^±, w_2^±, w_3^±): twelve 2-contact signs from the tables,
-      // eight 3-contact signs computed here.
-      std::uint32_t pos = 0, neg = 0;
-      auto put = [&](int t, int sgn) {
-        if (sgn > 0) pos |= 1u << t;
-        if (sgn < 0) neg |= 1u << t;
-      };
-      // det[v0 v1 v_k]: contact 1's own pair against contacts 2 and 3.
-      put(faces.index(0, 1, 2), a12.a);
-      put(faces.index(0, 1, 3), a12.b);
-      put(faces.index(0, 1, 4), a13.a);
-      put(faces.index(0, 1, 5), a13.b);
-      // det[v_k v2 v3] = det[v2 v3 v_k] (cyclic) for k = 0, 1; det[v2 v3 v_k], k = 4, 5.
-      put(faces.index(0, 2, 3), a21.a);
-      put(faces.index(1, 2, 3), a21.b);
-      put(faces.index(2, 3, 4), a23.a);
-      put(faces.index(2, 3, 5), a23.b);
-      // det[v_k v4 v5] = det[v4 v5 v_k] for k = 0 … 3.
-      put(faces.index(0, 4, 5), a31.a);
-      put(faces.index(1, 4, 5), a31.b);
-      put(faces.index(2, 4, 5), a32.a);
-      put(faces.index(3, 4, 5), a32.b);
-      const int k3 = slice ? 0 : i3;
-      for (int s = 0; s < 2; ++s)
-        for (int t = 0; t < 2; ++t)
-          for (int r = 0; r < 2; ++r)
-            put(faces.index(s, 2 + t, 4 + r),
-                exact_tsp(x[s][t], grid.edge(i1, s), grid.edge(i2, t), c3.edge(k3, r), in_range));
-      int fc = faces.force_closure(pos, neg);
-      if (fc < 0) {
-        const Wrench w[6] = {grid.plus[i1],  grid.minus[i1], grid.plus[i2],
-                             grid.minus[i2], c3.edge(k3, 0), c3.edge(k3, 1)};
-        fc = force_closure_def31(w);
-      }
-      return fc > 0 ? kTriple : 0;
-    };
-    auto crosses = [&](int i1, int i2, CrossWithBound(&x)[2][2]) {
-      if (pair[i1 * nn + i2] != 0) return;
-      for (int s = 0; s < 2; ++s)
-        for (int t = 0; t < 2; ++t) x[s][t] = cross_with_bound(grid.edge(i1, s), grid.edge(i2, t));
-    };
-
+    atlas.cells.assign(nn * nn * (slice ? 1 : nn), 0);
     if (slice) {
-      parallel_rows(n, threads, progress, [&](int i1) {
-        for (int i2 = 0; i2 < n; ++i2) {
-          if (i1 == i2) continue;
-          CrossWithBound x[2][2];
-          crosses(i1, i2, x);
-          atlas.cells[static_cast<std::size_t>(i1) * nn + i2] = cell(i1, i2, 0, x);
-        }
-      });
+      fill_slice(atlas, cell, n, threads, progress);
     } else {
-      // Each cell i1 < i2 < i3 once; its five permutations take its value with the pair
-      // bits relabelled (a pair's verdict and Definition 3.1's do not depend on the order of
-      // the contacts, and every sign is exact), and cells of coinciding contacts stay 0.
-      // Each thread writes the cells of its own triples, so no byte is written twice.
-      std::uint8_t* cells = atlas.cells.data();
-      auto at = [&](int a, int b, int c) -> std::uint8_t& {
-        return cells[(static_cast<std::size_t>(a) * nn + b) * nn + c];
-      };
-      parallel_rows(n, threads, progress, [&](int i1) {
-        for (int i2 = i1 + 1; i2 < n; ++i2) {
-          CrossWithBound x[2][2];
-          crosses(i1, i2, x);
-          for (int i3 = i2 + 1; i3 < n; ++i3) {
-            const std::uint8_t v = cell(i1, i2, i3, x);
-            const std::uint8_t t = v & kTriple;
-            const std::uint8_t b12 = v & kPair12, b13 = (v & kPair13) >> 1,
-                               b23 = (v & kPair23) >> 2;
-            // The value of a permuted cell: its {1,2}, {1,3}, {2,3} bits from these.
-            auto bits = [t](int p12, int p13, int p23) {
-              return static_cast<std::uint8_t>(t | p12 | p13 << 1 | p23 << 2);
-            };
-            at(i1, i2, i3) = v;
-            at(i1, i3, i2) = bits(b13, b12, b23);
-            at(i2, i1, i3) = bits(b12, b23, b13);
-            at(i2, i3, i1) = bits(b23, b12, b13);
-            at(i3, i1, i2) = bits(b13, b23, b12);
-            at(i3, i2, i1) = bits(b23, b13, b12);
-          }
-        }
-      });
+      fill_volume(atlas, cell, n, threads, progress);
     }
   }
-
-  // Counts over all cells, from how often each value occurs.
-  AtlasCounts& c = atlas.counts;
-  c.cells = atlas.cells.size();
-  std::array<std::uint64_t, 256> seen{};
-  for (const std::uint8_t v : atlas.cells) ++seen[v];
-  for (unsigned v = 1; v < seen.size(); ++v) {
-    c.force_closure += seen[v];
-    for (int b = 0; b < 4; ++b) c.by_bit[b] += ((v >> b) & 1) * seen[v];
-    if (std::popcount(v & 7u) >= 2) c.gait_transition += seen[v];
-  }
+  atlas.counts = count_cells(atlas.cells);
   return atlas;
 }
 
