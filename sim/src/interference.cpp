@@ -167,6 +167,143 @@ BodyId body_id(int finger, int body) {
   return body == 3 ? BodyId::tip_of(finger) : BodyId::link_of(finger, body);
 }
 
+// The checker's argument checks on the hand: every finger's sizes positive and finite.
+void check_fingers(const std::vector<FingerModel>& fingers) {
+  for (std::size_t f = 0; f < fingers.size(); ++f) {
+    const FingerModel& fm = fingers[f];
+    const bool ok = fm.link_width > 0.0 && std::isfinite(fm.link_width) && fm.tip_radius > 0.0 &&
+                    std::isfinite(fm.tip_radius) &&
+                    std::all_of(fm.links.begin(), fm.links.end(),
+                                [](double l) { return l > 0.0 && std::isfinite(l); }) &&
+                    finite(fm.X_WB.p) && std::isfinite(fm.X_WB.theta);
+    if (!ok) {
+      throw std::invalid_argument("InterferenceChecker: finger " + std::to_string(f + 1) +
+                                  " needs positive finite links, link_width and tip_radius");
+    }
+  }
+}
+
+// The tangents of the circumscribed polygon: samples by bisection from a uniform start, those
+// whose tangent lines coincide (parallel tangents of a convex curve) merged.
+std::vector<Tangent> outline_tangents(const Curve& curve, double tol) {
+  std::vector<Tangent> samples;
+  std::vector<Tangent> start;
+  for (int i = 0; i <= kInitialSamples; ++i) {
+    start.push_back(tangent_at(curve, kTwoPi * i / kInitialSamples));
+  }
+  for (int i = 0; i < kInitialSamples; ++i) refine(curve, start[i], start[i + 1], tol, 0, samples);
+  std::vector<Tangent> kept{samples[0]};
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    if (turn(kept.back().t, samples[i].t) >= kParallel) kept.push_back(samples[i]);
+  }
+  while (kept.size() > 3 && turn(kept.back().t, kept.front().t) < kParallel) kept.pop_back();
+  if (kept.size() < 3) {
+    throw std::invalid_argument("InterferenceChecker: the curve has too few tangents");
+  }
+  return kept;
+}
+
+// The circumscribed polygon of the tangents, into `outline`; returns its largest deviation
+// from the curve.
+double circumscribe(const Curve& curve, const std::vector<Tangent>& kept,
+                    std::vector<Vec2>& outline) {
+  const std::size_t n = kept.size();
+  double deviation = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Tangent& a = kept[i];
+    Tangent b = kept[(i + 1) % n];
+    if (i + 1 == n) b.u += kTwoPi;
+    const double th = turn(a.t, b.t);
+    if (!(th > 0.0) || th > kPi / 2) {
+      throw std::invalid_argument("InterferenceChecker: the curve " + curve.spec() +
+                                  " is not convex at u = " + format_double(a.u));
+    }
+    outline.push_back(tangent_intersection(a, b));
+    deviation = std::max(deviation, interval_deviation(curve, a, b, outline.back()));
+  }
+  return deviation;
+}
+
+// The piece of the outline with the vertices `ids`, refused unless strictly convex.
+ConvexPolygon piece_polygon(const std::vector<Vec2>& outline, const std::vector<int>& ids,
+                            const Curve& curve) {
+  ConvexPolygon poly;
+  for (int id : ids) poly.p_BV.push_back(outline[id]);
+  const std::size_t m = poly.p_BV.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec2& p0 = poly.p_BV[i];
+    const Vec2& p1 = poly.p_BV[(i + 1) % m];
+    const Vec2& p2 = poly.p_BV[(i + 2) % m];
+    if (!(cross2(p1 - p0, p2 - p1) > 0.0)) {
+      throw std::invalid_argument("InterferenceChecker: a piece of " + curve.spec() +
+                                  " is not strictly convex");
+    }
+  }
+  return poly;
+}
+
+// The convex pieces of the outline (indices into it), each handed to add(ids, boundary): the
+// boundary caps first, runs of at most kMaxCapEdges edges turning at most kMaxCapTurn, then
+// the polygon of the caps' ends, split the same way, until eight vertices or fewer are left.
+template <class AddPiece>
+void split_outline(const std::vector<Vec2>& outline, AddPiece&& add) {
+  std::vector<int> idx(outline.size());
+  for (std::size_t i = 0; i < outline.size(); ++i) idx[i] = static_cast<int>(i);
+  bool boundary = true;
+  while (true) {
+    const int m = static_cast<int>(idx.size());
+    if (m <= 8) {
+      if (m >= 3) add(idx, boundary);
+      break;
+    }
+    // Runs of edges: [start, end] in positions of idx, end == m meaning idx[0].
+    auto exterior = [&](int pos) {
+      const Vec2& prev = outline[idx[(pos - 1 + m) % m]];
+      const Vec2& here = outline[idx[pos % m]];
+      const Vec2& next = outline[idx[(pos + 1) % m]];
+      return turn(here - prev, next - here);
+    };
+    std::vector<std::pair<int, int>> runs;
+    for (int s = 0; s < m;) {
+      int e = s + 1;
+      double run_turn = 0.0;
+      while (e < m && e - s < kMaxCapEdges) {
+        const double extra = exterior(e);
+        if (e - s >= 2 && run_turn + extra > kMaxCapTurn) break;
+        run_turn += extra;
+        ++e;
+      }
+      runs.emplace_back(s, e);
+      s = e;
+    }
+    // A last run of one edge joins the previous run or takes an edge from it.
+    if (runs.size() >= 2 && runs.back().second - runs.back().first == 1) {
+      auto& prev = runs[runs.size() - 2];
+      if (prev.second - prev.first < kMaxCapEdges) {
+        prev.second = m;
+        runs.pop_back();
+      } else {
+        --prev.second;
+        --runs.back().first;
+      }
+    }
+    std::vector<int> inner;
+    std::size_t pieces = 0;
+    for (const auto& [s, e] : runs) {
+      inner.push_back(idx[s]);
+      if (e - s < 2) continue;
+      std::vector<int> ids;
+      for (int p = s; p <= e; ++p) ids.push_back(idx[p % m]);
+      add(ids, boundary);
+      ++pieces;
+    }
+    // Every boundary edge is in a cap.
+    FINGERGAIT_DEMAND(!boundary || pieces == runs.size());
+    idx = std::move(inner);
+    boundary = false;
+  }
+}
+
 }  // namespace
 
 InterferenceChecker::InterferenceChecker(const Model& model) : InterferenceChecker(model, true) {}
@@ -178,51 +315,14 @@ InterferenceChecker::InterferenceChecker(const Model& model, bool cull)
   if (!(tol > 0.0) || !std::isfinite(tol)) {
     throw std::invalid_argument("InterferenceChecker: curve_tolerance must be positive and finite");
   }
-  for (std::size_t f = 0; f < fingers_.size(); ++f) {
-    const FingerModel& fm = fingers_[f];
-    const bool ok = fm.link_width > 0.0 && std::isfinite(fm.link_width) && fm.tip_radius > 0.0 &&
-                    std::isfinite(fm.tip_radius) &&
-                    std::all_of(fm.links.begin(), fm.links.end(),
-                                [](double l) { return l > 0.0 && std::isfinite(l); }) &&
-                    finite(fm.X_WB.p) && std::isfinite(fm.X_WB.theta);
-    if (!ok) {
-      throw std::invalid_argument("InterferenceChecker: finger " + std::to_string(f + 1) +
-                                  " needs positive finite links, link_width and tip_radius");
-    }
-  }
+  check_fingers(fingers_);
   const Curve& curve = *model.curve;
 
-  // Tangent samples by bisection from a uniform start.
-  std::vector<Tangent> samples;
-  std::vector<Tangent> start;
-  for (int i = 0; i <= kInitialSamples; ++i) {
-    start.push_back(tangent_at(curve, kTwoPi * i / kInitialSamples));
-  }
-  for (int i = 0; i < kInitialSamples; ++i) refine(curve, start[i], start[i + 1], tol, 0, samples);
-
-  // Merge samples whose tangent lines coincide (parallel tangents of a convex curve).
-  std::vector<Tangent> kept{samples[0]};
-  for (std::size_t i = 1; i < samples.size(); ++i) {
-    if (turn(kept.back().t, samples[i].t) >= kParallel) kept.push_back(samples[i]);
-  }
-  while (kept.size() > 3 && turn(kept.back().t, kept.front().t) < kParallel) kept.pop_back();
+  const std::vector<Tangent> kept = outline_tangents(curve, tol);
   const std::size_t n = kept.size();
-  if (n < 3) throw std::invalid_argument("InterferenceChecker: the curve has too few tangents");
 
   // The circumscribed polygon and its measured deviation.
-  curve_deviation_ = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Tangent& a = kept[i];
-    Tangent b = kept[(i + 1) % n];
-    if (i + 1 == n) b.u += kTwoPi;
-    const double th = turn(a.t, b.t);
-    if (!(th > 0.0) || th > kPi / 2) {
-      throw std::invalid_argument("InterferenceChecker: the curve " + curve.spec() +
-                                  " is not convex at u = " + format_double(a.u));
-    }
-    outline_.push_back(tangent_intersection(a, b));
-    curve_deviation_ = std::max(curve_deviation_, interval_deviation(curve, a, b, outline_.back()));
-  }
+  curve_deviation_ = circumscribe(curve, kept, outline_);
   if (!(curve_deviation_ <= tol)) {
     throw std::invalid_argument("InterferenceChecker: curve_tolerance " + format_double(tol) +
                                 " cannot be met (deviation " + format_double(curve_deviation_) +
@@ -252,21 +352,9 @@ InterferenceChecker::InterferenceChecker(const Model& model, bool cull)
   }
 
   // Boundary caps, then the inner polygons, recursively.
-  std::vector<int> idx(n);
-  for (std::size_t i = 0; i < n; ++i) idx[i] = static_cast<int>(i);
   auto add_piece = [&](const std::vector<int>& ids, bool boundary) {
-    ConvexPolygon poly;
-    for (int id : ids) poly.p_BV.push_back(outline_[id]);
+    ConvexPolygon poly = piece_polygon(outline_, ids, curve);
     const std::size_t m = poly.p_BV.size();
-    for (std::size_t i = 0; i < m; ++i) {
-      const Vec2& p0 = poly.p_BV[i];
-      const Vec2& p1 = poly.p_BV[(i + 1) % m];
-      const Vec2& p2 = poly.p_BV[(i + 2) % m];
-      if (!(cross2(p1 - p0, p2 - p1) > 0.0)) {
-        throw std::invalid_argument("InterferenceChecker: a piece of " + curve.spec() +
-                                    " is not strictly convex");
-      }
-    }
     if (boundary) {
       Circle circle;
       bounding_circle(poly.p_BV, circle.c, circle.r);
@@ -279,57 +367,7 @@ InterferenceChecker::InterferenceChecker(const Model& model, bool cull)
     }
     pieces_.push_back(std::move(poly));
   };
-  bool boundary = true;
-  while (true) {
-    const int m = static_cast<int>(idx.size());
-    if (m <= 8) {
-      if (m >= 3) add_piece(idx, boundary);
-      break;
-    }
-    // Runs of edges: [start, end] in positions of idx, end == m meaning idx[0].
-    auto exterior = [&](int pos) {
-      const Vec2& prev = outline_[idx[(pos - 1 + m) % m]];
-      const Vec2& here = outline_[idx[pos % m]];
-      const Vec2& next = outline_[idx[(pos + 1) % m]];
-      return turn(here - prev, next - here);
-    };
-    std::vector<std::pair<int, int>> runs;
-    for (int s = 0; s < m;) {
-      int e = s + 1;
-      double run_turn = 0.0;
-      while (e < m && e - s < kMaxCapEdges) {
-        const double extra = exterior(e);
-        if (e - s >= 2 && run_turn + extra > kMaxCapTurn) break;
-        run_turn += extra;
-        ++e;
-      }
-      runs.emplace_back(s, e);
-      s = e;
-    }
-    // A last run of one edge joins the previous run or takes an edge from it.
-    if (runs.size() >= 2 && runs.back().second - runs.back().first == 1) {
-      auto& prev = runs[runs.size() - 2];
-      if (prev.second - prev.first < kMaxCapEdges) {
-        prev.second = m;
-        runs.pop_back();
-      } else {
-        --prev.second;
-        --runs.back().first;
-      }
-    }
-    std::vector<int> inner;
-    for (const auto& [s, e] : runs) {
-      inner.push_back(idx[s]);
-      if (e - s < 2) continue;
-      std::vector<int> ids;
-      for (int p = s; p <= e; ++p) ids.push_back(idx[p % m]);
-      add_piece(ids, boundary);
-    }
-    // Every boundary edge is in a cap.
-    FINGERGAIT_DEMAND(!boundary || caps_.size() == runs.size());
-    idx = std::move(inner);
-    boundary = false;
-  }
+  split_outline(outline_, add_piece);
   if (pieces_.size() > static_cast<std::size_t>(kMaxPieces)) {
     throw std::invalid_argument("InterferenceChecker: curve_tolerance " + format_double(tol) +
                                 " needs more than " + std::to_string(kMaxPieces) + " pieces");
