@@ -236,34 +236,31 @@ const Camera& c3_camera() {
   return cam;
 }
 
-void volume_body(AtlasFigure& fig, Page& page, const SquareLayout& l, const Atlas& atlas,
-                 const AtlasFigureOptions& opt, float lighten) {
-  Scene& scene = fig.scene;
-  const Camera& cam = c3_camera();
-  const std::size_t n = atlas.shape[0];
+namespace {
 
-  // Fit the projected cube into the plotting area left of the legend.
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (int c = 0; c < 8; ++c) {
-    const Vec2 p = cam.project(Vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) * kTwoPi);
-    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
-    y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
-  }
-  page.fit(x0, x1, y0, y1, 70 * l.s, l.legend_x - 50 * l.s, 80 * l.s, opt.height - 60 * l.s);
+// Along each axis, the sign of the normal of the faces that face the viewer.
+using Facing = std::array<int, 3>;
 
-  // Visible faces: the normal's sign along each axis that faces the viewer.
-  const std::array<int, 3> facing{cam.e.x() > 0 ? 1 : -1, cam.e.y() > 0 ? 1 : -1,
-                                  cam.e.z() > 0 ? 1 : -1};
-  const std::array<float, 3> light{0.80f, 0.64f, 1.0f};
+// A voxel of the subsampled volume that shows a face, and its depth along the view.
+struct Voxel {
+  double depth;
+  std::uint32_t a, b, c;
+  std::uint8_t value, faces;  // faces: bit d set when the face along axis d is drawn
+};
 
-  // Subsample: voxel a along an axis covers cells [a k, min((a + 1) k, N)) and takes the
-  // value of the cell nearest its middle. Grow k until the faces fit the budget.
-  struct Voxel {
-    double depth;
-    std::uint32_t a, b, c;
-    std::uint8_t value, faces;  // faces: bit d set when the face along axis d is drawn
-  };
+// The voxels that show a face, voxel a along an axis covering cells [a k, min((a + 1) k, N))
+// with the value of the cell nearest its middle, k grown until the faces fit the budget.
+struct Subsampled {
   std::vector<Voxel> voxels;
+  std::size_t k = 1;
+  std::size_t face_count = 0;
+};
+
+Subsampled visible_voxels(const Atlas& atlas, const Camera& cam, const Facing& facing,
+                          std::size_t max_faces) {
+  const std::size_t n = atlas.shape[0];
+  Subsampled out;
+  std::vector<Voxel>& voxels = out.voxels;
   std::size_t k = std::max<std::size_t>(1, (n + 127) / 128), m = 0, face_count = 0;
   std::vector<std::uint8_t> grid;
   for (;; ++k) {
@@ -299,37 +296,37 @@ void volume_body(AtlasFigure& fig, Page& page, const SquareLayout& l, const Atla
                             static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c), v,
                             faces});
         }
-    if (face_count <= opt.max_faces || m <= 8) break;
+    if (face_count <= max_faces || m <= 8) break;
   }
-  fig.subsample = static_cast<int>(k);
+  out.k = k;
+  out.face_count = face_count;
+  return out;
+}
 
-  // The cube's three back edges first: the voxels cover them.
+// An edge of the cube [0, 2π]³ from p to q.
+void cube_edge(Scene& scene, const Camera& cam, const Vec3& p, const Vec3& q, Color c, double w) {
+  Polyline e;
+  e.points = {cam.project(p), cam.project(q)};
+  e.color = c;
+  e.width = w;
+  add(scene, std::move(e));
+}
+
+// The voxels' visible faces, back to front. Painter's order: for unit cubes of one grid seen
+// orthographically, any two whose images overlap are separated by a grid plane, and the one
+// on the viewer's side has the larger e · centre; so ascending depth draws back to front.
+void draw_voxels(Scene& scene, const Camera& cam, const Facing& facing, Subsampled& subsampled,
+                 std::size_t n, float lighten) {
+  const std::size_t k = subsampled.k;
   const double h = kTwoPi / static_cast<double>(n);
   auto edge = [&](std::size_t v) { return static_cast<double>(std::min(v * k, n)) * h; };
-  const Vec3 back(facing[0] > 0 ? 0 : kTwoPi, facing[1] > 0 ? 0 : kTwoPi,
-                  facing[2] > 0 ? 0 : kTwoPi);
-  auto cube_edge = [&](const Vec3& p, const Vec3& q, Color c, double w) {
-    Polyline e;
-    e.points = {cam.project(p), cam.project(q)};
-    e.color = c;
-    e.width = w;
-    add(scene, std::move(e));
-  };
-  for (int d = 0; d < 3; ++d) {
-    Vec3 q = back;
-    q[d] = kTwoPi - back[d];
-    cube_edge(back, q, kBackEdge, 1.0 * l.s);
-  }
-
-  // Painter's order: for unit cubes of one grid seen orthographically, any two whose images
-  // overlap are separated by a grid plane, and the one on the viewer's side has the
-  // larger e · centre; so ascending depth draws back to front.
+  const std::array<float, 3> light{0.80f, 0.64f, 1.0f};
+  std::vector<Voxel>& voxels = subsampled.voxels;
   std::sort(voxels.begin(), voxels.end(), [](const Voxel& p, const Voxel& q) {
     return p.depth < q.depth ||
            (p.depth == q.depth && std::tie(p.a, p.b, p.c) < std::tie(q.a, q.b, q.c));
   });
-  fig.cells_begin = scene.items.size();
-  scene.items.reserve(scene.items.size() + face_count + 64);
+  scene.items.reserve(scene.items.size() + subsampled.face_count + 64);
   for (const Voxel& v : voxels) {
     const std::array<double, 3> lo{edge(v.a), edge(v.b), edge(v.c)};
     const std::array<double, 3> hi{edge(v.a + 1), edge(v.b + 1), edge(v.c + 1)};
@@ -354,22 +351,11 @@ void volume_body(AtlasFigure& fig, Page& page, const SquareLayout& l, const Atla
       add(scene, std::move(f));
     }
   }
-  fig.cells_end = scene.items.size();
+}
 
-  // The other nine edges on top.
-  for (int c = 0; c < 8; ++c) {
-    const Vec3 p(c & 1 ? kTwoPi : 0, c & 2 ? kTwoPi : 0, c & 4 ? kTwoPi : 0);
-    for (int d = 0; d < 3; ++d) {
-      if (p[d] != 0) continue;
-      Vec3 q = p;
-      q[d] = kTwoPi;
-      if (p == back || q == back) continue;
-      cube_edge(p, q, kFigureInk, 1.3 * l.s);
-    }
-  }
-
-  // Axis ticks along three front edges: u1 and u2 along the bottom edges nearest the
-  // viewer, u3 up the front vertical edge on the left.
+// Axis ticks along three front edges: u1 and u2 along the bottom edges nearest the viewer, u3
+// up the front vertical edge on the left.
+void volume_axes(Page& page, const SquareLayout& l, const Camera& cam, const Facing& facing) {
   const double size = 14 * l.s, name = 18 * l.s;
   auto axis = [&](const Vec3& from, int d, const Vec2& out_px, const std::string& label) {
     const std::array<std::pair<double, const char*>, 3> ticks{
@@ -406,6 +392,55 @@ void volume_body(AtlasFigure& fig, Page& page, const SquareLayout& l, const Atla
   Vec3 vertical = front;
   vertical[0] = facing[0] > 0 ? 0 : kTwoPi;  // the left front vertical edge
   axis(vertical, 2, Vec2(-1, 0), "u" + sub(3));
+}
+
+}  // namespace
+
+void volume_body(AtlasFigure& fig, Page& page, const SquareLayout& l, const Atlas& atlas,
+                 const AtlasFigureOptions& opt, float lighten) {
+  Scene& scene = fig.scene;
+  const Camera& cam = c3_camera();
+  const std::size_t n = atlas.shape[0];
+
+  // Fit the projected cube into the plotting area left of the legend.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (int c = 0; c < 8; ++c) {
+    const Vec2 p = cam.project(Vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) * kTwoPi);
+    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+  }
+  page.fit(x0, x1, y0, y1, 70 * l.s, l.legend_x - 50 * l.s, 80 * l.s, opt.height - 60 * l.s);
+
+  const Facing facing{cam.e.x() > 0 ? 1 : -1, cam.e.y() > 0 ? 1 : -1, cam.e.z() > 0 ? 1 : -1};
+  Subsampled voxels = visible_voxels(atlas, cam, facing, opt.max_faces);
+  fig.subsample = static_cast<int>(voxels.k);
+
+  // The cube's three back edges first: the voxels cover them.
+  const Vec3 back(facing[0] > 0 ? 0 : kTwoPi, facing[1] > 0 ? 0 : kTwoPi,
+                  facing[2] > 0 ? 0 : kTwoPi);
+  for (int d = 0; d < 3; ++d) {
+    Vec3 q = back;
+    q[d] = kTwoPi - back[d];
+    cube_edge(scene, cam, back, q, kBackEdge, 1.0 * l.s);
+  }
+
+  fig.cells_begin = scene.items.size();
+  draw_voxels(scene, cam, facing, voxels, n, lighten);
+  fig.cells_end = scene.items.size();
+
+  // The other nine edges on top.
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 p(c & 1 ? kTwoPi : 0, c & 2 ? kTwoPi : 0, c & 4 ? kTwoPi : 0);
+    for (int d = 0; d < 3; ++d) {
+      if (p[d] != 0) continue;
+      Vec3 q = p;
+      q[d] = kTwoPi;
+      if (p == back || q == back) continue;
+      cube_edge(scene, cam, p, q, kFigureInk, 1.3 * l.s);
+    }
+  }
+
+  volume_axes(page, l, cam, facing);
 }
 
 }  // namespace internal
