@@ -70,27 +70,9 @@ int run_run(const RunOptions& opt) {
   return written.exit_code;
 }
 
-}  // namespace
-
-RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std::string& staging,
-                    const std::string& shown, const RunOutputs& outputs,
-                    std::chrono::steady_clock::time_point t0) {
-  sim::RunControl control;
-  control.stop = stop_requested;
-  // The frames' renderer set up on its own thread while the scenario runs (renderer_thread.h).
-  std::optional<render::RendererThread> renderer;
-  if (outputs.frames)
-    renderer.emplace(render::RendererOptions{outputs.size.width, outputs.size.height, 4},
-                     render::opaque_warm_up());
-  const sim::RunResult result = sim::run_scenario(sc, control);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const bool interrupted =
-      result.failure && result.failure->kind() == sim::FailureKind::interrupted;
-
-  // trajectory.csv, summary.json and scenario.yaml (record/run_record.h).
-  record::write_run_record(staging, sc, result, wall);
-
-  // One screen of summary.
+// One screen of summary: the run's phases, its end, its clearances and its wall time.
+void print_run_screen(const sim::Scenario& sc, const sim::RunResult& result,
+                      const std::string& label, double wall) {
   const sim::Trajectory& tr = result.trajectory;
   std::printf("%s: %s, mu = %s, %zu fingers\n", label.c_str(), sc.model.curve->spec().c_str(),
               format_double(sc.model.mu).c_str(), sc.model.fingers.size());
@@ -121,6 +103,55 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
   std::printf("largest residual %.3g, smallest clearance %.4g (rolls %s, gaits %s), wall %.3f s\n",
               tr.max_residual, tr.min_clearance, clear(in_rolls).c_str(), clear(in_gaits).c_str(),
               wall);
+}
+
+// What `run` says at the end, after the outputs: its exit code and its one line (none when
+// the run succeeded and was not interrupted).
+RunWritten run_written(const sim::RunResult& result, const std::string& shown) {
+  RunWritten written;
+  if (result.failure && result.failure->kind() == sim::FailureKind::interrupted) {
+    written.line = "fingergait: " + std::string(result.failure->what()) +
+                   " at t = " + format_double(result.failure->t()) + " in phase " +
+                   std::to_string(result.failure->phase()) + "; the trajectory so far is in " +
+                   shown + "\n";
+    written.exit_code = kInterruptedExitCode;
+  } else if (result.failure) {
+    written.line = "fingergait: run failed at t = " + format_double(result.failure->t()) +
+                   " in phase " + std::to_string(result.failure->phase()) + " (" +
+                   std::string(sim::to_string(result.failure->kind())) +
+                   "): " + result.failure->what() + "\n";
+    written.exit_code = 3;
+  } else if (const std::optional<std::string> late = stop_requested()) {
+    // The signal came after the last step (while drawing): everything is written.
+    written.line = "fingergait: " + *late + " after the run; all outputs are in " + shown + "\n";
+    written.exit_code = kInterruptedExitCode;
+  }
+  return written;
+}
+
+}  // namespace
+
+RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std::string& staging,
+                    const std::string& shown, const RunOutputs& outputs,
+                    std::chrono::steady_clock::time_point t0) {
+  sim::RunControl control;
+  control.stop = stop_requested;
+  // The frames' renderer set up on its own thread while the scenario runs (renderer_thread.h).
+  std::optional<render::RendererThread> renderer;
+  if (outputs.frames)
+    renderer.emplace(render::RendererOptions{outputs.size.width, outputs.size.height, 4},
+                     render::opaque_warm_up());
+  const sim::RunResult result = sim::run_scenario(sc, control);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const bool interrupted =
+      result.failure && result.failure->kind() == sim::FailureKind::interrupted;
+
+  // trajectory.csv, summary.json and scenario.yaml (record/run_record.h).
+  record::write_run_record(staging, sc, result, wall);
+
+  // One screen of summary.
+  print_run_screen(sc, result, label, wall);
+  const sim::Trajectory& tr = result.trajectory;
   std::printf("wrote %s/trajectory.csv, summary.json and scenario.yaml\n", shown.c_str());
   // An interrupted run is written out without its frames: the user asked it to stop.
   const bool frames = outputs.frames && !tr.rows.empty() && !interrupted;
@@ -142,25 +173,7 @@ RunWritten run_into(const sim::Scenario& sc, const std::string& label, const std
   if (!outputs.mujoco_staging.empty() && !tr.rows.empty() && !interrupted)
     write_mujoco_export(sc, tr.rows, outputs.mujoco_staging, outputs.mujoco_shown);
 
-  RunWritten written;
-  if (interrupted) {
-    written.line = "fingergait: " + std::string(result.failure->what()) +
-                   " at t = " + format_double(result.failure->t()) + " in phase " +
-                   std::to_string(result.failure->phase()) + "; the trajectory so far is in " +
-                   shown + "\n";
-    written.exit_code = kInterruptedExitCode;
-  } else if (result.failure) {
-    written.line = "fingergait: run failed at t = " + format_double(result.failure->t()) +
-                   " in phase " + std::to_string(result.failure->phase()) + " (" +
-                   std::string(sim::to_string(result.failure->kind())) +
-                   "): " + result.failure->what() + "\n";
-    written.exit_code = 3;
-  } else if (const std::optional<std::string> late = stop_requested()) {
-    // The signal came after the last step (while drawing): everything is written.
-    written.line = "fingergait: " + *late + " after the run; all outputs are in " + shown + "\n";
-    written.exit_code = kInterruptedExitCode;
-  }
-  return written;
+  return run_written(result, shown);
 }
 
 Command add_run_command(CLI::App& app) {
