@@ -340,6 +340,7 @@ class Search {
   // The look-ahead's rolls of the node being expanded.
   std::map<std::pair<int, double>, std::optional<FingerRoll>> in_place_;         // (f, weight)
   std::map<std::tuple<int, double, double>, std::optional<FingerRoll>> placed_;  // (f, u, weight)
+  mutable std::map<std::vector<double>, double> epsilon_memo_;  // epsilon_of's, by contacts
   PlanControl control_;
   std::chrono::steady_clock::time_point start_;
   // The line from the start pose to the goal's along which every roll moves the object, and

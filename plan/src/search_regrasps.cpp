@@ -52,9 +52,13 @@ std::vector<Joints> Search::home_postures(const State& s) const {
 
 double Search::epsilon_of(const std::vector<double>& u) const {
   if (u.size() < 2) return 0.0;
+  // The same contacts recur (grid contacts, the same grasp met from many nodes): ε depends
+  // on them alone, so each set is computed once.
+  if (const auto it = epsilon_memo_.find(u); it != epsilon_memo_.end()) return it->second;
   const std::vector<Wrench> w = grasp_map(*model_.curve, u, model_.mu);
-  if (!force_closure(w)) return 0.0;
-  return epsilon_l1(w, model_.curve->max_radius());
+  const double eps = force_closure(w) ? epsilon_l1(w, model_.curve->max_radius()) : 0.0;
+  epsilon_memo_.emplace(u, eps);
+  return eps;
 }
 
 bool Search::reaches(const Pose2& X_WO, int f, double u) const {
