@@ -407,31 +407,55 @@ ClearanceReport InterferenceChecker::check_finger(int finger, const Pose2& X_WO,
   return run(finger, X_WO, q, touching);
 }
 
-ClearanceReport InterferenceChecker::run(int only, const Pose2& X_WO,
-                                         std::span<const std::array<double, 3>> q,
-                                         const std::vector<bool>& touching) const {
-  const int nf = static_cast<int>(fingers_.size());
-  if (q.size() != fingers_.size() || touching.size() != fingers_.size()) {
-    throw std::invalid_argument(
-        "InterferenceChecker: need one joint triple and one touching "
-        "flag per finger (" +
-        std::to_string(nf) + ")");
+// One check (run): the bodies in O, the rules of which pairs count, and the closest pair met.
+struct InterferenceChecker::Query {
+  const InterferenceChecker& checker;
+  int only;  // the one finger involved, or −1 for all
+  const std::vector<bool>& touching;
+  std::vector<Body> bodies;
+  ClearanceReport report;
+  int best_a = -1;
+  int best_b = 0;  // a body index, or −1 for the object
+
+  bool involved(int f) const { return only < 0 || f == only; }
+  // A body against the object: its finger involved, and not a tip touching it.
+  bool object_pair(int b) const {
+    return involved(b / 4) && !(b % 4 == 3 && touching[static_cast<std::size_t>(b / 4)]);
   }
-  if (!finite(X_WO.p) || !std::isfinite(X_WO.theta)) {
-    throw std::invalid_argument("InterferenceChecker: non-finite object pose");
+  // Bodies of two different fingers, or (a < b) one of a finger's self pairs: link 1 (0)
+  // against link 3 (2) or the tip (3), link 2 (1) against the tip.
+  bool body_pair(int a, int b) const {
+    if (a / 4 == b / 4) {
+      const int ja = a % 4;
+      const int jb = b % 4;
+      const bool self = (ja == 0 && (jb == 2 || jb == 3)) || (ja == 1 && jb == 3);
+      return checker.self_interference_ && involved(a / 4) && self;
+    }
+    return involved(a / 4) || involved(b / 4);
   }
-  for (const auto& qi : q) {
-    for (double v : qi) {
-      if (!std::isfinite(v)) throw std::invalid_argument("InterferenceChecker: non-finite joint");
+  int body_count() const { return static_cast<int>(bodies.size()); }
+  void record(double d, int a, int b) {
+    if (d < report.clearance) {
+      report.clearance = d;
+      best_a = a;
+      best_b = b;
     }
   }
 
-  // The bodies, in O.
+  void place_bodies(const Pose2& X_WO, std::span<const std::array<double, 3>> q);
+  void count_pairs_and_overlaps();
+  void query_every_pair();
+  void query_culled();
+  void name_closest();
+};
+
+// Every finger's three links (boxes) and tip (a disk), in O, finger-major.
+void InterferenceChecker::Query::place_bodies(const Pose2& X_WO,
+                                              std::span<const std::array<double, 3>> q) {
   const Pose2 X_OW = inverse(X_WO);
-  std::vector<Body> bodies;
-  bodies.reserve(4 * fingers_.size());
-  for (int f = 0; f < nf; ++f) {
-    const FingerModel& fm = fingers_[f];
+  bodies.reserve(4 * checker.fingers_.size());
+  for (std::size_t f = 0; f < checker.fingers_.size(); ++f) {
+    const FingerModel& fm = checker.fingers_[f];
     const FingerKinematics k = forward_kinematics(fm, q[f]);
     for (int j = 0; j < 3; ++j) {
       const Vec2 mid_O = transform(X_OW, 0.5 * (k.joints[j] + k.joints[j + 1]));
@@ -444,112 +468,122 @@ ClearanceReport InterferenceChecker::run(int only, const Pose2& X_WO,
     bodies.push_back(Body{PreparedShape::disk(Vec2::Zero(), fm.tip_radius, Pose2{c_O, 0.0}), c_O,
                           fm.tip_radius, fm.tip_radius});
   }
-  auto involved = [&](int f) { return only < 0 || f == only; };
-  auto object_pair = [&](int b) { return involved(b / 4) && !(b % 4 == 3 && touching[b / 4]); };
-  // Bodies of two different fingers, or (a < b) one of a finger's self pairs: link 1 (0)
-  // against link 3 (2) or the tip (3), link 2 (1) against the tip.
-  auto self_pair = [](int a, int b) {
-    const int ja = a % 4;
-    const int jb = b % 4;
-    return (ja == 0 && (jb == 2 || jb == 3)) || (ja == 1 && jb == 3);
-  };
-  auto body_pair = [&](int a, int b) {
-    if (a / 4 == b / 4) return self_interference_ && involved(a / 4) && self_pair(a, b);
-    return involved(a / 4) || involved(b / 4);
-  };
+}
 
-  ClearanceReport report;
-  report.clearance = kInf;
-  int best_a = -1;
-  int best_b = 0;  // a body index, or −1 for the object
-  auto record = [&](double d, int a, int b) {
-    if (d < report.clearance) {
-      report.clearance = d;
-      best_a = a;
-      best_b = b;
-    }
-  };
-  const int nb = static_cast<int>(bodies.size());
-  const int ncaps = static_cast<int>(caps_.size());
-
-  // Pairs, and the bodies whose centre is inside the object (an overlap).
+// The pairs counted, and the bodies whose centre is inside the object (an overlap).
+void InterferenceChecker::Query::count_pairs_and_overlaps() {
+  const int nb = body_count();
   for (int b = 0; b < nb; ++b) {
     if (!object_pair(b)) continue;
     ++report.pairs;
-    if (inside_outline(bodies[b].centre)) record(0.0, b, -1);
+    if (checker.inside_outline(bodies[b].centre)) record(0.0, b, -1);
   }
   for (int a = 0; a < nb; ++a) {
     for (int b = a + 1; b < nb; ++b) report.pairs += body_pair(a, b) ? 1 : 0;
   }
+}
 
-  if (!cull_) {
-    // Every body–cap and body–body query.
-    for (int b = 0; b < nb; ++b) {
-      if (!object_pair(b)) continue;
-      for (int k = 0; k < ncaps; ++k) {
-        ++report.queries;
-        record(clearance(bodies[b].shape, caps_[k]), b, -1);
-      }
-    }
-    for (int a = 0; a < nb; ++a) {
-      for (int b = a + 1; b < nb; ++b) {
-        if (!body_pair(a, b)) continue;
-        ++report.queries;
-        record(clearance(bodies[a].shape, bodies[b].shape), a, b);
-      }
-    }
-  } else if (report.clearance > 0.0) {
-    // Lower bounds from bounding circles, the least upper bound from inner points.
-    struct Candidate {
-      double lower;
-      int a;
-      int b;  // a body index, or −1 − k for cap k
-    };
-    std::vector<Candidate> cands;
-    cands.reserve(64);
-    double upper = kInf;
-    for (int b = 0; b < nb; ++b) {
-      if (!object_pair(b)) continue;
-      const Body& body = bodies[b];
-      for (int k = 0; k < ncaps; ++k) {
-        const double lower =
-            (body.centre - cap_circle_[k].c).norm() - body.bound - cap_circle_[k].r;
-        if (lower > upper) continue;
-        upper = std::min(upper,
-                         std::max(0.0, (body.centre - cap_inner_point_[k]).norm() - body.radius));
-        cands.push_back(Candidate{lower, b, -1 - k});
-      }
-    }
-    for (int a = 0; a < nb; ++a) {
-      for (int b = a + 1; b < nb; ++b) {
-        if (!body_pair(a, b)) continue;
-        const double d = (bodies[a].centre - bodies[b].centre).norm();
-        const double lower = d - bodies[a].bound - bodies[b].bound;
-        if (lower > upper) continue;
-        upper = std::min(upper, std::max(0.0, d - bodies[a].radius - bodies[b].radius));
-        cands.push_back(Candidate{lower, a, b});
-      }
-    }
-    // Query in order of the lower bound until no pair can be closer.
-    std::erase_if(cands, [&](const Candidate& c) { return c.lower > upper; });
-    std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) {
-      return x.lower != y.lower ? x.lower < y.lower : (x.a != y.a ? x.a < y.a : x.b < y.b);
-    });
-    for (const Candidate& c : cands) {
-      if (c.lower >= report.clearance || report.clearance == 0.0) break;
+// Every body–cap and body–body query (the reference the culled check must equal).
+void InterferenceChecker::Query::query_every_pair() {
+  const int nb = body_count();
+  for (int b = 0; b < nb; ++b) {
+    if (!object_pair(b)) continue;
+    for (const PreparedShape& cap : checker.caps_) {
       ++report.queries;
-      const PreparedShape& other = c.b >= 0 ? bodies[c.b].shape : caps_[-1 - c.b];
-      record(clearance(bodies[c.a].shape, other), c.a, c.b >= 0 ? c.b : -1);
+      record(clearance(bodies[b].shape, cap), b, -1);
     }
   }
-
-  if (best_a >= 0) {
-    // A self pair names the tip first: "finger 1 tip / finger 1 link 2".
-    if (best_b >= 0 && best_b / 4 == best_a / 4 && best_b % 4 == 3) std::swap(best_a, best_b);
-    report.closest = BodyPair{body_id(best_a / 4, best_a % 4),
-                              best_b < 0 ? BodyId::object() : body_id(best_b / 4, best_b % 4)};
+  for (int a = 0; a < nb; ++a) {
+    for (int b = a + 1; b < nb; ++b) {
+      if (!body_pair(a, b)) continue;
+      ++report.queries;
+      record(clearance(bodies[a].shape, bodies[b].shape), a, b);
+    }
   }
-  return report;
+}
+
+// Lower bounds from bounding circles, the least upper bound from inner points; then the
+// queries in order of the lower bound until no pair can be closer.
+void InterferenceChecker::Query::query_culled() {
+  struct Candidate {
+    double lower;
+    int a;
+    int b;  // a body index, or −1 − k for cap k
+  };
+  const int nb = body_count();
+  const int ncaps = static_cast<int>(checker.caps_.size());
+  std::vector<Candidate> cands;
+  cands.reserve(64);
+  double upper = kInf;
+  for (int b = 0; b < nb; ++b) {
+    if (!object_pair(b)) continue;
+    const Body& body = bodies[b];
+    for (int k = 0; k < ncaps; ++k) {
+      const Circle& circle = checker.cap_circle_[k];
+      const double lower = (body.centre - circle.c).norm() - body.bound - circle.r;
+      if (lower > upper) continue;
+      upper = std::min(
+          upper, std::max(0.0, (body.centre - checker.cap_inner_point_[k]).norm() - body.radius));
+      cands.push_back(Candidate{lower, b, -1 - k});
+    }
+  }
+  for (int a = 0; a < nb; ++a) {
+    for (int b = a + 1; b < nb; ++b) {
+      if (!body_pair(a, b)) continue;
+      const double d = (bodies[a].centre - bodies[b].centre).norm();
+      const double lower = d - bodies[a].bound - bodies[b].bound;
+      if (lower > upper) continue;
+      upper = std::min(upper, std::max(0.0, d - bodies[a].radius - bodies[b].radius));
+      cands.push_back(Candidate{lower, a, b});
+    }
+  }
+  std::erase_if(cands, [&](const Candidate& c) { return c.lower > upper; });
+  std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) {
+    return x.lower != y.lower ? x.lower < y.lower : (x.a != y.a ? x.a < y.a : x.b < y.b);
+  });
+  for (const Candidate& c : cands) {
+    if (c.lower >= report.clearance || report.clearance == 0.0) break;
+    ++report.queries;
+    const PreparedShape& other = c.b >= 0 ? bodies[c.b].shape : checker.caps_[-1 - c.b];
+    record(clearance(bodies[c.a].shape, other), c.a, c.b >= 0 ? c.b : -1);
+  }
+}
+
+// The closest pair by name; a self pair names the tip first: "finger 1 tip / finger 1 link 2".
+void InterferenceChecker::Query::name_closest() {
+  if (best_a < 0) return;
+  if (best_b >= 0 && best_b / 4 == best_a / 4 && best_b % 4 == 3) std::swap(best_a, best_b);
+  report.closest = BodyPair{body_id(best_a / 4, best_a % 4),
+                            best_b < 0 ? BodyId::object() : body_id(best_b / 4, best_b % 4)};
+}
+
+ClearanceReport InterferenceChecker::run(int only, const Pose2& X_WO,
+                                         std::span<const std::array<double, 3>> q,
+                                         const std::vector<bool>& touching) const {
+  if (q.size() != fingers_.size() || touching.size() != fingers_.size()) {
+    throw std::invalid_argument(
+        "InterferenceChecker: need one joint triple and one touching "
+        "flag per finger (" +
+        std::to_string(fingers_.size()) + ")");
+  }
+  if (!finite(X_WO.p) || !std::isfinite(X_WO.theta)) {
+    throw std::invalid_argument("InterferenceChecker: non-finite object pose");
+  }
+  for (const auto& qi : q) {
+    for (double v : qi) {
+      if (!std::isfinite(v)) throw std::invalid_argument("InterferenceChecker: non-finite joint");
+    }
+  }
+  Query query{*this, only, touching, {}, {}, -1, 0};
+  query.report.clearance = kInf;
+  query.place_bodies(X_WO, q);
+  query.count_pairs_and_overlaps();
+  if (!cull_)
+    query.query_every_pair();
+  else if (query.report.clearance > 0.0)
+    query.query_culled();
+  query.name_closest();
+  return query.report;
 }
 
 }  // namespace fingergait::sim

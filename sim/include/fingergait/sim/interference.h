@@ -136,6 +136,8 @@ class InterferenceChecker {
     double r = 0.0;
   };
 
+  // One check's bodies, pair rules and closest pair (interference.cpp).
+  struct Query;
   ClearanceReport run(int only_finger, const Pose2& X_WO, std::span<const std::array<double, 3>> q,
                       const std::vector<bool>& touching) const;
   bool inside_outline(const Vec2& p_O) const;
