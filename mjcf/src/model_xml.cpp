@@ -40,17 +40,13 @@ double polar_moment_per_area(const std::vector<Vec2>& poly) {
   return (j12 / 12.0) / (area2 / 2.0);
 }
 
-std::string model_xml(const ModelInputs& in) {
-  const sim::Scenario& sc = *in.scenario;
-  const sim::Model& model = sc.model;
-  const MujocoSettings& set = *in.settings;
-  const int n = static_cast<int>(model.fingers.size());
-  double tip = 0.0;
-  for (const auto& f : model.fingers) tip = std::max(tip, f.tip_radius);
-  const double half_z = tip;  // the object's prism: half its thickness, ≥ every tip's radius
-  const std::string mu = num(model.mu);
+namespace {
 
-  std::ostringstream x;
+// The comment that opens the file: what it is and the replay protocol.
+void write_header(std::ostringstream& x, const ModelInputs& in) {
+  const sim::Model& model = in.scenario->model;
+  const std::string mu = num(model.mu);
+  const int n = static_cast<int>(model.fingers.size());
   x << "<!--\n"
        "fingergait's MuJoCo export of a run: "
     << comment_safe(model.curve->spec()) << ", mu " << mu << ", " << n
@@ -67,6 +63,13 @@ std::string model_xml(const ModelInputs& in) {
        "weight), so that the servos squeeze the object with the planned contact forces.\n";
   if (!in.note.empty()) x << "\n" << comment_safe(in.note) << "\n";
   x << "-->\n";
+}
+
+// The compiler, the options, the defaults and the object's mesh (a prism of half thickness
+// half_z).
+void write_options(std::ostringstream& x, const ModelInputs& in, double half_z) {
+  const MujocoSettings& set = *in.settings;
+  const std::string mu = num(in.scenario->model.mu);
   x << "<mujoco model=\"fingergait\">\n"
        "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
        "  <option timestep=\""
@@ -86,7 +89,10 @@ std::string model_xml(const ModelInputs& in) {
       x << (k == 0 && z < 0 ? "" : " ") << num(in.outline[k].x()) << " " << num(in.outline[k].y())
         << " " << num(z);
   x << "\"/>\n  </asset>\n";
+}
 
+// The object's body: its three joints, inertia and mesh geom.
+void write_object(std::ostringstream& x, const ModelInputs& in) {
   x << "  <worldbody>\n"
        "    <body name=\"object\">\n"
        "      <joint name=\"object_x\" type=\"slide\" axis=\"1 0 0\" armature=\"0\" "
@@ -100,6 +106,14 @@ std::string model_xml(const ModelInputs& in) {
     << num(in.izz) << "\"/>\n"
     << "      <geom name=\"object\" type=\"mesh\" mesh=\"object\" rgba=\"0.85 0.75 0.45 1\"/>\n"
        "    </body>\n";
+}
+
+// Each finger: three nested link bodies with their joints, inertias and box geoms, the tip a
+// sphere on the third.
+void write_fingers(std::ostringstream& x, const ModelInputs& in) {
+  const sim::Model& model = in.scenario->model;
+  const MujocoSettings& set = *in.settings;
+  const int n = static_cast<int>(model.fingers.size());
   for (int i = 0; i < n; ++i) {
     const sim::FingerModel& f = model.fingers[static_cast<std::size_t>(i)];
     const double hw = 0.5 * f.link_width;
@@ -133,8 +147,13 @@ std::string model_xml(const ModelInputs& in) {
       x << indent << "  </body>\n";
     }
   }
-  x << "  </worldbody>\n";
+}
 
+void write_contacts(std::ostringstream& x, const ModelInputs& in) {
+  const sim::Model& model = in.scenario->model;
+  const MujocoSettings& set = *in.settings;
+  const int n = static_cast<int>(model.fingers.size());
+  const std::string mu = num(model.mu);
   // The pairs fingergait checks, each with the run's μ (so no geom's friction overrides it).
   const std::string pair_tail = "\" condim=\"3\" friction=\"" + mu + " " + mu +
                                 " 0 0 0\" solref=\"" + num(set.solref_time) + " 1\"/>\n";
@@ -155,7 +174,11 @@ std::string model_xml(const ModelInputs& in) {
       x << "    <pair geom1=\"" << body(i, 0) << "\" geom2=\"" << body(i, 2) << pair_tail;
     }
   x << "  </contact>\n";
+}
 
+// The position servos, one a joint, and the keyframe "start".
+void write_actuators_and_key(std::ostringstream& x, const ModelInputs& in) {
+  const int n = static_cast<int>(in.scenario->model.fingers.size());
   x << "  <actuator>\n";
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < 3; ++j)
@@ -168,6 +191,22 @@ std::string model_xml(const ModelInputs& in) {
   x << "\" ctrl=\"";
   for (std::size_t k = 0; k < in.ctrl0.size(); ++k) x << (k ? " " : "") << num(in.ctrl0[k]);
   x << "\"/>\n  </keyframe>\n</mujoco>\n";
+}
+
+}  // namespace
+
+std::string model_xml(const ModelInputs& in) {
+  double tip = 0.0;
+  for (const auto& f : in.scenario->model.fingers) tip = std::max(tip, f.tip_radius);
+  const double half_z = tip;  // the object's prism: half its thickness, ≥ every tip's radius
+  std::ostringstream x;
+  write_header(x, in);
+  write_options(x, in, half_z);
+  write_object(x, in);
+  write_fingers(x, in);
+  x << "  </worldbody>\n";
+  write_contacts(x, in);
+  write_actuators_and_key(x, in);
   return x.str();
 }
 
