@@ -38,13 +38,16 @@ FrameTarget::FrameTarget(int width, int height, int samples)
 
   // The multisampled framebuffer the shapes are drawn into.
   if (multisampled_) {
+    // A texture rather than a renderbuffer, so that the resolve's shader can fetch its
+    // samples (GlPipeline::resolve); it stays bound to texture unit 0.
     glGenFramebuffers(1, &msaa_fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-    glGenRenderbuffers(1, &msaa_colour_);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
-    check_gl("glRenderbufferStorageMultisample");
+    glGenTextures(1, &msaa_colour_);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, msaa_colour_);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples_, GL_RGBA8, w, h, GL_TRUE);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                           msaa_colour_, 0);
+    check_gl("glTexImage2DMultisample");
     check_framebuffer("multisampled");
   }
 }
@@ -103,18 +106,16 @@ void FrameTarget::begin_draw() {
   check_gl("glClear");
 }
 
+void FrameTarget::begin_resolve() {
+  FINGERGAIT_DEMAND(multisampled_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+}
+
 // GL's row 0 is the image's top row (see the vertex shader, gl_pipeline.cpp), so the rows
 // need no flip.
 void FrameTarget::read_tiles(const std::vector<Rect>& rects, ImageRgba8& image) {
   FINGERGAIT_DEMAND(multisampled_ && fits(image));
   const int w = width_;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-  for (const Rect& r : rects) {
-    glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-  }
-  check_gl("glBlitFramebuffer");
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glPixelStorei(GL_PACK_ROW_LENGTH, w);

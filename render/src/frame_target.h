@@ -36,8 +36,13 @@ class FrameTarget {
   // Binds the framebuffer drawn into (multisampled or not) and clears its colour.
   void begin_draw();
 
-  // Multisampled: the tiles `rects` resolved into the read-back buffer and read into the
-  // image; the rest of the image is left as it is (the background).
+  // Multisampled: binds the read-back buffer as the draw framebuffer, for the resolve's
+  // quads (GlPipeline::resolve, which fetches the samples from texture unit 0, where the
+  // multisampled colour stays bound).
+  void begin_resolve();
+
+  // Multisampled: the tiles `rects` (resolved) read into the image; the rest of the image
+  // is left as it is (the background).
   void read_tiles(const std::vector<Rect>& rects, ImageRgba8& image);
 
   // Single-sampled: the whole image read back.
@@ -50,7 +55,7 @@ class FrameTarget {
 
   int width_ = 0, height_ = 0, samples_ = 1;
   bool multisampled_ = false;
-  GLuint msaa_fbo_ = 0, msaa_colour_ = 0;
+  GLuint msaa_fbo_ = 0, msaa_colour_ = 0;  // the colour: a multisampled texture
   GLuint resolve_fbo_ = 0, resolve_colour_ = 0;
   GLuint depth_ = 0;  // of the framebuffer drawn into (ensure_depth); 0 until needed
 

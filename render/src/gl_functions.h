@@ -25,9 +25,9 @@ namespace fingergait::render {
   X(glBindBuffer)                     \
   X(glBindFramebuffer)                \
   X(glBindRenderbuffer)               \
+  X(glBindTexture)                    \
   X(glBindVertexArray)                \
   X(glBlendFunc)                      \
-  X(glBlitFramebuffer)                \
   X(glBufferData)                     \
   X(glBufferSubData)                  \
   X(glCheckFramebufferStatus)         \
@@ -46,9 +46,11 @@ namespace fingergait::render {
   X(glEnable)                         \
   X(glEnableVertexAttribArray)        \
   X(glFramebufferRenderbuffer)        \
+  X(glFramebufferTexture2D)           \
   X(glGenBuffers)                     \
   X(glGenFramebuffers)                \
   X(glGenRenderbuffers)               \
+  X(glGenTextures)                    \
   X(glGenVertexArrays)                \
   X(glGetError)                       \
   X(glGetFloatv)                      \
@@ -64,6 +66,8 @@ namespace fingergait::render {
   X(glRenderbufferStorage)            \
   X(glRenderbufferStorageMultisample) \
   X(glShaderSource)                   \
+  X(glTexImage2DMultisample)          \
+  X(glUniform1i)                      \
   X(glUniform2f)                      \
   X(glUseProgram)                     \
   X(glVertexAttribPointer)            \

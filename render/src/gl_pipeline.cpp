@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <string>
+#include <utility>
 
 #include "fingergait/core/error.h"
 #include "gl_shader.h"
@@ -32,39 +33,72 @@ out vec4 f_colour;
 void main() { f_colour = v_colour; }
 )";
 
-}  // namespace
-
-GlPipeline::GlPipeline(int width, int height, bool multisampled) {
-  link_program(width, height);
-  make_vertex_array();
-  set_fixed_state(width, height, multisampled);
+// The multisample resolve (resolve_shader): each pixel the mean of its samples, summed in order and
+// divided by their count, as Mesa's blitter resolves for glBlitFramebuffer (u_simple_shaders.c,
+// util_make_fs_msaa_resolve) — the same bytes, without the blitter's own shaders, whose
+// variants llvmpipe compiles in every process. v_colour (1, 1, 1, 1 on the resolve's quads)
+// makes its inputs those of kFragmentShader, so that llvmpipe's setup code for the main
+// program serves it too.
+// The resolve's fragment shader for `samples` samples: the count a constant and the
+// division is by a constant, as in the blitter's shader.
+std::string resolve_shader(int samples) {
+  return std::string(R"(#version 330 core
+flat in vec4 v_colour;
+uniform sampler2DMS u_samples;
+out vec4 f_colour;
+const int kSamples = )") +
+         std::to_string(samples) + R"(;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 sum = vec4(0.0);
+  for (int i = 0; i < kSamples; ++i) sum += texelFetch(u_samples, p, i);
+  f_colour = sum / float(kSamples) * v_colour;
+}
+)";
 }
 
-// The shader program, in use, with u_to_ndc = (2 / width, 2 / height).
-void GlPipeline::link_program(int width, int height) {
+}  // namespace
+
+GlPipeline::GlPipeline(int width, int height, int samples) {
+  program_ = link_program(kFragmentShader, width, height);
+  if (samples > 1) {
+    resolve_program_ = link_program(resolve_shader(samples).c_str(), width, height);
+    glUseProgram(resolve_program_);
+    glUniform1i(glGetUniformLocation(resolve_program_, "u_samples"), 0);
+    check_gl("glUniform1i (u_samples)");
+  }
+  glUseProgram(program_);
+  make_vertex_array();
+  set_fixed_state(width, height, samples > 1);
+}
+
+// A program of kVertexShader and `fragment`, with u_to_ndc = (2 / width, 2 / height).
+GLuint GlPipeline::link_program(const char* fragment, int width, int height) {
+  GLuint program = 0;
   {
     const ShaderGl shader_gl{glCreateShader, glShaderSource,     glCompileShader,
                              glGetShaderiv,  glGetShaderInfoLog, glDeleteShader};
     const Shader vs(shader_gl, GL_VERTEX_SHADER, kVertexShader);
-    const Shader fs(shader_gl, GL_FRAGMENT_SHADER, kFragmentShader);
-    program_ = glCreateProgram();
-    glAttachShader(program_, vs.id());
-    glAttachShader(program_, fs.id());
-    glLinkProgram(program_);
+    const Shader fs(shader_gl, GL_FRAGMENT_SHADER, fragment);
+    program = glCreateProgram();
+    glAttachShader(program, vs.id());
+    glAttachShader(program, fs.id());
+    glLinkProgram(program);
     GLint linked = GL_FALSE;
-    glGetProgramiv(program_, GL_LINK_STATUS, &linked);
+    glGetProgramiv(program, GL_LINK_STATUS, &linked);
     if (linked != GL_TRUE) {
       char log[1024] = {};
-      glGetProgramInfoLog(program_, sizeof log, nullptr, log);
+      glGetProgramInfoLog(program, sizeof log, nullptr, log);
       throw EnvironmentError(std::string("Renderer: glLinkProgram failed: ") + log);
     }
-    glDetachShader(program_, vs.id());
-    glDetachShader(program_, fs.id());
+    glDetachShader(program, vs.id());
+    glDetachShader(program, fs.id());
   }
-  glUseProgram(program_);
-  const GLint to_ndc = glGetUniformLocation(program_, "u_to_ndc");
+  glUseProgram(program);
+  const GLint to_ndc = glGetUniformLocation(program, "u_to_ndc");
   glUniform2f(to_ndc, static_cast<float>(2.0 / width), static_cast<float>(2.0 / height));
   check_gl("glLinkProgram / glUniform2f");
+  return program;
 }
 
 // The vertex array and its dynamic buffer: attribute 0 the position (x, y, z), 1 the
@@ -127,6 +161,24 @@ void GlPipeline::draw(const std::vector<Run>& runs) {
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
   check_gl("glDrawArrays");
+}
+
+void GlPipeline::resolve(int first, int count) {
+  FINGERGAIT_DEMAND(resolve_program_ != 0);
+  glUseProgram(resolve_program_);
+  glDrawArrays(GL_TRIANGLES, first, count);
+  glUseProgram(program_);
+  check_gl("glDrawArrays (resolve)");
+}
+
+void GlPipeline::append_resolve_quads(const std::vector<Rect>& rects,
+                                      std::vector<Vertex>& vertices) {
+  for (const Rect& r : rects) {
+    const auto x0 = static_cast<float>(r.x0), x1 = static_cast<float>(r.x1);
+    const auto y0 = static_cast<float>(r.y0), y1 = static_cast<float>(r.y1);
+    for (const auto& [x, y] : {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}})
+      vertices.push_back(Vertex{x, y, 0.0f, 1.0f, 1.0f, 1.0f, 1.0f});
+  }
 }
 
 }  // namespace fingergait::render::internal

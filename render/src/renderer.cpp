@@ -43,7 +43,8 @@ struct Renderer::Impl {
   // Made once the context is current and its functions bound (the constructor's body).
   std::optional<internal::FrameTarget> target;
   std::optional<internal::GlPipeline> pipeline;
-  internal::SceneBatch batch;  // reused every frame
+  internal::SceneBatch batch;                // reused every frame
+  int resolve_first = 0, resolve_count = 0;  // the resolve's quads in the uploaded vertices
 
   explicit Impl(const RendererOptions& o)
       : options(checked_size(o)),
@@ -53,7 +54,7 @@ struct Renderer::Impl {
     gl.make_current();
     internal::bind_gl_functions(fns);
     target.emplace(options.width, options.height, options.samples);
-    pipeline.emplace(options.width, options.height, target->multisampled());
+    pipeline.emplace(options.width, options.height, target->multisampled() ? options.samples : 1);
   }
 
   void draw_runs();
@@ -64,7 +65,12 @@ struct Renderer::Impl {
 // The batch's triangles uploaded and drawn, one draw call per run (a handful for a frame),
 // into the bound draw framebuffer; its depth buffer made first if a run needs it.
 void Renderer::Impl::draw_runs() {
+  const auto shapes = static_cast<int>(batch.vertices.size());
+  if (target->multisampled())
+    internal::GlPipeline::append_resolve_quads(batch.rects, batch.vertices);
   pipeline->upload(batch.vertices);
+  resolve_first = shapes;
+  resolve_count = static_cast<int>(batch.vertices.size()) - shapes;
   const auto needs_depth = [](const internal::Run& r) { return r.depth && r.count > 0; };
   if (std::any_of(batch.runs.begin(), batch.runs.end(), needs_depth)) target->ensure_depth();
   pipeline->draw(batch.runs);
@@ -77,6 +83,8 @@ void Renderer::Impl::draw_multisampled(ImageRgba8& image) {
   if (batch.vertices.empty() || batch.rects.empty()) return;  // every triangle is off the image
   target->begin_draw();
   draw_runs();
+  target->begin_resolve();
+  pipeline->resolve(resolve_first, resolve_count);
   target->read_tiles(batch.rects, image);
 }
 

@@ -2,11 +2,11 @@
 // (RendererOptions::backend, gl_context.h).
 //
 // Shapes are tessellated into triangles and drawn into a multisampled framebuffer object
-// (4 samples by default), resolved with glBlitFramebuffer into a single-sample one and read
-// back with one glReadPixels; labels are rasterised with FreeType (DejaVu Sans from Debian's
-// fonts-dejavu-core) and blended into the image. No display is needed. One Renderer owns
-// one GL context and is used by one thread at a time; make one per thread to draw in
-// parallel.
+// (4 samples by default), resolved into a single-sample one (by a shader that gives
+// glBlitFramebuffer's bytes) and read back, the touched tiles only; labels are rasterised with
+// FreeType (DejaVu Sans from Debian's fonts-dejavu-core) and blended into the image. No display is
+// needed. One Renderer owns one GL context and is used by one thread at a time; make one per thread
+// to draw in parallel.
 //
 // Tessellation, in pixels. A FilledPolygon that is convex is split by recursive bisection
 // into well-shaped triangles; any other is a fan from its first vertex (the contract:
