@@ -21,6 +21,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "commands.h"
@@ -216,6 +217,12 @@ int run_render(const RenderOptions& opt) {
   figures.sheet = wanted("sheet");
   figures.cspace = wanted("cspace");
   if (opt.video && !figures.frames) throw InputError("--video needs the frames: add --only frames");
+
+  // llvmpipe loads on another thread while the run is read: the renderer's first context
+  // finds it loaded (or waits for it), 0.03 s of the load hidden.
+  std::optional<std::jthread> preload;
+  if (figures.frames || figures.sheet || figures.cspace)
+    preload.emplace([] { render::preload_gl(); });
 
   // The model and phases from scenario.yaml (the resolved scenario the run wrote), the rows from
   // trajectory.csv; the two must agree (run_figures.h).

@@ -161,6 +161,15 @@ void set_default_gl_backend(GlBackend backend) { g_default_backend.store(backend
 
 GlBackend default_gl_backend() { return g_default_backend.load(); }
 
+void preload_gl(GlBackend backend) noexcept {
+  if (backend == GlBackend::automatic) backend = default_gl_backend();
+  if (backend == GlBackend::egl) return;
+  try {
+    (void)osmesa_lib();  // its error, if any, is kept for create_osmesa
+  } catch (...) {        // std::bad_alloc building the message
+  }
+}
+
 const char* to_string(GlBackend backend) {
   switch (backend) {
     case GlBackend::osmesa:

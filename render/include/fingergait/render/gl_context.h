@@ -54,6 +54,13 @@ std::optional<GlBackend> parse_gl_backend(std::string_view text);
 void set_default_gl_backend(GlBackend backend);
 GlBackend default_gl_backend();
 
+// Loads what the first GlContext of `backend` (automatic: default_gl_backend()) would load
+// first: libOSMesa and, through it, llvmpipe and LLVM (tens of milliseconds of relocations
+// and LLVM's start-up), for osmesa and automatic; nothing for egl. Never throws: a library
+// that does not load is reported by the GlContext that needs it. Thread-safe, and meant to
+// run on a thread of its own while the caller reads its input, before the GlContext is made.
+void preload_gl(GlBackend backend = GlBackend::automatic) noexcept;
+
 class GlContext {
  public:
   using Proc = void (*)();
