@@ -27,4 +27,5 @@ fingergait_add_library(render
     ${CMAKE_DL_LIBS}
     PkgConfig::EGL
     PNG::PNG
+    ZLIB::ZLIB
     Freetype::Freetype)
