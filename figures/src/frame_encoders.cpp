@@ -6,12 +6,16 @@
 
 namespace fingergait::figures::internal {
 
-FrameEncoders::FrameEncoders(int encoders, Job job)
+FrameEncoders::FrameEncoders(int encoders, Job job, std::size_t image_bytes)
     : job_(std::move(job)), buffers_(static_cast<std::size_t>(encoders > 0 ? encoders + 2 : 1)) {
   FINGERGAIT_DEMAND(encoders >= 0);
-  for (render::ImageRgba8& b : buffers_) free_.push_back(&b);
+  if (encoders == 0) image_bytes = 0;
+  if (image_bytes == 0)
+    for (render::ImageRgba8& b : buffers_) free_.push_back(&b);
   threads_.reserve(static_cast<std::size_t>(encoders));
-  for (int i = 0; i < encoders; ++i) threads_.emplace_back([this] { encoder_loop(); });
+  for (int i = 0; i < encoders; ++i)
+    threads_.emplace_back(
+        [this, i, encoders, image_bytes] { encoder_loop(i, encoders, image_bytes); });
 }
 
 FrameEncoders::~FrameEncoders() {
@@ -73,7 +77,23 @@ bool FrameEncoders::run_one(std::unique_lock<std::mutex>& lock) {
   return true;
 }
 
-void FrameEncoders::encoder_loop() {
+void FrameEncoders::encoder_loop(int index, int threads, std::size_t image_bytes) {
+  // This thread's share of the buffers sized (buffers index, index + threads, ...); a
+  // buffer is this thread's alone until it is put on the free list.
+  if (image_bytes > 0) {
+    const auto step = static_cast<std::size_t>(threads);
+    for (std::size_t b = static_cast<std::size_t>(index); b < buffers_.size(); b += step) {
+      try {
+        buffers_[b].pixels.resize(image_bytes);
+      } catch (...) {  // std::bad_alloc: the drawing thread sizes it instead
+      }
+      {
+        const std::lock_guard lock(mutex_);
+        free_.push_back(&buffers_[b]);
+      }
+      changed_.notify_all();
+    }
+  }
   std::unique_lock lock(mutex_);
   for (;;) {
     changed_.wait(lock, [&] { return stopping_ || (!queue_.empty() && !error_); });

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <condition_variable>
+#include <cstddef>
 #include <deque>
 #include <exception>
 #include <functional>
@@ -27,8 +28,11 @@ class FrameEncoders {
   using Job = std::function<void(int frame, const render::ImageRgba8& image)>;
 
   // `encoders` threads (0: every job runs on the drawing thread, in submit) and
-  // encoders + 2 buffers.
-  FrameEncoders(int encoders, Job job);
+  // encoders + 2 buffers. With encoders > 0 and image_bytes > 0, the encoder threads first
+  // size the buffers to image_bytes (zero-filled), each its share, so that their pages are
+  // first touched off the drawing thread while it sets its renderer up; acquire waits for a
+  // sized buffer.
+  FrameEncoders(int encoders, Job job, std::size_t image_bytes = 0);
   ~FrameEncoders();  // stops the encoders (jobs not started are dropped) and joins them
   FrameEncoders(const FrameEncoders&) = delete;
   FrameEncoders& operator=(const FrameEncoders&) = delete;
@@ -46,7 +50,7 @@ class FrameEncoders {
     int frame;
     render::ImageRgba8* image;
   };
-  void encoder_loop();
+  void encoder_loop(int index, int threads, std::size_t image_bytes);
   bool run_one(std::unique_lock<std::mutex>& lock);  // false when no job is queued
   void rethrow_locked();
 

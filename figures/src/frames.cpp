@@ -374,12 +374,15 @@ ExportResult export_phased(const sim::Model& model, const std::vector<sim::Traje
       std::min(options.count, options.threads > 0 ? options.threads : static_cast<int>(hw));
   result.threads = threads;
   {
-    internal::FrameEncoders encoders(threads - 1, [&](int k, const ImageRgba8& image) {
-      if (options.frame_files) write_png(result.frames_dir / frame_name(k + 1), image, png);
-      if (options.contact_sheet)
-        thumbs[static_cast<std::size_t>(k)] = box_downscale(image, layout.factor);
-      advance();
-    });
+    internal::FrameEncoders encoders(
+        threads - 1,
+        [&](int k, const ImageRgba8& image) {
+          if (options.frame_files) write_png(result.frames_dir / frame_name(k + 1), image, png);
+          if (options.contact_sheet)
+            thumbs[static_cast<std::size_t>(k)] = box_downscale(image, layout.factor);
+          advance();
+        },
+        4 * static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height));
     render::RendererThread* shared = options.renderer;
     std::optional<Renderer> own;
     if (shared == nullptr || shared->width() != options.width || shared->height() != options.height)
