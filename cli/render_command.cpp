@@ -3,7 +3,9 @@
 // without simulating; --only picks among them. Also the frame export that `fingergait run` shares
 // (commands.h).
 #include <fcntl.h>
+#include <malloc.h>
 #include <spawn.h>
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +14,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -188,6 +191,28 @@ void write_video(const std::string& dir, const std::string& shown) {
 
 namespace {
 
+// llvmpipe zero-fills the buffers of a context (960x720 at 4x MSAA: 14 MB) and this machine's
+// page faults cost about 10 us each, 40 ms on the drawing thread before the first frame at
+// 4 KB pages. Transparent huge pages are only for memory that asks (madvise mode, Debian's
+// default), and glibc asks only when GLIBC_TUNABLES says so at start-up. So `bytes` of the heap
+// are claimed once, marked MADV_HUGEPAGE and freed back to malloc, with blocks of up to 32 MB
+// served from the heap and the heap not trimmed: the context's buffers, made on this thread,
+// come from that memory (2 MB faults). Only the calling thread's allocations use the main
+// heap (other threads have arenas of their own), so `render` draws on its calling thread.
+// Nothing depends on it: without huge pages, or with the memory elsewhere, the same happens
+// in 4 KB pages.
+void huge_heap(std::size_t bytes) {
+  constexpr std::size_t kHuge = std::size_t{2} << 20;
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  void* p = std::malloc(bytes);
+  if (p == nullptr) return;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  std::free(p);
+}
+
 struct RenderOptions {
   std::string rundir;
   std::string size = "960x720";
@@ -220,6 +245,7 @@ int run_render(const RenderOptions& opt) {
 
   // llvmpipe loads on another thread while the run is read: the renderer's first context
   // finds it loaded (or waits for it), 0.03 s of the load hidden.
+  if (figures.frames || figures.sheet || figures.cspace) huge_heap(std::size_t{30} << 20);
   std::optional<std::jthread> preload;
   if (figures.frames || figures.sheet || figures.cspace)
     preload.emplace([] { render::preload_gl(); });
