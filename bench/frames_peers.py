@@ -19,7 +19,10 @@ after it: FRAMES PNGs of the asked size. Prints min / median / max of each, and 
 median ratios against fingergait in its faster setting (the lower median wall time).
 
     cmake --build build -j2 --target fingergait fingergait_mujoco_frames
-    python3 bench/frames_peers.py --build build
+    python3 bench/frames_peers.py --build build [--baseline OLD/cli/fingergait]
+
+--baseline times another fingergait build too (right after this one in every round, on a
+copy of the run) and prints the median of the rounds' paired ratios.
 """
 
 import argparse
@@ -84,6 +87,8 @@ def main():
     p.add_argument("--size", default="960x720")
     p.add_argument("--python", default=sys.executable, help="the matplotlib peer's interpreter")
     p.add_argument("--keep", action="store_true", help="keep the temporary directory")
+    p.add_argument("--baseline", help="another fingergait executable (an older build) to time "
+                   "in the same rounds, on a copy of the run")
     args = p.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
 
@@ -108,6 +113,9 @@ def main():
         # llvmpipe's own threads off and on (LP_NUM_THREADS 0 and 2) for MuJoCo, one process
         # and one per CPU for matplotlib; the faster is the peer's figure.
         mujoco_out, mpl_out = os.path.join(tmp, "mujoco"), os.path.join(tmp, "matplotlib")
+        base_run = os.path.join(tmp, "run_baseline")
+        if args.baseline:
+            shutil.copytree(rundir, base_run)
         ncpu = len(os.sched_getaffinity(0))
         commands = [
             ("fingergait", "fingergait", [fingergait, "render", rundir, "--only", "frames"] + size,
@@ -117,6 +125,10 @@ def main():
             ("mujoco LP 2", "mujoco", mujoco_cmd, mujoco_out, dict(os.environ, LP_NUM_THREADS="2")),
             (f"matplotlib {ncpu}", "matplotlib", mpl_cmd + ["--jobs", str(ncpu)], mpl_out, None),
         ]
+        if args.baseline:
+            commands.insert(1, ("baseline", "baseline",
+                                [args.baseline, "render", base_run, "--only", "frames"] + size,
+                                os.path.join(base_run, "frames"), None))
 
         load0 = os.getloadavg()
         times = {name: [] for name, *_ in commands}
@@ -146,6 +158,11 @@ def main():
         print(f"{name:14}{wall[0]:9.3f}s{medians[name][0]:8.3f}s{wall[-1]:8.3f}s"
               f"{cpu[0]:10.3f}s{medians[name][1]:8.3f}s{cpu[-1]:8.3f}s")
     fg_wall, fg_cpu = medians["fingergait"]
+    if args.baseline:
+        pairs = list(zip(times["baseline"], times["fingergait"]))
+        print(f"baseline/fingergait (medians of the {len(pairs)} paired rounds' ratios): "
+              f"wall {statistics.median(b[0] / f[0] for b, f in pairs):.2f}x, "
+              f"CPU {statistics.median(b[1] / f[1] for b, f in pairs):.2f}x")
     for peer in ("mujoco", "matplotlib"):
         best = min((name for name, p, *_ in commands if p == peer), key=lambda n: medians[n][0])
         print(f"{peer}/fingergait (medians; {best}, the faster setting): "
