@@ -192,7 +192,7 @@ void write_video(const std::string& dir, const std::string& shown) {
 namespace {
 
 // llvmpipe zero-fills the buffers of a context (960x720 at 4x MSAA: 14 MB) and this machine's
-// page faults cost about 10 us each, 40 ms on the drawing thread before the first frame at
+// page faults cost 5-10 us each, 20-40 ms on the drawing thread before the first frame at
 // 4 KB pages. Transparent huge pages are only for memory that asks (madvise mode, Debian's
 // default), and glibc asks only when GLIBC_TUNABLES says so at start-up. So `bytes` of the heap
 // are claimed once, marked MADV_HUGEPAGE and freed back to malloc, with blocks of up to 32 MB
