@@ -27,5 +27,4 @@ fingergait_add_library(render
     ${CMAKE_DL_LIBS}
     PkgConfig::EGL
     PNG::PNG
-    ZLIB::ZLIB
     Freetype::Freetype)

@@ -3,18 +3,13 @@
 #include "fingergait/render/png_writer.h"
 
 #include <gtest/gtest.h>
-#include <png.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <csetjmp>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "fingergait/core/error.h"
@@ -96,71 +91,6 @@ TEST_F(PngWriterTest, OpaqueImagesAreWrittenAsRgb) {
   EXPECT_EQ(test_support::read_png(dir_ / "translucent.png").pixels, translucent.pixels);
 }
 
-// What libpng writes for `image` with no row filter at `level` (RGB when `rgb`, the alpha
-// bytes dropped), the reference for the writer's own encoder of unfiltered rows.
-std::string libpng_unfiltered(const fs::path& path, const ImageRgba8& image, int level, bool rgb) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) return {};
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-  for (std::size_t y = 0; y < rows.size(); ++y)
-    rows[y] = const_cast<png_bytep>(image.pixels.data() + 4 * y * image.width);
-  if (setjmp(png_jmpbuf(png)) == 0) {
-    png_init_io(png, f);
-    png_set_compression_level(png, level);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-    png_set_IHDR(png, info, image.width, image.height, 8,
-                 rgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    if (rgb) png_set_filler(png, 0, PNG_FILLER_AFTER);
-    png_write_image(png, rows.data());
-    png_write_end(png, nullptr);
-  }
-  png_destroy_write_struct(&png, &info);
-  std::fclose(f);
-  return contents(path);
-}
-
-// Unfiltered rows (fast_filter) of more than 16 KB are encoded without libpng
-// (png_writer.cpp); the files are libpng's byte for byte, RGB and RGBA, at levels 1 and 6,
-// for a pattern, noise and all bytes 255 (adler32's largest sums), and read back as the
-// same pixels.
-TEST_F(PngWriterTest, UnfilteredRowsAreLibpngsBytes) {
-  std::vector<std::pair<std::string, ImageRgba8>> images;
-  images.emplace_back("pattern", pattern(301, 203));
-  ImageRgba8 noise = pattern(257, 131);
-  std::uint32_t state = 12345;
-  for (std::uint8_t& b : noise.pixels) {
-    state = state * 1664525u + 1013904223u;
-    b = static_cast<std::uint8_t>(state >> 24);
-  }
-  images.emplace_back("noise", noise);
-  ImageRgba8 white = pattern(960, 72);
-  std::fill(white.pixels.begin(), white.pixels.end(), std::uint8_t{255});
-  images.emplace_back("white", white);
-  for (auto& [name, image] : images) {
-    for (const bool rgb : {true, false}) {
-      ImageRgba8 im = image;
-      for (std::size_t i = 3; i < im.pixels.size(); i += 4)
-        if (rgb)
-          im.pixels[i] = 255;
-        else if (im.pixels[i] == 255)
-          im.pixels[i] = 254;
-      for (const int level : {1, 6}) {
-        SCOPED_TRACE(name + (rgb ? " RGB" : " RGBA") + " level " + std::to_string(level));
-        const fs::path ours = dir_ / "ours.png";
-        write_png(ours, im, PngOptions{.compression_level = level, .fast_filter = true});
-        const std::string reference = libpng_unfiltered(dir_ / "libpng.png", im, level, rgb);
-        ASSERT_FALSE(reference.empty());
-        EXPECT_TRUE(contents(ours) == reference);
-        EXPECT_EQ(test_support::read_png(ours).pixels, im.pixels);
-      }
-    }
-  }
-}
-
 TEST_F(PngWriterTest, UnwritableDirectoryThrowsAndLeavesNoFile) {
   const ImageRgba8 image = pattern(8, 8);
   // A directory that does not exist.
@@ -205,17 +135,6 @@ TEST_F(PngWriterTest, FullMediumIsAnEnvironmentError) {
     const test_support::FileSizeLimit limit(512);
     try {
       write_png(path, pattern(256, 256), PngOptions{0});
-      FAIL() << "no exception";
-    } catch (const PngError& e) {
-      FAIL() << "PngError: " << e.what();
-    } catch (const EnvironmentError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("kept.png"), std::string::npos) << what;
-      EXPECT_NE(what.find("File too large"), std::string::npos) << what;
-    }
-    // The same through the encoder of unfiltered rows.
-    try {
-      write_png(path, pattern(256, 256), PngOptions{.compression_level = 0, .fast_filter = true});
       FAIL() << "no exception";
     } catch (const PngError& e) {
       FAIL() << "PngError: " << e.what();
