@@ -183,7 +183,7 @@ void Search::advance(Frontier& s, long until, Node& furthest, std::string& block
     const double margin = c.min_epsilon;
     push(Entry{f, margin, 0, 0, std::make_shared<const Node>(std::move(c)), Expand{}});
   };
-  aim(s.target, budget());
+  aim(s.target);
   if (!s.started) push_roots(s, push);
   while (s.open_ended() && s.spent < until && !out_of_budget() && !check_stop()) {
     const long rows_before = rows_;
@@ -379,7 +379,7 @@ Simulated Search::simulate(const State& from, const std::vector<Phase>& phases, 
   within.friction_margin = task_.planner.mu_margin != 1.0;  // Search::holds reads it then only
   within.stop = [&]() -> std::optional<std::string> {
     if (check_stop()) return stop_cause_;
-    if (rows_ + static_cast<long>(out.trajectory.rows.size()) >= limit_)
+    if (rows_ + static_cast<long>(out.trajectory.rows.size()) >= budget())
       return "the search's budget";
     return std::nullopt;
   };

@@ -93,11 +93,8 @@ class Search {
 
   // --- The moves, each taken alone (search.cpp; moves.h); advance() takes them in turn ---
 
-  // Sets the margin target of the search and the simulated rows it may reach.
-  void aim(double target, long limit) {
-    target_ = target;
-    limit_ = limit;
-  }
+  // Sets the margin target the moves keep ε at or above.
+  void aim(double target) { target_ = target; }
   // The re-grasp from `from`, then roll_after with rolling_weight 0; the roll with each other
   // rolling weight goes to the open list as a Reweight, estimated from its look-ahead.
   void regrasp_and_roll(const std::shared_ptr<const Node>& from, const RegraspThenRoll& move,
@@ -247,6 +244,11 @@ class Search {
   // clearest posture with the object where it starts.
   std::vector<Joints> home_postures(const State& s) const;
   double epsilon_of(const std::vector<double>& u) const;
+  // Every finger at its parking posture (homes_): where a chosen initial grasp starts from.
+  std::vector<sim::FingerPlacement> parked_placements() const;
+  // The initial grasp of `placements` as a root, or nullopt unless every body is clear by
+  // the clearance threshold.
+  std::optional<Root> clear_root(std::vector<sim::FingerPlacement> placements) const;
   // Whether finger f reaches the contact at u, with its approach, the object at X_WO.
   bool reaches(const Pose2& X_WO, int f, double u) const;
   // The contacts of the grid that finger f reaches in s.
@@ -354,7 +356,6 @@ class Search {
   // or the goal is not a rotation beyond it alone (period closures are then not tried).
   double period_ = 0.0;
   long rows_ = 0;
-  long limit_ = 0;  // the rows a simulation may reach: the budget
   long horizon_steps_ = 0;
   long expansions_ = 0;
   double best_progress_ = 0.0;  // |σ|

@@ -50,6 +50,22 @@ std::vector<Joints> Search::home_postures(const State& s) const {
   return homes;
 }
 
+std::vector<sim::FingerPlacement> Search::parked_placements() const {
+  std::vector<sim::FingerPlacement> placements(homes_.size());
+  for (std::size_t i = 0; i < homes_.size(); ++i) placements[i].joints = homes_[i];
+  return placements;
+}
+
+std::optional<Root> Search::clear_root(std::vector<sim::FingerPlacement> placements) const {
+  sim::Scenario trial = task_.scenario;
+  trial.initial = placements;
+  Root root{std::move(placements), sim::initial_state(trial), 0.0};
+  const sim::ClearanceReport c =
+      runner_.checker().check(root.state.X_WO, root.state.q, sim::touching_mask(root.state));
+  if (!(c.clearance > model_.clearance_threshold)) return std::nullopt;
+  return root;
+}
+
 double Search::epsilon_of(const std::vector<double>& u) const {
   if (u.size() < 2) return 0.0;
   // The same contacts recur (grid contacts, the same grasp met from many nodes): ε depends
@@ -365,22 +381,13 @@ std::vector<Root> Search::initial_grasps() {
     });
     if (near) continue;
     // Both placed: clear of each other and of the parked fingers.
-    Root root;
-    root.placements.resize(nf);
-    for (std::size_t i = 0; i < nf; ++i) root.placements[i].joints = homes_[i];
-    root.placements[p.a] =
-        *roll_placed(s, static_cast<int>(p.a), p.ua, remaining, p.weight).placement;
-    root.placements[p.b] =
-        *roll_placed(s, static_cast<int>(p.b), p.ub, remaining, p.weight).placement;
-    sim::Scenario trial = task_.scenario;
-    trial.initial = root.placements;
-    root.state = sim::initial_state(trial);
-    if (!(runner_.checker()
-              .check(root.state.X_WO, root.state.q, sim::touching_mask(root.state))
-              .clearance > model_.clearance_threshold))
-      continue;
+    std::vector<sim::FingerPlacement> placements = parked_placements();
+    placements[p.a] = *roll_placed(s, static_cast<int>(p.a), p.ua, remaining, p.weight).placement;
+    placements[p.b] = *roll_placed(s, static_cast<int>(p.b), p.ub, remaining, p.weight).placement;
+    std::optional<Root> root = clear_root(std::move(placements));
+    if (!root) continue;
     taken.push_back(&p);
-    roots.push_back(std::move(root));
+    roots.push_back(std::move(*root));
   }
   // Grasps of more fingers: each pair's root with the other fingers put down too, one
   // after the other (in finger order), each at the candidate contact that leaves the
@@ -478,20 +485,13 @@ std::vector<Root> Search::triple_grasps(const State& s,
   std::vector<Root> roots;
   for (const Triple& t : triples) {
     if (roots.size() >= static_cast<std::size_t>(tuning_.candidates) || t.reach <= 0.0) break;
-    Root root;
-    root.placements.resize(nf);
-    for (std::size_t i = 0; i < nf; ++i) root.placements[i].joints = homes_[i];
+    std::vector<sim::FingerPlacement> placements = parked_placements();
     for (std::size_t k = 0; k < 3; ++k)
-      root.placements[t.f[k]] =
+      placements[t.f[k]] =
           *roll_placed(s, static_cast<int>(t.f[k]), t.u[k], remaining, t.weight).placement;
-    sim::Scenario trial = task_.scenario;
-    trial.initial = root.placements;
-    root.state = sim::initial_state(trial);
-    if (!(runner_.checker()
-              .check(root.state.X_WO, root.state.q, sim::touching_mask(root.state))
-              .clearance > model_.clearance_threshold))
-      continue;
-    roots.push_back(std::move(root));
+    std::optional<Root> root = clear_root(std::move(placements));
+    if (!root) continue;
+    roots.push_back(std::move(*root));
   }
   return roots;
 }

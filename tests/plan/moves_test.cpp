@@ -67,7 +67,7 @@ std::shared_ptr<Node> start_node(const Task& task) {
 TEST(CutRoll, RollsTheNodeByExactlyItsRotation) {
   const Task task = paper_task();
   Search search(task, PlanControl{});
-  search.aim(0.0, 1000000);
+  search.aim(0.0);
   const std::shared_ptr<Node> from = start_node(task);
   std::vector<Node> arrived;
   search.cut(*from, CutRoll{10.0 * kDeg, 0.0}, [&](Node n) { arrived.push_back(std::move(n)); });
@@ -92,7 +92,7 @@ TEST(CutRoll, RollsTheNodeByExactlyItsRotation) {
 TEST(CutRoll, ShorterThanHalfADegreeLeadsNowhere) {
   const Task task = paper_task();
   Search search(task, PlanControl{});
-  search.aim(0.0, 1000000);
+  search.aim(0.0);
   const std::shared_ptr<Node> from = start_node(task);
   int arrived = 0;
   search.cut(*from, CutRoll{0.4 * kDeg, 0.0}, [&](const Node&) { ++arrived; });
