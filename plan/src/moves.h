@@ -1,6 +1,6 @@
 // Private to plan. The moves of the search (search.h) and its open list: an entry is a move
 // from a node, simulated only when it is taken (lazy). Each move holds only what its kind
-// needs; the search loop (Search::search) dispatches on them in its one std::visit.
+// needs; the search loop (Search::advance) dispatches on them in its one std::visit.
 #pragma once
 
 #include <map>

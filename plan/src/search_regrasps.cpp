@@ -392,7 +392,7 @@ std::vector<Root> Search::initial_grasps() {
   // Grasps of more fingers: each pair's root with the other fingers put down too, one
   // after the other (in finger order), each at the candidate contact that leaves the
   // largest ε, clear of the contacts and bodies already there; after the pairs, so that
-  // the search takes them when the pairs' search crowds (Search::search: their extra cost).
+  // the search takes them when the pairs' search crowds (Search::advance: their extra cost).
   const std::size_t pair_roots = roots.size();
   for (std::size_t k = 0; k < pair_roots && nf > 2; ++k) {
     if (auto more = with_every_finger_down(roots[k], s, cand, remaining)) {

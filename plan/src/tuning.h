@@ -35,7 +35,7 @@ struct PlannerTuning {
   // A chosen initial grasp's pair has at least this ε when one can.
   double initial_pair_epsilon = 0.02;
   // The stages a chosen initial grasp of every finger counts as more than its estimate
-  // (Search::search; negative: fewer, since any of its fingers lifts without a helper put
+  // (Search::advance; negative: fewer, since any of its fingers lifts without a helper put
   // down first). Grasps of three fingers count as their estimate.
   double extra_root_cost = -1.0;
   // Chosen initial grasps of three fingers: every triple_stride-th candidate contact of each
@@ -64,7 +64,7 @@ struct PlannerTuning {
   // The stages a roll with rolling_weight > 0 counts as more than one (the search tries them
   // after the rolls of least joint speed that look as good).
   double reweight_cost = 1.0;
-  // Crowding (Search::search): the bin of rotation, and the stages added to an entry's
+  // Crowding (Search::advance): the bin of rotation, and the stages added to an entry's
   // estimate per node expanded in its bin since it was pushed.
   double crowd_bin = 1.0 * kDeg;
   double crowding = 0.25;
