@@ -8,16 +8,31 @@
 function(fingergait_add_test source)
   cmake_parse_arguments(ARG "PROGRAM" "" "LIBS;LABELS;ARGS" ${ARGN})
   get_filename_component(name ${source} NAME_WE)
+  fingergait_test_target(${name} "${source}" "${ARG_LIBS}" "${ARG_LABELS}" "${ARG_ARGS}" ${ARG_PROGRAM})
+endfunction()
+
+# Small unit tests of one module, each file still named after the source it tests
+# (tests/<module>/<name>_test.cpp for <module>/src/<name>.cpp), linked into one executable
+# <module>_<NAME>: one link instead of one per file.
+#   fingergait_add_test_suite(NAME SOURCES a_test.cpp b_test.cpp ... LIBS ...)
+function(fingergait_add_test_suite suite)
+  cmake_parse_arguments(ARG "PROGRAM" "" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
+  fingergait_test_target(${suite} "${ARG_SOURCES}" "${ARG_LIBS}" "${ARG_LABELS}" "${ARG_ARGS}" ${ARG_PROGRAM})
+endfunction()
+
+# The one place a test executable is made: <module>_<name> from SOURCES, gtest's main, the
+# test support headers and data, ctest's registration; PROGRAM as above.
+function(fingergait_test_target name sources libs labels args program)
   get_filename_component(dir ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   set(target ${dir}_${name})
-  add_executable(${target} ${source})
-  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   fingergait_test_data(${target})
   fingergait_target_defaults(${target})
-  add_test(NAME ${target} COMMAND ${target} ${ARG_ARGS})
-  set_tests_properties(${target} PROPERTIES LABELS "${dir};${ARG_LABELS}" TIMEOUT 600)
-  if(ARG_PROGRAM)
+  add_test(NAME ${target} COMMAND ${target} ${args})
+  set_tests_properties(${target} PROPERTIES LABELS "${dir};${labels}" TIMEOUT 600)
+  if(program)
     add_dependencies(${target} fingergait)
     if(FINGERGAIT_SANITIZE)
       set_tests_properties(${target} PROPERTIES ENVIRONMENT
