@@ -20,6 +20,19 @@ function(fingergait_add_test_suite suite)
   fingergait_test_target(${suite} "${ARG_SOURCES}" "${ARG_LIBS}" "${ARG_LABELS}" "${ARG_ARGS}" ${ARG_PROGRAM})
 endfunction()
 
+# The headers nearly every test includes, compiled once and reused by every test target
+# (REUSE_FROM needs the same compile options, which fingergait_target_defaults gives all of
+# them): googletest alone costs about 1.3 s of each test file's compilation at -O2, Eigen as
+# much again, and the test command compiles every test twice (Release, ASan). Its host is an
+# executable (of no test), so that it is compiled as the tests are (-fPIE, which GCC's
+# precompiled headers must share).
+add_executable(fingergait_test_pch support/pch.cpp)
+target_link_libraries(fingergait_test_pch PRIVATE GTest::gtest GTest::gtest_main Eigen3::Eigen)
+fingergait_target_defaults(fingergait_test_pch)
+target_precompile_headers(fingergait_test_pch PRIVATE
+  <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
+  <algorithm> <cmath> <filesystem> <fstream> <limits> <string> <variant> <vector>)
+
 # The one place a test executable is made: <module>_<name> from SOURCES, gtest's main, the
 # test support headers and data, ctest's registration; PROGRAM as above.
 function(fingergait_test_target name sources libs labels args program)
@@ -30,6 +43,7 @@ function(fingergait_test_target name sources libs labels args program)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   fingergait_test_data(${target})
   fingergait_target_defaults(${target})
+  target_precompile_headers(${target} REUSE_FROM fingergait_test_pch)
   add_test(NAME ${target} COMMAND ${target} ${args})
   set_tests_properties(${target} PROPERTIES LABELS "${dir};${labels}" TIMEOUT 600)
   if(program)
