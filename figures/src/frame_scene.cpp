@@ -1,6 +1,7 @@
 #include "fingergait/figures/frame_scene.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -208,6 +209,144 @@ std::vector<Vec2> link_rectangle(const sim::FingerModel& finger, const std::arra
   return {a - side, b - side, b + side, a + side};
 }
 
+namespace {
+
+// The object, filled, at its pose.
+void push_object(Scene& scene, const Curve& curve, const Pose2& X_WO, double px) {
+  scene.items.push_back(FilledPolygon{.points = object_outline(curve, X_WO),
+                                      .fill = kObjectFill,
+                                      .outline = kObjectOutline,
+                                      .outline_width = kObjectOutlineWidth * px});
+}
+
+// Its orientation: an arrow along O's x-axis through the origin, and a dot at the origin.
+void push_object_mark(Scene& scene, const Curve& curve, const Pose2& X_WO, double px) {
+  const double rho = curve.max_radius();
+  const ObjectMark mark = object_mark(curve);
+  const double tip = mark.tip.x(), tail = -mark.tail.x(), head = mark.head;
+  scene.items.push_back(Polyline{
+      .points = {transform(X_WO, Vec2(-tail, 0.0)), transform(X_WO, Vec2(tip - head, 0.0))},
+      .color = kObjectMark,
+      .width = kMarkWidth * px});
+  scene.items.push_back(FilledPolygon{
+      .points = {transform(X_WO, Vec2(tip, 0.0)), transform(X_WO, Vec2(tip - head, 0.5 * head)),
+                 transform(X_WO, Vec2(tip - head, -0.5 * head))},
+      .fill = kObjectMark});
+  scene.items.push_back(
+      Disk{.centre = X_WO.p, .radius = kMarkDotRadius * rho, .fill = kObjectMark});
+}
+
+// A finger at joint angles q in the colour `body`: base plate, links, tip, joints.
+void push_finger(Scene& scene, const sim::FingerModel& f, const std::array<double, 3>& q,
+                 const Color& body, double px) {
+  const double outline_w = kFingerOutlineWidth * px;
+  scene.items.push_back(FilledPolygon{.points = base_plate(f),
+                                      .fill = darker(kFingerIdle, 0.6f),
+                                      .outline = kFingerOutline,
+                                      .outline_width = outline_w});
+  for (int j = 0; j < 3; ++j)
+    scene.items.push_back(FilledPolygon{.points = link_rectangle(f, q, j),
+                                        .fill = body,
+                                        .outline = kFingerOutline,
+                                        .outline_width = outline_w});
+  const sim::FingerKinematics fk = sim::forward_kinematics(f, q);
+  scene.items.push_back(Disk{.centre = fk.tip_centre(),
+                             .radius = f.tip_radius,
+                             .fill = body,
+                             .outline = kFingerOutline,
+                             .outline_width = outline_w});
+  for (int j = 0; j < 3; ++j)
+    scene.items.push_back(Disk{.centre = fk.joints[static_cast<std::size_t>(j)],
+                               .radius = kJointRadius * f.link_width,
+                               .fill = kJoint});
+}
+
+// Each finger, the slider in its colour, those that take part in a force-closure contact
+// mode in theirs.
+void push_fingers(Scene& scene, const sim::Model& model, const sim::TrajectoryRow& row,
+                  std::size_t slider, double px) {
+  ContactMask active = 0;
+  for (const ContactMask m : row.modes) active |= m;
+  for (std::size_t i = 0; i < model.fingers.size(); ++i) {
+    const bool on = i < 64 && ((active >> i) & 1u) != 0;
+    const Color body = i == slider ? kFingerSliding : on ? kFingerActive : kFingerIdle;
+    push_finger(scene, model.fingers[i], row.q[i], body, px);
+  }
+}
+
+// A contact in W: its point, the curve's tangent and inward normal there.
+struct ContactFrame {
+  Vec2 p_WC, t_W, n_W;
+};
+
+ContactFrame contact_frame(const Curve& curve, const Pose2& X_WO, double u) {
+  return {transform(X_WO, curve.point(u)), rotate(X_WO.theta, curve.tangent(u)),
+          rotate(X_WO.theta, curve.inward_normal(u))};
+}
+
+// The edges of a contact's friction sector, into the object.
+void push_sector(Scene& scene, const ContactFrame& c, double mu, double rho, const Color& color,
+                 double px) {
+  for (const double sign : {1.0, -1.0}) {
+    const Vec2 f_W = (c.n_W + sign * mu * c.t_W).normalized();
+    scene.items.push_back(Polyline{.points = {c.p_WC, c.p_WC + kSectorLength * rho * f_W},
+                                   .color = color,
+                                   .width = kSectorWidth * px});
+  }
+}
+
+// Each contact in touch but the slider's: its point and the edges of its friction sector,
+// into the object.
+void push_held_contacts(Scene& scene, const sim::Model& model, const sim::TrajectoryRow& row,
+                        std::size_t slider, double px) {
+  const Curve& curve = *model.curve;
+  const double rho = curve.max_radius();
+  for (std::size_t i = 0; i < row.contacts.size(); ++i) {
+    const sim::Contact& c = row.contacts[i];
+    if (!c.touching || i == slider) continue;
+    const ContactFrame frame = contact_frame(curve, row.X_WO, c.u);
+    push_sector(scene, frame, model.mu, rho, kContact, px);
+    scene.items.push_back(
+        Disk{.centre = frame.p_WC, .radius = kContactRadius * rho, .fill = kContact});
+  }
+}
+
+// The slider's contact, where it touches: its sector, the slip and the friction force
+// f ∝ n − sign(v_t) μ_k t where it slips, and its point as a ring.
+void push_slider_contact(Scene& scene, const sim::Model& model, const sim::TrajectoryRow& row,
+                         const sim::SlidePhase& slide, double px) {
+  const auto slider = static_cast<std::size_t>(slide.finger);
+  if (!row.contacts[slider].touching) return;
+  const double rho = model.curve->max_radius();
+  const ContactFrame c = contact_frame(*model.curve, row.X_WO, row.contacts[slider].u);
+  push_sector(scene, c, model.mu, rho, kFingerSliding, px);
+  // No slip drawn where v_t is 0 or not recorded (NaN: a slide row of an older layout).
+  const double v_t = row.slip.empty() ? 0.0 : row.slip[slider];
+  if (v_t != 0.0 && !std::isnan(v_t)) {
+    const double s = v_t > 0.0 ? 1.0 : -1.0;
+    // v_t is measured along the tip's tangent t_F = −t_O (contact/contact_equations.h): the
+    // tip slides over the object along −sign(v_t) t.
+    push_arrow(scene, c.p_WC, -s * c.t_W, kSlipLength * rho, kArrowHead * rho, kSlip,
+               kArrowWidth * px);
+    push_arrow(scene, c.p_WC, (c.n_W - s * slide.mu_kinetic * c.t_W).normalized(),
+               kFrictionLength * rho, kArrowHead * rho, kFriction, kArrowWidth * px);
+  }
+  scene.items.push_back(Disk{.centre = c.p_WC,
+                             .radius = kContactRadius * rho,
+                             .fill = kBackground,
+                             .outline = kFingerSliding,
+                             .outline_width = kRingWidth * px});
+}
+
+// A load's contact forces: those of the entry that needs the most, scaled to the largest.
+void push_load_forces(Scene& scene, const LoadForces& load, double rho, double px) {
+  for (const LoadForce& lf : load.forces)
+    push_arrow(scene, lf.p_W, lf.f_W.normalized(), kLoadLength * rho * lf.f_W.norm() / load.largest,
+               kArrowHead * rho, kLoadForce, kArrowWidth * px);
+}
+
+}  // namespace
+
 Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const FrameLabel& label,
                   const View& view, const sim::SlidePhase* slide) {
   check_row(model, row);
@@ -215,119 +354,19 @@ Scene frame_scene(const sim::Model& model, const sim::TrajectoryRow& row, const 
   // The slider's index, or the number of fingers when there is none.
   const std::size_t slider =
       slide != nullptr ? static_cast<std::size_t>(slide->finger) : model.fingers.size();
-  const Curve& curve = *model.curve;
-  const double rho = curve.max_radius();
   const double px = label.pixel_scale;
   Scene scene;
   scene.view = view;
   scene.background = kBackground;
+  push_object(scene, *model.curve, row.X_WO, px);
+  push_object_mark(scene, *model.curve, row.X_WO, px);
+  push_fingers(scene, model, row, slider, px);
+  push_held_contacts(scene, model, row, slider, px);
+  if (slide != nullptr) push_slider_contact(scene, model, row, *slide, px);
 
-  // The object, filled, at its pose.
-  scene.items.push_back(FilledPolygon{.points = object_outline(curve, row.X_WO),
-                                      .fill = kObjectFill,
-                                      .outline = kObjectOutline,
-                                      .outline_width = kObjectOutlineWidth * px});
-
-  // Its orientation: an arrow along O's x-axis through the origin, and a dot at the origin.
-  const ObjectMark mark = object_mark(curve);
-  const double tip = mark.tip.x(), tail = -mark.tail.x(), head = mark.head;
-  scene.items.push_back(Polyline{
-      .points = {transform(row.X_WO, Vec2(-tail, 0.0)), transform(row.X_WO, Vec2(tip - head, 0.0))},
-      .color = kObjectMark,
-      .width = kMarkWidth * px});
-  scene.items.push_back(
-      FilledPolygon{.points = {transform(row.X_WO, Vec2(tip, 0.0)),
-                               transform(row.X_WO, Vec2(tip - head, 0.5 * head)),
-                               transform(row.X_WO, Vec2(tip - head, -0.5 * head))},
-                    .fill = kObjectMark});
-  scene.items.push_back(
-      Disk{.centre = row.X_WO.p, .radius = kMarkDotRadius * rho, .fill = kObjectMark});
-
-  // The fingers that take part in a force-closure contact mode.
-  ContactMask active = 0;
-  for (const ContactMask m : row.modes) active |= m;
-
-  // Each finger: base plate, links, tip, joints.
-  for (std::size_t i = 0; i < model.fingers.size(); ++i) {
-    const sim::FingerModel& f = model.fingers[i];
-    const bool on = i < 64 && ((active >> i) & 1u) != 0;
-    const Color body = i == slider ? kFingerSliding : on ? kFingerActive : kFingerIdle;
-    const double outline_w = kFingerOutlineWidth * px;
-    scene.items.push_back(FilledPolygon{.points = base_plate(f),
-                                        .fill = darker(kFingerIdle, 0.6f),
-                                        .outline = kFingerOutline,
-                                        .outline_width = outline_w});
-    for (int j = 0; j < 3; ++j)
-      scene.items.push_back(FilledPolygon{.points = link_rectangle(f, row.q[i], j),
-                                          .fill = body,
-                                          .outline = kFingerOutline,
-                                          .outline_width = outline_w});
-    const sim::FingerKinematics fk = sim::forward_kinematics(f, row.q[i]);
-    scene.items.push_back(Disk{.centre = fk.tip_centre(),
-                               .radius = f.tip_radius,
-                               .fill = body,
-                               .outline = kFingerOutline,
-                               .outline_width = outline_w});
-    for (int j = 0; j < 3; ++j)
-      scene.items.push_back(Disk{.centre = fk.joints[static_cast<std::size_t>(j)],
-                                 .radius = kJointRadius * f.link_width,
-                                 .fill = kJoint});
-  }
-
-  // Each contact in touch but the slider's: its point and the edges of its friction sector,
-  // into the object.
-  const auto push_sector = [&](const Vec2& p_WC, const Vec2& t_W, const Vec2& n_W,
-                               const Color& color) {
-    for (const double sign : {1.0, -1.0}) {
-      const Vec2 f_W = (n_W + sign * model.mu * t_W).normalized();
-      scene.items.push_back(Polyline{.points = {p_WC, p_WC + kSectorLength * rho * f_W},
-                                     .color = color,
-                                     .width = kSectorWidth * px});
-    }
-  };
-  for (std::size_t i = 0; i < row.contacts.size(); ++i) {
-    const sim::Contact& c = row.contacts[i];
-    if (!c.touching || i == slider) continue;
-    const Vec2 p_WC = transform(row.X_WO, curve.point(c.u));
-    const Vec2 t_W = rotate(row.X_WO.theta, curve.tangent(c.u));
-    const Vec2 n_W = rotate(row.X_WO.theta, curve.inward_normal(c.u));
-    push_sector(p_WC, t_W, n_W, kContact);
-    scene.items.push_back(Disk{.centre = p_WC, .radius = kContactRadius * rho, .fill = kContact});
-  }
-
-  // The slider's contact: its sector, the slip and the friction force f ∝ n − sign(v_t) μ_k t
-  // where it slips, and its point as a ring.
-  if (slider < row.contacts.size() && row.contacts[slider].touching) {
-    const double u = row.contacts[slider].u;
-    const Vec2 p_WC = transform(row.X_WO, curve.point(u));
-    const Vec2 t_W = rotate(row.X_WO.theta, curve.tangent(u));
-    const Vec2 n_W = rotate(row.X_WO.theta, curve.inward_normal(u));
-    push_sector(p_WC, t_W, n_W, kFingerSliding);
-    // No slip drawn where v_t is 0 or not recorded (NaN: a slide row of an older layout).
-    const double v_t = row.slip.empty() ? 0.0 : row.slip[slider];
-    if (v_t != 0.0 && !std::isnan(v_t)) {
-      const double s = v_t > 0.0 ? 1.0 : -1.0;
-      // v_t is measured along the tip's tangent t_F = −t_O (contact/contact_equations.h): the
-      // tip slides over the object along −sign(v_t) t.
-      push_arrow(scene, p_WC, -s * t_W, kSlipLength * rho, kArrowHead * rho, kSlip,
-                 kArrowWidth * px);
-      push_arrow(scene, p_WC, (n_W - s * slide->mu_kinetic * t_W).normalized(),
-                 kFrictionLength * rho, kArrowHead * rho, kFriction, kArrowWidth * px);
-    }
-    scene.items.push_back(Disk{.centre = p_WC,
-                               .radius = kContactRadius * rho,
-                               .fill = kBackground,
-                               .outline = kFingerSliding,
-                               .outline_width = kRingWidth * px});
-  }
-
-  // A load's contact forces: those of the entry that needs the most, scaled to the largest.
-  std::string legend;
   const LoadForces load = load_forces(model, row, slider);
-  for (const LoadForce& lf : load.forces)
-    push_arrow(scene, lf.p_W, lf.f_W.normalized(), kLoadLength * rho * lf.f_W.norm() / load.largest,
-               kArrowHead * rho, kLoadForce, kArrowWidth * px);
-  if (load.largest > 0.0) legend = "  " + load_label(load);
+  push_load_forces(scene, load, model.curve->max_radius(), px);
+  const std::string legend = load.largest > 0.0 ? "  " + load_label(load) : "";
 
   // The label.
   scene.items.push_back(Label{.x = kLabelX * px,

@@ -322,103 +322,160 @@ ImageRgba8 contact_sheet(const SheetLayout& layout, const std::vector<ImageRgba8
 
 namespace {
 
-// export_frames, each slide row with its slide when `phases` is given.
-ExportResult export_phased(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
-                           const std::vector<sim::Phase>* phases, const std::filesystem::path& dir,
-                           const ExportOptions& options, const FrameProgressFn& progress) {
-  check_options(options);
-  const std::vector<FrameState> states = frame_states(rows, options.count);
-  // Each frame's slide (nullptr but in a slide row), every row checked against the phases.
+// Each frame's slide (nullptr but in a slide row), every row checked against the phases.
+std::vector<const sim::SlidePhase*> frame_slides(const std::vector<sim::TrajectoryRow>& rows,
+                                                 const std::vector<FrameState>& states,
+                                                 const std::vector<sim::Phase>* phases) {
   std::vector<const sim::SlidePhase*> slides(states.size(), nullptr);
   if (phases != nullptr) {
     for (const sim::TrajectoryRow& row : rows) row_slide(row, *phases);
     for (std::size_t k = 0; k < states.size(); ++k) slides[k] = row_slide(states[k].row, *phases);
   }
-  const View view = fit_view(model, rows);
-  const double pixel_scale = options.height / 720.0;
-  const SheetLayout layout = sheet_layout(options.width, options.height, options.count);
+  return slides;
+}
 
+// What an export draws: each frame's state and slide, in one view at one pixel scale, and
+// the contact sheet's layout, its caption grid and captions (empty without the sheet).
+struct ExportJob {
+  std::vector<FrameState> states;
+  std::vector<const sim::SlidePhase*> slides;
+  View view;
+  double pixel_scale = 1.0;
+  SheetLayout layout;
+  CaptionGrid grid;
+  std::vector<std::string> texts;
+};
+
+ExportJob export_job(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                     const std::vector<sim::Phase>* phases, const ExportOptions& options) {
+  ExportJob job;
+  job.states = frame_states(rows, options.count);
+  job.slides = frame_slides(rows, job.states, phases);
+  job.view = fit_view(model, rows);
+  job.pixel_scale = options.height / 720.0;
+  job.layout = sheet_layout(options.width, options.height, options.count);
+  if (options.contact_sheet) {
+    job.grid = caption_grid(job.layout, options.width, options.height);
+    for (std::size_t k = 0; k < job.states.size(); ++k)
+      job.texts.push_back(
+          sheet_caption_text(job.states[k].row, job.states[k].frame, job.slides[k]));
+  }
+  return job;
+}
+
+// DIR/frames, created.
+std::filesystem::path frames_directory(const std::filesystem::path& dir) {
+  const std::filesystem::path frames_dir = dir / "frames";
+  std::error_code ec;
+  std::filesystem::create_directories(frames_dir, ec);
+  if (ec || !std::filesystem::is_directory(frames_dir))
+    throw InputError("frames: cannot create directory '" + frames_dir.string() + "'");
+  return frames_dir;
+}
+
+// Progress over `units` steps, each step reported (under a lock) when it is done.
+class ExportProgress {
+ public:
+  ExportProgress(int units, const FrameProgressFn& progress) : units_(units), progress_(progress) {}
+  void advance() {
+    const std::lock_guard lock(mutex_);
+    ++done_;
+    if (progress_) progress_(static_cast<double>(done_) / units_);
+  }
+
+ private:
+  int units_;
+  int done_ = 0;
+  const FrameProgressFn& progress_;
+  std::mutex mutex_;
+};
+
+// Threads in all: as many as asked for, or one per hardware thread; at most one per frame.
+int export_threads(const ExportOptions& options) {
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  return std::min(options.count, options.threads > 0 ? options.threads : static_cast<int>(hw));
+}
+
+// The frames' thumbnails and the caption drawings, the contact sheet's parts.
+struct SheetParts {
+  std::vector<ImageRgba8> thumbs;
+  std::vector<ImageRgba8> captions;
+};
+
+// One renderer draws the frames and then the caption batches on this thread; the
+// encoders write each frame into frames_dir and downscale it into a thumbnail
+// (frame_encoders.h).
+SheetParts draw_frames(const sim::Model& model, const ExportJob& job, const ExportOptions& options,
+                       const std::filesystem::path& frames_dir, const PngOptions& png, int threads,
+                       ExportProgress& progress) {
+  SheetParts parts{std::vector<ImageRgba8>(options.contact_sheet ? job.states.size() : 0),
+                   std::vector<ImageRgba8>(static_cast<std::size_t>(job.grid.batches))};
+  internal::FrameEncoders encoders(
+      threads - 1,
+      [&](int k, const ImageRgba8& image) {
+        if (options.frame_files) write_png(frames_dir / frame_name(k + 1), image, png);
+        if (options.contact_sheet)
+          parts.thumbs[static_cast<std::size_t>(k)] = box_downscale(image, job.layout.factor);
+        progress.advance();
+      },
+      4 * static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height));
+  render::RendererThread* shared = options.renderer;
+  std::optional<Renderer> own;
+  if (shared == nullptr || shared->width() != options.width || shared->height() != options.height)
+    own.emplace(RendererOptions{.width = options.width, .height = options.height});
+  const auto draw = [&](const Scene& scene, ImageRgba8& image) {
+    own ? own->draw(scene, image) : shared->draw(scene, image);
+  };
+  for (int k = 0; k < options.count; ++k) {
+    const FrameState& s = job.states[static_cast<std::size_t>(k)];
+    ImageRgba8& image = encoders.acquire();
+    draw(frame_scene(model, s.row, FrameLabel{.frame = s.frame, .pixel_scale = job.pixel_scale},
+                     job.view, job.slides[static_cast<std::size_t>(k)]),
+         image);
+    encoders.submit(k, image);
+  }
+  for (int b = 0; b < job.grid.batches; ++b)
+    draw(caption_scene(job.layout, job.grid, b, job.texts),
+         parts.captions[static_cast<std::size_t>(b)]);
+  encoders.finish();
+  return parts;
+}
+
+// Frames of an earlier, longer export would otherwise stay behind.
+void remove_frames_beyond(const std::filesystem::path& frames_dir, int count) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(frames_dir, ec)) {
+    const long n = frame_number(entry.path().filename().string());
+    if (n > count) std::filesystem::remove(entry.path(), ec);
+  }
+}
+
+// export_frames, each slide row with its slide when `phases` is given.
+ExportResult export_phased(const sim::Model& model, const std::vector<sim::TrajectoryRow>& rows,
+                           const std::vector<sim::Phase>* phases, const std::filesystem::path& dir,
+                           const ExportOptions& options, const FrameProgressFn& progress_fn) {
+  check_options(options);
+  const ExportJob job = export_job(model, rows, phases, options);
   ExportResult result;
   result.frames = options.count;
-  std::error_code ec;
-  if (options.frame_files) {
-    result.frames_dir = dir / "frames";
-    std::filesystem::create_directories(result.frames_dir, ec);
-    if (ec || !std::filesystem::is_directory(result.frames_dir))
-      throw InputError("frames: cannot create directory '" + result.frames_dir.string() + "'");
-  }
+  if (options.frame_files) result.frames_dir = frames_directory(dir);
 
   // Progress over the frames and the sheet.
-  const int units = options.count + (options.contact_sheet ? 1 : 0);
-  int done = 0;
-  std::mutex progress_mutex;
-  const auto advance = [&] {
-    const std::lock_guard lock(progress_mutex);
-    ++done;
-    if (progress) progress(static_cast<double>(done) / units);
-  };
-
-  // One renderer draws the frames and then the caption batches on this thread; the
-  // encoders write and downscale each frame (frame_encoders.h).
-  const CaptionGrid grid =
-      options.contact_sheet ? caption_grid(layout, options.width, options.height) : CaptionGrid{};
-  std::vector<std::string> texts;
-  if (options.contact_sheet)
-    for (std::size_t k = 0; k < states.size(); ++k)
-      texts.push_back(sheet_caption_text(states[k].row, states[k].frame, slides[k]));
-  std::vector<ImageRgba8> thumbs(options.contact_sheet ? states.size() : 0);
-  std::vector<ImageRgba8> captions(static_cast<std::size_t>(grid.batches));
+  ExportProgress progress(options.count + (options.contact_sheet ? 1 : 0), progress_fn);
   const PngOptions png{.compression_level = options.png_level, .fast_filter = true};
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int threads =
-      std::min(options.count, options.threads > 0 ? options.threads : static_cast<int>(hw));
-  result.threads = threads;
-  {
-    internal::FrameEncoders encoders(
-        threads - 1,
-        [&](int k, const ImageRgba8& image) {
-          if (options.frame_files) write_png(result.frames_dir / frame_name(k + 1), image, png);
-          if (options.contact_sheet)
-            thumbs[static_cast<std::size_t>(k)] = box_downscale(image, layout.factor);
-          advance();
-        },
-        4 * static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height));
-    render::RendererThread* shared = options.renderer;
-    std::optional<Renderer> own;
-    if (shared == nullptr || shared->width() != options.width || shared->height() != options.height)
-      own.emplace(RendererOptions{.width = options.width, .height = options.height});
-    const auto draw = [&](const Scene& scene, ImageRgba8& image) {
-      own ? own->draw(scene, image) : shared->draw(scene, image);
-    };
-    for (int k = 0; k < options.count; ++k) {
-      const FrameState& s = states[static_cast<std::size_t>(k)];
-      ImageRgba8& image = encoders.acquire();
-      draw(frame_scene(model, s.row, FrameLabel{.frame = s.frame, .pixel_scale = pixel_scale}, view,
-                       slides[static_cast<std::size_t>(k)]),
-           image);
-      encoders.submit(k, image);
-    }
-    for (int b = 0; b < grid.batches; ++b)
-      draw(caption_scene(layout, grid, b, texts), captions[static_cast<std::size_t>(b)]);
-    encoders.finish();
-  }
-
-  // Frames of an earlier, longer export would otherwise stay behind.
-  if (options.frame_files) {
-    for (const auto& entry : std::filesystem::directory_iterator(result.frames_dir, ec)) {
-      const long n = frame_number(entry.path().filename().string());
-      if (n > options.count) std::filesystem::remove(entry.path(), ec);
-    }
-  }
+  result.threads = export_threads(options);
+  const SheetParts parts =
+      draw_frames(model, job, options, result.frames_dir, png, result.threads, progress);
+  if (options.frame_files) remove_frames_beyond(result.frames_dir, options.count);
 
   // The contact sheet.
   if (options.contact_sheet) {
-    const ImageRgba8 sheet = assemble_sheet(layout, grid, thumbs, captions);
+    const ImageRgba8 sheet = assemble_sheet(job.layout, job.grid, parts.thumbs, parts.captions);
     result.contact_sheet = dir / "contact_sheet.png";
     result.sheet_width = sheet.width;
     result.sheet_height = sheet.height;
     write_png(result.contact_sheet, sheet, png);
-    advance();
+    progress.advance();
   }
   return result;
 }

@@ -164,19 +164,12 @@ std::vector<sim::TrajectoryRow> unwrapped_joints(std::vector<sim::TrajectoryRow>
   return rows;
 }
 
-CtrlTable grip_targets(const sim::Scenario& scenario,
-                       const std::vector<sim::TrajectoryRow>& rows_as_run,
-                       const MujocoSettings& settings, const ObjectInertia& object,
-                       const Vec2& gravity) {
-  const sim::Model& model = scenario.model;
-  const std::size_t n = model.fingers.size();
-  const std::vector<sim::TrajectoryRow> rows = unwrapped_joints(rows_as_run);
-  std::vector<double> t(rows.size());
-  for (std::size_t r = 0; r < rows.size(); ++r) t[r] = rows[r].t;
-  std::vector<std::size_t> sample_of;
-  const auto groups = phase_samples(rows, sample_of);
+namespace {
 
-  // The slide phases' sliders, their friction's sign from the slip of their rows.
+// The slide phases' sliders (by phase index), their friction's sign from the slip of their
+// rows.
+std::vector<Slider> phase_sliders(const sim::Scenario& scenario,
+                                  const std::vector<sim::TrajectoryRow>& rows) {
   std::vector<Slider> sliders(scenario.phases.size());
   for (std::size_t p = 0; p < scenario.phases.size(); ++p)
     if (const auto* slide = std::get_if<sim::SlidePhase>(&scenario.phases[p]))
@@ -188,6 +181,141 @@ CtrlTable grip_targets(const sim::Scenario& scenario,
       if (v != 0.0) sliders[p].sign = v > 0.0 ? 1.0 : -1.0;
     }
   }
+  return sliders;
+}
+
+// A row's sample among those of its phase (phase_samples), for time derivatives there.
+struct PhaseSample {
+  const std::vector<double>& t;
+  const std::vector<std::size_t>& idx;
+  std::size_t k;
+  template <typename Value>
+  Derivatives of(const Value& value) const {
+    return differentiate(t, idx, k, value);
+  }
+};
+
+// What the contacts must give the object: m a − m g and I α (moments about O's origin).
+Vec3 object_wrench(const std::vector<sim::TrajectoryRow>& rows, const PhaseSample& at,
+                   const ObjectInertia& object, const Vec2& gravity) {
+  return Vec3(object.mass * at.of([&](std::size_t i) { return rows[i].X_WO.p.x(); }).d2 -
+                  object.mass * gravity.x(),
+              object.mass * at.of([&](std::size_t i) { return rows[i].X_WO.p.y(); }).d2 -
+                  object.mass * gravity.y(),
+              object.izz * at.of([&](std::size_t i) { return rows[i].X_WO.theta; }).d2);
+}
+
+// A row's holders, its touching fingers but a slide row's slider: their contact points and
+// inward normals in W, and the wrench they must give the object, w less the slider's push.
+struct Holders {
+  std::vector<int> fingers;
+  std::vector<Vec2> p_W, n_W;
+  Vec3 w;
+};
+
+// The row's holders; the slider's push goes into force.
+Holders row_holders(const sim::Model& model, const sim::TrajectoryRow& row, const Slider& slider,
+                    const Vec3& w, std::vector<Vec2>& force) {
+  Holders out;
+  out.w = w;
+  for (std::size_t i = 0; i < model.fingers.size(); ++i) {
+    if (!row.contacts[i].touching) continue;
+    const double u = row.contacts[i].u;
+    const Vec2 pi = transform(row.X_WO, model.curve->point(u));
+    const Vec2 ni = rotate(row.X_WO.theta, model.curve->inward_normal(u));
+    if (row.kind == sim::PhaseKind::slide && static_cast<int>(i) == slider.finger) {
+      const Vec2 ti = -perp(ni);
+      force[i] = slider.normal_force * (ni - slider.sign * slider.mu_kinetic * ti);
+      out.w -= Vec3(force[i].x(), force[i].y(), cross(pi - row.X_WO.p, force[i]));
+      continue;
+    }
+    out.fingers.push_back(static_cast<int>(i));
+    out.p_W.push_back(pi);
+    out.n_W.push_back(ni);
+  }
+  return out;
+}
+
+// The holders' squeeze (squeeze_forces) of a row: whether they hold the object, whether a
+// holder's force passes its max_normal_force, the squeeze's largest normal force and least
+// cone margin.
+struct Squeeze {
+  bool held = false, over_limit = false;
+  double largest_normal = 0.0, least_margin = 0.5;
+};
+
+// The squeeze of two or more holders, their forces into force.
+Squeeze squeeze_holders(const sim::Model& model, const MujocoSettings& settings,
+                        const sim::TrajectoryRow& row, const Holders& holders,
+                        std::vector<Vec2>& force) {
+  Squeeze out;
+  if (holders.fingers.size() < 2) return out;
+  // Each holder's aim: the grip, or half its max_normal_force where that is less.
+  std::vector<double> aim;
+  for (const int h : holders.fingers) {
+    const auto& limit = model.fingers[static_cast<std::size_t>(h)].max_normal_force;
+    aim.push_back(limit ? std::min(settings.grip, 0.5 * *limit) : settings.grip);
+  }
+  const ContactForces cf =
+      squeeze_forces(holders.p_W, holders.n_W, model.mu, row.X_WO.p, holders.w, aim);
+  out.held = !cf.f_W.empty();
+  if (!out.held) return out;
+  for (std::size_t h = 0; h < holders.fingers.size(); ++h) {
+    const auto i = static_cast<std::size_t>(holders.fingers[h]);
+    force[i] = cf.f_W[h];
+    const auto& limit = model.fingers[i].max_normal_force;
+    if (limit && force[i].dot(holders.n_W[h]) > *limit) out.over_limit = true;
+  }
+  out.largest_normal = cf.largest_normal;
+  out.least_margin = cf.least_margin;
+  return out;
+}
+
+// Row r's servo targets, 3 per finger: q + τ / kp, τ the joint's torque that presses force[i]
+// on the object at the contact (the tip's centre out of contact), less the links' weight,
+// plus the armature's q̈ and the damping's q̇.
+std::vector<double> joint_targets(const sim::Model& model, const MujocoSettings& settings,
+                                  const std::vector<sim::TrajectoryRow>& rows, std::size_t r,
+                                  const PhaseSample& at, const std::vector<Vec2>& force,
+                                  const Vec2& gravity) {
+  const std::size_t n = model.fingers.size();
+  const sim::TrajectoryRow& row = rows[r];
+  std::vector<double> c(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const sim::FingerModel& fm = model.fingers[i];
+    const sim::FingerKinematics kin = sim::forward_kinematics(fm, row.q[i]);
+    const Vec2 contact = row.contacts[i].touching
+                             ? transform(row.X_WO, model.curve->point(row.contacts[i].u))
+                             : kin.tip_centre();
+    for (std::size_t j = 0; j < 3; ++j) {
+      const Derivatives dq = at.of([&](std::size_t s) { return rows[s].q[i][j]; });
+      // The links' weight about joint j: their centres, the midpoints of links j … 3.
+      double weight = 0.0;
+      for (std::size_t l = j; l < 3; ++l)
+        weight += cross(0.5 * (kin.joints[l] + kin.joints[l + 1]) - kin.joints[j],
+                        settings.link_mass * gravity);
+      const double tau = cross(contact - kin.joints[j], force[i]) - weight +
+                         settings.armature * dq.d2 + settings.damping * dq.d1;
+      c[3 * i + j] = row.q[i][j] + tau / settings.kp;
+      FINGERGAIT_DEMAND(std::isfinite(c[3 * i + j]));
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+CtrlTable grip_targets(const sim::Scenario& scenario,
+                       const std::vector<sim::TrajectoryRow>& rows_as_run,
+                       const MujocoSettings& settings, const ObjectInertia& object,
+                       const Vec2& gravity) {
+  const sim::Model& model = scenario.model;
+  const std::vector<sim::TrajectoryRow> rows = unwrapped_joints(rows_as_run);
+  std::vector<double> t(rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) t[r] = rows[r].t;
+  std::vector<std::size_t> sample_of;
+  const auto groups = phase_samples(rows, sample_of);
+  const std::vector<Slider> sliders = phase_sliders(scenario, rows);
 
   CtrlTable out;
   out.t = t;
@@ -195,88 +323,25 @@ CtrlTable grip_targets(const sim::Scenario& scenario,
   std::size_t group = 0;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     if (r > 0 && rows[r].phase != rows[r - 1].phase) ++group;
-    const auto& idx = groups[group];
-    const std::size_t k = sample_of[r];
+    const PhaseSample at{t, groups[group], sample_of[r]};
     const sim::TrajectoryRow& row = rows[r];
-    const auto d = [&](auto value) { return differentiate(t, idx, k, value); };
-
-    // What the contacts must give the object: m a − m g and I α (moments about O's origin).
-    const Vec3 w(object.mass * d([&](std::size_t i) { return rows[i].X_WO.p.x(); }).d2 -
-                     object.mass * gravity.x(),
-                 object.mass * d([&](std::size_t i) { return rows[i].X_WO.p.y(); }).d2 -
-                     object.mass * gravity.y(),
-                 object.izz * d([&](std::size_t i) { return rows[i].X_WO.theta; }).d2);
-
-    std::vector<Vec2> force(n, Vec2::Zero());
-    std::vector<int> holders;
-    std::vector<Vec2> p_W, n_W;
     const auto p = static_cast<std::size_t>(row.phase);
     const Slider slider = p < sliders.size() ? sliders[p] : Slider{};
-    Vec3 w_holders = w;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!row.contacts[i].touching) continue;
-      const double u = row.contacts[i].u;
-      const Vec2 pi = transform(row.X_WO, model.curve->point(u));
-      const Vec2 ni = rotate(row.X_WO.theta, model.curve->inward_normal(u));
-      if (row.kind == sim::PhaseKind::slide && static_cast<int>(i) == slider.finger) {
-        const Vec2 ti = -perp(ni);
-        force[i] = slider.normal_force * (ni - slider.sign * slider.mu_kinetic * ti);
-        w_holders -= Vec3(force[i].x(), force[i].y(), cross(pi - row.X_WO.p, force[i]));
-        continue;
-      }
-      holders.push_back(static_cast<int>(i));
-      p_W.push_back(pi);
-      n_W.push_back(ni);
-    }
-    if (holders.size() > static_cast<std::size_t>(kMaxHolders))
+    std::vector<Vec2> force(model.fingers.size(), Vec2::Zero());
+    const Holders holders =
+        row_holders(model, row, slider, object_wrench(rows, at, object, gravity), force);
+    if (holders.fingers.size() > static_cast<std::size_t>(kMaxHolders))
       throw InputError(scenario.source + ": the MuJoCo export squeezes with at most " +
                        std::to_string(kMaxHolders) + " touching fingers, the row at t " +
-                       format_double(row.t) + " has " + std::to_string(holders.size()));
-    bool held = false, over_limit = false;
-    if (holders.size() >= 2) {
-      // Each holder's aim: the grip, or half its max_normal_force where that is less.
-      std::vector<double> aim;
-      for (const int h : holders) {
-        const auto& limit = model.fingers[static_cast<std::size_t>(h)].max_normal_force;
-        aim.push_back(limit ? std::min(settings.grip, 0.5 * *limit) : settings.grip);
-      }
-      const ContactForces cf = squeeze_forces(p_W, n_W, model.mu, row.X_WO.p, w_holders, aim);
-      held = !cf.f_W.empty();
-      if (held) {
-        for (std::size_t h = 0; h < holders.size(); ++h) {
-          const auto i = static_cast<std::size_t>(holders[h]);
-          force[i] = cf.f_W[h];
-          const auto& limit = model.fingers[i].max_normal_force;
-          if (limit && force[i].dot(n_W[h]) > *limit) over_limit = true;
-        }
-        out.largest_normal_force = std::max(out.largest_normal_force, cf.largest_normal);
-        out.least_cone_margin = std::min(out.least_cone_margin, cf.least_margin);
-      }
+                       format_double(row.t) + " has " + std::to_string(holders.fingers.size()));
+    const Squeeze squeeze = squeeze_holders(model, settings, row, holders, force);
+    if (squeeze.held) {
+      out.largest_normal_force = std::max(out.largest_normal_force, squeeze.largest_normal);
+      out.least_cone_margin = std::min(out.least_cone_margin, squeeze.least_margin);
     }
-
-    if (!held && !holders.empty()) ++out.unheld_rows;
-    if (over_limit) ++out.over_limit_rows;
-    auto& c = out.ctrl[r];
-    c.resize(3 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const sim::FingerModel& fm = model.fingers[i];
-      const sim::FingerKinematics kin = sim::forward_kinematics(fm, row.q[i]);
-      const Vec2 contact = row.contacts[i].touching
-                               ? transform(row.X_WO, model.curve->point(row.contacts[i].u))
-                               : kin.tip_centre();
-      for (std::size_t j = 0; j < 3; ++j) {
-        const Derivatives dq = d([&](std::size_t s) { return rows[s].q[i][j]; });
-        // The links' weight about joint j: their centres, the midpoints of links j … 3.
-        double weight = 0.0;
-        for (std::size_t l = j; l < 3; ++l)
-          weight += cross(0.5 * (kin.joints[l] + kin.joints[l + 1]) - kin.joints[j],
-                          settings.link_mass * gravity);
-        const double tau = cross(contact - kin.joints[j], force[i]) - weight +
-                           settings.armature * dq.d2 + settings.damping * dq.d1;
-        c[3 * i + j] = row.q[i][j] + tau / settings.kp;
-        FINGERGAIT_DEMAND(std::isfinite(c[3 * i + j]));
-      }
-    }
+    if (!squeeze.held && !holders.fingers.empty()) ++out.unheld_rows;
+    if (squeeze.over_limit) ++out.over_limit_rows;
+    out.ctrl[r] = joint_targets(model, settings, rows, r, at, force, gravity);
   }
   return out;
 }
