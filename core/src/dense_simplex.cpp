@@ -97,7 +97,8 @@ class Tableau {
     t_.block(m_, 0, 1, n_) = c.transpose();
     for (int i = 0; i < m_; ++i)
       if (active(i) && basis(i) < n_ && c(basis(i)) != 0.0) t_.row(m_) -= c(basis(i)) * t_.row(i);
-    cost_scale_ = std::max(1.0, c.cwiseAbs().maxCoeff());
+    // (An empty c, a program without variables, has no largest entry.)
+    cost_scale_ = std::max(1.0, n_ > 0 ? c.cwiseAbs().maxCoeff() : 0.0);
     return iterate(false);
   }
 
