@@ -23,6 +23,7 @@ foreach(test sim_sundials_test sim_gait_test sim_gait_path_test sim_interference
 endforeach()
 # The small unit tests of sim, one file per source (phases/X.cpp: X_test.cpp), in one
 # executable (sim_units); the phase runners (sim/src/phases) are private to sim.
-fingergait_add_test_suite(units SOURCES grasp_test.cpp phase_context_test.cpp trajectory_test.cpp
+fingergait_add_test_suite(units SOURCES grasp_test.cpp phase_context_test.cpp roll_test.cpp rolling_motion_test.cpp
+                          slide_test.cpp trajectory_test.cpp
                           LIBS fingergait::sim fingergait_test_support)
 target_include_directories(sim_units PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
