@@ -10,6 +10,11 @@ fingergait_add_test(trajectory_layouts_test.cpp LIBS fingergait::record)
 fingergait_add_test_suite(units SOURCES
   yaml_tree_test.cpp
   yaml_fields_test.cpp
+  run_record_test.cpp
+  scenario_fields_test.cpp
+  scenario_loader_test.cpp
+  scenario_phases_test.cpp
+  scenario_reach_test.cpp
   scenario_writer_test.cpp
   LIBS fingergait::record fingergait_test_support fingergait_test_example)
 target_include_directories(record_units PRIVATE ${PROJECT_SOURCE_DIR}/record/src)
