@@ -37,3 +37,13 @@ target_include_directories(plan_regrasp_path_test PRIVATE ${PROJECT_SOURCE_DIR}/
 # The search's moves (moves.h, search.h) are private to plan as well.
 fingergait_add_test(moves_test.cpp LIBS fingergait::plan fingergait_test_support)
 target_include_directories(plan_moves_test PRIVATE ${PROJECT_SOURCE_DIR}/plan/src)
+# The plan sources' own tests, each file named after its source, in one executable; the
+# search's headers are private to plan.
+fingergait_add_test_suite(units SOURCES
+  plan_record_test.cpp
+  search_test.cpp
+  search_periods_test.cpp
+  search_regrasps_test.cpp
+  search_rolls_test.cpp
+  LIBS fingergait::plan fingergait_test_support fingergait_test_example nlohmann_json::nlohmann_json)
+target_include_directories(plan_units PRIVATE ${PROJECT_SOURCE_DIR}/plan/src)

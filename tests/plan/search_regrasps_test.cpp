@@ -1,0 +1,141 @@
+// Tests plan/src/search_regrasps.cpp through the search's move of a re-grasp then a roll, with
+// re-grasps built by hand from the paper's grasp (fingers 1 and 2 on the ellipse, finger 3
+// parked): putting finger 3 down where tests/support's three-finger grasp has it is recorded
+// as one re-grasp stage of one gait, whose grasp of three the GLPK LP reference finds
+// force-closure, its modes the pairs the LP finds force-closure; lifting a holder of the pair, or a
+// gait to a contact out of reach, leads nowhere and says why.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "fingergait/core/wrench.h"
+#include "fingergait/plan/task.h"
+#include "fingergait/sim/grasp.h"
+#include "fingergait/sim/simulator.h"
+#include "search.h"
+#include "support/lp_force_closure.h"
+#include "support/test_paths.h"
+#include "support/three_fingers_on_ellipse.h"
+
+namespace fingergait::plan::internal {
+namespace {
+
+Task paper_task() {
+  return load_task(
+      (std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/tasks/ellipse_rotate_120.yaml")
+          .string());
+}
+
+std::shared_ptr<Node> start_node(const Task& task) {
+  auto n = std::make_shared<Node>();
+  n->state = sim::initial_state(task.scenario);
+  n->min_epsilon = sim::grasp_report(task.scenario.model, n->state).epsilon;
+  mark(*n);
+  return n;
+}
+
+// A gait of finger f (0-based) to the contact u (its posture the engine's), or parking it.
+sim::GaitPhase gait(int f, std::optional<double> u) {
+  sim::GaitPhase g;
+  g.finger = f;
+  if (u) {
+    g.target.u = *u;
+    g.target.choose_phi3 = true;
+    g.target.choose_elbow = true;
+  } else {
+    g.target.joints = std::array<double, 3>{-60.0 * kDeg, 130.0 * kDeg, 80.0 * kDeg};
+  }
+  g.duration = 0.5;
+  g.lift = 0.3;
+  g.samples = 10;
+  return g;
+}
+
+struct Outcome {
+  std::vector<Node> arrived;
+  std::vector<Entry> pushed;
+  std::string blocked;
+};
+
+Outcome regrasp_then_roll(const Task& task, Regrasp r) {
+  Search search(task, PlanControl{});
+  search.aim(0.0);
+  Outcome out;
+  search.regrasp_and_roll(
+      start_node(task), RegraspThenRoll{std::move(r)}, out.blocked,
+      [&](Node c) { out.arrived.push_back(std::move(c)); },
+      [&](Entry e) { out.pushed.push_back(std::move(e)); });
+  return out;
+}
+
+TEST(SearchRegrasps, PuttingAFingerDownIsOneStageOfOneGait) {
+  const Task task = paper_task();
+  Regrasp r;
+  r.moves = {gait(2, test_support::kThreeFingersU3)};
+  r.words = "place 3";
+  const Outcome out = regrasp_then_roll(task, r);
+  ASSERT_EQ(out.arrived.size(), 1u) << out.blocked;
+  const Node& c = out.arrived[0];
+  ASSERT_GE(c.phases.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<sim::GaitPhase>(c.phases[0]));
+  EXPECT_TRUE(std::holds_alternative<sim::RollPhase>(c.phases[1]));
+  EXPECT_EQ(c.gaits, 1);
+  EXPECT_EQ(c.rolls, 1);
+  ASSERT_EQ(c.stages.size(), 2u);
+  const StageRecord& st = c.stages[0];
+  EXPECT_EQ(st.kind, "regrasp");
+  EXPECT_EQ(st.first_phase, 0);
+  EXPECT_EQ(st.last_phase, 0);
+  EXPECT_EQ(st.ended_by, "place 3");
+  EXPECT_GT(st.min_epsilon, 0.0);
+  EXPECT_GE(st.min_epsilon, c.min_epsilon);
+  // The path: the start, after the re-grasp, after the roll.
+  EXPECT_EQ(c.path.size(), 3u);
+  // After the gait all three touch, force-closure by the LP.
+  const sim::State& after = c.path[1]->state;
+  ASSERT_EQ(sim::touching_fingers(after).size(), 3u);
+  EXPECT_NEAR(after.contacts[2].u, test_support::kThreeFingersU3, 1e-9);
+  std::vector<double> u;
+  for (const sim::Contact& k : after.contacts) u.push_back(k.u);
+  EXPECT_TRUE(test_support::lp_force_closure(grasp_map(*task.scenario.model.curve, u, 0.3)));
+  // Its modes, the minimal force-closure subsets, by the LP: the pairs that hold, or else
+  // the three.
+  std::string modes;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = i + 1; j < 3; ++j) {
+      const std::vector<double> pair{u[i], u[j]};
+      if (test_support::lp_force_closure(grasp_map(*task.scenario.model.curve, pair, 0.3)))
+        modes += (modes.empty() ? "" : " ") + std::to_string(i + 1) + std::to_string(j + 1);
+    }
+  EXPECT_EQ(st.modes, modes.empty() ? "123" : modes);
+}
+
+TEST(SearchRegrasps, LiftingAHolderOfThePairLeadsNowhere) {
+  const Task task = paper_task();
+  Regrasp r;
+  r.moves = {gait(0, std::nullopt)};
+  r.words = "park 1";
+  const Outcome out = regrasp_then_roll(task, r);
+  EXPECT_TRUE(out.arrived.empty());
+  EXPECT_TRUE(out.pushed.empty());
+  EXPECT_NE(out.blocked.find("finger 1"), std::string::npos) << out.blocked;
+}
+
+TEST(SearchRegrasps, AGaitOutOfReachLeadsNowhere) {
+  const Task task = paper_task();
+  Regrasp r;
+  r.moves = {gait(2, 4.0)};  // the bottom of the ellipse, behind finger 3's base
+  r.words = "place 3";
+  const Outcome out = regrasp_then_roll(task, r);
+  EXPECT_TRUE(out.arrived.empty());
+  EXPECT_TRUE(out.pushed.empty());
+  EXPECT_NE(out.blocked.find("finger 3"), std::string::npos) << out.blocked;
+}
+
+}  // namespace
+}  // namespace fingergait::plan::internal
