@@ -43,7 +43,7 @@ const yaml::MapSpec<GoalDoc, sim::Scenario>& goal_map() {
   return spec;
 }
 
-const char* const kDoc = R"(object: ellipse:4,2.5
+const std::string kDoc = R"(object: ellipse:4,2.5
 mu: 0.3
 hand:
   fingers:
@@ -132,7 +132,7 @@ TEST(ScenarioLoader, ThePreFlightRunsOnTheDocument) {
                      TextOrigin::mapping),
             "d.yaml: initial.fingers[0].contact.u: finger 1 cannot reach the contact "
             "at u = 0.25 with link 3 at 0° and elbow 1 (inverse kinematics has no solution)");
-  EXPECT_EQ(error_of(std::string(kDoc) + "---\n"),
+  EXPECT_EQ(error_of(kDoc + "---\n"),
             "d.yaml line 15: (document): a second YAML document is not allowed");
 }
 
@@ -154,7 +154,7 @@ TEST(ScenarioLoader, DocumentTextIsReadOrRefusedNamingTheFile) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), dir.string() + ": is a directory, not a task file");
   }
-  const std::string text = std::string(kDoc) + "# \xc3\xa9\n";
+  const std::string text = kDoc + "# \xc3\xa9\n";
   std::ofstream(dir / "d.yaml", std::ios::binary) << text;
   EXPECT_EQ(yaml::read_document_text((dir / "d.yaml").string(), "task"), text);
   std::filesystem::remove_all(dir);
