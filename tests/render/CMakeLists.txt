@@ -34,3 +34,12 @@ target_link_libraries(render_no_osmesa_headers_check PRIVATE fingergait::render 
                       PkgConfig::EGL)
 target_include_directories(render_no_osmesa_headers_check PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 fingergait_target_defaults(render_no_osmesa_headers_check)
+
+# Unit tests of render/src, one file per source, in one executable (render_units): the
+# private headers come from render/src. The renderer thread's tests draw through one GL
+# context (its Renderer), so the sanitizers get the GL tests' environment.
+fingergait_add_test_suite(units
+  SOURCES
+    tessellator_test.cpp
+  LIBS fingergait::render)
+target_include_directories(render_units PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
