@@ -40,6 +40,7 @@ fingergait_target_defaults(render_no_osmesa_headers_check)
 # context (its Renderer), so the sanitizers get the GL tests' environment.
 fingergait_add_test_suite(units
   SOURCES
+    scene_batch_test.cpp
     tessellator_test.cpp
   LIBS fingergait::render)
 target_include_directories(render_units PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
