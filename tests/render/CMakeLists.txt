@@ -42,5 +42,6 @@ fingergait_add_test_suite(units
   SOURCES
     scene_batch_test.cpp
     tessellator_test.cpp
+    text_test.cpp
   LIBS fingergait::render)
 target_include_directories(render_units PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
