@@ -40,6 +40,8 @@ fingergait_target_defaults(render_no_osmesa_headers_check)
 # context (its Renderer), so the sanitizers get the GL tests' environment.
 fingergait_add_test_suite(units
   SOURCES
+    frame_target_test.cpp
+    gl_pipeline_test.cpp
     scene_batch_test.cpp
     tessellator_test.cpp
     text_test.cpp
