@@ -43,6 +43,7 @@ fingergait_add_test_suite(units
     frame_target_test.cpp
     gl_pipeline_test.cpp
     scene_batch_test.cpp
+    scene_test.cpp
     tessellator_test.cpp
     text_test.cpp
   LIBS fingergait::render)
