@@ -42,9 +42,14 @@ fingergait_add_test_suite(units
   SOURCES
     frame_target_test.cpp
     gl_pipeline_test.cpp
+    renderer_thread_test.cpp
     scene_batch_test.cpp
     scene_test.cpp
     tessellator_test.cpp
     text_test.cpp
   LIBS fingergait::render)
 target_include_directories(render_units PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
+if(FINGERGAIT_SANITIZE)
+  set_tests_properties(render_units PROPERTIES
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;LP_NUM_THREADS=0")
+endif()
