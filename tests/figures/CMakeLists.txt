@@ -31,3 +31,17 @@ set_tests_properties(figures_view_browser_test PROPERTIES TIMEOUT 120)
 if(FINGERGAIT_SANITIZE)
   set_tests_properties(figures_view_browser_test PROPERTIES ENVIRONMENT "${render_lsan}")
 endif()
+
+# Unit tests of figures/src, one file per source, in one executable (figures_units): the
+# private headers come from figures/src. run_figures_test draws through one GL context (a
+# RendererThread), so the sanitizers get the GL tests' environment.
+fingergait_add_test_suite(units
+  SOURCES
+    figure_common_test.cpp
+    frame_encoders_test.cpp
+    view_json_test.cpp
+  LIBS fingergait::figures fingergait_test_png nlohmann_json::nlohmann_json)
+target_include_directories(figures_units PRIVATE ${PROJECT_SOURCE_DIR}/figures/src)
+if(FINGERGAIT_SANITIZE)
+  set_tests_properties(figures_units PROPERTIES ENVIRONMENT "${render_lsan}")
+endif()
