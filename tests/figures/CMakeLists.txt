@@ -38,6 +38,8 @@ endif()
 fingergait_add_test_suite(units
   SOURCES
     figure_common_test.cpp
+    fig4_slice_test.cpp
+    fig6_volume_test.cpp
     frame_encoders_test.cpp
     view_json_test.cpp
   LIBS fingergait::figures fingergait_test_png nlohmann_json::nlohmann_json)

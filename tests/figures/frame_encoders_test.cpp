@@ -114,7 +114,6 @@ TEST(FrameEncoders, DestroyingThePoolDropsJobsNotStarted) {
     });
     for (int k = 0; k < 3; ++k) pool.submit(k, pool.acquire());  // the 3 buffers
   }
-  EXPECT_GE(ran.load(), 0);
   EXPECT_LT(ran.load(), 3);
 }
 
