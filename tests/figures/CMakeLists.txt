@@ -38,6 +38,7 @@ endif()
 fingergait_add_test_suite(units
   SOURCES
     figure_common_test.cpp
+    fig2_two_fingers_test.cpp
     fig4_slice_test.cpp
     fig6_volume_test.cpp
     frame_encoders_test.cpp
