@@ -42,8 +42,11 @@ fingergait_add_test_suite(units
     fig4_slice_test.cpp
     fig6_volume_test.cpp
     frame_encoders_test.cpp
+    run_figures_test.cpp
     view_json_test.cpp
-  LIBS fingergait::figures fingergait_test_png nlohmann_json::nlohmann_json)
+    view_page_html_test.cpp
+  LIBS fingergait::figures fingergait::sim fingergait_test_png fingergait_test_example
+       nlohmann_json::nlohmann_json)
 target_include_directories(figures_units PRIVATE ${PROJECT_SOURCE_DIR}/figures/src)
 if(FINGERGAIT_SANITIZE)
   set_tests_properties(figures_units PROPERTIES ENVIRONMENT "${render_lsan}")
