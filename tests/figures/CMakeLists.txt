@@ -41,6 +41,7 @@ fingergait_add_test_suite(units
     fig2_two_fingers_test.cpp
     fig4_slice_test.cpp
     fig6_volume_test.cpp
+    fig7_cspace_test.cpp
     frame_encoders_test.cpp
     run_figures_test.cpp
     view_json_test.cpp
