@@ -34,3 +34,22 @@ target_link_libraries(render_no_osmesa_headers_check PRIVATE fingergait::render 
                       PkgConfig::EGL)
 target_include_directories(render_no_osmesa_headers_check PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 fingergait_target_defaults(render_no_osmesa_headers_check)
+
+# Unit tests of render/src, one file per source, in one executable (render_units): the
+# private headers come from render/src. The renderer thread's tests draw through one GL
+# context (its Renderer), so the sanitizers get the GL tests' environment.
+fingergait_add_test_suite(units
+  SOURCES
+    frame_target_test.cpp
+    gl_pipeline_test.cpp
+    renderer_thread_test.cpp
+    scene_batch_test.cpp
+    scene_test.cpp
+    tessellator_test.cpp
+    text_test.cpp
+  LIBS fingergait::render)
+target_include_directories(render_units PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
+if(FINGERGAIT_SANITIZE)
+  set_tests_properties(render_units PROPERTIES
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;LP_NUM_THREADS=0")
+endif()
