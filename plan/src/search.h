@@ -282,6 +282,22 @@ class Search {
   // The gaits of re-grasp r from node n, simulated: the node they lead to (no roll yet), or
   // nullopt when a gait fails (`blocked` says why).
   std::optional<Node> regrasp(const Node& n, const Regrasp& r, std::string& blocked);
+  // A pair of fingers on candidate contacts and how far it rolls toward the goal (initial_grasps).
+  struct PairGrasp {
+    bool preferred;  // its ε at least tuning_.initial_pair_epsilon
+    double reach, eps;
+    std::size_t a, b;
+    double ua, ub;
+    double weight;  // the redundancy resolution its reach is for
+  };
+  // Every pair of fingers on every two candidate contacts clear of each other with ε above
+  // planner.min_epsilon, judged by its roll and ranked as initial_grasps says.
+  std::vector<PairGrasp> ranked_pairs(const State& s, const std::vector<std::vector<double>>& cand,
+                                      double remaining);
+  // The first tuning_.candidates of the ranked pairs whose placements are clear of
+  // interference, each at least two grid steps from the earlier ones of the same two fingers.
+  std::vector<Root> pair_roots(const State& s, const std::vector<PairGrasp>& pairs,
+                               double remaining);
   // Roots of three fingers, the others parked (initial_grasps): every triple of fingers on
   // every tuning_.triple_stride-th candidate contact that is force-closure with ε above
   // planner.min_epsilon, the tuning_.triples_judged of largest ε judged by their roll as a

@@ -324,14 +324,30 @@ std::vector<Root> Search::initial_grasps() {
   std::vector<std::vector<double>> cand(nf);
   for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
   placed_.clear();
-  struct Pair {
-    bool preferred;
-    double reach, eps;
-    std::size_t a, b;
-    double ua, ub;
-    double weight;  // the redundancy resolution its reach is for
-  };
-  std::vector<Pair> pairs;
+  std::vector<Root> roots = pair_roots(s, ranked_pairs(s, cand, remaining), remaining);
+  // Grasps of more fingers: each pair's root with the other fingers put down too, one
+  // after the other (in finger order), each at the candidate contact that leaves the
+  // largest ε, clear of the contacts and bodies already there; after the pairs, so that
+  // the search takes them when the pairs' search crowds (Search::advance: their extra cost).
+  const std::size_t pairs = roots.size();
+  for (std::size_t k = 0; k < pairs && nf > 2; ++k) {
+    if (auto more = with_every_finger_down(roots[k], s, cand, remaining)) {
+      more->extra_stages = tuning_.extra_root_cost;
+      roots.push_back(*more);
+    }
+  }
+  // Grasps of three fingers, the others parked: FC-3 sets where no pair holds (a low μ),
+  // and, with four fingers or more, the triples between the pairs and every finger.
+  if (nf > 2)
+    for (Root& r : triple_grasps(s, cand, remaining)) roots.push_back(std::move(r));
+  return roots;
+}
+
+std::vector<Search::PairGrasp> Search::ranked_pairs(const State& s,
+                                                    const std::vector<std::vector<double>>& cand,
+                                                    double remaining) {
+  const std::size_t nf = model_.fingers.size();
+  std::vector<PairGrasp> pairs;
   const double floor = task_.planner.min_epsilon;
   for (std::size_t a = 0; a < nf; ++a)
     for (std::size_t b = a + 1; b < nf; ++b)
@@ -347,7 +363,7 @@ std::vector<Root> Search::initial_grasps() {
           const double keep = preferred ? std::max(tuning_.initial_pair_epsilon, floor) : 0.0;
           // The redundancy resolution under which the pair rolls furthest (the first of
           // equals).
-          std::optional<Pair> best;
+          std::optional<PairGrasp> best;
           for (const double w : tuning_.rolling_weights) {
             const FingerRoll& ra = roll_placed(s, static_cast<int>(a), ua, remaining, w);
             const FingerRoll& rb = roll_placed(s, static_cast<int>(b), ub, remaining, w);
@@ -361,21 +377,27 @@ std::vector<Root> Search::initial_grasps() {
             }
             const double reach =
                 ok == 0 ? 0.0 : (ra.u.size() <= rb.u.size() ? ra : rb).alpha[ok - 1];
-            if (!best || reach > best->reach) best = Pair{preferred, reach, eps, a, b, ua, ub, w};
+            if (!best || reach > best->reach)
+              best = PairGrasp{preferred, reach, eps, a, b, ua, ub, w};
           }
           if (best) pairs.push_back(*best);
         }
-  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+  std::stable_sort(pairs.begin(), pairs.end(), [](const PairGrasp& x, const PairGrasp& y) {
     if (x.preferred != y.preferred) return x.preferred;
     if (x.reach != y.reach) return x.reach > y.reach;
     return x.eps > y.eps;
   });
+  return pairs;
+}
+
+std::vector<Root> Search::pair_roots(const State& s, const std::vector<PairGrasp>& pairs,
+                                     double remaining) {
   const double apart = 2.0 * kTwoPi / tuning_.contact_grid + 1e-9;
   std::vector<Root> roots;
-  std::vector<const Pair*> taken;
-  for (const Pair& p : pairs) {
+  std::vector<const PairGrasp*> taken;
+  for (const PairGrasp& p : pairs) {
     if (roots.size() >= static_cast<std::size_t>(tuning_.candidates)) break;
-    const bool near = std::any_of(taken.begin(), taken.end(), [&](const Pair* t) {
+    const bool near = std::any_of(taken.begin(), taken.end(), [&](const PairGrasp* t) {
       return t->a == p.a && t->b == p.b && std::abs(std::remainder(t->ua - p.ua, kTwoPi)) < apart &&
              std::abs(std::remainder(t->ub - p.ub, kTwoPi)) < apart;
     });
@@ -389,21 +411,6 @@ std::vector<Root> Search::initial_grasps() {
     taken.push_back(&p);
     roots.push_back(std::move(*root));
   }
-  // Grasps of more fingers: each pair's root with the other fingers put down too, one
-  // after the other (in finger order), each at the candidate contact that leaves the
-  // largest ε, clear of the contacts and bodies already there; after the pairs, so that
-  // the search takes them when the pairs' search crowds (Search::advance: their extra cost).
-  const std::size_t pair_roots = roots.size();
-  for (std::size_t k = 0; k < pair_roots && nf > 2; ++k) {
-    if (auto more = with_every_finger_down(roots[k], s, cand, remaining)) {
-      more->extra_stages = tuning_.extra_root_cost;
-      roots.push_back(*more);
-    }
-  }
-  // Grasps of three fingers, the others parked: FC-3 sets where no pair holds (a low μ),
-  // and, with four fingers or more, the triples between the pairs and every finger.
-  if (nf > 2)
-    for (Root& r : triple_grasps(s, cand, remaining)) roots.push_back(std::move(r));
   return roots;
 }
 
