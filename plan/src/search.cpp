@@ -35,7 +35,8 @@ void mark(Node& n) {
 
 std::optional<PlanResult> Search::start() {
   if (task_.initial_given) {
-    roots_.push_back({task_.scenario.initial, sim::initial_state(task_.scenario)});
+    roots_.push_back(
+        {task_.scenario.initial, sim::initial_state(task_.scenario, runner_.checker())});
     const State& initial = roots_[0].state;
     if (sim::touching_fingers(initial).size() < 2 || !sim::grasp_report(model_, initial).fc)
       return no_plan("the initial grasp " +
@@ -51,7 +52,7 @@ std::optional<PlanResult> Search::start() {
       sim::Scenario parked = task_.scenario;
       parked.initial.assign(homes_.size(), sim::FingerPlacement{});
       for (std::size_t i = 0; i < homes_.size(); ++i) parked.initial[i].joints = homes_[i];
-      roots_.push_back({parked.initial, sim::initial_state(parked)});
+      roots_.push_back({parked.initial, sim::initial_state(parked, runner_.checker())});
       return no_plan(
           "no pair of fingers reaches a force-closure grasp clear of interference "
           "from the initial pose");

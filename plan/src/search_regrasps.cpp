@@ -59,7 +59,7 @@ std::vector<sim::FingerPlacement> Search::parked_placements() const {
 std::optional<Root> Search::clear_root(std::vector<sim::FingerPlacement> placements) const {
   sim::Scenario trial = task_.scenario;
   trial.initial = placements;
-  Root root{std::move(placements), sim::initial_state(trial), 0.0};
+  Root root{std::move(placements), sim::initial_state(trial, runner_.checker()), 0.0};
   const sim::ClearanceReport c =
       runner_.checker().check(root.state.X_WO, root.state.q, sim::touching_mask(root.state));
   if (!(c.clearance > model_.clearance_threshold)) return std::nullopt;
@@ -534,7 +534,7 @@ std::optional<Root> Search::with_every_finger_down(const Root& pair, const State
       trial_root.placements[i] = *r.placement;
       sim::Scenario trial = task_.scenario;
       trial.initial = trial_root.placements;
-      trial_root.state = sim::initial_state(trial);
+      trial_root.state = sim::initial_state(trial, runner_.checker());
       if (!(runner_.checker()
                 .check(trial_root.state.X_WO, trial_root.state.q,
                        sim::touching_mask(trial_root.state))

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <type_traits>
 #include <variant>
 
@@ -42,7 +43,10 @@ std::string_view to_string(FailureKind kind) {
 RunError::RunError(double t, int phase, FailureKind kind, const std::string& cause)
     : std::runtime_error(cause), t_(t), phase_(phase), kind_(kind) {}
 
-State initial_state(const Scenario& sc) {
+namespace {
+
+// initial_state's two forms: `checker` null makes one if a finger's posture is to be chosen.
+State initial_state_with(const Scenario& sc, const InterferenceChecker* checker) {
   State s;
   s.t = 0.0;
   s.X_WO = sc.initial_pose;
@@ -77,18 +81,27 @@ State initial_state(const Scenario& sc) {
       s.contacts[i] = placed.front().contact;
     }
   }
-  const InterferenceChecker checker(sc.model);
+  std::optional<InterferenceChecker> own;
   for (std::size_t i = 0; i < n; ++i) {
     const FingerPlacement& p = sc.initial[i];
     if (!p.u || !p.choose_phi3) continue;
+    if (checker == nullptr) checker = &own.emplace(sc.model);
     const std::vector<bool> touching = touching_mask(s);
-    const auto choice = choose_posture(sc.model, checker, s.X_WO, s.q, touching,
+    const auto choice = choose_posture(sc.model, *checker, s.X_WO, s.q, touching,
                                        static_cast<int>(i), *p.u, p, Approach{});
     if (!choice) throw unreachable(i);
     s.q[i] = choice->posture.q;
     s.contacts[i] = choice->posture.contact;
   }
   return s;
+}
+
+}  // namespace
+
+State initial_state(const Scenario& sc) { return initial_state_with(sc, nullptr); }
+
+State initial_state(const Scenario& sc, const InterferenceChecker& checker) {
+  return initial_state_with(sc, &checker);
 }
 
 PhaseRunner::PhaseRunner(const Model& model) : model_(model), checker_(model) {}

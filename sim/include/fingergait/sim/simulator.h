@@ -16,8 +16,11 @@ namespace fingergait::sim {
 
 // The initial state of a scenario: the object at its initial pose, each finger in contact
 // (inverse kinematics at its u) or at its joint angles. Throws InputError when a contact
-// is out of reach.
+// is out of reach. A posture the engine chooses (choose_phi3) is chosen clear of the other
+// bodies by `checker`, which must be one of the scenario's model; the first form makes one
+// when a finger needs it (a checker costs milliseconds to build: its outline of the curve).
 State initial_state(const Scenario& scenario);
+State initial_state(const Scenario& scenario, const InterferenceChecker& checker);
 
 struct RunResult {
   Trajectory trajectory;
