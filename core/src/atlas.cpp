@@ -31,7 +31,10 @@ struct Contacts {
     own.push_back(cross_with_bound(e.plus, e.minus));
     in_range = in_range && internal::in_filter_range(e.plus) && internal::in_filter_range(e.minus);
   }
-  const Wrench& edge(int i, int s) const { return s == 0 ? plus[i] : minus[i]; }
+  const Wrench& edge(int i, int s) const {
+    FINGERGAIT_ASSERT(i >= 0 && static_cast<std::size_t>(i) < plus.size() && (s == 0 || s == 1));
+    return s == 0 ? plus[i] : minus[i];
+  }
 };
 
 int exact_tsp(const CrossWithBound& ab, const Vec3& a, const Vec3& b, const Vec3& c,
@@ -50,6 +53,8 @@ struct PairSign {
 };
 
 PairSign pair_sign(const Contacts& ci, int i, const Contacts& cj, int j) {
+  FINGERGAIT_ASSERT(i >= 0 && static_cast<std::size_t>(i) < ci.own.size());
+  FINGERGAIT_ASSERT(j >= 0 && static_cast<std::size_t>(j) < cj.plus.size());
   const bool r = ci.in_range && cj.in_range;
   return {static_cast<std::int8_t>(exact_tsp(ci.own[i], ci.plus[i], ci.minus[i], cj.plus[j], r)),
           static_cast<std::int8_t>(exact_tsp(ci.own[i], ci.plus[i], ci.minus[i], cj.minus[j], r))};
@@ -101,11 +106,13 @@ class SixFaces {
         }
       }
     }
+    FINGERGAIT_DEMAND(t == 20 && f == 15);
   }
   int index(int p, int q, int r) const { return triple_[p][q][r]; }
   // pos, neg: bit t set when TSP t is > 0 (< 0). Returns the verdict, or −1 when some face
   // has all four TSPs zero (a parallel pair may be involved: the caller decides).
   int force_closure(std::uint32_t pos, std::uint32_t neg) const {
+    FINGERGAIT_ASSERT((pos & neg) == 0 && (pos | neg) < (1u << 20));
     for (int f = 0; f < 15; ++f) {
       const std::uint32_t p = ((pos & ~flip_[f]) | (neg & flip_[f])) & mask_[f];
       const std::uint32_t n = ((neg & ~flip_[f]) | (pos & flip_[f])) & mask_[f];
@@ -130,6 +137,7 @@ const SixFaces& six_faces() {
 // them; it reports progress between its own rows.
 template <class Body>
 void parallel_rows(int rows, int threads, const ProgressFn& progress, Body body) {
+  FINGERGAIT_DEMAND(rows >= 0 && threads >= 1);
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   auto work = [&](bool report) {
@@ -183,6 +191,7 @@ struct SliceTables {
         pair3(third ? nn : 0),
         coincide3(third ? nn : 0) {
     if (third == nullptr) return;
+    FINGERGAIT_DEMAND(third->plus.size() == 1 && grid.plus.size() == nn);
     for (std::size_t i = 0; i < nn; ++i) {
       const int ii = static_cast<int>(i);
       sign3[i] = pair_sign(grid, ii, *third, 0);
@@ -221,6 +230,9 @@ struct TripleCell {
 
   // The value of cell (i1, i2, i3), i1 ≠ i2, given crosses(i1, i2, x).
   std::uint8_t operator()(int i1, int i2, int i3, const CrossWithBound (&x)[2][2]) const {
+    FINGERGAIT_ASSERT(i1 != i2 && i1 >= 0 && i2 >= 0 && static_cast<std::size_t>(i1) < nn &&
+                      static_cast<std::size_t>(i2) < nn);
+    FINGERGAIT_ASSERT(i3 >= 0 && (slice ? i3 == 0 : static_cast<std::size_t>(i3) < nn));
     if (same3(i1, i3) || same3(i2, i3)) return 0;
     const bool fc12 = pair[i1 * nn + i2] != 0;
     std::uint8_t v = (fc12 ? kPair12 : 0) | (p3(i1, i3) ? kPair13 : 0) | (p3(i2, i3) ? kPair23 : 0);
@@ -275,6 +287,7 @@ struct TripleCell {
 void fill_slice(Atlas& atlas, const TripleCell& cell, int n, int threads,
                 const ProgressFn& progress) {
   const auto nn = static_cast<std::size_t>(n);
+  FINGERGAIT_DEMAND(cell.slice && atlas.cells.size() == nn * nn);
   parallel_rows(n, threads, progress, [&](int i1) {
     for (int i2 = 0; i2 < n; ++i2) {
       if (i1 == i2) continue;
@@ -292,6 +305,7 @@ void fill_slice(Atlas& atlas, const TripleCell& cell, int n, int threads,
 void fill_volume(Atlas& atlas, const TripleCell& cell, int n, int threads,
                  const ProgressFn& progress) {
   const auto nn = static_cast<std::size_t>(n);
+  FINGERGAIT_DEMAND(!cell.slice && atlas.cells.size() == nn * nn * nn);
   std::uint8_t* cells = atlas.cells.data();
   auto at = [&](int a, int b, int c) -> std::uint8_t& {
     return cells[(static_cast<std::size_t>(a) * nn + b) * nn + c];
@@ -302,6 +316,7 @@ void fill_volume(Atlas& atlas, const TripleCell& cell, int n, int threads,
       cell.crosses(i1, i2, x);
       for (int i3 = i2 + 1; i3 < n; ++i3) {
         const std::uint8_t v = cell(i1, i2, i3, x);
+        FINGERGAIT_ASSERT((v & ~(kTriple | kPair12 | kPair13 | kPair23)) == 0);
         const std::uint8_t t = v & kTriple;
         const std::uint8_t b12 = v & kPair12, b13 = (v & kPair13) >> 1, b23 = (v & kPair23) >> 2;
         // The value of a permuted cell: its {1,2}, {1,3}, {2,3} bits from these.
@@ -330,6 +345,7 @@ AtlasCounts count_cells(const std::vector<std::uint8_t>& cells) {
     for (int b = 0; b < 4; ++b) c.by_bit[b] += ((v >> b) & 1) * seen[v];
     if (std::popcount(v & 7u) >= 2) c.gait_transition += seen[v];
   }
+  FINGERGAIT_DEMAND(c.force_closure <= c.cells && c.gait_transition <= c.force_closure);
   return c;
 }
 
@@ -344,6 +360,8 @@ Atlas compute_atlas(const Curve& curve, double mu, const AtlasRequest& req,
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   Contacts grid;
   for (int i = 0; i < n; ++i) grid.add(curve, atlas_cell_u(i, n), mu);
+  FINGERGAIT_DEMAND(grid.plus.size() == static_cast<std::size_t>(n) &&
+                    grid.minus.size() == grid.plus.size() && grid.own.size() == grid.plus.size());
 
   // A(i,j), B(i,j) for every ordered pair of grid values, and the pair verdicts.
   const auto nn = static_cast<std::size_t>(n);

@@ -269,6 +269,7 @@ double wrap_parameter(double u) {
   double w = std::fmod(u, kTwoPi);
   if (w < 0.0) w += kTwoPi;
   if (w >= kTwoPi) w = 0.0;
+  FINGERGAIT_DEMAND(w >= 0.0 && w < kTwoPi);
   return w;
 }
 
@@ -370,11 +371,14 @@ double Curve::parameter_at_arc_length(double u0, double s) const {
     delta = next;
     if (step <= 2.0 * kEps * (std::abs(u0) + delta + 1.0)) break;
   }
+  FINGERGAIT_DEMAND(delta >= 0.0 && delta <= kTwoPi);  // inside the bracket [lo, hi]
   return u0 + sign * (turns * kTwoPi + delta);
 }
 
 void Curve::finish_construction() {
   breakpoints_ = breakpoints();
+  // integrate_speed walks them with upper_bound.
+  FINGERGAIT_DEMAND(std::is_sorted(breakpoints_.begin(), breakpoints_.end()));
   const std::string prefix = "object '" + spec_ + "': ";
 
   // Sample p, p', p'' and refuse non-finite values or a vanishing p'.
@@ -454,6 +458,7 @@ void Curve::finish_construction() {
   }
 
   perimeter_ = integrate_speed(0.0, kTwoPi);
+  FINGERGAIT_DEMAND(std::isfinite(perimeter_) && perimeter_ > 0.0 && max_radius_ > 0.0);
 }
 
 std::shared_ptr<const Curve> make_ellipse(double a, double b) {

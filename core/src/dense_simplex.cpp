@@ -64,6 +64,7 @@ class Tableau {
         basis_[static_cast<std::size_t>(i)] = artificial++;
       }
     }
+    FINGERGAIT_DEMAND(slack == first_artificial_ && artificial == cols_);
     max_b_ = m_ > 0 ? t_.col(rhs_).head(m_).maxCoeff() : 0.0;
   }
 
@@ -88,6 +89,7 @@ class Tableau {
         active_[static_cast<std::size_t>(i)] = false;  // dependent on the other rows
     }
     for (int j = first_artificial_; j < cols_; ++j) allowed_[static_cast<std::size_t>(j)] = false;
+    for (int i = 0; i < m_; ++i) FINGERGAIT_DEMAND(!active(i) || !is_artificial(basis(i)));
     return true;
   }
 
@@ -154,6 +156,8 @@ class Tableau {
 
   // Variable q enters the basis in row r.
   void pivot(int r, int q) {
+    FINGERGAIT_ASSERT(r >= 0 && r < m_ && q >= 0 && q < cols_ && active(r));
+    FINGERGAIT_ASSERT(std::abs(t_(r, q)) > kPivot);
     t_.row(r) /= t_(r, q);
     t_(r, q) = 1.0;
     for (int i = 0; i <= m_; ++i) {
@@ -224,6 +228,7 @@ LpSolution solve_dense_simplex(const LinearProgram& lp) {
   }
   out.status = LpStatus::optimal;
   out.z = tableau.solution();
+  FINGERGAIT_DEMAND(out.z.size() == lp.c.size() && out.z.allFinite());
   out.value = lp.c.dot(out.z);
   return out;
 }

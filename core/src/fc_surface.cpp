@@ -101,7 +101,9 @@ std::vector<FcSurface> fc_surfaces(int n) {
               break;
           }
           s.contacts = {col[r] / 2, col[(r + 1) % 3] / 2, col[(r + 2) % 3] / 2};
+          FINGERGAIT_DEMAND(s.contacts[0] != s.contacts[2] && s.contacts[1] != s.contacts[2]);
         }
+        FINGERGAIT_DEMAND(s.contacts[0] != s.contacts[1] && s.contacts[1] < n);
         surfaces.push_back(s);
       }
     }
@@ -110,6 +112,9 @@ std::vector<FcSurface> fc_surfaces(int n) {
 }
 
 double evaluate(const FcSurface& s, const Curve& curve, double mu, std::span<const double> q) {
+  FINGERGAIT_ASSERT(s.contacts[0] >= 0 && static_cast<std::size_t>(s.contacts[0]) < q.size() &&
+                    s.contacts[1] >= 0 && static_cast<std::size_t>(s.contacts[1]) < q.size());
+  FINGERGAIT_ASSERT(s.two_contact() || static_cast<std::size_t>(s.contacts[2]) < q.size());
   const double u_k = s.two_contact() ? 0.0 : q[static_cast<std::size_t>(s.contacts[2])];
   return base_equation(s.base, curve, mu, q[static_cast<std::size_t>(s.contacts[0])],
                        q[static_cast<std::size_t>(s.contacts[1])], u_k);

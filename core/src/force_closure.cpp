@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "exact_sign_internal.h"
+#include "fingergait/core/error.h"
 #include "fingergait/core/exact_sign.h"
 
 namespace fingergait {
@@ -30,6 +31,7 @@ class PairSigns {
     if (&c == a_ || &c == b_) return 0;  // det[a, b, a] = det[a, b, b] = 0
     if (in_range_ && internal::in_filter_range(c)) {
       const int s = internal::tsp_sign_filtered(ab_, c);
+      FINGERGAIT_ASSERT(s == -1 || s == 0 || s == 1 || s == 2);
       if (s != 2) return s;
     }
     return orient3d_exact(*a_, *b_, c);
@@ -55,6 +57,7 @@ class PairSigns {
 // When every projection is zero (all w_j ∥ w_k), any h ⊥ w_k will do: w_k × e for an axis.
 std::optional<PairSigns> boundary_normal(std::span<const Wrench> w, std::size_t k,
                                          std::span<const std::size_t> prefix) {
+  FINGERGAIT_ASSERT(k < w.size() && !is_zero(w[k]));
   std::size_t cur = w.size();
   for (const std::size_t j : prefix)
     if (!parallel_exact(w[k], w[j])) {
@@ -64,6 +67,7 @@ std::optional<PairSigns> boundary_normal(std::span<const Wrench> w, std::size_t 
   if (cur == w.size()) {
     for (const Vec3& e : kAxes)
       if (!parallel_exact(w[k], e)) return PairSigns(w[k], e);
+    FINGERGAIT_UNREACHABLE("a nonzero wrench parallel to all three axes");
   }
   for (int pass = 0; pass < 2; ++pass) {
     PairSigns signs(w[k], w[cur]);

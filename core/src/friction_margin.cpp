@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/wrench.h"
 
@@ -31,7 +32,9 @@ double det3(const Vec3& a, const Vec3& b, const Vec3& c) { return a.cross(b).dot
 class Verdict {
  public:
   Verdict(std::span<const Vec2> p, std::span<const Vec2> t, std::span<const Vec2> n)
-      : p_(p), t_(t), n_(n), w_(2 * p.size()) {}
+      : p_(p), t_(t), n_(n), w_(2 * p.size()) {
+    FINGERGAIT_DEMAND(t.size() == p.size() && n.size() == p.size());
+  }
   bool operator()(double mu) {
     for (std::size_t i = 0; i < p_.size(); ++i) {
       const EdgeWrenches e = edge_wrenches(p_[i], t_[i], n_[i], mu);
@@ -74,6 +77,7 @@ int closed_form_roots(const Cubic& c, std::array<double, 3>& roots) {
 // The root of c in (lo, hi), where c is monotone and c(lo), c(hi) have opposite signs:
 // Newton's method from x, kept inside the shrinking bracket by bisection.
 double refine_root(const Cubic& c, double lo, double hi, bool negative_at_lo, double x) {
+  FINGERGAIT_ASSERT(lo < hi);
   if (!(x > lo && x < hi)) x = lo + 0.5 * (hi - lo);
   for (int iteration = 0; iteration < 100; ++iteration) {
     const double f = value(c, x);
@@ -111,6 +115,7 @@ void sign_changes(const Cubic& c, double hi, std::vector<double>& out) {
   breaks[count++] = -hi;
   breaks[count++] = 0.0;
   const auto add_break = [&](double x) {
+    FINGERGAIT_ASSERT(count + 1 < breaks.size());  // room for hi after it
     if (x > -hi && x < hi && x != 0.0) breaks[count++] = x;
   };
   std::array<double, 3> guess{};
@@ -192,6 +197,7 @@ std::vector<double> candidates(std::span<const Vec3> a, std::span<const Vec3> b,
 // (force-closure), halving the bit pattern of the doubles: r with the bracket's width
 // ≤ kWidth · r, or the lower end once the ends are adjacent doubles.
 double bisect(Verdict& fc, double below, double above) {
+  FINGERGAIT_DEMAND(below >= 0.0 && below < above);
   for (;;) {
     if (above - below <= kWidth * below) return below + 0.5 * (above - below);
     const std::uint64_t lo = std::bit_cast<std::uint64_t>(below);

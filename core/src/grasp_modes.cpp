@@ -15,6 +15,7 @@ bool subset_force_closure(std::span<const Wrench> grasp_map, ContactMask mask) {
   std::size_t m = 0;
   for (ContactMask rest = mask; rest != 0; rest &= rest - 1) {
     const auto i = static_cast<std::size_t>(std::countr_zero(rest));
+    FINGERGAIT_ASSERT(2 * i + 1 < grasp_map.size());
     columns[m++] = grasp_map[2 * i];
     columns[m++] = grasp_map[2 * i + 1];
   }
@@ -87,6 +88,8 @@ std::vector<ContactMask> fc_grasp_id_of_force_closure(std::span<const Wrench> gr
     }
     open = std::move(next);
   }
+  for (const ContactMask s : modes)
+    FINGERGAIT_DEMAND((s & ~all) == 0 && std::popcount(s) >= 2 && std::popcount(s) <= k_max);
   // Sorted as contact lists, lexicographically.
   std::sort(modes.begin(), modes.end(),
             [](ContactMask x, ContactMask y) { return contacts_of(x) < contacts_of(y); });

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "exact_sign_internal.h"
+#include "fingergait/core/error.h"
 #include "fingergait/core/exact_sign.h"
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/wrench.h"
@@ -74,6 +75,7 @@ class CellSearch {
         count_(m_),
         pick_(m_),
         x_(2 * m_) {
+    FINGERGAIT_DEMAND(minus_.size() == m_);
     for (std::size_t i = 0; i < m_; ++i) {
       edges_.push_back({plus_[i], minus_[i], minus_[i] - plus_[i]});
       size_[i] = plus_[i].norm() + minus_[i].norm();
@@ -108,6 +110,7 @@ class CellSearch {
     std::fill(fixed_.begin(), fixed_.end(), 0);
     for (const FixedFace& f : fixed) {
       const std::size_t i = f.contact;
+      FINGERGAIT_ASSERT(i < m_);
       const double vp = h.dot(plus_[i]), vm = h.dot(minus_[i]);
       const double top = std::max({0.0, vp, vm}) - kTie * h_norm * size_[i];
       const bool zero_top = 0.0 >= top, plus_top = vp >= top, minus_top = vm >= top;
@@ -128,6 +131,7 @@ class CellSearch {
       if (0.0 >= top) options_[i][count_[i]++] = Face::kZero;
       if (vp >= top) options_[i][count_[i]++] = Face::kPlus;
       if (vm >= top) options_[i][count_[i]++] = Face::kMinus;
+      FINGERGAIT_ASSERT(count_[i] >= 1);  // the largest of 0, vp, vm is always within the tie
     }
     // Every combination of the free contacts' maximising vertices (one, unless they tie).
     for (;;) {
@@ -201,6 +205,7 @@ class CellSearch {
           bi = z;
           break;
         case Face::kEdgeZeroPlus:
+          FINGERGAIT_ASSERT(s >= 1 && s < D);
           ai = u(s);
           break;
         case Face::kEdgeZeroMinus:
@@ -211,6 +216,7 @@ class CellSearch {
           bi = u(s);
           break;
         case Face::kTriangle:
+          FINGERGAIT_ASSERT(s >= 1 && s + 1 < D);
           ai = u(s);
           bi = u(s + 1);
           break;
@@ -405,6 +411,7 @@ GripForce grip_force(std::span<const Wrench> w, const Wrench& w_ext_O) {
     x = solve(w, y);
     if (!x) return out;
   }
+  FINGERGAIT_DEMAND(x->size() == 2 * m);
   out.grip = 0.0;
   out.x = std::move(*x);
   out.f_O.reserve(m);
@@ -416,6 +423,8 @@ GripForce grip_force(std::span<const Wrench> w, const Wrench& w_ext_O) {
     out.grip = std::max(out.grip, a + b);
     out.f_O.push_back(a * w[2 * i].head<2>() + b * w[2 * i + 1].head<2>());
   }
+  // A cell's solution comes from a matrix checked non-singular, with finite data.
+  FINGERGAIT_DEMAND(std::isfinite(out.grip));
   return out;
 }
 

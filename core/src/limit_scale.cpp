@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "dense_simplex.h"
+#include "fingergait/core/error.h"
 
 namespace fingergait {
 
@@ -31,6 +32,7 @@ LimitScale limit_scale(std::span<const Wrench> w, const Wrench& w_ext_O, const E
 
   LimitScale out;
   if (sol.status != internal::LpStatus::optimal) return out;
+  FINGERGAIT_DEMAND(sol.z.size() == n + 1);
   out.x.assign(sol.z.data(), sol.z.data() + n);
   // s* is the largest g_kᵀx at the optimum (0 without rows), taken from x itself.
   out.scale = 0.0;

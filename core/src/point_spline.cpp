@@ -67,6 +67,7 @@ std::vector<Vec2> solve_cyclic_tridiagonal(const std::vector<double>& sub,
                                            const std::vector<double>& super,
                                            const std::vector<Vec2>& rhs) {
   const std::size_t n = diag.size();
+  FINGERGAIT_DEMAND(n >= 3 && sub.size() == n && super.size() == n && rhs.size() == n);
   const double corner_low = super[n - 1];  // row n−1, column 0
   const double corner_high = sub[0];       // row 0, column n−1
   const double gamma = -diag[0];
@@ -165,6 +166,7 @@ class PointSpline final : public Curve {
     const auto it = std::upper_bound(knots_.begin(), knots_.end(), w);
     std::size_t i = static_cast<std::size_t>(std::distance(knots_.begin(), it));
     i = std::clamp<std::size_t>(i, 1, a_.size()) - 1;
+    FINGERGAIT_ASSERT(knots_.size() == a_.size() + 1 && w >= knots_[i]);
     return {i, w - knots_[i]};
   }
 
