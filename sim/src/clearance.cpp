@@ -107,6 +107,7 @@ DistanceResult distance(const PreparedShape& a, const PreparedShape& b) {
   b2DistanceInput input;
   const auto fill = [&](const PreparedShape& s, std::array<b2Vec2, b2_maxPolygonVertices>& v,
                         b2DistanceProxy& proxy, b2Transform& xf) {
+    FINGERGAIT_ASSERT(s.count_ >= 1 && s.count_ <= b2_maxPolygonVertices);
     for (int i = 0; i < s.count_; ++i) v[i] = b2Vec2(s.vertices_[2 * i], s.vertices_[2 * i + 1]);
     proxy.Set(v.data(), s.count_, s.radius_);
     const Vec2 p = s.X_WB_.p - origin;
@@ -122,6 +123,7 @@ DistanceResult distance(const PreparedShape& a, const PreparedShape& b) {
   cache.count = 0;
   b2DistanceOutput output;
   b2Distance(&output, &cache, &input);
+  FINGERGAIT_ASSERT(std::isfinite(output.distance));
 
   // Back to double, in W.
   DistanceResult r;

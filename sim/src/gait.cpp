@@ -64,6 +64,7 @@ class GaitPlan {
         who_("gait of finger " + std::to_string(gait.finger + 1)),
         qs_(state.q),
         touching_(touching_mask(state)) {
+    FINGERGAIT_DEMAND(qs_.size() == model.fingers.size() && touching_.size() == qs_.size());
     touching_[fi_] = false;
   }
 
@@ -389,6 +390,7 @@ std::vector<double> gait_sample_times(const std::array<double, 3>& q_start,
     tau.push_back(L.back() > 0.0 ? quintic_profile_inverse(std::min(1.0, L[k] / L.back()))
                                  : static_cast<double>(k) / n);
   if (!tau.empty()) tau.back() = 1.0;
+  FINGERGAIT_DEMAND(std::is_sorted(tau.begin(), tau.end()) && (tau.empty() || tau.front() >= 0.0));
   return tau;
 }
 

@@ -1,6 +1,7 @@
 // The grasp of the fingers in touch (grasp.h).
 #include "fingergait/sim/grasp.h"
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/force_closure.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/wrench.h"
@@ -32,7 +33,10 @@ GraspReport grasp_report(const Model& model, const State& s) {
   if (!g.fc) return g;
   for (const ContactMask m : fc_grasp_id(w)) {
     ContactMask fingers = 0;
-    for (const int k : contacts_of(m)) fingers |= ContactMask{1} << t[static_cast<std::size_t>(k)];
+    for (const int k : contacts_of(m)) {
+      FINGERGAIT_DEMAND(k >= 0 && static_cast<std::size_t>(k) < t.size());
+      fingers |= ContactMask{1} << t[static_cast<std::size_t>(k)];
+    }
     g.modes.push_back(fingers);
   }
   g.epsilon = epsilon_l1(w, model.curve->max_radius());
@@ -49,6 +53,7 @@ std::string finger_list(const std::vector<int>& fingers) {
 std::string contact_list(const State& s, const std::vector<int>& fingers) {
   std::string out = "{";
   for (std::size_t k = 0; k < fingers.size(); ++k) {
+    FINGERGAIT_DEMAND(fingers[k] >= 0 && static_cast<std::size_t>(fingers[k]) < s.contacts.size());
     out += (k ? ", " : "") + std::to_string(fingers[k] + 1) +
            ": u = " + format_significant(s.contacts[static_cast<std::size_t>(fingers[k])].u, 4);
   }

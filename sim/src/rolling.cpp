@@ -146,6 +146,8 @@ RollingRates rolling_rates(const FingerModel& finger, const std::array<double, 3
   rates.udot = -g.dot(h) / (h.dot(h) + rolling_weight * f.sigma * f.sigma);
   const Eigen::Vector3d qdot = g + h * rates.udot;
   rates.qdot = {qdot.x(), qdot.y(), qdot.z()};
+  // J_q and the contact equation were checked non-singular above.
+  FINGERGAIT_DEMAND(std::isfinite(rates.udot) && qdot.allFinite());
   // (C.2): the contact on the tip, r ψ̇ = ds_f/dt.
   rates.psidot =
       contact::contact_motion_from_object_rate(f.kappa, kappa_f, f.sigma * rates.udot, 0.0).ds_f /
@@ -169,6 +171,7 @@ SlidingRates sliding_rates(const FingerModel& finger, const std::array<double, 3
   rates.omega_rel = -g.dot(h) / (h.dot(h) + rolling_weight * f.r * f.r);
   const Eigen::Vector3d qdot = g + h * rates.omega_rel;
   rates.qdot = {qdot.x(), qdot.y(), qdot.z()};
+  FINGERGAIT_DEMAND(std::isfinite(rates.omega_rel) && qdot.allFinite());
   // (C.1)-(C.2) for the slip and the contact's motion on the tip.
   const contact::ContactMotion m =
       contact::contact_motion_from_rotation(f.kappa, 1.0 / f.r, f.sigma * udot, rates.omega_rel);

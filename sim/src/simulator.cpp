@@ -47,6 +47,7 @@ State initial_state(const Scenario& sc) {
   s.t = 0.0;
   s.X_WO = sc.initial_pose;
   const std::size_t n = sc.model.fingers.size();
+  FINGERGAIT_DEMAND(sc.initial.size() == n);
   s.q.resize(n);
   s.contacts.resize(n);
   auto unreachable = [&](std::size_t i) {
@@ -128,7 +129,14 @@ std::optional<RunError> PhaseRunner::run(const Phase& phase, int index, State& s
   } catch (const RunError& e) {
     failure = e;
   }
-  if (!failure) return failure;
+  if (!failure) {
+    // Each kind's runner records exactly one phase, ended no earlier than it started.
+    FINGERGAIT_DEMAND(trajectory.phases.size() == first_phase + 1 &&
+                      trajectory.phases.back().t_end >= trajectory.phases.back().t_start);
+    FINGERGAIT_DEMAND(state.q.size() == model_.fingers.size() &&
+                      state.contacts.size() == model_.fingers.size());
+    return failure;
+  }
   Event failed;
   failed.t = failure->t();
   failed.phase = failure->phase();

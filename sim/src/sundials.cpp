@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "fingergait/core/error.h"
+
 namespace fingergait::sim {
 
 namespace {
@@ -60,6 +62,7 @@ void SunContext::Free::operator()(SUNContext ctx) const { SUNContext_Free(&ctx);
 NVector::NVector(sunindextype length, SUNContext ctx)
     : v_(check_ptr(N_VNew_Serial(length, ctx), "N_VNew_Serial")) {
   N_VConst(0.0, v_.get());
+  FINGERGAIT_DEMAND(N_VGetArrayPointer(v_.get()) != nullptr && N_VGetLength(v_.get()) == length);
 }
 
 void NVector::Free::operator()(N_Vector v) const { N_VDestroy(v); }
@@ -132,6 +135,7 @@ struct OdeIntegrator::Impl {
   static int rhs(double t, N_Vector y, N_Vector ydot, void* data) {
     auto* self = static_cast<Impl*>(data);
     const auto n = static_cast<std::size_t>(N_VGetLength(y));
+    FINGERGAIT_ASSERT(N_VGetLength(ydot) == N_VGetLength(y));
     const std::span<double> out(N_VGetArrayPointer(ydot), n);
     return self->guarded(
         "right-hand side", t,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fingergait/core/error.h"
 #include "phases.h"
 
 namespace fingergait::sim::internal {
@@ -16,6 +17,7 @@ void run_gait(PhaseContext& ctx, const GaitPhase& gait) {
   Trajectory& traj = ctx.trajectory;
   const double t0 = state.t;
   const auto fi = static_cast<std::size_t>(gait.finger);
+  FINGERGAIT_DEMAND(fi < state.q.size() && state.q.size() == state.contacts.size());
   ctx.begin_phase(PhaseKind::gait, gait.duration + gait.settle, gait.finger);
   const std::vector<Contact> at_start = state.contacts;
   const GaitOutcome outcome = plan_gait(ctx.model, ctx.checker, state, gait);
@@ -25,6 +27,7 @@ void run_gait(PhaseContext& ctx, const GaitPhase& gait) {
   const std::array<double, 3> q_start = state.q[fi];
   const std::vector<double> tau = gait_sample_times(q_start, motion.q);
   PhaseRecord& rec = traj.phases.back();
+  FINGERGAIT_DEMAND(tau.size() == motion.q.size() && motion.clearance.size() == motion.q.size());
 
   // The row where the gait starts, the finger still where it was.
   ctx.log_row(PhaseKind::gait, at_start, ctx.clearance_now().clearance);
@@ -58,6 +61,7 @@ void run_gait(PhaseContext& ctx, const GaitPhase& gait) {
     ctx.log_row(PhaseKind::gait, now, clearance);
   }
   if (settle_rows > 0) rec.joint_speed_last = 0.0;
+  FINGERGAIT_DEMAND(state.t >= t0 && state.t >= rec.t_start);
   rec.t_end = state.t;
   rec.stopped_by = ctx.event(EventKind::end);
 }

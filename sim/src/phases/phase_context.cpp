@@ -2,6 +2,7 @@
 #include "phase_context.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/friction_margin.h"
@@ -18,6 +19,9 @@ void PhaseContext::check_stop() const {
 }
 
 PhaseRecord& PhaseContext::begin_phase(PhaseKind kind, double duration, int finger) {
+  FINGERGAIT_DEMAND(std::isfinite(duration) && duration >= 0.0);
+  FINGERGAIT_DEMAND(finger >= -1 && finger < static_cast<int>(model.fingers.size()));
+  FINGERGAIT_DEMAND((kind == PhaseKind::roll) == (finger < 0));
   PhaseRecord rec;
   rec.kind = kind;
   rec.t_start = state.t;
@@ -56,6 +60,11 @@ void PhaseContext::remember_root_report(const State& s, const ClearanceReport& r
 void PhaseContext::log_row(PhaseKind kind, const std::vector<Contact>& at_start, double clearance,
                            const Slide* slider) {
   FINGERGAIT_DEMAND((kind == PhaseKind::slide) == (slider != nullptr));
+  FINGERGAIT_DEMAND(!trajectory.phases.empty() && trajectory.phases.back().kind == kind);
+  FINGERGAIT_DEMAND(at_start.size() == state.contacts.size() &&
+                    state.q.size() == model.fingers.size());
+  // The rows are appended in time order (the CSV and the interpolation of frames rely on it).
+  FINGERGAIT_DEMAND(trajectory.rows.empty() || trajectory.rows.back().t <= state.t);
   TrajectoryRow row;
   row.t = state.t;
   row.phase = phase;

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/holding_force.h"
 #include "fingergait/core/io.h"
 #include "fingergait/core/wrench.h"
@@ -14,6 +15,7 @@ namespace fingergait::sim::internal {
 
 SlidingRates Slide::rates(const State& s, double t) const {
   const auto i = static_cast<std::size_t>(phase.finger);
+  FINGERGAIT_ASSERT(i < model.fingers.size() && i < s.q.size() && i < s.contacts.size());
   return sliding_rates(model.fingers[i], s.q[i], *model.curve, s.contacts[i].u, path.udot(t),
                        s.X_WO, motion.twist(t), phase.motion.rolling_weight);
 }
@@ -34,7 +36,10 @@ Wrench Slide::push(const State& s, double t) const {
 
 double Slide::holding_force(const State& s, const std::vector<int>& holders, double t) const {
   std::vector<double> u;
-  for (const int i : holders) u.push_back(s.contacts[static_cast<std::size_t>(i)].u);
+  for (const int i : holders) {
+    FINGERGAIT_DEMAND(i != phase.finger && s.contacts[static_cast<std::size_t>(i)].touching);
+    u.push_back(s.contacts[static_cast<std::size_t>(i)].u);
+  }
   const std::vector<Wrench> w = grasp_map(*model.curve, u, model.mu);
   return fingergait::holding_force(w, push(s, t));
 }
@@ -43,6 +48,7 @@ void run_slide(PhaseContext& ctx, const SlidePhase& slide) {
   const State& state = ctx.state;
   const double t0 = state.t;
   const auto f = static_cast<std::size_t>(slide.finger);
+  FINGERGAIT_DEMAND(f < state.contacts.size());
   ctx.begin_phase(PhaseKind::slide, slide.motion.duration, slide.finger);
   if (!state.contacts[f].touching)
     ctx.fail(FailureKind::unreachable,
