@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "fingergait/core/error.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/rolling.h"
 
@@ -15,6 +16,7 @@ FingerRollPath roll_alone(const sim::Model& model, const sim::InterferenceChecke
                           const RollAlone& how) {
   FingerRollPath out;
   const auto fi = static_cast<std::size_t>(f);
+  FINGERGAIT_DEMAND(fi < model.fingers.size() && s.q.size() == model.fingers.size());
   const sim::FingerModel& finger = model.fingers[fi];
   const double total = std::min(how.extent, how.reach_max);
   const double step = how.step;

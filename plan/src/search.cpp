@@ -285,6 +285,7 @@ void Search::roll_after(const std::shared_ptr<const Node>& after, double weight,
   const int index = static_cast<int>(after->phases.size());
   std::optional<RollOutcome> roll = roll_from(after->state, after->progress, index, weight);
   if (!roll) return;
+  FINGERGAIT_DEMAND(!roll->sim.trajectory.rows.empty());
   const double reached = progress_to(roll->sim.trajectory, roll->sim.trajectory.rows.size() - 1);
   Node c = *after;
   add_roll(c, *roll, index);
@@ -297,6 +298,7 @@ void Search::roll_after(const std::shared_ptr<const Node>& after, double weight,
         std::abs(rel) > std::abs(reached) + task_.goal.tolerance ||
         std::abs(task_.goal.rotation - back->rotation) < std::abs(period_))
       continue;
+    FINGERGAIT_DEMAND(back->stages <= after->stages.size());  // a waypoint of this node's path
     // The stages of the whole plan: those up to the waypoint, then the period's (with the
     // roll and the closing re-grasp) as often as the goal takes it, a part of it last.
     const double cycle = static_cast<double>(after->stages.size() - back->stages) + 2.0;
@@ -395,6 +397,7 @@ Simulated Search::simulate(const State& from, const std::vector<Phase>& phases, 
 sim::Scenario Search::scenario_of(const Node& n) const {
   sim::Scenario sc = task_.scenario;
   sc.phases = n.phases;
+  FINGERGAIT_DEMAND(n.root >= 0 && static_cast<std::size_t>(n.root) < roots_.size());
   const Root& root = roots_[static_cast<std::size_t>(n.root)];
   if (!task_.initial_given) sc.initial = root.placements;
   if (sc.phases.empty()) sc.phases.push_back(roll_toward(root.state, 0.0, 0.0));

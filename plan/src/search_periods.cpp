@@ -158,6 +158,10 @@ std::optional<Node> Search::follow(const Node& n, Closing& cl, const RegraspPath
   for (const RegraspMove& move : path.moves) {
     GaitPhase gait = gait_to(move.finger, std::nullopt);
     const auto fi = static_cast<std::size_t>(move.finger);
+    FINGERGAIT_DEMAND(fi < g.size() && fi < problem.spots.size());
+    FINGERGAIT_DEMAND(
+        move.spot == kParked ||
+        (move.spot >= 0 && static_cast<std::size_t>(move.spot) < problem.spots[fi].size()));
     const bool down = g[fi] != kParked;
     if (move.spot != kParked) {
       gait = gait_to(move.finger, problem.spots[fi][static_cast<std::size_t>(move.spot)]);

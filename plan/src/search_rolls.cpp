@@ -73,6 +73,7 @@ std::optional<Search::RollOutcome> Search::roll_from(const State& s, double done
 }
 
 double Search::progress_to(const sim::Trajectory& tr, std::size_t k) const {
+  FINGERGAIT_DEMAND(k < tr.rows.size());
   const sim::TrajectoryRow& first = tr.rows.front();
   return path_.progress_of(tr.rows[k].X_WO.theta - first.X_WO.theta,
                            tr.rows[k].X_WO.p - first.X_WO.p);
@@ -172,11 +173,13 @@ double Search::look_ahead(const State& s, Regrasp& r, double remaining) {
           // for it (the roll after it is simulated from where the slide really ends).
           const FingerRoll& fr = roll_placed(s, sl.finger, sl.u, remaining, r.weight);
           if (!fr.placement) return false;
+          FINGERGAIT_DEMAND(sl.finger >= 0 && static_cast<std::size_t>(sl.finger) < rolls.size());
           rolls[static_cast<std::size_t>(sl.finger)] = &fr;
           return true;
         },
         [&](GaitPhase& g) {
           const auto fi = static_cast<std::size_t>(g.finger);
+          FINGERGAIT_DEMAND(fi < rolls.size() && down.size() == rolls.size());
           if (!g.target.u) {
             down[fi] = false;
             rolls[fi] = nullptr;
@@ -221,6 +224,10 @@ double Search::look_ahead(const State& s, Regrasp& r, double remaining) {
 
 void Search::add_roll(Node& c, const RollOutcome& roll, int index) {
   const auto [eps, clear] = margins(roll.sim.trajectory);
+  FINGERGAIT_DEMAND(!roll.sim.trajectory.phases.empty() &&
+                    roll.sim.trajectory.phases.back().kind == sim::PhaseKind::roll);
+  // The roll was simulated as the node's next phase.
+  FINGERGAIT_DEMAND(index == static_cast<int>(c.phases.size()));
   const sim::PhaseRecord& rec = roll.sim.trajectory.phases.back();
   c.phases.push_back(roll.roll);
   c.state = roll.sim.state;

@@ -118,6 +118,7 @@ double interpolate(const TrajectoryTable& t, const Segment& s, std::size_t j, do
                    bool smooth) {
   // The rows of distinct times, in order: of rows closer than kSameTime (a root located
   // and the step just after it), the last.
+  FINGERGAIT_ASSERT(s.first <= s.last && s.last < t.rows.size() && j < t.kinds.size());
   std::vector<std::size_t> nodes;
   for (std::size_t r = s.first; r <= s.last; ++r) {
     if (!nodes.empty() && time_of(t, r) - time_of(t, nodes.back()) <=
@@ -135,6 +136,7 @@ double interpolate(const TrajectoryTable& t, const Segment& s, std::size_t j, do
   const std::size_t want = smooth ? std::min<std::size_t>(6, nodes.size()) : 2;
   std::size_t lo = i + 1 >= want / 2 ? i + 1 - want / 2 : 0;
   if (lo + want > nodes.size()) lo = nodes.size() - want;
+  FINGERGAIT_ASSERT(want >= 2 && lo + want <= nodes.size() && lo <= i);
   // Angles modulo 2π: a contact's u, and a joint, which a gait's path may carry across ±π.
   const bool wrap = t.kinds[j] == ColumnKind::parameter || t.kinds[j] == ColumnKind::joint;
   const double ref = t.rows[nodes[lo]][j].value;

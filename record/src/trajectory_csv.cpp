@@ -311,6 +311,10 @@ TrajectoryTable parse_trajectory_csv(std::string_view text, const std::string& s
   const std::size_t n = static_cast<std::size_t>(table.fingers);
   const std::size_t first_contact = 6 + 3 * n, first_u = 6 + 4 * n, first_vt = 6 + 5 * n;
   const std::size_t holding = table.column("holding_force");
+  // The current scheme's fixed positions, which the checks of each row below index by.
+  FINGERGAIT_DEMAND(table.kinds.size() == table.columns.size() && table.columns[2] == "kind");
+  FINGERGAIT_DEMAND(table.columns[first_contact] == "contact1" && table.columns[first_u] == "u1" &&
+                    table.columns[first_vt] == "vt1" && holding != TrajectoryTable::npos);
 
   // Data lines: one cell per column of the file's layout, in file order (which the current
   // scheme keeps), then the columns it lacks filled in; u and vt written exactly when the
@@ -383,7 +387,11 @@ std::string trajectory_csv(const sim::Trajectory& trajectory, int fingers) {
     out += name;
   }
   out += '\n';
+  const auto n = static_cast<std::size_t>(fingers);
   for (const sim::TrajectoryRow& r : trajectory.rows) {
+    // Every row has the scenario's fingers, or its cells would shift under the header.
+    FINGERGAIT_DEMAND(r.q.size() == n && r.contacts.size() == n && r.slip.size() <= n &&
+                      r.torque.size() <= n);
     out += format_double(r.t) + ',' + std::to_string(r.phase) + ',' +
            std::string(sim::to_string(r.kind));
     out += ',' + format_double(r.X_WO.p.x()) + ',' + format_double(r.X_WO.p.y()) + ',' +
@@ -429,6 +437,7 @@ std::vector<sim::TrajectoryRow> trajectory_rows(const TrajectoryTable& table) {
   rows.reserve(table.rows.size());
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const std::vector<Cell>& cells = table.rows[r];
+    FINGERGAIT_DEMAND(cells.size() == table.columns.size());
     sim::TrajectoryRow row;
     row.t = cells[c_t].value;
     row.phase = static_cast<int>(cells[c_phase].value);
