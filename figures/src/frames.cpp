@@ -36,6 +36,7 @@ double wrap_difference(double d) { return std::remainder(d, 2.0 * kPi); }
 // The state between rows a and b at weight w ∈ [0, 1), as described in frames.h.
 sim::TrajectoryRow interpolate(const sim::TrajectoryRow& a, const sim::TrajectoryRow& b, double t,
                                double w) {
+  FINGERGAIT_DEMAND(w >= 0.0 && w <= 1.0 && a.t <= t && t <= b.t);
   sim::TrajectoryRow r = a;
   r.t = t;
   r.X_WO.p = a.X_WO.p + w * (b.X_WO.p - a.X_WO.p);
@@ -237,6 +238,7 @@ std::vector<FrameState> frame_states(const std::vector<sim::TrajectoryRow>& rows
       const auto after =
           std::upper_bound(rows.begin(), rows.end(), t,
                            [](double tk, const sim::TrajectoryRow& r) { return tk < r.t; });
+      FINGERGAIT_DEMAND(after != rows.begin());  // t ≥ t_first, the first row's time
       const std::size_t i = static_cast<std::size_t>(after - rows.begin()) - 1;
       if (i + 1 >= rows.size()) {
         s.row = rows.back();

@@ -117,7 +117,8 @@ std::optional<Eigen::VectorXd> nearest_balanced(const Eigen::MatrixXd& W, const 
 ContactForces squeeze_forces(const std::vector<Vec2>& p_W, const std::vector<Vec2>& n_W, double mu,
                              const Vec2& p_WO, const Vec3& w_W, const std::vector<double>& aim) {
   const auto m = static_cast<Eigen::Index>(p_W.size());
-  FINGERGAIT_DEMAND(m >= 2 && m <= kMaxHolders && aim.size() == p_W.size());
+  FINGERGAIT_DEMAND(m >= 2 && m <= kMaxHolders && aim.size() == p_W.size() &&
+                    n_W.size() == p_W.size());
   Eigen::MatrixXd W(3, 2 * m);
   for (Eigen::Index i = 0; i < m; ++i) {
     const Vec2& n = n_W[static_cast<std::size_t>(i)];

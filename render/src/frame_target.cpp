@@ -35,6 +35,7 @@ FrameTarget::FrameTarget(int width, int height, int samples)
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_colour_);
   check_gl("glRenderbufferStorage (resolve framebuffer)");
   check_framebuffer("resolve");
+  FINGERGAIT_DEMAND(resolve_fbo_ != 0 && resolve_colour_ != 0);
 
   // The multisampled framebuffer the shapes are drawn into.
   if (multisampled_) {
@@ -49,6 +50,7 @@ FrameTarget::FrameTarget(int width, int height, int samples)
                            msaa_colour_, 0);
     check_gl("glTexImage2DMultisample");
     check_framebuffer("multisampled");
+    FINGERGAIT_DEMAND(msaa_fbo_ != 0 && msaa_colour_ != 0);
   }
 }
 
@@ -67,6 +69,7 @@ void FrameTarget::ensure_depth() {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
   check_gl("glRenderbufferStorage (depth)");
   check_framebuffer(multisampled_ ? "multisampled" : "resolve");
+  FINGERGAIT_DEMAND(depth_ != 0);
   glClear(GL_DEPTH_BUFFER_BIT);
   check_gl("glClear (depth)");
 }
@@ -120,6 +123,8 @@ void FrameTarget::read_tiles(const std::vector<Rect>& rects, ImageRgba8& image) 
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glPixelStorei(GL_PACK_ROW_LENGTH, w);
   for (const Rect& r : rects) {
+    FINGERGAIT_DEMAND(r.x0 >= 0 && r.x0 <= r.x1 && r.x1 <= w && r.y0 >= 0 && r.y0 <= r.y1 &&
+                      r.y1 <= height_);
     std::uint8_t* first = image.pixels.data() + 4 * (static_cast<std::size_t>(r.y0) * w + r.x0);
     glReadPixels(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_RGBA, GL_UNSIGNED_BYTE, first);
   }
