@@ -60,7 +60,6 @@ void PhaseContext::remember_root_report(const State& s, const ClearanceReport& r
 void PhaseContext::log_row(PhaseKind kind, const std::vector<Contact>& at_start, double clearance,
                            const Slide* slider) {
   FINGERGAIT_DEMAND((kind == PhaseKind::slide) == (slider != nullptr));
-  FINGERGAIT_DEMAND(!trajectory.phases.empty() && trajectory.phases.back().kind == kind);
   FINGERGAIT_DEMAND(at_start.size() == state.contacts.size() &&
                     state.q.size() == model.fingers.size());
   // The rows are appended in time order (the CSV and the interpolation of frames rely on it).
