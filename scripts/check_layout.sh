@@ -13,6 +13,7 @@
 #   - where the phase variant (sim/scenario.h: Phase) is dispatched: the sites per module,
 #     printed so that the README's count can be compared with the code (with --sites, each
 #     site's line).
+#   - tests/ mirrors the library: every source of the library modules has its test file.
 #
 #   scripts/check_layout.sh [BUILD]     # BUILD: default build-ci
 set -euo pipefail
@@ -78,7 +79,27 @@ printf '\n'
 if [[ $show_sites -eq 1 ]]; then
   sites core contact sim record mjcf plan render figures cli python
 fi
+# tests/ mirrors the library: each source MODULE/src/[DIR/]NAME.cpp of the library modules has
+# its test file tests/MODULE/NAME_test.cpp, but for these (the reason beside each):
+#   render/src/gl_functions.cpp  loads the GL entry points: it needs a context of its own on
+#                                the test's thread, and every GL test goes through it
+# (cli/ is tested through the program, tests/cli/; python/src through pytest, tests/python/.)
+untested_ok="render/src/gl_functions.cpp"
+untested=()
+for src in $(git ls-files -- '*/src/*.cpp' '*/src/**/*.cpp'); do
+  module=${src%%/*}
+  case $module in core | contact | sim | record | mjcf | plan | render | figures) ;; *) continue ;; esac
+  [[ " $untested_ok " == *" $src "* ]] && continue
+  name=$(basename "$src" .cpp)
+  [[ -f tests/$module/${name}_test.cpp ]] || untested+=("$src")
+done
+if [[ ${#untested[@]} -gt 0 ]]; then
+  echo "check_layout: library sources without their test file tests/MODULE/NAME_test.cpp: ${untested[*]}" >&2
+  fail=1
+fi
+
 [[ $fail -eq 0 ]] && echo "check_layout: sim links neither yaml-cpp nor nlohmann-json" \
   "and knows no planning task;" \
-  "render links neither sim nor record; mjcf links no MuJoCo"
+  "render links neither sim nor record; mjcf links no MuJoCo;" \
+  "every library source has its test file"
 exit $fail
