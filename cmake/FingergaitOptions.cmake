@@ -7,6 +7,14 @@
 # last bit of a result, and the determinism contract promises byte-identical output.
 
 add_compile_options(-ffp-contract=off)
+# LLVM's linker where it is there (Debian's lld, scripts/install_deps.sh): the test command
+# links about 90 executables in each of its builds, and one of the sanitizer build's takes
+# ld.bfd 2.6 s against lld's 0.8 s. The code linked is the same, so are the outputs.
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-fuse-ld=lld" FINGERGAIT_HAVE_LLD)
+if(FINGERGAIT_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
 if(FINGERGAIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)

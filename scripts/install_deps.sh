@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package fingergait builds, tests, fuzzes and benchmarks with
-# (ffmpeg for --video and its test; chromium, headless, for view.html's browser test
+# (lld, the linker the build takes where it is there; ffmpeg for --video and its test; chromium, headless, for view.html's browser test
 # (tests/figures/view_browser_test.cpp); clang and its runtime for the libFuzzer targets;
 # clang-format for the formatting check; pybind11, numpy and pytest for the Python package
 # and its tests; PyYAML, matplotlib and mypy for those tests, the examples and the type
@@ -14,7 +14,7 @@ packages=(
   libosmesa6 libgl-dev libegl1-mesa-dev libpng-dev libfreetype-dev fonts-dejavu-core
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libgmp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev libglpk-dev
-  libompl-dev ccache
+  libompl-dev ccache lld
   ffmpeg chromium clang libclang-rt-14-dev clang-format libmujoco-dev
   python3-distributed python3-dask python3-tqdm python3-pandas
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml python3-matplotlib
