@@ -17,6 +17,7 @@
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/simulator.h"
+#include "paper_task.h"
 #include "search.h"
 #include "support/lp_force_closure.h"
 #include "support/test_paths.h"
@@ -46,22 +47,6 @@ TEST(Later, IsAStrictOrder) {
   EXPECT_FALSE(later(a, a));
   EXPECT_TRUE(later(entry(2.0, 0.1, 8), a));
   EXPECT_FALSE(later(a, entry(2.0, 0.1, 8)));
-}
-
-Task paper_task() {
-  return load_task(
-      (std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/tasks/ellipse_rotate_120.yaml")
-          .lexically_normal()
-          .string());
-}
-
-// The node at the task's initial grasp, as the search starts from it.
-std::shared_ptr<Node> start_node(const Task& task) {
-  auto n = std::make_shared<Node>();
-  n->state = sim::initial_state(task.scenario);
-  n->min_epsilon = sim::grasp_report(task.scenario.model, n->state).epsilon;
-  mark(*n);
-  return n;
 }
 
 TEST(CutRoll, RollsTheNodeByExactlyItsRotation) {

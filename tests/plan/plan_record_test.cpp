@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fingergait/record/scenario_yaml.h"
+#include "support/minimal_scenario.h"
 
 namespace fingergait::plan {
 namespace {
@@ -129,23 +130,9 @@ TEST(PlanRecord, PlanJsonReadsBackWithTheDocumentedKeys) {
   EXPECT_TRUE(n["mu_margin"].is_null());
 }
 
-// A valid scenario for the plan's body (tests/record/scenario_test.cpp's minimal one).
-const char* const kScenario = R"(object: ellipse:4,2.5
-mu: 0.3
-hand:
-  fingers:
-    - base: [-9, 0, 0]
-      links: [3, 2.5, 1.5]
-    - base: [9, 0, 180]
-      links: [3, 2.5, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 3.14159, phi3_deg: 0}
-    - contact: {u: 0, phi3_deg: 180}
-phases:
-  - roll: {rotation_deg: 24}
-)";
+// A valid scenario for the plan's body (tests/support/minimal_scenario.h's, its gait left out).
+const std::string kScenario =
+    test_support::minimal_scenario_with("phases:\n  - roll: {rotation_deg: 24}\n");
 
 TEST(PlanRecord, PlanYamlIsAHeaderOverTheScenario) {
   PlanResult r = result_of(true);

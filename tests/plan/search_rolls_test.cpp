@@ -16,26 +16,13 @@
 #include "fingergait/plan/task.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/simulator.h"
+#include "paper_task.h"
 #include "search.h"
 #include "support/lp_force_closure.h"
 #include "support/test_paths.h"
 
 namespace fingergait::plan::internal {
 namespace {
-
-Task paper_task() {
-  return load_task(
-      (std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/tasks/ellipse_rotate_120.yaml")
-          .string());
-}
-
-std::shared_ptr<Node> start_node(const Task& task) {
-  auto n = std::make_shared<Node>();
-  n->state = sim::initial_state(task.scenario);
-  n->min_epsilon = sim::grasp_report(task.scenario.model, n->state).epsilon;
-  mark(*n);
-  return n;
-}
 
 std::vector<Node> roll_at(const Task& task, double target) {
   Search search(task, PlanControl{});

@@ -20,25 +20,12 @@
 #include "fingergait/plan/task.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/simulator.h"
+#include "paper_task.h"
 #include "support/lp_force_closure.h"
 #include "support/test_paths.h"
 
 namespace fingergait::plan::internal {
 namespace {
-
-Task paper_task() {
-  return load_task(
-      (std::filesystem::path(FINGERGAIT_SOURCE_DIR) / "scenarios/tasks/ellipse_rotate_120.yaml")
-          .string());
-}
-
-std::shared_ptr<Node> start_node(const Task& task) {
-  auto n = std::make_shared<Node>();
-  n->state = sim::initial_state(task.scenario);
-  n->min_epsilon = sim::grasp_report(task.scenario.model, n->state).epsilon;
-  mark(*n);
-  return n;
-}
 
 // The partial plan of a search that cannot start: the roll toward the goal from the initial
 // pose, 120° written exactly, at the tuning's 24° a second, stopped at its first event.

@@ -9,28 +9,13 @@
 #include "fingergait/core/types.h"
 #include "fingergait/plan/task.h"
 #include "fingergait/record/scenario_yaml.h"
+#include "support/minimal_scenario.h"
 
 namespace fingergait::plan {
 namespace {
 
-// A minimal scenario (tests/record/scenario_test.cpp's kMinimal): two fingers on an ellipse.
-const char* const kMinimal = R"(object: ellipse:4,2.5
-mu: 0.3
-hand:
-  fingers:
-    - base: [-9, 0, 0]
-      links: [3, 2.5, 1.5]
-    - base: [9, 0, 180]
-      links: [3, 2.5, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 3.14159, phi3_deg: 0}
-    - contact: {u: 0, phi3_deg: 180}
-phases:
-  - roll: {rotation_deg: 24}
-  - gait: {finger: 2, u: 0.5, phi3_deg: 170}
-)";
+// The minimal scenario (tests/support/minimal_scenario.h): two fingers on an ellipse.
+const std::string& kMinimal = test_support::kMinimalScenario;
 
 // kMinimal's model and initial grasp with a goal instead of phases.
 std::string task_text(const std::string& goal, bool fingers = true) {

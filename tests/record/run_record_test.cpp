@@ -14,30 +14,17 @@
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/record/trajectory_csv.h"
 #include "fingergait/sim/simulator.h"
+#include "support/minimal_scenario.h"
 
 namespace fingergait::record {
 namespace {
 
 using namespace fingergait::sim;  // the scenarios and runs the files hold
 
-// Two fingers on the ellipse and a short roll (tests/record/scenario_test.cpp's minimal
-// scenario, its gait left out).
-const char* const kShort = R"(object: ellipse:4,2.5
-mu: 0.3
-hand:
-  fingers:
-    - base: [-9, 0, 0]
-      links: [3, 2.5, 1.5]
-    - base: [9, 0, 180]
-      links: [3, 2.5, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 3.14159, phi3_deg: 0}
-    - contact: {u: 0, phi3_deg: 180}
-phases:
-  - roll: {rotation_deg: 3, duration: 0.2}
-)";
+// Two fingers on the ellipse and a short roll (tests/support/minimal_scenario.h's scenario
+// with a roll of its own).
+const std::string kShort =
+    test_support::minimal_scenario_with("phases:\n  - roll: {rotation_deg: 3, duration: 0.2}\n");
 
 std::filesystem::path scratch(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /

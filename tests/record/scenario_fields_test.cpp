@@ -12,40 +12,19 @@
 #include "fingergait/core/error.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/record/yaml_fields.h"
+#include "support/minimal_scenario.h"
 
 namespace fingergait::record {
 namespace {
 
 using namespace fingergait::sim;  // the scenarios the files hold
 
-// The minimal scenario of tests/record/scenario_test.cpp; lines 3 on follow what is inserted
-// after "mu: 0.3\n".
-const char* const kMinimal = R"(object: ellipse:4,2.5
-mu: 0.3
-hand:
-  fingers:
-    - base: [-9, 0, 0]
-      links: [3, 2.5, 1.5]
-    - base: [9, 0, 180]
-      links: [3, 2.5, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 3.14159, phi3_deg: 0}
-    - contact: {u: 0, phi3_deg: 180}
-phases:
-  - roll: {rotation_deg: 24}
-  - gait: {finger: 2, u: 0.5, phi3_deg: 170}
-)";
+// The minimal scenario (tests/support/minimal_scenario.h); lines 3 on follow what is
+// inserted after "mu: 0.3\n".
+const std::string& kMinimal = test_support::kMinimalScenario;
 
-std::string edited(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
 std::string after_mu(const std::string& lines) {
-  return edited(kMinimal, "mu: 0.3\n", "mu: 0.3\n" + lines);
+  return test_support::edited(kMinimal, "mu: 0.3\n", "mu: 0.3\n" + lines);
 }
 
 std::string error_of(const std::string& text) {
@@ -110,9 +89,11 @@ TEST(ScenarioFields, BadLoadEntriesAreRefusedNamingTheEntry) {
 
 TEST(ScenarioFields, TheHandsLimitsAreEveryFingersDefaults) {
   const Scenario s = parse_scenario(
-      edited(edited(kMinimal, "hand:\n", "hand:\n  max_normal_force: 70\n  max_joint_torque: 50\n"),
-             "    - base: [9, 0, 180]\n      links: [3, 2.5, 1.5]\n",
-             "    - base: [9, 0, 180]\n      links: [3, 2.5, 1.5]\n      max_normal_force: 12\n"),
+      test_support::edited(
+          test_support::edited(kMinimal, "hand:\n",
+                               "hand:\n  max_normal_force: 70\n  max_joint_torque: 50\n"),
+          "    - base: [9, 0, 180]\n      links: [3, 2.5, 1.5]\n",
+          "    - base: [9, 0, 180]\n      links: [3, 2.5, 1.5]\n      max_normal_force: 12\n"),
       "s.yaml");
   EXPECT_EQ(s.model.fingers[0].max_normal_force, 70.0);
   EXPECT_EQ(s.model.fingers[0].max_joint_torque, 50.0);
@@ -122,7 +103,7 @@ TEST(ScenarioFields, TheHandsLimitsAreEveryFingersDefaults) {
   const Scenario none = parse_scenario(kMinimal, "s.yaml");
   EXPECT_FALSE(none.model.fingers[0].max_normal_force);
   EXPECT_FALSE(none.model.fingers[1].max_joint_torque);
-  EXPECT_EQ(error_of(edited(kMinimal, "hand:\n", "hand:\n  max_joint_torque: 0\n")),
+  EXPECT_EQ(error_of(test_support::edited(kMinimal, "hand:\n", "hand:\n  max_joint_torque: 0\n")),
             "s.yaml line 4: hand.max_joint_torque: must be > 0, got 0");
 }
 
@@ -158,7 +139,8 @@ TEST(ScenarioFields, TheIntegratorsStepBoundsAndLimits) {
 
 TEST(ScenarioFields, AnElbowWithoutALinkAngleLeavesTheAngleToTheEngineOnly) {
   const Scenario s = parse_scenario(
-      edited(kMinimal, "{u: 3.14159, phi3_deg: 0}", "{u: 3.14159, elbow: -1}"), "s.yaml");
+      test_support::edited(kMinimal, "{u: 3.14159, phi3_deg: 0}", "{u: 3.14159, elbow: -1}"),
+      "s.yaml");
   EXPECT_TRUE(s.initial[0].choose_phi3);
   EXPECT_FALSE(s.initial[0].choose_elbow);
   EXPECT_EQ(s.initial[0].elbow, -1);

@@ -14,6 +14,7 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/record/yaml_fields.h"
+#include "support/minimal_scenario.h"
 
 namespace fingergait::record {
 namespace {
@@ -43,28 +44,8 @@ const yaml::MapSpec<GoalDoc, sim::Scenario>& goal_map() {
   return spec;
 }
 
-const std::string kDoc = R"(object: ellipse:4,2.5
-mu: 0.3
-hand:
-  fingers:
-    - base: [-9, 0, 0]
-      links: [3, 2.5, 1.5]
-    - base: [9, 0, 180]
-      links: [3, 2.5, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 3.14159, phi3_deg: 0}
-    - contact: {u: 0, phi3_deg: 180}
-goal: 90
-)";
-
-std::string edited(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+// The minimal scenario's hand and grasp (tests/support/minimal_scenario.h) with a goal.
+const std::string kDoc = test_support::minimal_scenario_with("goal: 90\n");
 
 std::string error_of(const std::string& text, bool fingers_optional = false,
                      TextOrigin origin = TextOrigin::file) {
@@ -93,23 +74,25 @@ TEST(ScenarioLoader, ADocumentReadsTheScenariosKeysAndItsOwn) {
 }
 
 TEST(ScenarioLoader, TheDocumentsKeysAreTheScenariosButPhasesThenItsOwn) {
-  EXPECT_EQ(error_of(edited(kDoc, "goal: 90\n", "goal: 90\nphases: []\n")),
+  EXPECT_EQ(error_of(test_support::edited(kDoc, "goal: 90\n", "goal: 90\nphases: []\n")),
             "d.yaml line 15: phases: unknown key (expected one of: object, mu, hand, load, "
             "initial, integrator, clearance_threshold, curve_tolerance, frames, goal)");
-  EXPECT_EQ(error_of(edited(kDoc, "goal: 90\n", "")), "d.yaml line 1: goal: missing (required)");
-  EXPECT_EQ(error_of(edited(kDoc, "goal: 90\n", "goal: ninety\n")),
+  EXPECT_EQ(error_of(test_support::edited(kDoc, "goal: 90\n", "")),
+            "d.yaml line 1: goal: missing (required)");
+  EXPECT_EQ(error_of(test_support::edited(kDoc, "goal: 90\n", "goal: ninety\n")),
             "d.yaml line 14: goal: must be a number, got 'ninety'");
   // The scenario's own refusals, at their lines, as in a scenario file.
-  EXPECT_EQ(error_of(edited(kDoc, "mu: 0.3", "mu: 30")),
+  EXPECT_EQ(error_of(test_support::edited(kDoc, "mu: 0.3", "mu: 30")),
             "d.yaml line 2: mu: above 10 is not a friction coefficient (a percent? write 0.3 for "
             "30 %), got 30");
 }
 
 TEST(ScenarioLoader, InitialFingersMayBeLeftOutWhereTheDocumentAllows) {
-  const std::string without = edited(kDoc,
-                                     "  fingers:\n    - contact: {u: 3.14159, phi3_deg: 0}\n"
-                                     "    - contact: {u: 0, phi3_deg: 180}\n",
-                                     "");
+  const std::string without =
+      test_support::edited(kDoc,
+                           "  fingers:\n    - contact: {u: 3.14159, phi3_deg: 0}\n"
+                           "    - contact: {u: 0, phi3_deg: 180}\n",
+                           "");
   EXPECT_EQ(error_of(without), "d.yaml line 9: initial.fingers: missing (required)");
   EXPECT_EQ(error_of(without, true), "");
   GoalDoc doc;
@@ -117,21 +100,25 @@ TEST(ScenarioLoader, InitialFingersMayBeLeftOutWhereTheDocumentAllows) {
   yaml::read_document(without, "d.yaml", TextOrigin::file, goal_map(), doc);
   EXPECT_TRUE(doc.scenario.initial.empty());
   // Given, they are checked as a scenario's are.
-  EXPECT_NE(error_of(edited(kDoc, "{u: 0, phi3_deg: 180}", "{u: 3.14159, phi3_deg: 180}"), true)
-                .find("d.yaml line 13: initial.fingers[1].contact.u: coincides with the contact "
-                      "of finger 1"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(test_support::edited(kDoc, "{u: 0, phi3_deg: 180}", "{u: 3.14159, phi3_deg: 180}"),
+               true)
+          .find("d.yaml line 13: initial.fingers[1].contact.u: coincides with the contact "
+                "of finger 1"),
+      std::string::npos);
 }
 
 TEST(ScenarioLoader, ThePreFlightRunsOnTheDocument) {
-  EXPECT_EQ(error_of(edited(kDoc, "{u: 3.14159, phi3_deg: 0}", "{u: 0.25, phi3_deg: 0}")),
-            "d.yaml line 12: initial.fingers[0].contact.u: finger 1 cannot reach the contact "
-            "at u = 0.25 with link 3 at 0° and elbow 1 (inverse kinematics has no solution)");
+  EXPECT_EQ(
+      error_of(test_support::edited(kDoc, "{u: 3.14159, phi3_deg: 0}", "{u: 0.25, phi3_deg: 0}")),
+      "d.yaml line 12: initial.fingers[0].contact.u: finger 1 cannot reach the contact "
+      "at u = 0.25 with link 3 at 0° and elbow 1 (inverse kinematics has no solution)");
   // From a mapping the same words, by key path alone.
-  EXPECT_EQ(error_of(edited(kDoc, "{u: 3.14159, phi3_deg: 0}", "{u: 0.25, phi3_deg: 0}"), false,
-                     TextOrigin::mapping),
-            "d.yaml: initial.fingers[0].contact.u: finger 1 cannot reach the contact "
-            "at u = 0.25 with link 3 at 0° and elbow 1 (inverse kinematics has no solution)");
+  EXPECT_EQ(
+      error_of(test_support::edited(kDoc, "{u: 3.14159, phi3_deg: 0}", "{u: 0.25, phi3_deg: 0}"),
+               false, TextOrigin::mapping),
+      "d.yaml: initial.fingers[0].contact.u: finger 1 cannot reach the contact "
+      "at u = 0.25 with link 3 at 0° and elbow 1 (inverse kinematics has no solution)");
   EXPECT_EQ(error_of(kDoc + "---\n"),
             "d.yaml line 15: (document): a second YAML document is not allowed");
 }

@@ -10,6 +10,7 @@
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/record/yaml_fields.h"
 #include "scenario_fields.h"
+#include "support/minimal_scenario.h"
 #include "support/three_fingers_on_ellipse.h"
 
 namespace fingergait::record {
@@ -91,26 +92,10 @@ TEST(ScenarioReach, ABaseInsideTheObjectIsRefusedWithItsDepth) {
             "initial pose (1 from its boundary)");
 }
 
-// The minimal scenario of tests/record/scenario_test.cpp: finger 2's base at (9, 0), reach 7
+// The minimal scenario (tests/support/minimal_scenario.h): finger 2's base at (9, 0), reach 7
 // to its tip's centre; its target u = 0, the ellipse's vertex (4, 0), its tip's centre 0.7
 // beyond it.
-const char* const kMinimal = R"(object: ellipse:4,2.5
-mu: 0.3
-hand:
-  fingers:
-    - base: [-9, 0, 0]
-      links: [3, 2.5, 1.5]
-    - base: [9, 0, 180]
-      links: [3, 2.5, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 3.14159, phi3_deg: 0}
-    - contact: {u: 0, phi3_deg: 180}
-phases:
-  - roll: {rotation_deg: 24}
-  - gait: {finger: 2, u: 0.5, phi3_deg: 170}
-)";
+const std::string& kMinimal = test_support::kMinimalScenario;
 
 std::string error_of(const std::string& text) {
   try {
@@ -121,17 +106,11 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-std::string edited(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
 TEST(ScenarioReach, AGaitsTargetIsCheckedWhereTheRollsTranslationTakesTheObject) {
   const auto after = [](const std::string& translation) {
-    return edited(edited(kMinimal, "{rotation_deg: 24}", "{translation: " + translation + "}"),
-                  "{finger: 2, u: 0.5, phi3_deg: 170}", "{finger: 2, u: 0, lift: 0}");
+    return test_support::edited(
+        test_support::edited(kMinimal, "{rotation_deg: 24}", "{translation: " + translation + "}"),
+        "{finger: 2, u: 0.5, phi3_deg: 170}", "{finger: 2, u: 0, lift: 0}");
   };
   // Moved by (−2, 0) the tip's centre is at (2.7, 0), 6.3 from the base: within reach.
   EXPECT_EQ(error_of(after("[-2, 0]")), "");

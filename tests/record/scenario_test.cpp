@@ -15,6 +15,7 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/record/scenario_yaml.h"
+#include "support/minimal_scenario.h"
 #include "support/test_paths.h"
 
 namespace fingergait::record {
@@ -67,25 +68,9 @@ phases:
   - roll: {until: event}
 )";
 
-// The smallest valid scenario; the bad inputs below are edits of it, so its line numbers
-// matter: line 1 object, 2 mu, 5-8 fingers, 10 pose, 12-13 initial fingers, 15-16 phases.
-const char* const kMinimal = R"(object: ellipse:4,2.5
-mu: 0.3
-hand:
-  fingers:
-    - base: [-9, 0, 0]
-      links: [3, 2.5, 1.5]
-    - base: [9, 0, 180]
-      links: [3, 2.5, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 3.14159, phi3_deg: 0}
-    - contact: {u: 0, phi3_deg: 180}
-phases:
-  - roll: {rotation_deg: 24}
-  - gait: {finger: 2, u: 0.5, phi3_deg: 170}
-)";
+// The smallest valid scenario (tests/support/minimal_scenario.h); the bad inputs below are
+// edits of it, so its line numbers matter.
+const std::string& kMinimal = test_support::kMinimalScenario;
 
 // The message of the InputError that parsing `text` throws ("" if none).
 std::string error_of(const std::string& text, const std::string& source = "s.yaml") {
@@ -992,20 +977,15 @@ TEST(Scenario, GaitTargetsOnAKnownContactAreRefused) {
 }
 
 // `text` with the first occurrence of `from` replaced by `to`.
-std::string edited(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
 TEST(Scenario, GaitsAfterARollUntilAnEventAreLeftToTheSimulator) {
   // Finger 2 cannot reach u = 3.5 where the 24° roll takes the object ...
   const std::string far = edit("u: 0.5, phi3_deg: 170", "u: 3.5");
   EXPECT_NE(error_of(far).find("phases[1].gait: finger 2 cannot reach its target u = 3.5"),
             std::string::npos);
   // ... but a roll that stops at its first event leaves the object's pose unknown.
-  EXPECT_EQ(error_of(edited(far, "{rotation_deg: 24}", "{rotation_deg: 24, until: event}")), "");
+  EXPECT_EQ(
+      error_of(test_support::edited(far, "{rotation_deg: 24}", "{rotation_deg: 24, until: event}")),
+      "");
   // Gaits before such a roll are still checked.
   const std::string before = edit(
       "  - roll: {rotation_deg: 24}\n  - gait: {finger: 2, u: 0.5, phi3_deg: 170}",
@@ -1020,17 +1000,17 @@ TEST(Scenario, GaitsAfterARollUntilAnEventAreLeftToTheSimulator) {
 TEST(Scenario, InterferenceInTheInitialStateIsRefusedAtLoad) {
   // Finger 1 off the object, with link 1 through the top of the ellipse (y = 2.45 at
   // x ∈ [-1.5, 1.5]; the ellipse reaches y = 2.5) and links 2, 3 pointing up.
-  const std::string through =
-      edited(edit("    - base: [-9, 0, 0]", "    - base: [-1.5, 2.45, 0]"),
-             "    - contact: {u: 3.14159, phi3_deg: 0}", "    - joints_deg: [0, 90, 0]");
+  const std::string through = test_support::edited(
+      edit("    - base: [-9, 0, 0]", "    - base: [-1.5, 2.45, 0]"),
+      "    - contact: {u: 3.14159, phi3_deg: 0}", "    - joints_deg: [0, 90, 0]");
   EXPECT_EQ(error_of(through),
             "s.yaml line 9: initial: finger 1 link 1 / object overlap (distance 0) in the "
             "initial state");
   // Link 1 just above the ellipse (its lower edge at y = 2.53): clear, but within
   // clearance_threshold 0.05 where the first phase, a roll, would start.
-  const std::string near =
-      edited(edit("    - base: [-9, 0, 0]", "    - base: [-1.5, 2.63, 0]"),
-             "    - contact: {u: 3.14159, phi3_deg: 0}", "    - joints_deg: [0, 90, 0]");
+  const std::string near = test_support::edited(
+      edit("    - base: [-9, 0, 0]", "    - base: [-1.5, 2.63, 0]"),
+      "    - contact: {u: 3.14159, phi3_deg: 0}", "    - joints_deg: [0, 90, 0]");
   const std::string message = error_of(near);
   EXPECT_EQ(message.rfind("s.yaml line 9: initial: finger 1 link 1 / object are 0.0", 0), 0u)
       << message;
@@ -1039,31 +1019,37 @@ TEST(Scenario, InterferenceInTheInitialStateIsRefusedAtLoad) {
             std::string::npos)
       << message;
   // With a smaller threshold, or a gait first, it is fine.
-  EXPECT_EQ(error_of(edited(near, "mu: 0.3\n", "mu: 0.3\nclearance_threshold: 0.01\n")), "");
-  EXPECT_EQ(error_of(edited(near,
-                            "  - roll: {rotation_deg: 24}\n  - gait: {finger: 2, u: 0.5, "
-                            "phi3_deg: 170}",
-                            "  - gait: {finger: 1, u: null, joints_deg: [0, 90, 10]}\n"
-                            "  - roll: {}")),
-            "");
+  EXPECT_EQ(
+      error_of(test_support::edited(near, "mu: 0.3\n", "mu: 0.3\nclearance_threshold: 0.01\n")),
+      "");
+  EXPECT_EQ(
+      error_of(test_support::edited(near,
+                                    "  - roll: {rotation_deg: 24}\n  - gait: {finger: 2, u: 0.5, "
+                                    "phi3_deg: 170}",
+                                    "  - gait: {finger: 1, u: null, joints_deg: [0, 90, 10]}\n"
+                                    "  - roll: {}")),
+      "");
   // But an overlap is refused whatever comes first.
-  EXPECT_NE(error_of(edited(through, "  - roll: {rotation_deg: 24}",
-                            "  - gait: {finger: 1, u: null, joints_deg: [0, 90, 10]}"))
-                .find("initial: finger 1 link 1 / object overlap"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(test_support::edited(through, "  - roll: {rotation_deg: 24}",
+                                    "  - gait: {finger: 1, u: null, joints_deg: [0, 90, 10]}"))
+          .find("initial: finger 1 link 1 / object overlap"),
+      std::string::npos);
 
   // Two fingers whose tips overlap, away from the object: tip centres at (-5.5, 4) and
   // (-4.5, 4), radius 0.7.
   std::string tips = edit("    - base: [-9, 0, 0]", "    - base: [-9.5, 1, 0]");
-  tips = edited(tips, "    - base: [9, 0, 180]", "    - base: [-0.5, 7, 180]");
-  tips = edited(tips, "    - contact: {u: 3.14159, phi3_deg: 0}", "    - joints_deg: [90, -90, 0]");
-  tips = edited(tips, "    - contact: {u: 0, phi3_deg: 180}", "    - joints_deg: [90, -90, 0]");
-  tips = edited(tips, "  - gait: {finger: 2, u: 0.5, phi3_deg: 170}\n", "");
+  tips = test_support::edited(tips, "    - base: [9, 0, 180]", "    - base: [-0.5, 7, 180]");
+  tips = test_support::edited(tips, "    - contact: {u: 3.14159, phi3_deg: 0}",
+                              "    - joints_deg: [90, -90, 0]");
+  tips = test_support::edited(tips, "    - contact: {u: 0, phi3_deg: 180}",
+                              "    - joints_deg: [90, -90, 0]");
+  tips = test_support::edited(tips, "  - gait: {finger: 2, u: 0.5, phi3_deg: 170}\n", "");
   EXPECT_EQ(error_of(tips),
             "s.yaml line 9: initial: finger 1 tip / finger 2 tip overlap (distance 0) in the "
             "initial state");
   // Tip 2 at (-3.5, 4) instead: 0.6 apart, more than the threshold: accepted.
-  EXPECT_EQ(error_of(edited(tips, "[-0.5, 7, 180]", "[0.5, 7, 180]")), "");
+  EXPECT_EQ(error_of(test_support::edited(tips, "[-0.5, 7, 180]", "[0.5, 7, 180]")), "");
 }
 
 TEST(Scenario, ACurveToleranceTooFineForTheObjectIsRefused) {

@@ -17,6 +17,7 @@
 #include "fingergait/core/io.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "scenario_fields.h"
+#include "support/minimal_scenario.h"
 #include "support/three_fingers_on_ellipse.h"
 #include "yaml_tree.h"
 
@@ -106,24 +107,8 @@ TEST(ScenarioWriter, BlockAndFlowLayouts) {
   EXPECT_EQ(internal::fmt(0.1 + 0.2), "0.30000000000000004");
 }
 
-// The minimal valid scenario of tests/record/scenario_test.cpp.
-const char* const kMinimal = R"(object: ellipse:4,2.5
-mu: 0.3
-hand:
-  fingers:
-    - base: [-9, 0, 0]
-      links: [3, 2.5, 1.5]
-    - base: [9, 0, 180]
-      links: [3, 2.5, 1.5]
-initial:
-  pose: [0, 0, 0]
-  fingers:
-    - contact: {u: 3.14159, phi3_deg: 0}
-    - contact: {u: 0, phi3_deg: 180}
-phases:
-  - roll: {rotation_deg: 24}
-  - gait: {finger: 2, u: 0.5, phi3_deg: 170}
-)";
+// The minimal valid scenario (tests/support/minimal_scenario.h).
+const std::string& kMinimal = test_support::kMinimalScenario;
 
 void expect_same_model(const Model& a, const Model& b) {
   EXPECT_EQ(a.mu, b.mu);

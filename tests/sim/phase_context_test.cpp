@@ -24,27 +24,7 @@
 namespace fingergait::sim::internal {
 namespace {
 
-FingerPlacement contact_at(double u_deg) {
-  FingerPlacement p;
-  p.u = u_deg * kDeg;
-  p.phi3 = (u_deg + 180.0) * kDeg;  // link 3 along the inward normal
-  return p;
-}
-
-// tests/support's disk hand with every finger at its home contact, 90°, 210° and 330°.
-struct Fixture {
-  Model model = test_support::three_finger_disk();
-  InterferenceChecker checker{model};
-  RunControl control;
-  State state;
-  Trajectory trajectory;
-  Fixture() {
-    Scenario sc;
-    sc.model = model;
-    sc.initial = {contact_at(90), contact_at(210), contact_at(330)};
-    state = initial_state(sc);
-  }
-};
+using Fixture = test_support::DiskHand;
 
 // GLPK's verdict on the disk R = 2's contacts at u, on tests/support's grasp map.
 bool lp_closed(const std::vector<double>& u, double mu) {

@@ -14,25 +14,7 @@
 namespace fingergait::sim::internal {
 namespace {
 
-FingerPlacement contact_at(double u_deg) {
-  FingerPlacement p;
-  p.u = u_deg * kDeg;
-  p.phi3 = (u_deg + 180.0) * kDeg;  // link 3 along the inward normal
-  return p;
-}
-
-struct DiskHand {
-  Model model = test_support::three_finger_disk();
-  InterferenceChecker checker{model};
-  RunControl control;
-  State state;
-  Trajectory trajectory;
-  DiskHand() {
-    Scenario sc;
-    sc.model = model;
-    sc.initial = {contact_at(90), contact_at(210), contact_at(330)};
-    state = initial_state(sc);
-  }
+struct DiskHand : test_support::DiskHand {
   // The RunError of the roll, checked for its kind and phase; "" when it ends well.
   std::string fails(const RollPhase& roll, FailureKind kind) {
     PhaseContext ctx(model, checker, control, state, trajectory, 1);

@@ -22,26 +22,7 @@
 namespace fingergait::sim::internal {
 namespace {
 
-FingerPlacement contact_at(double u_deg) {
-  FingerPlacement p;
-  p.u = u_deg * kDeg;
-  p.phi3 = (u_deg + 180.0) * kDeg;  // link 3 along the inward normal
-  return p;
-}
-
-struct DiskHand {
-  Model model = test_support::three_finger_disk();
-  InterferenceChecker checker{model};
-  RunControl control;
-  State state;
-  Trajectory trajectory;
-  DiskHand() {
-    Scenario sc;
-    sc.model = model;
-    sc.initial = {contact_at(90), contact_at(210), contact_at(330)};
-    state = initial_state(sc);
-  }
-};
+using DiskHand = test_support::DiskHand;
 
 // 12° in 0.2 s about c = (0.3, −0.2): the disk's centre ends at c + R(12°)(p_0 − c), p_0 = 0.
 TEST(RollingMotion, ShortRollAboutAPointOffTheCentre) {

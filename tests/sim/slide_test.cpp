@@ -25,20 +25,6 @@ namespace {
 constexpr double R = 2.0;  // the disk
 constexpr double r = 0.7;  // the tips
 
-FingerPlacement contact_at(double u_deg) {
-  FingerPlacement p;
-  p.u = u_deg * kDeg;
-  p.phi3 = (u_deg + 180.0) * kDeg;  // link 3 along the inward normal
-  return p;
-}
-
-State home(const Model& model) {
-  Scenario sc;
-  sc.model = model;
-  sc.initial = {contact_at(90), contact_at(210), contact_at(330)};
-  return initial_state(sc);
-}
-
 // Finger 3 from 330° to `u_deg`, over 0.5 s, its tip kept from turning relative to the disk.
 SlidePhase slide_to(double u_deg) {
   SlidePhase p;
@@ -62,7 +48,7 @@ Slide slider_of(const Model& model, const SlidePhase& p, const State& s) {
 
 TEST(Slide, RatesAndSlipDirectionOfATipThatDoesNotTurn) {
   const Model model = test_support::three_finger_disk();
-  const State s = home(model);
+  const State s = test_support::disk_home(model);
   for (const double target : {345.0, 300.0}) {
     SCOPED_TRACE("to " + std::to_string(target) + "°");
     const SlidePhase p = slide_to(target);
@@ -86,7 +72,7 @@ TEST(Slide, RatesAndSlipDirectionOfATipThatDoesNotTurn) {
 // f = f_n (−e − σ μ_k t), its moment −σ μ_k f_n R.
 TEST(Slide, PushIsTheKineticFrictionConeEdge) {
   const Model model = test_support::three_finger_disk();
-  const State s = home(model);
+  const State s = test_support::disk_home(model);
   const double u = s.contacts[2].u;
   const Vec2 e(std::cos(u), std::sin(u)), t(-std::sin(u), std::cos(u));
   for (const double target : {345.0, 300.0}) {
@@ -114,13 +100,7 @@ TEST(Slide, PushIsTheKineticFrictionConeEdge) {
   EXPECT_EQ(slider_of(model, p, s).push(s, s.t).norm(), 0.0);
 }
 
-struct DiskHand {
-  Model model = test_support::three_finger_disk();
-  InterferenceChecker checker{model};
-  RunControl control;
-  State state = home(model);
-  Trajectory trajectory;
-};
+using test_support::DiskHand;
 
 // The message of the RunError that running `p` from run.state throws.
 std::string failure(DiskHand& run, const SlidePhase& p, FailureKind kind) {

@@ -9,7 +9,9 @@
 #include <numbers>
 
 #include "fingergait/core/curve.h"
+#include "fingergait/sim/interference.h"
 #include "fingergait/sim/model.h"
+#include "fingergait/sim/simulator.h"
 
 namespace fingergait::test_support {
 
@@ -28,5 +30,32 @@ inline sim::Model three_finger_disk() {
   }
   return m;
 }
+
+// A contact at u (degrees) with link 3 along the disk's inward normal there.
+inline sim::FingerPlacement disk_contact_at(double u_deg) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  sim::FingerPlacement p;
+  p.u = u_deg * kDeg;
+  p.phi3 = (u_deg + 180.0) * kDeg;
+  return p;
+}
+
+// The hand's state with every finger at its home contact, 90°, 210° and 330°.
+inline sim::State disk_home(const sim::Model& model) {
+  sim::Scenario sc;
+  sc.model = model;
+  sc.initial = {disk_contact_at(90), disk_contact_at(210), disk_contact_at(330)};
+  return sim::initial_state(sc);
+}
+
+// What a phase runner works on (sim/src/phases/), for the hand at home: the model, its
+// interference checker, the run's control, the state and the trajectory it is written to.
+struct DiskHand {
+  sim::Model model = three_finger_disk();
+  sim::InterferenceChecker checker{model};
+  sim::RunControl control;
+  sim::State state = disk_home(model);
+  sim::Trajectory trajectory;
+};
 
 }  // namespace fingergait::test_support
