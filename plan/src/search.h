@@ -4,6 +4,7 @@
 // grasps (search_regrasps.cpp), and periods (search_periods.cpp).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -15,12 +16,15 @@
 #include <optional>
 #include <queue>
 #include <set>
+#include <span>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "dispatch.h"
+#include "fingergait/core/wrench.h"
 #include "fingergait/plan/planner.h"
 #include "fingergait/sim/simulator.h"
 #include "goal_path.h"
@@ -104,6 +108,16 @@ class Search {
   // The roll from `from` to the waypoint turned by the period, the gaits back to its grasp
   // (close_to) and the period repeated (repeat): the whole plan, or nullopt.
   std::optional<Node> close(const Node& from, const ClosePeriod& move, std::string& blocked);
+
+  // --- The memos of the contacts' geometry (search_regrasps.cpp) ---
+
+  // ε of the contacts at u (epsilon_l1 of their grasp map; 0 when not force-closure),
+  // memoised by the contacts.
+  double epsilon_of(std::span<const double> u) const;
+  // The curve's point p(u) and edge wrenches at u, memoised by u: the search meets the same
+  // contacts (the grid's, where a finger stands, its look-ahead roll's) many times over.
+  const Vec2& point_at(double u) const;
+  const EdgeWrenches& wrenches_at(double u) const;
 
   // --- The searches (search.cpp) ---
 
@@ -243,7 +257,6 @@ class Search {
   // Each finger's parking posture: where it starts when it starts in the air; else its
   // clearest posture with the object where it starts.
   std::vector<Joints> home_postures(const State& s) const;
-  double epsilon_of(const std::vector<double>& u) const;
   // Every finger at its parking posture (homes_): where a chosen initial grasp starts from.
   std::vector<sim::FingerPlacement> parked_placements() const;
   // The initial grasp of `placements` as a root, or nullopt unless every body is clear by
@@ -358,7 +371,21 @@ class Search {
   // The look-ahead's rolls of the node being expanded.
   std::map<std::pair<int, double>, std::optional<FingerRoll>> in_place_;         // (f, weight)
   std::map<std::tuple<int, double, double>, std::optional<FingerRoll>> placed_;  // (f, u, weight)
-  mutable std::map<std::vector<double>, double> epsilon_memo_;  // epsilon_of's, by contacts
+  // The memos of epsilon_of, point_at and wrenches_at, by the contacts' exact u.
+  struct ContactsHash {
+    using is_transparent = void;
+    std::size_t operator()(std::span<const double> u) const;
+  };
+  struct ContactsEqual {
+    using is_transparent = void;
+    bool operator()(std::span<const double> a, std::span<const double> b) const {
+      return std::ranges::equal(a, b);
+    }
+  };
+  mutable std::unordered_map<std::vector<double>, double, ContactsHash, ContactsEqual>
+      epsilon_memo_;
+  mutable std::unordered_map<double, Vec2> point_memo_;
+  mutable std::unordered_map<double, EdgeWrenches> wrench_memo_;
   PlanControl control_;
   std::chrono::steady_clock::time_point start_;
   // The line from the start pose to the goal's along which every roll moves the object, and

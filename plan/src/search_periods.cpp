@@ -222,7 +222,7 @@ std::optional<Node> Search::close_to(const Node& n, const Waypoint& back, std::s
     for (std::size_t i = 0; i < nf; ++i) {
       if (static_cast<int>(i) == f || g[i] == kParked) continue;
       const double ui = problem.spots[i][static_cast<std::size_t>(g[i])];
-      if ((model_.curve->point(uf) - model_.curve->point(ui)).norm() <
+      if ((point_at(uf) - point_at(ui)).norm() <
           r + model_.fingers[i].tip_radius + model_.clearance_threshold)
         return false;
     }

@@ -1,5 +1,6 @@
 // Contacts, re-grasps and initial grasps of search.h.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -66,15 +67,41 @@ std::optional<Root> Search::clear_root(std::vector<sim::FingerPlacement> placeme
   return root;
 }
 
-double Search::epsilon_of(const std::vector<double>& u) const {
+std::size_t Search::ContactsHash::operator()(std::span<const double> u) const {
+  std::size_t h = u.size();
+  for (const double x : u) h = h * 1000003u ^ std::hash<double>{}(x);
+  return h;
+}
+
+double Search::epsilon_of(std::span<const double> u) const {
   if (u.size() < 2) return 0.0;
   // The same contacts recur (grid contacts, the same grasp met from many nodes): ε depends
   // on them alone, so each set is computed once.
   if (const auto it = epsilon_memo_.find(u); it != epsilon_memo_.end()) return it->second;
-  const std::vector<Wrench> w = grasp_map(*model_.curve, u, model_.mu);
+  // The grasp map (core/wrench.h: grasp_map) from the memoised edge wrenches.
+  std::vector<Wrench> w;
+  w.reserve(2 * u.size());
+  for (const double x : u) {
+    const EdgeWrenches& e = wrenches_at(x);
+    w.push_back(e.plus);
+    w.push_back(e.minus);
+  }
   const double eps = force_closure(w) ? epsilon_l1(w, model_.curve->max_radius()) : 0.0;
-  epsilon_memo_.emplace(u, eps);
+  epsilon_memo_.emplace(std::vector<double>(u.begin(), u.end()), eps);
   return eps;
+}
+
+const Vec2& Search::point_at(double u) const {
+  auto it = point_memo_.find(u);
+  if (it == point_memo_.end()) it = point_memo_.emplace(u, model_.curve->point(u)).first;
+  return it->second;
+}
+
+const EdgeWrenches& Search::wrenches_at(double u) const {
+  auto it = wrench_memo_.find(u);
+  if (it == wrench_memo_.end())
+    it = wrench_memo_.emplace(u, edge_wrenches(*model_.curve, u, model_.mu)).first;
+  return it->second;
 }
 
 bool Search::reaches(const Pose2& X_WO, int f, double u) const {
@@ -100,7 +127,7 @@ bool Search::tip_clear(const std::vector<std::optional<double>>& u, int f, doubl
   const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
   for (std::size_t i = 0; i < u.size(); ++i) {
     if (static_cast<int>(i) == f || !u[i]) continue;
-    if ((model_.curve->point(u_f) - model_.curve->point(*u[i])).norm() <
+    if ((point_at(u_f) - point_at(*u[i])).norm() <
         r + model_.fingers[i].tip_radius + model_.clearance_threshold)
       return false;
   }
@@ -160,21 +187,55 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
   const std::size_t nf = s.contacts.size();
   std::vector<std::vector<double>> cand(nf);
   for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
+  // One single-finger move of a re-grasp under construction; its phase is made only when the
+  // re-grasp is complete (a level holds thousands of partial ones).
+  enum class StepKind { park, slide, move, place };
+  struct Step {
+    StepKind kind;
+    int finger;
+    double u;  // the contact moved to (not for park)
+  };
   // A grasp under construction: each finger's contact (nullopt: in the air).
   struct Partial {
     std::vector<std::optional<double>> u;
-    std::vector<Phase> moves;
+    std::vector<Step> steps;
     int last = -1;  // the finger of the last move
-    std::string words;
     std::vector<bool> moved;
     std::vector<bool> helper;  // put down in this re-grasp from the air
     double margin = kInf;
   };
+  std::vector<double> us;
+  us.reserve(nf);
   const auto eps = [&](const std::vector<std::optional<double>>& u, int without) {
-    std::vector<double> us;
+    us.clear();
     for (std::size_t i = 0; i < u.size(); ++i)
       if (u[i] && static_cast<int>(i) != without) us.push_back(*u[i]);
     return epsilon_of(us);
+  };
+  // The re-grasp of a complete partial one: its phases and their words ("park 3, move 1").
+  const auto regrasp_of = [&](const Partial& q, double margin) {
+    Regrasp r;
+    for (const Step& st : q.steps) {
+      const char* word = "park";
+      switch (st.kind) {
+        case StepKind::park:
+          r.moves.push_back(gait_to(st.finger, std::nullopt));
+          break;
+        case StepKind::slide:
+          r.moves.push_back(slide_to(st.finger, st.u));
+          word = "slide";
+          break;
+        case StepKind::move:
+        case StepKind::place:
+          r.moves.push_back(gait_to(st.finger, st.u));
+          word = st.kind == StepKind::move ? "move" : "place";
+          break;
+      }
+      r.words +=
+          (r.words.empty() ? "" : ", ") + std::string(word) + " " + std::to_string(st.finger + 1);
+    }
+    r.margin = margin;
+    return r;
   };
   Partial root;
   for (const Contact& c : s.contacts)
@@ -199,24 +260,23 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
         // Lifting f leaves the others to hold alone.
         const double hold = down ? eps(p.u, f) : kInf;
         if (down && (hold < target_ || hold <= 0.0)) continue;
-        const auto extend = [&](std::optional<double> to, const std::string& word, Phase move) {
+        const auto extend = [&](std::optional<double> to, StepKind kind) {
           Partial q = p;
           q.u[fi] = to;
           q.helper[fi] = !down && to.has_value() && !p.moved[fi];
           q.moved[fi] = true;
-          q.moves.push_back(std::move(move));
+          q.steps.push_back(Step{kind, f, to.value_or(0.0)});
           q.last = f;
-          q.words += (q.words.empty() ? "" : ", ") + word + " " + std::to_string(f + 1);
           q.margin = std::min(p.margin, hold);
           next.push_back(std::move(q));
         };
-        if (down) extend(std::nullopt, "park", gait_to(f, std::nullopt));
+        if (down) extend(std::nullopt, StepKind::park);
         if (helper) continue;
         for (const double u : cand[fi]) {
           if (!tip_clear(p.u, f, u)) continue;
           if (down && task_.planner.allow_slide && slide_clear(p.u, f, *p.u[fi], u))
-            extend(u, "slide", slide_to(f, u));
-          extend(u, down ? "move" : "place", gait_to(f, u));
+            extend(u, StepKind::slide);
+          extend(u, down ? StepKind::move : StepKind::place);
         }
       }
     }
@@ -224,11 +284,7 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
     for (const Partial& q : next) {
       const double end = eps(q.u, -1);
       if (end < target_ || end <= 0.0) continue;
-      Regrasp r;
-      r.moves = q.moves;
-      r.words = q.words;
-      r.margin = std::min(q.margin, end);
-      out.push_back(std::move(r));
+      out.push_back(regrasp_of(q, std::min(q.margin, end)));
     }
     std::stable_sort(next.begin(), next.end(),
                      [](const Partial& a, const Partial& b) { return a.margin > b.margin; });
@@ -353,11 +409,11 @@ std::vector<Search::PairGrasp> Search::ranked_pairs(const State& s,
     for (std::size_t b = a + 1; b < nf; ++b)
       for (const double ua : cand[a])
         for (const double ub : cand[b]) {
-          if ((model_.curve->point(ua) - model_.curve->point(ub)).norm() <
-              model_.fingers[a].tip_radius + model_.fingers[b].tip_radius +
-                  model_.clearance_threshold)
+          if ((point_at(ua) - point_at(ub)).norm() < model_.fingers[a].tip_radius +
+                                                         model_.fingers[b].tip_radius +
+                                                         model_.clearance_threshold)
             continue;
-          const double eps = epsilon_of({ua, ub});
+          const double eps = epsilon_of(std::array{ua, ub});
           if (eps <= 0.0 || eps < floor) continue;
           const bool preferred = eps >= std::max(tuning_.initial_pair_epsilon, floor);
           const double keep = preferred ? std::max(tuning_.initial_pair_epsilon, floor) : 0.0;
@@ -371,7 +427,7 @@ std::vector<Search::PairGrasp> Search::ranked_pairs(const State& s,
             const std::size_t steps = std::min(ra.u.size(), rb.u.size());
             std::size_t ok = 0;
             while (ok < steps) {
-              const double e = epsilon_of({ra.u[ok], rb.u[ok]});
+              const double e = epsilon_of(std::array{ra.u[ok], rb.u[ok]});
               if (e <= 0.0 || e < keep) break;
               ++ok;
             }
@@ -421,7 +477,7 @@ std::vector<Root> Search::triple_grasps(const State& s,
   const double floor = task_.planner.min_epsilon;
   const double preferred_eps = std::max(tuning_.initial_pair_epsilon, floor);
   const auto apart = [&](std::size_t i, double ui, std::size_t j, double uj) {
-    return (model_.curve->point(ui) - model_.curve->point(uj)).norm() >=
+    return (point_at(ui) - point_at(uj)).norm() >=
            model_.fingers[i].tip_radius + model_.fingers[j].tip_radius + model_.clearance_threshold;
   };
   struct Triple {
@@ -447,7 +503,7 @@ std::vector<Root> Search::triple_grasps(const State& s,
             if (!apart(a, ua, b, ub)) continue;
             for (const double uc : every(c)) {
               if (!apart(a, ua, c, uc) || !apart(b, ub, c, uc)) continue;
-              const double eps = epsilon_of({ua, ub, uc});
+              const double eps = epsilon_of(std::array{ua, ub, uc});
               if (eps <= 0.0 || eps < floor) continue;
               triples.push_back(
                   Triple{eps >= preferred_eps, 0.0, eps, {a, b, c}, {ua, ub, uc}, 0.0});
@@ -473,7 +529,7 @@ std::vector<Root> Search::triple_grasps(const State& s,
           [](const FingerRoll* x, const FingerRoll* y) { return x->u.size() < y->u.size(); });
       std::size_t ok = 0;
       while (ok < shortest->u.size() && [&] {
-        const double e = epsilon_of({r[0]->u[ok], r[1]->u[ok], r[2]->u[ok]});
+        const double e = epsilon_of(std::array{r[0]->u[ok], r[1]->u[ok], r[2]->u[ok]});
         return e > 0.0 && e >= keep;
       }())
         ++ok;
@@ -519,10 +575,9 @@ std::optional<Root> Search::with_every_finger_down(const Root& pair, const State
       bool apart = true;
       for (std::size_t j = 0; j < nf && apart; ++j)
         if (root.state.contacts[j].touching)
-          apart =
-              (model_.curve->point(ui) - model_.curve->point(root.state.contacts[j].u)).norm() >=
-              model_.fingers[i].tip_radius + model_.fingers[j].tip_radius +
-                  model_.clearance_threshold;
+          apart = (point_at(ui) - point_at(root.state.contacts[j].u)).norm() >=
+                  model_.fingers[i].tip_radius + model_.fingers[j].tip_radius +
+                      model_.clearance_threshold;
       if (!apart) continue;
       std::vector<double> with = u;
       with.push_back(ui);

@@ -3,9 +3,12 @@
 // parked): putting finger 3 down where tests/support's three-finger grasp has it is recorded
 // as one re-grasp stage of one gait, whose grasp of three the GLPK LP reference finds
 // force-closure, its modes the pairs the LP finds force-closure; lifting a holder of the pair, or a
-// gait to a contact out of reach, leads nowhere and says why.
+// gait to a contact out of reach, leads nowhere and says why. The memos of the contacts'
+// geometry (epsilon_of, point_at, wrenches_at) give the values computed afresh, bit for bit,
+// whatever the order of the calls, and ε is positive exactly where the LP finds force closure.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -13,6 +16,7 @@
 #include <variant>
 #include <vector>
 
+#include "fingergait/core/force_closure.h"
 #include "fingergait/core/wrench.h"
 #include "fingergait/plan/task.h"
 #include "fingergait/sim/grasp.h"
@@ -122,6 +126,43 @@ TEST(SearchRegrasps, AGaitOutOfReachLeadsNowhere) {
   EXPECT_TRUE(out.arrived.empty());
   EXPECT_TRUE(out.pushed.empty());
   EXPECT_NE(out.blocked.find("finger 3"), std::string::npos) << out.blocked;
+}
+
+TEST(SearchRegrasps, TheMemosGiveTheValuesComputedAfresh) {
+  const Task task = paper_task();
+  const Curve& curve = *task.scenario.model.curve;
+  const double mu = task.scenario.model.mu;
+  Search search(task, PlanControl{});
+  // Grid contacts, met again and in other orders, and contacts off the grid.
+  const std::vector<std::vector<double>> grasps = {{0.0, kPi},           {kPi, 0.0},
+                                                   {0.0, kPi},           {0.5, 2.0, 4.0},
+                                                   {0.5, 2.0, 4.0},      {4.0, 0.5, 2.0},
+                                                   {0.1, 0.2},           {1.0, 1.0 + kPi, 3.0},
+                                                   {0.3, 1.9, 3.3, 5.1}, {kPi / 2, 3 * kPi / 2},
+                                                   {0.1, 0.2},           {0.0}};
+  int force_closure_sets = 0;
+  for (const std::vector<double>& u : grasps) {
+    const std::vector<Wrench> w = grasp_map(curve, u, mu);
+    const double fresh = u.size() < 2 ? 0.0 : epsilon_l1(w, curve.max_radius());
+    EXPECT_EQ(search.epsilon_of(u), fresh);
+    EXPECT_EQ(search.epsilon_of(u), fresh);  // from the memo
+    if (u.size() >= 2) {
+      EXPECT_EQ(search.epsilon_of(u) > 0.0, test_support::lp_force_closure(w));
+      force_closure_sets += fresh > 0.0 ? 1 : 0;
+    }
+    for (const double x : u) {
+      const Vec2 p = curve.point(x);
+      EXPECT_EQ(search.point_at(x).x(), p.x());
+      EXPECT_EQ(search.point_at(x).y(), p.y());
+      const EdgeWrenches e = edge_wrenches(curve, x, mu);
+      EXPECT_EQ(search.wrenches_at(x).plus, e.plus);
+      EXPECT_EQ(search.wrenches_at(x).minus, e.minus);
+    }
+  }
+  // Both verdicts occur: the antipodal pair and the three-finger grasps hold, the close pair
+  // does not.
+  EXPECT_GT(force_closure_sets, 0);
+  EXPECT_EQ(search.epsilon_of(std::array{0.1, 0.2}), 0.0);
 }
 
 }  // namespace
