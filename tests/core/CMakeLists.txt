@@ -15,8 +15,6 @@ fingergait_add_test(io_test.cpp LIBS ${core_test_libs})
 fingergait_add_test(wrench_io_test.cpp LIBS ${core_test_libs})
 fingergait_add_test(error_test.cpp LIBS fingergait::core)
 fingergait_add_test(limit_scale_test.cpp LIBS ${core_test_libs})
-# The dense simplex under the limit scale (core/src/dense_simplex.h), private to core.
-target_include_directories(core_limit_scale_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # The small unit tests of core, one file per source, in one executable (core_units); the
 # dense simplex (core/src/dense_simplex.h) is private to core.
 fingergait_add_test_suite(units SOURCES dense_simplex_test.cpp epsilon_test.cpp object_spec_test.cpp output_dir_test.cpp

@@ -1,7 +1,6 @@
-// Tests core/limit_scale.h and the dense simplex under it (core/src/dense_simplex.h): the limit
-// scale against GLPK's (tests/support: lp_limit_scale) and its verdict against GLPK's pure
-// feasibility LP (lp_within_limits) on random grasps, loads and limits; hand cases of the
-// simplex (an unbounded and an infeasible program, dependent and degenerate rows); refusals.
+// Tests core/limit_scale.h: the limit scale against GLPK's (tests/support: lp_limit_scale) and its
+// verdict against GLPK's pure feasibility LP (lp_within_limits) on random grasps, loads and limits;
+// refusals. The simplex's own cases are in dense_simplex_test.cpp.
 #include "fingergait/core/limit_scale.h"
 
 #include <gtest/gtest.h>
@@ -12,7 +11,6 @@
 #include <limits>
 #include <vector>
 
-#include "dense_simplex.h"
 #include "fingergait/core/grip_force.h"
 #include "support/lp_force_closure.h"
 #include "support/random_grasps.h"
@@ -204,88 +202,6 @@ TEST(LimitScale, RefusesBadInput) {
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(1, 4);
   G(0, 0) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(limit_scale(w, Wrench::Zero(), G), std::invalid_argument);
-}
-
-using internal::LinearProgram;
-using internal::LpStatus;
-using internal::solve_dense_simplex;
-
-LinearProgram program(int n) {
-  LinearProgram lp;
-  lp.A_eq = Eigen::MatrixXd(0, n);
-  lp.b_eq = Eigen::VectorXd(0);
-  lp.A_le = Eigen::MatrixXd(0, n);
-  lp.b_le = Eigen::VectorXd(0);
-  lp.c = Eigen::VectorXd::Zero(n);
-  return lp;
-}
-
-// min −z1 − z2 s.t. z1 + 2 z2 ≤ 4, 3 z1 + z2 ≤ 6: the vertex (8/5, 6/5), value −14/5; min −z1
-// s.t. z1 − z2 ≤ 1 alone is unbounded.
-TEST(DenseSimplex, HandCases) {
-  LinearProgram lp = program(2);
-  lp.A_le = (Eigen::MatrixXd(2, 2) << 1, 2, 3, 1).finished();
-  lp.b_le = Eigen::Vector2d(4, 6);
-  lp.c = Eigen::Vector2d(-1, -1);
-  auto s = solve_dense_simplex(lp);
-  ASSERT_EQ(s.status, LpStatus::optimal);
-  EXPECT_NEAR(s.z(0), 1.6, 1e-14);
-  EXPECT_NEAR(s.z(1), 1.2, 1e-14);
-  EXPECT_NEAR(s.value, -2.8, 1e-14);
-
-  LinearProgram open = program(2);
-  open.A_le = (Eigen::MatrixXd(1, 2) << 1, -1).finished();
-  open.b_le = Eigen::VectorXd::Constant(1, 1.0);
-  open.c = Eigen::Vector2d(-1, 0);
-  EXPECT_EQ(solve_dense_simplex(open).status, LpStatus::unbounded);
-
-  // z1 + z2 = 1 and z1 + z2 = 2: infeasible. z1 + z2 = 1 twice (a dependent row) and
-  // −2 z1 + z2 ≤ 0: min z2 at (1, 0).
-  LinearProgram clash = program(2);
-  clash.A_eq = (Eigen::MatrixXd(2, 2) << 1, 1, 1, 1).finished();
-  clash.b_eq = Eigen::Vector2d(1, 2);
-  EXPECT_EQ(solve_dense_simplex(clash).status, LpStatus::infeasible);
-  LinearProgram twice = clash;
-  twice.b_eq = Eigen::Vector2d(1, 1);
-  twice.A_le = (Eigen::MatrixXd(1, 2) << -2, 1).finished();
-  twice.b_le = Eigen::VectorXd::Zero(1);
-  twice.c = Eigen::Vector2d(0, 1);
-  s = solve_dense_simplex(twice);
-  ASSERT_EQ(s.status, LpStatus::optimal);
-  EXPECT_NEAR(s.z(0), 1.0, 1e-14);
-  EXPECT_NEAR(s.z(1), 0.0, 1e-14);
-  // max z2 instead: the vertex where −2 z1 + z2 = 0, z = (1/3, 2/3).
-  twice.c = Eigen::Vector2d(0, -1);
-  s = solve_dense_simplex(twice);
-  ASSERT_EQ(s.status, LpStatus::optimal);
-  EXPECT_NEAR(s.z(0), 1.0 / 3.0, 1e-14);
-  EXPECT_NEAR(s.z(1), 2.0 / 3.0, 1e-14);
-
-  // A row without coefficients: 0 ≤ −1 is infeasible, 0 = 0 is dropped; a negative b_le
-  // needs phase 1 (z1 ≥ 2 written −z1 ≤ −2), min z1: 2.
-  LinearProgram zero = program(1);
-  zero.A_le = Eigen::MatrixXd::Zero(1, 1);
-  zero.b_le = Eigen::VectorXd::Constant(1, -1.0);
-  EXPECT_EQ(solve_dense_simplex(zero).status, LpStatus::infeasible);
-  LinearProgram ge = program(1);
-  ge.A_eq = Eigen::MatrixXd::Zero(1, 1);
-  ge.b_eq = Eigen::VectorXd::Zero(1);
-  ge.A_le = Eigen::MatrixXd::Constant(1, 1, -1.0);
-  ge.b_le = Eigen::VectorXd::Constant(1, -2.0);
-  ge.c = Eigen::VectorXd::Constant(1, 1.0);
-  s = solve_dense_simplex(ge);
-  ASSERT_EQ(s.status, LpStatus::optimal);
-  EXPECT_EQ(s.z(0), 2.0);
-
-  // Degenerate: many rows through the optimum (z1 + k z2 ≤ 1 for k = 1 … 8), max z1 + z2.
-  LinearProgram degenerate = program(2);
-  degenerate.A_le = Eigen::MatrixXd(8, 2);
-  for (int k = 0; k < 8; ++k) degenerate.A_le.row(k) = Eigen::RowVector2d(1.0, 1.0 + k);
-  degenerate.b_le = Eigen::VectorXd::Ones(8);
-  degenerate.c = Eigen::Vector2d(-1, -1);
-  s = solve_dense_simplex(degenerate);
-  ASSERT_EQ(s.status, LpStatus::optimal);
-  EXPECT_NEAR(s.value, -1.0, 1e-14);
 }
 
 }  // namespace
