@@ -279,7 +279,8 @@ class Search {
   // Whether finger f's contact can slide from u0 to u1 the shorter way with its tip clear of
   // the other contacts of `u` (tip_clear, every tuning_.slide_arc_step of the arc).
   bool slide_clear(const std::vector<std::optional<double>>& u, int f, double u0, double u1) const;
-  // The re-grasps of node n (planner.h, step 2): sequences of up to tuning_.max_gaits single-finger
+  // The re-grasps of node n (planner.h, step 2): sequences of up to tuning_.max_gaits (or as many
+  // as the hand has fingers) single-finger
   // gaits — put a free finger down at u, move a touching finger to u, park a touching
   // finger — each lift leaving a force-closure grasp with ε ≥ target, and the grasp at the
   // end force-closure with ε ≥ target; no finger moved twice, except a helper put down and

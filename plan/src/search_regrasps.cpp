@@ -245,7 +245,10 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
 
   std::vector<Regrasp> out;
   std::vector<Partial> level{root};
-  for (int depth = 0; depth < tuning_.max_gaits && !level.empty(); ++depth) {
+  // Every finger may move once (and a helper go down and up again): a hand of n fingers may
+  // need n gaits to pass from one grasp to another.
+  const int max_gaits = std::max(tuning_.max_gaits, static_cast<int>(nf));
+  for (int depth = 0; depth < max_gaits && !level.empty(); ++depth) {
     std::vector<Partial> next;
     for (const Partial& p : level) {
       for (std::size_t fi = 0; fi < nf; ++fi) {

@@ -29,16 +29,19 @@ inline constexpr std::array kHiddenTasks = {
     HiddenTask{"cam_half_turn_and_move.yaml"},
     HiddenTask{"ellipse_translate.yaml"},
     HiddenTask{"disk_translate_far.yaml"},
+    // Planned since a re-grasp may take as many gaits as the hand has fingers.
+    HiddenTask{"superellipse_five_fingers_360.yaml"},
+    HiddenTask{"disk_five_fingers_minus720.yaml"},
 };
 
 // Expected to plan, not planned today (the test's DISABLED_NotYet cases). What each gave at
 // d8ea4c7, beyond the twelve, five fingers on longer turns: superellipse_five_fingers_360.yaml "the
 //   budget of 200000 simulated rows ran out at 236°", disk_five_fingers_minus720.yaml "the
 //   budget of 400000 simulated rows ran out at 158.1°", cam_five_fingers_minus240.yaml "the
-//   budget of 200000 simulated rows ran out at 209.1°".
+//   budget of 200000 simulated rows ran out at 209.1°". The first two plan since a re-grasp
+//   may take as many gaits as the hand has fingers (tuning.h: max_gaits); the cam still ends
+//   "the budget of 200000 simulated rows ran out at -199.7°".
 inline constexpr std::array kHiddenTasksNotYet = {
-    HiddenTask{"superellipse_five_fingers_360.yaml"},
-    HiddenTask{"disk_five_fingers_minus720.yaml"},
     HiddenTask{"cam_five_fingers_minus240.yaml"},
 };
 
