@@ -32,17 +32,16 @@ inline constexpr std::array kHiddenTasks = {
     // Planned since a re-grasp may take as many gaits as the hand has fingers.
     HiddenTask{"superellipse_five_fingers_360.yaml"},
     HiddenTask{"disk_five_fingers_minus720.yaml"},
-};
-
-// Expected to plan, not planned today (the test's DISABLED_NotYet cases). What each gave at
-// d8ea4c7, beyond the twelve, five fingers on longer turns: superellipse_five_fingers_360.yaml "the
-//   budget of 200000 simulated rows ran out at 236°", disk_five_fingers_minus720.yaml "the
-//   budget of 400000 simulated rows ran out at 158.1°", cam_five_fingers_minus240.yaml "the
-//   budget of 200000 simulated rows ran out at 209.1°". The first two plan since a re-grasp
-//   may take as many gaits as the hand has fingers (tuning.h: max_gaits); the cam still ends
-//   "the budget of 200000 simulated rows ran out at -199.7°".
-inline constexpr std::array kHiddenTasksNotYet = {
     HiddenTask{"cam_five_fingers_minus240.yaml"},
 };
+
+// Expected to plan, not planned today (the test's DISABLED_NotYet cases). None now: at
+// d8ea4c7 superellipse_five_fingers_360.yaml gave "the budget of 200000 simulated rows ran out
+// at 236°", disk_five_fingers_minus720.yaml "the budget of 400000 simulated rows ran out at
+// 158.1°", cam_five_fingers_minus240.yaml "the budget of 200000 simulated rows ran out at
+// 209.1°". The first two plan since a re-grasp may take as many gaits as the hand has fingers
+// (plan/src/tuning.h: max_gaits), the cam since the default budget is 400000 rows a turn (it
+// takes 357,508).
+inline constexpr std::array<HiddenTask, 0> kHiddenTasksNotYet = {};
 
 }  // namespace fingergait::test_support
