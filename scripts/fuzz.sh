@@ -20,8 +20,11 @@ targets=(scenario points wrenches force_closure)
 declare -A bad_inputs=([scenario]="*.yaml empty.txt" [points]="*.txt" [wrenches]="*.w empty.txt"
                        [force_closure]="")
 
+# -O1 with line tables (-g1), as libFuzzer's documentation builds its targets and as
+# scripts/test.sh builds the sanitizer build: -O2 -g compiles for twice as long.
 cmake -S . -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFINGERGAIT_FUZZ=ON \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
       -DFINGERGAIT_BUILD_TESTS=OFF -DFINGERGAIT_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" --target fuzz -j"$jobs"
 

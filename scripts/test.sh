@@ -30,8 +30,12 @@ cmake -S . -B build-O0 -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 \
 cmake --build build-O0 -j"$jobs" --target fingergait
 ctest --test-dir build-O0 --output-on-failure -R '^determinism_hashes$'
 
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFINGERGAIT_WERROR=ON \
-      -DFINGERGAIT_SANITIZE=ON -DFINGERGAIT_BUILD_BENCH=OFF >/dev/null
+# The sanitizer build at -O1 with line tables only (-g1: enough for a report's stack, which is
+# what the sanitizers print): RelWithDebInfo's -O2 -g took twice the CPU to compile (2402 s
+# against 1238 s, cold, with ccache off) for tests that took the same CPU (493 s against 492 s).
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+      -DFINGERGAIT_WERROR=ON -DFINGERGAIT_SANITIZE=ON -DFINGERGAIT_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$jobs"
 # A test that fails is run once more: LeakSanitizer's own tracer now and then crashes at a
 # program's exit ("Tracer caught signal 11", no leak found), which says nothing of the code;
