@@ -1,3 +1,23 @@
+# ctest -j starts the dearest tests first (COST), so that a parallel run does not end on one
+# long test alone: a fresh clone has no CTestCostData.txt to order them by. The costs are the
+# seconds each took in the test command's runs at 9d92dfb (the sanitizer build's where it
+# runs the test, the Release build's otherwise); fingergait_test_cost(NAME) gives a test of
+# the current directory its own.
+set(fingergait_test_costs
+    plan_planner_chosen_grasps_test 66 cli_cli_test 57 bad_bad_input_test 46
+    plan_hidden_long_tasks_test 40 plan_planner_whole_turns_test 37 python_bindings 29
+    support_test 28 cli_run_record_test 24 figures_view_browser_test 18
+    cli_compare_command_test 17 plan_planner_superellipse_test 16 plan_planner_test 15
+    mujoco_replay_test 12 plan_hidden_tasks_test 7)
+function(fingergait_test_cost test)
+  list(FIND fingergait_test_costs ${test} at)
+  if(at GREATER_EQUAL 0)
+    math(EXPR at "${at} + 1")
+    list(GET fingergait_test_costs ${at} cost)
+    set_tests_properties(${test} PROPERTIES COST ${cost})
+  endif()
+endfunction()
+
 # One helper turns a test file into a test target: tests/<module>/<name>_test.cpp becomes
 # the executable <module>_<name>_test, registered with ctest (with ARGS, if given). PROGRAM: the test runs the
 # built fingergait, whose path it gets as FINGERGAIT_EXE (support/test_paths.h); under the sanitizers the
@@ -46,6 +66,7 @@ function(fingergait_test_target name sources libs labels args program)
   target_precompile_headers(${target} REUSE_FROM fingergait_test_pch)
   add_test(NAME ${target} COMMAND ${target} ${args})
   set_tests_properties(${target} PROPERTIES LABELS "${dir};${labels}" TIMEOUT 600)
+  fingergait_test_cost(${target})
   if(program)
     add_dependencies(${target} fingergait)
     if(FINGERGAIT_SANITIZE)

@@ -18,13 +18,23 @@ endif()
 foreach(group whole_turns chosen_grasps superellipse)
   add_test(NAME plan_planner_${group}_test COMMAND plan_planner_test --gtest_filter=${${group}})
   set_tests_properties(plan_planner_${group}_test PROPERTIES LABELS plan TIMEOUT 600)
+  fingergait_test_cost(plan_planner_${group}_test)
 endforeach()
 # The hidden tasks of issue 25 (hidden/): planned with the defaults and checked row by row,
 # their own ctest entry so that ctest -j runs them beside the others; in the Release build
 # only (their searches, each row checked by the LP, would take minutes under the sanitizers).
+# The three that plan for longest (7 to 18 s each) are an entry of their own, so that the
+# two halves can run side by side.
 if(NOT FINGERGAIT_SANITIZE)
-  fingergait_add_test(hidden_tasks_test.cpp LIBS fingergait::plan fingergait_test_plan_checks)
-  set_tests_properties(plan_hidden_tasks_test PROPERTIES LABELS plan)
+  set(long_hidden "*superellipse_five_fingers_360:*disk_five_fingers_minus720:*cam_five_fingers_minus240")
+  fingergait_add_test(hidden_tasks_test.cpp LIBS fingergait::plan fingergait_test_plan_checks
+                      ARGS --gtest_filter=-${long_hidden})
+  add_test(NAME plan_hidden_long_tasks_test COMMAND plan_hidden_tasks_test
+           --gtest_filter=${long_hidden})
+  set_tests_properties(plan_hidden_tasks_test plan_hidden_long_tasks_test PROPERTIES LABELS plan
+                       TIMEOUT 600)
+  fingergait_test_cost(plan_hidden_tasks_test)
+  fingergait_test_cost(plan_hidden_long_tasks_test)
 endif()
 # The task file (task.h), read through record's field tables.
 fingergait_add_test(task_yaml_test.cpp LIBS fingergait::plan)

@@ -5,3 +5,4 @@ add_test(NAME python_bindings
 set_tests_properties(python_bindings PROPERTIES
   ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FINGERGAIT_PYTHON=${Python3_EXECUTABLE};FINGERGAIT_EXE=$<TARGET_FILE:fingergait>;FINGERGAIT_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
   LABELS python TIMEOUT 600)
+fingergait_test_cost(python_bindings)

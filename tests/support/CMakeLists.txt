@@ -61,3 +61,4 @@ target_link_libraries(support_test PRIVATE fingergait_test_support GTest::gtest
 fingergait_target_defaults(support_test)
 add_test(NAME support_test COMMAND support_test)
 set_tests_properties(support_test PROPERTIES LABELS "support" TIMEOUT 600)
+fingergait_test_cost(support_test)
