@@ -54,6 +54,15 @@ struct Simulated {
   std::optional<sim::RunError> failure;
 };
 
+// One single-finger move of a re-grasp while the search builds it (Search::regrasps): made
+// into its phase only when the re-grasp is complete (a level holds thousands of partial ones).
+struct RegraspStep {
+  enum class Kind { park, slide, move, place };
+  Kind kind = Kind::park;
+  int finger = 0;
+  double u = 0.0;  // the contact moved to (not for park)
+};
+
 // One candidate re-grasp: its phases in order, single-finger gaits and (with
 // planner.allow_slide) slides, and the grasp they are predicted to leave.
 struct Regrasp {

@@ -289,6 +289,9 @@ class Search {
   // so that a slide wins a tie with the gait it replaces). Built level by level, keeping
   // the tuning_.kept_per_level best by margin at each level; ranked by margin, best first.
   std::vector<Regrasp> regrasps(const Node& n) const;
+  // The re-grasp of `steps` (regrasps builds them): each step's gait or slide, and their words
+  // ("place 3, move 1, park 3").
+  Regrasp regrasp_of(std::span<const RegraspStep> steps, double margin) const;
   // Expands n: its re-grasps (at the root also the roll straight away), ranked by the
   // look-ahead; the best tuning_.candidates of them (at most two of a kind, "place 3, move 1,
   // park 3", …) go to the open list, each estimated from its look-ahead's reach.

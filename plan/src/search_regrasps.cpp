@@ -182,23 +182,40 @@ bool Search::slide_clear(const std::vector<std::optional<double>>& u, int f, dou
   return true;
 }
 
+Regrasp Search::regrasp_of(std::span<const RegraspStep> steps, double margin) const {
+  Regrasp r;
+  for (const RegraspStep& st : steps) {
+    const char* word = "park";
+    switch (st.kind) {
+      case RegraspStep::Kind::park:
+        r.moves.push_back(gait_to(st.finger, std::nullopt));
+        break;
+      case RegraspStep::Kind::slide:
+        r.moves.push_back(slide_to(st.finger, st.u));
+        word = "slide";
+        break;
+      case RegraspStep::Kind::move:
+      case RegraspStep::Kind::place:
+        r.moves.push_back(gait_to(st.finger, st.u));
+        word = st.kind == RegraspStep::Kind::move ? "move" : "place";
+        break;
+    }
+    r.words +=
+        (r.words.empty() ? "" : ", ") + std::string(word) + " " + std::to_string(st.finger + 1);
+  }
+  r.margin = margin;
+  return r;
+}
+
 std::vector<Regrasp> Search::regrasps(const Node& n) const {
   const State& s = n.state;
   const std::size_t nf = s.contacts.size();
   std::vector<std::vector<double>> cand(nf);
   for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
-  // One single-finger move of a re-grasp under construction; its phase is made only when the
-  // re-grasp is complete (a level holds thousands of partial ones).
-  enum class StepKind { park, slide, move, place };
-  struct Step {
-    StepKind kind;
-    int finger;
-    double u;  // the contact moved to (not for park)
-  };
   // A grasp under construction: each finger's contact (nullopt: in the air).
   struct Partial {
     std::vector<std::optional<double>> u;
-    std::vector<Step> steps;
+    std::vector<RegraspStep> steps;
     int last = -1;  // the finger of the last move
     std::vector<bool> moved;
     std::vector<bool> helper;  // put down in this re-grasp from the air
@@ -211,31 +228,6 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
     for (std::size_t i = 0; i < u.size(); ++i)
       if (u[i] && static_cast<int>(i) != without) us.push_back(*u[i]);
     return epsilon_of(us);
-  };
-  // The re-grasp of a complete partial one: its phases and their words ("park 3, move 1").
-  const auto regrasp_of = [&](const Partial& q, double margin) {
-    Regrasp r;
-    for (const Step& st : q.steps) {
-      const char* word = "park";
-      switch (st.kind) {
-        case StepKind::park:
-          r.moves.push_back(gait_to(st.finger, std::nullopt));
-          break;
-        case StepKind::slide:
-          r.moves.push_back(slide_to(st.finger, st.u));
-          word = "slide";
-          break;
-        case StepKind::move:
-        case StepKind::place:
-          r.moves.push_back(gait_to(st.finger, st.u));
-          word = st.kind == StepKind::move ? "move" : "place";
-          break;
-      }
-      r.words +=
-          (r.words.empty() ? "" : ", ") + std::string(word) + " " + std::to_string(st.finger + 1);
-    }
-    r.margin = margin;
-    return r;
   };
   Partial root;
   for (const Contact& c : s.contacts)
@@ -263,23 +255,23 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
         // Lifting f leaves the others to hold alone.
         const double hold = down ? eps(p.u, f) : kInf;
         if (down && (hold < target_ || hold <= 0.0)) continue;
-        const auto extend = [&](std::optional<double> to, StepKind kind) {
+        const auto extend = [&](std::optional<double> to, RegraspStep::Kind kind) {
           Partial q = p;
           q.u[fi] = to;
           q.helper[fi] = !down && to.has_value() && !p.moved[fi];
           q.moved[fi] = true;
-          q.steps.push_back(Step{kind, f, to.value_or(0.0)});
+          q.steps.push_back(RegraspStep{kind, f, to.value_or(0.0)});
           q.last = f;
           q.margin = std::min(p.margin, hold);
           next.push_back(std::move(q));
         };
-        if (down) extend(std::nullopt, StepKind::park);
+        if (down) extend(std::nullopt, RegraspStep::Kind::park);
         if (helper) continue;
         for (const double u : cand[fi]) {
           if (!tip_clear(p.u, f, u)) continue;
           if (down && task_.planner.allow_slide && slide_clear(p.u, f, *p.u[fi], u))
-            extend(u, StepKind::slide);
-          extend(u, down ? StepKind::move : StepKind::place);
+            extend(u, RegraspStep::Kind::slide);
+          extend(u, down ? RegraspStep::Kind::move : RegraspStep::Kind::place);
         }
       }
     }
@@ -287,7 +279,7 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
     for (const Partial& q : next) {
       const double end = eps(q.u, -1);
       if (end < target_ || end <= 0.0) continue;
-      out.push_back(regrasp_of(q, std::min(q.margin, end)));
+      out.push_back(regrasp_of(q.steps, std::min(q.margin, end)));
     }
     std::stable_sort(next.begin(), next.end(),
                      [](const Partial& a, const Partial& b) { return a.margin > b.margin; });
