@@ -3,6 +3,7 @@
 #include <limits>
 #include <vector>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/force_closure.h"
 
 namespace fingergait {
@@ -12,6 +13,12 @@ double epsilon_l1(std::span<const Wrench> w, double rho) {
 }
 
 double epsilon_l1_of_force_closure(std::span<const Wrench> w, double rho) {
+  const double eps = epsilon_l1_capped(w, rho, std::numeric_limits<double>::infinity());
+  return std::isfinite(eps) ? eps : 0.0;
+}
+
+double epsilon_l1_capped(std::span<const Wrench> w, double rho, double cap) {
+  FINGERGAIT_DEMAND(cap > 0.0);
   // The wrenches in force units: moments divided by ρ.
   std::vector<Vec3> v;
   v.reserve(w.size());
@@ -23,14 +30,18 @@ double epsilon_l1_of_force_closure(std::span<const Wrench> w, double rho) {
   const double plane_tol = 1e-12 * scale;
   const double area_tol = 1e-14 * scale * scale;
   const std::size_t m = v.size();
-  double best = std::numeric_limits<double>::infinity();
+  double best = cap;
   // Every facet of the hull lies in a plane through three of the points with all other
   // points on its origin side; ε is the smallest origin-to-facet distance.
   for (std::size_t a = 0; a < m; ++a) {
     for (std::size_t b = a + 1; b < m; ++b) {
       for (std::size_t c = b + 1; c < m; ++c) {
         Vec3 normal = (v[b] - v[a]).cross(v[c] - v[a]);
-        const double len = normal.norm();
+        // A plane clearly no nearer than best is passed over before the square root: the
+        // test below decides the rest, so the value found does not depend on this one.
+        const double len2 = normal.squaredNorm();
+        if (const double o = normal.dot(v[a]); o * o > 1.000001 * best * best * len2) continue;
+        const double len = std::sqrt(len2);
         if (len <= area_tol) continue;
         normal /= len;
         const double offset = normal.dot(v[a]);
@@ -50,7 +61,7 @@ double epsilon_l1_of_force_closure(std::span<const Wrench> w, double rho) {
       }
     }
   }
-  return std::isfinite(best) ? best : 0.0;
+  return best;
 }
 
 }  // namespace fingergait

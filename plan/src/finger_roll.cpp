@@ -49,6 +49,9 @@ FingerRollPath roll_alone(const sim::Model& model, const sim::InterferenceChecke
     for (std::size_t j = 0; j < 3; ++j)
       if (const auto& l = finger.limits[j]; l && (next[j] < l->lower || next[j] > l->upper))
         return std::nullopt;
+    // The elbow on the side it started: a step across the straight elbow meets it (the
+    // planner keeps no roll's row near it, search.h: Search::usable).
+    if (std::sin(next[1]) * std::sin(y[1]) <= 0.0) return std::nullopt;
     q[fi] = {next[0], next[1], next[2]};
     if (!(checker.check_finger(f, pose_at(a + h), q, touching).clearance > how.threshold))
       return std::nullopt;

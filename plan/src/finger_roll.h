@@ -14,12 +14,12 @@
 // the last step shortened to end there exactly. The roll ends
 // at the last step before the finger's clearance (InterferenceChecker::check_finger: its
 // links against the object, its bodies against the other fingers as they stand) falls to
-// `threshold`, a joint leaves its limits, or the rates meet a singularity
-// (RollingSingularity). With first_step_halvings > 0, a finger stopped within its first step
-// is measured by that step halved, as often at most, so that a grasp blocked early still
-// counts for the little it rolls (the planner asks for it where the translation leads: every
-// point of the object then moves by the whole step, where a turn moves its contacts less than
-// its farthest point).
+// `threshold`, a joint leaves its limits, the elbow crosses straight (sin q_2 changes sign
+// in a step), or the rates meet a singularity (RollingSingularity). With
+// first_step_halvings > 0, a finger stopped within its first step is measured by that step
+// halved, as often at most, so that a grasp blocked early still counts for the little it
+// rolls (the planner asks for it where the translation leads: every point of the object then
+// moves by the whole step, where a turn moves its contacts less than its farthest point).
 #pragma once
 
 #include <array>

@@ -249,7 +249,7 @@ void Search::regrasp_and_roll(const std::shared_ptr<const Node>& from, const Reg
   // The roll again with each other redundancy resolution, for later, estimated from its
   // look-ahead. The look-ahead's memo is the expanded node's: cleared for this one.
   const double remaining = path_.goal - shared->progress;
-  in_place_.clear();
+  forget_in_place();
   for (const double weight : tuning_.rolling_weights) {
     if (weight == 0.0) continue;
     Regrasp none;

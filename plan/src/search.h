@@ -117,6 +117,10 @@ class Search {
   // The curve's point p(u) and edge wrenches at u, memoised by u: the search meets the same
   // contacts (the grid's, where a finger stands, its look-ahead roll's) many times over.
   const Vec2& point_at(double u) const;
+  // ε of the contacts at u as epsilon_of, computed afresh, for contacts met once (a look-ahead
+  // roll's steps), which the memo would only fill; capped at `cap` (core/force_closure.h:
+  // epsilon_l1_capped), so that a margin test costs less than the margin.
+  double epsilon_afresh(std::span<const double> u, double cap = kInf) const;
   const EdgeWrenches& wrenches_at(double u) const;
 
   // --- The searches (search.cpp) ---
@@ -375,6 +379,20 @@ class Search {
   // The look-ahead's rolls of the node being expanded.
   std::map<std::pair<int, double>, std::optional<FingerRoll>> in_place_;         // (f, weight)
   std::map<std::tuple<int, double, double>, std::optional<FingerRoll>> placed_;  // (f, u, weight)
+  // The look-ahead's reach (look_ahead) by the margin target and the roll of each finger
+  // down after the re-grasp (nullptr: in the air), the rolls those of in_place_ and placed_.
+  using LookAheadKey = std::pair<double, std::vector<const FingerRoll*>>;
+  std::map<LookAheadKey, double> look_memo_;
+  // The look-ahead's memos dropped for the next node (the rolls in place, and with them the
+  // reaches keyed by them), or all of them with the placed rolls too.
+  void forget_in_place() {
+    in_place_.clear();
+    look_memo_.clear();
+  }
+  void forget_look_ahead() {
+    forget_in_place();
+    placed_.clear();
+  }
   // The memos of epsilon_of, point_at and wrenches_at, by the contacts' exact u.
   struct ContactsHash {
     using is_transparent = void;

@@ -78,6 +78,13 @@ double Search::epsilon_of(std::span<const double> u) const {
   // The same contacts recur (grid contacts, the same grasp met from many nodes): ε depends
   // on them alone, so each set is computed once.
   if (const auto it = epsilon_memo_.find(u); it != epsilon_memo_.end()) return it->second;
+  const double eps = epsilon_afresh(u);
+  epsilon_memo_.emplace(std::vector<double>(u.begin(), u.end()), eps);
+  return eps;
+}
+
+double Search::epsilon_afresh(std::span<const double> u, double cap) const {
+  if (u.size() < 2) return 0.0;
   // The grasp map (core/wrench.h: grasp_map) from the memoised edge wrenches.
   std::vector<Wrench> w;
   w.reserve(2 * u.size());
@@ -86,9 +93,9 @@ double Search::epsilon_of(std::span<const double> u) const {
     w.push_back(e.plus);
     w.push_back(e.minus);
   }
-  const double eps = force_closure(w) ? epsilon_l1(w, model_.curve->max_radius()) : 0.0;
-  epsilon_memo_.emplace(std::vector<double>(u.begin(), u.end()), eps);
-  return eps;
+  if (!force_closure(w)) return 0.0;
+  return std::isfinite(cap) ? epsilon_l1_capped(w, model_.curve->max_radius(), cap)
+                            : epsilon_l1_of_force_closure(w, model_.curve->max_radius());
 }
 
 const Vec2& Search::point_at(double u) const {
@@ -293,8 +300,7 @@ std::vector<Regrasp> Search::regrasps(const Node& n) const {
 
 void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, const Push& push) {
   const double remaining = path_.goal - n->progress;
-  in_place_.clear();
-  placed_.clear();
+  forget_look_ahead();
   std::vector<Regrasp> options = regrasps(*n);
   if (options.empty())
     blocked = "no re-grasp keeps ε ≥ " + format_double(target_) + " at " +
@@ -374,7 +380,7 @@ std::vector<Root> Search::initial_grasps() {
   const double remaining = path_.goal;
   std::vector<std::vector<double>> cand(nf);
   for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
-  placed_.clear();
+  forget_look_ahead();
   std::vector<Root> roots = pair_roots(s, ranked_pairs(s, cand, remaining), remaining);
   // Grasps of more fingers: each pair's root with the other fingers put down too, one
   // after the other (in finger order), each at the candidate contact that leaves the

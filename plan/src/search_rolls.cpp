@@ -202,6 +202,11 @@ double Search::look_ahead(const State& s, Regrasp& r, double remaining) {
     reach = std::min(reach, rolls[i]->reach);
   }
   if (!std::isfinite(reach)) return 0.0;
+  // Re-grasps that leave the same fingers down on the same rolls (moves in another order, a
+  // helper put down and parked again) share their look-ahead.
+  LookAheadKey key{target_, {}};
+  for (std::size_t i = 0; i < down.size(); ++i) key.second.push_back(down[i] ? rolls[i] : nullptr);
+  if (const auto it = look_memo_.find(key); it != look_memo_.end()) return it->second;
   // Force closure along the way, every step (the fingers' rolls share their steps).
   std::size_t steps = std::numeric_limits<std::size_t>::max();
   const std::vector<double>* alpha = nullptr;
@@ -215,10 +220,11 @@ double Search::look_ahead(const State& s, Regrasp& r, double remaining) {
     std::vector<double> u;
     for (std::size_t i = 0; i < down.size(); ++i)
       if (down[i]) u.push_back(rolls[i]->u[k]);
-    const double e = epsilon_of(u);
+    const double e = epsilon_afresh(u, target_ > 0.0 ? target_ : kInf);
     if (e < target_ || e <= 0.0) break;
     ok = (*alpha)[k];
   }
+  look_memo_.emplace(std::move(key), ok);
   return ok;
 }
 

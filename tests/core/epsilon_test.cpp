@@ -142,5 +142,33 @@ TEST(Epsilon, SupportFunctionBoundsOnRandomGrasps) {
   EXPECT_GE(closed, 6);
 }
 
+// epsilon_l1_capped is min(ε, cap), and ε itself to the bit where ε < cap (the planner's
+// look-ahead tests ε ≥ its margin target with it): on random force-closure grasps of two to
+// five contacts, caps below, at and above each ε.
+TEST(Epsilon, CappedIsTheLesserOfEpsilonAndTheCap) {
+  const double a = 4.0, b = 2.5, rho = 4.0;
+  test_support::Rng rng(20261224);
+  const std::vector<double> mus{0.3, 0.6, 1.0};
+  int closed = 0;
+  for (int g = 0; g < 400; ++g) {
+    const test_support::RandomGrasp grasp = test_support::random_grasp(rng, 2 + g % 4, 0.2, mus);
+    const std::vector<Wrench> w = test_support::ellipse_grasp_map(a, b, grasp.mu, grasp.q);
+    if (!force_closure(w)) continue;
+    ++closed;
+    const double eps = epsilon_l1_of_force_closure(w, rho);
+    ASSERT_GT(eps, 0.0);
+    for (const double f : {0.25, 0.999999, 1.0, 1.000001, 4.0}) {
+      const double cap = f * eps;
+      const double capped = epsilon_l1_capped(w, rho, cap);
+      if (eps < cap)
+        EXPECT_EQ(capped, eps) << "grasp " << g << ", cap " << f << " ε";
+      else
+        EXPECT_EQ(capped, cap) << "grasp " << g << ", cap " << f << " ε";
+    }
+    EXPECT_EQ(epsilon_l1_capped(w, rho, INFINITY), eps);
+  }
+  EXPECT_GE(closed, 100);
+}
+
 }  // namespace
 }  // namespace fingergait

@@ -50,5 +50,9 @@ double epsilon_l1(std::span<const Wrench> w, double rho);
 // epsilon_l1 of a set the caller has found force-closure (force_closure(w) true), without
 // testing it again: the same value epsilon_l1 returns for it (fg.fc_batch's rows).
 double epsilon_l1_of_force_closure(std::span<const Wrench> w, double rho);
+// min(ε, cap) of a force-closure set, cap > 0: the facets no nearer the origin than cap are
+// not tested for being facets, so a margin test, ε ≥ cap, costs a fraction of ε itself. Where
+// ε < cap it is epsilon_l1_of_force_closure's value exactly.
+double epsilon_l1_capped(std::span<const Wrench> w, double rho, double cap);
 
 }  // namespace fingergait
