@@ -251,6 +251,18 @@ class Search {
   // fingers' reaches, and no further than the grasp keeps force closure with ε ≥ target
   // (from the fingers' u along their rolls). The gaits' targets get the postures chosen.
   double look_ahead(const State& s, Regrasp& r, double remaining);
+  // look_ahead in two parts. The rolls: each finger down after r with the roll it would roll
+  // (nullptr: in the air), the one with the fewest steps, and the bound that puts on the
+  // reach (its last step; nullopt: no finger down, or one put down where no posture rolls).
+  struct LookAhead {
+    std::vector<const FingerRoll*> rolls;
+    const FingerRoll* shortest = nullptr;
+    double bound = 0.0;
+  };
+  std::optional<LookAhead> look_ahead_rolls(const State& s, Regrasp& r, double remaining);
+  // The reach of the rolls: their steps up to the first where the grasp's ε falls below
+  // target_ (memoised in look_memo_).
+  double look_ahead_reach(const LookAhead& a);
   void add_roll(Node& c, const RollOutcome& roll, int index);
 
   // --- Contacts, re-grasps and initial grasps (search_regrasps.cpp) ---

@@ -306,25 +306,57 @@ void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, 
     blocked = "no re-grasp keeps ε ≥ " + format_double(target_) + " at " +
               format_double(n->rotation / kDeg) + "°" + translation_words(*n);
   if (n->phases.empty()) options.insert(options.begin(), Regrasp{});
-  std::vector<Regrasp> scored;
-  for (Regrasp& r : options) {
+  // The look-ahead of every option in two parts: the rolls it combines, which bound its
+  // reach, for all; then the reach itself (force closure along the rolls, the dear part) in
+  // order of the bound, until no option left unmeasured could be among those kept.
+  std::vector<std::optional<LookAhead>> rolls(options.size());
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < options.size(); ++k) {
     if (check_stop()) return;
-    r.score = look_ahead(n->state, r, remaining);
-    if (r.score > 0.0) scored.push_back(r);
+    rolls[k] = look_ahead_rolls(n->state, options[k], remaining);
+    if (rolls[k] && rolls[k]->bound > 0.0) order.push_back(k);
   }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return rolls[a]->bound > rolls[b]->bound; });
+  std::vector<std::size_t> scored;  // the options measured with a reach > 0
   // By the look-ahead's reach; ties to the larger margin (the options come by margin).
-  std::stable_sort(scored.begin(), scored.end(),
-                   [](const Regrasp& a, const Regrasp& b) { return a.score > b.score; });
-  int kept = 0;
-  std::map<std::string, int> per_kind;
-  for (Regrasp& r : scored) {
-    if (kept >= tuning_.candidates) break;
-    if (++per_kind[r.words] > 2) continue;
+  const auto by_reach = [&](std::size_t a, std::size_t b) {
+    return options[a].score != options[b].score ? options[a].score > options[b].score : a < b;
+  };
+  // The kept ones (at most two of a kind) among the options in `ranked`, in its order.
+  const auto kept_of = [&](const std::vector<std::size_t>& ranked) {
+    std::vector<std::size_t> kept;
+    std::map<std::string, int> per_kind;
+    for (const std::size_t k : ranked) {
+      if (static_cast<int>(kept.size()) >= tuning_.candidates) break;
+      if (++per_kind[options[k].words] <= 2) kept.push_back(k);
+    }
+    return kept;
+  };
+  std::size_t next_check = static_cast<std::size_t>(tuning_.candidates);
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    if (check_stop()) return;
+    Regrasp& r = options[order[j]];
+    r.score = look_ahead_reach(*rolls[order[j]]);
+    if (r.score > 0.0) scored.push_back(order[j]);
+    if (j + 1 < order.size() && j + 1 < next_check) continue;
+    next_check += next_check / 2;
+    // Every option not measured reaches at most `rest`: those measured above it that are kept
+    // are kept whatever the others reach, and if they are all that is kept, the rest is moot.
+    const double rest = j + 1 < order.size() ? rolls[order[j + 1]]->bound : 0.0;
+    std::vector<std::size_t> above;
+    for (const std::size_t k : scored)
+      if (options[k].score > rest) above.push_back(k);
+    std::sort(above.begin(), above.end(), by_reach);
+    if (static_cast<int>(kept_of(above).size()) >= tuning_.candidates) break;
+  }
+  std::sort(scored.begin(), scored.end(), by_reach);
+  for (const std::size_t k : kept_of(scored)) {
+    Regrasp& r = options[k];
     const double f = static_cast<double>(n->stages.size()) + (r.moves.empty() ? 1.0 : 2.0) +
                      stages_left(std::abs(remaining) - r.score);
     const double margin = r.moves.empty() ? n->min_epsilon : std::min(n->min_epsilon, r.margin);
     push(Entry{f, margin, 0, 0, n, RegraspThenRoll{std::move(r)}});
-    ++kept;
   }
 }
 

@@ -161,7 +161,15 @@ const Search::FingerRoll& Search::roll_placed(const State& s, int f, double u, d
 }
 
 double Search::look_ahead(const State& s, Regrasp& r, double remaining) {
-  std::vector<const FingerRoll*> rolls(s.contacts.size(), nullptr);
+  const std::optional<LookAhead> rolls = look_ahead_rolls(s, r, remaining);
+  return rolls ? look_ahead_reach(*rolls) : 0.0;
+}
+
+std::optional<Search::LookAhead> Search::look_ahead_rolls(const State& s, Regrasp& r,
+                                                          double remaining) {
+  LookAhead out;
+  out.rolls.assign(s.contacts.size(), nullptr);
+  std::vector<const FingerRoll*>& rolls = out.rolls;
   std::vector<bool> down = sim::touching_mask(s);
   // Each move's finger and the roll it would roll with; false: a finger put down or slid
   // where no posture rolls.
@@ -193,36 +201,41 @@ double Search::look_ahead(const State& s, Regrasp& r, double remaining) {
           return true;
         },
         [](RollPhase&) -> bool { FINGERGAIT_UNREACHABLE("a roll among a re-grasp's moves"); });
-    if (!placed) return 0.0;
+    if (!placed) return std::nullopt;
   }
-  double reach = kInf;
+  bool any = false;
   for (std::size_t i = 0; i < down.size(); ++i) {
     if (!down[i]) continue;
+    any = true;
     if (!rolls[i]) rolls[i] = &roll_in_place(s, static_cast<int>(i), remaining, r.weight);
-    reach = std::min(reach, rolls[i]->reach);
   }
-  if (!std::isfinite(reach)) return 0.0;
+  if (!any) return std::nullopt;
+  // The fingers' rolls share their steps: the grasp's roll is checked at those of the one with
+  // the fewest (the first such).
+  std::size_t steps = std::numeric_limits<std::size_t>::max();
+  for (const FingerRoll* fr : rolls)
+    if (fr && fr->u.size() < steps) {
+      steps = fr->u.size();
+      out.shortest = fr;
+    }
+  out.bound = steps == 0 ? 0.0 : out.shortest->alpha[steps - 1];
+  return out;
+}
+
+double Search::look_ahead_reach(const LookAhead& a) {
   // Re-grasps that leave the same fingers down on the same rolls (moves in another order, a
   // helper put down and parked again) share their look-ahead.
-  LookAheadKey key{target_, {}};
-  for (std::size_t i = 0; i < down.size(); ++i) key.second.push_back(down[i] ? rolls[i] : nullptr);
+  LookAheadKey key{target_, a.rolls};
   if (const auto it = look_memo_.find(key); it != look_memo_.end()) return it->second;
-  // Force closure along the way, every step (the fingers' rolls share their steps).
-  std::size_t steps = std::numeric_limits<std::size_t>::max();
-  const std::vector<double>* alpha = nullptr;
-  for (std::size_t i = 0; i < down.size(); ++i)
-    if (down[i] && rolls[i]->u.size() < steps) {
-      steps = rolls[i]->u.size();
-      alpha = &rolls[i]->alpha;
-    }
+  // Force closure along the way, every step.
   double ok = 0.0;
-  for (std::size_t k = 0; k < steps; ++k) {
+  for (std::size_t k = 0; k < a.shortest->u.size(); ++k) {
     std::vector<double> u;
-    for (std::size_t i = 0; i < down.size(); ++i)
-      if (down[i]) u.push_back(rolls[i]->u[k]);
+    for (const FingerRoll* fr : a.rolls)
+      if (fr) u.push_back(fr->u[k]);
     const double e = epsilon_afresh(u, target_ > 0.0 ? target_ : kInf);
     if (e < target_ || e <= 0.0) break;
-    ok = (*alpha)[k];
+    ok = a.shortest->alpha[k];
   }
   look_memo_.emplace(std::move(key), ok);
   return ok;
