@@ -125,7 +125,7 @@ PlanResult Search::run() {
 
 long Search::budget() const {
   if (task_.planner.budget > 0) return task_.planner.budget;
-  constexpr long kDefaultBudget = 400000;
+  constexpr long kDefaultBudget = 600000;
   const double turns = std::abs(path_.goal) / kTwoPi;
   return kDefaultBudget * std::max(1L, static_cast<long>(std::ceil(turns - 1e-9)));
 }

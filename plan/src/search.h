@@ -186,7 +186,7 @@ class Search {
   // steps are reported apart (their number is bounded by the expansions').
   bool out_of_budget() const { return rows_ >= budget(); }
   // planner.budget, or where it is 0 (the default) kDefaultBudget, and as much again per
-  // further 2π of the goal's path (its rotation where it leads): a 720° turn gets 800000 rows.
+  // further 2π of the goal's path (its rotation where it leads): a 720° turn gets 1200000 rows.
   long budget() const;
   // The stages a progress still to make should take (the rotation to turn, where it leads): a
   // re-grasp and a roll per tuning_.expected_roll, weighted by tuning_.greed (> 1: the search

@@ -40,8 +40,8 @@ inline constexpr std::array kHiddenTasks = {
 // at 236°", disk_five_fingers_minus720.yaml "the budget of 400000 simulated rows ran out at
 // 158.1°", cam_five_fingers_minus240.yaml "the budget of 200000 simulated rows ran out at
 // 209.1°". The first two plan since a re-grasp may take as many gaits as the hand has fingers
-// (plan/src/tuning.h: max_gaits), the cam since the default budget is 400000 rows a turn (it
-// takes 357,508).
+// (plan/src/tuning.h: max_gaits), the cam since the default budget is 400000 rows a turn (now
+// 600000; it took 357,508 then, 181,045 since the look-ahead stops at a straight elbow).
 inline constexpr std::array<HiddenTask, 0> kHiddenTasksNotYet = {};
 
 }  // namespace fingergait::test_support

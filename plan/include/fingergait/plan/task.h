@@ -27,8 +27,8 @@
 //     max_stages: 40                 # 1 … 1000: rolls plus re-grasping stages
 //     min_epsilon: 0                 # ≥ 0: a floor on ε at every instant
 //     seed: 1                        # 0 … 4294967295
-//     budget: 400000                 # 1 … 1e9 simulated rows (CVODE steps and gait samples);
-//                                    # default 400000 per started 360° of the goal
+//     budget: 600000                 # 1 … 1e9 simulated rows (CVODE steps and gait samples);
+//                                    # default 600000 per started 360° of the goal
 //     allow_slide: false             # true: a touching finger may also be relocated by a
 //                                    # slide (section 7.4) where a gait would lift it
 //     settle: 0.2                    # ≥ 0, seconds: every gait that puts a finger down
@@ -70,7 +70,7 @@ struct PlannerSettings {
   double min_epsilon = 0.0;
   std::uint32_t seed = 1;
   // Simulated rows (CVODE steps and gait samples) the search may spend; 0: the default,
-  // 400000 and as much again per further 360° of the goal's rotation (plan/src/search.h).
+  // 600000 and as much again per further 360° of the goal's rotation (plan/src/search.h).
   long budget = 0;
   bool allow_slide = false;
   // Seconds every gait that puts a finger down settles for (sim::GaitPhase::settle), ≥ 0.
