@@ -213,16 +213,20 @@ std::optional<Node> Search::close_to(const Node& n, const Waypoint& back, std::s
     return u;
   };
   problem.epsilon = [&](const std::vector<int>& g) { return epsilon_of(u_of(g)); };
-  // A finger f put at `spot` in grasp g: not a move that failed, its tip clear of the others.
+  // A finger f put at `spot` in grasp g: not a move that failed, its tip clear of the others
+  // (the spots' points looked up once: the search asks for every move of every grasp).
+  std::vector<std::vector<Vec2>> at(nf);
+  for (std::size_t i = 0; i < nf; ++i)
+    for (const double u : problem.spots[i]) at[i].push_back(point_at(u));
   problem.allowed = [&](const std::vector<int>& g, int f, int spot) {
-    if (cl->failed.count({g, {f, spot}}) != 0) return false;
+    if (!cl->failed.empty() && cl->failed.count({g, {f, spot}}) != 0) return false;
     if (spot == kParked) return true;
-    const double uf = problem.spots[static_cast<std::size_t>(f)][static_cast<std::size_t>(spot)];
-    const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
+    const auto fi = static_cast<std::size_t>(f);
+    const Vec2& pf = at[fi][static_cast<std::size_t>(spot)];
+    const double r = model_.fingers[fi].tip_radius;
     for (std::size_t i = 0; i < nf; ++i) {
-      if (static_cast<int>(i) == f || g[i] == kParked) continue;
-      const double ui = problem.spots[i][static_cast<std::size_t>(g[i])];
-      if ((point_at(uf) - point_at(ui)).norm() <
+      if (i == fi || g[i] == kParked) continue;
+      if ((pf - at[i][static_cast<std::size_t>(g[i])]).norm() <
           r + model_.fingers[i].tip_radius + model_.clearance_threshold)
         return false;
     }
