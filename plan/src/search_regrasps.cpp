@@ -339,17 +339,16 @@ void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, 
     Regrasp& r = options[order[j]];
     r.score = look_ahead_reach(*rolls[order[j]]);
     if (r.score > 0.0) scored.push_back(order[j]);
-    if (j + 1 < order.size() && j + 1 < next_check) continue;
+    if (j + 1 == order.size() || j + 1 < next_check) continue;
     next_check += next_check / 2;
     // Every option not measured reaches at most `rest`, and one that reaches it comes after
     // order[j + 1] (the order is by bound, then by index): the options measured ahead of
     // them all are the first of the whole ranking, and if the kept ones among them are all
     // that is kept, the rest is moot.
-    const bool last = j + 1 == order.size();
-    const double rest = last ? 0.0 : rolls[order[j + 1]]->bound;
+    const double rest = rolls[order[j + 1]]->bound;
     std::vector<std::size_t> above;
     for (const std::size_t k : scored)
-      if (last || options[k].score > rest || (options[k].score == rest && k < order[j + 1]))
+      if (options[k].score > rest || (options[k].score == rest && k < order[j + 1]))
         above.push_back(k);
     std::sort(above.begin(), above.end(), by_reach);
     if (static_cast<int>(kept_of(above).size()) >= tuning_.candidates) break;
