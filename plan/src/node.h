@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -63,14 +64,33 @@ struct RegraspStep {
   double u = 0.0;  // the contact moved to (not for park)
 };
 
+// The candidate re-grasps of a node as the search finds them (Search::regrasps), each a run
+// of steps in one pool with its margin: a node has thousands, and only the few it keeps are
+// made into their phases (a Regrasp).
+struct RegraspOptions {
+  struct Option {
+    std::size_t first = 0, count = 0;  // its steps: steps[first, first + count)
+    double margin = 0.0;               // as Regrasp::margin
+  };
+  std::vector<RegraspStep> steps;
+  std::vector<Option> list;
+
+  void add(std::span<const RegraspStep> s, double margin) {
+    list.push_back(Option{steps.size(), s.size(), margin});
+    steps.insert(steps.end(), s.begin(), s.end());
+  }
+  std::span<const RegraspStep> steps_of(std::size_t k) const {
+    return {steps.data() + list[k].first, list[k].count};
+  }
+  std::size_t size() const { return list.size(); }
+};
+
 // One candidate re-grasp: its phases in order, single-finger gaits and (with
 // planner.allow_slide) slides, and the grasp they are predicted to leave.
 struct Regrasp {
   std::vector<sim::Phase> moves;
   std::string words;    // "place 3, move 1, park 3", "place 3, slide 1, park 3"
   double margin = 0.0;  // the least ε of the grasps that hold alone while a finger moves
-  double score = 0.0;   // the look-ahead's reach (rad)
-  double weight = 0.0;  // the rolling_weight of the roll after it
 };
 
 }  // namespace fingergait::plan::internal

@@ -252,9 +252,7 @@ void Search::regrasp_and_roll(const std::shared_ptr<const Node>& from, const Reg
   forget_in_place();
   for (const double weight : tuning_.rolling_weights) {
     if (weight == 0.0) continue;
-    Regrasp none;
-    none.weight = weight;
-    const double reach = look_ahead(shared->state, none, remaining);
+    const double reach = look_ahead(shared->state, {}, weight, remaining);
     if (reach <= 0.0) continue;
     push(Entry{expected_stages(*shared, reach) + 1.0 + tuning_.reweight_cost, shared->min_epsilon,
                0, 0, shared, Reweight{weight}});

@@ -247,19 +247,22 @@ class Search {
   // inward normal ± 60° in 20° steps and both elbows, the reachable one (with its approach)
   // whose roll reaches furthest (memoised per node).
   const FingerRoll& roll_placed(const State& s, int f, double u, double remaining, double weight);
-  // The look-ahead of a re-grasp: the roll after it reaches the least of its rolling
-  // fingers' reaches, and no further than the grasp keeps force closure with ε ≥ target
-  // (from the fingers' u along their rolls). The gaits' targets get the postures chosen.
-  double look_ahead(const State& s, Regrasp& r, double remaining);
-  // look_ahead in two parts. The rolls: each finger down after r with the roll it would roll
-  // (nullptr: in the air), the one with the fewest steps, and the bound that puts on the
-  // reach (its last step; nullopt: no finger down, or one put down where no posture rolls).
+  // The look-ahead of a re-grasp (its steps, the roll after it with rolling_weight `weight`):
+  // the roll after it reaches the least of its rolling fingers' reaches, and no further than
+  // the grasp keeps force closure with ε ≥ target (from the fingers' u along their rolls).
+  double look_ahead(const State& s, std::span<const RegraspStep> steps, double weight,
+                    double remaining);
+  // look_ahead in two parts. The rolls: each finger down after the steps with the roll it
+  // would roll (nullptr: in the air), the one with the fewest steps, and the bound that puts
+  // on the reach (its last step; nullopt: no finger down, or one put down where no posture
+  // rolls).
   struct LookAhead {
     std::vector<const FingerRoll*> rolls;
     const FingerRoll* shortest = nullptr;
     double bound = 0.0;
   };
-  std::optional<LookAhead> look_ahead_rolls(const State& s, Regrasp& r, double remaining);
+  std::optional<LookAhead> look_ahead_rolls(const State& s, std::span<const RegraspStep> steps,
+                                            double weight, double remaining);
   // The reach of the rolls: their steps up to the first where the grasp's ε falls below
   // target_ (memoised in look_memo_).
   double look_ahead_reach(const LookAhead& a);
@@ -285,7 +288,7 @@ class Search {
   // Whether finger f's tip at the contact u_f keeps clear of the other contacts of `u`
   // (nullopt: in the air): the contact points at least the two tips' radii and the
   // clearance threshold apart.
-  bool tip_clear(const std::vector<std::optional<double>>& u, int f, double u_f) const;
+  bool tip_clear(std::span<const std::optional<double>> u, int f, double u_f) const;
   // The candidate contacts of finger f with the object at X_WO: reachable with their
   // approach, the tip clear of the other touching contacts (tip_clear).
   std::vector<double> contact_candidates(const State& s, int f) const;
@@ -294,7 +297,7 @@ class Search {
   SlidePhase slide_to(int finger, double u) const;
   // Whether finger f's contact can slide from u0 to u1 the shorter way with its tip clear of
   // the other contacts of `u` (tip_clear, every tuning_.slide_arc_step of the arc).
-  bool slide_clear(const std::vector<std::optional<double>>& u, int f, double u0, double u1) const;
+  bool slide_clear(std::span<const std::optional<double>> u, int f, double u0, double u1) const;
   // The re-grasps of node n (planner.h, step 2): sequences of up to tuning_.max_gaits (or as
   // many as the hand has fingers, if more) single-finger gaits — put a free finger down at u,
   // move a touching finger to u, park a touching finger — each lift leaving a force-closure
@@ -304,9 +307,10 @@ class Search {
   // holders, so the same margin; offered first, so that a slide wins a tie with the gait it
   // replaces). Built level by level, keeping the tuning_.kept_per_level best by margin at each
   // level; ranked by margin, best first.
-  std::vector<Regrasp> regrasps(const Node& n) const;
-  // The re-grasp of `steps` (regrasps builds them): each step's gait or slide, and their words
-  // ("place 3, move 1, park 3").
+  RegraspOptions regrasps(const Node& n) const;
+  // The words of a re-grasp's steps, "place 3, move 1, park 3": its kind.
+  static std::string words_of(std::span<const RegraspStep> steps);
+  // The re-grasp of `steps` (regrasps builds them): each step's gait or slide, and their words.
   Regrasp regrasp_of(std::span<const RegraspStep> steps, double margin) const;
   // Expands n: its re-grasps (at the root also the roll straight away), ranked by the
   // look-ahead; the best tuning_.candidates of them (at most two of a kind, "place 3, move 1,

@@ -2,11 +2,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <map>
 #include <memory>
 #include <set>
+#include <span>
+#include <string>
 #include <tuple>
 #include <utility>
 
@@ -130,7 +133,7 @@ std::vector<double> Search::reachable_contacts(const State& s, int f) const {
   return out;
 }
 
-bool Search::tip_clear(const std::vector<std::optional<double>>& u, int f, double u_f) const {
+bool Search::tip_clear(std::span<const std::optional<double>> u, int f, double u_f) const {
   const double r = model_.fingers[static_cast<std::size_t>(f)].tip_radius;
   for (std::size_t i = 0; i < u.size(); ++i) {
     if (static_cast<int>(i) == f || !u[i]) continue;
@@ -180,7 +183,7 @@ SlidePhase Search::slide_to(int finger, double u) const {
   return sl;
 }
 
-bool Search::slide_clear(const std::vector<std::optional<double>>& u, int f, double u0,
+bool Search::slide_clear(std::span<const std::optional<double>> u, int f, double u0,
                          double u1) const {
   const double d = std::remainder(u1 - u0, kTwoPi);
   const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(d) / tuning_.slide_arc_step)));
@@ -189,156 +192,237 @@ bool Search::slide_clear(const std::vector<std::optional<double>>& u, int f, dou
   return true;
 }
 
+std::string Search::words_of(std::span<const RegraspStep> steps) {
+  std::string words;
+  for (const RegraspStep& st : steps) {
+    const char* word = "park";
+    switch (st.kind) {
+      case RegraspStep::Kind::park:
+        break;
+      case RegraspStep::Kind::slide:
+        word = "slide";
+        break;
+      case RegraspStep::Kind::move:
+        word = "move";
+        break;
+      case RegraspStep::Kind::place:
+        word = "place";
+        break;
+    }
+    words += (words.empty() ? "" : ", ") + std::string(word) + " " + std::to_string(st.finger + 1);
+  }
+  return words;
+}
+
 Regrasp Search::regrasp_of(std::span<const RegraspStep> steps, double margin) const {
   Regrasp r;
   for (const RegraspStep& st : steps) {
-    const char* word = "park";
     switch (st.kind) {
       case RegraspStep::Kind::park:
         r.moves.push_back(gait_to(st.finger, std::nullopt));
         break;
       case RegraspStep::Kind::slide:
         r.moves.push_back(slide_to(st.finger, st.u));
-        word = "slide";
         break;
       case RegraspStep::Kind::move:
       case RegraspStep::Kind::place:
         r.moves.push_back(gait_to(st.finger, st.u));
-        word = st.kind == RegraspStep::Kind::move ? "move" : "place";
         break;
     }
-    r.words +=
-        (r.words.empty() ? "" : ", ") + std::string(word) + " " + std::to_string(st.finger + 1);
   }
+  r.words = words_of(steps);
   r.margin = margin;
   return r;
 }
 
-std::vector<Regrasp> Search::regrasps(const Node& n) const {
+namespace {
+
+// The partial re-grasps of one level of Search::regrasps, flat, since a level holds
+// thousands: partial k's contacts (nullopt: in the air) and flags are its nf entries from
+// k · nf of `u` and `flags`, its steps the `depth` entries from k · depth of `steps`.
+struct Partials {
+  static constexpr std::uint8_t kMoved = 1, kHelper = 2;  // a helper: put down from the air
+  std::size_t nf = 0, depth = 0;
+  std::vector<std::optional<double>> u;
+  std::vector<std::uint8_t> flags;
+  std::vector<RegraspStep> steps;
+  std::vector<int> last;       // the finger of the last move (−1: none yet)
+  std::vector<double> margin;  // the least ε of the grasps that held while a finger moved
+
+  std::size_t size() const { return margin.size(); }
+  std::span<const std::optional<double>> u_of(std::size_t k) const {
+    return {u.data() + k * nf, nf};
+  }
+  std::span<const std::uint8_t> flags_of(std::size_t k) const {
+    return {flags.data() + k * nf, nf};
+  }
+  std::span<const RegraspStep> steps_of(std::size_t k) const {
+    return {steps.data() + k * depth, depth};
+  }
+  // Partial k of `from` (one step shorter) with finger f moved to `to` by `kind`, while the
+  // others held with ε `hold`.
+  void extend(const Partials& from, std::size_t k, int f, std::optional<double> to,
+              RegraspStep::Kind kind, double hold) {
+    const auto fi = static_cast<std::size_t>(f);
+    const std::size_t at = u.size();
+    const std::span<const std::optional<double>> pu = from.u_of(k);
+    const std::span<const std::uint8_t> pf = from.flags_of(k);
+    u.insert(u.end(), pu.begin(), pu.end());
+    flags.insert(flags.end(), pf.begin(), pf.end());
+    const bool helper = !pu[fi] && to && !(pf[fi] & kMoved);
+    u[at + fi] = to;
+    flags[at + fi] = helper ? kMoved | kHelper : kMoved;
+    const std::span<const RegraspStep> ps = from.steps_of(k);
+    steps.insert(steps.end(), ps.begin(), ps.end());
+    steps.push_back(RegraspStep{kind, f, to.value_or(0.0)});
+    last.push_back(f);
+    margin.push_back(std::min(from.margin[k], hold));
+  }
+  // The first `keep` of this level by margin, the larger first (ties in order).
+  Partials best(std::size_t keep) const {
+    std::vector<std::size_t> order(size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return margin[a] > margin[b]; });
+    if (order.size() > keep) order.resize(keep);
+    Partials out;
+    out.nf = nf;
+    out.depth = depth;
+    for (const std::size_t k : order) {
+      const auto pu = u_of(k);
+      const auto pf = flags_of(k);
+      const auto ps = steps_of(k);
+      out.u.insert(out.u.end(), pu.begin(), pu.end());
+      out.flags.insert(out.flags.end(), pf.begin(), pf.end());
+      out.steps.insert(out.steps.end(), ps.begin(), ps.end());
+      out.last.push_back(last[k]);
+      out.margin.push_back(margin[k]);
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
+RegraspOptions Search::regrasps(const Node& n) const {
   const State& s = n.state;
   const std::size_t nf = s.contacts.size();
   std::vector<std::vector<double>> cand(nf);
   for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
-  // A grasp under construction: each finger's contact (nullopt: in the air).
-  struct Partial {
-    std::vector<std::optional<double>> u;
-    std::vector<RegraspStep> steps;
-    int last = -1;  // the finger of the last move
-    std::vector<bool> moved;
-    std::vector<bool> helper;  // put down in this re-grasp from the air
-    double margin = kInf;
-  };
   std::vector<double> us;
   us.reserve(nf);
-  const auto eps = [&](const std::vector<std::optional<double>>& u, int without) {
+  const auto eps = [&](std::span<const std::optional<double>> u, int without) {
     us.clear();
     for (std::size_t i = 0; i < u.size(); ++i)
       if (u[i] && static_cast<int>(i) != without) us.push_back(*u[i]);
     return epsilon_of(us);
   };
-  Partial root;
+  // The grasp as it stands: the one partial of depth 0.
+  Partials level;
+  level.nf = nf;
   for (const Contact& c : s.contacts)
-    root.u.push_back(c.touching ? std::optional<double>(c.u) : std::nullopt);
-  root.moved.assign(nf, false);
-  root.helper.assign(nf, false);
+    level.u.push_back(c.touching ? std::optional<double>(c.u) : std::nullopt);
+  level.flags.assign(nf, 0);
+  level.last.push_back(-1);
+  level.margin.push_back(kInf);
 
-  std::vector<Regrasp> out;
-  std::vector<Partial> level{root};
+  RegraspOptions out;
   // Every finger may move once (and a helper go down and up again): a hand of n fingers may
   // need n gaits to pass from one grasp to another.
   const int max_gaits = std::max(tuning_.max_gaits, static_cast<int>(nf));
-  for (int depth = 0; depth < max_gaits && !level.empty(); ++depth) {
-    std::vector<Partial> next;
-    for (const Partial& p : level) {
+  for (int depth = 0; depth < max_gaits && level.size() > 0; ++depth) {
+    Partials next;
+    next.nf = nf;
+    next.depth = level.depth + 1;
+    for (std::size_t k = 0; k < level.size(); ++k) {
+      const std::span<const std::optional<double>> pu = level.u_of(k);
+      const std::span<const std::uint8_t> pf = level.flags_of(k);
       for (std::size_t fi = 0; fi < nf; ++fi) {
         // A finger acts once, except that a helper put down in this re-grasp may be
         // lifted and parked again (the paper's gait stages).
-        const bool helper = p.moved[fi] && p.helper[fi];
-        if (p.moved[fi] && !helper) continue;
+        const bool moved = (pf[fi] & Partials::kMoved) != 0;
+        const bool helper = moved && (pf[fi] & Partials::kHelper) != 0;
+        if (moved && !helper) continue;
         // Parking a helper straight after putting it down would undo it.
-        if (helper && p.last == static_cast<int>(fi)) continue;
+        if (helper && level.last[k] == static_cast<int>(fi)) continue;
         const int f = static_cast<int>(fi);
-        const bool down = p.u[fi].has_value();
+        const bool down = pu[fi].has_value();
         // Lifting f leaves the others to hold alone.
-        const double hold = down ? eps(p.u, f) : kInf;
+        const double hold = down ? eps(pu, f) : kInf;
         if (down && (hold < target_ || hold <= 0.0)) continue;
-        const auto extend = [&](std::optional<double> to, RegraspStep::Kind kind) {
-          Partial q = p;
-          q.u[fi] = to;
-          q.helper[fi] = !down && to.has_value() && !p.moved[fi];
-          q.moved[fi] = true;
-          q.steps.push_back(RegraspStep{kind, f, to.value_or(0.0)});
-          q.last = f;
-          q.margin = std::min(p.margin, hold);
-          next.push_back(std::move(q));
-        };
-        if (down) extend(std::nullopt, RegraspStep::Kind::park);
+        if (down) next.extend(level, k, f, std::nullopt, RegraspStep::Kind::park, hold);
         if (helper) continue;
         for (const double u : cand[fi]) {
-          if (!tip_clear(p.u, f, u)) continue;
-          if (down && task_.planner.allow_slide && slide_clear(p.u, f, *p.u[fi], u))
-            extend(u, RegraspStep::Kind::slide);
-          extend(u, down ? RegraspStep::Kind::move : RegraspStep::Kind::place);
+          if (!tip_clear(pu, f, u)) continue;
+          if (down && task_.planner.allow_slide && slide_clear(pu, f, *pu[fi], u))
+            next.extend(level, k, f, u, RegraspStep::Kind::slide, hold);
+          next.extend(level, k, f, u, down ? RegraspStep::Kind::move : RegraspStep::Kind::place,
+                      hold);
         }
       }
     }
     // The complete ones: force-closure at the end with ε ≥ target.
-    for (const Partial& q : next) {
-      const double end = eps(q.u, -1);
+    for (std::size_t k = 0; k < next.size(); ++k) {
+      const double end = eps(next.u_of(k), -1);
       if (end < target_ || end <= 0.0) continue;
-      out.push_back(regrasp_of(q.steps, std::min(q.margin, end)));
+      out.add(next.steps_of(k), std::min(next.margin[k], end));
     }
-    std::stable_sort(next.begin(), next.end(),
-                     [](const Partial& a, const Partial& b) { return a.margin > b.margin; });
-    if (next.size() > tuning_.kept_per_level) next.resize(tuning_.kept_per_level);
-    level = std::move(next);
+    level = next.best(tuning_.kept_per_level);
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const Regrasp& a, const Regrasp& b) { return a.margin > b.margin; });
+  std::stable_sort(out.list.begin(), out.list.end(),
+                   [](const RegraspOptions::Option& a, const RegraspOptions::Option& b) {
+                     return a.margin > b.margin;
+                   });
   return out;
 }
 
 void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, const Push& push) {
   const double remaining = path_.goal - n->progress;
   forget_look_ahead();
-  std::vector<Regrasp> options = regrasps(*n);
-  if (options.empty())
+  RegraspOptions options = regrasps(*n);
+  if (options.size() == 0)
     blocked = "no re-grasp keeps ε ≥ " + format_double(target_) + " at " +
               format_double(n->rotation / kDeg) + "°" + translation_words(*n);
-  if (n->phases.empty()) options.insert(options.begin(), Regrasp{});
+  // At the root also the roll straight away: no steps, first.
+  if (n->phases.empty()) options.list.insert(options.list.begin(), RegraspOptions::Option{});
+  const std::size_t count = options.size();
   // The look-ahead of every option in two parts: the rolls it combines, which bound its
   // reach, for all; then the reach itself (force closure along the rolls, the dear part) in
   // order of the bound, until no option left unmeasured could be among those kept.
-  std::vector<std::optional<LookAhead>> rolls(options.size());
+  std::vector<std::optional<LookAhead>> rolls(count);
   std::vector<std::size_t> order;
-  for (std::size_t k = 0; k < options.size(); ++k) {
+  for (std::size_t k = 0; k < count; ++k) {
     if (check_stop()) return;
-    rolls[k] = look_ahead_rolls(n->state, options[k], remaining);
+    rolls[k] = look_ahead_rolls(n->state, options.steps_of(k), 0.0, remaining);
     if (rolls[k] && rolls[k]->bound > 0.0) order.push_back(k);
   }
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return rolls[a]->bound > rolls[b]->bound; });
-  std::vector<std::size_t> scored;  // the options measured with a reach > 0
+  std::vector<double> score(count, 0.0);  // the look-ahead's reach (rad)
+  std::vector<std::size_t> scored;        // the options measured with a reach > 0
   // By the look-ahead's reach; ties to the larger margin (the options come by margin).
   const auto by_reach = [&](std::size_t a, std::size_t b) {
-    return options[a].score != options[b].score ? options[a].score > options[b].score : a < b;
+    return score[a] != score[b] ? score[a] > score[b] : a < b;
   };
   // The kept ones (at most two of a kind) among the options in `ranked`, in its order.
+  std::map<std::size_t, std::string> words;
   const auto kept_of = [&](const std::vector<std::size_t>& ranked) {
     std::vector<std::size_t> kept;
     std::map<std::string, int> per_kind;
     for (const std::size_t k : ranked) {
       if (static_cast<int>(kept.size()) >= tuning_.candidates) break;
-      if (++per_kind[options[k].words] <= 2) kept.push_back(k);
+      auto [it, fresh] = words.try_emplace(k);
+      if (fresh) it->second = words_of(options.steps_of(k));
+      if (++per_kind[it->second] <= 2) kept.push_back(k);
     }
     return kept;
   };
   std::size_t next_check = static_cast<std::size_t>(tuning_.candidates);
   for (std::size_t j = 0; j < order.size(); ++j) {
     if (check_stop()) return;
-    Regrasp& r = options[order[j]];
-    r.score = look_ahead_reach(*rolls[order[j]]);
-    if (r.score > 0.0) scored.push_back(order[j]);
+    const std::size_t k = order[j];
+    score[k] = look_ahead_reach(*rolls[k]);
+    if (score[k] > 0.0) scored.push_back(k);
     if (j + 1 == order.size() || j + 1 < next_check) continue;
     next_check += next_check / 2;
     // Every option not measured reaches at most `rest`, and one that reaches it comes after
@@ -347,17 +431,20 @@ void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, 
     // that is kept, the rest is moot.
     const double rest = rolls[order[j + 1]]->bound;
     std::vector<std::size_t> above;
-    for (const std::size_t k : scored)
-      if (options[k].score > rest || (options[k].score == rest && k < order[j + 1]))
-        above.push_back(k);
+    for (const std::size_t i : scored)
+      if (score[i] > rest || (score[i] == rest && i < order[j + 1])) above.push_back(i);
     std::sort(above.begin(), above.end(), by_reach);
     if (static_cast<int>(kept_of(above).size()) >= tuning_.candidates) break;
   }
   std::sort(scored.begin(), scored.end(), by_reach);
   for (const std::size_t k : kept_of(scored)) {
-    Regrasp& r = options[k];
+    // Made into its phases, each gait's target the posture its look-ahead chose.
+    Regrasp r = regrasp_of(options.steps_of(k), options.list[k].margin);
+    for (Phase& move : r.moves)
+      if (auto* g = std::get_if<GaitPhase>(&move); g && g->target.u)
+        g->target = *roll_placed(n->state, g->finger, *g->target.u, remaining, 0.0).placement;
     const double f = static_cast<double>(n->stages.size()) + (r.moves.empty() ? 1.0 : 2.0) +
-                     stages_left(std::abs(remaining) - r.score);
+                     stages_left(std::abs(remaining) - score[k]);
     const double margin = r.moves.empty() ? n->min_epsilon : std::min(n->min_epsilon, r.margin);
     push(Entry{f, margin, 0, 0, n, RegraspThenRoll{std::move(r)}});
   }

@@ -160,65 +160,51 @@ const Search::FingerRoll& Search::roll_placed(const State& s, int f, double u, d
   return *memo;
 }
 
-double Search::look_ahead(const State& s, Regrasp& r, double remaining) {
-  const std::optional<LookAhead> rolls = look_ahead_rolls(s, r, remaining);
+double Search::look_ahead(const State& s, std::span<const RegraspStep> steps, double weight,
+                          double remaining) {
+  const std::optional<LookAhead> rolls = look_ahead_rolls(s, steps, weight, remaining);
   return rolls ? look_ahead_reach(*rolls) : 0.0;
 }
 
-std::optional<Search::LookAhead> Search::look_ahead_rolls(const State& s, Regrasp& r,
-                                                          double remaining) {
+std::optional<Search::LookAhead> Search::look_ahead_rolls(const State& s,
+                                                          std::span<const RegraspStep> steps,
+                                                          double weight, double remaining) {
   LookAhead out;
   out.rolls.assign(s.contacts.size(), nullptr);
   std::vector<const FingerRoll*>& rolls = out.rolls;
   std::vector<bool> down = sim::touching_mask(s);
-  // Each move's finger and the roll it would roll with; false: a finger put down or slid
-  // where no posture rolls.
-  for (Phase& move : r.moves) {
-    const bool placed = on_phase(
-        move,
-        [&](SlidePhase& sl) {
-          // The posture a slide leaves is the slide's own; the best one at its end stands in
-          // for it (the roll after it is simulated from where the slide really ends).
-          const FingerRoll& fr = roll_placed(s, sl.finger, sl.u, remaining, r.weight);
-          if (!fr.placement) return false;
-          FINGERGAIT_DEMAND(sl.finger >= 0 && static_cast<std::size_t>(sl.finger) < rolls.size());
-          rolls[static_cast<std::size_t>(sl.finger)] = &fr;
-          return true;
-        },
-        [&](GaitPhase& g) {
-          const auto fi = static_cast<std::size_t>(g.finger);
-          FINGERGAIT_DEMAND(fi < rolls.size() && down.size() == rolls.size());
-          if (!g.target.u) {
-            down[fi] = false;
-            rolls[fi] = nullptr;
-            return true;
-          }
-          const FingerRoll& fr = roll_placed(s, g.finger, *g.target.u, remaining, r.weight);
-          if (!fr.placement) return false;
-          g.target = *fr.placement;
-          down[fi] = true;
-          rolls[fi] = &fr;
-          return true;
-        },
-        [](RollPhase&) -> bool { FINGERGAIT_UNREACHABLE("a roll among a re-grasp's moves"); });
-    if (!placed) return std::nullopt;
+  // Each step's finger and the roll it would roll with; a finger put down or slid where no
+  // posture rolls: none. The posture a slide leaves is the slide's own; the best one at its
+  // end stands in for it (the roll after it is simulated from where the slide really ends).
+  for (const RegraspStep& st : steps) {
+    const auto fi = static_cast<std::size_t>(st.finger);
+    FINGERGAIT_DEMAND(fi < rolls.size() && down.size() == rolls.size());
+    if (st.kind == RegraspStep::Kind::park) {
+      down[fi] = false;
+      rolls[fi] = nullptr;
+      continue;
+    }
+    const FingerRoll& fr = roll_placed(s, st.finger, st.u, remaining, weight);
+    if (!fr.placement) return std::nullopt;
+    if (st.kind != RegraspStep::Kind::slide) down[fi] = true;
+    rolls[fi] = &fr;
   }
   bool any = false;
   for (std::size_t i = 0; i < down.size(); ++i) {
     if (!down[i]) continue;
     any = true;
-    if (!rolls[i]) rolls[i] = &roll_in_place(s, static_cast<int>(i), remaining, r.weight);
+    if (!rolls[i]) rolls[i] = &roll_in_place(s, static_cast<int>(i), remaining, weight);
   }
   if (!any) return std::nullopt;
   // The fingers' rolls share their steps: the grasp's roll is checked at those of the one with
   // the fewest (the first such).
-  std::size_t steps = std::numeric_limits<std::size_t>::max();
+  std::size_t fewest = std::numeric_limits<std::size_t>::max();
   for (const FingerRoll* fr : rolls)
-    if (fr && fr->u.size() < steps) {
-      steps = fr->u.size();
+    if (fr && fr->u.size() < fewest) {
+      fewest = fr->u.size();
       out.shortest = fr;
     }
-  out.bound = steps == 0 ? 0.0 : out.shortest->alpha[steps - 1];
+  out.bound = fewest == 0 ? 0.0 : out.shortest->alpha[fewest - 1];
   return out;
 }
 
