@@ -9,6 +9,7 @@ fingergait_add_library(plan
     src/search_periods.cpp
     src/search_regrasps.cpp
     src/search_rolls.cpp
+    src/simulation_memo.cpp
     src/regrasp_path.cpp
     src/plan_record.cpp
     src/task_yaml.cpp

@@ -32,6 +32,7 @@ std::string plan_json(const Task& task, const PlanResult& r) {
                                                          : nlohmann::ordered_json(nullptr);
   j["expansions"] = st.expansions;
   j["simulated_rows"] = st.simulated_rows;
+  j["repeated_rows"] = st.repeated_rows;
   j["look_ahead_steps"] = st.look_ahead_steps;
   j["wall_s"] = st.wall_s;
   j["blocked_by"] =

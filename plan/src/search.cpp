@@ -21,6 +21,7 @@
 #include "fingergait/sim/load.h"
 #include "fingergait/sim/placement.h"
 #include "regrasp_path.h"
+#include "simulation_memo.h"
 
 namespace fingergait::plan::internal {
 
@@ -375,21 +376,43 @@ bool Search::check_stop() {
 }
 
 Simulated Search::simulate(const State& from, const std::vector<Phase>& phases, int first_index) {
+  std::string key = SimulationMemo::key_of(from, phases, first_index);
+  // A repeat: the same result, its rows counted as if simulated again. Not where the search
+  // stops or its budget would end within it: the simulation must then stop as it would.
+  if (const SimulationMemo::Held* held = simulations_.find(key); held && !check_stop()) {
+    const auto rows = static_cast<long>(held->result.trajectory.rows.size());
+    if (rows_ + rows < budget()) {
+      expansions_ += static_cast<long>(held->phases_run);
+      rows_ += rows;
+      repeated_rows_ += rows;
+      return held->result;
+    }
+  }
   Simulated out{from, {}, std::nullopt};
+  bool cut_short = false;
   sim::RunControl within;
   within.friction_margin = task_.planner.mu_margin != 1.0;  // Search::holds reads it then only
   within.stop = [&]() -> std::optional<std::string> {
-    if (check_stop()) return stop_cause_;
-    if (rows_ + static_cast<long>(out.trajectory.rows.size()) >= budget())
+    if (check_stop()) {
+      cut_short = true;
+      return stop_cause_;
+    }
+    if (rows_ + static_cast<long>(out.trajectory.rows.size()) >= budget()) {
+      cut_short = true;
       return "the search's budget";
+    }
     return std::nullopt;
   };
-  for (std::size_t k = 0; k < phases.size() && !out.failure; ++k) {
+  std::size_t run = 0;
+  for (; run < phases.size() && !out.failure; ++run) {
     ++expansions_;
-    out.failure = runner_.run(phases[k], first_index + static_cast<int>(k), out.state,
+    out.failure = runner_.run(phases[run], first_index + static_cast<int>(run), out.state,
                               out.trajectory, within);
   }
   rows_ += static_cast<long>(out.trajectory.rows.size());
+  // The search reads the same rows whether they are simulated or repeated.
+  SimulationMemo::slim(out.trajectory);
+  if (!cut_short) simulations_.add(std::move(key), out, run);
   return out;
 }
 
@@ -415,6 +438,7 @@ PlanStats Search::stats_of(const Node& n) const {
   if (!n.phases.empty()) st.translation = n.state.X_WO.p - task_.scenario.initial_pose.p;
   st.expansions = expansions_;
   st.simulated_rows = rows_;
+  st.repeated_rows = repeated_rows_;
   st.look_ahead_steps = horizon_steps_;
   st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   st.stage_records = n.stages;

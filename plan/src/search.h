@@ -31,6 +31,7 @@
 #include "moves.h"
 #include "node.h"
 #include "regrasp_path.h"
+#include "simulation_memo.h"
 #include "tuning.h"
 
 namespace fingergait::plan::internal {
@@ -424,6 +425,8 @@ class Search {
       epsilon_memo_;
   mutable std::unordered_map<double, Vec2> point_memo_;
   mutable std::unordered_map<double, EdgeWrenches> wrench_memo_;
+  // The simulations done, for the searches that repeat them (simulation_memo.h).
+  SimulationMemo simulations_{tuning_.memo_rows};
   PlanControl control_;
   std::chrono::steady_clock::time_point start_;
   // The line from the start pose to the goal's along which every roll moves the object, and
@@ -437,6 +440,7 @@ class Search {
   // or the goal is not a rotation beyond it alone (period closures are then not tried).
   double period_ = 0.0;
   long rows_ = 0;
+  long repeated_rows_ = 0;  // of rows_, those of repeats answered from simulations_
   long horizon_steps_ = 0;
   long expansions_ = 0;
   double best_progress_ = 0.0;  // |σ|

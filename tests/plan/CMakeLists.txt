@@ -55,5 +55,6 @@ fingergait_add_test_suite(units SOURCES
   search_periods_test.cpp
   search_regrasps_test.cpp
   search_rolls_test.cpp
+  simulation_memo_test.cpp
   LIBS fingergait::plan fingergait_test_support fingergait_test_example nlohmann_json::nlohmann_json)
 target_include_directories(plan_units PRIVATE ${PROJECT_SOURCE_DIR}/plan/src)

@@ -76,6 +76,7 @@ PlanResult result_of(bool found) {
   st.translation = Vec2(0.5, -0.25);
   st.expansions = 7;
   st.simulated_rows = 1234;
+  st.repeated_rows = 234;
   st.look_ahead_steps = 56;
   st.wall_s = 1.5;
   st.blocked_by = "the budget";
@@ -91,12 +92,26 @@ TEST(PlanRecord, PlanJsonReadsBackWithTheDocumentedKeys) {
   EXPECT_EQ(text.back(), '\n');
   EXPECT_EQ(text.rfind("{\n  \"found\": true,\n", 0), 0u) << text;  // two-space indents
   const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
-  const std::vector<std::string> keys{
-      "found",       "goal_rotation", "rotation",       "goal_translation",
-      "translation", "stages",        "rolls",          "gaits",
-      "slides",      "min_epsilon",   "min_clearance",  "mu_critical",
-      "mu_margin",   "expansions",    "simulated_rows", "look_ahead_steps",
-      "wall_s",      "blocked_by",    "stage_records"};
+  const std::vector<std::string> keys{"found",
+                                      "goal_rotation",
+                                      "rotation",
+                                      "goal_translation",
+                                      "translation",
+                                      "stages",
+                                      "rolls",
+                                      "gaits",
+                                      "slides",
+                                      "min_epsilon",
+                                      "min_clearance",
+                                      "mu_critical",
+                                      "mu_margin",
+                                      "expansions",
+                                      "simulated_rows",
+                                      "repeated_rows",
+                                      "look_ahead_steps",
+                                      "wall_s",
+                                      "blocked_by",
+                                      "stage_records"};
   std::vector<std::string> got;
   for (const auto& item : j.items()) got.push_back(item.key());
   EXPECT_EQ(got, keys);
@@ -108,6 +123,7 @@ TEST(PlanRecord, PlanJsonReadsBackWithTheDocumentedKeys) {
   EXPECT_EQ(j["mu_critical"].get<double>(), 0.2);
   EXPECT_DOUBLE_EQ(j["mu_margin"].get<double>(), 1.5);  // 0.3 / 0.2
   EXPECT_EQ(j["simulated_rows"].get<long>(), 1234);
+  EXPECT_EQ(j["repeated_rows"].get<long>(), 234);
   EXPECT_TRUE(j["blocked_by"].is_null());  // found
   ASSERT_EQ(j["stage_records"].size(), 2u);
   const auto& regrasp = j["stage_records"][0];

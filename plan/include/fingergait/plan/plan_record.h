@@ -32,9 +32,10 @@ std::string plan_yaml(const std::string& task_path, const Task& task, const Plan
 // plan.json's text (two-space indents, a final newline): found, goal_rotation, rotation,
 // goal_translation [x, y], translation [x, y] (reached), stages, rolls, gaits, slides, min_epsilon,
 // min_clearance, mu_critical (the largest over the rows, PlanStats) and mu_margin (mu /
-// mu_critical; each null where not finite), expansions, simulated_rows, look_ahead_steps, wall_s,
-// blocked_by (null when found) and stage_records [{kind, phases [first, last], ended_by, modes,
-// rotation (rolls), min_epsilon, min_clearance}].
+// mu_critical; each null where not finite), expansions, simulated_rows, repeated_rows (of
+// simulated_rows, those answered from the memo: PlanStats), look_ahead_steps, wall_s, blocked_by
+// (null when found) and stage_records [{kind, phases [first, last], ended_by, modes, rotation
+// (rolls), min_epsilon, min_clearance}].
 std::string plan_json(const Task& task, const PlanResult& result);
 
 }  // namespace fingergait::plan

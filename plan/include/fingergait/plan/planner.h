@@ -162,7 +162,10 @@ struct PlanStats {
   Vec2 translation = Vec2::Zero();  // reached: the object's displacement
   long expansions = 0;              // simulated phases
   long simulated_rows = 0;          // rows the simulations produced (the budget's unit)
-  long look_ahead_steps = 0;        // steps of the single-finger look-ahead rolls
+  // Of them, the rows of simulations repeated (the same phases from the same state): answered
+  // from the search's memo, not simulated again, and counted as if they were.
+  long repeated_rows = 0;
+  long look_ahead_steps = 0;  // steps of the single-finger look-ahead rolls
   double wall_s = 0.0;
   std::vector<StageRecord> stage_records;
   std::string blocked_by;  // when no plan: what stopped the furthest partial plan
