@@ -113,8 +113,9 @@ class Search {
   // --- The memos of the contacts' geometry (search_regrasps.cpp) ---
 
   // ε of the contacts at u (epsilon_l1 of their grasp map; 0 when not force-closure),
-  // memoised by the contacts.
-  double epsilon_of(std::span<const double> u) const;
+  // memoised by the contacts; min(ε, cap) where a cap is given, which costs less where ε is
+  // the larger (epsilon_afresh), and is computed again only for a cap above one it met.
+  double epsilon_of(std::span<const double> u, double cap = kInf) const;
   // The curve's point p(u) and edge wrenches at u, memoised by u: the search meets the same
   // contacts (the grid's, where a finger stands, its look-ahead roll's) many times over.
   const Vec2& point_at(double u) const;
@@ -421,7 +422,12 @@ class Search {
       return std::ranges::equal(a, b);
     }
   };
-  mutable std::unordered_map<std::vector<double>, double, ContactsHash, ContactsEqual>
+  // ε, or where `exact` is false only that ε ≥ value (found with the cap `value`).
+  struct KnownEpsilon {
+    double value = 0.0;
+    bool exact = true;
+  };
+  mutable std::unordered_map<std::vector<double>, KnownEpsilon, ContactsHash, ContactsEqual>
       epsilon_memo_;
   mutable std::unordered_map<double, Vec2> point_memo_;
   mutable std::unordered_map<double, EdgeWrenches> wrench_memo_;

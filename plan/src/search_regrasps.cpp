@@ -1,6 +1,7 @@
 // Contacts, re-grasps and initial grasps of search.h.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -71,18 +72,35 @@ std::optional<Root> Search::clear_root(std::vector<sim::FingerPlacement> placeme
 }
 
 std::size_t Search::ContactsHash::operator()(std::span<const double> u) const {
-  std::size_t h = u.size();
-  for (const double x : u) h = h * 1000003u ^ std::hash<double>{}(x);
-  return h;
+  // The bits of each u mixed in (splitmix64's finaliser): cheaper than std::hash<double>'s
+  // byte hash, and as good for keys that differ in their low bits.
+  std::uint64_t h = u.size();
+  for (const double x : u) {
+    std::uint64_t z = std::bit_cast<std::uint64_t>(x) + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    h ^= z ^ (z >> 31);
+  }
+  return static_cast<std::size_t>(h);
 }
 
-double Search::epsilon_of(std::span<const double> u) const {
+double Search::epsilon_of(std::span<const double> u, double cap) const {
   if (u.size() < 2) return 0.0;
   // The same contacts recur (grid contacts, the same grasp met from many nodes): ε depends
-  // on them alone, so each set is computed once.
-  if (const auto it = epsilon_memo_.find(u); it != epsilon_memo_.end()) return it->second;
-  const double eps = epsilon_afresh(u);
-  epsilon_memo_.emplace(std::vector<double>(u.begin(), u.end()), eps);
+  // on them alone, so each set is computed once (again only for a larger cap).
+  // epsilon_afresh's value e is ε exactly where e < cap, else ε ≥ cap = e.
+  const auto it = epsilon_memo_.find(u);
+  if (it != epsilon_memo_.end()) {
+    const KnownEpsilon& known = it->second;
+    if (known.exact) return std::min(known.value, cap);
+    if (cap <= known.value) return cap;
+  }
+  const double eps = epsilon_afresh(u, cap);
+  const KnownEpsilon now{eps, eps < cap || !std::isfinite(cap)};
+  if (it != epsilon_memo_.end())
+    it->second = now;
+  else
+    epsilon_memo_.emplace(std::vector<double>(u.begin(), u.end()), now);
   return eps;
 }
 
@@ -311,11 +329,13 @@ RegraspOptions Search::regrasps(const Node& n) const {
   for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
   std::vector<double> us;
   us.reserve(nf);
-  const auto eps = [&](std::span<const std::optional<double>> u, int without) {
+  // ε of the contacts of u but `without`'s, capped at `cap`: a partial's margin, which is at
+  // least the target, so that min(margin, ε) and whether ε ≥ target come out as uncapped.
+  const auto eps = [&](std::span<const std::optional<double>> u, int without, double cap) {
     us.clear();
     for (std::size_t i = 0; i < u.size(); ++i)
       if (u[i] && static_cast<int>(i) != without) us.push_back(*u[i]);
-    return epsilon_of(us);
+    return epsilon_of(us, cap);
   };
   // The grasp as it stands: the one partial of depth 0.
   Partials level;
@@ -348,7 +368,7 @@ RegraspOptions Search::regrasps(const Node& n) const {
         const int f = static_cast<int>(fi);
         const bool down = pu[fi].has_value();
         // Lifting f leaves the others to hold alone.
-        const double hold = down ? eps(pu, f) : kInf;
+        const double hold = down ? eps(pu, f, level.margin[k]) : kInf;
         if (down && (hold < target_ || hold <= 0.0)) continue;
         if (down) next.extend(level, k, f, std::nullopt, RegraspStep::Kind::park, hold);
         if (helper) continue;
@@ -363,7 +383,7 @@ RegraspOptions Search::regrasps(const Node& n) const {
     }
     // The complete ones: force-closure at the end with ε ≥ target.
     for (std::size_t k = 0; k < next.size(); ++k) {
-      const double end = eps(next.u_of(k), -1);
+      const double end = eps(next.u_of(k), -1, next.margin[k]);
       if (end < target_ || end <= 0.0) continue;
       out.add(next.steps_of(k), std::min(next.margin[k], end));
     }
