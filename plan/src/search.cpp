@@ -248,9 +248,9 @@ void Search::regrasp_and_roll(const std::shared_ptr<const Node>& from, const Reg
   auto shared = std::make_shared<const Node>(std::move(*after));
   roll_after(shared, 0.0, arrive, push);
   // The roll again with each other redundancy resolution, for later, estimated from its
-  // look-ahead. The look-ahead's memo is the expanded node's: cleared for this one.
+  // look-ahead, from this node's memo (the expanded node's was the one in use).
   const double remaining = path_.goal - shared->progress;
-  forget_in_place();
+  look_from(shared->state, remaining);
   for (const double weight : tuning_.rolling_weights) {
     if (weight == 0.0) continue;
     const double reach = look_ahead(shared->state, {}, weight, remaining);

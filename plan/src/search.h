@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <map>
@@ -394,23 +395,24 @@ class Search {
   const Task& task_;
   const sim::Model& model_;
   sim::PhaseRunner runner_;
-  // The look-ahead's rolls of the node being expanded.
-  std::map<std::pair<int, double>, std::optional<FingerRoll>> in_place_;         // (f, weight)
-  std::map<std::tuple<int, double, double>, std::optional<FingerRoll>> placed_;  // (f, u, weight)
-  // The look-ahead's reach (look_ahead) by the margin target and the roll of each finger
-  // down after the re-grasp (nullptr: in the air), the rolls those of in_place_ and placed_.
+  // The look-ahead's memos of one state: its rolls in place by (f, weight), its placed rolls
+  // by (f, u, weight), and the reaches (look_ahead) by the margin target and the roll of each
+  // finger down after the re-grasp (nullptr: in the air), those rolls this memo's. Each is a
+  // function of the state and the path still to go alone, and states recur: the searches at
+  // the several margin targets expand the same nodes (the five-finger superellipse turned
+  // 360° of tests/plan/hidden expands 12 states 40 times).
   using LookAheadKey = std::pair<double, std::vector<const FingerRoll*>>;
-  std::map<LookAheadKey, double> look_memo_;
-  // The look-ahead's memos dropped for the next node (the rolls in place, and with them the
-  // reaches keyed by them), or all of them with the placed rolls too.
-  void forget_in_place() {
-    in_place_.clear();
-    look_memo_.clear();
-  }
-  void forget_look_ahead() {
-    forget_in_place();
-    placed_.clear();
-  }
+  struct LookAheadMemo {
+    std::map<std::pair<int, double>, std::optional<FingerRoll>> in_place;
+    std::map<std::tuple<int, double, double>, std::optional<FingerRoll>> placed;
+    std::map<LookAheadKey, double> reach;
+  };
+  // Makes the memo of state s, `remaining` of the path still to go, the look-ahead's (look_);
+  // the memos of the last tuning_.look_ahead_states states are kept, the oldest dropped first.
+  void look_from(const State& s, double remaining);
+  LookAheadMemo* look_ = nullptr;
+  std::unordered_map<std::string, std::unique_ptr<LookAheadMemo>> look_memos_;
+  std::deque<std::string> look_order_;  // their keys, oldest first
   // The memos of epsilon_of, point_at and wrenches_at, by the contacts' exact u.
   struct ContactsHash {
     using is_transparent = void;

@@ -398,7 +398,7 @@ RegraspOptions Search::regrasps(const Node& n) const {
 
 void Search::expand(const std::shared_ptr<const Node>& n, std::string& blocked, const Push& push) {
   const double remaining = path_.goal - n->progress;
-  forget_look_ahead();
+  look_from(n->state, remaining);
   RegraspOptions options = regrasps(*n);
   if (options.size() == 0)
     blocked = "no re-grasp keeps ε ≥ " + format_double(target_) + " at " +
@@ -522,7 +522,7 @@ std::vector<Root> Search::initial_grasps() {
   const double remaining = path_.goal;
   std::vector<std::vector<double>> cand(nf);
   for (std::size_t i = 0; i < nf; ++i) cand[i] = contact_candidates(s, static_cast<int>(i));
-  forget_look_ahead();
+  look_from(s, remaining);
   std::vector<Root> roots = pair_roots(s, ranked_pairs(s, cand, remaining), remaining);
   // Grasps of more fingers: each pair's root with the other fingers put down too, one
   // after the other (in finger order), each at the candidate contact that leaves the

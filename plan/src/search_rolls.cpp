@@ -121,9 +121,24 @@ Search::FingerRoll Search::horizon(const State& s, int f, const Joints& q0, cons
   return FingerRoll{path.reach, path.alpha, path.u, std::nullopt};
 }
 
+void Search::look_from(const State& s, double remaining) {
+  std::string key = SimulationMemo::key_of(s, {}, 0);
+  key.append(reinterpret_cast<const char*>(&remaining), sizeof remaining);
+  auto [it, fresh] = look_memos_.try_emplace(key);
+  if (fresh) {
+    it->second = std::make_unique<LookAheadMemo>();
+    look_order_.push_back(std::move(key));
+    while (look_order_.size() > std::max<std::size_t>(1, tuning_.look_ahead_states)) {
+      look_memos_.erase(look_order_.front());
+      look_order_.pop_front();
+    }
+  }
+  look_ = it->second.get();
+}
+
 const Search::FingerRoll& Search::roll_in_place(const State& s, int f, double remaining,
                                                 double weight) {
-  auto& memo = in_place_[{f, weight}];
+  auto& memo = look_->in_place[{f, weight}];
   if (!memo)
     memo = horizon(s, f, s.q[static_cast<std::size_t>(f)], s.contacts[static_cast<std::size_t>(f)],
                    remaining, weight);
@@ -132,7 +147,7 @@ const Search::FingerRoll& Search::roll_in_place(const State& s, int f, double re
 
 const Search::FingerRoll& Search::roll_placed(const State& s, int f, double u, double remaining,
                                               double weight) {
-  auto& memo = placed_[{f, u, weight}];
+  auto& memo = look_->placed[{f, u, weight}];
   if (memo) return *memo;
   FingerRoll best;
   const Vec2 n_W = rotate(s.X_WO.theta, model_.curve->inward_normal(u));
@@ -212,7 +227,7 @@ double Search::look_ahead_reach(const LookAhead& a) {
   // Re-grasps that leave the same fingers down on the same rolls (moves in another order, a
   // helper put down and parked again) share their look-ahead.
   LookAheadKey key{target_, a.rolls};
-  if (const auto it = look_memo_.find(key); it != look_memo_.end()) return it->second;
+  if (const auto it = look_->reach.find(key); it != look_->reach.end()) return it->second;
   // Force closure along the way, every step.
   double ok = 0.0;
   for (std::size_t k = 0; k < a.shortest->u.size(); ++k) {
@@ -223,7 +238,7 @@ double Search::look_ahead_reach(const LookAhead& a) {
     if (e < target_ || e <= 0.0) break;
     ok = a.shortest->alpha[k];
   }
-  look_memo_.emplace(std::move(key), ok);
+  look_->reach.emplace(std::move(key), ok);
   return ok;
 }
 

@@ -84,6 +84,8 @@ struct PlannerTuning {
   // what a repeated period's copies turned more or less than the period (planner.cpp): a
   // rounding error's consequence, never a plan's shortfall.
   double trimmable = 1e-4;
+  // The states whose look-ahead memos are kept (Search::look_from).
+  std::size_t look_ahead_states = 256;
   // The rows the memo of simulations holds at most (simulation_memo.h): about 0.3 GB.
   std::size_t memo_rows = 600000;
   // A period's closing gaits at most, and the paths of them tried (close_to).

@@ -520,6 +520,10 @@ void InterferenceChecker::Query::query_culled() {
     const Body& body = bodies[b];
     for (int k = 0; k < ncaps; ++k) {
       const Circle& circle = checker.cap_circle_[k];
+      // A cap clearly farther than `upper` is passed over before the square root (by a
+      // relative margin far above the rounding of the test after it, which decides the rest).
+      const double reach = upper + body.bound + circle.r;
+      if ((body.centre - circle.c).squaredNorm() > 1.000001 * reach * reach) continue;
       const double lower = (body.centre - circle.c).norm() - body.bound - circle.r;
       if (lower > upper) continue;
       upper = std::min(

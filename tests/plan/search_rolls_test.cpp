@@ -2,7 +2,8 @@
 // grasp (Search::roll_from) comes to rest (until: end), its rotation an angle the scenario file
 // writes exactly, and every row of it replayed by the simulator from the same state keeps the
 // margin target: force-closure by the GLPK LP reference, ε ≥ target, no elbow near straight.
-// A target above the grasp's own ε leaves no roll.
+// A target above the grasp's own ε leaves no roll. The look-ahead's memos kept per state
+// (Search::look_from) change what is computed, not what is found.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,7 @@
 
 #include "fingergait/core/wrench.h"
 #include "fingergait/plan/task.h"
+#include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/grasp.h"
 #include "fingergait/sim/simulator.h"
 #include "paper_task.h"
@@ -77,6 +79,24 @@ TEST(SearchRolls, ATargetAboveTheGraspsMarginLeavesNoRoll) {
   const double eps = start_node(task)->min_epsilon;
   ASSERT_GT(eps, 0.0);
   EXPECT_TRUE(roll_at(task, eps * 1.01).empty());
+}
+
+// The five-finger superellipse turned 180° of tests/plan/hidden: its searches at several
+// margin targets expand the same states. With one state's memo kept the look-ahead computes
+// its rolls again for each; with the default, once; the plan is the same.
+TEST(SearchRolls, TheLookAheadsMemosPerStateChangeNothingButTheWork) {
+  const Task task = load_task(std::string(FINGERGAIT_SOURCE_DIR) +
+                              "/tests/plan/hidden/superellipse_five_fingers_180.yaml");
+  PlannerTuning one;
+  one.look_ahead_states = 1;
+  const PlanResult a = Search(task, PlanControl{}).run();
+  const PlanResult b = Search(task, PlanControl{}, one).run();
+  ASSERT_TRUE(a.found);
+  ASSERT_TRUE(b.found);
+  EXPECT_EQ(record::scenario_to_yaml(a.scenario), record::scenario_to_yaml(b.scenario));
+  EXPECT_EQ(a.stats.simulated_rows, b.stats.simulated_rows);
+  EXPECT_EQ(a.stats.min_epsilon, b.stats.min_epsilon);
+  EXPECT_LT(a.stats.look_ahead_steps, b.stats.look_ahead_steps);
 }
 
 }  // namespace

@@ -165,7 +165,9 @@ struct PlanStats {
   // Of them, the rows of simulations repeated (the same phases from the same state): answered
   // from the search's memo, not simulated again, and counted as if they were.
   long repeated_rows = 0;
-  long look_ahead_steps = 0;  // steps of the single-finger look-ahead rolls
+  // Steps of the single-finger look-ahead rolls computed (a state expanded again, by the search
+  // at another margin target, reuses its rolls).
+  long look_ahead_steps = 0;
   double wall_s = 0.0;
   std::vector<StageRecord> stage_records;
   std::string blocked_by;  // when no plan: what stopped the furthest partial plan
