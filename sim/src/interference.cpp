@@ -434,6 +434,26 @@ struct InterferenceChecker::Query {
     return involved(a / 4) || involved(b / 4);
   }
   int body_count() const { return static_cast<int>(bodies.size()); }
+  // Calls visit(a, b) for every body pair that counts (body_pair), a < b: for one finger only,
+  // its bodies against the others' and its own self pairs, without passing over the rest.
+  template <class Visit>
+  void for_each_body_pair(Visit&& visit) const {
+    const int nb = body_count();
+    if (only < 0) {
+      for (int a = 0; a < nb; ++a)
+        for (int b = a + 1; b < nb; ++b)
+          if (body_pair(a, b)) visit(a, b);
+      return;
+    }
+    const int first = 4 * only;
+    for (int a = 0; a < first; ++a)
+      for (int b = first; b < first + 4; ++b) visit(a, b);
+    for (int a = first; a < first + 4; ++a) {
+      for (int b = a + 1; b < first + 4; ++b)
+        if (body_pair(a, b)) visit(a, b);
+      for (int b = first + 4; b < nb; ++b) visit(a, b);
+    }
+  }
   void record(double d, int a, int b) {
     if (d < report.clearance) {
       report.clearance = d;
@@ -478,9 +498,7 @@ void InterferenceChecker::Query::count_pairs_and_overlaps() {
     ++report.pairs;
     if (checker.inside_outline(bodies[b].centre)) record(0.0, b, -1);
   }
-  for (int a = 0; a < nb; ++a) {
-    for (int b = a + 1; b < nb; ++b) report.pairs += body_pair(a, b) ? 1 : 0;
-  }
+  for_each_body_pair([&](int, int) { ++report.pairs; });
 }
 
 // Every body–cap and body–body query (the reference the culled check must equal).
@@ -531,16 +549,17 @@ void InterferenceChecker::Query::query_culled() {
       cands.push_back(Candidate{lower, b, -1 - k});
     }
   }
-  for (int a = 0; a < nb; ++a) {
-    for (int b = a + 1; b < nb; ++b) {
-      if (!body_pair(a, b)) continue;
-      const double d = (bodies[a].centre - bodies[b].centre).norm();
-      const double lower = d - bodies[a].bound - bodies[b].bound;
-      if (lower > upper) continue;
-      upper = std::min(upper, std::max(0.0, d - bodies[a].radius - bodies[b].radius));
-      cands.push_back(Candidate{lower, a, b});
-    }
-  }
+  // The body pairs (a < b), in any order: `upper` ends as the least upper bound of them all
+  // (a pair passed over has lower > upper, so its own upper bound is no less), and the
+  // candidates kept are those with lower ≤ upper, sorted below.
+  const auto body_body = [&](int a, int b) {
+    const double d = (bodies[a].centre - bodies[b].centre).norm();
+    const double lower = d - bodies[a].bound - bodies[b].bound;
+    if (lower > upper) return;
+    upper = std::min(upper, std::max(0.0, d - bodies[a].radius - bodies[b].radius));
+    cands.push_back(Candidate{lower, a, b});
+  };
+  for_each_body_pair(body_body);
   std::erase_if(cands, [&](const Candidate& c) { return c.lower > upper; });
   std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) {
     return x.lower != y.lower ? x.lower < y.lower : (x.a != y.a ? x.a < y.a : x.b < y.b);
