@@ -31,14 +31,16 @@ struct GraspEqual {
   }
 };
 
-// An entry of the open list. `order` numbers the entries as they are pushed: the entry's
-// grasp is the order-th of the pool, and its last move and the entry it came from the
-// order-th of the tree.
+// An entry of the open list: the grasp reached from the expanded grasp `from` (an index into
+// the expanded ones; −1: the start) by moving `finger` to `spot`. `order` numbers the entries
+// as they are pushed.
 struct Entry {
   int f = 0;  // gaits so far + fingers not yet at their spot
   int g = 0;  // gaits so far
   double margin = 0.0;
   long order = 0;
+  int from = -1;
+  RegraspMove move;
 };
 
 struct Later {
@@ -65,40 +67,50 @@ std::optional<RegraspPath> find_regrasp_path(const RegraspPathProblem& problem) 
     if (const auto it = memo.find(g); it != memo.end()) return it->second;
     return memo.emplace(g, problem.epsilon(g)).first->second;
   };
-  // Every entry's grasp (nf spots from order · nf) and how it was reached.
+  // Every expanded grasp (nf spots from k · nf for the k-th) and the entry it was reached by:
+  // the entries themselves hold only their move, so that the many never taken cost little.
   std::vector<int> pool;
   struct Step {
-    long parent = -1;
+    int from = -1;  // the expanded grasp it was reached from
     RegraspMove move;
   };
-  std::vector<Step> tree;
-  const auto grasp_of = [&](long order) {
-    return std::span<const int>(pool.data() + order * static_cast<long>(nf), nf);
-  };
+  std::vector<Step> expanded;
 
   std::priority_queue<Entry, std::vector<Entry>, Later> open;
   std::unordered_set<Grasp, GraspHash, GraspEqual> closed;
   long order = 0;
-  pool.insert(pool.end(), problem.from.begin(), problem.from.end());
-  tree.push_back({});
-  open.push(
-      {misplaced(problem.from, problem.to), 0, std::numeric_limits<double>::infinity(), order++});
-  long expansions = 0;
-  while (!open.empty() && expansions < problem.max_expansions) {
+  open.push({misplaced(problem.from, problem.to),
+             0,
+             std::numeric_limits<double>::infinity(),
+             order++,
+             -1,
+             {}});
+  Grasp grasp(nf);
+  while (!open.empty() && static_cast<long>(expanded.size()) < problem.max_expansions) {
     const Entry e = open.top();
     open.pop();
-    const Grasp grasp(grasp_of(e.order).begin(), grasp_of(e.order).end());
+    if (e.from < 0) {
+      grasp = problem.from;
+    } else {
+      std::copy_n(pool.begin() + static_cast<long>(e.from) * static_cast<long>(nf), nf,
+                  grasp.begin());
+      grasp[static_cast<std::size_t>(e.move.finger)] = e.move.spot;
+    }
     if (!closed.insert(grasp).second) continue;
-    ++expansions;
+    const int self = static_cast<int>(expanded.size());
+    expanded.push_back({e.from, e.move});
+    pool.insert(pool.end(), grasp.begin(), grasp.end());
+    const long expansions = static_cast<long>(expanded.size());
     if (grasp == problem.to) {
       RegraspPath path{{}, e.margin, expansions};
-      for (long k = e.order; tree[static_cast<std::size_t>(k)].parent >= 0;
-           k = tree[static_cast<std::size_t>(k)].parent)
-        path.moves.push_back(tree[static_cast<std::size_t>(k)].move);
+      for (int k = self; expanded[static_cast<std::size_t>(k)].from >= 0;
+           k = expanded[static_cast<std::size_t>(k)].from)
+        path.moves.push_back(expanded[static_cast<std::size_t>(k)].move);
       std::reverse(path.moves.begin(), path.moves.end());
       return path;
     }
     if (e.g >= problem.max_gaits) continue;
+    const int misplaced_now = e.f - e.g;
     for (std::size_t fi = 0; fi < nf; ++fi) {
       const int f = static_cast<int>(fi);
       const int now = grasp[fi];
@@ -110,16 +122,15 @@ std::optional<RegraspPath> find_regrasp_path(const RegraspPathProblem& problem) 
         if (hold < problem.target || hold <= 0.0) continue;
       }
       const int spots = static_cast<int>(problem.spots[fi].size());
+      const int others_misplaced = misplaced_now - (now != problem.to[fi] ? 1 : 0);
       scratch = grasp;
       for (int s = kParked; s < spots; ++s) {
         if (s == now) continue;
         if (problem.allowed && !problem.allowed(grasp, f, s)) continue;
         scratch[fi] = s;
         if (closed.contains(std::span<const int>(scratch))) continue;
-        pool.insert(pool.end(), scratch.begin(), scratch.end());
-        tree.push_back({e.order, {f, s}});
-        open.push(
-            {e.g + 1 + misplaced(scratch, problem.to), e.g + 1, std::min(e.margin, hold), order++});
+        const int h = others_misplaced + (s != problem.to[fi] ? 1 : 0);
+        open.push({e.g + 1 + h, e.g + 1, std::min(e.margin, hold), order++, self, {f, s}});
       }
     }
   }
