@@ -92,8 +92,14 @@ std::optional<RegraspPath> find_regrasp_path(const RegraspPathProblem& problem) 
     if (e.from < 0) {
       grasp = problem.from;
     } else {
+      // A move is judged when it is taken: whether it is allowed (a function of the grasp it
+      // leaves and the move) and whether its grasp is closed (closed grasps stay closed). Every
+      // move is numbered when its grasp is expanded, so the entries that pass keep the order
+      // among themselves they would have had if the others had never been pushed, and of the
+      // many pushed few are taken.
       std::copy_n(pool.begin() + static_cast<long>(e.from) * static_cast<long>(nf), nf,
                   grasp.begin());
+      if (problem.allowed && !problem.allowed(grasp, e.move.finger, e.move.spot)) continue;
       grasp[static_cast<std::size_t>(e.move.finger)] = e.move.spot;
     }
     if (!closed.insert(grasp).second) continue;
@@ -123,12 +129,8 @@ std::optional<RegraspPath> find_regrasp_path(const RegraspPathProblem& problem) 
       }
       const int spots = static_cast<int>(problem.spots[fi].size());
       const int others_misplaced = misplaced_now - (now != problem.to[fi] ? 1 : 0);
-      scratch = grasp;
       for (int s = kParked; s < spots; ++s) {
         if (s == now) continue;
-        if (problem.allowed && !problem.allowed(grasp, f, s)) continue;
-        scratch[fi] = s;
-        if (closed.contains(std::span<const int>(scratch))) continue;
         const int h = others_misplaced + (s != problem.to[fi] ? 1 : 0);
         open.push({e.g + 1 + h, e.g + 1, std::min(e.margin, hold), order++, self, {f, s}});
       }
