@@ -6,6 +6,7 @@ fingergait_add_library(plan
     src/finger_roll.cpp
     src/planner.cpp
     src/search.cpp
+    src/search_initial.cpp
     src/search_periods.cpp
     src/search_regrasps.cpp
     src/search_rolls.cpp

@@ -1,7 +1,8 @@
 // Private to plan. The best-first search over stages of planner.h, as one class whose
 // members live in files by concern: the search loop and its bookkeeping (search.cpp), rolls
-// and the single-finger look-ahead (search_rolls.cpp), contacts, re-grasps and initial
-// grasps (search_regrasps.cpp), and periods (search_periods.cpp).
+// and the single-finger look-ahead (search_rolls.cpp), contacts, re-grasps and a node's
+// expansion (search_regrasps.cpp), the initial grasps it chooses (search_initial.cpp), and
+// periods (search_periods.cpp).
 #pragma once
 
 #include <algorithm>
@@ -147,7 +148,9 @@ class Search {
   // pair that starts below it). The pairs that start at or above it come first, then the
   // furthest roll, then the larger ε, then grid order; the first tuning_.candidates of them
   // are returned, each at least two grid steps from the earlier ones of the same two fingers.
-  // Then grasps of three fingers, the others parked (triple_grasps).
+  // Then, with more than two fingers, each pair's grasp with every other finger put down too
+  // (with_every_finger_down), and grasps of three fingers, the others parked (triple_grasps).
+  // (search_initial.cpp)
   std::vector<Root> initial_grasps();
 
  private:
@@ -271,19 +274,8 @@ class Search {
   double look_ahead_reach(const LookAhead& a);
   void add_roll(Node& c, const RollOutcome& roll, int index);
 
-  // --- Contacts, re-grasps and initial grasps (search_regrasps.cpp) ---
+  // --- Contacts, re-grasps and the expansion of a node (search_regrasps.cpp) ---
 
-  // The clearest posture of finger i on a grid of 30° per joint, in the air, against the
-  // object and the other fingers as they stand in s (the first of equals in grid order).
-  Joints clearest_posture(const State& s, std::size_t i) const;
-  // Each finger's parking posture: where it starts when it starts in the air; else its
-  // clearest posture with the object where it starts.
-  std::vector<Joints> home_postures(const State& s) const;
-  // Every finger at its parking posture (homes_): where a chosen initial grasp starts from.
-  std::vector<sim::FingerPlacement> parked_placements() const;
-  // The initial grasp of `placements` as a root, or nullopt unless every body is clear by
-  // the clearance threshold.
-  std::optional<Root> clear_root(std::vector<sim::FingerPlacement> placements) const;
   // Whether finger f reaches the contact at u, with its approach, the object at X_WO.
   bool reaches(const Pose2& X_WO, int f, double u) const;
   // The contacts of the grid that finger f reaches in s.
@@ -322,6 +314,19 @@ class Search {
   // The gaits of re-grasp r from node n, simulated: the node they lead to (no roll yet), or
   // nullopt when a gait fails (`blocked` says why).
   std::optional<Node> regrasp(const Node& n, const Regrasp& r, std::string& blocked);
+  // --- Parking and the initial grasps (search_initial.cpp) ---
+
+  // The clearest posture of finger i on a grid of 30° per joint, in the air, against the
+  // object and the other fingers as they stand in s (the first of equals in grid order).
+  Joints clearest_posture(const State& s, std::size_t i) const;
+  // Each finger's parking posture: where it starts when it starts in the air; else its
+  // clearest posture with the object where it starts.
+  std::vector<Joints> home_postures(const State& s) const;
+  // Every finger at its parking posture (homes_): where a chosen initial grasp starts from.
+  std::vector<sim::FingerPlacement> parked_placements() const;
+  // The initial grasp of `placements` as a root, or nullopt unless every body is clear by
+  // the clearance threshold.
+  std::optional<Root> clear_root(std::vector<sim::FingerPlacement> placements) const;
   // A pair of fingers on candidate contacts and how far it rolls toward the goal (initial_grasps).
   struct PairGrasp {
     bool preferred;  // its ε at least tuning_.initial_pair_epsilon

@@ -52,6 +52,7 @@ target_include_directories(plan_moves_test PRIVATE ${PROJECT_SOURCE_DIR}/plan/sr
 fingergait_add_test_suite(units SOURCES
   plan_record_test.cpp
   search_test.cpp
+  search_initial_test.cpp
   search_periods_test.cpp
   search_regrasps_test.cpp
   search_rolls_test.cpp

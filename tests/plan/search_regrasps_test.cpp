@@ -5,7 +5,8 @@
 // force-closure, its modes the pairs the LP finds force-closure; lifting a holder of the pair, or a
 // gait to a contact out of reach, leads nowhere and says why. The memos of the contacts'
 // geometry (epsilon_of, point_at, wrenches_at) give the values computed afresh, bit for bit,
-// whatever the order of the calls, and ε is positive exactly where the LP finds force closure.
+// whatever the order of the calls, and ε is positive exactly where the LP finds force closure;
+// under a cap, min(ε, cap) whatever caps came before.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -163,6 +164,32 @@ TEST(SearchRegrasps, TheMemosGiveTheValuesComputedAfresh) {
   // does not.
   EXPECT_GT(force_closure_sets, 0);
   EXPECT_EQ(search.epsilon_of(std::array{0.1, 0.2}), 0.0);
+}
+
+// epsilon_of with a cap is min(ε, cap), bit for bit, whichever caps the memo met before: a
+// value found under a low cap is only a lower bound, and a higher cap asks again.
+TEST(SearchRegrasps, TheEpsilonMemoUnderACapIsTheLesserOfEpsilonAndTheCap) {
+  const Task task = paper_task();
+  const Curve& curve = *task.scenario.model.curve;
+  const double mu = task.scenario.model.mu;
+  const std::vector<std::vector<double>> grasps = {
+      {0.0, kPi}, {0.5, 2.0, 4.0}, {0.3, 1.9, 3.3, 5.1}, {1.0, 1.0 + kPi, 3.0}, {0.1, 0.2}};
+  for (const std::vector<double>& u : grasps) {
+    const double eps = epsilon_l1(grasp_map(curve, u, mu), curve.max_radius());
+    // Caps below ε, at it and above it, met rising, falling and mixed, each from a fresh memo.
+    const std::vector<std::vector<double>> orders = {{0.25 * eps, 0.5 * eps, eps, 2.0 * eps, kInf},
+                                                     {kInf, 2.0 * eps, eps, 0.5 * eps, 0.25 * eps},
+                                                     {0.5 * eps, kInf, 0.25 * eps, 2.0 * eps, eps}};
+    for (const std::vector<double>& caps : orders) {
+      Search search(task, PlanControl{});
+      for (const double cap : caps) {
+        if (!(cap > 0.0)) continue;  // the non-force-closure pair: ε = 0
+        EXPECT_EQ(search.epsilon_of(u, cap), std::min(eps, cap)) << "cap " << cap;
+        EXPECT_EQ(search.epsilon_of(u, cap), std::min(eps, cap)) << "cap " << cap << " again";
+      }
+      EXPECT_EQ(search.epsilon_of(u), eps);
+    }
+  }
 }
 
 }  // namespace
