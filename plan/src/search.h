@@ -127,6 +127,17 @@ class Search {
   double epsilon_afresh(std::span<const double> u, double cap = kInf) const;
   const EdgeWrenches& wrenches_at(double u) const;
 
+  // The re-grasps of node n (planner.h, step 2): sequences of up to tuning_.max_gaits (or as
+  // many as the hand has fingers, if more) single-finger gaits — put a free finger down at u,
+  // move a touching finger to u, park a touching finger — each lift leaving a force-closure
+  // grasp with ε ≥ target, and the grasp at the end force-closure with ε ≥ target; no finger
+  // moved twice, except a helper put down and parked again. With planner.allow_slide a
+  // touching finger may also slide to u along the curve where it would move (the same
+  // holders, so the same margin; offered first, so that a slide wins a tie with the gait it
+  // replaces). Built level by level, keeping the tuning_.kept_per_level best by margin at each
+  // level; ranked by margin, best first (search_regrasps.cpp).
+  RegraspOptions regrasps(const Node& n) const;
+
   // --- The searches (search.cpp) ---
 
   // The searches at every margin target in turns (one Frontier each, best target first),
@@ -293,16 +304,6 @@ class Search {
   // Whether finger f's contact can slide from u0 to u1 the shorter way with its tip clear of
   // the other contacts of `u` (tip_clear, every tuning_.slide_arc_step of the arc).
   bool slide_clear(std::span<const std::optional<double>> u, int f, double u0, double u1) const;
-  // The re-grasps of node n (planner.h, step 2): sequences of up to tuning_.max_gaits (or as
-  // many as the hand has fingers, if more) single-finger gaits — put a free finger down at u,
-  // move a touching finger to u, park a touching finger — each lift leaving a force-closure
-  // grasp with ε ≥ target, and the grasp at the end force-closure with ε ≥ target; no finger
-  // moved twice, except a helper put down and parked again. With planner.allow_slide a
-  // touching finger may also slide to u along the curve where it would move (the same
-  // holders, so the same margin; offered first, so that a slide wins a tie with the gait it
-  // replaces). Built level by level, keeping the tuning_.kept_per_level best by margin at each
-  // level; ranked by margin, best first.
-  RegraspOptions regrasps(const Node& n) const;
   // The words of a re-grasp's steps, "place 3, move 1, park 3": its kind.
   static std::string words_of(std::span<const RegraspStep> steps);
   // The re-grasp of `steps` (regrasps builds them): each step's gait or slide, and their words.

@@ -222,6 +222,11 @@ struct Partials {
   std::vector<RegraspStep> steps;
   std::vector<int> last;       // the finger of the last move (−1: none yet)
   std::vector<double> margin;  // the least ε of the grasps that held while a finger moved
+  // Whether its own grasp is known to have ε ≥ its margin. A grasp that adds contacts to one
+  // that holds has an ε no smaller (the hull of more wrenches holds the hull of fewer): after a
+  // finger is moved or parked, the grasp holds the holders' contacts, whose ε is at least the
+  // margin; after one is put down, the grasp before it if that was known to.
+  std::vector<std::uint8_t> keeps;
 
   std::size_t size() const { return margin.size(); }
   std::span<const std::optional<double>> u_of(std::size_t k) const {
@@ -234,9 +239,10 @@ struct Partials {
     return {steps.data() + k * depth, depth};
   }
   // Partial k of `from` (one step shorter) with finger f moved to `to` by `kind`, while the
-  // others held with ε `hold`.
+  // others held with ε `hold` (capped at from's margin; +∞ for a finger put down).
   void extend(const Partials& from, std::size_t k, int f, std::optional<double> to,
               RegraspStep::Kind kind, double hold) {
+    keeps.push_back(kind == RegraspStep::Kind::place ? from.keeps[k] : 1);
     const auto fi = static_cast<std::size_t>(f);
     const std::size_t at = u.size();
     const std::span<const std::optional<double>> pu = from.u_of(k);
@@ -271,6 +277,7 @@ struct Partials {
       out.steps.insert(out.steps.end(), ps.begin(), ps.end());
       out.last.push_back(last[k]);
       out.margin.push_back(margin[k]);
+      out.keeps.push_back(keeps[k]);
     }
     return out;
   }
@@ -301,6 +308,7 @@ RegraspOptions Search::regrasps(const Node& n) const {
   level.flags.assign(nf, 0);
   level.last.push_back(-1);
   level.margin.push_back(kInf);
+  level.keeps.push_back(0);
 
   RegraspOptions out;
   // Every finger may move once (and a helper go down and up again): a hand of n fingers may
@@ -337,9 +345,11 @@ RegraspOptions Search::regrasps(const Node& n) const {
         }
       }
     }
-    // The complete ones: force-closure at the end with ε ≥ target.
+    // The complete ones: force-closure at the end with ε ≥ target (min(ε, margin) = margin
+    // where the grasp is known to keep its margin).
     for (std::size_t k = 0; k < next.size(); ++k) {
-      const double end = eps(next.u_of(k), -1, next.margin[k]);
+      const double end = next.keeps[k] ? next.margin[k] : eps(next.u_of(k), -1, next.margin[k]);
+      if (end >= next.margin[k]) next.keeps[k] = 1;
       if (end < target_ || end <= 0.0) continue;
       out.add(next.steps_of(k), std::min(next.margin[k], end));
     }

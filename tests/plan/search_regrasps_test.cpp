@@ -6,7 +6,9 @@
 // gait to a contact out of reach, leads nowhere and says why. The memos of the contacts'
 // geometry (epsilon_of, point_at, wrenches_at) give the values computed afresh, bit for bit,
 // whatever the order of the calls, and ε is positive exactly where the LP finds force closure;
-// under a cap, min(ε, cap) whatever caps came before.
+// under a cap, min(ε, cap) whatever caps came before. Every re-grasp Search::regrasps offers
+// keeps the target at each lift and at its end, by ε computed afresh and the LP, its margin the
+// least of them.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -190,6 +192,76 @@ TEST(SearchRegrasps, TheEpsilonMemoUnderACapIsTheLesserOfEpsilonAndTheCap) {
       EXPECT_EQ(search.epsilon_of(u), eps);
     }
   }
+}
+
+// Every re-grasp regrasps offers keeps the target: each grasp left holding while a finger
+// moves, and the grasp at the end, force-closure by the GLPK LP with ε ≥ target, computed
+// here afresh from the steps; its margin the least of those ε (to rounding: the search takes
+// the end's ε from its holders' where the end holds them, the hull of more wrenches holding the
+// hull of fewer); no finger moved twice but a helper parked again. From the paper's grasp and
+// from a chosen grasp of two of the five fingers of a hidden task.
+void expect_regrasps_keep_the_target(const Task& task, const sim::State& state, double target) {
+  const Curve& curve = *task.scenario.model.curve;
+  const double mu = task.scenario.model.mu;
+  Search search(task, PlanControl{});
+  search.aim(target);
+  Node n;
+  n.state = state;
+  const RegraspOptions options = search.regrasps(n);
+  ASSERT_GT(options.size(), 0u);
+  const auto eps = [&](const std::vector<std::optional<double>>& at) {
+    std::vector<double> u;
+    for (const auto& x : at)
+      if (x) u.push_back(*x);
+    const std::vector<Wrench> w = grasp_map(curve, u, mu);
+    const double e = u.size() < 2 ? 0.0 : epsilon_l1(w, curve.max_radius());
+    EXPECT_EQ(e > 0.0, u.size() >= 2 && test_support::lp_force_closure(w));
+    return e;
+  };
+  double previous = kInf;
+  for (std::size_t k = 0; k < options.size(); ++k) {
+    std::vector<std::optional<double>> at;
+    for (const sim::Contact& c : state.contacts)
+      at.push_back(c.touching ? std::optional<double>(c.u) : std::nullopt);
+    double least = kInf;
+    std::vector<int> moved(at.size(), 0);
+    for (const RegraspStep& st : options.steps_of(k)) {
+      const auto f = static_cast<std::size_t>(st.finger);
+      if (at[f]) {
+        std::vector<std::optional<double>> holders = at;
+        holders[f].reset();
+        const double hold = eps(holders);
+        EXPECT_GT(hold, 0.0);
+        EXPECT_GE(hold, target);
+        least = std::min(least, hold);
+      }
+      ++moved[f];
+      at[f] = st.kind == RegraspStep::Kind::park ? std::nullopt : std::optional<double>(st.u);
+    }
+    for (const int m : moved) EXPECT_LE(m, 2);
+    const double end = eps(at);
+    EXPECT_GT(end, 0.0);
+    EXPECT_GE(end, target);
+    least = std::min(least, end);
+    const double margin = options.list[k].margin;
+    EXPECT_NEAR(margin, least, 1e-12 * least) << "option " << k;
+    EXPECT_LE(margin, previous);  // ranked by margin
+    previous = margin;
+  }
+}
+
+TEST(SearchRegrasps, EveryReGraspOfferedKeepsTheTarget) {
+  const Task task = paper_task();
+  expect_regrasps_keep_the_target(task, start_node(task)->state, 0.03);
+}
+
+TEST(SearchRegrasps, EveryReGraspOfferedToFiveFingersKeepsTheTarget) {
+  const Task task = load_task(std::string(FINGERGAIT_SOURCE_DIR) +
+                              "/tests/plan/hidden/superellipse_five_fingers_180.yaml");
+  Search search(task, PlanControl{});
+  const std::vector<Root> roots = search.initial_grasps();
+  ASSERT_FALSE(roots.empty());
+  expect_regrasps_keep_the_target(task, roots.front().state, 0.1);
 }
 
 }  // namespace
