@@ -78,6 +78,31 @@ TEST(ExactSign, ExtremeMagnitudes) {
   EXPECT_EQ(orient3d(a, b, c), -1);
 }
 
+// The exact path's expansions (entries 0 or 2^−300 … 2^300): components of very different
+// magnitudes in one vector, exactly and nearly dependent vectors, against the rationals.
+TEST(ExactSign, ExpansionsAgreeWithRationalsAcrossTheirRange) {
+  Rng rng(7);
+  const double scales[] = {0x1p-299, 0x1p-150, 0x1p-40, 1.0, 0x1p40, 0x1p150, 0x1p299};
+  const auto spread = [&](int k) {
+    Vec3 v;
+    for (int i = 0; i < 3; ++i)
+      v[i] =
+          (2 * uniform01(rng) - 1) * scales[(k + 3 * i + static_cast<int>(7 * uniform01(rng))) % 7];
+    return v;
+  };
+  int zeros = 0;
+  for (int k = 0; k < 30000; ++k) {
+    const Vec3 a = spread(k), b = spread(k + 1);
+    Vec3 c = spread(k + 2);
+    if (k % 3 == 0) c = a;                                    // exactly dependent
+    if (k % 3 == 1) c = Vec3(a.x(), a.y(), a.z()) * 0.5 + b;  // dependent to rounding
+    if (k % 5 == 0) c[k % 3] = 0.0;
+    ASSERT_EQ(orient3d_exact(a, b, c), exact_tsp_sign(a, b, c)) << k;
+    zeros += exact_tsp_sign(a, b, c) == 0;
+  }
+  EXPECT_GT(zeros, 1000);
+}
+
 TEST(ExactSign, FilterDecidesEasyCases) {
   Rng rng(5);
   const std::uint64_t before = test_hooks::exact_fallback_count();

@@ -23,7 +23,7 @@ endforeach()
 # The hidden tasks of issue 25 (hidden/): planned with the defaults and checked row by row,
 # their own ctest entry so that ctest -j runs them beside the others; in the Release build
 # only (their searches, each row checked by the LP, would take minutes under the sanitizers).
-# The three that plan for longest (7 to 18 s each) are an entry of their own, so that the
+# The three that plan for longest (2 to 6 s each) are an entry of their own, so that the
 # two halves can run side by side.
 if(NOT FINGERGAIT_SANITIZE)
   set(long_hidden "*superellipse_five_fingers_360:*disk_five_fingers_minus720:*cam_five_fingers_minus240")

@@ -7,10 +7,13 @@
 // determinant is evaluated in double together with the bound
 //   |det_fl − det| ≤ (7ε + 56ε²) · perm,   perm = Σ |a_i| |b_j c_k| over the six terms,
 //   ε = 2^−53 (Shewchuk 1997, orient3d error bound A),
-// and the sign is returned when |det_fl| exceeds it. Otherwise — a TSP within rounding of
-// zero, or magnitudes where products could underflow or overflow — the determinant is
-// recomputed exactly in GMP integers (every double is an integer times a power of two).
-// No fixed epsilon is involved anywhere. Inputs must be finite.
+// and the sign is returned when |det_fl| exceeds it. Otherwise the determinant is recomputed
+// exactly: for entries of magnitude 2^−300 … 2^300 (or 0) as the exact sum of its six triple
+// products, each split into four doubles by error-free products (fma), summed by Shewchuk's
+// Grow-Expansion (1997) — no product or sum can then underflow or overflow, so every step is
+// exact and the sign is that of the largest component; beyond that range in GMP integers
+// (every double is an integer times a power of two). No fixed epsilon is involved anywhere.
+// Inputs must be finite.
 #pragma once
 
 #include "fingergait/core/types.h"
@@ -19,7 +22,8 @@ namespace fingergait {
 
 int orient3d(const Vec3& a, const Vec3& b, const Vec3& c);
 
-// The exact path alone, always in GMP: the reference the filter must agree with.
+// The exact path alone (expansions in range, GMP beyond): the reference the filter must agree
+// with.
 int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c);
 
 // sign(c · n) where n = a × b was computed in floating point and n_abs holds the
