@@ -86,31 +86,17 @@ int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c) {
   for (const auto& v : s)
     if (v.mantissa != 0.0 && v.exponent < min_exp) min_exp = v.exponent;
   if (min_exp == INT_MAX) return 0;
-  // The integers and the products in GMP variables kept by the thread: their limbs are
-  // allocated once, not for every call (a disk's contacts call this for most signs).
-  struct Scratch {
-    std::array<mpz_class, 9> z;
-    mpz_class t, det;
-  };
-  thread_local Scratch w;
-  std::array<mpz_class, 9>& z = w.z;
+  std::array<mpz_class, 9> z;
   for (int i = 0; i < 9; ++i) {
-    mpz_set_d(z[i].get_mpz_t(), s[i].mantissa);
+    z[i] = mpz_class(s[i].mantissa);
     if (s[i].mantissa != 0.0)
       mpz_mul_2exp(z[i].get_mpz_t(), z[i].get_mpz_t(),
                    static_cast<mp_bitcnt_t>(s[i].exponent - min_exp));
   }
-  // det[a b c] = a · (b × c), term by term.
-  const auto minor_times = [&](int k, int p, int q, int r, int v) {  // z_k (z_p z_q − z_r z_v)
-    mpz_mul(w.t.get_mpz_t(), z[p].get_mpz_t(), z[q].get_mpz_t());
-    mpz_submul(w.t.get_mpz_t(), z[r].get_mpz_t(), z[v].get_mpz_t());
-    mpz_addmul(w.det.get_mpz_t(), z[k].get_mpz_t(), w.t.get_mpz_t());
-  };
-  mpz_set_ui(w.det.get_mpz_t(), 0);
-  minor_times(0, 4, 8, 5, 7);
-  minor_times(1, 5, 6, 3, 8);
-  minor_times(2, 3, 7, 4, 6);
-  return sgn(w.det);
+  // det[a b c] = a · (b × c)
+  const mpz_class det = z[0] * (z[4] * z[8] - z[5] * z[7]) + z[1] * (z[5] * z[6] - z[3] * z[8]) +
+                        z[2] * (z[3] * z[7] - z[4] * z[6]);
+  return sgn(det);
 }
 
 CrossWithBound cross_with_bound(const Vec3& a, const Vec3& b) {

@@ -1,7 +1,6 @@
 // Contacts, re-grasps and the expansion of a node of search.h.
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -28,16 +27,9 @@
 namespace fingergait::plan::internal {
 
 std::size_t Search::ContactsHash::operator()(std::span<const double> u) const {
-  // The bits of each u mixed in (splitmix64's finaliser): cheaper than std::hash<double>'s
-  // byte hash, and as good for keys that differ in their low bits.
-  std::uint64_t h = u.size();
-  for (const double x : u) {
-    std::uint64_t z = std::bit_cast<std::uint64_t>(x) + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-    h ^= z ^ (z >> 31);
-  }
-  return static_cast<std::size_t>(h);
+  std::size_t h = u.size();
+  for (const double x : u) h = h * 1000003u ^ std::hash<double>{}(x);
+  return h;
 }
 
 double Search::epsilon_of(std::span<const double> u, double cap) const {

@@ -138,6 +138,7 @@ void Search::look_from(const State& s, double remaining) {
 
 const Search::FingerRoll& Search::roll_in_place(const State& s, int f, double remaining,
                                                 double weight) {
+  FINGERGAIT_DEMAND(look_ != nullptr);  // look_from first
   auto& memo = look_->in_place[{f, weight}];
   if (!memo)
     memo = horizon(s, f, s.q[static_cast<std::size_t>(f)], s.contacts[static_cast<std::size_t>(f)],
@@ -147,6 +148,7 @@ const Search::FingerRoll& Search::roll_in_place(const State& s, int f, double re
 
 const Search::FingerRoll& Search::roll_placed(const State& s, int f, double u, double remaining,
                                               double weight) {
+  FINGERGAIT_DEMAND(look_ != nullptr);  // look_from first
   auto& memo = look_->placed[{f, u, weight}];
   if (memo) return *memo;
   FingerRoll best;
@@ -226,6 +228,7 @@ std::optional<Search::LookAhead> Search::look_ahead_rolls(const State& s,
 double Search::look_ahead_reach(const LookAhead& a) {
   // Re-grasps that leave the same fingers down on the same rolls (moves in another order, a
   // helper put down and parked again) share their look-ahead.
+  FINGERGAIT_DEMAND(look_ != nullptr);  // look_from first
   LookAheadKey key{target_, a.rolls};
   if (const auto it = look_->reach.find(key); it != look_->reach.end()) return it->second;
   // Force closure along the way, every step.
