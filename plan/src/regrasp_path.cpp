@@ -33,7 +33,10 @@ struct GraspEqual {
 
 // An entry of the open list: the grasp reached from the expanded grasp `from` (an index into
 // the expanded ones; −1: the start) by moving `finger` to `spot`. `order` numbers the entries
-// as they are pushed.
+// as they would be pushed one a move. The moves of one finger from one grasp to spots other
+// than its goal's share their estimate and margin and follow one another in `order`, so one
+// entry stands for them all (`run`): taken, it puts the next of them on the list, the
+// same entry it would have been had all been pushed at once.
 struct Entry {
   int f = 0;  // gaits so far + fingers not yet at their spot
   int g = 0;  // gaits so far
@@ -41,6 +44,8 @@ struct Entry {
   long order = 0;
   int from = -1;
   RegraspMove move;
+  bool run = false;
+  long first = 0;  // a run's order at spot kParked: order = first + the spots passed over
 };
 
 struct Later {
@@ -89,6 +94,20 @@ std::optional<RegraspPath> find_regrasp_path(const RegraspPathProblem& problem) 
   while (!open.empty() && static_cast<long>(expanded.size()) < problem.max_expansions) {
     const Entry e = open.top();
     open.pop();
+    if (e.run) {
+      // The run's next move: the next spot but the finger's own and its goal's.
+      const auto fi = static_cast<std::size_t>(e.move.finger);
+      const int now = pool[static_cast<std::size_t>(e.from) * nf + fi];
+      const int spots = static_cast<int>(problem.spots[fi].size());
+      int next = e.move.spot + 1;
+      while (next == now || next == problem.to[fi]) ++next;
+      if (next < spots) {
+        Entry later = e;
+        later.move.spot = next;
+        later.order = e.first + (next + 1) - (now < next ? 1 : 0);
+        open.push(later);
+      }
+    }
     if (e.from < 0) {
       grasp = problem.from;
     } else {
@@ -129,11 +148,19 @@ std::optional<RegraspPath> find_regrasp_path(const RegraspPathProblem& problem) 
       }
       const int spots = static_cast<int>(problem.spots[fi].size());
       const int others_misplaced = misplaced_now - (now != problem.to[fi] ? 1 : 0);
-      for (int s = kParked; s < spots; ++s) {
-        if (s == now) continue;
-        const int h = others_misplaced + (s != problem.to[fi] ? 1 : 0);
-        open.push({e.g + 1 + h, e.g + 1, std::min(e.margin, hold), order++, self, {f, s}});
-      }
+      const double margin = std::min(e.margin, hold);
+      // The spots in order, each numbered as a move of its own: the goal's spot (an estimate
+      // one lower) alone, the others as one run from the first of them.
+      const long first = order;
+      const auto order_of = [&](int s) { return first + (s + 1) - (now < s ? 1 : 0); };
+      order += spots;  // every spot from kParked on but `now`
+      if (const int goal = problem.to[fi]; goal != now)
+        open.push({e.g + 1 + others_misplaced, e.g + 1, margin, order_of(goal), self, {f, goal}});
+      int s = kParked;
+      while (s == now || s == problem.to[fi]) ++s;
+      if (s < spots)
+        open.push(
+            {e.g + 2 + others_misplaced, e.g + 1, margin, order_of(s), self, {f, s}, true, first});
     }
   }
   return std::nullopt;

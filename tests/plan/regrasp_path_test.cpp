@@ -87,6 +87,80 @@ double replay(const RegraspPathProblem& p, const RegraspPath& path) {
   return margin;
 }
 
+// The A* of regrasp_path.h as its header states it, one entry a move: estimate, then the
+// larger margin, then the order the moves were found in (each grasp's fingers in turn, each
+// finger's spots from kParked up); a move judged (allowed, closed) when taken. The search
+// itself stands for the moves of a finger to other spots than its goal's by one entry;
+// the path and the grasps expanded must be the same.
+std::optional<RegraspPath> one_entry_a_move(const RegraspPathProblem& p) {
+  struct Entry {
+    int f, g;
+    double margin;
+    long order;
+    Grasp from;
+    RegraspMove move;
+    std::vector<RegraspMove> path;
+  };
+  const auto later = [](const Entry& a, const Entry& b) {
+    if (a.f != b.f) return a.f > b.f;
+    if (a.margin != b.margin) return a.margin < b.margin;
+    return a.order > b.order;
+  };
+  const auto misplaced = [&](const Grasp& g) {
+    int n = 0;
+    for (std::size_t i = 0; i < g.size(); ++i) n += g[i] != p.to[i] ? 1 : 0;
+    return n;
+  };
+  std::vector<Entry> open;
+  long order = 0, expansions = 0;
+  open.push_back({misplaced(p.from),
+                  0,
+                  std::numeric_limits<double>::infinity(),
+                  order++,
+                  p.from,
+                  {-1, kParked},
+                  {}});
+  std::set<Grasp> closed;
+  while (!open.empty() && expansions < p.max_expansions) {
+    std::pop_heap(open.begin(), open.end(), later);
+    Entry e = std::move(open.back());
+    open.pop_back();
+    Grasp g = e.from;
+    if (e.move.finger >= 0) {
+      if (p.allowed && !p.allowed(g, e.move.finger, e.move.spot)) continue;
+      g[static_cast<std::size_t>(e.move.finger)] = e.move.spot;
+      e.path.push_back(e.move);
+    }
+    if (!closed.insert(g).second) continue;
+    ++expansions;
+    if (g == p.to) return RegraspPath{e.path, e.margin, expansions};
+    if (e.g >= p.max_gaits) continue;
+    for (std::size_t f = 0; f < g.size(); ++f) {
+      double hold = std::numeric_limits<double>::infinity();
+      if (g[f] != kParked) {
+        Grasp without = g;
+        without[f] = kParked;
+        hold = p.epsilon(without);
+        if (hold < p.target || hold <= 0.0) continue;
+      }
+      for (int s = kParked; s < static_cast<int>(p.spots[f].size()); ++s) {
+        if (s == g[f]) continue;
+        Grasp h = g;
+        h[f] = s;
+        open.push_back({e.g + 1 + misplaced(h),
+                        e.g + 1,
+                        std::min(e.margin, hold),
+                        order++,
+                        g,
+                        {static_cast<int>(f), s},
+                        e.path});
+        std::push_heap(open.begin(), open.end(), later);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 TEST(FindRegraspPath, MatchesBreadthFirstSearchOnRandomProblems) {
   std::mt19937 rng(7);
   int found = 0, none = 0;
@@ -142,6 +216,17 @@ TEST(FindRegraspPath, MatchesBreadthFirstSearchOnRandomProblems) {
     // the best margin of the shortest paths would be a weak claim; it must be the margin
     // of some shortest path, at most the best one.
     EXPECT_LE(path->margin, ref.margin) << "trial " << trial;
+    // And it is the path the search as its header states it takes, found after as many
+    // grasps.
+    const std::optional<RegraspPath> stated = one_entry_a_move(p);
+    ASSERT_TRUE(stated.has_value()) << "trial " << trial;
+    ASSERT_EQ(stated->moves.size(), path->moves.size()) << "trial " << trial;
+    for (std::size_t k = 0; k < path->moves.size(); ++k) {
+      EXPECT_EQ(stated->moves[k].finger, path->moves[k].finger) << "trial " << trial;
+      EXPECT_EQ(stated->moves[k].spot, path->moves[k].spot) << "trial " << trial;
+    }
+    EXPECT_EQ(stated->margin, path->margin) << "trial " << trial;
+    EXPECT_EQ(stated->expansions, path->expansions) << "trial " << trial;
   }
   // Both outcomes occur, so neither branch is vacuous.
   EXPECT_GT(found, 50);
