@@ -62,8 +62,12 @@ struct PlannerTuning {
   // The redundancy resolutions a roll is tried with (the roll phase's rolling_weight): least
   // joint speed, and rolling penalised more and more. How far a grasp rolls depends on it as
   // much as on the grasp: on the paper's task the initial grasp rolls 12.7° clockwise with
-  // weight 0 (finger 2's second link meets the object) and 23.5° with weight 10.
-  std::vector<double> rolling_weights = {0.0, 1.0, 10.0};
+  // weight 0 (finger 2's second link meets the object) and 23.5° with weight 10. A weight of 1
+  // between them was tried as well until 95b11e6: 5 % of the rolls of the random queries'
+  // plans (bench/README.md) took it, but without it 389 of their 400 tasks plan instead of 387,
+  // in 5 % less time, and the five-finger cam of tests/plan/hidden turned −240° takes 92,647
+  // simulated rows instead of 181,045.
+  std::vector<double> rolling_weights = {0.0, 10.0};
   // The stages a roll with rolling_weight > 0 counts as more than one (the search tries them
   // after the rolls of least joint speed that look as good).
   double reweight_cost = 1.0;

@@ -7,7 +7,7 @@
 // switch between FC contact modes; Leveroni & Salisbury 1996 plan such re-grasps in contact
 // space). A node is the state after a roll; expanding it ranks its re-grasps, each to be
 // followed by a roll:
-//   1. the fingers' candidate contacts: u on a grid of kContactGrid values, kept when the
+//   1. the fingers' candidate contacts: u on a grid of contact_grid values, kept when the
 //      finger reaches the contact and its approach (placement.h) and the tip keeps clear of
 //      the other contacts;
 //   2. the re-grasps: relocate one touching finger f to u_f'. When the other touching
@@ -21,20 +21,20 @@
 //      placement rules, and how far each of its fingers rolls from there alone
 //      (finger_roll.h), the least of them kept while the grasp stays force-closure with
 //      ε ≥ target;
-//   4. the kCandidates that the look-ahead says roll furthest (at most two of a kind) go to
+//   4. the `candidates` that the look-ahead says roll furthest (at most two of a kind) go to
 //      the open list unsimulated (lazy evaluation). When one is taken, its gaits and the
 //      roll after them are simulated by the simulator itself (sim/simulator.h:
 //      PhaseRunner), so every transfer is interference-checked, every lift tested for
 //      force closure, and the roll ends where the paper's rolls end — at the impending
 //      interference, the loss of force closure or a joint limit. The same roll cut at
-//      kRollCuts of its rotation goes to the open list too, simulated when taken (the
+//      roll_cuts of its rotation goes to the open list too, simulated when taken (the
 //      furthest roll can leave the object where no re-grasp is possible);
 //   5. rolls are simulated with the least joint speed first (rolling_weight 0). How far a
 //      grasp rolls depends on the redundancy resolution as much as on the grasp — a
 //      finger that curls into the object under least joint speed stays clear when rolling
-//      is penalised — so the same roll with rolling_weight 1 and 10 (kRollingWeights) goes
+//      is penalised — so the same roll with rolling_weight 10 (rolling_weights) goes
 //      to the open list too, estimated by the look-ahead under that weight and counted as
-//      one stage more (kReweightCost). A task's initial grasp is chosen under the weight
+//      one stage more (reweight_cost). A task's initial grasp is chosen under the weight
 //      whose look-ahead reaches furthest.
 // The entry taken next is the one with the fewest stages expected in all: the stages so far,
 // plus the re-grasp and roll it adds, plus a re-grasp and a roll per 24° still to turn
