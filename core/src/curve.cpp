@@ -185,22 +185,27 @@ class Superellipse final : public Curve {
     finish_construction();
   }
 
-  Vec2 point(double u) const override { return radial(u).r * direction(u); }
+  Vec2 point(double u) const override {
+    const Vec2 e = direction(u);
+    return radial(e).r * e;
+  }
 
   Vec2 d1(double u) const override {
-    const Radial q = radial(u);
-    return q.r1 * direction(u) + q.r * perpendicular(u);
+    const Vec2 e = direction(u);
+    const Radial q = radial(e);
+    return q.r1 * e + q.r * perpendicular(e);
   }
 
   Vec2 d2(double u) const override {
-    const Radial q = radial(u);
-    return (q.r2 - q.r) * direction(u) + 2.0 * q.r1 * perpendicular(u);
+    const Vec2 e = direction(u);
+    const Radial q = radial(e);
+    return (q.r2 - q.r) * e + 2.0 * q.r1 * perpendicular(e);
   }
 
   CurveJet jet(double u) const override {
-    const Radial q = radial(u);
     const Vec2 e = direction(u);
-    const Vec2 e_perp = perpendicular(u);
+    const Vec2 e_perp = perpendicular(e);
+    const Radial q = radial(e);
     return {q.r * e, q.r1 * e + q.r * e_perp, (q.r2 - q.r) * e + 2.0 * q.r1 * e_perp};
   }
 
@@ -216,8 +221,9 @@ class Superellipse final : public Curve {
     double r2;
   };
 
+  // The radial direction e = (cos u, sin u), and e turned by 90°: cos and sin once a point.
   static Vec2 direction(double u) { return {std::cos(u), std::sin(u)}; }
-  static Vec2 perpendicular(double u) { return {-std::sin(u), std::cos(u)}; }
+  static Vec2 perpendicular(const Vec2& e) { return {-e.y(), e.x()}; }
 
   // x^(p−2) for x ∈ [0, 1], equal to std::pow(x, p − 2) bit for bit: one of the two scaled
   // terms is exactly 1. (x·x for P = 4 is not: glibc's pow(x, 2) differs from it in its
@@ -227,9 +233,10 @@ class Superellipse final : public Curve {
     return std::pow(x, p_ - 2.0);
   }
 
-  Radial radial(double u) const {
-    const double c = std::cos(u);
-    const double s = std::sin(u);
+  // r(u) and its derivatives at the direction e of u.
+  Radial radial(const Vec2& e) const {
+    const double c = e.x();
+    const double s = e.y();
     // Scale the two terms of g so that the larger is 1.
     const double xa = std::abs(c) / a_;
     const double yb = std::abs(s) / b_;
