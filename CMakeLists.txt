@@ -51,14 +51,13 @@ endif()
 # The installed package: find_package(fingergait) gives fingergait::core, ::contact, ::sim,
 # ::record, ::mjcf, ::plan, ::render and ::figures (tests/consumer builds against it;
 # scripts/check_package.sh). The libraries are static, so their private link dependencies are
-# in the export too, as $<LINK_ONLY:...>: the three interface targets of
-# FingergaitDependencies.cmake go along as fingergait::gmp, fingergait::gl_headers and
+# in the export too, as $<LINK_ONLY:...>: the two interface targets of
+# FingergaitDependencies.cmake the libraries use go along as fingergait::gl_headers and
 # fingergait::ompl (system paths only), and fingergaitConfig.cmake finds every package the
 # module targets name.
-set_target_properties(fingergait_gmp PROPERTIES EXPORT_NAME gmp)
 set_target_properties(fingergait_gl_headers PROPERTIES EXPORT_NAME gl_headers)
 set_target_properties(fingergait_ompl PROPERTIES EXPORT_NAME ompl)
-install(TARGETS fingergait_gmp fingergait_gl_headers fingergait_ompl EXPORT fingergaitTargets)
+install(TARGETS fingergait_gl_headers fingergait_ompl EXPORT fingergaitTargets)
 set(FINGERGAIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fingergait)
 install(EXPORT fingergaitTargets NAMESPACE fingergait:: DESTINATION ${FINGERGAIT_CMAKE_DIR})
 include(CMakePackageConfigHelpers)

@@ -23,7 +23,9 @@ if(NOT TARGET fingergait_gl_headers)
   target_include_directories(fingergait_gl_headers SYSTEM INTERFACE ${OPENGL_HEADERS_DIR})
 endif()
 
-# Exact arithmetic for the sign decisions' fallback (GMP's C++ interface).
+# Exact rational arithmetic for the tests' reference verdicts (tests/support/exact_oracle.h;
+# GMP's C++ interface). The libraries need none: core's exact signs are floating-point
+# expansions (core/src/exact_sign.cpp).
 find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)

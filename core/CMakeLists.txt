@@ -23,4 +23,4 @@ fingergait_add_library(core
     src/output_dir.cpp
     src/wrench_io.cpp
   DEPS Eigen3::Eigen
-  PRIVATE_DEPS fingergait_gmp Threads::Threads)
+  PRIVATE_DEPS Threads::Threads)

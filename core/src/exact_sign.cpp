@@ -1,31 +1,17 @@
 #include "fingergait/core/exact_sign.h"
 
-#include <gmpxx.h>
-
 #include <array>
-#include <climits>
 #include <cmath>
+#include <utility>
 
 #include "exact_sign_internal.h"
 #include "exact_sign_testing.h"
+#include "fingergait/core/error.h"
 
 namespace fingergait {
 namespace {
 
 thread_local std::uint64_t t_exact_calls = 0;
-
-// x = mantissa · 2^exponent with an integer mantissa of at most 53 bits.
-struct SplitDouble {
-  double mantissa = 0.0;  // an integer-valued double
-  int exponent = 0;
-};
-
-SplitDouble split(double x) {
-  if (x == 0.0) return {};
-  int e = 0;
-  const double m = std::frexp(x, &e);  // x = m · 2^e, 0.5 ≤ |m| < 1
-  return {std::ldexp(m, 53), e - 53};
-}
 
 // a + b = x + y exactly, x = fl(a + b) (Knuth's TwoSum; no overflow).
 inline void two_sum(double a, double b, double& x, double& y) {
@@ -72,31 +58,89 @@ int orient3d_expansion(const Vec3& a, const Vec3& b, const Vec3& c) {
   return (top > 0.0) - (top < 0.0);
 }
 
+// sign(det[a b c]) for any finite entries, by expansions of scaled terms. Each entry is
+// m · 2^e with m ∈ [1/2, 1) (frexp; subnormals too), each nonzero triple product p q r is
+// then M · 2^E with M = m_p m_q m_r ∈ [1/8, 1) split exactly into four doubles (as in
+// orient3d_expansion, which cannot underflow here) and E = e_p + e_q + e_r. Every part of M
+// is an integer multiple of 2^−159 (m_p m_q m_r of 53-bit mantissas), so a nonzero sum of
+// terms whose exponents are at least E_low is at least 2^(E_low − 159) in magnitude, while
+// the five or fewer terms below it sum to less than 2^(E' + 3), E' the largest of theirs.
+// The terms, largest exponent first, are summed in groups whose neighbours' exponents lie
+// within kGap bits of each other: the first group whose sum is not zero gives the sign, the
+// groups after it lying more than kGap > 159 + 3 bits below its least term. Within a group
+// the exponents span at most 5 · kGap bits, so its parts scaled to the group's largest
+// exponent stay normal doubles and every step of the sum is exact.
+int orient3d_scaled(const Vec3& a, const Vec3& b, const Vec3& c) {
+  constexpr int kGap = 170;
+  const std::array<const Vec3*, 3> rows{&a, &b, &c};
+  std::array<double, 9> m{};
+  std::array<int, 9> ex{};
+  for (int i = 0; i < 9; ++i) {
+    const double x = (*rows[static_cast<std::size_t>(i / 3)])[i % 3];
+    FINGERGAIT_DEMAND(std::isfinite(x));
+    m[static_cast<std::size_t>(i)] = std::frexp(x, &ex[static_cast<std::size_t>(i)]);
+  }
+  struct Term {
+    std::array<double, 4> parts;
+    int exponent;
+  };
+  std::array<Term, 6> terms{};
+  int n = 0;
+  // det[a b c] = Σ ± a_i b_j c_k over the permutations (i j k) of (x y z), as in
+  // orient3d_expansion; entry (row r, column k) is at 3 r + k.
+  const auto add = [&](int i, int j, int k, bool negate) {
+    const double p = m[static_cast<std::size_t>(i)], q = m[static_cast<std::size_t>(3 + j)],
+                 r = m[static_cast<std::size_t>(6 + k)];
+    if (p == 0.0 || q == 0.0 || r == 0.0) return;
+    const double h = p * q, l = std::fma(p, q, -h);
+    const double h1 = h * r, l1 = std::fma(h, r, -h1);
+    const double h2 = l * r, l2 = std::fma(l, r, -h2);
+    const double sign = negate ? -1.0 : 1.0;
+    terms[static_cast<std::size_t>(n++)] = {{sign * h1, sign * l1, sign * h2, sign * l2},
+                                            ex[static_cast<std::size_t>(i)] +
+                                                ex[static_cast<std::size_t>(3 + j)] +
+                                                ex[static_cast<std::size_t>(6 + k)]};
+  };
+  add(0, 1, 2, false);
+  add(0, 2, 1, true);
+  add(1, 2, 0, false);
+  add(1, 0, 2, true);
+  add(2, 0, 1, false);
+  add(2, 1, 0, true);
+  // Largest exponent first (an insertion sort of at most six).
+  for (int t = 1; t < n; ++t)
+    for (int u = t; u > 0 && terms[static_cast<std::size_t>(u - 1)].exponent <
+                                 terms[static_cast<std::size_t>(u)].exponent;
+         --u)
+      std::swap(terms[static_cast<std::size_t>(u - 1)], terms[static_cast<std::size_t>(u)]);
+  for (int first = 0; first < n;) {
+    int last = first + 1;
+    while (last < n && terms[static_cast<std::size_t>(last - 1)].exponent -
+                               terms[static_cast<std::size_t>(last)].exponent <=
+                           kGap)
+      ++last;
+    std::array<double, 25> e{};
+    int len = 0;
+    const int top = terms[static_cast<std::size_t>(first)].exponent;
+    for (int t = first; t < last; ++t) {
+      const Term& term = terms[static_cast<std::size_t>(t)];
+      for (const double x : term.parts)
+        if (x != 0.0) len = grow(e.data(), len, std::ldexp(x, term.exponent - top));
+    }
+    const double largest = len == 0 ? 0.0 : e[static_cast<std::size_t>(len - 1)];
+    if (largest != 0.0) return (largest > 0.0) - (largest < 0.0);
+    first = last;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c) {
   ++t_exact_calls;
   if (internal::in_filter_range(a) && internal::in_filter_range(b) && internal::in_filter_range(c))
     return orient3d_expansion(a, b, c);
-  // Scale all nine entries by one power of two so they become integers; the scale is
-  // positive and common, so the determinant's sign is unchanged.
-  std::array<SplitDouble, 9> s{split(a.x()), split(a.y()), split(a.z()), split(b.x()), split(b.y()),
-                               split(b.z()), split(c.x()), split(c.y()), split(c.z())};
-  int min_exp = INT_MAX;
-  for (const auto& v : s)
-    if (v.mantissa != 0.0 && v.exponent < min_exp) min_exp = v.exponent;
-  if (min_exp == INT_MAX) return 0;
-  std::array<mpz_class, 9> z;
-  for (int i = 0; i < 9; ++i) {
-    z[i] = mpz_class(s[i].mantissa);
-    if (s[i].mantissa != 0.0)
-      mpz_mul_2exp(z[i].get_mpz_t(), z[i].get_mpz_t(),
-                   static_cast<mp_bitcnt_t>(s[i].exponent - min_exp));
-  }
-  // det[a b c] = a · (b × c)
-  const mpz_class det = z[0] * (z[4] * z[8] - z[5] * z[7]) + z[1] * (z[5] * z[6] - z[3] * z[8]) +
-                        z[2] * (z[3] * z[7] - z[4] * z[6]);
-  return sgn(det);
+  return orient3d_scaled(a, b, c);
 }
 
 CrossWithBound cross_with_bound(const Vec3& a, const Vec3& b) {

@@ -103,6 +103,56 @@ TEST(ExactSign, ExpansionsAgreeWithRationalsAcrossTheirRange) {
   EXPECT_GT(zeros, 1000);
 }
 
+// Beyond the expansions' range (exact_sign.cpp: orient3d_scaled): entries from subnormals to
+// 2^1000 in one vector, the disk's tiny torques, exactly and nearly dependent vectors, and
+// determinants whose large terms cancel exactly so that terms a thousand bits below decide.
+TEST(ExactSign, ScaledTermsAgreeWithRationalsBeyondTheRange) {
+  Rng rng(8);
+  const double scales[] = {0x1p-1070, 0x1p-1030, 0x1p-700, 0x1p-400, 0x1p-160,
+                           1.0,       0x1p160,   0x1p400,  0x1p700,  0x1p1000};
+  const auto spread = [&](int k) {
+    Vec3 v;
+    for (int i = 0; i < 3; ++i)
+      v[i] = (2 * uniform01(rng) - 1) *
+             scales[(k + 3 * i + static_cast<int>(10 * uniform01(rng))) % 10];
+    return v;
+  };
+  int zeros = 0, negative = 0, positive = 0;
+  for (int k = 0; k < 30000; ++k) {
+    const Vec3 a = spread(k), b = spread(k + 1);
+    Vec3 c = spread(k + 2);
+    if (k % 4 == 0) c = a;            // exactly dependent
+    if (k % 4 == 1) c = 0.5 * a + b;  // dependent to rounding
+    if (k % 7 == 0) c[k % 3] = 0.0;
+    const int s = exact_tsp_sign(a, b, c);
+    ASSERT_EQ(orient3d_exact(a, b, c), s) << k;
+    ASSERT_EQ(orient3d(a, b, c), s) << k;
+    zeros += s == 0;
+    negative += s < 0;
+    positive += s > 0;
+  }
+  EXPECT_GT(zeros, 1000);
+  EXPECT_GT(negative, 5000);
+  EXPECT_GT(positive, 5000);
+  // a and b alike but for tiny z: the terms of magnitude 1 cancel exactly and
+  // det = (b_z − a_z)(c_x − c_y), a thousand bits below them, decides.
+  for (const double t : {0x1p-1074, 1e-320, 1e-310, 4.2e-163, 1e-30}) {
+    for (const double d : {-1.0, 1.0}) {
+      const Vec3 a(1, 1, t), b(1, 1, 3 * t), c(1.5 + d, 1.5, 1);
+      ASSERT_EQ(orient3d_exact(a, b, c), exact_tsp_sign(a, b, c)) << t;
+      EXPECT_EQ(orient3d(a, b, c), d > 0 ? 1 : -1) << t;
+    }
+    const Vec3 a(1, 1, t), b(1, 1, 3 * t), c(0.7, 0.7, 1);  // c_x = c_y: exactly zero
+    EXPECT_EQ(orient3d(a, b, c), 0) << t;
+  }
+  // Rows the planner met on a disk (its contacts' torques are rounding residues).
+  const Vec3 a(-1, 1.45589e-299, 2.91178e-299), b(0.608761, 0.793353, 0), c(0.793353, -0.608761, 0);
+  EXPECT_EQ(orient3d(a, b, c), exact_tsp_sign(a, b, c));
+  const Vec3 d(-1, 7.83657e-317, 1.56731e-316), e(-1, -7.83657e-317, -1.56731e-316),
+      f(-0.793353, 0.608761, 0);
+  EXPECT_EQ(orient3d(d, e, f), exact_tsp_sign(d, e, f));
+}
+
 TEST(ExactSign, FilterDecidesEasyCases) {
   Rng rng(5);
   const std::uint64_t before = test_hooks::exact_fallback_count();

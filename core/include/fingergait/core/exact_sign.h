@@ -11,9 +11,12 @@
 // exactly: for entries of magnitude 2^−300 … 2^300 (or 0) as the exact sum of its six triple
 // products, each split into four doubles by error-free products (fma), summed by Shewchuk's
 // Grow-Expansion (1997) — no product or sum can then underflow or overflow, so every step is
-// exact and the sign is that of the largest component; beyond that range in GMP integers
-// (every double is an integer times a power of two). No fixed epsilon is involved anywhere.
-// Inputs must be finite.
+// exact and the sign is that of the largest component. Beyond that range (a disk's torques
+// are such: 1e-163, subnormals) each entry is split into its mantissa and exponent, each
+// product of mantissas into four doubles the same way, and the products summed largest
+// exponent first in groups far enough apart that the first group whose sum is not zero
+// decides (exact_sign.cpp: orient3d_scaled). No fixed epsilon is involved anywhere.
+// Inputs must be finite (asserted).
 #pragma once
 
 #include "fingergait/core/types.h"
@@ -22,8 +25,8 @@ namespace fingergait {
 
 int orient3d(const Vec3& a, const Vec3& b, const Vec3& c);
 
-// The exact path alone (expansions in range, GMP beyond): the reference the filter must agree
-// with.
+// The exact path alone (expansions, scaled beyond their range): the reference the filter
+// must agree with.
 int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c);
 
 // sign(c · n) where n = a × b was computed in floating point and n_abs holds the
