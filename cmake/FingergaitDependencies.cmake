@@ -24,15 +24,18 @@ if(NOT TARGET fingergait_gl_headers)
 endif()
 
 # Exact rational arithmetic for the tests' reference verdicts (tests/support/exact_oracle.h;
-# GMP's C++ interface). The libraries need none: core's exact signs are floating-point
-# expansions (core/src/exact_sign.cpp).
-find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
-find_library(GMP_LIBRARY gmp REQUIRED)
-find_library(GMPXX_LIBRARY gmpxx REQUIRED)
-if(NOT TARGET fingergait_gmp)
-  add_library(fingergait_gmp INTERFACE)
-  target_include_directories(fingergait_gmp SYSTEM INTERFACE ${GMP_INCLUDE_DIR})
-  target_link_libraries(fingergait_gmp INTERFACE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+# GMP's C++ interface), so looked for only where tests, benchmarks or fuzzers are built. The
+# libraries need none: core's exact signs are floating-point expansions
+# (core/src/exact_sign.cpp).
+if(FINGERGAIT_BUILD_TESTS OR FINGERGAIT_BUILD_BENCH OR FINGERGAIT_FUZZ)
+  find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
+  find_library(GMP_LIBRARY gmp REQUIRED)
+  find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+  if(NOT TARGET fingergait_gmp)
+    add_library(fingergait_gmp INTERFACE)
+    target_include_directories(fingergait_gmp SYSTEM INTERFACE ${GMP_INCLUDE_DIR})
+    target_link_libraries(fingergait_gmp INTERFACE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+  endif()
 endif()
 
 # The gait transfer's path planner (OMPL's RRT-Connect, sim/src/gait_path.cpp). OMPL's

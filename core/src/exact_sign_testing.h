@@ -7,7 +7,8 @@
 
 namespace fingergait::test_hooks {
 
-// How many sign decisions went to the exact path (orient3d_exact, GMP) in this thread.
+// How many sign decisions went to the exact path (orient3d_exact: expansions, scaled beyond their
+// range) in this thread.
 std::uint64_t exact_fallback_count();
 
 }  // namespace fingergait::test_hooks

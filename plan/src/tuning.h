@@ -60,7 +60,7 @@ struct PlannerTuning {
   double slide_duration = 0.5;
   double slide_arc_step = 2.0 * kDeg;
   // The redundancy resolutions a roll is tried with (the roll phase's rolling_weight): least
-  // joint speed, and rolling penalised more and more. How far a grasp rolls depends on it as
+  // joint speed, and rolling penalised. How far a grasp rolls depends on it as
   // much as on the grasp: on the paper's task the initial grasp rolls 12.7° clockwise with
   // weight 0 (finger 2's second link meets the object) and 23.5° with weight 10. A weight of 1
   // between them was tried as well until 95b11e6: 5 % of the rolls of the random queries'

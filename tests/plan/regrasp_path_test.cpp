@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <map>
@@ -161,46 +162,52 @@ std::optional<RegraspPath> one_entry_a_move(const RegraspPathProblem& p) {
   return std::nullopt;
 }
 
+// A random problem of three or four fingers of `least_spots` to least_spots + 2 spots each
+// whose force closure is a table (`table`, filled as it is asked), zero (not force-closure)
+// for most grasps of fewer than three fingers, two spots of different fingers that may not
+// be taken at once (tips that would overlap), and a random target.
+void random_problem(std::mt19937& rng, int least_spots, std::map<Grasp, double>& table,
+                    RegraspPathProblem& p) {
+  const int nf = 3 + static_cast<int>(rng() % 2);
+  p.spots.resize(static_cast<std::size_t>(nf));
+  for (auto& s : p.spots) s.assign(static_cast<std::size_t>(least_spots) + rng() % 3, 0.0);
+  p.epsilon = [&table, &rng](const Grasp& g) {
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    auto [it, fresh] = table.try_emplace(g, 0.0);
+    if (fresh) {
+      const int down =
+          static_cast<int>(std::count_if(g.begin(), g.end(), [](int s) { return s != kParked; }));
+      const double chance = down >= 3 ? 0.8 : down == 2 ? 0.3 : 0.0;
+      it->second = uni(rng) < chance ? uni(rng) : 0.0;
+    }
+    return it->second;
+  };
+  p.from.resize(static_cast<std::size_t>(nf));
+  p.to.resize(static_cast<std::size_t>(nf));
+  for (int f = 0; f < nf; ++f) {
+    const int n = static_cast<int>(p.spots[static_cast<std::size_t>(f)].size());
+    p.from[static_cast<std::size_t>(f)] = static_cast<int>(rng() % (n + 1)) - 1;
+    p.to[static_cast<std::size_t>(f)] = static_cast<int>(rng() % (n + 1)) - 1;
+  }
+  const int a = static_cast<int>(rng() % 2), b = 2;
+  p.allowed = [a, b](const Grasp& g, int f, int s) {
+    if (f == a && s == 0 && g[static_cast<std::size_t>(b)] == 1) return false;
+    if (f == b && s == 1 && g[static_cast<std::size_t>(a)] == 0) return false;
+    return true;
+  };
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  p.target = 0.1 * uni(rng);
+  p.max_gaits = 6;
+  p.max_expansions = 1000000;
+}
+
 TEST(FindRegraspPath, MatchesBreadthFirstSearchOnRandomProblems) {
   std::mt19937 rng(7);
   int found = 0, none = 0;
   for (int trial = 0; trial < 300; ++trial) {
     RegraspPathProblem p;
-    const int nf = 3 + static_cast<int>(rng() % 2);
-    p.spots.resize(static_cast<std::size_t>(nf));
-    for (auto& s : p.spots) s.assign(2 + rng() % 3, 0.0);
-    // ε of a grasp: a random table, zero (not force-closure) for most grasps of fewer than
-    // three fingers.
     std::map<Grasp, double> table;
-    std::uniform_real_distribution<double> uni(0.0, 1.0);
-    p.epsilon = [&, nf](const Grasp& g) {
-      auto [it, fresh] = table.try_emplace(g, 0.0);
-      if (fresh) {
-        const int down =
-            static_cast<int>(std::count_if(g.begin(), g.end(), [](int s) { return s != kParked; }));
-        const double chance = down >= 3 ? 0.8 : down == 2 ? 0.3 : 0.0;
-        it->second = uni(rng) < chance ? uni(rng) : 0.0;
-      }
-      (void)nf;
-      return it->second;
-    };
-    p.from.resize(static_cast<std::size_t>(nf));
-    p.to.resize(static_cast<std::size_t>(nf));
-    for (int f = 0; f < nf; ++f) {
-      const int n = static_cast<int>(p.spots[static_cast<std::size_t>(f)].size());
-      p.from[static_cast<std::size_t>(f)] = static_cast<int>(rng() % (n + 1)) - 1;
-      p.to[static_cast<std::size_t>(f)] = static_cast<int>(rng() % (n + 1)) - 1;
-    }
-    // Two spots of different fingers may not be taken at once (tips that would overlap).
-    const int a = static_cast<int>(rng() % 2), b = 2;
-    p.allowed = [a, b](const Grasp& g, int f, int s) {
-      if (f == a && s == 0 && g[static_cast<std::size_t>(b)] == 1) return false;
-      if (f == b && s == 1 && g[static_cast<std::size_t>(a)] == 0) return false;
-      return true;
-    };
-    p.target = 0.1 * uni(rng);
-    p.max_gaits = 6;
-    p.max_expansions = 1000000;
+    random_problem(rng, 2, table, p);
     const Reference ref = breadth_first(p);
     const std::optional<RegraspPath> path = find_regrasp_path(p);
     ASSERT_EQ(path.has_value(), ref.gaits >= 0) << "trial " << trial;
@@ -231,6 +238,37 @@ TEST(FindRegraspPath, MatchesBreadthFirstSearchOnRandomProblems) {
   // Both outcomes occur, so neither branch is vacuous.
   EXPECT_GT(found, 50);
   EXPECT_GT(none, 20);
+}
+
+// Under limits — few grasps to expand, few gaits, fingers with no spot at all — the search
+// gives up, or finds, exactly where the search written one entry a move does.
+TEST(FindRegraspPath, MatchesTheSearchOneEntryAMoveUnderItsLimits) {
+  std::mt19937 rng(11);
+  int found = 0, none = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    RegraspPathProblem p;
+    std::map<Grasp, double> table;
+    random_problem(rng, 0, table, p);
+    p.max_expansions = std::array<long, 4>{3, 10, 40, 200}[static_cast<std::size_t>(trial % 4)];
+    p.max_gaits = 2 + trial % 5;
+    const std::optional<RegraspPath> path = find_regrasp_path(p);
+    const std::optional<RegraspPath> stated = one_entry_a_move(p);
+    ASSERT_EQ(path.has_value(), stated.has_value()) << "trial " << trial;
+    if (!path) {
+      ++none;
+      continue;
+    }
+    ++found;
+    ASSERT_EQ(stated->moves.size(), path->moves.size()) << "trial " << trial;
+    for (std::size_t k = 0; k < path->moves.size(); ++k) {
+      EXPECT_EQ(stated->moves[k].finger, path->moves[k].finger) << "trial " << trial;
+      EXPECT_EQ(stated->moves[k].spot, path->moves[k].spot) << "trial " << trial;
+    }
+    EXPECT_EQ(stated->margin, path->margin) << "trial " << trial;
+    EXPECT_EQ(stated->expansions, path->expansions) << "trial " << trial;
+  }
+  EXPECT_GT(found, 100);
+  EXPECT_GT(none, 100);
 }
 
 TEST(FindRegraspPath, FingersStepAsideOnAnEllipse) {
