@@ -43,7 +43,7 @@ int exact_tsp(const CrossWithBound& ab, const Vec3& a, const Vec3& b, const Vec3
     const int s = internal::tsp_sign_filtered(ab, c);
     if (s != 2) return s;
   }
-  return orient3d_exact(a, b, c);
+  return internal::sign_past_filter(ab, a, b, c);
 }
 
 // Signs of the two 2-contact TSPs of contact i against contact j:

@@ -143,6 +143,16 @@ int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c) {
   return orient3d_scaled(a, b, c);
 }
 
+int internal::sign_past_filter(const CrossWithBound& ab, const Vec3& a, const Vec3& b,
+                               const Vec3& c) {
+  if (!(in_filter_range(a) && in_filter_range(b) && in_filter_range(c)) &&
+      below_filter_ceiling(a) && below_filter_ceiling(b) && below_filter_ceiling(c)) {
+    const int s = tsp_sign_filtered_underflow(ab, c);
+    if (s != 2) return s;
+  }
+  return orient3d_exact(a, b, c);
+}
+
 CrossWithBound cross_with_bound(const Vec3& a, const Vec3& b) {
   return internal::cross_with_bound_unchecked(a, b);
 }
@@ -153,16 +163,17 @@ int tsp_sign(const CrossWithBound& ab, const Vec3& a, const Vec3& b, const Vec3&
     const int s = internal::tsp_sign_filtered(ab, c);
     if (s != 2) return s;
   }
-  return orient3d_exact(a, b, c);
+  return internal::sign_past_filter(ab, a, b, c);
 }
 
 int orient3d(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const CrossWithBound ab = internal::cross_with_bound_unchecked(a, b);
   if (internal::in_filter_range(a) && internal::in_filter_range(b) &&
       internal::in_filter_range(c)) {
-    const int s = internal::tsp_sign_filtered(internal::cross_with_bound_unchecked(a, b), c);
+    const int s = internal::tsp_sign_filtered(ab, c);
     if (s != 2) return s;
   }
-  return orient3d_exact(a, b, c);
+  return internal::sign_past_filter(ab, a, b, c);
 }
 
 std::uint64_t test_hooks::exact_fallback_count() { return t_exact_calls; }

@@ -34,7 +34,7 @@ class PairSigns {
       FINGERGAIT_ASSERT(s == -1 || s == 0 || s == 1 || s == 2);
       if (s != 2) return s;
     }
-    return orient3d_exact(*a_, *b_, c);
+    return internal::sign_past_filter(ab_, *a_, *b_, c);
   }
 
  private:

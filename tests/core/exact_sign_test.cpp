@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -151,6 +152,30 @@ TEST(ExactSign, ScaledTermsAgreeWithRationalsBeyondTheRange) {
   const Vec3 d(-1, 7.83657e-317, 1.56731e-316), e(-1, -7.83657e-317, -1.56731e-316),
       f(-0.793353, 0.608761, 0);
   EXPECT_EQ(orient3d(d, e, f), exact_tsp_sign(d, e, f));
+}
+
+// Below the range the filter takes underflow's absolute error into account
+// (exact_sign_internal.h: tsp_sign_filtered_underflow): wrenches A ± μB at μ = 1e-160, as
+// core/friction_margin.h's bisection forms them, down to subnormal μ, are decided without
+// the exact path, and agree with the rationals.
+TEST(ExactSign, FilterBelowTheRangeDecidesTinyFrictionWrenches) {
+  Rng rng(9);
+  for (const double mu : {1e-160, 1e-250, 1e-310}) {
+    const std::uint64_t before = test_hooks::exact_fallback_count();
+    int calls = 0;
+    for (int k = 0; k < 2000; ++k) {
+      std::array<Vec3, 3> w;
+      for (Vec3& v : w) {
+        const double u = 6.283185307179586 * uniform01(rng);
+        const Vec3 a(-std::cos(u), -std::sin(u), 0.0), b(-std::sin(u), std::cos(u), 2.0);
+        v = a + (uniform01(rng) < 0.5 ? mu : -mu) * b;
+      }
+      ASSERT_EQ(orient3d(w[0], w[1], w[2]), exact_tsp_sign(w[0], w[1], w[2])) << mu << " " << k;
+      ++calls;
+    }
+    const std::uint64_t exact = test_hooks::exact_fallback_count() - before;
+    EXPECT_LT(exact, static_cast<std::uint64_t>(calls / 10)) << mu;
+  }
 }
 
 TEST(ExactSign, FilterDecidesEasyCases) {
