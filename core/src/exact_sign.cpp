@@ -143,11 +143,22 @@ int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c) {
   return orient3d_scaled(a, b, c);
 }
 
+// Where some entry lies below 2^−300 and none above 2^300 (the wrenches A ± μB at the tiny μ
+// of core/friction_margin.h's bisection), a product may underflow, with an absolute error of
+// at most 2^−1075 besides the relative one Shewchuk's bound covers (sums of subnormals are
+// exact). The cross product's two products per component and the dot's three carry at most
+// (Σ|c_k| + 1.5) · 2^−1074 · (1 + ε)^4 into det, and as little into perm: the filter's bound
+// adds (4 Σ|c_k| + 8) · 2^−1074.
 int internal::sign_past_filter(const CrossWithBound& ab, const Vec3& a, const Vec3& b,
                                const Vec3& c) {
-  if (!(in_filter_range(a) && in_filter_range(b) && in_filter_range(c)) &&
-      below_filter_ceiling(a) && below_filter_ceiling(b) && below_filter_ceiling(c)) {
-    const int s = tsp_sign_filtered_underflow(ab, c);
+  const auto below_ceiling = [](const Vec3& v) {
+    return std::fabs(v.x()) <= 0x1p300 && std::fabs(v.y()) <= 0x1p300 &&
+           std::fabs(v.z()) <= 0x1p300;  // false for NaN
+  };
+  if (!(in_filter_range(a) && in_filter_range(b) && in_filter_range(c)) && below_ceiling(a) &&
+      below_ceiling(b) && below_ceiling(c)) {
+    const double c_abs = std::fabs(c.x()) + std::fabs(c.y()) + std::fabs(c.z());
+    const int s = tsp_sign_filtered(ab, c, (4.0 * c_abs + 8.0) * 0x1p-1074);
     if (s != 2) return s;
   }
   return orient3d_exact(a, b, c);

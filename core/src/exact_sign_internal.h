@@ -43,41 +43,23 @@ inline CrossWithBound cross_with_bound_unchecked(const Vec3& a, const Vec3& b) {
 }
 
 // sign(det[a b c]) when decidable by the filter, else 2 ("undecided"). a, b, c must be
-// in filter range.
-inline int tsp_sign_filtered(const CrossWithBound& ab, const Vec3& c) {
+// in filter range, or `absolute` bound what underflow adds to the error (sign_past_filter).
+inline int tsp_sign_filtered(const CrossWithBound& ab, const Vec3& c, double absolute = 0.0) {
   const double det = ab.n.x() * c.x() + ab.n.y() * c.y() + ab.n.z() * c.z();
   const double perm = ab.n_abs.x() * std::fabs(c.x()) + ab.n_abs.y() * std::fabs(c.y()) +
                       ab.n_abs.z() * std::fabs(c.z());
-  const double bound = kTspErrBound * perm;
+  const double bound = kTspErrBound * perm + absolute;
   if (det > bound) return 1;
   if (-det > bound) return -1;
-  if (perm == 0.0) return 0;  // every term has an exact zero factor (no underflow in range)
-  return 2;
-}
-
-// The filter where some entry lies below 2^−300 and none above 2^300 (the wrenches A ± μB at
-// the tiny μ of core/friction_margin.h's bisection): a product may then underflow, with an
-// absolute error of at most 2^−1075 besides the relative one the bound above covers (sums of
-// subnormals are exact). The cross product's two products per component and the dot's three
-// carry at most (Σ|c_k| + 1.5) · 2^−1074 · (1 + ε)^4 into det, and as little into perm; the
-// bound adds (4 Σ|c_k| + 8) · 2^−1074. sign(det[a b c]) when decided, else 2.
-inline bool below_filter_ceiling(const Vec3& v) {
-  return std::fabs(v.x()) <= 0x1p300 && std::fabs(v.y()) <= 0x1p300 && std::fabs(v.z()) <= 0x1p300;
-}
-inline int tsp_sign_filtered_underflow(const CrossWithBound& ab, const Vec3& c) {
-  const double det = ab.n.x() * c.x() + ab.n.y() * c.y() + ab.n.z() * c.z();
-  const double perm = ab.n_abs.x() * std::fabs(c.x()) + ab.n_abs.y() * std::fabs(c.y()) +
-                      ab.n_abs.z() * std::fabs(c.z());
-  const double c_abs = std::fabs(c.x()) + std::fabs(c.y()) + std::fabs(c.z());
-  const double bound = kTspErrBound * perm + (4.0 * c_abs + 8.0) * 0x1p-1074;
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
+  // Every term has an exact zero factor (no underflow in range; beyond it a zero perm may be
+  // one that underflowed).
+  if (perm == 0.0 && absolute == 0.0) return 0;
   return 2;
 }
 
 // sign(det[a b c]) where tsp_sign_filtered could not decide or does not apply (ab = a × b as
-// cross_with_bound forms it): tsp_sign_filtered_underflow where it applies and decides, else
-// orient3d_exact.
+// cross_with_bound forms it): the filter with underflow's error bounded where it applies and
+// decides (exact_sign.cpp), else orient3d_exact.
 int sign_past_filter(const CrossWithBound& ab, const Vec3& a, const Vec3& b, const Vec3& c);
 
 }  // namespace fingergait::internal

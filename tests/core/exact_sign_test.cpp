@@ -155,7 +155,7 @@ TEST(ExactSign, ScaledTermsAgreeWithRationalsBeyondTheRange) {
 }
 
 // Below the range the filter takes underflow's absolute error into account
-// (exact_sign_internal.h: tsp_sign_filtered_underflow): wrenches A ± μB at μ = 1e-160, as
+// (exact_sign.cpp: sign_past_filter): wrenches A ± μB at μ = 1e-160, as
 // core/friction_margin.h's bisection forms them, down to subnormal μ, are decided without
 // the exact path, and agree with the rationals.
 TEST(ExactSign, FilterBelowTheRangeDecidesTinyFrictionWrenches) {

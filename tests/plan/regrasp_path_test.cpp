@@ -162,6 +162,17 @@ std::optional<RegraspPath> one_entry_a_move(const RegraspPathProblem& p) {
   return std::nullopt;
 }
 
+// The same moves, margin and grasps expanded.
+void expect_same_path(const RegraspPath& expected, const RegraspPath& actual, int trial) {
+  ASSERT_EQ(expected.moves.size(), actual.moves.size()) << "trial " << trial;
+  for (std::size_t k = 0; k < actual.moves.size(); ++k) {
+    EXPECT_EQ(expected.moves[k].finger, actual.moves[k].finger) << "trial " << trial;
+    EXPECT_EQ(expected.moves[k].spot, actual.moves[k].spot) << "trial " << trial;
+  }
+  EXPECT_EQ(expected.margin, actual.margin) << "trial " << trial;
+  EXPECT_EQ(expected.expansions, actual.expansions) << "trial " << trial;
+}
+
 // A random problem of three or four fingers of `least_spots` to least_spots + 2 spots each
 // whose force closure is a table (`table`, filled as it is asked), zero (not force-closure)
 // for most grasps of fewer than three fingers, two spots of different fingers that may not
@@ -227,13 +238,7 @@ TEST(FindRegraspPath, MatchesBreadthFirstSearchOnRandomProblems) {
     // grasps.
     const std::optional<RegraspPath> stated = one_entry_a_move(p);
     ASSERT_TRUE(stated.has_value()) << "trial " << trial;
-    ASSERT_EQ(stated->moves.size(), path->moves.size()) << "trial " << trial;
-    for (std::size_t k = 0; k < path->moves.size(); ++k) {
-      EXPECT_EQ(stated->moves[k].finger, path->moves[k].finger) << "trial " << trial;
-      EXPECT_EQ(stated->moves[k].spot, path->moves[k].spot) << "trial " << trial;
-    }
-    EXPECT_EQ(stated->margin, path->margin) << "trial " << trial;
-    EXPECT_EQ(stated->expansions, path->expansions) << "trial " << trial;
+    expect_same_path(*stated, *path, trial);
   }
   // Both outcomes occur, so neither branch is vacuous.
   EXPECT_GT(found, 50);
@@ -259,13 +264,7 @@ TEST(FindRegraspPath, MatchesTheSearchOneEntryAMoveUnderItsLimits) {
       continue;
     }
     ++found;
-    ASSERT_EQ(stated->moves.size(), path->moves.size()) << "trial " << trial;
-    for (std::size_t k = 0; k < path->moves.size(); ++k) {
-      EXPECT_EQ(stated->moves[k].finger, path->moves[k].finger) << "trial " << trial;
-      EXPECT_EQ(stated->moves[k].spot, path->moves[k].spot) << "trial " << trial;
-    }
-    EXPECT_EQ(stated->margin, path->margin) << "trial " << trial;
-    EXPECT_EQ(stated->expansions, path->expansions) << "trial " << trial;
+    expect_same_path(*stated, *path, trial);
   }
   EXPECT_GT(found, 100);
   EXPECT_GT(none, 100);

@@ -9,14 +9,14 @@
 //   ε = 2^−53 (Shewchuk 1997, orient3d error bound A),
 // for entries of magnitude 2^−300 … 2^300 (or 0), where nothing underflows; with entries below
 // 2^−300 (none above 2^300) the bound adds underflow's absolute error, (4 Σ|c_k| + 8) · 2^−1074
-// (core/src/exact_sign_internal.h). The sign is returned when |det_fl| exceeds it. Otherwise the
-// determinant is recomputed exactly: for entries of magnitude 2^−300 … 2^300 (or 0) as the exact
-// sum of its six triple products, each split into four doubles by error-free products (fma), summed
-// by Shewchuk's Grow-Expansion (1997) — no product or sum can then underflow or overflow, so every
-// step is exact and the sign is that of the largest component. Beyond that range (the edge wrenches
-// A ± μB at the tiny μ that core/friction_margin.h's bisection visits: 1e-163, subnormals)
-// each entry is split into its mantissa and exponent, each product of mantissas into four
-// doubles the same way, and the products summed largest exponent first in groups far enough
+// (core/src/exact_sign.cpp: sign_past_filter). The sign is returned when |det_fl| exceeds it.
+// Otherwise the determinant is recomputed exactly: for entries of magnitude 2^−300 … 2^300 (or 0)
+// as the exact sum of its six triple products, each split into four doubles by error-free products
+// (fma), summed by Shewchuk's Grow-Expansion (1997) — no product or sum can then underflow or
+// overflow, so every step is exact and the sign is that of the largest component. Beyond that range
+// (the edge wrenches A ± μB at the tiny μ that core/friction_margin.h's bisection visits: 1e-163,
+// subnormals) each entry is split into its mantissa and exponent, each product of mantissas into
+// four doubles the same way, and the products summed largest exponent first in groups far enough
 // apart that the first group whose sum is not zero decides (exact_sign.cpp:
 // orient3d_scaled). No fixed epsilon is involved anywhere.
 // Inputs must be finite (asserted).
