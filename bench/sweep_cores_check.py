@@ -20,11 +20,13 @@ SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 def run_all(path):
     """Every point of the sweep file, in this process: (wall s, CPU s)."""
-    from fingergait import _sweep
-    payloads = _sweep._payloads(_sweep.load_spec(path))
+    from fingergait._sweep import load_spec
+    from fingergait._sweep.point import run_point
+    from fingergait._sweep.spec import payloads
+    points = payloads(load_spec(path))
     wall, cpu = time.perf_counter(), time.process_time()
-    for p in payloads:
-        _sweep.run_point(p)
+    for p in points:
+        run_point(p)
     return time.perf_counter() - wall, time.process_time() - cpu
 
 

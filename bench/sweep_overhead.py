@@ -30,13 +30,16 @@ def main():
     args = ap.parse_args()
 
     from distributed import Client, LocalCluster
-    from fingergait import _sweep
+    from fingergait._sweep import load_spec
+    from fingergait._sweep.point import run_point
+    from fingergait._sweep.schedule import schedule
+    from fingergait._sweep.spec import payloads as point_payloads
 
     n = args.points
-    spec = _sweep.load_spec({
+    spec = load_spec({
         "task": os.path.join(SOURCE, "scenarios", "tasks", "disk_three_fingers_90.yaml"),
         "what": "fc", "axes": [{"path": "mu", "range": {"from": 0.2, "to": 1.2, "count": n}}]})
-    payloads = _sweep._payloads(spec)
+    payloads = point_payloads(spec)
     rows = []
 
     def finished(result):
@@ -47,17 +50,17 @@ def main():
                       dashboard_address="127.0.0.1:0", scheduler_kwargs={"dashboard": False},
                       local_directory=tempfile.mkdtemp(prefix="fingergait-bench-"),
                       silence_logs=40) as cluster, Client(cluster) as client:
-        client.submit(_sweep.run_point, payloads[0], pure=False).result()  # the worker warm
-        _sweep.run_point(payloads[0])
+        client.submit(run_point, payloads[0], pure=False).result()  # the worker warm
+        run_point(payloads[0])
         for _ in range(args.rounds):
             for way in ("loop", "unbatched", "batched"):
                 rows.clear()
                 t0 = time.perf_counter()
                 if way == "loop":
                     for p in payloads:
-                        finished(_sweep.run_point(p))
+                        finished(run_point(p))
                 else:
-                    _sweep._schedule(client, payloads, "fc", way == "batched", 1, finished)
+                    schedule(client, payloads, "fc", way == "batched", 1, finished)
                 seconds = time.perf_counter() - t0
                 assert len(rows) == n
                 best[way] = min(best.get(way, seconds), seconds)

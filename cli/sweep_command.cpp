@@ -1,5 +1,5 @@
 // fingergait sweep SWEEP.yaml --out DIR [--scheduler ADDRESS] [--workers N] [--resume]: handed,
-// arguments unchanged, to `python3 -m fingergait.sweep` (python/fingergait/_sweep.py), which
+// arguments unchanged, to `python3 -m fingergait.sweep` (python/fingergait/_sweep/), which
 // runs the points on Dask; its exit code is the command's. The Python package must be
 // importable by python3 (installed, or on PYTHONPATH).
 #include <unistd.h>

@@ -11,7 +11,11 @@ set(FINGERGAIT_PYTHON_SOURCES
   src/export.cpp src/view.cpp)
 set(FINGERGAIT_PYTHON_FILES
   fingergait/__init__.py fingergait/__init__.pyi fingergait/errors.py fingergait/py.typed
-  fingergait/_sweep.py fingergait/sweep.py fingergait/_batch.py)
+  fingergait/sweep.py fingergait/_batch.py
+  fingergait/_sweep/__init__.py fingergait/_sweep/spec.py fingergait/_sweep/point.py
+  fingergait/_sweep/schedule.py fingergait/_sweep/cluster.py fingergait/_sweep/store.py
+  fingergait/_sweep/results.py fingergait/_sweep/figure.py fingergait/_sweep/interrupt.py
+  fingergait/_sweep/runner.py fingergait/_sweep/command.py)
 
 pybind11_add_module(fingergait_python MODULE NO_EXTRAS ${FINGERGAIT_PYTHON_SOURCES})
 set_target_properties(fingergait_python PROPERTIES
@@ -49,5 +53,7 @@ set(FINGERGAIT_PYTHON_INSTALL_DIR
   CACHE STRING "Where the package fingergait is installed, relative to CMAKE_INSTALL_PREFIX")
 install(TARGETS fingergait_python LIBRARY DESTINATION ${FINGERGAIT_PYTHON_INSTALL_DIR}/fingergait
         COMPONENT python)
-install(FILES ${FINGERGAIT_PYTHON_FILES} DESTINATION ${FINGERGAIT_PYTHON_INSTALL_DIR}/fingergait
-        COMPONENT python)
+foreach(file ${FINGERGAIT_PYTHON_FILES})
+  get_filename_component(package ${file} DIRECTORY)
+  install(FILES ${file} DESTINATION ${FINGERGAIT_PYTHON_INSTALL_DIR}/${package} COMPONENT python)
+endforeach()

@@ -897,7 +897,7 @@ def sweep(spec_or_path: Any, out: Optional[PathLike] = None, client: Any = None,
     """Plans, runs or tests every point of a sweep, on Dask (``fingergait sweep``).
 
     The sweep file's format, the outputs and what a sweep survives are in the README's
-    "Sweeps" section and ``fingergait/_sweep.py``.
+    "Sweeps" section and ``fingergait/_sweep/``.
 
     Parameters
     ----------

@@ -390,13 +390,13 @@ def test_the_progress_bar_counts_points_planned_failed_and_the_time_left(tmp_pat
 
 
 def test_a_ctrl_c_that_falls_in_a_destructor_is_not_lost(capfd):
-    from fingergait import _sweep
+    from fingergait._sweep.interrupt import Interrupt
 
     class Released:
         def __del__(self):  # as a Dask future's release, where Ctrl-C may land
             signal.raise_signal(signal.SIGINT)
 
-    interrupt = _sweep._Interrupt()
+    interrupt = Interrupt()
     if not interrupt.installed:
         pytest.skip("SIGINT is not Python's default here")
     started = time.monotonic()
