@@ -1,4 +1,5 @@
-# Type stubs of the package fingergait (the docstrings are in __init__.py). Only the current
+# Type stubs of the package fingergait (the docstrings are in its modules: __init__.py,
+# _scenario.py, _run.py, _plan.py, _batch.py and errors.py). Only the current
 # parameter names: the deprecated keywords (fc and atlas's object, atlas's slice, render and
 # Run.write's dir) and Plan.found still work at run time, with a DeprecationWarning, but a
 # type checker flags them.

@@ -16,6 +16,9 @@ import pytest
 
 import fingergait as fg
 import fingergait._batch
+import fingergait._plan
+import fingergait._run
+import fingergait._scenario
 import fingergait.errors
 from conftest import DISK_TASK, EXAMPLE, SOURCE_DIR
 
@@ -186,9 +189,14 @@ def test_help_shows_the_docstring():
     assert "Parameters\n    ----------" in text and "Examples\n    --------" in text
 
 
+# The modules whose names the package exports.
+EXPORTING_MODULES = (fingergait.errors, fingergait._batch, fingergait._scenario, fingergait._run,
+                     fingergait._plan)
+
+
 def docstring_examples():
     finder = doctest.DocTestFinder(exclude_empty=True)
-    tests = finder.find(fg) + finder.find(fingergait.errors) + finder.find(fingergait._batch)
+    tests = [t for module in (fg,) + EXPORTING_MODULES for t in finder.find(module)]
     return [pytest.param(t, id=t.name) for t in sorted(tests, key=lambda t: t.name)
             if t.examples]
 
@@ -207,7 +215,7 @@ def test_docstring_examples_hold(test, tmp_path, monkeypatch):
 
 def test_every_public_docstring_has_examples():
     names = {t.name.split(".", 1)[1] for t in doctest.DocTestFinder().find(fg) if t.examples}
-    for module in (fingergait.errors, fingergait._batch):  # names defined there, exported
+    for module in EXPORTING_MODULES:  # names defined there, exported
         names |= {t.name.split(".", 2)[2] for t in doctest.DocTestFinder().find(module)
                   if t.examples}
     assert set(fg.__all__) <= names, set(fg.__all__) - names

@@ -16,8 +16,8 @@ def stub_names():
     for node in tree.body:
         if isinstance(node, (ast.FunctionDef, ast.ClassDef)):
             names[node.name] = node
-        elif isinstance(node, ast.ImportFrom):
-            for alias in node.names:
+        elif isinstance(node, ast.ImportFrom) and node.level > 0:  # the package's own names,
+            for alias in node.names:                                 # not typing's
                 names[alias.asname or alias.name] = node
         elif isinstance(node, (ast.AnnAssign, ast.Assign)):
             target = node.target if isinstance(node, ast.AnnAssign) else node.targets[0]
