@@ -62,108 +62,137 @@ int misplaced(std::span<const int> g, const Grasp& to) {
   return n;
 }
 
-}  // namespace
+// The state of one search: the open list, the closed grasps, ε of the grasps met, and
+// every expanded grasp (nf spots from k · nf for the k-th) with the entry it was reached by
+// (the entries themselves hold only their move, so that the many never taken cost little).
+class Search {
+ public:
+  explicit Search(const RegraspPathProblem& problem)
+      : problem_(problem), nf_(problem.from.size()), scratch_(nf_), grasp_(nf_) {}
 
-std::optional<RegraspPath> find_regrasp_path(const RegraspPathProblem& problem) {
-  const std::size_t nf = problem.from.size();
-  std::unordered_map<Grasp, double, GraspHash, GraspEqual> memo;
-  Grasp scratch(nf);
-  const auto epsilon = [&](const Grasp& g) {
-    if (const auto it = memo.find(g); it != memo.end()) return it->second;
-    return memo.emplace(g, problem.epsilon(g)).first->second;
-  };
-  // Every expanded grasp (nf spots from k · nf for the k-th) and the entry it was reached by:
-  // the entries themselves hold only their move, so that the many never taken cost little.
-  std::vector<int> pool;
+  std::optional<RegraspPath> run() {
+    open_.push({misplaced(problem_.from, problem_.to),
+                0,
+                std::numeric_limits<double>::infinity(),
+                order_++,
+                -1,
+                {}});
+    while (!open_.empty() && static_cast<long>(expanded_.size()) < problem_.max_expansions) {
+      const Entry e = open_.top();
+      open_.pop();
+      if (e.run) push_rest_of_run(e);
+      if (!take(e)) continue;
+      const int self = static_cast<int>(expanded_.size());
+      expanded_.push_back({e.from, e.move});
+      pool_.insert(pool_.end(), grasp_.begin(), grasp_.end());
+      if (grasp_ == problem_.to) return path_to(self, e.margin);
+      if (e.g < problem_.max_gaits) push_moves(e, self);
+    }
+    return std::nullopt;
+  }
+
+ private:
   struct Step {
     int from = -1;  // the expanded grasp it was reached from
     RegraspMove move;
   };
-  std::vector<Step> expanded;
 
-  std::priority_queue<Entry, std::vector<Entry>, Later> open;
-  std::unordered_set<Grasp, GraspHash, GraspEqual> closed;
-  long order = 0;
-  open.push({misplaced(problem.from, problem.to),
-             0,
-             std::numeric_limits<double>::infinity(),
-             order++,
-             -1,
-             {}});
-  Grasp grasp(nf);
-  while (!open.empty() && static_cast<long>(expanded.size()) < problem.max_expansions) {
-    const Entry e = open.top();
-    open.pop();
-    if (e.run) {
-      // The run's next move: the next spot but the finger's own and its goal's.
-      const auto fi = static_cast<std::size_t>(e.move.finger);
-      const int now = pool[static_cast<std::size_t>(e.from) * nf + fi];
-      const int spots = static_cast<int>(problem.spots[fi].size());
-      int next = e.move.spot + 1;
-      while (next == now || next == problem.to[fi]) ++next;
-      if (next < spots) {
-        Entry later = e;
-        later.move.spot = next;
-        later.order = e.first + (next + 1) - (now < next ? 1 : 0);
-        open.push(later);
-      }
+  double epsilon(const Grasp& g) {
+    if (const auto it = memo_.find(g); it != memo_.end()) return it->second;
+    return memo_.emplace(g, problem_.epsilon(g)).first->second;
+  }
+
+  // A run's next move, pushed when the run is taken: the next spot but the finger's own and
+  // its goal's.
+  void push_rest_of_run(const Entry& e) {
+    const auto fi = static_cast<std::size_t>(e.move.finger);
+    const int now = pool_[static_cast<std::size_t>(e.from) * nf_ + fi];
+    const int spots = static_cast<int>(problem_.spots[fi].size());
+    int next = e.move.spot + 1;
+    while (next == now || next == problem_.to[fi]) ++next;
+    if (next < spots) {
+      Entry later = e;
+      later.move.spot = next;
+      later.order = e.first + (next + 1) - (now < next ? 1 : 0);
+      open_.push(later);
     }
+  }
+
+  // The entry's grasp into grasp_, and whether it is to be expanded. A move is judged when
+  // it is taken: whether it is allowed (a function of the grasp it leaves and the move) and
+  // whether its grasp is closed (closed grasps stay closed). Every move is numbered when its
+  // grasp is expanded, so the entries that pass keep the order among themselves they would
+  // have had if the others had never been pushed, and of the many pushed few are taken.
+  bool take(const Entry& e) {
     if (e.from < 0) {
-      grasp = problem.from;
+      grasp_ = problem_.from;
     } else {
-      // A move is judged when it is taken: whether it is allowed (a function of the grasp it
-      // leaves and the move) and whether its grasp is closed (closed grasps stay closed). Every
-      // move is numbered when its grasp is expanded, so the entries that pass keep the order
-      // among themselves they would have had if the others had never been pushed, and of the
-      // many pushed few are taken.
-      std::copy_n(pool.begin() + static_cast<long>(e.from) * static_cast<long>(nf), nf,
-                  grasp.begin());
-      if (problem.allowed && !problem.allowed(grasp, e.move.finger, e.move.spot)) continue;
-      grasp[static_cast<std::size_t>(e.move.finger)] = e.move.spot;
+      std::copy_n(pool_.begin() + static_cast<long>(e.from) * static_cast<long>(nf_), nf_,
+                  grasp_.begin());
+      if (problem_.allowed && !problem_.allowed(grasp_, e.move.finger, e.move.spot)) return false;
+      grasp_[static_cast<std::size_t>(e.move.finger)] = e.move.spot;
     }
-    if (!closed.insert(grasp).second) continue;
-    const int self = static_cast<int>(expanded.size());
-    expanded.push_back({e.from, e.move});
-    pool.insert(pool.end(), grasp.begin(), grasp.end());
-    const long expansions = static_cast<long>(expanded.size());
-    if (grasp == problem.to) {
-      RegraspPath path{{}, e.margin, expansions};
-      for (int k = self; expanded[static_cast<std::size_t>(k)].from >= 0;
-           k = expanded[static_cast<std::size_t>(k)].from)
-        path.moves.push_back(expanded[static_cast<std::size_t>(k)].move);
-      std::reverse(path.moves.begin(), path.moves.end());
-      return path;
-    }
-    if (e.g >= problem.max_gaits) continue;
+    return closed_.insert(grasp_).second;
+  }
+
+  // The gaits from grasp_ (expanded as `self`, reached by e): each finger whose lifting
+  // leaves a hold of ε ≥ target moves to its goal's spot (an estimate one lower) alone, and
+  // to the other spots as one run from the first of them; every spot is numbered as a move
+  // of its own.
+  void push_moves(const Entry& e, int self) {
     const int misplaced_now = e.f - e.g;
-    for (std::size_t fi = 0; fi < nf; ++fi) {
+    for (std::size_t fi = 0; fi < nf_; ++fi) {
       const int f = static_cast<int>(fi);
-      const int now = grasp[fi];
+      const int now = grasp_[fi];
       double hold = std::numeric_limits<double>::infinity();
       if (now != kParked) {
-        scratch = grasp;
-        scratch[fi] = kParked;
-        hold = epsilon(scratch);
-        if (hold < problem.target || hold <= 0.0) continue;
+        scratch_ = grasp_;
+        scratch_[fi] = kParked;
+        hold = epsilon(scratch_);
+        if (hold < problem_.target || hold <= 0.0) continue;
       }
-      const int spots = static_cast<int>(problem.spots[fi].size());
-      const int others_misplaced = misplaced_now - (now != problem.to[fi] ? 1 : 0);
+      const int spots = static_cast<int>(problem_.spots[fi].size());
+      const int others_misplaced = misplaced_now - (now != problem_.to[fi] ? 1 : 0);
       const double margin = std::min(e.margin, hold);
-      // The spots in order, each numbered as a move of its own: the goal's spot (an estimate
-      // one lower) alone, the others as one run from the first of them.
-      const long first = order;
+      const long first = order_;
       const auto order_of = [&](int s) { return first + (s + 1) - (now < s ? 1 : 0); };
-      order += spots;  // every spot from kParked on but `now`
-      if (const int goal = problem.to[fi]; goal != now)
-        open.push({e.g + 1 + others_misplaced, e.g + 1, margin, order_of(goal), self, {f, goal}});
+      order_ += spots;  // every spot from kParked on but `now`
+      if (const int goal = problem_.to[fi]; goal != now)
+        open_.push({e.g + 1 + others_misplaced, e.g + 1, margin, order_of(goal), self, {f, goal}});
       int s = kParked;
-      while (s == now || s == problem.to[fi]) ++s;
+      while (s == now || s == problem_.to[fi]) ++s;
       if (s < spots)
-        open.push(
+        open_.push(
             {e.g + 2 + others_misplaced, e.g + 1, margin, order_of(s), self, {f, s}, true, first});
     }
   }
-  return std::nullopt;
+
+  // The moves from the start to the expanded grasp k.
+  RegraspPath path_to(int k, double margin) const {
+    RegraspPath path{{}, margin, static_cast<long>(expanded_.size())};
+    for (; expanded_[static_cast<std::size_t>(k)].from >= 0;
+         k = expanded_[static_cast<std::size_t>(k)].from)
+      path.moves.push_back(expanded_[static_cast<std::size_t>(k)].move);
+    std::reverse(path.moves.begin(), path.moves.end());
+    return path;
+  }
+
+  const RegraspPathProblem& problem_;
+  const std::size_t nf_;
+  std::unordered_map<Grasp, double, GraspHash, GraspEqual> memo_;
+  Grasp scratch_;
+  Grasp grasp_;
+  std::vector<int> pool_;
+  std::vector<Step> expanded_;
+  std::priority_queue<Entry, std::vector<Entry>, Later> open_;
+  std::unordered_set<Grasp, GraspHash, GraspEqual> closed_;
+  long order_ = 0;
+};
+
+}  // namespace
+
+std::optional<RegraspPath> find_regrasp_path(const RegraspPathProblem& problem) {
+  return Search(problem).run();
 }
 
 }  // namespace fingergait::plan
