@@ -259,6 +259,9 @@ double mu_critical(std::span<const Vec2> p_O, std::span<const Vec2> t_O, std::sp
     // distinct wrenches A_i (w_i^± = A_i bit for bit at μ = 0), which from 4 contacts on
     // may be force-closure; up to 3 never.
     if (m >= 4 && force_closure(a)) return 0.0;
+    // Force-closure at the least positive double: the bisection below would halve its way
+    // through the subnormals (60-odd exact tests of wrenches there) to its lower end, 0.
+    if (fc(std::numeric_limits<double>::denorm_min())) return 0.0;
   } else {
     // Confirm c_j by the exact test just above and just below it.
     const double up = r * (1.0 + kHalfWidth), down = r * (1.0 - kHalfWidth);

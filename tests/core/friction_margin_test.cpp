@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <limits>
@@ -235,6 +237,48 @@ TEST(MuCritical, ExactlyAntipodalContactsNeedNoFriction) {
   const double r = mu_critical(small, t, n);
   EXPECT_GT(r, 0.0);
   EXPECT_LT(r, 1e-300);
+}
+
+// A grasp force-closure at the least positive μ has μ* = 0, as the bisection of the bit
+// pattern from 0 finds it (every μ it tries force-closure, so its lower end stays 0): the
+// same 0, checked against that bisection written out here, on grasps of 3–5 contacts on the
+// circle (whose μ* is 0 in exact geometry and 0 or rounding in double) and on the exactly
+// antipodal pair.
+TEST(MuCritical, ForceClosureAtTheLeastPositiveMuIsZeroAsTheBisectionFindsIt) {
+  const auto circle = make_circle(1.5);
+  const auto bit_bisection = [](const std::function<bool(double)>& fc) {
+    double below = 0.0, above = 1e-3;  // every grasp below is force-closure at 1e-3
+    for (;;) {
+      const auto lo = std::bit_cast<std::uint64_t>(below);
+      const auto hi = std::bit_cast<std::uint64_t>(above);
+      if (hi - lo <= 1) return below;
+      const double mid = std::bit_cast<double>(lo + (hi - lo) / 2);
+      (fc(mid) ? above : below) = mid;
+    }
+  };
+  constexpr double kTiny = std::numeric_limits<double>::denorm_min();
+  test_support::Rng rng(20261225);
+  int grasps = 0, zero = 0;
+  for (int k = 0; k < 600; ++k) {
+    const int n = 3 + k % 3;
+    const std::vector<double> q = test_support::random_contacts(rng, n, 0.3);
+    if (!exact_fc(*circle, q, 1e-3)) continue;
+    SCOPED_TRACE("grasp " + std::to_string(k));
+    ++grasps;
+    const double r = mu_critical(*circle, q);
+    const double reference = bit_bisection([&](double mu) { return exact_fc(*circle, q, mu); });
+    if (reference == 0.0) {
+      EXPECT_EQ(r, 0.0);
+      ++zero;
+    } else {
+      EXPECT_NEAR(r, reference, 1e-9 * reference);
+    }
+    EXPECT_EQ(r == 0.0, exact_fc(*circle, q, kTiny) || exact_fc(*circle, q, 0.0));
+  }
+  std::printf("circle: %d grasps force-closure at 1e-3, %d of them with mu* = 0\n", grasps, zero);
+  EXPECT_GT(zero, 30);
+  const std::vector<Vec2> p{{1, 0}, {-1, 0}}, t{{0, 1}, {0, -1}}, n{{-1, 0}, {1, 0}};
+  EXPECT_EQ(mu_critical(p, t, n), 0.0);
 }
 
 // The bound: +∞ above it, the same μ* below it; fewer than two contacts are never

@@ -55,9 +55,9 @@ inline constexpr double kMuCriticalBound = 1e4;
 // overload, those of grasp_map(curve, u, μ), bit for bit); every verdict is force_closure's,
 // which equals exact arithmetic on those doubles. The result r is
 //   +∞  iff W(mu_hi) is not force-closure, or there are fewer than 2 contacts;
-//   0   if W(0) is force-closure (possible from 4 contacts on), or if W(μ) is force-closure
-//       at every μ the bisection tried down to the least positive double (e.g. two exactly
-//       antipodal contacts, see below);
+//   0   if W(0) is force-closure (possible from 4 contacts on), if W(μ) is force-closure at
+//       the least positive double μ (e.g. two exactly antipodal contacts, see below), or if
+//       it is force-closure at every μ the bisection tried down to that double;
 //   else a value for which the function has evaluated W(μ⁻) not force-closure and W(μ⁺)
 //       force-closure at some μ⁻ ≤ r ≤ μ⁺ with μ⁺ − μ⁻ ≤ 1e-9 · r (or μ⁻ = r and μ⁺ the
 //       next double, which only happens below 1e-300).
@@ -73,7 +73,10 @@ inline constexpr double kMuCriticalBound = 1e4;
 // the timing test in tests/core/friction_margin_test.cpp prints it), in about equal parts
 // the root finding and 4–8 exact tests. The bisection fallback costs up to 64 exact tests
 // more; in the tests only grasps whose μ* is rounding take it (2 % of the random grasps,
-// all on the circle, where μ* is 0 in exact geometry and about 1e-17 in double).
+// all on the circle, where μ* is 0 in exact geometry and about 1e-17 in double). A bracket
+// from 0 is first tested at the least positive double: where W is force-closure there, the
+// bisection would only have halved its way through the subnormals to 0 (a disk's grasps,
+// most rows of its runs: 0.67 of the time of the five-finger disk −720°'s replay).
 //
 // Preconditions: t_O[i] unit and n_O[i] its rotation by +90° (as curve.h forms them), so
 // that the friction sectors grow with μ.
