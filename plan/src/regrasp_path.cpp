@@ -138,12 +138,27 @@ class Search {
   // The gaits from grasp_ (expanded as `self`, reached by e): each finger whose lifting
   // leaves a hold of ε ≥ target moves to its goal's spot (an estimate one lower) alone, and
   // to the other spots as one run from the first of them; every spot is numbered as a move
-  // of its own.
+  // of its own. A move whose estimate exceeds max_gaits is not pushed: the heuristic being
+  // consistent, nothing reached through it is the goal within max_gaits gaits, and every
+  // entry within them is taken before it would be, so the path, its expansions and the
+  // failures are the same without it (a failing search took such entries for four fifths
+  // of its expansions). A finger none of whose moves is pushed is passed over before its
+  // hold is asked for and without numbers of its own: the numbers need only keep the order
+  // of the entries pushed, and leaving a range out keeps it.
   void push_moves(const Entry& e, int self) {
     const int misplaced_now = e.f - e.g;
     for (std::size_t fi = 0; fi < nf_; ++fi) {
       const int f = static_cast<int>(fi);
       const int now = grasp_[fi];
+      const int goal = problem_.to[fi];
+      const int spots = static_cast<int>(problem_.spots[fi].size());
+      const int others_misplaced = misplaced_now - (now != goal ? 1 : 0);
+      const int f_goal = e.g + 1 + others_misplaced, f_run = f_goal + 1;
+      int s = kParked;
+      while (s == now || s == goal) ++s;
+      const bool to_goal = goal != now && f_goal <= problem_.max_gaits;
+      const bool to_others = s < spots && f_run <= problem_.max_gaits;
+      if (!to_goal && !to_others) continue;
       double hold = std::numeric_limits<double>::infinity();
       if (now != kParked) {
         scratch_ = grasp_;
@@ -151,19 +166,12 @@ class Search {
         hold = epsilon(scratch_);
         if (hold < problem_.target || hold <= 0.0) continue;
       }
-      const int spots = static_cast<int>(problem_.spots[fi].size());
-      const int others_misplaced = misplaced_now - (now != problem_.to[fi] ? 1 : 0);
       const double margin = std::min(e.margin, hold);
       const long first = order_;
-      const auto order_of = [&](int s) { return first + (s + 1) - (now < s ? 1 : 0); };
+      const auto order_of = [&](int spot) { return first + (spot + 1) - (now < spot ? 1 : 0); };
       order_ += spots;  // every spot from kParked on but `now`
-      if (const int goal = problem_.to[fi]; goal != now)
-        open_.push({e.g + 1 + others_misplaced, e.g + 1, margin, order_of(goal), self, {f, goal}});
-      int s = kParked;
-      while (s == now || s == problem_.to[fi]) ++s;
-      if (s < spots)
-        open_.push(
-            {e.g + 2 + others_misplaced, e.g + 1, margin, order_of(s), self, {f, s}, true, first});
+      if (to_goal) open_.push({f_goal, e.g + 1, margin, order_of(goal), self, {f, goal}});
+      if (to_others) open_.push({f_run, e.g + 1, margin, order_of(s), self, {f, s}, true, first});
     }
   }
 

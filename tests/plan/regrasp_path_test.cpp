@@ -249,15 +249,30 @@ TEST(FindRegraspPath, MatchesBreadthFirstSearchOnRandomProblems) {
 // gives up, or finds, exactly where the search written one entry a move does.
 TEST(FindRegraspPath, MatchesTheSearchOneEntryAMoveUnderItsLimits) {
   std::mt19937 rng(11);
-  int found = 0, none = 0;
+  int found = 0, none = 0, fewer_taken = 0;
   for (int trial = 0; trial < 600; ++trial) {
     RegraspPathProblem p;
     std::map<Grasp, double> table;
     random_problem(rng, 0, table, p);
     p.max_expansions = std::array<long, 4>{3, 10, 40, 200}[static_cast<std::size_t>(trial % 4)];
     p.max_gaits = 2 + trial % 5;
+    // The moves each search takes (asks about): the search leaves out those past max_gaits,
+    // which the search as stated takes once all within them are taken, before it gives up.
+    long taken = 0;
+    const auto allowed = p.allowed;
+    p.allowed = [&](const Grasp& g, int f, int s) {
+      ++taken;
+      return allowed(g, f, s);
+    };
     const std::optional<RegraspPath> path = find_regrasp_path(p);
+    const long taken_by_search = std::exchange(taken, 0);
     const std::optional<RegraspPath> stated = one_entry_a_move(p);
+    if (stated) {
+      EXPECT_EQ(taken_by_search, taken) << "trial " << trial;
+    } else {
+      EXPECT_LE(taken_by_search, taken) << "trial " << trial;
+    }
+    fewer_taken += taken_by_search < taken ? 1 : 0;
     ASSERT_EQ(path.has_value(), stated.has_value()) << "trial " << trial;
     if (!path) {
       ++none;
@@ -268,6 +283,8 @@ TEST(FindRegraspPath, MatchesTheSearchOneEntryAMoveUnderItsLimits) {
   }
   EXPECT_GT(found, 100);
   EXPECT_GT(none, 100);
+  EXPECT_GT(fewer_taken, 50);
+  std::printf("%d searches took fewer moves\n", fewer_taken);
 }
 
 TEST(FindRegraspPath, FingersStepAsideOnAnEllipse) {
