@@ -22,8 +22,8 @@ def run_all(path):
     """Every point of the sweep file, in this process: (wall s, CPU s)."""
     from fingergait._sweep import load_spec
     from fingergait._sweep.point import run_point
-    from fingergait._sweep.spec import payloads
-    points = payloads(load_spec(path))
+    from fingergait._sweep.spec import point_payloads
+    points = point_payloads(load_spec(path))
     wall, cpu = time.perf_counter(), time.process_time()
     for p in points:
         run_point(p)

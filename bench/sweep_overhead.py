@@ -33,7 +33,7 @@ def main():
     from fingergait._sweep import load_spec
     from fingergait._sweep.point import run_point
     from fingergait._sweep.schedule import schedule
-    from fingergait._sweep.spec import payloads as point_payloads
+    from fingergait._sweep.spec import point_payloads
 
     n = args.points
     spec = load_spec({

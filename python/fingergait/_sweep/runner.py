@@ -15,10 +15,8 @@ from .interrupt import Interrupt
 from .point import run_point
 from .results import result_table, results_csv, sweep_json
 from .schedule import schedule
-from .spec import SweepError, load_spec
-from .spec import payloads as point_payloads
-from .store import clean, store, write_atomic
-from .store import stored as stored_point
+from .spec import SweepError, load_spec, point_payloads
+from .store import clean, store, stored_result, write_atomic
 
 def progress(total: int, done: int):
     """The progress bar on standard error (tqdm), or None without tqdm."""
@@ -51,7 +49,7 @@ def sweep(spec_or_path: Any, out: Optional[str] = None, client: Any = None,
         clean(out)
         if resume:
             for p in payloads:
-                stored = stored_point(out, p["point"], p["task_yaml"])
+                stored = stored_result(out, p["point"], p["task_yaml"])
                 if stored is not None:
                     results[p["point"]] = stored["row"]
     todo = [p for p in payloads if results[p["point"]] is None]

@@ -232,7 +232,8 @@ def point_task(spec: Dict[str, Any], k: int) -> Dict[str, Any]:
     return task
 
 
-def payloads(spec: Dict[str, Any]) -> List[Dict[str, Any]]:
+def point_payloads(spec: Dict[str, Any]) -> List[Dict[str, Any]]:
+    """What each point is sent as: its id, what to do, and its task as YAML text."""
     return [{"point": k, "what": spec["what"],
              "task_yaml": yaml.dump(point_task(spec, k), Dumper=Dumper, sort_keys=False)}
             for k in range(len(spec["points"]))]

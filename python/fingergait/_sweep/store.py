@@ -74,7 +74,7 @@ def clean(out: str) -> None:
                             os.unlink(path)
 
 
-def stored(out: str, k: int, task_yaml: str) -> Optional[Dict[str, Any]]:
+def stored_result(out: str, k: int, task_yaml: str) -> Optional[Dict[str, Any]]:
     """Point k's result on disk, if it is there and is of this point's task (a directory of
     another sweep's points is run again, not reused)."""
     d = point_dir(out, k)
