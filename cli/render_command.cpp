@@ -85,12 +85,15 @@ void write_figures(const sim::Scenario& scenario, const std::vector<sim::Traject
     const figures::ExportResult& ex = result.exported;
     std::string what;
     if (figures.frames)
-      what = std::to_string(ex.frames) + (ex.frames == 1 ? " frame " : " frames ") + shown +
-             "/frames/frame_0001.png … " + last + " (" + dims(figures.width, figures.height) + ")";
+      what = ex.frames == 1 ? "1 frame " + shown + "/frames/frame_0001.png"
+                            : std::to_string(ex.frames) + " frames " + shown +
+                                  "/frames/frame_0001.png … " + last;
+    if (figures.frames) what += " (" + dims(figures.width, figures.height) + ")";
     if (figures.sheet)
       what += (figures.frames ? " and " : shown + "/") + "contact_sheet.png (" +
               dims(ex.sheet_width, ex.sheet_height) + ")";
-    std::printf("wrote %s in %.3f s, %d threads\n", what.c_str(), result.export_wall_s, ex.threads);
+    std::printf("wrote %s in %.3f s, %d thread%s\n", what.c_str(), result.export_wall_s, ex.threads,
+                ex.threads == 1 ? "" : "s");
   }
   if (result.cspace)
     std::printf("wrote %s (Fig. 7: the contacts in C3, %zu gait jumps) in %.3f s\n",
