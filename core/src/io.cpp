@@ -51,8 +51,16 @@ void write_file_atomic(const std::filesystem::path& path, std::span<const char> 
   write_file_atomic(path, {bytes});
 }
 
+bool replaceable_by_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  return st.type() == std::filesystem::file_type::not_found ||
+         st.type() == std::filesystem::file_type::regular;
+}
+
 void write_file_atomic(const std::filesystem::path& path,
                        std::initializer_list<std::span<const char>> parts) {
+  if (!replaceable_by_file(path)) throw InputError(cannot_write(path, "not a regular file"));
   const std::filesystem::path tmp =
       path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
   {

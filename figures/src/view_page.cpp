@@ -31,30 +31,15 @@ std::string css(const render::Color& c) {
   return buf;
 }
 
-// Every row of the scenario's kind and phase, each slide row with its slide.
+// Every row of the scenario's kind and phase (record/run_record.h), each slide row with its
+// slide.
 void check_rows(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows) {
-  if (rows.empty()) throw InputError("view: the trajectory has no rows");
-  const std::size_t n = scenario.model.fingers.size();
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const sim::TrajectoryRow& row = rows[r];
-    const std::string at = "view: the row at t = " + format_double(row.t);
-    if (row.q.size() != n || row.contacts.size() != n)
-      throw InputError(at + " has " + std::to_string(row.q.size()) + " fingers, but the scenario " +
-                       std::to_string(n) + " (its trajectory and scenario disagree)");
-    if (!std::isfinite(row.t) || (r > 0 && row.t < rows[r - 1].t))
-      throw InputError(at + ": its time is not finite or goes back");
-    if (row.phase < 0 || static_cast<std::size_t>(row.phase) >= scenario.phases.size())
-      throw InputError(at + " has phase " + std::to_string(row.phase) + ", but the scenario has " +
-                       std::to_string(scenario.phases.size()) +
-                       " phases (its trajectory and scenario disagree)");
-    const sim::PhaseKind kind = sim::kind_of(scenario.phases[static_cast<std::size_t>(row.phase)]);
-    if (kind != row.kind)
-      throw InputError(at + " is a " + std::string(sim::to_string(row.kind)) + " row of phase " +
-                       std::to_string(row.phase) + ", which the scenario has as a " +
-                       std::string(sim::to_string(kind)) +
-                       " (its trajectory and scenario disagree)");
-    row_slide(row, scenario.phases);
+  try {
+    record::check_rows_match(scenario, rows);
+  } catch (const InputError& e) {
+    throw InputError("view: " + std::string(e.what()));
   }
+  for (const sim::TrajectoryRow& row : rows) row_slide(row, scenario.phases);
 }
 
 // The finger of the phase of rows[first … last]: a slide's slider (row_slide), a gait's the
@@ -412,8 +397,12 @@ std::vector<std::size_t> view_draw_rows(const std::vector<sim::TrajectoryRow>& r
                      rows[r].phase != rows[r + 1].phase;
     const bool slot = dt > 0.0 && rows[r].t >= next;
     if (end || slot) out.push_back(r);
-    if (slot)
-      while (next <= rows[r].t) next += dt;
+    // The next slot after this row's time. Where dt is below the spacing of doubles at t,
+    // next + dt == next: the next slot is then the next later time.
+    while (slot && next <= rows[r].t) {
+      const double after = next + dt;
+      next = after > next ? after : std::nextafter(rows[r].t, rows[r].t + 1.0);
+    }
   }
   return out;
 }

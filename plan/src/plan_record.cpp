@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
 #include "fingergait/core/types.h"
 #include "fingergait/record/scenario_yaml.h"
 
@@ -90,8 +91,11 @@ std::string friction_words(const Task& task, const PlanStats& st) {
 
 std::string plan_yaml(const std::string& task_path, const Task& task, const PlanResult& r) {
   char line[256];
-  std::string out = r.found ? "# A plan found by `fingergait plan " + task_path + "`:\n"
-                            : "# The best partial plan of `fingergait plan " + task_path +
+  // The path in a comment line: its control characters escaped, so that no part of it can
+  // become a line of YAML (a file named "a\nmu: 0.9" would add a key).
+  const std::string shown = escape_control(task_path, false);
+  std::string out = r.found ? "# A plan found by `fingergait plan " + shown + "`:\n"
+                            : "# The best partial plan of `fingergait plan " + shown +
                                   "` (no plan reached the goal):\n";
   std::string moved;
   if (task.goal.translation.norm() > 0.0) {
@@ -121,8 +125,9 @@ std::string plan_yaml(const std::string& task_path, const Task& task, const Plan
         refused.erase(0, at + 2);
     }
   }
-  out += refused.empty() ? "# `fingergait run` replays it as it is.\n"
-                         : "# `fingergait run` refuses it: " + refused + "\n";
+  out += refused.empty()
+             ? "# `fingergait run` replays it as it is.\n"
+             : "# `fingergait run` refuses it: " + escape_control(refused, false) + "\n";
   return out + body;
 }
 

@@ -330,6 +330,10 @@ class Comparer {
   }
   // One ends first: the first row of the longer beyond the shorter's end (and its tolerance).
   void compare_ends(std::size_t common) {
+    if (a_.rows.empty() || b_.rows.empty()) {  // a run that failed before its first row
+      if (!a_.rows.empty() || !b_.rows.empty()) missing_row(a_.rows.empty() ? b_ : a_, 0);
+      return;
+    }
     const double t_tol = tol_.time.abs;
     const double end_a = time_of(a_, a_.rows.size() - 1), end_b = time_of(b_, b_.rows.size() - 1);
     if (sa_.size() == sb_.size() && std::abs(end_a - end_b) <= t_tol) {
@@ -344,13 +348,17 @@ class Comparer {
     while (r < longer.rows.size() && time_of(longer, r) <= end + t_tol &&
            !(sa_.size() != sb_.size() && r >= (a_longer ? sa_ : sb_)[common].first))
       ++r;
+    missing_row(longer, r);
+  }
+  // Row r of `longer` (a_ or b_) has none in the other.
+  void missing_row(const TrajectoryTable& longer, std::size_t r) {
     CellDeviation d;
     d.missing_row = true;
     d.event = true;
     d.row = r;
     d.column = a_.columns.size();
     d.t = time_of(longer, r);
-    (a_longer ? d.a : d.b) = longer.rows[r][0].text;
+    (&longer == &a_ ? d.a : d.b) = longer.rows[r][0].text;
     part(d);
   }
 

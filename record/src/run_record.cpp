@@ -1,7 +1,9 @@
 #include "fingergait/record/run_record.h"
 
+#include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
@@ -28,6 +30,29 @@ void write_run_record(const std::filesystem::path& dir, const Scenario& scenario
   write_file_atomic(dir / "scenario.yaml", scenario_record_yaml(scenario));
 }
 
+void check_rows_match(const Scenario& scenario, const std::vector<TrajectoryRow>& rows) {
+  if (rows.empty()) throw InputError("the trajectory has no rows");
+  const std::size_t n = scenario.model.fingers.size();
+  const std::string disagree = " (its trajectory and scenario disagree)";
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const TrajectoryRow& row = rows[r];
+    const std::string at = "the row at t = " + format_double(row.t);
+    if (row.q.size() != n || row.contacts.size() != n)
+      throw InputError(at + " has " + std::to_string(row.q.size()) + " fingers, but the scenario " +
+                       std::to_string(n) + disagree);
+    if (!std::isfinite(row.t) || (r > 0 && row.t < rows[r - 1].t))
+      throw InputError(at + ": its time is not finite or goes back");
+    if (row.phase < 0 || static_cast<std::size_t>(row.phase) >= scenario.phases.size())
+      throw InputError(at + " has phase " + std::to_string(row.phase) + ", but the scenario has " +
+                       std::to_string(scenario.phases.size()) + " phases" + disagree);
+    const PhaseKind kind = kind_of(scenario.phases[static_cast<std::size_t>(row.phase)]);
+    if (kind != row.kind)
+      throw InputError(at + " is a " + std::string(to_string(row.kind)) + " row of phase " +
+                       std::to_string(row.phase) + ", which the scenario has as a " +
+                       std::string(to_string(kind)) + disagree);
+  }
+}
+
 RecordedRun read_run_record(const std::filesystem::path& dir) {
   const std::filesystem::path scenario_file = dir / "scenario.yaml";
   if (!std::filesystem::exists(scenario_file))
@@ -43,6 +68,11 @@ RecordedRun read_run_record(const std::filesystem::path& dir) {
                      " fingers, but scenario.yaml has " + std::to_string(model.fingers.size()));
   if (table.rows.empty()) throw InputError((dir / "trajectory.csv").string() + ": no rows");
   run.rows = trajectory_rows(table);
+  try {
+    check_rows_match(run.scenario, run.rows);
+  } catch (const InputError& e) {
+    throw InputError((dir / "trajectory.csv").string() + ": " + e.what());
+  }
   return run;
 }
 

@@ -154,6 +154,7 @@ void write_png(const std::filesystem::path& path, const ImageRgba8& image,
     throw PngError(where + "compression level must be 0..9");
   }
   if (path.filename().empty()) throw PngError(where + "no file name");
+  if (!replaceable_by_file(path)) throw PngError(where + "not a regular file");
 
   // Row pointers, top row first (libpng only reads through them).
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));

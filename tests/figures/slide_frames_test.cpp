@@ -113,7 +113,8 @@ TEST(SlideFrames, RenderRefusesASlideRowTheScenarioDoesNotHave) {
 
   const auto render = run_process(FINGERGAIT_EXE, {"render", out.string()}, scratch);
   EXPECT_EQ(render.exit_code, 2) << render.err;
-  EXPECT_NE(render.err.find("has phase 0, which the scenario has as a roll, not a slide"),
+  EXPECT_NE(render.err.find("trajectory.csv: the row at t = 0 is a slide row of phase 0, which "
+                            "the scenario has as a roll (its trajectory and scenario disagree)"),
             std::string::npos)
       << render.err;
   EXPECT_EQ(test_support::count_lines(render.err), 1) << render.err;

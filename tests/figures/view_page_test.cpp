@@ -192,5 +192,18 @@ TEST(ViewPage, DrawsAboutKViewDrawRowsOfALongRunWithEveryPhasesEnds) {
   }
 }
 
+// A run whose time span is below the spacing of doubles per slot: the slots cannot advance
+// by dt, and the rows drawn are still a finite choice (this once never returned).
+TEST(ViewPage, DrawsARunOfATimeSpanBelowTheSlotsSpacing) {
+  std::vector<sim::TrajectoryRow> rows(kViewDrawRows + 2);
+  for (sim::TrajectoryRow& r : rows) r.t = 1.0;
+  rows.back().t = std::nextafter(1.0, 2.0);
+  const std::vector<std::size_t> drawn = view_draw_rows(rows);
+  ASSERT_GE(drawn.size(), 2u);
+  EXPECT_LE(drawn.size(), 3u);
+  EXPECT_EQ(drawn.front(), 0u);
+  EXPECT_EQ(drawn.back(), rows.size() - 1);
+}
+
 }  // namespace
 }  // namespace fingergait::figures

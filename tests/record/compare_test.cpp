@@ -221,6 +221,30 @@ TEST(CompareTrajectories, ARowCountMismatchPartsAtTheFirstMissingRow) {
   EXPECT_EQ(c.first_difference->column_name, "y");
 }
 
+// A run that failed before its first row keeps a trajectory.csv of its header alone.
+TEST(CompareTrajectories, ATrajectoryOfNoRowsPartsAtTheOthersFirstRow) {
+  const Trajectory base = sample_trajectory();
+  Trajectory empty = base;
+  empty.rows.clear();
+  for (const bool a_empty : {false, true}) {
+    SCOPED_TRACE(a_empty ? "a empty" : "b empty");
+    const Comparison c = a_empty ? compare_trajectories(table_of(empty), table_of(base))
+                                 : compare_trajectories(table_of(base), table_of(empty));
+    EXPECT_FALSE(c.identical);
+    ASSERT_TRUE(c.first_difference);
+    const CellDeviation& d = *c.first_difference;
+    EXPECT_TRUE(d.missing_row);
+    EXPECT_EQ(d.row, 0u);
+    EXPECT_EQ(bits(d.t), bits(base.rows[0].t));
+    EXPECT_EQ(a_empty ? d.a : d.b, "");
+    EXPECT_EQ(a_empty ? d.b : d.a, format_double(base.rows[0].t));
+    EXPECT_EQ(c.rows_a, a_empty ? 0u : base.rows.size());
+  }
+  const Comparison c = compare_trajectories(table_of(empty), table_of(empty));
+  EXPECT_TRUE(c.identical);
+  EXPECT_FALSE(c.first_difference);
+}
+
 TEST(CompareTrajectories, DifferentHandsCannotBeCompared) {
   Trajectory two = sample_trajectory();
   for (TrajectoryRow& r : two.rows) {

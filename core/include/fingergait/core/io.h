@@ -11,12 +11,18 @@
 
 namespace fingergait {
 
+// Whether a file written through a temporary renamed over `path` replaces nothing but a
+// file: `path` does not exist, or it is (or links to) a regular file. A directory, a
+// device (/dev/null), a FIFO or a socket would be replaced by a plain file, so the writers
+// below refuse them.
+bool replaceable_by_file(const std::filesystem::path& path);
+
 // Writes `bytes` to `path` through a temporary file in the same directory that is renamed
 // over `path` when complete, so a reader never sees a half-written file. Throws
 // InputError naming the path when its directory cannot be written (missing, not a
-// directory, no permission, read-only), EnvironmentError (error.h) naming the path and the
-// cause when the medium fails: a write, flush or close that fails, or an open or rename
-// failing with an errno of is_environment_errno.
+// directory, no permission, read-only) or `path` is not replaceable_by_file, EnvironmentError
+// (error.h) naming the path and the cause when the medium fails: a write, flush or close that
+// fails, or an open or rename failing with an errno of is_environment_errno.
 void write_file_atomic(const std::filesystem::path& path, std::span<const char> bytes);
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 // The same for a file made of several parts, written one after the other.

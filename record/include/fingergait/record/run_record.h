@@ -22,11 +22,17 @@ namespace fingergait::record {
 void write_run_record(const std::filesystem::path& dir, const sim::Scenario& scenario,
                       const sim::RunResult& result, double wall_s);
 
+// Whether `rows` can be a trajectory of `scenario`: each row of its number of fingers, at a
+// finite time that does not go back, in one of its phases and of that phase's kind. Throws
+// InputError "the row at t = T …: why (its trajectory and scenario disagree)" at the first
+// row that cannot, or "the trajectory has no rows".
+void check_rows_match(const sim::Scenario& scenario, const std::vector<sim::TrajectoryRow>& rows);
+
 // A recorded run, read back from its directory (for drawing it again, `render`): the scenario from
 // DIR/scenario.yaml (the resolved scenario the run wrote) and the rows of
 // DIR/trajectory.csv (ψ = 0, trajectory_rows). Throws InputError when scenario.yaml is
-// missing, either file is bad, the two disagree on the number of fingers, or there are no
-// rows.
+// missing, either file is bad, the two disagree on the number of fingers, there are no
+// rows, or a row does not match the scenario (check_rows_match), naming trajectory.csv.
 struct RecordedRun {
   sim::Scenario scenario;
   std::vector<sim::TrajectoryRow> rows;
