@@ -2,6 +2,7 @@
 // finger's reach where the rolls before it take the object, and no interference in the
 // initial state.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
+#include "fingergait/sim/hand.h"
 #include "fingergait/sim/interference.h"
 #include "fingergait/sim/placement.h"
 #include "fingergait/sim/rolling.h"
@@ -21,6 +23,18 @@ namespace fingergait::record::internal {
 using namespace fingergait::sim;  // the pre-flight asks sim: reach, motion, interference
 
 namespace {
+
+// "joint J at X°, outside its limits [lo°, hi°]" for the first joint of q outside its
+// finger's limits (hand.h), "" when every joint is within them.
+std::string outside_limits_words(const FingerModel& finger, const std::array<double, 3>& q) {
+  const int j = joint_outside_limits(finger, q);
+  if (j < 0) return "";
+  const JointLimits& l = *finger.limits[static_cast<std::size_t>(j)];
+  return "joint " + std::to_string(j + 1) + " at " +
+         format_significant(q[static_cast<std::size_t>(j)] / kDeg, 6) + "°, outside its limits [" +
+         format_significant(l.lower / kDeg, 6) + "°, " + format_significant(l.upper / kDeg, 6) +
+         "°]";
+}
 
 // The walk of the pre-flight through the phases: what is known of the object and the fingers
 // before simulating where each phase starts. Each kind of phase has its step; a step returns
@@ -83,6 +97,14 @@ struct ReachWalk {
   // finger's.
   bool step(const GaitPhase& gait) {
     const auto f = static_cast<std::size_t>(gait.finger);
+    const Field where = entry(phases[k], "gait");
+    const FingerModel& finger = s.model.fingers[f];
+    if (gait.target.joints)
+      if (const std::string why = outside_limits_words(finger, *gait.target.joints); !why.empty())
+        loader.fail(entry(where, "joints_deg"), "the parking posture puts " + why);
+    for (const auto& q : gait.via_joints)
+      if (const std::string why = outside_limits_words(finger, q); !why.empty())
+        loader.fail(entry(where, "via_joints_deg"), "a via posture puts " + why);
     known[f] = gait.target.u;
     touching[f] = gait.target.u.has_value();
     if (!gait.target.u) return true;
@@ -99,9 +121,9 @@ struct ReachWalk {
                             Approach{gait.lift, gait.samples}, 1)
              .empty())
       return true;
-    const Field where{phases[k].node, phases[k].line, phases[k].path + ".gait"};
-    loader.fail(where, unreachable_target_message(gait.finger, *gait.target.u, gait.target,
-                                                  gait.lift, X_WO));
+    loader.fail(
+        Field{phases[k].node, phases[k].line, phases[k].path + ".gait"},
+        unreachable_target_message(gait.finger, *gait.target.u, gait.target, gait.lift, X_WO));
   }
 };
 
@@ -124,9 +146,12 @@ void check_reach(const Loader& loader, const Scenario& s,
                                     Approach{0.0, 1}, 1)
                      .empty())
       continue;
+    const auto& limits = s.model.fingers[i].limits;
+    const bool limited = std::any_of(limits.begin(), limits.end(), [](const auto& l) { return l; });
     loader.fail(*initial_u[i], "finger " + std::to_string(i + 1) +
                                    " cannot reach the contact at u = " + format_double(*p.u) + " " +
-                                   posture_words(p) + " (inverse kinematics has no solution)");
+                                   posture_words(p) + " (inverse kinematics has no solution" +
+                                   (limited ? " within its joint limits)" : ")"));
   }
   ReachWalk walk{.loader = loader,
                  .s = s,
@@ -215,6 +240,9 @@ void check_initial_interference(const Loader& loader, const Scenario& s, const F
     if (what.starts_with(s.source + ": ")) what.erase(0, s.source.size() + 2);
     loader.fail(initial, what);
   }
+  for (std::size_t i = 0; i < state.q.size(); ++i)
+    if (const std::string why = outside_limits_words(s.model.fingers[i], state.q[i]); !why.empty())
+      loader.fail(initial, "finger " + std::to_string(i + 1) + "'s initial posture puts " + why);
   std::vector<bool> touching(state.contacts.size());
   for (std::size_t i = 0; i < touching.size(); ++i) touching[i] = state.contacts[i].touching;
   const ClearanceReport c = InterferenceChecker(s.model).check(state.X_WO, state.q, touching);

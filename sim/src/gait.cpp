@@ -106,6 +106,18 @@ class GaitPlan {
     return c.clearance;
   }
 
+  // q within the finger's joint limits (hand.h), else the gait fails (joint_limit) naming
+  // `what` and the joint.
+  bool within_limits(const Joints& q, const char* what) {
+    const int j = joint_outside_limits(finger_, q);
+    if (j < 0) return true;
+    const JointLimits& l = *finger_.limits[static_cast<std::size_t>(j)];
+    return fail(FailureKind::joint_limit,
+                who_ + ": " + what + " puts joint " + std::to_string(j + 1) + " at " +
+                    format_significant(q[static_cast<std::size_t>(j)] / kDeg, 6) +
+                    "°, outside its limits [" + format_significant(l.lower / kDeg, 6) + "°, " +
+                    format_significant(l.upper / kDeg, 6) + "°]");
+  }
   bool remaining_contacts_hold();
   bool lift();
   bool choose_target();
@@ -167,6 +179,7 @@ bool GaitPlan::remaining_contacts_hold() {
 // c_W - lift n_W with n_W = R(θ_WO) n_O(u), link 3 and the elbow fixed; every sample clear.
 bool GaitPlan::lift() {
   const Joints q_start = state_.q[fi_];
+  if (!within_limits(q_start, "the posture it starts from")) return false;
   q_lifted_ = q_start;
   if (state_.contacts[fi_].touching) {
     const FingerKinematics k = forward_kinematics(finger_, q_start);
@@ -176,7 +189,8 @@ bool GaitPlan::lift() {
                           elbow_of(q_start), gait_.samples, lift))
       return fail(FailureKind::unreachable, who_ + ": the lift leaves the finger's workspace");
     FINGERGAIT_DEMAND(!lift.empty());
-    for (const auto& q : lift) {
+    for (auto& q : lift) {
+      if (!into_limits(finger_, q)) return within_limits(q, "the lift");
       const ClearanceReport c = clearance_at(q, true);
       if (!(c.clearance > 0.0))
         return fail(FailureKind::interference,
@@ -195,6 +209,7 @@ bool GaitPlan::lift() {
 bool GaitPlan::choose_target() {
   if (!gait_.target.u) {
     q_goal_ = *gait_.target.joints;
+    if (!within_limits(q_goal_, "the parking posture")) return false;
     const ClearanceReport c = clearance_at(q_goal_, false);
     if (!(c.clearance > 0.0))
       return fail(FailureKind::interference,
@@ -227,7 +242,8 @@ std::optional<Joints> GaitPlan::nearest_clear_posture(const Vec2& c_W, const Joi
   std::optional<Joints> best;
   double best_distance = std::numeric_limits<double>::infinity();
   for (int step = 0; step < 72; ++step) {
-    for (const auto& q : inverse_kinematics(finger_, c_W, step * (kTwoPi / 72.0))) {
+    for (auto q : inverse_kinematics(finger_, c_W, step * (kTwoPi / 72.0))) {
+      if (!into_limits(finger_, q)) continue;
       const double d = joint_distance(previous, q);
       if (d < best_distance && clearance_at(q, false).clearance > 0.0) {
         best = q;
@@ -242,6 +258,8 @@ std::optional<Joints> GaitPlan::nearest_clear_posture(const Vec2& c_W, const Joi
 // posture nearest the one before (from the lifted posture); every via posture clear.
 bool GaitPlan::via_postures() {
   via_ = gait_.via_joints;
+  for (std::size_t k = 0; k < via_.size(); ++k)
+    if (!within_limits(via_[k], ("via posture " + std::to_string(k)).c_str())) return false;
   Joints previous = q_lifted_;
   for (std::size_t k = 0; k < gait_.via.size(); ++k) {
     const std::optional<Joints> best =

@@ -59,4 +59,23 @@ std::optional<std::array<double, 3>> inverse_kinematics(const FingerModel& finge
   return std::nullopt;
 }
 
+bool into_limits(const FingerModel& finger, std::array<double, 3>& q) {
+  for (std::size_t j = 0; j < 3; ++j) {
+    const auto& l = finger.limits[j];
+    if (!l || (q[j] >= l->lower && q[j] <= l->upper)) continue;
+    const double turned = q[j] + kTwoPi * std::ceil((l->lower - q[j]) / kTwoPi);
+    if (!(turned >= l->lower && turned <= l->upper)) return false;
+    q[j] = turned;
+  }
+  return true;
+}
+
+int joint_outside_limits(const FingerModel& finger, const std::array<double, 3>& q) {
+  for (std::size_t j = 0; j < 3; ++j) {
+    const auto& l = finger.limits[j];
+    if (l && !(q[j] >= l->lower && q[j] <= l->upper)) return static_cast<int>(j);
+  }
+  return -1;
+}
+
 }  // namespace fingergait::sim

@@ -30,8 +30,8 @@ std::vector<Posture> reachable_postures(const Model& model, int finger, const Po
   for (const int elbow : {p.elbow, -p.elbow}) {
     if (elbow != p.elbow && !p.choose_elbow) continue;
     for (const double phi3 : placement_phi3_candidates(p, normal)) {
-      const auto q = inverse_kinematics(f, c_W, phi3, elbow);
-      if (!q) continue;
+      auto q = inverse_kinematics(f, c_W, phi3, elbow);
+      if (!q || !into_limits(f, *q)) continue;
       Posture posture;
       posture.q = *q;
       posture.q_above = *q;
@@ -42,14 +42,14 @@ std::vector<Posture> reachable_postures(const Model& model, int finger, const Po
         // The approach: from the point above down to the contact with link 3 at the angle
         // the contact posture really has, and the elbow, fixed.
         const double phi3_q = forward_kinematics(f, *q).phi[2];
-        const auto q_above = inverse_kinematics(f, above, phi3_q, elbow);
-        if (!q_above) continue;
+        auto q_above = inverse_kinematics(f, above, phi3_q, elbow);
+        if (!q_above || !into_limits(f, *q_above)) continue;
         posture.q_above = *q_above;
         bool reached = true;
         for (int k = 1; k <= approach.samples && reached; ++k) {
           const Vec2 c = above + (c_W - above) * (static_cast<double>(k) / approach.samples);
-          const auto qk = inverse_kinematics(f, c, phi3_q, elbow);
-          if (!qk)
+          auto qk = inverse_kinematics(f, c, phi3_q, elbow);
+          if (!qk || !into_limits(f, *qk))
             reached = false;
           else
             posture.approach.push_back(*qk);

@@ -40,7 +40,7 @@ hand:
     - base: [6, 0.5, 180]
       links: [3, 2.5, 1.5]
       tip_radius: 0.7
-      joint_limits_deg: [[-90, 90], null, [-45, 135]]
+      joint_limits_deg: [[-180, 90], null, [-45, 135]]
     - base: [3, -3, 45]
       links: [2, 2, 1]
       link_width: 0.1
@@ -224,7 +224,7 @@ TEST(Scenario, CompleteScenarioIsReadWithAnglesInRadians) {
   EXPECT_EQ(f2.tip_radius, 0.7);  // its own
   EXPECT_EQ(f2.link_width, 0.25);
   ASSERT_TRUE(f2.limits[0] && !f2.limits[1] && f2.limits[2]);
-  EXPECT_DOUBLE_EQ(f2.limits[0]->lower, -kPi / 2);
+  EXPECT_DOUBLE_EQ(f2.limits[0]->lower, -kPi);
   EXPECT_DOUBLE_EQ(f2.limits[0]->upper, kPi / 2);
   EXPECT_DOUBLE_EQ(f2.limits[2]->lower, -kPi / 4);
   EXPECT_DOUBLE_EQ(f2.limits[2]->upper, 3 * kPi / 4);
@@ -362,7 +362,7 @@ TEST(Scenario, WrittenBackScenarioReadsBackTheSame) {
   // Degrees come back as written.
   const std::string yaml = scenario_to_yaml(parse_scenario(kComplete, "complete.yaml"));
   EXPECT_NE(yaml.find("base: [-6, 0, 90]"), std::string::npos) << yaml;
-  EXPECT_NE(yaml.find("joint_limits_deg: [[-90, 90], null, [-45, 135]]"), std::string::npos);
+  EXPECT_NE(yaml.find("joint_limits_deg: [[-180, 90], null, [-45, 135]]"), std::string::npos);
   EXPECT_NE(yaml.find("rotation_deg: 24,"), std::string::npos);
   EXPECT_NE(yaml.find("u: null, joints_deg: [0, 90, -90]"), std::string::npos);
   // The new keys: written on every roll and gait, waypoints only where there are some.
@@ -393,7 +393,7 @@ hand:
       links: [3, 2.5, 1.5]
       tip_radius: 0.7
       link_width: 0.25
-      joint_limits_deg: [[-90, 90], null, [-45, 135]]
+      joint_limits_deg: [[-180, 90], null, [-45, 135]]
     - base: [3, -3, 45]
       links: [2, 2, 1]
       tip_radius: 0.6

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <optional>
 #include <random>
 
 namespace fingergait::sim {
@@ -69,6 +71,29 @@ TEST(Hand, InverseKinematicsRoundTrip) {
     EXPECT_TRUE(found);
   }
   EXPECT_TRUE(inverse_kinematics(f, f.X_WB.p + Vec2(20, 0), 0.0).empty()) << "out of reach";
+}
+
+// Limits compared as q is; into_limits turns a joint by whole turns only where it is not
+// already within them, and fails where no turn is.
+TEST(Hand, JointsAreBroughtWithinTheirLimitsByWholeTurns) {
+  FingerModel f;
+  f.limits = {JointLimits{kPi - 0.5, kPi + 0.5}, std::nullopt, JointLimits{-0.1, 0.1}};
+  std::array<double, 3> q{-kPi + 0.25, 7.0, 0.05};  // wrapped as inverse kinematics gives it
+  EXPECT_EQ(joint_outside_limits(f, q), 0);
+  ASSERT_TRUE(into_limits(f, q));
+  EXPECT_DOUBLE_EQ(q[0], kPi + 0.25);
+  EXPECT_EQ(q[1], 7.0) << "a joint without limits is left as it is";
+  EXPECT_EQ(q[2], 0.05);
+  EXPECT_EQ(joint_outside_limits(f, q), -1);
+  // Already within wide limits: not moved, although a turn would also be within them.
+  f.limits[0] = JointLimits{-5.0, 5.0};
+  std::array<double, 3> wide{1.0, 0.0, 0.0};
+  ASSERT_TRUE(into_limits(f, wide));
+  EXPECT_EQ(wide[0], 1.0);
+  // No turn of joint 3 lies within ±0.1.
+  std::array<double, 3> out{0.0, 0.0, 0.5};
+  EXPECT_EQ(joint_outside_limits(f, out), 2);
+  EXPECT_FALSE(into_limits(f, out));
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ enum class FailureKind {
   interference,           // bodies that must not touch come closer than allowed
   force_closure,          // a roll or a lift without force closure of the fingers in touch,
                           // a slide whose holders lose it or need more than max_holding_force
-  joint_limit,            // a joint reached its limit during a roll that had to be completed
+  joint_limit,            // a joint reached its limit during a roll that had to be completed,
+                          // or a gait's posture lies outside its limits
   load_limit,             // the touching fingers cannot carry a load within the hand's limits
                           // (sim/load.h): a roll or a slide that had to be completed, or a
                           // gait that would leave them so

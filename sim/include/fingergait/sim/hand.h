@@ -34,4 +34,13 @@ std::vector<std::array<double, 3>> inverse_kinematics(const FingerModel& finger,
 std::optional<std::array<double, 3>> inverse_kinematics(const FingerModel& finger, const Vec2& c_W,
                                                         double phi3, int elbow);
 
+// Joint limits (model.h: FingerModel::limits, [lower, upper] per joint or none). q within
+// them: every joint with limits has lower ≤ q_j ≤ upper, q compared as it is. into_limits
+// moves each joint with limits that is not within them by the whole turns that bring it
+// within them, if any do (inverse kinematics wraps its angles to (−π, π]; limits may lie
+// beyond); false when some joint cannot be brought within its limits, q then unspecified.
+// joint_outside_limits: the first joint of q (0-based) outside its limits, −1 for none.
+bool into_limits(const FingerModel& finger, std::array<double, 3>& q);
+int joint_outside_limits(const FingerModel& finger, const std::array<double, 3>& q);
+
 }  // namespace fingergait::sim
