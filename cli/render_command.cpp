@@ -105,7 +105,9 @@ void write_figures(const sim::Scenario& scenario, const std::vector<sim::Traject
 // ffmpeg, 10 frames a second. ffmpeg is looked up on PATH and run without a shell
 // (posix_spawnp with an argv); each file is written under a temporary name and renamed.
 // mp4: libx264, else mpeg4, yuv420p (sides rounded down to even); gif: palettegen and
-// paletteuse. Without ffmpeg one line on standard error says so and nothing else happens.
+// paletteuse. The video is an extra: the command's outcome does not depend on it, so what
+// kept it from being written (no ffmpeg, ffmpeg's own last message) is a line on standard
+// output beside the other "wrote" lines, and standard error stays the run's.
 // Declared where it is used (run_command.cpp) and defined here, next to write_figures.
 namespace {
 
@@ -127,8 +129,8 @@ bool ffmpeg_on_path() {
 }
 
 // Runs ffmpeg with these arguments (after "ffmpeg"), standard input and output on
-// /dev/null; true when it exits 0.
-bool run_ffmpeg(const std::vector<std::string>& args) {
+// /dev/null and its messages into `messages`; true when it exits 0.
+bool run_ffmpeg(const std::vector<std::string>& args, const std::filesystem::path& messages) {
   std::vector<std::string> all{"ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-y"};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -138,6 +140,8 @@ bool run_ffmpeg(const std::vector<std::string>& args) {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, messages.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0600);
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, "ffmpeg", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -148,16 +152,34 @@ bool run_ffmpeg(const std::vector<std::string>& args) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
+// The last line of ffmpeg's messages, its control characters escaped ("" when none).
+std::string last_message(const std::filesystem::path& messages) {
+  std::string text;
+  if (read_bounded(messages, 1 << 16, text) != ReadStatus::ok) return "";
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  return escape_control(text.substr(text.rfind('\n') + 1), false);
+}
+
+// A path as ffmpeg's image-sequence input reads it: '%' starts its frame-number pattern.
+std::string sequence_pattern(const std::filesystem::path& dir, const std::string& name) {
+  std::string out;
+  for (const char c : dir.string()) out += c == '%' ? std::string("%%") : std::string(1, c);
+  return out + "/" + name;
+}
+
 }  // namespace
 
 void write_video(const std::string& dir, const std::string& shown) {
   if (!ffmpeg_on_path()) {
-    std::fprintf(stderr, "fingergait: --video: ffmpeg is not installed; wrote the frames only\n");
+    std::printf("--video: ffmpeg is not installed; wrote the frames only\n");
     return;
   }
   const std::filesystem::path d(dir);
-  const std::string input = (d / "frames" / "frame_%04d.png").string();
+  const std::string input = sequence_pattern(d / "frames", "frame_%04d.png");
   const std::string tag = std::to_string(::getpid());
+  const std::filesystem::path messages = d / (".ffmpeg.log.tmp-" + tag);
+  std::vector<std::string> failed;
+  std::string why;
   const auto make = [&](const std::string& name,
                         const std::vector<std::vector<std::string>>& tries) {
     const std::filesystem::path tmp = d / ("." + name + ".tmp-" + tag);
@@ -165,16 +187,16 @@ void write_video(const std::string& dir, const std::string& shown) {
       std::vector<std::string> args{"-framerate", "10", "-i", input};
       args.insert(args.end(), extra.begin(), extra.end());
       args.push_back(tmp.string());
-      if (run_ffmpeg(args)) {
+      if (run_ffmpeg(args, messages)) {
         std::error_code ec;
         std::filesystem::rename(tmp, d / name, ec);
         if (!ec) return true;
       }
+      if (const std::string last = last_message(messages); !last.empty()) why = last;
       std::error_code ignored;
       std::filesystem::remove(tmp, ignored);
     }
-    std::fprintf(stderr, "fingergait: --video: ffmpeg could not write %s\n",
-                 (std::filesystem::path(shown) / name).c_str());
+    failed.push_back((std::filesystem::path(shown) / name).string());
     return false;
   };
   const std::vector<std::string> even{
@@ -187,9 +209,15 @@ void write_video(const std::string& dir, const std::string& shown) {
       "-filter_complex", "[0:v]split[a][b];[a]palettegen[p];[b][p]paletteuse", "-f", "gif"};
   const std::vector<std::string> plain{"-f", "gif"};
   const bool gif = make("motion.gif", {palette, plain});
+  std::error_code ignored;
+  std::filesystem::remove(messages, ignored);
   if (mp4 || gif)
     std::printf("wrote%s%s through ffmpeg\n", mp4 ? (" " + shown + "/motion.mp4").c_str() : "",
                 gif ? (" " + shown + "/motion.gif").c_str() : "");
+  if (!failed.empty())
+    std::printf("--video: ffmpeg could not write %s%s%s%s\n", failed[0].c_str(),
+                failed.size() > 1 ? (" nor " + failed[1]).c_str() : "", why.empty() ? "" : ": ",
+                why.c_str());
 }
 
 namespace {

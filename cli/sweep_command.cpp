@@ -41,7 +41,8 @@ Command add_sweep_command(CLI::App& app) {
   auto args = std::make_shared<std::vector<std::string>>();
   CLI::App* s = app.add_subcommand(
       "sweep", "Plan, run or test every point of SWEEP.yaml on Dask (python3 -m fingergait.sweep)");
-  s->prefix_command();  // everything after `sweep` goes to Python as it is
+  s->prefix_command();  // everything after `sweep` goes to Python as it is,
+  s->set_help_flag();   // --help too: the options are the Python command's
   return [s, args] { return s->parsed() ? run_sweep(s->remaining()) : -1; };
 }
 

@@ -39,10 +39,14 @@ OutputDir::OutputDir(fs::path dir, std::string flag)
   fs::path parent = clean.parent_path();
   if (parent.empty()) parent = ".";
   const std::string name = clean.filename().string();
+  for (fs::path p = parent; !p.empty() && !fs::exists(fs::symlink_status(p, ec));
+       p = p.parent_path())
+    made_.push_back(p);
   fs::create_directories(parent, ec);
   if (ec || !fs::is_directory(parent)) {
     const std::string what = flag_ + ": cannot create directory " + shown + ": cannot make '" +
                              parent.string() + "'" + (ec ? ": " + ec.message() : "");
+    remove_made_parents();
     if (ec && is_environment_errno(ec.value())) throw EnvironmentError(what);  // (io.h)
     throw InputError(what);
   }
@@ -55,6 +59,7 @@ OutputDir::OutputDir(fs::path dir, std::string flag)
   if (::mkdtemp(buffer.data()) == nullptr) {
     const int err = errno;
     std::string what = flag_ + ": cannot write beside " + shown + ": " + std::strerror(err);
+    remove_made_parents();
     if (is_environment_errno(err)) throw EnvironmentError(what);  // disk full, ... (io.h)
     throw InputError(what);
   }
@@ -65,6 +70,12 @@ OutputDir::~OutputDir() {
   if (committed_) return;
   std::error_code ignored;
   fs::remove_all(staging_, ignored);
+  remove_made_parents();
+}
+
+void OutputDir::remove_made_parents() noexcept {
+  std::error_code ignored;
+  for (const fs::path& p : made_) fs::remove(p, ignored);  // only while empty
 }
 
 void OutputDir::commit() {

@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "fingergait/core/error.h"
 #include "fingergait/record/trajectory_csv.h"
 
 namespace fingergait::figures {
@@ -165,8 +166,15 @@ void check_plottable(const record::TrajectoryTable& a, const record::TrajectoryT
     throw std::invalid_argument("compare_plot: size out of range");
   if (a.fingers != b.fingers || a.columns != b.columns)
     throw std::invalid_argument("compare_plot: the trajectories are of different hands");
-  if (a.rows.empty() || b.rows.empty())
-    throw std::invalid_argument("compare_plot: a trajectory without rows");
+  for (const record::TrajectoryTable* t : {&a, &b}) {
+    if (t->rows.empty()) throw InputError(t->source + ": no rows to plot");
+    for (const std::vector<record::Cell>& row : t->rows)
+      for (std::size_t j = 0; j < row.size(); ++j)
+        if (std::isfinite(row[j].value) && std::abs(row[j].value) > 1e100)  // μ* may be ∞
+          throw InputError(t->source + ": the row at t = " + row[0].text + " holds " +
+                           t->columns[j] + " = " + row[j].text +
+                           ", a magnitude beyond what a plot can scale (1e100)");
+  }
 }
 
 // The plot's layout in pixels: the panels' area left … right, top … bottom, t0 … t1 across

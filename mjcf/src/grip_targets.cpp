@@ -298,7 +298,12 @@ std::vector<double> joint_targets(const sim::Model& model, const MujocoSettings&
       const double tau = cross(contact - kin.joints[j], force[i]) - weight +
                          settings.armature * dq.d2 + settings.damping * dq.d1;
       c[3 * i + j] = row.q[i][j] + tau / settings.kp;
-      FINGERGAIT_DEMAND(std::isfinite(c[3 * i + j]));
+      // Finite from a run's own rows; an edited trajectory may put a body beyond any scale.
+      if (!std::isfinite(c[3 * i + j]))
+        throw InputError("the row at t = " + format_double(row.t) + " gives finger " +
+                         std::to_string(i + 1) + " joint " + std::to_string(j + 1) +
+                         " a servo target that is not finite (its trajectory and scenario "
+                         "disagree)");
     }
   }
   return c;

@@ -42,8 +42,13 @@ constexpr std::array<FieldSpec<IntegratorSettings>, 9> kIntegratorFields{{
          },
      .write = [](const IntegratorSettings& s) { return fmt(s.rtol); }},
     {.key = "atol",
-     .read = [](const Loader& l, const Field& f,
-                IntegratorSettings& s) { s.atol = l.real(f, Sign::positive); },
+     .read =
+         [](const Loader& l, const Field& f, IntegratorSettings& s) {
+           s.atol = l.real(f, Sign::positive);
+           if (s.atol < kMinAtol)
+             l.fail(f,
+                    "below 1e-30 is absurd for an absolute tolerance, got '" + f.node->value + "'");
+         },
      .write = [](const IntegratorSettings& s) { return fmt(s.atol); }},
     {.key = "max_steps",
      .read =

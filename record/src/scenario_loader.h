@@ -53,6 +53,9 @@ using yaml::Sign;
 constexpr long long kMaxSamples = 10000;
 constexpr long long kMaxFrames = 10000;
 constexpr double kMaxRtol = 0.1;
+// The least integrator.atol: far below it CVODE's error weights 1/atol overflow (the state's
+// rounding, lengths of 1e-6 and more, is some 1e-22 at the least).
+constexpr double kMinAtol = 1e-30;
 // A friction coefficient above this is a percent or a typo, not a material.
 constexpr double kMaxMu = 10.0;
 // Two initial contacts closer than this in u (modulo 2π) coincide.

@@ -111,10 +111,21 @@ struct OdeIntegrator::Impl {
         ls(y.get(), A.get(), ctx.get()),
         mem(lmm, ctx.get()) {}
 
-  // Calls a user function for CVODE: no exception crosses into C, and a non-finite output
-  // is refused; either leaves the reason in `pending` and returns −1 (unrecoverable).
+  // Calls a user function for CVODE: no exception crosses into C, and a non-finite state
+  // (CVODE's own steps diverged: with an atol far below the state's scale its error weights
+  // overflow) or output is refused; each leaves the reason in `pending` and returns −1
+  // (unrecoverable).
   template <class Fn>
-  int guarded(const char* what, double at, Fn&& call, std::span<const double> out) {
+  int guarded(const char* what, double at, Fn&& call, std::span<const double> in,
+              std::span<const double> out) {
+    if (!all_finite(in)) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "the integrator's state is not finite at t = " << at
+          << " (its steps diverged: is integrator.atol far too small?)";
+      pending = std::make_exception_ptr(CvodeError(msg.str()));
+      return -1;
+    }
     try {
       call();
     } catch (...) {
@@ -137,18 +148,18 @@ struct OdeIntegrator::Impl {
     const auto n = static_cast<std::size_t>(N_VGetLength(y));
     FINGERGAIT_ASSERT(N_VGetLength(ydot) == N_VGetLength(y));
     const std::span<double> out(N_VGetArrayPointer(ydot), n);
+    const std::span<const double> in(N_VGetArrayPointer(y), n);
     return self->guarded(
-        "right-hand side", t,
-        [&] { self->f(t, std::span<const double>(N_VGetArrayPointer(y), n), out); }, out);
+        "right-hand side", t, [&] { self->f(t, in, out); }, in, out);
   }
 
   static int roots(double t, N_Vector y, double* gout, void* data) {
     auto* self = static_cast<Impl*>(data);
     const auto n = static_cast<std::size_t>(N_VGetLength(y));
     const std::span<double> out(gout, static_cast<std::size_t>(self->n_roots));
+    const std::span<const double> in(N_VGetArrayPointer(y), n);
     return self->guarded(
-        "root function", t,
-        [&] { self->g(t, std::span<const double>(N_VGetArrayPointer(y), n), out); }, out);
+        "root function", t, [&] { self->g(t, in, out); }, in, out);
   }
 
   static void error_handler(int, const char* module, const char* function, char* msg, void* data) {

@@ -73,8 +73,9 @@ TEST(OutputDir, StagesBesideTheOutputAndLeavesItAloneUnlessCommitted) {
     EXPECT_TRUE(fs::is_directory(out.staging()));
     write(out.staging() / "trajectory.csv", "t\n");
   }
-  // Not committed: the staging directory and what was in it are gone, no output made.
-  EXPECT_EQ(names(root / "a" / "b"), std::vector<std::string>{});
+  // Not committed: the staging directory and what was in it are gone, no output made, and
+  // the parents it made are gone too.
+  EXPECT_FALSE(fs::exists(root / "a"));
   // A trailing separator or "/." names the same directory; "." itself stages as
   // "./.out.tmp-…".
   {
@@ -93,7 +94,27 @@ TEST(OutputDir, StagesBesideTheOutputAndLeavesItAloneUnlessCommitted) {
     EXPECT_EQ(out.staging().filename().string().rfind(".out.tmp-", 0), 0u)
         << out.staging().string();
   }
-  EXPECT_EQ(names(root), std::vector<std::string>{"a"});
+  EXPECT_EQ(names(root), std::vector<std::string>{});
+}
+
+// The parents it made for an output that was never committed (a refused input) go again;
+// those that were there, or that hold something else by then, stay.
+TEST(OutputDir, ParentsMadeForAnUncommittedOutputAreRemoved) {
+  const fs::path root = scratch("made_parents");
+  { OutputDir out(root / "a" / "b" / "out", "--out"); }
+  EXPECT_FALSE(fs::exists(root / "a"));
+  EXPECT_TRUE(fs::exists(root));
+  {
+    OutputDir out(root / "c" / "out", "--out");
+    write(root / "c" / "other.txt", "someone else's");
+  }
+  EXPECT_EQ(read(root / "c" / "other.txt"), "someone else's");
+  {
+    OutputDir out(root / "d" / "out", "--out");
+    write(out.staging() / "f.txt", "x");
+    out.commit();
+  }
+  EXPECT_EQ(read(root / "d" / "out" / "f.txt"), "x");
 }
 
 TEST(OutputDir, CommitMovesEveryEntryAndKeepsTheRest) {

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/types.h"
 #include "fingergait/record/trajectory_csv.h"
 #include "fingergait/sim/trajectory.h"
@@ -92,7 +93,19 @@ TEST(ComparePlot, RejectsWhatItCannotDraw) {
   EXPECT_THROW(compare_plot(a, a, c, "a", "a", {100, 900}), std::invalid_argument);
   record::TrajectoryTable empty = a;
   empty.rows.clear();
-  EXPECT_THROW(compare_plot(a, empty, c, "a", "b"), std::invalid_argument);
+  EXPECT_THROW(compare_plot(a, empty, c, "a", "b"), InputError);
+  // A value no run holds (an edited file): refused, not drawn off every scale.
+  record::TrajectoryTable huge = a;
+  huge.rows.back()[0].value = 1e307;
+  huge.rows.back()[0].text = "1e+307";
+  try {
+    compare_plot(a, huge, c, "a", "b");
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "a.csv: the row at t = 1e+307 holds t = 1e+307, a magnitude beyond what a plot "
+                 "can scale (1e100)");
+  }
 }
 
 }  // namespace

@@ -283,7 +283,9 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-const std::string kMissing = "fingergait: --video: ffmpeg is not installed; wrote the frames only";
+// On standard output with the other "wrote" lines: the video is an extra, and standard
+// error stays the run's (one line, where the run fails).
+const std::string kMissing = "--video: ffmpeg is not installed; wrote the frames only";
 
 TEST(Video, WithoutFfmpegSaysSoAndWritesTheFrames) {
   const fs::path tmp = fresh_dir("missing");
@@ -294,7 +296,8 @@ TEST(Video, WithoutFfmpegSaysSoAndWritesTheFrames) {
   const Exit e = fingergait(
       {"run", scenario, "--out", out.string(), "--size", "160x120", "--video"}, empty, tmp);
   EXPECT_EQ(e.code, 0) << e.err;
-  EXPECT_NE(e.err.find(kMissing + "\n"), std::string::npos) << e.err;
+  EXPECT_NE(e.out.find(kMissing + "\n"), std::string::npos) << e.out;
+  EXPECT_EQ(e.err, "");
   EXPECT_TRUE(fs::exists(out / "frames" / "frame_0001.png"));
   EXPECT_TRUE(fs::exists(out / "contact_sheet.png"));
   EXPECT_FALSE(fs::exists(out / "motion.mp4"));
@@ -303,7 +306,8 @@ TEST(Video, WithoutFfmpegSaysSoAndWritesTheFrames) {
   const Exit re = fingergait(
       {"render", out.string(), "--size", "80x60", "--frames", "3", "--video"}, empty, tmp);
   EXPECT_EQ(re.code, 0) << re.err;
-  EXPECT_NE(re.err.find(kMissing + "\n"), std::string::npos) << re.err;
+  EXPECT_NE(re.out.find(kMissing + "\n"), std::string::npos) << re.out;
+  EXPECT_EQ(re.err, "");
   EXPECT_FALSE(fs::exists(out / "motion.mp4"));
 
   // Without --video, no word about ffmpeg.
@@ -311,6 +315,7 @@ TEST(Video, WithoutFfmpegSaysSoAndWritesTheFrames) {
       fingergait({"render", out.string(), "--size", "80x60", "--frames", "2"}, empty, tmp);
   EXPECT_EQ(plain.code, 0) << plain.err;
   EXPECT_EQ(plain.err.find("ffmpeg"), std::string::npos) << plain.err;
+  EXPECT_EQ(plain.out.find("ffmpeg"), std::string::npos) << plain.out;
   fs::remove_all(tmp);
 }
 

@@ -185,6 +185,22 @@ TEST(OdeIntegrator, ErrorsReachTheCaller) {
     EXPECT_NE(what.find("not finite"), std::string::npos) << what;
   }
 
+  // A state CVODE's own steps made non-finite never reaches the right-hand side: it is a
+  // solver failure (CvodeError), not whatever the function would assert on it.
+  OdeIntegrator diverging(
+      [](double, std::span<const double> y, std::span<double> ydot) {
+        if (!std::isfinite(y[0])) throw std::logic_error("a non-finite state reached the rhs");
+        ydot[0] = 1e308;
+      },
+      0.0, y0);
+  try {
+    diverging.advance(1e3);
+    FAIL() << "no exception";
+  } catch (const CvodeError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("the integrator's state is not finite"), std::string::npos) << what;
+  }
+
   const std::vector<double> bad{std::numeric_limits<double>::quiet_NaN()};
   EXPECT_THROW(OdeIntegrator(decay, 0.0, bad), std::invalid_argument);
   sim::IntegratorSettings negative;

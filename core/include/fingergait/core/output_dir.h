@@ -6,17 +6,20 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace fingergait {
 
 class OutputDir {
  public:
-  // Makes DIR's parent if missing and a temporary directory ".NAME.tmp-XXXXXX" in it.
+  // Makes DIR's parent if missing and a temporary directory ".NAME.tmp-XXXXXX" in it; the
+  // parent directories it made are removed again unless committed (when still empty).
   // Throws InputError naming `flag` and DIR when DIR exists and is not a directory or
   // nothing can be written there, EnvironmentError when the temporary directory cannot be
   // made for the medium's sake (disk full, ...: io.h's is_environment_errno).
   OutputDir(std::filesystem::path dir, std::string flag);
-  // Removes the temporary directory and whatever is in it, unless committed.
+  // Removes the temporary directory and whatever is in it, and the parents it made, unless
+  // committed.
   ~OutputDir();
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
@@ -36,7 +39,10 @@ class OutputDir {
   std::filesystem::path dir_;
   std::string flag_;
   std::filesystem::path staging_;
+  std::vector<std::filesystem::path> made_;  // the parents made, deepest first
   bool committed_ = false;
+
+  void remove_made_parents() noexcept;
 };
 
 }  // namespace fingergait

@@ -33,7 +33,8 @@ struct ComparePlot {
 
 // The plot of a against b (comparison: compare_trajectories(a, b) for the mark where they
 // part), captioned `label_a` and `label_b` (the file names). Throws std::invalid_argument for
-// a size out of range, tables of different hands or a table without rows.
+// a size out of range or tables of different hands, InputError (core/error.h) for a table
+// without rows or a value of a magnitude above 1e100, which no run holds and no plot scales.
 ComparePlot compare_plot(const record::TrajectoryTable& a, const record::TrajectoryTable& b,
                          const record::Comparison& comparison, const std::string& label_a,
                          const std::string& label_b, const ComparePlotOptions& options = {});
