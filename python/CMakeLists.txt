@@ -13,7 +13,8 @@ set(FINGERGAIT_PYTHON_FILES
   fingergait/__init__.py fingergait/__init__.pyi fingergait/errors.py fingergait/py.typed
   fingergait/sweep.py fingergait/_batch.py fingergait/_common.py fingergait/_scenario.py
   fingergait/_run.py fingergait/_plan.py
-  fingergait/_sweep/__init__.py fingergait/_sweep/spec.py fingergait/_sweep/point.py
+  fingergait/_sweep/__init__.py fingergait/_sweep/spec.py fingergait/_sweep/paths.py
+  fingergait/_sweep/yaml_io.py fingergait/_sweep/point.py
   fingergait/_sweep/schedule.py fingergait/_sweep/cluster.py fingergait/_sweep/store.py
   fingergait/_sweep/results.py fingergait/_sweep/figure.py fingergait/_sweep/interrupt.py
   fingergait/_sweep/runner.py fingergait/_sweep/command.py)

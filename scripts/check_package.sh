@@ -56,7 +56,7 @@ import sys, fingergait as fg
 assert fg.__file__.startswith(sys.argv[1]), fg.__file__
 assert fg.fc("ellipse:4,2.5", mu=0.3, contacts=[0.0, 3.14159, 1.5]).modes == [(1, 2)]
 import importlib  # every module of the sweep, installed beside the package
-for m in ("spec", "point", "schedule", "cluster", "store", "results", "figure", "interrupt",
+for m in ("spec", "paths", "yaml_io", "point", "schedule", "cluster", "store", "results", "figure", "interrupt",
           "runner", "command"):
     importlib.import_module("fingergait._sweep." + m)
 ' "$prefix/")

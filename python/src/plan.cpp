@@ -58,6 +58,16 @@ void bind_plan(py::module_& m) {
       py::arg("text"), py::arg("source"), py::arg("from_mapping") = false,
       "Plans the task of YAML text: (found, yaml, json, blocked_by). from_mapping: the text "
       "was made from a dict, so messages name key paths, not lines.");
+  m.def(
+      "read_task_text",
+      [](const std::string& text, const std::string& source, bool from_mapping) {
+        const py::gil_scoped_release release;
+        plan::parse_task(text, source,
+                         from_mapping ? record::TextOrigin::mapping : record::TextOrigin::file);
+      },
+      py::arg("text"), py::arg("source"), py::arg("from_mapping") = false,
+      "Reads the task of YAML text as plan_text does, every check and message the same, and "
+      "plans nothing: InputError where it is refused.");
 }
 
 }  // namespace fingergait::python

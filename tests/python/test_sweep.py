@@ -201,8 +201,6 @@ def circle_without_links():
 @pytest.mark.parametrize("which, source, axis, message", [
     ("scenario", CIRCLE, {"path": "hand.fingers[1].links[1]", "values": [-1]},
      "<point>: hand.fingers[1].links[1]: must be > 0, got -1"),
-    ("scenario", CIRCLE, {"path": "initial.fingers[0].u_deg", "values": [90]},
-     "<point>: initial.fingers[0].u_deg: unknown key (expected one of: contact, joints_deg)"),
     ("scenario", None, {"path": "mu", "values": [0.3]},
      "<point>: hand.fingers[1].links: missing (required)"),
     ("task", DISK_TASK, {"path": "goal.rotation_deg", "values": [3.14159]},
@@ -230,9 +228,16 @@ def test_a_point_the_loader_refuses_is_named_by_key_path(which, source, axis, me
      "mode: zip needs axes of one length, got 2, 1"),
     ({"what": "dance"}, "what: must be plan, run or fc"),
     ({"colour": 1}, "colour: unknown key"),
+    # A path into a key the task format has not, as its loader says (not a point's row).
+    ({"axes": [{"path": "goal.rotaton_deg", "values": [45]}]},
+     "axes[0].path: goal.rotaton_deg: not a key of a task (expected one of: rotation_deg, "),
+    ({"scenario": str(CIRCLE), "what": "run",
+      "axes": [{"path": "initial.fingers[0].u_deg", "values": [90]}]},
+     "axes[0].path: initial.fingers[0].u_deg: not a key of a scenario (expected one of: "
+     "contact, joints_deg)"),
 ])
 def test_a_wrong_sweep_file_is_refused_with_one_line(cli, tmp_path, edit, message):
-    spec = dict(SWEEP)
+    spec = {k: v for k, v in SWEEP.items() if not ("scenario" in edit and k == "task")}
     spec.update(edit)
     path = write_sweep(tmp_path, spec)
     r = cli("sweep", path, "--out", tmp_path / "out")
@@ -242,6 +247,14 @@ def test_a_wrong_sweep_file_is_refused_with_one_line(cli, tmp_path, edit, messag
     with pytest.raises(fg.InputError, match=message.replace("[", r"\[").replace("]", r"\]")
                        .replace("(", r"\(").replace(")", r"\)")):
         fg.sweep(spec, workers=0)
+
+
+def test_the_programs_sweep_help_is_the_sweep_commands(cli):
+    # `fingergait sweep --help` is answered by python3 -m fingergait.sweep, with its options.
+    r = cli("sweep", "--help")
+    assert r.returncode == 0, r.stderr
+    for option in ("--out", "--scheduler", "--workers", "--resume"):
+        assert option in r.stdout, r.stdout
 
 
 def test_random_axes_are_drawn_from_the_seed_and_written_per_point(tmp_path):
@@ -305,7 +318,7 @@ def test_a_range_gives_short_decimals(tmp_path):
     fg.sweep(spec, out=tmp_path, workers=0)
     mus = [r["mu"] for r in csv.DictReader(io.StringIO((tmp_path / "results.csv").read_text()))]
     assert mus == ["0.2", "0.25", "0.3", "0.35", "0.4", "0.45", "0.5", "0.55", "0.6", "0.65",
-                   "0.7", "0.75", "0.8", "0.85", "0.9", "0.95", "1.0"]
+                   "0.7", "0.75", "0.8", "0.85", "0.9", "0.95", "1"]
     import yaml
     assert yaml.safe_load((tmp_path / "points" / "00002" / "task.yaml").read_text())["mu"] == 0.3
 

@@ -1,6 +1,7 @@
 """Sweeps of plans, runs or force-closure tests over a grid of task edits, on Dask (the
 implementation of fg.sweep and of the command, fingergait/sweep.py). By concern: the sweep
-file and its points (spec), one point on a worker (point), the points out and results in
+file, read as the C++ reads a task, its axes' paths and its points (spec), one point on a
+worker, its task read by the C++ loader (point), the points out and results in
 (schedule), the embedded cluster (cluster), the output directory (store), its tables
 (results), sweep.png (figure), Ctrl-C (interrupt), the sweep's loop (runner) and the
 command line (command).
@@ -22,7 +23,9 @@ A sweep file::
 ``scenario:`` instead of ``task:`` sweeps a scenario (``what: run`` or ``fc``). A path is dotted
 into the task: ``mu``, ``goal.rotation_deg``, ``planner.mu_margin``,
 ``hand.fingers[2].links[1]``, ``hand.fingers[*].base`` (every finger), ``object`` (the SPEC
-string) or one of its parameters, ``object.a``, ``object.b``, ``object.p``, ``object.r``.
+string) or one of its parameters, ``object.a``, ``object.b``, ``object.p``, ``object.r``; a
+path to a key that the task's format has not (the C++ loader says so of the axis's first
+value), or two axes on one path, is refused for the whole file.
 
 Every point is the task with its axis values written in, so any point replays alone from
 DIR/points/ID/ (its task.yaml). DIR/results.csv has one row per point in point order whatever

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from typing import Optional, Sequence
+from typing import Any, Optional, Sequence
 
 from .results import OUTCOMES
 from .runner import sweep
@@ -16,6 +16,34 @@ class _ArgumentParser(argparse.ArgumentParser):
     def error(self, message: str):  # type: ignore[override]
         print(f"fingergait: sweep: {message} (fingergait sweep --help)", file=sys.stderr)
         raise SystemExit(2)
+
+
+def connect(address: str) -> Any:
+    """A client of the Dask scheduler at address; SweepError naming --scheduler and the
+    address for one that is malformed (checked first where Dask can, so that no client is
+    half made) or that does not answer within 10 s."""
+    from distributed import Client
+    from distributed.comm.addressing import parse_address, parse_host_port
+    from distributed.comm.registry import get_backend
+
+    def malformed(e: Exception) -> SweepError:
+        return SweepError(f"--scheduler: {address!r}: not a scheduler address ({e}; "
+                          "expected tcp://HOST:PORT)")
+    try:
+        scheme, location = parse_address(address)
+        get_backend(scheme)  # a scheme Dask knows
+        if scheme in ("tcp", "tls", "ws", "wss"):
+            port = parse_host_port(location)[1]
+            if not 0 < port < 65536:
+                raise ValueError(f"port {port} out of range")
+    except ValueError as e:
+        raise malformed(e) from None
+    try:
+        return Client(address, timeout=10)
+    except ValueError as e:
+        raise malformed(e) from None
+    except OSError as e:  # no scheduler there, or none that answers
+        raise SweepError(f"--scheduler: {address!r}: {e}") from None
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
@@ -38,8 +66,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     client = None
     try:
         if args.scheduler:
-            from distributed import Client
-            client = Client(args.scheduler, timeout=10)
+            client = connect(args.scheduler)
         # This process's threads are its own (Dask's, the bar's): its workers can be forks.
         rows = sweep(args.sweep, out=args.out, client=client, workers=args.workers,
                      resume=args.resume, worker_start="fork")

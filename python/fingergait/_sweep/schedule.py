@@ -16,7 +16,8 @@ from .point import run_batch, run_point
 # costs the scheduler and the client about a millisecond whatever it does.
 BATCH_BELOW_S = 0.05
 BATCH_S = 0.2
-FC_GUESS_S = 0.001  # an fc point: its task parsed and one fg.fc
+# An fc point: its task read by the C++ loader (a few ms) and one fg.fc.
+FC_GUESS_S = 0.005
 # The finished points whose median is the estimate: one point is no estimate (a plan sweep's
 # first to finish is often one without a plan, found in a few ms, among points of 0.1-0.5 s).
 ESTIMATE_FROM = 3

@@ -1,5 +1,6 @@
-"""The sweep file: read, checked, and cut into points (each the task with its axis values
-written in, as the YAML text a worker is sent)."""
+"""The sweep file: read (its YAML and its task's as the C++ reads a task's), checked, and cut
+into points (each the task with its axis values written in at their paths, as the YAML text
+a worker is sent)."""
 from __future__ import annotations
 
 import copy
@@ -12,14 +13,8 @@ from typing import Any, Dict, List, Tuple
 import numpy as np
 import yaml
 
-# libyaml's loader and dumper where PyYAML has them (a point's task text is parsed on the
-# worker and written by the client, a few times faster than in Python; the two write the
-# same text for a task).
-Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
-
-# The object SPEC's parameters by name, in the SPEC's order (core/curve.h).
-SHAPE_PARAMETERS = {"ellipse": ("a", "b"), "circle": ("r",), "superellipse": ("a", "b", "p")}
+from .paths import AxisValueError, apply, leads_to, overlap, points_beside
+from .yaml_io import Dumper, Loader
 
 
 class SweepError(ValueError):
@@ -101,6 +96,83 @@ def _read_yaml(path: str, name: str) -> Any:
         raise SweepError(f"{name}{where}: YAML syntax error ({what})") from None
 
 
+def _read_task(spec: Dict[str, Any], source: str, base: str) -> Tuple[str, Dict[str, Any]]:
+    """Which of task and scenario the file gives, and it (read from its file where a path)."""
+    if ("task" in spec) == ("scenario" in spec):
+        raise _fail(source, "task", "give exactly one of task and scenario")
+    which = "task" if "task" in spec else "scenario"
+    task = spec[which]
+    task_base = base
+    if isinstance(task, str):
+        path = task if os.path.isabs(task) else os.path.join(base, task)
+        task = _read_yaml(path, f"{source}: {which}: {task}")
+        task_base = os.path.dirname(os.path.abspath(path))
+    if not isinstance(task, dict):
+        raise _fail(source, which, "must be a path or a map")
+    # A points file named by the task is found from the task's folder, wherever points run.
+    if "object" in task:
+        task["object"] = points_beside(task["object"], task_base)
+    return which, task
+
+
+def _read_axes(source: str, axes: Any, seed: int,
+               task: Dict[str, Any]) -> Tuple[List[str], List[List[Any]], List[int]]:
+    """The axes' paths and values, and which of them add a key the task has not (whose
+    path the loader is to check)."""
+    if not isinstance(axes, list) or not axes:
+        raise _fail(source, "axes", "must be a non-empty list")
+    paths: List[str] = []
+    values: List[List[Any]] = []
+    adding: List[int] = []
+    for k, axis in enumerate(axes):
+        vals = _axis_values(source, k, axis, seed)
+        path = axis["path"]
+        where = f"axes[{k}].path"
+        if not isinstance(path, str) or not path:
+            raise _fail(source, where, "must be a dotted path into the task")
+        try:
+            if apply(copy.deepcopy(task), path, vals[0]):
+                adding.append(k)
+        except KeyError as e:
+            raise _fail(source, where, f"{path}: {e.args[0]}") from None
+        except AxisValueError:
+            pass  # a value, not the path: that point's row says so
+        for j, other in enumerate(paths):
+            if overlap(path, other):
+                raise _fail(source, where, f"{path}: the same path as axes[{j}]" if path == other
+                            else f"{path}: overlaps axes[{j}]'s {other} (one would write over "
+                            "the other)")
+        paths.append(path)
+        values.append(vals)
+    return paths, values, adding
+
+
+_UNKNOWN_KEY = re.compile(r"^<\w+>: (\S+): unknown key(.*)$")
+
+
+def _check_paths(spec: Dict[str, Any], adding: List[int]) -> None:
+    """A path that adds a key the task has not must name a key of the format: the point of
+    the axis's first value read by the C++ loader, a path it refuses as an unknown key is
+    refused for the whole file (any other refusal is the point's own)."""
+    import fingergait as fg
+    from .point import read_point
+    for k in adding:
+        path = spec["paths"][k]
+        task = copy.deepcopy(spec["task"])
+        apply(task, path, points_beside(spec["points"][0][k], spec["base"])
+              if path == "object" else spec["points"][0][k])
+        try:
+            read_point(task, spec["which"])
+        except fg.InputError as e:
+            m = _UNKNOWN_KEY.match(str(e).splitlines()[0])
+            if m and leads_to(m.group(1), path):
+                named = "" if len(m.group(1).split(".")) == len(path.split(".")) else \
+                    f"{m.group(1)}: "
+                raise _fail(spec["source"], f"axes[{k}].path",
+                            f"{path}: {named}not a key of a {spec['which']}{m.group(2)}") \
+                    from None
+
+
 def load_spec(spec_or_path: Any) -> Dict[str, Any]:
     """The sweep spec, read and checked: the task (a dict), what, the axes and their points."""
     if isinstance(spec_or_path, dict):
@@ -115,22 +187,7 @@ def load_spec(spec_or_path: Any) -> Dict[str, Any]:
     if unknown:
         raise _fail(source, unknown[0], "unknown key (expected task or scenario, what, axes, "
                     "mode, seed)")
-    if ("task" in spec) == ("scenario" in spec):
-        raise _fail(source, "task", "give exactly one of task and scenario")
-    which = "task" if "task" in spec else "scenario"
-    task = spec[which]
-    if isinstance(task, str):
-        path = task if os.path.isabs(task) else os.path.join(base, task)
-        task = _read_yaml(path, f"{source}: {which}: {task}")
-        task_base = os.path.dirname(os.path.abspath(path))
-    else:
-        task_base = base
-    if not isinstance(task, dict):
-        raise _fail(source, which, "must be a path or a map")
-    # A points file named by the task is found from the task's folder, wherever points run.
-    obj = task.get("object")
-    if isinstance(obj, str) and obj.startswith("points:") and not os.path.isabs(obj[7:]):
-        task["object"] = "points:" + os.path.join(task_base, obj[7:])
+    which, task = _read_task(spec, source, base)
     what = spec.get("what", "plan" if which == "task" else "run")
     if what not in ("plan", "run", "fc"):
         raise _fail(source, "what", f"must be plan, run or fc, got {what!r}")
@@ -139,22 +196,7 @@ def load_spec(spec_or_path: Any) -> Dict[str, Any]:
     seed = spec.get("seed", 1)
     if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
         raise _fail(source, "seed", f"must be a whole number ≥ 0, got {seed!r}")
-    axes = spec.get("axes")
-    if not isinstance(axes, list) or not axes:
-        raise _fail(source, "axes", "must be a non-empty list")
-    paths = []
-    values = []
-    for k, axis in enumerate(axes):
-        vals = _axis_values(source, k, axis, seed)
-        path = axis["path"]
-        if not isinstance(path, str) or not path:
-            raise _fail(source, f"axes[{k}].path", "must be a dotted path into the task")
-        try:
-            _apply(copy.deepcopy(task), path, vals[0])
-        except KeyError as e:
-            raise _fail(source, f"axes[{k}].path", f"{path}: {e.args[0]}") from None
-        paths.append(path)
-        values.append(vals)
+    paths, values, adding = _read_axes(source, spec.get("axes"), seed, task)
     mode = spec.get("mode", "grid")
     if mode == "grid":
         points = list(itertools.product(*values))
@@ -167,73 +209,36 @@ def load_spec(spec_or_path: Any) -> Dict[str, Any]:
         raise _fail(source, "mode", f"must be grid or zip, got {mode!r}")
     if not points:
         raise _fail(source, "axes", "the grid is empty")
-    return {"source": source, "which": which, "task": task, "what": what, "paths": paths,
-            "points": [list(p) for p in points], "mode": mode, "seed": seed,
-            "spec": spec}
-
-
-_STEP = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)((?:\[(?:\d+|\*)\])*)$")
-
-
-def _apply(task: Dict[str, Any], path: str, value: Any) -> None:
-    """Writes value at the dotted path into task (KeyError with a reason for a bad path)."""
-    parts = path.split(".")
-    if parts[0] == "object" and len(parts) == 2:  # a parameter of the SPEC string
-        spec = task.get("object")
-        if not isinstance(spec, str) or ":" not in spec:
-            raise KeyError("the task has no object SPEC")
-        kind, args = spec.split(":", 1)
-        names = SHAPE_PARAMETERS.get(kind)
-        if names is None or parts[1] not in names:
-            raise KeyError(f"{kind} has no parameter {parts[1]!r}" +
-                           (f" (it has {', '.join(names)})" if names else ""))
-        numbers = args.split(",")
-        numbers[names.index(parts[1])] = repr(float(value))
-        task["object"] = kind + ":" + ",".join(numbers)
-        return
-    targets: List[Tuple[Any, Any]] = [(None, task)]
-    for n, part in enumerate(parts):
-        m = _STEP.match(part)
-        if not m:
-            raise KeyError(f"{part!r} is not a key or key[index]")
-        key, indices = m.group(1), re.findall(r"\[(\d+|\*)\]", m.group(2))
-        steps: List[Any] = [key] + [int(i) if i != "*" else "*" for i in indices]
-        for s_i, step in enumerate(steps):
-            last = n == len(parts) - 1 and s_i == len(steps) - 1
-            nxt: List[Tuple[Any, Any]] = []
-            for _, node in targets:
-                if step == "*":
-                    if not isinstance(node, list):
-                        raise KeyError("[*] of something that is not a list")
-                    keys = list(range(len(node)))
-                elif isinstance(step, int):
-                    if not isinstance(node, list) or step >= len(node):
-                        raise KeyError(f"no [{step}] there")
-                    keys = [step]
-                else:
-                    if not isinstance(node, dict):
-                        raise KeyError(f"{step!r} of something that is not a map")
-                    if step not in node and not last:
-                        node[step] = {}
-                    keys = [step]
-                for k in keys:
-                    if last:
-                        node[k] = copy.deepcopy(value)
-                    else:
-                        nxt.append((node, node[k]))
-            targets = nxt
+    loaded = {"source": source, "which": which, "task": task, "what": what, "paths": paths,
+              "points": [list(p) for p in points], "mode": mode, "seed": seed,
+              "spec": spec, "base": base}
+    _check_paths(loaded, adding)
+    return loaded
 
 
 def point_task(spec: Dict[str, Any], k: int) -> Dict[str, Any]:
-    """The task of point k: the sweep's task with the point's axis values written in."""
+    """The task of point k: the sweep's task with the point's axis values written in (a
+    points:FILE of the object axis found from the sweep file's folder, as the task's own is
+    from the task's). AxisValueError for a value that cannot be written."""
     task = copy.deepcopy(spec["task"])
     for path, value in zip(spec["paths"], spec["points"][k]):
-        _apply(task, path, value)
+        apply(task, path, points_beside(value, spec["base"]) if path == "object" else value)
     return task
 
 
 def point_payloads(spec: Dict[str, Any]) -> List[Dict[str, Any]]:
-    """What each point is sent as: its id, what to do, and its task as YAML text."""
-    return [{"point": k, "what": spec["what"],
-             "task_yaml": yaml.dump(point_task(spec, k), Dumper=Dumper, sort_keys=False)}
-            for k in range(len(spec["points"]))]
+    """What each point is sent as: its id, what to do, whether a task or a scenario, and
+    its task as YAML text; or, for a point whose value cannot be written into the task,
+    task_yaml None and the error's line (as the loader's would be, after <task> or
+    <point>)."""
+    payloads = []
+    for k in range(len(spec["points"])):
+        payload: Dict[str, Any] = {"point": k, "what": spec["what"], "which": spec["which"]}
+        try:
+            payload["task_yaml"] = yaml.dump(point_task(spec, k), Dumper=Dumper,
+                                             sort_keys=False)
+        except AxisValueError as e:
+            source = "<task>" if spec["which"] == "task" else "<point>"
+            payload.update(task_yaml=None, error=f"{source}: {e}")
+        payloads.append(payload)
+    return payloads
