@@ -3,6 +3,14 @@
 #include <string>
 #include <string_view>
 
+#include "fingergait/core/io.h"
+
+namespace fingergait {
+
+InputError::InputError(const std::string& what) : std::runtime_error(escape_control(what)) {}
+
+}  // namespace fingergait
+
 namespace fingergait::internal {
 
 void demand_failed(const char* condition, const char* file, int line) {

@@ -33,6 +33,8 @@ OutputDir::OutputDir(fs::path dir, std::string flag)
   const fs::file_status st = fs::status(dir_, ec);
   if (fs::exists(st) && !fs::is_directory(st))
     throw InputError(flag_ + ": " + shown + " exists and is not a directory");
+  if (!fs::exists(st) && fs::is_symlink(fs::symlink_status(dir_, ec)))
+    throw InputError(flag_ + ": " + shown + " is a link to nothing (a dangling symbolic link)");
   // The name without a trailing separator ("out/" is "out").
   fs::path clean = dir_.lexically_normal();
   if (!clean.has_filename()) clean = clean.parent_path();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -363,10 +364,14 @@ std::vector<ViewStage> view_stages(const std::string& plan_json, const std::stri
         !s["phases"].is_array() || s["phases"].size() != 2 || !s["phases"][0].is_number_integer() ||
         !s["phases"][1].is_number_integer())
       throw bad(at + ": expected {kind, phases: [first, last], ended_by, modes}");
+    const long long first = s["phases"][0].get<long long>(), last = s["phases"][1].get<long long>();
+    if (first < 0 || first > last || last > std::numeric_limits<int>::max())
+      throw bad(at + ".phases: expected 0 ≤ first ≤ last, got [" + std::to_string(first) + ", " +
+                std::to_string(last) + "]");
     ViewStage stage;
     stage.kind = s["kind"].get<std::string>();
-    stage.first_phase = s["phases"][0].get<int>();
-    stage.last_phase = s["phases"][1].get<int>();
+    stage.first_phase = static_cast<int>(first);
+    stage.last_phase = static_cast<int>(last);
     if (s.contains("ended_by") && s["ended_by"].is_string())
       stage.words = s["ended_by"].get<std::string>();
     if (s.contains("modes") && s["modes"].is_string()) stage.modes = s["modes"].get<std::string>();
@@ -460,6 +465,13 @@ std::size_t write_view(const std::filesystem::path& dir, const std::filesystem::
     text << in.rdbuf();
     if (!in) throw InputError(plan.string() + ": cannot be read");
     stages = view_stages(text.str(), plan.string());
+    for (std::size_t i = 0; i < stages.size(); ++i)
+      if (static_cast<std::size_t>(stages[i].last_phase) >= recorded.scenario.phases.size())
+        throw InputError(plan.string() + ": stage_records[" + std::to_string(i) +
+                         "].phases: phase " + std::to_string(stages[i].last_phase) +
+                         ", but the scenario has " +
+                         std::to_string(recorded.scenario.phases.size()) +
+                         " phases (the plan and the run disagree)");
   }
   std::string page;
   try {

@@ -236,11 +236,24 @@ class Shape:
 ObjectLike = Union[str, Shape]
 
 
-def _parameters(u: Any) -> np.ndarray:
+def _real(x: Any, what: str, expected: str) -> np.ndarray:
+    """x as an array of float64, where it is real numbers: a masked array (whose mask would
+    be lost), complex, boolean, text or object values are refused, not converted."""
+    if isinstance(x, np.ma.MaskedArray):
+        raise InputError(f"{what}: expected {expected}, got a masked array (its mask would be "
+                         "ignored: pass the rows to test, or .filled())")
     try:
-        return np.asarray(u, dtype=np.float64)
+        a = np.asarray(x)
     except (TypeError, ValueError) as e:
-        raise InputError(f"u: expected numbers, {e}") from None
+        raise InputError(f"{what}: expected {expected}, {e}") from None
+    if a.dtype.kind not in "iuf":
+        got = "None" if x is None else f"values of dtype {a.dtype}"
+        raise InputError(f"{what}: expected {expected}, got {got}")
+    return a.astype(np.float64, copy=False)
+
+
+def _parameters(u: Any) -> np.ndarray:
+    return _real(u, "u", "numbers")
 
 
 def _object(obj: Any) -> Any:
@@ -249,10 +262,11 @@ def _object(obj: Any) -> Any:
 
 
 def _contacts(contacts: Any) -> np.ndarray:
-    try:
-        return np.ascontiguousarray(contacts, dtype=np.float64)
-    except (TypeError, ValueError) as e:
-        raise InputError(f"contacts: expected an (N, n) array of numbers, {e}") from None
+    a = _real(contacts, "contacts", "an (N, n) array of numbers")
+    if a.ndim != 2:  # the extension's words; a scalar would reach it as shape (1,)
+        raise InputError("contacts: expected an (N, n) array, one grasp of n contact parameters "
+                         f"a row, got shape {a.shape}")
+    return np.ascontiguousarray(a)
 
 
 class FcBatchResult(NamedTuple):

@@ -35,6 +35,12 @@ TEST(Error, InternalErrorIsNotInputError) {
   EXPECT_TRUE((std::is_base_of_v<std::logic_error, InternalError>));
 }
 
+// A value quoted from the input can neither break the message's line nor cut it short.
+TEST(Error, InputErrorIsOneLineWithItsControlCharactersEscaped) {
+  const InputError e(std::string("object 'circle:2\0xyz': R is\nnot a number", 40));
+  EXPECT_STREQ(e.what(), "object 'circle:2\\x00xyz': R is\\x0anot a number");
+}
+
 TEST(Error, AssertIsDebugOnly) {
   int evaluated = 0;
   const auto count = [&] {

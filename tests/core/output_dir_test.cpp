@@ -178,7 +178,12 @@ TEST(OutputDir, BadDirectoriesAreRefusedWithOneLineMessages) {
             0u)
       << message;
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  EXPECT_EQ(names(root), std::vector<std::string>{"file"});
+  // A link to nothing: refused at once, not found out when the files are moved in.
+  fs::create_symlink(root / "nowhere" / "x", root / "dangling");
+  EXPECT_EQ(input_error(root / "dangling", "--out"),
+            "--out: '" + (root / "dangling").string() +
+                "' is a link to nothing (a dangling symbolic link)");
+  EXPECT_EQ(names(root), (std::vector<std::string>{"dangling", "file"}));
 }
 
 }  // namespace

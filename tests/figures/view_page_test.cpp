@@ -170,6 +170,12 @@ TEST(ViewPage, ReadsAPlansStages) {
   EXPECT_TRUE(view_stages("{}", "plan.json").empty());
   EXPECT_THROW(view_stages("{", "plan.json"), InputError);
   EXPECT_THROW(view_stages(R"({"stage_records": [{"kind": 1}]})", "plan.json"), InputError);
+  // Phases that are no int, or backwards: refused, not wrapped.
+  for (const char* phases : {"[0, 4000000000]", "[-1, 2]", "[3, 2]"}) {
+    const std::string text =
+        std::string(R"({"stage_records": [{"kind": "roll", "phases": )") + phases + "}]}";
+    EXPECT_THROW(view_stages(text, "plan.json"), InputError) << phases;
+  }
 }
 
 TEST(ViewPage, DrawsAboutKViewDrawRowsOfALongRunWithEveryPhasesEnds) {

@@ -294,6 +294,9 @@ def test_batch_input_errors_name_the_argument_and_the_row(func):
     assert message(lambda: call([0.0, 1.0, 2.0])) == (
         "contacts: expected an (N, n) array, one grasp of n contact parameters a row, "
         "got shape (3,)")
+    assert message(lambda: call(3.0)) == (
+        "contacts: expected an (N, n) array, one grasp of n contact parameters a row, "
+        "got shape ()")
     assert message(lambda: call(np.zeros((4, 1)))) == (
         "contacts: need at least two contacts a row, got shape (4, 1)")
     assert message(lambda: call(np.zeros((2, 65)))) == (
@@ -302,6 +305,17 @@ def test_batch_input_errors_name_the_argument_and_the_row(func):
         "contacts: expected an (N, n) array of numbers")
     assert message(lambda: call([[0.0, 1.0]], threads=-1)) == (
         "threads: must be 0 (all) or more, got -1")
+    # Values that are not real numbers are refused, not converted (a complex array's real
+    # part, a masked array without its mask, text parsed as numbers).
+    for bad, got in (([[0.5 + 1j, 1.0]], "values of dtype complex128"),
+                     ([["0.5", "1.0"]], "values of dtype <U3"),
+                     ([[True, False]], "values of dtype bool"),
+                     (None, "None")):
+        assert message(lambda: call(bad)) == (
+            f"contacts: expected an (N, n) array of numbers, got {got}")
+    masked = np.ma.masked_array([[0.0, 3.0]], mask=[[False, True]])
+    assert message(lambda: call(masked)).startswith(
+        "contacts: expected an (N, n) array of numbers, got a masked array")
     # A bad row: fc's message for those contacts, named by the row (the lowest bad one,
     # however the rows are spread over threads).
     u = np.random.default_rng(3).uniform(0, 2 * np.pi, size=(100000, 3))

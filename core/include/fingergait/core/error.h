@@ -29,9 +29,12 @@
 
 namespace fingergait {
 
+// what() is one line: the message's control characters (a newline, a NUL of a YAML string
+// "\u0000", …) escaped as \xHH (io.h: escape_control), so that a value quoted from the input
+// can neither break the line nor cut it short.
 class InputError : public std::runtime_error {
  public:
-  explicit InputError(const std::string& what) : std::runtime_error(what) {}
+  explicit InputError(const std::string& what);
 };
 
 // The environment failed the program (see above): what() names what and why, e.g.
