@@ -23,7 +23,11 @@
 //         links: [l1, l2, l3]        # required, each > 0
 //         tip_radius: 0.7            # optional, overrides hand.tip_radius
 //         link_width: 0.2            # optional, overrides hand.link_width
-//         joint_limits_deg: [[lo, hi], null, [lo, hi]]   # optional, per joint, lo < hi
+//         joint_limits_deg: [[lo, hi], null, [lo, hi]]   # optional, per joint, lo < hi;
+//                                    # every posture the engine chooses lies within them
+//                                    # (inverse kinematics' angles moved by whole turns
+//                                    # into them), an initial or parking posture outside
+//                                    # them is refused, a roll stops at them
 //         max_normal_force: 70       # optional, overrides hand.max_normal_force
 //         max_joint_torque: 50       # optional, overrides hand.max_joint_torque
 //   initial:                         # required
@@ -39,7 +43,7 @@
 //       - joints_deg: [q1, q2, q3]   # or: not in contact, at these joint angles
 //   integrator: {method: adams, rtol: 1e-10, atol: 1e-12, max_steps: 200000}
 //                                    # optional, each key optional; method adams or bdf,
-//                                    # rtol in (0, 0.1], atol > 0, 1 ≤ max_steps ≤ 1e9
+//                                    # rtol in (0, 0.1], atol ≥ 1e-30, 1 ≤ max_steps ≤ 1e9
 //                                    # (steps per roll; more ends the run, exit 3); also
 //                                    # CVODE's min_step, max_step (≥ 0, 0: none,
 //                                    # min_step ≤ max_step), max_error_test_failures (7),
