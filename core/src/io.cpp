@@ -51,6 +51,10 @@ void write_file_atomic(const std::filesystem::path& path, std::span<const char> 
   write_file_atomic(path, {bytes});
 }
 
+std::string temporary_stem(const std::string& name) {
+  return name.size() > 200 ? name.substr(0, 200) : name;
+}
+
 bool replaceable_by_file(const std::filesystem::path& path) {
   std::error_code ec;
   const std::filesystem::file_status st = std::filesystem::status(path, ec);
@@ -62,7 +66,8 @@ void write_file_atomic(const std::filesystem::path& path,
                        std::initializer_list<std::span<const char>> parts) {
   if (!replaceable_by_file(path)) throw InputError(cannot_write(path, "not a regular file"));
   const std::filesystem::path tmp =
-      path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+      path.parent_path() / (temporary_stem(path.filename().string()) + ".tmp." +
+                            std::to_string(static_cast<long>(::getpid())));
   {
     errno = 0;
     std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));

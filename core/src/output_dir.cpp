@@ -53,7 +53,7 @@ OutputDir::OutputDir(fs::path dir, std::string flag)
     throw InputError(what);
   }
   std::string leaf(".");
-  leaf.append(name == "." || name == ".." ? std::string("out") : name);
+  leaf.append(name == "." || name == ".." ? std::string("out") : temporary_stem(name));
   leaf.append(".tmp-XXXXXX");
   const std::string pattern = (parent / leaf).string();
   std::vector<char> buffer(pattern.begin(), pattern.end());

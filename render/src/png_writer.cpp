@@ -129,7 +129,7 @@ bool opaque(const ImageRgba8& image) {
 std::filesystem::path temporary_name(const std::filesystem::path& path) {
   static std::atomic<unsigned long> counter{0};
   std::string name = ".";
-  name += path.filename().string();
+  name += temporary_stem(path.filename().string());
   name += ".tmp-";
   name += std::to_string(static_cast<long>(::getpid()));
   name += "-";

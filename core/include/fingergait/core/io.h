@@ -11,6 +11,10 @@
 
 namespace fingergait {
 
+// A file name short enough to carry a temporary suffix beside it (a name may have 255
+// bytes): `name` itself, or its first 200 bytes where it is longer.
+std::string temporary_stem(const std::string& name);
+
 // Whether a file written through a temporary renamed over `path` replaces nothing but a
 // file: `path` does not exist, or it is (or links to) a regular file. A directory, a
 // device (/dev/null), a FIFO or a socket would be replaced by a plain file, so the writers
