@@ -100,9 +100,14 @@ std::string group_table(const record::Comparison& c) {
   std::string out = "largest deviation per column group:\n";
   char line[256];
   for (const record::GroupDeviation& g : c.groups) {
-    std::snprintf(line, sizeof line, "  %-9s %10.3g  %5.3f of tolerance %-8s at t = %s (%s)\n",
-                  g.group.c_str(), g.largest, g.ratio, format_tolerance(g.tolerance).c_str(),
-                  format_double(g.t).c_str(), g.column.c_str());
+    if (g.below_floor)
+      std::snprintf(line, sizeof line, "  %-9s %10.3g  both below the floor %-8s at t = %s (%s)\n",
+                    g.group.c_str(), g.largest, format_tolerance(g.tolerance).c_str(),
+                    format_double(g.t).c_str(), g.column.c_str());
+    else
+      std::snprintf(line, sizeof line, "  %-9s %10.3g  %5.3f of tolerance %-8s at t = %s (%s)\n",
+                    g.group.c_str(), g.largest, g.ratio, format_tolerance(g.tolerance).c_str(),
+                    format_double(g.t).c_str(), g.column.c_str());
     out += line;
   }
   return out;
@@ -151,7 +156,8 @@ int run_compare(const CompareOptions& opt) {
                              {"ratio", g.ratio},
                              {"t", g.t},
                              {"column", g.column},
-                             {"tolerance", g.tolerance}});
+                             {"tolerance", g.tolerance},
+                             {"below_floor", g.below_floor}});
     std::printf("%s\n", j.dump(2).c_str());
     return c.first_difference ? 1 : 0;
   }

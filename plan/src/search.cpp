@@ -422,7 +422,16 @@ sim::Scenario Search::scenario_of(const Node& n) const {
   FINGERGAIT_DEMAND(n.root >= 0 && static_cast<std::size_t>(n.root) < roots_.size());
   const Root& root = roots_[static_cast<std::size_t>(n.root)];
   if (!task_.initial_given) sc.initial = root.placements;
-  if (sc.phases.empty()) sc.phases.push_back(roll_toward(root.state, 0.0, 0.0));
+  if (sc.phases.empty()) {
+    // No stage: the grasp held still (a roll of nothing, at rest), so that even this partial
+    // plan is a scenario that replays as it is and comes to rest, never `until: event`.
+    sim::RollPhase hold = roll_toward(root.state, 0.0, 0.0);
+    hold.rotation = 0.0;
+    hold.translation = Vec2::Zero();
+    hold.duration = 0.5;
+    hold.until = sim::RollPhase::Until::end;
+    sc.phases.push_back(hold);
+  }
   return sc;
 }
 

@@ -259,14 +259,21 @@ class Comparer {
  private:
   // A deviation within tolerance, kept when it is its group's largest (the first of equals).
   void note(const char* group, double deviation, double tolerance, double t, std::size_t row,
-            const std::string& column) {
+            const std::string& column, bool below_floor = false) {
     const double ratio = tolerance > 0.0 ? deviation / tolerance : 0.0;
     auto it = std::find_if(groups_.begin(), groups_.end(),
                            [&](const GroupDeviation& g) { return g.group == group; });
-    if (it == groups_.end())
-      groups_.push_back(GroupDeviation{group, deviation, ratio, t, row, column, tolerance});
-    else if (deviation > it->largest)
-      *it = GroupDeviation{group, deviation, ratio, t, row, column, tolerance};
+    const GroupDeviation here{group, deviation, ratio, t, row, column, tolerance, below_floor};
+    if (it == groups_.end()) {
+      groups_.push_back(here);
+      return;
+    }
+    const bool all_below = it->below_floor && below_floor;
+    // One above its floor outweighs any below it.
+    if ((deviation > it->largest && (below_floor || !it->below_floor)) ||
+        (it->below_floor && !below_floor))
+      *it = here;
+    it->below_floor = all_below;
   }
   // The earliest difference wins; at equal times, the earlier column.
   void part(CellDeviation d) {
@@ -411,7 +418,9 @@ class Comparer {
     const double allowed =
         finite ? tol->abs + tol->rel * std::max(std::abs(cx.value), std::abs(vy)) : tol->abs;
     if (cx.value == vy || both_tiny || (finite && deviation <= allowed)) {
-      if (!both_tiny) note(group_of(x.kinds[j]), deviation, allowed, t, r, x.columns[j]);
+      // Both below the floor: equal as far as the floor tells, measured against it.
+      note(group_of(x.kinds[j]), deviation, both_tiny ? tol->floor : allowed, t, r, x.columns[j],
+           both_tiny);
       return true;
     }
     CellDeviation d;
@@ -446,7 +455,7 @@ class Comparer {
     c.first_difference = first_;
     if (first_) return c;
     for (const GroupDeviation& g : c.groups)
-      if (g.ratio > c.largest_ratio) {
+      if (!g.below_floor && g.ratio > c.largest_ratio) {
         c.largest_ratio = g.ratio;
         CellDeviation d;
         d.row = g.row;

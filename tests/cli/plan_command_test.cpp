@@ -107,8 +107,24 @@ TEST(PlanCommand, NoPlanExits4WithOneLineAndThePartialPlan) {
   ASSERT_TRUE(fs::exists(out / "partial.yaml"));
   EXPECT_FALSE(fs::exists(out / "plan.yaml"));
   EXPECT_NO_THROW(record::load_scenario((out / "partial.yaml").string()));
-  EXPECT_NE(read_file(out / "partial.yaml").find("\n# `fingergait run` replays it as it is.\n"),
-            std::string::npos);
+  // No stage: the grasp held still (never a roll until an event), and the header says how
+  // its replay ends, as `run` then ends it.
+  const std::string partial = read_file(out / "partial.yaml");
+  EXPECT_NE(partial.find("\n# `fingergait run` replays it until it fails at t = 0 "
+                         "(force_closure): roll starts without force closure of the contacts {1: "
+                         "u = 1.71, 2: u = 4.974}\n"),
+            std::string::npos)
+      << partial;
+  EXPECT_NE(partial.find("  - roll: {rotation_deg: 0, center: [0, 0], translation: [0, 0], "
+                         "duration: 0.5, rolling_weight: 0, until: end}\n"),
+            std::string::npos)
+      << partial;
+  EXPECT_EQ(partial.find("until: event"), std::string::npos) << partial;
+  const ProcessResult replay = run_process(
+      FINGERGAIT_EXE,
+      {"run", (out / "partial.yaml").string(), "--out", (dir / "replay").string(), "--no-frames"},
+      dir);
+  EXPECT_EQ(replay.exit_code, 3) << replay.err;
   const nlohmann::json j = nlohmann::json::parse(read_file(out / "plan.json"));
   EXPECT_FALSE(j["found"].get<bool>());
   EXPECT_NE(j["blocked_by"].get<std::string>().find("not force-closure"), std::string::npos);

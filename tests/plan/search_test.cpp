@@ -27,18 +27,20 @@
 namespace fingergait::plan::internal {
 namespace {
 
-// The partial plan of a search that cannot start: the roll toward the goal from the initial
-// pose, 120° written exactly, at the tuning's 24° a second, stopped at its first event.
-void expect_roll_toward_the_goal(const Task& task, const PlanResult& r) {
+// The partial plan of a search that cannot start: the initial grasp held still for half a
+// second (a roll of nothing about the initial pose, to its end: at rest, never until an
+// event).
+void expect_the_grasp_held_still(const Task& task, const PlanResult& r) {
   EXPECT_FALSE(r.found);
   EXPECT_EQ(r.stats.stages, 0);
   EXPECT_EQ(r.stats.rotation, 0.0);
   ASSERT_EQ(r.scenario.phases.size(), 1u);
   const auto* roll = std::get_if<sim::RollPhase>(&r.scenario.phases[0]);
   ASSERT_NE(roll, nullptr);
-  EXPECT_EQ(roll->rotation, (task.goal.rotation / kDeg) * kDeg);
-  EXPECT_NEAR(roll->duration, 120.0 / 24.0, 1e-12);
-  EXPECT_EQ(roll->until, sim::RollPhase::Until::event);
+  EXPECT_EQ(roll->rotation, 0.0);
+  EXPECT_EQ(roll->translation, Vec2::Zero());
+  EXPECT_EQ(roll->duration, 0.5);
+  EXPECT_EQ(roll->until, sim::RollPhase::Until::end);
   EXPECT_EQ(roll->center, task.scenario.initial_pose.p);
 }
 
@@ -58,7 +60,7 @@ TEST(Search, AnInitialGraspOfOneFingerHasNoPlan) {
   const std::string& why = none->stats.blocked_by;
   EXPECT_EQ(why.rfind("the initial grasp ", 0), 0u) << why;
   EXPECT_TRUE(why.ends_with(" is not force-closure with mu = 0.3")) << why;
-  expect_roll_toward_the_goal(task, *none);
+  expect_the_grasp_held_still(task, *none);
 }
 
 TEST(Search, AGraspThatHoldsOnlyAboveMuOverTheMarginHasNoPlan) {
@@ -83,7 +85,7 @@ TEST(Search, AGraspThatHoldsOnlyAboveMuOverTheMarginHasNoPlan) {
             "the initial grasp is force-closure only for mu > " + format_significant(hi, 4) +
                 ", above mu / planner.mu_margin = 0.03 (a mu_margin below " +
                 format_significant(0.3 / hi, 4) + " or another initial grasp may help)");
-  expect_roll_toward_the_goal(task, *none);
+  expect_the_grasp_held_still(task, *none);
   // Within the margin it starts.
   task.planner.mu_margin = 0.9 * 0.3 / hi;
   Search within(task, PlanControl{});

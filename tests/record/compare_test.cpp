@@ -146,6 +146,12 @@ TEST(CompareTrajectories, ResidualsAgreeBelowTheFloorOrWithinItsAbsoluteToleranc
   EXPECT_FALSE(below.identical);
   EXPECT_FALSE(below.first_difference);
   EXPECT_FALSE(below.largest);
+  // The group is still reported, as compared below its floor.
+  const auto residual = std::find_if(below.groups.begin(), below.groups.end(),
+                                     [](const GroupDeviation& g) { return g.group == "residual"; });
+  ASSERT_NE(residual, below.groups.end());
+  EXPECT_TRUE(residual->below_floor);
+  EXPECT_EQ(residual->tolerance, 1e-7);
   // One above the floor: the absolute tolerance 1e-8 decides.
   base.rows[3].residual = 2e-7;
   const Comparison near = compare_trajectories(table_of(base), table_of(perturbed("residual", 0)));

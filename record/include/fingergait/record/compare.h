@@ -84,6 +84,10 @@ struct GroupDeviation {
   std::size_t row = 0;   // at the row time of this row (of a or of b)
   std::string column;    // in which column
   double tolerance = 0.0;
+  // Every cell of the group compared was below the tolerance's floor in both (the residuals
+  // of two good runs): they agree, whatever the ratio to the floor, and the group is not the
+  // comparison's `largest`.
+  bool below_floor = false;
 };
 
 struct Comparison {
