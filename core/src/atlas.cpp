@@ -310,8 +310,17 @@ void fill_volume(Atlas& atlas, const TripleCell& cell, int n, int threads,
   auto at = [&](int a, int b, int c) -> std::uint8_t& {
     return cells[(static_cast<std::size_t>(a) * nn + b) * nn + c];
   };
-  parallel_rows(n, threads, progress, [&](int i1) {
-    for (int i2 = i1 + 1; i2 < n; ++i2) {
+  // One work item a block of kBlock values of i2 for one i1 (the u3 lines of their cells,
+  // i2 > i1), so that Ctrl-C is heard within some 16,000 cells at 1024³ (a row of i1 alone
+  // was up to half a million cells, 0.1 s, each written six times over the volume), and
+  // the two threads write the bytes of neighbouring i2 (at(i3, i1, i2)) in blocks of their
+  // own, not in the same cache lines.
+  constexpr int kBlock = 16;
+  const int blocks = (n + kBlock - 1) / kBlock;
+  parallel_rows(n * blocks, threads, progress, [&](int item) {
+    const int i1 = item / blocks;
+    const int first = (item % blocks) * kBlock;
+    for (int i2 = std::max(first, i1 + 1); i2 < std::min(first + kBlock, n); ++i2) {
       CrossWithBound x[2][2];
       cell.crosses(i1, i2, x);
       for (int i3 = i2 + 1; i3 < n; ++i3) {
@@ -347,6 +356,18 @@ AtlasCounts count_cells(const std::vector<std::uint8_t>& cells) {
   }
   FINGERGAIT_DEMAND(c.force_closure <= c.cells && c.gait_transition <= c.force_closure);
   return c;
+}
+
+// cells: `size` zeros, made 4 MiB at a time with `progress` asked between the blocks (a
+// block is some 5-10 ms of page faults here).
+void zeroed_cells(std::vector<std::uint8_t>& cells, std::size_t size, const ProgressFn& progress) {
+  constexpr std::size_t kBlock = std::size_t{4} << 20;
+  cells.clear();
+  cells.reserve(size);
+  while (cells.size() < size) {
+    cells.resize(std::min(size, cells.size() + kBlock));
+    if (progress) progress(0.0);
+  }
 }
 
 }  // namespace
@@ -392,7 +413,7 @@ Atlas compute_atlas(const Curve& curve, double mu, const AtlasRequest& req,
                           .slice = slice,
                           .nn = nn};
     atlas.shape = slice ? std::vector<std::size_t>{nn, nn} : std::vector<std::size_t>{nn, nn, nn};
-    atlas.cells.assign(nn * nn * (slice ? 1 : nn), 0);
+    zeroed_cells(atlas.cells, nn * nn * (slice ? 1 : nn), progress);
     if (slice) {
       fill_slice(atlas, cell, n, threads, progress);
     } else {

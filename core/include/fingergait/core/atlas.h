@@ -53,9 +53,11 @@ struct Atlas {
   AtlasCounts counts;
 };
 
-// Called now and then from the calling thread with the fraction of cells done. It may
-// throw to abandon the sweep: the other threads stop after their current row and the
-// exception reaches compute_atlas's caller.
+// Called now and then from the calling thread with the fraction of cells done (0 while the
+// cells' memory is made: a volume of 1024³ is 1 GiB, seconds of page faults), so that a
+// caller polling for Ctrl-C in it hears of it within a block or a row. It may throw to
+// abandon the sweep: the other threads stop after their current row and the exception
+// reaches compute_atlas's caller.
 using ProgressFn = std::function<void(double fraction)>;
 
 // Throws InputError for fingers ∉ {2, 3}, N out of range, a slice with 2 fingers or a
