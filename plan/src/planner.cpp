@@ -38,6 +38,30 @@ double max_residual(const sim::RunResult& run) {
   return most;
 }
 
+// Each stage's figures from the rows of the plan's replay, the rows `run` writes: its least
+// ε and clearance, the FC modes of its last row, a roll's rotation from its first row to its
+// last. The search's own records are of its simulations, which a repeated period copies, the
+// goal's last roll trims and a tightened rtol integrates again.
+void stage_records_of(const sim::Trajectory& replay, std::vector<StageRecord>& stages) {
+  for (StageRecord& st : stages) {
+    const sim::TrajectoryRow* first = nullptr;
+    const sim::TrajectoryRow* last = nullptr;
+    double eps = internal::kInf, clear = internal::kInf;
+    for (const sim::TrajectoryRow& row : replay.rows) {
+      if (row.phase < st.first_phase || row.phase > st.last_phase) continue;
+      if (first == nullptr) first = &row;
+      last = &row;
+      eps = std::min(eps, row.epsilon);
+      clear = std::min(clear, row.clearance);
+    }
+    if (last == nullptr) continue;
+    st.min_epsilon = eps;
+    st.min_clearance = clear;
+    st.modes = sim::modes_string(last->modes);
+    if (st.kind == "roll") st.rotation = last->X_WO.theta - first->X_WO.theta;
+  }
+}
+
 }  // namespace
 
 PlanResult plan(const Task& task, const PlanControl& control) {
@@ -97,6 +121,9 @@ PlanResult plan(const Task& task, const PlanControl& control) {
     result.stats.min_epsilon = eps;
     result.stats.min_clearance = clear;
     result.stats.mu_critical = mu;
+    stage_records_of(replay.trajectory, result.stats.stage_records);
+    result.stats.rotation = end.theta - start.theta;
+    result.stats.translation = end.p - start.p;
   }
   if (replay.failure || !at_goal) {
     result.found = false;
