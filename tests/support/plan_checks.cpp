@@ -108,11 +108,25 @@ void expect_sound(const plan::Task& task, const plan::PlanResult& r,
   EXPECT_LT(max_residual, limits.max_residual);
   EXPECT_EQ(min_eps, r.stats.min_epsilon);
   EXPECT_GE(r.stats.min_epsilon, task.planner.min_epsilon);
-  // Stage records cover the plan's phases in order.
+  // Stage records cover the plan's phases in order, each with its rows' least ε and
+  // clearance in the replay (bit for bit: the replay is the plan's own), and its last row's
+  // FC modes.
   int next = 0;
   for (const plan::StageRecord& s : r.stats.stage_records) {
     EXPECT_EQ(s.first_phase, next);
     next = s.last_phase + 1;
+    double eps = 1e300, clear = 1e300;
+    const sim::TrajectoryRow* last = nullptr;
+    for (const sim::TrajectoryRow& row : run.trajectory.rows)
+      if (row.phase >= s.first_phase && row.phase <= s.last_phase) {
+        eps = std::min(eps, row.epsilon);
+        clear = std::min(clear, row.clearance);
+        last = &row;
+      }
+    ASSERT_NE(last, nullptr) << "stage of phases " << s.first_phase << "-" << s.last_phase;
+    EXPECT_EQ(s.min_epsilon, eps) << "stage of phases " << s.first_phase << "-" << s.last_phase;
+    EXPECT_EQ(s.min_clearance, clear) << "stage of phases " << s.first_phase << "-" << s.last_phase;
+    EXPECT_EQ(s.modes, sim::modes_string(last->modes)) << "stage of phases " << s.first_phase;
   }
   EXPECT_EQ(next, static_cast<int>(r.scenario.phases.size()));
   EXPECT_EQ(r.stats.stages, static_cast<int>(r.stats.stage_records.size()));
