@@ -425,11 +425,9 @@ sim::Scenario Search::scenario_of(const Node& n) const {
   if (sc.phases.empty()) {
     // No stage: the grasp held still (a roll of nothing, at rest), so that even this partial
     // plan is a scenario that replays as it is and comes to rest, never `until: event`.
-    sim::RollPhase hold = roll_toward(root.state, 0.0, 0.0);
-    hold.rotation = 0.0;
-    hold.translation = Vec2::Zero();
+    sim::RollPhase hold;
+    hold.center = root.state.X_WO.p;
     hold.duration = 0.5;
-    hold.until = sim::RollPhase::Until::end;
     sc.phases.push_back(hold);
   }
   return sc;

@@ -268,12 +268,8 @@ class Comparer {
       groups_.push_back(here);
       return;
     }
-    const bool all_below = it->below_floor && below_floor;
-    // One above its floor outweighs any below it.
-    if ((deviation > it->largest && (below_floor || !it->below_floor)) ||
-        (it->below_floor && !below_floor))
-      *it = here;
-    it->below_floor = all_below;
+    // A cell above its floor outweighs any below it; among cells of one kind, the larger.
+    if (below_floor == it->below_floor ? deviation > it->largest : it->below_floor) *it = here;
   }
   // The earliest difference wins; at equal times, the earlier column.
   void part(CellDeviation d) {

@@ -3,6 +3,7 @@
 #include "fingergait/core/io.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cerrno>
 #include <charconv>
@@ -75,9 +76,12 @@ TEST(Io, AtomicWriteReplacesAndFailsCleanly) {
   // Nothing but a file is replaced: not a directory, not a FIFO.
   std::filesystem::create_directories(dir / "d");
   EXPECT_THROW(write_file_atomic(dir / "d", std::string("x")), InputError);
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  EXPECT_THROW(write_file_atomic(dir / "fifo", std::string("x")), InputError);
+  EXPECT_TRUE(std::filesystem::is_fifo(dir / "fifo"));
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
-  EXPECT_EQ(files, 3) << "no temporary left behind";
+  EXPECT_EQ(files, 4) << "no temporary left behind";
   std::filesystem::remove_all(dir);
 }
 
@@ -109,18 +113,9 @@ TEST(Io, AtomicWriteOnAFullMediumIsAnEnvironmentError) {
   std::stringstream ss;
   ss << in.rdbuf();
   EXPECT_EQ(ss.str(), "old");
-  // A name of 250 bytes, which a file system allows: its temporary must fit too.
-  const std::string long_name(250, 'n');
-  write_file_atomic(dir / long_name, std::string("long"));
-  EXPECT_TRUE(std::filesystem::is_regular_file(dir / long_name));
-  EXPECT_EQ(temporary_stem(long_name), std::string(200, 'n'));
-  EXPECT_EQ(temporary_stem("a.txt"), "a.txt");
-  // Nothing but a file is replaced: not a directory, not a FIFO.
-  std::filesystem::create_directories(dir / "d");
-  EXPECT_THROW(write_file_atomic(dir / "d", std::string("x")), InputError);
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
-  EXPECT_EQ(files, 3) << "no temporary left behind";
+  EXPECT_EQ(files, 1) << "no temporary left behind";
   std::filesystem::remove_all(dir);
 }
 

@@ -163,6 +163,18 @@ TEST(CompareTrajectories, ResidualsAgreeBelowTheFloorOrWithinItsAbsoluteToleranc
   EXPECT_FALSE(compare_trajectories(table_of(base), table_of(close)).first_difference);
   close.rows[3].residual = 2.2e-7;
   EXPECT_TRUE(compare_trajectories(table_of(base), table_of(close)).first_difference);
+  // A cell above the floor is the group's, however much larger a pair below it differs.
+  close.rows[3].residual = 2.05e-7;
+  close.rows[4].residual = base.rows[4].residual + 9e-8;  // after the one above
+  ASSERT_LT(close.rows[4].residual, 1e-7);
+  const Comparison mixed = compare_trajectories(table_of(base), table_of(close));
+  ASSERT_FALSE(mixed.first_difference);
+  const auto group = std::find_if(mixed.groups.begin(), mixed.groups.end(),
+                                  [](const GroupDeviation& g) { return g.group == "residual"; });
+  ASSERT_NE(group, mixed.groups.end());
+  EXPECT_FALSE(group->below_floor);
+  EXPECT_EQ(group->t, base.rows[3].t);
+  EXPECT_NEAR(group->largest, 5e-9, 1e-15);
 }
 
 TEST(CompareTrajectories, ExactColumnsHaveNoTolerance) {
