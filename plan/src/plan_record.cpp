@@ -8,7 +8,6 @@
 #include "fingergait/core/io.h"
 #include "fingergait/core/types.h"
 #include "fingergait/record/scenario_yaml.h"
-#include "fingergait/sim/simulator.h"
 
 namespace fingergait::plan {
 
@@ -126,19 +125,13 @@ std::string plan_yaml(const std::string& task_path, const Task& task, const Plan
         refused.erase(0, at + 2);
     }
   }
-  // A partial plan it accepts is replayed here, so that the header says how the replay ends
-  // (a grasp that does not hold at all fails at once).
-  std::string fails;
-  if (!r.found && refused.empty()) {
-    const sim::RunResult replay = sim::run_scenario(r.scenario);
-    if (replay.failure)
-      fails = "at t = " + format_significant(replay.failure->t(), 6) + " (" +
-              std::string(sim::to_string(replay.failure->kind())) + "): " + replay.failure->what();
-  }
+  // A partial plan it accepts: how the planner's replay of it ended (planner.h), so that a
+  // grasp that does not hold at all says it fails at once.
   if (!refused.empty())
     out += "# `fingergait run` refuses it: " + escape_control(refused, false) + "\n";
-  else if (!fails.empty())
-    out += "# `fingergait run` replays it until it fails " + escape_control(fails, false) + "\n";
+  else if (!r.found && !r.partial_fails.empty())
+    out += "# `fingergait run` replays it until it fails " +
+           escape_control(r.partial_fails, false) + "\n";
   else
     out += "# `fingergait run` replays it as it is.\n";
   return out + body;

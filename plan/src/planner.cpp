@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/record/scenario_yaml.h"
 #include "fingergait/sim/simulator.h"
@@ -36,6 +37,13 @@ double max_residual(const sim::RunResult& run) {
   double most = 0.0;
   for (const sim::TrajectoryRow& row : run.trajectory.rows) most = std::max(most, row.residual);
   return most;
+}
+
+// How a replay failed, for a partial plan's header: "at t = T (kind): cause", "" for none.
+std::string failure_words(const sim::RunResult& replay) {
+  if (!replay.failure) return "";
+  return "at t = " + format_significant(replay.failure->t(), 6) + " (" +
+         std::string(sim::to_string(replay.failure->kind())) + "): " + replay.failure->what();
 }
 
 // Each stage's figures from the rows of the plan's replay, the rows `run` writes: its least
@@ -73,7 +81,15 @@ PlanResult plan(const Task& task, const PlanControl& control) {
   internal::Search search(searched, control);
   PlanResult result = search.run();
   result.scenario.model.load_mu.reset();
-  if (!result.found) return result;
+  if (!result.found) {
+    try {  // not after a stop: the caller asked for no more simulation
+      if (!(control.stop && control.stop()))
+        result.partial_fails = failure_words(replay_of(result.scenario));
+    } catch (const InputError&) {
+      // A partial plan the loader refuses: plan_yaml says why, in the loader's words.
+    }
+    return result;
+  }
   sim::RunResult replay = replay_of(result.scenario);
   // A repeated period replays a rounding error away from the period simulated in the search:
   // a slide carries its slider's posture over where a gait would set it afresh, so a roll
@@ -127,6 +143,7 @@ PlanResult plan(const Task& task, const PlanControl& control) {
   }
   if (replay.failure || !at_goal) {
     result.found = false;
+    result.partial_fails = failure_words(replay);
     if (replay.failure) {
       result.stats.blocked_by =
           "the plan found did not replay (" + std::string(replay.failure->what()) + ")";

@@ -168,6 +168,16 @@ TEST(PlanRecord, PlanYamlIsAHeaderOverTheScenario) {
             "moved by (0.5, -0.25) of (1, 2); smallest ε 0.05, smallest clearance 0.125.\n"
             "# `fingergait run` replays it as it is.\n" +
                 body);
+  // A partial plan whose replay fails (planner.h: partial_fails) says where and why.
+  r.partial_fails = "at t = 0 (force_closure): roll starts without force closure";
+  EXPECT_NE(plan_yaml("t.yaml", task_of(120), r)
+                .find("\n# `fingergait run` replays it until it fails at t = 0 (force_closure): "
+                      "roll starts without force closure\n"),
+            std::string::npos);
+  r.found = true;  // a plan found replays to its end
+  EXPECT_NE(
+      plan_yaml("t.yaml", task_of(120), r).find("\n# `fingergait run` replays it as it is.\n"),
+      std::string::npos);
 }
 
 TEST(PlanRecord, APartialPlanRunWouldRefuseSaysWhyInTheLoadersWords) {

@@ -178,6 +178,9 @@ struct PlanResult {
   // The plan (found) or the best partial plan, a scenario either way (at least one phase).
   sim::Scenario scenario;
   PlanStats stats;
+  // A partial plan's replay, where the loader accepts it: how it fails, "at t = T (kind):
+  // cause", or "" when it replays to its end (plan_yaml's header says which).
+  std::string partial_fails;
 };
 
 // What a caller can do to a search from outside: `stop` is asked between simulations and
