@@ -7,6 +7,7 @@
 
 #include "fingergait/core/error.h"
 #include "fingergait/sim/grasp.h"
+#include "fingergait/sim/hand.h"
 #include "fingergait/sim/rolling.h"
 
 namespace fingergait::plan {
@@ -47,7 +48,8 @@ FingerRollPath roll_alone(const sim::Model& model, const sim::InterferenceChecke
     rate(a + h, t, k4);
     for (int j = 0; j < 4; ++j) next[j] += h / 6.0 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
     for (std::size_t j = 0; j < 3; ++j)
-      if (const auto& l = finger.limits[j]; l && (next[j] < l->lower || next[j] > l->upper))
+      if (const auto l = sim::joint_range(finger, j);
+          l && (next[j] < l->lower || next[j] > l->upper))
         return std::nullopt;
     // The elbow on the side it started: a step across the straight elbow meets it (the
     // planner keeps no roll's row near it, search.h: Search::usable).

@@ -12,6 +12,7 @@
 #include "fingergait/core/curve.h"
 #include "fingergait/core/grasp_modes.h"
 #include "fingergait/core/io.h"
+#include "fingergait/sim/hand.h"
 
 namespace fingergait::record::internal {
 namespace {
@@ -207,9 +208,25 @@ constexpr std::array<FieldSpec<HandRead, Model>, 6> kHandFields{{
              l.fail(f, "has " + std::to_string(items.size()) + " fingers; at most " +
                            std::to_string(kMaxContacts) + " (the contact modes' bit masks)");
            }
+           // self_interference is read before fingers (the table's order): it sets the fold
+           // limit of every finger (model.h).
            for (const Field& item : items) {
              FingerModel finger = h.defaults;
              read_map(l, item, kFingerMap, finger);
+             if (!h.model.self_interference) finger.fold_limit.reset();
+             for (std::size_t j = 1; j < 3; ++j) {
+               const std::optional<JointLimits> range = joint_range(finger, j);
+               if (range && !(range->lower <= range->upper)) {
+                 l.fail(item,
+                        "joint " + std::to_string(j + 1) + "'s limits [" +
+                            format_degrees(finger.limits[j]->lower) + "°, " +
+                            format_degrees(finger.limits[j]->upper) +
+                            "°] lie wholly past its fold limit of ±" +
+                            format_degrees(sim::kFoldLimit) +
+                            "° (the links would "
+                            "fold through each other; hand.self_interference: false lifts it)");
+               }
+             }
              h.model.fingers.push_back(finger);
            }
          },

@@ -28,12 +28,7 @@ namespace {
 // finger's limits (hand.h), "" when every joint is within them.
 std::string outside_limits_words(const FingerModel& finger, const std::array<double, 3>& q) {
   const int j = joint_outside_limits(finger, q);
-  if (j < 0) return "";
-  const JointLimits& l = *finger.limits[static_cast<std::size_t>(j)];
-  return "joint " + std::to_string(j + 1) + " at " +
-         format_significant(q[static_cast<std::size_t>(j)] / kDeg, 6) + "°, outside its limits [" +
-         format_significant(l.lower / kDeg, 6) + "°, " + format_significant(l.upper / kDeg, 6) +
-         "°]";
+  return j < 0 ? "" : joint_outside_words(finger, q, static_cast<std::size_t>(j));
 }
 
 // The walk of the pre-flight through the phases: what is known of the object and the fingers
@@ -146,12 +141,25 @@ void check_reach(const Loader& loader, const Scenario& s,
                                     Approach{0.0, 1}, 1)
                      .empty())
       continue;
-    const auto& limits = s.model.fingers[i].limits;
-    const bool limited = std::any_of(limits.begin(), limits.end(), [](const auto& l) { return l; });
+    // Whether the joint ranges (hand.h: the limits and the fold limit) are what excludes it.
+    Model free = s.model;
+    FingerModel& finger = free.fingers[i];
+    const bool limited = std::any_of(finger.limits.begin(), finger.limits.end(),
+                                     [](const auto& l) { return l.has_value(); });
+    finger.limits = {};
+    finger.fold_limit.reset();
+    const bool ranged =
+        !reachable_postures(free, static_cast<int>(i), s.initial_pose, *p.u, p, Approach{0.0, 1}, 1)
+             .empty();
+    const std::string within = !ranged   ? ")"
+                               : limited ? " within its joint limits)"
+                                         : " within its fold limit, ±" +
+                                               format_significant(kFoldLimit / kDeg, 6) +
+                                               "° at joints 2 and 3)";
     loader.fail(*initial_u[i], "finger " + std::to_string(i + 1) +
                                    " cannot reach the contact at u = " + format_double(*p.u) + " " +
                                    posture_words(p) + " (inverse kinematics has no solution" +
-                                   (limited ? " within its joint limits)" : ")"));
+                                   within);
   }
   ReachWalk walk{.loader = loader,
                  .s = s,

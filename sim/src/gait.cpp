@@ -106,17 +106,14 @@ class GaitPlan {
     return c.clearance;
   }
 
-  // q within the finger's joint limits (hand.h), else the gait fails (joint_limit) naming
-  // `what` and the joint.
+  // q within the finger's joint ranges (hand.h: its limits and fold limit), else the gait fails
+  // (joint_limit) naming `what` and the joint.
   bool within_limits(const Joints& q, const char* what) {
     const int j = joint_outside_limits(finger_, q);
     if (j < 0) return true;
-    const JointLimits& l = *finger_.limits[static_cast<std::size_t>(j)];
     return fail(FailureKind::joint_limit,
-                who_ + ": " + what + " puts joint " + std::to_string(j + 1) + " at " +
-                    format_significant(q[static_cast<std::size_t>(j)] / kDeg, 6) +
-                    "°, outside its limits [" + format_significant(l.lower / kDeg, 6) + "°, " +
-                    format_significant(l.upper / kDeg, 6) + "°]");
+                who_ + ": " + what + " puts " +
+                    joint_outside_words(finger_, q, static_cast<std::size_t>(j)));
   }
   bool remaining_contacts_hold();
   bool lift();

@@ -25,6 +25,7 @@
 #include <utility>
 
 #include "fingergait/core/io.h"
+#include "fingergait/sim/hand.h"
 
 namespace fingergait::sim {
 namespace {
@@ -419,7 +420,8 @@ GaitPathResult plan_gait_path(const Model& model, const InterferenceChecker& che
   if (!std::isfinite(request.min_clearance)) {
     throw std::invalid_argument("plan_gait_path: min_clearance must be finite");
   }
-  const Limits& limits = model.fingers[static_cast<std::size_t>(request.finger)].limits;
+  const FingerModel& finger = model.fingers[static_cast<std::size_t>(request.finger)];
+  const Limits limits{joint_range(finger, 0), joint_range(finger, 1), joint_range(finger, 2)};
 
   // The postures the path runs through, each valid.
   std::vector<Joints> targets;

@@ -1,6 +1,10 @@
 #include "fingergait/sim/hand.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "fingergait/core/error.h"
+#include "fingergait/core/io.h"
 
 namespace fingergait::sim {
 namespace {
@@ -59,9 +63,19 @@ std::optional<std::array<double, 3>> inverse_kinematics(const FingerModel& finge
   return std::nullopt;
 }
 
+std::optional<JointLimits> joint_range(const FingerModel& finger, std::size_t j) {
+  FINGERGAIT_DEMAND(j < 3);
+  const std::optional<JointLimits>& l = finger.limits[j];
+  if (j == 0 || !finger.fold_limit) return l;
+  const double fold = *finger.fold_limit;
+  if (!l) return JointLimits{-fold, fold};
+  const double turn = kTwoPi * std::round(0.5 * (l->lower + l->upper) / kTwoPi);
+  return JointLimits{std::max(l->lower, turn - fold), std::min(l->upper, turn + fold)};
+}
+
 bool into_limits(const FingerModel& finger, std::array<double, 3>& q) {
   for (std::size_t j = 0; j < 3; ++j) {
-    const auto& l = finger.limits[j];
+    const std::optional<JointLimits> l = joint_range(finger, j);
     if (!l || (q[j] >= l->lower && q[j] <= l->upper)) continue;
     const double turned = q[j] + kTwoPi * std::ceil((l->lower - q[j]) / kTwoPi);
     if (!(turned >= l->lower && turned <= l->upper)) return false;
@@ -72,10 +86,23 @@ bool into_limits(const FingerModel& finger, std::array<double, 3>& q) {
 
 int joint_outside_limits(const FingerModel& finger, const std::array<double, 3>& q) {
   for (std::size_t j = 0; j < 3; ++j) {
-    const auto& l = finger.limits[j];
+    const std::optional<JointLimits> l = joint_range(finger, j);
     if (l && !(q[j] >= l->lower && q[j] <= l->upper)) return static_cast<int>(j);
   }
   return -1;
+}
+
+std::string joint_outside_words(const FingerModel& finger, const std::array<double, 3>& q,
+                                std::size_t j) {
+  const std::optional<JointLimits> range = joint_range(finger, j);
+  FINGERGAIT_DEMAND(range.has_value());
+  const std::optional<JointLimits>& limits = finger.limits[j];
+  const bool fold = !limits || range->lower != limits->lower || range->upper != limits->upper;
+  return "joint " + std::to_string(j + 1) + " at " + format_significant(q[j] / kDeg, 6) +
+         "°, outside its " + (fold ? "fold limit [" : "limits [") +
+         format_significant(range->lower / kDeg, 6) + "°, " +
+         format_significant(range->upper / kDeg, 6) + "°]" +
+         (fold ? " (hand.self_interference)" : "");
 }
 
 }  // namespace fingergait::sim

@@ -52,7 +52,7 @@ TEST(ViewPage, HoldsTheFramesGeometryForEveryDrawnRowAndEveryRowInTheReadout) {
   ASSERT_EQ(d["epsilon"].size(), rows.size());
   const std::vector<std::size_t> drawn = view_draw_rows(rows);
   ASSERT_EQ(d["draw"].size(), drawn.size());
-  EXPECT_EQ(drawn.size(), rows.size());  // 2788 rows: all drawn, under kViewDrawRows
+  EXPECT_EQ(drawn.size(), rows.size());  // 2578 rows: all drawn, under kViewDrawRows
   const sim::Model& model = ex.scenario.model;
   for (std::size_t k = 0; k < drawn.size(); k += 97) {
     const nlohmann::json& g = d["draw"][k];

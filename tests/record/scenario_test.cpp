@@ -15,6 +15,7 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/io.h"
 #include "fingergait/record/scenario_yaml.h"
+#include "fingergait/sim/hand.h"
 #include "support/minimal_scenario.h"
 #include "support/test_paths.h"
 
@@ -198,6 +199,42 @@ void expect_round_trip(const Scenario& s) {
   const Scenario again = parse_scenario(yaml, s.source);
   expect_same(s, again);
   EXPECT_EQ(scenario_to_yaml(again), yaml);
+}
+
+// hand.self_interference sets every finger's fold limit (model.h): on, ±150° at joints 2 and 3
+// within their limits; off, none, so limits past the fold are then accepted.
+TEST(Scenario, SelfInterferenceSetsTheFoldLimits) {
+  const auto complete = [](const std::string& from, const std::string& to) {
+    std::string text = kComplete;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  const Scenario on = parse_scenario(kComplete, "on.yaml");
+  for (const FingerModel& f : on.model.fingers) {
+    ASSERT_TRUE(f.fold_limit);
+    EXPECT_EQ(*f.fold_limit, kFoldLimit);
+  }
+  // Finger 2's joint 3 limits [−45°, 135°] are within the fold; its joint 2 turns within it.
+  EXPECT_EQ(joint_range(on.model.fingers[1], 2)->upper, 135.0 * kDeg);
+  EXPECT_EQ(joint_range(on.model.fingers[1], 1)->upper, kFoldLimit);
+  const std::string limits = "joint_limits_deg: [[-180, 90], null, [-45, 135]]";
+  const std::string folded =
+      complete(limits, "joint_limits_deg: [[-180, 90], [160, 200], [-45, 135]]");
+  EXPECT_EQ(error_of(folded).rfind("s.yaml line 11: hand.fingers[1]: joint 2's limits [160°, 200°] "
+                                   "lie wholly past its fold limit of ±150°",
+                                   0),
+            0u)
+      << error_of(folded);
+  const std::string on_text = "self_interference: true";
+  const Scenario off = parse_scenario(complete(on_text, "self_interference: false"), "off.yaml");
+  for (const FingerModel& f : off.model.fingers) EXPECT_FALSE(f.fold_limit);
+  // Limits wider than the fold: cut to it, or not without self-interference.
+  std::string wide = complete(limits, "joint_limits_deg: [[-180, 90], [-200, 200], [-45, 135]]");
+  EXPECT_EQ(joint_range(parse_scenario(wide, "wide.yaml").model.fingers[1], 1)->lower, -kFoldLimit);
+  wide.replace(wide.find(on_text), on_text.size(), "self_interference: false");
+  const Scenario free = parse_scenario(wide, "free.yaml");
+  EXPECT_EQ(joint_range(free.model.fingers[1], 1)->lower, -200.0 * kDeg);
+  expect_round_trip(free);
 }
 
 TEST(Scenario, CompleteScenarioIsReadWithAnglesInRadians) {
@@ -425,7 +462,7 @@ TEST(Scenario, WaypointsAndSeedsRoundTripExactly) {
            "{finger: 2, u: 0.5, phi3_deg: 170, seed: 123456789,\n"
            "           via: [[0.1, 0.2], [3.3333333333333335, -1e-6], [-1e6, 1e6]]}\n"
            "  - gait: {finger: 2, u: null, joints_deg: [1, 2, 3],\n"
-           "           via_joints_deg: [[33.333333333333336, -0.1, 359.99999999999994]]}\n"
+           "           via_joints_deg: [[33.333333333333336, -0.1, 149.99999999999997]]}\n"
            "  - roll: {until: event, rotation_deg: -5}");
   const Scenario s = parse_scenario(text, "via.yaml");
   const auto& gait = std::get<GaitPhase>(s.phases[1]);

@@ -3,6 +3,7 @@
 // every lift in a gait transition region, nothing interfering, residual below 1e-8.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <filesystem>
@@ -107,7 +108,7 @@ TEST(Example, SelfInterferenceIsCaughtByDefault) {
   roll.duration = 2.0;
   sc.phases = {roll};
   Scenario off = sc;
-  off.model.self_interference = false;
+  set_self_interference(off.model, false);
   const RunResult free = run_scenario(off);
   ASSERT_FALSE(free.failure) << free.failure->what();
   const InterferenceChecker checker(sc.model);
@@ -131,6 +132,41 @@ TEST(Example, SelfInterferenceIsCaughtByDefault) {
       << caught.failure->what();
   EXPECT_LT(caught.failure->t(), first_crossing);
   EXPECT_NEAR(caught.trajectory.rows.back().clearance, sc.model.clearance_threshold, 1e-4);
+}
+
+// The fold limit alone (the self pairs off, each finger's fold limit kept): the same curl of
+// finger 2 bends its joint 3 past 150° without it, and with it the roll stops where |q_3|
+// reaches 150°, as at a joint limit.
+TEST(Example, TheFoldLimitStopsARollThatCurlsAFinger) {
+  Scenario sc = example();
+  sc.initial[1].u = 4.974188368183839;
+  sc.initial[1].phi3 = 129.507002 * kDeg;
+  sc.initial[1].elbow = 1;
+  RollPhase roll;
+  roll.rotation = 48.0 * kDeg;
+  roll.duration = 2.0;
+  sc.phases = {roll};
+  Scenario free = sc;
+  set_self_interference(free.model, false);
+  const RunResult curled = run_scenario(free);
+  ASSERT_FALSE(curled.failure) << curled.failure->what();
+  double most = 0.0;
+  for (const TrajectoryRow& r : curled.trajectory.rows) most = std::max(most, std::fabs(r.q[1][2]));
+  EXPECT_GT(most, kFoldLimit + 0.02)
+      << "without the fold limit joint 3 bends past 150° (to 152.7°)";
+
+  Scenario fold = sc;
+  fold.model.self_interference = false;  // the self pairs off, the fold limits kept
+  ASSERT_TRUE(fold.model.fingers[1].fold_limit);
+  std::get<RollPhase>(fold.phases[0]).until = RollPhase::Until::event;
+  const RunResult stopped = run_scenario(fold);
+  ASSERT_FALSE(stopped.failure) << stopped.failure->what();
+  const Trajectory& tr = stopped.trajectory;
+  ASSERT_EQ(tr.events.size(), 1u);
+  EXPECT_EQ(to_string(tr.events[0]), "joint_limit: finger 2 joint 3");
+  EXPECT_NEAR(std::fabs(tr.rows.back().q[1][2]), kFoldLimit, 1e-8);
+  for (const TrajectoryRow& r : tr.rows) EXPECT_LE(std::fabs(r.q[1][2]), kFoldLimit + 1e-8);
+  EXPECT_LT(tr.rows.back().X_WO.theta - tr.rows.front().X_WO.theta, 48.0 * kDeg);
 }
 
 }  // namespace

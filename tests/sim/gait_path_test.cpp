@@ -110,7 +110,7 @@ TEST(GaitPath, ClearDirectLineIsTheLineAtSamples) {
   Model model = three_fingers();
   // Joint 3 also crosses ±π the short way (3.0 → −3.0 moves by 2π − 6): link 3 folded back
   // over link 2, which only a hand without self-interference allows.
-  model.self_interference = false;
+  set_self_interference(model, false);
   const InterferenceChecker checker(model);
   for (const Joints& to : {kTo, Joints{0.9, 0.2, -3.0}}) {
     GaitPathRequest r = request(kParked, Joints{kFrom[0], kFrom[1], to[2] == -3.0 ? 3.0 : 0.0}, to);
@@ -259,7 +259,7 @@ TEST(GaitPath, SameRequestSameBitsAfterOtherCalls) {
   EXPECT_NE(hash_of(first), hash_of(second_seed));
   // The same bits in every process and build (-O0 or -O2): the committed value, re-blessed on
   // purpose when the planner or the checker changes (the new value is printed above).
-  EXPECT_EQ(hash_of(first), 0xe27db00fea479d63ULL);
+  EXPECT_EQ(hash_of(first), 0xceda0237a007761cULL);
 
   // Two threads at once, each on its own request.
   GaitPathResult a;

@@ -204,12 +204,15 @@ TEST(Gait, ATransferBlockedByAnotherFingerGoesAroundIt) {
     for (int b = -6; b <= 6 && !start; ++b)
       for (int c = -3; c <= 3 && !start; ++c) {
         const std::array<double, 3> q{a * 0.5, b * 0.5, c * 1.0};
-        if (!clear(q)) continue;
+        if (joint_outside_limits(m.fingers[2], q) >= 0 || !clear(q)) continue;
         bool blocked = false;
         for (int k = 1; k <= 200 && !blocked; ++k) {
           std::array<double, 3> qk;
           for (std::size_t j = 0; j < 3; ++j)
-            qk[j] = q[j] + k / 200.0 * std::remainder(q_to[j] - q[j], kTwoPi);
+            qk[j] = q[j] + k / 200.0 *
+                               (joint_range(m.fingers[2], j)
+                                    ? q_to[j] - q[j]  // within its range (gait_path.h)
+                                    : std::remainder(q_to[j] - q[j], kTwoPi));
           blocked = !clear(qk);
         }
         if (blocked) start = q;

@@ -1,4 +1,4 @@
-// Tests sim/src/hand.cpp: forward kinematics and its Jacobian, inverse kinematics.
+// Tests sim/src/hand.cpp: forward kinematics and its Jacobian, inverse kinematics, joint ranges.
 #include "fingergait/sim/hand.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include <random>
+#include <vector>
 
 namespace fingergait::sim {
 namespace {
@@ -77,6 +78,7 @@ TEST(Hand, InverseKinematicsRoundTrip) {
 // already within them, and fails where no turn is.
 TEST(Hand, JointsAreBroughtWithinTheirLimitsByWholeTurns) {
   FingerModel f;
+  f.fold_limit.reset();  // the limits alone (the fold limit: the test below)
   f.limits = {JointLimits{kPi - 0.5, kPi + 0.5}, std::nullopt, JointLimits{-0.1, 0.1}};
   std::array<double, 3> q{-kPi + 0.25, 7.0, 0.05};  // wrapped as inverse kinematics gives it
   EXPECT_EQ(joint_outside_limits(f, q), 0);
@@ -94,6 +96,99 @@ TEST(Hand, JointsAreBroughtWithinTheirLimitsByWholeTurns) {
   std::array<double, 3> out{0.0, 0.0, 0.5};
   EXPECT_EQ(joint_outside_limits(f, out), 2);
   EXPECT_FALSE(into_limits(f, out));
+}
+
+// The fold limit: joints 2 and 3 within ±150° (and joint 1 free), every turn of a joint moved
+// into it, limits intersected with it in their own turn, none without self-interference.
+TEST(Hand, JointsTwoAndThreeKeepTheirFoldLimit) {
+  FingerModel f = test_finger();
+  ASSERT_TRUE(f.fold_limit);
+  EXPECT_EQ(*f.fold_limit, 150.0 * kDeg);
+  EXPECT_FALSE(joint_range(f, 0));
+  for (std::size_t j = 1; j < 3; ++j) {
+    ASSERT_TRUE(joint_range(f, j));
+    EXPECT_EQ(joint_range(f, j)->lower, -kFoldLimit);
+    EXPECT_EQ(joint_range(f, j)->upper, kFoldLimit);
+  }
+  std::array<double, 3> q{3.1, 2.0, -2.0};  // both within, joint 1 anywhere
+  EXPECT_EQ(joint_outside_limits(f, q), -1);
+  q = {3.1, 2.7, 0.0};  // 154.7°: folded past the limit
+  EXPECT_EQ(joint_outside_limits(f, q), 1);
+  EXPECT_FALSE(into_limits(f, q)) << "no turn of 154.7° lies within ±150°";
+  EXPECT_EQ(joint_outside_words(f, q, 1),
+            "joint 2 at 154.699°, outside its fold limit [-150°, 150°] (hand.self_interference)");
+  q = {0.0, 0.5 + kTwoPi, -0.5 - 2 * kTwoPi};  // the same posture as (0, 0.5, −0.5)
+  ASSERT_TRUE(into_limits(f, q));
+  EXPECT_DOUBLE_EQ(q[1], 0.5);
+  EXPECT_DOUBLE_EQ(q[2], -0.5);
+  // Limits narrower than the fold are the range; wider ones are cut to it, in their turn.
+  f.limits[1] = JointLimits{-0.2, 1.5};
+  f.limits[2] = JointLimits{kTwoPi - 3.0, kTwoPi + 3.0};
+  EXPECT_EQ(joint_range(f, 1)->lower, -0.2);
+  EXPECT_EQ(joint_range(f, 1)->upper, 1.5);
+  EXPECT_DOUBLE_EQ(joint_range(f, 2)->lower, kTwoPi - kFoldLimit);
+  EXPECT_DOUBLE_EQ(joint_range(f, 2)->upper, kTwoPi + kFoldLimit);
+  q = {0.0, 1.0, kTwoPi + 2.7};
+  EXPECT_EQ(joint_outside_limits(f, q), 2);
+  EXPECT_NE(joint_outside_words(f, q, 2).find("outside its fold limit [210°, 510°]"),
+            std::string::npos)
+      << joint_outside_words(f, q, 2);
+  q = {0.0, 1.6, 0.0};
+  EXPECT_EQ(joint_outside_words(f, q, 1),
+            "joint 2 at 91.6732°, outside its limits [-11.4592°, 85.9437°]");
+  // Limits wholly in the fold: an empty range (the reader refuses it).
+  f.limits[1] = JointLimits{2.7, 3.5};
+  EXPECT_GT(joint_range(f, 1)->lower, joint_range(f, 1)->upper);
+  // Without self-interference the joints turn freely again.
+  f.fold_limit.reset();
+  f.limits = {};
+  EXPECT_FALSE(joint_range(f, 1));
+  q = {0.0, 3.0, -3.0};
+  EXPECT_EQ(joint_outside_limits(f, q), -1);
+}
+
+// What the fold limit bounds, by an independent reference: the overlap of two adjacent links'
+// rectangles (Sutherland–Hodgman clipping), which reaches (w/2) / sin((π − |q|)/2) from their
+// joint, 1.93 link widths at the limit; and it grows without bound as |q| nears 180°.
+TEST(Hand, AtTheFoldLimitAdjacentLinksOverlapOnlyNearTheirJoint) {
+  using Poly = std::vector<Vec2>;
+  const auto rect = [](const Vec2& a, const Vec2& b, double w) {
+    const Vec2 e = (b - a).normalized();
+    const Vec2 n(-e.y(), e.x());
+    return Poly{a - 0.5 * w * n, b - 0.5 * w * n, b + 0.5 * w * n, a + 0.5 * w * n};
+  };
+  const auto clip = [](Poly subject, const Poly& clipper) {
+    for (std::size_t i = 0; i < clipper.size() && !subject.empty(); ++i) {
+      const Vec2 a = clipper[i], b = clipper[(i + 1) % clipper.size()];
+      const auto side = [&](const Vec2& p) { return cross2(b - a, p - a); };
+      Poly out;
+      for (std::size_t k = 0; k < subject.size(); ++k) {
+        const Vec2 p = subject[(k + subject.size() - 1) % subject.size()], c = subject[k];
+        if (side(c) >= 0.0) {
+          if (side(p) < 0.0) out.push_back(p + (c - p) * (side(p) / (side(p) - side(c))));
+          out.push_back(c);
+        } else if (side(p) >= 0.0) {
+          out.push_back(p + (c - p) * (side(p) / (side(p) - side(c))));
+        }
+      }
+      subject = out;
+    }
+    return subject;
+  };
+  FingerModel f = test_finger();
+  f.link_width = 0.3;
+  for (const double deg : {60.0, 120.0, 150.0, 170.0}) {
+    const FingerKinematics k = forward_kinematics(f, {0.4, deg * kDeg, 0.0});
+    const Poly overlap = clip(rect(k.joints[1], k.joints[2], f.link_width),
+                              rect(k.joints[0], k.joints[1], f.link_width));
+    double reach = 0.0;
+    for (const Vec2& p : overlap) reach = std::max(reach, (p - k.joints[1]).norm());
+    const double expected = 0.5 * f.link_width / std::sin(0.5 * (kPi - deg * kDeg));
+    EXPECT_NEAR(reach, expected, 1e-9) << deg << "°";
+    if (deg == 150.0) {
+      EXPECT_NEAR(reach / f.link_width, 1.93185, 1e-5);
+    }
+  }
 }
 
 }  // namespace

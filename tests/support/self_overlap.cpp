@@ -75,6 +75,22 @@ std::vector<std::string> self_overlaps(const RawFinger& f, const std::array<doub
   if (rects_overlap(corners(joint[0], joint[1], f.width), corners(joint[2], joint[3], f.width),
                     tol))
     out.emplace_back("link 1/link 3");
+  // Adjacent links beyond the knuckle: each rectangle without its length k at the shared
+  // joint, k = (w/2) / tan(15°).
+  const double knuckle = 0.5 * f.width / std::tan(15.0 * 3.14159265358979323846 / 180.0);
+  const auto towards = [](P from, P to, double s) {
+    const P d = to - from;
+    const double len = std::sqrt(dot(d, d));
+    return P{from.x + d.x * s / len, from.y + d.y * s / len};
+  };
+  for (std::size_t j = 0; j < 2; ++j) {
+    if (!(f.links[j] > knuckle && f.links[j + 1] > knuckle)) continue;
+    const P a_end = towards(joint[j + 1], joint[j], knuckle);
+    const P b_start = towards(joint[j + 1], joint[j + 2], knuckle);
+    if (rects_overlap(corners(joint[j], a_end, f.width), corners(b_start, joint[j + 2], f.width),
+                      tol))
+      out.emplace_back(j == 0 ? "link 1/link 2" : "link 2/link 3");
+  }
   return out;
 }
 

@@ -323,21 +323,34 @@ TEST(RandomGrasps, EllipseEdgeWrenchesMatchTheDefinition) {
 // width 0.3, base at the origin along x): straight and bent postures are clear; link 3
 // folded back onto link 2 puts the tip on link 2 (its centre 1.5 sin 20° = 0.51 from the
 // axis of link 2, within r + w/2); an elbow folded shut with link 3 turned back along link
-// 1 puts link 3 and the tip on link 1.
+// 1 puts link 3 and the tip on link 1 (and folds both joints past 150°).
 TEST(SelfOverlap, FoldedFingersOverlapAndOpenOnesDoNot) {
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
   const RawFinger f{{0.0, 0.0, 0.0}, {3.0, 3.0, 1.5}, 0.3, 0.7};
   EXPECT_TRUE(self_overlaps(f, {0.0, 0.0, 0.0}).empty());
   EXPECT_TRUE(self_overlaps(f, {0.3, 1.2, 1.0}).empty());
   EXPECT_TRUE(self_overlaps(f, {0.0, 0.0, 140.0 * kDeg}).empty());  // 1.5 sin 40° = 0.96
-  EXPECT_EQ(self_overlaps(f, {0.0, 0.0, 160.0 * kDeg}), std::vector<std::string>{"tip/link 2"});
+  EXPECT_EQ(self_overlaps(f, {0.0, 0.0, 160.0 * kDeg}),
+            (std::vector<std::string>{"tip/link 2", "link 2/link 3"}));
   const std::vector<std::string> shut = self_overlaps(f, {0.0, 175.0 * kDeg, -175.0 * kDeg});
   EXPECT_NE(std::find(shut.begin(), shut.end(), "tip/link 1"), shut.end());
   EXPECT_NE(std::find(shut.begin(), shut.end(), "link 1/link 3"), shut.end());
   // The base pose moves the whole finger: the verdicts do not change.
   const RawFinger g{{5.0, -2.0, 1.1}, {3.0, 3.0, 1.5}, 0.3, 0.7};
-  EXPECT_EQ(self_overlaps(g, {0.0, 0.0, 160.0 * kDeg}), std::vector<std::string>{"tip/link 2"});
+  EXPECT_EQ(self_overlaps(g, {0.0, 0.0, 160.0 * kDeg}),
+            (std::vector<std::string>{"tip/link 2", "link 2/link 3"}));
   EXPECT_TRUE(self_overlaps(g, {0.0, 0.0, 140.0 * kDeg}).empty());
+  // Adjacent links: clear up to a bend of 150° either way, overlapping beyond their knuckle
+  // past it (link 3 of 1.5 is longer than the knuckle, 0.56).
+  for (const double deg : {-150.0 + 1e-7, 149.9999999}) {
+    EXPECT_TRUE(self_overlaps(g, {0.0, deg * kDeg, 0.0}).empty()) << deg;
+  }
+  EXPECT_EQ(self_overlaps(g, {0.0, 150.001 * kDeg, 0.0}),
+            std::vector<std::string>{"link 1/link 2"});
+  EXPECT_EQ(self_overlaps(g, {0.0, -150.001 * kDeg, 0.0}),
+            std::vector<std::string>{"link 1/link 2"});
+  EXPECT_EQ(self_overlaps(g, {0.0, 0.0, -151.0 * kDeg}),
+            (std::vector<std::string>{"tip/link 2", "link 2/link 3"}));  // 1.5 sin 29° = 0.73
 }
 
 }  // namespace

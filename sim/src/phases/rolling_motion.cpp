@@ -12,6 +12,7 @@
 #include "fingergait/core/error.h"
 #include "fingergait/core/fc_surface.h"
 #include "fingergait/core/io.h"
+#include "fingergait/sim/hand.h"
 #include "sundials.h"
 
 namespace fingergait::sim::internal {
@@ -44,7 +45,7 @@ std::vector<Witness> witnesses_of(const Model& model, std::size_t surfaces, bool
   w.push_back(of_kind(Witness::Kind::clearance));
   for (std::size_t i = 0; i < model.fingers.size(); ++i)
     for (int j = 0; j < 3; ++j)
-      if (const auto& l = model.fingers[i].limits[static_cast<std::size_t>(j)]) {
+      if (const auto l = joint_range(model.fingers[i], static_cast<std::size_t>(j))) {
         const int f = static_cast<int>(i);
         for (const bool upper : {false, true}) {
           Witness x = of_kind(Witness::Kind::joint_limit);

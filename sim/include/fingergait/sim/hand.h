@@ -4,6 +4,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "fingergait/sim/model.h"
@@ -34,13 +35,25 @@ std::vector<std::array<double, 3>> inverse_kinematics(const FingerModel& finger,
 std::optional<std::array<double, 3>> inverse_kinematics(const FingerModel& finger, const Vec2& c_W,
                                                         double phi3, int elbow);
 
-// Joint limits (model.h: FingerModel::limits, [lower, upper] per joint or none). q within
-// them: every joint with limits has lower ≤ q_j ≤ upper, q compared as it is. into_limits
-// moves each joint with limits that is not within them by the whole turns that bring it
-// within them, if any do (inverse kinematics wraps its angles to (−π, π]; limits may lie
-// beyond); false when some joint cannot be brought within its limits, q then unspecified.
-// joint_outside_limits: the first joint of q (0-based) outside its limits, −1 for none.
+// The range joint j (0-based) keeps to: its limits (model.h: FingerModel::limits), and for
+// joints 2 and 3 (j = 1, 2) of a finger with a fold limit F also [−F + 2πk, F + 2πk], the
+// turn k nearest the limits' midpoint (k = 0 without limits): their intersection, which is
+// empty (lower > upper) when the limits lie wholly in the fold (the scenario reader refuses
+// that). None: the joint turns freely.
+std::optional<JointLimits> joint_range(const FingerModel& finger, std::size_t j);
+
+// Joint ranges (joint_range above: the limits and the fold limit; "limits" below). q within
+// them: every joint with a range has lower ≤ q_j ≤ upper, q compared as it is. into_limits
+// moves each joint with a range that is not within it by the whole turns that bring it
+// within, if any do (inverse kinematics wraps its angles to (−π, π]; limits may lie
+// beyond); false when some joint cannot be brought within its range, q then unspecified.
+// joint_outside_limits: the first joint of q (0-based) outside its range, −1 for none.
 bool into_limits(const FingerModel& finger, std::array<double, 3>& q);
 int joint_outside_limits(const FingerModel& finger, const std::array<double, 3>& q);
+// Joint j (0-based) of q against its range, for messages: "joint 2 at 160°, outside its limits
+// [-90°, 120°]", or "… outside its fold limit [-150°, 150°] (hand.self_interference)" where
+// the fold bounds it.
+std::string joint_outside_words(const FingerModel& finger, const std::array<double, 3>& q,
+                                std::size_t j);
 
 }  // namespace fingergait::sim

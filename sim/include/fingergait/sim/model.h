@@ -26,12 +26,23 @@ struct JointLimits {
   double upper = 0.0;  // rad, lower < upper
 };
 
+// The fold limit: how far joints 2 and 3 may bend either way, 150°, where a hand keeps clear of
+// itself (Model::self_interference). Adjacent links share a joint, so their rectangles overlap
+// about it at every angle; at a bend of |q| the overlap reaches (w/2) / sin((π − |q|)/2) from
+// the joint (links of width w), 1.93 w at 150°, and past 180° the links pass through each
+// other. The interference checks leave adjacent links out (interference.h); this bound keeps
+// them apart.
+inline constexpr double kFoldLimit = 5.0 * kPi / 6.0;  // rad
+
 struct FingerModel {
   Pose2 X_WB;                     // base pose in the world
   std::array<double, 3> links{};  // link lengths l_1, l_2, l_3 > 0
   double link_width = 0.2;        // links are rectangles of this width, centred on the axis
   double tip_radius = 0.7;        // r > 0
   std::array<std::optional<JointLimits>, 3> limits;  // none: the joint turns freely
+  // |q_2|, |q_3| ≤ fold_limit as well as within their limits (hand.h: joint_range); none:
+  // they may fold through each other. The scenario reader sets it from hand.self_interference.
+  std::optional<double> fold_limit = kFoldLimit;
   // The largest normal force its tip may press with and the largest |torque| of any of its
   // joints, against a load and a slide's push (sim/load.h: past_limit); none: not bounded.
   std::optional<double> max_normal_force;
@@ -73,9 +84,11 @@ struct Model {
   // in the interference checks (the pieces enclose the curve).
   double curve_tolerance = 1e-3;
   // Also keep each finger clear of itself: its tip against its own links 1 and 2, and its
-  // link 1 against its link 3 (interference.h). On by default, since no real finger folds
-  // through itself (and MuJoCo ignores collisions within a chain, so no engine would flag
-  // it); off lets the links turn 360° past each other, as the paper's drawings allow.
+  // link 1 against its link 3 (interference.h), and its adjacent links apart by the fold limit
+  // (FingerModel::fold_limit, which the scenario reader sets with this). On by default, since no
+  // real finger folds through itself (and MuJoCo ignores collisions within a chain, so no
+  // engine would flag it); off lets the links turn 360° past each other, as the paper's
+  // drawings allow.
   bool self_interference = true;
   // The loads the touching fingers must carry at every row (none: no load, no forces), and
   // the friction coefficient their contact forces are found with (load.h; none: mu). Not a
@@ -84,6 +97,14 @@ struct Model {
   std::vector<Load> loads;
   std::optional<double> load_mu;
 };
+
+// Model::self_interference and every finger's fold limit (FingerModel::fold_limit) together, as
+// the scenario reader sets them from hand.self_interference.
+inline void set_self_interference(Model& model, bool on) {
+  model.self_interference = on;
+  for (FingerModel& f : model.fingers)
+    f.fold_limit = on ? std::optional<double>(kFoldLimit) : std::nullopt;
+}
 
 // One fingertip's contact: the object parameter u of the contact point p_O(u), and ψ, the
 // angle of the contact point on the tip circle measured in link 3's frame (from link 3's
