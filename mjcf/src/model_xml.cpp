@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "fingergait/core/io.h"
+#include "fingergait/sim/hand.h"
 
 namespace fingergait::mjcf::internal {
 namespace {
@@ -128,7 +129,11 @@ void write_fingers(std::ostringstream& x, const ModelInputs& in) {
         x << " pos=\"" << num(f.links[static_cast<std::size_t>(j - 1)]) << " 0 0\"";
       x << ">\n";
       const std::string in2 = indent + "  ";
-      x << in2 << "<joint name=\"" << joint_name(i, j) << "\"/>\n";
+      // The joint's range (sim/hand.h: its limits and the fold limit), where it has one.
+      x << in2 << "<joint name=\"" << joint_name(i, j) << "\"";
+      if (const auto range = sim::joint_range(f, static_cast<std::size_t>(j)))
+        x << " limited=\"true\" range=\"" << num(range->lower) << " " << num(range->upper) << "\"";
+      x << "/>\n";
       // A thin rod's inertia about its centre, m l² / 12 (the box's width neglected).
       const double inertia = set.link_mass * l * l / 12.0;
       x << in2 << "<inertial pos=\"" << num(0.5 * l) << " 0 0\" mass=\"" << num(set.link_mass)

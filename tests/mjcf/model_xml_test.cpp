@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "fingergait/core/curve.h"
+#include "fingergait/core/io.h"
+#include "fingergait/sim/hand.h"
 #include "fingergait/sim/scenario.h"
 
 namespace fingergait::mjcf {
@@ -26,7 +28,6 @@ sim::Scenario two_fingers(bool self_interference) {
   sim::Scenario sc;
   sc.model.curve = make_circle(2.0);
   sc.model.mu = 0.25;
-  sc.model.self_interference = self_interference;
   for (int i = 0; i < 2; ++i) {
     sim::FingerModel f;
     f.X_WB = Pose2{Vec2(i == 0 ? -6.0 : 6.0, 0.5), i == 0 ? 0.0 : 3.0};
@@ -35,6 +36,7 @@ sim::Scenario two_fingers(bool self_interference) {
     f.tip_radius = i == 0 ? 0.5 : 0.75;
     sc.model.fingers.push_back(f);
   }
+  sim::set_self_interference(sc.model, self_interference);  // and the fold limits
   return sc;
 }
 
@@ -96,9 +98,33 @@ TEST(ModelXml, OptionsObjectAndFingers) {
       std::string::npos);
   EXPECT_NE(xml.find("<geom name=\"finger2_tip\" type=\"sphere\" pos=\"1.5 0 0\" size=\"0.75\""),
             std::string::npos);
+  // Joint ranges (sim/hand.h: joint_range): none without self-interference's fold limit
+  // (two_fingers(false) lifts it) and without limits.
+  EXPECT_EQ(count(xml, "range="), 0u);
+  EXPECT_NE(xml.find("<joint name=\"finger1_q2\"/>"), std::string::npos);
   // Bodies nested and closed: the object and three links a finger.
   EXPECT_EQ(count(xml, "<body "), 7u);
   EXPECT_EQ(count(xml, "</body>"), 7u);
+}
+
+// Each hinge with a range is limited to it: joints 2 and 3 to the fold limit, joint 1 free, a
+// limit of the user's intersected with the fold.
+TEST(ModelXml, JointsAreLimitedToTheirRanges) {
+  sim::Scenario sc = two_fingers(true);
+  sc.model.fingers[1].limits[0] = sim::JointLimits{-1.0, 2.0};
+  sc.model.fingers[1].limits[2] = sim::JointLimits{-0.5, 3.0};
+  const std::string xml = model_of(sc, MujocoSettings{}, "");
+  const std::string fold = format_double(sim::kFoldLimit);
+  EXPECT_NE(xml.find("<joint name=\"finger1_q1\"/>"), std::string::npos);
+  EXPECT_NE(xml.find("<joint name=\"finger1_q2\" limited=\"true\" range=\"" +
+                     format_double(-sim::kFoldLimit) + " " + fold + "\"/>"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<joint name=\"finger2_q1\" limited=\"true\" range=\"-1 2\"/>"),
+            std::string::npos);
+  EXPECT_NE(xml.find("<joint name=\"finger2_q3\" limited=\"true\" range=\"-0.5 " + fold + "\"/>"),
+            std::string::npos);
+  EXPECT_EQ(count(xml, "limited=\"true\""), 5u);
 }
 
 TEST(ModelXml, ThePairsTheServosAndTheKeyframe) {

@@ -13,7 +13,10 @@
 // `mesh_tolerance` of the curve, sim/interference.h), its mass 1 (a gravity load's mass when the
 // run has one) centred at O's origin, where the load acts. Finger i's links are bodies
 // finger<i>_link<j> with the hinges finger<i>_q<j> (qpos = q_ij, relative as in model.h),
-// boxes of the link width, and its tip the sphere finger<i>_tip of radius r. Only the pairs
+// each limited to its range where it has one (sim/hand.h: joint_range, the joint limits and
+// the fold limit of joints 2 and 3, which MuJoCo would not otherwise know: it ignores the
+// contacts of a body with its parent), boxes of the link width, and its tip the sphere
+// finger<i>_tip of radius r. Only the pairs
 // fingergait checks collide (explicit <pair>s, collision="predefined"): links and tips
 // against the object, every body of a finger against every body of another and, with
 // self_interference, a finger's three self pairs; every pair has friction μ, condim 3.
