@@ -217,14 +217,13 @@ constexpr std::array<FieldSpec<HandRead, Model>, 6> kHandFields{{
              for (std::size_t j = 1; j < 3; ++j) {
                const std::optional<JointLimits> range = joint_range(finger, j);
                if (range && !(range->lower <= range->upper)) {
-                 l.fail(item,
-                        "joint " + std::to_string(j + 1) + "'s limits [" +
-                            format_degrees(finger.limits[j]->lower) + "°, " +
-                            format_degrees(finger.limits[j]->upper) +
-                            "°] lie wholly past its fold limit of ±" +
-                            format_degrees(sim::kFoldLimit) +
-                            "° (the links would "
-                            "fold through each other; hand.self_interference: false lifts it)");
+                 l.fail(item, "joint " + std::to_string(j + 1) + "'s limits [" +
+                                  format_degrees(finger.limits[j]->lower) + "°, " +
+                                  format_degrees(finger.limits[j]->upper) +
+                                  "°] lie wholly past its fold limit of ±" +
+                                  format_degrees(sim::kFoldLimit) +
+                                  "° (the links would fold through each other; "
+                                  "hand.self_interference: false lifts it)");
                }
              }
              h.model.fingers.push_back(finger);
