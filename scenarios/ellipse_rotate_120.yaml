@@ -27,8 +27,9 @@
 # while rolling or touch during a gait (Box2D, curve pieces within 0.001 of the ellipse).
 #
 # Self-interference (hand.self_interference, on by default): each finger's tip also keeps
-# clear of its own links 1 and 2, and its link 1 of its link 3. The previous version of
-# this file (initial finger 2 at u = 285°, phi3 129.5°, elbow 1; every roll at
+# clear of its own links 1 and 2, and its link 1 of its link 3; joints 2 and 3 bend at
+# most 150° (the fold limit). The previous version of this file (initial finger 2 at
+# u = 285°, phi3 129.5°, elbow 1; every roll at
 # rolling_weight 0) no longer ran with it on: in the rolls finger 2 curled (q3 from −109°
 # to −165° over the first three rolls) until its tip came within 0.05 of its own link 2
 # (the run failed at t = 2.97 in phase 4), finger 1 folded to q3 = −143° in the second

@@ -15,7 +15,8 @@
 # the ellipse on fingers 1 and 2.
 #
 # Self-interference (hand.self_interference, on by default): each finger's tip also keeps
-# clear of its own links 1 and 2, and its link 1 of its link 3. The previous version (the
+# clear of its own links 1 and 2, and its link 1 of its link 3; joints 2 and 3 bend at
+# most 150° (the fold limit). The previous version (the
 # 120° example's old initial grasp: finger 1 phi3 −70°, finger 2 at u = 285°, phi3 129.5°,
 # elbow 1; finger 3 at u = 70°; first roll at rolling_weight 0) failed with it on: in the
 # slide finger 1 folded to q3 = −143° and its tip came within 0.05 of its own link 2 (u =

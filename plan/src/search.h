@@ -317,9 +317,9 @@ class Search {
   std::optional<Node> regrasp(const Node& n, const Regrasp& r, std::string& blocked);
   // --- Parking and the initial grasps (search_initial.cpp) ---
 
-  // The clearest posture of finger i on a grid of 30° per joint within its joint ranges
-  // (hand.h), in the air, against the object and the other fingers as they stand in s (the
-  // first of equals in grid order).
+  // The clearest posture of finger i on a grid of 30° per joint, each turned into its joint
+  // range (hand.h: into_limits) or passed over, in the air, against the object and the other
+  // fingers as they stand in s (the first of equals in grid order).
   Joints clearest_posture(const State& s, std::size_t i) const;
   // Each finger's parking posture: where it starts when it starts in the air; else its
   // clearest posture with the object where it starts.

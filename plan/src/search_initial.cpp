@@ -28,7 +28,7 @@ Joints Search::clearest_posture(const State& s, std::size_t i) const {
       for (int c = -5; c <= 6; ++c) {
         q[i] = {file_angle(a * 30.0 * kDeg), file_angle(b * 30.0 * kDeg),
                 file_angle(c * 30.0 * kDeg)};
-        if (sim::joint_outside_limits(model_.fingers[i], q[i]) >= 0) continue;
+        if (!sim::into_limits(model_.fingers[i], q[i])) continue;
         const double cl =
             runner_.checker().check_finger(static_cast<int>(i), s.X_WO, q, touching).clearance;
         if (cl > best) {

@@ -215,16 +215,18 @@ constexpr std::array<FieldSpec<HandRead, Model>, 6> kHandFields{{
              read_map(l, item, kFingerMap, finger);
              if (!h.model.self_interference) finger.fold_limit.reset();
              for (std::size_t j = 1; j < 3; ++j) {
-               const std::optional<JointLimits> range = joint_range(finger, j);
-               if (range && !(range->lower <= range->upper)) {
-                 l.fail(item, "joint " + std::to_string(j + 1) + "'s limits [" +
-                                  format_degrees(finger.limits[j]->lower) + "°, " +
-                                  format_degrees(finger.limits[j]->upper) +
-                                  "°] lie wholly past its fold limit of ±" +
-                                  format_degrees(sim::kFoldLimit) +
-                                  "° (the links would fold through each other; "
-                                  "hand.self_interference: false lifts it)");
-               }
+               if (!finger.fold_limit || !finger.limits[j]) continue;
+               const int sides = fold_sides(*finger.limits[j], *finger.fold_limit);
+               if (sides == 1) continue;
+               l.fail(item,
+                      "joint " + std::to_string(j + 1) + "'s limits [" +
+                          format_degrees(finger.limits[j]->lower) + "°, " +
+                          format_degrees(finger.limits[j]->upper) + "°] " +
+                          (sides == 0 ? "lie wholly past its fold limit of ±"
+                                      : "span its fold at ±180°, beyond the fold limit of ±") +
+                          format_degrees(sim::kFoldLimit) +
+                          "° (the links would fold through each other; "
+                          "hand.self_interference: false lifts it)");
              }
              h.model.fingers.push_back(finger);
            }

@@ -141,21 +141,25 @@ void check_reach(const Loader& loader, const Scenario& s,
                                     Approach{0.0, 1}, 1)
                      .empty())
       continue;
-    // Whether the joint ranges (hand.h: the limits and the fold limit) are what excludes it.
-    Model free = s.model;
-    FingerModel& finger = free.fingers[i];
-    const bool limited = std::any_of(finger.limits.begin(), finger.limits.end(),
-                                     [](const auto& l) { return l.has_value(); });
-    finger.limits = {};
-    finger.fold_limit.reset();
-    const bool ranged =
-        !reachable_postures(free, static_cast<int>(i), s.initial_pose, *p.u, p, Approach{0.0, 1}, 1)
-             .empty();
-    const std::string within = !ranged   ? ")"
-                               : limited ? " within its joint limits)"
-                                         : " within its fold limit, ±" +
-                                               format_significant(kFoldLimit / kDeg, 6) +
-                                               "° at joints 2 and 3)";
+    // Which of the joint ranges (hand.h: the limits, the fold limit) excludes it: the
+    // contact tried with each alone, and with neither.
+    const auto reachable_with = [&](bool limits, bool fold) {
+      Model trial = s.model;
+      FingerModel& finger = trial.fingers[i];
+      if (!limits) finger.limits = {};
+      if (!fold) finger.fold_limit.reset();
+      return !reachable_postures(trial, static_cast<int>(i), s.initial_pose, *p.u, p,
+                                 Approach{0.0, 1}, 1)
+                  .empty();
+    };
+    const std::string fold_words =
+        "its fold limit, ±" + format_significant(kFoldLimit / kDeg, 6) + "° at joints 2 and 3";
+    const std::string within =
+        !reachable_with(false, false) ? ")"
+        : !reachable_with(true, false)
+            ? " within its joint limits)"
+            : (!reachable_with(false, true) ? " within " + fold_words + ")"
+                                            : " within its joint limits and " + fold_words + ")");
     loader.fail(*initial_u[i], "finger " + std::to_string(i + 1) +
                                    " cannot reach the contact at u = " + format_double(*p.u) + " " +
                                    posture_words(p) + " (inverse kinematics has no solution" +

@@ -92,16 +92,35 @@ int joint_outside_limits(const FingerModel& finger, const std::array<double, 3>&
   return -1;
 }
 
+int fold_sides(const JointLimits& limits, double fold) {
+  int sides = 0;
+  const long first = std::lround(std::floor((limits.lower - fold) / kTwoPi));
+  const long last = std::lround(std::ceil((limits.upper + fold) / kTwoPi));
+  for (long k = first; k <= last; ++k) {
+    const double turn = kTwoPi * static_cast<double>(k);
+    sides += std::min(limits.upper, turn + fold) > std::max(limits.lower, turn - fold);
+  }
+  return sides;
+}
+
 std::string joint_outside_words(const FingerModel& finger, const std::array<double, 3>& q,
                                 std::size_t j) {
   const std::optional<JointLimits> range = joint_range(finger, j);
   FINGERGAIT_DEMAND(range.has_value());
   const std::optional<JointLimits>& limits = finger.limits[j];
-  const bool fold = !limits || range->lower != limits->lower || range->upper != limits->upper;
+  const bool below = q[j] < range->lower;
+  // The bound passed is the limits' own, or the fold's.
+  const bool fold =
+      !limits || (below ? range->lower != limits->lower : range->upper != limits->upper);
+  JointLimits shown = limits.value_or(JointLimits{});
+  if (fold) {
+    const double turn = kTwoPi * std::round(0.5 * (range->lower + range->upper) / kTwoPi);
+    shown = JointLimits{turn - *finger.fold_limit, turn + *finger.fold_limit};
+  }
   return "joint " + std::to_string(j + 1) + " at " + format_significant(q[j] / kDeg, 6) +
          "°, outside its " + (fold ? "fold limit [" : "limits [") +
-         format_significant(range->lower / kDeg, 6) + "°, " +
-         format_significant(range->upper / kDeg, 6) + "°]" +
+         format_significant(shown.lower / kDeg, 6) + "°, " +
+         format_significant(shown.upper / kDeg, 6) + "°]" +
          (fold ? " (hand.self_interference)" : "");
 }
 

@@ -228,6 +228,21 @@ TEST(Scenario, SelfInterferenceSetsTheFoldLimits) {
   const std::string on_text = "self_interference: true";
   const Scenario off = parse_scenario(complete(on_text, "self_interference: false"), "off.yaml");
   for (const FingerModel& f : off.model.fingers) EXPECT_FALSE(f.fold_limit);
+  // Limits across the fold, and touching it at a point, are refused too.
+  EXPECT_NE(error_of(complete(limits, "joint_limits_deg: [[-180, 90], [120, 260], [-45, 135]]"))
+                .find("joint 2's limits [120°, 260°] span its fold at ±180°"),
+            std::string::npos);
+  EXPECT_NE(error_of(complete(limits, "joint_limits_deg: [[-180, 90], [150, 200], [-45, 135]]"))
+                .find("joint 2's limits [150°, 200°] lie wholly past its fold limit"),
+            std::string::npos);
+  // self_interference is read before the fingers whatever the file's order (the table's):
+  // given after them, it still lifts their fold limits.
+  std::string after = complete("  self_interference: true\n", "");
+  const std::string last = "      link_width: 0.1\n";
+  after.insert(after.find(last) + last.size(), "  self_interference: false\n");
+  const Scenario late = parse_scenario(after, "after.yaml");
+  EXPECT_FALSE(late.model.self_interference);
+  for (const FingerModel& f : late.model.fingers) EXPECT_FALSE(f.fold_limit);
   // Limits wider than the fold: cut to it, or not without self-interference.
   std::string wide = complete(limits, "joint_limits_deg: [[-180, 90], [-200, 200], [-45, 135]]");
   EXPECT_EQ(joint_range(parse_scenario(wide, "wide.yaml").model.fingers[1], 1)->lower, -kFoldLimit);

@@ -136,7 +136,15 @@ TEST(Hand, JointsTwoAndThreeKeepTheirFoldLimit) {
   q = {0.0, 1.6, 0.0};
   EXPECT_EQ(joint_outside_words(f, q, 1),
             "joint 2 at 91.6732°, outside its limits [-11.4592°, 85.9437°]");
-  // Limits wholly in the fold: an empty range (the reader refuses it).
+  // The bound named is the one passed: the limits' lower one, although the fold cuts their
+  // upper one.
+  f.limits[1] = JointLimits{-90.0 * kDeg, 200.0 * kDeg};
+  q = {0.0, -100.0 * kDeg, 0.0};
+  EXPECT_EQ(joint_outside_words(f, q, 1), "joint 2 at -100°, outside its limits [-90°, 200°]");
+  q = {0.0, 160.0 * kDeg, 0.0};
+  EXPECT_EQ(joint_outside_words(f, q, 1),
+            "joint 2 at 160°, outside its fold limit [-150°, 150°] (hand.self_interference)");
+  // Limits wholly in the fold: an empty range (the reader refuses it, fold_sides 0).
   f.limits[1] = JointLimits{2.7, 3.5};
   EXPECT_GT(joint_range(f, 1)->lower, joint_range(f, 1)->upper);
   // Without self-interference the joints turn freely again.
@@ -145,6 +153,21 @@ TEST(Hand, JointsTwoAndThreeKeepTheirFoldLimit) {
   EXPECT_FALSE(joint_range(f, 1));
   q = {0.0, 3.0, -3.0};
   EXPECT_EQ(joint_outside_limits(f, q), -1);
+}
+
+// fold_sides: the sides of the fold (±180° + 360° k) that limits reach into by more than a point.
+TEST(Hand, FoldSidesCountTheIntervalsLimitsOverlap) {
+  const auto sides = [](double lo_deg, double hi_deg) {
+    return fold_sides(JointLimits{lo_deg * kDeg, hi_deg * kDeg}, kFoldLimit);
+  };
+  EXPECT_EQ(sides(-90, 120), 1);
+  EXPECT_EQ(sides(-180, 180), 1);   // the fold's own ±180° at its ends: one side
+  EXPECT_EQ(sides(160, 250), 1);    // one turn up: [210°, 250°]
+  EXPECT_EQ(sides(-520, -400), 1);  // one turn down
+  EXPECT_EQ(sides(160, 200), 0);    // wholly in the fold
+  EXPECT_EQ(sides(150, 200), 0);    // touching it at a point: no range of positive width
+  EXPECT_EQ(sides(120, 260), 2);    // across ±180°: a joint cannot pass from one to the other
+  EXPECT_EQ(sides(-400, 400), 3);
 }
 
 // What the fold limit bounds, by an independent reference: the overlap of two adjacent links'

@@ -13,7 +13,8 @@
 //     tip_radius: 0.7                # optional default for every finger, > 0
 //     link_width: 0.2                # optional default for every finger, > 0
 //     self_interference: true        # optional, true or false (plain): keep each finger
-//                                    # clear of itself too (model.h, interference.h)
+//                                    # clear of itself too (model.h, interference.h), its
+//                                    # joints 2 and 3 within the fold limit of ±150°
 //     max_normal_force: 70           # optional default for every finger, > 0: the largest
 //                                    # normal force a finger may push with (sim/load.h)
 //     max_joint_torque: 50           # optional default for every finger, > 0: the largest

@@ -37,10 +37,14 @@ std::optional<std::array<double, 3>> inverse_kinematics(const FingerModel& finge
 
 // The range joint j (0-based) keeps to: its limits (model.h: FingerModel::limits), and for
 // joints 2 and 3 (j = 1, 2) of a finger with a fold limit F also [−F + 2πk, F + 2πk], the
-// turn k nearest the limits' midpoint (k = 0 without limits): their intersection, which is
-// empty (lower > upper) when the limits lie wholly in the fold (the scenario reader refuses
-// that). None: the joint turns freely.
+// turn k nearest the limits' midpoint (k = 0 without limits): their intersection. It is one
+// interval of positive width when fold_sides(limits, F) is 1, which the scenario reader
+// demands. None: the joint turns freely.
 std::optional<JointLimits> joint_range(const FingerModel& finger, std::size_t j);
+// How many of the intervals [−F + 2πk, F + 2πk] the limits overlap by more than a point: 1
+// for limits on one side of the fold (±π + 2πk), 0 for limits wholly in it, more for limits
+// that span it (a joint cannot pass from one side to another without folding through).
+int fold_sides(const JointLimits& limits, double fold);
 
 // Joint ranges (joint_range above: the limits and the fold limit; "limits" below). q within
 // them: every joint with a range has lower ≤ q_j ≤ upper, q compared as it is. into_limits
@@ -50,9 +54,9 @@ std::optional<JointLimits> joint_range(const FingerModel& finger, std::size_t j)
 // joint_outside_limits: the first joint of q (0-based) outside its range, −1 for none.
 bool into_limits(const FingerModel& finger, std::array<double, 3>& q);
 int joint_outside_limits(const FingerModel& finger, const std::array<double, 3>& q);
-// Joint j (0-based) of q against its range, for messages: "joint 2 at 160°, outside its limits
-// [-90°, 120°]", or "… outside its fold limit [-150°, 150°] (hand.self_interference)" where
-// the fold bounds it.
+// Joint j (0-based) of q against its range, for messages, naming the bound q passes: "joint 2
+// at 160°, outside its limits [-90°, 120°]" where the limits' bound is the range's, or "…
+// outside its fold limit [-150°, 150°] (hand.self_interference)" where the fold's is.
 std::string joint_outside_words(const FingerModel& finger, const std::array<double, 3>& q,
                                 std::size_t j);
 

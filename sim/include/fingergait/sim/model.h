@@ -40,8 +40,9 @@ struct FingerModel {
   double link_width = 0.2;        // links are rectangles of this width, centred on the axis
   double tip_radius = 0.7;        // r > 0
   std::array<std::optional<JointLimits>, 3> limits;  // none: the joint turns freely
-  // |q_2|, |q_3| ≤ fold_limit as well as within their limits (hand.h: joint_range); none:
-  // they may fold through each other. The scenario reader sets it from hand.self_interference.
+  // q_2, q_3 within ±fold_limit (in the turn of their limits, if any) as well as within
+  // their limits (hand.h: joint_range); none: they may fold through each other. The scenario
+  // reader sets it from hand.self_interference.
   std::optional<double> fold_limit = kFoldLimit;
   // The largest normal force its tip may press with and the largest |torque| of any of its
   // joints, against a load and a slide's push (sim/load.h: past_limit); none: not bounded.
