@@ -20,8 +20,8 @@
 // Per segment a → b (q_from → via[0] → … → q_to):
 //   * the direct line moves joint j by Δ_j = remainder(b_j − a_j, 2π) (the short way), or
 //     by b_j − a_j for a joint with a range (hand.h: joint_range, its limits and the fold
-//     limit; the line stays within it). It is validated at s = k/samples (k = 1 … samples − 1) and at s = i/n,
-//     n = ⌈max_j |Δ_j| / resolution⌉, in increasing s, stopping at the first invalid
+//     limit; the line stays within it). It is validated at s = k/samples (k = 1 … samples − 1) and
+//     at s = i/n, n = ⌈max_j |Δ_j| / resolution⌉, in increasing s, stopping at the first invalid
 //     state; its output is the `samples` points a + (k/samples)·Δ, the last one b itself;
 //   * otherwise RRT-Connect, in the space above, with OMPL's motion checks at
 //     max_j ⌈|Δ_j| / resolution⌉ steps; its states (a and b at the ends) are shortened
