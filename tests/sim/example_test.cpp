@@ -97,9 +97,9 @@ TEST(Example, EllipseRotate120MeetsTheContract) {
 // with the check off a 48° roll passes through it (the pair at clearance 0 on many rows);
 // with it on, as by default, the roll stops at the clearance threshold of that pair before
 // the first such row, and the run fails there.
-TEST(Example, SelfInterferenceIsCaughtByDefault) {
+// The example with that grasp, and a 48° roll of it alone.
+Scenario curling_example() {
   Scenario sc = example();
-  EXPECT_TRUE(sc.model.self_interference);
   sc.initial[1].u = 4.974188368183839;
   sc.initial[1].phi3 = 129.507002 * kDeg;
   sc.initial[1].elbow = 1;
@@ -107,6 +107,12 @@ TEST(Example, SelfInterferenceIsCaughtByDefault) {
   roll.rotation = 48.0 * kDeg;
   roll.duration = 2.0;
   sc.phases = {roll};
+  return sc;
+}
+
+TEST(Example, SelfInterferenceIsCaughtByDefault) {
+  const Scenario sc = curling_example();
+  EXPECT_TRUE(sc.model.self_interference);
   Scenario off = sc;
   set_self_interference(off.model, false);
   const RunResult free = run_scenario(off);
@@ -138,14 +144,7 @@ TEST(Example, SelfInterferenceIsCaughtByDefault) {
 // finger 2 bends its joint 3 past 150° without it, and with it the roll stops where |q_3|
 // reaches 150°, as at a joint limit.
 TEST(Example, TheFoldLimitStopsARollThatCurlsAFinger) {
-  Scenario sc = example();
-  sc.initial[1].u = 4.974188368183839;
-  sc.initial[1].phi3 = 129.507002 * kDeg;
-  sc.initial[1].elbow = 1;
-  RollPhase roll;
-  roll.rotation = 48.0 * kDeg;
-  roll.duration = 2.0;
-  sc.phases = {roll};
+  const Scenario sc = curling_example();
   Scenario free = sc;
   set_self_interference(free.model, false);
   const RunResult curled = run_scenario(free);

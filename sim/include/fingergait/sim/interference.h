@@ -15,7 +15,9 @@
 //     its tip against its own link 1, its tip against its own link 2, and its link 1 against
 //     its own link 3 (named "finger 1 tip / finger 1 link 2", "finger 1 link 1 / finger 1
 //     link 3"). The other pairs of one finger are never checked: adjacent links share a
-//     joint, link 2 shares one with each of links 1 and 3, and the tip is fixed to link 3.
+//     joint, link 2 shares one with each of links 1 and 3, and the tip is fixed to link 3;
+//     the fold limit keeps adjacent links apart instead (model.h: kFoldLimit, hand.h:
+//     joint_range).
 // With n fingers and k touching tips that makes 4n − k body–object pairs,
 // 16 n(n − 1)/2 body–body pairs and, with self-interference, 3n self pairs.
 // check_finger(i) counts 4 − [touching i] body–object pairs, 16 (n − 1) body–body pairs and,
